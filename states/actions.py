@@ -1,0 +1,80 @@
+"""The demo's player actions and their default keys.
+
+Settings lists the actions in this order. In the bindings file an action is
+saved by its member name (MOVE_FORWARD), so the label it shows ("Move Forward")
+can change without invalidating saved files.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import enum
+from pathlib import Path
+
+from guikit.events import Key
+from guikit.input import KeyBindings, config_dir
+
+APP_NAME = "guikit-demo"
+"""The directory name of the demo's settings in the user's configuration directory."""
+
+BINDINGS_FILE = "keys.json"
+"""The bindings file's name inside the configuration directory."""
+
+
+class Action(enum.Enum):
+    """What the player can do in the demo; the value is the label people see."""
+
+    MOVE_FORWARD = "Move Forward"
+    MOVE_BACK = "Move Back"
+    MOVE_LEFT = "Move Left"
+    MOVE_RIGHT = "Move Right"
+    MOVE_UP = "Move Up"
+    MOVE_DOWN = "Move Down"
+    NEXT_AO_MODE = "Next AO Mode"
+    DEBUG_VIEW = "Debug View"
+    PAUSE_LIGHTS = "Pause Lights"
+    TOGGLE_PANEL = "Toggle Panel"
+
+    @property
+    def label(self) -> str:
+        """The name shown to the player."""
+        return self.value
+
+
+DEFAULT_KEYS: dict[Action, Key] = {
+    Action.MOVE_FORWARD: Key.W,
+    Action.MOVE_BACK: Key.S,
+    Action.MOVE_LEFT: Key.A,
+    Action.MOVE_RIGHT: Key.D,
+    Action.MOVE_UP: Key.E,
+    Action.MOVE_DOWN: Key.Q,
+    Action.NEXT_AO_MODE: Key.M,
+    Action.DEBUG_VIEW: Key.V,
+    Action.PAUSE_LIGHTS: Key.L,
+    Action.TOGGLE_PANEL: Key.TAB,
+}
+"""The keys a new player starts with, in the order Settings lists them."""
+
+
+def bindings_path(directory: str | Path | None = None) -> Path:
+    """Where the demo keeps its key bindings.
+
+    Args:
+        directory: the configuration directory to use instead of the user's one.
+    """
+    return config_dir(APP_NAME, directory) / BINDINGS_FILE
+
+
+def load_bindings(path: Path) -> KeyBindings[Action]:
+    """The saved bindings, or the defaults; a bad file is set aside and rewritten clean."""
+    bindings = KeyBindings.load(path, DEFAULT_KEYS)
+    if bindings.problems:
+        # load already logged the bad file; if the clean copy cannot be written
+        # either, the game plays on with what it has.
+        with contextlib.suppress(OSError):
+            bindings.save(path)
+    return bindings
+
+
+__all__ = ["APP_NAME", "BINDINGS_FILE", "DEFAULT_KEYS", "Action", "bindings_path",
+           "load_bindings"]
