@@ -274,6 +274,21 @@ class StateStack:
                                    dropped, change.change.value)
                 raise
 
+    def close(self) -> None:
+        """Destroy every state now, top to bottom, and drop pending changes.
+
+        For shutting down (the Application calls it when it closes): unlike a
+        clear, it is immediate, and an `on_destroy` that raises is logged and does
+        not stop the others from being destroyed.
+        """
+        self._pending.clear()
+        while self._states:
+            state = self._states.pop()
+            try:
+                state.on_destroy()
+            except Exception:
+                logger.exception("error in on_destroy of state %r while closing", state.state_id)
+
     def _apply(self, change: _PendingChange) -> None:
         if change.change is _Change.PUSH:
             self._states.append(self._build(change.state_id))

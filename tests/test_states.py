@@ -325,3 +325,19 @@ def test_default_state_lets_everything_through():
     s.handle_event(KeyPressed(Key.A))
     s.update(0.5)
     assert s.context.log == ["r:init", "r:event", "r:update"]
+
+
+def test_close_destroys_everything_at_once_even_past_a_failure(stack, caplog):
+    class Sticky(Recorder):
+        def on_destroy(self):
+            super().on_destroy()
+            raise OSError("disk gone")
+
+    stack.register("sticky", Sticky, name="sticky")
+    build(stack, "a", "sticky", "b")
+    stack.push("c")
+    with caplog.at_level(logging.ERROR, logger="guikit.states"):
+        stack.close()
+    assert stack.is_empty and not stack.has_pending_changes
+    assert stack.context.log == ["b:destroy", "sticky:destroy", "a:destroy"]
+    assert any("sticky" in r.getMessage() for r in caplog.records)
