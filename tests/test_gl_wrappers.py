@@ -123,7 +123,7 @@ def test_shader_error_line_survives_defines_and_includes(gl_context, tmp_path):
 def test_missing_shader_file_is_named(gl_context, tmp_path):
     vertex = tmp_path / "fine.vert.glsl"
     vertex.write_text(TRIANGLE_VS)
-    with pytest.raises(FileNotFoundError, match="fragment shader file not found: .*nowhere"):
+    with pytest.raises(FileNotFoundError, match=r"fragment shader file not found: .*nowhere"):
         ShaderProgram.from_files(vertex, tmp_path / "nowhere.frag.glsl")
 
 

@@ -13,7 +13,6 @@ import sys
 from collections.abc import Callable
 from functools import cache
 
-
 from guikit.errors import GLContextError, GLUnavailableError
 
 __all__ = ["GLContextError", "GLUnavailableError", "gl_info", "has_current_context",

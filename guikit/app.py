@@ -1,0 +1,260 @@
+"""The application: an SDL2 + OpenGL window running a state stack at a fixed timestep.
+
+As in the SFML book's Application, the loop processes events, runs as many
+fixed 1/60 s updates as the elapsed time calls for, then draws and swaps. A cap
+on the updates per frame keeps a stall (a breakpoint, a slow disk) from
+turning into a spiral of ever longer catch-up frames.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections import deque
+from collections.abc import Callable
+from pathlib import Path
+from types import SimpleNamespace, TracebackType
+from typing import TYPE_CHECKING, Any, Protocol, Self
+
+from guikit import events as ev
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from guikit.render.base import Renderer
+
+log = logging.getLogger(__name__)
+
+TIME_PER_UPDATE = 1.0 / 60.0
+"""The fixed update step, in seconds."""
+
+
+class Stack(Protocol):
+    """What the Application drives: a `guikit.StateStack` or anything shaped like one."""
+
+    @property
+    def is_empty(self) -> bool: ...
+
+    def handle_event(self, event: ev.Event) -> None: ...
+
+    def update(self, dt: float) -> None: ...
+
+    def draw(self, renderer: Renderer) -> None: ...
+
+
+class Application:
+    """Opens a window, runs a state stack, and closes everything it made.
+
+    Args:
+        title: the window title.
+        size: the window size requested, in screen units.
+        headless: True uses SDL's offscreen driver; None does so only when no
+            display is available.
+        vsync: wait for the display's refresh when swapping.
+        resizable: let the user resize the window.
+        stack: the stack to run; by default a new `guikit.StateStack(context)`.
+        context: the object handed to every state (a `SimpleNamespace` by
+            default); the application adds `window_size` and `app` to it.
+        fixed_step_per_frame: run exactly one update per frame instead of
+            following the clock, so a run of N frames is N updates on any
+            machine. Tests and offscreen tours use it.
+        max_updates_per_frame: the catch-up cap described above.
+
+    Raises:
+        guikit.gl.GLUnavailableError: when no window or GL context can be made.
+    """
+
+    def __init__(
+        self,
+        title: str = "guikit",
+        size: tuple[int, int] = (1280, 720),
+        *,
+        headless: bool | None = None,
+        vsync: bool = True,
+        resizable: bool = True,
+        stack: Stack | None = None,
+        context: Any = None,
+        fixed_step_per_frame: bool = False,
+        max_updates_per_frame: int = 5,
+    ):
+        from guikit.backends.sdl import SDLWindow
+        from guikit.gl import gl_info
+
+        self.context = context if context is not None else SimpleNamespace()
+        self.fixed_step_per_frame = fixed_step_per_frame
+        self.max_updates_per_frame = max_updates_per_frame
+        self._posted: deque[ev.Event] = deque()
+        self._cleanups: list[Callable[[], None]] = []
+        self._running = False
+        self._closed = False
+        self.frames = 0
+        self.last_frame_seconds = 0.0
+        self._remaining_lag = 0.0
+        self.window = SDLWindow(title, size, headless=headless, vsync=vsync, resizable=resizable)
+        try:
+            info = gl_info()
+            log.info("OpenGL %s on %s (%s)", info["version"], info["renderer"], info["vendor"])
+            self.gl_info = info
+            self.renderer = self._make_renderer()
+            self.context.app = self
+            self.context.window_size = self.window.drawable_size
+            self.stack = stack if stack is not None else self._make_stack()
+        except BaseException:
+            self.close()
+            raise
+
+    def _make_renderer(self) -> Renderer:
+        from guikit.render.gl import GLRenderer
+
+        return GLRenderer()
+
+    def _make_stack(self) -> Stack:
+        from guikit.states import StateStack
+
+        return StateStack(self.context)
+
+    @property
+    def is_running(self) -> bool:
+        """True while the window is open and the stack has states (or `run` is looping)."""
+        return not self._closed and (self._running or not self.stack.is_empty)
+
+    @property
+    def size(self) -> tuple[int, int]:
+        """The framebuffer size in pixels."""
+        return self.window.drawable_size
+
+    def post(self, event: ev.Event) -> None:
+        """Queue a guikit event; the next frame handles it exactly like one from SDL."""
+        self._posted.append(event)
+
+    def on_close(self, cleanup: Callable[[], None]) -> None:
+        """Run `cleanup` (e.g. releasing GL objects) when the application closes."""
+        self._cleanups.append(cleanup)
+
+    def run(self, frames: int | None = None) -> None:
+        """Run the loop until the stack is empty or a Quit arrives, or for `frames` frames.
+
+        The application closes itself when it stops because the stack emptied
+        or a Quit arrived; after a `frames`-limited run it stays open, so it can
+        be run again or screenshotted. An exception escaping a state closes
+        the application and propagates.
+        """
+        if self._closed:
+            raise RuntimeError("the application is closed")
+        self._running = True
+        previous = time.perf_counter()
+        lag = 0.0
+        done = 0
+        try:
+            while frames is None or done < frames:
+                now = time.perf_counter()
+                lag += now - previous
+                previous = now
+                if not self._frame(lag_seconds=lag):
+                    self.close()
+                    return
+                lag = self._remaining_lag
+                done += 1
+        except BaseException:
+            self.close()
+            raise
+        finally:
+            self._running = False
+
+    def _frame(self, lag_seconds: float) -> bool:
+        start = time.perf_counter()
+        if not self._process_events():
+            return False
+        updates = self._updates_due(lag_seconds)
+        for _ in range(updates):
+            self.stack.update(TIME_PER_UPDATE)
+            if self.stack.is_empty:
+                return False
+        self._draw()
+        self.window.swap()
+        self.frames += 1
+        self.last_frame_seconds = time.perf_counter() - start
+        return True
+
+    def _updates_due(self, lag_seconds: float) -> int:
+        if self.fixed_step_per_frame:
+            self._remaining_lag = 0.0
+            return 1
+        due = int(lag_seconds / TIME_PER_UPDATE)
+        if due > self.max_updates_per_frame:
+            dropped = (due - self.max_updates_per_frame) * TIME_PER_UPDATE
+            log.debug("dropping %.3f s of lag", dropped)
+            due = self.max_updates_per_frame
+            self._remaining_lag = 0.0
+        else:
+            self._remaining_lag = lag_seconds - due * TIME_PER_UPDATE
+        return due
+
+    def _process_events(self) -> bool:
+        incoming = self.window.poll_events()
+        while self._posted:
+            incoming.append(self._posted.popleft())
+        for event in incoming:
+            if isinstance(event, ev.Resized):
+                self.context.window_size = (event.width, event.height)
+            self.stack.handle_event(event)
+            if isinstance(event, ev.Quit) or self.stack.is_empty:
+                return False
+        return True
+
+    def _draw(self) -> None:
+        from guikit.gl import Framebuffer
+
+        width, height = self.window.drawable_size
+        Framebuffer.use_default(width, height)
+        self.renderer.begin_frame(width, height)
+        self.stack.draw(self.renderer)
+        self.renderer.end_frame()
+
+    def read_frame(self) -> np.ndarray:
+        """Draw the current state of the stack and read it back: RGBA uint8, row 0 on top."""
+        from OpenGL import GL
+
+        from guikit.gl import read_pixels
+
+        self._draw()
+        GL.glFinish()
+        width, height = self.window.drawable_size
+        GL.glReadBuffer(GL.GL_BACK)
+        return read_pixels(0, 0, width, height)
+
+    def screenshot(self, path: str | Path) -> Path:
+        """Save what the window shows now as a PNG (through SDL2_image) and return the path."""
+        from guikit.imageio import save_png
+
+        frame = self.read_frame()
+        frame[:, :, 3] = 255  # the window is opaque whatever alpha the drawing left behind
+        return save_png(path, frame)
+
+    def close(self) -> None:
+        """Release GL objects, the context, the window and SDL; safe to call twice."""
+        if self._closed:
+            return
+        self._closed = True
+        stack = getattr(self, "stack", None)
+        clear = getattr(stack, "close", None)
+        for cleanup in [*([clear] if clear else []), *reversed(self._cleanups)]:
+            try:
+                cleanup()
+            except Exception:
+                log.exception("error while closing the application")
+        renderer = getattr(self, "renderer", None)
+        if renderer is not None:
+            renderer.release()
+        self.window.close()
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        traceback: TracebackType | None,
+    ) -> None:
+        self.close()

@@ -1,0 +1,254 @@
+"""SDL2 (pysdl2) windows with an OpenGL context, and SDL event translation.
+
+This module imports pysdl2; import it only in programs that use SDL through
+pysdl2, never next to pygame (each bundles its own SDL2, and two in one
+process break).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import logging
+import os
+import sys
+
+import sdl2
+
+from guikit import events as ev
+from guikit.errors import GLUnavailableError
+
+log = logging.getLogger(__name__)
+
+INSTALL_HINT = (
+    "install an OpenGL driver with EGL support (on Debian/Ubuntu: "
+    "apt install libegl1 libgl1-mesa-dri)"
+)
+
+
+def display_available() -> bool:
+    """Whether a desktop display is reachable (always True off Linux and the BSDs)."""
+    if not sys.platform.startswith(("linux", "freebsd", "openbsd", "netbsd")):
+        return True
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+def choose_video_driver(headless: bool | None) -> str | None:
+    """The SDL video driver to ask for: "offscreen" when headless, else SDL's choice.
+
+    Args:
+        headless: True forces the offscreen driver, False forces a real window,
+            None picks offscreen only when no display is available.
+    """
+    if headless or (headless is None and not display_available()):
+        return "offscreen"
+    return None
+
+
+def _prefer_egl_for_pyopengl() -> None:
+    """Point PyOpenGL at EGL, which SDL's offscreen driver uses for its contexts.
+
+    PyOpenGL picks its platform once, on first import, and its GLX default
+    cannot see an EGL context. When PyOpenGL is already imported the choice is
+    fixed, so say so plainly instead of failing later in a GL call.
+    """
+    if "OpenGL" not in sys.modules:
+        os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+        return
+    platform = sys.modules.get("OpenGL.platform")
+    name = type(getattr(platform, "PLATFORM", None)).__name__
+    if "EGL" not in name:
+        log.warning(
+            "PyOpenGL was imported before the offscreen window was made and uses %s; "
+            "set PYOPENGL_PLATFORM=egl before importing OpenGL for offscreen rendering", name
+        )
+
+
+def _sdl_error() -> str:
+    return sdl2.SDL_GetError().decode("utf-8", "replace") or "unknown SDL error"
+
+
+class SDLWindow:
+    """An SDL2 window with a current OpenGL core-profile context.
+
+    Args:
+        title: the window title.
+        size: the requested window size in screen units.
+        headless: see `choose_video_driver`.
+        vsync: wait for the display's refresh on swap.
+        resizable: let the user resize the window.
+        gl_version: the (major, minor) core-profile version to ask for.
+        visible: show the window (headless windows are never shown).
+
+    Raises:
+        GLUnavailableError: when SDL or OpenGL cannot be initialised; the
+            message says what is missing and how to install it.
+    """
+
+    def __init__(
+        self,
+        title: str = "guikit",
+        size: tuple[int, int] = (1280, 720),
+        *,
+        headless: bool | None = None,
+        vsync: bool = True,
+        resizable: bool = True,
+        gl_version: tuple[int, int] = (3, 3),
+        visible: bool = True,
+    ):
+        self._window = None
+        self._context = None
+        self.driver = choose_video_driver(headless)
+        self.headless = self.driver == "offscreen"
+        if self.driver:
+            os.environ["SDL_VIDEODRIVER"] = self.driver
+        if self.headless:
+            _prefer_egl_for_pyopengl()
+        if sdl2.SDL_InitSubSystem(sdl2.SDL_INIT_VIDEO | sdl2.SDL_INIT_EVENTS) != 0:
+            raise GLUnavailableError(f"SDL could not start its video system: {_sdl_error()}")
+        try:
+            self._open(title, size, resizable, gl_version, visible)
+        except BaseException:
+            self.close()
+            raise
+        self.set_vsync(vsync)
+
+    def _open(self, title: str, size: tuple[int, int], resizable: bool,
+              gl_version: tuple[int, int], visible: bool) -> None:
+        for attribute, value in (
+            (sdl2.SDL_GL_CONTEXT_MAJOR_VERSION, gl_version[0]),
+            (sdl2.SDL_GL_CONTEXT_MINOR_VERSION, gl_version[1]),
+            (sdl2.SDL_GL_CONTEXT_PROFILE_MASK, sdl2.SDL_GL_CONTEXT_PROFILE_CORE),
+            (sdl2.SDL_GL_DOUBLEBUFFER, 1),
+            (sdl2.SDL_GL_DEPTH_SIZE, 24),
+            (sdl2.SDL_GL_STENCIL_SIZE, 8),
+        ):
+            sdl2.SDL_GL_SetAttribute(attribute, value)
+        flags = sdl2.SDL_WINDOW_OPENGL | sdl2.SDL_WINDOW_ALLOW_HIGHDPI
+        if resizable:
+            flags |= sdl2.SDL_WINDOW_RESIZABLE
+        flags |= sdl2.SDL_WINDOW_SHOWN if visible and not self.headless else sdl2.SDL_WINDOW_HIDDEN
+        self._window = sdl2.SDL_CreateWindow(
+            title.encode("utf-8"), sdl2.SDL_WINDOWPOS_CENTERED, sdl2.SDL_WINDOWPOS_CENTERED,
+            int(size[0]), int(size[1]), flags,
+        )
+        if not self._window:
+            raise GLUnavailableError(
+                f"no OpenGL window could be made ({self.driver or 'default'} video driver: "
+                f"{_sdl_error()}); {INSTALL_HINT}"
+            )
+        self._context = sdl2.SDL_GL_CreateContext(self._window)
+        if not self._context:
+            raise GLUnavailableError(
+                f"no OpenGL {gl_version[0]}.{gl_version[1]} core context could be made "
+                f"({_sdl_error()}); {INSTALL_HINT}"
+            )
+        self.make_current()
+
+    @property
+    def is_open(self) -> bool:
+        """True until `close()`."""
+        return self._window is not None
+
+    @property
+    def drawable_size(self) -> tuple[int, int]:
+        """The framebuffer size in pixels (larger than the window size on high-DPI screens)."""
+        w, h = ctypes.c_int(), ctypes.c_int()
+        sdl2.SDL_GL_GetDrawableSize(self._window, ctypes.byref(w), ctypes.byref(h))
+        return w.value, h.value
+
+    @property
+    def window_size(self) -> tuple[int, int]:
+        """The window size in screen units, as mouse coordinates are given."""
+        w, h = ctypes.c_int(), ctypes.c_int()
+        sdl2.SDL_GetWindowSize(self._window, ctypes.byref(w), ctypes.byref(h))
+        return w.value, h.value
+
+    def pixel_scale(self) -> tuple[float, float]:
+        """Framebuffer pixels per window unit, on each axis."""
+        (dw, dh), (ww, wh) = self.drawable_size, self.window_size
+        return (dw / ww if ww else 1.0), (dh / wh if wh else 1.0)
+
+    def make_current(self) -> None:
+        """Make this window's GL context current on the calling thread."""
+        sdl2.SDL_GL_MakeCurrent(self._window, self._context)
+
+    def set_vsync(self, enabled: bool) -> bool:
+        """Turn vsync on or off; returns whether the driver accepted the change."""
+        accepted = sdl2.SDL_GL_SetSwapInterval(1 if enabled else 0) == 0
+        if not accepted:
+            log.info("the GL driver refused swap interval %d", 1 if enabled else 0)
+        self.vsync = enabled and accepted
+        return accepted
+
+    def set_title(self, title: str) -> None:
+        """Change the window title."""
+        sdl2.SDL_SetWindowTitle(self._window, title.encode("utf-8"))
+
+    def swap(self) -> None:
+        """Show the frame just drawn."""
+        sdl2.SDL_GL_SwapWindow(self._window)
+
+    def poll_events(self) -> list[ev.Event]:
+        """Drain SDL's event queue into guikit events (untranslatable ones are dropped)."""
+        scale = self.pixel_scale()
+        out: list[ev.Event] = []
+        event = sdl2.SDL_Event()
+        while sdl2.SDL_PollEvent(ctypes.byref(event)):
+            translated = translate(event, scale=scale, window=self)
+            if translated is not None:
+                out.append(translated)
+        return out
+
+    def close(self) -> None:
+        """Destroy the context and the window and stop SDL's video; safe to call twice."""
+        if self._context:
+            sdl2.SDL_GL_DeleteContext(self._context)
+            self._context = None
+        if self._window:
+            sdl2.SDL_DestroyWindow(self._window)
+            self._window = None
+            sdl2.SDL_QuitSubSystem(sdl2.SDL_INIT_VIDEO | sdl2.SDL_INIT_EVENTS)
+
+
+def translate(
+    event: sdl2.SDL_Event,
+    *,
+    scale: tuple[float, float] = (1.0, 1.0),
+    window: SDLWindow | None = None,
+) -> ev.Event | None:
+    """Turn one SDL_Event into a guikit event, or None for kinds guikit ignores.
+
+    Args:
+        event: the SDL event.
+        scale: framebuffer pixels per window unit, applied to mouse positions so
+            that they match drawing coordinates on high-DPI screens.
+        window: the window, to report resizes in framebuffer pixels.
+    """
+    kind = event.type
+    if kind == sdl2.SDL_KEYDOWN:
+        key = event.key
+        return ev.KeyPressed(ev.Key.from_code(key.keysym.sym), int(key.keysym.mod),
+                             bool(key.repeat), int(key.keysym.scancode))
+    if kind == sdl2.SDL_KEYUP:
+        key = event.key
+        return ev.KeyReleased(ev.Key.from_code(key.keysym.sym), int(key.keysym.mod),
+                              int(key.keysym.scancode))
+    if kind == sdl2.SDL_TEXTINPUT:
+        return ev.TextInput(bytes(event.text.text).split(b"\0", 1)[0].decode("utf-8", "replace"))
+    if kind == sdl2.SDL_MOUSEMOTION:
+        return ev.MouseMoved(event.motion.x * scale[0], event.motion.y * scale[1])
+    if kind in (sdl2.SDL_MOUSEBUTTONDOWN, sdl2.SDL_MOUSEBUTTONUP):
+        button = event.button
+        cls = ev.MouseButtonPressed if kind == sdl2.SDL_MOUSEBUTTONDOWN else ev.MouseButtonReleased
+        return cls(button.x * scale[0], button.y * scale[1], int(button.button))
+    if kind == sdl2.SDL_MOUSEWHEEL:
+        wheel = event.wheel
+        flip = -1 if wheel.direction == sdl2.SDL_MOUSEWHEEL_FLIPPED else 1
+        return ev.MouseWheel(float(wheel.x * flip), float(wheel.y * flip))
+    if kind == sdl2.SDL_QUIT:
+        return ev.Quit()
+    if kind == sdl2.SDL_WINDOWEVENT and event.window.event == sdl2.SDL_WINDOWEVENT_SIZE_CHANGED:
+        if window is not None and window.is_open:
+            return ev.Resized(*window.drawable_size)
+        return ev.Resized(int(event.window.data1), int(event.window.data2))
+    return None
