@@ -1,0 +1,223 @@
+"""An octree over a triangle mesh, answering batched ray queries with numba kernels."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from guikit.bake import _build, _trace
+from guikit.bake._validate import check_max_distance, check_mesh, check_rays
+
+DEFAULT_LEAF_SIZE = 60
+DEFAULT_MAX_DEPTH = 12
+
+
+@dataclass(frozen=True)
+class OctreeStats:
+    """Shape of a built octree.
+
+    Attributes:
+        node_count: Nodes in the tree, inner and leaf, empty octants not counted.
+        leaf_count: Leaves among them.
+        depth: Depth of the deepest leaf (the root is depth 0).
+        triangles: Triangles in the tree (zero-area ones are left out).
+        triangle_refs: Triangle references summed over leaves; a triangle that
+            straddles cells is counted once per leaf.
+        max_triangles_per_leaf: The fullest leaf.
+        mean_triangles_per_leaf: triangle_refs / leaf_count.
+        build_seconds: Wall time of the build.
+    """
+
+    node_count: int
+    leaf_count: int
+    depth: int
+    triangles: int
+    triangle_refs: int
+    max_triangles_per_leaf: int
+    mean_triangles_per_leaf: float
+    build_seconds: float
+
+
+def triangle_normals(
+    positions: NDArray[np.float64], indices: NDArray[np.int64]
+) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Unit normals (v1 - v0) x (v2 - v0) and a mask of the triangles with area.
+
+    A triangle counts as zero-area when its cross product is zero or tiny
+    against its longest edge (collinear corners), which rounding cannot turn
+    into a usable normal.
+    """
+    v0 = positions[indices[:, 0]]
+    e1 = positions[indices[:, 1]] - v0
+    e2 = positions[indices[:, 2]] - v0
+    cross = np.cross(e1, e2)
+    length = np.linalg.norm(cross, axis=1)
+    e3 = e2 - e1
+    longest_sq = np.max(
+        np.stack([np.einsum("ij,ij->i", e, e) for e in (e1, e2, e3)]), axis=0
+    ) if len(indices) else np.zeros(0)
+    valid = length > 1e-12 * longest_sq
+    normals = np.zeros_like(cross)
+    normals[valid] = cross[valid] / length[valid, None]
+    return normals, valid
+
+
+class Octree:
+    """Octree of a triangle mesh for any-hit and nearest-hit ray queries.
+
+    Each node splits its cell into eight octants; a node is a leaf when it holds
+    fewer than `leaf_size` triangles or sits at `max_depth`. A triangle goes into
+    every octant it overlaps, by an exact separating-axis triangle-box test.
+    For traversal each node keeps the tight bounds of its contents, so rays
+    skip the empty part of a cell. Zero-area triangles are left out: no ray
+    can hit them.
+
+    Ray queries take N x 3 origins and directions (any real dtype, computed in
+    float32); directions need not be unit length, and distances are measured
+    in multiples of the direction, as in Embree. They run on all cores.
+
+    Args:
+        positions: V x 3 vertex positions.
+        indices: T x 3 vertex indices of triangles.
+        leaf_size: A node with fewer triangles than this is a leaf.
+        max_depth: Nodes at this depth are leaves whatever they hold (this ends
+            the subdivision where many triangles meet at one point).
+
+    Raises:
+        ValueError: the mesh is malformed (see `guikit.bake.check_mesh`) or
+            leaf_size / max_depth are below 1 / 0.
+    """
+
+    def __init__(
+        self,
+        positions: ArrayLike,
+        indices: ArrayLike,
+        *,
+        leaf_size: int = DEFAULT_LEAF_SIZE,
+        max_depth: int = DEFAULT_MAX_DEPTH,
+    ) -> None:
+        if leaf_size < 1:
+            raise ValueError(f"leaf_size must be at least 1, got {leaf_size}")
+        if max_depth < 0:
+            raise ValueError(f"max_depth must be at least 0, got {max_depth}")
+        started = time.perf_counter()
+        points, faces = check_mesh(positions, indices)
+        _, valid = triangle_normals(points, faces)
+        self._tri_ids = np.flatnonzero(valid).astype(np.int32)
+        faces = faces[valid]
+        self._n_triangles = len(faces)
+        if len(faces) == 0:
+            self._empty = True
+            self._stats = OctreeStats(0, 0, 0, 0, 0, 0, 0.0, time.perf_counter() - started)
+            return
+        self._empty = False
+        self._build(points, faces, leaf_size, max_depth)
+        self._stats = self._measure(time.perf_counter() - started)
+
+    def _build(
+        self, points: NDArray, faces: NDArray, leaf_size: int, max_depth: int
+    ) -> None:
+        v0, v1, v2 = (np.ascontiguousarray(points[faces[:, k]]) for k in range(3))
+        used = points[np.unique(faces)]
+        lo, hi = used.min(axis=0), used.max(axis=0)
+        centre = 0.5 * (lo + hi)
+        # A cube keeps the octants' proportions even; the margin keeps
+        # triangles on the bounding box faces strictly inside the root.
+        half = 0.5 * float(np.max(hi - lo)) * (1.0 + 1e-6) + 1e-12
+        root_lo = centre - half
+        root_hi = centre + half
+        pad = 1e-5 * (2.0 * half) + 1e-7 * float(np.max(np.abs(used)))
+        box, child, start, count, depth, slot_tri = _build.build_octree(
+            v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad
+        )
+        self._box, self._child, self._start, self._count = box, child, start, count
+        self._depth = depth
+        self._slot_tri = slot_tri
+        self._slot_ids = self._tri_ids[slot_tri]
+        self._tri = self._slot_data(v0, v1, v2, slot_tri)
+
+    @staticmethod
+    def _slot_data(v0: NDArray, v1: NDArray, v2: NDArray, slot_tri: NDArray) -> NDArray:
+        """Per-slot v0, e1 = v0 - v1, e2 = v2 - v0, Ng = e2 x e1 in float32, as Embree keeps them."""
+        a = v0[slot_tri].astype(np.float32)
+        b = v1[slot_tri].astype(np.float32)
+        c = v2[slot_tri].astype(np.float32)
+        e1 = a - b
+        e2 = c - a
+        ng = np.cross(e2, e1).astype(np.float32)
+        return np.ascontiguousarray(np.concatenate([a, e1, e2, ng], axis=1), dtype=np.float32)
+
+    def _measure(self, seconds: float) -> OctreeStats:
+        leaves = self._count >= 0
+        per_leaf = self._count[leaves]
+        return OctreeStats(
+            node_count=len(self._count),
+            leaf_count=int(leaves.sum()),
+            depth=int(self._depth[leaves].max()),
+            triangles=self._n_triangles,
+            triangle_refs=int(per_leaf.sum()),
+            max_triangles_per_leaf=int(per_leaf.max()),
+            mean_triangles_per_leaf=float(per_leaf.mean()),
+            build_seconds=seconds,
+        )
+
+    @property
+    def stats(self) -> OctreeStats:
+        """Node count, depth, triangles per leaf and build time."""
+        return self._stats
+
+    def intersects(
+        self, origins: ArrayLike, directions: ArrayLike, max_distance: ArrayLike = np.inf
+    ) -> NDArray[np.bool_]:
+        """Whether each ray hits a triangle at a distance 0 < t <= max_distance.
+
+        Args:
+            origins: N x 3 ray origins.
+            directions: N x 3 ray directions.
+            max_distance: One number for all rays or N numbers, in multiples of
+                the direction's length; inf for no limit.
+
+        Returns:
+            N bools, True where the ray is blocked.
+
+        Raises:
+            ValueError: shapes do not match or max_distance is NaN.
+        """
+        o, d = check_rays(origins, directions)
+        tmax = check_max_distance(max_distance, len(o))
+        out = np.zeros(len(o), np.bool_)
+        if len(o) and not self._empty:
+            _trace.occluded(self._box, self._child, self._start, self._count, self._tri,
+                            o, d, tmax, out)
+        return out
+
+    def first_hit(
+        self, origins: ArrayLike, directions: ArrayLike
+    ) -> tuple[NDArray[np.float32], NDArray[np.int32]]:
+        """Distance to and index of the nearest triangle each ray hits (t > 0).
+
+        Args:
+            origins: N x 3 ray origins.
+            directions: N x 3 ray directions.
+
+        Returns:
+            (distance, triangle): N float32 distances in multiples of the
+            direction's length (inf on a miss) and N int32 indices into the
+            mesh's triangles (-1 on a miss).
+
+        Raises:
+            ValueError: shapes do not match.
+        """
+        o, d = check_rays(origins, directions)
+        distance = np.full(len(o), np.inf, np.float32)
+        triangle = np.full(len(o), -1, np.int32)
+        if len(o) and not self._empty:
+            slot = np.empty(len(o), np.int32)
+            _trace.nearest(self._box, self._child, self._start, self._count, self._tri,
+                           o, d, distance, slot)
+            hit = slot >= 0
+            triangle[hit] = self._slot_ids[slot[hit]]
+        return distance, triangle
