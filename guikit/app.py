@@ -29,6 +29,24 @@ TIME_PER_UPDATE = 1.0 / 60.0
 """The fixed update step, in seconds."""
 
 
+def fixed_steps(lag: float, step: float, cap: int) -> tuple[int, float]:
+    """How many fixed updates `lag` seconds call for, and the lag left over.
+
+    Beyond `cap` updates the rest of the lag is dropped rather than carried,
+    so one long stall costs one slow frame instead of many.
+
+    Args:
+        lag: seconds of real time not yet simulated.
+        step: the fixed update step in seconds.
+        cap: the most updates to run for one frame.
+    """
+    due = int(lag / step)
+    if due > cap:
+        log.debug("dropping %.3f s of lag", lag - cap * step)
+        return cap, 0.0
+    return due, lag - due * step
+
+
 class Stack(Protocol):
     """What the Application drives: a `guikit.StateStack` or anything shaped like one."""
 
@@ -180,14 +198,8 @@ class Application:
         if self.fixed_step_per_frame:
             self._remaining_lag = 0.0
             return 1
-        due = int(lag_seconds / TIME_PER_UPDATE)
-        if due > self.max_updates_per_frame:
-            dropped = (due - self.max_updates_per_frame) * TIME_PER_UPDATE
-            log.debug("dropping %.3f s of lag", dropped)
-            due = self.max_updates_per_frame
-            self._remaining_lag = 0.0
-        else:
-            self._remaining_lag = lag_seconds - due * TIME_PER_UPDATE
+        due, self._remaining_lag = fixed_steps(lag_seconds, TIME_PER_UPDATE,
+                                               self.max_updates_per_frame)
         return due
 
     def _process_events(self) -> bool:

@@ -37,10 +37,16 @@ def choose_video_driver(headless: bool | None) -> str | None:
 
     Args:
         headless: True forces the offscreen driver, False forces a real window,
-            None picks offscreen only when no display is available.
+            None respects an SDL_VIDEODRIVER the user set and otherwise picks
+            offscreen only when no display is available.
     """
-    if headless or (headless is None and not display_available()):
+    if headless:
         return "offscreen"
+    if headless is None:
+        if os.environ.get("SDL_VIDEODRIVER"):
+            return os.environ["SDL_VIDEODRIVER"]
+        if not display_available():
+            return "offscreen"
     return None
 
 

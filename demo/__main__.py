@@ -1,0 +1,71 @@
+"""`python -m demo`: play the guikit demo, or render it offscreen.
+
+With no display (or with --headless) the demo runs on SDL's offscreen driver,
+renders a few seconds, saves a screenshot and prints where it went.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+import tempfile
+from pathlib import Path
+
+from guikit.errors import GLUnavailableError
+
+OFFSCREEN_FRAMES = 180  # three seconds at 60 frames per second
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """Parse "WIDTHxHEIGHT" (e.g. "1280x720") for argparse."""
+    width, sep, height = text.lower().partition("x")
+    if not sep or not width.isdigit() or not height.isdigit() or int(width) < 1 or int(height) < 1:
+        raise argparse.ArgumentTypeError(f"size must look like 1280x720, got {text!r}")
+    return int(width), int(height)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python -m demo", description=__doc__)
+    parser.add_argument("--headless", action="store_true",
+                        help="render offscreen (automatic when there is no display)")
+    parser.add_argument("--frames", type=int, metavar="N", help="run N frames, then exit")
+    parser.add_argument("--screenshot", type=Path, metavar="PATH",
+                        help="save the last frame as a PNG")
+    parser.add_argument("--size", type=parse_size, default=(1280, 720), metavar="WxH",
+                        help="window size (default 1280x720)")
+    parser.add_argument("--config-dir", type=Path, metavar="DIR",
+                        help="where key bindings are saved (default: the user config folder)")
+    parser.add_argument("--no-vsync", action="store_true", help="do not wait for vsync")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the demo; returns the process exit code."""
+    args = build_parser().parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    from guikit.backends.sdl import choose_video_driver
+
+    headless = choose_video_driver(True if args.headless else None) == "offscreen"
+    if headless and not args.headless:
+        print("no display found: running offscreen")
+    frames = args.frames if args.frames is not None else (OFFSCREEN_FRAMES if headless else None)
+    screenshot = args.screenshot
+    if headless and screenshot is None:
+        screenshot = Path(tempfile.gettempdir()) / "guikit-demo.png"
+    try:
+        from demo.placeholder import build_placeholder_app
+
+        app = build_placeholder_app(headless=True if headless else None, size=args.size, vsync=not args.no_vsync)
+    except GLUnavailableError as error:
+        print(f"guikit demo: {error}", file=sys.stderr)
+        return 1
+    with app:
+        app.run(frames=frames)
+        if screenshot is not None and not app.stack.is_empty:
+            print(f"screenshot: {app.screenshot(screenshot)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

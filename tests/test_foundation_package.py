@@ -1,0 +1,74 @@
+"""Packaging promises: what `import guikit` loads, the demo's command line, package data."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from importlib import resources
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def run_python(*args: str, env: dict | None = None, timeout: int = 120):
+    full_env = {**os.environ, **(env or {})}
+    return subprocess.run([sys.executable, *args], capture_output=True, text=True,
+                          timeout=timeout, cwd=ROOT, env=full_env)
+
+
+def test_import_guikit_loads_no_sdl_pygame_or_opengl():
+    code = (
+        "import sys, guikit, guikit.events\n"
+        "for name in ('Component', 'Container', 'Label', 'Button', 'State', 'StateStack',"
+        " 'KeyBindings'):\n"
+        "    getattr(guikit, name)\n"
+        "print(sorted(m for m in ('sdl2', 'pygame', 'OpenGL') if m in sys.modules))\n"
+    )
+    result = run_python("-c", code)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "[]"
+
+
+def test_shaders_and_font_are_package_data():
+    package = resources.files("guikit")
+    assert (package / "shaders" / "fullscreen.vert.glsl").is_file()
+    assert (package / "data" / "fonts" / "DejaVuSans.ttf").is_file()
+    assert (package / "data" / "fonts" / "LICENSE-DejaVu.txt").is_file()
+    assert (package / "py.typed").is_file()
+
+
+def test_demo_headless_writes_a_1280x720_screenshot(tmp_path):
+    out = tmp_path / "out.png"
+    result = run_python("-m", "demo", "--headless", "--frames", "60", "--screenshot", str(out),
+                        "--config-dir", str(tmp_path / "config"))
+    assert result.returncode == 0, result.stderr
+    from guikit.imageio import load_image
+
+    image = load_image(out)
+    assert image.shape == (720, 1280, 4)
+    assert image[:, :, :3].std() > 1.0  # a drawn screen, not a blank buffer
+
+
+def test_malformed_size_is_an_argparse_error():
+    result = run_python("-m", "demo", "--headless", "--size", "big")
+    assert result.returncode == 2
+    assert "size must look like 1280x720" in result.stderr
+
+
+def test_no_gl_driver_gives_one_clear_line():
+    result = run_python("-m", "demo", "--frames", "1", env={"SDL_VIDEODRIVER": "dummy"})
+    assert result.returncode == 1
+    lines = [line for line in result.stderr.splitlines() if line.startswith("guikit demo:")]
+    assert len(lines) == 1, result.stderr
+    assert "libegl1" in lines[0] and "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("module", ["guikit.bake", "guikit.gui", "guikit.states", "guikit.input"])
+def test_library_modules_need_no_gl(module):
+    result = run_python("-c", f"import sys, {module}; "
+                        "print([m for m in ('sdl2','pygame','OpenGL') if m in sys.modules])")
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "[]"
