@@ -1,0 +1,112 @@
+"""FreeType font loading, layout, kerning, fallbacks and the replacement box (no GL)."""
+
+from __future__ import annotations
+
+import string
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from guikit.text import Font, default_font, replacement_box
+from guikit.text import font as font_module
+
+MISSING = "\U0001f6f8"  # FLYING SAUCER: in no DejaVu font
+
+
+def test_default_font_ships_inside_the_package() -> None:
+    font = default_font()
+    assert font.name == "DejaVuSans.ttf"
+    assert default_font() is font
+    assert default_font(bold=True).name == "DejaVuSans-Bold.ttf"
+
+
+@pytest.mark.parametrize("char", ["é", "ß", "Ж", "→", "A"])
+def test_default_font_has_the_glyphs_the_issue_names(char: str) -> None:
+    font = default_font()
+    assert font.has_glyph(char)
+    (glyph,) = font.layout(char, 24).glyphs
+    assert glyph.source is font
+    assert glyph.bitmap().pixels.max() == 255
+
+
+def test_layout_positions_are_monotonic_and_inside_the_box() -> None:
+    font = default_font()
+    layout = font.layout("Hello, World", 20)
+    xs = [glyph.x for glyph in layout.glyphs]
+    assert xs == sorted(xs)
+    assert layout.width > 0 and layout.height == layout.metrics.box_height
+    for glyph in layout.glyphs:
+        assert glyph.y >= 0 and glyph.y + glyph.height <= layout.height
+        assert glyph.x + glyph.width <= layout.width + 2
+
+
+def test_measure_grows_with_text_and_size() -> None:
+    font = default_font()
+    assert font.measure("abc", 16)[0] < font.measure("abcdef", 16)[0]
+    assert font.measure("abc", 16)[0] < font.measure("abc", 32)[0]
+    assert font.measure("", 16) == (0, font.metrics(16).box_height)
+    two_lines = font.measure("a\nb", 16)[1]
+    assert two_lines == font.metrics(16).line_height + font.metrics(16).box_height
+
+
+def test_kerning_is_applied() -> None:
+    font = default_font()
+    size = 40
+    pair = None
+    for left in string.ascii_letters:
+        for right in string.ascii_letters:
+            kern = font._kern(font.glyph_index(left), font.glyph_index(right), size)
+            if kern:
+                pair = (left, right, kern)
+                break
+        if pair:
+            break
+    assert pair is not None, "DejaVu Sans has a kern table"
+    left, right, kern = pair
+    alone = font.layout(left, size).width + font.layout(right, size).width
+    assert font.layout(left + right, size).width == alone + kern
+
+
+def test_missing_glyph_becomes_a_visible_box_never_an_error() -> None:
+    font = default_font()
+    layout = font.layout("a" + MISSING + "b", 24)
+    box = [glyph for glyph in layout.glyphs if glyph.source is None]
+    assert len(box) == 1
+    pixels = box[0].bitmap().pixels
+    assert pixels[0].min() == 255 and pixels[:, 0].min() == 255, "the outline is drawn"
+    assert pixels[pixels.shape[0] // 2, pixels.shape[1] // 2] == 0, "the box is hollow"
+    assert box[0].bitmap() is replacement_box(24)
+
+
+def test_fallback_chain_is_consulted_before_the_box(tmp_path: Path) -> None:
+    bold = Font(font_module.resources.files("guikit").joinpath(
+        "data", "fonts", "DejaVuSans-Bold.ttf").read_bytes())
+    font = default_font()
+    # DejaVu Sans has a few private-use glyphs at U+F000.. that the bold face lacks.
+    char = next(c for c in map(chr, range(0xE000, 0xF900))
+                if font.has_glyph(c) and not bold.has_glyph(c))
+    bold.fallbacks = [font]
+    (glyph,) = bold.layout(char, 20).glyphs
+    assert glyph.source is font
+
+
+def test_loading_errors_name_the_file(tmp_path: Path) -> None:
+    with pytest.raises(FileNotFoundError, match=r"nope\.ttf"):
+        Font(tmp_path / "nope.ttf")
+    bad = tmp_path / "bad.ttf"
+    bad.write_bytes(b"this is not a font")
+    with pytest.raises(ValueError, match=r"bad\.ttf"):
+        Font(bad)
+
+
+def test_bad_sizes_are_rejected() -> None:
+    with pytest.raises(ValueError, match="size"):
+        default_font().layout("a", 0)
+
+
+def test_glyph_bitmaps_are_coverage_arrays() -> None:
+    (glyph,) = default_font().layout("Ж", 32).glyphs
+    pixels = glyph.bitmap().pixels
+    assert pixels.dtype == np.uint8 and pixels.shape == (glyph.height, glyph.width)
+    assert 0 < (pixels > 128).mean() < 0.8
