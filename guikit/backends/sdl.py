@@ -258,3 +258,86 @@ def translate(
             return ev.Resized(*window.drawable_size)
         return ev.Resized(int(event.window.data1), int(event.window.data2))
     return None
+
+
+# -- the way back, for guikit.testing (added by the embedding work, issue 7) ---------------
+
+
+def to_sdl_event(
+    event: ev.Event, *, scale: tuple[float, float] = (1.0, 1.0), window_id: int = 0
+) -> sdl2.SDL_Event:
+    """Build the SDL_Event that `translate` turns back into `event`.
+
+    `guikit.testing` pushes these with SDL_PushEvent, so an application's own
+    event translation runs on synthetic input exactly as on real input.
+
+    Args:
+        event: any guikit event.
+        scale: framebuffer pixels per window unit; mouse positions are divided by it.
+        window_id: the SDL window id the event claims to come from.
+
+    Raises:
+        TypeError: for an object that is not a guikit event.
+    """
+    out = sdl2.SDL_Event()
+    if isinstance(event, ev.KeyPressed | ev.KeyReleased):
+        pressed = isinstance(event, ev.KeyPressed)
+        out.type = sdl2.SDL_KEYDOWN if pressed else sdl2.SDL_KEYUP
+        key = out.key
+        key.windowID = window_id
+        key.state = sdl2.SDL_PRESSED if pressed else sdl2.SDL_RELEASED
+        key.repeat = int(pressed and event.repeat)
+        key.keysym.sym = int(event.key)
+        key.keysym.mod = int(event.mods)
+        key.keysym.scancode = int(event.scancode) or sdl2.SDL_GetScancodeFromKey(int(event.key))
+    elif isinstance(event, ev.TextInput):
+        encoded = event.text.encode("utf-8")
+        if len(encoded) > 31:
+            raise ValueError(f"SDL carries at most 31 bytes of text per event, got {event.text!r}")
+        out.type = sdl2.SDL_TEXTINPUT
+        out.text.windowID = window_id
+        out.text.text = encoded
+    elif isinstance(event, ev.MouseMoved):
+        out.type = sdl2.SDL_MOUSEMOTION
+        out.motion.windowID = window_id
+        out.motion.x = round(event.x / scale[0])
+        out.motion.y = round(event.y / scale[1])
+    elif isinstance(event, ev.MouseButtonPressed | ev.MouseButtonReleased):
+        pressed = isinstance(event, ev.MouseButtonPressed)
+        out.type = sdl2.SDL_MOUSEBUTTONDOWN if pressed else sdl2.SDL_MOUSEBUTTONUP
+        button = out.button
+        button.windowID = window_id
+        button.button = int(event.button)
+        button.state = sdl2.SDL_PRESSED if pressed else sdl2.SDL_RELEASED
+        button.clicks = 1
+        button.x = round(event.x / scale[0])
+        button.y = round(event.y / scale[1])
+    elif isinstance(event, ev.MouseWheel):
+        out.type = sdl2.SDL_MOUSEWHEEL
+        wheel = out.wheel
+        wheel.windowID = window_id
+        wheel.direction = sdl2.SDL_MOUSEWHEEL_NORMAL
+        wheel.x, wheel.y = round(event.dx), round(event.dy)
+        wheel.preciseX, wheel.preciseY = float(event.dx), float(event.dy)
+    elif isinstance(event, ev.Resized):
+        out.type = sdl2.SDL_WINDOWEVENT
+        out.window.windowID = window_id
+        out.window.event = sdl2.SDL_WINDOWEVENT_SIZE_CHANGED
+        out.window.data1, out.window.data2 = int(event.width), int(event.height)
+    elif isinstance(event, ev.Quit):
+        out.type = sdl2.SDL_QUIT
+    else:
+        raise TypeError(f"not a guikit event: {event!r}")
+    return out
+
+
+def push_event(event: ev.Event, *, scale: tuple[float, float] = (1.0, 1.0),
+               window_id: int = 0) -> None:
+    """Put a guikit event on SDL's event queue as the SDL_Event it came from.
+
+    Raises:
+        RuntimeError: when SDL refuses the event (its events subsystem is not running).
+    """
+    sdl_event = to_sdl_event(event, scale=scale, window_id=window_id)
+    if sdl2.SDL_PushEvent(ctypes.byref(sdl_event)) != 1:
+        raise RuntimeError(f"SDL_PushEvent refused {event!r}: {_sdl_error()}")

@@ -1,0 +1,201 @@
+"""Embedding guikit in a pygame-ce game: event translation and two ways to draw.
+
+pygame brings its own SDL2, so this module never imports pysdl2: a process that
+loads two SDL2 libraries breaks in ways that are hard to trace. Drawing works
+either of two ways:
+
+- `SurfaceOverlay` draws with the software renderer onto any `pygame.Surface`
+  (the display surface of an ordinary pygame game); no OpenGL needed.
+- `GLOverlay` draws with guikit's GL renderer into the current context of a
+  window opened with ``pygame.OPENGL``, and leaves the game's GL state as it
+  found it.
+
+Both take pygame events straight from ``pygame.event.get()``::
+
+    overlay = SurfaceOverlay(menu)
+    for event in pygame.event.get():
+        overlay.handle_event(event)
+    overlay.draw(screen)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any, Protocol
+
+import pygame
+
+from guikit import events as ev
+
+if TYPE_CHECKING:
+    from guikit.render.base import Renderer
+
+# pygame 2 reports the wheel twice: as MOUSEWHEEL and, for old code, as presses of
+# buttons 4 and 5. It then numbers SDL's extra buttons X1 and X2 as 6 and 7.
+_WHEEL_BUTTONS = (4, 5)
+_EXTRA_BUTTON_SHIFT = 2
+
+
+class GUIRoot(Protocol):
+    """What an overlay drives: a Container, a StateStack, or anything shaped like them."""
+
+    def handle_event(self, event: ev.Event) -> Any: ...
+
+    def draw(self, renderer: Renderer) -> None: ...
+
+
+def _keydown(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
+    return ev.KeyPressed(ev.Key.from_code(event.key), int(getattr(event, "mod", 0)),
+                         False, int(getattr(event, "scancode", 0)))
+
+
+def _keyup(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
+    return ev.KeyReleased(ev.Key.from_code(event.key), int(getattr(event, "mod", 0)),
+                          int(getattr(event, "scancode", 0)))
+
+
+def _text(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event | None:
+    return ev.TextInput(event.text) if event.text else None
+
+
+def _motion(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
+    x, y = event.pos
+    return ev.MouseMoved(x * scale[0], y * scale[1])
+
+
+def _sdl_button(button: int) -> int | None:
+    """SDL's number for a pygame button, or None for pygame's wheel-as-button events."""
+    if button in _WHEEL_BUTTONS:
+        return None
+    return button - _EXTRA_BUTTON_SHIFT if button > _WHEEL_BUTTONS[-1] else button
+
+
+def _button(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event | None:
+    button = _sdl_button(int(event.button))
+    if button is None:
+        return None
+    x, y = event.pos
+    kind = ev.MouseButtonPressed if event.type == pygame.MOUSEBUTTONDOWN else ev.MouseButtonReleased
+    return kind(x * scale[0], y * scale[1], button)
+
+
+def _wheel(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
+    # precise_* carries the fractional scrolling of touchpads; posted events may lack it.
+    dx = float(getattr(event, "precise_x", event.x))
+    dy = float(getattr(event, "precise_y", event.y))
+    flip = -1.0 if getattr(event, "flipped", False) else 1.0
+    return ev.MouseWheel(dx * flip + 0.0, dy * flip + 0.0)  # + 0.0: no negative zero
+
+
+def _videoresize(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
+    return ev.Resized(round(event.w * scale[0]), round(event.h * scale[1]))
+
+
+def _size_changed(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
+    return ev.Resized(round(event.x * scale[0]), round(event.y * scale[1]))
+
+
+def _quit(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
+    return ev.Quit()
+
+
+_TRANSLATORS = {
+    pygame.KEYDOWN: _keydown,
+    pygame.KEYUP: _keyup,
+    pygame.TEXTINPUT: _text,
+    pygame.MOUSEMOTION: _motion,
+    pygame.MOUSEBUTTONDOWN: _button,
+    pygame.MOUSEBUTTONUP: _button,
+    pygame.MOUSEWHEEL: _wheel,
+    pygame.VIDEORESIZE: _videoresize,
+    pygame.WINDOWSIZECHANGED: _size_changed,
+    pygame.QUIT: _quit,
+}
+
+
+def translate(
+    event: pygame.event.Event, *, scale: tuple[float, float] = (1.0, 1.0)
+) -> ev.Event | None:
+    """Turn one pygame event into a guikit event, or None for kinds guikit ignores.
+
+    pygame's wheel-as-button presses (buttons 4 and 5) give None, since the
+    MOUSEWHEEL event that comes with them carries the scroll; pygame's buttons
+    6 and 7 become SDL's 4 and 5 (X1, X2), as `guikit.backends.sdl` numbers them.
+    pygame does not tell auto-repeat presses apart, so `KeyPressed.repeat` is False.
+
+    Args:
+        event: an event from ``pygame.event.get()``.
+        scale: drawing pixels per window unit, applied to mouse positions and
+            sizes (1 unless the window is high-DPI and drawn at full resolution).
+    """
+    translator = _TRANSLATORS.get(event.type)
+    return None if translator is None else translator(event, scale)
+
+
+def translate_all(
+    events: Iterable[pygame.event.Event], *, scale: tuple[float, float] = (1.0, 1.0)
+) -> list[ev.Event]:
+    """Translate many pygame events, dropping the ones guikit ignores.
+
+    One resize makes pygame send both VIDEORESIZE and WINDOWSIZECHANGED; a
+    Resized equal to the one just before it is dropped, so a resize arrives once.
+    """
+    out: list[ev.Event] = []
+    for event in events:
+        translated = translate(event, scale=scale)
+        if translated is None:
+            continue
+        if isinstance(translated, ev.Resized) and out and out[-1] == translated:
+            continue
+        out.append(translated)
+    return out
+
+
+def _pygame_button(button: int) -> int:
+    return button + _EXTRA_BUTTON_SHIFT if button > 3 else button
+
+
+def _unicode_of(key: int, mods: int) -> str:
+    """The character a plain key press types (what pygame puts in KEYDOWN's `unicode`)."""
+    if not 32 <= key < 127:
+        return "\r" if key == ev.Key.RETURN else ""
+    char = chr(key)
+    return char.upper() if mods & (ev.KeyMod.SHIFT | ev.KeyMod.CAPS) else char
+
+
+def to_pygame_event(
+    event: ev.Event, *, scale: tuple[float, float] = (1.0, 1.0)
+) -> pygame.event.Event:
+    """Build the pygame event that `translate` turns back into `event`.
+
+    `guikit.testing` posts these with ``pygame.event.post``, so a pygame game's
+    own event loop runs on synthetic input. A Resized becomes VIDEORESIZE.
+
+    Raises:
+        TypeError: for an object that is not a guikit event.
+    """
+    make = pygame.event.Event
+    if isinstance(event, ev.KeyPressed | ev.KeyReleased):
+        kind = pygame.KEYDOWN if isinstance(event, ev.KeyPressed) else pygame.KEYUP
+        return make(kind, key=int(event.key), mod=int(event.mods), scancode=int(event.scancode),
+                    unicode=_unicode_of(int(event.key), int(event.mods)))
+    if isinstance(event, ev.TextInput):
+        return make(pygame.TEXTINPUT, text=event.text)
+    pos = (round(getattr(event, "x", 0) / scale[0]), round(getattr(event, "y", 0) / scale[1]))
+    if isinstance(event, ev.MouseMoved):
+        return make(pygame.MOUSEMOTION, pos=pos, rel=(0, 0), buttons=(0, 0, 0), touch=False)
+    if isinstance(event, ev.MouseButtonPressed | ev.MouseButtonReleased):
+        kind = (pygame.MOUSEBUTTONDOWN if isinstance(event, ev.MouseButtonPressed)
+                else pygame.MOUSEBUTTONUP)
+        return make(kind, pos=pos, button=_pygame_button(int(event.button)), touch=False)
+    if isinstance(event, ev.MouseWheel):
+        return make(pygame.MOUSEWHEEL, x=round(event.dx), y=round(event.dy),
+                    precise_x=float(event.dx), precise_y=float(event.dy), flipped=False,
+                    touch=False)
+    if isinstance(event, ev.Resized):
+        width = round(event.width / scale[0])
+        height = round(event.height / scale[1])
+        return make(pygame.VIDEORESIZE, size=(width, height), w=width, h=height)
+    if isinstance(event, ev.Quit):
+        return make(pygame.QUIT)
+    raise TypeError(f"not a guikit event: {event!r}")
