@@ -1,10 +1,22 @@
 """Numba kernels that cast rays through the flattened octree.
 
-Both queries run one ray at a time on each thread (prange over blocks of
-rays), walking the tree with a small explicit stack. Children are pushed in
-the order the ray meets them: a ray whose direction is negative along an axis
-meets the upper octant first along that axis, so visiting octants as
-``k ^ mask`` for k = 0..7 (mask = the sign bits) is front to back for any ray.
+Layout (built by `guikit.bake.octree.Octree`): a node reference is an int32,
+``r >= 0`` for inner node r and ``r < 0`` for leaf ``~r``. Inner node r keeps
+its eight children's tight boxes side by side (``cbox[r, plane, octant]``,
+planes lo x, lo y, lo z, hi x, hi y, hi z; an empty octant has an inverted
+box that no ray enters) and their references (``cref[r, octant]``), so one
+visit tests all eight boxes in a loop the compiler turns into SIMD code.
+Leaf l's triangles are blocks ``leaf_start[l] .. + leaf_count[l]`` of ``tri``,
+each block eight triangles as 12 float32 rows of 8 (v0, e1 = v0 - v1,
+e2 = v2 - v0, Ng = e2 x e1, by component), so a leaf is tested with SIMD too;
+a leaf's last block is padded with zero triangles (Ng = 0), which no ray hits.
+Slot 8 * b + j is triangle j of block b.
+
+Traversal is one ray at a time per thread (prange over blocks of rays) with
+a small explicit stack. Children are pushed so that they pop in the order
+the ray meets them: a ray going down an axis meets the upper octant first
+along that axis, so octants in the order ``k ^ mask`` (k = 0..7, mask = the
+direction's sign bits) are front to back for any ray.
 
 The triangle test is Moller-Trumbore in the division-free form Embree uses
 (float32, edges inclusive, 0 < t <= tfar), so results agree with Embree's
@@ -16,10 +28,11 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
+# Depth first over eight-way nodes needs at most 7 entries per level + 8.
 STACK_SIZE = 256
-# Rays per parallel work item: large enough to amortise the stack allocation,
-# small enough to balance load between threads.
-BLOCK = 1024
+# Rays per parallel work item: enough to amortise the scratch allocations,
+# few enough to balance the load between threads.
+BLOCK = 512
 # A direction component smaller than this is treated as this (sign kept), so
 # the slab test never computes 0 * inf.
 _TINY = np.float32(1e-30)
@@ -34,105 +47,152 @@ def _inverse(d):
 
 
 @njit(cache=True, inline="always")
-def _slab(box, node, ox, oy, oz, ix, iy, iz):
-    """Entry and exit distance of a ray through a node's box."""
-    tx0 = (box[node, 0] - ox) * ix
-    tx1 = (box[node, 3] - ox) * ix
-    ty0 = (box[node, 1] - oy) * iy
-    ty1 = (box[node, 4] - oy) * iy
-    tz0 = (box[node, 2] - oz) * iz
-    tz1 = (box[node, 5] - oz) * iz
-    tnear = max(max(min(tx0, tx1), min(ty0, ty1)), min(tz0, tz1))
-    tfar = min(min(max(tx0, tx1), max(ty0, ty1)), max(tz0, tz1))
-    return tnear, tfar
-
-
-@njit(cache=True, inline="always")
-def _hit_distance(tri, s, ox, oy, oz, dx, dy, dz, tfar):
-    """Distance to triangle slot `s`, or -1 when the ray misses it within tfar."""
-    cx = tri[s, 0] - ox
-    cy = tri[s, 1] - oy
-    cz = tri[s, 2] - oz
-    nx = tri[s, 9]
-    ny = tri[s, 10]
-    nz = tri[s, 11]
-    den = nx * dx + ny * dy + nz * dz
-    t = nx * cx + ny * cy + nz * cz
-    flip = den < 0
-    if flip:
-        den = -den
-        t = -t
-    # Reject on distance first: half of all triangles lie behind the ray.
-    # (den == 0 fails here too: t <= 0, or 0 * inf is NaN.)
-    if not (t > 0 and t <= den * tfar):
-        return np.float32(-1.0)
-    rx = cy * dz - cz * dy
-    ry = cz * dx - cx * dz
-    rz = cx * dy - cy * dx
-    u = rx * tri[s, 6] + ry * tri[s, 7] + rz * tri[s, 8]
-    v = rx * tri[s, 3] + ry * tri[s, 4] + rz * tri[s, 5]
-    if flip:
-        u = -u
-        v = -v
-    if den != 0 and u >= 0 and v >= 0 and u + v <= den:
-        return t / den
-    return np.float32(-1.0)
-
-
-@njit(cache=True, inline="always")
 def _octant_mask(dx, dy, dz):
-    mask = 0
-    if dx < 0:
-        mask |= 1
-    if dy < 0:
-        mask |= 2
-    if dz < 0:
-        mask |= 4
-    return mask
+    return (1 if dx < 0 else 0) | (2 if dy < 0 else 0) | (4 if dz < 0 else 0)
 
 
-@njit(cache=True)
-def _occluded_one(box, child, start, count, tri, stack, ox, oy, oz, dx, dy, dz, tmax):
+@njit(cache=True, inline="always")
+def _children_entry(cbox, r, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmax, tn):
+    """Entry distance of the ray into each of node r's child boxes, inf where it misses.
+
+    nx, ny, nz are the planes the ray meets first (0 / 3 for lo / hi x, and so
+    on); the far planes are three rows on, modulo six.
+    """
+    zero = np.float32(0.0)
+    inf = np.float32(np.inf)
+    fx = (nx + 3) % 6
+    fy = (ny + 3) % 6
+    fz = (nz + 3) % 6
+    for j in range(8):
+        tx0 = (cbox[r, nx, j] - ox) * ix
+        ty0 = (cbox[r, ny, j] - oy) * iy
+        tz0 = (cbox[r, nz, j] - oz) * iz
+        tx1 = (cbox[r, fx, j] - ox) * ix
+        ty1 = (cbox[r, fy, j] - oy) * iy
+        tz1 = (cbox[r, fz, j] - oz) * iz
+        t0 = max(max(tx0, ty0), max(tz0, zero))
+        t1 = min(min(tx1, ty1), min(tz1, tmax))
+        tn[j] = t0 if t0 <= t1 else inf
+
+
+@njit(cache=True, inline="always")
+def _block_hits(tri, b, ox, oy, oz, dx, dy, dz, tmax, out_t):
+    """Distance to each of the 8 triangles of block b along the ray, inf where it misses."""
+    inf = np.float32(np.inf)
+    for j in range(8):
+        cx = tri[b, 0, j] - ox
+        cy = tri[b, 1, j] - oy
+        cz = tri[b, 2, j] - oz
+        den = tri[b, 9, j] * dx + tri[b, 10, j] * dy + tri[b, 11, j] * dz
+        t = tri[b, 9, j] * cx + tri[b, 10, j] * cy + tri[b, 11, j] * cz
+        rx = cy * dz - cz * dy
+        ry = cz * dx - cx * dz
+        rz = cx * dy - cy * dx
+        u = rx * tri[b, 6, j] + ry * tri[b, 7, j] + rz * tri[b, 8, j]
+        v = rx * tri[b, 3, j] + ry * tri[b, 4, j] + rz * tri[b, 5, j]
+        # Embree flips the signs by den's sign bit instead of dividing.
+        sign = np.float32(-1.0) if den < 0 else np.float32(1.0)
+        aden = den * sign
+        t *= sign
+        u *= sign
+        v *= sign
+        ok = (aden != 0) & (u >= 0) & (v >= 0) & (u + v <= aden) & (t > 0) & (t <= aden * tmax)
+        out_t[j] = t / aden if ok else inf
+
+
+@njit(cache=True, inline="always")
+def _leaf_hits(tri, first, count, ox, oy, oz, dx, dy, dz, tmax):
+    """Whether the ray hits a triangle of blocks first .. first + count - 1 within tmax."""
+    for b in range(first, first + count):
+        hit = False
+        for j in range(8):
+            cx = tri[b, 0, j] - ox
+            cy = tri[b, 1, j] - oy
+            cz = tri[b, 2, j] - oz
+            den = tri[b, 9, j] * dx + tri[b, 10, j] * dy + tri[b, 11, j] * dz
+            t = tri[b, 9, j] * cx + tri[b, 10, j] * cy + tri[b, 11, j] * cz
+            rx = cy * dz - cz * dy
+            ry = cz * dx - cx * dz
+            rz = cx * dy - cy * dx
+            u = rx * tri[b, 6, j] + ry * tri[b, 7, j] + rz * tri[b, 8, j]
+            v = rx * tri[b, 3, j] + ry * tri[b, 4, j] + rz * tri[b, 5, j]
+            sign = np.float32(-1.0) if den < 0 else np.float32(1.0)
+            aden = den * sign
+            t *= sign
+            u *= sign
+            v *= sign
+            hit |= (
+                (aden != 0) & (u >= 0) & (v >= 0) & (u + v <= aden) & (t > 0) & (t <= aden * tmax)
+            )
+        if hit:
+            return True
+    return False
+
+
+@njit(cache=True, inline="always")
+def _leaf_nearest(tri, first, count, ox, oy, oz, dx, dy, dz, tmax, scratch):
+    """Nearest hit distance in (0, tmax] among the leaf's blocks and its slot (inf, -1)."""
+    best = tmax
+    slot = -1
+    for b in range(first, first + count):
+        _block_hits(tri, b, ox, oy, oz, dx, dy, dz, best, scratch)
+        for j in range(8):
+            if scratch[j] < best:
+                best = scratch[j]
+                slot = 8 * b + j
+    if slot < 0:
+        return np.float32(np.inf), -1
+    return best, slot
+
+
+@njit(cache=True, inline="always")
+def _ray_setup(dx, dy, dz):
+    """Inverse direction and the box planes a ray meets first (lo when it goes up)."""
     ix = _inverse(dx)
     iy = _inverse(dy)
     iz = _inverse(dz)
-    tnear, tfar = _slab(box, 0, ox, oy, oz, ix, iy, iz)
-    if tnear > tfar or tfar < 0 or tnear > tmax:
-        return False
+    nx = 0 if ix >= 0 else 3
+    ny = 1 if iy >= 0 else 4
+    nz = 2 if iz >= 0 else 5
+    return ix, iy, iz, nx, ny, nz
+
+
+@njit(cache=True)
+def _occluded_one(root, cbox, cref, leaf_start, leaf_count, tri, stack, tn,
+                  ox, oy, oz, dx, dy, dz, tmax):
+    ix, iy, iz, nx, ny, nz = _ray_setup(dx, dy, dz)
     mask = _octant_mask(dx, dy, dz)
-    stack[0] = 0
+    stack[0] = root
     sp = 1
     while sp > 0:
         sp -= 1
-        node = stack[sp]
-        n = count[node]
-        if n >= 0:
-            first = start[node]
-            for s in range(first, first + n):
-                if _hit_distance(tri, s, ox, oy, oz, dx, dy, dz, tmax) >= 0:
-                    return True
+        r = stack[sp]
+        if r < 0:
+            leaf = ~r
+            if _leaf_hits(tri, leaf_start[leaf], leaf_count[leaf], ox, oy, oz, dx, dy, dz,
+                          tmax):
+                return True
             continue
+        _children_entry(cbox, r, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmax, tn)
+        # Branch-free push: write every child, keep those the ray enters.
         for k in range(7, -1, -1):
-            c = child[node, k ^ mask]
-            if c < 0:
-                continue
-            tnear, tfar = _slab(box, c, ox, oy, oz, ix, iy, iz)
-            if tnear <= tfar and tfar >= 0 and tnear <= tmax:
-                stack[sp] = c
-                sp += 1
+            j = k ^ mask
+            stack[sp] = cref[r, j]
+            sp += tn[j] != np.inf
     return False
 
 
 @njit(parallel=True, cache=True)
-def occluded(box, child, start, count, tri, origins, directions, tmax, out):
+def occluded(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions, tmax, out):
     """Write into `out[i]` whether ray i hits any triangle at 0 < t <= tmax[i]."""
     n_rays = origins.shape[0]
     n_blocks = (n_rays + BLOCK - 1) // BLOCK
     for b in prange(n_blocks):
         stack = np.empty(STACK_SIZE, np.int32)
+        tn = np.empty(8, np.float32)
         for i in range(b * BLOCK, min(n_rays, (b + 1) * BLOCK)):
             out[i] = _occluded_one(
-                box, child, start, count, tri, stack,
+                root, cbox, cref, leaf_start, leaf_count, tri, stack, tn,
                 origins[i, 0], origins[i, 1], origins[i, 2],
                 directions[i, 0], directions[i, 1], directions[i, 2],
                 tmax[i],
@@ -140,57 +200,51 @@ def occluded(box, child, start, count, tri, origins, directions, tmax, out):
 
 
 @njit(cache=True)
-def _nearest_one(box, child, start, count, tri, stack, stack_t, ox, oy, oz, dx, dy, dz):
-    ix = _inverse(dx)
-    iy = _inverse(dy)
-    iz = _inverse(dz)
+def _nearest_one(root, cbox, cref, leaf_start, leaf_count, tri, stack, stack_t, tn, scratch,
+                 ox, oy, oz, dx, dy, dz):
+    ix, iy, iz, nx, ny, nz = _ray_setup(dx, dy, dz)
+    mask = _octant_mask(dx, dy, dz)
     best_t = np.float32(np.inf)
     best_slot = -1
-    tnear, tfar = _slab(box, 0, ox, oy, oz, ix, iy, iz)
-    if tnear > tfar or tfar < 0:
-        return best_t, best_slot
-    mask = _octant_mask(dx, dy, dz)
-    stack[0] = 0
-    stack_t[0] = tnear
+    stack[0] = root
+    stack_t[0] = np.float32(0.0)
     sp = 1
     while sp > 0:
         sp -= 1
-        node = stack[sp]
         # A box entered beyond the nearest hit so far cannot hold a nearer one.
         if stack_t[sp] > best_t:
             continue
-        n = count[node]
-        if n >= 0:
-            first = start[node]
-            for s in range(first, first + n):
-                t = _hit_distance(tri, s, ox, oy, oz, dx, dy, dz, best_t)
-                if t >= 0 and t < best_t:
-                    best_t = t
-                    best_slot = s
+        r = stack[sp]
+        if r < 0:
+            leaf = ~r
+            t, s = _leaf_nearest(tri, leaf_start[leaf], leaf_count[leaf], ox, oy, oz,
+                                 dx, dy, dz, best_t, scratch)
+            if s >= 0 and t < best_t:
+                best_t = t
+                best_slot = s
             continue
+        _children_entry(cbox, r, nx, ny, nz, ox, oy, oz, ix, iy, iz, best_t, tn)
         for k in range(7, -1, -1):
-            c = child[node, k ^ mask]
-            if c < 0:
-                continue
-            tnear, tfar = _slab(box, c, ox, oy, oz, ix, iy, iz)
-            if tnear <= tfar and tfar >= 0 and tnear <= best_t:
-                stack[sp] = c
-                stack_t[sp] = tnear
-                sp += 1
+            j = k ^ mask
+            stack[sp] = cref[r, j]
+            stack_t[sp] = tn[j]
+            sp += tn[j] != np.inf
     return best_t, best_slot
 
 
 @njit(parallel=True, cache=True)
-def nearest(box, child, start, count, tri, origins, directions, out_t, out_slot):
+def nearest(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions, out_t, out_slot):
     """Write the nearest hit's distance (inf on a miss) and slot (-1) per ray."""
     n_rays = origins.shape[0]
     n_blocks = (n_rays + BLOCK - 1) // BLOCK
     for b in prange(n_blocks):
         stack = np.empty(STACK_SIZE, np.int32)
         stack_t = np.empty(STACK_SIZE, np.float32)
+        tn = np.empty(8, np.float32)
+        scratch = np.empty(8, np.float32)
         for i in range(b * BLOCK, min(n_rays, (b + 1) * BLOCK)):
             t, s = _nearest_one(
-                box, child, start, count, tri, stack, stack_t,
+                root, cbox, cref, leaf_start, leaf_count, tri, stack, stack_t, tn, scratch,
                 origins[i, 0], origins[i, 1], origins[i, 2],
                 directions[i, 0], directions[i, 1], directions[i, 2],
             )

@@ -65,6 +65,73 @@ def triangle_normals(
     return normals, valid
 
 
+def _flatten(
+    box: NDArray, child: NDArray, count: NDArray
+) -> tuple[int, NDArray, NDArray]:
+    """The inner nodes of the build in the traversal layout of `guikit.bake._trace`.
+
+    Returns:
+        (root reference, cbox, cref).
+    """
+    is_leaf = count >= 0
+    inner_ids = np.flatnonzero(~is_leaf)
+    leaf_ids = np.flatnonzero(is_leaf)
+    ref = np.empty(len(count), np.int32)
+    ref[inner_ids] = np.arange(len(inner_ids), dtype=np.int32)
+    ref[leaf_ids] = ~np.arange(len(leaf_ids), dtype=np.int32)
+    children = child[inner_ids]
+    cbox = np.empty((len(inner_ids), 6, 8), np.float32)
+    # An empty octant gets an inverted box, which every ray misses.
+    cbox[:, :3, :] = np.inf
+    cbox[:, 3:, :] = -np.inf
+    rows, octants = np.nonzero(children >= 0)
+    cbox[rows, :, octants] = box[children[rows, octants]]
+    cref = np.zeros((len(inner_ids), 8), np.int32)
+    cref[rows, octants] = ref[children[rows, octants]]
+    return int(ref[0]), cbox, cref
+
+
+def _leaf_blocks(
+    v0: NDArray, v1: NDArray, v2: NDArray, slot_tri: NDArray, start: NDArray, count: NDArray
+) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    """Pack each leaf's triangles into blocks of eight for the SIMD triangle test.
+
+    Args:
+        v0, v1, v2: Triangle corners, float64.
+        slot_tri: Triangle of each leaf slot, leaves one after another.
+        start, count: Each leaf's range in slot_tri (leaves in build order).
+
+    Returns:
+        (tri, block_start, block_count, block_tri): tri is B x 12 x 8 float32
+        (v0, e1 = v0 - v1, e2 = v2 - v0, Ng = e2 x e1, computed in float32 as
+        Embree does); block_tri maps slot 8 * b + j to a triangle, -1 for padding.
+    """
+    blocks = (count + 7) // 8
+    block_start = np.zeros(len(count), np.int32)
+    np.cumsum(blocks[:-1], out=block_start[1:])
+    n_blocks = int(blocks.sum())
+    block_tri = np.full(8 * n_blocks, -1, np.int32)
+    # Leaves' slots need not lie in leaf order in slot_tri: go by rank in leaf.
+    before = np.zeros(len(count), np.int64)
+    np.cumsum(count[:-1], out=before[1:])
+    total = int(count.sum())
+    rank = np.arange(total) - np.repeat(before, count)
+    block_tri[8 * np.repeat(block_start, count) + rank] = slot_tri[np.repeat(start, count) + rank]
+    used = block_tri >= 0
+    a = np.zeros((8 * n_blocks, 3), np.float32)
+    b = np.zeros_like(a)
+    c = np.zeros_like(a)
+    a[used] = v0[block_tri[used]]
+    b[used] = v1[block_tri[used]]
+    c[used] = v2[block_tri[used]]
+    e1 = a - b
+    e2 = c - a
+    ng = np.cross(e2, e1).astype(np.float32)
+    rows = np.concatenate([a, e1, e2, ng], axis=1)  # (8B, 12)
+    tri = np.ascontiguousarray(rows.reshape(n_blocks, 8, 12).transpose(0, 2, 1))
+    return tri, block_start, blocks.astype(np.int32), block_tri
+
+
 class Octree:
     """Octree of a triangle mesh for any-hit and nearest-hit ray queries.
 
@@ -133,22 +200,13 @@ class Octree:
         box, child, start, count, depth, slot_tri = _build.build_octree(
             v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad
         )
-        self._box, self._child, self._start, self._count = box, child, start, count
-        self._depth = depth
-        self._slot_tri = slot_tri
-        self._slot_ids = self._tri_ids[slot_tri]
-        self._tri = self._slot_data(v0, v1, v2, slot_tri)
-
-    @staticmethod
-    def _slot_data(v0: NDArray, v1: NDArray, v2: NDArray, slot_tri: NDArray) -> NDArray:
-        """Per-slot v0, e1 = v0 - v1, e2 = v2 - v0, Ng = e2 x e1 in float32, as Embree keeps them."""
-        a = v0[slot_tri].astype(np.float32)
-        b = v1[slot_tri].astype(np.float32)
-        c = v2[slot_tri].astype(np.float32)
-        e1 = a - b
-        e2 = c - a
-        ng = np.cross(e2, e1).astype(np.float32)
-        return np.ascontiguousarray(np.concatenate([a, e1, e2, ng], axis=1), dtype=np.float32)
+        self._count, self._depth = count, depth
+        self._root, self._cbox, self._cref = _flatten(box, child, count)
+        leaves = count >= 0
+        self._tri, self._leaf_start, self._leaf_count, block_tri = _leaf_blocks(
+            v0, v1, v2, slot_tri, start[leaves], count[leaves]
+        )
+        self._slot_ids = np.where(block_tri >= 0, self._tri_ids[np.maximum(block_tri, 0)], -1)
 
     def _measure(self, seconds: float) -> OctreeStats:
         leaves = self._count >= 0
@@ -163,6 +221,10 @@ class Octree:
             mean_triangles_per_leaf=float(per_leaf.mean()),
             build_seconds=seconds,
         )
+
+    def _layout(self) -> tuple:
+        return (self._root, self._cbox, self._cref, self._leaf_start, self._leaf_count,
+                self._tri)
 
     @property
     def stats(self) -> OctreeStats:
@@ -190,8 +252,7 @@ class Octree:
         tmax = check_max_distance(max_distance, len(o))
         out = np.zeros(len(o), np.bool_)
         if len(o) and not self._empty:
-            _trace.occluded(self._box, self._child, self._start, self._count, self._tri,
-                            o, d, tmax, out)
+            _trace.occluded(*self._layout(), o, d, tmax, out)
         return out
 
     def first_hit(
@@ -216,8 +277,7 @@ class Octree:
         triangle = np.full(len(o), -1, np.int32)
         if len(o) and not self._empty:
             slot = np.empty(len(o), np.int32)
-            _trace.nearest(self._box, self._child, self._start, self._count, self._tri,
-                           o, d, distance, slot)
+            _trace.nearest(*self._layout(), o, d, distance, slot)
             hit = slot >= 0
             triangle[hit] = self._slot_ids[slot[hit]]
         return distance, triangle
