@@ -1,0 +1,338 @@
+"""The drawing interface widgets use, small and free of GL.
+
+Widgets call a handful of primitives -- filled and bordered rectangles,
+textured and 9-slice quads, text, clip rectangles -- in pixel coordinates with
+the origin at the top-left corner of the framebuffer. A renderer turns them
+into pixels: `guikit.render.gl.GLRenderer` batches them into GL draw calls; a
+software renderer can draw them into a numpy array or a pygame Surface.
+
+Retained mode: a container records its children's commands once
+(`begin_recording` ... `end_recording`) into a `DrawList`, keeps it, and
+`replay`s it every frame at its position. `compose` joins the children's lists
+into one. The base class implements recording generically (a list of
+commands replayed through the primitives), so a new backend only has to
+implement the `_draw_*` primitives, `size` and `flush`; the GL renderer
+overrides recording with vertex arrays.
+
+Rectangles are (x, y, width, height); colours are straight-alpha RGBA floats
+in [0, 1] (see guikit.theme.Color); images are guikit.resources.Image.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
+
+from guikit.theme import WHITE, Color, Theme
+
+if TYPE_CHECKING:
+    from guikit.resources import Image
+    from guikit.text.font import Font
+
+Rect = tuple[float, float, float, float]
+"""(x, y, width, height) in pixels, y down from the top."""
+
+
+class DrawList:
+    """A recorded sequence of drawing commands, replayable at any offset.
+
+    Renderers subclass it with their own storage; widgets only keep it and hand
+    it back to the renderer that made it. `version` changes whenever the
+    contents change in place.
+
+    Attributes:
+        version: bumped on every in-place change.
+    """
+
+    __slots__ = ("version",)
+
+    def __init__(self) -> None:
+        self.version = 0
+
+    def __len__(self) -> int:
+        return 0
+
+
+class CommandList(DrawList):
+    """The generic draw list: the primitive calls, in order, with their arguments."""
+
+    __slots__ = ("commands",)
+
+    def __init__(self, commands: list[tuple[Any, ...]] | None = None) -> None:
+        super().__init__()
+        self.commands: list[tuple[Any, ...]] = commands or []
+
+    def __len__(self) -> int:
+        return len(self.commands)
+
+
+def _shift(rect: Rect, dx: float, dy: float) -> Rect:
+    return (rect[0] + dx, rect[1] + dy, rect[2], rect[3])
+
+
+class Renderer(ABC):
+    """What widgets draw through.
+
+    Args:
+        theme: the theme widgets take their looks from (the default theme if None).
+    """
+
+    def __init__(self, theme: Theme | None = None) -> None:
+        self._theme = theme if theme is not None else Theme.default()
+        # Containers compare this object by identity: a new one means every cached
+        # drawing is stale (the theme changed), one check per container per frame.
+        self._cache_key = object()
+        self._recordings: list[CommandList] = []
+
+    # -- theme and cache ------------------------------------------------------------------
+
+    @property
+    def theme(self) -> Theme:
+        """The theme widgets use; setting another one redraws every container."""
+        return self._theme
+
+    @theme.setter
+    def theme(self, theme: Theme) -> None:
+        if theme is not self._theme:
+            self._theme = theme
+            self.invalidate_caches()
+
+    @property
+    def cache_key(self) -> object:
+        """An object whose identity changes whenever recorded draw lists become stale."""
+        return self._cache_key
+
+    def invalidate_caches(self) -> None:
+        """Make every container re-record its children on its next draw."""
+        self._cache_key = object()
+
+    @property
+    @abstractmethod
+    def size(self) -> tuple[int, int]:
+        """(width, height) of the viewport being drawn, in pixels."""
+
+    # -- primitives -----------------------------------------------------------------------
+
+    def fill_rect(self, rect: Rect, color: Color) -> None:
+        """Fill a rectangle with a colour."""
+        if self._recordings:
+            self._recordings[-1].commands.append(("fill", rect, color))
+        else:
+            self._draw_fill(rect, color)
+
+    def image(
+        self, image: Image, rect: Rect, *, source: Rect | None = None, tint: Color = WHITE
+    ) -> None:
+        """Draw (part of) an image stretched over a rectangle.
+
+        Args:
+            image: the picture.
+            rect: where it goes.
+            source: the part of the image to draw, in image pixels (all of it if None).
+            tint: multiplies the image's colours and alpha.
+        """
+        if self._recordings:
+            self._recordings[-1].commands.append(("image", image, rect, source, tint))
+        else:
+            self._draw_image(image, rect, source, tint)
+
+    def text(
+        self,
+        text: str,
+        position: tuple[float, float],
+        *,
+        font: Font | None = None,
+        size: int | None = None,
+        color: Color | None = None,
+    ) -> None:
+        """Draw text with the top-left corner of its first line box at `position`.
+
+        Args:
+            text: the text; newlines start new lines.
+            position: (x, y) of the top-left corner.
+            font: the font (the theme's if None).
+            size: text size in pixels (the theme's if None).
+            color: the colour (the theme's label colour if None).
+        """
+        font = font or self._theme.font
+        size = size or self._theme.text_size
+        color = color or self._theme.label.color
+        if self._recordings:
+            self._recordings[-1].commands.append(("text", text, position, font, size, color))
+        else:
+            self._draw_text(text, position, font, size, color)
+
+    def push_clip(self, rect: Rect) -> None:
+        """Clip what follows to `rect` (intersected with the clip already in force)."""
+        if self._recordings:
+            self._recordings[-1].commands.append(("clip", rect))
+        else:
+            self._push_clip(rect)
+
+    def pop_clip(self) -> None:
+        """Undo the last `push_clip`."""
+        if self._recordings:
+            self._recordings[-1].commands.append(("unclip",))
+        else:
+            self._pop_clip()
+
+    def border_rect(
+        self, rect: Rect, border: Color, width: float = 1.0, *, fill: Color | None = None
+    ) -> None:
+        """A rectangle outline `width` pixels thick inside `rect`, optionally filled."""
+        x, y, w, h = rect
+        t = min(width, w / 2, h / 2)
+        if fill is not None:
+            self.fill_rect((x + t, y + t, w - 2 * t, h - 2 * t), fill)
+        self.fill_rect((x, y, w, t), border)
+        self.fill_rect((x, y + h - t, w, t), border)
+        self.fill_rect((x, y + t, t, h - 2 * t), border)
+        self.fill_rect((x + w - t, y + t, t, h - 2 * t), border)
+
+    def nine_slice(
+        self,
+        image: Image,
+        rect: Rect,
+        margins: tuple[int, int, int, int],
+        *,
+        tint: Color = WHITE,
+    ) -> None:
+        """Stretch an image over `rect` keeping its corners: the 9-slice (or 9-patch) quad.
+
+        Args:
+            image: the picture.
+            rect: where it goes.
+            margins: (left, top, right, bottom) image pixels that keep their size.
+            tint: multiplies the image's colours and alpha.
+        """
+        for src, dst in nine_slice_parts(image.size, rect, margins):
+            self.image(image, dst, source=src, tint=tint)
+
+    def measure(
+        self, text: str, font: Font | None = None, size: int | None = None
+    ) -> tuple[float, float]:
+        """(width, height) `text` takes: its advance width and its line boxes' height."""
+        return (font or self._theme.font).measure(text, size or self._theme.text_size)
+
+    # -- retained mode --------------------------------------------------------------------
+
+    def begin_recording(self) -> None:
+        """Send the commands that follow into a new draw list instead of the frame."""
+        self._recordings.append(CommandList())
+
+    def end_recording(self) -> DrawList:
+        """Finish the innermost recording and return its draw list.
+
+        Raises:
+            RuntimeError: when no recording is in progress.
+        """
+        if not self._recordings:
+            raise RuntimeError("end_recording() without begin_recording()")
+        return self._recordings.pop()
+
+    def replay(self, drawing: DrawList | None, offset: tuple[float, float] = (0.0, 0.0)) -> None:
+        """Draw a recorded list again, moved by `offset` (into a recording, if one is open)."""
+        if drawing is None:
+            return
+        if not isinstance(drawing, CommandList):
+            raise TypeError(f"{type(self).__name__} cannot replay a {type(drawing).__name__}")
+        dx, dy = offset
+        for command in drawing.commands:
+            self._replay_command(command, dx, dy)
+
+    def _replay_command(self, command: tuple[Any, ...], dx: float, dy: float) -> None:
+        kind = command[0]
+        if kind == "fill":
+            self.fill_rect(_shift(command[1], dx, dy), command[2])
+        elif kind == "image":
+            self.image(command[1], _shift(command[2], dx, dy), source=command[3], tint=command[4])
+        elif kind == "text":
+            x, y = command[2]
+            self.text(command[1], (x + dx, y + dy), font=command[3], size=command[4],
+                      color=command[5])
+        elif kind == "clip":
+            self.push_clip(_shift(command[1], dx, dy))
+        elif kind == "unclip":
+            self.pop_clip()
+
+    def compose(
+        self,
+        parts: Sequence[DrawList | None],
+        previous: DrawList | None = None,
+        changed: Sequence[int] | None = None,
+    ) -> DrawList:
+        """Join draw lists into one, in order (a container's children).
+
+        Args:
+            parts: the lists (None entries are skipped).
+            previous: what an earlier compose of the same parts returned; a backend
+                may update it in place instead of building a new list.
+            changed: indices of the parts that changed since `previous` (None: all).
+        """
+        commands: list[tuple[Any, ...]] = []
+        for part in parts:
+            if part is not None:
+                commands.extend(part.commands)  # type: ignore[attr-defined]
+        return CommandList(commands)
+
+    # -- frame ----------------------------------------------------------------------------
+
+    @abstractmethod
+    def flush(self) -> None:
+        """Draw everything queued so far, so other code may draw directly in between."""
+
+    # -- what a backend implements --------------------------------------------------------
+
+    @abstractmethod
+    def _draw_fill(self, rect: Rect, color: Color) -> None:
+        """Fill a rectangle (not recording)."""
+
+    @abstractmethod
+    def _draw_image(self, image: Image, rect: Rect, source: Rect | None, tint: Color) -> None:
+        """Draw an image over a rectangle (not recording)."""
+
+    @abstractmethod
+    def _draw_text(
+        self, text: str, position: tuple[float, float], font: Font, size: int, color: Color
+    ) -> None:
+        """Draw text; lay it out with `font.layout` and draw `glyph.bitmap()` coverage."""
+
+    @abstractmethod
+    def _push_clip(self, rect: Rect) -> None:
+        """Start clipping to a rectangle (intersected with the current clip)."""
+
+    @abstractmethod
+    def _pop_clip(self) -> None:
+        """Stop the last clip."""
+
+
+def nine_slice_parts(
+    image_size: tuple[int, int], rect: Rect, margins: tuple[int, int, int, int]
+) -> list[tuple[Rect, Rect]]:
+    """The (source, destination) rectangles of a 9-slice, empty parts left out.
+
+    Margins shrink proportionally when the destination is smaller than they are,
+    so a small button never shows overlapping corners.
+    """
+    width, height = image_size
+    x, y, w, h = rect
+    left, top, right, bottom = margins
+    scale_x = min(1.0, w / (left + right)) if left + right else 1.0
+    scale_y = min(1.0, h / (top + bottom)) if top + bottom else 1.0
+    dst_cols = (x, x + left * scale_x, x + w - right * scale_x, x + w)
+    dst_rows = (y, y + top * scale_y, y + h - bottom * scale_y, y + h)
+    src_cols = (0, left, width - right, width)
+    src_rows = (0, top, height - bottom, height)
+    parts = []
+    for row in range(3):
+        for col in range(3):
+            sw = src_cols[col + 1] - src_cols[col]
+            sh = src_rows[row + 1] - src_rows[row]
+            dw = dst_cols[col + 1] - dst_cols[col]
+            dh = dst_rows[row + 1] - dst_rows[row]
+            if sw <= 0 or sh <= 0 or dw <= 0 or dh <= 0:
+                continue
+            parts.append(((src_cols[col], src_rows[row], sw, sh),
+                          (dst_cols[col], dst_rows[row], dw, dh)))
+    return parts
