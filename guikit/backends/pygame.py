@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 import pygame
 
 from guikit import events as ev
+from guikit.backends._keymap import default_scancode
 
 if TYPE_CHECKING:
     from guikit.render.base import Renderer
@@ -177,7 +178,8 @@ def to_pygame_event(
     make = pygame.event.Event
     if isinstance(event, ev.KeyPressed | ev.KeyReleased):
         kind = pygame.KEYDOWN if isinstance(event, ev.KeyPressed) else pygame.KEYUP
-        return make(kind, key=int(event.key), mod=int(event.mods), scancode=int(event.scancode),
+        scancode = int(event.scancode) or default_scancode(int(event.key))
+        return make(kind, key=int(event.key), mod=int(event.mods), scancode=scancode,
                     unicode=_unicode_of(int(event.key), int(event.mods)))
     if isinstance(event, ev.TextInput):
         return make(pygame.TEXTINPUT, text=event.text)

@@ -15,6 +15,7 @@ import sys
 import sdl2
 
 from guikit import events as ev
+from guikit.backends._keymap import default_scancode
 from guikit.errors import GLUnavailableError
 
 log = logging.getLogger(__name__)
@@ -289,7 +290,7 @@ def to_sdl_event(
         key.repeat = int(pressed and event.repeat)
         key.keysym.sym = int(event.key)
         key.keysym.mod = int(event.mods)
-        key.keysym.scancode = int(event.scancode) or sdl2.SDL_GetScancodeFromKey(int(event.key))
+        key.keysym.scancode = int(event.scancode) or default_scancode(int(event.key))
     elif isinstance(event, ev.TextInput):
         encoded = event.text.encode("utf-8")
         if len(encoded) > 31:

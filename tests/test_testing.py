@@ -1,0 +1,285 @@
+"""guikit.testing, used the way an app's own tests use it.
+
+A small "game" is built here the way an app builds one -- a main menu
+Container, a StateStack with a title screen, a game state that moves a player
+while a key is held, a name-entry state -- and the tests drive it with
+`guikit.testing` and check what the game did.
+"""
+
+from __future__ import annotations
+
+import ctypes
+from types import SimpleNamespace
+
+import pytest
+import sdl2
+
+from guikit import Button, Container, Label, State, StateStack, testing
+from guikit import events as ev
+from guikit.testing import Driver
+
+# -- the app under test ------------------------------------------------------------------------
+
+
+def build_main_menu() -> tuple[Container, list[str]]:
+    """A main menu whose buttons record what they were asked to do."""
+    chosen: list[str] = []
+    menu = Container(position=(100, 50))
+    menu.pack(Label("Main menu", position=(0, 0)))
+    for row, name in enumerate(("Play", "Settings", "Exit")):
+        menu.pack(Button(name, position=(0, 40 + 60 * row), size=(200, 44),
+                         on_click=lambda name=name: chosen.append(name)))
+    return menu, chosen
+
+
+class TitleState(State):
+    """Any key release goes on to the menu (the book's title screen)."""
+
+    def handle_event(self, event: ev.Event) -> bool:
+        if isinstance(event, ev.KeyReleased):
+            self.request_stack_pop()
+            self.request_stack_push("menu")
+        return True
+
+
+class MenuState(State):
+    def __init__(self, stack: StateStack, context: SimpleNamespace) -> None:
+        super().__init__(stack, context)
+        self.menu, self.chosen = build_main_menu()
+        context.menu = self
+
+    def handle_event(self, event: ev.Event) -> bool:
+        self.menu.handle_event(event)
+        if self.chosen and self.chosen[-1] == "Play":
+            self.chosen.clear()
+            self.request_stack_pop()
+            self.request_stack_push("game")
+        return False
+
+
+class GameState(State):
+    """Right held moves the player 120 pixels a second."""
+
+    SPEED = 120.0
+
+    def __init__(self, stack: StateStack, context: SimpleNamespace) -> None:
+        super().__init__(stack, context)
+        self.player_x = 0.0
+        self.moving = False
+        context.game = self
+
+    def handle_event(self, event: ev.Event) -> bool:
+        if isinstance(event, ev.KeyPressed | ev.KeyReleased) and event.key == ev.Key.RIGHT:
+            self.moving = isinstance(event, ev.KeyPressed)
+        return True
+
+    def update(self, dt: float) -> bool:
+        if self.moving:
+            self.player_x += self.SPEED * dt
+        return True
+
+
+class NameEntryState(State):
+    def __init__(self, stack: StateStack, context: SimpleNamespace) -> None:
+        super().__init__(stack, context)
+        self.name = ""
+        context.entry = self
+
+    def handle_event(self, event: ev.Event) -> bool:
+        if isinstance(event, ev.TextInput):
+            self.name += event.text
+        elif isinstance(event, ev.KeyReleased) and event.key == ev.Key.BACKSPACE:
+            self.name = self.name[:-1]
+        return False
+
+
+def build_game(first: str = "title") -> tuple[StateStack, SimpleNamespace]:
+    context = SimpleNamespace()
+    stack = StateStack(context)
+    for state_id, factory in (("title", TitleState), ("menu", MenuState), ("game", GameState),
+                              ("name", NameEntryState)):
+        stack.register(state_id, factory)
+    stack.push(first)
+    stack.apply_pending_changes()
+    return stack, context
+
+
+class Recorder:
+    """A target that keeps what it is handed, to see what the translation made of it."""
+
+    def __init__(self) -> None:
+        self.events: list[ev.Event] = []
+
+    def handle_event(self, event: ev.Event) -> bool:
+        self.events.append(event)
+        return True
+
+
+# -- a bare Container --------------------------------------------------------------------------
+
+
+def test_keyboard_down_then_return_activates_the_second_button() -> None:
+    menu, chosen = build_main_menu()
+    drive = Driver(menu)
+    drive.tap("Down")
+    drive.tap(ev.Key.RETURN)
+    assert chosen == ["Settings"]
+
+
+def test_up_wraps_to_the_last_button() -> None:
+    menu, chosen = build_main_menu()
+    drive = Driver(menu)
+    drive.tap("up")
+    drive.tap("space")
+    assert chosen == ["Exit"]
+
+
+def test_pressing_without_releasing_does_not_navigate() -> None:
+    # The book's container moves on key release, so a press alone changes nothing.
+    menu, _chosen = build_main_menu()
+    drive = Driver(menu)
+    drive.press("Down")
+    assert menu.selected.text == "Play"
+    drive.release("Down")
+    assert menu.selected.text == "Settings"
+
+
+def test_clicking_a_button_runs_it_and_hovering_selects() -> None:
+    menu, chosen = build_main_menu()
+    drive = Driver(menu)
+    drive.move_mouse(150, 50 + 40 + 60 * 2 + 10)  # over Exit
+    assert menu.selected.text == "Exit"
+    drive.click(150, 50 + 40 + 60 + 20)  # on Settings
+    assert chosen == ["Settings"]
+    drive.click(20, 20)  # outside every button
+    assert chosen == ["Settings"]
+
+
+def test_module_level_conveniences() -> None:
+    menu, chosen = build_main_menu()
+    testing.tap(menu, "Down")
+    testing.tap(menu, "Down")
+    testing.press(menu, "Return")
+    testing.release(menu, "Return")
+    assert chosen == ["Exit"]
+    testing.click(menu, 150, 50 + 40 + 20)
+    assert chosen == ["Exit", "Play"]
+
+
+def test_keys_by_code_name_and_bad_names() -> None:
+    menu, chosen = build_main_menu()
+    drive = Driver(menu)
+    drive.tap(int(ev.Key.S))  # an SDL keycode
+    drive.tap("Enter")
+    assert chosen == ["Settings"]
+    with pytest.raises(ValueError, match="Jump"):
+        drive.tap("Jump")
+    with pytest.raises(ValueError, match="12345"):
+        drive.tap(12345)
+
+
+def test_a_target_without_handle_event_is_refused_clearly() -> None:
+    with pytest.raises(TypeError, match="handle_event"):
+        Driver(object())
+    with pytest.raises(ValueError, match="negative"):
+        Driver(Recorder()).step(-1)
+
+
+# -- a StateStack ------------------------------------------------------------------------------
+
+
+def test_title_then_menu_then_play_reaches_the_game() -> None:
+    stack, _context = build_game()
+    drive = Driver(stack)
+    drive.tap("A")  # any key
+    assert isinstance(stack.top, MenuState)
+    drive.tap("Return")  # Play is selected first
+    assert isinstance(stack.top, GameState)
+
+
+def test_holding_right_moves_the_player_for_exactly_the_held_frames() -> None:
+    stack, context = build_game("game")
+    drive = Driver(stack)
+    drive.hold("Right", frames=30)
+    assert context.game.player_x == pytest.approx(GameState.SPEED * 30 / 60)
+    drive.step(30)  # released: no more movement
+    assert context.game.player_x == pytest.approx(GameState.SPEED * 30 / 60)
+    assert drive.frames == 60
+
+
+def test_typing_a_name() -> None:
+    stack, context = build_game("name")
+    drive = Driver(stack)
+    drive.type_text("Ad\u00e4m")
+    drive.tap("Backspace")
+    drive.type_text("m!")
+    assert context.entry.name == "Ad\u00e4m!"
+
+
+# -- through SDL's real queue (pysdl2 in this process) -----------------------------------------
+
+
+def test_through_sdl_the_events_are_sdls_translation() -> None:
+    recorder = Recorder()
+    with Driver(recorder, through_sdl=True) as drive:
+        drive.tap("Down")
+        drive.type_text("h\u00e9")
+        drive.click(10, 20, button=ev.MouseButton.RIGHT)
+        drive.scroll(dy=-1)
+        drive.resize(800, 600)
+        drive.quit()
+    # SDL fills in the scancode for the key, which a direct hand-over leaves at 0.
+    assert recorder.events == [
+        ev.KeyPressed(ev.Key.DOWN, 0, False, sdl2.SDL_SCANCODE_DOWN),
+        ev.KeyReleased(ev.Key.DOWN, 0, sdl2.SDL_SCANCODE_DOWN),
+        ev.TextInput("h"), ev.TextInput("\u00e9"),
+        ev.MouseMoved(10.0, 20.0),
+        ev.MouseButtonPressed(10.0, 20.0, 3), ev.MouseButtonReleased(10.0, 20.0, 3),
+        ev.MouseWheel(0.0, -1.0),
+        ev.Resized(800, 600),
+        ev.Quit(),
+    ]
+
+
+def test_direct_hand_over_gives_the_events_as_made() -> None:
+    recorder = Recorder()
+    Driver(recorder).tap("Down")
+    assert recorder.events == [ev.KeyPressed(ev.Key.DOWN), ev.KeyReleased(ev.Key.DOWN)]
+
+
+def test_through_sdl_drives_the_menu_the_same_way() -> None:
+    stack, context = build_game()
+    with Driver(stack, through_sdl=True) as drive:
+        drive.tap("Space")
+        drive.tap("Down")
+        drive.tap("Return")
+    assert context.menu.chosen == ["Settings"]
+
+
+class OwnLoopGame:
+    """An app with its own pysdl2 loop: it polls SDL itself and counts frames."""
+
+    def __init__(self) -> None:
+        self.menu, self.chosen = build_main_menu()
+        self.frames = 0
+
+    def frame(self) -> None:
+        from guikit.backends.sdl import translate
+
+        event = sdl2.SDL_Event()
+        while sdl2.SDL_PollEvent(ctypes.byref(event)):
+            translated = translate(event)
+            if translated is not None:
+                self.menu.handle_event(translated)
+        self.frames += 1
+
+
+def test_own_loop_reads_the_pushed_events_in_its_next_frame() -> None:
+    game = OwnLoopGame()
+    with Driver(game, through_sdl=True, frame=game.frame) as drive:
+        drive.tap("Down")
+        assert game.frames == 1 and game.menu.selected.text == "Settings"
+        drive.click(150, 50 + 40 + 60 * 2 + 20)
+        drive.step(3)
+    assert game.chosen == ["Exit"]
+    assert game.frames == 5
