@@ -1,1 +1,83 @@
-"""The guikit demo game: Title, Menu, Settings, Game (an SSAO scene) and Pause."""
+"""The guikit demo game: Title, Menu, Settings, Game (an SSAO scene) and Pause.
+
+`build_app()` gives the Application ready to run, with its stack holding the
+title screen; `python -m demo` plays it.
+"""
+
+from __future__ import annotations
+
+import os
+from types import SimpleNamespace
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from guikit.app import Application
+
+WINDOW_TITLE = "guikit demo"
+
+
+def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNamespace:
+    """What the demo's states share, before the window exists.
+
+    Args:
+        config_dir: where the key bindings are loaded from and saved to (the
+            user's configuration directory when None).
+
+    Returns:
+        A namespace with `bindings` (loaded, or the defaults), `bindings_path`,
+        `fonts` ("regular" and "bold") and `textures`.
+    """
+    from guikit.resources import FontHolder, TextureHolder
+    from guikit.text.font import default_font
+    from states.actions import bindings_path, load_bindings
+
+    path = bindings_path(config_dir)
+    fonts = FontHolder()
+    fonts.insert("regular", default_font())
+    fonts.insert("bold", default_font(bold=True))
+    return SimpleNamespace(
+        bindings=load_bindings(path),
+        bindings_path=path,
+        fonts=fonts,
+        textures=TextureHolder(),
+    )
+
+
+def build_app(
+    headless: bool | None = True,
+    size: tuple[int, int] = (1280, 720),
+    config_dir: str | os.PathLike[str] | None = None,
+    *,
+    vsync: bool | None = None,
+) -> Application:
+    """The demo's Application, ready to run but not running, showing the title.
+
+    Args:
+        headless: True renders offscreen; None does so only when there is no display.
+        size: the window size.
+        config_dir: where key bindings are kept (see `build_context`).
+        vsync: wait for the display's refresh; by default only with a window on screen.
+
+    Returns:
+        The Application; its `.stack` holds the "title" state and its `.context`
+        has `bindings`, `bindings_path`, `fonts` and `textures`. An offscreen
+        application runs one fixed update per frame, so runs are repeatable.
+
+    Raises:
+        guikit.errors.GLUnavailableError: when no window or GL context can be made.
+    """
+    from guikit.app import Application
+    from states import TITLE, register_states
+
+    context = build_context(config_dir)
+    app = Application(WINDOW_TITLE, size, headless=headless,
+                      vsync=not headless if vsync is None else vsync, context=context)
+    # Offscreen nobody watches the clock: one update per frame makes runs repeatable.
+    app.fixed_step_per_frame = app.window.headless
+    register_states(app.stack)
+    app.stack.push(TITLE)
+    app.stack.apply_pending_changes()
+    return app
+
+
+__all__ = ["WINDOW_TITLE", "build_app", "build_context"]

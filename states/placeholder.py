@@ -7,8 +7,6 @@ that camera movement is easy to see. GL objects are made on the first draw
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 SKY = (0.42, 0.55, 0.72)
@@ -52,28 +50,6 @@ void main() {
     frag_colour = vec4(mix(v_colour, u_sky, fog), 1.0);
 }
 """
-
-
-def look_matrices(position: np.ndarray, yaw: float, pitch: float,
-                  aspect: float) -> tuple[np.ndarray, np.ndarray]:
-    """View and projection matrices for a camera facing +z at yaw 0 (row-major, M @ v)."""
-    forward = np.array([math.sin(yaw) * math.cos(pitch), math.sin(pitch),
-                        math.cos(yaw) * math.cos(pitch)])
-    right = np.cross(forward, (0.0, 1.0, 0.0))
-    right /= np.linalg.norm(right)
-    up = np.cross(right, forward)
-    view = np.identity(4)
-    view[0, :3], view[1, :3], view[2, :3] = right, up, -forward
-    view[:3, 3] = -view[:3, :3] @ position
-    near, far, fov = 0.1, 200.0, math.radians(60.0)
-    f = 1.0 / math.tan(fov / 2.0)
-    projection = np.zeros((4, 4))
-    projection[0, 0] = f / aspect
-    projection[1, 1] = f
-    projection[2, 2] = (far + near) / (near - far)
-    projection[2, 3] = 2.0 * far * near / (near - far)
-    projection[3, 2] = -1.0
-    return view, projection
 
 
 def _grid_lines() -> np.ndarray:
@@ -168,4 +144,4 @@ class PlaceholderView:
             self._gl = None
 
 
-__all__ = ["SKY", "PlaceholderView", "look_matrices"]
+__all__ = ["SKY", "PlaceholderView"]

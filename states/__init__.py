@@ -1,0 +1,34 @@
+"""The demo game's states: title, menu, settings, game and pause.
+
+`register_states(stack)` registers them all under their ids, so
+``stack.push(TITLE)`` starts the game.
+"""
+
+from __future__ import annotations
+
+from guikit.states import StateStack
+
+TITLE = "title"
+MENU = "menu"
+SETTINGS = "settings"
+GAME = "game"
+PAUSE = "pause"
+STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE)
+
+
+def register_states(stack: StateStack) -> None:
+    """Register the demo's five states on `stack` under the ids above."""
+    from states.game import GameState
+    from states.menu import MenuState
+    from states.pause import PauseState
+    from states.settings import SettingsState
+    from states.title import TitleState
+
+    stack.register(TITLE, TitleState)
+    stack.register(MENU, MenuState)
+    stack.register(SETTINGS, SettingsState)
+    stack.register(GAME, GameState)
+    stack.register(PAUSE, PauseState)
+
+
+__all__ = ["GAME", "MENU", "PAUSE", "SETTINGS", "STATE_IDS", "TITLE", "register_states"]

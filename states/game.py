@@ -1,0 +1,99 @@
+"""The "game" state: the 3D scene and a free-fly camera driven by the bound keys.
+
+Held keys are tracked from KeyPressed / KeyReleased and checked every fixed
+step with `KeyBindings.is_held`, the book's real-time actions, so movement is
+smooth and independent of key repeat. Escape, on key *pressed* as in the book,
+pushes "pause"; the pause state's update returns False, which stops `clock`.
+
+The scene is drawn by `draw_scene`, the one method the SSAO scene replaces;
+until then it draws `PlaceholderView`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from guikit import State, StateStack
+from guikit.events import Event, Key, KeyPressed, KeyReleased
+from guikit.scene.camera import FlyCamera
+from states import look
+from states.actions import Action
+from states.placeholder import PlaceholderView
+
+MOVE_SPEED = 6.0
+"""Camera speed in scene units per second."""
+
+START_POSITION = (0.0, 2.0, -15.0)
+START_PITCH = -0.12
+
+
+def make_camera() -> FlyCamera:
+    """The camera the game starts with: behind the scene's centre, looking slightly down."""
+    return FlyCamera(position=START_POSITION, yaw=0.0, pitch=START_PITCH)
+
+
+class GameState(State):
+    """The 3D view; moves the camera while bound keys are held.
+
+    Attributes:
+        camera: the fly camera (`camera.position` is a numpy (3,) array).
+        clock: game time in seconds; it stops while the game is paused.
+        keys_down: the keys held now, as seen by this state.
+    """
+
+    opaque = True
+
+    def __init__(self, stack: StateStack, context: Any) -> None:
+        super().__init__(stack, context)
+        self.bindings = context.bindings
+        self.camera = make_camera()
+        self.clock = 0.0
+        self.keys_down: set[Key] = set()
+        self._view = PlaceholderView()
+
+    def handle_event(self, event: Event) -> bool:
+        """Track held keys; Escape pressed pushes "pause"."""
+        if isinstance(event, KeyPressed):
+            if event.key == Key.ESCAPE and not event.repeat:
+                self.request_stack_push("pause")
+            else:
+                self.keys_down.add(event.key)
+        elif isinstance(event, KeyReleased):
+            self.keys_down.discard(event.key)
+        return True
+
+    def update(self, dt: float) -> bool:
+        """Advance the clock and move the camera for the held movement keys."""
+        self.clock += dt
+        held = self.bindings.is_held
+        keys = self.keys_down
+        forward = held(Action.MOVE_FORWARD, keys) - held(Action.MOVE_BACK, keys)
+        right = held(Action.MOVE_RIGHT, keys) - held(Action.MOVE_LEFT, keys)
+        up = held(Action.MOVE_UP, keys) - held(Action.MOVE_DOWN, keys)
+        if forward or right or up:
+            step = MOVE_SPEED * dt
+            self.camera.move(forward * step, right * step, up * step)
+        return True
+
+    def on_activate(self) -> None:
+        """Back from pause: keys released while paused never reached us, so forget them."""
+        self.keys_down.clear()
+
+    def on_destroy(self) -> None:
+        """Release the scene's GL objects."""
+        self._view.release()
+
+    def draw(self, renderer: Any) -> None:
+        """Draw the 3D scene; 2D overlays (pause) are drawn on top by the renderer."""
+        self.draw_scene(renderer)
+
+    def draw_scene(self, renderer: Any) -> None:
+        """Draw the 3D scene into the default framebuffer (the SSAO scene replaces this)."""
+        renderer.flush()  # anything 2D queued so far belongs under the scene
+        width, height = look.screen_size(self.context)
+        aspect = width / max(1, height)
+        self._view.draw(width, height, self.camera.view_matrix(),
+                        self.camera.projection_matrix(aspect))
+
+
+__all__ = ["MOVE_SPEED", "START_PITCH", "START_POSITION", "GameState", "make_camera"]
