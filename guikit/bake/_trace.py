@@ -3,9 +3,10 @@
 Layout (built by `guikit.bake.octree.Octree`): a node reference is an int32,
 ``r >= 0`` for inner node r and ``r < 0`` for leaf ``~r``. Inner node r keeps
 its eight children's tight boxes side by side (``cbox[r, plane, octant]``,
-planes lo x, lo y, lo z, hi x, hi y, hi z; an empty octant has an inverted
-box that no ray enters) and their references (``cref[r, octant]``), so one
-visit tests all eight boxes in a loop the compiler turns into SIMD code.
+planes lo x, lo y, lo z, hi x, hi y, hi z), their references
+(``cref[r, octant]``) and a byte with a bit per non-empty octant
+(``present[r]``), so one visit tests all eight boxes in a loop the compiler
+turns into SIMD code.
 Leaf l's triangles are blocks ``leaf_start[l] .. + leaf_count[l]`` of ``tri``,
 each block eight triangles as 12 float32 rows of 8 (v0, e1 = v0 - v1,
 e2 = v2 - v0, Ng = e2 x e1, by component), so a leaf is tested with SIMD too;
@@ -16,7 +17,8 @@ Traversal is one ray at a time per thread (prange over blocks of rays) with
 a small explicit stack. Children are pushed so that they pop in the order
 the ray meets them: a ray going down an axis meets the upper octant first
 along that axis, so octants in the order ``k ^ mask`` (k = 0..7, mask = the
-direction's sign bits) are front to back for any ray.
+direction's sign bits) are front to back for any ray. The box test yields a
+byte of hit children already in that order, and only those are pushed.
 
 The triangle test is Moller-Trumbore in the division-free form Embree uses
 (float32, edges inclusive, 0 < t <= tfar), so results agree with Embree's
@@ -37,6 +39,10 @@ BLOCK = 512
 # the slab test never computes 0 * inf.
 _TINY = np.float32(1e-30)
 _HUGE = np.float32(1e30)
+# Bit tricks for walking the children a ray enters: set bits of a byte and
+# the index of its lowest set bit.
+_POPCOUNT = np.array([bin(i).count("1") for i in range(256)], np.int32)
+_LOWEST_BIT = np.array([0] + [((i & -i).bit_length() - 1) for i in range(1, 256)], np.int32)
 
 
 @njit(cache=True, inline="always")
@@ -52,27 +58,38 @@ def _octant_mask(dx, dy, dz):
 
 
 @njit(cache=True, inline="always")
-def _children_entry(cbox, r, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmax, tn):
-    """Entry distance of the ray into each of node r's child boxes, inf where it misses.
+def _slab(cbox, r, j, ox, oy, oz, ix, iy, iz, tmax):
+    """Entry and exit distance of the ray through child j of node r, clipped to [0, tmax]."""
+    ax = (cbox[r, 0, j] - ox) * ix
+    bx = (cbox[r, 3, j] - ox) * ix
+    ay = (cbox[r, 1, j] - oy) * iy
+    by = (cbox[r, 4, j] - oy) * iy
+    az = (cbox[r, 2, j] - oz) * iz
+    bz = (cbox[r, 5, j] - oz) * iz
+    t0 = max(max(min(ax, bx), min(ay, by)), max(min(az, bz), np.float32(0.0)))
+    t1 = min(min(max(ax, bx), max(ay, by)), min(max(az, bz), tmax))
+    return t0, t1
 
-    nx, ny, nz are the planes the ray meets first (0 / 3 for lo / hi x, and so
-    on); the far planes are three rows on, modulo six.
-    """
-    zero = np.float32(0.0)
-    inf = np.float32(np.inf)
-    fx = (nx + 3) % 6
-    fy = (ny + 3) % 6
-    fz = (nz + 3) % 6
+
+@njit(cache=True, inline="always")
+def _children_hit(cbox, r, present, mask, ox, oy, oz, ix, iy, iz, tmax):
+    """Bit k set when the ray enters child k ^ mask of node r: bits in front-to-back order."""
+    bits = np.int32(0)
     for j in range(8):
-        tx0 = (cbox[r, nx, j] - ox) * ix
-        ty0 = (cbox[r, ny, j] - oy) * iy
-        tz0 = (cbox[r, nz, j] - oz) * iz
-        tx1 = (cbox[r, fx, j] - ox) * ix
-        ty1 = (cbox[r, fy, j] - oy) * iy
-        tz1 = (cbox[r, fz, j] - oz) * iz
-        t0 = max(max(tx0, ty0), max(tz0, zero))
-        t1 = min(min(tx1, ty1), min(tz1, tmax))
-        tn[j] = t0 if t0 <= t1 else inf
+        t0, t1 = _slab(cbox, r, j, ox, oy, oz, ix, iy, iz, tmax)
+        bits |= (np.int32(t0 <= t1) & (present >> np.int32(j))) << np.int32(j ^ mask)
+    return bits
+
+
+@njit(cache=True, inline="always")
+def _children_entry(cbox, r, present, mask, ox, oy, oz, ix, iy, iz, tmax, tn):
+    """As `_children_hit`, also writing each child's entry distance to tn[j]."""
+    bits = np.int32(0)
+    for j in range(8):
+        t0, t1 = _slab(cbox, r, j, ox, oy, oz, ix, iy, iz, tmax)
+        tn[j] = t0
+        bits |= (np.int32(t0 <= t1) & (present >> np.int32(j))) << np.int32(j ^ mask)
+    return bits
 
 
 @njit(cache=True, inline="always")
@@ -145,22 +162,12 @@ def _leaf_nearest(tri, first, count, ox, oy, oz, dx, dy, dz, tmax, scratch):
     return best, slot
 
 
-@njit(cache=True, inline="always")
-def _ray_setup(dx, dy, dz):
-    """Inverse direction and the box planes a ray meets first (lo when it goes up)."""
+@njit(cache=True)
+def _occluded_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack,
+                  ox, oy, oz, dx, dy, dz, tmax):
     ix = _inverse(dx)
     iy = _inverse(dy)
     iz = _inverse(dz)
-    nx = 0 if ix >= 0 else 3
-    ny = 1 if iy >= 0 else 4
-    nz = 2 if iz >= 0 else 5
-    return ix, iy, iz, nx, ny, nz
-
-
-@njit(cache=True)
-def _occluded_one(root, cbox, cref, leaf_start, leaf_count, tri, stack, tn,
-                  ox, oy, oz, dx, dy, dz, tmax):
-    ix, iy, iz, nx, ny, nz = _ray_setup(dx, dy, dz)
     mask = _octant_mask(dx, dy, dz)
     stack[0] = root
     sp = 1
@@ -173,26 +180,29 @@ def _occluded_one(root, cbox, cref, leaf_start, leaf_count, tri, stack, tn,
                           tmax):
                 return True
             continue
-        _children_entry(cbox, r, nx, ny, nz, ox, oy, oz, ix, iy, iz, tmax, tn)
-        # Branch-free push: write every child, keep those the ray enters.
-        for k in range(7, -1, -1):
-            j = k ^ mask
-            stack[sp] = cref[r, j]
-            sp += tn[j] != np.inf
+        bits = _children_hit(cbox, r, present[r], mask, ox, oy, oz, ix, iy, iz, tmax)
+        # Push the children hit, farthest first, so the nearest pops next.
+        n = _POPCOUNT[bits]
+        top = sp + n - 1
+        while bits:
+            stack[top] = cref[r, _LOWEST_BIT[bits] ^ mask]
+            top -= 1
+            bits &= bits - 1
+        sp += n
     return False
 
 
 @njit(parallel=True, cache=True)
-def occluded(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions, tmax, out):
+def occluded(root, cbox, cref, present, leaf_start, leaf_count, tri, origins, directions, tmax,
+             out):
     """Write into `out[i]` whether ray i hits any triangle at 0 < t <= tmax[i]."""
     n_rays = origins.shape[0]
     n_blocks = (n_rays + BLOCK - 1) // BLOCK
     for b in prange(n_blocks):
         stack = np.empty(STACK_SIZE, np.int32)
-        tn = np.empty(8, np.float32)
         for i in range(b * BLOCK, min(n_rays, (b + 1) * BLOCK)):
             out[i] = _occluded_one(
-                root, cbox, cref, leaf_start, leaf_count, tri, stack, tn,
+                root, cbox, cref, present, leaf_start, leaf_count, tri, stack,
                 origins[i, 0], origins[i, 1], origins[i, 2],
                 directions[i, 0], directions[i, 1], directions[i, 2],
                 tmax[i],
@@ -200,9 +210,11 @@ def occluded(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions,
 
 
 @njit(cache=True)
-def _nearest_one(root, cbox, cref, leaf_start, leaf_count, tri, stack, stack_t, tn, scratch,
-                 ox, oy, oz, dx, dy, dz):
-    ix, iy, iz, nx, ny, nz = _ray_setup(dx, dy, dz)
+def _nearest_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack, stack_t, tn,
+                 scratch, ox, oy, oz, dx, dy, dz):
+    ix = _inverse(dx)
+    iy = _inverse(dy)
+    iz = _inverse(dz)
     mask = _octant_mask(dx, dy, dz)
     best_t = np.float32(np.inf)
     best_slot = -1
@@ -223,17 +235,22 @@ def _nearest_one(root, cbox, cref, leaf_start, leaf_count, tri, stack, stack_t, 
                 best_t = t
                 best_slot = s
             continue
-        _children_entry(cbox, r, nx, ny, nz, ox, oy, oz, ix, iy, iz, best_t, tn)
-        for k in range(7, -1, -1):
-            j = k ^ mask
-            stack[sp] = cref[r, j]
-            stack_t[sp] = tn[j]
-            sp += tn[j] != np.inf
+        bits = _children_entry(cbox, r, present[r], mask, ox, oy, oz, ix, iy, iz, best_t, tn)
+        n = _POPCOUNT[bits]
+        top = sp + n - 1
+        while bits:
+            j = _LOWEST_BIT[bits] ^ mask
+            stack[top] = cref[r, j]
+            stack_t[top] = tn[j]
+            top -= 1
+            bits &= bits - 1
+        sp += n
     return best_t, best_slot
 
 
 @njit(parallel=True, cache=True)
-def nearest(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions, out_t, out_slot):
+def nearest(root, cbox, cref, present, leaf_start, leaf_count, tri, origins, directions, out_t,
+            out_slot):
     """Write the nearest hit's distance (inf on a miss) and slot (-1) per ray."""
     n_rays = origins.shape[0]
     n_blocks = (n_rays + BLOCK - 1) // BLOCK
@@ -244,7 +261,8 @@ def nearest(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions, 
         scratch = np.empty(8, np.float32)
         for i in range(b * BLOCK, min(n_rays, (b + 1) * BLOCK)):
             t, s = _nearest_one(
-                root, cbox, cref, leaf_start, leaf_count, tri, stack, stack_t, tn, scratch,
+                root, cbox, cref, present, leaf_start, leaf_count, tri, stack, stack_t, tn,
+                scratch,
                 origins[i, 0], origins[i, 1], origins[i, 2],
                 directions[i, 0], directions[i, 1], directions[i, 2],
             )

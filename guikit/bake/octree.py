@@ -67,11 +67,11 @@ def triangle_normals(
 
 def _flatten(
     box: NDArray, child: NDArray, count: NDArray
-) -> tuple[int, NDArray, NDArray]:
+) -> tuple[int, NDArray, NDArray, NDArray]:
     """The inner nodes of the build in the traversal layout of `guikit.bake._trace`.
 
     Returns:
-        (root reference, cbox, cref).
+        (root reference, cbox, cref, present).
     """
     is_leaf = count >= 0
     inner_ids = np.flatnonzero(~is_leaf)
@@ -80,15 +80,14 @@ def _flatten(
     ref[inner_ids] = np.arange(len(inner_ids), dtype=np.int32)
     ref[leaf_ids] = ~np.arange(len(leaf_ids), dtype=np.int32)
     children = child[inner_ids]
-    cbox = np.empty((len(inner_ids), 6, 8), np.float32)
-    # An empty octant gets an inverted box, which every ray misses.
-    cbox[:, :3, :] = np.inf
-    cbox[:, 3:, :] = -np.inf
+    # An empty octant's box stays zero; its bit in `present` is clear.
+    cbox = np.zeros((len(inner_ids), 6, 8), np.float32)
     rows, octants = np.nonzero(children >= 0)
     cbox[rows, :, octants] = box[children[rows, octants]]
     cref = np.zeros((len(inner_ids), 8), np.int32)
     cref[rows, octants] = ref[children[rows, octants]]
-    return int(ref[0]), cbox, cref
+    present = ((children >= 0).astype(np.int32) << np.arange(8, dtype=np.int32)).sum(axis=1)
+    return int(ref[0]), cbox, cref, present.astype(np.int32)
 
 
 def _leaf_blocks(
@@ -201,7 +200,7 @@ class Octree:
             v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad
         )
         self._count, self._depth = count, depth
-        self._root, self._cbox, self._cref = _flatten(box, child, count)
+        self._root, self._cbox, self._cref, self._present = _flatten(box, child, count)
         leaves = count >= 0
         self._tri, self._leaf_start, self._leaf_count, block_tri = _leaf_blocks(
             v0, v1, v2, slot_tri, start[leaves], count[leaves]
@@ -223,8 +222,8 @@ class Octree:
         )
 
     def _layout(self) -> tuple:
-        return (self._root, self._cbox, self._cref, self._leaf_start, self._leaf_count,
-                self._tri)
+        return (self._root, self._cbox, self._cref, self._present, self._leaf_start,
+                self._leaf_count, self._tri)
 
     @property
     def stats(self) -> OctreeStats:
