@@ -7,6 +7,7 @@ title screen; `python -m demo` plays it.
 from __future__ import annotations
 
 import os
+import sys
 from types import SimpleNamespace
 from typing import TYPE_CHECKING
 
@@ -66,6 +67,12 @@ def build_app(
     Raises:
         guikit.errors.GLUnavailableError: when no window or GL context can be made.
     """
+    from guikit.backends.sdl import choose_video_driver
+
+    if choose_video_driver(headless) == "offscreen" and "OpenGL" not in sys.modules:
+        # PyOpenGL fixes its platform on import, and Application imports guikit.gl
+        # before its window asks for EGL; an offscreen (EGL) context needs it first.
+        os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     from guikit.app import Application
     from states import TITLE, register_states
 

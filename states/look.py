@@ -46,7 +46,7 @@ def fill(renderer: Any, rect: tuple[float, float, float, float], color: Color) -
 
 
 def draw_background(renderer: Any, width: int, height: int) -> None:
-    """A dark vertical gradient with a faint accent band near the bottom."""
+    """A dark vertical gradient, navy at the top to plum at the bottom."""
     top, bottom = BACKGROUND_TOP, BACKGROUND_BOTTOM
     for band in range(GRADIENT_BANDS):
         t = band / (GRADIENT_BANDS - 1)
@@ -54,8 +54,6 @@ def draw_background(renderer: Any, width: int, height: int) -> None:
         y0 = round(band * height / GRADIENT_BANDS)
         y1 = round((band + 1) * height / GRADIENT_BANDS)
         renderer.fill_rect((0, y0, width, y1 - y0), color)
-    line = max(1, round(height / 360))
-    renderer.fill_rect((0, round(height * 0.9), width, line), (*ACCENT_COLOR[:3], 0.25))
 
 
 def font(context: Any, bold: bool = False) -> Any:

@@ -117,10 +117,12 @@ class PlaceholderView:
 
         from guikit.gl import GLStateSnapshot
 
-        if self._gl is None:
-            self._gl = self._create()
-        program, _, vao = self._gl
         with GLStateSnapshot():
+            # Made inside the snapshot: creating a vertex array binds it, and the
+            # 2D renderer drawn after us must find the bindings it left.
+            if self._gl is None:
+                self._gl = self._create()
+            program, _, vao = self._gl
             GL.glViewport(0, 0, width, height)
             GL.glDisable(GL.GL_SCISSOR_TEST)
             GL.glDisable(GL.GL_BLEND)
