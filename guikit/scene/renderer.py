@@ -1,0 +1,457 @@
+"""The SSAO scene renderer: shadow map, normal/depth pass, AO, blur, lighting.
+
+The frame, as in Luna's DirectX 12 SSAO demo:
+
+1. shadow: the main light's 2048^2 depth map (PCF when sampled).
+2. normals: view-space normals into RGBA16F (cleared to (0, 0, 1, 0)) and the
+   scene depth into a 24-bit depth texture.
+3. ao: a full-screen pass at `resolution_scale` of the window ("ssao",
+   "crytek" or "gtao") writing (normal, view depth, access) per texel.
+4. blur: `blur_count` bilateral iterations, horizontal then vertical,
+   ping-ponging two AO maps.
+5. lighting: the scene again with depth test EQUAL and depth writes off, the
+   access scaling only the ambient term; then the sky where depth is 1.
+6. present: the colour is blitted to the target, with an optional debug view.
+
+Every GL object is made in the constructor and resized by `resize`; `render`
+allocates none. Importing this module imports PyOpenGL but calls no GL.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import numpy as np
+from OpenGL import GL
+
+from guikit.gl import (
+    Buffer,
+    Framebuffer,
+    FullscreenTriangle,
+    GLStateSnapshot,
+    ShaderProgram,
+    Texture2D,
+    VertexArray,
+)
+from guikit.scene import ssao
+from guikit.scene.camera import FlyCamera
+from guikit.scene.params import MODES, AOParams
+from guikit.scene.scene import Scene
+
+AO_MODES = ("ssao", "crytek", "gtao")
+"""Modes that compute an AO map on the GPU each frame."""
+
+DEBUG_VIEWS = ("ambient", "normals", "depth")
+PASSES = ("shadow", "normals", "ao", "blur", "lighting", "present")
+"""Pass names, in frame order, as keys of `SceneRenderer.pass_ms`."""
+
+SHADOW_SIZE = 2048
+_FLOATS_PER_VERTEX = 12
+_LAYOUT = ((0, 3, "f4"), (1, 3, "f4"), (2, 3, "f4"), (3, 1, "f4"), (4, 1, "f4"), (5, 1, "f4"))
+_SKY_CLEAR = (0.0, 0.0, 1.0, 0.0)
+_UNIT_NORMAL, _UNIT_DEPTH, _UNIT_AO, _UNIT_RANDOM, _UNIT_SHADOW = 0, 1, 2, 3, 4
+
+
+class SceneRenderer:
+    """Draws a `Scene` with one of the AO modes into a framebuffer.
+
+    Args:
+        scene: what to draw (uploaded once: the scene is static).
+        width: frame width in pixels.
+        height: frame height in pixels.
+        params: AO settings, shared with whoever tunes them (read each frame).
+        baked_access: per-vertex access for mode "baked" (one value per vertex of
+            `scene.merged`), or None (baked mode then shows access 1).
+        profile: call glFinish around each pass and record `pass_ms` (costs a
+            little pipelining; llvmpipe's timer queries are not trustworthy).
+
+    Raises:
+        guikit.gl.GLContextError: no GL context is current.
+        ValueError: a size is not positive, or baked_access has the wrong length.
+    """
+
+    def __init__(self, scene: Scene, width: int, height: int, params: AOParams | None = None,
+                 *, baked_access: np.ndarray | None = None, profile: bool = False) -> None:
+        self.scene = scene
+        self.params = params if params is not None else AOParams()
+        self.mode = "ssao"
+        self.debug_view: str | None = None
+        self.debug_corner = True
+        self.profile = profile
+        self.overdraw_probe = False
+        self.pass_ms = dict.fromkeys(PASSES, 0.0)
+        self._objects: list = []
+        self._make_geometry(baked_access)
+        self._make_programs()
+        self._make_targets(width, height)
+        self._set_constant_uniforms()
+
+    # ----------------------------------------------------------- construction
+    def _keep(self, obj):
+        self._objects.append(obj)
+        return obj
+
+    def _make_geometry(self, baked_access: np.ndarray | None) -> None:
+        self._vertex_buffer = self._keep(Buffer(self.scene.vertex_data(baked_access),
+                                                usage="static"))
+        indices = self.scene.merged.indices.astype(np.uint32).ravel()
+        self._index_buffer = self._keep(Buffer(indices, target="element", usage="static"))
+        self._index_count = len(indices)
+        self._vao = self._keep(VertexArray(self._vertex_buffer, _LAYOUT, self._index_buffer))
+        self._fullscreen = self._keep(FullscreenTriangle())
+
+    def _make_programs(self) -> None:
+        def program(vertex: str, fragment: str) -> ShaderProgram:
+            return self._keep(ShaderProgram.from_package(vertex, fragment))
+
+        self._shadow_program = program("scene_depth", "scene_depth")
+        self._normal_program = program("scene_normals", "scene_normals")
+        self._lit_program = program("scene_lit", "scene_lit")
+        self._sky_program = program("scene_sky", "scene_sky")
+        self._ao_programs = {"ssao": program("ssao", "ssao"),
+                             "crytek": program("ssao", "crytek"),
+                             "gtao": program("ssao", "gtao")}
+        self._blur_program = program("fullscreen", "blur")
+        self._debug_program = program("fullscreen", "scene_debug")
+
+    def _make_targets(self, width: int, height: int) -> None:
+        if width <= 0 or height <= 0:
+            raise ValueError(f"frame size must be positive, got {width}x{height}")
+        self.size = (int(width), int(height))
+        w, h = self.size
+        self.normal_texture = self._keep(Texture2D(w, h, "rgba16f", filter="nearest"))
+        self.depth_texture = self._keep(Texture2D(w, h, "depth24", filter="nearest",
+                                                  wrap="border", border_color=(1, 1, 1, 1)))
+        self.colour_texture = self._keep(Texture2D(w, h, "rgba8", filter="nearest"))
+        self._normal_fbo = self._keep(Framebuffer(self.normal_texture, self.depth_texture))
+        self._colour_fbo = self._keep(Framebuffer(self.colour_texture, self.depth_texture))
+        self.shadow_texture = self._keep(Texture2D(SHADOW_SIZE, SHADOW_SIZE, "depth24",
+                                                   wrap="border", border_color=(1, 1, 1, 1)))
+        self.shadow_texture.use()
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_MODE,
+                           GL.GL_COMPARE_REF_TO_TEXTURE)
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_FUNC, GL.GL_LEQUAL)
+        self._shadow_fbo = self._keep(Framebuffer(depth=self.shadow_texture))
+        aw, ah = ssao.half_size(w, h, self.params.resolution_scale)
+        self.ao_textures = [self._keep(Texture2D(aw, ah, "rgba16f", filter="linear"))
+                            for _ in range(2)]
+        self._ao_fbos = [self._keep(Framebuffer(t)) for t in self.ao_textures]
+        self._ao_scale = self.params.resolution_scale
+        self.random_texture = self._keep(Texture2D(
+            ssao.RANDOM_MAP_SIZE, ssao.RANDOM_MAP_SIZE, "rgba8", ssao.random_vector_map(),
+            filter="linear", wrap="repeat"))
+        self.ao_result = self.ao_textures[0]
+        self._clear_ao(self.ao_textures[0])
+
+    def _set_constant_uniforms(self) -> None:
+        offsets = ssao.offset_vectors()
+        for name in ("ssao", "crytek"):
+            prog = self._ao_programs[name]
+            prog["u_offsets"] = offsets
+            prog["u_random_map"] = _UNIT_RANDOM
+        for prog in self._ao_programs.values():
+            prog["u_normal_map"] = _UNIT_NORMAL
+            prog["u_depth_map"] = _UNIT_DEPTH
+        self._blur_program["u_input"] = _UNIT_AO
+        self._blur_program["u_weights"] = ssao.blur_weights()
+        self._blur_program["u_normal_threshold"] = 0.8
+        self._blur_program["u_depth_threshold"] = 0.2
+        self._lit_program["u_ao_map"] = _UNIT_AO
+        self._lit_program["u_shadow_map"] = _UNIT_SHADOW
+        self._lit_program["u_shadow_texel"] = 1.0 / SHADOW_SIZE
+        self._lit_program["u_ambient"] = np.asarray(self.scene.ambient, np.float32)
+        self._debug_program["u_ao_map"] = _UNIT_AO
+        self._debug_program["u_normal_map"] = _UNIT_NORMAL
+        self._debug_program["u_depth_map"] = _UNIT_DEPTH
+        self._debug_program["u_depth_range"] = 60.0
+        self._light_strength = np.array([lt.strength for lt in self.scene.lights], np.float32)
+
+    def _clear_ao(self, texture: Texture2D) -> None:
+        fbo = self._ao_fbos[self.ao_textures.index(texture)]
+        fbo.clear((0.0, 0.0, 60000.0, 1.0))
+
+    # ----------------------------------------------------------------- public
+    def resize(self, width: int, height: int) -> None:
+        """Resize every window-sized target (contents become undefined).
+
+        Raises:
+            ValueError: for a size that is not positive.
+        """
+        if width <= 0 or height <= 0:
+            raise ValueError(f"frame size must be positive, got {width}x{height}")
+        self.size = (int(width), int(height))
+        self._normal_fbo.resize(*self.size)
+        self._colour_fbo.resize(*self.size)
+        self._resize_ao()
+
+    def _resize_ao(self) -> None:
+        aw, ah = ssao.half_size(*self.size, self.params.resolution_scale)
+        for fbo in self._ao_fbos:
+            fbo.resize(aw, ah)
+        self._ao_scale = self.params.resolution_scale
+
+    @property
+    def ao_size(self) -> tuple[int, int]:
+        """Size of the AO maps in pixels."""
+        return self.ao_textures[0].size
+
+    def set_mode(self, mode: str) -> None:
+        """Switch the AO mode ("ssao", "crytek", "gtao", "baked" or "off").
+
+        Raises:
+            ValueError: naming an unknown mode.
+        """
+        if mode not in MODES:
+            raise ValueError(f"unknown AO mode {mode!r}; choose one of {', '.join(MODES)}")
+        self.mode = mode
+        if mode not in AO_MODES:
+            # The debug view of the AO map then shows plain white, not a stale map.
+            self._clear_ao(self.ao_textures[0])
+            self.ao_result = self.ao_textures[0]
+
+    def set_baked_access(self, access: np.ndarray) -> None:
+        """Replace the per-vertex access used by mode "baked" (one value per vertex)."""
+        self._vertex_buffer.write(self.scene.vertex_data(access))
+
+    def render(self, camera: FlyCamera, light_angle: float,
+               target: Framebuffer | None = None,
+               target_size: tuple[int, int] | None = None) -> None:
+        """Draw one frame.
+
+        Args:
+            camera: the viewpoint; its projection uses this renderer's aspect.
+            light_angle: how far the lights have turned about +y, radians.
+            target: framebuffer to draw into, or None for the window's.
+            target_size: the target's size (defaults to the renderer's size).
+        """
+        if self._ao_scale != self.params.resolution_scale:
+            self._resize_ao()
+        with GLStateSnapshot():
+            self._frame_setup(camera, light_angle)
+            GL.glEnable(GL.GL_CULL_FACE)
+            GL.glDisable(GL.GL_BLEND)
+            GL.glDisable(GL.GL_SCISSOR_TEST)
+            self._timed("shadow", self._shadow_pass)
+            self._timed("normals", self._normal_pass)
+            if self.mode in AO_MODES:
+                self._timed("ao", self._ao_pass)
+                self._timed("blur", self._blur_passes)
+            else:
+                self.pass_ms["ao"] = self.pass_ms["blur"] = 0.0
+            self._timed("lighting", self._lighting_pass)
+            self._timed("present", lambda: self._present(target, target_size))
+
+    def release(self) -> None:
+        """Free every GL object; safe to call twice."""
+        for obj in reversed(self._objects):
+            obj.release()
+        self._objects.clear()
+
+    def __enter__(self) -> SceneRenderer:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.release()
+
+    # ---------------------------------------------------------------- frame
+    def _timed(self, name: str, run: Callable[[], None]) -> None:
+        if not self.profile:
+            run()
+            return
+        GL.glFinish()
+        started = time.perf_counter()
+        run()
+        GL.glFinish()
+        self.pass_ms[name] = 1000.0 * (time.perf_counter() - started)
+
+    def _frame_setup(self, camera: FlyCamera, light_angle: float) -> None:
+        w, h = self.size
+        self.view = camera.view_matrix()
+        self.proj = camera.projection_matrix(w / h)
+        self.view_proj = self.proj @ self.view
+        self.eye = camera.position.astype(np.float32)
+        self.lights = self.scene.lights_at(light_angle)
+        light_view, light_proj = self.scene.shadow_matrices(self.lights[0])
+        self.light_view_proj = light_proj @ light_view
+
+    def _draw_scene(self) -> None:
+        self._vao.draw(self._index_count)
+
+    def _shadow_pass(self) -> None:
+        self._shadow_fbo.clear()
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthMask(GL.GL_TRUE)
+        GL.glDepthFunc(GL.GL_LESS)
+        GL.glColorMask(False, False, False, False)
+        # Slope-scaled bias against shadow acne on surfaces at grazing angles.
+        GL.glEnable(GL.GL_POLYGON_OFFSET_FILL)
+        GL.glPolygonOffset(1.5, 2.0)
+        self._shadow_program["u_light_view_proj"] = self.light_view_proj
+        self._shadow_program.use()
+        self._draw_scene()
+        GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
+        GL.glColorMask(True, True, True, True)
+
+    def _normal_pass(self) -> None:
+        self._normal_fbo.clear(_SKY_CLEAR, 1.0)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthMask(GL.GL_TRUE)
+        GL.glDepthFunc(GL.GL_LESS)
+        prog = self._normal_program
+        prog["u_view"] = self.view
+        prog["u_view_proj"] = self.view_proj
+        prog.use()
+        self._draw_scene()
+
+    def _ao_pass(self) -> None:
+        p = self.params
+        prog = self._ao_programs[self.mode]
+        fbo = self._ao_fbos[0]
+        fbo.use()
+        GL.glDisable(GL.GL_DEPTH_TEST)
+        GL.glDepthMask(GL.GL_FALSE)
+        self.normal_texture.use(_UNIT_NORMAL)
+        self.depth_texture.use(_UNIT_DEPTH)
+        self.random_texture.use(_UNIT_RANDOM)
+        prog["u_proj"] = self.proj
+        prog["u_inv_proj"] = np.linalg.inv(self.proj)
+        prog["u_proj_tex"] = ssao.texture_matrix() @ self.proj
+        prog["u_radius"] = p.radius
+        prog["u_far_fade"] = (p.far_fade_start, p.far_fade_end)
+        if self.mode == "gtao":
+            aw, ah = self.ao_size
+            prog["u_ao_size"] = (float(aw), float(ah))
+            prog["u_proj_scale"] = 0.5 * ah * float(self.proj[1, 1])
+            prog["u_slices"] = p.gtao_slices
+            prog["u_steps"] = p.gtao_steps
+            prog["u_falloff"] = p.gtao_falloff
+            prog["u_power"] = p.gtao_power
+        else:
+            prog["u_sample_count"] = p.sample_count
+            prog["u_fade_start"] = p.fade_start
+            prog["u_fade_end"] = p.fade_end
+            prog["u_epsilon"] = p.epsilon
+            prog["u_power"] = p.power
+        prog.use()
+        self._fullscreen.draw()
+        self.ao_result = self.ao_textures[0]
+
+    def _blur_passes(self) -> None:
+        prog = self._blur_program
+        prog.use()
+        source = 0
+        for _ in range(self.params.blur_count):
+            for direction in ((1, 0), (0, 1)):
+                self._ao_fbos[1 - source].use()
+                self.ao_textures[source].use(_UNIT_AO)
+                prog["u_direction"] = direction
+                self._fullscreen.draw()
+                source = 1 - source
+        self.ao_result = self.ao_textures[source]
+
+    def _access_source(self) -> int:
+        if self.mode in AO_MODES:
+            return 0
+        return 1 if self.mode == "baked" else 2
+
+    def _lighting_pass(self, output: int | None = None, fbo: Framebuffer | None = None) -> None:
+        if output is None:
+            output = 2 if self.overdraw_probe else 0
+        (fbo or self._colour_fbo).use()
+        if self.overdraw_probe:
+            GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+            GL.glEnable(GL.GL_BLEND)
+            GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthMask(GL.GL_FALSE)
+        GL.glDepthFunc(GL.GL_EQUAL)
+        self.ao_result.use(_UNIT_AO)
+        self.shadow_texture.use(_UNIT_SHADOW)
+        prog = self._lit_program
+        prog["u_view_proj"] = self.view_proj
+        prog["u_view_proj_tex"] = ssao.texture_matrix() @ self.view_proj
+        prog["u_shadow_transform"] = ssao.texture_matrix() @ self.light_view_proj
+        prog["u_eye"] = self.eye
+        prog["u_light_dir"] = np.array([lt.direction for lt in self.lights], np.float32)
+        prog["u_light_strength"] = self._light_strength
+        prog["u_access_source"] = self._access_source()
+        prog["u_output"] = output
+        prog.use()
+        self._draw_scene()
+        GL.glDepthFunc(GL.GL_LEQUAL)
+        GL.glDisable(GL.GL_CULL_FACE)
+        sky = self._sky_program
+        sky["u_inv_view_proj"] = np.linalg.inv(self.view_proj)
+        sky["u_output"] = output
+        sky.use()
+        self._fullscreen.draw()
+        GL.glEnable(GL.GL_CULL_FACE)
+        GL.glDisable(GL.GL_BLEND)
+        GL.glDepthFunc(GL.GL_LESS)
+        GL.glDepthMask(GL.GL_TRUE)
+
+    def _present(self, target: Framebuffer | None, target_size: tuple[int, int] | None) -> None:
+        w, h = self.size
+        tw, th = target_size or (target.size if target is not None else self.size)
+        target_id = target.id if target is not None else 0
+        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self._colour_fbo.id)
+        GL.glReadBuffer(GL.GL_COLOR_ATTACHMENT0)
+        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, target_id)
+        GL.glBlitFramebuffer(0, 0, w, h, 0, 0, tw, th, GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+        if self.debug_view is not None:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target_id)
+            self._draw_debug(tw, th)
+
+    def _draw_debug(self, tw: int, th: int) -> None:
+        if self.debug_corner:
+            cw, ch = tw // 3, th // 3
+            GL.glViewport(tw - cw - 8, th - ch - 8, cw, ch)
+        else:
+            GL.glViewport(0, 0, tw, th)
+        GL.glDisable(GL.GL_DEPTH_TEST)
+        GL.glDisable(GL.GL_CULL_FACE)
+        self.ao_result.use(_UNIT_AO)
+        self.normal_texture.use(_UNIT_NORMAL)
+        self.depth_texture.use(_UNIT_DEPTH)
+        prog = self._debug_program
+        prog["u_view"] = DEBUG_VIEWS.index(self.debug_view)
+        prog["u_proj"] = self.proj
+        prog.use()
+        self._fullscreen.draw()
+
+    # ------------------------------------------------------- capture helpers
+    def read_normals(self) -> np.ndarray:
+        """View-space normals of the last frame, float32 (H, W, 3), row 0 at the top."""
+        return np.flipud(self.normal_texture.read()[:, :, :3]).copy()
+
+    def read_view_depth(self) -> np.ndarray:
+        """Distance along the view axis of the last frame, float32 (H, W), +inf for sky."""
+        depth = np.flipud(self.depth_texture.read()[:, :, 0]).astype(np.float64)
+        z_ndc = 2.0 * depth - 1.0
+        a, b = float(self.proj[2, 2]), float(self.proj[2, 3])
+        with np.errstate(divide="ignore"):
+            distance = b / (z_ndc + a)
+        distance[depth >= 1.0] = np.inf
+        return distance.astype(np.float32)
+
+    def read_access(self) -> np.ndarray:
+        """The access the last frame's lighting applied, per window pixel, float32 (H, W).
+
+        Makes (and frees) a float target: meant for captures, not for every frame.
+        """
+        w, h = self.size
+        with GLStateSnapshot(), Texture2D(w, h, "rgba32f") as texture, \
+                Framebuffer(texture, self.depth_texture) as fbo:
+            GL.glEnable(GL.GL_CULL_FACE)
+            self._lighting_pass(output=1, fbo=fbo)
+            image = fbo.read(fmt="rgba32f")
+        return np.ascontiguousarray(image[:, :, 0])
+
+    def read_colour(self) -> np.ndarray:
+        """The last frame's lit image, uint8 (H, W, 4), row 0 at the top."""
+        return self._colour_fbo.read()
+
+
+__all__ = ["AO_MODES", "DEBUG_VIEWS", "PASSES", "SHADOW_SIZE", "SceneRenderer"]

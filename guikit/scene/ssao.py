@@ -1,0 +1,73 @@
+"""The CPU side of SSAO: offset vectors, the random-vector map and blur weights.
+
+Pure numpy, so tests and the docs can inspect what the shaders are given.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+RANDOM_MAP_SIZE = 256
+"""The random-vector texture is 256 x 256 (Luna)."""
+
+BLUR_SIGMA = 2.5
+BLUR_RADIUS = 5
+
+
+def offset_vectors(seed: int = 0) -> np.ndarray:
+    """Luna's 14 sample offsets: cube corners then face centres, opposite ones
+    alternating (so any prefix stays spread out), each scaled to a random length
+    in [0.25, 1].
+
+    Returns:
+        float32 (14, 3).
+    """
+    corners_and_faces = np.array([
+        (1, 1, 1), (-1, -1, -1),
+        (-1, 1, 1), (1, -1, -1),
+        (1, 1, -1), (-1, -1, 1),
+        (-1, 1, -1), (1, -1, 1),
+        (-1, 0, 0), (1, 0, 0),
+        (0, -1, 0), (0, 1, 0),
+        (0, 0, -1), (0, 0, 1),
+    ], dtype=np.float64)
+    rng = np.random.default_rng(seed)
+    lengths = rng.uniform(0.25, 1.0, size=(14, 1))
+    unit = corners_and_faces / np.linalg.norm(corners_and_faces, axis=1, keepdims=True)
+    return (unit * lengths).astype(np.float32)
+
+
+def random_vector_map(seed: int = 1, size: int = RANDOM_MAP_SIZE) -> np.ndarray:
+    """Random RGBA8 texels in [0, 255]; the shader maps them to [-1, 1].
+
+    Returns:
+        uint8 (size, size, 4).
+    """
+    rng = np.random.default_rng(seed)
+    return rng.integers(0, 256, size=(size, size, 4), dtype=np.uint8)
+
+
+def blur_weights(sigma: float = BLUR_SIGMA, radius: int = BLUR_RADIUS) -> np.ndarray:
+    """Normalised Gaussian weights, float32 (2 * radius + 1,) (11 for Luna's 2.5 / 5)."""
+    x = np.arange(-radius, radius + 1, dtype=np.float64)
+    w = np.exp(-(x * x) / (2.0 * sigma * sigma))
+    return (w / w.sum()).astype(np.float32)
+
+
+def texture_matrix() -> np.ndarray:
+    """Maps clip coordinates [-1, 1] to texture coordinates [0, 1] (float32 4x4)."""
+    t = np.identity(4, dtype=np.float32)
+    t[0, 0] = t[1, 1] = t[2, 2] = 0.5
+    t[:3, 3] = 0.5
+    return t
+
+
+def half_size(width: int, height: int, scale: float) -> tuple[int, int]:
+    """The AO map's size for a window and resolution scale (at least 1 x 1)."""
+    return max(1, math.ceil(width * scale)), max(1, math.ceil(height * scale))
+
+
+__all__ = ["BLUR_RADIUS", "BLUR_SIGMA", "RANDOM_MAP_SIZE", "blur_weights", "half_size",
+           "offset_vectors", "random_vector_map", "texture_matrix"]

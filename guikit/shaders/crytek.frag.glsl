@@ -1,0 +1,48 @@
+#version 330 core
+// The original Crytek-style SSAO: depth buffer only. Sample points fill a
+// sphere about p; a point counts as hidden when the visible surface at its
+// pixel lies in front of it (by more than epsilon) and within the radius of p
+// in depth (the range check). A flat surface hides half the sphere, so the
+// access is 2 x the visible fraction, clamped: 1 on open ground, about 0.5 in a
+// right-angled corner, like uniform hemisphere AO.
+#include "ao_common.glsl"
+
+in vec2 v_uv;
+in vec3 v_ray;
+
+uniform sampler2D u_normal_map;   // only passed through, for the blur's edge test
+uniform sampler2D u_depth_map;
+uniform sampler2D u_random_map;
+uniform mat4 u_proj;
+uniform mat4 u_proj_tex;
+uniform vec3 u_offsets[14];
+uniform int u_sample_count;
+uniform float u_radius;
+uniform float u_epsilon;
+uniform float u_power;
+uniform vec2 u_far_fade;
+
+out vec4 o_ao;
+
+void main() {
+    vec3 n = normalize(texture(u_normal_map, v_uv).xyz);
+    float depth = texture(u_depth_map, v_uv).r;
+    if (depth >= 1.0) {
+        o_ao = vec4(encode_normal(n), SKY_DEPTH, 1.0);
+        return;
+    }
+    float pz = view_z(depth, u_proj);
+    vec3 p = (pz / v_ray.z) * v_ray;
+    vec3 random_vec = 2.0 * texture(u_random_map, 4.0 * v_uv).rgb - 1.0;
+    float hidden = 0.0;
+    for (int i = 0; i < u_sample_count; ++i) {
+        vec3 q = p + u_radius * reflect(u_offsets[i], random_vec);
+        vec4 q_tex = u_proj_tex * vec4(q, 1.0);
+        float rz = view_z(texture(u_depth_map, q_tex.xy / q_tex.w).r, u_proj);
+        float in_range = step(abs(rz - pz), u_radius);
+        hidden += step(u_epsilon, rz - q.z) * in_range;
+    }
+    float access = clamp(2.0 * (1.0 - hidden / float(u_sample_count)), 0.0, 1.0);
+    access = mix(access, 1.0, smoothstep(u_far_fade.x, u_far_fade.y, -pz));
+    o_ao = vec4(encode_normal(n), -pz, pow(access, u_power));
+}

@@ -1,0 +1,100 @@
+#version 330 core
+// Ground-truth-based AO (Jimenez et al. 2016, after XeGTAO): for a few screen
+// directions ("slices") find the highest horizon on each side within the
+// radius, then integrate the cosine-weighted visible arc between the two
+// horizons analytically. The slice angle and step offsets are jittered per
+// pixel; the bilateral blur removes the pattern.
+#include "ao_common.glsl"
+
+in vec2 v_uv;
+in vec3 v_ray;
+
+uniform sampler2D u_normal_map;
+uniform sampler2D u_depth_map;
+uniform mat4 u_proj;
+uniform vec2 u_ao_size;       // AO map size in pixels
+uniform float u_proj_scale;   // AO-map pixels per view unit at view depth 1
+uniform int u_slices;
+uniform int u_steps;
+uniform float u_radius;
+uniform float u_falloff;      // fraction of the radius over which samples fade out
+uniform float u_power;
+uniform vec2 u_far_fade;
+
+out vec4 o_ao;
+
+const float PI = 3.14159265;
+const float HALF_PI = 1.57079633;
+
+float gradient_noise(vec2 pixel) {
+    return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
+}
+
+vec3 view_position(vec2 uv, float depth) {
+    // The eye ray through uv, as v_ray is for this pixel: linear in uv.
+    vec3 ray = vec3((2.0 * uv - 1.0) * vec2(1.0 / u_proj[0][0], 1.0 / u_proj[1][1]), -1.0);
+    return view_z(depth, u_proj) * -ray;
+}
+
+float integrate_arc(float h, float n_angle, float cos_n) {
+    return 0.25 * (cos_n + 2.0 * h * sin(n_angle) - cos(2.0 * h - n_angle));
+}
+
+void main() {
+    vec3 n = normalize(texture(u_normal_map, v_uv).xyz);
+    float depth = texture(u_depth_map, v_uv).r;
+    if (depth >= 1.0) {
+        o_ao = vec4(encode_normal(n), SKY_DEPTH, 1.0);
+        return;
+    }
+    float pz = view_z(depth, u_proj);
+    vec3 p = (pz / v_ray.z) * v_ray;
+    vec3 view_dir = normalize(-p);
+    float radius_px = u_radius * u_proj_scale / -pz;
+    float falloff_mul = -1.0 / (u_falloff * u_radius);
+    float falloff_add = (1.0 - u_falloff) / u_falloff + 1.0;
+    float slice_noise = gradient_noise(gl_FragCoord.xy);
+    float step_noise = fract(slice_noise * 7.31 + 0.37);
+
+    float visibility = 0.0;
+    for (int s = 0; s < u_slices; ++s) {
+        float phi = (float(s) + slice_noise) * PI / float(u_slices);
+        vec2 omega = vec2(cos(phi), sin(phi));
+        vec3 direction = vec3(omega, 0.0);
+        vec3 ortho = direction - dot(direction, view_dir) * view_dir;
+        vec3 axis = normalize(cross(ortho, view_dir));
+        vec3 pn = n - axis * dot(n, axis);
+        float pn_length = length(pn);
+        float cos_n = clamp(dot(pn, view_dir) / pn_length, -1.0, 1.0);
+        float n_angle = sign(dot(ortho, pn)) * acos(cos_n);
+        // Without occluders the horizon is the tangent plane on each side.
+        float low_plus = cos(n_angle + HALF_PI);
+        float low_minus = cos(n_angle - HALF_PI);
+        float cos_plus = low_plus;
+        float cos_minus = low_minus;
+        for (int j = 0; j < u_steps; ++j) {
+            float t = (float(j) + step_noise) / float(u_steps);
+            vec2 offset = omega * (t * t * radius_px + 1.0) / u_ao_size;
+            for (int side = 0; side < 2; ++side) {
+                vec2 uv = side == 0 ? v_uv + offset : v_uv - offset;
+                float d = texture(u_depth_map, uv).r;
+                vec3 delta = view_position(uv, d) - p;
+                float dist = length(delta);
+                float weight = d >= 1.0 ? 0.0 : clamp(dist * falloff_mul + falloff_add, 0.0, 1.0);
+                float horizon = dot(delta, view_dir) / dist;
+                if (side == 0) {
+                    cos_plus = max(cos_plus, mix(low_plus, horizon, weight));
+                } else {
+                    cos_minus = max(cos_minus, mix(low_minus, horizon, weight));
+                }
+            }
+        }
+        float h_plus = n_angle + min(acos(cos_plus) - n_angle, HALF_PI);
+        float h_minus = n_angle + max(-acos(cos_minus) - n_angle, -HALF_PI);
+        visibility += pn_length * (integrate_arc(h_plus, n_angle, cos_n)
+                                   + integrate_arc(h_minus, n_angle, cos_n));
+    }
+    float access = clamp(visibility / float(u_slices), 0.0, 1.0);
+    access = mix(access, 1.0, smoothstep(u_far_fade.x, u_far_fade.y, -pz));
+    o_ao = vec4(encode_normal(n), -pz, pow(access, u_power));
+}

@@ -1,0 +1,72 @@
+#version 330 core
+// Blinn-Phong with Schlick Fresnel for three directional lights, PCF shadows
+// from the first light, and an ambient term scaled by the ambient access only.
+in vec3 v_world;
+in vec3 v_normal;
+in vec3 v_albedo;
+in vec2 v_material;
+in float v_access;
+in vec4 v_ao_coord;
+in vec4 v_shadow_coord;
+
+uniform sampler2D u_ao_map;          // .a is the access
+uniform sampler2DShadow u_shadow_map;
+uniform int u_access_source;         // 0: AO map, 1: baked per-vertex, 2: none
+uniform int u_output;                // 0: lit colour, 1: access as grey, 2: constant 1/8
+uniform vec3 u_eye;
+uniform vec3 u_ambient;
+uniform vec3 u_light_dir[3];
+uniform vec3 u_light_strength[3];
+uniform float u_shadow_texel;
+
+out vec4 o_colour;
+
+float shadow_factor() {
+    vec3 c = v_shadow_coord.xyz / v_shadow_coord.w;
+    // Four bilinear compares half a texel apart: a 3x3-texel tent filter.
+    float h = 0.5 * u_shadow_texel;
+    float lit = texture(u_shadow_map, c + vec3(-h, -h, 0.0))
+              + texture(u_shadow_map, c + vec3(h, -h, 0.0))
+              + texture(u_shadow_map, c + vec3(-h, h, 0.0))
+              + texture(u_shadow_map, c + vec3(h, h, 0.0));
+    return 0.25 * lit;
+}
+
+float ambient_access() {
+    if (u_access_source == 0) {
+        return texture(u_ao_map, v_ao_coord.xy / v_ao_coord.w).a;
+    }
+    return u_access_source == 1 ? v_access : 1.0;
+}
+
+vec3 blinn_phong(vec3 strength, vec3 to_light, vec3 n, vec3 to_eye) {
+    float n_dot_l = max(dot(n, to_light), 0.0);
+    vec3 h = normalize(to_light + to_eye);
+    float shininess = max((1.0 - v_material.y) * 256.0, 1.0);
+    float fresnel = v_material.x + (1.0 - v_material.x) * pow(1.0 - max(dot(h, to_light), 0.0), 5.0);
+    float specular = fresnel * (shininess + 8.0) / 8.0 * pow(max(dot(n, h), 0.0), shininess);
+    // Luna's trick: keep the specular below 1 so LDR colours do not blow out.
+    specular = specular / (specular + 1.0);
+    return strength * n_dot_l * (v_albedo + vec3(specular));
+}
+
+void main() {
+    float access = ambient_access();
+    if (u_output == 1) {
+        o_colour = vec4(vec3(access), 1.0);
+        return;
+    }
+    if (u_output == 2) {
+        o_colour = vec4(0.125);
+        return;
+    }
+    vec3 n = normalize(v_normal);
+    vec3 to_eye = normalize(u_eye - v_world);
+    vec3 colour = access * u_ambient * v_albedo;
+    float shadow = shadow_factor();
+    for (int i = 0; i < 3; ++i) {
+        vec3 contribution = blinn_phong(u_light_strength[i], -u_light_dir[i], n, to_eye);
+        colour += (i == 0 ? shadow : 1.0) * contribution;
+    }
+    o_colour = vec4(colour, 1.0);
+}

@@ -1,0 +1,8 @@
+#version 330 core
+in vec3 v_normal;
+out vec4 o_normal;
+
+void main() {
+    // Interpolation shortens normals; the AO passes want unit ones.
+    o_normal = vec4(normalize(v_normal), 0.0);
+}
