@@ -85,7 +85,7 @@ def _grow_int(arr, needed):
     if needed <= arr.shape[0]:
         return arr
     size = max(needed, 2 * arr.shape[0])
-    out = np.empty((size,) + arr.shape[1:], arr.dtype)
+    out = np.empty((size,) + arr.shape[1:], arr.dtype)  # noqa: RUF005 (numba has no star-unpacking)
     out[: arr.shape[0]] = arr
     return out
 
@@ -95,7 +95,7 @@ def _grow_float(arr, needed):
     if needed <= arr.shape[0]:
         return arr
     size = max(needed, 2 * arr.shape[0])
-    out = np.empty((size,) + arr.shape[1:], arr.dtype)
+    out = np.empty((size,) + arr.shape[1:], arr.dtype)  # noqa: RUF005 (numba has no star-unpacking)
     out[: arr.shape[0]] = arr
     return out
 

@@ -1,0 +1,151 @@
+"""A disk cache of baked ambient occlusion, keyed by a hash of mesh and parameters.
+
+A result lives in ``<cache_dir>/<sha256>.npy``. The hash covers the mesh's
+bytes (positions as float64, indices as int64, with their shapes), the bake
+parameters and a format version, so any change to any of them bakes afresh.
+Files are written atomically; a file that cannot be read back as the right
+array is renamed to ``*.bad`` (kept for a look) and the bake is redone.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+import warnings
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from guikit.bake._validate import check_mesh
+from guikit.bake.ao import BakeWarning, Progress, bake_vertex_ao, check_bake_parameters
+from guikit.bake.sampling import Weighting
+
+# Bump when the bake's output for the same inputs changes.
+CACHE_FORMAT = 1
+CACHE_ENV = "GUIKIT_BAKE_CACHE"
+
+
+def default_cache_dir() -> Path:
+    """$GUIKIT_BAKE_CACHE if set, else platformdirs' user cache dir for guikit, /bake."""
+    override = os.environ.get(CACHE_ENV)
+    if override:
+        return Path(override)
+    import platformdirs
+
+    return Path(platformdirs.user_cache_dir("guikit")) / "bake"
+
+
+def cache_key(
+    positions: ArrayLike,
+    indices: ArrayLike,
+    *,
+    rays: int = 32,
+    max_distance: float | None = None,
+    seed: int = 0,
+    weighting: Weighting = "uniform",
+) -> str:
+    """The hex SHA-256 naming the cached bake of this mesh with these parameters.
+
+    Raises:
+        ValueError: malformed mesh or parameters (as `bake_vertex_ao`).
+    """
+    limit = check_bake_parameters(rays, max_distance, weighting)
+    points, faces = check_mesh(positions, indices)
+    digest = hashlib.sha256()
+    params = {"format": CACHE_FORMAT, "rays": int(rays), "max_distance": repr(limit),
+              "seed": int(seed), "weighting": weighting,
+              "positions": points.shape, "indices": faces.shape}
+    digest.update(json.dumps(params, sort_keys=True).encode())
+    digest.update(points.tobytes())
+    digest.update(faces.tobytes())
+    return digest.hexdigest()
+
+
+def cached_bake(
+    positions: ArrayLike,
+    indices: ArrayLike,
+    *,
+    rays: int = 32,
+    max_distance: float | None = None,
+    seed: int = 0,
+    weighting: Weighting = "uniform",
+    cache_dir: str | os.PathLike[str] | None = None,
+    progress: Progress | None = None,
+) -> NDArray[np.float32]:
+    """`bake_vertex_ao`, but a bake already on disk is loaded instead of redone.
+
+    Args:
+        positions, indices, rays, max_distance, seed, weighting, progress:
+            As `bake_vertex_ao` (progress is only called when it bakes).
+        cache_dir: Where results live; default `default_cache_dir()`. Created
+            when missing.
+
+    Returns:
+        V float32 ambient access values in [0, 1].
+
+    Raises:
+        ValueError: malformed mesh or parameters.
+    """
+    key = cache_key(positions, indices, rays=rays, max_distance=max_distance, seed=seed,
+                    weighting=weighting)
+    folder = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    path = folder / f"{key}.npy"
+    n_vertices = np.shape(positions)[0] if np.size(positions) else 0
+    cached = _load(path, n_vertices)
+    if cached is not None:
+        return cached
+    access = bake_vertex_ao(positions, indices, rays=rays, max_distance=max_distance,
+                            seed=seed, weighting=weighting, progress=progress)
+    try:
+        save_npy_atomic(path, access)
+    except OSError as exc:
+        # A read-only or full disk costs the next run a bake, not this one its result.
+        warnings.warn(f"could not cache the bake in {path}: {exc}", BakeWarning, stacklevel=2)
+    return access
+
+
+def _load(path: Path, n_vertices: int) -> NDArray[np.float32] | None:
+    if not path.exists():
+        return None
+    try:
+        data = np.load(path, allow_pickle=False)
+        if (
+            data.dtype != np.float32
+            or data.shape != (n_vertices,)
+            or not np.all((data >= 0) & (data <= 1))
+        ):
+            raise ValueError(f"holds {data.dtype} {data.shape}, not {n_vertices} values in [0, 1]")
+        return data
+    except (OSError, ValueError, EOFError) as exc:
+        bad = path.with_name(path.name + ".bad")
+        try:
+            os.replace(path, bad)
+            where = f"moved to {bad}"
+        except OSError:
+            where = "left in place"
+        warnings.warn(f"corrupt bake cache {path} ({exc}), {where}; baking again",
+                      BakeWarning, stacklevel=3)
+        return None
+
+
+def save_npy_atomic(path: str | os.PathLike[str], array: NDArray) -> None:
+    """Write `array` as .npy at `path` via a temporary file and os.replace.
+
+    Readers never see a half-written file; the folder is created if missing.
+
+    Raises:
+        OSError: the folder cannot be created or written.
+    """
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=target.name + ".", suffix=".tmp", dir=target.parent)
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            np.save(handle, array, allow_pickle=False)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

@@ -1,0 +1,240 @@
+"""Reading and writing Wavefront OBJ triangle meshes (numpy only, no GL).
+
+`load_obj` reads the geometry an OBJ file holds: ``v`` positions (extra
+per-vertex colour values after x y z are read too), ``vn`` normals, ``vt``
+texture coordinates (checked, not kept) and ``f`` faces in every index form
+(``v``, ``v/vt``, ``v//vn``, ``v/vt/vn``; negative indices count back from the
+latest element). Polygons are split into a triangle fan, which is right for
+the convex polygons exporters write. Grouping and material statements
+(``o``, ``g``, ``s``, ``usemtl``, ``mtllib``) and lines (``l``) are skipped,
+as are statements this loader does not know. Any malformed line raises
+ValueError naming the file and the line number.
+
+`save_obj` writes positions, triangles and optional vertex colours (as
+``v x y z r g b``), atomically.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """A triangle mesh.
+
+    Attributes:
+        positions: V x 3 float32 vertex positions, in file order.
+        normals: V x 3 float32 unit normals per vertex: the file's ``vn`` the
+            faces give a vertex, averaged, or when a vertex has none, the
+            area-weighted average of the normals of the triangles using it
+            (zero for a vertex in no triangle).
+        indices: T x 3 int32 vertex indices, counter-clockwise as in the file.
+        colors: V x 3 float32 vertex colours when every ``v`` line has them,
+            else None.
+    """
+
+    positions: NDArray[np.float32]
+    normals: NDArray[np.float32]
+    indices: NDArray[np.int32]
+    colors: NDArray[np.float32] | None = None
+
+
+class _Reader:
+    """Parses one OBJ file line by line, keeping what the mesh needs."""
+
+    def __init__(self, path: str) -> None:
+        self.path = path
+        self.positions: list[tuple[float, float, float]] = []
+        self.colors: list[tuple[float, float, float] | None] = []
+        self.normals: list[tuple[float, float, float]] = []
+        self.n_texcoords = 0
+        # Per triangle corner: (line number, position index, normal index or -1).
+        self.corners: list[tuple[int, int, int]] = []
+
+    def error(self, line_no: int, message: str) -> ValueError:
+        return ValueError(f"{self.path}:{line_no}: {message}")
+
+    def floats(self, line_no: int, keyword: str, fields: list[str], counts: tuple[int, ...]
+               ) -> list[float]:
+        if len(fields) not in counts:
+            wanted = " or ".join(str(c) for c in counts)
+            raise self.error(line_no, f"'{keyword}' needs {wanted} numbers, got {len(fields)}")
+        try:
+            values = [float(f) for f in fields]
+        except ValueError:
+            raise self.error(line_no, f"'{keyword}' has a value that is not a number: "
+                                      f"{' '.join(fields)!r}") from None
+        if not all(math.isfinite(v) for v in values):
+            raise self.error(line_no, f"'{keyword}' has a value that is not finite: "
+                                      f"{' '.join(fields)!r}")
+        return values
+
+    def line(self, line_no: int, text: str) -> None:
+        fields = text.split("#", 1)[0].split()
+        if not fields:
+            return
+        keyword, args = fields[0], fields[1:]
+        if keyword == "v":
+            values = self.floats(line_no, "v", args, (3, 4, 6, 7))
+            self.positions.append((values[0], values[1], values[2]))
+            self.colors.append(tuple(values[-3:]) if len(values) >= 6 else None)
+        elif keyword == "vn":
+            x, y, z = self.floats(line_no, "vn", args, (3,))
+            self.normals.append((x, y, z))
+        elif keyword == "vt":
+            self.floats(line_no, "vt", args, (1, 2, 3))
+            self.n_texcoords += 1
+        elif keyword == "f":
+            self.face(line_no, args)
+        # Anything else (o, g, s, usemtl, mtllib, l, ...) carries no triangles.
+
+    def resolve(self, line_no: int, token: str, what: str, count: int) -> int:
+        try:
+            index = int(token)
+        except ValueError:
+            raise self.error(line_no, f"face {what} index {token!r} is not an integer") from None
+        if index == 0:
+            raise self.error(line_no, f"face {what} index 0 is invalid (OBJ counts from 1)")
+        resolved = index - 1 if index > 0 else count + index
+        if not 0 <= resolved < count:
+            raise self.error(line_no, f"face {what} index {index} is out of range: "
+                                      f"{count} {what}s defined so far")
+        return resolved
+
+    def face(self, line_no: int, args: list[str]) -> None:
+        if len(args) < 3:
+            raise self.error(line_no, f"face needs at least 3 vertices, got {len(args)}")
+        vertices = []
+        for token in args:
+            parts = token.split("/")
+            if len(parts) > 3 or parts[0] == "":
+                raise self.error(line_no, f"face vertex {token!r} is not v, v/vt, v//vn or "
+                                          "v/vt/vn")
+            position = self.resolve(line_no, parts[0], "position", len(self.positions))
+            if len(parts) >= 2 and parts[1] != "":
+                self.resolve(line_no, parts[1], "texcoord", self.n_texcoords)
+            normal = -1
+            if len(parts) == 3 and parts[2] != "":
+                normal = self.resolve(line_no, parts[2], "normal", len(self.normals))
+            vertices.append((line_no, position, normal))
+        for k in range(1, len(vertices) - 1):
+            self.corners += [vertices[0], vertices[k], vertices[k + 1]]
+
+    def mesh(self) -> Mesh:
+        positions = np.array(self.positions, np.float32).reshape(-1, 3)
+        corners = np.array(self.corners, np.int64).reshape(-1, 3)
+        indices = corners[:, 1].reshape(-1, 3).astype(np.int32)
+        normals = _vertex_normals(positions, indices, np.array(self.normals, np.float64),
+                                  corners[:, 1], corners[:, 2])
+        colors = None
+        if self.colors and all(c is not None for c in self.colors):
+            colors = np.array(self.colors, np.float32)
+        return Mesh(positions, normals, indices, colors)
+
+
+def _vertex_normals(
+    positions: NDArray, indices: NDArray, file_normals: NDArray, corner_position: NDArray,
+    corner_normal: NDArray,
+) -> NDArray[np.float32]:
+    n_vertices = len(positions)
+    summed = np.zeros((n_vertices, 3))
+    given = corner_normal >= 0
+    if given.any():
+        np.add.at(summed, corner_position[given], file_normals[corner_normal[given]])
+    has_file_normal = np.linalg.norm(summed, axis=1) > 0
+    if len(indices) and not has_file_normal.all():
+        p = positions.astype(np.float64)[indices]
+        # Unnormalised cross products weight each face by its area.
+        face = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+        from_faces = np.zeros((n_vertices, 3))
+        for k in range(3):
+            np.add.at(from_faces, indices[:, k], face)
+        summed[~has_file_normal] = from_faces[~has_file_normal]
+    length = np.linalg.norm(summed, axis=1, keepdims=True)
+    return np.divide(summed, length, out=np.zeros_like(summed), where=length > 0).astype(
+        np.float32
+    )
+
+
+def load_obj(path: str | os.PathLike[str]) -> Mesh:
+    """Read the triangle mesh in a Wavefront OBJ file.
+
+    Args:
+        path: The .obj file.
+
+    Returns:
+        The mesh; see `Mesh` for what each array holds.
+
+    Raises:
+        OSError: the file cannot be opened or read (FileNotFoundError if missing).
+        ValueError: a line is malformed: "<path>:<line>: <what is wrong>".
+    """
+    reader = _Reader(os.fspath(path))
+    with open(path, encoding="utf-8", errors="replace") as handle:
+        for line_no, text in enumerate(handle, start=1):
+            reader.line(line_no, text)
+    return reader.mesh()
+
+
+def save_obj(
+    path: str | os.PathLike[str],
+    positions: ArrayLike,
+    indices: ArrayLike,
+    colors: ArrayLike | None = None,
+) -> None:
+    """Write a triangle mesh as OBJ, atomically (temporary file + os.replace).
+
+    Args:
+        path: The file to write.
+        positions: V x 3 vertex positions.
+        indices: T x 3 zero-based vertex indices.
+        colors: Optional per-vertex colour: V values (grey, e.g. ambient
+            access) or V x 3 RGB, in [0, 1]; written as ``v x y z r g b``.
+
+    Raises:
+        ValueError: the arrays have the wrong shapes or an index is out of range.
+        OSError: the file cannot be written.
+    """
+    points = np.asarray(positions, np.float64).reshape(-1, 3) if np.size(positions) else \
+        np.zeros((0, 3))
+    faces = np.asarray(indices).reshape(-1, 3) if np.size(indices) else np.zeros((0, 3), int)
+    if np.shape(positions)[-1:] != (3,) and np.size(positions):
+        raise ValueError(f"positions must have shape (V, 3), got {np.shape(positions)}")
+    if np.size(faces) and (faces.min() < 0 or faces.max() >= len(points)):
+        raise ValueError(f"indices must lie in 0 .. {len(points) - 1}")
+    rgb = None
+    if colors is not None:
+        rgb = np.asarray(colors, np.float64)
+        if rgb.shape == (len(points),):
+            rgb = np.repeat(rgb[:, None], 3, axis=1)
+        if rgb.shape != (len(points), 3):
+            raise ValueError(f"colors must have shape ({len(points)},) or ({len(points)}, 3), "
+                             f"got {np.shape(colors)}")
+    lines = ["# written by guikit.meshio"]
+    if rgb is None:
+        lines += [f"v {x:.9g} {y:.9g} {z:.9g}" for x, y, z in points]
+    else:
+        lines += [f"v {x:.9g} {y:.9g} {z:.9g} {r:.6g} {g:.6g} {b:.6g}"
+                  for (x, y, z), (r, g, b) in zip(points, rgb, strict=True)]
+    lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in faces.astype(np.int64)]
+    _write_text_atomic(Path(path), "\n".join(lines) + "\n")
+
+
+def _write_text_atomic(target: Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(prefix=target.name + ".", suffix=".tmp",
+                               dir=target.parent if str(target.parent) else ".")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            handle.write(text)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
