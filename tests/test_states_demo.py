@@ -140,6 +140,20 @@ def test_a_popped_menu_is_freed_without_the_cycle_collector(context):
         gc.enable()
 
 
+@pytest.mark.parametrize("state_id", STATE_IDS)
+def test_every_state_is_freed_on_pop_without_the_cycle_collector(context, state_id):
+    stack = make_stack(context, GAME, state_id)
+    state_ref = weakref.ref(stack.top)
+    gc.collect()
+    gc.disable()
+    try:
+        stack.pop()
+        stack.apply_pending_changes()
+        assert state_ref() is None
+    finally:
+        gc.enable()
+
+
 # -- settings ----------------------------------------------------------------------------------
 
 
