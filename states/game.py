@@ -84,12 +84,21 @@ class GameState(State):
         self._view.release()
 
     def draw(self, renderer: Any) -> None:
-        """Draw the 3D scene; 2D overlays (pause) are drawn on top by the renderer."""
-        self.draw_scene(renderer)
+        """Draw the 3D scene; 2D overlays (pause) queued later are drawn on top of it.
+
+        The scene draws with GL directly, so the 2D renderer's queue is flushed
+        first, and the GL state is put back afterwards: the renderer must find the
+        bindings it left (a scene leaving its vertex array bound once made the
+        pause overlay vanish).
+        """
+        from guikit.gl import GLStateSnapshot
+
+        renderer.flush()
+        with GLStateSnapshot():
+            self.draw_scene(renderer)
 
     def draw_scene(self, renderer: Any) -> None:
         """Draw the 3D scene into the default framebuffer (the SSAO scene replaces this)."""
-        renderer.flush()  # anything 2D queued so far belongs under the scene
         width, height = look.screen_size(self.context)
         aspect = width / max(1, height)
         self._view.draw(width, height, self.camera.view_matrix(),

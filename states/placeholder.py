@@ -115,28 +115,24 @@ class PlaceholderView:
         """Clear to the sky and draw the scene into the bound framebuffer."""
         from OpenGL import GL
 
-        from guikit.gl import GLStateSnapshot
-
-        with GLStateSnapshot():
-            # Made inside the snapshot: creating a vertex array binds it, and the
-            # 2D renderer drawn after us must find the bindings it left.
-            if self._gl is None:
-                self._gl = self._create()
-            program, _, vao = self._gl
-            GL.glViewport(0, 0, width, height)
-            GL.glDisable(GL.GL_SCISSOR_TEST)
-            GL.glDisable(GL.GL_BLEND)
-            GL.glEnable(GL.GL_DEPTH_TEST)
-            GL.glDepthMask(GL.GL_TRUE)
-            GL.glDepthFunc(GL.GL_LESS)
-            GL.glClearColor(*SKY, 1.0)
-            GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
-            program.use()
-            program["u_view"] = view
-            program["u_projection"] = projection
-            program["u_sky"] = SKY
-            vao.draw(self._triangle_count, "triangles", first=self._line_count)
-            vao.draw(self._line_count, "lines")
+        # The caller (GameState.draw) saves and restores the GL state around this.
+        if self._gl is None:
+            self._gl = self._create()
+        program, _, vao = self._gl
+        GL.glViewport(0, 0, width, height)
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+        GL.glDisable(GL.GL_BLEND)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthMask(GL.GL_TRUE)
+        GL.glDepthFunc(GL.GL_LESS)
+        GL.glClearColor(*SKY, 1.0)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        program.use()
+        program["u_view"] = view
+        program["u_projection"] = projection
+        program["u_sky"] = SKY
+        vao.draw(self._triangle_count, "triangles", first=self._line_count)
+        vao.draw(self._line_count, "lines")
 
     def release(self) -> None:
         """Release the GL objects; safe to call twice or before any draw."""
