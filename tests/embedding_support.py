@@ -59,3 +59,123 @@ def run_python(code: str, *, video_driver: str = "dummy", timeout: float = 60.0)
             raise AssertionError(f"child exited with {done.returncode}:\n{done.stderr[-4000:]}")
         with result_path.open("rb") as handle:
             return pickle.load(handle)
+
+
+# -- GL state hygiene: what a host app sets, and everything that must survive guikit --------
+
+_TEXTURE_UNITS = 8
+
+
+def set_distinctive_gl_state(width: int, height: int) -> dict[str, int]:
+    """Set GL state an app could plausibly have set, all of it away from the defaults.
+
+    Makes (and leaves bound) a program, a vertex array with an element buffer, an
+    array buffer, textures on every unit checked, and a framebuffer of
+    `width` x `height` to draw into. Returns the object names, to free later.
+    """
+    from OpenGL import GL
+
+    objects: dict[str, int] = {}
+    vertex = GL.glCreateShader(GL.GL_VERTEX_SHADER)
+    GL.glShaderSource(vertex, "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }")
+    GL.glCompileShader(vertex)
+    program = GL.glCreateProgram()
+    GL.glAttachShader(program, vertex)
+    GL.glLinkProgram(program)
+    GL.glDeleteShader(vertex)
+    objects["program"] = int(program)
+    objects["vao"] = int(GL.glGenVertexArrays(1))
+    GL.glBindVertexArray(objects["vao"])
+    objects["elements"] = int(GL.glGenBuffers(1))
+    GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, objects["elements"])
+    objects["array"] = int(GL.glGenBuffers(1))
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, objects["array"])
+    textures = [int(t) for t in GL.glGenTextures(_TEXTURE_UNITS + 1)]
+    for unit in range(_TEXTURE_UNITS):
+        GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, textures[unit])
+    target = textures[-1]
+    GL.glBindTexture(GL.GL_TEXTURE_2D, target)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, width, height, 0, GL.GL_RGBA,
+                    GL.GL_UNSIGNED_BYTE, None)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, textures[_TEXTURE_UNITS - 1])
+    objects.update({f"texture{i}": t for i, t in enumerate(textures)})
+    objects["framebuffer"] = int(GL.glGenFramebuffers(1))
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, objects["framebuffer"])
+    GL.glFramebufferTexture2D(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_TEXTURE_2D,
+                              target, 0)
+    GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glActiveTexture(GL.GL_TEXTURE2)
+    GL.glUseProgram(program)
+    for cap in (GL.GL_DEPTH_TEST, GL.GL_SCISSOR_TEST, GL.GL_CULL_FACE, GL.GL_STENCIL_TEST):
+        GL.glEnable(cap)
+    GL.glDisable(GL.GL_BLEND)
+    GL.glBlendFuncSeparate(GL.GL_SRC_COLOR, GL.GL_DST_ALPHA, GL.GL_ZERO, GL.GL_SRC_ALPHA)
+    GL.glBlendEquationSeparate(GL.GL_FUNC_SUBTRACT, GL.GL_MAX)
+    GL.glDepthFunc(GL.GL_GREATER)
+    GL.glDepthMask(GL.GL_FALSE)
+    GL.glColorMask(GL.GL_TRUE, GL.GL_FALSE, GL.GL_TRUE, GL.GL_FALSE)
+    GL.glViewport(3, 5, 17, 19)
+    GL.glScissor(7, 11, 13, 17)
+    GL.glCullFace(GL.GL_FRONT)
+    GL.glFrontFace(GL.GL_CW)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 8)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 2)
+    GL.glClearColor(0.25, 0.5, 0.75, 1.0)
+    return objects
+
+
+def gl_state() -> dict[str, object]:
+    """Everything `set_distinctive_gl_state` sets (and a little more), read back from GL."""
+    from OpenGL import GL
+
+    get = GL.glGetIntegerv
+
+    def ints(name: int) -> tuple[int, ...]:
+        value = get(name)
+        return tuple(int(v) for v in (value if hasattr(value, "__len__") else [value]))
+
+    state: dict[str, object] = {}
+    for label, name in (
+        ("program", GL.GL_CURRENT_PROGRAM), ("vao", GL.GL_VERTEX_ARRAY_BINDING),
+        ("array", GL.GL_ARRAY_BUFFER_BINDING), ("elements", GL.GL_ELEMENT_ARRAY_BUFFER_BINDING),
+        ("draw_framebuffer", GL.GL_DRAW_FRAMEBUFFER_BINDING),
+        ("read_framebuffer", GL.GL_READ_FRAMEBUFFER_BINDING),
+        ("active_texture", GL.GL_ACTIVE_TEXTURE), ("viewport", GL.GL_VIEWPORT),
+        ("scissor", GL.GL_SCISSOR_BOX), ("depth_func", GL.GL_DEPTH_FUNC),
+        ("blend_src_rgb", GL.GL_BLEND_SRC_RGB), ("blend_dst_rgb", GL.GL_BLEND_DST_RGB),
+        ("blend_src_alpha", GL.GL_BLEND_SRC_ALPHA), ("blend_dst_alpha", GL.GL_BLEND_DST_ALPHA),
+        ("blend_eq_rgb", GL.GL_BLEND_EQUATION_RGB), ("blend_eq_alpha", GL.GL_BLEND_EQUATION_ALPHA),
+        ("cull_face_mode", GL.GL_CULL_FACE_MODE), ("front_face", GL.GL_FRONT_FACE),
+        ("unpack_alignment", GL.GL_UNPACK_ALIGNMENT), ("pack_alignment", GL.GL_PACK_ALIGNMENT),
+        ("unpack_row_length", GL.GL_UNPACK_ROW_LENGTH),
+    ):
+        state[label] = ints(name)
+    for label, cap in (("blend", GL.GL_BLEND), ("depth_test", GL.GL_DEPTH_TEST),
+                       ("scissor_test", GL.GL_SCISSOR_TEST), ("cull_face", GL.GL_CULL_FACE),
+                       ("stencil_test", GL.GL_STENCIL_TEST)):
+        state[label] = bool(GL.glIsEnabled(cap))
+    state["depth_mask"] = bool(GL.glGetBooleanv(GL.GL_DEPTH_WRITEMASK))
+    state["color_mask"] = tuple(bool(v) for v in GL.glGetBooleanv(GL.GL_COLOR_WRITEMASK))
+    clear = GL.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE)
+    state["clear_color"] = tuple(round(float(v), 4) for v in clear)
+    active = int(get(GL.GL_ACTIVE_TEXTURE))
+    for unit in range(_TEXTURE_UNITS):
+        GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+        state[f"texture_unit{unit}"] = int(get(GL.GL_TEXTURE_BINDING_2D))
+    GL.glActiveTexture(active)
+    return state
+
+
+def read_bound_framebuffer(width: int, height: int) -> object:
+    """The bound framebuffer's pixels, RGBA uint8 rows top first (alignment kept)."""
+    import numpy as np
+    from OpenGL import GL
+
+    pack = int(GL.glGetIntegerv(GL.GL_PACK_ALIGNMENT))
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+    out = np.empty((height, width, 4), np.uint8)
+    GL.glReadPixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, out)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
+    return np.flipud(out)

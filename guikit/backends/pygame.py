@@ -21,28 +21,22 @@ Both take pygame events straight from ``pygame.event.get()``::
 from __future__ import annotations
 
 from collections.abc import Iterable
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING
 
+import numpy as np
 import pygame
 
 from guikit import events as ev
 from guikit.backends._keymap import default_scancode
+from guikit.backends._overlay import GLOverlayBase, GUIRoot, Overlay
 
 if TYPE_CHECKING:
-    from guikit.render.base import Renderer
+    from guikit.theme import Theme
 
 # pygame 2 reports the wheel twice: as MOUSEWHEEL and, for old code, as presses of
 # buttons 4 and 5. It then numbers SDL's extra buttons X1 and X2 as 6 and 7.
 _WHEEL_BUTTONS = (4, 5)
 _EXTRA_BUTTON_SHIFT = 2
-
-
-class GUIRoot(Protocol):
-    """What an overlay drives: a Container, a StateStack, or anything shaped like them."""
-
-    def handle_event(self, event: ev.Event) -> Any: ...
-
-    def draw(self, renderer: Renderer) -> None: ...
 
 
 def _keydown(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
@@ -201,3 +195,110 @@ def to_pygame_event(
     if isinstance(event, ev.Quit):
         return make(pygame.QUIT)
     raise TypeError(f"not a guikit event: {event!r}")
+
+
+# -- drawing ------------------------------------------------------------------------------------
+
+
+class SurfaceOverlay(Overlay):
+    """Draws a guikit GUI onto a `pygame.Surface` with the software renderer.
+
+    The GUI is drawn into a transparent canvas and blended over the surface
+    (premultiplied, as the GL renderer blends), so it shows on top of whatever
+    the game drew. A frame where nothing changed costs one comparison and one
+    blit of the part of the canvas that holds the GUI.
+
+    Args:
+        root: what to show and drive: a Container, a StateStack, any Component.
+        theme: the theme (guikit's default if None).
+        scale: drawing pixels per window unit, for mouse positions.
+    """
+
+    def __init__(self, root: GUIRoot, *, theme: Theme | None = None,
+                 scale: tuple[float, float] = (1.0, 1.0)) -> None:
+        from guikit.render.software import SoftwareRenderer
+
+        super().__init__(root, scale)
+        self.renderer = SoftwareRenderer(theme)
+        self._converted_version = -1
+        self._image: pygame.Surface | None = None
+        self._where = (0, 0)
+
+    def handle_event(self, event: pygame.event.Event) -> bool:
+        """Hand a pygame event to the GUI; True when the GUI took it (the game may skip it).
+
+        A QUIT reaches the GUI but is never reported as taken.
+        """
+        return self._take(translate(event, scale=self.scale))
+
+    def draw(self, surface: pygame.Surface) -> None:
+        """Draw the GUI over `surface` (the display surface, usually), at its size."""
+        width, height = surface.get_size()
+        renderer = self.renderer
+        renderer.begin_frame(width, height)
+        self.root.draw(renderer)
+        renderer.end_frame()
+        if renderer.version != self._converted_version:
+            self._convert(renderer.canvas)
+            self._converted_version = renderer.version
+        if self._image is not None:
+            surface.blit(self._image, self._where, special_flags=pygame.BLEND_PREMULTIPLIED)
+
+    def _convert(self, canvas: np.ndarray) -> None:
+        """Make a pygame surface of the canvas's non-transparent part."""
+        alpha = canvas[..., 3]
+        rows = np.flatnonzero(alpha.any(axis=1))
+        if not len(rows):
+            self._image = None
+            return
+        cols = np.flatnonzero(alpha.any(axis=0))
+        top, bottom, left, right = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
+        part = np.ascontiguousarray(canvas[top:bottom, left:right])
+        self._image = pygame.image.frombytes(part.tobytes(), (right - left, bottom - top),
+                                             "RGBA")
+        self._where = (int(left), int(top))
+
+
+class GLOverlay(GLOverlayBase):
+    """Draws a guikit GUI with the GL renderer into the current pygame OPENGL window.
+
+    Make it after ``pygame.display.set_mode(size, pygame.OPENGL | ...)``. It
+    draws into whatever framebuffer the game has bound and leaves the game's GL
+    state as it found it (program, vertex array, buffers, blending, depth and
+    scissor tests, viewport, textures, framebuffers, pixel alignment).
+
+    Args:
+        root: what to show and drive: a Container, a StateStack, any Component.
+        theme: the theme (guikit's default if None).
+        scale: drawing pixels per window unit, for mouse positions.
+
+    Raises:
+        guikit.gl.GLContextError: when no GL context is current.
+    """
+
+    def handle_event(self, event: pygame.event.Event) -> bool:
+        """Hand a pygame event to the GUI; True when the GUI took it (the game may skip it).
+
+        A QUIT reaches the GUI but is never reported as taken.
+        """
+        return self._take(translate(event, scale=self.scale))
+
+    def draw(self, size: tuple[int, int] | None = None) -> None:
+        """Draw the GUI over what the game drew this frame.
+
+        Args:
+            size: the framebuffer size in pixels; the display surface's size if None.
+
+        Raises:
+            RuntimeError: when there is no pygame window and no size is given.
+        """
+        if size is None:
+            surface = pygame.display.get_surface()
+            if surface is None:
+                raise RuntimeError("GLOverlay.draw() needs an open pygame window "
+                                   "(pygame.display.set_mode with pygame.OPENGL)")
+            size = surface.get_size()
+        self._draw_at(size)
+
+
+__all__ = ["GLOverlay", "SurfaceOverlay", "to_pygame_event", "translate", "translate_all"]

@@ -15,6 +15,7 @@ import sys
 import sdl2
 
 from guikit import events as ev
+from guikit.backends import _overlay
 from guikit.backends._keymap import default_scancode
 from guikit.errors import GLUnavailableError
 
@@ -342,3 +343,48 @@ def push_event(event: ev.Event, *, scale: tuple[float, float] = (1.0, 1.0),
     sdl_event = to_sdl_event(event, scale=scale, window_id=window_id)
     if sdl2.SDL_PushEvent(ctypes.byref(sdl_event)) != 1:
         raise RuntimeError(f"SDL_PushEvent refused {event!r}: {_sdl_error()}")
+
+
+class GLOverlay(_overlay.GLOverlayBase):
+    """A guikit GUI drawn with the GL renderer into a pysdl2 app's own window and context.
+
+    The app keeps its window, its context and its loop; it hands SDL events to
+    `handle_event` and calls `draw` after drawing its own frame, before
+    swapping. Everything guikit does with GL leaves the app's GL state as it
+    found it.
+
+    Args:
+        root: what to show and drive: a Container, a StateStack, any Component.
+        theme: the theme (guikit's default if None).
+        scale: framebuffer pixels per window unit, for mouse positions
+            (SDLWindow.pixel_scale() on a high-DPI window).
+
+    Raises:
+        guikit.gl.GLContextError: when no GL context is current.
+    """
+
+    def handle_event(self, event: sdl2.SDL_Event) -> bool:
+        """Hand an SDL event to the GUI; True when the GUI took it (the app may skip it).
+
+        An SDL_QUIT reaches the GUI but is never reported as taken.
+        """
+        return self._take(translate(event, scale=self.scale))
+
+    def draw(self, size: tuple[int, int] | None = None) -> None:
+        """Draw the GUI over what the app drew this frame.
+
+        Args:
+            size: the framebuffer size in pixels; the current GL window's
+                drawable size if None.
+
+        Raises:
+            RuntimeError: when no size is given and no GL window is current.
+        """
+        if size is None:
+            window = sdl2.SDL_GL_GetCurrentWindow()
+            if not window:
+                raise RuntimeError("GLOverlay.draw() needs a current SDL GL window or a size")
+            w, h = ctypes.c_int(), ctypes.c_int()
+            sdl2.SDL_GL_GetDrawableSize(window, ctypes.byref(w), ctypes.byref(h))
+            size = (w.value, h.value)
+        self._draw_at(size)

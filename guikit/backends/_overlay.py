@@ -1,0 +1,118 @@
+"""What the pygame and pysdl2 embedding helpers share; imports neither library.
+
+An overlay holds the GUI's root (a Container, a StateStack, any Component),
+hands it translated events and draws it over the host's frame. The GL flavour
+guards the host's GL state around everything guikit does with GL, including
+making the renderer (which compiles and binds a program) and its first frames
+(which make vertex arrays and buffers).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import TYPE_CHECKING, Any, Protocol
+
+from guikit import events as ev
+
+if TYPE_CHECKING:
+    from guikit.render.base import Renderer
+    from guikit.theme import Theme
+
+
+class GUIRoot(Protocol):
+    """What an overlay drives: a Container, a StateStack, or anything shaped like them."""
+
+    def handle_event(self, event: ev.Event) -> Any: ...
+
+    def draw(self, renderer: Renderer) -> None: ...
+
+
+class Overlay:
+    """A GUI root driven by a host's events and drawn over its frames.
+
+    Args:
+        root: needs `handle_event(event)` and `draw(renderer)`.
+        scale: drawing pixels per window unit, for mouse positions.
+
+    Raises:
+        TypeError: when `root` lacks those methods.
+    """
+
+    def __init__(self, root: GUIRoot, scale: tuple[float, float] = (1.0, 1.0)) -> None:
+        if not callable(getattr(root, "handle_event", None)) or not callable(
+                getattr(root, "draw", None)):
+            raise TypeError(f"{root!r} cannot be shown: it needs handle_event(event) and "
+                            "draw(renderer) (a guikit Container, Component or StateStack)")
+        self.root = root
+        self.scale = scale
+
+    def _take(self, event: ev.Event | None) -> bool:
+        """Give a translated event to the root; True when the GUI took it.
+
+        A Quit is passed on but never reported as taken, so the host's own
+        quit handling always runs.
+        """
+        if event is None:
+            return False
+        taken = bool(self.root.handle_event(event))
+        return taken and not isinstance(event, ev.Quit)
+
+    def update(self, dt: float) -> None:
+        """Advance a root that has a clock (a StateStack) by `dt` seconds."""
+        update = getattr(self.root, "update", None)
+        if callable(update):
+            update(dt)
+
+
+@contextmanager
+def host_gl_state() -> Iterator[None]:
+    """Put back the host's GL state after the block: what GLStateSnapshot covers, plus
+    the pixel pack and unpack alignment that texture uploads and read-backs change."""
+    from OpenGL import GL
+
+    from guikit.gl import GLStateSnapshot
+
+    snapshot = GLStateSnapshot()
+    snapshot.capture()
+    pack = int(GL.glGetIntegerv(GL.GL_PACK_ALIGNMENT))
+    unpack = int(GL.glGetIntegerv(GL.GL_UNPACK_ALIGNMENT))
+    try:
+        yield
+    finally:
+        snapshot.restore()
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
+        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, unpack)
+
+
+class GLOverlayBase(Overlay):
+    """An overlay drawn by guikit's GL renderer into the host's current context.
+
+    Args:
+        root: what to show and drive.
+        theme: the theme (guikit's default if None).
+        scale: drawing pixels per window unit, for mouse positions.
+
+    Raises:
+        guikit.gl.GLContextError: when no GL context is current.
+    """
+
+    def __init__(self, root: GUIRoot, *, theme: Theme | None = None,
+                 scale: tuple[float, float] = (1.0, 1.0)) -> None:
+        from guikit.render.gl import GLRenderer
+
+        super().__init__(root, scale)
+        with host_gl_state():
+            self.renderer = GLRenderer(theme)
+
+    def _draw_at(self, size: tuple[int, int]) -> None:
+        renderer = self.renderer
+        with host_gl_state():
+            renderer.begin_frame(*size)
+            self.root.draw(renderer)
+            renderer.end_frame()
+
+    def release(self) -> None:
+        """Free the renderer's GL objects (while the context is still current)."""
+        with host_gl_state():
+            self.renderer.release()
