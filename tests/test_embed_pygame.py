@@ -1,0 +1,181 @@
+"""guikit inside a pygame-ce game: the Surface overlay, the OPENGL overlay, and no pysdl2.
+
+Every check runs in a child process (pygame and pysdl2 each bring an SDL2 and
+must never share one). The Surface child uses SDL's dummy video driver; the
+OPENGL child uses the offscreen driver, which gives pygame a real EGL context.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from embedding_support import run_python
+
+_MENU = r"""
+import sys
+sys.path.insert(0, "tests")
+import numpy as np
+import pygame
+from guikit import Button, Container, Label
+from guikit.backends.pygame import GLOverlay, SurfaceOverlay
+
+W, H = 400, 300
+chosen = []
+
+def build_menu():
+    menu = Container(position=(100, 40))
+    menu.pack(Label("Paused", size=28))
+    for row, name in enumerate(("Resume", "Options", "Quit")):
+        menu.pack(Button(name, position=(0, 50 + 56 * row),
+                         on_click=lambda name=name: chosen.append(name)))
+    return menu
+
+def surface_pixels(surface):
+    data = pygame.image.tobytes(surface, "RGBA")
+    return np.frombuffer(data, np.uint8).reshape(surface.get_height(), surface.get_width(), 4)
+
+def post_and_handle(overlay, *events):
+    for event in events:
+        pygame.event.post(event)
+    return [overlay.handle_event(event) for event in pygame.event.get()]
+"""
+
+_SURFACE_CHILD = _MENU + r"""
+pygame.display.init()
+screen = pygame.display.set_mode((W, H))
+pygame.event.get()  # the window's own start-up events
+menu = build_menu()
+overlay = SurfaceOverlay(menu)
+
+def game_frame():
+    screen.fill((20, 90, 40))
+    pygame.draw.circle(screen, (250, 250, 250), (30, 30), 12)
+
+game_frame()
+frame = surface_pixels(screen).copy()
+overlay.draw(screen)
+first = surface_pixels(screen).copy()
+
+# The same drawing through the software renderer straight into the game's pixels.
+from guikit.render.software import SoftwareRenderer
+reference_menu = build_menu()
+renderer = SoftwareRenderer()
+renderer.begin_frame(W, H, target=frame)
+reference_menu.draw(renderer)
+renderer.end_frame()
+
+# Keyboard: Down then Return (the container acts on key release).
+E = pygame.event.Event
+taken_keys = post_and_handle(overlay, E(pygame.KEYDOWN, key=pygame.K_DOWN, mod=0),
+                             E(pygame.KEYUP, key=pygame.K_DOWN, mod=0),
+                             E(pygame.KEYUP, key=pygame.K_RETURN, mod=0))
+# Mouse: click Quit.
+quit_centre = (100 + 100, 40 + 50 + 56 * 2 + 22)
+taken_mouse = post_and_handle(overlay, E(pygame.MOUSEMOTION, pos=quit_centre),
+                              E(pygame.MOUSEBUTTONDOWN, pos=quit_centre, button=1),
+                              E(pygame.MOUSEBUTTONUP, pos=quit_centre, button=1))
+taken_quit = post_and_handle(overlay, E(pygame.QUIT))
+versions = [overlay.renderer.version]
+for _ in range(3):
+    game_frame()
+    overlay.draw(screen)
+    versions.append(overlay.renderer.version)
+result = {"first": first, "reference": frame, "chosen": chosen, "taken_keys": taken_keys,
+          "taken_mouse": taken_mouse, "taken_quit": taken_quit, "versions": versions,
+          "after": surface_pixels(screen).copy(), "sdl2": "sdl2" in sys.modules}
+"""
+
+_OPENGL_CHILD = _MENU + r"""
+from embedding_support import gl_state, read_bound_framebuffer, set_distinctive_gl_state
+from OpenGL import GL
+
+pygame.display.init()
+pygame.display.gl_set_attribute(pygame.GL_CONTEXT_MAJOR_VERSION, 3)
+pygame.display.gl_set_attribute(pygame.GL_CONTEXT_MINOR_VERSION, 3)
+pygame.display.gl_set_attribute(pygame.GL_CONTEXT_PROFILE_MASK, pygame.GL_CONTEXT_PROFILE_CORE)
+pygame.display.set_mode((W, H), pygame.OPENGL | pygame.DOUBLEBUF)
+set_distinctive_gl_state(W, H)  # the game's state, and its own framebuffer bound
+before = gl_state()
+menu = build_menu()
+overlay = GLOverlay(menu)
+changes = []
+for frame in range(3):
+    overlay.draw((W, H))
+    after = gl_state()
+    changes.append({k: (v, after[k]) for k, v in before.items() if v != after[k]})
+game_framebuffer = read_bound_framebuffer(W, H).copy()
+
+# Into the window itself, at the display surface's size, over a cleared frame.
+GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+GL.glDisable(GL.GL_SCISSOR_TEST)
+GL.glColorMask(True, True, True, True)
+GL.glClearColor(20 / 255, 90 / 255, 40 / 255, 1.0)
+GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+overlay.draw()
+GL.glReadBuffer(GL.GL_BACK)
+window = read_bound_framebuffer(W, H).copy()
+surface = pygame.Surface((W, H))
+surface.fill((20, 90, 40))
+SurfaceOverlay(build_menu()).draw(surface)
+overlay.release()
+result = {"changes": changes, "game_framebuffer": game_framebuffer, "window": window,
+          "surface": surface_pixels(surface).copy(), "sdl2": "sdl2" in sys.modules}
+"""
+
+
+def amber(pixels: np.ndarray) -> np.ndarray:
+    r, g, b = (pixels[..., i].astype(int) for i in range(3))
+    return (r > 210) & (g > 130) & (g < 200) & (b < 90)
+
+
+@pytest.fixture(scope="module")
+def surface_child() -> dict:
+    return run_python(_SURFACE_CHILD, video_driver="dummy")
+
+
+@pytest.fixture(scope="module")
+def opengl_child() -> dict:
+    return run_python(_OPENGL_CHILD, video_driver="offscreen")
+
+
+def test_surface_overlay_draws_the_menu_over_the_game(surface_child: dict) -> None:
+    first = surface_child["first"]
+    assert tuple(first[5, 390]) == (20, 90, 40, 255)  # the game's background, untouched
+    assert tuple(first[30, 30, :3]) == (250, 250, 250)  # the game's ball, untouched
+    assert amber(first[100:120, 110:130]).all()  # Resume, selected
+    # Exactly what the software renderer draws straight into the game's pixels.
+    difference = np.abs(first.astype(int) - surface_child["reference"].astype(int))
+    assert difference.max() <= 1
+
+
+def test_surface_overlay_takes_keyboard_and_mouse(surface_child: dict) -> None:
+    assert surface_child["chosen"] == ["Options", "Quit"]
+    assert surface_child["taken_keys"] == [False, True, True]  # KEYDOWN is not navigation
+    assert surface_child["taken_mouse"] == [True, True, True]
+    assert surface_child["taken_quit"] == [False]  # the game's quit handling still runs
+    after = surface_child["after"]
+    assert amber(after[212:232, 110:130]).all()  # Quit, selected after the click
+
+
+def test_surface_overlay_redraws_only_on_change(surface_child: dict) -> None:
+    versions = surface_child["versions"]
+    assert versions[1] == versions[0] + 1  # the selection moved since the last draw
+    assert versions[1] == versions[2] == versions[3]  # then nothing changed
+
+
+def test_gl_overlay_in_a_pygame_opengl_window_keeps_the_games_gl_state(opengl_child) -> None:
+    assert opengl_child["changes"] == [{}, {}, {}]
+    drawn = opengl_child["game_framebuffer"]
+    assert amber(drawn[100:120, 110:130]).all()
+
+
+def test_gl_overlay_and_surface_overlay_look_the_same(opengl_child: dict) -> None:
+    window, surface = opengl_child["window"], opengl_child["surface"]
+    assert amber(window[100:120, 110:130]).all()
+    difference = np.abs(window[..., :3].astype(int) - surface[..., :3].astype(int))
+    assert difference.max() <= 3
+
+
+def test_pygame_backed_menus_never_load_pysdl2(surface_child, opengl_child) -> None:
+    assert surface_child["sdl2"] is False
+    assert opengl_child["sdl2"] is False
