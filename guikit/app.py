@@ -96,7 +96,6 @@ class Application:
         max_updates_per_frame: int = 5,
     ):
         from guikit.backends.sdl import SDLWindow
-        from guikit.gl import gl_info
 
         self.context = context if context is not None else SimpleNamespace()
         self.fixed_step_per_frame = fixed_step_per_frame
@@ -108,8 +107,12 @@ class Application:
         self.frames = 0
         self.last_frame_seconds = 0.0
         self._remaining_lag = 0.0
+        # The window comes first: it picks PyOpenGL's platform (EGL when offscreen),
+        # which PyOpenGL fixes on its first import.
         self.window = SDLWindow(title, size, headless=headless, vsync=vsync, resizable=resizable)
         try:
+            from guikit.gl import gl_info
+
             info = gl_info()
             log.info("OpenGL %s on %s (%s)", info["version"], info["renderer"], info["vendor"])
             self.gl_info = info
