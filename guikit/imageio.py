@@ -61,11 +61,18 @@ def save_png(path: str | os.PathLike[str], image: np.ndarray) -> Path:
             Path(tmp_name).write_bytes(encode_png(rgba))
         else:
             _save_with_sdl_image(tmp_name, rgba)
+        os.chmod(tmp_name, 0o666 & ~_umask())  # mkstemp makes 0600; a picture is for sharing
         os.replace(tmp_name, target)
     except BaseException:
         Path(tmp_name).unlink(missing_ok=True)
         raise
     return target
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def encode_png(rgba: np.ndarray) -> bytes:
