@@ -35,4 +35,22 @@ def gl_context(_gl_window):
     Application of its own, which leaves no context current.
     """
     _gl_window.make_current()
+    _reset_gl_state()
     return _gl_window
+
+
+def _reset_gl_state() -> None:
+    """Put back GL's default state, so one test's leftovers cannot decide another's pixels."""
+    from OpenGL import GL
+
+    for capability in (GL.GL_BLEND, GL.GL_DEPTH_TEST, GL.GL_SCISSOR_TEST, GL.GL_CULL_FACE,
+                       GL.GL_STENCIL_TEST):
+        GL.glDisable(capability)
+    GL.glColorMask(True, True, True, True)
+    GL.glDepthMask(True)
+    GL.glDepthFunc(GL.GL_LESS)
+    GL.glBlendFunc(GL.GL_ONE, GL.GL_ZERO)
+    GL.glUseProgram(0)
+    GL.glBindVertexArray(0)
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
