@@ -78,8 +78,8 @@ class AOParams:
     sample_count: int = 14
     blur_count: int = 3
     resolution_scale: float = 0.5
-    far_fade_start: float = 60.0
-    far_fade_end: float = 100.0
+    far_fade_start: float = 30.0
+    far_fade_end: float = 60.0
     gtao_slices: int = 3
     gtao_steps: int = 4
     gtao_power: float = 1.0

@@ -50,7 +50,7 @@ SHADOW_SIZE = 2048
 _FLOATS_PER_VERTEX = 12
 _LAYOUT = ((0, 3, "f4"), (1, 3, "f4"), (2, 3, "f4"), (3, 1, "f4"), (4, 1, "f4"), (5, 1, "f4"))
 _SKY_CLEAR = (0.0, 0.0, 1.0, 0.0)
-_UNIT_NORMAL, _UNIT_DEPTH, _UNIT_AO, _UNIT_RANDOM, _UNIT_SHADOW = 0, 1, 2, 3, 4
+_UNIT_NORMAL, _UNIT_DEPTH, _UNIT_AO, _UNIT_RANDOM, _UNIT_SHADOW, _UNIT_MASK = 0, 1, 2, 3, 4, 5
 
 
 class SceneRenderer:
@@ -109,10 +109,11 @@ class SceneRenderer:
         self._normal_program = program("scene_normals", "scene_normals")
         self._lit_program = program("scene_lit", "scene_lit")
         self._sky_program = program("scene_sky", "scene_sky")
-        self._ao_programs = {"ssao": program("ssao", "ssao"),
-                             "crytek": program("ssao", "crytek"),
-                             "gtao": program("ssao", "gtao")}
+        self._ao_programs = {"ssao": program("fullscreen", "ssao"),
+                             "crytek": program("fullscreen", "crytek"),
+                             "gtao": program("fullscreen", "gtao")}
         self._blur_program = program("fullscreen", "blur")
+        self._mask_program = program("fullscreen", "blur_mask")
         self._debug_program = program("fullscreen", "scene_debug")
 
     def _make_targets(self, width: int, height: int) -> None:
@@ -121,8 +122,9 @@ class SceneRenderer:
         self.size = (int(width), int(height))
         w, h = self.size
         self.normal_texture = self._keep(Texture2D(w, h, "rgba16f", filter="nearest"))
-        self.depth_texture = self._keep(Texture2D(w, h, "depth24", filter="nearest",
-                                                  wrap="border", border_color=(1, 1, 1, 1)))
+        # Clamp, not Luna's white border: llvmpipe's border path is slow, and the
+        # AO shaders treat off-screen samples as far (depth_at in ao_common.glsl).
+        self.depth_texture = self._keep(Texture2D(w, h, "depth24", filter="nearest"))
         self.colour_texture = self._keep(Texture2D(w, h, "rgba8", filter="nearest"))
         self._normal_fbo = self._keep(Framebuffer(self.normal_texture, self.depth_texture))
         self._colour_fbo = self._keep(Framebuffer(self.colour_texture, self.depth_texture))
@@ -134,15 +136,21 @@ class SceneRenderer:
         GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_FUNC, GL.GL_LEQUAL)
         self._shadow_fbo = self._keep(Framebuffer(depth=self.shadow_texture))
         aw, ah = ssao.half_size(w, h, self.params.resolution_scale)
-        self.ao_textures = [self._keep(Texture2D(aw, ah, "rgba16f", filter="linear"))
+        # Two access maps to ping-pong (R16 unorm, as Luna's), the blur guide
+        # (normal, view depth) and the blur's per-frame edge mask.
+        self.ao_textures = [self._keep(Texture2D(aw, ah, "r16", filter="linear"))
                             for _ in range(2)]
+        self.guide_texture = self._keep(Texture2D(aw, ah, "rgba16f", filter="nearest"))
+        self.mask_texture = self._keep(Texture2D(aw, ah, "r32ui", filter="nearest"))
+        self._ao_fbo = self._keep(Framebuffer([self.ao_textures[0], self.guide_texture]))
         self._ao_fbos = [self._keep(Framebuffer(t)) for t in self.ao_textures]
+        self._mask_fbo = self._keep(Framebuffer(self.mask_texture))
         self._ao_scale = self.params.resolution_scale
         self.random_texture = self._keep(Texture2D(
             ssao.RANDOM_MAP_SIZE, ssao.RANDOM_MAP_SIZE, "rgba8", ssao.random_vector_map(),
             filter="linear", wrap="repeat"))
         self.ao_result = self.ao_textures[0]
-        self._clear_ao(self.ao_textures[0])
+        self._clear_ao()
 
     def _set_constant_uniforms(self) -> None:
         offsets = ssao.offset_vectors()
@@ -154,22 +162,24 @@ class SceneRenderer:
             prog["u_normal_map"] = _UNIT_NORMAL
             prog["u_depth_map"] = _UNIT_DEPTH
         self._blur_program["u_input"] = _UNIT_AO
+        self._blur_program["u_mask"] = _UNIT_MASK
         self._blur_program["u_weights"] = ssao.blur_weights()
-        self._blur_program["u_normal_threshold"] = 0.8
-        self._blur_program["u_depth_threshold"] = 0.2
+        self._mask_program["u_guide"] = _UNIT_AO
+        self._mask_program["u_normal_threshold"] = ssao.BLUR_NORMAL_THRESHOLD
+        self._mask_program["u_depth_threshold"] = ssao.BLUR_DEPTH_THRESHOLD
         self._lit_program["u_ao_map"] = _UNIT_AO
         self._lit_program["u_shadow_map"] = _UNIT_SHADOW
-        self._lit_program["u_shadow_texel"] = 1.0 / SHADOW_SIZE
         self._lit_program["u_ambient"] = np.asarray(self.scene.ambient, np.float32)
         self._debug_program["u_ao_map"] = _UNIT_AO
         self._debug_program["u_normal_map"] = _UNIT_NORMAL
         self._debug_program["u_depth_map"] = _UNIT_DEPTH
         self._debug_program["u_depth_range"] = 60.0
         self._light_strength = np.array([lt.strength for lt in self.scene.lights], np.float32)
+        # Lights of zero strength (Luna's third) cost a fill-bound pass for nothing.
+        self._light_count = int(np.count_nonzero(self._light_strength.max(axis=1) > 0.0))
 
-    def _clear_ao(self, texture: Texture2D) -> None:
-        fbo = self._ao_fbos[self.ao_textures.index(texture)]
-        fbo.clear((0.0, 0.0, 60000.0, 1.0))
+    def _clear_ao(self) -> None:
+        self._ao_fbos[0].clear((1.0, 1.0, 1.0, 1.0))
 
     # ----------------------------------------------------------------- public
     def resize(self, width: int, height: int) -> None:
@@ -187,7 +197,9 @@ class SceneRenderer:
 
     def _resize_ao(self) -> None:
         aw, ah = ssao.half_size(*self.size, self.params.resolution_scale)
-        for fbo in self._ao_fbos:
+        for texture in (*self.ao_textures, self.guide_texture, self.mask_texture):
+            texture.resize(aw, ah)
+        for fbo in (self._ao_fbo, *self._ao_fbos, self._mask_fbo):
             fbo.resize(aw, ah)
         self._ao_scale = self.params.resolution_scale
 
@@ -207,7 +219,7 @@ class SceneRenderer:
         self.mode = mode
         if mode not in AO_MODES:
             # The debug view of the AO map then shows plain white, not a stale map.
-            self._clear_ao(self.ao_textures[0])
+            self._clear_ao()
             self.ao_result = self.ao_textures[0]
 
     def set_baked_access(self, access: np.ndarray) -> None:
@@ -307,8 +319,7 @@ class SceneRenderer:
     def _ao_pass(self) -> None:
         p = self.params
         prog = self._ao_programs[self.mode]
-        fbo = self._ao_fbos[0]
-        fbo.use()
+        self._ao_fbo.use()
         GL.glDisable(GL.GL_DEPTH_TEST)
         GL.glDepthMask(GL.GL_FALSE)
         self.normal_texture.use(_UNIT_NORMAL)
@@ -338,14 +349,22 @@ class SceneRenderer:
         self.ao_result = self.ao_textures[0]
 
     def _blur_passes(self) -> None:
+        if self.params.blur_count == 0:
+            return
+        self._mask_fbo.use()
+        self.guide_texture.use(_UNIT_AO)
+        self._mask_program.use()
+        self._fullscreen.draw()
         prog = self._blur_program
+        self.mask_texture.use(_UNIT_MASK)
         prog.use()
         source = 0
         for _ in range(self.params.blur_count):
-            for direction in ((1, 0), (0, 1)):
+            for direction, shift in (((1, 0), 0), ((0, 1), 16)):
                 self._ao_fbos[1 - source].use()
                 self.ao_textures[source].use(_UNIT_AO)
                 prog["u_direction"] = direction
+                prog["u_mask_shift"] = shift
                 self._fullscreen.draw()
                 source = 1 - source
         self.ao_result = self.ao_textures[source]
@@ -376,6 +395,7 @@ class SceneRenderer:
         prog["u_eye"] = self.eye
         prog["u_light_dir"] = np.array([lt.direction for lt in self.lights], np.float32)
         prog["u_light_strength"] = self._light_strength
+        prog["u_light_count"] = self._light_count
         prog["u_access_source"] = self._access_source()
         prog["u_output"] = output
         prog.use()

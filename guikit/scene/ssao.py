@@ -14,6 +14,10 @@ RANDOM_MAP_SIZE = 256
 
 BLUR_SIGMA = 2.5
 BLUR_RADIUS = 5
+BLUR_NORMAL_THRESHOLD = 0.8
+"""A blur neighbour counts only if its normal's dot with the centre's is at least this."""
+BLUR_DEPTH_THRESHOLD = 0.2
+"""... and its view depth differs from the centre's by at most this."""
 
 
 def offset_vectors(seed: int = 0) -> np.ndarray:
@@ -69,5 +73,6 @@ def half_size(width: int, height: int, scale: float) -> tuple[int, int]:
     return max(1, math.ceil(width * scale)), max(1, math.ceil(height * scale))
 
 
-__all__ = ["BLUR_RADIUS", "BLUR_SIGMA", "RANDOM_MAP_SIZE", "blur_weights", "half_size",
-           "offset_vectors", "random_vector_map", "texture_matrix"]
+__all__ = ["BLUR_DEPTH_THRESHOLD", "BLUR_NORMAL_THRESHOLD", "BLUR_RADIUS", "BLUR_SIGMA",
+           "RANDOM_MAP_SIZE", "blur_weights", "half_size", "offset_vectors", "random_vector_map",
+           "texture_matrix"]

@@ -1,25 +1,9 @@
 // Helpers shared by the AO passes (ssao, crytek, gtao) and the bilateral blur.
 //
-// The AO passes write one RGBA16F texel per AO-map pixel: the view-space
-// normal (octahedral, 2 channels), the view depth (positive, along -z) and the
-// access. The blur then needs a single fetch per tap for its edge test.
-
-vec2 oct_wrap(vec2 v) {
-    return (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);
-}
-
-vec2 encode_normal(vec3 n) {
-    n /= abs(n.x) + abs(n.y) + abs(n.z);
-    return n.z >= 0.0 ? n.xy : oct_wrap(n.xy);
-}
-
-vec3 decode_normal(vec2 e) {
-    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
-    float t = clamp(-n.z, 0.0, 1.0);
-    n.x += n.x >= 0.0 ? -t : t;
-    n.y += n.y >= 0.0 ? -t : t;
-    return normalize(n);
-}
+// Each AO pass writes two targets at AO-map size: the access (R16) and a
+// guide texel (view-space normal xyz, positive view depth; RGBA16F) from
+// which blur_mask.frag.glsl works out, once per frame, which neighbours each
+// blur tap may use.
 
 // View-space z (negative in front of the camera) from a [0, 1] depth-buffer
 // value: clip z = A z + B and clip w = -z, so z = -B / (z_ndc + A).
@@ -30,3 +14,25 @@ float view_z(float depth, mat4 proj) {
 
 // Sky texels carry this depth so that the blur never mixes them with geometry.
 const float SKY_DEPTH = 60000.0;
+
+// The depth map is sampled with clamp-to-edge (llvmpipe's border colour path
+// is much slower); a sample off the screen reads as the far plane instead,
+// which is what Luna's white border gives.
+float depth_at(sampler2D depth_map, vec2 uv) {
+    bool outside = any(greaterThan(abs(uv - 0.5), vec2(0.5)));
+    return outside ? 1.0 : texture(depth_map, uv).r;
+}
+
+// The AO map is smaller than the depth map, so an AO pixel's centre falls
+// between depth texels; nearest sampling then picks a texel half a pixel off,
+// and on a receding floor that moves p off its plane (self-occlusion bands).
+// Snap to a depth texel's centre and rebuild p for exactly that texel.
+vec2 texel_centre(vec2 uv, vec2 size) {
+    return (floor(uv * size - 0.5) + 0.5) / size;
+}
+
+// The point v where the eye ray through uv meets the near plane (Luna's PosV).
+vec3 near_point(vec2 uv, mat4 inv_proj) {
+    vec4 h = inv_proj * vec4(2.0 * uv - 1.0, -1.0, 1.0);
+    return h.xyz / h.w;
+}

@@ -1,35 +1,26 @@
 #version 330 core
-// Separable bilateral blur of the AO map (Luna's SsaoBlur): 11 Gaussian taps
-// along u_direction; a neighbour counts only when its normal is within
-// acos(0.8) of the centre's and its view depth within 0.2, and the kept
-// weights are renormalised. One fetch per tap: the AO texel carries its own
-// normal and depth, which the output passes on unchanged.
-#include "ao_common.glsl"
+// One direction of Luna's separable bilateral blur: 11 Gaussian taps (sigma
+// 2.5, radius 5), keeping only the neighbours the frame's edge mask allows
+// (see blur_mask.frag.glsl) and renormalising the kept weights.
 
-uniform sampler2D u_input;
-uniform ivec2 u_direction;
+uniform sampler2D u_input;        // access, R16
+uniform usampler2D u_mask;
+uniform ivec2 u_direction;        // (1, 0) or (0, 1)
+uniform int u_mask_shift;         // 0 for horizontal, 16 for vertical
 uniform float u_weights[11];
-uniform float u_normal_threshold;  // 0.8
-uniform float u_depth_threshold;   // 0.2
 
-out vec4 o_ao;
+out vec4 o_access;
 
 void main() {
     ivec2 centre = ivec2(gl_FragCoord.xy);
     ivec2 last = textureSize(u_input, 0) - 1;
-    vec4 c = texelFetch(u_input, centre, 0);
-    vec3 cn = decode_normal(c.xy);
-    float total = u_weights[5];
-    float sum = total * c.w;
+    uint mask = texelFetch(u_mask, centre, 0).r >> uint(u_mask_shift);
+    float sum = 0.0;
+    float total = 0.0;
     for (int i = -5; i <= 5; ++i) {
-        if (i == 0) continue;
-        vec4 s = texelFetch(u_input, clamp(centre + i * u_direction, ivec2(0), last), 0);
-        if (dot(decode_normal(s.xy), cn) >= u_normal_threshold
-                && abs(s.z - c.z) <= u_depth_threshold) {
-            float w = u_weights[i + 5];
-            sum += w * s.w;
-            total += w;
-        }
+        float w = ((mask >> uint(i + 5)) & 1u) != 0u ? u_weights[i + 5] : 0.0;
+        sum += w * texelFetch(u_input, clamp(centre + i * u_direction, ivec2(0), last), 0).r;
+        total += w;
     }
-    o_ao = vec4(c.xyz, sum / total);
+    o_access = vec4(sum / total);
 }

@@ -8,12 +8,12 @@
 #include "ao_common.glsl"
 
 in vec2 v_uv;
-in vec3 v_ray;
 
 uniform sampler2D u_normal_map;   // only passed through, for the blur's edge test
 uniform sampler2D u_depth_map;
 uniform sampler2D u_random_map;
 uniform mat4 u_proj;
+uniform mat4 u_inv_proj;
 uniform mat4 u_proj_tex;
 uniform vec3 u_offsets[14];
 uniform int u_sample_count;
@@ -22,27 +22,32 @@ uniform float u_epsilon;
 uniform float u_power;
 uniform vec2 u_far_fade;
 
-out vec4 o_ao;
+layout(location = 0) out vec4 o_access;
+layout(location = 1) out vec4 o_guide;
 
 void main() {
-    vec3 n = normalize(texture(u_normal_map, v_uv).xyz);
-    float depth = texture(u_depth_map, v_uv).r;
+    vec2 uv = texel_centre(v_uv, vec2(textureSize(u_depth_map, 0)));
+    vec3 n = normalize(texture(u_normal_map, uv).xyz);
+    float depth = texture(u_depth_map, uv).r;
     if (depth >= 1.0) {
-        o_ao = vec4(encode_normal(n), SKY_DEPTH, 1.0);
+        o_access = vec4(1.0);
+        o_guide = vec4(n, SKY_DEPTH);
         return;
     }
     float pz = view_z(depth, u_proj);
-    vec3 p = (pz / v_ray.z) * v_ray;
+    vec3 v = near_point(uv, u_inv_proj);
+    vec3 p = (pz / v.z) * v;
     vec3 random_vec = 2.0 * texture(u_random_map, 4.0 * v_uv).rgb - 1.0;
     float hidden = 0.0;
     for (int i = 0; i < u_sample_count; ++i) {
         vec3 q = p + u_radius * reflect(u_offsets[i], random_vec);
         vec4 q_tex = u_proj_tex * vec4(q, 1.0);
-        float rz = view_z(texture(u_depth_map, q_tex.xy / q_tex.w).r, u_proj);
+        float rz = view_z(depth_at(u_depth_map, q_tex.xy / q_tex.w), u_proj);
         float in_range = step(abs(rz - pz), u_radius);
         hidden += step(u_epsilon, rz - q.z) * in_range;
     }
     float access = clamp(2.0 * (1.0 - hidden / float(u_sample_count)), 0.0, 1.0);
     access = mix(access, 1.0, smoothstep(u_far_fade.x, u_far_fade.y, -pz));
-    o_ao = vec4(encode_normal(n), -pz, pow(access, u_power));
+    o_access = vec4(pow(access, u_power));
+    o_guide = vec4(n, -pz);
 }

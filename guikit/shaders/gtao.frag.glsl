@@ -7,11 +7,11 @@
 #include "ao_common.glsl"
 
 in vec2 v_uv;
-in vec3 v_ray;
 
 uniform sampler2D u_normal_map;
 uniform sampler2D u_depth_map;
 uniform mat4 u_proj;
+uniform mat4 u_inv_proj;
 uniform vec2 u_ao_size;       // AO map size in pixels
 uniform float u_proj_scale;   // AO-map pixels per view unit at view depth 1
 uniform int u_slices;
@@ -21,7 +21,8 @@ uniform float u_falloff;      // fraction of the radius over which samples fade 
 uniform float u_power;
 uniform vec2 u_far_fade;
 
-out vec4 o_ao;
+layout(location = 0) out vec4 o_access;
+layout(location = 1) out vec4 o_guide;
 
 const float PI = 3.14159265;
 const float HALF_PI = 1.57079633;
@@ -31,7 +32,7 @@ float gradient_noise(vec2 pixel) {
 }
 
 vec3 view_position(vec2 uv, float depth) {
-    // The eye ray through uv, as v_ray is for this pixel: linear in uv.
+    // The eye ray through uv, scaled to reach view z = -1.
     vec3 ray = vec3((2.0 * uv - 1.0) * vec2(1.0 / u_proj[0][0], 1.0 / u_proj[1][1]), -1.0);
     return view_z(depth, u_proj) * -ray;
 }
@@ -41,20 +42,24 @@ float integrate_arc(float h, float n_angle, float cos_n) {
 }
 
 void main() {
-    vec3 n = normalize(texture(u_normal_map, v_uv).xyz);
-    float depth = texture(u_depth_map, v_uv).r;
+    vec2 uv = texel_centre(v_uv, vec2(textureSize(u_depth_map, 0)));
+    vec3 n = normalize(texture(u_normal_map, uv).xyz);
+    float depth = texture(u_depth_map, uv).r;
     if (depth >= 1.0) {
-        o_ao = vec4(encode_normal(n), SKY_DEPTH, 1.0);
+        o_access = vec4(1.0);
+        o_guide = vec4(n, SKY_DEPTH);
         return;
     }
     float pz = view_z(depth, u_proj);
-    vec3 p = (pz / v_ray.z) * v_ray;
+    vec3 v = near_point(uv, u_inv_proj);
+    vec3 p = (pz / v.z) * v;
     vec3 view_dir = normalize(-p);
     float radius_px = u_radius * u_proj_scale / -pz;
     float falloff_mul = -1.0 / (u_falloff * u_radius);
     float falloff_add = (1.0 - u_falloff) / u_falloff + 1.0;
     float slice_noise = gradient_noise(gl_FragCoord.xy);
     float step_noise = fract(slice_noise * 7.31 + 0.37);
+    vec2 depth_size = vec2(textureSize(u_depth_map, 0));
 
     float visibility = 0.0;
     for (int s = 0; s < u_slices; ++s) {
@@ -76,9 +81,9 @@ void main() {
             float t = (float(j) + step_noise) / float(u_steps);
             vec2 offset = omega * (t * t * radius_px + 1.0) / u_ao_size;
             for (int side = 0; side < 2; ++side) {
-                vec2 uv = side == 0 ? v_uv + offset : v_uv - offset;
-                float d = texture(u_depth_map, uv).r;
-                vec3 delta = view_position(uv, d) - p;
+                vec2 at = texel_centre(side == 0 ? uv + offset : uv - offset, depth_size);
+                float d = depth_at(u_depth_map, at);
+                vec3 delta = view_position(at, d) - p;
                 float dist = length(delta);
                 float weight = d >= 1.0 ? 0.0 : clamp(dist * falloff_mul + falloff_add, 0.0, 1.0);
                 float horizon = dot(delta, view_dir) / dist;
@@ -96,5 +101,6 @@ void main() {
     }
     float access = clamp(visibility / float(u_slices), 0.0, 1.0);
     access = mix(access, 1.0, smoothstep(u_far_fade.x, u_far_fade.y, -pz));
-    o_ao = vec4(encode_normal(n), -pz, pow(access, u_power));
+    o_access = vec4(pow(access, u_power));
+    o_guide = vec4(n, -pz);
 }

@@ -12,7 +12,7 @@ out vec4 o_colour;
 
 void main() {
     if (u_view == 0) {
-        o_colour = vec4(vec3(texture(u_ao_map, v_uv).a), 1.0);
+        o_colour = vec4(vec3(texture(u_ao_map, v_uv).r), 1.0);
     } else if (u_view == 1) {
         o_colour = vec4(0.5 * texture(u_normal_map, v_uv).xyz + 0.5, 1.0);
     } else {

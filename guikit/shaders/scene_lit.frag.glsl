@@ -9,7 +9,7 @@ in float v_access;
 in vec4 v_ao_coord;
 in vec4 v_shadow_coord;
 
-uniform sampler2D u_ao_map;          // .a is the access
+uniform sampler2D u_ao_map;          // .r is the access
 uniform sampler2DShadow u_shadow_map;
 uniform int u_access_source;         // 0: AO map, 1: baked per-vertex, 2: none
 uniform int u_output;                // 0: lit colour, 1: access as grey, 2: constant 1/8
@@ -17,24 +17,20 @@ uniform vec3 u_eye;
 uniform vec3 u_ambient;
 uniform vec3 u_light_dir[3];
 uniform vec3 u_light_strength[3];
-uniform float u_shadow_texel;
+uniform int u_light_count;           // lights with non-zero strength come first
 
 out vec4 o_colour;
 
 float shadow_factor() {
+    // One hardware percentage-closer tap: the 2x2 nearest shadow texels are
+    // each compared with the depth and the results filtered bilinearly.
     vec3 c = v_shadow_coord.xyz / v_shadow_coord.w;
-    // Four bilinear compares half a texel apart: a 3x3-texel tent filter.
-    float h = 0.5 * u_shadow_texel;
-    float lit = texture(u_shadow_map, c + vec3(-h, -h, 0.0))
-              + texture(u_shadow_map, c + vec3(h, -h, 0.0))
-              + texture(u_shadow_map, c + vec3(-h, h, 0.0))
-              + texture(u_shadow_map, c + vec3(h, h, 0.0));
-    return 0.25 * lit;
+    return texture(u_shadow_map, c);
 }
 
 float ambient_access() {
     if (u_access_source == 0) {
-        return texture(u_ao_map, v_ao_coord.xy / v_ao_coord.w).a;
+        return texture(u_ao_map, v_ao_coord.xy / v_ao_coord.w).r;
     }
     return u_access_source == 1 ? v_access : 1.0;
 }
@@ -64,7 +60,7 @@ void main() {
     vec3 to_eye = normalize(u_eye - v_world);
     vec3 colour = access * u_ambient * v_albedo;
     float shadow = shadow_factor();
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < u_light_count; ++i) {
         vec3 contribution = blinn_phong(u_light_strength[i], -u_light_dir[i], n, to_eye);
         colour += (i == 0 ? shadow : 1.0) * contribution;
     }

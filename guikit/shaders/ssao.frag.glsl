@@ -1,15 +1,15 @@
 #version 330 core
 // Luna's SSAO (DirectX 12 book, chapter 21), in OpenGL's view space (looking
-// down -z). Writes (octahedral normal, view depth, access ^ power).
+// down -z). Writes access ^ power and the blur's guide (normal, view depth).
 #include "ao_common.glsl"
 
 in vec2 v_uv;
-in vec3 v_ray;
 
 uniform sampler2D u_normal_map;   // full size, view-space normals, nearest
 uniform sampler2D u_depth_map;    // full size, depth buffer, nearest, white border
 uniform sampler2D u_random_map;   // 256x256 random vectors in [0, 1], linear, repeat
 uniform mat4 u_proj;
+uniform mat4 u_inv_proj;
 uniform mat4 u_proj_tex;          // view space -> [0, 1] texture coordinates
 uniform vec3 u_offsets[14];
 uniform int u_sample_count;
@@ -20,7 +20,8 @@ uniform float u_epsilon;
 uniform float u_power;
 uniform vec2 u_far_fade;          // view depths where AO starts and ends fading
 
-out vec4 o_ao;
+layout(location = 0) out vec4 o_access;
+layout(location = 1) out vec4 o_guide;
 
 // Occlusion falls off with the depth gap; below epsilon the sample is taken
 // to lie on p's own surface and does not occlude.
@@ -30,14 +31,17 @@ float occlusion_fade(float dist_z) {
 }
 
 void main() {
-    vec3 n = normalize(texture(u_normal_map, v_uv).xyz);
-    float depth = texture(u_depth_map, v_uv).r;
+    vec2 uv = texel_centre(v_uv, vec2(textureSize(u_depth_map, 0)));
+    vec3 n = normalize(texture(u_normal_map, uv).xyz);
+    float depth = texture(u_depth_map, uv).r;
     if (depth >= 1.0) {
-        o_ao = vec4(encode_normal(n), SKY_DEPTH, 1.0);
+        o_access = vec4(1.0);
+        o_guide = vec4(n, SKY_DEPTH);
         return;
     }
     float pz = view_z(depth, u_proj);
-    vec3 p = (pz / v_ray.z) * v_ray;
+    vec3 v = near_point(uv, u_inv_proj);
+    vec3 p = (pz / v.z) * v;
     vec3 random_vec = 2.0 * texture(u_random_map, 4.0 * v_uv).rgb - 1.0;
 
     float occlusion = 0.0;
@@ -46,7 +50,7 @@ void main() {
         float flip = sign(dot(offset, n));
         vec3 q = p + flip * u_radius * offset;
         vec4 q_tex = u_proj_tex * vec4(q, 1.0);
-        float rz = view_z(texture(u_depth_map, q_tex.xy / q_tex.w).r, u_proj);
+        float rz = view_z(depth_at(u_depth_map, q_tex.xy / q_tex.w), u_proj);
         vec3 r = (rz / q.z) * q;
         // Luna's p.z - r.z in a view space looking down +z: how far r is in
         // front of p. Here z is negative in front, so it is r.z - p.z.
@@ -57,5 +61,6 @@ void main() {
     float access = 1.0 - occlusion / float(u_sample_count);
     // Far away the depth buffer is too coarse for the test: fade AO out.
     access = mix(access, 1.0, smoothstep(u_far_fade.x, u_far_fade.y, -pz));
-    o_ao = vec4(encode_normal(n), -pz, clamp(pow(access, u_power), 0.0, 1.0));
+    o_access = vec4(clamp(pow(access, u_power), 0.0, 1.0));
+    o_guide = vec4(n, -pz);
 }
