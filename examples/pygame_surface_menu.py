@@ -41,6 +41,7 @@ class Game:
         self.colour = "amber"
         self.ball = pygame.Vector2(200, 300)
         self.velocity = pygame.Vector2(180, 120)
+        self.held: set[int] = set()  # keys down, from the events (so synthetic input works too)
         self.menu = Container(position=(500, 170))
         title = self.menu.pack(Label("Paused", size=34))
         title.position = ((200 - title.size[0]) / 2, 0)  # centred over the buttons
@@ -74,6 +75,10 @@ class Game:
                 self.menu_open = not self.menu_open
             elif self.menu_open:
                 self.overlay.handle_event(event)
+            if event.type == pygame.KEYDOWN:
+                self.held.add(event.key)
+            elif event.type == pygame.KEYUP:
+                self.held.discard(event.key)
         dt = self.clock.tick(60) / 1000.0
         if not self.menu_open:
             self.update(dt)
@@ -82,9 +87,11 @@ class Game:
         return self.running
 
     def update(self, dt: float) -> None:
-        keys = pygame.key.get_pressed()
-        push = pygame.Vector2(keys[pygame.K_RIGHT] - keys[pygame.K_LEFT],
-                              keys[pygame.K_DOWN] - keys[pygame.K_UP])
+        def down(key: int) -> int:
+            return int(key in self.held)
+
+        push = pygame.Vector2(down(pygame.K_RIGHT) - down(pygame.K_LEFT),
+                              down(pygame.K_DOWN) - down(pygame.K_UP))
         self.velocity += push * 600 * dt
         self.ball += self.velocity * dt
         for axis in (0, 1):
