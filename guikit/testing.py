@@ -318,6 +318,13 @@ class Driver:
         return save_png(path, self._render_target())
 
     @property
+    def sdl_library(self) -> str | None:
+        """Which SDL's queue the events go through: "pygame", "pysdl2", or None (direct)."""
+        if self._queue is None:
+            return None
+        return "pygame" if isinstance(self._queue, _PygameQueue) else "pysdl2"
+
+    @property
     def is_running(self) -> bool:
         """False once a driven Application has closed; True for every other target."""
         return self._app is None or self._app.is_running
@@ -374,9 +381,16 @@ class Driver:
             renderer = self._renderer = SoftwareRenderer()
         width, height = self._size
         renderer.begin_frame(width, height)
+        # The theme's background, as an app clears to it, so the shot is opaque.
+        renderer.fill_rect((0.0, 0.0, float(width), float(height)), renderer.theme.background)
         self.target.draw(renderer)
         renderer.end_frame()
-        return renderer.read_pixels()
+        reader = getattr(renderer, "read_pixels", None)
+        if callable(reader):
+            return reader()
+        from guikit.gl import read_pixels  # a GL renderer drew into the bound framebuffer
+
+        return read_pixels(0, 0, width, height)
 
     def close(self) -> None:
         """Stop the SDL event system this driver started (safe to call twice)."""

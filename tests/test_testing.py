@@ -283,3 +283,92 @@ def test_own_loop_reads_the_pushed_events_in_its_next_frame() -> None:
         drive.step(3)
     assert game.chosen == ["Exit"]
     assert game.frames == 5
+
+
+# -- screenshots of a bare Container (software renderer, no GL needed) ---------------------------
+
+
+def amber(pixels) -> object:
+    r, g, b = (pixels[..., i].astype(int) for i in range(3))
+    return (r > 210) & (g > 130) & (g < 200) & (b < 90)
+
+
+def test_screenshot_of_a_bare_menu_shows_the_selection_moving(tmp_path) -> None:
+    from guikit.imageio import load_image
+
+    menu, _ = build_main_menu()
+    drive = Driver(menu, size=(400, 300))
+    first = load_image(drive.screenshot(tmp_path / "first.png"))
+    drive.tap("Down")
+    second = load_image(testing.screenshot(drive, tmp_path / "second.png"))
+    assert first.shape == (300, 400, 4) and (first[..., 3] == 255).all()
+    play, settings = (slice(95, 125), slice(110, 130)), (slice(155, 185), slice(110, 130))
+    assert amber(first[play]).mean() > 0.5 and not amber(first[settings]).any()
+    assert amber(second[settings]).mean() > 0.5 and not amber(second[play]).any()
+
+
+# -- an Application (real offscreen GL window) ---------------------------------------------------
+
+
+class DrawnMenuState(MenuState):
+    opaque = True
+
+    def draw(self, renderer) -> None:
+        width, height = renderer.size
+        renderer.fill_rect((0, 0, width, height), renderer.theme.background)
+        self.menu.draw(renderer)
+
+
+@pytest.fixture
+def app(gl_context):
+    from guikit import Application
+
+    application = Application("driven", (400, 300), headless=True, vsync=False,
+                              fixed_step_per_frame=True)
+    context = application.context
+    for state_id, factory in (("title", TitleState), ("menu", DrawnMenuState),
+                              ("game", GameState)):
+        application.stack.register(state_id, factory)
+    application.stack.push("title")
+    application.stack.apply_pending_changes()
+    yield application, context
+    application.close()
+    gl_context.make_current()
+
+
+@pytest.mark.parametrize("through_sdl", [False, True])
+def test_playing_an_application_from_title_to_settings(app, through_sdl, tmp_path) -> None:
+    from guikit.imageio import load_image
+
+    application, context = app
+    with Driver(application, through_sdl=through_sdl) as drive:
+        drive.tap("Space")
+        assert isinstance(application.stack.top, DrawnMenuState)
+        drive.move_mouse(150, 50 + 40 + 60 + 20)  # hover Settings
+        shot = load_image(drive.screenshot(tmp_path / "menu.png"))
+        drive.tap("Return")
+        assert context.menu.chosen == ["Settings"]
+        assert drive.frames == 3 and application.frames == 3
+    assert amber(shot[155:185, 110:130]).mean() > 0.5  # Settings, selected, drawn by GL
+    assert not amber(shot[95:125, 110:130]).any()
+
+
+@pytest.mark.parametrize("through_sdl", [False, True])
+def test_holding_a_key_in_an_application_moves_for_the_held_frames(app, through_sdl) -> None:
+    application, context = app
+    application.stack.clear()
+    application.stack.push("game")
+    application.stack.apply_pending_changes()
+    with Driver(application, through_sdl=through_sdl) as drive:
+        drive.hold("Right", 30)
+        drive.step(10)
+    assert context.game.player_x == pytest.approx(GameState.SPEED * 30 / 60)
+
+
+def test_an_application_that_quit_says_so(app) -> None:
+    application, _ = app
+    drive = Driver(application)
+    drive.quit()
+    assert not drive.is_running
+    with pytest.raises(RuntimeError, match="closed"):
+        drive.tap("Down")

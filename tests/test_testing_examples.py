@@ -23,7 +23,7 @@ from guikit.testing import Driver
 {open_game}
 log = {{}}
 drive = Driver(game, through_sdl=True, frame=game.frame)
-log["library"] = "pygame" if "pygame" in sys.modules else "pysdl2"
+log["library"] = drive.sdl_library
 
 drive.tap("Down")                       # Resume -> Colour
 drive.tap("Return")                     # amber -> teal
