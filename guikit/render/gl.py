@@ -2,10 +2,11 @@
 
 How it stays fast:
 
-* Everything is a textured quad from one of two atlases: skins (RGBA, with a
-  white block for solid fills) and glyphs (coverage). One shader samples
-  either, so a whole menu -- backgrounds and text, in painter's order -- is one
-  draw call while both atlases fit one page each.
+* Everything is a textured quad from one RGBA atlas: skins, images, glyphs
+  (coverage stored as premultiplied white) and a white block for solid fills.
+  So a whole menu -- backgrounds and text, in painter's order -- is one draw
+  call while the atlas fits one page. A 9-slice is a single quad that the
+  shader slices, so a button costs one quad plus its glyphs.
 * Containers record their children into `QuadList`s (numpy arrays) once and
   replay them each frame; `flush` compares what was queued with what the vertex
   buffer already holds and uploads only when something changed. An unchanged
@@ -19,6 +20,7 @@ app): each flush saves the GL state it touches and restores it afterwards.
 from __future__ import annotations
 
 import ctypes
+import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
 from types import TracebackType
@@ -27,15 +29,27 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from OpenGL import GL
 
-from guikit.gl import Buffer, GLStateSnapshot, ShaderProgram, Texture2D, VertexArray
+from guikit.gl import Buffer, Framebuffer, ShaderProgram, Texture2D, VertexArray
 from guikit.gl.context import require_context
-from guikit.render.base import DrawList, Rect, Renderer, nine_slice_parts
+from guikit.render.base import DrawList, Rect, Renderer
+from guikit.render.damage import area, damaged_rects, quads_touching
+from guikit.render.glstate import UIStateSnapshot, current_draw_framebuffer, sample_buffers
 from guikit.render.quads import (
     EMPTY,
+    PAGE,
     QUAD_FLOATS,
-    TEX,
+    U0,
+    U1,
+    V0,
+    V1,
+    A,
+    H,
     QuadList,
     QuadTarget,
+    R,
+    W,
+    X,
+    Y,
     compose_quads,
     offset_quads,
 )
@@ -44,10 +58,11 @@ from guikit.theme import WHITE, Color, Theme
 
 if TYPE_CHECKING:
     from guikit.resources import Image
-    from guikit.text.font import Font
+    from guikit.text.font import Font, GlyphPlacement
 
 _STRIDE = QUAD_FLOATS * 4
-_SKIN, _GLYPH = 0, 1
+# (components, byte offset) of the instanced attributes: rect, uv, margins, colour, page.
+_ATTRIBUTES = ((4, 0), (4, 16), (4, 32), (4, 48), (1, 64))
 _TEMPLATE_CACHE_LIMIT = 8192
 
 
@@ -57,8 +72,9 @@ class RenderStats:
 
     Attributes:
         draw_calls: GL draw calls issued.
-        quads: quads drawn.
-        vertex_rebuilds: times the vertex buffer was rebuilt and uploaded.
+        quads: UI quads the frame shows.
+        repainted_quads: quads rasterised this frame (0 when the cached layer was reused).
+        vertex_rebuilds: times a flush's quads changed and were rebuilt.
         recorded: draw lists recorded (widgets re-recorded because they changed).
         texture_uploads: atlas regions uploaded to textures.
         flushes: flushes that drew something.
@@ -66,6 +82,7 @@ class RenderStats:
 
     draw_calls: int = 0
     quads: int = 0
+    repainted_quads: int = 0
     vertex_rebuilds: int = 0
     recorded: int = 0
     texture_uploads: int = 0
@@ -89,25 +106,31 @@ class _FrameTarget(QuadTarget):
             self.chunks.append((drawing, drawing.version, dx, dy))  # type: ignore[arg-type]
 
 
-class _Slot:
-    """One flush's vertex buffer, and what it holds (to skip unchanged uploads)."""
+class _Painter:
+    """A vertex buffer of quads and the vertex array that feeds them to the shader."""
 
     def __init__(self) -> None:
         self.buffer = Buffer(usage="dynamic")
         self.vao = VertexArray()
-        self.items: list[Any] = []
-        self.count = 0
-        self.batches: list[tuple[int, int, int, int]] = []
         self.pointer_offset = -1
 
-    def point_attributes(self, first: int) -> None:
-        """Aim the instanced attributes at quad `first` of the buffer."""
-        if first == self.pointer_offset:
-            return
+    def upload(self, data: np.ndarray) -> None:
+        self.buffer.write(data)
+        self.pointer_offset = -1
+
+    def draw(self, first: int, count: int) -> None:
+        """Draw `count` quads starting at quad `first` of the buffer."""
+        if first != self.pointer_offset:
+            self._point(first)
+        else:
+            GL.glBindVertexArray(self.vao.id)
+        GL.glDrawArraysInstanced(GL.GL_TRIANGLE_STRIP, 0, 4, count)
+
+    def _point(self, first: int) -> None:
         base = first * _STRIDE
         GL.glBindVertexArray(self.vao.id)
         GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.buffer.id)
-        for location, (components, offset) in enumerate(((4, 0), (4, 16), (4, 32), (1, 48))):
+        for location, (components, offset) in enumerate(_ATTRIBUTES):
             GL.glEnableVertexAttribArray(location)
             GL.glVertexAttribPointer(location, components, GL.GL_FLOAT, GL.GL_FALSE, _STRIDE,
                                      ctypes.c_void_p(base + offset))
@@ -117,6 +140,50 @@ class _Slot:
     def release(self) -> None:
         self.vao.release()
         self.buffer.release()
+
+
+class _Slot:
+    """One flush of the frame: its cached layer texture and the quads painted into it."""
+
+    def __init__(self) -> None:
+        self.painter = _Painter()
+        self.items: list[Any] = []
+        self.data: np.ndarray | None = None
+        self.opaque = False
+        self.bounds = (0, 0, 0, 0)
+        self.size = (0, 0)
+        self.layer: Texture2D | None = None
+        self.framebuffer: Framebuffer | None = None
+
+    def ensure_layer(self, size: tuple[int, int]) -> bool:
+        """Make the layer texture `size`; True when it is new (its contents are undefined)."""
+        if self.layer is not None and self.layer.size == size:
+            return False
+        if self.layer is None:
+            self.layer = Texture2D(size[0], size[1], "rgba8", filter="nearest")
+            self.framebuffer = Framebuffer(self.layer)
+        else:
+            self.framebuffer.resize(*size)  # type: ignore[union-attr]
+        self.data = None
+        return True
+
+    def release(self) -> None:
+        self.painter.release()
+        if self.framebuffer is not None:
+            self.framebuffer.release()
+        if self.layer is not None:
+            self.layer.release()
+
+
+def _bounds(data: np.ndarray, size: tuple[int, int]) -> tuple[int, int, int, int]:
+    """Whole-pixel bounding box (x, y, w, h) of the quads, within the viewport."""
+    if not len(data):
+        return (0, 0, 0, 0)
+    x0 = max(0, int(np.floor(data[:, X].min())))
+    y0 = max(0, int(np.floor(data[:, Y].min())))
+    x1 = min(size[0], int(np.ceil((data[:, X] + data[:, W]).max())))
+    y1 = min(size[1], int(np.ceil((data[:, Y] + data[:, H]).max())))
+    return (x0, y0, max(0, x1 - x0), max(0, y1 - y0))
 
 
 def _same_items(old: Sequence[Any], new: Sequence[Any]) -> bool:
@@ -143,37 +210,48 @@ class GLRenderer(Renderer):
         theme: the widgets' theme (guikit's default theme if None).
         preserve_state: save and restore the GL state each flush touches, so the
             renderer can be embedded in another application's context.
+        layer_cache: keep each flush's UI in a texture and repaint only the
+            rectangles that changed; False draws every quad every frame.
 
     Raises:
         guikit.gl.GLContextError: when no GL context is current.
     """
 
-    def __init__(self, theme: Theme | None = None, *, preserve_state: bool = True) -> None:
+    def __init__(
+        self,
+        theme: Theme | None = None,
+        *,
+        preserve_state: bool = True,
+        layer_cache: bool = True,
+    ) -> None:
         require_context("GLRenderer")
         super().__init__(theme)
         self.preserve_state = preserve_state
+        self.layer_cache = layer_cache
+        self._state = UIStateSnapshot()
         self._released = False
         self._program = ShaderProgram.from_package("ui", strict=False)
-        self._program["u_skin"] = 0
-        self._program["u_glyphs"] = 1
+        self._program["u_atlas"] = 0
         self._viewport_location = GL.glGetUniformLocation(self._program.id, "u_viewport")
-        self._skins = Atlas(channels=4, initial_size=512, max_size=2048, padding=1,
+        self._atlas_scale_location = GL.glGetUniformLocation(self._program.id, "u_atlas_scale")
+        self._blit = ShaderProgram.from_package("ui_blit", strict=False)
+        self._blit["u_layer"] = 0
+        self._blit_scale_location = GL.glGetUniformLocation(self._blit.id, "u_scale")
+        self._blit_vao = VertexArray()
+        self._atlas = Atlas(channels=4, initial_size=512, max_size=2048, padding=1,
                             white_texel=True)
-        self._glyphs = Atlas(channels=1, initial_size=512, max_size=2048, padding=1)
-        white = self._skins.white or AtlasRegion(0, 0, 0, 4, 4)
+        white = self._atlas.white or AtlasRegion(0, 0, 0, 4, 4)
         # The middle of the 4x4 white block: bilinear sampling there is pure white.
         self._white_uv = (white.x + 2.0, white.y + 2.0)
-        self._white_code = float(white.page * 2 + _SKIN)
-        self._textures: dict[tuple[int, int], tuple[Texture2D, int]] = {}
+        self._white_page = float(white.page)
+        self._textures: dict[int, tuple[Texture2D, int]] = {}
         self._quad_recordings: list[QuadTarget] = []
         self._frame = _FrameTarget()
         self._slots: list[_Slot] = []
         self._flush_index = 0
         self._size = (1, 1)
-        self._viewport_set: tuple[int, int] | None = None
         self._stats = RenderStats()
         self._text_templates: dict[tuple[int, int, str], np.ndarray] = {}
-        self._slice_templates: dict[tuple[Any, ...], np.ndarray] = {}
 
     # -- lifetime -------------------------------------------------------------------------
 
@@ -187,6 +265,8 @@ class GLRenderer(Renderer):
         for texture, _ in self._textures.values():
             texture.release()
         self._program.release()
+        self._blit.release()
+        self._blit_vao.release()
         self._slots.clear()
         self._textures.clear()
 
@@ -239,7 +319,7 @@ class GLRenderer(Renderer):
             raise RuntimeError("end_frame() while a recording is still open")
 
     def flush(self) -> None:
-        """Draw everything queued so far, uploading vertices only if they changed."""
+        """Draw everything queued so far, repainting only what changed since last frame."""
         self._check_alive()
         items = self._frame.chunks
         self._frame.chunks = []
@@ -249,128 +329,207 @@ class GLRenderer(Renderer):
             self._slots.append(_Slot())
         slot = self._slots[self._flush_index]
         self._flush_index += 1
-        if not _same_items(slot.items, items):
-            self._rebuild(slot, items)
-        if slot.count:
-            self._draw(slot)
-
-    def _rebuild(self, slot: _Slot, items: list[Any]) -> None:
-        arrays = [offset_quads(item[0].quads, item[2], item[3]) if isinstance(item, tuple)
-                  else item for item in items]
-        data = arrays[0] if len(arrays) == 1 else np.concatenate(arrays)
-        data = np.ascontiguousarray(data, dtype=np.float32)
-        slot.buffer.write(data)
-        slot.items = items
-        slot.count = int(data.shape[0])
-        slot.batches = self._batches(data)
-        slot.pointer_offset = -1
-        self._stats.vertex_rebuilds += 1
-
-    @staticmethod
-    def _batches(data: np.ndarray) -> list[tuple[int, int, int, int]]:
-        """(first, count, skin page, glyph page) runs that can share one draw call."""
-        codes = data[:, TEX].astype(np.int32)
-        pages = codes >> 1
-        if not len(codes) or int(pages.max()) == 0:
-            return [(0, len(codes), 0, 0)]
-        kinds = codes & 1
-        batches: list[tuple[int, int, int, int]] = []
-        first, skin, glyph = 0, -1, -1
-        for index in range(len(codes)):
-            page, kind = int(pages[index]), int(kinds[index])
-            if kind == _SKIN and skin not in (-1, page) or kind == _GLYPH and glyph not in (-1,
-                                                                                          page):
-                batches.append((first, index - first, max(skin, 0), max(glyph, 0)))
-                first, skin, glyph = index, -1, -1
-            if kind == _SKIN:
-                skin = page
-            else:
-                glyph = page
-        batches.append((first, len(codes) - first, max(skin, 0), max(glyph, 0)))
-        return batches
-
-    def _draw(self, slot: _Slot) -> None:
-        snapshot = GLStateSnapshot() if self.preserve_state else None
-        if snapshot is not None:
-            snapshot.capture()
+        state = self._state
+        if self.preserve_state:
+            state.capture()
+            host_framebuffer = state.draw_framebuffer
+        else:
+            host_framebuffer = current_draw_framebuffer()
         try:
-            self._upload_atlases()
-            width, height = self._size
-            GL.glViewport(0, 0, width, height)
-            GL.glDisable(GL.GL_DEPTH_TEST)
-            GL.glDisable(GL.GL_CULL_FACE)
-            GL.glDisable(GL.GL_SCISSOR_TEST)
-            GL.glDisable(GL.GL_STENCIL_TEST)
-            GL.glDisable(GL.GL_FRAMEBUFFER_SRGB)
-            GL.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
-            GL.glEnable(GL.GL_BLEND)
-            GL.glBlendEquation(GL.GL_FUNC_ADD)
-            GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA)
-            GL.glUseProgram(self._program.id)
-            GL.glUniform2f(self._viewport_location, float(width), float(height))
-            bound: tuple[int, int] | None = None
-            for first, count, skin_page, glyph_page in slot.batches:
-                if bound != (skin_page, glyph_page):
-                    self._texture(_SKIN, skin_page).use(0)
-                    self._texture(_GLYPH, glyph_page).use(1)
-                    bound = (skin_page, glyph_page)
-                slot.point_attributes(first)
-                GL.glDrawArraysInstanced(GL.GL_TRIANGLE_STRIP, 0, 4, count)
-                self._stats.draw_calls += 1
-            self._stats.quads += slot.count
+            self._upload_atlas()
+            self._prepare_pipeline()
+            if self.layer_cache:
+                self._flush_layered(slot, items, host_framebuffer)
+            else:
+                self._flush_direct(slot, items)
             self._stats.flushes += 1
         finally:
-            if snapshot is not None:
-                snapshot.restore()
+            if self.preserve_state:
+                state.restore()
+
+    def _build(self, slot: _Slot, items: list[Any]) -> np.ndarray | None:
+        """The flush's quads, or None when they are what the slot already shows."""
+        if slot.data is not None and slot.size == self._size and _same_items(slot.items, items):
+            return None
+        arrays = []
+        for item in items:
+            if isinstance(item, tuple):
+                drawing, _, dx, dy = item
+                arrays.append(offset_quads(self._cull(drawing.quads, dx, dy), dx, dy))
+            else:
+                arrays.append(self._cull(item, 0.0, 0.0))
+        data = arrays[0] if len(arrays) == 1 else np.concatenate(arrays)
+        slot.items = items
+        slot.size = self._size
+        self._stats.vertex_rebuilds += 1
+        return np.ascontiguousarray(data, dtype=np.float32)
+
+    def _prepare_pipeline(self) -> None:
+        width, height = self._size
+        GL.glDisable(GL.GL_DEPTH_TEST)
+        GL.glDisable(GL.GL_CULL_FACE)
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+        GL.glDisable(GL.GL_STENCIL_TEST)
+        GL.glDisable(GL.GL_FRAMEBUFFER_SRGB)
+        GL.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendEquation(GL.GL_FUNC_ADD)
+        GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA)
+        GL.glUseProgram(self._program.id)
+        GL.glUniform2f(self._viewport_location, float(width), float(height))
+        GL.glViewport(0, 0, width, height)
+
+    def _flush_direct(self, slot: _Slot, items: list[Any]) -> None:
+        data = self._build(slot, items)
+        if data is not None:
+            slot.data = data
+            slot.painter.upload(data)
+        if slot.data is not None and len(slot.data):
+            self._paint(slot.painter, slot.data, 0)
+            self._stats.quads += len(slot.data)
+
+    def _flush_layered(self, slot: _Slot, items: list[Any], host_framebuffer: int) -> None:
+        old = None if slot.ensure_layer(self._size) else slot.data
+        data = self._build(slot, items)
+        if data is not None:
+            self._repaint(slot, old, data)
+            slot.data = data
+            slot.opaque = self._covers_viewport_opaquely(data)
+            slot.bounds = _bounds(data, self._size)
+        if slot.data is None or not len(slot.data):
+            return
+        self._stats.quads += len(slot.data)
+        width, height = self._size
+        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
+        if slot.opaque and sample_buffers() == 0:
+            # An opaque layer replaces what is under it: a copy, far cheaper than blending.
+            GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, slot.framebuffer.id)  # type: ignore
+            GL.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                                 GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+        else:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, host_framebuffer)
+            x, y, w, h = slot.bounds
+            GL.glEnable(GL.GL_SCISSOR_TEST)
+            GL.glScissor(x, height - (y + h), w, h)
+            GL.glUseProgram(self._blit.id)
+            GL.glUniform2f(self._blit_scale_location, 1.0 / width, 1.0 / height)
+            slot.layer.use(0)  # type: ignore[union-attr]
+            GL.glBindVertexArray(self._blit_vao.id)
+            GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+            GL.glDisable(GL.GL_SCISSOR_TEST)
+        self._stats.draw_calls += 1
+
+    def _covers_viewport_opaquely(self, data: np.ndarray) -> bool:
+        """Whether the first quad is an opaque solid fill of the whole viewport (a backdrop)."""
+        if not len(data):
+            return False
+        first = data[0]
+        width, height = self._size
+        u, v = self._white_uv
+        return bool(first[X] <= 0 and first[Y] <= 0 and first[X] + first[W] >= width
+                    and first[Y] + first[H] >= height and first[A] >= 1.0
+                    and first[U0] == u and first[V0] == v and first[U1] == u and first[V1] == v)
+
+    def _repaint(self, slot: _Slot, old: np.ndarray | None, data: np.ndarray) -> None:
+        """Bring the layer texture from showing `old` quads to showing `data`."""
+        width, height = self._size
+        rects = None if old is None else damaged_rects(old, data)
+        if rects is not None and area(rects) > 0.5 * width * height:
+            rects = None
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, slot.framebuffer.id)  # type: ignore[union-attr]
+        GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+        if rects is None:
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+            if len(data):
+                slot.painter.upload(data)
+                self._paint(slot.painter, data, 0)
+            return
+        if not rects:
+            return
+        patches = [quads_touching(data, rect) for rect in rects]
+        slot.painter.upload(np.concatenate(patches))
+        GL.glEnable(GL.GL_SCISSOR_TEST)
+        first = 0
+        for rect, patch in zip(rects, patches, strict=True):
+            x, y, w, h = (int(v) for v in rect)
+            GL.glScissor(x, height - (y + h), w, h)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+            if len(patch):
+                self._paint(slot.painter, patch, first)
+            first += len(patch)
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+
+    def _paint(self, painter: _Painter, data: np.ndarray, base: int) -> None:
+        """Draw `data`, which sits at quad `base` of the painter's buffer, page by page."""
+        for first, count, page in self._batches(data):
+            texture = self._textures[page][0]
+            texture.use(0)
+            GL.glUniform2f(self._atlas_scale_location, 1.0 / texture.width, 1.0 / texture.height)
+            painter.draw(base + first, count)
+            self._stats.draw_calls += 1
+            self._stats.repainted_quads += count
+
+    def _cull(self, data: np.ndarray, dx: float, dy: float) -> np.ndarray:
+        """The quads that will be inside the viewport once moved by (dx, dy); the rest of a
+        long scrolled list costs nothing."""
+        width, height = self._size
+        x, y = data[:, X], data[:, Y]
+        visible = ((x < width - dx) & (y < height - dy)
+                   & (x + data[:, W] > -dx) & (y + data[:, H] > -dy))
+        return data if visible.all() else data[visible]
+
+    @staticmethod
+    def _batches(data: np.ndarray) -> list[tuple[int, int, int]]:
+        """(first, count, atlas page) runs that can share one draw call."""
+        pages = data[:, PAGE].astype(np.int32)
+        if not len(pages) or int(pages.max()) == 0:
+            return [(0, len(pages), 0)]
+        starts = np.flatnonzero(np.diff(pages)) + 1
+        bounds = [0, *starts.tolist(), len(pages)]
+        return [(a, b - a, int(pages[a])) for a, b in itertools.pairwise(bounds)]
 
     # -- atlases and textures -------------------------------------------------------------
 
-    def _texture(self, kind: int, page: int) -> Texture2D:
-        entry = self._textures.get((kind, page)) or self._textures[(kind, 0)]
-        return entry[0]
-
-    def _upload_atlases(self) -> None:
+    def _upload_atlas(self) -> None:
         alignment: int | None = None
-        for kind, atlas in ((_SKIN, self._skins), (_GLYPH, self._glyphs)):
-            if not atlas.pages:
-                # Even an unused sampler needs a texture behind it.
-                atlas.add(("__blank__",), np.zeros((1, 1), np.uint8))
-            for index, page in enumerate(atlas.pages):
-                if page.dirty is None:
-                    continue
-                if alignment is None:
-                    alignment = int(GL.glGetIntegerv(GL.GL_UNPACK_ALIGNMENT))
-                entry = self._textures.get((kind, index))
-                x0, y0, x1, y1 = page.take_dirty()  # type: ignore[misc]
-                if entry is None or entry[1] != page.generation:
-                    if entry is None:
-                        fmt = "rgba8" if kind == _SKIN else "r8"
-                        texture = Texture2D(page.width, page.height, fmt, filter="linear")
-                    else:
-                        texture = entry[0]
-                        texture.resize(page.width, page.height)
-                    self._textures[(kind, index)] = (texture, page.generation)
-                    x0, y0, x1, y1 = 0, 0, page.width, page.height
-                self._textures[(kind, index)][0].write(page.pixels[y0:y1, x0:x1], x0, y0)
-                self._stats.texture_uploads += 1
+        for index, page in enumerate(self._atlas.pages):
+            if page.dirty is None:
+                continue
+            if alignment is None:
+                alignment = int(GL.glGetIntegerv(GL.GL_UNPACK_ALIGNMENT))
+            entry = self._textures.get(index)
+            x0, y0, x1, y1 = page.take_dirty()  # type: ignore[misc]
+            if entry is None or entry[1] != page.generation:
+                if entry is None:
+                    texture = Texture2D(page.width, page.height, "rgba8", filter="linear")
+                else:
+                    texture = entry[0]
+                    texture.resize(page.width, page.height)
+                self._textures[index] = (texture, page.generation)
+                x0, y0, x1, y1 = 0, 0, page.width, page.height
+            self._textures[index][0].write(page.pixels[y0:y1, x0:x1], x0, y0)
+            self._stats.texture_uploads += 1
         if alignment is not None:
             GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, alignment)
 
     def _image_region(self, image: Image) -> AtlasRegion:
         """Pack an image into the skin atlas (once), with its edge pixels repeated around it
         so stretching never blends in the neighbours."""
-        region = self._skins.get(image.key)
+        key = ("image", image.key)
+        region = self._atlas.get(key)
         if region is None:
             padded = np.pad(image.premultiplied(), ((1, 1), (1, 1), (0, 0)), mode="edge")
-            outer = self._skins.add(image.key, padded)
+            outer = self._atlas.add(("padded", image.key), padded)
             region = AtlasRegion(outer.page, outer.x + 1, outer.y + 1, image.width, image.height)
-            self._skins._regions[image.key] = region
+            self._atlas.alias(key, region)
         return region
 
-    def _glyph_region(self, key: Any, pixels_source: Any) -> AtlasRegion:
-        region = self._glyphs.get(key)
+    def _glyph_region(self, glyph: GlyphPlacement) -> AtlasRegion:
+        """Rasterise a glyph into the atlas on first use: coverage as premultiplied white."""
+        region = self._atlas.get(glyph.key)
         if region is None:
-            region = self._glyphs.add(key, pixels_source.bitmap().pixels)
+            coverage = glyph.bitmap().pixels
+            region = self._atlas.add(glyph.key, np.repeat(coverage[:, :, None], 4, axis=2))
         return region
 
     # -- recording ------------------------------------------------------------------------
@@ -421,8 +580,8 @@ class GLRenderer(Renderer):
         """Fill a rectangle (sampling the skin atlas's white block, so it batches)."""
         u, v = self._white_uv
         r, g, b, a = _premultiply(color)
-        self._target().add(np.array([[*rect, u, v, u, v, r, g, b, a, self._white_code]],
-                                    np.float32))
+        self._target().add(np.array(
+            [[*rect, u, v, u, v, 0.0, 0.0, 0.0, 0.0, r, g, b, a, self._white_page]], np.float32))
 
     def image(
         self, image: Image, rect: Rect, *, source: Rect | None = None, tint: Color = WHITE
@@ -432,8 +591,8 @@ class GLRenderer(Renderer):
         sx, sy, sw, sh = source if source is not None else (0, 0, image.width, image.height)
         u0, v0 = region.x + sx, region.y + sy
         self._target().add(np.array(
-            [[*rect, u0, v0, u0 + sw, v0 + sh, *_premultiply(tint), region.page * 2]],
-            np.float32))
+            [[*rect, u0, v0, u0 + sw, v0 + sh, 0.0, 0.0, 0.0, 0.0, *_premultiply(tint),
+              region.page]], np.float32))
 
     def nine_slice(
         self,
@@ -443,25 +602,12 @@ class GLRenderer(Renderer):
         *,
         tint: Color = WHITE,
     ) -> None:
-        """A 9-slice quad; the 9 quads for one (image, size, margins, tint) are made once."""
-        x, y, w, h = rect
-        key = (image.key, w, h, margins, tint)
-        template = self._slice_templates.get(key)
-        if template is None:
-            region = self._image_region(image)
-            r, g, b, a = _premultiply(tint)
-            rows = []
-            for (sx, sy, sw, sh), (dx, dy, dw, dh) in nine_slice_parts(
-                    image.size, (0.0, 0.0, w, h), margins):
-                u0, v0 = region.x + sx, region.y + sy
-                rows.append((dx, dy, dw, dh, u0, v0, u0 + sw, v0 + sh, r, g, b, a,
-                             region.page * 2))
-            template = np.array(rows, np.float32).reshape(-1, QUAD_FLOATS)
-            template.setflags(write=False)
-            if len(self._slice_templates) > _TEMPLATE_CACHE_LIMIT:
-                self._slice_templates.clear()
-            self._slice_templates[key] = template
-        self._target().add(offset_quads(template, x, y) if (x or y) else template)
+        """A 9-slice as one quad: the shader keeps the margins and stretches the middle."""
+        region = self._image_region(image)
+        left, top, right, bottom = margins
+        self._target().add(np.array(
+            [[*rect, region.x, region.y, region.x + region.width, region.y + region.height,
+              left, top, right, bottom, *_premultiply(tint), region.page]], np.float32))
 
     def text(
         self,
@@ -482,7 +628,7 @@ class GLRenderer(Renderer):
         quads = template.copy()
         quads[:, 0] += position[0]
         quads[:, 1] += position[1]
-        quads[:, 8:12] = _premultiply(color)
+        quads[:, R:A + 1] = _premultiply(color)
         self._target().add(quads)
 
     def _text_template(self, text: str, font: Font, size: int) -> np.ndarray:
@@ -491,10 +637,10 @@ class GLRenderer(Renderer):
         if template is None:
             rows = []
             for glyph in font.layout(text, size).glyphs:
-                region = self._glyph_region(glyph.key, glyph)
+                region = self._glyph_region(glyph)
                 rows.append((glyph.x, glyph.y, glyph.width, glyph.height,
                              region.x, region.y, region.x + glyph.width, region.y + glyph.height,
-                             0.0, 0.0, 0.0, 0.0, _GLYPH + 2 * region.page))
+                             0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, region.page))
             template = np.array(rows, np.float32).reshape(-1, QUAD_FLOATS) if rows else EMPTY
             if len(self._text_templates) > _TEMPLATE_CACHE_LIMIT:
                 self._text_templates.clear()

@@ -1,11 +1,16 @@
 """Quad draw lists in numpy: what the GL renderer records, composes and uploads.
 
-A quad is one row of 13 float32 values (52 bytes), drawn as one instance:
+A quad is one row of 17 float32 values (68 bytes), drawn as one instance:
 
     x, y, width, height      destination rectangle, pixels, y down
     u0, v0, u1, v1           source rectangle in atlas pixels (top-left, bottom-right)
+    left, top, right, bottom 9-slice margins in source pixels (all 0: a plain stretch)
     r, g, b, a               premultiplied colour / tint
-    texture                  kind + 2 * page: kind 0 = RGBA skin atlas, 1 = glyph coverage
+    page                     atlas page
+
+A 9-slice is one quad: the shader maps each pixel to its slice, so a button's
+skin costs one quad instead of nine. Few, larger quads matter: a software
+rasteriser (llvmpipe) pays per small triangle.
 
 Nothing here calls GL; clipping and offsetting are vectorised so that a
 container of 1,000 buttons composes in well under a millisecond.
@@ -17,10 +22,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from guikit.render.base import DrawList, Rect
+from guikit.render.base import DrawList, Rect, nine_slice_parts
 
-QUAD_FLOATS = 13
-X, Y, W, H, U0, V0, U1, V1, R, G, B, A, TEX = range(QUAD_FLOATS)
+QUAD_FLOATS = 17
+X, Y, W, H, U0, V0, U1, V1, ML, MT, MR, MB, R, G, B, A, PAGE = range(QUAD_FLOATS)
 EMPTY = np.zeros((0, QUAD_FLOATS), np.float32)
 EMPTY.setflags(write=False)
 
@@ -60,7 +65,8 @@ def offset_quads(quads: np.ndarray, dx: float, dy: float) -> np.ndarray:
 def clip_quads(quads: np.ndarray, clip: Rect) -> np.ndarray:
     """Quads cut to a clip rectangle; texture coordinates shrink in proportion.
 
-    Quads wholly outside are dropped, quads wholly inside come back unchanged.
+    Quads wholly outside are dropped, quads wholly inside come back unchanged. A
+    9-slice quad that the clip cuts is first split into its plain parts.
     """
     if not len(quads):
         return quads
@@ -70,18 +76,23 @@ def clip_quads(quads: np.ndarray, clip: Rect) -> np.ndarray:
     y0 = quads[:, Y]
     x1 = x0 + quads[:, W]
     y1 = y0 + quads[:, H]
-    if x0.min() >= cx0 and y0.min() >= cy0 and x1.max() <= cx1 and y1.max() <= cy1:
+    inside = (x0 >= cx0) & (y0 >= cy0) & (x1 <= cx1) & (y1 <= cy1)
+    if inside.all():
         return quads
-    nx0 = np.maximum(x0, cx0)
-    ny0 = np.maximum(y0, cy0)
-    nx1 = np.minimum(x1, cx1)
-    ny1 = np.minimum(y1, cy1)
-    keep = (nx1 > nx0) & (ny1 > ny0)
-    out = quads[keep].copy()
+    outside = (x1 <= cx0) | (y1 <= cy0) | (x0 >= cx1) | (y0 >= cy1)
+    cut = ~inside & ~outside
+    sliced = cut & (quads[:, ML:MB + 1].sum(axis=1) > 0)
+    if sliced.any():
+        quads = np.concatenate([quads[~outside & ~sliced], split_slices(quads[sliced])])
+        return clip_quads(quads, clip)
+    out = quads[~outside].copy()
     if not len(out):
         return EMPTY
-    ox0, oy0, ow, oh = x0[keep], y0[keep], quads[keep, W], quads[keep, H]
-    kx0, ky0, kx1, ky1 = nx0[keep], ny0[keep], nx1[keep], ny1[keep]
+    ox0, oy0, ow, oh = out[:, X].copy(), out[:, Y].copy(), out[:, W].copy(), out[:, H].copy()
+    kx0 = np.maximum(ox0, cx0)
+    ky0 = np.maximum(oy0, cy0)
+    kx1 = np.minimum(ox0 + ow, cx1)
+    ky1 = np.minimum(oy0 + oh, cy1)
     du = out[:, U1] - out[:, U0]
     dv = out[:, V1] - out[:, V0]
     u0, v0 = out[:, U0].copy(), out[:, V0].copy()
@@ -94,6 +105,22 @@ def clip_quads(quads: np.ndarray, clip: Rect) -> np.ndarray:
     out[:, W] = kx1 - kx0
     out[:, H] = ky1 - ky0
     return out
+
+
+def split_slices(quads: np.ndarray) -> np.ndarray:
+    """9-slice quads as up to nine plain quads each (for clipping)."""
+    rows = []
+    for quad in quads:
+        u0, v0, u1, v1 = (float(v) for v in quad[U0:V1 + 1])
+        margins = tuple(round(float(m)) for m in quad[ML:MB + 1])
+        rect = tuple(float(v) for v in quad[X:H + 1])
+        for (sx, sy, sw, sh), dst in nine_slice_parts((u1 - u0, v1 - v0), rect, margins):
+            row = quad.copy()
+            row[X:H + 1] = dst
+            row[U0:V1 + 1] = (u0 + sx, v0 + sy, u0 + sx + sw, v0 + sy + sh)
+            row[ML:MB + 1] = 0.0
+            rows.append(row)
+    return np.array(rows, np.float32).reshape(-1, QUAD_FLOATS)
 
 
 def intersect(a: Rect, b: Rect) -> Rect:

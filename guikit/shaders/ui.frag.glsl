@@ -1,19 +1,25 @@
 #version 330 core
-// Skins are premultiplied RGBA, tinted; glyphs are coverage times a premultiplied colour.
-// Blending is ONE, ONE_MINUS_SRC_ALPHA.
-in vec2 v_uv;
+// One premultiplied RGBA atlas: skins, images, glyphs (coverage as white) and a white
+// block for solid fills. Blending is ONE, ONE_MINUS_SRC_ALPHA.
+in vec2 v_local;
+flat in vec2 v_source;
+flat in vec2 v_edge0;
+flat in vec2 v_edge1;
+flat in vec2 v_mid;
+flat in vec2 v_margin_scale;
+flat in vec2 v_mid_scale;
 in vec4 v_color;
-flat in int v_kind;
 
-uniform sampler2D u_skin;
-uniform sampler2D u_glyphs;
+uniform sampler2D u_atlas;
+uniform vec2 u_atlas_scale;  // 1 / atlas size
 
 out vec4 frag_color;
 
 void main() {
-    if (v_kind == 1) {
-        frag_color = v_color * texture(u_glyphs, v_uv).r;
-    } else {
-        frag_color = texture(u_skin, v_uv) * v_color;
-    }
+    vec2 p = v_local;
+    vec2 texel = v_source
+        + min(p, v_edge0) * v_margin_scale
+        + clamp(p - v_edge0, vec2(0.0), v_mid) * v_mid_scale
+        + max(p - v_edge1, vec2(0.0)) * v_margin_scale;
+    frag_color = texture(u_atlas, texel * u_atlas_scale) * v_color;
 }

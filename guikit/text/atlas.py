@@ -120,6 +120,10 @@ class Atlas:
         """The region packed under `key`, or None."""
         return self._regions.get(key)
 
+    def alias(self, key: Hashable, region: AtlasRegion) -> None:
+        """Remember `region` (say, the inside of a padded image) under another key."""
+        self._regions[key] = region
+
     def add(self, key: Hashable, pixels: np.ndarray) -> AtlasRegion:
         """Pack an image (once per key) and return its region.
 
