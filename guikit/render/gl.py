@@ -236,7 +236,6 @@ class GLRenderer(Renderer):
         self._atlas_scale_location = GL.glGetUniformLocation(self._program.id, "u_atlas_scale")
         self._blit = ShaderProgram.from_package("ui_blit", strict=False)
         self._blit["u_layer"] = 0
-        self._blit_scale_location = GL.glGetUniformLocation(self._blit.id, "u_scale")
         self._blit_vao = VertexArray()
         self._atlas = Atlas(channels=4, initial_size=512, max_size=2048, padding=1,
                             white_texel=True)
@@ -412,7 +411,6 @@ class GLRenderer(Renderer):
             GL.glEnable(GL.GL_SCISSOR_TEST)
             GL.glScissor(x, height - (y + h), w, h)
             GL.glUseProgram(self._blit.id)
-            GL.glUniform2f(self._blit_scale_location, 1.0 / width, 1.0 / height)
             slot.layer.use(0)  # type: ignore[union-attr]
             GL.glBindVertexArray(self._blit_vao.id)
             GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
