@@ -230,6 +230,21 @@ class GLRenderer(Renderer):
         self.layer_cache = layer_cache
         self._state = UIStateSnapshot()
         self._released = False
+        # Making programs, buffers and vertex arrays binds them: leave the host's state be.
+        self._state.capture()
+        try:
+            self._make_gl_objects()
+        finally:
+            self._state.restore()
+        self._quad_recordings: list[QuadTarget] = []
+        self._frame = _FrameTarget()
+        self._slots: list[_Slot] = []
+        self._flush_index = 0
+        self._size = (1, 1)
+        self._stats = RenderStats()
+        self._text_templates: dict[tuple[int, int, str], np.ndarray] = {}
+
+    def _make_gl_objects(self) -> None:
         self._program = ShaderProgram.from_package("ui", strict=False)
         self._program["u_atlas"] = 0
         self._viewport_location = GL.glGetUniformLocation(self._program.id, "u_viewport")
@@ -244,13 +259,6 @@ class GLRenderer(Renderer):
         self._white_uv = (white.x + 2.0, white.y + 2.0)
         self._white_page = float(white.page)
         self._textures: dict[int, tuple[Texture2D, int]] = {}
-        self._quad_recordings: list[QuadTarget] = []
-        self._frame = _FrameTarget()
-        self._slots: list[_Slot] = []
-        self._flush_index = 0
-        self._size = (1, 1)
-        self._stats = RenderStats()
-        self._text_templates: dict[tuple[int, int, str], np.ndarray] = {}
 
     # -- lifetime -------------------------------------------------------------------------
 

@@ -1,0 +1,264 @@
+"""GLRenderer against a real offscreen GL context: pixels drawn and read back, and stats."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from OpenGL import GL
+
+from guikit import Button, Container, Label
+from guikit.events import Key, KeyReleased
+from guikit.gl import Framebuffer, Texture2D
+from guikit.render.gl import GLRenderer
+from guikit.resources import Image
+from guikit.text import default_font
+from guikit.theme import Theme
+
+W, H = 320, 240
+MISSING = "\U0001f6f8"  # in no font this machine has
+
+
+@pytest.fixture
+def target(gl_context):
+    texture = Texture2D(W, H, "rgba8")
+    framebuffer = Framebuffer(texture)
+    yield framebuffer
+    framebuffer.release()
+    texture.release()
+
+
+@pytest.fixture(params=[True, False], ids=["layer-cache", "direct"])
+def renderer(request, gl_context):
+    with GLRenderer(layer_cache=request.param) as made:
+        yield made
+
+
+def draw(renderer: GLRenderer, target: Framebuffer, *roots, background=(0, 0, 0, 1)) -> np.ndarray:
+    target.clear(background)
+    renderer.begin_frame(W, H)
+    for root in roots:
+        root.draw(renderer)
+    renderer.end_frame()
+    return target.read()
+
+
+def menu_of(count: int, *, columns: int = 1, size: tuple[int, int] = (80, 32),
+            step: tuple[int, int] = (90, 40)) -> tuple[Container, list[Button]]:
+    menu = Container(position=(10, 10))
+    buttons = [menu.pack(Button(f"B{i}", position=(step[0] * (i % columns),
+                                                   step[1] * (i // columns)), size=size))
+               for i in range(count)]
+    return menu, buttons
+
+
+def test_selected_button_differs_and_glyphs_sit_inside(renderer, target) -> None:
+    menu, (first, second) = menu_of(2)
+    first.text = "Play"
+    second.text = "Quit"
+    pixels = draw(renderer, target, menu).astype(int)
+    # Left edge strip of each button, away from text and the rounded corners.
+    selected = pixels[10 + 14:10 + 18, 10 + 4:10 + 8].reshape(-1, 4).mean(axis=0)
+    normal = pixels[50 + 14:50 + 18, 10 + 4:10 + 8].reshape(-1, 4).mean(axis=0)
+    assert np.abs(selected - normal)[:3].sum() > 150, (selected, normal)
+    for top, skin in ((10, selected), (50, normal)):
+        inside = pixels[top + 6:top + 26, 10 + 20:10 + 60]
+        distance = np.abs(inside[..., :3] - skin[:3]).sum(axis=2)
+        assert (distance > 120).sum() > 20, "caption glyphs are drawn inside the button"
+    outside = pixels[120:200, 150:300]
+    assert (outside[..., :3] == 0).all(), "nothing is drawn outside the widgets"
+
+
+def test_cyrillic_glyph_matches_its_bitmap(renderer, target) -> None:
+    label = Label("Ж", size=48, color=(1, 1, 1, 1), position=(20, 20))
+    pixels = draw(renderer, target, label)
+    (glyph,) = default_font().layout("Ж", 48).glyphs
+    coverage = glyph.bitmap().pixels
+    drawn = pixels[20 + glyph.y:20 + glyph.y + glyph.height,
+                   20 + glyph.x:20 + glyph.x + glyph.width, 0]
+    assert np.abs(drawn.astype(int) - coverage.astype(int)).max() <= 2
+    assert (pixels[..., 0] > 128).sum() == (coverage > 128).sum()
+
+
+def test_missing_glyph_is_drawn_as_a_box(renderer, target) -> None:
+    label = Label(MISSING, size=40, color=(1, 1, 1, 1), position=(30, 30))
+    pixels = draw(renderer, target, label)[..., 0]
+    lit = np.argwhere(pixels > 128)
+    assert len(lit), "something is drawn for the missing character"
+    (y0, x0), (y1, x1) = lit.min(axis=0), lit.max(axis=0)
+    assert x1 - x0 > 10 and y1 - y0 > 15
+    assert (pixels[y0, x0:x1 + 1] > 128).all() and (pixels[y0:y1 + 1, x0] > 128).all()
+    assert pixels[(y0 + y1) // 2, (x0 + x1) // 2] == 0, "a hollow box, not a blob"
+
+
+def test_a_hundred_buttons_take_at_most_three_draw_calls(renderer, target) -> None:
+    menu, _ = menu_of(100, columns=10, size=(28, 20), step=(30, 22))
+    draw(renderer, target, menu)
+    assert renderer.stats.recorded == 100
+    assert 1 <= renderer.stats.draw_calls <= 3
+    assert renderer.stats.quads >= 100 * 3, "every button's skin and glyphs are on screen"
+
+
+def test_unchanged_frame_rebuilds_nothing_and_a_move_rebuilds_two(renderer, target) -> None:
+    menu, buttons = menu_of(12, columns=3)
+    first = draw(renderer, target, menu)
+    second = draw(renderer, target, menu)
+    assert renderer.stats.vertex_rebuilds == 0
+    assert renderer.stats.recorded == 0
+    assert np.array_equal(first, second)
+    menu.handle_event(KeyReleased(Key.DOWN))
+    moved = draw(renderer, target, menu)
+    assert renderer.stats.recorded == 2, "only the two buttons that changed are re-recorded"
+    assert renderer.stats.vertex_rebuilds == 1
+    assert buttons[1].is_selected and not np.array_equal(first, moved)
+
+
+def test_partial_repaint_matches_a_fresh_full_drawing(gl_context, target) -> None:
+    menu, _ = menu_of(20, columns=4)
+    with GLRenderer() as cached, GLRenderer(layer_cache=False) as fresh:
+        draw(cached, target, menu)
+        for _ in range(3):
+            menu.handle_event(KeyReleased(Key.DOWN))
+            repainted = draw(cached, target, menu).astype(int)
+            assert cached.stats.repainted_quads < cached.stats.quads / 3
+            menu._cache_key = None  # let the second renderer record from scratch
+            reference = draw(fresh, target, menu).astype(int)
+            menu._cache_key = None
+            assert np.abs(repainted - reference).max() <= 1
+
+
+def test_premultiplied_blending(renderer, target) -> None:
+    target.clear((0, 0, 1, 1))
+    renderer.begin_frame(W, H)
+    renderer.fill_rect((0, 0, 50, 50), (1, 0, 0, 0.5))
+    renderer.end_frame()
+    pixel = target.read()[25, 25].astype(int)
+    assert np.abs(pixel - [128, 0, 128, 255]).max() <= 2
+
+
+def test_flush_lets_other_gl_drawing_come_between_layers(renderer, target) -> None:
+    target.clear((0, 0, 0, 1))
+    renderer.begin_frame(W, H)
+    renderer.fill_rect((0, 0, 100, 100), (1, 0, 0, 1))
+    renderer.flush()
+    # "3D" drawing in between: green over part of the red.
+    GL.glEnable(GL.GL_SCISSOR_TEST)
+    GL.glScissor(0, H - 100, 50, 100)
+    GL.glClearColor(0, 1, 0, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glDisable(GL.GL_SCISSOR_TEST)
+    renderer.fill_rect((25, 25, 50, 50), (0, 0, 1, 1))
+    renderer.end_frame()
+    pixels = target.read()
+    assert tuple(pixels[10, 10, :3]) == (0, 255, 0)
+    assert tuple(pixels[10, 80, :3]) == (255, 0, 0)
+    assert tuple(pixels[50, 40, :3]) == (0, 0, 255), "the second layer is on top"
+    assert renderer.stats.flushes == 2
+
+
+def test_clip_rect_cuts_fills_and_nine_slices(renderer, target) -> None:
+    skin = Theme.default().button.skins.normal
+    target.clear((0, 0, 0, 1))
+    renderer.begin_frame(W, H)
+    renderer.push_clip((20, 20, 40, 40))
+    renderer.fill_rect((0, 0, 200, 200), (1, 1, 1, 1))
+    renderer.push_clip((100, 0, 50, 50))  # outside the first: nothing survives
+    renderer.fill_rect((0, 0, 200, 200), (1, 0, 0, 1))
+    renderer.pop_clip()
+    renderer.pop_clip()
+    renderer.push_clip((100, 100, 30, 30))
+    renderer.nine_slice(skin.image, (100, 100, 120, 60), skin.margins)
+    renderer.pop_clip()
+    renderer.end_frame()
+    pixels = target.read()
+    white = (pixels[..., :3] == 255).all(axis=2)
+    assert white[20:60, 20:60].all() and white.sum() == 40 * 40
+    assert (pixels[..., 0] > 200).sum() == white.sum(), "the red fill was clipped away"
+    skin_area = pixels[90:140, 90:230, :3].sum(axis=2) > 0
+    assert skin_area[10:40, 10:40].any() and not skin_area[:, 40:].any()
+    assert not skin_area[40:, :].any()
+
+
+def test_theme_change_redraws_every_container(renderer, target) -> None:
+    menu, _ = menu_of(3)
+    before = draw(renderer, target, menu)
+    light = Theme.from_toml('[button.selected]\nfill = "#20c040"\n[button.normal]\n'
+                            'fill = "#ffffff"\n[button.pressed]\nfill = "#000000"\n')
+    renderer.theme = light
+    after = draw(renderer, target, menu)
+    assert renderer.stats.recorded == 3
+    assert not np.array_equal(before, after)
+    assert after[10 + 16, 10 + 40, 1] > 150, "the selected button is green now"
+
+
+def test_images_and_atlas_pages(renderer, target) -> None:
+    rng = np.random.default_rng(1)
+    big = [Image(rng.integers(0, 255, (1500, 1500, 4), dtype=np.uint8)) for _ in range(2)]
+    small = Image(np.full((4, 4, 4), (255, 128, 0, 255), np.uint8))
+    target.clear((0, 0, 0, 1))
+    renderer.begin_frame(W, H)
+    renderer.image(small, (0, 0, 40, 40))
+    renderer.image(big[0], (50, 0, 50, 50), source=(0, 0, 50, 50))
+    renderer.image(big[1], (110, 0, 50, 50), source=(0, 0, 50, 50))
+    renderer.image(small, (0, 60, 40, 40), tint=(1, 1, 1, 0.5))
+    renderer.end_frame()
+    pixels = target.read().astype(int)
+    assert len(renderer._atlas.pages) == 2, "the second large image started a new page"
+    assert tuple(pixels[20, 20, :3]) == (255, 128, 0)
+    assert np.abs(pixels[80, 20, :3] - [128, 64, 0]).max() <= 2
+    for index, x in ((0, 50), (1, 110)):
+        expected = big[index].premultiplied()[:50, :50].astype(int)
+        drawn = pixels[0:50, x:x + 50]
+        # Over opaque black, premultiplied colour is what lands.
+        assert np.abs(drawn[..., :3] - expected[..., :3]).max() <= 2
+
+
+def test_gl_state_is_restored(gl_context, target) -> None:
+    menu, _ = menu_of(3)
+    target.use()
+    GL.glViewport(3, 4, 50, 60)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_SCISSOR_TEST)
+    GL.glScissor(1, 2, 3, 4)
+    GL.glDisable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE)
+    GL.glClearColor(0.25, 0.5, 0.75, 1.0)
+    GL.glUseProgram(0)
+    GL.glActiveTexture(GL.GL_TEXTURE3)
+
+    def state() -> tuple:
+        return (tuple(GL.glGetIntegerv(GL.GL_VIEWPORT)), bool(GL.glIsEnabled(GL.GL_DEPTH_TEST)),
+                bool(GL.glIsEnabled(GL.GL_SCISSOR_TEST)),
+                tuple(GL.glGetIntegerv(GL.GL_SCISSOR_BOX)),
+                bool(GL.glIsEnabled(GL.GL_BLEND)), int(GL.glGetIntegerv(GL.GL_BLEND_SRC_RGB)),
+                tuple(np.round(GL.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE), 3)),
+                int(GL.glGetIntegerv(GL.GL_CURRENT_PROGRAM)),
+                int(GL.glGetIntegerv(GL.GL_ACTIVE_TEXTURE)),
+                int(GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING)),
+                int(GL.glGetIntegerv(GL.GL_UNPACK_ALIGNMENT)))
+
+    before = state()
+    with GLRenderer() as renderer:
+        for _ in range(2):
+            renderer.begin_frame(W, H)
+            menu.draw(renderer)
+            renderer.end_frame()
+            assert state() == before
+    GL.glDisable(GL.GL_DEPTH_TEST)
+    GL.glDisable(GL.GL_SCISSOR_TEST)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+
+
+def test_release_is_idempotent_and_final(gl_context) -> None:
+    renderer = GLRenderer()
+    renderer.release()
+    renderer.release()
+    assert renderer.released
+    with pytest.raises(RuntimeError, match="released"):
+        renderer.begin_frame(W, H)
+
+
+def test_recording_errors_are_clear(renderer) -> None:
+    with pytest.raises(RuntimeError, match="begin_recording"):
+        renderer.end_recording()
+    with pytest.raises(ValueError, match="positive"):
+        renderer.begin_frame(0, 10)
