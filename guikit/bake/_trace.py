@@ -8,9 +8,10 @@ planes lo x, lo y, lo z, hi x, hi y, hi z), their references
 (``present[r]``), so one visit tests all eight boxes in a loop the compiler
 turns into SIMD code.
 Leaf l's triangles are blocks ``leaf_start[l] .. + leaf_count[l]`` of ``tri``,
-each block eight triangles as 12 float32 rows of 8 (v0, e1 = v0 - v1,
-e2 = v2 - v0, Ng = e2 x e1, by component), so a leaf is tested with SIMD too;
-a leaf's last block is padded with zero triangles (Ng = 0), which no ray hits.
+each block eight triangles as 12 float32 rows of 8 (corners v0, v1, v2 and
+the normal Ng = (v1 - v0) x (v2 - v0), by component), so a leaf is tested
+with SIMD too; a leaf's last block is padded with zero triangles (Ng = 0),
+which no ray hits.
 Slot 8 * b + j is triangle j of block b.
 
 Traversal is one ray at a time per thread (prange over blocks of rays) with
@@ -20,44 +21,55 @@ along that axis, so octants in the order ``k ^ mask`` (k = 0..7, mask = the
 direction's sign bits) are front to back for any ray. The box test yields a
 byte of hit children already in that order, and only those are pushed.
 
-The triangle test is Moller-Trumbore in the division-free form Embree uses
-(float32, edges inclusive, 0 < t <= tfar), so results agree with Embree's
-on edges and corners as well as in the open.
+The triangle test is the one Embree 4 runs by default: Pluecker edge
+functions on the corners relative to the ray origin, in float32 with the
+same FMA grouping and the same one-ulp edge tolerance, and 0 < t <= tfar. So
+results agree with Embree's on shared edges, corners and grazing rays, not
+only in the open (the tests hold it to 99.9 %).
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import njit, prange, types
+from numba.extending import intrinsic
 
 # Depth first over eight-way nodes needs at most 7 entries per level + 8.
 STACK_SIZE = 256
 # Rays per parallel work item: enough to amortise the scratch allocations,
 # few enough to balance the load between threads.
 BLOCK = 512
+# Work items are handed to threads CHUNK at a time, as each thread finishes
+# (numba's default splits the range evenly up front, so one thread slowed by
+# another process on its core would hold up the whole call). The caller sets
+# it with numba.set_parallel_chunksize: inside a kernel it would stop numba
+# from caching the kernel.
+CHUNK = 4
 # A direction component smaller than this is treated as this (sign kept), so
 # the slab test never computes 0 * inf.
 _TINY = np.float32(1e-30)
 _HUGE = np.float32(1e30)
+# Embree's edge tolerance: one float32 ulp (FLT_EPSILON) of U + V + W.
+_ULP = np.float32(2.0**-23)
 # Bit tricks for walking the children a ray enters: set bits of a byte and
 # the index of its lowest set bit.
 _POPCOUNT = np.array([bin(i).count("1") for i in range(256)], np.int32)
 _LOWEST_BIT = np.array([0] + [((i & -i).bit_length() - 1) for i in range(1, 256)], np.int32)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _inverse(d):
     if abs(d) < _TINY:
         return _HUGE if d >= 0 else -_HUGE
     return np.float32(1.0) / d
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _octant_mask(dx, dy, dz):
     return (1 if dx < 0 else 0) | (2 if dy < 0 else 0) | (4 if dz < 0 else 0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _slab(cbox, r, j, ox, oy, oz, ix, iy, iz, tmax):
     """Entry and exit distance of the ray through child j of node r, clipped to [0, tmax]."""
     ax = (cbox[r, 0, j] - ox) * ix
@@ -71,7 +83,7 @@ def _slab(cbox, r, j, ox, oy, oz, ix, iy, iz, tmax):
     return t0, t1
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _children_hit(cbox, r, present, mask, ox, oy, oz, ix, iy, iz, tmax):
     """Bit k set when the ray enters child k ^ mask of node r: bits in front-to-back order."""
     bits = np.int32(0)
@@ -81,7 +93,7 @@ def _children_hit(cbox, r, present, mask, ox, oy, oz, ix, iy, iz, tmax):
     return bits
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _children_entry(cbox, r, present, mask, ox, oy, oz, ix, iy, iz, tmax, tn):
     """As `_children_hit`, also writing each child's entry distance to tn[j]."""
     bits = np.int32(0)
@@ -92,61 +104,78 @@ def _children_entry(cbox, r, present, mask, ox, oy, oz, ix, iy, iz, tmax, tn):
     return bits
 
 
-@njit(cache=True, inline="always")
+@intrinsic
+def _fma(typingctx, a, b, c):
+    """a * b + c rounded once (float32), as Embree's madd/msub compile on FMA hardware."""
+    sig = types.float32(types.float32, types.float32, types.float32)
+
+    def codegen(context, builder, signature, args):
+        return builder.fma(*args)
+
+    return sig, codegen
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _cross_dot(ax, ay, az, bx, by, bz, dx, dy, dz):
+    """dot(cross(a, b), d) with Embree's grouping of products and FMAs."""
+    cx = _fma(ay, bz, -(az * by))
+    cy = _fma(az, bx, -(ax * bz))
+    cz = _fma(ax, by, -(ay * bx))
+    return _fma(cx, dx, _fma(cy, dy, cz * dz))
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _triangle_t(tri, b, j, ox, oy, oz, dx, dy, dz, tmax):
+    """Distance along the ray to triangle j of block b, or inf when it misses in (0, tmax].
+
+    Embree's Pluecker test: corners relative to the origin, the three edge
+    functions U, V, W, inclusive of the edges to one ulp of U + V + W so
+    that a ray through a shared edge hits at least one of its triangles.
+    """
+    ax = tri[b, 0, j] - ox
+    ay = tri[b, 1, j] - oy
+    az = tri[b, 2, j] - oz
+    bx = tri[b, 3, j] - ox
+    by = tri[b, 4, j] - oy
+    bz = tri[b, 5, j] - oz
+    cx = tri[b, 6, j] - ox
+    cy = tri[b, 7, j] - oy
+    cz = tri[b, 8, j] - oz
+    u = _cross_dot(cx - ax, cy - ay, cz - az, cx + ax, cy + ay, cz + az, dx, dy, dz)
+    v = _cross_dot(ax - bx, ay - by, az - bz, ax + bx, ay + by, az + bz, dx, dy, dz)
+    w = _cross_dot(bx - cx, by - cy, bz - cz, bx + cx, by + cy, bz + cz, dx, dy, dz)
+    eps = _ULP * abs(u + v + w)
+    # (Comparisons rather than min / max: numba's min and max do not vectorise.)
+    inside = ((u >= -eps) & (v >= -eps) & (w >= -eps)) | ((u <= eps) & (v <= eps) & (w <= eps))
+    nx = tri[b, 9, j]
+    ny = tri[b, 10, j]
+    nz = tri[b, 11, j]
+    den = _fma(nx, dx, _fma(ny, dy, nz * dz))
+    t = _fma(ax, nx, _fma(ay, ny, az * nz)) / den
+    ok = inside & (den != 0) & (t > 0) & (t <= tmax)
+    return t if ok else np.float32(np.inf)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _block_hits(tri, b, ox, oy, oz, dx, dy, dz, tmax, out_t):
     """Distance to each of the 8 triangles of block b along the ray, inf where it misses."""
-    inf = np.float32(np.inf)
     for j in range(8):
-        cx = tri[b, 0, j] - ox
-        cy = tri[b, 1, j] - oy
-        cz = tri[b, 2, j] - oz
-        den = tri[b, 9, j] * dx + tri[b, 10, j] * dy + tri[b, 11, j] * dz
-        t = tri[b, 9, j] * cx + tri[b, 10, j] * cy + tri[b, 11, j] * cz
-        rx = cy * dz - cz * dy
-        ry = cz * dx - cx * dz
-        rz = cx * dy - cy * dx
-        u = rx * tri[b, 6, j] + ry * tri[b, 7, j] + rz * tri[b, 8, j]
-        v = rx * tri[b, 3, j] + ry * tri[b, 4, j] + rz * tri[b, 5, j]
-        # Embree flips the signs by den's sign bit instead of dividing.
-        sign = np.float32(-1.0) if den < 0 else np.float32(1.0)
-        aden = den * sign
-        t *= sign
-        u *= sign
-        v *= sign
-        ok = (aden != 0) & (u >= 0) & (v >= 0) & (u + v <= aden) & (t > 0) & (t <= aden * tmax)
-        out_t[j] = t / aden if ok else inf
+        out_t[j] = _triangle_t(tri, b, j, ox, oy, oz, dx, dy, dz, tmax)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _leaf_hits(tri, first, count, ox, oy, oz, dx, dy, dz, tmax):
     """Whether the ray hits a triangle of blocks first .. first + count - 1 within tmax."""
     for b in range(first, first + count):
         hit = False
         for j in range(8):
-            cx = tri[b, 0, j] - ox
-            cy = tri[b, 1, j] - oy
-            cz = tri[b, 2, j] - oz
-            den = tri[b, 9, j] * dx + tri[b, 10, j] * dy + tri[b, 11, j] * dz
-            t = tri[b, 9, j] * cx + tri[b, 10, j] * cy + tri[b, 11, j] * cz
-            rx = cy * dz - cz * dy
-            ry = cz * dx - cx * dz
-            rz = cx * dy - cy * dx
-            u = rx * tri[b, 6, j] + ry * tri[b, 7, j] + rz * tri[b, 8, j]
-            v = rx * tri[b, 3, j] + ry * tri[b, 4, j] + rz * tri[b, 5, j]
-            sign = np.float32(-1.0) if den < 0 else np.float32(1.0)
-            aden = den * sign
-            t *= sign
-            u *= sign
-            v *= sign
-            hit |= (
-                (aden != 0) & (u >= 0) & (v >= 0) & (u + v <= aden) & (t > 0) & (t <= aden * tmax)
-            )
+            hit |= _triangle_t(tri, b, j, ox, oy, oz, dx, dy, dz, tmax) != np.inf
         if hit:
             return True
     return False
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _leaf_nearest(tri, first, count, ox, oy, oz, dx, dy, dz, tmax, scratch):
     """Nearest hit distance in (0, tmax] among the leaf's blocks and its slot (inf, -1)."""
     best = tmax
@@ -162,7 +191,7 @@ def _leaf_nearest(tri, first, count, ox, oy, oz, dx, dy, dz, tmax, scratch):
     return best, slot
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _occluded_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack,
                   ox, oy, oz, dx, dy, dz, tmax):
     ix = _inverse(dx)
@@ -192,7 +221,7 @@ def _occluded_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack,
     return False
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, cache=True, error_model="numpy")
 def occluded(root, cbox, cref, present, leaf_start, leaf_count, tri, origins, directions, tmax,
              out):
     """Write into `out[i]` whether ray i hits any triangle at 0 < t <= tmax[i]."""
@@ -209,7 +238,7 @@ def occluded(root, cbox, cref, present, leaf_start, leaf_count, tri, origins, di
             )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _nearest_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack, stack_t, tn,
                  scratch, ox, oy, oz, dx, dy, dz):
     ix = _inverse(dx)
@@ -248,7 +277,7 @@ def _nearest_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack, 
     return best_t, best_slot
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, cache=True, error_model="numpy")
 def nearest(root, cbox, cref, present, leaf_start, leaf_count, tri, origins, directions, out_t,
             out_slot):
     """Write the nearest hit's distance (inf on a miss) and slot (-1) per ray."""

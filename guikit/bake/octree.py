@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -39,6 +42,16 @@ class OctreeStats:
     max_triangles_per_leaf: int
     mean_triangles_per_leaf: float
     build_seconds: float
+
+
+@contextmanager
+def _dynamic_schedule() -> Iterator[None]:
+    """Hand the next parallel kernel's work to threads in small chunks, as they free up."""
+    previous = numba.set_parallel_chunksize(_trace.CHUNK)
+    try:
+        yield
+    finally:
+        numba.set_parallel_chunksize(previous)
 
 
 def triangle_normals(
@@ -102,8 +115,8 @@ def _leaf_blocks(
 
     Returns:
         (tri, block_start, block_count, block_tri): tri is B x 12 x 8 float32
-        (v0, e1 = v0 - v1, e2 = v2 - v0, Ng = e2 x e1, computed in float32 as
-        Embree does); block_tri maps slot 8 * b + j to a triangle, -1 for padding.
+        (v0, v1, v2, Ng = (v1 - v0) x (v2 - v0)); block_tri maps slot 8 * b + j
+        to a triangle, -1 for padding.
     """
     blocks = (count + 7) // 8
     block_start = np.zeros(len(count), np.int32)
@@ -117,16 +130,13 @@ def _leaf_blocks(
     rank = np.arange(total) - np.repeat(before, count)
     block_tri[8 * np.repeat(block_start, count) + rank] = slot_tri[np.repeat(start, count) + rank]
     used = block_tri >= 0
-    a = np.zeros((8 * n_blocks, 3), np.float32)
-    b = np.zeros_like(a)
-    c = np.zeros_like(a)
-    a[used] = v0[block_tri[used]]
-    b[used] = v1[block_tri[used]]
-    c[used] = v2[block_tri[used]]
-    e1 = a - b
-    e2 = c - a
-    ng = np.cross(e2, e1).astype(np.float32)
-    rows = np.concatenate([a, e1, e2, ng], axis=1)  # (8B, 12)
+    rows = np.zeros((8 * n_blocks, 12), np.float32)
+    a, b, c = v0[block_tri[used]], v1[block_tri[used]], v2[block_tri[used]]
+    rows[used, 0:3] = a
+    rows[used, 3:6] = b
+    rows[used, 6:9] = c
+    # The normal from float64 corners, so it is as good as float32 can hold.
+    rows[used, 9:12] = np.cross(b - a, c - a)
     tri = np.ascontiguousarray(rows.reshape(n_blocks, 8, 12).transpose(0, 2, 1))
     return tri, block_start, blocks.astype(np.int32), block_tri
 
@@ -251,7 +261,8 @@ class Octree:
         tmax = check_max_distance(max_distance, len(o))
         out = np.zeros(len(o), np.bool_)
         if len(o) and not self._empty:
-            _trace.occluded(*self._layout(), o, d, tmax, out)
+            with _dynamic_schedule():
+                _trace.occluded(*self._layout(), o, d, tmax, out)
         return out
 
     def first_hit(
@@ -276,7 +287,8 @@ class Octree:
         triangle = np.full(len(o), -1, np.int32)
         if len(o) and not self._empty:
             slot = np.empty(len(o), np.int32)
-            _trace.nearest(*self._layout(), o, d, distance, slot)
+            with _dynamic_schedule():
+                _trace.nearest(*self._layout(), o, d, distance, slot)
             hit = slot >= 0
             triangle[hit] = self._slot_ids[slot[hit]]
         return distance, triangle

@@ -1,0 +1,116 @@
+"""Benchmark: guikit.bake's octree `intersects` against embreex's OCCLUDED query.
+
+The scene is the issue's: 20 icospheres of subdivision 4 (radii 0.3 to 1,
+centres in a 6-unit cube, seed 0; 102,400 triangles) with 32 rays per
+triangle from the centroids lifted 0.001 along the normals, uniform over the
+hemisphere, as the bake casts them (3,276,800 rays). Both ray casters get the
+same float32 rays and tfar = inf in the same run; the script prints the
+octree's build time, the first call's compile time (zero when numba's disk
+cache is warm), median rays per second of each over several repeats, and
+the ratio. guikit uses every core numba is given; embreex's loop is one
+thread.
+
+Usage: python bench/bake.py [--repeats N] [--threads N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import numba
+import numpy as np
+
+from guikit.bake import ORIGIN_OFFSET, Octree, hemisphere_directions
+from guikit.bake.octree import triangle_normals
+from guikit.bake.shapes import sphere_scene
+
+RAYS_PER_TRIANGLE = 32
+
+
+def bake_rays(positions: np.ndarray, indices: np.ndarray, seed: int = 0):
+    """The bake's rays: RAYS_PER_TRIANGLE per triangle, float32 origins and directions."""
+    normals, _ = triangle_normals(positions, indices.astype(np.int64))
+    origins = positions[indices].mean(axis=1) + ORIGIN_OFFSET * normals
+    directions = hemisphere_directions(normals, RAYS_PER_TRIANGLE, np.random.default_rng(seed))
+    return (
+        np.repeat(origins, RAYS_PER_TRIANGLE, axis=0).astype(np.float32),
+        directions.reshape(-1, 3).astype(np.float32),
+    )
+
+
+def timed(fn, repeats: int) -> tuple[list[float], object]:
+    times, result = [], None
+    for _ in range(repeats):
+        started = time.perf_counter()
+        result = fn()
+        times.append(time.perf_counter() - started)
+    return times, result
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--threads", type=int, default=None, help="numba threads (default all)")
+    args = parser.parse_args()
+    if args.threads:
+        numba.set_num_threads(args.threads)
+
+    positions, indices = sphere_scene(count=20, subdivisions=4, seed=0)
+    origins, directions = bake_rays(positions, indices)
+    n = len(origins)
+    print(f"scene: {len(indices):,} triangles, {n:,} rays, numba threads: "
+          f"{numba.get_num_threads()}")
+
+    started = time.perf_counter()
+    Octree(positions[:3], np.array([[0, 1, 2]]))  # loads or compiles the build kernels
+    build_compile = time.perf_counter() - started
+    tree = Octree(positions, indices)
+    s = tree.stats
+    print(f"octree build: {s.build_seconds * 1e3:.0f} ms ({s.node_count:,} nodes, depth "
+          f"{s.depth}, {s.leaf_count:,} leaves, {s.mean_triangles_per_leaf:.1f} triangles per "
+          f"leaf on average, max {s.max_triangles_per_leaf})")
+    started = time.perf_counter()
+    tree.intersects(origins[:1], directions[:1])
+    compile_s = time.perf_counter() - started
+    print(f"first call (numba load or compile): build {build_compile:.2f} s, "
+          f"intersects {compile_s:.2f} s")
+
+    from embreex import rtcore_scene
+    from embreex.mesh_construction import TriangleMesh
+
+    started = time.perf_counter()
+    scene = rtcore_scene.EmbreeScene()
+    TriangleMesh(scene, positions.astype(np.float32), indices.astype(np.int32))
+    tfar = np.full(n, np.inf, np.float32)
+    scene.run(origins[:1], directions[:1], dists=tfar[:1], query="OCCLUDED")  # commits the BVH
+    embree_build = time.perf_counter() - started
+
+    # Alternate the two, so a change in the machine's load hits both alike.
+    ours_times, embree_times = [], []
+    for _ in range(args.repeats):
+        times, ours = timed(lambda: tree.intersects(origins, directions), 1)
+        ours_times += times
+        times, embree = timed(
+            lambda: scene.run(origins, directions, dists=tfar, query="OCCLUDED"), 1
+        )
+        embree_times += times
+
+    agree = float(np.mean(ours == (embree == 0)))
+    ours_rate = n / statistics.median(ours_times)
+    embree_rate = n / statistics.median(embree_times)
+    print(f"occluded fraction: guikit {ours.mean():.4f}, embree {(embree == 0).mean():.4f}, "
+          f"agreement {agree * 100:.3f}%")
+    print(f"embree build (scene commit): {embree_build * 1e3:.0f} ms")
+    print(f"guikit intersects: median {ours_rate / 1e6:.2f} Mrays/s over {args.repeats} runs "
+          f"({', '.join(f'{n / t / 1e6:.2f}' for t in ours_times)})")
+    print(f"embreex OCCLUDED:  median {embree_rate / 1e6:.2f} Mrays/s over {args.repeats} runs "
+          f"({', '.join(f'{n / t / 1e6:.2f}' for t in embree_times)})")
+    pair_ratios = [e / o for o, e in zip(ours_times, embree_times, strict=True)]
+    print(f"ratio guikit / embree: {ours_rate / embree_rate:.2f}x (median of per-run ratios "
+          f"{statistics.median(pair_ratios):.2f}x)")
+
+
+if __name__ == "__main__":
+    main()

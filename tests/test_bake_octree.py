@@ -1,0 +1,284 @@
+"""The octree's ray queries against Embree (embreex), and its structure."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from guikit.bake import Octree, shapes
+from guikit.bake._build import triangle_box_overlap
+
+embreex = pytest.importorskip("embreex")  # in the test extra; missing means a broken install
+from embreex import rtcore_scene  # noqa: E402
+from embreex.mesh_construction import TriangleMesh  # noqa: E402
+
+AGREEMENT = 0.999
+
+
+class Embree:
+    """Embree's answers for a mesh, the reference our octree must agree with."""
+
+    def __init__(self, positions: np.ndarray, indices: np.ndarray) -> None:
+        self.scene = rtcore_scene.EmbreeScene()
+        self.mesh = TriangleMesh(self.scene, positions.astype(np.float32),
+                                 indices.astype(np.int32))
+
+    def occluded(self, origins, directions, tfar) -> np.ndarray:
+        tfar = np.broadcast_to(np.asarray(tfar, np.float32), (len(origins),)).copy()
+        result = self.scene.run(origins.astype(np.float32), directions.astype(np.float32),
+                                dists=tfar, query="OCCLUDED")
+        return result == 0
+
+    def distance(self, origins, directions) -> np.ndarray:
+        info = self.scene.run(origins.astype(np.float32), directions.astype(np.float32),
+                              output=True)
+        t = info["tfar"].astype(np.float64)
+        t[info["primID"] < 0] = np.inf
+        return t
+
+
+def random_directions(rng: np.random.Generator, n: int) -> np.ndarray:
+    d = rng.normal(size=(n, 3))
+    return d / np.linalg.norm(d, axis=1, keepdims=True)
+
+
+def check_agreement(positions, indices, origins, directions, tfar) -> None:
+    tree = Octree(positions, indices)
+    embree = Embree(positions, indices)
+    ours = tree.intersects(origins, directions, tfar)
+    theirs = embree.occluded(origins, directions, tfar)
+    assert 0.02 < theirs.mean() < 0.98, "the rays must both hit and miss to test anything"
+    assert np.mean(ours == theirs) >= AGREEMENT, f"{np.sum(ours != theirs)} of {len(ours)} differ"
+
+    ours_t, ours_tri = tree.first_hit(origins, directions)
+    theirs_t = embree.distance(origins, directions)
+    both = np.isfinite(ours_t) & np.isfinite(theirs_t)
+    assert np.mean(np.isfinite(ours_t) == np.isfinite(theirs_t)) >= AGREEMENT
+    close = np.abs(ours_t[both] - theirs_t[both]) <= 1e-4 * np.maximum(theirs_t[both], 1e-6)
+    assert np.mean(close) >= AGREEMENT
+    assert np.all((ours_tri >= 0) == np.isfinite(ours_t))
+    check_triangle_distance(positions, indices, origins, directions, ours_t, ours_tri)
+
+
+def check_triangle_distance(positions, indices, origins, directions, t, tri) -> None:
+    """The triangle first_hit names lies at the distance it gives (its plane does)."""
+    hit = tri >= 0
+    v = positions[indices[tri[hit]]]
+    n = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+    point = origins[hit] + t[hit, None] * directions[hit]
+    offset = np.einsum("ij,ij->i", point - v[:, 0], n) / np.linalg.norm(n, axis=1)
+    scale = 1.0 + np.abs(point).max(axis=1)
+    assert np.all(np.abs(offset) <= 1e-4 * scale)
+
+
+def test_random_triangle_soup_agrees_with_embree() -> None:
+    rng = np.random.default_rng(1)
+    n_tri = 1500
+    centres = rng.uniform(-1, 1, (n_tri, 1, 3))
+    positions = (centres + rng.normal(scale=0.08, size=(n_tri, 3, 3))).reshape(-1, 3)
+    indices = np.arange(3 * n_tri).reshape(-1, 3)
+    origins = rng.uniform(-1.2, 1.2, (20000, 3))
+    directions = random_directions(rng, 20000)
+    tfar = rng.uniform(0.05, 3.0, 20000)
+    check_agreement(positions, indices, origins, directions, tfar)
+
+
+def test_spheres_agree_with_embree_from_the_bake_origins() -> None:
+    positions, indices = shapes.sphere_scene(count=6, subdivisions=3, seed=3)
+    rng = np.random.default_rng(2)
+    v = positions[indices]
+    normal = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+    normal /= np.linalg.norm(normal, axis=1, keepdims=True)
+    origins = np.repeat(v.mean(axis=1) + 0.001 * normal, 4, axis=0)
+    directions = random_directions(rng, len(origins))
+    flip = np.einsum("ij,ij->i", directions, np.repeat(normal, 4, axis=0)) < 0
+    directions[flip] *= -1
+    check_agreement(positions, indices, origins, directions, np.inf)
+
+
+def test_boxes_agree_with_embree() -> None:
+    rng = np.random.default_rng(3)
+    boxes = []
+    for _ in range(40):
+        lo = rng.uniform(-2, 2, 3)
+        boxes.append(shapes.box(lo, lo + rng.uniform(0.1, 1.0, 3)))
+    positions, indices = shapes.merge(*boxes)
+    origins = rng.uniform(-2.5, 2.5, (20000, 3))
+    directions = random_directions(rng, 20000)
+    check_agreement(positions, indices, origins, directions, rng.uniform(0.1, 4, 20000))
+
+
+def test_closed_mesh_with_cavities_agrees_with_embree() -> None:
+    # A solid box with three box-shaped holes inside, and rays from inside the holes.
+    outer = shapes.box((-2, -2, -2), (2, 2, 2))
+    holes = [shapes.box(lo, np.add(lo, 0.8), inward=True)
+             for lo in ((-1.5, -1.5, -1.5), (0.2, -0.4, 0.1), (-1.0, 0.6, -0.3))]
+    sphere = shapes.icosphere(2, radius=0.3, center=(0.6, 0.0, 0.5))  # floats in a hole
+    positions, indices = shapes.merge(outer, *holes, sphere)
+    rng = np.random.default_rng(4)
+    starts = rng.uniform(0.05, 0.75, (15000, 3))
+    corner = np.array([h[0].min(axis=0) for h in holes])[rng.integers(0, 3, 15000)]
+    origins = corner + starts
+    directions = random_directions(rng, 15000)
+    check_agreement(positions, indices, origins, directions, rng.uniform(0.05, 1.5, 15000))
+
+
+def grid(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """An n x n grid of unit squares in z = 0, two triangles each."""
+    xs, ys = np.meshgrid(np.arange(n + 1.0), np.arange(n + 1.0), indexing="ij")
+    positions = np.stack([xs.ravel(), ys.ravel(), np.zeros(xs.size)], axis=1)
+    corner = (np.arange(n)[:, None] * (n + 1) + np.arange(n)[None, :]).ravel()
+    a, b, c, d = corner, corner + n + 1, corner + n + 2, corner + 1
+    indices = np.concatenate([np.stack([a, b, c], 1), np.stack([a, c, d], 1)])
+    return positions, indices
+
+
+def test_rays_through_edges_and_vertices_agree_with_embree() -> None:
+    # Rays aimed exactly at the grid's vertices and at points on its shared
+    # edges and diagonals, where a leaky test misses both triangles.
+    positions, indices = grid(8)
+    rng = np.random.default_rng(5)
+    n = 20000
+    targets = rng.integers(0, 9, (n, 3)).astype(np.float64)
+    targets[:, 2] = 0.0
+    along = rng.integers(0, 3, n)
+    s = rng.integers(1, 16, n) / 16.0
+    targets[along == 1, 0] += s[along == 1] * (targets[along == 1, 0] < 8)  # on x edges
+    diag = (along == 2) & (targets[:, 0] < 8) & (targets[:, 1] < 8)
+    targets[diag, :2] += s[diag, None]  # on the diagonals
+    origins = targets + rng.normal(size=(n, 3)) * [3.0, 3.0, 0.0] + [0, 0, 1.0]
+    origins[: n // 2, 2] *= -1  # half from below
+    directions = targets - origins
+    # Off the grid's border (rounding may carry a ray just past it there).
+    inside = np.all((targets[:, :2] > 0) & (targets[:, :2] < 8), axis=1)
+    tfar = np.where(rng.random(n) < 0.5, 2.0, 0.5)  # directions reach the target at t = 1
+    tree = Octree(positions, indices)
+    ours = tree.intersects(origins, directions, tfar)
+    theirs = Embree(positions, indices).occluded(origins, directions, tfar)
+    assert np.mean(ours == theirs) >= AGREEMENT
+    # Watertight where it matters: every ray at an interior target, long enough, hits.
+    reach = inside & (tfar == 2.0)
+    assert np.mean(ours[reach]) >= AGREEMENT
+
+
+def test_rays_grazing_along_box_edges_agree_with_embree() -> None:
+    # Rays lying in a face's plane, running along its edges and across it.
+    positions, indices = shapes.box((0, 0, 0), (1, 1, 1))
+    rng = np.random.default_rng(6)
+    n = 8000
+    origins = np.zeros((n, 3))
+    directions = np.zeros((n, 3))
+    axis = rng.integers(0, 3, n)
+    for k in range(3):
+        rows = axis == k
+        origins[rows] = rng.integers(0, 2, (rows.sum(), 3)).astype(float)
+        origins[rows, k] = -1.0
+        directions[rows, k] = 1.0
+    tilt = rng.random(n) < 0.5  # half of them cross a face plane at an edge
+    directions[tilt] += rng.normal(scale=1e-3, size=(tilt.sum(), 3))
+    tree = Octree(positions, indices)
+    ours = tree.intersects(origins, directions, 3.0)
+    theirs = Embree(positions, indices).occluded(origins, directions, 3.0)
+    assert np.mean(ours == theirs) >= AGREEMENT
+    assert ours[~tilt].all(), "a ray along an edge of the box meets the faces at its end"
+
+
+def test_max_distance_is_inclusive_and_per_ray() -> None:
+    positions = np.array([[0, 0, 1], [1, 0, 1], [0, 1, 1.0]])
+    tree = Octree(positions, [[0, 1, 2]])
+    origins = np.array([[0.25, 0.25, 0.0]] * 3)
+    directions = np.array([[0, 0, 1.0]] * 3)
+    assert tree.intersects(origins, directions, np.array([1.0, 0.999, np.inf])).tolist() == [
+        True, False, True]
+    assert not tree.intersects(origins[:1], -directions[:1]).any()  # behind: t < 0
+    t, tri = tree.first_hit(origins[:1], 2 * directions[:1])
+    assert t[0] == pytest.approx(0.5) and tri[0] == 0  # in units of the direction
+
+
+def test_first_hit_reports_the_nearest_triangle_index() -> None:
+    # Three parallel squares at z = 1, 2, 3 listed out of order; the nearest is index 2 or 3.
+    squares = [shapes.merge((np.array([[0, 0, z], [1, 0, z], [1, 1, z], [0, 1, z]]),
+                             np.array([[0, 1, 2], [0, 2, 3]]))) for z in (3.0, 2.0, 1.0)]
+    positions, indices = shapes.merge(*squares)
+    tree = Octree(positions, indices)
+    t, tri = tree.first_hit([[0.7, 0.2, 0.0], [0.2, 0.7, 0.0], [5, 5, 0]], [[0, 0, 1.0]] * 3)
+    assert t[:2] == pytest.approx([1.0, 1.0])
+    assert tri[0] == 4 and tri[1] == 5  # triangle (0,1,2) holds x > y, (0,2,3) y > x
+    assert t[2] == np.inf and tri[2] == -1
+
+
+def test_octree_structure_and_stats() -> None:
+    positions, indices = shapes.sphere_scene(count=4, subdivisions=4, seed=1)
+    tree = Octree(positions, indices)
+    stats = tree.stats
+    assert stats.triangles == len(indices)
+    assert stats.max_triangles_per_leaf < 60 or stats.depth == 12
+    assert stats.node_count > stats.leaf_count > 1
+    assert stats.depth >= 2
+    assert stats.triangle_refs >= len(indices)
+    assert stats.mean_triangles_per_leaf == pytest.approx(stats.triangle_refs / stats.leaf_count)
+    small = Octree(positions, indices, leaf_size=8)
+    assert small.stats.max_triangles_per_leaf < 8 or small.stats.depth == 12
+    assert small.stats.node_count > stats.node_count
+
+
+def test_a_triangle_goes_into_every_child_it_overlaps() -> None:
+    # One big triangle over four octants: every leaf that holds it shares its area.
+    positions = np.array([[-1, -1, 0.0], [1, -1, 0.0], [0, 1, 0.0]])
+    many = shapes.merge((positions, [[0, 1, 2]]), *[
+        (positions * 0.01 + [x, y, 0.5], [[0, 1, 2]])
+        for x in np.linspace(-0.9, 0.9, 9) for y in np.linspace(-0.9, 0.9, 9)])
+    tree = Octree(*many, leaf_size=4)
+    rng = np.random.default_rng(7)
+    points = rng.uniform(-1, 1, (4000, 3)) * [1, 1, 0]
+    inside = (points[:, 1] >= -1) & (np.abs(points[:, 0]) <= (1 - points[:, 1]) / 2)
+    origins = points[inside] + [0, 0, -1.0]
+    t, tri = tree.first_hit(origins, np.tile([0, 0, 1.0], (len(origins), 1)))
+    assert np.all(tri == 0) and t == pytest.approx(1.0)
+
+
+def test_triangle_box_overlap_is_exact() -> None:
+    centre, half = np.zeros(3), np.ones(3)
+    # Bounding boxes overlap, triangle passes by the box's corner: separated.
+    near_corner = np.array([[1.5, 0.0, 1.5], [0.0, 1.5, 1.5], [1.5, 1.5, 0.0]]) + 0.6
+    assert not triangle_box_overlap(centre, half, *near_corner)
+    assert triangle_box_overlap(centre, half, *(near_corner - 0.7))
+    # Touching a face counts: it goes into both neighbours.
+    face = np.array([[1.0, -0.5, -0.5], [1.0, 0.5, -0.5], [1.0, 0.0, 0.5]])
+    assert triangle_box_overlap(centre, half, *face)
+    # A triangle cutting through the box with all corners outside it.
+    big = np.array([[-5.0, -5.0, 0.2], [5.0, -5.0, 0.2], [0.0, 5.0, 0.2]])
+    assert triangle_box_overlap(centre, half, *big)
+    rng = np.random.default_rng(8)
+    for _ in range(200):  # against a brute-force test: sample the triangle densely
+        tri = rng.uniform(-2, 2, (3, 3))
+        w = rng.dirichlet([1, 1, 1], 4000)
+        sampled = np.any(np.all(np.abs(w @ tri) <= 1.0, axis=1))
+        if sampled:
+            assert triangle_box_overlap(centre, half, *tri)
+
+
+def test_empty_and_degenerate_meshes() -> None:
+    empty = Octree(np.zeros((0, 3)), np.zeros((0, 3), int))
+    assert empty.stats.node_count == 0
+    assert not empty.intersects([[0, 0, 0.0]], [[1, 0, 0.0]]).any()
+    t, tri = empty.first_hit([[0, 0, 0.0]], [[1, 0, 0.0]])
+    assert t[0] == np.inf and tri[0] == -1
+    flat = Octree([[0, 0, 0], [1, 0, 0], [2, 0, 0.0]], [[0, 1, 2]])  # zero area
+    assert flat.stats.triangles == 0
+    assert Octree(np.zeros((3, 3)), [[0, 1, 2]]).intersects(np.zeros((0, 3)),
+                                                            np.zeros((0, 3))).shape == (0,)
+
+
+def test_ray_arguments_are_checked() -> None:
+    tree = Octree(*shapes.box())
+    with pytest.raises(ValueError, match="shape"):
+        tree.intersects(np.zeros((4, 3)), np.zeros((5, 3)))
+    with pytest.raises(ValueError, match=r"origins must have shape \(N, 3\)"):
+        tree.first_hit(np.zeros((4, 2)), np.zeros((4, 2)))
+    with pytest.raises(ValueError, match="max_distance"):
+        tree.intersects(np.zeros((4, 3)), np.ones((4, 3)), np.ones(3))
+    with pytest.raises(ValueError, match=r"max_distance\[1\] is nan"):
+        tree.intersects(np.zeros((2, 3)), np.ones((2, 3)), [1.0, np.nan])
+    with pytest.raises(ValueError, match="leaf_size"):
+        Octree(*shapes.box(), leaf_size=0)
