@@ -81,7 +81,7 @@ class AOParams:
     far_fade_start: float = 30.0
     far_fade_end: float = 60.0
     gtao_slices: int = 3
-    gtao_steps: int = 4
+    gtao_steps: int = 6
     gtao_power: float = 1.0
     gtao_falloff: float = 0.2
 

@@ -136,9 +136,10 @@ class SceneRenderer:
         GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_FUNC, GL.GL_LEQUAL)
         self._shadow_fbo = self._keep(Framebuffer(depth=self.shadow_texture))
         aw, ah = ssao.half_size(w, h, self.params.resolution_scale)
-        # Two access maps to ping-pong (R16 unorm, as Luna's), the blur guide
+        # Two access maps to ping-pong (R16F; Luna's are R16 unorm, but gtao's values
+        # above 1 must survive until the blur averages them), the blur guide
         # (normal, view depth) and the blur's per-frame edge mask.
-        self.ao_textures = [self._keep(Texture2D(aw, ah, "r16", filter="linear"))
+        self.ao_textures = [self._keep(Texture2D(aw, ah, "r16f", filter="linear"))
                             for _ in range(2)]
         self.guide_texture = self._keep(Texture2D(aw, ah, "rgba16f", filter="nearest"))
         self.mask_texture = self._keep(Texture2D(aw, ah, "r32ui", filter="nearest"))

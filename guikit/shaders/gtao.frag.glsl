@@ -37,6 +37,20 @@ vec3 view_position(vec2 uv, float depth) {
     return view_z(depth, u_proj) * -ray;
 }
 
+// The surface normal of the depth buffer itself (XeGTAO does the same): the
+// horizons come from depth samples, and measured against the interpolated
+// vertex normal the flat facets of a curved mesh would occlude themselves.
+// Each axis takes the neighbour whose depth is closer, so edges stay sharp.
+vec3 depth_normal(vec2 uv, vec3 p, vec2 texel) {
+    vec3 left = view_position(uv - vec2(texel.x, 0.0), depth_at(u_depth_map, uv - vec2(texel.x, 0.0)));
+    vec3 right = view_position(uv + vec2(texel.x, 0.0), depth_at(u_depth_map, uv + vec2(texel.x, 0.0)));
+    vec3 down = view_position(uv - vec2(0.0, texel.y), depth_at(u_depth_map, uv - vec2(0.0, texel.y)));
+    vec3 up = view_position(uv + vec2(0.0, texel.y), depth_at(u_depth_map, uv + vec2(0.0, texel.y)));
+    vec3 dx = abs(right.z - p.z) < abs(p.z - left.z) ? right - p : p - left;
+    vec3 dy = abs(up.z - p.z) < abs(p.z - down.z) ? up - p : p - down;
+    return normalize(cross(dx, dy));
+}
+
 float integrate_arc(float h, float n_angle, float cos_n) {
     return 0.25 * (cos_n + 2.0 * h * sin(n_angle) - cos(2.0 * h - n_angle));
 }
@@ -54,6 +68,8 @@ void main() {
     vec3 v = near_point(uv, u_inv_proj);
     vec3 p = (pz / v.z) * v;
     vec3 view_dir = normalize(-p);
+    vec3 shading_normal = n;
+    n = depth_normal(uv, p, 1.0 / vec2(textureSize(u_depth_map, 0)));
     float radius_px = u_radius * u_proj_scale / -pz;
     float falloff_mul = -1.0 / (u_falloff * u_radius);
     float falloff_add = (1.0 - u_falloff) / u_falloff + 1.0;
@@ -72,11 +88,14 @@ void main() {
         float pn_length = length(pn);
         float cos_n = clamp(dot(pn, view_dir) / pn_length, -1.0, 1.0);
         float n_angle = sign(dot(ortho, pn)) * acos(cos_n);
-        // Without occluders the horizon is the tangent plane on each side.
-        float low_plus = cos(n_angle + HALF_PI);
-        float low_minus = cos(n_angle - HALF_PI);
-        float cos_plus = low_plus;
-        float cos_minus = low_minus;
+        // Horizons are tracked as elevations above the tangent plane rather
+        // than as angles from the view vector: depth samples snap to texel
+        // centres, a little off the slice, and on a plane an off-slice point
+        // would read as a raised horizon. Elevation above the plane is 0 for
+        // every point of the plane; dividing its sine by |pn| turns it into
+        // the elevation within the slice for points that do lie in it.
+        float rise_plus = 0.0;
+        float rise_minus = 0.0;
         for (int j = 0; j < u_steps; ++j) {
             float t = (float(j) + step_noise) / float(u_steps);
             vec2 offset = omega * (t * t * radius_px + 1.0) / u_ao_size;
@@ -86,21 +105,23 @@ void main() {
                 vec3 delta = view_position(at, d) - p;
                 float dist = length(delta);
                 float weight = d >= 1.0 ? 0.0 : clamp(dist * falloff_mul + falloff_add, 0.0, 1.0);
-                float horizon = dot(delta, view_dir) / dist;
+                float rise = weight * clamp(dot(delta, n) / (dist * pn_length), 0.0, 1.0);
                 if (side == 0) {
-                    cos_plus = max(cos_plus, mix(low_plus, horizon, weight));
+                    rise_plus = max(rise_plus, rise);
                 } else {
-                    cos_minus = max(cos_minus, mix(low_minus, horizon, weight));
+                    rise_minus = max(rise_minus, rise);
                 }
             }
         }
-        float h_plus = n_angle + min(acos(cos_plus) - n_angle, HALF_PI);
-        float h_minus = n_angle + max(-acos(cos_minus) - n_angle, -HALF_PI);
+        float h_plus = n_angle + HALF_PI - asin(rise_plus);
+        float h_minus = n_angle - HALF_PI + asin(rise_minus);
         visibility += pn_length * (integrate_arc(h_plus, n_angle, cos_n)
                                    + integrate_arc(h_minus, n_angle, cos_n));
     }
-    float access = clamp(visibility / float(u_slices), 0.0, 1.0);
+    // Not clamped: with few slices an open surface scatters about 1 both ways,
+    // and the blur averages that to 1 only if the values above 1 survive.
+    float access = max(visibility / float(u_slices), 0.0);
     access = mix(access, 1.0, smoothstep(u_far_fade.x, u_far_fade.y, -pz));
     o_access = vec4(pow(access, u_power));
-    o_guide = vec4(n, -pz);
+    o_guide = vec4(shading_normal, -pz);
 }

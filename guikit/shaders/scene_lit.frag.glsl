@@ -30,7 +30,7 @@ float shadow_factor() {
 
 float ambient_access() {
     if (u_access_source == 0) {
-        return texture(u_ao_map, v_ao_coord.xy / v_ao_coord.w).r;
+        return clamp(texture(u_ao_map, v_ao_coord.xy / v_ao_coord.w).r, 0.0, 1.0);
     }
     return u_access_source == 1 ? v_access : 1.0;
 }

@@ -1,0 +1,174 @@
+"""`python -m demo.capture`: render the starting view offscreen and save what AO needs checking.
+
+    python -m demo.capture --size 640x360 --out DIR [--mode MODE]
+
+MODE is one of ssao, crytek, gtao, baked, off, or "all" (default: ssao).
+Writes into DIR (arrays have row 0 at the top of the image):
+
+- view.png: the lit frame (of the first mode); view_MODE.png for each mode.
+- depth.npy: float32 (H, W), view-space distance along the view axis, +inf for sky.
+- normal.npy: float32 (H, W, 3), view-space unit normals.
+- access_MODE.npy: float32 (H, W), ambient access before the contrast power and
+  the blur; access_MODE_final.npy after them (what the lighting applies).
+- camera.json: "view" and "projection", 4x4 nested lists, row-major, OpenGL
+  conventions (the camera looks down -z, clip z in [-1, 1]).
+- scene.npz: "triangles", float32 (T, 3, 3), every triangle in the same view space.
+- capture.json: "mode", "radius", "weighting" ("uniform" or "cosine": which AO
+  the mode estimates) and the mode's other parameters; with several modes also
+  "modes", the same for each.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from guikit.scene.params import MODES, WEIGHTING, AOParams
+
+_MODE_KEYS = {
+    "ssao": ("radius", "fade_start", "fade_end", "epsilon", "power", "sample_count",
+             "blur_count", "resolution_scale", "far_fade_start", "far_fade_end"),
+    "crytek": ("radius", "epsilon", "power", "sample_count", "blur_count", "resolution_scale",
+               "far_fade_start", "far_fade_end"),
+    "gtao": ("radius", "gtao_slices", "gtao_steps", "gtao_falloff", "gtao_power", "blur_count",
+             "resolution_scale", "far_fade_start", "far_fade_end"),
+    "baked": ("radius", "bake_rays"),
+    "off": ("radius",),
+}
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """Parse "WIDTHxHEIGHT" for argparse."""
+    width, sep, height = text.lower().partition("x")
+    if not sep or not width.isdigit() or not height.isdigit() or int(width) < 1 or int(height) < 1:
+        raise argparse.ArgumentTypeError(f"size must look like 640x360, got {text!r}")
+    return int(width), int(height)
+
+
+def mode_settings(mode: str, params: AOParams) -> dict[str, object]:
+    """The capture.json entry for one mode: its weighting and parameters."""
+    from guikit.scene.baked import BAKE_RAYS
+
+    values = {**params.as_dict(), "bake_rays": BAKE_RAYS}
+    settings: dict[str, object] = {"mode": mode, "weighting": WEIGHTING[mode]}
+    settings.update({key: values[key] for key in _MODE_KEYS[mode]})
+    return settings
+
+
+def _save_json(path: Path, data: object) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2), encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def _save_npy(path: Path, array: np.ndarray) -> None:
+    tmp = path.with_name(path.name + ".tmp.npy")
+    np.save(tmp, array)
+    os.replace(tmp, path)
+
+
+def _save_npz(path: Path, **arrays: np.ndarray) -> None:
+    tmp = path.with_name(path.name + ".tmp.npz")
+    np.savez_compressed(tmp, **arrays)
+    os.replace(tmp, path)
+
+
+def run_capture(out: Path, size: tuple[int, int], modes: list[str],
+                params: AOParams | None = None, scene=None,
+                bake_cache: str | os.PathLike[str] | None = None) -> dict[str, object]:
+    """Render each mode from the starting camera and write the files (needs a current GL context).
+
+    Args:
+        out: output folder (created).
+        size: (width, height) of the frame.
+        modes: the modes to capture, first one gives view.png and capture.json's top level.
+        params: AO settings (defaults: the game's).
+        scene: the scene (default: the demo scene).
+        bake_cache: cache folder for mode "baked".
+
+    Returns:
+        What capture.json holds.
+
+    Raises:
+        ValueError: naming an unknown mode.
+    """
+    from guikit.imageio import save_png
+    from guikit.scene.camera import FlyCamera
+    from guikit.scene.renderer import SceneRenderer
+    from guikit.scene.scene import demo_scene
+
+    for mode in modes:
+        if mode not in MODES:
+            raise ValueError(f"unknown mode {mode!r}; choose from {', '.join(MODES)} or all")
+    params = params or AOParams()
+    scene = scene or demo_scene()
+    out.mkdir(parents=True, exist_ok=True)
+    camera = FlyCamera()
+    width, height = size
+    baked = None
+    if "baked" in modes:
+        from guikit.scene.baked import bake_scene_access
+
+        baked = bake_scene_access(scene, params.radius, cache_dir=bake_cache)
+    with SceneRenderer(scene, width, height, params, baked_access=baked) as renderer:
+        for index, mode in enumerate(modes):
+            renderer.set_mode(mode)
+            raw = dataclasses.replace(params, power=1.0, gtao_power=1.0, blur_count=0)
+            renderer.params = raw
+            renderer.render(camera, 0.0)
+            _save_npy(out / f"access_{mode}.npy", renderer.read_access())
+            renderer.params = params
+            renderer.render(camera, 0.0)
+            _save_npy(out / f"access_{mode}_final.npy", renderer.read_access())
+            colour = renderer.read_colour()
+            save_png(out / f"view_{mode}.png", colour)
+            if index == 0:
+                save_png(out / "view.png", colour)
+                _save_npy(out / "depth.npy", renderer.read_view_depth())
+                _save_npy(out / "normal.npy", renderer.read_normals())
+                view = renderer.view.astype(np.float64)
+                _save_json(out / "camera.json", {"view": view.tolist(),
+                                                 "projection": renderer.proj.tolist()})
+                _save_npz(out / "scene.npz", triangles=scene.triangles(view))
+    info = mode_settings(modes[0], params)
+    if len(modes) > 1:
+        info["modes"] = {mode: mode_settings(mode, params) for mode in modes}
+    _save_json(out / "capture.json", info)
+    return info
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python -m demo.capture", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--size", type=parse_size, default=(640, 360), metavar="WxH",
+                        help="frame size (default 640x360)")
+    parser.add_argument("--out", type=Path, required=True, metavar="DIR", help="output folder")
+    parser.add_argument("--mode", default="ssao", choices=[*MODES, "all"],
+                        help="AO mode to capture, or all (default ssao)")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+    from guikit.backends.sdl import SDLWindow
+
+    modes = list(MODES) if args.mode == "all" else [args.mode]
+    window = SDLWindow("guikit capture", args.size, headless=True, vsync=False)
+    try:
+        run_capture(args.out, args.size, modes)
+    finally:
+        window.close()
+    print(f"captured {', '.join(modes)} at {args.size[0]}x{args.size[1]} into {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
