@@ -239,24 +239,22 @@ class SurfaceOverlay(Overlay):
         self.root.draw(renderer)
         renderer.end_frame()
         if renderer.version != self._converted_version:
-            self._convert(renderer.canvas)
+            self._convert()
             self._converted_version = renderer.version
         if self._image is not None:
             surface.blit(self._image, self._where, special_flags=pygame.BLEND_PREMULTIPLIED)
 
-    def _convert(self, canvas: np.ndarray) -> None:
-        """Make a pygame surface of the canvas's non-transparent part."""
-        alpha = canvas[..., 3]
-        rows = np.flatnonzero(alpha.any(axis=1))
-        if not len(rows):
+    def _convert(self) -> None:
+        """Make a pygame surface of the part of the canvas the GUI drew on."""
+        box = self.renderer.drawn_box
+        if box is None:
             self._image = None
             return
-        cols = np.flatnonzero(alpha.any(axis=0))
-        top, bottom, left, right = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
-        part = np.ascontiguousarray(canvas[top:bottom, left:right])
+        left, top, right, bottom = box
+        part = np.ascontiguousarray(self.renderer.canvas[top:bottom, left:right])
         self._image = pygame.image.frombytes(part.tobytes(), (right - left, bottom - top),
                                              "RGBA")
-        self._where = (int(left), int(top))
+        self._where = (left, top)
 
 
 class GLOverlay(GLOverlayBase):

@@ -26,8 +26,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from guikit.render.base import Rect, Renderer
+from guikit.render.base import Rect, Renderer, nine_slice_parts
 from guikit.render.quads import intersect
+from guikit.theme import WHITE
 
 if TYPE_CHECKING:
     from guikit.resources import Image
@@ -35,6 +36,7 @@ if TYPE_CHECKING:
     from guikit.theme import Color, Theme
 
 _CLAMP, _ZERO = "clamp", "zero"
+_TILE_CACHE_LIMIT = 256
 
 
 @dataclass
@@ -76,6 +78,8 @@ class SoftwareRenderer(Renderer):
         self._stats = SoftwareStats()
         self.version = 0
         self._premultiplied: dict[int, np.ndarray] = {}
+        self._tiles: dict[tuple[Any, ...], np.ndarray] = {}
+        self._box: tuple[int, int, int, int] | None = None  # what the canvas has drawn on
 
     # -- frame ----------------------------------------------------------------------------
 
@@ -88,6 +92,11 @@ class SoftwareRenderer(Renderer):
     def stats(self) -> SoftwareStats:
         """Counts for the frame in progress, or the last one after `end_frame`."""
         return self._stats
+
+    @property
+    def drawn_box(self) -> tuple[int, int, int, int] | None:
+        """(left, top, right, bottom) of the canvas pixels drawn on, or None for none."""
+        return self._box
 
     @property
     def canvas(self) -> np.ndarray:
@@ -121,6 +130,7 @@ class SoftwareRenderer(Renderer):
         if target is None and self._canvas.shape[:2] != (height, width):
             self._canvas = np.zeros((height, width, 4), np.uint8)
             self._drawn = None
+            self._box = None
 
     def end_frame(self) -> None:
         """Draw what the frame queued.
@@ -148,7 +158,10 @@ class SoftwareRenderer(Renderer):
         if self._drawn == self._queue:
             self._stats.skipped = 1
             return
-        self._canvas[...] = 0
+        if self._box is not None:
+            left, top, right, bottom = self._box
+            self._canvas[top:bottom, left:right] = 0
+            self._box = None
         self._rasterise(self._queue, self._canvas)
         self._drawn = list(self._queue)
         self._stats.skipped = 0
@@ -164,7 +177,9 @@ class SoftwareRenderer(Renderer):
         """Drop the canvas and caches (there is nothing else to free)."""
         self._canvas = np.zeros((1, 1, 4), np.uint8)
         self._drawn = None
+        self._box = None
         self._premultiplied.clear()
+        self._tiles.clear()
 
     # -- the primitives queue commands; flush rasterises them --------------------------------
 
@@ -185,6 +200,30 @@ class SoftwareRenderer(Renderer):
     def _pop_clip(self) -> None:
         self._queue.append(("unclip",))
 
+    # -- 9-slices are one command (and one cached tile) -------------------------------------
+
+    def nine_slice(
+        self,
+        image: Image,
+        rect: Rect,
+        margins: tuple[int, int, int, int],
+        *,
+        tint: Color = WHITE,
+    ) -> None:
+        """A 9-slice quad, kept whole so that it is rasterised once per size and position."""
+        command = ("nine", image, rect, margins, tint)
+        if self._recordings:
+            self._recordings[-1].commands.append(command)
+        else:
+            self._queue.append(command)
+
+    def _replay_command(self, command: tuple[Any, ...], dx: float, dy: float) -> None:
+        if command[0] != "nine":
+            super()._replay_command(command, dx, dy)
+            return
+        _, image, (x, y, w, h), margins, tint = command
+        self.nine_slice(image, (x + dx, y + dy, w, h), margins, tint=tint)
+
     # -- rasterising ----------------------------------------------------------------------
 
     def _rasterise(self, commands: list[tuple[Any, ...]], canvas: np.ndarray) -> None:
@@ -199,8 +238,14 @@ class SoftwareRenderer(Renderer):
                 texels = self._premultiplied_pixels(image)
                 src = source if source is not None else (0, 0, image.width, image.height)
                 self._quad(canvas, texels, _CLAMP, rect, src, _premultiply(tint), clip)
+            elif kind == "nine":
+                _, image, rect, margins, tint = command
+                tile = self._nine_tile(image, rect, margins)
+                self._blend_tile(canvas, tile, rect, _premultiply(tint), clip)
             elif kind == "text":
-                self._text(canvas, *command[1:], clip)
+                _, text, (x, y), font, size, color = command
+                tile = self._text_tile(text, x, y, font, size)
+                self._blend_tile(canvas, tile, (x, y, 0.0, 0.0), _premultiply(color), clip)
             elif kind == "clip":
                 clips.append(intersect(clips[-1], command[1]) if clips else command[1])
             elif kind == "unclip":
@@ -215,35 +260,76 @@ class SoftwareRenderer(Renderer):
             self._premultiplied[image.key] = texels
         return texels
 
-    def _text(self, canvas: np.ndarray, text: str, position: tuple[float, float], font: Font,
-              size: int, color: Color, clip: Rect | None) -> None:
-        x, y = position
-        rgba = _premultiply(color)
-        for glyph in font.layout(text, size).glyphs:
-            coverage = glyph.bitmap().pixels.astype(np.float32)[..., None] / 255.0
-            self._quad(canvas, coverage, _ZERO, (x + glyph.x, y + glyph.y, glyph.width,
-                                                 glyph.height),
-                       (0, 0, glyph.width, glyph.height), rgba, clip)
+    # -- tiles: a whole 9-slice or text rasterised once, then blended as one ---------------------
+
+    def _cached_tile(self, key: tuple[Any, ...], build: Any) -> np.ndarray:
+        tile = self._tiles.pop(key, None)
+        if tile is None:
+            tile = build()
+            if len(self._tiles) >= _TILE_CACHE_LIMIT:
+                self._tiles.pop(next(iter(self._tiles)))
+        self._tiles[key] = tile  # most recently used last
+        return tile
+
+    def _nine_tile(self, image: Image, rect: Rect, margins: tuple[int, int, int, int]
+                   ) -> np.ndarray:
+        """The 9-slice drawn at its fractional offset into a tile whose (0, 0) is the
+        pixel (floor(x), floor(y)); untinted, premultiplied, float."""
+        x, y, w, h = rect
+        fx, fy = x - math.floor(x), y - math.floor(y)
+
+        def build() -> np.ndarray:
+            texels = self._premultiplied_pixels(image)
+            tile = np.zeros((max(_first_row(fy + h), 0), max(_first_column(fx + w), 0), 4),
+                            np.float32)
+            for source, part in nine_slice_parts(image.size, (fx, fy, w, h), margins):
+                _paint(tile, texels, _CLAMP, part, source)
+            return tile
+
+        return self._cached_tile(("nine", image.key, w, h, margins, fx, fy), build)
+
+    def _text_tile(self, text: str, x: float, y: float, font: Font, size: int) -> np.ndarray:
+        """The text's coverage at its fractional offset, in a tile whose (0, 0) is the
+        pixel (floor(x), floor(y)); overlapping glyphs combine as blending them would."""
+        fx, fy = x - math.floor(x), y - math.floor(y)
+
+        def build() -> np.ndarray:
+            glyphs = font.layout(text, size).glyphs
+            if not glyphs:
+                return np.zeros((0, 0, 1), np.float32)
+            width = max(_first_column(fx + g.x + g.width) for g in glyphs)
+            height = max(_first_row(fy + g.y + g.height) for g in glyphs)
+            tile = np.zeros((max(height, 0), max(width, 0), 1), np.float32)
+            for glyph in glyphs:
+                coverage = glyph.bitmap().pixels.astype(np.float32)[..., None] / 255.0
+                _paint(tile, coverage, _ZERO, (fx + glyph.x, fy + glyph.y, glyph.width,
+                                               glyph.height), (0, 0, glyph.width, glyph.height))
+            return tile
+
+        return self._cached_tile(("text", font.uid, size, text, fx, fy), build)
+
+    def _blend_tile(self, canvas: np.ndarray, tile: np.ndarray, rect: Rect,
+                    rgba: tuple[float, ...], clip: Rect | None) -> None:
+        """Blend a tile, times `rgba`, with its (0, 0) at (floor(x), floor(y))."""
+        left, top = math.floor(rect[0]), math.floor(rect[1])
+        height, width = tile.shape[:2]
+        c0, c1, r0, r1 = left, left + width, top, top + height
+        if clip is not None:
+            cx, cy, cw, ch = clip
+            c0, c1 = max(c0, _first_column(cx)), min(c1, _first_column(cx + cw))
+            r0, r1 = max(r0, _first_row(cy)), min(r1, _first_row(cy + ch))
+        canvas_height, canvas_width = canvas.shape[:2]
+        c0, r0, c1, r1 = max(c0, 0), max(r0, 0), min(c1, canvas_width), min(r1, canvas_height)
+        if c0 >= c1 or r0 >= r1:
+            return
+        part = tile[r0 - top:r1 - top, c0 - left:c1 - left]
+        self._blend_into(canvas, (c0, c1, r0, r1), part * np.array(rgba, np.float32))
+
+    # -- single quads -----------------------------------------------------------------------
 
     def _pixel_span(self, rect: Rect, clip: Rect | None) -> tuple[int, int, int, int] | None:
         """Columns [c0, c1) and rows [r0, r1) whose centres are inside rect (and clip)."""
-        x, y, w, h = rect
-        if w <= 0 or h <= 0:
-            return None
-        c0, c1 = _first_column(x), _first_column(x + w)
-        r0, r1 = _first_row(y), _first_row(y + h)
-        if clip is not None:
-            cx, cy, cw, ch = clip
-            c0 = max(c0, _first_column(cx))
-            c1 = min(c1, _first_column(cx + cw))
-            r0 = max(r0, _first_row(cy))
-            r1 = min(r1, _first_row(cy + ch))
-        width, height = self._size
-        c0, r0 = max(c0, 0), max(r0, 0)
-        c1, r1 = min(c1, width), min(r1, height)
-        if c0 >= c1 or r0 >= r1:
-            return None
-        return c0, c1, r0, r1
+        return _span(rect, clip, self._size)
 
     def _fill(self, canvas: np.ndarray, rect: Rect, rgba: tuple[float, ...],
               clip: Rect | None) -> None:
@@ -252,8 +338,7 @@ class SoftwareRenderer(Renderer):
             return
         c0, c1, r0, r1 = span
         source = np.broadcast_to(np.array(rgba, np.float32), (r1 - r0, c1 - c0, 4))
-        _blend(canvas[r0:r1, c0:c1], source)
-        self._stats.quads += 1
+        self._blend_into(canvas, span, source)
 
     def _quad(self, canvas: np.ndarray, texels: np.ndarray, border: str, rect: Rect,
               source: Rect, rgba: tuple[float, ...], clip: Rect | None) -> None:
@@ -261,15 +346,18 @@ class SoftwareRenderer(Renderer):
         span = self._pixel_span(rect, clip)
         if span is None:
             return
+        sampled = _sample(texels, border, rect, source, span)
+        self._blend_into(canvas, span, sampled * np.array(rgba, np.float32))
+
+    def _blend_into(self, canvas: np.ndarray, span: tuple[int, int, int, int],
+                    source: np.ndarray) -> None:
         c0, c1, r0, r1 = span
-        x, y, w, h = rect
-        sx, sy, sw, sh = source
-        # Texel coordinates at the pixel centres, minus a half: bilinear sample positions.
-        u = sx + (np.arange(c0, c1, dtype=np.float64) + 0.5 - x) * (sw / w) - 0.5
-        v = sy + (np.arange(r0, r1, dtype=np.float64) + 0.5 - y) * (sh / h) - 0.5
-        sampled = _bilinear(texels, u, v, border)
-        _blend(canvas[r0:r1, c0:c1], sampled * np.array(rgba, np.float32))
+        _blend(canvas[r0:r1, c0:c1], source)
         self._stats.quads += 1
+        if canvas is self._canvas:
+            box = self._box
+            self._box = (c0, r0, c1, r1) if box is None else (
+                min(box[0], c0), min(box[1], r0), max(box[2], c1), max(box[3], r1))
 
 
 # GL's rasterisation rule, seen from guikit's y-down pixels: GL's origin is the
@@ -336,10 +424,52 @@ def _bilinear(texels: np.ndarray, u: np.ndarray, v: np.ndarray, border: str) -> 
     return left * (1.0 - fu)[None, :, None] + right * fu[None, :, None]
 
 
+def _span(rect: Rect, clip: Rect | None, bounds: tuple[int, int]
+          ) -> tuple[int, int, int, int] | None:
+    """Columns [c0, c1) and rows [r0, r1) whose centres are inside rect, the clip and
+    (0, 0, *bounds); None when there are none."""
+    x, y, w, h = rect
+    if w <= 0 or h <= 0:
+        return None
+    c0, c1 = _first_column(x), _first_column(x + w)
+    r0, r1 = _first_row(y), _first_row(y + h)
+    if clip is not None:
+        cx, cy, cw, ch = clip
+        c0, c1 = max(c0, _first_column(cx)), min(c1, _first_column(cx + cw))
+        r0, r1 = max(r0, _first_row(cy)), min(r1, _first_row(cy + ch))
+    c0, r0 = max(c0, 0), max(r0, 0)
+    c1, r1 = min(c1, bounds[0]), min(r1, bounds[1])
+    if c0 >= c1 or r0 >= r1:
+        return None
+    return c0, c1, r0, r1
+
+
+def _sample(texels: np.ndarray, border: str, rect: Rect, source: Rect,
+            span: tuple[int, int, int, int]) -> np.ndarray:
+    """`source` (texel units) of `texels` stretched over `rect`, sampled at the span's
+    pixel centres, as GL's interpolated texture coordinates and bilinear filter do."""
+    c0, c1, r0, r1 = span
+    x, y, w, h = rect
+    sx, sy, sw, sh = source
+    # Texel coordinates at the pixel centres, minus a half: bilinear sample positions.
+    u = sx + (np.arange(c0, c1, dtype=np.float64) + 0.5 - x) * (sw / w) - 0.5
+    v = sy + (np.arange(r0, r1, dtype=np.float64) + 0.5 - y) * (sh / h) - 0.5
+    return _bilinear(texels, u, v, border)
+
+
+def _paint(tile: np.ndarray, texels: np.ndarray, border: str, rect: Rect, source: Rect) -> None:
+    """Blend one quad into a float tile (no clip, no 8-bit rounding)."""
+    span = _span(rect, None, (tile.shape[1], tile.shape[0]))
+    if span is None:
+        return
+    c0, c1, r0, r1 = span
+    sampled = _sample(texels, border, rect, source, span)
+    region = tile[r0:r1, c0:c1]
+    region[...] = sampled + region * (1.0 - sampled[..., -1:])
+
+
 def _blend(region: np.ndarray, source: np.ndarray) -> None:
     """region = source + region * (1 - source alpha), premultiplied, in 8 bits, in place."""
-    if source.shape[-1] == 1:
-        source = np.broadcast_to(source, (*source.shape[:2], 4))
     below = region.astype(np.float32) / 255.0
     out = source + below * (1.0 - source[..., 3:4])
     region[...] = np.clip(np.rint(out * 255.0), 0, 255).astype(np.uint8)
