@@ -37,6 +37,7 @@ if TYPE_CHECKING:
 
 _CLAMP, _ZERO = "clamp", "zero"
 _TILE_CACHE_LIMIT = 256
+_TILE_CACHE_BYTES = 64 * 1024 * 1024
 
 
 @dataclass
@@ -79,6 +80,7 @@ class SoftwareRenderer(Renderer):
         self.version = 0
         self._premultiplied: dict[int, np.ndarray] = {}
         self._tiles: dict[tuple[Any, ...], np.ndarray] = {}
+        self._tile_bytes = 0
         self._box: tuple[int, int, int, int] | None = None  # what the canvas has drawn on
 
     # -- frame ----------------------------------------------------------------------------
@@ -180,6 +182,7 @@ class SoftwareRenderer(Renderer):
         self._box = None
         self._premultiplied.clear()
         self._tiles.clear()
+        self._tile_bytes = 0
 
     # -- the primitives queue commands; flush rasterises them --------------------------------
 
@@ -266,8 +269,12 @@ class SoftwareRenderer(Renderer):
         tile = self._tiles.pop(key, None)
         if tile is None:
             tile = build()
-            if len(self._tiles) >= _TILE_CACHE_LIMIT:
-                self._tiles.pop(next(iter(self._tiles)))
+            self._tile_bytes += tile.nbytes
+            # Least recently used first out, by count and by memory (animated sizes and
+            # positions would otherwise fill the cache with tiles that never come back).
+            while self._tiles and (len(self._tiles) >= _TILE_CACHE_LIMIT
+                                   or self._tile_bytes > _TILE_CACHE_BYTES):
+                self._tile_bytes -= self._tiles.pop(next(iter(self._tiles))).nbytes
         self._tiles[key] = tile  # most recently used last
         return tile
 
