@@ -62,3 +62,12 @@ def test_driver_uses_pygames_queue_and_pygames_translation() -> None:
     assert child["chosen"] == ["Settings", "Exit"]
     assert child["selected"] == "Settings"  # Up from Exit
     assert child["sdl2"] is False
+
+
+def test_importing_the_testing_helper_and_software_renderer_loads_no_sdl_or_gl() -> None:
+    loaded = run_python("""
+import sys
+import guikit.testing, guikit.render.software, guikit.backends._overlay
+result = [name for name in ("sdl2", "pygame", "OpenGL") if name in sys.modules]
+""")
+    assert loaded == []
