@@ -307,6 +307,17 @@ def test_screenshot_of_a_bare_menu_shows_the_selection_moving(tmp_path) -> None:
     assert amber(second[settings]).mean() > 0.5 and not amber(second[play]).any()
 
 
+def test_screenshot_of_a_state_stack_draws_its_states(tmp_path) -> None:
+    from guikit.imageio import load_image
+
+    stack, _ = build_game("title")
+    stack.register("menu", DrawnMenuState)
+    drive = Driver(stack, size=(400, 300))
+    drive.tap("Return")  # the title goes on to the (drawn) menu
+    shot = load_image(drive.screenshot(tmp_path / "stack.png"))
+    assert amber(shot[95:125, 110:130]).mean() > 0.5  # Play, selected
+
+
 # -- an Application (real offscreen GL window) ---------------------------------------------------
 
 
