@@ -5,8 +5,8 @@ step with `KeyBindings.is_held`, the book's real-time actions, so movement is
 smooth and independent of key repeat. Escape, on key *pressed* as in the book,
 pushes "pause"; the pause state's update returns False, which stops `clock`.
 
-The scene is drawn by `draw_scene`, the one method the SSAO scene replaces;
-until then it draws `PlaceholderView`.
+The scene is drawn by `draw_scene` through `states.game_scene.GameScene` (the
+SSAO scene, its tuning keys and its HUD).
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from guikit.events import Event, Key, KeyPressed, KeyReleased
 from guikit.scene.camera import FlyCamera
 from states import look
 from states.actions import Action
-from states.placeholder import PlaceholderView
+from states.game_scene import GameScene
 
 MOVE_SPEED = 6.0
 """Camera speed in scene units per second."""
@@ -49,22 +49,32 @@ class GameState(State):
         self.camera = make_camera()
         self.clock = 0.0
         self.keys_down: set[Key] = set()
-        self._view = PlaceholderView()
+        self._view = GameScene(context)
 
     def handle_event(self, event: Event) -> bool:
         """Track held keys; Escape pressed pushes "pause"."""
         if isinstance(event, KeyPressed):
             if event.key == Key.ESCAPE and not event.repeat:
                 self.request_stack_push("pause")
-            else:
+            elif not self._scene_key(event):
                 self.keys_down.add(event.key)
         elif isinstance(event, KeyReleased):
             self.keys_down.discard(event.key)
         return True
 
+    def _scene_key(self, event: KeyPressed) -> bool:
+        """The scene's actions (mode, debug view, lights, panel) and tuning keys."""
+        if event.repeat:
+            return self._view.handle_key(event.key, event.mods)
+        action = self.bindings.action_for(event.key)
+        if action is not None and self._view.handle_action(action):
+            return True
+        return self._view.handle_key(event.key, event.mods)
+
     def update(self, dt: float) -> bool:
         """Advance the clock and move the camera for the held movement keys."""
         self.clock += dt
+        self._view.update(dt)
         held = self.bindings.is_held
         keys = self.keys_down
         forward = held(Action.MOVE_FORWARD, keys) - held(Action.MOVE_BACK, keys)
@@ -96,13 +106,12 @@ class GameState(State):
         renderer.flush()
         with GLStateSnapshot():
             self.draw_scene(renderer)
+        self._view.draw_hud(renderer)
 
     def draw_scene(self, renderer: Any) -> None:
-        """Draw the 3D scene into the default framebuffer (the SSAO scene replaces this)."""
+        """Draw the 3D scene into the default framebuffer."""
         width, height = look.screen_size(self.context)
-        aspect = width / max(1, height)
-        self._view.draw(width, height, self.camera.view_matrix(),
-                        self.camera.projection_matrix(aspect))
+        self._view.draw(width, height, self.camera)
 
 
 __all__ = ["MOVE_SPEED", "START_PITCH", "START_POSITION", "GameState", "make_camera"]

@@ -29,7 +29,6 @@ from states import GAME, MENU, PAUSE, SETTINGS, TITLE
 from states.actions import Action
 from states.look import BACKGROUND_TOP
 from states.pause import OVERLAY_ALPHA
-from states.placeholder import SKY
 
 ROOT = Path(__file__).resolve().parents[1]
 SIZE = (640, 360)
@@ -167,10 +166,10 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     app.run(frames=5)
     assert np.array_equal(game_state.camera.position, stopped)
     game = shot(app, tmp_path, "game")
-    sky = rgb(game, 8, 8)
-    assert np.abs(sky - np.array(SKY) * 255).max() <= 3
+    sky = rgb(game, SIZE[0] * 0.6, 8)  # right of the SSAO scene's HUD, left of the columns
+    assert sky[2] > 150 and sky[2] > sky[0]  # a blue sky
     ground = rgb(game, 8, SIZE[1] - 8)
-    assert ground.max() < 110 and ground.max() < sky.max()
+    assert np.abs(ground - sky).max() > 20 and ground.max() < sky.max()
 
     # Escape pauses: the game stays drawn beneath a darker overlay and its clock stops.
     app.post(KeyPressed(Key.ESCAPE))

@@ -1,0 +1,227 @@
+"""What the Game state draws: the SSAO scene, its lights and tuning, and a HUD of guikit Labels.
+
+Keys (besides the bound actions Next AO Mode, Debug View, Pause Lights and
+Toggle Panel): while the tuning panel is open, Up / Down choose a parameter and
+Left / Right change it by one step (with Shift, ten steps). Every AO parameter
+of `guikit.scene.params.SPECS` can be tuned this way while the game runs.
+
+GL objects are made on the first draw, never at import or construction, and
+freed by `release()`.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from typing import Any
+
+from guikit.events import Key, KeyMod
+from guikit.gui.label import Label
+from guikit.scene.camera import FlyCamera
+from guikit.scene.params import MODES, TUNABLE, AOParams, spec
+from guikit.scene.scene import LIGHT_SPEED
+from states.actions import Action
+
+DEBUG_CYCLE: tuple[tuple[str | None, bool], ...] = (
+    (None, True),
+    ("ambient", True), ("normals", True), ("depth", True),
+    ("ambient", False), ("normals", False), ("depth", False),
+)
+"""Debug View steps through: off, then each view in the corner, then full screen."""
+
+HUD_REFRESH = 0.25
+"""Seconds between HUD text updates (re-laying text every frame would cost more than it shows)."""
+
+HUD_TEXT_SIZE = 13
+HUD_COLOR = (1.0, 1.0, 1.0, 1.0)
+HUD_ACCENT = (0.98, 0.76, 0.35, 1.0)
+HUD_BACKGROUND = (0.02, 0.03, 0.06, 0.55)
+
+
+class GameScene:
+    """The 3D scene of the Game state, with its AO settings and HUD.
+
+    Args:
+        context: the demo's context (fonts); may be None.
+        scene: the scene to draw (default: the demo scene, loaded on the first draw).
+        params: AO settings to start from.
+        profile: time each pass (glFinish around it) for the HUD.
+    """
+
+    def __init__(self, context: Any = None, *, scene: Any = None,
+                 params: AOParams | None = None, profile: bool = True) -> None:
+        self.context = context
+        self.params = params or AOParams()
+        self.mode = "ssao"
+        self.light_angle = 0.0
+        self.lights_paused = False
+        self.debug_step = 0
+        self.panel_visible = False
+        self.selected = 0
+        self.profile = profile
+        self.frame_ms = 0.0
+        self._scene = scene
+        self._gl: Any = None  # the SceneRenderer, made on the first draw
+        self._baked = False
+        self._last_draw: float | None = None
+        self._hud_age = math.inf
+        self._labels: list[Label] = []
+
+    # -------------------------------------------------------------- controls
+    def handle_action(self, action: Action) -> bool:
+        """Apply one of the scene's actions; False for actions it does not own."""
+        if action is Action.NEXT_AO_MODE:
+            self.set_mode(MODES[(MODES.index(self.mode) + 1) % len(MODES)])
+        elif action is Action.DEBUG_VIEW:
+            self.debug_step = (self.debug_step + 1) % len(DEBUG_CYCLE)
+        elif action is Action.PAUSE_LIGHTS:
+            self.lights_paused = not self.lights_paused
+        elif action is Action.TOGGLE_PANEL:
+            self.panel_visible = not self.panel_visible
+        else:
+            return False
+        self._hud_age = math.inf
+        return True
+
+    def handle_key(self, key: Key | int, mods: int = 0) -> bool:
+        """Tuning keys while the panel is open; True when the key was used."""
+        if not self.panel_visible:
+            return False
+        steps = 10 if mods & KeyMod.SHIFT else 1
+        if key == Key.UP:
+            self.selected = (self.selected - 1) % len(TUNABLE)
+        elif key == Key.DOWN:
+            self.selected = (self.selected + 1) % len(TUNABLE)
+        elif key == Key.LEFT:
+            self.params.step(TUNABLE[self.selected], -steps)
+        elif key == Key.RIGHT:
+            self.params.step(TUNABLE[self.selected], steps)
+        else:
+            return False
+        self._hud_age = math.inf
+        return True
+
+    def set_mode(self, mode: str) -> None:
+        """Switch the AO mode (ValueError naming an unknown one)."""
+        if mode not in MODES:
+            raise ValueError(f"unknown AO mode {mode!r}; choose one of {', '.join(MODES)}")
+        self.mode = mode
+
+    @property
+    def debug_view(self) -> tuple[str | None, bool]:
+        """(view name or None, in the corner?) of the current Debug View step."""
+        return DEBUG_CYCLE[self.debug_step]
+
+    def update(self, dt: float) -> None:
+        """Turn the lights (0.1 rad/s, as in Luna's demo) unless they are paused."""
+        if not self.lights_paused:
+            self.light_angle = math.remainder(self.light_angle + LIGHT_SPEED * dt, 2 * math.pi)
+
+    # ------------------------------------------------------------------ draw
+    def draw(self, width: int, height: int, camera: FlyCamera) -> None:
+        """Render the scene into the bound (default) framebuffer at width x height."""
+        now = time.perf_counter()
+        if self._last_draw is not None:
+            elapsed = 1000.0 * (now - self._last_draw)
+            self.frame_ms = elapsed if self.frame_ms == 0.0 else 0.9 * self.frame_ms + 0.1 * elapsed
+        self._last_draw = now
+        renderer = self._renderer(width, height)
+        if self.mode == "baked" and not self._baked:
+            self._bake(renderer)
+        if renderer.mode != self.mode:
+            renderer.set_mode(self.mode)
+        renderer.debug_view, renderer.debug_corner = self.debug_view
+        renderer.profile = self.profile
+        renderer.render(camera, self.light_angle, None, (width, height))
+
+    def _renderer(self, width: int, height: int) -> Any:
+        from guikit.scene.renderer import SceneRenderer
+        from guikit.scene.scene import demo_scene
+
+        if self._gl is None:
+            if self._scene is None:
+                self._scene = demo_scene()
+            self._gl = SceneRenderer(self._scene, width, height, self.params)
+        elif self._gl.size != (width, height):
+            self._gl.resize(width, height)
+        return self._gl
+
+    def _bake(self, renderer: Any) -> None:
+        from guikit.scene.baked import bake_scene_access
+
+        renderer.set_baked_access(bake_scene_access(self._scene, self.params.radius))
+        self._baked = True
+
+    def draw_hud(self, renderer: Any) -> None:
+        """Queue the HUD (and the tuning panel) on the 2D renderer."""
+        now = time.perf_counter()
+        if self._hud_age == math.inf or now - self._hud_age >= HUD_REFRESH:
+            self._layout_hud()
+            self._hud_age = now
+        if not self._labels:
+            return
+        right = max(label.position[0] + label.size[0] for label in self._labels)
+        bottom = max(label.position[1] + label.size[1] for label in self._labels)
+        renderer.fill_rect((0, 0, right + 10, bottom + 8), HUD_BACKGROUND)
+        for label in self._labels:
+            label.draw(renderer)
+
+    def hud_lines(self) -> list[tuple[str, bool]]:
+        """The HUD's text, line by line, with whether to draw it in the accent colour."""
+        passes = list(self._gl.pass_ms.items()) if self._gl is not None else []
+        timing = [f"{name} {ms:.1f}" for name, ms in passes]
+        fps = 1000.0 / self.frame_ms if self.frame_ms > 0 else 0.0
+        view, corner = self.debug_view
+        lines = [
+            (f"AO mode: {self.mode}", True),
+            (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps); passes in ms:", False),
+            ("  " + "  ".join(timing[:3]) if timing else "  -", False),
+            ("  " + "  ".join(timing[3:]) if timing else "  -", False),
+            (f"debug view: {view} ({'corner' if corner else 'full screen'})" if view
+             else "debug view: off", False),
+            (f"lights {'paused' if self.lights_paused else 'turning'}", False),
+            ("M mode  V debug view  L lights  Tab tuning", False),
+        ]
+        if self.panel_visible:
+            lines.append(("tuning: Up/Down choose, Left/Right change (Shift x10)", True))
+            for index, name in enumerate(TUNABLE):
+                value = getattr(self.params, name)
+                s = spec(name)
+                shown = f"{value:d}" if s.integer else f"{value:.2f}"
+                marker = ">" if index == self.selected else " "
+                lines.append((f"{marker} {name} = {shown}   [{s.low:g} .. {s.high:g}]",
+                              index == self.selected))
+        return lines
+
+    def _layout_hud(self) -> None:
+        lines = self.hud_lines()
+        font = _font(self.context)
+        while len(self._labels) < len(lines):
+            self._labels.append(Label("", font=font, size=HUD_TEXT_SIZE))
+        del self._labels[len(lines):]
+        line_height = round(HUD_TEXT_SIZE * 1.35)
+        for index, ((text, accent), label) in enumerate(zip(lines, self._labels, strict=True)):
+            label.text = text
+            label.color = HUD_ACCENT if accent else HUD_COLOR
+            label.position = (8, 6 + index * line_height)
+
+    @property
+    def labels(self) -> list[Label]:
+        """The HUD's labels as last laid out."""
+        return list(self._labels)
+
+    def release(self) -> None:
+        """Free the GL objects; the next draw makes them again. Safe to call twice."""
+        if self._gl is not None:
+            self._gl.release()
+            self._gl = None
+            self._baked = False
+
+
+def _font(context: Any) -> Any:
+    from states import look
+
+    return look.font(context)
+
+
+__all__ = ["DEBUG_CYCLE", "HUD_REFRESH", "GameScene"]
