@@ -49,7 +49,7 @@ class ProgressBar:
         """The bar's text for `done` of `total` triangles."""
         elapsed = max(self.clock() - self.started, 1e-9)
         fraction = done / total if total else 1.0
-        filled = round(self.width * fraction)
+        filled = int(self.width * fraction)
         rate = done * self.rays / elapsed
         left = elapsed * (total - done) / done if done else math.inf
         eta = f"{left:5.1f} s left" if math.isfinite(left) else "  ? s left"

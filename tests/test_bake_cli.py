@@ -1,0 +1,108 @@
+"""`python -m guikit.bake`: outputs, quiet pipes, clear errors."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from guikit.bake import bake_vertex_ao, shapes
+from guikit.bake.cli import ProgressBar
+from guikit.meshio import load_obj, save_obj
+
+
+def run(*args: str | Path, cache: Path) -> subprocess.CompletedProcess[str]:
+    env = {**os.environ, "GUIKIT_BAKE_CACHE": str(cache)}
+    return subprocess.run([sys.executable, "-m", "guikit.bake", *map(str, args)],
+                          capture_output=True, text=True, env=env, timeout=120)
+
+
+@pytest.fixture
+def mesh_file(tmp_path: Path) -> Path:
+    floor = shapes.merge(shapes.box((0, 0, -1), (3, 3, 0)), shapes.box((0, 0, 0), (0.5, 3, 2)))
+    path = tmp_path / "scene.obj"
+    save_obj(path, *floor)
+    return path
+
+
+def test_writes_access_per_vertex_as_npy_quietly(mesh_file: Path, tmp_path: Path) -> None:
+    out = tmp_path / "ao.npy"
+    result = run(mesh_file, "--rays", "16", "--out", out, cache=tmp_path / "cache")
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == "" and result.stderr == ""  # not a terminal: no bar
+    access = np.load(out)
+    mesh = load_obj(mesh_file)
+    assert np.array_equal(access, bake_vertex_ao(mesh.positions, mesh.indices, rays=16))
+    assert list((tmp_path / "cache").glob("*.npy"))  # went through the cache
+
+
+def test_writes_an_obj_with_access_as_vertex_colours(mesh_file: Path, tmp_path: Path) -> None:
+    out = tmp_path / "baked.obj"
+    result = run(mesh_file, "--rays", "8", "--cosine", "--seed", "3", "--max-distance", "1.5",
+                 "--out", out, cache=tmp_path / "cache")
+    assert result.returncode == 0, result.stderr
+    baked = load_obj(out)
+    source = load_obj(mesh_file)
+    assert np.array_equal(baked.positions, source.positions)
+    assert np.array_equal(baked.indices, source.indices)
+    expected = bake_vertex_ao(source.positions, source.indices, rays=8, seed=3,
+                              max_distance=1.5, weighting="cosine")
+    assert baked.colors is not None
+    assert np.allclose(baked.colors, expected[:, None], atol=1e-5)
+    assert expected.min() < 1.0  # the wall shades the floor
+
+
+def test_default_output_sits_next_to_the_mesh(mesh_file: Path, tmp_path: Path) -> None:
+    assert run(mesh_file, "--no-cache", cache=tmp_path / "cache").returncode == 0
+    assert (mesh_file.parent / "scene.ao.npy").exists()
+    assert not (tmp_path / "cache").exists()
+
+
+@pytest.mark.parametrize(
+    ("make_args", "message"),
+    [
+        (lambda d: [d / "missing.obj"], "missing.obj: no such file"),
+        (lambda d: [d / "bad.obj"], "bad.obj:3: face position index 7 is out of range"),
+        (lambda d: [d / "scene.obj", "--out", d / "ao.txt"], "output must end in .npy or .obj"),
+        (lambda d: [d / "scene.obj", "--rays", "0"], "--rays must be at least 1"),
+        (lambda d: [d / "scene.obj", "--out", d / "no" / "such" / "dir" / "x.obj"],
+         "cannot write"),
+    ],
+)
+def test_errors_are_one_clear_line_and_exit_status_2(
+    mesh_file: Path, tmp_path: Path, make_args, message: str
+) -> None:
+    (tmp_path / "bad.obj").write_text("v 0 0 0\nv 1 0 0\nf 1 2 7\n")
+    result = run(*make_args(tmp_path), cache=tmp_path / "cache")
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+    assert message in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+
+
+def test_progress_bar_shows_triangles_rate_and_time_left() -> None:
+    now = [100.0]
+
+    class Sink:
+        text = ""
+
+        def write(self, s: str) -> None:
+            self.text += s
+
+        def flush(self) -> None:
+            pass
+
+    sink = Sink()
+    bar = ProgressBar(sink, rays=32, width=10, clock=lambda: now[0])
+    now[0] = 102.0
+    bar(250_000, 1_000_000)  # 8M rays in 2 s; 3/4 left at that pace: 6 s
+    assert sink.text == "\r[##........] 250000/1000000 triangles    4.00 Mrays/s    6.0 s left"
+    now[0] = 108.0
+    bar(1_000_000, 1_000_000)
+    assert sink.text.endswith("[##########] 1000000/1000000 triangles    4.00 Mrays/s    0.0 s "
+                              "left\n")
+    assert "? s left" in bar.line(0, 1000)
