@@ -78,6 +78,12 @@ class Application:
             machine. Tests and offscreen tours use it.
         max_updates_per_frame: the catch-up cap described above.
 
+    Attributes:
+        clear_color: the RGBA every frame starts from, before the stack draws.
+        stack: the state stack being run.
+        renderer: the GL renderer the states draw through.
+        window: the `guikit.backends.sdl.SDLWindow`.
+
     Raises:
         guikit.gl.GLUnavailableError: when no window or GL context can be made.
     """
@@ -107,6 +113,7 @@ class Application:
         self.frames = 0
         self.last_frame_seconds = 0.0
         self._remaining_lag = 0.0
+        self.clear_color = (0.0, 0.0, 0.0, 1.0)
         # The window comes first: it picks PyOpenGL's platform (EGL when offscreen),
         # which PyOpenGL fixes on its first import.
         self.window = SDLWindow(title, size, headless=headless, vsync=vsync, resizable=resizable)
@@ -218,10 +225,16 @@ class Application:
         return True
 
     def _draw(self) -> None:
+        from OpenGL import GL
+
         from guikit.gl import Framebuffer
 
         width, height = self.window.drawable_size
         Framebuffer.use_default(width, height)
+        # Start every frame from a clean slate: a state that leaves part of the
+        # window undrawn must show the clear colour there, not the last frame.
+        GL.glClearColor(*self.clear_color)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
         self.renderer.begin_frame(width, height)
         self.stack.draw(self.renderer)
         self.renderer.end_frame()

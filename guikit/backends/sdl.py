@@ -252,7 +252,10 @@ def translate(
     if kind == sdl2.SDL_MOUSEWHEEL:
         wheel = event.wheel
         flip = -1 if wheel.direction == sdl2.SDL_MOUSEWHEEL_FLIPPED else 1
-        return ev.MouseWheel(float(wheel.x * flip), float(wheel.y * flip))
+        # The precise fields (SDL 2.0.18+) keep a touchpad's fractional steps.
+        dx = wheel.preciseX if wheel.preciseX or not wheel.x else wheel.x
+        dy = wheel.preciseY if wheel.preciseY or not wheel.y else wheel.y
+        return ev.MouseWheel(float(dx * flip), float(dy * flip))
     if kind == sdl2.SDL_QUIT:
         return ev.Quit()
     if kind == sdl2.SDL_WINDOWEVENT and event.window.event == sdl2.SDL_WINDOWEVENT_SIZE_CHANGED:
