@@ -16,6 +16,7 @@ Usage: python bench/bake.py [--repeats N] [--threads N]
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import time
 
@@ -60,8 +61,9 @@ def main() -> None:
     positions, indices = sphere_scene(count=20, subdivisions=4, seed=0)
     origins, directions = bake_rays(positions, indices)
     n = len(origins)
+    load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
     print(f"scene: {len(indices):,} triangles, {n:,} rays, numba threads: "
-          f"{numba.get_num_threads()}")
+          f"{numba.get_num_threads()}, cpus: {os.cpu_count()}, load average before: {load}")
 
     started = time.perf_counter()
     Octree(positions[:3], np.array([[0, 1, 2]]))  # loads or compiles the build kernels

@@ -106,3 +106,13 @@ def test_progress_bar_shows_triangles_rate_and_time_left() -> None:
     assert sink.text.endswith("[##########] 1000000/1000000 triangles    4.00 Mrays/s    0.0 s "
                               "left\n")
     assert "? s left" in bar.line(0, 1000)
+
+
+def test_the_baker_imports_no_gl_sdl_or_pygame() -> None:
+    code = ("import sys, guikit.bake, guikit.bake.cli, guikit.meshio; "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in "
+            "('sdl2', 'OpenGL', 'pygame')))")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "[]"
