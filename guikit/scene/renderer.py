@@ -442,6 +442,29 @@ class SceneRenderer:
         prog.use()
         self._fullscreen.draw()
 
+    def blur_map(self, access: np.ndarray, guide: np.ndarray) -> np.ndarray:
+        """Run the bilateral blur (`params.blur_count` iterations) on given maps.
+
+        For tests and figures: writes `access` (H, W) and `guide` (H, W, 4: view
+        normal xyz, view depth) into the AO maps, blurs them as a frame would and
+        reads the result back. Rows are in GL order (row 0 at the bottom).
+
+        Raises:
+            ValueError: when the shapes do not match the AO map size.
+        """
+        aw, ah = self.ao_size
+        if access.shape != (ah, aw) or guide.shape != (ah, aw, 4):
+            raise ValueError(f"need access ({ah}, {aw}) and guide ({ah}, {aw}, 4), got "
+                             f"{access.shape} and {guide.shape}")
+        with GLStateSnapshot():
+            self.ao_textures[0].write(access.astype(np.float32))
+            self.guide_texture.write(guide.astype(np.float32))
+            GL.glDisable(GL.GL_DEPTH_TEST)
+            GL.glDisable(GL.GL_BLEND)
+            self.ao_result = self.ao_textures[0]
+            self._blur_passes()
+            return self.ao_result.read()[:, :, 0].copy()
+
     # ------------------------------------------------------- capture helpers
     def read_normals(self) -> np.ndarray:
         """View-space normals of the last frame, float32 (H, W, 3), row 0 at the top."""

@@ -21,7 +21,6 @@ from guikit.scene.geometry import (
     grid,
     merge,
     scaling,
-    smooth_normals,
     sphere,
     translation,
 )
@@ -159,7 +158,7 @@ class Scene:
 
 
 def load_detail_mesh(path: str | Path = DEFAULT_MESH) -> Mesh:
-    """Load the centre-piece OBJ with `guikit.meshio.load_obj`, with smooth normals.
+    """Load the centre-piece OBJ with `guikit.meshio.load_obj` (smooth normals if it has none).
 
     Raises:
         FileNotFoundError: the file does not exist.
@@ -168,9 +167,7 @@ def load_detail_mesh(path: str | Path = DEFAULT_MESH) -> Mesh:
     from guikit.meshio import load_obj
 
     loaded = load_obj(path)
-    positions = np.asarray(loaded.positions, np.float32)
-    indices = np.asarray(loaded.indices, np.int64).reshape(-1, 3)
-    return Mesh(positions, smooth_normals(positions, indices), indices)
+    return Mesh(loaded.positions, loaded.normals, np.asarray(loaded.indices, np.int64))
 
 
 def demo_scene(detail: Mesh | None = None) -> Scene:

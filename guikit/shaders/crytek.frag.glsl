@@ -37,7 +37,10 @@ void main() {
     float pz = view_z(depth, u_proj);
     vec3 v = near_point(uv, u_inv_proj);
     vec3 p = (pz / v.z) * v;
-    vec3 random_vec = 2.0 * texture(u_random_map, 4.0 * v_uv).rgb - 1.0;
+    // Unlike Luna's SSAO the random vector is normalised here: reflecting about
+    // a longer or shorter vector would push samples out of the sphere, where the
+    // range check drops them.
+    vec3 random_vec = normalize(2.0 * texture(u_random_map, 4.0 * v_uv).rgb - 1.0);
     float hidden = 0.0;
     for (int i = 0; i < u_sample_count; ++i) {
         vec3 q = p + u_radius * reflect(u_offsets[i], random_vec);

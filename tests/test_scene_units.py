@@ -1,0 +1,216 @@
+"""The scene's maths without GL: camera conventions, meshes, parameters, SSAO constants."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from guikit.scene import FlyCamera
+from guikit.scene.geometry import Mesh, box, cylinder, grid, merge, sphere, translation
+from guikit.scene.params import MODES, SPECS, AOParams
+from guikit.scene.scene import LIGHTS, Scene, demo_scene, load_detail_mesh
+from guikit.scene.ssao import blur_weights, offset_vectors, random_vector_map, texture_matrix
+from states.actions import Action
+from states.game_scene import DEBUG_CYCLE, GameScene
+
+
+def clip(matrix: np.ndarray, point: tuple[float, float, float]) -> np.ndarray:
+    return matrix @ np.array([*point, 1.0])
+
+
+# -- camera -------------------------------------------------------------------------------------
+
+def test_camera_defaults_and_yaw_zero_faces_plus_z():
+    camera = FlyCamera()
+    assert camera.position.dtype == np.float64 and camera.position.shape == (3,)
+    assert np.allclose(camera.position, (0.0, 2.0, -15.0))
+    assert np.allclose(camera.forward, (0.0, 0.0, 1.0))
+    assert (camera.fov_y, camera.near, camera.far) == (0.25 * math.pi, 1.0, 1000.0)
+
+
+def test_view_space_looks_down_minus_z_and_projection_maps_near_far_to_minus_one_one():
+    camera = FlyCamera()
+    view = camera.view_matrix()
+    assert view.dtype == np.float32 and view.shape == (4, 4)
+    ahead = clip(view, (0.0, 2.0, -5.0))  # 10 units in front of the camera
+    assert np.allclose(ahead[:3], (0.0, 0.0, -10.0), atol=1e-5)
+    right = clip(view, tuple(camera.position + camera.right))
+    assert right[0] == pytest.approx(1.0, abs=1e-6)
+    projection = camera.projection_matrix(16 / 9)
+    near, far = clip(projection, (0, 0, -1.0)), clip(projection, (0, 0, -1000.0))
+    assert near[2] / near[3] == pytest.approx(-1.0, abs=1e-6)
+    assert far[2] / far[3] == pytest.approx(1.0, abs=1e-5)
+    top = clip(projection, (0.0, math.tan(0.125 * math.pi) * 10.0, -10.0))
+    assert top[1] / top[3] == pytest.approx(1.0, abs=1e-5)
+
+
+def test_move_follows_the_camera_axes_and_turn_clamps_pitch():
+    camera = FlyCamera()
+    camera.turn(math.pi / 2, 0.0)
+    assert np.allclose(camera.forward, (1.0, 0.0, 0.0), atol=1e-12)
+    camera.move(2.0, 0.0, 0.0)
+    assert np.allclose(camera.position, (2.0, 2.0, -15.0))
+    camera.move(0.0, 1.0, 1.0)
+    assert np.allclose(camera.position, (2.0, 3.0, -14.0))  # right of +x is +z
+    camera.turn(0.0, 10.0)
+    assert camera.pitch == pytest.approx(math.radians(89.0))
+    camera.turn(0.0, -20.0)
+    assert camera.pitch == pytest.approx(-math.radians(89.0))
+
+
+def test_bad_camera_settings_are_refused_by_name():
+    with pytest.raises(ValueError, match="near"):
+        FlyCamera(near=0.0)
+    with pytest.raises(ValueError, match="aspect"):
+        FlyCamera().projection_matrix(0.0)
+
+
+def test_importing_the_scene_package_does_not_import_opengl():
+    code = ("import sys, guikit.scene, guikit.scene.scene, guikit.scene.params, "
+            "guikit.scene.ssao, guikit.scene.geometry; print('OpenGL' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
+
+
+# -- meshes and scene ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("mesh", [box(2, 1, 2), cylinder(0.5, 0.5, 3.0), sphere(0.5)],
+                         ids=["box", "cylinder", "sphere"])
+def test_closed_meshes_wind_counter_clockwise_outwards(mesh: Mesh):
+    tris = mesh.triangles().astype(np.float64)
+    face = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
+    assert np.all(np.einsum("ij,ij->i", face, tris.mean(axis=1)) > 0)
+    assert np.allclose(np.linalg.norm(mesh.normals, axis=1), 1.0, atol=1e-5)
+
+
+def test_lunas_grid_is_60_by_40_vertices_facing_up():
+    floor = grid(20.0, 30.0, 60, 40)
+    assert len(floor.positions) == 2400 and floor.triangle_count == 2 * 59 * 39
+    tris = floor.triangles().astype(np.float64)
+    assert np.all(np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])[:, 1] > 0)
+    assert np.ptp(floor.positions[:, 0]) == pytest.approx(20.0)
+    assert np.ptp(floor.positions[:, 2]) == pytest.approx(30.0)
+
+
+def test_merge_offsets_indices_and_bad_meshes_are_refused():
+    a, b = box(), box().transformed(translation(3, 0, 0))
+    merged, starts = merge([a, b])
+    assert list(starts) == [0, 24, 48]
+    assert np.allclose(merged.positions[merged.indices[12:]], b.positions[b.indices])
+    with pytest.raises(ValueError, match="out of range"):
+        Mesh(np.zeros((3, 3)), np.zeros((3, 3)), [[0, 1, 3]])
+
+
+def test_demo_scene_follows_lunas_layout():
+    scene = demo_scene()
+    names = [o.name for o in scene.objects]
+    assert sum(n.startswith("column") for n in names) == 10
+    assert sum(n.startswith("sphere") for n in names) == 10
+    knot = next(o for o in scene.objects if o.name == "knot")
+    assert knot.mesh.triangle_count >= 20_000
+    assert knot.mesh.positions[:, 1].min() == pytest.approx(1.0, abs=1e-4)  # on the box top
+    spheres = [o.mesh.positions for o in scene.objects if o.name.startswith("sphere")]
+    centres = sorted(tuple(np.round(p.mean(axis=0), 3)) for p in spheres)
+    assert centres[0] == pytest.approx((-5.0, 3.5, -10.0), abs=1e-3)
+    assert scene.lights[0].direction == (0.57735, -0.57735, 0.57735)
+
+
+def test_lights_turn_about_y_and_the_shadow_box_holds_the_scene():
+    scene = Scene([])
+    turned = scene.lights_at(math.pi / 2)[0]
+    assert turned.direction[1] == LIGHTS[0].direction[1]
+    assert np.allclose(turned.direction, (0.57735, -0.57735, -0.57735), atol=1e-6)
+    view, proj = scene.shadow_matrices(LIGHTS[0])
+    corners = [(x, y, z) for x in (-10, 10) for y in (0, 4) for z in (-15, 15)]
+    ndc = np.array([clip(proj @ view, c)[:3] for c in corners])
+    assert np.all(np.abs(ndc) <= 1.0)
+
+
+def test_a_bad_obj_names_its_line(tmp_path):
+    path = tmp_path / "bad.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n", encoding="utf-8")
+    with pytest.raises(ValueError, match=r"bad\.obj:3"):
+        load_detail_mesh(path)
+
+
+# -- parameters and SSAO constants --------------------------------------------------------------
+
+def test_defaults_are_lunas_and_every_parameter_clamps_to_its_range():
+    p = AOParams()
+    assert (p.radius, p.fade_start, p.fade_end, p.epsilon, p.sample_count, p.power,
+            p.blur_count, p.resolution_scale) == (0.5, 0.2, 1.0, 0.05, 14, 6.0, 3, 0.5)
+    for name, spec in SPECS.items():
+        p.step(name, 10_000)
+        assert getattr(p, name) == spec.high
+        p.step(name, -10_000)
+        assert getattr(p, name) >= spec.low
+    with pytest.raises(KeyError, match="bogus"):
+        p.set("bogus", 1.0)
+
+
+def test_fade_end_stays_above_fade_start():
+    p = AOParams()
+    p.set("fade_start", 2.0)
+    assert p.fade_end > p.fade_start
+
+
+def test_offsets_alternate_opposite_directions_with_lengths_in_range():
+    offsets = offset_vectors().astype(np.float64)
+    assert offsets.shape == (14, 3)
+    lengths = np.linalg.norm(offsets, axis=1)
+    assert np.all((lengths >= 0.25) & (lengths <= 1.0))
+    unit = offsets / lengths[:, None]
+    for k in range(0, 14, 2):
+        assert np.dot(unit[k], unit[k + 1]) == pytest.approx(-1.0)
+    assert np.allclose(np.abs(unit[:8]), 1 / math.sqrt(3))  # cube corners first
+
+
+def test_blur_weights_and_maps():
+    w = blur_weights()
+    assert len(w) == 11 and w.sum() == pytest.approx(1.0) and np.allclose(w, w[::-1])
+    assert w[5] / w[4] == pytest.approx(math.exp(1 / (2 * 2.5**2)))
+    assert random_vector_map().shape == (256, 256, 4)
+    assert np.allclose(texture_matrix() @ [-1, -1, -1, 1], [0, 0, 0, 1])
+
+
+# -- the game's scene controls (no GL until drawn) ----------------------------------------------
+
+def test_game_scene_actions_cycle_modes_views_and_lights():
+    scene = GameScene()
+    seen = [scene.mode]
+    for _ in MODES:
+        assert scene.handle_action(Action.NEXT_AO_MODE)
+        seen.append(scene.mode)
+    assert seen == [*MODES, MODES[0]]
+    views = []
+    for _ in DEBUG_CYCLE:
+        scene.handle_action(Action.DEBUG_VIEW)
+        views.append(scene.debug_view)
+    assert views[-1] == (None, True) and ("depth", False) in views
+    scene.handle_action(Action.PAUSE_LIGHTS)
+    scene.update(1.0)
+    assert scene.light_angle == 0.0
+    scene.handle_action(Action.PAUSE_LIGHTS)
+    scene.update(1.0)
+    assert scene.light_angle == pytest.approx(0.1)
+    assert not scene.handle_action(Action.MOVE_FORWARD)
+
+
+def test_tuning_keys_work_only_with_the_panel_open():
+    from guikit.events import Key, KeyMod
+
+    scene = GameScene()
+    assert not scene.handle_key(Key.RIGHT)
+    scene.handle_action(Action.TOGGLE_PANEL)
+    assert scene.handle_key(Key.RIGHT)
+    assert scene.params.radius == pytest.approx(0.55)
+    scene.handle_key(Key.DOWN)
+    scene.handle_key(Key.LEFT, KeyMod.LSHIFT)  # ten steps down: clamped at the low end
+    assert scene.params.fade_start == 0.0
+    text = [line for line, _ in scene.hud_lines()]
+    assert text[0] == "AO mode: ssao"
+    assert any(line.startswith("> fade_start = 0.00") for line in text)
