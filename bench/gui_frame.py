@@ -5,11 +5,14 @@ the window, as in a long scrolled list). Each library runs in its own process
 (pygame and pysdl2 must not share one), started by this script in the same
 invocation, and reports medians over many frames:
 
-* unchanged frame: guikit = event-free update + clear + draw + end_frame + glFinish;
-  pygame_gui = manager.update + fill + draw_ui.
+* unchanged frame: guikit = glClear + begin_frame + a full-screen backdrop fill +
+  draw + end_frame + glFinish; pygame_gui = manager.update + fill + draw_ui. The
+  backdrop makes guikit's cached layer opaque, so it is copied, not blended (a menu
+  screen has a background; the fill stands in for pygame's screen.fill).
 * selection-moved frame: guikit = a Down key release (the container moves the
   selection one step) + the same; pygame_gui = unselect one button and select the
-  next (it has no keyboard navigation), then the same.
+  next (it has no keyboard navigation), then the same. The selection cycles through
+  the 200 buttons on screen, so every moved frame changes pixels.
 * guikit's Python-side time for an unchanged frame: begin_frame + draw +
   end_frame without glFinish.
 
@@ -32,6 +35,8 @@ import time
 WIDTH, HEIGHT = 1280, 720
 COUNT, COLUMNS = 1000, 10
 BUTTON_W, BUTTON_H = 120, 30
+# The selection moves through the buttons on screen (the first 20 rows), as a player sees it.
+VISIBLE = 200
 
 
 def _layout(index: int) -> tuple[int, int]:
@@ -67,7 +72,10 @@ def run_guikit(frames: int, layer_cache: bool, backdrop: bool = True) -> dict[st
     def frame(move: bool, finish: bool = True) -> float:
         start = time.perf_counter()
         if move:
-            menu.handle_event(step)
+            if menu.selected_index == VISIBLE - 1:
+                menu.select(0)
+            else:
+                menu.handle_event(step)
         target.use()
         GL.glClearColor(*background)
         GL.glClear(GL.GL_COLOR_BUFFER_BIT)
@@ -80,6 +88,8 @@ def run_guikit(frames: int, layer_cache: bool, backdrop: bool = True) -> dict[st
             GL.glFinish()
         return time.perf_counter() - start
 
+    composite: list[float] = []
+
     def python_side() -> float:
         target.use()
         GL.glFinish()
@@ -90,6 +100,7 @@ def run_guikit(frames: int, layer_cache: bool, backdrop: bool = True) -> dict[st
         menu.draw(renderer)
         renderer.end_frame()
         elapsed = time.perf_counter() - start
+        composite.append(renderer.stats.composite_ms / 1000.0)
         GL.glFinish()
         return elapsed
 
@@ -105,6 +116,9 @@ def run_guikit(frames: int, layer_cache: bool, backdrop: bool = True) -> dict[st
         "unchanged_ms": _median_ms(unchanged),
         "moved_ms": _median_ms(moved),
         "python_unchanged_ms": _median_ms(python),
+        "python_minus_composite_ms": _median_ms([p - c for p, c in zip(python, composite,
+                                                                       strict=True)]),
+        "composite_ms": _median_ms(composite),
         "draw_calls_unchanged": unchanged_stats.draw_calls,
         "draw_calls_moved": moved_stats.draw_calls,
         "quads": moved_stats.quads,
@@ -140,7 +154,7 @@ def run_pygame_gui(frames: int) -> dict[str, float]:
         start = time.perf_counter()
         if move:
             buttons[selected[0]].unselect()
-            selected[0] = (selected[0] + 1) % COUNT
+            selected[0] = (selected[0] + 1) % VISIBLE
             buttons[selected[0]].select()
         manager.update(1 / 60)
         screen.fill((13, 16, 23))
@@ -189,8 +203,11 @@ def main() -> None:
     for case, key in (("unchanged frame", "unchanged_ms"), ("selection moved", "moved_ms")):
         ratio = ours[key] / peer[key]
         print(f"{case:<28}{ours[key]:>11.3f}{direct[key]:>13.3f}{peer[key]:>15.3f}{ratio:>8.2f}")
-    print(f"guikit Python-side, unchanged frame: {ours['python_unchanged_ms']:.3f} ms "
-          f"(target <= 0.3 ms); without the layer cache {direct['python_unchanged_ms']:.3f} ms")
+    print(f"guikit Python-side, unchanged frame (begin_frame + draw + end_frame, no glFinish): "
+          f"{ours['python_unchanged_ms']:.3f} ms (target <= 0.3 ms); without the layer cache "
+          f"{direct['python_unchanged_ms']:.3f} ms")
+    print(f"  of which the layer composite call: {ours['composite_ms']:.3f} ms (llvmpipe copies "
+          f"there synchronously); the rest: {ours['python_minus_composite_ms']:.3f} ms")
     print(f"guikit draw calls: unchanged {ours['draw_calls_unchanged']}, "
           f"moved {ours['draw_calls_moved']}; visible quads {ours['quads']}, "
           f"repainted when the selection moves {ours['repainted_quads_moved']}; "

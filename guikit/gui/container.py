@@ -89,6 +89,10 @@ class Container(Component):
         self._segments: list[DrawList | None] = []
         self._drawing: DrawList | None = None
         self._cache_key: object = None
+        # Children whose drawing went stale since the last rebuild: a rebuild visits
+        # only these, not every child.
+        self._stale: set[Component] = set()
+        self._indices: dict[Component, int] = {}
 
     @property
     def is_selectable(self) -> bool:
@@ -131,10 +135,12 @@ class Container(Component):
             if ancestor is component:
                 raise ValueError(f"cannot pack {component!r} into itself or its descendant")
             ancestor = ancestor.parent
+        self._indices[component] = len(self._children)
         self._children.append(component)
         self._segments.append(None)
         component._set_parent(self)
         component._dirty = True
+        self._stale.add(component)
         self.invalidate()
         if self._selected_index is None and component.can_be_selected:
             self.select(len(self._children) - 1)
@@ -157,6 +163,8 @@ class Container(Component):
             self._selected_index -= 1
         del self._children[index]
         del self._segments[index]
+        self._indices = {child: i for i, child in enumerate(self._children)}
+        self._stale.discard(component)
         component._set_parent(None)
         if self._pressed is component:
             self._pressed = None
@@ -170,10 +178,10 @@ class Container(Component):
             self.remove(child)
 
     def _index_of(self, component: Component) -> int:
-        for index, child in enumerate(self._children):
-            if child is component:
-                return index
-        raise ValueError(f"{component!r} is not a child of {self!r}")
+        index = self._indices.get(component)
+        if index is None:
+            raise ValueError(f"{component!r} is not a child of {self!r}")
+        return index
 
     # -- selection ------------------------------------------------------------------------
 
@@ -349,6 +357,7 @@ class Container(Component):
     # -- drawing --------------------------------------------------------------------------
 
     def _on_child_invalidated(self, child: Component) -> None:
+        self._stale.add(child)
         if not self._dirty:
             self.invalidate()
 
@@ -364,11 +373,14 @@ class Container(Component):
         key = renderer.cache_key
         everything = self._cache_key is not key or self._drawing is None
         segments = self._segments
-        changed: list[int] = []
-        for index, child in enumerate(self._children):
-            if everything or child._dirty or segments[index] is None:
-                segments[index] = self._record_child(renderer, child)
-                changed.append(index)
+        if everything:
+            changed = list(range(len(self._children)))
+        else:
+            where = self._indices
+            changed = sorted(where[child] for child in self._stale if child in where)
+        self._stale = set()
+        for index in changed:
+            segments[index] = self._record_child(renderer, self._children[index])
         self._drawing = renderer.compose(
             segments, None if everything else self._drawing, None if everything else changed
         )

@@ -41,9 +41,16 @@ def damaged_rects(old: np.ndarray, new: np.ndarray, *, max_rects: int = MAX_RECT
     y0 = np.floor(boxes[:, 1])
     x1 = np.ceil(boxes[:, 0] + boxes[:, 2])
     y1 = np.ceil(boxes[:, 1] + boxes[:, 3])
-    keep = (x1 > x0) & (y1 > y0)
-    rects = [(float(a), float(b), float(c), float(d))
-             for a, b, c, d in zip(x0[keep], y0[keep], x1[keep], y1[keep], strict=True)]
+    boxes = np.unique(np.stack([x0, y0, x1, y1], axis=1), axis=0)
+    boxes = boxes[(boxes[:, 2] > boxes[:, 0]) & (boxes[:, 3] > boxes[:, 1])]
+    if len(boxes) <= 256:
+        # Drop boxes inside another (a changed button's glyphs inside its skin) in one go.
+        outer, inner = boxes[:, None, :], boxes[None, :, :]
+        inside = ((inner[..., 0] >= outer[..., 0]) & (inner[..., 1] >= outer[..., 1])
+                  & (inner[..., 2] <= outer[..., 2]) & (inner[..., 3] <= outer[..., 3]))
+        np.fill_diagonal(inside, False)
+        boxes = boxes[~inside.any(axis=0)]
+    rects = [(float(a), float(b), float(c), float(d)) for a, b, c, d in boxes.tolist()]
     merged = merge_boxes(rects, max_rects)
     return [(a, b, c - a, d - b) for a, b, c, d in merged]
 

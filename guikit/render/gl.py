@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import ctypes
 import itertools
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from types import TracebackType
@@ -78,6 +79,9 @@ class RenderStats:
         recorded: draw lists recorded (widgets re-recorded because they changed).
         texture_uploads: atlas regions uploaded to textures.
         flushes: flushes that drew something.
+        composite_ms: wall time spent putting cached layers on screen. A GPU only
+            queues that work; software GL (llvmpipe) copies an opaque layer right
+            there, on the calling thread, so it shows up here.
     """
 
     draw_calls: int = 0
@@ -87,6 +91,7 @@ class RenderStats:
     recorded: int = 0
     texture_uploads: int = 0
     flushes: int = 0
+    composite_ms: float = 0.0
 
 
 def _premultiply(color: Color) -> tuple[float, float, float, float]:
@@ -397,20 +402,52 @@ class GLRenderer(Renderer):
 
     def _flush_layered(self, slot: _Slot, items: list[Any], host_framebuffer: int) -> None:
         old = None if slot.ensure_layer(self._size) else slot.data
+        was_opaque = slot.opaque
         data = self._build(slot, items)
+        rects: list[Rect] | None = []
         if data is not None:
-            self._repaint(slot, old, data)
+            rects = self._damage(old, data)
             slot.data = data
             slot.opaque = self._covers_viewport_opaquely(data)
             slot.bounds = _bounds(data, self._size)
         if slot.data is None or not len(slot.data):
             return
         self._stats.quads += len(slot.data)
-        width, height = self._size
         GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
-        if slot.opaque and sample_buffers() == 0:
-            # An opaque layer replaces what is under it: a copy, far cheaper than blending.
+        copy = slot.opaque and sample_buffers() == 0
+        if copy and was_opaque and rects:
+            # Show the old layer, then paint the changed rectangles both on screen and
+            # into the layer: the copy need not wait for the layer's repaint. Valid because
+            # the backdrop (in every patch) overwrites whatever the rectangle held.
+            patches = self._upload_patches(slot, rects)
+            self._composite(slot, host_framebuffer, copy=True)
+            self._paint_rects(slot, host_framebuffer, rects, patches, clear=False)
+            self._paint_rects(slot, slot.framebuffer.id, rects, patches,  # type: ignore
+                              clear=True)
+            return
+        if rects is None:
+            self._repaint_all(slot, slot.data)
+        elif rects:
+            patches = self._upload_patches(slot, rects)
+            self._paint_rects(slot, slot.framebuffer.id, rects, patches,  # type: ignore
+                              clear=True)
+        self._composite(slot, host_framebuffer, copy=copy)
+
+    def _damage(self, old: np.ndarray | None, data: np.ndarray) -> list[Rect] | None:
+        """Rectangles to repaint, or None to repaint everything."""
+        width, height = self._size
+        rects = None if old is None else damaged_rects(old, data)
+        if rects is not None and area(rects) > 0.5 * width * height:
+            return None
+        return rects
+
+    def _composite(self, slot: _Slot, host_framebuffer: int, *, copy: bool) -> None:
+        """Put the layer on the host's framebuffer: copied when opaque, else blended."""
+        width, height = self._size
+        started = time.perf_counter()
+        if copy:
             GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, slot.framebuffer.id)  # type: ignore
+            GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
             GL.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
                                  GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
         else:
@@ -423,7 +460,9 @@ class GLRenderer(Renderer):
             GL.glBindVertexArray(self._blit_vao.id)
             GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
             GL.glDisable(GL.GL_SCISSOR_TEST)
+            GL.glUseProgram(self._program.id)
         self._stats.draw_calls += 1
+        self._stats.composite_ms += (time.perf_counter() - started) * 1000.0
 
     def _covers_viewport_opaquely(self, data: np.ndarray) -> bool:
         """Whether the first quad is an opaque solid fill of the whole viewport (a backdrop)."""
@@ -436,30 +475,34 @@ class GLRenderer(Renderer):
                     and first[Y] + first[H] >= height and first[A] >= 1.0
                     and first[U0] == u and first[V0] == v and first[U1] == u and first[V1] == v)
 
-    def _repaint(self, slot: _Slot, old: np.ndarray | None, data: np.ndarray) -> None:
-        """Bring the layer texture from showing `old` quads to showing `data`."""
-        width, height = self._size
-        rects = None if old is None else damaged_rects(old, data)
-        if rects is not None and area(rects) > 0.5 * width * height:
-            rects = None
+    def _repaint_all(self, slot: _Slot, data: np.ndarray) -> None:
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, slot.framebuffer.id)  # type: ignore[union-attr]
         GL.glClearColor(0.0, 0.0, 0.0, 0.0)
-        if rects is None:
-            GL.glClear(GL.GL_COLOR_BUFFER_BIT)
-            if len(data):
-                slot.painter.upload(data)
-                self._paint(slot.painter, data, 0)
-            return
-        if not rects:
-            return
-        patches = [quads_touching(data, rect) for rect in rects]
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+        if len(data):
+            slot.painter.upload(data)
+            self._paint(slot.painter, data, 0)
+
+    def _upload_patches(self, slot: _Slot, rects: list[Rect]) -> list[np.ndarray]:
+        """The quads touching each rectangle, uploaded one after another."""
+        data = slot.data
+        patches = [quads_touching(data, rect) for rect in rects]  # type: ignore[arg-type]
         slot.painter.upload(np.concatenate(patches))
+        return patches
+
+    def _paint_rects(self, slot: _Slot, framebuffer: int, rects: list[Rect],
+                     patches: list[np.ndarray], *, clear: bool) -> None:
+        """Draw each patch scissored to its rectangle (cleared to transparent first)."""
+        height = self._size[1]
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
+        GL.glClearColor(0.0, 0.0, 0.0, 0.0)
         GL.glEnable(GL.GL_SCISSOR_TEST)
         first = 0
         for rect, patch in zip(rects, patches, strict=True):
             x, y, w, h = (int(v) for v in rect)
             GL.glScissor(x, height - (y + h), w, h)
-            GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+            if clear:
+                GL.glClear(GL.GL_COLOR_BUFFER_BIT)
             if len(patch):
                 self._paint(slot.painter, patch, first)
             first += len(patch)
