@@ -116,3 +116,12 @@ def test_the_baker_imports_no_gl_sdl_or_pygame() -> None:
                             timeout=60)
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip() == "[]"
+
+
+def test_warnings_are_plain_lines(tmp_path: Path) -> None:
+    mesh = tmp_path / "flat.obj"
+    mesh.write_text("v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n")
+    result = run(mesh, "--no-cache", "--out", tmp_path / "ao.npy", cache=tmp_path / "cache")
+    assert result.returncode == 0
+    assert result.stderr == ("guikit.bake: warning: 1 zero-area triangle(s) skipped: they cast "
+                             "no rays and occlude nothing\n")

@@ -112,7 +112,7 @@ def _tight_bounds(tri_lo, tri_hi, tris, cell_lo, cell_hi):
     return lo, hi
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
     """Subdivide the root box until every leaf holds fewer than `leaf_size` triangles.
 

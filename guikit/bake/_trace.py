@@ -221,7 +221,7 @@ def _occluded_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack,
     return False
 
 
-@njit(parallel=True, cache=True, error_model="numpy")
+@njit(parallel=True, cache=True, nogil=True, error_model="numpy")
 def occluded(root, cbox, cref, present, leaf_start, leaf_count, tri, origins, directions, tmax,
              out):
     """Write into `out[i]` whether ray i hits any triangle at 0 < t <= tmax[i]."""
@@ -277,7 +277,7 @@ def _nearest_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack, 
     return best_t, best_slot
 
 
-@njit(parallel=True, cache=True, error_model="numpy")
+@njit(parallel=True, cache=True, nogil=True, error_model="numpy")
 def nearest(root, cbox, cref, present, leaf_start, leaf_count, tri, origins, directions, out_t,
             out_slot):
     """Write the nearest hit's distance (inf on a miss) and slot (-1) per ray."""

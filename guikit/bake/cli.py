@@ -13,6 +13,7 @@ import argparse
 import math
 import sys
 import time
+import warnings
 from pathlib import Path
 from typing import TextIO
 
@@ -85,6 +86,11 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Warnings (e.g. zero-area triangles skipped) as one plain line, like the errors."""
+    print(f"guikit.bake: warning: {message}", file=sys.stderr)
+
+
 def _fail(message: str) -> int:
     print(f"guikit.bake: error: {message}", file=sys.stderr)
     return EXIT_ERROR
@@ -93,6 +99,7 @@ def _fail(message: str) -> int:
 def main(argv: list[str] | None = None) -> int:
     """Run the baker; returns the exit status (0, or 2 on any error)."""
     args = build_parser().parse_args(argv)
+    warnings.showwarning = _show_warning
     out = args.out if args.out is not None else args.mesh.with_suffix(".ao.npy")
     if out.suffix.lower() not in OUTPUT_SUFFIXES:
         return _fail(f"{out}: output must end in .npy or .obj")
