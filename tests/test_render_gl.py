@@ -262,3 +262,64 @@ def test_recording_errors_are_clear(renderer) -> None:
         renderer.end_recording()
     with pytest.raises(ValueError, match="positive"):
         renderer.begin_frame(0, 10)
+
+
+def test_opaque_backdrop_layer_is_copied_and_stays_exact(gl_context, target) -> None:
+    menu, _ = menu_of(20, columns=4)
+    backdrop = (0.05, 0.06, 0.09, 1.0)
+
+    def frame(renderer: GLRenderer) -> np.ndarray:
+        target.clear((1, 0, 1, 1))  # whatever the host had must not show
+        renderer.begin_frame(W, H)
+        renderer.fill_rect((0, 0, W, H), backdrop)
+        menu.draw(renderer)
+        renderer.end_frame()
+        return target.read().astype(int)
+
+    with GLRenderer() as cached, GLRenderer(layer_cache=False) as fresh:
+        frame(cached)
+        for step in range(4):
+            if step:
+                menu.handle_event(KeyReleased(Key.DOWN))
+            shown = frame(cached)
+            assert cached._slots[0].opaque
+            menu._cache_key = None
+            reference = frame(fresh)
+            menu._cache_key = None
+            assert np.abs(shown - reference).max() <= 1, step
+            assert not (shown[..., 0] == 255).all(axis=-1).any(), "no host magenta shows"
+
+
+def test_hiding_showing_and_retexting_redraw(renderer, target) -> None:
+    menu, (first, second) = menu_of(2)
+    label = menu.pack(Label("short", position=(0, 100), color=(1, 1, 1, 1)))
+    shown = draw(renderer, target, menu)
+    second.visible = False
+    hidden = draw(renderer, target, menu)
+    assert hidden[50 + 16, 10 + 40, :3].sum() == 0 and shown[50 + 16, 10 + 40, :3].sum() > 0
+    second.visible = True
+    assert np.array_equal(draw(renderer, target, menu), shown)
+    label.text = "a much longer label"
+    longer = draw(renderer, target, menu)
+    lit = np.flatnonzero((longer[110:126, :, 0] > 128).any(axis=0))
+    assert lit.max() - lit.min() > 120
+    assert first.is_selected
+
+
+def test_textured_button_skins_draw_their_images(renderer, target) -> None:
+    from guikit.theme import ButtonSkins
+
+    def solid(rgb) -> Image:
+        return Image(np.full((12, 12, 4), (*rgb, 255), np.uint8))
+
+    skins = ButtonSkins.from_images(solid((200, 0, 0)), solid((0, 200, 0)), solid((0, 0, 200)),
+                                    4, text_color=(1, 1, 1, 1))
+    menu = Container(position=(10, 10))
+    one = menu.pack(Button("", size=(60, 30), skins=skins))
+    menu.pack(Button("", position=(0, 40), size=(60, 30), skins=skins))
+    pixels = draw(renderer, target, menu)
+    assert tuple(pixels[25, 40, :3]) == (0, 200, 0), "selected image"
+    assert tuple(pixels[65, 40, :3]) == (200, 0, 0), "normal image"
+    one.toggle = True
+    one.activate()
+    assert tuple(draw(renderer, target, menu)[25, 40, :3]) == (0, 0, 200), "pressed image"
