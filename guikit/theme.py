@@ -38,7 +38,10 @@ class ThemeError(ValueError):
     """A theme file is wrong; the message names the file, the key and the value."""
 
     def __init__(self, file: str, key: str, value: object, problem: str) -> None:
-        super().__init__(f"{file}: {key} = {value!r}: {problem}")
+        if key == "<syntax>":
+            super().__init__(f"{file}: not valid TOML: {problem}")
+        else:
+            super().__init__(f"{file}: {key} = {value!r}: {problem}")
         self.file = file
         self.key = key
         self.value = value
@@ -276,7 +279,7 @@ class Theme:
         try:
             data = tomllib.loads(text)
         except tomllib.TOMLDecodeError as error:
-            raise ThemeError(file, "<syntax>", text[:0], str(error)) from None
+            raise ThemeError(file, "<syntax>", None, str(error)) from None
         return _ThemeReader(file, folder).read(data)
 
     @classmethod

@@ -262,6 +262,9 @@ def test_recording_errors_are_clear(renderer) -> None:
         renderer.end_recording()
     with pytest.raises(ValueError, match="positive"):
         renderer.begin_frame(0, 10)
+    renderer.fill_rect((0, 0, 5, 5), (1, 1, 1, 1))
+    with pytest.raises(RuntimeError, match="begin_frame"):
+        renderer.flush()
 
 
 def test_opaque_backdrop_layer_is_copied_and_stays_exact(gl_context, target) -> None:

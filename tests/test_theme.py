@@ -79,7 +79,7 @@ def test_other_bad_values(tmp_path: Path) -> None:
                       ("[button]\npadding = 3\n", "button.padding"),
                       ('[button]\nfont = "nowhere.ttf"\n', "button.font"),
                       ("[theme]\nname = 5\n", "theme.name"),
-                      ("this is = not toml [", "<syntax>")):
+                      ("this is = not toml [", "not valid TOML")):
         with pytest.raises(ThemeError, match=key.replace(".", r"\.")):
             Theme.load(write(tmp_path, text))
     with pytest.raises(FileNotFoundError, match="absent"):

@@ -246,6 +246,7 @@ class GLRenderer(Renderer):
         self._slots: list[_Slot] = []
         self._flush_index = 0
         self._size = (1, 1)
+        self._in_frame = False
         self._stats = RenderStats()
         self._text_templates: dict[tuple[int, int, str], np.ndarray] = {}
 
@@ -323,11 +324,18 @@ class GLRenderer(Renderer):
         self._stats = RenderStats()
         self._flush_index = 0
         self._frame = _FrameTarget()
+        self._in_frame = True
 
     def end_frame(self) -> None:
-        """Draw what is still queued; the frame's `stats` are complete afterwards."""
+        """Draw what is still queued; the frame's `stats` are complete afterwards.
+
+        Raises:
+            RuntimeError: when a recording is still open.
+        """
         self.flush()
+        self._in_frame = False
         if self._quad_recordings:
+            self._quad_recordings.clear()
             raise RuntimeError("end_frame() while a recording is still open")
 
     def flush(self) -> None:
@@ -337,6 +345,8 @@ class GLRenderer(Renderer):
         self._frame.chunks = []
         if not items:
             return
+        if not self._in_frame:
+            raise RuntimeError("GLRenderer: call begin_frame(width, height) before drawing")
         if self._flush_index == len(self._slots):
             self._slots.append(_Slot())
         slot = self._slots[self._flush_index]
