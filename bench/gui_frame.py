@@ -168,7 +168,13 @@ def run_pygame_gui(frames: int) -> dict[str, float]:
     moved = [frame(True) for _ in range(frames)]
     pygame.quit()
     return {"unchanged_ms": _median_ms(unchanged), "moved_ms": _median_ms(moved),
-            "version": pygame_gui.__version__ if hasattr(pygame_gui, "__version__") else "0.6"}
+            "version": _version("pygame_gui")}
+
+
+def _version(package: str) -> str:
+    from importlib.metadata import version
+
+    return version(package)
 
 
 def _spawn(kind: str, frames: int) -> dict[str, float]:
@@ -198,7 +204,7 @@ def main() -> None:
     ours = _spawn("guikit", args.frames)
     direct = _spawn("guikit-direct", args.frames)
     print(f"{COUNT} buttons of {BUTTON_W}x{BUTTON_H} in {COLUMNS} columns at {WIDTH}x{HEIGHT}, "
-          f"medians of {args.frames} frames")
+          f"medians of {args.frames} frames; pygame_gui {peer['version']}")
     print(f"{'case':<28}{'guikit ms':>11}{'no-cache ms':>13}{'pygame_gui ms':>15}{'ratio':>8}")
     for case, key in (("unchanged frame", "unchanged_ms"), ("selection moved", "moved_ms")):
         ratio = ours[key] / peer[key]

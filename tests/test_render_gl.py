@@ -43,10 +43,12 @@ def draw(renderer: GLRenderer, target: Framebuffer, *roots, background=(0, 0, 0,
 
 
 def menu_of(count: int, *, columns: int = 1, size: tuple[int, int] = (80, 32),
-            step: tuple[int, int] = (90, 40)) -> tuple[Container, list[Button]]:
+            step: tuple[int, int] = (90, 40), text_size: int | None = None
+            ) -> tuple[Container, list[Button]]:
     menu = Container(position=(10, 10))
     buttons = [menu.pack(Button(f"B{i}", position=(step[0] * (i % columns),
-                                                   step[1] * (i // columns)), size=size))
+                                                   step[1] * (i // columns)), size=size,
+                                text_size=text_size))
                for i in range(count)]
     return menu, buttons
 
@@ -91,7 +93,7 @@ def test_missing_glyph_is_drawn_as_a_box(renderer, target) -> None:
 
 
 def test_a_hundred_buttons_take_at_most_three_draw_calls(renderer, target) -> None:
-    menu, _ = menu_of(100, columns=10, size=(28, 20), step=(30, 22))
+    menu, _ = menu_of(100, columns=5, size=(58, 10), step=(60, 11), text_size=8)
     draw(renderer, target, menu)
     assert renderer.stats.recorded == 100
     assert 1 <= renderer.stats.draw_calls <= 3
@@ -326,3 +328,16 @@ def test_textured_button_skins_draw_their_images(renderer, target) -> None:
     one.toggle = True
     one.activate()
     assert tuple(draw(renderer, target, menu)[25, 40, :3]) == (0, 0, 200), "pressed image"
+
+
+def test_a_caption_too_long_is_cut_at_the_padding(renderer, target) -> None:
+    menu = Container(position=(10, 10))
+    menu.pack(Button("An extremely long caption indeed", size=(120, 40)))
+    pixels = draw(renderer, target, menu)
+    pad = renderer.theme.button.padding[0]
+    inner = pixels[10 + 8:10 + 32, 10 + 4:10 + 116, :3].astype(int).sum(axis=2)
+    columns = np.flatnonzero((inner < 250).any(axis=0)) + 10 + 4  # dark caption on amber
+    assert len(columns) > 20
+    assert columns.min() >= 10 + pad and columns.max() < 10 + 120 - pad
+    glow = renderer.theme.button.skins.selected.outset
+    assert (pixels[:, 10 + 120 + glow:, :3] == 0).all(), "nothing spills past the button"

@@ -34,7 +34,8 @@ class Button(Component):
     `on_click`, then a non-toggle button deactivates at once (so it stays
     SELECTED); `deactivate()` on a toggle button returns to SELECTED or NORMAL
     by whether it is selected. While a toggle button is active its container
-    hands it every event; a click on it deactivates it again.
+    hands it every event; a click on it deactivates it again. A caption wider
+    than the button less the theme's horizontal padding is cut at the padding.
 
     Args:
         text: the caption, drawn centred.
@@ -198,13 +199,22 @@ class Button(Component):
         metrics = font.metrics(size)
         # Centre the capital letters, not the line box: it looks centred to people.
         baseline = y + (height + metrics.cap_height) / 2.0
+        pad = style.padding[0]
+        room = width - 2 * pad
+        # A caption too long for the padded width starts at the padding and is cut there.
+        left = x + (width - text_width) / 2.0 if text_width <= room else x + pad
+        clipped = text_width > room
+        if clipped:
+            renderer.push_clip((x + pad, y, max(0.0, room), height))
         renderer.text(
             self._text,
-            (round(x + (width - text_width) / 2.0), round(baseline - metrics.ascender)),
+            (round(left), round(baseline - metrics.ascender)),
             font=font,
             size=size,
             color=skin.text_color,
         )
+        if clipped:
+            renderer.pop_clip()
 
     def __repr__(self) -> str:
         return f"<Button {self._text!r} {self._state.name}>"
