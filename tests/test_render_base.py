@@ -146,6 +146,9 @@ def test_damage_covers_old_and_new_places_and_merges() -> None:
                      (100.0, 20.0, 10.0, 10.0)], "where it was and where it is, apart"
     new[1, 1] = 5  # overlapping its old place: one rectangle
     assert sorted(damaged_rects(old, new))[1] == (100.0, 0.0, 10.0, 15.0)
-    assert damaged_rects(old, new[:2]) is None
+    grown = np.concatenate([old[:1], [quad(50, 50, 4, 4)], old[1:]])
+    assert damaged_rects(old, grown) == [(50.0, 50.0, 4.0, 4.0)], "an inserted quad"
+    assert damaged_rects(grown, old) == [(50.0, 50.0, 4.0, 4.0)], "a removed quad"
+    assert damaged_rects(old, old[:, :5]) is None
     assert len(merge_boxes([(i, 0, i + 1, 1) for i in range(0, 40, 2)], 8)) == 1
     assert len(quads_touching(old, (95, 0, 10, 10))) == 1

@@ -271,6 +271,7 @@ def test_recording_errors_are_clear(renderer) -> None:
 
 def test_opaque_backdrop_layer_is_copied_and_stays_exact(gl_context, target) -> None:
     menu, _ = menu_of(20, columns=4)
+    label = menu.pack(Label("status", position=(0, 200)))
     backdrop = (0.05, 0.06, 0.09, 1.0)
 
     def frame(renderer: GLRenderer) -> np.ndarray:
@@ -286,7 +287,11 @@ def test_opaque_backdrop_layer_is_copied_and_stays_exact(gl_context, target) -> 
         for step in range(4):
             if step:
                 menu.handle_event(KeyReleased(Key.DOWN))
+            if step == 2:
+                label.text = "a longer status line"
             shown = frame(cached)
+            if step:
+                assert cached.stats.repainted_quads < cached.stats.quads / 2
             assert cached._slots[0].opaque
             menu._cache_key = None
             reference = frame(fresh)
@@ -306,6 +311,8 @@ def test_hiding_showing_and_retexting_redraw(renderer, target) -> None:
     assert np.array_equal(draw(renderer, target, menu), shown)
     label.text = "a much longer label"
     longer = draw(renderer, target, menu)
+    if renderer.layer_cache:
+        assert renderer.stats.repainted_quads < renderer.stats.quads, "only the label repaints"
     lit = np.flatnonzero((longer[110:126, :, 0] > 128).any(axis=0))
     assert lit.max() - lit.min() > 120
     assert first.is_selected

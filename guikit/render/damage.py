@@ -28,15 +28,30 @@ def damaged_rects(old: np.ndarray, new: np.ndarray, *, max_rects: int = MAX_RECT
 
     Returns:
         Whole-pixel (x, y, width, height) rectangles, none overlapping; an empty
-        list when nothing changed; None when the quads cannot be matched one to
-        one (a different count), so everything must be repainted.
+        list when nothing changed; None when the quads cannot be matched up (a
+        different row width), so everything must be repainted.
+
+    Quads are matched row for row when the counts agree. When they differ (a
+    label's text got longer), the rows before and after the change still match:
+    the old and new rows between that common prefix and suffix are what changed.
     """
-    if old.shape != new.shape:
+    if old.ndim != 2 or old.shape[1:] != new.shape[1:]:
         return None
-    changed = np.flatnonzero((old != new).any(axis=1))
-    if not len(changed):
+    if old.shape == new.shape:
+        changed = np.flatnonzero((old != new).any(axis=1))
+        if not len(changed):
+            return []
+        boxes = np.concatenate([old[changed, :4], new[changed, :4]])
+    else:
+        shortest = min(len(old), len(new))
+        same_head = (old[:shortest] == new[:shortest]).all(axis=1)
+        head = int(np.argmin(same_head)) if not same_head.all() else shortest
+        same_tail = (old[len(old) - shortest:] == new[len(new) - shortest:]).all(axis=1)[::-1]
+        tail = int(np.argmin(same_tail)) if not same_tail.all() else shortest
+        tail = min(tail, shortest - head)
+        boxes = np.concatenate([old[head:len(old) - tail, :4], new[head:len(new) - tail, :4]])
+    if not len(boxes):
         return []
-    boxes = np.concatenate([old[changed, :4], new[changed, :4]])
     x0 = np.floor(boxes[:, 0])
     y0 = np.floor(boxes[:, 1])
     x1 = np.ceil(boxes[:, 0] + boxes[:, 2])
