@@ -285,10 +285,10 @@ def test_opaque_backdrop_layer_is_copied_and_stays_exact(gl_context, target) -> 
     with GLRenderer() as cached, GLRenderer(layer_cache=False) as fresh:
         frame(cached)
         for step in range(4):
-            if step:
-                menu.handle_event(KeyReleased(Key.DOWN))
             if step == 2:
-                label.text = "a longer status line"
+                label.text = "a longer status line"  # more quads: matched head and tail
+            elif step:
+                menu.handle_event(KeyReleased(Key.DOWN))
             shown = frame(cached)
             if step:
                 assert cached.stats.repainted_quads < cached.stats.quads / 2
