@@ -33,7 +33,8 @@ def damaged_rects(old: np.ndarray, new: np.ndarray, *, max_rects: int = MAX_RECT
 
     Quads are matched row for row when the counts agree. When they differ (a
     label's text got longer), the rows before and after the change still match:
-    the old and new rows between that common prefix and suffix are what changed.
+    the old and new rows between that common prefix and suffix are what changed
+    (two such changes in one frame make everything between them count as changed).
     """
     if old.ndim != 2 or old.shape[1:] != new.shape[1:]:
         return None

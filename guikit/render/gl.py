@@ -1,4 +1,5 @@
-"""The OpenGL renderer: every UI quad of a frame in one or two instanced draw calls.
+"""The OpenGL renderer: a menu's quads in one instanced draw call, repainted only where
+something changed.
 
 How it stays fast:
 
@@ -8,13 +9,18 @@ How it stays fast:
   call while the atlas fits one page. A 9-slice is a single quad that the
   shader slices, so a button costs one quad plus its glyphs.
 * Containers record their children into `QuadList`s (numpy arrays) once and
-  replay them each frame; `flush` compares what was queued with what the vertex
-  buffer already holds and uploads only when something changed. An unchanged
-  frame costs a dirty check at the root, a comparison, and the draw call.
+  replay them each frame. Each flush keeps what it drew in a layer texture;
+  the next frame compares the queued quads with the layer's, repaints only the
+  rectangles that changed (`guikit.render.damage`) and puts the layer on
+  screen: copied when it is opaque (a menu with a backdrop), blended otherwise.
+  An unchanged frame costs a dirty check at the root, a comparison and one copy.
+  That matters most on software GL (llvmpipe), which pays for every small
+  triangle; `layer_cache=False` draws every quad every frame instead.
 * Colours are premultiplied; blending is ONE, ONE_MINUS_SRC_ALPHA.
 
 It can live inside someone else's GL context (a pygame OPENGL window, a pysdl2
-app): each flush saves the GL state it touches and restores it afterwards.
+app): construction and each flush save the GL state they touch and restore it
+afterwards (`guikit.render.glstate`).
 """
 
 from __future__ import annotations
