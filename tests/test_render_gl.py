@@ -348,3 +348,16 @@ def test_a_caption_too_long_is_cut_at_the_padding(renderer, target) -> None:
     assert columns.min() >= 10 + pad and columns.max() < 10 + 120 - pad
     glow = renderer.theme.button.skins.selected.outset
     assert (pixels[:, 10 + 120 + glow:, :3] == 0).all(), "nothing spills past the button"
+
+
+def test_a_root_at_the_origin_repaints_when_its_list_changes_in_place(renderer, target) -> None:
+    # A root at (0, 0) whose whole drawing is visible is queued without a copy; its list
+    # is then updated in place when the selection moves. The cached layer must notice.
+    menu = Container()
+    for row in range(3):
+        menu.pack(Button(f"B{row}", position=(10, 10 + 40 * row), size=(80, 32)))
+    before = draw(renderer, target, menu)
+    menu.handle_event(KeyReleased(Key.DOWN))
+    after = draw(renderer, target, menu)
+    assert not np.array_equal(before[20:40, 14:18], after[20:40, 14:18]), "first deselected"
+    assert not np.array_equal(before[60:80, 14:18], after[60:80, 14:18]), "second selected"

@@ -386,11 +386,16 @@ class GLRenderer(Renderer):
                 arrays.append(offset_quads(self._cull(drawing.quads, dx, dy), dx, dy))
             else:
                 arrays.append(self._cull(item, 0.0, 0.0))
-        data = arrays[0] if len(arrays) == 1 else np.concatenate(arrays)
+        if len(arrays) > 1:
+            data = np.concatenate(arrays)
+        else:
+            # A copy: the slot keeps it to diff against, and a container updates its
+            # own list in place when the selection moves.
+            data = np.array(arrays[0], dtype=np.float32, copy=True)
         slot.items = items
         slot.size = self._size
         self._stats.vertex_rebuilds += 1
-        return np.ascontiguousarray(data, dtype=np.float32)
+        return data
 
     def _prepare_pipeline(self) -> None:
         width, height = self._size
