@@ -86,6 +86,10 @@ class SceneRenderer:
         self._make_programs()
         self._make_targets(width, height)
         self._set_constant_uniforms()
+        for mode in AO_MODES:  # the default settings' programs, so no mode switch stalls
+            self.mode = mode
+            self._ao_program()
+        self.mode = "ssao"
 
     # ----------------------------------------------------------- construction
     def _keep(self, obj):
@@ -107,12 +111,18 @@ class SceneRenderer:
 
         self._shadow_program = program("scene_depth", "scene_depth")
         self._normal_program = program("scene_normals", "scene_normals")
-        self._lit_program = program("scene_lit", "scene_lit")
+        strengths = np.array([lt.strength for lt in self.scene.lights], np.float32)
+        # Lights of zero strength (Luna's third) would cost a fill-bound pass for nothing.
+        self._light_count = max(1, int(np.count_nonzero(strengths.max(axis=1) > 0.0)))
+        self._lit_program = self._keep(ShaderProgram.from_package(
+            "scene_lit", defines={"LIGHT_COUNT": self._light_count}))
         self._sky_program = program("scene_sky", "scene_sky")
-        self._ao_programs = {"ssao": program("fullscreen", "ssao"),
-                             "crytek": program("fullscreen", "crytek"),
-                             "gtao": program("fullscreen", "gtao")}
-        self._blur_program = program("fullscreen", "blur")
+        # AO programs take their loop counts as #defines (unrolled loops run
+        # faster on llvmpipe); one program per setting, made when first needed.
+        self._ao_program_cache: dict[tuple, ShaderProgram] = {}
+        weights = ", ".join(f"{w:.8f}" for w in ssao.blur_weights())
+        self._blur_program = self._keep(ShaderProgram.from_package(
+            "fullscreen", "blur", defines={"BLUR_WEIGHTS": f"float[11]({weights})"}))
         self._mask_program = program("fullscreen", "blur_mask")
         self._debug_program = program("fullscreen", "scene_debug")
 
@@ -128,43 +138,60 @@ class SceneRenderer:
         self.colour_texture = self._keep(Texture2D(w, h, "rgba8", filter="nearest"))
         self._normal_fbo = self._keep(Framebuffer(self.normal_texture, self.depth_texture))
         self._colour_fbo = self._keep(Framebuffer(self.colour_texture, self.depth_texture))
-        self.shadow_texture = self._keep(Texture2D(SHADOW_SIZE, SHADOW_SIZE, "depth24",
-                                                   wrap="border", border_color=(1, 1, 1, 1)))
+        # Clamp, not a border: the shadow frustum holds the whole scene, and
+        # llvmpipe's border path is slow.
+        self.shadow_texture = self._keep(Texture2D(SHADOW_SIZE, SHADOW_SIZE, "depth24"))
         self.shadow_texture.use()
         GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_MODE,
                            GL.GL_COMPARE_REF_TO_TEXTURE)
         GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_FUNC, GL.GL_LEQUAL)
         self._shadow_fbo = self._keep(Framebuffer(depth=self.shadow_texture))
         aw, ah = ssao.half_size(w, h, self.params.resolution_scale)
-        # Two access maps to ping-pong (R16F; Luna's are R16 unorm, but gtao's values
-        # above 1 must survive until the blur averages them), the blur guide
-        # (normal, view depth) and the blur's per-frame edge mask.
-        self.ao_textures = [self._keep(Texture2D(aw, ah, "r16f", filter="linear"))
+        # Two packed access maps to ping-pong, the blur guide (normal, view depth)
+        # and the blur's per-frame edge mask, all RGBA8 (llvmpipe's fast format,
+        # see ao_common.glsl); the last blur pass writes the plain access (8 bits
+        # are plenty once blurred) into a map the lighting samples with linear
+        # filtering, as Luna's.
+        self.ao_textures = [self._keep(Texture2D(aw, ah, "rgba8", filter="nearest"))
                             for _ in range(2)]
-        self.guide_texture = self._keep(Texture2D(aw, ah, "rgba16f", filter="nearest"))
-        self.mask_texture = self._keep(Texture2D(aw, ah, "r32ui", filter="nearest"))
+        self.guide_texture = self._keep(Texture2D(aw, ah, "rgba8", filter="nearest"))
+        self.mask_texture = self._keep(Texture2D(aw, ah, "rgba8", filter="nearest"))
+        self.access_texture = self._keep(Texture2D(aw, ah, "rgba8", filter="linear"))
         self._ao_fbo = self._keep(Framebuffer([self.ao_textures[0], self.guide_texture]))
         self._ao_fbos = [self._keep(Framebuffer(t)) for t in self.ao_textures]
         self._mask_fbo = self._keep(Framebuffer(self.mask_texture))
+        self._access_fbo = self._keep(Framebuffer(self.access_texture))
         self._ao_scale = self.params.resolution_scale
         self.random_texture = self._keep(Texture2D(
             ssao.RANDOM_MAP_SIZE, ssao.RANDOM_MAP_SIZE, "rgba8", ssao.random_vector_map(),
             filter="linear", wrap="repeat"))
-        self.ao_result = self.ao_textures[0]
+        self.ao_result = self.access_texture
         self._clear_ao()
 
+    def _ao_program(self) -> ShaderProgram:
+        """The program for the current mode and loop counts (compiled on first use)."""
+        p = self.params
+        counts = (p.gtao_slices, p.gtao_steps) if self.mode == "gtao" else (p.sample_count,)
+        key = (self.mode, *counts)
+        program = self._ao_program_cache.get(key)
+        if program is None:
+            if self.mode == "gtao":
+                defines = {"SLICES": counts[0], "STEPS": counts[1]}
+            else:
+                vectors = ", ".join("vec3({:.8f}, {:.8f}, {:.8f})".format(*v)
+                                    for v in ssao.offset_vectors())
+                defines = {"SAMPLE_COUNT": counts[0], "OFFSETS": f"vec3[14]({vectors})"}
+            program = self._keep(ShaderProgram.from_package("fullscreen", self.mode,
+                                                            defines=defines))
+            program["u_normal_map"] = _UNIT_NORMAL
+            program["u_depth_map"] = _UNIT_DEPTH
+            program["u_random_map"] = _UNIT_RANDOM
+            self._ao_program_cache[key] = program
+        return program
+
     def _set_constant_uniforms(self) -> None:
-        offsets = ssao.offset_vectors()
-        for name in ("ssao", "crytek"):
-            prog = self._ao_programs[name]
-            prog["u_offsets"] = offsets
-            prog["u_random_map"] = _UNIT_RANDOM
-        for prog in self._ao_programs.values():
-            prog["u_normal_map"] = _UNIT_NORMAL
-            prog["u_depth_map"] = _UNIT_DEPTH
         self._blur_program["u_input"] = _UNIT_AO
         self._blur_program["u_mask"] = _UNIT_MASK
-        self._blur_program["u_weights"] = ssao.blur_weights()
         self._mask_program["u_guide"] = _UNIT_AO
         self._mask_program["u_normal_threshold"] = ssao.BLUR_NORMAL_THRESHOLD
         self._mask_program["u_depth_threshold"] = ssao.BLUR_DEPTH_THRESHOLD
@@ -176,11 +203,9 @@ class SceneRenderer:
         self._debug_program["u_depth_map"] = _UNIT_DEPTH
         self._debug_program["u_depth_range"] = 60.0
         self._light_strength = np.array([lt.strength for lt in self.scene.lights], np.float32)
-        # Lights of zero strength (Luna's third) cost a fill-bound pass for nothing.
-        self._light_count = int(np.count_nonzero(self._light_strength.max(axis=1) > 0.0))
 
     def _clear_ao(self) -> None:
-        self._ao_fbos[0].clear((1.0, 1.0, 1.0, 1.0))
+        self._access_fbo.clear((1.0, 1.0, 1.0, 1.0))
 
     # ----------------------------------------------------------------- public
     def resize(self, width: int, height: int) -> None:
@@ -198,9 +223,10 @@ class SceneRenderer:
 
     def _resize_ao(self) -> None:
         aw, ah = ssao.half_size(*self.size, self.params.resolution_scale)
-        for texture in (*self.ao_textures, self.guide_texture, self.mask_texture):
+        for texture in (*self.ao_textures, self.guide_texture, self.mask_texture,
+                        self.access_texture):
             texture.resize(aw, ah)
-        for fbo in (self._ao_fbo, *self._ao_fbos, self._mask_fbo):
+        for fbo in (self._ao_fbo, *self._ao_fbos, self._mask_fbo, self._access_fbo):
             fbo.resize(aw, ah)
         self._ao_scale = self.params.resolution_scale
 
@@ -221,7 +247,6 @@ class SceneRenderer:
         if mode not in AO_MODES:
             # The debug view of the AO map then shows plain white, not a stale map.
             self._clear_ao()
-            self.ao_result = self.ao_textures[0]
 
     def set_baked_access(self, access: np.ndarray) -> None:
         """Replace the per-vertex access used by mode "baked" (one value per vertex)."""
@@ -319,7 +344,7 @@ class SceneRenderer:
 
     def _ao_pass(self) -> None:
         p = self.params
-        prog = self._ao_programs[self.mode]
+        prog = self._ao_program()
         self._ao_fbo.use()
         GL.glDisable(GL.GL_DEPTH_TEST)
         GL.glDepthMask(GL.GL_FALSE)
@@ -335,40 +360,42 @@ class SceneRenderer:
             aw, ah = self.ao_size
             prog["u_ao_size"] = (float(aw), float(ah))
             prog["u_proj_scale"] = 0.5 * ah * float(self.proj[1, 1])
-            prog["u_slices"] = p.gtao_slices
-            prog["u_steps"] = p.gtao_steps
             prog["u_falloff"] = p.gtao_falloff
             prog["u_power"] = p.gtao_power
         else:
-            prog["u_sample_count"] = p.sample_count
             prog["u_fade_start"] = p.fade_start
             prog["u_fade_end"] = p.fade_end
             prog["u_epsilon"] = p.epsilon
             prog["u_power"] = p.power
         prog.use()
         self._fullscreen.draw()
-        self.ao_result = self.ao_textures[0]
 
     def _blur_passes(self) -> None:
-        if self.params.blur_count == 0:
-            return
-        self._mask_fbo.use()
-        self.guide_texture.use(_UNIT_AO)
-        self._mask_program.use()
-        self._fullscreen.draw()
+        """Edge mask, then 2 x blur_count passes; the last writes the plain access map.
+
+        With blur_count 0 a single copy pass (direction (0, 0)) unpacks the AO map.
+        """
+        count = self.params.blur_count
+        if count:
+            self._mask_fbo.use()
+            self.guide_texture.use(_UNIT_AO)
+            self._mask_program.use()
+            self._fullscreen.draw()
+        steps = [(d, shift) for _ in range(count) for d, shift in (((1, 0), 0), ((0, 1), 11))]
+        steps = steps or [((0, 0), 0)]
         prog = self._blur_program
         self.mask_texture.use(_UNIT_MASK)
         prog.use()
         source = 0
-        for _ in range(self.params.blur_count):
-            for direction, shift in (((1, 0), 0), ((0, 1), 16)):
-                self._ao_fbos[1 - source].use()
-                self.ao_textures[source].use(_UNIT_AO)
-                prog["u_direction"] = direction
-                prog["u_mask_shift"] = shift
-                self._fullscreen.draw()
-                source = 1 - source
-        self.ao_result = self.ao_textures[source]
+        for index, (direction, shift) in enumerate(steps):
+            last = index == len(steps) - 1
+            (self._access_fbo if last else self._ao_fbos[1 - source]).use()
+            self.ao_textures[source].use(_UNIT_AO)
+            prog["u_direction"] = direction
+            prog["u_mask_shift"] = shift
+            prog["u_pack_output"] = not last
+            self._fullscreen.draw()
+            source = 1 - source
 
     def _access_source(self) -> int:
         if self.mode in AO_MODES:
@@ -396,7 +423,6 @@ class SceneRenderer:
         prog["u_eye"] = self.eye
         prog["u_light_dir"] = np.array([lt.direction for lt in self.lights], np.float32)
         prog["u_light_strength"] = self._light_strength
-        prog["u_light_count"] = self._light_count
         prog["u_access_source"] = self._access_source()
         prog["u_output"] = output
         prog.use()
@@ -445,9 +471,10 @@ class SceneRenderer:
     def blur_map(self, access: np.ndarray, guide: np.ndarray) -> np.ndarray:
         """Run the bilateral blur (`params.blur_count` iterations) on given maps.
 
-        For tests and figures: writes `access` (H, W) and `guide` (H, W, 4: view
-        normal xyz, view depth) into the AO maps, blurs them as a frame would and
-        reads the result back. Rows are in GL order (row 0 at the bottom).
+        For tests and figures: packs `access` (H, W) and `guide` (H, W, 4: view
+        normal xyz, view depth) into the AO maps as an AO pass would, blurs them
+        as a frame does and reads the plain access back. Rows are in GL order
+        (row 0 at the bottom).
 
         Raises:
             ValueError: when the shapes do not match the AO map size.
@@ -457,13 +484,12 @@ class SceneRenderer:
             raise ValueError(f"need access ({ah}, {aw}) and guide ({ah}, {aw}, 4), got "
                              f"{access.shape} and {guide.shape}")
         with GLStateSnapshot():
-            self.ao_textures[0].write(access.astype(np.float32))
-            self.guide_texture.write(guide.astype(np.float32))
+            self.ao_textures[0].write(ssao.pack_access(access))
+            self.guide_texture.write(ssao.pack_guide(guide[..., :3], guide[..., 3]))
             GL.glDisable(GL.GL_DEPTH_TEST)
             GL.glDisable(GL.GL_BLEND)
-            self.ao_result = self.ao_textures[0]
             self._blur_passes()
-            return self.ao_result.read()[:, :, 0].copy()
+            return self.access_texture.read()[:, :, 0] / np.float32(255.0)
 
     # ------------------------------------------------------- capture helpers
     def read_normals(self) -> np.ndarray:

@@ -68,11 +68,44 @@ def texture_matrix() -> np.ndarray:
     return t
 
 
+ACCESS_RANGE = 2.0
+"""Packed access maps hold access / 2 (see ao_common.glsl)."""
+GUIDE_DEPTH_RANGE = 255.0
+
+
+def _pack16(values: np.ndarray) -> np.ndarray:
+    s = np.floor(np.clip(values, 0.0, 1.0) * 65535.0 + 0.5).astype(np.uint32)
+    return np.stack([s >> 8, s & 255], axis=-1).astype(np.uint8)
+
+
+def pack_access(access: np.ndarray) -> np.ndarray:
+    """Access (H, W) as the AO passes write it: uint8 (H, W, 4), 16 bits in R and G."""
+    rg = _pack16(np.asarray(access, np.float64) / ACCESS_RANGE)
+    out = np.zeros((*rg.shape[:-1], 4), np.uint8)
+    out[..., :2] = rg
+    out[..., 3] = 255
+    return out
+
+
+def pack_guide(normals: np.ndarray, depth: np.ndarray) -> np.ndarray:
+    """Normals (H, W, 3) and view depth (H, W) as the blur guide (see ao_common.glsl):
+    uint8 (H, W, 4), the normal's x and y in R and G, then a 16-bit code of the
+    depth (15 bits) and the sign of the normal's z (low bit) in B and A."""
+    n = np.asarray(normals, np.float64)
+    code = 2 * np.floor(np.clip(np.asarray(depth, np.float64) / GUIDE_DEPTH_RANGE, 0, 1)
+                        * 32767 + 0.5).astype(np.uint32) + (n[..., 2] < 0)
+    out = np.empty((*code.shape, 4), np.uint8)
+    out[..., :2] = np.floor((0.5 * n[..., :2] + 0.5) * 255.0 + 0.5).astype(np.uint8)
+    out[..., 2] = code >> 8
+    out[..., 3] = code & 255
+    return out
+
+
 def half_size(width: int, height: int, scale: float) -> tuple[int, int]:
     """The AO map's size for a window and resolution scale (at least 1 x 1)."""
     return max(1, math.ceil(width * scale)), max(1, math.ceil(height * scale))
 
 
 __all__ = ["BLUR_DEPTH_THRESHOLD", "BLUR_NORMAL_THRESHOLD", "BLUR_RADIUS", "BLUR_SIGMA",
-           "RANDOM_MAP_SIZE", "blur_weights", "half_size", "offset_vectors", "random_vector_map",
-           "texture_matrix"]
+           "RANDOM_MAP_SIZE", "blur_weights", "half_size", "offset_vectors", "pack_access",
+           "pack_guide", "random_vector_map", "texture_matrix"]

@@ -1,9 +1,57 @@
 // Helpers shared by the AO passes (ssao, crytek, gtao) and the bilateral blur.
 //
-// Each AO pass writes two targets at AO-map size: the access (R16) and a
-// guide texel (view-space normal xyz, positive view depth; RGBA16F) from
-// which blur_mask.frag.glsl works out, once per frame, which neighbours each
-// blur tap may use.
+// Each AO pass writes two RGBA8 targets at AO-map size: the access and a guide
+// texel (view-space normal, view depth) from which blur_mask.frag.glsl works
+// out, once per frame, which neighbours each blur tap may use. RGBA8 because
+// it is llvmpipe's fast path: it fetches three to four times faster than any
+// 16-bit or float format, so values that need more than 8 bits are split over
+// two channels (pack16 / unpack16).
+
+// The access is stored halved, so that gtao's raw values, which scatter a
+// little above 1 on open ground, survive until the blur averages them.
+const float ACCESS_RANGE = 2.0;
+// View depths up to this are kept in the guide (to 1/256 of a unit); beyond
+// it the AO has long faded out.
+const float GUIDE_DEPTH_RANGE = 255.0;
+
+vec2 pack16(float v) {
+    float s = floor(clamp(v, 0.0, 1.0) * 65535.0 + 0.5);
+    float high = floor(s / 256.0);
+    return vec2(high, s - 256.0 * high) / 255.0;
+}
+
+float unpack16(vec2 p) {
+    return dot(floor(p * 255.0 + 0.5), vec2(256.0, 1.0)) / 65535.0;
+}
+
+vec4 pack_access(float access) {
+    return vec4(pack16(access / ACCESS_RANGE), 0.0, 1.0);
+}
+
+float unpack_access(vec4 texel) {
+    return ACCESS_RANGE * unpack16(texel.xy);
+}
+
+// The guide: the normal's x and y in R and G (8 bits each), and in B and A a
+// 16-bit code holding the view depth (15 bits) and the sign of the normal's z
+// (the low bit), so decoding is a square root, not an octahedral unfold: the
+// edge mask decodes twenty of these per pixel.
+vec4 pack_guide(vec3 n, float depth) {
+    float code = 2.0 * floor(clamp(depth / GUIDE_DEPTH_RANGE, 0.0, 1.0) * 32767.0 + 0.5)
+                 + (n.z < 0.0 ? 1.0 : 0.0);
+    float high = floor(code / 256.0);
+    return vec4(0.5 * n.xy + 0.5, vec2(high, code - 256.0 * high) / 255.0);
+}
+
+// (unit normal, view depth) of a guide texel.
+vec4 unpack_guide(vec4 texel) {
+    vec2 e = 2.0 * texel.xy - 1.0;
+    float code = dot(floor(texel.zw * 255.0 + 0.5), vec2(256.0, 1.0));
+    float half_code = floor(0.5 * code);
+    float z = sqrt(max(0.0, 1.0 - dot(e, e)));
+    vec3 n = vec3(e, code > 2.0 * half_code ? -z : z);
+    return vec4(n, GUIDE_DEPTH_RANGE * half_code / 32767.0);
+}
 
 // View-space z (negative in front of the camera) from a [0, 1] depth-buffer
 // value: clip z = A z + B and clip w = -z, so z = -B / (z_ndc + A).
@@ -20,7 +68,8 @@ const float SKY_DEPTH = 60000.0;
 // which is what Luna's white border gives.
 float depth_at(sampler2D depth_map, vec2 uv) {
     bool outside = any(greaterThan(abs(uv - 0.5), vec2(0.5)));
-    return outside ? 1.0 : texture(depth_map, uv).r;
+    // textureLod: llvmpipe works out derivatives for plain texture() calls.
+    return outside ? 1.0 : textureLod(depth_map, uv, 0.0).r;
 }
 
 // The AO map is smaller than the depth map, so an AO pixel's centre falls

@@ -1,26 +1,33 @@
 #version 330 core
 // One direction of Luna's separable bilateral blur: 11 Gaussian taps (sigma
 // 2.5, radius 5), keeping only the neighbours the frame's edge mask allows
-// (see blur_mask.frag.glsl) and renormalising the kept weights.
+// (see blur_mask.frag.glsl) and renormalising the kept weights. With
+// u_direction (0, 0) it copies the centre (used to unpack an unblurred map).
+#include "ao_common.glsl"
 
-uniform sampler2D u_input;        // access, R16
-uniform usampler2D u_mask;
-uniform ivec2 u_direction;        // (1, 0) or (0, 1)
-uniform int u_mask_shift;         // 0 for horizontal, 16 for vertical
-uniform float u_weights[11];
+uniform sampler2D u_input;        // packed access (RGBA8)
+uniform sampler2D u_mask;         // packed edge bits (RGBA8)
+uniform ivec2 u_direction;        // (1, 0), (0, 1) or (0, 0)
+uniform int u_mask_shift;         // 0 for horizontal, 11 for vertical
+uniform bool u_pack_output;       // false for the last pass: plain access for the lighting
+const float weights[11] = BLUR_WEIGHTS;  // a #define: constant indices after unrolling
 
 out vec4 o_access;
 
 void main() {
     ivec2 centre = ivec2(gl_FragCoord.xy);
     ivec2 last = textureSize(u_input, 0) - 1;
-    uint mask = texelFetch(u_mask, centre, 0).r >> uint(u_mask_shift);
+    uvec3 m = uvec3(texelFetch(u_mask, centre, 0).rgb * 255.0 + 0.5);
+    uint mask = (m.r | (m.g << 8u) | (m.b << 16u)) >> uint(u_mask_shift);
+    if (u_direction == ivec2(0)) mask = 2047u;  // a copy: every tap is the centre
     float sum = 0.0;
     float total = 0.0;
     for (int i = -5; i <= 5; ++i) {
-        float w = ((mask >> uint(i + 5)) & 1u) != 0u ? u_weights[i + 5] : 0.0;
-        sum += w * texelFetch(u_input, clamp(centre + i * u_direction, ivec2(0), last), 0).r;
+        float w = ((mask >> uint(i + 5)) & 1u) != 0u ? weights[i + 5] : 0.0;
+        vec4 s = texelFetch(u_input, clamp(centre + i * u_direction, ivec2(0), last), 0);
+        sum += w * unpack_access(s);
         total += w;
     }
-    o_access = vec4(sum / total);
+    float access = sum / total;
+    o_access = u_pack_output ? pack_access(access) : vec4(access);
 }

@@ -15,8 +15,7 @@ uniform sampler2D u_random_map;
 uniform mat4 u_proj;
 uniform mat4 u_inv_proj;
 uniform mat4 u_proj_tex;
-uniform vec3 u_offsets[14];
-uniform int u_sample_count;
+const vec3 offsets[14] = OFFSETS;  // with SAMPLE_COUNT, a #define (see ssao.frag.glsl)
 uniform float u_radius;
 uniform float u_epsilon;
 uniform float u_power;
@@ -27,11 +26,11 @@ layout(location = 1) out vec4 o_guide;
 
 void main() {
     vec2 uv = texel_centre(v_uv, vec2(textureSize(u_depth_map, 0)));
-    vec3 n = normalize(texture(u_normal_map, uv).xyz);
-    float depth = texture(u_depth_map, uv).r;
+    vec3 n = normalize(textureLod(u_normal_map, uv, 0.0).xyz);
+    float depth = textureLod(u_depth_map, uv, 0.0).r;
     if (depth >= 1.0) {
-        o_access = vec4(1.0);
-        o_guide = vec4(n, SKY_DEPTH);
+        o_access = pack_access(1.0);
+        o_guide = pack_guide(n, SKY_DEPTH);
         return;
     }
     float pz = view_z(depth, u_proj);
@@ -40,17 +39,17 @@ void main() {
     // Unlike Luna's SSAO the random vector is normalised here: reflecting about
     // a longer or shorter vector would push samples out of the sphere, where the
     // range check drops them.
-    vec3 random_vec = normalize(2.0 * texture(u_random_map, 4.0 * v_uv).rgb - 1.0);
+    vec3 random_vec = normalize(2.0 * textureLod(u_random_map, 4.0 * v_uv, 0.0).rgb - 1.0);
     float hidden = 0.0;
-    for (int i = 0; i < u_sample_count; ++i) {
-        vec3 q = p + u_radius * reflect(u_offsets[i], random_vec);
+    for (int i = 0; i < SAMPLE_COUNT; ++i) {
+        vec3 q = p + u_radius * reflect(offsets[i], random_vec);
         vec4 q_tex = u_proj_tex * vec4(q, 1.0);
         float rz = view_z(depth_at(u_depth_map, q_tex.xy / q_tex.w), u_proj);
         float in_range = step(abs(rz - pz), u_radius);
         hidden += step(u_epsilon, rz - q.z) * in_range;
     }
-    float access = clamp(2.0 * (1.0 - hidden / float(u_sample_count)), 0.0, 1.0);
+    float access = clamp(2.0 * (1.0 - hidden / float(SAMPLE_COUNT)), 0.0, 1.0);
     access = mix(access, 1.0, smoothstep(u_far_fade.x, u_far_fade.y, -pz));
-    o_access = vec4(pow(access, u_power));
-    o_guide = vec4(n, -pz);
+    o_access = pack_access(pow(access, u_power));
+    o_guide = pack_guide(n, -pz);
 }

@@ -14,8 +14,7 @@ uniform mat4 u_proj;
 uniform mat4 u_inv_proj;
 uniform vec2 u_ao_size;       // AO map size in pixels
 uniform float u_proj_scale;   // AO-map pixels per view unit at view depth 1
-uniform int u_slices;
-uniform int u_steps;
+// SLICES and STEPS are #defines, so that the loops unroll.
 uniform float u_radius;
 uniform float u_falloff;      // fraction of the radius over which samples fade out
 uniform float u_power;
@@ -57,11 +56,11 @@ float integrate_arc(float h, float n_angle, float cos_n) {
 
 void main() {
     vec2 uv = texel_centre(v_uv, vec2(textureSize(u_depth_map, 0)));
-    vec3 n = normalize(texture(u_normal_map, uv).xyz);
-    float depth = texture(u_depth_map, uv).r;
+    vec3 n = normalize(textureLod(u_normal_map, uv, 0.0).xyz);
+    float depth = textureLod(u_depth_map, uv, 0.0).r;
     if (depth >= 1.0) {
-        o_access = vec4(1.0);
-        o_guide = vec4(n, SKY_DEPTH);
+        o_access = pack_access(1.0);
+        o_guide = pack_guide(n, SKY_DEPTH);
         return;
     }
     float pz = view_z(depth, u_proj);
@@ -78,8 +77,8 @@ void main() {
     vec2 depth_size = vec2(textureSize(u_depth_map, 0));
 
     float visibility = 0.0;
-    for (int s = 0; s < u_slices; ++s) {
-        float phi = (float(s) + slice_noise) * PI / float(u_slices);
+    for (int s = 0; s < SLICES; ++s) {
+        float phi = (float(s) + slice_noise) * PI / float(SLICES);
         vec2 omega = vec2(cos(phi), sin(phi));
         vec3 direction = vec3(omega, 0.0);
         vec3 ortho = direction - dot(direction, view_dir) * view_dir;
@@ -96,8 +95,8 @@ void main() {
         // the elevation within the slice for points that do lie in it.
         float rise_plus = 0.0;
         float rise_minus = 0.0;
-        for (int j = 0; j < u_steps; ++j) {
-            float t = (float(j) + step_noise) / float(u_steps);
+        for (int j = 0; j < STEPS; ++j) {
+            float t = (float(j) + step_noise) / float(STEPS);
             vec2 offset = omega * (t * t * radius_px + 1.0) / u_ao_size;
             for (int side = 0; side < 2; ++side) {
                 vec2 at = texel_centre(side == 0 ? uv + offset : uv - offset, depth_size);
@@ -120,8 +119,8 @@ void main() {
     }
     // Not clamped: with few slices an open surface scatters about 1 both ways,
     // and the blur averages that to 1 only if the values above 1 survive.
-    float access = max(visibility / float(u_slices), 0.0);
+    float access = max(visibility / float(SLICES), 0.0);
     access = mix(access, 1.0, smoothstep(u_far_fade.x, u_far_fade.y, -pz));
-    o_access = vec4(pow(access, u_power));
-    o_guide = vec4(shading_normal, -pz);
+    o_access = pack_access(pow(access, u_power));
+    o_guide = pack_guide(shading_normal, -pz);
 }

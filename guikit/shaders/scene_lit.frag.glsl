@@ -17,7 +17,9 @@ uniform vec3 u_eye;
 uniform vec3 u_ambient;
 uniform vec3 u_light_dir[3];
 uniform vec3 u_light_strength[3];
-uniform int u_light_count;           // lights with non-zero strength come first
+// LIGHT_COUNT is a #define (the lights with non-zero strength, which come
+// first): a constant loop unrolls, and llvmpipe indexes uniform arrays with a
+// variable index slowly.
 
 out vec4 o_colour;
 
@@ -39,8 +41,13 @@ vec3 blinn_phong(vec3 strength, vec3 to_light, vec3 n, vec3 to_eye) {
     float n_dot_l = max(dot(n, to_light), 0.0);
     vec3 h = normalize(to_light + to_eye);
     float shininess = max((1.0 - v_material.y) * 256.0, 1.0);
-    float fresnel = v_material.x + (1.0 - v_material.x) * pow(1.0 - max(dot(h, to_light), 0.0), 5.0);
-    float specular = fresnel * (shininess + 8.0) / 8.0 * pow(max(dot(n, h), 0.0), shininess);
+    float f = 1.0 - max(dot(h, to_light), 0.0);
+    float fresnel = v_material.x + (1.0 - v_material.x) * (f * f) * (f * f) * f;  // Schlick
+    // Schlick's rational stand-in for pow(x, m): x / (m - m x + x). llvmpipe's
+    // pow (exp2 of log2) was a third of this pass.
+    float x = max(dot(n, h), 0.0);
+    float lobe = x / (shininess - shininess * x + x);
+    float specular = fresnel * (shininess + 8.0) / 8.0 * lobe;
     // Luna's trick: keep the specular below 1 so LDR colours do not blow out.
     specular = specular / (specular + 1.0);
     return strength * n_dot_l * (v_albedo + vec3(specular));
@@ -60,7 +67,7 @@ void main() {
     vec3 to_eye = normalize(u_eye - v_world);
     vec3 colour = access * u_ambient * v_albedo;
     float shadow = shadow_factor();
-    for (int i = 0; i < u_light_count; ++i) {
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
         vec3 contribution = blinn_phong(u_light_strength[i], -u_light_dir[i], n, to_eye);
         colour += (i == 0 ? shadow : 1.0) * contribution;
     }

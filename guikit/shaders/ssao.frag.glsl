@@ -11,8 +11,9 @@ uniform sampler2D u_random_map;   // 256x256 random vectors in [0, 1], linear, r
 uniform mat4 u_proj;
 uniform mat4 u_inv_proj;
 uniform mat4 u_proj_tex;          // view space -> [0, 1] texture coordinates
-uniform vec3 u_offsets[14];
-uniform int u_sample_count;
+// SAMPLE_COUNT (1..14) and OFFSETS (Luna's 14 vectors) come as #defines: with
+// constants the sample loop unrolls, which llvmpipe runs about 30% faster.
+const vec3 offsets[14] = OFFSETS;
 uniform float u_radius;
 uniform float u_fade_start;
 uniform float u_fade_end;
@@ -32,21 +33,21 @@ float occlusion_fade(float dist_z) {
 
 void main() {
     vec2 uv = texel_centre(v_uv, vec2(textureSize(u_depth_map, 0)));
-    vec3 n = normalize(texture(u_normal_map, uv).xyz);
-    float depth = texture(u_depth_map, uv).r;
+    vec3 n = normalize(textureLod(u_normal_map, uv, 0.0).xyz);
+    float depth = textureLod(u_depth_map, uv, 0.0).r;
     if (depth >= 1.0) {
-        o_access = vec4(1.0);
-        o_guide = vec4(n, SKY_DEPTH);
+        o_access = pack_access(1.0);
+        o_guide = pack_guide(n, SKY_DEPTH);
         return;
     }
     float pz = view_z(depth, u_proj);
     vec3 v = near_point(uv, u_inv_proj);
     vec3 p = (pz / v.z) * v;
-    vec3 random_vec = 2.0 * texture(u_random_map, 4.0 * v_uv).rgb - 1.0;
+    vec3 random_vec = 2.0 * textureLod(u_random_map, 4.0 * v_uv, 0.0).rgb - 1.0;
 
     float occlusion = 0.0;
-    for (int i = 0; i < u_sample_count; ++i) {
-        vec3 offset = reflect(u_offsets[i], random_vec);
+    for (int i = 0; i < SAMPLE_COUNT; ++i) {
+        vec3 offset = reflect(offsets[i], random_vec);
         float flip = sign(dot(offset, n));
         vec3 q = p + flip * u_radius * offset;
         vec4 q_tex = u_proj_tex * vec4(q, 1.0);
@@ -58,9 +59,9 @@ void main() {
         float dp = max(dot(n, normalize(r - p)), 0.0);
         occlusion += dp * occlusion_fade(dist_z);
     }
-    float access = 1.0 - occlusion / float(u_sample_count);
+    float access = 1.0 - occlusion / float(SAMPLE_COUNT);
     // Far away the depth buffer is too coarse for the test: fade AO out.
     access = mix(access, 1.0, smoothstep(u_far_fade.x, u_far_fade.y, -pz));
-    o_access = vec4(clamp(pow(access, u_power), 0.0, 1.0));
-    o_guide = vec4(n, -pz);
+    o_access = pack_access(clamp(pow(access, u_power), 0.0, 1.0));
+    o_guide = pack_guide(n, -pz);
 }

@@ -1,0 +1,223 @@
+"""Frame time of the SSAO scene per AO mode, and the AO passes against their fetch bound.
+
+    python bench/ssao_frame.py [--size 1280x720] [--frames 20]
+
+Offscreen (SDL's offscreen driver; Mesa llvmpipe on a machine without a GPU).
+For every mode it prints frames per second (frames drawn back to back, one
+glFinish per frame) and the milliseconds of each pass (a second run with
+glFinish around each pass: GL timer queries on llvmpipe were not trustworthy).
+
+The fetch bound: a plain fetch-loop shader, drawn over the AO map's size with
+the same texture formats and access patterns the AO passes use, gives a fetch
+rate per format in the same run. A pass's bound is the number of fetches it
+makes divided by those rates; the ratio pass time / bound is printed for the
+"ssao" pass and for the blur (edge mask + all blur passes). Medians throughout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import sys
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+LOOP_FETCHES = 16
+FETCH_FORMATS = ("depth24", "rgba16f", "rgba8")
+
+
+@dataclass
+class ModeTiming:
+    mode: str
+    fps: float
+    frame_ms: float
+    pass_ms: dict[str, float]
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    width, _, height = text.lower().partition("x")
+    return int(width), int(height)
+
+
+def time_mode(renderer, camera, mode: str, frames: int) -> ModeTiming:
+    """fps with no per-pass sync, then per-pass ms with glFinish around each pass."""
+    from OpenGL import GL
+
+    renderer.set_mode(mode)
+    renderer.profile = False
+    for _ in range(3):
+        renderer.render(camera, 0.0)
+    GL.glFinish()
+    frame = []
+    for i in range(frames):
+        started = time.perf_counter()
+        renderer.render(camera, 0.01 * i)
+        GL.glFinish()
+        frame.append(time.perf_counter() - started)
+    renderer.profile = True
+    passes: dict[str, list[float]] = {}
+    for i in range(frames):
+        renderer.render(camera, 0.01 * i)
+        for name, ms in renderer.pass_ms.items():
+            passes.setdefault(name, []).append(ms)
+    median = statistics.median(frame)
+    return ModeTiming(mode, 1.0 / median, 1000.0 * median,
+                      {k: statistics.median(v) for k, v in passes.items()})
+
+
+def loop_shader(fmt: str, offsets: np.ndarray, scatter: bool) -> str:
+    """A fragment shader that only sums len(offsets) fetches, unrolled, constant offsets.
+
+    scatter: sample with texture() at points around 2x the pixel, as SSAO reads the
+    full-size depth from the half-size map; otherwise texelFetch around the pixel, as
+    the blur and mask read their own-size maps.
+    """
+    sampler = "usampler2D" if fmt == "r32ui" else "sampler2D"
+    lines = []
+    for dx, dy in offsets:
+        if scatter:
+            lines.append(f"acc += vec4(texture(u_tex, (vec2(2 * c + ivec2({dx}, {dy})) + 0.5)"
+                         " * inv_size));")
+        else:
+            lines.append(f"acc += vec4(texelFetch(u_tex, clamp(c + ivec2({dx}, {dy}), "
+                         "ivec2(0), last), 0));")
+    body = "\n    ".join(lines)
+    return f"""#version 330 core
+uniform {sampler} u_tex;
+out vec4 o;
+void main() {{
+    ivec2 c = ivec2(gl_FragCoord.xy);
+    ivec2 last = textureSize(u_tex, 0) - 1;
+    vec2 inv_size = 1.0 / vec2(textureSize(u_tex, 0));
+    vec4 acc = vec4(0.0);
+    {body}
+    o = acc;
+}}
+"""
+
+
+def fetch_rates(ao_size: tuple[int, int], full_size: tuple[int, int],
+                repeats: int = 9) -> dict[str, float]:
+    """Fetches per second of a plain fetch loop, per texture format (same run, same sizes)."""
+    from OpenGL import GL
+
+    from guikit.gl import Framebuffer, FullscreenTriangle, ShaderProgram, Texture2D
+
+    vertex = (_shader_dir() / "fullscreen.vert.glsl").read_text(encoding="utf-8")
+    rng = np.random.default_rng(5)
+    rates = {}
+    aw, ah = ao_size
+    with Texture2D(aw, ah, "r16f") as out, Framebuffer(out) as fbo:
+        triangle = FullscreenTriangle()
+        for fmt in FETCH_FORMATS:
+            scatter = fmt == "depth24"  # SSAO reads the full-size depth at scattered points
+            size = full_size if scatter else ao_size
+            offsets = (rng.integers(-16, 17, (LOOP_FETCHES, 2)) if scatter else
+                       np.stack([np.arange(LOOP_FETCHES) - LOOP_FETCHES // 2,
+                                 np.zeros(LOOP_FETCHES, int)], 1))
+            program = ShaderProgram(vertex, loop_shader(fmt, offsets, scatter))
+            with Texture2D(*size, fmt, filter="nearest") as texture:
+                program["u_tex"] = 0
+                fbo.use()
+                texture.use(0)
+                program.use()
+                times = []
+                for _ in range(repeats):
+                    GL.glFinish()
+                    started = time.perf_counter()
+                    triangle.draw()
+                    GL.glFinish()
+                    times.append(time.perf_counter() - started)
+            program.release()
+            rates[fmt] = LOOP_FETCHES * aw * ah / statistics.median(times)
+        triangle.release()
+    return rates
+
+
+def fetch_bounds(params, ao_size: tuple[int, int], rates: dict[str, float]) -> dict[str, float]:
+    """Milliseconds the ssao pass and the blur would take at the fetch-loop rates.
+
+    ssao: the normal (RGBA16F), p's depth and one depth per sample (depth24), the
+    random vector (RGBA8). Blur: the edge mask reads 2 x 11 guide texels, each
+    blur pass one mask texel and 11 access texels (all RGBA8); with blur_count 0
+    a single copy pass still reads 12.
+    """
+    pixels = ao_size[0] * ao_size[1]
+    ssao = pixels * (1 / rates["rgba16f"] + (1 + params.sample_count) / rates["depth24"]
+                     + 1 / rates["rgba8"])
+    passes = max(1, 2 * params.blur_count)
+    mask = 22 if params.blur_count else 0
+    blur = pixels * (mask + 12 * passes) / rates["rgba8"]
+    return {"ao": 1000.0 * ssao, "blur": 1000.0 * blur}
+
+
+def _shader_dir():
+    from pathlib import Path
+
+    import guikit
+
+    return Path(guikit.__file__).parent / "shaders"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--size", type=parse_size, default=(1280, 720))
+    parser.add_argument("--frames", type=int, default=20)
+    parser.add_argument("--modes", default="ssao,crytek,gtao,baked,off")
+    args = parser.parse_args(argv)
+    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+    from guikit.backends.sdl import SDLWindow
+    from guikit.gl import gl_info
+    from guikit.scene.baked import bake_scene_access
+    from guikit.scene.camera import FlyCamera
+    from guikit.scene.params import AOParams
+    from guikit.scene.renderer import SceneRenderer
+    from guikit.scene.scene import demo_scene
+
+    width, height = args.size
+    window = SDLWindow("ssao bench", args.size, headless=True, vsync=False)
+    try:
+        info = gl_info()
+        scene = demo_scene()
+        params = AOParams()
+        baked = bake_scene_access(scene, params.radius)
+        camera = FlyCamera()
+        print(f"{info['renderer']} | {width}x{height} | {scene.triangle_count} triangles | "
+              f"{os.cpu_count()} CPUs | {args.frames} frames per mode")
+        with SceneRenderer(scene, width, height, params, baked_access=baked) as renderer:
+            timings = [time_mode(renderer, camera, mode, args.frames)
+                       for mode in args.modes.split(",")]
+            rates = fetch_rates(renderer.ao_size, renderer.size)
+            bounds = fetch_bounds(params, renderer.ao_size, rates)
+            ao_size = renderer.ao_size
+        _report(timings, rates, bounds, ao_size)
+    finally:
+        window.close()
+    return 0
+
+
+def _report(timings: list[ModeTiming], rates: dict[str, float], bounds: dict[str, float],
+            ao_size: tuple[int, int]) -> None:
+    names = list(timings[0].pass_ms)
+    print(f"\n{'mode':8s} {'fps':>6s} {'frame ms':>9s}  " + " ".join(f"{n:>9s}" for n in names))
+    for t in timings:
+        print(f"{t.mode:8s} {t.fps:6.1f} {t.frame_ms:9.1f}  "
+              + " ".join(f"{t.pass_ms[n]:9.2f}" for n in names))
+    print("\nfetch loop (" + f"{ao_size[0]}x{ao_size[1]}, {LOOP_FETCHES} fetches/pixel): "
+          + ", ".join(f"{fmt} {rate / 1e9:.2f} G/s" for fmt, rate in rates.items()))
+    ssao = next((t for t in timings if t.mode == "ssao"), None)
+    if ssao is not None:
+        for name in ("ao", "blur"):
+            ratio = ssao.pass_ms[name] / bounds[name]
+            print(f"ssao {name:5s}: {ssao.pass_ms[name]:6.2f} ms, fetch bound "
+                  f"{bounds[name]:6.2f} ms -> {ratio:.2f}x (target <= 1.5x)")
+        print(f"whole frame with ssao: {ssao.fps:.1f} fps (target >= 30)")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
