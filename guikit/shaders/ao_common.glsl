@@ -67,9 +67,11 @@ const float SKY_DEPTH = 60000.0;
 // is much slower); a sample off the screen reads as the far plane instead,
 // which is what Luna's white border gives.
 float depth_at(sampler2D depth_map, vec2 uv) {
-    bool outside = any(greaterThan(abs(uv - 0.5), vec2(0.5)));
-    // textureLod: llvmpipe works out derivatives for plain texture() calls.
-    return outside ? 1.0 : textureLod(depth_map, uv, 0.0).r;
+    // textureLod: llvmpipe works out derivatives for plain texture() calls; and
+    // the fetch is made unconditionally, then replaced: a fetch under a
+    // condition cost llvmpipe a third of the SSAO pass.
+    float depth = textureLod(depth_map, uv, 0.0).r;
+    return any(greaterThan(abs(uv - 0.5), vec2(0.5))) ? 1.0 : depth;
 }
 
 // The AO map is smaller than the depth map, so an AO pixel's centre falls
