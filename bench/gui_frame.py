@@ -65,7 +65,8 @@ def run_guikit(frames: int, layer_cache: bool, backdrop: bool = True) -> dict[st
     renderer = GLRenderer(layer_cache=layer_cache)
     menu = Container()
     for index in range(COUNT):
-        menu.pack(Button(f"Button {index}", position=_layout(index), size=(BUTTON_W, BUTTON_H)))
+        menu.pack(Button(f"Button {index}", position=_layout(index), size=(BUTTON_W, BUTTON_H),
+                         text_size=14))
     background = renderer.theme.background
     step = KeyReleased(Key.DOWN)
 

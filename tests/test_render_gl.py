@@ -361,3 +361,23 @@ def test_a_root_at_the_origin_repaints_when_its_list_changes_in_place(renderer, 
     after = draw(renderer, target, menu)
     assert not np.array_equal(before[20:40, 14:18], after[20:40, 14:18]), "first deselected"
     assert not np.array_equal(before[60:80, 14:18], after[60:80, 14:18]), "second selected"
+
+
+def test_gl_3_3_path_without_base_instance_draws_the_same(gl_context, target) -> None:
+    # GL 3.3 lacks glDrawArraysInstancedBaseInstance: draws starting mid-buffer re-point
+    # the attributes instead. Force that path and compare with the default one.
+    menu, _ = menu_of(12, columns=3)
+    shots = []
+    for base_instance in (True, False):
+        with GLRenderer() as renderer:
+            renderer._base_instance = base_instance
+            menu.select(0)
+            frames = [draw(renderer, target, menu)]
+            for _ in range(3):
+                menu.handle_event(KeyReleased(Key.DOWN))
+                frames.append(draw(renderer, target, menu))
+            assert renderer.stats.repainted_quads < renderer.stats.quads
+            shots.append(frames)
+            menu._cache_key = None
+    for with_base, without in zip(*shots, strict=True):
+        assert np.array_equal(with_base, without)

@@ -35,6 +35,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from OpenGL import GL
+from OpenGL.raw.GL.VERSION import GL_2_0 as _gl20  # noqa: N811 - a module, not a constant
 
 from guikit.gl import Buffer, Framebuffer, ShaderProgram, Texture2D, VertexArray
 from guikit.gl.context import require_context
@@ -118,11 +119,17 @@ class _FrameTarget(QuadTarget):
 
 
 class _Painter:
-    """A vertex buffer of quads and the vertex array that feeds them to the shader."""
+    """A vertex buffer of quads and the vertex array that feeds them to the shader.
 
-    def __init__(self) -> None:
+    Args:
+        base_instance: the context has glDrawArraysInstancedBaseInstance (GL 4.2), so
+            a draw can start at any quad without re-pointing the attributes.
+    """
+
+    def __init__(self, base_instance: bool) -> None:
         self.buffer = Buffer(usage="dynamic")
         self.vao = VertexArray()
+        self.base_instance = base_instance
         self.pointer_offset = -1
 
     def upload(self, data: np.ndarray) -> None:
@@ -131,11 +138,17 @@ class _Painter:
 
     def draw(self, first: int, count: int) -> None:
         """Draw `count` quads starting at quad `first` of the buffer."""
-        if first != self.pointer_offset:
-            self._point(first)
+        start = first
+        if self.base_instance:
+            start = 0
+        if start != self.pointer_offset:
+            self._point(start)
         else:
             GL.glBindVertexArray(self.vao.id)
-        GL.glDrawArraysInstanced(GL.GL_TRIANGLE_STRIP, 0, 4, count)
+        if self.base_instance:
+            GL.glDrawArraysInstancedBaseInstance(GL.GL_TRIANGLE_STRIP, 0, 4, count, first)
+        else:
+            GL.glDrawArraysInstanced(GL.GL_TRIANGLE_STRIP, 0, 4, count)
 
     def _point(self, first: int) -> None:
         base = first * _STRIDE
@@ -143,8 +156,9 @@ class _Painter:
         GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.buffer.id)
         for location, (components, offset) in enumerate(_ATTRIBUTES):
             GL.glEnableVertexAttribArray(location)
-            GL.glVertexAttribPointer(location, components, GL.GL_FLOAT, GL.GL_FALSE, _STRIDE,
-                                     ctypes.c_void_p(base + offset))
+            # The raw entry point: PyOpenGL's wrapper costs several microseconds a call.
+            _gl20.glVertexAttribPointer(location, components, GL.GL_FLOAT, GL.GL_FALSE, _STRIDE,
+                                        ctypes.c_void_p(base + offset))
             GL.glVertexAttribDivisor(location, 1)
         self.pointer_offset = first
 
@@ -156,8 +170,8 @@ class _Painter:
 class _Slot:
     """One flush of the frame: its cached layer texture and the quads painted into it."""
 
-    def __init__(self) -> None:
-        self.painter = _Painter()
+    def __init__(self, base_instance: bool) -> None:
+        self.painter = _Painter(base_instance)
         self.items: list[Any] = []
         self.data: np.ndarray | None = None
         self.opaque = False
@@ -271,6 +285,9 @@ class GLRenderer(Renderer):
         self._white_uv = (white.x + 2.0, white.y + 2.0)
         self._white_page = float(white.page)
         self._textures: dict[int, tuple[Texture2D, int]] = {}
+        version = (int(GL.glGetIntegerv(GL.GL_MAJOR_VERSION)),
+                   int(GL.glGetIntegerv(GL.GL_MINOR_VERSION)))
+        self._base_instance = version >= (4, 2)
 
     # -- lifetime -------------------------------------------------------------------------
 
@@ -354,7 +371,7 @@ class GLRenderer(Renderer):
         if not self._in_frame:
             raise RuntimeError("GLRenderer: call begin_frame(width, height) before drawing")
         if self._flush_index == len(self._slots):
-            self._slots.append(_Slot())
+            self._slots.append(_Slot(self._base_instance))
         slot = self._slots[self._flush_index]
         self._flush_index += 1
         state = self._state
