@@ -16,6 +16,10 @@ Writes into DIR (arrays have row 0 at the top of the image):
 - capture.json: "mode", "radius", "weighting" ("uniform" or "cosine": which AO
   the mode estimates) and the mode's other parameters; with several modes also
   "modes", the same for each.
+
+With --hud it also saves hud.png: the game's view of the first mode as the Game
+state draws it, with the HUD, the tuning panel and the ambient map in the corner;
+and debug_ambient.png, debug_normals.png, debug_depth.png: the debug views.
 """
 
 from __future__ import annotations
@@ -143,6 +147,42 @@ def run_capture(out: Path, size: tuple[int, int], modes: list[str],
     return info
 
 
+def capture_hud(path: Path, size: tuple[int, int], mode: str) -> None:
+    """Save the Game state's view (scene, HUD, tuning panel, ambient-map corner) as PNG.
+
+    Needs a current GL context whose default framebuffer is `size`.
+    """
+    from guikit.gl import Framebuffer, read_pixels
+    from guikit.imageio import save_png
+    from guikit.render.gl import GLRenderer
+    from states.actions import Action
+    from states.game import make_camera
+    from states.game_scene import GameScene
+
+    scene = GameScene()
+    scene.set_mode(mode)
+    scene.handle_action(Action.TOGGLE_PANEL)
+    scene.handle_action(Action.DEBUG_VIEW)  # the ambient map in the corner
+    camera = make_camera()
+    width, height = size
+    with GLRenderer() as ui:
+        for _ in range(3):  # a few frames, so the HUD shows frame and pass times
+            Framebuffer.use_default(width, height)
+            ui.begin_frame(width, height)
+            scene.draw(width, height, camera)
+            scene.draw_hud(ui)
+            scene._hud_age = float("inf")  # re-lay the text with the latest timings
+            ui.end_frame()
+        save_png(path, read_pixels(0, 0, width, height))
+    # The debug views, full screen, beside it.
+    renderer = scene._gl
+    for view in ("ambient", "normals", "depth"):
+        renderer.debug_view, renderer.debug_corner = view, False
+        renderer.render(camera, scene.light_angle, None, size)
+        save_png(path.with_name(f"debug_{view}.png"), read_pixels(0, 0, width, height))
+    scene.release()
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m demo.capture", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -151,6 +191,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--out", type=Path, required=True, metavar="DIR", help="output folder")
     parser.add_argument("--mode", default="ssao", choices=[*MODES, "all"],
                         help="AO mode to capture, or all (default ssao)")
+    parser.add_argument("--hud", action="store_true",
+                        help="also save hud.png, the game's view with its HUD")
     return parser
 
 
@@ -164,6 +206,8 @@ def main(argv: list[str] | None = None) -> int:
     window = SDLWindow("guikit capture", args.size, headless=True, vsync=False)
     try:
         run_capture(args.out, args.size, modes)
+        if args.hud:
+            capture_hud(args.out / "hud.png", args.size, modes[0])
     finally:
         window.close()
     print(f"captured {', '.join(modes)} at {args.size[0]}x{args.size[1]} into {args.out}")

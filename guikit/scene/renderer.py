@@ -82,13 +82,16 @@ class SceneRenderer:
         self.overdraw_probe = False
         self.pass_ms = dict.fromkeys(PASSES, 0.0)
         self._objects: list = []
-        self._make_geometry(baked_access)
-        self._make_programs()
-        self._make_targets(width, height)
-        self._set_constant_uniforms()
-        for mode in AO_MODES:  # the default settings' programs, so no mode switch stalls
-            self.mode = mode
-            self._ao_program()
+        # Making GL objects binds them (and setting uniforms uses programs): leave
+        # the host's bindings as they were.
+        with GLStateSnapshot():
+            self._make_geometry(baked_access)
+            self._make_programs()
+            self._make_targets(width, height)
+            self._set_constant_uniforms()
+            for mode in AO_MODES:  # the default settings' programs: no stall on a switch
+                self.mode = mode
+                self._ao_program()
         self.mode = "ssao"
 
     # ----------------------------------------------------------- construction
@@ -217,9 +220,10 @@ class SceneRenderer:
         if width <= 0 or height <= 0:
             raise ValueError(f"frame size must be positive, got {width}x{height}")
         self.size = (int(width), int(height))
-        self._normal_fbo.resize(*self.size)
-        self._colour_fbo.resize(*self.size)
-        self._resize_ao()
+        with GLStateSnapshot():
+            self._normal_fbo.resize(*self.size)
+            self._colour_fbo.resize(*self.size)
+            self._resize_ao()
 
     def _resize_ao(self) -> None:
         aw, ah = ssao.half_size(*self.size, self.params.resolution_scale)
@@ -246,11 +250,13 @@ class SceneRenderer:
         self.mode = mode
         if mode not in AO_MODES:
             # The debug view of the AO map then shows plain white, not a stale map.
-            self._clear_ao()
+            with GLStateSnapshot():
+                self._clear_ao()
 
     def set_baked_access(self, access: np.ndarray) -> None:
         """Replace the per-vertex access used by mode "baked" (one value per vertex)."""
-        self._vertex_buffer.write(self.scene.vertex_data(access))
+        with GLStateSnapshot():
+            self._vertex_buffer.write(self.scene.vertex_data(access))
 
     def render(self, camera: FlyCamera, light_angle: float,
                target: Framebuffer | None = None,
@@ -263,9 +269,9 @@ class SceneRenderer:
             target: framebuffer to draw into, or None for the window's.
             target_size: the target's size (defaults to the renderer's size).
         """
-        if self._ao_scale != self.params.resolution_scale:
-            self._resize_ao()
         with GLStateSnapshot():
+            if self._ao_scale != self.params.resolution_scale:
+                self._resize_ao()
             self._frame_setup(camera, light_angle)
             GL.glEnable(GL.GL_CULL_FACE)
             GL.glDisable(GL.GL_BLEND)
@@ -282,6 +288,12 @@ class SceneRenderer:
 
     def release(self) -> None:
         """Free every GL object; safe to call twice."""
+        if self._objects:
+            # A deleted program that is still current would make the next
+            # state snapshot restore an invalid name.
+            current = int(GL.glGetIntegerv(GL.GL_CURRENT_PROGRAM))
+            if any(isinstance(o, ShaderProgram) and o.id == current for o in self._objects):
+                GL.glUseProgram(0)
         for obj in reversed(self._objects):
             obj.release()
         self._objects.clear()
