@@ -5,6 +5,8 @@ from __future__ import annotations
 import copy
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from guikit import Button, ButtonState, Container, Label
 from guikit.events import Key, KeyPressed, KeyReleased, MouseMoved
@@ -269,3 +271,31 @@ def test_setters_mark_dirty_only_on_change() -> None:
     assert not a.is_dirty and not menu.is_dirty
     a.text = "B"
     assert a.is_dirty and menu.is_dirty
+
+KINDS = st.sampled_from(["button", "label", "hidden", "disabled"])
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(KINDS, max_size=8), st.lists(st.sampled_from(["next", "previous"]), max_size=12))
+def test_navigation_visits_candidates_in_cyclic_order(kinds, moves) -> None:
+    menu = Container()
+    for kind in kinds:
+        child = menu.pack(Label(kind) if kind == "label" else Button(kind))
+        if kind == "hidden":
+            child.visible = False
+        elif kind == "disabled":
+            child.enabled = False
+    candidates = [i for i, kind in enumerate(kinds) if kind == "button"]
+    if not candidates:
+        for move in moves:
+            getattr(menu, f"select_{move}")()
+        assert menu.selected is None
+        return
+    assert menu.selected_index == candidates[0]
+    for move in moves:
+        position = candidates.index(menu.selected_index)
+        getattr(menu, f"select_{move}")()
+        step = 1 if move == "next" else -1
+        assert menu.selected_index == candidates[(position + step) % len(candidates)]
+        selected = [child for child in menu.children if child.is_selected]
+        assert selected == [menu.selected]
