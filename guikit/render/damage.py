@@ -53,20 +53,10 @@ def damaged_rects(old: np.ndarray, new: np.ndarray, *, max_rects: int = MAX_RECT
         boxes = np.concatenate([old[head:len(old) - tail, :4], new[head:len(new) - tail, :4]])
     if not len(boxes):
         return []
-    x0 = np.floor(boxes[:, 0])
-    y0 = np.floor(boxes[:, 1])
-    x1 = np.ceil(boxes[:, 0] + boxes[:, 2])
-    y1 = np.ceil(boxes[:, 1] + boxes[:, 3])
-    boxes = np.unique(np.stack([x0, y0, x1, y1], axis=1), axis=0)
-    boxes = boxes[(boxes[:, 2] > boxes[:, 0]) & (boxes[:, 3] > boxes[:, 1])]
-    if len(boxes) <= 256:
-        # Drop boxes inside another (a changed button's glyphs inside its skin) in one go.
-        outer, inner = boxes[:, None, :], boxes[None, :, :]
-        inside = ((inner[..., 0] >= outer[..., 0]) & (inner[..., 1] >= outer[..., 1])
-                  & (inner[..., 2] <= outer[..., 2]) & (inner[..., 3] <= outer[..., 3]))
-        np.fill_diagonal(inside, False)
-        boxes = boxes[~inside.any(axis=0)]
-    rects = [(float(a), float(b), float(c), float(d)) for a, b, c, d in boxes.tolist()]
+    edges = np.stack([np.floor(boxes[:, 0]), np.floor(boxes[:, 1]),
+                      np.ceil(boxes[:, 0] + boxes[:, 2]), np.ceil(boxes[:, 1] + boxes[:, 3])],
+                     axis=1)
+    rects = [box for box in map(tuple, edges.tolist()) if box[2] > box[0] and box[3] > box[1]]
     merged = merge_boxes(rects, max_rects)
     return [(a, b, c - a, d - b) for a, b, c, d in merged]
 
@@ -76,14 +66,15 @@ def merge_boxes(boxes: list[tuple[float, float, float, float]], max_rects: int
     """Merge (x0, y0, x1, y1) boxes until none overlap; past `max_rects`, one bounding box.
 
     Largest first, so the glyph boxes inside a changed button fall into its skin's box
-    at the cost of one containment test each.
+    at the cost of a containment test or two each.
     """
     unique = set(boxes)
     if len(unique) > 16 * max_rects:
         return [_union(list(unique))]
     result: list[tuple[float, float, float, float]] = []
     for box in sorted(unique, key=lambda b: (b[2] - b[0]) * (b[3] - b[1]), reverse=True):
-        if any(_contains(other, box) for other in result):
+        x0, y0, x1, y1 = box
+        if any(o[0] <= x0 and o[1] <= y0 and x1 <= o[2] and y1 <= o[3] for o in result):
             continue
         grown = True
         while grown:
@@ -100,18 +91,15 @@ def merge_boxes(boxes: list[tuple[float, float, float, float]], max_rects: int
     return result
 
 
-def _contains(outer: tuple[float, ...], inner: tuple[float, ...]) -> bool:
-    return (outer[0] <= inner[0] and outer[1] <= inner[1]
-            and inner[2] <= outer[2] and inner[3] <= outer[3])
-
-
 def _overlap(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
     return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
 
 def _union(boxes: list[tuple[float, float, float, float]]) -> tuple[float, float, float, float]:
-    return (min(b[0] for b in boxes), min(b[1] for b in boxes),
-            max(b[2] for b in boxes), max(b[3] for b in boxes))
+    x0, y0, x1, y1 = boxes[0]
+    for a, b, c, d in boxes[1:]:
+        x0, y0, x1, y1 = min(x0, a), min(y0, b), max(x1, c), max(y1, d)
+    return (x0, y0, x1, y1)
 
 
 def quads_touching(quads: np.ndarray, rect: Rect) -> np.ndarray:
