@@ -20,8 +20,10 @@ vec2 pack16(float v) {
     return vec2(high, s - 256.0 * high) / 255.0;
 }
 
+// An RGBA8 texel reads back as exactly k / 255, so no rounding is needed: one
+// dot product (this runs for every blur tap).
 float unpack16(vec2 p) {
-    return dot(floor(p * 255.0 + 0.5), vec2(256.0, 1.0)) / 65535.0;
+    return dot(p, vec2(255.0 * 256.0, 255.0) / 65535.0);
 }
 
 vec4 pack_access(float access) {
