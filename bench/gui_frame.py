@@ -19,7 +19,7 @@ invocation, and reports medians over many frames:
 guikit is measured twice: with its default cached UI layer (repainting only what
 changed) and with layer_cache=False (every quad drawn every frame).
 
-Run:  python bench/gui_frame.py [--frames 200]
+Run:  python bench/gui_frame.py [--frames 150] [--rounds 3]
 """
 
 from __future__ import annotations
@@ -178,6 +178,15 @@ def _version(package: str) -> str:
     return version(package)
 
 
+def _median_dict(runs: list[dict]) -> dict:
+    """Each numeric entry's median over the runs (other entries from the first run)."""
+    merged = dict(runs[0])
+    for key, value in runs[0].items():
+        if isinstance(value, float):
+            merged[key] = statistics.median(run[key] for run in runs)
+    return merged
+
+
 def _spawn(kind: str, frames: int) -> dict[str, float]:
     command = [sys.executable, __file__, "--worker", kind, "--frames", str(frames)]
     done = subprocess.run(command, capture_output=True, text=True, check=False)
@@ -188,7 +197,9 @@ def _spawn(kind: str, frames: int) -> dict[str, float]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--frames", type=int, default=200, help="frames measured per case")
+    parser.add_argument("--frames", type=int, default=150, help="frames measured per case")
+    parser.add_argument("--rounds", type=int, default=3,
+                        help="alternating runs of each library; figures are medians over them")
     parser.add_argument("--worker", choices=["guikit", "guikit-direct", "pygame_gui"],
                         help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -201,11 +212,21 @@ def main() -> None:
     if args.worker == "pygame_gui":
         print(json.dumps(run_pygame_gui(args.frames)))
         return
-    peer = _spawn("pygame_gui", args.frames)
-    ours = _spawn("guikit", args.frames)
+    # Alternate the two libraries over several rounds and keep each figure's median
+    # across rounds: the machine is shared, and its load drifts within a minute.
+    peers, oursl = [], []
+    for _ in range(args.rounds):
+        peers.append(_spawn("pygame_gui", args.frames))
+        oursl.append(_spawn("guikit", args.frames))
+    peer = _median_dict(peers)
+    ours = _median_dict(oursl)
     direct = _spawn("guikit-direct", args.frames)
     print(f"{COUNT} buttons of {BUTTON_W}x{BUTTON_H} in {COLUMNS} columns at {WIDTH}x{HEIGHT}, "
-          f"medians of {args.frames} frames; pygame_gui {peer['version']}")
+          f"medians of {args.frames} frames over {args.rounds} alternating rounds; "
+          f"pygame_gui {peer['version']}")
+    for name, runs in (("pygame_gui", peers), ("guikit", oursl)):
+        spread = ", ".join(f"{run['unchanged_ms']:.2f}/{run['moved_ms']:.2f}" for run in runs)
+        print(f"  {name} rounds (unchanged/moved ms): {spread}")
     print(f"{'case':<28}{'guikit ms':>11}{'no-cache ms':>13}{'pygame_gui ms':>15}{'ratio':>8}")
     for case, key in (("unchanged frame", "unchanged_ms"), ("selection moved", "moved_ms")):
         ratio = ours[key] / peer[key]
