@@ -381,3 +381,20 @@ def test_gl_3_3_path_without_base_instance_draws_the_same(gl_context, target) ->
             menu._cache_key = None
     for with_base, without in zip(*shots, strict=True):
         assert np.array_equal(with_base, without)
+
+
+def test_recorded_text_survives_the_atlas_growing(renderer, target) -> None:
+    label = Label("Grow é ß Ж →", size=20, color=(1, 1, 1, 1), position=(10, 10))
+    menu = Container()
+    menu.pack(label)
+    before = draw(renderer, target, menu)
+    generation = renderer._atlas.pages[0].generation
+    # Lots of big glyphs, drawn once, make the first page double in size.
+    renderer.begin_frame(W, H)
+    for size in range(60, 130, 7):
+        renderer.text("WMQ@#&%", (0, 100), size=size)
+    renderer.end_frame()
+    assert renderer._atlas.pages[0].generation > generation
+    after = draw(renderer, target, menu)
+    assert renderer.stats.recorded == 0, "the label's recorded quads were kept"
+    assert np.array_equal(before, after)
