@@ -282,3 +282,23 @@ def test_ray_arguments_are_checked() -> None:
         tree.intersects(np.zeros((2, 3)), np.ones((2, 3)), [1.0, np.nan])
     with pytest.raises(ValueError, match="leaf_size"):
         Octree(*shapes.box(), leaf_size=0)
+
+
+def test_a_deep_tree_is_walked_correctly() -> None:
+    # 300 thin triangles meeting at the origin: the cell holding it never drops
+    # below the leaf size, so the tree goes to max_depth there.
+    angles = np.linspace(0, 2 * np.pi, 301)
+    rim = np.stack([np.cos(angles), np.sin(angles), np.full(301, 0.3)], axis=1)
+    positions = np.vstack([[0, 0, 0], rim])
+    indices = np.stack([np.zeros(300, int), np.arange(1, 301), np.arange(2, 302)], axis=1)
+    tree = Octree(positions, indices, leaf_size=8, max_depth=40)
+    assert tree.stats.depth == 40
+    rng = np.random.default_rng(9)
+    origins = rng.uniform(-1.2, 1.2, (5000, 3))
+    directions = random_directions(rng, 5000)
+    ours = tree.intersects(origins, directions)
+    theirs = Embree(positions, indices).occluded(origins, directions, np.inf)
+    assert np.mean(ours == theirs) >= AGREEMENT
+    below = np.tile([0.0, 0.0, -1.0], (50, 1))
+    t, tri = tree.first_hit(below, np.tile([1e-4, 0.0, 1.0], (50, 1)))  # just by the apex
+    assert np.all(tri >= 0) and np.allclose(t, 1.0, atol=1e-3)

@@ -3,10 +3,11 @@
 Layout (built by `guikit.bake.octree.Octree`): a node reference is an int32,
 ``r >= 0`` for inner node r and ``r < 0`` for leaf ``~r``. Inner node r keeps
 its eight children's tight boxes side by side (``cbox[r, plane, octant]``,
-planes lo x, lo y, lo z, hi x, hi y, hi z), their references
-(``cref[r, octant]``) and a byte with a bit per non-empty octant
-(``present[r]``), so one visit tests all eight boxes in a loop the compiler
-turns into SIMD code.
+planes lo x, lo y, lo z, hi x, hi y, hi z) and their references
+(``cref[r, octant]``), so one visit tests all eight boxes in a loop the
+compiler turns into SIMD code. An empty octant's box has every plane at
++inf: its entry distance is +inf, which no ray reaches (the test is
+entry < exit, strictly; boxes are padded, so no real box is lost by that).
 Leaf l's triangles are blocks ``leaf_start[l] .. + leaf_count[l]`` of ``tri``,
 each block eight triangles as 12 float32 rows of 8 (corners v0, v1, v2 and
 the normal Ng = (v1 - v0) x (v2 - v0), by component), so a leaf is tested
@@ -34,8 +35,8 @@ import numpy as np
 from numba import njit, prange, types
 from numba.extending import intrinsic
 
-# Depth first over eight-way nodes needs at most 7 entries per level + 8.
-STACK_SIZE = 256
+# Depth first over eight-way nodes needs at most 7 stack entries per level
+# + 1; the caller sizes the stack with stack_size(depth).
 # Rays per parallel work item: enough to amortise the scratch allocations,
 # few enough to balance the load between threads.
 BLOCK = 512
@@ -55,6 +56,11 @@ _ULP = np.float32(2.0**-23)
 # the index of its lowest set bit.
 _POPCOUNT = np.array([bin(i).count("1") for i in range(256)], np.int32)
 _LOWEST_BIT = np.array([0] + [((i & -i).bit_length() - 1) for i in range(1, 256)], np.int32)
+
+
+def stack_size(depth: int) -> int:
+    """Stack entries a walk of a tree `depth` levels deep can need (7 per level + 1)."""
+    return 7 * (depth + 1) + 8
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -84,23 +90,23 @@ def _slab(cbox, r, j, ox, oy, oz, ix, iy, iz, tmax):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _children_hit(cbox, r, present, mask, ox, oy, oz, ix, iy, iz, tmax):
+def _children_hit(cbox, r, mask, ox, oy, oz, ix, iy, iz, tmax):
     """Bit k set when the ray enters child k ^ mask of node r: bits in front-to-back order."""
     bits = np.int32(0)
     for j in range(8):
         t0, t1 = _slab(cbox, r, j, ox, oy, oz, ix, iy, iz, tmax)
-        bits |= (np.int32(t0 <= t1) & (present >> np.int32(j))) << np.int32(j ^ mask)
+        bits |= np.int32(t0 < t1) << np.int32(j ^ mask)
     return bits
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _children_entry(cbox, r, present, mask, ox, oy, oz, ix, iy, iz, tmax, tn):
+def _children_entry(cbox, r, mask, ox, oy, oz, ix, iy, iz, tmax, tn):
     """As `_children_hit`, also writing each child's entry distance to tn[j]."""
     bits = np.int32(0)
     for j in range(8):
         t0, t1 = _slab(cbox, r, j, ox, oy, oz, ix, iy, iz, tmax)
         tn[j] = t0
-        bits |= (np.int32(t0 <= t1) & (present >> np.int32(j))) << np.int32(j ^ mask)
+        bits |= np.int32(t0 < t1) << np.int32(j ^ mask)
     return bits
 
 
@@ -192,7 +198,7 @@ def _leaf_nearest(tri, first, count, ox, oy, oz, dx, dy, dz, tmax, scratch):
 
 
 @njit(cache=True, error_model="numpy")
-def _occluded_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack,
+def _occluded_one(root, cbox, cref, leaf_start, leaf_count, tri, stack,
                   ox, oy, oz, dx, dy, dz, tmax):
     ix = _inverse(dx)
     iy = _inverse(dy)
@@ -209,7 +215,7 @@ def _occluded_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack,
                           tmax):
                 return True
             continue
-        bits = _children_hit(cbox, r, present[r], mask, ox, oy, oz, ix, iy, iz, tmax)
+        bits = _children_hit(cbox, r, mask, ox, oy, oz, ix, iy, iz, tmax)
         # Push the children hit, farthest first, so the nearest pops next.
         n = _POPCOUNT[bits]
         top = sp + n - 1
@@ -222,16 +228,16 @@ def _occluded_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack,
 
 
 @njit(parallel=True, cache=True, nogil=True, error_model="numpy")
-def occluded(root, cbox, cref, present, leaf_start, leaf_count, tri, origins, directions, tmax,
-             out):
+def occluded(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions, tmax,
+             out, n_stack):
     """Write into `out[i]` whether ray i hits any triangle at 0 < t <= tmax[i]."""
     n_rays = origins.shape[0]
     n_blocks = (n_rays + BLOCK - 1) // BLOCK
     for b in prange(n_blocks):
-        stack = np.empty(STACK_SIZE, np.int32)
+        stack = np.empty(n_stack, np.int32)
         for i in range(b * BLOCK, min(n_rays, (b + 1) * BLOCK)):
             out[i] = _occluded_one(
-                root, cbox, cref, present, leaf_start, leaf_count, tri, stack,
+                root, cbox, cref, leaf_start, leaf_count, tri, stack,
                 origins[i, 0], origins[i, 1], origins[i, 2],
                 directions[i, 0], directions[i, 1], directions[i, 2],
                 tmax[i],
@@ -239,7 +245,7 @@ def occluded(root, cbox, cref, present, leaf_start, leaf_count, tri, origins, di
 
 
 @njit(cache=True, error_model="numpy")
-def _nearest_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack, stack_t, tn,
+def _nearest_one(root, cbox, cref, leaf_start, leaf_count, tri, stack, stack_t, tn,
                  scratch, ox, oy, oz, dx, dy, dz):
     ix = _inverse(dx)
     iy = _inverse(dy)
@@ -264,7 +270,7 @@ def _nearest_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack, 
                 best_t = t
                 best_slot = s
             continue
-        bits = _children_entry(cbox, r, present[r], mask, ox, oy, oz, ix, iy, iz, best_t, tn)
+        bits = _children_entry(cbox, r, mask, ox, oy, oz, ix, iy, iz, best_t, tn)
         n = _POPCOUNT[bits]
         top = sp + n - 1
         while bits:
@@ -278,19 +284,19 @@ def _nearest_one(root, cbox, cref, present, leaf_start, leaf_count, tri, stack, 
 
 
 @njit(parallel=True, cache=True, nogil=True, error_model="numpy")
-def nearest(root, cbox, cref, present, leaf_start, leaf_count, tri, origins, directions, out_t,
-            out_slot):
+def nearest(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions, out_t,
+            out_slot, n_stack):
     """Write the nearest hit's distance (inf on a miss) and slot (-1) per ray."""
     n_rays = origins.shape[0]
     n_blocks = (n_rays + BLOCK - 1) // BLOCK
     for b in prange(n_blocks):
-        stack = np.empty(STACK_SIZE, np.int32)
-        stack_t = np.empty(STACK_SIZE, np.float32)
+        stack = np.empty(n_stack, np.int32)
+        stack_t = np.empty(n_stack, np.float32)
         tn = np.empty(8, np.float32)
         scratch = np.empty(8, np.float32)
         for i in range(b * BLOCK, min(n_rays, (b + 1) * BLOCK)):
             t, s = _nearest_one(
-                root, cbox, cref, present, leaf_start, leaf_count, tri, stack, stack_t, tn,
+                root, cbox, cref, leaf_start, leaf_count, tri, stack, stack_t, tn,
                 scratch,
                 origins[i, 0], origins[i, 1], origins[i, 2],
                 directions[i, 0], directions[i, 1], directions[i, 2],

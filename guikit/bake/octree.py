@@ -80,11 +80,11 @@ def triangle_normals(
 
 def _flatten(
     box: NDArray, child: NDArray, count: NDArray
-) -> tuple[int, NDArray, NDArray, NDArray]:
+) -> tuple[int, NDArray, NDArray]:
     """The inner nodes of the build in the traversal layout of `guikit.bake._trace`.
 
     Returns:
-        (root reference, cbox, cref, present).
+        (root reference, cbox, cref).
     """
     is_leaf = count >= 0
     inner_ids = np.flatnonzero(~is_leaf)
@@ -93,14 +93,13 @@ def _flatten(
     ref[inner_ids] = np.arange(len(inner_ids), dtype=np.int32)
     ref[leaf_ids] = ~np.arange(len(leaf_ids), dtype=np.int32)
     children = child[inner_ids]
-    # An empty octant's box stays zero; its bit in `present` is clear.
-    cbox = np.zeros((len(inner_ids), 6, 8), np.float32)
+    # An empty octant's box lies at +inf on every axis: no ray enters it.
+    cbox = np.full((len(inner_ids), 6, 8), np.inf, np.float32)
     rows, octants = np.nonzero(children >= 0)
     cbox[rows, :, octants] = box[children[rows, octants]]
     cref = np.zeros((len(inner_ids), 8), np.int32)
     cref[rows, octants] = ref[children[rows, octants]]
-    present = ((children >= 0).astype(np.int32) << np.arange(8, dtype=np.int32)).sum(axis=1)
-    return int(ref[0]), cbox, cref, present.astype(np.int32)
+    return int(ref[0]), cbox, cref
 
 
 def _leaf_blocks(
@@ -210,7 +209,8 @@ class Octree:
             v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad
         )
         self._count, self._depth = count, depth
-        self._root, self._cbox, self._cref, self._present = _flatten(box, child, count)
+        self._stack = _trace.stack_size(int(depth.max()))
+        self._root, self._cbox, self._cref = _flatten(box, child, count)
         leaves = count >= 0
         self._tri, self._leaf_start, self._leaf_count, block_tri = _leaf_blocks(
             v0, v1, v2, slot_tri, start[leaves], count[leaves]
@@ -232,8 +232,8 @@ class Octree:
         )
 
     def _layout(self) -> tuple:
-        return (self._root, self._cbox, self._cref, self._present, self._leaf_start,
-                self._leaf_count, self._tri)
+        return (self._root, self._cbox, self._cref, self._leaf_start, self._leaf_count,
+                self._tri)
 
     @property
     def stats(self) -> OctreeStats:
@@ -262,7 +262,7 @@ class Octree:
         out = np.zeros(len(o), np.bool_)
         if len(o) and not self._empty:
             with _dynamic_schedule():
-                _trace.occluded(*self._layout(), o, d, tmax, out)
+                _trace.occluded(*self._layout(), o, d, tmax, out, self._stack)
         return out
 
     def first_hit(
@@ -288,7 +288,7 @@ class Octree:
         if len(o) and not self._empty:
             slot = np.empty(len(o), np.int32)
             with _dynamic_schedule():
-                _trace.nearest(*self._layout(), o, d, distance, slot)
+                _trace.nearest(*self._layout(), o, d, distance, slot, self._stack)
             hit = slot >= 0
             triangle[hit] = self._slot_ids[slot[hit]]
         return distance, triangle
