@@ -152,3 +152,19 @@ def test_damage_covers_old_and_new_places_and_merges() -> None:
     assert damaged_rects(old, old[:, :5]) is None
     assert len(merge_boxes([(i, 0, i + 1, 1) for i in range(0, 40, 2)], 8)) == 1
     assert len(quads_touching(old, (95, 0, 10, 10))) == 1
+
+
+def test_changes_inside_a_hidden_nested_container_show_when_it_reappears() -> None:
+    renderer = ListRenderer()
+    root = Container()
+    inner = root.pack(Container(position=(50, 0)))
+    label = inner.pack(Label("before"))
+    root.draw(renderer)
+    inner.visible = False
+    root.draw(renderer)
+    label.text = "after"
+    root.draw(renderer)
+    inner.visible = True
+    renderer.drawn.clear()
+    root.draw(renderer)
+    assert [e[1] for e in renderer.drawn if e[0] == "text"] == ["after"]

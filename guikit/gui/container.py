@@ -387,6 +387,11 @@ class Container(Component):
         self._cache_key = key
         self._dirty = False
 
+    def _mark_clean(self) -> None:
+        # A container skipped while hidden keeps its stale children: stay dirty for them.
+        if not self._stale:
+            self._dirty = False
+
     @staticmethod
     def _record_child(renderer: Renderer, child: Component) -> DrawList:
         renderer.begin_recording()
