@@ -1,17 +1,20 @@
 """Frame time of the SSAO scene per AO mode, and the AO passes against their fetch bound.
 
-    python bench/ssao_frame.py [--size 1280x720] [--frames 20]
+    python bench/ssao_frame.py [--size 1280x720] [--rounds 8]
 
 Offscreen (SDL's offscreen driver; Mesa llvmpipe on a machine without a GPU).
 For every mode it prints frames per second (frames drawn back to back, one
-glFinish per frame) and the milliseconds of each pass (a second run with
+glFinish per frame) and the milliseconds of each pass (separate frames with
 glFinish around each pass: GL timer queries on llvmpipe were not trustworthy).
+The modes are measured in interleaved rounds, so that other load on a shared
+machine falls on all of them alike.
 
 The fetch bound: a plain fetch-loop shader, drawn over the AO map's size with
 the same texture formats and access patterns the AO passes use, gives a fetch
 rate per format in the same run. A pass's bound is the number of fetches it
-makes divided by those rates; the ratio pass time / bound is printed for the
-"ssao" pass and for the blur (edge mask + all blur passes). Medians throughout.
+makes divided by those rates; the ratio pass time / bound (taken within each
+round, then the median) is printed for the "ssao" pass and for the blur (edge
+mask + all blur passes). Medians throughout.
 """
 
 from __future__ import annotations
@@ -42,30 +45,97 @@ def parse_size(text: str) -> tuple[int, int]:
     return int(width), int(height)
 
 
-def time_mode(renderer, camera, mode: str, frames: int) -> ModeTiming:
-    """fps with no per-pass sync, then per-pass ms with glFinish around each pass."""
+class FetchLoops:
+    """Plain fetch-loop programs and textures, one per format, made once per run."""
+
+    def __init__(self, ao_size: tuple[int, int], full_size: tuple[int, int]) -> None:
+        from guikit.gl import Framebuffer, FullscreenTriangle, ShaderProgram, Texture2D
+
+        vertex = (_shader_dir() / "fullscreen.vert.glsl").read_text(encoding="utf-8")
+        rng = np.random.default_rng(5)
+        self.ao_size = ao_size
+        self._out = Texture2D(*ao_size, "rgba8")
+        self._fbo = Framebuffer(self._out)
+        self._triangle = FullscreenTriangle()
+        self._loops = {}
+        for fmt in FETCH_FORMATS:
+            scatter = fmt == "depth24"  # SSAO reads the full-size depth at scattered points
+            size = full_size if scatter else ao_size
+            offsets = (rng.integers(-16, 17, (LOOP_FETCHES, 2)) if scatter else
+                       np.stack([np.arange(LOOP_FETCHES) - LOOP_FETCHES // 2,
+                                 np.zeros(LOOP_FETCHES, int)], 1))
+            program = ShaderProgram(vertex, loop_shader(fmt, offsets, scatter))
+            program["u_tex"] = 0
+            self._loops[fmt] = (program, Texture2D(*size, fmt, filter="nearest"))
+
+    def rates(self) -> dict[str, float]:
+        """Fetches per second of each loop, one timed draw each (after a warm-up draw)."""
+        from OpenGL import GL
+
+        aw, ah = self.ao_size
+        rates = {}
+        self._fbo.use()
+        for fmt, (program, texture) in self._loops.items():
+            texture.use(0)
+            program.use()
+            self._triangle.draw()
+            GL.glFinish()
+            started = time.perf_counter()
+            self._triangle.draw()
+            GL.glFinish()
+            rates[fmt] = LOOP_FETCHES * aw * ah / (time.perf_counter() - started)
+        return rates
+
+    def release(self) -> None:
+        for program, texture in self._loops.values():
+            program.release()
+            texture.release()
+        self._triangle.release()
+        self._fbo.release()
+        self._out.release()
+
+
+def measure(renderer, camera, modes: list[str], rounds: int, loops: FetchLoops):
+    """Interleaved rounds: each mode's frames and passes, and the fetch loops, every round.
+
+    The machine is shared: interleaving spreads other load evenly over the modes,
+    and the pass / fetch-bound ratios are taken within a round.
+    """
     from OpenGL import GL
 
-    renderer.set_mode(mode)
-    renderer.profile = False
-    for _ in range(3):
-        renderer.render(camera, 0.0)
-    GL.glFinish()
-    frame = []
-    for i in range(frames):
-        started = time.perf_counter()
-        renderer.render(camera, 0.01 * i)
-        GL.glFinish()
-        frame.append(time.perf_counter() - started)
-    renderer.profile = True
-    passes: dict[str, list[float]] = {}
-    for i in range(frames):
-        renderer.render(camera, 0.01 * i)
-        for name, ms in renderer.pass_ms.items():
-            passes.setdefault(name, []).append(ms)
-    median = statistics.median(frame)
-    return ModeTiming(mode, 1.0 / median, 1000.0 * median,
-                      {k: statistics.median(v) for k, v in passes.items()})
+    frames = {m: [] for m in modes}
+    passes = {m: {} for m in modes}
+    ratios: dict[str, list[float]] = {"ao": [], "blur": []}
+    all_rates: dict[str, list[float]] = {}
+    for index in range(rounds):
+        for mode in modes:
+            renderer.set_mode(mode)
+            renderer.profile = False
+            renderer.render(camera, 0.0)
+            GL.glFinish()
+            for i in range(3):
+                started = time.perf_counter()
+                renderer.render(camera, 0.01 * (index + i))
+                GL.glFinish()
+                frames[mode].append(time.perf_counter() - started)
+            renderer.profile = True
+            renderer.render(camera, 0.0)
+            for name, ms in renderer.pass_ms.items():
+                passes[mode].setdefault(name, []).append(ms)
+            if mode == "ssao":
+                rates = loops.rates()
+                bounds = fetch_bounds(renderer.params, renderer.ao_size, rates)
+                for name in ratios:
+                    ratios[name].append(renderer.pass_ms[name] / bounds[name])
+                for fmt, rate in rates.items():
+                    all_rates.setdefault(fmt, []).append(rate)
+    timings = []
+    for mode in modes:
+        median = statistics.median(frames[mode])
+        timings.append(ModeTiming(mode, 1.0 / median, 1000.0 * median,
+                                  {k: statistics.median(v) for k, v in passes[mode].items()}))
+    rates = {fmt: statistics.median(v) for fmt, v in all_rates.items()}
+    return timings, rates, {k: statistics.median(v) for k, v in ratios.items() if v}
 
 
 def loop_shader(fmt: str, offsets: np.ndarray, scatter: bool) -> str:
@@ -99,44 +169,6 @@ void main() {{
 """
 
 
-def fetch_rates(ao_size: tuple[int, int], full_size: tuple[int, int],
-                repeats: int = 9) -> dict[str, float]:
-    """Fetches per second of a plain fetch loop, per texture format (same run, same sizes)."""
-    from OpenGL import GL
-
-    from guikit.gl import Framebuffer, FullscreenTriangle, ShaderProgram, Texture2D
-
-    vertex = (_shader_dir() / "fullscreen.vert.glsl").read_text(encoding="utf-8")
-    rng = np.random.default_rng(5)
-    rates = {}
-    aw, ah = ao_size
-    with Texture2D(aw, ah, "r16f") as out, Framebuffer(out) as fbo:
-        triangle = FullscreenTriangle()
-        for fmt in FETCH_FORMATS:
-            scatter = fmt == "depth24"  # SSAO reads the full-size depth at scattered points
-            size = full_size if scatter else ao_size
-            offsets = (rng.integers(-16, 17, (LOOP_FETCHES, 2)) if scatter else
-                       np.stack([np.arange(LOOP_FETCHES) - LOOP_FETCHES // 2,
-                                 np.zeros(LOOP_FETCHES, int)], 1))
-            program = ShaderProgram(vertex, loop_shader(fmt, offsets, scatter))
-            with Texture2D(*size, fmt, filter="nearest") as texture:
-                program["u_tex"] = 0
-                fbo.use()
-                texture.use(0)
-                program.use()
-                times = []
-                for _ in range(repeats):
-                    GL.glFinish()
-                    started = time.perf_counter()
-                    triangle.draw()
-                    GL.glFinish()
-                    times.append(time.perf_counter() - started)
-            program.release()
-            rates[fmt] = LOOP_FETCHES * aw * ah / statistics.median(times)
-        triangle.release()
-    return rates
-
-
 def fetch_bounds(params, ao_size: tuple[int, int], rates: dict[str, float]) -> dict[str, float]:
     """Milliseconds the ssao pass and the blur would take at the fetch-loop rates.
 
@@ -166,7 +198,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--size", type=parse_size, default=(1280, 720))
-    parser.add_argument("--frames", type=int, default=20)
+    parser.add_argument("--rounds", type=int, default=8,
+                        help="interleaved rounds (each: 3 frames + 1 profiled frame per mode)")
     parser.add_argument("--modes", default="ssao,crytek,gtao,baked,off")
     args = parser.parse_args(argv)
     os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
@@ -188,21 +221,22 @@ def main(argv: list[str] | None = None) -> int:
         baked = bake_scene_access(scene, params.radius)
         camera = FlyCamera()
         print(f"{info['renderer']} | {width}x{height} | {scene.triangle_count} triangles | "
-              f"{os.cpu_count()} CPUs | {args.frames} frames per mode")
+              f"{os.cpu_count()} CPUs | {args.rounds} interleaved rounds")
         with SceneRenderer(scene, width, height, params, baked_access=baked) as renderer:
-            timings = [time_mode(renderer, camera, mode, args.frames)
-                       for mode in args.modes.split(",")]
-            rates = fetch_rates(renderer.ao_size, renderer.size)
+            loops = FetchLoops(renderer.ao_size, renderer.size)
+            timings, rates, ratios = measure(renderer, camera, args.modes.split(","),
+                                             args.rounds, loops)
             bounds = fetch_bounds(params, renderer.ao_size, rates)
             ao_size = renderer.ao_size
-        _report(timings, rates, bounds, ao_size)
+            loops.release()
+        _report(timings, rates, bounds, ratios, ao_size)
     finally:
         window.close()
     return 0
 
 
 def _report(timings: list[ModeTiming], rates: dict[str, float], bounds: dict[str, float],
-            ao_size: tuple[int, int]) -> None:
+            ratios: dict[str, float], ao_size: tuple[int, int]) -> None:
     names = list(timings[0].pass_ms)
     print(f"\n{'mode':8s} {'fps':>6s} {'frame ms':>9s}  " + " ".join(f"{n:>9s}" for n in names))
     for t in timings:
@@ -213,9 +247,9 @@ def _report(timings: list[ModeTiming], rates: dict[str, float], bounds: dict[str
     ssao = next((t for t in timings if t.mode == "ssao"), None)
     if ssao is not None:
         for name in ("ao", "blur"):
-            ratio = ssao.pass_ms[name] / bounds[name]
             print(f"ssao {name:5s}: {ssao.pass_ms[name]:6.2f} ms, fetch bound "
-                  f"{bounds[name]:6.2f} ms -> {ratio:.2f}x (target <= 1.5x)")
+                  f"{bounds[name]:6.2f} ms (median rates); median ratio within a round "
+                  f"{ratios[name]:.2f}x (target <= 1.5x)")
         print(f"whole frame with ssao: {ssao.fps:.1f} fps (target >= 30)")
 
 

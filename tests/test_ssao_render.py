@@ -200,3 +200,21 @@ def test_debug_views_cover_the_corner_or_the_screen(gl_context, target):
     assert normals[h - 4, w // 2, 1] > 200  # the floor's view normal points up: green
     ambient = shots["ambient", False]
     assert np.all(ambient[..., 0] == ambient[..., 1])  # grey
+
+
+def test_shadows_follow_the_lights_and_the_map_is_redrawn_only_when_they_turn(gl_context, target):
+    scene = floor_scene(SceneObject("box", box().transformed(
+        translation(0, 1.0, 0) @ scaling(1, 2, 1)), TILE))
+    camera = FlyCamera(position=(0.0, 8.0, -8.0), pitch=-0.8)
+    with SceneRenderer(scene, *SIZE, profile=True) as renderer:
+        renderer.set_mode("off")
+        renderer.render(camera, 0.0, target)
+        first = target.read().astype(int)
+        assert renderer.pass_ms["shadow"] > 0.0
+        renderer.render(camera, 0.0, target)
+        assert renderer.pass_ms["shadow"] == 0.0  # lights did not move: map kept
+        assert np.array_equal(target.read().astype(int), first)
+        renderer.render(camera, math.pi, target)  # the main light from the other side
+        turned = target.read().astype(int)
+    changed = np.abs(turned - first).max(axis=2) > 20
+    assert changed.mean() > 0.02  # the box's shadow moved across the floor

@@ -81,6 +81,7 @@ class SceneRenderer:
         self.profile = profile
         self.overdraw_probe = False
         self.pass_ms = dict.fromkeys(PASSES, 0.0)
+        self._shadow_angle: float | None = None
         self._objects: list = []
         # Making GL objects binds them (and setting uniforms uses programs): leave
         # the host's bindings as they were.
@@ -276,7 +277,13 @@ class SceneRenderer:
             GL.glEnable(GL.GL_CULL_FACE)
             GL.glDisable(GL.GL_BLEND)
             GL.glDisable(GL.GL_SCISSOR_TEST)
-            self._timed("shadow", self._shadow_pass)
+            if light_angle != self._shadow_angle:
+                # The scene is static: the shadow map changes only when the lights
+                # turn (not while they are paused).
+                self._timed("shadow", self._shadow_pass)
+                self._shadow_angle = light_angle
+            else:
+                self.pass_ms["shadow"] = 0.0
             self._timed("normals", self._normal_pass)
             if self.mode in AO_MODES:
                 self._timed("ao", self._ao_pass)
