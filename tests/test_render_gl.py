@@ -398,3 +398,23 @@ def test_recorded_text_survives_the_atlas_growing(renderer, target) -> None:
     after = draw(renderer, target, menu)
     assert renderer.stats.recorded == 0, "the label's recorded quads were kept"
     assert np.array_equal(before, after)
+
+
+def test_a_gradient_of_opaque_bands_counts_as_an_opaque_backdrop(gl_context, target) -> None:
+    with GLRenderer() as renderer:
+        for bands, opaque in ((6, True), (1, True), (0, False)):
+            target.clear((1, 0, 1, 1))
+            renderer.begin_frame(W, H)
+            for band in range(bands):
+                y0, y1 = round(band * H / bands), round((band + 1) * H / bands)
+                renderer.fill_rect((0, y0, W, y1 - y0), (0.1, 0.1, 0.2 + band / 20, 1.0))
+            renderer.fill_rect((0, 0, W / 2, H), (0.5, 0.5, 0.5, 0.5))
+            renderer.end_frame()
+            assert renderer._slots[0].opaque is opaque
+            pixels = target.read().astype(int)
+            if bands:
+                assert not (pixels[..., 0] == 255).any(), "the host's magenta is covered"
+                assert np.abs(pixels[5, W - 5, :3] - [26, 26, 51]).max() <= 1
+                assert np.abs(pixels[5, 5, :3] - [77, 77, 89]).max() <= 1, "grey over the band"
+            else:
+                assert tuple(pixels[5, W - 5, :3]) == (255, 0, 255)

@@ -503,15 +503,21 @@ class GLRenderer(Renderer):
         self._stats.composite_ms += (time.perf_counter() - started) * 1000.0
 
     def _covers_viewport_opaquely(self, data: np.ndarray) -> bool:
-        """Whether the first quad is an opaque solid fill of the whole viewport (a backdrop)."""
-        if not len(data):
-            return False
-        first = data[0]
+        """Whether the leading quads are opaque solid fills that cover the whole viewport:
+        one backdrop rectangle, or full-width bands stacked top to bottom (a gradient)."""
         width, height = self._size
         u, v = self._white_uv
-        return bool(first[X] <= 0 and first[Y] <= 0 and first[X] + first[W] >= width
-                    and first[Y] + first[H] >= height and first[A] >= 1.0
-                    and first[U0] == u and first[V0] == v and first[U1] == u and first[V1] == v)
+        covered = 0.0
+        for quad in data[:256]:
+            solid = (quad[A] >= 1.0 and quad[U0] == u and quad[V0] == v
+                     and quad[U1] == u and quad[V1] == v)
+            full_width = quad[X] <= 0 and quad[X] + quad[W] >= width
+            if not (solid and full_width) or quad[Y] > covered:
+                return False
+            covered = max(covered, float(quad[Y] + quad[H]))
+            if covered >= height:
+                return True
+        return False
 
     def _repaint_all(self, slot: _Slot, data: np.ndarray) -> None:
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, slot.framebuffer.id)  # type: ignore[union-attr]
