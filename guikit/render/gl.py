@@ -440,7 +440,6 @@ class GLRenderer(Renderer):
 
     def _flush_layered(self, slot: _Slot, items: list[Any], host_framebuffer: int) -> None:
         old = None if slot.ensure_layer(self._size) else slot.data
-        was_opaque = slot.opaque
         data = self._build(slot, items)
         rects: list[Rect] | None = []
         if data is not None:
@@ -453,22 +452,14 @@ class GLRenderer(Renderer):
         self._stats.quads += len(slot.data)
         GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
         copy = slot.opaque and sample_buffers() == 0
-        if copy and was_opaque and rects:
-            # Show the old layer, then paint the changed rectangles both on screen and
-            # into the layer: the copy need not wait for the layer's repaint. Valid because
-            # the backdrop (in every patch) overwrites whatever the rectangle held.
-            patches = self._upload_patches(slot, rects)
-            self._composite(slot, host_framebuffer, copy=True)
-            self._paint_rects(slot, host_framebuffer, rects, patches, clear=False)
-            self._paint_rects(slot, slot.framebuffer.id, rects, patches,  # type: ignore
-                              clear=True)
-            return
+        # Repaint the layer first, then put it on screen. (Copying the old layer and
+        # painting the changes on screen and in the layer measured slower on llvmpipe:
+        # each framebuffer switch ends a rasteriser scene, and the copy waits anyway.)
         if rects is None:
             self._repaint_all(slot, slot.data)
         elif rects:
             patches = self._upload_patches(slot, rects)
-            self._paint_rects(slot, slot.framebuffer.id, rects, patches,  # type: ignore
-                              clear=True)
+            self._paint_rects(slot, slot.framebuffer.id, rects, patches)  # type: ignore
         self._composite(slot, host_framebuffer, copy=copy)
 
     def _damage(self, old: np.ndarray | None, data: np.ndarray) -> list[Rect] | None:
@@ -535,8 +526,8 @@ class GLRenderer(Renderer):
         return patches
 
     def _paint_rects(self, slot: _Slot, framebuffer: int, rects: list[Rect],
-                     patches: list[np.ndarray], *, clear: bool) -> None:
-        """Draw each patch scissored to its rectangle (cleared to transparent first)."""
+                     patches: list[np.ndarray]) -> None:
+        """Clear each rectangle to transparent and draw its patch, scissored to it."""
         height = self._size[1]
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
         GL.glClearColor(0.0, 0.0, 0.0, 0.0)
@@ -545,8 +536,7 @@ class GLRenderer(Renderer):
         for rect, patch in zip(rects, patches, strict=True):
             x, y, w, h = (int(v) for v in rect)
             GL.glScissor(x, height - (y + h), w, h)
-            if clear:
-                GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT)
             if len(patch):
                 self._paint(slot.painter, patch, first)
             first += len(patch)
