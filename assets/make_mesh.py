@@ -1,6 +1,6 @@
 """Generate the demo's centre-piece mesh: a grooved (2, 3) torus knot, as OBJ.
 
-It stands in for the skull of Luna's demo: detailed (about 25,000 triangles),
+It stands in for the skull of Luna's demo: detailed (20,480 triangles),
 with tight crevices where the knot's tube passes close to itself and grooves
 running along the tube, which is where ambient occlusion shows. The mesh is
 made here from formulas, so it carries no third-party licence.
@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 OUT = Path(__file__).with_name("knot.obj")
-SEGMENTS = 640      # along the knot
+SEGMENTS = 512      # along the knot (512 x 20 x 2 = 20,480 triangles)
 SIDES = 20          # around the tube
 P, Q = 2, 3         # the knot winds P times round its axis, Q times through the hole
 KNOT_RADIUS = 0.62

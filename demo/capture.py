@@ -166,7 +166,8 @@ def capture_hud(path: Path, size: tuple[int, int], mode: str) -> None:
     camera = make_camera()
     width, height = size
     with GLRenderer() as ui:
-        for _ in range(3):  # a few frames, so the HUD shows frame and pass times
+        for _ in range(10):  # frames past the first (shader compiles), lights turning
+            scene.update(1.0 / 30.0)
             Framebuffer.use_default(width, height)
             ui.begin_frame(width, height)
             scene.draw(width, height, camera)

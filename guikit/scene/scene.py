@@ -186,7 +186,7 @@ def demo_scene(detail: Mesh | None = None) -> Scene:
                     IVORY),
     ]
     column = cylinder(0.5, 0.5, 3.0, slices=24, stacks=6)
-    ball = sphere(0.5, slices=24, stacks=16)
+    ball = sphere(0.5, slices=20, stacks=14)
     for i in range(5):
         z = -10.0 + 5.0 * i
         for x in (-5.0, 5.0):

@@ -10,7 +10,6 @@ uniform sampler2D u_depth_map;    // full size, depth buffer, nearest, white bor
 uniform sampler2D u_random_map;   // 256x256 random vectors in [0, 1], linear, repeat
 uniform mat4 u_proj;
 uniform mat4 u_inv_proj;
-uniform mat4 u_proj_tex;          // view space -> [0, 1] texture coordinates
 // SAMPLE_COUNT (1..14) and OFFSETS (Luna's 14 vectors) come as #defines: with
 // constants the sample loop unrolls, which llvmpipe runs about 30% faster.
 const vec3 offsets[14] = OFFSETS;
@@ -46,17 +45,21 @@ void main() {
     vec3 random_vec = 2.0 * textureLod(u_random_map, 4.0 * v_uv, 0.0).rgb - 1.0;
 
     float occlusion = 0.0;
+    vec2 tex_scale = 0.5 * vec2(u_proj[0][0], u_proj[1][1]);
     for (int i = 0; i < SAMPLE_COUNT; ++i) {
         vec3 offset = reflect(offsets[i], random_vec);
         float flip = sign(dot(offset, n));
         vec3 q = p + flip * u_radius * offset;
-        vec4 q_tex = u_proj_tex * vec4(q, 1.0);
-        float rz = view_z(depth_at(u_depth_map, q_tex.xy / q_tex.w), u_proj);
+        // q's projective texture coordinates (texture matrix x projection x q,
+        // divided by w = -q.z), written out for a symmetric perspective.
+        vec2 q_uv = q.xy * (tex_scale / -q.z) + 0.5;
+        float rz = view_z(depth_at(u_depth_map, q_uv), u_proj);
         vec3 r = (rz / q.z) * q;
         // Luna's p.z - r.z in a view space looking down +z: how far r is in
         // front of p. Here z is negative in front, so it is r.z - p.z.
         float dist_z = r.z - p.z;
-        float dp = max(dot(n, normalize(r - p)), 0.0);
+        vec3 d = r - p;
+        float dp = max(dot(n, d), 0.0) * inversesqrt(max(dot(d, d), 1e-12));  // n . normalize(r - p)
         occlusion += dp * occlusion_fade(dist_z);
     }
     float access = 1.0 - occlusion / float(SAMPLE_COUNT);
