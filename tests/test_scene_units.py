@@ -214,3 +214,12 @@ def test_tuning_keys_work_only_with_the_panel_open():
     text = [line for line, _ in scene.hud_lines()]
     assert text[0] == "AO mode: ssao"
     assert any(line.startswith("> fade_start = 0.00") for line in text)
+
+
+def test_a_missing_or_corrupt_centre_mesh_does_not_stop_the_scene(tmp_path, caplog):
+    bad = tmp_path / "knot.obj"
+    bad.write_text("v 0 0 0\nf 1 2 3\n", encoding="utf-8")
+    scene = demo_scene(mesh_path=bad)
+    assert "knot.obj:2" in caplog.text
+    assert demo_scene(mesh_path=tmp_path / "missing.obj").triangle_count > 4000
+    assert any(o.name == "knot" and o.mesh.triangle_count > 1000 for o in scene.objects)

@@ -7,6 +7,7 @@ Pure numpy; `guikit.scene.renderer` turns it into GL buffers.
 
 from __future__ import annotations
 
+import logging
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,6 +25,8 @@ from guikit.scene.geometry import (
     sphere,
     translation,
 )
+
+log = logging.getLogger(__name__)
 
 DEFAULT_MESH = Path(__file__).resolve().parents[2] / "assets" / "knot.obj"
 """The centre-piece mesh (written by assets/make_mesh.py)."""
@@ -170,15 +173,22 @@ def load_detail_mesh(path: str | Path = DEFAULT_MESH) -> Mesh:
     return Mesh(loaded.positions, loaded.normals, np.asarray(loaded.indices, np.int64))
 
 
-def demo_scene(detail: Mesh | None = None) -> Scene:
+def demo_scene(detail: Mesh | None = None, mesh_path: str | Path | None = None) -> Scene:
     """Luna's SSAO scene: grid floor, box, five rows of columns with spheres, centre mesh.
 
     Args:
         detail: the centre-piece mesh in its own space (bottom at y 0); None loads
-            `DEFAULT_MESH`.
+            `mesh_path` (a sphere stands in, with an error logged, if that fails).
+        mesh_path: the OBJ to load when `detail` is None (default `DEFAULT_MESH`).
     """
     if detail is None:
-        detail = load_detail_mesh()
+        try:
+            detail = load_detail_mesh(mesh_path or DEFAULT_MESH)
+        except (OSError, ValueError) as error:
+            # A missing or corrupt asset must not stop the game: show a plain
+            # stand-in and say why.
+            log.error("cannot load the centre mesh, using a sphere instead: %s", error)
+            detail = sphere(0.55, slices=48, stacks=32).transformed(translation(0, 0.55, 0))
     objects = [
         SceneObject("floor", grid(20.0, 30.0, 60, 40), TILE),
         SceneObject("box", box().transformed(translation(0, 0.5, 0) @ scaling(2, 1, 2)), BRICK),
