@@ -16,15 +16,16 @@ out vec4 o_access;
 
 void main() {
     ivec2 centre = ivec2(gl_FragCoord.xy);
-    ivec2 last = textureSize(u_input, 0) - 1;
     uvec3 m = uvec3(texelFetch(u_mask, centre, 0).rgb * 255.0 + 0.5);
     uint mask = (m.r | (m.g << 8u) | (m.b << 16u)) >> uint(u_mask_shift);
     if (u_direction == ivec2(0)) mask = 2047u;  // a copy: every tap is the centre
     float sum = 0.0;
     float total = 0.0;
     for (int i = -5; i <= 5; ++i) {
-        float w = ((mask >> uint(i + 5)) & 1u) != 0u ? weights[i + 5] : 0.0;
-        vec4 s = texelFetch(u_input, clamp(centre + i * u_direction, ivec2(0), last), 0);
+        // No clamping: the mask has no bit for a tap off the map, and an RGBA8
+        // fetch off the map still reads a finite value, which weighs 0.
+        float w = float((mask >> uint(i + 5)) & 1u) * weights[i + 5];
+        vec4 s = texelFetch(u_input, centre + i * u_direction, 0);
         sum += w * unpack_access(s);
         total += w;
     }

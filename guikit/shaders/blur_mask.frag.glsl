@@ -19,8 +19,11 @@ uint edge_bits(ivec2 centre, ivec2 direction, vec4 c, ivec2 last) {
     // without one unrolls, which llvmpipe runs several times faster.
     uint bits = 0u;
     for (int i = -5; i <= 5; ++i) {
-        vec4 s = unpack_guide(texelFetch(u_guide, clamp(centre + i * direction, ivec2(0), last), 0));
-        bool same = dot(s.xyz, c.xyz) >= u_normal_threshold
+        ivec2 at = centre + i * direction;
+        vec4 s = unpack_guide(texelFetch(u_guide, clamp(at, ivec2(0), last), 0));
+        // A tap off the map gets no bit: the blur then need not clamp its fetches.
+        bool inside = all(greaterThanEqual(at, ivec2(0))) && all(lessThanEqual(at, last));
+        bool same = inside && dot(s.xyz, c.xyz) >= u_normal_threshold
                     && abs(s.w - c.w) <= u_depth_threshold;
         bits |= same ? (1u << uint(i + 5)) : 0u;
     }
