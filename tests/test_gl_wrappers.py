@@ -196,7 +196,11 @@ def test_snapshot_restores_state(target):
     GL.glBlendFunc(GL.GL_ONE, GL.GL_ZERO)
     GL.glViewport(1, 2, 30, 40)
     GL.glDisable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(GL.GL_EQUAL)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 2)
     with GLStateSnapshot():
+        GL.glDepthFunc(GL.GL_LESS)
+        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
         GL.glDisable(GL.GL_BLEND)
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glViewport(0, 0, 5, 5)
@@ -206,6 +210,8 @@ def test_snapshot_restores_state(target):
     assert list(GL.glGetIntegerv(GL.GL_VIEWPORT)) == [1, 2, 30, 40]
     assert GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING) == target.id
     assert GL.glGetIntegerv(GL.GL_BLEND_SRC_RGB) == GL.GL_ONE
+    assert GL.glGetIntegerv(GL.GL_DEPTH_FUNC) == GL.GL_EQUAL
+    assert GL.glGetIntegerv(GL.GL_UNPACK_ALIGNMENT) == 2
 
 
 def test_gl_object_without_context_is_a_clear_error():

@@ -67,22 +67,11 @@ class Overlay:
 
 @contextmanager
 def host_gl_state() -> Iterator[None]:
-    """Put back the host's GL state after the block: what GLStateSnapshot covers, plus
-    the pixel pack and unpack alignment that texture uploads and read-backs change."""
-    from OpenGL import GL
-
+    """Put back the host's GL state (everything GLStateSnapshot covers) after the block."""
     from guikit.gl import GLStateSnapshot
 
-    snapshot = GLStateSnapshot()
-    snapshot.capture()
-    pack = int(GL.glGetIntegerv(GL.GL_PACK_ALIGNMENT))
-    unpack = int(GL.glGetIntegerv(GL.GL_UNPACK_ALIGNMENT))
-    try:
+    with GLStateSnapshot():
         yield
-    finally:
-        snapshot.restore()
-        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
-        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, unpack)
 
 
 class GLOverlayBase(Overlay):

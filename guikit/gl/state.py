@@ -4,24 +4,71 @@ guikit draws inside other people's GL contexts (a pygame OPENGL window, a
 pysdl2 app). Whatever it changes, it must put back, or the host's next draw
 call silently goes wrong. `GLStateSnapshot` records the state listed below on
 entry and restores it on exit.
+
+The UI renderer takes a snapshot around every flush, and an unchanged frame
+has a budget of a few hundred microseconds. PyOpenGL's wrapped ``glGet*``
+calls cost tens of microseconds each, so the queries go through PyOpenGL's raw
+entry points into ctypes buffers allocated once (about two microseconds each).
 """
 
 from __future__ import annotations
 
+import ctypes
 from types import TracebackType
 
 from OpenGL import GL
+from OpenGL.raw.GL.VERSION import GL_1_0 as raw_gl  # noqa: N811 - a module, not a constant
 
 _CAPABILITIES = (GL.GL_BLEND, GL.GL_DEPTH_TEST, GL.GL_SCISSOR_TEST, GL.GL_CULL_FACE,
                  GL.GL_STENCIL_TEST, GL.GL_FRAMEBUFFER_SRGB)
-_TEXTURE_UNITS = 4
+_INTEGERS = (GL.GL_CURRENT_PROGRAM, GL.GL_VERTEX_ARRAY_BINDING, GL.GL_ARRAY_BUFFER_BINDING,
+             GL.GL_DRAW_FRAMEBUFFER_BINDING, GL.GL_READ_FRAMEBUFFER_BINDING,
+             GL.GL_ACTIVE_TEXTURE, GL.GL_BLEND_SRC_RGB, GL.GL_BLEND_DST_RGB,
+             GL.GL_BLEND_SRC_ALPHA, GL.GL_BLEND_DST_ALPHA, GL.GL_BLEND_EQUATION_RGB,
+             GL.GL_BLEND_EQUATION_ALPHA, GL.GL_DEPTH_FUNC, GL.GL_PACK_ALIGNMENT,
+             GL.GL_UNPACK_ALIGNMENT)
+_ONE_INT = (ctypes.c_int * 4)()
+
+
+def get_integer(name: int) -> int:
+    """One ``glGetIntegerv`` query, through the raw entry point (no array wrapping)."""
+    raw_gl.glGetIntegerv(name, _ONE_INT)
+    return int(_ONE_INT[0])
+
+
+def current_draw_framebuffer() -> int:
+    """The GL name of the bound draw framebuffer."""
+    return get_integer(GL.GL_DRAW_FRAMEBUFFER_BINDING)
+
+
+def sample_buffers() -> int:
+    """GL_SAMPLE_BUFFERS of the bound draw framebuffer (1 when it is multisampled)."""
+    return get_integer(GL.GL_SAMPLE_BUFFERS)
 
 
 class GLStateSnapshot:
-    """A context manager that restores program, vertex array, buffers, blending,
-    depth, scissor, culling, viewport, colour mask, bound textures (units 0-3)
-    and framebuffers to what they were on entry.
+    """Saves and restores program, vertex array (and so the element buffer), array
+    buffer, draw and read framebuffers, blending, depth function and mask, the
+    blend / depth / scissor / cull / stencil / sRGB switches, colour mask,
+    viewport, scissor box, clear colour, pixel pack and unpack alignment, and the
+    2D textures bound to the first `texture_units` units.
+
+    Use it as a context manager, or call `capture` and `restore` (a snapshot can
+    be captured again and again without allocating).
+
+    Args:
+        texture_units: how many texture units, from unit 0, to save.
     """
+
+    def __init__(self, texture_units: int = 4) -> None:
+        self._ints = [(ctypes.c_int * 4)() for _ in _INTEGERS]
+        self._enabled = [False] * len(_CAPABILITIES)
+        self._viewport = (ctypes.c_int * 4)()
+        self._scissor = (ctypes.c_int * 4)()
+        self._color_mask = (ctypes.c_ubyte * 4)()
+        self._depth_mask = (ctypes.c_ubyte * 4)()
+        self._clear = (ctypes.c_float * 4)()
+        self._textures = [(ctypes.c_int * 4)() for _ in range(texture_units)]
 
     def __enter__(self) -> GLStateSnapshot:
         self.capture()
@@ -37,46 +84,59 @@ class GLStateSnapshot:
 
     def capture(self) -> None:
         """Record the current state."""
-        get = GL.glGetIntegerv
-        self.program = int(get(GL.GL_CURRENT_PROGRAM))
-        self.vertex_array = int(get(GL.GL_VERTEX_ARRAY_BINDING))
-        self.array_buffer = int(get(GL.GL_ARRAY_BUFFER_BINDING))
-        self.draw_framebuffer = int(get(GL.GL_DRAW_FRAMEBUFFER_BINDING))
-        self.read_framebuffer = int(get(GL.GL_READ_FRAMEBUFFER_BINDING))
-        self.enabled = {cap: bool(GL.glIsEnabled(cap)) for cap in _CAPABILITIES}
-        self.blend = [int(get(name)) for name in (
-            GL.GL_BLEND_SRC_RGB, GL.GL_BLEND_DST_RGB, GL.GL_BLEND_SRC_ALPHA,
-            GL.GL_BLEND_DST_ALPHA, GL.GL_BLEND_EQUATION_RGB, GL.GL_BLEND_EQUATION_ALPHA)]
-        self.depth_mask = bool(GL.glGetBooleanv(GL.GL_DEPTH_WRITEMASK))
-        self.depth_func = int(get(GL.GL_DEPTH_FUNC))
-        self.color_mask = [bool(v) for v in GL.glGetBooleanv(GL.GL_COLOR_WRITEMASK)]
-        self.viewport = [int(v) for v in get(GL.GL_VIEWPORT)]
-        self.scissor = [int(v) for v in get(GL.GL_SCISSOR_BOX)]
-        self.active_texture = int(get(GL.GL_ACTIVE_TEXTURE))
-        self.textures = []
-        for unit in range(_TEXTURE_UNITS):
+        get = raw_gl.glGetIntegerv
+        for name, buffer in zip(_INTEGERS, self._ints, strict=True):
+            get(name, buffer)
+        is_enabled = raw_gl.glIsEnabled
+        self._enabled = [bool(is_enabled(cap)) for cap in _CAPABILITIES]
+        get(GL.GL_VIEWPORT, self._viewport)
+        get(GL.GL_SCISSOR_BOX, self._scissor)
+        raw_gl.glGetBooleanv(GL.GL_COLOR_WRITEMASK, self._color_mask)
+        raw_gl.glGetBooleanv(GL.GL_DEPTH_WRITEMASK, self._depth_mask)
+        raw_gl.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE, self._clear)
+        active = self._ints[5][0]
+        for unit, buffer in enumerate(self._textures):
             GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
-            self.textures.append(int(get(GL.GL_TEXTURE_BINDING_2D)))
-        GL.glActiveTexture(self.active_texture)
+            get(GL.GL_TEXTURE_BINDING_2D, buffer)
+        GL.glActiveTexture(active)
 
     def restore(self) -> None:
         """Put back what `capture` recorded."""
-        GL.glUseProgram(self.program)
-        GL.glBindVertexArray(self.vertex_array)
-        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.array_buffer)
-        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, self.draw_framebuffer)
-        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self.read_framebuffer)
-        for cap, on in self.enabled.items():
-            (GL.glEnable if on else GL.glDisable)(cap)
-        src_rgb, dst_rgb, src_alpha, dst_alpha, eq_rgb, eq_alpha = self.blend
+        (program, vertex_array, array_buffer, draw_fb, read_fb, active, src_rgb, dst_rgb,
+         src_alpha, dst_alpha, eq_rgb, eq_alpha, depth_func, pack, unpack) = (
+            buffer[0] for buffer in self._ints)
+        for unit, buffer in enumerate(self._textures):
+            GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+            GL.glBindTexture(GL.GL_TEXTURE_2D, buffer[0])
+        GL.glActiveTexture(active)
+        GL.glUseProgram(program)
+        GL.glBindVertexArray(vertex_array)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, array_buffer)
+        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, draw_fb)
+        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read_fb)
+        enable, disable = raw_gl.glEnable, raw_gl.glDisable
+        for cap, on in zip(_CAPABILITIES, self._enabled, strict=True):
+            (enable if on else disable)(cap)
         GL.glBlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha)
         GL.glBlendEquationSeparate(eq_rgb, eq_alpha)
-        GL.glDepthMask(self.depth_mask)
-        GL.glDepthFunc(self.depth_func)
-        GL.glColorMask(*self.color_mask)
-        GL.glViewport(*self.viewport)
-        GL.glScissor(*self.scissor)
-        for unit, texture in enumerate(self.textures):
-            GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
-            GL.glBindTexture(GL.GL_TEXTURE_2D, texture)
-        GL.glActiveTexture(self.active_texture)
+        GL.glDepthFunc(depth_func)
+        GL.glDepthMask(self._depth_mask[0])
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
+        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, unpack)
+        mask, viewport, scissor, clear = (self._color_mask, self._viewport, self._scissor,
+                                          self._clear)
+        GL.glColorMask(mask[0], mask[1], mask[2], mask[3])
+        GL.glViewport(viewport[0], viewport[1], viewport[2], viewport[3])
+        GL.glScissor(scissor[0], scissor[1], scissor[2], scissor[3])
+        GL.glClearColor(clear[0], clear[1], clear[2], clear[3])
+
+    @property
+    def draw_framebuffer(self) -> int:
+        """The draw framebuffer that was bound at `capture`."""
+        return self._ints[3][0]
+
+    @property
+    def viewport(self) -> tuple[int, int, int, int]:
+        """The viewport at `capture`."""
+        v = self._viewport
+        return (v[0], v[1], v[2], v[3])

@@ -20,7 +20,7 @@ How it stays fast:
 
 It can live inside someone else's GL context (a pygame OPENGL window, a pysdl2
 app): construction and each flush save the GL state they touch and restore it
-afterwards (`guikit.render.glstate`).
+afterwards (`guikit.gl.GLStateSnapshot`).
 """
 
 from __future__ import annotations
@@ -39,9 +39,9 @@ from OpenGL.raw.GL.VERSION import GL_2_0 as _gl20  # noqa: N811 - a module, not 
 
 from guikit.gl import Buffer, Framebuffer, ShaderProgram, Texture2D, VertexArray
 from guikit.gl.context import require_context
+from guikit.gl.state import GLStateSnapshot, current_draw_framebuffer, sample_buffers
 from guikit.render.base import DrawList, Rect, Renderer
 from guikit.render.damage import area, damaged_rects, quads_touching
-from guikit.render.glstate import UIStateSnapshot, current_draw_framebuffer, sample_buffers
 from guikit.render.quads import (
     EMPTY,
     PAGE,
@@ -253,7 +253,7 @@ class GLRenderer(Renderer):
         super().__init__(theme)
         self.preserve_state = preserve_state
         self.layer_cache = layer_cache
-        self._state = UIStateSnapshot()
+        self._state = GLStateSnapshot(texture_units=1)
         self._released = False
         # Making programs, buffers and vertex arrays binds them: leave the host's state be.
         self._state.capture()
