@@ -83,7 +83,7 @@ class AOParams:
     gtao_slices: int = 3
     gtao_steps: int = 6
     gtao_power: float = 1.0
-    gtao_falloff: float = 0.2
+    gtao_falloff: float = 0.05
 
     def set(self, name: str, value: float) -> None:
         """Set `name` to `value`, clamped into its range.
