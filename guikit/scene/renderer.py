@@ -346,7 +346,8 @@ class SceneRenderer:
         GL.glPolygonOffset(1.5, 2.0)
         self._shadow_program["u_light_view_proj"] = self.light_view_proj
         self._shadow_program.use()
-        self._draw_scene()
+        first = self.scene.shadow_index_start
+        self._vao.draw(self._index_count - first, first=first)
         GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
         GL.glColorMask(True, True, True, True)
 

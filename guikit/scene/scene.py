@@ -50,11 +50,16 @@ class Material:
 
 @dataclass(frozen=True)
 class SceneObject:
-    """A mesh already in world space, with its material."""
+    """A mesh already in world space, with its material.
+
+    `casts_shadow` False leaves it out of the shadow map (the floor: nothing
+    lies below it, and it covers most of the map).
+    """
 
     name: str
     mesh: Mesh
     material: Material
+    casts_shadow: bool = True
 
 
 @dataclass(frozen=True)
@@ -124,6 +129,20 @@ class Scene:
             tris = tris @ m[:3, :3].T + m[:3, 3]
         return tris.astype(np.float32)
 
+    @property
+    def shadow_index_start(self) -> int:
+        """Index (into merged.indices, flattened) where the shadow casters begin.
+
+        Objects that cast no shadow are skipped only while they come first; one
+        after a caster is drawn into the shadow map anyway.
+        """
+        start = 0
+        for obj in self.objects:
+            if obj.casts_shadow:
+                break
+            start += 3 * obj.mesh.triangle_count
+        return start
+
     def vertex_data(self, access: np.ndarray | None = None) -> np.ndarray:
         """Interleaved float32 vertices: position 3, normal 3, albedo 3, fresnel,
         roughness, baked access (1 where `access` is None)."""
@@ -190,7 +209,7 @@ def demo_scene(detail: Mesh | None = None, mesh_path: str | Path | None = None) 
             log.error("cannot load the centre mesh, using a sphere instead: %s", error)
             detail = sphere(0.55, slices=48, stacks=32).transformed(translation(0, 0.55, 0))
     objects = [
-        SceneObject("floor", grid(20.0, 30.0, 60, 40), TILE),
+        SceneObject("floor", grid(20.0, 30.0, 60, 40), TILE, casts_shadow=False),
         SceneObject("box", box().transformed(translation(0, 0.5, 0) @ scaling(2, 1, 2)), BRICK),
         SceneObject("knot", detail.transformed(translation(0, 1.0, 0) @ scaling(0.9, 0.9, 0.9)),
                     IVORY),
