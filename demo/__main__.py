@@ -53,6 +53,7 @@ def main(argv: list[str] | None = None) -> int:
     """Run the demo; returns the process exit code."""
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    logging.getLogger("OpenGL").setLevel(logging.WARNING)  # its INFO lines are for its developers
     from guikit.backends.sdl import choose_video_driver
 
     headless = choose_video_driver(True if args.headless else None) == "offscreen"

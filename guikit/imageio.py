@@ -91,6 +91,9 @@ def encode_png(rgba: np.ndarray) -> bytes:
 
 
 def _save_with_sdl_image(path: str, rgba: np.ndarray) -> None:
+    import guikit.backends  # noqa: F401 - quiets pysdl2's import notice
+
+    # isort: split
     import sdl2
     from sdl2 import sdlimage
 
@@ -136,6 +139,9 @@ def _load_with_pygame(source: Path) -> np.ndarray:
 
 
 def _load_with_sdl_image(source: Path) -> np.ndarray:
+    import guikit.backends  # noqa: F401 - quiets pysdl2's import notice
+
+    # isort: split
     import sdl2
     from sdl2 import sdlimage
 
