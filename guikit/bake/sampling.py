@@ -5,18 +5,43 @@ from __future__ import annotations
 from typing import Literal
 
 import numpy as np
+from numba import njit, prange
 from numpy.typing import NDArray
 
 Weighting = Literal["uniform", "cosine"]
 WEIGHTINGS: tuple[str, ...] = ("uniform", "cosine")
 
 
-def unit_sphere(uniform: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Map pairs of uniform [0, 1) numbers (... x 2) to uniform unit vectors (... x 3)."""
-    z = 1.0 - 2.0 * uniform[..., 0]
-    phi = 2.0 * np.pi * uniform[..., 1]
-    r = np.sqrt(np.maximum(0.0, 1.0 - z * z))
-    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=-1)
+@njit(parallel=True, cache=True, nogil=True)
+def _directions(uniform, normals, cosine, out):
+    """The kernel of `hemisphere_directions`: one triangle's rays per iteration."""
+    for t in prange(normals.shape[0]):
+        nx, ny, nz = normals[t, 0], normals[t, 1], normals[t, 2]
+        for k in range(uniform.shape[1]):
+            # A uniform unit vector (Archimedes: z uniform in [-1, 1], angle uniform).
+            z = 1.0 - 2.0 * uniform[t, k, 0]
+            phi = 2.0 * np.pi * uniform[t, k, 1]
+            r = np.sqrt(max(0.0, 1.0 - z * z))
+            x = r * np.cos(phi)
+            y = r * np.sin(phi)
+            if cosine:
+                # normal + uniform unit vector, normalised, is cosine-distributed.
+                x += nx
+                y += ny
+                z += nz
+                length = np.sqrt(x * x + y * y + z * z)
+                if length > 1e-9:
+                    x /= length
+                    y /= length
+                    z /= length
+                else:  # s was exactly -normal
+                    x, y, z = nx, ny, nz
+            elif x * nx + y * ny + z * nz < 0:
+                # Flipped onto the normal's side: uniform over the hemisphere.
+                x, y, z = -x, -y, -z
+            out[t, k, 0] = x
+            out[t, k, 1] = y
+            out[t, k, 2] = z
 
 
 def hemisphere_directions(
@@ -24,7 +49,7 @@ def hemisphere_directions(
     rays: int,
     rng: np.random.Generator,
     weighting: Weighting = "uniform",
-) -> NDArray[np.float64]:
+) -> NDArray[np.float32]:
     """`rays` random unit directions on the side of each normal.
 
     "uniform" spreads them evenly over the hemisphere (the design's choice:
@@ -36,26 +61,20 @@ def hemisphere_directions(
     Args:
         normals: T x 3 unit normals.
         rays: Directions per normal.
-        rng: Source of randomness; the same state gives the same directions.
+        rng: Source of randomness: two uniform numbers per direction, drawn
+            in order, so the same state gives the same directions.
         weighting: "uniform" or "cosine".
 
     Returns:
-        T x rays x 3 unit directions.
+        T x rays x 3 float32 unit directions.
 
     Raises:
         ValueError: weighting is neither "uniform" nor "cosine".
     """
     if weighting not in WEIGHTINGS:
         raise ValueError(f"weighting must be one of {WEIGHTINGS}, got {weighting!r}")
-    sphere = unit_sphere(rng.random((len(normals), rays, 2)))
-    n = normals[:, None, :]
-    if weighting == "uniform":
-        side = np.sign(np.einsum("trk,tk->tr", sphere, normals))
-        return sphere * np.where(side < 0, -1.0, 1.0)[..., None]
-    lifted = sphere + n
-    length = np.linalg.norm(lifted, axis=-1, keepdims=True)
-    # normal + s vanishes only when s is exactly -normal: fall back to the normal.
-    safe = length[..., 0] > 1e-9
-    out = np.broadcast_to(n, lifted.shape).copy()
-    out[safe] = lifted[safe] / length[safe]
+    uniform = rng.random((len(normals), rays, 2))
+    out = np.empty((len(normals), rays, 3), np.float32)
+    _directions(uniform, np.ascontiguousarray(normals, dtype=np.float64),
+                weighting == "cosine", out)
     return out
