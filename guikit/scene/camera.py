@@ -76,7 +76,9 @@ class FlyCamera:
     """A yaw/pitch camera that moves along its own axes.
 
     Yaw turns about world +y: yaw 0 faces +z and a positive yaw turns towards
-    +x. Pitch tilts up (positive) or down and is clamped to +-89 degrees.
+    +x, which at yaw 0 is the camera's left (`right` = forward x up = -x: the
+    world is right-handed). Pitch tilts up (positive) or down and is clamped to
+    +-89 degrees.
 
     Args:
         position: start position in world units.
