@@ -2,19 +2,24 @@
 
 The frame, as in Luna's DirectX 12 SSAO demo:
 
-1. shadow: the main light's 2048^2 depth map (PCF when sampled).
+1. shadow: the main light's 2048^2 depth map (PCF when sampled), redrawn
+   only when the lights turn.
 2. normals: view-space normals into RGBA16F (cleared to (0, 0, 1, 0)) and the
    scene depth into a 24-bit depth texture.
 3. ao: a full-screen pass at `resolution_scale` of the window ("ssao",
-   "crytek" or "gtao") writing (normal, view depth, access) per texel.
-4. blur: `blur_count` bilateral iterations, horizontal then vertical,
-   ping-ponging two AO maps.
+   "crytek" or "gtao") writing the access and the blur's guide (normal, view
+   depth), both packed into RGBA8 (see ao_common.glsl).
+4. blur: the edge mask once, then `blur_count` bilateral iterations,
+   horizontal then vertical, ping-ponging two AO maps; the last pass writes
+   the plain access map the lighting samples.
 5. lighting: the scene again with depth test EQUAL and depth writes off, the
    access scaling only the ambient term; then the sky where depth is 1.
 6. present: the colour is blitted to the target, with an optional debug view.
 
 Every GL object is made in the constructor and resized by `resize`; `render`
-allocates none. Importing this module imports PyOpenGL but calls no GL.
+allocates none (an AO program for a new sample / slice / step count is
+compiled once, on the first frame that needs it). Importing this module
+imports PyOpenGL but calls no GL.
 """
 
 from __future__ import annotations
@@ -47,7 +52,6 @@ PASSES = ("shadow", "normals", "ao", "blur", "lighting", "present")
 """Pass names, in frame order, as keys of `SceneRenderer.pass_ms`."""
 
 SHADOW_SIZE = 2048
-_FLOATS_PER_VERTEX = 12
 _LAYOUT = ((0, 3, "f4"), (1, 3, "f4"), (2, 3, "f4"), (3, 1, "f4"), (4, 1, "f4"), (5, 1, "f4"))
 _SKY_CLEAR = (0.0, 0.0, 1.0, 0.0)
 _UNIT_NORMAL, _UNIT_DEPTH, _UNIT_AO, _UNIT_RANDOM, _UNIT_SHADOW, _UNIT_MASK = 0, 1, 2, 3, 4, 5
