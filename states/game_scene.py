@@ -156,7 +156,8 @@ class GameScene:
         """Queue the HUD (and the tuning panel) on the 2D renderer."""
         now = time.perf_counter()
         if self._hud_age == math.inf or now - self._hud_age >= HUD_REFRESH:
-            self._layout_hud()
+            size = getattr(renderer, "size", None)
+            self._layout_hud(size[1] if size else None)
             self._hud_age = now
         if not self._labels:
             return
@@ -193,15 +194,20 @@ class GameScene:
                               index == self.selected))
         return lines
 
-    def _layout_hud(self) -> None:
+    def _layout_hud(self, screen_height: int | None = None) -> None:
         lines = self.hud_lines()
         font = _font(self.context)
-        while len(self._labels) < len(lines):
-            self._labels.append(Label("", font=font, size=HUD_TEXT_SIZE))
-        del self._labels[len(lines):]
+        # Shrink the text (down to 9 px) when the panel would run off the screen.
         line_height = round(HUD_TEXT_SIZE * 1.35)
+        if screen_height:
+            line_height = max(12, min(line_height, (screen_height - 12) // len(lines)))
+        text_size = max(9, min(HUD_TEXT_SIZE, round(line_height / 1.35)))
+        while len(self._labels) < len(lines):
+            self._labels.append(Label("", font=font, size=text_size))
+        del self._labels[len(lines):]
         for index, ((text, accent), label) in enumerate(zip(lines, self._labels, strict=True)):
             label.text = text
+            label.text_size = text_size
             label.color = HUD_ACCENT if accent else HUD_COLOR
             label.position = (8, 6 + index * line_height)
 

@@ -93,7 +93,8 @@ class AOParams:
         """
         spec = _spec(name)
         value = min(spec.high, max(spec.low, float(value)))
-        setattr(self, name, round(value) if spec.integer else value)
+        # Rounded so that steps of 0.05 read 0.6, not 0.6000000000000001.
+        setattr(self, name, round(value) if spec.integer else round(value, 9))
         self._keep_order()
 
     def step(self, name: str, steps: int) -> None:
