@@ -14,7 +14,15 @@ from __future__ import annotations
 from typing import Any
 
 from guikit import State, StateStack
-from guikit.events import Event, Key, KeyPressed, KeyReleased
+from guikit.events import (
+    Event,
+    Key,
+    KeyPressed,
+    KeyReleased,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+)
 from guikit.scene.camera import FlyCamera
 from states import look
 from states.actions import Action
@@ -22,6 +30,9 @@ from states.game_scene import GameScene
 
 MOVE_SPEED = 6.0
 """Camera speed in scene units per second."""
+
+MOUSE_TURN = 0.005
+"""Radians the camera turns per pixel of mouse drag."""
 
 START_POSITION = (0.0, 2.0, -15.0)
 START_PITCH = -0.12
@@ -50,6 +61,7 @@ class GameState(State):
         self.clock = 0.0
         self.keys_down: set[Key] = set()
         self._view = GameScene(context)
+        self._drag_from: tuple[float, float] | None = None
 
     def handle_event(self, event: Event) -> bool:
         """Track held keys; Escape pressed pushes "pause"."""
@@ -60,7 +72,21 @@ class GameState(State):
                 self.keys_down.add(event.key)
         elif isinstance(event, KeyReleased):
             self.keys_down.discard(event.key)
+        else:
+            self._mouse_look(event)
         return True
+
+    def _mouse_look(self, event: Event) -> None:
+        """Dragging with a mouse button held turns the camera (right turns right)."""
+        if isinstance(event, MouseButtonPressed):
+            self._drag_from = (event.x, event.y)
+        elif isinstance(event, MouseButtonReleased):
+            self._drag_from = None
+        elif isinstance(event, MouseMoved) and self._drag_from is not None:
+            dx, dy = event.x - self._drag_from[0], event.y - self._drag_from[1]
+            # A positive yaw turns towards +x, the camera's left at yaw 0.
+            self.camera.turn(-MOUSE_TURN * dx, -MOUSE_TURN * dy)
+            self._drag_from = (event.x, event.y)
 
     def _scene_key(self, event: KeyPressed) -> bool:
         """The scene's actions (mode, debug view, lights, panel) and tuning keys."""
@@ -88,6 +114,7 @@ class GameState(State):
     def on_activate(self) -> None:
         """Back from pause: keys released while paused never reached us, so forget them."""
         self.keys_down.clear()
+        self._drag_from = None
 
     def on_destroy(self) -> None:
         """Release the scene's GL objects."""
@@ -114,4 +141,4 @@ class GameState(State):
         self._view.draw(width, height, self.camera)
 
 
-__all__ = ["MOVE_SPEED", "START_PITCH", "START_POSITION", "GameState", "make_camera"]
+__all__ = ["MOUSE_TURN", "MOVE_SPEED", "START_PITCH", "START_POSITION", "GameState", "make_camera"]

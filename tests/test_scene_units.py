@@ -223,3 +223,25 @@ def test_a_missing_or_corrupt_centre_mesh_does_not_stop_the_scene(tmp_path, capl
     assert "knot.obj:2" in caplog.text
     assert demo_scene(mesh_path=tmp_path / "missing.obj").triangle_count > 4000
     assert any(o.name == "knot" and o.mesh.triangle_count > 1000 for o in scene.objects)
+
+
+def test_dragging_the_mouse_turns_the_game_camera():
+    from types import SimpleNamespace
+
+    from guikit import StateStack
+    from guikit.events import MouseButtonPressed, MouseButtonReleased, MouseMoved
+    from guikit.input import KeyBindings
+    from states.actions import DEFAULT_KEYS
+    from states.game import GameState
+
+    stack = StateStack(SimpleNamespace(bindings=KeyBindings(DEFAULT_KEYS)))
+    game = GameState(stack, stack.context)
+    yaw, pitch = game.camera.yaw, game.camera.pitch
+    game.handle_event(MouseMoved(100, 100))  # no button: no turn
+    assert (game.camera.yaw, game.camera.pitch) == (yaw, pitch)
+    game.handle_event(MouseButtonPressed(100, 100))
+    game.handle_event(MouseMoved(140, 90))  # right and up
+    game.handle_event(MouseButtonReleased(140, 90))
+    game.handle_event(MouseMoved(300, 300))
+    assert game.camera.yaw < yaw and game.camera.pitch > pitch
+    assert game.camera.forward[0] < 0.0  # turned to its right, which is -x at the start
