@@ -145,7 +145,7 @@ def loop_shader(fmt: str, offsets: np.ndarray, scatter: bool) -> str:
     full-size depth from the half-size map; otherwise texelFetch around the pixel, as
     the blur and mask read their own-size maps.
     """
-    sampler = "usampler2D" if fmt == "r32ui" else "sampler2D"
+    sampler = "sampler2D"
     lines = []
     for dx, dy in offsets:
         if scatter:

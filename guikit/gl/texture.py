@@ -32,8 +32,6 @@ FORMATS: dict[str, TextureFormat] = {
     "rg16f": TextureFormat(GL.GL_RG16F, GL.GL_RG, GL.GL_FLOAT, 2, np.float32),
     "rgba16f": TextureFormat(GL.GL_RGBA16F, GL.GL_RGBA, GL.GL_FLOAT, 4, np.float32),
     "rgba32f": TextureFormat(GL.GL_RGBA32F, GL.GL_RGBA, GL.GL_FLOAT, 4, np.float32),
-    # Unsigned-integer texels (sample with usampler2D / texelFetch, "nearest" filter only).
-    "r32ui": TextureFormat(GL.GL_R32UI, GL.GL_RED_INTEGER, GL.GL_UNSIGNED_INT, 1, np.uint32),
     "depth24": TextureFormat(
         GL.GL_DEPTH_COMPONENT24, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT, 1, np.float32
     ),
