@@ -180,8 +180,9 @@ def fetch_bounds(params, ao_size: tuple[int, int], rates: dict[str, float]) -> d
     pixels = ao_size[0] * ao_size[1]
     ssao = pixels * (1 / rates["rgba16f"] + (1 + params.sample_count) / rates["depth24"]
                      + 1 / rates["rgba8"])
-    passes = max(1, 2 * params.blur_count)
-    mask = 22 if params.blur_count else 0
+    count = params.blur_iterations("ssao")
+    passes = max(1, 2 * count)
+    mask = 22 if count else 0
     blur = pixels * (mask + 12 * passes) / rates["rgba8"]
     return {"ao": 1000.0 * ssao, "blur": 1000.0 * blur}
 

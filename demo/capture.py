@@ -40,7 +40,7 @@ _MODE_KEYS = {
              "blur_count", "resolution_scale", "far_fade_start", "far_fade_end"),
     "crytek": ("radius", "epsilon", "power", "sample_count", "blur_count", "resolution_scale",
                "far_fade_start", "far_fade_end"),
-    "gtao": ("radius", "gtao_slices", "gtao_steps", "gtao_falloff", "gtao_power", "blur_count",
+    "gtao": ("radius", "gtao_slices", "gtao_steps", "gtao_falloff", "gtao_power", "gtao_blur_count",
              "resolution_scale", "far_fade_start", "far_fade_end"),
     "baked": ("radius", "bake_rays"),
     "off": ("radius",),
@@ -123,7 +123,8 @@ def run_capture(out: Path, size: tuple[int, int], modes: list[str],
     with SceneRenderer(scene, width, height, params, baked_access=baked) as renderer:
         for index, mode in enumerate(modes):
             renderer.set_mode(mode)
-            raw = dataclasses.replace(params, power=1.0, gtao_power=1.0, blur_count=0)
+            raw = dataclasses.replace(params, power=1.0, gtao_power=1.0, blur_count=0,
+                                      gtao_blur_count=0)
             renderer.params = raw
             renderer.render(camera, 0.0)
             _save_npy(out / f"access_{mode}.npy", renderer.read_access())

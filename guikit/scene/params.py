@@ -47,6 +47,7 @@ SPECS: dict[str, ParamSpec] = {
     "gtao_steps": ParamSpec(1, 8, 1, integer=True, doc="gtao depth samples per side of a slice"),
     "gtao_power": ParamSpec(0.25, 6.0, 0.25, doc="gtao contrast exponent"),
     "gtao_falloff": ParamSpec(0.05, 1.0, 0.05, doc="gtao fade-out band, fraction of radius"),
+    "gtao_blur_count": ParamSpec(0, 6, 1, integer=True, doc="gtao's blur iterations"),
 }
 
 
@@ -68,6 +69,9 @@ class AOParams:
         gtao_slices / gtao_steps: gtao's directions and samples per side.
         gtao_power: gtao's contrast exponent (1: unbiased).
         gtao_falloff: the last fraction of the radius over which gtao's samples fade out.
+        gtao_blur_count: blur iterations for gtao, 2: its raw values are smoother
+            than ssao's (XeGTAO denoises with a single pass), and more iterations
+            wash out thin contact shadows.
     """
 
     radius: float = 0.5
@@ -84,6 +88,7 @@ class AOParams:
     gtao_steps: int = 6
     gtao_power: float = 1.0
     gtao_falloff: float = 0.05
+    gtao_blur_count: int = 2
 
     def set(self, name: str, value: float) -> None:
         """Set `name` to `value`, clamped into its range.
@@ -107,6 +112,10 @@ class AOParams:
             self.fade_end = self.fade_start + SPECS["fade_end"].step
         if self.far_fade_end <= self.far_fade_start:
             self.far_fade_end = self.far_fade_start + SPECS["far_fade_end"].step
+
+    def blur_iterations(self, mode: str) -> int:
+        """The blur iterations `mode` uses (gtao has its own count)."""
+        return self.gtao_blur_count if mode == "gtao" else self.blur_count
 
     def as_dict(self) -> dict[str, Any]:
         """All settings by name."""

@@ -9,7 +9,8 @@ The frame, as in Luna's DirectX 12 SSAO demo:
 3. ao: a full-screen pass at `resolution_scale` of the window ("ssao",
    "crytek" or "gtao") writing the access and the blur's guide (normal, view
    depth), both packed into RGBA8 (see ao_common.glsl).
-4. blur: the edge mask once, then `blur_count` bilateral iterations,
+4. blur: the edge mask once, then `blur_count` (gtao: `gtao_blur_count`)
+   bilateral iterations,
    horizontal then vertical, ping-ponging two AO maps; the last pass writes
    the plain access map the lighting samples.
 5. lighting: the scene again with depth test EQUAL and depth writes off, the
@@ -399,7 +400,7 @@ class SceneRenderer:
 
         With blur_count 0 a single copy pass (direction (0, 0)) unpacks the AO map.
         """
-        count = self.params.blur_count
+        count = self.params.blur_iterations(self.mode)
         if count:
             self._mask_fbo.use()
             self.guide_texture.use(_UNIT_AO)
@@ -493,7 +494,7 @@ class SceneRenderer:
         self._fullscreen.draw()
 
     def blur_map(self, access: np.ndarray, guide: np.ndarray) -> np.ndarray:
-        """Run the bilateral blur (`params.blur_count` iterations) on given maps.
+        """Run the bilateral blur (the current mode's iterations) on given maps.
 
         For tests and figures: packs `access` (H, W) and `guide` (H, W, 4: view
         normal xyz, view depth) into the AO maps as an AO pass would, blurs them
