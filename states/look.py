@@ -86,8 +86,18 @@ def column(buttons: Iterable[Any], *, centre_x: float, top: float,
         button.text_size = text_size
 
 
+def menu_column(buttons: Iterable[Any], size: tuple[int, int], top_fraction: float) -> None:
+    """Lay out a screen's menu buttons: centred, the column's top at `top_fraction` of
+    the height, with the menu's button size, spacing and text size for that height."""
+    width, height = size
+    column(buttons, centre_x=width / 2, top=height * top_fraction,
+           button_size=scaled_size(MENU_BUTTON, height), spacing=scaled(16, height),
+           text_size=scaled(21, height))
+
+
 __all__ = [
     "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "MENU_BUTTON", "PANEL_COLOR", "SUBTLE_COLOR",
-    "TITLE_COLOR", "column", "draw_background", "fill", "font", "scaled", "scaled_size",
+    "TITLE_COLOR", "column", "draw_background", "fill", "font", "menu_column", "scaled",
+    "scaled_size",
     "screen_size", "text_centred",
 ]

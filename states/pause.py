@@ -49,10 +49,7 @@ class PauseState(State):
         if size == self._laid_out_for:
             return
         self._laid_out_for = size
-        width, height = size
-        look.column(self.buttons.values(), centre_x=width / 2, top=height * 0.52,
-                    button_size=look.scaled_size(look.MENU_BUTTON, height),
-                    spacing=look.scaled(16, height), text_size=look.scaled(21, height))
+        look.menu_column(self.buttons.values(), size, top_fraction=0.52)
 
     def handle_event(self, event: Event) -> bool:
         """Escape resumes; the buttons take the rest; the game sees nothing."""
