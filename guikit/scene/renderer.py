@@ -130,8 +130,15 @@ class SceneRenderer:
         # faster on llvmpipe); one program per setting, made when first needed.
         self._ao_program_cache: dict[tuple, ShaderProgram] = {}
         weights = ", ".join(f"{w:.8f}" for w in ssao.blur_weights())
-        self._blur_program = self._keep(ShaderProgram.from_package(
-            "fullscreen", "blur", defines={"BLUR_WEIGHTS": f"float[11]({weights})"}))
+        # One blur program per direction (and one to copy): constant offsets let
+        # llvmpipe fold each tap's address arithmetic.
+        self._blur_programs = {
+            name: self._keep(ShaderProgram.from_package("fullscreen", "blur", defines={
+                "BLUR_WEIGHTS": f"float[11]({weights})", "DIRECTION": direction,
+                "MASK_SHIFT": shift, "COPY": int(name == "copy")}))
+            for name, direction, shift in (("horizontal", "ivec2(1, 0)", 0),
+                                           ("vertical", "ivec2(0, 1)", 11),
+                                           ("copy", "ivec2(0)", 0))}
         self._mask_program = program("fullscreen", "blur_mask")
         self._debug_program = program("fullscreen", "scene_debug")
 
@@ -199,8 +206,9 @@ class SceneRenderer:
         return program
 
     def _set_constant_uniforms(self) -> None:
-        self._blur_program["u_input"] = _UNIT_AO
-        self._blur_program["u_mask"] = _UNIT_MASK
+        for blur in self._blur_programs.values():
+            blur["u_input"] = _UNIT_AO
+            blur["u_mask"] = _UNIT_MASK
         self._mask_program["u_guide"] = _UNIT_AO
         self._mask_program["u_normal_threshold"] = ssao.BLUR_NORMAL_THRESHOLD
         self._mask_program["u_depth_threshold"] = ssao.BLUR_DEPTH_THRESHOLD
@@ -406,19 +414,16 @@ class SceneRenderer:
             self.guide_texture.use(_UNIT_AO)
             self._mask_program.use()
             self._fullscreen.draw()
-        steps = [(d, shift) for _ in range(count) for d, shift in (((1, 0), 0), ((0, 1), 11))]
-        steps = steps or [((0, 0), 0)]
-        prog = self._blur_program
+        steps = [self._blur_programs[d] for _ in range(count) for d in ("horizontal", "vertical")]
+        steps = steps or [self._blur_programs["copy"]]
         self.mask_texture.use(_UNIT_MASK)
-        prog.use()
         source = 0
-        for index, (direction, shift) in enumerate(steps):
+        for index, prog in enumerate(steps):
             last = index == len(steps) - 1
             (self._access_fbo if last else self._ao_fbos[1 - source]).use()
             self.ao_textures[source].use(_UNIT_AO)
-            prog["u_direction"] = direction
-            prog["u_mask_shift"] = shift
             prog["u_pack_output"] = not last
+            prog.use()
             self._fullscreen.draw()
             source = 1 - source
 
