@@ -23,13 +23,6 @@ uniform vec2 u_far_fade;          // view depths where AO starts and ends fading
 layout(location = 0) out vec4 o_access;
 layout(location = 1) out vec4 o_guide;
 
-// Occlusion falls off with the depth gap; below epsilon the sample is taken
-// to lie on p's own surface and does not occlude.
-float occlusion_fade(float dist_z) {
-    if (dist_z <= u_epsilon) return 0.0;
-    return clamp((u_fade_end - dist_z) / (u_fade_end - u_fade_start), 0.0, 1.0);
-}
-
 void main() {
     vec2 uv = texel_centre(v_uv, vec2(textureSize(u_depth_map, 0)));
     vec3 n = normalize(textureLod(u_normal_map, uv, 0.0).xyz);
@@ -44,23 +37,35 @@ void main() {
     vec3 p = (pz / v.z) * v;
     vec3 random_vec = 2.0 * textureLod(u_random_map, 4.0 * v_uv, 0.0).rgb - 1.0;
 
+    // Per-pixel constants, hoisted out of the sample loop (llvmpipe does not).
+    // tex_scale carries the sign of w = -q.z; view_z's 2 d - 1 + A folds to
+    // 2 d + depth_bias; the fade's division becomes a multiply-add.
+    vec2 tex_scale = -0.5 * vec2(u_proj[0][0], u_proj[1][1]);
+    float depth_bias = u_proj[2][2] - 1.0;
+    float fade_scale = 1.0 / (u_fade_end - u_fade_start);
+    float fade_bias = u_fade_end * fade_scale;
     float occlusion = 0.0;
-    vec2 tex_scale = 0.5 * vec2(u_proj[0][0], u_proj[1][1]);
     for (int i = 0; i < SAMPLE_COUNT; ++i) {
         vec3 offset = reflect(offsets[i], random_vec);
         float flip = sign(dot(offset, n));
-        vec3 q = p + flip * u_radius * offset;
+        vec3 q = p + (flip * u_radius) * offset;
         // q's projective texture coordinates (texture matrix x projection x q,
-        // divided by w = -q.z), written out for a symmetric perspective.
-        vec2 q_uv = q.xy * (tex_scale / -q.z) + 0.5;
-        float rz = view_z(depth_at(u_depth_map, q_uv), u_proj);
-        vec3 r = (rz / q.z) * q;
+        // divided by w = -q.z), written out for a symmetric perspective; one
+        // reciprocal of q.z serves them and r.
+        float inv_qz = 1.0 / q.z;
+        vec2 q_uv = q.xy * (tex_scale * inv_qz) + 0.5;
+        float rz = -u_proj[3][2] / (2.0 * depth_at(u_depth_map, q_uv) + depth_bias);  // view_z
+        vec3 r = (rz * inv_qz) * q;
         // Luna's p.z - r.z in a view space looking down +z: how far r is in
         // front of p. Here z is negative in front, so it is r.z - p.z.
         float dist_z = r.z - p.z;
         vec3 d = r - p;
         float dp = max(dot(n, d), 0.0) * inversesqrt(max(dot(d, d), 1e-12));  // n . normalize(r - p)
-        occlusion += dp * occlusion_fade(dist_z);
+        // Occlusion falls off with the depth gap, linearly from fade start to
+        // fade end; below epsilon the sample is taken to lie on p's own
+        // surface and does not occlude.
+        float fade = dist_z <= u_epsilon ? 0.0 : clamp(fade_bias - dist_z * fade_scale, 0.0, 1.0);
+        occlusion += dp * fade;
     }
     float access = 1.0 - occlusion / float(SAMPLE_COUNT);
     // Far away the depth buffer is too coarse for the test: fade AO out.
