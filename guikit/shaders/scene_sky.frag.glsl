@@ -3,13 +3,21 @@ in vec3 v_direction;
 uniform int u_output;  // as scene_lit: 1 and 2 write the sky's access (1) / 1/8
 out vec4 o_colour;
 
+// up^0.625 = up^(1/2) up^(1/8): three square roots, which llvmpipe runs as
+// single instructions, where pow (exp2 of log2) was a third of the sky's cost.
+// (The curve was up^0.6; the colours differ by under 2/255.)
+float gradient(float up) {
+    float r = sqrt(max(up, 0.0));
+    return r * sqrt(sqrt(r));
+}
+
 void main() {
     if (u_output == 1) { o_colour = vec4(1.0); return; }
     if (u_output == 2) { o_colour = vec4(0.125); return; }
-    float up = normalize(v_direction).y;
+    float up = v_direction.y * inversesqrt(dot(v_direction, v_direction));  // normalised
     vec3 horizon = vec3(0.78, 0.84, 0.9);
     vec3 zenith = vec3(0.3, 0.46, 0.74);
     vec3 ground = vec3(0.55, 0.57, 0.6);
-    vec3 colour = up >= 0.0 ? mix(horizon, zenith, pow(up, 0.6)) : mix(horizon, ground, -up);
+    vec3 colour = up >= 0.0 ? mix(horizon, zenith, gradient(up)) : mix(horizon, ground, -up);
     o_colour = vec4(colour, 1.0);
 }
