@@ -89,15 +89,15 @@ def pack_access(access: np.ndarray) -> np.ndarray:
 
 def pack_guide(normals: np.ndarray, depth: np.ndarray) -> np.ndarray:
     """Normals (H, W, 3) and view depth (H, W) as the blur guide (see ao_common.glsl):
-    uint8 (H, W, 4), the normal's x and y in R and G, then a 16-bit code of the
-    depth (15 bits) and the sign of the normal's z (low bit) in B and A."""
+    uint8 (H, W, 4), the normal's x and y in R and G, then the depth to 15 bits
+    (B the high 8, A the low 7) with the sign of the normal's z as A's top bit."""
     n = np.asarray(normals, np.float64)
-    code = 2 * np.floor(np.clip(np.asarray(depth, np.float64) / GUIDE_DEPTH_RANGE, 0, 1)
-                        * 32767 + 0.5).astype(np.uint32) + (n[..., 2] < 0)
-    out = np.empty((*code.shape, 4), np.uint8)
+    q = np.floor(np.clip(np.asarray(depth, np.float64) / GUIDE_DEPTH_RANGE, 0, 1)
+                 * 32767 + 0.5).astype(np.uint32)
+    out = np.empty((*q.shape, 4), np.uint8)
     out[..., :2] = np.floor((0.5 * n[..., :2] + 0.5) * 255.0 + 0.5).astype(np.uint8)
-    out[..., 2] = code >> 8
-    out[..., 3] = code & 255
+    out[..., 2] = q >> 7
+    out[..., 3] = (q & 127) + 128 * (n[..., 2] < 0)
     return out
 
 

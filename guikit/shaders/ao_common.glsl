@@ -34,25 +34,28 @@ float unpack_access(vec4 texel) {
     return ACCESS_RANGE * unpack16(texel.xy);
 }
 
-// The guide: the normal's x and y in R and G (8 bits each), and in B and A a
-// 16-bit code holding the view depth (15 bits) and the sign of the normal's z
-// (the low bit), so decoding is a square root, not an octahedral unfold: the
-// edge mask decodes twenty of these per pixel.
+// The guide: the normal's x and y in R and G (8 bits each), and in B and A
+// the view depth to 15 bits (B the high 8, A the low 7) with the sign of the
+// normal's z as A's top bit. The edge mask decodes twenty-two of these per
+// pixel, so the layout is chosen for a cheap decode: a square root for the
+// normal's z, and for the depth one comparison (the sign bit) and a dot
+// product -- no floor, since an RGBA8 texel reads back as exactly k / 255.
 vec4 pack_guide(vec3 n, float depth) {
-    float code = 2.0 * floor(clamp(depth / GUIDE_DEPTH_RANGE, 0.0, 1.0) * 32767.0 + 0.5)
-                 + (n.z < 0.0 ? 1.0 : 0.0);
-    float high = floor(code / 256.0);
-    return vec4(0.5 * n.xy + 0.5, vec2(high, code - 256.0 * high) / 255.0);
+    float q = floor(clamp(depth / GUIDE_DEPTH_RANGE, 0.0, 1.0) * 32767.0 + 0.5);
+    float high = floor(q / 128.0);
+    float low = q - 128.0 * high + (n.z < 0.0 ? 128.0 : 0.0);
+    return vec4(0.5 * n.xy + 0.5, vec2(high, low) / 255.0);
 }
 
 // (unit normal, view depth) of a guide texel.
 vec4 unpack_guide(vec4 texel) {
+    const float DEPTH_STEP = GUIDE_DEPTH_RANGE / 32767.0;
     vec2 e = 2.0 * texel.xy - 1.0;
-    float code = dot(floor(texel.zw * 255.0 + 0.5), vec2(256.0, 1.0));
-    float half_code = floor(0.5 * code);
+    bool z_negative = texel.w > 0.5;  // A >= 128 / 255: the sign bit is set
+    float depth = dot(texel.zw, vec2(255.0 * 128.0, 255.0) * DEPTH_STEP)
+                  - (z_negative ? 128.0 * DEPTH_STEP : 0.0);
     float z = sqrt(max(0.0, 1.0 - dot(e, e)));
-    vec3 n = vec3(e, code > 2.0 * half_code ? -z : z);
-    return vec4(n, GUIDE_DEPTH_RANGE * half_code / 32767.0);
+    return vec4(e, z_negative ? -z : z, depth);
 }
 
 // View-space z (negative in front of the camera) from a [0, 1] depth-buffer

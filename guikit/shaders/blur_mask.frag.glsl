@@ -14,15 +14,20 @@ uniform float u_depth_threshold;   // 0.2
 
 out vec4 o_mask;
 
-uint edge_bits(ivec2 centre, ivec2 direction, vec4 c, ivec2 last) {
+// AXIS is 0 (x) or 1 (y), a constant after inlining: only that coordinate
+// moves, so only it is clamped and tested against the map (llvmpipe does not
+// work out that the other one stays put).
+uint edge_bits(ivec2 centre, int axis, vec4 c, ivec2 last) {
     // No "continue" for i = 0 (the centre passes its own test anyway): a loop
     // without one unrolls, which llvmpipe runs several times faster.
     uint bits = 0u;
     for (int i = -5; i <= 5; ++i) {
-        ivec2 at = centre + i * direction;
-        vec4 s = unpack_guide(texelFetch(u_guide, clamp(at, ivec2(0), last), 0));
+        int moved = centre[axis] + i;
+        ivec2 at = centre;
+        at[axis] = clamp(moved, 0, last[axis]);
+        vec4 s = unpack_guide(texelFetch(u_guide, at, 0));
         // A tap off the map gets no bit: the blur then need not clamp its fetches.
-        bool inside = all(greaterThanEqual(at, ivec2(0))) && all(lessThanEqual(at, last));
+        bool inside = moved >= 0 && moved <= last[axis];
         bool same = inside && dot(s.xyz, c.xyz) >= u_normal_threshold
                     && abs(s.w - c.w) <= u_depth_threshold;
         bits |= same ? (1u << uint(i + 5)) : 0u;
@@ -34,8 +39,7 @@ void main() {
     ivec2 centre = ivec2(gl_FragCoord.xy);
     ivec2 last = textureSize(u_guide, 0) - 1;
     vec4 c = unpack_guide(texelFetch(u_guide, centre, 0));
-    uint bits = edge_bits(centre, ivec2(1, 0), c, last)
-                | (edge_bits(centre, ivec2(0, 1), c, last) << 11u);
+    uint bits = edge_bits(centre, 0, c, last) | (edge_bits(centre, 1, c, last) << 11u);
     o_mask = vec4(float(bits & 255u), float((bits >> 8u) & 255u), float(bits >> 16u), 255.0)
              / 255.0;
 }
