@@ -173,17 +173,16 @@ def fetch_bounds(params, ao_size: tuple[int, int], rates: dict[str, float]) -> d
     """Milliseconds the ssao pass and the blur would take at the fetch-loop rates.
 
     ssao: the normal (RGBA16F), p's depth and one depth per sample (depth24), the
-    random vector (RGBA8). Blur: the edge mask reads 2 x 11 guide texels, each
-    blur pass one mask texel and 11 access texels (all RGBA8); with blur_count 0
-    a single copy pass still reads 12.
+    random vector (RGBA8). Blur: the edge test reads the centre's and 2 x 5 more
+    guide texels and the AO texel, each blur pass 11 access texels (all RGBA8);
+    with blur_count 0 a single copy pass reads 1.
     """
     pixels = ao_size[0] * ao_size[1]
     ssao = pixels * (1 / rates["rgba16f"] + (1 + params.sample_count) / rates["depth24"]
                      + 1 / rates["rgba8"])
     count = params.blur_iterations("ssao")
-    passes = max(1, 2 * count)
-    mask = 22 if count else 0
-    blur = pixels * (mask + 12 * passes) / rates["rgba8"]
+    fetches = 12 + 11 * 2 * count if count else 1
+    blur = pixels * fetches / rates["rgba8"]
     return {"ao": 1000.0 * ssao, "blur": 1000.0 * blur}
 
 

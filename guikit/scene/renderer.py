@@ -9,10 +9,10 @@ The frame, as in Luna's DirectX 12 SSAO demo:
 3. ao: a full-screen pass at `resolution_scale` of the window ("ssao",
    "crytek" or "gtao") writing the access and the blur's guide (normal, view
    depth), both packed into RGBA8 (see ao_common.glsl).
-4. blur: the edge mask once, then `blur_count` (gtao: `gtao_blur_count`)
-   bilateral iterations,
-   horizontal then vertical, ping-ponging two AO maps; the last pass writes
-   the plain access map the lighting samples.
+4. blur: the edge test once (each texel's bits for its neighbours ahead,
+   added to the AO map), then `blur_count` (gtao: `gtao_blur_count`)
+   bilateral iterations, horizontal then vertical, ping-ponging two AO maps;
+   the last pass writes the plain access map the lighting samples.
 5. lighting: the scene again with depth test EQUAL and depth writes off, the
    access scaling only the ambient term; then the sky where depth is 1.
 6. present: the colour is blitted to the target, with an optional debug view.
@@ -55,7 +55,7 @@ PASSES = ("shadow", "normals", "ao", "blur", "lighting", "present")
 SHADOW_SIZE = 2048
 _LAYOUT = ((0, 3, "f4"), (1, 3, "f4"), (2, 3, "f4"), (3, 1, "f4"), (4, 1, "f4"), (5, 1, "f4"))
 _SKY_CLEAR = (0.0, 0.0, 1.0, 0.0)
-_UNIT_NORMAL, _UNIT_DEPTH, _UNIT_AO, _UNIT_RANDOM, _UNIT_SHADOW, _UNIT_MASK = 0, 1, 2, 3, 4, 5
+_UNIT_NORMAL, _UNIT_DEPTH, _UNIT_AO, _UNIT_RANDOM, _UNIT_SHADOW, _UNIT_GUIDE = 0, 1, 2, 3, 4, 5
 
 
 class SceneRenderer:
@@ -135,10 +135,10 @@ class SceneRenderer:
         self._blur_programs = {
             name: self._keep(ShaderProgram.from_package("fullscreen", "blur", defines={
                 "BLUR_WEIGHTS": f"float[11]({weights})", "DIRECTION": direction,
-                "MASK_SHIFT": shift, "COPY": int(name == "copy")}))
-            for name, direction, shift in (("horizontal", "ivec2(1, 0)", 0),
-                                           ("vertical", "ivec2(0, 1)", 11),
-                                           ("copy", "ivec2(0)", 0))}
+                "AXIS": axis, "COPY": int(name == "copy")}))
+            for name, direction, axis in (("horizontal", "ivec2(1, 0)", 0),
+                                          ("vertical", "ivec2(0, 1)", 1),
+                                          ("copy", "ivec2(0)", 0))}
         self._mask_program = program("fullscreen", "blur_mask")
         self._debug_program = program("fullscreen", "scene_debug")
 
@@ -163,19 +163,17 @@ class SceneRenderer:
         GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_FUNC, GL.GL_LEQUAL)
         self._shadow_fbo = self._keep(Framebuffer(depth=self.shadow_texture))
         aw, ah = ssao.half_size(w, h, self.params.resolution_scale)
-        # Two packed access maps to ping-pong, the blur guide (normal, view depth)
-        # and the blur's per-frame edge mask, all RGBA8 (llvmpipe's fast format,
-        # see ao_common.glsl); the last blur pass writes the plain access (8 bits
-        # are plenty once blurred) into a map the lighting samples with linear
-        # filtering, as Luna's.
+        # Two packed access maps to ping-pong (the access and, once the edge test
+        # has run, each texel's edge bits) and the blur guide (normal, view
+        # depth), all RGBA8 (llvmpipe's fast format, see ao_common.glsl); the
+        # last blur pass writes the plain access (8 bits are plenty once blurred)
+        # into a map the lighting samples with linear filtering, as Luna's.
         self.ao_textures = [self._keep(Texture2D(aw, ah, "rgba8", filter="nearest"))
                             for _ in range(2)]
         self.guide_texture = self._keep(Texture2D(aw, ah, "rgba8", filter="nearest"))
-        self.mask_texture = self._keep(Texture2D(aw, ah, "rgba8", filter="nearest"))
         self.access_texture = self._keep(Texture2D(aw, ah, "rgba8", filter="linear"))
         self._ao_fbo = self._keep(Framebuffer([self.ao_textures[0], self.guide_texture]))
         self._ao_fbos = [self._keep(Framebuffer(t)) for t in self.ao_textures]
-        self._mask_fbo = self._keep(Framebuffer(self.mask_texture))
         self._access_fbo = self._keep(Framebuffer(self.access_texture))
         self._ao_scale = self.params.resolution_scale
         self.random_texture = self._keep(Texture2D(
@@ -208,8 +206,8 @@ class SceneRenderer:
     def _set_constant_uniforms(self) -> None:
         for blur in self._blur_programs.values():
             blur["u_input"] = _UNIT_AO
-            blur["u_mask"] = _UNIT_MASK
-        self._mask_program["u_guide"] = _UNIT_AO
+        self._mask_program["u_access"] = _UNIT_AO
+        self._mask_program["u_guide"] = _UNIT_GUIDE
         self._mask_program["u_normal_threshold"] = ssao.BLUR_NORMAL_THRESHOLD
         self._mask_program["u_depth_threshold"] = ssao.BLUR_DEPTH_THRESHOLD
         self._lit_program["u_ao_map"] = _UNIT_AO
@@ -241,10 +239,9 @@ class SceneRenderer:
 
     def _resize_ao(self) -> None:
         aw, ah = ssao.half_size(*self.size, self.params.resolution_scale)
-        for texture in (*self.ao_textures, self.guide_texture, self.mask_texture,
-                        self.access_texture):
+        for texture in (*self.ao_textures, self.guide_texture, self.access_texture):
             texture.resize(aw, ah)
-        for fbo in (self._ao_fbo, *self._ao_fbos, self._mask_fbo, self._access_fbo):
+        for fbo in (self._ao_fbo, *self._ao_fbos, self._access_fbo):
             fbo.resize(aw, ah)
         self._ao_scale = self.params.resolution_scale
 
@@ -404,20 +401,23 @@ class SceneRenderer:
         self._fullscreen.draw()
 
     def _blur_passes(self) -> None:
-        """Edge mask, then 2 x blur_count passes; the last writes the plain access map.
+        """Edge test, then 2 x blur_count passes; the last writes the plain access map.
 
-        With blur_count 0 a single copy pass (direction (0, 0)) unpacks the AO map.
+        The edge test copies the AO map (ao_textures[0]) into ao_textures[1]
+        with each texel's edge bits added; the blur passes start from there.
+        With blur_count 0 a single copy pass unpacks the AO map.
         """
         count = self.params.blur_iterations(self.mode)
+        source = 0
         if count:
-            self._mask_fbo.use()
-            self.guide_texture.use(_UNIT_AO)
+            self._ao_fbos[1].use()
+            self.ao_textures[0].use(_UNIT_AO)
+            self.guide_texture.use(_UNIT_GUIDE)
             self._mask_program.use()
             self._fullscreen.draw()
+            source = 1
         steps = [self._blur_programs[d] for _ in range(count) for d in ("horizontal", "vertical")]
         steps = steps or [self._blur_programs["copy"]]
-        self.mask_texture.use(_UNIT_MASK)
-        source = 0
         for index, prog in enumerate(steps):
             last = index == len(steps) - 1
             (self._access_fbo if last else self._ao_fbos[1 - source]).use()

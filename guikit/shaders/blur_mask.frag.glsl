@@ -1,36 +1,41 @@
 #version 330 core
 // Edge test of Luna's bilateral blur, done once per frame instead of once per
 // blur pass: the guide (normal, view depth) does not change between the blur
-// iterations, so neither does which neighbours a tap may use. Bit i + 5
-// (i = -5..5) says whether the neighbour i texels away horizontally passes
-// (normals' dot >= 0.8, view depths within 0.2; the centre always does); bits
-// 11 + i + 5 do the same vertically. The 22 bits go out in R, G and B of an
-// RGBA8 texel (see ao_common.glsl for why RGBA8).
+// iterations, so neither does which neighbours a tap may use.
+//
+// The test of a pair of texels (normals' dot >= 0.8, view depths within 0.2)
+// is symmetric, so each texel tests only the five neighbours ahead of it on
+// each axis (+x and +y): bit k - 1 says whether the neighbour k texels ahead
+// passes. A blur tap k texels behind reads the same bit from the texel it
+// fetches anyway (see blur.frag.glsl). That halves this pass's fetches and
+// spares the blur passes a mask fetch.
+//
+// Output: the AO map texel with its edge bits added, in the layout the blur
+// reads: the packed access in R and G (copied), the +x bits in B and the +y
+// bits in A. RGBA8 throughout (see ao_common.glsl for why).
 #include "ao_common.glsl"
 
 uniform sampler2D u_guide;
+uniform sampler2D u_access;        // the AO pass's packed access
 uniform float u_normal_threshold;  // 0.8
 uniform float u_depth_threshold;   // 0.2
 
-out vec4 o_mask;
+out vec4 o_access;
 
 // AXIS is 0 (x) or 1 (y), a constant after inlining: only that coordinate
 // moves, so only it is clamped and tested against the map (llvmpipe does not
 // work out that the other one stays put).
-uint edge_bits(ivec2 centre, int axis, vec4 c, ivec2 last) {
-    // No "continue" for i = 0 (the centre passes its own test anyway): a loop
-    // without one unrolls, which llvmpipe runs several times faster.
+uint forward_bits(ivec2 centre, int axis, vec4 c, ivec2 last) {
     uint bits = 0u;
-    for (int i = -5; i <= 5; ++i) {
-        int moved = centre[axis] + i;
+    for (int k = 1; k <= 5; ++k) {
+        int moved = centre[axis] + k;
         ivec2 at = centre;
-        at[axis] = clamp(moved, 0, last[axis]);
+        at[axis] = min(moved, last[axis]);
         vec4 s = unpack_guide(texelFetch(u_guide, at, 0));
-        // A tap off the map gets no bit: the blur then need not clamp its fetches.
-        bool inside = moved >= 0 && moved <= last[axis];
-        bool same = inside && dot(s.xyz, c.xyz) >= u_normal_threshold
+        // A neighbour off the map gets no bit.
+        bool same = moved <= last[axis] && dot(s.xyz, c.xyz) >= u_normal_threshold
                     && abs(s.w - c.w) <= u_depth_threshold;
-        bits |= same ? (1u << uint(i + 5)) : 0u;
+        bits |= same ? (1u << uint(k - 1)) : 0u;
     }
     return bits;
 }
@@ -39,7 +44,7 @@ void main() {
     ivec2 centre = ivec2(gl_FragCoord.xy);
     ivec2 last = textureSize(u_guide, 0) - 1;
     vec4 c = unpack_guide(texelFetch(u_guide, centre, 0));
-    uint bits = edge_bits(centre, 0, c, last) | (edge_bits(centre, 1, c, last) << 11u);
-    o_mask = vec4(float(bits & 255u), float((bits >> 8u) & 255u), float(bits >> 16u), 255.0)
-             / 255.0;
+    vec2 access = texelFetch(u_access, centre, 0).xy;
+    o_access = vec4(access, vec2(float(forward_bits(centre, 0, c, last)),
+                                 float(forward_bits(centre, 1, c, last))) / 255.0);
 }
