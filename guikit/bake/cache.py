@@ -24,7 +24,7 @@ from guikit.bake.ao import BakeWarning, Progress, bake_vertex_ao, check_bake_par
 from guikit.bake.sampling import Weighting
 
 # Bump when the bake's output for the same inputs changes.
-CACHE_FORMAT = 1
+CACHE_FORMAT = 2
 CACHE_ENV = "GUIKIT_BAKE_CACHE"
 
 
