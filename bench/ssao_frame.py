@@ -12,9 +12,11 @@ machine falls on all of them alike.
 The fetch bound: a plain fetch-loop shader, drawn over the AO map's size with
 the same texture formats and access patterns the AO passes use, gives a fetch
 rate per format in the same run. A pass's bound is the number of fetches it
-makes divided by those rates; the ratio pass time / bound (taken within each
-round, then the median) is printed for the "ssao" pass and for the blur (edge
-mask + all blur passes). Medians throughout.
+makes divided by those rates (the AO and blur passes skip sky texels, so their
+fetches are counted over the texels the sky mask leaves, read back from it);
+the ratio pass time / bound (taken within each round, then the median) is
+printed for the "ssao" pass and for the blur (edge test + all blur passes).
+Medians throughout.
 """
 
 from __future__ import annotations
@@ -107,6 +109,7 @@ def measure(renderer, camera, modes: list[str], rounds: int, loops: FetchLoops):
     passes = {m: {} for m in modes}
     ratios: dict[str, list[float]] = {"ao": [], "blur": []}
     all_rates: dict[str, list[float]] = {}
+    covered = 0
     for index in range(rounds):
         for mode in modes:
             renderer.set_mode(mode)
@@ -124,7 +127,8 @@ def measure(renderer, camera, modes: list[str], rounds: int, loops: FetchLoops):
                 passes[mode].setdefault(name, []).append(ms)
             if mode == "ssao":
                 rates = loops.rates()
-                bounds = fetch_bounds(renderer.params, renderer.ao_size, rates)
+                covered = covered_texels(renderer)
+                bounds = fetch_bounds(renderer.params, renderer.ao_size, rates, covered)
                 for name in ratios:
                     ratios[name].append(renderer.pass_ms[name] / bounds[name])
                 for fmt, rate in rates.items():
@@ -135,7 +139,8 @@ def measure(renderer, camera, modes: list[str], rounds: int, loops: FetchLoops):
         timings.append(ModeTiming(mode, 1.0 / median, 1000.0 * median,
                                   {k: statistics.median(v) for k, v in passes[mode].items()}))
     rates = {fmt: statistics.median(v) for fmt, v in all_rates.items()}
-    return timings, rates, {k: statistics.median(v) for k, v in ratios.items() if v}
+    medians = {k: statistics.median(v) for k, v in ratios.items() if v}
+    return timings, rates, medians, covered
 
 
 def loop_shader(fmt: str, offsets: np.ndarray, scatter: bool) -> str:
@@ -169,20 +174,30 @@ void main() {{
 """
 
 
-def fetch_bounds(params, ao_size: tuple[int, int], rates: dict[str, float]) -> dict[str, float]:
+def covered_texels(renderer) -> int:
+    """AO-map texels the last frame's sky mask left to the AO and blur passes (not sky)."""
+    return int(np.count_nonzero(renderer.sky_mask_texture.read()[..., 0] < 0.5))
+
+
+def fetch_bounds(params, ao_size: tuple[int, int], rates: dict[str, float],
+                 covered: int | None = None) -> dict[str, float]:
     """Milliseconds the ssao pass and the blur would take at the fetch-loop rates.
 
-    ssao: the normal (RGBA16F), p's depth and one depth per sample (depth24), the
+    Every AO-map texel: the sky mask's one depth fetch (depth24). Each texel not
+    masked as sky (`covered`, default all): for ssao the normal (RGBA16F), p's
+    depth and one depth per sample (depth24), the
     random vector (RGBA8). Blur: the edge test reads the centre's and 2 x 5 more
     guide texels and the AO texel, each blur pass 11 access texels (all RGBA8);
     with blur_count 0 a single copy pass reads 1.
     """
     pixels = ao_size[0] * ao_size[1]
-    ssao = pixels * (1 / rates["rgba16f"] + (1 + params.sample_count) / rates["depth24"]
-                     + 1 / rates["rgba8"])
+    covered = pixels if covered is None else covered
+    ssao = (pixels / rates["depth24"]
+            + covered * (1 / rates["rgba16f"] + (1 + params.sample_count) / rates["depth24"]
+                         + 1 / rates["rgba8"]))
     count = params.blur_iterations("ssao")
     fetches = 12 + 11 * 2 * count if count else 1
-    blur = pixels * fetches / rates["rgba8"]
+    blur = covered * fetches / rates["rgba8"]
     return {"ao": 1000.0 * ssao, "blur": 1000.0 * blur}
 
 
@@ -224,12 +239,15 @@ def main(argv: list[str] | None = None) -> int:
               f"{os.cpu_count()} CPUs | {args.rounds} interleaved rounds")
         with SceneRenderer(scene, width, height, params, baked_access=baked) as renderer:
             loops = FetchLoops(renderer.ao_size, renderer.size)
-            timings, rates, ratios = measure(renderer, camera, args.modes.split(","),
-                                             args.rounds, loops)
-            bounds = fetch_bounds(params, renderer.ao_size, rates)
+            timings, rates, ratios, covered = measure(renderer, camera, args.modes.split(","),
+                                                      args.rounds, loops)
+            bounds = fetch_bounds(params, renderer.ao_size, rates, covered or None)
             ao_size = renderer.ao_size
             loops.release()
         _report(timings, rates, bounds, ratios, ao_size)
+        if covered:
+            print(f"AO and blur passes ran on {covered} of {ao_size[0] * ao_size[1]} AO texels "
+                  "(the rest: sky, skipped)")
     finally:
         window.close()
     return 0

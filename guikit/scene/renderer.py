@@ -6,7 +6,9 @@ The frame, as in Luna's DirectX 12 SSAO demo:
    only when the lights turn.
 2. normals: view-space normals into RGBA16F (cleared to (0, 0, 1, 0)) and the
    scene depth into a 24-bit depth texture.
-3. ao: a full-screen pass at `resolution_scale` of the window ("ssao",
+3. ao: a sky mask at `resolution_scale` of the window (a depth buffer the AO
+   and blur passes test against, so llvmpipe skips sky blocks; it also writes
+   the sky's values into every AO map), then a full-screen pass ("ssao",
    "crytek" or "gtao") writing the access and the blur's guide (normal, view
    depth), both packed into RGBA8 (see ao_common.glsl).
 4. blur: the edge test once (each texel's bits for its neighbours ahead,
@@ -140,6 +142,7 @@ class SceneRenderer:
                                           ("vertical", "ivec2(0, 1)", 1),
                                           ("copy", "ivec2(0)", 0))}
         self._mask_program = program("fullscreen", "blur_mask")
+        self._sky_mask_program = program("fullscreen", "ssao_sky_mask")
         self._debug_program = program("fullscreen", "scene_debug")
 
     def _make_targets(self, width: int, height: int) -> None:
@@ -172,9 +175,16 @@ class SceneRenderer:
                             for _ in range(2)]
         self.guide_texture = self._keep(Texture2D(aw, ah, "rgba8", filter="nearest"))
         self.access_texture = self._keep(Texture2D(aw, ah, "rgba8", filter="linear"))
-        self._ao_fbo = self._keep(Framebuffer([self.ao_textures[0], self.guide_texture]))
-        self._ao_fbos = [self._keep(Framebuffer(t)) for t in self.ao_textures]
-        self._access_fbo = self._keep(Framebuffer(self.access_texture))
+        # The sky mask (depth 1 over sky, 0 over geometry), shared by every AO
+        # map's framebuffer: the AO and blur passes test against it.
+        self.sky_mask_texture = self._keep(Texture2D(aw, ah, "depth24", filter="nearest"))
+        mask = self.sky_mask_texture
+        self._sky_mask_fbo = self._keep(Framebuffer(
+            [self.ao_textures[0], self.guide_texture, self.ao_textures[1], self.access_texture],
+            mask))
+        self._ao_fbo = self._keep(Framebuffer([self.ao_textures[0], self.guide_texture], mask))
+        self._ao_fbos = [self._keep(Framebuffer(t, mask)) for t in self.ao_textures]
+        self._access_fbo = self._keep(Framebuffer(self.access_texture, mask))
         self._ao_scale = self.params.resolution_scale
         self.random_texture = self._keep(Texture2D(
             ssao.RANDOM_MAP_SIZE, ssao.RANDOM_MAP_SIZE, "rgba8", ssao.random_vector_map(),
@@ -206,6 +216,7 @@ class SceneRenderer:
     def _set_constant_uniforms(self) -> None:
         for blur in self._blur_programs.values():
             blur["u_input"] = _UNIT_AO
+        self._sky_mask_program["u_depth_map"] = _UNIT_DEPTH
         self._mask_program["u_access"] = _UNIT_AO
         self._mask_program["u_guide"] = _UNIT_GUIDE
         self._mask_program["u_normal_threshold"] = ssao.BLUR_NORMAL_THRESHOLD
@@ -239,9 +250,10 @@ class SceneRenderer:
 
     def _resize_ao(self) -> None:
         aw, ah = ssao.half_size(*self.size, self.params.resolution_scale)
-        for texture in (*self.ao_textures, self.guide_texture, self.access_texture):
+        for texture in (*self.ao_textures, self.guide_texture, self.access_texture,
+                        self.sky_mask_texture):
             texture.resize(aw, ah)
-        for fbo in (self._ao_fbo, *self._ao_fbos, self._access_fbo):
+        for fbo in (self._sky_mask_fbo, self._ao_fbo, *self._ao_fbos, self._access_fbo):
             fbo.resize(aw, ah)
         self._ao_scale = self.params.resolution_scale
 
@@ -287,6 +299,7 @@ class SceneRenderer:
             GL.glEnable(GL.GL_CULL_FACE)
             GL.glDisable(GL.GL_BLEND)
             GL.glDisable(GL.GL_SCISSOR_TEST)
+            GL.glDepthMask(GL.GL_TRUE)  # the passes' depth clears obey it
             if light_angle != self._shadow_angle:
                 # The scene is static: the shadow map changes only when the lights
                 # turn (not while they are paused).
@@ -375,11 +388,16 @@ class SceneRenderer:
     def _ao_pass(self) -> None:
         p = self.params
         prog = self._ao_program()
-        self._ao_fbo.use()
-        GL.glDisable(GL.GL_DEPTH_TEST)
-        GL.glDepthMask(GL.GL_FALSE)
         self.normal_texture.use(_UNIT_NORMAL)
         self.depth_texture.use(_UNIT_DEPTH)
+        self._sky_mask_fbo.use()
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_ALWAYS)
+        GL.glDepthMask(GL.GL_TRUE)
+        self._sky_mask_program.use()
+        self._fullscreen.draw()
+        self._skip_sky()
+        self._ao_fbo.use()
         self.random_texture.use(_UNIT_RANDOM)
         prog["u_proj"] = self.proj
         prog["u_inv_proj"] = np.linalg.inv(self.proj)
@@ -400,6 +418,15 @@ class SceneRenderer:
         prog.use()
         self._fullscreen.draw()
 
+    @staticmethod
+    def _skip_sky() -> None:
+        # The full-screen triangle lies at depth 0.5: it passes over geometry
+        # (mask 0) and fails over sky (mask 1), where llvmpipe then skips whole
+        # blocks. The mask is left as it is.
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_GREATER)
+        GL.glDepthMask(GL.GL_FALSE)
+
     def _blur_passes(self) -> None:
         """Edge test, then 2 x blur_count passes; the last writes the plain access map.
 
@@ -408,6 +435,7 @@ class SceneRenderer:
         With blur_count 0 a single copy pass unpacks the AO map.
         """
         count = self.params.blur_iterations(self.mode)
+        self._skip_sky()
         source = 0
         if count:
             self._ao_fbos[1].use()
@@ -514,9 +542,10 @@ class SceneRenderer:
             raise ValueError(f"need access ({ah}, {aw}) and guide ({ah}, {aw}, 4), got "
                              f"{access.shape} and {guide.shape}")
         with GLStateSnapshot():
+            GL.glDepthMask(GL.GL_TRUE)  # the clear obeys it
+            self._access_fbo.clear((1.0, 1.0, 1.0, 1.0), 0.0)  # sky mask: all geometry
             self.ao_textures[0].write(ssao.pack_access(access))
             self.guide_texture.write(ssao.pack_guide(guide[..., :3], guide[..., 3]))
-            GL.glDisable(GL.GL_DEPTH_TEST)
             GL.glDisable(GL.GL_BLEND)
             self._blur_passes()
             return self.access_texture.read()[:, :, 0] / np.float32(255.0)
