@@ -125,8 +125,11 @@ class SceneRenderer:
         strengths = np.array([lt.strength for lt in self.scene.lights], np.float32)
         # Lights of zero strength (Luna's third) would cost a fill-bound pass for nothing.
         self._light_count = max(1, int(np.count_nonzero(strengths.max(axis=1) > 0.0)))
-        self._lit_program = self._keep(ShaderProgram.from_package(
-            "scene_lit", defines={"LIGHT_COUNT": self._light_count}))
+        # Lit programs per (access source, output), made when first needed; the
+        # lit colour's are made here, so a mode switch does not stall.
+        self._lit_programs: dict[tuple[int, int], ShaderProgram] = {}
+        for source in range(3):
+            self._lit_program(source, 0)
         self._sky_program = program("scene_sky", "scene_sky")
         # AO programs take their loop counts as #defines (unrolled loops run
         # faster on llvmpipe); one program per setting, made when first needed.
@@ -213,6 +216,20 @@ class SceneRenderer:
             self._ao_program_cache[key] = program
         return program
 
+    def _lit_program(self, access_source: int, output: int) -> ShaderProgram:
+        """The lighting program for an access source and output (compiled on first use)."""
+        key = (access_source, output)
+        program = self._lit_programs.get(key)
+        if program is None:
+            program = self._keep(ShaderProgram.from_package("scene_lit", defines={
+                "LIGHT_COUNT": self._light_count, "ACCESS_SOURCE": access_source,
+                "OUTPUT": output}))
+            program["u_ao_map"] = _UNIT_AO
+            program["u_shadow_map"] = _UNIT_SHADOW
+            program["u_ambient"] = np.asarray(self.scene.ambient, np.float32)
+            self._lit_programs[key] = program
+        return program
+
     def _set_constant_uniforms(self) -> None:
         for blur in self._blur_programs.values():
             blur["u_input"] = _UNIT_AO
@@ -221,9 +238,6 @@ class SceneRenderer:
         self._mask_program["u_guide"] = _UNIT_GUIDE
         self._mask_program["u_normal_threshold"] = ssao.BLUR_NORMAL_THRESHOLD
         self._mask_program["u_depth_threshold"] = ssao.BLUR_DEPTH_THRESHOLD
-        self._lit_program["u_ao_map"] = _UNIT_AO
-        self._lit_program["u_shadow_map"] = _UNIT_SHADOW
-        self._lit_program["u_ambient"] = np.asarray(self.scene.ambient, np.float32)
         self._debug_program["u_ao_map"] = _UNIT_AO
         self._debug_program["u_normal_map"] = _UNIT_NORMAL
         self._debug_program["u_depth_map"] = _UNIT_DEPTH
@@ -474,15 +488,13 @@ class SceneRenderer:
         GL.glDepthFunc(GL.GL_EQUAL)
         self.ao_result.use(_UNIT_AO)
         self.shadow_texture.use(_UNIT_SHADOW)
-        prog = self._lit_program
+        prog = self._lit_program(self._access_source(), output)
         prog["u_view_proj"] = self.view_proj
         prog["u_view_proj_tex"] = ssao.texture_matrix() @ self.view_proj
         prog["u_shadow_transform"] = ssao.texture_matrix() @ self.light_view_proj
         prog["u_eye"] = self.eye
         prog["u_light_dir"] = np.array([lt.direction for lt in self.lights], np.float32)
         prog["u_light_strength"] = self._light_strength
-        prog["u_access_source"] = self._access_source()
-        prog["u_output"] = output
         prog.use()
         self._draw_scene()
         GL.glDepthFunc(GL.GL_LEQUAL)

@@ -11,8 +11,10 @@ in vec4 v_shadow_coord;
 
 uniform sampler2D u_ao_map;          // .r is the access
 uniform sampler2DShadow u_shadow_map;
-uniform int u_access_source;         // 0: AO map, 1: baked per-vertex, 2: none
-uniform int u_output;                // 0: lit colour, 1: access as grey, 2: constant 1/8
+// ACCESS_SOURCE (0: AO map, 1: baked per-vertex, 2: none) and OUTPUT (0: lit
+// colour, 1: access as grey, 2: constant 1/8) are #defines, one program each:
+// llvmpipe runs both sides of a branch on a uniform, which cost the lit colour
+// about a tenth.
 uniform vec3 u_eye;
 uniform vec3 u_ambient;
 uniform vec3 u_light_dir[3];
@@ -26,20 +28,23 @@ out vec4 o_colour;
 float shadow_factor() {
     // One hardware percentage-closer tap: the 2x2 nearest shadow texels are
     // each compared with the depth and the results filtered bilinearly.
-    vec3 c = v_shadow_coord.xyz / v_shadow_coord.w;
-    return texture(u_shadow_map, c);
+    return textureProj(u_shadow_map, v_shadow_coord);
 }
 
 float ambient_access() {
-    if (u_access_source == 0) {
-        return clamp(texture(u_ao_map, v_ao_coord.xy / v_ao_coord.w).r, 0.0, 1.0);
-    }
-    return u_access_source == 1 ? v_access : 1.0;
+#if ACCESS_SOURCE == 0
+    return clamp(textureProj(u_ao_map, v_ao_coord.xyw).r, 0.0, 1.0);
+#elif ACCESS_SOURCE == 1
+    return v_access;
+#else
+    return 1.0;
+#endif
 }
 
 vec3 blinn_phong(vec3 strength, vec3 to_light, vec3 n, vec3 to_eye) {
     float n_dot_l = max(dot(n, to_light), 0.0);
-    vec3 h = normalize(to_light + to_eye);
+    vec3 h = to_light + to_eye;
+    h *= inversesqrt(dot(h, h));  // normalize, which llvmpipe runs as a division
     float shininess = max((1.0 - v_material.y) * 256.0, 1.0);
     float f = 1.0 - max(dot(h, to_light), 0.0);
     float fresnel = v_material.x + (1.0 - v_material.x) * (f * f) * (f * f) * f;  // Schlick
@@ -55,16 +60,14 @@ vec3 blinn_phong(vec3 strength, vec3 to_light, vec3 n, vec3 to_eye) {
 
 void main() {
     float access = ambient_access();
-    if (u_output == 1) {
-        o_colour = vec4(vec3(access), 1.0);
-        return;
-    }
-    if (u_output == 2) {
-        o_colour = vec4(0.125);
-        return;
-    }
-    vec3 n = normalize(v_normal);
-    vec3 to_eye = normalize(u_eye - v_world);
+#if OUTPUT == 1
+    o_colour = vec4(vec3(access), 1.0);
+#elif OUTPUT == 2
+    o_colour = vec4(0.125);
+#else
+    vec3 n = v_normal * inversesqrt(dot(v_normal, v_normal));
+    vec3 to_eye = u_eye - v_world;
+    to_eye *= inversesqrt(dot(to_eye, to_eye));
     vec3 colour = access * u_ambient * v_albedo;
     float shadow = shadow_factor();
     for (int i = 0; i < LIGHT_COUNT; ++i) {
@@ -72,4 +75,5 @@ void main() {
         colour += (i == 0 ? shadow : 1.0) * contribution;
     }
     o_colour = vec4(colour, 1.0);
+#endif
 }
