@@ -373,10 +373,10 @@ class SceneRenderer:
         self._vao.draw(self._index_count)
 
     def _shadow_pass(self) -> None:
-        self._shadow_fbo.clear()
         GL.glEnable(GL.GL_DEPTH_TEST)
-        GL.glDepthMask(GL.GL_TRUE)
+        GL.glDepthMask(GL.GL_TRUE)  # before the clear, which obeys it
         GL.glDepthFunc(GL.GL_LESS)
+        self._shadow_fbo.clear()
         GL.glColorMask(False, False, False, False)
         # Slope-scaled bias against shadow acne on surfaces at grazing angles.
         GL.glEnable(GL.GL_POLYGON_OFFSET_FILL)
@@ -389,10 +389,10 @@ class SceneRenderer:
         GL.glColorMask(True, True, True, True)
 
     def _normal_pass(self) -> None:
-        self._normal_fbo.clear(_SKY_CLEAR, 1.0)
         GL.glEnable(GL.GL_DEPTH_TEST)
-        GL.glDepthMask(GL.GL_TRUE)
+        GL.glDepthMask(GL.GL_TRUE)  # before the clear, which obeys it
         GL.glDepthFunc(GL.GL_LESS)
+        self._normal_fbo.clear(_SKY_CLEAR, 1.0)
         prog = self._normal_program
         prog["u_view"] = self.view
         prog["u_view_proj"] = self.view_proj
