@@ -47,8 +47,10 @@ void main() {
     float occlusion = 0.0;
     for (int i = 0; i < SAMPLE_COUNT; ++i) {
         vec3 offset = reflect(offsets[i], random_vec);
-        float flip = sign(dot(offset, n));
-        vec3 q = p + (flip * u_radius) * offset;
+        // Flip into n's hemisphere: a compare and a select, cheaper than sign()
+        // (which differs only for an offset exactly in the tangent plane).
+        float flipped_radius = dot(offset, n) < 0.0 ? -u_radius : u_radius;
+        vec3 q = p + flipped_radius * offset;
         // q's projective texture coordinates (texture matrix x projection x q,
         // divided by w = -q.z), written out for a symmetric perspective; one
         // reciprocal of q.z serves them and r.
