@@ -92,3 +92,16 @@ vec3 near_point(vec2 uv, mat4 inv_proj) {
     vec4 h = inv_proj * vec4(2.0 * uv - 1.0, -1.0, 1.0);
     return h.xyz / h.w;
 }
+
+// What every AO pass starts from: the AO pixel's texel-centred uv, its
+// view-space normal n, and its view-space position p = (p_z / v_z) v rebuilt
+// from the depth buffer and the inverse projection. False for a sky texel.
+bool ao_pixel(sampler2D normal_map, sampler2D depth_map, vec2 v_uv, mat4 proj,
+              mat4 inv_proj, out vec2 uv, out vec3 n, out vec3 p) {
+    uv = texel_centre(v_uv, vec2(textureSize(depth_map, 0)));
+    n = normalize(textureLod(normal_map, uv, 0.0).xyz);
+    float depth = textureLod(depth_map, uv, 0.0).r;
+    vec3 v = near_point(uv, inv_proj);
+    p = (view_z(depth, proj) / v.z) * v;
+    return depth < 1.0;
+}

@@ -24,17 +24,14 @@ layout(location = 0) out vec4 o_access;
 layout(location = 1) out vec4 o_guide;
 
 void main() {
-    vec2 uv = texel_centre(v_uv, vec2(textureSize(u_depth_map, 0)));
-    vec3 n = normalize(textureLod(u_normal_map, uv, 0.0).xyz);
-    float depth = textureLod(u_depth_map, uv, 0.0).r;
-    if (depth >= 1.0) {
+    vec2 uv;
+    vec3 n, p;
+    if (!ao_pixel(u_normal_map, u_depth_map, v_uv, u_proj, u_inv_proj, uv, n, p)) {
         o_access = pack_access(1.0);
         o_guide = pack_guide(n, SKY_DEPTH);
         return;
     }
-    float pz = view_z(depth, u_proj);
-    vec3 v = near_point(uv, u_inv_proj);
-    vec3 p = (pz / v.z) * v;
+    float pz = p.z;
     vec3 random_vec = 2.0 * textureLod(u_random_map, 4.0 * v_uv, 0.0).rgb - 1.0;
 
     // Per-pixel constants, hoisted out of the sample loop (llvmpipe does not).
