@@ -110,3 +110,18 @@ def test_glyph_bitmaps_are_coverage_arrays() -> None:
     pixels = glyph.bitmap().pixels
     assert pixels.dtype == np.uint8 and pixels.shape == (glyph.height, glyph.width)
     assert 0 < (pixels > 128).mean() < 0.8
+
+
+def test_kerning_uses_the_pairs_the_font_defines() -> None:
+    # DejaVu Sans's kern table (read with fontTools) has A-V -131 and T-o -348
+    # font units of 2048, and no pair for i-t or k-i. Kerning the wrong glyphs
+    # (character codes taken for glyph indices) pulled "it" together instead.
+    font = default_font()
+    size = 48
+
+    def kern(pair: str) -> int:
+        return font._kern(font.glyph_index(pair[0]), font.glyph_index(pair[1]), size)
+
+    assert kern("AV") == round(-131 * size / 2048)
+    assert kern("To") == round(-348 * size / 2048)
+    assert kern("it") == 0 and kern("ki") == 0

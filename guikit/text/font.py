@@ -12,6 +12,7 @@ visible replacement box. Layout never raises for a character.
 
 from __future__ import annotations
 
+import ctypes
 import io
 import itertools
 import os
@@ -231,8 +232,7 @@ class Font:
         value = self._kerning.get(key)
         if value is None:
             self._use_size(size)
-            vector = self._face.get_kerning(left, right, freetype.FT_KERNING_UNFITTED)
-            value = round(vector.x / 64)
+            value = round(_glyph_kerning(self._face, left, right) / 64)
             self._kerning[key] = value
         return value
 
@@ -336,6 +336,19 @@ class Font:
         """(width, height) of `text` at a pixel size: advance width and line boxes."""
         layout = self.layout(text, size)
         return layout.width, layout.height
+
+
+def _glyph_kerning(face: freetype.Face, left: int, right: int) -> int:
+    """The unfitted horizontal kerning, in 26.6 pixels, between two glyph INDICES.
+
+    freetype-py's `Face.get_kerning` takes characters and maps them to glyphs
+    itself, so handing it glyph indices kerns the wrong pair; this calls
+    FT_Get_Kerning with the indices directly.
+    """
+    vector = freetype.FT_Vector(0, 0)
+    error = freetype.FT_Get_Kerning(face._FT_Face, left, right,
+                                    freetype.FT_KERNING_UNFITTED, ctypes.byref(vector))
+    return 0 if error else int(vector.x)
 
 
 def _check_size(size: int) -> int:
