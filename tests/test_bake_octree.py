@@ -5,12 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+# embreex is in the test extra: without it these tests fail rather than skip,
+# since a skipped agreement test would let a wrong ray caster pass.
+from embreex import rtcore_scene
+from embreex.mesh_construction import TriangleMesh
+
 from guikit.bake import Octree, shapes
 from guikit.bake._build import triangle_box_overlap
-
-embreex = pytest.importorskip("embreex")  # in the test extra; missing means a broken install
-from embreex import rtcore_scene  # noqa: E402
-from embreex.mesh_construction import TriangleMesh  # noqa: E402
 
 AGREEMENT = 0.999
 
