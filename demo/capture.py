@@ -167,7 +167,9 @@ def capture_hud(path: Path, size: tuple[int, int], mode: str) -> None:
     camera = make_camera()
     width, height = size
     with GLRenderer() as ui:
-        for _ in range(10):  # frames past the first (shader compiles), lights turning
+        for frame in range(10):  # frames past the first (shader compiles), lights turning
+            if frame == 1:
+                scene.wait_for_bake()  # mode "baked" shows its bake, not the stand-in
             scene.update(1.0 / 30.0)
             Framebuffer.use_default(width, height)
             ui.begin_frame(width, height)

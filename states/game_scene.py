@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import time
+from concurrent.futures import Future, ThreadPoolExecutor
 from typing import Any
 
 from guikit.events import Key, KeyMod
@@ -62,7 +63,12 @@ class GameScene:
         self.frame_ms = 0.0
         self._scene = scene
         self._gl: Any = None  # the SceneRenderer, made on the first draw
-        self._baked = False
+        # The bake runs on a worker thread (its numba kernels release the GIL), so
+        # choosing "baked" never freezes the game; until it is ready the frame is
+        # drawn with no AO. Keyed by the radius, which is the bake's ray length.
+        self._bake_job: tuple[float, Future[Any]] | None = None
+        self._baked_radius: float | None = None
+        self._baker: ThreadPoolExecutor | None = None
         self._last_draw: float | None = None
         self._hud_age = math.inf
         self._labels: list[Label] = []
@@ -126,10 +132,11 @@ class GameScene:
             self.frame_ms = elapsed if self.frame_ms == 0.0 else 0.9 * self.frame_ms + 0.1 * elapsed
         self._last_draw = now
         renderer = self._renderer(width, height)
-        if self.mode == "baked" and not self._baked:
-            self._bake(renderer)
-        if renderer.mode != self.mode:
-            renderer.set_mode(self.mode)
+        mode = self.mode
+        if mode == "baked" and not self._baked_access_ready(renderer):
+            mode = "off"
+        if renderer.mode != mode:
+            renderer.set_mode(mode)
         renderer.debug_view, renderer.debug_corner = self.debug_view
         renderer.profile = self.profile
         renderer.render(camera, self.light_angle, None, (width, height))
@@ -146,11 +153,35 @@ class GameScene:
             self._gl.resize(width, height)
         return self._gl
 
-    def _bake(self, renderer: Any) -> None:
+    @property
+    def baking(self) -> bool:
+        """True while the per-vertex AO for mode "baked" is being computed."""
+        return self._bake_job is not None and not self._bake_job[1].done()
+
+    def _baked_access_ready(self, renderer: Any) -> bool:
+        """Start or collect the background bake; True once the renderer has it."""
         from guikit.scene.baked import bake_scene_access
 
-        renderer.set_baked_access(bake_scene_access(self._scene, self.params.radius))
-        self._baked = True
+        radius = self.params.radius
+        if self._baked_radius == radius:
+            return True
+        if self._bake_job is None or self._bake_job[0] != radius:
+            if self._baker is None:
+                self._baker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="guikit-bake")
+            self._bake_job = (radius, self._baker.submit(bake_scene_access, self._scene, radius))
+            self._hud_age = math.inf
+        job_radius, future = self._bake_job
+        if not future.done():
+            return False
+        renderer.set_baked_access(future.result())
+        self._baked_radius, self._bake_job = job_radius, None
+        self._hud_age = math.inf
+        return True
+
+    def wait_for_bake(self, timeout: float | None = None) -> None:
+        """Block until a running bake has finished (for tests and captures)."""
+        if self._bake_job is not None:
+            self._bake_job[1].result(timeout)
 
     def draw_hud(self, renderer: Any) -> None:
         """Queue the HUD (and the tuning panel) on the 2D renderer."""
@@ -174,7 +205,7 @@ class GameScene:
         fps = 1000.0 / self.frame_ms if self.frame_ms > 0 else 0.0
         view, corner = self.debug_view
         lines = [
-            (f"AO mode: {self.mode}", True),
+            (f"AO mode: {self.mode}" + (" (baking...)" if self.baking else ""), True),
             (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps); passes in ms:", False),
             ("  " + "  ".join(timing[:3]) if timing else "  -", False),
             ("  " + "  ".join(timing[3:]) if timing else "  -", False),
@@ -221,7 +252,10 @@ class GameScene:
         if self._gl is not None:
             self._gl.release()
             self._gl = None
-            self._baked = False
+        self._baked_radius = None
+        if self._baker is not None:
+            self._baker.shutdown(wait=False, cancel_futures=True)
+            self._baker, self._bake_job = None, None
 
 
 def _font(context: Any) -> Any:

@@ -218,3 +218,25 @@ def test_shadows_follow_the_lights_and_the_map_is_redrawn_only_when_they_turn(gl
         turned = target.read().astype(int)
     changed = np.abs(turned - first).max(axis=2) > 20
     assert changed.mean() > 0.02  # the box's shadow moved across the floor
+
+
+def test_game_scene_bakes_in_the_background_and_then_shows_the_bake(gl_context, tmp_path,
+                                                                     monkeypatch):
+    from states.game_scene import GameScene
+
+    monkeypatch.setenv("GUIKIT_BAKE_CACHE", str(tmp_path / "bake"))
+    game = GameScene(scene=floor_scene(wall()), profile=False)
+    game.set_mode("baked")
+    game.draw(*SIZE, corner_camera())
+    if game.baking:  # a frame drawn while the bake runs uses no AO and says so
+        assert game._gl.mode == "off"
+        assert "baking" in game.hud_lines()[0][0]
+    game.wait_for_bake(timeout=60)
+    game.draw(*SIZE, corner_camera())
+    assert game._gl.mode == "baked"
+    assert not game.baking and "baking" not in game.hud_lines()[0][0]
+    access = game._gl.read_access()
+    ground = np.isfinite(game._gl.read_view_depth())
+    assert access[ground].min() < 0.9 < access[ground].max()  # the wall's foot is darker
+    assert list((tmp_path / "bake").iterdir())  # the bake was cached, so it runs once
+    game.release()
