@@ -240,3 +240,21 @@ def test_game_scene_bakes_in_the_background_and_then_shows_the_bake(gl_context, 
     assert access[ground].min() < 0.9 < access[ground].max()  # the wall's foot is darker
     assert list((tmp_path / "bake").iterdir())  # the bake was cached, so it runs once
     game.release()
+
+
+def test_the_shadow_map_drawn_in_its_casters_rectangle_equals_a_fully_cleared_one(gl_context):
+    # The shadow pass clears and draws only the rectangle the casters can reach
+    # (now and last time); texels they left must be back at the far depth.
+    scene = floor_scene(*(SceneObject(f"column {x}", box().transformed(
+        translation(x, 1.5, 0) @ scaling(0.5, 3, 0.5)), TILE) for x in (-4.0, 0.0, 4.0)))
+    camera = FlyCamera(position=(0.0, 8.0, -8.0), pitch=-0.8)
+    with SceneRenderer(scene, *SIZE) as moving, SceneRenderer(scene, *SIZE) as fresh:
+        for angle in (0.0, 0.4, 1.2, 2.5):
+            moving.render(camera, angle)
+            fresh._shadow_rect = None  # as if nothing had been drawn yet: a full clear
+            fresh.render(camera, angle)
+            rect = moving._shadow_rect
+            assert 0 < rect[2] - rect[0] < 2048 and 0 < rect[3] - rect[1] < 2048
+            moved, full = moving.shadow_texture.read(), fresh.shadow_texture.read()
+            assert np.array_equal(moved, full), angle
+            assert (full < 1.0).any()  # the casters are in the map

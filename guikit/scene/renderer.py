@@ -89,6 +89,7 @@ class SceneRenderer:
         self.overdraw_probe = False
         self.pass_ms = dict.fromkeys(PASSES, 0.0)
         self._shadow_angle: float | None = None
+        self._shadow_rect: tuple[int, int, int, int] | None = None  # x0, y0, x1, y1
         self._objects: list = []
         # Making GL objects binds them (and setting uniforms uses programs): leave
         # the host's bindings as they were.
@@ -114,6 +115,7 @@ class SceneRenderer:
         self._index_buffer = self._keep(Buffer(indices, target="element", usage="static"))
         self._index_count = len(indices)
         self._vao = self._keep(VertexArray(self._vertex_buffer, _LAYOUT, self._index_buffer))
+        self._caster_corners = _caster_box_corners(self.scene)
         self._fullscreen = self._keep(FullscreenTriangle())
 
     def _make_programs(self) -> None:
@@ -376,6 +378,11 @@ class SceneRenderer:
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glDepthMask(GL.GL_TRUE)  # before the clear, which obeys it
         GL.glDepthFunc(GL.GL_LESS)
+        # Only the texels the casters can reach are cleared and drawn: the rest
+        # keep the far depth of the first, full clear (about 1 ms of 5).
+        x0, y0, x1, y1 = self._shadow_scissor()
+        GL.glEnable(GL.GL_SCISSOR_TEST)
+        GL.glScissor(x0, y0, x1 - x0, y1 - y0)
         self._shadow_fbo.clear()
         GL.glColorMask(False, False, False, False)
         # Slope-scaled bias against shadow acne on surfaces at grazing angles.
@@ -386,7 +393,27 @@ class SceneRenderer:
         first = self.scene.shadow_index_start
         self._vao.draw(self._index_count - first, first=first)
         GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
+        GL.glDisable(GL.GL_SCISSOR_TEST)
         GL.glColorMask(True, True, True, True)
+
+    def _shadow_scissor(self) -> tuple[int, int, int, int]:
+        """The shadow-map rectangle to clear and draw this time (x0, y0, x1, y1).
+
+        It holds the casters' bounding boxes as the light sees them now (so it
+        holds every texel they cover) and the rectangle drawn last time (so the
+        texels they covered then are cleared back to far): every texel outside
+        it is still at the far depth, as after a full clear. The first pass
+        clears the whole map.
+        """
+        clip = self._caster_corners @ self.light_view_proj.T.astype(np.float64)
+        texels = (clip[:, :2] / clip[:, 3:4] * 0.5 + 0.5) * SHADOW_SIZE
+        low = np.floor(texels.min(axis=0)) - 1  # a texel of slack each side
+        high = np.ceil(texels.max(axis=0)) + 1
+        now = tuple(int(np.clip(v, 0, SHADOW_SIZE)) for v in (*low, *high))
+        last = self._shadow_rect or (0, 0, SHADOW_SIZE, SHADOW_SIZE)
+        self._shadow_rect = now
+        return (min(now[0], last[0]), min(now[1], last[1]),
+                max(now[2], last[2]), max(now[3], last[3]))
 
     def _normal_pass(self) -> None:
         GL.glEnable(GL.GL_DEPTH_TEST)
@@ -593,6 +620,23 @@ class SceneRenderer:
     def read_colour(self) -> np.ndarray:
         """The last frame's lit image, uint8 (H, W, 4), row 0 at the top."""
         return self._colour_fbo.read()
+
+
+def _caster_box_corners(scene: Scene) -> np.ndarray:
+    """The 8 corners of the bounding box of each object the shadow pass draws.
+
+    Returns:
+        float64 (8 x objects, 4): homogeneous world-space points.
+    """
+    corners = []
+    start = 0
+    for obj in scene.objects:
+        if start >= scene.shadow_index_start:
+            low, high = obj.mesh.positions.min(axis=0), obj.mesh.positions.max(axis=0)
+            corners += [(x, y, z, 1.0) for x in (low[0], high[0]) for y in (low[1], high[1])
+                        for z in (low[2], high[2])]
+        start += 3 * obj.mesh.triangle_count
+    return np.array(corners, np.float64)
 
 
 __all__ = ["AO_MODES", "DEBUG_VIEWS", "PASSES", "SHADOW_SIZE", "SceneRenderer"]
