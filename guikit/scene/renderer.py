@@ -132,7 +132,8 @@ class SceneRenderer:
         self._lit_programs: dict[tuple[int, int], ShaderProgram] = {}
         for source in range(3):
             self._lit_program(source, 0)
-        self._sky_program = program("scene_sky", "scene_sky")
+        self._sky_programs = [self._keep(ShaderProgram.from_package(
+            "scene_sky", defines={"OUTPUT": output})) for output in range(3)]
         # AO programs take their loop counts as #defines (unrolled loops run
         # faster on llvmpipe); one program per setting, made when first needed.
         self._ao_program_cache: dict[tuple, ShaderProgram] = {}
@@ -526,9 +527,8 @@ class SceneRenderer:
         self._draw_scene()
         GL.glDepthFunc(GL.GL_LEQUAL)
         GL.glDisable(GL.GL_CULL_FACE)
-        sky = self._sky_program
+        sky = self._sky_programs[output]
         sky["u_inv_view_proj"] = np.linalg.inv(self.view_proj)
-        sky["u_output"] = output
         sky.use()
         self._fullscreen.draw()
         GL.glEnable(GL.GL_CULL_FACE)
