@@ -81,17 +81,12 @@ def triangle_box_overlap(center, half, a, b, c) -> bool:
 
 
 @njit(cache=True)
-def _grow_int(arr, needed):
-    if needed <= arr.shape[0]:
-        return arr
-    size = max(needed, 2 * arr.shape[0])
-    out = np.empty((size,) + arr.shape[1:], arr.dtype)  # noqa: RUF005 (numba has no star-unpacking)
-    out[: arr.shape[0]] = arr
-    return out
+def _grow(arr, needed):
+    """`arr`, or a copy at least twice as long once `needed` rows do not fit.
 
-
-@njit(cache=True)
-def _grow_float(arr, needed):
+    One function for the int and the float arrays: numba compiles a version per
+    argument type.
+    """
     if needed <= arr.shape[0]:
         return arr
     size = max(needed, 2 * arr.shape[0])
@@ -181,7 +176,7 @@ def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
             if node_box[node, 3 + k] < hi[k] + pad:
                 node_box[node, 3 + k] = np.nextafter(node_box[node, 3 + k], np.float32(np.inf))
         if count < leaf_size or node_depth[node] >= max_depth:
-            slot_tri = _grow_int(slot_tri, n_slots + count)
+            slot_tri = _grow(slot_tri, n_slots + count)
             slot_tri[n_slots : n_slots + count] = tris
             node_start[node] = n_slots
             node_count[node] = count
@@ -216,26 +211,26 @@ def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
                 continue
             if n_nodes == node_box.shape[0]:
                 new_cap = 2 * n_nodes
-                node_box = _grow_float(node_box, new_cap)
+                node_box = _grow(node_box, new_cap)
                 grown_child = np.full((new_cap, 8), -1, np.int32)
                 grown_child[:n_nodes] = node_child[:n_nodes]
                 node_child = grown_child
-                node_start = _grow_int(node_start, new_cap)
+                node_start = _grow(node_start, new_cap)
                 grown_count = np.full(new_cap, -1, np.int32)
                 grown_count[:n_nodes] = node_count[:n_nodes]
                 node_count = grown_count
-                node_depth = _grow_int(node_depth, new_cap)
-                cell_lo = _grow_float(cell_lo, new_cap)
-                cell_hi = _grow_float(cell_hi, new_cap)
-                list_start = _grow_int(list_start, new_cap)
-                list_count = _grow_int(list_count, new_cap)
+                node_depth = _grow(node_depth, new_cap)
+                cell_lo = _grow(cell_lo, new_cap)
+                cell_hi = _grow(cell_hi, new_cap)
+                list_start = _grow(list_start, new_cap)
+                list_count = _grow(list_count, new_cap)
             child = n_nodes
             n_nodes += 1
             node_child[node, octant] = child
             node_depth[child] = node_depth[node] + 1
             cell_lo[child] = clo
             cell_hi[child] = chi
-            pool = _grow_int(pool, pool_used + n_child_tris)
+            pool = _grow(pool, pool_used + n_child_tris)
             # The parent's list may have moved with the pool: re-slice it.
             tris = pool[start : start + count]
             pool[pool_used : pool_used + n_child_tris] = child_tris[:n_child_tris]
