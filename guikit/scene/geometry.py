@@ -168,14 +168,8 @@ def cylinder(bottom_radius: float, top_radius: float, height: float,
     side_nrm = np.stack([np.cos(tt), np.full_like(tt, slope), np.sin(tt)], -1).reshape(-1, 3)
     side_nrm /= np.linalg.norm(side_nrm, axis=1, keepdims=True)
     # Rows go up in y, columns go round counter-clockwise seen from above
-    # (+x towards +z); triangles (a, b, c) below face outwards.
-    i, j = np.meshgrid(np.arange(stacks), np.arange(slices), indexing="ij")
-    i, j = i.ravel(), j.ravel()
-    a = i * slices + j
-    b = i * slices + (j + 1) % slices
-    c = (i + 1) * slices + j
-    d = (i + 1) * slices + (j + 1) % slices
-    side_idx = np.concatenate([np.stack([a, c, b], 1), np.stack([b, c, d], 1)])
+    # (+x towards +z); the lattice's triangles, turned round, face outwards.
+    side_idx = _grid_indices(stacks + 1, slices, wrap_columns=True)[:, [0, 2, 1]]
     parts = [Mesh(side_pos, side_nrm, side_idx)]
     for yc, r, up in ((0.5 * height, top_radius, 1.0), (-0.5 * height, bottom_radius, -1.0)):
         ring = np.stack([r * np.cos(theta), np.full(slices, yc), r * np.sin(theta)], 1)
@@ -199,13 +193,7 @@ def sphere(radius: float, slices: int = 20, stacks: int = 20) -> Mesh:
     pp, tt = np.meshgrid(phi, theta, indexing="ij")
     normals = np.stack([np.sin(pp) * np.cos(tt), np.cos(pp), np.sin(pp) * np.sin(tt)], -1)
     normals = normals.reshape(-1, 3)
-    i, j = np.meshgrid(np.arange(stacks), np.arange(slices), indexing="ij")
-    i, j = i.ravel(), j.ravel()
-    a = i * slices + j
-    b = i * slices + (j + 1) % slices
-    c = (i + 1) * slices + j
-    d = (i + 1) * slices + (j + 1) % slices
-    indices = np.concatenate([np.stack([a, b, c], 1), np.stack([b, d, c], 1)])
+    indices = _grid_indices(stacks + 1, slices, wrap_columns=True)
     # Drop the degenerate triangles at the poles.
     p = normals[indices]
     area = np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
