@@ -275,7 +275,7 @@ class GLRenderer(Renderer):
         self._program["u_atlas"] = 0
         self._viewport_location = GL.glGetUniformLocation(self._program.id, "u_viewport")
         self._atlas_scale_location = GL.glGetUniformLocation(self._program.id, "u_atlas_scale")
-        self._blit = ShaderProgram.from_package("ui_blit", strict=False)
+        self._blit = ShaderProgram.from_package("fullscreen", "ui_blit", strict=False)
         self._blit["u_layer"] = 0
         self._blit_vao = VertexArray()
         self._atlas = Atlas(channels=4, initial_size=512, max_size=2048, padding=1,
