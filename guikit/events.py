@@ -255,6 +255,51 @@ class MouseButton(enum.IntEnum):
     RIGHT = 3
 
 
+class ControllerButton(enum.IntEnum):
+    """A game controller button, valued as SDL's SDL_CONTROLLER_BUTTON_* (Xbox layout names)."""
+
+    A = 0
+    B = 1
+    X = 2
+    Y = 3
+    BACK = 4
+    GUIDE = 5
+    START = 6
+    LEFT_STICK = 7
+    RIGHT_STICK = 8
+    LEFT_SHOULDER = 9
+    RIGHT_SHOULDER = 10
+    DPAD_UP = 11
+    DPAD_DOWN = 12
+    DPAD_LEFT = 13
+    DPAD_RIGHT = 14
+
+    @classmethod
+    def from_name(cls, text: str) -> ControllerButton:
+        """The button called `text` ("a", "dpad_up", "Left Shoulder"...), case-insensitive.
+
+        Raises:
+            ValueError: naming the text and the known buttons.
+        """
+        name = str(text).strip().upper().replace(" ", "_").replace("-", "_")
+        try:
+            return cls[name]
+        except KeyError:
+            known = ", ".join(button.name.lower() for button in cls)
+            raise ValueError(f"unknown controller button {text!r}; known: {known}") from None
+
+
+class ControllerAxis(enum.IntEnum):
+    """A game controller axis, valued as SDL's SDL_CONTROLLER_AXIS_*."""
+
+    LEFT_X = 0
+    LEFT_Y = 1
+    RIGHT_X = 2
+    RIGHT_Y = 3
+    TRIGGER_LEFT = 4
+    TRIGGER_RIGHT = 5
+
+
 @dataclass(frozen=True, slots=True)
 class KeyPressed:
     """A key went down. `repeat` is True for the auto-repeat presses a held key makes."""
@@ -279,6 +324,21 @@ class TextInput:
     """Text typed by the user, already composed by the platform (UTF-8 decoded)."""
 
     text: str
+
+
+@dataclass(frozen=True, slots=True)
+class TextEditing:
+    """An IME composition in progress (SDL_TEXTEDITING): not yet text, shown underlined.
+
+    Attributes:
+        text: the composition so far ("" when it was cancelled or committed).
+        start: where the caret sits inside the composition, in characters.
+        length: how many characters from `start` are selected in the composition.
+    """
+
+    text: str
+    start: int = 0
+    length: int = 0
 
 
 @dataclass(frozen=True, slots=True)
@@ -324,6 +384,52 @@ class Resized:
 
 
 @dataclass(frozen=True, slots=True)
+class ControllerButtonPressed:
+    """A controller button went down; `repeat` marks guikit's own auto-repeat of a held one.
+
+    Attributes:
+        button: which button (a ControllerButton value).
+        controller: SDL's joystick instance id of the controller.
+        repeat: True for the repeats guikit's timer makes while the button is held.
+    """
+
+    button: ControllerButton
+    controller: int = 0
+    repeat: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class ControllerButtonReleased:
+    """A controller button came up."""
+
+    button: ControllerButton
+    controller: int = 0
+
+
+@dataclass(frozen=True, slots=True)
+class ControllerAxisMoved:
+    """A controller axis moved; `value` is in -1..1 (triggers 0..1), y down is positive."""
+
+    axis: ControllerAxis
+    value: float
+    controller: int = 0
+
+
+@dataclass(frozen=True, slots=True)
+class ControllerAdded:
+    """A game controller was plugged in (or found at start); `controller` is its instance id."""
+
+    controller: int
+
+
+@dataclass(frozen=True, slots=True)
+class ControllerRemoved:
+    """A game controller was unplugged."""
+
+    controller: int
+
+
+@dataclass(frozen=True, slots=True)
 class Quit:
     """The user asked to close the window."""
 
@@ -332,16 +438,29 @@ Event = (
     KeyPressed
     | KeyReleased
     | TextInput
+    | TextEditing
     | MouseMoved
     | MouseButtonPressed
     | MouseButtonReleased
     | MouseWheel
     | Resized
+    | ControllerButtonPressed
+    | ControllerButtonReleased
+    | ControllerAxisMoved
+    | ControllerAdded
+    | ControllerRemoved
     | Quit
 )
 """Any guikit event."""
 
 __all__ = [
+    "ControllerAdded",
+    "ControllerAxis",
+    "ControllerAxisMoved",
+    "ControllerButton",
+    "ControllerButtonPressed",
+    "ControllerButtonReleased",
+    "ControllerRemoved",
     "Event",
     "Key",
     "KeyMod",
@@ -354,5 +473,6 @@ __all__ = [
     "MouseWheel",
     "Quit",
     "Resized",
+    "TextEditing",
     "TextInput",
 ]
