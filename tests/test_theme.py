@@ -32,11 +32,11 @@ def test_default_theme_is_readable_and_the_selection_stands_out() -> None:
     theme = Theme.default()
     skins = theme.button.skins
     for state in ButtonState:
-        skin = skins.for_state(state)
+        skin = skins.for_state(state.value)
         assert contrast(skin.text_color, centre(skin)) >= 4.5, state
     assert contrast(centre(skins.selected), centre(skins.normal)) >= 3.0
     assert contrast(theme.label.color, theme.background) >= 7.0
-    assert skins.for_state(ButtonState.NORMAL, enabled=False) is skins.disabled
+    assert skins.for_state("normal", enabled=False) is skins.disabled
     assert theme.button.font.name == "DejaVuSans-Bold.ttf"
 
 

@@ -49,6 +49,8 @@ class Button(Component):
         text_size: a text size in pixels that replaces the theme's.
     """
 
+    style_section = "button"
+
     def __init__(
         self,
         text: str = "",
@@ -185,9 +187,9 @@ class Button(Component):
 
     def draw(self, renderer: Renderer) -> None:
         """Draw the state's skin stretched to the button, and the caption centred on it."""
-        style = renderer.theme.button
+        style = renderer.theme.style_for(self)
         skins = self._skins or style.skins
-        skin = skins.for_state(self._state, enabled=self._enabled)
+        skin = skins.for_state(self._state.value, enabled=self._enabled)
         x, y = self._position
         width, height = self._size
         skin.draw(renderer, (x, y, width, height))

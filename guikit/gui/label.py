@@ -25,6 +25,8 @@ class Label(Component):
         position: (x, y) relative to the parent.
     """
 
+    style_section = "label"
+
     def __init__(
         self,
         text: str = "",
@@ -116,7 +118,7 @@ class Label(Component):
         """Draw the text with its top-left corner at `position`."""
         if not self._text:
             return
-        style = renderer.theme.label
+        style = renderer.theme.style_for(self)
         renderer.text(
             self._text,
             self._position,

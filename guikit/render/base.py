@@ -153,11 +153,11 @@ class Renderer(ABC):
             position: (x, y) of the top-left corner.
             font: the font (the theme's if None).
             size: text size in pixels (the theme's if None).
-            color: the colour (the theme's label colour if None).
+            color: the colour (white if None: widgets pass their style's colour).
         """
         font = font or self._theme.font
         size = size or self._theme.text_size
-        color = color or self._theme.label.color
+        color = color or WHITE
         if self._recordings:
             self._recordings[-1].commands.append(("text", text, position, font, size, color))
         else:

@@ -704,7 +704,7 @@ class GLRenderer(Renderer):
         """Draw text; glyphs are rasterised on first use into the glyph atlas."""
         font = font or self._theme.font
         size = size or self._theme.text_size
-        color = color or self._theme.label.color
+        color = color or WHITE
         template = self._text_template(text, font, size)
         if not len(template):
             return
