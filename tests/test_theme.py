@@ -28,8 +28,9 @@ def centre(skin) -> tuple[float, ...]:
     return tuple(pixels[pixels.shape[0] // 2, pixels.shape[1] // 2] / 255.0)
 
 
-def test_default_theme_is_readable_and_the_selection_stands_out() -> None:
-    theme = Theme.default()
+@pytest.mark.parametrize("name", ["default", "light"])
+def test_bundled_themes_are_readable_and_the_selection_stands_out(name: str) -> None:
+    theme = Theme.builtin(name)
     skins = theme.button.skins
     for state in ButtonState:
         skin = skins.for_state(state.value)
