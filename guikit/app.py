@@ -22,6 +22,7 @@ if TYPE_CHECKING:
     import numpy as np
 
     from guikit.render.base import Renderer
+    from guikit.theme import ThemeWatcher
 
 log = logging.getLogger(__name__)
 
@@ -114,6 +115,7 @@ class Application:
         self.last_frame_seconds = 0.0
         self._remaining_lag = 0.0
         self.clear_color = (0.0, 0.0, 0.0, 1.0)
+        self._theme_watcher: ThemeWatcher | None = None
         # The window comes first: it picks PyOpenGL's platform (EGL when offscreen),
         # which PyOpenGL fixes on its first import.
         self.window = SDLWindow(title, size, headless=headless, vsync=vsync, resizable=resizable)
@@ -159,6 +161,23 @@ class Application:
         """Run `cleanup` (e.g. releasing GL objects) when the application closes."""
         self._cleanups.append(cleanup)
 
+    def watch_theme(self, path: str | Path, *, interval: float = 0.25) -> ThemeWatcher:
+        """Draw with the theme file at `path` and reload it whenever it changes on disk.
+
+        The file is read now; a good one becomes `renderer.theme` at once. A file that
+        fails to load (now or after an edit) keeps the theme drawn so far and logs its
+        ThemeError once; the watcher's `error` holds it (e.g. for a --theme option to
+        report). The loop looks at the file at most every `interval` seconds.
+        """
+        from guikit.theme import Theme
+
+        def apply(theme: Theme) -> None:
+            self.renderer.theme = theme
+
+        self._theme_watcher = Theme.watch(path, apply, interval=interval)
+        self._theme_watcher.poll()
+        return self._theme_watcher
+
     def run(self, frames: int | None = None) -> None:
         """Run the loop until the stack is empty or a Quit arrives, or for `frames` frames.
 
@@ -198,6 +217,8 @@ class Application:
             self.stack.update(TIME_PER_UPDATE)
             if self.stack.is_empty:
                 return False
+        if self._theme_watcher is not None:
+            self._theme_watcher.poll()
         self._draw()
         self.window.swap()
         self.frames += 1

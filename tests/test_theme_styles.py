@@ -92,7 +92,7 @@ def test_a_subclassed_widget_keeps_its_parents_style_unless_it_names_its_own() -
     theme = Theme.default()
     assert theme.style_for(BigButton("x")) is theme.button
     assert isinstance(theme.style_for(GaugeButton("x")), GaugeStyle)
-    with pytest.raises(TypeError, match="GaugeButton.*GaugeStyle, not a ButtonStyle"):
+    with pytest.raises(TypeError, match=r"GaugeButton.*GaugeStyle, not a ButtonStyle"):
         theme.style_for(GaugeButton("x"), ButtonStyle)
     with pytest.raises(TypeError, match="style_section"):
         theme.style_for(object())
