@@ -109,7 +109,7 @@ def test_bad_values_in_a_custom_section_fail_at_load_naming_file_key_and_value(
             ('[test_gauge.normal]\nfill = "red"\n', r"test_gauge\.normal\.fill = 'red'"),
             ("[test_knob]\nturns = 11\n", r"test_knob\.turns = 11"),
             # A bad value in the fallback section is named where it is.
-            ("[button]\npadding = [1, true]\n", r"button\.padding = \[1, True\]")):
+            ("[button]\npadding = [1, true]\n", r"button\.padding = \[1, true\]")):
         path.write_text(text, encoding="utf-8")
         with pytest.raises(ThemeError, match=match):
             Theme.load(path)

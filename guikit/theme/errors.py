@@ -5,12 +5,27 @@ from __future__ import annotations
 _MAX_VALUE_TEXT = 80
 
 
-def _short_repr(value: object) -> str:
-    # A value can be a huge integer or a deeply nested array: quote only its start.
-    try:
-        text = repr(value)
-    except (RecursionError, ValueError):
-        text = f"<{type(value).__name__}>"
+def toml_text(value: object, depth: int = 0) -> str:
+    """A value written as in a TOML file (true, not True), nested at most 20 levels."""
+    if depth > 20:
+        return "..."
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return repr(value)  # a TOML literal string when it holds no quote; clear either way
+    if isinstance(value, list | tuple):
+        return "[" + ", ".join(toml_text(item, depth + 1) for item in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{key} = {toml_text(item, depth + 1)}"
+                               for key, item in value.items()) + "}"
+    if isinstance(value, int) and value.bit_length() > 256:
+        return f"{str(value)[:20]}... ({len(str(value))} digits)"
+    return str(value)
+
+
+def _short_text(value: object) -> str:
+    # A value can be a huge integer or a long array: quote only its start.
+    text = toml_text(value)
     if len(text) > _MAX_VALUE_TEXT:
         text = text[:_MAX_VALUE_TEXT - 3] + "..."
     return text
@@ -33,7 +48,7 @@ class ThemeError(ValueError):
         elif key is None:
             super().__init__(f"{file}: {problem}")
         else:
-            super().__init__(f"{file}: {key} = {_short_repr(value)}: {problem}")
+            super().__init__(f"{file}: {key} = {_short_text(value)}: {problem}")
         self.file = file
         self.key = key
         self.value = value

@@ -8,6 +8,7 @@ RecursionError).
 
 from __future__ import annotations
 
+import sys
 import tomllib
 from typing import Any
 
@@ -39,9 +40,11 @@ def parse(text: str, file: str) -> dict[str, Any]:
     except RecursionError:
         problem = f"arrays or tables nested too deeply (at most {MAX_DEPTH} levels)"
         raise ThemeError(file, None, None, problem) from None
-    except ValueError as error:
+    except ValueError:
         # int() refuses literals of more than sys.get_int_max_str_digits() digits.
-        raise ThemeError(file, None, None, f"a number too long to read: {error}") from None
+        limit = sys.get_int_max_str_digits()
+        raise ThemeError(file, None, None,
+                         f"a number too long to read (more than {limit} digits)") from None
     _check_depth(data, file)
     return data
 
@@ -52,7 +55,7 @@ def _check_depth(data: dict[str, Any], file: str) -> None:
     while pending:
         key, value, depth = pending.pop()
         if depth > MAX_DEPTH:
-            raise ThemeError(file, key, "...",
+            raise ThemeError(file, key, value,
                              f"nested deeper than {MAX_DEPTH} levels of arrays and tables")
         if isinstance(value, dict):
             pending.extend((f"{key}.{name}", item, depth + 1) for name, item in value.items())
