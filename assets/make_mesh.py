@@ -5,7 +5,8 @@ with tight crevices where the knot's tube passes close to itself and grooves
 running along the tube, which is where ambient occlusion shows. The mesh is
 made here from formulas, so it carries no third-party licence.
 
-Run ``python assets/make_mesh.py`` to (re)write ``assets/knot.obj``.
+Run ``python assets/make_mesh.py`` to (re)write ``guikit/data/meshes/knot.obj``
+(package data, so an installed guikit has it too).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-OUT = Path(__file__).with_name("knot.obj")
+OUT = Path(__file__).resolve().parent.parent / "guikit" / "data" / "meshes" / "knot.obj"
 SEGMENTS = 512      # along the knot (512 x 20 x 2 = 20,480 triangles)
 SIDES = 20          # around the tube
 P, Q = 2, 3         # the knot winds P times round its axis, Q times through the hole

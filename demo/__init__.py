@@ -30,14 +30,17 @@ def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNam
     """
     from guikit.resources import FontHolder, TextureHolder
     from guikit.text.font import default_font
-    from states.actions import bindings_path, load_bindings
 
-    path = bindings_path(config_dir)
+    from ._layout import states_module
+
+    actions = states_module("actions")
+
+    path = actions.bindings_path(config_dir)
     fonts = FontHolder()
     fonts.insert("regular", default_font())
     fonts.insert("bold", default_font(bold=True))
     return SimpleNamespace(
-        bindings=load_bindings(path),
+        bindings=actions.load_bindings(path),
         bindings_path=path,
         fonts=fonts,
         textures=TextureHolder(),
@@ -74,15 +77,18 @@ def build_app(
         # before its window asks for EGL; an offscreen (EGL) context needs it first.
         os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     from guikit.app import Application
-    from states import TITLE, register_states
+
+    from ._layout import states_module
+
+    states = states_module()
 
     context = build_context(config_dir)
     app = Application(WINDOW_TITLE, size, headless=headless,
                       vsync=not headless if vsync is None else vsync, context=context)
     # Offscreen nobody watches the clock: one update per frame makes runs repeatable.
     app.fixed_step_per_frame = app.window.headless
-    register_states(app.stack)
-    app.stack.push(TITLE)
+    states.register_states(app.stack)
+    app.stack.push(states.TITLE)
     app.stack.apply_pending_changes()
     return app
 

@@ -65,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
         # The tour rebinds a key; it must not rewrite the player's own settings.
         config_dir = Path(tempfile.mkdtemp(prefix="guikit-demo-config-"))
     try:
-        from demo import build_app
+        from . import build_app
 
         app = build_app(headless=True if headless else None, size=args.size,
                         config_dir=config_dir, vsync=not args.no_vsync and not headless)
@@ -82,7 +82,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def play_tour(app: Application, tour_dir: Path | None) -> None:
     """Play Title to Exit with posted events, printing each screenshot's path."""
-    from demo.tour import Tour
+    from .tour import Tour
 
     out_dir = tour_dir or Path(tempfile.gettempdir()) / "guikit-demo-tour"
     print(f"playing the tour offscreen; screenshots go to {out_dir}")

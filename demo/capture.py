@@ -156,14 +156,17 @@ def capture_hud(path: Path, size: tuple[int, int], mode: str) -> None:
     from guikit.gl import Framebuffer, read_pixels
     from guikit.imageio import save_png
     from guikit.render.gl import GLRenderer
-    from states.actions import Action
-    from states.game import make_camera
-    from states.game_scene import GameScene
 
-    scene = GameScene()
+    from ._layout import states_module
+
+    action = states_module("actions").Action
+    make_camera = states_module("game").make_camera
+    scene_type = states_module("game_scene").GameScene
+
+    scene = scene_type()
     scene.set_mode(mode)
-    scene.handle_action(Action.TOGGLE_PANEL)
-    scene.handle_action(Action.DEBUG_VIEW)  # the ambient map in the corner
+    scene.handle_action(action.TOGGLE_PANEL)
+    scene.handle_action(action.DEBUG_VIEW)  # the ambient map in the corner
     camera = make_camera()
     width, height = size
     with GLRenderer() as ui:

@@ -12,7 +12,10 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from guikit.events import Key, KeyPressed, KeyReleased
-from states.actions import Action
+
+from ._layout import states_module
+
+Action = states_module("actions").Action
 
 if TYPE_CHECKING:
     from guikit.app import Application

@@ -18,11 +18,11 @@ STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE)
 
 def register_states(stack: StateStack) -> None:
     """Register the demo's five states on `stack` under the ids above."""
-    from states.game import GameState
-    from states.menu import MenuState
-    from states.pause import PauseState
-    from states.settings import SettingsState
-    from states.title import TitleState
+    from .game import GameState
+    from .menu import MenuState
+    from .pause import PauseState
+    from .settings import SettingsState
+    from .title import TitleState
 
     stack.register(TITLE, TitleState)
     stack.register(MENU, MenuState)

@@ -24,9 +24,10 @@ from guikit.events import (
     MouseMoved,
 )
 from guikit.scene.camera import FlyCamera
-from states import look
-from states.actions import Action
-from states.game_scene import GameScene
+
+from . import look
+from .actions import Action
+from .game_scene import GameScene
 
 MOVE_SPEED = 6.0
 """Camera speed in scene units per second."""

@@ -21,7 +21,8 @@ from guikit.gui.label import Label
 from guikit.scene.camera import FlyCamera
 from guikit.scene.params import MODES, TUNABLE, AOParams, spec
 from guikit.scene.scene import LIGHT_SPEED
-from states.actions import Action
+
+from .actions import Action
 
 DEBUG_CYCLE: tuple[tuple[str | None, bool], ...] = (
     (None, True),
@@ -259,7 +260,7 @@ class GameScene:
 
 
 def _font(context: Any) -> Any:
-    from states import look
+    from . import look
 
     return look.font(context)
 

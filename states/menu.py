@@ -6,8 +6,9 @@ from typing import Any
 
 from guikit import Button, Container, State, StateStack
 from guikit.events import Event
-from states import look
-from states.common import weak_callback
+
+from . import look
+from .common import weak_callback
 
 MENU_ITEMS = ("Play", "Settings", "Exit")
 

@@ -6,8 +6,9 @@ from typing import Any
 
 from guikit import Button, Container, State, StateStack
 from guikit.events import Event, Key, KeyPressed, KeyReleased
-from states import look
-from states.common import weak_callback
+
+from . import look
+from .common import weak_callback
 
 OVERLAY_ALPHA = 150
 """The book's overlay: black at alpha 150 of 255 over the whole view."""

@@ -24,9 +24,10 @@ from guikit.events import (
     MouseMoved,
 )
 from guikit.input import KeyBindings
-from states import look
-from states.actions import Action
-from states.common import weak_callback
+
+from . import look
+from .actions import Action
+from .common import weak_callback
 
 logger = logging.getLogger(__name__)
 

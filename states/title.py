@@ -6,7 +6,8 @@ from typing import Any
 
 from guikit import State, StateStack
 from guikit.events import Event, KeyReleased, MouseButtonReleased
-from states import look
+
+from . import look
 
 BLINK_SECONDS = 0.5
 """The prompt is shown, then hidden, for this long each (as in the book)."""

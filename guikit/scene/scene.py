@@ -28,8 +28,8 @@ from guikit.scene.geometry import (
 
 log = logging.getLogger(__name__)
 
-DEFAULT_MESH = Path(__file__).resolve().parents[2] / "assets" / "knot.obj"
-"""The centre-piece mesh (written by assets/make_mesh.py)."""
+DEFAULT_MESH = Path(__file__).resolve().parents[1] / "data" / "meshes" / "knot.obj"
+"""The centre-piece mesh (written by assets/make_mesh.py; package data, so a wheel has it)."""
 
 LIGHT_SPEED = 0.1
 """How fast the lights turn about +y, radians per second (Luna's demo)."""
