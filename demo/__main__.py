@@ -12,6 +12,7 @@ import argparse
 import logging
 import sys
 import tempfile
+import typing
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -21,27 +22,64 @@ if TYPE_CHECKING:
     from guikit.app import Application
 
 OFFSCREEN_FRAMES = 180  # three seconds at 60 frames per second
+MAX_SIDE = 16384  # guikit.event_guard.MAX_WINDOW_SIDE: most GL drivers' framebuffer limit
+_VALUE_OPTIONS = ("--frames", "--screenshot", "--size", "--config-dir", "--tour-dir")
+
+
+class UsageError(Exception):
+    """A command-line value the demo cannot use; the message names it."""
 
 
 def parse_size(text: str) -> tuple[int, int]:
     """Parse "WIDTHxHEIGHT" (e.g. "1280x720") for argparse."""
-    width, sep, height = text.lower().partition("x")
-    if not sep or not width.isdigit() or not height.isdigit() or int(width) < 1 or int(height) < 1:
+    width, sep, height = text.strip().lower().partition("x")
+    if not sep or not width.isdigit() or not height.isdigit():
         raise argparse.ArgumentTypeError(f"size must look like 1280x720, got {text!r}")
-    return int(width), int(height)
+    size = int(width), int(height)
+    if not all(1 <= side <= MAX_SIDE for side in size):
+        raise argparse.ArgumentTypeError(
+            f"size must be 1x1 to {MAX_SIDE}x{MAX_SIDE}, got {text!r}")
+    return size
+
+
+def parse_frames(text: str) -> int:
+    """Parse a frame count for argparse: a whole number, at least 1."""
+    try:
+        frames = int(text)
+    except ValueError:
+        frames = 0
+    if frames < 1:
+        raise argparse.ArgumentTypeError(f"frames must be a whole number, 1 or more, got {text!r}")
+    return frames
+
+
+def program_name() -> str:
+    """How the user started the demo: "guikit-demo", or "python -m" and the package."""
+    if Path(sys.argv[0]).name.startswith("guikit-demo"):
+        return "guikit-demo"
+    return f"python -m {__package__ or 'demo'}"
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> typing.NoReturn:
+        # One line naming the value, not the usage block: the user sees what to fix.
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m demo", description=__doc__)
+    parser = _Parser(prog=program_name(), description=__doc__,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--headless", action="store_true",
                         help="render offscreen (automatic when there is no display)")
-    parser.add_argument("--frames", type=int, metavar="N", help="run N frames, then exit")
+    parser.add_argument("--frames", type=parse_frames, metavar="N",
+                        help="run N frames of the title screen, then exit")
     parser.add_argument("--screenshot", type=Path, metavar="PATH",
-                        help="save the last frame as a PNG")
+                        help="save the last frame as a PNG (the folder must exist)")
     parser.add_argument("--size", type=parse_size, default=(1280, 720), metavar="WxH",
                         help="window size (default 1280x720)")
     parser.add_argument("--config-dir", type=Path, metavar="DIR",
-                        help="where key bindings are saved (default: the user config folder)")
+                        help="where key bindings and settings are saved "
+                             "(default: the user config folder)")
     parser.add_argument("--no-vsync", action="store_true", help="do not wait for vsync")
     parser.add_argument("--tour-dir", type=Path, metavar="DIR",
                         help="where the offscreen tour saves its screenshots "
@@ -49,9 +87,79 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def join_dash_values(argv: list[str]) -> list[str]:
+    """Write "--size -5x3" as "--size=-5x3", so argparse reads the value as the option's.
+
+    argparse takes any word starting with "-" for an option and would say only
+    "expected one argument"; joined, the value reaches its check, which names it.
+    """
+    joined: list[str] = []
+    words = iter(argv)
+    for word in words:
+        if word in _VALUE_OPTIONS:
+            value = next(words, None)
+            if value is not None and value.startswith("-") and value not in _VALUE_OPTIONS:
+                joined.append(f"{word}={value}")
+                continue
+            joined.append(word)
+            if value is not None:
+                joined.append(value)
+        else:
+            joined.append(word)
+    return joined
+
+
+def _check_can_write_in(folder: Path, what: str) -> None:
+    """Raise UsageError unless a file can be made in `folder` (made and removed unseen)."""
+    try:
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as error:
+        raise UsageError(f"{what}: cannot write in {str(folder)!r} "
+                         f"({error.strerror or error})") from None
+
+
+def check_screenshot_path(path: Path) -> None:
+    """The screenshot must be a file in an existing folder the demo can write in."""
+    if path.is_dir():
+        raise UsageError(f"--screenshot: {str(path)!r} is a folder; give a file name")
+    folder = path.parent
+    if not folder.is_dir():
+        raise UsageError(f"--screenshot: the folder {str(folder)!r} does not exist")
+    _check_can_write_in(folder, "--screenshot")
+
+
+def check_output_folder(path: Path, option: str) -> None:
+    """`path` is a folder or can be made one, and files can be written in it."""
+    if path.exists() and not path.is_dir():
+        raise UsageError(f"{option}: {str(path)!r} is not a folder")
+    existing = path
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent
+    if not existing.is_dir():
+        raise UsageError(f"{option}: {str(existing)!r} is not a folder")
+    _check_can_write_in(existing, option)
+
+
+def check_arguments(args: argparse.Namespace) -> None:
+    """Check the paths before any window opens, so a bad one costs nothing and writes nothing."""
+    if args.screenshot is not None:
+        check_screenshot_path(args.screenshot)
+    if args.tour_dir is not None:
+        check_output_folder(args.tour_dir, "--tour-dir")
+    if args.config_dir is not None and args.config_dir.exists() and not args.config_dir.is_dir():
+        raise UsageError(f"--config-dir: {str(args.config_dir)!r} is not a folder")
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Run the demo; returns the process exit code."""
-    args = build_parser().parse_args(argv)
+    """Run the demo; returns the process exit code (2 for a bad command line)."""
+    parser = build_parser()
+    args = parser.parse_args(join_dash_values(sys.argv[1:] if argv is None else list(argv)))
+    try:
+        check_arguments(args)
+    except UsageError as error:
+        print(f"{parser.prog}: error: {error}", file=sys.stderr)
+        return 2
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     logging.getLogger("OpenGL").setLevel(logging.WARNING)  # its INFO lines are for its developers
     from guikit.backends.sdl import choose_video_driver
@@ -73,10 +181,14 @@ def main(argv: list[str] | None = None) -> int:
         print(f"guikit demo: {error}", file=sys.stderr)
         return 1
     with app:
-        if tour:
-            play_tour(app, args.tour_dir)
-        else:
-            run(app, args, headless)
+        try:
+            if tour:
+                play_tour(app, args.tour_dir)
+            else:
+                run(app, args, headless)
+        except UsageError as error:  # e.g. the screenshot folder went away while running
+            print(f"{parser.prog}: error: {error}", file=sys.stderr)
+            return 2
     return 0
 
 
@@ -86,7 +198,11 @@ def play_tour(app: Application, tour_dir: Path | None) -> None:
 
     out_dir = tour_dir or Path(tempfile.gettempdir()) / "guikit-demo-tour"
     print(f"playing the tour offscreen; screenshots go to {out_dir}")
-    Tour(app, out_dir, report=lambda path: print(f"screenshot: {path}")).play()
+    try:
+        Tour(app, out_dir, report=lambda path: print(f"screenshot: {path}")).play()
+    except OSError as error:
+        raise UsageError(f"--tour-dir: cannot write in {str(out_dir)!r} "
+                         f"({error.strerror or error})") from None
 
 
 def run(app: Application, args: argparse.Namespace, headless: bool) -> None:
@@ -97,7 +213,12 @@ def run(app: Application, args: argparse.Namespace, headless: bool) -> None:
         screenshot = Path(tempfile.gettempdir()) / "guikit-demo.png"
     app.run(frames=frames)
     if screenshot is not None and app.is_running:
-        print(f"screenshot: {app.screenshot(screenshot)}")
+        try:
+            saved = app.screenshot(screenshot)
+        except OSError as error:
+            raise UsageError(f"--screenshot: cannot write {str(screenshot)!r} "
+                             f"({error.strerror or error})") from None
+        print(f"screenshot: {saved}")
 
 
 if __name__ == "__main__":

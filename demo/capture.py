@@ -208,8 +208,12 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     from guikit.backends.sdl import SDLWindow
+    from guikit.scene.baked import available_modes, baked_mode_missing
 
-    modes = list(MODES) if args.mode == "all" else [args.mode]
+    if args.mode == "baked" and baked_mode_missing():
+        print(baked_mode_missing(), file=sys.stderr)
+        return 1
+    modes = list(available_modes()) if args.mode == "all" else [args.mode]
     window = SDLWindow("guikit capture", args.size, headless=True, vsync=False)
     try:
         run_capture(args.out, args.size, modes)

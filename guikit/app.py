@@ -17,6 +17,7 @@ from types import SimpleNamespace, TracebackType
 from typing import TYPE_CHECKING, Any, Protocol, Self
 
 from guikit import events as ev
+from guikit.event_guard import EventGuard
 
 if TYPE_CHECKING:
     import numpy as np
@@ -107,6 +108,7 @@ class Application:
         self.fixed_step_per_frame = fixed_step_per_frame
         self.max_updates_per_frame = max_updates_per_frame
         self._posted: deque[ev.Event] = deque()
+        self._guard = EventGuard()
         self._cleanups: list[Callable[[], None]] = []
         self._running = False
         self._closed = False
@@ -198,8 +200,9 @@ class Application:
             self.stack.update(TIME_PER_UPDATE)
             if self.stack.is_empty:
                 return False
-        self._draw()
-        self.window.swap()
+        if self._drawable():
+            self._draw()
+            self.window.swap()
         self.frames += 1
         self.last_frame_seconds = time.perf_counter() - start
         return True
@@ -216,13 +219,22 @@ class Application:
         incoming = self.window.poll_events()
         while self._posted:
             incoming.append(self._posted.popleft())
-        for event in incoming:
+        for raw in incoming:
+            # Clamped or dropped here, once for every state: see guikit.event_guard.
+            event = self._guard.check(raw)
+            if event is None:
+                continue
             if isinstance(event, ev.Resized):
                 self.context.window_size = (event.width, event.height)
             self.stack.handle_event(event)
             if isinstance(event, ev.Quit) or self.stack.is_empty:
                 return False
         return True
+
+    def _drawable(self) -> bool:
+        """False while the window has no area (minimised): nothing can be drawn into it."""
+        width, height = self.window.drawable_size
+        return width >= 1 and height >= 1
 
     def _draw(self) -> None:
         from OpenGL import GL

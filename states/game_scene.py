@@ -18,6 +18,7 @@ from typing import Any
 
 from guikit.events import Key, KeyMod
 from guikit.gui.label import Label
+from guikit.scene.baked import available_modes
 from guikit.scene.camera import FlyCamera
 from guikit.scene.params import MODES, TUNABLE, AOParams, spec
 from guikit.scene.scene import LIGHT_SPEED
@@ -109,10 +110,13 @@ class GameScene:
         return True
 
     def set_mode(self, mode: str) -> None:
-        """Switch the AO mode (ValueError naming an unknown one)."""
+        """Switch the AO mode (ValueError naming an unknown one).
+
+        "baked" without the bake extra (numba) is skipped: the mode goes to "off"
+        and the log says once which extra to install."""
         if mode not in MODES:
             raise ValueError(f"unknown AO mode {mode!r}; choose one of {', '.join(MODES)}")
-        self.mode = mode
+        self.mode = mode if mode in available_modes() else "off"
 
     @property
     def debug_view(self) -> tuple[str | None, bool]:

@@ -12,6 +12,11 @@ from typing import Any
 from guikit.theme import Color
 
 DESIGN_HEIGHT = 720
+MAX_SCALE = 8.0
+"""The most the screens grow (a 5760-pixel-high window): text designed at up to
+128 pixels then stays within the 1..1024 pixels a font can rasterise, however
+tall the window."""
+MAX_TEXT_SIZE = 1024
 DEFAULT_SIZE = (1280, 720)
 MENU_BUTTON = (300, 52)
 
@@ -27,12 +32,22 @@ GRADIENT_BANDS = 90
 def screen_size(context: Any) -> tuple[int, int]:
     """The framebuffer size the Application keeps in the context, or 1280 x 720."""
     width, height = getattr(context, "window_size", None) or DEFAULT_SIZE
-    return int(width), int(height)
+    return max(1, int(width)), max(1, int(height))
 
 
 def scaled(value: float, height: int) -> int:
-    """`value` designed at 720 pixels high, for a screen `height` pixels high."""
-    return max(1, round(value * height / DESIGN_HEIGHT))
+    """`value` designed at 720 pixels high, for a screen `height` pixels high.
+
+    Every screen's sizes come through here, so this is where they are bounded:
+    the scale stops growing at `MAX_SCALE`, and the result is at least 1.
+    """
+    scale = min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE)
+    return max(1, round(value * scale))
+
+
+def text_size(value: float, height: int) -> int:
+    """A text size designed at 720 pixels high, scaled like `scaled`, within 1..1024."""
+    return min(scaled(value, height), MAX_TEXT_SIZE)
 
 
 def scaled_size(size: tuple[float, float], height: int) -> tuple[int, int]:
@@ -69,7 +84,10 @@ def font(context: Any, bold: bool = False) -> Any:
 
 def text_centred(renderer: Any, text: str, centre_x: float, top: float, *, size: int,
                  color: Color, font: Any) -> None:
-    """Draw one line of text horizontally centred on `centre_x`, its line box at `top`."""
+    """Draw one line of text horizontally centred on `centre_x`, its line box at `top`.
+
+    `size` is kept within the 1..1024 pixels a font can rasterise."""
+    size = min(max(int(size), 1), MAX_TEXT_SIZE)
     width, _ = renderer.measure(text, font, size)
     renderer.text(text, (round(centre_x - width / 2), round(top)), font=font, size=size,
                   color=color)
@@ -92,12 +110,11 @@ def menu_column(buttons: Iterable[Any], size: tuple[int, int], top_fraction: flo
     width, height = size
     column(buttons, centre_x=width / 2, top=height * top_fraction,
            button_size=scaled_size(MENU_BUTTON, height), spacing=scaled(16, height),
-           text_size=scaled(21, height))
+           text_size=text_size(21, height))
 
 
 __all__ = [
-    "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "MENU_BUTTON", "PANEL_COLOR", "SUBTLE_COLOR",
-    "TITLE_COLOR", "column", "draw_background", "fill", "font", "menu_column", "scaled",
-    "scaled_size",
-    "screen_size", "text_centred",
+    "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "MAX_SCALE", "MAX_TEXT_SIZE", "MENU_BUTTON",
+    "PANEL_COLOR", "SUBTLE_COLOR", "TITLE_COLOR", "column", "draw_background", "fill", "font",
+    "menu_column", "scaled", "scaled_size", "screen_size", "text_centred", "text_size",
 ]

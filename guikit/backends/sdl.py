@@ -62,9 +62,11 @@ def _prefer_egl_for_pyopengl() -> None:
     if "OpenGL" not in sys.modules:
         os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
         return
-    platform = sys.modules.get("OpenGL.platform")
-    name = type(getattr(platform, "PLATFORM", None)).__name__
-    if "EGL" not in name:
+    platform = type(getattr(sys.modules.get("OpenGL.platform"), "PLATFORM", None))
+    name = platform.__name__
+    # PyOpenGL 3.x has an EGLPlatform; 4.x one LinuxPlatform that speaks GLX and EGL
+    # alike (it has an EGL interface): either can draw into SDL's offscreen context.
+    if "EGL" not in name and not hasattr(platform, "EGL"):
         log.warning(
             "PyOpenGL was imported before the offscreen window was made and uses %s; "
             "set PYOPENGL_PLATFORM=egl before importing OpenGL for offscreen rendering", name

@@ -17,12 +17,25 @@ See docs/bake.md for the command line (`python -m guikit.bake`) and figures.
 from __future__ import annotations
 
 from guikit.bake._validate import check_mesh
-from guikit.bake.ao import ORIGIN_OFFSET, BakeWarning, bake_vertex_ao
-from guikit.bake.cache import cache_key, cached_bake, default_cache_dir
-from guikit.bake.octree import Octree, OctreeStats
-from guikit.bake.sampling import hemisphere_directions
+from guikit.extras import MissingExtraError, missing_extra
+
+# numba is the `bake` extra. Without it this package still imports (so
+# `python -m guikit.bake` can say what to install), and each name below raises
+# MissingExtraError with that one line when it is used.
+NUMBA_MISSING = missing_extra("numba", "guikit.bake (the AO baker)")
+if NUMBA_MISSING is None:
+    from guikit.bake.ao import ORIGIN_OFFSET, BakeWarning, bake_vertex_ao
+    from guikit.bake.cache import cache_key, cached_bake, default_cache_dir
+    from guikit.bake.octree import Octree, OctreeStats
+    from guikit.bake.sampling import hemisphere_directions
+else:
+    def __getattr__(name: str) -> object:
+        if name in __all__:
+            raise MissingExtraError(NUMBA_MISSING)
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 __all__ = [
+    "NUMBA_MISSING",
     "ORIGIN_OFFSET",
     "BakeWarning",
     "Octree",

@@ -2,11 +2,17 @@
 
 from __future__ import annotations
 
+import logging
 import os
 
 import numpy as np
 
+from guikit.extras import missing_extra
+from guikit.scene.params import MODES
 from guikit.scene.scene import Scene
+
+log = logging.getLogger(__name__)
+_warned_missing = False
 
 BAKE_RAYS = 64
 """Rays per triangle (the seed's demo casts 32; the floor's large cells want more)."""
@@ -36,4 +42,24 @@ def bake_scene_access(scene: Scene, radius: float, *, rays: int = BAKE_RAYS,
                        cache_dir=cache_dir)
 
 
-__all__ = ["BAKE_RAYS", "bake_scene_access"]
+def baked_mode_missing() -> str | None:
+    """None when mode "baked" can run, else one line naming the extra to install (numba)."""
+    return missing_extra("numba", 'AO mode "baked"')
+
+
+def available_modes() -> tuple[str, ...]:
+    """The AO modes this install can run: `MODES`, less "baked" without the bake extra.
+
+    The first call that finds "baked" missing logs the reason once.
+    """
+    global _warned_missing
+    message = baked_mode_missing()
+    if message is None:
+        return MODES
+    if not _warned_missing:
+        _warned_missing = True
+        log.warning("%s; skipping that mode", message)
+    return tuple(mode for mode in MODES if mode != "baked")
+
+
+__all__ = ["BAKE_RAYS", "available_modes", "bake_scene_access", "baked_mode_missing"]

@@ -1,0 +1,120 @@
+"""The demo's command line: every user error is one line naming the value, exit status 2,
+and nothing written; a window too tall for the title's text, and a second app in one
+process, both work quietly."""
+
+from __future__ import annotations
+
+import logging
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from demo import build_app
+from demo.__main__ import main
+
+ROOT = Path(__file__).resolve().parents[1]
+READ_ONLY = Path("/sys")  # read-only even for root, who ignores permission bits
+
+
+def _bad_arguments(tmp: Path) -> list[tuple[list[str], str]]:
+    (tmp / "a-file").write_text("not a folder")
+    return [
+        (["--frames", "-1"], "'-1'"),
+        (["--frames", "0"], "'0'"),
+        (["--frames", "ten"], "'ten'"),
+        (["--size", "-5x3"], "'-5x3'"),
+        (["--size", "1280"], "'1280'"),
+        (["--size", "0x720"], "'0x720'"),
+        (["--size", "99999x10"], "'99999x10'"),
+        (["--screenshot", str(tmp / "missing" / "shot.png")], str(tmp / "missing")),
+        (["--screenshot", str(tmp)], str(tmp)),
+        (["--screenshot", str(READ_ONLY / "guikit-shot.png")], str(READ_ONLY)),
+        (["--tour-dir", str(READ_ONLY / "guikit-tour")], str(READ_ONLY)),
+        (["--tour-dir", str(tmp / "a-file")], str(tmp / "a-file")),
+        (["--config-dir", str(tmp / "a-file")], str(tmp / "a-file")),
+    ]
+
+
+def test_each_bad_argument_is_one_line_naming_it_with_status_2_and_writes_nothing(
+        tmp_path, capsys):
+    cases = _bad_arguments(tmp_path)
+    before = sorted(tmp_path.rglob("*"))
+    for argv, named in cases:
+        with pytest.raises(SystemExit) as stopped:
+            status = main([*argv, "--headless"])
+            raise SystemExit(status)
+        err = capsys.readouterr().err
+        assert stopped.value.code == 2, (argv, err)
+        lines = err.strip().splitlines()
+        assert len(lines) == 1, (argv, err)
+        assert named in lines[0] and "error" in lines[0], (argv, err)
+        assert "Traceback" not in err
+    assert sorted(tmp_path.rglob("*")) == before
+    assert not (READ_ONLY / "guikit-tour").exists()
+
+
+def test_a_bad_argument_exits_2_from_the_real_command(tmp_path):
+    result = subprocess.run([sys.executable, "-m", "demo", "--frames", "-1", "--headless"],
+                            capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert result.returncode == 2
+    assert result.stderr.strip() == ("python -m demo: error: argument --frames: frames must be "
+                                     "a whole number, 1 or more, got '-1' (see --help)")
+    assert result.stdout == ""
+
+
+def test_help_names_the_command_it_was_started_as():
+    result = subprocess.run([sys.executable, "-m", "demo", "--help"], capture_output=True,
+                            text=True, timeout=60, cwd=ROOT)
+    assert result.returncode == 0
+    assert result.stdout.startswith("usage: python -m demo ")
+    for option in ("--headless", "--frames", "--screenshot", "--size", "--config-dir",
+                   "--no-vsync", "--tour-dir"):
+        assert option in result.stdout
+
+
+def test_a_window_taller_than_the_fonts_limit_shows_the_title(tmp_path):
+    # 10,250 px high scaled the title's 72 px text past the 1024 px a font can rasterise.
+    shot = tmp_path / "tall.png"
+    status = main(["--headless", "--size", "200x10250", "--frames", "1", "--screenshot", str(shot),
+                   "--config-dir", str(tmp_path / "config")])
+    assert status == 0
+    from guikit.imageio import load_image
+
+    image = load_image(shot)
+    assert image.shape == (10250, 200, 4)
+    assert image[:, :, :3].std() > 5  # the gradient and the title were drawn
+
+
+def test_a_second_app_in_one_process_logs_no_pyopengl_warning(tmp_path, caplog):
+    with caplog.at_level(logging.WARNING):
+        for _ in range(2):
+            app = build_app(headless=True, size=(64, 36), config_dir=tmp_path)
+            app.run(frames=1)
+            app.close()
+    assert "PyOpenGL" not in caplog.text
+
+
+def test_a_screenshot_folder_removed_while_running_is_one_line_not_a_traceback(tmp_path):
+    # The path is checked before the window opens; if it goes away during the run, the
+    # save fails with one line, status 2.
+    folder = tmp_path / "shots"
+    folder.mkdir()
+    code = (
+        "import sys, shutil\n"
+        "import demo.__main__ as m\n"
+        "real = m.run\n"
+        "def run(app, args, headless):\n"
+        f"    shutil.rmtree({str(folder)!r})\n"
+        "    real(app, args, headless)\n"
+        "m.run = run\n"
+        f"sys.exit(m.main(['--headless', '--frames', '1', '--screenshot', "
+        f"{str(folder / 'x.png')!r}, '--config-dir', {str(tmp_path / 'cfg')!r}]))\n")
+    env = {**os.environ, "SDL_VIDEODRIVER": "offscreen", "PYOPENGL_PLATFORM": "egl"}
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            timeout=60, cwd=ROOT, env=env)
+    assert result.returncode == 2, result.stderr
+    assert "Traceback" not in result.stderr
+    assert str(folder) in result.stderr
