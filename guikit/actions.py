@@ -13,18 +13,19 @@ consume its release too and the host game never sees half of a key.
 from __future__ import annotations
 
 import enum
-from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+import os
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any
 
 from guikit.events import (
     ControllerButton,
     ControllerButtonPressed,
-    ControllerButtonReleased,
     Key,
     KeyMod,
     KeyPressed,
     KeyReleased,
 )
+from guikit.input import KeyBindings
 
 
 class UIAction(enum.StrEnum):
@@ -90,50 +91,127 @@ DEFAULT_BUTTONS: Mapping[UIAction, tuple[ControllerButton, ...]] = {
 """The gamepad's default UI buttons (the left stick arrives as D-pad presses)."""
 
 
-def _invert(table: Mapping[UIAction, Iterable[object]]) -> dict[object, UIAction]:
-    lookup: dict[object, UIAction] = {}
-    for action, inputs in table.items():
-        for code in inputs:
-            lookup.setdefault(code, action)
-    return lookup
+UI_RESERVED_KEYS: frozenset[Key] = frozenset({Key.UNKNOWN})
+"""The keys UI bindings refuse: only the one with no name (Escape is the UI's own cancel)."""
+
+UI_RESERVED_BUTTONS: frozenset[ControllerButton] = frozenset({ControllerButton.GUIDE})
+"""The controller buttons UI bindings refuse: the one the system takes."""
 
 
-@dataclass
-class UIActions:
-    """Which keys and controller buttons trigger each UI action.
+def _coerce_table(table: Mapping[Any, Iterable[Any]] | None,
+                  parse: Callable[[str], Any]) -> dict[UIAction, tuple[Any, ...]]:
+    """action -> inputs with actions and inputs given as members or names."""
+    out: dict[UIAction, tuple[Any, ...]] = {}
+    for action, inputs in (table or {}).items():
+        if isinstance(inputs, str | int):
+            inputs = (inputs,)
+        out[UIAction.from_name(action)] = tuple(
+            parse(code) if isinstance(code, str) else code for code in inputs)
+    return out
+
+
+def default_bindings(keys: Mapping[Any, Iterable[Any]] | None = None,
+                     buttons: Mapping[Any, Iterable[Any]] | None = None,
+                     ) -> dict[UIAction, tuple[Key | ControllerButton, ...]]:
+    """Every UI action with its keys and buttons, in UIAction order: the defaults of `UIActions`.
 
     Args:
-        keys: action -> keys (the defaults when omitted).
+        keys: action -> keys instead of `DEFAULT_KEYS` (actions and keys may be names).
+        buttons: action -> buttons instead of `DEFAULT_BUTTONS`.
+
+    Raises:
+        ValueError: naming an unknown action, key or controller button name.
+    """
+    key_table = _coerce_table(DEFAULT_KEYS if keys is None else keys, Key.from_name)
+    button_table = _coerce_table(DEFAULT_BUTTONS if buttons is None else buttons,
+                                 ControllerButton.from_name)
+    return {action: (*key_table.get(action, ()), *button_table.get(action, ()))
+            for action in UIAction}
+
+
+class UIActions:
+    """Which keys and controller buttons trigger each UI action, backed by `KeyBindings`.
+
+    The mapping lives in `bindings`, a `guikit.input.KeyBindings[UIAction]`, so a
+    game rebinds a menu key or gamepad button exactly as it rebinds its own
+    actions (`assign` swaps with the action that had the input), and saves and
+    loads it the same way. Every lookup reads the bindings as they are now.
+
+    Args:
+        keys: action -> keys (the defaults when omitted); names are accepted.
         buttons: action -> controller buttons (the defaults when omitted).
+        bindings: use these bindings instead (then `keys` and `buttons` must be None).
+
+    Raises:
+        ValueError: naming an unknown action, key or controller button, or when
+            two actions share an input.
     """
 
-    keys: Mapping[UIAction, tuple[Key, ...]] = field(default_factory=lambda: dict(DEFAULT_KEYS))
-    buttons: Mapping[UIAction, tuple[ControllerButton, ...]] = field(
-        default_factory=lambda: dict(DEFAULT_BUTTONS)
-    )
+    def __init__(self, keys: Mapping[Any, Iterable[Any]] | None = None,
+                 buttons: Mapping[Any, Iterable[Any]] | None = None, *,
+                 bindings: KeyBindings[UIAction] | None = None) -> None:
+        if bindings is not None and (keys is not None or buttons is not None):
+            raise ValueError("give UIActions either bindings or keys/buttons, not both")
+        if bindings is None:
+            bindings = KeyBindings(default_bindings(keys, buttons),
+                                   reserved_keys=UI_RESERVED_KEYS,
+                                   reserved_buttons=UI_RESERVED_BUTTONS)
+        self.bindings: KeyBindings[UIAction] = bindings
 
-    def __post_init__(self) -> None:
-        self._by_key = _invert(self.keys)
-        self._by_button = _invert(self.buttons)
+    @classmethod
+    def load(cls, path: str | os.PathLike[str]) -> UIActions:
+        """UI bindings saved by `save` (the defaults for a missing or bad file; never raises)."""
+        return cls(bindings=KeyBindings.load(path, default_bindings(),
+                                             reserved_keys=UI_RESERVED_KEYS,
+                                             reserved_buttons=UI_RESERVED_BUTTONS))
+
+    def save(self, path: str | os.PathLike[str]) -> None:
+        """Write the UI bindings atomically (see `KeyBindings.save`)."""
+        self.bindings.save(path)
+
+    @property
+    def keys(self) -> dict[UIAction, tuple[Key, ...]]:
+        """action -> its keys now (a copy)."""
+        return {action: self.bindings.keys_for(action) for action in self.bindings.actions}
+
+    @property
+    def buttons(self) -> dict[UIAction, tuple[ControllerButton, ...]]:
+        """action -> its controller buttons now (a copy)."""
+        return {action: self.bindings.buttons_for(action) for action in self.bindings.actions}
 
     def action_for(self, event: object) -> UIAction | None:
         """The UI action a key or controller button event (press or release) means, or None."""
-        if isinstance(event, KeyPressed | KeyReleased):
-            action = self._by_key.get(event.key)
-            if action is UIAction.FOCUS_NEXT and event.mods & KeyMod.SHIFT:
-                return UIAction.FOCUS_PREVIOUS
-            return action
-        if isinstance(event, ControllerButtonPressed | ControllerButtonReleased):
-            return self._by_button.get(event.button)
-        return None
+        action = self.bindings.action_for_event(event)
+        if (action is UIAction.FOCUS_NEXT and isinstance(event, KeyPressed | KeyReleased)
+                and event.mods & KeyMod.SHIFT):
+            return UIAction.FOCUS_PREVIOUS
+        return action
 
-    def keys_for(self, action: UIAction) -> tuple[Key, ...]:
-        """The keys bound to `action` (for hints on screen)."""
-        return tuple(self.keys.get(action, ()))
+    def keys_for(self, action: UIAction | str) -> tuple[Key, ...]:
+        """The keys bound to `action` (for hints on screen); names like "ui_up" work too.
 
-    def buttons_for(self, action: UIAction) -> tuple[ControllerButton, ...]:
-        """The controller buttons bound to `action`."""
-        return tuple(self.buttons.get(action, ()))
+        Raises:
+            ValueError: naming an unknown action name and the known ones.
+        """
+        return self.bindings.keys_for(UIAction.from_name(action))
+
+    def buttons_for(self, action: UIAction | str) -> tuple[ControllerButton, ...]:
+        """The controller buttons bound to `action`.
+
+        Raises:
+            ValueError: naming an unknown action name and the known ones.
+        """
+        return self.bindings.buttons_for(UIAction.from_name(action))
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, UIActions):
+            return NotImplemented
+        return self.bindings == other.bindings
+
+    __hash__ = None  # type: ignore[assignment]  # mutable
+
+    def __repr__(self) -> str:
+        return f"UIActions({self.bindings!r})"
 
 
 DEFAULT_ACTIONS = UIActions()
@@ -149,7 +227,10 @@ __all__ = [
     "DEFAULT_ACTIONS",
     "DEFAULT_BUTTONS",
     "DEFAULT_KEYS",
+    "UI_RESERVED_BUTTONS",
+    "UI_RESERVED_KEYS",
     "UIAction",
     "UIActions",
+    "default_bindings",
     "is_press",
 ]

@@ -17,6 +17,7 @@ from types import SimpleNamespace, TracebackType
 from typing import TYPE_CHECKING, Any, Protocol, Self
 
 from guikit import events as ev
+from guikit.repeat import RepeatTimer
 
 if TYPE_CHECKING:
     import numpy as np
@@ -83,6 +84,10 @@ class Application:
         stack: the state stack being run.
         renderer: the GL renderer the states draw through.
         window: the `guikit.backends.sdl.SDLWindow`.
+        repeat: repeats held controller buttons and turns the left stick into
+            D-pad presses before the stack sees them (set its `delay`,
+            `interval`, `dead_zone`); it runs on frame time, one fixed step
+            per frame with `fixed_step_per_frame`.
 
     Raises:
         guikit.gl.GLUnavailableError: when no window or GL context can be made.
@@ -113,6 +118,8 @@ class Application:
         self.frames = 0
         self.last_frame_seconds = 0.0
         self._remaining_lag = 0.0
+        self.repeat = RepeatTimer()
+        self._last_frame_start: float | None = None
         self.clear_color = (0.0, 0.0, 0.0, 1.0)
         # The window comes first: it picks PyOpenGL's platform (EGL when offscreen),
         # which PyOpenGL fixes on its first import.
@@ -191,7 +198,7 @@ class Application:
 
     def _frame(self, lag_seconds: float) -> bool:
         start = time.perf_counter()
-        if not self._process_events():
+        if not self._process_events(self.repeat.update(self._repeat_seconds(start))):
             return False
         updates = self._updates_due(lag_seconds)
         for _ in range(updates):
@@ -212,11 +219,18 @@ class Application:
                                                self.max_updates_per_frame)
         return due
 
-    def _process_events(self) -> bool:
+    def _repeat_seconds(self, start: float) -> float:
+        """The time the repeat timer moves on by this frame."""
+        previous, self._last_frame_start = self._last_frame_start, start
+        if self.fixed_step_per_frame:
+            return TIME_PER_UPDATE
+        return 0.0 if previous is None else start - previous
+
+    def _process_events(self, repeats: list[ev.Event] | None = None) -> bool:
         incoming = self.window.poll_events()
         while self._posted:
             incoming.append(self._posted.popleft())
-        for event in incoming:
+        for event in [*(repeats or ()), *self.repeat.feed_all(incoming)]:
             if isinstance(event, ev.Resized):
                 self.context.window_size = (event.width, event.height)
             self.stack.handle_event(event)

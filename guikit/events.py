@@ -274,19 +274,39 @@ class ControllerButton(enum.IntEnum):
     DPAD_LEFT = 13
     DPAD_RIGHT = 14
 
+    @property
+    def display_name(self) -> str:
+        """The name shown to people ("A", "Left Shoulder", "D-pad Up")."""
+        return _BUTTON_DISPLAY_NAMES.get(self) or self.name.replace("_", " ").title()
+
     @classmethod
     def from_name(cls, text: str) -> ControllerButton:
-        """The button called `text` ("a", "dpad_up", "Left Shoulder"...), case-insensitive.
+        """The button called `text` ("a", "dpad_up", "Left Shoulder", "D-pad Up"...).
+
+        Matching ignores case, spaces, dashes and underscores.
 
         Raises:
             ValueError: naming the text and the known buttons.
         """
-        name = str(text).strip().upper().replace(" ", "_").replace("-", "_")
-        try:
-            return cls[name]
-        except KeyError:
+        button = _BUTTONS_BY_NAME.get(_squash(str(text)))
+        if button is None:
             known = ", ".join(button.name.lower() for button in cls)
-            raise ValueError(f"unknown controller button {text!r}; known: {known}") from None
+            raise ValueError(f"unknown controller button {text!r}; known: {known}")
+        return button
+
+
+def _squash(text: str) -> str:
+    return "".join(char for char in text.casefold() if char not in " -_")
+
+
+_BUTTON_DISPLAY_NAMES = {
+    ControllerButton.DPAD_UP: "D-pad Up",
+    ControllerButton.DPAD_DOWN: "D-pad Down",
+    ControllerButton.DPAD_LEFT: "D-pad Left",
+    ControllerButton.DPAD_RIGHT: "D-pad Right",
+}
+_BUTTONS_BY_NAME = {_squash(button.name): button for button in ControllerButton}
+_BUTTONS_BY_NAME.update({_squash(name): button for button, name in _BUTTON_DISPLAY_NAMES.items()})
 
 
 class ControllerAxis(enum.IntEnum):
@@ -298,6 +318,20 @@ class ControllerAxis(enum.IntEnum):
     RIGHT_Y = 3
     TRIGGER_LEFT = 4
     TRIGGER_RIGHT = 5
+
+    @classmethod
+    def from_name(cls, text: str) -> ControllerAxis:
+        """The axis called `text` ("left_x", "Trigger Left"...), case-insensitive.
+
+        Raises:
+            ValueError: naming the text and the known axes.
+        """
+        wanted = _squash(str(text))
+        for axis in cls:
+            if _squash(axis.name) == wanted:
+                return axis
+        known = ", ".join(axis.name.lower() for axis in cls)
+        raise ValueError(f"unknown controller axis {text!r}; known: {known}")
 
 
 @dataclass(frozen=True, slots=True)

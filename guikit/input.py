@@ -1,33 +1,62 @@
-"""Key bindings a player can change, saved as JSON, and where to keep them.
+"""Bindings a player can change: keys and controller buttons per action, saved as JSON.
 
-`KeyBindings` maps game actions to keys, after the SFML book's Player key map,
-with its hole fixed: assigning a key that another action already has *swaps*
-the two actions' keys, so no action is ever silently left unbound.
+`KeyBindings` maps actions to the inputs that trigger them, after the SFML
+book's Player key map, with its hole fixed: assigning an input that another
+action already has *swaps* the two, so no action is ever silently left
+unbound. Each action may have several keys and several controller buttons
+(`UIActions` in guikit.actions is one of these, so a game rebinds its menu
+keys and gamepad buttons exactly as it rebinds its own actions).
 
 Actions are strings or Enum members. In the file an action is written by its
 name: a string as itself, an Enum member as its `.name` (so renaming the label
 an Enum carries as its value never invalidates saved files). Keys are written
-by their `Key` member name ("W", "LSHIFT"); loading also accepts display names
-("Left Shift"), so a hand-edited file may use either.
+by their `Key` member name ("W", "LSHIFT") and buttons by their
+`ControllerButton` name ("DPAD_UP"); loading also accepts display names
+("Left Shift", "D-pad Up"), so a hand-edited file may use either. Files of the
+first, key-only format (``{"MOVE_FORWARD": "W"}``) keep loading.
+
+Reserved inputs can never be bound: by default `Key.UNKNOWN` (no name to save
+it under), `Key.ESCAPE` (it cancels a rebinding and opens the game's menu) and
+the controller buttons B (cancels, as Escape does), START (the menu button) and
+GUIDE (the system takes it). `UIActions` reserves only `Key.UNKNOWN`, since
+Escape and B are the UI's own cancel.
 """
 
 from __future__ import annotations
 
-import contextlib
 import enum
-import json
 import logging
 import os
-import tempfile
-from collections.abc import Collection, Iterator, Mapping
+from collections.abc import Collection, Iterable, Iterator, Mapping
 from pathlib import Path
 from typing import Any, Generic, TypeVar
 
-from guikit.events import Key
+from guikit import _bindings_io as files
+from guikit.events import (
+    ControllerButton,
+    ControllerButtonPressed,
+    ControllerButtonReleased,
+    Key,
+    KeyPressed,
+    KeyReleased,
+)
 
 logger = logging.getLogger(__name__)
 
 Action = TypeVar("Action")
+
+Input = Key | ControllerButton
+"""Something a player presses: a keyboard key or a game controller button."""
+
+Binding = Key | ControllerButton | int | Iterable[Key | ControllerButton | int]
+"""What the defaults give an action: one input, or several (an int is a keycode)."""
+
+RESERVED_KEYS: frozenset[Key] = frozenset({Key.UNKNOWN, Key.ESCAPE})
+"""Keys `KeyBindings` refuses by default (see the module documentation)."""
+
+RESERVED_BUTTONS: frozenset[ControllerButton] = frozenset(
+    {ControllerButton.B, ControllerButton.START, ControllerButton.GUIDE})
+"""Controller buttons `KeyBindings` refuses by default."""
 
 CONFIG_DIR_ENV = "GUIKIT_CONFIG_DIR"
 """Environment variable that overrides `config_dir` for every application."""
@@ -68,53 +97,120 @@ def action_name(action: Any) -> str:
     return str(action)
 
 
-def _coerce_key(key: Key | int, what: str) -> Key:
-    if isinstance(key, Key):
-        return key
-    if isinstance(key, int) and not isinstance(key, bool):
+
+class UnknownActionError(KeyError, ValueError):
+    """An action these bindings do not have (a KeyError for old callers, a ValueError too)."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else "unknown action"
+
+
+def as_input(code: Key | ControllerButton | int, what: str) -> Input:
+    """The Key or ControllerButton `code` stands for; a plain int is read as an SDL keycode.
+
+    Raises:
+        ValueError: naming `what` and the value when it is neither.
+    """
+    if isinstance(code, Key | ControllerButton):
+        return code
+    if isinstance(code, int) and not isinstance(code, bool):
         try:
-            return Key(key)
+            return Key(code)
         except ValueError:
             pass
-    raise ValueError(f"{what}: {key!r} is not a guikit.events.Key")
+    raise ValueError(f"{what}: {code!r} is not a guikit.events.Key or ControllerButton")
+
+
+def _inputs_of(binding: Binding, what: str) -> tuple[Input, ...]:
+    if isinstance(binding, int):
+        return (as_input(binding, what),)
+    if isinstance(binding, str | bytes) or not isinstance(binding, Iterable):
+        raise ValueError(f"{what}: {binding!r} is not a guikit.events.Key or ControllerButton")
+    return tuple(as_input(code, what) for code in binding)
+
+
+def _display(code: Input) -> str:
+    return code.display_name
+
+
+def _kind(code: Input) -> str:
+    return "buttons" if isinstance(code, ControllerButton) else "keys"
 
 
 class KeyBindings(Generic[Action]):
-    """Which key triggers each action.
+    """Which keys and controller buttons trigger each action.
 
     Args:
-        defaults: action to Key, in the order the actions should be listed. Each
-            action must be a string or an Enum member; no two actions may share a key.
+        defaults: action to its default input(s): a Key, a ControllerButton, or
+            an iterable of both, in the order the actions should be listed. Each
+            action must be a string or an Enum member; no two actions may share
+            an input; an action may have none.
+        reserved_keys: keys that may never be bound (`RESERVED_KEYS` if None).
+        reserved_buttons: controller buttons that may never be bound
+            (`RESERVED_BUTTONS` if None).
 
     Raises:
         TypeError: when an action is neither a string nor an Enum member.
-        ValueError: when a value is not a Key, two actions share a key, or two
-            actions would be saved under the same name.
+        ValueError: when a value is not a Key or ControllerButton, two actions
+            share an input, a default is reserved, or two actions would be saved
+            under the same name.
     """
 
     problems: tuple[str, ...] = ()
     """What `load` found wrong with the file it read (empty when all was well)."""
 
-    def __init__(self, defaults: Mapping[Action, Key]) -> None:
-        checked: dict[Action, Key] = {}
+    def __init__(self, defaults: Mapping[Action, Binding], *,
+                 reserved_keys: Collection[Key] | None = None,
+                 reserved_buttons: Collection[ControllerButton] | None = None) -> None:
+        # Kept apart: Key.TAB == ControllerButton.LEFT_SHOULDER == 9, so one set would merge them.
+        self._reserved_keys = frozenset(
+            Key(as_input(key, "reserved key")) for key in
+            (RESERVED_KEYS if reserved_keys is None else reserved_keys))
+        self._reserved_buttons = frozenset(
+            ControllerButton(button) for button in
+            (RESERVED_BUTTONS if reserved_buttons is None else reserved_buttons))
+        checked: dict[Action, tuple[Input, ...]] = {}
         names: dict[str, Action] = {}
-        owners: dict[Key, Action] = {}
-        for action, key in defaults.items():
+        owners: dict[tuple[str, Input], Action] = {}
+        for action, binding in defaults.items():
             if not isinstance(action, str | enum.Enum):
                 raise TypeError(f"action {action!r} is neither a string nor an Enum member")
-            key = _coerce_key(key, f"default key of action {action_name(action)!r}")
             name = action_name(action)
+            inputs = _inputs_of(binding, f"default input of action {name!r}")
             if name in names:
                 raise ValueError(f"actions {names[name]!r} and {action!r} share the name {name!r}")
-            if key in owners:
-                raise ValueError(f"actions {owners[key]!r} and {action!r} share the default key "
-                                 f"{key.display_name!r}")
+            for code in inputs:
+                self._refuse_reserved(code, f"default of action {name!r}")
+                owner = owners.setdefault((_kind(code), code), action)
+                if owner != action:
+                    what = "key" if isinstance(code, Key) else "button"
+                    raise ValueError(f"actions {owner!r} and {action!r} share the default {what} "
+                                     f"{_display(code)!r}")
             names[name] = action
-            owners[key] = action
-            checked[action] = key
-        self._defaults: dict[Action, Key] = checked
+            # Deduplicated by kind too: Key.TAB == ControllerButton.LEFT_SHOULDER == 9.
+            checked[action] = tuple({(_kind(c), c): c for c in inputs}.values())
+        self._defaults = checked
         self._by_name = names
-        self._keys: dict[Action, Key] = dict(checked)
+        self._set_all(checked)
+
+    def _set_all(self, table: Mapping[Action, tuple[Input, ...]]) -> None:
+        self._keys: dict[Action, list[Key]] = {}
+        self._buttons: dict[Action, list[ControllerButton]] = {}
+        for action, inputs in table.items():
+            self._keys[action] = [code for code in inputs if isinstance(code, Key)]
+            self._buttons[action] = [code for code in inputs if isinstance(code, ControllerButton)]
+        self._reindex()
+
+    def _reindex(self) -> None:
+        """Rebuild the input -> action lookups (an event lookup is one dict access)."""
+        self._key_owner = {key: a for a, keys in self._keys.items() for key in keys}
+        self._button_owner = {b: a for a, buttons in self._buttons.items() for b in buttons}
+
+    def _refuse_reserved(self, code: Input, what: str) -> None:
+        if self.is_reserved(code):
+            reserved = ", ".join(_display(c) for c in self.reserved)
+            raise ValueError(f"{what}: {_display(code)!r} is reserved and cannot be bound "
+                             f"(reserved: {reserved})")
 
     # -- lookups ------------------------------------------------------------------------------
 
@@ -124,96 +220,194 @@ class KeyBindings(Generic[Action]):
         return tuple(self._defaults)
 
     @property
-    def defaults(self) -> dict[Action, Key]:
-        """A copy of the default keys."""
+    def defaults(self) -> dict[Action, tuple[Input, ...]]:
+        """A copy of the default inputs of each action (keys and buttons)."""
         return dict(self._defaults)
 
-    def key_for(self, action: Action) -> Key | None:
-        """The key bound to `action`, or None for an action these bindings do not have."""
-        return self._keys.get(action)
+    @property
+    def reserved(self) -> tuple[Input, ...]:
+        """The keys and controller buttons that can never be bound."""
+        return (*sorted(self._reserved_keys), *sorted(self._reserved_buttons))
 
-    def action_for(self, key: Key | int) -> Action | None:
-        """The action bound to `key`, or None when no action has it."""
-        for action, bound in self._keys.items():
-            if bound == key:
-                return action
+    def is_reserved(self, code: Input) -> bool:
+        """Whether `code` (a Key or ControllerButton) is one that cannot be bound."""
+        if isinstance(code, ControllerButton):
+            return code in self._reserved_buttons
+        return code in self._reserved_keys
+
+    def key_for(self, action: Action) -> Key | None:
+        """The first key bound to `action`, or None (no key, or an action these lack)."""
+        keys = self._keys.get(action)
+        return keys[0] if keys else None
+
+    def keys_for(self, action: Action) -> tuple[Key, ...]:
+        """Every key bound to `action`, first first (empty for an unknown action)."""
+        return tuple(self._keys.get(action, ()))
+
+    def button_for(self, action: Action) -> ControllerButton | None:
+        """The first controller button bound to `action`, or None."""
+        buttons = self._buttons.get(action)
+        return buttons[0] if buttons else None
+
+    def buttons_for(self, action: Action) -> tuple[ControllerButton, ...]:
+        """Every controller button bound to `action`."""
+        return tuple(self._buttons.get(action, ()))
+
+    def action_for(self, code: Key | ControllerButton | int) -> Action | None:
+        """The action bound to a key or controller button, or None when no action has it.
+
+        A plain int is read as a keycode; pass a ControllerButton for a button.
+        """
+        if isinstance(code, ControllerButton):
+            return self._button_owner.get(code)
+        return self._key_owner.get(code)  # type: ignore[call-overload]
+
+    def action_for_event(self, event: object) -> Action | None:
+        """The action a key or controller button event (press or release) is bound to."""
+        if isinstance(event, KeyPressed | KeyReleased):
+            return self._key_owner.get(event.key)
+        if isinstance(event, ControllerButtonPressed | ControllerButtonReleased):
+            return self._button_owner.get(event.button)
         return None
 
     def action_named(self, name: str) -> Action | None:
         """The action saved under `name` (see `action_name`), or None."""
         return self._by_name.get(name)
 
-    def is_held(self, action: Action, keys_down: Collection[Key | int]) -> bool:
-        """True when the key bound to `action` is among `keys_down` (real-time input).
+    def action_from_name(self, name: str) -> Action:
+        """The action saved under `name`.
+
+        Raises:
+            ValueError: naming `name` and the known action names.
+        """
+        action = self._by_name.get(name)
+        if action is None:
+            raise UnknownActionError(f"unknown action {name!r}; known: {', '.join(self._by_name)}")
+        return action
+
+    def is_held(self, action: Action, keys_down: Collection[Key | int],
+                buttons_down: Collection[ControllerButton] = ()) -> bool:
+        """True when a key or button bound to `action` is held (real-time input).
 
         Args:
             action: the action to test.
             keys_down: the keys held now, e.g. tracked from KeyPressed/KeyReleased.
+            buttons_down: the controller buttons held now.
         """
-        key = self._keys.get(action)
-        return key is not None and key in keys_down
+        keys = self._keys.get(action, ())
+        buttons = self._buttons.get(action, ())
+        return any(key in keys_down for key in keys) or any(b in buttons_down for b in buttons)
 
-    def items(self) -> Iterator[tuple[Action, Key]]:
-        """(action, key) pairs, in the order of the actions."""
-        return iter(list(self._keys.items()))
+    def items(self) -> Iterator[tuple[Action, Key | None]]:
+        """(action, first key) pairs, in the order of the actions."""
+        return iter([(action, self.key_for(action)) for action in self._defaults])
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, KeyBindings):
             return NotImplemented
-        return list(self._keys.items()) == list(other._keys.items())
+        return (list(self._keys.items()) == list(other._keys.items())
+                and list(self._buttons.items()) == list(other._buttons.items()))
 
     __hash__ = None  # type: ignore[assignment]  # mutable
 
     def __repr__(self) -> str:
-        pairs = ", ".join(f"{action_name(a)}={k.name}" for a, k in self._keys.items())
-        return f"KeyBindings({pairs})"
+        parts = []
+        for action in self._defaults:
+            inputs = [k.name for k in self._keys[action]] + [b.name for b in self._buttons[action]]
+            parts.append(f"{action_name(action)}={'+'.join(inputs) or '-'}")
+        return f"KeyBindings({', '.join(parts)})"
 
     # -- changes ------------------------------------------------------------------------------
 
-    def assign(self, action: Action, key: Key | int) -> Action | None:
-        """Bind `key` to `action`, swapping with the action that had it.
+    def _check_action(self, action: Action) -> None:
+        if action not in self._keys:
+            known = ", ".join(repr(a) for a in self._keys)
+            raise UnknownActionError(f"unknown action {action!r} (known: {known})")
+
+    def assign(self, action: Action, code: Key | ControllerButton | int,
+               index: int = 0) -> Action | None:
+        """Bind a key or button to `action`, swapping with the action that had it.
+
+        `code` replaces the `index`-th input of its kind (key or button) that
+        `action` has, or is added when `action` has fewer. The action that had
+        `code` gets the input it replaced; when there was none (a new slot) it
+        just loses `code`.
 
         Args:
             action: the action to rebind.
-            key: its new key.
+            code: its new key (a Key or keycode) or controller button.
+            index: which of the action's keys (or buttons) to replace; 0 is the first.
 
         Returns:
-            The other action that had `key` (it now has `action`'s old key), or None
-            when no other action had it.
+            The other action that had `code`, or None when no other action had it.
 
         Raises:
-            KeyError: naming the action and the known ones, for an unknown action.
-            ValueError: when `key` is not a Key.
+            UnknownActionError: (a KeyError and a ValueError) naming the action
+                and the known ones, for an unknown action.
+            ValueError: when `code` is neither a Key nor a ControllerButton, is
+                reserved, or `index` is negative.
         """
-        if action not in self._keys:
-            known = ", ".join(repr(a) for a in self._keys)
-            raise KeyError(f"unknown action {action!r} (known: {known})")
-        key = _coerce_key(key, f"key for action {action_name(action)!r}")
-        previous = self._keys[action]
-        other = self.action_for(key)
-        if other == action:
+        self._check_action(action)
+        code = as_input(code, f"input for action {action_name(action)!r}")
+        self._refuse_reserved(code, f"input for action {action_name(action)!r}")
+        if index < 0:
+            raise ValueError(f"index must not be negative, got {index}")
+        table = self._buttons if isinstance(code, ControllerButton) else self._keys
+        mine: list[Any] = table[action]
+        if code in mine:
             return None
-        self._keys[action] = key
+        replaced = mine[index] if index < len(mine) else None
+        other = self.action_for(code)
+        if replaced is None:
+            mine.append(code)
+        else:
+            mine[index] = code
         if other is not None:
-            self._keys[other] = previous
+            theirs: list[Any] = table[other]
+            slot = theirs.index(code)
+            if replaced is None or replaced in theirs:
+                del theirs[slot]
+            else:
+                theirs[slot] = replaced
+        self._reindex()
         return other
 
+    def unbind(self, action: Action, code: Key | ControllerButton | int) -> bool:
+        """Take `code` away from `action`; True when it had it.
+
+        Raises:
+            UnknownActionError: for an unknown action.
+        """
+        self._check_action(action)
+        code = as_input(code, f"input for action {action_name(action)!r}")
+        table = self._buttons if isinstance(code, ControllerButton) else self._keys
+        if code not in table[action]:
+            return False
+        table[action].remove(code)  # type: ignore[arg-type]
+        self._reindex()
+        return True
+
     def reset(self) -> None:
-        """Bind every action to its default key again."""
-        self._keys = dict(self._defaults)
+        """Bind every action to its default inputs again."""
+        self._set_all(self._defaults)
 
     # -- files --------------------------------------------------------------------------------
 
     def to_dict(self) -> dict[str, Any]:
-        """What `save` writes: action name to Key member name, in action order."""
-        return {action_name(action): key.name for action, key in self._keys.items()}
+        """What `save` writes (format 2): every action's key and button names, in order."""
+        return files.format_2({
+            action_name(action): {"keys": [key.name for key in self._keys[action]],
+                                  "buttons": [b.name for b in self._buttons[action]]}
+            for action in self._defaults
+        })
 
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the bindings as JSON, atomically.
 
         The JSON goes to a temporary file beside `path`, is flushed to disk, and then
         replaces `path` with os.replace, so a crash or error mid-write leaves the
-        previous file whole. Missing parent directories are created.
+        previous file whole. Missing parent directories are created, and the
+        temporaries of earlier saves that were killed mid-write are removed.
 
         Args:
             path: the file to write.
@@ -222,105 +416,121 @@ class KeyBindings(Generic[Action]):
             OSError: when the directory or file cannot be written (the old file stays).
             TypeError, ValueError: when `to_dict` gives what JSON cannot hold.
         """
-        target = Path(path)
-        target.parent.mkdir(parents=True, exist_ok=True)
-        handle, temp_name = tempfile.mkstemp(prefix=target.name + ".", suffix=".tmp",
-                                             dir=target.parent)
-        try:
-            with os.fdopen(handle, "w", encoding="utf-8") as stream:
-                json.dump(self.to_dict(), stream, indent=2)
-                stream.write("\n")
-                stream.flush()
-                os.fsync(stream.fileno())
-            os.replace(temp_name, target)
-        except BaseException:
-            _remove_quietly(temp_name)
-            raise
+        files.write_json_atomically(Path(path), self.to_dict())
 
     @classmethod
-    def load(cls, path: str | os.PathLike[str],
-             defaults: Mapping[Action, Key]) -> KeyBindings[Action]:
-        """Read bindings saved by `save`; never raises for a bad or missing file.
+    def load(cls, path: str | os.PathLike[str], defaults: Mapping[Action, Binding], *,
+             reserved_keys: Collection[Key] | None = None,
+             reserved_buttons: Collection[ControllerButton] | None = None,
+             ) -> KeyBindings[Action]:
+        """Read bindings saved by `save` (or by older guikit); never raises for a bad file.
 
-        A missing file gives the defaults. A file that cannot be read or parsed, or
-        entries naming an unknown action or key (or giving one key to two actions),
-        give the defaults for what is bad: the good entries are kept, the bad file is
-        moved aside to ``path + ".bad"`` for the player to inspect, and a warning
-        naming the file and the bad entries is logged. Save again to write a clean
+        A missing file gives the defaults. A file that cannot be read or parsed
+        (not UTF-8, not JSON, nested too deeply, over 1 MiB), or entries naming
+        an unknown action, key or button, a reserved one, or one that another
+        entry already took, give the defaults for what is bad: the good entries
+        are kept, the bad file is moved aside to ``path + ".bad"`` for the
+        player to inspect, and one warning naming the file and the bad entries
+        is logged. A UTF-8 byte-order mark is fine. Temporaries that killed
+        saves left beside the file are removed. Save again to write a clean
         file (the demo does so at once).
 
         Args:
             path: the file to read.
             defaults: as for the constructor.
+            reserved_keys, reserved_buttons: as for the constructor.
 
         Returns:
             The loaded bindings; `problems` on it lists what was wrong with the file.
+
+        Raises:
+            TypeError, ValueError: only for bad `defaults` (a programming error).
         """
-        bindings = cls(defaults)
+        bindings = cls(defaults, reserved_keys=reserved_keys, reserved_buttons=reserved_buttons)
         target = Path(path)
+        files.remove_stale_temporaries(target)
         try:
-            text = target.read_text(encoding="utf-8")
-        except FileNotFoundError:
-            return bindings
-        except (OSError, UnicodeDecodeError) as error:
-            bindings._reject_file(target, [f"cannot read it: {error}"])
-            return bindings
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as error:
-            bindings._reject_file(target, [f"not valid JSON: {error}"])
-            return bindings
-        if not isinstance(data, dict):
-            bindings._reject_file(target, [f"expected a JSON object, found {type(data).__name__}"])
-            return bindings
-        problems = bindings._apply_saved(data)
+            problems = bindings._read(target)
+        except Exception as error:  # a settings file must never stop a game
+            problems = [f"cannot be read: {type(error).__name__}: {error}"]
+            bindings.reset()
         if problems:
             bindings._reject_file(target, problems)
         return bindings
 
-    def _apply_saved(self, data: dict[str, Any]) -> list[str]:
+    def _read(self, target: Path) -> list[str]:
+        data, problems = files.read_json_object(target)
+        if data is None:
+            return problems
+        entries, problems = files.saved_entries(data)
+        return problems + self._apply_saved(entries)
+
+    def _apply_saved(self, entries: list[files.SavedEntry]) -> list[str]:
         problems: list[str] = []
-        wanted: dict[Action, Key] = {}
-        claimed: dict[Key, str] = {}
-        for name, key_name in data.items():
-            action = self._by_name.get(name)
+        wanted: list[tuple[Action, list[Input], str, bool]] = []
+        claimed: dict[tuple[str, Input], str] = {}
+        for entry in entries:
+            action = self._by_name.get(entry.name)
             if action is None:
-                problems.append(f"unknown action {name!r}")
+                problems.append(f"unknown action {entry.name!r}")
                 continue
-            if not isinstance(key_name, str):
-                problems.append(f"action {name!r}: key {key_name!r} is not a key name")
+            for part, names in (("keys", entry.keys), ("buttons", entry.buttons)):
+                if names is None:
+                    continue
+                good = self._parse_names(entry.name, part, names, claimed, problems)
+                if good or not names:  # all-bad lists keep the defaults; [] unbinds on purpose
+                    wanted.append((action, good, part, entry.whole))
+        # Good entries win over defaults; assign's swap keeps the other actions bound.
+        for action, inputs, part, whole in wanted:
+            for index, code in enumerate(inputs):
+                self.assign(action, code, index)
+            if whole:  # the list is all the action has; a format-1 key replaces the first only
+                table: dict[Action, list[Any]] = self._buttons if part == "buttons" else self._keys
+                del table[action][len(inputs):]
+        self._reindex()
+        return problems
+
+    def _parse_names(self, name: str, part: str, names: list[Any],
+                     claimed: dict[tuple[str, Input], str], problems: list[str]) -> list[Input]:
+        good: list[Input] = []
+        what = "key" if part == "keys" else "button"
+        for text in names:
+            if not isinstance(text, str):
+                problems.append(f"action {name!r}: {what} {text!r} is not a {what} name")
                 continue
             try:
-                key = Key.from_name(key_name)
+                code: Input = (Key.from_name(text) if part == "keys"
+                               else ControllerButton.from_name(text))
             except ValueError:
-                problems.append(f"action {name!r}: unknown key name {key_name!r}")
+                problems.append(f"action {name!r}: unknown {what} name {text!r}")
                 continue
-            if key in claimed:
-                problems.append(f"action {name!r}: key {key_name!r} is already bound to "
-                                f"{claimed[key]!r}")
+            if self.is_reserved(code):
+                problems.append(f"action {name!r}: {what} {text!r} is reserved")
                 continue
-            claimed[key] = name
-            wanted[action] = key
-        # Good entries win over defaults; assign's swap keeps every action bound.
-        for action, key in wanted.items():
-            self.assign(action, key)
-        return problems
+            owner = claimed.setdefault((part, code), name)
+            if owner != name:
+                problems.append(f"action {name!r}: {what} {text!r} is already bound to {owner!r}")
+                continue
+            if code not in good:
+                good.append(code)
+        return good
 
     def _reject_file(self, target: Path, problems: list[str]) -> None:
         self.problems = tuple(problems)
-        bad = Path(str(target) + ".bad")
-        try:
-            os.replace(target, bad)
-            kept = f"kept as {bad}"
-        except OSError as error:
-            kept = f"could not be moved to {bad}: {error}"
+        kept = files.move_aside(target)
         logger.warning("key bindings file %s is bad (%s); using defaults for what is bad; "
                        "the file %s", target, "; ".join(problems), kept)
 
 
-def _remove_quietly(name: str) -> None:
-    with contextlib.suppress(OSError):
-        os.unlink(name)
-
-
-__all__ = ["CONFIG_DIR_ENV", "KeyBindings", "action_name", "config_dir"]
+__all__ = [
+    "CONFIG_DIR_ENV",
+    "RESERVED_BUTTONS",
+    "RESERVED_KEYS",
+    "Binding",
+    "Input",
+    "KeyBindings",
+    "UnknownActionError",
+    "action_name",
+    "as_input",
+    "config_dir",
+]

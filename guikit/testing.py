@@ -47,6 +47,9 @@ from types import TracebackType
 from typing import TYPE_CHECKING, Any, Literal, Self
 
 from guikit import events as ev
+from guikit.backends.event_queues import PygameQueue, SdlQueue
+from guikit.backends.virtual_controller import VirtualController
+from guikit.repeat import RepeatTimer
 
 if TYPE_CHECKING:
     import numpy as np
@@ -58,6 +61,12 @@ FRAME_SECONDS = 1.0 / 60.0
 
 KeyLike = ev.Key | int | str
 """A key given as a Key, an SDL keycode, or a name Key.from_name reads ("Down", "return")."""
+
+ButtonLike = ev.ControllerButton | int | str
+"""A controller button given as a ControllerButton, its SDL number, or a name ("a", "dpad_up")."""
+
+AxisLike = ev.ControllerAxis | int | str
+"""A controller axis given as a ControllerAxis, its SDL number, or a name ("left_y")."""
 
 SdlLibrary = Literal["auto", "pysdl2", "pygame"]
 
@@ -78,6 +87,40 @@ def as_key(key: KeyLike) -> ev.Key:
         raise ValueError(f"{key!r} is not a keycode guikit knows") from None
 
 
+def as_button(button: ButtonLike) -> ev.ControllerButton:
+    """The ControllerButton for a button, its SDL number or its name.
+
+    Raises:
+        ValueError: naming the value and the known buttons.
+    """
+    if isinstance(button, ev.ControllerButton):
+        return button
+    if isinstance(button, str):
+        return ev.ControllerButton.from_name(button)
+    try:
+        return ev.ControllerButton(int(button))
+    except ValueError:
+        known = ", ".join(b.name.lower() for b in ev.ControllerButton)
+        raise ValueError(f"{button!r} is not a controller button; known: {known}") from None
+
+
+def as_axis(axis: AxisLike) -> ev.ControllerAxis:
+    """The ControllerAxis for an axis, its SDL number or its name.
+
+    Raises:
+        ValueError: naming the value and the known axes.
+    """
+    if isinstance(axis, ev.ControllerAxis):
+        return axis
+    if isinstance(axis, str):
+        return ev.ControllerAxis.from_name(axis)
+    try:
+        return ev.ControllerAxis(int(axis))
+    except ValueError:
+        known = ", ".join(a.name.lower() for a in ev.ControllerAxis)
+        raise ValueError(f"{axis!r} is not a controller axis; known: {known}") from None
+
+
 def _is_application(target: Any) -> bool:
     from guikit.app import Application
 
@@ -90,75 +133,6 @@ def _choose_library(wanted: SdlLibrary, target: Any) -> Literal["pysdl2", "pygam
     if _is_application(target):
         return "pysdl2"
     return "pygame" if "pygame" in sys.modules and "sdl2" not in sys.modules else "pysdl2"
-
-
-class _SdlQueue:
-    """SDL's event queue through pysdl2: push guikit events, take translated ones back."""
-
-    def __init__(self, scale: tuple[float, float]) -> None:
-        import sdl2
-
-        if sdl2.SDL_InitSubSystem(sdl2.SDL_INIT_EVENTS) != 0:
-            raise RuntimeError(f"SDL's event queue could not start: {sdl2.SDL_GetError()!r}")
-        self._open = True
-        self.scale = scale
-
-    def push(self, event: ev.Event) -> None:
-        from guikit.backends.sdl import push_event
-
-        push_event(event, scale=self.scale)
-
-    def drain(self) -> list[ev.Event]:
-        import ctypes
-
-        import sdl2
-
-        from guikit.backends.sdl import translate
-
-        out: list[ev.Event] = []
-        event = sdl2.SDL_Event()
-        while sdl2.SDL_PollEvent(ctypes.byref(event)):
-            translated = translate(event, scale=self.scale)
-            if translated is not None:
-                out.append(translated)
-        return out
-
-    def close(self) -> None:
-        if self._open:
-            import sdl2
-
-            self._open = False
-            sdl2.SDL_QuitSubSystem(sdl2.SDL_INIT_EVENTS)
-
-
-class _PygameQueue:
-    """pygame's event queue (SDL's, inside pygame): post guikit events, get translated ones."""
-
-    def __init__(self, scale: tuple[float, float]) -> None:
-        import pygame
-
-        # Posting needs pygame's event system, which comes with its display module.
-        if not pygame.display.get_init():
-            pygame.display.init()
-        self.scale = scale
-
-    def push(self, event: ev.Event) -> None:
-        import pygame
-
-        from guikit.backends.pygame import to_pygame_event
-
-        if not pygame.event.post(to_pygame_event(event, scale=self.scale)):
-            raise RuntimeError(f"pygame's event queue refused {event!r} (it is blocked)")
-
-    def drain(self) -> list[ev.Event]:
-        import pygame
-
-        from guikit.backends.pygame import translate_all
-
-        return translate_all(pygame.event.get(), scale=self.scale)
-
-    def close(self) -> None:
-        pass
 
 
 class Driver:
@@ -179,6 +153,12 @@ class Driver:
             so a test needs no GL context.
         scale: drawing pixels per window unit for `through_sdl` mouse
             positions (an Application's own window scale is used for one).
+        controller: the instance id the controller events claim to come from.
+
+    Attributes:
+        repeat: for a Container or StateStack target, the repeat timer held
+            controller buttons go through (an Application has its own, and a
+            ``frame=`` loop drives whatever it has).
 
     Raises:
         TypeError: when the target has no `handle_event` and no `frame` is given.
@@ -194,6 +174,7 @@ class Driver:
         size: tuple[int, int] = (640, 480),
         renderer: Renderer | None = None,
         scale: tuple[float, float] = (1.0, 1.0),
+        controller: int = 0,
     ) -> None:
         reads_queue = _is_application(target) or (through_sdl and frame is not None)
         if not reads_queue and not callable(getattr(target, "handle_event", None)):
@@ -208,12 +189,14 @@ class Driver:
         self._size = size
         self._renderer = renderer
         self._pending: list[ev.Event] = []
-        self._queue: _SdlQueue | _PygameQueue | None = None
+        self.controller = int(controller)
+        self.repeat = RepeatTimer()
+        self._queue: SdlQueue | PygameQueue | None = None
         if through_sdl:
             if self._app is not None:
                 scale = self._app.window.pixel_scale()
             library = _choose_library(sdl, target)
-            self._queue = _SdlQueue(scale) if library == "pysdl2" else _PygameQueue(scale)
+            self._queue = SdlQueue(scale) if library == "pysdl2" else PygameQueue(scale)
 
     # -- the test's words -------------------------------------------------------------------
 
@@ -240,6 +223,54 @@ class Driver:
         self._queue_events([ev.KeyPressed(as_key(key), int(mods))])
         self.step(frames)
         self.release(key, mods)
+
+    def press_button(self, button: ButtonLike) -> None:
+        """Press a controller button (and keep it down)."""
+        self.send(ev.ControllerButtonPressed(as_button(button), self.controller))
+
+    def release_button(self, button: ButtonLike) -> None:
+        """Release a controller button."""
+        self.send(ev.ControllerButtonReleased(as_button(button), self.controller))
+
+    def tap_button(self, button: ButtonLike) -> None:
+        """Press and release a controller button, handled together (one frame for an app)."""
+        pressed = as_button(button)
+        self.send(ev.ControllerButtonPressed(pressed, self.controller),
+                  ev.ControllerButtonReleased(pressed, self.controller))
+
+    def hold_button(self, button: ButtonLike, frames: int) -> None:
+        """Press a controller button, let `frames` frames pass, then release it.
+
+        guikit's repeat timer makes ``repeat=True`` presses while it is held
+        (the Application's, or this driver's `repeat` for a Container or StateStack).
+
+        Raises:
+            ValueError: for a negative frame count.
+        """
+        if frames < 0:
+            raise ValueError(f"frames must not be negative, got {frames}")
+        self._queue_events([ev.ControllerButtonPressed(as_button(button), self.controller)])
+        self.step(frames)
+        self.release_button(button)
+
+    def move_axis(self, axis: AxisLike, value: float) -> None:
+        """Move a controller axis: -1..1 for sticks (y down positive), 0..1 for triggers.
+
+        Raises:
+            ValueError: for an unknown axis or a value that is not a finite number.
+        """
+        value = float(value)
+        if not -1.0 <= value <= 1.0:
+            raise ValueError(f"an axis value must be in -1..1, got {value!r}")
+        self.send(ev.ControllerAxisMoved(as_axis(axis), value, self.controller))
+
+    def plug_controller(self) -> None:
+        """Tell the target a controller (this driver's `controller` id) was plugged in."""
+        self.send(ev.ControllerAdded(self.controller))
+
+    def unplug_controller(self) -> None:
+        """Tell the target this driver's controller was unplugged."""
+        self.send(ev.ControllerRemoved(self.controller))
 
     def type_text(self, text: str) -> None:
         """Type text: one TextInput per character, as a keyboard's platform sends it."""
@@ -288,6 +319,8 @@ class Driver:
         self._deliver_now()
         update = getattr(self.target, "update", None)
         for _ in range(frames):
+            for event in self.repeat.update(FRAME_SECONDS):
+                self.target.handle_event(event)
             if callable(update):
                 update(FRAME_SECONDS)
             self.frames += 1
@@ -322,7 +355,7 @@ class Driver:
         """Which SDL's queue the events go through: "pygame", "pysdl2", or None (direct)."""
         if self._queue is None:
             return None
-        return "pygame" if isinstance(self._queue, _PygameQueue) else "pysdl2"
+        return "pygame" if isinstance(self._queue, PygameQueue) else "pysdl2"
 
     @property
     def is_running(self) -> bool:
@@ -359,7 +392,7 @@ class Driver:
         events, self._pending = self._pending, []
         if self._queue is not None and not self._runs_frames:
             events.extend(self._queue.drain())
-        for event in events:
+        for event in self.repeat.feed_all(events):
             self.target.handle_event(event)
 
     def _run_one_frame(self) -> None:
@@ -479,8 +512,13 @@ def screenshot(target: Any, path: str | Path, *, size: tuple[int, int] = (640, 4
 
 __all__ = [
     "FRAME_SECONDS",
+    "AxisLike",
+    "ButtonLike",
     "Driver",
     "KeyLike",
+    "VirtualController",
+    "as_axis",
+    "as_button",
     "as_key",
     "click",
     "hold",

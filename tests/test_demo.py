@@ -134,7 +134,7 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     assert app.context.bindings.key_for(Action.MOVE_FORWARD) is Key.J
     assert settings_state.key_labels[Action.MOVE_FORWARD].text == "J"
     saved = json.loads((tmp_path / "config" / "keys.json").read_text())
-    assert saved["MOVE_FORWARD"] == "J"
+    assert saved["bindings"]["MOVE_FORWARD"]["keys"] == ["J"]
     rebound = shot(app, tmp_path, "settings-rebound")
     label = settings_state.key_labels[Action.MOVE_FORWARD]
     lx, ly = label.absolute_position

@@ -25,6 +25,12 @@ class Move(enum.Enum):
 DEFAULTS = {Move.FORWARD: Key.W, Move.BACK: Key.S, Move.LEFT: Key.A, Move.RIGHT: Key.D}
 
 
+def saved_file(**keys):
+    """The format-2 file content for actions with one key each and no buttons."""
+    return {"version": 2,
+            "bindings": {name: {"keys": [key], "buttons": []} for name, key in keys.items()}}
+
+
 @pytest.fixture
 def bindings():
     return KeyBindings(DEFAULTS)
@@ -85,7 +91,7 @@ def test_is_held_checks_the_bound_key_among_the_keys_down(bindings):
 def test_string_actions_work_too():
     b = KeyBindings({"jump": Key.SPACE, "fire": Key.LCTRL})
     assert b.assign("fire", Key.SPACE) == "jump"
-    assert b.to_dict() == {"jump": "LCTRL", "fire": "SPACE"}
+    assert b.to_dict() == saved_file(jump="LCTRL", fire="SPACE")
     assert action_name("jump") == "jump"
     assert action_name(Move.LEFT) == "LEFT"
 
@@ -110,9 +116,7 @@ def test_save_and_load_round_trip(bindings, tmp_path):
     bindings.assign(Move.FORWARD, Key.J)
     bindings.assign(Move.LEFT, Key.D)
     bindings.save(path)
-    assert json.loads(path.read_text()) == {
-        "FORWARD": "J", "BACK": "S", "LEFT": "D", "RIGHT": "A",
-    }
+    assert json.loads(path.read_text()) == saved_file(FORWARD="J", BACK="S", LEFT="D", RIGHT="A")
     loaded = KeyBindings.load(path, DEFAULTS)
     assert loaded == bindings
     assert loaded.problems == ()

@@ -184,7 +184,7 @@ def test_rebinding_waits_for_the_next_key_release_and_saves(context):
     assert settings.key_labels[Action.MOVE_FORWARD].text == "J"
     assert settings.notice == "Move Forward is now on J"
     saved = json.loads(context.bindings_path.read_text())
-    assert saved["MOVE_FORWARD"] == "J"
+    assert saved["bindings"]["MOVE_FORWARD"]["keys"] == ["J"]
 
 
 def test_escape_while_waiting_cancels_and_keeps_the_old_key(context):
@@ -220,7 +220,7 @@ def test_reset_to_defaults_and_back(context):
     assert settings.container.selected is settings.reset_button
     tap(stack, Key.RETURN)
     assert context.bindings == KeyBindings(DEFAULT_KEYS)
-    assert json.loads(context.bindings_path.read_text())["MOVE_UP"] == "E"
+    assert json.loads(context.bindings_path.read_text())["bindings"]["MOVE_UP"]["keys"] == ["E"]
     tap(stack, Key.DOWN)
     tap(stack, Key.RETURN)
     assert ids(stack) == [MENU]
@@ -269,7 +269,8 @@ def test_bindings_are_loaded_from_the_config_dir_and_bad_files_rewritten(tmp_pat
     assert bindings.key_for(Action.MOVE_FORWARD) is Key.J
     assert bindings.key_for(Action.MOVE_BACK) is Key.S
     assert (tmp_path / "keys.json.bad").exists()
-    assert json.loads(path.read_text())["MOVE_BACK"] == "S"  # a clean copy was written
+    saved = json.loads(path.read_text())
+    assert saved["bindings"]["MOVE_BACK"]["keys"] == ["S"]  # a clean copy was written
 
 
 # -- game and pause ----------------------------------------------------------------------------

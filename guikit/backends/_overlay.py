@@ -14,6 +14,7 @@ from contextlib import contextmanager
 from typing import TYPE_CHECKING, Any, Protocol
 
 from guikit import events as ev
+from guikit.repeat import RepeatTimer
 
 if TYPE_CHECKING:
     from guikit.render.base import Renderer
@@ -35,6 +36,10 @@ class Overlay:
         root: needs `handle_event(event)` and `draw(renderer)`.
         scale: drawing pixels per window unit, for mouse positions.
 
+    Attributes:
+        repeat: repeats held controller buttons and turns the left stick into
+            D-pad presses (set its `delay`, `interval` and `dead_zone` to taste).
+
     Raises:
         TypeError: when `root` lacks those methods.
     """
@@ -46,20 +51,30 @@ class Overlay:
                             "draw(renderer) (a guikit Container, Component or StateStack)")
         self.root = root
         self.scale = scale
+        self.repeat = RepeatTimer()
 
     def _take(self, event: ev.Event | None) -> bool:
         """Give a translated event to the root; True when the GUI took it.
 
         A Quit is passed on but never reported as taken, so the host's own
-        quit handling always runs.
+        quit handling always runs. The event goes through `repeat` first, so a
+        stick movement may reach the root as a D-pad press as well.
         """
         if event is None:
             return False
-        taken = bool(self.root.handle_event(event))
+        taken = False
+        for each in self.repeat.feed(event):
+            taken = bool(self.root.handle_event(each)) or taken
         return taken and not isinstance(event, ev.Quit)
 
     def update(self, dt: float) -> None:
-        """Advance a root that has a clock (a StateStack) by `dt` seconds."""
+        """Call once a frame: held controller buttons repeat, a StateStack's clock runs.
+
+        Args:
+            dt: seconds since the last call.
+        """
+        for event in self.repeat.update(dt):
+            self.root.handle_event(event)
         update = getattr(self.root, "update", None)
         if callable(update):
             update(dt)

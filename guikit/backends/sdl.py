@@ -11,12 +11,19 @@ import ctypes
 import logging
 import os
 import sys
+from typing import Any
 
 import sdl2
 
 from guikit import events as ev
 from guikit.backends import _overlay
 from guikit.backends._keymap import default_scancode
+from guikit.backends.sdl_gamepad import (
+    CONTROLLER_EVENT_TYPES,
+    SDLControllers,
+    controller_event,
+    translate_controller,
+)
 from guikit.errors import GLUnavailableError
 
 log = logging.getLogger(__name__)
@@ -111,6 +118,9 @@ class SDLWindow:
             os.environ["SDL_VIDEODRIVER"] = self.driver
         if self.headless:
             _prefer_egl_for_pyopengl()
+            # SDL ignores controller presses while no window has keyboard focus,
+            # which an offscreen window never gets.
+            sdl2.SDL_SetHint(sdl2.SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, b"1")
         if sdl2.SDL_InitSubSystem(sdl2.SDL_INIT_VIDEO | sdl2.SDL_INIT_EVENTS) != 0:
             raise GLUnavailableError(f"SDL could not start its video system: {_sdl_error()}")
         try:
@@ -119,6 +129,7 @@ class SDLWindow:
             self.close()
             raise
         self.set_vsync(vsync)
+        self.controllers = SDLControllers()
 
     def _open(self, title: str, size: tuple[int, int], resizable: bool,
               gl_version: tuple[int, int], visible: bool) -> None:
@@ -197,18 +208,25 @@ class SDLWindow:
         sdl2.SDL_GL_SwapWindow(self._window)
 
     def poll_events(self) -> list[ev.Event]:
-        """Drain SDL's event queue into guikit events (untranslatable ones are dropped)."""
+        """Drain SDL's event queue into guikit events (untranslatable ones are dropped).
+
+        Game controllers are opened as they are added and closed as they go.
+        """
         scale = self.pixel_scale()
         out: list[ev.Event] = []
         event = sdl2.SDL_Event()
         while sdl2.SDL_PollEvent(ctypes.byref(event)):
+            self.controllers.track(event)
             translated = translate(event, scale=scale, window=self)
             if translated is not None:
                 out.append(translated)
         return out
 
     def close(self) -> None:
-        """Destroy the context and the window and stop SDL's video; safe to call twice."""
+        """Close the controllers, the context and the window, stop SDL's video; safe twice."""
+        controllers = getattr(self, "controllers", None)
+        if controllers is not None:
+            controllers.close()
         if self._context:
             sdl2.SDL_GL_DeleteContext(self._context)
             self._context = None
@@ -256,6 +274,8 @@ def translate(
         dx = wheel.preciseX if wheel.preciseX or not wheel.x else wheel.x
         dy = wheel.preciseY if wheel.preciseY or not wheel.y else wheel.y
         return ev.MouseWheel(float(dx * flip), float(dy * flip))
+    if kind in CONTROLLER_EVENT_TYPES:
+        return translate_controller(event)
     if kind == sdl2.SDL_QUIT:
         return ev.Quit()
     if kind == sdl2.SDL_WINDOWEVENT and event.window.event == sdl2.SDL_WINDOWEVENT_SIZE_CHANGED:
@@ -331,7 +351,7 @@ def to_sdl_event(
         out.window.data1, out.window.data2 = int(event.width), int(event.height)
     elif isinstance(event, ev.Quit):
         out.type = sdl2.SDL_QUIT
-    else:
+    elif not controller_event(event, out):
         raise TypeError(f"not a guikit event: {event!r}")
     return out
 
@@ -361,17 +381,35 @@ class GLOverlay(_overlay.GLOverlayBase):
         theme: the theme (guikit's default if None).
         scale: framebuffer pixels per window unit, for mouse positions
             (SDLWindow.pixel_scale() on a high-DPI window).
+        gamepads: start SDL's game controller system and open controllers as
+            they are plugged in, so the GUI gets their buttons.
+
+    Call `update(dt)` once a frame: held controller buttons repeat from it.
 
     Raises:
         guikit.gl.GLContextError: when no GL context is current.
     """
 
+    def __init__(self, root: _overlay.GUIRoot, *, theme: Any = None,
+                 scale: tuple[float, float] = (1.0, 1.0), gamepads: bool = True) -> None:
+        super().__init__(root, theme=theme, scale=scale)
+        self.controllers = SDLControllers() if gamepads else None
+
     def handle_event(self, event: sdl2.SDL_Event) -> bool:
         """Hand an SDL event to the GUI; True when the GUI took it (the app may skip it).
 
-        An SDL_QUIT reaches the GUI but is never reported as taken.
+        An SDL_QUIT reaches the GUI but is never reported as taken. Game
+        controllers are opened as they are added (with ``gamepads=True``).
         """
+        if self.controllers is not None:
+            self.controllers.track(event)
         return self._take(translate(event, scale=self.scale))
+
+    def release(self) -> None:
+        """Free the renderer's GL objects and close the controllers this overlay opened."""
+        if self.controllers is not None:
+            self.controllers.close()
+        super().release()
 
     def draw(self, size: tuple[int, int] | None = None) -> None:
         """Draw the GUI over what the app drew this frame.
