@@ -218,3 +218,51 @@ def test_a_driven_container_gets_repeats_from_the_drivers_timer():
     drive.hold_button("dpad_down", 30)
     assert presses(recorder.events) == [(DOWN, False), (DOWN, True), (DOWN, True)]
     assert recorder.events[-1] == ev.ControllerButtonReleased(DOWN)
+
+
+class Root:
+    def __init__(self) -> None:
+        self.events: list[ev.Event] = []
+
+    def handle_event(self, event: ev.Event) -> bool:
+        self.events.append(event)
+        return isinstance(event, ev.ControllerButtonPressed | ev.ControllerButtonReleased)
+
+    def draw(self, renderer) -> None:
+        pass
+
+
+def overlay_takes(overlay) -> list[bool]:
+    taken = []
+    event = sdl2.SDL_Event()
+    while sdl2.SDL_PollEvent(ctypes.byref(event)):
+        taken.append(overlay.handle_event(event))
+    return taken
+
+
+def test_the_pysdl2_overlay_opens_controllers_and_repeats_their_buttons(gl_context):
+    from guikit.backends.sdl import GLOverlay
+
+    sdl2.SDL_FlushEvents(sdl2.SDL_FIRSTEVENT, sdl2.SDL_LASTEVENT)
+    root = Root()
+    overlay = GLOverlay(root)
+    try:
+        with VirtualController("pysdl2") as pad:
+            overlay_takes(overlay)
+            assert root.events == [ev.ControllerAdded(pad.instance_id)]
+            assert overlay.controllers.ids == (pad.instance_id,)
+            pad.press(B)
+            assert overlay_takes(overlay).count(True) == 1  # the joystick echo is not taken
+            overlay.update(0.2)
+            overlay.update(0.2)
+            assert root.events[-1] == ev.ControllerButtonPressed(B, pad.instance_id, repeat=True)
+            pad.move(ev.ControllerAxis.LEFT_Y, 1.0)
+            overlay_takes(overlay)
+            assert root.events[-2:] == [
+                ev.ControllerAxisMoved(ev.ControllerAxis.LEFT_Y, 1.0, pad.instance_id),
+                ev.ControllerButtonPressed(DOWN, pad.instance_id)]
+        overlay_takes(overlay)
+        assert root.events[-1] == ev.ControllerRemoved(pad.instance_id)
+        assert overlay.controllers.ids == ()
+    finally:
+        overlay.release()

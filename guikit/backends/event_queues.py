@@ -61,6 +61,7 @@ class PygameQueue:
         if not pygame.display.get_init():
             pygame.display.init()
         self.scale = scale
+        self._keys_down: set[int] = set()  # pygame marks no repeats: held keys tell them
 
     def push(self, event: ev.Event) -> None:
         import pygame
@@ -75,7 +76,7 @@ class PygameQueue:
 
         from guikit.backends.pygame import translate_all
 
-        return translate_all(pygame.event.get(), scale=self.scale)
+        return translate_all(pygame.event.get(), scale=self.scale, keys_down=self._keys_down)
 
     def close(self) -> None:
         pass

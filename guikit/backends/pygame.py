@@ -29,6 +29,12 @@ import pygame
 from guikit import events as ev
 from guikit.backends._keymap import default_scancode
 from guikit.backends._overlay import GLOverlayBase, GUIRoot, Overlay
+from guikit.backends.pygame_gamepad import (
+    CONTROLLER_EVENT_TYPES,
+    PygameControllers,
+    to_pygame_controller_event,
+    translate_controller,
+)
 
 if TYPE_CHECKING:
     from guikit.theme import Theme
@@ -39,14 +45,23 @@ _WHEEL_BUTTONS = (4, 5)
 _EXTRA_BUTTON_SHIFT = 2
 
 
-def _keydown(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
-    return ev.KeyPressed(ev.Key.from_code(event.key), int(getattr(event, "mod", 0)),
-                         False, int(getattr(event, "scancode", 0)))
+def _key(event: pygame.event.Event, keys_down: set[int] | None) -> ev.Event:
+    """A key event; a KEYDOWN of a key already down is a repeat (pygame has no repeat flag).
 
-
-def _keyup(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
-    return ev.KeyReleased(ev.Key.from_code(event.key), int(getattr(event, "mod", 0)),
-                          int(getattr(event, "scancode", 0)))
+    pygame drops SDL's own repeats and, after ``pygame.key.set_repeat``, posts
+    plain copies of the KEYDOWN instead: only the keys seen down tell them apart.
+    """
+    key, mods = int(event.key), int(getattr(event, "mod", 0))
+    scancode = int(getattr(event, "scancode", 0))
+    if event.type == pygame.KEYUP:
+        if keys_down is not None:
+            keys_down.discard(key)
+        return ev.KeyReleased(ev.Key.from_code(key), mods, scancode)
+    repeat = bool(getattr(event, "repeat", False))
+    if keys_down is not None:
+        repeat = repeat or key in keys_down
+        keys_down.add(key)
+    return ev.KeyPressed(ev.Key.from_code(key), mods, repeat, scancode)
 
 
 def _text(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event | None:
@@ -95,8 +110,6 @@ def _quit(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
 
 
 _TRANSLATORS = {
-    pygame.KEYDOWN: _keydown,
-    pygame.KEYUP: _keyup,
     pygame.TEXTINPUT: _text,
     pygame.MOUSEMOTION: _motion,
     pygame.MOUSEBUTTONDOWN: _button,
@@ -109,35 +122,54 @@ _TRANSLATORS = {
 
 
 def translate(
-    event: pygame.event.Event, *, scale: tuple[float, float] = (1.0, 1.0)
+    event: pygame.event.Event,
+    *,
+    scale: tuple[float, float] = (1.0, 1.0),
+    keys_down: set[int] | None = None,
+    controllers: PygameControllers | None = None,
 ) -> ev.Event | None:
     """Turn one pygame event into a guikit event, or None for kinds guikit ignores.
 
     pygame's wheel-as-button presses (buttons 4 and 5) give None, since the
     MOUSEWHEEL event that comes with them carries the scroll; pygame's buttons
     6 and 7 become SDL's 4 and 5 (X1, X2), as `guikit.backends.sdl` numbers them.
-    pygame does not tell auto-repeat presses apart, so `KeyPressed.repeat` is False.
+    pygame has no repeat flag on KEYDOWN: give `keys_down` (a set this function
+    keeps up to date) and a KEYDOWN of a key already down is a repeat, as the
+    copies ``pygame.key.set_repeat`` makes are; without it `repeat` is False.
 
     Args:
         event: an event from ``pygame.event.get()``.
         scale: drawing pixels per window unit, applied to mouse positions and
             sizes (1 unless the window is high-DPI and drawn at full resolution).
+        keys_down: the keys held, kept up to date across calls, for repeats.
+        controllers: opens added game controllers and closes removed ones.
     """
-    translator = _TRANSLATORS.get(event.type)
+    kind = event.type
+    if kind in (pygame.KEYDOWN, pygame.KEYUP):
+        return _key(event, keys_down)
+    if kind in CONTROLLER_EVENT_TYPES:
+        return translate_controller(event, controllers)
+    translator = _TRANSLATORS.get(kind)
     return None if translator is None else translator(event, scale)
 
 
 def translate_all(
-    events: Iterable[pygame.event.Event], *, scale: tuple[float, float] = (1.0, 1.0)
+    events: Iterable[pygame.event.Event],
+    *,
+    scale: tuple[float, float] = (1.0, 1.0),
+    keys_down: set[int] | None = None,
+    controllers: PygameControllers | None = None,
 ) -> list[ev.Event]:
     """Translate many pygame events, dropping the ones guikit ignores.
 
     One resize makes pygame send both VIDEORESIZE and WINDOWSIZECHANGED; a
     Resized equal to the one just before it is dropped, so a resize arrives once.
+    `keys_down` and `controllers` are as for `translate`.
     """
     out: list[ev.Event] = []
     for event in events:
-        translated = translate(event, scale=scale)
+        translated = translate(event, scale=scale, keys_down=keys_down,
+                               controllers=controllers)
         if translated is None:
             continue
         if isinstance(translated, ev.Resized) and out and out[-1] == translated:
@@ -164,7 +196,9 @@ def to_pygame_event(
     """Build the pygame event that `translate` turns back into `event`.
 
     `guikit.testing` posts these with ``pygame.event.post``, so a pygame game's
-    own event loop runs on synthetic input. A Resized becomes VIDEORESIZE.
+    own event loop runs on synthetic input. A Resized becomes VIDEORESIZE. A
+    KeyPressed's `repeat` is not carried (pygame events have no such field):
+    `translate` with `keys_down` finds it again from the keys held.
 
     Raises:
         TypeError: for an object that is not a guikit event.
@@ -194,13 +228,36 @@ def to_pygame_event(
         return make(pygame.VIDEORESIZE, size=(width, height), w=width, h=height)
     if isinstance(event, ev.Quit):
         return make(pygame.QUIT)
+    controller = to_pygame_controller_event(event)
+    if controller is not None:
+        return controller
     raise TypeError(f"not a guikit event: {event!r}")
 
 
 # -- drawing ------------------------------------------------------------------------------------
 
 
-class SurfaceOverlay(Overlay):
+class _PygameInput:
+    """What both pygame overlays keep between events: held keys, open controllers."""
+
+    scale: tuple[float, float]
+    _keys_down: set[int]
+    controllers: PygameControllers | None
+
+    def _start_input(self, gamepads: bool) -> None:
+        self._keys_down = set()
+        self.controllers = PygameControllers() if gamepads else None
+
+    def _translate(self, event: pygame.event.Event) -> ev.Event | None:
+        return translate(event, scale=self.scale, keys_down=self._keys_down,
+                         controllers=self.controllers)
+
+    def _stop_input(self) -> None:
+        if self.controllers is not None:
+            self.controllers.close()
+
+
+class SurfaceOverlay(_PygameInput, Overlay):
     """Draws a guikit GUI onto a `pygame.Surface` with the software renderer.
 
     The GUI is drawn into a transparent canvas and blended over the surface
@@ -208,17 +265,25 @@ class SurfaceOverlay(Overlay):
     the game drew. A frame where nothing changed costs one comparison and one
     blit of the part of the canvas that holds the GUI.
 
+    Held keys repeat as ``KeyPressed(repeat=True)`` once the game turns on
+    pygame's key repeat (``pygame.key.set_repeat(350, 80)``; pygame drops SDL's
+    own repeats). Held controller buttons repeat, and the left stick moves like
+    the D-pad, through `repeat`: call `update(dt)` once a frame.
+
     Args:
         root: what to show and drive: a Container, a StateStack, any Component.
         theme: the theme (guikit's default if None).
         scale: drawing pixels per window unit, for mouse positions.
+        gamepads: open game controllers as they are plugged in (through
+            ``pygame._sdl2.controller``) so the GUI gets their buttons.
     """
 
     def __init__(self, root: GUIRoot, *, theme: Theme | None = None,
-                 scale: tuple[float, float] = (1.0, 1.0)) -> None:
+                 scale: tuple[float, float] = (1.0, 1.0), gamepads: bool = True) -> None:
         from guikit.render.software import SoftwareRenderer
 
         super().__init__(root, scale)
+        self._start_input(gamepads)
         self.renderer = SoftwareRenderer(theme)
         self._converted_version = -1
         self._image: pygame.Surface | None = None
@@ -229,7 +294,11 @@ class SurfaceOverlay(Overlay):
 
         A QUIT reaches the GUI but is never reported as taken.
         """
-        return self._take(translate(event, scale=self.scale))
+        return self._take(self._translate(event))
+
+    def release(self) -> None:
+        """Close the game controllers this overlay opened."""
+        self._stop_input()
 
     def draw(self, surface: pygame.Surface) -> None:
         """Draw the GUI over `surface` (the display surface, usually), at its size."""
@@ -257,7 +326,7 @@ class SurfaceOverlay(Overlay):
         self._where = (left, top)
 
 
-class GLOverlay(GLOverlayBase):
+class GLOverlay(_PygameInput, GLOverlayBase):
     """Draws a guikit GUI with the GL renderer into the current pygame OPENGL window.
 
     Make it after ``pygame.display.set_mode(size, pygame.OPENGL | ...)``. It
@@ -265,21 +334,37 @@ class GLOverlay(GLOverlayBase):
     state as it found it (program, vertex array, buffers, blending, depth and
     scissor tests, viewport, textures, framebuffers, pixel alignment).
 
+    Held keys repeat as ``KeyPressed(repeat=True)`` once the game turns on
+    pygame's key repeat (``pygame.key.set_repeat(350, 80)``; pygame drops SDL's
+    own repeats). Held controller buttons repeat, and the left stick moves like
+    the D-pad, through `repeat`: call `update(dt)` once a frame.
+
     Args:
         root: what to show and drive: a Container, a StateStack, any Component.
         theme: the theme (guikit's default if None).
         scale: drawing pixels per window unit, for mouse positions.
+        gamepads: open game controllers as they are plugged in.
 
     Raises:
         guikit.gl.GLContextError: when no GL context is current.
     """
+
+    def __init__(self, root: GUIRoot, *, theme: Theme | None = None,
+                 scale: tuple[float, float] = (1.0, 1.0), gamepads: bool = True) -> None:
+        super().__init__(root, theme=theme, scale=scale)
+        self._start_input(gamepads)
 
     def handle_event(self, event: pygame.event.Event) -> bool:
         """Hand a pygame event to the GUI; True when the GUI took it (the game may skip it).
 
         A QUIT reaches the GUI but is never reported as taken.
         """
-        return self._take(translate(event, scale=self.scale))
+        return self._take(self._translate(event))
+
+    def release(self) -> None:
+        """Free the renderer's GL objects and close the controllers this overlay opened."""
+        self._stop_input()
+        super().release()
 
     def draw(self, size: tuple[int, int] | None = None) -> None:
         """Draw the GUI over what the game drew this frame.
