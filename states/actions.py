@@ -1,4 +1,4 @@
-"""The demo's player actions and their default keys.
+"""The demo's player actions and their default keys and gamepad buttons.
 
 Settings lists the actions in this order. In the bindings file an action is
 saved by its member name (MOVE_FORWARD), so the label it shows ("Move Forward")
@@ -11,7 +11,7 @@ import contextlib
 import enum
 from pathlib import Path
 
-from guikit.events import Key
+from guikit.events import ControllerButton, Key
 from guikit.input import KeyBindings, config_dir
 
 APP_NAME = "guikit-demo"
@@ -55,6 +55,25 @@ DEFAULT_KEYS: dict[Action, Key] = {
 }
 """The keys a new player starts with, in the order Settings lists them."""
 
+DEFAULT_BUTTONS: dict[Action, ControllerButton] = {
+    Action.MOVE_FORWARD: ControllerButton.DPAD_UP,
+    Action.MOVE_BACK: ControllerButton.DPAD_DOWN,
+    Action.MOVE_LEFT: ControllerButton.DPAD_LEFT,
+    Action.MOVE_RIGHT: ControllerButton.DPAD_RIGHT,
+    Action.MOVE_UP: ControllerButton.RIGHT_SHOULDER,
+    Action.MOVE_DOWN: ControllerButton.LEFT_SHOULDER,
+    Action.NEXT_AO_MODE: ControllerButton.Y,
+    Action.DEBUG_VIEW: ControllerButton.BACK,
+    Action.PAUSE_LIGHTS: ControllerButton.X,
+    Action.TOGGLE_PANEL: ControllerButton.LEFT_STICK,
+}
+"""The gamepad buttons a new player starts with (B and Start stay free: back and pause)."""
+
+DEFAULT_BINDINGS: dict[Action, tuple[Key | ControllerButton, ...]] = {
+    action: (key, DEFAULT_BUTTONS[action]) for action, key in DEFAULT_KEYS.items()
+}
+"""Every action's default key and gamepad button: what the demo's bindings start from."""
+
 
 def bindings_path(directory: str | Path | None = None) -> Path:
     """Where the demo keeps its key bindings.
@@ -67,7 +86,7 @@ def bindings_path(directory: str | Path | None = None) -> Path:
 
 def load_bindings(path: Path) -> KeyBindings[Action]:
     """The saved bindings, or the defaults; a bad file is set aside and rewritten clean."""
-    bindings = KeyBindings.load(path, DEFAULT_KEYS)
+    bindings = KeyBindings.load(path, DEFAULT_BINDINGS)
     if bindings.problems:
         # load already logged the bad file; if the clean copy cannot be written
         # either, the game plays on with what it has.
@@ -76,5 +95,5 @@ def load_bindings(path: Path) -> KeyBindings[Action]:
     return bindings
 
 
-__all__ = ["APP_NAME", "BINDINGS_FILE", "DEFAULT_KEYS", "Action", "bindings_path",
-           "load_bindings"]
+__all__ = ["APP_NAME", "BINDINGS_FILE", "DEFAULT_BINDINGS", "DEFAULT_BUTTONS", "DEFAULT_KEYS",
+           "Action", "bindings_path", "load_bindings"]
