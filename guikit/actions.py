@@ -8,6 +8,10 @@ An action is triggered by a *press* (KeyPressed, ControllerButtonPressed,
 including their repeats); `action_for` also answers for the matching release
 (KeyReleased, ControllerButtonReleased), so a widget that acted on a press can
 consume its release too and the host game never sees half of a key.
+
+The mapping is a `guikit.input.KeyBindings[UIAction]` (`UIActions.bindings`),
+so menu keys and gamepad buttons are rebound, saved and loaded exactly as a
+game's own actions are.
 """
 
 from __future__ import annotations

@@ -35,6 +35,13 @@ library; an Application or a ``frame=`` loop reads the queue itself.
 Each action is handled before it returns: a Container or StateStack gets its
 events at once, an Application (or a ``frame=`` loop reading SDL's queue) runs
 one frame. `hold(key, frames)` keeps a key down for that many frames.
+
+Game controllers are driven the same way (`press_button`, `tap_button`,
+`hold_button`, `move_axis`, `plug_controller`...); a held button repeats through
+guikit's repeat timer (the Application's, or the driver's own `repeat` for a
+Container or StateStack). `VirtualController` goes one step further: it plugs
+a software controller into SDL itself (SDL's virtual joystick API), so SDL makes
+the events.
 """
 
 from __future__ import annotations
