@@ -266,3 +266,15 @@ def test_the_pysdl2_overlay_opens_controllers_and_repeats_their_buttons(gl_conte
         assert overlay.controllers.ids == ()
     finally:
         overlay.release()
+
+
+def test_sdl_key_repeats_reach_the_stack_as_repeats_and_the_timer_leaves_keys_alone(app):
+    application, context = app
+    with Driver(application, through_sdl=True) as drive:
+        drive.send(ev.KeyPressed(ev.Key.DOWN))
+        drive.send(ev.KeyPressed(ev.Key.DOWN, repeat=True), ev.KeyPressed(ev.Key.DOWN, repeat=True))
+        drive.step(40)  # no controller held: the repeat timer makes nothing
+        drive.release("Down")
+    keys = [e for e in context.events if isinstance(e, ev.KeyPressed | ev.KeyReleased)]
+    assert [(type(e).__name__, getattr(e, "repeat", None)) for e in keys] == [
+        ("KeyPressed", False), ("KeyPressed", True), ("KeyPressed", True), ("KeyReleased", None)]

@@ -5,6 +5,8 @@ from __future__ import annotations
 import itertools
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from guikit.events import (
     ControllerAxis,
@@ -127,3 +129,40 @@ def test_other_events_pass_unchanged():
     assert timer.feed(key) == [key]
     already = ControllerButtonPressed(DOWN, repeat=True)
     assert timer.feed(already) == [already] and timer.held == frozenset()
+
+
+# -- random streams: what comes out is always a well-formed press/release story ---------------
+
+_CONTROLLERS = st.integers(0, 2)
+_BUTTONS = st.sampled_from([DOWN, UP, LEFT, RIGHT, ControllerButton.A])
+_events = st.one_of(
+    st.builds(ControllerButtonPressed, _BUTTONS, _CONTROLLERS),
+    st.builds(ControllerButtonReleased, _BUTTONS, _CONTROLLERS),
+    st.builds(ControllerAxisMoved, st.sampled_from([ControllerAxis.LEFT_X, ControllerAxis.LEFT_Y,
+                                                    ControllerAxis.RIGHT_X]),
+              st.floats(-1.0, 1.0) | st.just(float("nan")), _CONTROLLERS),
+    st.builds(ControllerRemoved, _CONTROLLERS),
+    st.floats(0.0, 0.5).map(lambda dt: ("tick", dt)),
+)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(_events, max_size=60))
+def test_any_stream_gives_presses_and_releases_that_pair_up(stream):
+    timer = RepeatTimer()
+    down: set[tuple[int, ControllerButton]] = set()
+    for item in stream:
+        out = timer.update(item[1]) if isinstance(item, tuple) else timer.feed(item)
+        for event in out:
+            if isinstance(event, ControllerButtonPressed):
+                held = (event.controller, event.button)
+                if event.repeat:
+                    assert held in down, "a repeat of a button that is not down"
+                else:
+                    assert held not in down, "pressed twice without a release"
+                    down.add(held)
+            elif isinstance(event, ControllerButtonReleased):
+                held = (event.controller, event.button)
+                assert held in down, "released without a press"
+                down.discard(held)
+        assert timer.held == down

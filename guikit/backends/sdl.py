@@ -11,7 +11,7 @@ import ctypes
 import logging
 import os
 import sys
-from typing import Any
+from typing import TYPE_CHECKING
 
 import sdl2
 
@@ -25,6 +25,9 @@ from guikit.backends.sdl_gamepad import (
     translate_controller,
 )
 from guikit.errors import GLUnavailableError
+
+if TYPE_CHECKING:
+    from guikit.theme import Theme
 
 log = logging.getLogger(__name__)
 
@@ -390,7 +393,7 @@ class GLOverlay(_overlay.GLOverlayBase):
         guikit.gl.GLContextError: when no GL context is current.
     """
 
-    def __init__(self, root: _overlay.GUIRoot, *, theme: Any = None,
+    def __init__(self, root: _overlay.GUIRoot, *, theme: Theme | None = None,
                  scale: tuple[float, float] = (1.0, 1.0), gamepads: bool = True) -> None:
         super().__init__(root, theme=theme, scale=scale)
         self.controllers = SDLControllers() if gamepads else None
