@@ -487,6 +487,19 @@ def hold(target: Any, key: KeyLike, frames: int, *, through_sdl: bool = False) -
         driver.hold(key, frames)
 
 
+def tap_button(target: Any, button: ButtonLike, *, through_sdl: bool = False) -> None:
+    """Press and release a controller button on `target` (see `Driver.tap_button`)."""
+    with _driver(target, through_sdl) as driver:
+        driver.tap_button(button)
+
+
+def hold_button(target: Any, button: ButtonLike, frames: int, *,
+                through_sdl: bool = False) -> None:
+    """Hold a controller button on `target` for `frames` frames (see `Driver.hold_button`)."""
+    with _driver(target, through_sdl) as driver:
+        driver.hold_button(button, frames)
+
+
 def type_text(target: Any, text: str, *, through_sdl: bool = False) -> None:
     """Type `text` into `target` (see `Driver.type_text`)."""
     with _driver(target, through_sdl) as driver:
@@ -529,11 +542,13 @@ __all__ = [
     "as_key",
     "click",
     "hold",
+    "hold_button",
     "move_mouse",
     "press",
     "release",
     "screenshot",
     "step",
     "tap",
+    "tap_button",
     "type_text",
 ]

@@ -278,3 +278,18 @@ def test_sdl_key_repeats_reach_the_stack_as_repeats_and_the_timer_leaves_keys_al
     keys = [e for e in context.events if isinstance(e, ev.KeyPressed | ev.KeyReleased)]
     assert [(type(e).__name__, getattr(e, "repeat", None)) for e in keys] == [
         ("KeyPressed", False), ("KeyPressed", True), ("KeyPressed", True), ("KeyReleased", None)]
+
+
+def test_module_level_button_shortcuts():
+    from guikit import testing
+
+    recorder = SimpleNamespace(events=[])
+    recorder.handle_event = lambda event: recorder.events.append(event) or True
+    testing.tap_button(recorder, "x")
+    testing.hold_button(recorder, "dpad_left", 22)  # 0.35 s and one frame: one repeat
+    left = ev.ControllerButton.DPAD_LEFT
+    assert recorder.events == [
+        ev.ControllerButtonPressed(ev.ControllerButton.X), ev.ControllerButtonReleased(
+            ev.ControllerButton.X),
+        ev.ControllerButtonPressed(left), ev.ControllerButtonPressed(left, repeat=True),
+        ev.ControllerButtonReleased(left)]
