@@ -87,3 +87,16 @@ def test_ui_bindings_save_and_load(tmp_path):
     path.write_text("{not json")
     assert UIActions.load(path) == UIActions()
     assert (tmp_path / "ui.json.bad").exists()
+
+
+@pytest.mark.parametrize("module", ["guikit.actions", "guikit.repeat", "guikit.testing"])
+def test_input_modules_load_no_sdl_pygame_or_opengl(module):
+    import subprocess
+    import sys
+
+    code = (f"import sys, {module}; "
+            "print([m for m in ('sdl2', 'pygame', 'OpenGL') if m in sys.modules])")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=False)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "[]"
