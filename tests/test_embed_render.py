@@ -33,7 +33,10 @@ class Scene:
     def __init__(self) -> None:
         self.menu = Container(position=(140, 40))
         self.menu.pack(Label("Main menu", size=28))
-        self.buttons = [self.menu.pack(Button(name, position=(0, 50 + 56 * row)))
+        # The latched toggle is its own root's focus, so Play stays selected beside it.
+        self.side = Container(position=(140, 40))
+        self.buttons = [(self.side if name == "Sound: on" else self.menu).pack(
+                            Button(name, position=(0, 50 + 56 * row)))
                         for row, name in enumerate(("Play", "Settings", "Sound: on", "Exit"))]
         self.buttons[2].toggle = True
         self.buttons[2].activate()  # shows the PRESSED skin
@@ -46,6 +49,7 @@ class Scene:
     def draw(self, renderer: Renderer) -> None:
         renderer.fill_rect((0, 0, W, H), renderer.theme.background)
         self.menu.draw(renderer)
+        self.side.draw(renderer)
         renderer.image(self.image, (20.0, 30.5, 13.2, 41.0))
         renderer.push_clip((20, 200, 70.5, 12))
         renderer.text("clipped text", (20, 196), size=18)
