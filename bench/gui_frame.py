@@ -9,7 +9,7 @@ invocation, and reports medians over many frames:
   draw + end_frame + glFinish; pygame_gui = manager.update + fill + draw_ui. The
   backdrop makes guikit's cached layer opaque, so it is copied, not blended (a menu
   screen has a background; the fill stands in for pygame's screen.fill).
-* selection-moved frame: guikit = a Down key release (the container moves the
+* selection-moved frame: guikit = a Down key press (the container moves the
   selection one step) + the same; pygame_gui = unselect one button and select the
   next (it has no keyboard navigation), then the same. The selection cycles through
   the 200 buttons on screen, so every moved frame changes pixels.

@@ -1,4 +1,4 @@
-"""How the demo's screens look: colours, the background, centred text, layout.
+"""How the demo's screens look: colours, the background, text, and their layout columns.
 
 Screens are designed at 720 pixels high and scale with the window's height,
 so the menus keep their proportions at any size.
@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import Any
 
+from guikit import Button, Label, VBox
 from guikit.theme import Color
 
 DESIGN_HEIGHT = 720
@@ -75,29 +76,50 @@ def text_centred(renderer: Any, text: str, centre_x: float, top: float, *, size:
                   color=color)
 
 
-def column(buttons: Iterable[Any], *, centre_x: float, top: float,
-           button_size: tuple[int, int], spacing: int, text_size: int) -> None:
-    """Stack buttons in a column centred on `centre_x`, the first one's top at `top`."""
-    width, height = button_size
-    left = round(centre_x - width / 2)
-    for index, button in enumerate(buttons):
-        button.position = (left, round(top + index * (height + spacing)))
-        button.size = (width, height)
-        button.text_size = text_size
+MIN_TEXT_SIZE = 9
+"""Text never gets smaller than this, however small the window (320 x 180 stays legible)."""
 
 
-def menu_column(buttons: Iterable[Any], size: tuple[int, int], top_fraction: float) -> None:
-    """Lay out a screen's menu buttons: centred, the column's top at `top_fraction` of
-    the height, with the menu's button size, spacing and text size for that height."""
-    width, height = size
-    column(buttons, centre_x=width / 2, top=height * top_fraction,
-           button_size=scaled_size(MENU_BUTTON, height), spacing=scaled(16, height),
-           text_size=scaled(21, height))
+def scaled_text(value: float, height: int) -> int:
+    """A text size designed at 720 pixels high, scaled like `scaled`, at least MIN_TEXT_SIZE."""
+    return max(MIN_TEXT_SIZE, scaled(value, height))
+
+
+def screen_column(context: Any, *, offset: float = 0.0) -> VBox:
+    """The root of a menu screen: a centred column, `offset` (design px) below the centre."""
+    box = VBox(anchor="center", align="center")
+    box.window_size = screen_size(context)
+    box.anchor_offset = (0, scaled(offset, screen_size(context)[1]))
+    return box
+
+
+def heading(context: Any, text: str, *, color: Color = TITLE_COLOR, bold: bool = True) -> Label:
+    """A heading label in the demo's font (its size is set by `fit_screen`)."""
+    return Label(text, font=font(context, bold=bold), color=color)
+
+
+def menu_buttons(context: Any, entries: Iterable[tuple[str, Any]]) -> VBox:
+    """A column of equally wide menu buttons, one per (caption, callback)."""
+    box = VBox(align="stretch")
+    for text, callback in entries:
+        box.pack(Button(text, on_click=callback))
+    return box
+
+
+def fit_menu_buttons(box: VBox, height: int) -> None:
+    """Size a `menu_buttons` column for a screen `height` pixels high."""
+    box.spacing = scaled(16, height)
+    width, button_height = scaled_size(MENU_BUTTON, height)
+    for button in box.children:
+        button.text_size = scaled_text(21, height)
+        # The design size, or what the caption needs when the window is tiny.
+        need_width, need_height = button.measure(button.layout_theme)
+        button.size = (max(width, need_width), max(button_height, need_height))
 
 
 __all__ = [
-    "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "MENU_BUTTON", "PANEL_COLOR", "SUBTLE_COLOR",
-    "TITLE_COLOR", "column", "draw_background", "fill", "font", "menu_column", "scaled",
-    "scaled_size",
-    "screen_size", "text_centred",
+    "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "MENU_BUTTON", "MIN_TEXT_SIZE", "PANEL_COLOR",
+    "SUBTLE_COLOR", "TITLE_COLOR", "draw_background", "fill", "fit_menu_buttons",
+    "font", "heading", "menu_buttons", "scaled", "scaled_size", "scaled_text",
+    "screen_column", "screen_size", "text_centred",
 ]

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from guikit import Button, Container, State, StateStack
-from guikit.events import Event, Key, KeyPressed, KeyReleased
+from guikit import Spacer, State, StateStack
+from guikit.events import Event, Key, KeyPressed
 from states import look
-from states.common import weak_callback
 
 OVERLAY_ALPHA = 150
 """The book's overlay: black at alpha 150 of 255 over the whole view."""
@@ -17,23 +16,20 @@ class PauseState(State):
     """Freezes the game beneath it (update returns False) while it stays drawn.
 
     Resume or Escape (pressed, as in the book) pops; "Back to menu" clears the
-    stack and pushes "menu".
+    stack and pushes "menu". Keys held in the game when pausing do nothing here:
+    the menu acts on presses, and a release whose press it never saw is ignored.
     """
 
     opaque = False
 
     def __init__(self, stack: StateStack, context: Any) -> None:
         super().__init__(stack, context)
-        self.container = Container()
-        self.buttons = {
-            "Resume": self.container.pack(Button("Resume", on_click=weak_callback(self._resume))),
-            "Back to menu": self.container.pack(
-                Button("Back to menu", on_click=weak_callback(self._back_to_menu))),
-        }
-        # Keys the player held in the game when pausing: their releases come here,
-        # and must not move the selection (a released W would select "Back to menu").
-        below = self.stack.top
-        self._held_before: set[Key] = set(getattr(below, "keys_down", ()))
+        self.screen = look.screen_column(context)
+        self.heading = self.screen.pack(look.heading(context, "Game Paused"))
+        self._gap = self.screen.pack(Spacer())
+        self.container = self.screen.pack(look.menu_buttons(
+            context, (("Resume", self._resume), ("Back to menu", self._back_to_menu))))
+        self.buttons = {button.text: button for button in self.container.children}
         self._laid_out_for: tuple[int, int] | None = None
         self._layout()
 
@@ -49,20 +45,20 @@ class PauseState(State):
         if size == self._laid_out_for:
             return
         self._laid_out_for = size
-        look.menu_column(self.buttons.values(), size, top_fraction=0.52)
+        height = size[1]
+        self.heading.text_size = look.scaled_text(70, height)
+        self._gap.size = (0, look.scaled(56, height))
+        look.fit_menu_buttons(self.container, height)
+        self.screen.window_size = size
+        self.screen.layout()
 
     def handle_event(self, event: Event) -> bool:
         """Escape resumes; the buttons take the rest; the game sees nothing."""
         self._layout()
         if isinstance(event, KeyPressed) and event.key == Key.ESCAPE and not event.repeat:
             self._resume()
-        elif isinstance(event, KeyPressed):
-            self._held_before.discard(event.key)
-            self.container.handle_event(event)
-        elif isinstance(event, KeyReleased) and event.key in self._held_before:
-            self._held_before.discard(event.key)
         else:
-            self.container.handle_event(event)
+            self.screen.handle_event(event)
         return False
 
     def update(self, dt: float) -> bool:
@@ -74,10 +70,7 @@ class PauseState(State):
         self._layout()
         width, height = look.screen_size(self.context)
         look.fill(renderer, (0, 0, width, height), (0.0, 0.0, 0.0, OVERLAY_ALPHA / 255.0))
-        look.text_centred(renderer, "Game Paused", width / 2, height * 0.30,
-                          size=look.scaled(70, height), color=look.TITLE_COLOR,
-                          font=look.font(self.context, bold=True))
-        self.container.draw(renderer)
+        self.screen.draw(renderer)
 
 
 __all__ = ["OVERLAY_ALPHA", "PauseState"]

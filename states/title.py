@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from guikit import State, StateStack
+from guikit import Spacer, State, StateStack
 from guikit.events import Event, KeyReleased, MouseButtonReleased
 from states import look
 
@@ -14,6 +14,7 @@ BLINK_SECONDS = 0.5
 TITLE = "Ambient Occlusion"
 SUBTITLE = "a guikit demo"
 PROMPT = "Press any key to start"
+HIDDEN = (0.0, 0.0, 0.0, 0.0)
 
 
 class TitleState(State):
@@ -25,6 +26,31 @@ class TitleState(State):
         super().__init__(stack, context)
         self._blink_time = 0.0
         self.show_prompt = True
+        self.screen = look.screen_column(context)
+        self.title = self.screen.pack(look.heading(context, TITLE))
+        self._under_title = self.screen.pack(Spacer())
+        self.subtitle = self.screen.pack(
+            look.heading(context, SUBTITLE, color=look.SUBTLE_COLOR, bold=False))
+        self._above_prompt = self.screen.pack(Spacer())
+        # The prompt blinks by colour, not visibility, so the column never reflows.
+        self.prompt = self.screen.pack(
+            look.heading(context, PROMPT, color=look.ACCENT_COLOR, bold=False))
+        self._laid_out_for: tuple[int, int] | None = None
+        self._layout()
+
+    def _layout(self) -> None:
+        size = look.screen_size(self.context)
+        if size == self._laid_out_for:
+            return
+        self._laid_out_for = size
+        height = size[1]
+        self.title.text_size = look.scaled_text(72, height)
+        self.subtitle.text_size = look.scaled_text(26, height)
+        self.prompt.text_size = look.scaled_text(28, height)
+        self._under_title.size = (0, look.scaled(10, height))
+        self._above_prompt.size = (0, look.scaled(200, height))
+        self.screen.window_size = size
+        self.screen.layout()
 
     def handle_event(self, event: Event) -> bool:
         """Leave for the menu on any key release or mouse click."""
@@ -39,23 +65,15 @@ class TitleState(State):
         while self._blink_time >= BLINK_SECONDS:
             self._blink_time -= BLINK_SECONDS
             self.show_prompt = not self.show_prompt
+        self.prompt.color = look.ACCENT_COLOR if self.show_prompt else HIDDEN
         return True
 
     def draw(self, renderer: Any) -> None:
         """Background, title, subtitle and (half of the time) the prompt."""
+        self._layout()
         width, height = look.screen_size(self.context)
         look.draw_background(renderer, width, height)
-        centre = width / 2
-        look.text_centred(renderer, TITLE, centre, height * 0.30, size=look.scaled(72, height),
-                          color=look.TITLE_COLOR,
-                          font=look.font(self.context, bold=True))
-        look.text_centred(renderer, SUBTITLE, centre, height * 0.30 + look.scaled(96, height),
-                          size=look.scaled(26, height), color=look.SUBTLE_COLOR,
-                          font=look.font(self.context))
-        if self.show_prompt:
-            look.text_centred(renderer, PROMPT, centre, height * 0.72,
-                              size=look.scaled(28, height), color=look.ACCENT_COLOR,
-                          font=look.font(self.context))
+        self.screen.draw(renderer)
 
 
 __all__ = ["BLINK_SECONDS", "PROMPT", "TITLE", "TitleState"]

@@ -214,3 +214,17 @@ def test_hidden_children_take_no_room_and_a_hand_placed_container_keeps_working(
     hand = plain.pack(Button("hand", position=(5, 6), size=(70, 30)))
     plain.layout()
     assert hand.position == (5, 6) and hand.size == (70, 30)
+
+
+def test_a_spacer_is_a_fixed_gap_or_takes_the_spare_room() -> None:
+    from guikit import Spacer
+
+    box = HBox(size=(200, 20))
+    a = box.pack(Button("a", size=(40, 20)))
+    box.pack(Spacer(10))
+    b = box.pack(Button("b", size=(40, 20)))
+    box.pack(Spacer(expand=1))
+    c = box.pack(Button("c", size=(40, 20)))
+    box.layout()
+    assert (a.position[0], b.position[0], c.position[0]) == (0, 50, 160)
+    assert not box.children[1].is_selectable

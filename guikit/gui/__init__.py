@@ -24,6 +24,7 @@ EXPORTS = {
     "NavigationKeys": "guikit.gui.container",
     "Observable": "guikit.gui.properties",
     "Panel": "guikit.gui.panel",
+    "Spacer": "guikit.gui.spacer",
     "VBox": "guikit.gui.layout",
     "weak_callback": "guikit.gui.weak",
 }

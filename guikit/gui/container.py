@@ -507,6 +507,12 @@ class Container(Component):
         if isinstance(child, Container) and not (child._visible and child._enabled):
             child._clear_focus()
 
+    @property
+    def wants_text_input(self) -> bool:
+        """Whether the focused widget takes typed text (a backend may start IME input)."""
+        focused = self.focused
+        return focused is not None and focused.accepts_text
+
     # -- hover and pointer capture ------------------------------------------------------
 
     @property
