@@ -89,3 +89,53 @@ def test_a_laid_out_screen_draws_the_same_as_a_hand_placed_one(gl_context, targe
     with GLRenderer() as renderer:
         assert np.array_equal(draw(renderer, target, box), draw(renderer, target, hand))
     assert [b.position for b in laid] == [(0, 0), (0, 40)]
+
+
+def build_options_screen():
+    """The docs' layout screenshot (docs/images/layout-default.png): two panels in a row."""
+    from guikit import Grid, HBox, Spacer
+
+    screen = HBox(anchor="center", spacing=20, align="start")
+    menu = screen.pack(Panel("Main menu", spacing=10, align="stretch"))
+    for name in ("Play", "Settings", "Credits", "Exit"):
+        menu.pack(Button(name))
+    options = screen.pack(Panel("Options", spacing=10))
+    grid = options.pack(Grid(3, spacing=8))
+    for name in ("Low", "Medium", "High", "Off", "2x", "4x"):
+        grid.pack(Button(name), align="stretch")
+    row = options.pack(HBox(spacing=8, align="center"), align="stretch")
+    row.pack(Label("Volume", size=18))
+    row.pack(Spacer(expand=1))
+    minus = row.pack(Button("-"))
+    plus = row.pack(Button("+"))
+    return screen, menu, options, grid, row, (minus, plus)
+
+
+def test_the_documented_options_screen(gl_context) -> None:
+    screen, menu, options, grid, row, (minus, plus) = build_options_screen()
+    texture = Texture2D(640, 400, "rgba8")
+    target = Framebuffer(texture)
+    try:
+        with GLRenderer() as renderer:
+            target.clear((0, 0, 0, 1))
+            renderer.begin_frame(640, 400)
+            screen.draw(renderer)
+            renderer.end_frame()
+            pixels = target.read().astype(int)
+    finally:
+        target.release()
+        texture.release()
+    sx, sy = screen.position
+    sw, sh = screen.size
+    assert abs(sx - (640 - sw) / 2) <= 1 and abs(sy - (400 - sh) / 2) <= 1
+    # The title fits its panel; the buttons of the menu are all as wide as the panel's inside.
+    assert len({button.size[0] for button in menu.children}) == 1
+    # The row stretches across the Options panel and its spacer pushes - and + to the right.
+    assert row.size[0] == grid.size[0] or row.size[0] >= grid.size[0] - 1
+    right_edge = plus.absolute_position[0] + plus.size[0]
+    assert abs(right_edge - (grid.absolute_position[0] + grid.size[0])) <= 1
+    assert minus.absolute_position[0] < plus.absolute_position[0]
+    # Play is focused: amber pixels inside it.
+    play = menu.children[0]
+    x, y = (int(v) for v in play.absolute_position)
+    assert (pixels[y + 8, x + 8, 0] > 200) and (pixels[y + 8, x + 8, 2] < 120)

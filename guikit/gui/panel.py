@@ -105,6 +105,16 @@ class Panel(VBox):
             top += font.metrics(style.title_size).box_height + style.title_gap
         return left, top, right, bottom
 
+    def measure(self, theme: Theme) -> tuple[float, float]:
+        """The column's size, at least as wide as the title plus the padding."""
+        width, height = super().measure(theme)
+        if self._title:
+            style = self._style_in(theme)
+            left, _, right, _ = self.content_insets(theme)
+            title_width, _ = self._title_font(theme, style).measure(self._title, style.title_size)
+            width = max(width, title_width + left + right)
+        return width, height
+
     def draw_background(self, renderer: Renderer) -> None:
         """The fill, the border and the title, in the panel's own coordinates."""
         style = self._style_in(renderer.theme)
