@@ -112,7 +112,7 @@ def build_options_screen():
 
 
 def test_the_documented_options_screen(gl_context) -> None:
-    screen, menu, options, grid, row, (minus, plus) = build_options_screen()
+    screen, menu, _, grid, row, (minus, plus) = build_options_screen()
     texture = Texture2D(640, 400, "rgba8")
     target = Framebuffer(texture)
     try:
