@@ -379,3 +379,15 @@ def test_focused_is_the_deepest_selected_widget_or_none() -> None:
     assert root.focused is None and root.selected is None
     button.visible = True
     assert root.focused is button
+
+
+def test_home_and_end_jump_to_the_first_and_last_widget() -> None:
+    root = VBox()
+    first = root.pack(Button("first"))
+    row = root.pack(HBox())
+    row.pack(Button("middle"))
+    last = row.pack(Button("last"))
+    assert tap(root, Key.END) == (True, True)
+    assert root.focused is last
+    tap(root, Key.HOME)
+    assert root.focused is first

@@ -1,5 +1,7 @@
 """Stateful property tests of widget trees: random building, editing and events (issue 14).
 
+GUIKIT_FUZZ_LONG=1 runs many more and longer examples.
+
 Invariants after every step: each container's selected index is valid or None; the
 selected child of a container is the only selected one of its children; exactly the
 focus path is selected, so a root holds at most one selected widget, and it holds one
@@ -11,6 +13,7 @@ frees it with the cycle collector off (no reference cycles).
 from __future__ import annotations
 
 import gc
+import math
 import os
 import weakref
 
@@ -42,18 +45,19 @@ KEYS = [Key.UP, Key.DOWN, Key.LEFT, Key.RIGHT, Key.W, Key.S, Key.RETURN, Key.SPA
 PAD = [ControllerButton.A, ControllerButton.B, ControllerButton.DPAD_UP,
        ControllerButton.DPAD_DOWN, ControllerButton.DPAD_LEFT, ControllerButton.DPAD_RIGHT]
 COORD = st.floats(-50, 700, allow_nan=False)
+EXTREME = st.one_of(COORD, st.sampled_from([math.inf, -math.inf, math.nan, 1e308, -1e308]))
 EVENTS = st.one_of(
     st.builds(KeyPressed, st.sampled_from(KEYS), st.sampled_from([0, KeyMod.LSHIFT]),
               st.booleans()),
     st.builds(KeyReleased, st.sampled_from(KEYS), st.sampled_from([0, KeyMod.LSHIFT])),
     st.builds(ControllerButtonPressed, st.sampled_from(PAD), st.just(0), st.booleans()),
     st.builds(ControllerButtonReleased, st.sampled_from(PAD)),
-    st.builds(MouseMoved, COORD, COORD),
-    st.builds(MouseButtonPressed, COORD, COORD, st.sampled_from([1, 3])),
-    st.builds(MouseButtonReleased, COORD, COORD, st.sampled_from([1, 3])),
+    st.builds(MouseMoved, EXTREME, EXTREME),
+    st.builds(MouseButtonPressed, EXTREME, EXTREME, st.sampled_from([1, 3])),
+    st.builds(MouseButtonReleased, EXTREME, EXTREME, st.sampled_from([1, 3])),
     st.builds(MouseWheel, st.floats(-3, 3), st.floats(-3, 3)),
     st.builds(TextInput, st.text(max_size=3)),
-    st.builds(Resized, st.integers(1, 2000), st.integers(1, 2000)),
+    st.builds(Resized, st.integers(0, 20000), st.integers(0, 20000)),
 )
 CONTAINERS = [Container, VBox, HBox, lambda: Grid(2, spacing=3), lambda: Panel("P")]
 
