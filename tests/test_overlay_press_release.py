@@ -160,6 +160,8 @@ def test_a_virtual_controller_navigates_and_activates_a_menu(gl_context):
             pad.move("left_y", 0.0)
             app.run(frames=1)
             assert menu.selected is menu.children[4]
+        # The app takes the unplug event, so it does not wait in SDL's queue for a later test.
+        app.run(frames=1)
     finally:
         app.close()
         gl_context.make_current()
