@@ -137,19 +137,23 @@ class SceneRenderer:
         # AO programs take their loop counts as #defines (unrolled loops run
         # faster on llvmpipe); one program per setting, made when first needed.
         self._ao_program_cache: dict[tuple, ShaderProgram] = {}
-        weights = ", ".join(f"{w:.8f}" for w in ssao.blur_weights())
         # One blur program per direction (and one to copy): constant offsets let
-        # llvmpipe fold each tap's address arithmetic.
-        self._blur_programs = {
-            name: self._keep(ShaderProgram.from_package("fullscreen", "blur", defines={
-                "BLUR_WEIGHTS": f"float[11]({weights})", "DIRECTION": direction,
-                "AXIS": axis, "COPY": int(name == "copy")}))
-            for name, direction, axis in (("horizontal", "ivec2(1, 0)", 0),
-                                          ("vertical", "ivec2(0, 1)", 1),
-                                          ("copy", "ivec2(0)", 0))}
+        # llvmpipe fold each tap's address arithmetic. gtao has its own, narrower
+        # kernel (see ssao.GTAO_BLUR_SIGMA).
+        self._blur_programs = {sigma: self._make_blur_programs(sigma)
+                               for sigma in (ssao.BLUR_SIGMA, ssao.GTAO_BLUR_SIGMA)}
         self._mask_program = program("fullscreen", "blur_mask")
         self._sky_mask_program = program("fullscreen", "ssao_sky_mask")
         self._debug_program = program("fullscreen", "scene_debug")
+
+    def _make_blur_programs(self, sigma: float) -> dict[str, ShaderProgram]:
+        weights = ", ".join(f"{w:.8f}" for w in ssao.blur_weights(sigma))
+        return {name: self._keep(ShaderProgram.from_package("fullscreen", "blur", defines={
+                    "BLUR_WEIGHTS": f"float[11]({weights})", "DIRECTION": direction,
+                    "AXIS": axis, "COPY": int(name == "copy")}))
+                for name, direction, axis in (("horizontal", "ivec2(1, 0)", 0),
+                                              ("vertical", "ivec2(0, 1)", 1),
+                                              ("copy", "ivec2(0)", 0))}
 
     def _make_targets(self, width: int, height: int) -> None:
         if width <= 0 or height <= 0:
@@ -234,8 +238,9 @@ class SceneRenderer:
         return program
 
     def _set_constant_uniforms(self) -> None:
-        for blur in self._blur_programs.values():
-            blur["u_input"] = _UNIT_AO
+        for programs in self._blur_programs.values():
+            for blur in programs.values():
+                blur["u_input"] = _UNIT_AO
         self._sky_mask_program["u_depth_map"] = _UNIT_DEPTH
         self._mask_program["u_access"] = _UNIT_AO
         self._mask_program["u_guide"] = _UNIT_GUIDE
@@ -486,8 +491,9 @@ class SceneRenderer:
             self._mask_program.use()
             self._fullscreen.draw()
             source = 1
-        steps = [self._blur_programs[d] for _ in range(count) for d in ("horizontal", "vertical")]
-        steps = steps or [self._blur_programs["copy"]]
+        programs = self._blur_programs[ssao.blur_sigma(self.mode)]
+        steps = [programs[d] for _ in range(count) for d in ("horizontal", "vertical")]
+        steps = steps or [programs["copy"]]
         for index, prog in enumerate(steps):
             last = index == len(steps) - 1
             (self._access_fbo if last else self._ao_fbos[1 - source]).use()

@@ -93,8 +93,12 @@ void main() {
         float rise_plus = 0.0;
         float rise_minus = 0.0;
         for (int j = 0; j < STEPS; ++j) {
+            // Evenly spaced, not XeGTAO's t^2: the horizon that matters most
+            // here (the floor seen from a column's foot, the column seen from
+            // the floor) lies near the radius, and t^2 put one step in six
+            // there; the maximum of too few samples under-estimates it.
             float t = (float(j) + step_noise) / float(STEPS);
-            vec2 offset = omega * (t * t * radius_px + 1.0) / u_ao_size;
+            vec2 offset = omega * (t * radius_px + 1.0) / u_ao_size;
             for (int side = 0; side < 2; ++side) {
                 vec2 at = texel_centre(side == 0 ? uv + offset : uv - offset, depth_size);
                 float d = depth_at(u_depth_map, at);
