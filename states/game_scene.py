@@ -18,6 +18,7 @@ from typing import Any
 
 from guikit.events import Key, KeyMod
 from guikit.gui.label import Label
+from guikit.scene.autoscale import AutoScale
 from guikit.scene.camera import FlyCamera
 from guikit.scene.params import MODES, TUNABLE, AOParams, spec
 from guikit.scene.scene import LIGHT_SPEED
@@ -61,6 +62,10 @@ class GameScene:
         self.selected = 0
         self.profile = profile
         self.frame_ms = 0.0
+        # Dynamic resolution: "auto" lets auto_scale pick the 3D render scale
+        # from the frame times; a number fixes it (see set_render_scale).
+        self.render_scale_setting: float | str = 1.0
+        self.auto_scale = AutoScale()
         self._scene = scene
         self._gl: Any = None  # the SceneRenderer, made on the first draw
         # The bake runs on a worker thread (its numba kernels release the GIL), so
@@ -113,6 +118,29 @@ class GameScene:
             raise ValueError(f"unknown AO mode {mode!r}; choose one of {', '.join(MODES)}")
         self.mode = mode
 
+    def set_render_scale(self, value: float | str) -> None:
+        """"auto" (hold `auto_scale.target_fps`) or a fixed 3D render scale, clamped to 0.25..1.
+
+        Raises:
+            ValueError: for anything else (naming the value).
+        """
+        if value == "auto":
+            self.render_scale_setting = "auto"
+        elif isinstance(value, int | float) and not isinstance(value, bool) and \
+                math.isfinite(value):
+            self.render_scale_setting = min(1.0, max(0.25, float(value)))
+        else:
+            raise ValueError(f"render scale must be 'auto' or a number, got {value!r}")
+        self._hud_age = math.inf
+
+    @property
+    def render_scale(self) -> float:
+        """The 3D render scale in use now."""
+        if self._gl is not None:
+            return self._gl.render_scale
+        return self.auto_scale.scale if self.render_scale_setting == "auto" \
+            else float(self.render_scale_setting)
+
     @property
     def debug_view(self) -> tuple[str | None, bool]:
         """(view name or None, in the corner?) of the current Debug View step."""
@@ -127,9 +155,11 @@ class GameScene:
     def draw(self, width: int, height: int, camera: FlyCamera) -> None:
         """Render the scene into the bound (default) framebuffer at width x height."""
         now = time.perf_counter()
+        elapsed = math.nan
         if self._last_draw is not None:
-            elapsed = 1000.0 * (now - self._last_draw)
-            self.frame_ms = elapsed if self.frame_ms == 0.0 else 0.9 * self.frame_ms + 0.1 * elapsed
+            elapsed = now - self._last_draw
+            ms = 1000.0 * elapsed
+            self.frame_ms = ms if self.frame_ms == 0.0 else 0.9 * self.frame_ms + 0.1 * ms
         self._last_draw = now
         renderer = self._renderer(width, height)
         mode = self.mode
@@ -137,6 +167,9 @@ class GameScene:
             mode = "off"
         if renderer.mode != mode:
             renderer.set_mode(mode)
+        setting = self.render_scale_setting
+        renderer.render_scale = self.auto_scale.update(elapsed, mode) if setting == "auto" \
+            else setting
         renderer.debug_view, renderer.debug_corner = self.debug_view
         renderer.profile = self.profile
         renderer.render(camera, self.light_angle, None, (width, height))
@@ -206,7 +239,9 @@ class GameScene:
         view, corner = self.debug_view
         lines = [
             (f"AO mode: {self.mode}" + (" (baking...)" if self.baking else ""), True),
-            (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps); passes in ms:", False),
+            (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps), 3D at {self.render_scale:.2f}"
+             + (" (auto)" if self.render_scale_setting == "auto" else "")
+             + "; passes in ms:", False),
             ("  " + "  ".join(timing[:3]) if timing else "  -", False),
             ("  " + "  ".join(timing[3:]) if timing else "  -", False),
             (f"debug view: {view} ({'corner' if corner else 'full screen'})" if view

@@ -245,3 +245,107 @@ def test_dragging_the_mouse_turns_the_game_camera():
     game.handle_event(MouseMoved(300, 300))
     assert game.camera.yaw < yaw and game.camera.pitch > pitch
     assert game.camera.forward[0] < 0.0  # turned to its right, which is -x at the start
+
+
+@pytest.mark.parametrize("bad", [math.inf, -math.inf, math.nan])
+def test_non_finite_turns_and_moves_are_ignored_and_logged_once(bad, caplog):
+    from guikit.scene import camera as camera_module
+
+    camera_module._warned.clear()
+    camera = FlyCamera()
+    yaw, pitch, position = camera.yaw, camera.pitch, camera.position.copy()
+    for _ in range(3):
+        camera.turn(bad, 0.1)
+        camera.turn(0.1, bad)
+    camera.move(bad, 0.0, 0.0)
+    camera.move(1e308, 0.0, 0.0)  # past the float32 view matrix's range: ignored too
+    assert np.array_equal(camera.position, position)
+    assert (camera.yaw, camera.pitch) == (yaw, pitch)
+    assert math.isfinite(camera.yaw) and math.isfinite(camera.pitch)
+    assert np.all(np.isfinite(camera.view_matrix()))
+    assert caplog.text.count("FlyCamera.turn ignored") == 1
+    camera.turn(0.2, 0.1)  # ordinary input still works
+    assert camera.pitch == pytest.approx(pitch + 0.1)
+    camera.turn(1e300, 1e300)  # huge but finite: yaw wraps, pitch clamps
+    assert abs(camera.yaw) <= math.pi and camera.pitch == pytest.approx(math.radians(89))
+
+
+def test_mouse_moves_to_infinity_do_not_break_the_game_camera():
+    from types import SimpleNamespace
+
+    from guikit import StateStack
+    from guikit.events import MouseButtonPressed, MouseMoved
+    from guikit.input import KeyBindings
+    from states.actions import DEFAULT_KEYS
+    from states.game import GameState
+
+    stack = StateStack(SimpleNamespace(bindings=KeyBindings(DEFAULT_KEYS)))
+    game = GameState(stack, stack.context)
+    game.handle_event(MouseButtonPressed(10, 10, 1))
+    for x, y in ((math.inf, 10), (math.nan, 10), (10, -math.inf), (20, 15)):
+        game.handle_event(MouseMoved(x, y))
+        assert math.isfinite(game.camera.yaw) and math.isfinite(game.camera.pitch)
+    assert np.all(np.isfinite(game.camera.forward))
+
+
+def frame_time_model(fixed: float, per_pixel: float, noise: float, seed: int = 0):
+    """Frame seconds of a raster-bound renderer: a fixed part plus one that goes
+    with the pixel count (scale squared), with multiplicative noise."""
+    rng = np.random.default_rng(seed)
+    return lambda scale: (fixed + per_pixel * scale * scale) * rng.uniform(1 - noise, 1 + noise)
+
+
+@pytest.mark.parametrize(("fixed", "per_pixel", "mode", "expected_fps"), [
+    (0.015, 0.070, "gtao", 30.0),   # 1.0 gives 12 fps: must come down
+    (0.020, 0.060, "ssao", 25.0),   # needs 0.42 for 30 fps; ssao's floor is 0.5
+    (0.005, 0.020, "off", 30.0),    # fast enough at full scale: stays there
+    (0.040, 0.200, "gtao", 15.0),   # even 0.25 misses: stays at the floor
+])
+def test_auto_scale_converges_within_seconds_stays_in_range_and_does_not_flicker(
+        fixed, per_pixel, mode, expected_fps):
+    from guikit.scene.autoscale import AutoScale
+
+    frame = frame_time_model(fixed, per_pixel, noise=0.15)
+    auto = AutoScale(target_fps=30.0)
+    clock, history = 0.0, []
+    for _ in range(1500):
+        seconds = frame(auto.scale)
+        clock += seconds
+        history.append((clock, auto.update(seconds, mode)))
+    scales = [s for _, s in history]
+    assert min(scales) >= (0.5 if mode == "ssao" else 0.25) and max(scales) <= 1.0
+    settled = scales[-1]
+    last_change = max((t for (t, s), (_, before) in zip(history[1:], history, strict=False)
+                       if s != before), default=0.0)
+    assert last_change < 3.0, last_change  # settled within three seconds of frames
+    assert auto.changes <= 4  # a few steps down, no back and forth
+    fps = 1.0 / (fixed + per_pixel * settled ** 2)
+    assert fps >= expected_fps * 0.97, (settled, fps)
+    if mode != "ssao" and fps >= 30 and settled < 1.0:
+        # The highest scale that holds the target, to within two steps.
+        assert 1.0 / (fixed + per_pixel * (settled + 0.1) ** 2) < 30.0 * 1.05
+
+
+def test_auto_scale_follows_a_load_change_and_rejects_bad_targets():
+    from guikit.scene.autoscale import AutoScale
+
+    auto = AutoScale(target_fps=30.0)
+    heavy, light = frame_time_model(0.01, 0.08, 0.1), frame_time_model(0.005, 0.02, 0.1, 1)
+    for _ in range(300):
+        auto.update(heavy(auto.scale), "gtao")
+    low = auto.scale
+    assert low < 0.7
+    for _ in range(600):
+        auto.update(light(auto.scale), "gtao")
+    assert auto.scale == 1.0  # back up once the load is gone
+    for _ in range(50):
+        auto.update(heavy(auto.scale), "ssao")
+    assert auto.scale >= 0.5
+    for bad in (0, -30, math.nan, math.inf, "fast", True):
+        with pytest.raises(ValueError, match="target_fps"):
+            AutoScale(target_fps=bad)
+    auto.set_target_fps(60)
+    assert auto.target_fps == 60.0
+    before = auto.scale
+    for bad in (math.nan, math.inf, -1.0, 0.0):
+        assert auto.update(bad, "ssao") == before  # ignored

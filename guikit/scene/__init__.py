@@ -6,6 +6,7 @@ are made only when a renderer is constructed, with a context current.
 
 from __future__ import annotations
 
+from guikit.scene.autoscale import AutoScale
 from guikit.scene.camera import FlyCamera
 
-__all__ = ["FlyCamera"]
+__all__ = ["AutoScale", "FlyCamera"]

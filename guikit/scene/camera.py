@@ -8,14 +8,20 @@ pitch 0 the camera faces world +z.
 
 from __future__ import annotations
 
+import logging
 import math
 
 import numpy as np
+
+_log = logging.getLogger(__name__)
 
 MAX_PITCH = math.radians(89.0)
 """Pitch is clamped to +-89 degrees so the view never flips over the pole."""
 
 WORLD_UP = np.array([0.0, 1.0, 0.0])
+MAX_POSITION = 1e9
+"""A move that would take a coordinate past this is ignored: the float32 view
+matrix would overflow (and long before that, nothing would be visible)."""
 
 
 def perspective(fov_y: float, aspect: float, near: float, far: float) -> np.ndarray:
@@ -122,11 +128,27 @@ class FlyCamera:
         return np.cross(self.right, self.forward)
 
     def move(self, forward: float, right: float, up: float) -> None:
-        """Move along the camera's forward, right and up axes, in world units."""
-        self.position += (forward * self.forward + right * self.right + up * self.up)
+        """Move along the camera's forward, right and up axes, in world units.
+
+        A move that is not finite (or would take the position past the float
+        range) is ignored, with one logged warning: a window system or a test
+        can send anything, and a nan position would blank every later frame.
+        """
+        with np.errstate(over="ignore", invalid="ignore"):
+            moved = self.position + (forward * self.forward + right * self.right + up * self.up)
+        values = (forward, right, up, *moved)
+        if _accept("move", _all_finite(values) and np.abs(moved).max() <= MAX_POSITION, values):
+            self.position = moved
 
     def turn(self, dyaw: float, dpitch: float) -> None:
-        """Turn by `dyaw` and `dpitch` radians; pitch stays within +-89 degrees."""
+        """Turn by `dyaw` and `dpitch` radians; pitch stays within +-89 degrees.
+
+        Non-finite deltas (a mouse delta of inf or nan) are ignored, with one
+        logged warning, so yaw and pitch always stay finite.
+        """
+        values = (dyaw, dpitch, self.yaw + dyaw, self.pitch + dpitch)
+        if not _accept("turn", _all_finite(values), values):
+            return
         self.yaw = math.remainder(self.yaw + dyaw, 2.0 * math.pi)
         self.pitch = _clamp_pitch(self.pitch + dpitch)
 
@@ -137,6 +159,22 @@ class FlyCamera:
     def projection_matrix(self, aspect: float) -> np.ndarray:
         """OpenGL perspective projection for `aspect` = width / height, float32 4x4."""
         return perspective(self.fov_y, aspect, self.near, self.far)
+
+
+_warned: set[str] = set()
+
+
+def _all_finite(values: tuple[float, ...]) -> bool:
+    return all(math.isfinite(v) for v in values)
+
+
+def _accept(what: str, ok: bool, values: tuple[float, ...]) -> bool:
+    """`ok`; when False, log one warning per kind of call (turn, move)."""
+    if not ok and what not in _warned:
+        _warned.add(what)
+        _log.warning("FlyCamera.%s ignored non-finite or out-of-range input %r (logged once)",
+                     what, values)
+    return ok
 
 
 def _clamp_pitch(pitch: float) -> float:

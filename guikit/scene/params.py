@@ -11,6 +11,8 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
+from guikit.scene.ssao import BLUR_SIGMA
+
 MODES = ("ssao", "crytek", "gtao", "baked", "off")
 """The ambient-occlusion modes, in the order Next AO Mode cycles through them."""
 
@@ -45,9 +47,11 @@ SPECS: dict[str, ParamSpec] = {
     "far_fade_end": ParamSpec(2.0, 1000.0, 5.0, doc="view depth beyond which AO is off"),
     "gtao_slices": ParamSpec(1, 8, 1, integer=True, doc="gtao directions per pixel"),
     "gtao_steps": ParamSpec(1, 16, 1, integer=True, doc="gtao depth samples per side of a slice"),
+    "gtao_step_power": ParamSpec(1.0, 3.0, 0.25, doc="gtao step spacing: t^this (XeGTAO: 2)"),
     "gtao_power": ParamSpec(0.25, 6.0, 0.25, doc="gtao contrast exponent"),
     "gtao_falloff": ParamSpec(0.05, 1.0, 0.05, doc="gtao fade-out band, fraction of radius"),
     "gtao_blur_count": ParamSpec(0, 6, 1, integer=True, doc="gtao's blur iterations"),
+    "gtao_blur_sigma": ParamSpec(0.5, 2.5, 0.25, doc="gtao's blur kernel width (AO texels)"),
 }
 
 
@@ -66,12 +70,17 @@ class AOParams:
         blur_count: blur iterations, 3.
         resolution_scale: AO map size relative to the window, 0.5 (half width and height).
         far_fade_start / far_fade_end: view depths between which AO fades to none.
-        gtao_slices / gtao_steps: gtao's directions and samples per side.
+        gtao_slices / gtao_steps: gtao's directions and samples per side (3, 12).
+        gtao_step_power: step j of n lies at ((j + jitter) / n) ^ this of the
+            radius; 1 (even spacing), where XeGTAO uses 2: the horizons of
+            contact shadows lie near the radius, and t^2 put one step in six there.
         gtao_power: gtao's contrast exponent (1: unbiased).
         gtao_falloff: the last fraction of the radius over which gtao's samples fade out.
         gtao_blur_count: blur iterations for gtao, 2: its raw values are smoother
             than ssao's (XeGTAO denoises with a single pass), and more iterations
             wash out thin contact shadows.
+        gtao_blur_sigma: gtao's Gaussian (1 AO texel, where ssao keeps Luna's 2.5,
+            which spread its contact bands into the open floor).
     """
 
     radius: float = 0.5
@@ -86,9 +95,11 @@ class AOParams:
     far_fade_end: float = 60.0
     gtao_slices: int = 3
     gtao_steps: int = 12
+    gtao_step_power: float = 1.0
     gtao_power: float = 1.0
     gtao_falloff: float = 0.05
     gtao_blur_count: int = 2
+    gtao_blur_sigma: float = 1.0
 
     def set(self, name: str, value: float) -> None:
         """Set `name` to `value`, clamped into its range.
@@ -116,6 +127,10 @@ class AOParams:
     def blur_iterations(self, mode: str) -> int:
         """The blur iterations `mode` uses (gtao has its own count)."""
         return self.gtao_blur_count if mode == "gtao" else self.blur_count
+
+    def blur_sigma(self, mode: str) -> float:
+        """The blur kernel's sigma in AO texels for `mode` (gtao has its own)."""
+        return self.gtao_blur_sigma if mode == "gtao" else BLUR_SIGMA
 
     def as_dict(self) -> dict[str, Any]:
         """All settings by name."""

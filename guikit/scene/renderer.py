@@ -19,6 +19,17 @@ The frame, as in Luna's DirectX 12 SSAO demo:
    access scaling only the ambient term; then the sky where depth is 1.
 6. present: the colour is blitted to the target, with an optional debug view.
 
+Dynamic resolution: passes 2 to 5 draw at `render_scale` (0.25 to 1) of the
+output size (`render_size`), and present upscales the colour to the target
+with bilinear filtering; whatever the host draws afterwards (the GUI, the
+HUD) is at native resolution. `guikit.scene.autoscale.AutoScale` picks the
+scale from measured frame times.
+
+Sizes from a window system are taken as they come (`resize` never raises): a
+zero, negative or non-finite size skips frames until a real size arrives, and
+a size past `MAX_RENDER_SIZE` renders at that size and upscales; each logs
+one warning.
+
 Every GL object is made in the constructor and resized by `resize`; `render`
 allocates none (an AO program for a new sample / slice / step count is
 compiled once, on the first frame that needs it). Importing this module
@@ -27,6 +38,8 @@ imports PyOpenGL but calls no GL.
 
 from __future__ import annotations
 
+import logging
+import math
 import time
 from collections.abc import Callable
 
@@ -55,6 +68,12 @@ PASSES = ("shadow", "normals", "ao", "blur", "lighting", "present")
 """Pass names, in frame order, as keys of `SceneRenderer.pass_ms`."""
 
 SHADOW_SIZE = 2048
+MAX_RENDER_SIZE = 8192
+"""The 3D passes never render wider or taller than this (llvmpipe's textures go
+to 16384, but a float target that size would take gigabytes); larger outputs
+are upscaled by the present blit."""
+MIN_RENDER_SCALE = 0.25
+_log = logging.getLogger(__name__)
 _LAYOUT = ((0, 3, "f4"), (1, 3, "f4"), (2, 3, "f4"), (3, 1, "f4"), (4, 1, "f4"), (5, 1, "f4"))
 _SKY_CLEAR = (0.0, 0.0, 1.0, 0.0)
 _UNIT_NORMAL, _UNIT_DEPTH, _UNIT_AO, _UNIT_RANDOM, _UNIT_SHADOW, _UNIT_GUIDE = 0, 1, 2, 3, 4, 5
@@ -72,14 +91,16 @@ class SceneRenderer:
             `scene.merged`), or None (baked mode then shows access 1).
         profile: call glFinish around each pass and record `pass_ms` (costs a
             little pipelining; llvmpipe's timer queries are not trustworthy).
+        render_scale: fraction of the output size the 3D passes draw at, 0.25 to 1.
 
     Raises:
         guikit.gl.GLContextError: no GL context is current.
-        ValueError: a size is not positive, or baked_access has the wrong length.
+        ValueError: baked_access has the wrong length, or render_scale is not a number.
     """
 
     def __init__(self, scene: Scene, width: int, height: int, params: AOParams | None = None,
-                 *, baked_access: np.ndarray | None = None, profile: bool = False) -> None:
+                 *, baked_access: np.ndarray | None = None, profile: bool = False,
+                 render_scale: float = 1.0) -> None:
         self.scene = scene
         self.params = params if params is not None else AOParams()
         self.mode = "ssao"
@@ -91,12 +112,15 @@ class SceneRenderer:
         self._shadow_angle: float | None = None
         self._shadow_rect: tuple[int, int, int, int] | None = None  # x0, y0, x1, y1
         self._objects: list = []
+        self._render_scale = _checked_scale(render_scale)
+        self.size = frame_size(width, height)
+        self.render_size = _render_size(self.size, self._render_scale)
         # Making GL objects binds them (and setting uniforms uses programs): leave
         # the host's bindings as they were.
         with GLStateSnapshot():
             self._make_geometry(baked_access)
             self._make_programs()
-            self._make_targets(width, height)
+            self._make_targets()
             self._set_constant_uniforms()
             for mode in AO_MODES:  # the default settings' programs: no stall on a switch
                 self.mode = mode
@@ -137,29 +161,37 @@ class SceneRenderer:
         # AO programs take their loop counts as #defines (unrolled loops run
         # faster on llvmpipe); one program per setting, made when first needed.
         self._ao_program_cache: dict[tuple, ShaderProgram] = {}
-        # One blur program per direction (and one to copy): constant offsets let
-        # llvmpipe fold each tap's address arithmetic. gtao has its own, narrower
-        # kernel (see ssao.GTAO_BLUR_SIGMA).
-        self._blur_programs = {sigma: self._make_blur_programs(sigma)
-                               for sigma in (ssao.BLUR_SIGMA, ssao.GTAO_BLUR_SIGMA)}
+        # Blur programs per kernel width (made when first needed; the default
+        # settings' here), see _blur_program_set.
+        self._blur_programs: dict[float, dict[str, ShaderProgram]] = {}
+        for mode in AO_MODES:
+            self._blur_program_set(self.params.blur_sigma(mode))
         self._mask_program = program("fullscreen", "blur_mask")
         self._sky_mask_program = program("fullscreen", "ssao_sky_mask")
         self._debug_program = program("fullscreen", "scene_debug")
 
-    def _make_blur_programs(self, sigma: float) -> dict[str, ShaderProgram]:
-        weights = ", ".join(f"{w:.8f}" for w in ssao.blur_weights(sigma))
-        return {name: self._keep(ShaderProgram.from_package("fullscreen", "blur", defines={
-                    "BLUR_WEIGHTS": f"float[11]({weights})", "DIRECTION": direction,
-                    "AXIS": axis, "COPY": int(name == "copy")}))
-                for name, direction, axis in (("horizontal", "ivec2(1, 0)", 0),
-                                              ("vertical", "ivec2(0, 1)", 1),
-                                              ("copy", "ivec2(0)", 0))}
+    def _blur_program_set(self, sigma: float) -> dict[str, ShaderProgram]:
+        """One blur program per direction (and one to copy) for a kernel width.
 
-    def _make_targets(self, width: int, height: int) -> None:
-        if width <= 0 or height <= 0:
-            raise ValueError(f"frame size must be positive, got {width}x{height}")
-        self.size = (int(width), int(height))
-        w, h = self.size
+        Constant offsets and weights let llvmpipe fold each tap's address
+        arithmetic, so each width is its own set, compiled on first use.
+        """
+        programs = self._blur_programs.get(sigma)
+        if programs is None:
+            weights = ", ".join(f"{w:.8f}" for w in ssao.blur_weights(sigma))
+            programs = {name: self._keep(ShaderProgram.from_package("fullscreen", "blur", defines={
+                            "BLUR_WEIGHTS": f"float[11]({weights})", "DIRECTION": direction,
+                            "AXIS": axis, "COPY": int(name == "copy")}))
+                        for name, direction, axis in (("horizontal", "ivec2(1, 0)", 0),
+                                                      ("vertical", "ivec2(0, 1)", 1),
+                                                      ("copy", "ivec2(0)", 0))}
+            for blur in programs.values():
+                blur["u_input"] = _UNIT_AO
+            self._blur_programs[sigma] = programs
+        return programs
+
+    def _make_targets(self) -> None:
+        w, h = self.render_size
         self.normal_texture = self._keep(Texture2D(w, h, "rgba16f", filter="nearest"))
         # Clamp, not Luna's white border: llvmpipe's border path is slow, and the
         # AO shaders treat off-screen samples as far (depth_at in ao_common.glsl).
@@ -205,12 +237,14 @@ class SceneRenderer:
     def _ao_program(self) -> ShaderProgram:
         """The program for the current mode and loop counts (compiled on first use)."""
         p = self.params
-        counts = (p.gtao_slices, p.gtao_steps) if self.mode == "gtao" else (p.sample_count,)
+        counts = ((p.gtao_slices, p.gtao_steps, p.gtao_step_power) if self.mode == "gtao"
+                  else (p.sample_count,))
         key = (self.mode, *counts)
         program = self._ao_program_cache.get(key)
         if program is None:
             if self.mode == "gtao":
-                defines = {"SLICES": counts[0], "STEPS": counts[1]}
+                defines = {"SLICES": counts[0], "STEPS": counts[1],
+                           "STEP_POWER": f"{float(counts[2]):.6f}"}
             else:
                 vectors = ", ".join("vec3({:.8f}, {:.8f}, {:.8f})".format(*v)
                                     for v in ssao.offset_vectors())
@@ -238,9 +272,6 @@ class SceneRenderer:
         return program
 
     def _set_constant_uniforms(self) -> None:
-        for programs in self._blur_programs.values():
-            for blur in programs.values():
-                blur["u_input"] = _UNIT_AO
         self._sky_mask_program["u_depth_map"] = _UNIT_DEPTH
         self._mask_program["u_access"] = _UNIT_AO
         self._mask_program["u_guide"] = _UNIT_GUIDE
@@ -257,21 +288,42 @@ class SceneRenderer:
 
     # ----------------------------------------------------------------- public
     def resize(self, width: int, height: int) -> None:
-        """Resize every window-sized target (contents become undefined).
+        """Set the output size; the render targets follow (contents become undefined).
+
+        Never raises for a size a window system may send: a zero, negative or
+        non-finite size skips frames until a real one comes, and one past
+        `MAX_RENDER_SIZE` renders at that and upscales (see `frame_size`).
+        """
+        self.size = frame_size(width, height)
+        self._fit_targets()
+
+    @property
+    def render_scale(self) -> float:
+        """Fraction of the output size the 3D passes draw at (0.25 to 1; clamped when set).
 
         Raises:
-            ValueError: for a size that is not positive.
+            ValueError: when set to something that is not a finite number.
         """
-        if width <= 0 or height <= 0:
-            raise ValueError(f"frame size must be positive, got {width}x{height}")
-        self.size = (int(width), int(height))
+        return self._render_scale
+
+    @render_scale.setter
+    def render_scale(self, value: float) -> None:
+        self._render_scale = _checked_scale(value)
+        self._fit_targets()
+
+    def _fit_targets(self) -> None:
+        """Resize the render targets to `render_size` if the size or scale changed it."""
+        size = _render_size(self.size, self._render_scale)
+        if size == self.render_size and self._ao_scale == self.params.resolution_scale:
+            return
+        self.render_size = size
         with GLStateSnapshot():
-            self._normal_fbo.resize(*self.size)
-            self._colour_fbo.resize(*self.size)
+            self._normal_fbo.resize(*size)
+            self._colour_fbo.resize(*size)
             self._resize_ao()
 
     def _resize_ao(self) -> None:
-        aw, ah = ssao.half_size(*self.size, self.params.resolution_scale)
+        aw, ah = ssao.half_size(*self.render_size, self.params.resolution_scale)
         for texture in (*self.ao_textures, self.guide_texture, self.access_texture,
                         self.sky_mask_texture):
             texture.resize(aw, ah)
@@ -313,7 +365,11 @@ class SceneRenderer:
             light_angle: how far the lights have turned about +y, radians.
             target: framebuffer to draw into, or None for the window's.
             target_size: the target's size (defaults to the renderer's size).
+                A target of zero area (a minimised window) draws nothing.
         """
+        out_w, out_h = target_size or (target.size if target is not None else self.size)
+        if min(self.size) <= 0 or out_w <= 0 or out_h <= 0:
+            return  # nothing to see; frame_size has logged the size once
         with GLStateSnapshot():
             if self._ao_scale != self.params.resolution_scale:
                 self._resize_ao()
@@ -368,7 +424,7 @@ class SceneRenderer:
         self.pass_ms[name] = 1000.0 * (time.perf_counter() - started)
 
     def _frame_setup(self, camera: FlyCamera, light_angle: float) -> None:
-        w, h = self.size
+        w, h = self.size  # the output's aspect: the render size is rounded up
         self.view = camera.view_matrix()
         self.proj = camera.projection_matrix(w / h)
         self.view_proj = self.proj @ self.view
@@ -491,7 +547,7 @@ class SceneRenderer:
             self._mask_program.use()
             self._fullscreen.draw()
             source = 1
-        programs = self._blur_programs[ssao.blur_sigma(self.mode)]
+        programs = self._blur_program_set(self.params.blur_sigma(self.mode))
         steps = [programs[d] for _ in range(count) for d in ("horizontal", "vertical")]
         steps = steps or [programs["copy"]]
         for index, prog in enumerate(steps):
@@ -543,13 +599,16 @@ class SceneRenderer:
         GL.glDepthMask(GL.GL_TRUE)
 
     def _present(self, target: Framebuffer | None, target_size: tuple[int, int] | None) -> None:
-        w, h = self.size
+        w, h = self.render_size
         tw, th = target_size or (target.size if target is not None else self.size)
         target_id = target.id if target is not None else 0
         GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self._colour_fbo.id)
         GL.glReadBuffer(GL.GL_COLOR_ATTACHMENT0)
         GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, target_id)
-        GL.glBlitFramebuffer(0, 0, w, h, 0, 0, tw, th, GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+        # Bilinear upscale of a scaled render; same size: a plain copy.
+        scaled = (w, h) != (tw, th)
+        GL.glBlitFramebuffer(0, 0, w, h, 0, 0, tw, th, GL.GL_COLOR_BUFFER_BIT,
+                             GL.GL_LINEAR if scaled else GL.GL_NEAREST)
         if self.debug_view is not None:
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target_id)
             self._draw_debug(tw, th)
@@ -614,8 +673,9 @@ class SceneRenderer:
         """The access the last frame's lighting applied, per window pixel, float32 (H, W).
 
         Makes (and frees) a float target: meant for captures, not for every frame.
+        (Per render pixel: at render_scale 1, one per window pixel.)
         """
-        w, h = self.size
+        w, h = self.render_size
         with GLStateSnapshot(), Texture2D(w, h, "rgba32f") as texture, \
                 Framebuffer(texture, self.depth_texture) as fbo:
             GL.glEnable(GL.GL_CULL_FACE)
@@ -626,6 +686,58 @@ class SceneRenderer:
     def read_colour(self) -> np.ndarray:
         """The last frame's lit image, uint8 (H, W, 4), row 0 at the top."""
         return self._colour_fbo.read()
+
+
+_size_warnings: set[str] = set()
+
+
+def _warn_once(kind: str, message: str, *args: object) -> None:
+    if kind not in _size_warnings:
+        _size_warnings.add(kind)
+        _log.warning(message + " (logged once)", *args)
+
+
+def frame_size(width: float, height: float) -> tuple[int, int]:
+    """The output size to use for what a window system reported: the one guard
+    every size passes through (constructor, resize).
+
+    Zero, negative or non-finite sides become 0 (frames are then skipped, as
+    for a minimised window); each kind of odd size logs one warning.
+    """
+    sides = []
+    for value in (width, height):
+        try:
+            number = float(value)
+        except (TypeError, ValueError):
+            number = math.nan
+        if not math.isfinite(number) or number < 1:
+            _warn_once("empty", "scene frame size %rx%r has no area: frames are skipped "
+                       "until a real size arrives", width, height)
+            number = 0.0
+        sides.append(int(min(number, 2.0**31 - 1)))
+    return sides[0], sides[1]
+
+
+def _render_size(size: tuple[int, int], scale: float) -> tuple[int, int]:
+    """What the 3D passes draw at for an output size: scaled, 1..MAX_RENDER_SIZE per side."""
+    out = []
+    for side in size:
+        scaled = math.ceil(side * scale)
+        if scaled > MAX_RENDER_SIZE:
+            _warn_once("huge", "scene frame size %r is past %d: rendering at %d and upscaling",
+                       size, MAX_RENDER_SIZE, MAX_RENDER_SIZE)
+        out.append(max(1, min(MAX_RENDER_SIZE, scaled)))
+    return out[0], out[1]
+
+
+def _checked_scale(value: float) -> float:
+    try:
+        scale = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"render_scale must be a number, got {value!r}") from None
+    if not math.isfinite(scale):
+        raise ValueError(f"render_scale must be finite, got {value!r}")
+    return min(1.0, max(MIN_RENDER_SCALE, scale))
 
 
 def _caster_box_corners(scene: Scene) -> np.ndarray:
@@ -645,4 +757,5 @@ def _caster_box_corners(scene: Scene) -> np.ndarray:
     return np.array(corners, np.float64)
 
 
-__all__ = ["AO_MODES", "DEBUG_VIEWS", "PASSES", "SHADOW_SIZE", "SceneRenderer"]
+__all__ = ["AO_MODES", "DEBUG_VIEWS", "MAX_RENDER_SIZE", "MIN_RENDER_SCALE", "PASSES",
+           "SHADOW_SIZE", "SceneRenderer", "frame_size"]

@@ -14,9 +14,6 @@ RANDOM_MAP_SIZE = 256
 
 BLUR_SIGMA = 2.5
 BLUR_RADIUS = 5
-GTAO_BLUR_SIGMA = 1.0
-"""gtao's blur kernel: its raw values are far less noisy than ssao's, and the
-wide kernel spreads its thin contact bands into the open floor around them."""
 BLUR_NORMAL_THRESHOLD = 0.8
 """A blur neighbour counts only if its normal's dot with the centre's is at least this."""
 BLUR_DEPTH_THRESHOLD = 0.2
@@ -61,11 +58,6 @@ def blur_weights(sigma: float = BLUR_SIGMA, radius: int = BLUR_RADIUS) -> np.nda
     x = np.arange(-radius, radius + 1, dtype=np.float64)
     w = np.exp(-(x * x) / (2.0 * sigma * sigma))
     return (w / w.sum()).astype(np.float32)
-
-
-def blur_sigma(mode: str) -> float:
-    """The blur kernel's sigma (in AO-map texels) for an AO mode."""
-    return GTAO_BLUR_SIGMA if mode == "gtao" else BLUR_SIGMA
 
 
 def texture_matrix() -> np.ndarray:
@@ -115,6 +107,6 @@ def half_size(width: int, height: int, scale: float) -> tuple[int, int]:
 
 
 __all__ = ["BLUR_DEPTH_THRESHOLD", "BLUR_NORMAL_THRESHOLD", "BLUR_RADIUS", "BLUR_SIGMA",
-           "GTAO_BLUR_SIGMA", "blur_sigma",
+
            "RANDOM_MAP_SIZE", "blur_weights", "half_size", "offset_vectors", "pack_access",
            "pack_guide", "random_vector_map", "texture_matrix"]

@@ -14,7 +14,8 @@ uniform mat4 u_proj;
 uniform mat4 u_inv_proj;
 uniform vec2 u_ao_size;       // AO map size in pixels
 uniform float u_proj_scale;   // AO-map pixels per view unit at view depth 1
-// SLICES and STEPS are #defines, so that the loops unroll.
+// SLICES, STEPS and STEP_POWER are #defines, so that the loops unroll (and
+// an even spacing costs no pow).
 uniform float u_radius;
 uniform float u_falloff;      // fraction of the radius over which samples fade out
 uniform float u_power;
@@ -93,11 +94,15 @@ void main() {
         float rise_plus = 0.0;
         float rise_minus = 0.0;
         for (int j = 0; j < STEPS; ++j) {
-            // Evenly spaced, not XeGTAO's t^2: the horizon that matters most
-            // here (the floor seen from a column's foot, the column seen from
-            // the floor) lies near the radius, and t^2 put one step in six
-            // there; the maximum of too few samples under-estimates it.
+            // Evenly spaced by default (STEP_POWER 1), not XeGTAO's t^2: the
+            // horizons that matter most here (the floor seen from a column's
+            // foot, the column seen from the floor) lie near the radius, where
+            // t^2 put one step in six, and the maximum of too few samples
+            // under-estimates the horizon.
             float t = (float(j) + step_noise) / float(STEPS);
+            if (STEP_POWER != 1.0) {
+                t = pow(t, STEP_POWER);
+            }
             vec2 offset = omega * (t * radius_px + 1.0) / u_ao_size;
             for (int side = 0; side < 2; ++side) {
                 vec2 at = texel_centre(side == 0 ? uv + offset : uv - offset, depth_size);
