@@ -1,6 +1,6 @@
 """Frame time of the SSAO scene per AO mode, and the AO passes against their fetch bound.
 
-    python bench/ssao_frame.py [--size 1280x720] [--rounds 8]
+    python bench/ssao_frame.py [--size 1280x720] [--rounds 8] [--scale 1.0] [--auto-fps 30]
 
 Offscreen (SDL's offscreen driver; Mesa llvmpipe on a machine without a GPU).
 For every mode it prints frames per second (frames drawn back to back, one
@@ -17,11 +17,18 @@ fetches are counted over the texels the sky mask leaves, read back from it);
 the ratio pass time / bound (taken within each round, then the median) is
 printed for the "ssao" pass and for the blur (edge test + all blur passes).
 Medians throughout.
+
+--scale runs the fixed-scale figures at a render scale (default 1: the 3D
+passes at the full size). Then, unless --auto-fps 0, every mode runs with
+`guikit.scene.autoscale.AutoScale` holding that frame rate from scale 1: the
+scale it settled at, after how many seconds of frames, and the frame rate
+over the frames after it settled (median frame time), the lights turning.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import statistics
 import sys
@@ -89,6 +96,9 @@ class FetchLoops:
         return rates
 
     def release(self) -> None:
+        from OpenGL import GL
+
+        GL.glUseProgram(0)  # a deleted program left current would upset later snapshots
         for program, texture in self._loops.values():
             program.release()
             texture.release()
@@ -141,6 +151,52 @@ def measure(renderer, camera, modes: list[str], rounds: int, loops: FetchLoops):
     rates = {fmt: statistics.median(v) for fmt, v in all_rates.items()}
     medians = {k: statistics.median(v) for k, v in ratios.items() if v}
     return timings, rates, medians, covered
+
+
+@dataclass
+class AutoRun:
+    mode: str
+    scale: float
+    settled_s: float
+    fps: float
+    changes: int
+
+
+def measure_auto(renderer, camera, modes: list[str], target_fps: float,
+                 hold_s: float = 3.0, limit_s: float = 12.0) -> list[AutoRun]:
+    """Each mode from scale 1 under AutoScale until the scale has held for `hold_s`
+    seconds of frames (or `limit_s` have passed); fps over the frames it held."""
+    from OpenGL import GL
+
+    from guikit.scene.autoscale import AutoScale
+
+    runs = []
+    for mode in modes:
+        renderer.set_mode(mode)
+        renderer.profile = False
+        auto = AutoScale(target_fps=target_fps)
+        renderer.render_scale = auto.scale
+        renderer.render(camera, 0.0)  # compiles, allocates: not timed
+        GL.glFinish()
+        clock, changed_at, held = 0.0, 0.0, []
+        angle = 0.0
+        while clock - changed_at < hold_s and clock < limit_s:
+            started = time.perf_counter()
+            angle += 0.003
+            renderer.render(camera, angle)
+            GL.glFinish()
+            seconds = time.perf_counter() - started
+            clock += seconds
+            before = auto.scale
+            renderer.render_scale = auto.update(seconds, mode)
+            if auto.scale != before:
+                changed_at, held = clock, []
+            else:
+                held.append(seconds)
+        fps = 1.0 / statistics.median(held) if held else math.nan
+        runs.append(AutoRun(mode, auto.scale, changed_at, fps, auto.changes))
+    renderer.render_scale = 1.0
+    return runs
 
 
 def loop_shader(fmt: str, offsets: np.ndarray, scatter: bool) -> str:
@@ -216,6 +272,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--rounds", type=int, default=8,
                         help="interleaved rounds (each: 3 frames + 1 profiled frame per mode)")
     parser.add_argument("--modes", default="ssao,crytek,gtao,baked,off")
+    parser.add_argument("--scale", type=float, default=1.0,
+                        help="render scale of the fixed-scale figures (0.25 .. 1)")
+    parser.add_argument("--auto-fps", type=float, default=30.0,
+                        help="frame rate AutoScale holds in the auto runs (0: no auto runs)")
     args = parser.parse_args(argv)
     os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
@@ -236,18 +296,29 @@ def main(argv: list[str] | None = None) -> int:
         baked = bake_scene_access(scene, params.radius)
         camera = FlyCamera()
         print(f"{info['renderer']} | {width}x{height} | {scene.triangle_count} triangles | "
-              f"{os.cpu_count()} CPUs | {args.rounds} interleaved rounds")
-        with SceneRenderer(scene, width, height, params, baked_access=baked) as renderer:
-            loops = FetchLoops(renderer.ao_size, renderer.size)
-            timings, rates, ratios, covered = measure(renderer, camera, args.modes.split(","),
+              f"{os.cpu_count()} CPUs | {args.rounds} interleaved rounds | "
+              f"render scale {args.scale:g}")
+        modes = args.modes.split(",")
+        with SceneRenderer(scene, width, height, params, baked_access=baked,
+                           render_scale=args.scale) as renderer:
+            loops = FetchLoops(renderer.ao_size, renderer.render_size)
+            timings, rates, ratios, covered = measure(renderer, camera, modes,
                                                       args.rounds, loops)
             bounds = fetch_bounds(params, renderer.ao_size, rates, covered or None)
             ao_size = renderer.ao_size
             loops.release()
+            auto_runs = (measure_auto(renderer, camera, modes, args.auto_fps)
+                         if args.auto_fps > 0 else [])
         _report(timings, rates, bounds, ratios, ao_size)
         if covered:
             print(f"AO and blur passes ran on {covered} of {ao_size[0] * ao_size[1]} AO texels "
                   "(the rest: sky, skipped)")
+        if auto_runs:
+            print(f"\nAuto (target {args.auto_fps:g} fps, from scale 1):")
+            print(f"{'mode':8s} {'scale':>6s} {'settled after':>14s} {'fps':>6s} {'changes':>8s}")
+            for run in auto_runs:
+                print(f"{run.mode:8s} {run.scale:6.2f} {run.settled_s:12.1f} s {run.fps:6.1f} "
+                      f"{run.changes:8d}")
     finally:
         window.close()
     return 0

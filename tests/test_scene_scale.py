@@ -50,9 +50,11 @@ def test_the_3d_passes_draw_at_the_render_scale_and_are_upscaled(gl_context):
         full = render_image(renderer, size, camera)
         renderer.render_scale = 0.5
         assert renderer.render_size == (80, 48) and renderer.ao_size == (40, 24)
+        assert renderer.shadow_size == 1024  # the shadow pass scales too
         half = render_image(renderer, size, camera)
         renderer.render_scale = 0.1  # clamped
         assert renderer.render_scale == 0.25 and renderer.render_size == (40, 24)
+        assert renderer.shadow_size == 512
         quarter = render_image(renderer, size, camera)
         for bad in (math.nan, math.inf, "half"):
             with pytest.raises(ValueError, match="render_scale"):

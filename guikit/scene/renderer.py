@@ -68,6 +68,9 @@ PASSES = ("shadow", "normals", "ao", "blur", "lighting", "present")
 """Pass names, in frame order, as keys of `SceneRenderer.pass_ms`."""
 
 SHADOW_SIZE = 2048
+"""The shadow map's side at render scale 1; it scales with the render scale
+(see `shadow_size_for`), so that a shadow texel keeps its size on screen."""
+MIN_SHADOW_SIZE = 512
 MAX_RENDER_SIZE = 8192
 """The 3D passes never render wider or taller than this (llvmpipe's textures go
 to 16384, but a float target that size would take gigabytes); larger outputs
@@ -201,7 +204,8 @@ class SceneRenderer:
         self._colour_fbo = self._keep(Framebuffer(self.colour_texture, self.depth_texture))
         # Clamp, not a border: the shadow frustum holds the whole scene, and
         # llvmpipe's border path is slow.
-        self.shadow_texture = self._keep(Texture2D(SHADOW_SIZE, SHADOW_SIZE, "depth24"))
+        self.shadow_size = shadow_size_for(self._render_scale)
+        self.shadow_texture = self._keep(Texture2D(self.shadow_size, self.shadow_size, "depth24"))
         self.shadow_texture.use()
         GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_MODE,
                            GL.GL_COMPARE_REF_TO_TEXTURE)
@@ -314,13 +318,20 @@ class SceneRenderer:
     def _fit_targets(self) -> None:
         """Resize the render targets to `render_size` if the size or scale changed it."""
         size = _render_size(self.size, self._render_scale)
-        if size == self.render_size and self._ao_scale == self.params.resolution_scale:
+        shadow = shadow_size_for(self._render_scale)
+        if size == self.render_size and self._ao_scale == self.params.resolution_scale \
+                and shadow == self.shadow_size:
             return
         self.render_size = size
         with GLStateSnapshot():
             self._normal_fbo.resize(*size)
             self._colour_fbo.resize(*size)
             self._resize_ao()
+            if shadow != self.shadow_size:
+                self.shadow_size = shadow
+                self._shadow_fbo.resize(shadow, shadow)
+                # New contents: the next frame redraws (and first clears) all of it.
+                self._shadow_angle = self._shadow_rect = None
 
     def _resize_ao(self) -> None:
         aw, ah = ssao.half_size(*self.render_size, self.params.resolution_scale)
@@ -468,11 +479,11 @@ class SceneRenderer:
         clears the whole map.
         """
         clip = self._caster_corners @ self.light_view_proj.T.astype(np.float64)
-        texels = (clip[:, :2] / clip[:, 3:4] * 0.5 + 0.5) * SHADOW_SIZE
+        texels = (clip[:, :2] / clip[:, 3:4] * 0.5 + 0.5) * self.shadow_size
         low = np.floor(texels.min(axis=0)) - 1  # a texel of slack each side
         high = np.ceil(texels.max(axis=0)) + 1
-        now = tuple(int(np.clip(v, 0, SHADOW_SIZE)) for v in (*low, *high))
-        last = self._shadow_rect or (0, 0, SHADOW_SIZE, SHADOW_SIZE)
+        now = tuple(int(np.clip(v, 0, self.shadow_size)) for v in (*low, *high))
+        last = self._shadow_rect or (0, 0, self.shadow_size, self.shadow_size)
         self._shadow_rect = now
         return (min(now[0], last[0]), min(now[1], last[1]),
                 max(now[2], last[2]), max(now[3], last[3]))
@@ -730,6 +741,13 @@ def _render_size(size: tuple[int, int], scale: float) -> tuple[int, int]:
     return out[0], out[1]
 
 
+def shadow_size_for(render_scale: float) -> int:
+    """The shadow map's side at a render scale: SHADOW_SIZE x scale, in steps of
+    128 texels, at least MIN_SHADOW_SIZE (its pass would otherwise be a fixed
+    cost that no render scale lowers: 8 of the 58 ms of a 1280x720 frame)."""
+    return max(MIN_SHADOW_SIZE, round(SHADOW_SIZE * render_scale / 128) * 128)
+
+
 def _checked_scale(value: float) -> float:
     try:
         scale = float(value)
@@ -758,4 +776,4 @@ def _caster_box_corners(scene: Scene) -> np.ndarray:
 
 
 __all__ = ["AO_MODES", "DEBUG_VIEWS", "MAX_RENDER_SIZE", "MIN_RENDER_SCALE", "PASSES",
-           "SHADOW_SIZE", "SceneRenderer", "frame_size"]
+           "SHADOW_SIZE", "SceneRenderer", "frame_size", "shadow_size_for"]
