@@ -135,12 +135,12 @@ def load_bench(name: str):
 
 
 def test_gtao_matches_the_ray_traced_contact_shadows_better_than_the_old_sampling(gl_context):
-    # The old gtao (6 steps per side spaced t^2, Luna's wide blur kernel) against
+    # The old gtao (6 steps per side spaced t^2, no thickness, the wide blur) against
     # the new defaults, on a small frame of a column and a box on the floor,
     # scored against ray-traced cosine AO of the same pixels (guikit's octree).
     quality = load_bench("ao_quality")
     scene, camera, size = column_scene(), low_camera(), (192, 108)
-    old = AOParams(gtao_steps=6, gtao_step_power=2.0, gtao_blur_sigma=2.5)
+    old = AOParams(gtao_steps=6, gtao_step_power=2.0, gtao_blur_sigma=2.5, gtao_thickness=0.0)
     access = {}
     with SceneRenderer(scene, *size) as renderer:
         renderer.set_mode("gtao")
@@ -156,5 +156,5 @@ def test_gtao_matches_the_ray_traced_contact_shadows_better_than_the_old_samplin
     assert (reference < quality.OCCLUDED_BELOW).sum() > 500  # contact shadows in view
     scores = {name: quality.occluded_errors(a, reference) for name, a in access.items()}
     (old_mae, old_bias, old_open), (new_mae, new_bias, new_open) = scores["old"], scores["new"]
-    assert new_mae < 0.8 * old_mae and new_bias < 0.8 * old_bias, scores
+    assert new_mae < 0.7 * old_mae and new_bias < 0.6 * old_bias, scores
     assert new_open <= max(0.02, old_open), scores  # the open floor stays right

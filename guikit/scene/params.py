@@ -48,6 +48,7 @@ SPECS: dict[str, ParamSpec] = {
     "gtao_slices": ParamSpec(1, 8, 1, integer=True, doc="gtao directions per pixel"),
     "gtao_steps": ParamSpec(1, 16, 1, integer=True, doc="gtao depth samples per side of a slice"),
     "gtao_step_power": ParamSpec(1.0, 3.0, 0.25, doc="gtao step spacing: t^this (XeGTAO: 2)"),
+    "gtao_thickness": ParamSpec(0.0, 2.0, 0.05, doc="gtao: depth assumed behind each sample"),
     "gtao_power": ParamSpec(0.25, 6.0, 0.25, doc="gtao contrast exponent"),
     "gtao_falloff": ParamSpec(0.05, 1.0, 0.05, doc="gtao fade-out band, fraction of radius"),
     "gtao_blur_count": ParamSpec(0, 6, 1, integer=True, doc="gtao's blur iterations"),
@@ -94,8 +95,9 @@ class AOParams:
     far_fade_start: float = 30.0
     far_fade_end: float = 60.0
     gtao_slices: int = 3
-    gtao_steps: int = 12
+    gtao_steps: int = 8
     gtao_step_power: float = 1.0
+    gtao_thickness: float = 0.5
     gtao_power: float = 1.0
     gtao_falloff: float = 0.05
     gtao_blur_count: int = 2

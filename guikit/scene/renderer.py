@@ -181,9 +181,11 @@ class SceneRenderer:
         """
         programs = self._blur_programs.get(sigma)
         if programs is None:
-            weights = ", ".join(f"{w:.8f}" for w in ssao.blur_weights(sigma))
+            radius = ssao.blur_radius(sigma)
+            weights = ", ".join(f"{w:.8f}" for w in ssao.blur_weights(sigma, radius))
             programs = {name: self._keep(ShaderProgram.from_package("fullscreen", "blur", defines={
-                            "BLUR_WEIGHTS": f"float[11]({weights})", "DIRECTION": direction,
+                            "BLUR_WEIGHTS": f"float[{2 * radius + 1}]({weights})",
+                            "BLUR_RADIUS": radius, "DIRECTION": direction,
                             "AXIS": axis, "COPY": int(name == "copy")}))
                         for name, direction, axis in (("horizontal", "ivec2(1, 0)", 0),
                                                       ("vertical", "ivec2(0, 1)", 1),
@@ -241,14 +243,16 @@ class SceneRenderer:
     def _ao_program(self) -> ShaderProgram:
         """The program for the current mode and loop counts (compiled on first use)."""
         p = self.params
-        counts = ((p.gtao_slices, p.gtao_steps, p.gtao_step_power) if self.mode == "gtao"
-                  else (p.sample_count,))
+        counts = ((p.gtao_slices, p.gtao_steps, p.gtao_step_power, p.gtao_thickness)
+                  if self.mode == "gtao" else (p.sample_count,))
         key = (self.mode, *counts)
         program = self._ao_program_cache.get(key)
         if program is None:
             if self.mode == "gtao":
                 defines = {"SLICES": counts[0], "STEPS": counts[1],
-                           "STEP_POWER": f"{float(counts[2]):.6f}"}
+                           "STEP_POWER": f"{float(counts[2]):.6f}",
+                           "THICKNESS": f"{float(counts[3]):.6f}",
+                           "USE_THICKNESS": int(counts[3] > 0.0)}
             else:
                 vectors = ", ".join("vec3({:.8f}, {:.8f}, {:.8f})".format(*v)
                                     for v in ssao.offset_vectors())

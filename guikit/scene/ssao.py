@@ -60,6 +60,13 @@ def blur_weights(sigma: float = BLUR_SIGMA, radius: int = BLUR_RADIUS) -> np.nda
     return (w / w.sum()).astype(np.float32)
 
 
+def blur_radius(sigma: float) -> int:
+    """Taps each side for a Gaussian of `sigma` texels: 3 sigma, at most Luna's 5
+    (the edge test covers 5 neighbours each side). Past 3 sigma a tap weighs
+    under 1 % of the centre's."""
+    return max(1, min(BLUR_RADIUS, math.ceil(3.0 * sigma)))
+
+
 def texture_matrix() -> np.ndarray:
     """Maps clip coordinates [-1, 1] to texture coordinates [0, 1] (float32 4x4)."""
     t = np.identity(4, dtype=np.float32)
@@ -107,6 +114,5 @@ def half_size(width: int, height: int, scale: float) -> tuple[int, int]:
 
 
 __all__ = ["BLUR_DEPTH_THRESHOLD", "BLUR_NORMAL_THRESHOLD", "BLUR_RADIUS", "BLUR_SIGMA",
-
-           "RANDOM_MAP_SIZE", "blur_weights", "half_size", "offset_vectors", "pack_access",
-           "pack_guide", "random_vector_map", "texture_matrix"]
+           "RANDOM_MAP_SIZE", "blur_radius", "blur_weights", "half_size", "offset_vectors",
+           "pack_access", "pack_guide", "random_vector_map", "texture_matrix"]

@@ -12,7 +12,8 @@ uniform sampler2D u_input;
 // (0 or 1) are #defines, one program per direction: with constant offsets
 // llvmpipe folds each tap's address arithmetic (a fifth of the blur's time).
 uniform bool u_pack_output;       // false for the last pass: plain access for the lighting
-const float weights[11] = BLUR_WEIGHTS;  // a #define: constant indices after unrolling
+// BLUR_RADIUS taps each side (5: Luna's 11 taps; gtao's narrow kernel needs 3).
+const float weights[2 * BLUR_RADIUS + 1] = BLUR_WEIGHTS;  // constant indices after unrolling
 
 out vec4 o_access;
 
@@ -28,21 +29,21 @@ void main() {
     o_access = vec4(unpack_access(c));
 #else
     uint ahead_bits = edge_bits(c);
-    float sum = weights[5] * unpack_access(c);
-    float total = weights[5];
-    for (int k = 1; k <= 5; ++k) {
+    float sum = weights[BLUR_RADIUS] * unpack_access(c);
+    float total = weights[BLUR_RADIUS];
+    for (int k = 1; k <= BLUR_RADIUS; ++k) {
         // The neighbour k ahead: this texel's own bit. No clamping: a tap off
         // the map has no bit, and an RGBA8 fetch off the map still reads a
         // finite value, which weighs 0.
         vec4 ahead = texelFetch(u_input, centre + k * DIRECTION, 0);
-        float w = (ahead_bits & (1u << uint(k - 1))) != 0u ? weights[5 + k] : 0.0;
+        float w = (ahead_bits & (1u << uint(k - 1))) != 0u ? weights[BLUR_RADIUS + k] : 0.0;
         sum += w * unpack_access(ahead);
         total += w;
         // The neighbour k behind tested the same pair: its bit k - 1. Off the
         // map its bits mean nothing, so the position decides first.
         vec4 behind = texelFetch(u_input, centre - k * DIRECTION, 0);
         bool kept = centre[AXIS] >= k && (edge_bits(behind) & (1u << uint(k - 1))) != 0u;
-        float wb = kept ? weights[5 - k] : 0.0;
+        float wb = kept ? weights[BLUR_RADIUS - k] : 0.0;
         sum += wb * unpack_access(behind);
         total += wb;
     }

@@ -51,6 +51,29 @@ vec3 depth_normal(vec2 uv, vec3 p, vec2 texel) {
     return normalize(cross(dx, dy));
 }
 
+// The rise (see main) of the solid behind a depth sample, seen from p: the
+// thickness heuristic. The visible surface at the sample (f = q - p) is taken
+// to go on for THICKNESS along the eye ray; that segment, clipped to the
+// radius sphere about p, is what can occlude p. Elevation along a straight
+// segment changes monotonically, so its highest point is one of the two
+// clipped ends. (The plain horizon search sees only q itself, and misses the
+// parts of a column that hide behind its silhouette and the undersides the
+// camera cannot see.) Within the radius every eye ray is nearly parallel to
+// p's, so `ray` is p's (away from the eye) and `ray_n` = ray . n: the ends
+// then cost scalar arithmetic only.
+float thick_rise(vec3 f, vec3 n, vec3 ray, float ray_n, float inv_pn_length, float radius) {
+    float fn = dot(f, n);
+    float ff = dot(f, f);
+    float b = dot(f, ray);
+    float disc = b * b - ff + radius * radius;
+    float root = sqrt(max(disc, 0.0));
+    float t0 = clamp(-b - root, 0.0, THICKNESS);
+    float t1 = clamp(-b + root, 0.0, THICKNESS);
+    float rise0 = (fn + t0 * ray_n) * inversesqrt(max(ff + t0 * (2.0 * b + t0), 1e-12));
+    float rise1 = (fn + t1 * ray_n) * inversesqrt(max(ff + t1 * (2.0 * b + t1), 1e-12));
+    return disc > 0.0 && t0 < t1 ? clamp(max(rise0, rise1) * inv_pn_length, 0.0, 1.0) : 0.0;
+}
+
 float integrate_arc(float h, float n_angle, float cos_n) {
     return 0.25 * (cos_n + 2.0 * h * sin(n_angle) - cos(2.0 * h - n_angle));
 }
@@ -73,6 +96,7 @@ void main() {
     float slice_noise = gradient_noise(gl_FragCoord.xy);
     float step_noise = fract(slice_noise * 7.31 + 0.37);
     vec2 depth_size = vec2(textureSize(u_depth_map, 0));
+    float ray_n = -dot(view_dir, n);
 
     float visibility = 0.0;
     for (int s = 0; s < SLICES; ++s) {
@@ -93,6 +117,7 @@ void main() {
         // the elevation within the slice for points that do lie in it.
         float rise_plus = 0.0;
         float rise_minus = 0.0;
+        float inv_pn_length = 1.0 / pn_length;
         for (int j = 0; j < STEPS; ++j) {
             // Evenly spaced by default (STEP_POWER 1), not XeGTAO's t^2: the
             // horizons that matter most here (the floor seen from a column's
@@ -107,10 +132,15 @@ void main() {
             for (int side = 0; side < 2; ++side) {
                 vec2 at = texel_centre(side == 0 ? uv + offset : uv - offset, depth_size);
                 float d = depth_at(u_depth_map, at);
+#if USE_THICKNESS
+                float rise = d >= 1.0 ? 0.0 : thick_rise(view_position(at, d) - p, n, -view_dir,
+                                                         ray_n, inv_pn_length, u_radius);
+#else
                 vec3 delta = view_position(at, d) - p;
                 float dist = length(delta);
                 float weight = d >= 1.0 ? 0.0 : clamp(dist * falloff_mul + falloff_add, 0.0, 1.0);
                 float rise = weight * clamp(dot(delta, n) / (dist * pn_length), 0.0, 1.0);
+#endif
                 if (side == 0) {
                     rise_plus = max(rise_plus, rise);
                 } else {
