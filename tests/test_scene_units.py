@@ -317,7 +317,7 @@ def test_auto_scale_converges_within_seconds_stays_in_range_and_does_not_flicker
     settled = scales[-1]
     last_change = max((t for (t, s), (_, before) in zip(history[1:], history, strict=False)
                        if s != before), default=0.0)
-    assert last_change < 3.0, last_change  # settled within three seconds of frames
+    assert last_change < 4.0, last_change  # settled within four seconds of frames
     assert auto.changes <= 4  # a few steps down, no back and forth
     fps = 1.0 / (fixed + per_pixel * settled ** 2)
     assert fps >= expected_fps * 0.97, (settled, fps)
@@ -349,3 +349,21 @@ def test_auto_scale_follows_a_load_change_and_rejects_bad_targets():
     before = auto.scale
     for bad in (math.nan, math.inf, -1.0, 0.0):
         assert auto.update(bad, "ssao") == before  # ignored
+
+
+def test_auto_scale_does_not_keep_retrying_a_scale_on_a_noisy_machine():
+    # A frame cost right at the edge of the target with 30 % noise and spikes
+    # (a shared machine): a few changes at most, not one every few seconds.
+    from guikit.scene.autoscale import AutoScale
+
+    rng = np.random.default_rng(4)
+    auto = AutoScale(target_fps=30.0)
+    clock = 0.0
+    for _ in range(3000):  # about 100 s of frames
+        seconds = (0.012 + 0.035 * auto.scale ** 2) * rng.uniform(0.7, 1.3)
+        if rng.random() < 0.03:
+            seconds *= 4.0
+        clock += seconds
+        auto.update(seconds, "off")
+        assert 0.25 <= auto.scale <= 1.0
+    assert clock > 80 and auto.changes <= 10, auto.changes  # one per 8 s at most

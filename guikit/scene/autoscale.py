@@ -10,12 +10,16 @@ Hysteresis, so the scale does not flicker:
 
 - it judges the median of a window of frames, never one frame, and drops the
   first frames after a change (the new targets are allocated then);
-- it steps down as soon as the median misses the target, as far as the
-  square law says is needed (at least one step), but steps up one step at a
-  time and only when the square law predicts the frame would still have
-  `headroom` to spare at the higher scale;
+- it steps down when the median misses the target by a quarter, or misses
+  it at all in two windows running, as far as the square law says is needed
+  (at least one step), but steps up one step at a time and only when the
+  square law predicts the frame would still have `headroom` to spare at the
+  higher scale;
+- a step up needs `up_votes` windows in a row that predict it holds;
 - a scale it had to leave because it was too slow is not tried again for
-  `retry_windows` windows.
+  `retry_windows` windows, twice as long each time it fails again (on a
+  noisy machine a scale at the edge would otherwise be retried every few
+  seconds).
 """
 
 from __future__ import annotations
@@ -45,7 +49,9 @@ class AutoScale:
         settle: frames ignored after a change.
         headroom: a step up needs the predicted frame time below this fraction
             of the target.
-        retry_windows: windows before a scale left for being too slow is tried again.
+        up_votes: windows in a row that must predict a step up holds.
+        retry_windows: windows before a scale left for being too slow is tried
+            again (doubling with each failure of that scale).
 
     Raises:
         ValueError: a target that is not a positive finite number, or a bad range.
@@ -56,14 +62,18 @@ class AutoScale:
     low: float = MIN_SCALE
     high: float = MAX_SCALE
     quantum: float = 0.05
-    window: int = 8
+    window: int = 10
     settle: int = 2
     headroom: float = 0.9
-    retry_windows: int = 6
+    up_votes: int = 2
+    retry_windows: int = 20
     changes: int = 0
     _samples: list[float] = field(default_factory=list, repr=False)
     _skip: int = field(default=0, repr=False)
     _blocked: dict[float, int] = field(default_factory=dict, repr=False)
+    _failures: dict[float, int] = field(default_factory=dict, repr=False)
+    _votes: int = field(default=0, repr=False)
+    _slow: int = field(default=0, repr=False)
     _mode: str | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
@@ -112,20 +122,30 @@ class AutoScale:
         self._blocked = {s: n - 1 for s, n in self._blocked.items() if n > 1}
         target = 1.0 / self.target_fps
         scale = self.scale
-        if median > target:
+        self._slow = self._slow + 1 if median > target else 0
+        if median > 1.25 * target or self._slow >= 2:
             # Square law, aiming a little under the target; at least one step.
             wanted = scale * math.sqrt(self.headroom * target / median)
             lower = min(self._quantise(wanted), self._quantise(scale - self.quantum))
             lower = self._clamp(lower, mode)
+            self._slow = 0
             if lower < scale:
-                self._blocked[round(scale, 6)] = self.retry_windows
+                key = round(scale, 6)
+                self._failures[key] = self._failures.get(key, 0) + 1
+                self._blocked[key] = self.retry_windows * 2 ** min(self._failures[key] - 1, 8)
                 self._set(lower)
             return
+        if median > target:
+            return  # one slow window: wait for the next before acting
         higher = self._clamp(self._quantise(scale + self.quantum), mode)
         predicted = median * (higher / scale) ** 2
         if higher > scale and predicted < self.headroom * target and \
                 round(higher, 6) not in self._blocked:
-            self._set(higher)
+            self._votes += 1
+            if self._votes >= self.up_votes:
+                self._set(higher)
+        else:
+            self._votes = 0
 
     def _quantise(self, value: float) -> float:
         return round(math.floor(value / self.quantum + 1e-6) * self.quantum, 6)
@@ -134,6 +154,7 @@ class AutoScale:
         return min(self.high, max(self.floor(mode), value))
 
     def _set(self, scale: float) -> None:
+        self._votes = 0
         if scale != self.scale:
             self.scale = scale
             self.changes += 1
