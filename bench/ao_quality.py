@@ -259,6 +259,59 @@ def save_figures(capture: Path, images: Path, prefix: str = "ao") -> list[Path]:
     return written
 
 
+OLD_GTAO = {"gtao_steps": 6, "gtao_step_power": 2.0, "gtao_blur_sigma": 2.5,
+            "gtao_thickness": 0.0}
+"""gtao as it was before the contact-shadow work (XeGTAO's t^2 spacing, 6 steps,
+no thickness, Luna's wide blur): the "before" of the gtao figures."""
+
+
+def render_gtao_before(capture: Path) -> Path:
+    """Render the capture's view (the demo scene from the starting camera) with
+    OLD_GTAO and save its final access as access_gtao_before_final.npy.
+    Opens its own offscreen window."""
+    import dataclasses
+
+    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+    from guikit.backends.sdl import SDLWindow
+    from guikit.scene.camera import FlyCamera
+    from guikit.scene.params import AOParams
+    from guikit.scene.renderer import SceneRenderer
+    from guikit.scene.scene import demo_scene
+
+    height, width = np.load(capture / "depth.npy").shape
+    window = SDLWindow("ao quality", (width, height), headless=True, vsync=False)
+    try:
+        params = dataclasses.replace(AOParams(), **OLD_GTAO)
+        with SceneRenderer(demo_scene(), width, height, params) as renderer:
+            renderer.set_mode("gtao")
+            renderer.render(FlyCamera(), 0.0)
+            path = capture / "access_gtao_before_final.npy"
+            np.save(path, renderer.read_access())
+    finally:
+        window.close()
+    return path
+
+
+def save_gtao_figures(capture: Path, images: Path, prefix: str = "ao") -> list[Path]:
+    """Per region: the cosine reference, gtao before, gtao now (top), and the
+    differences of before and now (bottom, red: too bright, blue: too dark)."""
+    from guikit.imageio import save_png
+
+    ref = np.load(capture / "reference_cosine.npy")
+    before = np.load(capture / "access_gtao_before_final.npy")
+    now = np.load(capture / "access_gtao_final.npy")
+    written = []
+    for name, crop in REGIONS.items():
+        white = np.full_like(_grey(ref[crop]), 255)
+        top = np.concatenate([_grey(ref[crop]), _grey(before[crop]), _grey(now[crop])], 1)
+        bottom = np.concatenate([white, _difference((before - ref)[crop]),
+                                 _difference((now - ref)[crop])], 1)
+        written.append(images / f"{prefix}_gtao_{name}.png")
+        save_png(written[-1], np.concatenate([top, bottom], 0))
+    return written
+
+
 def print_table(rows: list[dict[str, object]]) -> None:
     print(f"{'':18s} {'--- raw (no power, no blur) ---':>31s}   {'--- final ---':>28s}"
           f"   {f'--- final, reference < {OCCLUDED_BELOW} / open / deep ---':>44s}")
@@ -283,6 +336,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--images", type=Path, metavar="DIR",
                         help="also save the access maps, references and region grids here")
     parser.add_argument("--prefix", default="ao", help="file name prefix of the images")
+    parser.add_argument("--gtao-before", action="store_true",
+                        help="also score gtao with its old settings (OLD_GTAO), rendered "
+                             "here, and with --images save before / now figures")
     args = parser.parse_args(argv)
     if args.rays < 256:
         print(f"note: {args.rays} rays/pixel is below the 256 the design asks for")
@@ -297,8 +353,16 @@ def main(argv: list[str] | None = None) -> int:
           f"{(reference < OCCLUDED_BELOW).sum()} with cosine reference access < "
           f"{OCCLUDED_BELOW}, {(reference < DEEP_BELOW).sum()} below {DEEP_BELOW}; "
           f"'signed' > 0: too bright)")
+    if args.gtao_before:
+        before = np.load(render_gtao_before(args.capture))
+        mae, bias, open_mae = occluded_errors(before, reference)
+        print(f"gtao with OLD_GTAO: MAE occl {mae:.4f}, signed {bias:+.4f}, MAE open "
+              f"{open_mae:.4f}, deep {before[reference < DEEP_BELOW].mean():.2f}")
     if args.images:
-        for path in save_figures(args.capture, args.images, args.prefix):
+        written = save_figures(args.capture, args.images, args.prefix)
+        if args.gtao_before and reference.shape == (720, 1280):
+            written += save_gtao_figures(args.capture, args.images, args.prefix)
+        for path in written:
             print(f"wrote {path}")
     return 0
 

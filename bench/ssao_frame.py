@@ -163,7 +163,7 @@ class AutoRun:
 
 
 def measure_auto(renderer, camera, modes: list[str], target_fps: float,
-                 hold_s: float = 3.0, limit_s: float = 12.0) -> list[AutoRun]:
+                 hold_s: float = 3.0, limit_s: float = 20.0) -> list[AutoRun]:
     """Each mode from scale 1 under AutoScale until the scale has held for `hold_s`
     seconds of frames (or `limit_s` have passed); fps over the frames it held."""
     from OpenGL import GL
@@ -180,7 +180,10 @@ def measure_auto(renderer, camera, modes: list[str], target_fps: float,
         GL.glFinish()
         clock, changed_at, held = 0.0, 0.0, []
         angle = 0.0
-        while clock - changed_at < hold_s and clock < limit_s:
+        # Held: hold_s seconds and at least three of the controller's windows
+        # without a change (on a slow frame a window alone is seconds long).
+        while (clock - changed_at < hold_s or len(held) < 3 * auto.window) \
+                and clock < limit_s:
             started = time.perf_counter()
             angle += 0.003
             renderer.render(camera, angle)

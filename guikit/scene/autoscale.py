@@ -31,8 +31,8 @@ from dataclasses import dataclass, field
 MIN_SCALE = 0.25
 MAX_SCALE = 1.0
 MODE_MIN_SCALE = {"ssao": 0.5}
-"""Per-mode floors: Luna's SSAO samples a fixed 14-point kernel whose noise the
-blur can hide only at half resolution or more; below 0.5 it turns to blotches."""
+"""Per-mode floors: below 0.5 Luna's 14-sample noise is blurred over fewer AO
+texels than a column base spans."""
 
 
 @dataclass
