@@ -158,3 +158,29 @@ def test_gtao_matches_the_ray_traced_contact_shadows_better_than_the_old_samplin
     (old_mae, old_bias, old_open), (new_mae, new_bias, new_open) = scores["old"], scores["new"]
     assert new_mae < 0.7 * old_mae and new_bias < 0.6 * old_bias, scores
     assert new_open <= max(0.02, old_open), scores  # the open floor stays right
+
+
+def test_the_demo_in_game_survives_sizes_without_area_and_infinite_mouse_moves(tmp_path):
+    # The reproductions, through the real application: Resized(640, 0)
+    # used to close the app from SceneRenderer.resize, MouseMoved(inf) raised
+    # in camera.turn and nan made the yaw nan.
+    from demo import build_app
+    from guikit.events import MouseButtonPressed, MouseMoved, Resized
+
+    app = build_app(headless=True, size=(160, 90), config_dir=tmp_path / "config")
+    try:
+        app.stack.push("game")
+        app.run(frames=2)
+        game = app.stack.states[-1]
+        assert game.state_id == "game"
+        for event in (Resized(640, 0), Resized(0, 0), Resized(-5, 3), Resized(160, 90)):
+            app.post(event)
+            app.run(frames=2)
+        app.post(MouseButtonPressed(10, 10, 1))
+        for x in (math.inf, math.nan, 20.0):
+            app.post(MouseMoved(x, 10))
+        app.run(frames=2)
+        assert math.isfinite(game.camera.yaw) and math.isfinite(game.camera.pitch)
+        assert [s.state_id for s in app.stack.states][-1] == "game"
+    finally:
+        app.close()
