@@ -2,13 +2,15 @@
 
 `load_obj` reads the geometry an OBJ file holds: ``v`` positions (extra
 per-vertex colour values after x y z are read too), ``vn`` normals, ``vt``
-texture coordinates (checked, not kept) and ``f`` faces in every index form
+texture coordinates (kept per triangle corner) and ``f`` faces in every index form
 (``v``, ``v/vt``, ``v//vn``, ``v/vt/vn``; negative indices count back from the
 latest element). Polygons are split into a triangle fan, which is right for
 the convex polygons exporters write. Grouping and material statements
 (``o``, ``g``, ``s``, ``usemtl``, ``mtllib``) and lines (``l``) are skipped,
 as are statements this loader does not know. Any malformed line raises
-ValueError naming the file and the line number.
+ValueError naming the file and the line number; so does a value float32
+cannot hold (``v 1e39 0 0``). A file that is not UTF-8 text (binary, UTF-16)
+raises ValueError naming the file.
 
 `save_obj` writes positions, triangles and optional vertex colours (as
 ``v x y z r g b``), atomically.
@@ -25,6 +27,8 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+_FLOAT32_MAX = float(np.finfo(np.float32).max)
+
 
 @dataclass(frozen=True)
 class Mesh:
@@ -39,12 +43,31 @@ class Mesh:
         indices: T x 3 int32 vertex indices, counter-clockwise as in the file.
         colors: V x 3 float32 vertex colours when every ``v`` line has them,
             else None.
+        uvs: T x 3 x 2 float32 texture coordinates (u, v) of each triangle
+            corner, from the faces' ``vt`` indices (a corner without one is
+            NaN), or None when no face gives any. Per corner, not per vertex,
+            since OBJ lets a vertex have a different ``vt`` in each face
+            (seams).
+        face_lines: T int32 line numbers of the ``f`` statement each triangle
+            came from, so later checks can name the line.
     """
 
     positions: NDArray[np.float32]
     normals: NDArray[np.float32]
     indices: NDArray[np.int32]
     colors: NDArray[np.float32] | None = None
+    uvs: NDArray[np.float32] | None = None
+    face_lines: NDArray[np.int32] | None = None
+
+    def missing_uv_line(self) -> int | None:
+        """The line of the first face with a corner that has no ``vt``, or None."""
+        if self.uvs is None:
+            return None
+        missing = np.isnan(self.uvs).any(axis=(1, 2))
+        if not missing.any():
+            return None
+        first = int(np.flatnonzero(missing)[0])
+        return int(self.face_lines[first]) if self.face_lines is not None else None
 
 
 class _Reader:
@@ -55,9 +78,10 @@ class _Reader:
         self.positions: list[tuple[float, float, float]] = []
         self.colors: list[tuple[float, float, float] | None] = []
         self.normals: list[tuple[float, float, float]] = []
-        self.n_texcoords = 0
-        # Per triangle corner: (line number, position index, normal index or -1).
-        self.corners: list[tuple[int, int, int]] = []
+        self.texcoords: list[tuple[float, float]] = []
+        # Per triangle corner: (line number, position index, normal index or
+        # -1, texcoord index or -1).
+        self.corners: list[tuple[int, int, int, int]] = []
 
     def error(self, line_no: int, message: str) -> ValueError:
         return ValueError(f"{self.path}:{line_no}: {message}")
@@ -75,6 +99,10 @@ class _Reader:
         if not all(math.isfinite(v) for v in values):
             raise self.error(line_no, f"'{keyword}' has a value that is not finite: "
                                       f"{' '.join(fields)!r}")
+        too_big = [f for f, v in zip(fields, values, strict=True) if abs(v) > _FLOAT32_MAX]
+        if too_big:
+            raise self.error(line_no, f"'{keyword}' value {too_big[0]} overflows float32 "
+                                      f"(largest {_FLOAT32_MAX:.4g})")
         return values
 
     def line(self, line_no: int, text: str) -> None:
@@ -90,8 +118,8 @@ class _Reader:
             x, y, z = self.floats(line_no, "vn", args, (3,))
             self.normals.append((x, y, z))
         elif keyword == "vt":
-            self.floats(line_no, "vt", args, (1, 2, 3))
-            self.n_texcoords += 1
+            values = self.floats(line_no, "vt", args, (1, 2, 3))
+            self.texcoords.append((values[0], values[1] if len(values) > 1 else 0.0))
         elif keyword == "f":
             self.face(line_no, args)
         # Anything else (o, g, s, usemtl, mtllib, l, ...) carries no triangles.
@@ -119,25 +147,34 @@ class _Reader:
                 raise self.error(line_no, f"face vertex {token!r} is not v, v/vt, v//vn or "
                                           "v/vt/vn")
             position = self.resolve(line_no, parts[0], "position", len(self.positions))
+            texcoord = -1
             if len(parts) >= 2 and parts[1] != "":
-                self.resolve(line_no, parts[1], "texcoord", self.n_texcoords)
+                texcoord = self.resolve(line_no, parts[1], "texcoord", len(self.texcoords))
             normal = -1
             if len(parts) == 3 and parts[2] != "":
                 normal = self.resolve(line_no, parts[2], "normal", len(self.normals))
-            vertices.append((line_no, position, normal))
+            vertices.append((line_no, position, normal, texcoord))
         for k in range(1, len(vertices) - 1):
             self.corners += [vertices[0], vertices[k], vertices[k + 1]]
 
     def mesh(self) -> Mesh:
         positions = np.array(self.positions, np.float32).reshape(-1, 3)
-        corners = np.array(self.corners, np.int64).reshape(-1, 3)
+        corners = np.array(self.corners, np.int64).reshape(-1, 4)
         indices = corners[:, 1].reshape(-1, 3).astype(np.int32)
         normals = _vertex_normals(positions, indices, np.array(self.normals, np.float64),
                                   corners[:, 1], corners[:, 2])
         colors = None
         if self.colors and all(c is not None for c in self.colors):
             colors = np.array(self.colors, np.float32)
-        return Mesh(positions, normals, indices, colors)
+        uvs = None
+        corner_uv = corners[:, 3]
+        if (corner_uv >= 0).any():
+            table = np.vstack([np.array(self.texcoords, np.float32).reshape(-1, 2),
+                               np.full((1, 2), np.nan, np.float32)])
+            # Index -1 picks the NaN row appended last: corners without vt.
+            uvs = table[corner_uv].reshape(-1, 3, 2)
+        face_lines = corners[0::3, 0].astype(np.int32)
+        return Mesh(positions, normals, indices, colors, uvs, face_lines)
 
 
 def _vertex_normals(
@@ -164,6 +201,23 @@ def _vertex_normals(
     )
 
 
+def _obj_text(path: str | os.PathLike[str]) -> str:
+    """The file's text, or ValueError naming it when it is not UTF-8 (or ASCII) text."""
+    data = Path(path).read_bytes()
+    name = os.fspath(path)
+    if data[:2] in (b"\xff\xfe", b"\xfe\xff"):
+        raise ValueError(f"{name}: is UTF-16 text; an OBJ file must be ASCII or UTF-8")
+    if b"\x00" in data:
+        raise ValueError(f"{name}: is a binary file (it holds NUL bytes), not an OBJ text file")
+    try:
+        # utf-8-sig drops a byte order mark, which some editors write.
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line_no = data[: exc.start].count(b"\n") + 1
+        raise ValueError(f"{name}:{line_no}: is not UTF-8 text (byte 0x{data[exc.start]:02x}); "
+                         "an OBJ file must be ASCII or UTF-8") from None
+
+
 def load_obj(path: str | os.PathLike[str]) -> Mesh:
     """Read the triangle mesh in a Wavefront OBJ file.
 
@@ -171,16 +225,17 @@ def load_obj(path: str | os.PathLike[str]) -> Mesh:
         path: The .obj file.
 
     Returns:
-        The mesh; see `Mesh` for what each array holds.
+        The mesh; see `Mesh` for what each array holds. An empty file gives an
+        empty mesh (callers that need triangles check for them).
 
     Raises:
         OSError: the file cannot be opened or read (FileNotFoundError if missing).
-        ValueError: a line is malformed: "<path>:<line>: <what is wrong>".
+        ValueError: a line is malformed: "<path>:<line>: <what is wrong>", or
+            the file is not UTF-8 text: "<path>: <what it is>".
     """
     reader = _Reader(os.fspath(path))
-    with open(path, encoding="utf-8", errors="replace") as handle:
-        for line_no, text in enumerate(handle, start=1):
-            reader.line(line_no, text)
+    for line_no, text in enumerate(_obj_text(path).split("\n"), start=1):
+        reader.line(line_no, text)
     return reader.mesh()
 
 

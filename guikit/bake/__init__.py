@@ -1,4 +1,4 @@
-"""Ray-cast ambient occlusion baked per vertex, through an octree (numpy + numba).
+"""Ray-cast ambient occlusion baked per vertex or into texture maps, through an octree.
 
 Importing this package loads numpy and numba only: no GL, no SDL.
 
@@ -10,6 +10,12 @@ Public API:
         weighting="uniform", progress=None): access per vertex in [0, 1].
     cached_bake(positions, indices, *, rays, max_distance, seed, weighting,
         cache_dir=None, progress=None): the same, cached on disk by content hash.
+    bake_texture_ao(vertices, faces, uvs, *, size=512, rays=64,
+        max_distance=None, seed=0, padding=4, normals=None, occluders=None,
+        weighting="uniform", name="mesh", progress=None): a (size, size)
+        float32 map of access over the mesh's UV layout (xNormal style).
+    cached_texture_bake(vertices, faces, uvs, *, cache_dir=None,
+        progress=None, **options): the same, cached on disk.
 
 See docs/bake.md for the command line (`python -m guikit.bake`) and figures.
 """
@@ -18,19 +24,29 @@ from __future__ import annotations
 
 from guikit.bake._validate import check_mesh
 from guikit.bake.ao import ORIGIN_OFFSET, BakeWarning, bake_vertex_ao
-from guikit.bake.cache import cache_key, cached_bake, default_cache_dir
+from guikit.bake.cache import (
+    cache_key,
+    cached_bake,
+    cached_texture_bake,
+    default_cache_dir,
+    texture_cache_key,
+)
 from guikit.bake.octree import Octree, OctreeStats
 from guikit.bake.sampling import hemisphere_directions
+from guikit.bake.texture import bake_texture_ao
 
 __all__ = [
     "ORIGIN_OFFSET",
     "BakeWarning",
     "Octree",
     "OctreeStats",
+    "bake_texture_ao",
     "bake_vertex_ao",
     "cache_key",
     "cached_bake",
+    "cached_texture_bake",
     "check_mesh",
     "default_cache_dir",
     "hemisphere_directions",
+    "texture_cache_key",
 ]

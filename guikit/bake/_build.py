@@ -16,6 +16,13 @@ from numba import njit
 # size, so a triangle that merely touches a cell face lands in both cells
 # despite rounding in the float64 SAT arithmetic.
 _SAT_SLACK = 1e-9
+# A node whose split left one child holding every triangle it had made no
+# progress; after this many such splits in a row the node is a leaf. Stacked,
+# duplicated or coplanar triangles that no plane separates would otherwise be
+# copied into every octant they touch down to max_depth (60 identical quads
+# made 98,089 nodes and 2.9 M references); one free retry keeps the case of a
+# big triangle spanning a cluster of small ones splitting on.
+MAX_STALLED_SPLITS = 2
 
 
 @njit(cache=True, inline="always")
@@ -111,6 +118,11 @@ def _tight_bounds(tri_lo, tri_hi, tris, cell_lo, cell_hi):
 def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
     """Subdivide the root box until every leaf holds fewer than `leaf_size` triangles.
 
+    A node also becomes a leaf at `max_depth`, or after MAX_STALLED_SPLITS
+    splits in a row that each handed one child all of its parent's triangles
+    (no progress), which bounds the tree by the triangle count when
+    triangles cannot be separated.
+
     Args:
         v0, v1, v2: Triangle corners, Tx3 float64.
         root_lo, root_hi: The root cell, 3 float64 each.
@@ -139,6 +151,7 @@ def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
     node_start = np.zeros(cap, np.int32)
     node_count = np.full(cap, -1, np.int32)
     node_depth = np.zeros(cap, np.int32)
+    node_stall = np.zeros(cap, np.int32)
     cell_lo = np.empty((cap, 3), np.float64)
     cell_hi = np.empty((cap, 3), np.float64)
     list_start = np.zeros(cap, np.int64)
@@ -175,7 +188,8 @@ def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
                 node_box[node, k] = np.nextafter(node_box[node, k], np.float32(-np.inf))
             if node_box[node, 3 + k] < hi[k] + pad:
                 node_box[node, 3 + k] = np.nextafter(node_box[node, 3 + k], np.float32(np.inf))
-        if count < leaf_size or node_depth[node] >= max_depth:
+        if (count < leaf_size or node_depth[node] >= max_depth
+                or node_stall[node] >= MAX_STALLED_SPLITS):
             slot_tri = _grow(slot_tri, n_slots + count)
             slot_tri[n_slots : n_slots + count] = tris
             node_start[node] = n_slots
@@ -220,6 +234,7 @@ def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
                 grown_count[:n_nodes] = node_count[:n_nodes]
                 node_count = grown_count
                 node_depth = _grow(node_depth, new_cap)
+                node_stall = _grow(node_stall, new_cap)
                 cell_lo = _grow(cell_lo, new_cap)
                 cell_hi = _grow(cell_hi, new_cap)
                 list_start = _grow(list_start, new_cap)
@@ -228,6 +243,7 @@ def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
             n_nodes += 1
             node_child[node, octant] = child
             node_depth[child] = node_depth[node] + 1
+            node_stall[child] = node_stall[node] + 1 if n_child_tris == count else 0
             cell_lo[child] = clo
             cell_hi[child] = chi
             pool = _grow(pool, pool_used + n_child_tris)

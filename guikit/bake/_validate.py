@@ -35,15 +35,35 @@ def check_finite(name: str, array: NDArray) -> None:
         raise ValueError(f"{name}[{where}] is {array[index]}: every value must be finite")
 
 
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
+def check_float32_range(name: str, array: NDArray) -> None:
+    """Raise ValueError naming the first value of `array` that float32 cannot hold.
+
+    The ray kernels work in float32, where such a value turns into inf and
+    its triangle silently misses every ray.
+    """
+    too_big = np.abs(array) > FLOAT32_MAX
+    if too_big.any():
+        index = tuple(int(i) for i in np.argwhere(too_big)[0])
+        where = ", ".join(str(i) for i in index)
+        raise ValueError(f"{name}[{where}] = {float(array[index]):g} overflows float32 "
+                         f"(largest {FLOAT32_MAX:.4g}), which the ray tests use")
+
+
 def check_positions(positions: ArrayLike) -> NDArray[np.float64]:
     """Return positions as a Vx3 float64 array, or raise ValueError.
 
     Raises:
-        ValueError: the array is not real numbers, not Vx3, or holds NaN or inf.
+        ValueError: the array is not real numbers, not Vx3, holds NaN or inf,
+            or a value too large for float32.
     """
     array = _check_vectors("positions", _as_numeric("positions", positions))
     check_finite("positions", array)
-    return np.ascontiguousarray(array, dtype=np.float64)
+    checked = np.ascontiguousarray(array, dtype=np.float64)
+    check_float32_range("positions", checked)
+    return checked
 
 
 def check_indices(indices: ArrayLike, n_vertices: int) -> NDArray[np.int64]:

@@ -19,6 +19,12 @@ ORIGIN_OFFSET = 0.001
 # Triangles per batch of rays: bounds the memory of a bake (32 rays x 16384
 # triangles = 512k rays, about 12 MB) and sets how often progress is told.
 BATCH_TRIANGLES = 16384
+# Rays per batch at most: with more rays per triangle a batch holds fewer triangles.
+BATCH_RAYS = 32 * BATCH_TRIANGLES
+# Rays per point at most, checked before anything is allocated: a batch must
+# hold one point's rays (about 60 bytes each), and past this the Monte-Carlo
+# noise (0.5 / sqrt(rays) = 0.002) is far below what 8 bits can show.
+MAX_RAYS = 1 << 16
 
 Progress = Callable[[int, int], None]
 
@@ -31,11 +37,14 @@ def check_bake_parameters(rays: int, max_distance: float | None, weighting: str)
     """Validate bake parameters and return max_distance as a float (inf for None).
 
     Raises:
-        ValueError: rays is not a positive integer, max_distance is not a
-            positive number, or weighting is unknown.
+        ValueError: rays is not a positive integer or above MAX_RAYS,
+            max_distance is not a positive number, or weighting is unknown.
     """
     if isinstance(rays, bool) or not isinstance(rays, (int, np.integer)) or rays < 1:
         raise ValueError(f"rays must be a positive integer, got {rays!r}")
+    if rays > MAX_RAYS:
+        raise ValueError(f"rays must be at most {MAX_RAYS} per point (the memory of one "
+                         f"batch of rays), got {rays}")
     if weighting not in WEIGHTINGS:
         raise ValueError(f"weighting must be one of {WEIGHTINGS}, got {weighting!r}")
     if max_distance is None:
@@ -112,8 +121,9 @@ def _triangle_access(
     origins = points[faces].mean(axis=1) + ORIGIN_OFFSET * normals
     rng = np.random.default_rng(seed)
     access = np.empty(len(faces))
-    for first in range(0, len(faces), BATCH_TRIANGLES):
-        last = min(len(faces), first + BATCH_TRIANGLES)
+    batch = batch_size(rays, BATCH_TRIANGLES)
+    for first in range(0, len(faces), batch):
+        last = min(len(faces), first + batch)
         directions = hemisphere_directions(normals[first:last], rays, rng, weighting)
         starts = np.repeat(origins[first:last], rays, axis=0)
         blocked = tree.intersects(starts, directions.reshape(-1, 3), limit)
@@ -121,6 +131,15 @@ def _triangle_access(
         if progress is not None:
             progress(last, len(faces))
     return access
+
+
+def batch_size(rays: int, most: int) -> int:
+    """Points per batch: `most`, or fewer so that a batch casts at most BATCH_RAYS rays.
+
+    The random numbers are drawn point after point, so the batch size never
+    changes the result.
+    """
+    return max(1, min(most, BATCH_RAYS // rays))
 
 
 def _average_on_vertices(
