@@ -244,6 +244,7 @@ def save_obj(
     positions: ArrayLike,
     indices: ArrayLike,
     colors: ArrayLike | None = None,
+    uvs: ArrayLike | None = None,
 ) -> None:
     """Write a triangle mesh as OBJ, atomically (temporary file + os.replace).
 
@@ -253,6 +254,8 @@ def save_obj(
         indices: T x 3 zero-based vertex indices.
         colors: Optional per-vertex colour: V values (grey, e.g. ambient
             access) or V x 3 RGB, in [0, 1]; written as ``v x y z r g b``.
+        uvs: Optional texture coordinates, V x 2 (one ``vt`` per vertex) or
+            T x 3 x 2 (one per triangle corner); faces then read ``f v/vt``.
 
     Raises:
         ValueError: the arrays have the wrong shapes or an index is out of range.
@@ -279,8 +282,27 @@ def save_obj(
     else:
         lines += [f"v {x:.9g} {y:.9g} {z:.9g} {r:.6g} {g:.6g} {b:.6g}"
                   for (x, y, z), (r, g, b) in zip(points, rgb, strict=True)]
-    lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in faces.astype(np.int64)]
+    lines += _uv_lines(faces.astype(np.int64), len(points), uvs)
     _write_text_atomic(Path(path), "\n".join(lines) + "\n")
+
+
+def _uv_lines(faces: NDArray[np.int64], n_vertices: int, uvs: ArrayLike | None) -> list[str]:
+    """The ``vt`` and ``f`` lines: plain faces, or faces naming a texture coordinate."""
+    if uvs is None:
+        return [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in faces]
+    table = np.asarray(uvs, np.float64)
+    if table.shape == (n_vertices, 2):
+        uv_index = faces
+    elif table.shape == (len(faces), 3, 2):
+        uv_index = np.arange(3 * len(faces)).reshape(-1, 3)
+        table = table.reshape(-1, 2)
+    else:
+        raise ValueError(f"uvs must have shape ({n_vertices}, 2) or ({len(faces)}, 3, 2), "
+                         f"got {table.shape}")
+    lines = [f"vt {u:.9g} {v:.9g}" for u, v in table]
+    lines += [" ".join(["f"] + [f"{p + 1}/{t + 1}" for p, t in zip(face, uv, strict=True)])
+              for face, uv in zip(faces, uv_index, strict=True)]
+    return lines
 
 
 def _write_text_atomic(target: Path, text: str) -> None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pytest
 
@@ -286,14 +288,92 @@ def test_ray_arguments_are_checked() -> None:
 
 
 def test_a_deep_tree_is_walked_correctly() -> None:
-    # 300 thin triangles meeting at the origin: the cell holding it never drops
-    # below the leaf size, so the tree goes to max_depth there.
+    # Triangles halving in size towards the origin: each split separates the
+    # largest from the rest, so the tree goes down to max_depth there.
+    k = np.arange(26)
+    corner, side = 0.5**k, 0.25 * 0.5**k
+    flat = np.zeros_like(corner)
+    positions = np.stack([np.stack([corner, corner, flat], 1),
+                          np.stack([corner + side, corner, flat], 1),
+                          np.stack([corner, corner + side, flat], 1)], 1).reshape(-1, 3)
+    indices = np.arange(len(positions)).reshape(-1, 3)
+    tree = Octree(positions, indices, leaf_size=2, max_depth=22)
+    assert tree.stats.depth == 22
+    # Straight down onto each triangle, from as high above it as it is wide.
+    origins = np.stack([corner + side / 4, corner + side / 4, corner], 1)
+    t, tri = tree.first_hit(origins, np.tile([0.0, 0.0, -1.0], (len(k), 1)))
+    assert tri.tolist() == k.tolist()
+    assert np.allclose(t, corner, rtol=1e-5)
+    rng = np.random.default_rng(9)
+    origins = rng.uniform(-0.2, 1.4, (5000, 3)) * [1, 1, 0.1]
+    directions = random_directions(rng, 5000)
+    ours = tree.intersects(origins, directions)
+    theirs = Embree(positions, indices).occluded(origins, directions, np.inf)
+    assert np.mean(ours == theirs) >= AGREEMENT
+
+
+def stacked_quads(copies: int) -> tuple[np.ndarray, np.ndarray]:
+    """One unit quad in the y = 0 plane repeated `copies` times: 2 * copies triangles."""
+    quad = np.array([[0, 0, 0], [1, 0, 0], [1, 0, 1], [0, 0, 1]], float)
+    positions = np.tile(quad, (copies, 1))
+    base = 4 * np.arange(copies)[:, None]
+    indices = np.concatenate([base + [0, 2, 1], base + [0, 3, 2]])
+    return positions, indices
+
+
+def test_identical_stacked_triangles_build_fast_into_a_small_tree() -> None:
+    # No plane separates identical triangles: the old build copied 60 of them
+    # into every octant down to max_depth (98,089 nodes, 2.9 M references).
+    positions, indices = stacked_quads(100)
+    started = time.perf_counter()
+    tree = Octree(positions, indices)
+    assert time.perf_counter() - started < 0.5
+    stats = tree.stats
+    assert stats.triangles == 200
+    assert stats.node_count <= 16 and stats.triangle_refs <= 4 * 200
+    rng = np.random.default_rng(3)
+    origins = np.column_stack([rng.uniform(-0.5, 1.5, 2000), np.ones(2000),
+                               rng.uniform(-0.5, 1.5, 2000)])
+    directions = np.tile([0.0, -1.0, 0.0], (2000, 1))
+    inside = (origins[:, 0] > 0.01) & (origins[:, 0] < 0.99) & (origins[:, 2] > 0.01) & (
+        origins[:, 2] < 0.99)
+    hit = tree.intersects(origins, directions)
+    assert np.array_equal(hit[inside | ~hit], inside[inside | ~hit])
+    assert hit[inside].all() and 0.2 < inside.mean() < 0.5
+    assert np.mean(hit == Embree(positions, indices).occluded(origins, directions, np.inf)) \
+        >= AGREEMENT
+    t, tri = tree.first_hit(origins[inside], directions[inside])
+    assert np.allclose(t, 1.0) and np.all(tri >= 0)
+
+
+@pytest.mark.parametrize("copies", [30, 60])
+def test_stacked_geometry_beside_other_triangles_stays_bounded(copies: int) -> None:
+    # Stacked quads in a scene: separated from the rest, then no more splits.
+    stack = stacked_quads(copies)
+    ball = shapes.icosphere(2, radius=0.5, center=(3.0, 0.5, 0.5))
+    positions, indices = shapes.merge(stack, ball)
+    tree = Octree(positions, indices)
+    assert tree.stats.triangle_refs <= 8 * len(indices)
+    assert tree.stats.build_seconds < 0.5
+    rng = np.random.default_rng(4)
+    origins = rng.uniform(-1, 4, (3000, 3))
+    directions = random_directions(rng, 3000)
+    ours = tree.intersects(origins, directions)
+    assert np.mean(ours == Embree(positions, indices).occluded(origins, directions, np.inf)) \
+        >= AGREEMENT
+
+
+def test_many_triangles_meeting_at_a_point_stop_splitting() -> None:
+    # A fan of 300 thin triangles around one vertex: the cells around it keep
+    # all of their parent's triangles, so the no-progress rule ends the
+    # subdivision long before max_depth, and rays still agree with Embree.
     angles = np.linspace(0, 2 * np.pi, 301)
     rim = np.stack([np.cos(angles), np.sin(angles), np.full(301, 0.3)], axis=1)
     positions = np.vstack([[0, 0, 0], rim])
     indices = np.stack([np.zeros(300, int), np.arange(1, 301), np.arange(2, 302)], axis=1)
     tree = Octree(positions, indices, leaf_size=8, max_depth=40)
-    assert tree.stats.depth == 40
+    assert tree.stats.depth < 12
+    assert tree.stats.triangle_refs < 100 * 300
     rng = np.random.default_rng(9)
     origins = rng.uniform(-1.2, 1.2, (5000, 3))
     directions = random_directions(rng, 5000)
@@ -303,3 +383,11 @@ def test_a_deep_tree_is_walked_correctly() -> None:
     below = np.tile([0.0, 0.0, -1.0], (50, 1))
     t, tri = tree.first_hit(below, np.tile([1e-4, 0.0, 1.0], (50, 1)))  # just by the apex
     assert np.all(tri >= 0) and np.allclose(t, 1.0, atol=1e-3)
+
+
+def test_positions_beyond_float32_are_refused() -> None:
+    # 1e39 is finite in float64 but inf in the float32 ray tests: its
+    # triangle would silently miss every ray.
+    with pytest.raises(ValueError, match=r"positions\[1, 0\] = 1e\+39 overflows float32"):
+        Octree([[0, 0, 0], [1e39, 0, 0], [0, 1, 0]], [[0, 1, 2]])
+    Octree([[0, 0, 0], [3e38, 0, 0], [0, 1, 0]], [[0, 1, 2]])  # the largest still works

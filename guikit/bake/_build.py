@@ -16,13 +16,14 @@ from numba import njit
 # size, so a triangle that merely touches a cell face lands in both cells
 # despite rounding in the float64 SAT arithmetic.
 _SAT_SLACK = 1e-9
-# A node whose split left one child holding every triangle it had made no
-# progress; after this many such splits in a row the node is a leaf. Stacked,
-# duplicated or coplanar triangles that no plane separates would otherwise be
-# copied into every octant they touch down to max_depth (60 identical quads
-# made 98,089 nodes and 2.9 M references); one free retry keeps the case of a
-# big triangle spanning a cluster of small ones splitting on.
-MAX_STALLED_SPLITS = 2
+# Stacked, duplicated or coplanar triangles that no plane separates would
+# otherwise be copied into every octant they touch down to max_depth (60
+# identical quads made 98,089 nodes and 2.9 M references). So a split that
+# hands each of several children all of the node's triangles is undone (the
+# node is a leaf), and a child that got all its parent's triangles while a sibling got
+# fewer counts as a stalled split: after this many in a row it is a leaf.
+# Allowing a few keeps a cluster of small triangles under a big one splitting.
+MAX_STALLED_SPLITS = 3
 
 
 @njit(cache=True, inline="always")
@@ -118,10 +119,10 @@ def _tight_bounds(tri_lo, tri_hi, tris, cell_lo, cell_hi):
 def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
     """Subdivide the root box until every leaf holds fewer than `leaf_size` triangles.
 
-    A node also becomes a leaf at `max_depth`, or after MAX_STALLED_SPLITS
-    splits in a row that each handed one child all of its parent's triangles
-    (no progress), which bounds the tree by the triangle count when
-    triangles cannot be separated.
+    A node also becomes a leaf at `max_depth`, when splitting it would give
+    each of several children all of its triangles, or after MAX_STALLED_SPLITS splits in a
+    row that each handed it all of its parent's triangles (no progress). That
+    bounds the tree by the triangle count when triangles cannot be separated.
 
     Args:
         v0, v1, v2: Triangle corners, Tx3 float64.
@@ -196,6 +197,9 @@ def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
             node_count[node] = count
             n_slots += count
             continue
+        first_child = n_nodes
+        pool_mark = pool_used
+        separated = False
         mid = 0.5 * (cell_lo[node] + cell_hi[node])
         for octant in range(8):
             for k in range(3):
@@ -244,6 +248,7 @@ def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
             node_child[node, octant] = child
             node_depth[child] = node_depth[node] + 1
             node_stall[child] = node_stall[node] + 1 if n_child_tris == count else 0
+            separated |= n_child_tris < count
             cell_lo[child] = clo
             cell_hi[child] = chi
             pool = _grow(pool, pool_used + n_child_tris)
@@ -253,6 +258,22 @@ def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
             list_start[child] = pool_used
             list_count[child] = n_child_tris
             pool_used += n_child_tris
+        if n_nodes - first_child == 1:
+            # All in one octant: a zoom into the cluster, not a stalled split.
+            node_stall[first_child] = node_stall[node]
+        elif not separated:
+            # Every child got all of the node's triangles: the split is undone
+            # and the node is a leaf, holding them once instead of 8 times.
+            n_nodes = first_child
+            pool_used = pool_mark
+            node_child[node, :] = -1
+            tris = pool[start : start + count]
+            slot_tri = _grow(slot_tri, n_slots + count)
+            slot_tri[n_slots : n_slots + count] = tris
+            node_start[node] = n_slots
+            node_count[node] = count
+            n_slots += count
+            continue
         # Children go on the stack in reverse so the build is depth first in
         # octant order: a node's subtree then sits close together in memory.
         for octant in range(7, -1, -1):

@@ -1,10 +1,13 @@
-"""Command line baker: ``python -m guikit.bake MESH.obj --rays 32 [--out FILE]``.
+"""Command line baker: ``python -m guikit.bake MESH.obj [--rays N] [--texture SIZE] [--out FILE]``.
 
-It bakes per-vertex ambient access for an OBJ mesh (through the disk cache,
-so the same mesh and parameters are baked once) and writes it as .npy (V
-float32 values) or as an OBJ whose vertex colours are the access. On a
-terminal it draws a progress bar on stderr; otherwise it prints nothing but
-errors. Errors are one line on stderr and exit status 2.
+It bakes ambient access for an OBJ mesh through the disk cache (so the same
+mesh and parameters are baked once): per vertex by default, written as .npy
+(V float32 values) or as an OBJ whose vertex colours are the access; or,
+with ``--texture SIZE``, into a SIZE x SIZE map over the mesh's UVs, written
+as an 8-bit grey PNG (v = 1 on the top row) or .npy (float32, row 0 at
+v = 0). On a terminal it draws a progress bar on stderr; otherwise it prints
+nothing but errors. Every user error is one line on stderr and exit status
+2, checked before any bake, and then nothing is written.
 """
 
 from __future__ import annotations
@@ -15,33 +18,43 @@ import sys
 import time
 import warnings
 from pathlib import Path
-from typing import TextIO
+from typing import NoReturn, TextIO
 
 import numpy as np
 
-from guikit.bake.ao import bake_vertex_ao
-from guikit.bake.cache import cached_bake, save_npy_atomic
-from guikit.meshio import load_obj, save_obj
+from guikit.bake.ao import bake_vertex_ao, check_bake_parameters
+from guikit.bake.cache import cached_bake, cached_texture_bake, save_npy_atomic
+from guikit.bake.texture import bake_texture_ao, check_texture_size, map_to_image
+from guikit.meshio import Mesh, load_obj, save_obj
 
 EXIT_OK = 0
 EXIT_ERROR = 2
 OUTPUT_SUFFIXES = (".npy", ".obj")
+TEXTURE_SUFFIXES = (".png", ".npy")
+VERTEX_RAYS = 32
+TEXTURE_RAYS = 64
+
+
+class UsageError(Exception):
+    """A bad command line or input: reported as one line, exit status 2."""
 
 
 class ProgressBar:
-    """A one-line progress bar: triangles done, rays per second and time left.
+    """A one-line progress bar: triangles (or texels) done, rays per second, time left.
 
     Args:
         stream: Where to draw (a terminal).
         rays: Rays per triangle, to turn triangles into a ray rate.
         width: Characters of the bar itself.
         clock: Seconds, monotonic (a parameter so tests can drive it).
+        unit: What is counted ("triangles", "texels").
     """
 
-    def __init__(self, stream: TextIO, rays: int, width: int = 30, clock=time.perf_counter
-                 ) -> None:
+    def __init__(self, stream: TextIO, rays: int, width: int = 30, clock=time.perf_counter,
+                 unit: str = "triangles") -> None:
         self.stream = stream
         self.rays = rays
+        self.unit = unit
         self.width = width
         self.clock = clock
         self.started = clock()
@@ -54,7 +67,7 @@ class ProgressBar:
         rate = done * self.rays / elapsed
         left = elapsed * (total - done) / done if done else math.inf
         eta = f"{left:5.1f} s left" if math.isfinite(left) else "  ? s left"
-        return (f"[{'#' * filled}{'.' * (self.width - filled)}] {done}/{total} triangles  "
+        return (f"[{'#' * filled}{'.' * (self.width - filled)}] {done}/{total} {self.unit}  "
                 f"{rate / 1e6:6.2f} Mrays/s  {eta}")
 
     def __call__(self, done: int, total: int) -> None:
@@ -64,18 +77,33 @@ class ProgressBar:
         self.stream.flush()
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a bad command line is one line and exit status 2, like every error."""
+
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(message)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="python -m guikit.bake",
-        description="Bake per-vertex ambient occlusion of an OBJ mesh by ray casting.",
+        description="Bake ambient occlusion of an OBJ mesh by ray casting, per vertex or "
+                    "into a texture map.",
     )
     parser.add_argument("mesh", type=Path, help="the .obj mesh to bake")
-    parser.add_argument("--rays", type=int, default=32, help="rays per triangle (default 32)")
+    parser.add_argument("--rays", type=int, default=None,
+                        help=f"rays per triangle or texel (default {VERTEX_RAYS}, "
+                             f"{TEXTURE_RAYS} with --texture)")
     parser.add_argument("--max-distance", type=float, default=None,
                         help="hits farther than this do not occlude (default: no limit)")
+    parser.add_argument("--texture", type=int, default=None, metavar="SIZE",
+                        help="bake a SIZE x SIZE map over the mesh's UVs (OBJ vt)")
+    parser.add_argument("--padding", type=int, default=4,
+                        help="texels dilated around the UV charts (default 4)")
     parser.add_argument("--out", type=Path, default=None,
-                        help="output .npy (access per vertex) or .obj (access as vertex "
-                             "colours); default MESH.ao.npy")
+                        help="output: .npy (access per vertex) or .obj (access as vertex "
+                             "colours), default MESH.ao.npy; with --texture .png (8-bit) or "
+                             ".npy (float32), default MESH.ao.png")
     parser.add_argument("--cosine", action="store_true",
                         help="cosine-weighted directions instead of uniform")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
@@ -96,42 +124,122 @@ def _fail(message: str) -> int:
     return EXIT_ERROR
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Run the baker; returns the exit status (0, or 2 on any error)."""
-    args = build_parser().parse_args(argv)
-    warnings.showwarning = _show_warning
-    out = args.out if args.out is not None else args.mesh.with_suffix(".ao.npy")
-    if out.suffix.lower() not in OUTPUT_SUFFIXES:
-        return _fail(f"{out}: output must end in .npy or .obj")
+def _output(args: argparse.Namespace) -> Path:
+    texture = args.texture is not None
+    out = args.out
+    if out is None:
+        out = args.mesh.with_suffix(".ao.png" if texture else ".ao.npy")
+    allowed = TEXTURE_SUFFIXES if texture else OUTPUT_SUFFIXES
+    if out.suffix.lower() not in allowed:
+        raise UsageError(f"{out}: output must end in {' or '.join(allowed)}")
+    if out.is_dir():
+        raise UsageError(f"{out}: cannot write: it is a folder")
+    return out
+
+
+def _check_options(args: argparse.Namespace) -> None:
+    """Every parameter checked before the mesh is read or memory is allocated."""
+    if args.rays is None:
+        args.rays = VERTEX_RAYS if args.texture is None else TEXTURE_RAYS
     if args.rays < 1:
-        return _fail(f"--rays must be at least 1, got {args.rays}")
+        raise UsageError(f"--rays must be at least 1, got {args.rays}")
     if args.max_distance is not None and not args.max_distance > 0:
-        return _fail(f"--max-distance must be positive, got {args.max_distance}")
+        raise UsageError(f"--max-distance must be positive, got {args.max_distance}")
     try:
-        mesh = load_obj(args.mesh)
+        check_bake_parameters(args.rays, args.max_distance, "uniform")
+    except ValueError as exc:
+        raise UsageError(f"--rays {args.rays}: {exc}") from None
+    if args.texture is not None:
+        try:
+            check_texture_size(args.texture)
+        except ValueError as exc:
+            raise UsageError(f"--texture {args.texture}: {exc}") from None
+    if args.padding < 0:
+        raise UsageError(f"--padding must be at least 0, got {args.padding}")
+
+
+def _read_mesh(path: Path, texture: bool) -> Mesh:
+    try:
+        mesh = load_obj(path)
     except FileNotFoundError:
-        return _fail(f"{args.mesh}: no such file")
-    except (OSError, ValueError) as exc:
-        return _fail(str(exc) if isinstance(exc, ValueError) else f"{args.mesh}: {exc}")
-    progress = ProgressBar(sys.stderr, args.rays) if sys.stderr.isatty() else None
+        raise UsageError(f"{path}: no such file") from None
+    except IsADirectoryError:
+        raise UsageError(f"{path}: is a folder, not an OBJ file") from None
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    except OSError as exc:
+        raise UsageError(f"{path}: {exc.strerror or exc}") from None
+    if len(mesh.indices) == 0:
+        raise UsageError(f"{path}: no triangles (the file is empty or has no 'f' lines)")
+    if texture:
+        if mesh.uvs is None:
+            raise UsageError(f"{path}: has no UVs: a texture bake needs 'vt' texture "
+                             "coordinates in its faces")
+        line = mesh.missing_uv_line()
+        if line is not None:
+            raise UsageError(f"{path}:{line}: face has a corner without a texture coordinate "
+                             "('vt'), which a texture bake needs")
+    return mesh
+
+
+def _bake(args: argparse.Namespace, mesh: Mesh, progress) -> np.ndarray:
     options = dict(rays=args.rays, max_distance=args.max_distance, seed=args.seed,
                    weighting="cosine" if args.cosine else "uniform", progress=progress)
-    try:
+    if args.texture is not None:
+        options.update(size=args.texture, padding=args.padding, name=str(args.mesh))
         if args.no_cache:
-            access = bake_vertex_ao(mesh.positions, mesh.indices, **options)
-        else:
-            access = cached_bake(mesh.positions, mesh.indices, cache_dir=args.cache_dir,
-                                 **options)
-    except ValueError as exc:
-        return _fail(f"{args.mesh}: {exc}")
+            return bake_texture_ao(mesh.positions, mesh.indices, mesh.uvs, **options)
+        return cached_texture_bake(mesh.positions, mesh.indices, mesh.uvs,
+                                   cache_dir=args.cache_dir, **options)
+    if args.no_cache:
+        return bake_vertex_ao(mesh.positions, mesh.indices, **options)
+    return cached_bake(mesh.positions, mesh.indices, cache_dir=args.cache_dir, **options)
+
+
+def _write(out: Path, access: np.ndarray, mesh: Mesh, texture: bool) -> None:
+    if out.suffix.lower() == ".npy":
+        save_npy_atomic(out, access)
+    elif texture:
+        # Imported here: guikit.bake itself must not load SDL.
+        from guikit.imageio import save_png
+
+        save_png(out, map_to_image(access))
+    else:
+        save_obj(out, mesh.positions, mesh.indices, colors=access)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the baker; returns the exit status (0, or 2 on any error)."""
     try:
-        if out.suffix.lower() == ".npy":
-            save_npy_atomic(out, access)
-        else:
-            save_obj(out, mesh.positions, mesh.indices, colors=access)
+        return _run(argv)
+    except UsageError as exc:
+        return _fail(str(exc))
+
+
+def _run(argv: list[str] | None) -> int:
+    args = build_parser().parse_args(argv)
+    warnings.showwarning = _show_warning
+    out = _output(args)
+    _check_options(args)
+    texture = args.texture is not None
+    mesh = _read_mesh(args.mesh, texture)
+    if not out.parent.is_dir():
+        raise UsageError(f"{out}: cannot write: no folder {out.parent}")
+    progress = None
+    if sys.stderr.isatty():
+        progress = ProgressBar(sys.stderr, args.rays, unit="texels" if texture else "triangles")
+    try:
+        access = _bake(args, mesh, progress)
+    except ValueError as exc:
+        message = str(exc)
+        raise UsageError(message if message.startswith(str(args.mesh))
+                         else f"{args.mesh}: {message}") from None
+    try:
+        _write(out, access, mesh, texture)
     except OSError as exc:
-        return _fail(f"{out}: cannot write: {exc.strerror or exc}")
+        raise UsageError(f"{out}: cannot write: {exc.strerror or exc}") from None
     if progress is not None:
-        mean = float(np.mean(access)) if len(access) else 1.0
-        print(f"{len(access)} vertices, mean access {mean:.3f} -> {out}", file=sys.stderr)
+        mean = float(np.mean(access)) if access.size else 1.0
+        what = f"{args.texture}x{args.texture} map" if texture else f"{len(access)} vertices"
+        print(f"{what}, mean access {mean:.3f} -> {out}", file=sys.stderr)
     return EXIT_OK

@@ -94,3 +94,57 @@ def sphere_scene(count: int = 20, subdivisions: int = 4, seed: int = 0) -> Mesh:
         centre = rng.uniform(-3.0, 3.0, 3)
         spheres.append((unit[0] * radius + centre, unit[1]))
     return merge(*spheres)
+
+
+UVMesh = tuple[NDArray[np.float64], NDArray[np.int32], NDArray[np.float64]]
+
+
+def uv_box(lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), gutter: float = 0.02) -> UVMesh:
+    """A box with its own 4 corners per face and a UV atlas of 3 x 2 cells, one per face.
+
+    Each face fills its cell less `gutter` (in UV units) on every side, so a
+    map's dilation has room between the charts. Normals point out.
+
+    Returns:
+        (positions 24 x 3, indices 12 x 3, uvs 24 x 2).
+    """
+    lo = np.asarray(lo, np.float64)
+    hi = np.asarray(hi, np.float64)
+    positions, faces, uvs = [], [], []
+    for face in range(6):
+        axis, high = divmod(face, 2)
+        u_axis, v_axis = (axis + 1) % 3, (axis + 2) % 3
+        cell_u, cell_v = face % 3, face // 3
+        base = len(positions)
+        for su, sv in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            p = lo.copy()
+            p[axis] = hi[axis] if high else lo[axis]
+            p[u_axis] = hi[u_axis] if su else lo[u_axis]
+            p[v_axis] = hi[v_axis] if sv else lo[v_axis]
+            positions.append(p)
+            uvs.append(((cell_u + gutter + su * (1 - 2 * gutter)) / 3,
+                        (cell_v + gutter + sv * (1 - 2 * gutter)) / 2))
+        quad = [(base, base + 1, base + 2), (base, base + 2, base + 3)]
+        # (u, v, axis) is right-handed: counter-clockwise in (u, v) faces +axis.
+        faces += quad if high else [t[::-1] for t in quad]
+    return np.array(positions), np.array(faces, np.int32), np.array(uvs)
+
+
+def uv_grid(lo=(-1.0, -1.0), hi=(1.0, 1.0), cells: int = 1, height: float = 0.0) -> UVMesh:
+    """A floor at y = `height` facing +y, cells x cells quads, UV = its (x, z) in [0, 1].
+
+    Returns:
+        (positions, indices, uvs per vertex).
+    """
+    x = np.linspace(lo[0], hi[0], cells + 1)
+    z = np.linspace(lo[1], hi[1], cells + 1)
+    xx, zz = np.meshgrid(x, z)
+    positions = np.stack([xx.ravel(), np.full(xx.size, height), zz.ravel()], axis=1)
+    i, j = np.meshgrid(np.arange(cells), np.arange(cells), indexing="ij")
+    a = (i * (cells + 1) + j).ravel()
+    b, c, d = a + 1, a + cells + 1, a + cells + 2
+    # Rows go up in z and columns in x: (a, c, b) winds counter-clockwise seen from +y.
+    indices = np.concatenate([np.stack([a, c, b], 1), np.stack([b, c, d], 1)]).astype(np.int32)
+    uvs = np.stack([(xx.ravel() - lo[0]) / (hi[0] - lo[0]),
+                    (zz.ravel() - lo[1]) / (hi[1] - lo[1])], axis=1)
+    return positions, indices, uvs
