@@ -317,7 +317,7 @@ def stacked_quads(copies: int) -> tuple[np.ndarray, np.ndarray]:
     quad = np.array([[0, 0, 0], [1, 0, 0], [1, 0, 1], [0, 0, 1]], float)
     positions = np.tile(quad, (copies, 1))
     base = 4 * np.arange(copies)[:, None]
-    indices = np.concatenate([base + [0, 2, 1], base + [0, 3, 2]])
+    indices = np.concatenate([base + np.array([0, 2, 1]), base + np.array([0, 3, 2])])
     return positions, indices
 
 
