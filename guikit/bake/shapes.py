@@ -122,8 +122,8 @@ def uv_box(lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), gutter: float = 0.02) -> UVMe
             p[u_axis] = hi[u_axis] if su else lo[u_axis]
             p[v_axis] = hi[v_axis] if sv else lo[v_axis]
             positions.append(p)
-            uvs.append(((cell_u + gutter + su * (1 - 2 * gutter)) / 3,
-                        (cell_v + gutter + sv * (1 - 2 * gutter)) / 2))
+            uvs.append((cell_u / 3 + gutter + su * (1 / 3 - 2 * gutter),
+                        cell_v / 2 + gutter + sv * (1 / 2 - 2 * gutter)))
         quad = [(base, base + 1, base + 2), (base, base + 2, base + 3)]
         # (u, v, axis) is right-handed: counter-clockwise in (u, v) faces +axis.
         faces += quad if high else [t[::-1] for t in quad]
