@@ -210,15 +210,18 @@ def _write(out: Path, access: np.ndarray, mesh: Mesh, texture: bool) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     """Run the baker; returns the exit status (0, or 2 on any error)."""
+    shown = warnings.showwarning
+    warnings.showwarning = _show_warning
     try:
         return _run(argv)
     except UsageError as exc:
         return _fail(str(exc))
+    finally:
+        warnings.showwarning = shown
 
 
 def _run(argv: list[str] | None) -> int:
     args = build_parser().parse_args(argv)
-    warnings.showwarning = _show_warning
     out = _output(args)
     _check_options(args)
     texture = args.texture is not None
