@@ -103,15 +103,54 @@ def test_a_unit_cube_on_a_floor_matches_embree_within_noise() -> None:
     assert_within_noise(ours.ravel()[texel], theirs, 64, 256)
 
 
-def test_the_same_rays_give_embrees_answer_texel_for_texel() -> None:
+SPHERES = shapes.sphere_scene(count=6, subdivisions=2, seed=2)
+
+
+@pytest.mark.parametrize(
+    ("max_distance", "occluders"),
+    [(None, BLOCK), (0.7, BLOCK), (None, SPHERES), (2.0, SPHERES)],
+    ids=["block, unlimited", "block, 0.7", "spheres, unlimited", "spheres, 2"],
+)
+def test_the_same_rays_give_embrees_answer_texel_for_texel(max_distance, occluders) -> None:
+    # The kernel makes its rays itself and skips the leaves none of them can
+    # reach; Embree, given the same rays (texture_rays), must agree exactly.
+    # With many spheres in reach some texels gather too many leaves and walk
+    # the whole tree instead: both paths are covered.
     samples = TexelSamples(*FLOOR, 40)
     origins, directions = texture_rays(samples, 32, seed=3)
-    scene = shapes.merge(FLOOR[:2], BLOCK)
-    tree_map = bake_texture_ao(*FLOOR, size=40, rays=32, seed=3, occluders=BLOCK, padding=0)
-    blocked = embree_occluded(*scene, origins, directions)
+    scene = shapes.merge(FLOOR[:2], occluders)
+    tree_map = bake_texture_ao(*FLOOR, size=40, rays=32, seed=3, occluders=occluders,
+                               padding=0, max_distance=max_distance)
+    tfar = np.inf if max_distance is None else max_distance
+    blocked = embree_occluded(*scene, origins, directions, tfar)
     embree_access = 1.0 - blocked.reshape(-1, 32).mean(axis=1)
     ours = tree_map.ravel()[samples.texel]
+    assert np.ptp(embree_access) > 0.3  # dark and light texels both
     assert np.mean(np.abs(ours - embree_access) < 1e-6) >= 0.999
+
+
+@pytest.mark.parametrize(("weighting", "mean_cos"), [("uniform", 0.5), ("cosine", 2 / 3)])
+def test_texel_directions_cover_the_hemisphere(weighting: str, mean_cos: float) -> None:
+    positions, indices, uvs = shapes.uv_box()
+    samples = TexelSamples(positions, indices, uvs, 24)
+    _, directions = texture_rays(samples, 64, seed=1, weighting=weighting)
+    normals = np.repeat(samples.normals, 64, axis=0)
+    assert np.allclose(np.linalg.norm(directions, axis=1), 1.0, atol=1e-6)
+    cos = np.einsum("ij,ij->i", directions, normals)
+    assert cos.min() >= 0.0
+    assert cos.mean() == pytest.approx(mean_cos, abs=0.005)  # stratified: close already
+    # Each texel's lattice spreads over the whole hemisphere: its mean cosine is exact too.
+    per_texel = cos.reshape(-1, 64).mean(axis=1)
+    assert np.abs(per_texel - mean_cos).max() < 0.02
+
+
+def test_cosine_weighting_sees_less_of_a_wall() -> None:
+    wall = shapes.box((0.8, 0.0, -2.0), (1.0, 2.0, 2.0))
+    plain = bake_texture_ao(*FLOOR, size=32, rays=64, occluders=wall)
+    weighted = bake_texture_ao(*FLOOR, size=32, rays=64, occluders=wall, weighting="cosine")
+    near = (np.arange(32) + 0.5) / 32 * 4 - 2
+    strip = (near > -1.5) & (near < 0.0)  # texel columns a metre or so before the wall
+    assert weighted[:, strip].mean() > plain[:, strip].mean() + 0.03
 
 
 def test_a_floor_with_a_box_matches_embree_and_shows_the_contact_shadow() -> None:

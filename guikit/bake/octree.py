@@ -11,7 +11,7 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from guikit.bake import _build, _trace
+from guikit.bake import _build, _texel, _trace
 from guikit.bake._validate import check_max_distance, check_mesh, check_rays
 
 DEFAULT_LEAF_SIZE = 60
@@ -292,3 +292,38 @@ class Octree:
             hit = slot >= 0
             triangle[hit] = self._slot_ids[slot[hit]]
         return distance, triangle
+
+    def hemisphere_access(
+        self, origins: ArrayLike, normals: ArrayLike, keys: ArrayLike, *, rays: int,
+        seed: int = 0, max_distance: float = np.inf, cosine: bool = False,
+    ) -> NDArray[np.float32]:
+        """Fraction of `rays` directions over each normal's hemisphere that hit nothing.
+
+        The directions are made inside the kernel (see `guikit.bake._texel`):
+        a stratified lattice shifted by random numbers drawn from (seed, key),
+        so point i's result depends on its key, not on the batch it is in.
+
+        Args:
+            origins: N x 3 ray origins.
+            normals: N x 3 unit normals.
+            keys: N non-negative integers naming the points (texel indices).
+            rays: Directions per point.
+            seed: Seed of the random shifts.
+            max_distance: Hits farther than this do not count.
+            cosine: Cosine-weighted instead of uniform directions.
+
+        Returns:
+            N float32 values in [0, 1].
+        """
+        o = np.ascontiguousarray(origins, dtype=np.float64).reshape(-1, 3)
+        n = np.ascontiguousarray(normals, dtype=np.float64).reshape(-1, 3)
+        ids = np.ascontiguousarray(keys, dtype=np.int64).reshape(-1)
+        if not (len(o) == len(n) == len(ids)):
+            raise ValueError(f"origins ({len(o)}), normals ({len(n)}) and keys ({len(ids)}) "
+                             "differ in length")
+        out = np.ones(len(o), np.float32)
+        if len(o) and not self._empty:
+            with _dynamic_schedule():
+                _texel.texel_access(*self._layout(), o, n, ids, int(rays), int(seed),
+                                    np.float32(max_distance), bool(cosine), out, self._stack)
+        return out

@@ -2,10 +2,11 @@
 
 Every texel whose centre lies in a triangle's UV triangle becomes a surface
 point (the barycentric mix of the triangle's corners) with a normal (its
-triangle's, or the barycentric mix of given vertex normals); `rays` random
-directions over that normal's hemisphere start 0.001 above the surface and
-the texel's access is the fraction that hit nothing within max_distance,
-cast by the same kernels as the per-vertex bake. Texels in no triangle are
+triangle's, or the barycentric mix of given vertex normals); `rays`
+directions over that normal's hemisphere (a randomly shifted stratified
+lattice, see `guikit.bake._texel`) start 0.001 above the surface and the
+texel's access is the fraction that hit nothing within max_distance, cast by
+the same any-hit walk and triangle test as the per-vertex bake. Texels in no triangle are
 then filled by dilation, `padding` rings deep, so bilinear filtering at a
 chart's border shows no seam; texels beyond that are 1 (open).
 """
@@ -19,17 +20,11 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from guikit.bake import uvmap
+from guikit.bake import _texel, uvmap
 from guikit.bake._validate import check_mesh
-from guikit.bake.ao import (
-    BATCH_TRIANGLES,
-    ORIGIN_OFFSET,
-    BakeWarning,
-    batch_size,
-    check_bake_parameters,
-)
+from guikit.bake.ao import ORIGIN_OFFSET, BakeWarning, check_bake_parameters
 from guikit.bake.octree import Octree, triangle_normals
-from guikit.bake.sampling import Weighting, hemisphere_directions
+from guikit.bake.sampling import Weighting
 
 Progress = Callable[[int, int], None]
 Occluders = tuple[ArrayLike, ArrayLike]
@@ -38,6 +33,8 @@ MAX_TEXTURE_SIZE = 16384
 """The largest map side: what GL implementations commonly accept as a texture."""
 BYTES_PER_TEXEL = 32
 """Memory a bake holds per texel at its peak (map, owner, weights, dilation)."""
+BATCH_TEXELS = 65536
+"""Texels per kernel call: how often progress is told."""
 # UVs this far outside [0, 1] count as on the border (exporters round).
 _UV_SLACK = 1e-6
 
@@ -257,17 +254,19 @@ def bake_texture_ao(
 
 def sample_access(samples: TexelSamples, tree: Octree, *, rays: int, limit: float, seed: int,
                   weighting: Weighting, progress: Progress | None = None
-                  ) -> NDArray[np.float64]:
-    """Fraction of each sample's rays that escape, cast through `tree`, batch by batch."""
-    rng = np.random.default_rng(seed)
-    access = np.empty(len(samples))
-    batch = batch_size(rays, BATCH_TRIANGLES)
-    for first in range(0, len(samples), batch):
-        last = min(len(samples), first + batch)
-        directions = hemisphere_directions(samples.normals[first:last], rays, rng, weighting)
-        starts = np.repeat(samples.offsets[first:last].astype(np.float32), rays, axis=0)
-        blocked = tree.intersects(starts, directions.reshape(-1, 3), limit)
-        access[first:last] = 1.0 - blocked.reshape(-1, rays).mean(axis=1)
+                  ) -> NDArray[np.float32]:
+    """Fraction of each sample's rays that escape, cast through `tree`, batch by batch.
+
+    Batches only pace the progress calls: each texel's rays depend on the
+    seed and its texel index alone.
+    """
+    access = np.empty(len(samples), np.float32)
+    for first in range(0, len(samples), BATCH_TEXELS):
+        last = min(len(samples), first + BATCH_TEXELS)
+        access[first:last] = tree.hemisphere_access(
+            samples.offsets[first:last], samples.normals[first:last],
+            samples.texel[first:last], rays=rays, seed=seed, max_distance=limit,
+            cosine=weighting == "cosine")
         if progress is not None:
             progress(last, len(samples))
     if progress is not None and len(samples) == 0:
@@ -289,11 +288,16 @@ def fill_map(samples: TexelSamples, access: NDArray, padding: int) -> NDArray[np
 
 def texture_rays(samples: TexelSamples, rays: int, seed: int = 0,
                  weighting: Weighting = "uniform") -> tuple[NDArray, NDArray]:
-    """All of a texture bake's rays, float32 origins and directions (for benchmarks)."""
-    rng = np.random.default_rng(seed)
-    directions = hemisphere_directions(samples.normals, rays, rng, weighting)
+    """All the rays a texture bake casts, float32 origins and directions (N * rays x 3).
+
+    For benchmarks and tests: Embree given these rays answers what the bake's
+    kernel computes without storing them.
+    """
+    directions = np.empty((len(samples) * rays, 3), np.float32)
+    _texel.texel_directions(samples.normals, samples.texel.astype(np.int64), int(rays),
+                            int(seed), weighting == "cosine", directions)
     origins = np.repeat(samples.offsets.astype(np.float32), rays, axis=0)
-    return origins, directions.reshape(-1, 3)
+    return origins, directions
 
 
 def map_to_image(access: NDArray) -> NDArray[np.uint8]:

@@ -1,8 +1,12 @@
 """Triangle meshes for the demo scene: grid, box, cylinder, sphere, and helpers.
 
 Pure numpy; no GL. Every generator returns a `Mesh` with outward-facing
-counter-clockwise triangles (OpenGL's default front face) and unit vertex
-normals.
+counter-clockwise triangles (OpenGL's default front face), unit vertex
+normals and texture coordinates per triangle corner, each mesh laid out in
+its own unit square without overlaps (for baking AO maps, see
+`guikit.bake.bake_texture_ao`). UVs are kept per corner so that wrapped
+meshes (the cylinder's side, the sphere) get a seam without new vertices:
+positions, normals and indices are what they were before UVs existed.
 """
 
 from __future__ import annotations
@@ -11,6 +15,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
+UV_GUTTER = 0.01
+"""How far every generator's UV charts keep from the edges of their square (and of
+each other), so an AO map's dilation has room between them."""
 
 
 @dataclass(frozen=True)
@@ -21,11 +29,14 @@ class Mesh:
         positions: float32 (V, 3).
         normals: float32 (V, 3), unit length.
         indices: uint32 (T, 3), counter-clockwise seen from outside.
+        uvs: float32 (T, 3, 2) texture coordinates of each triangle corner in
+            [0, 1], or None.
     """
 
     positions: np.ndarray
     normals: np.ndarray
     indices: np.ndarray
+    uvs: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "positions", np.ascontiguousarray(self.positions, np.float32))
@@ -41,6 +52,11 @@ class Mesh:
         if len(self.indices) and int(self.indices.max()) >= len(self.positions):
             raise ValueError(f"index {int(self.indices.max())} out of range for "
                              f"{len(self.positions)} vertices")
+        if self.uvs is not None:
+            object.__setattr__(self, "uvs", np.ascontiguousarray(self.uvs, np.float32))
+            if self.uvs.shape != (len(self.indices), 3, 2):
+                raise ValueError(f"uvs must be (T, 3, 2) = ({len(self.indices)}, 3, 2), got "
+                                 f"{self.uvs.shape}")
 
     @property
     def triangle_count(self) -> int:
@@ -57,10 +73,15 @@ class Mesh:
         normal_matrix = np.linalg.inv(m[:3, :3]).T
         nrm = self.normals.astype(np.float64) @ normal_matrix.T
         nrm /= np.maximum(np.linalg.norm(nrm, axis=1, keepdims=True), 1e-12)
-        indices = self.indices
+        indices, uvs = self.indices, self.uvs
         if np.linalg.det(m[:3, :3]) < 0.0:  # a mirror flips the winding
             indices = indices[:, ::-1]
-        return Mesh(pos, nrm, indices)
+            uvs = None if uvs is None else uvs[:, ::-1]
+        return Mesh(pos, nrm, indices, uvs)
+
+    def with_uvs(self, uvs: np.ndarray | None) -> Mesh:
+        """This mesh with other texture coordinates (per corner, or None)."""
+        return Mesh(self.positions, self.normals, self.indices, uvs)
 
     def triangles(self) -> np.ndarray:
         """Corner positions of every triangle, float32 (T, 3, 3)."""
@@ -80,7 +101,10 @@ def merge(meshes: list[Mesh]) -> tuple[Mesh, np.ndarray]:
     normals = np.concatenate([m.normals for m in meshes])
     pairs = zip(meshes, starts[:-1], strict=True)
     indices = np.concatenate([m.indices.astype(np.int64) + s for m, s in pairs])
-    return Mesh(positions, normals, indices), starts
+    uvs = None
+    if meshes and all(m.uvs is not None for m in meshes):
+        uvs = np.concatenate([m.uvs for m in meshes])
+    return Mesh(positions, normals, indices, uvs), starts
 
 
 def smooth_normals(positions: np.ndarray, indices: np.ndarray) -> np.ndarray:
@@ -113,7 +137,13 @@ def grid(width: float, depth: float, rows: int, columns: int) -> Mesh:
     xx, zz = np.meshgrid(x, z)
     positions = np.stack([xx.ravel(), np.zeros(xx.size), zz.ravel()], axis=1)
     normals = np.tile([0.0, 1.0, 0.0], (len(positions), 1))
-    return Mesh(positions, normals, _grid_indices(rows, columns))
+    indices = _grid_indices(rows, columns)
+    # u along +x, v along +z: the map is the floor seen from above, the longer
+    # side spanning [0, 1] and the other in proportion (square texels).
+    longer = max(width, depth)
+    planar = np.stack([(xx.ravel() + 0.5 * width) / longer,
+                       (zz.ravel() + 0.5 * depth) / longer], axis=1)
+    return Mesh(positions, normals, indices, planar[indices])
 
 
 def _grid_indices(rows: int, columns: int, wrap_columns: bool = False) -> np.ndarray:
@@ -134,11 +164,17 @@ def _grid_indices(rows: int, columns: int, wrap_columns: bool = False) -> np.nda
 
 
 def box(width: float = 1.0, height: float = 1.0, depth: float = 1.0) -> Mesh:
-    """An axis-aligned box centred at the origin with flat-shaded faces (24 vertices)."""
+    """An axis-aligned box centred at the origin with flat-shaded faces (24 vertices).
+
+    Its UVs put each face in a cell of a 3 x 2 grid, inset by UV_GUTTER.
+    """
     hx, hy, hz = 0.5 * width, 0.5 * height, 0.5 * depth
-    positions, normals, indices = [], [], []
+    positions, normals, indices, uvs = [], [], [], []
     for axis in range(3):
         for sign in (1.0, -1.0):
+            cell = 2 * axis + (0 if sign > 0 else 1)
+            corner = np.array([(cell % 3) / 3.0, (cell // 3) / 2.0])
+            span = np.array([1.0 / 3.0, 0.5]) - 2.0 * UV_GUTTER
             n = np.zeros(3)
             n[axis] = sign
             u = np.zeros(3)
@@ -148,8 +184,11 @@ def box(width: float = 1.0, height: float = 1.0, depth: float = 1.0) -> Mesh:
             for su, sv in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
                 positions.append((n + su * u + sv * v) * (hx, hy, hz))
                 normals.append(n)
+                uvs.append(corner + UV_GUTTER + 0.5 * (np.array([su, sv]) + 1.0) * span)
             indices += [(base, base + 1, base + 2), (base, base + 2, base + 3)]
-    return Mesh(np.array(positions), np.array(normals), np.array(indices))
+    index_array = np.array(indices)
+    return Mesh(np.array(positions), np.array(normals), index_array,
+                np.array(uvs)[index_array])
 
 
 def cylinder(bottom_radius: float, top_radius: float, height: float,
@@ -170,7 +209,11 @@ def cylinder(bottom_radius: float, top_radius: float, height: float,
     # Rows go up in y, columns go round counter-clockwise seen from above
     # (+x towards +z); the lattice's triangles, turned round, face outwards.
     side_idx = _grid_indices(stacks + 1, slices, wrap_columns=True)[:, [0, 2, 1]]
-    parts = [Mesh(side_pos, side_nrm, side_idx)]
+    # The side unrolled into the lower 60 % of the square, the caps above it.
+    side_uv = _wrap_seam(np.stack([(tt / (2.0 * math.pi)).ravel(),
+                                   (yy / height + 0.5).ravel()], axis=1)[side_idx])
+    side_uv = UV_GUTTER + side_uv * [1.0 - 2.0 * UV_GUTTER, 0.6 - 2.0 * UV_GUTTER]
+    parts = [Mesh(side_pos, side_nrm, side_idx, side_uv)]
     for yc, r, up in ((0.5 * height, top_radius, 1.0), (-0.5 * height, bottom_radius, -1.0)):
         ring = np.stack([r * np.cos(theta), np.full(slices, yc), r * np.sin(theta)], 1)
         pos = np.vstack([[0.0, yc, 0.0], ring])
@@ -180,7 +223,11 @@ def cylinder(bottom_radius: float, top_radius: float, height: float,
             idx = np.stack([np.zeros(slices, int), 1 + (k + 1) % slices, 1 + k], 1)
         else:
             idx = np.stack([np.zeros(slices, int), 1 + k, 1 + (k + 1) % slices], 1)
-        parts.append(Mesh(pos, nrm, idx))
+        # Each cap a disc in its half of the top 40 %: the top cap on the left.
+        disc = 0.2 - UV_GUTTER
+        centre = np.array([0.25 if up > 0 else 0.75, 0.8])
+        unit = np.vstack([[0.0, 0.0], np.stack([np.cos(theta), np.sin(theta)], 1)])
+        parts.append(Mesh(pos, nrm, idx, (centre + disc * unit)[idx]))
     return merge(parts)[0]
 
 
@@ -197,7 +244,59 @@ def sphere(radius: float, slices: int = 20, stacks: int = 20) -> Mesh:
     # Drop the degenerate triangles at the poles.
     p = normals[indices]
     area = np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
-    return Mesh(normals * radius, normals, indices[area > 1e-9])
+    indices = indices[area > 1e-9]
+    # Latitude and longitude, v = 1 at the top; a pole corner takes the u of
+    # its triangle's other corners, so the pole's row of triangles is a fan.
+    lat_long = np.stack([(tt / (2.0 * math.pi)).ravel(), 1.0 - (pp / math.pi).ravel()], 1)
+    corners = lat_long[indices]
+    pole = (indices < slices) | (indices >= stacks * slices)
+    corners = _wrap_seam(corners, ignore=pole)
+    other_u = np.where(pole, 0.0, corners[:, :, 0]).sum(axis=1) / np.maximum(
+        (~pole).sum(axis=1), 1)
+    corners[:, :, 0] = np.where(pole, other_u[:, None], corners[:, :, 0])
+    corners = UV_GUTTER + corners * (1.0 - 2.0 * UV_GUTTER)
+    return Mesh(normals * radius, normals, indices, corners)
+
+
+def _wrap_seam(corners: np.ndarray, ignore: np.ndarray | None = None) -> np.ndarray:
+    """Per-corner UVs of a mesh wrapped round in u, with the seam triangles fixed.
+
+    A triangle that crosses the seam has corners at u near 1 and at u = 0;
+    those at small u move to u + 1, so the triangle spans the last column
+    instead of the whole square.
+
+    Args:
+        corners: (T, 3, 2) UVs with u in [0, 1).
+        ignore: optional (T, 3) bools of corners whose u means nothing (poles).
+    """
+    fixed = np.array(corners, np.float64)
+    u = fixed[:, :, 0]
+    counted = np.ones(u.shape, bool) if ignore is None else ~ignore
+    high = np.where(counted, u, -np.inf).max(axis=1)
+    low = np.where(counted, u, np.inf).min(axis=1)
+    crossing = (high - low > 0.5)[:, None] & (u < 0.5) & counted
+    u[crossing] += 1.0
+    return fixed
+
+
+def lattice_uvs(indices: np.ndarray, rows: int, columns: int, aspect: float = 1.0
+                ) -> np.ndarray:
+    """Per-corner UVs of a mesh whose vertex r * columns + c sits at lattice (r, c).
+
+    Both directions wrap round (a torus, like the demo's knot tube): u runs
+    along the rows, v along the columns, and seam triangles are fixed as by
+    a wrapped cylinder. `aspect` (v extent / u extent, at most 1) keeps the
+    texel density even for a long thin tube.
+
+    Returns:
+        float32 (T, 3, 2) in [0, 1].
+    """
+    idx = np.asarray(indices, np.int64)
+    uv = np.stack([(idx // columns) / rows, (idx % columns) / columns], axis=-1)
+    uv = _wrap_seam(uv)
+    uv = _wrap_seam(uv[:, :, ::-1])[:, :, ::-1]
+    scale = np.array([1.0, min(1.0, aspect)]) - 2.0 * UV_GUTTER
+    return (UV_GUTTER + uv * scale).astype(np.float32)
 
 
 def translation(x: float, y: float, z: float) -> np.ndarray:
@@ -212,5 +311,5 @@ def scaling(x: float, y: float, z: float) -> np.ndarray:
     return np.diag([x, y, z, 1.0])
 
 
-__all__ = ["Mesh", "box", "cylinder", "grid", "merge", "scaling", "smooth_normals", "sphere",
-           "translation"]
+__all__ = ["UV_GUTTER", "Mesh", "box", "cylinder", "grid", "lattice_uvs", "merge", "scaling",
+           "smooth_normals", "sphere", "translation"]

@@ -189,7 +189,8 @@ def load_detail_mesh(path: str | Path = DEFAULT_MESH) -> Mesh:
     from guikit.meshio import load_obj
 
     loaded = load_obj(path)
-    return Mesh(loaded.positions, loaded.normals, np.asarray(loaded.indices, np.int64))
+    uvs = loaded.uvs if loaded.missing_uv_line() is None else None  # used by AO maps
+    return Mesh(loaded.positions, loaded.normals, np.asarray(loaded.indices, np.int64), uvs)
 
 
 def demo_scene(detail: Mesh | None = None, mesh_path: str | Path | None = None) -> Scene:
