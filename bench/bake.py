@@ -10,7 +10,14 @@ cache is warm), median rays per second of each over several repeats, and
 the ratio. guikit uses every core numba is given; embreex's loop is one
 thread.
 
-Usage: python bench/bake.py [--repeats N] [--threads N]
+With --texture (or --texture-only) it also bakes the demo scene's floor
+into a SIZE x SIZE AO map (default 1024, 64 rays per texel, rays 0.5 long,
+the rest of the scene as occluders) and reports the whole bake's time and its
+rate in texel rays per second, against Embree casting the same texel rays
+(`guikit.bake.texture.texture_rays`) in the same run, alternating.
+
+Usage: python bench/bake.py [--repeats N] [--threads N] [--texture | --texture-only]
+                            [--size SIZE] [--max-distance D]
 """
 
 from __future__ import annotations
@@ -50,13 +57,106 @@ def timed(fn, repeats: int) -> tuple[list[float], object]:
     return times, result
 
 
+def floor_and_occluders():
+    """The demo scene's floor (with its UVs) and every other object as one occluder mesh."""
+    from guikit.scene.geometry import merge
+    from guikit.scene.scene import demo_scene
+
+    scene = demo_scene()
+    floor = scene.objects[0].mesh
+    rest = merge([o.mesh for o in scene.objects[1:]])[0]
+    return floor, (rest.positions, rest.indices.astype(np.int64))
+
+
+def embree_texel_access(scene, samples, rays: int, limit: float, chunk: int = 32768):
+    """Embree's access per texel on the bake's own rays, made and cast a chunk at a time.
+
+    Returns:
+        (access per texel, seconds Embree spent casting, not making the rays).
+    """
+    from guikit.bake.texture import texture_rays
+
+    access = np.empty(len(samples))
+    seconds = 0.0
+    for first in range(0, len(samples), chunk):
+        part = samples.subset(slice(first, first + chunk))
+        origins, directions = texture_rays(part, rays)
+        tfar = np.full(len(origins), limit, np.float32)
+        started = time.perf_counter()
+        result = scene.run(origins, directions, dists=tfar, query="OCCLUDED")
+        seconds += time.perf_counter() - started
+        access[first:first + len(part)] = 1.0 - (result == 0).reshape(-1, rays).mean(axis=1)
+    return access, seconds
+
+
+def texture_bench(args) -> None:
+    """The floor's AO map: whole bake time, and the texel rays against Embree's."""
+    from embreex import rtcore_scene
+    from embreex.mesh_construction import TriangleMesh
+
+    from guikit.bake import bake_texture_ao
+    from guikit.bake.texture import TexelSamples, sample_access
+
+    floor, occluders = floor_and_occluders()
+    size, rays, limit = args.size, 64, args.max_distance
+    faces = floor.indices.astype(np.int64)
+    bake_texture_ao(floor.positions, faces, floor.uvs, size=8, rays=1, occluders=occluders)
+    bake_times = []
+    for _ in range(args.repeats):
+        started = time.perf_counter()
+        bake_texture_ao(floor.positions, faces, floor.uvs, size=size, rays=rays,
+                        max_distance=limit, occluders=occluders)
+        bake_times.append(time.perf_counter() - started)
+    samples = TexelSamples(floor.positions, faces, floor.uvs, size)
+    n = len(samples) * rays
+    bake = statistics.median(bake_times)
+    print(f"texture bake: floor {size}x{size}, {len(samples):,} covered texels, {rays} rays, "
+          f"max distance {limit}: {n:,} texel rays")
+    print(f"whole bake_texture_ao (raster, octree, rays, dilation): median {bake:.2f} s over "
+          f"{args.repeats} ({', '.join(f'{t:.2f}' for t in bake_times)}), "
+          f"{n / bake / 1e6:.2f} M texel rays/s")
+
+    points = np.vstack([floor.positions, occluders[0]])
+    tris = np.vstack([faces, occluders[1] + len(floor.positions)])
+    tree = Octree(points, tris)
+    scene = rtcore_scene.EmbreeScene()
+    TriangleMesh(scene, points.astype(np.float32), tris.astype(np.int32))
+    ours_times, embree_times = [], []
+    for _ in range(args.repeats):
+        started = time.perf_counter()
+        ours = sample_access(samples, tree, rays=rays, limit=limit, seed=0,
+                             weighting="uniform")
+        ours_times.append(time.perf_counter() - started)
+        theirs, seconds = embree_texel_access(scene, samples, rays, limit)
+        embree_times.append(seconds)
+    same = float(np.mean(np.abs(ours - theirs) < 1e-6))
+    ours_rate, embree_rate = n / statistics.median(ours_times), n / statistics.median(embree_times)
+    ratios = [e / o for o, e in zip(ours_times, embree_times, strict=True)]
+    print(f"texels with the same access as Embree's on the same rays: {same * 100:.3f}%")
+    print(f"guikit texel rays (made and cast in the kernel): median {ours_rate / 1e6:.2f} M/s "
+          f"({', '.join(f'{n / t / 1e6:.2f}' for t in ours_times)})")
+    print(f"embreex OCCLUDED on the same rays, 1 thread:     median {embree_rate / 1e6:.2f} M/s "
+          f"({', '.join(f'{n / t / 1e6:.2f}' for t in embree_times)})")
+    print(f"ratio guikit / embree: {ours_rate / embree_rate:.2f}x (median of per-run ratios "
+          f"{statistics.median(ratios):.2f}x); whole bake / embree's cast: "
+          f"{(n / bake) / embree_rate:.2f}x")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--threads", type=int, default=None, help="numba threads (default all)")
+    parser.add_argument("--texture", action="store_true", help="also bench the texture bake")
+    parser.add_argument("--texture-only", action="store_true", help="only the texture bake")
+    parser.add_argument("--size", type=int, default=1024, help="texture size (default 1024)")
+    parser.add_argument("--max-distance", type=float, default=0.5,
+                        help="texture rays' length (default 0.5, the scene's AO radius)")
     args = parser.parse_args()
     if args.threads:
         numba.set_num_threads(args.threads)
+    if args.texture_only:
+        texture_bench(args)
+        return
 
     positions, indices = sphere_scene(count=20, subdivisions=4, seed=0)
     origins, directions = bake_rays(positions, indices)
@@ -112,6 +212,8 @@ def main() -> None:
     pair_ratios = [e / o for o, e in zip(ours_times, embree_times, strict=True)]
     print(f"ratio guikit / embree: {ours_rate / embree_rate:.2f}x (median of per-run ratios "
           f"{statistics.median(pair_ratios):.2f}x)")
+    if args.texture:
+        texture_bench(args)
 
 
 if __name__ == "__main__":

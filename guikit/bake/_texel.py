@@ -16,8 +16,9 @@ those whose box meets the ball of radius tmax around the origin and is not
 wholly below the tangent plane (every ray leaves the surface upwards). Its
 rays then test only those leaves' boxes and triangles. Near open floor that
 list is empty (the floor's own leaves lie below the plane) and the texel
-costs no ray at all; where it would be long (unlimited rays), the rays walk
-the tree as the vertex bake's do. Both give the same answer.
+costs no ray at all; where it would be long, or the rays are long against
+the scene, the rays walk the tree as the vertex bake's do. Both give the
+same answer.
 """
 
 from __future__ import annotations
@@ -29,8 +30,9 @@ from guikit.bake._trace import _inverse, _leaf_hits, _occluded_one
 
 # Texels per parallel work item.
 TEXEL_BLOCK = 64
-# Leaves a texel may gather before its rays walk the whole tree instead.
-MAX_NEAR_LEAVES = 192
+# Leaves a texel may gather before its rays walk the tree instead: each ray
+# tests every gathered leaf's box, which beats the walk only for a few.
+MAX_NEAR_LEAVES = 16
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _MIX1 = np.uint64(0xBF58476D1CE4E5B9)
 _MIX2 = np.uint64(0x94D049BB133111EB)
@@ -166,7 +168,7 @@ def _near_blocked(leaf_start, leaf_count, tri, leaves, boxes, n_leaves, ox, oy, 
 
 @njit(parallel=True, cache=True, nogil=True, error_model="numpy")
 def texel_access(root, cbox, cref, leaf_start, leaf_count, tri, origins, normals, texel_ids,
-                 rays, seed, tmax, cosine, out, n_stack):
+                 rays, seed, tmax, cosine, gather, out, n_stack):
     """Write into out[i] the fraction of texel i's rays that hit nothing within tmax.
 
     Args:
@@ -178,6 +180,8 @@ def texel_access(root, cbox, cref, leaf_start, leaf_count, tri, origins, normals
         seed: The bake's seed.
         tmax: float32 ray length.
         cosine: Cosine-weighted directions instead of uniform.
+        gather: Gather the leaves in reach first (worth it for rays short
+            against the scene; long rays walk the tree straight away).
         out: N float32 results.
         n_stack: Traversal stack entries.
     """
@@ -193,8 +197,11 @@ def texel_access(root, cbox, cref, leaf_start, leaf_count, tri, origins, normals
             ox = np.float32(origins[i, 0])
             oy = np.float32(origins[i, 1])
             oz = np.float32(origins[i, 2])
-            near = _near_leaves(root, cbox, cref, stack, ox, oy, oz, np.float32(nx),
-                                np.float32(ny), np.float32(nz), tmax, leaves, boxes, distance)
+            near = -1
+            if gather:
+                near = _near_leaves(root, cbox, cref, stack, ox, oy, oz, np.float32(nx),
+                                    np.float32(ny), np.float32(nz), tmax, leaves, boxes,
+                                    distance)
             if near == 0:
                 out[i] = 1.0
                 continue

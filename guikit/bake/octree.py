@@ -16,6 +16,9 @@ from guikit.bake._validate import check_max_distance, check_mesh, check_rays
 
 DEFAULT_LEAF_SIZE = 60
 DEFAULT_MAX_DEPTH = 12
+# hemisphere_access gathers the leaves within reach first when rays are
+# shorter than this fraction of the octree's root cube.
+GATHER_REACH = 0.125
 
 
 @dataclass(frozen=True)
@@ -205,6 +208,7 @@ class Octree:
         root_lo = centre - half
         root_hi = centre + half
         pad = 1e-5 * (2.0 * half) + 1e-7 * float(np.max(np.abs(used)))
+        self._extent = 2.0 * half
         box, child, start, count, depth, slot_tri = _build.build_octree(
             v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad
         )
@@ -323,7 +327,11 @@ class Octree:
                              "differ in length")
         out = np.ones(len(o), np.float32)
         if len(o) and not self._empty:
+            # Gathering the leaves in reach pays when a ray reaches a small part
+            # of the scene.
+            gather = float(max_distance) < GATHER_REACH * self._extent
             with _dynamic_schedule():
                 _texel.texel_access(*self._layout(), o, n, ids, int(rays), int(seed),
-                                    np.float32(max_distance), bool(cosine), out, self._stack)
+                                    np.float32(max_distance), bool(cosine), gather, out,
+                                    self._stack)
         return out

@@ -185,6 +185,14 @@ class TexelSamples:
     def __len__(self) -> int:
         return len(self.texel)
 
+    def subset(self, which: slice | NDArray) -> TexelSamples:
+        """The samples `which` selects (a slice or index array), sharing nothing mutable."""
+        part = object.__new__(TexelSamples)
+        part.size = self.size
+        for name in ("texel", "points", "normals", "offsets"):
+            setattr(part, name, getattr(self, name)[which])
+        return part
+
 
 def _occluder_tree(positions: NDArray, faces: NDArray, occluders: Occluders | None
                    ) -> Octree:
