@@ -15,6 +15,7 @@ from embreex.mesh_construction import TriangleMesh
 from guikit.bake import (
     ORIGIN_OFFSET,
     BakeWarning,
+    Octree,
     bake_texture_ao,
     cached_texture_bake,
     hemisphere_directions,
@@ -22,6 +23,7 @@ from guikit.bake import (
     texture_cache_key,
 )
 from guikit.bake import texture as texture_module
+from guikit.bake.octree import GATHER_REACH
 from guikit.bake.texture import TexelSamples, image_to_map, map_to_image, texture_rays
 
 FLOOR = shapes.uv_grid((-2.0, -2.0), (2.0, 2.0), cells=4)
@@ -108,14 +110,14 @@ SPHERES = shapes.sphere_scene(count=6, subdivisions=2, seed=2)
 
 @pytest.mark.parametrize(
     ("max_distance", "occluders"),
-    [(None, BLOCK), (0.7, BLOCK), (None, SPHERES), (2.0, SPHERES)],
-    ids=["block, unlimited", "block, 0.7", "spheres, unlimited", "spheres, 2"],
+    [(None, BLOCK), (0.3, BLOCK), (None, SPHERES), (0.5, SPHERES)],
+    ids=["block, unlimited", "block, 0.3", "spheres, unlimited", "spheres, 0.5"],
 )
 def test_the_same_rays_give_embrees_answer_texel_for_texel(max_distance, occluders) -> None:
-    # The kernel makes its rays itself and skips the leaves none of them can
-    # reach; Embree, given the same rays (texture_rays), must agree exactly.
-    # With many spheres in reach some texels gather too many leaves and walk
-    # the whole tree instead: both paths are covered.
+    # The kernel makes its rays itself and, for rays short against the scene
+    # (0.3, 0.5), gathers the leaves they can reach first; Embree, given the
+    # same rays (texture_rays), must agree. Near the spheres some texels have
+    # too many leaves in reach and walk the tree instead; long rays always do.
     samples = TexelSamples(*FLOOR, 40)
     origins, directions = texture_rays(samples, 32, seed=3)
     scene = shapes.merge(FLOOR[:2], occluders)
@@ -126,6 +128,9 @@ def test_the_same_rays_give_embrees_answer_texel_for_texel(max_distance, occlude
     embree_access = 1.0 - blocked.reshape(-1, 32).mean(axis=1)
     ours = tree_map.ravel()[samples.texel]
     assert np.ptp(embree_access) > 0.3  # dark and light texels both
+    tree = Octree(*scene)
+    gathers = max_distance is not None and max_distance < GATHER_REACH * tree._extent
+    assert gathers == (max_distance is not None)
     assert np.mean(np.abs(ours - embree_access) < 1e-6) >= 0.999
 
 
