@@ -27,6 +27,7 @@ from guikit.bake.texture import bake_texture_ao, check_texture_size, corner_uvs
 
 # Bump when the bake's output for the same inputs changes.
 CACHE_FORMAT = 2
+TEXTURE_FORMAT = 1
 CACHE_ENV = "GUIKIT_BAKE_CACHE"
 
 
@@ -142,7 +143,7 @@ def texture_cache_key(
         arrays.append(np.asarray(normals, np.float64))
     if occluders is not None:
         arrays.extend(check_mesh(*occluders))
-    params = {"format": CACHE_FORMAT, "kind": "texture", "size": size, "rays": int(rays),
+    params = {"format": TEXTURE_FORMAT, "kind": "texture", "size": size, "rays": int(rays),
               "max_distance": repr(limit), "seed": int(seed), "padding": int(padding),
               "weighting": weighting, "normals": normals is not None,
               "occluders": occluders is not None, "shapes": [a.shape for a in arrays]}

@@ -1,10 +1,11 @@
 """One ambient-occlusion texture map for the whole scene: a UV atlas and its bake.
 
 Every object's own UV layout (see `guikit.scene.geometry`) is scaled into a
-rectangle of one square atlas, packed in shelves with a gutter of texels
-between rectangles, so the merged scene has non-overlapping UVs and one
-`guikit.bake.bake_texture_ao` call bakes every object with every other one
-as occluder (the floor's part shows the columns' contact shadows). The
+rectangle of one square atlas (the largest in a corner, the others in
+shelves beside and above it, GUTTER_TEXELS apart), so the merged scene has
+non-overlapping UVs and one `guikit.bake.bake_texture_ao` call bakes every
+object with every other one as occluder (the floor's part shows the
+columns' contact shadows). The
 floor gets the texel density its size allows; the smaller objects get
 DETAIL_DENSITY times more texels per unit of area, since their AO varies
 over shorter distances.
@@ -62,28 +63,50 @@ def _chart_size(mesh: Mesh) -> tuple[np.ndarray, np.ndarray]:
     return lo, (hi - lo) * world_per_uv
 
 
-def _shelf_pack(sizes: np.ndarray, gutter: float) -> tuple[np.ndarray, float] | None:
-    """Place rectangles (N x 2 widths, heights) in rows in the unit square, tallest first.
+class _Shelves:
+    """Rows of rectangles filling a region left to right, bottom to top."""
 
-    Returns:
-        (N x 2 lower-left corners, height used), or None when they do not fit.
-    """
-    order = np.argsort(-sizes[:, 1], kind="stable")
-    corners = np.zeros_like(sizes)
-    x = y = gutter
-    shelf = 0.0
-    for i in order:
-        w, h = sizes[i]
-        if w + 2 * gutter > 1.0:
+    def __init__(self, x0: float, y0: float, x1: float, y1: float, gutter: float) -> None:
+        self.x0, self.x1, self.y1, self.gutter = x0, x1, y1, gutter
+        self.x, self.y, self.height = x0, y0, 0.0
+
+    def place(self, w: float, h: float) -> tuple[float, float] | None:
+        """Lower-left corner for a w x h rectangle, or None when the region is full."""
+        if self.x + w > self.x1 + 1e-12:
+            self.x, self.y, self.height = self.x0, self.y + self.height + self.gutter, 0.0
+        if self.x + w > self.x1 + 1e-12 or self.y + h > self.y1 + 1e-12:
             return None
-        if x + w + gutter > 1.0:
-            x, y = gutter, y + shelf + gutter
-            shelf = 0.0
-        corners[i] = (x, y)
-        x += w + gutter
-        shelf = max(shelf, h)
-    height = y + shelf + gutter
-    return (corners, height) if height <= 1.0 else None
+        corner = (self.x, self.y)
+        self.x += w + self.gutter
+        self.height = max(self.height, h)
+        return corner
+
+
+def _pack(sizes: np.ndarray, gutter: float) -> np.ndarray | None:
+    """Place rectangles (N x 2 widths, heights) apart in the unit square, or None.
+
+    The largest goes in the lower-left corner; the others, tallest first, fill
+    shelves in the column to its right and then the strip above it.
+    """
+    corners = np.zeros_like(sizes)
+    first = int(np.argmax(sizes[:, 0] * sizes[:, 1]))
+    w0, h0 = sizes[first]
+    if w0 + 2 * gutter > 1.0 or h0 + 2 * gutter > 1.0:
+        return None
+    corners[first] = (gutter, gutter)
+    regions = [_Shelves(2 * gutter + w0, gutter, 1.0 - gutter, 1.0 - gutter, gutter),
+               _Shelves(gutter, 2 * gutter + h0, gutter + w0, 1.0 - gutter, gutter)]
+    for i in np.argsort(-sizes[:, 1], kind="stable"):
+        if i == first:
+            continue
+        for region in regions:
+            corner = region.place(*sizes[i])
+            if corner is not None:
+                corners[i] = corner
+                break
+        else:
+            return None
+    return corners
 
 
 def scene_atlas(scene: Scene, size: int = ATLAS_SIZE) -> tuple[np.ndarray, list[Chart]]:
@@ -112,11 +135,11 @@ def scene_atlas(scene: Scene, size: int = ATLAS_SIZE) -> tuple[np.ndarray, list[
     low, high = 0.0, 1.0 / world.max()
     for _ in range(40):
         middle = 0.5 * (low + high)
-        if _shelf_pack(world * middle, gutter) is None:
+        if _pack(world * middle, gutter) is None:
             high = middle
         else:
             low = middle
-    corners, _ = _shelf_pack(world * low, gutter)
+    corners = _pack(world * low, gutter)
     charts, parts = [], []
     for obj, lo, extent, corner in zip(scene.objects, los, world * low, corners, strict=True):
         uv = obj.mesh.uvs.astype(np.float64)
