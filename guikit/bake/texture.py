@@ -186,7 +186,7 @@ class TexelSamples:
         return len(self.texel)
 
     def subset(self, which: slice | NDArray) -> TexelSamples:
-        """The samples `which` selects (a slice or index array), sharing nothing mutable."""
+        """The samples `which` selects (a slice or index array; slices give views)."""
         part = object.__new__(TexelSamples)
         part.size = self.size
         for name in ("texel", "points", "normals", "offsets"):

@@ -79,9 +79,6 @@ class Mesh:
             uvs = None if uvs is None else uvs[:, ::-1]
         return Mesh(pos, nrm, indices, uvs)
 
-    def with_uvs(self, uvs: np.ndarray | None) -> Mesh:
-        """This mesh with other texture coordinates (per corner, or None)."""
-        return Mesh(self.positions, self.normals, self.indices, uvs)
 
     def triangles(self) -> np.ndarray:
         """Corner positions of every triangle, float32 (T, 3, 3)."""
