@@ -43,6 +43,7 @@ _MODE_KEYS = {
     "gtao": ("radius", "gtao_slices", "gtao_steps", "gtao_falloff", "gtao_power", "gtao_blur_count",
              "resolution_scale", "far_fade_start", "far_fade_end"),
     "baked": ("radius", "bake_rays"),
+    "aomap": ("radius", "aomap_size", "aomap_rays"),
     "off": ("radius",),
 }
 
@@ -57,9 +58,11 @@ def parse_size(text: str) -> tuple[int, int]:
 
 def mode_settings(mode: str, params: AOParams) -> dict[str, object]:
     """The capture.json entry for one mode: its weighting and parameters."""
+    from guikit.scene.aomap import ATLAS_RAYS, ATLAS_SIZE
     from guikit.scene.baked import BAKE_RAYS
 
-    values = {**params.as_dict(), "bake_rays": BAKE_RAYS}
+    values = {**params.as_dict(), "bake_rays": BAKE_RAYS, "aomap_size": ATLAS_SIZE,
+              "aomap_rays": ATLAS_RAYS}
     settings: dict[str, object] = {"mode": mode, "weighting": WEIGHTING[mode]}
     settings.update({key: values[key] for key in _MODE_KEYS[mode]})
     return settings
@@ -121,6 +124,11 @@ def run_capture(out: Path, size: tuple[int, int], modes: list[str],
 
         baked = bake_scene_access(scene, params.radius, cache_dir=bake_cache)
     with SceneRenderer(scene, width, height, params, baked_access=baked) as renderer:
+        if "aomap" in modes:
+            from guikit.scene.aomap import bake_scene_aomap, scene_atlas
+
+            renderer.set_aomap(bake_scene_aomap(scene, params.radius, cache_dir=bake_cache),
+                               scene_atlas(scene)[0])
         for index, mode in enumerate(modes):
             renderer.set_mode(mode)
             raw = dataclasses.replace(params, power=1.0, gtao_power=1.0, blur_count=0,
@@ -169,7 +177,7 @@ def capture_hud(path: Path, size: tuple[int, int], mode: str) -> None:
     with GLRenderer() as ui:
         for frame in range(10):  # frames past the first (shader compiles), lights turning
             if frame == 1:
-                scene.wait_for_bake()  # mode "baked" shows its bake, not the stand-in
+                scene.wait_for_bake()  # modes "baked", "aomap" show their bake, not the stand-in
             scene.update(1.0 / 30.0)
             Framebuffer.use_default(width, height)
             ui.begin_frame(width, height)

@@ -66,8 +66,9 @@ class GameScene:
         # The bake runs on a worker thread (its numba kernels release the GIL), so
         # choosing "baked" never freezes the game; until it is ready the frame is
         # drawn with no AO. Keyed by the radius, which is the bake's ray length.
-        self._bake_job: tuple[float, Future[Any]] | None = None
+        self._bake_job: tuple[tuple[str, float], Future[Any]] | None = None
         self._baked_radius: float | None = None
+        self._ready: dict[str, float] = {}  # mode "aomap": the radius its map has
         self._baker: ThreadPoolExecutor | None = None
         self._last_draw: float | None = None
         self._hud_age = math.inf
@@ -133,7 +134,7 @@ class GameScene:
         self._last_draw = now
         renderer = self._renderer(width, height)
         mode = self.mode
-        if mode == "baked" and not self._baked_access_ready(renderer):
+        if mode in ("baked", "aomap") and not self._baked_access_ready(renderer, mode):
             mode = "off"
         if renderer.mode != mode:
             renderer.set_mode(mode)
@@ -158,23 +159,34 @@ class GameScene:
         """True while the per-vertex AO for mode "baked" is being computed."""
         return self._bake_job is not None and not self._bake_job[1].done()
 
-    def _baked_access_ready(self, renderer: Any) -> bool:
-        """Start or collect the background bake; True once the renderer has it."""
+    def _baked_access_ready(self, renderer: Any, mode: str = "baked") -> bool:
+        """Start or collect the background bake of `mode` ("baked" per vertex, "aomap"
+        the atlas); True once the renderer has it."""
+        from guikit.scene.aomap import bake_scene_aomap
         from guikit.scene.baked import bake_scene_access
 
         radius = self.params.radius
-        if self._baked_radius == radius:
+        key = (mode, radius)
+        if (self._baked_radius if mode == "baked" else self._ready.get(mode)) == radius:
             return True
-        if self._bake_job is None or self._bake_job[0] != radius:
+        if self._bake_job is None or self._bake_job[0] != key:
             if self._baker is None:
                 self._baker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="guikit-bake")
-            self._bake_job = (radius, self._baker.submit(bake_scene_access, self._scene, radius))
+            bake = bake_scene_access if mode == "baked" else bake_scene_aomap
+            self._bake_job = (key, self._baker.submit(bake, self._scene, radius))
             self._hud_age = math.inf
-        job_radius, future = self._bake_job
+        _, future = self._bake_job
         if not future.done():
             return False
-        renderer.set_baked_access(future.result())
-        self._baked_radius, self._bake_job = job_radius, None
+        if mode == "baked":
+            renderer.set_baked_access(future.result())
+            self._baked_radius = radius
+        else:
+            from guikit.scene.aomap import scene_atlas
+
+            renderer.set_aomap(future.result(), scene_atlas(self._scene)[0])
+            self._ready[mode] = radius
+        self._bake_job = None
         self._hud_age = math.inf
         return True
 
@@ -253,6 +265,7 @@ class GameScene:
             self._gl.release()
             self._gl = None
         self._baked_radius = None
+        self._ready.clear()
         if self._baker is not None:
             self._baker.shutdown(wait=False, cancel_futures=True)
             self._baker, self._bake_job = None, None

@@ -11,11 +11,11 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
-MODES = ("ssao", "crytek", "gtao", "baked", "off")
+MODES = ("ssao", "crytek", "gtao", "baked", "aomap", "off")
 """The ambient-occlusion modes, in the order Next AO Mode cycles through them."""
 
 WEIGHTING = {"ssao": "cosine", "crytek": "uniform", "gtao": "cosine", "baked": "uniform",
-             "off": "uniform"}
+             "aomap": "uniform", "off": "uniform"}
 """Which ray-traced AO each mode estimates: "uniform" is the seed's h/N over the
 hemisphere; "cosine" weights each direction by n . d (what the n . v term of
 Luna's SSAO and GTAO's arc integral estimate)."""

@@ -58,6 +58,9 @@ SHADOW_SIZE = 2048
 _LAYOUT = ((0, 3, "f4"), (1, 3, "f4"), (2, 3, "f4"), (3, 1, "f4"), (4, 1, "f4"), (5, 1, "f4"))
 _SKY_CLEAR = (0.0, 0.0, 1.0, 0.0)
 _UNIT_NORMAL, _UNIT_DEPTH, _UNIT_AO, _UNIT_RANDOM, _UNIT_SHADOW, _UNIT_GUIDE = 0, 1, 2, 3, 4, 5
+# Mode "aomap": the same vertices split at UV seams, with their atlas UV, and the map.
+_LAYOUT_UV = (*_LAYOUT, (6, 2, "f4"))
+_UNIT_AOMAP = 6
 
 
 class SceneRenderer:
@@ -230,6 +233,7 @@ class SceneRenderer:
             program["u_ao_map"] = _UNIT_AO
             program["u_shadow_map"] = _UNIT_SHADOW
             program["u_ambient"] = np.asarray(self.scene.ambient, np.float32)
+            program["u_aomap"] = _UNIT_AOMAP
             self._lit_programs[key] = program
         return program
 
@@ -292,6 +296,31 @@ class SceneRenderer:
             # The debug view of the AO map then shows plain white, not a stale map.
             with GLStateSnapshot():
                 self._clear_ao()
+
+    def set_aomap(self, access_map: np.ndarray, uvs: np.ndarray) -> None:
+        """Give mode "aomap" the scene's AO atlas (see guikit.scene.aomap).
+
+        Args:
+            access_map: (S, S) access, row 0 at v = 0 (as bake_scene_aomap gives it).
+            uvs: (T, 3, 2) atlas UVs of `scene.merged`'s triangle corners.
+        """
+        from guikit.scene.aomap import split_uv_seams
+
+        source, uv, indices = split_uv_seams(self.scene.merged, uvs)
+        data = np.ascontiguousarray(np.hstack([self.scene.vertex_data()[source], uv]))
+        size = np.shape(access_map)
+        with GLStateSnapshot():
+            for old in getattr(self, "_aomap_objects", ()):  # a map for another radius
+                old.release()
+                self._objects.remove(old)
+            buffer = Buffer(data, usage="static")
+            index = Buffer(indices.ravel(), target="element", usage="static")
+            self._aomap_vao = VertexArray(buffer, _LAYOUT_UV, index)
+            self._aomap_texture = Texture2D(size[1], size[0], "r16f", filter="linear",
+                                            data=np.ascontiguousarray(access_map, np.float32))
+            self._aomap_objects = (self._aomap_vao, self._aomap_texture, index, buffer)
+            for obj in reversed(self._aomap_objects):
+                self._keep(obj)
 
     def set_baked_access(self, access: np.ndarray) -> None:
         """Replace the per-vertex access used by mode "baked" (one value per vertex)."""
@@ -500,6 +529,8 @@ class SceneRenderer:
     def _access_source(self) -> int:
         if self.mode in AO_MODES:
             return 0
+        if self.mode == "aomap" and getattr(self, "_aomap_vao", None) is not None:
+            return 3
         return 1 if self.mode == "baked" else 2
 
     def _lighting_pass(self, output: int | None = None, fbo: Framebuffer | None = None) -> None:
@@ -516,7 +547,10 @@ class SceneRenderer:
         GL.glDepthFunc(GL.GL_EQUAL)
         self.ao_result.use(_UNIT_AO)
         self.shadow_texture.use(_UNIT_SHADOW)
-        prog = self._lit_program(self._access_source(), output)
+        source = self._access_source()
+        prog = self._lit_program(source, output)
+        if source == 3:
+            self._aomap_texture.use(_UNIT_AOMAP)
         prog["u_view_proj"] = self.view_proj
         prog["u_view_proj_tex"] = ssao.texture_matrix() @ self.view_proj
         prog["u_shadow_transform"] = ssao.texture_matrix() @ self.light_view_proj
@@ -524,7 +558,10 @@ class SceneRenderer:
         prog["u_light_dir"] = np.array([lt.direction for lt in self.lights], np.float32)
         prog["u_light_strength"] = self._light_strength
         prog.use()
-        self._draw_scene()
+        if source == 3:
+            self._aomap_vao.draw(self._index_count)
+        else:
+            self._draw_scene()
         GL.glDepthFunc(GL.GL_LEQUAL)
         GL.glDisable(GL.GL_CULL_FACE)
         sky = self._sky_programs[output]

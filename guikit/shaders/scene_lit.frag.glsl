@@ -6,12 +6,14 @@ in vec3 v_normal;
 in vec3 v_albedo;
 in vec2 v_material;
 in float v_access;
+in vec2 v_uv;
 in vec4 v_ao_coord;
 in vec4 v_shadow_coord;
 
 uniform sampler2D u_ao_map;          // .r is the access
+uniform sampler2D u_aomap;           // mode "aomap": the scene's baked AO atlas
 uniform sampler2DShadow u_shadow_map;
-// ACCESS_SOURCE (0: AO map, 1: baked per-vertex, 2: none) and OUTPUT (0: lit
+// ACCESS_SOURCE (0: AO map, 1: baked per-vertex, 2: none, 3: baked atlas) and OUTPUT (0: lit
 // colour, 1: access as grey, 2: constant 1/8) are #defines, one program each:
 // llvmpipe runs both sides of a branch on a uniform, which cost the lit colour
 // about a tenth.
@@ -36,6 +38,8 @@ float ambient_access() {
     return clamp(textureProj(u_ao_map, v_ao_coord.xyw).r, 0.0, 1.0);
 #elif ACCESS_SOURCE == 1
     return v_access;
+#elif ACCESS_SOURCE == 3
+    return texture(u_aomap, v_uv).r;
 #else
     return 1.0;
 #endif
