@@ -11,11 +11,14 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from guikit.bake import _build, _trace
+from guikit.bake import _build, _texel, _trace
 from guikit.bake._validate import check_max_distance, check_mesh, check_rays
 
 DEFAULT_LEAF_SIZE = 60
 DEFAULT_MAX_DEPTH = 12
+# hemisphere_access gathers the leaves within reach first when rays are
+# shorter than this fraction of the octree's root cube.
+GATHER_REACH = 0.125
 
 
 @dataclass(frozen=True)
@@ -205,6 +208,7 @@ class Octree:
         root_lo = centre - half
         root_hi = centre + half
         pad = 1e-5 * (2.0 * half) + 1e-7 * float(np.max(np.abs(used)))
+        self._extent = 2.0 * half
         box, child, start, count, depth, slot_tri = _build.build_octree(
             v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad
         )
@@ -292,3 +296,42 @@ class Octree:
             hit = slot >= 0
             triangle[hit] = self._slot_ids[slot[hit]]
         return distance, triangle
+
+    def hemisphere_access(
+        self, origins: ArrayLike, normals: ArrayLike, keys: ArrayLike, *, rays: int,
+        seed: int = 0, max_distance: float = np.inf, cosine: bool = False,
+    ) -> NDArray[np.float32]:
+        """Fraction of `rays` directions over each normal's hemisphere that hit nothing.
+
+        The directions are made inside the kernel (see `guikit.bake._texel`):
+        a stratified lattice shifted by random numbers drawn from (seed, key),
+        so point i's result depends on its key, not on the batch it is in.
+
+        Args:
+            origins: N x 3 ray origins.
+            normals: N x 3 unit normals.
+            keys: N non-negative integers naming the points (texel indices).
+            rays: Directions per point.
+            seed: Seed of the random shifts.
+            max_distance: Hits farther than this do not count.
+            cosine: Cosine-weighted instead of uniform directions.
+
+        Returns:
+            N float32 values in [0, 1].
+        """
+        o = np.ascontiguousarray(origins, dtype=np.float64).reshape(-1, 3)
+        n = np.ascontiguousarray(normals, dtype=np.float64).reshape(-1, 3)
+        ids = np.ascontiguousarray(keys, dtype=np.int64).reshape(-1)
+        if not (len(o) == len(n) == len(ids)):
+            raise ValueError(f"origins ({len(o)}), normals ({len(n)}) and keys ({len(ids)}) "
+                             "differ in length")
+        out = np.ones(len(o), np.float32)
+        if len(o) and not self._empty:
+            # Gathering the leaves in reach pays when a ray reaches a small part
+            # of the scene.
+            gather = float(max_distance) < GATHER_REACH * self._extent
+            with _dynamic_schedule():
+                _texel.texel_access(*self._layout(), o, n, ids, int(rays), int(seed),
+                                    np.float32(max_distance), bool(cosine), gather, out,
+                                    self._stack)
+        return out

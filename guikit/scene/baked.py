@@ -42,13 +42,18 @@ def bake_scene_access(scene: Scene, radius: float, *, rays: int = BAKE_RAYS,
                        cache_dir=cache_dir)
 
 
+NEEDS_BAKER = ("baked", "aomap")
+"""The AO modes whose maps the octree baker (numba) makes."""
+
+
 def baked_mode_missing() -> str | None:
     """None when mode "baked" can run, else one line naming the extra to install (numba)."""
     return missing_extra("numba", 'AO mode "baked"')
 
 
 def available_modes() -> tuple[str, ...]:
-    """The AO modes this install can run: `MODES`, less "baked" without the bake extra.
+    """The AO modes this install can run: `MODES`, less the baked ones ("baked", "aomap")
+    without the bake extra.
 
     The first call that finds "baked" missing logs the reason once.
     """
@@ -59,7 +64,7 @@ def available_modes() -> tuple[str, ...]:
     if not _warned_missing:
         _warned_missing = True
         log.warning("%s; skipping that mode", message)
-    return tuple(mode for mode in MODES if mode != "baked")
+    return tuple(mode for mode in MODES if mode not in NEEDS_BAKER)
 
 
 __all__ = ["BAKE_RAYS", "available_modes", "bake_scene_access", "baked_mode_missing"]
