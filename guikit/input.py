@@ -32,6 +32,7 @@ from pathlib import Path
 from typing import Any, Generic, TypeVar
 
 from guikit import _bindings_io as files
+from guikit import savefile
 from guikit.events import (
     ControllerButton,
     ControllerButtonPressed,
@@ -416,7 +417,7 @@ class KeyBindings(Generic[Action]):
             OSError: when the directory or file cannot be written (the old file stays).
             TypeError, ValueError: when `to_dict` gives what JSON cannot hold.
         """
-        files.write_json_atomically(Path(path), self.to_dict())
+        savefile.write_json_atomically(Path(path), self.to_dict())
 
     @classmethod
     def load(cls, path: str | os.PathLike[str], defaults: Mapping[Action, Binding], *,
@@ -448,7 +449,7 @@ class KeyBindings(Generic[Action]):
         """
         bindings = cls(defaults, reserved_keys=reserved_keys, reserved_buttons=reserved_buttons)
         target = Path(path)
-        files.remove_stale_temporaries(target)
+        savefile.remove_stale_temporaries(target)
         try:
             problems = bindings._read(target)
         except Exception as error:  # a settings file must never stop a game
@@ -459,7 +460,7 @@ class KeyBindings(Generic[Action]):
         return bindings
 
     def _read(self, target: Path) -> list[str]:
-        data, problems = files.read_json_object(target)
+        data, problems = savefile.read_json_object(target)
         if data is None:
             return problems
         entries, problems = files.saved_entries(data)
@@ -517,7 +518,7 @@ class KeyBindings(Generic[Action]):
 
     def _reject_file(self, target: Path, problems: list[str]) -> None:
         self.problems = tuple(problems)
-        kept = files.move_aside(target)
+        kept = savefile.move_aside(target)
         logger.warning("key bindings file %s is bad (%s); using defaults for what is bad; "
                        "the file %s", target, "; ".join(problems), kept)
 
