@@ -57,7 +57,7 @@ def run_guikit(frames: int, layer_cache: bool, backdrop: bool = True) -> dict[st
     from OpenGL import GL
 
     from guikit import Button, Container
-    from guikit.events import Key, KeyReleased
+    from guikit.events import Key, KeyPressed
     from guikit.gl import Framebuffer, Texture2D
     from guikit.render.gl import GLRenderer
 
@@ -68,7 +68,7 @@ def run_guikit(frames: int, layer_cache: bool, backdrop: bool = True) -> dict[st
         menu.pack(Button(f"Button {index}", position=_layout(index), size=(BUTTON_W, BUTTON_H),
                          text_size=14))
     background = renderer.theme.background
-    step = KeyReleased(Key.DOWN)
+    step = KeyPressed(Key.DOWN)
 
     def frame(move: bool, finish: bool = True) -> float:
         start = time.perf_counter()

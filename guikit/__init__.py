@@ -4,35 +4,27 @@ Importing guikit loads neither pysdl2, pygame nor PyOpenGL and touches no
 display: the public names below are resolved lazily, on first use, and the
 windowing and GL code lives in `guikit.backends` and `guikit.gl`. That keeps
 guikit safe to embed in a pygame app, which brings its own SDL2.
+
+The widget names come from `guikit.gui.EXPORTS` (the one list a new widget is
+added to); the rest are listed here.
 """
 
 from __future__ import annotations
 
 import importlib
-from typing import TYPE_CHECKING, Any
+from typing import Any
+
+from guikit.gui import EXPORTS as _WIDGET_EXPORTS
 
 __version__ = "0.1.0"
 
 _LAZY_EXPORTS = {
-    "Component": "guikit.gui.component",
-    "Container": "guikit.gui.container",
-    "Label": "guikit.gui.label",
-    "Button": "guikit.gui.button",
-    "ButtonState": "guikit.gui.button",
+    **_WIDGET_EXPORTS,
     "State": "guikit.states",
     "StateStack": "guikit.states",
     "KeyBindings": "guikit.input",
     "Application": "guikit.app",
 }
-
-if TYPE_CHECKING:
-    from guikit.app import Application
-    from guikit.gui.button import Button, ButtonState
-    from guikit.gui.component import Component
-    from guikit.gui.container import Container
-    from guikit.gui.label import Label
-    from guikit.input import KeyBindings
-    from guikit.states import State, StateStack
 
 
 def __getattr__(name: str) -> Any:
@@ -48,15 +40,4 @@ def __dir__() -> list[str]:
     return sorted([*globals(), *_LAZY_EXPORTS])
 
 
-__all__ = [
-    "Application",
-    "Button",
-    "ButtonState",
-    "Component",
-    "Container",
-    "KeyBindings",
-    "Label",
-    "State",
-    "StateStack",
-    "__version__",
-]
+__all__ = sorted([*_LAZY_EXPORTS, "__version__"])

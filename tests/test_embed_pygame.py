@@ -64,10 +64,11 @@ renderer.begin_frame(W, H, target=frame)
 reference_menu.draw(renderer)
 renderer.end_frame()
 
-# Keyboard: Down then Return (the container acts on key release).
+# Keyboard: Down (moves on the press) then Return (activates on its release).
 E = pygame.event.Event
 taken_keys = post_and_handle(overlay, E(pygame.KEYDOWN, key=pygame.K_DOWN, mod=0),
                              E(pygame.KEYUP, key=pygame.K_DOWN, mod=0),
+                             E(pygame.KEYDOWN, key=pygame.K_RETURN, mod=0),
                              E(pygame.KEYUP, key=pygame.K_RETURN, mod=0))
 # Mouse: click Quit.
 quit_centre = (100 + 100, 40 + 50 + 56 * 2 + 22)
@@ -150,7 +151,8 @@ def test_surface_overlay_draws_the_menu_over_the_game(surface_child: dict) -> No
 
 def test_surface_overlay_takes_keyboard_and_mouse(surface_child: dict) -> None:
     assert surface_child["chosen"] == ["Options", "Quit"]
-    assert surface_child["taken_keys"] == [False, True, True]  # KEYDOWN is not navigation
+    # The GUI acted on both keys, so the game sees neither half of either (issue 10).
+    assert surface_child["taken_keys"] == [True, True, True, True]
     assert surface_child["taken_mouse"] == [True, True, True]
     assert surface_child["taken_quit"] == [False]  # the game's quit handling still runs
     after = surface_child["after"]

@@ -88,9 +88,26 @@ def test_all_buttons_disabled_after_selection_leaves_nothing_selected() -> None:
     assert menu.selected is b
 
 
-def test_a_tap_moves_exactly_one_step_on_release() -> None:
+def test_navigation_moves_on_each_press_and_repeat_not_on_release() -> None:
+    # Issue 10 moved navigation to the press (held keys repeat); a tap is still one step.
     menu, (a, b, c) = make_menu("A", "B", "C")
-    menu.handle_event(KeyPressed(Key.DOWN))
+    assert menu.handle_event(KeyPressed(Key.DOWN)) is True
+    assert menu.selected is b, "the press moves"
+    assert menu.handle_event(KeyPressed(Key.DOWN, repeat=True)) is True
+    assert menu.selected is c, "a held key's repeat moves again"
+    assert menu.handle_event(KeyReleased(Key.DOWN)) is True, "the release is consumed too"
+    assert menu.selected is c, "the release does not move"
+    tap(menu, Key.S)
+    assert menu.selected is a
+    tap(menu, Key.W)
+    tap(menu, Key.UP)
+    assert menu.selected is b
+
+
+def test_the_books_release_timing_is_an_option() -> None:
+    menu = Container(keys=NavigationKeys(on_release=True))
+    a, b, c = (menu.pack(Button(name)) for name in "ABC")
+    assert menu.handle_event(KeyPressed(Key.DOWN)) is True
     assert menu.selected is a, "the press alone must not move the selection"
     menu.handle_event(KeyPressed(Key.DOWN, repeat=True))
     menu.handle_event(KeyReleased(Key.DOWN))

@@ -7,7 +7,7 @@ import pytest
 from OpenGL import GL
 
 from guikit import Button, Container, Label
-from guikit.events import Key, KeyReleased
+from guikit.events import Key, KeyPressed
 from guikit.gl import Framebuffer, Texture2D
 from guikit.render.gl import GLRenderer
 from guikit.resources import Image
@@ -107,7 +107,7 @@ def test_unchanged_frame_rebuilds_nothing_and_a_move_rebuilds_two(renderer, targ
     assert renderer.stats.vertex_rebuilds == 0
     assert renderer.stats.recorded == 0
     assert np.array_equal(first, second)
-    menu.handle_event(KeyReleased(Key.DOWN))
+    menu.handle_event(KeyPressed(Key.DOWN))
     moved = draw(renderer, target, menu)
     assert renderer.stats.recorded == 2, "only the two buttons that changed are re-recorded"
     assert renderer.stats.vertex_rebuilds == 1
@@ -119,7 +119,7 @@ def test_partial_repaint_matches_a_fresh_full_drawing(gl_context, target) -> Non
     with GLRenderer() as cached, GLRenderer(layer_cache=False) as fresh:
         draw(cached, target, menu)
         for _ in range(3):
-            menu.handle_event(KeyReleased(Key.DOWN))
+            menu.handle_event(KeyPressed(Key.DOWN))
             repainted = draw(cached, target, menu).astype(int)
             assert cached.stats.repainted_quads < cached.stats.quads / 3
             menu._cache_key = None  # let the second renderer record from scratch
@@ -288,7 +288,7 @@ def test_opaque_backdrop_layer_is_copied_and_stays_exact(gl_context, target) -> 
             if step == 2:
                 label.text = "a longer status line"  # more quads: matched head and tail
             elif step:
-                menu.handle_event(KeyReleased(Key.DOWN))
+                menu.handle_event(KeyPressed(Key.DOWN))
             shown = frame(cached)
             if step:
                 assert cached.stats.repainted_quads < cached.stats.quads / 2
@@ -357,7 +357,7 @@ def test_a_root_at_the_origin_repaints_when_its_list_changes_in_place(renderer, 
     for row in range(3):
         menu.pack(Button(f"B{row}", position=(10, 10 + 40 * row), size=(80, 32)))
     before = draw(renderer, target, menu)
-    menu.handle_event(KeyReleased(Key.DOWN))
+    menu.handle_event(KeyPressed(Key.DOWN))
     after = draw(renderer, target, menu)
     assert not np.array_equal(before[20:40, 14:18], after[20:40, 14:18]), "first deselected"
     assert not np.array_equal(before[60:80, 14:18], after[60:80, 14:18]), "second selected"
@@ -374,7 +374,7 @@ def test_gl_3_3_path_without_base_instance_draws_the_same(gl_context, target) ->
             menu.select(0)
             frames = [draw(renderer, target, menu)]
             for _ in range(3):
-                menu.handle_event(KeyReleased(Key.DOWN))
+                menu.handle_event(KeyPressed(Key.DOWN))
                 frames.append(draw(renderer, target, menu))
             assert renderer.stats.repainted_quads < renderer.stats.quads
             shots.append(frames)

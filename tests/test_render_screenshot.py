@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from guikit import Button, Container, Label
-from guikit.events import Key, KeyReleased
+from guikit.events import Key, KeyPressed
 from guikit.imageio import load_image, save_png
 from guikit.resources import Image
 from guikit.theme import Theme, rounded_box
@@ -58,7 +58,7 @@ def render_menu(path: Path) -> np.ndarray:
 
     theme = Theme.default()
     menu = build_menu(theme)
-    menu.handle_event(KeyReleased(Key.DOWN))  # Settings selected: show a moved selection
+    menu.handle_event(KeyPressed(Key.DOWN))  # Settings selected: show a moved selection
     panel, margins = rounded_box(fill=(0.07, 0.085, 0.12, 0.82), border=(1, 1, 1, 0.09),
                                  border_width=1, radius=16)
     texture = Texture2D(W, H, "rgba8")

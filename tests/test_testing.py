@@ -134,12 +134,13 @@ def test_up_wraps_to_the_last_button() -> None:
     assert chosen == ["Exit"]
 
 
-def test_pressing_without_releasing_does_not_navigate() -> None:
-    # The book's container moves on key release, so a press alone changes nothing.
+def test_a_press_navigates_and_its_release_does_not() -> None:
+    # Navigation moves on the press (issue 10; the book's release timing is
+    # NavigationKeys(on_release=True)), so the release of the same key changes nothing.
     menu, _chosen = build_main_menu()
     drive = Driver(menu)
     drive.press("Down")
-    assert menu.selected.text == "Play"
+    assert menu.selected.text == "Settings"
     drive.release("Down")
     assert menu.selected.text == "Settings"
 

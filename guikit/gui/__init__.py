@@ -1,14 +1,46 @@
-"""The widget hierarchy: Component, Container, Label, Button.
+"""The widget hierarchy: Component, Container, the layout boxes and the widgets.
 
-Widgets can be created, navigated and activated with no window and no GL
-context; only drawing needs a Renderer.
+Widgets can be created, navigated, laid out and activated with no window and no
+GL context; only drawing needs a Renderer.
+
+`EXPORTS` is the one list of public widget names: adding a widget is one module
+plus one line here (guikit's own lazy exports are built from this table).
 """
 
 from __future__ import annotations
 
-from guikit.gui.button import Button, ButtonState
-from guikit.gui.component import Component
-from guikit.gui.container import Container, NavigationKeys
-from guikit.gui.label import Label
+import importlib
+from typing import Any
 
-__all__ = ["Button", "ButtonState", "Component", "Container", "Label", "NavigationKeys"]
+EXPORTS = {
+    "Button": "guikit.gui.button",
+    "ButtonState": "guikit.gui.button",
+    "CallbackSlot": "guikit.gui.weak",
+    "Component": "guikit.gui.component",
+    "Container": "guikit.gui.container",
+    "Grid": "guikit.gui.layout",
+    "HBox": "guikit.gui.layout",
+    "Label": "guikit.gui.label",
+    "NavigationKeys": "guikit.gui.container",
+    "Observable": "guikit.gui.properties",
+    "Panel": "guikit.gui.panel",
+    "VBox": "guikit.gui.layout",
+    "weak_callback": "guikit.gui.weak",
+}
+"""Public name -> the module that defines it."""
+
+
+def __getattr__(name: str) -> Any:
+    module_name = EXPORTS.get(name)
+    if module_name is None:
+        raise AttributeError(f"module 'guikit.gui' has no attribute {name!r}")
+    value = getattr(importlib.import_module(module_name), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *EXPORTS])
+
+
+__all__ = sorted(EXPORTS)

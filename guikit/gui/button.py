@@ -3,17 +3,20 @@
 from __future__ import annotations
 
 import enum
-from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from guikit.events import MouseButton, MouseButtonPressed, MouseButtonReleased
 from guikit.gui.component import Component
+from guikit.gui.properties import Observable
+from guikit.gui.weak import CallbackSlot
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
+
     from guikit.events import Event
     from guikit.render.base import Renderer
     from guikit.text.font import Font
-    from guikit.theme import ButtonSkins
+    from guikit.theme import ButtonSkins, Theme
 
 DEFAULT_BUTTON_SIZE = (200.0, 44.0)
 
@@ -24,6 +27,14 @@ class ButtonState(enum.Enum):
     NORMAL = "normal"
     SELECTED = "selected"
     PRESSED = "pressed"
+
+
+def _text_size(value: int | None) -> int | None:
+    if value is None:
+        return None
+    if int(value) <= 0:
+        raise ValueError(f"text size must be positive, got {value!r}")
+    return int(value)
 
 
 class Button(Component):
@@ -37,19 +48,32 @@ class Button(Component):
     hands it every event; a click on it deactivates it again. A caption wider
     than the button less the theme's horizontal padding is cut at the padding.
 
+    The state is derived from the flags (PRESSED while an active toggle, else
+    SELECTED while selected, else NORMAL), so no sequence of calls can leave it
+    out of step. A hovered button is drawn with the SELECTED skin.
+
     Args:
         text: the caption, drawn centred.
-        on_click: called with no arguments on activation. Keep it from holding its
-            owner strongly (see docs/gui.md: weakref.WeakMethod or a weak self).
+        on_click: called with no arguments on activation. A bound method is held
+            weakly, so a button does not keep the screen that owns it alive.
         toggle: whether activation latches until `deactivate()`.
         position: (x, y) relative to the parent.
-        size: (width, height); 200 x 44 by default.
+        size: (width, height); 200 x 44 when hand-placed, measured from the caption in
+            layout containers. A size given here is kept by layouts too.
         skins: per-state skins that replace the theme's for this button.
         font: a font that replaces the theme's button font.
         text_size: a text size in pixels that replaces the theme's.
     """
 
     style_section = "button"
+    on_click = CallbackSlot()
+    text = Observable("", convert=str, layout=True, doc="The caption.")
+    skins = Observable(None, identity=True,
+                       doc="Per-button skins replacing the theme's, or None to use the theme.")
+    font = Observable(None, identity=True, layout=True,
+                      doc="A font replacing the theme's button font, or None.")
+    text_size = Observable(None, convert=_text_size, layout=True,
+                           doc="A text size replacing the theme's, or None.")
 
     def __init__(
         self,
@@ -58,19 +82,21 @@ class Button(Component):
         on_click: Callable[[], object] | None = None,
         toggle: bool = False,
         position: tuple[float, float] = (0.0, 0.0),
-        size: tuple[float, float] = DEFAULT_BUTTON_SIZE,
+        size: tuple[float, float] | None = None,
         skins: ButtonSkins | None = None,
         font: Font | None = None,
         text_size: int | None = None,
     ) -> None:
         super().__init__(position=position, size=size)
-        self._text = str(text)
+        if size is None:
+            self._size = DEFAULT_BUTTON_SIZE
+        self.text = text
         self.on_click = on_click
         self._toggle = bool(toggle)
-        self._state = ButtonState.NORMAL
-        self._skins = skins
-        self._font = font
-        self._text_size = text_size
+        self._armed = False
+        self.skins = skins
+        self.font = font
+        self.text_size = text_size
 
     @property
     def is_selectable(self) -> bool:
@@ -80,108 +106,85 @@ class Button(Component):
     # -- properties -----------------------------------------------------------------------
 
     @property
-    def text(self) -> str:
-        """The caption."""
-        return self._text
-
-    @text.setter
-    def text(self, value: str) -> None:
-        value = str(value)
-        if value != self._text:
-            self._text = value
-            self.invalidate()
-
-    @property
     def toggle(self) -> bool:
-        """Whether activation latches (PRESSED) until `deactivate()`."""
+        """Whether activation latches (PRESSED) until `deactivate()`.
+
+        Turning it off while the button is latched releases the button.
+        """
         return self._toggle
 
     @toggle.setter
     def toggle(self, value: bool) -> None:
-        self._toggle = bool(value)
+        value = bool(value)
+        if value == self._toggle:
+            return
+        if not value and self._is_active:
+            self.deactivate()
+        self._toggle = value
+        self.invalidate()
 
     @property
     def state(self) -> ButtonState:
-        """NORMAL, SELECTED or PRESSED."""
-        return self._state
-
-    def _set_state(self, state: ButtonState) -> None:
-        if state is not self._state:
-            self._state = state
-            self.invalidate()
+        """NORMAL, SELECTED or PRESSED (the book's state; hover is not part of it)."""
+        if self._is_active and self._toggle:
+            return ButtonState.PRESSED
+        return ButtonState.SELECTED if self._is_selected else ButtonState.NORMAL
 
     @property
-    def skins(self) -> ButtonSkins | None:
-        """Per-button skins replacing the theme's, or None to use the theme."""
-        return self._skins
-
-    @skins.setter
-    def skins(self, value: ButtonSkins | None) -> None:
-        if value is not self._skins:
-            self._skins = value
-            self.invalidate()
-
-    @property
-    def font(self) -> Font | None:
-        """A font replacing the theme's button font, or None."""
-        return self._font
-
-    @font.setter
-    def font(self, value: Font | None) -> None:
-        if value is not self._font:
-            self._font = value
-            self.invalidate()
-
-    @property
-    def text_size(self) -> int | None:
-        """A text size replacing the theme's, or None."""
-        return self._text_size
-
-    @text_size.setter
-    def text_size(self, value: int | None) -> None:
-        if value != self._text_size:
-            self._text_size = value
-            self.invalidate()
+    def _state(self) -> ButtonState:
+        # The skin drawn: the book's state, with a hovered NORMAL button highlighted.
+        state = self.state
+        if state is ButtonState.NORMAL and self._hovered:
+            return ButtonState.SELECTED
+        return state
 
     # -- book behaviour -------------------------------------------------------------------
-
-    def select(self) -> None:
-        """Select and show the SELECTED skin."""
-        super().select()
-        self._set_state(ButtonState.SELECTED)
-
-    def deselect(self) -> None:
-        """Deselect and show the NORMAL skin."""
-        super().deselect()
-        self._set_state(ButtonState.NORMAL)
 
     def activate(self) -> None:
         """Press: toggle buttons show PRESSED, the callback runs, others deactivate at once."""
         super().activate()
-        if self._toggle:
-            self._set_state(ButtonState.PRESSED)
-        if self.on_click is not None:
-            self.on_click()
+        callback = self.on_click
+        if callback is not None:
+            callback()
         if not self._toggle:
             self.deactivate()
 
-    def deactivate(self) -> None:
-        """Release; a toggle button goes back to SELECTED or NORMAL."""
-        super().deactivate()
-        if self._toggle:
-            self._set_state(ButtonState.SELECTED if self._is_selected else ButtonState.NORMAL)
+    # -- events ---------------------------------------------------------------------------
 
     def handle_event(self, event: Event) -> bool:
-        """An active toggle button takes clicks: a click on it deactivates it."""
-        if not (self._is_active and self._toggle):
+        """A left press on the button arms it; the release over it clicks.
+
+        The root container captures the pointer for the pressed button, so the
+        release arrives here wherever it happens; only a release over the button
+        clicks. A click on a latched toggle button releases it instead.
+        """
+        if not isinstance(event, MouseButtonPressed | MouseButtonReleased):
             return False
-        if isinstance(event, MouseButtonPressed | MouseButtonReleased):
-            if event.button != MouseButton.LEFT or not self.contains_point(event.x, event.y):
-                return False
-            if isinstance(event, MouseButtonReleased):
-                self.deactivate()
-            return True
-        return False
+        if event.button != MouseButton.LEFT:
+            return False
+        inside = self.contains_point(event.x, event.y)
+        if isinstance(event, MouseButtonPressed):
+            self._armed = inside
+            return inside
+        armed, self._armed = self._armed, False
+        if not (armed and inside):
+            return armed
+        if self._is_active and self._toggle:
+            self.deactivate()
+        elif self.can_be_selected:
+            self.activate()
+        return True
+
+    # -- layout ---------------------------------------------------------------------------
+
+    def measure(self, theme: Theme) -> tuple[float, float]:
+        """The caption's width and line height in the button's font, plus the padding."""
+        style = self.style(theme)
+        font = self._font or style.font
+        size = self._text_size or style.text_size
+        pad_x, pad_y = style.padding
+        text_width, _ = font.measure(self._text, size) if self._text else (0.0, 0.0)
+        return text_width + 2 * pad_x, font.metrics(size).box_height + 2 * pad_y
 
     # -- drawing --------------------------------------------------------------------------
 
@@ -219,4 +222,4 @@ class Button(Component):
             renderer.pop_clip()
 
     def __repr__(self) -> str:
-        return f"<Button {self._text!r} {self._state.name}>"
+        return f"<Button {self._text!r} {self.state.name}>"

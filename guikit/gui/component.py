@@ -11,18 +11,55 @@ like calls `invalidate()`, and only when the value really changed. That sets
 the component's dirty flag and tells the parent chain, so a container redraws
 only the children that changed and a frame where nothing changed costs one
 dirty check at the root.
+
+Layout: a component reports the size it would like (`preferred_size`, from
+`measure(theme)` unless a size was given), clamped to `min_size` / `max_size`.
+A setter that changes that size calls `invalidate_layout()`, which tells the
+parent; the layout containers re-arrange only what changed, before the next
+draw, hit test or navigation.
 """
 
 from __future__ import annotations
 
+import math
 import weakref
 from abc import ABC, abstractmethod
-from typing import TYPE_CHECKING, Any
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any, ClassVar
+
+from guikit.gui.properties import Observable, as_size, non_negative_size
+from guikit.gui.weak import weak_ref_callable
 
 if TYPE_CHECKING:
     from guikit.events import Event
     from guikit.gui.container import Container
     from guikit.render.base import Renderer
+    from guikit.theme import Theme
+
+FOCUS_DIRECTIONS = ("up", "down", "left", "right", "next", "previous")
+"""The keys of `Component.focus_neighbors`."""
+
+ANCHORS = ("center", "top", "bottom", "left", "right", "top_left", "top_right", "bottom_left",
+           "bottom_right")
+"""Where a component can be anchored in its parent (or, for a root, in the window)."""
+
+_INF = math.inf
+
+
+def _anchor(value: str | None) -> str | None:
+    if value is None:
+        return None
+    name = str(value).lower().replace("-", "_").replace("centre", "center")
+    if name not in ANCHORS:
+        raise ValueError(f"unknown anchor {value!r}; known: {', '.join(ANCHORS)}")
+    return name
+
+
+def _expand(value: float) -> float:
+    number = float(value)
+    if not number >= 0 or number == _INF:
+        raise ValueError(f"expand must be a finite number >= 0, got {value!r}")
+    return number
 
 
 class Component(ABC):
@@ -33,28 +70,64 @@ class Component(ABC):
 
     Args:
         position: (x, y) relative to the parent's origin, in pixels.
-        size: (width, height) in pixels.
-        visible: hidden components are not drawn, hit or selected.
+        size: (width, height) in pixels. A size given here (or set later) is also the
+            component's `preferred_size` in layout containers; None measures it.
+        visible: hidden components are not drawn, hit, selected or laid out.
         enabled: disabled components are drawn but cannot be selected or activated.
     """
+
+    accepts_text: ClassVar[bool] = False
+    """Whether the widget takes TextInput / TextEditing when focused (text fields)."""
+
+    style_section: ClassVar[str] = ""
+    """The theme section the widget's style is read from ("" when it has none)."""
+
+    min_size = Observable((0.0, 0.0), convert=as_size, validate=non_negative_size,
+                          layout=True, redraw=False,
+                          doc="The smallest (width, height) layout may give this component.")
+    max_size = Observable((_INF, _INF), convert=as_size, validate=non_negative_size,
+                          layout=True, redraw=False,
+                          doc="The largest (width, height) layout may give this component.")
+    expand = Observable(0.0, convert=_expand, layout=True, redraw=False,
+                        doc="Share of a layout box's spare room along its axis (0: none).")
+    align_self = Observable(None, layout=True, redraw=False,
+                            doc="This child's own cross-axis alignment in a layout box "
+                                "(None: the box's `align`).")
+    anchor = Observable(None, convert=_anchor, layout=True, redraw=False,
+                        doc="Where the parent (or the window, for a root) places this "
+                            "component: one of ANCHORS, or None for its own position.")
+    anchor_offset = Observable((0.0, 0.0), convert=as_size, layout=True, redraw=False,
+                               doc="(dx, dy) added to the anchored position.")
 
     def __init__(
         self,
         *,
         position: tuple[float, float] = (0.0, 0.0),
-        size: tuple[float, float] = (0.0, 0.0),
+        size: tuple[float, float] | None = None,
         visible: bool = True,
         enabled: bool = True,
     ) -> None:
         self._parent_ref: weakref.ref[Container] | None = None
         self._position = (float(position[0]), float(position[1]))
-        self._size = (float(size[0]), float(size[1]))
+        self._size_given = size is not None
+        self._size = (0.0, 0.0) if size is None else self._checked_size(size)
         self._visible = bool(visible)
         self._enabled = bool(enabled)
         self._is_selected = False
         self._is_active = False
+        self._hovered = False
         # True while the cached drawing of this component is stale.
         self._dirty = True
+        # The measured-and-clamped preferred size, None until asked (or when stale).
+        self._preferred: tuple[float, float] | None = None
+        self._neighbors: dict[str, Callable[[], Component | None]] = {}
+        self._observers: dict[str, list[Callable[[], Any]]] = {}
+        self.min_size = (0.0, 0.0)
+        self.max_size = (_INF, _INF)
+        self.expand = 0.0
+        self.align_self = None
+        self.anchor = None
+        self.anchor_offset = (0.0, 0.0)
 
     # -- copying is forbidden -------------------------------------------------------------
 
@@ -72,11 +145,11 @@ class Component(ABC):
     @property
     @abstractmethod
     def is_selectable(self) -> bool:
-        """Whether keyboard or mouse navigation can select this component."""
+        """Whether keyboard or mouse navigation can select (focus) this component."""
 
     @property
     def is_selected(self) -> bool:
-        """Whether this component is its container's selected child."""
+        """Whether this component is on the focus path (its container's selected child)."""
         return self._is_selected
 
     @property
@@ -89,6 +162,16 @@ class Component(ABC):
         """Selectable, visible and enabled: what navigation looks for."""
         return self.is_selectable and self._visible and self._enabled
 
+    @property
+    def hovered(self) -> bool:
+        """Whether the pointer is over this component (set by the root container)."""
+        return self._hovered
+
+    def _set_hovered(self, value: bool) -> None:
+        if value != self._hovered:
+            self._hovered = value
+            self.invalidate()
+
     def select(self) -> None:
         """Mark this component selected."""
         if not self._is_selected:
@@ -96,7 +179,13 @@ class Component(ABC):
             self.invalidate()
 
     def deselect(self) -> None:
-        """Mark this component not selected."""
+        """Mark this component not selected; an active component is deactivated first.
+
+        Losing the selection always ends activity, so no container is left routing
+        every event to a child it no longer selects.
+        """
+        if self._is_active:
+            self.deactivate()
         if self._is_selected:
             self._is_selected = False
             self.invalidate()
@@ -113,6 +202,60 @@ class Component(ABC):
             self._is_active = False
             self.invalidate()
 
+    def grab_focus(self) -> bool:
+        """Make this component the focused one of its tree (selecting the path to it).
+
+        Returns:
+            False (and nothing changes) when it cannot be selected: not selectable,
+            hidden or disabled, or inside a hidden or disabled container.
+        """
+        if not self._focusable_in_tree():
+            return False
+        root = self.root
+        if root is self:
+            self.select()
+            return True
+        root._focus_descendant(self)  # type: ignore[attr-defined]
+        return True
+
+    def _focusable_in_tree(self) -> bool:
+        if not self.can_be_selected:
+            return False
+        parent = self.parent
+        while parent is not None:
+            if not (parent._visible and parent._enabled):
+                return False
+            parent = parent.parent
+        return True
+
+    @property
+    def focus_neighbors(self) -> dict[str, Component]:
+        """Explicit neighbours for directional moves: {"down": other, ...}.
+
+        Keys are "up", "down", "left", "right", "next" and "previous". Neighbours are
+        held weakly; one that is gone, hidden or disabled is skipped (its own neighbour
+        in the same direction is tried, and cycles end), then geometry decides.
+        """
+        live = {}
+        for direction, ref in self._neighbors.items():
+            target = ref()
+            if target is not None:
+                live[direction] = target
+        return live
+
+    @focus_neighbors.setter
+    def focus_neighbors(self, value: Mapping[str, Component]) -> None:
+        neighbors: dict[str, Callable[[], Component | None]] = {}
+        for direction, target in dict(value).items():
+            if direction not in FOCUS_DIRECTIONS:
+                raise ValueError(f"unknown focus direction {direction!r}; known: "
+                                 f"{', '.join(FOCUS_DIRECTIONS)}")
+            if not isinstance(target, Component):
+                raise TypeError(f"focus neighbour {direction!r} must be a Component, "
+                                f"got {target!r}")
+            neighbors[direction] = weakref.ref(target)
+        self._neighbors = neighbors
+
     # -- tree -----------------------------------------------------------------------------
 
     @property
@@ -124,7 +267,30 @@ class Component(ABC):
     def _set_parent(self, parent: Container | None) -> None:
         self._parent_ref = None if parent is None else weakref.ref(parent)
 
+    @property
+    def root(self) -> Component:
+        """The top of this component's tree (itself when it has no parent)."""
+        node: Component = self
+        parent = node.parent
+        while parent is not None:
+            node = parent
+            parent = node.parent
+        return node
+
+    def capture_pointer(self) -> None:
+        """Send every pointer event to this component until the button is released."""
+        root = self.root
+        if root is not self:
+            root.capture_pointer_for(self)  # type: ignore[attr-defined]
+
     # -- geometry -------------------------------------------------------------------------
+
+    @staticmethod
+    def _checked_size(value: tuple[float, float]) -> tuple[float, float]:
+        new = as_size(value)
+        if not (new[0] >= 0 and new[1] >= 0):
+            raise ValueError(f"size must not be negative, got {value!r}")
+        return new
 
     @property
     def position(self) -> tuple[float, float]:
@@ -140,16 +306,37 @@ class Component(ABC):
 
     @property
     def size(self) -> tuple[float, float]:
-        """(width, height) in pixels."""
+        """(width, height) in pixels. Setting it also makes it the preferred size."""
         return self._size
 
     @size.setter
     def size(self, value: tuple[float, float]) -> None:
-        new = (float(value[0]), float(value[1]))
-        if new[0] < 0 or new[1] < 0:
-            raise ValueError(f"size must not be negative, got {value!r}")
+        new = self._checked_size(value)
+        was_given = self._size_given
+        self._size_given = True
         if new != self._size:
             self._size = new
+            self.invalidate()
+            self._on_resized()
+        if new != self._size or not was_given:
+            self.invalidate_layout()
+
+    def _on_resized(self) -> None:  # noqa: B027 - an optional hook, empty on purpose
+        """Hook: the size changed (containers re-arrange their children)."""
+
+    def _apply_rect(self, x: float, y: float, width: float, height: float) -> None:
+        """Place the component where a layout put it (not a size given by the user)."""
+        position = (float(x), float(y))
+        size = (max(0.0, float(width)), max(0.0, float(height)))
+        changed = False
+        if position != self._position:
+            self._position = position
+            changed = True
+        if size != self._size:
+            self._size = size
+            changed = True
+            self._on_resized()
+        if changed:
             self.invalidate()
 
     @property
@@ -170,11 +357,67 @@ class Component(ABC):
         width, height = self.size
         return left <= x < left + width and top <= y < top + height
 
+    # -- layout ---------------------------------------------------------------------------
+
+    def measure(self, theme: Theme) -> tuple[float, float]:
+        """The size this component's content needs with `theme` (before min/max).
+
+        Widgets override this; the default is the current size.
+        """
+        return self._size
+
+    @property
+    def preferred_size(self) -> tuple[float, float]:
+        """The (width, height) a layout gives this component unless it stretches it.
+
+        A size given to the component wins; otherwise `measure` with the tree's theme.
+        Either is clamped to `min_size` and `max_size`.
+        """
+        preferred = self._preferred
+        if preferred is None:
+            width, height = self._size if self._size_given else self.measure(self.layout_theme)
+            low_w, low_h = self._min_size
+            high_w, high_h = self._max_size
+            preferred = (max(low_w, min(high_w, max(0.0, width))),
+                         max(low_h, min(high_h, max(0.0, height))))
+            self._preferred = preferred
+        return preferred
+
+    @property
+    def layout_theme(self) -> Theme:
+        """The theme measurements use: the root's `theme`, else the one it was last drawn
+        with, else `Theme.default()` (measuring needs fonts only, no GL)."""
+        root = self.root
+        theme = getattr(root, "_theme", None) or getattr(root, "_drawn_theme", None)
+        if theme is None:
+            from guikit.theme import Theme
+
+            theme = Theme.default()
+        return theme
+
+    def style(self, theme: Theme) -> Any:
+        """This widget's style in `theme` (its `style_section`)."""
+        lookup = getattr(theme, "style_for", None)
+        if lookup is not None:
+            return lookup(self)
+        return getattr(theme, self.style_section)
+
+    def invalidate_layout(self) -> None:
+        """The preferred size may have changed: re-measure, and let the parent re-arrange."""
+        self._preferred = None
+        parent = self.parent
+        if parent is not None:
+            parent._on_child_layout_changed(self)
+
+    def _forget_measurements(self) -> None:
+        """The theme changed: every measured size is stale."""
+        self._preferred = None
+
     # -- visibility and enabled state -----------------------------------------------------
 
     @property
     def visible(self) -> bool:
-        """Hidden components are neither drawn, hit by the mouse, nor selected."""
+        """Hidden components are neither drawn, hit by the mouse, selected nor laid out."""
         return self._visible
 
     @visible.setter
@@ -183,6 +426,7 @@ class Component(ABC):
         if value != self._visible:
             self._visible = value
             self.invalidate()
+            self.invalidate_layout()
             self._notify_availability()
 
     @property
@@ -202,6 +446,32 @@ class Component(ABC):
         parent = self.parent
         if parent is not None:
             parent._on_child_availability_changed(self)
+
+    # -- observers ------------------------------------------------------------------------
+
+    def bind(self, name: str, callback: Callable[[Any], object]) -> None:
+        """Call `callback(value)` whenever the observable property `name` changes.
+
+        A bound method is held weakly (the widget does not keep its owner alive).
+
+        Raises:
+            AttributeError: when the class has no observable property `name`.
+        """
+        if not isinstance(getattr(type(self), name, None), Observable):
+            raise AttributeError(f"{type(self).__name__} has no observable property {name!r}")
+        self._observers.setdefault(name, []).append(weak_ref_callable(callback))
+
+    def _property_changed(self, name: str, value: Any) -> None:
+        refs = self._observers.get(name)
+        if not refs:
+            return
+        live = []
+        for ref in refs:
+            callback = ref()
+            if callback is not None:
+                live.append(ref)
+                callback(value)
+        refs[:] = live
 
     # -- drawing --------------------------------------------------------------------------
 
@@ -227,6 +497,10 @@ class Component(ABC):
 
     def handle_event(self, event: Event) -> bool:
         """Offer an event to this component.
+
+        The root container calls it with the focused widget's events (keys, controller
+        buttons, text), and with pointer events over the widget (or while it captures
+        the pointer); what it does not consume bubbles up to its containers.
 
         Args:
             event: a guikit event, mouse coordinates in window pixels.

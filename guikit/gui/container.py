@@ -1,9 +1,14 @@
 """A component that holds other components (the book's GUI::Container).
 
 The container owns its children (a plain list: strong references); each child
-points back only through a weak reference. It moves the selection with the
-keyboard on key *release* (so a tap moves exactly one step), follows the mouse,
-and while its selected child is active hands that child every event.
+points back only through a weak reference.
+
+Focus: every container on the path from the root to the focused widget has
+that path's child selected (`selected`); `focused` is the widget at its end.
+A plain Container navigates its children in pack order with the keyboard or
+gamepad (the book's W/S, Up/Down, with wrap), entering nested containers;
+layout containers (VBox, HBox, Grid) move by geometry. Routing is described in
+`guikit.gui.routing`.
 
 Drawing is retained: the container keeps one recorded draw list per child and
 a composed list for all of them. A frame where nothing changed replays the
@@ -15,79 +20,155 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
+from guikit.actions import DEFAULT_ACTIONS, UIAction, UIActions, is_press
 from guikit.events import (
+    ControllerButton,
+    ControllerButtonPressed,
+    ControllerButtonReleased,
     Key,
+    KeyPressed,
     KeyReleased,
-    MouseButton,
-    MouseButtonPressed,
-    MouseButtonReleased,
-    MouseMoved,
 )
+from guikit.gui import focus
 from guikit.gui.component import Component
+from guikit.gui.routing import Router, dispatch
 
 if TYPE_CHECKING:
     from guikit.events import Event
     from guikit.render.base import DrawList, Renderer
+    from guikit.theme import Theme
+
+NavInput = Key | ControllerButton | UIAction
+
+_INPUTS = (KeyPressed, KeyReleased, ControllerButtonPressed, ControllerButtonReleased)
+_DIRECTION_OF = {UIAction.UP: "up", UIAction.DOWN: "down", UIAction.LEFT: "left",
+                 UIAction.RIGHT: "right"}
+
+
+@lru_cache(maxsize=256)
+def _split(inputs: frozenset[NavInput]) -> tuple[frozenset[Key], frozenset[ControllerButton],
+                                                  frozenset[UIAction]]:
+    # Key and ControllerButton are IntEnums with overlapping values: compare each kind
+    # only with events of its kind.
+    return (frozenset(i for i in inputs if isinstance(i, Key)),
+            frozenset(i for i in inputs if isinstance(i, ControllerButton)),
+            frozenset(i for i in inputs if isinstance(i, UIAction)))
 
 
 @dataclass(frozen=True)
 class NavigationKeys:
-    """Which keys move a container's selection and activate its selected child.
+    """Which inputs move a container's selection and activate its selected child.
 
-    The defaults are the book's: W or Up selects the previous child, S or Down
-    the next, Return or Space activates.
+    Each set holds keys, controller buttons or UI actions (`guikit.actions.UIAction`,
+    resolved through the root's `UIActions`, so gamepad D-pad and rebinding work).
+    The defaults are the book's through the actions: W or Up (D-pad up) selects the
+    previous child, S or Down the next, Return or Space (A) activates.
+
+    Attributes:
+        previous: inputs that select the previous child (plain containers).
+        next: inputs that select the next child (plain containers).
+        activate: inputs whose tap activates the focused widget (on the release).
+        on_release: the book's timing: navigate on the key release instead of the
+            press (a press is then consumed and does nothing). By default navigation
+            moves on each press, key repeats included.
+        hover_focus: whether moving the pointer onto a widget also focuses it (the
+            book's single cursor). The pointer only counts when it really moves: a
+            pointer resting over a button when a screen opens, or a layout sliding a
+            button under it, never takes the keyboard's selection. With False, hover
+            only highlights (`Component.hovered`) and a click focuses.
+        wrap: whether moves past the last widget start again at the first.
     """
 
-    previous: frozenset[Key] = frozenset({Key.W, Key.UP})
-    next: frozenset[Key] = frozenset({Key.S, Key.DOWN})
-    activate: frozenset[Key] = frozenset({Key.RETURN, Key.SPACE})
+    previous: frozenset[NavInput] = frozenset({UIAction.UP})
+    next: frozenset[NavInput] = frozenset({UIAction.DOWN})
+    activate: frozenset[NavInput] = frozenset({UIAction.ACCEPT})
+    on_release: bool = False
+    hover_focus: bool = True
+    wrap: bool = True
 
     @classmethod
     def of(
         cls,
         *,
-        previous: Iterable[Key] = (Key.W, Key.UP),
-        next: Iterable[Key] = (Key.S, Key.DOWN),
-        activate: Iterable[Key] = (Key.RETURN, Key.SPACE),
+        previous: Iterable[NavInput] = (UIAction.UP,),
+        next: Iterable[NavInput] = (UIAction.DOWN,),
+        activate: Iterable[NavInput] = (UIAction.ACCEPT,),
+        on_release: bool = False,
+        hover_focus: bool = True,
+        wrap: bool = True,
     ) -> NavigationKeys:
-        """Build from any iterables of keys."""
-        return cls(frozenset(previous), frozenset(next), frozenset(activate))
+        """Build from any iterables of keys, controller buttons or UI actions."""
+        return cls(frozenset(previous), frozenset(next), frozenset(activate), on_release,
+                   hover_focus, wrap)
+
+    @staticmethod
+    def matches(inputs: frozenset[NavInput], event: Event, action: UIAction | None) -> bool:
+        """Whether a key or controller button event is one of `inputs`."""
+        keys, buttons, actions = _split(inputs)
+        if action is not None and action in actions:
+            return True
+        if isinstance(event, KeyPressed | KeyReleased):
+            return event.key in keys
+        if isinstance(event, ControllerButtonPressed | ControllerButtonReleased):
+            return event.button in buttons
+        return False
 
 
 DEFAULT_KEYS = NavigationKeys()
 
 
 class Container(Component):
-    """Holds children, moves the selection between them and routes events.
+    """Holds children, moves the focus between them and routes events.
 
     Args:
         position: (x, y) of the container's origin relative to its own parent.
-        size: (width, height); used only for layout, hit tests go to the children.
-        keys: which keys navigate and activate (default: W/Up, S/Down, Return/Space).
-        visible: a hidden container draws nothing and takes no mouse events.
+        size: (width, height); hit tests go to the children. None: (0, 0).
+        keys: which inputs navigate and activate, and when (see NavigationKeys).
+        actions: the UI action map (the root's serves the whole tree; default
+            `guikit.actions.DEFAULT_ACTIONS`).
+        theme: the theme layout measures with (the root's serves the whole tree;
+            None: the theme it is drawn with, else `Theme.default()`).
+        visible: a hidden container draws nothing and takes no events.
         enabled: a disabled container ignores every event.
     """
+
+    sequential_navigation = True
+    """Plain containers step through children in pack order; layout boxes by geometry."""
 
     def __init__(
         self,
         *,
         position: tuple[float, float] = (0.0, 0.0),
-        size: tuple[float, float] = (0.0, 0.0),
+        size: tuple[float, float] | None = None,
         keys: NavigationKeys = DEFAULT_KEYS,
+        actions: UIActions | None = None,
+        theme: Theme | None = None,
         visible: bool = True,
         enabled: bool = True,
     ) -> None:
         super().__init__(position=position, size=size, visible=visible, enabled=enabled)
         self._children: list[Component] = []
         self._selected_index: int | None = None
-        self._pressed: Component | None = None
         self.keys = keys
+        self._actions = actions
+        self._theme = theme
+        self._drawn_theme: Theme | None = None
+        self._window_size: tuple[float, float] | None = None
+        self._router = Router()
+        # Layout: this container must re-arrange its children / something below must.
+        self._layout_dirty = True
+        self._subtree_dirty = False
+        self._arranged_for: tuple[float, float] | None = None
+        self._container_count = 0
         # Retained drawing: one recorded list per child, the composed list, and the
         # renderer cache key they were recorded under (a theme change replaces it).
         self._segments: list[DrawList | None] = []
         self._drawing: DrawList | None = None
+        self._background: DrawList | None = None
+        self._background_stale = True
         self._cache_key: object = None
         # Children whose drawing went stale since the last rebuild: a rebuild visits
         # only these, not every child.
@@ -96,8 +177,48 @@ class Container(Component):
 
     @property
     def is_selectable(self) -> bool:
-        """Always False: a container is never selected itself."""
+        """Always False: a container is never focused itself (it may be on the path)."""
         return False
+
+    # -- configuration --------------------------------------------------------------------
+
+    @property
+    def actions(self) -> UIActions:
+        """The UI action map: this container's, else its root's, else the default."""
+        node: Component | None = self
+        while node is not None:
+            own = getattr(node, "_actions", None)
+            if own is not None:
+                return own
+            node = node.parent
+        return DEFAULT_ACTIONS
+
+    @actions.setter
+    def actions(self, value: UIActions | None) -> None:
+        self._actions = value
+
+    @property
+    def theme(self) -> Theme | None:
+        """The theme layout measures with, or None (the drawing theme / the default)."""
+        return self._theme
+
+    @theme.setter
+    def theme(self, value: Theme | None) -> None:
+        if value is not self._theme:
+            self._theme = value
+            self._remeasure_all()
+
+    @property
+    def window_size(self) -> tuple[float, float] | None:
+        """The window's size, for a root anchored in it (set by Resized, or by hand)."""
+        return self._window_size
+
+    @window_size.setter
+    def window_size(self, value: tuple[float, float] | None) -> None:
+        new = None if value is None else (float(value[0]), float(value[1]))
+        if new != self._window_size:
+            self._window_size = new
+            self._layout_dirty = True
 
     # -- children -------------------------------------------------------------------------
 
@@ -113,7 +234,7 @@ class Container(Component):
         return iter(tuple(self._children))
 
     def pack(self, component: Component) -> Component:
-        """Add a child; select it when nothing is selected yet and it can be selected.
+        """Add a child; focus it when nothing is focused yet and it can take focus.
 
         Args:
             component: a component that has no parent yet.
@@ -135,21 +256,36 @@ class Container(Component):
             if ancestor is component:
                 raise ValueError(f"cannot pack {component!r} into itself or its descendant")
             ancestor = ancestor.parent
-        self._indices[component] = len(self._children)
+        # A packed subtree starts off the focus path; it enters it when selected.
+        if isinstance(component, Container):
+            component._clear_focus()
+            self._container_count += 1
+        else:
+            component.deselect()
+            component.deactivate()
+        component._set_hovered(False)
+        index = len(self._children)
+        self._indices[component] = index
         self._children.append(component)
         self._segments.append(None)
         component._set_parent(self)
         component._dirty = True
         self._stale.add(component)
         self.invalidate()
-        if self._selected_index is None and component.can_be_selected:
-            self.select(len(self._children) - 1)
+        self._on_child_layout_changed(component)
+        if self._selected_index is None and _can_take_focus(component):
+            if self._on_path():
+                self._select_child(index, 1)
+            else:
+                self._notify_availability()
         return component
 
     def remove(self, component: Component) -> None:
         """Take a child out; its parent becomes None.
 
-        When it was the selected child, the next one that can be selected takes over.
+        When it held the focus, the next child that can take focus takes over. The
+        removed component is deselected and deactivated (a removed container keeps
+        a focus of its own, as any root does).
 
         Raises:
             ValueError: when the component is not a child of this container.
@@ -157,7 +293,7 @@ class Container(Component):
         index = self._index_of(component)
         was_selected = index == self._selected_index
         if was_selected:
-            component.deselect()
+            self._release_child(component)
             self._selected_index = None
         elif self._selected_index is not None and index < self._selected_index:
             self._selected_index -= 1
@@ -166,11 +302,17 @@ class Container(Component):
         self._indices = {child: i for i, child in enumerate(self._children)}
         self._stale.discard(component)
         component._set_parent(None)
-        if self._pressed is component:
-            self._pressed = None
-        if was_selected:
-            self._select_first_from(index)
+        component._set_hovered(False)
+        if isinstance(component, Container):
+            self._container_count -= 1
+            component._clear_focus()
+            component._select_first_from(0)
+        else:
+            component.deactivate()
+        if was_selected and not self._select_first_from(index):
+            self._notify_availability()
         self.invalidate()
+        self._on_child_layout_changed(component)
 
     def clear(self) -> None:
         """Remove every child."""
@@ -183,23 +325,35 @@ class Container(Component):
             raise ValueError(f"{component!r} is not a child of {self!r}")
         return index
 
-    # -- selection ------------------------------------------------------------------------
+    # -- selection (the focus path) ---------------------------------------------------------
 
     @property
     def selected_index(self) -> int | None:
-        """Index of the selected child, or None."""
+        """Index of the selected child (the one on the focus path), or None."""
         return self._selected_index
 
     @property
     def selected(self) -> Component | None:
-        """The selected child, or None."""
+        """The selected child (a widget, or a container holding the focus), or None."""
         index = self._selected_index
         return None if index is None else self._children[index]
 
-    def select(self, index: int | None = None) -> bool:  # type: ignore[override]
-        """Select the child at `index`, deselecting the previous one.
+    @property
+    def focused(self) -> Component | None:
+        """The focused widget under this container: the end of the selection path."""
+        node: Component = self
+        while isinstance(node, Container):
+            index = node._selected_index
+            if index is None:
+                return None
+            node = node._children[index]
+        return node
 
-        A child that is not selectable, not visible or not enabled is left alone.
+    def select(self, index: int | None = None) -> bool:  # type: ignore[override]
+        """Select the child at `index` (moving the tree's focus to it or into it).
+
+        A child that cannot take focus (not selectable, hidden, disabled, or a container
+        with nothing focusable) is left alone.
 
         Args:
             index: a child index (negative counts from the end).
@@ -217,142 +371,417 @@ class Container(Component):
         if not -count <= index < count:
             raise IndexError(f"no child at index {index} (the container has {count})")
         index %= count
-        child = self._children[index]
-        if not child.can_be_selected:
+        if not _can_take_focus(self._children[index]):
             return False
-        if index != self._selected_index:
-            current = self.selected
-            if current is not None:
-                current.deselect()
-            child.select()
-            self._selected_index = index
+        self._select_child(index, 1)
+        self._clear_hover()
         return True
 
     def select_next(self) -> None:
-        """Select the next child that can be selected, wrapping; nothing when there is none."""
-        self._step(+1)
+        """Select the next child that can take focus, wrapping; nothing when there is none."""
+        if self._step(1, wrap=True):
+            self._clear_hover()
 
     def select_previous(self) -> None:
-        """Select the previous child that can be selected, wrapping; nothing when there is none."""
-        self._step(-1)
+        """Select the previous child that can take focus, wrapping; nothing when none can."""
+        if self._step(-1, wrap=True):
+            self._clear_hover()
 
-    def _step(self, direction: int) -> None:
+    def _on_path(self) -> bool:
+        return self.parent is None or self._is_selected
+
+    def _ensure_on_path(self) -> None:
+        if self._on_path():
+            return
+        parent = self.parent
+        assert parent is not None
+        parent._ensure_on_path()
+        parent._select_child(parent._index_of(self), None)
+
+    def _release_child(self, child: Component) -> None:
+        if isinstance(child, Container):
+            child._clear_focus()
+        else:
+            child.deselect()
+
+    def _clear_focus(self) -> None:
+        """Take this container and everything under it off the focus path."""
+        current = self.selected
+        self._selected_index = None
+        if current is not None:
+            self._release_child(current)
+        self._is_selected = False
+
+    def _select_child(self, index: int, enter: int | None) -> None:
+        """Put the child at `index` on the focus path; a container child then focuses its
+        first (enter=1) or last (-1) focusable widget, or nothing yet (None)."""
+        self._ensure_on_path()
+        child = self._children[index]
+        if index != self._selected_index:
+            current = self.selected
+            self._selected_index = index
+            if current is not None:
+                self._release_child(current)
+            if isinstance(child, Container):
+                child._is_selected = True
+            else:
+                child.select()
+        if isinstance(child, Container) and enter is not None and child._selected_index is None:
+            child._enter(enter)
+
+    def _enter(self, step: int) -> bool:
+        order = range(len(self._children)) if step > 0 else range(len(self._children) - 1, -1, -1)
+        for index in order:
+            if _can_take_focus(self._children[index]):
+                self._select_child(index, step)
+                return True
+        return False
+
+    def _focus_descendant(self, widget: Component) -> None:
+        """Make `widget` (somewhere under this container) the focused one."""
+        path = []
+        node: Component | None = widget
+        while node is not None and node is not self:
+            path.append(node)
+            node = node.parent
+        if node is None:
+            raise ValueError(f"{widget!r} is not inside {self!r}")
+        container: Container = self
+        for child in reversed(path):
+            container._select_child(container._index_of(child), None)
+            if isinstance(child, Container):
+                container = child
+
+    def _step(self, step: int, *, wrap: bool) -> bool:
+        """Select the next (step=1) or previous (-1) child that can take focus."""
         count = len(self._children)
         start = self._selected_index
         if start is None:
             # Nothing selected (say every child was disabled): start from the edge.
-            start = -1 if direction > 0 else count
+            start = -1 if step > 0 else count
         for offset in range(1, count + 1):
-            index = (start + direction * offset) % count
-            if self._children[index].can_be_selected:
-                self.select(index)
-                return
+            index = start + step * offset
+            if not wrap and not 0 <= index < count:
+                return False
+            index %= count
+            if _can_take_focus(self._children[index]):
+                if index == self._selected_index and isinstance(self._children[index], Container):
+                    # Wrapped round to the container holding the focus: start it over.
+                    self._children[index]._clear_focus()
+                    self._selected_index = None
+                self._select_child(index, step)
+                return True
+        return False
 
-    def _select_first_from(self, start: int) -> None:
+    def _select_first_from(self, start: int) -> bool:
         count = len(self._children)
         for offset in range(count):
             index = (start + offset) % count
-            if self._children[index].can_be_selected:
-                self.select(index)
-                return
+            if _can_take_focus(self._children[index]):
+                self._select_child(index, 1)
+                return True
+        return False
 
     def _on_child_availability_changed(self, child: Component) -> None:
-        # A selected child that was hidden or disabled hands the selection on; a child
-        # that became available is selected when nothing is.
+        # A selected child that was hidden or disabled hands the focus on; a child that
+        # became available takes it when nothing has it.
         index = self._index_of(child)
-        if index == self._selected_index and not child.can_be_selected:
-            child.deselect()
+        if index == self._selected_index and not _can_take_focus(child):
+            self._release_child(child)
             self._selected_index = None
-            if child.is_active:
-                child.deactivate()
-            self._select_first_from(index + 1)
-        elif self._selected_index is None and child.can_be_selected:
-            self.select(index)
+            if not self._select_first_from(index + 1):
+                self._notify_availability()
+        elif self._selected_index is None and _can_take_focus(child):
+            if self._on_path():
+                self._select_child(index, 1)
+            else:
+                self._notify_availability()
+        if isinstance(child, Container) and not (child._visible and child._enabled):
+            child._clear_focus()
+
+    # -- hover and pointer capture ------------------------------------------------------
+
+    @property
+    def hovered_widget(self) -> Component | None:
+        """The selectable widget under the pointer (tracked by the root), or None."""
+        return self.root._router.hover  # type: ignore[attr-defined]
+
+    def _clear_hover(self) -> None:
+        root = self.root
+        if isinstance(root, Container):
+            root._router.set_hover(None)
+
+    @property
+    def pointer_capture(self) -> Component | None:
+        """The component receiving every pointer event until the release, or None."""
+        return self._router.capture
+
+    def capture_pointer_for(self, widget: Component) -> None:
+        """Send every pointer event to `widget` until the left button's release."""
+        self._router.capture = widget
+
+    def release_pointer(self) -> None:
+        """End a pointer capture early."""
+        self._router.capture = None
 
     # -- events ---------------------------------------------------------------------------
 
     def handle_event(self, event: Event) -> bool:
-        """Route an event: to the active child alone, else to navigation and the mouse.
+        """Route an event through this container's tree (see `guikit.gui.routing`).
 
         Returns:
             True when the event was consumed here or by a child.
         """
-        if not (self._enabled and self._visible):
+        return dispatch(self, event)
+
+    def on_event(self, event: Event) -> bool:
+        """This container's own reaction to an event a descendant did not consume.
+
+        The default navigates: the NavigationKeys' inputs and the UI actions' directions.
+        Subclasses (a scroll box taking the wheel, a dialog trapping Tab) override it
+        and call `super().on_event(event)` for the rest.
+
+        Returns:
+            True when consumed.
+        """
+        if not (self._enabled and self._visible) or not isinstance(event, _INPUTS):
             return False
-        selected = self.selected
-        if selected is not None and selected.is_active:
-            return selected.handle_event(event)
-        if isinstance(event, KeyReleased):
-            return self._handle_key(event.key)
-        if isinstance(event, MouseMoved):
-            return self._handle_hover(event)
-        if isinstance(event, MouseButtonPressed) and event.button == MouseButton.LEFT:
-            return self._handle_press(event)
-        if isinstance(event, MouseButtonReleased) and event.button == MouseButton.LEFT:
-            return self._handle_release(event)
-        return False
+        intent = self._intent(event)
+        if intent is None:
+            return False
+        kind, direction = intent
+        press = is_press(event)
+        if kind == "activate":
+            leaf = self.focused
+            if leaf is None or not leaf.can_be_selected:
+                return False
+            if not press:
+                leaf.activate()
+            return True  # a press waits for its release: one action per tap
+        if press == self.keys.on_release:
+            # The book's timing consumes the press and moves on the release; otherwise the
+            # release is not ours (the root consumes it as the press's other half).
+            return press
+        return self._navigate(kind, direction, wrap=False)
 
-    def _handle_key(self, key: Key) -> bool:
+    def _is_activate_input(self, event: Event) -> bool:
+        if not isinstance(event, _INPUTS):
+            return False
+        return self.keys.matches(self.keys.activate, event, self.actions.action_for(event))
+
+    def _intent(self, event: Event) -> tuple[str, str | None] | None:
         keys = self.keys
-        if key in keys.previous:
-            self.select_previous()
-            return True
-        if key in keys.next:
-            self.select_next()
-            return True
-        if key in keys.activate:
-            selected = self.selected
-            if selected is not None and selected.can_be_selected:
-                selected.activate()
-                return True
-        return False
+        action = self.actions.action_for(event)
+        direction = _DIRECTION_OF.get(action)  # type: ignore[arg-type]
+        if keys.matches(keys.activate, event, action):
+            return "activate", None
+        if self.sequential_navigation or direction is None:
+            if keys.matches(keys.previous, event, action):
+                return "previous", direction
+            if keys.matches(keys.next, event, action):
+                return "next", direction
+        if direction is not None:
+            return "move", direction
+        return None
 
-    def _child_at(self, x: float, y: float) -> tuple[int, Component] | None:
-        """The topmost visible leaf child under (x, y) (nested containers excluded)."""
-        # One walk up the parent chain, then local rectangles: cheap for 1,000 buttons.
-        origin_x, origin_y = self.absolute_position
-        x -= origin_x
-        y -= origin_y
+    def _navigate(self, kind: str, direction: str | None, *, wrap: bool) -> bool:
+        leaf = self.focused
+        if leaf is not None and direction is not None:
+            neighbor = focus.explicit_neighbor(leaf, direction)
+            if neighbor is not None and neighbor.root is self.root:
+                self._focus_to(neighbor)
+                return True
+        if kind != "move":
+            moved = self._step(1 if kind == "next" else -1, wrap=wrap)
+        else:
+            assert direction is not None
+            moved = self._move(leaf, direction, wrap=wrap)
+        if moved:
+            self._clear_hover()
+        return moved
+
+    def _move(self, leaf: Component | None, direction: str, *, wrap: bool) -> bool:
+        candidates = list(focus.focusable_leaves(self))
+        if not candidates:
+            return False
+        if leaf is None or all(widget is not leaf for widget, _ in candidates):
+            self._focus_to(candidates[0][0])
+            return True
+        x, y = leaf.absolute_position
+        rect = (x, y, *leaf._size)
+        target = focus.spatial_target(candidates, leaf, rect, direction)
+        if target is None and wrap:
+            target = focus.wrap_target(candidates, leaf, rect, direction)
+        if target is None:
+            return False
+        self._focus_to(target)
+        return True
+
+    def _focus_to(self, widget: Component) -> None:
+        root = widget.root
+        if isinstance(root, Container):
+            root._focus_descendant(widget)
+
+    def _fallback(self, event: Event) -> bool:
+        """The root's last word on an input nobody took: Tab order, and wrapping moves."""
+        if not isinstance(event, _INPUTS) or is_press(event) == self.keys.on_release:
+            return False
+        action = self.actions.action_for(event)
+        if action in (UIAction.FOCUS_NEXT, UIAction.FOCUS_PREVIOUS):
+            step = 1 if action is UIAction.FOCUS_NEXT else -1
+            leaf = self.focused
+            neighbor = None
+            if leaf is not None:
+                neighbor = focus.explicit_neighbor(leaf, "next" if step > 0 else "previous")
+            target = neighbor or focus.tab_target(self, leaf, step)
+            if target is None:
+                return False
+            self._focus_to(target)
+            self._clear_hover()
+            return True
+        intent = self._intent(event)
+        if intent is None or intent[0] == "activate":
+            return False
+        kind, direction = intent
+        if not self.keys.wrap:
+            return kind != "move"
+        moved = self._navigate(kind, direction, wrap=True)
+        return moved or kind != "move"
+
+    def _hit(self, x: float, y: float) -> Component | None:
+        """The deepest visible component under window pixel (x, y), or None."""
+        ox, oy = self.absolute_position
+        return self._hit_local(x - ox, y - oy)
+
+    def _hit_local(self, x: float, y: float) -> Component | None:
+        # Local rectangles only, topmost (last drawn) first: cheap for 1,000 buttons.
         for index in range(len(self._children) - 1, -1, -1):
             child = self._children[index]
-            if not child._visible or isinstance(child, Container):
+            if not child._visible:
                 continue
             left, top = child._position
             width, height = child._size
+            if isinstance(child, Container):
+                if not child._enabled:
+                    continue
+                found = child._hit_local(x - left, y - top)
+                if found is not None:
+                    return found
             if left <= x < left + width and top <= y < top + height:
-                return index, child
+                return child
         return None
 
-    def _forward_to_containers(self, event: Event) -> bool:
-        for child in reversed(self._children):
-            if isinstance(child, Container) and child.handle_event(event):
-                return True
+    # -- layout ---------------------------------------------------------------------------
+
+    def layout(self) -> None:
+        """Run the pending layout of this container's whole tree now.
+
+        Drawing, hit testing and navigation run it themselves; call it to read
+        positions right after building or changing a screen.
+        """
+        root = self.root
+        if isinstance(root, Container):
+            root._run_layout()
+
+    def _run_layout(self) -> None:
+        """Lay out the tree this container is the root of, only what changed."""
+        if not (self._layout_dirty or self._subtree_dirty):
+            return
+        if self.parent is None:
+            self._place_as_root()
+        self._layout_pass()
+
+    def _place_as_root(self) -> None:
+        width, height = self.preferred_size
+        x, y = self._position
+        if self._anchor is not None and self._window_size is not None:
+            x, y = anchored_position(self._anchor, self._anchor_offset, (width, height),
+                                     (0.0, 0.0, *self._window_size))
+        self._apply_rect(x, y, width, height)
+
+    def _layout_pass(self) -> None:
+        if self._layout_dirty or self._arranged_for != self._size:
+            self._layout_dirty = False
+            self._arranged_for = self._size
+            self.arrange()
+        if self._container_count:
+            for child in self._children:
+                if isinstance(child, Container) and (
+                        child._layout_dirty or child._subtree_dirty
+                        or child._arranged_for != child._size):
+                    child._layout_pass()
+        self._layout_dirty = False
+        self._subtree_dirty = False
+
+    def arrange(self) -> None:
+        """Place the children (a layout container's one job).
+
+        A plain Container leaves hand-placed children where they are; it gives anchored
+        children and child containers their preferred size, and places anchored ones in
+        its own rectangle (a root of size 0 x 0 uses the window).
+        """
+        area = self._anchor_area()
+        for child in self._children:
+            if child._anchor is None and not isinstance(child, Container):
+                continue
+            if not child._visible:
+                continue
+            width, height = child.preferred_size
+            x, y = child._position
+            if child._anchor is not None and area is not None:
+                x, y = anchored_position(child._anchor, child._anchor_offset, (width, height),
+                                         area)
+            child._apply_rect(x, y, width, height)
+
+    def _anchor_area(self) -> tuple[float, float, float, float] | None:
+        width, height = self._size
+        if width > 0 and height > 0:
+            return (0.0, 0.0, width, height)
+        if self.parent is None and self._window_size is not None:
+            wx, wy = self._position
+            return (-wx, -wy, *self._window_size)
+        return None
+
+    def _on_child_layout_changed(self, child: Component) -> None:
+        if not self._layout_affected_by(child):
+            return
+        self._layout_dirty = True
+        if self._sized_by_children():
+            self.invalidate_layout()
+        self._mark_ancestors()
+
+    def _layout_affected_by(self, child: Component) -> bool:
+        # A hand-placed leaf changes nothing in a plain container's arrangement.
+        return child._anchor is not None or isinstance(child, Container)
+
+    def _sized_by_children(self) -> bool:
         return False
 
-    def _handle_hover(self, event: MouseMoved) -> bool:
-        hit = self._child_at(event.x, event.y)
-        if hit is not None and hit[1].can_be_selected:
-            self.select(hit[0])
-            return True
-        return self._forward_to_containers(event)
+    def _mark_ancestors(self) -> None:
+        node = self.parent
+        while node is not None and not node._subtree_dirty:
+            node._subtree_dirty = True
+            node = node.parent
 
-    def _handle_press(self, event: MouseButtonPressed) -> bool:
-        hit = self._child_at(event.x, event.y)
-        if hit is not None and hit[1].can_be_selected:
-            self.select(hit[0])
-            self._pressed = hit[1]
-            return True
-        self._pressed = None
-        return self._forward_to_containers(event)
+    def invalidate_background(self) -> None:
+        """The background (`draw_background`) changed: record it again on the next draw."""
+        self._background_stale = True
+        self.invalidate()
 
-    def _handle_release(self, event: MouseButtonReleased) -> bool:
-        pressed, self._pressed = self._pressed, None
-        hit = self._child_at(event.x, event.y)
-        if pressed is not None and hit is not None and hit[1] is pressed \
-                and pressed.can_be_selected:
-            pressed.activate()
-            return True
-        return self._forward_to_containers(event) or pressed is not None
+    def _on_resized(self) -> None:
+        self._background_stale = True
+        self._layout_dirty = True
+        self._mark_ancestors()
+
+    def _remeasure_all(self) -> None:
+        stack: list[Component] = [self]
+        while stack:
+            node = stack.pop()
+            node._forget_measurements()
+            if isinstance(node, Container):
+                node._layout_dirty = True
+                node._subtree_dirty = True
+                stack.extend(node._children)
 
     # -- drawing --------------------------------------------------------------------------
 
@@ -361,13 +790,34 @@ class Container(Component):
         if not self._dirty:
             self.invalidate()
 
+    def draw_background(self, renderer: Renderer) -> None:
+        """Hook: draw behind the children, in this container's coordinates (origin 0, 0).
+
+        Recorded once per rebuild (when something in the container changed) and replayed
+        each frame; the plain Container draws nothing here.
+        """
+
     def draw(self, renderer: Renderer) -> None:
         """Draw the children under this container's position, re-recording only what changed."""
         if not self._visible:
             return
+        if self.parent is None:
+            self._prepare_root(renderer)
         if self._dirty or self._cache_key is not renderer.cache_key:
             self._rebuild(renderer)
+        if self._background is not None:
+            renderer.replay(self._background, self._position)
         renderer.replay(self._drawing, self._position)
+
+    def _prepare_root(self, renderer: Renderer) -> None:
+        # Measure with the theme actually drawn (unless the root has its own), and anchor
+        # in the viewport when no window size was given.
+        if self._theme is None and renderer.theme is not self._drawn_theme:
+            self._drawn_theme = renderer.theme
+            self._remeasure_all()
+        if self._window_size is None and self._anchor is not None:
+            self.window_size = renderer.size
+        self._run_layout()
 
     def _rebuild(self, renderer: Renderer) -> None:
         key = renderer.cache_key
@@ -384,6 +834,14 @@ class Container(Component):
         self._drawing = renderer.compose(
             segments, None if everything else self._drawing, None if everything else changed
         )
+        if type(self).draw_background is not Container.draw_background and (
+                everything or self._background_stale or self._background is None):
+            self._background_stale = False
+            renderer.begin_recording()
+            try:
+                self.draw_background(renderer)
+            finally:
+                self._background = renderer.end_recording()
         self._cache_key = key
         self._dirty = False
 
@@ -405,3 +863,24 @@ class Container(Component):
 
     def __repr__(self) -> str:
         return f"<{type(self).__name__} with {len(self._children)} children>"
+
+
+def _can_take_focus(component: Component) -> bool:
+    """A widget that can be selected, or a shown, enabled container holding one."""
+    if isinstance(component, Container):
+        if not (component._visible and component._enabled):
+            return False
+        return any(_can_take_focus(child) for child in component._children)
+    return component.can_be_selected
+
+
+def anchored_position(anchor: str, offset: tuple[float, float], size: tuple[float, float],
+                      area: tuple[float, float, float, float]) -> tuple[float, float]:
+    """Top-left corner of a `size` box anchored in `area` (x, y, width, height)."""
+    ax, ay, aw, ah = area
+    width, height = size
+    horizontal = "left" if "left" in anchor else "right" if "right" in anchor else "center"
+    vertical = "top" if "top" in anchor else "bottom" if "bottom" in anchor else "center"
+    x = {"left": ax, "center": ax + (aw - width) / 2.0, "right": ax + aw - width}[horizontal]
+    y = {"top": ay, "center": ay + (ah - height) / 2.0, "bottom": ay + ah - height}[vertical]
+    return round(x + offset[0]), round(y + offset[1])

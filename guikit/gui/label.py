@@ -5,11 +5,18 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from guikit.gui.component import Component
+from guikit.gui.properties import Observable
 
 if TYPE_CHECKING:
     from guikit.render.base import Renderer
     from guikit.text.font import Font
-    from guikit.theme import Color
+    from guikit.theme import Color, Theme
+
+
+def _text_size(value: int) -> int:
+    if int(value) <= 0:
+        raise ValueError(f"text size must be positive, got {value!r}")
+    return int(value)
 
 
 class Label(Component):
@@ -26,6 +33,10 @@ class Label(Component):
     """
 
     style_section = "label"
+    text = Observable("", convert=str, layout=True, doc="The text; setting it redraws the label.")
+    font = Observable(None, identity=True, layout=True, doc="The font, or None for the theme's.")
+    text_size = Observable(16, convert=_text_size, layout=True, doc="Text size in pixels.")
+    color = Observable(None, doc="The text colour, or None for the theme's.")
 
     def __init__(
         self,
@@ -37,82 +48,34 @@ class Label(Component):
         position: tuple[float, float] = (0.0, 0.0),
     ) -> None:
         super().__init__(position=position)
-        if size <= 0:
-            raise ValueError(f"text size must be positive, got {size!r}")
-        self._text = str(text)
-        self._font = font
-        self._text_size = int(size)
-        self._color = color
-        self._measured: tuple[float, float] | None = None
+        self.text_size = size
+        self.text = text
+        self.font = font
+        self.color = color
 
     @property
     def is_selectable(self) -> bool:
         """Always False."""
         return False
 
-    @property
-    def text(self) -> str:
-        """The text; setting it redraws the label."""
-        return self._text
-
-    @text.setter
-    def text(self, value: str) -> None:
-        value = str(value)
-        if value != self._text:
-            self._text = value
-            self._measured = None
-            self.invalidate()
-
-    @property
-    def font(self) -> Font | None:
-        """The font, or None for the theme's."""
-        return self._font
-
-    @font.setter
-    def font(self, value: Font | None) -> None:
-        if value is not self._font:
-            self._font = value
-            self._measured = None
-            self.invalidate()
-
-    @property
-    def text_size(self) -> int:
-        """Text size in pixels."""
-        return self._text_size
-
-    @text_size.setter
-    def text_size(self, value: int) -> None:
-        if value <= 0:
-            raise ValueError(f"text size must be positive, got {value!r}")
-        if int(value) != self._text_size:
-            self._text_size = int(value)
-            self._measured = None
-            self.invalidate()
-
-    @property
-    def color(self) -> Color | None:
-        """The text colour, or None for the theme's."""
-        return self._color
-
-    @color.setter
-    def color(self, value: Color | None) -> None:
-        if value != self._color:
-            self._color = value
-            self.invalidate()
+    def measure(self, theme: Theme) -> tuple[float, float]:
+        """The text's advance width and line boxes' height in the label's font."""
+        font = self._font or self.style(theme).font
+        width, height = font.measure(self._text, self._text_size)
+        return float(width), float(height)
 
     @property
     def size(self) -> tuple[float, float]:
-        """(width, height) of the text, measured with the label's font (or the default font)."""
-        if self._measured is None:
-            from guikit.text.font import default_font
-
-            font = self._font or default_font()
-            self._measured = font.measure(self._text, self._text_size)
-        return self._measured
+        """(width, height) of the text, measured with the label's font (or the theme's)."""
+        return self.preferred_size
 
     @size.setter
     def size(self, value: tuple[float, float]) -> None:
         raise AttributeError("a Label's size follows its text; set text or text_size instead")
+
+    def _apply_rect(self, x: float, y: float, width: float, height: float) -> None:
+        # A label keeps its measured size; layout only places it.
+        super()._apply_rect(x, y, *self.preferred_size)
 
     def draw(self, renderer: Renderer) -> None:
         """Draw the text with its top-left corner at `position`."""

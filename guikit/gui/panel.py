@@ -1,0 +1,125 @@
+"""Panel: a VBox with a themed background, padding and an optional title.
+
+Written the way any new widget is: this one module, plus one line in
+`guikit.gui.EXPORTS`. Its looks come from a `PanelStyle`; until the theme has a
+"panel" section, `PanelStyle()`'s defaults are used.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from guikit.gui.layout import Insets, VBox
+from guikit.gui.properties import Observable
+
+if TYPE_CHECKING:
+    from guikit.render.base import Renderer
+    from guikit.text.font import Font
+    from guikit.theme import Color, Theme
+
+
+@dataclass(frozen=True)
+class PanelStyle:
+    """How panels look.
+
+    Attributes:
+        background: fill colour (straight alpha).
+        border: border colour, or None for none.
+        border_width: border thickness in pixels.
+        padding: (x, y) between the edge and the content, unless the panel has its own.
+        title_size: title text size in pixels.
+        title_color: title colour.
+        title_gap: pixels between the title and the first child.
+        title_font: the title's font, or None for the theme's title font.
+    """
+
+    background: Color = (0.07, 0.085, 0.12, 0.86)
+    border: Color | None = (1.0, 1.0, 1.0, 0.10)
+    border_width: int = 1
+    padding: tuple[int, int] = (20, 16)
+    title_size: int = 24
+    title_color: Color = (1.0, 1.0, 1.0, 1.0)
+    title_gap: int = 12
+    title_font: Font | None = None
+
+
+DEFAULT_PANEL_STYLE = PanelStyle()
+
+
+def panel_style(theme: Any) -> PanelStyle:
+    """The theme's panel style, or the defaults when the theme has none."""
+    lookup = getattr(theme, "style_for", None)
+    if lookup is not None:
+        try:
+            style = lookup(Panel)
+        except (KeyError, LookupError, TypeError, AttributeError):
+            style = None
+    else:
+        style = getattr(theme, "panel", None)
+    return style if isinstance(style, PanelStyle) else DEFAULT_PANEL_STYLE
+
+
+class Panel(VBox):
+    """A vertical box drawn on a themed background, with an optional title on top.
+
+    Args:
+        title: text drawn at the top ("" for none).
+        padding: the inside margin; None takes the style's.
+        style: a PanelStyle replacing the theme's for this panel.
+        **options: as for VBox (spacing, align, justify, size, anchor, ...).
+    """
+
+    style_section = "panel"
+    title = Observable("", convert=str, layout=True, doc="The title ('' for none).")
+    panel_style = Observable(None, identity=True, layout=True,
+                             doc="A PanelStyle replacing the theme's, or None.")
+
+    def __init__(self, title: str = "", *, padding: float | tuple[float, ...] | None = None,
+                 style: PanelStyle | None = None, **options: Any) -> None:
+        self._own_padding = padding is not None
+        super().__init__(padding=0.0 if padding is None else padding, **options)
+        self.title = title
+        self.panel_style = style
+
+    def _property_changed(self, name: str, value: Any) -> None:
+        if name in ("title", "panel_style", "padding"):
+            self.invalidate_background()
+        super()._property_changed(name, value)
+
+    def _style_in(self, theme: Theme) -> PanelStyle:
+        return self._panel_style or panel_style(theme)
+
+    def _title_font(self, theme: Theme, style: PanelStyle) -> Font:
+        return style.title_font or theme.title.font
+
+    def content_insets(self, theme: Theme) -> Insets:
+        """The padding (own or the style's), plus the title's line and gap on top."""
+        style = self._style_in(theme)
+        if self._own_padding:
+            left, top, right, bottom = self._padding
+        else:
+            (left, top), (right, bottom) = style.padding, style.padding
+        if self._title:
+            font = self._title_font(theme, style)
+            top += font.metrics(style.title_size).box_height + style.title_gap
+        return left, top, right, bottom
+
+    def draw_background(self, renderer: Renderer) -> None:
+        """The fill, the border and the title, in the panel's own coordinates."""
+        style = self._style_in(renderer.theme)
+        width, height = self._size
+        renderer.fill_rect((0.0, 0.0, width, height), style.background)
+        if style.border is not None and style.border_width > 0:
+            renderer.border_rect((0.0, 0.0, width, height), style.border, style.border_width)
+        if self._title:
+            left = style.padding[0] if not self._own_padding else self._padding[0]
+            top = style.padding[1] if not self._own_padding else self._padding[1]
+            renderer.text(self._title, (left, top), font=self._title_font(renderer.theme, style),
+                          size=style.title_size, color=style.title_color)
+
+    def __repr__(self) -> str:
+        return f"<Panel {self._title!r} with {len(self._children)} children>"
+
+
+__all__ = ["DEFAULT_PANEL_STYLE", "Panel", "PanelStyle", "panel_style"]

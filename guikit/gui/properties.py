@@ -1,0 +1,114 @@
+"""Observable widget properties: compare, invalidate, notify, in one descriptor.
+
+A widget declares ``text = Observable("", convert=str, layout=True)`` and its
+setter is that one line: assigning a different value stores it, redraws the
+widget (`invalidate`), re-lays it out when the value affects its size
+(`invalidate_layout`) and tells whoever `bind`-ed to the property. Assigning an
+equal value does nothing at all, so retained drawing stays cheap.
+
+The value lives in the instance attribute ``_<name>`` (``_text`` for ``text``),
+so the widget's own code may read it directly.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any, Generic, TypeVar, overload
+
+T = TypeVar("T")
+_MISSING: Any = object()
+
+
+class Observable(Generic[T]):
+    """A property that invalidates its widget and notifies observers when it changes.
+
+    Args:
+        default: the value before the first assignment.
+        convert: applied to every assigned value (e.g. `str`, `float`).
+        validate: called with the converted value; raises ValueError/TypeError on bad input.
+        layout: whether the value affects the widget's preferred size.
+        redraw: whether the value affects how the widget looks.
+        identity: compare with `is` instead of `==` (fonts, images, skins).
+        notify: the name of a callback attribute (e.g. "on_change") called with the new
+            value after every change.
+        doc: the docstring.
+    """
+
+    def __init__(
+        self,
+        default: T = None,  # type: ignore[assignment]
+        *,
+        convert: Callable[[Any], T] | None = None,
+        validate: Callable[[T], None] | None = None,
+        layout: bool = False,
+        redraw: bool = True,
+        identity: bool = False,
+        notify: str | None = None,
+        doc: str | None = None,
+    ) -> None:
+        self.default = default
+        self.convert = convert
+        self.validate = validate
+        self.layout = layout
+        self.redraw = redraw
+        self.identity = identity
+        self.notify = notify
+        self.__doc__ = doc
+        self.name = ""
+        self.attr = ""
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.name = name
+        self.attr = f"_{name}"
+
+    @overload
+    def __get__(self, obj: None, owner: type | None = None) -> Observable[T]: ...
+
+    @overload
+    def __get__(self, obj: object, owner: type | None = None) -> T: ...
+
+    def __get__(self, obj: Any, owner: type | None = None) -> Any:
+        if obj is None:
+            return self
+        return obj.__dict__.get(self.attr, self.default)
+
+    def __set__(self, obj: Any, value: Any) -> None:
+        if self.convert is not None:
+            value = self.convert(value)
+        if self.validate is not None:
+            self.validate(value)
+        store = obj.__dict__
+        old = store.get(self.attr, _MISSING)
+        if old is not _MISSING and (old is value if self.identity else old == value):
+            return
+        store[self.attr] = value
+        if old is _MISSING:
+            return  # the first assignment (in __init__) is not a change
+        if self.redraw:
+            obj.invalidate()
+        if self.layout:
+            obj.invalidate_layout()
+        obj._property_changed(self.name, value)
+        if self.notify is not None:
+            callback = getattr(obj, self.notify, None)
+            if callback is not None:
+                callback(value)
+
+
+def non_negative_size(value: tuple[float, float]) -> None:
+    """Validate a (width, height) pair: two finite numbers, neither negative."""
+    width, height = value
+    if not (width >= 0 and height >= 0):
+        raise ValueError(f"size must be two non-negative numbers, got {value!r}")
+
+
+def as_size(value: Any) -> tuple[float, float]:
+    """(width, height) as floats, from any pair of numbers."""
+    try:
+        width, height = value
+        return float(width), float(height)
+    except (TypeError, ValueError):
+        raise TypeError(f"a size is a (width, height) pair of numbers, got {value!r}") from None
+
+
+__all__ = ["Observable", "as_size", "non_negative_size"]

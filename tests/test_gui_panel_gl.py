@@ -1,0 +1,91 @@
+"""Panel and laid-out screens drawn with real GL: pixels, and retained drawing kept."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from guikit import Button, Label, Panel, VBox
+from guikit.events import Key, KeyPressed
+from guikit.gl import Framebuffer, Texture2D
+from guikit.gui.panel import DEFAULT_PANEL_STYLE, PanelStyle, panel_style
+from guikit.render.gl import GLRenderer
+from guikit.theme import Theme
+
+W, H = 320, 240
+
+
+@pytest.fixture
+def target(gl_context):
+    texture = Texture2D(W, H, "rgba8")
+    framebuffer = Framebuffer(texture)
+    yield framebuffer
+    framebuffer.release()
+    texture.release()
+
+
+def draw(renderer, target, root) -> np.ndarray:
+    target.clear((0, 0, 0, 1))
+    renderer.begin_frame(W, H)
+    root.draw(renderer)
+    renderer.end_frame()
+    return target.read()
+
+
+def test_a_panel_draws_its_background_title_and_laid_out_children(gl_context, target) -> None:
+    style = PanelStyle(background=(0.0, 0.0, 1.0, 1.0), border=None, padding=(10, 8),
+                       title_color=(1.0, 0.0, 0.0, 1.0))
+    panel = Panel("Options", style=style, anchor="center", spacing=6, align="stretch")
+    first = panel.pack(Button("Sound"))
+    panel.pack(Button("Video"))
+    with GLRenderer() as renderer:
+        pixels = draw(renderer, target, panel).astype(int)
+        x, y = (int(v) for v in panel.position)
+        w, h = (int(v) for v in panel.size)
+        assert (x, y) == ((W - w) // 2, (H - h) // 2) or abs(x - (W - w) / 2) <= 1
+        # The background fills the panel's corners, blue; outside it stays black.
+        assert tuple(pixels[y + 2, x + 2, :3]) == (0, 0, 255)
+        assert tuple(pixels[y + h - 2, x + w - 2, :3]) == (0, 0, 255)
+        assert pixels[max(0, y - 3), x + w // 2, :3].max() == 0
+        # The title, red, sits above the first button, which sits below the title's line.
+        title_rows = pixels[y + 8: int(first.absolute_position[1]), x + 10: x + w - 10]
+        red = (title_rows[..., 0] > 150) & (title_rows[..., 2] < 100)
+        assert red.sum() > 20
+        bx, by = (int(v) for v in first.absolute_position)
+        assert by > y + 8 + 20 and first.size[0] == w - 20
+        # The selected button's amber skin is drawn over the panel.
+        amber = pixels[by + 5: by + 15, bx + 5: bx + 15]
+        assert (amber[..., 0] > 200).all() and (amber[..., 2] < 120).all()
+        # Unchanged frames re-record nothing; a moved selection re-records two buttons.
+        draw(renderer, target, panel)
+        assert renderer.stats.recorded == 0 and renderer.stats.vertex_rebuilds == 0
+        panel.handle_event(KeyPressed(Key.DOWN))
+        draw(renderer, target, panel)
+        assert renderer.stats.recorded == 2
+
+
+def test_panel_style_comes_from_the_theme_or_the_defaults() -> None:
+    assert panel_style(Theme.default()) is DEFAULT_PANEL_STYLE or isinstance(
+        panel_style(Theme.default()), PanelStyle)
+    own = PanelStyle(padding=(3, 4))
+    panel = Panel(style=own)
+    panel.pack(Label("x"))
+    panel.layout()
+    assert panel.children[0].position == (3, 4)
+    titled = Panel("T", padding=5)
+    child = titled.pack(Label("x"))
+    titled.layout()
+    assert child.position[0] == 5 and child.position[1] > 5 + 10
+
+
+def test_a_laid_out_screen_draws_the_same_as_a_hand_placed_one(gl_context, target) -> None:
+    box = VBox(position=(20, 20), spacing=10)
+    laid = [box.pack(Button(n, size=(120, 30))) for n in ("A", "B")]
+    from guikit import Container
+
+    hand = Container(position=(20, 20))
+    for index, name in enumerate(("A", "B")):
+        hand.pack(Button(name, position=(0, 40 * index), size=(120, 30)))
+    with GLRenderer() as renderer:
+        assert np.array_equal(draw(renderer, target, box), draw(renderer, target, hand))
+    assert [b.position for b in laid] == [(0, 0), (0, 40)]

@@ -1,0 +1,133 @@
+"""Observable properties, change callbacks and weak callbacks that free their owners."""
+
+from __future__ import annotations
+
+import gc
+import weakref
+
+import pytest
+
+import guikit
+from guikit import Button, CallbackSlot, Component, Label, Observable, VBox, weak_callback
+
+
+class Meter(Component):
+    """A tiny widget written the way the docs say: observable properties, one line each."""
+
+    on_change = CallbackSlot()
+    value = Observable(0.0, convert=float, notify="on_change")
+    caption = Observable("", convert=str, layout=True)
+
+    def __init__(self, on_change=None) -> None:
+        super().__init__(size=None)
+        self.value = 0.0
+        self.caption = ""
+        self.on_change = on_change
+        self.measured = 0
+
+    @property
+    def is_selectable(self) -> bool:
+        return True
+
+    def measure(self, theme):
+        self.measured += 1
+        return (10.0 * len(self._caption), 10.0)
+
+    def draw(self, renderer) -> None:
+        renderer.fill_rect((*self.position, *self.size), (1, 1, 1, 1))
+
+
+def test_an_observable_compares_invalidates_and_notifies() -> None:
+    seen: list[float] = []
+    box = VBox()
+    meter = box.pack(Meter(on_change=seen.append))
+    box.layout()
+    meter._dirty = False
+    box._dirty = False
+    meter.value = 0  # equal after conversion: nothing at all
+    assert not meter.is_dirty and seen == []
+    meter.value = "2.5"
+    assert meter.value == 2.5 and seen == [2.5]
+    assert meter.is_dirty and box.is_dirty
+    assert not box._layout_dirty, "value does not affect the size"
+    bound: list[str] = []
+    meter.bind("caption", bound.append)
+    meter.caption = "abc"
+    assert bound == ["abc"] and box._layout_dirty
+    box.layout()
+    assert meter.size == (30.0, 10.0)
+    with pytest.raises(AttributeError, match="observable"):
+        meter.bind("nothing", print)
+
+
+def test_labels_and_buttons_use_the_descriptor() -> None:
+    label = Label("a")
+    texts: list[str] = []
+    label.bind("text", texts.append)
+    label.text = 5
+    assert label.text == "5" and texts == ["5"]
+    with pytest.raises(ValueError, match="positive"):
+        label.text_size = 0
+    with pytest.raises(ValueError, match="positive"):
+        Button("x", text_size=-3)
+
+
+def test_callbacks_given_to_widgets_do_not_keep_their_owner_alive() -> None:
+    clicks: list[str] = []
+
+    class Screen:
+        def __init__(self) -> None:
+            self.box = VBox()
+            self.play = self.box.pack(Button("Play", on_click=self.on_play))
+            self.meter = self.box.pack(Meter(on_change=self.on_meter))
+            self.meter.bind("caption", self.on_caption)
+            self.quit = self.box.pack(Button("Quit", on_click=weak_callback(self.on_quit, "q")))
+
+        def on_play(self) -> None:
+            clicks.append("play")
+
+        def on_meter(self, value) -> None:
+            clicks.append(f"meter {value}")
+
+        def on_caption(self, value) -> None:
+            clicks.append(value)
+
+        def on_quit(self, code) -> None:
+            clicks.append(code)
+
+    gc.collect()
+    gc.disable()
+    try:
+        screen = Screen()
+        play, meter, quit_ = screen.play, screen.meter, screen.quit
+        play.activate()
+        meter.value = 1
+        meter.caption = "c"
+        quit_.activate()
+        assert clicks == ["play", "meter 1.0", "c", "q"]
+        owner = weakref.ref(screen)
+        del screen
+        assert owner() is None, "the screen was freed without the cycle collector"
+        play.activate()
+        meter.value = 2
+        meter.caption = "d"
+        quit_.activate()
+        assert clicks == ["play", "meter 1.0", "c", "q"]
+        assert play.on_click is None
+    finally:
+        gc.enable()
+
+
+def test_weak_callback_needs_a_bound_method() -> None:
+    with pytest.raises(TypeError, match="bound method"):
+        weak_callback(print)
+
+
+def test_the_widget_export_list_is_the_one_list() -> None:
+    from guikit.gui import EXPORTS
+
+    for name in EXPORTS:
+        assert getattr(guikit, name) is getattr(__import__("guikit.gui", fromlist=[name]), name)
+        assert name in guikit.__all__
+    with pytest.raises(AttributeError):
+        guikit.NoSuchWidget  # noqa: B018
