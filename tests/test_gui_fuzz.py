@@ -73,6 +73,7 @@ class WidgetTrees(RuleBasedStateMachine):
         self.root = CONTAINERS[kind]()
         self.loose: list = []
         self.clicks = 0
+        self.unfocused = False
 
     def nodes(self):
         return list(walk(self.root))
@@ -138,6 +139,8 @@ class WidgetTrees(RuleBasedStateMachine):
         if how == "text":
             widget.text = data.draw(st.text(max_size=8))
         else:
+            if how == "deselect" and widget is self.root.focused:
+                self.unfocused = True  # by API, the only focusable may leave none focused
             getattr(widget, how)()
 
     @rule(events=st.lists(EVENTS, max_size=6))
@@ -154,6 +157,8 @@ class WidgetTrees(RuleBasedStateMachine):
 
     @invariant()
     def tree_is_consistent(self) -> None:
+        if self.root.focused is not None:
+            self.unfocused = False
         for tree in [self.root, *self.loose]:
             self.check_tree(tree)
 
@@ -169,7 +174,8 @@ class WidgetTrees(RuleBasedStateMachine):
                 on_path = node.parent is None or node.is_selected
                 if not on_path:
                     assert index is None, "a container off the focus path selects nothing"
-                elif index is None and node.visible and node.enabled:
+                elif index is None and node.visible and node.enabled and not (
+                        node is self.root and self.unfocused):
                     assert not any(_can_take_focus(c) for c in node.children), \
                         "something could take focus but nothing has it"
             else:

@@ -143,6 +143,8 @@ class Button(Component):
     def activate(self) -> None:
         """Press: toggle buttons show PRESSED, the callback runs, others deactivate at once."""
         super().activate()
+        if not self._is_active:
+            return  # refused: a packed button that cannot take focus
         callback = self.on_click
         if callback is not None:
             callback()

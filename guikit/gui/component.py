@@ -173,28 +173,53 @@ class Component(ABC):
             self.invalidate()
 
     def select(self) -> None:
-        """Mark this component selected."""
-        if not self._is_selected:
-            self._is_selected = True
-            self.invalidate()
+        """Select this component.
+
+        A packed component takes its tree's focus (as `grab_focus`, so its containers'
+        selection follows); one that cannot take focus is left alone.
+        """
+        if self._is_selected:
+            return
+        if self.parent is not None:
+            self.grab_focus()
+        else:
+            self._mark_selected(True)
 
     def deselect(self) -> None:
-        """Mark this component not selected; an active component is deactivated first.
+        """Deselect this component; an active component is deactivated first.
 
         Losing the selection always ends activity, so no container is left routing
-        every event to a child it no longer selects.
+        every event to a child it no longer selects. A packed component that has the
+        focus hands it to the next widget in tab order (with no other, nothing in its
+        tree is focused until the next move, click or pack).
         """
-        if self._is_active:
+        if self._is_selected and self.parent is not None:
+            self.root._give_up_focus(self)  # type: ignore[attr-defined]
+        else:
+            self._mark_selected(False)
+
+    def _mark_selected(self, value: bool) -> None:
+        """Set the selected flag itself (containers call this along the focus path)."""
+        if not value and self._is_active:
             self.deactivate()
-        if self._is_selected:
-            self._is_selected = False
+        if value != self._is_selected:
+            self._is_selected = value
             self.invalidate()
 
     def activate(self) -> None:
-        """Mark this component active."""
-        if not self._is_active:
-            self._is_active = True
-            self.invalidate()
+        """Mark this component active.
+
+        A packed component is focused first (only the focused widget can be active);
+        one that cannot take focus stays inactive.
+        """
+        if self._is_active:
+            return
+        if self.parent is not None and not self._is_selected and not self.grab_focus():
+            return
+        if self.parent is not None and not self._focusable_in_tree():
+            return
+        self._is_active = True
+        self.invalidate()
 
     def deactivate(self) -> None:
         """Mark this component inactive."""
@@ -213,9 +238,10 @@ class Component(ABC):
             return False
         root = self.root
         if root is self:
-            self.select()
+            self._mark_selected(True)
             return True
         root._focus_descendant(self)  # type: ignore[attr-defined]
+        root._clear_hover()  # type: ignore[attr-defined]
         return True
 
     def _focusable_in_tree(self) -> bool:

@@ -261,7 +261,7 @@ class Container(Component):
             component._clear_focus()
             self._container_count += 1
         else:
-            component.deselect()
+            component._mark_selected(False)
             component.deactivate()
         component._set_hovered(False)
         index = len(self._children)
@@ -402,7 +402,7 @@ class Container(Component):
         if isinstance(child, Container):
             child._clear_focus()
         else:
-            child.deselect()
+            child._mark_selected(False)
 
     def _clear_focus(self) -> None:
         """Take this container and everything under it off the focus path."""
@@ -425,7 +425,7 @@ class Container(Component):
             if isinstance(child, Container):
                 child._is_selected = True
             else:
-                child.select()
+                child._mark_selected(True)
         if isinstance(child, Container) and enter is not None and child._selected_index is None:
             child._enter(enter)
 
@@ -436,6 +436,14 @@ class Container(Component):
                 self._select_child(index, step)
                 return True
         return False
+
+    def _give_up_focus(self, widget: Component) -> None:
+        """`widget.deselect()` by API: the focus goes to the next widget in tab order."""
+        target = focus.tab_target(self, widget, 1)
+        if target is not None and target is not widget:
+            self._focus_descendant(target)
+        else:
+            self._clear_focus()
 
     def _focus_descendant(self, widget: Component) -> None:
         """Make `widget` (somewhere under this container) the focused one."""
