@@ -8,6 +8,7 @@ flat in vec2 v_edge1;
 flat in vec2 v_mid;
 flat in vec2 v_margin_scale;
 flat in vec2 v_mid_scale;
+flat in vec2 v_source_mid;
 in vec4 v_color;
 
 uniform sampler2D u_atlas;
@@ -19,7 +20,10 @@ void main() {
     vec2 p = v_local;
     vec2 texel = v_source
         + min(p, v_edge0) * v_margin_scale
-        + clamp(p - v_edge0, vec2(0.0), v_mid) * v_mid_scale
+        // Past the middle the whole source middle lies behind, even when a quad too small
+        // for its margins squeezed the middle to nothing (as nine_slice_parts does).
+        + mix(clamp(p - v_edge0, vec2(0.0), v_mid) * v_mid_scale, v_source_mid,
+              step(v_edge1, p))
         + max(p - v_edge1, vec2(0.0)) * v_margin_scale;
     frag_color = texture(u_atlas, texel * u_atlas_scale) * v_color;
 }

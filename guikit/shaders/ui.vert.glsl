@@ -19,6 +19,7 @@ flat out vec2 v_edge1;      // where the right / bottom margin starts
 flat out vec2 v_mid;        // destination size of the stretched middle
 flat out vec2 v_margin_scale;  // source pixels per destination pixel in the margins
 flat out vec2 v_mid_scale;  // source pixels per destination pixel in the middle
+flat out vec2 v_source_mid;  // source pixels of the middle (skipped whole past v_edge1)
 out vec4 v_color;
 
 void main() {
@@ -39,6 +40,7 @@ void main() {
     v_mid = mid;
     v_margin_scale = 1.0 / k;
     v_mid_scale = source_mid / max(mid, vec2(1e-4));
+    v_source_mid = source_mid;
     v_color = a_color;
     vec2 position = a_rect.xy + v_local;
     gl_Position = vec4(position.x / u_viewport.x * 2.0 - 1.0,

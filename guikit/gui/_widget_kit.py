@@ -1,0 +1,93 @@
+"""What the value widgets (Slider, Checkbox, Selector, ProgressBar, Image) share.
+
+The UI action of an input event (through the root's `UIActions`), checked numbers,
+an Observable whose value the widget fits first (a slider clamps and snaps), the
+skin state a widget draws, and rounded boxes drawn from theme colours.
+"""
+
+from __future__ import annotations
+
+import math
+from numbers import Real
+from typing import TYPE_CHECKING, Any
+
+from guikit.actions import DEFAULT_ACTIONS, UIAction
+from guikit.gui.properties import Observable
+from guikit.theme.raster import cached_box
+
+if TYPE_CHECKING:
+    from guikit.gui.component import Component
+    from guikit.render.base import Renderer
+    from guikit.theme import Color
+
+
+def ui_action(widget: Component, event: object) -> UIAction | None:
+    """The UI action `event` means in `widget`'s tree (the root's action map)."""
+    actions = getattr(widget.root, "actions", None) or DEFAULT_ACTIONS
+    return actions.action_for(event)
+
+
+def real(value: Any, name: str) -> float:
+    """`value` as a finite float.
+
+    Raises:
+        TypeError: when it is not a real number (bool and str are not).
+        ValueError: when it is NaN or infinite.
+    """
+    if isinstance(value, bool) or not isinstance(value, Real):
+        raise TypeError(f"{name} must be a number, got {value!r}")
+    number = float(value)
+    if not math.isfinite(number):
+        raise ValueError(f"{name} must be a finite number, got {value!r}")
+    return number
+
+
+def whole(value: Any, name: str) -> int:
+    """`value` as an int (bool is not one).
+
+    Raises:
+        TypeError: when it is not an int.
+    """
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TypeError(f"{name} must be an int, got {value!r}")
+    return int(value)
+
+
+class FittedObservable(Observable[Any]):
+    """An Observable whose assigned value goes through `obj.<fit>(value)` first.
+
+    The fit sees the widget (a slider's range and step, a selector's options), which
+    `convert` cannot; equal results still change nothing and notify nobody.
+    """
+
+    def __init__(self, default: Any = None, *, fit: str, **options: Any) -> None:
+        super().__init__(default, **options)
+        self.fit = fit
+
+    def __set__(self, obj: Any, value: Any) -> None:
+        super().__set__(obj, getattr(obj, self.fit)(value))
+
+
+def skin_state(widget: Component, *, pressed: bool = False) -> str:
+    """The skin a focusable widget shows: pressed, selected (focused or hovered), normal."""
+    if pressed:
+        return "pressed"
+    if widget.is_selected or widget.hovered:
+        return "selected"
+    return "normal"
+
+
+def draw_box(renderer: Renderer, rect: tuple[float, float, float, float], fill: Color, *,
+             border: Color | None = None, border_width: int = 0, radius: int = 4,
+             fill_bottom: Color | None = None) -> None:
+    """A rounded box in theme colours (drawn once per look, then 9-sliced to `rect`)."""
+    width, height = rect[2], rect[3]
+    if width <= 0 or height <= 0:
+        return
+    radius = max(0, min(radius, int(min(width, height) // 2)))
+    image, margins = cached_box(fill, fill_bottom, border, border_width if border else 0,
+                                radius, None, 0, 0.0)
+    renderer.nine_slice(image, rect, margins)
+
+
+__all__ = ["FittedObservable", "draw_box", "real", "skin_state", "ui_action", "whole"]

@@ -1,0 +1,190 @@
+"""A check box with a caption: Return, Space, A or a click toggles it."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from guikit.events import MouseButton, MouseButtonPressed, MouseButtonReleased
+from guikit.gui._glyphs import check_mark
+from guikit.gui._widget_kit import skin_state
+from guikit.gui.component import Component
+from guikit.gui.properties import Observable
+from guikit.gui.weak import CallbackSlot
+from guikit.text.font import Font
+from guikit.theme import Color, Skins, Style, fields
+
+if TYPE_CHECKING:
+    from collections.abc import Callable
+
+    from guikit.events import Event
+    from guikit.render.base import Renderer
+    from guikit.theme import Theme
+
+
+def _checked(value: object) -> bool:
+    if not isinstance(value, bool):
+        raise TypeError(f"checked must be True or False, got {value!r}")
+    return value
+
+
+@dataclass(frozen=True, eq=False)
+class CheckboxStyle(Style):
+    """How check boxes look: a box in the button's state skins, a tick, the caption.
+
+    The box's skins ([checkbox.normal], [checkbox.selected] for focused or hovered,
+    [checkbox.pressed] while the mouse holds it, optional [checkbox.disabled]) fall
+    back to the button's; the tick is drawn in the skin's text colour.
+    """
+
+    section = "checkbox"
+    fallback = ("button",)
+
+    font: Font = fields.font()
+    text_size: int = fields.text_size()
+    text: Color = fields.color("#d5dae4")
+    text_selected: Color = fields.color("#ffffff")
+    text_disabled: Color = fields.color("#5d6475")
+    box_size: int = fields.integer(24, 8, 128)
+    spacing: int = fields.integer(12, 0, 128)
+    padding: tuple[int, int] = fields.padding((0, 4))
+    skins: Skins = fields.skins(("normal", "selected", "pressed"))
+
+
+class Checkbox(Component):
+    """A box that is checked or not, with a caption to its right.
+
+    Return, Space, the gamepad's A or a click (press and release over it) toggles
+    `checked` and calls `on_change(checked)`; setting `checked` to what it already is
+    calls nothing.
+
+    Args:
+        text: the caption ("" for a bare box).
+        checked: the start state.
+        on_change: called with the new state after every change (held weakly when a
+            bound method).
+        size: (width, height); None measures the box and caption.
+        enabled: a disabled check box is dimmed and ignores input.
+        tooltip: text the `TooltipLayer` shows over it.
+
+    Raises:
+        TypeError: when `checked` is not a bool or `text` not a str.
+    """
+
+    style_section = "checkbox"
+    on_change = CallbackSlot()
+    checked = Observable(False, convert=_checked, notify="_checked_changed",
+                         doc="Whether the box is ticked.")
+    text = Observable("", layout=True, doc="The caption.")
+    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+
+    def __init__(
+        self,
+        text: str = "",
+        checked: bool = False,
+        *,
+        on_change: Callable[[bool], object] | None = None,
+        size: tuple[float, float] | None = None,
+        enabled: bool = True,
+        tooltip: str = "",
+    ) -> None:
+        if not isinstance(text, str):
+            raise TypeError(f"a check box's text must be a str, got {text!r}")
+        super().__init__(size=size, enabled=enabled)
+        self.text = text
+        self.checked = checked
+        self.tooltip = tooltip
+        self.on_change = on_change
+        self._armed = False
+
+    @property
+    def is_selectable(self) -> bool:
+        """Always True."""
+        return True
+
+    def toggle(self) -> None:
+        """Flip `checked` (calls `on_change`)."""
+        self.checked = not self._checked
+
+    def _checked_changed(self, value: bool) -> None:
+        callback = self.on_change
+        if callback is not None:
+            callback(value)
+
+    def activate(self) -> None:
+        """Accept (Return, Space, A) toggles; the box never stays active."""
+        super().activate()
+        if not self._is_active:
+            return  # refused: it cannot take focus
+        self.toggle()
+        self.deactivate()
+
+    def handle_event(self, event: Event) -> bool:
+        """A left press over the box or caption arms it; the release over it toggles."""
+        if not self._enabled or not isinstance(event, MouseButtonPressed | MouseButtonReleased):
+            return False
+        if event.button != MouseButton.LEFT:
+            return False
+        inside = self.contains_point(event.x, event.y)
+        if isinstance(event, MouseButtonPressed):
+            self._set_armed(inside)
+            return inside
+        armed = self._armed
+        self._set_armed(False)
+        if armed and inside:
+            self.toggle()
+        return armed
+
+    def _set_armed(self, value: bool) -> None:
+        if value != self._armed:
+            self._armed = value
+            self.invalidate()
+
+    def measure(self, theme: Theme) -> tuple[float, float]:
+        """The box, the spacing and the caption side by side, plus the padding."""
+        style = theme.style_for(self, CheckboxStyle)
+        pad_x, pad_y = style.padding
+        width = float(style.box_size)
+        height = float(style.box_size)
+        if self._text:
+            text_width, _ = style.font.measure(self._text, style.text_size)
+            width += style.spacing + text_width
+            height = max(height, style.font.metrics(style.text_size).box_height)
+        return width + 2 * pad_x, height + 2 * pad_y
+
+    def draw(self, renderer: Renderer) -> None:
+        """The box in its state's skin, the tick when checked, the caption beside it."""
+        style = renderer.theme.style_for(self, CheckboxStyle)
+        x, y = self._position
+        _, height = self._size
+        box = style.box_size
+        left = x + style.padding[0]
+        top = round(y + (height - box) / 2.0)
+        skin = style.skins.for_state(skin_state(self, pressed=self._armed),
+                                     enabled=self._enabled)
+        skin.draw(renderer, (left, top, box, box))
+        if self._checked:
+            inset = max(2, box // 8)
+            mark = box - 2 * inset
+            renderer.image(check_mark(mark, skin.text_color), (left + inset, top + inset,
+                                                               mark, mark))
+        if not self._text:
+            return
+        if not self._enabled:
+            color = style.text_disabled
+        elif self._is_selected or self._hovered:
+            color = style.text_selected
+        else:
+            color = style.text
+        metrics = style.font.metrics(style.text_size)
+        # Centre the capitals on the box, as Button centres its caption.
+        baseline = top + (box + metrics.cap_height) / 2.0
+        renderer.text(self._text, (round(left + box + style.spacing),
+                                   round(baseline - metrics.ascender)),
+                      font=style.font, size=style.text_size, color=color)
+
+    def __repr__(self) -> str:
+        return f"<Checkbox {self._text!r} {'checked' if self._checked else 'unchecked'}>"
+
+
+__all__ = ["Checkbox", "CheckboxStyle"]

@@ -1,0 +1,265 @@
+"""The "< High >" cycler of game menus: Left/Right (or the arrows) step through options."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from guikit.actions import UIAction
+from guikit.events import (
+    ControllerButtonPressed,
+    KeyPressed,
+    MouseButton,
+    MouseButtonPressed,
+    MouseButtonReleased,
+)
+from guikit.gui._glyphs import arrow
+from guikit.gui._widget_kit import FittedObservable, skin_state, ui_action, whole
+from guikit.gui.component import Component
+from guikit.gui.properties import Observable
+from guikit.gui.weak import CallbackSlot
+from guikit.text.font import Font
+from guikit.theme import Skins, Style, fields
+from guikit.theme.color import fade
+
+if TYPE_CHECKING:
+    from collections.abc import Callable
+
+    from guikit.events import Event
+    from guikit.render.base import Renderer
+    from guikit.theme import Theme
+
+
+@dataclass(frozen=True, eq=False)
+class SelectorStyle(Style):
+    """How selectors look: a button-like box, the option centred, an arrow at each side.
+
+    Skins ([selector.normal], [selector.selected], [selector.pressed], optional
+    [selector.disabled]) fall back to the button's; arrows use the skin's text colour,
+    faded at an end that does not wrap.
+    """
+
+    section = "selector"
+    fallback = ("button",)
+
+    font: Font = fields.font()
+    text_size: int = fields.text_size()
+    padding: tuple[int, int] = fields.padding((14, 10))
+    arrow_size: int = fields.integer(14, 4, 128)
+    min_width: int = fields.integer(200, 0, 4096)
+    skins: Skins = fields.skins(("normal", "selected", "pressed"))
+
+
+class Selector(Component):
+    """One of `options`, stepped through with Left/Right, the D-pad or the arrows.
+
+    Args:
+        options: the choices (any values; shown with `str`); at least one.
+        index: the selected option's index.
+        wrap: whether stepping past an end goes round to the other end.
+        on_change: called with the selected option (`value`) after every change of
+            `index` (held weakly when a bound method).
+        size: (width, height); None: the widest option plus arrows and padding.
+        enabled: a disabled selector is dimmed and ignores input.
+        tooltip: text the `TooltipLayer` shows over it.
+
+    Raises:
+        ValueError: for an empty options list, or an index out of range (named).
+        TypeError: when options is not a sequence (a str is not one) or index not an int.
+    """
+
+    style_section = "selector"
+    on_change = CallbackSlot()
+    options = FittedObservable((), fit="_fit_options", layout=True, notify="_options_changed",
+                               doc="The choices, a tuple; setting it keeps the selected "
+                                   "value when the new list has it, else selects the first.")
+    index = FittedObservable(0, fit="_fit_index", notify="_index_changed",
+                             doc="The selected option's index.")
+    wrap = Observable(True, convert=bool, redraw=True,
+                      doc="Whether stepping past an end goes round.")
+    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+
+    def __init__(
+        self,
+        options: Sequence[Any],
+        index: int = 0,
+        *,
+        wrap: bool = True,
+        on_change: Callable[[Any], object] | None = None,
+        size: tuple[float, float] | None = None,
+        enabled: bool = True,
+        tooltip: str = "",
+    ) -> None:
+        super().__init__(size=size, enabled=enabled)
+        self.options = options
+        self.index = index
+        self.wrap = wrap
+        self.tooltip = tooltip
+        self.on_change = on_change
+        self._armed: int = 0  # -1, +1: the arrow a left press went down on
+
+    @property
+    def is_selectable(self) -> bool:
+        """Always True."""
+        return True
+
+    @property
+    def value(self) -> Any:
+        """The selected option; setting it selects that option (ValueError if absent)."""
+        return self._options[self._index]
+
+    @value.setter
+    def value(self, option: Any) -> None:
+        try:
+            self.index = self._options.index(option)
+        except ValueError:
+            raise ValueError(f"{option!r} is not one of the options {list(self._options)!r}") \
+                from None
+
+    # -- fitting --------------------------------------------------------------------------
+
+    def _fit_options(self, options: Any) -> tuple[Any, ...]:
+        if isinstance(options, str | bytes) or not isinstance(options, Sequence):
+            raise TypeError(f"options must be a sequence (list or tuple), got {options!r}")
+        values = tuple(options)
+        if not values:
+            raise ValueError("a Selector needs at least one option, got an empty list")
+        # Remember the selected option: the new list keeps it selected when it has it.
+        self._kept = self.value if "_index" in self.__dict__ else None
+        return values
+
+    def _options_changed(self, options: tuple[Any, ...]) -> None:
+        kept = self._kept
+        index = options.index(kept) if kept in options else 0
+        if index != self._index:
+            self.index = index
+        elif self.value != kept:
+            self._index_changed(index)  # same index, another option under it
+
+    def _fit_index(self, index: Any) -> int:
+        number = whole(index, "index")
+        count = len(self._options)
+        if not 0 <= number < count:
+            raise ValueError(f"index {index!r} is out of range for {count} options")
+        return number
+
+    def _index_changed(self, _index: int) -> None:
+        callback = self.on_change
+        if callback is not None:
+            callback(self.value)
+
+    # -- stepping -------------------------------------------------------------------------
+
+    def can_step(self, direction: int) -> bool:
+        """Whether stepping by `direction` (-1 or +1) changes anything."""
+        if len(self._options) < 2:
+            return False
+        if self._wrap:
+            return True
+        target = self._index + direction
+        return 0 <= target < len(self._options)
+
+    def step(self, direction: int) -> bool:
+        """Select the previous (-1) or next (+1) option, wrapping when `wrap`.
+
+        Returns:
+            Whether the selection changed.
+        """
+        if not self.can_step(direction):
+            return False
+        self.index = (self._index + direction) % len(self._options)
+        return True
+
+    # -- events ---------------------------------------------------------------------------
+
+    def activate(self) -> None:
+        """Accept (Return, Space, A) steps to the next option."""
+        super().activate()
+        if not self._is_active:
+            return
+        self.step(1)
+        self.deactivate()
+
+    def handle_event(self, event: Event) -> bool:
+        """Left/Right step; a click on the left or right half steps back or on."""
+        if not self._enabled:
+            return False
+        if isinstance(event, KeyPressed | ControllerButtonPressed):
+            action = ui_action(self, event)
+            if action in (UIAction.LEFT, UIAction.RIGHT):
+                self.step(1 if action is UIAction.RIGHT else -1)
+                return True  # at a stopping end too: Left/Right never leave the selector
+            return False
+        if not isinstance(event, MouseButtonPressed | MouseButtonReleased):
+            return False
+        if event.button != MouseButton.LEFT:
+            return False
+        inside = self.contains_point(event.x, event.y)
+        side = self._side_at(event.x)
+        if isinstance(event, MouseButtonPressed):
+            self._set_armed(side if inside else 0)
+            return inside
+        armed = self._armed
+        self._set_armed(0)
+        if armed and inside and side == armed:
+            self.step(armed)
+        return bool(armed)
+
+    def _side_at(self, x: float) -> int:
+        left = self.absolute_position[0]
+        return -1 if x < left + self._size[0] / 2.0 else 1
+
+    def _set_armed(self, side: int) -> None:
+        if side != self._armed:
+            self._armed = side
+            self.invalidate()
+
+    # -- layout and drawing ---------------------------------------------------------------
+
+    def measure(self, theme: Theme) -> tuple[float, float]:
+        """The widest option between two arrows, plus the padding (at least `min_width`)."""
+        style = theme.style_for(self, SelectorStyle)
+        pad_x, pad_y = style.padding
+        widest = max(style.font.measure(str(option), style.text_size)[0]
+                     for option in self._options)
+        width = widest + 2 * (style.arrow_size + pad_x) + 2 * pad_x
+        height = max(style.font.metrics(style.text_size).box_height, style.arrow_size)
+        return max(float(style.min_width), width), height + 2 * pad_y
+
+    def draw(self, renderer: Renderer) -> None:
+        """The box in its state's skin, the option centred, the two arrows."""
+        style = renderer.theme.style_for(self, SelectorStyle)
+        x, y = self._position
+        width, height = self._size
+        skin = style.skins.for_state(skin_state(self, pressed=bool(self._armed)),
+                                     enabled=self._enabled)
+        skin.draw(renderer, (x, y, width, height))
+        size = style.arrow_size
+        pad_x = style.padding[0]
+        top = round(y + (height - size) / 2.0)
+        for direction, left in ((-1, x + pad_x), (1, x + width - pad_x - size)):
+            color = skin.text_color if self.can_step(direction) else fade(skin.text_color, 0.3)
+            renderer.image(arrow(size, color, "left" if direction < 0 else "right"),
+                           (round(left), top, size, size))
+        text = str(self.value)
+        font, text_size = style.font, style.text_size
+        text_width, _ = renderer.measure(text, font, text_size)
+        metrics = font.metrics(text_size)
+        room = width - 2 * (2 * pad_x + size)
+        baseline = y + (height + metrics.cap_height) / 2.0
+        left = x + (width - text_width) / 2.0
+        clipped = text_width > room
+        if clipped:
+            left = x + 2 * pad_x + size
+            renderer.push_clip((left, y, max(0.0, room), height))
+        renderer.text(text, (round(left), round(baseline - metrics.ascender)), font=font,
+                      size=text_size, color=skin.text_color)
+        if clipped:
+            renderer.pop_clip()
+
+    def __repr__(self) -> str:
+        return f"<Selector {self.value!r} ({self._index + 1}/{len(self._options)})>"
+
+
+__all__ = ["Selector", "SelectorStyle"]

@@ -1,0 +1,331 @@
+"""A horizontal slider: a value between two ends, optionally on a step grid.
+
+Keyboard and gamepad: Left/Right (D-pad, the stick) move one step, held keys repeat
+(repeats arrive as presses), Shift+Left/Right, Page Up/Down or the shoulder buttons
+move a big step, Home/End go to the ends; Up/Down are left to focus navigation.
+Mouse: a press on the track jumps there, dragging the thumb follows the pointer
+(the root captures it until the release), the wheel steps.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from guikit.actions import UIAction
+from guikit.events import (
+    ControllerButtonPressed,
+    KeyMod,
+    KeyPressed,
+    MouseButton,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+    MouseWheel,
+)
+from guikit.gui._widget_kit import FittedObservable, draw_box, real, skin_state, ui_action
+from guikit.gui.component import Component
+from guikit.gui.properties import Observable
+from guikit.gui.weak import CallbackSlot
+from guikit.theme import Color, Skins, Style, fields
+from guikit.theme.color import fade
+
+if TYPE_CHECKING:
+    from collections.abc import Callable
+
+    from guikit.events import Event
+    from guikit.render.base import Renderer
+    from guikit.theme import Theme
+
+SMALL_STEPS = 20
+"""With step 0, one key press moves 1/20 of the range."""
+BIG_STEPS = 10
+"""A big step (Shift, Page Up/Down, a shoulder button) moves about 1/10 of the range."""
+
+
+@dataclass(frozen=True, eq=False)
+class SliderStyle(Style):
+    """How sliders look: a rounded track, the filled part up to the value, and a thumb.
+
+    The thumb's skins come from [slider.normal], [slider.selected] (focused or
+    hovered), [slider.pressed] (dragged) and the optional [slider.disabled], falling
+    back to the button's, so a slider's thumb matches the buttons beside it.
+    """
+
+    section = "slider"
+    fallback = ("button",)
+
+    track: Color = fields.color("#1e2433")
+    track_border: Color | None = fields.color("#46526d")
+    value_fill: Color = fields.color("#f6bd4a")
+    value_fill_disabled: Color = fields.color("#3a4152")
+    track_height: int = fields.integer(8, 1, 64)
+    thumb_size: int = fields.integer(22, 4, 128)
+    width: int = fields.integer(240, 16, 4096)
+    skins: Skins = fields.skins(("normal", "selected", "pressed"))
+
+
+class Slider(Component):
+    """A value from `minimum` to `maximum`, on a grid of `step` when step > 0.
+
+    Setting `value` clamps it into the range and snaps it to the grid; `on_change`
+    is called with the new value once per change, never when a set leaves it as it was.
+
+    Args:
+        minimum: the left end.
+        maximum: the right end (not below `minimum`).
+        value: the start value (None: `minimum`), clamped and snapped.
+        step: the grid's spacing; 0 for a continuous value (keys then move 1/20 of
+            the range).
+        on_change: called with the value after every change (a bound method is held
+            weakly).
+        size: (width, height); None measures it from the theme.
+        enabled: a disabled slider is drawn dimmed and ignores input.
+        tooltip: text the `TooltipLayer` shows over it.
+
+    Raises:
+        TypeError: for numbers that are not numbers (str, bool, None where one is needed).
+        ValueError: for minimum > maximum, a negative step, NaN or infinity.
+    """
+
+    style_section = "slider"
+    on_change = CallbackSlot()
+    minimum = FittedObservable(0.0, fit="_fit_minimum", notify="_refit",
+                               doc="The left end; setting it above `maximum` is a ValueError.")
+    maximum = FittedObservable(1.0, fit="_fit_maximum", notify="_refit",
+                               doc="The right end; setting it below `minimum` is a ValueError.")
+    step = FittedObservable(0.0, fit="_fit_step", notify="_refit",
+                            doc="The grid spacing (0: continuous).")
+    value = FittedObservable(0.0, fit="_fit_value", notify="_value_changed",
+                             doc="The value, always in [minimum, maximum] and on the grid.")
+    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+
+    def __init__(
+        self,
+        minimum: float = 0.0,
+        maximum: float = 1.0,
+        value: float | None = None,
+        *,
+        step: float = 0.0,
+        on_change: Callable[[float], object] | None = None,
+        size: tuple[float, float] | None = None,
+        enabled: bool = True,
+        tooltip: str = "",
+    ) -> None:
+        super().__init__(size=size, enabled=enabled)
+        low, high = real(minimum, "minimum"), real(maximum, "maximum")
+        if low > high:
+            raise ValueError(f"minimum {minimum!r} is greater than maximum {maximum!r}")
+        self.minimum = low
+        self.maximum = high
+        self.step = step
+        self.value = low if value is None else value
+        self.tooltip = tooltip
+        self.on_change = on_change
+        self._dragging = False
+        self._grab = 0.0  # pointer x minus the thumb's centre when the drag began
+
+    @property
+    def is_selectable(self) -> bool:
+        """Always True (a disabled slider is still not focusable: `can_be_selected`)."""
+        return True
+
+    @property
+    def dragging(self) -> bool:
+        """Whether the thumb is being dragged with the pointer."""
+        return self._dragging
+
+    def set_range(self, minimum: float, maximum: float) -> None:
+        """Change both ends at once (the value is clamped and snapped again).
+
+        Raises:
+            ValueError: when minimum > maximum.
+        """
+        low, high = real(minimum, "minimum"), real(maximum, "maximum")
+        if low > high:
+            raise ValueError(f"minimum {minimum!r} is greater than maximum {maximum!r}")
+        if low > self._maximum:
+            self.maximum = high
+            self.minimum = low
+        else:
+            self.minimum = low
+            self.maximum = high
+
+    # -- fitting values -------------------------------------------------------------------
+
+    def _fit_minimum(self, value: Any) -> float:
+        low = real(value, "minimum")
+        high = self.__dict__.get("_maximum", math.inf)
+        if low > high:
+            raise ValueError(f"minimum {value!r} is greater than maximum {high!r}")
+        return low
+
+    def _fit_maximum(self, value: Any) -> float:
+        high = real(value, "maximum")
+        low = self.__dict__.get("_minimum", -math.inf)
+        if high < low:
+            raise ValueError(f"maximum {value!r} is less than minimum {low!r}")
+        return high
+
+    def _fit_step(self, value: Any) -> float:
+        step = real(value, "step")
+        if step < 0:
+            raise ValueError(f"step must not be negative, got {value!r}")
+        return step
+
+    def _fit_value(self, value: Any) -> float:
+        number = real(value, "value")
+        low, high, step = self._minimum, self._maximum, self._step
+        number = min(max(number, low), high)
+        if step > 0:
+            steps = round((number - low) / step)
+            if low + steps * step > high:
+                steps = math.floor((high - low) / step + 1e-9)
+            number = min(low + steps * step, high)
+        return number
+
+    def _refit(self, _value: float) -> None:
+        if "_value" in self.__dict__:
+            self.value = self._value
+
+    def _value_changed(self, value: float) -> None:
+        callback = self.on_change
+        if callback is not None:
+            callback(value)
+
+    # -- steps ----------------------------------------------------------------------------
+
+    @property
+    def small_step(self) -> float:
+        """What one key press moves: `step`, or 1/20 of the range when step is 0."""
+        return self._step if self._step > 0 else (self._maximum - self._minimum) / SMALL_STEPS
+
+    @property
+    def big_step(self) -> float:
+        """What Shift, Page Up/Down or a shoulder button moves: about 1/10 of the range."""
+        span = (self._maximum - self._minimum) / BIG_STEPS
+        if self._step > 0:
+            return self._step * max(1, round(span / self._step))
+        return span
+
+    def _nudge(self, steps: float) -> None:
+        self.value = self._value + steps
+
+    # -- events ---------------------------------------------------------------------------
+
+    def handle_event(self, event: Event) -> bool:
+        """Keys, controller buttons, the pointer and the wheel, as the module says."""
+        if not self._enabled:
+            return False
+        if isinstance(event, KeyPressed | ControllerButtonPressed):
+            return self._on_press(event)
+        if isinstance(event, MouseButtonPressed | MouseMoved | MouseButtonReleased):
+            return self._on_pointer(event)
+        if isinstance(event, MouseWheel):
+            notches = event.dy if event.dy else event.dx
+            self._nudge(notches * self.small_step)
+            return True
+        return False
+
+    def _on_press(self, event: KeyPressed | ControllerButtonPressed) -> bool:
+        action = ui_action(self, event)
+        shift = isinstance(event, KeyPressed) and bool(event.mods & KeyMod.SHIFT)
+        if action in (UIAction.LEFT, UIAction.RIGHT):
+            sign = 1 if action is UIAction.RIGHT else -1
+            self._nudge(sign * (self.big_step if shift else self.small_step))
+        elif action in (UIAction.PAGE_UP, UIAction.PAGE_DOWN):
+            self._nudge((1 if action is UIAction.PAGE_UP else -1) * self.big_step)
+        elif isinstance(event, ControllerButtonPressed) and action in (
+                UIAction.NEXT_TAB, UIAction.PREVIOUS_TAB):
+            # The shoulder buttons: big steps (Q/E on a keyboard still switch tabs).
+            self._nudge((1 if action is UIAction.NEXT_TAB else -1) * self.big_step)
+        elif action is UIAction.HOME:
+            self.value = self._minimum
+        elif action is UIAction.END:
+            self.value = self._maximum
+        else:
+            return False
+        return True
+
+    def _on_pointer(self, event: MouseButtonPressed | MouseMoved | MouseButtonReleased) -> bool:
+        if isinstance(event, MouseMoved):
+            if not self._dragging:
+                return False
+            self.value = self._value_at(event.x - self._grab)
+            return True
+        if event.button != MouseButton.LEFT:
+            return False
+        if isinstance(event, MouseButtonReleased):
+            dragging = self._dragging
+            self._set_dragging(False)
+            return dragging
+        if not self.contains_point(event.x, event.y):
+            return False
+        style = self.style(self.layout_theme)
+        centre = self._thumb_centre(style)
+        half = style.thumb_size / 2.0
+        self._grab = event.x - centre if abs(event.x - centre) <= half else 0.0
+        if self._grab == 0.0:
+            self.value = self._value_at(event.x)
+        self._set_dragging(True)
+        return True
+
+    def _set_dragging(self, value: bool) -> None:
+        if value != self._dragging:
+            self._dragging = value
+            self.invalidate()
+
+    # -- geometry -------------------------------------------------------------------------
+
+    def _fraction(self) -> float:
+        span = self._maximum - self._minimum
+        return 0.0 if span <= 0 else (self._value - self._minimum) / span
+
+    def _travel(self, style: SliderStyle) -> tuple[float, float]:
+        """The window x of the thumb's centre at the two ends."""
+        left = self.absolute_position[0] + style.thumb_size / 2.0
+        return left, max(left, self.absolute_position[0] + self._size[0] - style.thumb_size / 2.0)
+
+    def _thumb_centre(self, style: SliderStyle) -> float:
+        start, end = self._travel(style)
+        return start + (end - start) * self._fraction()
+
+    def _value_at(self, x: float) -> float:
+        start, end = self._travel(self.style(self.layout_theme))
+        fraction = 0.0 if end <= start else min(1.0, max(0.0, (x - start) / (end - start)))
+        return self._fit_value(self._minimum + fraction * (self._maximum - self._minimum))
+
+    def measure(self, theme: Theme) -> tuple[float, float]:
+        """The theme's slider width, and the thumb's height plus a little room."""
+        style = theme.style_for(self, SliderStyle)
+        return float(style.width), float(style.thumb_size + 6)
+
+    # -- drawing --------------------------------------------------------------------------
+
+    def draw(self, renderer: Renderer) -> None:
+        """The track, the filled part up to the value, and the thumb in its state's skin."""
+        style = renderer.theme.style_for(self, SliderStyle)
+        x, y = self._position
+        width, height = self._size
+        thumb = style.thumb_size
+        track_h = min(style.track_height, height)
+        track_y = y + (height - track_h) / 2.0
+        enabled = self._enabled
+        track = style.track if enabled else fade(style.track, 0.6)
+        radius = track_h // 2
+        draw_box(renderer, (x, track_y, width, track_h), track, border=style.track_border,
+                 border_width=1, radius=radius)
+        centre = x + thumb / 2.0 + max(0.0, width - thumb) * self._fraction()
+        fill = style.value_fill if enabled else style.value_fill_disabled
+        draw_box(renderer, (x, track_y, max(track_h, centre - x), track_h), fill, radius=radius)
+        skin = style.skins.for_state(skin_state(self, pressed=self._dragging), enabled=enabled)
+        size = min(thumb, height)
+        skin.draw(renderer, (round(centre - size / 2.0), round(y + (height - size) / 2.0),
+                             size, size))
+
+    def __repr__(self) -> str:
+        return f"<Slider {self._value:g} in [{self._minimum:g}, {self._maximum:g}]>"
+
+
+__all__ = ["Slider", "SliderStyle"]
