@@ -29,6 +29,7 @@ EXPORTS = {
     "ProgressBar": "guikit.gui.progress_bar",
     "Selector": "guikit.gui.selector",
     "Slider": "guikit.gui.slider",
+    "Spacer": "guikit.gui.spacer",
     "Tooltip": "guikit.gui.tooltip",
     "TooltipLayer": "guikit.gui.tooltip",
     "VBox": "guikit.gui.layout",
