@@ -28,7 +28,7 @@ from guikit.render.base import Renderer
 from guikit.resources import Image as Picture
 from guikit.theme import Theme
 
-W, H = 960, 520
+W, H = 960, 460
 COLUMNS = ("normal", "focused", "disabled")
 COLUMN_X = (170, 440, 710)
 CELL_W = 230
