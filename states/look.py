@@ -99,8 +99,9 @@ MIN_TEXT_SIZE = 9
 
 
 def scaled_text(value: float, height: int) -> int:
-    """A text size designed at 720 pixels high, scaled like `scaled`, at least MIN_TEXT_SIZE."""
-    return max(MIN_TEXT_SIZE, scaled(value, height))
+    """A text size designed at 720 pixels high, scaled like `scaled`, within
+    MIN_TEXT_SIZE..MAX_TEXT_SIZE."""
+    return min(max(MIN_TEXT_SIZE, scaled(value, height)), MAX_TEXT_SIZE)
 
 
 def screen_column(context: Any, *, offset: float = 0.0) -> VBox:
@@ -136,8 +137,9 @@ def fit_menu_buttons(box: VBox, height: int) -> None:
 
 
 __all__ = [
-    "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "MENU_BUTTON", "MIN_TEXT_SIZE", "PANEL_COLOR",
+    "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "MAX_SCALE", "MAX_TEXT_SIZE", "MENU_BUTTON",
+    "MIN_TEXT_SIZE", "PANEL_COLOR",
     "SUBTLE_COLOR", "TITLE_COLOR", "draw_background", "fill", "fit_menu_buttons",
     "font", "heading", "menu_buttons", "scaled", "scaled_size", "scaled_text",
-    "screen_column", "screen_size", "text_centred",
+    "screen_column", "screen_size", "text_centred", "text_size",
 ]
