@@ -391,3 +391,18 @@ def test_home_and_end_jump_to_the_first_and_last_widget() -> None:
     assert root.focused is last
     tap(root, Key.HOME)
     assert root.focused is first
+
+
+def test_the_roots_action_map_rebinds_navigation_for_the_whole_tree() -> None:
+    from guikit.actions import DEFAULT_KEYS, UIAction, UIActions
+
+    keys = dict(DEFAULT_KEYS)
+    keys[UIAction.DOWN] = (Key.J,)
+    root = VBox(actions=UIActions(keys=keys))
+    inner = root.pack(VBox())
+    a, b = inner.pack(Button("a")), inner.pack(Button("b"))
+    assert a.actions is root.actions
+    assert tap(root, Key.DOWN) == (False, False), "Down is no longer a UI key here"
+    assert root.focused is a
+    assert tap(root, Key.J) == (True, True)
+    assert root.focused is b

@@ -27,6 +27,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any, ClassVar
 
+from guikit.actions import DEFAULT_ACTIONS, UIActions
 from guikit.gui.properties import Observable, as_size, non_negative_size
 from guikit.gui.weak import weak_ref_callable
 
@@ -302,6 +303,18 @@ class Component(ABC):
             node = parent
             parent = node.parent
         return node
+
+    @property
+    def actions(self) -> UIActions:
+        """The UI action map in force here: the nearest container's (or root's) given one,
+        else `guikit.actions.DEFAULT_ACTIONS`. Widgets ask it what an event means."""
+        node: Component | None = self
+        while node is not None:
+            own = node.__dict__.get("_actions")
+            if own is not None:
+                return own
+            node = node.parent
+        return DEFAULT_ACTIONS
 
     def capture_pointer(self) -> None:
         """Send every pointer event to this component until the button is released."""

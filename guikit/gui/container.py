@@ -21,7 +21,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import DEFAULT_ACTIONS, UIActions
+from guikit.actions import UIActions
 from guikit.gui import focus
 from guikit.gui.component import Component
 from guikit.gui.navigation import DEFAULT_KEYS, Navigation, NavigationKeys
@@ -96,14 +96,8 @@ class Container(Navigation, Component):
 
     @property
     def actions(self) -> UIActions:
-        """The UI action map: this container's, else its root's, else the default."""
-        node: Component | None = self
-        while node is not None:
-            own = getattr(node, "_actions", None)
-            if own is not None:
-                return own
-            node = node.parent
-        return DEFAULT_ACTIONS
+        """The UI action map: this container's, else an ancestor's, else the default."""
+        return Component.actions.fget(self)  # type: ignore[attr-defined]
 
     @actions.setter
     def actions(self, value: UIActions | None) -> None:

@@ -37,18 +37,29 @@ def focusable_leaves(root: Component) -> Iterator[tuple[Component, Rect]]:
     yield from _depth_first(root, root.absolute_position)
 
 
-def _depth_first(node: Component, origin: tuple[float, float]) -> Iterator[tuple[Component, Rect]]:
+def _depth_first(node: Component, origin: tuple[float, float]) -> list[tuple[Component, Rect]]:
+    """Focusable widgets under `node` in pack order, depth first, with window rectangles."""
     from guikit.gui.container import Container
 
-    ox, oy = origin
-    for child in node._children:  # type: ignore[attr-defined]
-        if not (child._visible and child._enabled):
-            continue
-        cx, cy = child._position
-        if isinstance(child, Container):
-            yield from _depth_first(child, (ox + cx, oy + cy))
-        elif child.is_selectable:
-            yield child, (ox + cx, oy + cy, *child._size)
+    found: list[tuple[Component, Rect]] = []
+    # An explicit stack of (children, next index, x, y): no generator recursion, since
+    # directional moves walk the tree on every key press.
+    stack = [(node._children, 0, origin[0], origin[1])]  # type: ignore[attr-defined]
+    while stack:
+        children, index, ox, oy = stack.pop()
+        while index < len(children):
+            child = children[index]
+            index += 1
+            if not (child._visible and child._enabled):
+                continue
+            cx, cy = child._position
+            if isinstance(child, Container):
+                stack.append((children, index, ox, oy))
+                stack.append((child._children, 0, ox + cx, oy + cy))
+                break
+            if child.is_selectable:
+                found.append((child, (ox + cx, oy + cy, *child._size)))
+    return found
 
 
 def tab_target(root: Component, current: Component | None, step: int) -> Component | None:
