@@ -228,3 +228,18 @@ def test_a_spacer_is_a_fixed_gap_or_takes_the_spare_room() -> None:
     box.layout()
     assert (a.position[0], b.position[0], c.position[0]) == (0, 50, 160)
     assert not box.children[1].is_selectable
+
+
+def test_the_roots_theme_is_what_layout_measures_with() -> None:
+    from importlib import resources
+
+    text = resources.files("guikit").joinpath("data", "themes", "default.toml").read_text("utf-8")
+    roomy = Theme.from_toml(text.replace("padding = [18, 10]", "padding = [40, 30]"))
+    box = VBox()
+    button = box.pack(Button("Play"))
+    box.layout()
+    before = button.size
+    box.theme = roomy
+    box.layout()
+    assert button.size == (before[0] + 2 * 22, before[1] + 2 * 20)
+    assert box.size == button.size

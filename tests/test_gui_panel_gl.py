@@ -139,3 +139,20 @@ def test_the_documented_options_screen(gl_context) -> None:
     play = menu.children[0]
     x, y = (int(v) for v in play.absolute_position)
     assert (pixels[y + 8, x + 8, 0] > 200) and (pixels[y + 8, x + 8, 2] < 120)
+
+
+def test_layout_measures_with_the_theme_it_is_drawn_with(gl_context, target) -> None:
+    from importlib import resources
+
+    text = resources.files("guikit").joinpath("data", "themes", "default.toml").read_text("utf-8")
+    roomy = Theme.from_toml(text.replace("padding = [18, 10]", "padding = [40, 30]"))
+    box = VBox(position=(5, 5))
+    button = box.pack(Button("Play"))
+    box.layout()
+    before = button.size
+    with GLRenderer(theme=roomy) as renderer:
+        pixels = draw(renderer, target, box).astype(int)
+    assert button.size == (before[0] + 44, before[1] + 40)
+    # The larger button is what was drawn: its skin reaches its new bottom-right corner.
+    x, y = 5 + int(button.size[0]) - 6, 5 + int(button.size[1]) - 6
+    assert pixels[y, x, :3].max() > 100
