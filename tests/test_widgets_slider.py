@@ -252,8 +252,11 @@ def test_the_value_is_always_in_range_and_on_the_grid(low, span, step, moves) ->
             slider.step = argument
         value = slider.value
         assert slider.minimum <= value <= slider.maximum
-        if slider.step > 0:
-            steps = (value - slider.minimum) / slider.step
-            assert abs(steps - round(steps)) <= 1e-6 * max(1.0, abs(steps))
+        low, high, step = slider.minimum, slider.maximum, slider.step
+        if step > 0 and (high - low) / step <= 1e12:
+            # On the grid up to float rounding of low + k * step.
+            nearest = low + round((value - low) / step) * step
+            magnitude = max(abs(low), abs(high), abs(value))
+            assert abs(value - nearest) <= max(1e-8 * step, 64 * math.ulp(magnitude))
         # on_change: once per real change, never for an unchanged value.
         assert len(calls) == count + (value != before)

@@ -205,3 +205,28 @@ def test_an_image_widget_shows_a_texture_holder_image(tmp_path) -> None:
     with pytest.raises(ValueError, match=r"unknown scale_mode 'zoom'; known: fit, fill, stretch"):
         Image(textures.get("red"), scale_mode="zoom")
     assert isinstance(widget.image, Picture)
+
+
+# -- through real SDL events ----------------------------------------------------------------
+
+
+def test_the_widgets_answer_events_pushed_through_sdl() -> None:
+    from guikit import Slider
+
+    slider = Slider(0, 10, 5, step=1)
+    box = Checkbox("Vsync")
+    selector = Selector(["Low", "High"])
+    root = VBox(spacing=8, position=(10, 10))
+    for widget in (slider, box, selector):
+        root.pack(widget)
+    root.layout()
+    with Driver(root, through_sdl=True) as drive:
+        assert drive.sdl_library == "pysdl2"
+        drive.tap("Right")
+        drive.tap("Down")
+        drive.tap("Space")
+        drive.tap("Down")
+        drive.tap("Right")
+        drive.click(*centre(box))
+    assert (slider.value, box.checked, selector.value) == (6, False, "High")
+    assert root.focused is box

@@ -1,8 +1,7 @@
 """What the value widgets (Slider, Checkbox, Selector, ProgressBar, Image) share.
 
-The UI action of an input event (through the root's `UIActions`), checked numbers,
-an Observable whose value the widget fits first (a slider clamps and snaps), the
-skin state a widget draws, and rounded boxes drawn from theme colours.
+Checked numbers, an Observable whose value the widget fits first (a slider clamps and
+snaps), the skin state a widget draws, and rounded boxes drawn from theme colours.
 """
 
 from __future__ import annotations
@@ -11,7 +10,6 @@ import math
 from numbers import Real
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import DEFAULT_ACTIONS, UIAction
 from guikit.gui.properties import Observable
 from guikit.theme.raster import cached_box
 
@@ -19,12 +17,6 @@ if TYPE_CHECKING:
     from guikit.gui.component import Component
     from guikit.render.base import Renderer
     from guikit.theme import Color
-
-
-def ui_action(widget: Component, event: object) -> UIAction | None:
-    """The UI action `event` means in `widget`'s tree (the root's action map)."""
-    actions = getattr(widget.root, "actions", None) or DEFAULT_ACTIONS
-    return actions.action_for(event)
 
 
 def real(value: Any, name: str) -> float:
@@ -90,4 +82,4 @@ def draw_box(renderer: Renderer, rect: tuple[float, float, float, float], fill: 
     renderer.nine_slice(image, rect, margins)
 
 
-__all__ = ["FittedObservable", "draw_box", "real", "skin_state", "ui_action", "whole"]
+__all__ = ["FittedObservable", "draw_box", "real", "skin_state", "whole"]

@@ -15,7 +15,7 @@ from guikit.events import (
     MouseButtonReleased,
 )
 from guikit.gui._glyphs import arrow
-from guikit.gui._widget_kit import FittedObservable, skin_state, ui_action, whole
+from guikit.gui._widget_kit import FittedObservable, skin_state, whole
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
@@ -186,7 +186,7 @@ class Selector(Component):
         if not self._enabled:
             return False
         if isinstance(event, KeyPressed | ControllerButtonPressed):
-            action = ui_action(self, event)
+            action = self.actions.action_for(event)
             if action in (UIAction.LEFT, UIAction.RIGHT):
                 self.step(1 if action is UIAction.RIGHT else -1)
                 return True  # at a stopping end too: Left/Right never leave the selector

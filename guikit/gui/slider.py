@@ -24,7 +24,7 @@ from guikit.events import (
     MouseMoved,
     MouseWheel,
 )
-from guikit.gui._widget_kit import FittedObservable, draw_box, real, skin_state, ui_action
+from guikit.gui._widget_kit import FittedObservable, draw_box, real, skin_state
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
@@ -42,6 +42,9 @@ SMALL_STEPS = 20
 """With step 0, one key press moves 1/20 of the range."""
 BIG_STEPS = 10
 """A big step (Shift, Page Up/Down, a shoulder button) moves about 1/10 of the range."""
+FINEST_GRID = 1e12
+"""A step that cuts the range into more points than this is finer than floats resolve:
+the value is then continuous (no snapping, which would overflow for a step like 1e-320)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -178,7 +181,7 @@ class Slider(Component):
         number = real(value, "value")
         low, high, step = self._minimum, self._maximum, self._step
         number = min(max(number, low), high)
-        if step > 0:
+        if step > 0 and (high - low) / step <= FINEST_GRID:
             steps = round((number - low) / step)
             if low + steps * step > high:
                 steps = math.floor((high - low) / step + 1e-9)
@@ -229,7 +232,7 @@ class Slider(Component):
         return False
 
     def _on_press(self, event: KeyPressed | ControllerButtonPressed) -> bool:
-        action = ui_action(self, event)
+        action = self.actions.action_for(event)
         shift = isinstance(event, KeyPressed) and bool(event.mods & KeyMod.SHIFT)
         if action in (UIAction.LEFT, UIAction.RIGHT):
             sign = 1 if action is UIAction.RIGHT else -1
