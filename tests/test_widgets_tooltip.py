@@ -46,6 +46,9 @@ def test_a_tooltip_shows_after_the_hover_delay_and_follows_the_pointer() -> None
     assert tips.text is None
     drive.step(frames(0.55))
     assert tips.text == "Music volume"
+    volume.visible = False  # a hidden (or removed) widget's bubble goes with it
+    assert tips.text is None
+    volume.visible = True
     drive.move_mouse(*over(plain))
     drive.step(frames(1.0))
     assert tips.text is None and tips.target is None

@@ -22,6 +22,12 @@ if TYPE_CHECKING:
     from guikit.theme import Theme
 
 
+def _text(value: object) -> str:
+    if not isinstance(value, str):
+        raise TypeError(f"a check box's text must be a str, got {value!r}")
+    return value
+
+
 def _checked(value: object) -> bool:
     if not isinstance(value, bool):
         raise TypeError(f"checked must be True or False, got {value!r}")
@@ -75,7 +81,7 @@ class Checkbox(Component):
     on_change = CallbackSlot()
     checked = Observable(False, convert=_checked, notify="_checked_changed",
                          doc="Whether the box is ticked.")
-    text = Observable("", layout=True, doc="The caption.")
+    text = Observable("", convert=_text, layout=True, doc="The caption.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
 
     def __init__(
@@ -88,8 +94,6 @@ class Checkbox(Component):
         enabled: bool = True,
         tooltip: str = "",
     ) -> None:
-        if not isinstance(text, str):
-            raise TypeError(f"a check box's text must be a str, got {text!r}")
         super().__init__(size=size, enabled=enabled)
         self.text = text
         self.checked = checked

@@ -202,9 +202,12 @@ class TooltipLayer:
     @property
     def text(self) -> str | None:
         """The tooltip text on screen now, or None when none is shown."""
-        if not self._shown or self._target is None:
+        target = self._target
+        if not self._shown or target is None or not target.visible:
             return None
-        found = tooltip_of(self._target)
+        if isinstance(self.root, Component) and target.root is not self.root.root:
+            return None  # removed from the GUI since it was hovered
+        found = tooltip_of(target)
         return None if found is None else found[1]
 
     def show(self, widget: Component | None = None) -> bool:
