@@ -179,9 +179,9 @@ class Slider(Component):
 
     def _fit_value(self, value: Any) -> float:
         number = real(value, "value")
-        low, high, step = self._minimum, self._maximum, self._step
+        low, high, step = self._minimum, self._maximum, self._grid
         number = min(max(number, low), high)
-        if step > 0 and (high - low) / step <= FINEST_GRID:
+        if step > 0:
             steps = round((number - low) / step)
             if low + steps * step > high:
                 steps = math.floor((high - low) / step + 1e-9)
@@ -200,16 +200,26 @@ class Slider(Component):
     # -- steps ----------------------------------------------------------------------------
 
     @property
+    def _grid(self) -> float:
+        """The step values snap to: `step`, or 0 when there is none (or it is too fine)."""
+        step = self._step
+        if step > 0 and (self._maximum - self._minimum) / step <= FINEST_GRID:
+            return step
+        return 0.0
+
+    @property
     def small_step(self) -> float:
         """What one key press moves: `step`, or 1/20 of the range when step is 0."""
-        return self._step if self._step > 0 else (self._maximum - self._minimum) / SMALL_STEPS
+        grid = self._grid
+        return grid if grid > 0 else (self._maximum - self._minimum) / SMALL_STEPS
 
     @property
     def big_step(self) -> float:
         """What Shift, Page Up/Down or a shoulder button moves: about 1/10 of the range."""
         span = (self._maximum - self._minimum) / BIG_STEPS
-        if self._step > 0:
-            return self._step * max(1, round(span / self._step))
+        grid = self._grid
+        if grid > 0:
+            return grid * max(1, round(span / grid))
         return span
 
     def _nudge(self, steps: float) -> None:
