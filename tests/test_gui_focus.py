@@ -219,12 +219,14 @@ def test_a_resting_pointer_does_not_steal_the_keyboard_selection() -> None:
     assert box.focused is quit_
     assert not options.hovered, "keyboard navigation clears the hover highlight"
     # The window system repeats the pointer's position (focus-in, a new screen): no motion.
-    box.handle_event(MouseMoved(*centre(options)))
+    resting = centre(options)
+    box.handle_event(MouseMoved(*resting))
     assert box.focused is quit_
     # Layout slides another button under the resting pointer: still no change.
-    box.spacing = 0
+    box.spacing = 40
     box.layout()
-    box.handle_event(MouseMoved(*centre(options)))
+    assert box._hit(*resting) is not options
+    box.handle_event(MouseMoved(*resting))
     assert box.focused is quit_
     # A real motion takes it.
     x, y = centre(play)

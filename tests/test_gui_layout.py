@@ -198,6 +198,14 @@ def test_a_caption_change_re_lays_its_box_not_the_screen() -> None:
     screen.handle_event(KeyPressed(0))
     assert (screen.arranged, auto.arranged) == (counts[0] + 1, counts[1] + 1)
     assert [row.arranged for row in rows] == counts[2]
+    # A caption change inside a button of a given size changes no preferred size: nothing
+    # is re-arranged at all, only the button redrawn.
+    fixed = rows[0].pack(Button("fixed", size=(100, 30)))
+    screen.layout()
+    counts = (screen.arranged, rows[0].arranged)
+    fixed.text = "another caption"
+    screen.layout()
+    assert (screen.arranged, rows[0].arranged) == counts and fixed.is_dirty
 
 
 def test_hidden_children_take_no_room_and_a_hand_placed_container_keeps_working() -> None:
@@ -243,3 +251,26 @@ def test_the_roots_theme_is_what_layout_measures_with() -> None:
     box.layout()
     assert button.size == (before[0] + 2 * 22, before[1] + 2 * 20)
     assert box.size == button.size
+
+
+def test_setting_a_given_size_again_re_lays_the_box() -> None:
+    box = VBox()
+    button = box.pack(Button("x", size=(50, 20)))
+    box.layout()
+    button.size = (80, 30)
+    box.layout()
+    assert box.size == (80, 30) and button.size == (80, 30)
+    button.min_size = (90, 0)
+    box.layout()
+    assert box.size == (90, 30)
+    row = HBox(size=(200, 30))
+    a = row.pack(Button("a", size=(50, 30)))
+    b = row.pack(Button("b", size=(50, 30)))
+    row.layout()
+    a.expand = 1  # placement only: the row re-arranges although no preferred size changed
+    row.layout()
+    assert a.size == (150, 30) and b.position == (150, 0)
+    b.align_self = "end"
+    b.size = (50, 10)
+    row.layout()
+    assert b.position == (150, 20)

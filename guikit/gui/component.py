@@ -89,15 +89,15 @@ class Component(ABC):
     max_size = Observable((_INF, _INF), convert=as_size, validate=non_negative_size,
                           layout=True, redraw=False,
                           doc="The largest (width, height) layout may give this component.")
-    expand = Observable(0.0, convert=_expand, layout=True, redraw=False,
+    expand = Observable(0.0, convert=_expand, placement=True, redraw=False,
                         doc="Share of a layout box's spare room along its axis (0: none).")
-    align_self = Observable(None, layout=True, redraw=False,
+    align_self = Observable(None, placement=True, redraw=False,
                             doc="This child's own cross-axis alignment in a layout box "
                                 "(None: the box's `align`).")
-    anchor = Observable(None, convert=_anchor, layout=True, redraw=False,
+    anchor = Observable(None, convert=_anchor, placement=True, redraw=False,
                         doc="Where the parent (or the window, for a root) places this "
                             "component: one of ANCHORS, or None for its own position.")
-    anchor_offset = Observable((0.0, 0.0), convert=as_size, layout=True, redraw=False,
+    anchor_offset = Observable((0.0, 0.0), convert=as_size, placement=True, redraw=False,
                                doc="(dx, dy) added to the anchored position.")
 
     def __init__(
@@ -352,12 +352,13 @@ class Component(ABC):
     def size(self, value: tuple[float, float]) -> None:
         new = self._checked_size(value)
         was_given = self._size_given
+        changed = new != self._size
         self._size_given = True
-        if new != self._size:
+        if changed:
             self._size = new
             self.invalidate()
             self._on_resized()
-        if new != self._size or not was_given:
+        if changed or not was_given:
             self.invalidate_layout()
 
     def _on_resized(self) -> None:  # noqa: B027 - an optional hook, empty on purpose
@@ -442,8 +443,17 @@ class Component(ABC):
         return getattr(theme, self.style_section)
 
     def invalidate_layout(self) -> None:
-        """The preferred size may have changed: re-measure, and let the parent re-arrange."""
+        """The preferred size may have changed: re-measure, and let the parent re-arrange
+        when it really did (a caption change inside a fixed-size button moves nothing)."""
+        old = self._preferred
         self._preferred = None
+        parent = self.parent
+        if parent is None or (old is not None and self.preferred_size == old):
+            return
+        parent._on_child_layout_changed(self)
+
+    def _placement_changed(self) -> None:
+        """Where the parent puts this component changed (expand, alignment, anchor, shown)."""
         parent = self.parent
         if parent is not None:
             parent._on_child_layout_changed(self)
@@ -465,7 +475,7 @@ class Component(ABC):
         if value != self._visible:
             self._visible = value
             self.invalidate()
-            self.invalidate_layout()
+            self._placement_changed()  # hidden children take no room
             self._notify_availability()
 
     @property

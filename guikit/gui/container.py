@@ -563,6 +563,16 @@ class Container(Navigation, Component):
     def _sized_by_children(self) -> bool:
         return False
 
+    def invalidate_layout(self) -> None:
+        """Re-arrange this container's children, and tell the parent if its size changed."""
+        self._layout_dirty = True
+        self._mark_ancestors()
+        super().invalidate_layout()
+
+    def _placement_changed(self) -> None:
+        self._layout_dirty = True  # a root re-anchors itself in the window
+        super()._placement_changed()
+
     def _mark_ancestors(self) -> None:
         node = self.parent
         while node is not None and not node._subtree_dirty:

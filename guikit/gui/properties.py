@@ -27,6 +27,8 @@ class Observable(Generic[T]):
         convert: applied to every assigned value (e.g. `str`, `float`).
         validate: called with the converted value; raises ValueError/TypeError on bad input.
         layout: whether the value affects the widget's preferred size.
+        placement: whether the value changes where the parent places the widget (expand,
+            alignment, anchor) without changing its preferred size.
         redraw: whether the value affects how the widget looks.
         identity: compare with `is` instead of `==` (fonts, images, skins).
         notify: the name of a callback attribute (e.g. "on_change") called with the new
@@ -41,6 +43,7 @@ class Observable(Generic[T]):
         convert: Callable[[Any], T] | None = None,
         validate: Callable[[T], None] | None = None,
         layout: bool = False,
+        placement: bool = False,
         redraw: bool = True,
         identity: bool = False,
         notify: str | None = None,
@@ -50,6 +53,7 @@ class Observable(Generic[T]):
         self.convert = convert
         self.validate = validate
         self.layout = layout
+        self.placement = placement
         self.redraw = redraw
         self.identity = identity
         self.notify = notify
@@ -88,6 +92,8 @@ class Observable(Generic[T]):
             obj.invalidate()
         if self.layout:
             obj.invalidate_layout()
+        if self.placement:
+            obj._placement_changed()
         obj._property_changed(self.name, value)
         if self.notify is not None:
             callback = getattr(obj, self.notify, None)
