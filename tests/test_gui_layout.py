@@ -274,3 +274,16 @@ def test_setting_a_given_size_again_re_lays_the_box() -> None:
     b.size = (50, 10)
     row.layout()
     assert b.position == (150, 20)
+
+
+def test_grid_spacing_can_change_later() -> None:
+    grid = Grid(2, spacing=4)
+    for _ in range(4):
+        grid.pack(Button("g", size=(10, 10)))
+    grid.layout()
+    assert grid.size == (24, 24)
+    grid.spacing = (0, 10)
+    grid.layout()
+    assert grid.size == (20, 30) and grid.children[3].position == (10, 20)
+    with pytest.raises(ValueError, match="across, down"):
+        grid.spacing = (1, 2, 3)

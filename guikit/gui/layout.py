@@ -73,6 +73,13 @@ def _child_align(value: str | None) -> str | None:
     return None if value is None else _align(value)
 
 
+def _gap_pair(value: float | tuple[float, float]) -> tuple[float, float]:
+    pair = (value, value) if isinstance(value, int | float) else tuple(value)
+    if len(pair) != 2:
+        raise ValueError(f"Grid spacing must be a number or (across, down), got {value!r}")
+    return _spacing(pair[0]), _spacing(pair[1])
+
+
 class LayoutBox(Container):
     """Base of the layout containers: spacing, padding, alignment, own size from children.
 
@@ -260,16 +267,19 @@ class Grid(LayoutBox):
         others: as for LayoutBox.
     """
 
+    spacing = Observable((0.0, 0.0), convert=_gap_pair, layout=True,
+                         redraw=False, doc="(across, down) pixels between cells.")
+
     def __init__(self, columns: int = 2, *, spacing: float | tuple[float, float] = 0.0,
                  **options: object) -> None:
         if not isinstance(columns, int) or columns < 1:
             raise ValueError(f"a Grid needs columns >= 1, got {columns!r}")
         self._columns = columns
-        pair = (spacing, spacing) if isinstance(spacing, int | float) else tuple(spacing)
-        if len(pair) != 2:
-            raise ValueError(f"Grid spacing must be a number or (across, down), got {spacing!r}")
-        self._gap = (_spacing(pair[0]), _spacing(pair[1]))
-        super().__init__(spacing=pair[0], **options)  # type: ignore[arg-type]
+        super().__init__(spacing=spacing, **options)  # type: ignore[arg-type]
+
+    @property
+    def _gap(self) -> tuple[float, float]:
+        return self._spacing  # type: ignore[return-value]
 
     @property
     def columns(self) -> int:
