@@ -156,3 +156,15 @@ def test_layout_measures_with_the_theme_it_is_drawn_with(gl_context, target) -> 
     # The larger button is what was drawn: its skin reaches its new bottom-right corner.
     x, y = 5 + int(button.size[0]) - 6, 5 + int(button.size[1]) - 6
     assert pixels[y, x, :3].max() > 100
+
+
+def test_children_anchored_in_a_plain_root_use_the_viewport_when_drawn(gl_context, target):
+    from guikit import Container
+
+    screen = Container()
+    corner = screen.pack(Button("c", size=(40, 20)))
+    corner.anchor = "bottom_right"
+    with GLRenderer() as renderer:
+        pixels = draw(renderer, target, screen).astype(int)
+    assert corner.position == (W - 40, H - 20)
+    assert pixels[H - 6, W - 34, 0] > 150, "the (selected, amber) button is drawn in the corner"

@@ -631,7 +631,7 @@ class Container(Navigation, Component):
         if self._theme is None and renderer.theme is not self._drawn_theme:
             self._drawn_theme = renderer.theme
             self._remeasure_all()
-        if self._window_size is None and self._anchor is not None:
+        if self._window_size is None:
             self.window_size = renderer.size
         self._run_layout()
 
