@@ -135,3 +135,44 @@ def test_widgets_work_with_no_gl_context_and_load_no_gl() -> None:
     """)
     value, sizes, loaded = result
     assert value == 6 and all(w > 0 and h > 0 for w, h in sizes) and loaded == []
+
+
+_PYGAME_CHILD = r"""
+import sys
+sys.path.insert(0, "tests")
+import numpy as np
+import pygame
+from widget_gallery import H, W, Gallery
+from guikit import Checkbox, Slider, VBox
+from guikit.backends.pygame import SurfaceOverlay
+
+pygame.display.init()
+pygame.display.set_mode((W, H))
+pygame.event.get()
+surface = pygame.Surface((W, H))
+SurfaceOverlay(Gallery()).draw(surface)
+pixels = np.frombuffer(pygame.image.tobytes(surface, "RGBA"), np.uint8).reshape(H, W, 4)
+
+root = VBox(spacing=8, position=(10, 10))
+slider = root.pack(Slider(0, 10, 5, step=1))
+box = root.pack(Checkbox("Vsync"))
+root.layout()
+overlay = SurfaceOverlay(root)
+E = pygame.event.Event
+for key in (pygame.K_RIGHT, pygame.K_RIGHT, pygame.K_DOWN, pygame.K_SPACE):
+    pygame.event.post(E(pygame.KEYDOWN, key=key, mod=0))
+    pygame.event.post(E(pygame.KEYUP, key=key, mod=0))
+for event in pygame.event.get():
+    overlay.handle_event(event)
+result = {"pixels": pixels.copy(), "value": slider.value, "checked": box.checked,
+          "sdl2": "sdl2" in sys.modules}
+"""
+
+
+def test_pygame_surfaces_show_the_widgets_as_gl_does_and_pygame_keys_drive_them(
+        gl_context) -> None:
+    child = run_python(_PYGAME_CHILD, video_driver="dummy")
+    assert (child["value"], child["checked"], child["sdl2"]) == (7, True, False)
+    gl_pixels = render_gl(Theme.default())
+    difference = np.abs(gl_pixels[..., :3].astype(int) - child["pixels"][..., :3].astype(int))
+    assert difference.max() <= 2, np.argwhere(difference.max(axis=2) > 2)[:10]

@@ -95,6 +95,10 @@ class Gallery:
         self.tips = TooltipLayer(self.roots[4], delay=0.5)
         self.tips.show(self.cells[("Slider", "focused")])
 
+    def handle_event(self, event: object) -> bool:
+        """Takes nothing (a still picture; here so the pygame overlays accept it)."""
+        return False
+
     def draw(self, renderer: Renderer) -> None:
         renderer.fill_rect((0, 0, W, H), renderer.theme.background)
         self.labels.draw(renderer)
