@@ -219,12 +219,14 @@ def test_a_resting_pointer_does_not_steal_the_keyboard_selection() -> None:
     assert box.focused is quit_
     assert not options.hovered, "keyboard navigation clears the hover highlight"
     # The window system repeats the pointer's position (focus-in, a new screen): no motion.
-    box.handle_event(MouseMoved(*centre(options)))
+    resting = centre(options)
+    box.handle_event(MouseMoved(*resting))
     assert box.focused is quit_
     # Layout slides another button under the resting pointer: still no change.
-    box.spacing = 0
+    box.spacing = 40
     box.layout()
-    box.handle_event(MouseMoved(*centre(options)))
+    assert box._hit(*resting) is not options
+    box.handle_event(MouseMoved(*resting))
     assert box.focused is quit_
     # A real motion takes it.
     x, y = centre(play)
@@ -391,3 +393,18 @@ def test_home_and_end_jump_to_the_first_and_last_widget() -> None:
     assert root.focused is last
     tap(root, Key.HOME)
     assert root.focused is first
+
+
+def test_the_roots_action_map_rebinds_navigation_for_the_whole_tree() -> None:
+    from guikit.actions import DEFAULT_KEYS, UIAction, UIActions
+
+    keys = dict(DEFAULT_KEYS)
+    keys[UIAction.DOWN] = (Key.J,)
+    root = VBox(actions=UIActions(keys=keys))
+    inner = root.pack(VBox())
+    a, b = inner.pack(Button("a")), inner.pack(Button("b"))
+    assert a.actions is root.actions
+    assert tap(root, Key.DOWN) == (False, False), "Down is no longer a UI key here"
+    assert root.focused is a
+    assert tap(root, Key.J) == (True, True)
+    assert root.focused is b

@@ -21,7 +21,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import DEFAULT_ACTIONS, UIActions
+from guikit.actions import UIActions
 from guikit.gui import focus
 from guikit.gui.component import Component
 from guikit.gui.navigation import DEFAULT_KEYS, Navigation, NavigationKeys
@@ -96,14 +96,8 @@ class Container(Navigation, Component):
 
     @property
     def actions(self) -> UIActions:
-        """The UI action map: this container's, else its root's, else the default."""
-        node: Component | None = self
-        while node is not None:
-            own = getattr(node, "_actions", None)
-            if own is not None:
-                return own
-            node = node.parent
-        return DEFAULT_ACTIONS
+        """The UI action map: this container's, else an ancestor's, else the default."""
+        return Component.actions.fget(self)  # type: ignore[attr-defined]
 
     @actions.setter
     def actions(self, value: UIActions | None) -> None:
@@ -569,6 +563,16 @@ class Container(Navigation, Component):
     def _sized_by_children(self) -> bool:
         return False
 
+    def invalidate_layout(self) -> None:
+        """Re-arrange this container's children, and tell the parent if its size changed."""
+        self._layout_dirty = True
+        self._mark_ancestors()
+        super().invalidate_layout()
+
+    def _placement_changed(self) -> None:
+        self._layout_dirty = True  # a root re-anchors itself in the window
+        super()._placement_changed()
+
     def _mark_ancestors(self) -> None:
         node = self.parent
         while node is not None and not node._subtree_dirty:
@@ -627,7 +631,7 @@ class Container(Navigation, Component):
         if self._theme is None and renderer.theme is not self._drawn_theme:
             self._drawn_theme = renderer.theme
             self._remeasure_all()
-        if self._window_size is None and self._anchor is not None:
+        if self._window_size is None:
             self.window_size = renderer.size
         self._run_layout()
 
