@@ -1,139 +1,364 @@
-"""Frame cost of 1,000 buttons: guikit's GLRenderer against pygame_gui 0.6 on pygame-ce.
+"""Frame cost of guikit's GLRenderer against pygame_gui 0.6 on pygame-ce, screen by screen.
 
-Layout: 1,000 buttons of 120x30 in 10 columns at 1280x720 (most rows lie below
-the window, as in a long scrolled list). Each library runs in its own process
-(pygame and pysdl2 must not share one), started by this script in the same
-invocation, and reports medians over many frames:
+Each library runs in its own process (pygame and pysdl2 must not share one),
+started by this script in the same invocation, over several alternating rounds;
+every figure is a median over frames, then over rounds. All at 1280x720 into an
+offscreen framebuffer; a guikit frame ends with glFinish, so the rasteriser's
+work is in the time (llvmpipe rasterises on its own threads).
 
-* unchanged frame: guikit = glClear + begin_frame + a full-screen backdrop fill +
-  draw + end_frame + glFinish; pygame_gui = manager.update + fill + draw_ui. The
-  backdrop makes guikit's cached layer opaque, so it is copied, not blended (a menu
-  screen has a background; the fill stands in for pygame's screen.fill).
-* selection-moved frame: guikit = a Down key release (the container moves the
-  selection one step) + the same; pygame_gui = unselect one button and select the
-  next (it has no keyboard navigation), then the same. The selection cycles through
-  the 200 buttons on screen, so every moved frame changes pixels.
-* guikit's Python-side time for an unchanged frame: begin_frame + draw +
-  end_frame without glFinish.
+The screens:
 
-guikit is measured twice: with its default cached UI layer (repainting only what
-changed) and with layer_cache=False (every quad drawn every frame).
+* buttons1000: 1,000 buttons of 120x30 in 10 columns (most rows lie below the
+  window, as in a long scrolled list), under a full-screen backdrop fill; the
+  host clears first. Unchanged, and the selection moved one step (a Down key
+  release; pygame_gui: unselect one button, select the next) among the 200
+  buttons on screen.
+* settings30: a settings screen of 30 rows, a Label and a Button each, under a
+  backdrop fill. Unchanged, and the pointer moving onto the next row's button
+  each frame (pygame_gui: its real pointer moved, so its button is hovered).
+  Measured twice for guikit: over a frame the host cleared, and with
+  `begin_frame(cleared=False)` (the host did not clear: the backdrop covers the
+  window, as pygame's `screen.fill` does).
+* hud12: 12 Labels (score, timer, fps, ...) whose texts change every frame,
+  over a frame the host cleared (as over a 3D view); no backdrop.
+* text1: one Label of about 30 characters changing every frame (Python-side
+  cost of a text change and its redraw).
+* settings40: a 40-row settings screen in a layout box anchored at the centre
+  of the window: unchanged, the selection moved (Down key), one caption changed.
+  Built with `guikit.VBox`/`guikit.HBox` when this guikit has them, else with
+  hand-placed rows at the same positions (the report says which).
+* empty: begin_frame + end_frame with only a full-screen backdrop, and with
+  nothing at all; floor: a bare glClear + glFinish (pygame: `screen.fill`).
 
-Run:  python bench/gui_frame.py [--frames 150] [--rounds 3]
+guikit's Python-side time is the CPU time of the calling thread from the start
+of the frame to the return of end_frame (`time.thread_time`): guikit's own work
+plus what llvmpipe does synchronously on that thread (a blit's copy), not the
+time spent waiting for llvmpipe's rasteriser threads. For the 1,000 buttons the
+earlier bench's figure is printed too (wall time of begin_frame + draw +
+end_frame on an idle pipeline with no host clear).
+
+Run:  python bench/gui_frame.py [--frames 150] [--rounds 3] [--cases a,b]
 """
 
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
 import os
 import statistics
 import subprocess
 import sys
 import time
+from collections.abc import Callable
+from pathlib import Path
+
+# Measure the guikit of this checkout, not whichever one the environment installed.
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 WIDTH, HEIGHT = 1280, 720
 COUNT, COLUMNS = 1000, 10
 BUTTON_W, BUTTON_H = 120, 30
 # The selection moves through the buttons on screen (the first 20 rows), as a player sees it.
 VISIBLE = 200
+ROW_PITCH, ROW_H, LABEL_X, BUTTON_X, ROW_BUTTON_W = 22, 20, 380, 700, 200
+BACKDROP = (13 / 255, 16 / 255, 23 / 255, 1.0)
+HUD_SPOTS = [(16 + 420 * (i % 3), 12 + 30 * (i // 3)) for i in range(9)] + [
+    (16, 680), (560, 680), (1100, 680)]
+CASES = ("buttons1000", "settings30", "hud12", "text1", "settings40", "empty", "floor")
 
 
 def _layout(index: int) -> tuple[int, int]:
     return 8 + (index % COLUMNS) * (BUTTON_W + 6), 8 + (index // COLUMNS) * (BUTTON_H + 4)
 
 
+def _row_top(index: int, rows: int) -> int:
+    return (HEIGHT - rows * ROW_PITCH) // 2 + index * ROW_PITCH
+
+
+def _hud_text(index: int, frame: int) -> str:
+    return (f"Score {frame * 37 + index:08d}", f"Time {frame // 3600:02d}:"
+            f"{frame // 60 % 60:02d}.{frame % 60:02d}", f"FPS {59 + frame % 3}")[index % 3]
+
+
+def _caption_text(frame: int) -> str:
+    return f"Score {frame * 73:07d}  Time {frame % 6000 / 100:06.2f}s"
+
+
 def _median_ms(samples: list[float]) -> float:
     return statistics.median(samples) * 1000.0
 
 
-def run_guikit(frames: int, layer_cache: bool, backdrop: bool = True) -> dict[str, float]:
-    """Measure guikit in this process (needs an offscreen GL context)."""
-    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
-    from guikit.backends.sdl import SDLWindow
+# -- guikit -------------------------------------------------------------------------------
 
-    window = SDLWindow("bench", (WIDTH, HEIGHT), headless=True, vsync=False)
-    window.make_current()
-    from OpenGL import GL
 
+class _GuikitBench:
+    """Runs each case with its own renderer in one GL context."""
+
+    def __init__(self, frames: int) -> None:
+        os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+        from guikit.backends.sdl import SDLWindow
+
+        self.window = SDLWindow("bench", (WIDTH, HEIGHT), headless=True, vsync=False)
+        self.window.make_current()
+        from OpenGL import GL
+
+        from guikit.gl import Framebuffer, Texture2D
+        from guikit.render.gl import GLRenderer
+
+        self.gl = GL
+        self.frames = frames
+        self.target = Framebuffer(Texture2D(WIDTH, HEIGHT, "rgba8"))
+        self.renderer_type = GLRenderer
+        # An older guikit had no way to say the host did not clear.
+        self.can_keep = "cleared" in inspect.signature(GLRenderer.begin_frame).parameters
+
+    def close(self) -> None:
+        self.target.release()
+        self.window.close()
+
+    def measure(self, roots: list, *, update: Callable[[int], None] | None = None,
+                backdrop: bool = True, clear: bool = True, renderer=None,
+                legacy_python: bool = False) -> dict:
+        """Median total and Python-side ms of `frames` frames, and the last frame's stats."""
+        gl = self.gl
+        own = renderer is None
+        renderer = renderer or self.renderer_type()
+        keep = {} if clear or not self.can_keep else {"cleared": False}
+        totals, python = [], []
+
+        def frame(number: int) -> tuple[float, float]:
+            gl.glFinish()
+            start = time.perf_counter()
+            cpu = time.thread_time()
+            if update is not None:
+                update(number)
+            self.target.use()
+            if clear:
+                gl.glClearColor(*BACKDROP)
+                gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+            renderer.begin_frame(WIDTH, HEIGHT, **keep)
+            if backdrop:
+                renderer.fill_rect((0, 0, WIDTH, HEIGHT), BACKDROP)
+            for root in roots:
+                root.draw(renderer)
+            renderer.end_frame()
+            middle = time.thread_time()
+            gl.glFinish()
+            return time.perf_counter() - start, middle - cpu
+
+        for number in range(30):
+            frame(number)
+        for number in range(30, 30 + self.frames):
+            total, py = frame(number)
+            totals.append(total)
+            python.append(py)
+        stats = renderer.stats
+        if legacy_python:
+            python = [self._legacy_python(renderer, roots) for _ in range(self.frames)]
+        result = {"ms": _median_ms(totals), "python_ms": _median_ms(python),
+                  "draw_calls": stats.draw_calls, "quads": stats.quads,
+                  "repainted": stats.repainted_quads, "rebuilds": stats.vertex_rebuilds}
+        if own:
+            renderer.release()
+        return result
+
+    def _legacy_python(self, renderer, roots: list) -> float:
+        """The earlier bench's Python-side figure: wall time of begin_frame + backdrop + draw +
+        end_frame on an idle pipeline, the host not clearing, no glFinish."""
+        self.target.use()
+        self.gl.glFinish()
+        start = time.perf_counter()
+        renderer.begin_frame(WIDTH, HEIGHT)
+        renderer.fill_rect((0, 0, WIDTH, HEIGHT), BACKDROP)
+        for root in roots:
+            root.draw(renderer)
+        renderer.end_frame()
+        elapsed = time.perf_counter() - start
+        self.gl.glFinish()
+        return elapsed
+
+    def floor(self) -> dict:
+        gl = self.gl
+        samples = []
+        for number in range(30 + self.frames):
+            gl.glFinish()
+            start = time.perf_counter()
+            self.target.use()
+            gl.glClearColor(*BACKDROP)
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+            gl.glFinish()
+            if number >= 30:
+                samples.append(time.perf_counter() - start)
+        return {"ms": _median_ms(samples), "python_ms": 0.0, "draw_calls": 0}
+
+
+def _guikit_buttons(bench: _GuikitBench, out: dict) -> None:
     from guikit import Button, Container
     from guikit.events import Key, KeyReleased
-    from guikit.gl import Framebuffer, Texture2D
-    from guikit.render.gl import GLRenderer
 
-    target = Framebuffer(Texture2D(WIDTH, HEIGHT, "rgba8"))
-    renderer = GLRenderer(layer_cache=layer_cache)
     menu = Container()
     for index in range(COUNT):
         menu.pack(Button(f"Button {index}", position=_layout(index), size=(BUTTON_W, BUTTON_H),
                          text_size=14))
-    background = renderer.theme.background
     step = KeyReleased(Key.DOWN)
 
-    def frame(move: bool, finish: bool = True) -> float:
-        start = time.perf_counter()
-        if move:
-            if menu.selected_index == VISIBLE - 1:
-                menu.select(0)
-            else:
-                menu.handle_event(step)
-        target.use()
-        GL.glClearColor(*background)
-        GL.glClear(GL.GL_COLOR_BUFFER_BIT)
-        renderer.begin_frame(WIDTH, HEIGHT)
-        if backdrop:
-            renderer.fill_rect((0, 0, WIDTH, HEIGHT), background)
-        menu.draw(renderer)
-        renderer.end_frame()
-        if finish:
-            GL.glFinish()
-        return time.perf_counter() - start
+    def move(_: int) -> None:
+        if menu.selected_index == VISIBLE - 1:
+            menu.select(0)
+        else:
+            menu.handle_event(step)
 
-    composite: list[float] = []
-
-    def python_side() -> float:
-        target.use()
-        GL.glFinish()
-        start = time.perf_counter()
-        renderer.begin_frame(WIDTH, HEIGHT)
-        if backdrop:
-            renderer.fill_rect((0, 0, WIDTH, HEIGHT), background)
-        menu.draw(renderer)
-        renderer.end_frame()
-        elapsed = time.perf_counter() - start
-        composite.append(renderer.stats.composite_ms / 1000.0)
-        GL.glFinish()
-        return elapsed
-
-    for _ in range(20):
-        frame(True)
-        frame(False)
-    unchanged = [frame(False) for _ in range(frames)]
-    unchanged_stats = renderer.stats
-    moved = [frame(True) for _ in range(frames)]
-    moved_stats = renderer.stats
-    python = [python_side() for _ in range(frames)]
-    result = {
-        "unchanged_ms": _median_ms(unchanged),
-        "moved_ms": _median_ms(moved),
-        "python_unchanged_ms": _median_ms(python),
-        "python_minus_composite_ms": _median_ms([p - c for p, c in zip(python, composite,
-                                                                       strict=True)]),
-        "composite_ms": _median_ms(composite),
-        "draw_calls_unchanged": unchanged_stats.draw_calls,
-        "draw_calls_moved": moved_stats.draw_calls,
-        "quads": moved_stats.quads,
-        "repainted_quads_moved": moved_stats.repainted_quads,
-        "vertex_rebuilds_unchanged": unchanged_stats.vertex_rebuilds,
-    }
+    renderer = bench.renderer_type()
+    out["buttons1000.unchanged"] = bench.measure([menu], renderer=renderer)
+    out["buttons1000.unchanged.legacy-python"] = bench.measure([menu], renderer=renderer,
+                                                               legacy_python=True)
+    out["buttons1000.moved"] = bench.measure([menu], update=move, renderer=renderer)
     renderer.release()
-    target.release()
-    window.close()
-    return result
+    direct = bench.renderer_type(layer_cache=False)
+    out["buttons1000.unchanged.no-cache"] = bench.measure([menu], renderer=direct)
+    direct.release()
 
 
-def run_pygame_gui(frames: int) -> dict[str, float]:
-    """Measure pygame_gui in this process."""
+def _settings_screen(rows: int):
+    from guikit import Button, Container, Label
+
+    screen = Container()
+    buttons = []
+    for index in range(rows):
+        top = _row_top(index, rows)
+        screen.pack(Label(f"Setting {index + 1}: option name", size=14,
+                          position=(LABEL_X, top + 2)))
+        buttons.append(screen.pack(Button(f"Value {index}", position=(BUTTON_X, top),
+                                          size=(ROW_BUTTON_W, ROW_H), text_size=14)))
+    return screen, buttons
+
+
+def _guikit_settings(bench: _GuikitBench, out: dict) -> None:
+    from guikit.events import MouseMoved
+
+    screen, _ = _settings_screen(30)
+
+    def hover(number: int) -> None:
+        screen.handle_event(MouseMoved(BUTTON_X + 50, _row_top(number % 30, 30) + 10))
+
+    for clear, suffix in ((True, ""), (False, ".kept")):
+        if not clear and not bench.can_keep:
+            continue
+        renderer = bench.renderer_type()
+        out[f"settings30.unchanged{suffix}"] = bench.measure([screen], clear=clear,
+                                                             renderer=renderer)
+        out[f"settings30.hover{suffix}"] = bench.measure([screen], update=hover, clear=clear,
+                                                         renderer=renderer)
+        renderer.release()
+
+
+def _guikit_hud(bench: _GuikitBench, out: dict) -> None:
+    from guikit import Container, Label
+
+    hud = Container()
+    labels = [hud.pack(Label(_hud_text(i, 0), size=16, position=spot))
+              for i, spot in enumerate(HUD_SPOTS)]
+
+    def change(number: int) -> None:
+        for index, label in enumerate(labels):
+            label.text = _hud_text(index, number)
+
+    out["hud12.changing"] = bench.measure([hud], update=change, backdrop=False)
+
+
+def _guikit_text(bench: _GuikitBench, out: dict) -> None:
+    from guikit import Container, Label
+
+    root = Container()
+    label = root.pack(Label(_caption_text(0), size=16, position=(40, 40)))
+
+    def change(number: int) -> None:
+        label.text = _caption_text(number)
+
+    out["text1.changing"] = bench.measure([root], update=change, backdrop=False)
+    out["text1.unchanged"] = bench.measure([root], backdrop=False)
+
+
+def _vbox_settings(rows: int):
+    """The 40-row screen in guikit's layout boxes, or hand-placed when there are none."""
+    import guikit
+    from guikit import Button, Label
+
+    vbox_type = getattr(guikit, "VBox", None)
+    hbox_type = getattr(guikit, "HBox", None)
+    if vbox_type is None or hbox_type is None:
+        screen, buttons = _settings_screen(rows)
+        return screen, buttons, [c for c in screen.children if isinstance(c, Label)], False
+    box = vbox_type(spacing=ROW_PITCH - ROW_H)
+    buttons, labels = [], []
+    for index in range(rows):
+        row = hbox_type(spacing=BUTTON_X - LABEL_X - 280)
+        labels.append(row.pack(Label(f"Setting {index + 1}: option name", size=14)))
+        buttons.append(row.pack(Button(f"Value {index}", size=(ROW_BUTTON_W, ROW_H),
+                                       text_size=14)))
+        box.pack(row)
+    _anchor_centre(box)
+    return box, buttons, labels, True
+
+
+def _anchor_centre(box) -> None:
+    """Anchor a layout box at the window's centre with whichever spelling guikit has."""
+    anchor = getattr(box, "anchor_to", None) or getattr(box, "anchor", None)
+    if callable(anchor):
+        anchor("center")
+    else:
+        box.anchor = "center"
+    if hasattr(box, "layout"):
+        box.layout()
+
+
+def _guikit_settings40(bench: _GuikitBench, out: dict) -> None:
+    from guikit.events import Key, KeyReleased
+
+    screen, buttons, _, laid_out = _vbox_settings(40)
+    out["settings40.layout"] = "guikit.VBox" if laid_out else "hand-placed rows"
+    step = KeyReleased(Key.DOWN)
+
+    def move(_: int) -> None:
+        screen.handle_event(step)
+
+    def caption(number: int) -> None:
+        buttons[7].text = f"Value {number % 1000}"
+
+    renderer = bench.renderer_type()
+    for case, update in (("unchanged", None), ("moved", move), ("caption", caption)):
+        out[f"settings40.{case}"] = bench.measure([screen], update=update, renderer=renderer)
+        if bench.can_keep:
+            out[f"settings40.{case}.kept"] = bench.measure([screen], update=update, clear=False,
+                                                           renderer=renderer)
+    renderer.release()
+
+
+def _guikit_empty(bench: _GuikitBench, out: dict) -> None:
+    out["empty.backdrop"] = bench.measure([])
+    out["empty.nothing"] = bench.measure([], backdrop=False)
+    out["floor.clear+finish"] = bench.floor()
+
+
+def run_guikit(frames: int, cases: list[str]) -> dict:
+    """Measure guikit in this process."""
+    bench = _GuikitBench(frames)
+    out: dict = {}
+    runners = {"buttons1000": _guikit_buttons, "settings30": _guikit_settings,
+               "hud12": _guikit_hud, "text1": _guikit_text, "settings40": _guikit_settings40,
+               "empty": _guikit_empty, "floor": lambda b, o: None}
+    for case in cases:
+        runners[case](bench, out)
+    bench.close()
+    return out
+
+
+# -- pygame_gui ---------------------------------------------------------------------------
+
+
+def run_pygame_gui(frames: int, cases: list[str]) -> dict:
+    """Measure pygame_gui in this process, each screen with its own UIManager."""
     os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
     os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
     import pygame
@@ -141,35 +366,101 @@ def run_pygame_gui(frames: int) -> dict[str, float]:
 
     pygame.init()
     screen = pygame.display.set_mode((WIDTH, HEIGHT))
-    manager = pygame_gui.UIManager((WIDTH, HEIGHT))
-    buttons = [
-        pygame_gui.elements.UIButton(
-            relative_rect=pygame.Rect(*_layout(index), BUTTON_W, BUTTON_H),
-            text=f"Button {index}", manager=manager)
-        for index in range(COUNT)
-    ]
-    selected = [0]
-    buttons[0].select()
+    fill = tuple(round(c * 255) for c in BACKDROP[:3])
+    out: dict = {"version": _version("pygame_gui")}
 
-    def frame(move: bool) -> float:
-        start = time.perf_counter()
-        if move:
+    def measure(manager, update=None, *, background: bool = True) -> dict:
+        samples = []
+        for number in range(30 + frames):
+            start = time.perf_counter()
+            if update is not None:
+                update(number)
+            for event in pygame.event.get():
+                manager.process_events(event)
+            manager.update(1 / 60)
+            screen.fill(fill if background else (0, 0, 0))
+            manager.draw_ui(screen)
+            if number >= 30:
+                samples.append(time.perf_counter() - start)
+        return {"ms": _median_ms(samples)}
+
+    rect = pygame.Rect
+    if "buttons1000" in cases:
+        manager = pygame_gui.UIManager((WIDTH, HEIGHT))
+        buttons = [pygame_gui.elements.UIButton(relative_rect=rect(*_layout(i), BUTTON_W,
+                                                                   BUTTON_H),
+                                                text=f"Button {i}", manager=manager)
+                   for i in range(COUNT)]
+        selected = [0]
+        buttons[0].select()
+
+        def move(_: int) -> None:
             buttons[selected[0]].unselect()
             selected[0] = (selected[0] + 1) % VISIBLE
             buttons[selected[0]].select()
-        manager.update(1 / 60)
-        screen.fill((13, 16, 23))
-        manager.draw_ui(screen)
-        return time.perf_counter() - start
 
-    for _ in range(20):
-        frame(True)
-        frame(False)
-    unchanged = [frame(False) for _ in range(frames)]
-    moved = [frame(True) for _ in range(frames)]
+        out["buttons1000.unchanged"] = measure(manager)
+        out["buttons1000.moved"] = measure(manager, move)
+    for rows, case in ((30, "settings30"), (40, "settings40")):
+        if case not in cases:
+            continue
+        manager = pygame_gui.UIManager((WIDTH, HEIGHT))
+        buttons = []
+        for index in range(rows):
+            top = _row_top(index, rows)
+            pygame_gui.elements.UILabel(rect(LABEL_X, top, 260, ROW_H),
+                                        f"Setting {index + 1}: option name", manager=manager)
+            buttons.append(pygame_gui.elements.UIButton(rect(BUTTON_X, top, ROW_BUTTON_W, ROW_H),
+                                                        f"Value {index}", manager=manager))
+        out[f"{case}.unchanged"] = measure(manager)
+        if case == "settings30":
+            def hover(number: int) -> None:
+                pygame.mouse.set_pos((BUTTON_X + 50, _row_top(number % 30, 30) + 10))
+
+            out["settings30.hover"] = measure(manager, hover)
+            continue
+        selected = [0]
+        buttons[0].select()
+
+        def select_next(_: int, buttons=buttons, selected=selected) -> None:
+            buttons[selected[0]].unselect()
+            selected[0] = (selected[0] + 1) % len(buttons)
+            buttons[selected[0]].select()
+
+        def caption(number: int, buttons=buttons) -> None:
+            buttons[7].set_text(f"Value {number % 1000}")
+
+        out["settings40.moved"] = measure(manager, select_next)
+        out["settings40.caption"] = measure(manager, caption)
+    if "hud12" in cases:
+        manager = pygame_gui.UIManager((WIDTH, HEIGHT))
+        labels = [pygame_gui.elements.UILabel(rect(x, y, 300, 24), _hud_text(i, 0),
+                                              manager=manager)
+                  for i, (x, y) in enumerate(HUD_SPOTS)]
+
+        def change(number: int) -> None:
+            for index, label in enumerate(labels):
+                label.set_text(_hud_text(index, number))
+
+        out["hud12.changing"] = measure(manager, change, background=False)
+    if "text1" in cases:
+        manager = pygame_gui.UIManager((WIDTH, HEIGHT))
+        label = pygame_gui.elements.UILabel(rect(40, 40, 400, 24), _caption_text(0),
+                                            manager=manager)
+        out["text1.changing"] = measure(manager, lambda n: label.set_text(_caption_text(n)),
+                                        background=False)
+    if "empty" in cases:
+        manager = pygame_gui.UIManager((WIDTH, HEIGHT))
+        out["empty.backdrop"] = measure(manager)
+        samples = []
+        for number in range(30 + frames):
+            start = time.perf_counter()
+            screen.fill(fill)
+            if number >= 30:
+                samples.append(time.perf_counter() - start)
+        out["floor.clear+finish"] = {"ms": _median_ms(samples)}
     pygame.quit()
-    return {"unchanged_ms": _median_ms(unchanged), "moved_ms": _median_ms(moved),
-            "version": _version("pygame_gui")}
+    return out
 
 
 def _version(package: str) -> str:
@@ -178,21 +469,90 @@ def _version(package: str) -> str:
     return version(package)
 
 
-def _median_dict(runs: list[dict]) -> dict:
-    """Each numeric entry's median over the runs (other entries from the first run)."""
-    merged = dict(runs[0])
-    for key, value in runs[0].items():
-        if isinstance(value, float):
-            merged[key] = statistics.median(run[key] for run in runs)
+# -- the report ---------------------------------------------------------------------------
+
+
+def _median_runs(runs: list[dict]) -> dict:
+    """Each case's numeric entries, median over the runs (other entries from the first)."""
+    merged: dict = {}
+    for case, value in runs[0].items():
+        if not isinstance(value, dict):
+            merged[case] = value
+            continue
+        merged[case] = {key: (statistics.median(run[case][key] for run in runs)
+                              if isinstance(entry, float) else entry)
+                        for key, entry in value.items()}
     return merged
 
 
-def _spawn(kind: str, frames: int) -> dict[str, float]:
-    command = [sys.executable, __file__, "--worker", kind, "--frames", str(frames)]
+def _spawn(kind: str, frames: int, cases: list[str]) -> dict:
+    command = [sys.executable, __file__, "--worker", kind, "--frames", str(frames),
+               "--cases", ",".join(cases)]
     done = subprocess.run(command, capture_output=True, text=True, check=False)
     if done.returncode != 0:
         raise SystemExit(f"{kind} worker failed:\n{done.stderr}")
     return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+_ROWS = (
+    ("buttons1000.unchanged", "1,000 buttons, unchanged"),
+    ("buttons1000.moved", "1,000 buttons, selection moved"),
+    ("buttons1000.unchanged.no-cache", "1,000 buttons, unchanged, no layer cache"),
+    ("settings30.unchanged", "settings 30 rows, unchanged, host clears"),
+    ("settings30.unchanged.kept", "settings 30 rows, unchanged, host keeps"),
+    ("settings30.hover", "settings 30 rows, hover moves, host clears"),
+    ("settings30.hover.kept", "settings 30 rows, hover moves, host keeps"),
+    ("hud12.changing", "HUD 12 labels changing, cleared frame"),
+    ("text1.changing", "one 30-char label changing"),
+    ("text1.unchanged", "one 30-char label unchanged"),
+    ("settings40.unchanged", "VBox 40 rows, unchanged, host clears"),
+    ("settings40.unchanged.kept", "VBox 40 rows, unchanged, host keeps"),
+    ("settings40.moved", "VBox 40 rows, selection moved, host clears"),
+    ("settings40.moved.kept", "VBox 40 rows, selection moved, host keeps"),
+    ("settings40.caption", "VBox 40 rows, caption changed, host clears"),
+    ("settings40.caption.kept", "VBox 40 rows, caption changed, host keeps"),
+    ("empty.backdrop", "empty frame, backdrop fill"),
+    ("empty.nothing", "empty frame, nothing drawn"),
+    ("floor.clear+finish", "floor: glClear + glFinish"),
+)
+
+
+def _peer_key(key: str) -> str:
+    return key.removesuffix(".kept").removesuffix(".no-cache")
+
+
+def report(ours: dict, peer: dict, rounds: int, frames: int) -> None:
+    """Print the table, the ratios and the targets."""
+    print(f"guikit against pygame_gui {peer['version']} at {WIDTH}x{HEIGHT}, medians of {frames} "
+          f"frames over {rounds} alternating rounds (a shared, noisy machine)")
+    if "settings40.layout" in ours:
+        print(f"settings40 built with: {ours['settings40.layout']}")
+    print(f"{'case':<46}{'guikit ms':>10}{'python ms':>10}{'calls':>6}{'peer ms':>9}"
+          f"{'ratio':>7}")
+    floor = ours.get("floor.clear+finish", {}).get("ms")
+    for key, title in _ROWS:
+        if key not in ours:
+            continue
+        row = ours[key]
+        other = peer.get(_peer_key(key), {}).get("ms")
+        ratio = f"{row['ms'] / other:>7.2f}" if other else f"{'':>7}"
+        peer_ms = f"{other:>9.3f}" if other else f"{'':>9}"
+        print(f"{title:<46}{row['ms']:>10.3f}{row['python_ms']:>10.3f}{row['draw_calls']:>6}"
+              f"{peer_ms}{ratio}")
+    if floor:
+        for key in ("empty.backdrop", "empty.nothing"):
+            if key in ours:
+                print(f"{key}: {ours[key]['ms'] / floor:.2f}x the glClear + glFinish floor "
+                      f"(target <= 1.3x)")
+    if "text1.changing" in ours:
+        print(f"one label's text change + redraw, Python-side: "
+              f"{ours['text1.changing']['python_ms']:.3f} ms (target <= 0.1 ms)")
+    if "buttons1000.unchanged" in ours:
+        print(f"1,000 buttons, Python-side unchanged frame: "
+              f"{ours['buttons1000.unchanged']['python_ms']:.3f} ms CPU, "
+              f"{ours['buttons1000.unchanged.legacy-python']['python_ms']:.3f} ms as the earlier "
+              f"bench measured it (target <= 0.3 ms); "
+              f"vertex rebuilds unchanged: {ours['buttons1000.unchanged']['rebuilds']}")
 
 
 def main() -> None:
@@ -200,51 +560,31 @@ def main() -> None:
     parser.add_argument("--frames", type=int, default=150, help="frames measured per case")
     parser.add_argument("--rounds", type=int, default=3,
                         help="alternating runs of each library; figures are medians over them")
-    parser.add_argument("--worker", choices=["guikit", "guikit-direct", "pygame_gui"],
-                        help=argparse.SUPPRESS)
+    parser.add_argument("--cases", default=",".join(CASES),
+                        help=f"comma-separated, from {', '.join(CASES)}")
+    parser.add_argument("--worker", choices=["guikit", "pygame_gui"], help=argparse.SUPPRESS)
+    parser.add_argument("--json", help="also write the merged figures to this file")
     args = parser.parse_args()
+    cases = [case for case in args.cases.split(",") if case]
+    unknown = sorted(set(cases) - set(CASES))
+    if unknown:
+        raise SystemExit(f"unknown case(s) {unknown}; known: {list(CASES)}")
     if args.worker == "guikit":
-        print(json.dumps(run_guikit(args.frames, layer_cache=True)))
-        return
-    if args.worker == "guikit-direct":
-        print(json.dumps(run_guikit(args.frames, layer_cache=False)))
+        print(json.dumps(run_guikit(args.frames, cases)))
         return
     if args.worker == "pygame_gui":
-        print(json.dumps(run_pygame_gui(args.frames)))
+        print(json.dumps(run_pygame_gui(args.frames, cases)))
         return
-    # Alternate the two libraries over several rounds and keep each figure's median
-    # across rounds: the machine is shared, and its load drifts within a minute.
+    # Alternate the two libraries: the machine is shared and its load drifts.
     peers, oursl = [], []
     for _ in range(args.rounds):
-        peers.append(_spawn("pygame_gui", args.frames))
-        oursl.append(_spawn("guikit", args.frames))
-    peer = _median_dict(peers)
-    ours = _median_dict(oursl)
-    direct = _spawn("guikit-direct", args.frames)
-    print(f"{COUNT} buttons of {BUTTON_W}x{BUTTON_H} in {COLUMNS} columns at {WIDTH}x{HEIGHT}, "
-          f"medians of {args.frames} frames over {args.rounds} alternating rounds; "
-          f"pygame_gui {peer['version']}")
-    for name, runs in (("pygame_gui", peers), ("guikit", oursl)):
-        spread = ", ".join(f"{run['unchanged_ms']:.2f}/{run['moved_ms']:.2f}" for run in runs)
-        print(f"  {name} rounds (unchanged/moved ms): {spread}")
-    print(f"{'case':<28}{'guikit ms':>11}{'no-cache ms':>13}{'pygame_gui ms':>15}{'ratio':>8}")
-    for case, key in (("unchanged frame", "unchanged_ms"), ("selection moved", "moved_ms")):
-        ratio = ours[key] / peer[key]
-        print(f"{case:<28}{ours[key]:>11.3f}{direct[key]:>13.3f}{peer[key]:>15.3f}{ratio:>8.2f}")
-    print(f"guikit Python-side, unchanged frame (begin_frame + draw + end_frame, no glFinish): "
-          f"{ours['python_unchanged_ms']:.3f} ms (target <= 0.3 ms); without the layer cache "
-          f"{direct['python_unchanged_ms']:.3f} ms")
-    print(f"  of which the layer composite call: {ours['composite_ms']:.3f} ms (llvmpipe copies "
-          f"there synchronously); the rest: {ours['python_minus_composite_ms']:.3f} ms")
-    print(f"guikit draw calls: unchanged {ours['draw_calls_unchanged']}, "
-          f"moved {ours['draw_calls_moved']}; visible quads {ours['quads']}, "
-          f"repainted when the selection moves {ours['repainted_quads_moved']}; "
-          f"vertex rebuilds on an unchanged frame {ours['vertex_rebuilds_unchanged']}")
-    targets = (ours["unchanged_ms"] <= 0.5 * peer["unchanged_ms"],
-               ours["moved_ms"] <= 0.5 * peer["moved_ms"],
-               ours["python_unchanged_ms"] <= 0.3)
-    print("targets (<= 0.5x, <= 0.5x, <= 0.3 ms):", " ".join("met" if t else "MISSED"
-                                                             for t in targets))
+        peers.append(_spawn("pygame_gui", args.frames, cases))
+        oursl.append(_spawn("guikit", args.frames, cases))
+    ours, peer = _median_runs(oursl), _median_runs(peers)
+    report(ours, peer, args.rounds, args.frames)
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as handle:
+            json.dump({"guikit": ours, "pygame_gui": peer, "rounds": oursl}, handle, indent=1)
 
 
 if __name__ == "__main__":

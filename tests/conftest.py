@@ -14,6 +14,8 @@ import pytest
 
 os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+# The UI renderer checks every GL call under test (it calls raw entry points otherwise).
+os.environ.setdefault("GUIKIT_GL_DEBUG", "1")
 
 
 @pytest.fixture(scope="session")

@@ -23,8 +23,17 @@ class ListRenderer(Renderer):
     def size(self) -> tuple[int, int]:
         return (640, 480)
 
+    def begin_frame(self, width: int, height: int) -> None:
+        self.drawn.clear()
+
+    def end_frame(self) -> None:
+        self.flush()
+
     def flush(self) -> None:
         pass
+
+    def release(self) -> None:
+        self.drawn.clear()
 
     def _draw_fill(self, rect, color) -> None:
         self.drawn.append(("fill", tuple(rect)))

@@ -7,8 +7,9 @@ entry and restores it on exit.
 
 The UI renderer takes a snapshot around every flush, and an unchanged frame
 has a budget of a few hundred microseconds. PyOpenGL's wrapped ``glGet*``
-calls cost tens of microseconds each, so the queries go through PyOpenGL's raw
-entry points into ctypes buffers allocated once (about two microseconds each).
+calls cost tens of microseconds each, so the queries go through the driver's
+entry points (`guikit.gl.calls`: without PyOpenGL's error check unless
+``GUIKIT_GL_DEBUG`` asks for it) into ctypes buffers allocated once.
 """
 
 from __future__ import annotations
@@ -17,7 +18,8 @@ import ctypes
 from types import TracebackType
 
 from OpenGL import GL
-from OpenGL.raw.GL.VERSION import GL_1_0 as raw_gl  # noqa: N811 - a module, not a constant
+
+from guikit.gl.calls import default_calls
 
 _CAPABILITIES = (GL.GL_BLEND, GL.GL_DEPTH_TEST, GL.GL_SCISSOR_TEST, GL.GL_CULL_FACE,
                  GL.GL_STENCIL_TEST, GL.GL_FRAMEBUFFER_SRGB)
@@ -32,7 +34,7 @@ _ONE_INT = (ctypes.c_int * 4)()
 
 def get_integer(name: int) -> int:
     """One ``glGetIntegerv`` query, through the raw entry point (no array wrapping)."""
-    raw_gl.glGetIntegerv(name, _ONE_INT)
+    default_calls().glGetIntegerv(name, _ONE_INT)
     return int(_ONE_INT[0])
 
 
@@ -61,6 +63,7 @@ class GLStateSnapshot:
     """
 
     def __init__(self, texture_units: int = 4) -> None:
+        self._gl = default_calls()
         self._ints = [(ctypes.c_int * 4)() for _ in _INTEGERS]
         self._enabled = [False] * len(_CAPABILITIES)
         self._viewport = (ctypes.c_int * 4)()
@@ -84,51 +87,56 @@ class GLStateSnapshot:
 
     def capture(self) -> None:
         """Record the current state."""
-        get = raw_gl.glGetIntegerv
+        gl = self._gl
+        get = gl.glGetIntegerv
         for name, buffer in zip(_INTEGERS, self._ints, strict=True):
             get(name, buffer)
-        is_enabled = raw_gl.glIsEnabled
+        is_enabled = gl.glIsEnabled
         self._enabled = [bool(is_enabled(cap)) for cap in _CAPABILITIES]
         get(GL.GL_VIEWPORT, self._viewport)
         get(GL.GL_SCISSOR_BOX, self._scissor)
-        raw_gl.glGetBooleanv(GL.GL_COLOR_WRITEMASK, self._color_mask)
-        raw_gl.glGetBooleanv(GL.GL_DEPTH_WRITEMASK, self._depth_mask)
-        raw_gl.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE, self._clear)
+        gl.glGetBooleanv(GL.GL_COLOR_WRITEMASK, self._color_mask)
+        gl.glGetBooleanv(GL.GL_DEPTH_WRITEMASK, self._depth_mask)
+        gl.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE, self._clear)
         active = self._ints[5][0]
+        if len(self._textures) == 1 and active == GL.GL_TEXTURE0:
+            get(GL.GL_TEXTURE_BINDING_2D, self._textures[0])
+            return
         for unit, buffer in enumerate(self._textures):
-            GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+            gl.glActiveTexture(GL.GL_TEXTURE0 + unit)
             get(GL.GL_TEXTURE_BINDING_2D, buffer)
-        GL.glActiveTexture(active)
+        gl.glActiveTexture(active)
 
     def restore(self) -> None:
         """Put back what `capture` recorded."""
         (program, vertex_array, array_buffer, draw_fb, read_fb, active, src_rgb, dst_rgb,
          src_alpha, dst_alpha, eq_rgb, eq_alpha, depth_func, pack, unpack) = (
             buffer[0] for buffer in self._ints)
+        gl = self._gl
         for unit, buffer in enumerate(self._textures):
-            GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
-            GL.glBindTexture(GL.GL_TEXTURE_2D, buffer[0])
-        GL.glActiveTexture(active)
-        GL.glUseProgram(program)
-        GL.glBindVertexArray(vertex_array)
-        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, array_buffer)
-        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, draw_fb)
-        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read_fb)
-        enable, disable = raw_gl.glEnable, raw_gl.glDisable
+            gl.glActiveTexture(GL.GL_TEXTURE0 + unit)
+            gl.glBindTexture(GL.GL_TEXTURE_2D, buffer[0])
+        gl.glActiveTexture(active)
+        gl.glUseProgram(program)
+        gl.glBindVertexArray(vertex_array)
+        gl.glBindBuffer(GL.GL_ARRAY_BUFFER, array_buffer)
+        gl.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, draw_fb)
+        gl.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read_fb)
+        enable, disable = gl.glEnable, gl.glDisable
         for cap, on in zip(_CAPABILITIES, self._enabled, strict=True):
             (enable if on else disable)(cap)
-        GL.glBlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha)
-        GL.glBlendEquationSeparate(eq_rgb, eq_alpha)
-        GL.glDepthFunc(depth_func)
-        GL.glDepthMask(self._depth_mask[0])
-        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
-        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, unpack)
+        gl.glBlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha)
+        gl.glBlendEquationSeparate(eq_rgb, eq_alpha)
+        gl.glDepthFunc(depth_func)
+        gl.glDepthMask(self._depth_mask[0])
+        gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
+        gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, unpack)
         mask, viewport, scissor, clear = (self._color_mask, self._viewport, self._scissor,
                                           self._clear)
-        GL.glColorMask(mask[0], mask[1], mask[2], mask[3])
-        GL.glViewport(viewport[0], viewport[1], viewport[2], viewport[3])
-        GL.glScissor(scissor[0], scissor[1], scissor[2], scissor[3])
-        GL.glClearColor(clear[0], clear[1], clear[2], clear[3])
+        gl.glColorMask(mask[0], mask[1], mask[2], mask[3])
+        gl.glViewport(viewport[0], viewport[1], viewport[2], viewport[3])
+        gl.glScissor(scissor[0], scissor[1], scissor[2], scissor[3])
+        gl.glClearColor(clear[0], clear[1], clear[2], clear[3])
 
     @property
     def draw_framebuffer(self) -> int:

@@ -6,13 +6,17 @@ the origin at the top-left corner of the framebuffer. A renderer turns them
 into pixels: `guikit.render.gl.GLRenderer` batches them into GL draw calls; a
 software renderer can draw them into a numpy array or a pygame Surface.
 
+One interface for every renderer: a frame is `begin_frame(width, height)`,
+drawing, `end_frame()`; `flush()` draws what is queued so far; `release()`
+frees what the renderer holds (also on leaving a `with` block).
+
 Retained mode: a container records its children's commands once
 (`begin_recording` ... `end_recording`) into a `DrawList`, keeps it, and
 `replay`s it every frame at its position. `compose` joins the children's lists
 into one. The base class implements recording generically (a list of
 commands replayed through the primitives), so a new backend only has to
-implement the `_draw_*` primitives, `size` and `flush`; the GL renderer
-overrides recording with vertex arrays.
+implement the `_draw_*` primitives, `size`, the frame methods and `release`;
+the GL renderer overrides recording with vertex arrays.
 
 Rectangles are (x, y, width, height); colours are straight-alpha RGBA floats
 in [0, 1] (see guikit.theme.Color); images are guikit.resources.Image.
@@ -22,7 +26,8 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any
+from types import TracebackType
+from typing import TYPE_CHECKING, Any, Self
 
 from guikit.theme import WHITE, Color, Theme
 
@@ -276,11 +281,42 @@ class Renderer(ABC):
                 commands.extend(part.commands)  # type: ignore[attr-defined]
         return CommandList(commands)
 
-    # -- frame ----------------------------------------------------------------------------
+    # -- frame and lifetime ---------------------------------------------------------------
+
+    @abstractmethod
+    def begin_frame(self, width: int, height: int) -> None:
+        """Start a frame of `width` x `height` pixels (a backend may take keyword options).
+
+        Raises:
+            ValueError: for a size that is not positive.
+        """
+
+    @abstractmethod
+    def end_frame(self) -> None:
+        """Draw what the frame still has queued; the frame is complete afterwards.
+
+        Raises:
+            RuntimeError: when a recording is still open.
+        """
 
     @abstractmethod
     def flush(self) -> None:
         """Draw everything queued so far, so other code may draw directly in between."""
+
+    @abstractmethod
+    def release(self) -> None:
+        """Free what the renderer holds (GL objects, canvases); safe to call twice."""
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        traceback: TracebackType | None,
+    ) -> None:
+        self.release()
 
     # -- what a backend implements --------------------------------------------------------
 

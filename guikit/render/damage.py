@@ -1,9 +1,15 @@
-"""Which parts of a cached UI layer a new frame's quads change (no GL here).
+"""Which parts of a cached UI layer a new frame's quads change, and which parts of the
+window the UI covers (no GL here).
 
-The GL renderer keeps each flush's UI in a texture and repaints only the
+The GL renderer keeps a flush's UI in a texture and repaints only the
 rectangles whose quads changed: a selection that moves between two buttons
 repaints those two buttons, not the whole menu. On a software rasteriser that
 is the difference between redrawing a screenful of small quads and two.
+
+The bookkeeping is bounded: boxes are merged in O(n log n) (a sort, then each
+box against at most `max_rects` kept rectangles), and more boxes than
+`BOX_LIMIT`, or more rectangles than `max_rects`, fall back to one bounding
+rectangle, computed in numpy.
 """
 
 from __future__ import annotations
@@ -15,6 +21,15 @@ import numpy as np
 from guikit.render.base import Rect
 
 MAX_RECTS = 8
+# Past this many boxes the merge is not worth its Python loop: one bounding box.
+BOX_LIMIT = 512
+# Boxes closer than this (pixels) merge: the glyphs of one word become one rectangle.
+SLACK = 4.0
+# Tiles of the coverage grid `cover_rects` builds.
+TILE = 32
+
+Box = tuple[float, float, float, float]
+"""(x0, y0, x1, y1) in pixels."""
 
 
 def damaged_rects(old: np.ndarray, new: np.ndarray, *, max_rects: int = MAX_RECTS
@@ -36,12 +51,22 @@ def damaged_rects(old: np.ndarray, new: np.ndarray, *, max_rects: int = MAX_RECT
     the old and new rows between that common prefix and suffix are what changed
     (two such changes in one frame make everything between them count as changed).
     """
+    boxes = changed_boxes(old, new)
+    if boxes is None:
+        return None
+    merged = merge_boxes(boxes, max_rects, slack=SLACK)
+    return [(a, b, c - a, d - b) for a, b, c, d in merged]
+
+
+def changed_boxes(old: np.ndarray, new: np.ndarray) -> np.ndarray | None:
+    """Whole-pixel (x0, y0, x1, y1) boxes of the quads that differ, as an (m, 4) array;
+    None when the two arrays cannot be matched up (different row widths)."""
     if old.ndim != 2 or old.shape[1:] != new.shape[1:]:
         return None
     if old.shape == new.shape:
         changed = np.flatnonzero((old != new).any(axis=1))
         if not len(changed):
-            return []
+            return np.zeros((0, 4), np.float64)
         boxes = np.concatenate([old[changed, :4], new[changed, :4]])
     else:
         shortest = min(len(old), len(new))
@@ -51,55 +76,131 @@ def damaged_rects(old: np.ndarray, new: np.ndarray, *, max_rects: int = MAX_RECT
         tail = int(np.argmin(same_tail)) if not same_tail.all() else shortest
         tail = min(tail, shortest - head)
         boxes = np.concatenate([old[head:len(old) - tail, :4], new[head:len(new) - tail, :4]])
-    if not len(boxes):
-        return []
-    edges = np.stack([np.floor(boxes[:, 0]), np.floor(boxes[:, 1]),
-                      np.ceil(boxes[:, 0] + boxes[:, 2]), np.ceil(boxes[:, 1] + boxes[:, 3])],
+    return pixel_boxes(boxes)
+
+
+def pixel_boxes(rects: np.ndarray) -> np.ndarray:
+    """(x, y, w, h) rows as whole-pixel (x0, y0, x1, y1) boxes, empty ones dropped."""
+    rects = np.asarray(rects, dtype=np.float64)
+    if not len(rects):
+        return np.zeros((0, 4), np.float64)
+    edges = np.stack([np.floor(rects[:, 0]), np.floor(rects[:, 1]),
+                      np.ceil(rects[:, 0] + rects[:, 2]), np.ceil(rects[:, 1] + rects[:, 3])],
                      axis=1)
-    rects = [box for box in map(tuple, edges.tolist()) if box[2] > box[0] and box[3] > box[1]]
-    merged = merge_boxes(rects, max_rects)
-    return [(a, b, c - a, d - b) for a, b, c, d in merged]
+    return edges[(edges[:, 2] > edges[:, 0]) & (edges[:, 3] > edges[:, 1])]
 
 
-def merge_boxes(boxes: list[tuple[float, float, float, float]], max_rects: int
-                ) -> list[tuple[float, float, float, float]]:
+def merge_boxes(boxes: list[Box] | np.ndarray, max_rects: int, *, slack: float = 0.0
+                ) -> list[Box]:
     """Merge (x0, y0, x1, y1) boxes until none overlap; past `max_rects`, one bounding box.
 
-    Largest first, so the glyph boxes inside a changed button fall into its skin's box
-    at the cost of a containment test or two each.
+    Largest first, so the glyph boxes inside a changed button fall into its skin's
+    box at the cost of a containment test or two each. Each box is compared with
+    the kept rectangles only, never more than `max_rects + 1` of them, so the
+    merge costs O(n log n) for the sort plus O(n * max_rects); more than
+    `BOX_LIMIT` boxes skip it for their bounding box.
+
+    Args:
+        boxes: the boxes, as tuples or an (n, 4) array.
+        max_rects: the most rectangles to return.
+        slack: boxes less than this many pixels apart merge too.
     """
-    unique = set(boxes)
-    if len(unique) > 16 * max_rects:
-        return [_union(list(unique))]
-    result: list[tuple[float, float, float, float]] = []
-    for box in sorted(unique, key=lambda b: (b[2] - b[0]) * (b[3] - b[1]), reverse=True):
-        x0, y0, x1, y1 = box
+    array = np.asarray(boxes, dtype=np.float64).reshape(-1, 4)
+    if not len(array):
+        return []
+    if len(array) > BOX_LIMIT:
+        return [_bounding(array)]
+    order = np.argsort(-(array[:, 2] - array[:, 0]) * (array[:, 3] - array[:, 1]), kind="stable")
+    result: list[Box] = []
+    for x0, y0, x1, y1 in array[order].tolist():
         if any(o[0] <= x0 and o[1] <= y0 and x1 <= o[2] and y1 <= o[3] for o in result):
             continue
+        box = (x0, y0, x1, y1)
         grown = True
         while grown:
             grown = False
             for index, other in enumerate(result):
-                if _overlap(box, other):
-                    box = _union([box, other])
+                if _near(box, other, slack):
+                    box = (min(box[0], other[0]), min(box[1], other[1]),
+                           max(box[2], other[2]), max(box[3], other[3]))
                     del result[index]
                     grown = True
                     break
         result.append(box)
-    if len(result) > max_rects:
-        return [_union(result)]
+        if len(result) > max_rects:
+            return [_bounding(array)]
     return result
 
 
-def _overlap(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
-    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+def _near(a: Box, b: Box, slack: float) -> bool:
+    return (a[0] < b[2] + slack and b[0] < a[2] + slack
+            and a[1] < b[3] + slack and b[1] < a[3] + slack)
 
 
-def _union(boxes: list[tuple[float, float, float, float]]) -> tuple[float, float, float, float]:
-    x0, y0, x1, y1 = boxes[0]
-    for a, b, c, d in boxes[1:]:
-        x0, y0, x1, y1 = min(x0, a), min(y0, b), max(x1, c), max(y1, d)
+def _bounding(array: np.ndarray) -> Box:
+    x0, y0 = array[:, :2].min(axis=0).tolist()
+    x1, y1 = array[:, 2:].max(axis=0).tolist()
     return (x0, y0, x1, y1)
+
+
+def cover_rects(quads: np.ndarray, size: tuple[int, int], *, tile: int = TILE,
+                max_rects: int = 16) -> list[Rect]:
+    """Rectangles, on a grid of `tile`-pixel tiles, that cover every quad inside the viewport.
+
+    What a layer composite has to touch: a HUD's corners, not the window. Linear in
+    the number of quads (numpy), whatever their count: each quad marks the tiles it
+    touches in a grid (a 2D difference array), and runs of covered tiles become
+    rectangles, rows with the same runs joined. More than `max_rects` rectangles come
+    back as their bounding rectangle.
+
+    Args:
+        quads: (n, k) with x, y, width, height first.
+        size: (width, height) of the viewport.
+    """
+    width, height = size
+    boxes = pixel_boxes(quads[:, :4]) if len(quads) else np.zeros((0, 4))
+    if len(boxes):
+        boxes = np.clip(boxes, 0, [width, height, width, height])
+        boxes = boxes[(boxes[:, 2] > boxes[:, 0]) & (boxes[:, 3] > boxes[:, 1])]
+    if not len(boxes):
+        return []
+    columns, rows = -(-width // tile), -(-height // tile)
+    tiles = boxes.astype(np.int64)
+    tx0, ty0 = tiles[:, 0] // tile, tiles[:, 1] // tile
+    tx1, ty1 = (tiles[:, 2] - 1) // tile + 1, (tiles[:, 3] - 1) // tile + 1
+    marks = np.zeros((rows + 1, columns + 1), np.int32)
+    np.add.at(marks, (ty0, tx0), 1)
+    np.add.at(marks, (ty0, tx1), -1)
+    np.add.at(marks, (ty1, tx0), -1)
+    np.add.at(marks, (ty1, tx1), 1)
+    covered = marks.cumsum(axis=0).cumsum(axis=1)[:rows, :columns] > 0
+    rects: list[list[int]] = []  # [x0, y0, x1, y1] in tiles
+    open_runs: dict[tuple[int, int], list[int]] = {}
+    for row in range(rows):
+        line = covered[row]
+        if not line.any():
+            open_runs = {}
+            continue
+        padded = np.concatenate([[False], line, [False]])
+        edges = np.flatnonzero(padded[1:] != padded[:-1])
+        runs = list(zip(edges[::2].tolist(), edges[1::2].tolist(), strict=True))
+        still_open: dict[tuple[int, int], list[int]] = {}
+        for run in runs:
+            rect = open_runs.get(run)
+            if rect is not None and rect[3] == row:
+                rect[3] = row + 1
+            else:
+                rect = [run[0], row, run[1], row + 1]
+                rects.append(rect)
+            still_open[run] = rect
+        open_runs = still_open
+        if len(rects) > max_rects:
+            break
+    if len(rects) > max_rects:
+        ys, xs = np.nonzero(covered)
+        rects = [[int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1]]
+    return [(x0 * tile, y0 * tile, min(width, x1 * tile) - x0 * tile,
+             min(height, y1 * tile) - y0 * tile) for x0, y0, x1, y1 in rects]
 
 
 def quads_touching(quads: np.ndarray, rect: Rect) -> np.ndarray:

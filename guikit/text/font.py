@@ -129,6 +129,51 @@ class TextLayout:
     metrics: LineMetrics
 
 
+@dataclass(frozen=True, slots=True)
+class GlyphRun:
+    """One line of text laid out as arrays, for renderers that place glyphs in bulk.
+
+    Attributes:
+        rows: for each visible glyph, its row in `Font.glyph_table(size)`.
+        pen: for each visible glyph, the pen position (pixels from the text's left
+            edge) it is drawn at; the glyph's own placement adds its bearing.
+        width: the advance width of the text.
+    """
+
+    rows: np.ndarray
+    pen: np.ndarray
+    width: int
+
+
+class GlyphTable:
+    """Every character a font has drawn at one size, placed at pen position 0.
+
+    Rows never change once added, so a renderer can keep its own per-row data
+    (atlas texture coordinates) alongside and only add rows for new characters.
+
+    Attributes:
+        placements: per row, the glyph placed with its pen at 0 on the first line.
+        advances: per row, the advance in pixels (an int32 array, grown as rows are added).
+        visible: per row, whether the glyph has pixels (a space has none).
+    """
+
+    __slots__ = ("_advance_list", "_index", "_kerning", "_sources", "_visible_list",
+                 "advances", "placements", "visible")
+
+    def __init__(self) -> None:
+        self._index: dict[str, int] = {}
+        self._sources: list[tuple[Font | None, int]] = []
+        self._kerning: dict[tuple[int, int], int] = {}
+        self._advance_list: list[int] = []
+        self._visible_list: list[bool] = []
+        self.placements: list[GlyphPlacement] = []
+        self.advances = np.zeros(0, np.int32)
+        self.visible = np.zeros(0, bool)
+
+    def __len__(self) -> int:
+        return len(self.placements)
+
+
 class Font:
     """A FreeType typeface that can be used at any pixel size.
 
@@ -177,6 +222,7 @@ class Font:
         self._metrics: dict[int, LineMetrics] = {}
         self._bitmaps: dict[tuple[int, int], GlyphBitmap] = {}
         self._layouts: OrderedDict[tuple[str, int], TextLayout] = OrderedDict()
+        self._tables: dict[int, GlyphTable] = {}
 
     def __repr__(self) -> str:
         return f"<Font {self.name}>"
@@ -334,8 +380,90 @@ class Font:
 
     def measure(self, text: str, size: int) -> tuple[int, int]:
         """(width, height) of `text` at a pixel size: advance width and line boxes."""
-        layout = self.layout(text, size)
-        return layout.width, layout.height
+        if "\n" in text or "\r" in text:
+            layout = self.layout(text, size)
+            return layout.width, layout.height
+        return self.glyph_run(text, size).width, self.metrics(size).box_height
+
+    # -- bulk layout (one line) -----------------------------------------------------------
+
+    def glyph_table(self, size: int) -> GlyphTable:
+        """The rows `glyph_run` refers to at a pixel size."""
+        table = self._tables.get(size)
+        if table is None:
+            table = self._tables[_check_size(size)] = GlyphTable()
+        return table
+
+    def glyph_run(self, text: str, size: int) -> GlyphRun:
+        """Lay out one line of text as arrays: the same places as `layout`, without making
+        a GlyphPlacement per character (a changing score costs a few dict lookups and
+        numpy operations; glyphs already seen are never looked up in FreeType again).
+
+        Raises:
+            ValueError: when the text holds a line break (use `layout`), or for a bad size.
+        """
+        if "\n" in text or "\r" in text:
+            raise ValueError("glyph_run lays out one line; use layout() for line breaks")
+        table = self.glyph_table(size)
+        get = table._index.get
+        rows = [get(char) for char in text]
+        if None in rows:
+            rows = [row if row is not None else self._add_row(table, char, size)
+                    for row, char in zip(rows, text, strict=True)]
+        if not rows:
+            return GlyphRun(np.zeros(0, np.int64), np.zeros(0, np.float32), 0)
+        if len(table.advances) != len(table.placements):
+            table.advances = np.array(table._advance_list, np.int32)
+            table.visible = np.array(table._visible_list, bool)
+        index = np.array(rows, np.int64)
+        steps = table.advances[index]
+        pen = np.zeros(len(rows), np.int64)
+        if len(rows) > 1:
+            moves = steps[:-1].astype(np.int64)
+            if self._has_kerning:
+                moves += self._kerning_of(table, rows, size)
+            np.cumsum(moves, out=pen[1:])
+        width = int(pen[-1] + steps[-1])
+        visible = table.visible[index]
+        return GlyphRun(index[visible], pen[visible].astype(np.float32), width)
+
+    def _kerning_of(self, table: GlyphTable, rows: list[int], size: int) -> np.ndarray:
+        """Kerning between each pair of neighbouring rows (0 across fonts or after a box)."""
+        kerning = table._kerning
+        get = kerning.get
+        pairs = list(itertools.pairwise(rows))
+        values = [get(pair) for pair in pairs]
+        if None in values:
+            sources = table._sources
+            for i, pair in enumerate(pairs):
+                if values[i] is None:
+                    (left_font, left), (right_font, right) = sources[pair[0]], sources[pair[1]]
+                    value = 0
+                    if right_font is not None and left_font is right_font and left:
+                        value = right_font._kern(left, right, size)
+                    kerning[pair] = values[i] = value
+        return np.array(values, np.int64)
+
+    def _add_row(self, table: GlyphTable, char: str, size: int) -> int:
+        row = table._index.get(char)
+        if row is not None:
+            return row
+        metrics = self.metrics(size)
+        source, index = self._resolve(char)
+        if source is None:
+            bitmap = replacement_box(size)
+            key = (0, 0, size)
+        else:
+            bitmap = source._bitmap(index, size)
+            key = (source.uid, index, size)
+        height, width = bitmap.pixels.shape
+        table.placements.append(GlyphPlacement(key, source, index, size, bitmap.left,
+                                               metrics.ascender - bitmap.top, width, height))
+        table._sources.append((source, index))
+        table._advance_list.append(bitmap.advance)
+        table._visible_list.append(bool(height and width))
+        row = table._index[char] = len(table.placements) - 1
+        return row
 
 
 def _glyph_kerning(face: freetype.Face, left: int, right: int) -> int:

@@ -1,0 +1,107 @@
+"""The GL calls a per-frame hot path makes, with or without PyOpenGL's error check.
+
+PyOpenGL checks for errors after every call, its raw entry points
+(`OpenGL.raw.GL`) included: each call is followed by a ``glGetError`` through
+Python, which costs several microseconds, and a UI frame makes dozens of
+calls. `gl_calls(debug)` hands out the same names either way:
+
+* ``debug=True``: PyOpenGL's raw entry points as they are, each call checked
+  (``GLError`` is raised at the call that failed);
+* ``debug=False``: the same driver functions as plain ctypes function
+  pointers, with no check after them. Arguments are the raw ones either way
+  (plain ints and floats, ``ctypes`` pointers and buffers).
+
+`debug_default()` reads ``GUIKIT_GL_DEBUG`` (the test suite sets it), so the
+tests run every frame with the checks while a game runs without them. Making
+the namespace needs a current context (entry points resolve through it).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+from functools import cache
+from types import SimpleNamespace
+from typing import Any
+
+from OpenGL.raw.GL.VERSION import (
+    GL_1_0,
+    GL_1_1,
+    GL_1_3,
+    GL_1_4,
+    GL_1_5,
+    GL_2_0,
+    GL_3_0,
+    GL_3_1,
+    GL_3_3,
+    GL_4_2,
+)
+
+# (raw module, names) of every call made per frame.
+_ENTRY_POINTS = (
+    (GL_1_0, ("glClear", "glClearColor", "glEnable", "glDisable", "glIsEnabled", "glScissor",
+              "glViewport", "glColorMask", "glBlendFunc", "glDepthFunc", "glDepthMask",
+              "glPixelStorei", "glGetIntegerv", "glGetBooleanv", "glGetFloatv")),
+    (GL_1_1, ("glDrawArrays", "glBindTexture")),
+    (GL_1_3, ("glActiveTexture",)),
+    (GL_1_4, ("glBlendEquation", "glBlendFuncSeparate")),
+    (GL_1_5, ("glBindBuffer", "glBufferData", "glBufferSubData")),
+    (GL_2_0, ("glUseProgram", "glUniform2f", "glEnableVertexAttribArray",
+              "glVertexAttribPointer", "glBlendEquationSeparate")),
+    (GL_3_0, ("glBindFramebuffer", "glBlitFramebuffer", "glBindVertexArray")),
+    (GL_3_1, ("glDrawArraysInstanced",)),
+    (GL_3_3, ("glVertexAttribDivisor",)),
+    (GL_4_2, ("glDrawArraysInstancedBaseInstance",)),
+)
+
+
+def default_calls() -> SimpleNamespace:
+    """`gl_calls` as the environment asks (`debug_default`, read on the first call)."""
+    global _DEFAULT
+    if _DEFAULT is None:
+        _DEFAULT = gl_calls(debug_default())
+    return _DEFAULT
+
+
+_DEFAULT: SimpleNamespace | None = None
+
+
+def debug_default() -> bool:
+    """True when the environment asks for checked GL calls (``GUIKIT_GL_DEBUG=1``)."""
+    return os.environ.get("GUIKIT_GL_DEBUG", "").strip().lower() in ("1", "true", "yes", "on")
+
+
+@cache
+def gl_calls(debug: bool) -> SimpleNamespace:
+    """The hot-path entry points, checked or not.
+
+    Args:
+        debug: True for PyOpenGL's checked raw entry points.
+
+    Returns:
+        A namespace with one attribute per GL function name (``glClear``, ...), plus
+        ``debug``.
+    """
+    calls = SimpleNamespace(debug=debug)
+    for module, names in _ENTRY_POINTS:
+        for name in names:
+            function = getattr(module, name)
+            setattr(calls, name, function if debug else _unchecked(function))
+    return calls
+
+
+def _unchecked(function: Any) -> Any:
+    """The driver function behind a PyOpenGL raw entry point, without the error check.
+
+    A function the driver lacks (glDrawArraysInstancedBaseInstance before GL 4.2)
+    stays PyOpenGL's, which raises NullFunctionError if it is ever called.
+    """
+    load = getattr(function, "load", None)
+    loaded = load() if load is not None else function
+    if loaded is None:
+        return function
+    address = ctypes.cast(loaded, ctypes.c_void_p).value
+    if not address:
+        return function
+    # A new pointer of the same prototype (argument and result types) has no errcheck.
+    return type(loaded)(address)

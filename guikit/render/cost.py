@@ -1,0 +1,92 @@
+"""What drawing a flush's quads costs, estimated, to choose how to draw it (no GL here).
+
+A flush can be drawn straight onto the host's framebuffer every frame, or kept
+in a layer texture that is repainted where it changed and composited. Which is
+cheaper depends on what is on screen and how much of it changes: 1,000 buttons
+that sit still are one copy, but 12 HUD labels that change every frame cost
+less drawn directly than repainted and composited.
+
+Costs are in "pixels blended by the UI shader", measured on llvmpipe (the
+software rasteriser this project runs on, where the choice matters most; a GPU
+is fast either way): a quad costs about 200 blended pixels of set-up, a draw
+call about 2,000, a layer blended over the window about 0.3 per pixel and a
+layer copied (glBlitFramebuffer) about 0.04 per pixel; and what llvmpipe does not
+overlap -- a blit, or sampling a layer just repainted -- waits for the
+rasteriser, about 20,000.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from guikit.render.base import Rect
+from guikit.render.quads import H, W
+
+QUAD = 200.0
+CALL = 2000.0
+# Reading a texture that was just rendered to, or a blit: llvmpipe finishes the pending
+# rendering first, on the calling thread (about 0.1-0.2 ms).
+SYNC = 20000.0
+LAYER_BLEND = 0.3
+LAYER_COPY = 0.04
+# A mode is kept until the other one looks this much cheaper (no flapping).
+HYSTERESIS = 0.15
+# How fast the change rate follows what happens: the weight of the latest frame.
+RATE_WEIGHT = 0.3
+
+
+def direct_cost(quads: np.ndarray) -> float:
+    """Drawing `quads` (already culled to the viewport) onto the framebuffer: their areas
+    plus per-quad set-up."""
+    if not len(quads):
+        return 0.0
+    return float(np.dot(quads[:, W], quads[:, H])) + QUAD * len(quads) + CALL
+
+
+def composite_cost(rects: list[Rect], *, copy: bool) -> float:
+    """Putting a layer's `rects` on the framebuffer, copied or blended."""
+    pixels = sum(r[2] * r[3] for r in rects)
+    if copy:
+        return pixels * LAYER_COPY + CALL * len(rects) + SYNC
+    return pixels * LAYER_BLEND + CALL * len(rects)
+
+
+def repaint_cost(rects: list[Rect] | None, quads_drawn: int, everything: float) -> float:
+    """Repainting damage `rects` of a layer (None: all of it, costing `everything`)."""
+    if rects is None:
+        return everything + CALL + SYNC
+    return sum(r[2] * r[3] for r in rects) + QUAD * quads_drawn + CALL * len(rects) + SYNC
+
+
+class PathChooser:
+    """Chooses, flush by flush, between drawing directly and the cached layer.
+
+    It follows how often the flush's quads change (an exponential average) and what a
+    change cost to repaint the last time one was measured; the layer wins when its
+    composite plus the expected repaint is cheaper than drawing everything.
+    """
+
+    __slots__ = ("change_rate", "layered", "repaint")
+
+    def __init__(self) -> None:
+        self.change_rate = 0.0
+        self.repaint: float | None = None
+        self.layered = True
+
+    def observe(self, changed: bool) -> None:
+        """Note whether this frame's quads changed."""
+        self.change_rate += RATE_WEIGHT * ((1.0 if changed else 0.0) - self.change_rate)
+
+    def measured_repaint(self, cost: float) -> None:
+        """Note what repainting this frame's damage cost (layer path only)."""
+        self.repaint = cost if self.repaint is None else 0.5 * (self.repaint + cost)
+
+    def choose(self, direct: float, composite: float) -> bool:
+        """True for the layer path, False to draw directly, for this frame."""
+        repaint = direct if self.repaint is None else self.repaint
+        layered = composite + self.change_rate * repaint
+        if self.layered:
+            self.layered = layered <= direct * (1.0 + HYSTERESIS)
+        else:
+            self.layered = layered * (1.0 + HYSTERESIS) < direct
+        return self.layered

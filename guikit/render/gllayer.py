@@ -1,0 +1,511 @@
+"""One flush of UI quads on screen: drawn directly, or kept in a layer and composited.
+
+Each flush of a frame has a `FlushSlot` that remembers what it showed last
+frame. A frame's quads are compared with them (`guikit.render.damage`), and
+the slot takes the cheapest way to put the new ones on screen
+(`guikit.render.cost`):
+
+* direct: every quad drawn onto the host's framebuffer (a HUD whose text
+  changes every frame, a few labels over a 3D view);
+* layered: the quads kept in a layer texture, repainted only where they
+  changed, and the layer put on screen over only the tiles the UI covers:
+  copied (glBlitFramebuffer) when the UI is opaque, blended otherwise;
+* kept: the host said it did not clear (`begin_frame(cleared=False)`) and the
+  UI covers the window, so the framebuffer still shows last frame's UI: an
+  unchanged frame draws nothing, a changed one repaints only the damage there.
+
+A backdrop -- leading opaque solid fills that cover the viewport, one
+rectangle or full-width bands -- is never blended: it is put on screen as
+scissored clears.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import time
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from OpenGL import GL
+
+from guikit.gl import Framebuffer, ShaderProgram, Texture2D, VertexArray
+from guikit.gl.state import sample_buffers
+from guikit.render.base import Rect
+from guikit.render.cost import PathChooser, composite_cost, direct_cost, repaint_cost
+from guikit.render.damage import area, cover_rects, damaged_rects, quads_touching
+from guikit.render.glpainter import QuadBuffer
+from guikit.render.quads import (
+    QUAD_FLOATS,
+    U0,
+    U1,
+    V0,
+    V1,
+    A,
+    B,
+    G,
+    H,
+    R,
+    W,
+    X,
+    Y,
+    offset_quads,
+)
+
+if TYPE_CHECKING:
+    from guikit.render.gl import GLRenderer
+
+# Damage over more than this share of the viewport repaints the whole layer.
+REPAINT_ALL_SHARE = 0.5
+# Only the first quads can make a backdrop: a long list of quads is not scanned.
+_BACKDROP_SCAN = 64
+
+Band = tuple[int, int, tuple[float, float, float, float]]
+"""A backdrop band: first pixel row, row past the last, premultiplied colour."""
+
+
+class Layer:
+    """A texture the size of the viewport that holds a flush's UI."""
+
+    def __init__(self, size: tuple[int, int]) -> None:
+        self.texture = Texture2D(size[0], size[1], "rgba8", filter="nearest")
+        self.framebuffer = Framebuffer(self.texture)
+
+    @property
+    def size(self) -> tuple[int, int]:
+        """(width, height) in pixels."""
+        return self.texture.size
+
+    def resize(self, size: tuple[int, int]) -> None:
+        """Reallocate at `size`; the contents become undefined."""
+        self.framebuffer.resize(*size)
+
+    def release(self) -> None:
+        """Delete the texture and framebuffer."""
+        self.framebuffer.release()
+        self.texture.release()
+
+
+class Compositor:
+    """Puts layers and backdrops on the host's framebuffer.
+
+    Args:
+        calls: the GL entry points.
+    """
+
+    def __init__(self, calls: Any) -> None:
+        self.calls = calls
+        self.blit = ShaderProgram.from_package("fullscreen", "ui_blit", strict=False)
+        self.blit["u_layer"] = 0
+        self.vao = VertexArray()
+        self._mask = (ctypes.c_ubyte * 4)()
+        self._colour = (ctypes.c_float * 4)()
+
+    def clear_bands(self, bands: Sequence[Band], size: tuple[int, int]) -> int:
+        """Fill backdrop bands with scissored clears; returns the pixels cleared."""
+        calls = self.calls
+        width, height = size
+        cleared = 0
+        for top, bottom, (r, g, b, a) in bands:
+            # A whole-viewport clear without a scissor is the cheapest operation there is
+            # (llvmpipe folds it into the clear the host did); a scissored one is a fill.
+            whole = top == 0 and bottom == height
+            if not whole:
+                calls.glEnable(GL.GL_SCISSOR_TEST)
+                calls.glScissor(0, height - bottom, width, bottom - top)
+            calls.glClearColor(r, g, b, a)
+            calls.glClear(GL.GL_COLOR_BUFFER_BIT)
+            if not whole:
+                calls.glDisable(GL.GL_SCISSOR_TEST)
+            cleared += width * (bottom - top)
+        return cleared
+
+    def clear_only(self, bands: Sequence[Band], size: tuple[int, int], preserve: bool) -> int:
+        """A backdrop and nothing else: the clears, saving and restoring only the state
+        a clear depends on (the full snapshot costs several times the clear itself)."""
+        calls = self.calls
+        if not preserve:
+            calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
+            calls.glDisable(GL.GL_SCISSOR_TEST)
+            calls.glDisable(GL.GL_FRAMEBUFFER_SRGB)
+            return self.clear_bands(bands, size)
+        mask, colour = self._mask, self._colour
+        calls.glGetBooleanv(GL.GL_COLOR_WRITEMASK, mask)
+        calls.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE, colour)
+        scissor = calls.glIsEnabled(GL.GL_SCISSOR_TEST)
+        srgb = calls.glIsEnabled(GL.GL_FRAMEBUFFER_SRGB)
+        full_mask = all(mask[i] for i in range(4))
+        if not full_mask:
+            calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
+        if scissor:
+            calls.glDisable(GL.GL_SCISSOR_TEST)
+        if srgb:
+            calls.glDisable(GL.GL_FRAMEBUFFER_SRGB)
+        cleared = self.clear_bands(bands, size)
+        if srgb:
+            calls.glEnable(GL.GL_FRAMEBUFFER_SRGB)
+        if scissor:
+            calls.glEnable(GL.GL_SCISSOR_TEST)
+        if not full_mask:
+            calls.glColorMask(mask[0], mask[1], mask[2], mask[3])
+        calls.glClearColor(colour[0], colour[1], colour[2], colour[3])
+        return cleared
+
+    def copy(self, layer: Layer, host_framebuffer: int, rects: Sequence[Rect],
+             size: tuple[int, int]) -> None:
+        """Copy `rects` of an opaque layer onto the host's framebuffer."""
+        calls = self.calls
+        height = size[1]
+        calls.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, layer.framebuffer.id)
+        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
+        for x, y, w, h in rects:
+            x0, y0 = int(x), height - int(y + h)
+            calls.glBlitFramebuffer(x0, y0, x0 + int(w), y0 + int(h), x0, y0, x0 + int(w),
+                                    y0 + int(h), GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+
+    def blend(self, layer: Layer, host_framebuffer: int, rects: Sequence[Rect],
+              size: tuple[int, int], program: int) -> None:
+        """Blend `rects` of a layer over the host's framebuffer, then rebind `program`."""
+        calls = self.calls
+        height = size[1]
+        calls.glBindFramebuffer(GL.GL_FRAMEBUFFER, host_framebuffer)
+        calls.glEnable(GL.GL_SCISSOR_TEST)
+        calls.glUseProgram(self.blit.id)
+        calls.glActiveTexture(GL.GL_TEXTURE0)
+        calls.glBindTexture(GL.GL_TEXTURE_2D, layer.texture.id)
+        calls.glBindVertexArray(self.vao.id)
+        for x, y, w, h in rects:
+            calls.glScissor(int(x), height - int(y + h), int(w), int(h))
+            calls.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+        calls.glDisable(GL.GL_SCISSOR_TEST)
+        calls.glUseProgram(program)
+
+    def release(self) -> None:
+        """Delete the blit program and its vertex array."""
+        self.blit.release()
+        self.vao.release()
+
+
+def backdrop_bands(data: np.ndarray, size: tuple[int, int], white_uv: tuple[float, float]
+                   ) -> tuple[list[Band], int]:
+    """The leading opaque solid fills that cover the viewport, as bands of whole rows:
+    one backdrop rectangle, or full-width bands stacked top to bottom (a gradient).
+
+    Returns:
+        The bands and how many leading quads they came from; ([], 0) when the quads
+        do not start with such a cover.
+    """
+    width, height = size
+    u, v = white_uv
+    covered = 0.0
+    bands: list[Band] = []
+    for count, quad in enumerate(data[:_BACKDROP_SCAN].tolist(), start=1):
+        solid = (quad[A] >= 1.0 and quad[U0] == u and quad[V0] == v
+                 and quad[U1] == u and quad[V1] == v)
+        full_width = quad[X] <= 0 and quad[X] + quad[W] >= width
+        if not (solid and full_width) or quad[Y] > covered:
+            return [], 0
+        # A pixel row belongs to a quad when its centre lies inside (GL's rule).
+        top = min(height, max(0, math.ceil(quad[Y] - 0.5)))
+        bottom = min(height, max(0, math.ceil(quad[Y] + quad[H] - 0.5)))
+        if bottom > top:
+            bands.append((top, bottom, (quad[R], quad[G], quad[B], quad[A])))
+        covered = max(covered, quad[Y] + quad[H])
+        if covered >= height:
+            return bands, count
+    return [], 0
+
+
+def same_items(old: Sequence[Any], new: Sequence[Any]) -> bool:
+    """Whether a flush queues exactly what it queued last frame (lists by identity and
+    version, arrays by value)."""
+    if len(old) != len(new):
+        return False
+    for a, b in zip(old, new, strict=True):
+        if isinstance(b, tuple):
+            if not isinstance(a, tuple) or a[0] is not b[0] or a[1:] != b[1:]:
+                return False
+        elif isinstance(a, tuple) or not (a is b or np.array_equal(a, b)):
+            return False
+    return True
+
+
+def cull(data: np.ndarray, dx: float, dy: float, size: tuple[int, int]) -> np.ndarray:
+    """The quads that will be inside the viewport once moved by (dx, dy); the rest of a
+    long scrolled list costs nothing."""
+    width, height = size
+    x, y = data[:, X], data[:, Y]
+    visible = ((x < width - dx) & (y < height - dy)
+               & (x + data[:, W] > -dx) & (y + data[:, H] > -dy))
+    return data if visible.all() else data[visible]
+
+
+class FlushSlot:
+    """What one flush of the frame showed last time, and how it is put on screen.
+
+    Args:
+        calls: the GL entry points.
+        base_instance: whether draws may start at any instance (GL 4.2).
+    """
+
+    def __init__(self, calls: Any, base_instance: bool) -> None:
+        self.buffer = QuadBuffer(calls, base_instance)
+        self.items: list[Any] = []
+        self.data: np.ndarray | None = None
+        self.size = (0, 0)
+        self.bands: list[Band] = []
+        self.content = 0
+        self.direct = 0.0
+        self.chooser = PathChooser()
+        self.layer: Layer | None = None
+        self.layer_valid = False
+        self.buffer_holds_data = False
+        # The framebuffer this slot's image was last put on (-1: none or unknown).
+        self.shown_on = -1
+        self._cover: list[Rect] | None = None
+        self._previous_cover: list[Rect] | None = None
+        self._extent = 0.0
+
+    @property
+    def opaque(self) -> bool:
+        """Whether the quads start with a backdrop that covers the viewport."""
+        return bool(self.bands)
+
+    # -- building -----------------------------------------------------------------------
+
+    def build(self, items: list[Any], size: tuple[int, int]) -> np.ndarray | None:
+        """The flush's quads, or None when they are what the slot already shows."""
+        if self.data is not None and self.size == size and same_items(self.items, items):
+            return None
+        arrays = []
+        for item in items:
+            if isinstance(item, tuple):
+                drawing, _, dx, dy = item
+                arrays.append(offset_quads(cull(drawing.quads, dx, dy, size), dx, dy))
+            else:
+                arrays.append(cull(item, 0.0, 0.0, size))
+        if len(arrays) > 1:
+            data = np.concatenate(arrays)
+        else:
+            # A copy: the slot keeps it to diff against, and a container updates its
+            # own list in place when the selection moves.
+            data = np.array(arrays[0], dtype=np.float32, copy=True)
+        self.items = items
+        return data
+
+    def show(self, data: np.ndarray, size: tuple[int, int],
+             white_uv: tuple[float, float]) -> None:
+        """Take `data` as what the slot shows from now on."""
+        self.data = data
+        self.size = size
+        content_before = self.content
+        self.bands, self.content = backdrop_bands(data, size, white_uv)
+        content = data[self.content:]
+        self.direct = direct_cost(content)
+        self.buffer_holds_data = False
+        self._previous_cover = self._cover if content_before == self.content else None
+        self._cover = None
+        self._extent = _extent(content, size)
+
+    def keep_cover(self, damage: list[Rect]) -> None:
+        """Keep the last cover when everything that changed lies inside it (a selection
+        moved): the cover is not worked out again."""
+        previous = self._previous_cover
+        if previous is not None and _inside(damage, previous):
+            self._cover = previous
+
+    def cover(self) -> list[Rect]:
+        """The tiles the non-backdrop quads cover: what a composite has to touch."""
+        if self._cover is None:
+            self._cover = cover_rects(self.data[self.content:], self.size)  # type: ignore
+        return self._cover
+
+    def composite_estimate(self, copy: bool) -> float:
+        """What a composite costs: exact once the cover is known, else from the extent."""
+        if self._cover is not None:
+            return composite_cost(self._cover, copy=copy)
+        return composite_cost([(0, 0, self._extent, 1)], copy=copy)
+
+    # -- drawing ------------------------------------------------------------------------
+
+    def ensure_layer(self, size: tuple[int, int]) -> bool:
+        """Make the layer `size`; True when it is new (its contents are undefined)."""
+        if self.layer is not None and self.layer.size == size:
+            return False
+        if self.layer is None:
+            self.layer = Layer(size)
+        else:
+            self.layer.resize(size)
+        self.layer_valid = False
+        return True
+
+    def release(self) -> None:
+        """Delete the slot's buffer and layer."""
+        self.buffer.release()
+        if self.layer is not None:
+            self.layer.release()
+
+
+class FlushDrawer:
+    """Puts one flush on screen by the cheapest path; `GLRenderer.flush` calls it."""
+
+    def __init__(self, renderer: GLRenderer) -> None:
+        self.renderer = renderer
+
+    def draw(self, slot: FlushSlot, old: np.ndarray | None, changed: bool, host: int,
+             keep_host: bool) -> None:
+        """Draw `slot.data` (which replaced `old` when `changed`) onto framebuffer `host`."""
+        renderer = self.renderer
+        stats = renderer.stats
+        data = slot.data
+        stats.quads += len(data)  # type: ignore[arg-type]
+        if keep_host and slot.opaque and slot.shown_on == host and old is not None:
+            self._draw_kept(slot, old if changed else None, host)
+        else:
+            mode = renderer.layer_cache
+            copy = slot.opaque and sample_buffers() == 0
+            if isinstance(mode, bool):
+                layered = mode
+            else:
+                layered = slot.chooser.choose(slot.direct, slot.composite_estimate(copy))
+            if layered:
+                self._draw_layered(slot, old if changed else None, host, copy)
+            else:
+                self._draw_direct(slot, host)
+        slot.shown_on = host
+
+    def _draw_kept(self, slot: FlushSlot, old: np.ndarray | None, host: int) -> None:
+        stats = self.renderer.stats
+        stats.kept_flushes += 1
+        if old is None:
+            return
+        slot.layer_valid = False
+        rects = self._damage(old, slot.data)  # type: ignore[arg-type]
+        if rects is None:
+            self._draw_direct(slot, host)
+            return
+        if rects:
+            slot.keep_cover(rects)
+            self._paint_rects(slot, host, rects, clear=False)
+
+    def _draw_direct(self, slot: FlushSlot, host: int) -> None:
+        renderer = self.renderer
+        stats = renderer.stats
+        calls = renderer.calls
+        stats.direct_flushes += 1
+        slot.layer_valid = False
+        calls.glBindFramebuffer(GL.GL_FRAMEBUFFER, host)
+        if not slot.buffer_holds_data:
+            slot.buffer.upload(slot.data)  # type: ignore[arg-type]
+            slot.buffer_holds_data = True
+        if slot.bands:
+            stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, renderer.size)
+        content = slot.data[slot.content:]  # type: ignore[index]
+        if len(content):
+            renderer.painter.paint(slot.buffer, content, slot.content, stats)
+
+    def _draw_layered(self, slot: FlushSlot, old: np.ndarray | None, host: int,
+                      copy: bool) -> None:
+        renderer = self.renderer
+        size = renderer.size
+        if slot.ensure_layer(size) or not slot.layer_valid:
+            self._repaint_all(slot)
+        elif old is not None:
+            rects = self._damage(old, slot.data)  # type: ignore[arg-type]
+            if rects is None:
+                self._repaint_all(slot)
+            elif rects:
+                slot.keep_cover(rects)
+                drawn = self._paint_rects(slot, slot.layer.framebuffer.id,  # type: ignore
+                                          rects, clear=True)
+                slot.chooser.measured_repaint(repaint_cost(rects, drawn, slot.direct))
+        self._composite(slot, host, copy)
+
+    def _damage(self, old: np.ndarray, data: np.ndarray) -> list[Rect] | None:
+        """Rectangles to repaint, or None to repaint everything."""
+        width, height = self.renderer.size
+        rects = damaged_rects(old, data)
+        if rects is not None and area(rects) > REPAINT_ALL_SHARE * width * height:
+            return None
+        return rects
+
+    def _repaint_all(self, slot: FlushSlot) -> None:
+        renderer = self.renderer
+        calls = renderer.calls
+        calls.glBindFramebuffer(GL.GL_FRAMEBUFFER, slot.layer.framebuffer.id)  # type: ignore
+        calls.glClearColor(0.0, 0.0, 0.0, 0.0)
+        calls.glClear(GL.GL_COLOR_BUFFER_BIT)
+        data = slot.data
+        if len(data):  # type: ignore[arg-type]
+            if not slot.buffer_holds_data:
+                slot.buffer.upload(data)  # type: ignore[arg-type]
+                slot.buffer_holds_data = True
+            renderer.painter.paint(slot.buffer, data, 0, renderer.stats)  # type: ignore
+        slot.layer_valid = True
+        slot.chooser.measured_repaint(repaint_cost(None, 0, slot.direct))
+
+    def _paint_rects(self, slot: FlushSlot, framebuffer: int, rects: list[Rect], *,
+                     clear: bool) -> int:
+        """Repaint `rects` of `framebuffer` from the quads touching each, scissored to it
+        (cleared to transparent first when `clear`); returns the quads drawn."""
+        renderer = self.renderer
+        calls = renderer.calls
+        data = slot.data
+        patches = [quads_touching(data, rect) for rect in rects]  # type: ignore[arg-type]
+        joined = np.concatenate(patches) if patches else np.zeros((0, QUAD_FLOATS), np.float32)
+        slot.buffer.upload(joined)
+        slot.buffer_holds_data = False
+        height = renderer.size[1]
+        calls.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
+        calls.glClearColor(0.0, 0.0, 0.0, 0.0)
+        calls.glEnable(GL.GL_SCISSOR_TEST)
+        first = 0
+        for rect, patch in zip(rects, patches, strict=True):
+            x, y, w, h = (int(v) for v in rect)
+            calls.glScissor(x, height - (y + h), w, h)
+            if clear:
+                calls.glClear(GL.GL_COLOR_BUFFER_BIT)
+            if len(patch):
+                renderer.painter.paint(slot.buffer, patch, first, renderer.stats)
+            first += len(patch)
+        calls.glDisable(GL.GL_SCISSOR_TEST)
+        return first
+
+    def _composite(self, slot: FlushSlot, host: int, copy: bool) -> None:
+        renderer = self.renderer
+        stats = renderer.stats
+        size = renderer.size
+        started = time.perf_counter()
+        renderer.calls.glBindFramebuffer(GL.GL_FRAMEBUFFER, host)
+        if slot.bands:
+            stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
+        rects = slot.cover()
+        if rects:
+            if copy:
+                renderer.compositor.copy(slot.layer, host, rects, size)  # type: ignore
+            else:
+                renderer.compositor.blend(slot.layer, host, rects, size,  # type: ignore
+                                          renderer.painter.program.id)
+            stats.draw_calls += len(rects)
+            stats.composited_pixels += int(sum(r[2] * r[3] for r in rects))
+        stats.composite_ms += (time.perf_counter() - started) * 1000.0
+
+
+def _extent(quads: np.ndarray, size: tuple[int, int]) -> float:
+    """Area of the quads' bounding box within the viewport."""
+    if not len(quads):
+        return 0.0
+    width, height = size
+    x0 = max(0.0, float(quads[:, X].min()))
+    y0 = max(0.0, float(quads[:, Y].min()))
+    x1 = min(float(width), float((quads[:, X] + quads[:, W]).max()))
+    y1 = min(float(height), float((quads[:, Y] + quads[:, H]).max()))
+    return max(0.0, x1 - x0) * max(0.0, y1 - y0)
+
+
+def _inside(rects: list[Rect], cover: list[Rect]) -> bool:
+    """Whether every rectangle lies inside one of the cover rectangles."""
+    return all(any(c[0] <= r[0] and c[1] <= r[1] and r[0] + r[2] <= c[0] + c[2]
+                   and r[1] + r[3] <= c[1] + c[3] for c in cover) for r in rects)
+

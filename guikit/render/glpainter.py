@@ -1,0 +1,146 @@
+"""Drawing quad arrays with the UI shader: vertex buffers, pipeline state, atlas batches.
+
+A quad is one instance of a 4-vertex strip (`guikit.render.quads` has the
+layout); a run of quads on the same atlas page is one draw call. Every call
+made per frame goes through `guikit.gl.calls` (raw entry points unless in
+debug mode).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import itertools
+from types import SimpleNamespace
+
+import numpy as np
+from OpenGL import GL
+
+from guikit.gl import Buffer, ShaderProgram, VertexArray
+from guikit.render.glatlas import AtlasTextures
+from guikit.render.quads import PAGE, QUAD_FLOATS
+from guikit.render.stats import RenderStats
+
+STRIDE = QUAD_FLOATS * 4
+# (components, byte offset) of the instanced attributes: rect, uv, margins, colour, page.
+_ATTRIBUTES = ((4, 0), (4, 16), (4, 32), (4, 48), (1, 64))
+
+
+class QuadBuffer:
+    """A vertex buffer of quads and the vertex array that feeds it to the shader.
+
+    Args:
+        calls: the GL entry points (`guikit.gl.calls.gl_calls`).
+        base_instance: the context has glDrawArraysInstancedBaseInstance (GL 4.2), so
+            a draw can start at any quad without re-pointing the attributes.
+    """
+
+    def __init__(self, calls: SimpleNamespace, base_instance: bool) -> None:
+        self.buffer = Buffer(usage="dynamic")
+        self.vao = VertexArray()
+        self.calls = calls
+        self.base_instance = base_instance
+        self.pointer_offset = -1
+        self.capacity = 0
+
+    def upload(self, data: np.ndarray) -> None:
+        """Replace the buffer's contents with `data` (float32 quads)."""
+        array = np.ascontiguousarray(data, dtype=np.float32)
+        calls = self.calls
+        calls.glBindBuffer(GL.GL_ARRAY_BUFFER, self.buffer.id)
+        pointer = ctypes.c_void_p(array.ctypes.data)
+        if array.nbytes > self.capacity:
+            calls.glBufferData(GL.GL_ARRAY_BUFFER, array.nbytes, pointer, GL.GL_DYNAMIC_DRAW)
+            self.capacity = array.nbytes
+        elif array.nbytes:
+            calls.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, array.nbytes, pointer)
+        self.pointer_offset = -1
+
+    def draw(self, first: int, count: int) -> None:
+        """Draw `count` quads starting at quad `first` of the buffer."""
+        calls = self.calls
+        start = 0 if self.base_instance else first
+        if start != self.pointer_offset:
+            self._point(start)
+        else:
+            calls.glBindVertexArray(self.vao.id)
+        if self.base_instance:
+            calls.glDrawArraysInstancedBaseInstance(GL.GL_TRIANGLE_STRIP, 0, 4, count, first)
+        else:
+            calls.glDrawArraysInstanced(GL.GL_TRIANGLE_STRIP, 0, 4, count)
+
+    def _point(self, first: int) -> None:
+        calls = self.calls
+        base = first * STRIDE
+        calls.glBindVertexArray(self.vao.id)
+        calls.glBindBuffer(GL.GL_ARRAY_BUFFER, self.buffer.id)
+        for location, (components, offset) in enumerate(_ATTRIBUTES):
+            calls.glEnableVertexAttribArray(location)
+            calls.glVertexAttribPointer(location, components, GL.GL_FLOAT, GL.GL_FALSE, STRIDE,
+                                        ctypes.c_void_p(base + offset))
+            calls.glVertexAttribDivisor(location, 1)
+        self.pointer_offset = first
+
+    def release(self) -> None:
+        """Delete the buffer and vertex array."""
+        self.vao.release()
+        self.buffer.release()
+
+
+class QuadPainter:
+    """The UI shader program and the state it draws with.
+
+    Args:
+        atlas: where the quads' textures live.
+        calls: the GL entry points.
+    """
+
+    def __init__(self, atlas: AtlasTextures, calls: SimpleNamespace) -> None:
+        self.atlas = atlas
+        self.calls = calls
+        self.program = ShaderProgram.from_package("ui", strict=False)
+        self.program["u_atlas"] = 0
+        self._viewport_location = GL.glGetUniformLocation(self.program.id, "u_viewport")
+        self._atlas_scale_location = GL.glGetUniformLocation(self.program.id, "u_atlas_scale")
+
+    def prepare(self, size: tuple[int, int]) -> None:
+        """Set the pipeline state every UI draw assumes (premultiplied blending, no tests)."""
+        calls = self.calls
+        width, height = size
+        for capability in (GL.GL_DEPTH_TEST, GL.GL_CULL_FACE, GL.GL_SCISSOR_TEST,
+                           GL.GL_STENCIL_TEST, GL.GL_FRAMEBUFFER_SRGB):
+            calls.glDisable(capability)
+        calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
+        calls.glEnable(GL.GL_BLEND)
+        calls.glBlendEquation(GL.GL_FUNC_ADD)
+        calls.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA)
+        calls.glUseProgram(self.program.id)
+        calls.glUniform2f(self._viewport_location, float(width), float(height))
+        calls.glViewport(0, 0, width, height)
+
+    def paint(self, buffer: QuadBuffer, data: np.ndarray, base: int, stats: RenderStats) -> None:
+        """Draw `data`, which sits at quad `base` of `buffer`, page by page."""
+        calls = self.calls
+        for first, count, page in batches(data):
+            texture = self.atlas.texture(page)
+            calls.glActiveTexture(GL.GL_TEXTURE0)
+            calls.glBindTexture(GL.GL_TEXTURE_2D, texture.id)
+            calls.glUniform2f(self._atlas_scale_location, 1.0 / texture.width,
+                              1.0 / texture.height)
+            buffer.draw(base + first, count)
+            stats.draw_calls += 1
+            stats.repainted_quads += count
+
+    def release(self) -> None:
+        """Delete the program."""
+        self.program.release()
+
+
+def batches(data: np.ndarray) -> list[tuple[int, int, int]]:
+    """(first, count, atlas page) runs that can share one draw call."""
+    pages = data[:, PAGE]
+    if not len(pages) or float(pages.max()) == 0.0:
+        return [(0, len(pages), 0)]
+    pages = pages.astype(np.int32)
+    starts = np.flatnonzero(np.diff(pages)) + 1
+    bounds = [0, *starts.tolist(), len(pages)]
+    return [(a, b - a, int(pages[a])) for a, b in itertools.pairwise(bounds)]
