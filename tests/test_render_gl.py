@@ -116,7 +116,8 @@ def test_unchanged_frame_rebuilds_nothing_and_a_move_rebuilds_two(renderer, targ
 
 def test_partial_repaint_matches_a_fresh_full_drawing(gl_context, target) -> None:
     menu, _ = menu_of(20, columns=4)
-    with GLRenderer() as cached, GLRenderer(layer_cache=False) as fresh:
+    # The layer path on purpose ("auto" may draw a menu this small directly).
+    with GLRenderer(layer_cache=True) as cached, GLRenderer(layer_cache=False) as fresh:
         draw(cached, target, menu)
         for _ in range(3):
             menu.handle_event(KeyReleased(Key.DOWN))
@@ -282,7 +283,7 @@ def test_opaque_backdrop_layer_is_copied_and_stays_exact(gl_context, target) -> 
         renderer.end_frame()
         return target.read().astype(int)
 
-    with GLRenderer() as cached, GLRenderer(layer_cache=False) as fresh:
+    with GLRenderer(layer_cache=True) as cached, GLRenderer(layer_cache=False) as fresh:
         frame(cached)
         for step in range(4):
             if step == 2:
@@ -369,7 +370,7 @@ def test_gl_3_3_path_without_base_instance_draws_the_same(gl_context, target) ->
     menu, _ = menu_of(12, columns=3)
     shots = []
     for base_instance in (True, False):
-        with GLRenderer() as renderer:
+        with GLRenderer(layer_cache=True) as renderer:
             renderer._base_instance = base_instance
             menu.select(0)
             frames = [draw(renderer, target, menu)]

@@ -125,3 +125,31 @@ def test_kerning_uses_the_pairs_the_font_defines() -> None:
     assert kern("AV") == round(-131 * size / 2048)
     assert kern("To") == round(-348 * size / 2048)
     assert kern("it") == 0 and kern("ki") == 0
+
+
+@pytest.mark.parametrize("text", ["AVATAR To Wa, yes.", "Score 00012345  Time 001.23s",
+                                  "é ß Ж → " + MISSING + "x", "", "   ", "fi\u00a0ff"])
+@pytest.mark.parametrize("size", [9, 16, 40])
+def test_glyph_run_places_glyphs_where_layout_does(text: str, size: int) -> None:
+    font = default_font()
+    layout = font.layout(text, size)
+    run = font.glyph_run(text, size)
+    table = font.glyph_table(size)
+    placed = [(int(pen) + table.placements[row].x, table.placements[row].y,
+               table.placements[row].key) for pen, row in zip(run.pen, run.rows, strict=True)]
+    assert placed == [(g.x, g.y, g.key) for g in layout.glyphs]
+    assert run.width == layout.width
+    assert font.measure(text, size) == (layout.width, layout.height)
+
+
+def test_glyph_run_rasterises_each_glyph_once_and_refuses_line_breaks() -> None:
+    font = Font(font_module.resources.files("guikit").joinpath(
+        "data", "fonts", "DejaVuSans.ttf").read_bytes())
+    font.glyph_run("0123456789 Score:", 20)
+    bitmaps, rows = len(font._bitmaps), len(font.glyph_table(20))
+    for number in range(0, 100000, 7919):
+        font.glyph_run(f"Score: {number:09d}", 20)
+    assert len(font._bitmaps) == bitmaps, "no digit is rasterised again"
+    assert len(font.glyph_table(20)) == rows
+    with pytest.raises(ValueError, match="line"):
+        font.glyph_run("two\nlines", 20)

@@ -11,7 +11,7 @@ software rasteriser this project runs on, where the choice matters most; a GPU
 is fast either way): a quad costs about 200 blended pixels of set-up, a draw
 call about 2,000, a layer blended over the window about 0.3 per pixel and a
 layer copied (glBlitFramebuffer) about 0.04 per pixel; and what llvmpipe does not
-overlap -- a blit, or sampling a layer just repainted -- waits for the
+overlap -- a blit, or drawing with a layer as a texture -- waits for the
 rasteriser, about 20,000.
 """
 
@@ -24,8 +24,8 @@ from guikit.render.quads import H, W
 
 QUAD = 200.0
 CALL = 2000.0
-# Reading a texture that was just rendered to, or a blit: llvmpipe finishes the pending
-# rendering first, on the calling thread (about 0.1-0.2 ms).
+# A blit, or a draw that samples a layer texture: llvmpipe finishes the pending rendering
+# first, on the calling thread (measured 0.1-0.7 ms).
 SYNC = 20000.0
 LAYER_BLEND = 0.3
 LAYER_COPY = 0.04
@@ -46,9 +46,7 @@ def direct_cost(quads: np.ndarray) -> float:
 def composite_cost(rects: list[Rect], *, copy: bool) -> float:
     """Putting a layer's `rects` on the framebuffer, copied or blended."""
     pixels = sum(r[2] * r[3] for r in rects)
-    if copy:
-        return pixels * LAYER_COPY + CALL * len(rects) + SYNC
-    return pixels * LAYER_BLEND + CALL * len(rects)
+    return pixels * (LAYER_COPY if copy else LAYER_BLEND) + CALL * len(rects) + SYNC
 
 
 def repaint_cost(rects: list[Rect] | None, quads_drawn: int, everything: float) -> float:

@@ -200,6 +200,8 @@ def backdrop_bands(data: np.ndarray, size: tuple[int, int], white_uv: tuple[floa
     u, v = white_uv
     covered = 0.0
     bands: list[Band] = []
+    if not len(data) or data[0, X] > 0 or data[0, A] < 1.0:
+        return [], 0  # the common case, a UI without a backdrop, decided at once
     for count, quad in enumerate(data[:_BACKDROP_SCAN].tolist(), start=1):
         solid = (quad[A] >= 1.0 and quad[U0] == u and quad[V0] == v
                  and quad[U1] == u and quad[V1] == v)
@@ -265,7 +267,7 @@ class FlushSlot:
         self.shown_on = -1
         self._cover: list[Rect] | None = None
         self._previous_cover: list[Rect] | None = None
-        self._extent = 0.0
+        self._extent: float | None = None
 
     @property
     def opaque(self) -> bool:
@@ -306,7 +308,7 @@ class FlushSlot:
         self.buffer_holds_data = False
         self._previous_cover = self._cover if content_before == self.content else None
         self._cover = None
-        self._extent = _extent(content, size)
+        self._extent = None
 
     def keep_cover(self, damage: list[Rect]) -> None:
         """Keep the last cover when everything that changed lies inside it (a selection
@@ -325,6 +327,8 @@ class FlushSlot:
         """What a composite costs: exact once the cover is known, else from the extent."""
         if self._cover is not None:
             return composite_cost(self._cover, copy=copy)
+        if self._extent is None:
+            self._extent = _extent(self.data[self.content:], self.size)  # type: ignore
         return composite_cost([(0, 0, self._extent, 1)], copy=copy)
 
     # -- drawing ------------------------------------------------------------------------

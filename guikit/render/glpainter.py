@@ -53,7 +53,7 @@ class QuadBuffer:
             self.capacity = array.nbytes
         elif array.nbytes:
             calls.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, array.nbytes, pointer)
-        self.pointer_offset = -1
+        # The attribute pointers name the buffer object, not its storage: they stay valid.
 
     def draw(self, first: int, count: int) -> None:
         """Draw `count` quads starting at quad `first` of the buffer."""

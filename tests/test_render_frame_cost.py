@@ -1,0 +1,271 @@
+"""What a GL frame costs follows what is on screen and what changed: real GL, pixels
+read back, and the renderer's own counts of what it drew, cleared and composited."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pytest
+from OpenGL import GL
+
+from guikit import Button, Container, Label
+from guikit.events import Key, KeyReleased
+from guikit.gl import Framebuffer, Texture2D
+from guikit.gl.calls import gl_calls
+from guikit.render.base import Renderer
+from guikit.render.damage import cover_rects, damaged_rects, merge_boxes
+from guikit.render.gl import GLRenderer
+from guikit.render.quads import QUAD_FLOATS
+from guikit.render.software import SoftwareRenderer
+
+W, H = 320, 240
+BACKDROP = (0.05, 0.06, 0.09, 1.0)
+HOST = (1.0, 0.0, 1.0, 1.0)  # a host colour that must never show under an opaque UI
+
+
+@pytest.fixture
+def target(gl_context):
+    texture = Texture2D(W, H, "rgba8")
+    framebuffer = Framebuffer(texture)
+    yield framebuffer
+    framebuffer.release()
+    texture.release()
+
+
+def settings_screen(rows: int = 6) -> tuple[Container, list[Button]]:
+    screen = Container(position=(80, 40))
+    buttons = []
+    for row in range(rows):
+        screen.pack(Label(f"Option {row}", size=12, position=(0, 26 * row + 4)))
+        buttons.append(screen.pack(Button(f"Value {row}", position=(80, 26 * row),
+                                          size=(80, 22), text_size=12)))
+    return screen, buttons
+
+
+def frame(renderer: GLRenderer, target: Framebuffer, *roots, backdrop: bool = True,
+          clear: bool = True, host=HOST) -> np.ndarray:
+    target.use()
+    if clear:
+        target.clear(host)
+    renderer.begin_frame(W, H, cleared=clear)
+    if backdrop:
+        renderer.fill_rect((0, 0, W, H), BACKDROP)
+    for root in roots:
+        root.draw(renderer)
+    renderer.end_frame()
+    return target.read().astype(int)
+
+
+def reference(target: Framebuffer, *roots, backdrop: bool = True) -> np.ndarray:
+    """The same roots drawn from scratch, every quad, by a renderer of their own."""
+    with GLRenderer(layer_cache=False) as fresh:
+        for root in roots:
+            root._cache_key = None
+        shown = frame(fresh, target, *roots, backdrop=backdrop, host=(0, 0, 0, 1))
+        for root in roots:
+            root._cache_key = None
+    return shown
+
+
+def test_both_renderers_implement_one_interface() -> None:
+    for method in ("begin_frame", "end_frame", "flush", "release"):
+        assert method in Renderer.__abstractmethods__
+    assert issubclass(GLRenderer, Renderer) and issubclass(SoftwareRenderer, Renderer)
+
+    class Incomplete(Renderer):
+        size = (1, 1)
+
+    with pytest.raises(TypeError, match="release"):
+        Incomplete()  # type: ignore[abstract]
+    with SoftwareRenderer() as software:
+        software.begin_frame(8, 8)
+        software.fill_rect((0, 0, 4, 4), (1, 1, 1, 1))
+        software.end_frame()
+        assert software.read_pixels()[1, 1, 3] == 255
+
+
+def test_a_backdrop_alone_is_a_clear_not_a_full_window_blend(gl_context, target) -> None:
+    with GLRenderer() as renderer:
+        for _ in range(2):
+            pixels = frame(renderer, target)
+            assert renderer.stats.draw_calls == 0, "no quad is drawn for the backdrop"
+            assert renderer.stats.cleared_pixels == W * H
+            assert renderer.stats.composited_pixels == 0
+            expected = np.round(np.array(BACKDROP) * 255)
+            assert np.abs(pixels - expected).max() <= 1
+
+
+def test_an_unchanged_opaque_screen_composites_only_the_tiles_it_covers(gl_context,
+                                                                      target) -> None:
+    screen, _ = settings_screen()
+    with GLRenderer(layer_cache=True) as renderer:
+        frame(renderer, target, screen)
+        shown = frame(renderer, target, screen)
+        stats = renderer.stats
+        assert stats.vertex_rebuilds == 0 and stats.repainted_quads == 0
+        assert 0 < stats.composited_pixels <= 0.5 * W * H, "not the whole window"
+        assert stats.cleared_pixels == W * H, "the backdrop is a clear"
+        assert renderer._slots[0].opaque
+    assert not (shown[..., :3] == (255, 0, 255)).all(axis=-1).any(), "no host colour shows"
+    assert np.abs(shown - reference(target, screen)).max() <= 1
+
+
+def test_a_kept_framebuffer_costs_nothing_unchanged_and_the_damage_when_changed(
+        gl_context, target) -> None:
+    screen, buttons = settings_screen()
+    with GLRenderer() as renderer:
+        first = frame(renderer, target, screen)
+        kept = frame(renderer, target, screen, clear=False)
+        assert renderer.stats.kept_flushes == 1
+        assert renderer.stats.draw_calls == 0 and renderer.stats.cleared_pixels == 0
+        assert renderer.stats.composited_pixels == 0
+        assert np.array_equal(first, kept)
+        for _ in range(3):
+            screen.handle_event(KeyReleased(Key.DOWN))
+            moved = frame(renderer, target, screen, clear=False)
+            stats = renderer.stats
+            assert stats.kept_flushes == 1 and stats.vertex_rebuilds == 1
+            assert 0 < stats.repainted_quads < stats.quads / 3, "only the two buttons"
+            assert stats.composited_pixels == 0 and stats.cleared_pixels == 0
+            assert np.abs(moved - reference(target, screen)).max() <= 1
+        assert buttons[3].is_selected
+        # The host cleared after all: everything is drawn again.
+        again = frame(renderer, target, screen)
+        assert renderer.stats.kept_flushes == 0
+        assert np.abs(again - moved).max() <= 1
+
+
+def test_a_kept_framebuffer_is_not_trusted_after_a_frame_of_two_flushes(gl_context,
+                                                                       target) -> None:
+    screen, _ = settings_screen()
+    with GLRenderer() as renderer:
+        frame(renderer, target, screen)
+        target.use()
+        renderer.begin_frame(W, H, cleared=False)
+        renderer.fill_rect((0, 0, W, H), BACKDROP)
+        screen.draw(renderer)
+        renderer.flush()
+        renderer.fill_rect((0, 0, 20, 20), (1, 0, 0, 1))  # a second layer on top
+        renderer.end_frame()
+        pixels = frame(renderer, target, screen, clear=False)
+        assert renderer.stats.kept_flushes == 0, "the framebuffer held two layers"
+        assert tuple(pixels[5, 5, :3]) != (255, 0, 0), "the second layer's square is gone"
+
+
+def test_a_kept_framebuffer_does_not_apply_to_a_ui_without_a_backdrop(gl_context,
+                                                                     target) -> None:
+    label = Label("HUD", size=16, color=(1, 1, 1, 1), position=(10, 10))
+    with GLRenderer() as renderer:
+        frame(renderer, target, label, backdrop=False)
+        frame(renderer, target, label, backdrop=False, clear=False)
+        assert renderer.stats.kept_flushes == 0 and renderer.stats.repainted_quads > 0
+
+
+def test_auto_draws_a_hud_that_changes_every_frame_directly(gl_context, target) -> None:
+    hud = Container()
+    labels = [hud.pack(Label("0", size=14, color=(1, 1, 1, 1), position=(10 + 150 * (i % 2),
+                                                                         10 + 100 * (i // 2))))
+              for i in range(4)]
+    with GLRenderer() as renderer:
+        for step in range(8):
+            for index, label in enumerate(labels):
+                label.text = f"Score {step * 1000 + index:06d}"
+            shown = frame(renderer, target, hud, backdrop=False, host=(0, 0, 0, 1))
+        stats = renderer.stats
+        assert stats.direct_flushes == 1 and stats.composited_pixels == 0
+        assert stats.repainted_quads == stats.quads
+        assert not renderer._slots[0].layer_valid
+    assert np.abs(shown[..., :3] - reference(target, hud, backdrop=False)[..., :3]).max() <= 1
+
+
+def test_auto_keeps_a_large_still_menu_in_its_layer(gl_context, target) -> None:
+    menu = Container(position=(4, 4))
+    for index in range(120):
+        menu.pack(Button(f"B{index}", position=(26 * (index % 12), 19 * (index // 12)),
+                         size=(24, 17), text_size=9))
+    with GLRenderer() as renderer:
+        for _ in range(3):
+            frame(renderer, target, menu)
+        assert renderer.stats.direct_flushes == 0 and renderer.stats.repainted_quads == 0
+        assert renderer.stats.composited_pixels > 0
+
+
+def test_a_changing_number_uploads_no_glyph_the_atlas_holds(gl_context, target) -> None:
+    label = Label("Score 0123456789", size=18, color=(1, 1, 1, 1), position=(10, 10))
+    root = Container()
+    root.pack(label)
+    with GLRenderer() as renderer:
+        before = frame(renderer, target, root, backdrop=False)
+        packed, rows = len(renderer._atlas), renderer._text.rows_built
+        for number in (9876543210, 1111111111, 5050505050):
+            label.text = f"Score {number}"
+            after = frame(renderer, target, root, backdrop=False)
+            assert renderer.stats.texture_uploads == 0, "no glyph is uploaded again"
+            assert renderer.stats.recorded == 1, "only the label is recorded again"
+        assert len(renderer._atlas) == packed and renderer._text.rows_built == rows
+    assert not np.array_equal(before, after)
+
+
+def test_gl_calls_are_checked_in_debug_mode_only(gl_context) -> None:
+    from OpenGL.error import GLError
+
+    with pytest.raises(GLError):
+        gl_calls(True).glBindFramebuffer(GL.GL_FRAMEBUFFER, 987654)
+    gl_calls(False).glBindFramebuffer(GL.GL_FRAMEBUFFER, 987654)  # no check: no raise
+    assert GL.glGetError() != GL.GL_NO_ERROR
+    assert GL.glGetError() == GL.GL_NO_ERROR
+
+
+def test_unchecked_frames_leave_no_gl_error(gl_context, target) -> None:
+    screen, _ = settings_screen()
+    with GLRenderer(debug=False) as renderer:
+        assert not renderer.calls.debug
+        for step in range(4):
+            if step:
+                screen.handle_event(KeyReleased(Key.DOWN))
+            frame(renderer, target, screen, clear=step % 2 == 0)
+            frame(renderer, target, screen, backdrop=False)
+            assert GL.glGetError() == GL.GL_NO_ERROR
+
+
+def test_merging_ten_thousand_boxes_is_bounded() -> None:
+    rng = np.random.default_rng(3)
+    corners = rng.uniform(0, 1200, (10_000, 2))
+    boxes = np.concatenate([corners, corners + rng.uniform(1, 20, (10_000, 2))], axis=1)
+    started = time.perf_counter()
+    merged = merge_boxes(boxes, 8)
+    assert time.perf_counter() - started < 0.05
+    assert merged == [(*boxes[:, :2].min(axis=0), *boxes[:, 2:].max(axis=0))]
+    some = boxes[:400]
+    started = time.perf_counter()
+    merged = merge_boxes(some, 8)
+    assert time.perf_counter() - started < 0.2, "one pass, each box against <= 9 rectangles"
+    assert 1 <= len(merged) <= 8
+    for x0, y0, x1, y1 in some.tolist():
+        assert any(m[0] <= x0 and m[1] <= y0 and x1 <= m[2] and y1 <= m[3] for m in merged)
+
+
+def test_damage_of_many_changed_quads_is_one_bounded_rectangle() -> None:
+    old = np.zeros((20_000, QUAD_FLOATS), np.float32)
+    old[:, 0] = np.arange(20_000) % 1000
+    old[:, 1] = np.arange(20_000) // 1000 * 30
+    old[:, 2:4] = 8
+    new = old.copy()
+    new[:, 12] = 1  # every quad changes colour
+    started = time.perf_counter()
+    rects = damaged_rects(old, new)
+    assert time.perf_counter() - started < 0.1
+    assert rects == [(0.0, 0.0, 1007.0, 578.0)]
+
+
+def test_cover_rects_follow_a_hud_not_the_window() -> None:
+    quads = np.zeros((4, QUAD_FLOATS), np.float32)
+    quads[:, :4] = [(10, 10, 100, 16), (1100, 10, 150, 16), (10, 690, 90, 16),
+                    (1150, 690, 100, 20)]
+    rects = cover_rects(quads, (1280, 720))
+    assert sum(r[2] * r[3] for r in rects) < 0.05 * 1280 * 720
+    for x, y, w, h in quads[:, :4].tolist():
+        assert any(r[0] <= x and r[1] <= y and x + w <= r[0] + r[2] and y + h <= r[1] + r[3]
+                   for r in rects)
+    assert cover_rects(quads[:0], (1280, 720)) == []
