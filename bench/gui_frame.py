@@ -11,7 +11,7 @@ The screens:
 * buttons1000: 1,000 buttons of 120x30 in 10 columns (most rows lie below the
   window, as in a long scrolled list), under a full-screen backdrop fill; the
   host clears first. Unchanged, and the selection moved one step (a Down key
-  release; pygame_gui: unselect one button, select the next) among the 200
+  tap; pygame_gui: unselect one button, select the next) among the 200
   buttons on screen.
 * settings30: a settings screen of 30 rows, a Label and a Button each, under a
   backdrop fill. Unchanged, and the pointer moving onto the next row's button
@@ -72,8 +72,14 @@ def _layout(index: int) -> tuple[int, int]:
     return 8 + (index % COLUMNS) * (BUTTON_W + 6), 8 + (index // COLUMNS) * (BUTTON_H + 4)
 
 
+def _row_geometry(rows: int) -> tuple[int, int, int]:
+    """(row pitch, row height, text size): 40 rows must fit the window too."""
+    return (ROW_PITCH, ROW_H, 14) if rows <= 30 else (17, 16, 12)
+
+
 def _row_top(index: int, rows: int) -> int:
-    return (HEIGHT - rows * ROW_PITCH) // 2 + index * ROW_PITCH
+    pitch = _row_geometry(rows)[0]
+    return (HEIGHT - rows * pitch) // 2 + index * pitch
 
 
 def _hud_text(index: int, frame: int) -> str:
@@ -195,19 +201,16 @@ class _GuikitBench:
 
 def _guikit_buttons(bench: _GuikitBench, out: dict) -> None:
     from guikit import Button, Container
-    from guikit.events import Key, KeyReleased
 
     menu = Container()
     for index in range(COUNT):
         menu.pack(Button(f"Button {index}", position=_layout(index), size=(BUTTON_W, BUTTON_H),
                          text_size=14))
-    step = KeyReleased(Key.DOWN)
-
     def move(_: int) -> None:
         if menu.selected_index == VISIBLE - 1:
             menu.select(0)
         else:
-            menu.handle_event(step)
+            _step_down(menu)
 
     renderer = bench.renderer_type()
     out["buttons1000.unchanged"] = bench.measure([menu], renderer=renderer)
@@ -220,6 +223,14 @@ def _guikit_buttons(bench: _GuikitBench, out: dict) -> None:
     direct.release()
 
 
+def _step_down(root) -> None:
+    """A Down key tap: press and release (guikit navigates on one of them)."""
+    from guikit.events import Key, KeyPressed, KeyReleased
+
+    root.handle_event(KeyPressed(Key.DOWN))
+    root.handle_event(KeyReleased(Key.DOWN))
+
+
 def _settings_screen(rows: int):
     from guikit import Button, Container, Label
 
@@ -227,10 +238,11 @@ def _settings_screen(rows: int):
     buttons = []
     for index in range(rows):
         top = _row_top(index, rows)
-        screen.pack(Label(f"Setting {index + 1}: option name", size=14,
+        _, height, text = _row_geometry(rows)
+        screen.pack(Label(f"Setting {index + 1}: option name", size=text,
                           position=(LABEL_X, top + 2)))
         buttons.append(screen.pack(Button(f"Value {index}", position=(BUTTON_X, top),
-                                          size=(ROW_BUTTON_W, ROW_H), text_size=14)))
+                                          size=(ROW_BUTTON_W, height), text_size=text)))
     return screen, buttons
 
 
@@ -290,13 +302,16 @@ def _vbox_settings(rows: int):
     if vbox_type is None or hbox_type is None:
         screen, buttons = _settings_screen(rows)
         return screen, buttons, [c for c in screen.children if isinstance(c, Label)], False
-    box = vbox_type(spacing=ROW_PITCH - ROW_H)
+    pitch, height, text = _row_geometry(rows)
+    box = vbox_type(spacing=pitch - height)
+    if hasattr(box, "window_size"):
+        box.window_size = (WIDTH, HEIGHT)
     buttons, labels = [], []
     for index in range(rows):
         row = hbox_type(spacing=BUTTON_X - LABEL_X - 280)
-        labels.append(row.pack(Label(f"Setting {index + 1}: option name", size=14)))
-        buttons.append(row.pack(Button(f"Value {index}", size=(ROW_BUTTON_W, ROW_H),
-                                       text_size=14)))
+        labels.append(row.pack(Label(f"Setting {index + 1}: option name", size=text)))
+        buttons.append(row.pack(Button(f"Value {index}", size=(ROW_BUTTON_W, height),
+                                       text_size=text)))
         box.pack(row)
     _anchor_centre(box)
     return box, buttons, labels, True
@@ -314,14 +329,11 @@ def _anchor_centre(box) -> None:
 
 
 def _guikit_settings40(bench: _GuikitBench, out: dict) -> None:
-    from guikit.events import Key, KeyReleased
-
     screen, buttons, _, laid_out = _vbox_settings(40)
     out["settings40.layout"] = "guikit.VBox" if laid_out else "hand-placed rows"
-    step = KeyReleased(Key.DOWN)
 
     def move(_: int) -> None:
-        screen.handle_event(step)
+        _step_down(screen)
 
     def caption(number: int) -> None:
         buttons[7].text = f"Value {number % 1000}"
@@ -408,9 +420,10 @@ def run_pygame_gui(frames: int, cases: list[str]) -> dict:
         buttons = []
         for index in range(rows):
             top = _row_top(index, rows)
-            pygame_gui.elements.UILabel(rect(LABEL_X, top, 260, ROW_H),
+            height = _row_geometry(rows)[1]
+            pygame_gui.elements.UILabel(rect(LABEL_X, top, 260, height),
                                         f"Setting {index + 1}: option name", manager=manager)
-            buttons.append(pygame_gui.elements.UIButton(rect(BUTTON_X, top, ROW_BUTTON_W, ROW_H),
+            buttons.append(pygame_gui.elements.UIButton(rect(BUTTON_X, top, ROW_BUTTON_W, height),
                                                         f"Value {index}", manager=manager))
         out[f"{case}.unchanged"] = measure(manager)
         if case == "settings30":

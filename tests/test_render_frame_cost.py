@@ -10,7 +10,7 @@ import pytest
 from OpenGL import GL
 
 from guikit import Button, Container, Label
-from guikit.events import Key, KeyReleased
+from guikit.events import Key, KeyPressed, KeyReleased
 from guikit.gl import Framebuffer, Texture2D
 from guikit.gl.calls import gl_calls
 from guikit.render.base import Renderer
@@ -41,6 +41,12 @@ def settings_screen(rows: int = 6) -> tuple[Container, list[Button]]:
         buttons.append(screen.pack(Button(f"Value {row}", position=(80, 26 * row),
                                           size=(80, 22), text_size=12)))
     return screen, buttons
+
+
+def step_down(root: Container) -> None:
+    """A Down key tap (navigation happens on the press or on the release)."""
+    root.handle_event(KeyPressed(Key.DOWN))
+    root.handle_event(KeyReleased(Key.DOWN))
 
 
 def frame(renderer: GLRenderer, target: Framebuffer, *roots, backdrop: bool = True,
@@ -122,7 +128,7 @@ def test_a_kept_framebuffer_costs_nothing_unchanged_and_the_damage_when_changed(
         assert renderer.stats.composited_pixels == 0
         assert np.array_equal(first, kept)
         for _ in range(3):
-            screen.handle_event(KeyReleased(Key.DOWN))
+            step_down(screen)
             moved = frame(renderer, target, screen, clear=False)
             stats = renderer.stats
             assert stats.kept_flushes == 1 and stats.vertex_rebuilds == 1
@@ -223,7 +229,7 @@ def test_unchecked_frames_leave_no_gl_error(gl_context, target) -> None:
         assert not renderer.calls.debug
         for step in range(4):
             if step:
-                screen.handle_event(KeyReleased(Key.DOWN))
+                step_down(screen)
             frame(renderer, target, screen, clear=step % 2 == 0)
             frame(renderer, target, screen, backdrop=False)
             assert GL.glGetError() == GL.GL_NO_ERROR
