@@ -275,3 +275,48 @@ def test_cover_rects_follow_a_hud_not_the_window() -> None:
         assert any(r[0] <= x and r[1] <= y and x + w <= r[0] + r[2] and y + h <= r[1] + r[3]
                    for r in rects)
     assert cover_rects(quads[:0], (1280, 720)) == []
+
+
+def test_every_path_leaves_the_hosts_gl_state_as_it_was(gl_context, target) -> None:
+    other = Framebuffer(Texture2D(16, 16, "rgba8"))
+    screen, _ = settings_screen()
+    hud = Label("12345", size=14, color=(1, 1, 1, 1), position=(4, 4))
+
+    def state() -> tuple:
+        return tuple(int(GL.glGetIntegerv(name)) for name in (
+            GL.GL_DRAW_FRAMEBUFFER_BINDING, GL.GL_READ_FRAMEBUFFER_BINDING,
+            GL.GL_UNPACK_ALIGNMENT, GL.GL_PACK_ALIGNMENT, GL.GL_DEPTH_FUNC,
+            GL.GL_CURRENT_PROGRAM, GL.GL_ACTIVE_TEXTURE, GL.GL_BLEND_SRC_RGB,
+            GL.GL_DEPTH_WRITEMASK)) + tuple(bool(GL.glIsEnabled(cap)) for cap in (
+                GL.GL_BLEND, GL.GL_DEPTH_TEST, GL.GL_SCISSOR_TEST, GL.GL_CULL_FACE))
+
+    try:
+        with GLRenderer() as renderer:
+            for step in range(6):
+                target.use()
+                GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, other.id)
+                GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 2)
+                GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 8)
+                GL.glDepthFunc(GL.GL_GREATER)
+                GL.glDepthMask(False)
+                GL.glEnable(GL.GL_DEPTH_TEST if step % 2 else GL.GL_CULL_FACE)
+                before = state()
+                renderer.begin_frame(W, H, cleared=step < 3)
+                renderer.fill_rect((0, 0, W, H), BACKDROP)
+                if step == 4:
+                    step_down(screen)
+                screen.draw(renderer)
+                renderer.flush()
+                hud.text = str(step)
+                hud.draw(renderer)
+                renderer.end_frame()
+                assert state() == before, step
+                GL.glDisable(GL.GL_DEPTH_TEST)
+                GL.glDisable(GL.GL_CULL_FACE)
+    finally:
+        GL.glDepthMask(True)
+        GL.glDepthFunc(GL.GL_LESS)
+        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4)
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+        other.release()

@@ -21,14 +21,19 @@ from OpenGL import GL
 
 from guikit.gl.calls import default_calls
 
-_CAPABILITIES = (GL.GL_BLEND, GL.GL_DEPTH_TEST, GL.GL_SCISSOR_TEST, GL.GL_CULL_FACE,
-                 GL.GL_STENCIL_TEST, GL.GL_FRAMEBUFFER_SRGB)
+CAPABILITIES = (GL.GL_BLEND, GL.GL_DEPTH_TEST, GL.GL_SCISSOR_TEST, GL.GL_CULL_FACE,
+                GL.GL_STENCIL_TEST, GL.GL_FRAMEBUFFER_SRGB)
+"""The switches a snapshot saves, in the order `restore(left_enabled=...)` takes them."""
+_CAPABILITIES = CAPABILITIES
 _INTEGERS = (GL.GL_CURRENT_PROGRAM, GL.GL_VERTEX_ARRAY_BINDING, GL.GL_ARRAY_BUFFER_BINDING,
              GL.GL_DRAW_FRAMEBUFFER_BINDING, GL.GL_READ_FRAMEBUFFER_BINDING,
              GL.GL_ACTIVE_TEXTURE, GL.GL_BLEND_SRC_RGB, GL.GL_BLEND_DST_RGB,
              GL.GL_BLEND_SRC_ALPHA, GL.GL_BLEND_DST_ALPHA, GL.GL_BLEND_EQUATION_RGB,
              GL.GL_BLEND_EQUATION_ALPHA, GL.GL_DEPTH_FUNC, GL.GL_PACK_ALIGNMENT,
              GL.GL_UNPACK_ALIGNMENT)
+# Left out by GLStateSnapshot(full=False): state a caller never changes, or restores itself.
+_OPTIONAL = frozenset({GL.GL_READ_FRAMEBUFFER_BINDING, GL.GL_DEPTH_FUNC, GL.GL_PACK_ALIGNMENT,
+                       GL.GL_UNPACK_ALIGNMENT})
 _ONE_INT = (ctypes.c_int * 4)()
 
 
@@ -60,10 +65,15 @@ class GLStateSnapshot:
 
     Args:
         texture_units: how many texture units, from unit 0, to save.
+        full: False leaves out the read framebuffer, the depth function and mask and
+            the pixel pack and unpack alignment, for a caller that never changes them
+            or puts them back itself (each query and restore costs a GL call).
     """
 
-    def __init__(self, texture_units: int = 4) -> None:
+    def __init__(self, texture_units: int = 4, *, full: bool = True) -> None:
         self._gl = default_calls()
+        self.full = full
+        self._names = tuple(name for name in _INTEGERS if full or name not in _OPTIONAL)
         self._ints = [(ctypes.c_int * 4)() for _ in _INTEGERS]
         self._enabled = [False] * len(_CAPABILITIES)
         self._viewport = (ctypes.c_int * 4)()
@@ -90,13 +100,15 @@ class GLStateSnapshot:
         gl = self._gl
         get = gl.glGetIntegerv
         for name, buffer in zip(_INTEGERS, self._ints, strict=True):
-            get(name, buffer)
+            if name in self._names:
+                get(name, buffer)
         is_enabled = gl.glIsEnabled
         self._enabled = [bool(is_enabled(cap)) for cap in _CAPABILITIES]
         get(GL.GL_VIEWPORT, self._viewport)
         get(GL.GL_SCISSOR_BOX, self._scissor)
         gl.glGetBooleanv(GL.GL_COLOR_WRITEMASK, self._color_mask)
-        gl.glGetBooleanv(GL.GL_DEPTH_WRITEMASK, self._depth_mask)
+        if self.full:
+            gl.glGetBooleanv(GL.GL_DEPTH_WRITEMASK, self._depth_mask)
         gl.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE, self._clear)
         active = self._ints[5][0]
         if len(self._textures) == 1 and active == GL.GL_TEXTURE0:
@@ -107,36 +119,66 @@ class GLStateSnapshot:
             get(GL.GL_TEXTURE_BINDING_2D, buffer)
         gl.glActiveTexture(active)
 
-    def restore(self) -> None:
-        """Put back what `capture` recorded."""
+    def restore(self, left_enabled: tuple[bool, ...] | None = None) -> None:
+        """Put back what `capture` recorded.
+
+        Args:
+            left_enabled: what the caller left the blend, depth, scissor, cull, stencil
+                and sRGB switches at (in that order), if it knows: a switch already
+                back where it was captured is not set again.
+        """
         (program, vertex_array, array_buffer, draw_fb, read_fb, active, src_rgb, dst_rgb,
          src_alpha, dst_alpha, eq_rgb, eq_alpha, depth_func, pack, unpack) = (
             buffer[0] for buffer in self._ints)
         gl = self._gl
-        for unit, buffer in enumerate(self._textures):
-            gl.glActiveTexture(GL.GL_TEXTURE0 + unit)
-            gl.glBindTexture(GL.GL_TEXTURE_2D, buffer[0])
-        gl.glActiveTexture(active)
+        units = self._textures
+        if len(units) == 1 and active == GL.GL_TEXTURE0:
+            gl.glActiveTexture(GL.GL_TEXTURE0)
+            gl.glBindTexture(GL.GL_TEXTURE_2D, units[0][0])
+        else:
+            for unit, buffer in enumerate(units):
+                gl.glActiveTexture(GL.GL_TEXTURE0 + unit)
+                gl.glBindTexture(GL.GL_TEXTURE_2D, buffer[0])
+            gl.glActiveTexture(active)
         gl.glUseProgram(program)
         gl.glBindVertexArray(vertex_array)
         gl.glBindBuffer(GL.GL_ARRAY_BUFFER, array_buffer)
         gl.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, draw_fb)
-        gl.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read_fb)
         enable, disable = gl.glEnable, gl.glDisable
-        for cap, on in zip(_CAPABILITIES, self._enabled, strict=True):
-            (enable if on else disable)(cap)
+        left = left_enabled or (None,) * len(_CAPABILITIES)
+        for cap, on, now in zip(_CAPABILITIES, self._enabled, left, strict=True):
+            if now is None or now != on:
+                (enable if on else disable)(cap)
         gl.glBlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha)
         gl.glBlendEquationSeparate(eq_rgb, eq_alpha)
-        gl.glDepthFunc(depth_func)
-        gl.glDepthMask(self._depth_mask[0])
-        gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
-        gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, unpack)
+        if self.full:
+            gl.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read_fb)
+            gl.glDepthFunc(depth_func)
+            gl.glDepthMask(self._depth_mask[0])
+            gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
+            gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, unpack)
         mask, viewport, scissor, clear = (self._color_mask, self._viewport, self._scissor,
                                           self._clear)
         gl.glColorMask(mask[0], mask[1], mask[2], mask[3])
         gl.glViewport(viewport[0], viewport[1], viewport[2], viewport[3])
         gl.glScissor(scissor[0], scissor[1], scissor[2], scissor[3])
         gl.glClearColor(clear[0], clear[1], clear[2], clear[3])
+
+    @property
+    def color_mask(self) -> tuple[bool, bool, bool, bool]:
+        """The colour write mask at `capture`."""
+        m = self._color_mask
+        return (bool(m[0]), bool(m[1]), bool(m[2]), bool(m[3]))
+
+    @property
+    def blend(self) -> tuple[int, int, int, int, int, int]:
+        """(src RGB, dst RGB, src alpha, dst alpha, equation RGB, equation alpha) at `capture`."""
+        ints = self._ints
+        return (ints[6][0], ints[7][0], ints[8][0], ints[9][0], ints[10][0], ints[11][0])
+
+    def enabled(self, capability: int) -> bool:
+        """Whether a switch (GL_BLEND, GL_DEPTH_TEST, ...) was on at `capture`."""
+        return self._enabled[_CAPABILITIES.index(capability)]
 
     @property
     def draw_framebuffer(self) -> int:

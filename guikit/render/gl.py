@@ -40,7 +40,7 @@ from guikit.gl.state import GLStateSnapshot, current_draw_framebuffer
 from guikit.render.base import DrawList, Rect, Renderer
 from guikit.render.glatlas import AtlasTextures
 from guikit.render.gllayer import Compositor, FlushDrawer, FlushSlot
-from guikit.render.glpainter import QuadPainter
+from guikit.render.glpainter import LEFT_ENABLED, QuadPainter
 from guikit.render.quads import A, QuadList, QuadTarget, R, compose_quads, offset_quads
 from guikit.render.stats import RenderStats
 from guikit.render.textquads import TextQuads
@@ -111,10 +111,11 @@ class GLRenderer(Renderer):
         self.layer_cache = layer_cache
         self.debug = debug_default() if debug is None else bool(debug)
         self.calls = gl_calls(self.debug)
-        self._state = GLStateSnapshot(texture_units=1)
+        self._state = GLStateSnapshot(texture_units=1, full=False)
         self._released = False
         # Making programs, buffers and vertex arrays binds them: leave the host's state be.
-        self._state.capture()
+        construction = GLStateSnapshot(texture_units=1)
+        construction.capture()
         try:
             self.atlas_textures = AtlasTextures()
             self.painter = QuadPainter(self.atlas_textures, self.calls)
@@ -123,7 +124,7 @@ class GLRenderer(Renderer):
                        int(GL.glGetIntegerv(GL.GL_MINOR_VERSION)))
             self._base_instance = version >= (4, 2)
         finally:
-            self._state.restore()
+            construction.restore()
         self._text = TextQuads(self.atlas_textures.glyph_region)
         self._drawer = FlushDrawer(self)
         self._quad_recordings: list[QuadTarget] = []
@@ -267,11 +268,11 @@ class GLRenderer(Renderer):
             host = current_draw_framebuffer()
         try:
             self._stats.texture_uploads += self.atlas_textures.sync()
-            self.painter.prepare(self._size)
+            self.painter.prepare(self._size, state if self.preserve_state else None)
             self._drawer.draw(slot, old, changed, host, keep_host)
         finally:
             if self.preserve_state:
-                state.restore()
+                state.restore(LEFT_ENABLED)
 
     def _atlas_dirty(self) -> bool:
         return any(page.dirty is not None for page in self._atlas.pages)

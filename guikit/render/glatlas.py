@@ -43,12 +43,14 @@ class AtlasTextures:
     def sync(self) -> int:
         """Upload every page's dirty rectangle; returns how many uploads that took."""
         uploads = 0
-        alignment: int | None = None
+        alignment: tuple[int, int] | None = None
         for index, page in enumerate(self.atlas.pages):
             if page.dirty is None:
                 continue
             if alignment is None:
-                alignment = get_integer(GL.GL_UNPACK_ALIGNMENT)
+                # PyOpenGL's image upload sets both pixel alignments: put them back after.
+                alignment = (get_integer(GL.GL_UNPACK_ALIGNMENT),
+                             get_integer(GL.GL_PACK_ALIGNMENT))
             entry = self._textures.get(index)
             x0, y0, x1, y1 = page.take_dirty()  # type: ignore[misc]
             if entry is None or entry[1] != page.generation:
@@ -62,7 +64,8 @@ class AtlasTextures:
             self._textures[index][0].write(page.pixels[y0:y1, x0:x1], x0, y0)
             uploads += 1
         if alignment is not None:
-            GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, alignment)
+            GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, alignment[0])
+            GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, alignment[1])
         return uploads
 
     def image_region(self, image: Image) -> AtlasRegion:

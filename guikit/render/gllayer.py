@@ -31,7 +31,7 @@ import numpy as np
 from OpenGL import GL
 
 from guikit.gl import Framebuffer, ShaderProgram, Texture2D, VertexArray
-from guikit.gl.state import sample_buffers
+from guikit.gl.state import get_integer, sample_buffers
 from guikit.render.base import Rect
 from guikit.render.cost import PathChooser, composite_cost, direct_cost, repaint_cost
 from guikit.render.damage import area, cover_rects, damaged_rects, quads_touching
@@ -65,12 +65,29 @@ Band = tuple[int, int, tuple[float, float, float, float]]
 """A backdrop band: first pixel row, row past the last, premultiplied colour."""
 
 
+class _KeptBindings:
+    """Puts back what making or resizing a layer changes beyond the flush's snapshot
+    (`GLStateSnapshot(full=False)`): a framebuffer is bound for reading too, and
+    PyOpenGL's texture calls set the pixel pack and unpack alignment."""
+
+    def __enter__(self) -> None:
+        self.saved = (get_integer(GL.GL_READ_FRAMEBUFFER_BINDING),
+                      get_integer(GL.GL_PACK_ALIGNMENT), get_integer(GL.GL_UNPACK_ALIGNMENT))
+
+    def __exit__(self, *exc: object) -> None:
+        read, pack, unpack = self.saved
+        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read)
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
+        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, unpack)
+
+
 class Layer:
     """A texture the size of the viewport that holds a flush's UI."""
 
     def __init__(self, size: tuple[int, int]) -> None:
-        self.texture = Texture2D(size[0], size[1], "rgba8", filter="nearest")
-        self.framebuffer = Framebuffer(self.texture)
+        with _KeptBindings():
+            self.texture = Texture2D(size[0], size[1], "rgba8", filter="nearest")
+            self.framebuffer = Framebuffer(self.texture)
 
     @property
     def size(self) -> tuple[int, int]:
@@ -79,7 +96,8 @@ class Layer:
 
     def resize(self, size: tuple[int, int]) -> None:
         """Reallocate at `size`; the contents become undefined."""
-        self.framebuffer.resize(*size)
+        with _KeptBindings():
+            self.framebuffer.resize(*size)
 
     def release(self) -> None:
         """Delete the texture and framebuffer."""
@@ -157,19 +175,21 @@ class Compositor:
         """Copy `rects` of an opaque layer onto the host's framebuffer."""
         calls = self.calls
         height = size[1]
+        read = get_integer(GL.GL_READ_FRAMEBUFFER_BINDING)
         calls.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, layer.framebuffer.id)
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
         for x, y, w, h in rects:
             x0, y0 = int(x), height - int(y + h)
             calls.glBlitFramebuffer(x0, y0, x0 + int(w), y0 + int(h), x0, y0, x0 + int(w),
                                     y0 + int(h), GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+        calls.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read)
 
     def blend(self, layer: Layer, host_framebuffer: int, rects: Sequence[Rect],
               size: tuple[int, int], program: int) -> None:
         """Blend `rects` of a layer over the host's framebuffer, then rebind `program`."""
         calls = self.calls
         height = size[1]
-        calls.glBindFramebuffer(GL.GL_FRAMEBUFFER, host_framebuffer)
+        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
         calls.glEnable(GL.GL_SCISSOR_TEST)
         calls.glUseProgram(self.blit.id)
         calls.glActiveTexture(GL.GL_TEXTURE0)
@@ -399,7 +419,7 @@ class FlushDrawer:
         calls = renderer.calls
         stats.direct_flushes += 1
         slot.layer_valid = False
-        calls.glBindFramebuffer(GL.GL_FRAMEBUFFER, host)
+        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
         if not slot.buffer_holds_data:
             slot.buffer.upload(slot.data)  # type: ignore[arg-type]
             slot.buffer_holds_data = True
@@ -437,7 +457,7 @@ class FlushDrawer:
     def _repaint_all(self, slot: FlushSlot) -> None:
         renderer = self.renderer
         calls = renderer.calls
-        calls.glBindFramebuffer(GL.GL_FRAMEBUFFER, slot.layer.framebuffer.id)  # type: ignore
+        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, slot.layer.framebuffer.id)  # type: ignore
         calls.glClearColor(0.0, 0.0, 0.0, 0.0)
         calls.glClear(GL.GL_COLOR_BUFFER_BIT)
         data = slot.data
@@ -461,7 +481,7 @@ class FlushDrawer:
         slot.buffer.upload(joined)
         slot.buffer_holds_data = False
         height = renderer.size[1]
-        calls.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
+        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
         calls.glClearColor(0.0, 0.0, 0.0, 0.0)
         calls.glEnable(GL.GL_SCISSOR_TEST)
         first = 0
@@ -481,7 +501,7 @@ class FlushDrawer:
         stats = renderer.stats
         size = renderer.size
         started = time.perf_counter()
-        renderer.calls.glBindFramebuffer(GL.GL_FRAMEBUFFER, host)
+        renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
         if slot.bands:
             stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
         rects = slot.cover()

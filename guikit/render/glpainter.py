@@ -16,6 +16,7 @@ import numpy as np
 from OpenGL import GL
 
 from guikit.gl import Buffer, ShaderProgram, VertexArray
+from guikit.gl.state import CAPABILITIES, GLStateSnapshot
 from guikit.render.glatlas import AtlasTextures
 from guikit.render.quads import PAGE, QUAD_FLOATS
 from guikit.render.stats import RenderStats
@@ -23,6 +24,13 @@ from guikit.render.stats import RenderStats
 STRIDE = QUAD_FLOATS * 4
 # (components, byte offset) of the instanced attributes: rect, uv, margins, colour, page.
 _ATTRIBUTES = ((4, 0), (4, 16), (4, 32), (4, 48), (1, 64))
+# Switched off for UI drawing; blending is on, premultiplied.
+_OFF = (GL.GL_DEPTH_TEST, GL.GL_CULL_FACE, GL.GL_SCISSOR_TEST, GL.GL_STENCIL_TEST,
+        GL.GL_FRAMEBUFFER_SRGB)
+_BLEND = (GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA, GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA,
+          GL.GL_FUNC_ADD, GL.GL_FUNC_ADD)
+LEFT_ENABLED = tuple(capability == GL.GL_BLEND for capability in CAPABILITIES)
+"""The switches as UI drawing leaves them (`GLStateSnapshot.restore(left_enabled=...)`)."""
 
 
 class QuadBuffer:
@@ -102,17 +110,26 @@ class QuadPainter:
         self._viewport_location = GL.glGetUniformLocation(self.program.id, "u_viewport")
         self._atlas_scale_location = GL.glGetUniformLocation(self.program.id, "u_atlas_scale")
 
-    def prepare(self, size: tuple[int, int]) -> None:
-        """Set the pipeline state every UI draw assumes (premultiplied blending, no tests)."""
+    def prepare(self, size: tuple[int, int], host: GLStateSnapshot | None = None) -> None:
+        """Set the pipeline state every UI draw assumes (premultiplied blending, no tests).
+
+        Args:
+            size: the viewport.
+            host: the host's state, captured just before: what it already has right
+                is not set again.
+        """
         calls = self.calls
         width, height = size
-        for capability in (GL.GL_DEPTH_TEST, GL.GL_CULL_FACE, GL.GL_SCISSOR_TEST,
-                           GL.GL_STENCIL_TEST, GL.GL_FRAMEBUFFER_SRGB):
-            calls.glDisable(capability)
-        calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
-        calls.glEnable(GL.GL_BLEND)
-        calls.glBlendEquation(GL.GL_FUNC_ADD)
-        calls.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA)
+        for capability in _OFF:
+            if host is None or host.enabled(capability):
+                calls.glDisable(capability)
+        if host is None or host.color_mask != (True, True, True, True):
+            calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
+        if host is None or not host.enabled(GL.GL_BLEND):
+            calls.glEnable(GL.GL_BLEND)
+        if host is None or host.blend != _BLEND:
+            calls.glBlendEquation(GL.GL_FUNC_ADD)
+            calls.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA)
         calls.glUseProgram(self.program.id)
         calls.glUniform2f(self._viewport_location, float(width), float(height))
         calls.glViewport(0, 0, width, height)
