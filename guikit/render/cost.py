@@ -9,10 +9,11 @@ less drawn directly than repainted and composited.
 Costs are in "pixels blended by the UI shader", measured on llvmpipe (the
 software rasteriser this project runs on, where the choice matters most; a GPU
 is fast either way): a quad costs about 200 blended pixels of set-up, a draw
-call about 2,000, a layer blended over the window about 0.3 per pixel and a
-layer copied (glBlitFramebuffer) about 0.04 per pixel; and what llvmpipe does not
-overlap -- a blit, or drawing with a layer as a texture -- waits for the
-rasteriser, about 20,000.
+call about 2,000, a layer blended over the window about 1 per pixel (llvmpipe
+samples a texture as slowly as it runs the UI shader), a layer copied
+(glBlitFramebuffer) about 0.04 per pixel; and what llvmpipe does not overlap --
+a blit, or drawing with a layer as a texture -- waits for the rasteriser,
+about 20,000.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ CALL = 2000.0
 # A blit, or a draw that samples a layer texture: llvmpipe finishes the pending rendering
 # first, on the calling thread (measured 0.1-0.7 ms).
 SYNC = 20000.0
-LAYER_BLEND = 0.3
+LAYER_BLEND = 1.0
 LAYER_COPY = 0.04
 # A mode is kept until the other one looks this much cheaper (no flapping).
 HYSTERESIS = 0.15
