@@ -103,5 +103,17 @@ def _unchecked(function: Any) -> Any:
     address = ctypes.cast(loaded, ctypes.c_void_p).value
     if not address:
         return function
+    prototype = _QUERY_PROTOTYPES.get(getattr(function, "__name__", ""))
+    if prototype is not None:
+        return prototype(address)
     # A new pointer of the same prototype (argument and result types) has no errcheck.
     return type(loaded)(address)
+
+
+# The state queries take a ctypes buffer: plain pointer types convert it in C, where
+# PyOpenGL's array types run Python for every call.
+_QUERY_PROTOTYPES = {
+    "glGetIntegerv": ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.POINTER(ctypes.c_int)),
+    "glGetBooleanv": ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.POINTER(ctypes.c_ubyte)),
+    "glGetFloatv": ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.POINTER(ctypes.c_float)),
+}
