@@ -223,6 +223,7 @@ class Font:
         self._bitmaps: dict[tuple[int, int], GlyphBitmap] = {}
         self._layouts: OrderedDict[tuple[str, int], TextLayout] = OrderedDict()
         self._tables: dict[int, GlyphTable] = {}
+        self._measures: dict[tuple[str, int], tuple[int, int]] = {}
 
     def __repr__(self) -> str:
         return f"<Font {self.name}>"
@@ -380,10 +381,18 @@ class Font:
 
     def measure(self, text: str, size: int) -> tuple[int, int]:
         """(width, height) of `text` at a pixel size: advance width and line boxes."""
-        if "\n" in text or "\r" in text:
-            layout = self.layout(text, size)
-            return layout.width, layout.height
-        return self.glyph_run(text, size).width, self.metrics(size).box_height
+        key = (text, size)
+        measured = self._measures.get(key)
+        if measured is None:
+            if "\n" in text or "\r" in text:
+                layout = self.layout(text, size)
+                measured = (layout.width, layout.height)
+            else:
+                measured = (self.glyph_run(text, size).width, self.metrics(size).box_height)
+            if len(self._measures) >= _LAYOUT_CACHE_SIZE:
+                self._measures.clear()
+            self._measures[key] = measured
+        return measured
 
     # -- bulk layout (one line) -----------------------------------------------------------
 
