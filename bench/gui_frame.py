@@ -10,9 +10,9 @@ The screens:
 
 * buttons1000: 1,000 buttons of 120x30 in 10 columns (most rows lie below the
   window, as in a long scrolled list), under a full-screen backdrop fill; the
-  host clears first. Unchanged, and the selection moved one step (a Down key
-  tap; pygame_gui: unselect one button, select the next) among the 200
-  buttons on screen.
+  host clears first (and, for guikit, also with `cleared=False`). Unchanged,
+  and the selection moved one step (a Down key tap; pygame_gui: unselect one
+  button, select the next) among the 200 buttons on screen.
 * settings30: a settings screen of 30 rows, a Label and a Button each, under a
   backdrop fill. Unchanged, and the pointer moving onto the next row's button
   each frame (pygame_gui: its real pointer moved, so its button is hovered).
@@ -217,6 +217,11 @@ def _guikit_buttons(bench: _GuikitBench, out: dict) -> None:
     out["buttons1000.unchanged.legacy-python"] = bench.measure([menu], renderer=renderer,
                                                                legacy_python=True)
     out["buttons1000.moved"] = bench.measure([menu], update=move, renderer=renderer)
+    if bench.can_keep:
+        out["buttons1000.unchanged.kept"] = bench.measure([menu], clear=False,
+                                                          renderer=renderer)
+        out["buttons1000.moved.kept"] = bench.measure([menu], update=move, clear=False,
+                                                      renderer=renderer)
     renderer.release()
     direct = bench.renderer_type(layer_cache=False)
     out["buttons1000.unchanged.no-cache"] = bench.measure([menu], renderer=direct)
@@ -510,6 +515,8 @@ def _spawn(kind: str, frames: int, cases: list[str]) -> dict:
 _ROWS = (
     ("buttons1000.unchanged", "1,000 buttons, unchanged"),
     ("buttons1000.moved", "1,000 buttons, selection moved"),
+    ("buttons1000.unchanged.kept", "1,000 buttons, unchanged, host keeps"),
+    ("buttons1000.moved.kept", "1,000 buttons, selection moved, host keeps"),
     ("buttons1000.unchanged.no-cache", "1,000 buttons, unchanged, no layer cache"),
     ("settings30.unchanged", "settings 30 rows, unchanged, host clears"),
     ("settings30.unchanged.kept", "settings 30 rows, unchanged, host keeps"),
