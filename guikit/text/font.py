@@ -28,6 +28,9 @@ import numpy as np
 
 _FONT_IDS = itertools.count(1)
 _LAYOUT_CACHE_SIZE = 4096
+_UNKNOWN = np.iinfo(np.int32).min
+# Kerning is kept as a matrix while a glyph table has at most this many rows.
+_KERN_MATRIX_ROWS = 256
 
 # Fonts looked up, in order, for characters that neither a font nor its own fallbacks have.
 SYSTEM_FALLBACK_PATHS: tuple[str, ...] = (
@@ -157,8 +160,8 @@ class GlyphTable:
         visible: per row, whether the glyph has pixels (a space has none).
     """
 
-    __slots__ = ("_advance_list", "_index", "_kerning", "_sources", "_visible_list",
-                 "advances", "placements", "visible")
+    __slots__ = ("_advance_list", "_index", "_kern_matrix", "_kerning", "_latin", "_sources",
+                 "_visible_list", "advances", "placements", "visible")
 
     def __init__(self) -> None:
         self._index: dict[str, int] = {}
@@ -166,12 +169,27 @@ class GlyphTable:
         self._kerning: dict[tuple[int, int], int] = {}
         self._advance_list: list[int] = []
         self._visible_list: list[bool] = []
+        # Latin-1 characters straight to rows (-1: not placed yet), and kerning between
+        # the first rows as a matrix (_UNKNOWN: not looked up yet): a line of digits and
+        # letters is laid out without a Python loop.
+        self._latin = np.full(256, -1, np.int64)
+        self._kern_matrix = np.full((0, 0), _UNKNOWN, np.int32)
         self.placements: list[GlyphPlacement] = []
         self.advances = np.zeros(0, np.int32)
         self.visible = np.zeros(0, bool)
 
     def __len__(self) -> int:
         return len(self.placements)
+
+    def kern_matrix(self, rows: int) -> np.ndarray:
+        """The kerning matrix, grown to cover at least `rows` rows."""
+        matrix = self._kern_matrix
+        if len(matrix) < rows:
+            side = max(64, 2 * rows)
+            grown = np.full((side, side), _UNKNOWN, np.int32)
+            grown[:len(matrix), :len(matrix)] = matrix
+            self._kern_matrix = matrix = grown
+        return matrix
 
 
 class Font:
@@ -414,44 +432,68 @@ class Font:
         if "\n" in text or "\r" in text:
             raise ValueError("glyph_run lays out one line; use layout() for line breaks")
         table = self.glyph_table(size)
-        get = table._index.get
-        rows = [get(char) for char in text]
-        if None in rows:
-            rows = [row if row is not None else self._add_row(table, char, size)
-                    for row, char in zip(rows, text, strict=True)]
-        if not rows:
+        index = self._rows_of(table, text, size)
+        if not len(index):
             return GlyphRun(np.zeros(0, np.int64), np.zeros(0, np.float32), 0)
         if len(table.advances) != len(table.placements):
             table.advances = np.array(table._advance_list, np.int32)
             table.visible = np.array(table._visible_list, bool)
-        index = np.array(rows, np.int64)
         steps = table.advances[index]
-        pen = np.zeros(len(rows), np.int64)
-        if len(rows) > 1:
+        pen = np.zeros(len(index), np.int64)
+        if len(index) > 1:
             moves = steps[:-1].astype(np.int64)
             if self._has_kerning:
-                moves += self._kerning_of(table, rows, size)
+                moves += self._kerning_of(table, index, size)
             np.cumsum(moves, out=pen[1:])
         width = int(pen[-1] + steps[-1])
         visible = table.visible[index]
         return GlyphRun(index[visible], pen[visible].astype(np.float32), width)
 
-    def _kerning_of(self, table: GlyphTable, rows: list[int], size: int) -> np.ndarray:
-        """Kerning between each pair of neighbouring rows (0 across fonts or after a box)."""
-        kerning = table._kerning
-        get = kerning.get
-        pairs = list(itertools.pairwise(rows))
-        values = [get(pair) for pair in pairs]
-        if None in values:
-            sources = table._sources
-            for i, pair in enumerate(pairs):
-                if values[i] is None:
-                    (left_font, left), (right_font, right) = sources[pair[0]], sources[pair[1]]
-                    value = 0
-                    if right_font is not None and left_font is right_font and left:
-                        value = right_font._kern(left, right, size)
-                    kerning[pair] = values[i] = value
-        return np.array(values, np.int64)
+    def _rows_of(self, table: GlyphTable, text: str, size: int) -> np.ndarray:
+        """The table row of every character, adding rows for characters not seen yet."""
+        try:
+            codes = np.frombuffer(text.encode("latin-1"), np.uint8)
+        except UnicodeEncodeError:
+            get = table._index.get
+            rows = [get(char) for char in text]
+            if None in rows:
+                rows = [row if row is not None else self._add_row(table, char, size)
+                        for row, char in zip(rows, text, strict=True)]
+            return np.array(rows, np.int64)
+        index = table._latin[codes]
+        if len(index) and index.min() < 0:
+            for char in {text[i] for i in np.flatnonzero(index < 0).tolist()}:
+                self._add_row(table, char, size)
+            index = table._latin[codes]
+        return index
+
+    def _kerning_of(self, table: GlyphTable, index: np.ndarray, size: int) -> np.ndarray:
+        """Kerning between each pair of neighbouring rows (0 across fonts or after a box):
+        a matrix gather for the first rows a table holds, dict lookups past them."""
+        left, right = index[:-1], index[1:]
+        if len(table.placements) > _KERN_MATRIX_ROWS:
+            get = table._kerning.get
+            pairs = list(zip(left.tolist(), right.tolist(), strict=True))
+            values = np.array([get(pair, _UNKNOWN) for pair in pairs], np.int64)
+        else:
+            matrix = table.kern_matrix(len(table.placements))
+            values = matrix[left, right].astype(np.int64)
+        for i in np.flatnonzero(values == _UNKNOWN).tolist():
+            a, b = int(left[i]), int(right[i])
+            values[i] = value = self._pair_kerning(table, a, b, size)
+            if len(table.placements) > _KERN_MATRIX_ROWS:
+                table._kerning[(a, b)] = value
+            else:
+                table._kern_matrix[a, b] = value
+        return values
+
+    @staticmethod
+    def _pair_kerning(table: GlyphTable, left: int, right: int, size: int) -> int:
+        (left_font, left_glyph), (right_font, right_glyph) = (table._sources[left],
+                                                              table._sources[right])
+        if right_font is not None and left_font is right_font and left_glyph:
+            return right_font._kern(left_glyph, right_glyph, size)
+        return 0
 
     def _add_row(self, table: GlyphTable, char: str, size: int) -> int:
         row = table._index.get(char)
@@ -472,6 +514,8 @@ class Font:
         table._advance_list.append(bitmap.advance)
         table._visible_list.append(bool(height and width))
         row = table._index[char] = len(table.placements) - 1
+        if ord(char) < 256:
+            table._latin[ord(char)] = row
         return row
 
 
