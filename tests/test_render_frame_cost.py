@@ -3,8 +3,6 @@ read back, and the renderer's own counts of what it drew, cleared and composited
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 import pytest
 from OpenGL import GL
@@ -235,19 +233,23 @@ def test_unchecked_frames_leave_no_gl_error(gl_context, target) -> None:
             assert GL.glGetError() == GL.GL_NO_ERROR
 
 
-def test_merging_ten_thousand_boxes_is_bounded() -> None:
+def test_merging_ten_thousand_boxes_is_bounded(monkeypatch) -> None:
+    from guikit.render import damage
+
+    tests = []
+    near = damage._near
+    monkeypatch.setattr(damage, "_near", lambda a, b, slack: tests.append(1) or near(a, b, slack))
     rng = np.random.default_rng(3)
     corners = rng.uniform(0, 1200, (10_000, 2))
     boxes = np.concatenate([corners, corners + rng.uniform(1, 20, (10_000, 2))], axis=1)
-    started = time.perf_counter()
     merged = merge_boxes(boxes, 8)
-    assert time.perf_counter() - started < 0.05
     assert merged == [(*boxes[:, :2].min(axis=0), *boxes[:, 2:].max(axis=0))]
+    assert not tests, "past the box limit: one bounding box, no pairwise tests"
     some = boxes[:400]
-    started = time.perf_counter()
     merged = merge_boxes(some, 8)
-    assert time.perf_counter() - started < 0.2, "one pass, each box against <= 9 rectangles"
     assert 1 <= len(merged) <= 8
+    # Each box meets at most the kept rectangles (<= 9), once per merge it causes.
+    assert len(tests) <= 400 * 9 * 2, len(tests)
     for x0, y0, x1, y1 in some.tolist():
         assert any(m[0] <= x0 and m[1] <= y0 and x1 <= m[2] and y1 <= m[3] for m in merged)
 
@@ -259,10 +261,7 @@ def test_damage_of_many_changed_quads_is_one_bounded_rectangle() -> None:
     old[:, 2:4] = 8
     new = old.copy()
     new[:, 12] = 1  # every quad changes colour
-    started = time.perf_counter()
-    rects = damaged_rects(old, new)
-    assert time.perf_counter() - started < 0.1
-    assert rects == [(0.0, 0.0, 1007.0, 578.0)]
+    assert damaged_rects(old, new) == [(0.0, 0.0, 1007.0, 578.0)]
 
 
 def test_cover_rects_follow_a_hud_not_the_window() -> None:

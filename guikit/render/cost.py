@@ -36,12 +36,17 @@ HYSTERESIS = 0.15
 RATE_WEIGHT = 0.3
 
 
+def quad_area(quads: np.ndarray) -> float:
+    """The quads' areas, summed (overlaps counted twice)."""
+    return float(np.dot(quads[:, W], quads[:, H])) if len(quads) else 0.0
+
+
 def direct_cost(quads: np.ndarray) -> float:
     """Drawing `quads` (already culled to the viewport) onto the framebuffer: their areas
     plus per-quad set-up."""
     if not len(quads):
         return 0.0
-    return float(np.dot(quads[:, W], quads[:, H])) + QUAD * len(quads) + CALL
+    return quad_area(quads) + QUAD * len(quads) + CALL
 
 
 def composite_cost(rects: list[Rect], *, copy: bool) -> float:

@@ -33,7 +33,13 @@ from OpenGL import GL
 from guikit.gl import Framebuffer, ShaderProgram, Texture2D, VertexArray
 from guikit.gl.state import get_integer, sample_buffers
 from guikit.render.base import Rect
-from guikit.render.cost import PathChooser, composite_cost, direct_cost, repaint_cost
+from guikit.render.cost import (
+    PathChooser,
+    composite_cost,
+    direct_cost,
+    quad_area,
+    repaint_cost,
+)
 from guikit.render.damage import area, cover_rects, damaged_rects, quads_touching
 from guikit.render.glpainter import QuadBuffer
 from guikit.render.quads import (
@@ -287,7 +293,7 @@ class FlushSlot:
         self.shown_on = -1
         self._cover: list[Rect] | None = None
         self._previous_cover: list[Rect] | None = None
-        self._extent: float | None = None
+        self._area = 0.0
 
     @property
     def opaque(self) -> bool:
@@ -328,7 +334,7 @@ class FlushSlot:
         self.buffer_holds_data = False
         self._previous_cover = self._cover if content_before == self.content else None
         self._cover = None
-        self._extent = None
+        self._area = quad_area(content)
 
     def keep_cover(self, damage: list[Rect]) -> None:
         """Keep the last cover when everything that changed lies inside it (a selection
@@ -347,9 +353,9 @@ class FlushSlot:
         """What a composite costs: exact once the cover is known, else from the extent."""
         if self._cover is not None:
             return composite_cost(self._cover, copy=copy)
-        if self._extent is None:
-            self._extent = _extent(self.data[self.content:], self.size)  # type: ignore
-        return composite_cost([(0, 0, self._extent, 1)], copy=copy)
+        # Until the cover is worked out: the quads' own area, at most the viewport.
+        return composite_cost([(0, 0, min(self._area, self.size[0] * self.size[1]), 1)],
+                              copy=copy)
 
     # -- drawing ------------------------------------------------------------------------
 
@@ -514,18 +520,6 @@ class FlushDrawer:
             stats.draw_calls += len(rects)
             stats.composited_pixels += int(sum(r[2] * r[3] for r in rects))
         stats.composite_ms += (time.perf_counter() - started) * 1000.0
-
-
-def _extent(quads: np.ndarray, size: tuple[int, int]) -> float:
-    """Area of the quads' bounding box within the viewport."""
-    if not len(quads):
-        return 0.0
-    width, height = size
-    x0 = max(0.0, float(quads[:, X].min()))
-    y0 = max(0.0, float(quads[:, Y].min()))
-    x1 = min(float(width), float((quads[:, X] + quads[:, W]).max()))
-    y1 = min(float(height), float((quads[:, Y] + quads[:, H]).max()))
-    return max(0.0, x1 - x0) * max(0.0, y1 - y0)
 
 
 def _inside(rects: list[Rect], cover: list[Rect]) -> bool:
