@@ -28,7 +28,7 @@ import numpy as np
 
 _FONT_IDS = itertools.count(1)
 _LAYOUT_CACHE_SIZE = 4096
-_UNKNOWN = np.iinfo(np.int32).min
+_UNKNOWN = np.iinfo(np.int64).min
 # Kerning is kept as a matrix while a glyph table has at most this many rows.
 _KERN_MATRIX_ROWS = 256
 
@@ -138,8 +138,8 @@ class GlyphRun:
 
     Attributes:
         rows: for each visible glyph, its row in `Font.glyph_table(size)`.
-        pen: for each visible glyph, the pen position (pixels from the text's left
-            edge) it is drawn at; the glyph's own placement adds its bearing.
+        pen: for each visible glyph, the pen position (whole pixels from the text's
+            left edge, int64) it is drawn at; the glyph's own placement adds its bearing.
         width: the advance width of the text.
     """
 
@@ -156,7 +156,7 @@ class GlyphTable:
 
     Attributes:
         placements: per row, the glyph placed with its pen at 0 on the first line.
-        advances: per row, the advance in pixels (an int32 array, grown as rows are added).
+        advances: per row, the advance in pixels (an int64 array, grown as rows are added).
         visible: per row, whether the glyph has pixels (a space has none).
     """
 
@@ -173,9 +173,9 @@ class GlyphTable:
         # the first rows as a matrix (_UNKNOWN: not looked up yet): a line of digits and
         # letters is laid out without a Python loop.
         self._latin = np.full(256, -1, np.int64)
-        self._kern_matrix = np.full((0, 0), _UNKNOWN, np.int32)
+        self._kern_matrix = np.full((0, 0), _UNKNOWN, np.int64)
         self.placements: list[GlyphPlacement] = []
-        self.advances = np.zeros(0, np.int32)
+        self.advances = np.zeros(0, np.int64)
         self.visible = np.zeros(0, bool)
 
     def __len__(self) -> int:
@@ -186,7 +186,7 @@ class GlyphTable:
         matrix = self._kern_matrix
         if len(matrix) < rows:
             side = max(64, 2 * rows)
-            grown = np.full((side, side), _UNKNOWN, np.int32)
+            grown = np.full((side, side), _UNKNOWN, np.int64)
             grown[:len(matrix), :len(matrix)] = matrix
             self._kern_matrix = matrix = grown
         return matrix
@@ -434,20 +434,20 @@ class Font:
         table = self.glyph_table(size)
         index = self._rows_of(table, text, size)
         if not len(index):
-            return GlyphRun(np.zeros(0, np.int64), np.zeros(0, np.float32), 0)
+            return GlyphRun(np.zeros(0, np.int64), np.zeros(0, np.int64), 0)
         if len(table.advances) != len(table.placements):
-            table.advances = np.array(table._advance_list, np.int32)
+            table.advances = np.array(table._advance_list, np.int64)
             table.visible = np.array(table._visible_list, bool)
         steps = table.advances[index]
         pen = np.zeros(len(index), np.int64)
         if len(index) > 1:
-            moves = steps[:-1].astype(np.int64)
+            moves = steps[:-1]
             if self._has_kerning:
-                moves += self._kerning_of(table, index, size)
+                moves = moves + self._kerning_of(table, index, size)
             np.cumsum(moves, out=pen[1:])
         width = int(pen[-1] + steps[-1])
         visible = table.visible[index]
-        return GlyphRun(index[visible], pen[visible].astype(np.float32), width)
+        return GlyphRun(index[visible], pen[visible], width)
 
     def _rows_of(self, table: GlyphTable, text: str, size: int) -> np.ndarray:
         """The table row of every character, adding rows for characters not seen yet."""
@@ -477,7 +477,10 @@ class Font:
             values = np.array([get(pair, _UNKNOWN) for pair in pairs], np.int64)
         else:
             matrix = table.kern_matrix(len(table.placements))
-            values = matrix[left, right].astype(np.int64)
+            values = matrix[left, right]
+        if values.min() > _UNKNOWN:
+            return values
+        values = values.astype(np.int64)
         for i in np.flatnonzero(values == _UNKNOWN).tolist():
             a, b = int(left[i]), int(right[i])
             values[i] = value = self._pair_kerning(table, a, b, size)
