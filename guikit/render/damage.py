@@ -111,8 +111,17 @@ def merge_boxes(boxes: list[Box] | np.ndarray, max_rects: int, *, slack: float =
     if len(array) > BOX_LIMIT:
         return [_bounding(array)]
     order = np.argsort(-(array[:, 2] - array[:, 0]) * (array[:, 3] - array[:, 1]), kind="stable")
+    array = array[order]
+    # Boxes inside one of the largest few (a button's glyphs inside its skin) cannot
+    # change the result: drop them in one numpy step before the loop.
+    big = array[:max_rects]
+    inside = ((big[None, :, 0] <= array[:, None, 0]) & (big[None, :, 1] <= array[:, None, 1])
+              & (array[:, None, 2] <= big[None, :, 2]) & (array[:, None, 3] <= big[None, :, 3]))
+    # Only an earlier (larger, or equal and first) box may swallow a later one.
+    inside &= np.arange(len(big))[None, :] < np.arange(len(array))[:, None]
+    keep = ~inside.any(axis=1)
     result: list[Box] = []
-    for x0, y0, x1, y1 in array[order].tolist():
+    for x0, y0, x1, y1 in array[keep].tolist():
         if any(o[0] <= x0 and o[1] <= y0 and x1 <= o[2] and y1 <= o[3] for o in result):
             continue
         box = (x0, y0, x1, y1)

@@ -228,7 +228,8 @@ def backdrop_bands(data: np.ndarray, size: tuple[int, int], white_uv: tuple[floa
     bands: list[Band] = []
     if not len(data) or data[0, X] > 0 or data[0, A] < 1.0:
         return [], 0  # the common case, a UI without a backdrop, decided at once
-    for count, quad in enumerate(data[:_BACKDROP_SCAN].tolist(), start=1):
+    for count in range(1, min(len(data), _BACKDROP_SCAN) + 1):
+        quad = data[count - 1].tolist()
         solid = (quad[A] >= 1.0 and quad[U0] == u and quad[V0] == v
                  and quad[U1] == u and quad[V1] == v)
         full_width = quad[X] <= 0 and quad[X] + quad[W] >= width
