@@ -64,6 +64,8 @@ if TYPE_CHECKING:
 
 # Damage over more than this share of the viewport repaints the whole layer.
 REPAINT_ALL_SHARE = 0.5
+# An opaque layer whose UI covers this share of the viewport is copied whole.
+WHOLE_COPY_SHARE = 0.5
 # Only the first quads can make a backdrop: a long list of quads is not scanned.
 _BACKDROP_SCAN = 64
 
@@ -509,9 +511,14 @@ class FlushDrawer:
         size = renderer.size
         started = time.perf_counter()
         renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
-        if slot.bands:
-            stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
         rects = slot.cover()
+        width, height = size
+        if copy and sum(r[2] * r[3] for r in rects) >= WHOLE_COPY_SHARE * width * height:
+            # Most of the window is UI: one copy of the whole layer, backdrop included. A
+            # clear first would only make the copy wait for it.
+            rects = [(0, 0, width, height)]
+        elif slot.bands:
+            stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
         if rects:
             if copy:
                 renderer.compositor.copy(slot.layer, host, rects, size)  # type: ignore
