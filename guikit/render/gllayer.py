@@ -353,7 +353,7 @@ class FlushSlot:
         return self._cover
 
     def composite_estimate(self, copy: bool) -> float:
-        """What a composite costs: exact once the cover is known, else from the extent."""
+        """What a composite costs: exact once the cover is known, else from the quads' area."""
         if self._cover is not None:
             return composite_cost(self._cover, copy=copy)
         # Until the cover is worked out: the quads' own area, at most the viewport.
