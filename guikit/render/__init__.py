@@ -1,6 +1,6 @@
 """Rendering: the GL-free Renderer interface (base), quad draw lists (quads), damage and
 cost bookkeeping (damage, cost, textquads), the software renderer, and the GL renderer
-(gl, with glpainter, glatlas and gllayer).
+(gl, with glpainter, glatlas, gllayer and glcompositor).
 
 Importing this package does not import OpenGL; `guikit.render.gl` does.
 """

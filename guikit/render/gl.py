@@ -10,7 +10,8 @@ How it stays fast:
 * Containers record their children into `QuadList`s (numpy arrays) once and
   replay them each frame; an unchanged frame is a dirty check at the root and a
   comparison of what each flush queued with what it showed.
-* Each flush then takes the cheapest way onto the screen (`guikit.render.gllayer`):
+* Each flush then takes the cheapest way onto the screen (`guikit.render.gllayer`,
+  `guikit.render.glcompositor`):
   quads drawn directly, or a cached layer repainted where it changed and
   composited over the tiles the UI covers; a backdrop becomes a clear, and with
   `begin_frame(cleared=False)` an unchanged opaque UI costs no GL work at all.
@@ -39,7 +40,8 @@ from guikit.gl.context import require_context
 from guikit.gl.state import GLStateSnapshot, current_draw_framebuffer
 from guikit.render.base import DrawList, Rect, Renderer
 from guikit.render.glatlas import AtlasTextures
-from guikit.render.gllayer import Compositor, FlushDrawer, FlushSlot
+from guikit.render.glcompositor import Compositor
+from guikit.render.gllayer import FlushDrawer, FlushSlot
 from guikit.render.glpainter import LEFT_ENABLED, QuadPainter
 from guikit.render.quads import A, QuadList, QuadTarget, R, compose_quads, offset_quads
 from guikit.render.stats import RenderStats

@@ -15,13 +15,12 @@ the slot takes the cheapest way to put the new ones on screen
   unchanged frame draws nothing, a changed one repaints only the damage there.
 
 A backdrop -- leading opaque solid fills that cover the viewport, one
-rectangle or full-width bands -- is never blended: it is put on screen as
-scissored clears.
+rectangle or full-width bands -- is never blended: `guikit.render.glcompositor`
+puts it on screen as clears.
 """
 
 from __future__ import annotations
 
-import ctypes
 import math
 import time
 from collections.abc import Sequence
@@ -30,8 +29,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from OpenGL import GL
 
-from guikit.gl import Framebuffer, ShaderProgram, Texture2D, VertexArray
-from guikit.gl.state import get_integer, sample_buffers
+from guikit.gl.state import sample_buffers
 from guikit.render.base import Rect
 from guikit.render.cost import (
     PathChooser,
@@ -41,6 +39,7 @@ from guikit.render.cost import (
     repaint_cost,
 )
 from guikit.render.damage import area, cover_rects, damaged_rects, quads_touching
+from guikit.render.glcompositor import Band, Layer
 from guikit.render.glpainter import QuadBuffer
 from guikit.render.quads import (
     QUAD_FLOATS,
@@ -68,152 +67,6 @@ REPAINT_ALL_SHARE = 0.5
 WHOLE_COPY_SHARE = 0.5
 # Only the first quads can make a backdrop: a long list of quads is not scanned.
 _BACKDROP_SCAN = 64
-
-Band = tuple[int, int, tuple[float, float, float, float]]
-"""A backdrop band: first pixel row, row past the last, premultiplied colour."""
-
-
-class _KeptBindings:
-    """Puts back what making or resizing a layer changes beyond the flush's snapshot
-    (`GLStateSnapshot(full=False)`): a framebuffer is bound for reading too, and
-    PyOpenGL's texture calls set the pixel pack and unpack alignment."""
-
-    def __enter__(self) -> None:
-        self.saved = (get_integer(GL.GL_READ_FRAMEBUFFER_BINDING),
-                      get_integer(GL.GL_PACK_ALIGNMENT), get_integer(GL.GL_UNPACK_ALIGNMENT))
-
-    def __exit__(self, *exc: object) -> None:
-        read, pack, unpack = self.saved
-        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read)
-        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
-        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, unpack)
-
-
-class Layer:
-    """A texture the size of the viewport that holds a flush's UI."""
-
-    def __init__(self, size: tuple[int, int]) -> None:
-        with _KeptBindings():
-            self.texture = Texture2D(size[0], size[1], "rgba8", filter="nearest")
-            self.framebuffer = Framebuffer(self.texture)
-
-    @property
-    def size(self) -> tuple[int, int]:
-        """(width, height) in pixels."""
-        return self.texture.size
-
-    def resize(self, size: tuple[int, int]) -> None:
-        """Reallocate at `size`; the contents become undefined."""
-        with _KeptBindings():
-            self.framebuffer.resize(*size)
-
-    def release(self) -> None:
-        """Delete the texture and framebuffer."""
-        self.framebuffer.release()
-        self.texture.release()
-
-
-class Compositor:
-    """Puts layers and backdrops on the host's framebuffer.
-
-    Args:
-        calls: the GL entry points.
-    """
-
-    def __init__(self, calls: Any) -> None:
-        self.calls = calls
-        self.blit = ShaderProgram.from_package("fullscreen", "ui_blit", strict=False)
-        self.blit["u_layer"] = 0
-        self.vao = VertexArray()
-        self._mask = (ctypes.c_ubyte * 4)()
-        self._colour = (ctypes.c_float * 4)()
-
-    def clear_bands(self, bands: Sequence[Band], size: tuple[int, int]) -> int:
-        """Fill backdrop bands with scissored clears; returns the pixels cleared."""
-        calls = self.calls
-        width, height = size
-        cleared = 0
-        for top, bottom, (r, g, b, a) in bands:
-            # A whole-viewport clear without a scissor is the cheapest operation there is
-            # (llvmpipe folds it into the clear the host did); a scissored one is a fill.
-            whole = top == 0 and bottom == height
-            if not whole:
-                calls.glEnable(GL.GL_SCISSOR_TEST)
-                calls.glScissor(0, height - bottom, width, bottom - top)
-            calls.glClearColor(r, g, b, a)
-            calls.glClear(GL.GL_COLOR_BUFFER_BIT)
-            if not whole:
-                calls.glDisable(GL.GL_SCISSOR_TEST)
-            cleared += width * (bottom - top)
-        return cleared
-
-    def clear_only(self, bands: Sequence[Band], size: tuple[int, int], preserve: bool) -> int:
-        """A backdrop and nothing else: the clears, saving and restoring only the state
-        a clear depends on (the full snapshot costs several times the clear itself)."""
-        calls = self.calls
-        if not preserve:
-            calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
-            calls.glDisable(GL.GL_SCISSOR_TEST)
-            calls.glDisable(GL.GL_FRAMEBUFFER_SRGB)
-            return self.clear_bands(bands, size)
-        mask, colour = self._mask, self._colour
-        calls.glGetBooleanv(GL.GL_COLOR_WRITEMASK, mask)
-        calls.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE, colour)
-        scissor = calls.glIsEnabled(GL.GL_SCISSOR_TEST)
-        srgb = calls.glIsEnabled(GL.GL_FRAMEBUFFER_SRGB)
-        full_mask = all(mask[i] for i in range(4))
-        if not full_mask:
-            calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
-        if scissor:
-            calls.glDisable(GL.GL_SCISSOR_TEST)
-        if srgb:
-            calls.glDisable(GL.GL_FRAMEBUFFER_SRGB)
-        cleared = self.clear_bands(bands, size)
-        if srgb:
-            calls.glEnable(GL.GL_FRAMEBUFFER_SRGB)
-        if scissor:
-            calls.glEnable(GL.GL_SCISSOR_TEST)
-        if not full_mask:
-            calls.glColorMask(mask[0], mask[1], mask[2], mask[3])
-        calls.glClearColor(colour[0], colour[1], colour[2], colour[3])
-        return cleared
-
-    def copy(self, layer: Layer, host_framebuffer: int, rects: Sequence[Rect],
-             size: tuple[int, int]) -> None:
-        """Copy `rects` of an opaque layer onto the host's framebuffer."""
-        calls = self.calls
-        height = size[1]
-        read = get_integer(GL.GL_READ_FRAMEBUFFER_BINDING)
-        calls.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, layer.framebuffer.id)
-        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
-        for x, y, w, h in rects:
-            x0, y0 = int(x), height - int(y + h)
-            calls.glBlitFramebuffer(x0, y0, x0 + int(w), y0 + int(h), x0, y0, x0 + int(w),
-                                    y0 + int(h), GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
-        calls.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read)
-
-    def blend(self, layer: Layer, host_framebuffer: int, rects: Sequence[Rect],
-              size: tuple[int, int], program: int) -> None:
-        """Blend `rects` of a layer over the host's framebuffer, then rebind `program`."""
-        calls = self.calls
-        height = size[1]
-        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
-        calls.glEnable(GL.GL_SCISSOR_TEST)
-        calls.glUseProgram(self.blit.id)
-        calls.glActiveTexture(GL.GL_TEXTURE0)
-        calls.glBindTexture(GL.GL_TEXTURE_2D, layer.texture.id)
-        calls.glBindVertexArray(self.vao.id)
-        for x, y, w, h in rects:
-            calls.glScissor(int(x), height - int(y + h), int(w), int(h))
-            calls.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
-        calls.glDisable(GL.GL_SCISSOR_TEST)
-        calls.glUseProgram(program)
-
-    def release(self) -> None:
-        """Delete the blit program and its vertex array."""
-        self.blit.release()
-        self.vao.release()
-
 
 def backdrop_bands(data: np.ndarray, size: tuple[int, int], white_uv: tuple[float, float]
                    ) -> tuple[list[Band], int]:
