@@ -119,13 +119,17 @@ class GLStateSnapshot:
             get(GL.GL_TEXTURE_BINDING_2D, buffer)
         gl.glActiveTexture(active)
 
-    def restore(self, left_enabled: tuple[bool, ...] | None = None) -> None:
+    def restore(self, left_enabled: tuple[bool, ...] | None = None,
+                unchanged: frozenset[str] = frozenset()) -> None:
         """Put back what `capture` recorded.
 
         Args:
             left_enabled: what the caller left the blend, depth, scissor, cull, stencil
                 and sRGB switches at (in that order), if it knows: a switch already
                 back where it was captured is not set again.
+            unchanged: state the caller promises it left as captured, not set again:
+                any of "color_mask", "blend" (functions and equations), "viewport",
+                "draw_framebuffer", "active_texture".
         """
         (program, vertex_array, array_buffer, draw_fb, read_fb, active, src_rgb, dst_rgb,
          src_alpha, dst_alpha, eq_rgb, eq_alpha, depth_func, pack, unpack) = (
@@ -133,7 +137,8 @@ class GLStateSnapshot:
         gl = self._gl
         units = self._textures
         if len(units) == 1 and active == GL.GL_TEXTURE0:
-            gl.glActiveTexture(GL.GL_TEXTURE0)
+            if "active_texture" not in unchanged:
+                gl.glActiveTexture(GL.GL_TEXTURE0)
             gl.glBindTexture(GL.GL_TEXTURE_2D, units[0][0])
         else:
             for unit, buffer in enumerate(units):
@@ -143,14 +148,16 @@ class GLStateSnapshot:
         gl.glUseProgram(program)
         gl.glBindVertexArray(vertex_array)
         gl.glBindBuffer(GL.GL_ARRAY_BUFFER, array_buffer)
-        gl.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, draw_fb)
+        if "draw_framebuffer" not in unchanged:
+            gl.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, draw_fb)
         enable, disable = gl.glEnable, gl.glDisable
         left = left_enabled or (None,) * len(_CAPABILITIES)
         for cap, on, now in zip(_CAPABILITIES, self._enabled, left, strict=True):
             if now is None or now != on:
                 (enable if on else disable)(cap)
-        gl.glBlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha)
-        gl.glBlendEquationSeparate(eq_rgb, eq_alpha)
+        if "blend" not in unchanged:
+            gl.glBlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha)
+            gl.glBlendEquationSeparate(eq_rgb, eq_alpha)
         if self.full:
             gl.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read_fb)
             gl.glDepthFunc(depth_func)
@@ -159,8 +166,10 @@ class GLStateSnapshot:
             gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, unpack)
         mask, viewport, scissor, clear = (self._color_mask, self._viewport, self._scissor,
                                           self._clear)
-        gl.glColorMask(mask[0], mask[1], mask[2], mask[3])
-        gl.glViewport(viewport[0], viewport[1], viewport[2], viewport[3])
+        if "color_mask" not in unchanged:
+            gl.glColorMask(mask[0], mask[1], mask[2], mask[3])
+        if "viewport" not in unchanged:
+            gl.glViewport(viewport[0], viewport[1], viewport[2], viewport[3])
         gl.glScissor(scissor[0], scissor[1], scissor[2], scissor[3])
         gl.glClearColor(clear[0], clear[1], clear[2], clear[3])
 

@@ -55,6 +55,8 @@ if TYPE_CHECKING:
 
 __all__ = ["GLRenderer", "RenderStats"]
 
+_LEFT_AS_FOUND = frozenset({"draw_framebuffer", "active_texture"})
+
 
 def _premultiply(color: Color) -> tuple[float, float, float, float]:
     r, g, b, a = color
@@ -268,13 +270,16 @@ class GLRenderer(Renderer):
             host = state.draw_framebuffer
         else:
             host = current_draw_framebuffer()
+        unchanged: frozenset[str] = frozenset()
         try:
             self._stats.texture_uploads += self.atlas_textures.sync()
-            self.painter.prepare(self._size, state if self.preserve_state else None)
+            unchanged = self.painter.prepare(self._size, state if self.preserve_state else None)
             self._drawer.draw(slot, old, changed, host, keep_host)
+            # Every path ends with the host's framebuffer bound for drawing, on unit 0.
+            unchanged |= _LEFT_AS_FOUND
         finally:
             if self.preserve_state:
-                state.restore(LEFT_ENABLED)
+                state.restore(LEFT_ENABLED, unchanged)
 
     def _atlas_dirty(self) -> bool:
         return any(page.dirty is not None for page in self._atlas.pages)

@@ -110,29 +110,43 @@ class QuadPainter:
         self._viewport_location = GL.glGetUniformLocation(self.program.id, "u_viewport")
         self._atlas_scale_location = GL.glGetUniformLocation(self.program.id, "u_atlas_scale")
 
-    def prepare(self, size: tuple[int, int], host: GLStateSnapshot | None = None) -> None:
+    def prepare(self, size: tuple[int, int], host: GLStateSnapshot | None = None
+                ) -> frozenset[str]:
         """Set the pipeline state every UI draw assumes (premultiplied blending, no tests).
 
         Args:
             size: the viewport.
             host: the host's state, captured just before: what it already has right
                 is not set again.
+
+        Returns:
+            What was already right and stays as the host had it (for
+            `GLStateSnapshot.restore(unchanged=...)`): "color_mask", "blend", "viewport".
         """
         calls = self.calls
         width, height = size
+        kept = set()
         for capability in _OFF:
             if host is None or host.enabled(capability):
                 calls.glDisable(capability)
         if host is None or host.color_mask != (True, True, True, True):
             calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
+        else:
+            kept.add("color_mask")
         if host is None or not host.enabled(GL.GL_BLEND):
             calls.glEnable(GL.GL_BLEND)
         if host is None or host.blend != _BLEND:
             calls.glBlendEquation(GL.GL_FUNC_ADD)
             calls.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA)
+        else:
+            kept.add("blend")
         calls.glUseProgram(self.program.id)
         calls.glUniform2f(self._viewport_location, float(width), float(height))
-        calls.glViewport(0, 0, width, height)
+        if host is None or host.viewport != (0, 0, width, height):
+            calls.glViewport(0, 0, width, height)
+        else:
+            kept.add("viewport")
+        return frozenset(kept)
 
     def paint(self, buffer: QuadBuffer, data: np.ndarray, base: int, stats: RenderStats) -> None:
         """Draw `data`, which sits at quad `base` of `buffer`, page by page."""
