@@ -92,7 +92,7 @@ class Preferences:
         vsync: wait for the display's refresh.
         fullscreen: a borderless fullscreen window.
         resolution: the window size "WxH" when not fullscreen.
-        fov: vertical field of view in degrees, 50..100.
+        fov: vertical field of view in degrees, 30..100 (45, the scene camera's, by default).
         mouse_sensitivity: mouse-look speed, 0.2..3 (1 is the default speed).
         mouse_capture: captured-mouse look (relative mouse mode) instead of dragging.
         show_frame_time: the HUD's frame-time readout.
@@ -199,7 +199,7 @@ _CHECKS: dict[str, Callable[[Any], Any]] = {
     "vsync": _flag,
     "fullscreen": _flag,
     "resolution": _choice(RESOLUTIONS),
-    "fov": _number(50.0, 100.0),
+    "fov": _number(30.0, 100.0),
     "mouse_sensitivity": _number(0.2, 3.0),
     "mouse_capture": _flag,
     "show_frame_time": _flag,
