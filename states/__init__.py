@@ -1,4 +1,4 @@
-"""The demo game's states: title, menu, settings, game and pause.
+"""The demo game's states: title, menu, settings, game, pause, results and high scores.
 
 `register_states(stack)` registers them all under their ids, so
 ``stack.push(TITLE)`` starts the game.
@@ -13,14 +13,18 @@ MENU = "menu"
 SETTINGS = "settings"
 GAME = "game"
 PAUSE = "pause"
-STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE)
+RESULTS = "results"
+HIGHSCORES = "highscores"
+STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES)
 
 
 def register_states(stack: StateStack) -> None:
-    """Register the demo's five states on `stack` under the ids above."""
+    """Register the demo's states on `stack` under the ids above."""
     from states.game import GameState
+    from states.highscores_state import HighScoresState
     from states.menu import MenuState
     from states.pause import PauseState
+    from states.results import ResultsState
     from states.settings import SettingsState
     from states.title import TitleState
 
@@ -29,6 +33,9 @@ def register_states(stack: StateStack) -> None:
     stack.register(SETTINGS, SettingsState)
     stack.register(GAME, GameState)
     stack.register(PAUSE, PauseState)
+    stack.register(RESULTS, ResultsState)
+    stack.register(HIGHSCORES, HighScoresState)
 
 
-__all__ = ["GAME", "MENU", "PAUSE", "SETTINGS", "STATE_IDS", "TITLE", "register_states"]
+__all__ = ["GAME", "HIGHSCORES", "MENU", "PAUSE", "RESULTS", "SETTINGS", "STATE_IDS", "TITLE",
+           "register_states"]

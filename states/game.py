@@ -1,20 +1,35 @@
-"""The "game" state: the 3D scene and a free-fly camera driven by the bound keys.
+"""The "game" state: collect the glowing orbs in the SSAO scene before the time runs out.
 
 Held keys are tracked from KeyPressed / KeyReleased and checked every fixed
 step with `KeyBindings.is_held`, the book's real-time actions, so movement is
-smooth and independent of key repeat. Escape, on key *pressed* as in the book,
-pushes "pause"; the pause state's update returns False, which stops `clock`.
+smooth and independent of key repeat. A controller's left stick moves and its
+right stick looks; its triggers fly down and up. The camera is a sphere that
+slides along the scene's colliders (`states.collision`) and stays in the arena.
 
-The scene is drawn by `draw_scene` through `states.game_scene.GameScene` (the
-SSAO scene, its tuning keys and its HUD).
+Escape (on key *pressed*, as in the book) or a controller's Start pushes
+"pause", and so does unplugging the controller mid-game; the pause state's
+update returns False, which stops the clock. When the time runs out or every
+orb is taken, the round's result goes into ``context.last_result`` and the
+state gives way to "results".
+
+The scene is drawn by `states.game_scene.GameScene` (the SSAO scene, its
+tuning keys and the frame-time readout), the orbs by `states.orb_render`, the
+HUD by `states.hud`.
 """
 
 from __future__ import annotations
 
+import logging
+import math
 from typing import Any
 
 from guikit import State, StateStack
 from guikit.events import (
+    ControllerAxis,
+    ControllerAxisMoved,
+    ControllerButton,
+    ControllerButtonPressed,
+    ControllerRemoved,
     Event,
     Key,
     KeyPressed,
@@ -24,9 +39,14 @@ from guikit.events import (
     MouseMoved,
 )
 from guikit.scene.camera import FlyCamera
-from states import look
+from states import look, sound
 from states.actions import Action
-from states.game_scene import GameScene
+from states.collision import Arena, arena_for_scene
+from states.game_scene import GameScene, shared_demo_scene
+from states.hud import GAMEPAD, KEYBOARD, GameHud, hint_text
+from states.objective import DEFAULT_SEED, ORB_RADIUS, ROUND_SECONDS, Round, RoundResult, place_orbs
+
+log = logging.getLogger(__name__)
 
 MOVE_SPEED = 6.0
 """Camera speed in scene units per second."""
@@ -34,22 +54,44 @@ MOVE_SPEED = 6.0
 MOUSE_TURN = 0.005
 """Radians the camera turns per pixel of mouse drag."""
 
+STICK_TURN = 2.4
+"""Radians per second the camera turns with the right stick pushed all the way."""
+
+STICK_DEADZONE = 0.18
+"""Stick travel ignored around the centre (worn sticks never rest at exactly 0)."""
+
 START_POSITION = (0.0, 2.0, -15.0)
 START_PITCH = -0.12
+NEAR_PLANE = 0.15
+"""Near enough that the view never cuts into a wall the camera's sphere touches."""
+
+READOUT_KEY = Key.F3
+"""Shows or hides the frame-time readout."""
 
 
 def make_camera() -> FlyCamera:
     """The camera the game starts with: behind the scene's centre, looking slightly down."""
-    return FlyCamera(position=START_POSITION, yaw=0.0, pitch=START_PITCH)
+    return FlyCamera(position=START_POSITION, yaw=0.0, pitch=START_PITCH, near=NEAR_PLANE)
+
+
+def stick(value: float) -> float:
+    """A stick axis with the dead zone removed and the rest rescaled to -1..1."""
+    if not math.isfinite(value) or abs(value) <= STICK_DEADZONE:
+        return 0.0
+    travel = (abs(value) - STICK_DEADZONE) / (1.0 - STICK_DEADZONE)
+    return math.copysign(min(1.0, travel), value)
 
 
 class GameState(State):
-    """The 3D view; moves the camera while bound keys are held.
+    """The 3D view and the round being played.
 
     Attributes:
         camera: the fly camera (`camera.position` is a numpy (3,) array).
         clock: game time in seconds; it stops while the game is paused.
         keys_down: the keys held now, as seen by this state.
+        round: the orbs, score and time left (`states.objective.Round`).
+        arena: the colliders the camera slides along.
+        last_device: "keyboard" or "gamepad", whichever was used last (for the hint).
     """
 
     opaque = True
@@ -60,33 +102,98 @@ class GameState(State):
         self.camera = make_camera()
         self.clock = 0.0
         self.keys_down: set[Key] = set()
-        self._view = GameScene(context)
+        self.axes: dict[ControllerAxis, float] = {}
+        self.last_device = KEYBOARD
+        scene = shared_demo_scene()
+        self.arena: Arena = arena_for_scene(scene)
+        seed = getattr(context, "orb_seed", DEFAULT_SEED)
+        duration = getattr(context, "round_seconds", ROUND_SECONDS)
+        self.round = Round(place_orbs(self.arena, seed), duration=duration)
+        self._view = GameScene(context, scene=scene)
+        self._view.readout_visible = getattr(context, "show_frame_time", True)
+        self.hud = GameHud(context)
+        self._orbs: Any = None  # the OrbRenderer, made on the first draw
         self._drag_from: tuple[float, float] | None = None
+        self._mouse_from: tuple[float, float] | None = None
+        self._relative_mouse = False
+        self._finished = False
+        sound.start_music(context)
+
+    # -- input --------------------------------------------------------------------------------
 
     def handle_event(self, event: Event) -> bool:
-        """Track held keys; Escape pressed pushes "pause"."""
+        """Track held keys and sticks; Escape or Start pressed pushes "pause"."""
         if isinstance(event, KeyPressed):
+            self.last_device = KEYBOARD
             if event.key == Key.ESCAPE and not event.repeat:
-                self.request_stack_push("pause")
+                self._pause()
+            elif event.key == READOUT_KEY and not event.repeat:
+                self._view.readout_visible = not self._view.readout_visible
+                self.context.show_frame_time = self._view.readout_visible
             elif not self._scene_key(event):
                 self.keys_down.add(event.key)
         elif isinstance(event, KeyReleased):
             self.keys_down.discard(event.key)
+        elif isinstance(event, ControllerButtonPressed):
+            self.last_device = GAMEPAD
+            if event.button == ControllerButton.START and not event.repeat:
+                self._pause()
+            elif event.button == ControllerButton.Y and not event.repeat:
+                self._view.handle_action(Action.NEXT_AO_MODE)
+        elif isinstance(event, ControllerAxisMoved):
+            self.axes[event.axis] = event.value
+            if abs(event.value) > STICK_DEADZONE:
+                self.last_device = GAMEPAD
+        elif isinstance(event, ControllerRemoved):
+            # A controller pulled out mid-game would leave the camera drifting on its
+            # last stick values, and the player without a way to play: pause.
+            self.axes.clear()
+            self._pause()
         else:
             self._mouse_look(event)
         return True
 
+    def _pause(self) -> None:
+        self._set_relative_mouse(False)
+        self.request_stack_push("pause")
+
     def _mouse_look(self, event: Event) -> None:
-        """Dragging with a mouse button held turns the camera (right turns right)."""
+        """Dragging with a mouse button held turns the camera (right turns right).
+
+        With the captured-mouse setting (``context.mouse_capture``), moving the
+        mouse turns it without a button.
+        """
         if isinstance(event, MouseButtonPressed):
             self._drag_from = (event.x, event.y)
         elif isinstance(event, MouseButtonReleased):
             self._drag_from = None
-        elif isinstance(event, MouseMoved) and self._drag_from is not None:
-            dx, dy = event.x - self._drag_from[0], event.y - self._drag_from[1]
-            # A positive yaw turns towards +x, the camera's left at yaw 0.
-            self.camera.turn(-MOUSE_TURN * dx, -MOUSE_TURN * dy)
-            self._drag_from = (event.x, event.y)
+        elif isinstance(event, MouseMoved):
+            if not (math.isfinite(event.x) and math.isfinite(event.y)):
+                return  # a broken pointer position must not turn the view into nan
+            self.last_device = KEYBOARD
+            start = self._drag_from
+            if self.captured_mouse and not self._relative_mouse:
+                start = self._mouse_from
+            if start is not None:
+                self._turn(event.x - start[0], event.y - start[1])
+            if self._drag_from is not None:
+                self._drag_from = (event.x, event.y)
+            self._mouse_from = (event.x, event.y)
+
+    def _turn(self, dx: float, dy: float) -> None:
+        sensitivity = getattr(self.context, "mouse_sensitivity", 1.0)
+        # A positive yaw turns towards +x, the camera's left at yaw 0.
+        self.camera.turn(-MOUSE_TURN * sensitivity * dx, -MOUSE_TURN * sensitivity * dy)
+
+    @property
+    def captured_mouse(self) -> bool:
+        """True when the captured-mouse look setting is on."""
+        return bool(getattr(self.context, "mouse_capture", False))
+
+    def _set_relative_mouse(self, enabled: bool) -> None:
+        from states import mouse_capture
+
+        self._relative_mouse = mouse_capture.set_relative_mode(self.context, enabled)
 
     def _scene_key(self, event: KeyPressed) -> bool:
         """The scene's actions (mode, debug view, lights, panel) and tuning keys."""
@@ -97,31 +204,80 @@ class GameState(State):
             return True
         return self._view.handle_key(event.key, event.mods)
 
+    # -- the round ----------------------------------------------------------------------------
+
     def update(self, dt: float) -> bool:
-        """Advance the clock and move the camera for the held movement keys."""
+        """Advance the clock, move the camera, take the orbs it touches, end the round."""
+        if self._finished:
+            return True
         self.clock += dt
         self._view.update(dt)
+        if self.captured_mouse and not self._relative_mouse:
+            self._set_relative_mouse(True)
+        if self._relative_mouse:
+            from states import mouse_capture
+
+            self._turn(*mouse_capture.relative_motion())
+        self._move(dt)
+        for _ in self.round.collect_near(self.camera.position, self.arena.radius):
+            sound.play(self.context, "pickup")
+        for _ in self.round.tick(dt):
+            sound.play(self.context, "warning")
+        if self.round.finished:
+            self._finish()
+        return True
+
+    def _move(self, dt: float) -> None:
         held = self.bindings.is_held
         keys = self.keys_down
+        axes = self.axes
         forward = held(Action.MOVE_FORWARD, keys) - held(Action.MOVE_BACK, keys)
         right = held(Action.MOVE_RIGHT, keys) - held(Action.MOVE_LEFT, keys)
         up = held(Action.MOVE_UP, keys) - held(Action.MOVE_DOWN, keys)
+        forward -= stick(axes.get(ControllerAxis.LEFT_Y, 0.0))  # stick up is negative y
+        right += stick(axes.get(ControllerAxis.LEFT_X, 0.0))
+        up += stick(axes.get(ControllerAxis.TRIGGER_RIGHT, 0.0))
+        up -= stick(axes.get(ControllerAxis.TRIGGER_LEFT, 0.0))
+        look_x = stick(axes.get(ControllerAxis.RIGHT_X, 0.0))
+        look_y = stick(axes.get(ControllerAxis.RIGHT_Y, 0.0))
+        if look_x or look_y:
+            self.camera.turn(-STICK_TURN * dt * look_x, -STICK_TURN * dt * look_y)
         if forward or right or up:
+            camera = self.camera
             step = MOVE_SPEED * dt
-            self.camera.move(forward * step, right * step, up * step)
-        return True
+            delta = step * (forward * camera.forward + right * camera.right + up * camera.up)
+            camera.position = self.arena.move(camera.position, delta)
+
+    def _finish(self) -> None:
+        self._finished = True
+        self._set_relative_mouse(False)
+        self.context.last_result = RoundResult.of(self.round)
+        self.request_stack_pop()
+        self.request_stack_push("results")
 
     def on_activate(self) -> None:
         """Back from pause: keys released while paused never reached us, so forget them."""
         self.keys_down.clear()
+        self.axes.clear()
         self._drag_from = None
+        self._mouse_from = None
 
     def on_destroy(self) -> None:
-        """Release the scene's GL objects."""
+        """Release the scene's and the orbs' GL objects, and the mouse."""
+        self._set_relative_mouse(False)
         self._view.release()
+        if self._orbs is not None:
+            self._orbs.release()
+            self._orbs = None
+
+    # -- drawing ------------------------------------------------------------------------------
+
+    def hint(self) -> str:
+        """The hint line for the keys bound now and the device used last."""
+        return hint_text(self.bindings, self.last_device, self.captured_mouse)
 
     def draw(self, renderer: Any) -> None:
-        """Draw the 3D scene; 2D overlays (pause) queued later are drawn on top of it.
+        """Draw the 3D scene and the orbs, then queue the HUD; overlays (pause) go on top.
 
         The scene draws with GL directly, so the 2D renderer's queue is flushed
         first, and the GL state is put back afterwards: the renderer must find the
@@ -131,14 +287,27 @@ class GameState(State):
         from guikit.gl import GLStateSnapshot
 
         renderer.flush()
-        with GLStateSnapshot():
-            self.draw_scene(renderer)
-        self._view.draw_hud(renderer)
+        size = look.screen_size(self.context)
+        if size[0] > 0 and size[1] > 0:
+            with GLStateSnapshot():
+                self.draw_scene(renderer)
+        self.hud.update(self.round, size, self.hint())
+        self.hud.draw(renderer)
+        self._view.draw_hud(renderer, origin=self.hud.readout_origin)
 
     def draw_scene(self, renderer: Any) -> None:
-        """Draw the 3D scene into the default framebuffer."""
+        """Draw the 3D scene and the orbs into the default framebuffer."""
+        from states.orb_render import OrbRenderer
+
         width, height = look.screen_size(self.context)
         self._view.draw(width, height, self.camera)
+        if self._orbs is None:
+            self._orbs = OrbRenderer()
+        orbs = [(self.round.orbs[i].position, self.round.orbs[i].hard)
+                for i in self.round.remaining]
+        self._orbs.draw(orbs, self.camera, self._view.scene_renderer, (width, height),
+                        ORB_RADIUS, self.clock)
 
 
-__all__ = ["MOUSE_TURN", "MOVE_SPEED", "START_PITCH", "START_POSITION", "GameState", "make_camera"]
+__all__ = ["MOUSE_TURN", "MOVE_SPEED", "NEAR_PLANE", "READOUT_KEY", "START_PITCH",
+           "START_POSITION", "GameState", "make_camera", "stick"]

@@ -11,8 +11,12 @@ freed by `release()`.
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import math
+import threading
 import time
+import weakref
 from concurrent.futures import Future, ThreadPoolExecutor
 from typing import Any
 
@@ -37,6 +41,97 @@ HUD_TEXT_SIZE = 13
 HUD_COLOR = (1.0, 1.0, 1.0, 1.0)
 HUD_ACCENT = (0.98, 0.76, 0.35, 1.0)
 HUD_BACKGROUND = (0.02, 0.03, 0.06, 0.55)
+
+
+class SharedBaker:
+    """One worker thread for every Game state's AO bake, and the bakes it has made.
+
+    Leaving the Game state cannot stop a bake mid-way (its numba kernels run to
+    the end), so instead a bake is *reused*: a request for a scene and radius
+    already baking, or baked, gets the same Future. Three quick exits and
+    returns while a bake runs therefore cost one bake on one thread, not four.
+    A queued bake nobody waits for any more is cancelled before it starts.
+
+    Args:
+        keep: how many finished bakes to remember (each is one float per vertex).
+    """
+
+    def __init__(self, keep: int = 2) -> None:
+        self.keep = keep
+        self._lock = threading.Lock()
+        self._executor: ThreadPoolExecutor | None = None
+        self._jobs: dict[tuple[str, float], Future[Any]] = {}
+        self._users: dict[tuple[str, float], weakref.WeakSet[Any]] = {}
+        self.submitted = 0
+        """How many bakes were started (reused requests do not count)."""
+
+    def request(self, scene: Any, radius: float, user: Any) -> Future[Any]:
+        """The bake of `scene` for `radius`, started now or shared with earlier requests."""
+        from guikit.scene.baked import bake_scene_access
+
+        key = (scene_fingerprint(scene), float(radius))
+        with self._lock:
+            job = self._jobs.get(key)
+            if job is None or job.cancelled() or (job.done() and job.exception() is not None):
+                if self._executor is None:
+                    self._executor = ThreadPoolExecutor(max_workers=1,
+                                                        thread_name_prefix="guikit-bake")
+                job = self._executor.submit(bake_scene_access, scene, float(radius))
+                self._jobs[key] = job
+                self.submitted += 1
+                self._forget_old(key)
+            self._users.setdefault(key, weakref.WeakSet()).add(user)
+            return job
+
+    def release(self, user: Any) -> None:
+        """`user` no longer waits: cancel queued bakes that nobody else wants."""
+        with self._lock:
+            for key, users in list(self._users.items()):
+                users.discard(user)
+                if not users and self._jobs[key].cancel():
+                    del self._jobs[key], self._users[key]
+
+    def _forget_old(self, newest: tuple[str, float]) -> None:
+        finished = [k for k, job in self._jobs.items() if job.done() and k != newest]
+        for key in finished[:max(0, len(self._jobs) - self.keep)]:
+            del self._jobs[key]
+            self._users.pop(key, None)
+
+    @property
+    def running(self) -> int:
+        """Bakes started or queued and not finished."""
+        with self._lock:
+            return sum(not job.done() for job in self._jobs.values())
+
+
+def scene_fingerprint(scene: Any) -> str:
+    """A content hash of a scene's merged mesh (two loads of one scene hash the same)."""
+    cached = getattr(scene, "_guikit_fingerprint", None)
+    if cached is not None:
+        return cached
+    mesh = scene.merged
+    digest = hashlib.blake2b(digest_size=16)
+    digest.update(mesh.positions.tobytes())
+    digest.update(mesh.indices.tobytes())
+    fingerprint = digest.hexdigest()
+    with contextlib.suppress(AttributeError):  # a scene that takes no attributes: no cache
+        scene._guikit_fingerprint = fingerprint
+    return fingerprint
+
+
+BAKER = SharedBaker()
+"""The process's one baker, shared by every GameScene."""
+
+_DEMO_SCENE: list[Any] = []
+
+
+def shared_demo_scene() -> Any:
+    """The demo scene, loaded once per process (it is static data; each game reuses it)."""
+    if not _DEMO_SCENE:
+        from guikit.scene.scene import demo_scene
+
+        _DEMO_SCENE.append(demo_scene())
+    return _DEMO_SCENE[0]
 
 
 class GameScene:
@@ -68,10 +163,12 @@ class GameScene:
         # drawn with no AO. Keyed by the radius, which is the bake's ray length.
         self._bake_job: tuple[float, Future[Any]] | None = None
         self._baked_radius: float | None = None
-        self._baker: ThreadPoolExecutor | None = None
+        self.baker = BAKER
         self._last_draw: float | None = None
         self._hud_age = math.inf
         self._labels: list[Label] = []
+        self.readout_visible = True
+        """Show the frame-time readout (the AO mode and timings; the tuning panel always shows)."""
 
     # -------------------------------------------------------------- controls
     def handle_action(self, action: Action) -> bool:
@@ -158,18 +255,25 @@ class GameScene:
         """True while the per-vertex AO for mode "baked" is being computed."""
         return self._bake_job is not None and not self._bake_job[1].done()
 
+    def request_bake(self) -> Future[Any]:
+        """Ask the shared baker for the bake of this scene at the current radius."""
+        from guikit.scene.scene import demo_scene
+
+        if self._scene is None:
+            self._scene = demo_scene()
+        radius = self.params.radius
+        future = self.baker.request(self._scene, radius, self)
+        self._bake_job = (radius, future)
+        self._hud_age = math.inf
+        return future
+
     def _baked_access_ready(self, renderer: Any) -> bool:
         """Start or collect the background bake; True once the renderer has it."""
-        from guikit.scene.baked import bake_scene_access
-
         radius = self.params.radius
         if self._baked_radius == radius:
             return True
         if self._bake_job is None or self._bake_job[0] != radius:
-            if self._baker is None:
-                self._baker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="guikit-bake")
-            self._bake_job = (radius, self._baker.submit(bake_scene_access, self._scene, radius))
-            self._hud_age = math.inf
+            self.request_bake()
         job_radius, future = self._bake_job
         if not future.done():
             return False
@@ -183,18 +287,29 @@ class GameScene:
         if self._bake_job is not None:
             self._bake_job[1].result(timeout)
 
-    def draw_hud(self, renderer: Any) -> None:
-        """Queue the HUD (and the tuning panel) on the 2D renderer."""
+    @property
+    def scene_renderer(self) -> Any:
+        """The SceneRenderer of the last draw (None before the first one)."""
+        return self._gl
+
+    def draw_hud(self, renderer: Any, origin: tuple[float, float] = (0, 0)) -> None:
+        """Queue the frame-time readout (and the tuning panel) on the 2D renderer.
+
+        Args:
+            renderer: the 2D renderer.
+            origin: the readout panel's top-left corner (the game puts it under its score).
+        """
         now = time.perf_counter()
         if self._hud_age == math.inf or now - self._hud_age >= HUD_REFRESH:
             size = getattr(renderer, "size", None)
-            self._layout_hud(size[1] if size else None)
+            self._layout_hud(size[1] if size else None, origin)
             self._hud_age = now
         if not self._labels:
             return
         right = max(label.position[0] + label.size[0] for label in self._labels)
         bottom = max(label.position[1] + label.size[1] for label in self._labels)
-        renderer.fill_rect((0, 0, right + 10, bottom + 8), HUD_BACKGROUND)
+        renderer.fill_rect((origin[0], origin[1], right + 8 - origin[0], bottom + 6 - origin[1]),
+                           HUD_BACKGROUND)
         for label in self._labels:
             label.draw(renderer)
 
@@ -204,15 +319,19 @@ class GameScene:
         timing = [f"{name} {ms:.1f}" for name, ms in passes]
         fps = 1000.0 / self.frame_ms if self.frame_ms > 0 else 0.0
         view, corner = self.debug_view
+        mode_line = (f"AO mode: {self.mode}" + (" (baking...)" if self.baking else ""), True)
+        if not self.panel_visible:
+            if not self.readout_visible:
+                return []
+            return [mode_line, (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps)", False)]
         lines = [
-            (f"AO mode: {self.mode}" + (" (baking...)" if self.baking else ""), True),
+            mode_line,
             (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps); passes in ms:", False),
             ("  " + "  ".join(timing[:3]) if timing else "  -", False),
             ("  " + "  ".join(timing[3:]) if timing else "  -", False),
             (f"debug view: {view} ({'corner' if corner else 'full screen'})" if view
              else "debug view: off", False),
             (f"lights {'paused' if self.lights_paused else 'turning'}", False),
-            ("M mode  V debug view  L lights  Tab tuning", False),
         ]
         if self.panel_visible:
             lines.append(("tuning: Up/Down choose, Left/Right change (Shift x10)", True))
@@ -225,13 +344,15 @@ class GameScene:
                               index == self.selected))
         return lines
 
-    def _layout_hud(self, screen_height: int | None = None) -> None:
+    def _layout_hud(self, screen_height: int | None = None,
+                    origin: tuple[float, float] = (0, 0)) -> None:
         lines = self.hud_lines()
         font = _font(self.context)
         # Shrink the text (down to 9 px) when the panel would run off the screen.
         line_height = round(HUD_TEXT_SIZE * 1.35)
-        if screen_height:
-            line_height = max(12, min(line_height, (screen_height - 12) // len(lines)))
+        if screen_height and lines:
+            room = screen_height - origin[1] - 12
+            line_height = max(12, min(line_height, room // len(lines)))
         text_size = max(9, min(HUD_TEXT_SIZE, round(line_height / 1.35)))
         while len(self._labels) < len(lines):
             self._labels.append(Label("", font=font, size=text_size))
@@ -240,7 +361,7 @@ class GameScene:
             label.text = text
             label.text_size = text_size
             label.color = HUD_ACCENT if accent else HUD_COLOR
-            label.position = (8, 6 + index * line_height)
+            label.position = (origin[0] + 8, origin[1] + 4 + index * line_height)
 
     @property
     def labels(self) -> list[Label]:
@@ -253,9 +374,9 @@ class GameScene:
             self._gl.release()
             self._gl = None
         self._baked_radius = None
-        if self._baker is not None:
-            self._baker.shutdown(wait=False, cancel_futures=True)
-            self._baker, self._bake_job = None, None
+        if self._bake_job is not None:
+            self.baker.release(self)
+            self._bake_job = None
 
 
 def _font(context: Any) -> Any:

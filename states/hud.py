@@ -1,0 +1,193 @@
+"""The game's HUD: score and orbs (top left), time left and its bar (top right), a hint line.
+
+Everything is placed in the corners and along the bottom edge, scaled with the
+window's height (designed at 720 px, never below a readable minimum), so the
+middle of the view stays free at any size from 320x180 to 4K. The hint line
+names the keys the player has bound now, or the controller's buttons when the
+controller was used last.
+
+The placement is a small anchored layout (`anchored`) until guikit's layout
+containers replace it; the time bar becomes a ProgressBar then.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+from guikit.gui.label import Label
+from states import look
+from states.actions import Action
+from states.objective import Round, format_time
+
+PANEL_COLOR = (0.02, 0.03, 0.06, 0.55)
+BAR_BACK = (1.0, 1.0, 1.0, 0.18)
+BAR_FILL = (0.35, 0.85, 1.0, 0.95)
+BAR_LOW = (1.0, 0.42, 0.30, 0.95)
+LOW_TIME = 10.0
+"""Seconds left below which the time turns red."""
+
+READOUT_KEY_NAME = "F3"
+
+KEYBOARD = "keyboard"
+GAMEPAD = "gamepad"
+
+
+def anchored(size: tuple[float, float], screen: tuple[int, int], anchor: str,
+             margin: float) -> tuple[float, float]:
+    """The top-left corner that puts a box of `size` at `anchor` of the screen.
+
+    Args:
+        size: the box's (width, height).
+        screen: the screen's (width, height).
+        anchor: "top-left", "top-right", "bottom-left", "bottom-right" or "bottom".
+        margin: the gap to the screen's edges.
+
+    Raises:
+        ValueError: for an unknown anchor.
+    """
+    width, height = size
+    screen_width, screen_height = screen
+    vertical, _, horizontal = anchor.partition("-")
+    if vertical not in ("top", "bottom") or horizontal not in ("left", "right", ""):
+        raise ValueError(f"unknown anchor {anchor!r}")
+    y = margin if vertical == "top" else screen_height - margin - height
+    if horizontal == "left":
+        x = margin
+    elif horizontal == "right":
+        x = screen_width - margin - width
+    else:
+        x = (screen_width - width) / 2
+    return round(x), round(y)
+
+
+def _key(bindings: Any, action: Action) -> str:
+    key = bindings.key_for(action)
+    return key.display_name if key is not None else "?"
+
+
+def hint_text(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = False) -> str:
+    """The hint line: how to move, look, pause and switch the AO mode, with the keys bound now."""
+    if device == GAMEPAD:
+        return "Left stick move   Right stick look   LT/RT down/up   Start pause"
+    move = "".join(_key(bindings, a) for a in (Action.MOVE_FORWARD, Action.MOVE_LEFT,
+                                               Action.MOVE_BACK, Action.MOVE_RIGHT))
+    if len(move) > 4:  # a rebound key with a long name: keep them apart
+        move = "/".join(_key(bindings, a) for a in (Action.MOVE_FORWARD, Action.MOVE_LEFT,
+                                                    Action.MOVE_BACK, Action.MOVE_RIGHT))
+    updown = f"{_key(bindings, Action.MOVE_UP)}/{_key(bindings, Action.MOVE_DOWN)}"
+    look_hint = "mouse look" if captured_mouse else "drag to look"
+    return (f"{move} move   {updown} up/down   {look_hint}   Esc pause   "
+            f"{_key(bindings, Action.NEXT_AO_MODE)} AO mode   "
+            f"{_key(bindings, Action.TOGGLE_PANEL)} tuning   {READOUT_KEY_NAME} stats")
+
+
+class GameHud:
+    """The labels and panels of the game's HUD.
+
+    Args:
+        context: the demo's context (fonts, bindings).
+
+    Attributes:
+        score_label, orbs_label, time_label, hint_label: the HUD's labels.
+        time_fraction: how full the time bar is (0..1).
+        readout_origin: where the scene's frame-time readout goes (under the score).
+    """
+
+    def __init__(self, context: Any) -> None:
+        self.context = context
+        bold, regular = look.font(context, bold=True), look.font(context)
+        self.score_label = Label("", font=bold, color=look.TITLE_COLOR)
+        self.orbs_label = Label("", font=regular, color=look.ACCENT_COLOR)
+        self.time_label = Label("", font=bold, color=look.TITLE_COLOR)
+        self.hint_label = Label("", font=regular, color=look.SUBTLE_COLOR)
+        self.time_fraction = 1.0
+        self.low_time = False
+        self.readout_origin = (8, 8)
+        self._panels: list[tuple[tuple[float, float, float, float], Any]] = []
+        self._bar: tuple[float, float, float, float] = (0, 0, 0, 0)
+
+    @property
+    def labels(self) -> list[Label]:
+        return [self.score_label, self.orbs_label, self.time_label, self.hint_label]
+
+    def update(self, game_round: Round, screen: tuple[int, int], hint: str) -> None:
+        """Set the texts for `game_round` and lay everything out for `screen`."""
+        self.score_label.text = f"Score {game_round.score}"
+        self.orbs_label.text = f"Orbs {len(game_round.collected)} / {len(game_round.orbs)}"
+        self.time_label.text = format_time(game_round.time_left)
+        self.low_time = game_round.time_left <= LOW_TIME
+        self.time_label.color = BAR_LOW if self.low_time else look.TITLE_COLOR
+        self.time_fraction = max(0.0, min(1.0, game_round.time_left / game_round.duration))
+        self.hint_label.text = hint
+        self._layout(screen)
+
+    def _layout(self, screen: tuple[int, int]) -> None:
+        width, height = screen
+        margin = max(4, look.scaled(12, height))
+        pad = max(3, look.scaled(8, height))
+        big = max(10, look.scaled(26, height))
+        small = max(9, look.scaled(17, height))
+        self.score_label.text_size = self.time_label.text_size = big
+        self.orbs_label.text_size = small
+        # The hint shrinks to fit the width (down to 8 px) rather than run off the screen.
+        hint_size = max(8, look.scaled(15, height))
+        self.hint_label.text_size = hint_size
+        while hint_size > 8 and self.hint_label.size[0] > width - 2 * (margin + pad):
+            hint_size -= 1
+            self.hint_label.text_size = hint_size
+
+        score_w = max(self.score_label.size[0], self.orbs_label.size[0])
+        score_h = self.score_label.size[1] + self.orbs_label.size[1]
+        left_box = (score_w + 2 * pad, score_h + 2 * pad)
+        lx, ly = anchored(left_box, screen, "top-left", margin)
+        self.score_label.position = (lx + pad, ly + pad)
+        self.orbs_label.position = (lx + pad, ly + pad + self.score_label.size[1])
+
+        bar_w = max(self.time_label.size[0], look.scaled(160, height))
+        bar_h = max(3, look.scaled(8, height))
+        right_box = (bar_w + 2 * pad, self.time_label.size[1] + bar_h + 2 * pad + pad // 2)
+        rx, ry = anchored(right_box, screen, "top-right", margin)
+        self.time_label.position = (rx + right_box[0] - pad - self.time_label.size[0], ry + pad)
+        self._bar = (rx + pad, ry + pad + self.time_label.size[1] + pad // 2, bar_w, bar_h)
+
+        hint_box = (self.hint_label.size[0] + 2 * pad, self.hint_label.size[1] + pad)
+        hx, hy = anchored(hint_box, screen, "bottom", margin // 2)
+        self.hint_label.position = (hx + pad, hy + pad // 2)
+
+        self._panels = [((lx, ly, *left_box), PANEL_COLOR), ((rx, ry, *right_box), PANEL_COLOR),
+                        ((hx, hy, *hint_box), PANEL_COLOR)]
+        self.readout_origin = (lx, ly + left_box[1] + pad)
+
+    @property
+    def rects(self) -> list[tuple[float, float, float, float]]:
+        """The HUD's panels (x, y, width, height), for tests and layout checks."""
+        return [rect for rect, _ in self._panels]
+
+    def draw(self, renderer: Any) -> None:
+        """Queue the panels, the time bar and the labels."""
+        for rect, color in self._panels:
+            renderer.fill_rect(rect, color)
+        x, y, w, h = self._bar
+        renderer.fill_rect((x, y, w, h), BAR_BACK)
+        if self.time_fraction > 0:
+            renderer.fill_rect((x, y, max(1.0, w * self.time_fraction), h),
+                               BAR_LOW if self.low_time else BAR_FILL)
+        for label in self.labels:
+            label.draw(renderer)
+
+
+def overlaps(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> bool:
+    """True when two (x, y, width, height) rectangles share any area."""
+    return a[0] < b[0] + b[2] and b[0] < a[0] + a[2] and a[1] < b[1] + b[3] and b[1] < a[1] + a[3]
+
+
+def covered_fraction(rects: Iterable[tuple[float, float, float, float]],
+                     screen: tuple[int, int]) -> float:
+    """The share of the screen the rectangles cover (overlaps counted twice)."""
+    total = sum(w * h for _, _, w, h in rects)
+    return total / float(screen[0] * screen[1])
+
+
+__all__ = ["GAMEPAD", "KEYBOARD", "GameHud", "anchored", "covered_fraction", "hint_text",
+           "overlaps"]

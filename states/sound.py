@@ -1,0 +1,64 @@
+"""The demo's sounds: which files, one player per application, and a safe `play`.
+
+The WAV files in ``states/sounds`` are made by ``python -m demo.make_sounds``.
+The player (a `guikit.audio.AudioPlayer`) is opened on the first sound the
+game asks for and kept in the context as ``context.audio``; the Settings screen
+changes its volumes through ``context.audio.set_volume("music", 0.3)`` and
+``context.audio.set_muted(True)``. The application closes it on exit. Without
+an audio device every call is silent (said once in the log).
+"""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+from typing import Any
+
+logger = logging.getLogger(__name__)
+
+SOUND_DIR = Path(__file__).resolve().parent / "sounds"
+EFFECTS = ("move", "accept", "back", "pickup", "warning", "results")
+"""The effects a state may `play`: menu move, accept, back, orb pickup, the time
+running out, the results jingle."""
+
+MUSIC = "music"
+
+
+def sound_files() -> dict[str, Path]:
+    """Effect name to its WAV file."""
+    return {name: SOUND_DIR / f"{name}.wav" for name in EFFECTS}
+
+
+def audio(context: Any) -> Any:
+    """The context's AudioPlayer, made and opened on first use (None without a context)."""
+    if context is None:
+        return None
+    player = getattr(context, "audio", None)
+    if player is None:
+        from guikit.audio import AudioPlayer, Volumes
+
+        volumes = getattr(context, "volumes", None)
+        player = AudioPlayer(sound_files(), SOUND_DIR / f"{MUSIC}.wav",
+                             volumes if isinstance(volumes, Volumes) else None)
+        context.audio = player
+        player.open()
+        app = getattr(context, "app", None)
+        if app is not None and hasattr(app, "on_close"):
+            app.on_close(player.close)
+    return player
+
+
+def play(context: Any, name: str) -> bool:
+    """Play effect `name` (one of EFFECTS); False when nothing could play."""
+    player = audio(context)
+    return bool(player is not None and player.play(name))
+
+
+def start_music(context: Any) -> None:
+    """Start the background music, if there is sound."""
+    player = audio(context)
+    if player is not None:
+        player.play_music()
+
+
+__all__ = ["EFFECTS", "MUSIC", "SOUND_DIR", "audio", "play", "sound_files", "start_music"]
