@@ -43,7 +43,7 @@ from states import look, sound
 from states.actions import Action
 from states.collision import Arena, arena_for_scene
 from states.game_scene import GameScene, shared_demo_scene
-from states.hud import GAMEPAD, KEYBOARD, GameHud, hint_text
+from states.hud import GAMEPAD, KEYBOARD, GameHud, hint_texts
 from states.objective import DEFAULT_SEED, ORB_RADIUS, ROUND_SECONDS, Round, RoundResult, place_orbs
 
 log = logging.getLogger(__name__)
@@ -272,9 +272,9 @@ class GameState(State):
 
     # -- drawing ------------------------------------------------------------------------------
 
-    def hint(self) -> str:
-        """The hint line for the keys bound now and the device used last."""
-        return hint_text(self.bindings, self.last_device, self.captured_mouse)
+    def hints(self) -> list[str]:
+        """The hint lines (longest first) for the keys bound now and the device used last."""
+        return hint_texts(self.bindings, self.last_device, self.captured_mouse)
 
     def draw(self, renderer: Any) -> None:
         """Draw the 3D scene and the orbs, then queue the HUD; overlays (pause) go on top.
@@ -291,7 +291,7 @@ class GameState(State):
         if size[0] > 0 and size[1] > 0:
             with GLStateSnapshot():
                 self.draw_scene(renderer)
-        self.hud.update(self.round, size, self.hint())
+        self.hud.update(self.round, size, self.hints())
         self.hud.draw(renderer)
         self._view.draw_hud(renderer, origin=self.hud.readout_origin)
 

@@ -308,7 +308,7 @@ class GameScene:
             return
         right = max(label.position[0] + label.size[0] for label in self._labels)
         bottom = max(label.position[1] + label.size[1] for label in self._labels)
-        renderer.fill_rect((origin[0], origin[1], right + 8 - origin[0], bottom + 6 - origin[1]),
+        renderer.fill_rect((origin[0], origin[1], right + 6 - origin[0], bottom + 4 - origin[1]),
                            HUD_BACKGROUND)
         for label in self._labels:
             label.draw(renderer)
@@ -349,11 +349,14 @@ class GameScene:
         lines = self.hud_lines()
         font = _font(self.context)
         # Shrink the text (down to 9 px) when the panel would run off the screen.
-        line_height = round(HUD_TEXT_SIZE * 1.35)
+        # The text follows the window's height (13 px at 720 and up, 8 px at the least).
+        base = HUD_TEXT_SIZE if not screen_height else \
+            max(8, min(HUD_TEXT_SIZE, round(HUD_TEXT_SIZE * screen_height / 720)))
+        line_height = round(base * 1.35)
         if screen_height and lines:
             room = screen_height - origin[1] - 12
-            line_height = max(12, min(line_height, room // len(lines)))
-        text_size = max(9, min(HUD_TEXT_SIZE, round(line_height / 1.35)))
+            line_height = max(10, min(line_height, room // len(lines)))
+        text_size = max(8, min(base, round(line_height / 1.35)))
         while len(self._labels) < len(lines):
             self._labels.append(Label("", font=font, size=text_size))
         del self._labels[len(lines):]
@@ -361,7 +364,7 @@ class GameScene:
             label.text = text
             label.text_size = text_size
             label.color = HUD_ACCENT if accent else HUD_COLOR
-            label.position = (origin[0] + 8, origin[1] + 4 + index * line_height)
+            label.position = (origin[0] + 6, origin[1] + 3 + index * line_height)
 
     @property
     def labels(self) -> list[Label]:

@@ -17,7 +17,7 @@ from states import look, sound
 from states.common import weak_callback
 from states.highscores import TABLE_SIZE, table_for
 from states.objective import format_time
-from states.screen_layout import button_column, readable
+from states.screen_layout import button_column, column_height, readable
 
 EMPTY_TEXT = "No scores yet: play a round!"
 
@@ -84,9 +84,11 @@ class HighScoresState(State):
             return
         self._laid_out_for = size
         width, height = size
-        text_size = readable(24, height, 8)
-        line = round(text_size * 1.45)
         top = height * 0.20
+        back_top = height - column_height(1, height) - readable(40, height, 6)
+        # Ten rows between the heading and Back, smaller text on a small window.
+        line = min(round(readable(24, height, 8) * 1.45), (back_top - top) / TABLE_SIZE)
+        text_size = max(7, min(readable(24, height, 8), round(line / 1.3)))
         table_width = min(width - 16, readable(640, height, 220))
         left = (width - table_width) / 2
         # rank, name, score (right-aligned), details (right-aligned), as shares of the width
@@ -98,7 +100,7 @@ class HighScoresState(State):
             name.position = (round(left + table_width * 0.08), y)
             score.position = (round(left + table_width * 0.62 - score.size[0]), y)
             detail.position = (round(left + table_width - detail.size[0]), y)
-        button_column([self.back_button], size, top=top + TABLE_SIZE * line + line * 0.6)
+        button_column([self.back_button], size, top=back_top)
 
     def draw(self, renderer: Any) -> None:
         """Background, heading, the rows (or a note that there are none), Back."""

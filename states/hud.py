@@ -66,20 +66,31 @@ def _key(bindings: Any, action: Action) -> str:
     return key.display_name if key is not None else "?"
 
 
-def hint_text(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = False) -> str:
-    """The hint line: how to move, look, pause and switch the AO mode, with the keys bound now."""
+def hint_texts(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = False) -> list[str]:
+    """The hint line, longest first, then shorter ones for narrow windows.
+
+    The keys are the ones bound now (or the controller's, when it was used last).
+    """
     if device == GAMEPAD:
-        return "Left stick move   Right stick look   LT/RT down/up   Start pause"
-    move = "".join(_key(bindings, a) for a in (Action.MOVE_FORWARD, Action.MOVE_LEFT,
-                                               Action.MOVE_BACK, Action.MOVE_RIGHT))
-    if len(move) > 4:  # a rebound key with a long name: keep them apart
-        move = "/".join(_key(bindings, a) for a in (Action.MOVE_FORWARD, Action.MOVE_LEFT,
-                                                    Action.MOVE_BACK, Action.MOVE_RIGHT))
+        return ["Left stick move   Right stick look   LT/RT down/up   Y AO mode   Start pause",
+                "L stick move   R stick look   LT/RT down/up   Start pause",
+                "L stick move  R stick look  Start pause"]
+    keys = [_key(bindings, a) for a in (Action.MOVE_FORWARD, Action.MOVE_LEFT,
+                                        Action.MOVE_BACK, Action.MOVE_RIGHT)]
+    # Single letters read as one word (WASD); a rebound key with a long name needs slashes.
+    move = "".join(keys) if all(len(k) == 1 for k in keys) else "/".join(keys)
     updown = f"{_key(bindings, Action.MOVE_UP)}/{_key(bindings, Action.MOVE_DOWN)}"
     look_hint = "mouse look" if captured_mouse else "drag to look"
-    return (f"{move} move   {updown} up/down   {look_hint}   Esc pause   "
-            f"{_key(bindings, Action.NEXT_AO_MODE)} AO mode   "
-            f"{_key(bindings, Action.TOGGLE_PANEL)} tuning   {READOUT_KEY_NAME} stats")
+    mode, panel = _key(bindings, Action.NEXT_AO_MODE), _key(bindings, Action.TOGGLE_PANEL)
+    return [f"{move} move   {updown} up/down   {look_hint}   Esc pause   {mode} AO mode   "
+            f"{panel} tuning   {READOUT_KEY_NAME} stats",
+            f"{move} move   {updown} up/down   {look_hint}   Esc pause   {mode} AO mode",
+            f"{move} move  {updown} up/down  Esc pause"]
+
+
+def hint_text(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = False) -> str:
+    """The full hint line (see `hint_texts`)."""
+    return hint_texts(bindings, device, captured_mouse)[0]
 
 
 class GameHud:
@@ -104,6 +115,7 @@ class GameHud:
         self.time_fraction = 1.0
         self.low_time = False
         self.readout_origin = (8, 8)
+        self._hints: list[str] = [""]
         self._panels: list[tuple[tuple[float, float, float, float], Any]] = []
         self._bar: tuple[float, float, float, float] = (0, 0, 0, 0)
 
@@ -111,15 +123,22 @@ class GameHud:
     def labels(self) -> list[Label]:
         return [self.score_label, self.orbs_label, self.time_label, self.hint_label]
 
-    def update(self, game_round: Round, screen: tuple[int, int], hint: str) -> None:
-        """Set the texts for `game_round` and lay everything out for `screen`."""
+    def update(self, game_round: Round, screen: tuple[int, int],
+               hint: str | list[str]) -> None:
+        """Set the texts for `game_round` and lay everything out for `screen`.
+
+        Args:
+            game_round: the round shown.
+            screen: the window's (width, height).
+            hint: the hint line, or several, longest first: the longest that fits is shown.
+        """
+        self._hints = [hint] if isinstance(hint, str) else list(hint)
         self.score_label.text = f"Score {game_round.score}"
         self.orbs_label.text = f"Orbs {len(game_round.collected)} / {len(game_round.orbs)}"
         self.time_label.text = format_time(game_round.time_left)
         self.low_time = game_round.time_left <= LOW_TIME
         self.time_label.color = BAR_LOW if self.low_time else look.TITLE_COLOR
         self.time_fraction = max(0.0, min(1.0, game_round.time_left / game_round.duration))
-        self.hint_label.text = hint
         self._layout(screen)
 
     def _layout(self, screen: tuple[int, int]) -> None:
@@ -130,12 +149,7 @@ class GameHud:
         small = max(9, look.scaled(17, height))
         self.score_label.text_size = self.time_label.text_size = big
         self.orbs_label.text_size = small
-        # The hint shrinks to fit the width (down to 8 px) rather than run off the screen.
-        hint_size = max(8, look.scaled(15, height))
-        self.hint_label.text_size = hint_size
-        while hint_size > 8 and self.hint_label.size[0] > width - 2 * (margin + pad):
-            hint_size -= 1
-            self.hint_label.text_size = hint_size
+        self._fit_hint(width - 2 * (margin + pad), max(8, look.scaled(15, height)))
 
         score_w = max(self.score_label.size[0], self.orbs_label.size[0])
         score_h = self.score_label.size[1] + self.orbs_label.size[1]
@@ -158,6 +172,17 @@ class GameHud:
         self._panels = [((lx, ly, *left_box), PANEL_COLOR), ((rx, ry, *right_box), PANEL_COLOR),
                         ((hx, hy, *hint_box), PANEL_COLOR)]
         self.readout_origin = (lx, ly + left_box[1] + pad)
+
+    def _fit_hint(self, room: float, size: int) -> None:
+        """The longest hint that fits `room` at `size` px, shrinking (to 8 px) only the last."""
+        label = self.hint_label
+        label.text_size = size
+        for text in self._hints:
+            label.text = text
+            if label.size[0] <= room:
+                return
+        while label.text_size > 8 and label.size[0] > room:
+            label.text_size -= 1
 
     @property
     def rects(self) -> list[tuple[float, float, float, float]]:
@@ -190,4 +215,4 @@ def covered_fraction(rects: Iterable[tuple[float, float, float, float]],
 
 
 __all__ = ["GAMEPAD", "KEYBOARD", "GameHud", "anchored", "covered_fraction", "hint_text",
-           "overlaps"]
+           "hint_texts", "overlaps"]

@@ -28,7 +28,7 @@ from states.common import weak_callback
 from states.highscores import DEFAULT_NAME, save_for, table_for
 from states.name_field import NameField
 from states.objective import RoundResult, format_time
-from states.screen_layout import button_column, readable
+from states.screen_layout import button_column, column_height, readable
 
 log = logging.getLogger(__name__)
 
@@ -165,7 +165,9 @@ class ResultsState(State):
             return
         self._laid_out_for = size
         width, height = size
-        button_column(self.buttons.values(), size, top=height * 0.58)
+        column = column_height(len(self.buttons), height)
+        button_column(self.buttons.values(), size,
+                      top=min(height * 0.58, height - column - readable(24, height, 6)))
         self.field.layout(width / 2, height * 0.64, min(width - 16, readable(360, height, 140)),
                           readable(26, height, 11))
 

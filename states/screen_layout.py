@@ -25,8 +25,8 @@ def readable(value: float, height: int, minimum: int = MIN_TEXT) -> int:
 def button_column(buttons: Iterable[Any], size: tuple[int, int], top: float) -> float:
     """Stack buttons centred, the first one's top at `top`; returns the column's bottom."""
     width, height = size
-    button_size = (min(width - 8, readable(300, height, 120)), readable(52, height, 17))
-    spacing = readable(14, height, 3)
+    button_size = (min(width - 8, readable(300, height, 120)), readable(52, height, 18))
+    spacing = readable(14, height, 6)
     text_size = readable(21, height, MIN_TEXT)
     buttons = list(buttons)
     look.column(buttons, centre_x=width / 2, top=top, button_size=button_size,
@@ -34,4 +34,9 @@ def button_column(buttons: Iterable[Any], size: tuple[int, int], top: float) -> 
     return top + len(buttons) * (button_size[1] + spacing) - spacing
 
 
-__all__ = ["MIN_TEXT", "button_column", "readable"]
+def column_height(count: int, height: int) -> float:
+    """How tall `button_column` makes a column of `count` buttons."""
+    return count * (readable(52, height, 18) + readable(14, height, 6)) - readable(14, height, 6)
+
+
+__all__ = ["MIN_TEXT", "button_column", "column_height", "readable"]
