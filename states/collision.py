@@ -42,6 +42,10 @@ class SphereCollider:
     center: tuple[float, float, float]
     radius: float
 
+    def bounds(self) -> tuple[np.ndarray, float]:
+        """A sphere (centre, radius) around the solid, for quick rejection."""
+        return _vector(self.center), float(self.radius)
+
     def closest_point(self, p: np.ndarray) -> np.ndarray:
         c = _vector(self.center)
         d = p - c
@@ -70,6 +74,10 @@ class CylinderCollider:
     bottom: float
     top: float
 
+    def bounds(self) -> tuple[np.ndarray, float]:
+        half = (self.top - self.bottom) / 2
+        return np.array([self.x, self.bottom + half, self.z]), float(np.hypot(self.radius, half))
+
     def closest_point(self, p: np.ndarray) -> np.ndarray:
         dx, dz = p[0] - self.x, p[2] - self.z
         planar = math.hypot(dx, dz)
@@ -96,6 +104,10 @@ class BoxCollider:
 
     low: tuple[float, float, float]
     high: tuple[float, float, float]
+
+    def bounds(self) -> tuple[np.ndarray, float]:
+        low, high = _vector(self.low), _vector(self.high)
+        return (low + high) / 2, float(np.linalg.norm(high - low) / 2)
 
     def closest_point(self, p: np.ndarray) -> np.ndarray:
         return np.clip(p, _vector(self.low), _vector(self.high))
@@ -149,16 +161,30 @@ class Arena:
     high: tuple[float, float, float]
     radius: float = CAMERA_RADIUS
 
+    def __post_init__(self) -> None:
+        self.colliders = tuple(self.colliders)
+        bounds = [c.bounds() for c in self.colliders]
+        self._centres = np.array([b[0] for b in bounds]).reshape(-1, 3)
+        self._reaches = np.array([b[1] for b in bounds])
+        self._low, self._high = _vector(self.low), _vector(self.high)
+
+    def near(self, p: np.ndarray, radius: float) -> list[Collider]:
+        """The colliders whose bounding spheres a sphere at `p` may touch."""
+        if not self.colliders:
+            return []
+        distance = np.linalg.norm(self._centres - p, axis=1)
+        return [self.colliders[i] for i in np.flatnonzero(distance < self._reaches + radius)]
+
     def clamp(self, p: np.ndarray) -> np.ndarray:
         """`p` kept inside the arena's bounds."""
-        return np.clip(p, _vector(self.low), _vector(self.high))
+        return np.clip(p, self._low, self._high)
 
     def penetration(self, p: Iterable[float], radius: float | None = None) -> float:
         """How deep a sphere at `p` reaches into the deepest collider (0 when clear)."""
         r = self.radius if radius is None else radius
         point = _vector(p)
         worst = 0.0
-        for collider in self.colliders:
+        for collider in self.near(point, r):
             distance = float(np.linalg.norm(point - collider.closest_point(point)))
             worst = max(worst, r - distance)
         return worst
@@ -167,16 +193,17 @@ class Arena:
                  tolerance: float = 1e-6) -> bool:
         """True when a sphere at `p` overlaps no collider and lies inside the bounds."""
         point = _vector(p)
-        inside = bool(np.all(point >= _vector(self.low) - tolerance)
-                      and np.all(point <= _vector(self.high) + tolerance))
+        inside = bool(np.all(point >= self._low - tolerance)
+                      and np.all(point <= self._high + tolerance))
         return inside and self.penetration(point, radius) <= tolerance
 
     def resolve(self, p: Iterable[float]) -> np.ndarray:
         """`p` pushed out of every collider and into the bounds (a few rounds)."""
         point = self.clamp(_vector(p))
+        nearby = self.near(point, 2 * self.radius)
         for _ in range(RESOLVE_PASSES):
             deepest = 0.0
-            for collider in self.colliders:
+            for collider in nearby:
                 point, depth = _push_out(point, self.radius, collider)
                 deepest = max(deepest, depth)
             point = self.clamp(point)

@@ -50,7 +50,8 @@ class SharedBaker:
     the end), so instead a bake is *reused*: a request for a scene and radius
     already baking, or baked, gets the same Future. Three quick exits and
     returns while a bake runs therefore cost one bake on one thread, not four.
-    A queued bake nobody waits for any more is cancelled before it starts.
+    A queued bake that nobody waits for any more is cancelled when a different
+    one is asked for, so a player stepping through radii does not queue them all.
 
     Args:
         keep: how many finished bakes to remember (each is one float per vertex).
@@ -73,6 +74,7 @@ class SharedBaker:
         with self._lock:
             job = self._jobs.get(key)
             if job is None or job.cancelled() or (job.done() and job.exception() is not None):
+                self._cancel_unwanted()
                 if self._executor is None:
                     self._executor = ThreadPoolExecutor(max_workers=1,
                                                         thread_name_prefix="guikit-bake")
@@ -84,12 +86,15 @@ class SharedBaker:
             return job
 
     def release(self, user: Any) -> None:
-        """`user` no longer waits: cancel queued bakes that nobody else wants."""
+        """`user` no longer waits for its bakes (they finish, for the next one who asks)."""
         with self._lock:
-            for key, users in list(self._users.items()):
+            for users in self._users.values():
                 users.discard(user)
-                if not users and self._jobs[key].cancel():
-                    del self._jobs[key], self._users[key]
+
+    def _cancel_unwanted(self) -> None:
+        for key, users in list(self._users.items()):
+            if not users and self._jobs[key].cancel():
+                del self._jobs[key], self._users[key]
 
     def _forget_old(self, newest: tuple[str, float]) -> None:
         finished = [k for k, job in self._jobs.items() if job.done() and k != newest]

@@ -140,8 +140,8 @@ class HighScoreTable:
         _remove_stale_temporaries(target)
         try:
             raw = target.read_bytes()
-        except FileNotFoundError:
-            return cls()
+        except (FileNotFoundError, NotADirectoryError):
+            return cls()  # nothing saved yet (saving says so if the folder cannot be made)
         except OSError as error:
             return _unusable(target, f"cannot read it: {error}", suffix=None)
         try:
