@@ -1,0 +1,322 @@
+"""The game played through demo.build_app with guikit.testing.Driver, and its parts in a stack."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from game_support import fly_to
+
+from demo import build_app
+from guikit import StateStack
+from guikit.events import (
+    ControllerAxis,
+    ControllerAxisMoved,
+    ControllerButton,
+    ControllerButtonPressed,
+    ControllerRemoved,
+    Key,
+    KeyPressed,
+    MouseMoved,
+)
+from guikit.input import KeyBindings
+from guikit.scene.geometry import box, grid, scaling, translation
+from guikit.scene.scene import TILE, Scene, SceneObject
+from guikit.testing import Driver
+from states import GAME, HIGHSCORES, PAUSE, RESULTS, register_states
+from states.actions import DEFAULT_KEYS, Action
+from states.game_scene import GameScene, SharedBaker
+from states.highscores import HighScoreTable
+from states.hud import GameHud, covered_fraction, overlaps
+from states.objective import Round, place_orbs
+
+SMALL = (320, 180)
+
+
+def ids(app_or_stack) -> list[str]:
+    stack = getattr(app_or_stack, "stack", app_or_stack)
+    return [state.state_id for state in stack.states]
+
+
+@pytest.fixture(autouse=True)
+def quiet_audio(monkeypatch):
+    # SDL's dummy driver: the mixer opens and plays into nothing, on any machine.
+    monkeypatch.setenv("SDL_AUDIODRIVER", "dummy")
+
+
+@pytest.fixture
+def context(tmp_path):
+    return SimpleNamespace(bindings=KeyBindings(DEFAULT_KEYS),
+                           bindings_path=tmp_path / "keys.json", window_size=(1280, 720))
+
+
+def game_stack(context) -> tuple[StateStack, object]:
+    stack = StateStack(context)
+    register_states(stack)
+    stack.push(GAME)
+    stack.apply_pending_changes()
+    return stack, stack.top
+
+
+def test_a_whole_game_collect_an_orb_run_out_the_clock_enter_a_name(tmp_path):
+    app = build_app(headless=True, size=SMALL, config_dir=tmp_path)
+    app.context.round_seconds = 5.0
+    with app:
+        drive = Driver(app)
+        drive.tap("Return")  # title
+        drive.tap("Return")  # Play
+        assert ids(app) == [GAME]
+        game = app.stack.top
+        orb = game.round.orbs[0]
+        fly_to(drive, game, orb.position)
+        assert game.round.collected == {0}
+        assert game.round.score == orb.points
+        assert game.hud.score_label.text == f"Score {orb.points}"
+        assert game.hud.orbs_label.text == f"Orbs 1 / {len(game.round.orbs)}"
+        drive.step(math.ceil(game.round.time_left * 60) + 2)  # the clock runs out
+        assert ids(app) == [RESULTS]
+        results = app.stack.top
+        assert results.entering_name and results.result.score == orb.points
+        drive.type_text("Ada\x07 Lovelace, Countess of Lovelace")  # replaces "Player"
+        assert results.field.text == "Ada Lovelace, Co"  # no bell, sixteen characters
+        drive.tap("Return")
+        assert not results.entering_name and results.rank == 0
+        saved = HighScoreTable.load(tmp_path / "highscores.json").entries
+        assert [(e.name, e.score, e.orbs) for e in saved] == [("Ada Lovelace, Co", orb.points, 1)]
+        drive.tap("Down")
+        drive.tap("Return")  # High Scores
+        assert ids(app) == [RESULTS, HIGHSCORES]
+        frame = drive.frame_pixels()
+        name = app.stack.top.rows[0][1]
+        x, y = (int(v) for v in name.position)
+        w, h = (int(v) for v in name.size)
+        patch = frame[y:y + h, x:x + w, :3].astype(int)
+        assert ((patch[..., 0] > 200) & (patch[..., 2] < 140)).any()  # drawn, in the accent
+        drive.tap("Escape")
+        assert ids(app) == [RESULTS]
+
+    # The next start reads the table back.
+    again = build_app(headless=True, size=SMALL, config_dir=tmp_path)
+    with again:
+        again.stack.push(HIGHSCORES)  # the menu's High Scores button pushes this id
+        again.stack.apply_pending_changes()
+        Driver(again).step(2)
+        row = [label.text for label in again.stack.top.rows[0]]
+        assert row[:3] == ["1.", "Ada Lovelace, Co", str(orb.points)]
+
+
+def test_clearing_every_orb_ends_the_round_with_a_time_bonus(context):
+    stack, game = game_stack(context)
+    for orb in game.round.orbs:
+        game.camera.position = np.array(orb.position)
+        stack.update(1 / 60)
+    assert ids(stack) == [RESULTS]
+    result = context.last_result
+    assert result.cleared and result.collected == result.total == 11
+    points = sum(o.points for o in game.round.orbs)
+    assert result.bonus > 0 and result.score == points + result.bonus
+    assert stack.top.heading == "All orbs collected!"
+
+
+def test_a_score_that_does_not_enter_the_table_asks_no_name(context):
+    table = HighScoreTable()
+    for score in range(1000, 2000, 100):
+        table.add("pro", score)
+    context.highscores = table
+    context.last_result = type(context)(score=100, seconds=90.0, collected=1, total=11,
+                                        cleared=False, bonus=0)
+    stack = StateStack(context)
+    register_states(stack)
+    stack.push(RESULTS)
+    stack.apply_pending_changes()
+    results = stack.top
+    assert not results.entering_name
+    stack.handle_event(KeyPressed(Key.RETURN))
+    from guikit.events import KeyReleased
+
+    stack.handle_event(KeyReleased(Key.RETURN))  # Play again
+    assert ids(stack) == [GAME]
+
+
+def test_the_hint_follows_rebinding_and_the_device_used_last(context):
+    context.bindings.assign(Action.NEXT_AO_MODE, Key.K)
+    stack, game = game_stack(context)
+    assert "K AO mode" in game.hints()[0] and "M AO mode" not in game.hints()[0]
+    assert game.hints()[0].startswith("WASD move")
+    stack.handle_event(ControllerAxisMoved(ControllerAxis.LEFT_X, 0.9))
+    assert game.hints()[0].startswith("Left stick move")
+    stack.handle_event(KeyPressed(Key.J))
+    assert game.hints()[0].startswith("WASD move")
+    context.bindings.assign(Action.MOVE_FORWARD, Key.UP)
+    assert game.hints()[0].startswith("Up/A/S/D move")
+
+
+def test_the_left_stick_moves_and_the_right_stick_looks(context):
+    stack, game = game_stack(context)
+    start, yaw = game.camera.position.copy(), game.camera.yaw
+    stack.handle_event(ControllerAxisMoved(ControllerAxis.LEFT_Y, -1.0))  # pushed forward
+    for _ in range(30):
+        stack.update(1 / 60)
+    assert game.camera.position[2] - start[2] > 2.5
+    stack.handle_event(ControllerAxisMoved(ControllerAxis.LEFT_Y, 0.1))  # inside the dead zone
+    here = game.camera.position.copy()
+    stack.update(1 / 60)
+    assert np.array_equal(game.camera.position, here)
+    stack.handle_event(ControllerAxisMoved(ControllerAxis.RIGHT_X, 1.0))
+    stack.update(1 / 60)
+    assert game.camera.yaw < yaw  # right turns right (a negative yaw)
+    stack.handle_event(ControllerAxisMoved(ControllerAxis.RIGHT_X, 0.0))
+    stack.handle_event(ControllerButtonPressed(ControllerButton.START))
+    assert ids(stack) == [GAME, PAUSE]
+
+
+def test_unplugging_the_controller_mid_game_pauses_and_stops_the_drift(context):
+    stack, game = game_stack(context)
+    stack.handle_event(ControllerAxisMoved(ControllerAxis.LEFT_Y, -1.0))
+    stack.update(1 / 60)
+    stack.handle_event(ControllerRemoved(3))
+    assert ids(stack) == [GAME, PAUSE]
+    assert game.axes == {}
+    clock = game.clock
+    stack.update(1 / 60)
+    assert game.clock == clock
+
+
+def test_captured_mouse_look_turns_without_a_button(context):
+    stack, game = game_stack(context)
+    yaw = game.camera.yaw
+    stack.handle_event(MouseMoved(100, 100))
+    stack.handle_event(MouseMoved(140, 100))
+    assert game.camera.yaw == yaw  # no button, no capture: the pointer just moves
+    context.mouse_capture = True
+    stack.update(1 / 60)
+    stack.handle_event(MouseMoved(180, 100))
+    assert game.camera.yaw == pytest.approx(yaw - 0.005 * 40)
+    assert "mouse look" in game.hints()[0]
+    stack.handle_event(MouseMoved(float("nan"), 100))
+    stack.handle_event(MouseMoved(200, float("inf")))
+    assert math.isfinite(game.camera.yaw) and math.isfinite(game.camera.pitch)
+
+
+def test_f3_hides_and_shows_the_frame_time_readout(context):
+    stack, game = game_stack(context)
+    assert game._view.hud_lines()[0][0] == "AO mode: ssao"
+    stack.handle_event(KeyPressed(Key.F3))
+    assert game._view.hud_lines() == [] and context.show_frame_time is False
+    stack.handle_event(KeyPressed(Key.TAB))  # the tuning panel shows whatever F3 says
+    assert len(game._view.hud_lines()) > 6
+
+
+@pytest.mark.parametrize("size", [(320, 180), (640, 360), (1280, 720), (2560, 1440),
+                                  (3840, 2160), (720, 1280)])
+def test_the_hud_fits_any_window_and_leaves_the_middle_free(context, size):
+    context.window_size = size
+    hud = GameHud(context)
+    arena_round = Round(place_orbs(_arena()), duration=90.0)
+    from states.hud import hint_texts
+
+    hud.update(arena_round, size, hint_texts(context.bindings))
+    width, height = size
+    rects = hud.rects
+    for rect in rects:
+        x, y, w, h = rect
+        assert x >= 0 and y >= 0 and x + w <= width and y + h <= height, (rect, size)
+    for index, a in enumerate(rects):
+        for b in rects[index + 1:]:
+            assert not overlaps(a, b), (a, b)
+    middle = (width * 0.25, height * 0.25, width * 0.5, height * 0.5)
+    assert not any(overlaps(rect, middle) for rect in rects)
+    assert covered_fraction(rects, size) < 0.12
+    for label in hud.labels:
+        assert label.text_size >= 8
+
+
+def _arena():
+    from states.collision import arena_for_scene
+    from states.game_scene import shared_demo_scene
+
+    return arena_for_scene(shared_demo_scene())
+
+
+def _project(camera, point, size) -> tuple[int, int]:
+    clip = camera.projection_matrix(size[0] / size[1]) @ camera.view_matrix() @ [*point, 1.0]
+    ndc = clip[:3] / clip[3]
+    return round((ndc[0] + 1) / 2 * size[0]), round((1 - ndc[1]) / 2 * size[1])
+
+
+def test_orbs_glow_in_the_view_and_hide_behind_columns(tmp_path):
+    size = (320, 180)
+    app = build_app(headless=True, size=size, config_dir=tmp_path)
+    with app:
+        drive = Driver(app)
+        drive.tap("Return")
+        drive.tap("Return")
+        game = app.stack.top
+        game.camera.position = np.array([0.0, 1.6, -14.0])
+        orb = game.round.orbs[3]
+        # Face the orb, from in the open.
+        direction = np.array(orb.position) - game.camera.position
+        game.camera.yaw = math.atan2(direction[0], direction[2])
+        game.camera.pitch = math.asin(direction[1] / np.linalg.norm(direction))
+        drive.step(2)
+        x, y = _project(game.camera, orb.position, size)
+        assert 0 <= x < size[0] and 0 <= y < size[1]
+
+        def pixel_with_and_without_orbs():
+            drive.step(1)
+            lit = drive.frame_pixels()[y, x, :3].astype(int)
+            game.round.collected = set(range(len(game.round.orbs)))
+            drive.step(1)
+            dark = drive.frame_pixels()[y, x, :3].astype(int)
+            game.round.collected = set()
+            return lit, dark
+
+        lit, dark = pixel_with_and_without_orbs()
+        assert (lit - dark).sum() > 150  # a bright core where the orb is
+        # Now put a column between the camera and an orb beside it.
+        column = np.array([-5.0, 0.0, 0.0])
+        target = np.array(game.round.orbs[1].position)  # the orb near the column at x -5, z 0
+        away = (column - target) * np.array([1, 0, 1])
+        away /= np.linalg.norm(away)
+        game.camera.position = np.array([*(column + away * 3.0)[:1], target[1],
+                                         (column + away * 3.0)[2]])
+        direction = target - game.camera.position
+        game.camera.yaw = math.atan2(direction[0], direction[2])
+        game.camera.pitch = 0.0
+        x, y = _project(game.camera, target, size)
+        assert 0 <= x < size[0] and 0 <= y < size[1]  # in view, so only the column can hide it
+        lit, dark = pixel_with_and_without_orbs()
+        assert np.abs(lit - dark).max() <= 6  # hidden by the column
+
+
+def test_leaving_the_game_while_it_bakes_reuses_the_bake(monkeypatch, tmp_path):
+    # Issue 14.6: three quick exits ran four bake threads. Now every request for
+    # the same scene and radius shares one bake on one worker thread.
+    monkeypatch.setenv("GUIKIT_BAKE_CACHE", str(tmp_path / "bake"))
+    scene = Scene([SceneObject("floor", grid(20.0, 30.0, 20, 20), TILE),
+                   SceneObject("box", box().transformed(translation(0, 0.5, 0)
+                                                        @ scaling(2, 1, 2)), TILE)])
+    baker = SharedBaker()
+    radius = GameScene().params.radius
+    futures = []
+    for _ in range(4):
+        game = GameScene(scene=scene, profile=False)
+        game.baker = baker
+        game.set_mode("baked")
+        futures.append(game.request_bake())
+        game.release()  # the player leaves at once
+    assert all(future is futures[0] for future in futures)
+    assert baker.submitted == 1
+    access = futures[0].result(timeout=120)
+    assert access.shape == (len(scene.merged.positions),)
+    assert len(baker._executor._threads) == 1
+    # A new radius is a new bake; asking again for the first one still reuses it.
+    other = GameScene(scene=scene, profile=False)
+    other.baker = baker
+    other.params.radius = 1.5
+    other.request_bake().result(timeout=120)
+    other.params.radius = radius
+    assert other.request_bake() is futures[0]
+    assert baker.submitted == 2 and len(baker._executor._threads) == 1
