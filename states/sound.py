@@ -30,7 +30,12 @@ def sound_files() -> dict[str, Path]:
 
 
 def audio(context: Any) -> Any:
-    """The context's AudioPlayer, made and opened on first use (None without a context)."""
+    """The context's AudioPlayer, made on first use (None without a context).
+
+    The device is opened only for a context that belongs to an application
+    (``context.app``), which closes it on exit; states on a bare StateStack
+    (tests, tools) get a player that stays silent.
+    """
     if context is None:
         return None
     player = getattr(context, "audio", None)
@@ -41,10 +46,10 @@ def audio(context: Any) -> Any:
         player = AudioPlayer(sound_files(), SOUND_DIR / f"{MUSIC}.wav",
                              volumes if isinstance(volumes, Volumes) else None)
         context.audio = player
-        player.open()
         app = getattr(context, "app", None)
-        if app is not None and hasattr(app, "on_close"):
+        if app is not None and callable(getattr(app, "on_close", None)):
             app.on_close(player.close)
+            player.open()
     return player
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import time
 from types import SimpleNamespace
 
 import numpy as np
@@ -11,6 +12,7 @@ from game_support import fly_to
 
 from demo import build_app
 from guikit import StateStack
+from guikit.audio import Volumes
 from guikit.events import (
     ControllerAxis,
     ControllerAxisMoved,
@@ -60,22 +62,33 @@ def game_stack(context) -> tuple[StateStack, object]:
     return stack, stack.top
 
 
-def test_a_whole_game_collect_an_orb_run_out_the_clock_enter_a_name(tmp_path):
+def test_a_whole_game_collect_an_orb_run_out_the_clock_enter_a_name(tmp_path, monkeypatch):
+    sound_file = tmp_path / "audio.raw"
+    monkeypatch.setenv("SDL_AUDIODRIVER", "disk")  # what the game plays lands in a file
+    monkeypatch.setenv("SDL_DISKAUDIOFILE", str(sound_file))
     app = build_app(headless=True, size=SMALL, config_dir=tmp_path)
-    app.context.round_seconds = 5.0
+    app.context.round_seconds = 20.0
+    app.context.volumes = Volumes(music=0.0)  # so the only sound is the pickup's
     with app:
         drive = Driver(app)
         drive.tap("Return")  # title
         drive.tap("Return")  # Play
         assert ids(app) == [GAME]
         game = app.stack.top
+        assert app.context.audio.available
+        silence_until = sound_file.stat().st_size // 2
         orb = game.round.orbs[0]
         fly_to(drive, game, orb.position)
         assert game.round.collected == {0}
         assert game.round.score == orb.points
         assert game.hud.score_label.text == f"Score {orb.points}"
         assert game.hud.orbs_label.text == f"Orbs 1 / {len(game.round.orbs)}"
-        drive.step(math.ceil(game.round.time_left * 60) + 2)  # the clock runs out
+        time.sleep(1.0)  # the disk driver writes at the speed of a real device
+        samples = np.frombuffer(sound_file.read_bytes(), "<i2")
+        assert np.abs(samples[:silence_until]).max() == 0
+        assert np.abs(samples[silence_until:]).max() > 3000  # the pickup chime
+        game.round.time_left = 1.0  # skip to the last second
+        drive.step(62)  # the clock runs out
         assert ids(app) == [RESULTS]
         results = app.stack.top
         assert results.entering_name and results.result.score == orb.points
