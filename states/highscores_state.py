@@ -2,7 +2,7 @@
 
 Reached from the menu and from the Results screen; Back (or Escape, or a
 controller's B) pops it, returning to whichever screen opened it. The row just
-added (``context.last_rank``) is drawn in the accent colour. The rows are
+added (``context.last_entry``) is drawn in the accent colour. The rows are
 Labels in a column for now; a ListView replaces them once the widget set lands.
 """
 
@@ -42,7 +42,8 @@ class HighScoresState(State):
     def __init__(self, stack: StateStack, context: Any) -> None:
         super().__init__(stack, context)
         self.table = table_for(context)
-        self.highlight = getattr(context, "last_rank", None)
+        last = getattr(context, "last_entry", None)
+        self.highlight = next((i for i, e in enumerate(self.table.entries) if e is last), None)
         bold, regular = look.font(context, bold=True), look.font(context)
         self.rows: list[list[Label]] = []
         for index, texts in enumerate(row_texts(self.table)[:TABLE_SIZE]):

@@ -92,7 +92,7 @@ class ResultsState(State):
         self.rank = self.table.add(name, self.result.score, self.result.seconds,
                                    self.result.collected)
         self.context.player_name = name
-        self.context.last_rank = self.rank
+        self.context.last_entry = self.table.entries[self.rank] if self.rank is not None else None
         save_for(self.context)
         self.entering_name = False
         sound.play(self.context, "accept")
