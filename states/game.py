@@ -68,6 +68,9 @@ NEAR_PLANE = 0.15
 READOUT_KEY = Key.F3
 """Shows or hides the frame-time readout."""
 
+FLASH_SECONDS = 1.2
+"""How long "+100" stays beside the score after a pickup."""
+
 
 def make_camera() -> FlyCamera:
     """The camera the game starts with: behind the scene's centre, looking slightly down."""
@@ -117,6 +120,7 @@ class GameState(State):
         self._mouse_from: tuple[float, float] | None = None
         self._relative_mouse = False
         self._finished = False
+        self._flash_until = 0.0
         sound.start_music(context)
 
     # -- input --------------------------------------------------------------------------------
@@ -219,8 +223,14 @@ class GameState(State):
 
             self._turn(*mouse_capture.relative_motion())
         self._move(dt)
-        for _ in self.round.collect_near(self.camera.position, self.arena.radius):
+        taken = self.round.collect_near(self.camera.position, self.arena.radius)
+        if taken:
             sound.play(self.context, "pickup")
+            points = sum(self.round.orbs[i].points for i in taken)
+            self.hud.flash(f"+{points}")
+            self._flash_until = self.clock + FLASH_SECONDS
+        elif self.clock >= self._flash_until:
+            self.hud.flash("")
         for _ in self.round.tick(dt):
             sound.play(self.context, "warning")
         if self.round.finished:
@@ -309,5 +319,5 @@ class GameState(State):
                         ORB_RADIUS, self.clock)
 
 
-__all__ = ["MOUSE_TURN", "MOVE_SPEED", "NEAR_PLANE", "READOUT_KEY", "START_PITCH",
+__all__ = ["FLASH_SECONDS", "MOUSE_TURN", "MOVE_SPEED", "NEAR_PLANE", "READOUT_KEY", "START_PITCH",
            "START_POSITION", "GameState", "make_camera", "stick"]

@@ -17,6 +17,7 @@ from states import look, sound
 from states.common import weak_callback
 from states.highscores import TABLE_SIZE, table_for
 from states.objective import format_time
+from states.pad_nav import navigate
 from states.screen_layout import button_column, column_height, readable
 
 EMPTY_TEXT = "No scores yet: play a round!"
@@ -77,7 +78,8 @@ class HighScoresState(State):
                 DEFAULT_ACTIONS.action_for(event) is UIAction.CANCEL:
             self._back()
             return False
-        self.container.handle_event(event)
+        if not navigate(self.container, event):
+            self.container.handle_event(event)
         return False
 
     def _layout(self, size: tuple[int, int]) -> None:

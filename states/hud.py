@@ -112,6 +112,8 @@ class GameHud:
         self.orbs_label = Label("", font=regular, color=look.ACCENT_COLOR)
         self.time_label = Label("", font=bold, color=look.TITLE_COLOR)
         self.hint_label = Label("", font=regular, color=look.SUBTLE_COLOR)
+        self.flash_label = Label("", font=bold, color=look.ACCENT_COLOR)
+        """"+100" beside the score for a moment after a pickup ("" when nothing to show)."""
         self.time_fraction = 1.0
         self.low_time = False
         self.readout_origin = (8, 8)
@@ -121,7 +123,12 @@ class GameHud:
 
     @property
     def labels(self) -> list[Label]:
-        return [self.score_label, self.orbs_label, self.time_label, self.hint_label]
+        return [self.score_label, self.orbs_label, self.time_label, self.hint_label,
+                self.flash_label]
+
+    def flash(self, text: str) -> None:
+        """Show `text` (e.g. "+250") beside the score until `flash("")`."""
+        self.flash_label.text = text
 
     def update(self, game_round: Round, screen: tuple[int, int],
                hint: str | list[str]) -> None:
@@ -157,6 +164,8 @@ class GameHud:
         lx, ly = anchored(left_box, screen, "top-left", margin)
         self.score_label.position = (lx + pad, ly + pad)
         self.orbs_label.position = (lx + pad, ly + pad + self.score_label.size[1])
+        self.flash_label.text_size = big
+        self.flash_label.position = (lx + left_box[0] + pad, ly + pad)
 
         bar_w = max(self.time_label.size[0], look.scaled(160, height))
         bar_h = max(3, look.scaled(8, height))

@@ -28,6 +28,7 @@ from states.common import weak_callback
 from states.highscores import DEFAULT_NAME, save_for, table_for
 from states.name_field import NameField
 from states.objective import RoundResult, format_time
+from states.pad_nav import navigate
 from states.screen_layout import button_column, column_height, readable
 
 log = logging.getLogger(__name__)
@@ -117,7 +118,8 @@ class ResultsState(State):
                 return False
             self._pressed.discard(event.key)
         before = self.container.selected_index
-        self.container.handle_event(event)
+        if not navigate(self.container, event):
+            self.container.handle_event(event)
         if self.container.selected_index != before:
             sound.play(self.context, "move")
         return False

@@ -83,6 +83,7 @@ def test_a_whole_game_collect_an_orb_run_out_the_clock_enter_a_name(tmp_path, mo
         assert game.round.score == orb.points
         assert game.hud.score_label.text == f"Score {orb.points}"
         assert game.hud.orbs_label.text == f"Orbs 1 / {len(game.round.orbs)}"
+        assert game.hud.flash_label.text == f"+{orb.points}"
         time.sleep(1.0)  # the disk driver writes at the speed of a real device
         samples = np.frombuffer(sound_file.read_bytes(), "<i2")
         assert np.abs(samples[:silence_until]).max() == 0
@@ -146,6 +147,13 @@ def test_a_score_that_does_not_enter_the_table_asks_no_name(context):
     stack.apply_pending_changes()
     results = stack.top
     assert not results.entering_name
+    # A controller works the buttons too: down to High Scores, A, then B back.
+    stack.handle_event(ControllerButtonPressed(ControllerButton.DPAD_DOWN))
+    stack.handle_event(ControllerButtonPressed(ControllerButton.A))
+    assert ids(stack) == [RESULTS, HIGHSCORES]
+    stack.handle_event(ControllerButtonPressed(ControllerButton.B))
+    assert ids(stack) == [RESULTS]
+    stack.handle_event(ControllerButtonPressed(ControllerButton.DPAD_UP))
     stack.handle_event(KeyPressed(Key.RETURN))
     from guikit.events import KeyReleased
 
