@@ -17,10 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
+from states.sound import SOUND_DIR
+
 RATE = 22050
 """Sample rate of every file (mono, 16-bit): plenty for these sounds, and small."""
-
-SOUND_DIR = Path(__file__).resolve().parents[1] / "states" / "sounds"
 
 
 def note(name: str) -> float:

@@ -118,6 +118,7 @@ class GameHud:
         self.low_time = False
         self.readout_origin = (8, 8)
         self._hints: list[str] = [""]
+        self._laid_out_for: tuple[Any, ...] | None = None
         self._panels: list[tuple[tuple[float, float, float, float], Any]] = []
         self._bar: tuple[float, float, float, float] = (0, 0, 0, 0)
 
@@ -139,13 +140,20 @@ class GameHud:
             screen: the window's (width, height).
             hint: the hint line, or several, longest first: the longest that fits is shown.
         """
-        self._hints = [hint] if isinstance(hint, str) else list(hint)
-        self.score_label.text = f"Score {game_round.score}"
-        self.orbs_label.text = f"Orbs {len(game_round.collected)} / {len(game_round.orbs)}"
-        self.time_label.text = format_time(game_round.time_left)
+        hints = [hint] if isinstance(hint, str) else list(hint)
+        score = f"Score {game_round.score}"
+        orbs = f"Orbs {len(game_round.collected)} / {len(game_round.orbs)}"
+        time_text = format_time(game_round.time_left)
         self.low_time = game_round.time_left <= LOW_TIME
-        self.time_label.color = BAR_LOW if self.low_time else look.TITLE_COLOR
         self.time_fraction = max(0.0, min(1.0, game_round.time_left / game_round.duration))
+        key = (tuple(screen), tuple(hints), score, orbs, time_text, self.low_time,
+               self.flash_label.text)
+        if key == self._laid_out_for:
+            return  # nothing to measure again: the labels keep their drawings
+        self._laid_out_for = key
+        self._hints = hints
+        self.score_label.text, self.orbs_label.text, self.time_label.text = score, orbs, time_text
+        self.time_label.color = BAR_LOW if self.low_time else look.TITLE_COLOR
         self._layout(screen)
 
     def _layout(self, screen: tuple[int, int]) -> None:

@@ -341,3 +341,17 @@ def test_leaving_the_game_while_it_bakes_reuses_the_bake(monkeypatch, tmp_path):
     other.params.radius = radius
     assert other.request_bake() is futures[0]
     assert baker.submitted == 2 and len(baker._executor._threads) == 1
+
+
+def test_a_drag_to_a_non_finite_pointer_position_leaves_the_view_intact(context):
+    # Issue 14.1: MouseMoved(inf) while dragging raised a math domain error; nan
+    # turned the yaw into nan and the frame black.
+    from guikit.events import MouseButtonPressed
+
+    stack, game = game_stack(context)
+    stack.handle_event(MouseButtonPressed(10, 10, 1))
+    for x, y in ((float("inf"), 10), (float("nan"), 10), (10, float("-inf"))):
+        stack.handle_event(MouseMoved(x, y))
+    stack.handle_event(MouseMoved(30, 10))
+    assert math.isfinite(game.camera.yaw) and math.isfinite(game.camera.pitch)
+    assert game.camera.yaw == pytest.approx(-0.005 * 20)  # the drag goes on from (10, 10)
