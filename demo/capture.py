@@ -156,14 +156,17 @@ def capture_hud(path: Path, size: tuple[int, int], mode: str) -> None:
     from guikit.gl import Framebuffer, read_pixels
     from guikit.imageio import save_png
     from guikit.render.gl import GLRenderer
-    from states.actions import Action
-    from states.game import make_camera
-    from states.game_scene import GameScene
 
-    scene = GameScene()
+    from ._layout import states_module
+
+    action = states_module("actions").Action
+    make_camera = states_module("game").make_camera
+    scene_type = states_module("game_scene").GameScene
+
+    scene = scene_type()
     scene.set_mode(mode)
-    scene.handle_action(Action.TOGGLE_PANEL)
-    scene.handle_action(Action.DEBUG_VIEW)  # the ambient map in the corner
+    scene.handle_action(action.TOGGLE_PANEL)
+    scene.handle_action(action.DEBUG_VIEW)  # the ambient map in the corner
     camera = make_camera()
     width, height = size
     with GLRenderer() as ui:
@@ -205,8 +208,12 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     from guikit.backends.sdl import SDLWindow
+    from guikit.scene.baked import available_modes, baked_mode_missing
 
-    modes = list(MODES) if args.mode == "all" else [args.mode]
+    if args.mode == "baked" and baked_mode_missing():
+        print(baked_mode_missing(), file=sys.stderr)
+        return 1
+    modes = list(available_modes()) if args.mode == "all" else [args.mode]
     window = SDLWindow("guikit capture", args.size, headless=True, vsync=False)
     try:
         run_capture(args.out, args.size, modes)

@@ -1,7 +1,7 @@
 """Synthesise the demo's sounds with numpy and write them as WAV files.
 
-``python -m demo.make_sounds`` (re)writes ``states/sounds/*.wav``, the package
-data the game plays: menu move, accept and back blips, the orb pickup chime,
+``python -m demo.make_sounds`` (re)writes ``guikit/data/sounds/*.wav``, the
+package data the game plays: menu move, accept and back blips, the orb pickup chime,
 the time-running-out beep, the results jingle and a quiet looping music bed.
 Everything is computed from fixed notes and a seeded generator, so running it
 again gives the same bytes (a test checks that the files in the package are
@@ -17,7 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
-from states.sound import SOUND_DIR
+from ._layout import states_module
+
+SOUND_DIR = states_module("sound").SOUND_DIR
+"""Where the WAV files go: the states package's sounds/ folder, as the game reads them."""
 
 RATE = 22050
 """Sample rate of every file (mono, 16-bit): plenty for these sounds, and small."""

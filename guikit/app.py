@@ -17,11 +17,13 @@ from types import SimpleNamespace, TracebackType
 from typing import TYPE_CHECKING, Any, Protocol, Self
 
 from guikit import events as ev
+from guikit.event_guard import EventGuard
 
 if TYPE_CHECKING:
     import numpy as np
 
     from guikit.render.base import Renderer
+    from guikit.theme import ThemeWatcher
 
 log = logging.getLogger(__name__)
 
@@ -107,6 +109,7 @@ class Application:
         self.fixed_step_per_frame = fixed_step_per_frame
         self.max_updates_per_frame = max_updates_per_frame
         self._posted: deque[ev.Event] = deque()
+        self._guard = EventGuard()
         self._cleanups: list[Callable[[], None]] = []
         self._running = False
         self._closed = False
@@ -114,6 +117,7 @@ class Application:
         self.last_frame_seconds = 0.0
         self._remaining_lag = 0.0
         self.clear_color = (0.0, 0.0, 0.0, 1.0)
+        self._theme_watcher: ThemeWatcher | None = None
         # The window comes first: it picks PyOpenGL's platform (EGL when offscreen),
         # which PyOpenGL fixes on its first import.
         self.window = SDLWindow(title, size, headless=headless, vsync=vsync, resizable=resizable)
@@ -159,6 +163,23 @@ class Application:
         """Run `cleanup` (e.g. releasing GL objects) when the application closes."""
         self._cleanups.append(cleanup)
 
+    def watch_theme(self, path: str | Path, *, interval: float = 0.25) -> ThemeWatcher:
+        """Draw with the theme file at `path` and reload it whenever it changes on disk.
+
+        The file is read now; a good one becomes `renderer.theme` at once. A file that
+        fails to load (now or after an edit) keeps the theme drawn so far and logs its
+        ThemeError once; the watcher's `error` holds it (e.g. for a --theme option to
+        report). The loop looks at the file at most every `interval` seconds.
+        """
+        from guikit.theme import Theme
+
+        def apply(theme: Theme) -> None:
+            self.renderer.theme = theme
+
+        self._theme_watcher = Theme.watch(path, apply, interval=interval)
+        self._theme_watcher.poll()
+        return self._theme_watcher
+
     def run(self, frames: int | None = None) -> None:
         """Run the loop until the stack is empty or a Quit arrives, or for `frames` frames.
 
@@ -198,8 +219,11 @@ class Application:
             self.stack.update(TIME_PER_UPDATE)
             if self.stack.is_empty:
                 return False
-        self._draw()
-        self.window.swap()
+        if self._theme_watcher is not None:
+            self._theme_watcher.poll()
+        if self._drawable():
+            self._draw()
+            self.window.swap()
         self.frames += 1
         self.last_frame_seconds = time.perf_counter() - start
         return True
@@ -216,13 +240,22 @@ class Application:
         incoming = self.window.poll_events()
         while self._posted:
             incoming.append(self._posted.popleft())
-        for event in incoming:
+        for raw in incoming:
+            # Clamped or dropped here, once for every state: see guikit.event_guard.
+            event = self._guard.check(raw)
+            if event is None:
+                continue
             if isinstance(event, ev.Resized):
                 self.context.window_size = (event.width, event.height)
             self.stack.handle_event(event)
             if isinstance(event, ev.Quit) or self.stack.is_empty:
                 return False
         return True
+
+    def _drawable(self) -> bool:
+        """False while the window has no area (minimised): nothing can be drawn into it."""
+        width, height = self.window.drawable_size
+        return width >= 1 and height >= 1
 
     def _draw(self) -> None:
         from OpenGL import GL

@@ -20,13 +20,13 @@ STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES)
 
 def register_states(stack: StateStack) -> None:
     """Register the demo's states on `stack` under the ids above."""
-    from states.game import GameState
-    from states.highscores_state import HighScoresState
-    from states.menu import MenuState
-    from states.pause import PauseState
-    from states.results import ResultsState
-    from states.settings import SettingsState
-    from states.title import TitleState
+    from .game import GameState
+    from .highscores_state import HighScoresState
+    from .menu import MenuState
+    from .pause import PauseState
+    from .results import ResultsState
+    from .settings import SettingsState
+    from .title import TitleState
 
     stack.register(TITLE, TitleState)
     stack.register(MENU, MenuState)

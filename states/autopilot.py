@@ -14,8 +14,9 @@ from collections.abc import Iterable
 import numpy as np
 
 from guikit.events import Key
-from states.actions import Action
-from states.game import MOVE_SPEED
+
+from .actions import Action
+from .game import MOVE_SPEED
 
 STEP_SECONDS = 1.0 / 60.0
 """The Application's fixed step: one key-held frame moves the camera this long."""

@@ -39,12 +39,13 @@ from guikit.events import (
     MouseMoved,
 )
 from guikit.scene.camera import FlyCamera
-from states import look, sound
-from states.actions import Action
-from states.collision import Arena, arena_for_scene
-from states.game_scene import GameScene, shared_demo_scene
-from states.hud import GAMEPAD, KEYBOARD, GameHud, hint_texts
-from states.objective import DEFAULT_SEED, ORB_RADIUS, ROUND_SECONDS, Round, RoundResult, place_orbs
+
+from . import look, sound
+from .actions import Action
+from .collision import Arena, arena_for_scene
+from .game_scene import GameScene, shared_demo_scene
+from .hud import GAMEPAD, KEYBOARD, GameHud, hint_texts
+from .objective import DEFAULT_SEED, ORB_RADIUS, ROUND_SECONDS, Round, RoundResult, place_orbs
 
 log = logging.getLogger(__name__)
 
@@ -75,6 +76,14 @@ FLASH_SECONDS = 1.2
 def make_camera() -> FlyCamera:
     """The camera the game starts with: behind the scene's centre, looking slightly down."""
     return FlyCamera(position=START_POSITION, yaw=0.0, pitch=START_PITCH, near=NEAR_PLANE)
+
+
+def frame_size(renderer: Any, context: Any) -> tuple[int, int]:
+    """The size of the frame being drawn: the renderer's, else the context's window size."""
+    frame = getattr(renderer, "size", None)
+    if frame and min(frame) >= 1:
+        return int(frame[0]), int(frame[1])
+    return look.screen_size(context)
 
 
 def stick(value: float) -> float:
@@ -195,7 +204,7 @@ class GameState(State):
         return bool(getattr(self.context, "mouse_capture", False))
 
     def _set_relative_mouse(self, enabled: bool) -> None:
-        from states import mouse_capture
+        from . import mouse_capture
 
         self._relative_mouse = mouse_capture.set_relative_mode(self.context, enabled)
 
@@ -219,7 +228,7 @@ class GameState(State):
         if self.captured_mouse and not self._relative_mouse:
             self._set_relative_mouse(True)
         if self._relative_mouse:
-            from states import mouse_capture
+            from . import mouse_capture
 
             self._turn(*mouse_capture.relative_motion())
         self._move(dt)
@@ -297,7 +306,7 @@ class GameState(State):
         from guikit.gl import GLStateSnapshot
 
         renderer.flush()
-        size = look.screen_size(self.context)
+        size = frame_size(renderer, self.context)
         if size[0] > 0 and size[1] > 0:
             with GLStateSnapshot():
                 self.draw_scene(renderer)
@@ -306,10 +315,14 @@ class GameState(State):
         self._view.draw_hud(renderer, origin=self.hud.readout_origin)
 
     def draw_scene(self, renderer: Any) -> None:
-        """Draw the 3D scene and the orbs into the default framebuffer."""
-        from states.orb_render import OrbRenderer
+        """Draw the 3D scene and the orbs into the default framebuffer, at its size.
 
-        width, height = look.screen_size(self.context)
+        The frame's size, not the last Resized's: a posted or stale Resized must not
+        make the scene allocate targets for a window that does not exist.
+        """
+        from .orb_render import OrbRenderer
+
+        width, height = frame_size(renderer, self.context)
         self._view.draw(width, height, self.camera)
         if self._orbs is None:
             self._orbs = OrbRenderer()

@@ -61,7 +61,7 @@ class Score:
 
 def highscores_path(directory: str | os.PathLike[str] | None = None) -> Path:
     """Where the demo keeps its high scores (beside keys.json)."""
-    from states.actions import APP_NAME
+    from .actions import APP_NAME
 
     return config_dir(APP_NAME, directory) / HIGHSCORES_FILE
 

@@ -13,12 +13,13 @@ from typing import Any
 from guikit import Button, Container, Label, State, StateStack
 from guikit.actions import DEFAULT_ACTIONS, UIAction
 from guikit.events import ControllerButtonPressed, Event, Key, KeyPressed, KeyReleased
-from states import look, sound
-from states.common import weak_callback
-from states.highscores import TABLE_SIZE, table_for
-from states.objective import format_time
-from states.pad_nav import navigate
-from states.screen_layout import button_column, column_height, readable
+
+from . import look, sound
+from .common import weak_callback
+from .highscores import TABLE_SIZE, table_for
+from .objective import format_time
+from .pad_nav import navigate
+from .screen_layout import button_column, column_height, readable
 
 EMPTY_TEXT = "No scores yet: play a round!"
 

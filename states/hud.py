@@ -16,9 +16,10 @@ from collections.abc import Iterable
 from typing import Any
 
 from guikit.gui.label import Label
-from states import look
-from states.actions import Action
-from states.objective import Round, format_time
+
+from . import look
+from .actions import Action
+from .objective import Round, format_time
 
 PANEL_COLOR = (0.02, 0.03, 0.06, 0.55)
 BAR_BACK = (1.0, 1.0, 1.0, 0.18)

@@ -14,7 +14,8 @@ from typing import Any
 
 from guikit.events import Event, Key, KeyPressed, TextInput
 from guikit.gui.label import Label
-from states.highscores import NAME_LENGTH, clean_name
+
+from .highscores import NAME_LENGTH, clean_name
 
 FIELD_COLOR = (0.07, 0.09, 0.16, 0.92)
 FIELD_BORDER = (0.98, 0.76, 0.35, 1.0)

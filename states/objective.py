@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from states.collision import Arena
+from .collision import Arena
 
 ROUND_SECONDS = 90.0
 """How long a round lasts."""

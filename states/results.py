@@ -23,13 +23,14 @@ from guikit.events import (
     KeyReleased,
     TextInput,
 )
-from states import look, sound
-from states.common import weak_callback
-from states.highscores import DEFAULT_NAME, save_for, table_for
-from states.name_field import NameField
-from states.objective import RoundResult, format_time
-from states.pad_nav import navigate
-from states.screen_layout import button_column, column_height, readable
+
+from . import look, sound
+from .common import weak_callback
+from .highscores import DEFAULT_NAME, save_for, table_for
+from .name_field import NameField
+from .objective import RoundResult, format_time
+from .pad_nav import navigate
+from .screen_layout import button_column, column_height, readable
 
 log = logging.getLogger(__name__)
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import Any
 
-from states import look
+from . import look
 
 MIN_TEXT = 9
 """The smallest text size these screens draw, in pixels."""

@@ -1,6 +1,7 @@
 """The demo's sounds: which files, one player per application, and a safe `play`.
 
-The WAV files in ``states/sounds`` are made by ``python -m demo.make_sounds``.
+The WAV files in ``guikit/data/sounds`` (package data, with the fonts and the
+knot mesh, so the wheel carries them) are made by ``python -m demo.make_sounds``.
 The player (a `guikit.audio.AudioPlayer`) is opened on the first sound the
 game asks for and kept in the context as ``context.audio``; the Settings screen
 changes its volumes through ``context.audio.set_volume("music", 0.3)`` and
@@ -14,9 +15,11 @@ import logging
 from pathlib import Path
 from typing import Any
 
+import guikit
+
 logger = logging.getLogger(__name__)
 
-SOUND_DIR = Path(__file__).resolve().parent / "sounds"
+SOUND_DIR = Path(guikit.__file__).resolve().parent / "data" / "sounds"
 EFFECTS = ("move", "accept", "back", "pickup", "warning", "results")
 """The effects a state may `play`: menu move, accept, back, orb pickup, the time
 running out, the results jingle."""

@@ -28,15 +28,16 @@ def centre(skin) -> tuple[float, ...]:
     return tuple(pixels[pixels.shape[0] // 2, pixels.shape[1] // 2] / 255.0)
 
 
-def test_default_theme_is_readable_and_the_selection_stands_out() -> None:
-    theme = Theme.default()
+@pytest.mark.parametrize("name", ["default", "light"])
+def test_bundled_themes_are_readable_and_the_selection_stands_out(name: str) -> None:
+    theme = Theme.builtin(name)
     skins = theme.button.skins
     for state in ButtonState:
-        skin = skins.for_state(state)
+        skin = skins.for_state(state.value)
         assert contrast(skin.text_color, centre(skin)) >= 4.5, state
     assert contrast(centre(skins.selected), centre(skins.normal)) >= 3.0
     assert contrast(theme.label.color, theme.background) >= 7.0
-    assert skins.for_state(ButtonState.NORMAL, enabled=False) is skins.disabled
+    assert skins.for_state("normal", enabled=False) is skins.disabled
     assert theme.button.font.name == "DejaVuSans-Bold.ttf"
 
 
