@@ -93,7 +93,7 @@ class HighScoresState(State):
         # Ten rows between the heading and Back, smaller text on a small window.
         line = min(round(readable(24, height, 8) * 1.45), (back_top - top) / TABLE_SIZE)
         text_size = max(7, min(readable(24, height, 8), round(line / 1.3)))
-        table_width = min(width - 16, readable(640, height, 220))
+        table_width = max(1, min(width - 16, readable(640, height, 220)))
         left = (width - table_width) / 2
         # rank, name, score (right-aligned), details (right-aligned), as shares of the width
         for index, (rank, name, score, detail) in enumerate(self.rows):

@@ -171,8 +171,8 @@ class ResultsState(State):
         column = column_height(len(self.buttons), height)
         button_column(self.buttons.values(), size,
                       top=min(height * 0.58, height - column - readable(24, height, 6)))
-        self.field.layout(width / 2, height * 0.64, min(width - 16, readable(360, height, 140)),
-                          readable(26, height, 11))
+        field_width = max(1, min(width - 16, readable(360, height, 140)))
+        self.field.layout(width / 2, height * 0.64, field_width, readable(26, height, 11))
 
     def draw(self, renderer: Any) -> None:
         """Background, heading, score, details, and the name entry or the buttons."""

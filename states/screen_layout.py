@@ -25,7 +25,7 @@ def readable(value: float, height: int, minimum: int = MIN_TEXT) -> int:
 def button_column(buttons: Iterable[Any], size: tuple[int, int], top: float) -> float:
     """Stack buttons centred, the first one's top at `top`; returns the column's bottom."""
     width, height = size
-    button_size = (min(width - 8, readable(300, height, 120)), readable(52, height, 18))
+    button_size = (max(1, min(width - 8, readable(300, height, 120))), readable(52, height, 18))
     spacing = readable(14, height, 6)
     text_size = readable(21, height, MIN_TEXT)
     buttons = list(buttons)

@@ -9,6 +9,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 from game_support import fly_to
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from demo import build_app
 from guikit import StateStack
@@ -21,7 +23,9 @@ from guikit.events import (
     ControllerRemoved,
     Key,
     KeyPressed,
+    KeyReleased,
     MouseMoved,
+    TextInput,
 )
 from guikit.input import KeyBindings
 from guikit.scene.geometry import box, grid, scaling, translation
@@ -355,3 +359,48 @@ def test_a_drag_to_a_non_finite_pointer_position_leaves_the_view_intact(context)
     stack.handle_event(MouseMoved(30, 10))
     assert math.isfinite(game.camera.yaw) and math.isfinite(game.camera.pitch)
     assert game.camera.yaw == pytest.approx(-0.005 * 20)  # the drag goes on from (10, 10)
+
+
+_EVENTS = st.one_of(
+    st.builds(KeyPressed, st.sampled_from(list(Key))),
+    st.builds(KeyReleased, st.sampled_from(list(Key))),
+    st.builds(TextInput, st.text(max_size=4)),
+    st.builds(ControllerButtonPressed, st.sampled_from(list(ControllerButton))),
+    st.builds(ControllerAxisMoved, st.sampled_from(list(ControllerAxis)),
+              st.floats(allow_nan=True, allow_infinity=True)),
+    st.builds(MouseMoved, st.floats(-1e6, 1e6), st.floats(-1e6, 1e6)),
+    st.just(ControllerRemoved(0)),
+)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(start=st.sampled_from([RESULTS, HIGHSCORES, GAME]),
+       size=st.sampled_from([(320, 180), (1, 1), (3840, 2160), (200, 10000)]),
+       events=st.lists(_EVENTS, max_size=40))
+def test_random_input_on_the_game_screens_raises_nothing(tmp_path_factory, start, size, events):
+    from guikit.render.software import SoftwareRenderer
+
+    folder = tmp_path_factory.mktemp("fuzz")
+    context = SimpleNamespace(bindings=KeyBindings(DEFAULT_KEYS),
+                              bindings_path=folder / "keys.json", window_size=size)
+    stack = StateStack(context)
+    register_states(stack)
+    stack.push(start)
+    stack.apply_pending_changes()
+    renderer = SoftwareRenderer()
+    for event in events:
+        stack.handle_event(event)
+        stack.update(1 / 60)
+        if stack.is_empty:
+            break
+        top = stack.top
+        renderer.begin_frame(min(size[0], 400), min(size[1], 400))
+        if top.state_id in (RESULTS, HIGHSCORES):
+            top.draw(renderer)
+        elif top.state_id == GAME:  # its 3D view needs GL; its HUD is 2D
+            top.hud.update(top.round, size, top.hints())
+            top.hud.draw(renderer)
+    game = next((s for s in stack.states if s.state_id == GAME), None)
+    if game is not None:
+        assert np.all(np.isfinite(game.camera.position))
+        assert math.isfinite(game.camera.yaw) and math.isfinite(game.camera.pitch)
