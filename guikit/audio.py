@@ -189,6 +189,21 @@ class AudioPlayer:
         if self.available:
             self._mixer.Mix_HaltMusic()
 
+    def pause_music(self) -> None:
+        """Hold the music where it is (a paused game)."""
+        if self.available:
+            self._mixer.Mix_PauseMusic()
+
+    def resume_music(self) -> None:
+        """Go on with held music."""
+        if self.available:
+            self._mixer.Mix_ResumeMusic()
+
+    @property
+    def music_paused(self) -> bool:
+        """True while the music is held by `pause_music`."""
+        return bool(self.available and self._mixer.Mix_PausedMusic())
+
     @property
     def music_playing(self) -> bool:
         """True while the music plays."""

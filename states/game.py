@@ -168,6 +168,7 @@ class GameState(State):
 
     def _pause(self) -> None:
         self._set_relative_mouse(False)
+        sound.hold_music(self.context, True)
         self.request_stack_push("pause")
 
     def _mouse_look(self, event: Event) -> None:
@@ -276,14 +277,16 @@ class GameState(State):
 
     def on_activate(self) -> None:
         """Back from pause: keys released while paused never reached us, so forget them."""
+        sound.hold_music(self.context, False)
         self.keys_down.clear()
         self.axes.clear()
         self._drag_from = None
         self._mouse_from = None
 
     def on_destroy(self) -> None:
-        """Release the scene's and the orbs' GL objects, and the mouse."""
+        """Release the scene's and the orbs' GL objects, and the mouse; the music goes on."""
         self._set_relative_mouse(False)
+        sound.hold_music(self.context, False)
         self._view.release()
         if self._orbs is not None:
             self._orbs.release()

@@ -69,4 +69,15 @@ def start_music(context: Any) -> None:
         player.play_music()
 
 
-__all__ = ["EFFECTS", "MUSIC", "SOUND_DIR", "audio", "play", "sound_files", "start_music"]
+def hold_music(context: Any, held: bool) -> None:
+    """Pause the music (True) or go on with it (False)."""
+    player = getattr(context, "audio", None)
+    if player is not None:
+        if held:
+            player.pause_music()
+        else:
+            player.resume_music()
+
+
+__all__ = ["EFFECTS", "MUSIC", "SOUND_DIR", "audio", "hold_music", "play", "sound_files",
+           "start_music"]

@@ -404,3 +404,26 @@ def test_random_input_on_the_game_screens_raises_nothing(tmp_path_factory, start
     if game is not None:
         assert np.all(np.isfinite(game.camera.position))
         assert math.isfinite(game.camera.yaw) and math.isfinite(game.camera.pitch)
+
+
+def test_every_orb_of_the_default_round_can_be_flown_to_with_the_movement_keys(context):
+    # Reachability through the real movement and collision, not just free space at
+    # each orb: a greedy pilot holding keys clears the round well inside its time.
+    from states.autopilot import key_holds, nearest_orb
+
+    stack, game = game_stack(context)
+    frames = 0
+    for _ in range(40):
+        target = nearest_orb(game)
+        if target is None or stack.top is not game:
+            break
+        for key, count in key_holds(game, target):
+            stack.handle_event(KeyPressed(key))
+            for _ in range(count):
+                if stack.top is not game:
+                    break
+                stack.update(1 / 60)
+                frames += 1
+            stack.handle_event(KeyReleased(key))
+    assert ids(stack) == [RESULTS]
+    assert context.last_result.cleared and frames < 40 * 60

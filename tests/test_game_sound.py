@@ -115,6 +115,10 @@ def test_the_context_player_is_made_once_and_plays_named_effects(monkeypatch, tm
         assert sound.audio(context) is player and len(closed) == 1
         sound.start_music(context)
         assert player.music_playing
+        sound.hold_music(context, True)
+        assert player.music_paused
+        sound.hold_music(context, False)
+        assert not player.music_paused and player.music_playing
     finally:
         for close in closed:
             close()
