@@ -29,6 +29,7 @@ from guikit.events import (
     ControllerAxisMoved,
     ControllerButton,
     ControllerButtonPressed,
+    ControllerButtonReleased,
     ControllerRemoved,
     Event,
     Key,
@@ -114,6 +115,7 @@ class GameState(State):
         self.camera = make_camera()
         self.clock = 0.0
         self.keys_down: set[Key] = set()
+        self.buttons_down: set[ControllerButton] = set()
         self.axes: dict[ControllerAxis, float] = {}
         self.last_device = KEYBOARD
         scene = shared_demo_scene()
@@ -151,8 +153,12 @@ class GameState(State):
             self.last_device = GAMEPAD
             if event.button == ControllerButton.START and not event.repeat:
                 self._pause()
-            elif event.button == ControllerButton.Y and not event.repeat:
-                self._view.handle_action(Action.NEXT_AO_MODE)
+            elif not event.repeat:
+                action = self.bindings.action_for(event.button)
+                if action is None or not self._view.handle_action(action):
+                    self.buttons_down.add(event.button)
+        elif isinstance(event, ControllerButtonReleased):
+            self.buttons_down.discard(event.button)
         elif isinstance(event, ControllerAxisMoved):
             self.axes[event.axis] = event.value
             if abs(event.value) > STICK_DEADZONE:
@@ -161,6 +167,7 @@ class GameState(State):
             # A controller pulled out mid-game would leave the camera drifting on its
             # last stick values, and the player without a way to play: pause.
             self.axes.clear()
+            self.buttons_down.clear()
             self._pause()
         else:
             self._mouse_look(event)
@@ -248,16 +255,17 @@ class GameState(State):
         return True
 
     def _move(self, dt: float) -> None:
-        held = self.bindings.is_held
-        keys = self.keys_down
         axes = self.axes
-        forward = held(Action.MOVE_FORWARD, keys) - held(Action.MOVE_BACK, keys)
-        right = held(Action.MOVE_RIGHT, keys) - held(Action.MOVE_LEFT, keys)
-        up = held(Action.MOVE_UP, keys) - held(Action.MOVE_DOWN, keys)
-        forward -= stick(axes.get(ControllerAxis.LEFT_Y, 0.0))  # stick up is negative y
-        right += stick(axes.get(ControllerAxis.LEFT_X, 0.0))
-        up += stick(axes.get(ControllerAxis.TRIGGER_RIGHT, 0.0))
-        up -= stick(axes.get(ControllerAxis.TRIGGER_LEFT, 0.0))
+        # A leaning stick also arrives as D-pad presses (guikit's repeat timer makes
+        # them for menus); on an axis where the stick leans, the stick's analog value
+        # wins, so the two do not add up to double speed.
+        forward = self._axis(Action.MOVE_FORWARD, Action.MOVE_BACK,
+                             -stick(axes.get(ControllerAxis.LEFT_Y, 0.0)))
+        right = self._axis(Action.MOVE_RIGHT, Action.MOVE_LEFT,
+                           stick(axes.get(ControllerAxis.LEFT_X, 0.0)))
+        up = self._axis(Action.MOVE_UP, Action.MOVE_DOWN,
+                        stick(axes.get(ControllerAxis.TRIGGER_RIGHT, 0.0))
+                        - stick(axes.get(ControllerAxis.TRIGGER_LEFT, 0.0)))
         look_x = stick(axes.get(ControllerAxis.RIGHT_X, 0.0))
         look_y = stick(axes.get(ControllerAxis.RIGHT_Y, 0.0))
         if look_x or look_y:
@@ -267,6 +275,13 @@ class GameState(State):
             step = MOVE_SPEED * dt
             delta = step * (forward * camera.forward + right * camera.right + up * camera.up)
             camera.position = self.arena.move(camera.position, delta)
+
+    def _axis(self, plus: Action, minus: Action, analog: float) -> float:
+        """One movement axis, -1..1: held keys, plus the analog input or else the buttons."""
+        held = self.bindings.is_held
+        keys = held(plus, self.keys_down) - held(minus, self.keys_down)
+        buttons = held(plus, (), self.buttons_down) - held(minus, (), self.buttons_down)
+        return max(-1.0, min(1.0, keys + (analog if analog else buttons)))
 
     def _finish(self) -> None:
         self._finished = True
@@ -279,6 +294,7 @@ class GameState(State):
         """Back from pause: keys released while paused never reached us, so forget them."""
         sound.hold_music(self.context, False)
         self.keys_down.clear()
+        self.buttons_down.clear()
         self.axes.clear()
         self._drag_from = None
         self._mouse_from = None

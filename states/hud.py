@@ -62,6 +62,18 @@ def anchored(size: tuple[float, float], screen: tuple[int, int], anchor: str,
     return round(x), round(y)
 
 
+_SHORT_BUTTONS = {"Left Shoulder": "LB", "Right Shoulder": "RB", "Left Stick": "L3",
+                  "Right Stick": "R3"}
+
+
+def _button(bindings: Any, action: Action) -> str:
+    button_for = getattr(bindings, "button_for", None)
+    button = button_for(action) if button_for is not None else None
+    if button is None:
+        return "?"
+    return _SHORT_BUTTONS.get(button.display_name, button.display_name)
+
+
 def _key(bindings: Any, action: Action) -> str:
     key = bindings.key_for(action)
     return key.display_name if key is not None else "?"
@@ -73,7 +85,10 @@ def hint_texts(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = Fal
     The keys are the ones bound now (or the controller's, when it was used last).
     """
     if device == GAMEPAD:
-        return ["Left stick move   Right stick look   LT/RT down/up   Y AO mode   Start pause",
+        mode = _button(bindings, Action.NEXT_AO_MODE)
+        updown = f"{_button(bindings, Action.MOVE_DOWN)}/{_button(bindings, Action.MOVE_UP)}"
+        return [f"Left stick move   Right stick look   LT/RT or {updown} down/up   "
+                f"{mode} AO mode   Start pause",
                 "L stick move   R stick look   LT/RT down/up   Start pause",
                 "L stick move  R stick look  Start pause"]
     keys = [_key(bindings, a) for a in (Action.MOVE_FORWARD, Action.MOVE_LEFT,

@@ -197,6 +197,34 @@ def test_the_left_stick_moves_and_the_right_stick_looks(context):
     assert ids(stack) == [GAME, PAUSE]
 
 
+def test_bound_buttons_move_and_act_and_a_stick_with_its_d_pad_is_not_double_speed(context):
+    from guikit.events import ControllerButtonReleased
+    from states.actions import DEFAULT_BINDINGS
+
+    context.bindings = KeyBindings(DEFAULT_BINDINGS)
+    stack, game = game_stack(context)
+    start = game.camera.position.copy()
+    stack.handle_event(ControllerButtonPressed(ControllerButton.DPAD_UP))  # Move Forward
+    for _ in range(30):
+        stack.update(1 / 60)
+    by_pad = game.camera.position - start
+    assert by_pad[2] == pytest.approx(3.0 * math.cos(0.12), rel=1e-3)  # half a second, full speed
+    # The stick leaning forward as well (the repeat timer's D-pad press is still down).
+    here = game.camera.position.copy()
+    stack.handle_event(ControllerAxisMoved(ControllerAxis.LEFT_Y, -1.0))
+    for _ in range(30):
+        stack.update(1 / 60)
+    assert (game.camera.position - here)[2] == pytest.approx(by_pad[2], rel=1e-3)
+    stack.handle_event(ControllerAxisMoved(ControllerAxis.LEFT_Y, 0.0))
+    stack.handle_event(ControllerButtonReleased(ControllerButton.DPAD_UP))
+    here = game.camera.position.copy()
+    stack.update(1 / 60)
+    assert np.array_equal(game.camera.position, here)
+    stack.handle_event(ControllerButtonPressed(ControllerButton.Y))  # Next AO Mode
+    assert game._view.mode != "ssao"
+    assert game.hints()[0].startswith("Left stick move") and "LB/RB down/up" in game.hints()[0]
+
+
 def test_unplugging_the_controller_mid_game_pauses_and_stops_the_drift(context):
     stack, game = game_stack(context)
     stack.handle_event(ControllerAxisMoved(ControllerAxis.LEFT_Y, -1.0))
