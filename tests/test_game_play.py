@@ -455,3 +455,40 @@ def test_every_orb_of_the_default_round_can_be_flown_to_with_the_movement_keys(c
             stack.handle_event(KeyReleased(key))
     assert ids(stack) == [RESULTS]
     assert context.last_result.cleared and frames < 40 * 60
+
+
+def test_a_virtual_controller_flies_the_camera_and_pauses_the_game(tmp_path):
+    # SDL's own virtual joystick: SDL makes the events, the backend translates them.
+    import sdl2
+
+    from guikit.backends.virtual_controller import VirtualController
+
+    app = build_app(headless=True, size=SMALL, config_dir=tmp_path)
+    with app:
+        sdl2.SDL_FlushEvents(sdl2.SDL_FIRSTEVENT, sdl2.SDL_LASTEVENT)
+        drive = Driver(app)
+        drive.tap("Return")
+        drive.tap("Return")
+        game = app.stack.top
+        with VirtualController("pysdl2") as pad:
+            app.run(frames=2)
+            start, yaw = game.camera.position.copy(), game.camera.yaw
+            pad.move("left_y", -1.0)  # stick forward
+            app.run(frames=30)
+            pad.move("left_y", 0.0)
+            pad.move("right_x", 1.0)  # look right
+            app.run(frames=10)
+            pad.move("right_x", 0.0)
+            app.run(frames=2)
+            moved = game.camera.position - start
+            assert 2.0 < moved[2] < 3.2  # about half a second at full speed, never double
+            assert game.camera.yaw < yaw - 0.2
+            assert game.last_device == "gamepad"
+            pad.press("start")
+            app.run(frames=2)
+            assert ids(app) == [GAME, PAUSE]
+            pad.release("start")
+            drive.tap("Escape")  # resume
+            assert ids(app) == [GAME]
+        app.run(frames=2)  # the controller is gone: the game pauses itself
+        assert ids(app) == [GAME, PAUSE]
