@@ -29,8 +29,11 @@ out float v_hard;
 out float v_view_z;
 out float v_pulse;
 void main() {
-    v_pulse = 0.85 + 0.15 * sin(u_time * 3.0 + a_orb.x * 1.7 + a_orb.z);
-    vec4 centre = u_view * vec4(a_orb.xyz, 1.0);
+    float phase = a_orb.x * 1.7 + a_orb.z;
+    v_pulse = 0.85 + 0.15 * sin(u_time * 3.0 + phase);
+    // A slow bob, a fraction of the core's radius: alive, yet always where it is picked up.
+    vec3 bobbed = a_orb.xyz + vec3(0.0, 0.25 * u_radius * sin(u_time * 1.6 + phase), 0.0);
+    vec4 centre = u_view * vec4(bobbed, 1.0);
     float size = u_radius * u_halo;
     // The quad sits a radius in front of the centre, so the core's front is not clipped.
     vec4 corner = centre + vec4(a_corner * size, u_radius, 0.0);

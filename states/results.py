@@ -161,6 +161,9 @@ class ResultsState(State):
             lines.append(f"Time bonus +{result.bonus}")
         if self.rank is not None:
             lines.append(f"Saved as {self.context.player_name}: #{self.rank + 1} in the table")
+        elif self.table.entries and not self.entering_name:
+            best = self.table.entries[0]
+            lines.append(f"Best: {best.score} by {best.name}")
         return lines
 
     def _layout(self, size: tuple[int, int]) -> None:

@@ -151,6 +151,7 @@ def test_a_score_that_does_not_enter_the_table_asks_no_name(context):
     stack.apply_pending_changes()
     results = stack.top
     assert not results.entering_name
+    assert results.detail_lines()[-1] == "Best: 1900 by pro"
     # A controller works the buttons too: down to High Scores, A, then B back.
     stack.handle_event(ControllerButtonPressed(ControllerButton.DPAD_DOWN))
     stack.handle_event(ControllerButtonPressed(ControllerButton.A))
