@@ -12,6 +12,7 @@ an audio device every call is silent (said once in the log).
 from __future__ import annotations
 
 import logging
+import os
 from pathlib import Path
 from typing import Any
 
@@ -37,7 +38,10 @@ def audio(context: Any) -> Any:
 
     The device is opened only for a context that belongs to an application
     (``context.app``), which closes it on exit; states on a bare StateStack
-    (tests, tools) get a player that stays silent.
+    (tests, tools) get a player that stays silent. An offscreen application
+    (no display: a server, CI, the tour) opens none either, unless
+    SDL_AUDIODRIVER names a driver (the tests use "disk" and "dummy"): nobody
+    listens there, and the sound libraries would only print their complaints.
     """
     if context is None:
         return None
@@ -52,8 +56,26 @@ def audio(context: Any) -> Any:
         app = getattr(context, "app", None)
         if app is not None and callable(getattr(app, "on_close", None)):
             app.on_close(player.close)
-            player.open()
+            if _offscreen(app) and not os.environ.get("SDL_AUDIODRIVER"):
+                _say_offscreen_is_silent()
+            else:
+                player.open()
     return player
+
+
+_told_offscreen = False
+
+
+def _offscreen(app: Any) -> bool:
+    return bool(getattr(getattr(app, "window", None), "headless", False))
+
+
+def _say_offscreen_is_silent() -> None:
+    global _told_offscreen
+    if not _told_offscreen:
+        _told_offscreen = True
+        logger.info("offscreen: the game plays without sound (set SDL_AUDIODRIVER to open "
+                    "an audio device anyway)")
 
 
 def play(context: Any, name: str) -> bool:

@@ -124,3 +124,17 @@ def test_the_context_player_is_made_once_and_plays_named_effects(monkeypatch, tm
             close()
     assert not context.audio.available
     assert not sound.play(None, "accept")
+
+
+def test_an_offscreen_app_opens_no_audio_device_unless_a_driver_is_named(monkeypatch, caplog):
+    monkeypatch.delenv("SDL_AUDIODRIVER", raising=False)
+    monkeypatch.setattr(sound, "_told_offscreen", False)
+    window = type("Window", (), {"headless": True})()
+    closed = []
+    app = type("App", (), {"window": window, "on_close": lambda self, f: closed.append(f)})()
+    with caplog.at_level(logging.INFO, logger="states.sound"):
+        for _ in range(2):
+            context = type("Context", (), {"app": app})()
+            assert not sound.play(context, "pickup")
+            assert not context.audio.available
+    assert len([r for r in caplog.records if "without sound" in r.getMessage()]) == 1
