@@ -1,13 +1,13 @@
 """The game's HUD: score and orbs (top left), time left and its bar (top right), a hint line.
 
-Everything is placed in the corners and along the bottom edge, scaled with the
-window's height (designed at 720 px, never below a readable minimum), so the
-middle of the view stays free at any size from 320x180 to 4K. The hint line
-names the keys the player has bound now, or the controller's buttons when the
-controller was used last.
+The HUD is a tree of guikit layout widgets: a root Container the size of the
+window holding three anchored Panels (top left, top right, bottom), so the
+middle of the view stays free at any size from 320x180 to 4K. Sizes follow the
+window's height (designed at 720 px, never below a readable minimum). The hint
+line names the keys the player has bound now, or the controller's buttons
+when the controller was used last.
 
-The placement is a small anchored layout (`anchored`) until guikit's layout
-containers replace it; the time bar becomes a ProgressBar then.
+The time bar is a small `TimeBar` component until guikit's ProgressBar lands.
 """
 
 from __future__ import annotations
@@ -15,7 +15,9 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import Any
 
-from guikit.gui.label import Label
+from guikit import Container, HBox, Label, Panel
+from guikit.gui.component import Component
+from guikit.gui.panel import PanelStyle
 
 from . import look
 from .actions import Action
@@ -34,32 +36,38 @@ KEYBOARD = "keyboard"
 GAMEPAD = "gamepad"
 
 
-def anchored(size: tuple[float, float], screen: tuple[int, int], anchor: str,
-             margin: float) -> tuple[float, float]:
-    """The top-left corner that puts a box of `size` at `anchor` of the screen.
+class TimeBar(Component):
+    """A horizontal bar filled to `fraction`, red when `low` (a ProgressBar replaces it)."""
 
-    Args:
-        size: the box's (width, height).
-        screen: the screen's (width, height).
-        anchor: "top-left", "top-right", "bottom-left", "bottom-right" or "bottom".
-        margin: the gap to the screen's edges.
+    def __init__(self) -> None:
+        super().__init__(size=(100.0, 6.0))
+        self._fraction = 1.0
+        self._low = False
 
-    Raises:
-        ValueError: for an unknown anchor.
-    """
-    width, height = size
-    screen_width, screen_height = screen
-    vertical, _, horizontal = anchor.partition("-")
-    if vertical not in ("top", "bottom") or horizontal not in ("left", "right", ""):
-        raise ValueError(f"unknown anchor {anchor!r}")
-    y = margin if vertical == "top" else screen_height - margin - height
-    if horizontal == "left":
-        x = margin
-    elif horizontal == "right":
-        x = screen_width - margin - width
-    else:
-        x = (screen_width - width) / 2
-    return round(x), round(y)
+    @property
+    def is_selectable(self) -> bool:
+        """Always False."""
+        return False
+
+    def show(self, fraction: float, low: bool) -> None:
+        """Fill to `fraction` (clamped to 0..1), in the low-time colour when `low`."""
+        fraction = max(0.0, min(1.0, float(fraction))) if fraction == fraction else 0.0
+        if (fraction, low) != (self._fraction, self._low):
+            self._fraction, self._low = fraction, low
+            self.invalidate()
+
+    @property
+    def fraction(self) -> float:
+        """How full the bar is, 0..1."""
+        return self._fraction
+
+    def draw(self, renderer: Any) -> None:
+        x, y = self._position
+        width, height = self._size
+        renderer.fill_rect((x, y, width, height), BAR_BACK)
+        if self._fraction > 0:
+            renderer.fill_rect((x, y, max(1.0, width * self._fraction), height),
+                               BAR_LOW if self._low else BAR_FILL)
 
 
 _SHORT_BUTTONS = {"Left Shoulder": "LB", "Right Shoulder": "RB", "Left Stick": "L3",
@@ -110,14 +118,15 @@ def hint_text(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = Fals
 
 
 class GameHud:
-    """The labels and panels of the game's HUD.
+    """The widgets of the game's HUD.
 
     Args:
         context: the demo's context (fonts, bindings).
 
     Attributes:
-        score_label, orbs_label, time_label, hint_label: the HUD's labels.
-        time_fraction: how full the time bar is (0..1).
+        root: the HUD's root container (the window's size).
+        score_label, orbs_label, time_label, hint_label, flash_label: its labels.
+        time_bar: the bar under the time.
         readout_origin: where the scene's frame-time readout goes (under the score).
     """
 
@@ -130,18 +139,36 @@ class GameHud:
         self.hint_label = Label("", font=regular, color=look.SUBTLE_COLOR)
         self.flash_label = Label("", font=bold, color=look.ACCENT_COLOR)
         """"+100" beside the score for a moment after a pickup ("" when nothing to show)."""
-        self.time_fraction = 1.0
-        self.low_time = False
-        self.readout_origin = (8, 8)
+        self.time_bar = TimeBar()
+        self.root = Container()
+        self._top_left = self.root.pack(HBox(anchor="top_left", align="start"))
+        self.score_panel = self._top_left.pack(self._panel())
+        self.score_panel.pack(self.score_label)
+        self.score_panel.pack(self.orbs_label)
+        self._top_left.pack(self.flash_label)
+        self.time_panel = self.root.pack(self._panel(anchor="top_right", align="end"))
+        self.time_panel.pack(self.time_label)
+        self.time_panel.pack(self.time_bar)
+        self.hint_panel = self.root.pack(self._panel(anchor="bottom"))
+        self.hint_panel.pack(self.hint_label)
+        self.readout_origin = (8.0, 8.0)
         self._hints: list[str] = [""]
         self._laid_out_for: tuple[Any, ...] | None = None
-        self._panels: list[tuple[tuple[float, float, float, float], Any]] = []
-        self._bar: tuple[float, float, float, float] = (0, 0, 0, 0)
+
+    @staticmethod
+    def _panel(**options: Any) -> Panel:
+        return Panel(style=PanelStyle(background=PANEL_COLOR, border=None), padding=4,
+                     **options)
 
     @property
     def labels(self) -> list[Label]:
         return [self.score_label, self.orbs_label, self.time_label, self.hint_label,
                 self.flash_label]
+
+    @property
+    def time_fraction(self) -> float:
+        """How full the time bar is (0..1)."""
+        return self.time_bar.fraction
 
     def flash(self, text: str) -> None:
         """Show `text` (e.g. "+250") beside the score until `flash("")`."""
@@ -157,19 +184,18 @@ class GameHud:
             hint: the hint line, or several, longest first: the longest that fits is shown.
         """
         hints = [hint] if isinstance(hint, str) else list(hint)
-        score = f"Score {game_round.score}"
-        orbs = f"Orbs {len(game_round.collected)} / {len(game_round.orbs)}"
-        time_text = format_time(game_round.time_left)
-        self.low_time = game_round.time_left <= LOW_TIME
-        self.time_fraction = max(0.0, min(1.0, game_round.time_left / game_round.duration))
-        key = (tuple(screen), tuple(hints), score, orbs, time_text, self.low_time,
-               self.flash_label.text)
+        low = game_round.time_left <= LOW_TIME
+        self.time_bar.show(game_round.time_left / game_round.duration, low)
+        key = (tuple(screen), tuple(hints), game_round.score, len(game_round.collected),
+               format_time(game_round.time_left), low, self.flash_label.text)
         if key == self._laid_out_for:
-            return  # nothing to measure again: the labels keep their drawings
+            return  # nothing to measure again: the widgets keep their drawings
         self._laid_out_for = key
         self._hints = hints
-        self.score_label.text, self.orbs_label.text, self.time_label.text = score, orbs, time_text
-        self.time_label.color = BAR_LOW if self.low_time else look.TITLE_COLOR
+        self.score_label.text = f"Score {game_round.score}"
+        self.orbs_label.text = f"Orbs {len(game_round.collected)} / {len(game_round.orbs)}"
+        self.time_label.text = format_time(game_round.time_left)
+        self.time_label.color = BAR_LOW if low else look.TITLE_COLOR
         self._layout(screen)
 
     def _layout(self, screen: tuple[int, int]) -> None:
@@ -177,34 +203,23 @@ class GameHud:
         margin = max(4, look.scaled(12, height))
         pad = max(3, look.scaled(8, height))
         big = max(10, look.scaled(26, height))
-        small = max(9, look.scaled(17, height))
+        self.score_panel.padding = self.time_panel.padding = pad
+        self.hint_panel.padding = (pad, max(1, pad // 2))  # one thin line along the bottom
         self.score_label.text_size = self.time_label.text_size = big
-        self.orbs_label.text_size = small
-        self._fit_hint(width - 2 * (margin + pad), max(8, look.scaled(15, height)))
-
-        score_w = max(self.score_label.size[0], self.orbs_label.size[0])
-        score_h = self.score_label.size[1] + self.orbs_label.size[1]
-        left_box = (score_w + 2 * pad, score_h + 2 * pad)
-        lx, ly = anchored(left_box, screen, "top-left", margin)
-        self.score_label.position = (lx + pad, ly + pad)
-        self.orbs_label.position = (lx + pad, ly + pad + self.score_label.size[1])
         self.flash_label.text_size = big
-        self.flash_label.position = (lx + left_box[0] + pad, ly + pad)
-
-        bar_w = max(self.time_label.size[0], look.scaled(160, height))
-        bar_h = max(3, look.scaled(8, height))
-        right_box = (bar_w + 2 * pad, self.time_label.size[1] + bar_h + 2 * pad + pad // 2)
-        rx, ry = anchored(right_box, screen, "top-right", margin)
-        self.time_label.position = (rx + right_box[0] - pad - self.time_label.size[0], ry + pad)
-        self._bar = (rx + pad, ry + pad + self.time_label.size[1] + pad // 2, bar_w, bar_h)
-
-        hint_box = (self.hint_label.size[0] + 2 * pad, self.hint_label.size[1] + pad)
-        hx, hy = anchored(hint_box, screen, "bottom", margin // 2)
-        self.hint_label.position = (hx + pad, hy + pad // 2)
-
-        self._panels = [((lx, ly, *left_box), PANEL_COLOR), ((rx, ry, *right_box), PANEL_COLOR),
-                        ((hx, hy, *hint_box), PANEL_COLOR)]
-        self.readout_origin = (lx, ly + left_box[1] + pad)
+        self.orbs_label.text_size = max(9, look.scaled(17, height))
+        self._top_left.spacing = pad
+        self._top_left.anchor_offset = (margin, margin)
+        self.time_panel.anchor_offset = (-margin, margin)
+        self.time_panel.spacing = max(2, pad // 2)
+        self.time_bar.size = (max(self.time_label.size[0], look.scaled(160, height)),
+                              max(3, look.scaled(8, height)))
+        self.hint_panel.anchor_offset = (0, -max(2, margin // 2))
+        self._fit_hint(width - 2 * (margin + pad), max(8, look.scaled(15, height)))
+        self.root.window_size = screen
+        self.root.layout()
+        x, y = self.score_panel.absolute_position
+        self.readout_origin = (x, y + self.score_panel.size[1] + pad)
 
     def _fit_hint(self, room: float, size: int) -> None:
         """The longest hint that fits `room` at `size` px, shrinking (to 8 px) only the last."""
@@ -220,19 +235,12 @@ class GameHud:
     @property
     def rects(self) -> list[tuple[float, float, float, float]]:
         """The HUD's panels (x, y, width, height), for tests and layout checks."""
-        return [rect for rect, _ in self._panels]
+        return [(*panel.absolute_position, *panel.size)
+                for panel in (self.score_panel, self.time_panel, self.hint_panel)]
 
     def draw(self, renderer: Any) -> None:
         """Queue the panels, the time bar and the labels."""
-        for rect, color in self._panels:
-            renderer.fill_rect(rect, color)
-        x, y, w, h = self._bar
-        renderer.fill_rect((x, y, w, h), BAR_BACK)
-        if self.time_fraction > 0:
-            renderer.fill_rect((x, y, max(1.0, w * self.time_fraction), h),
-                               BAR_LOW if self.low_time else BAR_FILL)
-        for label in self.labels:
-            label.draw(renderer)
+        self.root.draw(renderer)
 
 
 def overlaps(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> bool:
@@ -247,5 +255,5 @@ def covered_fraction(rects: Iterable[tuple[float, float, float, float]],
     return total / float(screen[0] * screen[1])
 
 
-__all__ = ["GAMEPAD", "KEYBOARD", "GameHud", "anchored", "covered_fraction", "hint_text",
+__all__ = ["GAMEPAD", "KEYBOARD", "GameHud", "TimeBar", "covered_fraction", "hint_text",
            "hint_texts", "overlaps"]

@@ -12,15 +12,14 @@ from __future__ import annotations
 import logging
 from typing import Any
 
-from guikit import Button, Container, State, StateStack
-from guikit.actions import DEFAULT_ACTIONS, UIAction, is_press
+from guikit import Spacer, State, StateStack, VBox
+from guikit.actions import DEFAULT_ACTIONS, UIAction
 from guikit.events import (
     ControllerButton,
     ControllerButtonPressed,
     Event,
     Key,
     KeyPressed,
-    KeyReleased,
     TextInput,
 )
 
@@ -29,24 +28,25 @@ from .common import weak_callback
 from .highscores import DEFAULT_NAME, save_for, table_for
 from .name_field import NameField
 from .objective import RoundResult, format_time
-from .pad_nav import navigate
-from .screen_layout import button_column, column_height, readable
 
 log = logging.getLogger(__name__)
 
 BUTTONS = ("Play again", "High Scores", "Back to menu")
 SUBMIT_KEYS = (Key.RETURN, Key.KP_ENTER)
 CARET_BLINK = 0.5
+DETAIL_LINES = 3
 
 
 class ResultsState(State):
-    """The end of a round.
+    """The end of a round: a centred column of labels, the name entry or the buttons.
 
     Attributes:
         result: the round shown.
         entering_name: True while the new high score waits for its name.
         rank: the row the score went into (0 is the top), or None.
         field: the name entry.
+        screen: the root of the screen's widgets.
+        container: the column of buttons.
         buttons: "Play again", "High Scores" and "Back to menu".
     """
 
@@ -59,17 +59,31 @@ class ResultsState(State):
         self.table = table_for(context)
         self.entering_name = self.table.qualifies(self.result.score)
         self.rank: int | None = None
-        self.field = NameField(getattr(context, "player_name", DEFAULT_NAME),
-                               font=look.font(context, bold=True))
-        self.container = Container()
+        self.screen = look.screen_column(context)
+        self.heading_label = self.screen.pack(look.heading(context, self.heading))
+        self._gaps = [self.screen.pack(Spacer())]
+        self.score_label = self.screen.pack(
+            look.heading(context, f"Score {self.result.score}", color=look.ACCENT_COLOR))
+        self.detail_labels = [
+            self.screen.pack(look.heading(context, "", color=look.SUBTLE_COLOR, bold=False))
+            for _ in range(DETAIL_LINES)]
+        self._gaps.append(self.screen.pack(Spacer()))
+        self.name_box = self.screen.pack(VBox(align="center"))
+        self.prompt_label = self.name_box.pack(
+            look.heading(context, "New high score! Type your name:"))
+        self.field = self.name_box.pack(NameField(getattr(context, "player_name", DEFAULT_NAME),
+                                                  font=look.font(context, bold=True)))
+        self.keys_label = self.name_box.pack(
+            look.heading(context, "Return saves   Escape skips", color=look.SUBTLE_COLOR,
+                         bold=False))
         callbacks = (self._play_again, self._show_scores, self._back_to_menu)
-        self.buttons = {
-            text: self.container.pack(Button(text, on_click=weak_callback(callback)))
-            for text, callback in zip(BUTTONS, callbacks, strict=True)
-        }
-        self._pressed: set[Key] = set()
+        self.container = self.screen.pack(look.menu_buttons(
+            context, ((text, weak_callback(callback))
+                      for text, callback in zip(BUTTONS, callbacks, strict=True))))
+        self.buttons = {button.text: button for button in self.container.children}
         self._time = 0.0
         self._laid_out_for: tuple[int, int] | None = None
+        self._show_phase()
         sound.play(context, "results")
 
     # -- what the buttons do --------------------------------------------------------------------
@@ -97,31 +111,36 @@ class ResultsState(State):
         self.context.last_entry = self.table.entries[self.rank] if self.rank is not None else None
         save_for(self.context)
         self.entering_name = False
+        self._show_phase()
         sound.play(self.context, "accept")
 
     def skip_name(self) -> None:
         """Leave the score out of the table."""
         self.entering_name = False
+        self._show_phase()
         sound.play(self.context, "back")
+
+    def _show_phase(self) -> None:
+        """The name entry while it is asked for, else the buttons; the details as they are."""
+        self.name_box.visible = self.entering_name
+        self.container.visible = not self.entering_name
+        lines = self.detail_lines()
+        for index, label in enumerate(self.detail_labels):
+            label.text = lines[index] if index < len(lines) else ""
+            label.visible = index < len(lines)
+        self._laid_out_for = None  # size what was hidden, now it shows
 
     # -- events ---------------------------------------------------------------------------------
 
     def handle_event(self, event: Event) -> bool:
         """The name entry while it is open, then the buttons; the states below see nothing."""
+        self._layout()
         if self.entering_name:
             self._name_event(event)
             return False
-        if isinstance(event, KeyPressed):
-            self._pressed.add(event.key)
-        elif isinstance(event, KeyReleased):
-            # A key held in the game when it ended: its release must not move the selection.
-            if event.key not in self._pressed:
-                return False
-            self._pressed.discard(event.key)
-        before = self.container.selected_index
-        if not navigate(self.container, event):
-            self.container.handle_event(event)
-        if self.container.selected_index != before:
+        before = self.container.selected
+        self.screen.handle_event(event)
+        if self.container.selected is not before:
             sound.play(self.context, "move")
         return False
 
@@ -134,7 +153,7 @@ class ResultsState(State):
                 self.submit_name()
             elif event.key == Key.ESCAPE:
                 self.skip_name()
-        elif isinstance(event, ControllerButtonPressed) and is_press(event) and not event.repeat:
+        elif isinstance(event, ControllerButtonPressed) and not event.repeat:
             action = DEFAULT_ACTIONS.action_for(event)
             if action is UIAction.ACCEPT or event.button == ControllerButton.START:
                 self.submit_name()
@@ -144,6 +163,7 @@ class ResultsState(State):
     def update(self, dt: float) -> bool:
         """Blink the caret."""
         self._time += dt
+        self.field.blink(int(self._time / CARET_BLINK) % 2 == 0)
         return True
 
     # -- drawing --------------------------------------------------------------------------------
@@ -164,45 +184,40 @@ class ResultsState(State):
         elif self.table.entries and not self.entering_name:
             best = self.table.entries[0]
             lines.append(f"Best: {best.score} by {best.name}")
-        return lines
+        return lines[:DETAIL_LINES]
 
-    def _layout(self, size: tuple[int, int]) -> None:
+    def _layout(self) -> None:
+        size = look.screen_size(self.context)
         if size == self._laid_out_for:
             return
         self._laid_out_for = size
         width, height = size
-        column = column_height(len(self.buttons), height)
-        button_column(self.buttons.values(), size,
-                      top=min(height * 0.58, height - column - readable(24, height, 6)))
-        field_width = max(1, min(width - 16, readable(360, height, 140)))
-        self.field.layout(width / 2, height * 0.64, field_width, readable(26, height, 11))
+        self.heading_label.text_size = look.scaled_text(48, height)
+        self.score_label.text_size = look.scaled_text(64, height)
+        for label in self.detail_labels:
+            label.text_size = look.scaled_text(24, height)
+        self.prompt_label.text_size = look.scaled_text(26, height)
+        self.keys_label.text_size = look.scaled_text(20, height)
+        self.field.fit(max(1, min(width - 16, look.scaled(360, height))),
+                       look.scaled_text(26, height))
+        self.name_box.spacing = look.scaled(10, height)
+        for gap in self._gaps:
+            gap.size = (0, look.scaled(28, height))
+        look.fit_menu_buttons(self.container, height)
+        for button in self.container.children:
+            # Component.size's setter re-measures only a first given size; these were
+            # given one before (and a hidden column's layout stretched them to nothing).
+            button.invalidate_layout()
+        self.container.spacing = look.scaled(12, height)
+        self.screen.window_size = size
+        self.screen.layout()
 
     def draw(self, renderer: Any) -> None:
-        """Background, heading, score, details, and the name entry or the buttons."""
-        size = look.screen_size(self.context)
-        self._layout(size)
-        width, height = size
+        """Background and the column."""
+        self._layout()
+        width, height = look.screen_size(self.context)
         look.draw_background(renderer, width, height)
-        bold, regular = look.font(self.context, bold=True), look.font(self.context)
-        centre = width / 2
-        look.text_centred(renderer, self.heading, centre, height * 0.08,
-                          size=readable(48, height, 14), color=look.TITLE_COLOR, font=bold)
-        look.text_centred(renderer, f"Score {self.result.score}", centre, height * 0.20,
-                          size=readable(64, height, 18), color=look.ACCENT_COLOR, font=bold)
-        line_gap = readable(32, height, 10)
-        for index, line in enumerate(self.detail_lines()):
-            look.text_centred(renderer, line, centre, height * 0.36 + index * line_gap,
-                              size=readable(24, height), color=look.SUBTLE_COLOR, font=regular)
-        if self.entering_name:
-            look.text_centred(renderer, "New high score! Type your name:", centre,
-                              height * 0.64 - readable(40, height, 12),
-                              size=readable(26, height, 10), color=look.TITLE_COLOR, font=bold)
-            self.field.draw(renderer, caret_on=int(self._time / CARET_BLINK) % 2 == 0)
-            look.text_centred(renderer, "Return saves   Escape skips", centre,
-                              self.field.rect[1] + self.field.rect[3] + readable(16, height, 4),
-                              size=readable(20, height), color=look.SUBTLE_COLOR, font=regular)
-        else:
-            self.container.draw(renderer)
+        self.screen.draw(renderer)
 
 
 __all__ = ["BUTTONS", "ResultsState"]

@@ -108,7 +108,7 @@ def test_a_whole_game_collect_an_orb_run_out_the_clock_enter_a_name(tmp_path, mo
         assert ids(app) == [RESULTS, HIGHSCORES]
         frame = drive.frame_pixels()
         name = app.stack.top.rows[0][1]
-        x, y = (int(v) for v in name.position)
+        x, y = (int(v) for v in name.absolute_position)
         w, h = (int(v) for v in name.size)
         patch = frame[y:y + h, x:x + w, :3].astype(int)
         assert ((patch[..., 0] > 200) & (patch[..., 2] < 140)).any()  # drawn, in the accent
@@ -153,15 +153,19 @@ def test_a_score_that_does_not_enter_the_table_asks_no_name(context):
     assert not results.entering_name
     assert results.detail_lines()[-1] == "Best: 1900 by pro"
     # A controller works the buttons too: down to High Scores, A, then B back.
-    stack.handle_event(ControllerButtonPressed(ControllerButton.DPAD_DOWN))
-    stack.handle_event(ControllerButtonPressed(ControllerButton.A))
-    assert ids(stack) == [RESULTS, HIGHSCORES]
-    stack.handle_event(ControllerButtonPressed(ControllerButton.B))
-    assert ids(stack) == [RESULTS]
-    stack.handle_event(ControllerButtonPressed(ControllerButton.DPAD_UP))
-    stack.handle_event(KeyPressed(Key.RETURN))
-    from guikit.events import KeyReleased
+    from guikit.events import ControllerButtonReleased
 
+    def tap_button(button):
+        stack.handle_event(ControllerButtonPressed(button))
+        stack.handle_event(ControllerButtonReleased(button))
+
+    tap_button(ControllerButton.DPAD_DOWN)
+    tap_button(ControllerButton.A)
+    assert ids(stack) == [RESULTS, HIGHSCORES]
+    tap_button(ControllerButton.B)
+    assert ids(stack) == [RESULTS]
+    tap_button(ControllerButton.DPAD_UP)
+    stack.handle_event(KeyPressed(Key.RETURN))
     stack.handle_event(KeyReleased(Key.RETURN))  # Play again
     assert ids(stack) == [GAME]
 
