@@ -45,6 +45,7 @@ from . import look, sound
 from .actions import Action
 from .collision import Arena, arena_for_scene
 from .game_scene import GameScene, shared_demo_scene
+from .game_settings import apply_to_game, remember, setting
 from .hud import GAMEPAD, KEYBOARD, GameHud, hint_texts
 from .objective import DEFAULT_SEED, ORB_RADIUS, ROUND_SECONDS, Round, RoundResult, place_orbs
 
@@ -124,7 +125,6 @@ class GameState(State):
         duration = getattr(context, "round_seconds", ROUND_SECONDS)
         self.round = Round(place_orbs(self.arena, seed), duration=duration)
         self._view = GameScene(context, scene=scene)
-        self._view.readout_visible = getattr(context, "show_frame_time", True)
         self.hud = GameHud(context)
         self._orbs: Any = None  # the OrbRenderer, made on the first draw
         self._drag_from: tuple[float, float] | None = None
@@ -132,6 +132,7 @@ class GameState(State):
         self._relative_mouse = False
         self._finished = False
         self._flash_until = 0.0
+        apply_to_game(self)
         sound.start_music(context)
 
     # -- input --------------------------------------------------------------------------------
@@ -144,7 +145,7 @@ class GameState(State):
                 self._pause()
             elif event.key == READOUT_KEY and not event.repeat:
                 self._view.readout_visible = not self._view.readout_visible
-                self.context.show_frame_time = self._view.readout_visible
+                remember(self.context, "show_frame_time", self._view.readout_visible)
             elif not self._scene_key(event):
                 self.keys_down.add(event.key)
         elif isinstance(event, KeyReleased):
@@ -202,19 +203,24 @@ class GameState(State):
             self._mouse_from = (event.x, event.y)
 
     def _turn(self, dx: float, dy: float) -> None:
-        sensitivity = getattr(self.context, "mouse_sensitivity", 1.0)
+        sensitivity = setting(self.context, "mouse_sensitivity", 1.0)
         # A positive yaw turns towards +x, the camera's left at yaw 0.
         self.camera.turn(-MOUSE_TURN * sensitivity * dx, -MOUSE_TURN * sensitivity * dy)
 
     @property
     def captured_mouse(self) -> bool:
         """True when the captured-mouse look setting is on."""
-        return bool(getattr(self.context, "mouse_capture", False))
+        return bool(setting(self.context, "mouse_capture", False))
 
     def _set_relative_mouse(self, enabled: bool) -> None:
         from . import mouse_capture
 
         self._relative_mouse = mouse_capture.set_relative_mode(self.context, enabled)
+
+    @property
+    def scene_view(self) -> GameScene:
+        """The 3D view (AO mode, tuning, the frame-time readout)."""
+        return self._view
 
     def _scene_key(self, event: KeyPressed) -> bool:
         """The scene's actions (mode, debug view, lights, panel) and tuning keys."""
@@ -291,7 +297,10 @@ class GameState(State):
         self.request_stack_push("results")
 
     def on_activate(self) -> None:
-        """Back from pause: keys released while paused never reached us, so forget them."""
+        """Back from pause: apply what Settings changed, and forget the keys held before
+        (their releases went to the pause screen)."""
+        apply_to_game(self)
+        sound.apply_volumes(self.context)
         sound.hold_music(self.context, False)
         self.keys_down.clear()
         self.buttons_down.clear()

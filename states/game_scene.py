@@ -22,6 +22,7 @@ from typing import Any
 
 from guikit.events import Key, KeyMod
 from guikit.gui.label import Label
+from guikit.scene.autoscale import AutoScale
 from guikit.scene.baked import available_modes
 from guikit.scene.camera import FlyCamera
 from guikit.scene.params import MODES, TUNABLE, AOParams, spec
@@ -49,30 +50,35 @@ class SharedBaker:
     """One worker thread for every Game state's AO bake, and the bakes it has made.
 
     Leaving the Game state cannot stop a bake mid-way (its numba kernels run to
-    the end), so instead a bake is *reused*: a request for a scene and radius
-    already baking, or baked, gets the same Future. Three quick exits and
+    the end), so instead a bake is *reused*: a request for a scene, mode ("baked"
+    per vertex, "aomap" the texture atlas) and radius already baking, or baked,
+    gets the same Future. Three quick exits and
     returns while a bake runs therefore cost one bake on one thread, not four.
     A queued bake that nobody waits for any more is cancelled when a different
     one is asked for, so a player stepping through radii does not queue them all.
 
     Args:
-        keep: how many finished bakes to remember (each is one float per vertex).
+        keep: how many finished bakes to remember (a float per vertex, or an atlas).
     """
 
     def __init__(self, keep: int = 2) -> None:
         self.keep = keep
         self._lock = threading.Lock()
         self._executor: ThreadPoolExecutor | None = None
-        self._jobs: dict[tuple[str, float], Future[Any]] = {}
-        self._users: dict[tuple[str, float], weakref.WeakSet[Any]] = {}
+        self._jobs: dict[tuple[str, str, float], Future[Any]] = {}
+        self._users: dict[tuple[str, str, float], weakref.WeakSet[Any]] = {}
         self.submitted = 0
         """How many bakes were started (reused requests do not count)."""
 
-    def request(self, scene: Any, radius: float, user: Any) -> Future[Any]:
-        """The bake of `scene` for `radius`, started now or shared with earlier requests."""
-        from guikit.scene.baked import bake_scene_access
+    def request(self, scene: Any, radius: float, user: Any,
+                mode: str = "baked") -> Future[Any]:
+        """The `mode` bake of `scene` for `radius`, started now or shared with earlier requests.
 
-        key = (scene_fingerprint(scene), float(radius))
+        Raises:
+            ValueError: for a mode that is not baked ("baked" or "aomap").
+        """
+        bake = _bake_function(mode)
+        key = (scene_fingerprint(scene), mode, float(radius))
         with self._lock:
             job = self._jobs.get(key)
             if job is None or job.cancelled() or (job.done() and job.exception() is not None):
@@ -80,7 +86,7 @@ class SharedBaker:
                 if self._executor is None:
                     self._executor = ThreadPoolExecutor(max_workers=1,
                                                         thread_name_prefix="guikit-bake")
-                job = self._executor.submit(bake_scene_access, scene, float(radius))
+                job = self._executor.submit(bake, scene, float(radius))
                 self._jobs[key] = job
                 self.submitted += 1
                 self._forget_old(key)
@@ -98,7 +104,7 @@ class SharedBaker:
             if not users and self._jobs[key].cancel():
                 del self._jobs[key], self._users[key]
 
-    def _forget_old(self, newest: tuple[str, float]) -> None:
+    def _forget_old(self, newest: tuple[str, str, float]) -> None:
         finished = [k for k, job in self._jobs.items() if job.done() and k != newest]
         for key in finished[:max(0, len(self._jobs) - self.keep)]:
             del self._jobs[key]
@@ -109,6 +115,18 @@ class SharedBaker:
         """Bakes started or queued and not finished."""
         with self._lock:
             return sum(not job.done() for job in self._jobs.values())
+
+
+def _bake_function(mode: str) -> Any:
+    if mode == "baked":
+        from guikit.scene.baked import bake_scene_access
+
+        return bake_scene_access
+    if mode == "aomap":
+        from guikit.scene.aomap import bake_scene_aomap
+
+        return bake_scene_aomap
+    raise ValueError(f"no bake for AO mode {mode!r}; the baked modes are baked and aomap")
 
 
 def scene_fingerprint(scene: Any) -> str:
@@ -163,13 +181,18 @@ class GameScene:
         self.selected = 0
         self.profile = profile
         self.frame_ms = 0.0
+        # Dynamic resolution: "auto" lets auto_scale pick the 3D render scale
+        # from the frame times; a number fixes it (see set_render_scale).
+        self.render_scale_setting: float | str = 1.0
+        self.auto_scale = AutoScale()
         self._scene = scene
         self._gl: Any = None  # the SceneRenderer, made on the first draw
         # The bake runs on a worker thread (its numba kernels release the GIL), so
         # choosing "baked" never freezes the game; until it is ready the frame is
         # drawn with no AO. Keyed by the radius, which is the bake's ray length.
-        self._bake_job: tuple[float, Future[Any]] | None = None
+        self._bake_job: tuple[tuple[str, float], Future[Any]] | None = None
         self._baked_radius: float | None = None
+        self._ready: dict[str, float] = {}  # mode "aomap": the radius its map has
         self.baker = BAKER
         self._last_draw: float | None = None
         self._hud_age = math.inf
@@ -220,6 +243,29 @@ class GameScene:
             raise ValueError(f"unknown AO mode {mode!r}; choose one of {', '.join(MODES)}")
         self.mode = mode if mode in available_modes() else "off"
 
+    def set_render_scale(self, value: float | str) -> None:
+        """"auto" (hold `auto_scale.target_fps`) or a fixed 3D render scale, clamped to 0.25..1.
+
+        Raises:
+            ValueError: for anything else (naming the value).
+        """
+        if value == "auto":
+            self.render_scale_setting = "auto"
+        elif isinstance(value, int | float) and not isinstance(value, bool) and \
+                math.isfinite(value):
+            self.render_scale_setting = min(1.0, max(0.25, float(value)))
+        else:
+            raise ValueError(f"render scale must be 'auto' or a number, got {value!r}")
+        self._hud_age = math.inf
+
+    @property
+    def render_scale(self) -> float:
+        """The 3D render scale in use now."""
+        if self._gl is not None:
+            return self._gl.render_scale
+        return self.auto_scale.scale if self.render_scale_setting == "auto" \
+            else float(self.render_scale_setting)
+
     @property
     def debug_view(self) -> tuple[str | None, bool]:
         """(view name or None, in the corner?) of the current Debug View step."""
@@ -234,16 +280,21 @@ class GameScene:
     def draw(self, width: int, height: int, camera: FlyCamera) -> None:
         """Render the scene into the bound (default) framebuffer at width x height."""
         now = time.perf_counter()
+        elapsed = math.nan
         if self._last_draw is not None:
-            elapsed = 1000.0 * (now - self._last_draw)
-            self.frame_ms = elapsed if self.frame_ms == 0.0 else 0.9 * self.frame_ms + 0.1 * elapsed
+            elapsed = now - self._last_draw
+            ms = 1000.0 * elapsed
+            self.frame_ms = ms if self.frame_ms == 0.0 else 0.9 * self.frame_ms + 0.1 * ms
         self._last_draw = now
         renderer = self._renderer(width, height)
         mode = self.mode
-        if mode == "baked" and not self._baked_access_ready(renderer):
+        if mode in ("baked", "aomap") and not self._baked_access_ready(renderer, mode):
             mode = "off"
         if renderer.mode != mode:
             renderer.set_mode(mode)
+        setting = self.render_scale_setting
+        renderer.render_scale = self.auto_scale.update(elapsed, mode) if setting == "auto" \
+            else setting
         renderer.debug_view, renderer.debug_corner = self.debug_view
         renderer.profile = self.profile
         renderer.render(camera, self.light_angle, None, (width, height))
@@ -265,30 +316,39 @@ class GameScene:
         """True while the per-vertex AO for mode "baked" is being computed."""
         return self._bake_job is not None and not self._bake_job[1].done()
 
-    def request_bake(self) -> Future[Any]:
-        """Ask the shared baker for the bake of this scene at the current radius."""
+    def request_bake(self, mode: str = "baked") -> Future[Any]:
+        """Ask the shared baker for this scene's `mode` bake at the current radius."""
         from guikit.scene.scene import demo_scene
 
         if self._scene is None:
             self._scene = demo_scene()
         radius = self.params.radius
-        future = self.baker.request(self._scene, radius, self)
-        self._bake_job = (radius, future)
+        future = self.baker.request(self._scene, radius, self, mode)
+        self._bake_job = ((mode, radius), future)
         self._hud_age = math.inf
         return future
 
-    def _baked_access_ready(self, renderer: Any) -> bool:
-        """Start or collect the background bake; True once the renderer has it."""
+    def _baked_access_ready(self, renderer: Any, mode: str = "baked") -> bool:
+        """Start or collect the background bake of `mode` ("baked" per vertex, "aomap"
+        the atlas); True once the renderer has it."""
         radius = self.params.radius
-        if self._baked_radius == radius:
+        key = (mode, radius)
+        if (self._baked_radius if mode == "baked" else self._ready.get(mode)) == radius:
             return True
-        if self._bake_job is None or self._bake_job[0] != radius:
-            self.request_bake()
-        job_radius, future = self._bake_job
+        if self._bake_job is None or self._bake_job[0] != key:
+            self.request_bake(mode)
+        _, future = self._bake_job
         if not future.done():
             return False
-        renderer.set_baked_access(future.result())
-        self._baked_radius, self._bake_job = job_radius, None
+        if mode == "baked":
+            renderer.set_baked_access(future.result())
+            self._baked_radius = radius
+        else:
+            from guikit.scene.aomap import scene_atlas
+
+            renderer.set_aomap(future.result(), scene_atlas(self._scene)[0])
+            self._ready[mode] = radius
+        self._bake_job = None
         self._hud_age = math.inf
         return True
 
@@ -336,7 +396,9 @@ class GameScene:
             return [mode_line, (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps)", False)]
         lines = [
             mode_line,
-            (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps); passes in ms:", False),
+            (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps), 3D at {self.render_scale:.2f}"
+             + (" (auto)" if self.render_scale_setting == "auto" else "")
+             + "; passes in ms:", False),
             ("  " + "  ".join(timing[:3]) if timing else "  -", False),
             ("  " + "  ".join(timing[3:]) if timing else "  -", False),
             (f"debug view: {view} ({'corner' if corner else 'full screen'})" if view
@@ -387,9 +449,9 @@ class GameScene:
             self._gl.release()
             self._gl = None
         self._baked_radius = None
-        if self._bake_job is not None:
-            self.baker.release(self)
-            self._bake_job = None
+        self._ready.clear()
+        self.baker.release(self)
+        self._bake_job = None
 
 
 def _font(context: Any) -> Any:

@@ -1,7 +1,8 @@
 """The top-10 high-score table, saved as versioned JSON beside the key bindings.
 
-The same guarantees as the bindings file: `save` writes atomically (a temporary
-file beside the target, fsync, os.replace), and `load` never raises: a missing
+The same guarantees as the bindings and settings files, through the same
+helpers (`guikit.savefile`): `save` writes atomically (a temporary file beside
+the target, fsync, os.replace), and `load` never raises: a missing
 file is an empty table; a corrupt, truncated or unreadable one gives an empty
 table, is moved aside to ``highscores.json.bad`` and logs one warning; a file
 from a newer version of the game is moved to ``highscores.json.newer`` (it is
@@ -11,17 +12,15 @@ save that was killed are removed on the next load.
 
 from __future__ import annotations
 
-import contextlib
-import json
 import logging
 import math
 import os
-import tempfile
 import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from guikit import savefile
 from guikit.input import config_dir
 
 logger = logging.getLogger(__name__)
@@ -112,44 +111,25 @@ class HighScoreTable:
         return {"version": FORMAT_VERSION, "scores": [e.to_dict() for e in self.entries]}
 
     def save(self, path: str | os.PathLike[str]) -> None:
-        """Write the table atomically (missing folders are made).
+        """Write the table atomically (missing folders are made; guikit.savefile).
 
         Raises:
             OSError: when it cannot be written (the old file stays whole).
         """
-        target = Path(path)
-        target.parent.mkdir(parents=True, exist_ok=True)
-        handle, temp_name = tempfile.mkstemp(prefix=target.name + ".", suffix=".tmp",
-                                             dir=target.parent)
-        try:
-            with os.fdopen(handle, "w", encoding="utf-8") as stream:
-                json.dump(self.to_dict(), stream, indent=2, ensure_ascii=False)
-                stream.write("\n")
-                stream.flush()
-                os.fsync(stream.fileno())
-            os.replace(temp_name, target)
-        except BaseException:
-            with contextlib.suppress(OSError):
-                os.unlink(temp_name)
-            raise
+        savefile.write_json_atomically(Path(path), self.to_dict())
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> HighScoreTable:
         """Read a saved table; never raises (see the module documentation)."""
         target = Path(path)
-        _remove_stale_temporaries(target)
-        try:
-            raw = target.read_bytes()
-        except (FileNotFoundError, NotADirectoryError):
-            return cls()  # nothing saved yet (saving says so if the folder cannot be made)
-        except OSError as error:
-            return _unusable(target, f"cannot read it: {error}", suffix=None)
-        try:
-            data = json.loads(raw.decode("utf-8-sig"))
-        except (UnicodeDecodeError, ValueError, RecursionError) as error:
-            return _unusable(target, f"not valid JSON: {error}")
-        if not isinstance(data, dict):
-            return _unusable(target, f"expected a JSON object, found {type(data).__name__}")
+        savefile.remove_stale_temporaries(target)
+        data, problems = savefile.read_json_object(target)
+        if data is None:
+            if not problems or "Not a directory" in problems[0]:
+                # Nothing saved yet (a file where the folder should be: saving says so).
+                return cls()
+            unreadable = problems[0].startswith("cannot read it")
+            return _unusable(target, problems[0], suffix=None if unreadable else ".bad")
         version = data.get("version")
         if isinstance(version, int) and not isinstance(version, bool) and \
                 version > FORMAT_VERSION:
@@ -230,14 +210,6 @@ def _unusable(target: Path, problem: str, suffix: str | None = ".bad") -> HighSc
     logger.warning("high-score file %s is unusable (%s); starting an empty table; the file %s",
                    target, problem, kept)
     return table
-
-
-def _remove_stale_temporaries(target: Path) -> None:
-    """Delete temporaries a killed save left (``highscores.json.*.tmp``)."""
-    with contextlib.suppress(OSError):
-        for leftover in target.parent.glob(target.name + ".*.tmp"):
-            with contextlib.suppress(OSError):
-                leftover.unlink()
 
 
 __all__ = ["DEFAULT_NAME", "FORMAT_VERSION", "HIGHSCORES_FILE", "NAME_LENGTH", "TABLE_SIZE",

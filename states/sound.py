@@ -47,11 +47,9 @@ def audio(context: Any) -> Any:
         return None
     player = getattr(context, "audio", None)
     if player is None:
-        from guikit.audio import AudioPlayer, Volumes
+        from guikit.audio import AudioPlayer
 
-        volumes = getattr(context, "volumes", None)
-        player = AudioPlayer(sound_files(), SOUND_DIR / f"{MUSIC}.wav",
-                             volumes if isinstance(volumes, Volumes) else None)
+        player = AudioPlayer(sound_files(), SOUND_DIR / f"{MUSIC}.wav", volumes_for(context))
         context.audio = player
         app = getattr(context, "app", None)
         if app is not None and callable(getattr(app, "on_close", None)):
@@ -78,6 +76,31 @@ def _say_offscreen_is_silent() -> None:
                     "an audio device anyway)")
 
 
+def volumes_for(context: Any) -> Any:
+    """The volumes the player chose: ``context.preferences``, else ``context.volumes``."""
+    from guikit.audio import Volumes
+
+    prefs = getattr(context, "preferences", None)
+    if prefs is not None:
+        try:
+            return Volumes(master=prefs.master_volume, effects=prefs.effects_volume,
+                           music=prefs.music_volume, muted=bool(prefs.mute))
+        except (AttributeError, TypeError, ValueError):
+            pass  # a preferences object from elsewhere: the defaults
+    volumes = getattr(context, "volumes", None)
+    return volumes if isinstance(volumes, Volumes) else Volumes()
+
+
+def apply_volumes(context: Any) -> None:
+    """Give the context's player the volumes the settings hold now (when there are any:
+    volumes set straight on ``context.audio`` stay as they are)."""
+    player = getattr(context, "audio", None)
+    has_settings = getattr(context, "preferences", None) is not None or \
+        getattr(context, "volumes", None) is not None
+    if player is not None and has_settings:
+        player.volumes = volumes_for(context)
+
+
 def play(context: Any, name: str) -> bool:
     """Play effect `name` (one of EFFECTS); False when nothing could play."""
     player = audio(context)
@@ -101,5 +124,5 @@ def hold_music(context: Any, held: bool) -> None:
             player.resume_music()
 
 
-__all__ = ["EFFECTS", "MUSIC", "SOUND_DIR", "audio", "hold_music", "play", "sound_files",
-           "start_music"]
+__all__ = ["EFFECTS", "MUSIC", "SOUND_DIR", "apply_volumes", "audio", "hold_music", "play",
+           "sound_files", "start_music", "volumes_for"]

@@ -68,7 +68,7 @@ def test_save_and_load_give_the_same_table(tmp_path):
 
 @pytest.mark.parametrize(("content", "problem"), [
     (b"{\"version\": 1, \"scores\": [{\"name\": \"Ada\", \"sc", "not valid JSON"),  # truncated
-    (b"\x89PNG\r\n\x1a\n\x00\x00", "not valid JSON"),  # binary
+    (b"\x89PNG\r\n\x1a\n\x00\x00", "not UTF-8"),  # binary
     (b"[" * 5000 + b"]" * 5000, "not valid JSON"),  # nested too deep for the parser
     (b"[1, 2]", "expected a JSON object"),
     (b"{\"version\": 1, \"scores\": {}}", "'scores' must be a list"),
@@ -128,11 +128,25 @@ def test_an_unwritable_place_keeps_the_scores_in_memory_and_warns_once(tmp_path,
 def test_temporaries_left_by_a_killed_save_are_removed_on_load(tmp_path):
     path = tmp_path / "highscores.json"
     HighScoreTable([]).save(path)
-    for index in range(3):
-        (tmp_path / f"highscores.json.{index}abc.tmp").write_text("{")
+    dead = _a_dead_process_id()
+    for index in range(3):  # named as guikit.savefile names them: the writer's pid first
+        (tmp_path / f"highscores.json.{dead}-{index}abc.tmp").write_text("{")
     (tmp_path / "keys.json.x.tmp").write_text("{")  # someone else's: left alone
     HighScoreTable.load(path)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["highscores.json", "keys.json.x.tmp"]
+
+
+def _a_dead_process_id() -> int:
+    import os
+
+    for pid in range(4_000_000, 3_000_000, -7919):
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return pid
+        except OSError:
+            continue
+    raise RuntimeError("no free process id found")
 
 
 @settings(max_examples=60, deadline=None)

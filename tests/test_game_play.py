@@ -497,3 +497,33 @@ def test_a_virtual_controller_flies_the_camera_and_pauses_the_game(tmp_path):
             assert ids(app) == [GAME]
         app.run(frames=2)  # the controller is gone: the game pauses itself
         assert ids(app) == [GAME, PAUSE]
+
+
+def test_the_players_settings_reach_the_game_and_changes_apply_on_resume(context):
+    from states.preferences import Preferences
+
+    context.preferences = Preferences(ao_mode="gtao", ao_quality="low", render_scale=0.5,
+                                      fov=70.0, mouse_capture=True, show_frame_time=False,
+                                      mouse_sensitivity=2.0)
+    stack, game = game_stack(context)
+    view = game.scene_view
+    assert view.mode == "gtao" and view.params.gtao_steps == 4
+    assert view.render_scale_setting == 0.5
+    assert game.camera.fov_y == pytest.approx(math.radians(70.0))
+    assert not view.readout_visible and game.captured_mouse
+    stack.update(1 / 60)
+    stack.handle_event(MouseMoved(100, 100))
+    yaw = game.camera.yaw
+    stack.handle_event(MouseMoved(110, 100))
+    assert game.camera.yaw == pytest.approx(yaw - 0.005 * 2.0 * 10)
+    # Paused, the player changes the settings; back in the game they hold.
+    stack.handle_event(KeyPressed(Key.ESCAPE))
+    context.preferences.set("ao_mode", "off")
+    context.preferences.set("show_frame_time", True)
+    context.preferences.set("fov", 90.0)
+    stack.handle_event(KeyPressed(Key.ESCAPE))
+    assert ids(stack) == [GAME]
+    assert view.mode == "off" and view.readout_visible
+    assert game.camera.fov_y == pytest.approx(math.radians(90.0))
+    stack.handle_event(KeyPressed(Key.F3))
+    assert context.preferences.show_frame_time is False  # F3 writes the setting back

@@ -138,3 +138,22 @@ def test_an_offscreen_app_opens_no_audio_device_unless_a_driver_is_named(monkeyp
             assert not sound.play(context, "pickup")
             assert not context.audio.available
     assert len([r for r in caplog.records if "without sound" in r.getMessage()]) == 1
+
+
+def test_volumes_come_from_the_settings_and_follow_them():
+    from states.preferences import Preferences
+
+    context = type("Context", (), {})()
+    context.preferences = Preferences(master_volume=0.5, effects_volume=0.4, music_volume=0.2,
+                                      mute=True)
+    volumes = sound.volumes_for(context)
+    assert (volumes.master, volumes.effects, volumes.music, volumes.muted) == (0.5, 0.4, 0.2, True)
+    player = sound.audio(context)  # no application: made, never opened
+    context.preferences.set("mute", False)
+    sound.apply_volumes(context)
+    assert player.volumes.effective_effects == pytest.approx(0.2)
+    bare = type("Context", (), {})()
+    bare_player = sound.audio(bare)
+    bare_player.set_volume("music", 0.1)  # set straight on the player, as a screen may
+    sound.apply_volumes(bare)
+    assert bare_player.volumes.music == 0.1
