@@ -7,7 +7,8 @@ window's height (designed at 720 px, never below a readable minimum). The hint
 line names the keys the player has bound now, or the controller's buttons
 when the controller was used last.
 
-The time bar is a small `TimeBar` component until guikit's ProgressBar lands.
+The time left is also a ProgressBar under the time (the time turns red for the
+last ten seconds).
 """
 
 from __future__ import annotations
@@ -15,8 +16,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import Any
 
-from guikit import Container, HBox, Label, Panel
-from guikit.gui.component import Component
+from guikit import Container, HBox, Label, Panel, ProgressBar
 from guikit.gui.panel import PanelStyle
 
 from . import look
@@ -24,9 +24,7 @@ from .actions import Action
 from .objective import Round, format_time
 
 PANEL_COLOR = (0.02, 0.03, 0.06, 0.55)
-BAR_BACK = (1.0, 1.0, 1.0, 0.18)
-BAR_FILL = (0.35, 0.85, 1.0, 0.95)
-BAR_LOW = (1.0, 0.42, 0.30, 0.95)
+LOW_TIME_COLOR = (1.0, 0.42, 0.30, 1.0)
 LOW_TIME = 10.0
 """Seconds left below which the time turns red."""
 
@@ -34,40 +32,6 @@ READOUT_KEY_NAME = "F3"
 
 KEYBOARD = "keyboard"
 GAMEPAD = "gamepad"
-
-
-class TimeBar(Component):
-    """A horizontal bar filled to `fraction`, red when `low` (a ProgressBar replaces it)."""
-
-    def __init__(self) -> None:
-        super().__init__(size=(100.0, 6.0))
-        self._fraction = 1.0
-        self._low = False
-
-    @property
-    def is_selectable(self) -> bool:
-        """Always False."""
-        return False
-
-    def show(self, fraction: float, low: bool) -> None:
-        """Fill to `fraction` (clamped to 0..1), in the low-time colour when `low`."""
-        fraction = max(0.0, min(1.0, float(fraction))) if fraction == fraction else 0.0
-        if (fraction, low) != (self._fraction, self._low):
-            self._fraction, self._low = fraction, low
-            self.invalidate()
-
-    @property
-    def fraction(self) -> float:
-        """How full the bar is, 0..1."""
-        return self._fraction
-
-    def draw(self, renderer: Any) -> None:
-        x, y = self._position
-        width, height = self._size
-        renderer.fill_rect((x, y, width, height), BAR_BACK)
-        if self._fraction > 0:
-            renderer.fill_rect((x, y, max(1.0, width * self._fraction), height),
-                               BAR_LOW if self._low else BAR_FILL)
 
 
 _SHORT_BUTTONS = {"Left Shoulder": "LB", "Right Shoulder": "RB", "Left Stick": "L3",
@@ -126,7 +90,7 @@ class GameHud:
     Attributes:
         root: the HUD's root container (the window's size).
         score_label, orbs_label, time_label, hint_label, flash_label: its labels.
-        time_bar: the bar under the time.
+        time_bar: the ProgressBar under the time.
         readout_origin: where the scene's frame-time readout goes (under the score).
     """
 
@@ -139,7 +103,7 @@ class GameHud:
         self.hint_label = Label("", font=regular, color=look.SUBTLE_COLOR)
         self.flash_label = Label("", font=bold, color=look.ACCENT_COLOR)
         """"+100" beside the score for a moment after a pickup ("" when nothing to show)."""
-        self.time_bar = TimeBar()
+        self.time_bar = ProgressBar(1.0)
         self.root = Container()
         self._top_left = self.root.pack(HBox(anchor="top_left", align="start"))
         self.score_panel = self._top_left.pack(self._panel())
@@ -168,7 +132,7 @@ class GameHud:
     @property
     def time_fraction(self) -> float:
         """How full the time bar is (0..1)."""
-        return self.time_bar.fraction
+        return self.time_bar.value
 
     def flash(self, text: str) -> None:
         """Show `text` (e.g. "+250") beside the score until `flash("")`."""
@@ -185,7 +149,7 @@ class GameHud:
         """
         hints = [hint] if isinstance(hint, str) else list(hint)
         low = game_round.time_left <= LOW_TIME
-        self.time_bar.show(game_round.time_left / game_round.duration, low)
+        self.time_bar.value = game_round.time_left / game_round.duration
         key = (tuple(screen), tuple(hints), game_round.score, len(game_round.collected),
                format_time(game_round.time_left), low, self.flash_label.text)
         if key == self._laid_out_for:
@@ -195,7 +159,7 @@ class GameHud:
         self.score_label.text = f"Score {game_round.score}"
         self.orbs_label.text = f"Orbs {len(game_round.collected)} / {len(game_round.orbs)}"
         self.time_label.text = format_time(game_round.time_left)
-        self.time_label.color = BAR_LOW if low else look.TITLE_COLOR
+        self.time_label.color = LOW_TIME_COLOR if low else look.TITLE_COLOR
         self._layout(screen)
 
     def _layout(self, screen: tuple[int, int]) -> None:
@@ -255,5 +219,5 @@ def covered_fraction(rects: Iterable[tuple[float, float, float, float]],
     return total / float(screen[0] * screen[1])
 
 
-__all__ = ["GAMEPAD", "KEYBOARD", "GameHud", "TimeBar", "covered_fraction", "hint_text",
+__all__ = ["GAMEPAD", "KEYBOARD", "GameHud", "covered_fraction", "hint_text",
            "hint_texts", "overlaps"]
