@@ -137,8 +137,12 @@ class GameState(State):
         self._view.draw_hud(renderer)
 
     def draw_scene(self, renderer: Any) -> None:
-        """Draw the 3D scene into the default framebuffer."""
-        width, height = look.screen_size(self.context)
+        """Draw the 3D scene into the default framebuffer, at that framebuffer's size.
+
+        The frame's size, not the last Resized's: a posted or stale Resized must not
+        make the scene allocate targets for a window that does not exist."""
+        frame = getattr(renderer, "size", None)
+        width, height = frame if frame and min(frame) >= 1 else look.screen_size(self.context)
         self._view.draw(width, height, self.camera)
 
 

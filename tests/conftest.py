@@ -54,3 +54,14 @@ def _reset_gl_state() -> None:
     GL.glBindVertexArray(0)
     GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
     GL.glActiveTexture(GL.GL_TEXTURE0)
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption("--fuzz-long", action="store_true", default=False,
+                     help="run the fuzz tests about a hundred times longer (see fuzz_support)")
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    if config.getoption("--fuzz-long"):
+        # The fuzz tests read it when they run (tests/fuzz_support.py).
+        os.environ["GUIKIT_FUZZ_LONG"] = "1"
