@@ -1,0 +1,380 @@
+"""Soak the demo: play every screen over and over for N minutes, watching for leaks.
+
+    python bench/soak.py [--minutes 10] [--interval 60] [--size 640x360]
+
+It builds the demo offscreen (`demo.build_app`) and repeats one round through
+every state with posted events, as a player would: title, menu, settings (a key
+rebound and put back), game (flying with held keys, mouse look, every AO mode
+in turn, debug views, lights, the tuning panel), pause and back, window resizes
+(real SDL window resizes and posted Resized events) and the menu again. After
+each interval it prints, taken at the menu between two rounds:
+
+- Python memory: tracemalloc's current and peak traced bytes
+- RSS of the process
+- live GL objects by kind (glIs* over the names in use)
+- open file descriptors and threads (Python's and the OS's)
+- frame-time percentiles (p50, p95, p99, max) of the interval, all frames and game frames
+
+It exits 1 when any of those counts or sizes grows without bound: higher at the
+end than after the first interval by more than its tolerance, and still rising
+(every sample of the last half above every sample of the first half). The
+first interval is the warm-up (shader compiles, caches, the AO bake) and is the
+baseline. A round whose key route does not reach the expected screen (the game
+changed its menus) is counted and reported, and the round starts again from the
+title, so the soak still covers the rest.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import sys
+import tempfile
+import threading
+import time
+import tracemalloc
+from dataclasses import dataclass, field
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+GL_KINDS = ("Texture", "Buffer", "Framebuffer", "Renderbuffer", "VertexArray", "Program",
+            "Shader", "Sampler", "Query")
+"""The GL object kinds counted, by the name of their glIs* function."""
+
+TOLERANCE = {"python_mb": 4.0, "rss_mb": 96.0, "files": 2, "threads": 2, "os_threads": 2,
+             "gl_total": 0}
+"""How much each figure may end above its baseline without counting as growth."""
+
+RESIZES = ((640, 360), (320, 180), (1280, 720), (200, 600), (960, 540))
+
+
+# ----------------------------------------------------------------- measurements
+def rss_mb() -> float:
+    with open("/proc/self/status", encoding="ascii") as status:
+        for line in status:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024.0
+    return float("nan")
+
+
+def open_files() -> int:
+    return len(os.listdir("/proc/self/fd"))
+
+
+def os_threads() -> int:
+    return len(os.listdir("/proc/self/task"))
+
+
+class GLCounter:
+    """Counts live GL objects of each kind by asking glIs* about every name in use.
+
+    Drivers hand out small names and reuse freed ones, so names up to twice the
+    highest live one (and at least 512) are asked about.
+    """
+
+    def __init__(self) -> None:
+        from OpenGL import GL
+
+        self._is = {kind: getattr(GL, f"glIs{kind}") for kind in GL_KINDS}
+        self._limit = 512
+
+    def count(self) -> dict[str, int]:
+        counts, highest = {}, 0
+        for kind, is_kind in self._is.items():
+            live = [name for name in range(1, self._limit) if is_kind(name)]
+            counts[kind] = len(live)
+            highest = max([highest, *live])
+        self._limit = max(512, 2 * highest + 64)
+        return counts
+
+
+@dataclass
+class Sample:
+    minute: float
+    python_mb: float
+    python_peak_mb: float
+    rss_mb: float
+    files: int
+    threads: int
+    os_threads: int
+    gl: dict[str, int]
+    frames: int
+    frame_ms: dict[str, float]
+    game_frame_ms: dict[str, float]
+    caches: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def gl_total(self) -> int:
+        return sum(self.gl.values())
+
+
+def percentiles(values: list[float]) -> dict[str, float]:
+    if len(values) < 2:
+        return {"p50": float("nan"), "p95": float("nan"), "p99": float("nan"),
+                "max": max(values, default=float("nan"))}
+    cuts = statistics.quantiles(values, n=100, method="inclusive")
+    return {"p50": cuts[49], "p95": cuts[94], "p99": cuts[98], "max": max(values)}
+
+
+def format_sample(sample: Sample) -> str:
+    gl = " ".join(f"{kind}={count}" for kind, count in sample.gl.items() if count)
+    ms = sample.frame_ms
+    game = sample.game_frame_ms
+    return (f"[{sample.minute:6.2f} min] python {sample.python_mb:7.2f} MB "
+            f"(peak {sample.python_peak_mb:.1f}), rss {sample.rss_mb:7.1f} MB, "
+            f"files {sample.files}, threads {sample.threads}/{sample.os_threads} os, "
+            f"GL {sample.gl_total} ({gl}); {sample.frames} frames, ms p50 {ms['p50']:.2f} "
+            f"p95 {ms['p95']:.2f} p99 {ms['p99']:.2f} max {ms['max']:.1f}; game p50 "
+            f"{game['p50']:.2f} p95 {game['p95']:.2f}; bounded caches "
+            + " ".join(f"{name}={size}" for name, size in sample.caches.items()))
+
+
+def growth(samples: list[Sample]) -> list[str]:
+    """The figures that grew without bound: above baseline + tolerance, and still rising."""
+    if len(samples) < 3:
+        return []
+    baseline, rest = samples[0], samples[1:]
+    half = len(rest) // 2
+    found = []
+    for name, tolerance in TOLERANCE.items():
+        values = [getattr(sample, name) for sample in rest]
+        first, last = values[:max(half, 1)], values[max(half, 1):]
+        increase = values[-1] - getattr(baseline, name)
+        rising = bool(last) and min(last) > max(first)
+        if increase > tolerance and rising:
+            found.append(f"{name} grew from {getattr(baseline, name)} to {values[-1]} "
+                         f"(tolerance {tolerance})")
+    return found
+
+
+# ---------------------------------------------------------------------- driving
+@dataclass
+class Player:
+    """Plays rounds of the demo with posted events, timing every frame."""
+
+    app: object
+    frame_ms: list[float] = field(default_factory=list)
+    game_frame_ms: list[float] = field(default_factory=list)
+    rounds: int = 0
+    detours: dict[str, int] = field(default_factory=dict)
+    ao_step: int = 0
+
+    def frames(self, count: int) -> None:
+        for _ in range(count):
+            self.app.run(frames=1)
+            ms = 1000.0 * self.app.last_frame_seconds
+            self.frame_ms.append(ms)
+            if self.top() == "game":
+                self.game_frame_ms.append(ms)
+
+    def top(self) -> str | None:
+        top = self.app.stack.top
+        return None if top is None else top.state_id
+
+    def tap(self, key, frames: int = 2) -> None:
+        from guikit.events import KeyPressed, KeyReleased
+
+        self.app.post(KeyPressed(key))
+        self.app.post(KeyReleased(key))
+        self.frames(frames)
+
+    def hold(self, key, frames: int) -> None:
+        from guikit.events import KeyPressed, KeyReleased
+
+        self.app.post(KeyPressed(key))
+        self.frames(frames)
+        self.app.post(KeyReleased(key))
+        self.frames(1)
+
+    def drag(self, dx: float, dy: float) -> None:
+        from guikit.events import MouseButtonPressed, MouseButtonReleased, MouseMoved
+
+        self.app.post(MouseButtonPressed(100, 100, 3))
+        for step in range(1, 5):
+            self.app.post(MouseMoved(100 + dx * step / 4, 100 + dy * step / 4))
+            self.frames(1)
+        self.app.post(MouseButtonReleased(100 + dx, 100 + dy, 3))
+
+    def expect(self, state_id: str, leg: str) -> bool:
+        if self.top() == state_id:
+            return True
+        self.detours[leg] = self.detours.get(leg, 0) + 1
+        self.restart()
+        return False
+
+    def restart(self) -> None:
+        """Back to a fresh title screen, as a new player would find it."""
+        stack = self.app.stack
+        stack.clear()
+        stack.push("title")
+        stack.apply_pending_changes()
+        self.frames(2)
+
+    def resize(self, size: tuple[int, int]) -> None:
+        """A real window resize (SDL makes the event) and a posted Resized, like a test's."""
+        import sdl2
+
+        from guikit.events import Resized
+
+        window = getattr(self.app.window, "_window", None)
+        if window is not None:
+            sdl2.SDL_SetWindowSize(window, *size)
+        self.app.post(Resized(*size))
+        self.frames(2)
+
+    def play_round(self) -> None:
+        from guikit.events import Key
+
+        self.rounds += 1
+        self.restart()
+        self.tap(Key.RETURN)  # any key: the menu
+        if not self.expect("menu", "title to menu"):
+            return
+        self.resize(RESIZES[self.rounds % len(RESIZES)])
+        self.settings()
+        self.game()
+        self.resize(RESIZES[0])
+
+    def settings(self) -> None:
+        from guikit.events import Key
+
+        self.tap(Key.DOWN)
+        self.tap(Key.RETURN)
+        if not self.expect("settings", "menu to settings"):
+            return
+        self.tap(Key.RETURN)  # rebind the first action to J...
+        self.tap(Key.J)
+        self.tap(Key.RETURN)  # ...and back to W, so the bindings file stays the same size
+        self.tap(Key.W)
+        self.tap(Key.DOWN)
+        self.frames(3)
+        self.tap(Key.ESCAPE)
+        if self.expect("menu", "settings to menu"):
+            self.tap(Key.UP)
+
+    def game(self) -> None:
+        from guikit.events import Key
+
+        self.tap(Key.RETURN, frames=3)
+        if not self.expect("game", "menu to game"):
+            return
+        self.hold(Key.W, 20)
+        self.hold(Key.A, 10)
+        self.drag(40, 10)
+        self.tap(Key.M)  # the next AO mode; a different one each round
+        for _ in range(self.ao_step % 5):
+            self.tap(Key.M, frames=1)
+        self.ao_step += 1
+        self.frames(8)
+        self.tap(Key.V)  # debug views
+        self.tap(Key.V)
+        self.tap(Key.L)  # lights paused and back
+        self.tap(Key.L)
+        self.tap(Key.TAB)  # the tuning panel
+        self.tap(Key.RIGHT)
+        self.tap(Key.LEFT)
+        self.tap(Key.TAB)
+        self.resize(RESIZES[(self.rounds + 2) % len(RESIZES)])
+        self.frames(5)
+        self.tap(Key.ESCAPE)
+        if not self.expect("pause", "game to pause"):
+            return
+        self.frames(3)
+        self.tap(Key.ESCAPE)  # resume
+        if not self.expect("game", "pause to game"):
+            return
+        self.tap(Key.ESCAPE)
+        self.tap(Key.DOWN)
+        self.tap(Key.RETURN)  # Back to menu
+        self.expect("menu", "pause to menu")
+
+    def take_frames(self) -> tuple[list[float], list[float]]:
+        frames, game = self.frame_ms, self.game_frame_ms
+        self.frame_ms, self.game_frame_ms = [], []
+        return frames, game
+
+
+def cache_sizes(app) -> dict[str, int]:
+    """Entries in the text caches, which fill up to their limits (4096 layouts per font,
+    8192 text templates) before memory levels off: a rise while they fill is not a leak."""
+    from guikit.text.font import default_font
+
+    fonts = {id(font): font for font in (default_font(), default_font(bold=True))}
+    holder = getattr(app.context, "fonts", None)
+    for name in ("regular", "bold"):
+        if holder is not None and name in holder:
+            fonts[id(holder.get(name))] = holder.get(name)
+    layouts = sum(len(getattr(font, "_layouts", ())) for font in fonts.values())
+    templates = len(getattr(app.renderer, "_text_templates", ()))
+    return {"font_layouts": layouts, "text_templates": templates}
+
+
+def measure(player: Player, counter: GLCounter, started: float) -> Sample:
+    import gc
+
+    gc.collect()  # cycles are not leaks: count what survives a collection
+    frames, game = player.take_frames()
+    current, peak = tracemalloc.get_traced_memory()
+    tracemalloc.reset_peak()
+    return Sample(minute=(time.perf_counter() - started) / 60.0, python_mb=current / 2**20,
+                  python_peak_mb=peak / 2**20, rss_mb=rss_mb(), files=open_files(),
+                  threads=threading.active_count(), os_threads=os_threads(),
+                  gl=counter.count(), frames=len(frames), frame_ms=percentiles(frames),
+                  game_frame_ms=percentiles(game), caches=cache_sizes(player.app))
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    width, _, height = text.lower().partition("x")
+    return int(width), int(height)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python bench/soak.py", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--minutes", type=float, default=10.0, help="how long (default 10)")
+    parser.add_argument("--interval", type=float, default=60.0,
+                        help="seconds between reports (default 60)")
+    parser.add_argument("--size", type=parse_size, default=(640, 360), metavar="WxH",
+                        help="the window size between resizes (default 640x360)")
+    args = parser.parse_args(argv)
+    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+    tracemalloc.start()
+    from demo import build_app
+
+    config = tempfile.mkdtemp(prefix="guikit-soak-")
+    app = build_app(headless=True, size=args.size, config_dir=config)
+    samples: list[Sample] = []
+    with app:
+        player = Player(app)
+        counter = GLCounter()
+        started = time.perf_counter()
+        deadline = started + 60.0 * args.minutes
+        next_report = started + args.interval
+        print(f"soaking the demo for {args.minutes:g} min, a report every {args.interval:g} s",
+              flush=True)
+        while True:
+            player.play_round()
+            now = time.perf_counter()
+            if now >= next_report or now >= deadline:
+                samples.append(measure(player, counter, started))
+                print(format_sample(samples[-1]), flush=True)
+                next_report += args.interval
+            if now >= deadline:
+                break
+    print(f"{player.rounds} rounds; routes that missed their screen: {player.detours or 'none'}")
+    grown = growth(samples)
+    for line in grown:
+        print(f"GROWTH: {line}")
+    if len(samples) < 3:
+        print("too few samples to judge growth (run at least three intervals)")
+    print("no growth" if not grown else "growth found")
+    return 1 if grown else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
