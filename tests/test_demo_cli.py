@@ -118,3 +118,15 @@ def test_a_screenshot_folder_removed_while_running_is_one_line_not_a_traceback(t
     assert result.returncode == 2, result.stderr
     assert "Traceback" not in result.stderr
     assert str(folder) in result.stderr
+
+
+def test_the_readme_documents_every_demo_option():
+    from demo.__main__ import build_parser
+
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    options = [option for action in build_parser()._actions for option in action.option_strings
+               if option.startswith("--")]
+    assert len(options) >= 7
+    for option in options:
+        assert f"`{option}" in readme, option
+    assert "guikit-demo" in readme and "guikit[bake]" in readme and "guikit[pygame]" in readme
