@@ -97,6 +97,7 @@ class Sample:
     minute: float
     python_mb: float
     python_peak_mb: float
+    python_total_mb: float
     rss_mb: float
     files: int
     threads: int
@@ -124,8 +125,9 @@ def format_sample(sample: Sample) -> str:
     gl = " ".join(f"{kind}={count}" for kind, count in sample.gl.items() if count)
     ms = sample.frame_ms
     game = sample.game_frame_ms
-    return (f"[{sample.minute:6.2f} min] python {sample.python_mb:7.2f} MB "
-            f"(peak {sample.python_peak_mb:.1f}), rss {sample.rss_mb:7.1f} MB, "
+    return (f"[{sample.minute:6.2f} min] python {sample.python_mb:7.2f} MB outside the text "
+            f"caches ({sample.python_total_mb:.1f} in all, peak {sample.python_peak_mb:.1f}), "
+            f"rss {sample.rss_mb:7.1f} MB, "
             f"files {sample.files}, threads {sample.threads}/{sample.os_threads} os, "
             f"GL {sample.gl_total} ({gl}); {sample.frames} frames, ms p50 {ms['p50']:.2f} "
             f"p95 {ms['p95']:.2f} p99 {ms['p99']:.2f} max {ms['max']:.1f}; game p50 "
@@ -162,6 +164,8 @@ class Player:
     rounds: int = 0
     detours: dict[str, int] = field(default_factory=dict)
     ao_step: int = 0
+    fly_frames: int = 20
+    """Frames each movement key is held in the game (a test makes rounds quicker)."""
 
     def frames(self, count: int) -> None:
         for _ in range(count):
@@ -262,8 +266,8 @@ class Player:
         self.tap(Key.RETURN, frames=3)
         if not self.expect("game", "menu to game"):
             return
-        self.hold(Key.W, 20)
-        self.hold(Key.A, 10)
+        self.hold(Key.W, self.fly_frames)
+        self.hold(Key.A, max(1, self.fly_frames // 2))
         self.drag(40, 10)
         self.tap(Key.M)  # the next AO mode; a different one each round
         for _ in range(self.ao_step % 5):
@@ -313,6 +317,35 @@ def cache_sizes(app) -> dict[str, int]:
     return {"font_layouts": layouts, "text_templates": templates}
 
 
+CACHE_MODULES = ("*/guikit/text/font.py", "*/guikit/render/gl.py")
+"""Where the bounded text caches allocate: the font's layouts, the renderer's templates."""
+
+
+def python_mb_outside_caches() -> float:
+    """Traced Python memory, less what was allocated in `CACHE_MODULES`.
+
+    The text caches keep up to 4096 layouts per font and 8192 text templates, and
+    the HUD's changing timings fill them slowly (a few hundred entries a minute), so
+    for the first tens of minutes they rise like a leak would. Their entries are
+    counted (and checked against their limits) on their own instead.
+    """
+    snapshot = tracemalloc.take_snapshot().filter_traces(
+        [tracemalloc.Filter(False, pattern) for pattern in CACHE_MODULES])
+    return sum(stat.size for stat in snapshot.statistics("filename")) / 2**20
+
+
+def caches_within_limits(sample: Sample) -> list[str]:
+    """The caches holding more entries than their limits allow."""
+    from guikit.render import gl as render_gl
+    from guikit.text import font as text_font
+
+    # Private limits, read where they are set (the defaults are today's values).
+    limits = {"font_layouts": 2 * getattr(text_font, "_LAYOUT_CACHE_SIZE", 4096),  # two fonts
+              "text_templates": getattr(render_gl, "_TEMPLATE_CACHE_LIMIT", 8192) + 1}
+    return [f"{name} holds {sample.caches[name]} entries, over its limit {limit}"
+            for name, limit in limits.items() if sample.caches.get(name, 0) > limit]
+
+
 def measure(player: Player, counter: GLCounter, started: float) -> Sample:
     import gc
 
@@ -320,7 +353,8 @@ def measure(player: Player, counter: GLCounter, started: float) -> Sample:
     frames, game = player.take_frames()
     current, peak = tracemalloc.get_traced_memory()
     tracemalloc.reset_peak()
-    return Sample(minute=(time.perf_counter() - started) / 60.0, python_mb=current / 2**20,
+    return Sample(minute=(time.perf_counter() - started) / 60.0,
+                  python_mb=python_mb_outside_caches(), python_total_mb=current / 2**20,
                   python_peak_mb=peak / 2**20, rss_mb=rss_mb(), files=open_files(),
                   threads=threading.active_count(), os_threads=os_threads(),
                   gl=counter.count(), frames=len(frames), frame_ms=percentiles(frames),
@@ -367,7 +401,8 @@ def main(argv: list[str] | None = None) -> int:
             if now >= deadline:
                 break
     print(f"{player.rounds} rounds; routes that missed their screen: {player.detours or 'none'}")
-    grown = growth(samples)
+    grown = growth(samples) + [line for sample in samples[-1:]
+                               for line in caches_within_limits(sample)]
     for line in grown:
         print(f"GROWTH: {line}")
     if len(samples) < 3:

@@ -28,8 +28,9 @@ def soak():
 
 
 def _sample(soak, **values):
-    base = soak.Sample(minute=0.0, python_mb=30.0, python_peak_mb=40.0, rss_mb=250.0, files=6,
-                       threads=1, os_threads=7, gl={"Texture": 2}, frames=100,
+    base = soak.Sample(minute=0.0, python_mb=30.0, python_peak_mb=40.0, python_total_mb=35.0,
+                       rss_mb=250.0, files=6, threads=1, os_threads=7, gl={"Texture": 2},
+                       frames=100,
                        frame_ms={}, game_frame_ms={})
     return replace(base, **values)
 
@@ -61,7 +62,7 @@ def test_one_round_visits_every_screen_and_measures(soak, tmp_path, monkeypatch)
     tracemalloc.start()
     try:
         with app:
-            player = soak.Player(app)
+            player = soak.Player(app, fly_frames=2)
             seen = set()
             real_frames = player.frames
 
@@ -76,7 +77,13 @@ def test_one_round_visits_every_screen_and_measures(soak, tmp_path, monkeypatch)
         tracemalloc.stop()
     assert player.detours == {}
     assert {"title", "menu", "settings", "game", "pause"} <= seen
-    assert sample.frames > 50 and sample.game_frame_ms["p50"] > 0
+    assert sample.frames > 40 and sample.game_frame_ms["p50"] > 0
     assert sample.gl["Texture"] >= 1 and sample.gl["Program"] >= 1
     assert sample.files > 0 and sample.threads >= 1 and sample.rss_mb > 10
     assert math.isfinite(sample.python_mb) and sample.python_mb > 0
+
+
+def test_a_cache_over_its_limit_is_reported(soak):
+    assert soak.caches_within_limits(_sample(soak, caches={"font_layouts": 10})) == []
+    over = soak.caches_within_limits(_sample(soak, caches={"text_templates": 10**6}))
+    assert len(over) == 1 and "text_templates holds 1000000" in over[0]
