@@ -16,10 +16,12 @@ each interval it prints, taken at the menu between two rounds:
 - frame-time percentiles (p50, p95, p99, max) of the interval, all frames and game frames
 
 It exits 1 when any of those counts or sizes grows without bound: higher at the
-end than after the first interval by more than its tolerance, and still rising
-(every sample of the last half above every sample of the first half). The
-first interval is the warm-up (shader compiles, caches, the AO bake) and is the
-baseline. A round whose key route does not reach the expected screen (the game
+end than at the baseline by more than its tolerance, and still rising (every
+sample of the last half above every sample of the first half). The baseline is
+taken after five warm-up rounds (one per AO mode: shader compiles, numba, the
+AO bake). Python memory is judged outside the bounded text caches, whose
+entries are counted and checked against their limits instead; RSS less
+tracemalloc's own memory. A round whose key route does not reach the expected screen (the game
 changed its menus) is counted and reported, and the round starts again from the
 title, so the soak still covers the rest.
 """
@@ -45,9 +47,14 @@ GL_KINDS = ("Texture", "Buffer", "Framebuffer", "Renderbuffer", "VertexArray", "
             "Shader", "Sampler", "Query")
 """The GL object kinds counted, by the name of their glIs* function."""
 
-TOLERANCE = {"python_mb": 4.0, "rss_mb": 96.0, "files": 2, "threads": 2, "os_threads": 2,
+TOLERANCE = {"python_mb": 4.0, "rss_mb": 64.0, "files": 2, "threads": 2, "os_threads": 2,
              "gl_total": 0}
 """How much each figure may end above its baseline without counting as growth."""
+
+WARMUP_ROUNDS = 5
+"""Rounds before the baseline: one per AO mode, so shaders are compiled, numba is
+loaded and the "baked" mode's bake is done (or read from its cache) before anything
+is compared."""
 
 RESIZES = ((640, 360), (320, 180), (1280, 720), (200, 600), (960, 540))
 
@@ -127,7 +134,7 @@ def format_sample(sample: Sample) -> str:
     game = sample.game_frame_ms
     return (f"[{sample.minute:6.2f} min] python {sample.python_mb:7.2f} MB outside the text "
             f"caches ({sample.python_total_mb:.1f} in all, peak {sample.python_peak_mb:.1f}), "
-            f"rss {sample.rss_mb:7.1f} MB, "
+            f"rss {sample.rss_mb:7.1f} MB (less tracemalloc's own), "
             f"files {sample.files}, threads {sample.threads}/{sample.os_threads} os, "
             f"GL {sample.gl_total} ({gl}); {sample.frames} frames, ms p50 {ms['p50']:.2f} "
             f"p95 {ms['p95']:.2f} p99 {ms['p99']:.2f} max {ms['max']:.1f}; game p50 "
@@ -355,7 +362,9 @@ def measure(player: Player, counter: GLCounter, started: float) -> Sample:
     tracemalloc.reset_peak()
     return Sample(minute=(time.perf_counter() - started) / 60.0,
                   python_mb=python_mb_outside_caches(), python_total_mb=current / 2**20,
-                  python_peak_mb=peak / 2**20, rss_mb=rss_mb(), files=open_files(),
+                  python_peak_mb=peak / 2**20,
+                  rss_mb=rss_mb() - tracemalloc.get_tracemalloc_memory() / 2**20,
+                  files=open_files(),
                   threads=threading.active_count(), os_threads=os_threads(),
                   gl=counter.count(), frames=len(frames), frame_ms=percentiles(frames),
                   game_frame_ms=percentiles(game), caches=cache_sizes(player.app))
@@ -391,6 +400,11 @@ def main(argv: list[str] | None = None) -> int:
         next_report = started + args.interval
         print(f"soaking the demo for {args.minutes:g} min, a report every {args.interval:g} s",
               flush=True)
+        for _ in range(WARMUP_ROUNDS):
+            player.play_round()
+        samples.append(measure(player, counter, started))
+        print(format_sample(samples[-1]), "<- baseline, after the warm-up rounds", flush=True)
+        next_report = time.perf_counter() + args.interval
         while True:
             player.play_round()
             now = time.perf_counter()
