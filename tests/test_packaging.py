@@ -131,6 +131,18 @@ def test_the_baked_ao_mode_is_skipped_without_numba_with_one_log_line():
         'skipping that mode']
 
 
+def test_the_capture_of_the_baked_mode_without_numba_is_one_line(tmp_path):
+    code = BLOCK_NUMBA + ("import runpy, sys\n"
+                          f"sys.argv = ['capture', '--out', {str(tmp_path / 'out')!r}, "
+                          "'--mode', 'baked']\n"
+                          "runpy.run_module('demo.capture', run_name='__main__')\n")
+    result = _python(code)
+    assert result.returncode == 1
+    assert result.stderr.strip().splitlines() == [
+        'AO mode "baked" needs numba, which is not installed: pip install "guikit[bake]"']
+    assert not (tmp_path / "out").exists()
+
+
 def test_with_numba_the_baked_mode_is_in_the_cycle():
     from guikit.scene.baked import available_modes
 
