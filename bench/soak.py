@@ -370,6 +370,27 @@ def measure(player: Player, counter: GLCounter, started: float) -> Sample:
                   game_frame_ms=percentiles(game), caches=cache_sizes(player.app))
 
 
+MMAP_THRESHOLD = "131072"
+
+
+def fixed_mmap_threshold() -> None:
+    """Run again with glibc's mmap threshold fixed at 128 KiB, unless it already is.
+
+    glibc raises its threshold each time a large mmapped block is freed, so after
+    the scene's render targets are freed and reallocated at a new window size,
+    later blocks of that size come from the heap, whose top cannot shrink past
+    blocks still in use: RSS climbs with every resize with nothing leaked. Measured
+    with 25 resizes in the Game state: +30 MB and rising with the dynamic
+    threshold, flat (a repeating 187-208 MB cycle) with it fixed. Fixed, RSS shows
+    leaks rather than the allocator's choices. The variable must be set before
+    the process starts, hence the exec.
+    """
+    if not sys.platform.startswith("linux") or os.environ.get("MALLOC_MMAP_THRESHOLD_"):
+        return
+    env = {**os.environ, "MALLOC_MMAP_THRESHOLD_": MMAP_THRESHOLD}
+    os.execve(sys.executable, [sys.executable, *sys.argv], env)
+
+
 def parse_size(text: str) -> tuple[int, int]:
     width, _, height = text.lower().partition("x")
     return int(width), int(height)
@@ -383,7 +404,11 @@ def main(argv: list[str] | None = None) -> int:
                         help="seconds between reports (default 60)")
     parser.add_argument("--size", type=parse_size, default=(640, 360), metavar="WxH",
                         help="the window size between resizes (default 640x360)")
+    parser.add_argument("--glibc-malloc-as-is", action="store_true",
+                        help="keep glibc's dynamic mmap threshold (see fixed_mmap_threshold)")
     args = parser.parse_args(argv)
+    if not args.glibc_malloc_as_is:
+        fixed_mmap_threshold()
     os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     tracemalloc.start()
