@@ -78,11 +78,14 @@ def text_centred(renderer: Any, text: str, centre_x: float, top: float, *, size:
 
 MIN_TEXT_SIZE = 9
 """Text never gets smaller than this, however small the window (320 x 180 stays legible)."""
+LARGEST_TEXT_SIZE = 1024
+"""The largest text a font rasterises: a 10,000-pixel-high window stays drawable."""
 
 
 def scaled_text(value: float, height: int) -> int:
-    """A text size designed at 720 pixels high, scaled like `scaled`, at least MIN_TEXT_SIZE."""
-    return max(MIN_TEXT_SIZE, scaled(value, height))
+    """A text size designed at 720 pixels high, scaled like `scaled`, kept within
+    MIN_TEXT_SIZE..LARGEST_TEXT_SIZE."""
+    return min(LARGEST_TEXT_SIZE, max(MIN_TEXT_SIZE, scaled(value, height)))
 
 
 def screen_column(context: Any, *, offset: float = 0.0) -> VBox:
@@ -118,7 +121,8 @@ def fit_menu_buttons(box: VBox, height: int) -> None:
 
 
 __all__ = [
-    "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "MENU_BUTTON", "MIN_TEXT_SIZE", "PANEL_COLOR",
+    "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "LARGEST_TEXT_SIZE", "MENU_BUTTON",
+    "MIN_TEXT_SIZE", "PANEL_COLOR",
     "SUBTLE_COLOR", "TITLE_COLOR", "draw_background", "fill", "fit_menu_buttons",
     "font", "heading", "menu_buttons", "scaled", "scaled_size", "scaled_text",
     "screen_column", "screen_size", "text_centred",
