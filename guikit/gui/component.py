@@ -80,6 +80,10 @@ class Component(ABC):
     accepts_text: ClassVar[bool] = False
     """Whether the widget takes TextInput / TextEditing when focused (text fields)."""
 
+    _is_container: ClassVar[bool] = False
+    # Container sets it: a class flag, because isinstance against these ABCs is slow
+    # in the loops that walk the tree on every event.
+
     style_section: ClassVar[str] = ""
     """The theme section the widget's style is read from ("" when it has none)."""
 

@@ -47,6 +47,7 @@ class Container(Navigation, Component):
         enabled: a disabled container ignores every event.
     """
 
+    _is_container = True
     sequential_navigation = True
     """Plain containers step through children in pack order; layout boxes by geometry."""
 
@@ -163,7 +164,7 @@ class Container(Navigation, Component):
                 raise ValueError(f"cannot pack {component!r} into itself or its descendant")
             ancestor = ancestor.parent
         # A packed subtree starts off the focus path; it enters it when selected.
-        if isinstance(component, Container):
+        if component._is_container:
             component._clear_focus()
             self._container_count += 1
         else:
@@ -209,7 +210,7 @@ class Container(Navigation, Component):
         self._stale.discard(component)
         component._set_parent(None)
         component._set_hovered(False)
-        if isinstance(component, Container):
+        if component._is_container:
             self._container_count -= 1
             component._clear_focus()
             component._select_first_from(0)
@@ -248,7 +249,7 @@ class Container(Navigation, Component):
     def focused(self) -> Component | None:
         """The focused widget under this container: the end of the selection path."""
         node: Component = self
-        while isinstance(node, Container):
+        while node._is_container:
             index = node._selected_index
             if index is None:
                 return None
@@ -305,7 +306,7 @@ class Container(Navigation, Component):
         parent._select_child(parent._index_of(self), None)
 
     def _release_child(self, child: Component) -> None:
-        if isinstance(child, Container):
+        if child._is_container:
             child._clear_focus()
         else:
             child._mark_selected(False)
@@ -328,11 +329,11 @@ class Container(Navigation, Component):
             self._selected_index = index
             if current is not None:
                 self._release_child(current)
-            if isinstance(child, Container):
+            if child._is_container:
                 child._is_selected = True
             else:
                 child._mark_selected(True)
-        if isinstance(child, Container) and enter is not None and child._selected_index is None:
+        if child._is_container and enter is not None and child._selected_index is None:
             child._enter(enter)
 
     def _enter(self, step: int) -> bool:
@@ -363,7 +364,7 @@ class Container(Navigation, Component):
         container: Container = self
         for child in reversed(path):
             container._select_child(container._index_of(child), None)
-            if isinstance(child, Container):
+            if child._is_container:
                 container = child
 
     def _step(self, step: int, *, wrap: bool) -> bool:
@@ -410,7 +411,7 @@ class Container(Navigation, Component):
                 self._select_child(index, 1)
             else:
                 self._notify_availability()
-        if isinstance(child, Container) and not (child._visible and child._enabled):
+        if child._is_container and not (child._visible and child._enabled):
             child._clear_focus()
 
     @property
@@ -428,7 +429,7 @@ class Container(Navigation, Component):
 
     def _clear_hover(self) -> None:
         root = self.root
-        if isinstance(root, Container):
+        if root._is_container:
             root._router.set_hover(None)
 
     @property
@@ -467,7 +468,7 @@ class Container(Navigation, Component):
                 continue
             left, top = child._position
             width, height = child._size
-            if isinstance(child, Container):
+            if child._is_container:
                 if not child._enabled:
                     continue
                 found = child._hit_local(x - left, y - top)
@@ -486,7 +487,7 @@ class Container(Navigation, Component):
         positions right after building or changing a screen.
         """
         root = self.root
-        if isinstance(root, Container):
+        if root._is_container:
             root._run_layout()
 
     def _run_layout(self) -> None:
@@ -512,7 +513,7 @@ class Container(Navigation, Component):
             self.arrange()
         if self._container_count:
             for child in self._children:
-                if isinstance(child, Container) and (
+                if child._is_container and (
                         child._layout_dirty or child._subtree_dirty
                         or child._arranged_for != child._size):
                     child._layout_pass()
@@ -528,7 +529,7 @@ class Container(Navigation, Component):
         """
         area = self._anchor_area()
         for child in self._children:
-            if child._anchor is None and not isinstance(child, Container):
+            if child._anchor is None and not child._is_container:
                 continue
             if not child._visible:
                 continue
@@ -558,7 +559,7 @@ class Container(Navigation, Component):
 
     def _layout_affected_by(self, child: Component) -> bool:
         # A hand-placed leaf changes nothing in a plain container's arrangement.
-        return child._anchor is not None or isinstance(child, Container)
+        return child._anchor is not None or child._is_container
 
     def _sized_by_children(self) -> bool:
         return False
@@ -594,7 +595,7 @@ class Container(Navigation, Component):
         while stack:
             node = stack.pop()
             node._forget_measurements()
-            if isinstance(node, Container):
+            if node._is_container:
                 node._layout_dirty = True
                 node._subtree_dirty = True
                 stack.extend(node._children)
@@ -683,7 +684,7 @@ class Container(Navigation, Component):
 
 def _can_take_focus(component: Component) -> bool:
     """A widget that can be selected, or a shown, enabled container holding one."""
-    if isinstance(component, Container):
+    if component._is_container:
         if not (component._visible and component._enabled):
             return False
         return any(_can_take_focus(child) for child in component._children)

@@ -27,9 +27,8 @@ DIRECTIONS = {"up": (0, -1), "down": (0, 1), "left": (-1, 0), "right": (1, 0)}
 def focusable_leaves(root: Component) -> Iterator[tuple[Component, Rect]]:
     """Every widget under `root` that can take focus, depth-first in pack order, with its
     window rectangle; hidden or disabled containers are skipped with all they hold."""
-    from guikit.gui.container import Container
 
-    if not isinstance(root, Container):
+    if not root._is_container:
         if root.can_be_selected:
             x, y = root.absolute_position
             yield root, (x, y, *root._size)
@@ -39,7 +38,6 @@ def focusable_leaves(root: Component) -> Iterator[tuple[Component, Rect]]:
 
 def _depth_first(node: Component, origin: tuple[float, float]) -> list[tuple[Component, Rect]]:
     """Focusable widgets under `node` in pack order, depth first, with window rectangles."""
-    from guikit.gui.container import Container
 
     found: list[tuple[Component, Rect]] = []
     # An explicit stack of (children, next index, x, y): no generator recursion, since
@@ -53,7 +51,7 @@ def _depth_first(node: Component, origin: tuple[float, float]) -> list[tuple[Com
             if not (child._visible and child._enabled):
                 continue
             cx, cy = child._position
-            if isinstance(child, Container):
+            if child._is_container:
                 stack.append((children, index, ox, oy))
                 stack.append((child._children, 0, ox + cx, oy + cy))
                 break

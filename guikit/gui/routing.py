@@ -86,9 +86,8 @@ class Router:
 
 def offer(node: Component, event: Event) -> bool:
     """Give one component its own chance at an event (a container's `on_event`)."""
-    from guikit.gui.container import Container
 
-    if isinstance(node, Container):
+    if node._is_container:
         return node.on_event(event)
     return node.handle_event(event)
 
