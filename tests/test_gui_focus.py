@@ -408,3 +408,27 @@ def test_the_roots_action_map_rebinds_navigation_for_the_whole_tree() -> None:
     assert root.focused is a
     assert tap(root, Key.J) == (True, True)
     assert root.focused is b
+
+
+def test_an_active_widget_that_lets_go_passes_the_event_on() -> None:
+    class Field(Button):
+        """Edits while active; a click elsewhere ends the edit and goes to its target."""
+
+        def handle_event(self, event) -> bool:
+            if self.is_active and isinstance(event, MouseButtonPressed) \
+                    and not self.contains_point(event.x, event.y):
+                self.deactivate()
+                return False
+            if self.is_active and isinstance(event, KeyPressed):
+                return True  # typing
+            return super().handle_event(event)
+
+    box, (play, options, _) = menu_column()
+    field = box.pack(Field("field", toggle=True, size=(120, 30)))
+    box.layout()
+    field.grab_focus()
+    tap(box, Key.RETURN)
+    assert field.is_active
+    assert tap(box, Key.DOWN) == (True, True) and box.focused is field, "typing, not moving"
+    assert box.handle_event(MouseButtonPressed(*centre(options))) is True
+    assert not field.is_active and box.focused is options, "the click went on to Options"

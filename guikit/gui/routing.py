@@ -8,7 +8,8 @@ pointer and bubble the same way, except while a widget captures the pointer
 (automatically from a left press on it until the release): then they all go
 to it. The wheel goes to the widget under the pointer and bubbles to the
 nearest container that scrolls. An active widget (a latched toggle button)
-takes every event, as in the book.
+takes every event, as in the book; one that neither consumes an event nor stays
+active (a text field ended by a click elsewhere) lets it be routed as usual.
 
 A press the GUI consumed has its release consumed too (the root remembers it),
 so a host game never sees half of a key; a release whose press this root never
@@ -139,11 +140,24 @@ def _active(root: Container) -> Component | None:
     return leaf if leaf is not None and leaf._is_active else None
 
 
+def _active_takes(root: Container, event: Event) -> bool | None:
+    """The active widget's answer, or None when there is none or it let go of both the
+    event and its activity (a text field that a click outside ends): route it as usual."""
+    active = _active(root)
+    if active is None:
+        return None
+    consumed = active.handle_event(event)
+    if consumed or active._is_active:
+        return consumed
+    return None
+
+
 def _to_focus(root: Container, event: Event) -> bool:
+    taken = _active_takes(root, event)
+    if taken is not None:
+        return taken
     leaf = root.focused
     if leaf is not None:
-        if leaf._is_active:
-            return leaf.handle_event(event)
         # Activation belongs to the container, as in the book: a widget answers it in
         # `activate()`, and sees the rest of its input only once active.
         parent = leaf.parent
@@ -160,9 +174,9 @@ def _release(root: Container, router: Router, event: Event) -> bool:
     owed = ident in router.consumed
     router.down.discard(ident)
     router.consumed.discard(ident)
-    active = _active(root)
-    if active is not None:
-        return active.handle_event(event) or owed
+    taken = _active_takes(root, event)
+    if taken is not None:
+        return taken or owed
     if not seen and not root.keys.on_release:
         return owed
     return _to_focus(root, event) or owed
@@ -181,9 +195,9 @@ def _pointer_moved(root: Container, router: Router, event: MouseMoved) -> bool:
     if captured is not None:
         _deliver_captured(root, captured, event)
         return True
-    active = _active(root)
-    if active is not None:
-        return active.handle_event(event)
+    taken = _active_takes(root, event)
+    if taken is not None:
+        return taken
     hit = root._hit(event.x, event.y)
     focusable = hit is not None and hit._focusable_in_tree()
     router.set_hover(hit if focusable else None)
@@ -194,9 +208,9 @@ def _pointer_moved(root: Container, router: Router, event: MouseMoved) -> bool:
 
 def _pointer_pressed(root: Container, router: Router, event: MouseButtonPressed) -> bool:
     router.pointer = (event.x, event.y)
-    active = _active(root)
-    if active is not None:
-        return active.handle_event(event)
+    taken = _active_takes(root, event)
+    if taken is not None:
+        return taken
     hit = root._hit(event.x, event.y)
     left = event.button == MouseButton.LEFT
     if left and hit is not None and hit._focusable_in_tree():
@@ -218,16 +232,16 @@ def _pointer_released(root: Container, router: Router, event: MouseButtonRelease
         router.capture = None
         _deliver_captured(root, captured, event)
         return True
-    active = _active(root)
-    if active is not None:
-        return active.handle_event(event)
+    taken = _active_takes(root, event)
+    if taken is not None:
+        return taken
     return bubble(root._hit(event.x, event.y), root, event) is not None
 
 
 def _wheel(root: Container, router: Router, event: MouseWheel) -> bool:
-    active = _active(root)
-    if active is not None:
-        return active.handle_event(event)
+    taken = _active_takes(root, event)
+    if taken is not None:
+        return taken
     pointer = router.pointer
     target = root._hit(*pointer) if pointer is not None else root.focused
     return bubble(target, root, event) is not None
