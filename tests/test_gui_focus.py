@@ -423,7 +423,7 @@ def test_an_active_widget_that_lets_go_passes_the_event_on() -> None:
                 return True  # typing
             return super().handle_event(event)
 
-    box, (play, options, _) = menu_column()
+    box, (_, options, _) = menu_column()
     field = box.pack(Field("field", toggle=True, size=(120, 30)))
     box.layout()
     field.grab_focus()
