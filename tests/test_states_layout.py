@@ -54,3 +54,23 @@ def test_the_menu_follows_a_resize_and_keeps_its_focus(tmp_path):
     assert menu.container.focused is settings
     assert settings.size[0] == 150, "half as wide at half the height"
     assert 26 <= settings.size[1] < 52, "as tall as the design or as the caption needs"
+
+
+@pytest.mark.parametrize("state_id", [TITLE, MENU, PAUSE])
+def test_a_popped_screen_is_freed_at_once(state_id, tmp_path):
+    import gc
+    import weakref
+
+    stack, state = screen_of(state_id, (1280, 720), tmp_path)
+    ref = weakref.ref(state)
+    buttons = [w for w in walk(state.screen) if getattr(w, "on_click", None) is not None]
+    del state
+    gc.collect()
+    gc.disable()
+    try:
+        stack.pop()
+        stack.apply_pending_changes()
+        assert ref() is None, "the widgets' callbacks kept the state alive"
+        assert all(button.on_click is None for button in buttons)
+    finally:
+        gc.enable()
