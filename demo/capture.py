@@ -43,6 +43,7 @@ _MODE_KEYS = {
     "gtao": ("radius", "gtao_slices", "gtao_steps", "gtao_falloff", "gtao_power", "gtao_blur_count",
              "resolution_scale", "far_fade_start", "far_fade_end"),
     "baked": ("radius", "bake_rays"),
+    "aomap": ("radius", "aomap_size", "aomap_rays"),
     "off": ("radius",),
 }
 
@@ -57,9 +58,11 @@ def parse_size(text: str) -> tuple[int, int]:
 
 def mode_settings(mode: str, params: AOParams) -> dict[str, object]:
     """The capture.json entry for one mode: its weighting and parameters."""
+    from guikit.scene.aomap import ATLAS_RAYS, ATLAS_SIZE
     from guikit.scene.baked import BAKE_RAYS
 
-    values = {**params.as_dict(), "bake_rays": BAKE_RAYS}
+    values = {**params.as_dict(), "bake_rays": BAKE_RAYS, "aomap_size": ATLAS_SIZE,
+              "aomap_rays": ATLAS_RAYS}
     settings: dict[str, object] = {"mode": mode, "weighting": WEIGHTING[mode]}
     settings.update({key: values[key] for key in _MODE_KEYS[mode]})
     return settings
@@ -121,6 +124,11 @@ def run_capture(out: Path, size: tuple[int, int], modes: list[str],
 
         baked = bake_scene_access(scene, params.radius, cache_dir=bake_cache)
     with SceneRenderer(scene, width, height, params, baked_access=baked) as renderer:
+        if "aomap" in modes:
+            from guikit.scene.aomap import bake_scene_aomap, scene_atlas
+
+            renderer.set_aomap(bake_scene_aomap(scene, params.radius, cache_dir=bake_cache),
+                               scene_atlas(scene)[0])
         for index, mode in enumerate(modes):
             renderer.set_mode(mode)
             raw = dataclasses.replace(params, power=1.0, gtao_power=1.0, blur_count=0,
@@ -156,20 +164,23 @@ def capture_hud(path: Path, size: tuple[int, int], mode: str) -> None:
     from guikit.gl import Framebuffer, read_pixels
     from guikit.imageio import save_png
     from guikit.render.gl import GLRenderer
-    from states.actions import Action
-    from states.game import make_camera
-    from states.game_scene import GameScene
 
-    scene = GameScene()
+    from ._layout import states_module
+
+    action = states_module("actions").Action
+    make_camera = states_module("game").make_camera
+    scene_type = states_module("game_scene").GameScene
+
+    scene = scene_type()
     scene.set_mode(mode)
-    scene.handle_action(Action.TOGGLE_PANEL)
-    scene.handle_action(Action.DEBUG_VIEW)  # the ambient map in the corner
+    scene.handle_action(action.TOGGLE_PANEL)
+    scene.handle_action(action.DEBUG_VIEW)  # the ambient map in the corner
     camera = make_camera()
     width, height = size
     with GLRenderer() as ui:
         for frame in range(10):  # frames past the first (shader compiles), lights turning
             if frame == 1:
-                scene.wait_for_bake()  # mode "baked" shows its bake, not the stand-in
+                scene.wait_for_bake()  # modes "baked", "aomap" show their bake, not the stand-in
             scene.update(1.0 / 30.0)
             Framebuffer.use_default(width, height)
             ui.begin_frame(width, height)
@@ -205,8 +216,12 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     from guikit.backends.sdl import SDLWindow
+    from guikit.scene.baked import available_modes, baked_mode_missing
 
-    modes = list(MODES) if args.mode == "all" else [args.mode]
+    if args.mode == "baked" and baked_mode_missing():
+        print(baked_mode_missing(), file=sys.stderr)
+        return 1
+    modes = list(available_modes()) if args.mode == "all" else [args.mode]
     window = SDLWindow("guikit capture", args.size, headless=True, vsync=False)
     try:
         run_capture(args.out, args.size, modes)

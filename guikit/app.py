@@ -17,11 +17,14 @@ from types import SimpleNamespace, TracebackType
 from typing import TYPE_CHECKING, Any, Protocol, Self
 
 from guikit import events as ev
+from guikit.event_guard import EventGuard
+from guikit.repeat import RepeatTimer
 
 if TYPE_CHECKING:
     import numpy as np
 
     from guikit.render.base import Renderer
+    from guikit.theme import ThemeWatcher
 
 log = logging.getLogger(__name__)
 
@@ -83,6 +86,10 @@ class Application:
         stack: the state stack being run.
         renderer: the GL renderer the states draw through.
         window: the `guikit.backends.sdl.SDLWindow`.
+        repeat: repeats held controller buttons and turns the left stick into
+            D-pad presses before the stack sees them (set its `delay`,
+            `interval`, `dead_zone`); it runs on frame time, one fixed step
+            per frame with `fixed_step_per_frame`.
 
     Raises:
         guikit.gl.GLUnavailableError: when no window or GL context can be made.
@@ -107,13 +114,17 @@ class Application:
         self.fixed_step_per_frame = fixed_step_per_frame
         self.max_updates_per_frame = max_updates_per_frame
         self._posted: deque[ev.Event] = deque()
+        self._guard = EventGuard()
         self._cleanups: list[Callable[[], None]] = []
         self._running = False
         self._closed = False
         self.frames = 0
         self.last_frame_seconds = 0.0
         self._remaining_lag = 0.0
+        self.repeat = RepeatTimer()
+        self._last_frame_start: float | None = None
         self.clear_color = (0.0, 0.0, 0.0, 1.0)
+        self._theme_watcher: ThemeWatcher | None = None
         # The window comes first: it picks PyOpenGL's platform (EGL when offscreen),
         # which PyOpenGL fixes on its first import.
         self.window = SDLWindow(title, size, headless=headless, vsync=vsync, resizable=resizable)
@@ -159,6 +170,23 @@ class Application:
         """Run `cleanup` (e.g. releasing GL objects) when the application closes."""
         self._cleanups.append(cleanup)
 
+    def watch_theme(self, path: str | Path, *, interval: float = 0.25) -> ThemeWatcher:
+        """Draw with the theme file at `path` and reload it whenever it changes on disk.
+
+        The file is read now; a good one becomes `renderer.theme` at once. A file that
+        fails to load (now or after an edit) keeps the theme drawn so far and logs its
+        ThemeError once; the watcher's `error` holds it (e.g. for a --theme option to
+        report). The loop looks at the file at most every `interval` seconds.
+        """
+        from guikit.theme import Theme
+
+        def apply(theme: Theme) -> None:
+            self.renderer.theme = theme
+
+        self._theme_watcher = Theme.watch(path, apply, interval=interval)
+        self._theme_watcher.poll()
+        return self._theme_watcher
+
     def run(self, frames: int | None = None) -> None:
         """Run the loop until the stack is empty or a Quit arrives, or for `frames` frames.
 
@@ -191,15 +219,18 @@ class Application:
 
     def _frame(self, lag_seconds: float) -> bool:
         start = time.perf_counter()
-        if not self._process_events():
+        if not self._process_events(self.repeat.update(self._repeat_seconds(start))):
             return False
         updates = self._updates_due(lag_seconds)
         for _ in range(updates):
             self.stack.update(TIME_PER_UPDATE)
             if self.stack.is_empty:
                 return False
-        self._draw()
-        self.window.swap()
+        if self._theme_watcher is not None:
+            self._theme_watcher.poll()
+        if self._drawable():
+            self._draw()
+            self.window.swap()
         self.frames += 1
         self.last_frame_seconds = time.perf_counter() - start
         return True
@@ -212,17 +243,32 @@ class Application:
                                                self.max_updates_per_frame)
         return due
 
-    def _process_events(self) -> bool:
+    def _repeat_seconds(self, start: float) -> float:
+        """The time the repeat timer moves on by this frame."""
+        previous, self._last_frame_start = self._last_frame_start, start
+        if self.fixed_step_per_frame:
+            return TIME_PER_UPDATE
+        return 0.0 if previous is None else start - previous
+
+    def _process_events(self, repeats: list[ev.Event] | None = None) -> bool:
         incoming = self.window.poll_events()
         while self._posted:
             incoming.append(self._posted.popleft())
-        for event in incoming:
+        # Clamped or dropped here, once for every state (see guikit.event_guard), before
+        # the repeat timer sees them.
+        checked = [event for event in map(self._guard.check, incoming) if event is not None]
+        for event in [*(repeats or ()), *self.repeat.feed_all(checked)]:
             if isinstance(event, ev.Resized):
                 self.context.window_size = (event.width, event.height)
             self.stack.handle_event(event)
             if isinstance(event, ev.Quit) or self.stack.is_empty:
                 return False
         return True
+
+    def _drawable(self) -> bool:
+        """False while the window has no area (minimised): nothing can be drawn into it."""
+        width, height = self.window.drawable_size
+        return width >= 1 and height >= 1
 
     def _draw(self) -> None:
         from OpenGL import GL

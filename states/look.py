@@ -13,6 +13,11 @@ from guikit import Button, Label, VBox
 from guikit.theme import Color
 
 DESIGN_HEIGHT = 720
+MAX_SCALE = 8.0
+"""The most the screens grow (a 5760-pixel-high window): text designed at up to
+128 pixels then stays within the 1..1024 pixels a font can rasterise, however
+tall the window."""
+MAX_TEXT_SIZE = 1024
 DEFAULT_SIZE = (1280, 720)
 MENU_BUTTON = (300, 52)
 
@@ -28,12 +33,22 @@ GRADIENT_BANDS = 90
 def screen_size(context: Any) -> tuple[int, int]:
     """The framebuffer size the Application keeps in the context, or 1280 x 720."""
     width, height = getattr(context, "window_size", None) or DEFAULT_SIZE
-    return int(width), int(height)
+    return max(1, int(width)), max(1, int(height))
 
 
 def scaled(value: float, height: int) -> int:
-    """`value` designed at 720 pixels high, for a screen `height` pixels high."""
-    return max(1, round(value * height / DESIGN_HEIGHT))
+    """`value` designed at 720 pixels high, for a screen `height` pixels high.
+
+    Every screen's sizes come through here, so this is where they are bounded:
+    the scale stops growing at `MAX_SCALE`, and the result is at least 1.
+    """
+    scale = min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE)
+    return max(1, round(value * scale))
+
+
+def text_size(value: float, height: int) -> int:
+    """A text size designed at 720 pixels high, scaled like `scaled`, within 1..1024."""
+    return min(scaled(value, height), MAX_TEXT_SIZE)
 
 
 def scaled_size(size: tuple[float, float], height: int) -> tuple[int, int]:
@@ -70,7 +85,10 @@ def font(context: Any, bold: bool = False) -> Any:
 
 def text_centred(renderer: Any, text: str, centre_x: float, top: float, *, size: int,
                  color: Color, font: Any) -> None:
-    """Draw one line of text horizontally centred on `centre_x`, its line box at `top`."""
+    """Draw one line of text horizontally centred on `centre_x`, its line box at `top`.
+
+    `size` is kept within the 1..1024 pixels a font can rasterise."""
+    size = min(max(int(size), 1), MAX_TEXT_SIZE)
     width, _ = renderer.measure(text, font, size)
     renderer.text(text, (round(centre_x - width / 2), round(top)), font=font, size=size,
                   color=color)
@@ -78,14 +96,12 @@ def text_centred(renderer: Any, text: str, centre_x: float, top: float, *, size:
 
 MIN_TEXT_SIZE = 9
 """Text never gets smaller than this, however small the window (320 x 180 stays legible)."""
-LARGEST_TEXT_SIZE = 1024
-"""The largest text a font rasterises: a 10,000-pixel-high window stays drawable."""
 
 
 def scaled_text(value: float, height: int) -> int:
-    """A text size designed at 720 pixels high, scaled like `scaled`, kept within
-    MIN_TEXT_SIZE..LARGEST_TEXT_SIZE."""
-    return min(LARGEST_TEXT_SIZE, max(MIN_TEXT_SIZE, scaled(value, height)))
+    """A text size designed at 720 pixels high, scaled like `scaled`, within
+    MIN_TEXT_SIZE..MAX_TEXT_SIZE."""
+    return min(max(MIN_TEXT_SIZE, scaled(value, height)), MAX_TEXT_SIZE)
 
 
 def screen_column(context: Any, *, offset: float = 0.0) -> VBox:
@@ -121,9 +137,9 @@ def fit_menu_buttons(box: VBox, height: int) -> None:
 
 
 __all__ = [
-    "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "LARGEST_TEXT_SIZE", "MENU_BUTTON",
+    "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "MAX_SCALE", "MAX_TEXT_SIZE", "MENU_BUTTON",
     "MIN_TEXT_SIZE", "PANEL_COLOR",
     "SUBTLE_COLOR", "TITLE_COLOR", "draw_background", "fill", "fit_menu_buttons",
     "font", "heading", "menu_buttons", "scaled", "scaled_size", "scaled_text",
-    "screen_column", "screen_size", "text_centred",
+    "screen_column", "screen_size", "text_centred", "text_size",
 ]

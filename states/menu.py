@@ -6,7 +6,8 @@ from typing import Any
 
 from guikit import Spacer, State, StateStack
 from guikit.events import Event
-from states import look
+
+from . import look
 
 MENU_ITEMS = ("Play", "Settings", "Exit")
 

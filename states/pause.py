@@ -6,7 +6,8 @@ from typing import Any
 
 from guikit import Spacer, State, StateStack
 from guikit.events import Event, Key, KeyPressed
-from states import look
+
+from . import look
 
 OVERLAY_ALPHA = 150
 """The book's overlay: black at alpha 150 of 255 over the whole view."""

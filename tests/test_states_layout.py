@@ -11,7 +11,7 @@ from guikit.events import Key, KeyPressed, MouseMoved
 from guikit.input import KeyBindings
 from states import MENU, PAUSE, TITLE, register_states
 from states.actions import DEFAULT_KEYS
-from states.look import LARGEST_TEXT_SIZE, MIN_TEXT_SIZE
+from states.look import MAX_TEXT_SIZE, MIN_TEXT_SIZE
 
 
 def walk(node):
@@ -35,7 +35,7 @@ def screen_of(state_id: str, size: tuple[int, int], tmp_path):
 def test_screens_are_centred_columns_with_legible_drawable_text(state_id, size, tmp_path):
     _, state = screen_of(state_id, size, tmp_path)
     sizes = [w.text_size for w in walk(state.screen) if getattr(w, "text_size", None)]
-    assert sizes and all(MIN_TEXT_SIZE <= s <= LARGEST_TEXT_SIZE for s in sizes)
+    assert sizes and all(MIN_TEXT_SIZE <= s <= MAX_TEXT_SIZE for s in sizes)
     x, _ = state.screen.position
     width, height = state.screen.size
     assert width > 0 and height > 0

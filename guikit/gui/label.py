@@ -81,7 +81,7 @@ class Label(Component):
         """Draw the text with its top-left corner at `position`."""
         if not self._text:
             return
-        style = renderer.theme.label
+        style = renderer.theme.style_for(self)
         renderer.text(
             self._text,
             self._position,

@@ -28,8 +28,8 @@ from guikit.scene.geometry import (
 
 log = logging.getLogger(__name__)
 
-DEFAULT_MESH = Path(__file__).resolve().parents[2] / "assets" / "knot.obj"
-"""The centre-piece mesh (written by assets/make_mesh.py)."""
+DEFAULT_MESH = Path(__file__).resolve().parents[1] / "data" / "meshes" / "knot.obj"
+"""The centre-piece mesh (written by assets/make_mesh.py; package data, so a wheel has it)."""
 
 LIGHT_SPEED = 0.1
 """How fast the lights turn about +y, radians per second (Luna's demo)."""
@@ -189,7 +189,8 @@ def load_detail_mesh(path: str | Path = DEFAULT_MESH) -> Mesh:
     from guikit.meshio import load_obj
 
     loaded = load_obj(path)
-    return Mesh(loaded.positions, loaded.normals, np.asarray(loaded.indices, np.int64))
+    uvs = loaded.uvs if loaded.missing_uv_line() is None else None  # used by AO maps
+    return Mesh(loaded.positions, loaded.normals, np.asarray(loaded.indices, np.int64), uvs)
 
 
 def demo_scene(detail: Mesh | None = None, mesh_path: str | Path | None = None) -> Scene:
