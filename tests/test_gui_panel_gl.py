@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from guikit import Button, Label, Panel, VBox
 from guikit.events import Key, KeyPressed
 from guikit.gl import Framebuffer, Texture2D
-from guikit.gui.panel import DEFAULT_PANEL_STYLE, PanelStyle, panel_style
+from guikit.gui.panel import PanelStyle, panel_style
 from guikit.render.gl import GLRenderer
 from guikit.theme import Theme
 
@@ -33,8 +35,8 @@ def draw(renderer, target, root) -> np.ndarray:
 
 
 def test_a_panel_draws_its_background_title_and_laid_out_children(gl_context, target) -> None:
-    style = PanelStyle(background=(0.0, 0.0, 1.0, 1.0), border=None, padding=(10, 8),
-                       title_color=(1.0, 0.0, 0.0, 1.0))
+    style = dataclasses.replace(panel_style(Theme.default()), background=(0.0, 0.0, 1.0, 1.0),
+                                border=None, padding=(10, 8), title_color=(1.0, 0.0, 0.0, 1.0))
     panel = Panel("Options", style=style, anchor="center", spacing=6, align="stretch")
     first = panel.pack(Button("Sound"))
     panel.pack(Button("Video"))
@@ -64,11 +66,14 @@ def test_a_panel_draws_its_background_title_and_laid_out_children(gl_context, ta
         assert renderer.stats.recorded == 2
 
 
-def test_panel_style_comes_from_the_theme_or_the_defaults() -> None:
-    assert panel_style(Theme.default()) is DEFAULT_PANEL_STYLE or isinstance(
-        panel_style(Theme.default()), PanelStyle)
-    own = PanelStyle(padding=(3, 4))
-    panel = Panel(style=own)
+def test_panel_style_is_the_themes_panel_section() -> None:
+    default, light = panel_style(Theme.default()), panel_style(Theme.builtin("light"))
+    assert isinstance(default, PanelStyle) and default.padding == (20, 16)
+    assert light.background != default.background, "each bundled theme has its own panel"
+    themed = Theme.from_toml("[panel]\npadding = [3, 4]\ntitle_size = 30\n")
+    assert panel_style(themed).padding == (3, 4) and panel_style(themed).title_size == 30
+    assert panel_style(themed).background == default.background, "missing keys: defaults"
+    panel = Panel(theme=themed)
     panel.pack(Label("x"))
     panel.layout()
     assert panel.children[0].position == (3, 4)

@@ -1,8 +1,8 @@
 """Panel: a VBox with a themed background, padding and an optional title.
 
 Written the way any new widget is: this one module, plus one line in
-`guikit.gui.EXPORTS`. Its looks come from a `PanelStyle`; until the theme has a
-"panel" section, `PanelStyle()`'s defaults are used.
+`guikit.gui.EXPORTS`. Its looks come from a `PanelStyle`, the theme's [panel]
+section; a theme without one gets the defaults declared here.
 """
 
 from __future__ import annotations
@@ -12,52 +12,44 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.gui.layout import Insets, VBox
 from guikit.gui.properties import Observable
+from guikit.text.font import Font
+from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
     from guikit.render.base import Renderer
-    from guikit.text.font import Font
-    from guikit.theme import Color, Theme
+    from guikit.theme import Theme
 
 
-@dataclass(frozen=True)
-class PanelStyle:
-    """How panels look.
+@dataclass(frozen=True, eq=False)
+class PanelStyle(Style):
+    """How panels look: the theme's [panel] section (every key optional).
 
     Attributes:
         background: fill colour (straight alpha).
-        border: border colour, or None for none.
-        border_width: border thickness in pixels.
-        padding: (x, y) between the edge and the content, unless the panel has its own.
+        border: border colour, or none.
+        border_width: border thickness in pixels (0: none).
+        padding: [x, y] between the edge and the content, unless the panel has its own.
+        title_font: the title's font (the theme's bold default unless named).
         title_size: title text size in pixels.
         title_color: title colour.
         title_gap: pixels between the title and the first child.
-        title_font: the title's font, or None for the theme's title font.
     """
 
-    background: Color = (0.07, 0.085, 0.12, 0.86)
-    border: Color | None = (1.0, 1.0, 1.0, 0.10)
-    border_width: int = 1
-    padding: tuple[int, int] = (20, 16)
-    title_size: int = 24
-    title_color: Color = (1.0, 1.0, 1.0, 1.0)
-    title_gap: int = 12
-    title_font: Font | None = None
+    section = "panel"
+
+    background: Color = fields.color("#12161fdb")
+    border: Color | None = fields.color("#ffffff1a")
+    border_width: int = fields.integer(1, 0, 64)
+    padding: tuple[int, int] = fields.padding((20, 16))
+    title_font: Font = fields.font("default-bold")
+    title_size: int = fields.text_size(24)
+    title_color: Color = fields.color("#ffffff")
+    title_gap: int = fields.integer(12, 0, 256)
 
 
-DEFAULT_PANEL_STYLE = PanelStyle()
-
-
-def panel_style(theme: Any) -> PanelStyle:
-    """The theme's panel style, or the defaults when the theme has none."""
-    lookup = getattr(theme, "style_for", None)
-    if lookup is not None:
-        try:
-            style = lookup(Panel)
-        except (KeyError, LookupError, TypeError, AttributeError):
-            style = None
-    else:
-        style = getattr(theme, "panel", None)
-    return style if isinstance(style, PanelStyle) else DEFAULT_PANEL_STYLE
+def panel_style(theme: Theme) -> PanelStyle:
+    """The theme's panel style (its [panel] section, defaults for what it leaves out)."""
+    return theme.style(PanelStyle)
 
 
 class Panel(VBox):
@@ -91,7 +83,7 @@ class Panel(VBox):
         return self._panel_style or panel_style(theme)
 
     def _title_font(self, theme: Theme, style: PanelStyle) -> Font:
-        return style.title_font or theme.title.font
+        return style.title_font
 
     def content_insets(self, theme: Theme) -> Insets:
         """The padding (own or the style's), plus the title's line and gap on top."""
@@ -132,4 +124,4 @@ class Panel(VBox):
         return f"<Panel {self._title!r} with {len(self._children)} children>"
 
 
-__all__ = ["DEFAULT_PANEL_STYLE", "Panel", "PanelStyle", "panel_style"]
+__all__ = ["Panel", "PanelStyle", "panel_style"]
