@@ -21,7 +21,20 @@ from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 from hypothesis.stateful import RuleBasedStateMachine, initialize, invariant, precondition, rule
 
-from guikit import Button, ButtonState, Container, Grid, HBox, Label, Panel, VBox
+from guikit import (
+    Button,
+    ButtonState,
+    Checkbox,
+    Container,
+    Grid,
+    HBox,
+    Label,
+    Panel,
+    ProgressBar,
+    Selector,
+    Slider,
+    VBox,
+)
 from guikit.events import (
     ControllerButton,
     ControllerButtonPressed,
@@ -60,6 +73,18 @@ EVENTS = st.one_of(
     st.builds(Resized, st.integers(0, 20000), st.integers(0, 20000)),
 )
 CONTAINERS = [Container, VBox, HBox, lambda: Grid(2, spacing=3), lambda: Panel("P")]
+NUMBER = st.floats(-1e6, 1e6, allow_nan=False)
+WIDGETS = {
+    # The widget set, each with random settings (values outside the range included).
+    "slider": lambda data: Slider(0.0, data.draw(st.sampled_from([1.0, 10.0, 1e-9])),
+                                  data.draw(NUMBER), step=data.draw(st.sampled_from([0, 0.1, 5]))),
+    "checkbox": lambda data: Checkbox(data.draw(st.text(max_size=5)), data.draw(st.booleans())),
+    "selector": lambda data: Selector(data.draw(st.lists(st.text(max_size=4), min_size=1,
+                                                         max_size=4)),
+                                      wrap=data.draw(st.booleans())),
+    "progress": lambda data: ProgressBar(data.draw(st.floats(0, 1)),
+                                         show_text=data.draw(st.booleans())),
+}
 
 
 def walk(node):
@@ -91,12 +116,16 @@ class WidgetTrees(RuleBasedStateMachine):
     def _click(self) -> None:
         self.clicks += 1
 
-    @rule(data=st.data(), what=st.sampled_from(["button", "toggle", "label", "box"]))
+    @rule(data=st.data(), what=st.sampled_from(["button", "toggle", "label", "box", "slider",
+                                                "checkbox", "selector", "progress"]))
     def pack(self, data, what) -> None:
         parent = data.draw(st.sampled_from(self.containers()))
         if len(self.nodes()) > 40:
             return
-        if what == "box":
+        if what in WIDGETS:
+            child = WIDGETS[what](data)
+            child.tooltip = data.draw(st.sampled_from(["", "tip"]))
+        elif what == "box":
             child = CONTAINERS[data.draw(st.integers(0, len(CONTAINERS) - 1))]()
         elif what == "label":
             child = Label(data.draw(st.text(max_size=5)))
@@ -141,7 +170,8 @@ class WidgetTrees(RuleBasedStateMachine):
                 getattr(widget, data.draw(st.sampled_from(["select_next", "select_previous"])))()
             return
         if how == "text":
-            widget.text = data.draw(st.text(max_size=8))
+            if hasattr(widget, "text"):
+                widget.text = data.draw(st.text(max_size=8))
         else:
             if how == "deselect" and widget is self.root.focused:
                 self.unfocused = True  # by API, the only focusable may leave none focused
