@@ -25,6 +25,7 @@ from guikit.actions import DEFAULT_ACTIONS, UIActions
 from guikit.gui import focus
 from guikit.gui.component import Component
 from guikit.gui.navigation import DEFAULT_KEYS, Navigation, NavigationKeys
+from guikit.gui.popup import PopupLayer
 from guikit.gui.routing import Router, dispatch
 
 if TYPE_CHECKING:
@@ -86,6 +87,7 @@ class Container(Navigation, Component):
         # only these, not every child.
         self._stale: set[Component] = set()
         self._indices: dict[Component, int] = {}
+        self._popup_layer: PopupLayer | None = None
 
     @property
     def is_selectable(self) -> bool:
@@ -425,6 +427,15 @@ class Container(Navigation, Component):
         focused = self.focused
         return focused is not None and focused.accepts_text
 
+    @property
+    def popups(self) -> PopupLayer:
+        """The popups drawn above this container's whole tree (its root's layer)."""
+        root = self.root
+        assert isinstance(root, Container)
+        if root._popup_layer is None:
+            root._popup_layer = PopupLayer(root)
+        return root._popup_layer
+
     # -- hover and pointer capture ------------------------------------------------------
 
     @property
@@ -620,6 +631,8 @@ class Container(Navigation, Component):
         if self._background is not None:
             renderer.replay(self._background, self._position)
         renderer.replay(self._drawing, self._position)
+        if self._popup_layer is not None and self._popup_layer.popups and self.parent is None:
+            self._popup_layer.draw(renderer)  # above everything, unclipped
 
     def _prepare_root(self, renderer: Renderer) -> None:
         # Measure with the theme actually drawn (unless the root has its own), and anchor

@@ -109,6 +109,11 @@ def dispatch(root: Container, event: Event) -> bool:
     """Route one event through `root`'s tree; True when something consumed it."""
     if not (root._enabled and root._visible):
         return False
+    layer = root._popup_layer
+    if layer is not None and layer.popups:
+        decided = layer.dispatch(event)  # popups (guikit.gui.popup) decide first
+        if decided is not None:
+            return decided
     if isinstance(event, Resized):
         root.window_size = (event.width, event.height)
         root._run_layout()

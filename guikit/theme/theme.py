@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib
 import os
+import pkgutil
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from functools import cache
@@ -95,8 +96,7 @@ class Theme:
         Raises:
             ThemeError: naming the file, the key and the value that are wrong.
         """
-        for package in _WIDGET_PACKAGES:
-            importlib.import_module(package)
+        _import_widget_modules()
         sections = registered_sections()
         for name, value in tables.items():
             if name not in sections and name not in _THEME_SECTIONS:
@@ -225,6 +225,17 @@ class Theme:
     def button(self) -> ButtonStyle:
         """Button style ([button] and its state tables)."""
         return self.style(ButtonStyle)
+
+
+@cache
+def _import_widget_modules() -> None:
+    # Every module of the widget packages, not only the package: a widget declares its
+    # style in its own module, and guikit.gui imports its modules lazily.
+    for package_name in _WIDGET_PACKAGES:
+        package = importlib.import_module(package_name)
+        for module in pkgutil.iter_modules(getattr(package, "__path__", [])):
+            if not module.name.startswith("_"):
+                importlib.import_module(f"{package_name}.{module.name}")
 
 
 def _section(context: ThemeContext, tables: Mapping[str, Any], name: str) -> Section:

@@ -1,0 +1,144 @@
+"""What Dropdown, Dialog and Tabs share: UI actions, checked arguments, boxes and arrows."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
+
+from guikit.actions import DEFAULT_ACTIONS, UIAction
+from guikit.gui.properties import Observable
+from guikit.theme.raster import cached_box
+
+if TYPE_CHECKING:
+    from guikit.gui.component import Component
+    from guikit.render.base import Renderer
+    from guikit.theme import Color
+
+
+class FittedObservable(Observable[Any]):
+    """An Observable whose assigned value goes through `obj.<fit>(value)` first.
+
+    The fit sees the widget (the number of options), which `convert` cannot; an equal
+    result still changes nothing and notifies nobody.
+    """
+
+    def __init__(self, default: Any = None, *, fit: str, **options: Any) -> None:
+        super().__init__(default, **options)
+        self.fit = fit
+
+    def __set__(self, obj: Any, value: Any) -> None:
+        super().__set__(obj, getattr(obj, self.fit)(value))
+
+
+def action_of(widget: Component, event: object) -> UIAction | None:
+    """The UI action an event means in `widget`'s tree (the nearest given action map)."""
+    node: Any = widget
+    while node is not None:
+        own = getattr(node, "_actions", None)
+        if own is not None:
+            return own.action_for(event)
+        node = node.parent
+    return DEFAULT_ACTIONS.action_for(event)
+
+
+def enabled_in_tree(widget: Component) -> bool:
+    """Whether the widget and every container above it are enabled."""
+    node: Any = widget
+    while node is not None:
+        if not node.enabled:
+            return False
+        node = node.parent
+    return True
+
+
+def checked_index(value: Any, count: int, name: str = "index") -> int:
+    """`value` as an index into `count` items.
+
+    Raises:
+        TypeError: when it is not an int (bool is not one).
+        ValueError: when it is out of range, naming it.
+    """
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TypeError(f"{name} must be an int, got {value!r}")
+    if not 0 <= value < count:
+        raise ValueError(f"{name} {value} is out of range (0 to {count - 1})")
+    return int(value)
+
+
+def checked_options(values: Any, name: str = "options") -> tuple[Any, ...]:
+    """A non-empty sequence of any values (shown with `str`), not one string.
+
+    Raises:
+        TypeError: when it is not a sequence, or is a string.
+        ValueError: when it is empty.
+    """
+    if isinstance(values, str | bytes) or not isinstance(values, Sequence):
+        raise TypeError(f"{name} must be a sequence (a list or tuple), got {values!r}")
+    options = tuple(values)
+    if not options:
+        raise ValueError(f"{name} must not be empty")
+    return options
+
+
+def checked_labels(values: Any, name: str) -> tuple[str, ...]:
+    """A non-empty sequence of strings (not one string).
+
+    Raises:
+        TypeError: when it is not a sequence, is a string, or holds non-strings.
+        ValueError: when it is empty.
+    """
+    if isinstance(values, str | bytes) or not isinstance(values, Sequence):
+        raise TypeError(f"{name} must be a sequence of strings, got {values!r}")
+    labels = tuple(values)
+    for label in labels:
+        if not isinstance(label, str):
+            raise TypeError(f"{name} must hold strings, got {label!r}")
+    if not labels:
+        raise ValueError(f"{name} must not be empty")
+    return labels
+
+
+def draw_box(renderer: Renderer, rect: tuple[float, float, float, float], fill: Color, *,
+             border: Color | None = None, border_width: int = 0, radius: int = 4) -> None:
+    """A rounded box in theme colours (drawn once per look, then 9-sliced to `rect`)."""
+    width, height = rect[2], rect[3]
+    if width <= 0 or height <= 0:
+        return
+    radius = max(0, min(radius, int(min(width, height) // 2)))
+    image, margins = cached_box(fill, None, border, border_width if border else 0, radius,
+                                None, 0, 0.0)
+    renderer.nine_slice(image, rect, margins)
+
+
+def draw_chevron(renderer: Renderer, center: tuple[float, float], size: int, color: Color, *,
+                 pointing: str = "down") -> None:
+    """A small solid triangle, as pixel rows (the same in every renderer)."""
+    cx, cy = round(center[0]), round(center[1])
+    rows = max(2, size // 2)
+    for row in range(rows):
+        half = max(1, rows - row)
+        y = cy - rows // 2 + (row if pointing == "down" else rows - 1 - row)
+        renderer.fill_rect((cx - half, y, 2 * half, 1), color)
+
+
+def split_lines(text: str, width: float, measure: Any) -> list[str]:
+    """`text` wrapped into lines no wider than `width` (measure(s) -> pixels); newlines kept.
+
+    A single word wider than `width` gets a line of its own.
+    """
+    lines: list[str] = []
+    for paragraph in text.split("\n"):
+        line = ""
+        for word in paragraph.split(" "):
+            candidate = word if not line else f"{line} {word}"
+            if line and measure(candidate) > width:
+                lines.append(line)
+                line = word
+            else:
+                line = candidate
+        lines.append(line)
+    return lines
+
+
+__all__ = ["FittedObservable", "action_of", "checked_index", "checked_labels",
+           "checked_options", "draw_box", "draw_chevron", "enabled_in_tree", "split_lines"]

@@ -1,0 +1,284 @@
+"""Popups: containers drawn above a whole GUI tree, in window coordinates.
+
+A root container keeps a stack of popups (`root.popups`, a `PopupLayer` made on
+first use). Each popup is a `Container` that is a root of its own (its own
+focus, routing and pointer capture), placed in window pixels and drawn after
+the whole tree, so no container of the tree clips or covers it. A Dropdown's
+open list, a Dialog and a tooltip bubble are popups.
+
+Routing: the root hands each event to its layer first (`guikit.gui.routing`).
+
+- A *modal* popup on top takes every input event (keys, controller, text, the
+  pointer, the wheel) whether it consumes it or not: nothing below sees input
+  while it is open, and its own tree keeps the focus (Tab and arrows move only
+  inside it). Other events (Quit, ...) go to it and then on to the tree.
+- With ``close_on_outside=True`` a press outside the popup's rectangle closes it
+  (``on_close`` is told it was dismissed) and is consumed.
+- A non-modal popup gets the pointer events over it and the keys first; what it
+  does not consume goes on to the tree.
+- A *passive* popup (a tooltip) never gets events: it is only drawn.
+
+Every popup gets `Resized` (so it can re-centre or re-place itself) and the
+tree gets it too.
+"""
+
+from __future__ import annotations
+
+import weakref
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from guikit.events import (
+    ControllerAxisMoved,
+    ControllerButtonPressed,
+    ControllerButtonReleased,
+    KeyPressed,
+    KeyReleased,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+    MouseWheel,
+    Resized,
+    TextEditing,
+    TextInput,
+)
+
+if TYPE_CHECKING:
+    from guikit.events import Event
+    from guikit.gui.container import Container
+    from guikit.render.base import Renderer
+    from guikit.theme import Color
+
+INPUT_EVENTS = (KeyPressed, KeyReleased, ControllerButtonPressed, ControllerButtonReleased,
+                ControllerAxisMoved, TextInput, TextEditing, MouseMoved, MouseButtonPressed,
+                MouseButtonReleased, MouseWheel)
+"""The events a modal popup keeps from the tree below it."""
+
+POINTER_EVENTS = (MouseMoved, MouseButtonPressed, MouseButtonReleased, MouseWheel)
+
+
+@dataclass(eq=False)
+class Popup:
+    """One open popup: its container and how it takes events.
+
+    Attributes:
+        content: the container shown; its `position` is in window pixels.
+        modal: takes every input event while on top.
+        close_on_outside: a press outside `content` closes it (and is consumed).
+        passive: never gets events (drawn only).
+        backdrop: a colour drawn over the whole window under it (a modal's veil), or None.
+        on_close: called with True when the popup was dismissed (an outside press),
+            False when closed by `PopupLayer.close`.
+        on_resize: called with the window's (width, height) on open (when known) and on
+            every Resized, to place the content.
+    """
+
+    content: Container
+    modal: bool = True
+    close_on_outside: bool = False
+    passive: bool = False
+    backdrop: Color | None = None
+    on_close: Callable[[bool], object] | None = None
+    on_resize: Callable[[tuple[float, float]], object] | None = None
+    _layer: weakref.ref[PopupLayer] | None = field(default=None, repr=False)
+
+    @property
+    def is_open(self) -> bool:
+        """Whether the popup is still in a layer."""
+        layer = None if self._layer is None else self._layer()
+        return layer is not None and self in layer.popups
+
+    def close(self) -> None:
+        """Close this popup (nothing happens when it is closed already)."""
+        layer = None if self._layer is None else self._layer()
+        if layer is not None:
+            layer.close(self)
+
+    def contains_point(self, x: float, y: float) -> bool:
+        """Whether window pixel (x, y) is inside the content's rectangle."""
+        self.content.layout()
+        left, top = self.content.position
+        width, height = self.content.size
+        return left <= x < left + width and top <= y < top + height
+
+
+class PopupLayer:
+    """The popups above one root container, bottom first.
+
+    Args:
+        root: the root container whose tree the popups cover.
+    """
+
+    def __init__(self, root: Container) -> None:
+        self._root = weakref.ref(root)
+        self.popups: list[Popup] = []
+        self.window_size: tuple[float, float] | None = None
+
+    @property
+    def top(self) -> Popup | None:
+        """The topmost popup that takes events, or None."""
+        for popup in reversed(self.popups):
+            if not popup.passive:
+                return popup
+        return None
+
+    @property
+    def has_modal(self) -> bool:
+        """Whether a modal popup is open."""
+        return any(popup.modal and not popup.passive for popup in self.popups)
+
+    def open(self, content: Container, *, modal: bool = True, close_on_outside: bool = False,
+             passive: bool = False, backdrop: Color | None = None,
+             on_close: Callable[[bool], object] | None = None,
+             on_resize: Callable[[tuple[float, float]], object] | None = None) -> Popup:
+        """Show `content` above the tree (and above the popups open already).
+
+        Args:
+            content: a container with no parent; its position is in window pixels.
+            modal, close_on_outside, passive, backdrop, on_close, on_resize: see `Popup`.
+
+        Returns:
+            The Popup, to close it later.
+
+        Raises:
+            TypeError: when content is not a Container.
+            ValueError: when it has a parent, or is open already.
+        """
+        from guikit.gui.container import Container
+
+        if not isinstance(content, Container):
+            raise TypeError(f"a popup's content must be a Container, got {content!r}")
+        if content.parent is not None:
+            raise ValueError(f"{content!r} is packed into {content.parent!r}; a popup's "
+                             "content must be a root of its own")
+        if any(popup.content is content for popup in self.popups):
+            raise ValueError(f"{content!r} is open already")
+        popup = Popup(content, modal=modal, close_on_outside=close_on_outside, passive=passive,
+                      backdrop=backdrop, on_close=on_close, on_resize=on_resize)
+        popup._layer = weakref.ref(self)
+        root = self._root()
+        if root is not None:
+            if content._actions is None:
+                content._actions = root.actions  # the tree's bindings hold in the popup too
+            if content._theme is None:
+                content._theme = root._theme
+            if modal and not passive:
+                # The tree below loses the pointer: no widget stays hovered or captured.
+                root._router.set_hover(None)
+                root._router.capture = None
+        window = self._window()
+        if window is not None:
+            content.window_size = window
+            if on_resize is not None:
+                on_resize(window)
+        self.popups.append(popup)
+        if root is not None:
+            root.invalidate()
+        return popup
+
+    def close(self, popup: Popup | Container, *, dismissed: bool = False) -> None:
+        """Close a popup (given as the Popup or its content); closed ones are ignored."""
+        for index, entry in enumerate(self.popups):
+            if entry is popup or entry.content is popup:
+                del self.popups[index]
+                root = self._root()
+                if root is not None:
+                    root.invalidate()
+                if entry.on_close is not None:
+                    entry.on_close(dismissed)
+                return
+
+    def close_all(self) -> None:
+        """Close every popup, topmost first."""
+        while self.popups:
+            self.close(self.popups[-1])
+
+    def _window(self) -> tuple[float, float] | None:
+        root = self._root()
+        if root is not None and root.window_size is not None:
+            return root.window_size
+        return self.window_size
+
+    # -- events ---------------------------------------------------------------------------
+
+    def dispatch(self, event: Event) -> bool | None:
+        """Offer an event to the popups: True/False when they decided, None for the tree."""
+        if isinstance(event, Resized):
+            self.window_size = (float(event.width), float(event.height))
+            for popup in list(self.popups):
+                popup.content.handle_event(event)
+                if popup.on_resize is not None:
+                    popup.on_resize(self.window_size)
+            return None
+        popup = self.top
+        if popup is None:
+            return None
+        pointer = isinstance(event, POINTER_EVENTS)
+        if isinstance(event, MouseButtonPressed) and not popup.contains_point(event.x, event.y) \
+                and popup.content.pointer_capture is None:
+            if popup.close_on_outside:
+                self.close(popup, dismissed=True)
+                return True
+            if popup.modal:
+                return True
+            return None
+        if pointer and not popup.modal and popup.content.pointer_capture is None \
+                and not isinstance(event, MouseButtonReleased) \
+                and not popup.contains_point(*_pointer_of(event, popup)):
+            return None
+        consumed = popup.content.handle_event(event)
+        if popup.modal and isinstance(event, INPUT_EVENTS):
+            self._forget_release(event)
+            return True
+        return True if consumed else None
+
+    def _forget_release(self, event: Event) -> None:
+        # A key held when the popup opened is released inside it: the tree below must
+        # not keep thinking it is down.
+        if isinstance(event, KeyReleased | ControllerButtonReleased):
+            from guikit.gui.routing import input_id
+
+            root = self._root()
+            if root is not None:
+                ident = input_id(event)
+                root._router.down.discard(ident)
+                root._router.consumed.discard(ident)
+
+    # -- drawing --------------------------------------------------------------------------
+
+    def draw(self, renderer: Renderer) -> None:
+        """Draw every popup, bottom first, each over a backdrop if it has one."""
+        size = (float(renderer.size[0]), float(renderer.size[1]))
+        if self.window_size != size and self._root() is not None \
+                and self._root().window_size is None:  # type: ignore[union-attr]
+            self.window_size = size
+            for popup in self.popups:
+                if popup.on_resize is not None:
+                    popup.on_resize(size)
+        for popup in list(self.popups):
+            if popup.backdrop is not None:
+                renderer.fill_rect((0.0, 0.0, *size), popup.backdrop)
+            popup.content.draw(renderer)
+
+
+def _pointer_of(event: Event, popup: Popup) -> tuple[float, float]:
+    x = getattr(event, "x", None)
+    y = getattr(event, "y", None)
+    if x is None or y is None:  # a wheel event: where the pointer last was
+        pointer = popup.content._router.pointer
+        return pointer if pointer is not None else (-1.0, -1.0)
+    return float(x), float(y)
+
+
+def popups_of(component: object) -> PopupLayer:
+    """The popup layer of `component`'s root (made on first use)."""
+    root = component.root  # type: ignore[attr-defined]
+    from guikit.gui.container import Container
+
+    if not isinstance(root, Container):
+        raise TypeError(f"{component!r} is not inside a container, so it has no popup layer")
+    return root.popups
+
+
+__all__ = ["INPUT_EVENTS", "Popup", "PopupLayer", "popups_of"]

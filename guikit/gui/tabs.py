@@ -1,0 +1,315 @@
+"""Tabs: a bar of titled tabs over the page of the selected one.
+
+Q/E (the UI actions PREVIOUS_TAB / NEXT_TAB, the controller's shoulder buttons) switch
+tabs from anywhere inside, wrapping round; a click on a tab switches to it, and so do
+Left/Right while the bar has the focus. Down moves the focus from the bar into the
+page, Up from the page's top widget back to the bar (the Tabs is a VBox: the core's
+geometric moves do it). Only the selected page is packed, so the others are neither
+drawn nor reachable.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from guikit.actions import UIAction, is_press
+from guikit.events import (
+    ControllerButtonPressed,
+    ControllerButtonReleased,
+    KeyPressed,
+    KeyReleased,
+    MouseButton,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+)
+from guikit.gui._overlay_kit import action_of, checked_index, draw_box, enabled_in_tree
+from guikit.gui.component import Component
+from guikit.gui.container import Container
+from guikit.gui.layout import Insets, VBox
+from guikit.gui.weak import CallbackSlot
+from guikit.text.font import Font
+from guikit.theme import Color, Style, fields
+
+if TYPE_CHECKING:
+    from guikit.events import Event
+    from guikit.render.base import Renderer
+    from guikit.theme import Theme
+
+_KEYS = (KeyPressed, KeyReleased, ControllerButtonPressed, ControllerButtonReleased)
+_SWITCH = {UIAction.NEXT_TAB: 1, UIAction.PREVIOUS_TAB: -1}
+
+
+@dataclass(frozen=True, eq=False)
+class TabsStyle(Style):
+    """How tabs look: a row of rounded tabs on a line, the selected one lit.
+
+    The selected tab is drawn with `selected_fill`; with `focus_fill` (the selection
+    colour) while the bar has the focus. A hovered tab uses `hover_fill`.
+    """
+
+    section = "tabs"
+
+    font: Font = fields.font("default-bold")
+    text_size: int = fields.text_size(18)
+    tab_padding: tuple[int, int] = fields.padding((18, 9))
+    tab_spacing: int = fields.integer(4, 0, 256)
+    corner_radius: int = fields.integer(6, 0, 64)
+    page_gap: int = fields.integer(14, 0, 256)
+    line: Color = fields.color("#46526d")
+    line_width: int = fields.integer(2, 0, 16)
+    fill: Color = fields.color("#1e2433")
+    text: Color = fields.color("#8e97aa")
+    hover_fill: Color = fields.color("#2c3447")
+    selected_fill: Color = fields.color("#3a445c")
+    selected_text: Color = fields.color("#ffffff")
+    focus_fill: Color = fields.color("#f6bd4a")
+    focus_text: Color = fields.color("#22170a")
+    disabled_text: Color = fields.color("#5d6475")
+
+
+def _pages(value: Any) -> list[tuple[str, Component]]:
+    if isinstance(value, str | bytes) or not isinstance(value, Sequence):
+        raise TypeError(f"pages must be a sequence of (title, Component) pairs, got {value!r}")
+    pages = []
+    for entry in value:
+        if not (isinstance(entry, tuple | list) and len(entry) == 2):
+            raise TypeError(f"each page must be a (title, Component) pair, got {entry!r}")
+        title, page = entry
+        if not isinstance(title, str):
+            raise TypeError(f"a tab title must be a string, got {title!r}")
+        if not isinstance(page, Component):
+            raise TypeError(f"page {title!r} must be a Component, got {page!r}")
+        if page.parent is not None:
+            raise ValueError(f"page {title!r} ({page!r}) is packed into {page.parent!r} "
+                             "already")
+        pages.append((title, page))
+    if not pages:
+        raise ValueError("pages must not be empty")
+    if len({id(page) for _, page in pages}) != len(pages):
+        raise ValueError("a page can be in the tabs only once")
+    return pages
+
+
+class _TabBar(Component):
+    """The row of tabs: focusable; a click or Left/Right (while focused) switches."""
+
+    def __init__(self, tabs: Tabs) -> None:
+        super().__init__()
+        self._tabs = tabs  # the bar is the Tabs' child: a strong link back is no cycle leak
+        self._hover: int | None = None
+
+    @property
+    def is_selectable(self) -> bool:
+        return True
+
+    def _style(self, theme: Theme) -> TabsStyle:
+        return theme.style(TabsStyle, self._tabs.style_section)
+
+    def tab_rects(self, theme: Theme) -> list[tuple[float, float, float, float]]:
+        """Each tab's rectangle, relative to the bar."""
+        style = self._style(theme)
+        pad_x, pad_y = style.tab_padding
+        height = style.font.metrics(style.text_size).box_height + 2 * pad_y
+        rects, x = [], 0.0
+        for title in self._tabs.titles:
+            width = style.font.measure(title, style.text_size)[0] + 2 * pad_x
+            rects.append((x, 0.0, float(width), float(height)))
+            x += width + style.tab_spacing
+        return rects
+
+    def measure(self, theme: Theme) -> tuple[float, float]:
+        style = self._style(theme)
+        rects = self.tab_rects(theme)
+        last = rects[-1]
+        return last[0] + last[2], last[3] + style.line_width
+
+    def tab_at(self, x: float, y: float) -> int | None:
+        """The tab under window pixel (x, y), or None."""
+        left, top = self.absolute_position
+        for index, (tx, ty, tw, th) in enumerate(self.tab_rects(self.layout_theme)):
+            if left + tx <= x < left + tx + tw and top + ty <= y < top + ty + th:
+                return index
+        return None
+
+    def handle_event(self, event: Event) -> bool:
+        if not enabled_in_tree(self):
+            return False
+        if isinstance(event, _KEYS):
+            step = {UIAction.LEFT: -1, UIAction.RIGHT: 1}.get(action_of(self, event))
+            if step is None:
+                return False
+            if is_press(event):
+                self._tabs._step(step, wrap=False)
+            return True
+        if isinstance(event, MouseMoved):
+            hover = self.tab_at(event.x, event.y)
+            if hover != self._hover:
+                self._hover = hover
+                self.invalidate()
+            return False
+        if isinstance(event, MouseButtonPressed) and event.button == MouseButton.LEFT:
+            index = self.tab_at(event.x, event.y)
+            if index is not None:
+                self._tabs.selected_index = index
+            return index is not None
+        return isinstance(event, MouseButtonReleased)
+
+    def _set_hovered(self, value: bool) -> None:
+        if not value:
+            self._hover = None
+        super()._set_hovered(value)
+
+    def draw(self, renderer: Renderer) -> None:
+        style = self._style(renderer.theme)
+        x, y = self._position
+        width, height = self._size
+        enabled = enabled_in_tree(self)
+        selected = self._tabs.selected_index
+        for index, (tx, ty, tw, th) in enumerate(self.tab_rects(renderer.theme)):
+            fill, color = style.fill, style.text
+            if index == selected:
+                focus = self._is_selected and enabled
+                fill = style.focus_fill if focus else style.selected_fill
+                color = style.focus_text if focus else style.selected_text
+            elif index == self._hover and enabled:
+                fill = style.hover_fill
+            if not enabled:
+                color = style.disabled_text
+            draw_box(renderer, (x + tx, y + ty, tw, th + style.corner_radius), fill,
+                     radius=style.corner_radius)
+            pad_x, pad_y = style.tab_padding
+            renderer.text(self._tabs.titles[index], (round(x + tx + pad_x), round(y + pad_y)),
+                          font=style.font, size=style.text_size, color=color)
+        if style.line_width:
+            # The line the tabs stand on also hides the boxes' lower rounded corners.
+            line_y = y + height - style.line_width
+            renderer.fill_rect((x, line_y, width, style.line_width), style.line)
+            if selected is not None:
+                tx, _ty, tw, _th = self.tab_rects(renderer.theme)[selected]
+                focus = self._is_selected and enabled
+                renderer.fill_rect((x + tx, line_y, tw, style.line_width),
+                                   style.focus_fill if focus else style.selected_fill)
+
+
+class Tabs(VBox):
+    """A tab bar and the page of the selected tab.
+
+    Args:
+        pages: (title, Component) pairs; at least one; each page unpacked.
+        selected_index: the tab shown first.
+        on_change: called with the new selected index after every switch (held weakly
+            when a bound method).
+        **options: as for VBox (size, anchor, padding, ...).
+
+    Raises:
+        TypeError: when pages is not a sequence of (str, Component) pairs.
+        ValueError: when it is empty, a page is packed elsewhere, or the index is out of
+            range.
+    """
+
+    style_section = "tabs"
+    on_change = CallbackSlot()
+
+    def __init__(self, pages: Sequence[tuple[str, Component]], *, selected_index: int = 0,
+                 on_change: Callable[[int], object] | None = None, **options: Any) -> None:
+        self._page_list = _pages(pages)
+        index = checked_index(selected_index, len(self._page_list), "selected_index")
+        options.setdefault("align", "stretch")
+        super().__init__(**options)
+        self._selected = index
+        self._bar = self.pack(_TabBar(self), align="stretch")  # its line spans the Tabs
+        self.pack(self._page_list[index][1], expand=1)
+        self.on_change = on_change
+
+    @property
+    def titles(self) -> tuple[str, ...]:
+        """The tab titles, left to right."""
+        return tuple(title for title, _ in self._page_list)
+
+    @property
+    def pages(self) -> tuple[Component, ...]:
+        """Every page, in tab order (only the selected one is packed)."""
+        return tuple(page for _, page in self._page_list)
+
+    @property
+    def bar(self) -> Component:
+        """The tab bar (a focusable widget)."""
+        return self._bar
+
+    @property
+    def page(self) -> Component:
+        """The page shown now."""
+        return self._page_list[self._selected][1]
+
+    @property
+    def selected_index(self) -> int:
+        """The selected tab; setting it shows that page (ValueError out of range)."""
+        return self._selected
+
+    @selected_index.setter
+    def selected_index(self, value: int) -> None:
+        index = checked_index(value, len(self._page_list), "selected_index")
+        if index == self._selected:
+            return
+        old = self.page
+        focus_inside = self._holds_focus()
+        self._selected = index
+        self.remove(old)
+        self.pack(self.page, expand=1)
+        if focus_inside:
+            self._bar.grab_focus()
+        self._bar.invalidate()
+        callback = self.on_change
+        if callback is not None:
+            callback(index)
+
+    def _holds_focus(self) -> bool:
+        root = self.root
+        focused = root.focused if isinstance(root, Container) else None
+        node = focused
+        while node is not None:
+            if node is self:
+                return True
+            node = node.parent
+        return False
+
+    def _step(self, step: int, *, wrap: bool) -> None:
+        count = len(self._page_list)
+        index = self._selected + step
+        if wrap:
+            index %= count
+        self.selected_index = max(0, min(count - 1, index))
+
+    def on_event(self, event: Event) -> bool:
+        """Q/E and the shoulder buttons switch tabs (on the press, wrapping round)."""
+        if isinstance(event, _KEYS) and self._enabled and self._visible:
+            step = _SWITCH.get(action_of(self, event))  # type: ignore[arg-type]
+            if step is not None:
+                if is_press(event):
+                    self._step(step, wrap=True)
+                return True
+        return super().on_event(event)
+
+    def content_insets(self, theme: Theme) -> Insets:
+        """The box's padding (the gap under the bar is spacing)."""
+        # Read while measuring: the theme's gap, stored without a re-layout notice.
+        self.__dict__["_spacing"] = float(theme.style(TabsStyle, self.style_section).page_gap)
+        return super().content_insets(theme)
+
+    def measure(self, theme: Theme) -> tuple[float, float]:
+        """The bar, and the largest page, so switching tabs never resizes the Tabs."""
+        left, top, right, bottom = self.content_insets(theme)
+        bar_w, bar_h = self._bar.preferred_size
+        sizes = [page.preferred_size for page in self.pages]
+        width = max([bar_w, *(w for w, _ in sizes)])
+        height = bar_h + self._spacing + max(h for _, h in sizes)
+        return width + left + right, height + top + bottom
+
+    def __repr__(self) -> str:
+        return f"<Tabs {list(self.titles)!r} showing {self.titles[self._selected]!r}>"
+
+
+__all__ = ["Tabs", "TabsStyle"]
