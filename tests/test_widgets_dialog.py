@@ -1,0 +1,259 @@
+"""Dialog: modal (all input, focus kept inside), cancel with Escape/B, on_choice once,
+centred and following Resized, used from a State, bad input."""
+
+from __future__ import annotations
+
+import pytest
+
+from guikit import Button, Container, Dialog, StateStack, VBox
+from guikit.events import (
+    ControllerButton,
+    ControllerButtonPressed,
+    ControllerButtonReleased,
+    Key,
+    KeyMod,
+    KeyPressed,
+    KeyReleased,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+    MouseWheel,
+    Quit,
+    Resized,
+    TextInput,
+)
+from guikit.states import State
+
+
+def tap(root, key: Key, mods: int = 0) -> tuple[bool, bool]:
+    return (root.handle_event(KeyPressed(key, mods)),
+            root.handle_event(KeyReleased(key, mods)))
+
+
+def press_button(root, button: ControllerButton) -> tuple[bool, bool]:
+    return (root.handle_event(ControllerButtonPressed(button)),
+            root.handle_event(ControllerButtonReleased(button)))
+
+
+def click(root, x: float, y: float) -> tuple[bool, bool]:
+    return root.handle_event(MouseButtonPressed(x, y)), root.handle_event(MouseButtonReleased(x, y))
+
+
+def centre(widget) -> tuple[float, float]:
+    x, y = widget.absolute_position
+    return x + widget.size[0] / 2, y + widget.size[1] / 2
+
+
+def menu_with_dialog(buttons=("Quit", "Cancel"), **options):
+    below: list[str] = []
+    chosen: list[str] = []
+    root = VBox(anchor="center", spacing=10)
+    for name in ("Play", "Settings", "Exit"):
+        root.pack(Button(name, on_click=lambda name=name: below.append(name)))
+    root.handle_event(Resized(800, 600))
+    dialog = Dialog("Quit?", "All unsaved progress will be lost.", buttons,
+                    on_choice=chosen.append, **options)
+    dialog.open(over=root)
+    root.layout()
+    dialog.layout()
+    return root, dialog, below, chosen
+
+
+def test_focus_starts_on_the_first_button_and_return_chooses_it():
+    root, dialog, below, chosen = menu_with_dialog()
+    assert dialog.buttons[0].is_selected and dialog.focused is dialog.buttons[0]
+    assert tap(root, Key.RETURN) == (True, True)
+    assert chosen == ["Quit"] and below == [] and not dialog.is_open
+
+
+def test_tab_arrows_and_the_dpad_never_leave_the_dialog():
+    root, dialog, below, chosen = menu_with_dialog(("Yes", "No", "Maybe"))
+    seen = set()
+    moves = [(Key.TAB, 0), (Key.TAB, KeyMod.SHIFT), (Key.DOWN, 0), (Key.UP, 0),
+             (Key.RIGHT, 0), (Key.LEFT, 0), (Key.HOME, 0), (Key.END, 0), (Key.S, 0)]
+    for _ in range(4):
+        for key, mods in moves:
+            assert tap(root, key, mods) == (True, True)
+            assert dialog.focused in dialog.buttons, (key, dialog.focused)
+            seen.add(dialog.focused.text)
+        for button in (ControllerButton.DPAD_DOWN, ControllerButton.DPAD_RIGHT,
+                       ControllerButton.DPAD_LEFT, ControllerButton.DPAD_UP):
+            assert press_button(root, button) == (True, True)
+            assert dialog.focused in dialog.buttons
+    assert seen == {"Yes", "No", "Maybe"}  # Tab and the arrows did move, inside it
+    # The menu below never moved or activated.
+    assert root.focused is root.children[0] and below == [] and chosen == []
+
+
+def test_right_then_return_chooses_the_second():
+    root, dialog, _below, chosen = menu_with_dialog()
+    tap(root, Key.RIGHT)
+    tap(root, Key.RETURN)
+    assert chosen == ["Cancel"]
+
+
+def test_escape_and_b_choose_the_cancel_button():
+    root, dialog, _below, chosen = menu_with_dialog(("Save", "Discard", "Back"))
+    assert tap(root, Key.ESCAPE) == (True, True)
+    assert chosen == ["Back"] and not dialog.is_open
+    dialog.open(over=root)
+    assert press_button(root, ControllerButton.B) == (True, True)
+    assert chosen == ["Back", "Back"]
+    other = Dialog("Save?", "", ("Save", "Discard", "Back"), cancel="Discard",
+                   on_choice=chosen.append).open(over=root)
+    press_button(root, ControllerButton.B)
+    assert chosen[-1] == "Discard" and not other.is_open
+
+
+def test_events_never_reach_the_widgets_below():
+    below: list[str] = []
+    chosen: list[str] = []
+    root = Container()  # a menu down the left edge, clear of the centred dialog
+    for row, name in enumerate(("Play", "Settings", "Exit")):
+        root.pack(Button(name, position=(10, 10 + 50 * row), size=(150, 40),
+                         on_click=lambda name=name: below.append(name)))
+    root.handle_event(Resized(800, 600))
+    dialog = Dialog("Quit?", "Sure?", ("Quit", "Cancel"), on_choice=chosen.append)
+    dialog.open(over=root)
+    play, settings, exit_ = root.children
+    assert root.handle_event(MouseMoved(*centre(settings))) is True
+    assert not settings.hovered and root.focused is play
+    for x, y in (centre(play), centre(exit_), (790, 590)):
+        assert click(root, x, y) == (True, True)
+    assert root.handle_event(TextInput("q")) is True
+    assert root.handle_event(MouseWheel(0, 1)) is True
+    assert tap(root, Key.J) == (True, True)
+    assert below == [] and chosen == [] and dialog.is_open
+    assert root.focused is play and root.pointer_capture is None
+    # The window closing is not input: the game still hears it.
+    assert root.handle_event(Quit()) is False
+    dialog.close()
+    click(root, *centre(exit_))
+    assert below == ["Exit"]
+
+
+def test_a_click_on_a_button_chooses_it_once():
+    root, dialog, _below, chosen = menu_with_dialog()
+    target = centre(dialog.buttons[1])
+    root.handle_event(MouseMoved(*target))
+    assert dialog.buttons[1].hovered
+    assert click(root, *target) == (True, True)
+    assert chosen == ["Cancel"] and not dialog.is_open
+    click(root, *target)  # now a click on whatever is below
+    assert chosen == ["Cancel"]
+
+
+def test_on_choice_is_called_exactly_once_per_opening():
+    root, dialog, _below, chosen = menu_with_dialog()
+    dialog.choose("Quit")
+    dialog.choose("Cancel")  # closed already: ignored
+    tap(root, Key.RETURN)  # reaches the menu now, not the dialog
+    assert chosen == ["Quit"] and dialog.choice == "Quit"
+    dialog.open(over=root)
+    assert dialog.choice is None and dialog.buttons[0].is_selected
+    tap(root, Key.ESCAPE)
+    assert chosen == ["Quit", "Cancel"]
+
+
+def test_close_answers_nothing():
+    root, dialog, _below, chosen = menu_with_dialog()
+    dialog.close()
+    assert not dialog.is_open and chosen == []
+    tap(root, Key.DOWN)
+    assert root.focused is root.children[1]  # the menu has its keys back
+
+
+def test_centred_in_the_window_and_following_resized():
+    root, dialog, _below, _chosen = menu_with_dialog()
+    for width, height in ((800, 600), (1280, 720), (500, 900)):
+        root.handle_event(Resized(width, height))
+        dialog.layout()
+        x, y = dialog.position
+        w, h = dialog.size
+        assert abs(x + w / 2 - width / 2) <= 1 and abs(y + h / 2 - height / 2) <= 1
+
+
+def test_text_is_wrapped_to_a_sensible_width():
+    from guikit.gui.dialog import DialogStyle
+
+    root = VBox()
+    text = " ".join(["word"] * 80)
+    dialog = Dialog("Title", text).open(over=root)
+    theme = dialog.layout_theme
+    style = theme.style(DialogStyle)
+    lines = dialog.message_lines()
+    assert len(lines) > 3
+    assert all(style.text_font.measure(line, style.text_size)[0] <= style.text_width
+               for line in lines)
+    assert " ".join(lines) == text
+    assert dialog.preferred_size[0] <= style.text_width + 2 * style.padding[0] + 1
+    assert Dialog("T", "one\ntwo").message_lines() == ["one", "two"]
+
+
+def test_a_dialog_is_usable_from_a_state():
+    answers: list[str] = []
+
+    class Pause(State):
+        def __init__(self, stack, context) -> None:
+            super().__init__(stack, context)
+            self.gui = VBox(anchor="center")
+            self.resume = self.gui.pack(Button("Resume"))
+            context.state = self
+
+        def handle_event(self, event) -> bool:
+            if isinstance(event, KeyPressed) and event.key == Key.ESCAPE \
+                    and not self.gui.popups.has_modal:
+                Dialog("Quit?", "Leave the game?", ("Quit", "Stay"),
+                       on_choice=self.answered).open(over=self.gui)
+                return False
+            self.gui.handle_event(event)
+            return False
+
+        def answered(self, label: str) -> None:
+            answers.append(label)
+            if label == "Quit":
+                self.request_stack_pop()
+
+    class Context:
+        state = None
+
+    context = Context()
+    stack = StateStack(context)
+    stack.register("pause", Pause)
+    stack.push("pause")
+    stack.apply_pending_changes()
+
+    def tap_stack(key: Key) -> None:
+        stack.handle_event(KeyPressed(key))
+        stack.handle_event(KeyReleased(key))
+
+    tap_stack(Key.ESCAPE)  # the press opens it; the dialog ignores that press's release
+    assert context.state.gui.popups.has_modal and answers == []
+    tap_stack(Key.ESCAPE)
+    assert answers == ["Stay"] and not context.state.gui.popups.has_modal
+    tap_stack(Key.ESCAPE)
+    tap_stack(Key.RETURN)
+    stack.apply_pending_changes()
+    assert answers == ["Stay", "Quit"] and stack.is_empty
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="empty"):
+        Dialog("T", "x", ())
+    with pytest.raises(TypeError, match="sequence of strings"):
+        Dialog("T", "x", "OK")
+    with pytest.raises(TypeError, match="strings"):
+        Dialog("T", "x", ("OK", 3))
+    with pytest.raises(ValueError, match="different labels"):
+        Dialog("T", "x", ("OK", "OK"))
+    with pytest.raises(ValueError, match="cancel 'No' is not one of the buttons"):
+        Dialog("T", "x", ("OK",), cancel="No")
+    dialog = Dialog("T", "x")
+    with pytest.raises(TypeError, match="open"):
+        dialog.open(over="root")
+    root = VBox()
+    dialog.open(over=root)
+    with pytest.raises(ValueError, match="open already"):
+        dialog.open(over=root)
+    with pytest.raises(ValueError, match="'Nope' is not one of the buttons"):
+        dialog.choose("Nope")
