@@ -86,7 +86,7 @@ def test_tab_arrows_and_the_dpad_never_leave_the_dialog():
 
 
 def test_right_then_return_chooses_the_second():
-    root, dialog, _below, chosen = menu_with_dialog()
+    root, _dialog, _below, chosen = menu_with_dialog()
     tap(root, Key.RIGHT)
     tap(root, Key.RETURN)
     assert chosen == ["Cancel"]

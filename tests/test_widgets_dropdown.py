@@ -54,7 +54,7 @@ def centre(rect) -> tuple[float, float]:
 
 
 def row_centre(dropdown: Dropdown, row: int) -> tuple[float, float]:
-    x, y, w, h = dropdown.list_rect
+    x, y, w, _h = dropdown.list_rect
     rows = dropdown._popup.content.children[0]
     height = rows.row_height(rows._style())
     return x + w / 2, y + 1 + height * (row - rows.first) + height / 2
@@ -176,7 +176,7 @@ def test_home_end_and_the_wheel_in_a_long_list():
 def test_the_list_flips_above_when_there_is_no_room_below():
     root, dropdown, _below, _changes = screen(window=(800, 400), y=320)
     tap(root, Key.RETURN)
-    x, y, w, h = dropdown.list_rect
+    _x, y, _w, h = dropdown.list_rect
     assert y + h <= 320  # above the dropdown
     assert y >= 0
     root2, dropdown2, _b, _c = screen(window=(800, 400), y=40)
@@ -197,7 +197,7 @@ def test_the_list_stays_inside_the_window():
 
 def test_place_list_shrinks_to_the_roomier_side():
     # 20 rows of 30 px fit neither side of a 300 px window: the bigger side takes what fits.
-    x, y, w, h, rows = place_list((0, 200, 100, 40), 100, 30, 20, (300, 300), gap=4, margin=4,
+    _x, y, _w, h, rows = place_list((0, 200, 100, 40), 100, 30, 20, (300, 300), gap=4, margin=4,
                                   chrome=2)
     assert rows == 6 and y + h <= 200 - 4 and y >= 4
 

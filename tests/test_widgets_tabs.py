@@ -121,7 +121,7 @@ def test_only_the_selected_page_is_packed_and_the_size_stays():
 
 
 def test_selected_index_read_set_and_range():
-    root, tabs, changes = build(selected_index=2)
+    _root, tabs, changes = build(selected_index=2)
     assert tabs.selected_index == 2 and tabs.page is tabs.pages[2]
     tabs.selected_index = 2
     assert changes == []
@@ -143,7 +143,7 @@ def test_disabled_tabs_ignore_input():
     assert root.focused is other
     tap(root, Key.E)
     x, y = tabs.bar.absolute_position
-    tx, ty, tw, th = tabs.bar.tab_rects(tabs.layout_theme)[1]
+    tx, _ty, _tw, _th = tabs.bar.tab_rects(tabs.layout_theme)[1]
     root.handle_event(MouseButtonPressed(x + tx + 3, y + 3))
     assert tabs.selected_index == 0
 
