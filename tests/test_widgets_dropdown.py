@@ -291,3 +291,22 @@ def test_measure_fits_the_widest_option():
     box.pack(dropdown)
     box.layout()
     assert dropdown.size == (width, height)
+
+
+def test_the_list_closes_when_the_dropdown_leaves_the_tree():
+    from guikit import Tabs
+
+    root = VBox()
+    page = VBox()
+    dropdown = page.pack(Dropdown(SIZES))
+    tabs = root.pack(Tabs([("Video", page), ("Audio", VBox())]))
+    root.handle_event(Resized(800, 600))
+    assert dropdown.open()
+    tabs.selected_index = 1  # its page is switched away: unpacked
+    tap(root, Key.E)  # the tree has its keys again: Q/E reach the tabs
+    assert not dropdown.is_open and tabs.selected_index == 0
+    dropdown.open()
+    box = root.children[0]
+    root.remove(box)
+    root.handle_event(MouseMoved(1, 1))
+    assert not dropdown.is_open and not root.popups.popups

@@ -12,7 +12,8 @@ From a State (a confirm-quit dialog), open it over the state's GUI root; the
 state keeps routing its events to that root and drawing it as usual::
 
     def handle_event(self, event):
-        if not self.gui.popups.has_modal and is_cancel(event):
+        cancel = DEFAULT_ACTIONS.action_for(event) is UIAction.CANCEL and is_press(event)
+        if cancel and not self.gui.popups.has_modal:
             Dialog("Quit?", "Unsaved progress will be lost.", ("Quit", "Stay"),
                    on_choice=self._answered).open(over=self.gui)
             return True
@@ -21,6 +22,7 @@ state keeps routing its events to that root and drawing it as usual::
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -38,7 +40,7 @@ from guikit.gui.component import Component
 from guikit.gui.layout import HBox, Insets, VBox
 from guikit.gui.popup import Popup, popups_of
 from guikit.gui.properties import Observable
-from guikit.gui.weak import CallbackSlot
+from guikit.gui.weak import CallbackSlot, weak_callback
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
@@ -168,12 +170,13 @@ class Dialog(VBox):
         self.pack(self._row, align="stretch")
         self._buttons: list[Button] = []
         for label in labels:
-            button = Button(label, on_click=lambda label=label: self.choose(label))
+            button = Button(label, on_click=weak_callback(self.choose, label))
             self._buttons.append(self._row.pack(button))
         self.on_choice = on_choice
         self.cancel_label = cancel
         self.choice: str | None = None
-        self._popup: Popup | None = None
+        # Weak: the layer holds the open popup, and the popup holds this dialog.
+        self._popup_ref: weakref.ref[Popup] | None = None
         self._styled_for: Theme | None = None
 
     # -- what it holds --------------------------------------------------------------------
@@ -207,7 +210,8 @@ class Dialog(VBox):
     @property
     def is_open(self) -> bool:
         """Whether the dialog is shown (and taking all input)."""
-        return self._popup is not None and self._popup.is_open
+        popup = None if self._popup_ref is None else self._popup_ref()
+        return popup is not None and popup.is_open
 
     def open(self, *, over: Component) -> Dialog:
         """Show the dialog modally above `over`'s whole GUI tree, focus on the first button.
@@ -229,8 +233,9 @@ class Dialog(VBox):
         layer = popups_of(over)
         self.choice = None
         self._apply_style(self.layout_theme if self._theme else over.layout_theme)
-        self._popup = layer.open(self, modal=True, backdrop=self._backdrop(over),
-                                 on_close=self._closed)
+        popup = layer.open(self, modal=True, backdrop=self._backdrop(over),
+                           on_close=self._closed)
+        self._popup_ref = weakref.ref(popup)
         self._buttons[0].grab_focus()
         return self
 
@@ -257,12 +262,12 @@ class Dialog(VBox):
 
     def close(self) -> None:
         """Close without answering (on_choice is not called)."""
-        popup = self._popup
+        popup = None if self._popup_ref is None else self._popup_ref()
         if popup is not None:
             popup.close()
 
     def _closed(self, _dismissed: bool) -> None:
-        self._popup = None
+        self._popup_ref = None
 
     # -- events ---------------------------------------------------------------------------
 

@@ -218,7 +218,7 @@ class Dropdown(Component):
         content.pack(options)
         self._popup = popups_of(self).open(
             content, modal=True, close_on_outside=True, on_close=self._list_closed,
-            on_resize=options.place)
+            on_resize=options.place, owner=self)
         if self._popup.content.window_size is None:
             options.place(None)
         self.invalidate()

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import weakref
 from collections.abc import Callable
-from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from guikit.events import (
@@ -43,9 +42,11 @@ from guikit.events import (
     TextEditing,
     TextInput,
 )
+from guikit.gui.weak import CallbackSlot
 
 if TYPE_CHECKING:
     from guikit.events import Event
+    from guikit.gui.component import Component
     from guikit.gui.container import Container
     from guikit.render.base import Renderer
     from guikit.theme import Color
@@ -58,7 +59,6 @@ INPUT_EVENTS = (KeyPressed, KeyReleased, ControllerButtonPressed, ControllerButt
 POINTER_EVENTS = (MouseMoved, MouseButtonPressed, MouseButtonReleased, MouseWheel)
 
 
-@dataclass(eq=False)
 class Popup:
     """One open popup: its container and how it takes events.
 
@@ -69,25 +69,47 @@ class Popup:
         passive: never gets events (drawn only).
         backdrop: a colour drawn over the whole window under it (a modal's veil), or None.
         on_close: called with True when the popup was dismissed (an outside press),
-            False when closed by `PopupLayer.close`.
+            False when closed by `PopupLayer.close`. A bound method is held weakly.
         on_resize: called with the window's (width, height) on open (when known) and on
-            every Resized, to place the content.
+            every Resized, to place the content. A bound method is held weakly.
+        owner: the widget the popup belongs to (held weakly), or None: once it is gone or
+            no longer in the layer's tree (removed, or on a tab page switched away), the
+            popup closes before the next event or frame.
     """
 
-    content: Container
-    modal: bool = True
-    close_on_outside: bool = False
-    passive: bool = False
-    backdrop: Color | None = None
-    on_close: Callable[[bool], object] | None = None
-    on_resize: Callable[[tuple[float, float]], object] | None = None
-    _layer: weakref.ref[PopupLayer] | None = field(default=None, repr=False)
+    on_close = CallbackSlot()
+    on_resize = CallbackSlot()
+
+    def __init__(self, content: Container, *, modal: bool = True,
+                 close_on_outside: bool = False, passive: bool = False,
+                 backdrop: Color | None = None,
+                 on_close: Callable[[bool], object] | None = None,
+                 on_resize: Callable[[tuple[float, float]], object] | None = None,
+                 owner: Component | None = None) -> None:
+        self.content = content
+        self._owner = None if owner is None else weakref.ref(owner)
+        self.modal = bool(modal)
+        self.close_on_outside = bool(close_on_outside)
+        self.passive = bool(passive)
+        self.backdrop = backdrop
+        self.on_close = on_close
+        self.on_resize = on_resize
+        self._layer: weakref.ref[PopupLayer] | None = None
+
+    def __repr__(self) -> str:
+        kind = "passive" if self.passive else "modal" if self.modal else "non-modal"
+        return f"<Popup {kind} {self.content!r}>"
 
     @property
     def is_open(self) -> bool:
         """Whether the popup is still in a layer."""
         layer = None if self._layer is None else self._layer()
         return layer is not None and self in layer.popups
+
+    @property
+    def owner(self) -> Component | None:
+        """The widget the popup belongs to, or None."""
+        return None if self._owner is None else self._owner()
 
     def close(self) -> None:
         """Close this popup (nothing happens when it is closed already)."""
@@ -131,12 +153,14 @@ class PopupLayer:
     def open(self, content: Container, *, modal: bool = True, close_on_outside: bool = False,
              passive: bool = False, backdrop: Color | None = None,
              on_close: Callable[[bool], object] | None = None,
-             on_resize: Callable[[tuple[float, float]], object] | None = None) -> Popup:
+             on_resize: Callable[[tuple[float, float]], object] | None = None,
+             owner: Component | None = None) -> Popup:
         """Show `content` above the tree (and above the popups open already).
 
         Args:
             content: a container with no parent; its position is in window pixels.
-            modal, close_on_outside, passive, backdrop, on_close, on_resize: see `Popup`.
+            modal, close_on_outside, passive, backdrop, on_close, on_resize, owner: see
+                `Popup`.
 
         Returns:
             The Popup, to close it later.
@@ -155,7 +179,7 @@ class PopupLayer:
         if any(popup.content is content for popup in self.popups):
             raise ValueError(f"{content!r} is open already")
         popup = Popup(content, modal=modal, close_on_outside=close_on_outside, passive=passive,
-                      backdrop=backdrop, on_close=on_close, on_resize=on_resize)
+                      backdrop=backdrop, on_close=on_close, on_resize=on_resize, owner=owner)
         popup._layer = weakref.ref(self)
         root = self._root()
         if root is not None:
@@ -170,8 +194,9 @@ class PopupLayer:
         window = self._window()
         if window is not None:
             content.window_size = window
-            if on_resize is not None:
-                on_resize(window)
+            place = popup.on_resize
+            if place is not None:
+                place(window)
         self.popups.append(popup)
         if root is not None:
             root.invalidate()
@@ -185,14 +210,25 @@ class PopupLayer:
                 root = self._root()
                 if root is not None:
                     root.invalidate()
-                if entry.on_close is not None:
-                    entry.on_close(dismissed)
+                callback = entry.on_close
+                if callback is not None:
+                    callback(dismissed)
                 return
 
     def close_all(self) -> None:
         """Close every popup, topmost first."""
         while self.popups:
             self.close(self.popups[-1])
+
+    def prune(self) -> None:
+        """Close the popups whose owner is gone or has left this layer's tree."""
+        root = self._root()
+        for popup in list(self.popups):
+            if popup._owner is None:
+                continue
+            owner = popup._owner()
+            if owner is None or owner.root is not root:
+                self.close(popup, dismissed=True)
 
     def _window(self) -> tuple[float, float] | None:
         root = self._root()
@@ -204,12 +240,14 @@ class PopupLayer:
 
     def dispatch(self, event: Event) -> bool | None:
         """Offer an event to the popups: True/False when they decided, None for the tree."""
+        self.prune()
         if isinstance(event, Resized):
             self.window_size = (float(event.width), float(event.height))
             for popup in list(self.popups):
                 popup.content.handle_event(event)
-                if popup.on_resize is not None:
-                    popup.on_resize(self.window_size)
+                place = popup.on_resize
+                if place is not None:
+                    place(self.window_size)
             return None
         popup = self.top
         if popup is None:
@@ -249,13 +287,15 @@ class PopupLayer:
 
     def draw(self, renderer: Renderer) -> None:
         """Draw every popup, bottom first, each over a backdrop if it has one."""
+        self.prune()
         size = (float(renderer.size[0]), float(renderer.size[1]))
         if self.window_size != size and self._root() is not None \
                 and self._root().window_size is None:  # type: ignore[union-attr]
             self.window_size = size
             for popup in self.popups:
-                if popup.on_resize is not None:
-                    popup.on_resize(size)
+                place = popup.on_resize
+                if place is not None:
+                    place(size)
         for popup in list(self.popups):
             if popup.backdrop is not None:
                 renderer.fill_rect((0.0, 0.0, *size), popup.backdrop)

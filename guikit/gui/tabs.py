@@ -10,6 +10,7 @@ drawn nor reachable.
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -98,12 +99,19 @@ class _TabBar(Component):
 
     def __init__(self, tabs: Tabs) -> None:
         super().__init__()
-        self._tabs = tabs  # the bar is the Tabs' child: a strong link back is no cycle leak
+        self._tabs_ref = weakref.ref(tabs)  # weak: the Tabs holds the bar
         self._hover: int | None = None
 
     @property
     def is_selectable(self) -> bool:
         return True
+
+    @property
+    def _tabs(self) -> Tabs:
+        tabs = self._tabs_ref()
+        if tabs is None:
+            raise ReferenceError("the Tabs of this bar is gone")
+        return tabs
 
     def _style(self, theme: Theme) -> TabsStyle:
         return theme.style(TabsStyle, self._tabs.style_section)
