@@ -5,6 +5,7 @@ from __future__ import annotations
 import sdl2
 
 from guikit import Application, Button, Dialog, Dropdown, State, Tabs, VBox
+from guikit.events import Resized
 
 
 def test_a_virtual_controller_drives_tabs_a_dropdown_and_a_dialog(gl_context):
@@ -75,3 +76,28 @@ def test_a_virtual_controller_drives_tabs_a_dropdown_and_a_dialog(gl_context):
     finally:
         app.close()
         gl_context.make_current()
+
+
+def test_the_testing_driver_drives_them_through_real_sdl_events(gl_context):
+    from guikit import Container
+    from guikit.testing import Driver
+
+    sdl2.SDL_FlushEvents(sdl2.SDL_FIRSTEVENT, sdl2.SDL_LASTEVENT)
+    changes: list[str] = []
+    root = Container()
+    dropdown = root.pack(Dropdown(["Low", "Medium", "High"], position=(20, 20), size=(160, 40),
+                                  on_change=changes.append))
+    root.handle_event(Resized(400, 300))
+    drive = Driver(root, through_sdl=True)
+    drive.tap("Return")
+    assert dropdown.is_open
+    drive.tap("Down")
+    drive.tap("Return")
+    assert changes == ["Medium"]
+    drive.click(60, 40)  # opens
+    x, y, _w, h = dropdown.list_rect
+    drive.click(x + 10, y + h - 8)  # the last row
+    assert changes == ["Medium", "High"] and not dropdown.is_open
+    drive.tap_button("a")
+    drive.tap_button("b")
+    assert not dropdown.is_open and changes == ["Medium", "High"]
