@@ -175,3 +175,26 @@ def test_the_widgets_work_with_no_gl_context_and_load_no_gl():
                   [m for m in ("OpenGL", "sdl2", "pygame") if m in sys.modules])
     """)
     assert result == (True, "High", ["No"], 1, [])
+
+
+def test_open_popups_follow_a_theme_switch(gl_context):
+    from guikit.gl import Framebuffer, Texture2D
+    from guikit.render.gl import GLRenderer
+
+    drawn = scene("dialog")
+    dialog = drawn["dialog"]
+    with Texture2D(W, 400, "rgba8") as texture, Framebuffer(texture) as target, \
+            GLRenderer(Theme.default()) as renderer:
+        looks = {}
+        for name in ("default", "light"):
+            renderer.theme = Theme.builtin(name)
+            target.clear((0, 0, 0, 1))
+            renderer.begin_frame(W, 400)
+            drawn.draw(renderer)
+            renderer.end_frame()
+            looks[name] = target.read()
+        light = Theme.builtin("light").style(DialogStyle)
+        x, y = dialog.position
+        h = dialog.size[1]
+        assert np.abs(pixel(looks["light"], x + 12, y + h - 12) - rgb(light.fill)).max() <= 3
+        assert np.abs(pixel(looks["light"], 3, 3) - pixel(looks["default"], 3, 3)).max() > 60

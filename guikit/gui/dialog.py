@@ -233,14 +233,10 @@ class Dialog(VBox):
         layer = popups_of(over)
         self.choice = None
         self._apply_style(self.layout_theme if self._theme else over.layout_theme)
-        popup = layer.open(self, modal=True, backdrop=self._backdrop(over),
-                           on_close=self._closed)
+        popup = layer.open(self, modal=True, on_close=self._closed)
         self._popup_ref = weakref.ref(popup)
         self._buttons[0].grab_focus()
         return self
-
-    def _backdrop(self, over: Component) -> Color:
-        return over.layout_theme.style(DialogStyle, self.style_section).backdrop
 
     def choose(self, label: str) -> None:
         """Answer with `label` (as its button does): close, then call `on_choice(label)`.
@@ -302,10 +298,13 @@ class Dialog(VBox):
         return max(width, float(theme.style(DialogStyle, self.style_section).min_width)), height
 
     def draw(self, renderer: Renderer) -> None:
-        """The panel and its content; spacing follows the theme drawn with."""
+        """The veil over the window, then the panel and its content (in the drawn theme)."""
         if self._theme is None and renderer.theme is not self._styled_for:
             self._apply_style(renderer.theme)
             self._remeasure_all()
+        if self.is_open:
+            backdrop = renderer.theme.style(DialogStyle, self.style_section).backdrop
+            renderer.fill_rect((0.0, 0.0, *renderer.size), backdrop)
         super().draw(renderer)
 
     def draw_background(self, renderer: Renderer) -> None:
