@@ -310,3 +310,12 @@ def test_the_list_closes_when_the_dropdown_leaves_the_tree():
     root.remove(box)
     root.handle_event(MouseMoved(1, 1))
     assert not dropdown.is_open and not root.popups.popups
+
+
+def test_the_list_closes_when_the_dropdown_is_disabled_or_hidden():
+    for flag in ("enabled", "visible"):
+        root, dropdown, _below, changes = screen()
+        tap(root, Key.RETURN)
+        setattr(dropdown, flag, False)
+        root.handle_event(MouseMoved(5, 5))
+        assert not dropdown.is_open and changes == [], flag

@@ -72,9 +72,9 @@ class Popup:
             False when closed by `PopupLayer.close`. A bound method is held weakly.
         on_resize: called with the window's (width, height) on open (when known) and on
             every Resized, to place the content. A bound method is held weakly.
-        owner: the widget the popup belongs to (held weakly), or None: once it is gone or
-            no longer in the layer's tree (removed, or on a tab page switched away), the
-            popup closes before the next event or frame.
+        owner: the widget the popup belongs to (held weakly), or None: once it is gone,
+            no longer in the layer's tree (removed, or on a tab page switched away), hidden
+            or disabled, the popup closes before the next event or frame.
     """
 
     on_close = CallbackSlot()
@@ -221,13 +221,14 @@ class PopupLayer:
             self.close(self.popups[-1])
 
     def prune(self) -> None:
-        """Close the popups whose owner is gone or has left this layer's tree."""
+        """Close the popups whose owner is gone, has left this layer's tree, or is hidden or
+        disabled (itself or a container above it)."""
         root = self._root()
         for popup in list(self.popups):
             if popup._owner is None:
                 continue
             owner = popup._owner()
-            if owner is None or owner.root is not root:
+            if owner is None or owner.root is not root or not _shown_and_enabled(owner):
                 self.close(popup, dismissed=True)
 
     def _window(self) -> tuple[float, float] | None:
@@ -300,6 +301,15 @@ class PopupLayer:
             if popup.backdrop is not None:
                 renderer.fill_rect((0.0, 0.0, *size), popup.backdrop)
             popup.content.draw(renderer)
+
+
+def _shown_and_enabled(component: Component) -> bool:
+    node: Component | None = component
+    while node is not None:
+        if not (node.visible and node.enabled):
+            return False
+        node = node.parent
+    return True
 
 
 def _pointer_of(event: Event, popup: Popup) -> tuple[float, float]:
