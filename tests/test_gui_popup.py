@@ -14,6 +14,7 @@ from guikit.events import (
     KeyReleased,
     MouseButtonPressed,
     MouseButtonReleased,
+    MouseMoved,
     Resized,
 )
 from guikit.gui.popup import PopupLayer
@@ -143,3 +144,26 @@ def test_popups_draw_above_the_tree_at_window_coordinates(gl_context):
     assert tuple(pixels[50, 50, :3]) != (255, 0, 0)  # the button, outside the popup
     assert np.all(pixels[150:, 150:, :3] == 0)  # nothing past the popup
 
+
+
+def test_tooltips_under_a_modal_popup_follow_the_popup():
+    from guikit import TooltipLayer
+
+    root, _clicked = menu()
+    play = root.children[0]
+    play.tooltip = "Starts a new game"
+    tips = TooltipLayer(root, delay=0.5)
+    tips.handle_event(MouseMoved(20, 20))
+    tips.update(1.0)
+    assert tips.text == "Starts a new game"
+    dialog = Dialog("Quit?", "Sure?", ("Quit", "Stay"))
+    dialog.buttons[1].tooltip = "Back to the menu"
+    dialog.open(over=root)
+    tips.handle_event(MouseMoved(21, 21))  # over Play, now under the dialog's veil
+    tips.update(1.0)
+    assert tips.text is None
+    stay = dialog.buttons[1]
+    x, y = stay.absolute_position
+    tips.handle_event(MouseMoved(x + 5, y + 5))
+    tips.update(1.0)
+    assert tips.text == "Back to the menu"

@@ -205,7 +205,8 @@ class TooltipLayer:
         target = self._target
         if not self._shown or target is None or not target.visible:
             return None
-        if isinstance(self.root, Component) and target.root is not self.root.root:
+        if isinstance(self.root, Component) and target.root is not self.root.root \
+                and target.root is not self._input_root():
             return None  # removed from the GUI since it was hovered
         found = tooltip_of(target)
         return None if found is None else found[1]
@@ -216,7 +217,7 @@ class TooltipLayer:
         Returns:
             False when that widget (or its parents) has no tooltip text.
         """
-        widget = widget if widget is not None else getattr(self.root, "focused", None)
+        widget = widget if widget is not None else getattr(self._input_root(), "focused", None)
         found = tooltip_of(widget)
         if found is None:
             return False
@@ -238,7 +239,7 @@ class TooltipLayer:
         consumed = bool(self.root.handle_event(event))
         if isinstance(event, MouseMoved):
             self._pointer = (event.x, event.y)
-            self._hover(widget_at(self.root, event.x, event.y))
+            self._hover(widget_at(self._input_root(), event.x, event.y))
         elif isinstance(event, MouseButtonPressed | MouseWheel):
             self.hide()
         elif isinstance(event, KeyPressed | ControllerButtonPressed):
@@ -256,8 +257,15 @@ class TooltipLayer:
             self._waited = 0.0
             self._shown = False
 
+    def _input_root(self) -> Any:
+        # Under a modal popup (a Dialog, an open Dropdown list) only it is hovered and
+        # focused: the widgets it covers show no tooltips (guikit.gui.popup).
+        layer = getattr(self.root, "_popup_layer", None)
+        top = None if layer is None else layer.top
+        return top.content if top is not None and top.modal else self.root
+
     def _after_input(self) -> None:
-        focused = getattr(self.root, "focused", None)
+        focused = getattr(self._input_root(), "focused", None)
         moved = focused is not self._focused
         self._focused = focused
         if moved and self.show_on_focus:
