@@ -319,3 +319,17 @@ def test_the_list_closes_when_the_dropdown_is_disabled_or_hidden():
         setattr(dropdown, flag, False)
         root.handle_event(MouseMoved(5, 5))
         assert not dropdown.is_open and changes == [], flag
+
+
+def test_typing_a_letter_jumps_to_the_next_option_starting_with_it():
+    root = Container()
+    dropdown = root.pack(Dropdown(["Low", "Medium", "High", "Higher", "Ultra"], 0,
+                                  position=(10, 10), size=(200, 40)))
+    root.handle_event(Resized(800, 600))
+    tap(root, Key.RETURN)
+    rows = dropdown._popup.content.children[0]
+    for text, expected in (("h", 2), ("H", 3), ("h", 2), ("u", 4), ("l", 0), ("x", 0)):
+        assert root.handle_event(TextInput(text)) is True
+        assert rows.highlight == expected, text
+    tap(root, Key.RETURN)
+    assert dropdown.value == "Low"

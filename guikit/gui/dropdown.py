@@ -3,7 +3,8 @@
 The open list is a popup (`guikit.gui.popup`): drawn above every other widget and
 outside any container's rectangle, below the dropdown or above it when there is
 no room below, always inside the window. While it is open it takes all input:
-Up/Down (D-pad) move in it, PageUp/PageDown/Home/End jump, the wheel scrolls,
+Up/Down (D-pad) move in it, PageUp/PageDown/Home/End jump, typing a letter jumps to
+the next option starting with it, the wheel scrolls,
 Return or A (or a click on a row) chooses, Escape or B (or a press outside it)
 closes it unchanged.
 """
@@ -27,6 +28,7 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
     MouseWheel,
+    TextInput,
 )
 from guikit.gui._overlay_kit import (
     FittedObservable,
@@ -412,12 +414,27 @@ class _OptionList(Component):
                 self.highlight = row
                 self.activate()
             return True
+        if isinstance(event, TextInput):
+            self._jump_to_letter(event.text)
+            return True
         if isinstance(event, MouseWheel):
             steps = -int(math.copysign(math.ceil(abs(event.dy)), event.dy)) if event.dy else 0
             self.first = max(0, min(self._count - self.rows, self.first + steps))
             self.invalidate()
             return True
         return False
+
+    def _jump_to_letter(self, text: str) -> None:
+        # Typing a letter highlights the next option starting with it (wrapping round).
+        owner = self.owner
+        letter = text[:1].casefold()
+        if owner is None or not letter:
+            return
+        for step in range(1, self._count + 1):
+            index = (self.highlight + step) % self._count
+            if str(owner.options[index]).casefold().startswith(letter):
+                self._move_to(index)
+                return
 
     def _key(self, event: Event) -> bool:
         action = action_of(self, event)
