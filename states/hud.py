@@ -13,15 +13,23 @@ last ten seconds).
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterable
 from typing import Any
 
 from guikit import Container, HBox, Label, Panel, ProgressBar
 from guikit.gui.panel import PanelStyle
+from guikit.theme import Theme
 
 from . import look
 from .actions import Action
 from .objective import Round, format_time
+
+
+def _hud_panel_style() -> PanelStyle:
+    """The theme's panel look, made translucent and borderless so the view shows through."""
+    return dataclasses.replace(Theme.default().style(PanelStyle), background=PANEL_COLOR,
+                               border=None)
 
 PANEL_COLOR = (0.02, 0.03, 0.06, 0.55)
 LOW_TIME_COLOR = (1.0, 0.42, 0.30, 1.0)
@@ -121,8 +129,7 @@ class GameHud:
 
     @staticmethod
     def _panel(**options: Any) -> Panel:
-        return Panel(style=PanelStyle(background=PANEL_COLOR, border=None), padding=4,
-                     **options)
+        return Panel(style=_hud_panel_style(), padding=4, **options)
 
     @property
     def labels(self) -> list[Label]:

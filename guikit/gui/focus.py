@@ -12,7 +12,7 @@ way, `wrap_target` starts again from the far side, preferring the same column
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -85,7 +85,41 @@ def _gaps(rect: Rect, other: Rect, dx: int) -> tuple[float, float]:
 
 def spatial_target(candidates: list[tuple[Component, Rect]], current: Component,
                    current_rect: Rect, direction: str) -> Component | None:
-    """The nearest candidate beyond `current` in `direction`, or None."""
+    """The nearest candidate beyond `current` in `direction`, or None.
+
+    Distance along the move counts once and distance across it twice (ImGui's
+    NavScoreItem idea), so the widget straight ahead beats a nearer one off to
+    the side; the centres' distance breaks ties.
+    """
+    dx, _ = DIRECTIONS[direction]
+
+    def score(rect: Rect, ahead: float, distance: float) -> tuple[float, float] | None:
+        if ahead <= 0.5:
+            return None
+        along, across = _gaps(current_rect, rect, dx)
+        return along + 2.0 * across, distance
+
+    return _best(candidates, current, current_rect, direction, score)
+
+
+def wrap_target(candidates: list[tuple[Component, Rect]], current: Component,
+                current_rect: Rect, direction: str) -> Component | None:
+    """Where a move that found nothing continues: the far side, same column or row first."""
+    dx, _ = DIRECTIONS[direction]
+
+    def score(rect: Rect, ahead: float, distance: float) -> tuple[float, float] | None:
+        if ahead >= -0.5:
+            return None
+        _, across = _gaps(current_rect, rect, dx)
+        return across, ahead  # the farthest behind: `ahead` is negative there
+
+    return _best(candidates, current, current_rect, direction, score)
+
+
+def _best(candidates: list[tuple[Component, Rect]], current: Component, current_rect: Rect,
+          direction: str,
+          score: Callable[[Rect, float, float], tuple[float, float] | None]) -> Component | None:
+    """The candidate other than `current` with the lowest score (None scores drop out)."""
     dx, dy = DIRECTIONS[direction]
     cx, cy = _centre(current_rect)
     best: Component | None = None
@@ -95,33 +129,9 @@ def spatial_target(candidates: list[tuple[Component, Rect]], current: Component,
             continue
         ox, oy = _centre(rect)
         ahead = (ox - cx) * dx + (oy - cy) * dy
-        if ahead <= 0.5:
-            continue
-        along, across = _gaps(current_rect, rect, dx)
-        score = (along + 2.0 * across, math.hypot(ox - cx, oy - cy))
-        if score < best_score:
-            best, best_score = widget, score
-    return best
-
-
-def wrap_target(candidates: list[tuple[Component, Rect]], current: Component,
-                current_rect: Rect, direction: str) -> Component | None:
-    """Where a move that found nothing continues: the far side, same column or row first."""
-    dx, dy = DIRECTIONS[direction]
-    cx, cy = _centre(current_rect)
-    best: Component | None = None
-    best_score = (math.inf, math.inf)
-    for widget, rect in candidates:
-        if widget is current:
-            continue
-        ox, oy = _centre(rect)
-        behind = (cx - ox) * dx + (cy - oy) * dy
-        if behind <= 0.5:
-            continue
-        _, across = _gaps(current_rect, rect, dx)
-        score = (across, -behind)
-        if score < best_score:
-            best, best_score = widget, score
+        value = score(rect, ahead, math.hypot(ox - cx, oy - cy))
+        if value is not None and value < best_score:
+            best, best_score = widget, value
     return best
 
 
