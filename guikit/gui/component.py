@@ -205,6 +205,12 @@ class Component(ABC):
         if value != self._is_selected:
             self._is_selected = value
             self.invalidate()
+            if value:
+                # Each ancestor may react to focus arriving below it (a scroll box reveals it).
+                node = self.parent
+                while node is not None:
+                    node._descendant_focused(self)
+                    node = node.parent
 
     def activate(self) -> None:
         """Mark this component active.

@@ -341,6 +341,9 @@ class Container(Navigation, Component):
         if isinstance(child, Container) and enter is not None and child._selected_index is None:
             child._enter(enter)
 
+    def _descendant_focused(self, widget: Component) -> None:
+        """Hook: `widget`, somewhere under this container, just took the focus."""
+
     def _enter(self, step: int) -> bool:
         order = range(len(self._children)) if step > 0 else range(len(self._children) - 1, -1, -1)
         for index in order:
