@@ -613,7 +613,8 @@ class ListView(Component):
                  max(0.0, height - 2 * inset))
         if style.background is not None:
             renderer.fill_rect((x, y, width, height), style.background)
-        renderer.push_clip(inner)
+        # Rows stop short of the scroll bar: a long line never runs under it.
+        renderer.push_clip((inner[0], inner[1], min(inner[2], self._row_width()), inner[3]))
         self._draw_highlights(renderer, style, inner)
         holder = self._holder
         holder._position = (inner[0], inner[1] - self._offset)
