@@ -68,7 +68,7 @@ def test_keys_move_the_selection_and_keep_it_visible() -> None:
         tap(root, Key.DOWN, repeat=True)
     assert listing.selected_item == 12
     top = listing.scroll_offset
-    assert top <= 12 * ROW and 13 * ROW <= top + SIZE[1] - 2
+    assert top <= 12 * ROW and top + SIZE[1] - 2 >= 13 * ROW
     tap(root, Key.PAGEDOWN)
     assert listing.selected_item == 12 + listing.visible_rows
     tap(root, Key.END)

@@ -83,8 +83,16 @@ def clip_quads(quads: np.ndarray, clip: Rect) -> np.ndarray:
     cut = ~inside & ~outside
     sliced = cut & (quads[:, ML:MB + 1].sum(axis=1) > 0)
     if sliced.any():
-        quads = np.concatenate([quads[~outside & ~sliced], split_slices(quads[sliced])])
-        return clip_quads(quads, clip)
+        # Each cut 9-slice becomes its parts where it stood: painter's order is kept, so
+        # a button's caption stays above its skin.
+        pieces = []
+        start = 0
+        for index in np.flatnonzero(sliced).tolist():
+            pieces.append(quads[start:index][~outside[start:index]])
+            pieces.append(split_slices(quads[index:index + 1]))
+            start = index + 1
+        pieces.append(quads[start:][~outside[start:]])
+        return clip_quads(np.concatenate(pieces), clip)
     out = quads[~outside].copy()
     if not len(out):
         return EMPTY
