@@ -242,6 +242,38 @@ def test_drawn_with_gl_only_the_visible_rows_and_the_selection(gl_context) -> No
         frame()
         assert renderer.stats.recorded == 0  # unchanged frame: nothing re-recorded
         listing.scroll_by(ROW)
-        frame()
-        # One row recycled, plus the list and its rows' container: not every row.
+        scrolled = frame()
+        # Default rows keep their places and take new text: the rows, the list and its
+        # rows' container are re-recorded, nothing else, and no row widget is made.
+        assert renderer.stats.recorded <= len(listing.children) + 2
+        row_top -= ROW
+        assert (scrolled[row_top + 3: row_top + ROW - 3, 2:9, 0] > 200).all()
+
+
+def test_custom_rows_are_recycled_one_per_row_scrolled(gl_context) -> None:
+    from guikit.gl import Framebuffer, Texture2D
+    from guikit.render.gl import GLRenderer
+
+    made = []
+
+    def make_row(item):
+        made.append(item)
+        return Label(f"custom {item}")
+
+    root, listing = packed(range(100_000), make_row=make_row)
+    with Texture2D(320, 260, "rgba8") as texture, Framebuffer(texture) as target, \
+            GLRenderer() as renderer:
+        for _ in range(2):
+            renderer.begin_frame(320, 260)
+            root.draw(renderer)
+            renderer.end_frame()
+        before = len(made)
+        listing.scroll_by(ROW)
+        renderer.begin_frame(320, 260)
+        root.draw(renderer)
+        renderer.end_frame()
+        # One row made for the item that came in; the others are replayed, moved.
+        assert len(made) == before + 1
         assert renderer.stats.recorded <= 4
+        pixels = target.read()
+        assert pixels[5:SIZE[1] - 5, 12:120, :3].max() > 150  # the labels are drawn

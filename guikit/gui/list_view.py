@@ -218,6 +218,7 @@ class ListView(Component):
         self._hover_index: int | None = None
         self._rows: dict[int, Component] = {}
         self._spare: list[ListRow] = []
+        self._slots: list[ListRow] = []
         self._holder = _Rows(self)
         self._drawing_rows = False
         self._drag = ThumbDrag()
@@ -408,6 +409,9 @@ class ListView(Component):
     def _sync_rows(self) -> None:
         """Make the rows match the visible range: retire what left, build what came in."""
         wanted = self._visible_range()
+        if self._make_row is None:
+            self._sync_slots(wanted)
+            return
         holder = self._holder
         for index in [i for i in self._rows if i not in wanted]:
             row = self._rows.pop(index)
@@ -423,7 +427,29 @@ class ListView(Component):
                 holder.pack(row)
             row._apply_rect(0.0, index * self._row_height, width, self._row_height)
 
+    def _sync_slots(self, wanted: range) -> None:
+        """Default rows keep their place on screen and take the items that scroll to them.
+
+        A one-row scroll then changes only the rows' text, not where anything is drawn:
+        the renderer repaints the text, not the whole list.
+        """
+        pool, holder = self._slots, self._holder
+        while len(pool) < len(wanted):
+            pool.append(holder.pack(ListRow(self)))  # type: ignore[arg-type]
+        while len(pool) > len(wanted):
+            holder.remove(pool.pop())
+        width, height, items = self._row_width(), self._row_height, self._items
+        rows = {}
+        for row, index in zip(pool, wanted, strict=True):
+            row.text = _text_of(items[index])
+            row.tone = self._tone(index)
+            row._apply_rect(0.0, index * height, width, height)
+            rows[index] = row
+        self._rows = rows
+
     def _retire_all(self) -> None:
+        if self._make_row is None:
+            return  # the slots are rebound by the next sync
         for index in list(self._rows):
             row = self._rows.pop(index)
             self._holder.remove(row)

@@ -68,7 +68,8 @@ def thumb_rect(track: Rect, view: float, content: float, offset: float,
     thumb = min(length, max(float(style.min_thumb), length * view / content))
     travel = length - thumb
     fraction = min(1.0, max(0.0, offset / (content - view)))
-    return (x, y + travel * fraction, width, thumb)
+    # Whole pixels: a long list's thumb stays put (and costs no repaint) until it moves one.
+    return (x, round(y + travel * fraction), width, round(thumb))
 
 
 def offset_for_thumb(thumb_top: float, track: Rect, thumb_length: float, view: float,
