@@ -21,7 +21,18 @@ from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 from hypothesis.stateful import RuleBasedStateMachine, initialize, invariant, precondition, rule
 
-from guikit import Button, ButtonState, Container, Grid, HBox, Label, Panel, VBox
+from guikit import (
+    Button,
+    ButtonState,
+    Container,
+    Grid,
+    HBox,
+    Label,
+    ListView,
+    Panel,
+    ScrollView,
+    VBox,
+)
 from guikit.events import (
     ControllerButton,
     ControllerButtonPressed,
@@ -91,12 +102,21 @@ class WidgetTrees(RuleBasedStateMachine):
     def _click(self) -> None:
         self.clicks += 1
 
-    @rule(data=st.data(), what=st.sampled_from(["button", "toggle", "label", "box"]))
+    @rule(data=st.data(), what=st.sampled_from(["button", "toggle", "label", "box", "scroll",
+                                                "list"]))
     def pack(self, data, what) -> None:
-        parent = data.draw(st.sampled_from(self.containers()))
+        parent = data.draw(st.sampled_from(
+            [c for c in self.containers() if not isinstance(c, ScrollView)]))
         if len(self.nodes()) > 40:
             return
-        if what == "box":
+        if what == "scroll":
+            content = VBox()
+            content.pack(Button("in view", size=(40, 90)))
+            child = ScrollView(content, size=data.draw(st.sampled_from([(0, 0), (60, 50)])))
+        elif what == "list":
+            child = ListView(range(data.draw(st.sampled_from([0, 3, 100_000]))), row_height=12,
+                             size=data.draw(st.sampled_from([None, (0, 0), (80, 40)])))
+        elif what == "box":
             child = CONTAINERS[data.draw(st.integers(0, len(CONTAINERS) - 1))]()
         elif what == "label":
             child = Label(data.draw(st.text(max_size=5)))
@@ -116,7 +136,8 @@ class WidgetTrees(RuleBasedStateMachine):
     @precondition(lambda self: len(self.nodes()) > 1)
     @rule(data=st.data())
     def remove(self, data) -> None:
-        child = data.draw(st.sampled_from(self.widgets()))
+        child = data.draw(st.sampled_from(
+            [w for w in self.widgets() if not isinstance(w.parent, ScrollView)]))
         child.parent.remove(child)
         self.loose.append(child)
 

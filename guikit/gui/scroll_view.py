@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import math
 import weakref
-from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -131,13 +130,24 @@ class ScrollView(Container):
 
     @property
     def content(self) -> Component:
-        """The scrolled component."""
+        """The scrolled component; setting another replaces it (scrolled to the top).
+
+        The view's children are its own focus target (drawing nothing) and the content.
+        """
         return self._content
 
-    @property
-    def children(self) -> Sequence[Component]:
-        """(content,): the view's own focus target is not listed."""
-        return (self._content,)
+    @content.setter
+    def content(self, value: Component) -> None:
+        if not isinstance(value, Component):
+            raise TypeError(f"ScrollView content must be a Component, got {value!r}")
+        if value is self._content:
+            return
+        if value.parent is not None:
+            raise ValueError(f"{value!r} is already packed into {value.parent!r}")
+        super().remove(self._content)
+        self._content = value
+        self._offset = 0.0
+        super().pack(value)
 
     def pack(self, component: Component) -> Component:
         """A ScrollView holds exactly its content: pack into the content instead.
@@ -146,6 +156,14 @@ class ScrollView(Container):
             TypeError: always.
         """
         raise TypeError("a ScrollView scrolls one content component; pack into its content")
+
+    def remove(self, component: Component) -> None:
+        """A ScrollView keeps its content: set `content` to replace it.
+
+        Raises:
+            TypeError: always.
+        """
+        raise TypeError("a ScrollView keeps its content; set view.content to replace it")
 
     # -- offset ---------------------------------------------------------------------------
 
