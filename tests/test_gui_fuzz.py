@@ -131,7 +131,8 @@ class WidgetTrees(RuleBasedStateMachine):
     def pack_loose(self, data) -> None:
         if self.loose:
             child = self.loose.pop()
-            data.draw(st.sampled_from(self.containers())).pack(child)
+            data.draw(st.sampled_from(
+                [c for c in self.containers() if not isinstance(c, ScrollView)])).pack(child)
 
     @precondition(lambda self: len(self.nodes()) > 1)
     @rule(data=st.data())

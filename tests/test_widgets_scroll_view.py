@@ -84,9 +84,11 @@ def test_tab_and_a_click_reveal_the_focused_widget() -> None:
 
 def test_the_wheel_scrolls_and_stops_at_the_ends() -> None:
     root, view = text_view()
+    offsets = []
+    view.on_scroll = offsets.append
     root.handle_event(MouseMoved(50, 50))
     assert root.handle_event(MouseWheel(0, -1))
-    assert view.scroll_offset == 48
+    assert view.scroll_offset == 48 and offsets == [48]
     for _ in range(100):
         root.handle_event(MouseWheel(0, -1))
     assert view.scroll_offset == view.max_scroll > 0

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -39,6 +40,7 @@ from guikit.gui.scrollbar import (
     thumb_rect,
     track_rect,
 )
+from guikit.gui.weak import CallbackSlot
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
@@ -100,6 +102,8 @@ class ScrollView(Container):
             width less the scroll bar, and at least the view's height.
         size: the view's (width, height) in pixels.
         position: (x, y) relative to the parent.
+        on_scroll: called with the new offset whenever it changes (held weakly when a
+            bound method).
         **options: as for Container (keys, actions, theme, visible, enabled).
 
     Raises:
@@ -109,15 +113,19 @@ class ScrollView(Container):
 
     style_section = "scroll_view"
     sequential_navigation = False
+    on_scroll = CallbackSlot()
 
     def __init__(self, content: Component, *, size: tuple[float, float],
-                 position: tuple[float, float] = (0.0, 0.0), **options: object) -> None:
+                 position: tuple[float, float] = (0.0, 0.0),
+                 on_scroll: Callable[[float], object] | None = None,
+                 **options: object) -> None:
         if not isinstance(content, Component):
             raise TypeError(f"ScrollView content must be a Component, got {content!r}")
         if size is None:
             raise TypeError("ScrollView needs a size=(width, height)")
         super().__init__(position=position, size=size, **options)  # type: ignore[arg-type]
         self._offset = 0.0
+        self.on_scroll = on_scroll
         self._drag = ThumbDrag()
         self._thumb_hovered = False
         self._reveal: weakref.ref[Component] | None = None
@@ -209,6 +217,9 @@ class ScrollView(Container):
         self._offset = clamped
         self._place_content()
         self.invalidate()
+        callback = self.on_scroll
+        if callback is not None:
+            callback(clamped)
         return True
 
     def _place_content(self) -> None:
