@@ -1,0 +1,223 @@
+"""The game's HUD: score and orbs (top left), time left and its bar (top right), a hint line.
+
+The HUD is a tree of guikit layout widgets: a root Container the size of the
+window holding three anchored Panels (top left, top right, bottom), so the
+middle of the view stays free at any size from 320x180 to 4K. Sizes follow the
+window's height (designed at 720 px, never below a readable minimum). The hint
+line names the keys the player has bound now, or the controller's buttons
+when the controller was used last.
+
+The time left is also a ProgressBar under the time (the time turns red for the
+last ten seconds).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+from guikit import Container, HBox, Label, Panel, ProgressBar
+from guikit.gui.panel import PanelStyle
+
+from . import look
+from .actions import Action
+from .objective import Round, format_time
+
+PANEL_COLOR = (0.02, 0.03, 0.06, 0.55)
+LOW_TIME_COLOR = (1.0, 0.42, 0.30, 1.0)
+LOW_TIME = 10.0
+"""Seconds left below which the time turns red."""
+
+READOUT_KEY_NAME = "F3"
+
+KEYBOARD = "keyboard"
+GAMEPAD = "gamepad"
+
+
+_SHORT_BUTTONS = {"Left Shoulder": "LB", "Right Shoulder": "RB", "Left Stick": "L3",
+                  "Right Stick": "R3"}
+
+
+def _button(bindings: Any, action: Action) -> str:
+    button_for = getattr(bindings, "button_for", None)
+    button = button_for(action) if button_for is not None else None
+    if button is None:
+        return "?"
+    return _SHORT_BUTTONS.get(button.display_name, button.display_name)
+
+
+def _key(bindings: Any, action: Action) -> str:
+    key = bindings.key_for(action)
+    return key.display_name if key is not None else "?"
+
+
+def hint_texts(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = False) -> list[str]:
+    """The hint line, longest first, then shorter ones for narrow windows.
+
+    The keys are the ones bound now (or the controller's, when it was used last).
+    """
+    if device == GAMEPAD:
+        mode = _button(bindings, Action.NEXT_AO_MODE)
+        updown = f"{_button(bindings, Action.MOVE_DOWN)}/{_button(bindings, Action.MOVE_UP)}"
+        return [f"Left stick move   Right stick look   LT/RT or {updown} down/up   "
+                f"{mode} AO mode   Start pause",
+                "L stick move   R stick look   LT/RT down/up   Start pause",
+                "L stick move  R stick look  Start pause"]
+    keys = [_key(bindings, a) for a in (Action.MOVE_FORWARD, Action.MOVE_LEFT,
+                                        Action.MOVE_BACK, Action.MOVE_RIGHT)]
+    # Single letters read as one word (WASD); a rebound key with a long name needs slashes.
+    move = "".join(keys) if all(len(k) == 1 for k in keys) else "/".join(keys)
+    updown = f"{_key(bindings, Action.MOVE_UP)}/{_key(bindings, Action.MOVE_DOWN)}"
+    look_hint = "mouse look" if captured_mouse else "drag to look"
+    mode, panel = _key(bindings, Action.NEXT_AO_MODE), _key(bindings, Action.TOGGLE_PANEL)
+    return [f"{move} move   {updown} up/down   {look_hint}   Esc pause   {mode} AO mode   "
+            f"{panel} tuning   {READOUT_KEY_NAME} stats",
+            f"{move} move   {updown} up/down   {look_hint}   Esc pause   {mode} AO mode",
+            f"{move} move  {updown} up/down  Esc pause"]
+
+
+def hint_text(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = False) -> str:
+    """The full hint line (see `hint_texts`)."""
+    return hint_texts(bindings, device, captured_mouse)[0]
+
+
+class GameHud:
+    """The widgets of the game's HUD.
+
+    Args:
+        context: the demo's context (fonts, bindings).
+
+    Attributes:
+        root: the HUD's root container (the window's size).
+        score_label, orbs_label, time_label, hint_label, flash_label: its labels.
+        time_bar: the ProgressBar under the time.
+        readout_origin: where the scene's frame-time readout goes (under the score).
+    """
+
+    def __init__(self, context: Any) -> None:
+        self.context = context
+        bold, regular = look.font(context, bold=True), look.font(context)
+        self.score_label = Label("", font=bold, color=look.TITLE_COLOR)
+        self.orbs_label = Label("", font=regular, color=look.ACCENT_COLOR)
+        self.time_label = Label("", font=bold, color=look.TITLE_COLOR)
+        self.hint_label = Label("", font=regular, color=look.SUBTLE_COLOR)
+        self.flash_label = Label("", font=bold, color=look.ACCENT_COLOR)
+        """"+100" beside the score for a moment after a pickup ("" when nothing to show)."""
+        self.time_bar = ProgressBar(1.0)
+        self.root = Container()
+        self._top_left = self.root.pack(HBox(anchor="top_left", align="start"))
+        self.score_panel = self._top_left.pack(self._panel())
+        self.score_panel.pack(self.score_label)
+        self.score_panel.pack(self.orbs_label)
+        self._top_left.pack(self.flash_label)
+        self.time_panel = self.root.pack(self._panel(anchor="top_right", align="end"))
+        self.time_panel.pack(self.time_label)
+        self.time_panel.pack(self.time_bar)
+        self.hint_panel = self.root.pack(self._panel(anchor="bottom"))
+        self.hint_panel.pack(self.hint_label)
+        self.readout_origin = (8.0, 8.0)
+        self._hints: list[str] = [""]
+        self._laid_out_for: tuple[Any, ...] | None = None
+
+    @staticmethod
+    def _panel(**options: Any) -> Panel:
+        return Panel(style=PanelStyle(background=PANEL_COLOR, border=None), padding=4,
+                     **options)
+
+    @property
+    def labels(self) -> list[Label]:
+        return [self.score_label, self.orbs_label, self.time_label, self.hint_label,
+                self.flash_label]
+
+    @property
+    def time_fraction(self) -> float:
+        """How full the time bar is (0..1)."""
+        return self.time_bar.value
+
+    def flash(self, text: str) -> None:
+        """Show `text` (e.g. "+250") beside the score until `flash("")`."""
+        self.flash_label.text = text
+
+    def update(self, game_round: Round, screen: tuple[int, int],
+               hint: str | list[str]) -> None:
+        """Set the texts for `game_round` and lay everything out for `screen`.
+
+        Args:
+            game_round: the round shown.
+            screen: the window's (width, height).
+            hint: the hint line, or several, longest first: the longest that fits is shown.
+        """
+        hints = [hint] if isinstance(hint, str) else list(hint)
+        low = game_round.time_left <= LOW_TIME
+        self.time_bar.value = game_round.time_left / game_round.duration
+        key = (tuple(screen), tuple(hints), game_round.score, len(game_round.collected),
+               format_time(game_round.time_left), low, self.flash_label.text)
+        if key == self._laid_out_for:
+            return  # nothing to measure again: the widgets keep their drawings
+        self._laid_out_for = key
+        self._hints = hints
+        self.score_label.text = f"Score {game_round.score}"
+        self.orbs_label.text = f"Orbs {len(game_round.collected)} / {len(game_round.orbs)}"
+        self.time_label.text = format_time(game_round.time_left)
+        self.time_label.color = LOW_TIME_COLOR if low else look.TITLE_COLOR
+        self._layout(screen)
+
+    def _layout(self, screen: tuple[int, int]) -> None:
+        width, height = screen
+        margin = max(4, look.scaled(12, height))
+        pad = max(3, look.scaled(8, height))
+        big = max(10, look.scaled(26, height))
+        self.score_panel.padding = self.time_panel.padding = pad
+        self.hint_panel.padding = (pad, max(1, pad // 2))  # one thin line along the bottom
+        self.score_label.text_size = self.time_label.text_size = big
+        self.flash_label.text_size = big
+        self.orbs_label.text_size = max(9, look.scaled(17, height))
+        self._top_left.spacing = pad
+        self._top_left.anchor_offset = (margin, margin)
+        self.time_panel.anchor_offset = (-margin, margin)
+        self.time_panel.spacing = max(2, pad // 2)
+        self.time_bar.size = (max(self.time_label.size[0], look.scaled(160, height)),
+                              max(3, look.scaled(8, height)))
+        self.hint_panel.anchor_offset = (0, -max(2, margin // 2))
+        self._fit_hint(width - 2 * (margin + pad), max(8, look.scaled(15, height)))
+        self.root.window_size = screen
+        self.root.layout()
+        x, y = self.score_panel.absolute_position
+        self.readout_origin = (x, y + self.score_panel.size[1] + pad)
+
+    def _fit_hint(self, room: float, size: int) -> None:
+        """The longest hint that fits `room` at `size` px, shrinking (to 8 px) only the last."""
+        label = self.hint_label
+        label.text_size = size
+        for text in self._hints:
+            label.text = text
+            if label.size[0] <= room:
+                return
+        while label.text_size > 8 and label.size[0] > room:
+            label.text_size -= 1
+
+    @property
+    def rects(self) -> list[tuple[float, float, float, float]]:
+        """The HUD's panels (x, y, width, height), for tests and layout checks."""
+        return [(*panel.absolute_position, *panel.size)
+                for panel in (self.score_panel, self.time_panel, self.hint_panel)]
+
+    def draw(self, renderer: Any) -> None:
+        """Queue the panels, the time bar and the labels."""
+        self.root.draw(renderer)
+
+
+def overlaps(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> bool:
+    """True when two (x, y, width, height) rectangles share any area."""
+    return a[0] < b[0] + b[2] and b[0] < a[0] + a[2] and a[1] < b[1] + b[3] and b[1] < a[1] + a[3]
+
+
+def covered_fraction(rects: Iterable[tuple[float, float, float, float]],
+                     screen: tuple[int, int]) -> float:
+    """The share of the screen the rectangles cover (overlaps counted twice)."""
+    total = sum(w * h for _, _, w, h in rects)
+    return total / float(screen[0] * screen[1])
+
+
+__all__ = ["GAMEPAD", "KEYBOARD", "GameHud", "covered_fraction", "hint_text",
+           "hint_texts", "overlaps"]

@@ -1,0 +1,223 @@
+"""The "results" state: the round's score and time; a name for a new high score; what next.
+
+It shows ``context.last_result`` (a `states.objective.RoundResult`, left there by
+the Game state). A score that enters the top-10 table first asks for a name
+(typed into a `NameField`; Return or a controller's A saves it, Escape or B
+skips); then "Play again" starts a new round, "High Scores" shows the table and
+"Back to menu" returns to the menu.
+"""
+
+from __future__ import annotations
+
+import logging
+from typing import Any
+
+from guikit import Spacer, State, StateStack, VBox
+from guikit.actions import DEFAULT_ACTIONS, UIAction
+from guikit.events import (
+    ControllerButton,
+    ControllerButtonPressed,
+    Event,
+    Key,
+    KeyPressed,
+    TextInput,
+)
+
+from . import look, sound
+from .common import weak_callback
+from .highscores import DEFAULT_NAME, save_for, table_for
+from .name_field import NameField
+from .objective import RoundResult, format_time
+
+log = logging.getLogger(__name__)
+
+BUTTONS = ("Play again", "High Scores", "Back to menu")
+SUBMIT_KEYS = (Key.RETURN, Key.KP_ENTER)
+CARET_BLINK = 0.5
+DETAIL_LINES = 3
+
+
+class ResultsState(State):
+    """The end of a round: a centred column of labels, the name entry or the buttons.
+
+    Attributes:
+        result: the round shown.
+        entering_name: True while the new high score waits for its name.
+        rank: the row the score went into (0 is the top), or None.
+        field: the name entry.
+        screen: the root of the screen's widgets.
+        container: the column of buttons.
+        buttons: "Play again", "High Scores" and "Back to menu".
+    """
+
+    opaque = True
+
+    def __init__(self, stack: StateStack, context: Any) -> None:
+        super().__init__(stack, context)
+        self.result: RoundResult = getattr(context, "last_result", None) or \
+            RoundResult(0, 0.0, 0, 0, False)
+        self.table = table_for(context)
+        self.entering_name = self.table.qualifies(self.result.score)
+        self.rank: int | None = None
+        self.screen = look.screen_column(context)
+        self.heading_label = self.screen.pack(look.heading(context, self.heading))
+        self._gaps = [self.screen.pack(Spacer())]
+        self.score_label = self.screen.pack(
+            look.heading(context, f"Score {self.result.score}", color=look.ACCENT_COLOR))
+        self.detail_labels = [
+            self.screen.pack(look.heading(context, "", color=look.SUBTLE_COLOR, bold=False))
+            for _ in range(DETAIL_LINES)]
+        self._gaps.append(self.screen.pack(Spacer()))
+        self.name_box = self.screen.pack(VBox(align="center"))
+        self.prompt_label = self.name_box.pack(
+            look.heading(context, "New high score! Type your name:"))
+        self.field = self.name_box.pack(NameField(getattr(context, "player_name", DEFAULT_NAME),
+                                                  font=look.font(context, bold=True)))
+        self.keys_label = self.name_box.pack(
+            look.heading(context, "Return saves   Escape skips", color=look.SUBTLE_COLOR,
+                         bold=False))
+        callbacks = (self._play_again, self._show_scores, self._back_to_menu)
+        self.container = self.screen.pack(look.menu_buttons(
+            context, ((text, weak_callback(callback))
+                      for text, callback in zip(BUTTONS, callbacks, strict=True))))
+        self.buttons = {button.text: button for button in self.container.children}
+        self._time = 0.0
+        self._laid_out_for: tuple[int, int] | None = None
+        self._show_phase()
+        sound.play(context, "results")
+
+    # -- what the buttons do --------------------------------------------------------------------
+
+    def _play_again(self) -> None:
+        sound.play(self.context, "accept")
+        self.request_stack_pop()
+        self.request_stack_push("game")
+
+    def _show_scores(self) -> None:
+        sound.play(self.context, "accept")
+        self.request_stack_push("highscores")
+
+    def _back_to_menu(self) -> None:
+        sound.play(self.context, "back")
+        self.request_stack_pop()
+        self.request_stack_push("menu")
+
+    def submit_name(self) -> None:
+        """Put the score into the table under the typed name and save it."""
+        name = self.field.name
+        self.rank = self.table.add(name, self.result.score, self.result.seconds,
+                                   self.result.collected)
+        self.context.player_name = name
+        self.context.last_entry = self.table.entries[self.rank] if self.rank is not None else None
+        save_for(self.context)
+        self.entering_name = False
+        self._show_phase()
+        sound.play(self.context, "accept")
+
+    def skip_name(self) -> None:
+        """Leave the score out of the table."""
+        self.entering_name = False
+        self._show_phase()
+        sound.play(self.context, "back")
+
+    def _show_phase(self) -> None:
+        """The name entry while it is asked for, else the buttons; the details as they are."""
+        self.name_box.visible = self.entering_name
+        self.container.visible = not self.entering_name
+        lines = self.detail_lines()
+        for index, label in enumerate(self.detail_labels):
+            label.text = lines[index] if index < len(lines) else ""
+            label.visible = index < len(lines)
+        self._laid_out_for = None  # size what was hidden, now it shows
+
+    # -- events ---------------------------------------------------------------------------------
+
+    def handle_event(self, event: Event) -> bool:
+        """The name entry while it is open, then the buttons; the states below see nothing."""
+        self._layout()
+        if self.entering_name:
+            self._name_event(event)
+            return False
+        before = self.container.selected
+        self.screen.handle_event(event)
+        if self.container.selected is not before:
+            sound.play(self.context, "move")
+        return False
+
+    def _name_event(self, event: Event) -> None:
+        if isinstance(event, TextInput) or (isinstance(event, KeyPressed)
+                                            and event.key == Key.BACKSPACE):
+            self.field.handle_event(event)
+        elif isinstance(event, KeyPressed) and not event.repeat:
+            if event.key in SUBMIT_KEYS:
+                self.submit_name()
+            elif event.key == Key.ESCAPE:
+                self.skip_name()
+        elif isinstance(event, ControllerButtonPressed) and not event.repeat:
+            action = DEFAULT_ACTIONS.action_for(event)
+            if action is UIAction.ACCEPT or event.button == ControllerButton.START:
+                self.submit_name()
+            elif action is UIAction.CANCEL:
+                self.skip_name()
+
+    def update(self, dt: float) -> bool:
+        """Blink the caret."""
+        self._time += dt
+        self.field.blink(int(self._time / CARET_BLINK) % 2 == 0)
+        return True
+
+    # -- drawing --------------------------------------------------------------------------------
+
+    @property
+    def heading(self) -> str:
+        """"All orbs collected!" or "Time's up!"."""
+        return "All orbs collected!" if self.result.cleared else "Time's up!"
+
+    def detail_lines(self) -> list[str]:
+        """The lines under the score."""
+        result = self.result
+        lines = [f"Orbs {result.collected} / {result.total}    Time {format_time(result.seconds)}"]
+        if result.bonus:
+            lines.append(f"Time bonus +{result.bonus}")
+        if self.rank is not None:
+            lines.append(f"Saved as {self.context.player_name}: #{self.rank + 1} in the table")
+        elif self.table.entries and not self.entering_name:
+            best = self.table.entries[0]
+            lines.append(f"Best: {best.score} by {best.name}")
+        return lines[:DETAIL_LINES]
+
+    def _layout(self) -> None:
+        size = look.screen_size(self.context)
+        if size == self._laid_out_for:
+            return
+        self._laid_out_for = size
+        width, height = size
+        self.heading_label.text_size = look.scaled_text(48, height)
+        self.score_label.text_size = look.scaled_text(64, height)
+        for label in self.detail_labels:
+            label.text_size = look.scaled_text(24, height)
+        self.prompt_label.text_size = look.scaled_text(26, height)
+        self.keys_label.text_size = look.scaled_text(20, height)
+        self.field.fit(max(1, min(width - 16, look.scaled(360, height))),
+                       look.scaled_text(26, height))
+        self.name_box.spacing = look.scaled(10, height)
+        for gap in self._gaps:
+            gap.size = (0, look.scaled(28, height))
+        look.fit_menu_buttons(self.container, height)
+        for button in self.container.children:
+            # Component.size's setter re-measures only a first given size; these were
+            # given one before (and a hidden column's layout stretched them to nothing).
+            button.invalidate_layout()
+        self.container.spacing = look.scaled(12, height)
+        self.screen.window_size = size
+        self.screen.layout()
+
+    def draw(self, renderer: Any) -> None:
+        """Background and the column."""
+        self._layout()
+        width, height = look.screen_size(self.context)
+        look.draw_background(renderer, width, height)
+        self.screen.draw(renderer)
+
+
+__all__ = ["BUTTONS", "ResultsState"]
