@@ -65,7 +65,7 @@ class Bounce:
         return self.row
 
 
-def run_guikit(count: int, frames: int) -> dict[str, float]:
+def run_guikit(count: int, frames: int, span: int = 0) -> dict[str, float]:
     """Measure guikit in this process (needs an offscreen GL context)."""
     os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
     from guikit.backends.sdl import SDLWindow
@@ -87,7 +87,7 @@ def run_guikit(count: int, frames: int) -> dict[str, float]:
     build_s = time.perf_counter() - start
     listing.selected_index = 3
     background = renderer.theme.background
-    bounce = Bounce(int(listing._max_offset() // ROW))
+    bounce = Bounce(span or int(listing._max_offset() // ROW))
 
     widget_side: list[float] = []
 
@@ -160,9 +160,9 @@ def run_pygame_gui(count: int, frames: int) -> dict[str, float]:
             "last_first_row": shown[0] if shown else ""}
 
 
-def _spawn(kind: str, count: int, frames: int) -> dict[str, float] | None:
+def _spawn(kind: str, count: int, frames: int, span: int = 0) -> dict[str, float] | None:
     command = [sys.executable, __file__, "--worker", kind, "--count", str(count),
-               "--frames", str(frames)]
+               "--frames", str(frames), "--span", str(span)]
     try:
         done = subprocess.run(command, capture_output=True, text=True, check=False,
                               timeout=PEER_TIMEOUT_S)
@@ -178,14 +178,19 @@ def main() -> None:
     parser.add_argument("--frames", type=int, default=150, help="frames measured per case")
     parser.add_argument("--worker", choices=["guikit", "pygame_gui"], help=argparse.SUPPRESS)
     parser.add_argument("--count", type=int, default=100_000, help=argparse.SUPPRESS)
+    parser.add_argument("--span", type=int, default=0, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.worker == "guikit":
-        print(json.dumps(run_guikit(args.count, args.frames)))
+        print(json.dumps(run_guikit(args.count, args.frames, args.span)))
         return
     if args.worker == "pygame_gui":
         print(json.dumps(run_pygame_gui(args.count, args.frames)))
         return
     ours = {count: _spawn("guikit", count, args.frames) for count in GUIKIT_COUNTS}
+    # The same rows scrolled as the 100-item list's (back and forth over the first 76), so
+    # only the item count differs: no text the small list has not shown before.
+    alike = _spawn("guikit", GUIKIT_COUNTS[-1], args.frames,
+                   span=GUIKIT_COUNTS[0] - HEIGHT // ROW)
     peers = {}
     for count in PEER_COUNTS:
         peers[count] = _spawn("pygame_gui", count, args.frames)
@@ -214,15 +219,19 @@ def main() -> None:
         print(f"  at {count:,} items each: "
               f"{ours[count]['scroll_ms'] / peers[count]['scroll_ms']:.3f}")
     print(f"guikit {GUIKIT_COUNTS[-1]:,} items / {GUIKIT_COUNTS[0]} items: {spread:.3f} "
-          f"(target within 0.8..1.2)")
+          f"(target within 0.8..1.2); scrolling the same first rows as the small list: "
+          f"{alike['scroll_ms']:.3f} ms, {alike['scroll_ms'] / small['scroll_ms']:.3f} "
+          f"(widget part {alike['widget_ms']:.3f} ms)")
     print(f"guikit's own part of the frame (scroll + begin_frame + draw, before the GL "
           f"flush): {small['widget_ms']:.3f} ms at {GUIKIT_COUNTS[0]} items, "
           f"{big['widget_ms']:.3f} ms at {GUIKIT_COUNTS[-1]:,} "
           f"({big['widget_ms'] / small['widget_ms']:.3f})")
     print(f"guikit per scroll frame: {big['recorded']} draw lists re-recorded, "
           f"{big['quads']} quads, {big['draw_calls']} draw calls")
-    met = (ratio <= 0.25, 0.8 <= spread <= 1.2)
-    print("targets (<= 0.25x, within 20%):", " ".join("met" if t else "MISSED" for t in met))
+    alike_spread = alike["scroll_ms"] / small["scroll_ms"]
+    met = (ratio <= 0.25, 0.8 <= spread <= 1.2, 0.8 <= alike_spread <= 1.2)
+    print("targets (<= 0.25x, within 20% scrolling on, within 20% over the same rows):",
+          " ".join("met" if t else "MISSED" for t in met))
 
 
 if __name__ == "__main__":
