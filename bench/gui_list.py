@@ -12,7 +12,8 @@ one row (back and forth between the ends, so every frame moves), then draws:
 
 Each library runs in its own process (pygame and pysdl2 must not share one), started
 by this script in the same invocation, once per item count. guikit runs 100 and
-100,000 items; pygame_gui runs 100, 10,000 and 100,000 (its update walks every item
+100,000 items, and 100,000 items bounced over the 100-item list's rows (the same texts,
+only the count differs); pygame_gui runs 100, 10,000 and 100,000 (its update walks every item
 each frame the list scrolls, so its cost grows with the count; the largest count it
 finishes is reported as such). Figures are medians over `--frames` frames; the
 time to build each list is reported too.
