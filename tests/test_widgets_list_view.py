@@ -277,3 +277,30 @@ def test_custom_rows_are_recycled_one_per_row_scrolled(gl_context) -> None:
         assert renderer.stats.recorded <= 4
         pixels = target.read()
         assert pixels[5:SIZE[1] - 5, 12:120, :3].max() > 150  # the labels are drawn
+
+
+def test_driven_through_real_sdl_events_and_a_held_dpad_repeats() -> None:
+    from guikit.testing import Driver
+
+    activated = []
+    root = VBox(position=(0, 0))
+    listing = root.pack(ListView(range(1000), row_height=ROW, size=SIZE,
+                                 on_activate=activated.append))
+    root.layout()
+    listing.grab_focus()
+    with Driver(root, through_sdl=True) as drive:
+        assert drive.sdl_library == "pysdl2"
+        drive.tap("Down")
+        drive.tap("Down")
+        drive.tap("Return")
+        assert listing.selected_item == 1 and activated == [1]
+        drive.move_mouse(50, 50)
+        drive.scroll(0, -1)
+        assert listing.scroll_offset == 3 * ROW
+        drive.click(40, 1 + ROW + 5)
+        assert listing.selected_item == 4
+    with Driver(root) as drive:
+        drive.hold_button("dpad_down", 90)  # held: guikit's repeat timer repeats it
+    assert listing.selected_item > 6
+    top = listing.selected_item * ROW - listing.scroll_offset
+    assert 0 <= top <= SIZE[1] - 2 - ROW
