@@ -255,3 +255,20 @@ def test_clipping_a_nine_slice_keeps_painters_order() -> None:
     clipped = clip_quads(np.concatenate([skin, caption]), (0, 5, 100, 100))
     assert len(clipped) > 2
     assert clipped[-1, R] == 1.0 and clipped[-1, X] == 10  # the caption is still on top
+
+
+def test_driven_through_real_sdl_events() -> None:
+    from guikit.testing import Driver
+
+    root, view, buttons = buttons_view()
+    buttons[0].grab_focus()
+    with Driver(root, through_sdl=True) as drive:
+        for _ in range(6):
+            drive.tap("Down")
+        assert root.focused is buttons[6] and view.scroll_offset > 0
+        drive.tap("Home")
+        assert root.focused is buttons[0] and view.scroll_offset == 0
+        x, y = view.absolute_position
+        drive.move_mouse(x + 20, y + 20)
+        drive.scroll(0, -1)
+        assert view.scroll_offset == 48
