@@ -36,7 +36,7 @@ def scroll_content(focusable: bool) -> VBox:
 
 def high_scores(count: int = 100_000) -> list[str]:
     """Items for a long list."""
-    return [f"{index + 1:>6}.  Player {index * 7919 % 9973:04d}  {99_999 - index:>6}"
+    return [f"{index + 1}. Player {index * 7919 % 9973:04d}  {99_999 - index}"
             for index in range(count)]
 
 
