@@ -304,3 +304,27 @@ def test_driven_through_real_sdl_events_and_a_held_dpad_repeats() -> None:
     assert listing.selected_item > 6
     top = listing.selected_item * ROW - listing.scroll_offset
     assert 0 <= top <= SIZE[1] - 2 - ROW
+
+
+def test_both_widgets_work_with_no_gl_loaded() -> None:
+    from embedding_support import run_python
+
+    loaded = run_python("""
+        import sys
+        from guikit import Button, Container, ListView, ScrollView, VBox
+        from guikit.events import Key, KeyPressed, MouseMoved, MouseWheel
+        root = VBox()
+        content = VBox()
+        for i in range(20):
+            content.pack(Button(f"b{i}", size=(100, 40)))
+        view = root.pack(ScrollView(content, size=(200, 120)))
+        listing = root.pack(ListView(range(100_000), row_height=20, size=(200, 100)))
+        root.layout()
+        for _ in range(8):
+            root.handle_event(KeyPressed(Key.DOWN))
+        root.handle_event(MouseMoved(10, 130))
+        root.handle_event(MouseWheel(0, -1))
+        result = (view.scroll_offset > 0, listing.scroll_offset > 0,
+                  sorted(m for m in ("OpenGL", "sdl2", "pygame") if m in sys.modules))
+    """)
+    assert loaded == (True, True, [])
