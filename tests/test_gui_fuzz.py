@@ -29,8 +29,10 @@ from guikit import (
     Grid,
     HBox,
     Label,
+    ListView,
     Panel,
     ProgressBar,
+    ScrollView,
     Selector,
     Slider,
     VBox,
@@ -117,14 +119,23 @@ class WidgetTrees(RuleBasedStateMachine):
         self.clicks += 1
 
     @rule(data=st.data(), what=st.sampled_from(["button", "toggle", "label", "box", "slider",
-                                                "checkbox", "selector", "progress"]))
+                                                "checkbox", "selector", "progress", "scroll",
+                                                "list"]))
     def pack(self, data, what) -> None:
-        parent = data.draw(st.sampled_from(self.containers()))
+        parent = data.draw(st.sampled_from(
+            [c for c in self.containers() if not isinstance(c, ScrollView)]))
         if len(self.nodes()) > 40:
             return
         if what in WIDGETS:
             child = WIDGETS[what](data)
             child.tooltip = data.draw(st.sampled_from(["", "tip"]))
+        elif what == "scroll":
+            content = VBox()
+            content.pack(Button("in view", size=(40, 90)))
+            child = ScrollView(content, size=data.draw(st.sampled_from([(0, 0), (60, 50)])))
+        elif what == "list":
+            child = ListView(range(data.draw(st.sampled_from([0, 3, 100_000]))), row_height=12,
+                             size=data.draw(st.sampled_from([None, (0, 0), (80, 40)])))
         elif what == "box":
             child = CONTAINERS[data.draw(st.integers(0, len(CONTAINERS) - 1))]()
         elif what == "label":
@@ -140,12 +151,14 @@ class WidgetTrees(RuleBasedStateMachine):
     def pack_loose(self, data) -> None:
         if self.loose:
             child = self.loose.pop()
-            data.draw(st.sampled_from(self.containers())).pack(child)
+            data.draw(st.sampled_from(
+                [c for c in self.containers() if not isinstance(c, ScrollView)])).pack(child)
 
     @precondition(lambda self: len(self.nodes()) > 1)
     @rule(data=st.data())
     def remove(self, data) -> None:
-        child = data.draw(st.sampled_from(self.widgets()))
+        child = data.draw(st.sampled_from(
+            [w for w in self.widgets() if not isinstance(w.parent, ScrollView)]))
         child.parent.remove(child)
         self.loose.append(child)
 
