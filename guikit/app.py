@@ -49,6 +49,20 @@ def fixed_steps(lag: float, step: float, cap: int) -> tuple[int, float]:
     return due, lag - due * step
 
 
+def _install_text_service(window: Any) -> Any:
+    """Give text fields the window's SDL text input and clipboard (see text_service)."""
+    from guikit.backends import text_service
+    from guikit.backends.sdl_text import SDLTextService
+
+    return text_service.install(SDLTextService(window))
+
+
+def _uninstall_text_service(service: Any) -> None:
+    from guikit.backends import text_service
+
+    text_service.uninstall(service)
+
+
 class Stack(Protocol):
     """What the Application drives: a `guikit.StateStack` or anything shaped like one."""
 
@@ -121,6 +135,7 @@ class Application:
         # The window comes first: it picks PyOpenGL's platform (EGL when offscreen),
         # which PyOpenGL fixes on its first import.
         self.window = SDLWindow(title, size, headless=headless, vsync=vsync, resizable=resizable)
+        self.text_service = _install_text_service(self.window)
         try:
             from guikit.gl import gl_info
 
@@ -307,6 +322,7 @@ class Application:
         renderer = getattr(self, "renderer", None)
         if renderer is not None:
             renderer.release()
+        _uninstall_text_service(self.text_service)
         self.window.close()
 
     def __enter__(self) -> Self:

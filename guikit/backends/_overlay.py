@@ -14,6 +14,7 @@ from contextlib import contextmanager
 from typing import TYPE_CHECKING, Any, Protocol
 
 from guikit import events as ev
+from guikit.backends import text_service
 
 if TYPE_CHECKING:
     from guikit.render.base import Renderer
@@ -46,6 +47,15 @@ class Overlay:
                             "draw(renderer) (a guikit Container, Component or StateStack)")
         self.root = root
         self.scale = scale
+        # Text fields shown by this overlay use the host library's text input and clipboard.
+        self.text_service = text_service.install(self._make_text_service())
+
+    def _make_text_service(self) -> text_service.TextService:
+        return text_service.MemoryTextService()
+
+    def release(self) -> None:
+        """Stop giving text fields this overlay's text input and clipboard."""
+        text_service.uninstall(self.text_service)
 
     def _take(self, event: ev.Event | None) -> bool:
         """Give a translated event to the root; True when the GUI took it.
@@ -103,5 +113,6 @@ class GLOverlayBase(Overlay):
 
     def release(self) -> None:
         """Free the renderer's GL objects (while the context is still current)."""
+        super().release()
         with host_gl_state():
             self.renderer.release()

@@ -29,6 +29,7 @@ import pygame
 from guikit import events as ev
 from guikit.backends._keymap import default_scancode
 from guikit.backends._overlay import GLOverlayBase, GUIRoot, Overlay
+from guikit.backends.pygame_text import PygameTextService
 
 if TYPE_CHECKING:
     from guikit.theme import Theme
@@ -51,6 +52,10 @@ def _keyup(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
 
 def _text(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event | None:
     return ev.TextInput(event.text) if event.text else None
+
+
+def _editing(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
+    return ev.TextEditing(event.text, int(event.start), int(event.length))
 
 
 def _motion(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
@@ -98,6 +103,7 @@ _TRANSLATORS = {
     pygame.KEYDOWN: _keydown,
     pygame.KEYUP: _keyup,
     pygame.TEXTINPUT: _text,
+    pygame.TEXTEDITING: _editing,
     pygame.MOUSEMOTION: _motion,
     pygame.MOUSEBUTTONDOWN: _button,
     pygame.MOUSEBUTTONUP: _button,
@@ -177,6 +183,8 @@ def to_pygame_event(
                     unicode=_unicode_of(int(event.key), int(event.mods)))
     if isinstance(event, ev.TextInput):
         return make(pygame.TEXTINPUT, text=event.text)
+    if isinstance(event, ev.TextEditing):
+        return make(pygame.TEXTEDITING, text=event.text, start=event.start, length=event.length)
     pos = (round(getattr(event, "x", 0) / scale[0]), round(getattr(event, "y", 0) / scale[1]))
     if isinstance(event, ev.MouseMoved):
         return make(pygame.MOUSEMOTION, pos=pos, rel=(0, 0), buttons=(0, 0, 0), touch=False)
@@ -223,6 +231,9 @@ class SurfaceOverlay(Overlay):
         self._converted_version = -1
         self._image: pygame.Surface | None = None
         self._where = (0, 0)
+
+    def _make_text_service(self) -> PygameTextService:
+        return PygameTextService(self.scale)
 
     def handle_event(self, event: pygame.event.Event) -> bool:
         """Hand a pygame event to the GUI; True when the GUI took it (the game may skip it).
@@ -273,6 +284,9 @@ class GLOverlay(GLOverlayBase):
     Raises:
         guikit.gl.GLContextError: when no GL context is current.
     """
+
+    def _make_text_service(self) -> PygameTextService:
+        return PygameTextService(self.scale)
 
     def handle_event(self, event: pygame.event.Event) -> bool:
         """Hand a pygame event to the GUI; True when the GUI took it (the game may skip it).

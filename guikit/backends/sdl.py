@@ -17,6 +17,12 @@ import sdl2
 from guikit import events as ev
 from guikit.backends import _overlay
 from guikit.backends._keymap import default_scancode
+from guikit.backends.sdl_text import (
+    EDITING_EVENT_TYPES,
+    SDLTextService,
+    editing_to_sdl,
+    translate_editing,
+)
 from guikit.errors import GLUnavailableError
 
 log = logging.getLogger(__name__)
@@ -245,6 +251,8 @@ def translate(
                               int(key.keysym.scancode))
     if kind == sdl2.SDL_TEXTINPUT:
         return ev.TextInput(bytes(event.text.text).split(b"\0", 1)[0].decode("utf-8", "replace"))
+    if kind in EDITING_EVENT_TYPES:
+        return translate_editing(event)
     if kind == sdl2.SDL_MOUSEMOTION:
         return ev.MouseMoved(event.motion.x * scale[0], event.motion.y * scale[1])
     if kind in (sdl2.SDL_MOUSEBUTTONDOWN, sdl2.SDL_MOUSEBUTTONUP):
@@ -304,6 +312,8 @@ def to_sdl_event(
         out.type = sdl2.SDL_TEXTINPUT
         out.text.windowID = window_id
         out.text.text = encoded
+    elif isinstance(event, ev.TextEditing):
+        editing_to_sdl(event, out, window_id)
     elif isinstance(event, ev.MouseMoved):
         out.type = sdl2.SDL_MOUSEMOTION
         out.motion.windowID = window_id
@@ -367,6 +377,9 @@ class GLOverlay(_overlay.GLOverlayBase):
     Raises:
         guikit.gl.GLContextError: when no GL context is current.
     """
+
+    def _make_text_service(self) -> SDLTextService:
+        return SDLTextService(scale=self.scale)
 
     def handle_event(self, event: sdl2.SDL_Event) -> bool:
         """Hand an SDL event to the GUI; True when the GUI took it (the app may skip it).
