@@ -9,7 +9,7 @@ invocation, and reports medians over many frames:
   draw + end_frame + glFinish; pygame_gui = manager.update + fill + draw_ui. The
   backdrop makes guikit's cached layer opaque, so it is copied, not blended (a menu
   screen has a background; the fill stands in for pygame's screen.fill).
-* selection-moved frame: guikit = a Down key release (the container moves the
+* selection-moved frame: guikit = a Down key press (the container moves the
   selection one step) + the same; pygame_gui = unselect one button and select the
   next (it has no keyboard navigation), then the same. The selection cycles through
   the 200 buttons on screen, so every moved frame changes pixels.
@@ -57,7 +57,7 @@ def run_guikit(frames: int, layer_cache: bool, backdrop: bool = True) -> dict[st
     from OpenGL import GL
 
     from guikit import Button, Container
-    from guikit.events import Key, KeyReleased
+    from guikit.events import Key, KeyPressed
     from guikit.gl import Framebuffer, Texture2D
     from guikit.render.gl import GLRenderer
 
@@ -68,7 +68,7 @@ def run_guikit(frames: int, layer_cache: bool, backdrop: bool = True) -> dict[st
         menu.pack(Button(f"Button {index}", position=_layout(index), size=(BUTTON_W, BUTTON_H),
                          text_size=14))
     background = renderer.theme.background
-    step = KeyReleased(Key.DOWN)
+    step = KeyPressed(Key.DOWN)
 
     def frame(move: bool, finish: bool = True) -> float:
         start = time.perf_counter()
