@@ -148,7 +148,8 @@ def _to_focus(root: Container, event: Event) -> bool:
         # Activation belongs to the container, as in the book: a widget answers it in
         # `activate()`, and sees the rest of its input only once active.
         parent = leaf.parent
-        if not (parent is not None and parent._is_activate_input(event)) \
+        # A text field sees its keys first, Space and Return included (it types and submits).
+        if (leaf.accepts_text or not (parent is not None and parent._is_activate_input(event))) \
                 and leaf.handle_event(event):
             return True
     start = root if leaf is None else leaf.parent

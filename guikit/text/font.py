@@ -332,6 +332,31 @@ class Font:
         width = max(width, pen_x)
         return TextLayout(tuple(glyphs), width, line_top + metrics.box_height, metrics)
 
+    def caret_offsets(self, text: str, size: int) -> list[int]:
+        """The pen's x before every character of one line and after the last.
+
+        Entry i is where a caret between ``text[:i]`` and ``text[i:]`` goes: the
+        advance width of ``text[:i]`` as `measure` gives it (kerning and fallbacks
+        included), for all len(text) + 1 positions in one pass. Text fields use it
+        for carets, selections and hit testing. Line breaks count as nothing.
+        """
+        offsets = [0]
+        pen_x = 0
+        previous: tuple[Font | None, int] = (None, 0)
+        _check_size(size)
+        for char in text:
+            if char not in "\r\n":
+                source, index = self._resolve(char)
+                if source is None:
+                    pen_x += replacement_box(size).advance
+                else:
+                    if previous[0] is source and previous[1]:
+                        pen_x += source._kern(previous[1], index, size)
+                    pen_x += source._bitmap(index, size).advance
+                previous = (source, index)
+            offsets.append(pen_x)
+        return offsets
+
     def measure(self, text: str, size: int) -> tuple[int, int]:
         """(width, height) of `text` at a pixel size: advance width and line boxes."""
         layout = self.layout(text, size)

@@ -96,7 +96,11 @@ class Theme:
             ThemeError: naming the file, the key and the value that are wrong.
         """
         for package in _WIDGET_PACKAGES:
-            importlib.import_module(package)
+            module = importlib.import_module(package)
+            # A package with lazy exports (guikit.gui) names its widget modules in EXPORTS;
+            # importing them registers their styles' sections.
+            for widget_module in sorted(set(getattr(module, "EXPORTS", {}).values())):
+                importlib.import_module(widget_module)
         sections = registered_sections()
         for name, value in tables.items():
             if name not in sections and name not in _THEME_SECTIONS:
