@@ -25,6 +25,7 @@ EXPORTS = {
     "Observable": "guikit.gui.properties",
     "Panel": "guikit.gui.panel",
     "Spacer": "guikit.gui.spacer",
+    "TextInput": "guikit.gui.text_input",
     "VBox": "guikit.gui.layout",
     "weak_callback": "guikit.gui.weak",
 }

@@ -1,0 +1,560 @@
+"""A single-line text field with a caret, selection, the clipboard and IME compositions.
+
+Text arrives as `TextInput` events (composed by the platform, so every
+keyboard layout and input method works) and is never guessed from key codes.
+An input method's composition arrives as `TextEditing` and is drawn underlined
+at the caret until it is committed. The field starts the platform's text input
+when it gains focus, tells it where the caret is (so the candidate window sits
+beside it) and stops it when it loses focus, through the text service of
+`guikit.backends.text_service` (SDL's or pygame's, or an in-memory one with no
+window).
+
+While focused the field takes the keys it edits with: Left/Right (Ctrl: by word,
+Shift: selecting), Home/End, Backspace/Delete (Ctrl: a word), Ctrl+A, Ctrl+C,
+Ctrl+X, Ctrl+V, Return (submits), Space and every key that types. Up/Down, Tab,
+Escape, Page Up/Down, the function keys and controller buttons are left to the
+containers, so focus still moves away from a field.
+
+The editing itself is `guikit.gui.text_edit.TextEditModel`.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+import weakref
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, ClassVar
+
+from guikit.backends import text_service
+from guikit.events import (
+    Key,
+    KeyMod,
+    KeyPressed,
+    KeyReleased,
+    MouseButton,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+    TextEditing,
+)
+from guikit.events import TextInput as TextInputEvent
+from guikit.gui.component import Component
+from guikit.gui.properties import Observable
+from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
+from guikit.gui.text_input_draw import FieldGeometry, draw_field, prefix_widths
+from guikit.gui.weak import CallbackSlot, weak_ref_callable
+from guikit.theme import Color, Skins, Style, fields
+
+if TYPE_CHECKING:
+    from guikit.events import Event
+    from guikit.render.base import Renderer
+    from guikit.text.font import Font
+    from guikit.theme import Theme
+
+log = logging.getLogger(__name__)
+
+DEFAULT_WIDTH = 240.0
+"""A field's width unless it is given one (its text never sizes it: it scrolls)."""
+
+DOUBLE_CLICK_SECONDS = 0.4
+"""Two presses closer than this (and a few pixels apart) are a double-click."""
+
+_DOUBLE_CLICK_PIXELS = 4.0
+
+
+@dataclass(frozen=True, eq=False)
+class TextInputStyle(Style):
+    """How text fields look: the box per state, text, placeholder, caret and selection.
+
+    The box's shape comes from [text_input] corner_radius and border_width; its
+    colours (and the text colour) from [text_input.normal], [text_input.focused]
+    and the optional [text_input.disabled].
+    """
+
+    section = "text_input"
+
+    font: Font = fields.font()
+    text_size: int = fields.text_size()
+    padding: tuple[int, int] = fields.padding((10, 8))
+    skins: Skins = fields.skins(("normal", "focused"))
+    placeholder: Color = fields.color("#8a93a5")
+    caret: Color = fields.color("#ffffff")
+    caret_width: int = fields.integer(2, 1, 8)
+    selection: Color = fields.color("#3b7bf0a0")
+    selection_text: Color | None = fields.color(None)
+    composition_underline: int = fields.integer(1, 1, 4)
+
+
+def _optional_callable(value: Any, name: str) -> Any:
+    if value is not None and not callable(value):
+        raise TypeError(f"{name} must be callable or None, got {value!r}")
+    return value
+
+
+def _text_size(value: Any) -> int | None:
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TypeError(f"text_size must be an int or None, got {type(value).__name__} "
+                        f"{value!r}")
+    if not 1 <= value <= 1024:
+        raise ValueError(f"text_size must be from 1 to 1024 pixels, got {value}")
+    return value
+
+
+def _validator_of(field_ref: weakref.ref[TextInput]) -> Validator:
+    """The model's gate: the field's `validate`, reached without holding the field."""
+
+    def run(new_text: str) -> object:
+        field = field_ref()
+        return True if field is None else field._run_validate(new_text)
+
+    return run
+
+
+def _text(value: Any, name: str) -> str:
+    if not isinstance(value, str):
+        raise TypeError(f"{name} must be a str, got {type(value).__name__} {value!r}")
+    return value
+
+
+class TextInput(Component):
+    """A one-line text field: caret, selection, clipboard, IME, horizontal scrolling.
+
+    Args:
+        text: the starting text.
+        placeholder: shown dimmed while the field is empty.
+        max_length: the most characters the text may hold (None: no limit); typed
+            or pasted text beyond it is dropped.
+        validate: ``validate(new_text) -> bool`` decides whether an edit may
+            happen (a refused edit leaves the text as it was); one that raises
+            refuses the edit and the error is logged.
+        on_change: called with the new text after every change (typed, pasted,
+            deleted, or set by code).
+        on_submit: called with the text when Return is pressed in the field.
+        position: (x, y) relative to the parent.
+        size: (width, height); by default 240 wide and one line of text plus
+            the theme's padding high.
+        font: a font replacing the theme's.
+        text_size: a text size in pixels replacing the theme's.
+
+    Raises:
+        TypeError: for a text or placeholder that is not a str, a max_length that
+            is not an int or None, or callbacks that are not callable.
+        ValueError: for a negative max_length.
+    """
+
+    accepts_text: ClassVar[bool] = True
+    style_section: ClassVar[str] = "text_input"
+
+    on_change = CallbackSlot()
+    on_submit = CallbackSlot()
+    placeholder = Observable("", convert=lambda value: _text(value, "placeholder"),
+                             doc="The dimmed hint shown while the field is empty.")
+    font = Observable(None, identity=True, layout=True,
+                      doc="A font replacing the theme's, or None.")
+    text_size = Observable(None, convert=_text_size, layout=True,
+                           doc="A text size in pixels replacing the theme's, or None.")
+
+    def __init__(
+        self,
+        text: str = "",
+        *,
+        placeholder: str = "",
+        max_length: int | None = None,
+        validate: Validator | None = None,
+        on_change: Callable[[str], object] | None = None,
+        on_submit: Callable[[str], object] | None = None,
+        position: tuple[float, float] = (0.0, 0.0),
+        size: tuple[float, float] | None = None,
+        font: Font | None = None,
+        text_size: int | None = None,
+    ) -> None:
+        super().__init__(position=position, size=size)
+        self._model = TextEditModel(_text(text, "text"), max_length=check_max_length(max_length),
+                                    validate=_validator_of(weakref.ref(self)))
+        self._validate_ref: Callable[[], Validator | None] | None = None
+        self.validate = validate
+        self.placeholder = placeholder
+        self.on_change = _optional_callable(on_change, "on_change")
+        self.on_submit = _optional_callable(on_submit, "on_submit")
+        self.font = font
+        self.text_size = text_size
+        self._scroll = 0.0
+        self._dragging = False
+        self._last_press: tuple[float, float, float] | None = None
+        self._clicks = 0
+        self._text_input_on = False
+        # Mouse events carry no modifiers: Shift+click needs the Shift keys' own events.
+        self._shift_down = False
+        self._caret_rect: tuple[float, float, float, float] | None = None
+        self.double_click_seconds = DOUBLE_CLICK_SECONDS
+
+    @property
+    def is_selectable(self) -> bool:
+        """Always True: fields take focus."""
+        return True
+
+    # -- properties -----------------------------------------------------------------------
+
+    @property
+    def text(self) -> str:
+        """The text (never the composition in progress); setting it calls on_change."""
+        return self._model.text
+
+    @text.setter
+    def text(self, value: str) -> None:
+        before = (self._model.caret, self._model.anchor)
+        if self._model.set_text(_text(value, "text")):
+            self._changed()
+        elif (self._model.caret, self._model.anchor) != before:
+            self.invalidate()  # the same text, but the caret went to its end
+
+    @property
+    def max_length(self) -> int | None:
+        """The most characters the text may hold (None: no limit); lowering it cuts the text."""
+        return self._model.max_length
+
+    @max_length.setter
+    def max_length(self, value: int | None) -> None:
+        before = self._model.text
+        self._model.max_length = check_max_length(value)
+        if self._model.text != before:
+            self._changed()
+
+    @property
+    def validate(self) -> Validator | None:
+        """``validate(new_text) -> bool``: the gate every edit passes, or None.
+
+        A bound method is held weakly (as every widget callback): once its object is
+        gone, edits are no longer checked.
+        """
+        ref = self._validate_ref
+        return None if ref is None else ref()
+
+    @validate.setter
+    def validate(self, value: Validator | None) -> None:
+        _optional_callable(value, "validate")
+        self._validate_ref = None if value is None else weak_ref_callable(value)
+
+    def _run_validate(self, new_text: str) -> object:
+        check = self.validate
+        return True if check is None else check(new_text)
+
+    @property
+    def caret(self) -> int:
+        """The caret's index in the text (0..len(text))."""
+        return self._model.caret
+
+    @property
+    def selection(self) -> tuple[int, int]:
+        """(start, end) of the selected text; equal when nothing is selected."""
+        return self._model.selection
+
+    @property
+    def selected_text(self) -> str:
+        """The selected part of the text."""
+        return self._model.selected_text
+
+    @property
+    def composition(self) -> Composition | None:
+        """The input method's composition being shown, or None."""
+        return self._model.composition
+
+    @property
+    def scroll(self) -> float:
+        """How many pixels of text are scrolled out on the left (as last drawn)."""
+        return self._scroll
+
+    @property
+    def model(self) -> TextEditModel:
+        """The editing model (text, caret, selection); edit through the field's methods."""
+        return self._model
+
+    def set_selection(self, start: int, end: int) -> None:
+        """Select from `start` to `end` (the caret goes to `end`); indices are clamped."""
+        changed = self._model.move_to(start)
+        changed = self._model.move_to(end, extend=True) or changed
+        if changed:
+            self.invalidate()
+
+    def select_all(self) -> None:
+        """Select the whole text."""
+        if self._model.select_all():
+            self.invalidate()
+
+    # -- focus ----------------------------------------------------------------------------
+
+    @property
+    def has_focus(self) -> bool:
+        """Whether the field is focused (selected) and enabled: the caret is shown."""
+        return self._is_selected and self._enabled and self._visible
+
+    def _mark_selected(self, value: bool) -> None:
+        # Containers set the focus path through this: it is where focus comes and goes.
+        super()._mark_selected(value)
+        if not value:
+            if self._model.clear_composition():
+                self.invalidate()
+            self._dragging = False
+        self._sync_text_input()
+
+    def _notify_availability(self) -> None:
+        # Disabled or hidden while focused: the platform's text input stops too.
+        super()._notify_availability()
+        self._sync_text_input()
+
+    def _sync_text_input(self) -> None:
+        wanted = self.has_focus
+        if wanted == self._text_input_on:
+            return
+        self._text_input_on = wanted
+        service = text_service.service_for(self)
+        if wanted:
+            self._call(service.start_text_input)
+            # The caret's place is told when the field is next drawn (laid out by then).
+            self._caret_rect = None
+        else:
+            self._call(service.stop_text_input)
+
+    def _tell_caret(self, service: text_service.TextService | None = None) -> None:
+        """Give the input method the caret's rectangle, when it moved."""
+        if not self._text_input_on:
+            return
+        rect = self.caret_rect()
+        if rect == self._caret_rect:
+            return
+        self._caret_rect = rect
+        service = service or text_service.service_for(self)
+        self._call(service.set_text_input_rect, rect)
+
+    @staticmethod
+    def _call(function: Callable[..., Any], *args: Any) -> Any:
+        # The platform's text input and clipboard are helpers: a failing one must not
+        # break the field (or the frame), so it is logged and the edit goes on.
+        try:
+            return function(*args)
+        except Exception:
+            log.exception("the text service failed in %s", getattr(function, "__name__", "?"))
+            return None
+
+    # -- events ---------------------------------------------------------------------------
+
+    def handle_event(self, event: Event) -> bool:
+        """Edit with text, compositions, editing keys and the mouse; True when consumed."""
+        if not (self._enabled and self._visible):
+            return False
+        if isinstance(event, TextInputEvent):
+            return self._on_text(event.text)
+        if isinstance(event, TextEditing):
+            if self._model.set_composition(event.text, event.start, event.length):
+                self.invalidate()
+            return self.has_focus
+        if isinstance(event, KeyPressed):
+            self._shift_down = event.key in _SHIFTS or bool(event.mods & KeyMod.SHIFT)
+            return self._on_key(event)
+        if isinstance(event, KeyReleased):
+            self._shift_down = event.key not in _SHIFTS and bool(event.mods & KeyMod.SHIFT)
+            return self.has_focus and self._takes_key(event.key, event.mods)
+        if isinstance(event, MouseButtonPressed):
+            return self._on_press(event)
+        if isinstance(event, MouseMoved):
+            return self._on_drag(event)
+        if isinstance(event, MouseButtonReleased):
+            if event.button == MouseButton.LEFT and self._dragging:
+                self._dragging = False
+                return True
+            return False
+        return False
+
+    def _on_text(self, text: str) -> bool:
+        if not self.has_focus:
+            return False
+        self._edited(self._model.insert(text), moved=True)
+        return True
+
+    def _takes_key(self, key: int, mods: int) -> bool:
+        """Whether the field keeps this key for itself (press and release alike)."""
+        if key in _LEAVES_FIELD:
+            return False
+        if mods & (KeyMod.ALT | KeyMod.GUI):
+            return False
+        if key in _EDIT_KEYS or key in _TYPING_KEYPAD:
+            return True
+        if mods & KeyMod.CTRL:
+            return key in _CTRL_KEYS
+        # A key that types (letters, digits, punctuation, space): its text comes as a
+        # TextInput; the key itself must not also move focus (W/S navigate menus).
+        return 32 <= key < 127
+
+    def _on_key(self, event: KeyPressed) -> bool:
+        if not self.has_focus or not self._takes_key(event.key, event.mods):
+            return False
+        if self._model.composition is not None:
+            return True  # the input method is composing: its keys are its own
+        key, mods = event.key, event.mods
+        shift = bool(mods & KeyMod.SHIFT)
+        ctrl = bool(mods & KeyMod.CTRL)
+        model = self._model
+        if key == Key.LEFT:
+            self._moved(model.move_left(extend=shift, word=ctrl))
+        elif key == Key.RIGHT:
+            self._moved(model.move_right(extend=shift, word=ctrl))
+        elif key == Key.HOME:
+            self._moved(model.home(extend=shift))
+        elif key == Key.END:
+            self._moved(model.end(extend=shift))
+        elif key == Key.BACKSPACE:
+            self._edited(model.delete_backward(word=ctrl))
+        elif key == Key.DELETE:
+            if shift and not ctrl:
+                self._cut()
+            else:
+                self._edited(model.delete_forward(word=ctrl))
+        elif key == Key.INSERT:
+            if shift:
+                self._paste()
+            elif ctrl:
+                self._copy()
+        elif key in (Key.RETURN, Key.KP_ENTER):
+            if not event.repeat and self.on_submit is not None:
+                self.on_submit(model.text)
+        elif ctrl:
+            self._ctrl_key(key)
+        return True
+
+    def _ctrl_key(self, key: int) -> None:
+        if key == Key.A:
+            self._moved(self._model.select_all())
+        elif key == Key.C:
+            self._copy()
+        elif key == Key.X:
+            self._cut()
+        elif key == Key.V:
+            self._paste()
+
+    def _copy(self) -> None:
+        selected = self._model.selected_text
+        if selected:
+            self._call(text_service.service_for(self).set_clipboard, selected)
+
+    def _cut(self) -> None:
+        selected = self._model.selected_text
+        if not selected:
+            return
+        if self._model.cut():
+            self._call(text_service.service_for(self).set_clipboard, selected)
+            self._edited(True)
+
+    def _paste(self) -> None:
+        pasted = self._call(text_service.service_for(self).get_clipboard)
+        if isinstance(pasted, str) and pasted:
+            self._edited(self._model.insert(pasted), moved=True)
+
+    # -- the mouse ------------------------------------------------------------------------
+
+    def _on_press(self, event: MouseButtonPressed) -> bool:
+        if event.button != MouseButton.LEFT or not self.contains_point(event.x, event.y):
+            return False
+        if not self._is_selected:
+            self.grab_focus()
+        index = self.index_at(event.x)
+        now = time.monotonic()
+        last = self._last_press
+        near = last is not None and now - last[2] <= self.double_click_seconds and \
+            abs(event.x - last[0]) <= _DOUBLE_CLICK_PIXELS and \
+            abs(event.y - last[1]) <= _DOUBLE_CLICK_PIXELS
+        self._clicks = self._clicks + 1 if near else 1
+        self._last_press = (event.x, event.y, now)
+        if self._clicks == 2:
+            self._moved(self._model.select_word_at(index))
+        elif self._clicks >= 3:
+            self._moved(self._model.select_all())
+        else:
+            # Shift+click extends the selection; a plain click puts the caret and starts a drag.
+            self._moved(self._model.move_to(index, extend=self._shift_down))
+            self._dragging = True
+            self.capture_pointer()
+        return True
+
+    def _on_drag(self, event: MouseMoved) -> bool:
+        if not self._dragging:
+            return False
+        self._moved(self._model.move_to(self.index_at(event.x), extend=True))
+        return True
+
+    def index_at(self, x: float) -> int:
+        """The caret index nearest to window x (as the field was last drawn)."""
+        theme = self.layout_theme
+        font, size = self._font_and_size(theme)
+        left = self.absolute_position[0] + self._padding_x(theme) - self._scroll
+        widths = prefix_widths(font, size, self._model.text)
+        local = x - left
+        return min(range(len(widths)), key=lambda i: abs(widths[i] - local))
+
+    # -- changes --------------------------------------------------------------------------
+
+    def _edited(self, changed: bool, *, moved: bool = True) -> None:
+        if changed:
+            self._changed()
+        elif moved:
+            self.invalidate()
+
+    def _moved(self, changed: bool) -> None:
+        if changed:
+            self.invalidate()
+
+    def _changed(self) -> None:
+        self.invalidate()
+        if self.on_change is not None:
+            self.on_change(self._model.text)
+
+    # -- layout ---------------------------------------------------------------------------
+
+    def _style(self, theme: Theme) -> TextInputStyle:
+        return theme.style_for(self, TextInputStyle)
+
+    def _font_and_size(self, theme: Theme) -> tuple[Font, int]:
+        style = self._style(theme)
+        return self._font or style.font, self._text_size or style.text_size
+
+    def _padding_x(self, theme: Theme) -> float:
+        return float(self._style(theme).padding[0])
+
+    def measure(self, theme: Theme) -> tuple[float, float]:
+        """240 wide (the text scrolls, it never widens the field), one line plus padding high."""
+        font, size = self._font_and_size(theme)
+        padding = self._style(theme).padding
+        return DEFAULT_WIDTH, float(font.metrics(size).box_height + 2 * padding[1])
+
+    def caret_rect(self) -> tuple[float, float, float, float]:
+        """The caret's rectangle in window pixels (where the IME's candidates go)."""
+        theme = self.layout_theme
+        font, size = self._font_and_size(theme)
+        x, y = self.absolute_position
+        geometry = FieldGeometry(self, self._style(theme), font, size, x, y)
+        caret_x = geometry.text_left + geometry.caret_offset
+        return (caret_x, geometry.top, float(self._style(theme).caret_width),
+                float(geometry.line_height))
+
+    # -- drawing --------------------------------------------------------------------------
+
+    def draw(self, renderer: Renderer) -> None:
+        """Draw the box, the text (scrolled to keep the caret in view), selection and caret."""
+        draw_field(self, renderer, self._style(renderer.theme))
+        self._tell_caret()
+
+    def __repr__(self) -> str:
+        return f"<TextInput {self._model.text!r} caret {self._model.caret}>"
+
+
+_SHIFTS = frozenset({Key.LSHIFT, Key.RSHIFT})
+_LEAVES_FIELD = frozenset({Key.UP, Key.DOWN, Key.TAB, Key.ESCAPE, Key.PAGEUP, Key.PAGEDOWN})
+_EDIT_KEYS = frozenset({Key.LEFT, Key.RIGHT, Key.HOME, Key.END, Key.BACKSPACE, Key.DELETE,
+                        Key.INSERT, Key.RETURN, Key.KP_ENTER, Key.SPACE})
+_CTRL_KEYS = frozenset({Key.A, Key.C, Key.X, Key.V})
+_TYPING_KEYPAD = frozenset({Key.KP_0, Key.KP_1, Key.KP_2, Key.KP_3, Key.KP_4, Key.KP_5,
+                            Key.KP_6, Key.KP_7, Key.KP_8, Key.KP_9, Key.KP_PERIOD,
+                            Key.KP_DIVIDE, Key.KP_MULTIPLY, Key.KP_MINUS, Key.KP_PLUS})
