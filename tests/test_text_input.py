@@ -470,3 +470,31 @@ def test_text_size_and_font_are_checked_and_re_lay_the_field_out() -> None:
         form.field.text_size = 5000
     with pytest.raises(TypeError, match="text_size"):
         form.field.text_size = "big"
+
+
+# -- retained drawing -------------------------------------------------------------------------
+
+
+def test_events_that_change_nothing_redraw_nothing() -> None:
+    form = Form(text="full", max_length=4)
+    renderer = SoftwareRenderer()
+    for _ in range(2):
+        renderer.begin_frame(400, 200)
+        form.box.draw(renderer)
+        renderer.end_frame()
+    version = renderer.version
+    assert renderer.stats.skipped == 1  # the second, unchanged frame was not drawn again
+    form.drive.tap("End")             # already there
+    form.drive.type_text("x")         # refused: full
+    form.drive.tap("Delete")          # nothing after the caret
+    assert not form.field.is_dirty
+    renderer.begin_frame(400, 200)
+    form.box.draw(renderer)
+    renderer.end_frame()
+    assert renderer.version == version and renderer.stats.skipped == 1
+    form.drive.tap("Left")
+    assert form.field.is_dirty
+    renderer.begin_frame(400, 200)
+    form.box.draw(renderer)
+    renderer.end_frame()
+    assert renderer.version == version + 1

@@ -343,15 +343,31 @@ class TextInput(Component):
     # -- events ---------------------------------------------------------------------------
 
     def handle_event(self, event: Event) -> bool:
-        """Edit with text, compositions, editing keys and the mouse; True when consumed."""
+        """Edit with text, compositions, editing keys and the mouse; True when consumed.
+
+        Whatever the event changed is redrawn; a change of the text calls `on_change`
+        once. An event that changes nothing redraws nothing.
+        """
         if not (self._enabled and self._visible):
             return False
+        model = self._model
+        text_before = model.text
+        state_before = (model.caret, model.anchor, model.composition)
+        consumed = self._handle(event)
+        if model.text != text_before:
+            self._changed()
+        elif (model.caret, model.anchor, model.composition) != state_before:
+            self.invalidate()
+        return consumed
+
+    def _handle(self, event: Event) -> bool:
         if isinstance(event, TextInputEvent):
             return self._on_text(event.text)
         if isinstance(event, TextEditing):
-            if self._model.set_composition(event.text, event.start, event.length):
-                self.invalidate()
-            return self.has_focus
+            if not self.has_focus:
+                return False
+            self._model.set_composition(event.text, event.start, event.length)
+            return True
         if isinstance(event, KeyPressed):
             self._shift_down = event.key in _SHIFTS or bool(event.mods & KeyMod.SHIFT)
             return self._on_key(event)
@@ -362,17 +378,16 @@ class TextInput(Component):
             return self._on_press(event)
         if isinstance(event, MouseMoved):
             return self._on_drag(event)
-        if isinstance(event, MouseButtonReleased):
-            if event.button == MouseButton.LEFT and self._dragging:
-                self._dragging = False
-                return True
-            return False
+        if isinstance(event, MouseButtonReleased) and event.button == MouseButton.LEFT \
+                and self._dragging:
+            self._dragging = False
+            return True
         return False
 
     def _on_text(self, text: str) -> bool:
         if not self.has_focus:
             return False
-        self._edited(self._model.insert(text), moved=True)
+        self._model.insert(text)
         return True
 
     def _takes_key(self, key: int, mods: int) -> bool:
@@ -399,20 +414,20 @@ class TextInput(Component):
         ctrl = bool(mods & KeyMod.CTRL)
         model = self._model
         if key == Key.LEFT:
-            self._moved(model.move_left(extend=shift, word=ctrl))
+            model.move_left(extend=shift, word=ctrl)
         elif key == Key.RIGHT:
-            self._moved(model.move_right(extend=shift, word=ctrl))
+            model.move_right(extend=shift, word=ctrl)
         elif key == Key.HOME:
-            self._moved(model.home(extend=shift))
+            model.home(extend=shift)
         elif key == Key.END:
-            self._moved(model.end(extend=shift))
+            model.end(extend=shift)
         elif key == Key.BACKSPACE:
-            self._edited(model.delete_backward(word=ctrl))
+            model.delete_backward(word=ctrl)
         elif key == Key.DELETE:
             if shift and not ctrl:
                 self._cut()
             else:
-                self._edited(model.delete_forward(word=ctrl))
+                model.delete_forward(word=ctrl)
         elif key == Key.INSERT:
             if shift:
                 self._paste()
@@ -427,7 +442,7 @@ class TextInput(Component):
 
     def _ctrl_key(self, key: int) -> None:
         if key == Key.A:
-            self._moved(self._model.select_all())
+            self._model.select_all()
         elif key == Key.C:
             self._copy()
         elif key == Key.X:
@@ -446,12 +461,11 @@ class TextInput(Component):
             return
         if self._model.cut():
             self._call(text_service.service_for(self).set_clipboard, selected)
-            self._edited(True)
 
     def _paste(self) -> None:
         pasted = self._call(text_service.service_for(self).get_clipboard)
         if isinstance(pasted, str) and pasted:
-            self._edited(self._model.insert(pasted), moved=True)
+            self._model.insert(pasted)
 
     # -- the mouse ------------------------------------------------------------------------
 
@@ -469,12 +483,12 @@ class TextInput(Component):
         self._clicks = self._clicks + 1 if near else 1
         self._last_press = (event.x, event.y, now)
         if self._clicks == 2:
-            self._moved(self._model.select_word_at(index))
+            self._model.select_word_at(index)
         elif self._clicks >= 3:
-            self._moved(self._model.select_all())
+            self._model.select_all()
         else:
             # Shift+click extends the selection; a plain click puts the caret and starts a drag.
-            self._moved(self._model.move_to(index, extend=self._shift_down))
+            self._model.move_to(index, extend=self._shift_down)
             self._dragging = True
             self.capture_pointer()
         return True
@@ -482,7 +496,7 @@ class TextInput(Component):
     def _on_drag(self, event: MouseMoved) -> bool:
         if not self._dragging:
             return False
-        self._moved(self._model.move_to(self.index_at(event.x), extend=True))
+        self._model.move_to(self.index_at(event.x), extend=True)
         return True
 
     def index_at(self, x: float) -> int:
@@ -495,16 +509,6 @@ class TextInput(Component):
         return min(range(len(widths)), key=lambda i: abs(widths[i] - local))
 
     # -- changes --------------------------------------------------------------------------
-
-    def _edited(self, changed: bool, *, moved: bool = True) -> None:
-        if changed:
-            self._changed()
-        elif moved:
-            self.invalidate()
-
-    def _moved(self, changed: bool) -> None:
-        if changed:
-            self.invalidate()
 
     def _changed(self) -> None:
         self.invalidate()
