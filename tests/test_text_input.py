@@ -498,3 +498,28 @@ def test_events_that_change_nothing_redraw_nothing() -> None:
     form.box.draw(renderer)
     renderer.end_frame()
     assert renderer.version == version + 1
+
+
+# -- gamepad and pointer ----------------------------------------------------------------------
+
+
+def test_a_controllers_accept_submits_and_navigation_still_leaves() -> None:
+    from guikit.events import ControllerButton
+
+    form = Form(text="pad")
+    form.drive.send(ev.ControllerButtonPressed(ControllerButton.A),
+                    ev.ControllerButtonReleased(ControllerButton.A))
+    assert form.submitted == ["pad"] and not form.field.is_active
+    form.drive.send(ev.ControllerButtonPressed(ControllerButton.DPAD_DOWN),
+                    ev.ControllerButtonReleased(ControllerButton.DPAD_DOWN))
+    assert form.box.focused is form.button
+
+
+def test_hovering_another_widget_does_not_take_the_focus_from_a_field() -> None:
+    form = Form()
+    bx, by = form.button.absolute_position
+    form.drive.move_mouse(bx + 5, by + 5)
+    assert form.box.focused is form.field and form.service.active
+    assert form.button.hovered  # highlighted all the same
+    form.drive.type_text("still here")
+    assert form.field.text == "still here"

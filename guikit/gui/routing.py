@@ -189,7 +189,8 @@ def _pointer_moved(root: Container, router: Router, event: MouseMoved) -> bool:
     hit = root._hit(event.x, event.y)
     focusable = hit is not None and hit._focusable_in_tree()
     router.set_hover(hit if focusable else None)
-    if focusable and moved and root.keys.hover_focus:
+    # Hover never takes the focus from a text field being typed in.
+    if focusable and moved and root.keys.hover_focus and not root.wants_text_input:
         root._focus_descendant(hit)  # type: ignore[arg-type]
     return bubble(hit, root, event) is not None or focusable
 

@@ -292,6 +292,17 @@ class TextInput(Component):
         """Whether the field is focused (selected) and enabled: the caret is shown."""
         return self._is_selected and self._enabled and self._visible
 
+    def activate(self) -> None:
+        """Accept on a focused field (a controller's A): submit, as Return does.
+
+        A field never latches active: it takes its keys while focused anyway, and an
+        active widget would keep Up/Down and Tab from leaving it.
+        """
+        if not self._is_selected and not self.grab_focus():
+            return
+        if self._enabled and self.on_submit is not None:
+            self.on_submit(self._model.text)
+
     def _mark_selected(self, value: bool) -> None:
         # Containers set the focus path through this: it is where focus comes and goes.
         super()._mark_selected(value)
