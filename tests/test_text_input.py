@@ -523,3 +523,43 @@ def test_hovering_another_widget_does_not_take_the_focus_from_a_field() -> None:
     assert form.button.hovered  # highlighted all the same
     form.drive.type_text("still here")
     assert form.field.text == "still here"
+
+
+# -- any sequence of input --------------------------------------------------------------------
+
+_KEYS = st.sampled_from([Key.LEFT, Key.RIGHT, Key.HOME, Key.END, Key.BACKSPACE, Key.DELETE,
+                         Key.INSERT, Key.RETURN, Key.SPACE, Key.A, Key.C, Key.X, Key.V, Key.W,
+                         Key.UP, Key.DOWN, Key.TAB, Key.ESCAPE, Key.LSHIFT, Key.KP_5, Key.F1])
+_MODS = st.sampled_from([0, int(SHIFT), int(CTRL), int(CTRL | SHIFT), int(KeyMod.LALT)])
+_EVENTS = st.one_of(
+    st.builds(ev.KeyPressed, _KEYS, _MODS, st.booleans()),
+    st.builds(ev.KeyReleased, _KEYS, _MODS),
+    st.builds(ev.TextInput, st.text(max_size=4)),
+    st.builds(ev.TextEditing, st.text(max_size=4), st.integers(-2, 6), st.integers(-2, 6)),
+    st.builds(ev.MouseButtonPressed, st.floats(-50, 500), st.floats(0, 60)),
+    st.builds(ev.MouseMoved, st.floats(-50, 500), st.floats(0, 60)),
+    st.builds(ev.MouseButtonReleased, st.floats(-50, 500), st.floats(0, 60)),
+)
+
+
+@settings(max_examples=120, deadline=None)
+@given(events=st.lists(_EVENTS, max_size=40), max_length=st.none() | st.integers(0, 8))
+def test_any_input_keeps_the_field_consistent(events, max_length) -> None:
+    form = Form(text="start here"[: max_length or None], max_length=max_length)
+    field = form.field
+    for event in events:
+        before = field.text
+        changes = len(form.changes)
+        consumed = form.field.handle_event(event) if form.box.focused is field else None
+        if consumed is None:
+            form.box.handle_event(event)
+        text = field.text
+        assert 0 <= field.caret <= len(text)
+        assert max_length is None or len(text) <= max_length
+        assert "\n" not in text and "\r" not in text
+        assert len(form.changes) == changes + (text != before)
+        if isinstance(event, ev.KeyPressed) and event.key in (Key.UP, Key.DOWN, Key.TAB,
+                                                               Key.ESCAPE, Key.F1):
+            assert consumed in (None, False)
+    form.draw()
+    assert field.scroll >= 0
