@@ -563,3 +563,24 @@ def test_any_input_keeps_the_field_consistent(events, max_length) -> None:
             assert consumed in (None, False)
     form.draw()
     assert field.scroll >= 0
+
+
+# -- the theme section ------------------------------------------------------------------------
+
+
+def test_the_text_input_section_is_read_and_checked() -> None:
+    from guikit.gui.text_input import TextInputStyle
+    from guikit.theme import Theme, ThemeError
+
+    theme = Theme.from_toml('[text_input]\ncaret = "#ff0000"\ncaret_width = 3\n'
+                            'padding = [4, 2]\n[text_input.focused]\nfill = "#00ff00"\n')
+    style = theme.style(TextInputStyle)
+    assert style.caret == (1.0, 0.0, 0.0, 1.0) and style.caret_width == 3
+    assert style.padding == (4, 2) and set(style.skins) >= {"normal", "focused"}
+    with pytest.raises(ThemeError, match=r"text_input\.caret_width = 99"):
+        Theme.from_toml("[text_input]\ncaret_width = 99\n").style(TextInputStyle)
+    with pytest.raises(ThemeError, match=r"text_input\.carret.*unknown key"):
+        Theme.from_toml('[text_input]\ncarret = "#fff"\n').style(TextInputStyle)
+    for name in ("default", "light"):  # both bundled themes give every state
+        assert set(Theme.builtin(name).style(TextInputStyle).skins) == {
+            "normal", "focused", "disabled"}
