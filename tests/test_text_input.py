@@ -584,3 +584,22 @@ def test_the_text_input_section_is_read_and_checked() -> None:
     for name in ("default", "light"):  # both bundled themes give every state
         assert set(Theme.builtin(name).style(TextInputStyle).skins) == {
             "normal", "focused", "disabled"}
+
+
+def test_a_field_focused_before_its_windows_service_starts_text_input_there_when_drawn() -> None:
+    from guikit.backends import text_service
+
+    box = VBox()
+    field = box.pack(TextInput())  # focused now, with no service installed
+    later = text_service.install(MemoryTextService())
+    try:
+        assert not later.active
+        renderer = SoftwareRenderer()
+        renderer.begin_frame(300, 100)
+        box.draw(renderer)
+        renderer.end_frame()
+        assert later.active and later.rect is not None
+        field.enabled = False
+        assert not later.active
+    finally:
+        text_service.uninstall(later)

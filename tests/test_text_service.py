@@ -136,3 +136,21 @@ def test_pygame_compositions_clipboard_and_overlay_service() -> None:
     assert same, got
     assert clip == scrap == "pygame \u00e9 clip"
     assert after == "MemoryTextService"
+
+
+def test_the_pysdl2_overlay_installs_sdl_text_input_until_released(gl_context) -> None:
+    from guikit import TextInput, VBox
+    from guikit.backends.sdl import GLOverlay
+    from guikit.backends.sdl_text import SDLTextService
+
+    box = VBox()
+    field = box.pack(TextInput())
+    overlay = GLOverlay(box, scale=(2.0, 2.0))
+    try:
+        assert isinstance(overlay.text_service, SDLTextService)
+        assert text_service.service_for(field) is overlay.text_service
+        overlay.text_service.set_clipboard("overlay clip")
+        assert overlay.text_service.get_clipboard() == "overlay clip"
+    finally:
+        overlay.release()
+    assert text_service.active() is text_service.default_service()

@@ -190,6 +190,7 @@ class TextInput(Component):
         # Mouse events carry no modifiers: Shift+click needs the Shift keys' own events.
         self._shift_down = False
         self._caret_rect: tuple[float, float, float, float] | None = None
+        self._started_on: weakref.ref[text_service.TextService] | None = None
         self.double_click_seconds = DOUBLE_CLICK_SECONDS
 
     @property
@@ -324,21 +325,33 @@ class TextInput(Component):
         self._text_input_on = wanted
         service = text_service.service_for(self)
         if wanted:
-            self._call(service.start_text_input)
-            # The caret's place is told when the field is next drawn (laid out by then).
-            self._caret_rect = None
+            self._start_on(service)
         else:
+            self._started_on = None
             self._call(service.stop_text_input)
 
-    def _tell_caret(self, service: text_service.TextService | None = None) -> None:
-        """Give the input method the caret's rectangle, when it moved."""
+    def _start_on(self, service: text_service.TextService) -> None:
+        self._call(service.start_text_input)
+        self._started_on = weakref.ref(service)
+        # The caret's place is told when the field is next drawn (laid out by then).
+        self._caret_rect = None
+
+    def _tell_caret(self) -> None:
+        """Give the input method the caret's rectangle, when it moved.
+
+        A field focused before its window's service was installed (a menu built
+        before its overlay) starts text input on that service here, at its first draw.
+        """
         if not self._text_input_on:
             return
+        service = text_service.service_for(self)
+        started = self._started_on
+        if started is None or started() is not service:
+            self._start_on(service)
         rect = self.caret_rect()
         if rect == self._caret_rect:
             return
         self._caret_rect = rect
-        service = service or text_service.service_for(self)
         self._call(service.set_text_input_rect, rect)
 
     @staticmethod
