@@ -104,6 +104,12 @@ def _text_size(value: Any) -> int | None:
     return value
 
 
+def _caret_rect(geometry: FieldGeometry, style: TextInputStyle, dx: float,
+                dy: float) -> tuple[float, float, float, float]:
+    return (geometry.text_left + geometry.caret_offset + dx, geometry.top + dy,
+            float(style.caret_width), float(geometry.line_height))
+
+
 def _validator_of(field_ref: weakref.ref[TextInput]) -> Validator:
     """The model's gate: the field's `validate`, reached without holding the field."""
 
@@ -336,8 +342,8 @@ class TextInput(Component):
         # The caret's place is told when the field is next drawn (laid out by then).
         self._caret_rect = None
 
-    def _tell_caret(self) -> None:
-        """Give the input method the caret's rectangle, when it moved.
+    def _tell_caret(self, rect: tuple[float, float, float, float]) -> None:
+        """Give the input method the caret's rectangle (window pixels), when it moved.
 
         A field focused before its window's service was installed (a menu built
         before its overlay) starts text input on that service here, at its first draw.
@@ -348,7 +354,6 @@ class TextInput(Component):
         started = self._started_on
         if started is None or started() is not service:
             self._start_on(service)
-        rect = self.caret_rect()
         if rect == self._caret_rect:
             return
         self._caret_rect = rect
@@ -562,17 +567,19 @@ class TextInput(Component):
         theme = self.layout_theme
         font, size = self._font_and_size(theme)
         x, y = self.absolute_position
-        geometry = FieldGeometry(self, self._style(theme), font, size, x, y)
-        caret_x = geometry.text_left + geometry.caret_offset
-        return (caret_x, geometry.top, float(self._style(theme).caret_width),
-                float(geometry.line_height))
+        style = self._style(theme)
+        return _caret_rect(FieldGeometry(self, style, font, size, x, y), style, 0.0, 0.0)
 
     # -- drawing --------------------------------------------------------------------------
 
     def draw(self, renderer: Renderer) -> None:
         """Draw the box, the text (scrolled to keep the caret in view), selection and caret."""
-        draw_field(self, renderer, self._style(renderer.theme))
-        self._tell_caret()
+        style = self._style(renderer.theme)
+        geometry = draw_field(self, renderer, style)
+        if self._text_input_on:
+            # Drawn relative to the parent; the input method wants window pixels.
+            (ax, ay), (px, py) = self.absolute_position, self._position
+            self._tell_caret(_caret_rect(geometry, style, ax - px, ay - py))
 
     def __repr__(self) -> str:
         return f"<TextInput {self._model.text!r} caret {self._model.caret}>"

@@ -79,8 +79,11 @@ def prefix_widths(font: Font, size: int, text: str) -> list[int]:
 _WIDTHS_CACHE: dict[tuple[int, int, str], list[int]] = {}
 
 
-def draw_field(field: TextInput, renderer: Renderer, style: TextInputStyle) -> None:
-    """Draw `field` at its position: box, placeholder or text, selection, composition, caret."""
+def draw_field(field: TextInput, renderer: Renderer, style: TextInputStyle) -> FieldGeometry:
+    """Draw `field` at its position: box, placeholder or text, selection, composition, caret.
+
+    Returns the geometry it drew with (where the caret is, relative to the parent).
+    """
     x, y = field.position
     width, height = field.size
     focused = field.has_focus
@@ -114,6 +117,7 @@ def draw_field(field: TextInput, renderer: Renderer, style: TextInputStyle) -> N
         renderer.fill_rect((left + geometry.caret_offset, top, style.caret_width,
                             geometry.line_height), style.caret)
     renderer.pop_clip()
+    return geometry
 
 
 def _draw_composition(field: TextInput, renderer: Renderer, style: TextInputStyle,
