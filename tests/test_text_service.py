@@ -76,7 +76,7 @@ def test_the_service_installed_last_is_used_and_a_root_can_carry_its_own() -> No
     inner = Container()
     inner.pack(label)
     root.pack(inner)
-    assert text_service.active() is text_service.default_service()
+    before = text_service.active()  # the memory one, or what a test before left installed
     text_service.install(first)
     text_service.install(second)
     try:
@@ -88,7 +88,7 @@ def test_the_service_installed_last_is_used_and_a_root_can_carry_its_own() -> No
     finally:
         text_service.uninstall(first)
         text_service.uninstall(second)
-    assert text_service.active() is text_service.default_service()
+    assert text_service.active() is before
     with pytest.raises(TypeError, match="not a TextService"):
         text_service.install(object())  # type: ignore[arg-type]
 
@@ -97,10 +97,11 @@ def test_an_application_installs_sdl_text_input_while_it_is_open() -> None:
     from guikit import Application
     from guikit.backends.sdl_text import SDLTextService
 
+    before = text_service.active()
     with Application("text", (64, 48), headless=True, vsync=False) as app:
         assert isinstance(text_service.active(), SDLTextService)
         assert text_service.active() is app.text_service
-    assert text_service.active() is text_service.default_service()
+    assert text_service.active() is before
 
 
 def test_pygame_compositions_clipboard_and_overlay_service() -> None:
@@ -145,6 +146,7 @@ def test_the_pysdl2_overlay_installs_sdl_text_input_until_released(gl_context) -
 
     box = VBox()
     field = box.pack(TextInput())
+    before = text_service.active()
     overlay = GLOverlay(box, scale=(2.0, 2.0))
     try:
         assert isinstance(overlay.text_service, SDLTextService)
@@ -153,4 +155,4 @@ def test_the_pysdl2_overlay_installs_sdl_text_input_until_released(gl_context) -
         assert overlay.text_service.get_clipboard() == "overlay clip"
     finally:
         overlay.release()
-    assert text_service.active() is text_service.default_service()
+    assert text_service.active() is before
