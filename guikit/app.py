@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any, Protocol, Self
 
 from guikit import events as ev
 from guikit.event_guard import EventGuard
+from guikit.repeat import RepeatTimer
 
 if TYPE_CHECKING:
     import numpy as np
@@ -99,6 +100,10 @@ class Application:
         stack: the state stack being run.
         renderer: the GL renderer the states draw through.
         window: the `guikit.backends.sdl.SDLWindow`.
+        repeat: repeats held controller buttons and turns the left stick into
+            D-pad presses before the stack sees them (set its `delay`,
+            `interval`, `dead_zone`); it runs on frame time, one fixed step
+            per frame with `fixed_step_per_frame`.
 
     Raises:
         guikit.gl.GLUnavailableError: when no window or GL context can be made.
@@ -130,6 +135,8 @@ class Application:
         self.frames = 0
         self.last_frame_seconds = 0.0
         self._remaining_lag = 0.0
+        self.repeat = RepeatTimer()
+        self._last_frame_start: float | None = None
         self.clear_color = (0.0, 0.0, 0.0, 1.0)
         self._theme_watcher: ThemeWatcher | None = None
         # The window comes first: it picks PyOpenGL's platform (EGL when offscreen),
@@ -227,7 +234,7 @@ class Application:
 
     def _frame(self, lag_seconds: float) -> bool:
         start = time.perf_counter()
-        if not self._process_events():
+        if not self._process_events(self.repeat.update(self._repeat_seconds(start))):
             return False
         updates = self._updates_due(lag_seconds)
         for _ in range(updates):
@@ -251,15 +258,21 @@ class Application:
                                                self.max_updates_per_frame)
         return due
 
-    def _process_events(self) -> bool:
+    def _repeat_seconds(self, start: float) -> float:
+        """The time the repeat timer moves on by this frame."""
+        previous, self._last_frame_start = self._last_frame_start, start
+        if self.fixed_step_per_frame:
+            return TIME_PER_UPDATE
+        return 0.0 if previous is None else start - previous
+
+    def _process_events(self, repeats: list[ev.Event] | None = None) -> bool:
         incoming = self.window.poll_events()
         while self._posted:
             incoming.append(self._posted.popleft())
-        for raw in incoming:
-            # Clamped or dropped here, once for every state: see guikit.event_guard.
-            event = self._guard.check(raw)
-            if event is None:
-                continue
+        # Clamped or dropped here, once for every state (see guikit.event_guard), before
+        # the repeat timer sees them.
+        checked = [event for event in map(self._guard.check, incoming) if event is not None]
+        for event in [*(repeats or ()), *self.repeat.feed_all(checked)]:
             if isinstance(event, ev.Resized):
                 self.context.window_size = (event.width, event.height)
             self.stack.handle_event(event)

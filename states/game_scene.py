@@ -18,6 +18,7 @@ from typing import Any
 
 from guikit.events import Key, KeyMod
 from guikit.gui.label import Label
+from guikit.scene.autoscale import AutoScale
 from guikit.scene.baked import available_modes
 from guikit.scene.camera import FlyCamera
 from guikit.scene.params import MODES, TUNABLE, AOParams, spec
@@ -63,13 +64,18 @@ class GameScene:
         self.selected = 0
         self.profile = profile
         self.frame_ms = 0.0
+        # Dynamic resolution: "auto" lets auto_scale pick the 3D render scale
+        # from the frame times; a number fixes it (see set_render_scale).
+        self.render_scale_setting: float | str = 1.0
+        self.auto_scale = AutoScale()
         self._scene = scene
         self._gl: Any = None  # the SceneRenderer, made on the first draw
         # The bake runs on a worker thread (its numba kernels release the GIL), so
         # choosing "baked" never freezes the game; until it is ready the frame is
         # drawn with no AO. Keyed by the radius, which is the bake's ray length.
-        self._bake_job: tuple[float, Future[Any]] | None = None
+        self._bake_job: tuple[tuple[str, float], Future[Any]] | None = None
         self._baked_radius: float | None = None
+        self._ready: dict[str, float] = {}  # mode "aomap": the radius its map has
         self._baker: ThreadPoolExecutor | None = None
         self._last_draw: float | None = None
         self._hud_age = math.inf
@@ -118,6 +124,29 @@ class GameScene:
             raise ValueError(f"unknown AO mode {mode!r}; choose one of {', '.join(MODES)}")
         self.mode = mode if mode in available_modes() else "off"
 
+    def set_render_scale(self, value: float | str) -> None:
+        """"auto" (hold `auto_scale.target_fps`) or a fixed 3D render scale, clamped to 0.25..1.
+
+        Raises:
+            ValueError: for anything else (naming the value).
+        """
+        if value == "auto":
+            self.render_scale_setting = "auto"
+        elif isinstance(value, int | float) and not isinstance(value, bool) and \
+                math.isfinite(value):
+            self.render_scale_setting = min(1.0, max(0.25, float(value)))
+        else:
+            raise ValueError(f"render scale must be 'auto' or a number, got {value!r}")
+        self._hud_age = math.inf
+
+    @property
+    def render_scale(self) -> float:
+        """The 3D render scale in use now."""
+        if self._gl is not None:
+            return self._gl.render_scale
+        return self.auto_scale.scale if self.render_scale_setting == "auto" \
+            else float(self.render_scale_setting)
+
     @property
     def debug_view(self) -> tuple[str | None, bool]:
         """(view name or None, in the corner?) of the current Debug View step."""
@@ -132,16 +161,21 @@ class GameScene:
     def draw(self, width: int, height: int, camera: FlyCamera) -> None:
         """Render the scene into the bound (default) framebuffer at width x height."""
         now = time.perf_counter()
+        elapsed = math.nan
         if self._last_draw is not None:
-            elapsed = 1000.0 * (now - self._last_draw)
-            self.frame_ms = elapsed if self.frame_ms == 0.0 else 0.9 * self.frame_ms + 0.1 * elapsed
+            elapsed = now - self._last_draw
+            ms = 1000.0 * elapsed
+            self.frame_ms = ms if self.frame_ms == 0.0 else 0.9 * self.frame_ms + 0.1 * ms
         self._last_draw = now
         renderer = self._renderer(width, height)
         mode = self.mode
-        if mode == "baked" and not self._baked_access_ready(renderer):
+        if mode in ("baked", "aomap") and not self._baked_access_ready(renderer, mode):
             mode = "off"
         if renderer.mode != mode:
             renderer.set_mode(mode)
+        setting = self.render_scale_setting
+        renderer.render_scale = self.auto_scale.update(elapsed, mode) if setting == "auto" \
+            else setting
         renderer.debug_view, renderer.debug_corner = self.debug_view
         renderer.profile = self.profile
         renderer.render(camera, self.light_angle, None, (width, height))
@@ -163,23 +197,34 @@ class GameScene:
         """True while the per-vertex AO for mode "baked" is being computed."""
         return self._bake_job is not None and not self._bake_job[1].done()
 
-    def _baked_access_ready(self, renderer: Any) -> bool:
-        """Start or collect the background bake; True once the renderer has it."""
+    def _baked_access_ready(self, renderer: Any, mode: str = "baked") -> bool:
+        """Start or collect the background bake of `mode` ("baked" per vertex, "aomap"
+        the atlas); True once the renderer has it."""
+        from guikit.scene.aomap import bake_scene_aomap
         from guikit.scene.baked import bake_scene_access
 
         radius = self.params.radius
-        if self._baked_radius == radius:
+        key = (mode, radius)
+        if (self._baked_radius if mode == "baked" else self._ready.get(mode)) == radius:
             return True
-        if self._bake_job is None or self._bake_job[0] != radius:
+        if self._bake_job is None or self._bake_job[0] != key:
             if self._baker is None:
                 self._baker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="guikit-bake")
-            self._bake_job = (radius, self._baker.submit(bake_scene_access, self._scene, radius))
+            bake = bake_scene_access if mode == "baked" else bake_scene_aomap
+            self._bake_job = (key, self._baker.submit(bake, self._scene, radius))
             self._hud_age = math.inf
-        job_radius, future = self._bake_job
+        _, future = self._bake_job
         if not future.done():
             return False
-        renderer.set_baked_access(future.result())
-        self._baked_radius, self._bake_job = job_radius, None
+        if mode == "baked":
+            renderer.set_baked_access(future.result())
+            self._baked_radius = radius
+        else:
+            from guikit.scene.aomap import scene_atlas
+
+            renderer.set_aomap(future.result(), scene_atlas(self._scene)[0])
+            self._ready[mode] = radius
+        self._bake_job = None
         self._hud_age = math.inf
         return True
 
@@ -211,7 +256,9 @@ class GameScene:
         view, corner = self.debug_view
         lines = [
             (f"AO mode: {self.mode}" + (" (baking...)" if self.baking else ""), True),
-            (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps); passes in ms:", False),
+            (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps), 3D at {self.render_scale:.2f}"
+             + (" (auto)" if self.render_scale_setting == "auto" else "")
+             + "; passes in ms:", False),
             ("  " + "  ".join(timing[:3]) if timing else "  -", False),
             ("  " + "  ".join(timing[3:]) if timing else "  -", False),
             (f"debug view: {view} ({'corner' if corner else 'full screen'})" if view
@@ -258,6 +305,7 @@ class GameScene:
             self._gl.release()
             self._gl = None
         self._baked_radius = None
+        self._ready.clear()
         if self._baker is not None:
             self._baker.shutdown(wait=False, cancel_futures=True)
             self._baker, self._bake_job = None, None
