@@ -603,3 +603,13 @@ def test_a_field_focused_before_its_windows_service_starts_text_input_there_when
         assert not later.active
     finally:
         text_service.uninstall(later)
+
+
+def test_built_disabled_and_with_a_tooltip() -> None:
+    from guikit.gui.tooltip import tooltip_of
+
+    box = VBox()
+    field = box.pack(TextInput("x", enabled=False, tooltip="Your name, as others see it"))
+    other = box.pack(Button("OK"))
+    assert box.focused is other and not field.enabled
+    assert tooltip_of(field) == (field, "Your name, as others see it")

@@ -145,6 +145,8 @@ class TextInput(Component):
             the theme's padding high.
         font: a font replacing the theme's.
         text_size: a text size in pixels replacing the theme's.
+        enabled: a disabled field is dimmed and takes no focus and no input.
+        tooltip: text a `TooltipLayer` shows for the field ("" for none).
 
     Raises:
         TypeError: for a text or placeholder that is not a str, a max_length that
@@ -163,6 +165,7 @@ class TextInput(Component):
                       doc="A font replacing the theme's, or None.")
     text_size = Observable(None, convert=_text_size, layout=True,
                            doc="A text size in pixels replacing the theme's, or None.")
+    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
 
     def __init__(
         self,
@@ -177,8 +180,11 @@ class TextInput(Component):
         size: tuple[float, float] | None = None,
         font: Font | None = None,
         text_size: int | None = None,
+        enabled: bool = True,
+        tooltip: str = "",
     ) -> None:
-        super().__init__(position=position, size=size)
+        super().__init__(position=position, size=size, enabled=enabled)
+        self.tooltip = tooltip
         self._model = TextEditModel(_text(text, "text"), max_length=check_max_length(max_length),
                                     validate=_validator_of(weakref.ref(self)))
         self._validate_ref: Callable[[], Validator | None] | None = None
