@@ -35,6 +35,7 @@ from guikit.backends.pygame_gamepad import (
     to_pygame_controller_event,
     translate_controller,
 )
+from guikit.backends.pygame_text import PygameTextService
 
 if TYPE_CHECKING:
     from guikit.theme import Theme
@@ -66,6 +67,10 @@ def _key(event: pygame.event.Event, keys_down: set[int] | None) -> ev.Event:
 
 def _text(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event | None:
     return ev.TextInput(event.text) if event.text else None
+
+
+def _editing(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
+    return ev.TextEditing(event.text, int(event.start), int(event.length))
 
 
 def _motion(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
@@ -111,6 +116,7 @@ def _quit(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
 
 _TRANSLATORS = {
     pygame.TEXTINPUT: _text,
+    pygame.TEXTEDITING: _editing,
     pygame.MOUSEMOTION: _motion,
     pygame.MOUSEBUTTONDOWN: _button,
     pygame.MOUSEBUTTONUP: _button,
@@ -211,6 +217,8 @@ def to_pygame_event(
                     unicode=_unicode_of(int(event.key), int(event.mods)))
     if isinstance(event, ev.TextInput):
         return make(pygame.TEXTINPUT, text=event.text)
+    if isinstance(event, ev.TextEditing):
+        return make(pygame.TEXTEDITING, text=event.text, start=event.start, length=event.length)
     pos = (round(getattr(event, "x", 0) / scale[0]), round(getattr(event, "y", 0) / scale[1]))
     if isinstance(event, ev.MouseMoved):
         return make(pygame.MOUSEMOTION, pos=pos, rel=(0, 0), buttons=(0, 0, 0), touch=False)
@@ -289,6 +297,9 @@ class SurfaceOverlay(_PygameInput, Overlay):
         self._image: pygame.Surface | None = None
         self._where = (0, 0)
 
+    def _make_text_service(self) -> PygameTextService:
+        return PygameTextService(self.scale)
+
     def handle_event(self, event: pygame.event.Event) -> bool:
         """Hand a pygame event to the GUI; True when the GUI took it (the game may skip it).
 
@@ -297,8 +308,9 @@ class SurfaceOverlay(_PygameInput, Overlay):
         return self._take(self._translate(event))
 
     def release(self) -> None:
-        """Close the game controllers this overlay opened."""
+        """Close the game controllers this overlay opened; stop giving fields its clipboard."""
         self._stop_input()
+        super().release()
 
     def draw(self, surface: pygame.Surface) -> None:
         """Draw the GUI over `surface` (the display surface, usually), at its size."""
@@ -353,6 +365,9 @@ class GLOverlay(_PygameInput, GLOverlayBase):
                  scale: tuple[float, float] = (1.0, 1.0), gamepads: bool = True) -> None:
         super().__init__(root, theme=theme, scale=scale)
         self._start_input(gamepads)
+
+    def _make_text_service(self) -> PygameTextService:
+        return PygameTextService(self.scale)
 
     def handle_event(self, event: pygame.event.Event) -> bool:
         """Hand a pygame event to the GUI; True when the GUI took it (the game may skip it).

@@ -166,7 +166,8 @@ def _to_focus(root: Container, event: Event) -> bool:
         # Activation belongs to the container, as in the book: a widget answers it in
         # `activate()`, and sees the rest of its input only once active.
         parent = leaf.parent
-        if not (parent is not None and parent._is_activate_input(event)) \
+        # A text field sees its keys first, Space and Return included (it types and submits).
+        if (leaf.accepts_text or not (parent is not None and parent._is_activate_input(event))) \
                 and leaf.handle_event(event):
             return True
     start = root if leaf is None else leaf.parent
@@ -206,7 +207,8 @@ def _pointer_moved(root: Container, router: Router, event: MouseMoved) -> bool:
     hit = root._hit(event.x, event.y)
     focusable = hit is not None and hit._focusable_in_tree()
     router.set_hover(hit if focusable else None)
-    if focusable and moved and root.keys.hover_focus:
+    # Hover never takes the focus from a text field being typed in.
+    if focusable and moved and root.keys.hover_focus and not root.wants_text_input:
         root._focus_descendant(hit)  # type: ignore[arg-type]
     return bubble(hit, root, event) is not None or focusable
 
