@@ -17,8 +17,11 @@ import dataclasses
 from collections.abc import Iterable
 from typing import Any
 
-from guikit import Container, HBox, Label, Panel, ProgressBar
+import numpy as np
+
+from guikit import Container, HBox, Image, Label, Panel, ProgressBar
 from guikit.gui.panel import PanelStyle
+from guikit.resources import Image as Picture
 from guikit.theme import Theme
 
 from . import look
@@ -32,6 +35,8 @@ def _hud_panel_style() -> PanelStyle:
                                border=None)
 
 PANEL_COLOR = (0.02, 0.03, 0.06, 0.55)
+ORB_ICON_PIXELS = 64
+"""The orb icon is drawn at this size and scaled down to the counter's text height."""
 LOW_TIME_COLOR = (1.0, 0.42, 0.30, 1.0)
 LOW_TIME = 10.0
 """Seconds left below which the time turns red."""
@@ -89,6 +94,19 @@ def hint_text(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = Fals
     return hint_texts(bindings, device, captured_mouse)[0]
 
 
+def orb_icon(size: int = ORB_ICON_PIXELS) -> Picture:
+    """A glowing orb like the ones in the scene: a bright core fading into a cyan halo."""
+    centre = (size - 1) / 2.0
+    y, x = np.mgrid[0:size, 0:size]
+    radius = np.hypot(x - centre, y - centre) / (size / 2.0)
+    core = np.clip(1.0 - radius / 0.8, 0.0, 1.0) ** 0.5
+    halo = np.clip(1.0 - radius, 0.0, 1.0) ** 2
+    rgb = np.stack([0.35 + 0.65 * core, 0.85 + 0.15 * core, np.ones_like(core)], axis=-1)
+    alpha = np.clip(core * 1.6 + halo * 0.7, 0.0, 1.0)
+    pixels = np.concatenate([rgb, alpha[..., None]], axis=-1)
+    return Picture(np.round(pixels * 255).astype(np.uint8), name="orb icon")
+
+
 class GameHud:
     """The widgets of the game's HUD.
 
@@ -116,7 +134,10 @@ class GameHud:
         self._top_left = self.root.pack(HBox(anchor="top_left", align="start"))
         self.score_panel = self._top_left.pack(self._panel())
         self.score_panel.pack(self.score_label)
-        self.score_panel.pack(self.orbs_label)
+        self.orb_icon = Image(orb_icon(), size=(16, 16))
+        self._orbs_row = self.score_panel.pack(HBox(align="center"))
+        self._orbs_row.pack(self.orb_icon)
+        self._orbs_row.pack(self.orbs_label)
         self._top_left.pack(self.flash_label)
         self.time_panel = self.root.pack(self._panel(anchor="top_right", align="end"))
         self.time_panel.pack(self.time_label)
@@ -179,6 +200,9 @@ class GameHud:
         self.score_label.text_size = self.time_label.text_size = big
         self.flash_label.text_size = big
         self.orbs_label.text_size = max(9, look.scaled(17, height))
+        icon = self.orbs_label.text_size * 1.1
+        self.orb_icon.size = (icon, icon)
+        self._orbs_row.spacing = max(2, pad // 2)
         self._top_left.spacing = pad
         self._top_left.anchor_offset = (margin, margin)
         self.time_panel.anchor_offset = (-margin, margin)
