@@ -319,3 +319,67 @@ def test_every_path_leaves_the_hosts_gl_state_as_it_was(gl_context, target) -> N
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
         other.release()
+
+
+_QUERIES = ("glGetIntegerv", "glGetBooleanv", "glGetFloatv", "glIsEnabled")
+
+
+def count_state_queries(monkeypatch) -> list[str]:
+    """Every GL state query made from now on, by name (the calls still reach the driver)."""
+    from guikit.gl import calls as gl_calls_module
+
+    made: list[str] = []
+    namespaces = [gl_calls(True), gl_calls(False), gl_calls_module.default_calls()]
+    for namespace in {id(n): n for n in namespaces}.values():
+        for name in _QUERIES:
+            real = getattr(namespace, name)
+
+            def counted(*args, _real=real, _name=name):
+                made.append(_name)
+                return _real(*args)
+
+            monkeypatch.setattr(namespace, name, counted)
+    return made
+
+
+@pytest.mark.parametrize("cleared", [True, False])
+def test_a_host_that_sets_its_own_state_gets_flushes_without_state_queries(
+        gl_context, target, monkeypatch, cleared) -> None:
+    screen, _ = settings_screen()
+    hud = Label("Score 0", size=12, position=(4, 4))
+    with GLRenderer(preserve_state=False) as renderer:
+        for _ in range(2):  # warm: the layer and the atlas pages exist
+            frame(renderer, target, screen)
+            frame(renderer, target, hud, backdrop=False)
+        made = count_state_queries(monkeypatch)
+        for step in range(3):
+            step_down(screen)
+            hud.text = f"Score {step}"
+            target.use()
+            if cleared:
+                target.clear(HOST)
+            renderer.begin_frame(W, H, cleared=cleared)
+            begin_queries = len(made)
+            renderer.fill_rect((0, 0, W, H), BACKDROP)
+            screen.draw(renderer)
+            renderer.flush()
+            hud.draw(renderer)
+            renderer.end_frame()
+            assert len(made) == begin_queries, f"flushes queried {made[begin_queries:]}"
+            assert renderer.stats.flushes == 2 and renderer.stats.draw_calls > 0
+            assert GL.glGetError() == GL.GL_NO_ERROR
+        assert set(made) <= {"glGetIntegerv"} and len(made) <= 2 * 3, "begin_frame only"
+        shown = target.read().astype(int)
+    expected = reference(target, screen, hud)
+    assert np.abs(shown - expected).max() <= 1
+
+
+def test_the_state_snapshot_is_taken_when_preserving_state(gl_context, target,
+                                                           monkeypatch) -> None:
+    screen, _ = settings_screen()
+    with GLRenderer() as renderer:
+        frame(renderer, target, screen)
+        made = count_state_queries(monkeypatch)
+        step_down(screen)
+        frame(renderer, target, screen)
+        assert len(made) > 10, "the host's state is saved around the flush"

@@ -24,7 +24,9 @@ How it stays fast:
 
 It can live inside someone else's GL context (a pygame OPENGL window, a pysdl2
 app): construction and each flush save the GL state they touch and restore it
-afterwards (`guikit.gl.GLStateSnapshot`).
+afterwards (`guikit.gl.GLStateSnapshot`). A host that sets its own state every
+frame says so with `preserve_state=False`: a flush then makes no state query at
+all (the snapshot is about 40 GL calls, several times a small flush's own work).
 """
 
 from __future__ import annotations
@@ -37,7 +39,7 @@ from OpenGL import GL
 
 from guikit.gl.calls import debug_default, gl_calls
 from guikit.gl.context import require_context
-from guikit.gl.state import GLStateSnapshot, current_draw_framebuffer
+from guikit.gl.state import GLStateSnapshot, current_draw_framebuffer, sample_buffers
 from guikit.render.base import DrawList, Rect, Renderer
 from guikit.render.glatlas import AtlasTextures
 from guikit.render.glcompositor import Compositor
@@ -86,7 +88,9 @@ class GLRenderer(Renderer):
     Args:
         theme: the widgets' theme (guikit's default theme if None).
         preserve_state: save and restore the GL state each flush touches, so the
-            renderer can be embedded in another application's context.
+            renderer can be embedded in another application's context. False: the
+            host sets the state it needs itself, so flushes neither query nor restore
+            any; the frame draws onto the framebuffer bound at `begin_frame`.
         layer_cache: "auto" (the default) chooses per flush between drawing every quad
             and a cached layer repainted where it changed, from what changes there and
             what each costs; True always uses the layer; False always draws directly.
@@ -137,6 +141,9 @@ class GLRenderer(Renderer):
         self._flush_index = 0
         self._size = (1, 1)
         self._cleared = True
+        # preserve_state=False: the host's framebuffer and whether it is multisampled,
+        # queried once per frame in begin_frame (a flush makes no query).
+        self._frame_framebuffer: tuple[int, int] | None = None
         self._last_frame: tuple[tuple[int, int], int] = ((0, 0), 0)
         self._in_frame = False
         self._stats = RenderStats()
@@ -152,6 +159,11 @@ class GLRenderer(Renderer):
         if self._released:
             return
         self._released = True
+        if not self.preserve_state:
+            # The flushes left the program and vertex array bound: a name deleted while
+            # bound lingers, and the host's next snapshot would try to restore it.
+            self.calls.glUseProgram(0)
+            self.calls.glBindVertexArray(0)
         for slot in self._slots:
             slot.release()
         self._slots.clear()
@@ -199,6 +211,21 @@ class GLRenderer(Renderer):
         self._flush_index = 0
         self._frame = _FrameTarget()
         self._in_frame = True
+        if not self.preserve_state:
+            self._frame_framebuffer = (current_draw_framebuffer(), sample_buffers())
+
+    def _host_framebuffer(self) -> int:
+        """The framebuffer the frame draws onto: the bound one, or the one bound at
+        begin_frame when the host sets its own state."""
+        if self._frame_framebuffer is None:
+            return current_draw_framebuffer()
+        return self._frame_framebuffer[0]
+
+    def host_sample_buffers(self) -> int:
+        """GL_SAMPLE_BUFFERS of the host's framebuffer (1 when it is multisampled)."""
+        if self._frame_framebuffer is None:
+            return sample_buffers()
+        return self._frame_framebuffer[1]
 
     def end_frame(self) -> None:
         """Draw what is still queued; the frame's `stats` are complete afterwards.
@@ -242,7 +269,7 @@ class GLRenderer(Renderer):
             slot.shown_on = -1
             return
         if (keep_host and not changed and slot.opaque and not self._atlas_dirty()
-                and slot.shown_on == current_draw_framebuffer()):
+                and slot.shown_on == self._host_framebuffer()):
             # Nothing to draw: not even the GL state needs saving.
             self._stats.quads += len(slot.data)  # type: ignore[arg-type]
             self._stats.kept_flushes += 1
@@ -260,7 +287,7 @@ class GLRenderer(Renderer):
         stats.cleared_pixels += self.compositor.clear_only(slot.bands, self._size,
                                                            self.preserve_state)
         slot.layer_valid = False
-        slot.shown_on = current_draw_framebuffer()
+        slot.shown_on = self._host_framebuffer()
 
     def _draw(self, slot: FlushSlot, old: np.ndarray | None, changed: bool,
               keep_host: bool) -> None:
@@ -269,7 +296,7 @@ class GLRenderer(Renderer):
             state.capture()
             host = state.draw_framebuffer
         else:
-            host = current_draw_framebuffer()
+            host = self._host_framebuffer()
         unchanged: frozenset[str] = frozenset()
         try:
             self._stats.texture_uploads += self.atlas_textures.sync()

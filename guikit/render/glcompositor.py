@@ -129,11 +129,12 @@ class Compositor:
         return cleared
 
     def copy(self, layer: Layer, host_framebuffer: int, rects: Sequence[Rect],
-             size: tuple[int, int]) -> None:
-        """Copy `rects` of an opaque layer onto the host's framebuffer."""
+             size: tuple[int, int], preserve: bool = True) -> None:
+        """Copy `rects` of an opaque layer onto the host's framebuffer (the read
+        framebuffer is put back when `preserve`)."""
         calls = self.calls
         height = size[1]
-        read = get_integer(GL.GL_READ_FRAMEBUFFER_BINDING)
+        read = get_integer(GL.GL_READ_FRAMEBUFFER_BINDING) if preserve else 0
         calls.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, layer.framebuffer.id)
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
         for x, y, w, h in rects:

@@ -29,7 +29,6 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from OpenGL import GL
 
-from guikit.gl.state import sample_buffers
 from guikit.render.base import Rect
 from guikit.render.cost import (
     PathChooser,
@@ -250,7 +249,7 @@ class FlushDrawer:
             self._draw_kept(slot, old if changed else None, host)
         else:
             mode = renderer.layer_cache
-            copy = slot.opaque and sample_buffers() == 0
+            copy = slot.opaque and renderer.host_sample_buffers() == 0
             if isinstance(mode, bool):
                 layered = mode
             else:
@@ -374,7 +373,8 @@ class FlushDrawer:
             stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
         if rects:
             if copy:
-                renderer.compositor.copy(slot.layer, host, rects, size)  # type: ignore
+                renderer.compositor.copy(slot.layer, host, rects, size,  # type: ignore
+                                         renderer.preserve_state)
             else:
                 renderer.compositor.blend(slot.layer, host, rects, size,  # type: ignore
                                           renderer.painter.program.id)
