@@ -383,3 +383,55 @@ def test_the_state_snapshot_is_taken_when_preserving_state(gl_context, target,
         step_down(screen)
         frame(renderer, target, screen)
         assert len(made) > 10, "the host's state is saved around the flush"
+
+
+@pytest.mark.parametrize("clear", [True, False])
+def test_a_caption_change_reuploads_only_that_widgets_rows(gl_context, target, clear) -> None:
+    screen, buttons = settings_screen(rows=8)
+    with GLRenderer(layer_cache=False) as renderer:
+        frame(renderer, target, screen, clear=clear)
+        frame(renderer, target, screen, clear=clear)
+        slot = renderer._slots[0]
+        total = len(slot.data)
+        uploaded = slot.buffer.rows_uploaded
+        for step in range(3):
+            buttons[5].text = f"Value {1 + step}"  # same length, glyphs in the atlas
+            shown = frame(renderer, target, screen, clear=clear)
+            stats = renderer.stats
+            assert stats.vertex_rebuilds == 1 and stats.recorded == 1
+            assert slot.patch_boxes is not None, "patched in place, not rebuilt"
+            sent = slot.buffer.rows_uploaded - uploaded
+            uploaded = slot.buffer.rows_uploaded
+            if clear:  # drawn directly from the buffer: only the button's rows were sent
+                assert 0 < sent <= len(buttons[5].text) + 2 < total / 4
+            else:  # the kept framebuffer repaints the damage from its own small buffer
+                assert sent == 0
+                assert 0 < stats.repainted_quads < total / 4
+        frame(renderer, target, screen, clear=clear)
+        assert renderer.stats.vertex_rebuilds == 0
+        assert slot.buffer.rows_uploaded == uploaded, "an unchanged frame uploads nothing"
+    # (The reference draw re-records everything, so it comes once, at the end.)
+    assert np.abs(shown - reference(target, screen)).max() <= 1
+
+
+def test_a_patched_list_remembers_what_changed_since_a_version() -> None:
+    from guikit.render.quads import QuadList, compose_quads
+
+    def part(value: float, rows: int = 2) -> QuadList:
+        return QuadList(np.full((rows, QUAD_FLOATS), value, np.float32))
+
+    parts = [part(1.0), part(2.0), part(3.0)]
+    composed = compose_quads(parts)
+    start = composed.version
+    assert composed.rows_changed_since(start) == []
+    parts[1] = part(5.0)
+    assert compose_quads(parts, composed, [1]) is composed
+    parts[2] = part(6.0)
+    compose_quads(parts, composed, [2])
+    assert composed.rows_changed_since(start) == [(2, 4), (4, 6)]
+    assert composed.rows_changed_since(start + 1) == [(4, 6)]
+    for _ in range(10):
+        compose_quads(parts, composed, [0])
+    assert composed.rows_changed_since(start) is None, "forgotten: anything may have changed"
+    parts[0] = part(7.0, rows=3)  # a part changed length: a new list
+    assert compose_quads(parts, composed, [0]) is not composed

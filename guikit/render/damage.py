@@ -54,6 +54,11 @@ def damaged_rects(old: np.ndarray, new: np.ndarray, *, max_rects: int = MAX_RECT
     boxes = changed_boxes(old, new)
     if boxes is None:
         return None
+    return rects_of(boxes, max_rects=max_rects)
+
+
+def rects_of(boxes: np.ndarray, *, max_rects: int = MAX_RECTS) -> list[Rect]:
+    """Changed (x0, y0, x1, y1) boxes as the non-overlapping rectangles to repaint."""
     merged = merge_boxes(boxes, max_rects, slack=SLACK)
     return [(a, b, c - a, d - b) for a, b, c, d in merged]
 

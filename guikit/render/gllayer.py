@@ -37,7 +37,14 @@ from guikit.render.cost import (
     quad_area,
     repaint_cost,
 )
-from guikit.render.damage import area, cover_rects, damaged_rects, quads_touching
+from guikit.render.damage import (
+    area,
+    cover_rects,
+    damaged_rects,
+    pixel_boxes,
+    quads_touching,
+    rects_of,
+)
 from guikit.render.glcompositor import Band, Layer
 from guikit.render.glpainter import QuadBuffer
 from guikit.render.quads import (
@@ -134,7 +141,16 @@ class FlushSlot:
 
     def __init__(self, calls: Any, base_instance: bool) -> None:
         self.buffer = QuadBuffer(calls, base_instance)
+        # Damage repaints draw from their own buffer, so `buffer` keeps every quad and a
+        # change re-uploads only the rows it rewrote.
+        self.patch_buffer = QuadBuffer(calls, base_instance)
         self.items: list[Any] = []
+        # Per item: (first row in data, rows) when all its quads are in data, else None.
+        self.spans: list[tuple[int, int] | None] = []
+        # The boxes of the rows a build patched in place (None: diff old and new data).
+        self.patch_boxes: np.ndarray | None = None
+        # Rows of data the buffer does not hold yet (the buffer holds the rest).
+        self.stale_rows: list[tuple[int, int]] = []
         self.data: np.ndarray | None = None
         self.size = (0, 0)
         self.bands: list[Band] = []
@@ -159,15 +175,28 @@ class FlushSlot:
 
     def build(self, items: list[Any], size: tuple[int, int]) -> np.ndarray | None:
         """The flush's quads, or None when they are what the slot already shows."""
-        if self.data is not None and self.size == size and same_items(self.items, items):
-            return None
+        self.patch_boxes = None
+        if self.data is not None and self.size == size:
+            if same_items(self.items, items):
+                return None
+            patched = self._patch(items)
+            if patched is not None:
+                return self.data if patched else None
         arrays = []
+        spans: list[tuple[int, int] | None] = []
+        row = 0
         for item in items:
             if isinstance(item, tuple):
                 drawing, _, dx, dy = item
-                arrays.append(offset_quads(cull(drawing.quads, dx, dy, size), dx, dy))
+                visible = cull(drawing.quads, dx, dy, size)
+                arrays.append(offset_quads(visible, dx, dy))
+                spans.append((row, len(visible)) if len(visible) == len(drawing) else None)
             else:
                 arrays.append(cull(item, 0.0, 0.0, size))
+                spans.append(None)
+            row += len(arrays[-1])
+        self.spans = spans
+        self.stale_rows = []
         if len(arrays) > 1:
             data = np.concatenate(arrays)
         else:
@@ -179,17 +208,72 @@ class FlushSlot:
 
     def show(self, data: np.ndarray, size: tuple[int, int],
              white_uv: tuple[float, float]) -> None:
-        """Take `data` as what the slot shows from now on."""
+        """Take `data` as what the slot shows from now on (the same array, patched in
+        place by `build`, keeps what the buffer holds but the patched rows)."""
+        if data is not self.data:
+            self.buffer_holds_data = False
         self.data = data
         self.size = size
         content_before = self.content
         self.bands, self.content = backdrop_bands(data, size, white_uv)
         content = data[self.content:]
         self.direct = direct_cost(content)
-        self.buffer_holds_data = False
         self._previous_cover = self._cover if content_before == self.content else None
         self._cover = None
         self._area = quad_area(content)
+
+    def _patch(self, items: list[Any]) -> bool | None:
+        """Rewrite in place the rows of `data` that changed, when the only changes are
+        lists that were rewritten in place (a selection moved, a caption kept its length).
+
+        Returns:
+            True when rows changed (`patch_boxes` holds their old and new boxes), False
+            when the items show exactly what the slot does, None when the items changed
+            in another way (the caller builds `data` again).
+        """
+        old_items = self.items
+        if len(old_items) != len(items):
+            return None
+        updates = []
+        for old, new, span in zip(old_items, items, self.spans, strict=True):
+            if not isinstance(new, tuple):
+                if isinstance(old, tuple) or not (old is new or np.array_equal(old, new)):
+                    return None
+                continue
+            if not isinstance(old, tuple) or old[0] is not new[0] or old[2:] != new[2:]:
+                return None
+            if old[1] == new[1]:
+                continue
+            drawing = new[0]
+            rows = drawing.rows_changed_since(old[1])
+            if rows is None or span is None or span[1] != len(drawing):
+                return None
+            updates.extend((span[0], a, b, drawing, new[2], new[3]) for a, b in rows)
+        data = self.data
+        boxes = []
+        for first, a, b, drawing, dx, dy in updates:
+            fresh = offset_quads(drawing.quads[a:b], dx, dy)
+            held = data[first + a:first + b]
+            differ = (held != fresh).any(axis=1)
+            if differ.any():
+                boxes += [held[differ, :4], fresh[differ, :4]]
+                held[:] = fresh
+                self.stale_rows.append((first + a, first + b))
+        self.items = items
+        if not boxes:
+            return False
+        self.patch_boxes = pixel_boxes(np.concatenate(boxes))
+        return True
+
+    def upload(self) -> None:
+        """Make the buffer hold `data`: all of it, or only the rows patched since."""
+        if not self.buffer_holds_data:
+            self.buffer.upload(self.data)  # type: ignore[arg-type]
+            self.buffer_holds_data = True
+        else:
+            for start, stop in self.stale_rows:
+                self.buffer.upload_rows(self.data, start, stop)  # type: ignore[arg-type]
+        self.stale_rows = []
 
     def keep_cover(self, damage: list[Rect]) -> None:
         """Keep the last cover when everything that changed lies inside it (a selection
@@ -226,8 +310,9 @@ class FlushSlot:
         return True
 
     def release(self) -> None:
-        """Delete the slot's buffer and layer."""
+        """Delete the slot's buffers and layer."""
         self.buffer.release()
+        self.patch_buffer.release()
         if self.layer is not None:
             self.layer.release()
 
@@ -266,7 +351,7 @@ class FlushDrawer:
         if old is None:
             return
         slot.layer_valid = False
-        rects = self._damage(old, slot.data)  # type: ignore[arg-type]
+        rects = self._damage(slot, old)
         if rects is None:
             self._draw_direct(slot, host)
             return
@@ -281,9 +366,7 @@ class FlushDrawer:
         stats.direct_flushes += 1
         slot.layer_valid = False
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
-        if not slot.buffer_holds_data:
-            slot.buffer.upload(slot.data)  # type: ignore[arg-type]
-            slot.buffer_holds_data = True
+        slot.upload()
         if slot.bands:
             stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, renderer.size)
         content = slot.data[slot.content:]  # type: ignore[index]
@@ -294,10 +377,13 @@ class FlushDrawer:
                       copy: bool) -> None:
         renderer = self.renderer
         size = renderer.size
-        if slot.ensure_layer(size) or not slot.layer_valid:
+        if slot.ensure_layer(size):
+            renderer.painter.forget_texture()  # making the layer's texture bound it
+            self._repaint_all(slot)
+        elif not slot.layer_valid:
             self._repaint_all(slot)
         elif old is not None:
-            rects = self._damage(old, slot.data)  # type: ignore[arg-type]
+            rects = self._damage(slot, old)
             if rects is None:
                 self._repaint_all(slot)
             elif rects:
@@ -307,10 +393,14 @@ class FlushDrawer:
                 slot.chooser.measured_repaint(repaint_cost(rects, drawn, slot.direct))
         self._composite(slot, host, copy)
 
-    def _damage(self, old: np.ndarray, data: np.ndarray) -> list[Rect] | None:
-        """Rectangles to repaint, or None to repaint everything."""
+    def _damage(self, slot: FlushSlot, old: np.ndarray) -> list[Rect] | None:
+        """Rectangles to repaint, or None to repaint everything: from the rows the build
+        patched when it patched, else from comparing `old` with the new data."""
         width, height = self.renderer.size
-        rects = damaged_rects(old, data)
+        if slot.patch_boxes is not None:
+            rects = rects_of(slot.patch_boxes)
+        else:
+            rects = damaged_rects(old, slot.data)  # type: ignore[arg-type]
         if rects is not None and area(rects) > REPAINT_ALL_SHARE * width * height:
             return None
         return rects
@@ -323,9 +413,7 @@ class FlushDrawer:
         calls.glClear(GL.GL_COLOR_BUFFER_BIT)
         data = slot.data
         if len(data):  # type: ignore[arg-type]
-            if not slot.buffer_holds_data:
-                slot.buffer.upload(data)  # type: ignore[arg-type]
-                slot.buffer_holds_data = True
+            slot.upload()
             renderer.painter.paint(slot.buffer, data, 0, renderer.stats)  # type: ignore
         slot.layer_valid = True
         slot.chooser.measured_repaint(repaint_cost(None, 0, slot.direct))
@@ -339,11 +427,11 @@ class FlushDrawer:
         data = slot.data
         patches = [quads_touching(data, rect) for rect in rects]  # type: ignore[arg-type]
         joined = np.concatenate(patches) if patches else np.zeros((0, QUAD_FLOATS), np.float32)
-        slot.buffer.upload(joined)
-        slot.buffer_holds_data = False
+        slot.patch_buffer.upload(joined)
         height = renderer.size[1]
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
-        calls.glClearColor(0.0, 0.0, 0.0, 0.0)
+        if clear:
+            calls.glClearColor(0.0, 0.0, 0.0, 0.0)
         calls.glEnable(GL.GL_SCISSOR_TEST)
         first = 0
         for rect, patch in zip(rects, patches, strict=True):
@@ -352,7 +440,7 @@ class FlushDrawer:
             if clear:
                 calls.glClear(GL.GL_COLOR_BUFFER_BIT)
             if len(patch):
-                renderer.painter.paint(slot.buffer, patch, first, renderer.stats)
+                renderer.painter.paint(slot.patch_buffer, patch, first, renderer.stats)
             first += len(patch)
         calls.glDisable(GL.GL_SCISSOR_TEST)
         return first
@@ -378,6 +466,7 @@ class FlushDrawer:
             else:
                 renderer.compositor.blend(slot.layer, host, rects, size,  # type: ignore
                                           renderer.painter.program.id)
+                renderer.painter.forget_texture()
             stats.draw_calls += len(rects)
             stats.composited_pixels += int(sum(r[2] * r[3] for r in rects))
         stats.composite_ms += (time.perf_counter() - started) * 1000.0

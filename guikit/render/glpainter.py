@@ -49,6 +49,8 @@ class QuadBuffer:
         self.base_instance = base_instance
         self.pointer_offset = -1
         self.capacity = 0
+        # Quads sent to the buffer so far (the tests read it: a change uploads its rows).
+        self.rows_uploaded = 0
 
     def upload(self, data: np.ndarray) -> None:
         """Replace the buffer's contents with `data` (float32 quads)."""
@@ -56,12 +58,23 @@ class QuadBuffer:
         calls = self.calls
         calls.glBindBuffer(GL.GL_ARRAY_BUFFER, self.buffer.id)
         pointer = ctypes.c_void_p(array.ctypes.data)
+        self.rows_uploaded += len(array)
         if array.nbytes > self.capacity:
             calls.glBufferData(GL.GL_ARRAY_BUFFER, array.nbytes, pointer, GL.GL_DYNAMIC_DRAW)
             self.capacity = array.nbytes
         elif array.nbytes:
             calls.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, array.nbytes, pointer)
         # The attribute pointers name the buffer object, not its storage: they stay valid.
+
+    def upload_rows(self, data: np.ndarray, start: int, stop: int) -> None:
+        """Replace quads [start, stop) of what the buffer holds with those rows of `data`."""
+        rows = np.ascontiguousarray(data[start:stop], dtype=np.float32)
+        if not rows.nbytes:
+            return
+        self.calls.glBindBuffer(GL.GL_ARRAY_BUFFER, self.buffer.id)
+        self.calls.glBufferSubData(GL.GL_ARRAY_BUFFER, start * STRIDE, rows.nbytes,
+                                   ctypes.c_void_p(rows.ctypes.data))
+        self.rows_uploaded += stop - start
 
     def draw(self, first: int, count: int) -> None:
         """Draw `count` quads starting at quad `first` of the buffer."""
@@ -109,6 +122,7 @@ class QuadPainter:
         self.program["u_atlas"] = 0
         self._viewport_location = GL.glGetUniformLocation(self.program.id, "u_viewport")
         self._atlas_scale_location = GL.glGetUniformLocation(self.program.id, "u_atlas_scale")
+        self.forget_texture()
 
     def prepare(self, size: tuple[int, int], host: GLStateSnapshot | None = None
                 ) -> frozenset[str]:
@@ -142,6 +156,7 @@ class QuadPainter:
             kept.add("blend")
         calls.glUseProgram(self.program.id)
         calls.glUniform2f(self._viewport_location, float(width), float(height))
+        self.forget_texture()
         if host is None or host.viewport != (0, 0, width, height):
             calls.glViewport(0, 0, width, height)
         else:
@@ -153,13 +168,21 @@ class QuadPainter:
         calls = self.calls
         for first, count, page in batches(data):
             texture = self.atlas.texture(page)
-            calls.glActiveTexture(GL.GL_TEXTURE0)
-            calls.glBindTexture(GL.GL_TEXTURE_2D, texture.id)
-            calls.glUniform2f(self._atlas_scale_location, 1.0 / texture.width,
-                              1.0 / texture.height)
+            if texture is not self._bound:
+                # Damage repaints draw rectangle after rectangle from one page: bind it once.
+                calls.glActiveTexture(GL.GL_TEXTURE0)
+                calls.glBindTexture(GL.GL_TEXTURE_2D, texture.id)
+                calls.glUniform2f(self._atlas_scale_location, 1.0 / texture.width,
+                                  1.0 / texture.height)
+                self._bound = texture
             buffer.draw(base + first, count)
             stats.draw_calls += 1
             stats.repainted_quads += count
+
+    def forget_texture(self) -> None:
+        """Say that unit 0's texture or the program changed since the last `paint` (the
+        next one binds its page again)."""
+        self._bound: object | None = None
 
     def release(self) -> None:
         """Delete the program."""
