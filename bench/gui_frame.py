@@ -23,6 +23,8 @@ The screens:
   over a frame the host cleared (as over a 3D view); no backdrop.
 * text1: one Label of about 30 characters changing every frame (Python-side
   cost of a text change and its redraw).
+* ".own" rows: the same with `GLRenderer(preserve_state=False)`, a host that sets
+  its own GL state (no state snapshot around a flush).
 * settings40: a 40-row settings screen in a layout box anchored at the centre
   of the window: unchanged, the selection moved (Down key), one caption changed.
   Built with `guikit.VBox`/`guikit.HBox` when this guikit has them, else with
@@ -118,6 +120,11 @@ class _GuikitBench:
         self.renderer_type = GLRenderer
         # An older guikit had no way to say the host did not clear.
         self.can_keep = "cleared" in inspect.signature(GLRenderer.begin_frame).parameters
+        # A host that sets its own GL state (preserve_state=False): measured where this
+        # guikit's flushes then skip the state snapshot (an older one still queried).
+        from guikit.render import gl as gl_module
+
+        self.can_own = hasattr(gl_module.GLRenderer, "host_sample_buffers")
 
     def close(self) -> None:
         self.target.release()
@@ -268,6 +275,11 @@ def _guikit_settings(bench: _GuikitBench, out: dict) -> None:
         out[f"settings30.hover{suffix}"] = bench.measure([screen], update=hover, clear=clear,
                                                          renderer=renderer)
         renderer.release()
+    if bench.can_keep and bench.can_own:
+        owned = bench.renderer_type(preserve_state=False)
+        out["settings30.hover.kept.own"] = bench.measure([screen], update=hover, clear=False,
+                                                         renderer=owned)
+        owned.release()
 
 
 def _guikit_hud(bench: _GuikitBench, out: dict) -> None:
@@ -295,6 +307,12 @@ def _guikit_text(bench: _GuikitBench, out: dict) -> None:
 
     out["text1.changing"] = bench.measure([root], update=change, backdrop=False)
     out["text1.unchanged"] = bench.measure([root], backdrop=False)
+    if bench.can_own:
+        for case, update in (("changing", change), ("unchanged", None)):
+            owned = bench.renderer_type(preserve_state=False)
+            out[f"text1.{case}.own"] = bench.measure([root], update=update, backdrop=False,
+                                                     renderer=owned)
+            owned.release()
 
 
 def _vbox_settings(rows: int):
@@ -350,6 +368,12 @@ def _guikit_settings40(bench: _GuikitBench, out: dict) -> None:
             out[f"settings40.{case}.kept"] = bench.measure([screen], update=update, clear=False,
                                                            renderer=renderer)
     renderer.release()
+    if bench.can_keep and bench.can_own:
+        owned = bench.renderer_type(preserve_state=False)
+        for case, update in (("moved", move), ("caption", caption)):
+            out[f"settings40.{case}.kept.own"] = bench.measure(
+                [screen], update=update, clear=False, renderer=owned)
+        owned.release()
 
 
 def _guikit_empty(bench: _GuikitBench, out: dict) -> None:
@@ -522,15 +546,20 @@ _ROWS = (
     ("settings30.unchanged.kept", "settings 30 rows, unchanged, host keeps"),
     ("settings30.hover", "settings 30 rows, hover moves, host clears"),
     ("settings30.hover.kept", "settings 30 rows, hover moves, host keeps"),
+    ("settings30.hover.kept.own", "  the same, preserve_state=False"),
     ("hud12.changing", "HUD 12 labels changing, cleared frame"),
     ("text1.changing", "one 30-char label changing"),
     ("text1.unchanged", "one 30-char label unchanged"),
+    ("text1.changing.own", "  changing, preserve_state=False"),
+    ("text1.unchanged.own", "  unchanged, preserve_state=False"),
     ("settings40.unchanged", "VBox 40 rows, unchanged, host clears"),
     ("settings40.unchanged.kept", "VBox 40 rows, unchanged, host keeps"),
     ("settings40.moved", "VBox 40 rows, selection moved, host clears"),
     ("settings40.moved.kept", "VBox 40 rows, selection moved, host keeps"),
     ("settings40.caption", "VBox 40 rows, caption changed, host clears"),
     ("settings40.caption.kept", "VBox 40 rows, caption changed, host keeps"),
+    ("settings40.moved.kept.own", "  moved, host keeps, preserve_state=False"),
+    ("settings40.caption.kept.own", "  caption, host keeps, preserve_state=False"),
     ("empty.backdrop", "empty frame, backdrop fill"),
     ("empty.nothing", "empty frame, nothing drawn"),
     ("floor.clear+finish", "floor: glClear + glFinish"),
@@ -538,7 +567,7 @@ _ROWS = (
 
 
 def _peer_key(key: str) -> str:
-    return key.removesuffix(".kept").removesuffix(".no-cache")
+    return key.removesuffix(".own").removesuffix(".kept").removesuffix(".no-cache")
 
 
 def report(ours: dict, peer: dict, rounds: int, frames: int) -> None:
@@ -565,8 +594,11 @@ def report(ours: dict, peer: dict, rounds: int, frames: int) -> None:
                 print(f"{key}: {ours[key]['ms'] / floor:.2f}x the glClear + glFinish floor "
                       f"(target <= 1.3x)")
     if "text1.changing" in ours:
+        own = ours.get("text1.changing.own")
         print(f"one label's text change + redraw, Python-side: "
-              f"{ours['text1.changing']['python_ms']:.3f} ms (target <= 0.1 ms)")
+              f"{ours['text1.changing']['python_ms']:.3f} ms"
+              + (f", {own['python_ms']:.3f} ms with preserve_state=False" if own else "")
+              + " (target <= 0.1 ms)")
     if "buttons1000.unchanged" in ours:
         print(f"1,000 buttons, Python-side unchanged frame: "
               f"{ours['buttons1000.unchanged']['python_ms']:.3f} ms CPU, "
