@@ -71,6 +71,8 @@ if TYPE_CHECKING:
 REPAINT_ALL_SHARE = 0.5
 # An opaque layer whose UI covers this share of the viewport is copied whole.
 WHOLE_COPY_SHARE = 0.5
+# More rewritten row ranges than this in one flush are rebuilt, not patched.
+_PATCH_RANGES = 4
 # Only the first quads can make a backdrop: a long list of quads is not scanned.
 _BACKDROP_SCAN = 64
 
@@ -249,6 +251,8 @@ class FlushSlot:
             if rows is None or span is None or span[1] != len(drawing):
                 return None
             updates.extend((span[0], a, b, drawing, new[2], new[3]) for a, b in rows)
+        if len(updates) > _PATCH_RANGES:
+            return None  # many small changes (a HUD): one rebuild costs less
         data = self.data
         boxes = []
         for first, a, b, drawing, dx, dy in updates:
@@ -266,12 +270,17 @@ class FlushSlot:
         return True
 
     def upload(self) -> None:
-        """Make the buffer hold `data`: all of it, or only the rows patched since."""
+        """Make the buffer hold `data`: all of it, or only the rows patched since (one
+        span of rows when they are many: each upload is a call)."""
+        stale = self.stale_rows
         if not self.buffer_holds_data:
             self.buffer.upload(self.data)  # type: ignore[arg-type]
             self.buffer_holds_data = True
+        elif len(stale) > 2:
+            self.buffer.upload_rows(self.data, min(a for a, _ in stale),  # type: ignore
+                                    max(b for _, b in stale))
         else:
-            for start, stop in self.stale_rows:
+            for start, stop in stale:
                 self.buffer.upload_rows(self.data, start, stop)  # type: ignore[arg-type]
         self.stale_rows = []
 
