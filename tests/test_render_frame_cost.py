@@ -435,3 +435,35 @@ def test_a_patched_list_remembers_what_changed_since_a_version() -> None:
     assert composed.rows_changed_since(start) is None, "forgotten: anything may have changed"
     parts[0] = part(7.0, rows=3)  # a part changed length: a new list
     assert compose_quads(parts, composed, [0]) is not composed
+
+
+def read_quads(buffer, count: int) -> np.ndarray:
+    """The first `count` quads a QuadBuffer holds, read back from GL."""
+    import ctypes
+
+    out = np.empty((count, QUAD_FLOATS), np.float32)
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, buffer.buffer.id)
+    GL.glGetBufferSubData(GL.GL_ARRAY_BUFFER, 0, out.nbytes, out.ctypes.data_as(ctypes.c_void_p))
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
+    return out
+
+
+@pytest.mark.parametrize("clear", [True, False])
+def test_a_damage_repaint_clears_a_one_colour_backdrop_instead_of_drawing_it(
+        gl_context, target, clear) -> None:
+    screen, buttons = settings_screen()
+    with GLRenderer(layer_cache=True) as renderer:
+        frame(renderer, target, screen, clear=clear)
+        frame(renderer, target, screen, clear=clear)
+        step_down(screen)
+        shown = frame(renderer, target, screen, clear=clear)
+        stats = renderer.stats
+        assert stats.vertex_rebuilds == 1 and 0 < stats.repainted_quads < stats.quads / 3
+        slot = renderer._slots[0]
+        assert slot.opaque and slot.content == 1
+        repainted = read_quads(slot.patch_buffer, stats.repainted_quads)
+        window_sized = (repainted[:, 2] >= W) & (repainted[:, 3] >= H)
+        assert not window_sized.any(), "the backdrop was drawn as a quad"
+        assert buttons[1].is_selected
+    assert not (shown[..., :3] == (255, 0, 255)).all(axis=-1).any(), "no host colour shows"
+    assert np.abs(shown - reference(target, screen)).max() <= 1

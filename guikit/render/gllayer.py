@@ -418,29 +418,44 @@ class FlushDrawer:
         renderer = self.renderer
         calls = renderer.calls
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, slot.layer.framebuffer.id)  # type: ignore
-        calls.glClearColor(0.0, 0.0, 0.0, 0.0)
-        calls.glClear(GL.GL_COLOR_BUFFER_BIT)
-        data = slot.data
-        if len(data):  # type: ignore[arg-type]
+        if slot.bands:
+            # The backdrop as clears, not a window-sized quad through the UI shader (on
+            # llvmpipe that quad alone costs tens of milliseconds).
+            renderer.compositor.clear_bands(slot.bands, renderer.size)
+        else:
+            calls.glClearColor(0.0, 0.0, 0.0, 0.0)
+            calls.glClear(GL.GL_COLOR_BUFFER_BIT)
+        content = slot.data[slot.content:]  # type: ignore[index]
+        if len(content):
             slot.upload()
-            renderer.painter.paint(slot.buffer, data, 0, renderer.stats)  # type: ignore
+            renderer.painter.paint(slot.buffer, content, slot.content, renderer.stats)
         slot.layer_valid = True
         slot.chooser.measured_repaint(repaint_cost(None, 0, slot.direct))
 
     def _paint_rects(self, slot: FlushSlot, framebuffer: int, rects: list[Rect], *,
                      clear: bool) -> int:
         """Repaint `rects` of `framebuffer` from the quads touching each, scissored to it
-        (cleared to transparent first when `clear`); returns the quads drawn."""
+        (cleared to transparent first when `clear`); returns the quads drawn.
+
+        Under a one-colour backdrop each rectangle is cleared to it instead of drawing
+        the backdrop's quad there: a clear costs nearly nothing, the quad a blended
+        rectangle's worth of shading (a third of a small repaint on llvmpipe)."""
         renderer = self.renderer
         calls = renderer.calls
         data = slot.data
+        height = renderer.size[1]
+        colour = (0.0, 0.0, 0.0, 0.0)
+        bands = slot.bands
+        if len(bands) == 1 and bands[0][0] == 0 and bands[0][1] == height:
+            data = data[slot.content:]  # type: ignore[index]
+            colour = bands[0][2]
+            clear = True
         patches = [quads_touching(data, rect) for rect in rects]  # type: ignore[arg-type]
         joined = np.concatenate(patches) if patches else np.zeros((0, QUAD_FLOATS), np.float32)
         slot.patch_buffer.upload(joined)
-        height = renderer.size[1]
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
         if clear:
-            calls.glClearColor(0.0, 0.0, 0.0, 0.0)
+            calls.glClearColor(*colour)
         calls.glEnable(GL.GL_SCISSOR_TEST)
         first = 0
         for rect, patch in zip(rects, patches, strict=True):

@@ -20,7 +20,9 @@ class RenderStats:
         composited_pixels: pixels a layer composite wrote to the host's framebuffer
             (copied or blended); 0 when no layer was composited.
         cleared_pixels: pixels of the host's framebuffer set by a clear (a backdrop
-            drawn as a clear instead of a blended quad).
+            drawn as a clear instead of a blended quad). The scissored clears with
+            which a damage repaint puts back a one-colour backdrop are part of that
+            repaint (`repainted_quads`), not counted here.
         direct_flushes: flushes drawn straight onto the host's framebuffer, without a
             cached layer (the layer would cost more for what changes there).
         kept_flushes: flushes whose UI the host's framebuffer still held (`cleared=False`):
