@@ -319,3 +319,151 @@ def test_every_path_leaves_the_hosts_gl_state_as_it_was(gl_context, target) -> N
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
         other.release()
+
+
+_QUERIES = ("glGetIntegerv", "glGetBooleanv", "glGetFloatv", "glIsEnabled")
+
+
+def count_state_queries(monkeypatch) -> list[str]:
+    """Every GL state query made from now on, by name (the calls still reach the driver)."""
+    from guikit.gl import calls as gl_calls_module
+
+    made: list[str] = []
+    namespaces = [gl_calls(True), gl_calls(False), gl_calls_module.default_calls()]
+    for namespace in {id(n): n for n in namespaces}.values():
+        for name in _QUERIES:
+            real = getattr(namespace, name)
+
+            def counted(*args, _real=real, _name=name):
+                made.append(_name)
+                return _real(*args)
+
+            monkeypatch.setattr(namespace, name, counted)
+    return made
+
+
+@pytest.mark.parametrize("cleared", [True, False])
+def test_a_host_that_sets_its_own_state_gets_flushes_without_state_queries(
+        gl_context, target, monkeypatch, cleared) -> None:
+    screen, _ = settings_screen()
+    hud = Label("Score 0", size=12, position=(4, 4))
+    with GLRenderer(preserve_state=False) as renderer:
+        for _ in range(2):  # warm: the layer and the atlas pages exist
+            frame(renderer, target, screen)
+            frame(renderer, target, hud, backdrop=False)
+        made = count_state_queries(monkeypatch)
+        for step in range(3):
+            step_down(screen)
+            hud.text = f"Score {step}"
+            target.use()
+            if cleared:
+                target.clear(HOST)
+            renderer.begin_frame(W, H, cleared=cleared)
+            begin_queries = len(made)
+            renderer.fill_rect((0, 0, W, H), BACKDROP)
+            screen.draw(renderer)
+            renderer.flush()
+            hud.draw(renderer)
+            renderer.end_frame()
+            assert len(made) == begin_queries, f"flushes queried {made[begin_queries:]}"
+            assert renderer.stats.flushes == 2 and renderer.stats.draw_calls > 0
+            assert GL.glGetError() == GL.GL_NO_ERROR
+        assert set(made) <= {"glGetIntegerv"} and len(made) <= 2 * 3, "begin_frame only"
+        shown = target.read().astype(int)
+    expected = reference(target, screen, hud)
+    assert np.abs(shown - expected).max() <= 1
+
+
+def test_the_state_snapshot_is_taken_when_preserving_state(gl_context, target,
+                                                           monkeypatch) -> None:
+    screen, _ = settings_screen()
+    with GLRenderer() as renderer:
+        frame(renderer, target, screen)
+        made = count_state_queries(monkeypatch)
+        step_down(screen)
+        frame(renderer, target, screen)
+        assert len(made) > 10, "the host's state is saved around the flush"
+
+
+@pytest.mark.parametrize("clear", [True, False])
+def test_a_caption_change_reuploads_only_that_widgets_rows(gl_context, target, clear) -> None:
+    screen, buttons = settings_screen(rows=8)
+    with GLRenderer(layer_cache=False) as renderer:
+        frame(renderer, target, screen, clear=clear)
+        frame(renderer, target, screen, clear=clear)
+        slot = renderer._slots[0]
+        total = len(slot.data)
+        uploaded = slot.buffer.rows_uploaded
+        for step in range(3):
+            buttons[5].text = f"Value {1 + step}"  # same length, glyphs in the atlas
+            shown = frame(renderer, target, screen, clear=clear)
+            stats = renderer.stats
+            assert stats.vertex_rebuilds == 1 and stats.recorded == 1
+            assert slot.patch_boxes is not None, "patched in place, not rebuilt"
+            sent = slot.buffer.rows_uploaded - uploaded
+            uploaded = slot.buffer.rows_uploaded
+            if clear:  # drawn directly from the buffer: only the button's rows were sent
+                assert 0 < sent <= len(buttons[5].text) + 2 < total / 4
+            else:  # the kept framebuffer repaints the damage from its own small buffer
+                assert sent == 0
+                assert 0 < stats.repainted_quads < total / 4
+        frame(renderer, target, screen, clear=clear)
+        assert renderer.stats.vertex_rebuilds == 0
+        assert slot.buffer.rows_uploaded == uploaded, "an unchanged frame uploads nothing"
+    # (The reference draw re-records everything, so it comes once, at the end.)
+    assert np.abs(shown - reference(target, screen)).max() <= 1
+
+
+def test_a_patched_list_remembers_what_changed_since_a_version() -> None:
+    from guikit.render.quads import QuadList, compose_quads
+
+    def part(value: float, rows: int = 2) -> QuadList:
+        return QuadList(np.full((rows, QUAD_FLOATS), value, np.float32))
+
+    parts = [part(1.0), part(2.0), part(3.0)]
+    composed = compose_quads(parts)
+    start = composed.version
+    assert composed.rows_changed_since(start) == []
+    parts[1] = part(5.0)
+    assert compose_quads(parts, composed, [1]) is composed
+    parts[2] = part(6.0)
+    compose_quads(parts, composed, [2])
+    assert composed.rows_changed_since(start) == [(2, 4), (4, 6)]
+    assert composed.rows_changed_since(start + 1) == [(4, 6)]
+    for _ in range(10):
+        compose_quads(parts, composed, [0])
+    assert composed.rows_changed_since(start) is None, "forgotten: anything may have changed"
+    parts[0] = part(7.0, rows=3)  # a part changed length: a new list
+    assert compose_quads(parts, composed, [0]) is not composed
+
+
+def read_quads(buffer, count: int) -> np.ndarray:
+    """The first `count` quads a QuadBuffer holds, read back from GL."""
+    import ctypes
+
+    out = np.empty((count, QUAD_FLOATS), np.float32)
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, buffer.buffer.id)
+    GL.glGetBufferSubData(GL.GL_ARRAY_BUFFER, 0, out.nbytes, out.ctypes.data_as(ctypes.c_void_p))
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
+    return out
+
+
+@pytest.mark.parametrize("clear", [True, False])
+def test_a_damage_repaint_clears_a_one_colour_backdrop_instead_of_drawing_it(
+        gl_context, target, clear) -> None:
+    screen, buttons = settings_screen()
+    with GLRenderer(layer_cache=True) as renderer:
+        frame(renderer, target, screen, clear=clear)
+        frame(renderer, target, screen, clear=clear)
+        step_down(screen)
+        shown = frame(renderer, target, screen, clear=clear)
+        stats = renderer.stats
+        assert stats.vertex_rebuilds == 1 and 0 < stats.repainted_quads < stats.quads / 3
+        slot = renderer._slots[0]
+        assert slot.opaque and slot.content == 1
+        repainted = read_quads(slot.patch_buffer, stats.repainted_quads)
+        window_sized = (repainted[:, 2] >= W) & (repainted[:, 3] >= H)
+        assert not window_sized.any(), "the backdrop was drawn as a quad"
+        assert buttons[1].is_selected
+    assert not (shown[..., :3] == (255, 0, 255)).all(axis=-1).any(), "no host colour shows"
+    assert np.abs(shown - reference(target, screen)).max() <= 1
