@@ -26,7 +26,8 @@ def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNam
 
     Returns:
         A namespace with `bindings` (loaded, or the defaults), `bindings_path`,
-        `fonts` ("regular" and "bold") and `textures`.
+        `preferences` (the Settings screen's values, loaded or the defaults) and
+        `preferences_path`, `fonts` ("regular" and "bold") and `textures`.
     """
     from guikit.resources import FontHolder, TextureHolder
     from guikit.text.font import default_font
@@ -39,17 +40,19 @@ def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNam
     fonts = FontHolder()
     fonts.insert("regular", default_font())
     fonts.insert("bold", default_font(bold=True))
-    return SimpleNamespace(
+    context = SimpleNamespace(
         bindings=actions.load_bindings(path),
         bindings_path=path,
         fonts=fonts,
         textures=TextureHolder(),
     )
+    states_module("settings_apply").load_into(context, config_dir)
+    return context
 
 
 def build_app(
     headless: bool | None = True,
-    size: tuple[int, int] = (1280, 720),
+    size: tuple[int, int] | None = None,
     config_dir: str | os.PathLike[str] | None = None,
     *,
     vsync: bool | None = None,
@@ -58,9 +61,11 @@ def build_app(
 
     Args:
         headless: True renders offscreen; None does so only when there is no display.
-        size: the window size.
-        config_dir: where key bindings are kept (see `build_context`).
-        vsync: wait for the display's refresh; by default only with a window on screen.
+        size: the window size; by default the saved resolution on screen, 1280x720
+            offscreen.
+        config_dir: where key bindings and settings are kept (see `build_context`).
+        vsync: wait for the display's refresh; by default only with a window on
+            screen, and only when the saved setting says so.
 
     Returns:
         The Application; its `.stack` holds the "title" state and its `.context`
@@ -83,8 +88,14 @@ def build_app(
     states = states_module()
 
     context = build_context(config_dir)
+    on_screen = choose_video_driver(headless) != "offscreen"
+    prefs = context.preferences
+    if size is None:
+        size = prefs.window_size() if on_screen else (1280, 720)
+    wanted_vsync = on_screen if vsync is None else vsync
     app = Application(WINDOW_TITLE, size, headless=headless,
-                      vsync=not headless if vsync is None else vsync, context=context)
+                      vsync=wanted_vsync and prefs.vsync, context=context)
+    states_module("settings_apply").apply_at_start(app)
     # Offscreen nobody watches the clock: one update per frame makes runs repeatable.
     app.fixed_step_per_frame = app.window.headless
     states.register_states(app.stack)

@@ -75,8 +75,9 @@ def build_parser() -> argparse.ArgumentParser:
                         help="run N frames of the title screen, then exit")
     parser.add_argument("--screenshot", type=Path, metavar="PATH",
                         help="save the last frame as a PNG (the folder must exist)")
-    parser.add_argument("--size", type=parse_size, default=(1280, 720), metavar="WxH",
-                        help="window size (default 1280x720)")
+    parser.add_argument("--size", type=parse_size, default=None, metavar="WxH",
+                        help="window size (default: the resolution saved in Settings, "
+                             "1280x720 offscreen)")
     parser.add_argument("--config-dir", type=Path, metavar="DIR",
                         help="where key bindings and settings are saved "
                              "(default: the user config folder)")

@@ -63,7 +63,8 @@ class Tour:
         return path
 
     def play(self) -> list[Path]:
-        """Title, menu, settings (rebind Move Forward), game, pause, menu, exit."""
+        """Title, menu, settings (rebind Move Forward; each tab), game, pause (and its
+        back-to-menu question), menu, exit."""
         app = self.app
         bindings = app.context.bindings
         app.run(frames=SETTLE_FRAMES)
@@ -77,6 +78,10 @@ class Tour:
         new_key = Key.J if bindings.key_for(Action.MOVE_FORWARD) != Key.J else Key.W
         self.tap(new_key)
         self.shot("settings-rebound")
+        self.tap(Key.E)  # the next tab: Graphics
+        self.shot("settings-graphics")
+        self.tap(Key.E)  # Audio
+        self.shot("settings-audio")
         self.tap(Key.ESCAPE)  # back to the menu, where Settings is still selected
         self.tap(Key.UP)
         self.tap(Key.RETURN)  # Play
@@ -87,7 +92,10 @@ class Tour:
         app.run(frames=SETTLE_FRAMES)
         self.shot("pause")
         self.tap(Key.DOWN)
-        self.tap(Key.RETURN)  # Back to menu
+        self.tap(Key.DOWN)
+        self.tap(Key.RETURN)  # Back to menu: a dialog asks first
+        self.shot("pause-confirm")
+        self.tap(Key.RETURN)  # its first button: Back to menu
         self.shot("menu-again")
         self.tap(Key.DOWN)
         self.tap(Key.DOWN)

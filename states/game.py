@@ -25,7 +25,7 @@ from guikit.events import (
 )
 from guikit.scene.camera import FlyCamera
 
-from . import look
+from . import look, settings_apply
 from .actions import Action
 from .game_scene import GameScene
 
@@ -62,6 +62,9 @@ class GameState(State):
         self.clock = 0.0
         self.keys_down: set[Key] = set()
         self._view = GameScene(context)
+        # AO mode and quality, render scale, field of view: the Settings screen's, now
+        # and whenever they change (also from Settings opened over the pause).
+        settings_apply.attach_game(context, self._view, self.camera)
         self._drag_from: tuple[float, float] | None = None
 
     def handle_event(self, event: Event) -> bool:

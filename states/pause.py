@@ -1,24 +1,36 @@
-"""The "pause" state: a dark overlay over the frozen game, Resume and Back to menu."""
+"""The "pause" state: a dark overlay over the frozen game; Resume, Settings, Back to menu.
+
+Settings opened here comes back here (it is pushed above the pause and pops
+itself). Back to menu asks first, in a Dialog: the round would be lost.
+"""
 
 from __future__ import annotations
 
 from typing import Any
 
-from guikit import Spacer, State, StateStack
+from guikit import Dialog, Spacer, State, StateStack
 from guikit.events import Event, Key, KeyPressed
 
-from . import look
+from . import look, ui_scale
 
 OVERLAY_ALPHA = 150
 """The book's overlay: black at alpha 150 of 255 over the whole view."""
+
+QUIT_TITLE = "Leave this game?"
+QUIT_TEXT = "The round in progress will be lost."
+QUIT_YES, QUIT_NO = "Back to menu", "Keep playing"
 
 
 class PauseState(State):
     """Freezes the game beneath it (update returns False) while it stays drawn.
 
-    Resume or Escape (pressed, as in the book) pops; "Back to menu" clears the
+    Resume or Escape (pressed, as in the book) pops; Settings pushes "settings"
+    above the pause; "Back to menu" asks in a Dialog, and its yes clears the
     stack and pushes "menu". Keys held in the game when pausing do nothing here:
     the menu acts on presses, and a release whose press it never saw is ignored.
+
+    Attributes:
+        dialog: the open confirmation Dialog, or None.
     """
 
     opaque = False
@@ -29,17 +41,39 @@ class PauseState(State):
         self.heading = self.screen.pack(look.heading(context, "Game Paused"))
         self._gap = self.screen.pack(Spacer())
         self.container = self.screen.pack(look.menu_buttons(
-            context, (("Resume", self._resume), ("Back to menu", self._back_to_menu))))
+            context, (("Resume", self._resume), ("Settings", self._settings),
+                      ("Back to menu", self._confirm_back_to_menu))))
         self.buttons = {button.text: button for button in self.container.children}
+        self.dialog: Dialog | None = None
+        self._theme = ui_scale.ThemeSwap()
         self._laid_out_for: tuple[int, int] | None = None
         self._layout()
 
     def _resume(self) -> None:
         self.request_stack_pop()
 
+    def _settings(self) -> None:
+        self.request_stack_push("settings")
+
+    def _confirm_back_to_menu(self) -> None:
+        self.dialog = Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
+                             on_choice=self._answered).open(over=self.screen)
+
+    def _answered(self, choice: str) -> None:
+        self.dialog = None
+        if choice == QUIT_YES:
+            self._back_to_menu()
+        else:
+            self.buttons["Back to menu"].grab_focus()
+
     def _back_to_menu(self) -> None:
         self.request_state_clear()
         self.request_stack_push("menu")
+
+    @property
+    def dialog_open(self) -> bool:
+        """True while the confirmation is asked."""
+        return self.dialog is not None and self.dialog.is_open
 
     def _layout(self) -> None:
         size = look.screen_size(self.context)
@@ -50,13 +84,17 @@ class PauseState(State):
         self.heading.text_size = look.scaled_text(70, height)
         self._gap.size = (0, look.scaled(56, height))
         look.fit_menu_buttons(self.container, height)
+        # The dialog reads its sizes from the theme: scaled to the window, as Settings is.
+        self.screen.theme = ui_scale.scaled_theme(_base_theme(), height)
         self.screen.window_size = size
         self.screen.layout()
 
     def handle_event(self, event: Event) -> bool:
-        """Escape resumes; the buttons take the rest; the game sees nothing."""
+        """Escape resumes (unless the dialog asks); the widgets take the rest; the game
+        sees nothing."""
         self._layout()
-        if isinstance(event, KeyPressed) and event.key == Key.ESCAPE and not event.repeat:
+        if isinstance(event, KeyPressed) and event.key == Key.ESCAPE and not event.repeat \
+                and not self.dialog_open:
             self._resume()
         else:
             self.screen.handle_event(event)
@@ -71,7 +109,21 @@ class PauseState(State):
         self._layout()
         width, height = look.screen_size(self.context)
         look.fill(renderer, (0, 0, width, height), (0.0, 0.0, 0.0, OVERLAY_ALPHA / 255.0))
+        if self.dialog_open:
+            self._theme.use(renderer, height)
+        else:
+            self._theme.restore()
         self.screen.draw(renderer)
 
+    def on_destroy(self) -> None:
+        """Give the renderer its own theme back."""
+        self._theme.restore()
 
-__all__ = ["OVERLAY_ALPHA", "PauseState"]
+
+def _base_theme() -> Any:
+    from guikit.theme import Theme
+
+    return Theme.default()
+
+
+__all__ = ["OVERLAY_ALPHA", "QUIT_NO", "QUIT_TEXT", "QUIT_TITLE", "QUIT_YES", "PauseState"]

@@ -32,12 +32,13 @@ FORMAT_VERSION = 1
 AO_QUALITIES = ("low", "medium", "high")
 """AO quality levels, cheapest first (see `AO_QUALITY_PARAMS`)."""
 
-AO_QUALITY_PARAMS: dict[str, dict[str, int]] = {
-    "low": {"sample_count": 8, "gtao_steps": 4, "gtao_slices": 2},
-    "medium": {"sample_count": 14, "gtao_steps": 8, "gtao_slices": 3},
-    "high": {"sample_count": 26, "gtao_steps": 12, "gtao_slices": 4},
+AO_QUALITY_PARAMS: dict[str, dict[str, float]] = {
+    "low": {"sample_count": 8, "gtao_steps": 4, "gtao_slices": 2, "resolution_scale": 0.5},
+    "medium": {"sample_count": 14, "gtao_steps": 8, "gtao_slices": 3, "resolution_scale": 0.5},
+    "high": {"sample_count": 14, "gtao_steps": 12, "gtao_slices": 4, "resolution_scale": 1.0},
 }
-"""The AO parameters each quality level sets ("medium" is the scene's default)."""
+"""The AO parameters each quality level sets ("medium" is the scene's default; every value
+lies within its `guikit.scene.params.SPECS` range, so none is clamped on the way in)."""
 
 RESOLUTIONS = ("640x360", "960x540", "1280x720", "1600x900", "1920x1080", "2560x1440")
 """Window sizes the Graphics tab offers."""
@@ -92,7 +93,7 @@ class Preferences:
         vsync: wait for the display's refresh.
         fullscreen: a borderless fullscreen window.
         resolution: the window size "WxH" when not fullscreen.
-        fov: vertical field of view in degrees, 50..100.
+        fov: vertical field of view in degrees, 30..100 (45 is the camera's default).
         mouse_sensitivity: mouse-look speed, 0.2..3 (1 is the default speed).
         mouse_capture: captured-mouse look (relative mouse mode) instead of dragging.
         show_frame_time: the HUD's frame-time readout.
@@ -199,7 +200,7 @@ _CHECKS: dict[str, Callable[[Any], Any]] = {
     "vsync": _flag,
     "fullscreen": _flag,
     "resolution": _choice(RESOLUTIONS),
-    "fov": _number(50.0, 100.0),
+    "fov": _number(30.0, 100.0),
     "mouse_sensitivity": _number(0.2, 3.0),
     "mouse_capture": _flag,
     "show_frame_time": _flag,

@@ -1,63 +1,64 @@
-"""The "settings" state: rebind the player's keys and gamepad buttons, after the book's.
+"""The "settings" state: Controls, Graphics and Audio tabs.
 
-Each action has a toggle button with its name and two labels: its key and its
-gamepad button. Activating a button waits for the next key or gamepad button
-and binds it: a key to the keyboard column, a button to the gamepad column.
-The binding is made on the *release* of a key (or button) pressed while
-waiting, so the release of the very key that started the capture (Return, or
-A on a gamepad, when buttons act on the press) is never captured. Unlike the
-book: Escape or B while waiting cancels and keeps the old binding; reserved
-inputs (Start, Guide) are refused with a notice and the wait goes on; and an
-input that belonged to another action swaps the two (with a notice such as
-"Move Left is now on D") instead of leaving the other action unbound. Every
-change is saved at once.
+Controls is the rebinding list (`states.controls_page`); Graphics and Audio are
+rows of sliders, check boxes, selectors and a drop-down (`states.settings_pages`)
+whose every change applies at once and is saved (`states.settings_apply`).
+Q/E (the shoulder buttons on a gamepad) switch tabs, the arrows (D-pad) move
+and change, Return (A) chooses, Escape (B) goes back to where Settings was
+opened from: the Menu or the Pause screen. Each page scrolls when the window is
+too small for it.
 """
 
 from __future__ import annotations
 
-import logging
-from pathlib import Path
 from typing import Any
 
-from guikit import Button, Container, Label, State, StateStack
+from guikit import Button, HBox, Label, ScrollView, State, StateStack, Tabs, VBox
 from guikit.events import (
-    ControllerButton,
     ControllerButtonPressed,
     ControllerButtonReleased,
     Event,
-    Key,
     KeyPressed,
     KeyReleased,
-    MouseButtonPressed,
-    MouseButtonReleased,
-    MouseMoved,
 )
-from guikit.input import KeyBindings
 
-from . import look
+from . import look, ui_scale
 from .actions import Action
 from .common import weak_callback
-
-logger = logging.getLogger(__name__)
+from .controls_page import (
+    CANCEL_BUTTON,
+    CANCEL_KEY,
+    WAITING_BUTTON_TEXT,
+    WAITING_TEXT,
+    ControlsPage,
+)
+from .settings_pages import AudioPage, GraphicsPage, weak_handler
 
 NOTICE_SECONDS = 4.0
 """How long a notice ("Move Left is now on D") stays up."""
 
-WAITING_TEXT = "press a key..."
-WAITING_BUTTON_TEXT = "or a button..."
-NO_BUTTON_TEXT = "-"
-HINT = "W/S or Up/Down to move, Return to choose, Escape (or B) to go back"
-CANCEL_KEY = Key.ESCAPE
-CANCEL_BUTTON = ControllerButton.B
+TAB_TITLES = ("Controls", "Graphics", "Audio")
+HINTS = {
+    "Controls": "Return or A: rebind   Q/E or LB/RB: tabs   Escape or B: back",
+    "Graphics": "Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back",
+    "Audio": "Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back",
+}
+SHORT_HINT = "Q/E: tabs   Esc/B: back"
+"""The hint when the window is too narrow for the long one."""
+
+COMPACT_HEIGHT = 400
+"""Below this window height the screen drops its heading."""
 
 
 class SettingsState(State):
-    """Key rebinding; the states below see no events.
+    """Tabs of settings; the states below see no events.
 
     Attributes:
-        binding_buttons: the toggle button of each action, in the bindings' order.
-        key_labels: the label showing each action's key.
-        button_labels: the label showing each action's gamepad button.
+        tabs: the Tabs (`tabs.selected_index`: 0 Controls, 1 Graphics, 2 Audio).
+        controls: the Controls page (`states.controls_page.ControlsPage`).
+        graphics: the Graphics page; audio: the Audio page.
+        binding_buttons, key_labels, button_labels, reset_button: the Controls page's.
+        back_button: leaves the screen.
         notice: the text of the notice shown now ("" when none).
     """
 
@@ -65,176 +66,105 @@ class SettingsState(State):
 
     def __init__(self, stack: StateStack, context: Any) -> None:
         super().__init__(stack, context)
-        self.bindings: KeyBindings[Action] = context.bindings
-        self.bindings_path: Path | None = getattr(context, "bindings_path", None)
-        self.container = Container()
-        self.binding_buttons: dict[Action, Button] = {}
-        self.key_labels: dict[Action, Label] = {}
-        self.button_labels: dict[Action, Label] = {}
-        for action in self.bindings.actions:
-            button = Button(action.label, toggle=True,
-                            on_click=weak_callback(self._begin_rebind, action))
-            self.binding_buttons[action] = self.container.pack(button)
-            label = Label("", color=look.ACCENT_COLOR, font=look.font(self.context, bold=True))
-            self.key_labels[action] = self.container.pack(label)
-            pad = Label("", color=look.SUBTLE_COLOR, font=look.font(self.context, bold=True))
-            self.button_labels[action] = self.container.pack(pad)
-        self.reset_button = self.container.pack(
-            Button("Reset to defaults", on_click=weak_callback(self._reset)))
-        self.back_button = self.container.pack(
-            Button("Back", on_click=weak_callback(self.request_stack_pop)))
         self.notice = ""
         self._notice_left = 0.0
-        # What went down while waiting: only their releases bind (or cancel).
-        self._keys_down: set[Key] = set()
-        self._buttons_down: set[ControllerButton] = set()
-        self._laid_out_for: tuple[int, int] | None = None
-        self._update_labels()
-        self._layout()
+        self._back_armed = False
+        self.controls = ControlsPage(context, weak_handler(self._show_notice))
+        self.graphics = GraphicsPage(context, weak_handler(self._saved))
+        self.audio = AudioPage(context, weak_handler(self._saved))
+        self.binding_buttons = self.controls.binding_buttons
+        self.key_labels = self.controls.key_labels
+        self.button_labels = self.controls.button_labels
+        self.reset_button = self.controls.reset_button
 
-    # -- rebinding ----------------------------------------------------------------------------
+        self.root = VBox(anchor="top", align="center")
+        self.heading = self.root.pack(look.heading(context, "Settings"))
+        self._views = [ScrollView(page.widget, size=(1, 1))
+                       for page in (self.controls, self.graphics, self.audio)]
+        self.tabs = self.root.pack(Tabs(list(zip(TAB_TITLES, self._views, strict=True)),
+                                        on_change=self._tab_changed))
+        self.notice_label = self.root.pack(Label("", font=look.font(context)))
+        self.footer = self.root.pack(HBox(justify="center"))
+        self.footer.pack(self.reset_button)
+        self.back_button = self.footer.pack(Button("Back", on_click=weak_callback(self._back)))
+        self._theme = ui_scale.ThemeSwap()
+        self._laid_out_for: tuple[int, int] | None = None
+        self._layout()
+        self.binding_buttons[next(iter(self.binding_buttons))].grab_focus()
+        self._show_hint()
+
+    # -- what the tests and the tour read -------------------------------------------------
+
+    @property
+    def container(self) -> Any:
+        """The Controls page's grid of rows."""
+        return self.controls.grid
 
     @property
     def waiting_action(self) -> Action | None:
-        """The action waiting for its new key (its button is active), or None."""
-        for action, button in self.binding_buttons.items():
-            if button.is_active:
-                return action
-        return None
+        """The action waiting for its new key, or None."""
+        return self.controls.waiting_action
 
-    def _begin_rebind(self, action: Action) -> None:
-        self._keys_down.clear()
-        self._buttons_down.clear()
-        self.key_labels[action].text = WAITING_TEXT
-        self.button_labels[action].text = WAITING_BUTTON_TEXT
-        self._show_notice(f"Press the new key or gamepad button for {action.label} "
-                          "(Escape or B cancels)")
+    @property
+    def page(self) -> Any:
+        """The page object shown now (ControlsPage, GraphicsPage or AudioPage)."""
+        return (self.controls, self.graphics, self.audio)[self.tabs.selected_index]
 
-    def _stop_waiting(self, action: Action) -> None:
-        self.binding_buttons[action].deactivate()
-        self._keys_down.clear()
-        self._buttons_down.clear()
-
-    def _finish_rebind(self, action: Action, key: Key) -> None:
-        self._stop_waiting(action)
-        if key == CANCEL_KEY:
-            self._show_notice(f"{action.label} stays on {self._key_name(action)}")
-        else:
-            old_key = self.bindings.key_for(action)
-            other = self.bindings.assign(action, key)
-            if other is not None:
-                self._show_notice(f"{other.label} is now on {_name(old_key)}")
-            else:
-                self._show_notice(f"{action.label} is now on {key.display_name}")
-            self._save()
-        self._update_labels()
-
-    def _finish_button_rebind(self, action: Action, button: ControllerButton) -> None:
-        self._stop_waiting(action)
-        if button == CANCEL_BUTTON:
-            self._show_notice(f"{action.label} stays on {self._button_name(action)}")
-        else:
-            old_button = self.bindings.button_for(action)
-            other = self.bindings.assign(action, button)
-            if other is None:
-                self._show_notice(f"{action.label} is now on {button.display_name}")
-            elif old_button is None:
-                self._show_notice(f"{other.label} has no gamepad button now")
-            else:
-                self._show_notice(f"{other.label} is now on {old_button.display_name}")
-            self._save()
-        self._update_labels()
-
-    def _cancel_by_mouse(self, action: Action) -> None:
-        self._keys_down.clear()
-        self._buttons_down.clear()
-        self._show_notice(f"{action.label} stays on {self._key_name(action)}")
-        self._update_labels()
-
-    def _reset(self) -> None:
-        self.bindings.reset()
-        self._save()
-        self._update_labels()
-        self._show_notice("All keys and buttons are back to their defaults")
-
-    def _save(self) -> None:
-        if self.bindings_path is None:
-            return
-        try:
-            self.bindings.save(self.bindings_path)
-        except OSError as error:
-            logger.warning("could not save key bindings to %s: %s", self.bindings_path, error)
-            self._show_notice(f"Could not save the keys: {error.strerror or error}")
-
-    def _key_name(self, action: Action) -> str:
-        return _name(self.bindings.key_for(action))
-
-    def _button_name(self, action: Action) -> str:
-        button = self.bindings.button_for(action)
-        return button.display_name if button is not None else "no button"
-
-    def _update_labels(self) -> None:
-        waiting = self.waiting_action
-        for action, label in self.key_labels.items():
-            label.text = WAITING_TEXT if action is waiting else self._key_name(action)
-        for action, label in self.button_labels.items():
-            button = self.bindings.button_for(action)
-            label.text = (WAITING_BUTTON_TEXT if action is waiting else
-                          button.display_name if button is not None else NO_BUTTON_TEXT)
-        self._place_labels()
+    # -- notices ----------------------------------------------------------------------------
 
     def _show_notice(self, text: str) -> None:
         self.notice = text
         self._notice_left = NOTICE_SECONDS
+        self.notice_label.text = text
+        self.notice_label.color = look.ACCENT_COLOR
+
+    def _saved(self, saved: bool) -> None:
+        if not saved:
+            self._show_notice("Could not save the settings (they apply until you quit)")
+
+    def _show_hint(self) -> None:
+        width = look.screen_size(self.context)[0]
+        hint = HINTS[TAB_TITLES[self.tabs.selected_index]]
+        label = self.notice_label
+        label.text = hint
+        label.color = look.SUBTLE_COLOR
+        if label.preferred_size[0] > width * 0.96:
+            label.text = SHORT_HINT
+
+    def _tab_changed(self, index: int) -> None:
+        self.reset_button.visible = index == 0
+        if not self.notice:
+            self._show_hint()
 
     # -- the state ----------------------------------------------------------------------------
 
+    def _back(self) -> None:
+        self.request_stack_pop()
+
     def handle_event(self, event: Event) -> bool:
-        """Bind, cancel, or let the buttons have the event; never passes it down."""
+        """Rebind, go back on Escape or B let go, or let the widgets have the event.
+
+        Never passes it down. Escape or B that closes an open drop-down stays there:
+        only a press seen with nothing open arms the way back.
+        """
         self._layout()
-        waiting = self.waiting_action
-        if waiting is not None:
-            self._handle_while_waiting(waiting, event)
-        elif _is_back(event):
-            self.request_stack_pop()
-        else:
-            self.container.handle_event(event)
+        if self.waiting_action is not None:
+            self.controls.handle_while_waiting(event, self.root)
+            return False
+        if _is_back(event, pressed=True) and not event.repeat:
+            self._back_armed = not self._popup_open()
+            if self._back_armed:
+                return False
+        elif _is_back(event, pressed=False) and self._back_armed:
+            self._back_armed = False
+            self._back()
+            return False
+        self.root.handle_event(event)
         return False
 
-    def _handle_while_waiting(self, action: Action, event: Event) -> None:
-        if isinstance(event, KeyPressed | ControllerButtonPressed):
-            self._note_press(event)
-        elif isinstance(event, KeyReleased):
-            if event.key in self._keys_down:  # not the release of the key that began the wait
-                self._keys_down.discard(event.key)
-                self._finish_rebind(action, event.key)
-        elif isinstance(event, ControllerButtonReleased):
-            if event.button in self._buttons_down:
-                self._buttons_down.discard(event.button)
-                self._finish_button_rebind(action, ControllerButton(event.button))
-        elif isinstance(event, MouseMoved | MouseButtonPressed | MouseButtonReleased):
-            # A click on the waiting button releases it: a mouse user's way to cancel.
-            self.container.handle_event(event)
-            if not self.binding_buttons[action].is_active:
-                self._cancel_by_mouse(action)
-
-    def _note_press(self, event: KeyPressed | ControllerButtonPressed) -> None:
-        """Remember a fresh press; a reserved one is refused at once with a notice."""
-        if event.repeat:
-            return
-        if isinstance(event, KeyPressed):
-            code: Key | ControllerButton = event.key
-            cancel = CANCEL_KEY
-        else:
-            code, cancel = ControllerButton(event.button), CANCEL_BUTTON
-        if code != cancel and self.bindings.is_reserved(code):
-            self._show_notice(f"{_name(code)} cannot be bound; press another "
-                              "(Escape or B cancels)")
-            return
-        if isinstance(code, ControllerButton):
-            self._buttons_down.add(code)
-        else:
-            self._keys_down.add(code)
+    def _popup_open(self) -> bool:
+        layer = self.root._popup_layer
+        return bool(layer is not None and layer.popups)
 
     def update(self, dt: float) -> bool:
         """Let the notice time out."""
@@ -242,7 +172,12 @@ class SettingsState(State):
             self._notice_left -= dt
             if self._notice_left <= 0.0 and self.waiting_action is None:
                 self.notice = ""
+                self._show_hint()
         return True
+
+    def on_destroy(self) -> None:
+        """Give the renderer its own theme back."""
+        self._theme.restore()
 
     # -- layout and drawing -------------------------------------------------------------------
 
@@ -252,75 +187,66 @@ class SettingsState(State):
             return
         self._laid_out_for = size
         width, height = size
-        s = height / look.DESIGN_HEIGHT
-        self._row_height = round(36 * s)
-        row_step = round(44 * s)
-        button_width = round(300 * s)
-        self._rows_top = round(128 * s)
-        centre = width / 2
-        self._button_left = round(centre - 330 * s)
-        self._label_left = round(centre + 0 * s)
-        self._pad_label_left = round(centre + 165 * s)
-        text_size = look.scaled(17, height)
-        for index, button in enumerate(self.binding_buttons.values()):
-            button.position = (self._button_left, self._rows_top + index * row_step)
-            button.size = (button_width, self._row_height)
-            button.text_size = text_size
-        for label in (*self.key_labels.values(), *self.button_labels.values()):
-            label.text_size = look.scaled(19, height)
-        self._rows_bottom = self._rows_top + len(self.binding_buttons) * row_step
-        bottom_width, bottom_height = round(250 * s), round(44 * s)
-        bottom_top = round(height - 92 * s)
-        gap = round(20 * s)
-        self.reset_button.position = (round(centre - gap / 2 - bottom_width), bottom_top)
-        self.back_button.position = (round(centre + gap / 2), bottom_top)
+        theme = ui_scale.scaled_theme(_base_theme(), height)
+        self.root.theme = theme
+        for view in self._views:  # the pages not shown are roots of their own
+            view.theme = theme
+        self.root.window_size = size
+        gap = ui_scale.scaled(10, height)
+        self.root.spacing = gap
+        self.root.padding = (0, ui_scale.scaled(12, height), 0, 0)
+        self.heading.text_size = ui_scale.scaled_text(40, height)
+        # A short window keeps its rows for the settings: the tabs say where we are.
+        self.heading.visible = height >= COMPACT_HEIGHT
+        self.notice_label.text_size = ui_scale.scaled_text(16, height)
+        self.footer.spacing = ui_scale.scaled(20, height)
         for button in (self.reset_button, self.back_button):
-            button.size = (bottom_width, bottom_height)
-            button.text_size = look.scaled(19, height)
-        self._place_labels()
-
-    def _place_labels(self) -> None:
-        if self._laid_out_for is None:
-            return
-        for labels, left in ((self.key_labels, self._label_left),
-                             (self.button_labels, self._pad_label_left)):
-            for action, label in labels.items():
-                _, top = self.binding_buttons[action].position
-                label.position = (left, round(top + (self._row_height - label.size[1]) / 2))
+            button.text_size = ui_scale.scaled_text(19, height)
+            need_w, need_h = button.measure(self.root.theme)
+            button.size = (max(ui_scale.scaled(220, height), need_w),
+                           max(ui_scale.scaled(44, height), need_h))
+        page_width = min(width - 2 * ui_scale.scaled(16, height), ui_scale.scaled(820, height))
+        self.controls.fit(height, page_width)
+        self.graphics.fit(height)
+        self.audio.fit(height)
+        heading = self.heading.preferred_size[1] + gap if self.heading.visible else 0
+        used = (self.root.padding[1] + heading
+                + self.tabs.bar.preferred_size[1] + self.tabs.spacing
+                + self.notice_label.preferred_size[1] + self.back_button.size[1]
+                + 2 * gap + ui_scale.scaled(14, height))
+        page_height = max(1, height - round(used))
+        for view in self._views:
+            view.size = (page_width, page_height)
+        self.root.layout()
+        if not self.notice:
+            self._show_hint()
 
     def draw(self, renderer: Any) -> None:
-        """Background, heading, the panel of bindings, the notice and the buttons."""
+        """Background, then the screen, in the theme scaled to the window."""
         self._layout()
         width, height = look.screen_size(self.context)
-        s = height / look.DESIGN_HEIGHT
+        self._theme.use(renderer, height)
         look.draw_background(renderer, width, height)
-        look.text_centred(renderer, "Settings", width / 2, round(28 * s),
-                          size=look.scaled(46, height), color=look.TITLE_COLOR,
-                          font=look.font(self.context, bold=True))
-        panel = (round(width / 2 - 350 * s), self._rows_top - round(14 * s), round(700 * s),
-                 self._rows_bottom - self._rows_top + round(20 * s))
-        look.fill(renderer, panel, look.PANEL_COLOR)
-        heading_top = self._rows_top - round(36 * s)
-        for heading, left in (("Key", self._label_left), ("Gamepad", self._pad_label_left)):
-            renderer.text(heading, (left, heading_top), font=look.font(self.context),
-                          size=look.scaled(15, height), color=look.SUBTLE_COLOR)
-        self.container.draw(renderer)
-        notice = self.notice or HINT
-        color = look.ACCENT_COLOR if self.notice else look.SUBTLE_COLOR
-        look.text_centred(renderer, notice, width / 2, self._rows_bottom + round(18 * s),
-                          size=look.scaled(18, height), color=color,
-                          font=look.font(self.context))
+        view = self.tabs.page
+        (left, top), (view_width, view_height) = view.absolute_position, view.size
+        margin = ui_scale.scaled(8, height)
+        look.fill(renderer, (left - margin, top - margin, view_width + 2 * margin,
+                             view_height + 2 * margin), look.PANEL_COLOR)
+        self.root.draw(renderer)
+
+def _base_theme() -> Any:
+    from guikit.theme import Theme
+
+    return Theme.default()
 
 
-def _is_back(event: Event) -> bool:
-    """Escape or B let go: leave the screen (on the release, so no half reaches the menu)."""
-    if isinstance(event, KeyReleased):
-        return event.key == CANCEL_KEY
-    return isinstance(event, ControllerButtonReleased) and event.button == CANCEL_BUTTON
+def _is_back(event: Event, *, pressed: bool) -> bool:
+    """Escape or B, pressed (`pressed`) or let go."""
+    if isinstance(event, KeyPressed if pressed else KeyReleased):
+        return event.key == CANCEL_KEY  # type: ignore[union-attr]
+    kind = ControllerButtonPressed if pressed else ControllerButtonReleased
+    return isinstance(event, kind) and event.button == CANCEL_BUTTON  # type: ignore[union-attr]
 
 
-def _name(code: Key | ControllerButton | None) -> str:
-    return code.display_name if code is not None else "Unknown"
-
-
-__all__ = ["NOTICE_SECONDS", "WAITING_BUTTON_TEXT", "WAITING_TEXT", "SettingsState"]
+__all__ = ["HINTS", "NOTICE_SECONDS", "TAB_TITLES", "WAITING_BUTTON_TEXT", "WAITING_TEXT",
+           "SettingsState"]

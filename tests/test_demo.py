@@ -192,9 +192,12 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     pause_state = app.stack.top
     assert is_amber(rgb(paused, *inside(pause_state.buttons["Resume"])))
 
-    # Back to menu clears the stack; Exit empties it and the application closes.
+    # Back to menu asks first, then clears the stack; Exit empties it and the app closes.
+    tap(app, Key.DOWN)
     tap(app, Key.DOWN)
     tap(app, Key.RETURN)
+    assert ids(app) == [GAME, PAUSE] and pause_state.dialog_open
+    tap(app, Key.RETURN)  # the dialog's first button: Back to menu
     assert ids(app) == [MENU]
     assert game_state._view._gl is None  # on_destroy released the scene's GL objects
     tap(app, Key.DOWN)
@@ -238,7 +241,10 @@ def test_the_demo_by_mouse(app, tmp_path):
     assert ids(app) == [GAME]
     app.post(KeyPressed(Key.ESCAPE))
     app.run(frames=1)
-    click(app, app.stack.top.buttons["Back to menu"])
+    pause_state = app.stack.top
+    click(app, pause_state.buttons["Back to menu"])
+    assert pause_state.dialog_open
+    click(app, pause_state.dialog.buttons[0])
     assert ids(app) == [MENU]
     click(app, app.stack.top.buttons["Exit"])
     assert not app.is_running
@@ -267,8 +273,9 @@ def test_python_m_demo_with_no_display_tours_and_saves_a_screenshot_per_screen(t
     paths = [Path(line.split(": ", 1)[1]) for line in result.stdout.splitlines()
              if line.startswith("screenshot: ")]
     assert [p.stem for p in paths] == ["01-title", "02-menu", "03-settings",
-                                       "04-settings-rebound", "05-game", "06-pause",
-                                       "07-menu-again"]
+                                       "04-settings-rebound", "05-settings-graphics",
+                                       "06-settings-audio", "07-game", "08-pause",
+                                       "09-pause-confirm", "10-menu-again"]
     for path in paths:
         image = load_image(path)
         assert image.shape == (360, 640, 4)

@@ -164,8 +164,13 @@ def settings_stack(context):
 
 def test_settings_lists_every_action_then_reset_and_back(context):
     _, settings = settings_stack(context)
-    buttons = [c.text for c in settings.container.children if c.is_selectable]
-    assert buttons == [a.label for a in context.bindings.actions] + ["Reset to defaults", "Back"]
+    assert settings.tabs.titles == ("Controls", "Graphics", "Audio")
+    assert settings.tabs.selected_index == 0
+    rows = settings.container.children[1:]  # under the heading row
+    assert [row.children[0].text for row in rows] == [a.label for a in context.bindings.actions]
+    assert [row.children[0] for row in rows] == list(settings.binding_buttons.values())
+    assert (settings.reset_button.text, settings.back_button.text) == ("Reset to defaults", "Back")
+    assert settings.root.focused is settings.binding_buttons[Action.MOVE_FORWARD]
     assert all(settings.binding_buttons[a].toggle for a in context.bindings.actions)
     assert settings.key_labels[Action.MOVE_LEFT].text == "A"
     assert settings.key_labels[Action.TOGGLE_PANEL].text == "Tab"
@@ -217,11 +222,12 @@ def test_reset_to_defaults_and_back(context):
     context.bindings.assign(Action.MOVE_UP, Key.SPACE)
     for _ in range(len(context.bindings.actions)):
         tap(stack, Key.DOWN)
-    assert settings.container.selected is settings.reset_button
+    assert settings.root.focused is settings.reset_button
     tap(stack, Key.RETURN)
     assert context.bindings == KeyBindings(DEFAULT_KEYS)
     assert json.loads(context.bindings_path.read_text())["bindings"]["MOVE_UP"]["keys"] == ["E"]
-    tap(stack, Key.DOWN)
+    tap(stack, Key.RIGHT)  # Back sits beside Reset
+    assert settings.root.focused is settings.back_button
     tap(stack, Key.RETURN)
     assert ids(stack) == [MENU]
 
@@ -344,7 +350,14 @@ def test_keys_held_when_pausing_are_forgotten_on_resume(context):
 def test_pause_back_to_menu_clears_the_stack(context):
     stack = make_stack(context, GAME, PAUSE)
     pause = stack.top
-    assert [b.text for b in pause.container.children] == ["Resume", "Back to menu"]
+    assert [b.text for b in pause.container.children] == ["Resume", "Settings", "Back to menu"]
     tap(stack, Key.S)
+    tap(stack, Key.S)
+    tap(stack, Key.RETURN)
+    assert ids(stack) == [GAME, PAUSE]  # a dialog asks first
+    assert pause.dialog_open and pause.dialog.labels == ("Back to menu", "Keep playing")
+    tap(stack, Key.ESCAPE)  # Escape answers the dialog (keep playing), not the pause
+    assert ids(stack) == [GAME, PAUSE] and not pause.dialog_open
+    tap(stack, Key.RETURN)
     tap(stack, Key.RETURN)
     assert ids(stack) == [MENU]

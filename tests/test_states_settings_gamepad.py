@@ -126,7 +126,7 @@ def test_reserved_buttons_are_refused_and_the_wait_goes_on(screen, context):
 def test_taking_a_button_from_an_action_without_one_says_it_has_none_now(context, screen):
     stack, settings = screen
     context.bindings.unbind(Action.MOVE_BACK, ControllerButton.DPAD_DOWN)
-    settings._update_labels()
+    settings.controls.update_labels()
     assert settings.button_labels[Action.MOVE_BACK].text == "-"
     start_waiting(settings, Action.MOVE_BACK)
     tap_button(stack, ControllerButton.X)  # Pause Lights's

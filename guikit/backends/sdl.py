@@ -204,6 +204,38 @@ class SDLWindow:
         self.vsync = enabled and accepted
         return accepted
 
+    @property
+    def fullscreen(self) -> bool:
+        """True while the window covers the screen (borderless, at the desktop's size)."""
+        flags = sdl2.SDL_GetWindowFlags(self._window) if self._window else 0
+        desktop = sdl2.SDL_WINDOW_FULLSCREEN_DESKTOP
+        return (flags & desktop) == desktop
+
+    def set_fullscreen(self, enabled: bool) -> bool:
+        """Cover the screen (borderless, at the desktop's size) or go back to a window.
+
+        Returns whether SDL made the change; when it refuses, the window stays as it
+        was and the reason is logged.
+        """
+        flag = sdl2.SDL_WINDOW_FULLSCREEN_DESKTOP if enabled else 0
+        if sdl2.SDL_SetWindowFullscreen(self._window, flag) != 0:
+            log.warning("the window could not %s: %s",
+                        "go fullscreen" if enabled else "leave fullscreen", _sdl_error())
+            return False
+        return True
+
+    def resize(self, width: int, height: int) -> None:
+        """Give the window a new size in screen units (a `Resized` event follows).
+
+        Raises:
+            ValueError: when a side is not a whole number from 1 to 16384.
+        """
+        for side in (width, height):
+            if isinstance(side, bool) or not isinstance(side, int) or not 1 <= side <= 16384:
+                raise ValueError(f"window sides must be whole numbers from 1 to 16384, "
+                                 f"got {width!r} x {height!r}")
+        sdl2.SDL_SetWindowSize(self._window, width, height)
+
     def set_title(self, title: str) -> None:
         """Change the window title."""
         sdl2.SDL_SetWindowTitle(self._window, title.encode("utf-8"))

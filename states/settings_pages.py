@@ -1,0 +1,261 @@
+"""The Graphics and Audio tabs of Settings: a name on the left, its widget on the right.
+
+Every widget writes through `settings_apply.change`, so a setting takes effect
+the moment it changes and the settings file is saved at once. A value the
+widgets show is always read back from ``context.preferences``.
+"""
+
+from __future__ import annotations
+
+import weakref
+from collections.abc import Callable
+from typing import Any
+
+from guikit import Checkbox, Component, Dropdown, HBox, Label, Selector, Slider, VBox
+
+from . import look, settings_apply, ui_scale
+from .preferences import AO_QUALITIES, RESOLUTIONS
+
+MODE_NAMES = {"ssao": "SSAO", "crytek": "Crytek", "gtao": "GTAO", "baked": "Baked (vertex)",
+              "aomap": "Baked (texture)", "off": "Off"}
+QUALITY_NAMES = {"low": "Low", "medium": "Medium", "high": "High"}
+ON, OFF = "On", "Off"
+
+
+def weak_handler(method: Callable[..., Any], *args: Any) -> Callable[..., None]:
+    """`method(*args, *values)` for a widget's callback, holding the method's object weakly.
+
+    A widget holds a lambda strongly; a lambda over a page would keep the page (and the
+    screen holding it) alive after the screen is popped.
+    """
+    weak_method = weakref.WeakMethod(method)  # type: ignore[arg-type]
+
+    def call(*values: Any) -> None:
+        bound = weak_method()
+        if bound is not None:
+            bound(*args, *values)
+
+    return call
+
+
+def resolution_name(resolution: str) -> str:
+    """ "1280x720" as the list shows it: "1280 x 720"."""
+    return resolution.replace("x", " x ")
+
+
+class SettingsPage:
+    """A grid of (name, widget) rows bound to settings.
+
+    Args:
+        context: the demo's context (`preferences` is made when missing).
+        on_saved: called with False when a change could not be saved (True when it was).
+
+    Attributes:
+        widget: the page's root (a VBox of rows, each an HBox: name, widget, readout).
+        rows: the rows.
+        names: the label of each row, by setting.
+        controls: the focusable widget of each row, by setting.
+    """
+
+    def __init__(self, context: Any, on_saved: Callable[[bool], None]) -> None:
+        self.context = context
+        self._on_saved = on_saved
+        self.widget = VBox(align="center")
+        self.rows: list[HBox] = []
+        self.names: dict[str, Label] = {}
+        self.controls: dict[str, Component] = {}
+        self._readouts: dict[str, tuple[Label, Callable[[Any], str]]] = {}
+        self._build()
+        self.refresh()
+
+    @property
+    def prefs(self) -> Any:
+        """The context's Preferences."""
+        return settings_apply.preferences(self.context)
+
+    def _build(self) -> None:  # pragma: no cover - each page has its own
+        raise NotImplementedError
+
+    # -- rows ---------------------------------------------------------------------------------
+
+    def _row(self, name: str, title: str, control: Component,
+             extra: tuple[Component, ...] = ()) -> Component:
+        row = self.widget.pack(HBox(align="center"))
+        self.rows.append(row)
+        label = Label(title, font=look.font(self.context), color=look.SUBTLE_COLOR)
+        self.names[name] = row.pack(label)
+        row.pack(control)
+        for widget in extra:
+            row.pack(widget)
+        self.controls[name] = control
+        return control
+
+    def _slider(self, name: str, title: str, low: float, high: float, step: float,
+                readout: Callable[[Any], str]) -> Slider:
+        slider = Slider(low, high, getattr(self.prefs, name), step=step,
+                        on_change=weak_handler(self._change, name))
+        label = Label("", font=look.font(self.context, bold=True), color=look.ACCENT_COLOR)
+        self._readouts[name] = (label, readout)
+        self._row(name, title, slider, (label,))
+        return slider
+
+    def _checkbox(self, name: str, title: str) -> Checkbox:
+        box = Checkbox(OFF, getattr(self.prefs, name),
+                       on_change=weak_handler(self._change, name))
+        self._row(name, title, box)
+        return box
+
+    def _change(self, name: str, value: Any) -> None:
+        saved = settings_apply.change(self.context, name, value)
+        self.refresh()
+        self._on_saved(saved)
+
+    # -- showing the values -------------------------------------------------------------------
+
+    def refresh(self) -> None:
+        """Show the current settings in every widget and readout."""
+        prefs = self.prefs
+        for name, control in self.controls.items():
+            if isinstance(control, Checkbox):
+                control.checked = bool(getattr(prefs, name))
+                control.text = ON if control.checked else OFF
+            elif isinstance(control, Slider) and isinstance(getattr(prefs, name), float):
+                control.value = getattr(prefs, name)
+        for name, (label, readout) in self._readouts.items():
+            label.text = readout(getattr(prefs, name))
+
+    def fit(self, height: int) -> None:
+        """Text sizes and gaps for a screen `height` pixels high (widgets follow the theme).
+
+        The names make a column as wide as the longest, and every row is as wide as the
+        widest, so the widgets line up in a second column, the block centred on the page.
+        """
+        self.widget.spacing = ui_scale.scaled(4, height)
+        self.widget.padding = (0, ui_scale.scaled(4, height))
+        for label in self.names.values():
+            label.text_size = ui_scale.scaled_text(19, height)
+            label.min_size = (0, 0)
+        for label, _ in self._readouts.values():
+            label.text_size = ui_scale.scaled_text(17, height)
+            # Room for the longest readout, so a changing value never moves the row.
+            label.min_size = (ui_scale.scaled(56, height), 0)
+        name_width = max(label.preferred_size[0] for label in self.names.values())
+        for label in self.names.values():
+            label.min_size = (name_width + ui_scale.scaled(16, height), 0)
+        choosers = [c for c in self.controls.values() if isinstance(c, Selector | Dropdown)]
+        for chooser in choosers:
+            chooser.min_size = (0, 0)
+        if choosers:  # the selectors and the drop-down one width: a tidy column
+            chooser_width = max(c.preferred_size[0] for c in choosers)
+            for chooser in choosers:
+                chooser.min_size = (chooser_width, 0)
+        for row in self.rows:
+            row.spacing = ui_scale.scaled(12, height)
+            row.min_size = (0, 0)
+        row_width = max(row.preferred_size[0] for row in self.rows)
+        row_height = max(ui_scale.scaled(40, height), *(row.preferred_size[1] for row in self.rows))
+        for row in self.rows:
+            row.min_size = (row_width, row_height)
+
+
+class GraphicsPage(SettingsPage):
+    """AO mode and quality, render scale, resolution, fullscreen, vsync, field of view,
+    mouse sensitivity, captured-mouse look and the frame-time readout."""
+
+    def _build(self) -> None:
+        from guikit.scene.baked import available_modes
+
+        prefs = self.prefs
+        self.modes = tuple(mode for mode in MODE_NAMES if mode in available_modes())
+        current = prefs.ao_mode if prefs.ao_mode in self.modes else self.modes[0]
+        self._row("ao_mode", "AO mode", Selector(
+            [MODE_NAMES[mode] for mode in self.modes], self.modes.index(current),
+            on_change=weak_handler(self._choice_changed, "ao_mode")))
+        self._row("ao_quality", "AO quality", Selector(
+            [QUALITY_NAMES[q] for q in AO_QUALITIES], AO_QUALITIES.index(prefs.ao_quality),
+            wrap=False, on_change=weak_handler(self._choice_changed, "ao_quality")))
+        self.auto_scale = Checkbox("Auto", prefs.render_scale == "auto",
+                                   on_change=weak_handler(self._auto_scale_changed))
+        scale = 1.0 if prefs.render_scale == "auto" else prefs.render_scale
+        self.render_scale = Slider(0.25, 1.0, scale, step=0.05,
+                                   on_change=weak_handler(self._change, "render_scale"))
+        self._scale_label = Label("", font=look.font(self.context, bold=True),
+                                  color=look.ACCENT_COLOR)
+        self._row("render_scale", "Render scale", self.render_scale,
+                  (self._scale_label, self.auto_scale))
+        self._row("resolution", "Resolution", Dropdown(
+            [resolution_name(r) for r in RESOLUTIONS], RESOLUTIONS.index(prefs.resolution),
+            on_change=weak_handler(self._choice_changed, "resolution")))
+        self._checkbox("fullscreen", "Fullscreen")
+        self._checkbox("vsync", "Vsync")
+        self._slider("fov", "Field of view", 30.0, 100.0, 1.0, lambda v: f"{v:.0f}\N{DEGREE SIGN}")
+        self._slider("mouse_sensitivity", "Mouse sensitivity", 0.2, 3.0, 0.1,
+                     lambda v: f"{v:.1f}x")
+        self._checkbox("mouse_capture", "Captured mouse look")
+        self._checkbox("show_frame_time", "Frame time readout")
+
+    @property
+    def mode(self) -> Selector:
+        """The AO mode Selector."""
+        return self.controls["ao_mode"]  # type: ignore[return-value]
+
+    @property
+    def quality(self) -> Selector:
+        """The AO quality Selector."""
+        return self.controls["ao_quality"]  # type: ignore[return-value]
+
+    @property
+    def resolution(self) -> Dropdown:
+        """The window-size Dropdown (disabled while fullscreen)."""
+        return self.controls["resolution"]  # type: ignore[return-value]
+
+    def _choice_changed(self, name: str, _shown: Any) -> None:
+        choices = {"ao_mode": (self.modes, self.mode), "ao_quality": (AO_QUALITIES, self.quality),
+                   "resolution": (RESOLUTIONS, self.resolution)}
+        values, widget = choices[name]
+        self._change(name, values[widget.index])
+
+    def _auto_scale_changed(self, checked: bool) -> None:
+        self._change("render_scale", "auto" if checked else self.render_scale.value)
+
+    def refresh(self) -> None:
+        """Show the current settings; the size and scale controls follow their switches."""
+        super().refresh()
+        prefs = self.prefs
+        if prefs.ao_mode in self.modes:
+            self.mode.index = self.modes.index(prefs.ao_mode)
+        self.quality.index = AO_QUALITIES.index(prefs.ao_quality)
+        self.resolution.index = RESOLUTIONS.index(prefs.resolution)
+        self.resolution.enabled = not prefs.fullscreen
+        auto = prefs.render_scale == "auto"
+        self.auto_scale.checked = auto
+        self.render_scale.enabled = not auto
+        if not auto:
+            self.render_scale.value = prefs.render_scale
+        self._scale_label.text = f"{round(self.render_scale.value * 100)}%"
+        self._scale_label.color = look.SUBTLE_COLOR if auto else look.ACCENT_COLOR
+
+    def fit(self, height: int) -> None:
+        """As for every page, with the render-scale readout sized like the others."""
+        self._scale_label.text_size = ui_scale.scaled_text(17, height)
+        self._scale_label.min_size = (ui_scale.scaled(56, height), 0)
+        # Narrower than the other sliders: its row also holds the Auto switch.
+        self.render_scale.max_size = (ui_scale.scaled(170, height), 10_000)
+        super().fit(height)
+
+
+class AudioPage(SettingsPage):
+    """Master, effects and music volume, and mute."""
+
+    def _build(self) -> None:
+        def percent(value: float) -> str:
+            return f"{round(value * 100)}%"
+
+        self._slider("master_volume", "Master volume", 0.0, 1.0, 0.05, percent)
+        self._slider("effects_volume", "Effects", 0.0, 1.0, 0.05, percent)
+        self._slider("music_volume", "Music", 0.0, 1.0, 0.05, percent)
+        self._checkbox("mute", "Mute")
+
+
+__all__ = ["MODE_NAMES", "QUALITY_NAMES", "AudioPage", "GraphicsPage", "SettingsPage",
+           "resolution_name", "weak_handler"]
