@@ -14,6 +14,7 @@ from __future__ import annotations
 from typing import Any
 
 from guikit import Button, HBox, Label, ScrollView, State, StateStack, Tabs, VBox
+from guikit.actions import DEFAULT_ACTIONS, UIAction, is_press
 from guikit.events import (
     ControllerButtonPressed,
     ControllerButtonReleased,
@@ -159,8 +160,25 @@ class SettingsState(State):
             self._back_armed = False
             self._back()
             return False
+        if not self._popup_open() and self._switch_tab(event):
+            return False
         self.root.handle_event(event)
         return False
+
+    def _switch_tab(self, event: Event) -> bool:
+        """Q/E and the shoulder buttons switch tabs from anywhere on the screen.
+
+        Taken before the widgets see them: a focused slider would read a shoulder
+        button as a big step, and here the tabs come first.
+        """
+        step = {UIAction.NEXT_TAB: 1, UIAction.PREVIOUS_TAB: -1}.get(
+            DEFAULT_ACTIONS.action_for(event))  # type: ignore[arg-type]
+        if step is None:
+            return False
+        if is_press(event):
+            count = len(self.tabs.titles)
+            self.tabs.selected_index = (self.tabs.selected_index + step) % count
+        return True
 
     def _popup_open(self) -> bool:
         layer = self.root._popup_layer
