@@ -37,8 +37,9 @@ AO_QUALITY_PARAMS: dict[str, dict[str, float]] = {
     "medium": {"sample_count": 14, "gtao_steps": 8, "gtao_slices": 3, "resolution_scale": 0.5},
     "high": {"sample_count": 14, "gtao_steps": 12, "gtao_slices": 4, "resolution_scale": 1.0},
 }
-"""The AO parameters each quality level sets ("medium" is the scene's default; every value
-lies within its `guikit.scene.params.SPECS` range, so none is clamped on the way in)."""
+"""The AO parameters each quality level sets ("medium" is the scene's default). Every value
+lies within its `guikit.scene.params.SPECS` range (sample_count tops out at 14, so "high"
+gets its extra cost from a full-resolution AO map instead)."""
 
 RESOLUTIONS = ("640x360", "960x540", "1280x720", "1600x900", "1920x1080", "2560x1440")
 """Window sizes the Graphics tab offers."""
@@ -93,7 +94,7 @@ class Preferences:
         vsync: wait for the display's refresh.
         fullscreen: a borderless fullscreen window.
         resolution: the window size "WxH" when not fullscreen.
-        fov: vertical field of view in degrees, 30..100 (45 is the camera's default).
+        fov: vertical field of view in degrees, 30..100 (45, the scene camera's, by default).
         mouse_sensitivity: mouse-look speed, 0.2..3 (1 is the default speed).
         mouse_capture: captured-mouse look (relative mouse mode) instead of dragging.
         show_frame_time: the HUD's frame-time readout.

@@ -1,42 +1,33 @@
-"""Where the Settings screen's values go: the window, the 3D scene, the mouse and the sound.
+"""Where the Settings screen's values go: the window, the game and the sound.
 
 The `Preferences` (states.preferences) live in the context as
 ``context.preferences``; `change(context, name, value)` sets one, saves the file
-at once (atomically, beside the key bindings) and applies it live:
+at once (atomically, beside the key bindings) and applies it:
 
 - vsync, fullscreen and resolution to the Application's window (``context.app``);
-- AO mode, AO quality, render scale, field of view and the frame-time readout to
-  every running game scene (a Game state registers its scene and camera with
-  `attach_game` when it starts, so a game started later picks them up too);
-- mouse sensitivity and captured-mouse look as plain context attributes
-  (``context.mouse_sensitivity``, ``context.mouse_capture``,
-  ``context.show_frame_time``), which the Game state reads each step;
-- the volumes and mute to ``context.audio`` when a player exists
-  (``set_volume`` / ``set_muted``), and to ``context.volumes`` for the one
-  made later.
+- the volumes and mute to the context's audio player (`states.sound.apply_volumes`);
+- AO mode and quality, render scale, field of view, mouse sensitivity,
+  captured-mouse look and the frame-time readout are read by the Game state
+  from ``context.preferences`` (`states.game_settings`): when a game starts, and
+  when it is the top state again after Pause, where Settings may have changed them.
 """
 
 from __future__ import annotations
 
 import logging
-import math
-import weakref
 from pathlib import Path
 from typing import Any
 
-from .preferences import AO_QUALITY_PARAMS, Preferences, preferences_path
+from .preferences import Preferences, preferences_path
 
 logger = logging.getLogger(__name__)
 
 WINDOW_SETTINGS = ("vsync", "fullscreen", "resolution")
-SCENE_SETTINGS = ("ao_mode", "ao_quality", "render_scale", "fov", "show_frame_time")
 AUDIO_SETTINGS = ("master_volume", "effects_volume", "music_volume", "mute")
-MIRRORED = ("mouse_sensitivity", "mouse_capture", "show_frame_time")
-"""Settings the game reads straight from the context, under the same names."""
 
 
 def load_into(context: Any, config_dir: str | Path | None = None) -> Preferences:
-    """Load the saved settings (or the defaults) into `context` and mirror them there.
+    """Load the saved settings (or the defaults) into `context`.
 
     Sets ``context.preferences`` and ``context.preferences_path``; never raises
     (a bad file is handled by `Preferences.load`).
@@ -44,7 +35,6 @@ def load_into(context: Any, config_dir: str | Path | None = None) -> Preferences
     path = preferences_path(config_dir)
     context.preferences = Preferences.load(path)
     context.preferences_path = path
-    mirror(context)
     return context.preferences
 
 
@@ -54,18 +44,7 @@ def preferences(context: Any) -> Preferences:
     if not isinstance(prefs, Preferences):
         prefs = Preferences()
         context.preferences = prefs
-        mirror(context)
     return prefs
-
-
-def mirror(context: Any) -> None:
-    """Copy the settings the game and the sound read from the context onto it."""
-    prefs = context.preferences
-    for name in MIRRORED:
-        setattr(context, name, getattr(prefs, name))
-    volumes = _volumes(prefs)
-    if volumes is not None:
-        context.volumes = volumes
 
 
 def change(context: Any, name: str, value: Any) -> bool:
@@ -84,16 +63,12 @@ def change(context: Any, name: str, value: Any) -> bool:
 
 
 def apply(context: Any, name: str) -> None:
-    """Put setting `name`'s current value into effect wherever it belongs."""
-    mirror(context)
+    """Put setting `name`'s current value into effect where the game does not read it."""
     prefs = context.preferences
     if name in WINDOW_SETTINGS:
         apply_window(context, prefs, (name,))
-    if name in SCENE_SETTINGS:
-        for view, camera in _games(context):
-            apply_scene(view, camera, prefs)
     if name in AUDIO_SETTINGS:
-        apply_audio(context, prefs)
+        apply_audio(context)
 
 
 # -- the window ------------------------------------------------------------------------------
@@ -127,70 +102,15 @@ def apply_at_start(app: Any) -> None:
         apply_window(app.context, prefs, ("fullscreen",))
 
 
-# -- the game scene --------------------------------------------------------------------------
-
-
-def attach_game(context: Any, view: Any, camera: Any) -> None:
-    """A Game state's scene and camera: apply the settings now and on every change."""
-    prefs = preferences(context)
-    games = getattr(context, "_settings_games", None)
-    if games is None:
-        games = weakref.WeakKeyDictionary()
-        context._settings_games = games
-    games[view] = weakref.ref(camera)
-    apply_scene(view, camera, prefs)
-
-
-def _games(context: Any) -> list[tuple[Any, Any]]:
-    games = getattr(context, "_settings_games", None) or {}
-    return [(view, ref()) for view, ref in list(games.items())]
-
-
-def apply_scene(view: Any, camera: Any, prefs: Preferences) -> None:
-    """AO mode and quality, render scale, field of view and the readout onto a game."""
-    if view is not None:
-        if getattr(view, "mode", None) != prefs.ao_mode and callable(
-                getattr(view, "set_mode", None)):
-            view.set_mode(prefs.ao_mode)
-        params = getattr(view, "params", None)
-        if params is not None:
-            for param, value in AO_QUALITY_PARAMS[prefs.ao_quality].items():
-                params.set(param, value)
-        if callable(getattr(view, "set_render_scale", None)):
-            view.set_render_scale(prefs.render_scale)
-        view.readout_visible = prefs.show_frame_time
-    if camera is not None:
-        camera.fov_y = math.radians(prefs.fov)
-
-
 # -- sound -----------------------------------------------------------------------------------
 
 
-def _volumes(prefs: Preferences) -> Any:
-    """The settings as a guikit.audio.Volumes (None before guikit has audio)."""
-    try:
-        from guikit.audio import Volumes
-    except ImportError:
-        return None
-    return Volumes(master=prefs.master_volume, effects=prefs.effects_volume,
-                   music=prefs.music_volume, muted=prefs.mute)
-
-
-def apply_audio(context: Any, prefs: Preferences) -> None:
+def apply_audio(context: Any) -> None:
     """The volumes and mute onto the context's audio player, when there is one."""
-    player = getattr(context, "audio", None)
-    if player is None:
-        return
-    set_volume = getattr(player, "set_volume", None)
-    if callable(set_volume):
-        set_volume("master", prefs.master_volume)
-        set_volume("effects", prefs.effects_volume)
-        set_volume("music", prefs.music_volume)
-    set_muted = getattr(player, "set_muted", None)
-    if callable(set_muted):
-        set_muted(prefs.mute)
+    from . import sound
+
+    sound.apply_volumes(context)
 
 
-__all__ = ["AUDIO_SETTINGS", "MIRRORED", "SCENE_SETTINGS", "WINDOW_SETTINGS", "apply",
-           "apply_at_start", "apply_audio", "apply_scene", "apply_window", "attach_game",
-           "change", "load_into", "mirror", "preferences"]
+__all__ = ["AUDIO_SETTINGS", "WINDOW_SETTINGS", "apply", "apply_at_start", "apply_audio",
+           "apply_window", "change", "load_into", "preferences"]

@@ -149,17 +149,18 @@ def test_settings_from_pause_returns_to_pause_and_the_game_has_the_new_ao_mode(t
         focus_by(driver, settings, mode, lambda: driver.tap(Key.DOWN))
         driver.tap(Key.RIGHT)
         assert mode.value == MODE_NAMES["crytek"]
-        assert view.mode == "crytek"  # the paused game's scene, live
+        assert app.context.preferences.ao_mode == "crytek"
         fov = settings.graphics.controls["fov"]
         focus_by(driver, settings, fov, lambda: driver.tap(Key.DOWN))
         driver.tap(Key.END)
-        assert game.camera.fov_y == pytest.approx(math.radians(100.0))
+        assert app.context.preferences.fov == 100.0
         driver.tap(Key.ESCAPE)
         assert ids(app) == [GAME, PAUSE]  # back where Settings was opened
         assert app.stack.top is pause
-        driver.tap(Key.ESCAPE)  # resume
+        driver.tap(Key.ESCAPE)  # resume: the game takes the new settings
         driver.step(3)
         assert ids(app) == [GAME] and view.mode == "crytek"
+        assert game.camera.fov_y == pytest.approx(math.radians(100.0))
     finally:
         app.close()
     # The next game starts with them.

@@ -28,6 +28,9 @@ import numpy as np
 
 _FONT_IDS = itertools.count(1)
 _LAYOUT_CACHE_SIZE = 4096
+_UNKNOWN = np.iinfo(np.int64).min
+# Kerning is kept as a matrix while a glyph table has at most this many rows.
+_KERN_MATRIX_ROWS = 256
 
 # Fonts looked up, in order, for characters that neither a font nor its own fallbacks have.
 SYSTEM_FALLBACK_PATHS: tuple[str, ...] = (
@@ -129,6 +132,66 @@ class TextLayout:
     metrics: LineMetrics
 
 
+@dataclass(frozen=True, slots=True)
+class GlyphRun:
+    """One line of text laid out as arrays, for renderers that place glyphs in bulk.
+
+    Attributes:
+        rows: for each visible glyph, its row in `Font.glyph_table(size)`.
+        pen: for each visible glyph, the pen position (whole pixels from the text's
+            left edge, int64) it is drawn at; the glyph's own placement adds its bearing.
+        width: the advance width of the text.
+    """
+
+    rows: np.ndarray
+    pen: np.ndarray
+    width: int
+
+
+class GlyphTable:
+    """Every character a font has drawn at one size, placed at pen position 0.
+
+    Rows never change once added, so a renderer can keep its own per-row data
+    (atlas texture coordinates) alongside and only add rows for new characters.
+
+    Attributes:
+        placements: per row, the glyph placed with its pen at 0 on the first line.
+        advances: per row, the advance in pixels (an int64 array, grown as rows are added).
+        visible: per row, whether the glyph has pixels (a space has none).
+    """
+
+    __slots__ = ("_advance_list", "_index", "_kern_matrix", "_kerning", "_latin", "_sources",
+                 "_visible_list", "advances", "placements", "visible")
+
+    def __init__(self) -> None:
+        self._index: dict[str, int] = {}
+        self._sources: list[tuple[Font | None, int]] = []
+        self._kerning: dict[tuple[int, int], int] = {}
+        self._advance_list: list[int] = []
+        self._visible_list: list[bool] = []
+        # Latin-1 characters straight to rows (-1: not placed yet), and kerning between
+        # the first rows as a matrix (_UNKNOWN: not looked up yet): a line of digits and
+        # letters is laid out without a Python loop.
+        self._latin = np.full(256, -1, np.int64)
+        self._kern_matrix = np.full((0, 0), _UNKNOWN, np.int64)
+        self.placements: list[GlyphPlacement] = []
+        self.advances = np.zeros(0, np.int64)
+        self.visible = np.zeros(0, bool)
+
+    def __len__(self) -> int:
+        return len(self.placements)
+
+    def kern_matrix(self, rows: int) -> np.ndarray:
+        """The kerning matrix, grown to cover at least `rows` rows."""
+        matrix = self._kern_matrix
+        if len(matrix) < rows:
+            side = max(64, 2 * rows)
+            grown = np.full((side, side), _UNKNOWN, np.int64)
+            grown[:len(matrix), :len(matrix)] = matrix
+            self._kern_matrix = matrix = grown
+        return matrix
+
+
 class Font:
     """A FreeType typeface that can be used at any pixel size.
 
@@ -177,6 +240,8 @@ class Font:
         self._metrics: dict[int, LineMetrics] = {}
         self._bitmaps: dict[tuple[int, int], GlyphBitmap] = {}
         self._layouts: OrderedDict[tuple[str, int], TextLayout] = OrderedDict()
+        self._tables: dict[int, GlyphTable] = {}
+        self._measures: dict[tuple[str, int], tuple[int, int]] = {}
 
     def __repr__(self) -> str:
         return f"<Font {self.name}>"
@@ -334,8 +399,127 @@ class Font:
 
     def measure(self, text: str, size: int) -> tuple[int, int]:
         """(width, height) of `text` at a pixel size: advance width and line boxes."""
-        layout = self.layout(text, size)
-        return layout.width, layout.height
+        key = (text, size)
+        measured = self._measures.get(key)
+        if measured is None:
+            if "\n" in text or "\r" in text:
+                layout = self.layout(text, size)
+                measured = (layout.width, layout.height)
+            else:
+                measured = (self.glyph_run(text, size).width, self.metrics(size).box_height)
+            if len(self._measures) >= _LAYOUT_CACHE_SIZE:
+                self._measures.clear()
+            self._measures[key] = measured
+        return measured
+
+    # -- bulk layout (one line) -----------------------------------------------------------
+
+    def glyph_table(self, size: int) -> GlyphTable:
+        """The rows `glyph_run` refers to at a pixel size."""
+        table = self._tables.get(size)
+        if table is None:
+            table = self._tables[_check_size(size)] = GlyphTable()
+        return table
+
+    def glyph_run(self, text: str, size: int) -> GlyphRun:
+        """Lay out one line of text as arrays: the same places as `layout`, without making
+        a GlyphPlacement per character (a changing score costs a few dict lookups and
+        numpy operations; glyphs already seen are never looked up in FreeType again).
+
+        Raises:
+            ValueError: when the text holds a line break (use `layout`), or for a bad size.
+        """
+        if "\n" in text or "\r" in text:
+            raise ValueError("glyph_run lays out one line; use layout() for line breaks")
+        table = self.glyph_table(size)
+        index = self._rows_of(table, text, size)
+        if not len(index):
+            return GlyphRun(np.zeros(0, np.int64), np.zeros(0, np.int64), 0)
+        if len(table.advances) != len(table.placements):
+            table.advances = np.array(table._advance_list, np.int64)
+            table.visible = np.array(table._visible_list, bool)
+        steps = table.advances[index]
+        pen = np.zeros(len(index), np.int64)
+        if len(index) > 1:
+            moves = steps[:-1]
+            if self._has_kerning:
+                moves = moves + self._kerning_of(table, index, size)
+            np.cumsum(moves, out=pen[1:])
+        width = int(pen[-1] + steps[-1])
+        visible = table.visible[index]
+        return GlyphRun(index[visible], pen[visible], width)
+
+    def _rows_of(self, table: GlyphTable, text: str, size: int) -> np.ndarray:
+        """The table row of every character, adding rows for characters not seen yet."""
+        try:
+            codes = np.frombuffer(text.encode("latin-1"), np.uint8)
+        except UnicodeEncodeError:
+            get = table._index.get
+            rows = [get(char) for char in text]
+            if None in rows:
+                rows = [row if row is not None else self._add_row(table, char, size)
+                        for row, char in zip(rows, text, strict=True)]
+            return np.array(rows, np.int64)
+        index = table._latin[codes]
+        if len(index) and index.min() < 0:
+            for char in {text[i] for i in np.flatnonzero(index < 0).tolist()}:
+                self._add_row(table, char, size)
+            index = table._latin[codes]
+        return index
+
+    def _kerning_of(self, table: GlyphTable, index: np.ndarray, size: int) -> np.ndarray:
+        """Kerning between each pair of neighbouring rows (0 across fonts or after a box):
+        a matrix gather for the first rows a table holds, dict lookups past them."""
+        left, right = index[:-1], index[1:]
+        if len(table.placements) > _KERN_MATRIX_ROWS:
+            get = table._kerning.get
+            pairs = list(zip(left.tolist(), right.tolist(), strict=True))
+            values = np.array([get(pair, _UNKNOWN) for pair in pairs], np.int64)
+        else:
+            matrix = table.kern_matrix(len(table.placements))
+            values = matrix[left, right]
+        if values.min() > _UNKNOWN:
+            return values
+        values = values.astype(np.int64)
+        for i in np.flatnonzero(values == _UNKNOWN).tolist():
+            a, b = int(left[i]), int(right[i])
+            values[i] = value = self._pair_kerning(table, a, b, size)
+            if len(table.placements) > _KERN_MATRIX_ROWS:
+                table._kerning[(a, b)] = value
+            else:
+                table._kern_matrix[a, b] = value
+        return values
+
+    @staticmethod
+    def _pair_kerning(table: GlyphTable, left: int, right: int, size: int) -> int:
+        (left_font, left_glyph), (right_font, right_glyph) = (table._sources[left],
+                                                              table._sources[right])
+        if right_font is not None and left_font is right_font and left_glyph:
+            return right_font._kern(left_glyph, right_glyph, size)
+        return 0
+
+    def _add_row(self, table: GlyphTable, char: str, size: int) -> int:
+        row = table._index.get(char)
+        if row is not None:
+            return row
+        metrics = self.metrics(size)
+        source, index = self._resolve(char)
+        if source is None:
+            bitmap = replacement_box(size)
+            key = (0, 0, size)
+        else:
+            bitmap = source._bitmap(index, size)
+            key = (source.uid, index, size)
+        height, width = bitmap.pixels.shape
+        table.placements.append(GlyphPlacement(key, source, index, size, bitmap.left,
+                                               metrics.ascender - bitmap.top, width, height))
+        table._sources.append((source, index))
+        table._advance_list.append(bitmap.advance)
+        table._visible_list.append(bool(height and width))
+        row = table._index[char] = len(table.placements) - 1
+        if ord(char) < 256:
+            table._latin[ord(char)] = row
+        return row
 
 
 def _glyph_kerning(face: freetype.Face, left: int, right: int) -> int:
