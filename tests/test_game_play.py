@@ -14,7 +14,6 @@ from hypothesis import strategies as st
 
 from demo import build_app
 from guikit import StateStack
-from guikit.audio import Volumes
 from guikit.events import (
     ControllerAxis,
     ControllerAxisMoved,
@@ -72,7 +71,9 @@ def test_a_whole_game_collect_an_orb_run_out_the_clock_enter_a_name(tmp_path, mo
     monkeypatch.setenv("SDL_DISKAUDIOFILE", str(sound_file))
     app = build_app(headless=True, size=SMALL, config_dir=tmp_path)
     app.context.round_seconds = 20.0
-    app.context.volumes = Volumes(music=0.0)  # so the only sound is the pickup's
+    # The saved settings (context.preferences) hold the volumes: music off, so the only
+    # sound is the pickup's.
+    app.context.preferences.set("music_volume", 0.0)
     with app:
         drive = Driver(app)
         drive.tap("Return")  # title
