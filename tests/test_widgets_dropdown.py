@@ -291,3 +291,45 @@ def test_measure_fits_the_widest_option():
     box.pack(dropdown)
     box.layout()
     assert dropdown.size == (width, height)
+
+
+def test_the_list_closes_when_the_dropdown_leaves_the_tree():
+    from guikit import Tabs
+
+    root = VBox()
+    page = VBox()
+    dropdown = page.pack(Dropdown(SIZES))
+    tabs = root.pack(Tabs([("Video", page), ("Audio", VBox())]))
+    root.handle_event(Resized(800, 600))
+    assert dropdown.open()
+    tabs.selected_index = 1  # its page is switched away: unpacked
+    tap(root, Key.E)  # the tree has its keys again: Q/E reach the tabs
+    assert not dropdown.is_open and tabs.selected_index == 0
+    dropdown.open()
+    box = root.children[0]
+    root.remove(box)
+    root.handle_event(MouseMoved(1, 1))
+    assert not dropdown.is_open and not root.popups.popups
+
+
+def test_the_list_closes_when_the_dropdown_is_disabled_or_hidden():
+    for flag in ("enabled", "visible"):
+        root, dropdown, _below, changes = screen()
+        tap(root, Key.RETURN)
+        setattr(dropdown, flag, False)
+        root.handle_event(MouseMoved(5, 5))
+        assert not dropdown.is_open and changes == [], flag
+
+
+def test_typing_a_letter_jumps_to_the_next_option_starting_with_it():
+    root = Container()
+    dropdown = root.pack(Dropdown(["Low", "Medium", "High", "Higher", "Ultra"], 0,
+                                  position=(10, 10), size=(200, 40)))
+    root.handle_event(Resized(800, 600))
+    tap(root, Key.RETURN)
+    rows = dropdown._popup.content.children[0]
+    for text, expected in (("h", 2), ("H", 3), ("h", 2), ("u", 4), ("l", 0), ("x", 0)):
+        assert root.handle_event(TextInput(text)) is True
+        assert rows.highlight == expected, text
+    tap(root, Key.RETURN)
+    assert dropdown.value == "Low"

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import DEFAULT_ACTIONS, UIAction
+from guikit.actions import UIAction
 from guikit.gui.properties import Observable
 from guikit.theme.raster import cached_box
 
@@ -31,14 +31,8 @@ class FittedObservable(Observable[Any]):
 
 
 def action_of(widget: Component, event: object) -> UIAction | None:
-    """The UI action an event means in `widget`'s tree (the nearest given action map)."""
-    node: Any = widget
-    while node is not None:
-        own = getattr(node, "_actions", None)
-        if own is not None:
-            return own.action_for(event)
-        node = node.parent
-    return DEFAULT_ACTIONS.action_for(event)
+    """The UI action an event means in `widget`'s tree (`Component.actions`)."""
+    return widget.actions.action_for(event)
 
 
 def enabled_in_tree(widget: Component) -> bool:
