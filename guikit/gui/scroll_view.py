@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 import weakref
-from collections.abc import Sequence
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -40,6 +40,7 @@ from guikit.gui.scrollbar import (
     thumb_rect,
     track_rect,
 )
+from guikit.gui.weak import CallbackSlot
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
@@ -101,6 +102,8 @@ class ScrollView(Container):
             width less the scroll bar, and at least the view's height.
         size: the view's (width, height) in pixels.
         position: (x, y) relative to the parent.
+        on_scroll: called with the new offset whenever it changes (held weakly when a
+            bound method).
         **options: as for Container (keys, actions, theme, visible, enabled).
 
     Raises:
@@ -110,15 +113,19 @@ class ScrollView(Container):
 
     style_section = "scroll_view"
     sequential_navigation = False
+    on_scroll = CallbackSlot()
 
     def __init__(self, content: Component, *, size: tuple[float, float],
-                 position: tuple[float, float] = (0.0, 0.0), **options: object) -> None:
+                 position: tuple[float, float] = (0.0, 0.0),
+                 on_scroll: Callable[[float], object] | None = None,
+                 **options: object) -> None:
         if not isinstance(content, Component):
             raise TypeError(f"ScrollView content must be a Component, got {content!r}")
         if size is None:
             raise TypeError("ScrollView needs a size=(width, height)")
         super().__init__(position=position, size=size, **options)  # type: ignore[arg-type]
         self._offset = 0.0
+        self.on_scroll = on_scroll
         self._drag = ThumbDrag()
         self._thumb_hovered = False
         self._reveal: weakref.ref[Component] | None = None
@@ -131,13 +138,24 @@ class ScrollView(Container):
 
     @property
     def content(self) -> Component:
-        """The scrolled component."""
+        """The scrolled component; setting another replaces it (scrolled to the top).
+
+        The view's children are its own focus target (drawing nothing) and the content.
+        """
         return self._content
 
-    @property
-    def children(self) -> Sequence[Component]:
-        """(content,): the view's own focus target is not listed."""
-        return (self._content,)
+    @content.setter
+    def content(self, value: Component) -> None:
+        if not isinstance(value, Component):
+            raise TypeError(f"ScrollView content must be a Component, got {value!r}")
+        if value is self._content:
+            return
+        if value.parent is not None:
+            raise ValueError(f"{value!r} is already packed into {value.parent!r}")
+        super().remove(self._content)
+        self._content = value
+        self._offset = 0.0
+        super().pack(value)
 
     def pack(self, component: Component) -> Component:
         """A ScrollView holds exactly its content: pack into the content instead.
@@ -146,6 +164,14 @@ class ScrollView(Container):
             TypeError: always.
         """
         raise TypeError("a ScrollView scrolls one content component; pack into its content")
+
+    def remove(self, component: Component) -> None:
+        """A ScrollView keeps its content: set `content` to replace it.
+
+        Raises:
+            TypeError: always.
+        """
+        raise TypeError("a ScrollView keeps its content; set view.content to replace it")
 
     # -- offset ---------------------------------------------------------------------------
 
@@ -191,6 +217,9 @@ class ScrollView(Container):
         self._offset = clamped
         self._place_content()
         self.invalidate()
+        callback = self.on_scroll
+        if callback is not None:
+            callback(clamped)
         return True
 
     def _place_content(self) -> None:
