@@ -141,8 +141,8 @@ class ControlsPage:
         self._buttons_down.clear()
         self.key_labels[action].text = WAITING_TEXT
         self.button_labels[action].text = WAITING_BUTTON_TEXT
-        self._show_notice(f"Press the new key or gamepad button for {action.label} "
-                          "(Escape or B cancels)")
+        # Short enough for one line at 320 pixels wide.
+        self._show_notice(f"{action.label}: press a key or button (Esc/B cancels)")
 
     def _stop_waiting(self, action: Action) -> None:
         self.binding_buttons[action].deactivate()
@@ -250,8 +250,7 @@ class ControlsPage:
         else:
             code, cancel = ControllerButton(event.button), CANCEL_BUTTON
         if code != cancel and self.bindings.is_reserved(code):
-            self._show_notice(f"{_name(code)} cannot be bound; press another "
-                              "(Escape or B cancels)")
+            self._show_notice(f"{_name(code)} cannot be bound; press another (Esc/B cancels)")
             return
         if isinstance(code, ControllerButton):
             self._buttons_down.add(code)

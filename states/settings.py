@@ -118,6 +118,15 @@ class SettingsState(State):
         self._notice_left = NOTICE_SECONDS
         self.notice_label.text = text
         self.notice_label.color = look.ACCENT_COLOR
+        self._fit_line()
+
+    def _fit_line(self) -> None:
+        """The notice (or hint) line at its size, smaller (down to 9 px) where it is too wide."""
+        width, height = look.screen_size(self.context)
+        label = self.notice_label
+        label.text_size = ui_scale.scaled_text(16, height)
+        while label.preferred_size[0] > width * 0.98 and label.text_size > look.MIN_TEXT_SIZE:
+            label.text_size -= 1
 
     def _saved(self, saved: bool) -> None:
         if not saved:
@@ -131,6 +140,7 @@ class SettingsState(State):
         label.color = look.SUBTLE_COLOR
         if label.preferred_size[0] > width * 0.96:
             label.text = SHORT_HINT
+        self._fit_line()
 
     def _tab_changed(self, index: int) -> None:
         self.reset_button.visible = index == 0

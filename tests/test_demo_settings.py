@@ -255,6 +255,16 @@ def test_every_tab_draws_inside_the_window_and_the_focus_stays_visible(tmp_path,
             assert image.shape == (height, width, 4)
             assert image[:, :, :3].std() > 8
             settings.tabs.bar.grab_focus()
+        # A rebind's notice (the longest line the screen shows) fits on one line.
+        settings.tabs.selected_index = 0
+        settings.binding_buttons[next(iter(settings.binding_buttons))].grab_focus()
+        driver.tap(Key.RETURN)
+        driver.step(1)
+        assert settings.waiting_action is not None
+        label = settings.notice_label
+        assert label.text == settings.notice and label.size[0] <= width
+        driver.tap(Key.ESCAPE)  # cancels the wait
+        assert settings.waiting_action is None
     finally:
         app.close()
 
