@@ -24,13 +24,17 @@ from hypothesis.stateful import RuleBasedStateMachine, initialize, invariant, pr
 from guikit import (
     Button,
     ButtonState,
+    Checkbox,
     Container,
     Grid,
     HBox,
     Label,
     ListView,
     Panel,
+    ProgressBar,
     ScrollView,
+    Selector,
+    Slider,
     VBox,
 )
 from guikit.events import (
@@ -71,6 +75,18 @@ EVENTS = st.one_of(
     st.builds(Resized, st.integers(0, 20000), st.integers(0, 20000)),
 )
 CONTAINERS = [Container, VBox, HBox, lambda: Grid(2, spacing=3), lambda: Panel("P")]
+NUMBER = st.floats(-1e6, 1e6, allow_nan=False)
+WIDGETS = {
+    # The widget set, each with random settings (values outside the range included).
+    "slider": lambda data: Slider(0.0, data.draw(st.sampled_from([1.0, 10.0, 1e-9])),
+                                  data.draw(NUMBER), step=data.draw(st.sampled_from([0, 0.1, 5]))),
+    "checkbox": lambda data: Checkbox(data.draw(st.text(max_size=5)), data.draw(st.booleans())),
+    "selector": lambda data: Selector(data.draw(st.lists(st.text(max_size=4), min_size=1,
+                                                         max_size=4)),
+                                      wrap=data.draw(st.booleans())),
+    "progress": lambda data: ProgressBar(data.draw(st.floats(0, 1)),
+                                         show_text=data.draw(st.booleans())),
+}
 
 
 def walk(node):
@@ -103,7 +119,8 @@ class WidgetTrees(RuleBasedStateMachine):
         self.clicks += 1
 
     @rule(data=st.data(), what=st.sampled_from(["button", "toggle", "label", "box", "scroll",
-                                                "list"]))
+                                                "list", "slider", "checkbox", "selector",
+                                                "progress"]))
     def pack(self, data, what) -> None:
         parent = data.draw(st.sampled_from(
             [c for c in self.containers() if not isinstance(c, ScrollView)]))
@@ -116,6 +133,9 @@ class WidgetTrees(RuleBasedStateMachine):
         elif what == "list":
             child = ListView(range(data.draw(st.sampled_from([0, 3, 100_000]))), row_height=12,
                              size=data.draw(st.sampled_from([None, (0, 0), (80, 40)])))
+        elif what in WIDGETS:
+            child = WIDGETS[what](data)
+            child.tooltip = data.draw(st.sampled_from(["", "tip"]))
         elif what == "box":
             child = CONTAINERS[data.draw(st.integers(0, len(CONTAINERS) - 1))]()
         elif what == "label":
@@ -163,7 +183,8 @@ class WidgetTrees(RuleBasedStateMachine):
                 getattr(widget, data.draw(st.sampled_from(["select_next", "select_previous"])))()
             return
         if how == "text":
-            widget.text = data.draw(st.text(max_size=8))
+            if hasattr(widget, "text"):
+                widget.text = data.draw(st.text(max_size=8))
         else:
             if how == "deselect" and widget is self.root.focused:
                 self.unfocused = True  # by API, the only focusable may leave none focused
