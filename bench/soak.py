@@ -300,7 +300,9 @@ class Player:
             return
         self.tap(Key.ESCAPE)
         self.tap(Key.DOWN)
-        self.tap(Key.RETURN)  # Back to menu
+        self.tap(Key.DOWN)
+        self.tap(Key.RETURN)  # Back to menu: the pause asks first
+        self.tap(Key.RETURN)  # its first button, Back to menu
         self.expect("menu", "pause to menu")
 
     def take_frames(self) -> tuple[list[float], list[float]]:

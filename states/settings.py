@@ -233,7 +233,8 @@ class SettingsState(State):
             need_w, need_h = button.measure(self.root.theme)
             button.size = (max(ui_scale.scaled(220, height), need_w),
                            max(ui_scale.scaled(44, height), need_h))
-        page_width = min(width - 2 * ui_scale.scaled(16, height), ui_scale.scaled(820, height))
+        page_width = max(1, min(width - 2 * ui_scale.scaled(16, height),
+                                ui_scale.scaled(820, height)))
         self.controls.fit(height, page_width)
         self.graphics.fit(height)
         self.audio.fit(height)
