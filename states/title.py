@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from guikit import Spacer, State, StateStack
-from guikit.events import Event, KeyReleased, MouseButtonReleased
+from guikit.events import ControllerButtonReleased, Event, KeyReleased, MouseButtonReleased
 
 from . import look
 
@@ -14,7 +14,7 @@ BLINK_SECONDS = 0.5
 
 TITLE = "Ambient Occlusion"
 SUBTITLE = "a guikit demo"
-PROMPT = "Press any key to start"
+PROMPT = "Press any key or button to start"
 HIDDEN = (0.0, 0.0, 0.0, 0.0)
 
 
@@ -54,8 +54,8 @@ class TitleState(State):
         self.screen.layout()
 
     def handle_event(self, event: Event) -> bool:
-        """Leave for the menu on any key release or mouse click."""
-        if isinstance(event, KeyReleased | MouseButtonReleased):
+        """Leave for the menu on any key release, mouse click or controller button."""
+        if isinstance(event, KeyReleased | MouseButtonReleased | ControllerButtonReleased):
             self.request_stack_pop()
             self.request_stack_push("menu")
         return True

@@ -79,6 +79,17 @@ def test_title_leaves_for_the_menu_on_a_key_release_only(context):
     assert ids(stack) == [MENU]
 
 
+def test_title_leaves_for_the_menu_on_a_controller_button(context):
+    # A player with only a gamepad must get past the title screen.
+    from guikit.events import ControllerButton, ControllerButtonPressed, ControllerButtonReleased
+
+    stack = make_stack(context, TITLE)
+    stack.handle_event(ControllerButtonPressed(ControllerButton.A))
+    assert ids(stack) == [TITLE]
+    stack.handle_event(ControllerButtonReleased(ControllerButton.A))
+    assert ids(stack) == [MENU]
+
+
 def test_title_leaves_for_the_menu_on_a_click(context):
     stack = make_stack(context, TITLE)
     stack.handle_event(MouseButtonReleased(10, 10))
