@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from guikit import Button, HBox, Label, ScrollView, State, StateStack, Tabs, VBox
+from guikit import Button, HBox, Label, ScrollView, State, StateStack, Tabs, TooltipLayer, VBox
 from guikit.actions import DEFAULT_ACTIONS, UIAction, is_press
 from guikit.events import (
     ControllerButtonPressed,
@@ -89,6 +89,8 @@ class SettingsState(State):
         self.footer.pack(self.reset_button)
         self.back_button = self.footer.pack(Button("Back", on_click=weak_callback(self._back)))
         self._theme = ui_scale.ThemeSwap()
+        # Hovering a setting for half a second explains it (the pages' rows say what).
+        self.tooltips = TooltipLayer(self.root)
         self._laid_out_for: tuple[int, int] | None = None
         self._layout()
         self.binding_buttons[next(iter(self.binding_buttons))].grab_focus()
@@ -172,7 +174,7 @@ class SettingsState(State):
             return False
         if not self._popup_open() and self._switch_tab(event):
             return False
-        self.root.handle_event(event)
+        self.tooltips.handle_event(event)
         return False
 
     def _switch_tab(self, event: Event) -> bool:
@@ -195,7 +197,8 @@ class SettingsState(State):
         return bool(layer is not None and layer.popups)
 
     def update(self, dt: float) -> bool:
-        """Let the notice time out."""
+        """Let the notice time out, and the tooltips' hover clock run."""
+        self.tooltips.update(dt)
         if self._notice_left > 0.0:
             self._notice_left -= dt
             if self._notice_left <= 0.0 and self.waiting_action is None:
@@ -261,7 +264,7 @@ class SettingsState(State):
         margin = ui_scale.scaled(8, height)
         look.fill(renderer, (left - margin, top - margin, view_width + 2 * margin,
                              view_height + 2 * margin), look.PANEL_COLOR)
-        self.root.draw(renderer)
+        self.tooltips.draw(renderer)
 
 def _base_theme() -> Any:
     from guikit.theme import Theme

@@ -38,6 +38,26 @@ def weak_handler(method: Callable[..., Any], *args: Any) -> Callable[..., None]:
     return call
 
 
+TOOLTIPS = {
+    "ao_mode": "How ambient occlusion darkens creases: screen-space (ssao, crytek, gtao), "
+               "baked per vertex or into texture maps, or off",
+    "ao_quality": "More AO samples: smoother shading, slower frames",
+    "render_scale": "The 3D view's resolution; Auto lowers it to hold 30 frames a second",
+    "resolution": "The window's size when not fullscreen",
+    "fullscreen": "Fill the screen",
+    "vsync": "Wait for the display's refresh: no tearing",
+    "fov": "How wide the camera sees, in degrees",
+    "mouse_sensitivity": "How fast the mouse turns the view",
+    "mouse_capture": "Turn with the mouse without holding a button",
+    "show_frame_time": "The frame time in the corner of the game (F3)",
+    "master_volume": "Every sound",
+    "effects_volume": "Pickups, menu clicks and the clock",
+    "music_volume": "The background music",
+    "mute": "Silence without losing the volumes",
+}
+"""What hovering each setting's control explains."""
+
+
 def resolution_name(resolution: str) -> str:
     """ "1280x720" as the list shows it: "1280 x 720"."""
     return resolution.replace("x", " x ")
@@ -80,6 +100,7 @@ class SettingsPage:
 
     def _row(self, name: str, title: str, control: Component,
              extra: tuple[Component, ...] = ()) -> Component:
+        control.tooltip = TOOLTIPS.get(name, "")
         row = self.widget.pack(HBox(align="center"))
         self.rows.append(row)
         label = Label(title, font=look.font(self.context), color=look.SUBTLE_COLOR)

@@ -283,3 +283,27 @@ def test_the_scaled_theme_keeps_text_legible_and_is_the_theme_itself_at_720():
         assert getattr(style, "text_size", MIN_TEXT_SIZE) >= MIN_TEXT_SIZE
     assert small.tables["slider"]["width"] < base.tables["slider"]["width"]
     assert scaled_theme(small, 720) is base  # a scaled copy scales from its base
+
+
+def test_hovering_a_setting_explains_it_in_a_tooltip(tmp_path):
+    app, driver = open_app(tmp_path)
+    try:
+        settings = to_settings_by_keys(app, driver)
+        driver.tap(Key.E)  # Graphics
+        driver.step(2)
+        vsync = settings.graphics.controls["vsync"]
+        x, y = vsync.absolute_position
+        w, h = vsync.size
+        driver.move_mouse(x + w / 2, y + h / 2)
+        driver.step(2)
+        assert settings.tooltips.text is None  # not before the hover delay
+        driver.step(40)  # 0.67 s at 60 frames a second
+        assert settings.tooltips.target is vsync
+        assert "refresh" in settings.tooltips.text
+        before = driver.frame_pixels().copy()
+        driver.move_mouse(2, 2)  # off every widget: the bubble goes
+        driver.step(2)
+        assert settings.tooltips.text is None
+        assert (driver.frame_pixels() != before).any()
+    finally:
+        app.close()

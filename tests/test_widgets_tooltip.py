@@ -106,6 +106,21 @@ def test_the_bubble_stays_inside_the_window() -> None:
     assert (x, y) == (296, 240)
 
 
+def test_a_long_tooltip_wraps_to_fit_a_small_window() -> None:
+    tips, (play, _, _), drive = layer(delay=0.0)
+    play.tooltip = "A rather long tooltip that would run off the right edge"
+    drive.move_mouse(*over(play))
+    drive.step(1)
+    theme = Theme.default()
+    *_, wide_h = tips.bubble_rect(theme, (2000, H))  # room for one line
+    for window in ((320, 180), (180, 120)):
+        x, y, w, h = tips.bubble_rect(theme, window)
+        assert 0 <= x and x + w <= window[0], (window, x, w)
+        assert h > wide_h  # wrapped onto more lines, not cut off
+        shown = tips.bubble.shown_text(theme.style_for(tips.bubble))
+        assert shown.replace("\n", " ") == play.tooltip
+
+
 def test_the_bubble_is_drawn_above_the_widgets() -> None:
     tips, (play, _, _), drive = layer(delay=0.0)
     drive.move_mouse(*over(play))

@@ -18,6 +18,7 @@ inside the window.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -28,6 +29,7 @@ from guikit.events import (
     MouseMoved,
     MouseWheel,
 )
+from guikit.gui._overlay_kit import split_lines
 from guikit.gui._widget_kit import draw_box, real
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
@@ -70,10 +72,21 @@ class Tooltip(Component):
 
     style_section = "tooltip"
     text = Observable("", convert=str, layout=True, doc="What the bubble says.")
+    max_width = Observable(math.inf, convert=float, layout=True,
+                           doc="The widest the bubble may be: longer text wraps at words.")
 
     def __init__(self, text: str = "") -> None:
         super().__init__()
         self.text = text
+        self.max_width = math.inf
+
+    def shown_text(self, style: TooltipStyle) -> str:
+        """The text as drawn: wrapped at words to fit `max_width` less the padding."""
+        room = self._max_width - 2 * style.padding[0]
+        if not math.isfinite(room):
+            return self._text
+        return "\n".join(split_lines(self._text, max(1.0, room),
+                                     lambda line: style.font.measure(line, style.text_size)[0]))
 
     @property
     def is_selectable(self) -> bool:
@@ -83,7 +96,7 @@ class Tooltip(Component):
     def measure(self, theme: Theme) -> tuple[float, float]:
         """The text's size plus the padding."""
         style = theme.style_for(self, TooltipStyle)
-        width, height = style.font.measure(self._text, style.text_size)
+        width, height = style.font.measure(self.shown_text(style), style.text_size)
         pad_x, pad_y = style.padding
         return float(width) + 2 * pad_x, float(height) + 2 * pad_y
 
@@ -95,7 +108,8 @@ class Tooltip(Component):
         draw_box(renderer, (x, y, width, height), style.fill, border=style.border,
                  border_width=style.border_width, radius=style.corner_radius)
         pad_x, pad_y = style.padding
-        renderer.text(self._text, (round(x + pad_x), round(y + pad_y)), font=style.font,
+        renderer.text(self.shown_text(style), (round(x + pad_x), round(y + pad_y)),
+                      font=style.font,
                       size=style.text_size, color=style.text)
 
 
@@ -297,6 +311,8 @@ class TooltipLayer:
             return None
         self.bubble.text = text
         style = theme.style_for(self.bubble, TooltipStyle)
+        # Never wider than the window: a long tip on a small screen wraps instead.
+        self.bubble.max_width = max(1.0, window[0] - 2 * style.margin)
         size = self.bubble.measure(theme)
         if self._from_focus or self._pointer is None:
             anchor = (*self._target.absolute_position, *self._target.size)
