@@ -115,7 +115,7 @@ def test_a_long_tooltip_wraps_to_fit_a_small_window() -> None:
     *_, wide_h = tips.bubble_rect(theme, (2000, H))  # room for one line
     for window in ((320, 180), (180, 120)):
         x, _y, w, h = tips.bubble_rect(theme, window)
-        assert 0 <= x and x + w <= window[0], (window, x, w)
+        assert x >= 0 and x + w <= window[0], (window, x, w)
         assert h > wide_h  # wrapped onto more lines, not cut off
         shown = tips.bubble.shown_text(theme.style_for(tips.bubble))
         assert shown.replace("\n", " ") == play.tooltip
