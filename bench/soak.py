@@ -253,6 +253,7 @@ class Player:
     def settings(self) -> None:
         from guikit.events import Key
 
+        self.tap(Key.DOWN)  # past High Scores
         self.tap(Key.DOWN)
         self.tap(Key.RETURN)
         if not self.expect("settings", "menu to settings"):
@@ -265,6 +266,7 @@ class Player:
         self.frames(3)
         self.tap(Key.ESCAPE)
         if self.expect("menu", "settings to menu"):
+            self.tap(Key.UP)
             self.tap(Key.UP)
 
     def game(self) -> None:

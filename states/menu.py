@@ -1,40 +1,51 @@
-"""The "menu" state: Play, Settings and Exit, by keyboard, gamepad and mouse."""
+"""The "menu" state: Play, High Scores, Settings and Exit, by keyboard, gamepad and mouse.
+
+Exit asks first, in a Dialog ("Quit the game?", Quit / Cancel): a stray Return
+on the last button must not close the game.
+"""
 
 from __future__ import annotations
 
 from typing import Any
 
-from guikit import Spacer, State, StateStack
+from guikit import Dialog, Spacer, State, StateStack
 from guikit.events import Event
 
-from . import look
+from . import look, sound
 
-MENU_ITEMS = ("Play", "Settings", "Exit")
+MENU_ITEMS = ("Play", "High Scores", "Settings", "Exit")
+QUIT_TITLE = "Quit the game?"
+QUIT_TEXT = "Your settings and high scores are saved."
+QUIT_YES, QUIT_NO = "Quit", "Cancel"
 
 
 class MenuState(State):
     """The main menu: a heading over a column of buttons, centred in the window.
 
-    Play pops the menu and pushes "game"; Settings pushes "settings"; Exit pops
-    the menu, which empties the stack, so the application closes.
+    Play pops the menu and pushes "game"; High Scores pushes "highscores";
+    Settings pushes "settings"; Exit opens the quit Dialog, whose Quit pops the
+    menu (the stack empties, so the application closes) and whose Cancel (or
+    Escape, or a controller's B) returns to the menu with Exit still selected.
 
     Attributes:
         screen: the root of the screen's widgets (events go to it).
         container: the column of buttons.
         buttons: caption -> button.
+        dialog: the open quit Dialog, or None.
     """
 
     opaque = True
 
     def __init__(self, stack: StateStack, context: Any) -> None:
         super().__init__(stack, context)
-        callbacks = (self._on_play, self._on_settings, self._on_exit)
+        callbacks = (self._on_play, self._on_highscores, self._on_settings, self._on_exit)
         self.screen = look.screen_column(context, offset=20)
         self.heading = self.screen.pack(look.heading(context, "Main Menu"))
         self._gap = self.screen.pack(Spacer())
         self.container = self.screen.pack(
             look.menu_buttons(context, zip(MENU_ITEMS, callbacks, strict=True)))
         self.buttons = {button.text: button for button in self.container.children}
+        self.dialog: Dialog | None = None
         self._laid_out_for: tuple[int, int] | None = None
         self._layout()
 
@@ -42,11 +53,30 @@ class MenuState(State):
         self.request_stack_pop()
         self.request_stack_push("game")
 
+    def _on_highscores(self) -> None:
+        sound.play(self.context, "accept")
+        self.request_stack_push("highscores")
+
     def _on_settings(self) -> None:
         self.request_stack_push("settings")
 
     def _on_exit(self) -> None:
-        self.request_stack_pop()
+        sound.play(self.context, "accept")
+        self.dialog = Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
+                             on_choice=self._answered).open(over=self.screen)
+
+    def _answered(self, choice: str) -> None:
+        self.dialog = None
+        if choice == QUIT_YES:
+            self.request_stack_pop()
+        else:
+            sound.play(self.context, "back")
+            self.buttons["Exit"].grab_focus()
+
+    @property
+    def dialog_open(self) -> bool:
+        """True while the quit question is asked."""
+        return self.dialog is not None and self.dialog.is_open
 
     def _layout(self) -> None:
         size = look.screen_size(self.context)
@@ -55,24 +85,27 @@ class MenuState(State):
         self._laid_out_for = size
         height = size[1]
         self.heading.text_size = look.scaled_text(56, height)
-        self._gap.size = (0, look.scaled(70, height))
+        self._gap.size = (0, look.scaled(60, height))
         look.fit_menu_buttons(self.container, height)
         self.screen.anchor_offset = (0, look.scaled(20, height))
         self.screen.window_size = size
         self.screen.layout()
 
     def handle_event(self, event: Event) -> bool:
-        """The buttons take the event; the states below never see it."""
+        """The buttons (or the open dialog) take the event; the states below never see it."""
         self._layout()
+        before = self.container.selected
         self.screen.handle_event(event)
+        if self.container.selected is not before and not self.dialog_open:
+            sound.play(self.context, "move")
         return False
 
     def draw(self, renderer: Any) -> None:
-        """Background, heading and buttons."""
+        """Background, heading and buttons, and the dialog over them while it asks."""
         self._layout()
         width, height = look.screen_size(self.context)
         look.draw_background(renderer, width, height)
         self.screen.draw(renderer)
 
 
-__all__ = ["MENU_ITEMS", "MenuState"]
+__all__ = ["MENU_ITEMS", "QUIT_NO", "QUIT_TEXT", "QUIT_TITLE", "QUIT_YES", "MenuState"]

@@ -122,6 +122,7 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
 
     # Settings: rebind Move Forward to J.
     tap(app, Key.DOWN)
+    tap(app, Key.DOWN)
     tap(app, Key.RETURN)
     assert ids(app) == [MENU, SETTINGS]
     settings_state = app.stack.top
@@ -145,6 +146,7 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     # Back, then Play.
     tap(app, Key.ESCAPE)
     assert ids(app) == [MENU]
+    tap(app, Key.UP)
     tap(app, Key.UP)
     tap(app, Key.RETURN)
     assert ids(app) == [GAME]
@@ -197,9 +199,11 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.RETURN)
     assert ids(app) == [MENU]
     assert game_state._view._gl is None  # on_destroy released the scene's GL objects
-    tap(app, Key.DOWN)
-    tap(app, Key.DOWN)
-    tap(app, Key.RETURN, frames=5)
+    for _ in range(3):
+        tap(app, Key.DOWN)
+    tap(app, Key.RETURN)
+    assert ids(app) == [MENU] and app.stack.top.dialog_open, "Exit asks first"
+    tap(app, Key.RETURN, frames=5)  # Quit
     assert app.stack.is_empty
     assert not app.is_running
     assert sorted(p.name for p in tmp_path.glob("*.png")) == [
@@ -240,7 +244,17 @@ def test_the_demo_by_mouse(app, tmp_path):
     app.run(frames=1)
     click(app, app.stack.top.buttons["Back to menu"])
     assert ids(app) == [MENU]
-    click(app, app.stack.top.buttons["Exit"])
+    menu_state = app.stack.top
+    menu = shot(app, tmp_path, "menu")
+    click(app, menu_state.buttons["Exit"])
+    assert ids(app) == [MENU] and menu_state.dialog_open, "Exit asks first"
+    asked = shot(app, tmp_path, "menu-quit")
+    dx, dy = menu_state.dialog.absolute_position
+    dw, dh = menu_state.dialog.size
+    assert rgb(asked, 4, 4).sum() < rgb(menu, 4, 4).sum(), "the menu is dimmed behind it"
+    inside_dialog = asked[int(dy): int(dy + dh), int(dx): int(dx + dw), :3]
+    assert inside_dialog.std() > 10, "its title, text and buttons are drawn"
+    click(app, menu_state.dialog.buttons[0])  # Quit
     assert not app.is_running
 
 

@@ -69,7 +69,8 @@ REPRODUCTIONS = [
 ROUTES = {
     "title": [],
     "menu": [Key.RETURN],
-    "settings": [Key.RETURN, Key.DOWN, Key.RETURN],
+    "highscores": [Key.RETURN, Key.DOWN, Key.RETURN],
+    "settings": [Key.RETURN, Key.DOWN, Key.DOWN, Key.RETURN],
     "game": [Key.RETURN, Key.RETURN],
     "pause": [Key.RETURN, Key.RETURN, Key.ESCAPE],
 }

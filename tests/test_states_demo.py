@@ -11,10 +11,20 @@ import numpy as np
 import pytest
 
 from guikit import StateStack
-from guikit.events import Key, KeyPressed, KeyReleased, MouseButtonReleased, MouseMoved
+from guikit.events import (
+    ControllerButton,
+    ControllerButtonPressed,
+    ControllerButtonReleased,
+    Key,
+    KeyPressed,
+    KeyReleased,
+    MouseButtonReleased,
+    MouseMoved,
+)
 from guikit.input import KeyBindings
-from states import GAME, MENU, PAUSE, SETTINGS, STATE_IDS, TITLE, register_states
+from states import GAME, HIGHSCORES, MENU, PAUSE, SETTINGS, STATE_IDS, TITLE, register_states
 from states.actions import DEFAULT_KEYS, Action, bindings_path, load_bindings
+from states.menu import MENU_ITEMS, QUIT_NO, QUIT_TITLE, QUIT_YES
 from states.settings import WAITING_TEXT
 from states.title import BLINK_SECONDS
 
@@ -91,14 +101,26 @@ def test_title_leaves_for_the_menu_on_a_click(context):
 def test_menu_buttons_in_order_and_play(context):
     stack = make_stack(context, MENU)
     menu = stack.top
-    assert [b.text for b in menu.container.children] == ["Play", "Settings", "Exit"]
+    assert [b.text for b in menu.container.children] == list(MENU_ITEMS)
+    assert MENU_ITEMS == ("Play", "High Scores", "Settings", "Exit")
     assert menu.container.selected is menu.buttons["Play"]
     tap(stack, Key.RETURN)
     assert ids(stack) == [GAME]
 
 
-def test_menu_settings_then_exit_empties_the_stack(context):
+def test_menu_high_scores_pushes_the_table_and_back_returns(context):
     stack = make_stack(context, MENU)
+    tap(stack, Key.DOWN)
+    tap(stack, Key.RETURN)
+    assert ids(stack) == [MENU, HIGHSCORES]
+    tap(stack, Key.ESCAPE)
+    stack.update(DT)
+    assert ids(stack) == [MENU]
+
+
+def test_menu_settings_then_exit_asks_then_empties_the_stack(context):
+    stack = make_stack(context, MENU)
+    tap(stack, Key.DOWN)
     tap(stack, Key.DOWN)
     tap(stack, Key.RETURN)
     assert ids(stack) == [MENU, SETTINGS]
@@ -106,7 +128,37 @@ def test_menu_settings_then_exit_empties_the_stack(context):
     stack.update(DT)
     tap(stack, Key.S)
     tap(stack, Key.RETURN)
+    menu = stack.top
+    assert ids(stack) == [MENU] and menu.dialog_open
+    assert menu.dialog.title == QUIT_TITLE and menu.dialog.labels == (QUIT_YES, QUIT_NO)
+    tap(stack, Key.RETURN)  # Quit has the focus
     assert stack.is_empty
+
+
+@pytest.mark.parametrize("cancel", ["escape", "b", "cancel-button"])
+def test_the_quit_question_cancels_by_escape_b_or_its_button(context, cancel):
+    stack = make_stack(context, MENU)
+    menu = stack.top
+    for _ in range(3):
+        tap(stack, Key.DOWN)
+    assert menu.container.selected is menu.buttons["Exit"]
+    tap(stack, Key.RETURN)
+    assert menu.dialog_open
+    tap(stack, Key.DOWN)  # the dialog holds the focus: the menu does not move
+    assert menu.container.selected is menu.buttons["Exit"]
+    if cancel == "escape":
+        tap(stack, Key.ESCAPE)
+    elif cancel == "b":
+        stack.handle_event(ControllerButtonPressed(ControllerButton.B))
+        stack.handle_event(ControllerButtonReleased(ControllerButton.B))
+    else:
+        tap(stack, Key.RIGHT)
+        tap(stack, Key.RETURN)
+    stack.update(DT)
+    assert ids(stack) == [MENU] and not menu.dialog_open
+    assert menu.container.selected is menu.buttons["Exit"]
+    tap(stack, Key.UP)
+    assert menu.container.selected is menu.buttons["Settings"], "the menu has its keys back"
 
 
 def test_menu_works_with_the_mouse(context):

@@ -45,6 +45,7 @@ def test_screens_are_centred_columns_with_legible_drawable_text(state_id, size, 
 def test_the_menu_follows_a_resize_and_keeps_its_focus(tmp_path):
     stack, menu = screen_of(MENU, (1280, 720), tmp_path)
     stack.handle_event(KeyPressed(Key.DOWN))
+    stack.handle_event(KeyPressed(Key.DOWN))
     settings = menu.buttons["Settings"]
     before = settings.absolute_position
     assert settings.size == (300, 52)  # the design size at 720 pixels high
