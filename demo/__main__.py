@@ -4,6 +4,8 @@ With no display (or with --headless) the demo runs on SDL's offscreen driver
 and plays a tour from Title to Exit with posted events, saving a screenshot of
 every screen and printing where each went. With --frames or --screenshot it
 runs that many frames of the title screen instead and saves the last one.
+--theme draws the widgets with a theme file, reloaded whenever it is saved,
+or with a bundled theme by name ("light").
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ if TYPE_CHECKING:
 
 OFFSCREEN_FRAMES = 180  # three seconds at 60 frames per second
 MAX_SIDE = 16384  # guikit.event_guard.MAX_WINDOW_SIDE: most GL drivers' framebuffer limit
-_VALUE_OPTIONS = ("--frames", "--screenshot", "--size", "--config-dir", "--tour-dir")
+_VALUE_OPTIONS = ("--frames", "--screenshot", "--size", "--config-dir", "--tour-dir", "--theme")
 
 
 class UsageError(Exception):
@@ -84,6 +86,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--tour-dir", type=Path, metavar="DIR",
                         help="where the offscreen tour saves its screenshots "
                              "(default: guikit-demo-tour in the temporary folder)")
+    parser.add_argument("--theme", metavar="PATH|NAME",
+                        help="draw the widgets with this theme file, reloaded whenever it is "
+                             "saved, or a bundled theme by name (light, default)")
     return parser
 
 
@@ -149,6 +154,44 @@ def check_arguments(args: argparse.Namespace) -> None:
         check_output_folder(args.tour_dir, "--tour-dir")
     if args.config_dir is not None and args.config_dir.exists() and not args.config_dir.is_dir():
         raise UsageError(f"--config-dir: {str(args.config_dir)!r} is not a folder")
+    if args.theme is not None:
+        check_theme(args.theme)
+
+
+def bundled_theme_name(value: str) -> str | None:
+    """`value` when it names a bundled theme and no file of that name is here, else None."""
+    from guikit.theme import Theme
+
+    if value in Theme.builtin_names() and not Path(value).exists():
+        return value
+    return None
+
+
+def check_theme(value: str) -> None:
+    """A theme file must load now: a broken one is one line naming the file, not a window."""
+    if bundled_theme_name(value) is not None:
+        return
+    from guikit.theme import Theme
+
+    try:
+        Theme.load(value)
+    except FileNotFoundError:
+        raise UsageError(f"--theme: no theme file {value!r} (bundled themes: "
+                         f"{', '.join(Theme.builtin_names())})") from None
+    except (OSError, ValueError) as error:  # ThemeError is a ValueError naming the file
+        text = " ".join(str(error).split())  # one line, whatever the parser said
+        raise UsageError(f"--theme: {text}") from None
+
+
+def apply_theme(app: Application, value: str) -> None:
+    """Draw `app` with the bundled theme `value`, or watch the theme file `value`."""
+    name = bundled_theme_name(value)
+    if name is not None:
+        from guikit.theme import Theme
+
+        app.renderer.theme = Theme.builtin(name)
+    else:
+        app.watch_theme(value)  # a later broken save keeps the last good theme, logged once
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -182,6 +225,8 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     with app:
         try:
+            if args.theme is not None:
+                apply_theme(app, args.theme)
             if tour:
                 play_tour(app, args.tour_dir)
             else:

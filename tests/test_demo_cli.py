@@ -8,8 +8,10 @@ import logging
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from demo import build_app
@@ -71,7 +73,7 @@ def test_help_names_the_command_it_was_started_as():
     assert result.returncode == 0
     assert result.stdout.startswith("usage: python -m demo ")
     for option in ("--headless", "--frames", "--screenshot", "--size", "--config-dir",
-                   "--no-vsync", "--tour-dir"):
+                   "--no-vsync", "--tour-dir", "--theme"):
         assert option in result.stdout
 
 
@@ -130,3 +132,78 @@ def test_the_readme_documents_every_demo_option():
     for option in options:
         assert f"`{option}" in readme, option
     assert "guikit-demo" in readme and "guikit[bake]" in readme and "guikit[pygame]" in readme
+
+
+def _theme_with_selected_fill(path: Path, color: str) -> Path:
+    path.write_text(f'[button.selected]\nfill = "{color}"\nfill_bottom = "{color}"\n',
+                    encoding="utf-8")
+    return path
+
+
+def test_a_broken_or_missing_theme_is_one_line_naming_the_file_and_status_2(tmp_path, capsys):
+    broken = tmp_path / "broken.toml"
+    broken.write_text('[button.selected]\nfill = "not a colour"\n', encoding="utf-8")
+    not_toml = tmp_path / "not-toml.toml"
+    not_toml.write_text("[button\nfill = ", encoding="utf-8")
+    missing = tmp_path / "missing.toml"
+    before = sorted(tmp_path.rglob("*"))
+    for theme, named in ((broken, "button.selected.fill"), (not_toml, "TOML"),
+                         (missing, "light")):
+        status = main(["--headless", "--frames", "1", "--theme", str(theme),
+                       "--config-dir", str(tmp_path / "config")])
+        err = capsys.readouterr().err
+        assert status == 2, err
+        lines = err.strip().splitlines()
+        assert len(lines) == 1, err
+        assert str(theme) in lines[0] and "--theme" in lines[0] and named in lines[0], err
+    assert sorted(tmp_path.rglob("*")) == before, "nothing written, not even the config folder"
+
+
+def _selected_fill(app, tmp_path, name):
+    from guikit.imageio import load_image
+
+    image = load_image(app.screenshot(tmp_path / f"{name}.png"))
+    play = app.stack.top.buttons["Play"]
+    x, y = play.absolute_position
+    return image[int(y + play.size[1] * 0.75), int(x + 12), :3].astype(int)
+
+
+def test_theme_light_and_a_theme_file_reloaded_when_saved(tmp_path):
+    from demo.__main__ import apply_theme
+    from guikit.events import Key, KeyPressed, KeyReleased
+
+    app = build_app(headless=True, size=(640, 360), config_dir=tmp_path / "config")
+    try:
+        app.post(KeyPressed(Key.RETURN))
+        app.post(KeyReleased(Key.RETURN))
+        app.run(frames=2)
+        amber = _selected_fill(app, tmp_path, "default")
+        assert amber[0] > 150 and amber[2] < 100, amber
+
+        apply_theme(app, "light")
+        app.run(frames=2)
+        cobalt = _selected_fill(app, tmp_path, "light")
+        assert cobalt[2] > 150 and cobalt[2] > cobalt[0] + 60, cobalt
+
+        theme = _theme_with_selected_fill(tmp_path / "mine.toml", "#20d040")
+        apply_theme(app, str(theme))
+        app.run(frames=2)
+        green = _selected_fill(app, tmp_path, "green")
+        assert green[1] > 150 and green[0] < 100 and green[2] < 100, green
+
+        time.sleep(0.3)  # the watcher looks at the file every 0.25 s
+        _theme_with_selected_fill(theme, "#e02020")
+        os.utime(theme, (time.time() + 5, time.time() + 5))  # a new mtime, however coarse
+        app.run(frames=2)
+        red = _selected_fill(app, tmp_path, "red")
+        assert red[0] > 150 and red[1] < 100, red
+
+        time.sleep(0.3)
+        theme.write_text("[button.selected]\nfill = 3\n", encoding="utf-8")  # a broken save
+        os.utime(theme, (time.time() + 10, time.time() + 10))
+        app.run(frames=2)
+        assert app.is_running
+        assert np.abs(_selected_fill(app, tmp_path, "kept") - red).max() <= 3, \
+            "a broken save keeps the last good theme"
+    finally:
+        app.close()
