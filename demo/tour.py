@@ -1,8 +1,12 @@
-"""The offscreen tour: the demo played from Title to Exit with posted events.
+"""The offscreen tour: the demo game played from Title to Exit with posted events.
 
 With no display nobody can press keys, so `python -m demo` plays this instead:
-every screen is visited the way a player would (keyboard for the menus, a held
-key to fly the camera) and a screenshot of each is saved.
+every screen is visited the way a player would (keyboard for the menus, held
+movement keys to fly the camera) and a screenshot of each is saved. The round
+is real: the camera flies to the nearest orb through the game's own movement,
+collision and pickup (`states.autopilot`), the clock runs out, a name goes
+into the high-score table and the table is shown. Only the round is shorter
+(`TOUR_ROUND_SECONDS`), so the tour takes seconds.
 """
 
 from __future__ import annotations
@@ -11,17 +15,26 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from guikit.events import Key, KeyPressed, KeyReleased
+from guikit.events import Key, KeyPressed, KeyReleased, TextInput
 
 from ._layout import states_module
-
-Action = states_module("actions").Action
 
 if TYPE_CHECKING:
     from guikit.app import Application
 
 SETTLE_FRAMES = 4
 """Frames run after each input, so the screen shows its result."""
+TOUR_ROUND_SECONDS = 4.0
+"""The tour's round: long enough to reach the nearest orb (about 2.2 s), short
+enough that the clock then runs out within two seconds."""
+TOUR_NAME = "Tour"
+"""The name the tour types for its high score."""
+MAX_WAIT_FRAMES = 60 * 30
+"""The most frames the tour waits for a screen (half a minute of game time)."""
+
+
+class TourError(RuntimeError):
+    """The game did not reach the screen the tour expected; the message names both."""
 
 
 class Tour:
@@ -31,6 +44,10 @@ class Tour:
         app: an application built by `demo.build_app`, showing the title.
         out_dir: where the screenshots go (created if missing).
         report: called with each screenshot's path as it is saved.
+
+    Attributes:
+        shots: the screenshots saved so far, in order.
+        collected: the orbs the round collected (set once the round is played).
     """
 
     def __init__(self, app: Application, out_dir: Path,
@@ -39,6 +56,9 @@ class Tour:
         self.out_dir = Path(out_dir)
         self.report = report
         self.shots: list[Path] = []
+        self.collected = 0
+
+    # -- input ----------------------------------------------------------------------------------
 
     def tap(self, key: Key, frames: int = SETTLE_FRAMES) -> None:
         """Press and release a key, then run a few frames."""
@@ -53,6 +73,25 @@ class Tour:
         self.app.post(KeyReleased(key))
         self.app.run(frames=1)
 
+    def type_text(self, text: str) -> None:
+        """Type `text` as the platform's text input would deliver it."""
+        for character in text:
+            self.app.post(TextInput(character))
+        self.app.run(frames=SETTLE_FRAMES)
+
+    # -- where the game is -----------------------------------------------------------------------
+
+    def top_id(self) -> str | None:
+        """The id of the state on top of the stack, or None when it is empty."""
+        top = self.app.stack.top if not self.app.stack.is_empty else None
+        return None if top is None else top.state_id
+
+    def expect(self, state_id: str, after: str) -> None:
+        """Raise TourError unless `state_id` is on top."""
+        if self.top_id() != state_id:
+            raise TourError(f"after {after} the tour expected {state_id!r}, "
+                            f"but the game shows {self.top_id()!r}")
+
     def shot(self, name: str) -> Path:
         """Save what the window shows as ``NN-name.png``."""
         self.out_dir.mkdir(parents=True, exist_ok=True)
@@ -62,37 +101,115 @@ class Tour:
             self.report(path)
         return path
 
+    # -- the tour --------------------------------------------------------------------------------
+
     def play(self) -> list[Path]:
-        """Title, menu, settings (rebind Move Forward), game, pause, menu, exit."""
-        app = self.app
-        bindings = app.context.bindings
-        app.run(frames=SETTLE_FRAMES)
+        """Title, menu, high scores, settings, a round, pause, results, the table, exit."""
+        ids = states_module()
+        self.app.context.round_seconds = TOUR_ROUND_SECONDS
+        self.app.run(frames=SETTLE_FRAMES)
         self.shot("title")
         self.tap(Key.RETURN)
+        self.expect(ids.MENU, "a key on the title")
         self.shot("menu")
         self.tap(Key.DOWN)
         self.tap(Key.RETURN)
-        self.shot("settings")
-        self.tap(Key.RETURN)  # Move Forward waits for its new key
-        new_key = Key.J if bindings.key_for(Action.MOVE_FORWARD) != Key.J else Key.W
-        self.tap(new_key)
-        self.shot("settings-rebound")
-        self.tap(Key.ESCAPE)  # back to the menu, where Settings is still selected
+        self.expect(ids.HIGHSCORES, "High Scores in the menu")
+        self.shot("highscores-empty")
+        self.tap(Key.ESCAPE)
+        self.tap(Key.DOWN)
+        self.tap(Key.RETURN)
+        self.expect(ids.SETTINGS, "Settings in the menu")
+        self.settings()
+        self.tap(Key.ESCAPE)
+        self.expect(ids.MENU, "Escape in Settings")
         self.tap(Key.UP)
-        self.tap(Key.RETURN)  # Play
-        self.hold(new_key, 45)
-        self.shot("game")
-        app.post(KeyPressed(Key.ESCAPE))
-        app.post(KeyReleased(Key.ESCAPE))
-        app.run(frames=SETTLE_FRAMES)
-        self.shot("pause")
-        self.tap(Key.DOWN)
-        self.tap(Key.RETURN)  # Back to menu
-        self.shot("menu-again")
-        self.tap(Key.DOWN)
-        self.tap(Key.DOWN)
-        self.tap(Key.RETURN)  # Exit: the stack empties and the application closes
+        self.tap(Key.UP)
+        self.tap(Key.RETURN)
+        self.expect(ids.GAME, "Play in the menu")
+        self.play_round(ids)
+        self.results(ids)
+        self.exit(ids)
         return self.shots
 
+    def settings(self) -> None:
+        """A screenshot of each Settings tab, stepping through them with E as a player
+        would (or of the one screen, without tabs)."""
+        tabs = getattr(self.app.stack.top, "tabs", None)
+        titles = tuple(getattr(tabs, "titles", ()))
+        if len(titles) < 2:
+            self.shot("settings")
+            return
+        for index, title in enumerate(titles):
+            if index:
+                self.tap(Key.E)  # the next tab (a gamepad's right shoulder)
+            if tabs.selected_index != index:
+                raise TourError(f"E in Settings should show the {title} tab")
+            self.shot(f"settings-{_slug(title)}")
 
-__all__ = ["SETTLE_FRAMES", "Tour"]
+    def play_round(self, ids: object) -> None:
+        """Fly to the nearest orb and take it, pause and resume, then let the clock run out."""
+        autopilot = states_module("autopilot")
+        game = self.app.stack.top
+        target = autopilot.nearest_orb(game)
+        holds = autopilot.key_holds(game, target)
+        first_key, first_frames = holds[0]
+        self.hold(first_key, first_frames // 2)
+        self.shot("game")
+        self.hold(first_key, first_frames - first_frames // 2)
+        for key, frames in holds[1:]:
+            self.hold(key, frames)
+        self.collected = len(game.round.collected)
+        if not self.collected:
+            raise TourError(f"the tour flew to the orb at {target} but collected none")
+        self.shot("game-orb-collected")
+        self.tap(Key.ESCAPE)
+        self.expect(ids.PAUSE, "Escape in the game")
+        self.shot("pause")
+        self.tap(Key.ESCAPE)
+        self.expect(ids.GAME, "Escape in Pause")
+        self.wait_for(ids.RESULTS, "the clock running out")
+
+    def wait_for(self, state_id: str, what: str) -> None:
+        """Run frames until `state_id` is on top (TourError after MAX_WAIT_FRAMES)."""
+        for _ in range(MAX_WAIT_FRAMES // 10):
+            if self.top_id() == state_id:
+                break
+            self.app.run(frames=10)
+        self.app.run(frames=SETTLE_FRAMES)
+        self.expect(state_id, what)
+
+    def results(self, ids: object) -> None:
+        """Type a name for the high score, save it, and look at the table."""
+        results = self.app.stack.top
+        if getattr(results, "entering_name", False):
+            self.type_text(TOUR_NAME)
+            self.shot("results-name")
+            self.tap(Key.RETURN)
+        self.shot("results")
+        self.tap(Key.DOWN)  # from Play again to High Scores
+        self.tap(Key.RETURN)
+        self.expect(ids.HIGHSCORES, "High Scores on the results")
+        self.shot("highscores")
+        self.tap(Key.ESCAPE)
+        self.expect(ids.RESULTS, "Escape in High Scores")
+        self.tap(Key.DOWN)  # Back to menu
+        self.tap(Key.RETURN)
+        self.expect(ids.MENU, "Back to menu on the results")
+
+    def exit(self, ids: object) -> None:
+        """Exit asks first; its Quit empties the stack and the application closes."""
+        for _ in range(3):
+            self.tap(Key.DOWN)
+        self.tap(Key.RETURN)
+        self.expect(ids.MENU, "Exit in the menu")
+        self.shot("menu-quit")
+        self.tap(Key.RETURN)  # Quit
+
+
+def _slug(title: str) -> str:
+    return "-".join(title.lower().split()) or "tab"
+
+
+__all__ = ["MAX_WAIT_FRAMES", "SETTLE_FRAMES", "TOUR_NAME", "TOUR_ROUND_SECONDS", "Tour",
+           "TourError"]

@@ -270,20 +270,56 @@ def test_a_resize_lays_the_menu_out_again(app, tmp_path):
     assert play.size[1] == pytest.approx(52)
 
 
+TOUR_STEMS = ["01-title", "02-menu", "03-highscores-empty", "04-settings", "05-game",
+              "06-game-orb-collected", "07-pause", "08-results-name", "09-results",
+              "10-highscores", "11-menu-quit"]
+
+
+def _tour_stems(names):
+    """The stems, with Settings' tabs (when it has them) folded into one "settings" entry."""
+    stems, settings = [], False
+    for name in names:
+        bare = name.split("-", 1)[1]
+        if bare.startswith("settings"):
+            if settings:
+                continue
+            settings, bare = True, "settings"
+        stems.append(f"{len(stems) + 1:02d}-{bare}")
+    return stems
+
+
+def test_the_tour_plays_a_real_round_and_saves_its_high_score(app, tmp_path):
+    from demo.tour import TOUR_NAME, Tour
+    from states.highscores import HighScoreTable
+
+    tour = Tour(app, tmp_path / "tour")
+    shots = tour.play()
+    assert not app.is_running, "the tour ends by quitting through the Exit dialog"
+    assert tour.collected >= 1
+    assert _tour_stems([p.stem for p in shots]) == TOUR_STEMS
+    table = HighScoreTable.load(tmp_path / "config" / "highscores.json")
+    assert [(e.name, e.orbs) for e in table.entries] == [(TOUR_NAME, tour.collected)]
+    images = {p.stem.split("-", 1)[1]: load_image(p) for p in shots}
+    for name, image in images.items():
+        assert image.shape == (SIZE[1], SIZE[0], 4), name
+        assert image[:, :, :3].std() > 5, name
+    # The game shots show the scene (a blue sky), the quit shot the dimmed menu.
+    assert images["game"][4:40, :, 2].max() > 150
+    assert images["menu-quit"][:, :, :3].mean() < images["menu"][:, :, :3].mean()
+
+
 def test_python_m_demo_with_no_display_tours_and_saves_a_screenshot_per_screen(tmp_path):
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     env.pop("SDL_VIDEODRIVER", None)
     result = subprocess.run(
-        [sys.executable, "-m", "demo", "--tour-dir", str(tmp_path / "tour"), "--size", "640x360"],
-        capture_output=True, text=True, timeout=120, cwd=ROOT, env=env)
+        [sys.executable, "-m", "demo", "--tour-dir", str(tmp_path / "tour"), "--size", "320x180"],
+        capture_output=True, text=True, timeout=300, cwd=ROOT, env=env)
     assert result.returncode == 0, result.stderr
     assert "running offscreen" in result.stdout
     paths = [Path(line.split(": ", 1)[1]) for line in result.stdout.splitlines()
              if line.startswith("screenshot: ")]
-    assert [p.stem for p in paths] == ["01-title", "02-menu", "03-settings",
-                                       "04-settings-rebound", "05-game", "06-pause",
-                                       "07-menu-again"]
+    assert _tour_stems([p.stem for p in paths]) == TOUR_STEMS
     for path in paths:
         image = load_image(path)
-        assert image.shape == (360, 640, 4)
+        assert image.shape == (180, 320, 4)
         assert image[:, :, :3].std() > 5, path
