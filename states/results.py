@@ -2,9 +2,9 @@
 
 It shows ``context.last_result`` (a `states.objective.RoundResult`, left there by
 the Game state). A score that enters the top-10 table first asks for a name
-(typed into a `NameField`; Return or a controller's A saves it, Escape or B
-skips); then "Play again" starts a new round, "High Scores" shows the table and
-"Back to menu" returns to the menu.
+(typed into a `NameField`, a guikit TextInput: Return, a controller's A or
+Start saves it, Escape or B skips); then "Play again" starts a new round,
+"High Scores" shows the table and "Back to menu" returns to the menu.
 """
 
 from __future__ import annotations
@@ -13,14 +13,14 @@ import logging
 from typing import Any
 
 from guikit import Spacer, State, StateStack, VBox
-from guikit.actions import DEFAULT_ACTIONS, UIAction
+from guikit.actions import UIAction, is_press
 from guikit.events import (
     ControllerButton,
     ControllerButtonPressed,
+    ControllerButtonReleased,
     Event,
-    Key,
     KeyPressed,
-    TextInput,
+    KeyReleased,
 )
 
 from . import look, sound
@@ -32,8 +32,6 @@ from .objective import RoundResult, format_time
 log = logging.getLogger(__name__)
 
 BUTTONS = ("Play again", "High Scores", "Back to menu")
-SUBMIT_KEYS = (Key.RETURN, Key.KP_ENTER)
-CARET_BLINK = 0.5
 DETAIL_LINES = 3
 
 
@@ -72,7 +70,8 @@ class ResultsState(State):
         self.prompt_label = self.name_box.pack(
             look.heading(context, "New high score! Type your name:"))
         self.field = self.name_box.pack(NameField(getattr(context, "player_name", DEFAULT_NAME),
-                                                  font=look.font(context, bold=True)))
+                                                  font=look.font(context, bold=True),
+                                                  on_submit=self._submitted))  # held weakly
         self.keys_label = self.name_box.pack(
             look.heading(context, "Return saves   Escape skips", color=look.SUBTLE_COLOR,
                          bold=False))
@@ -81,7 +80,7 @@ class ResultsState(State):
             context, ((text, weak_callback(callback))
                       for text, callback in zip(BUTTONS, callbacks, strict=True))))
         self.buttons = {button.text: button for button in self.container.children}
-        self._time = 0.0
+        self._held: set[tuple[str, int]] = set()
         self._laid_out_for: tuple[int, int] | None = None
         self._show_phase()
         sound.play(context, "results")
@@ -101,6 +100,10 @@ class ResultsState(State):
         sound.play(self.context, "back")
         self.request_stack_pop()
         self.request_stack_push("menu")
+
+    def _submitted(self, _text: str) -> None:
+        if self.entering_name:
+            self.submit_name()
 
     def submit_name(self) -> None:
         """Put the score into the table under the typed name and save it."""
@@ -124,6 +127,10 @@ class ResultsState(State):
         """The name entry while it is asked for, else the buttons; the details as they are."""
         self.name_box.visible = self.entering_name
         self.container.visible = not self.entering_name
+        if self.entering_name:
+            self.field.grab_focus()  # typing goes to it (and starts the platform's text input)
+        else:
+            self.buttons["Play again"].grab_focus()
         lines = self.detail_lines()
         for index, label in enumerate(self.detail_labels):
             label.text = lines[index] if index < len(lines) else ""
@@ -136,7 +143,13 @@ class ResultsState(State):
         """The name entry while it is open, then the buttons; the states below see nothing."""
         self._layout()
         if self.entering_name:
+            self._note_held(event)
             self._name_event(event)
+            return False
+        if _release_of(event) in self._held:
+            # The Return (or A) that saved the name: its release must not also press
+            # the button that now has the focus.
+            self._held.discard(_release_of(event))
             return False
         before = self.container.selected
         self.screen.handle_event(event)
@@ -144,27 +157,25 @@ class ResultsState(State):
             sound.play(self.context, "move")
         return False
 
-    def _name_event(self, event: Event) -> None:
-        if isinstance(event, TextInput) or (isinstance(event, KeyPressed)
-                                            and event.key == Key.BACKSPACE):
-            self.field.handle_event(event)
-        elif isinstance(event, KeyPressed) and not event.repeat:
-            if event.key in SUBMIT_KEYS:
-                self.submit_name()
-            elif event.key == Key.ESCAPE:
-                self.skip_name()
-        elif isinstance(event, ControllerButtonPressed) and not event.repeat:
-            action = DEFAULT_ACTIONS.action_for(event)
-            if action is UIAction.ACCEPT or event.button == ControllerButton.START:
-                self.submit_name()
-            elif action is UIAction.CANCEL:
-                self.skip_name()
+    def _note_held(self, event: Event) -> None:
+        if isinstance(event, KeyPressed):
+            self._held.add(("key", int(event.key)))
+        elif isinstance(event, ControllerButtonPressed):
+            self._held.add(("button", int(event.button)))
+        elif _release_of(event) is not None:
+            self._held.discard(_release_of(event))
 
-    def update(self, dt: float) -> bool:
-        """Blink the caret."""
-        self._time += dt
-        self.field.blink(int(self._time / CARET_BLINK) % 2 == 0)
-        return True
+    def _name_event(self, event: Event) -> None:
+        """The field types, edits and submits (Return, A); Escape or B skips; Start saves."""
+        if self.screen.actions.action_for(event) is UIAction.CANCEL:
+            if is_press(event):
+                self.skip_name()
+            return
+        if isinstance(event, ControllerButtonPressed) and event.button == ControllerButton.START \
+                and not event.repeat:
+            self.submit_name()
+            return
+        self.screen.handle_event(event)
 
     # -- drawing --------------------------------------------------------------------------------
 
@@ -218,6 +229,15 @@ class ResultsState(State):
         width, height = look.screen_size(self.context)
         look.draw_background(renderer, width, height)
         self.screen.draw(renderer)
+
+
+def _release_of(event: Event) -> tuple[str, int] | None:
+    """("key", key) or ("button", button) for a release, else None."""
+    if isinstance(event, KeyReleased):
+        return ("key", int(event.key))
+    if isinstance(event, ControllerButtonReleased):
+        return ("button", int(event.button))
+    return None
 
 
 __all__ = ["BUTTONS", "ResultsState"]
