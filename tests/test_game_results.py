@@ -70,7 +70,7 @@ def test_sixteen_characters_at_most_and_control_characters_refused(results):
 
 
 def test_a_name_of_spaces_is_saved_as_the_default_name(results, tmp_path):
-    stack, state = results
+    stack, _state = results
     type_text(stack, "   ")
     tap(stack, Key.RETURN)
     table = HighScoreTable.load(tmp_path / "highscores.json")
