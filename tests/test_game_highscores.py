@@ -158,3 +158,39 @@ def test_load_never_raises_on_random_bytes(tmp_path_factory, content):
     assert len(table.entries) <= TABLE_SIZE
     for entry in table.entries:
         assert entry.score >= 0
+
+
+@pytest.mark.parametrize("size, all_visible", [((1280, 720), True), ((320, 180), False)])
+def test_the_high_scores_screen_lists_every_row_and_scrolls_when_small(tmp_path, size,
+                                                                       all_visible):
+    from types import SimpleNamespace
+
+    from guikit import ListView, StateStack
+    from guikit.events import Key, KeyPressed, KeyReleased
+    from guikit.input import KeyBindings
+    from states import HIGHSCORES, register_states
+    from states.actions import DEFAULT_KEYS
+
+    context = SimpleNamespace(bindings=KeyBindings(DEFAULT_KEYS), window_size=size,
+                              bindings_path=tmp_path / "keys.json")
+    table = table_for(context)
+    for index in range(TABLE_SIZE):
+        table.add(f"P{index}", 1000 - index, 30.0, 3)
+    context.last_entry = table.entries[0]
+    stack = StateStack(context)
+    register_states(stack)
+    stack.push(HIGHSCORES)
+    stack.apply_pending_changes()
+    screen = stack.top
+    view = screen.list_view
+    assert isinstance(view, ListView) and len(view) == TABLE_SIZE
+    assert [row[1] for row in screen.rows] == [f"P{i}" for i in range(TABLE_SIZE)]
+    assert screen.screen.focused is view and view.selected_index == 0
+    assert (view.visible_rows >= TABLE_SIZE) is all_visible
+    for _ in range(TABLE_SIZE - 1):
+        stack.handle_event(KeyPressed(Key.DOWN))
+        stack.handle_event(KeyReleased(Key.DOWN))
+    assert view.selected_index == TABLE_SIZE - 1
+    assert (view.scroll_offset > 0) is not all_visible, "the last row scrolled into view"
+    stack.handle_event(KeyPressed(Key.DOWN))  # past the last row: to Back
+    assert screen.screen.focused is screen.back_button

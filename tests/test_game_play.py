@@ -107,11 +107,20 @@ def test_a_whole_game_collect_an_orb_run_out_the_clock_enter_a_name(tmp_path, mo
         drive.tap("Return")  # High Scores
         assert ids(app) == [RESULTS, HIGHSCORES]
         frame = drive.frame_pixels()
-        name = app.stack.top.rows[0][1]
-        x, y = (int(v) for v in name.absolute_position)
+        scores = app.stack.top.list_view
+        name = scores.children[0]  # the new row, selected; rows sit in the list's own tree
+        x, y = (int(a + b) for a, b in zip(scores.absolute_position, name.position,
+                                           strict=True))
         w, h = (int(v) for v in name.size)
         patch = frame[y:y + h, x:x + w, :3].astype(int)
-        assert ((patch[..., 0] > 200) & (patch[..., 2] < 140)).any()  # drawn, in the accent
+        amber = (patch[..., 0] > 200) & (patch[..., 2] < 140)
+        assert amber.mean() > 0.5, "the new row starts selected, on the amber fill"
+        assert (patch.max(axis=2) < 80).any(), "its texts drawn dark on it"
+        drive.tap("Down")  # to Back: the row keeps its accent text, off the fill
+        frame = drive.frame_pixels()
+        patch = frame[y:y + h, x:x + w, :3].astype(int)
+        amber = (patch[..., 0] > 200) & (patch[..., 2] < 140)
+        assert 0 < amber.mean() < 0.3, "the name and score in the accent colour"
         drive.tap("Escape")
         assert ids(app) == [RESULTS]
 
@@ -121,7 +130,7 @@ def test_a_whole_game_collect_an_orb_run_out_the_clock_enter_a_name(tmp_path, mo
         again.stack.push(HIGHSCORES)  # the menu's High Scores button pushes this id
         again.stack.apply_pending_changes()
         Driver(again).step(2)
-        row = [label.text for label in again.stack.top.rows[0]]
+        row = list(again.stack.top.rows[0])
         assert row[:3] == ["1.", "Ada Lovelace, Co", str(orb.points)]
 
 

@@ -91,7 +91,7 @@ def test_return_saves_and_its_release_does_not_press_play_again(results, tmp_pat
     tap(stack, Key.RETURN)
     stack.update(DT)
     assert [s.state_id for s in stack.states] == [RESULTS, HIGHSCORES]
-    assert stack.top.rows[0][1].text == "Grace"
+    assert stack.top.rows[0][1] == "Grace"
     saved = HighScoreTable.load(tmp_path / "highscores.json").entries
     assert [(e.name, e.score, e.orbs) for e in saved] == [("Grace", 300, 3)]
 
