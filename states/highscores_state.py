@@ -55,8 +55,9 @@ class ScoreRow(Component):
         text_size: the texts' size in pixels.
     """
 
-    def __init__(self, owner: Callable[[], ListView | None], index: int, texts: tuple[str, str, str, str], *,
-                 highlight: bool, fonts: tuple[Any, Any], text_size: int) -> None:
+    def __init__(self, owner: Callable[[], ListView | None], index: int,
+                 texts: tuple[str, str, str, str], *, highlight: bool,
+                 fonts: tuple[Any, Any], text_size: int) -> None:
         super().__init__()
         self._owner = owner
         self.index = index
@@ -180,8 +181,8 @@ class HighScoresState(State):
         view_ref: list[weakref.ref[ListView]] = []
 
         def make_row(index: int) -> Component:
-            return ScoreRow(lambda: view_ref[0]() if view_ref else None, index, self.texts[index],
-                            highlight=index == self.highlight, fonts=self._fonts,
+            return ScoreRow(lambda: view_ref[0]() if view_ref else None, index,
+                            self.texts[index], highlight=index == self.highlight, fonts=self._fonts,
                             text_size=text_size)
 
         view = ListView(range(len(self.texts)), row_height=row_height,
@@ -192,7 +193,7 @@ class HighScoresState(State):
         start = selected if selected is not None else (self.highlight or 0)
         if self.texts:
             view.selected_index = start
-        if focused or self.highlight is not None and self.texts:
+        if focused or (self.highlight is not None and self.texts):
             view.grab_focus()
         else:
             self.back_button.grab_focus()
@@ -203,10 +204,8 @@ class HighScoresState(State):
         if size == self._laid_out_for:
             return
         height = size[1]
-        if self._laid_out_for is None or self._laid_out_for[1] != height or \
-                self._laid_out_for[0] != size[0]:
-            if self.texts:
-                self._build_list(height)
+        if self.texts:  # a new size: rows, text and widths all follow it
+            self._build_list(height)
         self._laid_out_for = size
         self.heading.text_size = look.scaled_text(48, height)
         self.empty_label.text_size = look.scaled_text(26, height)
