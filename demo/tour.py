@@ -166,6 +166,13 @@ class Tour:
         self.tap(Key.ESCAPE)
         self.expect(ids.PAUSE, "Escape in the game")
         self.shot("pause")
+        self.tap(Key.DOWN)  # past Settings to Back to menu, which asks first
+        self.tap(Key.DOWN)
+        self.tap(Key.RETURN)
+        self.expect(ids.PAUSE, "Back to menu in Pause")
+        self.shot("pause-confirm")
+        self.tap(Key.ESCAPE)  # keep playing: the question closes, the pause stays
+        self.expect(ids.PAUSE, "Escape in the pause's question")
         self.tap(Key.ESCAPE)
         self.expect(ids.GAME, "Escape in Pause")
         self.wait_for(ids.RESULTS, "the clock running out")

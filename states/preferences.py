@@ -32,12 +32,14 @@ FORMAT_VERSION = 1
 AO_QUALITIES = ("low", "medium", "high")
 """AO quality levels, cheapest first (see `AO_QUALITY_PARAMS`)."""
 
-AO_QUALITY_PARAMS: dict[str, dict[str, int]] = {
-    "low": {"sample_count": 8, "gtao_steps": 4, "gtao_slices": 2},
-    "medium": {"sample_count": 14, "gtao_steps": 8, "gtao_slices": 3},
-    "high": {"sample_count": 26, "gtao_steps": 12, "gtao_slices": 4},
+AO_QUALITY_PARAMS: dict[str, dict[str, float]] = {
+    "low": {"sample_count": 8, "gtao_steps": 4, "gtao_slices": 2, "resolution_scale": 0.5},
+    "medium": {"sample_count": 14, "gtao_steps": 8, "gtao_slices": 3, "resolution_scale": 0.5},
+    "high": {"sample_count": 14, "gtao_steps": 12, "gtao_slices": 4, "resolution_scale": 1.0},
 }
-"""The AO parameters each quality level sets ("medium" is the scene's default)."""
+"""The AO parameters each quality level sets ("medium" is the scene's default). Every value
+lies within its `guikit.scene.params.SPECS` range (sample_count tops out at 14, so "high"
+gets its extra cost from a full-resolution AO map instead)."""
 
 RESOLUTIONS = ("640x360", "960x540", "1280x720", "1600x900", "1920x1080", "2560x1440")
 """Window sizes the Graphics tab offers."""

@@ -194,9 +194,12 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     pause_state = app.stack.top
     assert is_amber(rgb(paused, *inside(pause_state.buttons["Resume"])))
 
-    # Back to menu clears the stack; Exit empties it and the application closes.
+    # Back to menu asks first, then clears the stack; Exit empties it and the app closes.
+    tap(app, Key.DOWN)
     tap(app, Key.DOWN)
     tap(app, Key.RETURN)
+    assert ids(app) == [GAME, PAUSE] and pause_state.dialog_open
+    tap(app, Key.RETURN)  # the dialog's first button: Back to menu
     assert ids(app) == [MENU]
     assert game_state._view._gl is None  # on_destroy released the scene's GL objects
     for _ in range(3):
@@ -242,7 +245,10 @@ def test_the_demo_by_mouse(app, tmp_path):
     assert ids(app) == [GAME]
     app.post(KeyPressed(Key.ESCAPE))
     app.run(frames=1)
-    click(app, app.stack.top.buttons["Back to menu"])
+    pause_state = app.stack.top
+    click(app, pause_state.buttons["Back to menu"])
+    assert pause_state.dialog_open
+    click(app, pause_state.dialog.buttons[0])
     assert ids(app) == [MENU]
     menu_state = app.stack.top
     menu = shot(app, tmp_path, "menu")
@@ -271,8 +277,8 @@ def test_a_resize_lays_the_menu_out_again(app, tmp_path):
 
 
 TOUR_STEMS = ["01-title", "02-menu", "03-highscores-empty", "04-settings", "05-game",
-              "06-game-orb-collected", "07-pause", "08-results-name", "09-results",
-              "10-highscores", "11-menu-quit"]
+              "06-game-orb-collected", "07-pause", "08-pause-confirm", "09-results-name",
+              "10-results", "11-highscores", "12-menu-quit"]
 
 
 def _tour_stems(names):
@@ -299,6 +305,8 @@ def test_the_tour_plays_a_real_round_and_saves_its_high_score(app, tmp_path):
     assert _tour_stems([p.stem for p in shots]) == TOUR_STEMS
     table = HighScoreTable.load(tmp_path / "config" / "highscores.json")
     assert [(e.name, e.orbs) for e in table.entries] == [(TOUR_NAME, tour.collected)]
+    assert [p.stem.split("-", 1)[1] for p in shots][3:6] == [
+        "settings-controls", "settings-graphics", "settings-audio"], "each Settings tab"
     images = {p.stem.split("-", 1)[1]: load_image(p) for p in shots}
     for name, image in images.items():
         assert image.shape == (SIZE[1], SIZE[0], 4), name
