@@ -11,7 +11,7 @@ from typing import Any
 from guikit import Dialog, Spacer, State, StateStack
 from guikit.events import Event
 
-from . import look, sound
+from . import look, sound, ui_scale
 
 MENU_ITEMS = ("Play", "High Scores", "Settings", "Exit")
 QUIT_TITLE = "Quit the game?"
@@ -46,6 +46,7 @@ class MenuState(State):
             look.menu_buttons(context, zip(MENU_ITEMS, callbacks, strict=True)))
         self.buttons = {button.text: button for button in self.container.children}
         self.dialog: Dialog | None = None
+        self._theme = ui_scale.ThemeSwap()
         self._laid_out_for: tuple[int, int] | None = None
         self._layout()
 
@@ -87,6 +88,8 @@ class MenuState(State):
         self.heading.text_size = look.scaled_text(56, height)
         self._gap.size = (0, look.scaled(60, height))
         look.fit_menu_buttons(self.container, height)
+        # The dialog reads its sizes from the theme: scaled to the window, as Pause's is.
+        self.screen.theme = ui_scale.scaled_theme(_base_theme(), height)
         self.screen.anchor_offset = (0, look.scaled(20, height))
         self.screen.window_size = size
         self.screen.layout()
@@ -105,7 +108,21 @@ class MenuState(State):
         self._layout()
         width, height = look.screen_size(self.context)
         look.draw_background(renderer, width, height)
+        if self.dialog_open:
+            self._theme.use(renderer, height)
+        else:
+            self._theme.restore()
         self.screen.draw(renderer)
+
+    def on_destroy(self) -> None:
+        """Give the renderer its own theme back."""
+        self._theme.restore()
+
+
+def _base_theme() -> Any:
+    from guikit.theme import Theme
+
+    return Theme.default()
 
 
 __all__ = ["MENU_ITEMS", "QUIT_NO", "QUIT_TEXT", "QUIT_TITLE", "QUIT_YES", "MenuState"]

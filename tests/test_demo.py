@@ -331,3 +331,23 @@ def test_python_m_demo_with_no_display_tours_and_saves_a_screenshot_per_screen(t
         image = load_image(path)
         assert image.shape == (180, 320, 4)
         assert image[:, :, :3].std() > 5, path
+
+
+@pytest.mark.parametrize("size", [(320, 180), (1280, 720)])
+def test_the_quit_question_fits_the_window_and_gives_the_theme_back(tmp_path, size):
+    application = build_app(headless=True, size=size, config_dir=tmp_path)
+    with application:
+        theme = application.renderer.theme
+        tap(application, Key.RETURN)
+        menu_state = application.stack.top
+        for _ in range(3):
+            tap(application, Key.DOWN)
+        tap(application, Key.RETURN)
+        assert menu_state.dialog_open
+        x, y = menu_state.dialog.absolute_position
+        w, h = menu_state.dialog.size
+        assert w > 0 and h > 0
+        assert 0 <= x and x + w <= size[0] and 0 <= y and y + h <= size[1], (x, y, w, h)
+        assert w <= size[0] * 0.9, "a box with room around it"
+        tap(application, Key.ESCAPE)
+        assert not menu_state.dialog_open and application.renderer.theme is theme
