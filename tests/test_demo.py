@@ -347,7 +347,7 @@ def test_the_quit_question_fits_the_window_and_gives_the_theme_back(tmp_path, si
         x, y = menu_state.dialog.absolute_position
         w, h = menu_state.dialog.size
         assert w > 0 and h > 0
-        assert 0 <= x and x + w <= size[0] and 0 <= y and y + h <= size[1], (x, y, w, h)
+        assert x >= 0 and x + w <= size[0] and y >= 0 and y + h <= size[1], (x, y, w, h)
         assert w <= size[0] * 0.9, "a box with room around it"
         tap(application, Key.ESCAPE)
         assert not menu_state.dialog_open and application.renderer.theme is theme
