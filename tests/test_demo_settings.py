@@ -33,6 +33,7 @@ def open_app(config_dir, size=(1280, 720)):
 
 def to_settings_by_keys(app, driver):
     driver.tap(Key.RETURN)  # title -> menu
+    driver.tap(Key.DOWN)  # High Scores
     driver.tap(Key.DOWN)  # Settings
     driver.tap(Key.RETURN)
     driver.step(2)
@@ -95,7 +96,8 @@ def test_a_gamepad_switches_tabs_changes_settings_and_goes_back(tmp_path):
     app, driver = open_app(tmp_path)
     try:
         driver.tap(Key.RETURN)  # title -> menu (the title is not this test's)
-        driver.tap_button(ControllerButton.DPAD_DOWN)
+        driver.tap_button(ControllerButton.DPAD_DOWN)  # High Scores
+        driver.tap_button(ControllerButton.DPAD_DOWN)  # Settings
         driver.tap_button(ControllerButton.A)
         driver.step(2)
         assert ids(app) == [MENU, SETTINGS]
