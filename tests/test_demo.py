@@ -122,6 +122,7 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
 
     # Settings: rebind Move Forward to J.
     tap(app, Key.DOWN)
+    tap(app, Key.DOWN)
     tap(app, Key.RETURN)
     assert ids(app) == [MENU, SETTINGS]
     settings_state = app.stack.top
@@ -145,6 +146,7 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     # Back, then Play.
     tap(app, Key.ESCAPE)
     assert ids(app) == [MENU]
+    tap(app, Key.UP)
     tap(app, Key.UP)
     tap(app, Key.RETURN)
     assert ids(app) == [GAME]
@@ -200,9 +202,11 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.RETURN)  # the dialog's first button: Back to menu
     assert ids(app) == [MENU]
     assert game_state._view._gl is None  # on_destroy released the scene's GL objects
-    tap(app, Key.DOWN)
-    tap(app, Key.DOWN)
-    tap(app, Key.RETURN, frames=5)
+    for _ in range(3):
+        tap(app, Key.DOWN)
+    tap(app, Key.RETURN)
+    assert ids(app) == [MENU] and app.stack.top.dialog_open, "Exit asks first"
+    tap(app, Key.RETURN, frames=5)  # Quit
     assert app.stack.is_empty
     assert not app.is_running
     assert sorted(p.name for p in tmp_path.glob("*.png")) == [
@@ -246,7 +250,17 @@ def test_the_demo_by_mouse(app, tmp_path):
     assert pause_state.dialog_open
     click(app, pause_state.dialog.buttons[0])
     assert ids(app) == [MENU]
-    click(app, app.stack.top.buttons["Exit"])
+    menu_state = app.stack.top
+    menu = shot(app, tmp_path, "menu")
+    click(app, menu_state.buttons["Exit"])
+    assert ids(app) == [MENU] and menu_state.dialog_open, "Exit asks first"
+    asked = shot(app, tmp_path, "menu-quit")
+    dx, dy = menu_state.dialog.absolute_position
+    dw, dh = menu_state.dialog.size
+    assert rgb(asked, 4, 4).sum() < rgb(menu, 4, 4).sum(), "the menu is dimmed behind it"
+    inside_dialog = asked[int(dy): int(dy + dh), int(dx): int(dx + dw), :3]
+    assert inside_dialog.std() > 10, "its title, text and buttons are drawn"
+    click(app, menu_state.dialog.buttons[0])  # Quit
     assert not app.is_running
 
 
@@ -262,21 +276,78 @@ def test_a_resize_lays_the_menu_out_again(app, tmp_path):
     assert play.size[1] == pytest.approx(52)
 
 
+TOUR_STEMS = ["01-title", "02-menu", "03-highscores-empty", "04-settings", "05-game",
+              "06-game-orb-collected", "07-pause", "08-pause-confirm", "09-results-name",
+              "10-results", "11-highscores", "12-menu-quit"]
+
+
+def _tour_stems(names):
+    """The stems, with Settings' tabs (when it has them) folded into one "settings" entry."""
+    stems, settings = [], False
+    for name in names:
+        bare = name.split("-", 1)[1]
+        if bare.startswith("settings"):
+            if settings:
+                continue
+            settings, bare = True, "settings"
+        stems.append(f"{len(stems) + 1:02d}-{bare}")
+    return stems
+
+
+def test_the_tour_plays_a_real_round_and_saves_its_high_score(app, tmp_path):
+    from demo.tour import TOUR_NAME, Tour
+    from states.highscores import HighScoreTable
+
+    tour = Tour(app, tmp_path / "tour")
+    shots = tour.play()
+    assert not app.is_running, "the tour ends by quitting through the Exit dialog"
+    assert tour.collected >= 1
+    assert _tour_stems([p.stem for p in shots]) == TOUR_STEMS
+    table = HighScoreTable.load(tmp_path / "config" / "highscores.json")
+    assert [(e.name, e.orbs) for e in table.entries] == [(TOUR_NAME, tour.collected)]
+    assert [p.stem.split("-", 1)[1] for p in shots][3:6] == [
+        "settings-controls", "settings-graphics", "settings-audio"], "each Settings tab"
+    images = {p.stem.split("-", 1)[1]: load_image(p) for p in shots}
+    for name, image in images.items():
+        assert image.shape == (SIZE[1], SIZE[0], 4), name
+        assert image[:, :, :3].std() > 5, name
+    # The game shots show the scene (a blue sky), the quit shot the dimmed menu.
+    assert images["game"][4:40, :, 2].max() > 150
+    assert images["menu-quit"][:, :, :3].mean() < images["menu"][:, :, :3].mean()
+
+
 def test_python_m_demo_with_no_display_tours_and_saves_a_screenshot_per_screen(tmp_path):
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     env.pop("SDL_VIDEODRIVER", None)
     result = subprocess.run(
-        [sys.executable, "-m", "demo", "--tour-dir", str(tmp_path / "tour"), "--size", "640x360"],
-        capture_output=True, text=True, timeout=120, cwd=ROOT, env=env)
+        [sys.executable, "-m", "demo", "--tour-dir", str(tmp_path / "tour"), "--size", "320x180"],
+        capture_output=True, text=True, timeout=300, cwd=ROOT, env=env)
     assert result.returncode == 0, result.stderr
     assert "running offscreen" in result.stdout
     paths = [Path(line.split(": ", 1)[1]) for line in result.stdout.splitlines()
              if line.startswith("screenshot: ")]
-    assert [p.stem for p in paths] == ["01-title", "02-menu", "03-settings",
-                                       "04-settings-rebound", "05-settings-graphics",
-                                       "06-settings-audio", "07-game", "08-pause",
-                                       "09-pause-confirm", "10-menu-again"]
+    assert _tour_stems([p.stem for p in paths]) == TOUR_STEMS
     for path in paths:
         image = load_image(path)
-        assert image.shape == (360, 640, 4)
+        assert image.shape == (180, 320, 4)
         assert image[:, :, :3].std() > 5, path
+
+
+@pytest.mark.parametrize("size", [(320, 180), (1280, 720)])
+def test_the_quit_question_fits_the_window_and_gives_the_theme_back(tmp_path, size):
+    application = build_app(headless=True, size=size, config_dir=tmp_path)
+    with application:
+        theme = application.renderer.theme
+        tap(application, Key.RETURN)
+        menu_state = application.stack.top
+        for _ in range(3):
+            tap(application, Key.DOWN)
+        tap(application, Key.RETURN)
+        assert menu_state.dialog_open
+        x, y = menu_state.dialog.absolute_position
+        w, h = menu_state.dialog.size
+        assert w > 0 and h > 0
+        assert x >= 0 and x + w <= size[0] and y >= 0 and y + h <= size[1], (x, y, w, h)
+        assert w <= size[0] * 0.9, "a box with room around it"
+        tap(application, Key.ESCAPE)
+        assert not menu_state.dialog_open and application.renderer.theme is theme
