@@ -204,10 +204,6 @@ class ResultsState(State):
         for gap in self._gaps:
             gap.size = (0, look.scaled(28, height))
         look.fit_menu_buttons(self.container, height)
-        for button in self.container.children:
-            # Component.size's setter re-measures only a first given size; these were
-            # given one before (and a hidden column's layout stretched them to nothing).
-            button.invalidate_layout()
         self.container.spacing = look.scaled(12, height)
         self.screen.window_size = size
         self.screen.layout()

@@ -527,3 +527,29 @@ def test_the_players_settings_reach_the_game_and_changes_apply_on_resume(context
     assert game.camera.fov_y == pytest.approx(math.radians(90.0))
     stack.handle_event(KeyPressed(Key.F3))
     assert context.preferences.show_frame_time is False  # F3 writes the setting back
+
+
+def test_results_buttons_take_the_design_size_after_resizes_while_hidden(context, tmp_path):
+    """The column is hidden while a name is typed; the window changes size meanwhile."""
+    from states import look
+
+    context.highscores = HighScoreTable()
+    context.highscores_path = tmp_path / "scores.json"
+    context.last_result = SimpleNamespace(score=500, seconds=90.0, collected=1, total=11,
+                                          cleared=False, bonus=0)
+    stack = StateStack(context)
+    register_states(stack)
+    stack.push(RESULTS)
+    stack.apply_pending_changes()
+    results = stack.top
+    assert results.entering_name
+    for size in [(640, 360), (1920, 1080)]:
+        context.window_size = size
+        stack.handle_event(MouseMoved(1, 1))
+    results.skip_name()
+    for size in [(1920, 1080), (640, 360)]:
+        context.window_size = size
+        stack.handle_event(MouseMoved(1, 1))
+        want = look.scaled_size(look.MENU_BUTTON, size[1])
+        for button in results.container.children:
+            assert button.size[0] >= want[0] - 0.5 and button.size[1] >= want[1] - 0.5, size

@@ -287,3 +287,29 @@ def test_grid_spacing_can_change_later() -> None:
     assert grid.size == (20, 30) and grid.children[3].position == (10, 20)
     with pytest.raises(ValueError, match="across, down"):
         grid.spacing = (1, 2, 3)
+
+
+def test_a_new_given_size_re_measures_though_the_layout_had_stretched_it_to_that() -> None:
+    """Issue-14 report on the `size` setter: it compared the new size with the laid-out one."""
+    box = VBox(align="stretch")
+    small = box.pack(Button("a", size=(50, 20)))
+    wide = box.pack(Button("b", size=(120, 20)))
+    box.layout()
+    assert small.size == (120, 20)  # stretched across the box, still given (50, 20)
+    small.size = (120, 20)  # now given the size it happens to be laid out at
+    wide.size = (60, 20)
+    box.layout()
+    assert small.preferred_size == (120, 20)
+    assert box.size == (120, 40) and wide.size == (120, 20)
+
+
+def test_a_stretched_given_size_is_not_taken_as_the_new_preferred_size() -> None:
+    box = VBox(align="stretch")
+    small = box.pack(Button("a", size=(50, 20)))
+    wide = box.pack(Button("b", size=(120, 20)))
+    box.layout()
+    small.text = "re-measure me"  # a caption change re-reads the preferred size
+    wide.size = (60, 20)
+    box.layout()
+    assert small.preferred_size == (50, 20)
+    assert box.size == (60, 40)

@@ -88,10 +88,10 @@ class Component(ABC):
     """The theme section the widget's style is read from ("" when it has none)."""
 
     min_size = Observable((0.0, 0.0), convert=as_size, validate=non_negative_size,
-                          layout=True, redraw=False,
+                          layout=True, placement=True, redraw=False,
                           doc="The smallest (width, height) layout may give this component.")
     max_size = Observable((_INF, _INF), convert=as_size, validate=non_negative_size,
-                          layout=True, redraw=False,
+                          layout=True, placement=True, redraw=False,
                           doc="The largest (width, height) layout may give this component.")
     expand = Observable(0.0, convert=_expand, placement=True, redraw=False,
                         doc="Share of a layout box's spare room along its axis (0: none).")
@@ -116,6 +116,9 @@ class Component(ABC):
         self._position = (float(position[0]), float(position[1]))
         self._size_given = size is not None
         self._size = (0.0, 0.0) if size is None else self._checked_size(size)
+        # The size the user gave (the preferred size), kept apart from `_size`, which a
+        # layout may stretch: a stretched width must not become the preferred one.
+        self._given_size = self._size
         self._visible = bool(visible)
         self._enabled = bool(enabled)
         self._is_selected = False
@@ -355,14 +358,16 @@ class Component(ABC):
     @size.setter
     def size(self, value: tuple[float, float]) -> None:
         new = self._checked_size(value)
-        was_given = self._size_given
-        changed = new != self._size
+        # Compared with the size given before, not the laid-out one: a layout may have
+        # stretched the component to exactly `new`, and the preferred size still changes.
+        preference_changed = not self._size_given or new != self._given_size
         self._size_given = True
-        if changed:
+        self._given_size = new
+        if new != self._size:
             self._size = new
             self.invalidate()
             self._on_resized()
-        if changed or not was_given:
+        if preference_changed:
             self.invalidate_layout()
 
     def _on_resized(self) -> None:  # noqa: B027 - an optional hook, empty on purpose
@@ -419,7 +424,8 @@ class Component(ABC):
         """
         preferred = self._preferred
         if preferred is None:
-            width, height = self._size if self._size_given else self.measure(self.layout_theme)
+            width, height = (self._given_size if self._size_given
+                             else self.measure(self.layout_theme))
             low_w, low_h = self._min_size
             high_w, high_h = self._max_size
             preferred = (max(low_w, min(high_w, max(0.0, width))),
