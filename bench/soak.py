@@ -20,7 +20,8 @@ end than at the baseline by more than its tolerance, and still rising (every
 sample of the last half above every sample of the first half). The baseline is
 taken after five warm-up rounds (one per AO mode: shader compiles, numba, the
 AO bake). Python memory is judged outside the bounded text caches, whose
-entries are counted and checked against their limits instead; RSS less
+entries are counted and checked against their limits, and in all (the caches are
+least-recently-used, so the total levels off once they are full); RSS less
 tracemalloc's own memory. A round whose key route does not reach the expected screen (the game
 changed its menus) is counted and reported, and the round starts again from the
 title, so the soak still covers the rest.
@@ -47,8 +48,8 @@ GL_KINDS = ("Texture", "Buffer", "Framebuffer", "Renderbuffer", "VertexArray", "
             "Shader", "Sampler", "Query")
 """The GL object kinds counted, by the name of their glIs* function."""
 
-TOLERANCE = {"python_mb": 4.0, "rss_mb": 64.0, "files": 2, "threads": 2, "os_threads": 2,
-             "gl_total": 0}
+TOLERANCE = {"python_mb": 4.0, "python_total_mb": 16.0, "rss_mb": 64.0, "files": 2,
+             "threads": 2, "os_threads": 2, "gl_total": 0}
 """How much each figure may end above its baseline without counting as growth."""
 
 WARMUP_ROUNDS = 5
@@ -309,9 +310,7 @@ class Player:
         return frames, game
 
 
-def cache_sizes(app) -> dict[str, int]:
-    """Entries in the text caches, which fill up to their limits (4096 layouts per font,
-    8192 text templates) before memory levels off: a rise while they fill is not a leak."""
+def _fonts(app) -> list:
     from guikit.text.font import default_font
 
     fonts = {id(font): font for font in (default_font(), default_font(bold=True))}
@@ -319,22 +318,31 @@ def cache_sizes(app) -> dict[str, int]:
     for name in ("regular", "bold"):
         if holder is not None and name in holder:
             fonts[id(holder.get(name))] = holder.get(name)
-    layouts = sum(len(getattr(font, "_layouts", ())) for font in fonts.values())
-    templates = len(getattr(app.renderer, "_text_templates", ()))
-    return {"font_layouts": layouts, "text_templates": templates}
+    return list(fonts.values())
 
 
-CACHE_MODULES = ("*/guikit/text/font.py", "*/guikit/render/gl.py")
+def cache_sizes(app) -> dict[str, int]:
+    """Entries in the per-string text caches, least-recently-used and bounded (see
+    guikit.text.lru): they fill to their limits, then stay there."""
+    fonts = _fonts(app)
+    text = getattr(app.renderer, "_text", None)
+    return {"font_layouts": sum(font.cache_sizes()["layouts"] for font in fonts),
+            "font_measures": sum(font.cache_sizes()["measures"] for font in fonts),
+            "text_templates": getattr(text, "cached_texts", 0),
+            "fonts": len(fonts)}
+
+
+CACHE_MODULES = ("*/guikit/text/font.py", "*/guikit/text/lru.py",
+                 "*/guikit/render/textquads.py", "*/guikit/render/gl.py")
 """Where the bounded text caches allocate: the font's layouts, the renderer's templates."""
 
 
 def python_mb_outside_caches() -> float:
     """Traced Python memory, less what was allocated in `CACHE_MODULES`.
 
-    The text caches keep up to 4096 layouts per font and 8192 text templates, and
-    the HUD's changing timings fill them slowly (a few hundred entries a minute), so
-    for the first tens of minutes they rise like a leak would. Their entries are
-    counted (and checked against their limits) on their own instead.
+    The text caches fill in the first minutes (the HUD's changing timings add a few
+    hundred entries a minute until the least recently used go), so their entries are
+    counted (and checked against their limits) on their own; the total is reported too.
     """
     snapshot = tracemalloc.take_snapshot().filter_traces(
         [tracemalloc.Filter(False, pattern) for pattern in CACHE_MODULES])
@@ -343,12 +351,13 @@ def python_mb_outside_caches() -> float:
 
 def caches_within_limits(sample: Sample) -> list[str]:
     """The caches holding more entries than their limits allow."""
-    from guikit.render import gl as render_gl
-    from guikit.text import font as text_font
+    from guikit.render.textquads import TEMPLATE_CACHE_ENTRIES
+    from guikit.text.font import LAYOUT_CACHE_ENTRIES, MEASURE_CACHE_ENTRIES
 
-    # Private limits, read where they are set (the defaults are today's values).
-    limits = {"font_layouts": 2 * getattr(text_font, "_LAYOUT_CACHE_SIZE", 4096),  # two fonts
-              "text_templates": getattr(render_gl, "_TEMPLATE_CACHE_LIMIT", 8192) + 1}
+    fonts = max(1, sample.caches.get("fonts", 2))
+    limits = {"font_layouts": fonts * LAYOUT_CACHE_ENTRIES,
+              "font_measures": fonts * MEASURE_CACHE_ENTRIES,
+              "text_templates": TEMPLATE_CACHE_ENTRIES}
     return [f"{name} holds {sample.caches[name]} entries, over its limit {limit}"
             for name, limit in limits.items() if sample.caches.get(name, 0) > limit]
 

@@ -20,12 +20,17 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from guikit.render.quads import EMPTY, QUAD_FLOATS, X
+from guikit.text.lru import LRUCache
 
 if TYPE_CHECKING:
     from guikit.text.atlas import AtlasRegion
     from guikit.text.font import Font, GlyphPlacement
 
-TEMPLATE_CACHE_LIMIT = 4096
+# Recent texts' finished quads, least recently used out (see guikit.text.lru): every
+# string of a screen at a few sizes, but not one entry per one-off string for ever.
+TEMPLATE_CACHE_ENTRIES = 1024
+TEMPLATE_CACHE_BYTES = 4 * 1024 * 1024
+_ARRAY_OVERHEAD = 112  # bytes of a small numpy array besides its data
 
 
 class TextQuads:
@@ -38,7 +43,9 @@ class TextQuads:
     def __init__(self, glyph_region: Callable[[GlyphPlacement], AtlasRegion]) -> None:
         self._glyph_region = glyph_region
         self._tables: dict[tuple[int, int], np.ndarray] = {}
-        self._templates: dict[tuple[int, int, str], np.ndarray] = {}
+        self._templates: LRUCache[tuple[int, int, str], np.ndarray] = LRUCache(
+            TEMPLATE_CACHE_ENTRIES, max_weight=TEMPLATE_CACHE_BYTES,
+            weigh=lambda quads: quads.nbytes + _ARRAY_OVERHEAD)
         self.rows_built = 0
 
     def template(self, text: str, font: Font, size: int) -> np.ndarray:
@@ -53,11 +60,14 @@ class TextQuads:
                 template = self._from_layout(text, font, size)
             else:
                 template = self._from_run(text, font, size)
-            if len(self._templates) >= TEMPLATE_CACHE_LIMIT:
-                self._templates.clear()
             template.setflags(write=False)
-            self._templates[key] = template
+            self._templates.put(key, template)
         return template
+
+    @property
+    def cached_texts(self) -> int:
+        """How many texts' quads are kept now."""
+        return len(self._templates)
 
     def _from_run(self, text: str, font: Font, size: int) -> np.ndarray:
         run = font.glyph_run(text, size)

@@ -16,7 +16,6 @@ import ctypes
 import io
 import itertools
 import os
-from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache
@@ -26,8 +25,15 @@ from pathlib import Path
 import freetype
 import numpy as np
 
+from guikit.text.lru import LRUCache
+
 _FONT_IDS = itertools.count(1)
-_LAYOUT_CACHE_SIZE = 4096
+# The per-string caches (see guikit.text.lru): enough for every string of a real screen
+# at a few text sizes, while one-off strings (a timer, a frame-time readout) push each
+# other out instead of growing memory. Glyphs are kept apart, in the glyph tables.
+LAYOUT_CACHE_ENTRIES = 1024
+LAYOUT_CACHE_GLYPHS = 32768  # about 5 MB of GlyphPlacements at most
+MEASURE_CACHE_ENTRIES = 2048
 _UNKNOWN = np.iinfo(np.int64).min
 # Kerning is kept as a matrix while a glyph table has at most this many rows.
 _KERN_MATRIX_ROWS = 256
@@ -239,12 +245,19 @@ class Font:
         self._kerning: dict[tuple[int, int, int], int] = {}
         self._metrics: dict[int, LineMetrics] = {}
         self._bitmaps: dict[tuple[int, int], GlyphBitmap] = {}
-        self._layouts: OrderedDict[tuple[str, int], TextLayout] = OrderedDict()
+        self._layouts: LRUCache[tuple[str, int], TextLayout] = LRUCache(
+            LAYOUT_CACHE_ENTRIES, max_weight=LAYOUT_CACHE_GLYPHS,
+            weigh=lambda layout: len(layout.glyphs) + 1)
         self._tables: dict[int, GlyphTable] = {}
-        self._measures: dict[tuple[str, int], tuple[int, int]] = {}
+        self._measures: LRUCache[tuple[str, int], tuple[int, int]] = LRUCache(
+            MEASURE_CACHE_ENTRIES)
 
     def __repr__(self) -> str:
         return f"<Font {self.name}>"
+
+    def cache_sizes(self) -> dict[str, int]:
+        """Entries in this font's per-string caches (for soak and leak checks)."""
+        return {"layouts": len(self._layouts), "measures": len(self._measures)}
 
     # -- FreeType access ------------------------------------------------------------------
 
@@ -351,12 +364,9 @@ class Font:
         key = (text, size)
         cached = self._layouts.get(key)
         if cached is not None:
-            self._layouts.move_to_end(key)
             return cached
         layout = self._layout(text, _check_size(size))
-        self._layouts[key] = layout
-        if len(self._layouts) > _LAYOUT_CACHE_SIZE:
-            self._layouts.popitem(last=False)
+        self._layouts.put(key, layout)
         return layout
 
     def _layout(self, text: str, size: int) -> TextLayout:
@@ -407,9 +417,7 @@ class Font:
                 measured = (layout.width, layout.height)
             else:
                 measured = (self.glyph_run(text, size).width, self.metrics(size).box_height)
-            if len(self._measures) >= _LAYOUT_CACHE_SIZE:
-                self._measures.clear()
-            self._measures[key] = measured
+            self._measures.put(key, measured)
         return measured
 
     # -- bulk layout (one line) -----------------------------------------------------------

@@ -1,0 +1,106 @@
+"""A least-recently-used cache bounded by entries and by weight (no GL, no fonts).
+
+The per-string text caches (a font's layouts and measurements, a renderer's text
+quads) must hold every string of a real screen, at a few sizes, yet not grow by
+one entry per one-off string: a timer or frame-time readout makes a new string on
+every refresh. Least recently used goes first, so the strings a screen shows keep
+their entries while one-off strings push each other out. A weight bound (glyphs,
+bytes) keeps a few very long strings from taking megabytes.
+
+Glyphs themselves are not cached here: a font's glyph tables and the atlas keep
+every glyph seen (digits included), so rebuilding an evicted string is cheap.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from collections.abc import Callable, Hashable
+from typing import Generic, TypeVar
+
+K = TypeVar("K", bound=Hashable)
+V = TypeVar("V")
+
+
+class LRUCache(Generic[K, V]):
+    """A mapping that forgets its least recently used entries past its bounds.
+
+    Args:
+        max_entries: the most entries it holds (at least 1).
+        max_weight: the most total weight it holds, or None for no weight bound. An
+            entry heavier than this on its own is not kept at all.
+        weigh: an entry's weight (its value's glyphs or bytes); 1 per entry when None.
+
+    Raises:
+        ValueError: for a `max_entries` below 1 or a negative `max_weight`.
+    """
+
+    __slots__ = ("_entries", "_max_entries", "_max_weight", "_weigh", "_weight", "_weights")
+
+    def __init__(self, max_entries: int, *, max_weight: int | None = None,
+                 weigh: Callable[[V], int] | None = None) -> None:
+        if max_entries < 1:
+            raise ValueError(f"max_entries must be at least 1, got {max_entries!r}")
+        if max_weight is not None and max_weight < 0:
+            raise ValueError(f"max_weight must not be negative, got {max_weight!r}")
+        self._max_entries = int(max_entries)
+        self._max_weight = max_weight
+        self._weigh = weigh
+        self._entries: OrderedDict[K, V] = OrderedDict()
+        self._weights: dict[K, int] = {}
+        self._weight = 0
+
+    @property
+    def max_entries(self) -> int:
+        """The most entries the cache holds."""
+        return self._max_entries
+
+    @property
+    def max_weight(self) -> int | None:
+        """The most total weight the cache holds (None: unbounded by weight)."""
+        return self._max_weight
+
+    @property
+    def weight(self) -> int:
+        """The total weight of the entries held now."""
+        return self._weight
+
+    def __len__(self) -> int:
+        return len(self._entries)
+
+    def __contains__(self, key: object) -> bool:
+        return key in self._entries
+
+    def get(self, key: K) -> V | None:
+        """The value for `key` (now the most recently used), or None when not held."""
+        value = self._entries.get(key)
+        if value is not None:
+            self._entries.move_to_end(key)
+        return value
+
+    def put(self, key: K, value: V) -> None:
+        """Keep `value` under `key` as the most recently used, forgetting the least recently
+        used entries until both bounds hold again."""
+        if key in self._entries:
+            self._forget(key)
+        weight = 1 if self._weigh is None else int(self._weigh(value))
+        if self._max_weight is not None and weight > self._max_weight:
+            return  # one entry bigger than the whole budget would empty the cache for nothing
+        self._entries[key] = value
+        self._weights[key] = weight
+        self._weight += weight
+        while len(self._entries) > self._max_entries or (
+                self._max_weight is not None and self._weight > self._max_weight):
+            self._forget(next(iter(self._entries)))
+
+    def clear(self) -> None:
+        """Forget every entry."""
+        self._entries.clear()
+        self._weights.clear()
+        self._weight = 0
+
+    def _forget(self, key: K) -> None:
+        del self._entries[key]
+        self._weight -= self._weights.pop(key)
+
+
+__all__ = ["LRUCache"]
