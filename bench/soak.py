@@ -379,6 +379,18 @@ def measure(player: Player, counter: GLCounter, started: float) -> Sample:
                   game_frame_ms=percentiles(game), caches=cache_sizes(player.app))
 
 
+def print_top_growth(before: tracemalloc.Snapshot, after: tracemalloc.Snapshot,
+                     count: int) -> None:
+    """The source lines whose live Python memory grew most from `before` to `after`."""
+    ignore = [tracemalloc.Filter(False, tracemalloc.__file__)]
+    stats = after.filter_traces(ignore).compare_to(before.filter_traces(ignore), "lineno")
+    print(f"Python memory grown most since the baseline (top {count}, by line):")
+    for stat in stats[:count]:
+        frame = stat.traceback[0]
+        print(f"  {stat.size_diff / 1024:+9.1f} KiB {stat.count_diff:+7d} blocks  "
+              f"{frame.filename}:{frame.lineno}")
+
+
 MMAP_THRESHOLD = "131072"
 
 
@@ -415,6 +427,9 @@ def main(argv: list[str] | None = None) -> int:
                         help="the window size between resizes (default 640x360)")
     parser.add_argument("--glibc-malloc-as-is", action="store_true",
                         help="keep glibc's dynamic mmap threshold (see fixed_mmap_threshold)")
+    parser.add_argument("--top", type=int, default=10, metavar="N",
+                        help="print the N source lines whose Python memory grew most between "
+                             "the baseline and the end (tracemalloc snapshots; 0: none)")
     args = parser.parse_args(argv)
     if not args.glibc_malloc_as_is:
         fixed_mmap_threshold()
@@ -438,6 +453,7 @@ def main(argv: list[str] | None = None) -> int:
             player.play_round()
         samples.append(measure(player, counter, started))
         print(format_sample(samples[-1]), "<- baseline, after the warm-up rounds", flush=True)
+        first_snapshot = tracemalloc.take_snapshot() if args.top > 0 else None
         next_report = time.perf_counter() + args.interval
         while True:
             player.play_round()
@@ -448,6 +464,8 @@ def main(argv: list[str] | None = None) -> int:
                 next_report += args.interval
             if now >= deadline:
                 break
+        if first_snapshot is not None:
+            print_top_growth(first_snapshot, tracemalloc.take_snapshot(), args.top)
     print(f"{player.rounds} rounds; routes that missed their screen: {player.detours or 'none'}")
     grown = growth(samples) + [line for sample in samples[-1:]
                                for line in caches_within_limits(sample)]
