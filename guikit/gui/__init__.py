@@ -37,6 +37,7 @@ EXPORTS = {
     "Slider": "guikit.gui.slider",
     "Spacer": "guikit.gui.spacer",
     "Tabs": "guikit.gui.tabs",
+    "TextInput": "guikit.gui.text_input",
     "Tooltip": "guikit.gui.tooltip",
     "TooltipLayer": "guikit.gui.tooltip",
     "VBox": "guikit.gui.layout",
