@@ -333,3 +333,15 @@ def test_typing_a_letter_jumps_to_the_next_option_starting_with_it():
         assert rows.highlight == expected, text
     tap(root, Key.RETURN)
     assert dropdown.value == "Low"
+
+
+def test_removing_an_open_dropdown_closes_its_list_at_once() -> None:
+    """Found by the widget-tree fuzz: the list stayed open, and modal, over the old tree."""
+    from guikit import Container
+    from guikit import Dropdown as Drop
+
+    root = Container()
+    dropdown = root.pack(Drop(["a", "b"]))
+    assert dropdown.open() and root.popups.has_modal
+    root.remove(dropdown)
+    assert not dropdown.is_open and not root.popups.popups

@@ -222,6 +222,11 @@ class Container(Navigation, Component):
             self._notify_availability()
         self.invalidate()
         self._on_child_layout_changed(component)
+        layer = self.root._popup_layer  # type: ignore[attr-defined]
+        if layer is not None and layer.popups:
+            # A popup owned by what just left (an open Dropdown's list) closes now, not at
+            # the next event: it would otherwise stay open, and modal, over a tree it left.
+            layer.prune()
 
     def clear(self) -> None:
         """Remove every child."""
