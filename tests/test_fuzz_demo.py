@@ -221,4 +221,6 @@ def test_random_events_through_the_demo_app_raise_nothing(tmp_path):
     print(f"\nfuzz: {holder['events']} events, {holder['frames']} frames, "
           f"{holder['builds']} app(s), states seen {sorted(holder['states'])}")
     assert holder["events"] >= budget
-    assert {"title", "menu"} <= holder["states"]
+    # Past the title screen: where it went next (the menu, or through it within one batch
+    # to a game or settings) depends on the random draw.
+    assert "title" in holder["states"] and holder["states"] - {"title"}
