@@ -89,7 +89,7 @@ class MenuState(State):
         self._gap.size = (0, look.scaled(60, height))
         look.fit_menu_buttons(self.container, height)
         # The dialog reads its sizes from the theme: scaled to the window, as Pause's is.
-        self.screen.theme = ui_scale.scaled_theme(_base_theme(), height)
+        self.screen.theme = ui_scale.scaled_theme(ui_scale.base_theme(), height)
         self.screen.anchor_offset = (0, look.scaled(20, height))
         self.screen.window_size = size
         self.screen.layout()
@@ -117,12 +117,6 @@ class MenuState(State):
     def on_destroy(self) -> None:
         """Give the renderer its own theme back."""
         self._theme.restore()
-
-
-def _base_theme() -> Any:
-    from guikit.theme import Theme
-
-    return Theme.default()
 
 
 __all__ = ["MENU_ITEMS", "QUIT_NO", "QUIT_TEXT", "QUIT_TITLE", "QUIT_YES", "MenuState"]

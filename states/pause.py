@@ -85,7 +85,7 @@ class PauseState(State):
         self._gap.size = (0, look.scaled(56, height))
         look.fit_menu_buttons(self.container, height)
         # The dialog reads its sizes from the theme: scaled to the window, as Settings is.
-        self.screen.theme = ui_scale.scaled_theme(_base_theme(), height)
+        self.screen.theme = ui_scale.scaled_theme(ui_scale.base_theme(), height)
         self.screen.window_size = size
         self.screen.layout()
 
@@ -118,12 +118,6 @@ class PauseState(State):
     def on_destroy(self) -> None:
         """Give the renderer its own theme back."""
         self._theme.restore()
-
-
-def _base_theme() -> Any:
-    from guikit.theme import Theme
-
-    return Theme.default()
 
 
 __all__ = ["OVERLAY_ALPHA", "QUIT_NO", "QUIT_TEXT", "QUIT_TITLE", "QUIT_YES", "PauseState"]

@@ -218,7 +218,7 @@ class SettingsState(State):
             return
         self._laid_out_for = size
         width, height = size
-        theme = ui_scale.scaled_theme(_base_theme(), height)
+        theme = ui_scale.scaled_theme(ui_scale.base_theme(), height)
         self.root.theme = theme
         for view in self._views:  # the pages not shown are roots of their own
             view.theme = theme
@@ -265,12 +265,6 @@ class SettingsState(State):
         look.fill(renderer, (left - margin, top - margin, view_width + 2 * margin,
                              view_height + 2 * margin), look.PANEL_COLOR)
         self.tooltips.draw(renderer)
-
-def _base_theme() -> Any:
-    from guikit.theme import Theme
-
-    return Theme.default()
-
 
 def _is_back(event: Event, *, pressed: bool) -> bool:
     """Escape or B, pressed (`pressed`) or let go."""

@@ -50,6 +50,13 @@ def scaled_text(value: float, height: int) -> int:
     return min(max(look.MIN_TEXT_SIZE, scaled(value, height)), look.MAX_TEXT_SIZE)
 
 
+def base_theme() -> Any:
+    """The theme the demo's screens scale: guikit's default one."""
+    from guikit.theme import Theme
+
+    return Theme.default()
+
+
 def scaled_theme(base: Any, height: int) -> Any:
     """`base` with its sizes scaled for a window `height` pixels high (`base` itself at 720).
 
@@ -141,4 +148,5 @@ class ThemeSwap:
             renderer.theme = original
 
 
-__all__ = ["MIN_SCALE", "ThemeSwap", "scale_for", "scaled", "scaled_text", "scaled_theme"]
+__all__ = ["MIN_SCALE", "ThemeSwap", "base_theme", "scale_for", "scaled", "scaled_text",
+           "scaled_theme"]
