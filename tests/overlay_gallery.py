@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from gallery_support import draw_with_gl, draw_with_software
 
 from guikit import Button, Container, Dialog, Dropdown, Label, Tabs, VBox
 from guikit.events import Resized
@@ -127,27 +128,12 @@ def scene(name: str) -> Scene:
 
 def render_gl(theme: Theme, drawn: Scene) -> np.ndarray:
     """The scene drawn by the GL renderer (a GL context must be current)."""
-    from guikit.gl import Framebuffer, Texture2D
-    from guikit.render.gl import GLRenderer
-
-    with Texture2D(W, H, "rgba8") as texture, Framebuffer(texture) as target, \
-            GLRenderer(theme) as renderer:
-        target.clear((1, 0, 1, 1))
-        renderer.begin_frame(W, H)
-        drawn.draw(renderer)
-        renderer.end_frame()
-        return target.read()
+    return draw_with_gl(theme, drawn, (W, H))
 
 
 def render_software(theme: Theme, drawn: Scene) -> np.ndarray:
     """The scene drawn by the software renderer."""
-    from guikit.render.software import SoftwareRenderer
-
-    renderer = SoftwareRenderer(theme)
-    renderer.begin_frame(W, H)
-    drawn.draw(renderer)
-    renderer.end_frame()
-    return renderer.read_pixels()
+    return draw_with_software(theme, drawn, (W, H))
 
 
 if __name__ == "__main__":

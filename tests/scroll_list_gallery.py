@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from gallery_support import draw_with_gl, draw_with_software
 
 from guikit import Button, Container, Label, ListView, ScrollView, VBox
 from guikit.render.base import Renderer
@@ -91,29 +92,12 @@ class Gallery:
 
 def render_gl(theme: Theme, gallery: Gallery | None = None) -> np.ndarray:
     """The gallery drawn by the GL renderer (a GL context must be current)."""
-    from guikit.gl import Framebuffer, Texture2D
-    from guikit.render.gl import GLRenderer
-
-    gallery = gallery or Gallery()
-    with Texture2D(W, H, "rgba8") as texture, Framebuffer(texture) as target, \
-            GLRenderer(theme) as renderer:
-        target.clear((1, 0, 1, 1))
-        renderer.begin_frame(W, H)
-        gallery.draw(renderer)
-        renderer.end_frame()
-        return target.read()
+    return draw_with_gl(theme, gallery or Gallery(), (W, H))
 
 
 def render_software(theme: Theme, gallery: Gallery | None = None) -> np.ndarray:
     """The gallery drawn by the software renderer."""
-    from guikit.render.software import SoftwareRenderer
-
-    gallery = gallery or Gallery()
-    renderer = SoftwareRenderer(theme)
-    renderer.begin_frame(W, H)
-    gallery.draw(renderer)
-    renderer.end_frame()
-    return renderer.read_pixels()
+    return draw_with_software(theme, gallery or Gallery(), (W, H))
 
 
 if __name__ == "__main__":
