@@ -193,8 +193,7 @@ class SettingsState(State):
         return True
 
     def _popup_open(self) -> bool:
-        layer = self.root._popup_layer
-        return bool(layer is not None and layer.popups)
+        return self.root.root.has_popups
 
     def update(self, dt: float) -> bool:
         """Let the notice time out, and the tooltips' hover clock run."""

@@ -58,7 +58,7 @@ class Gallery:
                     self._focus(widget)
                 else:
                     # A root focuses its first focusable widget: show this one unfocused.
-                    holder._clear_focus()
+                    holder.clear_focus()
                 if column == "disabled":
                     widget.enabled = False
                 self.cells[(name, column)] = widget

@@ -225,7 +225,7 @@ def test_a_resting_pointer_does_not_steal_the_keyboard_selection() -> None:
     # Layout slides another button under the resting pointer: still no change.
     box.spacing = 40
     box.layout()
-    assert box._hit(*resting) is not options
+    assert box.hit(*resting) is not options
     box.handle_event(MouseMoved(*resting))
     assert box.focused is quit_
     # A real motion takes it.

@@ -125,11 +125,6 @@ def default_service() -> MemoryTextService:
 
 
 def service_for(widget: Component) -> TextService:
-    """The service a widget's tree uses: its root's `text_service`, else `active()`."""
-    node = widget
-    parent = node.parent
-    while parent is not None:
-        node = parent
-        parent = node.parent
-    own = getattr(node, "text_service", None)
-    return own if own is not None else active()
+    """The service a widget's tree uses: its Root's `text_service`, else `active()`."""
+    root = widget.root
+    return root.text_service if root is not None else active()

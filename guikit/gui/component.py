@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 import weakref
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any, ClassVar
 
 from guikit.actions import DEFAULT_ACTIONS, UIActions
@@ -34,6 +34,7 @@ from guikit.gui.weak import weak_ref_callable
 if TYPE_CHECKING:
     from guikit.events import Event
     from guikit.gui.container import Container
+    from guikit.gui.root import Root
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -80,9 +81,9 @@ class Component(ABC):
     accepts_text: ClassVar[bool] = False
     """Whether the widget takes TextInput / TextEditing when focused (text fields)."""
 
-    _is_container: ClassVar[bool] = False
-    # Container sets it: a class flag, because isinstance against these ABCs is slow
-    # in the loops that walk the tree on every event.
+    is_container: ClassVar[bool] = False
+    """True for Container and its subclasses (a class flag: isinstance against these ABCs
+    is slow in the loops that walk the tree on every event)."""
 
     style_section: ClassVar[str] = ""
     """The theme section the widget's style is read from ("" when it has none)."""
@@ -172,8 +173,12 @@ class Component(ABC):
 
     @property
     def hovered(self) -> bool:
-        """Whether the pointer is over this component (set by the root container)."""
+        """Whether the pointer is over this component (set by its tree's Root)."""
         return self._hovered
+
+    @hovered.setter
+    def hovered(self, value: bool) -> None:
+        self._set_hovered(bool(value))
 
     def _set_hovered(self, value: bool) -> None:
         if value != self._hovered:
@@ -201,8 +206,9 @@ class Component(ABC):
         focus hands it to the next widget in tab order (with no other, nothing in its
         tree is focused until the next move, click or pack).
         """
-        if self._is_selected and self.parent is not None:
-            self.root._give_up_focus(self)  # type: ignore[attr-defined]
+        root = self.root if self.parent is not None else None
+        if self._is_selected and root is not None:
+            root.release_focus(self)
         else:
             self._mark_selected(False)
 
@@ -230,7 +236,7 @@ class Component(ABC):
             return
         if self.parent is not None and not self._is_selected and not self.grab_focus():
             return
-        if self.parent is not None and not self._focusable_in_tree():
+        if self.parent is not None and not self.focusable:
             return
         self._is_active = True
         self.invalidate()
@@ -248,17 +254,20 @@ class Component(ABC):
             False (and nothing changes) when it cannot be selected: not selectable,
             hidden or disabled, or inside a hidden or disabled container.
         """
-        if not self._focusable_in_tree():
+        if not self.focusable:
             return False
-        root = self.root
-        if root is self:
+        root = self.root if self.parent is not None else None
+        if root is None:
             self._mark_selected(True)
             return True
-        root._focus_descendant(self)  # type: ignore[attr-defined]
-        root._clear_hover()  # type: ignore[attr-defined]
+        root.focus(self)
+        root.clear_hover()
         return True
 
-    def _focusable_in_tree(self) -> bool:
+    @property
+    def focusable(self) -> bool:
+        """Whether this component can take its tree's focus now: `can_be_selected`, and
+        every container above it shown and enabled."""
         if not self.can_be_selected:
             return False
         parent = self.parent
@@ -282,6 +291,12 @@ class Component(ABC):
             if target is not None:
                 live[direction] = target
         return live
+
+    def focus_neighbor(self, direction: str) -> Component | None:
+        """The explicit neighbour for `direction` ("up", ..., "previous"), or None (also
+        once it is gone)."""
+        ref = self._neighbors.get(direction)
+        return None if ref is None else ref()
 
     @focus_neighbors.setter
     def focus_neighbors(self, value: Mapping[str, Component]) -> None:
@@ -307,8 +322,15 @@ class Component(ABC):
     def _set_parent(self, parent: Container | None) -> None:
         self._parent_ref = None if parent is None else weakref.ref(parent)
 
+    def on_removed(self) -> None:  # noqa: B027 - an optional hook, empty on purpose
+        """Hook: this component left its tree (it, or a container above it, was removed).
+
+        End whatever waits for the pointer or a release here (a press that armed a
+        button, a drag): the tree's Root has already let go of the pointer capture.
+        """
+
     @property
-    def root(self) -> Component:
+    def top(self) -> Component:
         """The top of this component's tree (itself when it has no parent)."""
         node: Component = self
         parent = node.parent
@@ -318,22 +340,41 @@ class Component(ABC):
         return node
 
     @property
+    def root(self) -> Root | None:
+        """The Root of this component's tree (`guikit.gui.root`): the one its top
+        container has (made on first use), or None for a widget in no container."""
+        top = self.top
+        return top._tree_root() if top.is_container else None
+
+    def _tree_root(self) -> Root | None:
+        """Hook: Container returns its Root; a plain widget has none."""
+        return None
+
+    @property
+    def children(self) -> Sequence[Component]:
+        """The components inside this one, in drawing order (none for a plain widget)."""
+        return ()
+
+    @property
     def actions(self) -> UIActions:
         """The UI action map in force here: the nearest container's (or root's) given one,
         else `guikit.actions.DEFAULT_ACTIONS`. Widgets ask it what an event means."""
         node: Component | None = self
+        top: Component = self
         while node is not None:
             own = node.__dict__.get("_actions")
             if own is not None:
-                return own
+                return own  # type: ignore[no-any-return]
+            top = node
             node = node.parent
-        return DEFAULT_ACTIONS
+        root = top._tree_root()
+        return DEFAULT_ACTIONS if root is None else root.actions
 
     def capture_pointer(self) -> None:
         """Send every pointer event to this component until the button is released."""
-        root = self.root
-        if root is not self:
-            root.capture_pointer_for(self)  # type: ignore[attr-defined]
+        root = self.root if self.parent is not None else None
+        if root is not None:
+            root.capture_pointer(self)
 
     # -- geometry -------------------------------------------------------------------------
 
@@ -444,12 +485,11 @@ class Component(ABC):
         """The theme measurements use: the root's `theme`, else the one it was last drawn
         with, else `Theme.default()` (measuring needs fonts only, no GL)."""
         root = self.root
-        theme = getattr(root, "_theme", None) or getattr(root, "_drawn_theme", None)
-        if theme is None:
-            from guikit.theme import Theme
+        if root is not None:
+            return root.layout_theme
+        from guikit.theme import Theme
 
-            theme = Theme.default()
-        return theme
+        return Theme.default()
 
     def style(self, theme: Theme) -> Any:
         """This widget's style in `theme` (its `style_section`)."""

@@ -3,6 +3,13 @@
 The container owns its children (a plain list: strong references); each child
 points back only through a weak reference.
 
+What a whole tree shares (the input state, popups, window size, theme, UI
+actions, text service, time) lives in its `guikit.gui.root.Root`. The top
+container of a tree makes its Root on first use, so a plain Container is a GUI
+root as in the book: `menu.handle_event(event)` and `menu.draw(renderer)` go
+through it. A Container keeps its children, the selection path, layout and
+retained drawing.
+
 Focus: every container on the path from the root to the focused widget has
 that path's child selected (`selected`); `focused` is the widget at its end.
 A plain Container navigates its children in pack order with the keyboard or
@@ -18,22 +25,31 @@ those two and recomposes.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any
+import weakref
+from collections.abc import Iterator, Sequence
+from typing import TYPE_CHECKING, TypeVar
 
 from guikit.actions import UIActions
-from guikit.gui import focus
+from guikit.gui import navigation
 from guikit.gui.component import Component
-from guikit.gui.navigation import DEFAULT_KEYS, Navigation, NavigationKeys
-from guikit.gui.popup import PopupLayer
-from guikit.gui.routing import Router, dispatch
+from guikit.gui.navigation import DEFAULT_KEYS, NavigationKeys
+from guikit.gui.root import Root
 
 if TYPE_CHECKING:
+    from guikit.backends.text_service import TextService
     from guikit.events import Event
+    from guikit.gui.popup import PopupLayer
     from guikit.render.base import DrawList, Renderer
     from guikit.theme import Theme
 
-class Container(Navigation, Component):
+C = TypeVar("C", bound=Component)
+
+MAX_DEPTH = 160
+"""The deepest a tree may nest (components above the deepest one). Deeper trees would
+exhaust Python's recursion limit in layout and drawing, so `pack` refuses them."""
+
+
+class Container(Component):
     """Holds children, moves the focus between them and routes events.
 
     Args:
@@ -48,7 +64,7 @@ class Container(Navigation, Component):
         enabled: a disabled container ignores every event.
     """
 
-    _is_container = True
+    is_container = True
     sequential_navigation = True
     """Plain containers step through children in pack order; layout boxes by geometry."""
 
@@ -68,10 +84,11 @@ class Container(Navigation, Component):
         self._selected_index: int | None = None
         self.keys = keys
         self._actions = actions
-        self._theme = theme
-        self._drawn_theme: Theme | None = None
-        self._window_size: tuple[float, float] | None = None
-        self._router = Router()
+        # This container's Root while it is the top of a tree (or was, and keeps its
+        # settings): held when made here, weakly when made by hand (`Root(content)`).
+        self._root_slot: Root | weakref.ref[Root] | None = None
+        # How many levels of components lie below this container (the depth limit).
+        self._height = 0
         # Layout: this container must re-arrange its children / something below must.
         self._layout_dirty = True
         self._subtree_dirty = False
@@ -88,19 +105,65 @@ class Container(Navigation, Component):
         # only these, not every child.
         self._stale: set[Component] = set()
         self._indices: dict[Component, int] = {}
-        self._popup_layer: PopupLayer | None = None
+        if theme is not None:
+            self.theme = theme
 
     @property
     def is_selectable(self) -> bool:
         """Always False: a container is never focused itself (it may be on the path)."""
         return False
 
+    # -- the Root ---------------------------------------------------------------------------
+
+    @property
+    def root(self) -> Root:
+        """The Root of this container's tree (the top's, made on first use)."""
+        top = self.top
+        assert isinstance(top, Container)  # the top of a container's tree is one
+        return top._tree_root()
+
+    def _own_root(self) -> Root | None:
+        slot = self._root_slot
+        if isinstance(slot, weakref.ref):
+            root = slot()
+            if root is None or root.content is not self:
+                self._root_slot = None  # the Root made by hand is gone, or holds another
+                return None
+            return root
+        return slot
+
+    def _tree_root(self) -> Root:
+        root = self._own_root()
+        if root is None:
+            root = Root._made_by(self)
+            self._root_slot = root
+        return root
+
+    def _adopt_root(self, root: Root | None) -> None:
+        """Hook for `Root.content`: become (or stop being) that Root's content."""
+        current = self._own_root()
+        if root is None:
+            if current is not None and isinstance(self._root_slot, weakref.ref):
+                self._root_slot = None
+            return
+        if current is root:
+            return
+        if current is not None and isinstance(self._root_slot, weakref.ref):
+            raise ValueError(f"{self!r} is already the content of {current!r}")
+        if current is not None:
+            # The Root this container made for itself: what it was given carries over.
+            root.theme = root.theme or current.theme
+            if root.window_size is None:
+                root.window_size = current.window_size
+            current.reset()
+        self._root_slot = weakref.ref(root)
+
     # -- configuration --------------------------------------------------------------------
 
     @property
     def actions(self) -> UIActions:
-        """The UI action map: this container's, else an ancestor's, else the default."""
-        return Component.actions.fget(self)  # type: ignore[attr-defined]
+        """The UI action map: this container's own, else an ancestor's, else the Root's."""
+        return super().actions
 
     @actions.setter
     def actions(self, value: UIActions | None) -> None:
@@ -108,26 +171,40 @@ class Container(Navigation, Component):
 
     @property
     def theme(self) -> Theme | None:
-        """The theme layout measures with, or None (the drawing theme / the default)."""
-        return self._theme
+        """The theme layout measures with, or None (the drawing theme / the default).
+
+        It is the Root's (`root.theme`): setting it on a container packed into another
+        keeps it for when the container is the top of a tree again.
+        """
+        root = self._own_root()
+        return None if root is None else root.theme
 
     @theme.setter
     def theme(self, value: Theme | None) -> None:
-        if value is not self._theme:
-            self._theme = value
-            self._remeasure_all()
+        if value is None and self._own_root() is None:
+            return
+        self._tree_root().theme = value
 
     @property
     def window_size(self) -> tuple[float, float] | None:
-        """The window's size, for a root anchored in it (set by Resized, or by hand)."""
-        return self._window_size
+        """The window's size, for a top anchored in it (the Root's `window_size`)."""
+        root = self._own_root()
+        return None if root is None else root.window_size
 
     @window_size.setter
     def window_size(self, value: tuple[float, float] | None) -> None:
-        new = None if value is None else (float(value[0]), float(value[1]))
-        if new != self._window_size:
-            self._window_size = new
-            self._layout_dirty = True
+        if value is None and self._own_root() is None:
+            return
+        self._tree_root().window_size = value
+
+    @property
+    def text_service(self) -> TextService:
+        """Where this tree's text fields start text input (the Root's `text_service`)."""
+        return self.root.text_service
+
+    @text_service.setter
+    def text_service(self, value: TextService | None) -> None:
+        self._tree_root().text_service = value
 
     # -- children -------------------------------------------------------------------------
 
@@ -139,10 +216,10 @@ class Container(Navigation, Component):
     def __len__(self) -> int:
         return len(self._children)
 
-    def __iter__(self) -> Any:
+    def __iter__(self) -> Iterator[Component]:
         return iter(tuple(self._children))
 
-    def pack(self, component: Component) -> Component:
+    def pack(self, component: C) -> C:
         """Add a child; focus it when nothing is focused yet and it can take focus.
 
         Args:
@@ -152,22 +229,35 @@ class Container(Navigation, Component):
             The component, so `button = menu.pack(Button("Play"))` reads well.
 
         Raises:
-            ValueError: when the component already has a parent, or is this container
-                or one of its ancestors.
+            ValueError: when the component already has a parent, is this container or one
+                of its ancestors, is the content of a Root made by hand, or would nest
+                the tree deeper than `MAX_DEPTH`.
             TypeError: when it is not a Component.
         """
         if not isinstance(component, Component):
             raise TypeError(f"can only pack a Component, got {type(component).__name__}")
         if component.parent is not None:
             raise ValueError(f"{component!r} is already packed into {component.parent!r}")
+        depth = 0
         ancestor: Component | None = self
         while ancestor is not None:
             if ancestor is component:
                 raise ValueError(f"cannot pack {component!r} into itself or its descendant")
+            depth += 1
             ancestor = ancestor.parent
-        # A packed subtree starts off the focus path; it enters it when selected.
-        if component._is_container:
-            component._clear_focus()
+        below = component._height if isinstance(component, Container) else 0
+        if depth + below > MAX_DEPTH:
+            raise ValueError(f"packing {component!r} would nest the tree {depth + below} "
+                             f"levels deep; the limit is MAX_DEPTH = {MAX_DEPTH}")
+        if isinstance(component, Container):
+            own = component._own_root()
+            if own is not None and isinstance(component._root_slot, weakref.ref):
+                raise ValueError(f"{component!r} is the content of {own!r}; set its "
+                                 "content to None before packing it")
+            if own is not None:
+                own.reset()  # its popups and input state belong to the tree it leaves
+            # A packed subtree starts off the focus path; it enters it when selected.
+            component.clear_focus()
             self._container_count += 1
         else:
             component._mark_selected(False)
@@ -178,6 +268,7 @@ class Container(Navigation, Component):
         self._children.append(component)
         self._segments.append(None)
         component._set_parent(self)
+        self._grow_height(below + 1)
         component._dirty = True
         self._stale.add(component)
         self.invalidate()
@@ -200,6 +291,7 @@ class Container(Navigation, Component):
             ValueError: when the component is not a child of this container.
         """
         index = self._index_of(component)
+        root = self.root
         was_selected = index == self._selected_index
         if was_selected:
             self._release_child(component)
@@ -212,21 +304,36 @@ class Container(Navigation, Component):
         self._stale.discard(component)
         component._set_parent(None)
         component._set_hovered(False)
-        if component._is_container:
+        if isinstance(component, Container):
             self._container_count -= 1
-            component._clear_focus()
+            component.clear_focus()
             component._select_first_from(0)
         else:
             component.deactivate()
+        self._shrink_height()
         if was_selected and not self._select_first_from(index):
             self._notify_availability()
         self.invalidate()
         self._on_child_layout_changed(component)
-        layer = self.root._popup_layer  # type: ignore[attr-defined]
-        if layer is not None and layer.popups:
-            # A popup owned by what just left (an open Dropdown's list) closes now, not at
-            # the next event: it would otherwise stay open, and modal, over a tree it left.
-            layer.prune()
+        _tell_removed(component)
+        root.left_tree(component)
+
+    def _grow_height(self, height: int) -> None:
+        node: Container | None = self
+        while node is not None and node._height < height:
+            node._height = height
+            height += 1
+            node = node.parent
+
+    def _shrink_height(self) -> None:
+        node: Container | None = self
+        while node is not None:
+            height = max((child._height + 1 if isinstance(child, Container) else 1
+                          for child in node._children), default=0)
+            if height == node._height:
+                return
+            node._height = height
+            node = node.parent
 
     def clear(self) -> None:
         """Remove every child."""
@@ -256,14 +363,14 @@ class Container(Navigation, Component):
     def focused(self) -> Component | None:
         """The focused widget under this container: the end of the selection path."""
         node: Component = self
-        while node._is_container:
+        while isinstance(node, Container):
             index = node._selected_index
             if index is None:
                 return None
             node = node._children[index]
         return node
 
-    def select(self, index: int | None = None) -> bool:  # type: ignore[override]
+    def select(self, index: int | None = None) -> bool:  # type: ignore[override]  # by index
         """Select the child at `index` (moving the tree's focus to it or into it).
 
         A child that cannot take focus (not selectable, hidden, disabled, or a container
@@ -293,13 +400,16 @@ class Container(Navigation, Component):
 
     def select_next(self) -> None:
         """Select the next child that can take focus, wrapping; nothing when there is none."""
-        if self._step(1, wrap=True):
+        if self.step_focus(1, wrap=True):
             self._clear_hover()
 
     def select_previous(self) -> None:
         """Select the previous child that can take focus, wrapping; nothing when none can."""
-        if self._step(-1, wrap=True):
+        if self.step_focus(-1, wrap=True):
             self._clear_hover()
+
+    def _clear_hover(self) -> None:
+        self.root.clear_hover()
 
     def _on_path(self) -> bool:
         return self.parent is None or self._is_selected
@@ -313,12 +423,12 @@ class Container(Navigation, Component):
         parent._select_child(parent._index_of(self), None)
 
     def _release_child(self, child: Component) -> None:
-        if child._is_container:
-            child._clear_focus()
+        if isinstance(child, Container):
+            child.clear_focus()
         else:
             child._mark_selected(False)
 
-    def _clear_focus(self) -> None:
+    def clear_focus(self) -> None:
         """Take this container and everything under it off the focus path."""
         current = self.selected
         self._selected_index = None
@@ -336,11 +446,11 @@ class Container(Navigation, Component):
             self._selected_index = index
             if current is not None:
                 self._release_child(current)
-            if child._is_container:
+            if isinstance(child, Container):
                 child._is_selected = True
             else:
                 child._mark_selected(True)
-        if child._is_container and enter is not None and child._selected_index is None:
+        if isinstance(child, Container) and enter is not None and child._selected_index is None:
             child._enter(enter)
 
     def _descendant_focused(self, widget: Component) -> None:
@@ -354,16 +464,13 @@ class Container(Navigation, Component):
                 return True
         return False
 
-    def _give_up_focus(self, widget: Component) -> None:
-        """`widget.deselect()` by API: the focus goes to the next widget in tab order."""
-        target = focus.tab_target(self, widget, 1)
-        if target is not None and target is not widget:
-            self._focus_descendant(target)
-        else:
-            self._clear_focus()
+    def select_path_to(self, widget: Component) -> None:
+        """Select the path from this container down to `widget`, making it the focused one
+        (`Root.focus` checks it can take focus first).
 
-    def _focus_descendant(self, widget: Component) -> None:
-        """Make `widget` (somewhere under this container) the focused one."""
+        Raises:
+            ValueError: when `widget` is not inside this container.
+        """
         path = []
         node: Component | None = widget
         while node is not None and node is not self:
@@ -374,11 +481,16 @@ class Container(Navigation, Component):
         container: Container = self
         for child in reversed(path):
             container._select_child(container._index_of(child), None)
-            if child._is_container:
+            if isinstance(child, Container):
                 container = child
 
-    def _step(self, step: int, *, wrap: bool) -> bool:
-        """Select the next (step=1) or previous (-1) child that can take focus."""
+    def step_focus(self, step: int, *, wrap: bool) -> bool:
+        """Select the next (step=1) or previous (-1) child that can take focus, entering
+        a container child at its first (last) widget.
+
+        Returns:
+            True when a child was selected.
+        """
         count = len(self._children)
         start = self._selected_index
         if start is None:
@@ -390,9 +502,10 @@ class Container(Navigation, Component):
                 return False
             index %= count
             if _can_take_focus(self._children[index]):
-                if index == self._selected_index and isinstance(self._children[index], Container):
+                child = self._children[index]
+                if index == self._selected_index and isinstance(child, Container):
                     # Wrapped round to the container holding the focus: start it over.
-                    self._children[index]._clear_focus()
+                    child.clear_focus()
                     self._selected_index = None
                 self._select_child(index, step)
                 return True
@@ -421,8 +534,8 @@ class Container(Navigation, Component):
                 self._select_child(index, 1)
             else:
                 self._notify_availability()
-        if child._is_container and not (child._visible and child._enabled):
-            child._clear_focus()
+        if isinstance(child, Container) and not (child._visible and child._enabled):
+            child.clear_focus()
 
     @property
     def wants_text_input(self) -> bool:
@@ -432,49 +545,57 @@ class Container(Navigation, Component):
 
     @property
     def popups(self) -> PopupLayer:
-        """The popups drawn above this container's whole tree (its root's layer)."""
-        root = self.root
-        assert isinstance(root, Container)
-        if root._popup_layer is None:
-            root._popup_layer = PopupLayer(root)
-        return root._popup_layer
+        """The popups drawn above this container's whole tree (its Root's layer)."""
+        return self.root.popups
 
-    # -- hover and pointer capture ------------------------------------------------------
+    # -- hover and pointer capture (the Root's) -------------------------------------------
 
     @property
     def hovered_widget(self) -> Component | None:
-        """The selectable widget under the pointer (tracked by the root), or None."""
-        return self.root._router.hover  # type: ignore[attr-defined]
-
-    def _clear_hover(self) -> None:
-        root = self.root
-        if root._is_container:
-            root._router.set_hover(None)
+        """The selectable widget under the pointer (`root.hovered`), or None."""
+        return self.root.hovered
 
     @property
     def pointer_capture(self) -> Component | None:
         """The component receiving every pointer event until the release, or None."""
-        return self._router.capture
+        return self.root.pointer_capture
 
     def capture_pointer_for(self, widget: Component) -> None:
         """Send every pointer event to `widget` until the left button's release."""
-        self._router.capture = widget
+        self.root.capture_pointer(widget)
 
     def release_pointer(self) -> None:
         """End a pointer capture early."""
-        self._router.capture = None
+        self.root.release_pointer()
 
     # -- events ---------------------------------------------------------------------------
 
     def handle_event(self, event: Event) -> bool:
-        """Route an event through this container's tree (see `guikit.gui.routing`).
+        """Route an event through this container's tree: its Root's `handle_event`
+        (see `guikit.gui.routing`).
 
         Returns:
             True when the event was consumed here or by a child.
         """
-        return dispatch(self, event)
+        return self.root.handle_event(event)
 
-    def _hit(self, x: float, y: float) -> Component | None:
+    def on_event(self, event: Event) -> bool:
+        """This container's own reaction to an event a descendant did not consume.
+
+        The default navigates (`guikit.gui.navigation.react`): the NavigationKeys' inputs
+        and the UI actions' directions. Subclasses (a scroll box taking the wheel, a
+        dialog trapping Tab) override it and call `super().on_event(event)` for the rest.
+
+        Returns:
+            True when consumed.
+        """
+        return navigation.react(self, event)
+
+    def update(self, dt: float) -> None:
+        """Advance the tree's time by `dt` seconds (`Root.update`: tooltips, animations)."""
+        self.root.update(dt)
+
+    def hit(self, x: float, y: float) -> Component | None:
         """The deepest visible component under window pixel (x, y), or None."""
         ox, oy = self.absolute_position
         return self._hit_local(x - ox, y - oy)
@@ -487,7 +608,7 @@ class Container(Navigation, Component):
                 continue
             left, top = child._position
             width, height = child._size
-            if child._is_container:
+            if isinstance(child, Container):
                 if not child._enabled:
                     continue
                 found = child._hit_local(x - left, y - top)
@@ -505,9 +626,9 @@ class Container(Navigation, Component):
         Drawing, hit testing and navigation run it themselves; call it to read
         positions right after building or changing a screen.
         """
-        root = self.root
-        if root._is_container:
-            root._run_layout()
+        top = self.top
+        if isinstance(top, Container):
+            top._run_layout()
 
     def _run_layout(self) -> None:
         """Lay out the tree this container is the root of, only what changed."""
@@ -520,9 +641,10 @@ class Container(Navigation, Component):
     def _place_as_root(self) -> None:
         width, height = self.preferred_size
         x, y = self._position
-        if self._anchor is not None and self._window_size is not None:
+        window = self.window_size
+        if self._anchor is not None and window is not None:
             x, y = anchored_position(self._anchor, self._anchor_offset, (width, height),
-                                     (0.0, 0.0, *self._window_size))
+                                     (0.0, 0.0, *window))
         self._apply_rect(x, y, width, height)
 
     def _layout_pass(self) -> None:
@@ -532,7 +654,7 @@ class Container(Navigation, Component):
             self.arrange()
         if self._container_count:
             for child in self._children:
-                if child._is_container and (
+                if isinstance(child, Container) and (
                         child._layout_dirty or child._subtree_dirty
                         or child._arranged_for != child._size):
                     child._layout_pass()
@@ -548,7 +670,7 @@ class Container(Navigation, Component):
         """
         area = self._anchor_area()
         for child in self._children:
-            if child._anchor is None and not child._is_container:
+            if child._anchor is None and not child.is_container:
                 continue
             if not child._visible:
                 continue
@@ -563,9 +685,10 @@ class Container(Navigation, Component):
         width, height = self._size
         if width > 0 and height > 0:
             return (0.0, 0.0, width, height)
-        if self.parent is None and self._window_size is not None:
+        window = self.window_size if self.parent is None else None
+        if window is not None:
             wx, wy = self._position
-            return (-wx, -wy, *self._window_size)
+            return (-wx, -wy, *window)
         return None
 
     def _on_child_layout_changed(self, child: Component) -> None:
@@ -578,7 +701,7 @@ class Container(Navigation, Component):
 
     def _layout_affected_by(self, child: Component) -> bool:
         # A hand-placed leaf changes nothing in a plain container's arrangement.
-        return child._anchor is not None or child._is_container
+        return child._anchor is not None or child.is_container
 
     def _sized_by_children(self) -> bool:
         return False
@@ -592,6 +715,15 @@ class Container(Navigation, Component):
     def _placement_changed(self) -> None:
         self._layout_dirty = True  # a root re-anchors itself in the window
         super()._placement_changed()
+
+    @property
+    def layout_pending(self) -> bool:
+        """Whether this container, or something below it, waits for a layout run."""
+        return self._layout_dirty or self._subtree_dirty
+
+    def invalidate_placement(self) -> None:
+        """Place this container again on the next layout (a top re-anchors in the window)."""
+        self._layout_dirty = True
 
     def _mark_ancestors(self) -> None:
         node = self.parent
@@ -609,12 +741,13 @@ class Container(Navigation, Component):
         self._layout_dirty = True
         self._mark_ancestors()
 
-    def _remeasure_all(self) -> None:
+    def remeasure(self) -> None:
+        """Forget every measured size in this container's tree (the theme changed)."""
         stack: list[Component] = [self]
         while stack:
             node = stack.pop()
             node._forget_measurements()
-            if node._is_container:
+            if isinstance(node, Container):
                 node._layout_dirty = True
                 node._subtree_dirty = True
                 stack.extend(node._children)
@@ -637,25 +770,23 @@ class Container(Navigation, Component):
         """Draw the children under this container's position, re-recording only what changed."""
         if not self._visible:
             return
-        if self.parent is None:
-            self._prepare_root(renderer)
+        root = self._prepare_top(renderer)
         if self._dirty or self._cache_key is not renderer.cache_key:
             self._rebuild(renderer)
         if self._background is not None:
             renderer.replay(self._background, self._position)
-        renderer.replay(self._drawing, self._position)
-        if self._popup_layer is not None and self._popup_layer.popups and self.parent is None:
-            self._popup_layer.draw(renderer)  # above everything, unclipped
+        if self._drawing is not None:
+            renderer.replay(self._drawing, self._position)
+        if root is not None:
+            root.draw_popups(renderer)
 
-    def _prepare_root(self, renderer: Renderer) -> None:
-        # Measure with the theme actually drawn (unless the root has its own), and anchor
-        # in the viewport when no window size was given.
-        if self._theme is None and renderer.theme is not self._drawn_theme:
-            self._drawn_theme = renderer.theme
-            self._remeasure_all()
-        if self._window_size is None:
-            self.window_size = renderer.size
-        self._run_layout()
+    def _prepare_top(self, renderer: Renderer) -> Root | None:
+        """For the top of a tree: its Root, prepared for drawing (theme, window, layout)."""
+        if self.parent is not None:
+            return None
+        root = self._tree_root()
+        root.prepare(renderer)
+        return root
 
     def _rebuild(self, renderer: Renderer) -> None:
         key = renderer.cache_key
@@ -705,11 +836,26 @@ class Container(Navigation, Component):
 
 def _can_take_focus(component: Component) -> bool:
     """A widget that can be selected, or a shown, enabled container holding one."""
-    if component._is_container:
-        if not (component._visible and component._enabled):
-            return False
-        return any(_can_take_focus(child) for child in component._children)
-    return component.can_be_selected
+    # An explicit stack, not recursion: trees may nest up to MAX_DEPTH.
+    stack = [component]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, Container):
+            if node._visible and node._enabled:
+                stack.extend(node._children)
+        elif node.can_be_selected:
+            return True
+    return False
+
+
+def _tell_removed(component: Component) -> None:
+    """Call `on_removed` on `component` and everything it holds."""
+    stack = [component]
+    while stack:
+        node = stack.pop()
+        node.on_removed()
+        if isinstance(node, Container):
+            stack.extend(node._children)
 
 
 def anchored_position(anchor: str, offset: tuple[float, float], size: tuple[float, float],

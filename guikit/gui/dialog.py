@@ -232,7 +232,7 @@ class Dialog(VBox):
             raise ValueError(f"{self!r} is open already")
         layer = popups_of(over)
         self.choice = None
-        self._apply_style(self.layout_theme if self._theme else over.layout_theme)
+        self._apply_style(self.layout_theme if self.theme else over.layout_theme)
         popup = layer.open(self, modal=True, on_close=self._closed)
         self._popup_ref = weakref.ref(popup)
         self._buttons[0].grab_focus()
@@ -299,9 +299,9 @@ class Dialog(VBox):
 
     def draw(self, renderer: Renderer) -> None:
         """The veil over the window, then the panel and its content (in the drawn theme)."""
-        if self._theme is None and renderer.theme is not self._styled_for:
+        if self.theme is None and renderer.theme is not self._styled_for:
             self._apply_style(renderer.theme)
-            self._remeasure_all()
+            self.remeasure()
         if self.is_open:
             backdrop = renderer.theme.style(DialogStyle, self.style_section).backdrop
             renderer.fill_rect((0.0, 0.0, *renderer.size), backdrop)

@@ -344,7 +344,7 @@ class _OptionList(Component):
         if owner is None or content is None:
             return
         root = owner.root
-        if isinstance(root, Container):
+        if root is not None:
             root.layout()
         style = self._style()
         row = self.row_height(style)

@@ -28,10 +28,10 @@ def focusable_leaves(root: Component) -> Iterator[tuple[Component, Rect]]:
     """Every widget under `root` that can take focus, depth-first in pack order, with its
     window rectangle; hidden or disabled containers are skipped with all they hold."""
 
-    if not root._is_container:
+    if not root.is_container:
         if root.can_be_selected:
             x, y = root.absolute_position
-            yield root, (x, y, *root._size)
+            yield root, (x, y, *root.size)
         return
     yield from _depth_first(root, root.absolute_position)
 
@@ -40,23 +40,23 @@ def _depth_first(node: Component, origin: tuple[float, float]) -> list[tuple[Com
     """Focusable widgets under `node` in pack order, depth first, with window rectangles."""
 
     found: list[tuple[Component, Rect]] = []
-    # An explicit stack of (children, next index, x, y): no generator recursion, since
-    # directional moves walk the tree on every key press.
-    stack = [(node._children, 0, origin[0], origin[1])]  # type: ignore[attr-defined]
+    # An explicit stack of (children, next index, x, y): no recursion, since directional
+    # moves walk the tree on every key press and trees may nest deeply.
+    stack = [(node.children, 0, origin[0], origin[1])]
     while stack:
         children, index, ox, oy = stack.pop()
         while index < len(children):
             child = children[index]
             index += 1
-            if not (child._visible and child._enabled):
+            if not (child.visible and child.enabled):
                 continue
-            cx, cy = child._position
-            if child._is_container:
+            cx, cy = child.position
+            if child.is_container:
                 stack.append((children, index, ox, oy))
-                stack.append((child._children, 0, ox + cx, oy + cy))
+                stack.append((child.children, 0, ox + cx, oy + cy))
                 break
             if child.is_selectable:
-                found.append((child, (ox + cx, oy + cy, *child._size)))
+                found.append((child, (ox + cx, oy + cy, *child.size)))
     return found
 
 
@@ -142,15 +142,14 @@ def explicit_neighbor(widget: Component, direction: str) -> Component | None:
     same direction; a cycle of such neighbours ends at the first repeat.
     """
     seen = {id(widget)}
-    ref = widget._neighbors.get(direction)
-    while ref is not None:
-        target = ref()
-        if target is None or id(target) in seen:
+    target = widget.focus_neighbor(direction)
+    while target is not None:
+        if id(target) in seen:
             return None
         seen.add(id(target))
-        if target._focusable_in_tree():
+        if target.focusable:
             return target
-        ref = target._neighbors.get(direction)
+        target = target.focus_neighbor(direction)
     return None
 
 

@@ -1,10 +1,12 @@
 """Keyboard and gamepad navigation: which inputs move the focus, and how containers move it.
 
 `NavigationKeys` says which inputs a container reacts to and when (on the press, by
-default; the book's release timing as an option). `Navigation` is the container's
-reaction to what bubbles up to it: pack-order steps in a plain Container, moves by
-geometry in layout boxes, explicit neighbours first, and the root's last word
-(Tab order, Home/End, wrapping) through `_fallback`.
+default; the book's release timing as an option). The functions here are a
+container's reaction to what bubbles up to it (`react`, a Container's default
+`on_event`): pack-order steps in a plain Container, moves by geometry in layout
+boxes, explicit neighbours first, and the top's last word (Tab order, Home/End,
+wrapping) through `fallback`. Like `guikit.gui.focus`, they read containers only
+through their public API.
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ from guikit.gui import focus
 if TYPE_CHECKING:
     from guikit.events import Event
     from guikit.gui.component import Component
+    from guikit.gui.container import Container
 
 NavInput = Key | ControllerButton | UIAction
 
@@ -108,136 +111,143 @@ class NavigationKeys:
 DEFAULT_KEYS = NavigationKeys()
 
 
-class Navigation:
-    """The navigation half of Container (a mixin: it uses the container's focus path).
+def react(container: Container, event: Event) -> bool:
+    """A container's own reaction to an event a descendant did not consume (its default
+    `on_event`): the NavigationKeys' inputs and the UI actions' directions.
 
-    Its attributes come from Container: `keys`, `actions`, `focused`, `_step`,
-    `_clear_hover`, `_enabled`, `_visible`, `sequential_navigation`.
+    Returns:
+        True when consumed.
     """
-
-    keys: NavigationKeys
-    sequential_navigation: bool
-
-    def on_event(self, event: Event) -> bool:
-        """This container's own reaction to an event a descendant did not consume.
-
-        The default navigates: the NavigationKeys' inputs and the UI actions' directions.
-        Subclasses (a scroll box taking the wheel, a dialog trapping Tab) override it
-        and call `super().on_event(event)` for the rest.
-
-        Returns:
-            True when consumed.
-        """
-        if not (self._enabled and self._visible) or not isinstance(event, _INPUTS):
+    if not (container.enabled and container.visible) or not isinstance(event, _INPUTS):
+        return False
+    found = intent(container, event)
+    if found is None:
+        return False
+    kind, direction = found
+    press = is_press(event)
+    if kind == "activate":
+        leaf = container.focused
+        if leaf is None or not leaf.can_be_selected:
             return False
-        intent = self._intent(event)
-        if intent is None:
-            return False
-        kind, direction = intent
-        press = is_press(event)
-        if kind == "activate":
-            leaf = self.focused
-            if leaf is None or not leaf.can_be_selected:
-                return False
-            if not press:
-                leaf.activate()
-            return True  # a press waits for its release: one action per tap
-        if press == self.keys.on_release:
-            # The book's timing consumes the press and moves on the release; otherwise the
-            # release is not ours (the root consumes it as the press's other half).
-            return press
-        return self._navigate(kind, direction, wrap=False)
+        if not press:
+            leaf.activate()
+        return True  # a press waits for its release: one action per tap
+    if press == container.keys.on_release:
+        # The book's timing consumes the press and moves on the release; otherwise the
+        # release is not ours (the root consumes it as the press's other half).
+        return press
+    return navigate(container, kind, direction, wrap=False)
 
-    def _is_activate_input(self, event: Event) -> bool:
-        if not isinstance(event, _INPUTS):
-            return False
-        return self.keys.matches(self.keys.activate, event, self.actions.action_for(event))
 
-    def _intent(self, event: Event) -> tuple[str, str | None] | None:
-        keys = self.keys
-        action = self.actions.action_for(event)
-        direction = _DIRECTION_OF.get(action)  # type: ignore[arg-type]
-        if keys.matches(keys.activate, event, action):
-            return "activate", None
-        if self.sequential_navigation or direction is None:
-            if keys.matches(keys.previous, event, action):
-                return "previous", direction
-            if keys.matches(keys.next, event, action):
-                return "next", direction
-        if direction is not None:
-            return "move", direction
-        return None
+def is_activate_input(container: Container, event: Event) -> bool:
+    """Whether `event` is one of the container's activate inputs (Return, Space, A)."""
+    if not isinstance(event, _INPUTS):
+        return False
+    keys = container.keys
+    return keys.matches(keys.activate, event, container.actions.action_for(event))
 
-    def _navigate(self, kind: str, direction: str | None, *, wrap: bool) -> bool:
-        leaf = self.focused
-        if leaf is not None and direction is not None:
-            neighbor = focus.explicit_neighbor(leaf, direction)
-            if neighbor is not None and neighbor.root is self.root:
-                self._focus_to(neighbor)
-                return True
-        if kind != "move":
-            moved = self._step(1 if kind == "next" else -1, wrap=wrap)
-        else:
-            assert direction is not None
-            moved = self._move(leaf, direction, wrap=wrap)
-        if moved:
-            self._clear_hover()
-        return moved
 
-    def _move(self, leaf: Component | None, direction: str, *, wrap: bool) -> bool:
-        candidates = list(focus.focusable_leaves(self))
-        if not candidates:
-            return False
-        if leaf is None or all(widget is not leaf for widget, _ in candidates):
-            self._focus_to(candidates[0][0])
+def intent(container: Container, event: Event) -> tuple[str, str | None] | None:
+    """What an input means to `container`: ("activate", None), ("previous" | "next",
+    direction or None) or ("move", direction); None when nothing."""
+    keys = container.keys
+    action = container.actions.action_for(event)
+    direction = None if action is None else _DIRECTION_OF.get(action)
+    if keys.matches(keys.activate, event, action):
+        return "activate", None
+    if container.sequential_navigation or direction is None:
+        if keys.matches(keys.previous, event, action):
+            return "previous", direction
+        if keys.matches(keys.next, event, action):
+            return "next", direction
+    if direction is not None:
+        return "move", direction
+    return None
+
+
+def navigate(container: Container, kind: str, direction: str | None, *, wrap: bool) -> bool:
+    """Move the focus inside `container`: explicit neighbours first, then pack order
+    ("previous" / "next") or geometry ("move"). True when the focus moved."""
+    leaf = container.focused
+    root = container.root
+    if leaf is not None and direction is not None:
+        neighbor = focus.explicit_neighbor(leaf, direction)
+        if neighbor is not None and neighbor.root is root:
+            focus_on(neighbor)
             return True
-        x, y = leaf.absolute_position
-        rect = (x, y, *leaf._size)
-        target = focus.spatial_target(candidates, leaf, rect, direction)
-        if target is None and wrap:
-            target = focus.wrap_target(candidates, leaf, rect, direction)
+    if kind != "move":
+        moved = container.step_focus(1 if kind == "next" else -1, wrap=wrap)
+    else:
+        assert direction is not None
+        moved = move(container, leaf, direction, wrap=wrap)
+    if moved and root is not None:
+        root.clear_hover()
+    return moved
+
+
+def move(container: Container, leaf: Component | None, direction: str, *, wrap: bool) -> bool:
+    """Move the focus by geometry among the focusable widgets under `container`."""
+    candidates = list(focus.focusable_leaves(container))
+    if not candidates:
+        return False
+    if leaf is None or all(widget is not leaf for widget, _ in candidates):
+        focus_on(candidates[0][0])
+        return True
+    x, y = leaf.absolute_position
+    rect = (x, y, *leaf.size)
+    target = focus.spatial_target(candidates, leaf, rect, direction)
+    if target is None and wrap:
+        target = focus.wrap_target(candidates, leaf, rect, direction)
+    if target is None:
+        return False
+    focus_on(target)
+    return True
+
+
+def focus_on(widget: Component) -> None:
+    """Give `widget` its tree's focus (nothing when it is in no tree)."""
+    root = widget.root
+    if root is not None:
+        root.focus(widget)
+
+
+def fallback(top: Container, event: Event) -> bool:
+    """The top container's last word on an input nobody took: Tab order, Home/End, and
+    moves that wrap round."""
+    if not isinstance(event, _INPUTS) or is_press(event) == top.keys.on_release:
+        return False
+    action = top.actions.action_for(event)
+    root = top.root
+    if action in (UIAction.FOCUS_NEXT, UIAction.FOCUS_PREVIOUS):
+        step = 1 if action is UIAction.FOCUS_NEXT else -1
+        leaf = top.focused
+        neighbor = None
+        if leaf is not None:
+            neighbor = focus.explicit_neighbor(leaf, "next" if step > 0 else "previous")
+        target = neighbor or focus.tab_target(top, leaf, step)
         if target is None:
             return False
-        self._focus_to(target)
+        focus_on(target)
+        if root is not None:
+            root.clear_hover()
         return True
-
-    def _focus_to(self, widget: Component) -> None:
-        root = widget.root
-        if hasattr(root, "_focus_descendant"):
-            root._focus_descendant(widget)
-
-    def _fallback(self, event: Event) -> bool:
-        """The root's last word on an input nobody took: Tab order, and wrapping moves."""
-        if not isinstance(event, _INPUTS) or is_press(event) == self.keys.on_release:
+    if action in (UIAction.HOME, UIAction.END):
+        order = [widget for widget, _ in focus.focusable_leaves(top)]
+        if not order:
             return False
-        action = self.actions.action_for(event)
-        if action in (UIAction.FOCUS_NEXT, UIAction.FOCUS_PREVIOUS):
-            step = 1 if action is UIAction.FOCUS_NEXT else -1
-            leaf = self.focused
-            neighbor = None
-            if leaf is not None:
-                neighbor = focus.explicit_neighbor(leaf, "next" if step > 0 else "previous")
-            target = neighbor or focus.tab_target(self, leaf, step)
-            if target is None:
-                return False
-            self._focus_to(target)
-            self._clear_hover()
-            return True
-        if action in (UIAction.HOME, UIAction.END):
-            order = [widget for widget, _ in focus.focusable_leaves(self)]  # type: ignore[arg-type]
-            if not order:
-                return False
-            self._focus_to(order[0] if action is UIAction.HOME else order[-1])
-            self._clear_hover()  # type: ignore[attr-defined]
-            return True
-        intent = self._intent(event)
-        if intent is None or intent[0] == "activate":
-            return False
-        kind, direction = intent
-        if not self.keys.wrap:
-            return kind != "move"
-        moved = self._navigate(kind, direction, wrap=True)
-        return moved or kind != "move"
+        focus_on(order[0] if action is UIAction.HOME else order[-1])
+        if root is not None:
+            root.clear_hover()
+        return True
+    found = intent(top, event)
+    if found is None or found[0] == "activate":
+        return False
+    kind, direction = found
+    if not top.keys.wrap:
+        return kind != "move"
+    moved = navigate(top, kind, direction, wrap=True)
+    return moved or kind != "move"
 
 
-__all__ = ["DEFAULT_KEYS", "Navigation", "NavigationKeys"]
+__all__ = ["DEFAULT_KEYS", "NavigationKeys", "fallback", "focus_on", "intent",
+           "is_activate_input", "move", "navigate", "react"]

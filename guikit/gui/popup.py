@@ -1,7 +1,8 @@
 """Popups: containers drawn above a whole GUI tree, in window coordinates.
 
-A root container keeps a stack of popups (`root.popups`, a `PopupLayer` made on
-first use). Each popup is a `Container` that is a root of its own (its own
+A tree's Root keeps a stack of popups (`root.popups`, a `PopupLayer` made on
+first use; a top container's `popups` is its Root's). Each popup is a
+`Container` that is the top of a tree of its own, with its own Root (its own
 focus, routing and pointer capture), placed in window pixels and drawn after
 the whole tree, so no container of the tree clips or covers it. A Dropdown's
 open list, a Dialog and a tooltip bubble are popups.
@@ -28,6 +29,7 @@ import weakref
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
+from guikit.actions import DEFAULT_ACTIONS
 from guikit.events import (
     ControllerAxisMoved,
     ControllerButtonPressed,
@@ -48,6 +50,7 @@ if TYPE_CHECKING:
     from guikit.events import Event
     from guikit.gui.component import Component
     from guikit.gui.container import Container
+    from guikit.gui.root import Root
     from guikit.render.base import Renderer
     from guikit.theme import Color
 
@@ -126,13 +129,13 @@ class Popup:
 
 
 class PopupLayer:
-    """The popups above one root container, bottom first.
+    """The popups above one tree, bottom first (a Root's `popups`).
 
     Args:
-        root: the root container whose tree the popups cover.
+        root: the Root whose tree the popups cover.
     """
 
-    def __init__(self, root: Container) -> None:
+    def __init__(self, root: Root) -> None:
         self._root = weakref.ref(root)
         self.popups: list[Popup] = []
         self.window_size: tuple[float, float] | None = None
@@ -183,14 +186,15 @@ class PopupLayer:
         popup._layer = weakref.ref(self)
         root = self._root()
         if root is not None:
-            if content._actions is None:
-                content._actions = root.actions  # the tree's bindings hold in the popup too
-            if content._theme is None:
-                content._theme = root._theme
+            own = content.root
+            if own.actions is DEFAULT_ACTIONS:
+                own.actions = root.actions  # the tree's bindings hold in the popup too
+            if own.theme is None:
+                own.theme = root.theme
             if modal and not passive:
                 # The tree below loses the pointer: no widget stays hovered or captured.
-                root._router.set_hover(None)
-                root._router.capture = None
+                root.clear_hover()
+                root.release_pointer()
         window = self._window()
         if window is not None:
             content.window_size = window
@@ -276,13 +280,9 @@ class PopupLayer:
         # A key held when the popup opened is released inside it: the tree below must
         # not keep thinking it is down.
         if isinstance(event, KeyReleased | ControllerButtonReleased):
-            from guikit.gui.routing import input_id
-
             root = self._root()
             if root is not None:
-                ident = input_id(event)
-                root._router.down.discard(ident)
-                root._router.consumed.discard(ident)
+                root.forget_input(event)
 
     # -- drawing --------------------------------------------------------------------------
 
@@ -290,8 +290,8 @@ class PopupLayer:
         """Draw every popup, bottom first, each over a backdrop if it has one."""
         self.prune()
         size = (float(renderer.size[0]), float(renderer.size[1]))
-        if self.window_size != size and self._root() is not None \
-                and self._root().window_size is None:  # type: ignore[union-attr]
+        root = self._root()
+        if self.window_size != size and root is not None and root.window_size is None:
             self.window_size = size
             for popup in self.popups:
                 place = popup.on_resize
@@ -316,17 +316,19 @@ def _pointer_of(event: Event, popup: Popup) -> tuple[float, float]:
     x = getattr(event, "x", None)
     y = getattr(event, "y", None)
     if x is None or y is None:  # a wheel event: where the pointer last was
-        pointer = popup.content._router.pointer
+        pointer = popup.content.root.pointer
         return pointer if pointer is not None else (-1.0, -1.0)
     return float(x), float(y)
 
 
-def popups_of(component: object) -> PopupLayer:
-    """The popup layer of `component`'s root (made on first use)."""
-    root = component.root  # type: ignore[attr-defined]
-    from guikit.gui.container import Container
+def popups_of(component: Component) -> PopupLayer:
+    """The popup layer of `component`'s Root (made on first use).
 
-    if not isinstance(root, Container):
+    Raises:
+        TypeError: when the component is in no container (so it has no Root).
+    """
+    root = component.root
+    if root is None:
         raise TypeError(f"{component!r} is not inside a container, so it has no popup layer")
     return root.popups
 

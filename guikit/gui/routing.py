@@ -19,7 +19,7 @@ saw (the key was held when the screen opened) is not acted on.
 from __future__ import annotations
 
 import weakref
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 from guikit.events import (
     ControllerButtonPressed,
@@ -33,11 +33,13 @@ from guikit.events import (
     MouseWheel,
     Resized,
 )
+from guikit.gui import navigation
 
 if TYPE_CHECKING:
     from guikit.events import Event
     from guikit.gui.component import Component
     from guikit.gui.container import Container
+    from guikit.gui.root import Root
 
 PRESSES = (KeyPressed, ControllerButtonPressed)
 RELEASES = (KeyReleased, ControllerButtonReleased)
@@ -47,11 +49,13 @@ def input_id(event: Event) -> tuple[object, ...]:
     """What identifies a key or controller button across its press and release."""
     if isinstance(event, KeyPressed | KeyReleased):
         return ("key", int(event.key))
-    return ("pad", event.controller, int(event.button))  # type: ignore[union-attr]
+    if isinstance(event, ControllerButtonPressed | ControllerButtonReleased):
+        return ("pad", event.controller, int(event.button))
+    raise TypeError(f"{event!r} is not a key or controller button event")
 
 
 class Router:
-    """What a root remembers between events: held inputs, the pointer, hover, capture."""
+    """What a Root remembers between events: held inputs, the pointer, hover, capture."""
 
     __slots__ = ("_capture", "_hover", "consumed", "down", "pointer")
 
@@ -64,136 +68,143 @@ class Router:
 
     @property
     def hover(self) -> Component | None:
+        """The hovered widget, or None."""
         return None if self._hover is None else self._hover()
 
     def set_hover(self, widget: Component | None) -> None:
+        """Hover `widget` (None: nothing), telling the old and the new one."""
         old = self.hover
         if old is widget:
             return
         if old is not None:
-            old._set_hovered(False)
+            old.hovered = False
         self._hover = None if widget is None else weakref.ref(widget)
         if widget is not None:
-            widget._set_hovered(True)
+            widget.hovered = True
 
     @property
     def capture(self) -> Component | None:
+        """The widget holding the pointer, or None."""
         return None if self._capture is None else self._capture()
 
     @capture.setter
     def capture(self, widget: Component | None) -> None:
         self._capture = None if widget is None else weakref.ref(widget)
 
+    def forget(self, event: Event) -> None:
+        """Forget that the key or button of `event` is down."""
+        ident = input_id(event)
+        self.down.discard(ident)
+        self.consumed.discard(ident)
+
 
 def offer(node: Component, event: Event) -> bool:
     """Give one component its own chance at an event (a container's `on_event`)."""
-
-    if node._is_container:
-        return node.on_event(event)
+    if node.is_container:
+        return cast("Container", node).on_event(event)
     return node.handle_event(event)
 
 
-def bubble(start: Component | None, root: Container, event: Event) -> Component | None:
-    """Offer the event to `start`, then its ancestors up to `root`; the consumer or None."""
-    node: Component | None = root if start is None else start
+def bubble(start: Component | None, top: Container, event: Event) -> Component | None:
+    """Offer the event to `start`, then its ancestors up to `top`; the consumer or None."""
+    node: Component | None = top if start is None else start
     while node is not None:
         if offer(node, event):
             return node
-        if node is root:
+        if node is top:
             return None
         node = node.parent
     return None
 
 
-def dispatch(root: Container, event: Event) -> bool:
-    """Route one event through `root`'s tree; True when something consumed it."""
-    if not (root._enabled and root._visible):
+def dispatch(root: Root, router: Router, top: Container, event: Event) -> bool:
+    """Route one event through `root`'s tree (`top` and below); True when consumed."""
+    if not (top.enabled and top.visible):
         return False
-    layer = root._popup_layer
-    if layer is not None and layer.popups:
-        decided = layer.dispatch(event)  # popups (guikit.gui.popup) decide first
+    if root.has_popups:
+        decided = root.popups.dispatch(event)  # popups (guikit.gui.popup) decide first
         if decided is not None:
             return decided
     if isinstance(event, Resized):
         root.window_size = (event.width, event.height)
-        root._run_layout()
+        top.layout()
         return False  # every screen needs to know: never consumed
-    root._run_layout()
-    router = root._router
+    top.layout()
     if isinstance(event, PRESSES):
         ident = input_id(event)
         router.down.add(ident)
-        consumed = _to_focus(root, event)
+        consumed = _to_focus(root, top, event)
         if consumed:
             router.consumed.add(ident)
         return consumed
     if isinstance(event, RELEASES):
-        return _release(root, router, event)
+        return _release(root, router, top, event)
     if isinstance(event, MouseMoved):
-        return _pointer_moved(root, router, event)
+        return _pointer_moved(root, router, top, event)
     if isinstance(event, MouseButtonPressed):
-        return _pointer_pressed(root, router, event)
+        return _pointer_pressed(root, router, top, event)
     if isinstance(event, MouseButtonReleased):
-        return _pointer_released(root, router, event)
+        return _pointer_released(root, router, top, event)
     if isinstance(event, MouseWheel):
-        return _wheel(root, router, event)
-    return _to_focus(root, event)
+        return _wheel(router, top, event)
+    return _to_focus(root, top, event)
 
 
-def _active(root: Container) -> Component | None:
-    leaf = root.focused
-    return leaf if leaf is not None and leaf._is_active else None
+def _active(top: Container) -> Component | None:
+    leaf = top.focused
+    return leaf if leaf is not None and leaf.is_active else None
 
 
-def _active_takes(root: Container, event: Event) -> bool | None:
+def _active_takes(top: Container, event: Event) -> bool | None:
     """The active widget's answer, or None when there is none or it let go of both the
     event and its activity (a text field that a click outside ends): route it as usual."""
-    active = _active(root)
+    active = _active(top)
     if active is None:
         return None
     consumed = active.handle_event(event)
-    if consumed or active._is_active:
+    if consumed or active.is_active:
         return consumed
     return None
 
 
-def _to_focus(root: Container, event: Event) -> bool:
-    taken = _active_takes(root, event)
+def _to_focus(root: Root, top: Container, event: Event) -> bool:
+    taken = _active_takes(top, event)
     if taken is not None:
         return taken
-    leaf = root.focused
+    leaf = top.focused
     if leaf is not None:
         # Activation belongs to the container, as in the book: a widget answers it in
         # `activate()`, and sees the rest of its input only once active.
         parent = leaf.parent
         # A text field sees its keys first, Space and Return included (it types and submits).
-        if (leaf.accepts_text or not (parent is not None and parent._is_activate_input(event))) \
+        if (leaf.accepts_text or not (parent is not None
+                                      and navigation.is_activate_input(parent, event))) \
                 and leaf.handle_event(event):
             return True
-    start = root if leaf is None else leaf.parent
-    return bubble(start, root, event) is not None or root._fallback(event)
+    start = top if leaf is None else leaf.parent
+    return bubble(start, top, event) is not None or navigation.fallback(top, event)
 
 
-def _release(root: Container, router: Router, event: Event) -> bool:
+def _release(root: Root, router: Router, top: Container, event: Event) -> bool:
     ident = input_id(event)
     seen = ident in router.down
     owed = ident in router.consumed
     router.down.discard(ident)
     router.consumed.discard(ident)
-    taken = _active_takes(root, event)
+    taken = _active_takes(top, event)
     if taken is not None:
         return taken or owed
-    if not seen and not root.keys.on_release:
+    if not seen and not top.keys.on_release:
         return owed
-    return _to_focus(root, event) or owed
+    return _to_focus(root, top, event) or owed
 
 
-def _deliver_captured(root: Container, widget: Component, event: Event) -> None:
+def _deliver_captured(root: Root, widget: Component, event: Event) -> None:
     if widget.root is root:  # a widget removed while it held the pointer gets nothing
         offer(widget, event)
 
 
-def _pointer_moved(root: Container, router: Router, event: MouseMoved) -> bool:
+def _pointer_moved(root: Root, router: Router, top: Container, event: MouseMoved) -> bool:
     position = (event.x, event.y)
     moved = position != router.pointer
     router.pointer = position
@@ -201,57 +212,60 @@ def _pointer_moved(root: Container, router: Router, event: MouseMoved) -> bool:
     if captured is not None:
         _deliver_captured(root, captured, event)
         return True
-    taken = _active_takes(root, event)
+    taken = _active_takes(top, event)
     if taken is not None:
         return taken
-    hit = root._hit(event.x, event.y)
-    focusable = hit is not None and hit._focusable_in_tree()
+    hit = top.hit(event.x, event.y)
+    focusable = hit is not None and hit.focusable
     router.set_hover(hit if focusable else None)
     # Hover never takes the focus from a text field being typed in.
-    if focusable and moved and root.keys.hover_focus and not root.wants_text_input:
-        root._focus_descendant(hit)  # type: ignore[arg-type]
-    return bubble(hit, root, event) is not None or focusable
+    if hit is not None and focusable and moved and top.keys.hover_focus \
+            and not root.wants_text_input:
+        top.select_path_to(hit)
+    return bubble(hit, top, event) is not None or focusable
 
 
-def _pointer_pressed(root: Container, router: Router, event: MouseButtonPressed) -> bool:
+def _pointer_pressed(root: Root, router: Router, top: Container,
+                     event: MouseButtonPressed) -> bool:
     router.pointer = (event.x, event.y)
-    taken = _active_takes(root, event)
+    taken = _active_takes(top, event)
     if taken is not None:
         return taken
-    hit = root._hit(event.x, event.y)
+    hit = top.hit(event.x, event.y)
     left = event.button == MouseButton.LEFT
-    if left and hit is not None and hit._focusable_in_tree():
+    if left and hit is not None and hit.focusable:
         # Click to focus, then the pressed widget keeps the pointer until the release.
-        root._focus_descendant(hit)
+        top.select_path_to(hit)
         router.set_hover(hit)
-        router.capture = bubble(hit, root, event) or hit
+        router.capture = bubble(hit, top, event) or hit
         return True
-    consumer = bubble(hit, root, event)
+    consumer = bubble(hit, top, event)
     if consumer is not None and left:
         router.capture = consumer
     return consumer is not None
 
 
-def _pointer_released(root: Container, router: Router, event: MouseButtonReleased) -> bool:
+def _pointer_released(root: Root, router: Router, top: Container,
+                      event: MouseButtonReleased) -> bool:
     router.pointer = (event.x, event.y)
     captured = router.capture
     if captured is not None and event.button == MouseButton.LEFT:
         router.capture = None
         _deliver_captured(root, captured, event)
         return True
-    taken = _active_takes(root, event)
+    taken = _active_takes(top, event)
     if taken is not None:
         return taken
-    return bubble(root._hit(event.x, event.y), root, event) is not None
+    return bubble(top.hit(event.x, event.y), top, event) is not None
 
 
-def _wheel(root: Container, router: Router, event: MouseWheel) -> bool:
-    taken = _active_takes(root, event)
+def _wheel(router: Router, top: Container, event: MouseWheel) -> bool:
+    taken = _active_takes(top, event)
     if taken is not None:
         return taken
     pointer = router.pointer
-    target = root._hit(*pointer) if pointer is not None else root.focused
-    return bubble(target, root, event) is not None
+    target = top.hit(*pointer) if pointer is not None else top.focused
+    return bubble(target, top, event) is not None
 
 
 __all__ = ["Router", "bubble", "dispatch", "input_id", "offer"]

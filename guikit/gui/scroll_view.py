@@ -29,7 +29,7 @@ from guikit.events import (
     MouseMoved,
     MouseWheel,
 )
-from guikit.gui import focus
+from guikit.gui import focus, navigation
 from guikit.gui.component import Component
 from guikit.gui.container import Container, _can_take_focus
 from guikit.gui.scrollbar import (
@@ -269,8 +269,8 @@ class ScrollView(Container):
     def _descendant_focused(self, widget: Component) -> None:
         if widget is self._view_focus:
             return
-        root = self.root
-        if isinstance(root, Container) and not (root._layout_dirty or root._subtree_dirty):
+        top = self.top
+        if isinstance(top, Container) and not top.layout_pending:
             self._show(widget)
             return
         # Positions are stale until the pending layout runs: reveal it then.
@@ -380,7 +380,7 @@ class ScrollView(Container):
         leaves = [widget for widget, _ in focus.focusable_leaves(self._content)]
         if action in (UIAction.HOME, UIAction.END):
             self._set_offset(0.0 if action is UIAction.HOME else self._max_offset())
-            self._focus_to(leaves[0] if action is UIAction.HOME else leaves[-1])
+            navigation.focus_on(leaves[0] if action is UIAction.HOME else leaves[-1])
             return
         self._page_focus(leaf, leaves, 1 if action is UIAction.PAGE_DOWN else -1)
 
@@ -398,7 +398,7 @@ class ScrollView(Container):
             self._show(leaf)  # nothing further: keep the focused widget in view
             return
         target = min(ahead, key=lambda w: abs(w.absolute_position[1] - origin - wanted))
-        self._focus_to(target)
+        navigation.focus_on(target)
 
     # -- drawing --------------------------------------------------------------------------
 
@@ -406,8 +406,7 @@ class ScrollView(Container):
         """The content's recorded drawing at the current offset, clipped; bar and frame."""
         if not self._visible:
             return
-        if self.parent is None:
-            self._prepare_root(renderer)
+        root = self._prepare_top(renderer)
         if self._dirty or self._cache_key is not renderer.cache_key:
             self._rebuild(renderer)
         style = renderer.theme.style_for(self, ScrollViewStyle)
@@ -428,6 +427,8 @@ class ScrollView(Container):
         border = style.focus_border if own_focus and self._enabled else style.border
         if border is not None and style.border_width > 0:
             renderer.border_rect(rect, border, style.border_width)
+        if root is not None:
+            root.draw_popups(renderer)
 
     def __repr__(self) -> str:
         return f"<ScrollView {self._size[0]:g}x{self._size[1]:g} offset {self._offset:g}>"

@@ -28,7 +28,6 @@ from guikit.events import (
 )
 from guikit.gui._overlay_kit import action_of, checked_index, draw_box, enabled_in_tree
 from guikit.gui.component import Component
-from guikit.gui.container import Container
 from guikit.gui.layout import Insets, VBox
 from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font
@@ -150,7 +149,7 @@ class _TabBar(Component):
             if step is None:
                 return False
             if is_press(event):
-                self._tabs._step(step, wrap=False)
+                self._tabs._switch(step, wrap=False)
             return True
         if isinstance(event, MouseMoved):
             hover = self.tab_at(event.x, event.y)
@@ -276,15 +275,14 @@ class Tabs(VBox):
 
     def _holds_focus(self) -> bool:
         root = self.root
-        focused = root.focused if isinstance(root, Container) else None
-        node = focused
+        node = root.focused
         while node is not None:
             if node is self:
                 return True
             node = node.parent
         return False
 
-    def _step(self, step: int, *, wrap: bool) -> None:
+    def _switch(self, step: int, *, wrap: bool) -> None:
         count = len(self._page_list)
         index = self._selected + step
         if wrap:
@@ -297,7 +295,7 @@ class Tabs(VBox):
             step = _SWITCH.get(action_of(self, event))  # type: ignore[arg-type]
             if step is not None:
                 if is_press(event):
-                    self._step(step, wrap=True)
+                    self._switch(step, wrap=True)
                 return True
         return super().on_event(event)
 

@@ -38,6 +38,7 @@ from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
     from guikit.events import Event
+    from guikit.gui.root import Ticker
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -205,6 +206,10 @@ class TooltipLayer:
         self._pointer: tuple[float, float] | None = None
         self._dismissed: Component | None = None
         self._focused: Component | None = getattr(root, "focused", None)
+        # The hover clock runs on the tree's time (`Root.update`), so whoever advances
+        # the GUI root's time (an overlay, a Driver, a State) runs it too.
+        tree = root.root if isinstance(root, Component) else None
+        self._ticker: Ticker | None = None if tree is None else tree.add_ticker(self._tick)
 
     # -- what is shown --------------------------------------------------------------------
 
@@ -219,8 +224,8 @@ class TooltipLayer:
         target = self._target
         if not self._shown or target is None or not target.visible:
             return None
-        if isinstance(self.root, Component) and target.root is not self.root.root \
-                and target.root is not self._input_root():
+        if isinstance(self.root, Component) and target.top is not self.root.top \
+                and target.top is not self._input_root():
             return None  # removed from the GUI since it was hovered
         found = tooltip_of(target)
         return None if found is None else found[1]
@@ -274,8 +279,8 @@ class TooltipLayer:
     def _input_root(self) -> Any:
         # Under a modal popup (a Dialog, an open Dropdown list) only it is hovered and
         # focused: the widgets it covers show no tooltips (guikit.gui.popup).
-        layer = getattr(self.root, "_popup_layer", None)
-        top = None if layer is None else layer.top
+        tree = self.root.root if isinstance(self.root, Component) else None
+        top = tree.popups.top if tree is not None and tree.has_popups else None
         return top.content if top is not None and top.modal else self.root
 
     def _after_input(self) -> None:
@@ -292,10 +297,18 @@ class TooltipLayer:
             self.hide()
 
     def update(self, dt: float) -> None:
-        """Advance the hover clock by `dt` seconds (and the root's, if it has one)."""
+        """Advance the root's time by `dt` seconds, and so the hover clock.
+
+        For a GUI root with a `guikit.gui.Root` the clock is one of its tickers (so
+        `root.update(dt)` alone runs it too); for any other root it runs here.
+        """
         update = getattr(self.root, "update", None)
         if callable(update):
             update(dt)
+        if self._ticker is None or not self._ticker.active:
+            self._tick(dt)
+
+    def _tick(self, dt: float) -> None:
         if self._target is not None and not self._shown:
             self._waited += dt
             if self._waited >= self.delay:
