@@ -146,12 +146,19 @@ class Button(Component):
         if not self._is_active:
             return  # refused: a packed button that cannot take focus
         callback = self.on_click
-        if callback is not None:
-            callback()
-        if not self._toggle:
-            self.deactivate()
+        try:
+            if callback is not None:
+                callback()
+        finally:
+            # Even when on_click raises: a button left active would take every event.
+            if not self._toggle:
+                self.deactivate()
 
     # -- events ---------------------------------------------------------------------------
+
+    def on_removed(self) -> None:
+        """A press that armed the button ends with its tree."""
+        self._armed = False
 
     def handle_event(self, event: Event) -> bool:
         """A left press on the button arms it; the release over it clicks.

@@ -120,8 +120,14 @@ class Checkbox(Component):
         super().activate()
         if not self._is_active:
             return  # refused: it cannot take focus
-        self.toggle()
-        self.deactivate()
+        try:
+            self.toggle()
+        finally:
+            self.deactivate()  # even when on_change raises
+
+    def on_removed(self) -> None:
+        """A press that armed the box ends with its tree."""
+        self._set_armed(False)
 
     def handle_event(self, event: Event) -> bool:
         """A left press over the box or caption arms it; the release over it toggles."""

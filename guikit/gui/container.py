@@ -135,12 +135,17 @@ class Container(Component):
     def _tree_root(self) -> Root:
         root = self._own_root()
         if root is None:
-            root = Root._made_by(self)
+            root = Root.for_container(self)
             self._root_slot = root
         return root
 
-    def _adopt_root(self, root: Root | None) -> None:
-        """Hook for `Root.content`: become (or stop being) that Root's content."""
+    def attach_root(self, root: Root | None) -> None:
+        """Become (or, with None, stop being) the content of `root`; `Root.content` calls
+        this (set that instead).
+
+        Raises:
+            ValueError: when another Root made by hand holds this container.
+        """
         current = self._own_root()
         if root is None:
             if current is not None and isinstance(self._root_slot, weakref.ref):

@@ -249,6 +249,11 @@ class Dropdown(Component):
             self.deactivate()
             self.open()
 
+    def on_removed(self) -> None:
+        """A press that armed it ends with its tree (its open list closes with the tree's
+        popups)."""
+        self._armed = False
+
     def handle_event(self, event: Event) -> bool:
         """A left press on it arms it; the release over it opens the list."""
         if not isinstance(event, MouseButtonPressed | MouseButtonReleased):

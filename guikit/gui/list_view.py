@@ -617,6 +617,13 @@ class ListView(Component):
             self.activate()
         return True
 
+    def on_removed(self) -> None:
+        """A thumb drag (and the hover and a pending double click) end with the tree."""
+        if self._drag.stop():
+            self.invalidate()
+        self._set_hover(None)
+        self._last_press = None
+
     def _set_hover(self, index: int | None) -> None:
         if index != self._hover_index:
             self._hover_index = index

@@ -136,8 +136,10 @@ class Root:
             self.content = content
 
     @classmethod
-    def _made_by(cls, container: Container) -> Root:
-        """The Root a container makes for itself (held by it, holding it weakly)."""
+    def for_container(cls, container: Container) -> Root:
+        """The Root a top container makes for itself on first use (the container holds
+        it; it holds the container weakly). Containers call this; make yours with
+        `Root(content)`."""
         root = cls()
         root._content_ref = weakref.ref(container)
         return root
@@ -168,10 +170,10 @@ class Root:
             if value.parent is not None:
                 raise ValueError(f"{value!r} is packed into {value.parent!r}; a Root's "
                                  "content must be the top of its tree")
-            value._adopt_root(self)  # refuses a container another Root holds
+            value.attach_root(self)  # refuses a container another Root holds
         self.reset()
         if old is not None:
-            old._adopt_root(None)
+            old.attach_root(None)
         self._content = value
         self._content_ref = None
         if value is not None:

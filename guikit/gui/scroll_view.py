@@ -364,6 +364,12 @@ class ScrollView(Container):
         # A press on content that takes no focus: the view takes it, when it can.
         return self._view_focus.grab_focus()
 
+    def on_removed(self) -> None:
+        """A thumb drag ends when the view leaves its tree."""
+        if self._drag.stop():
+            self.invalidate()
+        self._thumb_hovered = False
+
     def _page(self, direction: int) -> None:
         self.scroll_by(direction * max(1.0, self._size[1] - self._style().line_step))
 

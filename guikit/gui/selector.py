@@ -178,8 +178,10 @@ class Selector(Component):
         super().activate()
         if not self._is_active:
             return
-        self.step(1)
-        self.deactivate()
+        try:
+            self.step(1)
+        finally:
+            self.deactivate()  # even when on_change raises
 
     def handle_event(self, event: Event) -> bool:
         """Left/Right step; a click on the left or right half steps back or on."""

@@ -284,6 +284,11 @@ class Slider(Component):
         self._set_dragging(True)
         return True
 
+    def on_removed(self) -> None:
+        """A drag ends when the slider leaves its tree (packed again, it does not follow
+        the pointer until the next press)."""
+        self._set_dragging(False)
+
     def _set_dragging(self, value: bool) -> None:
         if value != self._dragging:
             self._dragging = value
