@@ -48,11 +48,11 @@ class CheckboxStyle(Style):
 
     font: Font = fields.font()
     text_size: int = fields.text_size()
-    text: Color = fields.color("#d5dae4")
-    text_selected: Color = fields.color("#ffffff")
-    text_disabled: Color = fields.color("#5d6475")
-    box_size: int = fields.integer(24, 8, 128)
-    spacing: int = fields.integer(12, 0, 128)
+    text: Color = fields.color("@text")
+    text_selected: Color = fields.color("@text_bright")
+    text_disabled: Color = fields.color("@text_disabled")
+    box_size: int = fields.pixels(24, 8, 128)
+    spacing: int = fields.pixels(12, 0, 128)
     padding: tuple[int, int] = fields.padding((0, 4))
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
 

@@ -61,23 +61,23 @@ class DialogStyle(Style):
 
     section = "dialog"
 
-    fill: Color = fields.color("#161b26")
-    border: Color | None = fields.color("#46526d")
-    border_width: int = fields.integer(1, 0, 16)
-    corner_radius: int = fields.integer(10, 0, 64)
+    fill: Color = fields.color("@surface")
+    border: Color | None = fields.color("@field_border")
+    border_width: int = fields.pixels(1, 0, 16)
+    corner_radius: int = fields.pixels(10, 0, 64)
     padding: tuple[int, int] = fields.padding((28, 22))
-    spacing: int = fields.integer(16, 0, 256)
-    button_spacing: int = fields.integer(12, 0, 256)
+    spacing: int = fields.pixels(16, 0, 256)
+    button_spacing: int = fields.pixels(12, 0, 256)
     backdrop: Color = fields.color("#00000099")
     title_font: Font = fields.font("default-bold")
     title_size: int = fields.text_size(24)
-    title_color: Color = fields.color("#ffffff")
+    title_color: Color = fields.color("@text_bright")
     text_font: Font = fields.font()
     text_size: int = fields.text_size(18)
-    text_color: Color = fields.color("#c9d1e1")
-    line_gap: int = fields.integer(4, 0, 64)
-    text_width: int = fields.integer(440, 40, 4096)
-    min_width: int = fields.integer(300, 0, 4096)
+    text_color: Color = fields.color("@surface_text")
+    line_gap: int = fields.pixels(4, 0, 64)
+    text_width: int = fields.pixels(440, 40, 4096)
+    min_width: int = fields.pixels(300, 0, 4096)
 
 
 class _TextBlock(Component):

@@ -37,14 +37,14 @@ class PanelStyle(Style):
 
     section = "panel"
 
-    background: Color = fields.color("#12161fdb")
-    border: Color | None = fields.color("#ffffff1a")
-    border_width: int = fields.integer(1, 0, 64)
+    background: Color = fields.color("@panel")
+    border: Color | None = fields.color("@text_bright/0.1")
+    border_width: int = fields.pixels(1, 0, 64)
     padding: tuple[int, int] = fields.padding((20, 16))
     title_font: Font = fields.font("default-bold")
     title_size: int = fields.text_size(24)
-    title_color: Color = fields.color("#ffffff")
-    title_gap: int = fields.integer(12, 0, 256)
+    title_color: Color = fields.color("@text_bright")
+    title_gap: int = fields.pixels(12, 0, 256)
 
 
 def panel_style(theme: Theme) -> PanelStyle:

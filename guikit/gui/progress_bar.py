@@ -31,19 +31,19 @@ class ProgressBarStyle(Style):
 
     section = "progress_bar"
 
-    track: Color = fields.color("#1e2433")
-    border: Color | None = fields.color("#46526d")
-    fill: Color = fields.color("#f6bd4a")
+    track: Color = fields.color("@field")
+    border: Color | None = fields.color("@field_border")
+    fill: Color = fields.color("@accent")
     fill_bottom: Color | None = fields.color(None)
-    fill_disabled: Color = fields.color("#3a4152")
-    corner_radius: int = fields.integer(7, 0, 64)
-    border_width: int = fields.integer(1, 0, 16)
-    width: int = fields.integer(240, 1, 4096)
-    height: int = fields.integer(16, 1, 512)
+    fill_disabled: Color = fields.color("@disabled")
+    corner_radius: int = fields.pixels(7, 0, 64)
+    border_width: int = fields.pixels(1, 0, 16)
+    width: int = fields.pixels(240, 1, 4096)
+    height: int = fields.pixels(16, 1, 512)
     font: Font = fields.font("default-bold")
     text_size: int = fields.text_size(13)
-    text: Color = fields.color("#22170a")
-    text_track: Color = fields.color("#d5dae4")
+    text: Color = fields.color("@accent_text")
+    text_track: Color = fields.color("@text")
 
 
 class ProgressBar(Component):

@@ -65,12 +65,12 @@ class ScrollViewStyle(Style):
     section = "scroll_view"
 
     background: Color | None = fields.color(None)
-    border: Color | None = fields.color("#2a303d")
-    focus_border: Color = fields.color("#f6bd4a")
-    border_width: int = fields.integer(1, 0, 16)
-    disabled_overlay: Color | None = fields.color("#0d101799")
-    line_step: int = fields.integer(40, 1, 1000)
-    wheel_step: int = fields.integer(48, 1, 1000)
+    border: Color | None = fields.color("@line")
+    focus_border: Color = fields.color("@accent")
+    border_width: int = fields.pixels(1, 0, 16)
+    disabled_overlay: Color | None = fields.color("@background/0.6")
+    line_step: int = fields.pixels(40, 1, 1000)
+    wheel_step: int = fields.pixels(48, 1, 1000)
 
 
 class _ViewFocus(Component):

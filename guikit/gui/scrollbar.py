@@ -33,12 +33,12 @@ class ScrollBarStyle(Style):
 
     section = "scroll_bar"
 
-    width: int = fields.integer(8, 2, 64)
-    margin: int = fields.integer(3, 0, 32)
-    min_thumb: int = fields.integer(24, 4, 512)
-    track: Color | None = fields.color("#ffffff12")
-    thumb: Color = fields.color("#8a94a8a0")
-    thumb_active: Color = fields.color("#f6bd4a")
+    width: int = fields.pixels(8, 2, 64)
+    margin: int = fields.pixels(3, 0, 32)
+    min_thumb: int = fields.pixels(24, 4, 512)
+    track: Color | None = fields.color("@text_bright/0.07")
+    thumb: Color = fields.color("@text/0.6")
+    thumb_active: Color = fields.color("@accent")
     disabled_alpha: float = fields.number(0.35, 0.0, 1.0)
 
 

@@ -46,8 +46,8 @@ class SelectorStyle(Style):
     font: Font = fields.font()
     text_size: int = fields.text_size()
     padding: tuple[int, int] = fields.padding((14, 10))
-    arrow_size: int = fields.integer(14, 4, 128)
-    min_width: int = fields.integer(200, 0, 4096)
+    arrow_size: int = fields.pixels(14, 4, 128)
+    min_width: int = fields.pixels(200, 0, 4096)
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
 
 

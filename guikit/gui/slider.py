@@ -59,13 +59,13 @@ class SliderStyle(Style):
     section = "slider"
     fallback = ("button",)
 
-    track: Color = fields.color("#1e2433")
-    track_border: Color | None = fields.color("#46526d")
-    value_fill: Color = fields.color("#f6bd4a")
-    value_fill_disabled: Color = fields.color("#3a4152")
-    track_height: int = fields.integer(8, 1, 64)
-    thumb_size: int = fields.integer(22, 4, 128)
-    width: int = fields.integer(240, 16, 4096)
+    track: Color = fields.color("@field")
+    track_border: Color | None = fields.color("@field_border")
+    value_fill: Color = fields.color("@accent")
+    value_fill_disabled: Color = fields.color("@disabled")
+    track_height: int = fields.pixels(8, 1, 64)
+    thumb_size: int = fields.pixels(22, 4, 128)
+    width: int = fields.pixels(240, 16, 4096)
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
 
 

@@ -79,12 +79,12 @@ class TextInputStyle(Style):
     text_size: int = fields.text_size()
     padding: tuple[int, int] = fields.padding((10, 8))
     skins: Skins = fields.skins(("normal", "focused"))
-    placeholder: Color = fields.color("#8a93a5")
-    caret: Color = fields.color("#ffffff")
-    caret_width: int = fields.integer(2, 1, 8)
-    selection: Color = fields.color("#3b7bf0a0")
+    placeholder: Color = fields.color("@text/0.6")
+    caret: Color = fields.color("@text_bright")
+    caret_width: int = fields.pixels(2, 1, 8)
+    selection: Color = fields.color("@accent/0.6")
     selection_text: Color | None = fields.color(None)
-    composition_underline: int = fields.integer(1, 1, 4)
+    composition_underline: int = fields.pixels(1, 1, 4)
 
 
 def _optional_callable(value: Any, name: str) -> Any:

@@ -55,13 +55,13 @@ class TooltipStyle(Style):
     font: Font = fields.font()
     text_size: int = fields.text_size(15)
     padding: tuple[int, int] = fields.padding((10, 6))
-    fill: Color = fields.color("#f3f5fa")
-    border: Color | None = fields.color("#0d1017")
-    text: Color = fields.color("#161b26")
-    corner_radius: int = fields.integer(6, 0, 64)
-    border_width: int = fields.integer(1, 0, 16)
-    offset: int = fields.integer(22, 0, 256)
-    margin: int = fields.integer(4, 0, 256)
+    fill: Color = fields.color("@inverse")
+    border: Color | None = fields.color("@inverse_border")
+    text: Color = fields.color("@inverse_text")
+    corner_radius: int = fields.pixels(6, 0, 64)
+    border_width: int = fields.pixels(1, 0, 16)
+    offset: int = fields.pixels(22, 0, 256)
+    margin: int = fields.pixels(4, 0, 256)
 
 
 class Tooltip(Component):

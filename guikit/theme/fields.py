@@ -3,8 +3,14 @@
 Every function returns a dataclass field whose value the theme reads from the
 style's section (the key is the field's name unless `key=` says otherwise)::
 
-    fill: Color = fields.color("#2c3447")
-    radius: int = fields.integer(8, 0, 64, key="corner_radius")
+    fill: Color = fields.color("@field")          # a palette role: matches any theme
+    radius: int = fields.pixels(8, 0, 64, key="corner_radius")
+    rows: int = fields.integer(8, 1, 200)          # a count
+
+Sizes in pixels are `pixels`, `padding` and `text_size`: `Theme.scaled` multiplies
+them (defaults too). `integer` and `number` are never scaled: use them for counts
+and fractions. A colour default is best a palette role ("@accent"; see
+`guikit.theme.palette`), so the widget matches every theme with no TOML edit.
 """
 
 from __future__ import annotations
@@ -19,7 +25,8 @@ from guikit.theme.style import reader_field
 
 
 def color(default: Color | str | Sequence[int] | None, *, key: str | None = None) -> Any:
-    """A colour; `default` as in a file ("#rrggbb") or a Color; None: optional (None)."""
+    """A colour; `default` as in a file ("#rrggbb", a palette role "@accent") or a Color;
+    None: optional (None)."""
     return reader_field(lambda section, name: section.color(name, default), key)
 
 
@@ -29,8 +36,14 @@ def number(default: float, low: float = 0.0, high: float = 1.0, *, key: str | No
 
 
 def integer(default: int, low: int = 0, high: int = 512, *, key: str | None = None) -> Any:
-    """A whole number from `low` to `high` (true/false are not numbers here)."""
+    """A whole number from `low` to `high`, never scaled: a count (true/false are not
+    numbers here)."""
     return reader_field(lambda section, name: section.integer(name, default, low, high), key)
+
+
+def pixels(default: int, low: int = 0, high: int = 512, *, key: str | None = None) -> Any:
+    """A size in whole pixels from `low` to `high` as written; `Theme.scaled` scales it."""
+    return reader_field(lambda section, name: section.pixels(name, default, low, high), key)
 
 
 def boolean(default: bool, *, key: str | None = None) -> Any:

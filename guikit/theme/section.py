@@ -1,12 +1,16 @@
 """`Section`: one table of a theme file as a style reads it, typed and checked.
 
-A style reads its fields through a Section: `section.color("fill", "#2c3447")`,
-`section.integer("border_width", 2, 0, 32)`, `section.font()`, `section.skins()`...
+A style reads its fields through a Section: `section.color("fill", "@field")`,
+`section.pixels("border_width", 2, 0, 32)`, `section.font()`, `section.skins()`...
 Each reader returns the value from the section's own table, else from its fallback
 sections (in order), else the default, and raises `ThemeError` naming the file, the
 dotted key and the value when a value is wrong. Keys the style never asked for are
 reported as unknown once the style is read (`check_unknown`), so a typo in a theme
 file is an error, with no list of allowed keys to keep by hand.
+
+Scaling (`Theme.scaled`): pixel sizes (`pixels`, `padding`, the skins' shape) and
+text sizes (`text_size`) are multiplied by the theme's scale as they are read,
+defaults included; counts (`integer`), numbers, colours and fonts are not.
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ from guikit.resources import Image
 from guikit.text.font import Font, default_font
 from guikit.theme.color import Color, parse_color
 from guikit.theme.errors import ThemeError
+from guikit.theme.palette import ROLES, role_of
 from guikit.theme.raster import cached_box
 from guikit.theme.skins import Skin, Skins
 
@@ -40,13 +45,41 @@ class ThemeContext:
         file: the theme file's name, for error messages.
         folder: where relative font and image paths start (None: they must be absolute).
         font: the theme's base font ([font] font).
-        text_size: the theme's base text size ([font] size).
+        text_size: the theme's base text size ([font] size), already scaled.
+        palette: role -> colour (`guikit.theme.palette`).
+        scale: what pixel and text sizes are multiplied by (1: as written).
+        text_limits: the (smallest, largest) a scaled text size may become.
     """
 
     file: str
     folder: Path | None
     font: Font
     text_size: int
+    palette: Mapping[str, Color] | None = None
+    scale: float = 1.0
+    text_limits: tuple[int, int] = (1, 1024)
+
+    def pixels(self, value: float) -> int:
+        """A pixel size scaled; one that was not 0 stays at least 1 (hairlines stay)."""
+        if self.scale == 1.0:
+            return round(value)
+        scaled = round(value * self.scale)
+        return max(1, scaled) if value > 0 else max(0, scaled)
+
+    def text(self, value: int) -> int:
+        """A text size scaled, within `text_limits`."""
+        if self.scale == 1.0:
+            return value
+        low, high = self.text_limits
+        return min(max(low, round(value * self.scale)), high)
+
+    def role(self, name: str) -> Color | None:
+        """The palette colour of a role, or None when there is no such role."""
+        palette = self.palette
+        if palette is not None and name in palette:
+            return palette[name]
+        default = ROLES.get(name)
+        return None if default is None else parse_color(default)
 
 
 def _is_int(value: object) -> bool:
@@ -101,12 +134,13 @@ class Section:
     # -- typed readers ----------------------------------------------------------------------
 
     def color(self, key: str, default: Color | str | Sequence[int] | None = _NOT_GIVEN) -> Any:
-        """A colour ("#rrggbb", "#rrggbbaa", "#rgb" or [r, g, b(, a)] 0-255).
+        """A colour ("#rrggbb", "#rrggbbaa", "#rgb", [r, g, b(, a)] 0-255, or a palette
+        role such as "@accent", `guikit.theme.palette`).
 
         Args:
             key: the key.
             default: the colour when no table gives it (a Color, or written as in a
-                file); None makes the colour optional (None when absent).
+                file, a role included); None makes the colour optional (None when absent).
         """
         found = self.lookup(key)
         if found is None:
@@ -115,8 +149,28 @@ class Section:
             if default is None or (isinstance(default, tuple) and len(default) == 4
                                    and all(isinstance(c, float) for c in default)):
                 return default
-            return parse_color(default)
+            return self._parse_color(f"{self.name}.{key}", default)
         where, value = found
+        return self._parse_color(where, value)
+
+    def _parse_color(self, where: str, value: Any) -> Color:
+        role = role_of(value)
+        if role is not None:
+            name, _, alpha_text = role.partition("/")
+            color = self.context.role(name)
+            if color is None:
+                known = ", ".join(f"@{name}" for name in ROLES)
+                raise self._error(where, value, f"unknown palette role (known: {known})")
+            if not alpha_text:
+                return color
+            try:
+                alpha = float(alpha_text)
+            except ValueError:
+                alpha = -1.0
+            if not 0.0 <= alpha <= 1.0:
+                raise self._error(where, value, "a role's alpha is '@role/0.35': a number "
+                                  "from 0 to 1 that multiplies the colour's alpha")
+            return (color[0], color[1], color[2], color[3] * alpha)
         try:
             return parse_color(value)
         except ValueError as error:
@@ -134,7 +188,7 @@ class Section:
         return float(value)
 
     def integer(self, key: str, default: int, low: int = 0, high: int = 512) -> int:
-        """A whole number from `low` to `high`."""
+        """A whole number from `low` to `high` (a count: never scaled)."""
         found = self.lookup(key)
         if found is None:
             return default
@@ -142,6 +196,11 @@ class Section:
         if not _is_int(value) or not low <= value <= high:
             raise self._error(where, value, f"must be a whole number from {low} to {high}")
         return int(value)
+
+    def pixels(self, key: str, default: int, low: int = 0, high: int = 512) -> int:
+        """A size in whole pixels from `low` to `high` as written, then scaled with the
+        theme (`Theme.scaled`); one that was not 0 stays at least 1."""
+        return self.context.pixels(self.integer(key, default, low, high))
 
     def boolean(self, key: str, default: bool) -> bool:
         """true or false."""
@@ -170,13 +229,15 @@ class Section:
         """[horizontal, vertical] pixels, each from 0 to `high`."""
         found = self.lookup(key)
         if found is None:
-            return default
-        where, value = found
-        if (not isinstance(value, list) or len(value) != 2
-                or not all(_is_int(p) and 0 <= p <= high for p in value)):
-            raise self._error(where, value,
-                              f"must be [horizontal, vertical] whole pixels from 0 to {high}")
-        return (value[0], value[1])
+            pair = default
+        else:
+            where, value = found
+            if (not isinstance(value, list) or len(value) != 2
+                    or not all(_is_int(p) and 0 <= p <= high for p in value)):
+                raise self._error(where, value,
+                                  f"must be [horizontal, vertical] whole pixels from 0 to {high}")
+            pair = (value[0], value[1])
+        return (self.context.pixels(pair[0]), self.context.pixels(pair[1]))
 
     def font(self, key: str = "font", default: str | None = None) -> Font:
         """A font: "default", "default-bold" or a path (relative to the theme file).
@@ -204,8 +265,13 @@ class Section:
             raise self._error(where, value, str(error)) from None
 
     def text_size(self, key: str = "text_size", default: int | None = None) -> int:
-        """A text size in pixels (1..1024); by default the theme's base size."""
-        return self.integer(key, self.context.text_size if default is None else default, 1, 1024)
+        """A text size in pixels (1..1024) as written, then scaled with the theme; by
+        default the theme's base size (scaled already)."""
+        if default is None and not self.has(key):
+            self._known.add(key)
+            return self.context.text_size
+        return self.context.text(self.integer(key, self.context.text_size if default is None
+                                              else default, 1, 1024))
 
     def image(self, key: str = "image") -> Image | None:
         """An image file (a path relative to the theme file), or None when not given."""
@@ -250,19 +316,19 @@ class Section:
         default). An image skin reads image, slice, text and tint.
         """
         shape = shape or self
-        radius = shape.integer("corner_radius", 8, 0, 64)
-        border_width = shape.integer("border_width", 2, 0, 32)
-        glow_size = shape.integer("glow_size", 0, 0, 64)
+        radius = shape.pixels("corner_radius", 8, 0, 64)
+        border_width = shape.pixels("border_width", 2, 0, 32)
+        glow_size = shape.pixels("glow_size", 0, 0, 64)
         table = self.table(key)
         table.allow(*_BOX_KEYS, *_IMAGE_KEYS)
-        text = table.color("text", (1.0, 1.0, 1.0, 1.0))
+        text = table.color("text", "@text_bright")
         tint = table.color("tint", (1.0, 1.0, 1.0, 1.0))
         image = table.image()
         if image is not None:
             return Skin(image, table._slice(image), text, 0, tint)
         glow = table.color("glow", None)
         image, margins = cached_box(
-            table.color("fill", (0.2, 0.22, 0.28, 1.0)), table.color("fill_bottom", None),
+            table.color("fill", "@field"), table.color("fill_bottom", None),
             table.color("border", None), border_width, radius, glow, glow_size,
             table.number("highlight", 0.0),
         )

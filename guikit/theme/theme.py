@@ -1,10 +1,25 @@
-"""`Theme`: a theme file's tables, its base font and background, and styles read on demand."""
+"""`Theme`: a theme file's tables, its base font and background, and styles read on demand.
+
+A widget's style type registers its section when the widget's module is imported
+(`guikit.theme.style`); the theme package imports no widget. A theme reads (and
+checks) the sections whose styles are registered when it is built; a section no
+style has claimed yet is checked when a style first asks for it, or by
+`Theme.check()`, which also rejects sections no style reads.
+
+`Theme.load` / `from_toml` / `from_tables` call `check()` unless told
+`check=False`: a file a user wrote is checked whole at once (guikit's own widget
+modules are imported for that). A game with widgets of its own loads with
+`check=False` before importing them, and calls `check()` after. The bundled themes
+(`Theme.default()`, `Theme.builtin`) are not checked when built, so they import no
+widget module; the test suite checks them.
+"""
 
 from __future__ import annotations
 
 import importlib
+import math
 import os
-import pkgutil
+import weakref
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from functools import cache
@@ -16,6 +31,7 @@ from guikit.text.font import Font, default_font
 from guikit.theme import source
 from guikit.theme.color import Color
 from guikit.theme.errors import ThemeError
+from guikit.theme.palette import ROLES
 from guikit.theme.section import Section, ThemeContext
 from guikit.theme.style import Style, registered_sections, style_type_for
 from guikit.theme.widget_styles import ButtonStyle, LabelStyle
@@ -27,9 +43,6 @@ S = TypeVar("S", bound=Style)
 
 _THEME_SECTIONS = ("theme", "font")
 _DEFAULT_BACKGROUND: Color = (0.06, 0.07, 0.1, 1.0)
-# Imported before a file is checked, so the sections of guikit's own widgets are known
-# even when a game loads its theme before it touches them.
-_WIDGET_PACKAGES = ("guikit.gui",)
 
 
 @dataclass(frozen=True, eq=False)
@@ -38,16 +51,22 @@ class Theme:
 
     Widgets read their looks with `theme.style_for(widget)` (by the widget's
     `style_section`) or `theme.style(StyleType)`; styles are read once per theme and
-    kept. Every section of the file is checked when the theme is loaded, so a bad
-    value is a `ThemeError` then, never while drawing.
+    kept. The sections of every style registered when the theme is loaded are checked
+    then, so a bad value in them is a `ThemeError` at load; call `check()` to check
+    the rest too (a game does, after importing its own widgets).
 
     Attributes:
         name: the theme's name.
         source: the file it was read from.
         background: a colour for the screen behind the menu (the app clears with it).
         font: the base font.
-        text_size: the base text size in pixels.
+        text_size: the base text size in pixels (scaled with the theme).
         tables: the file's tables as parsed (read-only by convention).
+        folder: where the file's relative paths start.
+        palette: role -> colour, from [theme] (see `guikit.theme.palette`).
+        scale: what pixel and text sizes were multiplied by (`scaled`); 1 as written.
+        text_limits: (smallest, largest) text size a scaled theme keeps to.
+        base: the unscaled theme this one was scaled from (itself when unscaled).
     """
 
     name: str
@@ -57,14 +76,20 @@ class Theme:
     text_size: int
     tables: Mapping[str, Any] = field(default_factory=dict, repr=False)
     folder: Path | None = field(default=None, repr=False)
+    palette: Mapping[str, Color] = field(default_factory=dict, repr=False)
+    scale: float = 1.0
+    text_limits: tuple[int, int] = (1, 1024)
+    unscaled: Theme | None = field(default=None, repr=False)
     _styles: dict[tuple[type[Style], str], Style] = field(
         default_factory=dict, init=False, repr=False)
+    _scaled: weakref.WeakValueDictionary[tuple[float, int, int], Theme] = field(
+        default_factory=weakref.WeakValueDictionary, init=False, repr=False)
 
     # -- loading ----------------------------------------------------------------------------
 
     @classmethod
-    def load(cls, path: str | os.PathLike[str]) -> Theme:
-        """Read a theme file.
+    def load(cls, path: str | os.PathLike[str], *, check: bool = True) -> Theme:
+        """Read a theme file (and `check()` it whole, unless `check=False`).
 
         Raises:
             FileNotFoundError: naming the path when there is no such file.
@@ -77,45 +102,121 @@ class Theme:
             data = path.read_bytes()
         except OSError as error:
             raise ThemeError(str(path), None, None, f"cannot be read: {error}") from None
-        return cls.from_toml(source.decode(data, str(path)), file=str(path), folder=path.parent)
+        return cls.from_toml(source.decode(data, str(path)), file=str(path), folder=path.parent,
+                             check=check)
 
     @classmethod
-    def from_toml(cls, text: str, *, file: str = "<string>", folder: Path | None = None) -> Theme:
+    def from_toml(cls, text: str, *, file: str = "<string>", folder: Path | None = None,
+                  check: bool = True) -> Theme:
         """Build a theme from TOML text; `folder` resolves relative font and image paths.
 
         Raises:
             ThemeError: naming the file, the key and the value that are wrong.
         """
-        return cls.from_tables(source.parse(text, file), file=file, folder=folder)
+        return cls.from_tables(source.parse(text, file), file=file, folder=folder, check=check)
 
     @classmethod
     def from_tables(cls, tables: Mapping[str, Any], *, file: str = "<tables>",
-                    folder: Path | None = None) -> Theme:
-        """Build a theme from parsed tables and check every section.
+                    folder: Path | None = None, check: bool = True) -> Theme:
+        """Build a theme from parsed tables.
+
+        Args:
+            tables: the file's tables.
+            file: its name, for messages.
+            folder: where relative font and image paths start.
+            check: check every section now (`check()`); with False only the sections of
+                styles registered now are read, the others when a style first asks.
 
         Raises:
             ThemeError: naming the file, the key and the value that are wrong.
         """
-        _import_widget_modules()
-        sections = registered_sections()
-        for name, value in tables.items():
-            if name not in sections and name not in _THEME_SECTIONS:
-                known = ", ".join(sorted([*_THEME_SECTIONS, *sections]))
-                raise ThemeError(file, name, value, f"unknown section (known: {known}; a "
-                                 "widget's style adds its section when its module is imported)")
+        theme = cls._build(tables, file, folder, 1.0, (1, 1024), None)
+        return theme.check() if check else theme
+
+    @classmethod
+    def _build(cls, tables: Mapping[str, Any], file: str, folder: Path | None, scale: float,
+               text_limits: tuple[int, int], unscaled: Theme | None) -> Theme:
         context = ThemeContext(file, folder, default_font(), 18)
         head = _section(context, tables, "theme")
         name = head.string("name", Path(file).stem)
         background = head.color("background", _DEFAULT_BACKGROUND)
+        palette = {role: head.color(role, ROLES[role]) for role in ROLES if role != "background"}
+        palette["background"] = background
         head.check_unknown()
         base = _section(context, tables, "font")
         font = base.font("font", "default")
         text_size = base.integer("size", 18, 1, 1024)
         base.check_unknown()
-        theme = cls(name, file, background, font, text_size, dict(tables), folder)
-        for section, kind in sections.items():
+        if scale != 1.0:
+            low, high = text_limits
+            text_size = min(max(low, round(text_size * scale)), high)
+        theme = cls(name, file, background, font, text_size, dict(tables), folder, palette,
+                    scale, text_limits, unscaled)
+        for section, kind in registered_sections().items():
             theme.style(kind, section)
         return theme
+
+    def check(self) -> Theme:
+        """Check every section of the theme now; returns the theme.
+
+        guikit's own widget modules are imported first (so their sections are known);
+        import your own widgets before calling it. Every section must be read by a
+        registered style, and read without error.
+
+        Raises:
+            ThemeError: for a section no style reads (naming the known ones), or a bad
+                key or value in any section.
+        """
+        _import_guikit_widgets()
+        sections = registered_sections()
+        for name, value in self.tables.items():
+            if name not in sections and name not in _THEME_SECTIONS:
+                known = ", ".join(sorted([*_THEME_SECTIONS, *sections]))
+                raise ThemeError(self.source, name, value, f"unknown section (known: {known}; "
+                                 "a widget's style adds its section when its module is "
+                                 "imported)")
+        for section, kind in sections.items():
+            self.style(kind, section)
+        return self
+
+    def scaled(self, factor: float, *, min_text_size: int = 1,
+               max_text_size: int = 1024) -> Theme:
+        """This theme with every size multiplied by `factor`, exactly as each field says.
+
+        Pixel sizes (`fields.pixels`, paddings, the skins' corners, borders and glows)
+        and text sizes scale, defaults included; counts, fractions, colours and fonts do
+        not. A size that was not 0 stays at least 1 pixel, and text sizes stay within
+        `min_text_size`..`max_text_size`. Scaling a scaled theme scales its base by the
+        product. A copy is kept (weakly) per factor and limits, so asking again is cheap
+        while the copy is in use.
+
+        Raises:
+            ValueError: when factor is not a finite number > 0 or the limits are wrong.
+        """
+        number = float(factor)
+        if not (math.isfinite(number) and number > 0):
+            raise ValueError(f"a theme scale must be a finite number > 0, got {factor!r}")
+        if not (isinstance(min_text_size, int) and isinstance(max_text_size, int)
+                and 1 <= min_text_size <= max_text_size <= 1024):
+            raise ValueError("text size limits must be whole numbers with 1 <= min_text_size "
+                             f"<= max_text_size <= 1024, got {min_text_size!r}, "
+                             f"{max_text_size!r}")
+        base = self.base
+        number *= self.scale
+        limits = (min_text_size, max_text_size)
+        if number == 1.0 and limits == (1, 1024):
+            return base
+        key = (number, *limits)
+        theme = base._scaled.get(key)
+        if theme is None:
+            theme = Theme._build(base.tables, base.source, base.folder, number, limits, base)
+            base._scaled[key] = theme
+        return theme
+
+    @property
+    def base(self) -> Theme:
+        """The unscaled theme this one was scaled from (itself when not scaled)."""
+        return self.unscaled if self.unscaled is not None else self
 
     @classmethod
     def default(cls) -> Theme:
@@ -199,7 +300,8 @@ class Theme:
         if registered is not None and not issubclass(registered, kind):
             raise ValueError(f"theme section {section!r} is read by {registered.__name__}, "
                              f"not {kind.__name__}")
-        context = ThemeContext(self.source, self.folder, self.font, self.text_size)
+        context = ThemeContext(self.source, self.folder, self.font, self.text_size,
+                               self.palette, self.scale, self.text_limits)
         own = _section(context, self.tables, section)
         chain = [own._tables[0]]
         chain += [(name, table) for name in kind.chain(section)[1:]
@@ -228,14 +330,12 @@ class Theme:
 
 
 @cache
-def _import_widget_modules() -> None:
-    # Every module of the widget packages, not only the package: a widget declares its
-    # style in its own module, and guikit.gui imports its modules lazily.
-    for package_name in _WIDGET_PACKAGES:
-        package = importlib.import_module(package_name)
-        for module in pkgutil.iter_modules(getattr(package, "__path__", [])):
-            if not module.name.startswith("_"):
-                importlib.import_module(f"{package_name}.{module.name}")
+def _import_guikit_widgets() -> None:
+    # Only `check()` does this: every module that defines an exported widget declares
+    # its style there (guikit.gui imports its modules lazily).
+    widgets = importlib.import_module("guikit.gui")
+    for module in sorted(set(widgets.EXPORTS.values())):
+        importlib.import_module(module)
 
 
 def _section(context: ThemeContext, tables: Mapping[str, Any], name: str) -> Section:
@@ -260,4 +360,5 @@ def _builtin_names() -> tuple[str, ...]:
 def _builtin(name: str) -> Theme:
     file = f"guikit/data/themes/{name}.toml"
     data = _themes_folder().joinpath(f"{name}.toml").read_bytes()
-    return Theme.from_toml(source.decode(data, file), file=file)
+    # Not checked here (that would import every widget module): the tests check them.
+    return Theme.from_toml(source.decode(data, file), file=file, check=False)

@@ -26,7 +26,7 @@ class LabelStyle(Style):
     variants = ("title",)
 
     font: Font = fields.font()
-    color: Color = fields.color((0.9, 0.9, 0.92, 1.0))
+    color: Color = fields.color("@text")
 
 
 @dataclass(frozen=True, eq=False)
