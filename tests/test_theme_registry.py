@@ -4,6 +4,7 @@ and Theme.scaled scales exactly the fields that declare sizes."""
 
 from __future__ import annotations
 
+import importlib
 import json
 import subprocess
 import sys
@@ -93,9 +94,8 @@ def test_role_defaults_follow_each_theme_and_files_may_name_roles():
 
 
 def test_scaled_multiplies_sizes_and_only_sizes():
-    import guikit.gui.dropdown  # noqa: F401 - its style registers on import
-    import guikit.gui.scroll_view  # noqa: F401
-    import guikit.gui.tooltip  # noqa: F401
+    for module in ("dropdown", "scroll_view", "tooltip"):
+        importlib.import_module(f"guikit.gui.{module}")  # its style registers on import
 
     base = Theme.default()
     half = base.scaled(0.5)
