@@ -7,8 +7,8 @@ from typing import TYPE_CHECKING
 
 from guikit.events import MouseButton, MouseButtonPressed, MouseButtonReleased
 from guikit.gui._glyphs import check_mark
-from guikit.gui._widget_kit import skin_state
 from guikit.gui.component import Component
+from guikit.gui.kit import skin_state
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font

@@ -34,9 +34,9 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
 )
-from guikit.gui._overlay_kit import action_of, checked_labels, draw_box, split_lines
 from guikit.gui.button import Button
 from guikit.gui.component import Component
+from guikit.gui.kit import action_of, checked_labels, draw_box, split_lines
 from guikit.gui.layout import HBox, Insets, VBox
 from guikit.gui.popup import Popup, popups_of
 from guikit.gui.properties import Observable

@@ -30,7 +30,9 @@ from guikit.events import (
     MouseWheel,
     TextInput,
 )
-from guikit.gui._overlay_kit import (
+from guikit.gui.component import Component
+from guikit.gui.container import Container
+from guikit.gui.kit import (
     FittedObservable,
     action_of,
     checked_index,
@@ -39,8 +41,6 @@ from guikit.gui._overlay_kit import (
     draw_chevron,
     enabled_in_tree,
 )
-from guikit.gui.component import Component
-from guikit.gui.container import Container
 from guikit.gui.popup import Popup, popups_of
 from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font

@@ -5,8 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.gui._widget_kit import draw_box, real
 from guikit.gui.component import Component
+from guikit.gui.kit import draw_box, real
 from guikit.gui.properties import Observable
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields

@@ -15,8 +15,8 @@ from guikit.events import (
     MouseButtonReleased,
 )
 from guikit.gui._glyphs import arrow
-from guikit.gui._widget_kit import FittedObservable, skin_state, whole
 from guikit.gui.component import Component
+from guikit.gui.kit import FittedObservable, skin_state, whole
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font

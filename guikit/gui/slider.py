@@ -24,8 +24,8 @@ from guikit.events import (
     MouseMoved,
     MouseWheel,
 )
-from guikit.gui._widget_kit import FittedObservable, draw_box, real, skin_state
 from guikit.gui.component import Component
+from guikit.gui.kit import FittedObservable, draw_box, real, skin_state
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.theme import Color, Skins, Style, fields

@@ -26,8 +26,8 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
 )
-from guikit.gui._overlay_kit import action_of, checked_index, draw_box, enabled_in_tree
 from guikit.gui.component import Component
+from guikit.gui.kit import action_of, checked_index, draw_box, enabled_in_tree
 from guikit.gui.layout import Insets, VBox
 from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font

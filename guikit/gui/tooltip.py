@@ -29,9 +29,8 @@ from guikit.events import (
     MouseMoved,
     MouseWheel,
 )
-from guikit.gui._overlay_kit import split_lines
-from guikit.gui._widget_kit import draw_box, real
 from guikit.gui.component import Component
+from guikit.gui.kit import draw_box, real, split_lines
 from guikit.gui.properties import Observable
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
