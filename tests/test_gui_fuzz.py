@@ -67,6 +67,7 @@ from guikit.events import (
     TextEditing,
 )
 from guikit.events import TextInput as TextTyped
+from guikit.gui import CATALOG
 from guikit.gui.container import _can_take_focus
 from guikit.resources import Image as Picture
 
@@ -94,31 +95,43 @@ EVENTS = st.one_of(
 )
 CONTAINERS = [Container, VBox, HBox, lambda: Grid(2, spacing=3), lambda: Panel("P")]
 NUMBER = st.floats(-1e6, 1e6, allow_nan=False)
-WIDGETS = {
-    # The widget set, each with random settings (values outside the range included).
-    "slider": lambda data: Slider(0.0, data.draw(st.sampled_from([1.0, 10.0, 1e-9])),
+RANDOM = {
+    # Widgets with random settings (values outside the range included); the rest of the
+    # catalog is packed as its typical instance.
+    "Slider": lambda data: Slider(0.0, data.draw(st.sampled_from([1.0, 10.0, 1e-9])),
                                   data.draw(NUMBER), step=data.draw(st.sampled_from([0, 0.1, 5]))),
-    "checkbox": lambda data: Checkbox(data.draw(st.text(max_size=5)), data.draw(st.booleans())),
-    "selector": lambda data: Selector(data.draw(st.lists(st.text(max_size=4), min_size=1,
+    "Checkbox": lambda data: Checkbox(data.draw(st.text(max_size=5)), data.draw(st.booleans())),
+    "Selector": lambda data: Selector(data.draw(st.lists(st.text(max_size=4), min_size=1,
                                                          max_size=4)),
                                       wrap=data.draw(st.booleans())),
-    "progress": lambda data: ProgressBar(data.draw(st.floats(0, 1)),
+    "ProgressBar": lambda data: ProgressBar(data.draw(st.floats(0, 1)),
                                          show_text=data.draw(st.booleans())),
-    "image": lambda data: Image(PICTURE, size=data.draw(st.sampled_from([None, (0, 0), (30, 9)])),
+    "Image": lambda data: Image(PICTURE, size=data.draw(st.sampled_from([None, (0, 0), (30, 9)])),
                                 scale_mode=data.draw(st.sampled_from(["fit", "fill", "stretch"]))),
-    "dropdown": lambda data: Dropdown([f"o{n}" for n in range(data.draw(st.integers(1, 12)))],
+    "Dropdown": lambda data: Dropdown([f"o{n}" for n in range(data.draw(st.integers(1, 12)))],
                                       data.draw(st.integers(0, 0))),
-    "text_input": lambda data: text_input(data.draw(st.text(max_size=6)),
+    "TextInput": lambda data: text_input(data.draw(st.text(max_size=6)),
                                           data.draw(st.sampled_from([None, 0, 3, 8]))),
-    "list": lambda data: ListView(range(data.draw(st.sampled_from([0, 3, 100_000]))),
+    "ListView": lambda data: ListView(range(data.draw(st.sampled_from([0, 3, 100_000]))),
                                   row_height=data.draw(st.sampled_from([12, 0.5, 300])),
                                   size=data.draw(st.sampled_from([None, (0, 0), (80, 40)]))),
 }
+BUILT_HERE = {"Button", "Label", "ScrollView", "Tabs", "Dialog", *(
+    name for name, entry in CATALOG.items() if entry.family == "layout" and name != "Spacer")}
+"""Catalog widgets the rules below build themselves (buttons, labels, boxes, scroll views,
+tabs, dialogs); every other exported widget is packed through WIDGETS."""
+WIDGETS = {name: RANDOM.get(name, lambda _data, entry=entry: entry.make())
+           for name, entry in CATALOG.items() if name not in BUILT_HERE}
 PICTURE = Picture(np.full((6, 10, 4), 200, np.uint8), name="fuzz")
 FOCUS_INDEX = Container.selected_index.fget
 """A container's focused child (Tabs' own `selected_index` is the selected tab)."""
 SEALED = (ScrollView, Tabs)
 """Containers that keep their own children: nothing is packed into or removed from them."""
+
+
+def test_the_fuzz_packs_every_exported_widget():
+    assert set(CATALOG) == set(WIDGETS) | BUILT_HERE, "a widget the fuzz never builds"
+    assert set(RANDOM) <= set(WIDGETS)
 
 
 def text_input(text: str, max_length: int | None) -> TextInput:
@@ -395,7 +408,7 @@ def check_widget(node) -> None:
             (first, node.visible_rows, shown)
         assert node.selected_index is None or 0 <= node.selected_index < count
     if isinstance(node, Dropdown) and node.is_open:
-        assert isinstance(node.root, Container), "an open dropdown outside any tree"
+        assert node.root is not None, "an open dropdown outside any tree"
         own = [popup.content for popup in node.root.popups.popups]
         assert node._popup.content in own, "an open dropdown's list is in its root's layer"
 

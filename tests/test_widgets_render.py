@@ -8,14 +8,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from embedding_support import run_python
-from widget_gallery import COLUMNS, Gallery, cell_rect, render_gl, render_software
+from widget_gallery import COLUMNS, ROWS, Gallery, cell_rect, render_gl, render_software
 
 from guikit import Checkbox, Container, Slider
 from guikit.events import Key, KeyPressed
 from guikit.imageio import save_png
 from guikit.theme import Theme
 
-WIDGETS = ("Slider", "Checkbox", "Selector", "ProgressBar", "Image")
+WIDGETS = ROWS
+"""The catalog's value widgets (guikit.gui.CATALOG): a new one is drawn and checked here."""
 
 
 def crop(pixels: np.ndarray, rect: tuple[int, int, int, int]) -> np.ndarray:

@@ -1,4 +1,5 @@
-"""Every value widget in its normal, focused and disabled look, for screenshots and tests.
+"""Every value widget of the catalog in its normal, focused and disabled look, for screenshots
+and tests.
 
 Run as a script to refresh docs/images/widgets_*.png (one per bundled theme):
     PYTHONPATH=. python tests/widget_gallery.py docs/images
@@ -6,60 +7,44 @@ Run as a script to refresh docs/images/widgets_*.png (one per bundled theme):
 
 from __future__ import annotations
 
+import re
 import sys
-from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 from gallery_support import draw_with_gl, draw_with_software
 
-from guikit import (
-    Button,
-    Checkbox,
-    Container,
-    Image,
-    Label,
-    ProgressBar,
-    Selector,
-    Slider,
-    TooltipLayer,
-)
+from guikit import Container, Label, TooltipLayer
+from guikit.gui import CATALOG
 from guikit.gui.component import Component
 from guikit.render.base import Renderer
-from guikit.resources import Image as Picture
 from guikit.theme import Theme
 
-W, H = 960, 460
+FAMILY = "value"
+"""The catalog's family drawn here: every widget in it gets a row, with no list to keep."""
 COLUMNS = ("normal", "focused", "disabled")
 COLUMN_X = (170, 440, 710)
 CELL_W = 230
 ROW_H = 66
 TOP = 64
+W = 960
+ROWS = tuple(entry.name for entry in CATALOG.family(FAMILY))
+H = TOP + ROW_H * len(ROWS) + 8
+STRETCH = {"Button": 46, "Slider": 28, "Selector": 44, "ProgressBar": 18}
+"""Rows whose widget takes the cell's width: name -> its height (the rest keep their own)."""
 
 
-def picture() -> Picture:
-    """A small landscape: sky gradient, sun, hills (no file needed)."""
-    h, w = 90, 160
-    ys, xs = np.mgrid[0:h, 0:w].astype(np.float32)
-    sky = np.stack([70 + ys, 120 + ys, 220 - ys * 0.3], axis=2)
-    sun = np.hypot(xs - 118, ys - 28) < 14
-    sky[sun] = (255, 214, 120)
-    hill = ys > 62 + 10 * np.sin(xs / 17.0)
-    sky[hill] = np.stack([40 + 0 * xs, 130 - ys * 0.5, 70 + 0 * xs], axis=2)[hill]
-    return Picture(np.clip(sky, 0, 255).astype(np.uint8), name="landscape")
+def row_title(name: str) -> str:
+    """A row's label: the class name in lowercase words ("ToggleSwitch" -> "toggle switch",
+    as the column headers are written)."""
+    return re.sub(r"(?<=[a-z])(?=[A-Z])", " ", name).lower()
 
 
-def _makers() -> list[tuple[str, Callable[[], Component]]]:
-    image = picture()
-    return [
-        ("Button", lambda: Button("Apply", size=(CELL_W, 46))),
-        ("Slider", lambda: Slider(0, 100, 65, step=5, size=(CELL_W, 28))),
-        ("Checkbox", lambda: Checkbox("Vertical sync", True)),
-        ("Selector", lambda: Selector(["Low", "Medium", "High", "Ultra"], 2,
-                                      size=(CELL_W, 44))),
-        ("ProgressBar", lambda: ProgressBar(0.42, show_text=True, size=(CELL_W, 18))),
-        ("Image", lambda: Image(image, size=(96, 54), scale_mode="fill")),
-    ]
+def _make(name: str) -> Component:
+    widget = CATALOG[name].make()
+    if name in STRETCH:
+        widget.size = (CELL_W, STRETCH[name])
+    return widget
 
 
 class Gallery:
@@ -72,13 +57,13 @@ class Gallery:
         for column, x in zip(COLUMNS, COLUMN_X, strict=True):
             header = self.labels.pack(Label(column, size=15))
             header.position = (x, TOP - 36)
-        for row, (name, make) in enumerate(_makers()):
-            label = self.labels.pack(Label(name, size=17))
+        for row, name in enumerate(ROWS):
+            label = self.labels.pack(Label(row_title(name), size=17))
             y = TOP + row * ROW_H
             label.position = (30, y + 10)
             for column, x in zip(COLUMNS, COLUMN_X, strict=True):
                 root = Container()
-                widget = make()
+                widget = _make(name)
                 widget.tooltip = f"{name}: {column}"
                 root.pack(widget)
                 width, height = widget.preferred_size
@@ -93,7 +78,8 @@ class Gallery:
                 self.cells[(name, column)] = widget
                 self.roots.append(root)
         # A tooltip shown over the focused slider, as a TooltipLayer draws it.
-        self.tips = TooltipLayer(self.roots[4], delay=0.5)
+        slider_root = self.cells[("Slider", "focused")].parent
+        self.tips = TooltipLayer(slider_root, delay=0.5)
         self.tips.show(self.cells[("Slider", "focused")])
 
     def handle_event(self, event: object) -> bool:

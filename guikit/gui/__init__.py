@@ -34,12 +34,14 @@ EXPORTS = {
     "Popup": "guikit.gui.popup",
     "PopupLayer": "guikit.gui.popup",
     "ProgressBar": "guikit.gui.progress_bar",
+    "Root": "guikit.gui.root",
     "ScrollView": "guikit.gui.scroll_view",
     "Selector": "guikit.gui.selector",
     "Slider": "guikit.gui.slider",
     "Spacer": "guikit.gui.spacer",
     "Tabs": "guikit.gui.tabs",
     "TextInput": "guikit.gui.text_input",
+    "ToggleSwitch": "guikit.gui.toggle_switch",
     "Tooltip": "guikit.gui.tooltip",
     "TooltipLayer": "guikit.gui.tooltip",
     "VBox": "guikit.gui.layout",
@@ -49,6 +51,10 @@ EXPORTS = {
 
 
 def __getattr__(name: str) -> Any:
+    if name == "CATALOG":  # not a widget: the table of them (guikit.gui.catalog)
+        value = importlib.import_module("guikit.gui.catalog").CATALOG
+        globals()[name] = value
+        return value
     module_name = EXPORTS.get(name)
     if module_name is None:
         raise AttributeError(f"module 'guikit.gui' has no attribute {name!r}")

@@ -5,15 +5,13 @@ from __future__ import annotations
 import enum
 from typing import TYPE_CHECKING
 
-from guikit.events import MouseButton, MouseButtonPressed, MouseButtonReleased
-from guikit.gui.component import Component
+from guikit.gui.kit.press import Pressable
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 
 if TYPE_CHECKING:
     from collections.abc import Callable
 
-    from guikit.events import Event
     from guikit.render.base import Renderer
     from guikit.text.font import Font
     from guikit.theme import ButtonSkins, Theme
@@ -37,7 +35,7 @@ def _text_size(value: int | None) -> int | None:
     return int(value)
 
 
-class Button(Component):
+class Button(Pressable):
     """A selectable button with centred text and a skin per state.
 
     Behaviour follows the book: `select()` shows SELECTED and `deselect()`
@@ -64,6 +62,8 @@ class Button(Component):
         font: a font that replaces the theme's button font.
         text_size: a text size in pixels that replaces the theme's.
     """
+
+    family = "value"
 
     style_section = "button"
     on_click = CallbackSlot()
@@ -93,11 +93,15 @@ class Button(Component):
         self.text = text
         self.on_click = on_click
         self._toggle = bool(toggle)
-        self._armed = False
         self.skins = skins
         self.font = font
         self.text_size = text_size
 
+
+    @classmethod
+    def example(cls) -> Button:
+        """A typical button."""
+        return cls("Apply")
     @property
     def is_selectable(self) -> bool:
         """Always True."""
@@ -140,49 +144,25 @@ class Button(Component):
 
     # -- book behaviour -------------------------------------------------------------------
 
-    def activate(self) -> None:
-        """Press: toggle buttons show PRESSED, the callback runs, others deactivate at once."""
-        super().activate()
-        if not self._is_active:
-            return  # refused: a packed button that cannot take focus
+    @property
+    def stays_active(self) -> bool:
+        """A toggle button latches (PRESSED) until deactivated."""
+        return self._toggle
+
+    def on_tap(self) -> None:
+        """Press: toggle buttons show PRESSED while `on_click` runs; others deactivate after
+        it (`guikit.gui.kit.Pressable`), also when it raises."""
         callback = self.on_click
-        try:
-            if callback is not None:
-                callback()
-        finally:
-            # Even when on_click raises: a button left active would take every event.
-            if not self._toggle:
-                self.deactivate()
+        if callback is not None:
+            callback()
 
-    # -- events ---------------------------------------------------------------------------
-
-    def on_removed(self) -> None:
-        """A press that armed the button ends with its tree."""
-        self._armed = False
-
-    def handle_event(self, event: Event) -> bool:
-        """A left press on the button arms it; the release over it clicks.
-
-        The root container captures the pointer for the pressed button, so the
-        release arrives here wherever it happens; only a release over the button
-        clicks. A click on a latched toggle button releases it instead.
-        """
-        if not isinstance(event, MouseButtonPressed | MouseButtonReleased):
-            return False
-        if event.button != MouseButton.LEFT:
-            return False
-        inside = self.contains_point(event.x, event.y)
-        if isinstance(event, MouseButtonPressed):
-            self._armed = inside
-            return inside
-        armed, self._armed = self._armed, False
-        if not (armed and inside):
-            return armed
+    def click(self) -> None:
+        """A mouse click (press and release over it) activates; on a latched toggle button
+        it releases the button instead."""
         if self._is_active and self._toggle:
             self.deactivate()
-        elif self.can_be_selected:
-            self.activate()
-        return True
+        else:
+            super().click()
 
     # -- layout ---------------------------------------------------------------------------
 

@@ -5,10 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from guikit.events import MouseButton, MouseButtonPressed, MouseButtonReleased
 from guikit.gui._glyphs import check_mark
-from guikit.gui.component import Component
-from guikit.gui.kit import skin_state
+from guikit.gui.kit import Pressable, skin_state
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font
@@ -17,7 +15,6 @@ from guikit.theme import Color, Skins, Style, fields
 if TYPE_CHECKING:
     from collections.abc import Callable
 
-    from guikit.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -57,7 +54,7 @@ class CheckboxStyle(Style):
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
 
 
-class Checkbox(Component):
+class Checkbox(Pressable):
     """A box that is checked or not, with a caption to its right.
 
     Return, Space, the gamepad's A or a click (press and release over it) toggles
@@ -77,7 +74,10 @@ class Checkbox(Component):
         TypeError: when `checked` is not a bool or `text` not a str.
     """
 
+    family = "value"
+
     style_section = "checkbox"
+    redraw_on_arm = True  # the box shows its pressed skin while the mouse holds it
     on_change = CallbackSlot()
     checked = Observable(False, convert=_checked, notify="_checked_changed",
                          doc="Whether the box is ticked.")
@@ -99,8 +99,12 @@ class Checkbox(Component):
         self.checked = checked
         self.tooltip = tooltip
         self.on_change = on_change
-        self._armed = False
 
+
+    @classmethod
+    def example(cls) -> Checkbox:
+        """A typical check box."""
+        return cls("Vertical sync", True)
     @property
     def is_selectable(self) -> bool:
         """Always True."""
@@ -115,40 +119,9 @@ class Checkbox(Component):
         if callback is not None:
             callback(value)
 
-    def activate(self) -> None:
-        """Accept (Return, Space, A) toggles; the box never stays active."""
-        super().activate()
-        if not self._is_active:
-            return  # refused: it cannot take focus
-        try:
-            self.toggle()
-        finally:
-            self.deactivate()  # even when on_change raises
-
-    def on_removed(self) -> None:
-        """A press that armed the box ends with its tree."""
-        self._set_armed(False)
-
-    def handle_event(self, event: Event) -> bool:
-        """A left press over the box or caption arms it; the release over it toggles."""
-        if not self._enabled or not isinstance(event, MouseButtonPressed | MouseButtonReleased):
-            return False
-        if event.button != MouseButton.LEFT:
-            return False
-        inside = self.contains_point(event.x, event.y)
-        if isinstance(event, MouseButtonPressed):
-            self._set_armed(inside)
-            return inside
-        armed = self._armed
-        self._set_armed(False)
-        if armed and inside:
-            self.toggle()
-        return armed
-
-    def _set_armed(self, value: bool) -> None:
-        if value != self._armed:
-            self._armed = value
-            self.invalidate()
+    def on_tap(self) -> None:
+        """A tap (a click on the box or caption, Return, Space, A) toggles it."""
+        self.toggle()
 
     def measure(self, theme: Theme) -> tuple[float, float]:
         """The box, the spacing and the caption side by side, plus the padding."""

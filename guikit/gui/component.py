@@ -25,7 +25,7 @@ import math
 import weakref
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping, Sequence
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar, Self
 
 from guikit.actions import DEFAULT_ACTIONS, UIActions
 from guikit.gui.properties import Observable, as_size, non_negative_size
@@ -88,6 +88,11 @@ class Component(ABC):
     style_section: ClassVar[str] = ""
     """The theme section the widget's style is read from ("" when it has none)."""
 
+    family: ClassVar[str] = "widget"
+    """The widget's group in `guikit.gui.CATALOG` (galleries draw one family each):
+    "value" (buttons and value widgets), "overlay" (widgets that open popups or pages),
+    "scroll", "text", "layout", or "widget"."""
+
     min_size = Observable((0.0, 0.0), convert=as_size, validate=non_negative_size,
                           layout=True, placement=True, redraw=False,
                           doc="The smallest (width, height) layout may give this component.")
@@ -137,6 +142,14 @@ class Component(ABC):
         self.align_self = None
         self.anchor = None
         self.anchor_offset = (0.0, 0.0)
+
+    @classmethod
+    def example(cls) -> Self:
+        """A typical instance, for `guikit.gui.CATALOG` (galleries, the fuzz, render tests).
+
+        `cls()` by default; a widget whose constructor needs arguments overrides this.
+        """
+        return cls()
 
     # -- copying is forbidden -------------------------------------------------------------
 

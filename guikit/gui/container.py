@@ -64,6 +64,8 @@ class Container(Component):
         enabled: a disabled container ignores every event.
     """
 
+    family = "layout"
+
     is_container = True
     sequential_navigation = True
     """Plain containers step through children in pack order; layout boxes by geometry."""

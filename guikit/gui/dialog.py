@@ -148,6 +148,8 @@ class Dialog(VBox):
         ValueError: when buttons is empty, holds a label twice, or cancel is not a button.
     """
 
+    family = "overlay"
+
     style_section = "dialog"
     on_choice = CallbackSlot()
 
@@ -181,6 +183,11 @@ class Dialog(VBox):
 
     # -- what it holds --------------------------------------------------------------------
 
+
+    @classmethod
+    def example(cls) -> Dialog:
+        """A typical dialog (closed)."""
+        return cls("Quit?", "Unsaved progress will be lost.", ("Quit", "Stay"))
     @property
     def title(self) -> str:
         """The heading."""

@@ -34,6 +34,7 @@ from guikit.gui.component import Component
 from guikit.gui.container import Container
 from guikit.gui.kit import (
     FittedObservable,
+    Pressable,
     action_of,
     checked_index,
     checked_options,
@@ -119,7 +120,7 @@ def place_list(anchor: tuple[float, float, float, float], width: float, row_heig
     return round(max(margin, x)), round(max(0.0, y)), width, height, rows
 
 
-class Dropdown(Component):
+class Dropdown(Pressable):
     """One of `options`, chosen from a list that opens over everything.
 
     Args:
@@ -136,6 +137,8 @@ class Dropdown(Component):
         TypeError: when options is not a sequence (or is a string), or index not an int.
         ValueError: when options is empty or index is out of range.
     """
+
+    family = "overlay"
 
     style_section = "dropdown"
     on_change = CallbackSlot()
@@ -154,9 +157,13 @@ class Dropdown(Component):
         self.index = index
         self.on_change = on_change
         self.tooltip = str(tooltip)
-        self._armed = False
         self._popup: Popup | None = None
 
+
+    @classmethod
+    def example(cls) -> Dropdown:
+        """A typical dropdown."""
+        return cls(["640 x 360", "1280 x 720", "1920 x 1080"], 1)
     def _fit_options(self, value: Any) -> tuple[Any, ...]:
         return checked_options(value)
 
@@ -242,32 +249,10 @@ class Dropdown(Component):
 
     # -- events ---------------------------------------------------------------------------
 
-    def activate(self) -> None:
-        """Open the list (Return, A, or a click on it)."""
-        super().activate()
-        if self._is_active:
-            self.deactivate()
-            self.open()
-
-    def on_removed(self) -> None:
-        """A press that armed it ends with its tree (its open list closes with the tree's
-        popups)."""
-        self._armed = False
-
-    def handle_event(self, event: Event) -> bool:
-        """A left press on it arms it; the release over it opens the list."""
-        if not isinstance(event, MouseButtonPressed | MouseButtonReleased):
-            return False
-        if event.button != MouseButton.LEFT or not enabled_in_tree(self):
-            return False
-        inside = self.contains_point(event.x, event.y)
-        if isinstance(event, MouseButtonPressed):
-            self._armed = inside
-            return inside
-        armed, self._armed = self._armed, False
-        if armed and inside and self.can_be_selected:
-            self.activate()
-        return armed
+    def on_tap(self) -> None:
+        """A tap (Return, A, or a click on it) opens the list."""
+        self.deactivate()
+        self.open()
 
     # -- layout and drawing ---------------------------------------------------------------
 

@@ -76,6 +76,21 @@ class ImageStyle(Style):
     disabled_tint: Color = fields.color("#8c8c8cb4")
 
 
+
+def example_picture() -> Picture:
+    """A small landscape (sky, sun and hills, 160 x 90) made in numpy, for examples."""
+    import numpy as np
+
+    h, w = 90, 160
+    ys, xs = np.mgrid[0:h, 0:w].astype(np.float32)
+    sky = np.stack([70 + ys, 120 + ys, 220 - ys * 0.3], axis=2)
+    sun = np.hypot(xs - 118, ys - 28) < 14
+    sky[sun] = (255, 214, 120)
+    hill = ys > 62 + 10 * np.sin(xs / 17.0)
+    sky[hill] = np.stack([40 + 0 * xs, 130 - ys * 0.5, 70 + 0 * xs], axis=2)[hill]
+    return Picture(np.clip(sky, 0, 255).astype(np.uint8), name="landscape")
+
+
 class Image(Component):
     """Shows a guikit Image scaled into its box by `scale_mode` (not focusable).
 
@@ -91,6 +106,8 @@ class Image(Component):
         TypeError: when `image` is not a guikit Image, or scale_mode not a str.
         ValueError: for an unknown scale_mode.
     """
+
+    family = "value"
 
     style_section = "image"
     image = Observable(None, convert=_picture, identity=True, layout=True,
@@ -108,6 +125,11 @@ class Image(Component):
         self.tint = tint
         self.tooltip = tooltip
 
+
+    @classmethod
+    def example(cls) -> Image:
+        """A typical picture: a small landscape made in numpy (no file needed)."""
+        return cls(example_picture(), size=(96, 54), scale_mode="fill")
     @property
     def is_selectable(self) -> bool:
         """Always False: an image only shows."""

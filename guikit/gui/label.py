@@ -32,6 +32,8 @@ class Label(Component):
         position: (x, y) relative to the parent.
     """
 
+    family = "text"
+
     style_section = "label"
     text = Observable("", convert=str, layout=True, doc="The text; setting it redraws the label.")
     font = Observable(None, identity=True, layout=True, doc="The font, or None for the theme's.")
@@ -53,6 +55,11 @@ class Label(Component):
         self.font = font
         self.color = color
 
+
+    @classmethod
+    def example(cls) -> Label:
+        """A typical label."""
+        return cls("Main Menu", size=24)
     @property
     def is_selectable(self) -> bool:
         """Always False."""

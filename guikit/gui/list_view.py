@@ -188,6 +188,8 @@ class ListView(Component):
         ValueError: row_height is not a finite number > 0, or the size is negative.
     """
 
+    family = "scroll"
+
     style_section = "list_view"
     on_select = CallbackSlot()
     on_activate = CallbackSlot()
@@ -228,6 +230,11 @@ class ListView(Component):
 
     # -- items ----------------------------------------------------------------------------
 
+
+    @classmethod
+    def example(cls) -> ListView:
+        """A typical list: 1,000 numbered rows."""
+        return cls([f"Row {index}" for index in range(1000)], row_height=28)
     @property
     def items(self) -> Sequence[Any]:
         """The items (a read-only view). Setting a new iterable replaces them: the

@@ -62,6 +62,8 @@ class Panel(VBox):
         **options: as for VBox (spacing, align, justify, size, anchor, ...).
     """
 
+    family = "layout"
+
     style_section = "panel"
     title = Observable("", convert=str, layout=True, doc="The title ('' for none).")
     panel_style = Observable(None, identity=True, layout=True,
@@ -74,6 +76,16 @@ class Panel(VBox):
         self.title = title
         self.panel_style = style
 
+
+    @classmethod
+    def example(cls) -> Panel:
+        """A typical panel: a title over two labels."""
+        from guikit.gui.label import Label
+
+        panel = cls("Options", spacing=8)
+        panel.pack(Label("Music"))
+        panel.pack(Label("Effects"))
+        return panel
     def _property_changed(self, name: str, value: Any) -> None:
         if name in ("title", "panel_style", "padding"):
             self.invalidate_background()

@@ -61,6 +61,8 @@ class ProgressBar(Component):
         ValueError: when value is NaN.
     """
 
+    family = "value"
+
     style_section = "progress_bar"
     value = Observable(0.0, convert=_fraction, doc="The fraction done, clamped to 0..1.")
     show_text = Observable(False, convert=bool, doc="Whether the percentage is drawn on it.")
@@ -74,6 +76,11 @@ class ProgressBar(Component):
         self.show_text = show_text
         self.tooltip = tooltip
 
+
+    @classmethod
+    def example(cls) -> ProgressBar:
+        """A typical progress bar."""
+        return cls(0.42, show_text=True)
     @property
     def is_selectable(self) -> bool:
         """Always False: a progress bar only shows."""

@@ -111,6 +111,8 @@ class ScrollView(Container):
         ValueError: when content is already packed elsewhere or size is negative.
     """
 
+    family = "scroll"
+
     style_section = "scroll_view"
     sequential_navigation = False
     on_scroll = CallbackSlot()
@@ -136,6 +138,17 @@ class ScrollView(Container):
 
     # -- the content ----------------------------------------------------------------------
 
+
+    @classmethod
+    def example(cls) -> ScrollView:
+        """A typical scroll view: a column of 20 labels through a 240 x 160 window."""
+        from guikit.gui.label import Label
+        from guikit.gui.layout import VBox
+
+        column = VBox(spacing=6)
+        for index in range(20):
+            column.pack(Label(f"Line {index}"))
+        return cls(column, size=(240, 160))
     @property
     def content(self) -> Component:
         """The scrolled component; setting another replaces it (scrolled to the top).

@@ -69,6 +69,8 @@ class Selector(Component):
         TypeError: when options is not a sequence (a str is not one) or index not an int.
     """
 
+    family = "value"
+
     style_section = "selector"
     on_change = CallbackSlot()
     options = FittedObservable((), fit="_fit_options", layout=True, notify="_options_changed",
@@ -99,6 +101,11 @@ class Selector(Component):
         self.on_change = on_change
         self._armed: int = 0  # -1, +1: the arrow a left press went down on
 
+
+    @classmethod
+    def example(cls) -> Selector:
+        """A typical selector."""
+        return cls(["Low", "Medium", "High", "Ultra"], 2)
     @property
     def is_selectable(self) -> bool:
         """Always True."""

@@ -92,6 +92,8 @@ class Slider(Component):
         ValueError: for minimum > maximum, a negative step, NaN or infinity.
     """
 
+    family = "value"
+
     style_section = "slider"
     on_change = CallbackSlot()
     minimum = FittedObservable(0.0, fit="_fit_minimum", notify="_refit",
@@ -129,6 +131,11 @@ class Slider(Component):
         self._dragging = False
         self._grab = 0.0  # pointer x minus the thumb's centre when the drag began
 
+
+    @classmethod
+    def example(cls) -> Slider:
+        """A typical slider."""
+        return cls(0, 100, 65, step=5)
     @property
     def is_selectable(self) -> bool:
         """Always True (a disabled slider is still not focusable: `can_be_selected`)."""

@@ -20,6 +20,8 @@ class Spacer(Component):
         expand: share of the box's spare room along its axis (0: only the fixed size).
     """
 
+    family = "layout"
+
     def __init__(self, width: float = 0.0, height: float = 0.0, *, expand: float = 0.0) -> None:
         super().__init__(size=(width, height))
         self.expand = expand

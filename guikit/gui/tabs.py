@@ -217,6 +217,8 @@ class Tabs(VBox):
             range.
     """
 
+    family = "overlay"
+
     style_section = "tabs"
     on_change = CallbackSlot()
 
@@ -231,6 +233,13 @@ class Tabs(VBox):
         self.pack(self._page_list[index][1], expand=1)
         self.on_change = on_change
 
+
+    @classmethod
+    def example(cls) -> Tabs:
+        """Typical tabs: two pages of a label each."""
+        from guikit.gui.label import Label
+
+        return cls([("Video", Label("Resolution")), ("Audio", Label("Volume"))])
     @property
     def titles(self) -> tuple[str, ...]:
         """The tab titles, left to right."""

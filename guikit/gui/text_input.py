@@ -154,6 +154,8 @@ class TextInput(Component):
         ValueError: for a negative max_length.
     """
 
+    family = "text"
+
     accepts_text: ClassVar[bool] = True
     style_section: ClassVar[str] = "text_input"
 
@@ -205,6 +207,11 @@ class TextInput(Component):
         self._started_on: weakref.ref[text_service.TextService] | None = None
         self.double_click_seconds = DOUBLE_CLICK_SECONDS
 
+
+    @classmethod
+    def example(cls) -> TextInput:
+        """A typical text field."""
+        return cls("Player", placeholder="Your name")
     @property
     def is_selectable(self) -> bool:
         """Always True: fields take focus."""

@@ -70,6 +70,8 @@ class Tooltip(Component):
         text: what it says (newlines start new lines).
     """
 
+    family = "text"
+
     style_section = "tooltip"
     text = Observable("", convert=str, layout=True, doc="What the bubble says.")
     max_width = Observable(math.inf, convert=float, layout=True,
@@ -80,6 +82,11 @@ class Tooltip(Component):
         self.text = text
         self.max_width = math.inf
 
+
+    @classmethod
+    def example(cls) -> Tooltip:
+        """A typical bubble."""
+        return cls("Starts a new game")
     def shown_text(self, style: TooltipStyle) -> str:
         """The text as drawn: wrapped at words to fit `max_width` less the padding."""
         room = self._max_width - 2 * style.padding[0]

@@ -1,4 +1,36 @@
-"""The widget kit: what a widget is built from (see docs/gui.md, "Writing a widget")."""
+"""The widget kit: what a widget is made of, public and documented.
+
+A widget is one module: a `Component` subclass (this kit's `Pressable` for one that
+acts once per tap), its style (a `guikit.theme.Style` dataclass whose fields read
+the theme, with palette roles as colour defaults so it matches every theme), and
+its drawing with the helpers here. docs/gui.md ("Writing a widget") builds a
+ToggleSwitch from them.
+
+Behaviour:
+    Pressable: press-arms, release-taps, Return / Space / A tap once; `on_tap` is
+        what a tap does; never left active by a raising callback.
+
+Drawing:
+    draw_box(renderer, rect, fill, border=, border_width=, radius=, fill_bottom=):
+        a rounded box in theme colours (drawn once per look, then 9-sliced).
+    draw_chevron(renderer, center, size, color, pointing=): a small solid triangle.
+    skin_state(widget, pressed=): the skin name a focusable widget shows:
+        "pressed", "selected" (focused or hovered) or "normal".
+    split_lines(text, width, measure): text wrapped at words.
+
+Values:
+    FittedObservable: an `Observable` whose value goes through a method of the widget
+        first (a slider clamps and snaps into its range).
+    real(value, name), whole(value, name): a finite float / an int, or a TypeError or
+        ValueError naming `name` and the value.
+    checked_index(value, count, name), checked_options(values, name),
+    checked_labels(values, name): an index into `count` items, a non-empty sequence,
+        a non-empty sequence of strings.
+
+Tree:
+    action_of(widget, event): the UI action an event means in the widget's tree.
+    enabled_in_tree(widget): the widget and every container above it are enabled.
+"""
 
 from __future__ import annotations
 
@@ -11,8 +43,21 @@ from guikit.gui.kit.choices import (
     enabled_in_tree,
     split_lines,
 )
+from guikit.gui.kit.press import Pressable
 from guikit.gui.kit.values import FittedObservable, draw_box, real, skin_state, whole
 
-__all__ = ["FittedObservable", "action_of", "checked_index", "checked_labels",
-           "checked_options", "draw_box", "draw_chevron", "enabled_in_tree", "real",
-           "skin_state", "split_lines", "whole"]
+__all__ = [
+    "FittedObservable",
+    "Pressable",
+    "action_of",
+    "checked_index",
+    "checked_labels",
+    "checked_options",
+    "draw_box",
+    "draw_chevron",
+    "enabled_in_tree",
+    "real",
+    "skin_state",
+    "split_lines",
+    "whole",
+]

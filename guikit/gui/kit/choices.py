@@ -1,4 +1,5 @@
-"""What Dropdown, Dialog and Tabs share: UI actions, checked arguments, boxes and arrows."""
+"""What widgets with choices share (Dropdown, Dialog, Tabs): UI actions, checked options,
+indices and labels, arrows, and text wrapped at words."""
 
 from __future__ import annotations
 
@@ -6,28 +7,11 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 from guikit.actions import UIAction
-from guikit.gui.properties import Observable
-from guikit.theme.raster import cached_box
 
 if TYPE_CHECKING:
     from guikit.gui.component import Component
     from guikit.render.base import Renderer
     from guikit.theme import Color
-
-
-class FittedObservable(Observable[Any]):
-    """An Observable whose assigned value goes through `obj.<fit>(value)` first.
-
-    The fit sees the widget (the number of options), which `convert` cannot; an equal
-    result still changes nothing and notifies nobody.
-    """
-
-    def __init__(self, default: Any = None, *, fit: str, **options: Any) -> None:
-        super().__init__(default, **options)
-        self.fit = fit
-
-    def __set__(self, obj: Any, value: Any) -> None:
-        super().__set__(obj, getattr(obj, self.fit)(value))
 
 
 def action_of(widget: Component, event: object) -> UIAction | None:
@@ -92,18 +76,6 @@ def checked_labels(values: Any, name: str) -> tuple[str, ...]:
     return labels
 
 
-def draw_box(renderer: Renderer, rect: tuple[float, float, float, float], fill: Color, *,
-             border: Color | None = None, border_width: int = 0, radius: int = 4) -> None:
-    """A rounded box in theme colours (drawn once per look, then 9-sliced to `rect`)."""
-    width, height = rect[2], rect[3]
-    if width <= 0 or height <= 0:
-        return
-    radius = max(0, min(radius, int(min(width, height) // 2)))
-    image, margins = cached_box(fill, None, border, border_width if border else 0, radius,
-                                None, 0, 0.0)
-    renderer.nine_slice(image, rect, margins)
-
-
 def draw_chevron(renderer: Renderer, center: tuple[float, float], size: int, color: Color, *,
                  pointing: str = "down") -> None:
     """A small solid triangle, as pixel rows (the same in every renderer)."""
@@ -134,5 +106,5 @@ def split_lines(text: str, width: float, measure: Any) -> list[str]:
     return lines
 
 
-__all__ = ["FittedObservable", "action_of", "checked_index", "checked_labels",
-           "checked_options", "draw_box", "draw_chevron", "enabled_in_tree", "split_lines"]
+__all__ = ["action_of", "checked_index", "checked_labels", "checked_options", "draw_chevron",
+           "enabled_in_tree", "split_lines"]

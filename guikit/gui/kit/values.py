@@ -1,8 +1,5 @@
-"""What the value widgets (Slider, Checkbox, Selector, ProgressBar, Image) share.
-
-Checked numbers, an Observable whose value the widget fits first (a slider clamps and
-snaps), the skin state a widget draws, and rounded boxes drawn from theme colours.
-"""
+"""Checked numbers, an Observable whose value the widget fits first (a slider clamps and
+snaps), the skin state a focusable widget draws, and rounded boxes in theme colours."""
 
 from __future__ import annotations
 
