@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 import os
 import subprocess
 import sys
@@ -72,3 +73,55 @@ def test_library_modules_need_no_gl(module):
                         "print([m for m in ('sdl2','pygame','OpenGL') if m in sys.modules])")
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip() == "[]"
+
+
+# -- the public API as type checkers see it -------------------------------------------------
+
+
+def _type_checking_imports(path: Path) -> dict[str, str]:
+    """name -> module of every `from m import name` under `if TYPE_CHECKING:`."""
+    tree = ast.parse(path.read_text())
+    found: dict[str, str] = {}
+    for node in tree.body:
+        if isinstance(node, ast.If) and isinstance(node.test, ast.Name) \
+                and node.test.id == "TYPE_CHECKING":
+            for item in node.body:
+                if isinstance(item, ast.ImportFrom):
+                    for alias in item.names:
+                        found[alias.asname or alias.name] = item.module or ""
+    return found
+
+
+def _literal_all(path: Path) -> list[str]:
+    tree = ast.parse(path.read_text())
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and any(
+                isinstance(t, ast.Name) and t.id == "__all__" for t in node.targets):
+            return list(ast.literal_eval(node.value))
+    raise AssertionError(f"{path} has no literal __all__")
+
+
+def test_the_lazy_widget_exports_are_declared_for_type_checkers():
+    from guikit.gui import EXPORTS
+
+    init = ROOT / "guikit" / "gui" / "__init__.py"
+    declared = _type_checking_imports(init)
+    assert {name: module for name, module in declared.items() if name != "CATALOG"} == EXPORTS
+    names = _literal_all(init)
+    assert sorted(names) == sorted([*EXPORTS, "CATALOG", "EXPORTS"])
+    assert len(set(names)) == len(names)
+
+
+def test_guikit_declares_its_own_exports_and_every_widget_for_type_checkers():
+    import guikit
+    from guikit import gui
+
+    init = ROOT / "guikit" / "__init__.py"
+    declared = _type_checking_imports(init)
+    own = {name: module for name, module in guikit._OWN_EXPORTS.items()}
+    assert {name: module for name, module in declared.items() if name != "*"} == own
+    assert declared.get("*") == "guikit.gui", "the widgets come from guikit.gui's __all__"
+    assert guikit.__all__ == [*_literal_all(init), *gui.__all__]
+    assert sorted(_literal_all(init)) == sorted([*own, "__version__"])
+    for name in guikit.__all__:
+        assert getattr(guikit, name) is not None

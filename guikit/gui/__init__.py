@@ -10,7 +10,36 @@ plus one line here (guikit's own lazy exports are built from this table).
 from __future__ import annotations
 
 import importlib
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    # What type checkers see: the same names as EXPORTS (tests/test_foundation_package.py
+    # keeps the two equal); at run time each is imported on first use.
+    from guikit.gui.button import Button, ButtonState
+    from guikit.gui.catalog import CATALOG
+    from guikit.gui.checkbox import Checkbox
+    from guikit.gui.component import Component
+    from guikit.gui.container import Container, NavigationKeys
+    from guikit.gui.dialog import Dialog
+    from guikit.gui.dropdown import Dropdown
+    from guikit.gui.image import Image
+    from guikit.gui.label import Label
+    from guikit.gui.layout import Grid, HBox, LayoutBox, VBox
+    from guikit.gui.list_view import ListView
+    from guikit.gui.panel import Panel, PanelStyle
+    from guikit.gui.popup import Popup, PopupLayer
+    from guikit.gui.progress_bar import ProgressBar
+    from guikit.gui.properties import Observable
+    from guikit.gui.root import Root
+    from guikit.gui.scroll_view import ScrollView
+    from guikit.gui.selector import Selector
+    from guikit.gui.slider import Slider
+    from guikit.gui.spacer import Spacer
+    from guikit.gui.tabs import Tabs
+    from guikit.gui.text_input import TextInput
+    from guikit.gui.toggle_switch import ToggleSwitch
+    from guikit.gui.tooltip import Tooltip, TooltipLayer
+    from guikit.gui.weak import CallbackSlot, weak_callback
 
 EXPORTS = {
     "Button": "guikit.gui.button",
@@ -64,7 +93,43 @@ def __getattr__(name: str) -> Any:
 
 
 def __dir__() -> list[str]:
-    return sorted([*globals(), *EXPORTS])
+    return sorted({*globals(), *EXPORTS, "CATALOG"})
 
 
-__all__ = sorted(EXPORTS)
+__all__ = [
+    "CATALOG",
+    "EXPORTS",
+    "Button",
+    "ButtonState",
+    "CallbackSlot",
+    "Checkbox",
+    "Component",
+    "Container",
+    "Dialog",
+    "Dropdown",
+    "Grid",
+    "HBox",
+    "Image",
+    "Label",
+    "LayoutBox",
+    "ListView",
+    "NavigationKeys",
+    "Observable",
+    "Panel",
+    "PanelStyle",
+    "Popup",
+    "PopupLayer",
+    "ProgressBar",
+    "Root",
+    "ScrollView",
+    "Selector",
+    "Slider",
+    "Spacer",
+    "Tabs",
+    "TextInput",
+    "ToggleSwitch",
+    "Tooltip",
+    "TooltipLayer",
+    "VBox",
+    "weak_callback",
+]

@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 from guikit.gui.kit.press import Pressable
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
+from guikit.theme import ButtonStyle
 
 if TYPE_CHECKING:
     from collections.abc import Callable
@@ -35,7 +36,7 @@ def _text_size(value: int | None) -> int | None:
     return int(value)
 
 
-class Button(Pressable):
+class Button(Pressable[ButtonStyle]):
     """A selectable button with centred text and a skin per state.
 
     Behaviour follows the book: `select()` shows SELECTED and `deselect()`
@@ -68,12 +69,17 @@ class Button(Pressable):
     style_section = "button"
     on_click = CallbackSlot()
     text = Observable("", convert=str, layout=True, doc="The caption.")
-    skins = Observable(None, identity=True,
-                       doc="Per-button skins replacing the theme's, or None to use the theme.")
-    font = Observable(None, identity=True, layout=True,
-                      doc="A font replacing the theme's button font, or None.")
+    skins: Observable[ButtonSkins | None] = Observable(
+        None, identity=True, doc="Per-button skins replacing the theme's, or None (the theme's).")
+    font: Observable[Font | None] = Observable(
+        None, identity=True, layout=True, doc="A font replacing the theme's button font, or None.")
     text_size = Observable(None, convert=_text_size, layout=True,
                            doc="A text size replacing the theme's, or None.")
+    # The values behind the Observables, which the widget reads directly.
+    _text: str
+    _skins: ButtonSkins | None
+    _font: Font | None
+    _text_size: int | None
 
     def __init__(
         self,

@@ -54,7 +54,7 @@ class CheckboxStyle(Style):
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
 
 
-class Checkbox(Pressable):
+class Checkbox(Pressable[CheckboxStyle]):
     """A box that is checked or not, with a caption to its right.
 
     Return, Space, the gamepad's A or a click (press and release over it) toggles
@@ -83,6 +83,10 @@ class Checkbox(Pressable):
                          doc="Whether the box is ticked.")
     text = Observable("", convert=_text, layout=True, doc="The caption.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # The values behind the Observables, which the widget reads directly.
+    _checked: bool
+    _text: str
+    _tooltip: str
 
     def __init__(
         self,

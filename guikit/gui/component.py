@@ -25,7 +25,7 @@ import math
 import weakref
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping, Sequence
-from typing import TYPE_CHECKING, Any, ClassVar, Self
+from typing import TYPE_CHECKING, Any, ClassVar, Generic, Self, TypeVar
 
 from guikit.actions import DEFAULT_ACTIONS, UIActions
 from guikit.gui.properties import Observable, as_size, non_negative_size
@@ -36,7 +36,10 @@ if TYPE_CHECKING:
     from guikit.gui.container import Container
     from guikit.gui.root import Root
     from guikit.render.base import Renderer
-    from guikit.theme import Theme
+    from guikit.theme import Style, Theme
+
+StyleT = TypeVar("StyleT", bound="Style", covariant=True)
+"""The style type a widget class reads from the theme (`Component.style`)."""
 
 FOCUS_DIRECTIONS = ("up", "down", "left", "right", "next", "previous")
 """The keys of `Component.focus_neighbors`."""
@@ -64,7 +67,7 @@ def _expand(value: float) -> float:
     return number
 
 
-class Component(ABC):
+class Component(ABC, Generic[StyleT]):
     """A widget: selectable or not, positioned relative to its parent, drawn through a Renderer.
 
     Components cannot be copied (the book's NonCopyable): a copy would share
@@ -101,14 +104,22 @@ class Component(ABC):
                           doc="The largest (width, height) layout may give this component.")
     expand = Observable(0.0, convert=_expand, placement=True, redraw=False,
                         doc="Share of a layout box's spare room along its axis (0: none).")
-    align_self = Observable(None, placement=True, redraw=False,
-                            doc="This child's own cross-axis alignment in a layout box "
-                                "(None: the box's `align`).")
-    anchor = Observable(None, convert=_anchor, placement=True, redraw=False,
-                        doc="Where the parent (or the window, for a root) places this "
-                            "component: one of ANCHORS, or None for its own position.")
+    align_self: Observable[str | None] = Observable(
+        None, placement=True, redraw=False,
+        doc="This child's own cross-axis alignment in a layout box (None: the box's `align`).")
+    anchor: Observable[str | None] = Observable(
+        None, convert=_anchor, placement=True, redraw=False,
+        doc="Where the parent (or the window, for a root) places this component: one of "
+            "ANCHORS, or None for its own position.")
     anchor_offset = Observable((0.0, 0.0), convert=as_size, placement=True, redraw=False,
                                doc="(dx, dy) added to the anchored position.")
+    # The values behind the Observables, which layout reads directly.
+    _min_size: tuple[float, float]
+    _max_size: tuple[float, float]
+    _expand: float
+    _align_self: str | None
+    _anchor: str | None
+    _anchor_offset: tuple[float, float]
 
     def __init__(
         self,
@@ -305,12 +316,6 @@ class Component(ABC):
                 live[direction] = target
         return live
 
-    def focus_neighbor(self, direction: str) -> Component | None:
-        """The explicit neighbour for `direction` ("up", ..., "previous"), or None (also
-        once it is gone)."""
-        ref = self._neighbors.get(direction)
-        return None if ref is None else ref()
-
     @focus_neighbors.setter
     def focus_neighbors(self, value: Mapping[str, Component]) -> None:
         neighbors: dict[str, Callable[[], Component | None]] = {}
@@ -324,6 +329,12 @@ class Component(ABC):
             neighbors[direction] = weakref.ref(target)
         self._neighbors = neighbors
 
+    def focus_neighbor(self, direction: str) -> Component | None:
+        """The explicit neighbour for `direction` ("up", ..., "previous"), or None (also
+        once it is gone)."""
+        ref = self._neighbors.get(direction)
+        return None if ref is None else ref()
+
     # -- tree -----------------------------------------------------------------------------
 
     @property
@@ -335,7 +346,7 @@ class Component(ABC):
     def _set_parent(self, parent: Container | None) -> None:
         self._parent_ref = None if parent is None else weakref.ref(parent)
 
-    def on_removed(self) -> None:  # noqa: B027 - an optional hook, empty on purpose
+    def on_removed(self) -> None:
         """Hook: this component left its tree (it, or a container above it, was removed).
 
         End whatever waits for the pointer or a release here (a press that armed a
@@ -375,9 +386,9 @@ class Component(ABC):
         node: Component | None = self
         top: Component = self
         while node is not None:
-            own = node.__dict__.get("_actions")
+            own: UIActions | None = node.__dict__.get("_actions")
             if own is not None:
-                return own  # type: ignore[no-any-return]
+                return own
             top = node
             node = node.parent
         root = top._tree_root()
@@ -430,7 +441,7 @@ class Component(ABC):
         if preference_changed:
             self.invalidate_layout()
 
-    def _on_resized(self) -> None:  # noqa: B027 - an optional hook, empty on purpose
+    def _on_resized(self) -> None:
         """Hook: the size changed (containers re-arrange their children)."""
 
     def _apply_rect(self, x: float, y: float, width: float, height: float) -> None:
@@ -504,12 +515,11 @@ class Component(ABC):
 
         return Theme.default()
 
-    def style(self, theme: Theme) -> Any:
-        """This widget's style in `theme` (its `style_section`)."""
-        lookup = getattr(theme, "style_for", None)
-        if lookup is not None:
-            return lookup(self)
-        return getattr(theme, self.style_section)
+    def style(self, theme: Theme) -> StyleT:
+        """This widget's style in `theme` (its `style_section`), typed as the style type the
+        class names: ``class Slider(Component[SliderStyle])``."""
+        style: StyleT = theme.style_for(self)
+        return style
 
     def invalidate_layout(self) -> None:
         """The preferred size may have changed: re-measure, and let the parent re-arrange

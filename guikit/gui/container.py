@@ -34,6 +34,7 @@ from guikit.gui import navigation
 from guikit.gui.component import Component
 from guikit.gui.navigation import DEFAULT_KEYS, NavigationKeys
 from guikit.gui.root import Root
+from guikit.theme.style import Style
 
 if TYPE_CHECKING:
     from guikit.backends.text_service import TextService
@@ -42,14 +43,15 @@ if TYPE_CHECKING:
     from guikit.render.base import DrawList, Renderer
     from guikit.theme import Theme
 
-C = TypeVar("C", bound=Component)
+ComponentT = TypeVar("ComponentT", bound=Component)
+"""Any Component type: `pack` returns the component with the type it was given."""
 
 MAX_DEPTH = 160
 """The deepest a tree may nest (components above the deepest one). Deeper trees would
 exhaust Python's recursion limit in layout and drawing, so `pack` refuses them."""
 
 
-class Container(Component):
+class Container(Component[Style]):
     """Holds children, moves the focus between them and routes events.
 
     Args:
@@ -226,7 +228,7 @@ class Container(Component):
     def __iter__(self) -> Iterator[Component]:
         return iter(tuple(self._children))
 
-    def pack(self, component: C) -> C:
+    def pack(self, component: ComponentT) -> ComponentT:
         """Add a child; focus it when nothing is focused yet and it can take focus.
 
         Args:

@@ -84,6 +84,7 @@ class _TextBlock(Component):
     """The title or the message: text wrapped to the style's width."""
 
     text = Observable("", convert=str, layout=True)
+    _text: str  # the value behind `text`
 
     def __init__(self, text: str, role: str) -> None:
         super().__init__()
@@ -152,6 +153,11 @@ class Dialog(VBox):
 
     style_section = "dialog"
     on_choice = CallbackSlot()
+
+
+    def style(self, theme: Theme) -> DialogStyle:
+        """This dialog's style in `theme` (its `style_section`)."""
+        return theme.style_for(self, DialogStyle)
 
     def __init__(self, title: str, text: str, buttons: Sequence[str] = ("OK",), *,
                  on_choice: Callable[[str], object] | None = None,

@@ -120,7 +120,7 @@ def place_list(anchor: tuple[float, float, float, float], width: float, row_heig
     return round(max(margin, x)), round(max(0.0, y)), width, height, rows
 
 
-class Dropdown(Pressable):
+class Dropdown(Pressable[DropdownStyle]):
     """One of `options`, chosen from a list that opens over everything.
 
     Args:
@@ -142,10 +142,15 @@ class Dropdown(Pressable):
 
     style_section = "dropdown"
     on_change = CallbackSlot()
-    options = FittedObservable((), fit="_fit_options", layout=True,
-                               notify="_options_changed", doc="The choices (a tuple).")
-    index = FittedObservable(0, fit="_fit_index", notify="_index_changed",
-                             doc="The chosen option's index (ValueError out of range).")
+    options: FittedObservable[tuple[Any, ...]] = FittedObservable(
+        (), fit="_fit_options", layout=True, notify="_options_changed",
+        doc="The choices (a tuple).")
+    index: FittedObservable[int] = FittedObservable(
+        0, fit="_fit_index", notify="_index_changed",
+        doc="The chosen option's index (ValueError out of range).")
+    # The values behind the Observables, which the widget reads directly.
+    _options: tuple[Any, ...]
+    _index: int
 
     def __init__(self, options: Sequence[Any], index: int = 0, *,
                  on_change: Callable[[Any], object] | None = None,

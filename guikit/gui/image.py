@@ -91,7 +91,7 @@ def example_picture() -> Picture:
     return Picture(np.clip(sky, 0, 255).astype(np.uint8), name="landscape")
 
 
-class Image(Component):
+class Image(Component[ImageStyle]):
     """Shows a guikit Image scaled into its box by `scale_mode` (not focusable).
 
     Args:
@@ -110,11 +110,16 @@ class Image(Component):
     family = "value"
 
     style_section = "image"
-    image = Observable(None, convert=_picture, identity=True, layout=True,
-                       doc="The picture shown.")
+    image = Observable(convert=_picture, identity=True, layout=True, doc="The picture shown.")
     scale_mode = Observable("fit", convert=_scale_mode, doc="'fit', 'fill' or 'stretch'.")
-    tint = Observable((1.0, 1.0, 1.0, 1.0), convert=tuple, doc="Multiplies the colours.")
+    tint: Observable[Color] = Observable(
+        (1.0, 1.0, 1.0, 1.0), convert=tuple, doc="Multiplies the colours.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # The values behind the Observables, which the widget reads directly.
+    _image: Picture
+    _scale_mode: str
+    _tint: Color
+    _tooltip: str
 
     def __init__(self, image: Picture, *, size: tuple[float, float] | None = None,
                  scale_mode: str = "fit", tint: Color = (1.0, 1.0, 1.0, 1.0),
@@ -147,9 +152,12 @@ class Image(Component):
         if style.background is not None:
             renderer.fill_rect(box, style.background)
         target, source = placement(self._scale_mode, self._image.size, box)
-        tint = self._tint if self._enabled else tuple(
-            a * b for a, b in zip(self._tint, style.disabled_tint, strict=True))
-        renderer.image(self._image, target, source=source, tint=tint)  # type: ignore[arg-type]
+        if self._enabled:
+            tint = self._tint
+        else:
+            (r, g, b, a), (dr, dg, db, da) = self._tint, style.disabled_tint
+            tint = (r * dr, g * dg, b * db, a * da)
+        renderer.image(self._image, target, source=source, tint=tint)
 
     def __repr__(self) -> str:
         return f"<Image {self._image.name} {self._scale_mode}>"

@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING
 
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
+from guikit.theme import LabelStyle
 
 if TYPE_CHECKING:
     from guikit.render.base import Renderer
@@ -19,7 +20,7 @@ def _text_size(value: int) -> int:
     return int(value)
 
 
-class Label(Component):
+class Label(Component[LabelStyle]):
     """Text drawn at its position; not selectable.
 
     Args:
@@ -36,9 +37,16 @@ class Label(Component):
 
     style_section = "label"
     text = Observable("", convert=str, layout=True, doc="The text; setting it redraws the label.")
-    font = Observable(None, identity=True, layout=True, doc="The font, or None for the theme's.")
+    font: Observable[Font | None] = Observable(
+        None, identity=True, layout=True, doc="The font, or None for the theme's.")
     text_size = Observable(16, convert=_text_size, layout=True, doc="Text size in pixels.")
-    color = Observable(None, doc="The text colour, or None for the theme's.")
+    color: Observable[Color | None] = Observable(
+        None, doc="The text colour, or None for the theme's.")
+    # The values behind the Observables, which the widget reads directly.
+    _text: str
+    _font: Font | None
+    _text_size: int
+    _color: Color | None
 
     def __init__(
         self,

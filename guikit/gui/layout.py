@@ -19,14 +19,16 @@ Directional navigation in these boxes is geometric (see `guikit.gui.focus`).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from guikit.gui.component import Component
-from guikit.gui.container import DEFAULT_KEYS, Container, NavigationKeys
+from guikit.gui.container import DEFAULT_KEYS, ComponentT, Container, NavigationKeys
 from guikit.gui.properties import Observable
 
 if TYPE_CHECKING:
+    from guikit.actions import UIActions
     from guikit.theme import Theme
+
 
 ALIGNS = ("start", "center", "end", "stretch")
 JUSTIFIES = ("start", "center", "end")
@@ -59,7 +61,7 @@ def _insets(value: float | tuple[float, ...]) -> Insets:
     if len(values) != 4 or not all(v >= 0 for v in values):
         raise ValueError(f"padding must be a number, (x, y) or (left, top, right, bottom), "
                          f"none negative; got {value!r}")
-    return values  # type: ignore[return-value]
+    return values[0], values[1], values[2], values[3]
 
 
 def _spacing(value: float) -> float:
@@ -105,6 +107,11 @@ class LayoutBox(Container):
                        doc="Cross-axis alignment of the children.")
     justify = Observable("start", convert=_justify, layout=True, redraw=False,
                          doc="Where the children sit along the axis when there is room.")
+    # The values behind the Observables, which layout reads directly.
+    _spacing: float
+    _padding: Insets
+    _align: str
+    _justify: str
 
     def __init__(
         self,
@@ -118,12 +125,12 @@ class LayoutBox(Container):
         anchor_offset: tuple[float, float] = (0.0, 0.0),
         position: tuple[float, float] = (0.0, 0.0),
         keys: NavigationKeys = DEFAULT_KEYS,
-        actions: object = None,
+        actions: UIActions | None = None,
         theme: Theme | None = None,
         visible: bool = True,
         enabled: bool = True,
     ) -> None:
-        super().__init__(position=position, size=size, keys=keys, actions=actions,  # type: ignore[arg-type]
+        super().__init__(position=position, size=size, keys=keys, actions=actions,
                          theme=theme, visible=visible, enabled=enabled)
         self.spacing = spacing
         self.padding = padding
@@ -132,8 +139,8 @@ class LayoutBox(Container):
         self.anchor = anchor
         self.anchor_offset = anchor_offset
 
-    def pack(self, component: Component, *, expand: float | None = None,  # type: ignore[override]
-             align: str | None = None) -> Component:
+    def pack(self, component: ComponentT, *, expand: float | None = None,
+             align: str | None = None) -> ComponentT:
         """Add a child, optionally with its layout options.
 
         Args:
@@ -267,19 +274,23 @@ class Grid(LayoutBox):
         others: as for LayoutBox.
     """
 
-    spacing = Observable((0.0, 0.0), convert=_gap_pair, layout=True,
+    # A Grid's spacing is a pair where a stack's is one number: the one name keeps the one
+    # idea (the pixels between children), so the type differs from LayoutBox's.
+    spacing = Observable((0.0, 0.0), convert=_gap_pair, layout=True,  # type: ignore[assignment]
                          redraw=False, doc="(across, down) pixels between cells.")
 
     def __init__(self, columns: int = 2, *, spacing: float | tuple[float, float] = 0.0,
-                 **options: object) -> None:
+                 **options: Any) -> None:
         if not isinstance(columns, int) or columns < 1:
             raise ValueError(f"a Grid needs columns >= 1, got {columns!r}")
         self._columns = columns
-        super().__init__(spacing=spacing, **options)  # type: ignore[arg-type]
+        super().__init__(**options)
+        self.spacing = spacing  # a pair here (LayoutBox takes one number)
 
     @property
     def _gap(self) -> tuple[float, float]:
-        return self._spacing  # type: ignore[return-value]
+        gap: tuple[float, float] = self.__dict__["_spacing"]
+        return gap
 
     @property
     def columns(self) -> int:

@@ -127,6 +127,9 @@ class ListRow(Component):
     text = Observable("", convert=str, doc="The row's text.")
     tone = Observable("normal", convert=str,
                       doc='"normal", "selected" (the focused list\'s selection) or "disabled".')
+    # The values behind the Observables, which the row reads directly.
+    _text: str
+    _tone: str
 
     def __init__(self, owner: ListView, text: str = "") -> None:
         super().__init__()
@@ -167,7 +170,7 @@ class _Rows(Container):
             owner.invalidate()
 
 
-class ListView(Component):
+class ListView(Component[ListViewStyle]):
     """A scrolling list showing `items`, only the visible ones as row widgets.
 
     Args:
@@ -427,12 +430,10 @@ class ListView(Component):
                 self._spare.append(row)
         width = self._row_width()
         for index in wanted:
-            row = self._rows.get(index)
-            if row is None:
-                row = self._new_row(index)
-                self._rows[index] = row
-                holder.pack(row)
-            row._apply_rect(0.0, index * self._row_height, width, self._row_height)
+            shown = self._rows.get(index)
+            if shown is None:
+                shown = self._rows[index] = holder.pack(self._new_row(index))
+            shown._apply_rect(0.0, index * self._row_height, width, self._row_height)
 
     def _sync_slots(self, wanted: range) -> None:
         """Default rows keep their place on screen and take the items that scroll to them.
@@ -442,11 +443,11 @@ class ListView(Component):
         """
         pool, holder = self._slots, self._holder
         while len(pool) < len(wanted):
-            pool.append(holder.pack(ListRow(self)))  # type: ignore[arg-type]
+            pool.append(holder.pack(ListRow(self)))
         while len(pool) > len(wanted):
             holder.remove(pool.pop())
         width, height, items = self._row_width(), self._row_height, self._items
-        rows = {}
+        rows: dict[int, Component] = {}
         for row, index in zip(pool, wanted, strict=True):
             row.text = _text_of(items[index])
             row.tone = self._tone(index)

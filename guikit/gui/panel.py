@@ -66,8 +66,16 @@ class Panel(VBox):
 
     style_section = "panel"
     title = Observable("", convert=str, layout=True, doc="The title ('' for none).")
-    panel_style = Observable(None, identity=True, layout=True,
-                             doc="A PanelStyle replacing the theme's, or None.")
+    panel_style: Observable[PanelStyle | None] = Observable(
+        None, identity=True, layout=True, doc="A PanelStyle replacing the theme's, or None.")
+    # The values behind the Observables, which the widget reads directly.
+    _title: str
+    _panel_style: PanelStyle | None
+
+
+    def style(self, theme: Theme) -> PanelStyle:
+        """This panel's style in `theme` (its `style_section`)."""
+        return theme.style_for(self, PanelStyle)
 
     def __init__(self, title: str = "", *, padding: float | tuple[float, ...] | None = None,
                  style: PanelStyle | None = None, **options: Any) -> None:

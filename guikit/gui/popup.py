@@ -254,9 +254,10 @@ class PopupLayer:
                 if place is not None:
                     place(self.window_size)
             return None
-        popup = self.top
-        if popup is None:
+        top = self.top
+        if top is None:
             return None
+        popup = top
         pointer = isinstance(event, POINTER_EVENTS)
         if isinstance(event, MouseButtonPressed) and not popup.contains_point(event.x, event.y) \
                 and popup.content.pointer_capture is None:

@@ -46,7 +46,7 @@ class ProgressBarStyle(Style):
     text_track: Color = fields.color("@text")
 
 
-class ProgressBar(Component):
+class ProgressBar(Component[ProgressBarStyle]):
     """Shows `value` (0 to 1, clamped) as the filled part of a track.
 
     Args:
@@ -67,6 +67,10 @@ class ProgressBar(Component):
     value = Observable(0.0, convert=_fraction, doc="The fraction done, clamped to 0..1.")
     show_text = Observable(False, convert=bool, doc="Whether the percentage is drawn on it.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # The values behind the Observables, which the widget reads directly.
+    _value: float
+    _show_text: bool
+    _tooltip: str
 
     def __init__(self, value: float = 0.0, *, show_text: bool = False,
                  size: tuple[float, float] | None = None, enabled: bool = True,

@@ -31,7 +31,7 @@ from guikit.events import (
 )
 from guikit.gui import focus, navigation
 from guikit.gui.component import Component
-from guikit.gui.container import Container, _can_take_focus
+from guikit.gui.container import ComponentT, Container, _can_take_focus
 from guikit.gui.scrollbar import (
     ThumbDrag,
     bar_style,
@@ -46,6 +46,7 @@ from guikit.theme import Color, Style, fields
 if TYPE_CHECKING:
     from guikit.events import Event
     from guikit.render.base import Rect, Renderer
+    from guikit.theme import Theme
 
 
 @dataclass(frozen=True, eq=False)
@@ -117,6 +118,11 @@ class ScrollView(Container):
     sequential_navigation = False
     on_scroll = CallbackSlot()
 
+
+    def style(self, theme: Theme) -> ScrollViewStyle:
+        """This view's style in `theme` (its `style_section`)."""
+        return theme.style_for(self, ScrollViewStyle)
+
     def __init__(self, content: Component, *, size: tuple[float, float],
                  position: tuple[float, float] = (0.0, 0.0),
                  on_scroll: Callable[[float], object] | None = None,
@@ -170,7 +176,7 @@ class ScrollView(Container):
         self._offset = 0.0
         super().pack(value)
 
-    def pack(self, component: Component) -> Component:
+    def pack(self, component: ComponentT) -> ComponentT:
         """A ScrollView holds exactly its content: pack into the content instead.
 
         Raises:

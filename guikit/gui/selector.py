@@ -51,7 +51,7 @@ class SelectorStyle(Style):
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
 
 
-class Selector(Component):
+class Selector(Component[SelectorStyle]):
     """One of `options`, stepped through with Left/Right, the D-pad or the arrows.
 
     Args:
@@ -73,14 +73,20 @@ class Selector(Component):
 
     style_section = "selector"
     on_change = CallbackSlot()
-    options = FittedObservable((), fit="_fit_options", layout=True, notify="_options_changed",
-                               doc="The choices, a tuple; setting it keeps the selected "
-                                   "value when the new list has it, else selects the first.")
-    index = FittedObservable(0, fit="_fit_index", notify="_index_changed",
-                             doc="The selected option's index.")
+    options: FittedObservable[tuple[Any, ...]] = FittedObservable(
+        (), fit="_fit_options", layout=True, notify="_options_changed",
+        doc="The choices, a tuple; setting it keeps the selected value when the new list has "
+            "it, else selects the first.")
+    index: FittedObservable[int] = FittedObservable(
+        0, fit="_fit_index", notify="_index_changed", doc="The selected option's index.")
     wrap = Observable(True, convert=bool, redraw=True,
                       doc="Whether stepping past an end goes round.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # The values behind the Observables, which the widget reads directly.
+    _options: tuple[Any, ...]
+    _index: int
+    _wrap: bool
+    _tooltip: str
 
     def __init__(
         self,

@@ -69,7 +69,7 @@ class SliderStyle(Style):
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
 
 
-class Slider(Component):
+class Slider(Component[SliderStyle]):
     """A value from `minimum` to `maximum`, on a grid of `step` when step > 0.
 
     Setting `value` clamps it into the range and snaps it to the grid; `on_change`
@@ -96,15 +96,24 @@ class Slider(Component):
 
     style_section = "slider"
     on_change = CallbackSlot()
-    minimum = FittedObservable(0.0, fit="_fit_minimum", notify="_refit",
-                               doc="The left end; setting it above `maximum` is a ValueError.")
-    maximum = FittedObservable(1.0, fit="_fit_maximum", notify="_refit",
-                               doc="The right end; setting it below `minimum` is a ValueError.")
-    step = FittedObservable(0.0, fit="_fit_step", notify="_refit",
-                            doc="The grid spacing (0: continuous).")
-    value = FittedObservable(0.0, fit="_fit_value", notify="_value_changed",
-                             doc="The value, always in [minimum, maximum] and on the grid.")
+    minimum: FittedObservable[float] = FittedObservable(
+        0.0, fit="_fit_minimum", notify="_refit",
+        doc="The left end; setting it above `maximum` is a ValueError.")
+    maximum: FittedObservable[float] = FittedObservable(
+        1.0, fit="_fit_maximum", notify="_refit",
+        doc="The right end; setting it below `minimum` is a ValueError.")
+    step: FittedObservable[float] = FittedObservable(
+        0.0, fit="_fit_step", notify="_refit", doc="The grid spacing (0: continuous).")
+    value: FittedObservable[float] = FittedObservable(
+        0.0, fit="_fit_value", notify="_value_changed",
+        doc="The value, always in [minimum, maximum] and on the grid.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # The values behind the Observables, which the widget reads directly.
+    _minimum: float
+    _maximum: float
+    _step: float
+    _value: float
+    _tooltip: str
 
     def __init__(
         self,
@@ -338,7 +347,7 @@ class Slider(Component):
         track_y = y + (height - track_h) / 2.0
         enabled = self._enabled
         track = style.track if enabled else fade(style.track, 0.6)
-        radius = track_h // 2
+        radius = int(track_h // 2)
         draw_box(renderer, (x, track_y, width, track_h), track, border=style.track_border,
                  border_width=1, radius=radius)
         centre = x + thumb / 2.0 + max(0.0, width - thumb) * self._fraction()

@@ -145,7 +145,8 @@ class _TabBar(Component):
         if not enabled_in_tree(self):
             return False
         if isinstance(event, _KEYS):
-            step = {UIAction.LEFT: -1, UIAction.RIGHT: 1}.get(action_of(self, event))
+            action = action_of(self, event)
+            step = None if action is None else {UIAction.LEFT: -1, UIAction.RIGHT: 1}.get(action)
             if step is None:
                 return False
             if is_press(event):
@@ -221,6 +222,11 @@ class Tabs(VBox):
 
     style_section = "tabs"
     on_change = CallbackSlot()
+
+
+    def style(self, theme: Theme) -> TabsStyle:
+        """This tabs's style in `theme` (its `style_section`)."""
+        return theme.style_for(self, TabsStyle)
 
     def __init__(self, pages: Sequence[tuple[str, Component]], *, selected_index: int = 0,
                  on_change: Callable[[int], object] | None = None, **options: Any) -> None:

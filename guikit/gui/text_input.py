@@ -126,7 +126,7 @@ def _text(value: Any, name: str) -> str:
     return value
 
 
-class TextInput(Component):
+class TextInput(Component[TextInputStyle]):
     """A one-line text field: caret, selection, clipboard, IME, horizontal scrolling.
 
     Args:
@@ -161,13 +161,19 @@ class TextInput(Component):
 
     on_change = CallbackSlot()
     on_submit = CallbackSlot()
-    placeholder = Observable("", convert=lambda value: _text(value, "placeholder"),
-                             doc="The dimmed hint shown while the field is empty.")
-    font = Observable(None, identity=True, layout=True,
-                      doc="A font replacing the theme's, or None.")
+    placeholder: Observable[str] = Observable(
+        "", convert=lambda value: _text(value, "placeholder"),
+        doc="The dimmed hint shown while the field is empty.")
+    font: Observable[Font | None] = Observable(
+        None, identity=True, layout=True, doc="A font replacing the theme's, or None.")
     text_size = Observable(None, convert=_text_size, layout=True,
                            doc="A text size in pixels replacing the theme's, or None.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # The values behind the Observables, which the widget reads directly.
+    _placeholder: str
+    _font: Font | None
+    _text_size: int | None
+    _tooltip: str
 
     def __init__(
         self,

@@ -68,7 +68,7 @@ class ToggleSwitchStyle(Style):
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
 
 
-class ToggleSwitch(Pressable):
+class ToggleSwitch(Pressable[ToggleSwitchStyle]):
     """On or off, flipped by a tap: a click, Return, Space or the gamepad's A.
 
     Args:
@@ -91,6 +91,10 @@ class ToggleSwitch(Pressable):
     on = Observable(False, convert=_on, notify="_on_changed", doc="Whether it is on.")
     text = Observable("", convert=_caption, layout=True, doc="The caption.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # The values behind the Observables, which the widget reads directly.
+    _on: bool
+    _text: str
+    _tooltip: str
 
     def __init__(self, text: str = "", on: bool = False, *,
                  on_change: Callable[[bool], object] | None = None,

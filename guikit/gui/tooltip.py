@@ -63,7 +63,7 @@ class TooltipStyle(Style):
     margin: int = fields.pixels(4, 0, 256)
 
 
-class Tooltip(Component):
+class Tooltip(Component[TooltipStyle]):
     """The bubble: text on a rounded box (a `TooltipLayer` places and draws one).
 
     Args:
@@ -76,6 +76,9 @@ class Tooltip(Component):
     text = Observable("", convert=str, layout=True, doc="What the bubble says.")
     max_width = Observable(math.inf, convert=float, layout=True,
                            doc="The widest the bubble may be: longer text wraps at words.")
+    # The values behind the Observables, which the widget reads directly.
+    _text: str
+    _max_width: float
 
     def __init__(self, text: str = "") -> None:
         super().__init__()

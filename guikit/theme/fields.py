@@ -21,7 +21,7 @@ from typing import Any
 from guikit.theme.color import Color
 from guikit.theme.section import BUTTON_STATES
 from guikit.theme.skins import Skins
-from guikit.theme.style import reader_field
+from guikit.theme.style import Style, reader_field
 
 
 def color(default: Color | str | Sequence[int] | None, *, key: str | None = None) -> Any:
@@ -79,6 +79,6 @@ def skins(states: Sequence[str] = BUTTON_STATES, *, optional: Sequence[str] = ("
                                                              kind=kind))
 
 
-def table(style: type, *, key: str | None = None) -> Any:
+def table(style: type[Style], *, key: str | None = None) -> Any:
     """A nested style read from the sub-table [section.key] by `style.read`."""
     return reader_field(lambda section, name: style.read(section.table(name)), key)

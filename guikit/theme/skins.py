@@ -148,5 +148,6 @@ class ButtonSkins(Skins):
         text_color: Color = WHITE,
     ) -> ButtonSkins:
         """Skins from three pictures (the book's normal / selected / pressed textures)."""
-        edges = (margins,) * 4 if isinstance(margins, int) else tuple(margins)
+        left, top, right, bottom = (margins,) * 4 if isinstance(margins, int) else margins
+        edges = (left, top, right, bottom)
         return cls(*(Skin(image, edges, text_color) for image in (normal, selected, pressed)))

@@ -275,6 +275,12 @@ class Theme:
             self._styles[key] = style
         return style
 
+    @overload
+    def style_for(self, widget: object, kind: type[S]) -> S: ...
+
+    @overload
+    def style_for(self, widget: object, kind: None = None) -> Any: ...
+
     def style_for(self, widget: object, kind: type[S] | None = None) -> Any:
         """The style of a widget, by its `style_section` (a class or instance attribute).
 

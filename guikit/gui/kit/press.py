@@ -23,14 +23,14 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, ClassVar
 
 from guikit.events import MouseButton, MouseButtonPressed, MouseButtonReleased
-from guikit.gui.component import Component
+from guikit.gui.component import Component, StyleT
 from guikit.gui.kit.choices import enabled_in_tree
 
 if TYPE_CHECKING:
     from guikit.events import Event
 
 
-class Pressable(Component):
+class Pressable(Component[StyleT]):
     """Press-arms, release-taps; accept taps once; `on_tap` is what a tap does.
 
     Class attributes:

@@ -5,10 +5,12 @@ from __future__ import annotations
 
 import math
 from numbers import Real
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from guikit.gui.properties import Observable
 from guikit.theme.raster import cached_box
+
+T = TypeVar("T")
 
 if TYPE_CHECKING:
     from guikit.gui.component import Component
@@ -42,14 +44,14 @@ def whole(value: Any, name: str) -> int:
     return int(value)
 
 
-class FittedObservable(Observable[Any]):
+class FittedObservable(Observable[T]):
     """An Observable whose assigned value goes through `obj.<fit>(value)` first.
 
     The fit sees the widget (a slider's range and step, a selector's options), which
     `convert` cannot; equal results still change nothing and notify nobody.
     """
 
-    def __init__(self, default: Any = None, *, fit: str, **options: Any) -> None:
+    def __init__(self, default: T, *, fit: str, **options: Any) -> None:
         super().__init__(default, **options)
         self.fit = fit
 
