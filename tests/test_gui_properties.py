@@ -131,3 +131,25 @@ def test_the_widget_export_list_is_the_one_list() -> None:
         assert name in guikit.__all__
     with pytest.raises(AttributeError):
         guikit.NoSuchWidget  # noqa: B018
+
+
+def test_every_observable_of_every_exported_widget_types_the_value_behind_it():
+    """Widgets read `self._<name>` directly: type checkers must know its type."""
+    import importlib
+    import inspect
+
+    from guikit.gui import EXPORTS
+    from guikit.gui.component import Component
+
+    missing = []
+    for name, module in EXPORTS.items():
+        kind = getattr(importlib.import_module(module), name)
+        if not (inspect.isclass(kind) and issubclass(kind, Component)):
+            continue
+        annotated = set()
+        for klass in kind.__mro__:
+            annotated |= set(getattr(klass, "__annotations__", {}))
+        for attr, value in inspect.getmembers(kind):
+            if isinstance(value, Observable) and f"_{attr}" not in annotated:
+                missing.append(f"{name}._{attr}")
+    assert missing == [], f"add class annotations for {sorted(set(missing))}"

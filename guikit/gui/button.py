@@ -65,7 +65,6 @@ class Button(Pressable[ButtonStyle]):
     """
 
     family = "value"
-
     style_section = "button"
     on_click = CallbackSlot()
     text = Observable("", convert=str, layout=True, doc="The caption.")
@@ -102,7 +101,6 @@ class Button(Pressable[ButtonStyle]):
         self.skins = skins
         self.font = font
         self.text_size = text_size
-
 
     @classmethod
     def example(cls) -> Button:

@@ -75,7 +75,6 @@ class Checkbox(Pressable[CheckboxStyle]):
     """
 
     family = "value"
-
     style_section = "checkbox"
     redraw_on_arm = True  # the box shows its pressed skin while the mouse holds it
     on_change = CallbackSlot()
@@ -103,7 +102,6 @@ class Checkbox(Pressable[CheckboxStyle]):
         self.checked = checked
         self.tooltip = tooltip
         self.on_change = on_change
-
 
     @classmethod
     def example(cls) -> Checkbox:

@@ -67,7 +67,6 @@ class Container(Component[Style]):
     """
 
     family = "layout"
-
     is_container = True
     sequential_navigation = True
     """Plain containers step through children in pack order; layout boxes by geometry."""

@@ -150,7 +150,6 @@ class Dialog(VBox):
     """
 
     family = "overlay"
-
     style_section = "dialog"
     on_choice = CallbackSlot()
 
@@ -188,7 +187,6 @@ class Dialog(VBox):
         self._styled_for: Theme | None = None
 
     # -- what it holds --------------------------------------------------------------------
-
 
     @classmethod
     def example(cls) -> Dialog:

@@ -139,7 +139,6 @@ class Dropdown(Pressable[DropdownStyle]):
     """
 
     family = "overlay"
-
     style_section = "dropdown"
     on_change = CallbackSlot()
     options: FittedObservable[tuple[Any, ...]] = FittedObservable(
@@ -163,7 +162,6 @@ class Dropdown(Pressable[DropdownStyle]):
         self.on_change = on_change
         self.tooltip = str(tooltip)
         self._popup: Popup | None = None
-
 
     @classmethod
     def example(cls) -> Dropdown:

@@ -108,7 +108,6 @@ class Image(Component[ImageStyle]):
     """
 
     family = "value"
-
     style_section = "image"
     image = Observable(convert=_picture, identity=True, layout=True, doc="The picture shown.")
     scale_mode = Observable("fit", convert=_scale_mode, doc="'fit', 'fill' or 'stretch'.")
@@ -129,7 +128,6 @@ class Image(Component[ImageStyle]):
         self.scale_mode = scale_mode
         self.tint = tint
         self.tooltip = tooltip
-
 
     @classmethod
     def example(cls) -> Image:

@@ -34,7 +34,6 @@ class Label(Component[LabelStyle]):
     """
 
     family = "text"
-
     style_section = "label"
     text = Observable("", convert=str, layout=True, doc="The text; setting it redraws the label.")
     font: Observable[Font | None] = Observable(
@@ -62,7 +61,6 @@ class Label(Component[LabelStyle]):
         self.text = text
         self.font = font
         self.color = color
-
 
     @classmethod
     def example(cls) -> Label:

@@ -192,7 +192,6 @@ class ListView(Component[ListViewStyle]):
     """
 
     family = "scroll"
-
     style_section = "list_view"
     on_select = CallbackSlot()
     on_activate = CallbackSlot()
@@ -232,7 +231,6 @@ class ListView(Component[ListViewStyle]):
         self._sync_rows()
 
     # -- items ----------------------------------------------------------------------------
-
 
     @classmethod
     def example(cls) -> ListView:

@@ -63,7 +63,6 @@ class Panel(VBox):
     """
 
     family = "layout"
-
     style_section = "panel"
     title = Observable("", convert=str, layout=True, doc="The title ('' for none).")
     panel_style: Observable[PanelStyle | None] = Observable(
@@ -83,7 +82,6 @@ class Panel(VBox):
         super().__init__(padding=0.0 if padding is None else padding, **options)
         self.title = title
         self.panel_style = style
-
 
     @classmethod
     def example(cls) -> Panel:

@@ -62,7 +62,6 @@ class ProgressBar(Component[ProgressBarStyle]):
     """
 
     family = "value"
-
     style_section = "progress_bar"
     value = Observable(0.0, convert=_fraction, doc="The fraction done, clamped to 0..1.")
     show_text = Observable(False, convert=bool, doc="Whether the percentage is drawn on it.")
@@ -79,7 +78,6 @@ class ProgressBar(Component[ProgressBarStyle]):
         self.value = value
         self.show_text = show_text
         self.tooltip = tooltip
-
 
     @classmethod
     def example(cls) -> ProgressBar:

@@ -113,7 +113,6 @@ class ScrollView(Container):
     """
 
     family = "scroll"
-
     style_section = "scroll_view"
     sequential_navigation = False
     on_scroll = CallbackSlot()
@@ -143,7 +142,6 @@ class ScrollView(Container):
         super().pack(content)
 
     # -- the content ----------------------------------------------------------------------
-
 
     @classmethod
     def example(cls) -> ScrollView:

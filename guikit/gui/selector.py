@@ -70,7 +70,6 @@ class Selector(Component[SelectorStyle]):
     """
 
     family = "value"
-
     style_section = "selector"
     on_change = CallbackSlot()
     options: FittedObservable[tuple[Any, ...]] = FittedObservable(
@@ -106,7 +105,6 @@ class Selector(Component[SelectorStyle]):
         self.tooltip = tooltip
         self.on_change = on_change
         self._armed: int = 0  # -1, +1: the arrow a left press went down on
-
 
     @classmethod
     def example(cls) -> Selector:

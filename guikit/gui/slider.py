@@ -93,7 +93,6 @@ class Slider(Component[SliderStyle]):
     """
 
     family = "value"
-
     style_section = "slider"
     on_change = CallbackSlot()
     minimum: FittedObservable[float] = FittedObservable(
@@ -139,7 +138,6 @@ class Slider(Component[SliderStyle]):
         self.on_change = on_change
         self._dragging = False
         self._grab = 0.0  # pointer x minus the thumb's centre when the drag began
-
 
     @classmethod
     def example(cls) -> Slider:

@@ -21,7 +21,6 @@ class Spacer(Component):
     """
 
     family = "layout"
-
     def __init__(self, width: float = 0.0, height: float = 0.0, *, expand: float = 0.0) -> None:
         super().__init__(size=(width, height))
         self.expand = expand

@@ -219,7 +219,6 @@ class Tabs(VBox):
     """
 
     family = "overlay"
-
     style_section = "tabs"
     on_change = CallbackSlot()
 
@@ -238,7 +237,6 @@ class Tabs(VBox):
         self._bar = self.pack(_TabBar(self), align="stretch")  # its line spans the Tabs
         self.pack(self._page_list[index][1], expand=1)
         self.on_change = on_change
-
 
     @classmethod
     def example(cls) -> Tabs:

@@ -155,7 +155,6 @@ class TextInput(Component[TextInputStyle]):
     """
 
     family = "text"
-
     accepts_text: ClassVar[bool] = True
     style_section: ClassVar[str] = "text_input"
 
@@ -212,7 +211,6 @@ class TextInput(Component[TextInputStyle]):
         self._caret_rect: tuple[float, float, float, float] | None = None
         self._started_on: weakref.ref[text_service.TextService] | None = None
         self.double_click_seconds = DOUBLE_CLICK_SECONDS
-
 
     @classmethod
     def example(cls) -> TextInput:

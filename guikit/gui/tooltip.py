@@ -71,7 +71,6 @@ class Tooltip(Component[TooltipStyle]):
     """
 
     family = "text"
-
     style_section = "tooltip"
     text = Observable("", convert=str, layout=True, doc="What the bubble says.")
     max_width = Observable(math.inf, convert=float, layout=True,
@@ -84,7 +83,6 @@ class Tooltip(Component[TooltipStyle]):
         super().__init__()
         self.text = text
         self.max_width = math.inf
-
 
     @classmethod
     def example(cls) -> Tooltip:
