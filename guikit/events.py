@@ -9,7 +9,9 @@ from either library is a plain ``Key(code)``.
 from __future__ import annotations
 
 import enum
+import warnings
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 _SCANCODE_MASK = 1 << 30
 
@@ -354,8 +356,12 @@ class KeyReleased:
 
 
 @dataclass(frozen=True, slots=True)
-class TextInput:
-    """Text typed by the user, already composed by the platform (UTF-8 decoded)."""
+class TextTyped:
+    """Text typed by the user, already composed by the platform (UTF-8 decoded).
+
+    (Called TextInput before, a name it shared with the widget `guikit.TextInput`; the old
+    name still works for one release, with a DeprecationWarning.)
+    """
 
     text: str
 
@@ -471,7 +477,7 @@ class Quit:
 Event = (
     KeyPressed
     | KeyReleased
-    | TextInput
+    | TextTyped
     | TextEditing
     | MouseMoved
     | MouseButtonPressed
@@ -508,5 +514,17 @@ __all__ = [
     "Quit",
     "Resized",
     "TextEditing",
-    "TextInput",
+    "TextTyped",
 ]
+
+if TYPE_CHECKING:
+    TextInput = TextTyped
+    """Deprecated: `TextTyped` (the widget of that name is `guikit.TextInput`)."""
+else:
+    def __getattr__(name: str) -> object:
+        if name == "TextInput":
+            warnings.warn("guikit.events.TextInput is now guikit.events.TextTyped (the "
+                          "widget keeps the name guikit.TextInput); the old name will be "
+                          "removed in the next release", DeprecationWarning, stacklevel=2)
+            return TextTyped
+        raise AttributeError(f"module 'guikit.events' has no attribute {name!r}")

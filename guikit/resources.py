@@ -4,18 +4,21 @@ A holder maps identifiers (an enum member, a string: anything hashable) to
 loaded resources. `get` of an unknown id raises KeyError naming it and the
 ids that are loaded, instead of the book's assert.
 
-`Image` is the backend-neutral picture a renderer draws: RGBA pixels in numpy,
+`Picture` is the backend-neutral picture a renderer draws: RGBA pixels in numpy,
 row 0 at the top. The GL renderer packs it into its skin atlas; a software
-renderer blits it. Neither this module nor `Image` touches GL.
+renderer blits it. Neither this module nor `Picture` touches GL. (`Picture` was called
+`Image`, a name it shared with the widget `guikit.Image`; the old name works for one
+release, with a DeprecationWarning.)
 """
 
 from __future__ import annotations
 
 import itertools
 import os
+import warnings
 from collections.abc import Callable, Hashable, Iterator
 from pathlib import Path
-from typing import Any, Generic, TypeVar
+from typing import TYPE_CHECKING, Any, Generic, TypeVar
 
 import numpy as np
 
@@ -27,8 +30,9 @@ R = TypeVar("R")
 _IMAGE_KEYS = itertools.count(1)
 
 
-class Image:
-    """An RGBA picture held in numpy, usable by any renderer.
+class Picture:
+    """An RGBA picture held in numpy, usable by any renderer (the widget showing one is
+    `guikit.Image`).
 
     Args:
         pixels: uint8 array (height, width, 4), straight (not premultiplied) alpha,
@@ -84,7 +88,7 @@ class Image:
         return self._premultiplied
 
     @classmethod
-    def load(cls, path: str | os.PathLike[str]) -> Image:
+    def load(cls, path: str | os.PathLike[str]) -> Picture:
         """Read a PNG (or another format SDL2_image reads).
 
         Raises:
@@ -99,7 +103,7 @@ class Image:
         return cls(load_image(source), name=str(source))
 
     def __repr__(self) -> str:
-        return f"<Image {self.name} {self.width}x{self.height}>"
+        return f"<Picture {self.name} {self.width}x{self.height}>"
 
 
 class ResourceHolder(Generic[Id, R]):
@@ -192,8 +196,20 @@ class FontHolder(ResourceHolder[Hashable, Font]):
         super().__init__(Font, kind="font")
 
 
-class TextureHolder(ResourceHolder[Hashable, Image]):
-    """Images by identifier; `load(id, path)` reads a PNG into an `Image`."""
+class TextureHolder(ResourceHolder[Hashable, Picture]):
+    """Pictures by identifier; `load(id, path)` reads a PNG into a `Picture`."""
 
     def __init__(self) -> None:
-        super().__init__(Image.load, kind="texture")
+        super().__init__(Picture.load, kind="texture")
+
+if TYPE_CHECKING:
+    Image = Picture
+    """Deprecated: `Picture` (the widget of that name is `guikit.Image`)."""
+else:
+    def __getattr__(name: str) -> object:
+        if name == "Image":
+            warnings.warn("guikit.resources.Image is now guikit.resources.Picture (the widget "
+                          "keeps the name guikit.Image); the old name will be removed in the "
+                          "next release", DeprecationWarning, stacklevel=2)
+            return Picture
+        raise AttributeError(f"module 'guikit.resources' has no attribute {name!r}")

@@ -281,7 +281,7 @@ class Driver:
 
     def type_text(self, text: str) -> None:
         """Type text: one TextInput per character, as a keyboard's platform sends it."""
-        self.send(*(ev.TextInput(char) for char in text))
+        self.send(*(ev.TextTyped(char) for char in text))
 
     def move_mouse(self, x: float, y: float) -> None:
         """Move the pointer to (x, y), in window drawing pixels."""

@@ -21,7 +21,7 @@ import numpy as np
 
 from guikit import Container, HBox, Image, Label, Panel, ProgressBar
 from guikit.gui.panel import PanelStyle
-from guikit.resources import Image as Picture
+from guikit.resources import Picture
 from guikit.theme import Theme
 
 from . import look

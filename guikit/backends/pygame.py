@@ -66,7 +66,7 @@ def _key(event: pygame.event.Event, keys_down: set[int] | None) -> ev.Event:
 
 
 def _text(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event | None:
-    return ev.TextInput(event.text) if event.text else None
+    return ev.TextTyped(event.text) if event.text else None
 
 
 def _editing(event: pygame.event.Event, scale: tuple[float, float]) -> ev.Event:
@@ -215,7 +215,7 @@ def to_pygame_event(
         scancode = int(event.scancode) or default_scancode(int(event.key))
         return make(kind, key=int(event.key), mod=int(event.mods), scancode=scancode,
                     unicode=_unicode_of(int(event.key), int(event.mods)))
-    if isinstance(event, ev.TextInput):
+    if isinstance(event, ev.TextTyped):
         return make(pygame.TEXTINPUT, text=event.text)
     if isinstance(event, ev.TextEditing):
         return make(pygame.TEXTEDITING, text=event.text, start=event.start, length=event.length)

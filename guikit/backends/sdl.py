@@ -303,7 +303,7 @@ def translate(
         return ev.KeyReleased(ev.Key.from_code(key.keysym.sym), int(key.keysym.mod),
                               int(key.keysym.scancode))
     if kind == sdl2.SDL_TEXTINPUT:
-        return ev.TextInput(bytes(event.text.text).split(b"\0", 1)[0].decode("utf-8", "replace"))
+        return ev.TextTyped(bytes(event.text.text).split(b"\0", 1)[0].decode("utf-8", "replace"))
     if kind in EDITING_EVENT_TYPES:
         return translate_editing(event)
     if kind == sdl2.SDL_MOUSEMOTION:
@@ -360,7 +360,7 @@ def to_sdl_event(
         key.keysym.sym = int(event.key)
         key.keysym.mod = int(event.mods)
         key.keysym.scancode = int(event.scancode) or default_scancode(int(event.key))
-    elif isinstance(event, ev.TextInput):
+    elif isinstance(event, ev.TextTyped):
         encoded = event.text.encode("utf-8")
         if len(encoded) > 31:
             raise ValueError(f"SDL carries at most 31 bytes of text per event, got {event.text!r}")

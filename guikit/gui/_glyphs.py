@@ -10,7 +10,7 @@ from functools import cache
 
 import numpy as np
 
-from guikit.resources import Image
+from guikit.resources import Picture
 from guikit.theme import Color
 
 
@@ -23,15 +23,15 @@ def _segment_distance(xs: np.ndarray, ys: np.ndarray, a: tuple[float, float],
     return np.hypot(xs - (ax + t * dx), ys - (ay + t * dy))
 
 
-def _image(coverage: np.ndarray, color: Color, name: str) -> Image:
+def _image(coverage: np.ndarray, color: Color, name: str) -> Picture:
     rgba = np.empty((*coverage.shape, 4), np.uint8)
     rgba[..., :3] = np.round(np.array(color[:3]) * 255.0).astype(np.uint8)
     rgba[..., 3] = np.round(np.clip(coverage, 0.0, 1.0) * color[3] * 255.0).astype(np.uint8)
-    return Image(rgba, name=name)
+    return Picture(rgba, name=name)
 
 
 @cache
-def check_mark(size: int, color: Color) -> Image:
+def check_mark(size: int, color: Color) -> Picture:
     """A tick filling a `size` x `size` square, strokes about size/7 thick."""
     ys, xs = np.mgrid[0:size, 0:size].astype(np.float32) + 0.5
     s = float(size)
@@ -59,7 +59,7 @@ def _convex(xs: np.ndarray, ys: np.ndarray,
 
 
 @cache
-def arrow(size: int, color: Color, pointing: str) -> Image:
+def arrow(size: int, color: Color, pointing: str) -> Picture:
     """A solid triangle in a `size` x `size` square, pointing "left" or "right"."""
     ys, xs = np.mgrid[0:size, 0:size].astype(np.float32) + 0.5
     s = float(size)

@@ -28,7 +28,7 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
     MouseWheel,
-    TextInput,
+    TextTyped,
 )
 from guikit.gui.component import Component
 from guikit.gui.container import Container
@@ -407,7 +407,7 @@ class _OptionList(Component):
                 self.highlight = row
                 self.activate()
             return True
-        if isinstance(event, TextInput):
+        if isinstance(event, TextTyped):
             self._jump_to_letter(event.text)
             return True
         if isinstance(event, MouseWheel):

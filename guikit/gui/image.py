@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
-from guikit.resources import Image as Picture
+from guikit.resources import Picture
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
@@ -28,8 +28,8 @@ Rect = tuple[float, float, float, float]
 
 def _picture(value: Any) -> Picture:
     if not isinstance(value, Picture):
-        raise TypeError(f"an Image widget shows a guikit.resources.Image (e.g. "
-                        f"TextureHolder.get(id)), got {value!r}")
+        raise TypeError(f"an Image widget shows a guikit.resources.Picture (the former "
+                        f"guikit.resources.Image; e.g. TextureHolder.get(id)), got {value!r}")
     return value
 
 
@@ -95,7 +95,7 @@ class Image(Component[ImageStyle]):
     """Shows a guikit Image scaled into its box by `scale_mode` (not focusable).
 
     Args:
-        image: a `guikit.resources.Image` (what `TextureHolder.get(id)` returns).
+        image: a `guikit.resources.Picture` (what `TextureHolder.get(id)` returns).
         size: (width, height) of the box; None: the picture's own size.
         scale_mode: "fit", "fill" or "stretch" (see the module documentation).
         tint: multiplies the picture's colours and alpha.

@@ -42,7 +42,7 @@ from guikit.events import (
     MouseWheel,
     Resized,
     TextEditing,
-    TextInput,
+    TextTyped,
 )
 from guikit.gui.weak import CallbackSlot
 
@@ -55,7 +55,7 @@ if TYPE_CHECKING:
     from guikit.theme import Color
 
 INPUT_EVENTS = (KeyPressed, KeyReleased, ControllerButtonPressed, ControllerButtonReleased,
-                ControllerAxisMoved, TextInput, TextEditing, MouseMoved, MouseButtonPressed,
+                ControllerAxisMoved, TextTyped, TextEditing, MouseMoved, MouseButtonPressed,
                 MouseButtonReleased, MouseWheel)
 """The events a modal popup keeps from the tree below it."""
 

@@ -38,8 +38,8 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
     TextEditing,
+    TextTyped,
 )
-from guikit.events import TextInput as TextInputEvent
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
 from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
@@ -407,7 +407,7 @@ class TextInput(Component[TextInputStyle]):
         return consumed
 
     def _handle(self, event: Event) -> bool:
-        if isinstance(event, TextInputEvent):
+        if isinstance(event, TextTyped):
             return self._on_text(event.text)
         if isinstance(event, TextEditing):
             if not self.has_focus:

@@ -6,7 +6,7 @@ from functools import cache
 
 import numpy as np
 
-from guikit.resources import Image
+from guikit.resources import Picture
 from guikit.theme.color import Color
 
 
@@ -20,7 +20,7 @@ def rounded_box(
     glow: Color | None = None,
     glow_size: int = 0,
     highlight: float = 0.0,
-) -> tuple[Image, tuple[int, int, int, int]]:
+) -> tuple[Picture, tuple[int, int, int, int]]:
     """Draw an anti-aliased rounded box for 9-slicing, and its margins.
 
     The image is tall enough that the gradient lies in the stretching middle band,
@@ -62,7 +62,7 @@ def rounded_box(
         line = (np.abs(ys - (glow_px + border_width + 1.0)) < 0.75)[..., None] * highlight
         inside = inside + (1.0 - inside) * line * np.array([1, 1, 1, 0], np.float32)
     edge = np.array(border if border is not None else fill, np.float32)
-    # Premultiply to blend the layers, then go back to straight alpha for Image.
+    # Premultiply to blend the layers, then go back to straight alpha for a Picture.
     pre_inside = inside * inside[..., 3:4]
     pre_edge = edge * edge[..., 3:4]
     rgba = pre_inside * inner[..., None] + pre_edge * (shape - inner)[..., None]
@@ -74,14 +74,14 @@ def rounded_box(
     color = np.where(alpha > 1e-6, rgba[..., :3] / np.maximum(alpha, 1e-6), 0.0)
     straight = np.concatenate([color, alpha], axis=2)
     pixels = np.clip(np.round(straight * 255.0), 0, 255).astype(np.uint8)
-    return Image(pixels, name="rounded box"), (margin, margin, margin, margin)
+    return Picture(pixels, name="rounded box"), (margin, margin, margin, margin)
 
 
 @cache
 def cached_box(
     fill: Color, fill_bottom: Color | None, border: Color | None, border_width: int,
     radius: int, glow: Color | None, glow_size: int, highlight: float,
-) -> tuple[Image, tuple[int, int, int, int]]:
+) -> tuple[Picture, tuple[int, int, int, int]]:
     """`rounded_box` drawn once per distinct look: reloading a theme reuses its images."""
     return rounded_box(fill=fill, fill_bottom=fill_bottom, border=border,
                        border_width=border_width, radius=radius, glow=glow,

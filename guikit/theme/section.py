@@ -21,7 +21,7 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-from guikit.resources import Image
+from guikit.resources import Picture
 from guikit.text.font import Font, default_font
 from guikit.theme.color import Color, parse_color
 from guikit.theme.errors import ThemeError
@@ -273,7 +273,7 @@ class Section:
         return self.context.text(self.integer(key, self.context.text_size if default is None
                                               else default, 1, 1024))
 
-    def image(self, key: str = "image") -> Image | None:
+    def image(self, key: str = "image") -> Picture | None:
         """An image file (a path relative to the theme file), or None when not given."""
         found = self.lookup(key)
         if found is None:
@@ -282,7 +282,7 @@ class Section:
         if not isinstance(value, str):
             raise self._error(where, value, "must be a path to an image file")
         try:
-            return Image.load(self._path(value))
+            return Picture.load(self._path(value))
         except (OSError, ValueError) as error:
             raise self._error(where, value, str(error)) from None
 
@@ -334,7 +334,7 @@ class Section:
         )
         return Skin(image, margins, text, glow_size if glow is not None else 0, tint)
 
-    def _slice(self, image: Image) -> tuple[int, int, int, int]:
+    def _slice(self, image: Picture) -> tuple[int, int, int, int]:
         found = self.lookup("slice")
         where, edges = found if found is not None else (f"{self.name}.slice", 0)
         if _is_int(edges):

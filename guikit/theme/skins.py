@@ -11,7 +11,7 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from guikit.resources import Image
+from guikit.resources import Picture
 from guikit.theme.color import WHITE, Color, fade
 
 if TYPE_CHECKING:
@@ -33,7 +33,7 @@ class Skin:
         tint: multiplies the image's colours.
     """
 
-    image: Image
+    image: Picture
     margins: tuple[int, int, int, int]
     text_color: Color = WHITE
     outset: int = 0
@@ -140,9 +140,9 @@ class ButtonSkins(Skins):
     @classmethod
     def from_images(
         cls,
-        normal: Image,
-        selected: Image,
-        pressed: Image,
+        normal: Picture,
+        selected: Picture,
+        pressed: Picture,
         margins: int | tuple[int, int, int, int],
         *,
         text_color: Color = WHITE,
