@@ -125,3 +125,14 @@ def test_guikit_declares_its_own_exports_and_every_widget_for_type_checkers():
     assert sorted(_literal_all(init)) == sorted([*own, "__version__"])
     for name in guikit.__all__:
         assert getattr(guikit, name) is not None
+
+
+def test_the_renamed_clashing_names_keep_their_old_names_with_a_warning():
+    from guikit import events, resources
+
+    with pytest.warns(DeprecationWarning, match="guikit.events.TextTyped"):
+        assert events.TextInput is events.TextTyped
+    with pytest.warns(DeprecationWarning, match="guikit.resources.Picture"):
+        assert resources.Image is resources.Picture
+    with pytest.raises(AttributeError, match="TextInputs"):
+        events.TextInputs  # noqa: B018
