@@ -104,9 +104,10 @@ class Component(ABC, Generic[StyleT]):
                           doc="The largest (width, height) layout may give this component.")
     expand = Observable(0.0, convert=_expand, placement=True, redraw=False,
                         doc="Share of a layout box's spare room along its axis (0: none).")
-    align_self: Observable[str | None] = Observable(
+    align_self: Observable[str | tuple[str, str] | None] = Observable(
         None, placement=True, redraw=False,
-        doc="This child's own cross-axis alignment in a layout box (None: the box's `align`).")
+        doc="This child's own alignment in a layout box: one name, or (x, y) names for a "
+            "Grid's two axes (a stack uses the one across it); None: the box's `align`.")
     anchor: Observable[str | None] = Observable(
         None, convert=_anchor, placement=True, redraw=False,
         doc="Where the parent (or the window, for a root) places this component: one of "
@@ -117,7 +118,7 @@ class Component(ABC, Generic[StyleT]):
     _min_size: tuple[float, float]
     _max_size: tuple[float, float]
     _expand: float
-    _align_self: str | None
+    _align_self: str | tuple[str, str] | None
     _anchor: str | None
     _anchor_offset: tuple[float, float]
 

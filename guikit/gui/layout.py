@@ -71,7 +71,18 @@ def _spacing(value: float) -> float:
     return number
 
 
-def _child_align(value: str | None) -> str | None:
+def _child_align(value: str | tuple[str, str] | None) -> str | tuple[str, str] | None:
+    """A child's own alignment: one name for both axes, or (across x, down y)."""
+    if value is None:
+        return None
+    if isinstance(value, tuple | list):
+        if len(value) != 2:
+            raise ValueError(f"align is a name or (x, y) names, got {value!r}")
+        return _align(value[0]), _align(value[1])
+    return _align(value)
+
+
+def _axis_align(value: str | None) -> str | None:
     return None if value is None else _align(value)
 
 
@@ -140,13 +151,14 @@ class LayoutBox(Container):
         self.anchor_offset = anchor_offset
 
     def pack(self, component: ComponentT, *, expand: float | None = None,
-             align: str | None = None) -> ComponentT:
+             align: str | tuple[str, str] | None = None) -> ComponentT:
         """Add a child, optionally with its layout options.
 
         Args:
             component: the child.
             expand: its share of spare room along the axis (sets `component.expand`).
-            align: its own cross-axis alignment (sets `component.align_self`).
+            align: its own alignment (sets `component.align_self`): one of ALIGNS, or
+                (x, y) names; a stack uses the one across its axis, a Grid both.
         """
         if expand is not None:
             component.expand = expand
@@ -167,9 +179,12 @@ class LayoutBox(Container):
         """(left, top, right, bottom) between the box's edge and its children."""
         return self._padding
 
-    def _child_align_of(self, child: Component) -> str:
+    def _child_align_of(self, child: Component, axis: int) -> str:
+        """How `child` sits along `axis` (0: x, 1: y): its own align, else the box's."""
         own = child._align_self
-        return own if own is not None else self._align
+        if own is None:
+            return self._align
+        return own[axis] if isinstance(own, tuple) else own
 
 
 class _Stack(LayoutBox):
@@ -209,7 +224,7 @@ class _Stack(LayoutBox):
                 cursor += spare if self._justify == "end" else spare / 2.0
         for child, size in zip(children, sizes, strict=True):
             across_room = inner[1 - axis]
-            mode = self._child_align_of(child)
+            mode = self._child_align_of(child, 1 - axis)
             extent = size[1 - axis]
             if mode == "stretch":
                 extent = max(0.0, min(across_room, child._max_size[1 - axis]))
@@ -266,11 +281,15 @@ class Grid(LayoutBox):
 
     A column is as wide as its widest child and a row as tall as its tallest; spare
     room goes to columns (rows) holding a child with `expand` > 0, evenly. Each child
-    sits in its cell by its `align` (or the grid's), on both axes.
+    sits in its cell by its own `align_self` (a name for both axes, or (x, y) names),
+    else by the grid's `align_x` / `align_y`, which default to `align`: labels can be
+    left-aligned and vertically centred at once (``align_x="start", align_y="center"``).
 
     Args:
         columns: cells per row (at least 1).
         spacing: pixels between cells: a number, or (across, down).
+        align_x: how cells place their child across (None: `align`).
+        align_y: how cells place their child down (None: `align`).
         others: as for LayoutBox.
     """
 
@@ -279,18 +298,35 @@ class Grid(LayoutBox):
     spacing = Observable((0.0, 0.0), convert=_gap_pair, layout=True,  # type: ignore[assignment]
                          redraw=False, doc="(across, down) pixels between cells.")
 
+    align_x = Observable[str | None](None, convert=_axis_align, layout=True, redraw=False,
+                                     doc="How cells place their child across (None: align).")
+    align_y = Observable[str | None](None, convert=_axis_align, layout=True, redraw=False,
+                                     doc="How cells place their child down (None: align).")
+    _align_x: str | None
+    _align_y: str | None
+
     def __init__(self, columns: int = 2, *, spacing: float | tuple[float, float] = 0.0,
+                 align_x: str | None = None, align_y: str | None = None,
                  **options: Any) -> None:
         if not isinstance(columns, int) or columns < 1:
             raise ValueError(f"a Grid needs columns >= 1, got {columns!r}")
         self._columns = columns
         super().__init__(**options)
         self.spacing = spacing  # a pair here (LayoutBox takes one number)
+        self.align_x = align_x
+        self.align_y = align_y
 
     @property
     def _gap(self) -> tuple[float, float]:
         gap: tuple[float, float] = self.__dict__["_spacing"]
         return gap
+
+    def _child_align_of(self, child: Component, axis: int) -> str:
+        own = child._align_self
+        if own is not None:
+            return own[axis] if isinstance(own, tuple) else own
+        box = self._align_x if axis == 0 else self._align_y
+        return box if box is not None else self._align
 
     @property
     def columns(self) -> int:
@@ -336,15 +372,16 @@ class Grid(LayoutBox):
         ys = _starts(top, heights, gap_y)
         for index, child in enumerate(children):
             row, column = divmod(index, columns)
-            mode = self._child_align_of(child)
+            mode_x = self._child_align_of(child, 0)
+            mode_y = self._child_align_of(child, 1)
             pref_w, pref_h = child.preferred_size
             cell_w, cell_h = widths[column], heights[row]
-            w = cell_w if mode == "stretch" else min(pref_w, cell_w)
-            h = cell_h if mode == "stretch" else min(pref_h, cell_h)
+            w = cell_w if mode_x == "stretch" else min(pref_w, cell_w)
+            h = cell_h if mode_y == "stretch" else min(pref_h, cell_h)
             w = max(child._min_size[0], min(w, child._max_size[0]))
             h = max(child._min_size[1], min(h, child._max_size[1]))
-            x = xs[column] + _place(mode, cell_w, w)
-            y = ys[row] + _place(mode, cell_h, h)
+            x = xs[column] + _place(mode_x, cell_w, w)
+            y = ys[row] + _place(mode_y, cell_h, h)
             child._apply_rect(round(x), round(y), round(w), round(h))
 
 

@@ -10,6 +10,12 @@ recorded drawing is replayed at the new offset and clipped to the list.
 The list is one focusable widget (rows are for show): Up / Down / PageUp /
 PageDown / Home / End move the selection and keep it in view, held keys repeat,
 the wheel scrolls, a click selects, Return / A / a double click activate.
+
+Columns: with ``columns=(60, 220, (120, "end"))`` the default rows draw an item
+that is a tuple (or a string with tabs) one cell per column, each cut to its
+width and aligned in it; a width of 0 is the rest of the row. Custom rows
+(`make_row`) that declare `selected` and / or `tone` are told whenever those
+change, so a row drawn on the selection's fill can change its text colour.
 """
 
 from __future__ import annotations
@@ -21,7 +27,7 @@ import time
 import weakref
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 from guikit.actions import DEFAULT_ACTIONS, UIAction, UIActions, is_press
 from guikit.events import (
@@ -121,14 +127,67 @@ def _text_of(item: object) -> str:
         return "?"
 
 
+ALIGNS = ("start", "center", "end")
+"""How a column places its cell's text."""
+
+Column = tuple[float, str]
+"""(width in pixels, alignment): 0 wide is the rest of the row."""
+
+
+def _columns(value: object) -> tuple[Column, ...] | None:
+    if value is None:
+        return None
+    if isinstance(value, str | bytes) or not isinstance(value, Iterable):
+        raise TypeError(f"columns must be a sequence of widths or (width, align), got {value!r}")
+    found = []
+    for spec in value:
+        width, align = (spec, "start") if not isinstance(spec, tuple | list) else (
+            (spec[0], spec[1]) if len(spec) == 2 else (None, None))
+        if isinstance(width, bool) or not isinstance(width, numbers.Real):
+            raise TypeError(f"a column is a width in pixels or (width, align), got {spec!r}")
+        pixels = float(width)
+        if not (math.isfinite(pixels) and pixels >= 0):
+            raise ValueError(f"a column's width must be a finite number >= 0, got {spec!r}")
+        if align not in ALIGNS:
+            raise ValueError(f"a column's align is one of {', '.join(ALIGNS)}, got {align!r}")
+        found.append((pixels, str(align)))
+    if not found:
+        raise ValueError("columns must not be empty (None: one column)")
+    return tuple(found)
+
+
+@runtime_checkable
+class KnowsSelected(Protocol):
+    """A custom row that wants to know whether its item is the list's selection."""
+
+    selected: bool
+
+
+@runtime_checkable
+class KnowsTone(Protocol):
+    """A custom row that wants its tone: "normal", "selected" (on the focused list's
+    selection fill: draw text in `ListViewStyle.selected_color`) or "disabled"."""
+
+    tone: str
+
+
+def _cells_of(item: object) -> tuple[str, ...]:
+    if isinstance(item, tuple | list):
+        return tuple(_text_of(part) for part in item)
+    return tuple(_text_of(item).split("\t"))
+
+
 class ListRow(Component):
-    """The default row: one line of text, `str(item)`, drawn in the list's style."""
+    """The default row: `str(item)` on one line, or one cell per column, in the list's style."""
 
     text = Observable("", convert=str, doc="The row's text.")
+    cells = Observable[tuple[str, ...]]((), convert=tuple,
+                                       doc="The row's text per column (with columns).")
     tone = Observable("normal", convert=str,
                       doc='"normal", "selected" (the focused list\'s selection) or "disabled".')
     # The values behind the Observables, which the row reads directly.
     _text: str
+    _cells: tuple[str, ...]
     _tone: str
 
     def __init__(self, owner: ListView, text: str = "") -> None:
@@ -152,8 +211,26 @@ class ListRow(Component):
         line = style.font.metrics(style.text_size).box_height
         color = {"selected": style.selected_color,
                  "disabled": style.disabled_color}.get(self._tone, style.color)
-        renderer.text(self._text, (x + style.padding, y + round((self._size[1] - line) / 2)),
-                      font=style.font, size=style.text_size, color=color)
+        top = y + round((self._size[1] - line) / 2)
+        columns = owner.columns
+        if columns is None:
+            renderer.text(self._text, (x + style.padding, top), font=style.font,
+                          size=style.text_size, color=color)
+            return
+        left = x
+        right_edge = x + self._size[0]
+        for (width, align), cell in zip(columns, self._cells, strict=False):
+            room = (right_edge - left) if width == 0 else width
+            inner = max(0.0, room - 2 * style.padding)
+            if cell and inner > 0:
+                text_width, _ = renderer.measure(cell, style.font, style.text_size)
+                spare = max(0.0, inner - text_width)
+                offset = {"start": 0.0, "center": spare / 2.0, "end": spare}[align]
+                renderer.push_clip((left + style.padding, y, inner, self._size[1]))
+                renderer.text(cell, (round(left + style.padding + offset), top),
+                              font=style.font, size=style.text_size, color=color)
+                renderer.pop_clip()
+            left += room
 
 
 class _Rows(Container):
@@ -181,6 +258,13 @@ class ListView(Component[ListViewStyle]):
         make_row: `make_row(item) -> Component` builds a custom row (placed at the
             row's rectangle); None draws `str(item)`. A make_row that raises or
             returns something else shows a placeholder row and logs the error once.
+            A custom row with a `selected` attribute is told whether its item is the
+            selection, and one with `tone` its tone ("normal", "selected" while on
+            the focused list's selection fill, or "disabled"), whenever they change.
+        columns: the default rows' columns, each a width in pixels or (width, align)
+            with align "start", "center" or "end"; 0 wide is the rest of the row.
+            An item that is a tuple or list (or a string with tabs) fills one cell per
+            column. None: one line of `str(item)`.
         on_select: called with the item whenever the selection changes to an item.
         on_activate: called with the selected item on Return, A or a double click.
         position: (x, y) relative to the parent.
@@ -188,7 +272,8 @@ class ListView(Component[ListViewStyle]):
     Raises:
         TypeError: items is a string or not iterable, row_height is not a number,
             make_row is not callable.
-        ValueError: row_height is not a finite number > 0, or the size is negative.
+        ValueError: row_height is not a finite number > 0, the size is negative, or a
+            column is not a width >= 0 with a known align.
     """
 
     family = "scroll"
@@ -206,6 +291,7 @@ class ListView(Component[ListViewStyle]):
         on_select: Callable[[Any], object] | None = None,
         on_activate: Callable[[Any], object] | None = None,
         position: tuple[float, float] = (0.0, 0.0),
+        columns: Iterable[float | tuple[float, str]] | None = None,
     ) -> None:
         if make_row is not None and not callable(make_row):
             raise TypeError(f"make_row must be callable or None, got {make_row!r}")
@@ -215,6 +301,7 @@ class ListView(Component[ListViewStyle]):
         self._items = items_list
         self._row_height = height
         self._make_row = make_row
+        self._columns = _columns(columns)
         self.on_select = on_select
         self.on_activate = on_activate
         self._offset = 0.0
@@ -270,6 +357,23 @@ class ListView(Component[ListViewStyle]):
 
     def __len__(self) -> int:
         return len(self._items)
+
+    @property
+    def columns(self) -> tuple[Column, ...] | None:
+        """The default rows' columns as (width, align), or None for one line of text.
+
+        Setting them redraws the rows (ValueError for a bad column)."""
+        return self._columns
+
+    @columns.setter
+    def columns(self, value: Iterable[float | tuple[float, str]] | None) -> None:
+        columns = _columns(value)
+        if columns != self._columns:
+            self._columns = columns
+            self._retire_all()
+            self._set_offset(self._offset, force=True)
+            for row in self._slots:
+                row.invalidate()
 
     @property
     def row_height(self) -> float:
@@ -447,7 +551,7 @@ class ListView(Component[ListViewStyle]):
         width, height, items = self._row_width(), self._row_height, self._items
         rows: dict[int, Component] = {}
         for row, index in zip(pool, wanted, strict=True):
-            row.text = _text_of(items[index])
+            self._fill_default_row(row, items[index])
             row.tone = self._tone(index)
             row._apply_rect(0.0, index * height, width, height)
             rows[index] = row
@@ -471,6 +575,7 @@ class ListView(Component[ListViewStyle]):
                     raise TypeError(f"make_row returned {row!r}, not a Component")
                 if row.parent is not None:
                     raise ValueError(f"make_row returned {row!r}, which is already packed")
+                self._tell_row(row, index)
                 return row
             except Exception:
                 if not self._row_error_logged:
@@ -478,9 +583,17 @@ class ListView(Component[ListViewStyle]):
                     log.exception("ListView make_row failed for item %d; showing a "
                                   "placeholder row (logged once per list)", index)
         row = self._spare.pop() if self._spare else ListRow(self)
-        row.text = _text_of(item)
+        self._fill_default_row(row, item)
         row.tone = self._tone(index)
         return row
+
+    def _fill_default_row(self, row: ListRow, item: object) -> None:
+        if self._columns is None:
+            row.text = _text_of(item)
+        else:
+            cells = _cells_of(item)
+            row.cells = cells
+            row.text = "\t".join(cells)
 
     def _tone(self, index: int) -> str:
         if not self._enabled:
@@ -491,6 +604,19 @@ class ListView(Component[ListViewStyle]):
         for index, row in self._rows.items():
             if isinstance(row, ListRow):
                 row.tone = self._tone(index)
+            else:
+                self._tell_row(row, index)
+
+    def _tell_row(self, row: Component, index: int) -> None:
+        """A custom row that asks (has `selected` / `tone`) learns its state."""
+        if isinstance(row, KnowsSelected):
+            selected = index == self._selected
+            if row.selected != selected:
+                row.selected = selected
+        if isinstance(row, KnowsTone):
+            tone = self._tone(index)
+            if row.tone != tone:
+                row.tone = tone
 
     def _mark_selected(self, value: bool) -> None:
         super()._mark_selected(value)
@@ -695,4 +821,5 @@ class ListView(Component[ListViewStyle]):
                 f"selected {self._selected}>")
 
 
-__all__ = ["DOUBLE_CLICK_SECONDS", "ListRow", "ListView", "ListViewStyle"]
+__all__ = ["ALIGNS", "DOUBLE_CLICK_SECONDS", "Column", "KnowsSelected", "KnowsTone", "ListRow",
+           "ListView", "ListViewStyle"]
