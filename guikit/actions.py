@@ -161,6 +161,9 @@ class UIActions:
                                    reserved_keys=UI_RESERVED_KEYS,
                                    reserved_buttons=UI_RESERVED_BUTTONS)
         self.bindings: KeyBindings[UIAction] = bindings
+        # The last event asked about, its answer, and the bindings it was read from: every
+        # container an event bubbles through asks again, so one lookup serves them all.
+        self._last: tuple[object, KeyBindings[UIAction], int, UIAction | None] | None = None
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> UIActions:
@@ -185,10 +188,16 @@ class UIActions:
 
     def action_for(self, event: object) -> UIAction | None:
         """The UI action a key or controller button event (press or release) means, or None."""
-        action = self.bindings.action_for_event(event)
+        bindings = self.bindings
+        last = self._last
+        if last is not None and last[0] is event and last[1] is bindings \
+                and last[2] == bindings.version:
+            return last[3]
+        action = bindings.action_for_event(event)
         if (action is UIAction.FOCUS_NEXT and isinstance(event, KeyPressed | KeyReleased)
                 and event.mods & KeyMod.SHIFT):
-            return UIAction.FOCUS_PREVIOUS
+            action = UIAction.FOCUS_PREVIOUS
+        self._last = (event, bindings, bindings.version, action)
         return action
 
     def keys_for(self, action: UIAction | str) -> tuple[Key, ...]:

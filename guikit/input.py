@@ -206,6 +206,12 @@ class KeyBindings(Generic[Action]):
         """Rebuild the input -> action lookups (an event lookup is one dict access)."""
         self._key_owner = {key: a for a, keys in self._keys.items() for key in keys}
         self._button_owner = {b: a for a, buttons in self._buttons.items() for b in buttons}
+        self._version = getattr(self, "_version", 0) + 1
+
+    @property
+    def version(self) -> int:
+        """A number that grows with every change of the bindings (for caches of lookups)."""
+        return self._version
 
     def _refuse_reserved(self, code: Input, what: str) -> None:
         if self.is_reserved(code):

@@ -100,3 +100,33 @@ def test_input_modules_load_no_sdl_pygame_or_opengl(module):
                           check=False)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == "[]"
+
+
+def test_an_event_is_looked_up_once_however_many_containers_it_bubbles_through():
+    from guikit import Button, VBox
+    from guikit.actions import UI_RESERVED_BUTTONS, UI_RESERVED_KEYS
+
+    class CountingBindings(KeyBindings):
+        lookups = 0
+
+        def action_for_event(self, event):
+            CountingBindings.lookups += 1
+            return super().action_for_event(event)
+
+    bindings = CountingBindings(default_bindings(), reserved_keys=UI_RESERVED_KEYS,
+                                reserved_buttons=UI_RESERVED_BUTTONS)
+    actions = UIActions(bindings=bindings)
+    outer = VBox(actions=actions)
+    inner = outer.pack(VBox())
+    first = inner.pack(Button("a"))
+    second = inner.pack(Button("b"))
+    outer.layout()
+    down = KeyPressed(Key.DOWN)
+    outer.handle_event(down)
+    assert outer.focused is second and CountingBindings.lookups == 1
+    # A rebinding between two questions about the same event is seen at once.
+    bindings.assign(UIAction.UP, Key.DOWN)
+    assert actions.action_for(down) is UIAction.UP
+    outer.handle_event(KeyReleased(Key.DOWN))
+    outer.handle_event(KeyPressed(Key.DOWN))  # now up
+    assert outer.focused is first
