@@ -144,3 +144,27 @@ def test_default_rows_draw_one_cell_per_column_each_aligned_and_cut():
         ListView([], row_height=20, columns=[-5])
     with pytest.raises(TypeError, match="columns"):
         ListView([], row_height=20, columns="wide")
+
+
+# -- min_size / max_size in every constructor ---------------------------------------------------
+
+
+def test_every_catalog_widget_takes_min_size_and_max_size_in_its_constructor():
+    import inspect
+
+    from guikit.gui import CATALOG
+
+    for name, entry in CATALOG.items():
+        parameters = inspect.signature(entry.kind).parameters
+        has_options = any(p.kind is p.VAR_KEYWORD for p in parameters.values())
+        for option in ("min_size", "max_size"):
+            assert option in parameters or has_options, f"{name} takes no {option}="
+    column = VBox(align="stretch", size=(300, 400))
+    label = column.pack(Label("Hi", min_size=(0, 50)))
+    button = column.pack(Button("Wide", max_size=(120, 1000)))
+    grid = column.pack(Grid(2, min_size=(250, 0)))
+    column.layout()
+    assert label.size[1] == 50 and button.size[0] == 120 and grid.size[0] >= 250
+    assert Button("x", min_size=(10, 20)).min_size == (10.0, 20.0)
+    with pytest.raises(ValueError, match="size"):
+        Label("x", max_size=(-1, 5))

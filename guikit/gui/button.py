@@ -91,8 +91,10 @@ class Button(Pressable[ButtonStyle]):
         skins: ButtonSkins | None = None,
         font: Font | None = None,
         text_size: int | None = None,
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(position=position, size=size)
+        super().__init__(position=position, size=size, min_size=min_size, max_size=max_size)
         if size is None:
             self._size = DEFAULT_BUTTON_SIZE
         self.text = text

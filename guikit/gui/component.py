@@ -79,6 +79,9 @@ class Component(ABC, Generic[StyleT]):
             component's `preferred_size` in layout containers; None measures it.
         visible: hidden components are not drawn, hit, selected or laid out.
         enabled: disabled components are drawn but cannot be selected or activated.
+        min_size: the smallest (width, height) layout gives it (None: (0, 0)); every
+            widget takes this and `max_size` as keyword arguments.
+        max_size: the largest (width, height) layout gives it (None: no limit).
     """
 
     accepts_text: ClassVar[bool] = False
@@ -129,6 +132,8 @@ class Component(ABC, Generic[StyleT]):
         size: tuple[float, float] | None = None,
         visible: bool = True,
         enabled: bool = True,
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
         self._parent_ref: weakref.ref[Container] | None = None
         self._position = (float(position[0]), float(position[1]))
@@ -148,8 +153,8 @@ class Component(ABC, Generic[StyleT]):
         self._preferred: tuple[float, float] | None = None
         self._neighbors: dict[str, Callable[[], Component | None]] = {}
         self._observers: dict[str, list[Callable[[], Any]]] = {}
-        self.min_size = (0.0, 0.0)
-        self.max_size = (_INF, _INF)
+        self.min_size = (0.0, 0.0) if min_size is None else min_size
+        self.max_size = (_INF, _INF) if max_size is None else max_size
         self.expand = 0.0
         self.align_self = None
         self.anchor = None

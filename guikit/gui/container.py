@@ -64,6 +64,7 @@ class Container(Component[Style]):
             None: the theme it is drawn with, else `Theme.default()`).
         visible: a hidden container draws nothing and takes no events.
         enabled: a disabled container ignores every event.
+        min_size, max_size: what layout may give it (see Component).
     """
 
     family = "layout"
@@ -81,8 +82,11 @@ class Container(Component[Style]):
         theme: Theme | None = None,
         visible: bool = True,
         enabled: bool = True,
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(position=position, size=size, visible=visible, enabled=enabled)
+        super().__init__(position=position, size=size, visible=visible, enabled=enabled,
+                         min_size=min_size, max_size=max_size)
         self._children: list[Component] = []
         self._selected_index: int | None = None
         self.keys = keys

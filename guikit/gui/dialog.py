@@ -160,7 +160,8 @@ class Dialog(VBox):
 
     def __init__(self, title: str, text: str, buttons: Sequence[str] = ("OK",), *,
                  on_choice: Callable[[str], object] | None = None,
-                 cancel: str | None = None) -> None:
+                 cancel: str | None = None, min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
         labels = checked_labels(buttons, "buttons")
         if len(set(labels)) != len(labels):
             raise ValueError(f"buttons must have different labels, got {list(labels)!r}")
@@ -168,7 +169,7 @@ class Dialog(VBox):
             cancel = labels[-1]
         elif cancel not in labels:
             raise ValueError(f"cancel {cancel!r} is not one of the buttons {list(labels)!r}")
-        super().__init__(anchor="center", align="start")
+        super().__init__(anchor="center", align="start", min_size=min_size, max_size=max_size)
         self._title_block = self.pack(_TextBlock(str(title), "title"))
         self._text_block = self.pack(_TextBlock(str(text), "text"))
         self._title_block.visible = bool(self._title_block.text)

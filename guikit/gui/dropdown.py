@@ -155,8 +155,10 @@ class Dropdown(Pressable[DropdownStyle]):
                  on_change: Callable[[Any], object] | None = None,
                  position: tuple[float, float] = (0.0, 0.0),
                  size: tuple[float, float] | None = None, enabled: bool = True,
-                 tooltip: str = "") -> None:
-        super().__init__(position=position, size=size, enabled=enabled)
+                 tooltip: str = "", min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(position=position, size=size, enabled=enabled, min_size=min_size,
+                         max_size=max_size)
         self.options = options
         self.index = index
         self.on_change = on_change

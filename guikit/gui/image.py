@@ -122,8 +122,10 @@ class Image(Component[ImageStyle]):
 
     def __init__(self, image: Picture, *, size: tuple[float, float] | None = None,
                  scale_mode: str = "fit", tint: Color = (1.0, 1.0, 1.0, 1.0),
-                 enabled: bool = True, tooltip: str = "") -> None:
-        super().__init__(size=size, enabled=enabled)
+                 enabled: bool = True, tooltip: str = "",
+                 min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(size=size, enabled=enabled, min_size=min_size, max_size=max_size)
         self.image = image
         self.scale_mode = scale_mode
         self.tint = tint

@@ -55,8 +55,10 @@ class Label(Component[LabelStyle]):
         size: int = 16,
         color: Color | None = None,
         position: tuple[float, float] = (0.0, 0.0),
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(position=position)
+        super().__init__(position=position, min_size=min_size, max_size=max_size)
         self.text_size = size
         self.text = text
         self.font = font

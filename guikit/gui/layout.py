@@ -106,7 +106,8 @@ class LayoutBox(Container):
         anchor: where the parent (or, for a root, the window) places the box; see
             `guikit.gui.component.ANCHORS`.
         anchor_offset: (dx, dy) added to the anchored position.
-        position, keys, actions, theme, visible, enabled: as for Container.
+        position, keys, actions, theme, visible, enabled, min_size, max_size: as for
+            Container.
     """
 
     sequential_navigation = False
@@ -140,9 +141,12 @@ class LayoutBox(Container):
         theme: Theme | None = None,
         visible: bool = True,
         enabled: bool = True,
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
         super().__init__(position=position, size=size, keys=keys, actions=actions,
-                         theme=theme, visible=visible, enabled=enabled)
+                         theme=theme, visible=visible, enabled=enabled, min_size=min_size,
+                         max_size=max_size)
         self.spacing = spacing
         self.padding = padding
         self.align = align

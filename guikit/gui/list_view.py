@@ -292,12 +292,14 @@ class ListView(Component[ListViewStyle]):
         on_activate: Callable[[Any], object] | None = None,
         position: tuple[float, float] = (0.0, 0.0),
         columns: Iterable[float | tuple[float, str]] | None = None,
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
         if make_row is not None and not callable(make_row):
             raise TypeError(f"make_row must be callable or None, got {make_row!r}")
         items_list = _items(items)
         height = _row_height(row_height)
-        super().__init__(position=position, size=size)
+        super().__init__(position=position, size=size, min_size=min_size, max_size=max_size)
         self._items = items_list
         self._row_height = height
         self._make_row = make_row

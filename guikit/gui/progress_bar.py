@@ -73,8 +73,9 @@ class ProgressBar(Component[ProgressBarStyle]):
 
     def __init__(self, value: float = 0.0, *, show_text: bool = False,
                  size: tuple[float, float] | None = None, enabled: bool = True,
-                 tooltip: str = "") -> None:
-        super().__init__(size=size, enabled=enabled)
+                 tooltip: str = "", min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(size=size, enabled=enabled, min_size=min_size, max_size=max_size)
         self.value = value
         self.show_text = show_text
         self.tooltip = tooltip

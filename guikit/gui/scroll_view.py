@@ -19,7 +19,7 @@ import math
 import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from guikit.actions import UIAction, is_press
 from guikit.events import (
@@ -125,12 +125,12 @@ class ScrollView(Container):
     def __init__(self, content: Component, *, size: tuple[float, float],
                  position: tuple[float, float] = (0.0, 0.0),
                  on_scroll: Callable[[float], object] | None = None,
-                 **options: object) -> None:
+                 **options: Any) -> None:
         if not isinstance(content, Component):
             raise TypeError(f"ScrollView content must be a Component, got {content!r}")
         if size is None:
             raise TypeError("ScrollView needs a size=(width, height)")
-        super().__init__(position=position, size=size, **options)  # type: ignore[arg-type]
+        super().__init__(position=position, size=size, **options)
         self._offset = 0.0
         self.on_scroll = on_scroll
         self._drag = ThumbDrag()

@@ -97,8 +97,10 @@ class Selector(Component[SelectorStyle]):
         size: tuple[float, float] | None = None,
         enabled: bool = True,
         tooltip: str = "",
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(size=size, enabled=enabled)
+        super().__init__(size=size, enabled=enabled, min_size=min_size, max_size=max_size)
         self.options = options
         self.index = index
         self.wrap = wrap

@@ -125,8 +125,10 @@ class Slider(Component[SliderStyle]):
         size: tuple[float, float] | None = None,
         enabled: bool = True,
         tooltip: str = "",
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(size=size, enabled=enabled)
+        super().__init__(size=size, enabled=enabled, min_size=min_size, max_size=max_size)
         low, high = real(minimum, "minimum"), real(maximum, "maximum")
         if low > high:
             raise ValueError(f"minimum {minimum!r} is greater than maximum {maximum!r}")

@@ -21,8 +21,11 @@ class Spacer(Component):
     """
 
     family = "layout"
-    def __init__(self, width: float = 0.0, height: float = 0.0, *, expand: float = 0.0) -> None:
-        super().__init__(size=(width, height))
+
+    def __init__(self, width: float = 0.0, height: float = 0.0, *, expand: float = 0.0,
+                 min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(size=(width, height), min_size=min_size, max_size=max_size)
         self.expand = expand
 
     @property

@@ -189,8 +189,11 @@ class TextInput(Component[TextInputStyle]):
         text_size: int | None = None,
         enabled: bool = True,
         tooltip: str = "",
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(position=position, size=size, enabled=enabled)
+        super().__init__(position=position, size=size, enabled=enabled, min_size=min_size,
+                         max_size=max_size)
         self.tooltip = tooltip
         self._model = TextEditModel(_text(text, "text"), max_length=check_max_length(max_length),
                                     validate=_validator_of(weakref.ref(self)))

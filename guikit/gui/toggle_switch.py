@@ -99,8 +99,9 @@ class ToggleSwitch(Pressable[ToggleSwitchStyle]):
     def __init__(self, text: str = "", on: bool = False, *,
                  on_change: Callable[[bool], object] | None = None,
                  size: tuple[float, float] | None = None, enabled: bool = True,
-                 tooltip: str = "") -> None:
-        super().__init__(size=size, enabled=enabled)
+                 tooltip: str = "", min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(size=size, enabled=enabled, min_size=min_size, max_size=max_size)
         self.text = text
         self.on = on
         self.tooltip = tooltip

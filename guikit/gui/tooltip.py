@@ -79,8 +79,9 @@ class Tooltip(Component[TooltipStyle]):
     _text: str
     _max_width: float
 
-    def __init__(self, text: str = "") -> None:
-        super().__init__()
+    def __init__(self, text: str = "", *, min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(min_size=min_size, max_size=max_size)
         self.text = text
         self.max_width = math.inf
 
