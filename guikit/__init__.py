@@ -15,8 +15,12 @@ from __future__ import annotations
 import importlib
 from typing import TYPE_CHECKING, Any
 
-from guikit import gui
-from guikit.gui import EXPORTS as _WIDGET_EXPORTS
+from guikit import _moved
+
+_moved.install()  # before anything imports guikit.events, guikit.actions... (see _moved)
+
+from guikit import gui  # noqa: E402 - after the old module names are installed
+from guikit.gui import EXPORTS as _WIDGET_EXPORTS  # noqa: E402
 
 if TYPE_CHECKING:
     from guikit.app import Application

@@ -31,7 +31,6 @@ from collections.abc import Collection, Iterable, Iterator, Mapping
 from pathlib import Path
 from typing import Any, Generic, TypeVar
 
-from guikit import _bindings_io as files
 from guikit import savefile
 from guikit.events import (
     ControllerButton,
@@ -41,6 +40,7 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
 )
+from guikit.input import _bindings_io as files
 
 logger = logging.getLogger(__name__)
 
