@@ -27,14 +27,14 @@ from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any, ClassVar, Generic, Self, TypeVar
 
-from guikit.actions import DEFAULT_ACTIONS, UIActions
 from guikit.gui.properties import Observable, as_size, non_negative_size
 from guikit.gui.weak import weak_ref_callable
+from guikit.input.actions import DEFAULT_ACTIONS, UIActions
 
 if TYPE_CHECKING:
-    from guikit.events import Event
     from guikit.gui.container import Container
     from guikit.gui.root import Root
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Style, Theme
 

@@ -29,17 +29,17 @@ import weakref
 from collections.abc import Iterator, Sequence
 from typing import TYPE_CHECKING, TypeVar
 
-from guikit.actions import UIActions
 from guikit.gui import navigation
 from guikit.gui.component import Component
 from guikit.gui.navigation import DEFAULT_KEYS, NavigationKeys
 from guikit.gui.root import Root
+from guikit.input.actions import UIActions
 from guikit.theme.style import Style
 
 if TYPE_CHECKING:
     from guikit.backends.text_service import TextService
-    from guikit.events import Event
     from guikit.gui.popup import PopupLayer
+    from guikit.input.events import Event
     from guikit.render.base import DrawList, Renderer
     from guikit.theme import Theme
 

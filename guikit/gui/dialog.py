@@ -27,13 +27,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction, is_press
-from guikit.events import (
-    ControllerButtonPressed,
-    ControllerButtonReleased,
-    KeyPressed,
-    KeyReleased,
-)
 from guikit.gui.button import Button
 from guikit.gui.component import Component
 from guikit.gui.kit import action_of, checked_labels, draw_box, split_lines
@@ -41,11 +34,18 @@ from guikit.gui.layout import HBox, Insets, VBox
 from guikit.gui.popup import Popup, popups_of
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot, weak_callback
+from guikit.input.actions import UIAction, is_press
+from guikit.input.events import (
+    ControllerButtonPressed,
+    ControllerButtonReleased,
+    KeyPressed,
+    KeyReleased,
+)
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 

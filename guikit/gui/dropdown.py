@@ -17,19 +17,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction, is_press
-from guikit.events import (
-    ControllerButtonPressed,
-    ControllerButtonReleased,
-    KeyPressed,
-    KeyReleased,
-    MouseButton,
-    MouseButtonPressed,
-    MouseButtonReleased,
-    MouseMoved,
-    MouseWheel,
-    TextTyped,
-)
 from guikit.gui.component import Component
 from guikit.gui.container import Container
 from guikit.gui.kit import (
@@ -44,11 +31,24 @@ from guikit.gui.kit import (
 )
 from guikit.gui.popup import Popup, popups_of
 from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction, is_press
+from guikit.input.events import (
+    ControllerButtonPressed,
+    ControllerButtonReleased,
+    KeyPressed,
+    KeyReleased,
+    MouseButton,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+    MouseWheel,
+    TextTyped,
+)
 from guikit.text.font import Font
 from guikit.theme import Color, Skins, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 

@@ -26,7 +26,7 @@ from guikit.gui.container import DEFAULT_KEYS, ComponentT, Container, Navigation
 from guikit.gui.properties import Observable
 
 if TYPE_CHECKING:
-    from guikit.actions import UIActions
+    from guikit.input.actions import UIActions
     from guikit.theme import Theme
 
 

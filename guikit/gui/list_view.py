@@ -29,14 +29,6 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
-from guikit.actions import DEFAULT_ACTIONS, UIAction, UIActions, is_press
-from guikit.events import (
-    MouseButton,
-    MouseButtonPressed,
-    MouseButtonReleased,
-    MouseMoved,
-    MouseWheel,
-)
 from guikit.gui.component import Component
 from guikit.gui.container import Container
 from guikit.gui.properties import Observable
@@ -49,11 +41,19 @@ from guikit.gui.scrollbar import (
     track_rect,
 )
 from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import DEFAULT_ACTIONS, UIAction, UIActions, is_press
+from guikit.input.events import (
+    MouseButton,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+    MouseWheel,
+)
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Rect, Renderer
     from guikit.theme import Theme
 

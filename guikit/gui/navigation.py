@@ -16,8 +16,9 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
-from guikit.actions import UIAction, is_press
-from guikit.events import (
+from guikit.gui import focus
+from guikit.input.actions import UIAction, is_press
+from guikit.input.events import (
     ControllerButton,
     ControllerButtonPressed,
     ControllerButtonReleased,
@@ -25,12 +26,11 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
 )
-from guikit.gui import focus
 
 if TYPE_CHECKING:
-    from guikit.events import Event
     from guikit.gui.component import Component
     from guikit.gui.container import Container
+    from guikit.input.events import Event
 
 NavInput = Key | ControllerButton | UIAction
 

@@ -29,8 +29,9 @@ import weakref
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from guikit.actions import DEFAULT_ACTIONS
-from guikit.events import (
+from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import DEFAULT_ACTIONS
+from guikit.input.events import (
     ControllerAxisMoved,
     ControllerButtonPressed,
     ControllerButtonReleased,
@@ -44,13 +45,12 @@ from guikit.events import (
     TextEditing,
     TextTyped,
 )
-from guikit.gui.weak import CallbackSlot
 
 if TYPE_CHECKING:
-    from guikit.events import Event
     from guikit.gui.component import Component
     from guikit.gui.container import Container
     from guikit.gui.root import Root
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Color
 

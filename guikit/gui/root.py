@@ -41,17 +41,17 @@ import weakref
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from guikit.actions import DEFAULT_ACTIONS, UIActions
 from guikit.gui import focus, routing
 from guikit.gui.routing import Router
 from guikit.gui.weak import weak_ref_callable
+from guikit.input.actions import DEFAULT_ACTIONS, UIActions
 
 if TYPE_CHECKING:
     from guikit.backends.text_service import TextService
-    from guikit.events import Event
     from guikit.gui.component import Component
     from guikit.gui.container import Container
     from guikit.gui.popup import PopupLayer
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 

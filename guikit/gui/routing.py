@@ -21,7 +21,8 @@ from __future__ import annotations
 import weakref
 from typing import TYPE_CHECKING, cast
 
-from guikit.events import (
+from guikit.gui import navigation
+from guikit.input.events import (
     ControllerButtonPressed,
     ControllerButtonReleased,
     KeyPressed,
@@ -33,13 +34,12 @@ from guikit.events import (
     MouseWheel,
     Resized,
 )
-from guikit.gui import navigation
 
 if TYPE_CHECKING:
-    from guikit.events import Event
     from guikit.gui.component import Component
     from guikit.gui.container import Container
     from guikit.gui.root import Root
+    from guikit.input.events import Event
 
 PRESSES = (KeyPressed, ControllerButtonPressed)
 RELEASES = (KeyReleased, ControllerButtonReleased)

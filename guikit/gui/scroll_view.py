@@ -21,14 +21,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction, is_press
-from guikit.events import (
-    MouseButton,
-    MouseButtonPressed,
-    MouseButtonReleased,
-    MouseMoved,
-    MouseWheel,
-)
 from guikit.gui import focus, navigation
 from guikit.gui.component import Component
 from guikit.gui.container import ComponentT, Container, _can_take_focus
@@ -41,10 +33,18 @@ from guikit.gui.scrollbar import (
     track_rect,
 )
 from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction, is_press
+from guikit.input.events import (
+    MouseButton,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+    MouseWheel,
+)
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Rect, Renderer
     from guikit.theme import Theme
 

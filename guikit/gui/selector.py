@@ -6,19 +6,19 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction
-from guikit.events import (
+from guikit.gui._glyphs import arrow
+from guikit.gui.component import Component
+from guikit.gui.kit import FittedObservable, skin_state, whole
+from guikit.gui.properties import Observable
+from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction
+from guikit.input.events import (
     ControllerButtonPressed,
     KeyPressed,
     MouseButton,
     MouseButtonPressed,
     MouseButtonReleased,
 )
-from guikit.gui._glyphs import arrow
-from guikit.gui.component import Component
-from guikit.gui.kit import FittedObservable, skin_state, whole
-from guikit.gui.properties import Observable
-from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font
 from guikit.theme import Skins, Style, fields
 from guikit.theme.color import fade
@@ -26,7 +26,7 @@ from guikit.theme.color import fade
 if TYPE_CHECKING:
     from collections.abc import Callable
 
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 

@@ -13,8 +13,12 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction
-from guikit.events import (
+from guikit.gui.component import Component
+from guikit.gui.kit import FittedObservable, draw_box, real, skin_state
+from guikit.gui.properties import Observable
+from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction
+from guikit.input.events import (
     ControllerButtonPressed,
     KeyMod,
     KeyPressed,
@@ -24,17 +28,13 @@ from guikit.events import (
     MouseMoved,
     MouseWheel,
 )
-from guikit.gui.component import Component
-from guikit.gui.kit import FittedObservable, draw_box, real, skin_state
-from guikit.gui.properties import Observable
-from guikit.gui.weak import CallbackSlot
 from guikit.theme import Color, Skins, Style, fields
 from guikit.theme.color import fade
 
 if TYPE_CHECKING:
     from collections.abc import Callable
 
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 

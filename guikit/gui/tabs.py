@@ -15,8 +15,12 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction, is_press
-from guikit.events import (
+from guikit.gui.component import Component
+from guikit.gui.kit import action_of, checked_index, draw_box, enabled_in_tree
+from guikit.gui.layout import Insets, VBox
+from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction, is_press
+from guikit.input.events import (
     ControllerButtonPressed,
     ControllerButtonReleased,
     KeyPressed,
@@ -26,15 +30,11 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
 )
-from guikit.gui.component import Component
-from guikit.gui.kit import action_of, checked_index, draw_box, enabled_in_tree
-from guikit.gui.layout import Insets, VBox
-from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 

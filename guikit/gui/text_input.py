@@ -28,7 +28,12 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
 from guikit.backends import text_service
-from guikit.events import (
+from guikit.gui.component import Component
+from guikit.gui.properties import Observable
+from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
+from guikit.gui.text_input_draw import FieldGeometry, draw_field, prefix_widths
+from guikit.gui.weak import CallbackSlot, weak_ref_callable
+from guikit.input.events import (
     Key,
     KeyMod,
     KeyPressed,
@@ -40,15 +45,10 @@ from guikit.events import (
     TextEditing,
     TextTyped,
 )
-from guikit.gui.component import Component
-from guikit.gui.properties import Observable
-from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
-from guikit.gui.text_input_draw import FieldGeometry, draw_field, prefix_widths
-from guikit.gui.weak import CallbackSlot, weak_ref_callable
 from guikit.theme import Color, Skins, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.text.font import Font
     from guikit.theme import Theme

@@ -22,22 +22,22 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.events import (
+from guikit.gui.component import Component
+from guikit.gui.kit import draw_box, real, split_lines
+from guikit.gui.properties import Observable
+from guikit.input.events import (
     ControllerButtonPressed,
     KeyPressed,
     MouseButtonPressed,
     MouseMoved,
     MouseWheel,
 )
-from guikit.gui.component import Component
-from guikit.gui.kit import draw_box, real, split_lines
-from guikit.gui.properties import Observable
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
     from guikit.gui.root import Ticker
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 

@@ -21,7 +21,8 @@ import os
 from collections.abc import Callable, Iterable, Mapping
 from typing import Any
 
-from guikit.events import (
+from guikit.input import KeyBindings
+from guikit.input.events import (
     ControllerButton,
     ControllerButtonPressed,
     Key,
@@ -29,7 +30,6 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
 )
-from guikit.input import KeyBindings
 
 
 class UIAction(enum.StrEnum):

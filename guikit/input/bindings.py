@@ -32,7 +32,8 @@ from pathlib import Path
 from typing import Any, Generic, TypeVar
 
 from guikit import savefile
-from guikit.events import (
+from guikit.input import _bindings_io as files
+from guikit.input.events import (
     ControllerButton,
     ControllerButtonPressed,
     ControllerButtonReleased,
@@ -40,7 +41,6 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
 )
-from guikit.input import _bindings_io as files
 
 logger = logging.getLogger(__name__)
 

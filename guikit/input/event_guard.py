@@ -15,7 +15,7 @@ import dataclasses
 import logging
 import math
 
-from guikit import events as ev
+from guikit.input import events as ev
 
 log = logging.getLogger(__name__)
 

@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections.abc import Collection, Iterable
 from dataclasses import dataclass
 
-from guikit import events as ev
+from guikit.input import events as ev
 
 REPEAT_DELAY = 0.35
 """Seconds a button is held before its first repeat."""

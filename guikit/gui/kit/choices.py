@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction
+from guikit.input.actions import UIAction
 
 if TYPE_CHECKING:
     from guikit.gui.component import Component

@@ -22,12 +22,12 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, ClassVar
 
-from guikit.events import MouseButton, MouseButtonPressed, MouseButtonReleased
 from guikit.gui.component import Component, StyleT
 from guikit.gui.kit.choices import enabled_in_tree
+from guikit.input.events import MouseButton, MouseButtonPressed, MouseButtonReleased
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
 
 
 class Pressable(Component[StyleT]):
