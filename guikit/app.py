@@ -17,12 +17,12 @@ from types import SimpleNamespace, TracebackType
 from typing import TYPE_CHECKING, Any, Protocol, Self
 
 from guikit import events as ev
-from guikit.event_guard import EventGuard
-from guikit.repeat import RepeatTimer
+from guikit.input.pipeline import InputPipeline
 
 if TYPE_CHECKING:
     import numpy as np
 
+    from guikit.input.repeat import RepeatTimer
     from guikit.render.base import Renderer
     from guikit.theme import ThemeWatcher
 
@@ -100,10 +100,12 @@ class Application:
         stack: the state stack being run.
         renderer: the GL renderer the states draw through.
         window: the `guikit.backends.sdl.SDLWindow`.
-        repeat: repeats held controller buttons and turns the left stick into
-            D-pad presses before the stack sees them (set its `delay`,
-            `interval`, `dead_zone`); it runs on frame time, one fixed step
-            per frame with `fixed_step_per_frame`.
+        input: the `guikit.input.pipeline.InputPipeline` every event goes through
+            before the stack sees it (the overlays use the same): the event guard,
+            then the repeat timer.
+        repeat: `input.repeat`: repeats held controller buttons and turns the left
+            stick into D-pad presses (set its `delay`, `interval`, `dead_zone`); it
+            runs on frame time, one fixed step per frame with `fixed_step_per_frame`.
 
     Raises:
         guikit.gl.GLUnavailableError: when no window or GL context can be made.
@@ -128,14 +130,15 @@ class Application:
         self.fixed_step_per_frame = fixed_step_per_frame
         self.max_updates_per_frame = max_updates_per_frame
         self._posted: deque[ev.Event] = deque()
-        self._guard = EventGuard()
+        # Every event from SDL or `post` goes through the event guard, then the repeat
+        # timer: the same pipeline the overlays use (guikit.input.pipeline).
+        self.input = InputPipeline()
         self._cleanups: list[Callable[[], None]] = []
         self._running = False
         self._closed = False
         self.frames = 0
         self.last_frame_seconds = 0.0
         self._remaining_lag = 0.0
-        self.repeat = RepeatTimer()
         self._last_frame_start: float | None = None
         self.clear_color = (0.0, 0.0, 0.0, 1.0)
         self._theme_watcher: ThemeWatcher | None = None
@@ -166,6 +169,11 @@ class Application:
         from guikit.states import StateStack
 
         return StateStack(self.context)
+
+    @property
+    def repeat(self) -> RepeatTimer:
+        """The repeat timer of `input` (held controller buttons, the stick as a D-pad)."""
+        return self.input.repeat
 
     @property
     def is_running(self) -> bool:
@@ -234,7 +242,7 @@ class Application:
 
     def _frame(self, lag_seconds: float) -> bool:
         start = time.perf_counter()
-        if not self._process_events(self.repeat.update(self._repeat_seconds(start))):
+        if not self._process_events(self.input.update(self._repeat_seconds(start))):
             return False
         updates = self._updates_due(lag_seconds)
         for _ in range(updates):
@@ -269,10 +277,7 @@ class Application:
         incoming = self.window.poll_events()
         while self._posted:
             incoming.append(self._posted.popleft())
-        # Clamped or dropped here, once for every state (see guikit.event_guard), before
-        # the repeat timer sees them.
-        checked = [event for event in map(self._guard.check, incoming) if event is not None]
-        for event in [*(repeats or ()), *self.repeat.feed_all(checked)]:
+        for event in [*(repeats or ()), *self.input.feed_all(incoming)]:
             if isinstance(event, ev.Resized):
                 self.context.window_size = (event.width, event.height)
             self.stack.handle_event(event)

@@ -15,9 +15,10 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 from guikit import events as ev
 from guikit.backends import text_service
-from guikit.repeat import RepeatTimer
+from guikit.input.pipeline import InputPipeline
 
 if TYPE_CHECKING:
+    from guikit.input.repeat import RepeatTimer
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -38,8 +39,10 @@ class Overlay:
         scale: drawing pixels per window unit, for mouse positions.
 
     Attributes:
-        repeat: repeats held controller buttons and turns the left stick into
-            D-pad presses (set its `delay`, `interval` and `dead_zone` to taste).
+        input: the `guikit.input.pipeline.InputPipeline` every event goes through, as
+            in an Application: the event guard, then the repeat timer.
+        repeat: `input.repeat`: repeats held controller buttons and turns the left
+            stick into D-pad presses (set its `delay`, `interval` and `dead_zone`).
 
     Raises:
         TypeError: when `root` lacks those methods.
@@ -52,9 +55,15 @@ class Overlay:
                             "draw(renderer) (a guikit Container, Component or StateStack)")
         self.root = root
         self.scale = scale
-        self.repeat = RepeatTimer()
+        # The Application's pipeline: the event guard, then the repeat timer.
+        self.input = InputPipeline()
         # Text fields shown by this overlay use the host library's text input and clipboard.
         self.text_service = text_service.install(self._make_text_service())
+
+    @property
+    def repeat(self) -> RepeatTimer:
+        """The repeat timer of `input` (held controller buttons, the stick as a D-pad)."""
+        return self.input.repeat
 
     def _make_text_service(self) -> text_service.TextService:
         return text_service.MemoryTextService()
@@ -67,13 +76,14 @@ class Overlay:
         """Give a translated event to the root; True when the GUI took it.
 
         A Quit is passed on but never reported as taken, so the host's own
-        quit handling always runs. The event goes through `repeat` first, so a
-        stick movement may reach the root as a D-pad press as well.
+        quit handling always runs. The event goes through `input` first (the event
+        guard, then the repeat timer), so an event with impossible numbers is clamped
+        or dropped and a stick movement may reach the root as a D-pad press as well.
         """
         if event is None:
             return False
         taken = False
-        for each in self.repeat.feed(event):
+        for each in self.input.feed(event):
             taken = bool(self.root.handle_event(each)) or taken
         return taken and not isinstance(event, ev.Quit)
 
@@ -83,7 +93,7 @@ class Overlay:
         Args:
             dt: seconds since the last call.
         """
-        for event in self.repeat.update(dt):
+        for event in self.input.update(dt):
             self.root.handle_event(event)
         update = getattr(self.root, "update", None)
         if callable(update):

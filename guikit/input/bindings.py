@@ -42,7 +42,8 @@ from guikit.input.events import (
     KeyReleased,
 )
 
-logger = logging.getLogger(__name__)
+# The name it logged under before the move into guikit/input/ (hosts may filter on it).
+logger = logging.getLogger("guikit.input")
 
 Action = TypeVar("Action")
 

@@ -17,7 +17,8 @@ import math
 
 from guikit.input import events as ev
 
-log = logging.getLogger(__name__)
+# The name it logged under before the move into guikit.input (hosts may filter on it).
+log = logging.getLogger("guikit.event_guard")
 
 MAX_WINDOW_SIDE = 16384
 """The largest window side a Resized may report (most GL drivers' framebuffer limit)."""
