@@ -14,6 +14,7 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
+from typing import Any, cast
 
 from guikit.input import events as ev
 
@@ -73,7 +74,10 @@ class EventGuard:
             return event
         described = ", ".join(f"{name}={getattr(event, name)!r}" for name in changes)
         self._log_once(event, "clamped", f"{described} out of range")
-        return dataclasses.replace(event, **changes)
+        # `event` is one dataclass of the union, the fields its own: mypy checks the keyword
+        # arguments against every member of the union at once, so it goes as Any.
+        fixed_event: ev.Event = dataclasses.replace(cast(Any, event), **changes)
+        return fixed_event
 
     def _log_once(self, event: ev.Event, action: str, reason: str) -> None:
         key = (type(event).__name__, action)
