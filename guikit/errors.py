@@ -9,3 +9,20 @@ class GLContextError(RuntimeError):
 
 class GLUnavailableError(RuntimeError):
     """Raised when no OpenGL driver can be loaded or no context can be created."""
+
+
+def shown(value: object, limit: int = 40) -> str:
+    """`value` as an error message names it: its repr, cut to about `limit` characters.
+
+    An integer of hundreds of digits (JSON and Python allow them) is given by its
+    length alone: its repr would fill the message, or, past Python's 4,300-digit
+    limit, raise instead of naming it.
+    """
+    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 64:
+        digits = int(value.bit_length() * 0.30103) + 1
+        return f"{'-' if value < 0 else ''}(an integer of about {digits} digits)"
+    try:
+        text = repr(value)
+    except Exception:  # a value that cannot describe itself must not hide the real error
+        text = f"<{type(value).__name__}>"
+    return text if len(text) <= limit else text[:limit - 3] + "..."

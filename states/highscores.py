@@ -8,12 +8,24 @@ table, is moved aside to ``highscores.json.bad`` and logs one warning; a file
 from a newer version of the game is moved to ``highscores.json.newer`` (it is
 not corrupt, just not ours to read) with one warning. Temporary files left by a
 save that was killed are removed on the next load.
+
+Rows that are bad one by one (a score of -5, a name that is a number) are
+dropped alone: the table keeps the good rows, and a copy of the file as it was
+goes to ``highscores.json.bad``. Bad copies are numbered (``.bad.1``, ``.bad.2``
+...) and never overwrite an earlier one.
+
+Two game instances may run at once. `save` does not write the table this
+instance loaded: under the file's lock (`guikit.savefile.locked`) it reads the
+table on disk now, adds the scores this instance added since its last save, and
+writes that, so neither instance's new scores are lost; the table in memory
+becomes the merged one.
 """
 
 from __future__ import annotations
 
 import logging
 import math
+import numbers
 import os
 import unicodedata
 from dataclasses import dataclass
@@ -21,6 +33,7 @@ from pathlib import Path
 from typing import Any
 
 from guikit import savefile
+from guikit.errors import shown
 from guikit.input import config_dir
 
 logger = logging.getLogger(__name__)
@@ -76,6 +89,9 @@ class HighScoreTable:
     def __init__(self, entries: list[Score] | None = None) -> None:
         self.entries: list[Score] = []
         self.problems: tuple[str, ...] = ()
+        # Rows added since the table was loaded or saved: what `save` merges into the
+        # file as it is then (a table made from `entries` has not been saved either).
+        self._unsaved: list[Score] = []
         for entry in entries or ():
             self.add(entry.name, entry.score, entry.seconds, entry.orbs)
 
@@ -98,12 +114,20 @@ class HighScoreTable:
             raise TypeError(f"orbs must be a non-negative int, got {orbs!r}")
         if score < 0:
             raise ValueError(f"score must not be negative, got {score}")
-        if not math.isfinite(seconds) or seconds < 0:
+        if not _is_time(seconds):
             raise ValueError(f"seconds must be finite and not negative, got {seconds!r}")
-        if not self.qualifies(score):
+        entry = Score(clean_name(name), score, float(seconds), orbs)
+        row = self._insert(entry)
+        if row is not None:
+            self._unsaved.append(entry)
+        return row
+
+    def _insert(self, entry: Score) -> int | None:
+        if not self.qualifies(entry.score):
             return None
-        row = next((i for i, e in enumerate(self.entries) if score > e.score), len(self.entries))
-        self.entries.insert(row, Score(clean_name(name), score, float(seconds), orbs))
+        row = next((i for i, e in enumerate(self.entries) if entry.score > e.score),
+                   len(self.entries))
+        self.entries.insert(row, entry)
         del self.entries[TABLE_SIZE:]
         return row
 
@@ -111,37 +135,115 @@ class HighScoreTable:
         return {"version": FORMAT_VERSION, "scores": [e.to_dict() for e in self.entries]}
 
     def save(self, path: str | os.PathLike[str]) -> None:
-        """Write the table atomically (missing folders are made; guikit.savefile).
+        """Merge this table's new rows into the file as it is now, atomically, under its lock.
+
+        What another instance saved since this table was loaded stays: the file is
+        re-read under `guikit.savefile.locked`, the rows added here since the last
+        save go in, and the result (the best `TABLE_SIZE`) is written and becomes
+        `entries`. Missing folders are made. A bad file met here is kept aside as in
+        `load` (a file that cannot be read at all is not overwritten: OSError).
 
         Raises:
             OSError: when it cannot be written (the old file stays whole).
         """
-        savefile.write_json_atomically(Path(path), self.to_dict())
+        target = Path(path)
+        with savefile.locked(target):
+            on_disk = _read(target)
+            if on_disk.unreadable:
+                raise OSError(f"cannot read {target} to merge the new scores into it "
+                              f"({on_disk.problem})")
+            if on_disk.problem is not None:
+                _keep_aside(target, on_disk, "the scores saved now replace it")
+            merged = HighScoreTable()
+            for entry in [*self._same_objects(on_disk.entries), *self._unsaved]:
+                merged._insert(entry)
+            savefile.write_json_atomically(target, merged.to_dict())
+        self.entries = merged.entries
+        self._unsaved = []
+
+    def _same_objects(self, entries: tuple[Score, ...]) -> list[Score]:
+        """`entries`, each row this table holds already as the object it holds.
+
+        Callers tell rows apart with `is` (the Results screen's new row, highlighted
+        on the High Scores screen), so a save keeps the objects of unchanged rows.
+        """
+        mine: dict[Score, list[Score]] = {}
+        for entry in reversed(self.entries):
+            mine.setdefault(entry, []).append(entry)
+        return [mine[entry].pop() if mine.get(entry) else entry for entry in entries]
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> HighScoreTable:
         """Read a saved table; never raises (see the module documentation)."""
         target = Path(path)
-        savefile.remove_stale_temporaries(target)
-        data, problems = savefile.read_json_object(target)
-        if data is None:
-            if not problems or "Not a directory" in problems[0]:
-                # Nothing saved yet (a file where the folder should be: saving says so).
-                return cls()
-            unreadable = problems[0].startswith("cannot read it")
-            return _unusable(target, problems[0], suffix=None if unreadable else ".bad")
-        version = data.get("version")
-        if isinstance(version, int) and not isinstance(version, bool) and \
-                version > FORMAT_VERSION:
-            return _unusable(target, f"written by a newer version of the game (format "
-                             f"{version}, this one reads {FORMAT_VERSION})", suffix=".newer")
-        if version != FORMAT_VERSION:
-            return _unusable(target, f"unknown format version {version!r}")
-        try:
-            entries = _parse_entries(data.get("scores"))
-        except ValueError as error:
-            return _unusable(target, str(error))
-        return cls(entries)
+        with savefile.locked_if_possible(target):
+            savefile.remove_stale_temporaries(target)
+            on_disk = _read(target)
+            table = cls()
+            for entry in on_disk.entries:
+                table._insert(entry)
+            if on_disk.problem is not None:
+                table.problems = (on_disk.problem,)
+                _keep_aside(target, on_disk, "starting an empty table" if not on_disk.entries
+                            else f"keeping its {len(on_disk.entries)} good rows")
+        return table
+
+
+@dataclass(frozen=True)
+class _OnDisk:
+    """What a high-score file holds: its good rows, and what is wrong with it.
+
+    `aside` is where the file goes when something is: ".bad" (moved, or copied when
+    good rows are kept from it), ".newer", or None (left where it is: unreadable).
+    """
+
+    entries: tuple[Score, ...] = ()
+    problem: str | None = None
+    aside: str | None = None
+    raw: bytes | None = None
+    unreadable: bool = False
+
+
+def _read(target: Path) -> _OnDisk:
+    data, problems, raw = savefile.read_json_file(target)
+    if data is None:
+        if not problems or "Not a directory" in problems[0]:
+            # Nothing saved yet (a file where the folder should be: saving says so).
+            return _OnDisk()
+        unreadable = problems[0].startswith("cannot read it")
+        return _OnDisk(problem=problems[0], aside=None if unreadable else ".bad",
+                       unreadable=unreadable)
+    version = data.get("version")
+    if isinstance(version, int) and not isinstance(version, bool) and \
+            version > FORMAT_VERSION:
+        return _OnDisk(problem=f"written by a newer version of the game (format {version}, "
+                               f"this one reads {FORMAT_VERSION})", aside=".newer")
+    if version != FORMAT_VERSION:
+        return _OnDisk(problem=f"unknown format version {version!r}", aside=".bad")
+    rows = data.get("scores")
+    if not isinstance(rows, list):
+        return _OnDisk(problem=f"'scores' must be a list, found {type(rows).__name__}",
+                       aside=".bad")
+    entries, bad = _parse_entries(rows)
+    if not bad:
+        return _OnDisk(tuple(entries))
+    return _OnDisk(tuple(entries), "; ".join(bad), ".bad", raw)
+
+
+def _keep_aside(target: Path, on_disk: _OnDisk, outcome: str) -> None:
+    """Move (or, when good rows were kept from it, copy) a bad file aside; one warning."""
+    if on_disk.aside is None:
+        kept = "left where it is"
+    elif on_disk.entries and on_disk.raw is not None:
+        kept = savefile.copy_aside(target, on_disk.raw, on_disk.aside)
+    else:
+        kept = savefile.move_aside(target, on_disk.aside)
+    if on_disk.entries:
+        logger.warning("high-score file %s has bad rows (%s); %s; the file as it was is %s",
+                       target, on_disk.problem, outcome, kept)
+    else:
+        logger.warning("high-score file %s is unusable (%s); %s; the file %s", target,
+                       on_disk.problem, outcome, kept)
 
 
 def context_path(context: Any) -> Path:
@@ -173,43 +275,48 @@ def save_for(context: Any) -> bool:
     return True
 
 
-def _parse_entries(rows: Any) -> list[Score]:
-    if not isinstance(rows, list):
-        raise ValueError(f"'scores' must be a list, found {type(rows).__name__}")
-    entries = []
+def _parse_entries(rows: list[Any]) -> tuple[list[Score], list[str]]:
+    """The good rows, and what is wrong with each bad one (a bad row is dropped alone)."""
+    entries, problems = [], []
     for index, row in enumerate(rows[:TABLE_SIZE * 4]):
-        if not isinstance(row, dict):
-            raise ValueError(f"scores[{index}] is not an object")
-        name, score = row.get("name"), row.get("score")
-        seconds, orbs = row.get("seconds", 0.0), row.get("orbs", 0)
-        if not isinstance(name, str):
-            raise ValueError(f"scores[{index}].name is not text")
-        if isinstance(score, bool) or not isinstance(score, int) or score < 0:
-            raise ValueError(f"scores[{index}].score {score!r} is not a non-negative integer")
-        if isinstance(orbs, bool) or not isinstance(orbs, int) or orbs < 0:
-            raise ValueError(f"scores[{index}].orbs {orbs!r} is not a non-negative integer")
-        if isinstance(seconds, bool) or not isinstance(seconds, int | float) or \
-                not math.isfinite(seconds) or seconds < 0:
-            raise ValueError(f"scores[{index}].seconds {seconds!r} is not a time")
-        entries.append(Score(name, score, float(seconds), orbs))
-    return entries
-
-
-def _unusable(target: Path, problem: str, suffix: str | None = ".bad") -> HighScoreTable:
-    """An empty table for a file that cannot be used; the file moved aside to `suffix`."""
-    table = HighScoreTable()
-    table.problems = (problem,)
-    kept = "left where it is"
-    if suffix is not None:
-        aside = Path(str(target) + suffix)
         try:
-            os.replace(target, aside)
-            kept = f"kept as {aside}"
-        except OSError as error:
-            kept = f"could not be moved to {aside}: {error}"
-    logger.warning("high-score file %s is unusable (%s); starting an empty table; the file %s",
-                   target, problem, kept)
-    return table
+            entries.append(_parse_row(row))
+        except ValueError as error:
+            problems.append(f"scores[{index}]{error}")
+    return entries, problems
+
+
+def _parse_row(row: Any) -> Score:
+    if not isinstance(row, dict):
+        raise ValueError(" is not an object")
+    name = row.get("name")
+    if not isinstance(name, str):
+        raise ValueError(".name is not text")
+    score = _whole(row.get("score"), "score")
+    orbs = _whole(row.get("orbs", 0), "orbs")
+    seconds = row.get("seconds", 0.0)
+    if isinstance(seconds, bool) or not _is_time(seconds):
+        raise ValueError(f".seconds {shown(seconds)} is not a time")
+    return Score(name, score, float(seconds), orbs)
+
+
+def _whole(value: Any, field: str) -> int:
+    """A non-negative integer field; a whole float such as 1200.0 is that integer."""
+    if isinstance(value, float) and value.is_integer() and value >= 0:
+        return int(value)
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+        raise ValueError(f".{field} {shown(value)} is not a non-negative integer")
+    return value
+
+
+def _is_time(value: Any) -> bool:
+    """A finite, non-negative number of seconds (an int too long for a float is not one)."""
+    if not isinstance(value, numbers.Real):
+        return False
+    try:
+        return math.isfinite(value) and value >= 0
+    except OverflowError:
+        return False
 
 
 __all__ = ["DEFAULT_NAME", "FORMAT_VERSION", "HIGHSCORES_FILE", "NAME_LENGTH", "TABLE_SIZE",

@@ -7,19 +7,29 @@ corrupt or truncated one gives the defaults, is moved aside to
 game is left where it is (a newer game still wants it) and the defaults are
 used with one warning. A single bad value (a volume of 7, an unknown AO mode)
 falls back to its default alone, and the rest of the file is kept.
+
+Two game instances may run at once, each changing different settings. `save`
+writes only the settings this instance changed since it loaded (or last saved)
+them: under the file's lock (`guikit.savefile.locked`) it re-reads the file and
+keeps every other setting as it is there, so one instance's music volume never
+undoes the other's field of view. The other instance's values are not taken
+into this one's settings in memory (they were not applied here); the next start
+reads them. A file from a newer version met by a save is moved aside to
+``settings.json.newer`` first, a corrupt one to ``settings.json.bad`` (both
+numbered, never over an earlier copy).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import logging
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from guikit import savefile
+from guikit.errors import shown
 from guikit.input import config_dir
 
 from .actions import APP_NAME
@@ -58,8 +68,10 @@ def _choice(options: tuple[Any, ...]) -> Callable[[Any], Any]:
 
 def _number(low: float, high: float) -> Callable[[Any], float]:
     def check(value: Any) -> float:
+        # The range test alone also refuses NaN and infinity, and unlike math.isfinite
+        # it does not overflow on an integer of hundreds of digits from the file.
         if isinstance(value, bool) or not isinstance(value, int | float) \
-                or not math.isfinite(value) or not low <= value <= high:
+                or not low <= value <= high:
             raise ValueError(f"expected a number from {low:g} to {high:g}")
         return float(value)
     return check
@@ -119,8 +131,21 @@ class Preferences:
     music_volume: float = 0.5
     mute: bool = False
 
+    def __post_init__(self) -> None:
+        # The values as last loaded or saved: a setting that differs is one this
+        # instance changed, the only kind `save` writes over the file's own.
+        self._saved = self._values()
+
+    def _values(self) -> dict[str, Any]:
+        return {name: getattr(self, name) for name in _CHECKS}
+
+    def changed(self) -> tuple[str, ...]:
+        """The settings changed here since they were loaded or last saved."""
+        return tuple(name for name, value in self._values().items()
+                     if self._saved.get(name, _UNSET) != value)
+
     def to_dict(self) -> dict[str, Any]:
-        """The file content `save` writes."""
+        """The file content of these settings alone (what `save` writes to a new file)."""
         return {"version": FORMAT_VERSION, "settings": dataclasses.asdict(self)}
 
     def set(self, name: str, value: Any) -> None:
@@ -135,36 +160,75 @@ class Preferences:
         try:
             setattr(self, name, check(value))
         except ValueError as error:
-            raise ValueError(f"setting {name!r} = {value!r}: {error}") from None
+            raise ValueError(f"setting {name!r} = {shown(value)}: {error}") from None
 
     def save(self, path: str | Path) -> bool:
-        """Write the settings atomically; False (with one warning) when it cannot be written.
+        """Write the settings changed here into the file as it is now; False when it cannot.
 
-        A read-only folder must not stop the game: the settings stay in effect for
-        this run and the warning says why they will not come back.
+        Under the file's lock the file is re-read; the settings this instance
+        changed replace theirs, the others keep the file's values (a missing or bad
+        one takes this instance's), and the result is written atomically. A
+        read-only folder must not stop the game: the settings stay in effect for
+        this run and one warning says why they will not come back.
         """
+        target = Path(path)
         try:
-            savefile.write_json_atomically(Path(path), self.to_dict())
+            with savefile.locked(target):
+                table = self._merged_with(self._on_disk(target))
+                savefile.write_json_atomically(target, {"version": FORMAT_VERSION,
+                                                        "settings": table})
         except OSError as error:
             logger.warning("settings not saved to %s: %s", path, error)
             return False
+        self._saved = self._values()
         return True
+
+    def _merged_with(self, on_disk: dict[str, Any]) -> dict[str, Any]:
+        changed = set(self.changed())
+        return {name: on_disk[name] if name in on_disk and name not in changed else value
+                for name, value in self._values().items()}
+
+    @staticmethod
+    def _on_disk(target: Path) -> dict[str, Any]:
+        """The valid settings the file holds now; a bad or newer file is moved aside.
+
+        Raises:
+            OSError: when the file is there but cannot be read (it is not overwritten).
+        """
+        data, problems = savefile.read_json_object(target)
+        if data is None:
+            if problems and problems[0].startswith("cannot read it"):
+                raise OSError(f"cannot read {target} to keep its other settings "
+                              f"({problems[0]})")
+            if problems:
+                logger.warning("settings file %s is unusable (%s); %s; writing this "
+                               "game's settings", target, "; ".join(problems),
+                               savefile.move_aside(target))
+            return {}
+        version = data.get("version")
+        if _is_newer(version):
+            logger.warning("settings file %s is from a newer version (%s); %s; writing this "
+                           "game's settings", target, version,
+                           savefile.move_aside(target, ".newer"))
+            return {}
+        values, _problems = _valid_values(data)
+        return values
 
     @classmethod
     def load(cls, path: str | Path) -> Preferences:
         """The saved settings, or the defaults; never raises (see the module's docstring)."""
         target = Path(path)
-        savefile.remove_stale_temporaries(target)
-        data, problems = savefile.read_json_object(target)
-        if data is None:
-            if problems:
-                where = savefile.move_aside(target)
-                logger.warning("settings file %s is unusable (%s); %s; using the defaults",
-                               target, "; ".join(problems), where)
-            return cls()
+        with savefile.locked_if_possible(target):
+            savefile.remove_stale_temporaries(target)
+            data, problems = savefile.read_json_object(target)
+            if data is None:
+                if problems:
+                    where = savefile.move_aside(target)
+                    logger.warning("settings file %s is unusable (%s); %s; using the defaults",
+                                   target, "; ".join(problems), where)
+                return cls()
         version = data.get("version")
-        if isinstance(version, int) and not isinstance(version, bool) \
-                and version > FORMAT_VERSION:
+        if _is_newer(version):
             logger.warning("settings file %s is from a newer version (%s); using the defaults "
                            "and leaving it as it is", target, version)
             return cls()
@@ -177,15 +241,10 @@ class Preferences:
     @classmethod
     def _from_data(cls, data: dict[str, Any]) -> tuple[Preferences, list[str]]:
         prefs = cls()
-        table = data.get("settings")
-        if data.get("version") != FORMAT_VERSION or not isinstance(table, dict):
-            return prefs, [f"expected {{\"version\": {FORMAT_VERSION}, \"settings\": {{...}}}}"]
-        problems = []
-        for name, value in table.items():
-            try:
-                prefs.set(str(name), value)
-            except ValueError as error:
-                problems.append(str(error))
+        values, problems = _valid_values(data)
+        for name, value in values.items():
+            setattr(prefs, name, value)
+        prefs._saved = prefs._values()
         return prefs, problems
 
     def window_size(self) -> tuple[int, int]:
@@ -193,6 +252,29 @@ class Preferences:
         width, height = self.resolution.split("x")
         return int(width), int(height)
 
+
+def _is_newer(version: Any) -> bool:
+    return isinstance(version, int) and not isinstance(version, bool) and version > FORMAT_VERSION
+
+
+def _valid_values(data: dict[str, Any]) -> tuple[dict[str, Any], list[str]]:
+    """The settings of a file's content that pass their checks, and what is wrong."""
+    table = data.get("settings")
+    if data.get("version") != FORMAT_VERSION or not isinstance(table, dict):
+        return {}, [f"expected {{\"version\": {FORMAT_VERSION}, \"settings\": {{...}}}}"]
+    values, problems = {}, []
+    scratch = Preferences()
+    for name, value in table.items():
+        try:
+            scratch.set(str(name), value)
+        except ValueError as error:
+            problems.append(str(error))
+        else:
+            values[str(name)] = getattr(scratch, str(name))
+    return values, problems
+
+
+_UNSET = object()
 
 _CHECKS: dict[str, Callable[[Any], Any]] = {
     "ao_mode": _ao_mode,

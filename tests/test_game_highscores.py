@@ -63,7 +63,9 @@ def test_save_and_load_give_the_same_table(tmp_path):
     assert data["version"] == 1 and data["scores"][0]["name"] == "Ada"
     loaded = HighScoreTable.load(path)
     assert loaded.entries == table.entries and loaded.problems == ()
-    assert list(path.parent.iterdir()) == [path]  # no temporary left
+    # No temporary left; the lock file stays (see guikit.savefile.locked).
+    assert sorted(p.name for p in path.parent.iterdir()) == ["highscores.json",
+                                                             "highscores.json.lock"]
 
 
 @pytest.mark.parametrize(("content", "problem"), [
@@ -133,7 +135,9 @@ def test_temporaries_left_by_a_killed_save_are_removed_on_load(tmp_path):
         (tmp_path / f"highscores.json.{dead}-{index}abc.tmp").write_text("{")
     (tmp_path / "keys.json.x.tmp").write_text("{")  # someone else's: left alone
     HighScoreTable.load(path)
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["highscores.json", "keys.json.x.tmp"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["highscores.json",
+                                                          "highscores.json.lock",
+                                                          "keys.json.x.tmp"]
 
 
 def _a_dead_process_id() -> int:
