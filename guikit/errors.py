@@ -11,6 +11,14 @@ class GLUnavailableError(RuntimeError):
     """Raised when no OpenGL driver can be loaded or no context can be created."""
 
 
+class ImageTooLargeError(ValueError):
+    """Raised when an image file is larger than `guikit.imageio.limits` allow.
+
+    Raised before decoding when the file's header declares the size, so a small
+    file that declares a huge picture costs no memory.
+    """
+
+
 def shown(value: object, limit: int = 40) -> str:
     """`value` as an error message names it: its repr, cut to about `limit` characters.
 

@@ -5,6 +5,15 @@ SDL2_image (shipped by pysdl2-dll) does the work, except inside a process that
 already runs pygame and not pysdl2: loading pysdl2's SDL2 there would put two
 SDL2 libraries in one process, so PNGs are then written by a small built-in
 encoder and read through pygame.
+
+Reading is bounded: before any decoder runs, the size the file's header declares
+is checked against `limits` (16384 pixels a side and 2**28 pixels in all by
+default, a 1 GiB RGBA array), so a 379 KB PNG that declares 20000 x 20000 pixels
+is refused at once with `ImageTooLargeError` naming the file and its size,
+instead of taking 3 GB and seconds to decode. The header is read for PNG, JPEG,
+GIF, BMP, WebP, QOI, TIFF, PNM, PCX and TGA; other formats SDL2_image reads are
+checked once decoded. Assign another `ImageLimits` to `guikit.imageio.limits`,
+or pass one to `load_image`, to change them.
 """
 
 from __future__ import annotations
@@ -13,11 +22,49 @@ import ctypes
 import os
 import struct
 import sys
-import tempfile
 import zlib
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from guikit._image_header import declared_size
+from guikit.errors import ImageTooLargeError
+from guikit.savefile import replacing
+
+
+@dataclass(frozen=True)
+class ImageLimits:
+    """The largest image `load_image` decodes.
+
+    Attributes:
+        max_side: the most pixels along either side (16384: what GL 4.5 drivers
+            commonly take as one texture's side).
+        max_pixels: the most pixels in all (2**28: a 1 GiB RGBA array).
+    """
+
+    max_side: int = 16384
+    max_pixels: int = 1 << 28
+
+    def __post_init__(self) -> None:
+        for name in ("max_side", "max_pixels"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise ValueError(f"ImageLimits.{name} must be a positive int, got {value!r}")
+
+    def check(self, source: Path, width: int, height: int) -> None:
+        """Raise ImageTooLargeError, naming the file and its size, when it is over a limit."""
+        if width <= self.max_side and height <= self.max_side and \
+                width * height <= self.max_pixels:
+            return
+        raise ImageTooLargeError(
+            f"{source}: the image is {width}x{height} pixels, over the limit of "
+            f"{self.max_side} pixels a side and {self.max_pixels:,} in all "
+            f"(guikit.imageio.limits sets it)")
+
+
+limits = ImageLimits()
+"""The limits `load_image` applies when it is given none (replace it to change them)."""
 
 
 def _use_pygame() -> bool:
@@ -40,6 +87,8 @@ def _as_rgba(image: np.ndarray) -> np.ndarray:
 def save_png(path: str | os.PathLike[str], image: np.ndarray) -> Path:
     """Write an RGBA (or RGB) uint8 image to `path` as PNG, atomically.
 
+    A replaced file keeps its mode; a new one gets the umask's.
+
     Args:
         path: where to write; the folder must exist.
         image: uint8 array (height, width, 3 or 4), row 0 at the top.
@@ -53,26 +102,17 @@ def save_png(path: str | os.PathLike[str], image: np.ndarray) -> Path:
     """
     target = Path(path)
     rgba = _as_rgba(image)
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
-                                    dir=target.parent or ".")
-    os.close(fd)
-    try:
+    # The temporary has the mode the picture keeps: the replaced file's, or the umask's.
+    with replacing(target, durable=False) as temp_name:
         if _use_pygame():
-            Path(tmp_name).write_bytes(encode_png(rgba))
+            Path(temp_name).write_bytes(encode_png(rgba))
         else:
-            _save_with_sdl_image(tmp_name, rgba)
-        os.chmod(tmp_name, 0o666 & ~_umask())  # mkstemp makes 0600; a picture is for sharing
-        os.replace(tmp_name, target)
-    except BaseException:
-        Path(tmp_name).unlink(missing_ok=True)
-        raise
+            _save_with_sdl_image(temp_name, rgba)
     return target
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+def _module_limits() -> ImageLimits:
+    return limits  # the module's, which load_image's argument of the same name hides
 
 
 def encode_png(rgba: np.ndarray) -> bytes:
@@ -111,19 +151,31 @@ def _save_with_sdl_image(path: str, rgba: np.ndarray) -> None:
         sdl2.SDL_FreeSurface(surface)
 
 
-def load_image(path: str | os.PathLike[str]) -> np.ndarray:
+def load_image(path: str | os.PathLike[str], *,
+               limits: ImageLimits | None = None) -> np.ndarray:
     """Read an image file (PNG, JPEG, BMP, ...) into an RGBA uint8 array, row 0 at the top.
+
+    Args:
+        path: the file.
+        limits: the largest image to decode; None: the module's `limits`.
 
     Raises:
         FileNotFoundError: naming a path that does not exist.
+        ImageTooLargeError: (a ValueError) naming the file and its size when it is
+            over the limits, before decoding it when its header says so.
         ValueError: naming a file that is not an image SDL2_image can read.
+        OSError: when the file cannot be read.
     """
     source = Path(path)
     if not source.is_file():
         raise FileNotFoundError(f"image file not found: {source}")
-    if _use_pygame():
-        return _load_with_pygame(source)
-    return _load_with_sdl_image(source)
+    bounds = limits if limits is not None else _module_limits()
+    declared = declared_size(source)
+    if declared is not None:
+        bounds.check(source, *declared)
+    pixels = _load_with_pygame(source) if _use_pygame() else _load_with_sdl_image(source)
+    bounds.check(source, pixels.shape[1], pixels.shape[0])
+    return pixels
 
 
 def _load_with_pygame(source: Path) -> np.ndarray:

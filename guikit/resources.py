@@ -15,11 +15,14 @@ import itertools
 import os
 from collections.abc import Callable, Hashable, Iterator
 from pathlib import Path
-from typing import Any, Generic, TypeVar
+from typing import TYPE_CHECKING, Any, Generic, TypeVar
 
 import numpy as np
 
 from guikit.text.font import Font
+
+if TYPE_CHECKING:
+    from guikit.imageio import ImageLimits
 
 Id = TypeVar("Id", bound=Hashable)
 R = TypeVar("R")
@@ -84,11 +87,18 @@ class Image:
         return self._premultiplied
 
     @classmethod
-    def load(cls, path: str | os.PathLike[str]) -> Image:
+    def load(cls, path: str | os.PathLike[str], *, limits: ImageLimits | None = None) -> Image:
         """Read a PNG (or another format SDL2_image reads).
+
+        Args:
+            path: the file.
+            limits: the largest image to decode; None: `guikit.imageio.limits`
+                (16384 pixels a side, 2**28 in all, unless changed).
 
         Raises:
             FileNotFoundError: naming the path when there is no such file.
+            guikit.errors.ImageTooLargeError: (a ValueError) naming the file and its
+                size when it is over the limits; checked before decoding.
             ValueError: naming the file when it is not an image.
         """
         from guikit.imageio import load_image
@@ -96,7 +106,7 @@ class Image:
         source = Path(path)
         if not source.is_file():
             raise FileNotFoundError(f"image file not found: {source}")
-        return cls(load_image(source), name=str(source))
+        return cls(load_image(source, limits=limits), name=str(source))
 
     def __repr__(self) -> str:
         return f"<Image {self.name} {self.width}x{self.height}>"
