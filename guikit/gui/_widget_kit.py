@@ -10,6 +10,7 @@ import math
 from numbers import Real
 from typing import TYPE_CHECKING, Any
 
+from guikit.errors import shown
 from guikit.gui.properties import Observable
 from guikit.theme.raster import cached_box
 
@@ -19,18 +20,46 @@ if TYPE_CHECKING:
     from guikit.theme import Color
 
 
+MAX_TEXT_SIZE = 1024
+"""The largest text size in pixels a font rasterises (guikit.text.font's limit)."""
+
+
 def real(value: Any, name: str) -> float:
     """`value` as a finite float.
 
     Raises:
         TypeError: when it is not a real number (bool and str are not).
-        ValueError: when it is NaN or infinite.
+        ValueError: when it is NaN, infinite or too large for a float (10**400),
+            naming `name` and the value.
     """
     if isinstance(value, bool) or not isinstance(value, Real):
-        raise TypeError(f"{name} must be a number, got {value!r}")
-    number = float(value)
+        raise TypeError(f"{name} must be a number, got {shown(value)}")
+    try:
+        number = float(value)
+    except OverflowError:
+        number = math.inf
     if not math.isfinite(number):
-        raise ValueError(f"{name} must be a finite number, got {value!r}")
+        raise ValueError(f"{name} must be a finite number, got {shown(value)}")
+    return number
+
+
+def checked_text_size(value: Any, name: str = "text size") -> int:
+    """`value` as a text size: whole pixels from 1 to `MAX_TEXT_SIZE` (a float is cut).
+
+    Checked where it is given, not when a font first fails to rasterise it.
+
+    Raises:
+        TypeError: when it is not a number.
+        ValueError: naming `name` and the value when it is out of range.
+    """
+    if isinstance(value, bool) or not isinstance(value, Real):
+        raise TypeError(f"{name} must be a number of pixels, got {shown(value)}")
+    try:
+        number = int(value)
+    except (OverflowError, ValueError):
+        number = 0
+    if not 1 <= number <= MAX_TEXT_SIZE:
+        raise ValueError(f"{name} must be from 1 to {MAX_TEXT_SIZE} pixels, got {shown(value)}")
     return number
 
 
@@ -82,4 +111,5 @@ def draw_box(renderer: Renderer, rect: tuple[float, float, float, float], fill: 
     renderer.nine_slice(image, rect, margins)
 
 
-__all__ = ["FittedObservable", "draw_box", "real", "skin_state", "whole"]
+__all__ = ["MAX_TEXT_SIZE", "FittedObservable", "checked_text_size", "draw_box", "real",
+           "skin_state", "whole"]

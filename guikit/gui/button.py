@@ -6,6 +6,7 @@ import enum
 from typing import TYPE_CHECKING
 
 from guikit.events import MouseButton, MouseButtonPressed, MouseButtonReleased
+from guikit.gui._widget_kit import checked_text_size
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
@@ -30,11 +31,7 @@ class ButtonState(enum.Enum):
 
 
 def _text_size(value: int | None) -> int | None:
-    if value is None:
-        return None
-    if int(value) <= 0:
-        raise ValueError(f"text size must be positive, got {value!r}")
-    return int(value)
+    return None if value is None else checked_text_size(value, "text_size")
 
 
 class Button(Component):

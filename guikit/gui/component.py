@@ -28,7 +28,7 @@ from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any, ClassVar
 
 from guikit.actions import DEFAULT_ACTIONS, UIActions
-from guikit.gui.properties import Observable, as_size, non_negative_size
+from guikit.gui.properties import Observable, as_point, as_size, finite_size, non_negative_size
 from guikit.gui.weak import weak_ref_callable
 
 if TYPE_CHECKING:
@@ -54,6 +54,10 @@ def _anchor(value: str | None) -> str | None:
     if name not in ANCHORS:
         raise ValueError(f"unknown anchor {value!r}; known: {', '.join(ANCHORS)}")
     return name
+
+
+def _offset(value: tuple[float, float]) -> tuple[float, float]:
+    return as_point(value, "anchor_offset")
 
 
 def _expand(value: float) -> float:
@@ -87,7 +91,7 @@ class Component(ABC):
     style_section: ClassVar[str] = ""
     """The theme section the widget's style is read from ("" when it has none)."""
 
-    min_size = Observable((0.0, 0.0), convert=as_size, validate=non_negative_size,
+    min_size = Observable((0.0, 0.0), convert=as_size, validate=finite_size,
                           layout=True, placement=True, redraw=False,
                           doc="The smallest (width, height) layout may give this component.")
     max_size = Observable((_INF, _INF), convert=as_size, validate=non_negative_size,
@@ -101,7 +105,7 @@ class Component(ABC):
     anchor = Observable(None, convert=_anchor, placement=True, redraw=False,
                         doc="Where the parent (or the window, for a root) places this "
                             "component: one of ANCHORS, or None for its own position.")
-    anchor_offset = Observable((0.0, 0.0), convert=as_size, placement=True, redraw=False,
+    anchor_offset = Observable((0.0, 0.0), convert=_offset, placement=True, redraw=False,
                                doc="(dx, dy) added to the anchored position.")
 
     def __init__(
@@ -113,7 +117,7 @@ class Component(ABC):
         enabled: bool = True,
     ) -> None:
         self._parent_ref: weakref.ref[Container] | None = None
-        self._position = (float(position[0]), float(position[1]))
+        self._position = as_point(position)
         self._size_given = size is not None
         self._size = (0.0, 0.0) if size is None else self._checked_size(size)
         # The size the user gave (the preferred size), kept apart from `_size`, which a
@@ -342,6 +346,7 @@ class Component(ABC):
         new = as_size(value)
         if not (new[0] >= 0 and new[1] >= 0):
             raise ValueError(f"size must not be negative, got {value!r}")
+        finite_size(new)  # an infinite size fails at layout or draw, far from its cause
         return new
 
     @property
@@ -351,7 +356,7 @@ class Component(ABC):
 
     @position.setter
     def position(self, value: tuple[float, float]) -> None:
-        new = (float(value[0]), float(value[1]))
+        new = as_point(value)
         if new != self._position:
             self._position = new
             self.invalidate()

@@ -7,10 +7,19 @@ Up/Down (D-pad) move in it, PageUp/PageDown/Home/End jump, typing a letter jumps
 the next option starting with it, the wheel scrolls,
 Return or A (or a click on a row) chooses, Escape or B (or a press outside it)
 closes it unchanged.
+
+Long lists cost what a short one does: the open list draws only the rows it
+shows (`max_rows`), and the width of the widest option is measured once per
+options and theme, not on every layout and opening. Past `MEASURED_ALL`
+options only the `MEASURED_LONGEST` longest (by characters) are measured: a
+rarer option wider than those is cut at the list's edge. Typing a letter looks
+the options up in an index of their first letters.
 """
 
 from __future__ import annotations
 
+import bisect
+import heapq
 import math
 import weakref
 from collections.abc import Callable, Sequence
@@ -50,6 +59,12 @@ if TYPE_CHECKING:
     from guikit.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
+
+MEASURED_ALL = 1000
+"""Up to this many options, every one is measured for the width."""
+MEASURED_LONGEST = 64
+"""Past `MEASURED_ALL` options, how many of the longest are measured (100,000 options
+took 2-4 s to measure at each layout and each opening of the list)."""
 
 _KEYS = (KeyPressed, KeyReleased, ControllerButtonPressed, ControllerButtonReleased)
 _MOVES = {UIAction.UP: -1, UIAction.DOWN: 1}
@@ -156,6 +171,9 @@ class Dropdown(Component):
         self.tooltip = str(tooltip)
         self._armed = False
         self._popup: Popup | None = None
+        self._texts: tuple[str, ...] | None = None
+        self._folded: dict[str, list[int]] | None = None
+        self._widest: tuple[Font, int, float] | None = None
 
     def _fit_options(self, value: Any) -> tuple[Any, ...]:
         return checked_options(value)
@@ -164,6 +182,7 @@ class Dropdown(Component):
         return checked_index(value, len(self._options))
 
     def _options_changed(self, _options: tuple[Any, ...]) -> None:
+        self._texts = self._folded = self._widest = None
         self.close()
         if self._index >= len(self._options):
             self.index = 0
@@ -188,6 +207,49 @@ class Dropdown(Component):
     def is_selectable(self) -> bool:
         """Always True."""
         return True
+
+    def option_texts(self) -> tuple[str, ...]:
+        """Each option as shown (`str(option)`), made once per options."""
+        if self._texts is None:
+            self._texts = tuple(str(option) for option in self._options)
+        return self._texts
+
+    def next_starting_with(self, letter: str, after: int) -> int | None:
+        """The first option after index `after` (wrapping round) whose text starts with
+        `letter`, ignoring case; None when none does."""
+        letter = letter.casefold()
+        if not letter:
+            return None
+        if self._folded is None:
+            starts: dict[str, list[int]] = {}
+            for index, text in enumerate(self.option_texts()):
+                starts.setdefault(text.casefold()[:1], []).append(index)
+            self._folded = starts
+        if len(letter) > 1:  # "ß" folds to "ss": no one-character key holds it
+            folded = [text.casefold() for text in self.option_texts()]
+            found = [i for i, text in enumerate(folded) if text.startswith(letter)]
+        else:
+            found = self._folded.get(letter, [])
+        if not found:
+            return None
+        position = bisect.bisect_right(found, after)
+        return found[position] if position < len(found) else found[0]
+
+    def widest_option(self, style: DropdownStyle) -> float:
+        """The width of the widest option in `style`'s font, measured once per font and size.
+
+        Past `MEASURED_ALL` options, the widest of the `MEASURED_LONGEST` longest.
+        """
+        font, size = style.font, style.text_size
+        cached = self._widest
+        if cached is not None and cached[0] is font and cached[1] == size:
+            return cached[2]
+        texts = self.option_texts()
+        if len(texts) > MEASURED_ALL:
+            texts = tuple(heapq.nlargest(MEASURED_LONGEST, texts, key=len))
+        width = float(max(font.measure(text, size)[0] for text in texts))
+        self._widest = (font, size, width)
+        return width
 
     # -- the list -------------------------------------------------------------------------
 
@@ -270,9 +332,7 @@ class Dropdown(Component):
         """The widest option plus the padding and the arrow; the style's min_width at least."""
         style = theme.style_for(self, DropdownStyle)
         pad_x, pad_y = style.padding
-        widest = max(style.font.measure(str(option), style.text_size)[0]
-                     for option in self._options)
-        width = widest + 3 * pad_x + style.arrow_size
+        width = self.widest_option(style) + 3 * pad_x + style.arrow_size
         height = style.font.metrics(style.text_size).box_height + 2 * pad_y
         return max(float(style.min_width), float(width)), float(height)
 
@@ -349,8 +409,7 @@ class _OptionList(Component):
         style = self._style()
         row = self.row_height(style)
         border = style.list_border_width if style.list_border is not None else 0
-        widest = max(style.font.measure(str(option), style.text_size)[0]
-                     for option in owner.options)
+        widest = owner.widest_option(style)
         width = max(owner.size[0], widest + 2 * style.row_padding[0] + 2 * border)
         anchor = (*owner.absolute_position, *owner.size)
         x, y, width, height, rows = place_list(
@@ -427,14 +486,9 @@ class _OptionList(Component):
     def _jump_to_letter(self, text: str) -> None:
         # Typing a letter highlights the next option starting with it (wrapping round).
         owner = self.owner
-        letter = text[:1].casefold()
-        if owner is None or not letter:
-            return
-        for step in range(1, self._count + 1):
-            index = (self.highlight + step) % self._count
-            if str(owner.options[index]).casefold().startswith(letter):
-                self._move_to(index)
-                return
+        index = None if owner is None else owner.next_starting_with(text[:1], self.highlight)
+        if index is not None:
+            self._move_to(index)
 
     def _key(self, event: Event) -> bool:
         action = action_of(self, event)
@@ -477,7 +531,7 @@ class _OptionList(Component):
             if index == owner.index:
                 renderer.fill_rect((x + border, top + 3, 4, row_h - 6), style.row_highlight
                                    if index != self.highlight else style.row_highlight_text)
-            renderer.text(str(owner.options[index]), (round(x + pad_x), round(top + pad_y)),
+            renderer.text(owner.option_texts()[index], (round(x + pad_x), round(top + pad_y)),
                           font=style.font, size=style.text_size, color=color)
         if self.rows < self._count:
             # A thin scroll bar: where the rows shown sit in the whole list.
@@ -489,4 +543,4 @@ class _OptionList(Component):
         renderer.pop_clip()
 
 
-__all__ = ["Dropdown", "DropdownStyle", "place_list"]
+__all__ = ["MEASURED_ALL", "MEASURED_LONGEST", "Dropdown", "DropdownStyle", "place_list"]

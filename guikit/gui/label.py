@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from guikit.gui._widget_kit import checked_text_size
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
 
@@ -13,10 +14,6 @@ if TYPE_CHECKING:
     from guikit.theme import Color, Theme
 
 
-def _text_size(value: int) -> int:
-    if int(value) <= 0:
-        raise ValueError(f"text size must be positive, got {value!r}")
-    return int(value)
 
 
 class Label(Component):
@@ -35,7 +32,8 @@ class Label(Component):
     style_section = "label"
     text = Observable("", convert=str, layout=True, doc="The text; setting it redraws the label.")
     font = Observable(None, identity=True, layout=True, doc="The font, or None for the theme's.")
-    text_size = Observable(16, convert=_text_size, layout=True, doc="Text size in pixels.")
+    text_size = Observable(16, convert=checked_text_size, layout=True,
+                           doc="Text size in pixels, 1 to 1024 (ValueError otherwise).")
     color = Observable(None, doc="The text colour, or None for the theme's.")
 
     def __init__(

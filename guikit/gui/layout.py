@@ -19,8 +19,10 @@ Directional navigation in these boxes is geometric (see `guikit.gui.focus`).
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING
 
+from guikit.errors import shown
 from guikit.gui.component import Component
 from guikit.gui.container import DEFAULT_KEYS, Container, NavigationKeys
 from guikit.gui.properties import Observable
@@ -50,22 +52,28 @@ def _justify(value: str) -> str:
 
 def _insets(value: float | tuple[float, ...]) -> Insets:
     """Padding as (left, top, right, bottom) from a number, (x, y) or four numbers."""
-    if isinstance(value, int | float):
-        values: tuple[float, ...] = (float(value),) * 4
-    else:
-        values = tuple(float(v) for v in value)
-        if len(values) == 2:
-            values = (values[0], values[1], values[0], values[1])
-    if len(values) != 4 or not all(v >= 0 for v in values):
+    try:
+        if isinstance(value, int | float):
+            values: tuple[float, ...] = (float(value),) * 4
+        else:
+            values = tuple(float(v) for v in value)
+            if len(values) == 2:
+                values = (values[0], values[1], values[0], values[1])
+    except (TypeError, ValueError, OverflowError):
+        values = ()
+    if len(values) != 4 or not all(0 <= v < math.inf for v in values):
         raise ValueError(f"padding must be a number, (x, y) or (left, top, right, bottom), "
-                         f"none negative; got {value!r}")
+                         f"each finite and none negative; got {shown(value)}")
     return values  # type: ignore[return-value]
 
 
 def _spacing(value: float) -> float:
-    number = float(value)
-    if not number >= 0:
-        raise ValueError(f"spacing must not be negative, got {value!r}")
+    try:
+        number = float(value)
+    except OverflowError:
+        number = math.inf
+    if not 0 <= number < math.inf:
+        raise ValueError(f"spacing must be a finite number >= 0, got {shown(value)}")
     return number
 
 
@@ -272,8 +280,8 @@ class Grid(LayoutBox):
 
     def __init__(self, columns: int = 2, *, spacing: float | tuple[float, float] = 0.0,
                  **options: object) -> None:
-        if not isinstance(columns, int) or columns < 1:
-            raise ValueError(f"a Grid needs columns >= 1, got {columns!r}")
+        if isinstance(columns, bool) or not isinstance(columns, int) or columns < 1:
+            raise ValueError(f"a Grid needs columns >= 1, got {shown(columns)}")
         self._columns = columns
         super().__init__(spacing=spacing, **options)  # type: ignore[arg-type]
 
@@ -290,7 +298,9 @@ class Grid(LayoutBox):
         children = self._laid_out()
         columns = self._columns
         rows = (len(children) + columns - 1) // columns
-        widths = [0.0] * columns
+        # Only the columns that hold a child exist: Grid(10**9) with one child has one
+        # (a list per declared column ran out of memory). Empty columns take no room.
+        widths = [0.0] * min(columns, len(children))
         heights = [0.0] * rows
         for index, child in enumerate(children):
             width, height = child.preferred_size

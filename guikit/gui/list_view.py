@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from guikit.actions import DEFAULT_ACTIONS, UIAction, UIActions, is_press
+from guikit.errors import shown
 from guikit.events import (
     MouseButton,
     MouseButtonPressed,
@@ -55,6 +56,15 @@ log = logging.getLogger(__name__)
 
 DOUBLE_CLICK_SECONDS = 0.4
 """Two presses on the same row within this long activate it."""
+MIN_ROW_HEIGHT = 1.0
+"""The lowest row height: a row below a pixel cannot be seen, and at 0.001 px every one
+of 100,000 items was a visible row widget."""
+MAX_ROW_HEIGHT = 16384.0
+"""The highest row height: taller than the tallest window (beyond, a list's height
+overflows to infinity)."""
+MAX_ROW_WIDGETS = 16384
+"""The most row widgets a list keeps: a window's height of one-pixel rows. A list given
+a taller size shows this many rows from its top one and leaves the rest blank."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -101,10 +111,14 @@ class ListViewStyle(Style):
 
 def _row_height(value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"row_height must be a number of pixels, got {value!r}")
-    number = float(value)
-    if not (math.isfinite(number) and number > 0):
-        raise ValueError(f"row_height must be a finite number > 0, got {value!r}")
+        raise TypeError(f"row_height must be a number of pixels, got {shown(value)}")
+    try:
+        number = float(value)
+    except OverflowError:
+        number = math.inf
+    if not MIN_ROW_HEIGHT <= number <= MAX_ROW_HEIGHT:
+        raise ValueError(f"row_height must be from {MIN_ROW_HEIGHT:g} to {MAX_ROW_HEIGHT:g} "
+                         f"pixels, got {shown(value)}")
     return number
 
 
@@ -185,7 +199,8 @@ class ListView(Component):
     Raises:
         TypeError: items is a string or not iterable, row_height is not a number,
             make_row is not callable.
-        ValueError: row_height is not a finite number > 0, or the size is negative.
+        ValueError: row_height is outside 1..16384 pixels (`MIN_ROW_HEIGHT`,
+            `MAX_ROW_HEIGHT`), or the size is negative or infinite.
     """
 
     style_section = "list_view"
@@ -404,7 +419,7 @@ class ListView(Component):
             return range(0)
         first = int(self._offset // self._row_height)
         last = math.ceil((self._offset + self._view_height()) / self._row_height)
-        return range(max(0, first), min(count, last))
+        return range(max(0, first), min(count, last, max(0, first) + MAX_ROW_WIDGETS))
 
     def _sync_rows(self) -> None:
         """Make the rows match the visible range: retire what left, build what came in."""
@@ -682,4 +697,5 @@ class ListView(Component):
                 f"selected {self._selected}>")
 
 
-__all__ = ["DOUBLE_CLICK_SECONDS", "ListRow", "ListView", "ListViewStyle"]
+__all__ = ["DOUBLE_CLICK_SECONDS", "MAX_ROW_HEIGHT", "MAX_ROW_WIDGETS", "MIN_ROW_HEIGHT",
+           "ListRow", "ListView", "ListViewStyle"]

@@ -12,8 +12,11 @@ so the widget's own code may read it directly.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import Any, Generic, TypeVar, overload
+
+from guikit.errors import shown
 
 T = TypeVar("T")
 _MISSING: Any = object()
@@ -102,10 +105,17 @@ class Observable(Generic[T]):
 
 
 def non_negative_size(value: tuple[float, float]) -> None:
-    """Validate a (width, height) pair: two finite numbers, neither negative."""
+    """Validate a (width, height) pair: two numbers, neither negative (infinity allowed)."""
     width, height = value
     if not (width >= 0 and height >= 0):
         raise ValueError(f"size must be two non-negative numbers, got {value!r}")
+
+
+def finite_size(value: tuple[float, float]) -> None:
+    """Validate a (width, height) pair: two finite numbers, neither negative."""
+    non_negative_size(value)
+    if not all(math.isfinite(side) for side in value):
+        raise ValueError(f"size must be two finite numbers, got {value!r}")
 
 
 def as_size(value: Any) -> tuple[float, float]:
@@ -113,8 +123,34 @@ def as_size(value: Any) -> tuple[float, float]:
     try:
         width, height = value
         return float(width), float(height)
+    except (TypeError, ValueError, OverflowError):
+        raise TypeError(f"a size is a (width, height) pair of numbers, got {shown(value)}"
+                        ) from None
+
+
+def as_point(value: Any, name: str = "position") -> tuple[float, float]:
+    """(x, y) as floats, from a pair of finite numbers (a position, an offset).
+
+    Raises:
+        TypeError: when it is not a pair of numbers.
+        ValueError: naming `name` and the value when a number is NaN, infinite or too
+            large for a float (10**400).
+    """
+    try:
+        x, y = value
     except (TypeError, ValueError):
-        raise TypeError(f"a size is a (width, height) pair of numbers, got {value!r}") from None
+        raise TypeError(f"{name} must be an (x, y) pair of numbers, got {shown(value)}"
+                        ) from None
+    try:
+        point = (float(x), float(y))
+    except OverflowError:
+        point = (math.inf, math.inf)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be an (x, y) pair of numbers, got {shown(value)}"
+                        ) from None
+    if not (math.isfinite(point[0]) and math.isfinite(point[1])):
+        raise ValueError(f"{name} must be two finite numbers, got {shown(value)}")
+    return point
 
 
-__all__ = ["Observable", "as_size", "non_negative_size"]
+__all__ = ["Observable", "as_point", "as_size", "finite_size", "non_negative_size"]

@@ -10,10 +10,12 @@ Mouse: a press on the track jumps there, dragging the thumb follows the pointer
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from guikit.actions import UIAction
+from guikit.errors import shown
 from guikit.events import (
     ControllerButtonPressed,
     KeyMod,
@@ -45,6 +47,26 @@ BIG_STEPS = 10
 FINEST_GRID = 1e12
 """A step that cuts the range into more points than this is finer than floats resolve:
 the value is then continuous (no snapping, which would overflow for a step like 1e-320)."""
+
+
+def _checked_range(minimum: Any, maximum: Any) -> tuple[float, float]:
+    """(minimum, maximum) as floats: finite, in order, and not further apart than a float holds.
+
+    Raises:
+        TypeError, ValueError: naming the end or the range that is wrong.
+    """
+    low, high = real(minimum, "minimum"), real(maximum, "maximum")
+    if low > high:
+        raise ValueError(f"minimum {shown(minimum)} is greater than maximum {shown(maximum)}")
+    _check_span(low, high)
+    return low, high
+
+
+def _check_span(low: float, high: float) -> None:
+    # An end of the default -inf/inf (a setter before both ends exist) is not a span.
+    if math.isfinite(low) and math.isfinite(high) and not math.isfinite(high - low):
+        raise ValueError(f"the range {low:g} to {high:g} is wider than a float holds "
+                         f"(maximum - minimum must be at most {sys.float_info.max:g})")
 
 
 @dataclass(frozen=True, eq=False)
@@ -89,7 +111,9 @@ class Slider(Component):
 
     Raises:
         TypeError: for numbers that are not numbers (str, bool, None where one is needed).
-        ValueError: for minimum > maximum, a negative step, NaN or infinity.
+        ValueError: for minimum > maximum, a range wider than a float holds
+            (-1e308 to 1e308), a negative step, NaN, infinity or a number too large
+            for a float (10**400), naming the argument.
     """
 
     style_section = "slider"
@@ -117,9 +141,8 @@ class Slider(Component):
         tooltip: str = "",
     ) -> None:
         super().__init__(size=size, enabled=enabled)
-        low, high = real(minimum, "minimum"), real(maximum, "maximum")
-        if low > high:
-            raise ValueError(f"minimum {minimum!r} is greater than maximum {maximum!r}")
+        self._spanning = False
+        low, high = _checked_range(minimum, maximum)
         self.minimum = low
         self.maximum = high
         self.step = step
@@ -143,17 +166,21 @@ class Slider(Component):
         """Change both ends at once (the value is clamped and snapped again).
 
         Raises:
-            ValueError: when minimum > maximum.
+            ValueError: when minimum > maximum or the range is wider than a float holds.
         """
-        low, high = real(minimum, "minimum"), real(maximum, "maximum")
-        if low > high:
-            raise ValueError(f"minimum {minimum!r} is greater than maximum {maximum!r}")
-        if low > self._maximum:
-            self.maximum = high
-            self.minimum = low
-        else:
-            self.minimum = low
-            self.maximum = high
+        low, high = _checked_range(minimum, maximum)
+        # The range between the two assignments is neither the old nor the new one; its
+        # span may overflow where neither does.
+        self._spanning = True
+        try:
+            if low > self._maximum:
+                self.maximum = high
+                self.minimum = low
+            else:
+                self.minimum = low
+                self.maximum = high
+        finally:
+            self._spanning = False
 
     # -- fitting values -------------------------------------------------------------------
 
@@ -161,14 +188,18 @@ class Slider(Component):
         low = real(value, "minimum")
         high = self.__dict__.get("_maximum", math.inf)
         if low > high:
-            raise ValueError(f"minimum {value!r} is greater than maximum {high!r}")
+            raise ValueError(f"minimum {shown(value)} is greater than maximum {high!r}")
+        if not self._spanning:
+            _check_span(low, high)
         return low
 
     def _fit_maximum(self, value: Any) -> float:
         high = real(value, "maximum")
         low = self.__dict__.get("_minimum", -math.inf)
         if high < low:
-            raise ValueError(f"maximum {value!r} is less than minimum {low!r}")
+            raise ValueError(f"maximum {shown(value)} is less than minimum {low!r}")
+        if not self._spanning:
+            _check_span(low, high)
         return high
 
     def _fit_step(self, value: Any) -> float:
@@ -223,7 +254,12 @@ class Slider(Component):
         return span
 
     def _nudge(self, steps: float) -> None:
-        self.value = self._value + steps
+        if math.isnan(steps):
+            return  # a wheel event of NaN notches moves nothing
+        target = self._value + steps
+        if not math.isfinite(target):  # past the largest float: the end it was heading for
+            target = self._maximum if steps > 0 else self._minimum
+        self.value = target
 
     # -- events ---------------------------------------------------------------------------
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from guikit.gui._widget_kit import real
 from guikit.gui.component import Component
 
 if TYPE_CHECKING:
@@ -18,10 +19,19 @@ class Spacer(Component):
         width: preferred width in pixels.
         height: preferred height in pixels.
         expand: share of the box's spare room along its axis (0: only the fixed size).
+
+    Raises:
+        TypeError: when a side is not a number.
+        ValueError: naming the side when it is negative, NaN or infinite (use `expand`
+            for a spacer that takes whatever room there is).
     """
 
     def __init__(self, width: float = 0.0, height: float = 0.0, *, expand: float = 0.0) -> None:
-        super().__init__(size=(width, height))
+        sides = (real(width, "Spacer width"), real(height, "Spacer height"))
+        for name, side in zip(("width", "height"), sides, strict=True):
+            if side < 0:
+                raise ValueError(f"Spacer {name} must not be negative, got {side:g}")
+        super().__init__(size=sides)
         self.expand = expand
 
     @property

@@ -265,7 +265,7 @@ class Tabs(VBox):
         old = self.page
         focus_inside = self._holds_focus()
         self._selected = index
-        self.remove(old)
+        super().remove(old)
         self.pack(self.page, expand=1)
         if focus_inside:
             self._bar.grab_focus()
@@ -273,6 +273,23 @@ class Tabs(VBox):
         callback = self.on_change
         if callback is not None:
             callback(index)
+
+    def remove(self, component: Component) -> None:
+        """Take out a child other than the bar and the page shown (those are the Tabs' own).
+
+        Raises:
+            ValueError: for the tab bar or the page shown: removing either left the
+                Tabs switching to and from a page it no longer held. Switch tabs with
+                `selected_index`; build a new Tabs for other pages.
+        """
+        if component is self._bar:
+            raise ValueError(f"the tab bar of {self!r} cannot be removed: it belongs to the "
+                             "Tabs")
+        if component is self.page:
+            raise ValueError(f"{component!r} is the page of tab {self.titles[self._selected]!r}"
+                             f" of {self!r}; a Tabs keeps its pages (switch tabs with "
+                             "selected_index, or build a new Tabs)")
+        super().remove(component)
 
     def _holds_focus(self) -> bool:
         root = self.root
