@@ -340,37 +340,44 @@ def test_a_save_waits_for_another_processs_lock_and_gives_up_with_a_warning(tmp_
     assert [e.name for e in HighScoreTable.load(path).entries] == ["Grace", "Ada"]
 
 
-SAVE_SCORES_FOREVER = """
+SAVE_FOREVER = """
 import sys
 from states.highscores import HighScoreTable
-table = HighScoreTable.load(sys.argv[1])
+from states.preferences import Preferences
+scores, settings = sys.argv[1], sys.argv[2]
+table, prefs = HighScoreTable.load(scores), Preferences.load(settings)
 print("ready", flush=True)
 score = 1
 while True:
     table.add("Ada", score)
-    table.save(sys.argv[1])
+    table.save(scores)
+    prefs.set("fov", 30 + score % 70)
+    assert prefs.save(settings)
     score += 1
 """
+KILLS = int(os.environ.get("GUIKIT_SAVE_KILLS", "3"))
+"""Saves killed with SIGKILL in the test below (GUIKIT_SAVE_KILLS=150 for the long run)."""
 
 
-def test_high_score_saves_killed_midway_leave_a_whole_file_and_free_the_lock(tmp_path):
-    path = tmp_path / "highscores.json"
-    for delay in (0.05, 0.13, 0.21):
-        child = subprocess.Popen([sys.executable, "-c", SAVE_SCORES_FOREVER, str(path)],
-                                 env=ENV, stdout=subprocess.PIPE, text=True)
+def test_saves_killed_midway_leave_whole_files_and_free_the_locks(tmp_path):
+    scores, settings = tmp_path / "highscores.json", tmp_path / "settings.json"
+    for kill in range(KILLS):
+        child = subprocess.Popen([sys.executable, "-c", SAVE_FOREVER, str(scores),
+                                  str(settings)], env=ENV, stdout=subprocess.PIPE, text=True)
         assert child.stdout.readline().strip() == "ready"
-        time.sleep(delay)
+        time.sleep((0.05, 0.13, 0.21)[kill % 3] + 0.001 * (kill % 37))
         child.send_signal(signal.SIGKILL)
         child.wait()
-        table = HighScoreTable.load(path)
+        table = HighScoreTable.load(scores)
         assert table.problems == ()  # always one whole save or the other
-        table.add("Bob", 10 ** 6)
-        with savefile.locked(path, timeout=1.0):  # the killed save's lock is free
+        assert 30 <= Preferences.load(settings).fov < 100
+        table.add("Bob", 10 ** 6 + kill)
+        with savefile.locked(scores, timeout=1.0):  # the killed save's lock is free
             pass
-        table.save(path)
-        assert HighScoreTable.load(path).entries[0].name == "Bob"
-        assert sorted(p.name for p in tmp_path.iterdir()) == ["highscores.json",
-                                                              "highscores.json.lock"]
+        table.save(scores)
+        assert HighScoreTable.load(scores).entries[0].name == "Bob"
+        assert sorted(p.name for p in tmp_path.iterdir()) == [
+            "highscores.json", "highscores.json.lock", "settings.json", "settings.json.lock"]
 
 
 def test_a_read_only_place_loads_the_defaults_and_a_save_only_warns(caplog):
