@@ -314,9 +314,10 @@ def _is_time(value: Any) -> bool:
     if not isinstance(value, numbers.Real):
         return False
     try:
-        return math.isfinite(value) and value >= 0
+        number = float(value)
     except OverflowError:
         return False
+    return math.isfinite(number) and number >= 0
 
 
 __all__ = ["DEFAULT_NAME", "FORMAT_VERSION", "HIGHSCORES_FILE", "NAME_LENGTH", "TABLE_SIZE",

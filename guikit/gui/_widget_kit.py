@@ -55,8 +55,8 @@ def checked_text_size(value: Any, name: str = "text size") -> int:
     if isinstance(value, bool) or not isinstance(value, Real):
         raise TypeError(f"{name} must be a number of pixels, got {shown(value)}")
     try:
-        number = int(value)
-    except (OverflowError, ValueError):
+        number = value if isinstance(value, int) else int(float(value))
+    except (OverflowError, ValueError):  # infinity, NaN, a float too large
         number = 0
     if not 1 <= number <= MAX_TEXT_SIZE:
         raise ValueError(f"{name} must be from 1 to {MAX_TEXT_SIZE} pixels, got {shown(value)}")

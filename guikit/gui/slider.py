@@ -127,6 +127,11 @@ class Slider(Component):
     value = FittedObservable(0.0, fit="_fit_value", notify="_value_changed",
                              doc="The value, always in [minimum, maximum] and on the grid.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # Where the observables keep their values (see guikit.gui.properties).
+    _minimum: float
+    _maximum: float
+    _step: float
+    _value: float
 
     def __init__(
         self,
