@@ -133,14 +133,16 @@ class Preferences:
 
     def __post_init__(self) -> None:
         # The values as last loaded or saved: a setting that differs is one this
-        # instance changed, the only kind `save` writes over the file's own.
-        self._saved = self._values()
+        # instance changed, the only kind `save` writes over the file's own. Made
+        # rather than loaded, every setting counts as changed: saving writes them all.
+        self._saved: dict[str, Any] = {}
 
     def _values(self) -> dict[str, Any]:
         return {name: getattr(self, name) for name in _CHECKS}
 
     def changed(self) -> tuple[str, ...]:
-        """The settings changed here since they were loaded or last saved."""
+        """The settings changed here since they were loaded or last saved (all of them for
+        settings made rather than loaded)."""
         return tuple(name for name, value in self._values().items()
                      if self._saved.get(name, _UNSET) != value)
 
@@ -216,8 +218,17 @@ class Preferences:
 
     @classmethod
     def load(cls, path: str | Path) -> Preferences:
-        """The saved settings, or the defaults; never raises (see the module's docstring)."""
-        target = Path(path)
+        """The saved settings, or the defaults; never raises (see the module's docstring).
+
+        The defaults given for a missing or unusable file count as loaded: a save
+        writes only what changes after this, not defaults over another instance's file.
+        """
+        prefs = cls._load(Path(path))
+        prefs._saved = prefs._values()
+        return prefs
+
+    @classmethod
+    def _load(cls, target: Path) -> Preferences:
         with savefile.locked_if_possible(target):
             savefile.remove_stale_temporaries(target)
             data, problems = savefile.read_json_object(target)
@@ -244,7 +255,6 @@ class Preferences:
         values, problems = _valid_values(data)
         for name, value in values.items():
             setattr(prefs, name, value)
-        prefs._saved = prefs._values()
         return prefs, problems
 
     def window_size(self) -> tuple[int, int]:

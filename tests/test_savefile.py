@@ -173,6 +173,19 @@ def test_a_settings_save_writes_only_the_settings_this_instance_changed(tmp_path
     assert Preferences.load(path).fov == 50.0
 
 
+def test_instances_that_found_no_file_merge_too_and_made_settings_write_everything(tmp_path):
+    path = tmp_path / "settings.json"
+    first, second = Preferences.load(path), Preferences.load(path)  # no file yet: defaults
+    first.set("fov", 90)
+    assert first.save(path)
+    second.set("mute", True)
+    assert second.save(path)
+    loaded = Preferences.load(path)
+    assert (loaded.fov, loaded.mute) == (90.0, True)
+    assert Preferences(fov=60).save(path)  # made, not loaded: every setting is its own
+    assert Preferences.load(path) == Preferences(fov=60)
+
+
 def test_a_bad_value_on_disk_is_replaced_and_a_newer_file_is_moved_aside(tmp_path, caplog):
     path = tmp_path / "settings.json"
     path.write_text(json.dumps({"version": 1, "settings": {"fov": "wide", "mute": True}}))
