@@ -243,7 +243,8 @@ def copy_aside(target: Path, content: bytes, suffix: str = ".bad") -> str:
 
     For a file that is partly good and stays where it is: the copy records what the
     next save drops. A copy with the same bytes already there is not made twice (a
-    load and the save after it both meet the same bad file). Returns what happened.
+    load and the save after it both meet the same bad file). Returns what happened:
+    "kept as <path>", "already kept as <path>", or why it could not be copied.
     """
     for number in range(MAX_ASIDE):
         aside = aside_name(target, suffix, number)
@@ -251,7 +252,7 @@ def copy_aside(target: Path, content: bytes, suffix: str = ".bad") -> str:
             stream = aside.open("xb")
         except FileExistsError:
             if _same_bytes(aside, content):
-                return f"kept as {aside}"
+                return f"already kept as {aside}"
             continue
         except OSError as error:
             return f"could not be copied to {aside}: {error}"

@@ -236,6 +236,8 @@ def _keep_aside(target: Path, on_disk: _OnDisk, outcome: str) -> None:
         kept = "left where it is"
     elif on_disk.entries and on_disk.raw is not None:
         kept = savefile.copy_aside(target, on_disk.raw, on_disk.aside)
+        if kept.startswith("already"):
+            return  # the load said so: the save after it meets the same file
     else:
         kept = savefile.move_aside(target, on_disk.aside)
     if on_disk.entries:

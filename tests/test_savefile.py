@@ -219,7 +219,9 @@ def test_one_bad_row_keeps_the_good_rows_and_a_copy_of_the_file(tmp_path, caplog
     assert "9 good rows" in caplog.text and "scores[4]" in caplog.text
     assert (tmp_path / "highscores.json.bad").read_text() == content
     table.add("New", 995)
+    caplog.clear()
     table.save(path)
+    assert caplog.records == []  # the load warned about this file once already
     saved = HighScoreTable.load(path)
     assert [e.score for e in saved.entries] == [1000, 999, 998, 997, 996, 995, 995, 994, 993,
                                                 992]
