@@ -103,7 +103,7 @@ def save_png(path: str | os.PathLike[str], image: np.ndarray) -> Path:
     target = Path(path)
     rgba = _as_rgba(image)
     # The temporary has the mode the picture keeps: the replaced file's, or the umask's.
-    with replacing(target, durable=False) as temp_name:
+    with replacing(target, durable=False, make_folders=False) as temp_name:
         if _use_pygame():
             Path(temp_name).write_bytes(encode_png(rgba))
         else:

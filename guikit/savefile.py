@@ -102,7 +102,8 @@ def write_json_atomically(target: Path, data: Any) -> None:
 
 
 @contextlib.contextmanager
-def replacing(target: Path, *, durable: bool = True) -> Iterator[str]:
+def replacing(target: Path, *, durable: bool = True, make_folders: bool = True
+              ) -> Iterator[str]:
     """A temporary file beside `target` to write by name; on success it replaces `target`.
 
     The temporary (``target.<pid>-<random>.tmp``, created empty) already has the
@@ -110,14 +111,16 @@ def replacing(target: Path, *, durable: bool = True) -> Iterator[str]:
     0666 less the process's umask, as `open` would give it (tempfile.mkstemp's
     0600 made every rewritten save private). On POSIX only; elsewhere the
     platform's defaults apply. With `durable`, the data is fsynced before the
-    rename, so a power cut leaves the old file or the new one.
+    rename, so a power cut leaves the old file or the new one. With `make_folders`,
+    missing folders are made; without, a missing folder is an OSError.
 
     Raises:
         OSError: when the folder or the file cannot be written; the old file stays,
             and so does nothing of the temporary.
     """
     target = Path(target)
-    target.parent.mkdir(parents=True, exist_ok=True)
+    if make_folders:
+        target.parent.mkdir(parents=True, exist_ok=True)
     remove_stale_temporaries(target)
     temp_name = _new_temporary(target)
     try:
