@@ -115,8 +115,8 @@ def replacing(target: Path, *, durable: bool = True, make_folders: bool = True
     missing folders are made; without, a missing folder is an OSError.
 
     Raises:
-        OSError: when the folder or the file cannot be written; the old file stays,
-            and so does nothing of the temporary.
+        OSError: when the folder or the file cannot be written; the old file stays
+            whole and the temporary is removed.
     """
     target = Path(target)
     if make_folders:

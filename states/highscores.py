@@ -167,9 +167,11 @@ class HighScoreTable:
         Callers tell rows apart with `is` (the Results screen's new row, highlighted
         on the High Scores screen), so a save keeps the objects of unchanged rows.
         """
+        unsaved = {id(entry) for entry in self._unsaved}  # those go in once, after the file's
         mine: dict[Score, list[Score]] = {}
         for entry in reversed(self.entries):
-            mine.setdefault(entry, []).append(entry)
+            if id(entry) not in unsaved:
+                mine.setdefault(entry, []).append(entry)
         return [mine[entry].pop() if mine.get(entry) else entry for entry in entries]
 
     @classmethod

@@ -153,6 +153,15 @@ def test_a_save_merges_what_another_instance_saved_since_this_one_loaded(tmp_pat
     second.save(path)  # nothing new: the same rows, written once each
     assert len(HighScoreTable.load(path).entries) == 2
     assert second.entries[0] is grace  # the row the Results screen highlights
+    first.add("Twin", 700)  # the same row, value for value, added in both instances
+    second.add("Twin", 700)
+    twin = second.entries[1]
+    first.save(path)
+    second.save(path)
+    rows = second.entries
+    assert [(e.name, e.score) for e in rows] == [("Grace", 900), ("Twin", 700), ("Twin", 700),
+                                                 ("Ada", 500)]
+    assert rows[2] is twin and rows[1] is not twin  # each instance's row is its own
 
 
 def test_a_settings_save_writes_only_the_settings_this_instance_changed(tmp_path):
