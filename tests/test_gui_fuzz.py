@@ -111,7 +111,7 @@ WIDGETS = {
     "text_input": lambda data: text_input(data.draw(st.text(max_size=6)),
                                           data.draw(st.sampled_from([None, 0, 3, 8]))),
     "list": lambda data: ListView(range(data.draw(st.sampled_from([0, 3, 100_000]))),
-                                  row_height=data.draw(st.sampled_from([12, 0.5, 300])),
+                                  row_height=data.draw(st.sampled_from([12, 1, 300])),
                                   size=data.draw(st.sampled_from([None, (0, 0), (80, 40)]))),
 }
 PICTURE = Picture(np.full((6, 10, 4), 200, np.uint8), name="fuzz")

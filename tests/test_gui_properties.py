@@ -66,9 +66,9 @@ def test_labels_and_buttons_use_the_descriptor() -> None:
     label.bind("text", texts.append)
     label.text = 5
     assert label.text == "5" and texts == ["5"]
-    with pytest.raises(ValueError, match="positive"):
+    with pytest.raises(ValueError, match="from 1 to 1024 pixels, got 0"):
         label.text_size = 0
-    with pytest.raises(ValueError, match="positive"):
+    with pytest.raises(ValueError, match="from 1 to 1024 pixels, got -3"):
         Button("x", text_size=-3)
 
 

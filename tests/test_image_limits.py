@@ -49,16 +49,22 @@ def test_a_png_declaring_20000_pixels_a_side_is_refused_before_decoding(tmp_path
 
 
 BOMB_UNDER_PYGAME = """
-import resource, sys, time
+import sys, time
 import pygame
 from guikit.errors import ImageTooLargeError
 from guikit.imageio import load_image
+
+def peak_kib():  # VmHWM starts anew at exec (ru_maxrss keeps the forking parent's)
+    with open("/proc/self/status") as status:
+        return next(int(line.split()[1]) for line in status if line.startswith("VmHWM"))
+
+before = peak_kib()
 started = time.perf_counter()
 try:
     load_image(sys.argv[1])
 except ImageTooLargeError as error:
     print(error)
-print(time.perf_counter() - started, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+print(time.perf_counter() - started, peak_kib() - before)
 """
 
 
@@ -70,9 +76,9 @@ def test_the_pygame_path_refuses_it_too_without_the_memory(tmp_path):
                             env={**os.environ, "PYTHONPATH": str(ROOT)}, capture_output=True,
                             text=True, timeout=60, check=True)
     message, figures = result.stdout.strip().splitlines()[-2:]
-    seconds, peak_kib = figures.split()
+    seconds, grown_kib = figures.split()
     assert "20000x20000 pixels" in message and str(path) in message
-    assert float(seconds) < 0.5 and int(peak_kib) < 400_000
+    assert float(seconds) < 0.5 and int(grown_kib) < 50_000
 
 
 def write_png(path: Path, width: int, height: int) -> Path:
