@@ -69,7 +69,7 @@ print(time.perf_counter() - started, peak_kib() - before)
 
 
 def test_the_pygame_path_refuses_it_too_without_the_memory(tmp_path):
-    # Through pygame (a pygame host's process) the file used to cost 5 s and 1.5 GB.
+    # Through pygame (a pygame host's process) the file used to cost 3-5 s and 1.5 GB.
     path = tmp_path / "bomb.png"
     path.write_bytes(png_declaring(20000, 20000))
     result = subprocess.run([sys.executable, "-c", BOMB_UNDER_PYGAME, str(path)],
