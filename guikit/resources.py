@@ -24,6 +24,9 @@ import numpy as np
 
 from guikit.text.font import Font
 
+if TYPE_CHECKING:
+    from guikit.imageio import ImageLimits
+
 Id = TypeVar("Id", bound=Hashable)
 R = TypeVar("R")
 
@@ -88,11 +91,18 @@ class Picture:
         return self._premultiplied
 
     @classmethod
-    def load(cls, path: str | os.PathLike[str]) -> Picture:
+    def load(cls, path: str | os.PathLike[str], *, limits: ImageLimits | None = None) -> Picture:
         """Read a PNG (or another format SDL2_image reads).
+
+        Args:
+            path: the file.
+            limits: the largest image to decode; None: `guikit.imageio.limits`
+                (16384 pixels a side, 2**28 in all, unless changed).
 
         Raises:
             FileNotFoundError: naming the path when there is no such file.
+            guikit.errors.ImageTooLargeError: (a ValueError) naming the file and its
+                size when it is over the limits; checked before decoding.
             ValueError: naming the file when it is not an image.
         """
         from guikit.imageio import load_image
@@ -100,7 +110,7 @@ class Picture:
         source = Path(path)
         if not source.is_file():
             raise FileNotFoundError(f"image file not found: {source}")
-        return cls(load_image(source), name=str(source))
+        return cls(load_image(source, limits=limits), name=str(source))
 
     def __repr__(self) -> str:
         return f"<Picture {self.name} {self.width}x{self.height}>"

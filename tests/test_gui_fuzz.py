@@ -113,7 +113,7 @@ RANDOM = {
     "TextInput": lambda data: text_input(data.draw(st.text(max_size=6)),
                                           data.draw(st.sampled_from([None, 0, 3, 8]))),
     "ListView": lambda data: ListView(range(data.draw(st.sampled_from([0, 3, 100_000]))),
-                                  row_height=data.draw(st.sampled_from([12, 0.5, 300])),
+                                  row_height=data.draw(st.sampled_from([12, 1, 300])),
                                   size=data.draw(st.sampled_from([None, (0, 0), (80, 40)]))),
 }
 BUILT_HERE = {"Button", "Label", "ScrollView", "Tabs", "Dialog", *(

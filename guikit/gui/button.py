@@ -5,6 +5,7 @@ from __future__ import annotations
 import enum
 from typing import TYPE_CHECKING
 
+from guikit.gui.kit import checked_text_size
 from guikit.gui.kit.press import Pressable
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
@@ -29,11 +30,7 @@ class ButtonState(enum.Enum):
 
 
 def _text_size(value: int | None) -> int | None:
-    if value is None:
-        return None
-    if int(value) <= 0:
-        raise ValueError(f"text size must be positive, got {value!r}")
-    return int(value)
+    return None if value is None else checked_text_size(value, "text_size")
 
 
 class Button(Pressable[ButtonStyle]):

@@ -27,7 +27,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any, ClassVar, Generic, Self, TypeVar
 
-from guikit.gui.properties import Observable, as_size, non_negative_size
+from guikit.gui.properties import Observable, as_point, as_size, finite_size, non_negative_size
 from guikit.gui.weak import weak_ref_callable
 from guikit.input.actions import DEFAULT_ACTIONS, UIActions
 
@@ -58,6 +58,10 @@ def _anchor(value: str | None) -> str | None:
     if name not in ANCHORS:
         raise ValueError(f"unknown anchor {value!r}; known: {', '.join(ANCHORS)}")
     return name
+
+
+def _offset(value: tuple[float, float]) -> tuple[float, float]:
+    return as_point(value, "anchor_offset")
 
 
 def _expand(value: float) -> float:
@@ -99,7 +103,7 @@ class Component(ABC, Generic[StyleT]):
     "value" (buttons and value widgets), "overlay" (widgets that open popups or pages),
     "scroll", "text", "layout", or "widget"."""
 
-    min_size = Observable((0.0, 0.0), convert=as_size, validate=non_negative_size,
+    min_size = Observable((0.0, 0.0), convert=as_size, validate=finite_size,
                           layout=True, placement=True, redraw=False,
                           doc="The smallest (width, height) layout may give this component.")
     max_size = Observable((_INF, _INF), convert=as_size, validate=non_negative_size,
@@ -115,7 +119,7 @@ class Component(ABC, Generic[StyleT]):
         None, convert=_anchor, placement=True, redraw=False,
         doc="Where the parent (or the window, for a root) places this component: one of "
             "ANCHORS, or None for its own position.")
-    anchor_offset = Observable((0.0, 0.0), convert=as_size, placement=True, redraw=False,
+    anchor_offset = Observable((0.0, 0.0), convert=_offset, placement=True, redraw=False,
                                doc="(dx, dy) added to the anchored position.")
     # The values behind the Observables, which layout reads directly.
     _min_size: tuple[float, float]
@@ -136,7 +140,7 @@ class Component(ABC, Generic[StyleT]):
         max_size: tuple[float, float] | None = None,
     ) -> None:
         self._parent_ref: weakref.ref[Container] | None = None
-        self._position = (float(position[0]), float(position[1]))
+        self._position = as_point(position)
         self._size_given = size is not None
         self._size = (0.0, 0.0) if size is None else self._checked_size(size)
         # The size the user gave (the preferred size), kept apart from `_size`, which a
@@ -413,6 +417,7 @@ class Component(ABC, Generic[StyleT]):
         new = as_size(value)
         if not (new[0] >= 0 and new[1] >= 0):
             raise ValueError(f"size must not be negative, got {value!r}")
+        finite_size(new)  # an infinite size fails at layout or draw, far from its cause
         return new
 
     @property
@@ -422,7 +427,7 @@ class Component(ABC, Generic[StyleT]):
 
     @position.setter
     def position(self, value: tuple[float, float]) -> None:
-        new = (float(value[0]), float(value[1]))
+        new = as_point(value)
         if new != self._position:
             self._position = new
             self.invalidate()

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from guikit.gui.component import Component
+from guikit.gui.kit import real
 
 if TYPE_CHECKING:
     from guikit.render.base import Renderer
@@ -18,6 +19,11 @@ class Spacer(Component):
         width: preferred width in pixels.
         height: preferred height in pixels.
         expand: share of the box's spare room along its axis (0: only the fixed size).
+
+    Raises:
+        TypeError: when a side is not a number.
+        ValueError: naming the side when it is negative, NaN or infinite (use `expand`
+            for a spacer that takes whatever room there is).
     """
 
     family = "layout"
@@ -25,7 +31,11 @@ class Spacer(Component):
     def __init__(self, width: float = 0.0, height: float = 0.0, *, expand: float = 0.0,
                  min_size: tuple[float, float] | None = None,
                  max_size: tuple[float, float] | None = None) -> None:
-        super().__init__(size=(width, height), min_size=min_size, max_size=max_size)
+        sides = (real(width, "Spacer width"), real(height, "Spacer height"))
+        for name, side in zip(("width", "height"), sides, strict=True):
+            if side < 0:
+                raise ValueError(f"Spacer {name} must not be negative, got {side:g}")
+        super().__init__(size=sides, min_size=min_size, max_size=max_size)
         self.expand = expand
 
     @property

@@ -23,6 +23,7 @@ Values:
         first (a slider clamps and snaps into its range).
     real(value, name), whole(value, name): a finite float / an int, or a TypeError or
         ValueError naming `name` and the value.
+    checked_text_size(value, name): whole pixels from 1 to MAX_TEXT_SIZE (1024).
     checked_index(value, count, name), checked_options(values, name),
     checked_labels(values, name): an index into `count` items, a non-empty sequence,
         a non-empty sequence of strings.
@@ -44,15 +45,25 @@ from guikit.gui.kit.choices import (
     split_lines,
 )
 from guikit.gui.kit.press import Pressable
-from guikit.gui.kit.values import FittedObservable, draw_box, real, skin_state, whole
+from guikit.gui.kit.values import (
+    MAX_TEXT_SIZE,
+    FittedObservable,
+    checked_text_size,
+    draw_box,
+    real,
+    skin_state,
+    whole,
+)
 
 __all__ = [
+    "MAX_TEXT_SIZE",
     "FittedObservable",
     "Pressable",
     "action_of",
     "checked_index",
     "checked_labels",
     "checked_options",
+    "checked_text_size",
     "draw_box",
     "draw_chevron",
     "enabled_in_tree",
