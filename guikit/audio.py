@@ -231,7 +231,8 @@ class AudioPlayer:
         """
         if which not in ("master", "effects", "music"):
             raise ValueError(f"unknown volume {which!r}; choose master, effects or music")
-        self.volumes = replace(self._volumes, **{which: _check_volume(which, value)})
+        changed: dict[str, Any] = {which: _check_volume(which, value)}
+        self.volumes = replace(self._volumes, **changed)
 
     def set_muted(self, muted: bool) -> None:
         """Silence (or un-silence) everything, keeping the volumes."""

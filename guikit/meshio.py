@@ -113,7 +113,7 @@ class _Reader:
         if keyword == "v":
             values = self.floats(line_no, "v", args, (3, 4, 6, 7))
             self.positions.append((values[0], values[1], values[2]))
-            self.colors.append(tuple(values[-3:]) if len(values) >= 6 else None)
+            self.colors.append((values[-3], values[-2], values[-1]) if len(values) >= 6 else None)
         elif keyword == "vn":
             x, y, z = self.floats(line_no, "vn", args, (3,))
             self.normals.append((x, y, z))

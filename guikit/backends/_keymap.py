@@ -12,7 +12,7 @@ from guikit.events import Key
 
 _SCANCODE_MASK = 1 << 30
 
-_PUNCTUATION = {
+_PUNCTUATION: dict[int, int] = {
     Key.RETURN: 40, Key.ESCAPE: 41, Key.BACKSPACE: 42, Key.TAB: 43, Key.SPACE: 44,
     Key.MINUS: 45, Key.EQUALS: 46, Key.LEFTBRACKET: 47, Key.RIGHTBRACKET: 48,
     Key.BACKSLASH: 49, Key.SEMICOLON: 51, Key.QUOTE: 52, Key.BACKQUOTE: 53, Key.COMMA: 54,
@@ -30,4 +30,4 @@ def default_scancode(key: int) -> int:
         return 30 + key - Key.NUM_1
     if key == Key.NUM_0:
         return 39
-    return _PUNCTUATION.get(key, 0)  # type: ignore[call-overload]
+    return _PUNCTUATION.get(key, 0)

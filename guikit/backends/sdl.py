@@ -356,7 +356,7 @@ def to_sdl_event(
         key = out.key
         key.windowID = window_id
         key.state = sdl2.SDL_PRESSED if pressed else sdl2.SDL_RELEASED
-        key.repeat = int(pressed and event.repeat)
+        key.repeat = int(isinstance(event, ev.KeyPressed) and event.repeat)
         key.keysym.sym = int(event.key)
         key.keysym.mod = int(event.mods)
         key.keysym.scancode = int(event.scancode) or default_scancode(int(event.key))

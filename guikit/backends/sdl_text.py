@@ -13,6 +13,7 @@ from __future__ import annotations
 import ctypes
 import logging
 from collections.abc import Callable
+from typing import Any, cast
 
 import sdl2
 
@@ -87,7 +88,7 @@ class SDLTextService:
     def _pixel_scale(self) -> tuple[float, float]:
         window = self._window
         if window is not None and getattr(window, "is_open", True):
-            sx, sy = window.pixel_scale()  # type: ignore[attr-defined]
+            sx, sy = cast(Any, window).pixel_scale()  # an SDLWindow (the Args say so)
             return (sx or 1.0, sy or 1.0)
         return self._scale
 

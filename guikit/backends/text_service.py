@@ -78,7 +78,8 @@ class MemoryTextService:
 
     def set_text_input_rect(self, rect: Rect) -> None:
         """Remember the rectangle."""
-        self.rect = tuple(float(v) for v in rect)  # type: ignore[assignment]
+        x, y, width, height = (float(v) for v in rect)
+        self.rect = (x, y, width, height)
 
     def get_clipboard(self) -> str:
         """The text last put on this clipboard."""

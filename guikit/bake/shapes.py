@@ -110,7 +110,9 @@ def uv_box(lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0), gutter: float = 0.02) -> UVMe
     """
     lo = np.asarray(lo, np.float64)
     hi = np.asarray(hi, np.float64)
-    positions, faces, uvs = [], [], []
+    positions: list[np.ndarray] = []
+    faces: list[tuple[int, int, int]] = []
+    uvs: list[tuple[float, float]] = []
     for face in range(6):
         axis, high = divmod(face, 2)
         u_axis, v_axis = (axis + 1) % 3, (axis + 2) % 3

@@ -285,11 +285,11 @@ def sample_access(samples: TexelSamples, tree: Octree, *, rays: int, limit: floa
 def fill_map(samples: TexelSamples, access: NDArray, padding: int) -> NDArray[np.float32]:
     """The map: covered texels' access, `padding` rings dilated, the rest 1."""
     size = samples.size
-    values = np.ones(size * size, np.float32)
+    flat = np.ones(size * size, np.float32)
     known = np.zeros(size * size, np.bool_)
-    values[samples.texel] = access
+    flat[samples.texel] = access
     known[samples.texel] = True
-    values = values.reshape(size, size)
+    values = flat.reshape(size, size)
     uvmap.dilate(values, known.reshape(size, size), int(padding))
     return values
 

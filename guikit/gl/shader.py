@@ -344,6 +344,8 @@ _MATRICES = {
 
 
 def _set_uniform(uniform: Uniform, value: Any) -> None:
+    data: np.ndarray
+    setter: Any  # PyOpenGL's glUniform* functions, typed apart per arity
     if uniform.gl_type in _MATRICES:
         width, setter = _MATRICES[uniform.gl_type]
         data = np.ascontiguousarray(value, dtype=np.float32).reshape(-1, width)

@@ -151,7 +151,7 @@ class Texture2D(GLObject):
             ValueError: when the data's channel count or extent does not fit.
         """
         fmt = self._format
-        array = np.ascontiguousarray(data, dtype=fmt.dtype)
+        array: np.ndarray = np.ascontiguousarray(data, dtype=fmt.dtype)
         if array.ndim == 2:
             array = array[:, :, None]
         h, w, c = array.shape
@@ -172,7 +172,7 @@ class Texture2D(GLObject):
         fmt = self._format
         self.use()
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
-        out = np.empty((self.height, self.width, fmt.components), dtype=fmt.dtype)
+        out: np.ndarray = np.empty((self.height, self.width, fmt.components), dtype=fmt.dtype)
         GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, fmt.pixel_format, fmt.pixel_type, out)
         return out
 

@@ -273,9 +273,10 @@ class Dropdown(Pressable[DropdownStyle]):
     @property
     def list_rect(self) -> tuple[float, float, float, float] | None:
         """The open list's rectangle in window pixels, or None when closed."""
-        if not self.is_open:
+        popup = self._popup
+        if popup is None or not popup.is_open:
             return None
-        content = self._popup.content  # type: ignore[union-attr]
+        content = popup.content
         content.layout()
         return (*content.position, *content.size)
 

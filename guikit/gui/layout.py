@@ -20,6 +20,7 @@ Directional navigation in these boxes is geometric (see `guikit.gui.focus`).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from guikit.errors import shown
@@ -399,13 +400,12 @@ class Grid(LayoutBox):
             child._apply_rect(round(x), round(y), round(w), round(h))
 
 
-def _grow(tracks: list[float], children: list[Component], track_of: object,
+def _grow(tracks: list[float], children: list[Component], track_of: Callable[[int], int],
           spare: float) -> None:
     """Share spare room evenly among tracks holding an expanding child."""
     if spare <= 0:
         return
-    growing = sorted({track_of(i) for i, child in enumerate(children)  # type: ignore[operator]
-                      if child._expand > 0})
+    growing = sorted({track_of(i) for i, child in enumerate(children) if child._expand > 0})
     for track in growing:
         tracks[track] += spare / len(growing)
 

@@ -41,7 +41,7 @@ class Observable(Generic[T]):
 
     def __init__(
         self,
-        default: T = None,  # type: ignore[assignment]
+        default: T = None,  # type: ignore[assignment]  # None until convert says; typed by T
         *,
         convert: Callable[[Any], T] | None = None,
         validate: Callable[[T], None] | None = None,

@@ -322,7 +322,8 @@ class Tabs(VBox):
     def on_event(self, event: Event) -> bool:
         """Q/E and the shoulder buttons switch tabs (on the press, wrapping round)."""
         if isinstance(event, _KEYS) and self._enabled and self._visible:
-            step = _SWITCH.get(action_of(self, event))  # type: ignore[arg-type]
+            action = action_of(self, event)
+            step = None if action is None else _SWITCH.get(action)
             if step is not None:
                 if is_press(event):
                     self._switch(step, wrap=True)

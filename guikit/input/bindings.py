@@ -29,7 +29,7 @@ import logging
 import os
 from collections.abc import Collection, Iterable, Iterator, Mapping
 from pathlib import Path
-from typing import Any, Generic, TypeVar
+from typing import Any, Generic, TypeVar, cast
 
 from guikit import savefile
 from guikit.input import _bindings_io as files
@@ -268,7 +268,8 @@ class KeyBindings(Generic[Action]):
         """
         if isinstance(code, ControllerButton):
             return self._button_owner.get(code)
-        return self._key_owner.get(code)  # type: ignore[call-overload]
+        # A plain int finds its Key: an IntEnum member hashes and compares as its value.
+        return cast("dict[int, Action]", self._key_owner).get(code)
 
     def action_for_event(self, event: object) -> Action | None:
         """The action a key or controller button event (press or release) is bound to."""
@@ -388,10 +389,14 @@ class KeyBindings(Generic[Action]):
         """
         self._check_action(action)
         code = as_input(code, f"input for action {action_name(action)!r}")
-        table = self._buttons if isinstance(code, ControllerButton) else self._keys
-        if code not in table[action]:
-            return False
-        table[action].remove(code)  # type: ignore[arg-type]
+        if isinstance(code, ControllerButton):
+            if code not in self._buttons[action]:
+                return False
+            self._buttons[action].remove(code)
+        else:
+            if code not in self._keys[action]:
+                return False
+            self._keys[action].remove(code)
         self._reindex()
         return True
 

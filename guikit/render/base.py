@@ -344,7 +344,7 @@ class Renderer(ABC):
 
 
 def nine_slice_parts(
-    image_size: tuple[int, int], rect: Rect, margins: tuple[int, int, int, int]
+    image_size: tuple[float, float], rect: Rect, margins: tuple[int, int, int, int]
 ) -> list[tuple[Rect, Rect]]:
     """The (source, destination) rectangles of a 9-slice, empty parts left out.
 
@@ -360,7 +360,7 @@ def nine_slice_parts(
     dst_rows = (y, y + top * scale_y, y + h - bottom * scale_y, y + h)
     src_cols = (0, left, width - right, width)
     src_rows = (0, top, height - bottom, height)
-    parts = []
+    parts: list[tuple[Rect, Rect]] = []
     for row in range(3):
         for col in range(3):
             sw = src_cols[col + 1] - src_cols[col]

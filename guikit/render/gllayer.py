@@ -236,7 +236,7 @@ class FlushSlot:
         old_items = self.items
         if len(old_items) != len(items):
             return None
-        updates = []
+        updates: list[tuple[int, int, int, Any, float, float]] = []
         for old, new, span in zip(old_items, items, self.spans, strict=True):
             if not isinstance(new, tuple):
                 if isinstance(old, tuple) or not (old is new or np.array_equal(old, new)):
@@ -254,6 +254,8 @@ class FlushSlot:
         if len(updates) > _PATCH_RANGES:
             return None  # many small changes (a HUD): one rebuild costs less
         data = self.data
+        if data is None:
+            return None  # nothing built yet to patch
         boxes = []
         for first, a, b, drawing, dx, dy in updates:
             fresh = offset_quads(drawing.quads[a:b], dx, dy)
@@ -406,10 +408,13 @@ class FlushDrawer:
         """Rectangles to repaint, or None to repaint everything: from the rows the build
         patched when it patched, else from comparing `old` with the new data."""
         width, height = self.renderer.size
+        rects: list[Rect] | None
         if slot.patch_boxes is not None:
             rects = rects_of(slot.patch_boxes)
+        elif slot.data is None:
+            return None  # nothing built: everything is damaged
         else:
-            rects = damaged_rects(old, slot.data)  # type: ignore[arg-type]
+            rects = damaged_rects(old, slot.data)
         if rects is not None and area(rects) > REPAINT_ALL_SHARE * width * height:
             return None
         return rects

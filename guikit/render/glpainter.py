@@ -122,7 +122,7 @@ class QuadPainter:
         self.program["u_atlas"] = 0
         self._viewport_location = GL.glGetUniformLocation(self.program.id, "u_viewport")
         self._atlas_scale_location = GL.glGetUniformLocation(self.program.id, "u_atlas_scale")
-        self.forget_texture()
+        self._bound: object | None = None  # the atlas page bound to unit 0 by `paint`
 
     def prepare(self, size: tuple[int, int], host: GLStateSnapshot | None = None
                 ) -> frozenset[str]:
@@ -182,7 +182,7 @@ class QuadPainter:
     def forget_texture(self) -> None:
         """Say that unit 0's texture or the program changed since the last `paint` (the
         next one binds its page again)."""
-        self._bound: object | None = None
+        self._bound = None
 
     def release(self) -> None:
         """Delete the program."""

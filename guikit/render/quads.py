@@ -147,8 +147,10 @@ def split_slices(quads: np.ndarray) -> np.ndarray:
     rows = []
     for quad in quads:
         u0, v0, u1, v1 = (float(v) for v in quad[U0:V1 + 1])
-        margins = tuple(round(float(m)) for m in quad[ML:MB + 1])
-        rect = tuple(float(v) for v in quad[X:H + 1])
+        ml, mt, mr, mb = (round(float(m)) for m in quad[ML:MB + 1])
+        margins = (ml, mt, mr, mb)
+        x, y, w, h = (float(v) for v in quad[X:H + 1])
+        rect = (x, y, w, h)
         for (sx, sy, sw, sh), dst in nine_slice_parts((u1 - u0, v1 - v0), rect, margins):
             row = quad.copy()
             row[X:H + 1] = dst

@@ -51,9 +51,16 @@ class Chart:
     scale: tuple[float, float]
 
 
+def _uvs_of(mesh: Mesh) -> np.ndarray:
+    """The mesh's UVs (charted meshes have them: the caller checked)."""
+    if mesh.uvs is None:
+        raise ValueError(f"{mesh!r} has no UVs to lay out an AO map with")
+    return mesh.uvs
+
+
 def _chart_size(mesh: Mesh) -> tuple[np.ndarray, np.ndarray]:
     """(uv lower corner, world size of the chart's UV bounds) of a mesh's own layout."""
-    uv = mesh.uvs.astype(np.float64)
+    uv = _uvs_of(mesh).astype(np.float64)
     lo, hi = uv.reshape(-1, 2).min(axis=0), uv.reshape(-1, 2).max(axis=0)
     p = mesh.triangles().astype(np.float64)
     area_3d = 0.5 * np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1).sum()
@@ -140,9 +147,12 @@ def scene_atlas(scene: Scene, size: int = ATLAS_SIZE) -> tuple[np.ndarray, list[
         else:
             low = middle
     corners = _pack(world * low, gutter)
+    if corners is None:  # even the gutters alone overflow the map
+        raise ValueError(f"{len(scene.objects)} objects do not fit an AO map of {size} texels "
+                         f"with {GUTTER_TEXELS}-texel gutters between them")
     charts, parts = [], []
     for obj, lo, extent, corner in zip(scene.objects, los, world * low, corners, strict=True):
-        uv = obj.mesh.uvs.astype(np.float64)
+        uv = _uvs_of(obj.mesh).astype(np.float64)
         span = uv.reshape(-1, 2).max(axis=0) - lo
         scale = extent / np.maximum(span, 1e-12)
         offset = corner - lo * scale

@@ -150,8 +150,8 @@ def _grid_indices(rows: int, columns: int, wrap_columns: bool = False) -> np.nda
     right, z decreasing down the rows).
     """
     cells_x = columns if wrap_columns else columns - 1
-    i, j = np.meshgrid(np.arange(rows - 1), np.arange(cells_x), indexing="ij")
-    i, j = i.ravel(), j.ravel()
+    grid_i, grid_j = np.meshgrid(np.arange(rows - 1), np.arange(cells_x), indexing="ij")
+    i, j = grid_i.ravel(), grid_j.ravel()
     j1 = (j + 1) % columns
     a = i * columns + j
     b = i * columns + j1
@@ -166,7 +166,10 @@ def box(width: float = 1.0, height: float = 1.0, depth: float = 1.0) -> Mesh:
     Its UVs put each face in a cell of a 3 x 2 grid, inset by UV_GUTTER.
     """
     hx, hy, hz = 0.5 * width, 0.5 * height, 0.5 * depth
-    positions, normals, indices, uvs = [], [], [], []
+    positions: list[np.ndarray] = []
+    normals: list[np.ndarray] = []
+    indices: list[tuple[int, int, int]] = []
+    uvs: list[np.ndarray] = []
     for axis in range(3):
         for sign in (1.0, -1.0):
             cell = 2 * axis + (0 if sign > 0 else 1)

@@ -246,8 +246,9 @@ class SceneRenderer:
     def _ao_program(self) -> ShaderProgram:
         """The program for the current mode and loop counts (compiled on first use)."""
         p = self.params
-        counts = ((p.gtao_slices, p.gtao_steps, p.gtao_step_power, p.gtao_thickness)
-                  if self.mode == "gtao" else (p.sample_count,))
+        counts: tuple[float, ...] = (
+            (p.gtao_slices, p.gtao_steps, p.gtao_step_power, p.gtao_thickness)
+            if self.mode == "gtao" else (p.sample_count,))
         key = (self.mode, *counts)
         program = self._ao_program_cache.get(key)
         if program is None:
@@ -515,7 +516,8 @@ class SceneRenderer:
         texels = (clip[:, :2] / clip[:, 3:4] * 0.5 + 0.5) * self.shadow_size
         low = np.floor(texels.min(axis=0)) - 1  # a texel of slack each side
         high = np.ceil(texels.max(axis=0)) + 1
-        now = tuple(int(np.clip(v, 0, self.shadow_size)) for v in (*low, *high))
+        x0, y0, x1, y1 = (int(np.clip(v, 0, self.shadow_size)) for v in (*low, *high))
+        now = (x0, y0, x1, y1)
         last = self._shadow_rect or (0, 0, self.shadow_size, self.shadow_size)
         self._shadow_rect = now
         return (min(now[0], last[0]), min(now[1], last[1]),

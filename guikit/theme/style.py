@@ -66,8 +66,11 @@ class Style:
     @classmethod
     def read(cls: type[S], section: Section) -> S:
         """Build the style from a theme section, one reader per declared field."""
+        if not dataclasses.is_dataclass(cls):
+            raise TypeError(f"{cls.__name__} is not a dataclass: declare it with "
+                            "@dataclass(frozen=True, eq=False) or override read()")
         values = {}
-        for field in dataclasses.fields(cls):  # type: ignore[arg-type]
+        for field in dataclasses.fields(cls):
             spec = field.metadata.get(_READER)
             if spec is None:
                 raise TypeError(f"{cls.__name__}.{field.name} has no theme reader: declare it "
