@@ -15,13 +15,13 @@ from __future__ import annotations
 
 import itertools
 import os
-import warnings
 from collections.abc import Callable, Hashable, Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Generic, TypeVar
 
 import numpy as np
 
+from guikit._deprecated import renamed
 from guikit.text.font import Font
 
 if TYPE_CHECKING:
@@ -216,10 +216,5 @@ if TYPE_CHECKING:
     Image = Picture
     """Deprecated: `Picture` (the widget of that name is `guikit.Image`)."""
 else:
-    def __getattr__(name: str) -> object:
-        if name == "Image":
-            warnings.warn("guikit.resources.Image is now guikit.resources.Picture (the widget "
-                          "keeps the name guikit.Image); the old name will be removed in the "
-                          "next release", DeprecationWarning, stacklevel=2)
-            return Picture
-        raise AttributeError(f"module 'guikit.resources' has no attribute {name!r}")
+    __getattr__ = renamed("guikit.resources", "Image", "Picture", Picture,
+                          "the widget keeps the name guikit.Image")

@@ -6,7 +6,14 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from guikit.gui._glyphs import check_mark
-from guikit.gui.kit import Pressable, skin_state
+from guikit.gui.kit import (
+    Pressable,
+    caption_color,
+    checked_bool,
+    checked_str,
+    draw_caption,
+    skin_state,
+)
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font
@@ -20,15 +27,11 @@ if TYPE_CHECKING:
 
 
 def _text(value: object) -> str:
-    if not isinstance(value, str):
-        raise TypeError(f"a check box's text must be a str, got {value!r}")
-    return value
+    return checked_str(value, "a check box's text")
 
 
 def _checked(value: object) -> bool:
-    if not isinstance(value, bool):
-        raise TypeError(f"checked must be True or False, got {value!r}")
-    return value
+    return checked_bool(value, "checked")
 
 
 @dataclass(frozen=True, eq=False)
@@ -157,18 +160,9 @@ class Checkbox(Pressable[CheckboxStyle]):
                                                                mark, mark))
         if not self._text:
             return
-        if not self._enabled:
-            color = style.text_disabled
-        elif self._is_selected or self._hovered:
-            color = style.text_selected
-        else:
-            color = style.text
-        metrics = style.font.metrics(style.text_size)
-        # Centre the capitals on the box, as Button centres its caption.
-        baseline = top + (box + metrics.cap_height) / 2.0
-        renderer.text(self._text, (round(left + box + style.spacing),
-                                   round(baseline - metrics.ascender)),
-                      font=style.font, size=style.text_size, color=color)
+        color = caption_color(self, style.text, style.text_selected, style.text_disabled)
+        draw_caption(renderer, self._text, left + box + style.spacing, (top, box), style.font,
+                     style.text_size, color)
 
     def __repr__(self) -> str:
         return f"<Checkbox {self._text!r} {'checked' if self._checked else 'unchecked'}>"

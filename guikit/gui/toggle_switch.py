@@ -12,7 +12,15 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from guikit.gui.kit import Pressable, draw_box, skin_state
+from guikit.gui.kit import (
+    Pressable,
+    caption_color,
+    checked_bool,
+    checked_str,
+    draw_box,
+    draw_caption,
+    skin_state,
+)
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font
@@ -24,15 +32,11 @@ if TYPE_CHECKING:
 
 
 def _on(value: object) -> bool:
-    if not isinstance(value, bool):
-        raise TypeError(f"a toggle switch's `on` must be True or False, got {value!r}")
-    return value
+    return checked_bool(value, "a toggle switch's `on`")
 
 
 def _caption(value: object) -> str:
-    if not isinstance(value, str):
-        raise TypeError(f"a toggle switch's text must be a str, got {value!r}")
-    return value
+    return checked_str(value, "a toggle switch's text")
 
 
 @dataclass(frozen=True, eq=False)
@@ -175,17 +179,9 @@ class ToggleSwitch(Pressable[ToggleSwitchStyle]):
         skin.draw(renderer, (round(knob_x), top + style.knob_inset, knob, knob))
         if not self._text:
             return
-        if not self._enabled:
-            color = style.text_disabled
-        elif self._is_selected or self._hovered:
-            color = style.text_selected
-        else:
-            color = style.text
-        metrics = style.caption_font.metrics(style.caption_size)
-        baseline = top + (track_h + metrics.cap_height) / 2.0  # capitals centred on the track
-        renderer.text(self._text, (round(left + track_w + style.gap),
-                                   round(baseline - metrics.ascender)),
-                      font=style.caption_font, size=style.caption_size, color=color)
+        color = caption_color(self, style.text, style.text_selected, style.text_disabled)
+        draw_caption(renderer, self._text, left + track_w + style.gap, (top, track_h),
+                     style.caption_font, style.caption_size, color)
 
     def __repr__(self) -> str:
         return f"<ToggleSwitch {self._text!r} {'on' if self._on else 'off'}>"

@@ -9,9 +9,10 @@ from either library is a plain ``Key(code)``.
 from __future__ import annotations
 
 import enum
-import warnings
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
+
+from guikit._deprecated import renamed
 
 _SCANCODE_MASK = 1 << 30
 
@@ -521,10 +522,5 @@ if TYPE_CHECKING:
     TextInput = TextTyped
     """Deprecated: `TextTyped` (the widget of that name is `guikit.TextInput`)."""
 else:
-    def __getattr__(name: str) -> object:
-        if name == "TextInput":
-            warnings.warn("guikit.events.TextInput is now guikit.events.TextTyped (the "
-                          "widget keeps the name guikit.TextInput); the old name will be "
-                          "removed in the next release", DeprecationWarning, stacklevel=2)
-            return TextTyped
-        raise AttributeError(f"module 'guikit.events' has no attribute {name!r}")
+    __getattr__ = renamed("guikit.events", "TextInput", "TextTyped", TextTyped,
+                          "the widget keeps the name guikit.TextInput")

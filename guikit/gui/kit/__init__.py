@@ -14,8 +14,11 @@ Drawing:
     draw_box(renderer, rect, fill, border=, border_width=, radius=, fill_bottom=):
         a rounded box in theme colours (drawn once per look, then 9-sliced).
     draw_chevron(renderer, center, size, color, pointing=): a small solid triangle.
+    draw_caption(renderer, text, x, (top, height), font, size, color): a caption
+        with its capitals centred on a band.
     skin_state(widget, pressed=): the skin name a focusable widget shows:
         "pressed", "selected" (focused or hovered) or "normal".
+    caption_color(widget, normal, selected, disabled): the caption colour by state.
     split_lines(text, width, measure): text wrapped at words.
 
 Values:
@@ -24,6 +27,7 @@ Values:
     real(value, name), whole(value, name): a finite float / an int, or a TypeError or
         ValueError naming `name` and the value.
     checked_text_size(value, name): whole pixels from 1 to MAX_TEXT_SIZE (1024).
+    checked_bool(value, name), checked_str(value, name): True/False, a str.
     checked_index(value, count, name), checked_options(values, name),
     checked_labels(values, name): an index into `count` items, a non-empty sequence,
         a non-empty sequence of strings.
@@ -48,8 +52,12 @@ from guikit.gui.kit.press import Pressable
 from guikit.gui.kit.values import (
     MAX_TEXT_SIZE,
     FittedObservable,
+    caption_color,
+    checked_bool,
+    checked_str,
     checked_text_size,
     draw_box,
+    draw_caption,
     real,
     skin_state,
     whole,
@@ -60,11 +68,15 @@ __all__ = [
     "FittedObservable",
     "Pressable",
     "action_of",
+    "caption_color",
+    "checked_bool",
     "checked_index",
     "checked_labels",
     "checked_options",
+    "checked_str",
     "checked_text_size",
     "draw_box",
+    "draw_caption",
     "draw_chevron",
     "enabled_in_tree",
     "real",

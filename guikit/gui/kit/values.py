@@ -16,6 +16,7 @@ T = TypeVar("T")
 if TYPE_CHECKING:
     from guikit.gui.component import Component
     from guikit.render.base import Renderer
+    from guikit.text.font import Font
     from guikit.theme import Color
 
 
@@ -73,6 +74,28 @@ def whole(value: Any, name: str) -> int:
     return int(value)
 
 
+def checked_bool(value: Any, name: str) -> bool:
+    """`value` if it is True or False (1 and None are not).
+
+    Raises:
+        TypeError: naming `name` and the value.
+    """
+    if not isinstance(value, bool):
+        raise TypeError(f"{name} must be True or False, got {value!r}")
+    return value
+
+
+def checked_str(value: Any, name: str) -> str:
+    """`value` if it is a str.
+
+    Raises:
+        TypeError: naming `name` and the value.
+    """
+    if not isinstance(value, str):
+        raise TypeError(f"{name} must be a str, got {value!r}")
+    return value
+
+
 class FittedObservable(Observable[T]):
     """An Observable whose assigned value goes through `obj.<fit>(value)` first.
 
@@ -97,6 +120,27 @@ def skin_state(widget: Component, *, pressed: bool = False) -> str:
     return "normal"
 
 
+def caption_color(widget: Component, normal: Color, selected: Color, disabled: Color) -> Color:
+    """The colour of a focusable widget's caption: `disabled` when disabled, `selected`
+    when focused or hovered, else `normal`."""
+    if not widget.enabled:
+        return disabled
+    if widget.is_selected or widget.hovered:
+        return selected
+    return normal
+
+
+def draw_caption(renderer: Renderer, text: str, x: float, band: tuple[float, float],
+                 font: Font, size: int, color: Color) -> None:
+    """`text` from `x`, its capital letters centred on the band (top, height): it looks
+    centred to people, as Button centres its caption."""
+    top, height = band
+    metrics = font.metrics(size)
+    baseline = top + (height + metrics.cap_height) / 2.0
+    renderer.text(text, (round(x), round(baseline - metrics.ascender)), font=font, size=size,
+                  color=color)
+
+
 def draw_box(renderer: Renderer, rect: tuple[float, float, float, float], fill: Color, *,
              border: Color | None = None, border_width: int = 0, radius: int = 4,
              fill_bottom: Color | None = None) -> None:
@@ -110,5 +154,5 @@ def draw_box(renderer: Renderer, rect: tuple[float, float, float, float], fill: 
     renderer.nine_slice(image, rect, margins)
 
 
-__all__ = ["MAX_TEXT_SIZE", "FittedObservable", "checked_text_size", "draw_box", "real",
-           "skin_state", "whole"]
+__all__ = ["MAX_TEXT_SIZE", "FittedObservable", "caption_color", "checked_bool", "checked_str",
+           "checked_text_size", "draw_box", "draw_caption", "real", "skin_state", "whole"]
