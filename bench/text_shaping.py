@@ -1,0 +1,191 @@
+"""What shaping costs a frame: one Label changing in Latin, Arabic and Japanese.
+
+Each frame sets one Label's text (a HUD readout of about 30 characters, its
+number changing) and draws it with the GLRenderer into an offscreen
+framebuffer, as bench/gui_frame.py's text1 case does; the figure is the
+Python-side CPU time of the frame (`time.thread_time`, from the text change to
+the return of end_frame). The same is measured with pygame_gui's UILabel
+(`set_text`, update, draw_ui) in its own process, and, with ``--baseline
+PATH``, with the guikit of another checkout (the code before HarfBuzz shaping),
+all in alternating rounds of the same invocation.
+
+The label's font is the shipped DejaVu Sans with the shipped Noto Sans CJK JP
+subset as its fallback (passed explicitly, so a guikit whose default font has no
+fallbacks draws the same glyphs). A second figure per script counts the calls
+into HarfBuzz over 100 frames in which nothing changed (it must be 0; a guikit
+without shaping prints "-").
+
+Run:  python bench/text_shaping.py [--frames 200] [--rounds 3] [--baseline DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent.parent
+WIDTH, HEIGHT = 640, 360
+FONTS = HERE / "guikit" / "data" / "fonts"
+SCRIPTS = {
+    "latin": "Score: {n:05d}  Time: 01:{s:02d}.4",
+    "arabic": "النقاط: {n:05d}  الوقت: 01:{s:02d}",
+    "japanese": "スコア: {n:05d}  時間: 01:{s:02d}.4",
+}
+
+
+def _text(script: str, number: int) -> str:
+    return SCRIPTS[script].format(n=number % 100000, s=number % 60)
+
+
+def _median_ms(samples: list[float]) -> float:
+    return statistics.median(samples) * 1000.0
+
+
+def run_guikit(root: Path, frames: int) -> dict:
+    """Measure the guikit found at `root` in this process."""
+    sys.path.insert(0, str(root))
+    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+    from guikit.backends.sdl import SDLWindow
+
+    window = SDLWindow("bench", (WIDTH, HEIGHT), headless=True, vsync=False)
+    window.make_current()
+    from OpenGL import GL
+
+    from guikit import Container, Label
+    from guikit.gl import Framebuffer, Texture2D
+    from guikit.render.gl import GLRenderer
+    from guikit.text import Font
+
+    try:
+        from guikit.text import shaping
+    except ImportError:
+        shaping = None
+    cjk = Font(FONTS / "NotoSansCJKjp-Subset.otf")
+    font = Font(FONTS / "DejaVuSans.ttf", fallbacks=[cjk])
+    target = Framebuffer(Texture2D(WIDTH, HEIGHT, "rgba8"))
+    out: dict = {}
+    for script in SCRIPTS:
+        renderer = GLRenderer()
+        box = Container()
+        label = box.pack(Label(_text(script, 0), font=font, size=18, position=(40, 40)))
+
+        def frame(number: int, change: bool, label=label, box=box, renderer=renderer) -> float:
+            GL.glFinish()
+            cpu = time.thread_time()
+            if change:
+                label.text = _text(script, number)
+            target.use()
+            GL.glClearColor(0.05, 0.06, 0.09, 1.0)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+            renderer.begin_frame(WIDTH, HEIGHT)
+            box.draw(renderer)
+            renderer.end_frame()
+            return time.thread_time() - cpu
+
+        for number in range(30):
+            frame(number, True)
+        samples = [frame(number, True) for number in range(30, 30 + frames)]
+        calls = "-"
+        if shaping is not None:
+            before = shaping.stats.shape_calls
+            for _ in range(100):
+                frame(0, False)
+            calls = shaping.stats.shape_calls - before
+        out[script] = {"python_ms": _median_ms(samples), "unchanged_shape_calls": calls}
+        renderer.release()
+    target.release()
+    window.close()
+    return out
+
+
+def run_pygame_gui(frames: int) -> dict:
+    """Measure pygame_gui's UILabel.set_text + update + draw_ui in this process."""
+    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+    os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+    import pygame
+    import pygame_gui
+
+    pygame.init()
+    screen = pygame.display.set_mode((WIDTH, HEIGHT))
+    out: dict = {}
+    for script in SCRIPTS:
+        manager = pygame_gui.UIManager((WIDTH, HEIGHT))
+        label = pygame_gui.elements.UILabel(pygame.Rect(40, 40, 400, 28), _text(script, 0),
+                                            manager=manager)
+        samples = []
+        for number in range(30 + frames):
+            start = time.thread_time()
+            label.set_text(_text(script, number))
+            for event in pygame.event.get():
+                manager.process_events(event)
+            manager.update(1 / 60)
+            screen.fill((0, 0, 0))
+            manager.draw_ui(screen)
+            if number >= 30:
+                samples.append(time.thread_time() - start)
+        out[script] = {"python_ms": _median_ms(samples)}
+    pygame.quit()
+    return out
+
+
+def _spawn(kind: str, frames: int, root: Path | None = None) -> dict:
+    command = [sys.executable, __file__, "--worker", kind, "--frames", str(frames)]
+    if root is not None:
+        command += ["--root", str(root)]
+    done = subprocess.run(command, capture_output=True, text=True, check=False)
+    if done.returncode != 0:
+        raise SystemExit(f"{kind} worker failed:\n{done.stderr}")
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def _median_of(runs: list[dict], script: str) -> float:
+    return statistics.median(run[script]["python_ms"] for run in runs)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--frames", type=int, default=200)
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--baseline", type=Path,
+                        help="a checkout of guikit before shaping, measured alternately")
+    parser.add_argument("--worker", choices=["guikit", "pygame_gui"], help=argparse.SUPPRESS)
+    parser.add_argument("--root", type=Path, default=HERE, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.worker == "guikit":
+        print(json.dumps(run_guikit(args.root, args.frames)))
+        return
+    if args.worker == "pygame_gui":
+        print(json.dumps(run_pygame_gui(args.frames)))
+        return
+    ours, peers, bases = [], [], []
+    for _ in range(args.rounds):
+        peers.append(_spawn("pygame_gui", args.frames))
+        if args.baseline is not None:
+            bases.append(_spawn("guikit", args.frames, args.baseline.resolve()))
+        ours.append(_spawn("guikit", args.frames))
+    load = os.getloadavg()
+    print(f"one Label changing each frame, Python-side ms (medians of {args.frames} frames "
+          f"over {args.rounds} alternating rounds; load {load[0]:.2f} {load[1]:.2f})")
+    header = f"{'script':<10}{'guikit':>9}"
+    if bases:
+        header += f"{'before':>9}{'/before':>9}"
+    header += f"{'pygame_gui':>12}{'/peer':>8}{'shapes, unchanged':>19}"
+    print(header)
+    for script in SCRIPTS:
+        mine, peer = _median_of(ours, script), _median_of(peers, script)
+        row = f"{script:<10}{mine:>9.3f}"
+        if bases:
+            base = _median_of(bases, script)
+            row += f"{base:>9.3f}{mine / base:>9.2f}"
+        row += f"{peer:>12.3f}{mine / peer:>8.2f}{ours[-1][script]['unchanged_shape_calls']!s:>19}"
+        print(row)
+
+
+if __name__ == "__main__":
+    main()
