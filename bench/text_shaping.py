@@ -75,7 +75,8 @@ def run_guikit(root: Path, frames: int) -> dict:
         box = Container()
         label = box.pack(Label(_text(script, 0), font=font, size=18, position=(40, 40)))
 
-        def frame(number: int, change: bool, label=label, box=box, renderer=renderer) -> float:
+        def frame(number: int, change: bool, label=label, box=box, renderer=renderer,
+                  script=script) -> float:
             GL.glFinish()
             cpu = time.thread_time()
             if change:

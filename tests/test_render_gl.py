@@ -15,7 +15,7 @@ from guikit.text import default_font
 from guikit.theme import Theme
 
 W, H = 320, 240
-MISSING = "\U0001f6f8"  # in no font this machine has
+MISSING = "\U0010fffd"  # the last private-use code point: in no font this machine has
 
 
 @pytest.fixture

@@ -79,8 +79,8 @@ def test_one_off_strings_keep_the_font_caches_at_their_caps_and_memory_flat() ->
     assert 0 < sizes["layouts"] <= LAYOUT_CACHE_ENTRIES
     assert font._layouts.weight <= LAYOUT_CACHE_GLYPHS
     assert grown < 200_000, f"{count} more one-off strings grew memory by {grown} bytes"
-    # The glyphs stay: the table holds each character once, whatever the strings were.
-    assert len(font.glyph_table(14)) == len(set("frame 0123456789. ms"))
+    # The glyphs stay: each is rasterised once, whatever the strings were.
+    assert len(font._bitmaps) <= len(set("frame 0123456789. msH"))
 
 
 def test_one_off_texts_keep_the_template_cache_bounded_and_a_screen_keeps_its_entries() -> None:

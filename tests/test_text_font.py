@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import string
 from pathlib import Path
 
 import numpy as np
@@ -11,7 +10,7 @@ import pytest
 from guikit.text import Font, default_font, replacement_box
 from guikit.text import font as font_module
 
-MISSING = "\U0001f6f8"  # FLYING SAUCER: in no DejaVu font
+MISSING = "\U0010fffd"  # the last private-use code point: in no shipped font
 
 
 def test_default_font_ships_inside_the_package() -> None:
@@ -51,21 +50,12 @@ def test_measure_grows_with_text_and_size() -> None:
 
 
 def test_kerning_is_applied() -> None:
+    # HarfBuzz kerns with the font's GPOS (or kern) table: "AV" is narrower than "A" + "V".
     font = default_font()
     size = 40
-    pair = None
-    for left in string.ascii_letters:
-        for right in string.ascii_letters:
-            kern = font._kern(font.glyph_index(left), font.glyph_index(right), size)
-            if kern:
-                pair = (left, right, kern)
-                break
-        if pair:
-            break
-    assert pair is not None, "DejaVu Sans has a kern table"
-    left, right, kern = pair
-    alone = font.layout(left, size).width + font.layout(right, size).width
-    assert font.layout(left + right, size).width == alone + kern
+    alone = font.shape("A", size).width + font.shape("V", size).width
+    assert font.shape("AV", size).width < alone - 1
+    assert font.measure("AV", size)[0] < font.measure("A", size)[0] + font.measure("V", size)[0]
 
 
 def test_missing_glyph_becomes_a_visible_box_never_an_error() -> None:
@@ -114,42 +104,43 @@ def test_glyph_bitmaps_are_coverage_arrays() -> None:
 
 def test_kerning_uses_the_pairs_the_font_defines() -> None:
     # DejaVu Sans's kern table (read with fontTools) has A-V -131 and T-o -348
-    # font units of 2048, and no pair for i-t or k-i. Kerning the wrong glyphs
-    # (character codes taken for glyph indices) pulled "it" together instead.
+    # font units of 2048, and no pair for i-t or k-i: HarfBuzz applies exactly those.
     font = default_font()
     size = 48
 
-    def kern(pair: str) -> int:
-        return font._kern(font.glyph_index(pair[0]), font.glyph_index(pair[1]), size)
+    def kern(pair: str) -> float:
+        return font.shape(pair, size).width - sum(font.shape(c, size).width for c in pair)
 
-    assert kern("AV") == round(-131 * size / 2048)
-    assert kern("To") == round(-348 * size / 2048)
+    assert kern("AV") == pytest.approx(-131 * size / 2048, abs=1 / 64)
+    assert kern("To") == pytest.approx(-348 * size / 2048, abs=1 / 64)
     assert kern("it") == 0 and kern("ki") == 0
 
 
 @pytest.mark.parametrize("text", ["AVATAR To Wa, yes.", "Score 00012345  Time 001.23s",
                                   "é ß Ж → " + MISSING + "x", "", "   ", "fi\u00a0ff"])
 @pytest.mark.parametrize("size", [9, 16, 40])
-def test_glyph_run_places_glyphs_where_layout_does(text: str, size: int) -> None:
+def test_layout_places_the_shaped_glyphs(text: str, size: int) -> None:
     font = default_font()
     layout = font.layout(text, size)
-    run = font.glyph_run(text, size)
-    table = font.glyph_table(size)
-    placed = [(int(pen) + table.placements[row].x, table.placements[row].y,
-               table.placements[row].key) for pen, row in zip(run.pen, run.rows, strict=True)]
-    assert placed == [(g.x, g.y, g.key) for g in layout.glyphs]
-    assert run.width == layout.width
+    shaped = font.shape(text, size)
+    pen = 0.0
+    expected = []
+    for glyph in shaped.glyphs:
+        bitmap = glyph.font.glyph_bitmap(glyph.glyph_id, size) if glyph.font else \
+            replacement_box(size)
+        if bitmap.pixels.size:
+            expected.append(int(np.floor(pen + glyph.x_offset + 0.5)) + bitmap.left)
+        pen += glyph.advance
+    assert [g.x for g in layout.glyphs] == expected
+    assert layout.width == int(np.ceil(shaped.width - 1e-6))
     assert font.measure(text, size) == (layout.width, layout.height)
 
 
-def test_glyph_run_rasterises_each_glyph_once_and_refuses_line_breaks() -> None:
+def test_shaping_rasterises_each_glyph_once() -> None:
     font = Font(font_module.resources.files("guikit").joinpath(
         "data", "fonts", "DejaVuSans.ttf").read_bytes())
-    font.glyph_run("0123456789 Score:", 20)
-    bitmaps, rows = len(font._bitmaps), len(font.glyph_table(20))
+    font.layout("0123456789 Score:", 20)
+    bitmaps = len(font._bitmaps)
     for number in range(0, 100000, 7919):
-        font.glyph_run(f"Score: {number:09d}", 20)
+        font.layout(f"Score: {number:09d}", 20)
     assert len(font._bitmaps) == bitmaps, "no digit is rasterised again"
-    assert len(font.glyph_table(20)) == rows
-    with pytest.raises(ValueError, match="line"):
-        font.glyph_run("two\nlines", 20)

@@ -416,12 +416,24 @@ def test_long_text_scrolls_to_keep_the_caret_in_view() -> None:
 @settings(max_examples=150, deadline=None)
 @given(text=st.text(alphabet=st.sampled_from("AVTo. ifl\u00e9\u1ec7\u6f22\U0001f600\x00W"),
                     max_size=14), size=st.sampled_from([9, 18, 31]))
-def test_caret_offsets_are_the_widths_of_every_prefix(text: str, size: int) -> None:
+def test_caret_offsets_are_the_pen_before_every_cluster(text: str, size: int) -> None:
     from guikit.text.font import default_font
 
     font = default_font()
     offsets = font.caret_offsets(text, size)
-    assert offsets == [font.measure(text[:index], size)[0] for index in range(len(text) + 1)]
+    shaped = font.shape(text, size)
+    # The pen before each cluster, as HarfBuzz placed the glyphs (left-to-right text).
+    pens: dict[int, float] = {}
+    pen = 0.0
+    for glyph in shaped.glyphs:
+        pens.setdefault(glyph.cluster, pen)
+        pen += glyph.advance
+    pens[len(text)] = pen
+    starts = sorted(pens)
+    for index, offset in enumerate(offsets):
+        start = max(s for s in starts if s <= index)  # inside a cluster: its start
+        assert offset == pytest.approx(pens[start], abs=1e-6), (text, index)
+    assert offsets == sorted(offsets) and offsets[0] == 0
 
 
 # -- ownership --------------------------------------------------------------------------------

@@ -29,6 +29,7 @@ from collections.abc import Sequence
 from types import TracebackType
 from typing import TYPE_CHECKING, Any, Self
 
+from guikit.text.bidi import directed
 from guikit.theme import WHITE, Color, Theme
 
 if TYPE_CHECKING:
@@ -150,6 +151,7 @@ class Renderer(ABC):
         font: Font | None = None,
         size: int | None = None,
         color: Color | None = None,
+        direction: str = "auto",
     ) -> None:
         """Draw text with the top-left corner of its first line box at `position`.
 
@@ -159,7 +161,11 @@ class Renderer(ABC):
             font: the font (the theme's if None).
             size: text size in pixels (the theme's if None).
             color: the colour (white if None: widgets pass their style's colour).
+            direction: the paragraphs' base direction, "auto" (from the first strong
+                character), "ltr" or "rtl" (guikit.text.bidi).
         """
+        if direction != "auto":
+            text = directed(text, direction)
         font = font or self._theme.font
         size = size or self._theme.text_size
         color = color or WHITE

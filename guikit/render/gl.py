@@ -48,6 +48,7 @@ from guikit.render.glpainter import LEFT_ENABLED, QuadPainter
 from guikit.render.quads import A, QuadList, QuadTarget, R, compose_quads, offset_quads
 from guikit.render.stats import RenderStats
 from guikit.render.textquads import TextQuads
+from guikit.text.bidi import directed
 from guikit.theme import WHITE, Color, Theme
 
 if TYPE_CHECKING:
@@ -397,18 +398,24 @@ class GLRenderer(Renderer):
         font: Font | None = None,
         size: int | None = None,
         color: Color | None = None,
+        direction: str = "auto",
     ) -> None:
         """Draw text; glyphs are rasterised on first use into the atlas, once."""
+        if direction != "auto":
+            text = directed(text, direction)
         font = font or self._theme.font
         size = size or self._theme.text_size
         color = color or WHITE
-        template = self._text.template(text, font, size)
+        template, colour_rows = self._text.template_and_colours(text, font, size)
         if not len(template):
             return
         quads = template.copy()
         quads[:, 0] += position[0]
         quads[:, 1] += position[1]
-        quads[:, R:A + 1] = _premultiply(color)
+        rgba = _premultiply(color)
+        quads[:, R:A + 1] = rgba
+        if colour_rows is not None:
+            quads[colour_rows, R:A + 1] = rgba[3]  # colour glyphs: their own colours, faded
         self._target().add(quads)
 
     def push_clip(self, rect: Rect) -> None:

@@ -80,11 +80,14 @@ class AtlasTextures:
         return region
 
     def glyph_region(self, glyph: GlyphPlacement) -> AtlasRegion:
-        """Pack a glyph's coverage (once per glyph and size) as premultiplied white."""
+        """Pack a glyph (once per glyph and size): coverage as premultiplied white, a colour
+        glyph as its premultiplied RGBA."""
         region = self.atlas.get(glyph.key)
         if region is None:
-            coverage = glyph.bitmap().pixels
-            region = self.atlas.add(glyph.key, np.repeat(coverage[:, :, None], 4, axis=2))
+            pixels = glyph.bitmap().pixels
+            if pixels.ndim == 2:  # coverage: premultiplied white, tinted when drawn
+                pixels = np.repeat(pixels[:, :, None], 4, axis=2)
+            region = self.atlas.add(glyph.key, pixels)
         return region
 
     def release(self) -> None:

@@ -248,7 +248,11 @@ class SoftwareRenderer(Renderer):
             elif kind == "text":
                 _, text, (x, y), font, size, color = command
                 tile = self._text_tile(text, x, y, font, size)
-                self._blend_tile(canvas, tile, (x, y, 0.0, 0.0), _premultiply(color), clip)
+                rgba = _premultiply(color)
+                self._blend_tile(canvas, tile, (x, y, 0.0, 0.0), rgba, clip)
+                colour = self._text_tile(text, x, y, font, size, colour=True)
+                if colour.size:  # emoji: their own colours, faded by the text's alpha
+                    self._blend_tile(canvas, colour, (x, y, 0.0, 0.0), (rgba[3],) * 4, clip)
             elif kind == "clip":
                 clips.append(intersect(clips[-1], command[1]) if clips else command[1])
             elif kind == "unclip":
@@ -295,25 +299,33 @@ class SoftwareRenderer(Renderer):
 
         return self._cached_tile(("nine", image.key, w, h, margins, fx, fy), build)
 
-    def _text_tile(self, text: str, x: float, y: float, font: Font, size: int) -> np.ndarray:
+    def _text_tile(self, text: str, x: float, y: float, font: Font, size: int, *,
+                   colour: bool = False) -> np.ndarray:
         """The text's coverage at its fractional offset, in a tile whose (0, 0) is the
-        pixel (floor(x), floor(y)); overlapping glyphs combine as blending them would."""
+        pixel (floor(x), floor(y)); overlapping glyphs combine as blending them would.
+        With `colour`, the premultiplied RGBA of its colour glyphs (emoji) instead, in a
+        tile of their own (empty when it has none)."""
         fx, fy = x - math.floor(x), y - math.floor(y)
 
         def build() -> np.ndarray:
-            glyphs = font.layout(text, size).glyphs
+            glyphs = [glyph for glyph in font.layout(text, size).glyphs
+                      if glyph.color == colour]
+            channels = 4 if colour else 1
             if not glyphs:
-                return np.zeros((0, 0, 1), np.float32)
+                return np.zeros((0, 0, channels), np.float32)
             width = max(_first_column(fx + g.x + g.width) for g in glyphs)
             height = max(_first_row(fy + g.y + g.height) for g in glyphs)
-            tile = np.zeros((max(height, 0), max(width, 0), 1), np.float32)
+            tile = np.zeros((max(height, 0), max(width, 0), channels), np.float32)
             for glyph in glyphs:
-                coverage = glyph.bitmap().pixels.astype(np.float32)[..., None] / 255.0
-                _paint(tile, coverage, _ZERO, (fx + glyph.x, fy + glyph.y, glyph.width,
-                                               glyph.height), (0, 0, glyph.width, glyph.height))
+                texels = glyph.bitmap().pixels.astype(np.float32) / 255.0
+                if not colour:
+                    texels = texels[..., None]
+                _paint(tile, texels, _ZERO, (fx + glyph.x, fy + glyph.y, glyph.width,
+                                             glyph.height), (0, 0, glyph.width, glyph.height))
             return tile
 
-        return self._cached_tile(("text", font.uid, size, text, fx, fy), build)
+        kind = "colour-text" if colour else "text"
+        return self._cached_tile((kind, font.uid, size, text, fx, fy), build)
 
     def _blend_tile(self, canvas: np.ndarray, tile: np.ndarray, rect: Rect,
                     rgba: tuple[float, ...], clip: Rect | None) -> None:

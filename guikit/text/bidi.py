@@ -1,0 +1,175 @@
+"""The Unicode bidirectional algorithm for a paragraph: embedding levels and visual order.
+
+`paragraph_levels(text, direction)` gives every character's embedding level
+(even: left to right, odd: right to left) and the paragraph's base level; the
+levels come from python-bidi (the Rust crate unicode-bidi, which implements
+UAX #9 with isolates). `visual_order(levels)` applies rule L2 to a line's runs.
+
+Text with no right-to-left character and no bidi control in a left-to-right (or
+"auto") paragraph is all level 0: it skips the algorithm, so Latin, CJK and
+Devanagari pay nothing for it.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from collections.abc import Sequence
+from functools import lru_cache
+
+DIRECTIONS = ("auto", "ltr", "rtl")
+"""The paragraph directions text widgets take: from the first strong character, or given."""
+
+# Characters whose presence means the algorithm must run: right-to-left scripts
+# (Hebrew, Arabic, Syriac, Thaana, NKo, Samaritan, Mandaic, their presentation
+# forms, and the RTL blocks of the supplementary planes), Arabic digits, and
+# the explicit marks, embeddings, overrides and isolates.
+_NEEDS_BIDI = re.compile(
+    "[\u0590-\u08ff\ufb1d-\ufdff\ufe70-\ufefe\u200f\u202a-\u202e\u2066-\u2069\u061c"
+    "\U00010800-\U00010fff\U0001e800-\U0001efff]")
+_LEVEL = re.compile(r"Level\(\s*(\d+),?\s*\)")
+# The first strong character: what "auto" takes its direction from (rule P2, with
+# isolates not skipped: good enough to pick a field's alignment cheaply).
+_STRONG_RTL = "\u0590-\u08ff\ufb1d-\ufdff\ufe70-\ufefe\U00010800-\U00010fff\U0001e800-\U0001efff"
+_FIRST_STRONG = re.compile(f"[A-Za-z\u00c0-\u024f\u0370-\u03ff\u0400-\u04ff"
+                           f"\u0900-\u0dff\u3040-\u30ff\u4e00-\u9fff{_STRONG_RTL}]")
+_RTL = re.compile(f"[{_STRONG_RTL}]")
+
+
+def check_direction(value: str) -> str:
+    """`value` if it is "auto", "ltr" or "rtl".
+
+    Raises:
+        ValueError: naming the value and the choices.
+    """
+    if value not in DIRECTIONS:
+        raise ValueError(f"direction must be one of {', '.join(DIRECTIONS)}, got {value!r}")
+    return value
+
+
+def needs_bidi(text: str) -> bool:
+    """Whether `text` holds anything that makes its levels other than all 0."""
+    return _NEEDS_BIDI.search(text) is not None
+
+
+def base_is_rtl(text: str, direction: str = "auto") -> bool:
+    """Whether a paragraph runs right to left: given, or from its first strong letter."""
+    if direction != "auto":
+        return direction == "rtl"
+    match = _FIRST_STRONG.search(text)
+    return match is not None and _RTL.match(match.group()) is not None
+
+
+def paragraph_levels(text: str, direction: str = "auto") -> tuple[int, Sequence[int] | None]:
+    """The base level and every character's level for one paragraph (no line breaks).
+
+    Returns:
+        (base level, levels): levels is None when every character is at the base level
+        0 (the common left-to-right case, decided without running the algorithm).
+    """
+    if direction != "rtl" and not needs_bidi(text):
+        return 0, None
+    # Levels depend on the characters' bidi classes (and on which brackets pair), not on
+    # which letters or digits they are: a readout whose digits change is one cache entry.
+    return _levels("".join([_stand_in(char) for char in text]), direction)
+
+
+_STAND_INS = {"L": "a", "R": "\u05d0", "AL": "\u0627", "EN": "1", "AN": "\u0660", "ES": "+",
+              "ET": "$", "CS": ",", "NSM": "\u0300", "BN": "\u200b", "B": "\u2029", "S": "\t",
+              "WS": " "}
+_STAND_IN_CACHE: dict[str, str] = {}
+
+
+def _stand_in(char: str) -> str:
+    """A character of the same bidi class as `char` (itself for neutrals such as brackets,
+    and for the explicit controls), so that texts differing only in their letters and
+    digits share one set of levels. Lone surrogates stand in as U+FFFD (a neutral)."""
+    found = _STAND_IN_CACHE.get(char)
+    if found is None:
+        if 0xD800 <= ord(char) <= 0xDFFF:
+            found = "\ufffd"
+        else:
+            found = _STAND_INS.get(unicodedata.bidirectional(char), char)
+        if len(_STAND_IN_CACHE) < 65536:
+            _STAND_IN_CACHE[char] = found
+    return found
+
+
+@lru_cache(maxsize=512)
+def _levels(text: str, direction: str) -> tuple[int, tuple[int, ...]]:
+    from bidi.bidi import get_display_inner
+
+    base_dir = {"ltr": "L", "rtl": "R"}.get(direction)
+    # The wrapper's debug form is the only way python-bidi 0.6 hands out levels:
+    # one per UTF-8 byte of the text, in order.
+    info = get_display_inner(text, base_dir, True)
+    section = info[info.index("levels:"):]
+    section = section[:section.index("paragraphs:")]
+    byte_levels = [int(level) for level in _LEVEL.findall(section)]
+    levels = []
+    position = 0
+    for char in text:
+        if position >= len(byte_levels):
+            raise RuntimeError("python-bidi gave fewer levels than the text has bytes")
+        levels.append(byte_levels[position])
+        position += _utf8_length(char)
+    if direction == "auto":
+        base = 1 if base_is_rtl(text) else 0
+        paragraph = re.search(r"paragraphs:.*?level:\s*Level\(\s*(\d+)", info, re.S)
+        if paragraph is not None:
+            base = int(paragraph.group(1))
+    else:
+        base = 1 if direction == "rtl" else 0
+    return base, tuple(levels)
+
+
+def _utf8_length(char: str) -> int:
+    code = ord(char)
+    if code < 0x80:
+        return 1
+    if code < 0x800:
+        return 2
+    return 3 if code < 0x10000 else 4
+
+
+_MARKS = {"ltr": "\u200e", "rtl": "\u200f"}
+_LINE_BREAK = re.compile("(\r\n|[\n\r\u2028\u2029])")
+
+
+def directed(text: str, direction: str) -> str:
+    """`text` with a left-to-right or right-to-left mark starting each paragraph, so that
+    "auto" finds the given base direction (how renderers are handed a direction: the marks
+    are invisible and take no room)."""
+    mark = _MARKS.get(check_direction(direction))
+    if mark is None:
+        return text
+    return mark + _LINE_BREAK.sub(lambda found: found.group() + mark, text)
+
+
+def visual_order(levels: Sequence[int]) -> list[int]:
+    """Rule L2: the order in which runs at `levels` (in logical order) appear, left to right.
+
+    From the highest level down to the lowest odd one, every maximal sequence of runs at
+    that level or above is reversed.
+    """
+    order = list(range(len(levels)))
+    if not levels:
+        return order
+    highest = max(levels)
+    lowest_odd = min(level for level in levels) | 1
+    for level in range(highest, lowest_odd - 1, -1):
+        index = 0
+        while index < len(order):
+            if levels[order[index]] >= level:
+                end = index
+                while end < len(order) and levels[order[end]] >= level:
+                    end += 1
+                order[index:end] = order[index:end][::-1]
+                index = end
+            else:
+                index += 1
+    return order
+
+
+__all__ = ["DIRECTIONS", "base_is_rtl", "check_direction", "directed", "needs_bidi",
+           "paragraph_levels", "visual_order"]
