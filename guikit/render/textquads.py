@@ -17,6 +17,7 @@ those rows the text colour's alpha only.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
@@ -36,6 +37,7 @@ TEMPLATE_CACHE_BYTES = 4 * 1024 * 1024
 _ARRAY_OVERHEAD = 112  # bytes of a small numpy array besides its data
 
 _Template = tuple[np.ndarray, "np.ndarray | None"]
+_UNSEEN = -2
 
 
 class TextQuads:
@@ -50,6 +52,8 @@ class TextQuads:
         self._row_of: dict[tuple[int, int, int], int] = {}
         self._rows: list[tuple[float, ...]] = []
         self._table = np.zeros((0, QUAD_FLOATS), np.float32)
+        self._colour_rows: set[int] = set()
+        self._luts: dict[tuple[int, int], np.ndarray] = {}
         self._templates: LRUCache[tuple[int, int, str], _Template] = LRUCache(
             TEMPLATE_CACHE_ENTRIES, max_weight=TEMPLATE_CACHE_BYTES,
             weigh=lambda entry: entry[0].nbytes + _ARRAY_OVERHEAD)
@@ -78,30 +82,108 @@ class TextQuads:
         return len(self._templates)
 
     def _build(self, text: str, font: Font, size: int) -> _Template:
-        glyphs = font.layout(text, size).glyphs
-        if not glyphs:
+        block = font.layout(text, size).block
+        # Every glyph's id, font, pen and offsets gathered in lists (C-speed extends), then
+        # one set of numpy operations for the whole text, however many runs it has.
+        ids: list[int] = []
+        owners: list[int] = []
+        lefts: list[float] = []
+        pens: list[int] = []
+        dxs: list[int] = []
+        dys: list[int] = []
+        baselines: list[float] = []
+        fonts: list[Font | None] = []
+        for line in block.lines:
+            for piece in line.pieces:
+                count = len(piece.ids)
+                if piece.box is not None or not count:
+                    continue
+                if piece.font not in fonts:
+                    fonts.append(piece.font)
+                owners += [fonts.index(piece.font)] * count
+                ids += piece.ids
+                lefts += [line.x + piece.x + 0.5] * count
+                baselines += [line.baseline + 0.5] * count
+                pens += piece.pens
+                dxs += piece.x_offsets
+                dys += piece.y_offsets
+        if not ids:
             return EMPTY, None
-        row_of = self._row_of
-        rows = []
-        for glyph in glyphs:
-            row = row_of.get(glyph.key)
-            if row is None:
-                row = self._add_row(glyph)
-            rows.append(row)
+        glyph_ids = np.array(ids, np.int64)
+        rows = self._rows_of(glyph_ids, np.array(owners), fonts, size)
+        keep = rows >= 0  # glyphs without pixels (spaces) draw nothing
+        if not keep.any():
+            return EMPTY, None
         if len(self._table) < len(self._rows):
             self._table = np.array(self._rows, np.float32).reshape(-1, QUAD_FLOATS)
-        quads = self._table[rows]
-        quads[:, X] = [glyph.x for glyph in glyphs]
-        quads[:, Y] = [glyph.y for glyph in glyphs]
+        quads = self._table[rows[keep]]
+        xs = np.floor(np.array(lefts) + (np.array(pens) + np.array(dxs)) / 64.0)
+        ys = np.floor(np.array(baselines) - np.array(dys) / 64.0)
+        quads[:, X] += xs[keep]
+        quads[:, Y] += ys[keep]
         colours = None
-        if any(glyph.color for glyph in glyphs):
-            colours = np.array([glyph.color for glyph in glyphs], bool)
+        if self._colour_rows:
+            mask = np.isin(rows[keep], list(self._colour_rows))
+            colours = mask if mask.any() else None
         return quads, colours
+
+    def _rows_of(self, ids: np.ndarray, owners: np.ndarray, fonts: list[Font | None],
+                 size: int) -> np.ndarray:
+        """The row of every glyph (made for glyphs not seen before)."""
+        rows = np.empty(len(ids), np.int64)
+        for index, source in enumerate(fonts):
+            mine = owners == index if len(fonts) > 1 else slice(None)
+            if source is None:
+                rows[mine] = self._box_row(size)
+                continue
+            chosen = ids[mine]
+            lut = self._lookup(source, size, int(chosen.max()))
+            found = lut[chosen]
+            if found.min() == _UNSEEN:
+                for gid in {int(gid) for gid in chosen[found == _UNSEEN]}:
+                    lut[gid] = self._box_row(size) if gid == 0 else \
+                        self._add_glyph(source, gid, size)
+                found = lut[chosen]
+            rows[mine] = found
+        return rows
+
+    def _lookup(self, source: Font, size: int, highest: int) -> np.ndarray:
+        """Glyph id -> row for one font and size (_UNSEEN: not made yet), grown as needed."""
+        key = (source.uid, size)
+        lut = self._luts.get(key)
+        if lut is None or len(lut) <= highest:
+            grown = np.full(max(256, 2 * highest + 1), _UNSEEN, np.int64)
+            if lut is not None:
+                grown[:len(lut)] = lut
+            lut = self._luts[key] = grown
+        return lut
+
+    def _box_row(self, size: int) -> int:
+        row = self._row_of.get((0, 0, size))
+        return self._add_glyph(None, 0, size) if row is None else row
+
+    def _add_glyph(self, source: Font | None, gid: int, size: int) -> int:
+        """The row of a glyph (-1 for one without pixels), made once: its bitmap packed
+        into the atlas, its rectangle relative to the pen on the baseline."""
+        from guikit.text.font import GlyphPlacement, glyph_bitmap
+
+        bitmap = glyph_bitmap(source, gid if source is not None else 0, size)
+        height, width = bitmap.pixels.shape[:2]
+        key = (source.uid, gid, size) if source is not None else (0, 0, size)
+        if not (height and width):
+            self._row_of[key] = -1
+            return -1
+        glyph = GlyphPlacement(key, source, gid if source is not None else 0, size,
+                               bitmap.left, -bitmap.top, width, height, bitmap.color)
+        row = self._add_row(glyph)
+        if bitmap.color:
+            self._colour_rows.add(row)
+        return row
 
     def _add_row(self, glyph: GlyphPlacement) -> int:
         region = self._glyph_region(glyph)
         self.rows_built += 1
-        self._rows.append((0.0, 0.0, glyph.width, glyph.height,
+        self._rows.append((glyph.x, glyph.y, glyph.width, glyph.height,
                            region.x, region.y, region.x + glyph.width, region.y + glyph.height,
                            0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, region.page))
         row = self._row_of[glyph.key] = len(self._rows) - 1

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from functools import cache
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 
 import freetype
 import numpy as np
@@ -121,8 +121,7 @@ class GlyphBitmap:
         return self.pixels.ndim == 3
 
 
-@dataclass(frozen=True, slots=True)
-class GlyphPlacement:
+class GlyphPlacement(NamedTuple):
     """One glyph of a laid-out text.
 
     Attributes:
@@ -152,23 +151,29 @@ class GlyphPlacement:
         return glyph_bitmap(self.source, self.glyph_index, self.size)
 
 
-@dataclass(frozen=True, slots=True)
 class TextLayout:
     """Where every glyph of a text goes, relative to the text's top-left corner.
 
     Attributes:
-        glyphs: the visible glyphs (spaces have none), in visual order, line by line.
         width: the advance width of the widest line (whole pixels, rounded up).
         height: the height of all lines' boxes.
         metrics: the font's line metrics at this size.
         block: the full layout (lines, carets, hit testing): see guikit.text.layout.
     """
 
-    glyphs: tuple[GlyphPlacement, ...]
-    width: int
-    height: int
-    metrics: LineMetrics
-    block: TextBlock | None = None
+    __slots__ = ("block", "height", "metrics", "width")
+
+    def __init__(self, block: TextBlock, metrics: LineMetrics) -> None:
+        self.block = block
+        self.width = math.ceil(block.width - 1e-6)
+        self.height = round(block.height)
+        self.metrics = metrics
+
+    @property
+    def glyphs(self) -> tuple[GlyphPlacement, ...]:
+        """The visible glyphs (spaces have none), in visual order, line by line (made on
+        first use: measuring a text never places its glyphs)."""
+        return self.block.glyphs
 
 
 class Font:
@@ -216,6 +221,7 @@ class Font:
         self._char_glyphs: dict[str, int] = {}
         self._metrics: dict[int, LineMetrics] = {}
         self._bitmaps: dict[tuple[int, int], GlyphBitmap] = {}
+        self._infos: dict[tuple[int, int], tuple[int, int, int, int, bool]] = {}
         self._hb_face: object | None = None
         self._hb_fonts: dict[int, object] = {}
         self._fallbacks: tuple[Font, ...] = ()
@@ -228,7 +234,7 @@ class Font:
         self._owners: dict[str, object] = {}
         self._layouts: LRUCache[tuple[str, int, str], TextLayout] = LRUCache(
             LAYOUT_CACHE_ENTRIES, max_weight=LAYOUT_CACHE_GLYPHS,
-            weigh=lambda layout: len(layout.glyphs) + 1)
+            weigh=lambda layout: len(layout.block.text) + 1)
         self._measures: LRUCache[tuple[str, int, str], tuple[int, int]] = LRUCache(
             MEASURE_CACHE_ENTRIES)
         self._shaped: LRUCache[tuple[str, int, str], ShapedText] = LRUCache(SHAPE_CACHE_ENTRIES)
@@ -332,6 +338,16 @@ class Font:
         cap_height = self._bitmap(cap_index, size).top if cap_index else round(ascender * 0.7)
         return LineMetrics(ascender, descender, round(scaled.height / 64), cap_height)
 
+    def glyph_info(self, glyph: int, size: int) -> tuple[int, int, int, int, bool]:
+        """(left, top, width, height, colour) of a glyph's bitmap at a size (cached)."""
+        key = (glyph, size)
+        info = self._infos.get(key)
+        if info is None:
+            bitmap = self._bitmap(glyph, size)
+            height, width = bitmap.pixels.shape[:2]
+            info = self._infos[key] = (bitmap.left, bitmap.top, width, height, bitmap.color)
+        return info
+
     def glyph_bitmap(self, glyph: int, size: int) -> GlyphBitmap:
         """The bitmap of glyph `glyph` at a pixel size (rasterised once)."""
         return self._bitmap(glyph, size)
@@ -425,10 +441,12 @@ class Font:
     def block(self, text: str, size: int, *, direction: str = "auto", width: float | None = None,
               align: str = "start") -> TextBlock:
         """`guikit.text.layout.layout_text` of `text` in this font: lines, carets, hits."""
-        from guikit.text.layout import TextStyle, layout_text
+        from guikit.text.layout import TextStyle, layout_line, layout_text
 
-        return layout_text(text, TextStyle(self, _check_size(size)), width=width, align=align,
-                           direction=direction)
+        style = TextStyle(self, _check_size(size))
+        if width is None and not _has_line_break(text):
+            return layout_line(text, style, direction)
+        return layout_text(text, style, width=width, align=align, direction=direction)
 
     def layout(self, text: str, size: int, direction: str = "auto") -> TextLayout:
         """Place every glyph of `text` at a pixel size: shaped, bidi-ordered, with fallbacks.
@@ -446,8 +464,7 @@ class Font:
         if cached is not None:
             return cached
         block = self.block(text, size, direction=direction)
-        layout = TextLayout(block.glyphs, math.ceil(block.width - 1e-6), round(block.height),
-                            self.metrics(size), block)
+        layout = TextLayout(block, self.metrics(size))
         self._layouts.put(key, layout)
         return layout
 
@@ -472,6 +489,10 @@ class Font:
             measured = (layout.width, layout.height)
             self._measures.put(key, measured)
         return measured
+
+
+def _has_line_break(text: str) -> bool:
+    return "\n" in text or "\r" in text or "\u2028" in text or "\u2029" in text
 
 
 def _check_size(size: int) -> int:

@@ -75,6 +75,7 @@ itself (``Paragraph.height`` tells how tall each is).
 from __future__ import annotations
 
 import bisect
+import itertools
 import math
 import re
 import unicodedata
@@ -484,6 +485,27 @@ def layout_text(text: str, style: TextStyle, *, width: float | None = None,
     return layout([(text, style)], width=width, align=align, direction=direction)
 
 
+def layout_line(text: str, style: TextStyle, direction: str = "auto") -> TextBlock:
+    """`layout_text` of one line (no line break in `text`, no wrapping), the short way:
+    what a Label or a HUD readout takes, so a changing score costs little."""
+    check_direction(direction)
+    cleaned = clean(text)
+    base, levels = paragraph_levels(cleaned, direction)
+    if not cleaned:
+        paragraph = _layout_paragraph([(text, style)], None, direction)
+        line = paragraph.lines[0]
+        return TextBlock(text, [line], [style], paragraph.width, paragraph.height,
+                         "rtl" if base & 1 else "ltr")
+    items = [_Item(run.start, run.end, run.level, style, run.font, run.ids, run.clusters,
+                   run.advances, run.x_offsets, run.y_offsets)
+             for run in shape_items(style.font, cleaned, style.size, levels, base)]
+    line = _build_line(cleaned, items, 0, len(cleaned), base, None, True, style)
+    if base & 1:
+        line.x = 0.0  # right-aligned in its own width: the same place
+    return TextBlock(text, [line], [style], line.width, line.height,
+                     "rtl" if base & 1 else "ltr")
+
+
 def layout(spans: Iterable[Span], *, width: float | None = None, align: str = "start",
            direction: str = "auto") -> TextBlock:
     """Lay styled spans out in lines (see the module's docstring).
@@ -721,7 +743,7 @@ def _can_break(text: str, index: int) -> bool:
 
 
 def _build_line(text: str, items: list[_Item], start: int, end: int, base: int,
-                advance: list[int], last: bool, first_style: TextStyle) -> Line:
+                advance: list[int] | None, last: bool, first_style: TextStyle) -> Line:
     # Rule L1: whitespace at the end of a line takes the paragraph's level.
     content_end = end
     while content_end > start and text[content_end - 1].isspace():
@@ -753,7 +775,7 @@ def _build_line(text: str, items: list[_Item], start: int, end: int, base: int,
             a, d, p = _line_metrics(item.style)
             ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
     width = pen
-    if not last:
+    if not last and advance is not None:
         # A wrap's hanging spaces are not part of the line's width.
         width -= sum(advance[content_end:end]) / 64.0
     pitch = max(pitch, ascent + descent)
@@ -769,8 +791,9 @@ def _line_metrics(style: TextStyle) -> tuple[float, float, float]:
 def _make_piece(item: _Item, lo: int, hi: int, level: int, x: float) -> Piece:
     if item.box is not None:
         return Piece(lo, hi, level, item.style, None, x, item.box.width, box=item.box)
-    keep = [i for i, cluster in enumerate(item.clusters) if lo <= cluster < hi]
-    if len(keep) == len(item.clusters):
+    keep = [] if lo <= item.start and hi >= item.end else \
+        [i for i, cluster in enumerate(item.clusters) if lo <= cluster < hi]
+    if not keep or len(keep) == len(item.clusters):
         ids, clusters, advances = item.ids, item.clusters, item.advances
         x_offsets, y_offsets = item.x_offsets, item.y_offsets
     else:
@@ -779,13 +802,9 @@ def _make_piece(item: _Item, lo: int, hi: int, level: int, x: float) -> Piece:
         advances = tuple(item.advances[i] for i in keep)
         x_offsets = tuple(item.x_offsets[i] for i in keep)
         y_offsets = tuple(item.y_offsets[i] for i in keep)
-    pens = []
-    pen = 0
-    for step in advances:
-        pens.append(pen)
-        pen += step
-    return Piece(lo, hi, level, item.style, item.font, x, pen / 64.0, ids, clusters,
-                 tuple(pens), advances, x_offsets, y_offsets)
+    pens = (0, *itertools.accumulate(advances))
+    return Piece(lo, hi, level, item.style, item.font, x, pens[-1] / 64.0, ids, clusters,
+                 pens[:-1], advances, x_offsets, y_offsets)
 
 
 def _line_clusters(line: Line) -> list[tuple[float, float, int, int, bool]]:
@@ -822,29 +841,29 @@ def _place_piece(piece: Piece, line: Line) -> list[GlyphPlacement]:
     size = piece.style.size
     font = piece.font
     placed: list[GlyphPlacement] = []
-    left = line.x + piece.x
-    baseline = line.baseline
+    left = line.x + piece.x + 0.5  # + 0.5: rounding to whole pixels by floor
+    baseline = line.baseline + 0.5
+    floor = math.floor
+    box = replacement_box(size)
+    box_info = (box.left, box.top, *box.pixels.shape[::-1], False)
     for gid, pen, dx, dy in zip(piece.ids, piece.pens, piece.x_offsets, piece.y_offsets,
                                 strict=True):
         if font is None or gid == 0:
-            bitmap = replacement_box(size)
+            bearing, top, width, height, colour = box_info
             key: tuple[int, int, int] = (0, 0, size)
             source = None
         else:
-            bitmap = font.glyph_bitmap(gid, size)
+            bearing, top, width, height, colour = font.glyph_info(gid, size)
             key = (font.uid, gid, size)
             source = font
-        height, width = bitmap.pixels.shape[:2]
-        if not (height and width):
-            continue
-        placed.append(GlyphPlacement(
-            key, source, gid if source is not None else 0, size,
-            math.floor(left + (pen + dx) / 64.0 + 0.5) + bitmap.left,
-            math.floor(baseline - dy / 64.0 + 0.5) - bitmap.top,
-            width, height, bitmap.pixels.ndim == 3))
+        if height and width:
+            placed.append(GlyphPlacement(
+                key, source, gid if source is not None else 0, size,
+                floor(left + (pen + dx) / 64.0) + bearing, floor(baseline - dy / 64.0) - top,
+                width, height, colour))
     return placed
 
 
 __all__ = ["ALIGNMENTS", "OBJECT_REPLACEMENT", "InlineBox", "Line", "Paragraph", "Piece",
-           "PlacedBox", "Span", "TextBlock", "TextStyle", "layout", "layout_paragraph",
-           "layout_text"]
+           "PlacedBox", "Span", "TextBlock", "TextStyle", "layout", "layout_line",
+           "layout_paragraph", "layout_text"]

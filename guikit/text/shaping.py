@@ -22,6 +22,7 @@ public `ShapedGlyph`.
 
 from __future__ import annotations
 
+import itertools
 import re
 import unicodedata
 from collections.abc import Sequence
@@ -199,9 +200,17 @@ def itemise(font: Font, text: str, levels: Sequence[int] | None, base: int = 0
     if not text:
         return []
     owners = font.char_owners(text)
-    if levels is None and not any(owner is not font and owner is not _INHERIT
-                                  for owner in owners.values()) and _VS16 not in owners:
-        return [(0, len(text), base, font)]
+    if not any(owner is not font and owner is not _INHERIT
+               for owner in owners.values()) and _VS16 not in owners:
+        if levels is None:
+            return [(0, len(text), base, font)]
+        runs = []
+        start = 0
+        for level, group in itertools.groupby(levels):
+            end = start + sum(1 for _ in group)
+            runs.append((start, end, level, font))
+            start = end
+        return runs
     runs: list[tuple[int, int, int, Font | None]] = []
     start = 0
     current: Font | None = None
@@ -290,10 +299,10 @@ def harfbuzz_shape(hb_font: object, text: str, rtl: bool) -> tuple[tuple[int, ..
     hb.shape(hb_font, buffer, {})
     infos = buffer.glyph_infos
     positions = buffer.glyph_positions
-    return (tuple(info.codepoint for info in infos), tuple(info.cluster for info in infos),
-            tuple(position.x_advance for position in positions),
-            tuple(position.x_offset for position in positions),
-            tuple(position.y_offset for position in positions))
+    return (tuple([info.codepoint for info in infos]), tuple([info.cluster for info in infos]),
+            tuple([position.x_advance for position in positions]),
+            tuple([position.x_offset for position in positions]),
+            tuple([position.y_offset for position in positions]))
 
 
 __all__ = ["RUN_CACHE_ENTRIES", "ShapeStats", "ShapedGlyph", "ShapedRun", "ShapedText", "clean",
