@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING
 
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
+from guikit.text.bidi import check_direction
 
 if TYPE_CHECKING:
     from guikit.render.base import Renderer
@@ -30,6 +31,8 @@ class Label(Component):
             size is `text_size`.
         color: the text colour, or None for the theme's label colour.
         position: (x, y) relative to the parent.
+        direction: the text's base direction for the bidirectional algorithm: "auto"
+            (from its first strong character), "ltr" or "rtl".
     """
 
     style_section = "label"
@@ -37,6 +40,8 @@ class Label(Component):
     font = Observable(None, identity=True, layout=True, doc="The font, or None for the theme's.")
     text_size = Observable(16, convert=_text_size, layout=True, doc="Text size in pixels.")
     color = Observable(None, doc="The text colour, or None for the theme's.")
+    direction = Observable("auto", convert=check_direction, layout=True,
+                           doc='The base direction: "auto", "ltr" or "rtl".')
 
     def __init__(
         self,
@@ -46,8 +51,10 @@ class Label(Component):
         size: int = 16,
         color: Color | None = None,
         position: tuple[float, float] = (0.0, 0.0),
+        direction: str = "auto",
     ) -> None:
         super().__init__(position=position)
+        self.direction = direction
         self.text_size = size
         self.text = text
         self.font = font
@@ -61,7 +68,7 @@ class Label(Component):
     def measure(self, theme: Theme) -> tuple[float, float]:
         """The text's advance width and line boxes' height in the label's font."""
         font = self._font or self.style(theme).font
-        width, height = font.measure(self._text, self._text_size)
+        width, height = font.measure(self._text, self._text_size, self._direction)
         return float(width), float(height)
 
     @property
@@ -88,6 +95,7 @@ class Label(Component):
             font=self._font or style.font,
             size=self._text_size,
             color=self._color or style.color,
+            direction=self._direction,
         )
 
     def __repr__(self) -> str:

@@ -281,13 +281,19 @@ class TextEditModel:
         start = previous_word_start(self._text, self._caret) if word else self._caret - 1
         return self._replace(start, self._caret, "")
 
-    def delete_forward(self, *, word: bool = False) -> bool:
-        """Delete: delete the selection, or the character (word) after the caret."""
+    def delete_forward(self, *, word: bool = False, end: int | None = None) -> bool:
+        """Delete: delete the selection, or the character (word) after the caret.
+
+        `end` deletes up to that index instead (a field passes the end of the cluster
+        after the caret, so a ligature or a letter and its accents go together).
+        """
         if self.has_selection:
             return self.delete_selection()
         if self._caret == len(self._text):
             return False
-        end = next_word_end(self._text, self._caret) if word else self._caret + 1
+        if end is None:
+            end = next_word_end(self._text, self._caret) if word else self._caret + 1
+        end = max(self._caret + 1, min(int(end), len(self._text)))
         return self._replace(self._caret, end, "")
 
     def delete_selection(self) -> bool:

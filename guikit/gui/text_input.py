@@ -43,8 +43,9 @@ from guikit.events import TextInput as TextInputEvent
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
 from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
-from guikit.gui.text_input_draw import FieldGeometry, draw_field, prefix_widths
+from guikit.gui.text_input_draw import FieldGeometry, draw_field, shown_block
 from guikit.gui.weak import CallbackSlot, weak_ref_callable
+from guikit.text.bidi import check_direction
 from guikit.theme import Color, Skins, Style, fields
 
 if TYPE_CHECKING:
@@ -57,6 +58,10 @@ log = logging.getLogger(__name__)
 
 DEFAULT_WIDTH = 240.0
 """A field's width unless it is given one (its text never sizes it: it scrolls)."""
+
+DEFAULT_MAX_LENGTH = 10_000
+"""A field's max_length unless it is given one (None: no limit): far more than a name,
+a search or a chat line needs, and a paste of a whole file is cut instead of kept."""
 
 DOUBLE_CLICK_SECONDS = 0.4
 """Two presses closer than this (and a few pixels apart) are a double-click."""
@@ -132,8 +137,9 @@ class TextInput(Component):
     Args:
         text: the starting text.
         placeholder: shown dimmed while the field is empty.
-        max_length: the most characters the text may hold (None: no limit); typed
-            or pasted text beyond it is dropped.
+        max_length: the most characters the text may hold (DEFAULT_MAX_LENGTH, 10,000,
+            unless given; None: no limit); typed or pasted text beyond it is dropped.
+            However long the text, only the part around the caret is laid out.
         validate: ``validate(new_text) -> bool`` decides whether an edit may
             happen (a refused edit leaves the text as it was); one that raises
             refuses the edit and the error is logged.
@@ -147,11 +153,13 @@ class TextInput(Component):
         text_size: a text size in pixels replacing the theme's.
         enabled: a disabled field is dimmed and takes no focus and no input.
         tooltip: text a `TooltipLayer` shows for the field ("" for none).
+        direction: the text's base direction: "auto" (from its first strong
+            character), "ltr" or "rtl". A right-to-left text sits on the field's right.
 
     Raises:
         TypeError: for a text or placeholder that is not a str, a max_length that
             is not an int or None, or callbacks that are not callable.
-        ValueError: for a negative max_length.
+        ValueError: for a negative max_length or an unknown direction.
     """
 
     accepts_text: ClassVar[bool] = True
@@ -166,13 +174,15 @@ class TextInput(Component):
     text_size = Observable(None, convert=_text_size, layout=True,
                            doc="A text size in pixels replacing the theme's, or None.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    direction = Observable("auto", convert=check_direction, layout=True,
+                           doc='The base direction: "auto", "ltr" or "rtl".')
 
     def __init__(
         self,
         text: str = "",
         *,
         placeholder: str = "",
-        max_length: int | None = None,
+        max_length: int | None = DEFAULT_MAX_LENGTH,
         validate: Validator | None = None,
         on_change: Callable[[str], object] | None = None,
         on_submit: Callable[[str], object] | None = None,
@@ -182,9 +192,11 @@ class TextInput(Component):
         text_size: int | None = None,
         enabled: bool = True,
         tooltip: str = "",
+        direction: str = "auto",
     ) -> None:
         super().__init__(position=position, size=size, enabled=enabled)
         self.tooltip = tooltip
+        self.direction = direction
         self._model = TextEditModel(_text(text, "text"), max_length=check_max_length(max_length),
                                     validate=_validator_of(weakref.ref(self)))
         self._validate_ref: Callable[[], Validator | None] | None = None
@@ -195,6 +207,8 @@ class TextInput(Component):
         self.font = font
         self.text_size = text_size
         self._scroll = 0.0
+        self._window_start = 0
+        self._caret_in_field = 0.0
         self._dragging = False
         self._last_press: tuple[float, float, float] | None = None
         self._clicks = 0
@@ -448,10 +462,8 @@ class TextInput(Component):
         shift = bool(mods & KeyMod.SHIFT)
         ctrl = bool(mods & KeyMod.CTRL)
         model = self._model
-        if key == Key.LEFT:
-            model.move_left(extend=shift, word=ctrl)
-        elif key == Key.RIGHT:
-            model.move_right(extend=shift, word=ctrl)
+        if key in (Key.LEFT, Key.RIGHT):
+            self._arrow(-1 if key == Key.LEFT else 1, extend=shift, word=ctrl)
         elif key == Key.HOME:
             model.home(extend=shift)
         elif key == Key.END:
@@ -461,8 +473,10 @@ class TextInput(Component):
         elif key == Key.DELETE:
             if shift and not ctrl:
                 self._cut()
-            else:
+            elif ctrl or model.has_selection:
                 model.delete_forward(word=ctrl)
+            else:  # a whole cluster: never half a ligature or an accent without its letter
+                model.delete_forward(end=self._layout_step(model.caret, 1, visual=False))
         elif key == Key.INSERT:
             if shift:
                 self._paste()
@@ -474,6 +488,25 @@ class TextInput(Component):
         elif ctrl:
             self._ctrl_key(key)
         return True
+
+    def _arrow(self, step: int, *, extend: bool, word: bool) -> None:
+        """Left/Right: by word (Ctrl, in the text's order), else one caret stop on screen
+        (clusters; right-to-left runs move as they look). Without Shift a selection
+        collapses to its start (Left) or end (Right)."""
+        model = self._model
+        if word or (model.has_selection and not extend):
+            if step < 0:
+                model.move_left(extend=extend, word=word)
+            else:
+                model.move_right(extend=extend, word=word)
+            return
+        model.move_to(self._layout_step(model.caret, step, visual=True), extend=extend)
+
+    def _layout_step(self, index: int, step: int, *, visual: bool) -> int:
+        """The caret index one stop from `index` in the laid-out text."""
+        font, size = self._font_and_size(self.layout_theme)
+        block, start = shown_block(self, font, size, self._model.text, index)
+        return block.move(index - start, step, visual=visual) + start
 
     def _ctrl_key(self, key: int) -> None:
         if key == Key.A:
@@ -539,9 +572,8 @@ class TextInput(Component):
         theme = self.layout_theme
         font, size = self._font_and_size(theme)
         left = self.absolute_position[0] + self._padding_x(theme) - self._scroll
-        widths = prefix_widths(font, size, self._model.text)
-        local = x - left
-        return min(range(len(widths)), key=lambda i: abs(widths[i] - local))
+        block, start = shown_block(self, font, size, self._model.text, self._model.caret)
+        return block.index_at(x - left) + start
 
     # -- changes --------------------------------------------------------------------------
 

@@ -14,21 +14,51 @@ if TYPE_CHECKING:
     from guikit.gui.text_input import TextInput, TextInputStyle
     from guikit.render.base import Renderer
     from guikit.text.font import Font
+    from guikit.text.layout import TextBlock
     from guikit.theme import Color
 
 
+LONG_TEXT = 2048
+"""A shown text longer than this (in characters) is laid out only around the caret."""
+
+WINDOW_CHARS = 512
+"""How many characters on each side of the caret a long text lays out (far more than
+the widest field shows; the window moves in steps of a quarter of it)."""
+
+
+def text_window(length: int, caret: int) -> tuple[int, int]:
+    """The [start, end) of a shown text of `length` characters that is laid out: all of it
+    up to LONG_TEXT, else WINDOW_CHARS on either side of the caret (starts on a grid, so
+    typing does not move the window with every key)."""
+    if length <= LONG_TEXT:
+        return 0, length
+    step = WINDOW_CHARS // 4
+    start = max(0, (caret - WINDOW_CHARS) // step * step)
+    return start, min(length, start + 2 * WINDOW_CHARS + step)
+
+
+def shown_block(field: TextInput, font: Font, size: int, shown: str, caret: int
+                ) -> tuple[TextBlock, int]:
+    """The laid-out window of the field's shown text, and where the window starts."""
+    start, end = text_window(len(shown), caret)
+    return font.block(shown[start:end], size, direction=field.direction), start
+
+
 class FieldGeometry:
-    """Where a field's shown text goes for one font: scroll, caret and prefix offsets.
+    """Where a field's shown text goes for one font: scroll, caret and its layout.
 
     Making one also updates the field's scroll so the caret stays in view (and
-    the text is never scrolled further than it needs).
+    the text is never scrolled further than it needs). Only the window of the text
+    around the caret is laid out (`text_window`): a megabyte costs what a line does.
 
     Attributes:
         shown: the text drawn (the committed text with the composition in it).
         comp_start: where the composition starts in `shown`.
         comp_length: the composition's length (0 when there is none).
-        caret_offset: pixels from the text's left edge to the caret.
-        text_left: window x of the text's left edge (scrolled).
+        block: the laid-out window of `shown` (guikit.text.layout.TextBlock).
+        window_start: where that window starts in `shown`.
+        caret_offset: pixels from the window's left edge to the caret.
+        text_left: window x of the laid-out window's left edge (scrolled).
         top: window y of the line box's top.
         line_height: the line box's height.
         baseline: pixels from `top` to the baseline.
@@ -40,43 +70,44 @@ class FieldGeometry:
         self.shown, self.comp_start, self.comp_length = model.display()
         composition = model.composition
         caret_index = model.caret if composition is None else self.comp_start + composition.start
-        self._widths = prefix_widths(font, size, self.shown)
+        self.block, self.window_start = shown_block(field, font, size, self.shown, caret_index)
         metrics = font.metrics(size)
         self.line_height = metrics.box_height
         self.baseline = metrics.ascender
         width, height = field.size
         pad_x = style.padding[0]
         inner_w = max(1.0, width - 2 * pad_x - style.caret_width)
-        caret = self._widths[caret_index]
+        caret = self.offset(caret_index)
         scroll = field.scroll
+        if self.window_start != field._window_start:
+            # The window moved: keep the caret where it was in the field.
+            scroll = caret - field._caret_in_field
         if caret - scroll > inner_w:
             scroll = caret - inner_w
         if caret - scroll < 0:
             scroll = caret
-        scroll = max(0.0, min(scroll, max(0.0, self._widths[-1] - inner_w)))
+        room = self.block.width - inner_w
+        if self.block.direction == "rtl":  # a short right-to-left text sits on the right
+            scroll = max(min(0.0, room), min(scroll, max(0.0, room)))
+        else:
+            scroll = max(0.0, min(scroll, max(0.0, room)))
         field._scroll = scroll
+        field._window_start = self.window_start
+        field._caret_in_field = caret - scroll
         self.caret_offset = caret
         self.text_left = x + pad_x - scroll
         # Centre the capital letters, not the line box (as buttons do).
         self.top = round(y + (height + metrics.cap_height) / 2.0 - metrics.ascender)
 
     def offset(self, index: int) -> float:
-        """Pixels from the text's left edge to caret position `index` of `shown`."""
-        return float(self._widths[max(0, min(index, len(self._widths) - 1))])
+        """Pixels from the window's left edge to caret position `index` of `shown`."""
+        return self.block.caret_x(index - self.window_start)
 
-
-def prefix_widths(font: Font, size: int, text: str) -> list[int]:
-    """The advance width of every prefix of `text` (index i: text[:i]), kerning included."""
-    key = (font.uid, size, text)
-    widths = _WIDTHS_CACHE.get(key)
-    if widths is None:
-        if len(_WIDTHS_CACHE) >= 64:  # a few fields' worth: the one being typed in changes
-            _WIDTHS_CACHE.clear()
-        widths = _WIDTHS_CACHE[key] = font.caret_offsets(text, size)
-    return widths
-
-
-_WIDTHS_CACHE: dict[tuple[int, int, str], list[int]] = {}
+    def selection_rects(self, start: int, end: int) -> list[tuple[float, float]]:
+        """(left, right) pixel spans (from the window's left edge) that start..end covers."""
+        shift = self.window_start
+        return [(rx, rx + rw) for rx, _ry, rw, _rh
+                in self.block.selection_rects(start - shift, end - shift)]
 
 
 def draw_field(field: TextInput, renderer: Renderer, style: TextInputStyle) -> FieldGeometry:
@@ -98,19 +129,25 @@ def draw_field(field: TextInput, renderer: Renderer, style: TextInputStyle) -> F
     shown = geometry.shown
     if not shown and field.placeholder:
         renderer.text(field.placeholder, (round(x + pad_x), top), font=font, size=size,
-                      color=style.placeholder if enabled else skin.text_color)
+                      color=style.placeholder if enabled else skin.text_color,
+                      direction=field.direction)
     start, end = field.selection
     selecting = focused and start != end and geometry.comp_length == 0
-    if selecting:
-        sx, ex = geometry.offset(start), geometry.offset(end)
+    spans = geometry.selection_rects(start, end) if selecting else []
+    for sx, ex in spans:
         renderer.fill_rect((left + sx, top, ex - sx, geometry.line_height), style.selection)
-    if shown:
-        renderer.text(shown, (left, top), font=font, size=size, color=skin.text_color)
-        if selecting and style.selection_text is not None:
+    window = geometry.block.text
+    direction = field.direction
+    if window:
+        renderer.text(window, (left, top), font=font, size=size, color=skin.text_color,
+                      direction=direction)
+        if spans and style.selection_text is not None:
             # The same glyphs again in the selection's text colour, clipped to it.
-            renderer.push_clip((left + sx, top, ex - sx, geometry.line_height))
-            renderer.text(shown, (left, top), font=font, size=size, color=style.selection_text)
-            renderer.pop_clip()
+            for sx, ex in spans:
+                renderer.push_clip((left + sx, top, ex - sx, geometry.line_height))
+                renderer.text(window, (left, top), font=font, size=size,
+                              color=style.selection_text, direction=direction)
+                renderer.pop_clip()
     if geometry.comp_length:
         _draw_composition(field, renderer, style, geometry, (left, top), skin.text_color)
     if focused:

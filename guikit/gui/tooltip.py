@@ -29,10 +29,10 @@ from guikit.events import (
     MouseMoved,
     MouseWheel,
 )
-from guikit.gui._overlay_kit import split_lines
 from guikit.gui._widget_kit import draw_box, real
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
+from guikit.text.bidi import check_direction
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
@@ -74,19 +74,24 @@ class Tooltip(Component):
     text = Observable("", convert=str, layout=True, doc="What the bubble says.")
     max_width = Observable(math.inf, convert=float, layout=True,
                            doc="The widest the bubble may be: longer text wraps at words.")
+    direction = Observable("auto", convert=check_direction, layout=True,
+                           doc='The base direction: "auto", "ltr" or "rtl".')
 
     def __init__(self, text: str = "") -> None:
         super().__init__()
         self.text = text
         self.max_width = math.inf
+        self.direction = "auto"
 
     def shown_text(self, style: TooltipStyle) -> str:
-        """The text as drawn: wrapped at words to fit `max_width` less the padding."""
+        """The text as drawn: wrapped at words (guikit.text.layout's line breaking) to fit
+        `max_width` less the padding."""
         room = self._max_width - 2 * style.padding[0]
         if not math.isfinite(room):
             return self._text
-        return "\n".join(split_lines(self._text, max(1.0, room),
-                                     lambda line: style.font.measure(line, style.text_size)[0]))
+        block = style.font.block(self._text, style.text_size, width=max(1.0, room),
+                                 direction=self._direction)
+        return "\n".join(block.text[line.start:line.end].rstrip() for line in block.lines)
 
     @property
     def is_selectable(self) -> bool:
@@ -96,7 +101,8 @@ class Tooltip(Component):
     def measure(self, theme: Theme) -> tuple[float, float]:
         """The text's size plus the padding."""
         style = theme.style_for(self, TooltipStyle)
-        width, height = style.font.measure(self.shown_text(style), style.text_size)
+        width, height = style.font.measure(self.shown_text(style), style.text_size,
+                                           self._direction)
         pad_x, pad_y = style.padding
         return float(width) + 2 * pad_x, float(height) + 2 * pad_y
 
@@ -109,8 +115,8 @@ class Tooltip(Component):
                  border_width=style.border_width, radius=style.corner_radius)
         pad_x, pad_y = style.padding
         renderer.text(self.shown_text(style), (round(x + pad_x), round(y + pad_y)),
-                      font=style.font,
-                      size=style.text_size, color=style.text)
+                      font=style.font, size=style.text_size, color=style.text,
+                      direction=self._direction)
 
 
 def tooltip_of(widget: Component | None) -> tuple[Component, str] | None:

@@ -17,7 +17,6 @@ those rows the text colour's alpha only.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
