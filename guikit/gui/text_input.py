@@ -209,6 +209,7 @@ class TextInput(Component):
         self._scroll = 0.0
         self._window_start = 0
         self._caret_in_field = 0.0
+        self._caret_stop: tuple[int, int, float] | None = None
         self._dragging = False
         self._last_press: tuple[float, float, float] | None = None
         self._clicks = 0
@@ -500,13 +501,26 @@ class TextInput(Component):
             else:
                 model.move_right(extend=extend, word=word)
             return
-        model.move_to(self._layout_step(model.caret, step, visual=True), extend=extend)
+        font, size = self._font_and_size(self.layout_theme)
+        block, start = shown_block(self, font, size, model.text, model.caret)
+        hint = self._caret_stop
+        x = hint[2] if hint is not None and hint[:2] == (model.caret, start) else None
+        target, landed = block.move_stop(model.caret - start, step, x)
+        model.move_to(target + start, extend=extend)
+        # Where the caret was drawn: an index shows at two places where directions meet.
+        self._caret_stop = (model.caret, start, landed)
 
     def _layout_step(self, index: int, step: int, *, visual: bool) -> int:
         """The caret index one stop from `index` in the laid-out text."""
         font, size = self._font_and_size(self.layout_theme)
         block, start = shown_block(self, font, size, self._model.text, index)
         return block.move(index - start, step, visual=visual) + start
+
+    def caret_stop_x(self, index: int, window_start: int) -> float | None:
+        """The x (in the laid-out window) the last arrow key left the caret at, if the
+        caret is still there; None otherwise."""
+        hint = self._caret_stop
+        return hint[2] if hint is not None and hint[:2] == (index, window_start) else None
 
     def _ctrl_key(self, key: int) -> None:
         if key == Key.A:

@@ -77,7 +77,9 @@ class FieldGeometry:
         width, height = field.size
         pad_x = style.padding[0]
         inner_w = max(1.0, width - 2 * pad_x - style.caret_width)
-        caret = self.offset(caret_index)
+        stop = field.caret_stop_x(caret_index, self.window_start) if composition is None \
+            else None
+        caret = self.offset(caret_index) if stop is None else stop
         scroll = field.scroll
         if self.window_start != field._window_start:
             # The window moved: keep the caret where it was in the field.

@@ -234,11 +234,15 @@ class Line:
         return self._clusters
 
     def stops(self) -> list[tuple[float, int]]:
-        """The caret stops, left to right: (x, index) at both edges of every cluster."""
+        """The caret stops, left to right: (x, index) at both edges of every cluster.
+
+        Where two runs of different directions meet, one x has two indices (and one index
+        may show at two places): `TextBlock.move_stop` keeps track of which is meant.
+        """
         stops: list[tuple[float, int]] = []
         for left, right, start, end, rtl in self.clusters():
             for stop in ((left, end), (right, start)) if rtl else ((left, start), (right, end)):
-                if not stops or stops[-1][1] != stop[1]:
+                if not stops or stops[-1][1] != stop[1] or abs(stops[-1][0] - stop[0]) > 0.01:
                     stops.append(stop)
         if not stops:
             edge = self.x + (self.width if self.level & 1 else 0.0)
@@ -246,19 +250,23 @@ class Line:
         return stops
 
     def caret_x(self, index: int) -> float:
-        """Where a caret at `index` goes on this line (snapped to a cluster's edge)."""
+        """Where a caret at `index` goes on this line: after the character before it (its
+        trailing edge, as the caret sits after what was just typed), or before the first;
+        an index inside a cluster goes to the cluster's start."""
         clusters = self.clusters()
+        if not clusters:
+            return self.x + (self.width if self.level & 1 else 0.0)
+        for _left, _right, start, end, _rtl in clusters:
+            if start < index < end:
+                index = start  # never inside a ligature or a letter and its marks
+                break
+        if index > self.start:
+            for left, right, _start, end, rtl in clusters:
+                if end == index:
+                    return left if rtl else right
         for left, right, start, _end, rtl in clusters:
             if start == index:
                 return right if rtl else left
-        for left, right, _start, end, rtl in clusters:
-            if end == index:
-                return left if rtl else right
-        for left, right, start, end, rtl in clusters:
-            if start < index < end:
-                return right if rtl else left
-        if not clusters:
-            return self.x + (self.width if self.level & 1 else 0.0)
         # Past the line's characters: its logical end.
         return clusters[0][0] if self.level & 1 else clusters[-1][1]
 
@@ -408,25 +416,40 @@ class TextBlock:
 
         Visual moves go as the line looks (right-to-left text included); logical ones
         (`visual=False`) go to the previous or next cluster boundary in the text. A caret
-        at either end stays there.
+        at either end stays there. See `move_stop` to keep where a caret is drawn.
         """
         index = max(0, min(int(index), len(self.text)))
         if not visual:
             return self._logical_move(index, step)
-        line_number = self.line_index(index)
-        stops = self.lines[line_number].stops() if self.lines else [(0.0, 0)]
-        here = next((i for i, stop in enumerate(stops) if stop[1] == index), None)
-        if here is None:
-            here = min(range(len(stops)),
-                       key=lambda i: abs(stops[i][0] - self.lines[line_number].caret_x(index)))
-        target = here + (1 if step > 0 else -1)
+        return self.move_stop(index, step)[0]
+
+    def move_stop(self, index: int, step: int, x: float | None = None) -> tuple[int, float]:
+        """A visual move that says where the caret lands: (index, x).
+
+        Where runs of both directions meet, one index shows at two places; `x` (where the
+        caret was drawn, from the last move) says which one the caret is at, so that
+        repeated moves walk every stop of the line once.
+        """
+        index = max(0, min(int(index), len(self.text)))
+        if not self.lines:
+            return index, 0.0
+        number = self.line_index(index)
+        stops = self.lines[number].stops()
+        here_x = self.lines[number].caret_x(index) if x is None else x
+        candidates = [i for i, stop in enumerate(stops) if stop[1] == index] or \
+            list(range(len(stops)))
+        here = min(candidates, key=lambda i: abs(stops[i][0] - here_x))
+        target = here
+        while 0 <= target < len(stops) and abs(stops[target][0] - stops[here][0]) < 0.01:
+            target += 1 if step > 0 else -1
         if 0 <= target < len(stops):
-            return stops[target][1]
-        neighbour = line_number + (1 if step > 0 else -1)
+            return stops[target][1], stops[target][0]
+        neighbour = number + (1 if step > 0 else -1)
         if 0 <= neighbour < len(self.lines):
             other = self.lines[neighbour].stops()
-            return (other[0] if step > 0 else other[-1])[1]
-        return index
+            landing = other[0] if step > 0 else other[-1]
+            return landing[1], landing[0]
+        return index, stops[here][0]
 
     def _logical_move(self, index: int, step: int) -> int:
         bounds = self.boundaries()
