@@ -89,8 +89,8 @@ class FieldGeometry:
         if caret - scroll < 0:
             scroll = caret
         room = self.block.width - inner_w
-        if self.block.direction == "rtl":  # a short right-to-left text sits on the right
-            scroll = max(min(0.0, room), min(scroll, max(0.0, room)))
+        if self.block.direction == "rtl":  # a right-to-left text that fits sits on the right
+            scroll = room if room <= 0 else max(0.0, min(scroll, room))
         else:
             scroll = max(0.0, min(scroll, max(0.0, room)))
         field._scroll = scroll
