@@ -17,6 +17,7 @@ those rows the text colour's alpha only.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
@@ -28,6 +29,7 @@ from guikit.text.lru import LRUCache
 if TYPE_CHECKING:
     from guikit.text.atlas import AtlasRegion
     from guikit.text.font import Font, GlyphPlacement
+    from guikit.text.layout import Line, Piece
 
 # Recent texts' finished quads, least recently used out (see guikit.text.lru): every
 # string of a screen at a few sizes, but not one entry per one-off string for ever.
@@ -36,7 +38,6 @@ TEMPLATE_CACHE_BYTES = 4 * 1024 * 1024
 _ARRAY_OVERHEAD = 112  # bytes of a small numpy array besides its data
 
 _Template = tuple[np.ndarray, "np.ndarray | None"]
-_UNSEEN = -2
 
 
 class TextQuads:
@@ -52,7 +53,7 @@ class TextQuads:
         self._rows: list[tuple[float, ...]] = []
         self._table = np.zeros((0, QUAD_FLOATS), np.float32)
         self._colour_rows: set[int] = set()
-        self._luts: dict[tuple[int, int], np.ndarray] = {}
+        self._gid_rows: dict[tuple[int, int], dict[int, int]] = {}
         self._templates: LRUCache[tuple[int, int, str], _Template] = LRUCache(
             TEMPLATE_CACHE_ENTRIES, max_weight=TEMPLATE_CACHE_BYTES,
             weigh=lambda entry: entry[0].nbytes + _ARRAY_OVERHEAD)
@@ -82,80 +83,84 @@ class TextQuads:
 
     def _build(self, text: str, font: Font, size: int) -> _Template:
         block = font.layout(text, size).block
-        # Every glyph's id, font, pen and offsets gathered in lists (C-speed extends), then
-        # one set of numpy operations for the whole text, however many runs it has.
-        ids: list[int] = []
-        owners: list[int] = []
-        lefts: list[float] = []
-        pens: list[int] = []
-        dxs: list[int] = []
-        dys: list[int] = []
-        baselines: list[float] = []
-        fonts: list[Font | None] = []
-        for line in block.lines:
-            for piece in line.pieces:
-                count = len(piece.ids)
-                if piece.box is not None or not count:
-                    continue
-                if piece.font not in fonts:
-                    fonts.append(piece.font)
-                owners += [fonts.index(piece.font)] * count
-                ids += piece.ids
-                lefts += [line.x + piece.x + 0.5] * count
-                baselines += [line.baseline + 0.5] * count
-                pens += piece.pens
-                dxs += piece.x_offsets
-                dys += piece.y_offsets
-        if not ids:
+        pieces = [(line, piece) for line in block.lines for piece in line.pieces
+                  if piece.box is None and piece.ids]
+        if not pieces:
             return EMPTY, None
-        glyph_ids = np.array(ids, np.int64)
-        rows = self._rows_of(glyph_ids, np.array(owners), fonts, size)
-        keep = rows >= 0  # glyphs without pixels (spaces) draw nothing
-        if not keep.any():
-            return EMPTY, None
+        if len(pieces) == 1:
+            rows, xs, ys = self._one_piece(*pieces[0], size)
+        else:
+            rows, xs, ys = self._many_pieces(pieces, size)
         if len(self._table) < len(self._rows):
             self._table = np.array(self._rows, np.float32).reshape(-1, QUAD_FLOATS)
-        quads = self._table[rows[keep]]
-        xs = np.floor(np.array(lefts) + (np.array(pens) + np.array(dxs)) / 64.0)
-        ys = np.floor(np.array(baselines) - np.array(dys) / 64.0)
-        quads[:, X] += xs[keep]
-        quads[:, Y] += ys[keep]
+        keep = rows >= 0  # glyphs without pixels (spaces) draw nothing
+        if not keep.all():
+            rows = rows[keep]
+            xs = xs[keep]
+            if not isinstance(ys, float):
+                ys = ys[keep]
+        if not len(rows):
+            return EMPTY, None
+        quads = self._table[rows]
+        quads[:, X] += xs
+        quads[:, Y] += ys
         colours = None
         if self._colour_rows:
-            mask = np.isin(rows[keep], list(self._colour_rows))
+            mask = np.isin(rows, list(self._colour_rows))
             colours = mask if mask.any() else None
         return quads, colours
 
-    def _rows_of(self, ids: np.ndarray, owners: np.ndarray, fonts: list[Font | None],
-                 size: int) -> np.ndarray:
-        """The row of every glyph (made for glyphs not seen before)."""
-        rows = np.empty(len(ids), np.int64)
-        for index, source in enumerate(fonts):
-            mine = owners == index if len(fonts) > 1 else slice(None)
-            if source is None:
-                rows[mine] = self._box_row(size)
-                continue
-            chosen = ids[mine]
-            lut = self._lookup(source, size, int(chosen.max()))
-            found = lut[chosen]
-            if found.min() == _UNSEEN:
-                for gid in {int(gid) for gid in chosen[found == _UNSEEN]}:
-                    lut[gid] = self._box_row(size) if gid == 0 else \
-                        self._add_glyph(source, gid, size)
-                found = lut[chosen]
-            rows[mine] = found
-        return rows
+    def _one_piece(self, line: Line, piece: Piece, size: int
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray | float]:
+        """The common case (one font, one direction): rows and whole-pixel pens."""
+        rows: list[int] = []
+        xs: list[int] = []
+        ys: list[int] = []
+        flat_y = self._gather(line, piece, size, rows, xs, ys)
+        y_values: np.ndarray | float = float(flat_y) if flat_y is not None else \
+            np.array(ys, np.float64)
+        return np.array(rows, np.int64), np.array(xs, np.float64), y_values
 
-    def _lookup(self, source: Font, size: int, highest: int) -> np.ndarray:
-        """Glyph id -> row for one font and size (_UNSEEN: not made yet), grown as needed."""
-        key = (source.uid, size)
-        lut = self._luts.get(key)
-        if lut is None or len(lut) <= highest:
-            grown = np.full(max(256, 2 * highest + 1), _UNSEEN, np.int64)
-            if lut is not None:
-                grown[:len(lut)] = lut
-            lut = self._luts[key] = grown
-        return lut
+    def _many_pieces(self, pieces: list[tuple[Line, Piece]], size: int
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Several runs (fonts, directions, lines): gathered one after the other."""
+        rows: list[int] = []
+        xs: list[int] = []
+        ys: list[int] = []
+        for line, piece in pieces:
+            flat_y = self._gather(line, piece, size, rows, xs, ys)
+            if flat_y is not None:
+                ys += [flat_y] * len(piece.ids)
+        return np.array(rows, np.int64), np.array(xs, np.float64), np.array(ys, np.float64)
+
+    def _gather(self, line: Line, piece: Piece, size: int, rows: list[int], xs: list[int],
+                ys: list[int]) -> int | None:
+        """Append a piece's glyph rows and whole-pixel pens (plain Python: for a short text
+        fewer numpy calls cost less). Returns the one y every glyph has, or None after
+        appending a y per glyph (marks raised or lowered)."""
+        source = piece.font
+        uid = 0 if source is None else source.uid
+        table = self._gid_rows.get((uid, size))
+        if table is None:
+            table = self._gid_rows[(uid, size)] = {}
+        for gid in piece.ids:
+            row = table.get(gid)
+            if row is None:
+                row = table[gid] = self._box_row(size) if source is None or gid == 0 else \
+                    self._add_glyph(source, gid, size)
+            rows.append(row)
+        left = line.x + piece.x + 0.5  # + 0.5: rounding to whole pixels by floor
+        floor = math.floor
+        if any(piece.x_offsets):
+            xs += [floor(left + (pen + dx) / 64.0)
+                   for pen, dx in zip(piece.pens, piece.x_offsets, strict=True)]
+        else:
+            xs += [floor(left + pen / 64.0) for pen in piece.pens]
+        baseline = line.baseline + 0.5
+        if any(piece.y_offsets):
+            ys += [floor(baseline - dy / 64.0) for dy in piece.y_offsets]
+            return None
+        return floor(baseline)
 
     def _box_row(self, size: int) -> int:
         row = self._row_of.get((0, 0, size))

@@ -232,6 +232,7 @@ class Font:
         from guikit.text.shaping import RUN_CACHE_ENTRIES
 
         self._owners: dict[str, object] = {}
+        self._alone: set[str] = set()
         self._layouts: LRUCache[tuple[str, int, str], TextLayout] = LRUCache(
             LAYOUT_CACHE_ENTRIES, max_weight=LAYOUT_CACHE_GLYPHS,
             weigh=lambda layout: len(layout.block.text) + 1)
@@ -308,16 +309,39 @@ class Font:
                 return font
         return None
 
-    def char_owners(self, text: str) -> dict[str, object]:
-        """For each distinct character of `text`, which font draws it (see shaping.itemise)."""
+    def draws_alone(self, text: str) -> bool:
+        """Whether this font draws every character of `text` itself (no fallback, no
+        emoji presentation selector): the one-run case, decided with one set test."""
+        alone = self._alone
+        if alone.issuperset(text):
+            return True
+        from guikit.text.shaping import _INHERIT, _VS16
+
+        owners = self.char_owners(text)
+        if any(owner is not self and owner is not _INHERIT for owner in owners.values()) \
+                or _VS16 in owners:
+            return False
+        if len(alone) < 65536:
+            alone.update(owners)
+        return True
+
+    def char_owners(self, text: str, *, cached: bool = False) -> dict[str, object]:
+        """For each character of `text`, which font draws it (see shaping.itemise).
+
+        With `cached`, the font's whole table is returned when it holds every character
+        of `text` already (it then has more keys than `text` has characters)."""
         from guikit.text.shaping import char_owner
 
         owners = self._owners
+        if cached and len(owners) < 65536 and owners.keys() >= set(text):
+            return owners
         found = {}
         for char in set(text):
             owner = owners.get(char, owners)
             if owner is owners:
-                owner = owners[char] = char_owner(self, char)
+                owner = char_owner(self, char)
+                if len(owners) < 65536:
+                    owners[char] = owner
             found[char] = owner
         return found
 

@@ -140,7 +140,7 @@ class InlineBox:
 Span = tuple["str | InlineBox", TextStyle]
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Piece:
     """A part of a line in one style, one font and one bidi level: glyphs, or a box.
 

@@ -85,12 +85,14 @@ class LRUCache(Generic[K, V]):
         weight = 1 if self._weigh is None else int(self._weigh(value))
         if self._max_weight is not None and weight > self._max_weight:
             return  # one entry bigger than the whole budget would empty the cache for nothing
-        self._entries[key] = value
-        self._weights[key] = weight
+        entries, weights = self._entries, self._weights
+        entries[key] = value
+        weights[key] = weight
         self._weight += weight
-        while len(self._entries) > self._max_entries or (
-                self._max_weight is not None and self._weight > self._max_weight):
-            self._forget(next(iter(self._entries)))
+        limit, heaviest = self._max_entries, self._max_weight
+        while len(entries) > limit or (heaviest is not None and self._weight > heaviest):
+            oldest, _ = entries.popitem(last=False)
+            self._weight -= weights.pop(oldest)
 
     def clear(self) -> None:
         """Forget every entry."""

@@ -93,7 +93,7 @@ class ShapedGlyph:
     font: Font | None
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class ShapedRun:
     """One run of text shaped in one font at one bidi level; glyphs in visual order.
 
@@ -199,9 +199,7 @@ def itemise(font: Font, text: str, levels: Sequence[int] | None, base: int = 0
     """Split `text` into (start, end, level, font) runs: one bidi level and one font each."""
     if not text:
         return []
-    owners = font.char_owners(text)
-    if not any(owner is not font and owner is not _INHERIT
-               for owner in owners.values()) and _VS16 not in owners:
+    if font.draws_alone(text):
         if levels is None:
             return [(0, len(text), base, font)]
         runs = []
@@ -211,24 +209,34 @@ def itemise(font: Font, text: str, levels: Sequence[int] | None, base: int = 0
             runs.append((start, end, level, font))
             start = end
         return runs
+    owners = font.char_owners(text, cached=True)
+    resolved = [owners[char] for char in text]
+    if _VS16 in owners:
+        for index in range(len(text) - 1):
+            if text[index + 1] == _VS16 and resolved[index] is not _INHERIT:
+                resolved[index] = font.colour_owner(text[index]) or resolved[index]
     runs: list[tuple[int, int, int, Font | None]] = []
     start = 0
     current: Font | None = None
-    current_level = base if levels is None else levels[0]
+    current_level = base
     have_current = False
-    for index, char in enumerate(text):
-        level = base if levels is None else levels[index]
-        owner = owners[char]
-        if owner is _INHERIT:
-            owner = _inherited(font, char, current if have_current else None)
-        elif index + 1 < len(text) and text[index + 1] == _VS16:
-            owner = font.colour_owner(char) or owner
-        if not have_current:
-            current, current_level, have_current = owner, level, True
-            continue
-        if owner is not current or level != current_level:
-            runs.append((start, index, current_level, current))
-            start, current, current_level = index, owner, level
+    position = 0
+    pairs = zip(resolved, itertools.repeat(base) if levels is None else levels, strict=False)
+    # Whole groups of one owner and one level at a time: a line of three scripts is a
+    # handful of steps, not one per character.
+    for (owner, level), group in itertools.groupby(pairs):
+        count = sum(1 for _ in group)
+        chars = (owner,) if owner is not _INHERIT else [
+            _inherited(font, text[index], current if have_current else None)
+            for index in range(position, position + count)]
+        for offset, char_owner in enumerate(chars):
+            if char_owner is current and level == current_level and have_current:
+                continue
+            if have_current:
+                runs.append((start, position + offset, current_level, current))
+            start, current, current_level, have_current = (position + offset, char_owner,
+                                                           level, True)
+        position += count
     runs.append((start, len(text), current_level, current))
     return runs
 
