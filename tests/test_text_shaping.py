@@ -271,3 +271,22 @@ def test_hostile_text_draws_without_an_exception(draw_label, text: str) -> None:
     pixels = draw_label(text, size=16)
     assert pixels.shape[:2] == (80, 400)
     default_font().block(text, 16, width=50).caret_rect(len(text))
+
+
+def test_a_theme_declares_ordered_fallbacks_for_all_fonts_and_per_font() -> None:
+    from guikit.theme import Theme, ThemeError
+    from guikit.theme.widget_styles import LabelStyle
+
+    theme = Theme.from_toml(
+        '[font]\nfont = "default"\nfallbacks = ["noto-cjk-jp", "openmoji"]\n'
+        '[title]\nfont = { file = "default-bold", fallbacks = ["openmoji"] }\n', file="t.toml")
+    assert [font.name for font in theme.font.fallbacks] == [
+        "NotoSansCJKjp-Subset.otf", "OpenMoji-Color-Subset.ttf"]
+    title = theme.style(LabelStyle, "title").font
+    assert [font.name for font in title.fallbacks] == ["OpenMoji-Color-Subset.ttf"]
+    assert title.shape("日", 16).glyphs[0].font is None or \
+        title.shape("日", 16).glyphs[0].font.name != "NotoSansCJKjp-Subset.otf"
+    assert theme.font.shape("日", 16).glyphs[0].font.name == "NotoSansCJKjp-Subset.otf"
+    assert Theme.builtin("default").font is default_font(), "no list: guikit's own"
+    with pytest.raises(ThemeError, match=r"font\.fallbacks\[1\].*nope\.ttf"):
+        Theme.from_toml('[font]\nfallbacks = ["openmoji", "nope.ttf"]\n', file="bad.toml")

@@ -18,7 +18,13 @@ from pathlib import Path
 from typing import Any
 
 from guikit.resources import Image
-from guikit.text.font import Font, default_font
+from guikit.text.font import (
+    PACKAGED_FONTS,
+    Font,
+    default_font,
+    packaged_fallbacks,
+    packaged_font,
+)
 from guikit.theme.color import Color, parse_color
 from guikit.theme.errors import ThemeError
 from guikit.theme.raster import cached_box
@@ -41,12 +47,15 @@ class ThemeContext:
         folder: where relative font and image paths start (None: they must be absolute).
         font: the theme's base font ([font] font).
         text_size: the theme's base text size ([font] size).
+        fallbacks: the theme's fallback fonts in order ([font] fallbacks), or None for
+            guikit's (guikit.text.font.DEFAULT_FALLBACKS).
     """
 
     file: str
     folder: Path | None
     font: Font
     text_size: int
+    fallbacks: tuple[Font, ...] | None = None
 
 
 def _is_int(value: object) -> bool:
@@ -179,7 +188,9 @@ class Section:
         return (value[0], value[1])
 
     def font(self, key: str = "font", default: str | None = None) -> Font:
-        """A font: "default", "default-bold" or a path (relative to the theme file).
+        """A font: "default", "default-bold", a packaged font's name or a path (relative to
+        the theme file); or a table ``{ file = ..., fallbacks = [...] }`` giving that font
+        its own ordered fallback list. Other fonts fall back on [font] fallbacks.
 
         Args:
             key: the key.
@@ -190,18 +201,47 @@ class Section:
         if found is None:
             if default is None:
                 return self.context.font
-            return default_font(bold=default == "default-bold")
+            return self._fallen_back(self._named_font(f"{self.name}.{key}", default), None)
         where, value = found
+        own: tuple[Font, ...] | None = None
+        if isinstance(value, dict):
+            unknown = set(value) - {"file", "fallbacks"}
+            if unknown or "file" not in value:
+                raise self._error(where, value, "a font table has 'file' and optionally "
+                                  "'fallbacks' (a list of fonts)")
+            own = self.font_list(f"{where}.fallbacks", value.get("fallbacks", []))
+            where, value = f"{where}.file", value["file"]
+        return self._fallen_back(self._named_font(where, value), own)
+
+    def font_list(self, where: str, value: Any) -> tuple[Font, ...]:
+        """An ordered list of fonts (names or paths), as [font] fallbacks gives it."""
+        if not isinstance(value, list):
+            raise self._error(where, value, "must be a list of font names or paths")
+        return tuple(self._named_font(f"{where}[{index}]", item)
+                     for index, item in enumerate(value))
+
+    def _named_font(self, where: str, value: Any) -> Font:
         if value == "default":
             return default_font()
         if value == "default-bold":
             return default_font(bold=True)
         if not isinstance(value, str):
-            raise self._error(where, value, "must be 'default', 'default-bold' or a path")
+            raise self._error(where, value, "must be 'default', 'default-bold', a packaged "
+                              f"font ({', '.join(PACKAGED_FONTS)}) or a path")
+        if value in PACKAGED_FONTS:
+            return packaged_font(value)
         try:
             return _load_font(str(self._path(value)))
         except (OSError, ValueError) as error:
             raise self._error(where, value, str(error)) from None
+
+    def _fallen_back(self, font: Font, own: tuple[Font, ...] | None) -> Font:
+        """`font` with its own fallbacks, else the theme's, else guikit's."""
+        chain = own if own is not None else self.context.fallbacks
+        if chain is None:
+            chain = packaged_fallbacks()
+        chain = tuple(other for other in chain if other is not font)
+        return font if font.fallbacks == chain else _with_fallbacks(font, chain)
 
     def text_size(self, key: str = "text_size", default: int | None = None) -> int:
         """A text size in pixels (1..1024); by default the theme's base size."""
@@ -316,3 +356,17 @@ class Section:
 @cache
 def _load_font(path: str) -> Font:
     return Font(path)
+
+
+@cache
+def _with_fallbacks(font: Font, fallbacks: tuple[Font, ...]) -> Font:
+    return font.with_fallbacks(fallbacks)
+
+
+def theme_fallbacks(context: ThemeContext, tables: Mapping[str, Any],
+                    section: Section | None = None) -> tuple[Font, ...] | None:
+    """[font] fallbacks of a theme's tables (None when it gives none)."""
+    table = tables.get("font", {})
+    reader = section or Section(context, [("font", table if isinstance(table, dict) else {})])
+    found = reader.lookup("fallbacks")
+    return None if found is None else reader.font_list(*found)

@@ -16,7 +16,7 @@ from guikit.text.font import Font, default_font
 from guikit.theme import source
 from guikit.theme.color import Color
 from guikit.theme.errors import ThemeError
-from guikit.theme.section import Section, ThemeContext
+from guikit.theme.section import Section, ThemeContext, theme_fallbacks
 from guikit.theme.style import Style, registered_sections, style_type_for
 from guikit.theme.widget_styles import ButtonStyle, LabelStyle
 
@@ -109,6 +109,10 @@ class Theme:
         background = head.color("background", _DEFAULT_BACKGROUND)
         head.check_unknown()
         base = _section(context, tables, "font")
+        fallbacks = theme_fallbacks(context, tables, base)
+        context = ThemeContext(file, folder, default_font(), 18, fallbacks)
+        base = _section(context, tables, "font")
+        base.lookup("fallbacks")
         font = base.font("font", "default")
         text_size = base.integer("size", 18, 1, 1024)
         base.check_unknown()
@@ -194,12 +198,18 @@ class Theme:
                             f"{type(style).__name__}, not a {kind.__name__}")
         return style
 
+    def _fallbacks(self) -> tuple[Font, ...] | None:
+        """[font] fallbacks (checked when the theme was loaded)."""
+        bare = ThemeContext(self.source, self.folder, self.font, self.text_size)
+        return theme_fallbacks(bare, self.tables)
+
     def _read_style(self, kind: type[Style], section: str) -> Style:
         registered = registered_sections().get(section)
         if registered is not None and not issubclass(registered, kind):
             raise ValueError(f"theme section {section!r} is read by {registered.__name__}, "
                              f"not {kind.__name__}")
-        context = ThemeContext(self.source, self.folder, self.font, self.text_size)
+        context = ThemeContext(self.source, self.folder, self.font, self.text_size,
+                               self._fallbacks())
         own = _section(context, self.tables, section)
         chain = [own._tables[0]]
         chain += [(name, table) for name in kind.chain(section)[1:]
