@@ -46,5 +46,33 @@ def draw(width: int, height: int, path: Path) -> None:
     print(path)
 
 
+def draw_wrapped(width: int, height: int, path: Path) -> None:
+    """Tooltips wrapped by the layout engine in a small window: Japanese breaks between
+    characters (never before 、 or 。), Arabic wraps right to left."""
+    from guikit.gui.tooltip import Tooltip
+
+    tips = [
+        ("制限時間内にできるだけ多くのオーブを集めよう。矢印キーかWASDで動き、マウスで見回します。",
+         "auto"),
+        ("اجمع أكبر عدد من الكرات قبل انتهاء الوقت، ثم احفظ نتيجتك في جدول النقاط.", "auto"),
+        ("Wrapped at words: the quick brown fox jumps over the lazy dog 😀", "auto"),
+    ]
+    renderer = SoftwareRenderer()
+    renderer.begin_frame(width, height)
+    renderer.fill_rect((0, 0, width, height), renderer.theme.background)
+    top = 8.0
+    for text, direction in tips:
+        bubble = Tooltip(text)
+        bubble.direction = direction
+        bubble.max_width = width - 16
+        bubble.position = (8, top)
+        bubble.draw(renderer)
+        top += bubble.measure(renderer.theme)[1] + 8
+    renderer.end_frame()
+    save_png(path, renderer.read_pixels())
+    print(path)
+
+
 if __name__ == "__main__":
     draw(760, 420, ROOT / "docs" / "images" / "text-scripts-760x420.png")
+    draw_wrapped(320, 260, ROOT / "docs" / "images" / "text-wrapped-320x260.png")
