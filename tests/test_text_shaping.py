@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import uharfbuzz as hb
+from gallery_support import draw_with_gl, draw_with_software
 
 from guikit import Container, Label, TextInput, VBox
 from guikit.backends.text_service import MemoryTextService
@@ -214,27 +215,24 @@ def test_layout_engine_wraps_aligns_and_places_inline_boxes() -> None:
     assert not any(japanese.text[line.start] in "、。" for line in japanese.lines)
 
 
+class _OnBlack:
+    """A label over a black backdrop (both renderers then start from the same pixels)."""
+
+    def __init__(self, label: Label) -> None:
+        self.label = label
+
+    def draw(self, renderer) -> None:
+        renderer.fill_rect((0, 0, 400, 80), (0.0, 0.0, 0.0, 1.0))
+        self.label.draw(renderer)
+
+
 @pytest.fixture(params=["software", "gl"])
 def draw_label(request, gl_context):
+    draw_with = draw_with_software if request.param == "software" else draw_with_gl
+
     def draw(text: str, size: int = 32, color=(1.0, 1.0, 1.0, 1.0)) -> np.ndarray:
         label = Label(text, size=size, color=color, position=(10, 10))
-        if request.param == "software":
-            renderer = SoftwareRenderer()
-            renderer.begin_frame(400, 80)
-            renderer.fill_rect((0, 0, 400, 80), (0, 0, 0, 1))
-            label.draw(renderer)
-            renderer.end_frame()
-            return renderer.read_pixels()
-        from guikit.gl import Framebuffer, Texture2D
-        from guikit.render.gl import GLRenderer
-
-        with Texture2D(400, 80, "rgba8") as target, Framebuffer(target) as framebuffer, \
-                GLRenderer() as renderer:
-            framebuffer.clear((0.0, 0.0, 0.0, 1.0))
-            renderer.begin_frame(400, 80)
-            label.draw(renderer)
-            renderer.end_frame()
-            return framebuffer.read()
+        return draw_with(None, _OnBlack(label), (400, 80))
 
     return draw
 
