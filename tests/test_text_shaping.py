@@ -288,3 +288,23 @@ def test_a_theme_declares_ordered_fallbacks_for_all_fonts_and_per_font() -> None
     assert Theme.builtin("default").font is default_font(), "no list: guikit's own"
     with pytest.raises(ThemeError, match=r"font\.fallbacks\[1\].*nope\.ttf"):
         Theme.from_toml('[font]\nfallbacks = ["openmoji", "nope.ttf"]\n', file="bad.toml")
+
+
+def test_shipped_fonts_are_package_data_with_their_licences_and_modest_sizes() -> None:
+    from importlib import resources
+
+    fonts = resources.files("guikit").joinpath("data", "fonts")
+    for name in ("LICENSE-DejaVu.txt", "LICENSE-Noto.txt", "LICENSE-OpenMoji.txt",
+                 "cjk-strings.txt"):
+        assert fonts.joinpath(name).is_file()
+    sizes = {name: len(fonts.joinpath(file).read_bytes()) for name, file in
+             PACKAGED_FONTS.items()}
+    assert sizes["noto-cjk-jp"] < 4_000_000 and sizes["openmoji"] < 3_000_000
+    assert sum(sizes.values()) < 8_000_000
+    # The subset holds every string the game's Japanese needs (the strings file).
+    cjk = packaged_font("noto-cjk-jp")
+    text = fonts.joinpath("cjk-strings.txt").read_text(encoding="utf-8")
+    wanted = {char for line in text.splitlines() if not line.startswith("#") for char in line}
+    missing = {char for char in wanted - {" "} if not cjk.has_glyph(char)
+               and not default_font().has_glyph(char)}
+    assert not missing
