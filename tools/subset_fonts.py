@@ -106,12 +106,14 @@ def _subsetter(unicodes: set[int] | None, *, keep_all: bool = False):
     return subsetter, options
 
 
-def make_cjk(source: Path, face: int, output: Path = CJK_OUTPUT) -> Path:
-    """Subset face `face` of `source` (a .ttc or .otf) to `cjk_characters()`."""
+def make_cjk(source: Path, face: int, output: Path = CJK_OUTPUT,
+             characters: set[int] | None = None) -> Path:
+    """Subset face `face` of `source` (a .ttc or .otf) to `characters` (code points;
+    `cjk_characters()` by default)."""
     from fontTools.ttLib import TTFont
 
     font = TTFont(source, fontNumber=face, lazy=False)
-    subsetter, _ = _subsetter(cjk_characters())
+    subsetter, _ = _subsetter(cjk_characters() if characters is None else characters)
     subsetter.subset(font)
     _rename(font, "Noto Sans CJK JP Subset")
     font.save(output)
