@@ -32,7 +32,17 @@ from typing import TYPE_CHECKING, NamedTuple
 import freetype
 import numpy as np
 
+from guikit.text.bidi import check_direction
+from guikit.text.layout import TextStyle, layout_line, layout_text
 from guikit.text.lru import LRUCache
+from guikit.text.shaping import (
+    _INHERIT,
+    _VS16,
+    RUN_CACHE_ENTRIES,
+    char_owner,
+    harfbuzz_shape,
+    shape_text,
+)
 
 if TYPE_CHECKING:
     from guikit.text.layout import TextBlock
@@ -229,10 +239,9 @@ class Font:
         self.fallbacks = fallbacks
 
     def _reset_caches(self) -> None:
-        from guikit.text.shaping import RUN_CACHE_ENTRIES
-
         self._owners: dict[str, object] = {}
         self._alone: set[str] = set()
+        self._not_alone: set[str] = set()
         self._layouts: LRUCache[tuple[str, int, str], TextLayout] = LRUCache(
             LAYOUT_CACHE_ENTRIES, max_weight=LAYOUT_CACHE_GLYPHS,
             weigh=lambda layout: len(layout.block.text) + 1)
@@ -315,23 +324,21 @@ class Font:
         alone = self._alone
         if alone.issuperset(text):
             return True
-        from guikit.text.shaping import _INHERIT, _VS16
-
-        owners = self.char_owners(text)
-        if any(owner is not self and owner is not _INHERIT for owner in owners.values()) \
-                or _VS16 in owners:
+        if not self._not_alone.isdisjoint(text):
             return False
+        owners = self.char_owners(text)
+        others = {char for char, owner in owners.items()
+                  if (owner is not self and owner is not _INHERIT) or char == _VS16}
         if len(alone) < 65536:
-            alone.update(owners)
-        return True
+            alone.update(set(owners) - others)
+            self._not_alone.update(others)
+        return not others
 
     def char_owners(self, text: str, *, cached: bool = False) -> dict[str, object]:
         """For each character of `text`, which font draws it (see shaping.itemise).
 
         With `cached`, the font's whole table is returned when it holds every character
         of `text` already (it then has more keys than `text` has characters)."""
-        from guikit.text.shaping import char_owner
-
         owners = self._owners
         if cached and len(owners) < 65536 and owners.keys() >= set(text):
             return owners
@@ -427,8 +434,6 @@ class Font:
     def shaped_run(self, text: str, size: int, rtl: bool) -> tuple[tuple[int, ...], ...]:
         """HarfBuzz's (glyph ids, clusters, advances, x offsets, y offsets) for a run of
         text this font draws, in 1/64 pixels, cached."""
-        from guikit.text.shaping import harfbuzz_shape
-
         key = (text, size, rtl)
         run = self._runs.get(key)
         if run is None:
@@ -449,9 +454,6 @@ class Font:
             index into `text`, offsets and advance in pixels, the font), `.width` and
             `.direction`. Cached: shaping the same text again costs a dict lookup.
         """
-        from guikit.text.bidi import check_direction
-        from guikit.text.shaping import shape_text
-
         key = (text, size, direction)
         shaped = self._shaped.get(key)
         if shaped is None:
@@ -465,8 +467,6 @@ class Font:
     def block(self, text: str, size: int, *, direction: str = "auto", width: float | None = None,
               align: str = "start") -> TextBlock:
         """`guikit.text.layout.layout_text` of `text` in this font: lines, carets, hits."""
-        from guikit.text.layout import TextStyle, layout_line, layout_text
-
         style = TextStyle(self, _check_size(size))
         if width is None and not _has_line_break(text):
             return layout_line(text, style, direction)

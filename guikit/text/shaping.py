@@ -215,29 +215,33 @@ def itemise(font: Font, text: str, levels: Sequence[int] | None, base: int = 0
         for index in range(len(text) - 1):
             if text[index + 1] == _VS16 and resolved[index] is not _INHERIT:
                 resolved[index] = font.colour_owner(text[index]) or resolved[index]
+    # Whole groups of one owner and one level at a time: a line of three scripts is a
+    # handful of steps, not one per character.
+    count = len(text)
+    if levels is None:
+        cuts = [i for i in range(1, count) if resolved[i] is not resolved[i - 1]]
+    else:
+        cuts = [i for i in range(1, count)
+                if resolved[i] is not resolved[i - 1] or levels[i] != levels[i - 1]]
     runs: list[tuple[int, int, int, Font | None]] = []
     start = 0
     current: Font | None = None
     current_level = base
     have_current = False
-    position = 0
-    pairs = zip(resolved, itertools.repeat(base) if levels is None else levels, strict=False)
-    # Whole groups of one owner and one level at a time: a line of three scripts is a
-    # handful of steps, not one per character.
-    for (owner, level), group in itertools.groupby(pairs):
-        count = sum(1 for _ in group)
-        chars = (owner,) if owner is not _INHERIT else [
+    for first, stop in zip([0, *cuts], [*cuts, count], strict=True):
+        owner = resolved[first]
+        level = base if levels is None else levels[first]
+        owned = (owner,) if owner is not _INHERIT else [
             _inherited(font, text[index], current if have_current else None)
-            for index in range(position, position + count)]
-        for offset, char_owner in enumerate(chars):
-            if char_owner is current and level == current_level and have_current:
+            for index in range(first, stop)]
+        for offset, char_owner in enumerate(owned):
+            if have_current and char_owner is current and level == current_level:
                 continue
             if have_current:
-                runs.append((start, position + offset, current_level, current))
-            start, current, current_level, have_current = (position + offset, char_owner,
-                                                           level, True)
-        position += count
-    runs.append((start, len(text), current_level, current))
+                runs.append((start, first + offset, current_level, current))
+            start, current, current_level, have_current = (first + offset, char_owner, level,
+                                                           True)
+    runs.append((start, count, current_level, current))
     return runs
 
 
@@ -275,7 +279,7 @@ def shape_run(font: Font | None, text: str, size: int, level: int, offset: int) 
     else:
         ids, clusters, advances, dx, dy = font.shaped_run(text, size, rtl)
     if offset:
-        clusters = tuple(cluster + offset for cluster in clusters)
+        clusters = tuple([cluster + offset for cluster in clusters])
     return ShapedRun(offset, offset + len(text), level, font, size, ids, clusters, advances,
                      dx, dy, sum(advances))
 
