@@ -83,84 +83,49 @@ class TextQuads:
 
     def _build(self, text: str, font: Font, size: int) -> _Template:
         block = font.layout(text, size).block
-        pieces = [(line, piece) for line in block.lines for piece in line.pieces
-                  if piece.box is None and piece.ids]
-        if not pieces:
+        rows: list[int] = []
+        xs: list[int] = []
+        ys: list[int] = []
+        for line in block.lines:
+            for piece in line.pieces:
+                if piece.box is None and piece.ids:
+                    self._gather(line, piece, size, rows, xs, ys)
+        if not rows:
             return EMPTY, None
-        if len(pieces) == 1:
-            rows, xs, ys = self._one_piece(*pieces[0], size)
-        else:
-            rows, xs, ys = self._many_pieces(pieces, size)
         if len(self._table) < len(self._rows):
             self._table = np.array(self._rows, np.float32).reshape(-1, QUAD_FLOATS)
-        keep = rows >= 0  # glyphs without pixels (spaces) draw nothing
-        if not keep.all():
-            rows = rows[keep]
-            xs = xs[keep]
-            if not isinstance(ys, float):
-                ys = ys[keep]
-        if not len(rows):
-            return EMPTY, None
         quads = self._table[rows]
         quads[:, X] += xs
         quads[:, Y] += ys
         colours = None
-        if self._colour_rows:
-            mask = np.isin(rows, list(self._colour_rows))
-            colours = mask if mask.any() else None
+        if self._colour_rows and not self._colour_rows.isdisjoint(rows):
+            colours = np.array([row in self._colour_rows for row in rows], bool)
         return quads, colours
 
-    def _one_piece(self, line: Line, piece: Piece, size: int
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray | float]:
-        """The common case (one font, one direction): rows and whole-pixel pens."""
-        rows: list[int] = []
-        xs: list[int] = []
-        ys: list[int] = []
-        flat_y = self._gather(line, piece, size, rows, xs, ys)
-        y_values: np.ndarray | float = float(flat_y) if flat_y is not None else \
-            np.array(ys, np.float64)
-        return np.array(rows, np.int64), np.array(xs, np.float64), y_values
-
-    def _many_pieces(self, pieces: list[tuple[Line, Piece]], size: int
-                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Several runs (fonts, directions, lines): gathered one after the other."""
-        rows: list[int] = []
-        xs: list[int] = []
-        ys: list[int] = []
-        for line, piece in pieces:
-            flat_y = self._gather(line, piece, size, rows, xs, ys)
-            if flat_y is not None:
-                ys += [flat_y] * len(piece.ids)
-        return np.array(rows, np.int64), np.array(xs, np.float64), np.array(ys, np.float64)
-
     def _gather(self, line: Line, piece: Piece, size: int, rows: list[int], xs: list[int],
-                ys: list[int]) -> int | None:
-        """Append a piece's glyph rows and whole-pixel pens (plain Python: for a short text
-        fewer numpy calls cost less). Returns the one y every glyph has, or None after
-        appending a y per glyph (marks raised or lowered)."""
+                ys: list[int]) -> None:
+        """Append a piece's visible glyphs' rows and whole-pixel pen positions (plain
+        Python: for a short text, fewer numpy calls cost less)."""
         source = piece.font
         uid = 0 if source is None else source.uid
         table = self._gid_rows.get((uid, size))
         if table is None:
             table = self._gid_rows[(uid, size)] = {}
-        for gid in piece.ids:
+        left = line.x + piece.x + 0.5  # + 0.5: rounding to whole pixels by floor
+        baseline = line.baseline + 0.5
+        floor = math.floor
+        on_baseline = floor(baseline)
+        for gid, pen, dx, dy in zip(piece.ids, piece.pens, piece.x_offsets, piece.y_offsets,
+                                    strict=True):
             row = table.get(gid)
             if row is None:
                 row = table[gid] = self._box_row(size) if source is None or gid == 0 else \
                     self._add_glyph(source, gid, size)
+            if row < 0:
+                continue  # a glyph without pixels (a space)
             rows.append(row)
-        left = line.x + piece.x + 0.5  # + 0.5: rounding to whole pixels by floor
-        floor = math.floor
-        if any(piece.x_offsets):
-            xs += [floor(left + (pen + dx) / 64.0)
-                   for pen, dx in zip(piece.pens, piece.x_offsets, strict=True)]
-        else:
-            xs += [floor(left + pen / 64.0) for pen in piece.pens]
-        baseline = line.baseline + 0.5
-        if any(piece.y_offsets):
-            ys += [floor(baseline - dy / 64.0) for dy in piece.y_offsets]
-            return None
-        return floor(baseline)
+            xs.append(floor(left + (pen + dx) / 64.0))
+            ys.append(floor(baseline - dy / 64.0) if dy else on_baseline)
 
     def _box_row(self, size: int) -> int:
         row = self._row_of.get((0, 0, size))

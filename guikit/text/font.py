@@ -232,6 +232,7 @@ class Font:
         self._metrics: dict[int, LineMetrics] = {}
         self._bitmaps: dict[tuple[int, int], GlyphBitmap] = {}
         self._infos: dict[tuple[int, int], tuple[int, int, int, int, bool]] = {}
+        self._styles: dict[int, TextStyle] = {}
         self._hb_face: object | None = None
         self._hb_fonts: dict[int, object] = {}
         self._fallbacks: tuple[Font, ...] = ()
@@ -467,7 +468,9 @@ class Font:
     def block(self, text: str, size: int, *, direction: str = "auto", width: float | None = None,
               align: str = "start") -> TextBlock:
         """`guikit.text.layout.layout_text` of `text` in this font: lines, carets, hits."""
-        style = TextStyle(self, _check_size(size))
+        style = self._styles.get(size)
+        if style is None:
+            style = self._styles[size] = TextStyle(self, _check_size(size))
         if width is None and not _has_line_break(text):
             return layout_line(text, style, direction)
         return layout_text(text, style, width=width, align=align, direction=direction)

@@ -85,7 +85,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.text.bidi import check_direction, paragraph_levels, visual_order
 from guikit.text.lru import LRUCache
-from guikit.text.shaping import clean, shape_items
+from guikit.text.shaping import ShapedRun, clean, shape_items
 
 if TYPE_CHECKING:
     from guikit.text.font import Font, GlyphPlacement, LineMetrics
@@ -519,9 +519,9 @@ def layout_line(text: str, style: TextStyle, direction: str = "auto") -> TextBlo
         line = paragraph.lines[0]
         return TextBlock(text, [line], [style], paragraph.width, paragraph.height,
                          "rtl" if base & 1 else "ltr")
-    items = [_Item(run.start, run.end, run.level, style, run.font, run.ids, run.clusters,
-                   run.advances, run.x_offsets, run.y_offsets)
-             for run in shape_items(style.font, cleaned, style.size, levels, base)]
+    items = shape_items(style.font, cleaned, style.size, levels, base)
+    for item in items:
+        item.style = style
     line = _build_line(cleaned, items, 0, len(cleaned), base, None, True, style)
     if base & 1:
         line.x = 0.0  # right-aligned in its own width: the same place
@@ -622,38 +622,24 @@ def layout_paragraph(spans: Sequence[Span], *, width: float | None = None,
     return cached
 
 
-@dataclass(slots=True)
-class _Item:
-    start: int
-    end: int
-    level: int
-    style: TextStyle
-    font: Font | None
-    ids: tuple[int, ...] = ()
-    clusters: tuple[int, ...] = ()
-    advances: tuple[int, ...] = ()
-    x_offsets: tuple[int, ...] = ()
-    y_offsets: tuple[int, ...] = ()
-    box: InlineBox | None = None
-
-
 def _layout_paragraph(spans: list[Span], width: float | None, direction: str) -> Paragraph:
     text = clean("".join(_content_text(content) for content, _style in spans))
     base, levels = paragraph_levels(text, direction)
-    items: list[_Item] = []
+    items: list[ShapedRun] = []
     position = 0
     for content, style in spans:
         if isinstance(content, InlineBox):
             level = base if levels is None else levels[position]
-            items.append(_Item(position, position + 1, level, style, None, box=content))
+            items.append(ShapedRun(position, position + 1, level, None, style.size, (), (), (),
+                                   (), (), round(content.width * 64), style, content))
             position += 1
             continue
         piece = text[position:position + len(content)]
         if piece:
             sub_levels = None if levels is None else levels[position:position + len(piece)]
             for run in shape_items(style.font, piece, style.size, sub_levels, base, position):
-                items.append(_Item(run.start, run.end, run.level, style, run.font, run.ids,
-                                   run.clusters, run.advances, run.x_offsets, run.y_offsets))
+                run.style = style
+                items.append(run)
         position += len(piece)
     first_style = spans[0][1]
     if not text:
@@ -677,7 +663,7 @@ def _layout_paragraph(spans: list[Span], width: float | None, direction: str) ->
     return Paragraph(text, tuple(lines), base, height, top, widest)
 
 
-def _char_advances(text: str, items: list[_Item]) -> list[int]:
+def _char_advances(text: str, items: list[ShapedRun]) -> list[int]:
     """Per character, the 1/64-pixel advance of the cluster it starts (0 inside one)."""
     advance = [0] * len(text)
     for item in items:
@@ -689,7 +675,7 @@ def _char_advances(text: str, items: list[_Item]) -> list[int]:
     return advance
 
 
-def _cluster_starts(text: str, items: list[_Item]) -> set[int]:
+def _cluster_starts(text: str, items: list[ShapedRun]) -> set[int]:
     starts: set[int] = set()
     for item in items:
         if item.box is not None:
@@ -765,13 +751,13 @@ def _can_break(text: str, index: int) -> bool:
     return _is_cjk(after) or _is_cjk(before)
 
 
-def _build_line(text: str, items: list[_Item], start: int, end: int, base: int,
+def _build_line(text: str, items: list[ShapedRun], start: int, end: int, base: int,
                 advance: list[int] | None, last: bool, first_style: TextStyle) -> Line:
     # Rule L1: whitespace at the end of a line takes the paragraph's level.
     content_end = end
     while content_end > start and text[content_end - 1].isspace():
         content_end -= 1
-    parts: list[tuple[_Item, int, int, int]] = []
+    parts: list[tuple[ShapedRun, int, int, int]] = []
     for item in items:
         lo, hi = max(item.start, start), min(item.end, end)
         if lo >= hi:
@@ -811,7 +797,7 @@ def _line_metrics(style: TextStyle) -> tuple[float, float, float]:
     return float(metrics.ascender), float(metrics.descender), float(metrics.line_height)
 
 
-def _make_piece(item: _Item, lo: int, hi: int, level: int, x: float) -> Piece:
+def _make_piece(item: ShapedRun, lo: int, hi: int, level: int, x: float) -> Piece:
     if item.box is not None:
         return Piece(lo, hi, level, item.style, None, x, item.box.width, box=item.box)
     keep = [] if lo <= item.start and hi >= item.end else \

@@ -27,7 +27,7 @@ import re
 import unicodedata
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from guikit.text.bidi import paragraph_levels, visual_order
 
@@ -109,6 +109,8 @@ class ShapedRun:
         x_offsets: per glyph, 1/64 pixels right of the pen.
         y_offsets: per glyph, 1/64 pixels up from the baseline.
         width: the sum of the advances, in 1/64 pixels.
+        style: the layout engine's style for the run (guikit.text.layout), or None.
+        box: for an inline box the layout engine placed, the box; None for text.
     """
 
     start: int
@@ -122,6 +124,8 @@ class ShapedRun:
     x_offsets: tuple[int, ...]
     y_offsets: tuple[int, ...]
     width: int
+    style: Any = None
+    box: Any = None
 
     @property
     def rtl(self) -> bool:
