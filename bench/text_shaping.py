@@ -7,7 +7,8 @@ Python-side CPU time of the frame (`time.thread_time`, from the text change to
 the return of end_frame). The same is measured with pygame_gui's UILabel
 (`set_text`, update, draw_ui) in its own process, and, with ``--baseline
 PATH``, with the guikit of another checkout (the code before HarfBuzz shaping),
-all in alternating rounds of the same invocation.
+all in alternating rounds of the same invocation; the "/before" column is the
+median over rounds of each round's ratio to the baseline run just before it.
 
 The label's font is the shipped DejaVu Sans with the shipped Noto Sans CJK JP
 subset as its fallback (passed explicitly, so a guikit whose default font has no
@@ -182,8 +183,12 @@ def main() -> None:
         mine, peer = _median_of(ours, script), _median_of(peers, script)
         row = f"{script:<10}{mine:>9.3f}"
         if bases:
+            # The median of each round's ratio to the run just before it: the load drifts
+            # between rounds, much less within one.
             base = _median_of(bases, script)
-            row += f"{base:>9.3f}{mine / base:>9.2f}"
+            ratio = statistics.median(o[script]["python_ms"] / b[script]["python_ms"]
+                                      for o, b in zip(ours, bases, strict=True))
+            row += f"{base:>9.3f}{ratio:>9.2f}"
         row += f"{peer:>12.3f}{mine / peer:>8.2f}{ours[-1][script]['unchanged_shape_calls']!s:>19}"
         print(row)
 

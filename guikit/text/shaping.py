@@ -30,6 +30,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from guikit.text.bidi import paragraph_levels, visual_order
+from guikit.text.lru import LRUCache
 
 if TYPE_CHECKING:
     from guikit.text.font import Font
@@ -219,6 +220,24 @@ def itemise(font: Font, text: str, levels: Sequence[int] | None, base: int = 0
         for index in range(len(text) - 1):
             if text[index + 1] == _VS16 and resolved[index] is not _INHERIT:
                 resolved[index] = font.colour_owner(text[index]) or resolved[index]
+    # The runs depend only on which font owns each character (and on the characters that
+    # inherit one) and on the levels: a readout whose digits change is one cache entry.
+    key = (tuple([owner if owner is not _INHERIT else char
+                  for owner, char in zip(resolved, text, strict=True)]),
+           None if levels is None else tuple(levels), base, id(font))
+    runs = _ITEMS.get(key)
+    if runs is None:
+        runs = _itemise_owners(font, text, resolved, levels, base)
+        _ITEMS.put(key, runs)
+    return runs
+
+
+_ITEMS: LRUCache[tuple[Any, ...], list[tuple[int, int, int, Font | None]]] = LRUCache(512)
+
+
+def _itemise_owners(font: Font, text: str, resolved: list[Any], levels: Sequence[int] | None,
+                    base: int) -> list[tuple[int, int, int, Font | None]]:
+    """The runs of `text` whose characters `resolved` says which font owns."""
     # Whole groups of one owner and one level at a time: a line of three scripts is a
     # handful of steps, not one per character.
     count = len(text)
