@@ -15,8 +15,6 @@ if TYPE_CHECKING:
     from guikit.theme import Color, Theme
 
 
-
-
 class Label(Component):
     """Text drawn at its position; not selectable.
 

@@ -71,13 +71,19 @@ def paragraph_levels(text: str, direction: str = "auto") -> tuple[int, Sequence[
         return 0, None
     # Levels depend on the characters' bidi classes (and on which brackets pair), not on
     # which letters or digits they are: a readout whose digits change is one cache entry.
-    return _levels("".join([_stand_in(char) for char in text]), direction)
+    unseen = set(text).difference(_STAND_IN_CACHE)
+    if unseen and len(_STAND_IN_CACHE) < 65536:
+        for char in unseen:
+            _STAND_IN_TABLE[ord(char)] = _stand_in(char)
+    # Characters never seen stand in as themselves: the same class, just no shared entry.
+    return _levels(text.translate(_STAND_IN_TABLE), direction)
 
 
 _STAND_INS = {"L": "a", "R": "\u05d0", "AL": "\u0627", "EN": "1", "AN": "\u0660", "ES": "+",
               "ET": "$", "CS": ",", "NSM": "\u0300", "BN": "\u200b", "B": "\u2029", "S": "\t",
               "WS": " "}
 _STAND_IN_CACHE: dict[str, str] = {}
+_STAND_IN_TABLE: dict[int, str] = {}
 
 
 def _stand_in(char: str) -> str:
