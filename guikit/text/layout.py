@@ -854,7 +854,7 @@ def _place_piece(piece: Piece, line: Line) -> list[GlyphPlacement]:
     baseline = line.baseline + 0.5
     floor = math.floor
     box = replacement_box(size)
-    box_info = (box.left, box.top, *box.pixels.shape[::-1], False)
+    box_info = (box.left, box.top, box.pixels.shape[1], box.pixels.shape[0], False)
     for gid, pen, dx, dy in zip(piece.ids, piece.pens, piece.x_offsets, piece.y_offsets,
                                 strict=True):
         if font is None or gid == 0:

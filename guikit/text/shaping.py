@@ -207,7 +207,7 @@ def itemise(font: Font, text: str, levels: Sequence[int] | None, base: int = 0
     if font.draws_alone(text):
         if levels is None:
             return [(0, len(text), base, font)]
-        runs = []
+        runs: list[tuple[int, int, int, Font | None]] = []
         start = 0
         for level, group in itertools.groupby(levels):
             end = start + sum(1 for _ in group)
@@ -225,11 +225,11 @@ def itemise(font: Font, text: str, levels: Sequence[int] | None, base: int = 0
     key = (tuple([owner if owner is not _INHERIT else char
                   for owner, char in zip(resolved, text, strict=True)]),
            None if levels is None else tuple(levels), base, id(font))
-    runs = _ITEMS.get(key)
-    if runs is None:
-        runs = _itemise_owners(font, text, resolved, levels, base)
-        _ITEMS.put(key, runs)
-    return runs
+    found = _ITEMS.get(key)
+    if found is None:
+        found = _itemise_owners(font, text, resolved, levels, base)
+        _ITEMS.put(key, found)
+    return found
 
 
 _ITEMS: LRUCache[tuple[Any, ...], list[tuple[int, int, int, Font | None]]] = LRUCache(512)
