@@ -48,12 +48,7 @@ def test_shaping_gives_harfbuzzs_glyphs_and_advances(script: str) -> None:
     shaped = font.shape(text, 24)
     ours = [(glyph.glyph_id, round(glyph.advance * 64)) for glyph in shaped.glyphs]
     theirs = harfbuzz(name, text, 24)
-    if shaped.direction == "rtl":
-        # One right-to-left paragraph: HarfBuzz's visual order, run by run (the spaces
-        # between words are separate bidi runs of the same level).
-        assert sorted(ours) == sorted(theirs) and len(ours) == len(theirs)
-    else:
-        assert ours == theirs
+    assert ours == theirs  # the same glyphs, advances and (visual) order
     assert all(glyph.font is font for glyph in shaped.glyphs), "no fallback was needed"
     assert shaped.width == pytest.approx(sum(advance for _gid, advance in theirs) / 64)
 
