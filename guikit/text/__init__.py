@@ -4,7 +4,8 @@
   the packaged fonts and their fallback order.
 * `guikit.text.shaping`: HarfBuzz runs, `ShapedText`, the shaping counters.
 * `guikit.text.bidi`: the Unicode bidirectional algorithm for a paragraph.
-* `guikit.text.layout`: the one layout engine every text widget uses.
+* `guikit.text.layout`: the one layout engine every text widget uses (its `layout`
+  and `layout_text` stay in that module, so `guikit.text.layout` is the module).
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ from guikit.text.font import (
     replacement_box,
     system_fallbacks,
 )
-from guikit.text.layout import InlineBox, Line, Piece, TextBlock, TextStyle, layout, layout_text
+from guikit.text.layout import InlineBox, Line, Piece, TextBlock, TextStyle
 from guikit.text.shaping import ShapedGlyph, ShapedText
 
 __all__ = [
@@ -48,8 +49,6 @@ __all__ = [
     "TextStyle",
     "default_font",
     "glyph_bitmap",
-    "layout",
-    "layout_text",
     "packaged_fallbacks",
     "packaged_font",
     "replacement_box",
