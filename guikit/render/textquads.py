@@ -94,9 +94,11 @@ class TextQuads:
             return EMPTY, None
         if len(self._table) < len(self._rows):
             self._table = np.array(self._rows, np.float32).reshape(-1, QUAD_FLOATS)
-        quads = self._table[rows]
-        quads[:, X] += xs
-        quads[:, Y] += ys
+        # Lists made arrays explicitly first: numpy's indexing with a list takes a slow path.
+        count = len(rows)
+        quads = self._table.take(np.fromiter(rows, np.intp, count), axis=0)
+        quads[:, X] += np.fromiter(xs, np.float32, count)
+        quads[:, Y] += np.fromiter(ys, np.float32, count)
         colours = None
         if self._colour_rows and not self._colour_rows.isdisjoint(rows):
             colours = np.array([row in self._colour_rows for row in rows], bool)
