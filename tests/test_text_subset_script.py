@@ -1,4 +1,4 @@
-"""tools/subset_fonts.py, the script that makes the shipped CJK and emoji subsets."""
+"""assets/subset_fonts.py, the script that makes the shipped CJK and emoji subsets."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ FONTS = ROOT / "guikit" / "data" / "fonts"
 
 
 def _script():
-    path = ROOT / "tools" / "subset_fonts.py"
+    path = ROOT / "assets" / "subset_fonts.py"
     spec = importlib.util.spec_from_file_location("subset_fonts", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
@@ -31,7 +31,7 @@ def test_the_character_set_is_kana_jis_level_1_and_the_strings_file() -> None:
 def test_rerunning_the_script_makes_a_font_that_draws_the_strings(tmp_path: Path) -> None:
     script = _script()
     # The shipped subset is a valid source too; a few of the game's strings are kept
-    # (the whole set takes seconds: `python tools/subset_fonts.py` does that).
+    # (the whole set takes seconds: `python assets/subset_fonts.py` does that).
     strings = "スコア設定遊び方新記録日本語"
     out = script.make_cjk(FONTS / "NotoSansCJKjp-Subset.otf", 0, tmp_path / "again.otf",
                           {ord(char) for char in strings})

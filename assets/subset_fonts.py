@@ -3,8 +3,8 @@
 Run it again whenever the game needs characters the shipped subsets lack: add
 them (or whole strings) to ``guikit/data/fonts/cjk-strings.txt`` and run::
 
-    python tools/subset_fonts.py --cjk /path/to/NotoSansCJK-Regular.ttc
-    python tools/subset_fonts.py --emoji /path/to/OpenMoji-color-glyf_colr_0.ttf
+    python assets/subset_fonts.py --cjk /path/to/NotoSansCJK-Regular.ttc
+    python assets/subset_fonts.py --emoji /path/to/OpenMoji-color-glyf_colr_0.ttf
 
 Where the source fonts come from (neither is needed at run time):
 

@@ -1,7 +1,7 @@
 # ruff: noqa: RUF001 (the sample lines are other scripts on purpose)
 """Draw docs/images/text-*.png: shaping, bidi, fallback and a right-to-left field.
 
-Run:  python tools/text_screenshots.py   (software renderer; no window needed)
+Run:  python assets/text_screenshots.py   (software renderer; no window needed)
 """
 
 from __future__ import annotations
