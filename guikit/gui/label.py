@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 from guikit.gui.component import Component
 from guikit.gui.kit import checked_text_size
 from guikit.gui.properties import Observable
+from guikit.text.bidi import check_direction
 from guikit.theme import LabelStyle
 
 if TYPE_CHECKING:
@@ -28,6 +29,8 @@ class Label(Component[LabelStyle]):
             size is `text_size`.
         color: the text colour, or None for the theme's label colour.
         position: (x, y) relative to the parent.
+        direction: the text's base direction for the bidirectional algorithm: "auto"
+            (from its first strong character), "ltr" or "rtl".
     """
 
     family = "text"
@@ -39,11 +42,14 @@ class Label(Component[LabelStyle]):
                            doc="Text size in pixels, 1 to 1024 (ValueError otherwise).")
     color: Observable[Color | None] = Observable(
         None, doc="The text colour, or None for the theme's.")
+    direction = Observable("auto", convert=check_direction, layout=True,
+                           doc='The base direction: "auto", "ltr" or "rtl".')
     # The values behind the Observables, which the widget reads directly.
     _text: str
     _font: Font | None
     _text_size: int
     _color: Color | None
+    _direction: str
 
     def __init__(
         self,
@@ -53,10 +59,12 @@ class Label(Component[LabelStyle]):
         size: int = 16,
         color: Color | None = None,
         position: tuple[float, float] = (0.0, 0.0),
+        direction: str = "auto",
         min_size: tuple[float, float] | None = None,
         max_size: tuple[float, float] | None = None,
     ) -> None:
         super().__init__(position=position, min_size=min_size, max_size=max_size)
+        self.direction = direction
         self.text_size = size
         self.text = text
         self.font = font
@@ -74,7 +82,7 @@ class Label(Component[LabelStyle]):
     def measure(self, theme: Theme) -> tuple[float, float]:
         """The text's advance width and line boxes' height in the label's font."""
         font = self._font or self.style(theme).font
-        width, height = font.measure(self._text, self._text_size)
+        width, height = font.measure(self._text, self._text_size, self._direction)
         return float(width), float(height)
 
     @property
@@ -101,6 +109,7 @@ class Label(Component[LabelStyle]):
             font=self._font or style.font,
             size=self._text_size,
             color=self._color or style.color,
+            direction=self._direction,
         )
 
     def __repr__(self) -> str:

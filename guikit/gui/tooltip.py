@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from guikit.gui.component import Component
-from guikit.gui.kit import draw_box, real, split_lines
+from guikit.gui.kit import draw_box, real
 from guikit.gui.properties import Observable
 from guikit.input.events import (
     ControllerButtonPressed,
@@ -32,6 +32,7 @@ from guikit.input.events import (
     MouseMoved,
     MouseWheel,
 )
+from guikit.text.bidi import check_direction
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
@@ -75,27 +76,33 @@ class Tooltip(Component[TooltipStyle]):
     text = Observable("", convert=str, layout=True, doc="What the bubble says.")
     max_width = Observable(math.inf, convert=float, layout=True,
                            doc="The widest the bubble may be: longer text wraps at words.")
+    direction = Observable("auto", convert=check_direction, layout=True,
+                           doc='The base direction: "auto", "ltr" or "rtl".')
     # The values behind the Observables, which the widget reads directly.
     _text: str
     _max_width: float
+    _direction: str
 
     def __init__(self, text: str = "", *, min_size: tuple[float, float] | None = None,
                  max_size: tuple[float, float] | None = None) -> None:
         super().__init__(min_size=min_size, max_size=max_size)
         self.text = text
         self.max_width = math.inf
+        self.direction = "auto"
 
     @classmethod
     def example(cls) -> Tooltip:
         """A typical bubble."""
         return cls("Starts a new game")
     def shown_text(self, style: TooltipStyle) -> str:
-        """The text as drawn: wrapped at words to fit `max_width` less the padding."""
+        """The text as drawn: wrapped at words (guikit.text.layout's line breaking) to fit
+        `max_width` less the padding."""
         room = self._max_width - 2 * style.padding[0]
         if not math.isfinite(room):
             return self._text
-        return "\n".join(split_lines(self._text, max(1.0, room),
-                                     lambda line: style.font.measure(line, style.text_size)[0]))
+        block = style.font.block(self._text, style.text_size, width=max(1.0, room),
+                                 direction=self._direction)
+        return "\n".join(block.text[line.start:line.end].rstrip() for line in block.lines)
 
     @property
     def is_selectable(self) -> bool:
@@ -105,7 +112,8 @@ class Tooltip(Component[TooltipStyle]):
     def measure(self, theme: Theme) -> tuple[float, float]:
         """The text's size plus the padding."""
         style = theme.style_for(self, TooltipStyle)
-        width, height = style.font.measure(self.shown_text(style), style.text_size)
+        width, height = style.font.measure(self.shown_text(style), style.text_size,
+                                           self._direction)
         pad_x, pad_y = style.padding
         return float(width) + 2 * pad_x, float(height) + 2 * pad_y
 
@@ -118,8 +126,8 @@ class Tooltip(Component[TooltipStyle]):
                  border_width=style.border_width, radius=style.corner_radius)
         pad_x, pad_y = style.padding
         renderer.text(self.shown_text(style), (round(x + pad_x), round(y + pad_y)),
-                      font=style.font,
-                      size=style.text_size, color=style.text)
+                      font=style.font, size=style.text_size, color=style.text,
+                      direction=self._direction)
 
 
 def tooltip_of(widget: Component | None) -> tuple[Component, str] | None:
