@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import weakref
 from collections.abc import Iterator, Sequence
-from typing import TYPE_CHECKING, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from guikit.gui import navigation
 from guikit.gui.component import Component
@@ -125,8 +125,7 @@ class Container(Component[Style]):
     @property
     def root(self) -> Root:
         """The Root of this container's tree (the top's, made on first use)."""
-        top = self.top
-        assert isinstance(top, Container)  # the top of a container's tree is one
+        top = cast("Container", self.top)  # the top of a container's tree is one
         return top._tree_root()
 
     def _own_root(self) -> Root | None:
@@ -257,19 +256,22 @@ class Container(Component[Style]):
                 raise ValueError(f"cannot pack {component!r} into itself or its descendant")
             depth += 1
             ancestor = ancestor.parent
-        below = component._height if isinstance(component, Container) else 0
+        # The class flag, not isinstance: against these ABCs it is slow, and this runs for
+        # every row a ListView brings into view.
+        box = cast("Container", component) if component.is_container else None
+        below = 0 if box is None else box._height
         if depth + below > MAX_DEPTH:
             raise ValueError(f"packing {component!r} would nest the tree {depth + below} "
                              f"levels deep; the limit is MAX_DEPTH = {MAX_DEPTH}")
-        if isinstance(component, Container):
-            own = component._own_root()
-            if own is not None and isinstance(component._root_slot, weakref.ref):
+        if box is not None:
+            own = box._own_root()
+            if own is not None and isinstance(box._root_slot, weakref.ref):
                 raise ValueError(f"{component!r} is the content of {own!r}; set its "
                                  "content to None before packing it")
             if own is not None:
                 own.reset()  # its popups and input state belong to the tree it leaves
             # A packed subtree starts off the focus path; it enters it when selected.
-            component.clear_focus()
+            box.clear_focus()
             self._container_count += 1
         else:
             component._mark_selected(False)
@@ -316,13 +318,15 @@ class Container(Component[Style]):
         self._stale.discard(component)
         component._set_parent(None)
         component._set_hovered(False)
-        if isinstance(component, Container):
+        if component.is_container:
+            box = cast("Container", component)
             self._container_count -= 1
-            component.clear_focus()
-            component._select_first_from(0)
+            box.clear_focus()
+            box._select_first_from(0)
+            self._shrink_height(box._height + 1)
         else:
             component.deactivate()
-        self._shrink_height()
+            self._shrink_height(1)
         if was_selected and not self._select_first_from(index):
             self._notify_availability()
         self.invalidate()
@@ -337,13 +341,16 @@ class Container(Component[Style]):
             height += 1
             node = node.parent
 
-    def _shrink_height(self) -> None:
+    def _shrink_height(self, removed: int) -> None:
+        """A child `removed` levels tall left: the heights above may drop (only a child as
+        tall as its container's height can lower it, so most removals stop at once)."""
         node: Container | None = self
-        while node is not None:
-            height = max((child._height + 1 if isinstance(child, Container) else 1
+        while node is not None and removed >= node._height:
+            height = max((cast("Container", child)._height + 1 if child.is_container else 1
                           for child in node._children), default=0)
             if height == node._height:
                 return
+            removed = node._height + 1  # what this node gave its parent before
             node._height = height
             node = node.parent
 
@@ -375,11 +382,12 @@ class Container(Component[Style]):
     def focused(self) -> Component | None:
         """The focused widget under this container: the end of the selection path."""
         node: Component = self
-        while isinstance(node, Container):
-            index = node._selected_index
+        while node.is_container:  # a class flag: isinstance against ABCs is slow here
+            container = cast("Container", node)
+            index = container._selected_index
             if index is None:
                 return None
-            node = node._children[index]
+            node = container._children[index]
         return node
 
     def select(self, index: int | None = None) -> bool:  # type: ignore[override]  # by index
@@ -435,8 +443,8 @@ class Container(Component[Style]):
         parent._select_child(parent._index_of(self), None)
 
     def _release_child(self, child: Component) -> None:
-        if isinstance(child, Container):
-            child.clear_focus()
+        if child.is_container:
+            cast("Container", child).clear_focus()
         else:
             child._mark_selected(False)
 
@@ -458,12 +466,14 @@ class Container(Component[Style]):
             self._selected_index = index
             if current is not None:
                 self._release_child(current)
-            if isinstance(child, Container):
+            if child.is_container:
                 child._is_selected = True
             else:
                 child._mark_selected(True)
-        if isinstance(child, Container) and enter is not None and child._selected_index is None:
-            child._enter(enter)
+        if child.is_container and enter is not None:
+            box = cast("Container", child)
+            if box._selected_index is None:
+                box._enter(enter)
 
     def _descendant_focused(self, widget: Component) -> None:
         """Hook: `widget`, somewhere under this container, just took the focus."""
@@ -493,8 +503,8 @@ class Container(Component[Style]):
         container: Container = self
         for child in reversed(path):
             container._select_child(container._index_of(child), None)
-            if isinstance(child, Container):
-                container = child
+            if child.is_container:
+                container = cast("Container", child)
 
     def step_focus(self, step: int, *, wrap: bool) -> bool:
         """Select the next (step=1) or previous (-1) child that can take focus, entering
@@ -515,9 +525,9 @@ class Container(Component[Style]):
             index %= count
             if _can_take_focus(self._children[index]):
                 child = self._children[index]
-                if index == self._selected_index and isinstance(child, Container):
+                if index == self._selected_index and child.is_container:
                     # Wrapped round to the container holding the focus: start it over.
-                    child.clear_focus()
+                    cast("Container", child).clear_focus()
                     self._selected_index = None
                 self._select_child(index, step)
                 return True
@@ -546,8 +556,8 @@ class Container(Component[Style]):
                 self._select_child(index, 1)
             else:
                 self._notify_availability()
-        if isinstance(child, Container) and not (child._visible and child._enabled):
-            child.clear_focus()
+        if child.is_container and not (child._visible and child._enabled):
+            cast("Container", child).clear_focus()
 
     @property
     def wants_text_input(self) -> bool:
@@ -607,6 +617,33 @@ class Container(Component[Style]):
         """Advance the tree's time by `dt` seconds (`Root.update`: tooltips, animations)."""
         self.root.update(dt)
 
+    def focus_candidates(self) -> list[tuple[Component, tuple[float, float, float, float]]]:
+        """Every widget under this container that can take focus, depth-first in pack
+        order, with its window rectangle (x, y, width, height); hidden or disabled
+        containers are skipped with all they hold. `guikit.gui.focus` chooses among them."""
+        found: list[tuple[Component, tuple[float, float, float, float]]] = []
+        ox, oy = self.absolute_position
+        # An explicit stack of (children, next index, x, y): no recursion, since directional
+        # moves walk the tree on every key press and trees may nest MAX_DEPTH deep.
+        # Children typed Any: no cast() call per child in this loop.
+        stack: list[tuple[list[Any], int, float, float]] = [(self._children, 0, ox, oy)]
+        while stack:
+            children, index, ox, oy = stack.pop()
+            while index < len(children):
+                child = children[index]
+                index += 1
+                if not (child._visible and child._enabled):
+                    continue
+                cx, cy = child._position
+                if child.is_container:
+                    stack.append((children, index, ox, oy))
+                    stack.append((child._children, 0, ox + cx, oy + cy))
+                    break
+                if child.is_selectable:
+                    width, height = child._size
+                    found.append((child, (ox + cx, oy + cy, width, height)))
+        return found
+
     def hit(self, x: float, y: float) -> Component | None:
         """The deepest visible component under window pixel (x, y), or None."""
         ox, oy = self.absolute_position
@@ -614,13 +651,14 @@ class Container(Component[Style]):
 
     def _hit_local(self, x: float, y: float) -> Component | None:
         # Local rectangles only, topmost (last drawn) first: cheap for 1,000 buttons.
-        for index in range(len(self._children) - 1, -1, -1):
-            child = self._children[index]
+        children: list[Any] = self._children  # Any: no cast() call per child in this loop
+        for index in range(len(children) - 1, -1, -1):
+            child = children[index]
             if not child._visible:
                 continue
             left, top = child._position
             width, height = child._size
-            if isinstance(child, Container):
+            if child.is_container:
                 if not child._enabled:
                     continue
                 found = child._hit_local(x - left, y - top)
@@ -639,8 +677,8 @@ class Container(Component[Style]):
         positions right after building or changing a screen.
         """
         top = self.top
-        if isinstance(top, Container):
-            top._run_layout()
+        if top.is_container:
+            cast("Container", top)._run_layout()
 
     def _run_layout(self) -> None:
         """Lay out the tree this container is the root of, only what changed."""
@@ -666,10 +704,11 @@ class Container(Component[Style]):
             self.arrange()
         if self._container_count:
             for child in self._children:
-                if isinstance(child, Container) and (
-                        child._layout_dirty or child._subtree_dirty
-                        or child._arranged_for != child._size):
-                    child._layout_pass()
+                if not child.is_container:  # a class flag: isinstance against ABCs is slow
+                    continue
+                box = cast("Container", child)
+                if box._layout_dirty or box._subtree_dirty or box._arranged_for != box._size:
+                    box._layout_pass()
         self._layout_dirty = False
         self._subtree_dirty = False
 
@@ -759,10 +798,11 @@ class Container(Component[Style]):
         while stack:
             node = stack.pop()
             node._forget_measurements()
-            if isinstance(node, Container):
-                node._layout_dirty = True
-                node._subtree_dirty = True
-                stack.extend(node._children)
+            if node.is_container:
+                box = cast("Container", node)
+                box._layout_dirty = True
+                box._subtree_dirty = True
+                stack.extend(box._children)
 
     # -- drawing --------------------------------------------------------------------------
 
@@ -852,9 +892,9 @@ def _can_take_focus(component: Component) -> bool:
     stack = [component]
     while stack:
         node = stack.pop()
-        if isinstance(node, Container):
+        if node.is_container:
             if node._visible and node._enabled:
-                stack.extend(node._children)
+                stack.extend(cast("Container", node)._children)
         elif node.can_be_selected:
             return True
     return False
@@ -866,8 +906,8 @@ def _tell_removed(component: Component) -> None:
     while stack:
         node = stack.pop()
         node.on_removed()
-        if isinstance(node, Container):
-            stack.extend(node._children)
+        if node.is_container:
+            stack.extend(cast("Container", node)._children)
 
 
 def anchored_position(anchor: str, offset: tuple[float, float], size: tuple[float, float],

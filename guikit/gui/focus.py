@@ -13,10 +13,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 if TYPE_CHECKING:
     from guikit.gui.component import Component
+    from guikit.gui.container import Container
 
 Rect = tuple[float, float, float, float]
 
@@ -33,36 +34,12 @@ def focusable_leaves(root: Component) -> Iterator[tuple[Component, Rect]]:
             x, y = root.absolute_position
             yield root, (x, y, *root.size)
         return
-    yield from _depth_first(root, root.absolute_position)
-
-
-def _depth_first(node: Component, origin: tuple[float, float]) -> list[tuple[Component, Rect]]:
-    """Focusable widgets under `node` in pack order, depth first, with window rectangles."""
-
-    found: list[tuple[Component, Rect]] = []
-    # An explicit stack of (children, next index, x, y): no recursion, since directional
-    # moves walk the tree on every key press and trees may nest deeply.
-    stack = [(node.children, 0, origin[0], origin[1])]
-    while stack:
-        children, index, ox, oy = stack.pop()
-        while index < len(children):
-            child = children[index]
-            index += 1
-            if not (child.visible and child.enabled):
-                continue
-            cx, cy = child.position
-            if child.is_container:
-                stack.append((children, index, ox, oy))
-                stack.append((child.children, 0, ox + cx, oy + cy))
-                break
-            if child.is_selectable:
-                found.append((child, (ox + cx, oy + cy, *child.size)))
-    return found
+    yield from cast("Container", root).focus_candidates()
 
 
 def tab_target(root: Component, current: Component | None, step: int) -> Component | None:
     """The widget after (step=+1) or before (-1) `current` in tab order, wrapping."""
-    order = [leaf for leaf, _ in _depth_first(root, root.absolute_position)]
+    order = [leaf for leaf, _ in focusable_leaves(root)]
     if not order:
         return None
     if current is None or current not in order:
