@@ -26,11 +26,12 @@ if TYPE_CHECKING:
     from guikit.app import Application
     from guikit.gui import *  # noqa: F403 - every name of guikit.gui.__all__
     from guikit.input import KeyBindings
-    from guikit.states import State, StateStack
+    from guikit.states import Screen, State, StateStack
 
 __version__ = "0.1.0"
 
 _OWN_EXPORTS = {
+    "Screen": "guikit.states",
     "State": "guikit.states",
     "StateStack": "guikit.states",
     "KeyBindings": "guikit.input",
@@ -54,5 +55,5 @@ def __dir__() -> list[str]:
     return sorted({*globals(), *_LAZY_EXPORTS, *gui.__all__})
 
 
-__all__ = ["Application", "KeyBindings", "State", "StateStack", "__version__"]
+__all__ = ["Application", "KeyBindings", "Screen", "State", "StateStack", "__version__"]
 __all__ += gui.__all__

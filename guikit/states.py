@@ -18,6 +18,10 @@ on an empty stack logs a warning instead of undefined behaviour.
 Ownership: the stack owns its states; a state holds its stack only through a
 weak reference, so dropping the stack frees the states without the cycle
 collector.
+
+`Screen` is the State most screens are: a widget tree (its `root` container)
+laid out when the window changes size, drawn over a background in a theme of
+its own scaled to the window, with the Dialog it asks questions in.
 """
 
 from __future__ import annotations
@@ -27,9 +31,16 @@ import logging
 import weakref
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from guikit.events import Event
+
+if TYPE_CHECKING:
+    from guikit.gui.container import Container
+    from guikit.gui.dialog import Dialog
+    from guikit.gui.root import Root
+    from guikit.gui.tooltip import TooltipLayer
+    from guikit.theme import Theme
 
 logger = logging.getLogger(__name__)
 
@@ -326,4 +337,296 @@ class StateStack:
         self._states.clear()
 
 
-__all__ = ["State", "StateFactory", "StateId", "StateStack"]
+DEFAULT_WINDOW_SIZE = (1280, 720)
+"""The window a Screen lays out for until it knows the real one (the Application's default)."""
+
+
+class Screen(State):
+    """A State that shows a widget tree: a menu, a settings page, a pause screen.
+
+    Everything a screen repeats is done here once:
+
+    - **layout on resize only.** `layout_for(size)` (yours) sizes the widgets for a
+      window `size` pixels; the screen calls it when built, on each Resized, and when
+      its theme changes, then lays the tree out. Events and draws never lay out.
+    - **its own theme.** `theme` is `base_theme` scaled to the window with
+      `guikit.theme.Theme.scaled` (exact: each style field says whether it scales), by
+      `scale`: the window's height over `design_height`, within `min_scale` ..
+      `max_scale`. The tree is measured and drawn in it, and so are its popups. The
+      base is the one given, else the theme the screen is drawn with (the
+      Application's: `--theme`, a watched theme file): a new one is noticed on the
+      next draw and lays the screen out again.
+    - **drawing.** `draw` paints `draw_background` (the theme's background colour when
+      `opaque`; nothing otherwise, so the states below show), then the tree and its
+      popups, then `draw_overlay`; in the screen's theme, putting the renderer's own
+      back afterwards.
+    - **events.** `handle_event` gives every event to the tree (through a
+      TooltipLayer when `tooltips` is True) and stops it there (returns False), but a
+      Resized goes on to the states below too. `update(dt)` advances the tree's time.
+    - **a question.** `open_dialog(dialog)` opens a `guikit.gui.Dialog` over the tree
+      and keeps it as `dialog`; `dialog_open` says whether it still asks.
+
+    Build the widgets in `build()` (called once, from the constructor, before the
+    first layout), into `root`: a centred VBox unless `make_root` gives another.
+
+    Example::
+
+        class PauseScreen(Screen):
+            opaque = False
+            design_height = 720
+
+            def build(self) -> None:
+                self.title = self.root.pack(Label("Paused"))
+                self.resume = self.root.pack(Button("Resume", on_click=self.request_stack_pop))
+
+            def layout_for(self, size: tuple[int, int]) -> None:
+                self.title.text_size = self.px(64)
+                self.root.spacing = self.px(24)
+
+    Args:
+        stack: the stack the screen lives on (held weakly).
+        context: what the states share; `context.window_size` (the Application keeps
+            it) is the window laid out for first, else `DEFAULT_WINDOW_SIZE`.
+        theme: the base theme (None: the theme the screen is drawn with).
+
+    Attributes:
+        root: the top container of the screen's widgets.
+        gui: its `guikit.gui.Root` (focus, hover, popups, time).
+        dialog: the last Dialog opened with `open_dialog`, or None.
+        tooltips: the TooltipLayer events and drawing go through, or None.
+        layouts: how many times the screen has been laid out (`layout_for` calls).
+    """
+
+    opaque: ClassVar[bool] = True
+    design_height: ClassVar[float | None] = None
+    """The window height the screen is designed at (its sizes are in pixels at that
+    height); None: the theme is not scaled (`scale` is 1)."""
+    min_scale: ClassVar[float] = 0.5
+    """The least the theme shrinks (a tiny window keeps legible widgets)."""
+    max_scale: ClassVar[float] = 8.0
+    """The most it grows."""
+    scale_step: ClassVar[float] = 1 / 40
+    """`scale` is rounded to a multiple of this, so a window dragged through many sizes
+    builds a few scaled themes, not one per pixel."""
+    min_text_size: ClassVar[int] = 1
+    """No text of the scaled theme is smaller than this (pixels)."""
+    tooltips_enabled: ClassVar[bool] = False
+    """Make a TooltipLayer: hovering a widget with a `tooltip` explains it."""
+
+    def __init__(self, stack: StateStack, context: Any, *, theme: Theme | None = None) -> None:
+        from guikit.gui.root import Root
+
+        super().__init__(stack, context)
+        self._base_given = theme
+        self._base: Theme = theme if theme is not None else _drawing_theme(context)
+        self._theme: Theme = self._base
+        self._scale = 1.0
+        self.window_size: tuple[int, int] = _window_size(context)
+        self.root: Container = self.make_root()
+        self.gui: Root = Root(self.root, theme=self._base, window_size=self.window_size)
+        self.dialog: Dialog | None = None
+        self.tooltips: TooltipLayer | None = None
+        if self.tooltips_enabled:
+            from guikit.gui.tooltip import TooltipLayer
+
+            self.tooltips = TooltipLayer(self.root)
+        self.layouts = 0
+        self.build()
+        self.relayout()
+
+    # -- what subclasses give ------------------------------------------------------------------
+
+    def make_root(self) -> Container:
+        """The screen's top container: a VBox centred in the window, its children centred."""
+        from guikit.gui.layout import VBox
+
+        return VBox(anchor="center", align="center")
+
+    def build(self) -> None:
+        """Hook: make the screen's widgets (into `root`); called once, before the first
+        layout."""
+
+    def layout_for(self, size: tuple[int, int]) -> None:
+        """Hook: size the widgets for a window `size` (width, height) pixels.
+
+        Called when the screen is built, on each Resized, and when the theme changes
+        (`theme` and `scale` are already the new ones); the tree is laid out after it.
+        """
+
+    def draw_background(self, renderer: Any) -> None:
+        """Hook: what goes under the tree. An opaque screen fills the window with its
+        theme's background colour; a see-through one draws nothing."""
+        if self.opaque:
+            width, height = renderer.size
+            renderer.fill_rect((0, 0, width, height), self._theme.background)
+
+    def draw_overlay(self, renderer: Any) -> None:
+        """Hook: what goes over the tree and its popups (nothing by default)."""
+
+    # -- theme and scale -------------------------------------------------------------------
+
+    @property
+    def base_theme(self) -> Theme:
+        """The theme the screen scales: the one given, else the one it was last drawn
+        with. Setting one keeps it (None: follow the drawing theme again)."""
+        return self._base
+
+    @base_theme.setter
+    def base_theme(self, value: Theme | None) -> None:
+        self._base_given = value
+        if value is not None and value is not self._base:
+            self._base = value
+            self.relayout()
+
+    @property
+    def theme(self) -> Theme:
+        """The theme the tree is measured and drawn in: `base_theme` scaled by `scale`."""
+        return self._theme
+
+    @property
+    def scale(self) -> float:
+        """How much the theme is scaled for the window (1 without `design_height`)."""
+        return self._scale
+
+    def px(self, design_pixels: float) -> int:
+        """A length designed at `design_height`, for this window: scaled, at least 1."""
+        return max(1, round(design_pixels * self._scale))
+
+    def scale_for(self, size: tuple[int, int]) -> float:
+        """The theme's scale for a window `size` pixels (see `design_height`)."""
+        if not self.design_height:
+            return 1.0
+        factor = min(max(size[1] / self.design_height, self.min_scale), self.max_scale)
+        step = self.scale_step
+        # Rounded again: a multiple of 1/40 in floating point is 1.0250000000000001.
+        return round(round(factor / step) * step, 9) if step > 0 else factor
+
+    # -- layout ----------------------------------------------------------------------------
+
+    def relayout(self) -> None:
+        """Scale the theme for the window, call `layout_for`, and lay the tree out.
+
+        The screen does this itself when needed; call it after changing what
+        `layout_for` reads.
+        """
+        self._scale = self.scale_for(self.window_size)
+        self._theme = self._base.scaled(self._scale, min_text_size=self.min_text_size)
+        self.gui.window_size = self.window_size
+        self.gui.theme = self._theme
+        self.layouts += 1
+        self.layout_for(self.window_size)
+        self.gui.layout()
+
+    def _resized(self, width: int, height: int) -> None:
+        size = (max(1, int(width)), max(1, int(height)))
+        if size != self.window_size:
+            self.window_size = size
+            self.relayout()
+
+    # -- the dialog ------------------------------------------------------------------------
+
+    def open_dialog(self, dialog: Dialog, *, focus: str | None = None) -> Dialog:
+        """Open `dialog` over the screen's tree and keep it as `dialog`.
+
+        Args:
+            dialog: a closed Dialog (its `on_choice` says what the answer does).
+            focus: the label of the button to focus first (for instance the harmless
+                answer of a question whose first button loses something); None: the
+                dialog's first button.
+
+        Returns:
+            The dialog.
+
+        Raises:
+            ValueError: when a dialog opened here is still open, or `focus` is not one of
+                the dialog's buttons.
+        """
+        if self.dialog_open:
+            raise ValueError(f"{self.dialog!r} is still open; close it (close_dialog) first")
+        if focus is not None and focus not in dialog.labels:
+            raise ValueError(f"focus {focus!r} is not one of the buttons {list(dialog.labels)!r}")
+        dialog.open(over=self.root)
+        self.dialog = dialog
+        if focus is not None:
+            dialog.buttons[dialog.labels.index(focus)].grab_focus()
+        return dialog
+
+    @property
+    def dialog_open(self) -> bool:
+        """Whether the dialog opened with `open_dialog` is still asking."""
+        return self.dialog is not None and self.dialog.is_open
+
+    def close_dialog(self) -> None:
+        """Close the open dialog without an answer (nothing when none is open)."""
+        if self.dialog is not None:
+            self.dialog.close()
+
+    # -- the state -------------------------------------------------------------------------
+
+    def handle_event(self, event: Event) -> bool:
+        """A Resized lays the screen out (and goes on to the states below); every event
+        goes to the tree (through `tooltips`, when there are), and no other reaches the
+        states below."""
+        from guikit.events import Resized
+
+        resized = isinstance(event, Resized)
+        if resized:
+            self._resized(event.width, event.height)  # type: ignore[union-attr]
+        self.route(event)
+        return resized
+
+    def route(self, event: Event) -> bool:
+        """Give `event` to the tree (through `tooltips` when there are); True when consumed."""
+        if self.tooltips is not None:
+            return self.tooltips.handle_event(event)
+        return self.gui.handle_event(event)
+
+    def update(self, dt: float) -> bool:
+        """Advance the tree's time (tooltips, and whatever asked for time)."""
+        self.gui.update(dt)
+        return True
+
+    def on_activate(self) -> None:
+        """Back on top: lay out again if the window changed while a state above kept the
+        Resized to itself."""
+        size = getattr(self.context, "window_size", None)
+        if size:
+            self._resized(*size)
+
+    def draw(self, renderer: Any) -> None:
+        """The background, the tree and its popups, and the overlay, in `theme`."""
+        if self._base_given is None and renderer.theme is not self._base \
+                and renderer.theme is not self._theme:
+            self._base = renderer.theme
+            self.relayout()
+        drawing = renderer.theme
+        renderer.theme = self._theme
+        try:
+            self.draw_background(renderer)
+            if self.tooltips is not None:
+                self.tooltips.draw(renderer)
+            else:
+                self.root.draw(renderer)
+            self.draw_overlay(renderer)
+        finally:
+            renderer.theme = drawing
+
+
+def _window_size(context: Any) -> tuple[int, int]:
+    size = getattr(context, "window_size", None) or DEFAULT_WINDOW_SIZE
+    return max(1, int(size[0])), max(1, int(size[1]))
+
+
+def _drawing_theme(context: Any) -> Theme:
+    """The theme the Application draws with (``context.app.renderer.theme``), else the
+    default one."""
+    renderer = getattr(getattr(context, "app", None), "renderer", None)
+    theme = getattr(renderer, "theme", None)
+    if theme is None:
+        from guikit.theme import Theme
+
+        theme = Theme.default()
+    return theme
+
+
+__all__ = ["DEFAULT_WINDOW_SIZE", "Screen", "State", "StateFactory", "StateId", "StateStack"]

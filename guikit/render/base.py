@@ -24,6 +24,7 @@ in [0, 1] (see guikit.theme.Color); images are guikit.resources.Image.
 
 from __future__ import annotations
 
+import weakref
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from types import TracebackType
@@ -87,22 +88,27 @@ class Renderer(ABC):
     def __init__(self, theme: Theme | None = None) -> None:
         self._theme = theme if theme is not None else Theme.default()
         # Containers compare this object by identity: a new one means every cached
-        # drawing is stale (the theme changed), one check per container per frame.
-        self._cache_key = object()
+        # drawing is stale, one check per container per frame. There is one per theme:
+        # a drawing recorded in a theme stays good while that theme is drawn with again,
+        # so a screen drawn in its own theme (guikit.states.Screen) between frames in
+        # another re-records nothing.
+        self._theme_keys: weakref.WeakKeyDictionary[Theme, object] = \
+            weakref.WeakKeyDictionary()
+        self._cache_key = self._theme_keys.setdefault(self._theme, object())
         self._recordings: list[CommandList] = []
 
     # -- theme and cache ------------------------------------------------------------------
 
     @property
     def theme(self) -> Theme:
-        """The theme widgets use; setting another one redraws every container."""
+        """The theme widgets use; setting one not drawn with before redraws every container."""
         return self._theme
 
     @theme.setter
     def theme(self, theme: Theme) -> None:
         if theme is not self._theme:
             self._theme = theme
-            self.invalidate_caches()
+            self._cache_key = self._theme_keys.setdefault(theme, object())
 
     @property
     def cache_key(self) -> object:
@@ -110,8 +116,9 @@ class Renderer(ABC):
         return self._cache_key
 
     def invalidate_caches(self) -> None:
-        """Make every container re-record its children on its next draw."""
-        self._cache_key = object()
+        """Make every container re-record its children on its next draw (in any theme)."""
+        self._theme_keys.clear()
+        self._cache_key = self._theme_keys.setdefault(self._theme, object())
 
     @property
     @abstractmethod
