@@ -32,9 +32,7 @@ def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNam
     from guikit.resources import FontHolder, TextureHolder
     from guikit.text.font import default_font
 
-    from ._layout import states_module
-
-    actions = states_module("actions")
+    from .game import actions, settings_apply
 
     path = actions.bindings_path(config_dir)
     fonts = FontHolder()
@@ -46,7 +44,7 @@ def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNam
         fonts=fonts,
         textures=TextureHolder(),
     )
-    states_module("settings_apply").load_into(context, config_dir)
+    settings_apply.load_into(context, config_dir)
     return context
 
 
@@ -84,6 +82,7 @@ def build_app(
     from guikit.app import Application
 
     from ._layout import states_module
+    from .game import settings_apply
 
     states = states_module()
 
@@ -95,7 +94,7 @@ def build_app(
     wanted_vsync = on_screen if vsync is None else vsync
     app = Application(WINDOW_TITLE, size, headless=headless,
                       vsync=wanted_vsync and prefs.vsync, context=context)
-    states_module("settings_apply").apply_at_start(app)
+    settings_apply.apply_at_start(app)
     # Offscreen nobody watches the clock: one update per frame makes runs repeatable.
     app.fixed_step_per_frame = app.window.headless
     states.register_states(app.stack)

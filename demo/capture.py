@@ -166,15 +166,15 @@ def capture_hud(path: Path, size: tuple[int, int], mode: str) -> None:
     from guikit.render.gl import GLRenderer
 
     from ._layout import states_module
+    from .game.actions import Action
+    from .game.game_scene import GameScene
 
-    action = states_module("actions").Action
     make_camera = states_module("game").make_camera
-    scene_type = states_module("game_scene").GameScene
 
-    scene = scene_type()
+    scene = GameScene()
     scene.set_mode(mode)
-    scene.handle_action(action.TOGGLE_PANEL)
-    scene.handle_action(action.DEBUG_VIEW)  # the ambient map in the corner
+    scene.handle_action(Action.TOGGLE_PANEL)
+    scene.handle_action(Action.DEBUG_VIEW)  # the ambient map in the corner
     camera = make_camera()
     width, height = size
     with GLRenderer() as ui:

@@ -17,10 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._layout import states_module
-
-SOUND_DIR = states_module("sound").SOUND_DIR
-"""Where the WAV files go: the states package's sounds/ folder, as the game reads them."""
+from .game.sound import SOUND_DIR  # where the game reads them
 
 RATE = 22050
 """Sample rate of every file (mono, 16-bit): plenty for these sounds, and small."""

@@ -4,7 +4,7 @@ With no display nobody can press keys, so `python -m demo` plays this instead:
 every screen is visited the way a player would (keyboard for the menus, held
 movement keys to fly the camera) and a screenshot of each is saved. The round
 is real: the camera flies to the nearest orb through the game's own movement,
-collision and pickup (`states.autopilot`), the clock runs out, a name goes
+collision and pickup (`demo.game.autopilot`), the clock runs out, a name goes
 into the high-score table and the table is shown. Only the round is shorter
 (`TOUR_ROUND_SECONDS`), so the tour takes seconds.
 """
@@ -149,7 +149,8 @@ class Tour:
 
     def play_round(self, ids: object) -> None:
         """Fly to the nearest orb and take it, pause and resume, then let the clock run out."""
-        autopilot = states_module("autopilot")
+        from .game import autopilot
+
         game = self.app.stack.top
         target = autopilot.nearest_orb(game)
         holds = autopilot.key_holds(game, target)

@@ -36,8 +36,10 @@ from guikit.events import (
 from guikit.input import KeyBindings
 
 from . import look, ui_scale
-from .actions import Action
 from .common import weak_callback
+from .logic import actions
+
+Action = actions.Action
 
 logger = logging.getLogger(__name__)
 

@@ -4,7 +4,7 @@ Held keys are tracked from KeyPressed / KeyReleased and checked every fixed
 step with `KeyBindings.is_held`, the book's real-time actions, so movement is
 smooth and independent of key repeat. A controller's left stick moves and its
 right stick looks; its triggers fly down and up. The camera is a sphere that
-slides along the scene's colliders (`states.collision`) and stays in the arena.
+slides along the scene's colliders (`demo.game.collision`) and stays in the arena.
 
 Escape (on key *pressed*, as in the book) or a controller's Start pushes
 "pause", and so does unplugging the controller mid-game; the pause state's
@@ -12,8 +12,8 @@ update returns False, which stops the clock. When the time runs out or every
 orb is taken, the round's result goes into ``context.last_result`` and the
 state gives way to "results".
 
-The scene is drawn by `states.game_scene.GameScene` (the SSAO scene, its
-tuning keys and the frame-time readout), the orbs by `states.orb_render`, the
+The scene is drawn by `demo.game.game_scene.GameScene` (the SSAO scene, its
+tuning keys and the frame-time readout), the orbs by `demo.game.orb_render`, the
 HUD by `states.hud`.
 """
 
@@ -41,13 +41,18 @@ from guikit.events import (
 )
 from guikit.scene.camera import FlyCamera
 
-from . import look, sound
-from .actions import Action
-from .collision import Arena, arena_for_scene
-from .game_scene import GameScene, shared_demo_scene
-from .game_settings import apply_to_game, remember, setting
+from . import look
 from .hud import GAMEPAD, KEYBOARD, GameHud, hint_texts
-from .objective import DEFAULT_SEED, ORB_RADIUS, ROUND_SECONDS, Round, RoundResult, place_orbs
+from .logic import actions, collision, game_scene, game_settings, objective, sound
+
+Action = actions.Action
+Arena, arena_for_scene = collision.Arena, collision.arena_for_scene
+GameScene, shared_demo_scene = game_scene.GameScene, game_scene.shared_demo_scene
+apply_to_game, remember = game_settings.apply_to_game, game_settings.remember
+setting = game_settings.setting
+DEFAULT_SEED, ORB_RADIUS = objective.DEFAULT_SEED, objective.ORB_RADIUS
+ROUND_SECONDS, Round, RoundResult = objective.ROUND_SECONDS, objective.Round, objective.RoundResult
+place_orbs = objective.place_orbs
 
 log = logging.getLogger(__name__)
 
@@ -103,7 +108,7 @@ class GameState(State):
         camera: the fly camera (`camera.position` is a numpy (3,) array).
         clock: game time in seconds; it stops while the game is paused.
         keys_down: the keys held now, as seen by this state.
-        round: the orbs, score and time left (`states.objective.Round`).
+        round: the orbs, score and time left (`demo.game.objective.Round`).
         arena: the colliders the camera slides along.
         last_device: "keyboard" or "gamepad", whichever was used last (for the hint).
     """
@@ -213,7 +218,7 @@ class GameState(State):
         return bool(setting(self.context, "mouse_capture", False))
 
     def _set_relative_mouse(self, enabled: bool) -> None:
-        from . import mouse_capture
+        from .logic import mouse_capture
 
         self._relative_mouse = mouse_capture.set_relative_mode(self.context, enabled)
 
@@ -242,7 +247,7 @@ class GameState(State):
         if self.captured_mouse and not self._relative_mouse:
             self._set_relative_mouse(True)
         if self._relative_mouse:
-            from . import mouse_capture
+            from .logic import mouse_capture
 
             self._turn(*mouse_capture.relative_motion())
         self._move(dt)
@@ -348,12 +353,12 @@ class GameState(State):
         The frame's size, not the last Resized's: a posted or stale Resized must not
         make the scene allocate targets for a window that does not exist.
         """
-        from .orb_render import OrbRenderer
+        from .logic import orb_render
 
         width, height = frame_size(renderer, self.context)
         self._view.draw(width, height, self.camera)
         if self._orbs is None:
-            self._orbs = OrbRenderer()
+            self._orbs = orb_render.OrbRenderer()
         orbs = [(self.round.orbs[i].position, self.round.orbs[i].hard)
                 for i in self.round.remaining]
         self._orbs.draw(orbs, self.camera, self._view.scene_renderer, (width, height),

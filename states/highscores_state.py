@@ -19,10 +19,12 @@ from guikit.events import Event
 from guikit.gui.component import Component
 from guikit.gui.list_view import ListViewStyle
 
-from . import look, sound
+from . import look
 from .common import weak_callback
-from .highscores import TABLE_SIZE, table_for
-from .objective import format_time
+from .logic import highscores, objective, sound
+
+TABLE_SIZE, table_for = highscores.TABLE_SIZE, highscores.table_for
+format_time = objective.format_time
 
 EMPTY_TEXT = "No scores yet: play a round!"
 LIST_SIZE = (620, 0)

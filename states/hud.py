@@ -25,8 +25,10 @@ from guikit.resources import Picture
 from guikit.theme import Theme
 
 from . import look
-from .actions import Action
-from .objective import Round, format_time
+from .logic import actions, objective
+
+Action = actions.Action
+Round, format_time = objective.Round, objective.format_time
 
 
 def _hud_panel_style() -> PanelStyle:

@@ -11,7 +11,8 @@ from typing import Any
 from guikit import Dialog, Spacer, State, StateStack
 from guikit.events import Event
 
-from . import look, sound, ui_scale
+from . import look, ui_scale
+from .logic import sound
 
 MENU_ITEMS = ("Play", "High Scores", "Settings", "Exit")
 QUIT_TITLE = "Quit the game?"

@@ -15,7 +15,10 @@ from typing import Any
 
 from guikit.gui.text_input import TextInput
 
-from .highscores import DEFAULT_NAME, NAME_LENGTH, clean_name
+from .logic import highscores
+
+DEFAULT_NAME, NAME_LENGTH = highscores.DEFAULT_NAME, highscores.NAME_LENGTH
+clean_name = highscores.clean_name
 
 FIELD_HEIGHT = 1.8
 """The field's height for its text size: one line with room above and below."""

@@ -1,6 +1,6 @@
 """The "results" state: the round's score and time; a name for a new high score; what next.
 
-It shows ``context.last_result`` (a `states.objective.RoundResult`, left there by
+It shows ``context.last_result`` (a `demo.game.objective.RoundResult`, left there by
 the Game state). A score that enters the top-10 table first asks for a name
 (typed into a `NameField`, a guikit TextInput: Return, a controller's A or
 Start saves it, Escape or B skips); then "Play again" starts a new round,
@@ -23,11 +23,14 @@ from guikit.events import (
     KeyReleased,
 )
 
-from . import look, sound
+from . import look
 from .common import weak_callback
-from .highscores import DEFAULT_NAME, save_for, table_for
+from .logic import highscores, objective, sound
 from .name_field import NameField
-from .objective import RoundResult, format_time
+
+DEFAULT_NAME = highscores.DEFAULT_NAME
+save_for, table_for = highscores.save_for, highscores.table_for
+RoundResult, format_time = objective.RoundResult, objective.format_time
 
 log = logging.getLogger(__name__)
 

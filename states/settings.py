@@ -2,7 +2,7 @@
 
 Controls is the rebinding list (`states.controls_page`); Graphics and Audio are
 rows of sliders, check boxes, selectors and a drop-down (`states.settings_pages`)
-whose every change applies at once and is saved (`states.settings_apply`).
+whose every change applies at once and is saved (`demo.game.settings_apply`).
 Q/E (the shoulder buttons on a gamepad) switch tabs, the arrows (D-pad) move
 and change, Return (A) chooses, Escape (B) goes back to where Settings was
 opened from: the Menu or the Pause screen. Each page scrolls when the window is
@@ -24,7 +24,6 @@ from guikit.events import (
 )
 
 from . import look, ui_scale
-from .actions import Action
 from .common import weak_callback
 from .controls_page import (
     CANCEL_BUTTON,
@@ -33,7 +32,10 @@ from .controls_page import (
     WAITING_TEXT,
     ControlsPage,
 )
+from .logic import actions
 from .settings_pages import AudioPage, GraphicsPage, weak_handler
+
+Action = actions.Action
 
 NOTICE_SECONDS = 4.0
 """How long a notice ("Move Left is now on D") stays up."""

@@ -13,8 +13,10 @@ from typing import Any
 
 from guikit import Checkbox, Component, Dropdown, HBox, Label, Selector, Slider, VBox
 
-from . import look, settings_apply, ui_scale
-from .preferences import AO_QUALITIES, RESOLUTIONS
+from . import look, ui_scale
+from .logic import preferences, settings_apply
+
+AO_QUALITIES, RESOLUTIONS = preferences.AO_QUALITIES, preferences.RESOLUTIONS
 
 MODE_NAMES = {"ssao": "SSAO", "crytek": "Crytek", "gtao": "GTAO", "baked": "Baked (vertex)",
               "aomap": "Baked (texture)", "off": "Off"}

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from states.autopilot import key_holds
+from demo.game.autopilot import key_holds
 
 
 def fly_to(drive, game, target) -> None:

@@ -88,7 +88,7 @@ def test_before_its_map_arrives_aomap_draws_no_ao(gl_context, target):
 
 
 def test_game_scene_bakes_the_atlas_in_the_background(gl_context, tmp_path, monkeypatch):
-    from states.game_scene import GameScene
+    from demo.game.game_scene import GameScene
 
     monkeypatch.setenv("GUIKIT_BAKE_CACHE", str(tmp_path / "bake"))
     game = GameScene(scene=floor_and_wall(), profile=False)

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from demo import build_app, build_context
+from demo.game.actions import Action
 from guikit.events import (
     Key,
     KeyPressed,
@@ -26,7 +27,6 @@ from guikit.events import (
 )
 from guikit.imageio import load_image
 from states import GAME, MENU, PAUSE, SETTINGS, TITLE
-from states.actions import Action
 from states.look import BACKGROUND_TOP
 from states.pause import OVERLAY_ALPHA
 
@@ -295,8 +295,8 @@ def _tour_stems(names):
 
 
 def test_the_tour_plays_a_real_round_and_saves_its_high_score(app, tmp_path):
+    from demo.game.highscores import HighScoreTable
     from demo.tour import TOUR_NAME, Tour
-    from states.highscores import HighScoreTable
 
     tour = Tour(app, tmp_path / "tour")
     shots = tour.play()

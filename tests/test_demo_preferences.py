@@ -7,7 +7,7 @@ import logging
 
 import pytest
 
-from states.preferences import FORMAT_VERSION, Preferences, preferences_path
+from demo.game.preferences import FORMAT_VERSION, Preferences, preferences_path
 
 
 def test_settings_round_trip_through_the_file(tmp_path):

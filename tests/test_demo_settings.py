@@ -13,12 +13,12 @@ import math
 import pytest
 
 from demo import build_app
+from demo.game.preferences import Preferences, preferences_path
 from guikit import Checkbox, Dropdown, Selector, Slider
 from guikit.events import ControllerButton, Key
 from guikit.imageio import load_image
 from guikit.testing import Driver
 from states import GAME, MENU, PAUSE, SETTINGS
-from states.preferences import Preferences, preferences_path
 from states.settings_pages import MODE_NAMES
 
 

@@ -7,12 +7,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from guikit import StateStack
-from guikit.events import Key, KeyPressed
-from guikit.input import KeyBindings
-from states import GAME, register_states
-from states.actions import DEFAULT_KEYS
-from states.collision import (
+from demo.game.actions import DEFAULT_KEYS
+from demo.game.collision import (
     CAMERA_RADIUS,
     Arena,
     BoxCollider,
@@ -20,7 +16,11 @@ from states.collision import (
     SphereCollider,
     arena_for_scene,
 )
-from states.game_scene import shared_demo_scene
+from demo.game.game_scene import shared_demo_scene
+from guikit import StateStack
+from guikit.events import Key, KeyPressed
+from guikit.input import KeyBindings
+from states import GAME, register_states
 
 
 def depth_inside(arena: Arena, p: np.ndarray, radius: float = CAMERA_RADIUS) -> float:

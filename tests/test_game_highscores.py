@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from states.highscores import (
+from demo.game.highscores import (
     DEFAULT_NAME,
     NAME_LENGTH,
     TABLE_SIZE,
@@ -169,11 +169,11 @@ def test_the_high_scores_screen_lists_every_row_and_scrolls_when_small(tmp_path,
                                                                        all_visible):
     from types import SimpleNamespace
 
+    from demo.game.actions import DEFAULT_KEYS
     from guikit import ListView, StateStack
     from guikit.events import Key, KeyPressed, KeyReleased
     from guikit.input import KeyBindings
     from states import HIGHSCORES, register_states
-    from states.actions import DEFAULT_KEYS
 
     context = SimpleNamespace(bindings=KeyBindings(DEFAULT_KEYS), window_size=size,
                               bindings_path=tmp_path / "keys.json")

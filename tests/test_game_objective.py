@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from states.collision import arena_for_scene
-from states.game_scene import shared_demo_scene
-from states.objective import (
+from demo.game.collision import arena_for_scene
+from demo.game.game_scene import shared_demo_scene
+from demo.game.objective import (
     EASY_POINTS,
     HARD_POINTS,
     ORB_RADIUS,

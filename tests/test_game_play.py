@@ -13,6 +13,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from demo import build_app
+from demo.game.actions import DEFAULT_KEYS, Action
+from demo.game.game_scene import GameScene, SharedBaker
+from demo.game.highscores import HighScoreTable
+from demo.game.objective import Round, place_orbs
 from guikit import StateStack
 from guikit.events import (
     ControllerAxis,
@@ -31,11 +35,7 @@ from guikit.scene.geometry import box, grid, scaling, translation
 from guikit.scene.scene import TILE, Scene, SceneObject
 from guikit.testing import Driver
 from states import GAME, HIGHSCORES, PAUSE, RESULTS, register_states
-from states.actions import DEFAULT_KEYS, Action
-from states.game_scene import GameScene, SharedBaker
-from states.highscores import HighScoreTable
 from states.hud import GameHud, covered_fraction, overlaps
-from states.objective import Round, place_orbs
 
 SMALL = (320, 180)
 
@@ -213,8 +213,8 @@ def test_the_left_stick_moves_and_the_right_stick_looks(context):
 
 
 def test_bound_buttons_move_and_act_and_a_stick_with_its_d_pad_is_not_double_speed(context):
+    from demo.game.actions import DEFAULT_BINDINGS
     from guikit.events import ControllerButtonReleased
-    from states.actions import DEFAULT_BINDINGS
 
     context.bindings = KeyBindings(DEFAULT_BINDINGS)
     stack, game = game_stack(context)
@@ -302,8 +302,8 @@ def test_the_hud_fits_any_window_and_leaves_the_middle_free(context, size):
 
 
 def _arena():
-    from states.collision import arena_for_scene
-    from states.game_scene import shared_demo_scene
+    from demo.game.collision import arena_for_scene
+    from demo.game.game_scene import shared_demo_scene
 
     return arena_for_scene(shared_demo_scene())
 
@@ -452,7 +452,7 @@ def test_random_input_on_the_game_screens_raises_nothing(tmp_path_factory, start
 def test_every_orb_of_the_default_round_can_be_flown_to_with_the_movement_keys(context):
     # Reachability through the real movement and collision, not just free space at
     # each orb: a greedy pilot holding keys clears the round well inside its time.
-    from states.autopilot import key_holds, nearest_orb
+    from demo.game.autopilot import key_holds, nearest_orb
 
     stack, game = game_stack(context)
     frames = 0
@@ -510,7 +510,7 @@ def test_a_virtual_controller_flies_the_camera_and_pauses_the_game(tmp_path):
 
 
 def test_the_players_settings_reach_the_game_and_changes_apply_on_resume(context):
-    from states.preferences import Preferences
+    from demo.game.preferences import Preferences
 
     context.preferences = Preferences(ao_mode="gtao", ao_quality="low", render_scale=0.5,
                                       fov=70.0, mouse_capture=True, show_frame_time=False,

@@ -7,6 +7,9 @@ from types import SimpleNamespace
 
 import pytest
 
+from demo.game.actions import DEFAULT_KEYS
+from demo.game.highscores import DEFAULT_NAME, HighScoreTable
+from demo.game.objective import RoundResult
 from guikit import StateStack, TextInput
 from guikit.events import (
     ControllerButton,
@@ -20,10 +23,7 @@ from guikit.events import TextInput as Typed
 from guikit.input import KeyBindings
 from guikit.testing import Driver
 from states import HIGHSCORES, RESULTS, register_states
-from states.actions import DEFAULT_KEYS
-from states.highscores import DEFAULT_NAME, HighScoreTable
 from states.name_field import NameField
-from states.objective import RoundResult
 
 DT = 1 / 60
 

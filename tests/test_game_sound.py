@@ -11,8 +11,8 @@ import pytest
 
 import guikit.audio as audio_module
 from demo import make_sounds
+from demo.game import sound
 from guikit.audio import AudioPlayer, Volumes
-from states import sound
 
 
 def read_wav(path):
@@ -132,7 +132,7 @@ def test_an_offscreen_app_opens_no_audio_device_unless_a_driver_is_named(monkeyp
     window = type("Window", (), {"headless": True})()
     closed = []
     app = type("App", (), {"window": window, "on_close": lambda self, f: closed.append(f)})()
-    with caplog.at_level(logging.INFO, logger="states.sound"):
+    with caplog.at_level(logging.INFO, logger="demo.game.sound"):
         for _ in range(2):
             context = type("Context", (), {"app": app})()
             assert not sound.play(context, "pickup")
@@ -141,7 +141,7 @@ def test_an_offscreen_app_opens_no_audio_device_unless_a_driver_is_named(monkeyp
 
 
 def test_volumes_come_from_the_settings_and_follow_them():
-    from states.preferences import Preferences
+    from demo.game.preferences import Preferences
 
     context = type("Context", (), {})()
     context.preferences = Preferences(master_volume=0.5, effects_volume=0.4, music_volume=0.2,

@@ -110,8 +110,8 @@ def test_the_baked_ao_mode_is_skipped_without_numba_with_one_log_line():
     code = BLOCK_NUMBA + textwrap.dedent("""\
         import logging
         logging.basicConfig(level=logging.WARNING, format="%(message)s")
-        from states.actions import Action
-        from states.game_scene import GameScene
+        from demo.game.actions import Action
+        from demo.game.game_scene import GameScene
         scene = GameScene()
         seen = []
         for _ in range(10):

@@ -19,11 +19,11 @@ from pathlib import Path
 
 import pytest
 
+from demo.game.highscores import TABLE_SIZE, HighScoreTable
+from demo.game.preferences import Preferences
 from guikit import savefile
 from guikit.events import Key
 from guikit.input import KeyBindings
-from states.highscores import TABLE_SIZE, HighScoreTable
-from states.preferences import Preferences
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = {**os.environ, "PYTHONPATH": str(ROOT)}
@@ -61,7 +61,7 @@ def finish(children: list[subprocess.Popen[str]]) -> list[int]:
 
 SCORES_SCRIPT = """
 import sys, time
-from states.highscores import HighScoreTable
+from demo.game.highscores import HighScoreTable
 path, parity, count, pause = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
 table = HighScoreTable.load(path)
 print("ready", flush=True)
@@ -98,7 +98,7 @@ def test_two_processes_saving_high_scores_at_once_lose_no_score(tmp_path):
 
 SETTINGS_SCRIPT = """
 import json, sys, time
-from states.preferences import Preferences
+from demo.game.preferences import Preferences
 path, name, other, count = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
 pause, values = float(sys.argv[5]), [float(v) for v in sys.argv[6:]]
 prefs = Preferences.load(path)
@@ -350,7 +350,7 @@ def test_a_save_waits_for_another_processs_lock_and_gives_up_with_a_warning(tmp_
         monkeypatch.setattr(savefile, "LOCK_TIMEOUT", 0.2)
         context = type("Context", (), {})()
         context.bindings_path = tmp_path / "keys.json"
-        from states.highscores import save_for, table_for
+        from demo.game.highscores import save_for, table_for
 
         table_for(context).add("Grace", 20)
         with caplog.at_level(logging.WARNING):
@@ -366,8 +366,8 @@ def test_a_save_waits_for_another_processs_lock_and_gives_up_with_a_warning(tmp_
 
 SAVE_FOREVER = """
 import sys
-from states.highscores import HighScoreTable
-from states.preferences import Preferences
+from demo.game.highscores import HighScoreTable
+from demo.game.preferences import Preferences
 scores, settings = sys.argv[1], sys.argv[2]
 table, prefs = HighScoreTable.load(scores), Preferences.load(settings)
 print("ready", flush=True)
@@ -410,7 +410,7 @@ def test_a_read_only_place_loads_the_defaults_and_a_save_only_warns(caplog):
     assert HighScoreTable.load(target).entries == []
     assert Preferences.load(Path("/sys/settings.json")) == Preferences()
     context = type("Context", (), {"bindings_path": Path("/sys/keys.json")})()
-    from states.highscores import save_for
+    from demo.game.highscores import save_for
 
     with caplog.at_level(logging.WARNING):
         assert not save_for(context)

@@ -67,8 +67,8 @@ def test_the_3d_passes_draw_at_the_render_scale_and_are_upscaled(gl_context):
 
 
 def test_the_hud_stays_crisp_at_native_resolution_while_the_3d_view_is_scaled(gl_context):
+    from demo.game.game_scene import GameScene
     from guikit.render.gl import GLRenderer
-    from states.game_scene import GameScene
 
     width, height = gl_context.size if hasattr(gl_context, "size") else (256, 256)
     game = GameScene(scene=column_scene(), profile=False)
@@ -93,8 +93,8 @@ def test_the_hud_stays_crisp_at_native_resolution_while_the_3d_view_is_scaled(gl
 
 @pytest.mark.parametrize("size", [(640, 0), (0, 480), (-5, 3), (200, -1)])
 def test_a_size_with_no_area_skips_frames_in_game_and_logs_once(gl_context, caplog, size):
+    from demo.game.game_scene import GameScene
     from guikit.scene import renderer as renderer_module
-    from states.game_scene import GameScene
 
     renderer_module._size_warnings.clear()
     game = GameScene(scene=column_scene(), profile=False)

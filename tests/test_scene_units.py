@@ -9,13 +9,13 @@ import sys
 import numpy as np
 import pytest
 
+from demo.game.actions import Action
+from demo.game.game_scene import DEBUG_CYCLE, GameScene
 from guikit.scene import FlyCamera
 from guikit.scene.geometry import Mesh, box, cylinder, grid, merge, sphere, translation
 from guikit.scene.params import MODES, SPECS, AOParams
 from guikit.scene.scene import LIGHTS, Scene, demo_scene, load_detail_mesh
 from guikit.scene.ssao import blur_weights, offset_vectors, random_vector_map, texture_matrix
-from states.actions import Action
-from states.game_scene import DEBUG_CYCLE, GameScene
 
 
 def clip(matrix: np.ndarray, point: tuple[float, float, float]) -> np.ndarray:
@@ -228,10 +228,10 @@ def test_a_missing_or_corrupt_centre_mesh_does_not_stop_the_scene(tmp_path, capl
 def test_dragging_the_mouse_turns_the_game_camera():
     from types import SimpleNamespace
 
+    from demo.game.actions import DEFAULT_KEYS
     from guikit import StateStack
     from guikit.events import MouseButtonPressed, MouseButtonReleased, MouseMoved
     from guikit.input import KeyBindings
-    from states.actions import DEFAULT_KEYS
     from states.game import GameState
 
     stack = StateStack(SimpleNamespace(bindings=KeyBindings(DEFAULT_KEYS)))
@@ -273,10 +273,10 @@ def test_non_finite_turns_and_moves_are_ignored_and_logged_once(bad, caplog):
 def test_mouse_moves_to_infinity_do_not_break_the_game_camera():
     from types import SimpleNamespace
 
+    from demo.game.actions import DEFAULT_KEYS
     from guikit import StateStack
     from guikit.events import MouseButtonPressed, MouseMoved
     from guikit.input import KeyBindings
-    from states.actions import DEFAULT_KEYS
     from states.game import GameState
 
     stack = StateStack(SimpleNamespace(bindings=KeyBindings(DEFAULT_KEYS)))

@@ -222,7 +222,7 @@ def test_shadows_follow_the_lights_and_the_map_is_redrawn_only_when_they_turn(gl
 
 def test_game_scene_bakes_in_the_background_and_then_shows_the_bake(gl_context, tmp_path,
                                                                      monkeypatch):
-    from states.game_scene import GameScene
+    from demo.game.game_scene import GameScene
 
     monkeypatch.setenv("GUIKIT_BAKE_CACHE", str(tmp_path / "bake"))
     game = GameScene(scene=floor_scene(wall()), profile=False)

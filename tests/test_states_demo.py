@@ -10,6 +10,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from demo.game.actions import DEFAULT_KEYS, Action, bindings_path, load_bindings
 from guikit import StateStack
 from guikit.events import (
     ControllerButton,
@@ -23,7 +24,6 @@ from guikit.events import (
 )
 from guikit.input import KeyBindings
 from states import GAME, HIGHSCORES, MENU, PAUSE, SETTINGS, STATE_IDS, TITLE, register_states
-from states.actions import DEFAULT_KEYS, Action, bindings_path, load_bindings
 from states.menu import MENU_ITEMS, QUIT_NO, QUIT_TITLE, QUIT_YES
 from states.settings import WAITING_TEXT
 from states.title import BLINK_SECONDS

@@ -6,11 +6,11 @@ from types import SimpleNamespace
 
 import pytest
 
+from demo.game.actions import DEFAULT_KEYS
 from guikit import StateStack
 from guikit.events import Key, KeyPressed, MouseMoved
 from guikit.input import KeyBindings
 from states import MENU, PAUSE, TITLE, register_states
-from states.actions import DEFAULT_KEYS
 from states.look import MAX_TEXT_SIZE, MIN_TEXT_SIZE
 
 

@@ -7,6 +7,7 @@ from types import SimpleNamespace
 
 import pytest
 
+from demo.game.actions import DEFAULT_BINDINGS, Action, load_bindings
 from guikit import StateStack
 from guikit.events import (
     ControllerButton,
@@ -18,7 +19,6 @@ from guikit.events import (
 )
 from guikit.input import KeyBindings
 from states import MENU, SETTINGS, register_states
-from states.actions import DEFAULT_BINDINGS, Action, load_bindings
 from states.settings import WAITING_BUTTON_TEXT, WAITING_TEXT
 
 Y, B, START = ControllerButton.Y, ControllerButton.B, ControllerButton.START

@@ -15,8 +15,10 @@ import numpy as np
 
 from guikit.events import Key
 
+from .._layout import states_module
 from .actions import Action
-from .game import MOVE_SPEED
+
+MOVE_SPEED = states_module("game").MOVE_SPEED
 
 STEP_SECONDS = 1.0 / 60.0
 """The Application's fixed step: one key-held frame moves the camera this long."""
@@ -26,7 +28,7 @@ def key_holds(game: object, target: Iterable[float]) -> list[tuple[Key, int]]:
     """(key, frames) holds that take `game`'s camera to `target` with the bound keys.
 
     Args:
-        game: a `states.game.GameState`.
+        game: the Game state (`states.game.GameState`).
         target: the point to reach, in scene units.
     """
     camera = game.camera

@@ -455,9 +455,9 @@ class GameScene:
 
 
 def _font(context: Any) -> Any:
-    from . import look
+    from .._layout import states_module
 
-    return look.font(context)
+    return states_module("look").font(context)
 
 
 __all__ = ["DEBUG_CYCLE", "HUD_REFRESH", "GameScene"]

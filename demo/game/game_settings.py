@@ -1,7 +1,7 @@
 """What the Game state takes from the player's settings, wherever they are kept.
 
 The Settings screen keeps the player's choices in ``context.preferences`` (a
-`states.preferences.Preferences`); a context without one (a test, a tool) may
+`demo.game.preferences.Preferences`); a context without one (a test, a tool) may
 carry the same names as plain attributes. `setting` reads either, and
 `apply_to_game` puts the graphics and mouse settings onto a running game: on
 its start and whenever it becomes the top state again (back from Pause, where

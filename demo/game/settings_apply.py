@@ -1,14 +1,14 @@
 """Where the Settings screen's values go: the window, the game and the sound.
 
-The `Preferences` (states.preferences) live in the context as
+The `Preferences` (demo.game.preferences) live in the context as
 ``context.preferences``; `change(context, name, value)` sets one, saves the file
 at once (atomically, beside the key bindings) and applies it:
 
 - vsync, fullscreen and resolution to the Application's window (``context.app``);
-- the volumes and mute to the context's audio player (`states.sound.apply_volumes`);
+- the volumes and mute to the context's audio player (`demo.game.sound.apply_volumes`);
 - AO mode and quality, render scale, field of view, mouse sensitivity,
   captured-mouse look and the frame-time readout are read by the Game state
-  from ``context.preferences`` (`states.game_settings`): when a game starts, and
+  from ``context.preferences`` (`demo.game.game_settings`): when a game starts, and
   when it is the top state again after Pause, where Settings may have changed them.
 """
 
