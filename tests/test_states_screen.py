@@ -267,3 +267,30 @@ def test_the_renderer_keeps_a_cache_key_per_theme():
     renderer.invalidate_caches()
     renderer.theme = light
     assert renderer.cache_key is not second, "invalidating reaches every theme's drawings"
+
+
+def test_the_worked_example_in_docs_states_md_runs():
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "states.md").read_text("utf-8")
+    start = text.index("## A screen")
+    (example,) = re.findall(r"```python\n(.*?)```", text[start:text.index("\n## ", start + 1)],
+                            re.S)
+    names: dict[str, object] = {}
+    exec(compile(example, "docs/states.md", "exec"), names)
+    stack = StateStack(SimpleNamespace(window_size=(1280, 1440)))
+    stack.register("pause", names["PauseScreen"])
+    stack.register("menu", Menu)
+    stack.push("pause")
+    stack.apply_pending_changes()
+    pause = stack.top
+    assert pause.title.text_size == 128 and pause.scale == 2.0
+    pause.leave.grab_focus()
+    tap(stack, Key.RETURN)
+    assert pause.dialog_open and pause.dialog.buttons[1].is_selected
+    tap(stack, Key.LEFT)
+    tap(stack, Key.RETURN)
+    assert [type(state).__name__ for state in stack.states] == ["Menu"]
+    pixels = draw(stack, SoftwareRenderer(), (1280, 1440))
+    assert pixels.shape == (1440, 1280, 4)
