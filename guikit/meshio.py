@@ -18,11 +18,17 @@ raises ValueError naming the file.
 
 from __future__ import annotations
 
+import codecs
 import math
 import os
+import stat
 import tempfile
+from array import array
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import BinaryIO
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -71,17 +77,29 @@ class Mesh:
 
 
 class _Reader:
-    """Parses one OBJ file line by line, keeping what the mesh needs."""
+    """Parses one OBJ file line by line into compact arrays (a few bytes per value).
+
+    Python tuples per vertex and corner took about 100 bytes a corner: a
+    10-million-triangle file (344 MB) ran out of 4 GB inside the reader.
+    """
 
     def __init__(self, path: str) -> None:
         self.path = path
-        self.positions: list[tuple[float, float, float]] = []
-        self.colors: list[tuple[float, float, float] | None] = []
-        self.normals: list[tuple[float, float, float]] = []
-        self.texcoords: list[tuple[float, float]] = []
-        # Per triangle corner: (line number, position index, normal index or
-        # -1, texcoord index or -1).
-        self.corners: list[tuple[int, int, int, int]] = []
+        self.positions = array("d")
+        self.colors = array("d")
+        self.colored = 0  # v lines with a colour
+        self.normals = array("d")
+        self.texcoords = array("d")
+        # Per triangle corner: position index, and normal / texcoord index or
+        # -1 (those two arrays are made when a face first gives one).
+        self.corner_position = array("i")
+        self.corner_normal: array | None = None
+        self.corner_texcoord: array | None = None
+        self.face_lines = array("i")  # per triangle
+
+    @property
+    def n_positions(self) -> int:
+        return len(self.positions) // 3
 
     def error(self, line_no: int, message: str) -> ValueError:
         return ValueError(f"{self.path}:{line_no}: {message}")
@@ -112,14 +130,15 @@ class _Reader:
         keyword, args = fields[0], fields[1:]
         if keyword == "v":
             values = self.floats(line_no, "v", args, (3, 4, 6, 7))
-            self.positions.append((values[0], values[1], values[2]))
-            self.colors.append(tuple(values[-3:]) if len(values) >= 6 else None)
+            self.positions.extend(values[:3])
+            if len(values) >= 6:
+                self.colors.extend(values[-3:])
+                self.colored += 1
         elif keyword == "vn":
-            x, y, z = self.floats(line_no, "vn", args, (3,))
-            self.normals.append((x, y, z))
+            self.normals.extend(self.floats(line_no, "vn", args, (3,)))
         elif keyword == "vt":
             values = self.floats(line_no, "vt", args, (1, 2, 3))
-            self.texcoords.append((values[0], values[1] if len(values) > 1 else 0.0))
+            self.texcoords.extend((values[0], values[1] if len(values) > 1 else 0.0))
         elif keyword == "f":
             self.face(line_no, args)
         # Anything else (o, g, s, usemtl, mtllib, l, ...) carries no triangles.
@@ -140,60 +159,99 @@ class _Reader:
     def face(self, line_no: int, args: list[str]) -> None:
         if len(args) < 3:
             raise self.error(line_no, f"face needs at least 3 vertices, got {len(args)}")
-        vertices = []
+        positions, normals, texcoords = [], [], []
+        n_positions = self.n_positions
         for token in args:
             parts = token.split("/")
             if len(parts) > 3 or parts[0] == "":
                 raise self.error(line_no, f"face vertex {token!r} is not v, v/vt, v//vn or "
                                           "v/vt/vn")
-            position = self.resolve(line_no, parts[0], "position", len(self.positions))
+            positions.append(self.resolve(line_no, parts[0], "position", n_positions))
             texcoord = -1
             if len(parts) >= 2 and parts[1] != "":
-                texcoord = self.resolve(line_no, parts[1], "texcoord", len(self.texcoords))
+                texcoord = self.resolve(line_no, parts[1], "texcoord", len(self.texcoords) // 2)
             normal = -1
             if len(parts) == 3 and parts[2] != "":
-                normal = self.resolve(line_no, parts[2], "normal", len(self.normals))
-            vertices.append((line_no, position, normal, texcoord))
-        for k in range(1, len(vertices) - 1):
-            self.corners += [vertices[0], vertices[k], vertices[k + 1]]
+                normal = self.resolve(line_no, parts[2], "normal", len(self.normals) // 3)
+            texcoords.append(texcoord)
+            normals.append(normal)
+        corners_before = len(self.corner_position)
+        self.corner_position.extend(_fan(positions))
+        self.face_lines.extend([line_no] * (len(args) - 2))
+        if any(k >= 0 for k in normals) and self.corner_normal is None:
+            self.corner_normal = array("i", [-1]) * corners_before
+        if self.corner_normal is not None:
+            self.corner_normal.extend(_fan(normals))
+        if any(k >= 0 for k in texcoords) and self.corner_texcoord is None:
+            self.corner_texcoord = array("i", [-1]) * corners_before
+        if self.corner_texcoord is not None:
+            self.corner_texcoord.extend(_fan(texcoords))
 
     def mesh(self) -> Mesh:
-        positions = np.array(self.positions, np.float32).reshape(-1, 3)
-        corners = np.array(self.corners, np.int64).reshape(-1, 4)
-        indices = corners[:, 1].reshape(-1, 3).astype(np.int32)
-        normals = _vertex_normals(positions, indices, np.array(self.normals, np.float64),
-                                  corners[:, 1], corners[:, 2])
+        positions = _as_array(self.positions, np.float64).astype(np.float32).reshape(-1, 3)
+        self.positions = array("d")
+        corner_position = _as_array(self.corner_position, np.int32)
+        indices = corner_position.reshape(-1, 3)
+        normals = _vertex_normals(
+            positions, indices, _as_array(self.normals, np.float64).reshape(-1, 3),
+            corner_position, None if self.corner_normal is None else
+            _as_array(self.corner_normal, np.int32))
         colors = None
-        if self.colors and all(c is not None for c in self.colors):
-            colors = np.array(self.colors, np.float32)
+        if self.colored and self.colored == len(positions):
+            colors = _as_array(self.colors, np.float64).astype(np.float32).reshape(-1, 3)
         uvs = None
-        corner_uv = corners[:, 3]
-        if (corner_uv >= 0).any():
-            table = np.vstack([np.array(self.texcoords, np.float32).reshape(-1, 2),
-                               np.full((1, 2), np.nan, np.float32)])
+        if self.corner_texcoord is not None:
+            table = np.vstack([_as_array(self.texcoords, np.float64).astype(np.float32)
+                               .reshape(-1, 2), np.full((1, 2), np.nan, np.float32)])
             # Index -1 picks the NaN row appended last: corners without vt.
-            uvs = table[corner_uv].reshape(-1, 3, 2)
-        face_lines = corners[0::3, 0].astype(np.int32)
-        return Mesh(positions, normals, indices, colors, uvs, face_lines)
+            uvs = table[_as_array(self.corner_texcoord, np.int32)].reshape(-1, 3, 2)
+        face_lines = _as_array(self.face_lines, np.int32).copy()
+        return Mesh(positions, normals, indices.copy(), colors, uvs, face_lines)
+
+
+def _fan(corners: list[int]) -> list[int]:
+    """A polygon's corners as the triangles of a fan around the first."""
+    if len(corners) == 3:
+        return corners
+    out = []
+    for k in range(1, len(corners) - 1):
+        out += (corners[0], corners[k], corners[k + 1])
+    return out
+
+
+def _as_array(values: array, dtype: type) -> NDArray:
+    """A compact array as numpy (no copy when it is not empty)."""
+    return np.frombuffer(values, dtype) if len(values) else np.zeros(0, dtype)
+
+
+# Triangles per batch of the face normals: bounds their float64 temporaries.
+_NORMAL_BATCH = 1 << 18
 
 
 def _vertex_normals(
     positions: NDArray, indices: NDArray, file_normals: NDArray, corner_position: NDArray,
-    corner_normal: NDArray,
+    corner_normal: NDArray | None,
 ) -> NDArray[np.float32]:
     n_vertices = len(positions)
     summed = np.zeros((n_vertices, 3))
-    given = corner_normal >= 0
-    if given.any():
-        np.add.at(summed, corner_position[given], file_normals[corner_normal[given]])
+    if corner_normal is not None:
+        given = corner_normal >= 0
+        for axis in range(3):
+            summed[:, axis] = np.bincount(corner_position[given],
+                                          file_normals[corner_normal[given], axis],
+                                          minlength=n_vertices)
     has_file_normal = np.linalg.norm(summed, axis=1) > 0
     if len(indices) and not has_file_normal.all():
-        p = positions.astype(np.float64)[indices]
-        # Unnormalised cross products weight each face by its area.
-        face = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
         from_faces = np.zeros((n_vertices, 3))
-        for k in range(3):
-            np.add.at(from_faces, indices[:, k], face)
+        for first in range(0, len(indices), _NORMAL_BATCH):
+            tris = indices[first:first + _NORMAL_BATCH]
+            p0, p1, p2 = (positions[tris[:, k]].astype(np.float64) for k in range(3))
+            # Unnormalised cross products weight each face by its area.
+            face = np.cross(p1 - p0, p2 - p0)
+            for k in range(3):
+                for axis in range(3):
+                    from_faces[:, axis] += np.bincount(tris[:, k], face[:, axis],
+                                                       minlength=n_vertices)
         summed[~has_file_normal] = from_faces[~has_file_normal]
     length = np.linalg.norm(summed, axis=1, keepdims=True)
     return np.divide(summed, length, out=np.zeros_like(summed), where=length > 0).astype(
@@ -201,25 +259,48 @@ def _vertex_normals(
     )
 
 
-def _obj_text(path: str | os.PathLike[str]) -> str:
-    """The file's text, or ValueError naming it when it is not UTF-8 (or ASCII) text."""
-    data = Path(path).read_bytes()
+# Bytes read at a time when checking that a file is UTF-8 text.
+_CHUNK = 1 << 20
+
+
+def _check_text(path: str | os.PathLike[str]) -> None:
+    """Raise ValueError naming the file when it is not UTF-8 (or ASCII) text.
+
+    Read a chunk at a time, so a large file is not held in memory twice.
+    """
     name = os.fspath(path)
-    if data[:2] in (b"\xff\xfe", b"\xfe\xff"):
-        raise ValueError(f"{name}: is UTF-16 text; an OBJ file must be ASCII or UTF-8")
-    if b"\x00" in data:
-        raise ValueError(f"{name}: is a binary file (it holds NUL bytes), not an OBJ text file")
-    try:
-        # utf-8-sig drops a byte order mark, which some editors write.
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        line_no = data[: exc.start].count(b"\n") + 1
-        raise ValueError(f"{name}:{line_no}: is not UTF-8 text (byte 0x{data[exc.start]:02x}); "
-                         "an OBJ file must be ASCII or UTF-8") from None
+    decoder = codecs.getincrementaldecoder("utf-8")()
+    offset = 0
+    lines_before = 0
+    with open(path, "rb") as handle:
+        while True:
+            chunk = handle.read(_CHUNK)
+            if offset == 0 and chunk[:2] in (b"\xff\xfe", b"\xfe\xff"):
+                raise ValueError(f"{name}: is UTF-16 text; an OBJ file must be ASCII or UTF-8")
+            if b"\x00" in chunk:
+                raise ValueError(f"{name}: is a binary file (it holds NUL bytes), not an OBJ "
+                                 "text file")
+            try:
+                decoder.decode(chunk, final=not chunk)
+            except UnicodeDecodeError as exc:
+                # exc.start counts from the decoder's pending bytes, at most 3 before chunk.
+                pending = len(exc.object) - len(chunk)
+                at = exc.start - pending
+                line_no = lines_before + chunk[:max(at, 0)].count(b"\n") + 1
+                bad = exc.object[exc.start]
+                raise ValueError(f"{name}:{line_no}: is not UTF-8 text (byte 0x{bad:02x}); "
+                                 "an OBJ file must be ASCII or UTF-8") from None
+            if not chunk:
+                return
+            lines_before += chunk.count(b"\n")
+            offset += len(chunk)
 
 
 def load_obj(path: str | os.PathLike[str]) -> Mesh:
     """Read the triangle mesh in a Wavefront OBJ file.
+
+    The file is read line by line into compact arrays: reading takes about
+    three times the file's size in memory at its peak.
 
     Args:
         path: The .obj file.
@@ -233,9 +314,13 @@ def load_obj(path: str | os.PathLike[str]) -> Mesh:
         ValueError: a line is malformed: "<path>:<line>: <what is wrong>", or
             the file is not UTF-8 text: "<path>: <what it is>".
     """
+    _check_text(path)
     reader = _Reader(os.fspath(path))
-    for line_no, text in enumerate(_obj_text(path).split("\n"), start=1):
-        reader.line(line_no, text)
+    # utf-8-sig drops a byte order mark, which some editors write; newline="\n"
+    # keeps line numbers as "\n" counts them (a lone "\r" is not a line break).
+    with open(path, encoding="utf-8-sig", newline="\n") as handle:
+        for line_no, text in enumerate(handle, start=1):
+            reader.line(line_no, text)
     return reader.mesh()
 
 
@@ -306,12 +391,54 @@ def _uv_lines(faces: NDArray[np.int64], n_vertices: int, uvs: ArrayLike | None) 
 
 
 def _write_text_atomic(target: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=target.name + ".", suffix=".tmp",
-                               dir=target.parent if str(target.parent) else ".")
+    with atomic_output(target) as handle:
+        handle.write(text.encode("utf-8"))
+
+
+def file_mode_for(target: Path) -> int:
+    """The permission bits a file written at `target` should get.
+
+    A file that is replaced keeps its own mode; a new file gets what
+    ``open()`` would give it, 0o666 less the umask (mkstemp's temporary file
+    is 0o600, which left a bake's output unreadable to others).
+    """
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-        os.replace(tmp, target)
+        return stat.S_IMODE(os.stat(target).st_mode)
+    except OSError:
+        return 0o666 & ~_umask()
+
+
+def _umask() -> int:
+    # Linux shows it without changing it; elsewhere set and restore it.
+    try:
+        with open("/proc/self/status", encoding="ascii") as handle:
+            for line in handle:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+@contextmanager
+def atomic_output(target: str | os.PathLike[str]) -> Iterator[BinaryIO]:
+    """A binary file handle whose contents replace `target` at once when the block ends.
+
+    Written to a temporary file in the same folder, given `file_mode_for(target)`,
+    then renamed over the target; on an exception the temporary file is
+    removed and the target is left as it was.
+    """
+    path = Path(target)
+    mode = file_mode_for(path)
+    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp",
+                               dir=path.parent if str(path.parent) else ".")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            yield handle
+        os.chmod(tmp, mode)
+        os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise

@@ -22,7 +22,6 @@ from guikit.bake import (
     shapes,
     texture_cache_key,
 )
-from guikit.bake import texture as texture_module
 from guikit.bake.octree import GATHER_REACH
 from guikit.bake.texture import TexelSamples, image_to_map, map_to_image, texture_rays
 
@@ -298,13 +297,6 @@ def test_bad_sizes_raise_value_errors_naming_the_size(size) -> None:
                                                       if size != 100_000 else "")
                        + repr(size).replace(".", r"\.")):
         bake_texture_ao(*FLOOR, size=size)
-
-
-def test_a_map_too_large_for_the_memory_left_is_refused(monkeypatch) -> None:
-    monkeypatch.setattr(texture_module, "_available_memory", lambda: 64 * 2**20)
-    with pytest.raises(ValueError, match=r"size 4096 needs 0\.5 GiB to bake, more than the "
-                                         r"0\.1 GiB of memory available"):
-        bake_texture_ao(*FLOOR, size=4096)
 
 
 def test_bad_rays_and_padding_are_refused_before_baking() -> None:

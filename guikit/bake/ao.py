@@ -25,6 +25,9 @@ BATCH_RAYS = 32 * BATCH_TRIANGLES
 # hold one point's rays (about 60 bytes each), and past this the Monte-Carlo
 # noise (0.5 / sqrt(rays) = 0.002) is far below what 8 bits can show.
 MAX_RAYS = 1 << 16
+# Seeds are 64-bit: the texture bake hashes (seed, texel) as unsigned 64-bit
+# integers, so both bakes take the same range.
+MAX_SEED = 2**64 - 1
 
 Progress = Callable[[int, int], None]
 
@@ -33,13 +36,31 @@ class BakeWarning(UserWarning):
     """Something in the mesh was skipped during a bake (e.g. zero-area triangles)."""
 
 
-def check_bake_parameters(rays: int, max_distance: float | None, weighting: str) -> float:
+def check_seed(seed: object) -> int:
+    """Return `seed` as an int, or raise ValueError naming it.
+
+    One rule for vertex and texture bakes: an integer from 0 to 2**64 - 1.
+
+    Raises:
+        ValueError: not an integer, negative, or past 64 bits.
+    """
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
+        raise ValueError(f"seed must be an integer from 0 to 2**64 - 1, got {seed!r}")
+    if not 0 <= int(seed) <= MAX_SEED:
+        raise ValueError(f"seed must be an integer from 0 to 2**64 - 1, got {int(seed)}")
+    return int(seed)
+
+
+def check_bake_parameters(rays: int, max_distance: float | None, weighting: str,
+                          seed: object = 0) -> float:
     """Validate bake parameters and return max_distance as a float (inf for None).
 
     Raises:
         ValueError: rays is not a positive integer or above MAX_RAYS,
-            max_distance is not a positive number, or weighting is unknown.
+            max_distance is not a positive number, weighting is unknown, or
+            seed is not an integer from 0 to 2**64 - 1 (see `check_seed`).
     """
+    check_seed(seed)
     if isinstance(rays, bool) or not isinstance(rays, (int, np.integer)) or rays < 1:
         raise ValueError(f"rays must be a positive integer, got {rays!r}")
     if rays > MAX_RAYS:
@@ -92,7 +113,7 @@ def bake_vertex_ao(
     Raises:
         ValueError: malformed mesh (naming the first bad element) or parameters.
     """
-    limit = check_bake_parameters(rays, max_distance, weighting)
+    limit = check_bake_parameters(rays, max_distance, weighting, seed)
     points, faces = check_mesh(positions, indices)
     access = np.ones(len(points), np.float32)
     if len(faces) == 0:

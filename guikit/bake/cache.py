@@ -13,7 +13,6 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
 import warnings
 from pathlib import Path
 
@@ -23,7 +22,13 @@ from numpy.typing import ArrayLike, NDArray
 from guikit.bake._validate import check_mesh
 from guikit.bake.ao import BakeWarning, Progress, bake_vertex_ao, check_bake_parameters
 from guikit.bake.sampling import Weighting
-from guikit.bake.texture import bake_texture_ao, check_texture_size, corner_uvs
+from guikit.bake.texture import (
+    bake_texture_ao,
+    check_occluders,
+    check_texture_size,
+    corner_uvs,
+)
+from guikit.meshio import atomic_output
 
 # Bump when the bake's output for the same inputs changes.
 CACHE_FORMAT = 2
@@ -55,7 +60,7 @@ def cache_key(
     Raises:
         ValueError: malformed mesh or parameters (as `bake_vertex_ao`).
     """
-    limit = check_bake_parameters(rays, max_distance, weighting)
+    limit = check_bake_parameters(rays, max_distance, weighting, seed)
     points, faces = check_mesh(positions, indices)
     digest = hashlib.sha256()
     params = {"format": CACHE_FORMAT, "rays": int(rays), "max_distance": repr(limit),
@@ -134,15 +139,16 @@ def texture_cache_key(
     Raises:
         ValueError: malformed mesh, UVs or parameters (as `bake_texture_ao`).
     """
-    limit = check_bake_parameters(rays, max_distance, weighting)
+    limit = check_bake_parameters(rays, max_distance, weighting, seed)
     size = check_texture_size(size)
     points, tris = check_mesh(vertices, faces)
     corners = corner_uvs(uvs, tris, len(points), name)
     arrays = [points, tris, corners]
     if normals is not None:
         arrays.append(np.asarray(normals, np.float64))
-    if occluders is not None:
-        arrays.extend(check_mesh(*occluders))
+    checked = check_occluders(occluders)
+    if checked is not None:
+        arrays.extend(checked)
     params = {"format": TEXTURE_FORMAT, "kind": "texture", "size": size, "rays": int(rays),
               "max_distance": repr(limit), "seed": int(seed), "padding": int(padding),
               "weighting": weighting, "normals": normals is not None,
@@ -222,11 +228,5 @@ def save_npy_atomic(path: str | os.PathLike[str], array: NDArray) -> None:
     """
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=target.name + ".", suffix=".tmp", dir=target.parent)
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            np.save(handle, array, allow_pickle=False)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_output(target) as handle:
+        np.save(handle, array, allow_pickle=False)

@@ -22,10 +22,11 @@ from typing import NoReturn, TextIO
 
 import numpy as np
 
-from guikit.bake.ao import bake_vertex_ao, check_bake_parameters
+from guikit.bake._memory import gib, memory_headroom, memory_shortfall
+from guikit.bake.ao import bake_vertex_ao, check_bake_parameters, check_seed
 from guikit.bake.cache import cached_bake, cached_texture_bake, save_npy_atomic
 from guikit.bake.texture import bake_texture_ao, check_texture_size, map_to_image
-from guikit.meshio import Mesh, load_obj, save_obj
+from guikit.meshio import Mesh, atomic_output, load_obj, save_obj
 
 EXIT_OK = 0
 EXIT_ERROR = 2
@@ -33,6 +34,13 @@ OUTPUT_SUFFIXES = (".npy", ".obj")
 TEXTURE_SUFFIXES = (".png", ".npy")
 VERTEX_RAYS = 32
 TEXTURE_RAYS = 64
+# Peak memory of a vertex bake per triangle (the OBJ's arrays, the checked
+# float64 copies, the octree's build and blocks, a batch of rays), measured
+# on 10^5 to 10^6 triangles with some room; checked before the bake starts.
+BYTES_PER_TRIANGLE = 1000
+# Peak memory of reading an OBJ file per byte of it (its lines are parsed one
+# at a time into compact arrays, then turned into the mesh's arrays).
+OBJ_READ_FACTOR = 3
 
 
 class UsageError(Exception):
@@ -149,6 +157,10 @@ def _check_options(args: argparse.Namespace) -> None:
         check_bake_parameters(args.rays, args.max_distance, "uniform")
     except ValueError as exc:
         raise UsageError(f"--rays {args.rays}: {exc}") from None
+    try:
+        check_seed(args.seed)
+    except ValueError as exc:
+        raise UsageError(f"--seed {args.seed}: {exc}") from None
     if args.texture is not None:
         try:
             check_texture_size(args.texture)
@@ -200,10 +212,14 @@ def _write(out: Path, access: np.ndarray, mesh: Mesh, texture: bool) -> None:
     if out.suffix.lower() == ".npy":
         save_npy_atomic(out, access)
     elif texture:
-        # Imported here: guikit.bake itself must not load SDL.
-        from guikit.imageio import save_png
+        # Encoded here (no SDL in the baker) and written like the .npy: atomically,
+        # with the umask's mode, or the mode of the file it replaces.
+        from guikit.imageio import encode_png
 
-        save_png(out, map_to_image(access))
+        grey = map_to_image(access)
+        rgba = np.concatenate([grey, np.full((*grey.shape[:2], 1), 255, np.uint8)], axis=2)
+        with atomic_output(out) as handle:
+            handle.write(encode_png(rgba))
     else:
         save_obj(out, mesh.positions, mesh.indices, colors=access)
 
@@ -220,19 +236,46 @@ def main(argv: list[str] | None = None) -> int:
         warnings.showwarning = shown
 
 
+def _out_of_memory(what: str) -> UsageError:
+    """The one line for a MemoryError: what ran out, and the limit it ran into."""
+    room = memory_headroom()
+    limit = f" ({room.limit}; {gib(room.bytes)} left)" if room is not None else ""
+    return UsageError(f"{what}: out of memory{limit}")
+
+
+def _check_mesh_memory(path: Path, mesh: Mesh, texture: bool) -> None:
+    """Refuse, in one line, a mesh whose bake would not fit in what is left."""
+    if texture:
+        return  # the texture's own check (--texture) bounds a map bake's peak
+    shortfall = memory_shortfall(len(mesh.indices) * BYTES_PER_TRIANGLE,
+                                 f"{len(mesh.indices):,} triangles")
+    if shortfall is not None:
+        raise UsageError(f"{path}: {shortfall}")
+
+
 def _run(argv: list[str] | None) -> int:
     args = build_parser().parse_args(argv)
     out = _output(args)
     _check_options(args)
     texture = args.texture is not None
-    mesh = _read_mesh(args.mesh, texture)
+    shortfall = memory_shortfall(args.mesh.stat().st_size * OBJ_READ_FACTOR,
+                                 "reading it") if args.mesh.is_file() else None
+    if shortfall is not None:
+        raise UsageError(f"{args.mesh}: {shortfall}")
+    try:
+        mesh = _read_mesh(args.mesh, texture)
+    except MemoryError:
+        raise _out_of_memory(f"{args.mesh}: reading it") from None
     if not out.parent.is_dir():
         raise UsageError(f"{out}: cannot write: no folder {out.parent}")
+    _check_mesh_memory(args.mesh, mesh, texture)
     progress = None
     if sys.stderr.isatty():
         progress = ProgressBar(sys.stderr, args.rays, unit="texels" if texture else "triangles")
     try:
         access = _bake(args, mesh, progress)
+    except MemoryError:
+        raise _out_of_memory(f"{args.mesh}: baking {len(mesh.indices):,} triangles") from None
     except ValueError as exc:
         message = str(exc)
         raise UsageError(message if message.startswith(str(args.mesh))
@@ -241,6 +284,8 @@ def _run(argv: list[str] | None) -> int:
         _write(out, access, mesh, texture)
     except OSError as exc:
         raise UsageError(f"{out}: cannot write: {exc.strerror or exc}") from None
+    except MemoryError:
+        raise _out_of_memory(f"{out}: writing it") from None
     if progress is not None:
         mean = float(np.mean(access)) if access.size else 1.0
         what = f"{args.texture}x{args.texture} map" if texture else f"{len(access)} vertices"

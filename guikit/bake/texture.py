@@ -13,7 +13,6 @@ chart's border shows no seam; texels beyond that are 1 (open).
 
 from __future__ import annotations
 
-import os
 import warnings
 from collections.abc import Callable
 
@@ -21,7 +20,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from guikit.bake import _texel, uvmap
-from guikit.bake._validate import check_mesh
+from guikit.bake._memory import memory_shortfall
+from guikit.bake._validate import check_finite, check_mesh
 from guikit.bake.ao import ORIGIN_OFFSET, BakeWarning, check_bake_parameters
 from guikit.bake.octree import Octree, triangle_normals
 from guikit.bake.sampling import Weighting
@@ -51,27 +51,10 @@ def check_texture_size(size: object) -> int:
     size = int(size)
     if size > MAX_TEXTURE_SIZE:
         raise ValueError(f"size {size} is larger than the largest map, {MAX_TEXTURE_SIZE}")
-    needed = size * size * BYTES_PER_TEXEL
-    available = _available_memory()
-    if available is not None and needed > available:
-        raise ValueError(f"size {size} needs {needed / 2**30:.1f} GiB to bake, more than the "
-                         f"{available / 2**30:.1f} GiB of memory available")
+    shortfall = memory_shortfall(size * size * BYTES_PER_TEXEL, f"size {size}")
+    if shortfall is not None:
+        raise ValueError(shortfall)
     return size
-
-
-def _available_memory() -> int | None:
-    """Bytes of memory available now (Linux's MemAvailable), or None when unknown."""
-    try:
-        with open("/proc/meminfo", encoding="ascii") as handle:
-            for line in handle:
-                if line.startswith("MemAvailable:"):
-                    return int(line.split()[1]) * 1024
-    except (OSError, ValueError, IndexError):
-        pass
-    try:
-        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (ValueError, OSError, AttributeError):
-        return None
 
 
 def corner_uvs(uvs: ArrayLike | None, faces: NDArray[np.int64], n_vertices: int,
@@ -119,6 +102,10 @@ def _interpolated_normals(normals: ArrayLike, faces: NDArray, owner: NDArray,
     if array.shape != (n_vertices, 3):
         raise ValueError(f"{name}: normals must have shape ({n_vertices}, 3), got "
                          f"{array.shape}")
+    try:
+        check_finite("normals", array)
+    except ValueError as exc:
+        raise ValueError(f"{name}: {exc}") from None
     corners = array[faces[owner]]
     mixed = ((1.0 - bary[:, 0] - bary[:, 1])[:, None] * corners[:, 0]
              + bary[:, 0, None] * corners[:, 1] + bary[:, 1, None] * corners[:, 2])
@@ -194,11 +181,30 @@ class TexelSamples:
         return part
 
 
+def check_occluders(occluders: object) -> tuple[NDArray, NDArray] | None:
+    """`occluders` as a checked (positions, indices) pair, or None.
+
+    Raises:
+        ValueError: not a pair (naming what it is), or a malformed mesh.
+    """
+    if occluders is None:
+        return None
+    if not isinstance(occluders, (tuple, list)) or len(occluders) != 2:
+        what = (f"a {type(occluders).__name__} of {len(occluders)}"
+                if isinstance(occluders, (tuple, list)) else f"{type(occluders).__name__}")
+        raise ValueError(f"occluders must be a (positions, indices) pair, got {what}")
+    try:
+        return check_mesh(*occluders)
+    except ValueError as exc:
+        raise ValueError(f"occluders: {exc}") from None
+
+
 def _occluder_tree(positions: NDArray, faces: NDArray, occluders: Occluders | None
                    ) -> Octree:
-    if occluders is None:
+    checked = check_occluders(occluders)
+    if checked is None:
         return Octree(positions, faces)
-    other_points, other_faces = check_mesh(*occluders)
+    other_points, other_faces = checked
     return Octree(np.vstack([positions, other_points]),
                   np.vstack([faces, other_faces + len(positions)]))
 
@@ -250,7 +256,7 @@ def bake_texture_ao(
             parameters. Overlapping and zero-area UV triangles are reported
             as BakeWarning.
     """
-    limit = check_bake_parameters(rays, max_distance, weighting)
+    limit = check_bake_parameters(rays, max_distance, weighting, seed)
     if isinstance(padding, bool) or not isinstance(padding, (int, np.integer)) or padding < 0:
         raise ValueError(f"padding must be a non-negative integer, got {padding!r}")
     samples = TexelSamples(vertices, faces, uvs, size, normals=normals, name=name)
