@@ -99,7 +99,8 @@ def test_a_unit_cube_on_a_floor_matches_embree_within_noise() -> None:
     ours = bake_texture_ao(positions, indices, uvs, size=48, rays=64, occluders=others)
     theirs, texel = reference_map(positions, indices, uvs[indices], 48, 256, seed=7,
                                   occluders=others)
-    assert np.array_equal(texel, TexelSamples(positions, indices, uvs, 48).texel)
+    # The same texels (the bake walks them tile by tile, the reference row by row).
+    assert np.array_equal(texel, np.sort(TexelSamples(positions, indices, uvs, 48).texel))
     assert theirs.min() < 0.3 and theirs.max() > 0.8  # shaded and open texels both
     assert_within_noise(ours.ravel()[texel], theirs, 64, 256)
 

@@ -52,15 +52,34 @@ _TINY = np.float32(1e-30)
 _HUGE = np.float32(1e30)
 # Embree's edge tolerance: one float32 ulp (FLT_EPSILON) of U + V + W.
 _ULP = np.float32(2.0**-23)
-# Bit tricks for walking the children a ray enters: set bits of a byte and
-# the index of its lowest set bit.
+# Bit tricks for walking the children a ray enters: set bits of a byte, and
+# the indices of its set bits, highest first, packed four bits each (the
+# order they go on the stack: farthest first, so the nearest pops next).
 _POPCOUNT = np.array([bin(i).count("1") for i in range(256)], np.int32)
-_LOWEST_BIT = np.array([0] + [((i & -i).bit_length() - 1) for i in range(1, 256)], np.int32)
+_SET_BITS_DOWN = np.array(
+    [sum(j << (4 * k) for k, j in enumerate(j for j in range(7, -1, -1) if i >> j & 1))
+     for i in range(256)], np.int64)
 
 
 def stack_size(depth: int) -> int:
-    """Stack entries a walk of a tree `depth` levels deep can need (7 per level + 1)."""
-    return 7 * (depth + 1) + 8
+    """Stack entries a walk of a tree `depth` levels deep can need (7 per level + 1),
+    and 8 of slack: `_push_children` writes all eight slots whatever it keeps."""
+    return 7 * (depth + 1) + 16
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _push_children(stack, sp, cref, r, bits, mask):
+    """Push the children whose bits are set, farthest first; returns the new top.
+
+    Without a branch per child: all eight slots are written in the order of
+    the set bits (the unused ones past the top are overwritten later), and
+    the top moves by the count. A loop over the set bits mispredicted its
+    exit at every node and cost about a tenth of a ray.
+    """
+    order = _SET_BITS_DOWN[bits]
+    for k in range(8):
+        stack[sp + k] = cref[r, ((order >> (4 * k)) & 7) ^ mask]
+    return sp + _POPCOUNT[bits]
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -216,14 +235,7 @@ def _occluded_one(root, cbox, cref, leaf_start, leaf_count, tri, stack,
                 return True
             continue
         bits = _children_hit(cbox, r, mask, ox, oy, oz, ix, iy, iz, tmax)
-        # Push the children hit, farthest first, so the nearest pops next.
-        n = _POPCOUNT[bits]
-        top = sp + n - 1
-        while bits:
-            stack[top] = cref[r, _LOWEST_BIT[bits] ^ mask]
-            top -= 1
-            bits &= bits - 1
-        sp += n
+        sp = _push_children(stack, sp, cref, r, bits, mask)
     return False
 
 
@@ -271,15 +283,12 @@ def _nearest_one(root, cbox, cref, leaf_start, leaf_count, tri, stack, stack_t, 
                 best_slot = s
             continue
         bits = _children_entry(cbox, r, mask, ox, oy, oz, ix, iy, iz, best_t, tn)
-        n = _POPCOUNT[bits]
-        top = sp + n - 1
-        while bits:
-            j = _LOWEST_BIT[bits] ^ mask
-            stack[top] = cref[r, j]
-            stack_t[top] = tn[j]
-            top -= 1
-            bits &= bits - 1
-        sp += n
+        order = _SET_BITS_DOWN[bits]
+        for k in range(8):
+            j = ((order >> (4 * k)) & 7) ^ mask
+            stack[sp + k] = cref[r, j]
+            stack_t[sp + k] = tn[j]
+        sp += _POPCOUNT[bits]
     return best_t, best_slot
 
 

@@ -35,6 +35,10 @@ BYTES_PER_TEXEL = 32
 """Memory a bake holds per texel at its peak (map, owner, weights, dilation)."""
 BATCH_TEXELS = 65536
 """Texels per kernel call: how often progress is told."""
+TILE = 16
+"""Texels are baked in square tiles of TILE x TILE, tile after tile: neighbouring
+texels cast nearly the same rays through the same leaves, so a thread's work
+item (a quarter tile, see `guikit.bake._texel.TEXEL_BLOCK`) stays in cache."""
 # UVs this far outside [0, 1] count as on the border (exporters round).
 _UV_SLACK = 1e-6
 
@@ -55,6 +59,18 @@ def check_texture_size(size: object) -> int:
     if shortfall is not None:
         raise ValueError(shortfall)
     return size
+
+
+def tile_order(texels: NDArray[np.int64], size: int) -> NDArray[np.int64]:
+    """Flat texel indices sorted tile by tile (TILE x TILE squares), rows within a tile.
+
+    The order paces nothing but the caches: a texel's rays depend on the seed
+    and its own index, so the map is the same in any order.
+    """
+    row, column = np.divmod(texels, size)
+    tiles_across = -(-size // TILE)
+    tile = (row // TILE) * tiles_across + column // TILE
+    return texels[np.argsort(tile, kind="stable")]
 
 
 def corner_uvs(uvs: ArrayLike | None, faces: NDArray[np.int64], n_vertices: int,
@@ -150,7 +166,7 @@ class TexelSamples:
             warnings.warn(f"{name}: triangles overlap in UV space on {overlaps} texel(s) "
                           f"(first: triangles {first} and {second}); each such texel shows "
                           "one of them", BakeWarning, stacklevel=3)
-        self.texel = np.flatnonzero(owner >= 0)
+        self.texel = tile_order(np.flatnonzero(owner >= 0), self.size)
         tri = owner.ravel()[self.texel]
         w = bary.reshape(-1, 2)[self.texel].astype(np.float64)
         a, b, c = (positions[tris[tri, k]] for k in range(3))
@@ -325,6 +341,6 @@ def image_to_map(image: NDArray[np.uint8]) -> NDArray[np.float32]:
     return (np.asarray(image)[::-1, :, 0] / np.float32(255.0)).astype(np.float32)
 
 
-__all__ = ["MAX_TEXTURE_SIZE", "TexelSamples", "bake_texture_ao", "check_texture_size",
-           "corner_uvs", "fill_map", "image_to_map", "map_to_image", "sample_access",
-           "texture_rays"]
+__all__ = ["MAX_TEXTURE_SIZE", "TILE", "TexelSamples", "bake_texture_ao", "check_occluders",
+           "check_texture_size", "corner_uvs", "fill_map", "image_to_map", "map_to_image",
+           "sample_access", "texture_rays", "tile_order"]
