@@ -67,17 +67,36 @@ def _basis(nx, ny, nz):
             b, sign + ny * ny * a, -ny)
 
 
+# One azimuth step of the lattice, 2 pi times the golden fraction, as a rotation.
+_STEP_COS = float(np.cos(2.0 * np.pi * _PHI_FRACTION))
+_STEP_SIN = float(np.sin(2.0 * np.pi * _PHI_FRACTION))
+
+
 @njit(cache=True, inline="always")
-def _direction(k, rays, s1, s2, nx, ny, nz, tx, ty, tz, bx, by, bz, cosine):
-    """Direction k of a texel's lattice around normal n, with tangents t and b."""
-    u1 = ((k + 0.5) / rays + s1) % 1.0
-    u2 = (k * _PHI_FRACTION + s2) % 1.0
+def _first_azimuth(s2):
+    """cos and sin of ray 0's azimuth, 2 pi s2; ray k's is k golden steps on."""
+    return np.cos(2.0 * np.pi * s2), np.sin(2.0 * np.pi * s2)
+
+
+@njit(cache=True, inline="always")
+def _next_azimuth(c, s):
+    """cos and sin one golden step further round: a rotation, not a cos and a sin
+    per ray (those, with a float modulo, cost as much as a short ray's walk)."""
+    return c * _STEP_COS - s * _STEP_SIN, s * _STEP_COS + c * _STEP_SIN
+
+
+@njit(cache=True, inline="always")
+def _direction(k, rays, s1, cos_phi, sin_phi, nx, ny, nz, tx, ty, tz, bx, by, bz, cosine):
+    """Direction k of a texel's lattice around normal n, with tangents t and b, at
+    azimuth (cos_phi, sin_phi)."""
+    u1 = (k + 0.5) / rays + s1
+    if u1 >= 1.0:  # (k + 0.5) / rays and s1 are in [0, 1): their sum mod 1
+        u1 -= 1.0
     # Uniform over the hemisphere: cos(theta) uniform; cosine: its square is.
     c = np.sqrt(u1) if cosine else u1
     r = np.sqrt(max(0.0, 1.0 - c * c))
-    phi = 2.0 * np.pi * u2
-    x = r * np.cos(phi)
-    y = r * np.sin(phi)
+    x = r * cos_phi
+    y = r * sin_phi
     return (x * tx + y * bx + c * nx, x * ty + y * by + c * ny, x * tz + y * bz + c * nz)
 
 
@@ -208,9 +227,11 @@ def texel_access(root, cbox, cref, leaf_start, leaf_count, tri, origins, normals
             tx, ty, tz, bx, by, bz = _basis(nx, ny, nz)
             s1, s2 = texel_shift(seed, texel_ids[i])
             escaped = 0
+            cos_phi, sin_phi = _first_azimuth(s2)
             for k in range(rays):
-                dx, dy, dz = _direction(k, rays, s1, s2, nx, ny, nz, tx, ty, tz, bx, by, bz,
-                                        cosine)
+                dx, dy, dz = _direction(k, rays, s1, cos_phi, sin_phi, nx, ny, nz, tx, ty, tz,
+                                        bx, by, bz, cosine)
+                cos_phi, sin_phi = _next_azimuth(cos_phi, sin_phi)
                 if near > 0:
                     blocked = _near_blocked(leaf_start, leaf_count, tri, leaves, boxes, near,
                                             ox, oy, oz, np.float32(dx), np.float32(dy),
@@ -231,9 +252,11 @@ def texel_directions(normals, texel_ids, rays, seed, cosine, out):
         nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
         tx, ty, tz, bx, by, bz = _basis(nx, ny, nz)
         s1, s2 = texel_shift(seed, texel_ids[i])
+        cos_phi, sin_phi = _first_azimuth(s2)
         for k in range(rays):
-            dx, dy, dz = _direction(k, rays, s1, s2, nx, ny, nz, tx, ty, tz, bx, by, bz,
-                                    cosine)
+            dx, dy, dz = _direction(k, rays, s1, cos_phi, sin_phi, nx, ny, nz, tx, ty, tz,
+                                    bx, by, bz, cosine)
+            cos_phi, sin_phi = _next_azimuth(cos_phi, sin_phi)
             out[i * rays + k, 0] = dx
             out[i * rays + k, 1] = dy
             out[i * rays + k, 2] = dz

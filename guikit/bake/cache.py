@@ -32,7 +32,7 @@ from guikit.meshio import atomic_output
 
 # Bump when the bake's output for the same inputs changes.
 CACHE_FORMAT = 2
-TEXTURE_FORMAT = 1
+TEXTURE_FORMAT = 2  # 2: azimuths by rotation (the maps moved by rounding)
 CACHE_ENV = "GUIKIT_BAKE_CACHE"
 
 
