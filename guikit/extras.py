@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import importlib.util
 
-EXTRAS = {"numba": "bake", "pygame": "pygame"}
+EXTRAS = {"numba": "bake", "pygame": "pygame", "distributed": "farm"}
 """The import name of each optional dependency, and the guikit extra that installs it."""
 
 

@@ -16,6 +16,9 @@ Public API:
         float32 map of access over the mesh's UV layout (xNormal style).
     cached_texture_bake(vertices, faces, uvs, *, cache_dir=None,
         progress=None, **options): the same, cached on disk.
+    bake_scene(meshes, *, texture=None, rays=None, seed=0, client=None, ...):
+        every mesh of a scene against the whole scene, in this process or as
+        tasks on a Dask cluster (`guikit.bake.farm`), the same bit for bit.
 
 See docs/bake.md for the command line (`python -m guikit.bake`) and figures.
 """
@@ -38,6 +41,7 @@ if NUMBA_MISSING is None:
         default_cache_dir,
         texture_cache_key,
     )
+    from guikit.bake.farm import bake_scene
     from guikit.bake.octree import Octree, OctreeStats
     from guikit.bake.sampling import hemisphere_directions
     from guikit.bake.texture import bake_texture_ao
@@ -53,6 +57,7 @@ __all__ = [
     "BakeWarning",
     "Octree",
     "OctreeStats",
+    "bake_scene",
     "bake_texture_ao",
     "bake_vertex_ao",
     "cache_key",

@@ -41,6 +41,8 @@ BYTES_PER_TRIANGLE = 1000
 # Peak memory of reading an OBJ file per byte of it (its lines are parsed one
 # at a time into compact arrays, then turned into the mesh's arrays).
 OBJ_READ_FACTOR = 3
+# Seconds to wait for a --scheduler to answer.
+SCHEDULER_TIMEOUT = 10
 
 
 class UsageError(Exception):
@@ -119,6 +121,13 @@ def build_parser() -> argparse.ArgumentParser:
                         help="bake cache folder (default: the user cache dir, or "
                              "$GUIKIT_BAKE_CACHE)")
     parser.add_argument("--no-cache", action="store_true", help="always bake, store nothing")
+    farm = parser.add_mutually_exclusive_group()
+    farm.add_argument("--workers", type=int, default=None, metavar="N",
+                      help="bake on a local Dask cluster of N worker processes "
+                           "(needs guikit[farm])")
+    farm.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                      help="bake on the Dask cluster whose scheduler is at ADDRESS "
+                           "(tcp://host:8786; needs guikit[farm])")
     return parser
 
 
@@ -168,6 +177,8 @@ def _check_options(args: argparse.Namespace) -> None:
             raise UsageError(f"--texture {args.texture}: {exc}") from None
     if args.padding < 0:
         raise UsageError(f"--padding must be at least 0, got {args.padding}")
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers must be at least 1, got {args.workers}")
 
 
 def _read_mesh(path: Path, texture: bool) -> Mesh:
@@ -195,6 +206,8 @@ def _read_mesh(path: Path, texture: bool) -> Mesh:
 
 
 def _bake(args: argparse.Namespace, mesh: Mesh, progress) -> np.ndarray:
+    if args.workers is not None or args.scheduler is not None:
+        return _bake_on_cluster(args, mesh, progress)
     options = dict(rays=args.rays, max_distance=args.max_distance, seed=args.seed,
                    weighting="cosine" if args.cosine else "uniform", progress=progress)
     if args.texture is not None:
@@ -206,6 +219,76 @@ def _bake(args: argparse.Namespace, mesh: Mesh, progress) -> np.ndarray:
     if args.no_cache:
         return bake_vertex_ao(mesh.positions, mesh.indices, **options)
     return cached_bake(mesh.positions, mesh.indices, cache_dir=args.cache_dir, **options)
+
+
+def _connect(args: argparse.Namespace):
+    """The Dask client --workers or --scheduler asks for (one line when it cannot be had)."""
+    from guikit.extras import MissingExtraError, require
+
+    try:
+        require("distributed", "--workers and --scheduler")
+    except MissingExtraError as exc:
+        raise UsageError(str(exc)) from None
+    from guikit.bake.farm import local_client
+
+    if args.workers is not None:
+        return local_client(args.workers)
+    from distributed import Client
+
+    try:
+        return Client(args.scheduler, timeout=SCHEDULER_TIMEOUT)
+    except (OSError, TimeoutError, ValueError) as exc:
+        raise UsageError(f"--scheduler {args.scheduler}: cannot connect: {exc}") from None
+
+
+def _bake_on_cluster(args: argparse.Namespace, mesh: Mesh, progress) -> np.ndarray:
+    """The same bake as here, as Dask tasks; through the same cache entry (same result)."""
+    from guikit.bake.cache import _load, _store, cache_key, default_cache_dir, texture_cache_key
+    from guikit.bake.farm import bake_scene
+
+    weighting = "cosine" if args.cosine else "uniform"
+    common = dict(rays=args.rays, max_distance=args.max_distance, seed=args.seed,
+                  weighting=weighting)
+    texture = args.texture
+    path = None
+    if not args.no_cache:
+        key = (texture_cache_key(mesh.positions, mesh.indices, mesh.uvs, size=texture,
+                                 padding=args.padding, name=str(args.mesh), **common)
+               if texture is not None else cache_key(mesh.positions, mesh.indices, **common))
+        path = Path(args.cache_dir or default_cache_dir()) / f"{key}.npy"
+        cached = _load(path, (texture, texture) if texture is not None
+                       else (len(mesh.positions),))
+        if cached is not None:
+            return cached
+    part = (mesh.positions, mesh.indices, mesh.uvs) if texture is not None else \
+        (mesh.positions, mesh.indices)
+    client = _connect(args)
+    try:
+        tasks = None if progress is None else _TaskBar(progress)
+        access = bake_scene([part], texture=texture, padding=args.padding, client=client,
+                            progress=tasks, **common)[0]
+    finally:
+        cluster = getattr(client, "cluster", None) if args.workers is not None else None
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    if path is not None:
+        _store(path, access)
+    return access
+
+
+class _TaskBar:
+    """Tasks done shown on the progress bar (its unit becomes "tasks")."""
+
+    def __init__(self, bar: ProgressBar) -> None:
+        self.bar = bar
+
+    def __call__(self, done: int, total: int) -> None:
+        from guikit.bake.farm import TASK_RAYS
+
+        self.bar.unit = "tasks"
+        self.bar.rays = TASK_RAYS  # about: the rate shown is an estimate
+        self.bar(done, total)
 
 
 def _write(out: Path, access: np.ndarray, mesh: Mesh, texture: bool) -> None:
