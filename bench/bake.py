@@ -16,8 +16,14 @@ the rest of the scene as occluders) and reports the whole bake's time and its
 rate in texel rays per second, against Embree casting the same texel rays
 (`guikit.bake.texture.texture_rays`) in the same run, alternating.
 
+With --farm (or --farm-only) it bakes a scene of 8 icospheres (20,480
+triangles each, 64 unbounded rays per triangle) with `guikit.bake.bake_scene`
+on a Dask LocalCluster of one worker process and on one of two, alternating,
+and prints the speed-up (the target is 1.8x) and whether the results are
+bit-identical.
+
 Usage: python bench/bake.py [--repeats N] [--threads N] [--texture | --texture-only]
-                            [--size SIZE] [--max-distance D]
+                            [--size SIZE] [--max-distance D] [--farm | --farm-only]
 """
 
 from __future__ import annotations
@@ -142,6 +148,59 @@ def texture_bench(args) -> None:
           f"{(n / bake) / embree_rate:.2f}x")
 
 
+def farm_bench(args) -> None:
+    """A scene of 8 meshes baked on a LocalCluster of 1 worker process and of 2, alternating."""
+    from distributed import Client, LocalCluster
+
+    from guikit.bake import bake_scene
+    from guikit.bake.shapes import icosphere
+
+    rng = np.random.default_rng(1)
+    meshes = []
+    for _ in range(8):
+        positions, indices = icosphere(args.farm_subdivisions, radius=rng.uniform(0.4, 1.0),
+                                       center=rng.uniform(-3.0, 3.0, 3))
+        meshes.append((positions, indices))
+    triangles = sum(len(m[1]) for m in meshes)
+    rays = 64
+    load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
+    print(f"\nscene bake on Dask: 8 meshes, {triangles:,} triangles, {rays} rays each "
+          f"({triangles * rays:,} rays), unbounded; workers: 1 process vs 2, one thread each; "
+          f"load average before: {load}")
+    env = {"NUMBA_NUM_THREADS": "1"}
+    clusters = {n: LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                dashboard_address=None, env=env) for n in (1, 2)}
+    clients = {n: Client(c) for n, c in clusters.items()}
+    try:
+        local = bake_scene(meshes[:1], rays=1)  # compiles / loads the kernels here
+        times: dict[int, list[float]] = {1: [], 2: []}
+        results = {}
+        for client in clients.values():  # warm-up: numba loads in every worker
+            bake_scene(meshes, rays=1, client=client)
+        for _ in range(args.repeats):
+            for n, client in clients.items():
+                started = time.perf_counter()
+                results[n] = bake_scene(meshes, rays=rays, client=client)
+                times[n].append(time.perf_counter() - started)
+        same = all(np.array_equal(a, b) for a, b in zip(results[1], results[2], strict=True))
+        del local
+        one, two = statistics.median(times[1]), statistics.median(times[2])
+        ratios = [a / b for a, b in zip(times[1], times[2], strict=True)]
+        print(f"1 worker:  median {one:.2f} s ({', '.join(f'{t:.2f}' for t in times[1])}), "
+              f"{triangles * rays / one / 1e6:.2f} Mrays/s")
+        print(f"2 workers: median {two:.2f} s ({', '.join(f'{t:.2f}' for t in times[2])}), "
+              f"{triangles * rays / two / 1e6:.2f} Mrays/s")
+        print(f"speed-up 2 workers / 1: {one / two:.2f}x (median of per-round ratios "
+              f"{statistics.median(ratios):.2f}x; target >= 1.8x); results bit-identical: {same}")
+        load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
+        print(f"load average after: {load}")
+    finally:
+        for client in clients.values():
+            client.close()
+        for cluster in clusters.values():
+            cluster.close()
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5)
@@ -151,7 +210,16 @@ def main() -> None:
     parser.add_argument("--size", type=int, default=1024, help="texture size (default 1024)")
     parser.add_argument("--max-distance", type=float, default=0.5,
                         help="texture rays' length (default 0.5, the scene's AO radius)")
+    parser.add_argument("--farm", action="store_true",
+                        help="also bench a scene bake on 1 and 2 Dask worker processes")
+    parser.add_argument("--farm-only", action="store_true", help="only the Dask scene bake")
+    parser.add_argument("--farm-subdivisions", type=int, default=5,
+                        help="icosphere subdivisions of the 8 meshes (default 5: 20,480 "
+                             "triangles each)")
     args = parser.parse_args()
+    if args.farm_only:
+        farm_bench(args)
+        return
     if args.threads:
         numba.set_num_threads(args.threads)
     if args.texture_only:
@@ -214,6 +282,8 @@ def main() -> None:
           f"{statistics.median(pair_ratios):.2f}x)")
     if args.texture:
         texture_bench(args)
+    if args.farm:
+        farm_bench(args)
 
 
 if __name__ == "__main__":

@@ -47,6 +47,8 @@ class ModeTiming:
     fps: float
     frame_ms: float
     pass_ms: dict[str, float]
+    old_lighting_ms: float = math.nan
+    lighting_ratio: float = math.nan
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -117,6 +119,8 @@ def measure(renderer, camera, modes: list[str], rounds: int, loops: FetchLoops):
 
     frames = {m: [] for m in modes}
     passes = {m: {} for m in modes}
+    old_lighting: dict[str, list[float]] = {m: [] for m in modes}
+    lighting_ratio: dict[str, list[float]] = {m: [] for m in modes}
     ratios: dict[str, list[float]] = {"ao": [], "blur": []}
     all_rates: dict[str, list[float]] = {}
     covered = 0
@@ -135,6 +139,12 @@ def measure(renderer, camera, modes: list[str], rounds: int, loops: FetchLoops):
             renderer.render(camera, 0.0)
             for name, ms in renderer.pass_ms.items():
                 passes[mode].setdefault(name, []).append(ms)
+            # The old lighting shader (forward, depth test EQUAL) on the same frame.
+            renderer.lighting = "forward"
+            renderer.render(camera, 0.0)
+            renderer.lighting = "deferred"
+            old_lighting[mode].append(renderer.pass_ms["lighting"])
+            lighting_ratio[mode].append(passes[mode]["lighting"][-1] / old_lighting[mode][-1])
             if mode == "ssao":
                 rates = loops.rates()
                 covered = covered_texels(renderer)
@@ -147,7 +157,9 @@ def measure(renderer, camera, modes: list[str], rounds: int, loops: FetchLoops):
     for mode in modes:
         median = statistics.median(frames[mode])
         timings.append(ModeTiming(mode, 1.0 / median, 1000.0 * median,
-                                  {k: statistics.median(v) for k, v in passes[mode].items()}))
+                                  {k: statistics.median(v) for k, v in passes[mode].items()},
+                                  statistics.median(old_lighting[mode]),
+                                  statistics.median(lighting_ratio[mode])))
     rates = {fmt: statistics.median(v) for fmt, v in all_rates.items()}
     medians = {k: statistics.median(v) for k, v in ratios.items() if v}
     return timings, rates, medians, covered
@@ -330,10 +342,15 @@ def main(argv: list[str] | None = None) -> int:
 def _report(timings: list[ModeTiming], rates: dict[str, float], bounds: dict[str, float],
             ratios: dict[str, float], ao_size: tuple[int, int]) -> None:
     names = list(timings[0].pass_ms)
-    print(f"\n{'mode':8s} {'fps':>6s} {'frame ms':>9s}  " + " ".join(f"{n:>9s}" for n in names))
+    print(f"\n{'mode':8s} {'fps':>6s} {'frame ms':>9s}  " + " ".join(f"{n:>9s}" for n in names)
+          + f" {'old light':>9s} {'new/old':>8s}")
     for t in timings:
         print(f"{t.mode:8s} {t.fps:6.1f} {t.frame_ms:9.1f}  "
-              + " ".join(f"{t.pass_ms[n]:9.2f}" for n in names))
+              + " ".join(f"{t.pass_ms[n]:9.2f}" for n in names)
+              + f" {t.old_lighting_ms:9.2f} {t.lighting_ratio:7.2f}x")
+    print("(lighting: the deferred pass; old light: the old forward shader, depth test EQUAL, "
+          "on the same frame of each round; new/old: median of the per-round ratios, target "
+          "<= 0.5x; baked and aomap shade forward in both)")
     print("\nfetch loop (" + f"{ao_size[0]}x{ao_size[1]}, {LOOP_FETCHES} fetches/pixel): "
           + ", ".join(f"{fmt} {rate / 1e9:.2f} G/s" for fmt, rate in rates.items()))
     ssao = next((t for t in timings if t.mode == "ssao"), None)
@@ -342,7 +359,11 @@ def _report(timings: list[ModeTiming], rates: dict[str, float], bounds: dict[str
             print(f"ssao {name:5s}: {ssao.pass_ms[name]:6.2f} ms, fetch bound "
                   f"{bounds[name]:6.2f} ms (median rates); median ratio within a round "
                   f"{ratios[name]:.2f}x (target <= 1.5x)")
-        print(f"whole frame with ssao: {ssao.fps:.1f} fps (target >= 30)")
+        print(f"whole frame with ssao: {ssao.fps:.1f} fps (target >= 20)")
+    off = next((t for t in timings if t.mode == "off"), None)
+    if off is not None:
+        print(f"whole frame with off: {off.fps:.1f} fps (target >= 30)")
+    print(f"load average: {', '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
 
 if __name__ == "__main__":

@@ -258,3 +258,28 @@ def test_the_shadow_map_drawn_in_its_casters_rectangle_equals_a_fully_cleared_on
             moved, full = moving.shadow_texture.read(), fresh.shadow_texture.read()
             assert np.array_equal(moved, full), angle
             assert (full < 1.0).any()  # the casters are in the map
+
+
+@pytest.mark.parametrize("mode", ["ssao", "off"])
+def test_deferred_lighting_draws_the_old_forward_image(gl_context, mode):
+    # The deferred pass shades each geometry pixel once from the normal pass's
+    # targets; the old shader drew the scene again with depth test EQUAL. Same
+    # picture: within 2/255 on all but a few silhouette pixels (the RGBA16F
+    # normal against the interpolated one), none over 16/255 (docs/ssao.md).
+    from guikit.scene.renderer import LIGHTING
+    from guikit.scene.scene import demo_scene
+
+    assert LIGHTING == ("deferred", "forward")
+    with SceneRenderer(demo_scene(), 320, 180) as renderer:
+        assert renderer.lighting == "deferred"  # the default
+        renderer.set_mode(mode)
+        images = {}
+        for lighting in ("forward", "deferred"):
+            renderer.lighting = lighting
+            renderer.render(FlyCamera(), 0.3)
+            images[lighting] = renderer.read_colour()[..., :3].astype(int)
+    diff = np.abs(images["forward"] - images["deferred"]).max(axis=2)
+    assert diff.max() <= 16
+    assert np.count_nonzero(diff > 2) <= 0.001 * diff.size
+    assert np.mean(diff) < 0.05
+    assert images["deferred"].std() > 20  # a scene, not a blank frame

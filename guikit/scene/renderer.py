@@ -66,6 +66,12 @@ AO_MODES = ("ssao", "crytek", "gtao")
 DEBUG_VIEWS = ("ambient", "normals", "depth")
 PASSES = ("shadow", "normals", "ao", "blur", "lighting", "present")
 """Pass names, in frame order, as keys of `SceneRenderer.pass_ms`."""
+LIGHTING = ("deferred", "forward")
+"""How the lighting pass shades (`SceneRenderer.lighting`): "deferred", once per
+geometry pixel from the normal pass's normal, material index and depth (the
+default, for every mode whose access is a screen map or none), or "forward",
+the scene drawn again with depth test EQUAL (the "baked" and "aomap" modes,
+whose access lives on the vertices or in the atlas, always shade this way)."""
 
 SHADOW_SIZE = 2048
 """The shadow map's side at render scale 1; it scales with the render scale
@@ -77,11 +83,12 @@ to 16384, but a float target that size would take gigabytes); larger outputs
 are upscaled by the present blit."""
 MIN_RENDER_SCALE = 0.25
 _log = logging.getLogger(__name__)
-_LAYOUT = ((0, 3, "f4"), (1, 3, "f4"), (2, 3, "f4"), (3, 1, "f4"), (4, 1, "f4"), (5, 1, "f4"))
+_LAYOUT = ((0, 3, "f4"), (1, 3, "f4"), (2, 3, "f4"), (3, 1, "f4"), (4, 1, "f4"), (5, 1, "f4"),
+           (6, 1, "f4"))
 _SKY_CLEAR = (0.0, 0.0, 1.0, 0.0)
 _UNIT_NORMAL, _UNIT_DEPTH, _UNIT_AO, _UNIT_RANDOM, _UNIT_SHADOW, _UNIT_GUIDE = 0, 1, 2, 3, 4, 5
 # Mode "aomap": the same vertices split at UV seams, with their atlas UV, and the map.
-_LAYOUT_UV = (*_LAYOUT, (6, 2, "f4"))
+_LAYOUT_UV = (*_LAYOUT, (7, 2, "f4"))
 _UNIT_AOMAP = 6
 
 
@@ -114,6 +121,7 @@ class SceneRenderer:
         self.debug_corner = True
         self.profile = profile
         self.overdraw_probe = False
+        self.lighting = "deferred"
         self.pass_ms = dict.fromkeys(PASSES, 0.0)
         self._shadow_angle: float | None = None
         self._shadow_rect: tuple[int, int, int, int] | None = None  # x0, y0, x1, y1
@@ -164,6 +172,9 @@ class SceneRenderer:
             self._lit_program(source, 0)
         self._sky_programs = [self._keep(ShaderProgram.from_package(
             "scene_sky", defines={"OUTPUT": output})) for output in range(3)]
+        self._deferred_programs: dict[tuple[int, bool], ShaderProgram] = {}
+        for has_access in (True, False):
+            self._deferred_program(0, has_access)
         # AO programs take their loop counts as #defines (unrolled loops run
         # faster on llvmpipe); one program per setting, made when first needed.
         self._ao_program_cache: dict[tuple, ShaderProgram] = {}
@@ -281,6 +292,28 @@ class SceneRenderer:
             program["u_ambient"] = np.asarray(self.scene.ambient, np.float32)
             program["u_aomap"] = _UNIT_AOMAP
             self._lit_programs[key] = program
+        return program
+
+    def _deferred_program(self, output: int, has_access: bool) -> ShaderProgram:
+        """The deferred lighting program for an output, with or without the AO map."""
+        key = (output, has_access)
+        program = self._deferred_programs.get(key)
+        if program is None:
+            materials = self.scene.materials
+            albedo = ", ".join("vec3({:.8f}, {:.8f}, {:.8f})".format(*m.albedo)
+                               for m in materials)
+            surface = ", ".join(f"vec2({m.fresnel:.8f}, {m.roughness:.8f})" for m in materials)
+            program = self._keep(ShaderProgram.from_package("scene_deferred", defines={
+                "LIGHT_COUNT": self._light_count, "OUTPUT": output,
+                "HAS_ACCESS": int(has_access), "MATERIAL_COUNT": len(materials),
+                "MATERIAL_ALBEDO": f"vec3[{len(materials)}]({albedo})",
+                "MATERIAL_SURFACE": f"vec2[{len(materials)}]({surface})"}))
+            program["u_normal_map"] = _UNIT_NORMAL
+            program["u_depth_map"] = _UNIT_DEPTH
+            program["u_ao_map"] = _UNIT_AO
+            program["u_shadow_map"] = _UNIT_SHADOW
+            program["u_ambient"] = np.asarray(self.scene.ambient, np.float32)
+            self._deferred_programs[key] = program
         return program
 
     def _set_constant_uniforms(self) -> None:
@@ -621,10 +654,27 @@ class SceneRenderer:
             GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE)
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glDepthMask(GL.GL_FALSE)
-        GL.glDepthFunc(GL.GL_EQUAL)
         self.ao_result.use(_UNIT_AO)
         self.shadow_texture.use(_UNIT_SHADOW)
         source = self._access_source()
+        if self.lighting == "deferred" and source in (0, 2):
+            self._deferred_shading(output, has_access=source == 0)
+        else:
+            self._forward_shading(source, output)
+        GL.glDepthFunc(GL.GL_LEQUAL)
+        GL.glDisable(GL.GL_CULL_FACE)
+        sky = self._sky_programs[output]
+        sky["u_inv_view_proj"] = np.linalg.inv(self.view_proj)
+        sky.use()
+        self._fullscreen.draw()
+        GL.glEnable(GL.GL_CULL_FACE)
+        GL.glDisable(GL.GL_BLEND)
+        GL.glDepthFunc(GL.GL_LESS)
+        GL.glDepthMask(GL.GL_TRUE)
+
+    def _forward_shading(self, source: int, output: int) -> None:
+        """The scene drawn again with depth test EQUAL: each pixel shaded once."""
+        GL.glDepthFunc(GL.GL_EQUAL)
         prog = self._lit_program(source, output)
         if source == 3:
             self._aomap_texture.use(_UNIT_AOMAP)
@@ -639,16 +689,32 @@ class SceneRenderer:
             self._aomap_vao.draw(self._index_count)
         else:
             self._draw_scene()
-        GL.glDepthFunc(GL.GL_LEQUAL)
+
+    def _deferred_shading(self, output: int, has_access: bool) -> None:
+        """One full-screen triangle at the far plane, depth test GREATER: each geometry
+        pixel shaded once from the normal pass's targets, sky blocks skipped.
+
+        The depth texture is read while it is the framebuffer's depth buffer;
+        with depth writes off that is no feedback loop.
+        """
+        GL.glDepthFunc(GL.GL_GREATER)
         GL.glDisable(GL.GL_CULL_FACE)
-        sky = self._sky_programs[output]
-        sky["u_inv_view_proj"] = np.linalg.inv(self.view_proj)
-        sky.use()
+        self.normal_texture.use(_UNIT_NORMAL)
+        self.depth_texture.use(_UNIT_DEPTH)
+        prog = self._deferred_program(output, has_access)
+        w, h = self.render_size
+        view = self.view.astype(np.float64)
+        prog["u_inv_size"] = (1.0 / w, 1.0 / h)
+        prog["u_unproject"] = (1.0 / float(self.proj[0, 0]), 1.0 / float(self.proj[1, 1]))
+        prog["u_depth_to_z"] = (float(self.proj[2, 2]), float(self.proj[2, 3]))
+        prog["u_view_to_shadow"] = (ssao.texture_matrix() @ self.light_view_proj
+                                    @ np.linalg.inv(view)).astype(np.float32)
+        directions = np.array([lt.direction for lt in self.lights], np.float64)
+        prog["u_light_dir"] = (directions @ view[:3, :3].T).astype(np.float32)
+        prog["u_light_strength"] = self._light_strength
+        prog.use()
         self._fullscreen.draw()
         GL.glEnable(GL.GL_CULL_FACE)
-        GL.glDisable(GL.GL_BLEND)
-        GL.glDepthFunc(GL.GL_LESS)
-        GL.glDepthMask(GL.GL_TRUE)
 
     def _present(self, target: Framebuffer | None, target_size: tuple[int, int] | None) -> None:
         w, h = self.render_size
@@ -816,5 +882,5 @@ def _caster_box_corners(scene: Scene) -> np.ndarray:
     return np.array(corners, np.float64)
 
 
-__all__ = ["AO_MODES", "DEBUG_VIEWS", "MAX_RENDER_SIZE", "MIN_RENDER_SCALE", "PASSES",
+__all__ = ["AO_MODES", "DEBUG_VIEWS", "LIGHTING", "MAX_RENDER_SIZE", "MIN_RENDER_SCALE", "PASSES",
            "SHADOW_SIZE", "SceneRenderer", "frame_size", "shadow_size_for"]

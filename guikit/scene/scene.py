@@ -143,9 +143,20 @@ class Scene:
             start += 3 * obj.mesh.triangle_count
         return start
 
+    @property
+    def materials(self) -> list[Material]:
+        """The distinct materials, in the order objects first use them."""
+        found: list[Material] = []
+        for obj in self.objects:
+            if obj.material not in found:
+                found.append(obj.material)
+        return found
+
     def vertex_data(self, access: np.ndarray | None = None) -> np.ndarray:
         """Interleaved float32 vertices: position 3, normal 3, albedo 3, fresnel,
-        roughness, baked access (1 where `access` is None)."""
+        roughness, baked access (1 where `access` is None), material index (into
+        `materials`; the normal pass writes it for the deferred lighting)."""
+        materials = self.materials
         parts = []
         for obj in self.objects:
             n = len(obj.mesh.positions)
@@ -157,7 +168,9 @@ class Scene:
             np.asarray(access, np.float32).reshape(-1, 1)
         if len(baked) != len(data):
             raise ValueError(f"access has {len(baked)} values for {len(data)} vertices")
-        return np.ascontiguousarray(np.hstack([data, baked]))
+        index = np.concatenate([np.full(len(o.mesh.positions), materials.index(o.material),
+                                        np.float32) for o in self.objects])
+        return np.ascontiguousarray(np.hstack([data, baked, index[:, None]]))
 
     def lights_at(self, angle: float) -> tuple[DirectionalLight, ...]:
         """The lights after turning `angle` radians about +y."""

@@ -6,7 +6,7 @@ layout(location = 2) in vec3 a_albedo;
 layout(location = 3) in float a_fresnel;
 layout(location = 4) in float a_roughness;
 layout(location = 5) in float a_access;
-layout(location = 6) in vec2 a_uv;  // mode "aomap": the AO atlas's coordinates
+layout(location = 7) in vec2 a_uv;  // mode "aomap": the AO atlas's coordinates
 uniform mat4 u_view_proj;
 uniform mat4 u_view_proj_tex;     // world -> AO-map texture coordinates (projective)
 uniform mat4 u_shadow_transform;  // world -> shadow-map texture coordinates and depth
