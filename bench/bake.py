@@ -167,23 +167,25 @@ def farm_bench(args) -> None:
     print(f"\nscene bake on Dask: 8 meshes, {triangles:,} triangles, {rays} rays each "
           f"({triangles * rays:,} rays), unbounded; workers: 1 process vs 2, one thread each; "
           f"load average before: {load}")
-    env = {"NUMBA_NUM_THREADS": "1"}
-    clusters = {n: LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                dashboard_address=None, env=env) for n in (1, 2)}
-    clients = {n: Client(c) for n, c in clusters.items()}
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                           dashboard_address=":0", env={"NUMBA_NUM_THREADS": "1"})
+    client = Client(cluster)
     try:
-        local = bake_scene(meshes[:1], rays=1)  # compiles / loads the kernels here
+        bake_scene(meshes, rays=1, client=client)  # numba loads in both workers
         times: dict[int, list[float]] = {1: [], 2: []}
         results = {}
-        for client in clients.values():  # warm-up: numba loads in every worker
-            bake_scene(meshes, rays=1, client=client)
         for _ in range(args.repeats):
-            for n, client in clients.items():
+            for n in (1, 2):
+                cluster.scale(n)
+                client.wait_for_workers(n, timeout=120)
+                while len(client.scheduler_info()["workers"]) != n:
+                    time.sleep(0.1)  # scaling down: until the second worker has gone
+                if n == 2:
+                    bake_scene(meshes, rays=1, client=client)  # the new worker loads numba
                 started = time.perf_counter()
                 results[n] = bake_scene(meshes, rays=rays, client=client)
                 times[n].append(time.perf_counter() - started)
         same = all(np.array_equal(a, b) for a, b in zip(results[1], results[2], strict=True))
-        del local
         one, two = statistics.median(times[1]), statistics.median(times[2])
         ratios = [a / b for a, b in zip(times[1], times[2], strict=True)]
         print(f"1 worker:  median {one:.2f} s ({', '.join(f'{t:.2f}' for t in times[1])}), "
@@ -195,10 +197,8 @@ def farm_bench(args) -> None:
         load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
         print(f"load average after: {load}")
     finally:
-        for client in clients.values():
-            client.close()
-        for cluster in clusters.values():
-            cluster.close()
+        client.close()
+        cluster.close()
 
 
 def main() -> None:

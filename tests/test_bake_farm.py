@@ -68,7 +68,7 @@ def cluster():
     from distributed import Client, LocalCluster
 
     with LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
-                      dashboard_address=None, env={"NUMBA_NUM_THREADS": "1"}) as local, \
+                      dashboard_address=":0", env={"NUMBA_NUM_THREADS": "1"}) as local, \
             Client(local) as client:
         yield local, client
 

@@ -188,9 +188,8 @@ def _run_on(client: Any, tree: Octree, jobs: list[_Job], progress: Progress | No
                              pure=False) for job in jobs]
     index = {future.key: k for k, future in enumerate(futures)}
     results: list[NDArray | None] = [None] * len(jobs)
-    for done, (future, result) in enumerate(as_completed(futures, with_results=True),
-                                            start=1):
-        results[index[future.key]] = result
+    for done, future in enumerate(as_completed(futures), start=1):
+        results[index[future.key]] = future.result()
         if progress is not None:
             progress(done, len(jobs))
     return results  # type: ignore[return-value]
@@ -278,7 +277,7 @@ def local_client(workers: int, threads: int | None = None) -> Any:
 
     per_worker = threads or max(1, (os.cpu_count() or 1) // workers)
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None,
+                           dashboard_address=":0",
                            env={"NUMBA_NUM_THREADS": str(per_worker)})
     return Client(cluster)
 
