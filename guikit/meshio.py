@@ -21,8 +21,6 @@ from __future__ import annotations
 import codecs
 import math
 import os
-import stat
-import tempfile
 from array import array
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -395,50 +393,18 @@ def _write_text_atomic(target: Path, text: str) -> None:
         handle.write(text.encode("utf-8"))
 
 
-def file_mode_for(target: Path) -> int:
-    """The permission bits a file written at `target` should get.
-
-    A file that is replaced keeps its own mode; a new file gets what
-    ``open()`` would give it, 0o666 less the umask (mkstemp's temporary file
-    is 0o600, which left a bake's output unreadable to others).
-    """
-    try:
-        return stat.S_IMODE(os.stat(target).st_mode)
-    except OSError:
-        return 0o666 & ~_umask()
-
-
-def _umask() -> int:
-    # Linux shows it without changing it; elsewhere set and restore it.
-    try:
-        with open("/proc/self/status", encoding="ascii") as handle:
-            for line in handle:
-                if line.startswith("Umask:"):
-                    return int(line.split()[1], 8)
-    except (OSError, ValueError, IndexError):
-        pass
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
-
-
 @contextmanager
 def atomic_output(target: str | os.PathLike[str]) -> Iterator[BinaryIO]:
     """A binary file handle whose contents replace `target` at once when the block ends.
 
-    Written to a temporary file in the same folder, given `file_mode_for(target)`,
-    then renamed over the target; on an exception the temporary file is
-    removed and the target is left as it was.
+    Through `guikit.savefile.replacing`: a temporary file beside the target
+    with the mode the result keeps (the replaced file's, or for a new file
+    0666 less the umask; mkstemp's 0600 had made the bake's outputs private),
+    renamed over the target; on an exception the target is left as it was.
+    The folder must exist.
     """
-    path = Path(target)
-    mode = file_mode_for(path)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp",
-                               dir=path.parent if str(path.parent) else ".")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            yield handle
-        os.chmod(tmp, mode)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    from guikit.savefile import replacing
+
+    with replacing(Path(target), durable=False, make_folders=False) as temp_name, \
+            open(temp_name, "wb") as handle:
+        yield handle
