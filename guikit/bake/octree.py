@@ -331,7 +331,7 @@ class Octree:
             # of the scene.
             gather = float(max_distance) < GATHER_REACH * self._extent
             with _dynamic_schedule():
-                _texel.texel_access(*self._layout(), o, n, ids, int(rays), int(seed),
+                _texel.texel_access(*self._layout(), o, n, ids, int(rays), np.uint64(seed),
                                     np.float32(max_distance), bool(cosine), gather, out,
                                     self._stack)
         return out

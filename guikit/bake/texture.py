@@ -325,7 +325,7 @@ def texture_rays(samples: TexelSamples, rays: int, seed: int = 0,
     """
     directions = np.empty((len(samples) * rays, 3), np.float32)
     _texel.texel_directions(samples.normals, samples.texel.astype(np.int64), int(rays),
-                            int(seed), weighting == "cosine", directions)
+                            np.uint64(seed), weighting == "cosine", directions)
     origins = np.repeat(samples.offsets.astype(np.float32), rays, axis=0)
     return origins, directions
 
