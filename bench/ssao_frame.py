@@ -350,7 +350,8 @@ def _report(timings: list[ModeTiming], rates: dict[str, float], bounds: dict[str
               + f" {t.old_lighting_ms:9.2f} {t.lighting_ratio:7.2f}x")
     print("(lighting: the deferred pass; old light: the old forward shader, depth test EQUAL, "
           "on the same frame of each round; new/old: median of the per-round ratios, target "
-          "<= 0.5x; baked and aomap shade forward in both)")
+          "<= 0.5x; baked, and aomap once its atlas is set, shade forward in both; without "
+          "an atlas aomap shades as off)")
     print("\nfetch loop (" + f"{ao_size[0]}x{ao_size[1]}, {LOOP_FETCHES} fetches/pixel): "
           + ", ".join(f"{fmt} {rate / 1e9:.2f} G/s" for fmt, rate in rates.items()))
     ssao = next((t for t in timings if t.mode == "ssao"), None)
