@@ -63,6 +63,35 @@ def timed(fn, repeats: int) -> tuple[list[float], object]:
     return times, result
 
 
+def per_core(ours, theirs, n: int, repeats: int) -> tuple[float, float, float]:
+    """Rays per second of CPU time, guikit on one numba thread against Embree's one, alternating.
+
+    On a shared machine a second thread or process may get no more of the CPU
+    (measured here: two spinning processes did 1.1x the work of one at load
+    9 on 2 cores), so wall-clock ratios of 2 threads against 1 say more about
+    the load than the code; CPU time per ray does not.
+
+    Returns:
+        (guikit rays/s, Embree rays/s, median of per-round ratios).
+    """
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        ours_cpu, theirs_cpu = [], []
+        for _ in range(repeats):
+            started = time.process_time()
+            ours()
+            ours_cpu.append(time.process_time() - started)
+            started = time.process_time()
+            theirs()
+            theirs_cpu.append(time.process_time() - started)
+    finally:
+        numba.set_num_threads(threads)
+    ratios = [e / o for o, e in zip(ours_cpu, theirs_cpu, strict=True)]
+    return (n / statistics.median(ours_cpu), n / statistics.median(theirs_cpu),
+            statistics.median(ratios))
+
+
 def floor_and_occluders():
     """The demo scene's floor (with its UVs) and every other object as one occluder mesh."""
     from guikit.scene.geometry import merge
@@ -101,7 +130,7 @@ def texture_bench(args) -> None:
     from embreex.mesh_construction import TriangleMesh
 
     from guikit.bake import bake_texture_ao
-    from guikit.bake.texture import TexelSamples, sample_access
+    from guikit.bake.texture import TexelSamples, sample_access, texture_rays
 
     floor, occluders = floor_and_occluders()
     size, rays, limit = args.size, 64, args.max_distance
@@ -146,6 +175,20 @@ def texture_bench(args) -> None:
     print(f"ratio guikit / embree: {ours_rate / embree_rate:.2f}x (median of per-run ratios "
           f"{statistics.median(ratios):.2f}x); whole bake / embree's cast: "
           f"{(n / bake) / embree_rate:.2f}x")
+
+    def cast_all() -> None:
+        for first in range(0, len(samples), 32768):
+            origins, directions = texture_rays(samples.subset(slice(first, first + 32768)), rays)
+            tfar = np.full(len(origins), limit, np.float32)
+            scene.run(origins, directions, dists=tfar, query="OCCLUDED")
+
+    ours_core, theirs_core, core_ratio = per_core(
+        lambda: sample_access(samples, tree, rays=rays, limit=limit, seed=0,
+                              weighting="uniform"), cast_all, n, args.repeats)
+    print(f"per core (CPU time, one thread each; Embree's includes making its rays): guikit "
+          f"{ours_core / 1e6:.2f} M/s, embree {theirs_core / 1e6:.2f} M/s: "
+          f"{ours_core / theirs_core:.2f}x (median of per-round ratios {core_ratio:.2f}x)")
+    print(f"load average after: {', '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
 
 def farm_bench(args) -> None:
@@ -280,6 +323,13 @@ def main() -> None:
     pair_ratios = [e / o for o, e in zip(ours_times, embree_times, strict=True)]
     print(f"ratio guikit / embree: {ours_rate / embree_rate:.2f}x (median of per-run ratios "
           f"{statistics.median(pair_ratios):.2f}x)")
+    ours_core, theirs_core, core_ratio = per_core(
+        lambda: tree.intersects(origins, directions),
+        lambda: scene.run(origins, directions, dists=tfar, query="OCCLUDED"), n, args.repeats)
+    print(f"per core (CPU time, one thread each): guikit {ours_core / 1e6:.2f} Mrays/s, embree "
+          f"{theirs_core / 1e6:.2f} Mrays/s: {ours_core / theirs_core:.2f}x (median of "
+          f"per-round ratios {core_ratio:.2f}x; the moonshot is 1.0x)")
+    print(f"load average after: {', '.join(f'{x:.2f}' for x in os.getloadavg())}")
     if args.texture:
         texture_bench(args)
     if args.farm:
