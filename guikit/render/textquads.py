@@ -2,35 +2,42 @@
 
 A label whose text changes every frame (a score, a timer) must cost little:
 
-* each (font, size) keeps a table of quad rows, one per character the font has
-  placed at that size (`guikit.text.font.GlyphTable`), with the glyph's atlas
-  coordinates filled in once, when the glyph is first seen. A digit is
-  rasterised and packed into the atlas once, ever;
-* a new text is `Font.glyph_run` (dict lookups and a cumulative sum) plus one
-  gather from that table: no per-character Python objects;
+* every glyph (font, glyph id, size) gets one quad row at the origin, with its
+  atlas coordinates, when it is first seen: a digit is rasterised and packed into
+  the atlas once, ever;
+* a new text is `Font.layout` (HarfBuzz shaping, cached per run) plus one gather
+  from the rows and two column additions: no per-glyph work past a dict lookup;
 * the finished quads of recent texts are kept too, so a text seen again is a
   dict lookup.
+
+Colour glyphs (emoji) are packed as premultiplied RGBA and drawn untinted: each
+template says which of its rows they are (`colour_rows`), and the renderer gives
+those rows the text colour's alpha only.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from guikit.render.quads import EMPTY, QUAD_FLOATS, X
+from guikit.render.quads import EMPTY, QUAD_FLOATS, X, Y
 from guikit.text.lru import LRUCache
 
 if TYPE_CHECKING:
     from guikit.text.atlas import AtlasRegion
     from guikit.text.font import Font, GlyphPlacement
+    from guikit.text.layout import Line, Piece
 
 # Recent texts' finished quads, least recently used out (see guikit.text.lru): every
 # string of a screen at a few sizes, but not one entry per one-off string for ever.
 TEMPLATE_CACHE_ENTRIES = 1024
 TEMPLATE_CACHE_BYTES = 4 * 1024 * 1024
 _ARRAY_OVERHEAD = 112  # bytes of a small numpy array besides its data
+
+_Template = tuple[np.ndarray, "np.ndarray | None"]
 
 
 class TextQuads:
@@ -42,10 +49,14 @@ class TextQuads:
 
     def __init__(self, glyph_region: Callable[[GlyphPlacement], AtlasRegion]) -> None:
         self._glyph_region = glyph_region
-        self._tables: dict[tuple[int, int], np.ndarray] = {}
-        self._templates: LRUCache[tuple[int, int, str], np.ndarray] = LRUCache(
+        self._row_of: dict[tuple[int, int, int], int] = {}
+        self._rows: list[tuple[float, ...]] = []
+        self._table = np.zeros((0, QUAD_FLOATS), np.float32)
+        self._colour_rows: set[int] = set()
+        self._gid_rows: dict[tuple[int, int], dict[int, int]] = {}
+        self._templates: LRUCache[tuple[int, int, str], _Template] = LRUCache(
             TEMPLATE_CACHE_ENTRIES, max_weight=TEMPLATE_CACHE_BYTES,
-            weigh=lambda quads: quads.nbytes + _ARRAY_OVERHEAD)
+            weigh=lambda entry: entry[0].nbytes + _ARRAY_OVERHEAD)
         self.rows_built = 0
 
     def template(self, text: str, font: Font, size: int) -> np.ndarray:
@@ -53,53 +64,98 @@ class TextQuads:
 
         The array is shared: copy it before changing it.
         """
+        return self.template_and_colours(text, font, size)[0]
+
+    def template_and_colours(self, text: str, font: Font, size: int) -> _Template:
+        """`template`, and a boolean mask of its colour-glyph rows (None when it has none)."""
         key = (font.uid, size, text)
-        template = self._templates.get(key)
-        if template is None:
-            if "\n" in text or "\r" in text:
-                template = self._from_layout(text, font, size)
-            else:
-                template = self._from_run(text, font, size)
-            template.setflags(write=False)
-            self._templates.put(key, template)
-        return template
+        entry = self._templates.get(key)
+        if entry is None:
+            entry = self._build(text, font, size)
+            entry[0].setflags(write=False)
+            self._templates.put(key, entry)
+        return entry
 
     @property
     def cached_texts(self) -> int:
         """How many texts' quads are kept now."""
         return len(self._templates)
 
-    def _from_run(self, text: str, font: Font, size: int) -> np.ndarray:
-        run = font.glyph_run(text, size)
-        if not len(run.rows):
-            return EMPTY
-        table = self._table(font, size)
-        quads = table[run.rows]
-        quads[:, X] += run.pen
-        return quads
+    def _build(self, text: str, font: Font, size: int) -> _Template:
+        block = font.layout(text, size).block
+        rows: list[int] = []
+        xs: list[int] = []
+        ys: list[int] = []
+        for line in block.lines:
+            for piece in line.pieces:
+                if piece.box is None and piece.ids:
+                    self._gather(line, piece, size, rows, xs, ys)
+        if not rows:
+            return EMPTY, None
+        if len(self._table) < len(self._rows):
+            self._table = np.array(self._rows, np.float32).reshape(-1, QUAD_FLOATS)
+        # Lists made arrays explicitly first: numpy's indexing with a list takes a slow path.
+        count = len(rows)
+        quads = self._table.take(np.fromiter(rows, np.intp, count), axis=0)
+        quads[:, X] += np.fromiter(xs, np.float32, count)
+        quads[:, Y] += np.fromiter(ys, np.float32, count)
+        colours = None
+        if self._colour_rows and not self._colour_rows.isdisjoint(rows):
+            colours = np.array([row in self._colour_rows for row in rows], bool)
+        return quads, colours
 
-    def _table(self, font: Font, size: int) -> np.ndarray:
-        """The quad rows of every glyph in the font's table at `size` (extended as it grows)."""
-        glyphs = font.glyph_table(size)
-        key = (font.uid, size)
-        table = self._tables.get(key)
-        if table is None or len(table) < len(glyphs):
-            start = 0 if table is None else len(table)
-            rows = [self._row(placement) for placement in glyphs.placements[start:]]
-            new = np.array(rows, np.float32).reshape(-1, QUAD_FLOATS)
-            table = new if table is None else np.concatenate([table, new])
-            self._tables[key] = table
-        return table
+    def _gather(self, line: Line, piece: Piece, size: int, rows: list[int], xs: list[int],
+                ys: list[int]) -> None:
+        """Append a piece's visible glyphs' rows and whole-pixel pen positions (plain
+        Python: for a short text, fewer numpy calls cost less)."""
+        source = piece.font
+        uid = 0 if source is None else source.uid
+        table = self._gid_rows.get((uid, size))
+        if table is None:
+            table = self._gid_rows[(uid, size)] = {}
+        left = line.x + piece.x + 0.5  # + 0.5: rounding to whole pixels by floor
+        baseline = line.baseline + 0.5
+        floor = math.floor
+        on_baseline = floor(baseline)
+        for gid, pen, dx, dy in zip(piece.ids, piece.pens, piece.x_offsets, piece.y_offsets,
+                                    strict=True):
+            row = table.get(gid)
+            if row is None:
+                row = table[gid] = self._box_row(size) if source is None or gid == 0 else \
+                    self._add_glyph(source, gid, size)
+            if row < 0:
+                continue  # a glyph without pixels (a space)
+            rows.append(row)
+            xs.append(floor(left + (pen + dx) / 64.0))
+            ys.append(floor(baseline - dy / 64.0) if dy else on_baseline)
 
-    def _row(self, glyph: GlyphPlacement) -> tuple[float, ...]:
-        if not (glyph.width and glyph.height):
-            return (0.0,) * QUAD_FLOATS
+    def _box_row(self, size: int) -> int:
+        row = self._row_of.get((0, 0, size))
+        return self._add_glyph(None, 0, size) if row is None else row
+
+    def _add_glyph(self, source: Font | None, gid: int, size: int) -> int:
+        """The row of a glyph (-1 for one without pixels), made once: its bitmap packed
+        into the atlas, its rectangle relative to the pen on the baseline."""
+        from guikit.text.font import GlyphPlacement, glyph_bitmap
+
+        bitmap = glyph_bitmap(source, gid if source is not None else 0, size)
+        height, width = bitmap.pixels.shape[:2]
+        key = (source.uid, gid, size) if source is not None else (0, 0, size)
+        if not (height and width):
+            self._row_of[key] = -1
+            return -1
+        glyph = GlyphPlacement(key, source, gid if source is not None else 0, size,
+                               bitmap.left, -bitmap.top, width, height, bitmap.color)
+        row = self._add_row(glyph)
+        if bitmap.color:
+            self._colour_rows.add(row)
+        return row
+
+    def _add_row(self, glyph: GlyphPlacement) -> int:
         region = self._glyph_region(glyph)
         self.rows_built += 1
-        return (glyph.x, glyph.y, glyph.width, glyph.height,
-                region.x, region.y, region.x + glyph.width, region.y + glyph.height,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, region.page)
-
-    def _from_layout(self, text: str, font: Font, size: int) -> np.ndarray:
-        rows = [self._row(glyph) for glyph in font.layout(text, size).glyphs]
-        return np.array(rows, np.float32).reshape(-1, QUAD_FLOATS) if rows else EMPTY
+        self._rows.append((glyph.x, glyph.y, glyph.width, glyph.height,
+                           region.x, region.y, region.x + glyph.width, region.y + glyph.height,
+                           0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, region.page))
+        row = self._row_of[glyph.key] = len(self._rows) - 1
+        return row
