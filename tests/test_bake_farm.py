@@ -73,6 +73,7 @@ def cluster():
         yield local, client
 
 
+@pytest.mark.filterwarnings("ignore:.*overlap in UV space:guikit.bake.BakeWarning")
 def test_scene_bakes_are_bit_identical_with_0_1_and_2_workers_and_a_killed_one(
     cluster, monkeypatch
 ) -> None:
