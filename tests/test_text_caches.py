@@ -13,7 +13,7 @@ from importlib import resources
 
 import pytest
 
-from guikit.render.glatlas import AtlasTextures
+from guikit.render.gl.atlas import AtlasTextures
 from guikit.render.textquads import TEMPLATE_CACHE_BYTES, TEMPLATE_CACHE_ENTRIES, TextQuads
 from guikit.text import Font
 from guikit.text.font import LAYOUT_CACHE_ENTRIES, LAYOUT_CACHE_GLYPHS, MEASURE_CACHE_ENTRIES

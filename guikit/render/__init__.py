@@ -1,6 +1,6 @@
 """Rendering: the GL-free Renderer interface (base), quad draw lists (quads), damage and
 cost bookkeeping (damage, cost, textquads), the software renderer, and the GL renderer
-(gl, with glpainter, glatlas, gllayer and glcompositor).
+(the `gl` subpackage: renderer, atlas, painter, layer and compositor).
 
 Importing this package does not import OpenGL; `guikit.render.gl` does.
 """

@@ -17,7 +17,7 @@ from OpenGL import GL
 
 from guikit.gl import Buffer, ShaderProgram, VertexArray
 from guikit.gl.state import CAPABILITIES, GLStateSnapshot
-from guikit.render.glatlas import AtlasTextures
+from guikit.render.gl.atlas import AtlasTextures
 from guikit.render.quads import PAGE, QUAD_FLOATS
 from guikit.render.stats import RenderStats
 

@@ -15,7 +15,7 @@ the slot takes the cheapest way to put the new ones on screen
   unchanged frame draws nothing, a changed one repaints only the damage there.
 
 A backdrop -- leading opaque solid fills that cover the viewport, one
-rectangle or full-width bands -- is never blended: `guikit.render.glcompositor`
+rectangle or full-width bands -- is never blended: `guikit.render.gl.compositor`
 puts it on screen as clears.
 """
 
@@ -45,8 +45,8 @@ from guikit.render.damage import (
     quads_touching,
     rects_of,
 )
-from guikit.render.glcompositor import Band, Layer
-from guikit.render.glpainter import QuadBuffer
+from guikit.render.gl.compositor import Band, Layer
+from guikit.render.gl.painter import QuadBuffer
 from guikit.render.quads import (
     QUAD_FLOATS,
     U0,
@@ -65,7 +65,7 @@ from guikit.render.quads import (
 )
 
 if TYPE_CHECKING:
-    from guikit.render.gl import GLRenderer
+    from guikit.render.gl.renderer import GLRenderer
 
 # Damage over more than this share of the viewport repaints the whole layer.
 REPAINT_ALL_SHARE = 0.5

@@ -3,15 +3,15 @@ at a cost that follows what is on the screen and what changed.
 
 How it stays fast:
 
-* Everything is a textured quad from one RGBA atlas (`guikit.render.glatlas`):
+* Everything is a textured quad from one RGBA atlas (`guikit.render.gl.atlas`):
   skins, images, glyphs and a white block for solid fills. So a whole menu --
   backgrounds and text, in painter's order -- is one draw call while the atlas
   fits one page. A 9-slice is a single quad that the shader slices.
 * Containers record their children into `QuadList`s (numpy arrays) once and
   replay them each frame; an unchanged frame is a dirty check at the root and a
   comparison of what each flush queued with what it showed.
-* Each flush then takes the cheapest way onto the screen (`guikit.render.gllayer`,
-  `guikit.render.glcompositor`):
+* Each flush then takes the cheapest way onto the screen (`guikit.render.gl.layer`,
+  `guikit.render.gl.compositor`):
   quads drawn directly, or a cached layer repainted where it changed and
   composited over the tiles the UI covers; a backdrop becomes a clear, and with
   `begin_frame(cleared=False)` an unchanged opaque UI costs no GL work at all.
@@ -41,10 +41,10 @@ from guikit.gl.calls import debug_default, gl_calls
 from guikit.gl.context import require_context
 from guikit.gl.state import GLStateSnapshot, current_draw_framebuffer, sample_buffers
 from guikit.render.base import DrawList, Rect, Renderer
-from guikit.render.glatlas import AtlasTextures
-from guikit.render.glcompositor import Compositor
-from guikit.render.gllayer import FlushDrawer, FlushSlot
-from guikit.render.glpainter import LEFT_ENABLED, QuadPainter
+from guikit.render.gl.atlas import AtlasTextures
+from guikit.render.gl.compositor import Compositor
+from guikit.render.gl.layer import FlushDrawer, FlushSlot
+from guikit.render.gl.painter import LEFT_ENABLED, QuadPainter
 from guikit.render.quads import A, QuadList, QuadTarget, R, compose_quads, offset_quads
 from guikit.render.stats import RenderStats
 from guikit.render.textquads import TextQuads
