@@ -67,7 +67,8 @@ ROW_PITCH, ROW_H, LABEL_X, BUTTON_X, ROW_BUTTON_W = 22, 20, 380, 700, 200
 BACKDROP = (13 / 255, 16 / 255, 23 / 255, 1.0)
 HUD_SPOTS = [(16 + 420 * (i % 3), 12 + 30 * (i // 3)) for i in range(9)] + [
     (16, 680), (560, 680), (1100, 680)]
-CASES = ("buttons1000", "settings30", "hud12", "text1", "settings40", "empty", "floor")
+CASES = ("buttons1000", "settings30", "hud12", "text1", "settings40", "screen", "surface",
+         "empty", "floor")
 
 
 def _layout(index: int) -> tuple[int, int]:
@@ -132,46 +133,52 @@ class _GuikitBench:
 
     def measure(self, roots: list, *, update: Callable[[int], None] | None = None,
                 backdrop: bool = True, clear: bool = True, renderer=None,
-                legacy_python: bool = False) -> dict:
-        """Median total and Python-side ms of `frames` frames, and the last frame's stats."""
+                legacy_python: bool = False, target=None) -> dict:
+        """Median wall, main-thread CPU and Python-side ms of `frames` frames (into
+        `target`, the 1280x720 framebuffer if None), and the last frame's stats."""
         gl = self.gl
         own = renderer is None
         renderer = renderer or self.renderer_type()
         keep = {} if clear or not self.can_keep else {"cleared": False}
-        totals, python = [], []
+        target = target or self.target
+        width, height = target.size
+        totals, python, cpus = [], [], []
 
-        def frame(number: int) -> tuple[float, float]:
+        def frame(number: int) -> tuple[float, float, float]:
             gl.glFinish()
             start = time.perf_counter()
             cpu = time.thread_time()
             if update is not None:
                 update(number)
-            self.target.use()
+            target.use()
             if clear:
                 gl.glClearColor(*BACKDROP)
                 gl.glClear(gl.GL_COLOR_BUFFER_BIT)
-            renderer.begin_frame(WIDTH, HEIGHT, **keep)
+            renderer.begin_frame(width, height, **keep)
             if backdrop:
-                renderer.fill_rect((0, 0, WIDTH, HEIGHT), BACKDROP)
+                renderer.fill_rect((0, 0, width, height), BACKDROP)
             for root in roots:
                 root.draw(renderer)
             renderer.end_frame()
             middle = time.thread_time()
             gl.glFinish()
-            return time.perf_counter() - start, middle - cpu
+            return time.perf_counter() - start, middle - cpu, time.thread_time() - cpu
 
         for number in range(30):
             frame(number)
         for number in range(30, 30 + self.frames):
-            total, py = frame(number)
+            total, py, whole = frame(number)
             totals.append(total)
             python.append(py)
+            cpus.append(whole)
         stats = renderer.stats
         if legacy_python:
             python = [self._legacy_python(renderer, roots) for _ in range(self.frames)]
-        result = {"ms": _median_ms(totals), "python_ms": _median_ms(python),
+        result = {"ms": _median_ms(totals), "cpu_ms": _median_ms(cpus),
+                  "python_ms": _median_ms(python),
                   "draw_calls": stats.draw_calls, "quads": stats.quads,
-                  "repainted": stats.repainted_quads, "rebuilds": stats.vertex_rebuilds}
+                  "repainted": stats.repainted_quads, "rebuilds": stats.vertex_rebuilds,
+                  "direct_flushes": stats.direct_flushes}
         if own:
             renderer.release()
         return result
@@ -193,17 +200,20 @@ class _GuikitBench:
 
     def floor(self) -> dict:
         gl = self.gl
-        samples = []
+        samples, cpus = [], []
         for number in range(30 + self.frames):
             gl.glFinish()
             start = time.perf_counter()
+            cpu = time.thread_time()
             self.target.use()
             gl.glClearColor(*BACKDROP)
             gl.glClear(gl.GL_COLOR_BUFFER_BIT)
             gl.glFinish()
             if number >= 30:
                 samples.append(time.perf_counter() - start)
-        return {"ms": _median_ms(samples), "python_ms": 0.0, "draw_calls": 0}
+                cpus.append(time.thread_time() - cpu)
+        return {"ms": _median_ms(samples), "cpu_ms": _median_ms(cpus), "python_ms": 0.0,
+                "draw_calls": 0}
 
 
 def _guikit_buttons(bench: _GuikitBench, out: dict) -> None:
@@ -376,6 +386,28 @@ def _guikit_settings40(bench: _GuikitBench, out: dict) -> None:
         owned.release()
 
 
+def _guikit_screen(bench: _GuikitBench, out: dict) -> None:
+    """The settings screen of bench/frame_settings.py at 1024x640 over a frame the host
+    cleared, as a 3D game does (no backdrop: the host's clear shows between widgets)."""
+    from frame_settings import CASES as SCREEN_CASES
+    from frame_settings import HEIGHT as SCREEN_H
+    from frame_settings import WIDTH as SCREEN_W
+    from frame_settings import GuikitScreen
+
+    from guikit.gl import Framebuffer, Texture2D
+
+    target = Framebuffer(Texture2D(SCREEN_W, SCREEN_H, "rgba8"))
+    screen = GuikitScreen()
+    renderer = bench.renderer_type()
+    for case in SCREEN_CASES:
+        update = screen.prepare(case)
+        out[f"screen.{case}"] = bench.measure([screen], update=update, backdrop=False,
+                                              renderer=renderer, target=target)
+    screen.prepare("unchanged")
+    renderer.release()
+    target.release()
+
+
 def _guikit_empty(bench: _GuikitBench, out: dict) -> None:
     out["empty.backdrop"] = bench.measure([])
     out["empty.nothing"] = bench.measure([], backdrop=False)
@@ -388,10 +420,71 @@ def run_guikit(frames: int, cases: list[str]) -> dict:
     out: dict = {}
     runners = {"buttons1000": _guikit_buttons, "settings30": _guikit_settings,
                "hud12": _guikit_hud, "text1": _guikit_text, "settings40": _guikit_settings40,
-               "empty": _guikit_empty, "floor": lambda b, o: None}
+               "screen": _guikit_screen, "empty": _guikit_empty, "floor": lambda b, o: None}
     for case in cases:
-        runners[case](bench, out)
+        if case in runners:
+            runners[case](bench, out)
     bench.close()
+    return out
+
+
+# -- guikit on a pygame Surface ------------------------------------------------------------
+
+
+def _pygame_display(width: int, height: int):
+    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+    os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+    import pygame
+
+    pygame.init()
+    return pygame, pygame.display.set_mode((width, height))
+
+
+def _timed_frames(frames: int, frame: Callable[[int], None]) -> dict:
+    """Median wall and main-thread CPU ms of `frames` frames after 30 warm-up frames."""
+    walls, cpus = [], []
+    for number in range(30 + frames):
+        start = time.perf_counter()
+        cpu = time.thread_time()
+        frame(number)
+        if number >= 30:
+            walls.append(time.perf_counter() - start)
+            cpus.append(time.thread_time() - cpu)
+    return {"ms": _median_ms(walls), "cpu_ms": _median_ms(cpus)}
+
+
+def run_surface(frames: int, cases: list[str]) -> dict:
+    """guikit's SurfaceOverlay on pygame's display surface: the host fills the screen,
+    hands the overlay its events and lets it draw, every frame (pygame_gui's loop)."""
+    from frame_settings import BACKGROUND, GuikitScreen
+    from frame_settings import CASES as SCREEN_CASES
+    from frame_settings import HEIGHT as SCREEN_H
+    from frame_settings import WIDTH as SCREEN_W
+
+    out: dict = {}
+    if "surface" not in cases:
+        return out
+    pygame, display = _pygame_display(SCREEN_W, SCREEN_H)
+    from guikit.backends.pygame import SurfaceOverlay
+
+    screen = GuikitScreen()
+    overlay = SurfaceOverlay(screen.root, gamepads=False)
+    for case in SCREEN_CASES:
+        update = screen.prepare(case)
+
+        def frame(number: int, update=update) -> None:
+            if update is not None:
+                update(number)
+            for event in pygame.event.get():
+                overlay.handle_event(event)
+            display.fill(BACKGROUND)
+            overlay.draw(display)
+
+        out[f"surface.{case}"] = _timed_frames(frames, frame)
+        stats = overlay.renderer.stats
+        out[f"surface.{case}"]["quads"] = stats.quads
+    overlay.release()
+    pygame.quit()
     return out
 
 
@@ -411,9 +504,7 @@ def run_pygame_gui(frames: int, cases: list[str]) -> dict:
     out: dict = {"version": _version("pygame_gui")}
 
     def measure(manager, update=None, *, background: bool = True) -> dict:
-        samples = []
-        for number in range(30 + frames):
-            start = time.perf_counter()
+        def frame(number: int) -> None:
             if update is not None:
                 update(number)
             for event in pygame.event.get():
@@ -421,9 +512,8 @@ def run_pygame_gui(frames: int, cases: list[str]) -> dict:
             manager.update(1 / 60)
             screen.fill(fill if background else (0, 0, 0))
             manager.draw_ui(screen)
-            if number >= 30:
-                samples.append(time.perf_counter() - start)
-        return {"ms": _median_ms(samples)}
+
+        return _timed_frames(frames, frame)
 
     rect = pygame.Rect
     if "buttons1000" in cases:
@@ -494,14 +584,41 @@ def run_pygame_gui(frames: int, cases: list[str]) -> dict:
     if "empty" in cases:
         manager = pygame_gui.UIManager((WIDTH, HEIGHT))
         out["empty.backdrop"] = measure(manager)
-        samples = []
-        for number in range(30 + frames):
-            start = time.perf_counter()
-            screen.fill(fill)
-            if number >= 30:
-                samples.append(time.perf_counter() - start)
-        out["floor.clear+finish"] = {"ms": _median_ms(samples)}
+        out["floor.clear+finish"] = _timed_frames(frames, lambda _: screen.fill(fill))
+    if "screen" in cases or "surface" in cases:
+        out.update(_pygame_gui_screen(pygame, frames))
     pygame.quit()
+    return out
+
+
+def _pygame_gui_screen(pygame, frames: int) -> dict:
+    """The settings screen in pygame_gui at 1024x640, case by case."""
+    from frame_settings import BACKGROUND, PygameGuiScreen
+    from frame_settings import CASES as SCREEN_CASES
+    from frame_settings import HEIGHT as SCREEN_H
+    from frame_settings import WIDTH as SCREEN_W
+
+    display = pygame.display.set_mode((SCREEN_W, SCREEN_H))
+    screen = PygameGuiScreen()
+    manager = screen.manager
+
+    def pump(_: int = 0) -> None:
+        for event in pygame.event.get():
+            manager.process_events(event)
+        manager.update(1 / 60)
+        display.fill(BACKGROUND)
+        manager.draw_ui(display)
+
+    out = {}
+    for case in SCREEN_CASES:
+        update = screen.prepare(case, pump)
+
+        def frame(number: int, update=update) -> None:
+            if update is not None:
+                update(number)
+            pump()
+
+        out[f"screen.{case}"] = _timed_frames(frames, frame)
     return out
 
 
@@ -560,6 +677,16 @@ _ROWS = (
     ("settings40.caption.kept", "VBox 40 rows, caption changed, host keeps"),
     ("settings40.moved.kept.own", "  moved, host keeps, preserve_state=False"),
     ("settings40.caption.kept.own", "  caption, host keeps, preserve_state=False"),
+    ("screen.unchanged", "settings screen 1024x640, unchanged, host clears"),
+    ("screen.slider", "settings screen, slider dragged, host clears"),
+    ("screen.label", "settings screen, label changed, host clears"),
+    ("screen.hover", "settings screen, hover moving, host clears"),
+    ("screen.dialog", "settings screen, dialog open, host clears"),
+    ("surface.unchanged", "SurfaceOverlay screen, unchanged"),
+    ("surface.slider", "SurfaceOverlay screen, slider dragged"),
+    ("surface.label", "SurfaceOverlay screen, label changed"),
+    ("surface.hover", "SurfaceOverlay screen, hover moving"),
+    ("surface.dialog", "SurfaceOverlay screen, dialog open"),
     ("empty.backdrop", "empty frame, backdrop fill"),
     ("empty.nothing", "empty frame, nothing drawn"),
     ("floor.clear+finish", "floor: glClear + glFinish"),
@@ -567,7 +694,13 @@ _ROWS = (
 
 
 def _peer_key(key: str) -> str:
+    if key.startswith("surface."):
+        key = "screen." + key.removeprefix("surface.")
     return key.removesuffix(".own").removesuffix(".kept").removesuffix(".no-cache")
+
+
+def _cell(value: float | None, width: int, digits: int = 3) -> str:
+    return f"{value:>{width}.{digits}f}" if value is not None else f"{'-':>{width}}"
 
 
 def report(ours: dict, peer: dict, rounds: int, frames: int) -> None:
@@ -576,18 +709,24 @@ def report(ours: dict, peer: dict, rounds: int, frames: int) -> None:
           f"frames over {rounds} alternating rounds (a shared, noisy machine)")
     if "settings40.layout" in ours:
         print(f"settings40 built with: {ours['settings40.layout']}")
-    print(f"{'case':<46}{'guikit ms':>10}{'python ms':>10}{'calls':>6}{'peer ms':>9}"
-          f"{'ratio':>7}")
+    print("wall: the whole frame; cpu: the main thread's CPU time over it (time.thread_time, "
+          "without llvmpipe's rasteriser threads); python: guikit's CPU time until end_frame "
+          "returns; ratios against pygame_gui's wall time")
+    print(f"{'case':<50}{'wall':>8}{'cpu':>8}{'python':>8}{'calls':>6}{'peer':>8}"
+          f"{'p.cpu':>8}{'wall x':>7}{'cpu x':>7}")
     floor = ours.get("floor.clear+finish", {}).get("ms")
     for key, title in _ROWS:
         if key not in ours:
             continue
         row = ours[key]
-        other = peer.get(_peer_key(key), {}).get("ms")
-        ratio = f"{row['ms'] / other:>7.2f}" if other else f"{'':>7}"
-        peer_ms = f"{other:>9.3f}" if other else f"{'':>9}"
-        print(f"{title:<46}{row['ms']:>10.3f}{row['python_ms']:>10.3f}{row['draw_calls']:>6}"
-              f"{peer_ms}{ratio}")
+        other = peer.get(_peer_key(key), {})
+        wall = other.get("ms")
+        ratio = _cell(row["ms"] / wall, 7, 2) if wall else _cell(None, 7)
+        cpu_ratio = _cell(row["cpu_ms"] / wall, 7, 2) if wall and "cpu_ms" in row else \
+            _cell(None, 7)
+        print(f"{title:<50}{row['ms']:>8.3f}{_cell(row.get('cpu_ms'), 8)}"
+              f"{_cell(row.get('python_ms'), 8)}{row.get('draw_calls', '-'):>6}"
+              f"{_cell(wall, 8)}{_cell(other.get('cpu_ms'), 8)}{ratio}{cpu_ratio}")
     if floor:
         for key in ("empty.backdrop", "empty.nothing"):
             if key in ours:
@@ -614,7 +753,8 @@ def main() -> None:
                         help="alternating runs of each library; figures are medians over them")
     parser.add_argument("--cases", default=",".join(CASES),
                         help=f"comma-separated, from {', '.join(CASES)}")
-    parser.add_argument("--worker", choices=["guikit", "pygame_gui"], help=argparse.SUPPRESS)
+    parser.add_argument("--worker", choices=["guikit", "surface", "pygame_gui"],
+                        help=argparse.SUPPRESS)
     parser.add_argument("--json", help="also write the merged figures to this file")
     args = parser.parse_args()
     cases = [case for case in args.cases.split(",") if case]
@@ -624,14 +764,23 @@ def main() -> None:
     if args.worker == "guikit":
         print(json.dumps(run_guikit(args.frames, cases)))
         return
+    if args.worker == "surface":
+        print(json.dumps(run_surface(args.frames, cases)))
+        return
     if args.worker == "pygame_gui":
         print(json.dumps(run_pygame_gui(args.frames, cases)))
         return
     # Alternate the two libraries: the machine is shared and its load drifts.
     peers, oursl = [], []
+    gl_cases = [case for case in cases if case != "surface"]
     for _ in range(args.rounds):
         peers.append(_spawn("pygame_gui", args.frames, cases))
-        oursl.append(_spawn("guikit", args.frames, cases))
+        ours_round: dict = {}
+        if gl_cases:
+            ours_round.update(_spawn("guikit", args.frames, gl_cases))
+        if "surface" in cases:
+            ours_round.update(_spawn("surface", args.frames, cases))
+        oursl.append(ours_round)
     ours, peer = _median_runs(oursl), _median_runs(peers)
     report(ours, peer, args.rounds, args.frames)
     if args.json:
