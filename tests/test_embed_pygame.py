@@ -86,6 +86,74 @@ result = {"first": first, "reference": frame, "chosen": chosen, "taken_keys": ta
           "after": surface_pixels(screen).copy(), "sdl2": "sdl2" in sys.modules}
 """
 
+_DIRTY_CHILD = _MENU + r"""
+pygame.display.init()
+screen = pygame.display.set_mode((W, H))
+pygame.event.get()
+
+
+class Backdrop:
+    # A screen with a backdrop of its own: opaque wherever the GUI draws.
+    def __init__(self):
+        self.menu = build_menu()
+    def handle_event(self, event):
+        return self.menu.handle_event(event)
+    def draw(self, renderer):
+        renderer.fill_rect((0, 0, W, H), (0.1, 0.12, 0.2, 1.0))
+        self.menu.draw(renderer)
+
+
+def fresh(root_maker, surface_maker):
+    surface = surface_maker()
+    surface.fill((20, 90, 40))
+    SurfaceOverlay(root_maker(), gamepads=False).draw(surface)
+    return surface_pixels(surface).copy()
+
+
+def tap_down(overlay):
+    E = pygame.event.Event
+    post_and_handle(overlay, E(pygame.KEYDOWN, key=pygame.K_DOWN, mod=0),
+                    E(pygame.KEYUP, key=pygame.K_DOWN, mod=0))
+
+
+# A game that fills the screen every frame: each draw blends the GUI's cover.
+overlay = SurfaceOverlay(build_menu(), gamepads=False)
+screen.fill((20, 90, 40))
+cover = [tuple(r) for r in overlay.draw(screen)]
+screen.fill((20, 90, 40))
+again = [tuple(r) for r in overlay.draw(screen)]
+
+# A game that keeps its screen (cleared=False) under an opaque GUI: nothing, then the damage.
+root = Backdrop()
+kept = SurfaceOverlay(root, gamepads=False)
+screen.fill((20, 90, 40))
+kept.draw(screen, cleared=False)
+still = kept.draw(screen, cleared=False)
+tap_down(kept)
+moved = [tuple(r) for r in kept.draw(screen, cleared=False)]
+moved_pixels = surface_pixels(screen).copy()
+reference = Backdrop()
+reference.menu.select_next()
+moved_reference = fresh(lambda: reference, lambda: pygame.Surface((W, H)))
+
+# Surfaces of other layouts: the canvas follows their byte order and looks the same.
+layouts = {}
+for name, make in (
+        ("display", lambda: screen),
+        ("srcalpha", lambda: pygame.Surface((W, H), pygame.SRCALPHA)),
+        ("rgba", lambda: pygame.Surface((W, H), pygame.SRCALPHA, 32,
+                                        masks=(0xFF, 0xFF00, 0xFF0000, 0xFF000000))),
+        ("24bit", lambda: pygame.Surface((W, H), 0, 24))):
+    layouts[name] = fresh(build_menu, make)[..., :3]
+
+# A minimised window: a surface with no area is skipped.
+empty = overlay.draw(pygame.Surface((640, 0)))
+result = {"cover": cover, "again": again, "still": still, "moved": moved,
+          "moved_pixels": moved_pixels, "moved_reference": moved_reference,
+          "layouts": layouts, "empty": empty,
+          "order": overlay.renderer.channel_order}
+"""
+
 _OPENGL_CHILD = _MENU + r"""
 from embedding_support import gl_state, read_bound_framebuffer, set_distinctive_gl_state
 from OpenGL import GL
@@ -135,6 +203,11 @@ def surface_child() -> dict:
 
 
 @pytest.fixture(scope="module")
+def dirty_child() -> dict:
+    return run_python(_DIRTY_CHILD, video_driver="dummy")
+
+
+@pytest.fixture(scope="module")
 def opengl_child() -> dict:
     return run_python(_OPENGL_CHILD, video_driver="offscreen")
 
@@ -163,6 +236,38 @@ def test_surface_overlay_redraws_only_on_change(surface_child: dict) -> None:
     versions = surface_child["versions"]
     assert versions[1] == versions[0] + 1  # the selection moved since the last draw
     assert versions[1] == versions[2] == versions[3]  # then nothing changed
+
+
+def test_surface_overlay_returns_the_rectangles_it_drew(dirty_child: dict) -> None:
+    cover = dirty_child["cover"]
+    assert cover and cover == dirty_child["again"]
+    area = sum(w * h for _, _, w, h in cover)
+    assert 0 < area < 0.5 * 400 * 300  # the menu's rectangles, not the window
+    # Around the menu at (100, 40), its selected button's glow included.
+    assert all(x >= 88 and y >= 30 and x + w <= 320 and y + h <= 280 for x, y, w, h in cover)
+
+
+def test_a_kept_surface_gets_only_the_damage_of_an_opaque_gui(dirty_child: dict) -> None:
+    assert dirty_child["still"] == []  # unchanged: nothing drawn at all
+    moved = dirty_child["moved"]
+    assert 1 <= len(moved) <= 2 and sum(w * h for *_, w, h in moved) < 0.25 * 400 * 300
+    # What the kept screen shows is what a fresh overlay draws over a filled screen.
+    difference = np.abs(dirty_child["moved_pixels"][..., :3].astype(int)
+                        - dirty_child["moved_reference"][..., :3].astype(int))
+    assert difference.max() == 0
+
+
+def test_the_canvas_follows_the_surfaces_byte_order(dirty_child: dict) -> None:
+    layouts = dirty_child["layouts"]
+    display = layouts["display"]
+    assert amber(display[100:120, 110:130]).all()
+    for name in ("srcalpha", "rgba", "24bit"):
+        difference = np.abs(layouts[name].astype(int) - display.astype(int))
+        assert difference.max() <= 1, name
+
+
+def test_a_surface_without_area_is_skipped(dirty_child: dict) -> None:
+    assert dirty_child["empty"] == []
 
 
 def test_gl_overlay_in_a_pygame_opengl_window_keeps_the_games_gl_state(opengl_child) -> None:

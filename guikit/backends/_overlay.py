@@ -120,6 +120,8 @@ class GLOverlayBase(Overlay):
             self.renderer = GLRenderer(theme)
 
     def _draw_at(self, size: tuple[int, int]) -> None:
+        if size[0] <= 0 or size[1] <= 0:
+            return  # a minimised window: nothing to draw into, as the Application skips it
         renderer = self.renderer
         with host_gl_state():
             renderer.begin_frame(*size)

@@ -268,10 +268,14 @@ class _PygameInput:
 class SurfaceOverlay(_PygameInput, Overlay):
     """Draws a guikit GUI onto a `pygame.Surface` with the software renderer.
 
-    The GUI is drawn into a transparent canvas and blended over the surface
-    (premultiplied, as the GL renderer blends), so it shows on top of whatever
-    the game drew. A frame where nothing changed costs one comparison and one
-    blit of the part of the canvas that holds the GUI.
+    The GUI is drawn into a transparent canvas that it keeps between frames, and
+    blended over the surface (premultiplied, as the GL renderer blends), so it shows
+    on top of whatever the game drew. A frame repaints the canvas only where the GUI
+    changed (a slider's thumb, a caption: see `guikit.render.software`), and puts it
+    on the surface over only the 32-pixel tiles the GUI covers, with one
+    ``Surface.blits`` call. The canvas is kept in the byte order of the surface
+    (BGRA for a display surface), shared with a pygame Surface, so no frame converts
+    pixels.
 
     Held keys repeat as ``KeyPressed(repeat=True)`` once the game turns on
     pygame's key repeat (``pygame.key.set_repeat(350, 80)``; pygame drops SDL's
@@ -292,10 +296,11 @@ class SurfaceOverlay(_PygameInput, Overlay):
 
         super().__init__(root, scale)
         self._start_input(gamepads)
-        self.renderer = SoftwareRenderer(theme)
-        self._converted_version = -1
+        self.renderer = SoftwareRenderer(theme, channel_order="BGRA")
+        self._canvas: np.ndarray | None = None
         self._image: pygame.Surface | None = None
-        self._where = (0, 0)
+        # What the last draw put on which surface, for draw(cleared=False).
+        self._shown: tuple[int, tuple[int, int], int] | None = None
 
     def _make_text_service(self) -> PygameTextService:
         return PygameTextService(self.scale)
@@ -310,32 +315,79 @@ class SurfaceOverlay(_PygameInput, Overlay):
     def release(self) -> None:
         """Close the game controllers this overlay opened; stop giving fields its clipboard."""
         self._stop_input()
+        self._image = None
+        self._canvas = None
+        self.renderer.release()
         super().release()
 
-    def draw(self, surface: pygame.Surface) -> None:
-        """Draw the GUI over `surface` (the display surface, usually), at its size."""
+    def draw(self, surface: pygame.Surface, *, cleared: bool = True) -> list[pygame.Rect]:
+        """Draw the GUI over `surface` (the display surface, usually), at its size.
+
+        Args:
+            surface: what to draw on.
+            cleared: False promises that `surface` still shows exactly what the last
+                `draw` left on it (the game drew nothing there since, as a game that
+                updates only dirty rectangles does). Where the GUI is opaque, an
+                unchanged frame then draws nothing and a changed one only its damage;
+                a translucent GUI is drawn whole, as usual.
+
+        Returns:
+            The rectangles of `surface` drawn on, for ``pygame.display.update(rects)``;
+            empty for a surface with no area (a minimised window), which is skipped.
+        """
         width, height = surface.get_size()
+        if width <= 0 or height <= 0:
+            self._shown = None
+            return []
         renderer = self.renderer
+        order = _channel_order(surface)
+        if renderer.channel_order != order:
+            renderer.channel_order = order
         renderer.begin_frame(width, height)
         self.root.draw(renderer)
         renderer.end_frame()
-        if renderer.version != self._converted_version:
-            self._convert()
-            self._converted_version = renderer.version
-        if self._image is not None:
-            surface.blit(self._image, self._where, special_flags=pygame.BLEND_PREMULTIPLIED)
+        image = self._surface_of(renderer.canvas, order)
+        shown = (id(surface), (width, height), renderer.version)
+        kept = (not cleared and self._shown is not None
+                and self._shown[:2] == shown[:2])
+        self._shown = shown
+        if kept:
+            if renderer.stats.skipped:
+                return []
+            damage = renderer.damage
+            if _opaque(renderer.canvas, damage):
+                return _blit(surface, image, damage)
+        return _blit(surface, image, renderer.cover)
 
-    def _convert(self) -> None:
-        """Make a pygame surface of the part of the canvas the GUI drew on."""
-        box = self.renderer.drawn_box
-        if box is None:
-            self._image = None
-            return
-        left, top, right, bottom = box
-        part = np.ascontiguousarray(self.renderer.canvas[top:bottom, left:right])
-        self._image = pygame.image.frombytes(part.tobytes(), (right - left, bottom - top),
-                                             "RGBA")
-        self._where = (left, top)
+    def _surface_of(self, canvas: np.ndarray, order: str) -> pygame.Surface:
+        """A pygame Surface sharing the canvas's pixels (made again when it is replaced)."""
+        if self._image is None or self._canvas is not canvas:
+            self._canvas = canvas
+            height, width = canvas.shape[:2]
+            self._image = pygame.image.frombuffer(canvas, (width, height), order)
+        return self._image
+
+
+def _channel_order(surface: pygame.Surface) -> str:
+    """The byte order a canvas blits onto `surface` fastest in: the surface's own (pygame's
+    premultiplied blit takes its SIMD path only between surfaces of the same layout)."""
+    if surface.get_bytesize() == 4 and surface.get_masks()[:3] == (0xFF, 0xFF00, 0xFF0000):
+        return "RGBA"
+    return "BGRA"
+
+
+def _opaque(canvas: np.ndarray, rects: list[tuple[int, int, int, int]]) -> bool:
+    """Whether every pixel of the canvas inside `rects` is opaque."""
+    return all(canvas[y:y + h, x:x + w, 3].min(initial=255) == 255 for x, y, w, h in rects)
+
+
+def _blit(surface: pygame.Surface, image: pygame.Surface,
+          rects: list[tuple[int, int, int, int]]) -> list[pygame.Rect]:
+    """Blend `rects` of the canvas over the same rectangles of `surface`."""
+    areas = [pygame.Rect(rect) for rect in rects]
+    surface.blits([(image, area.topleft, area, pygame.BLEND_PREMULTIPLIED) for area in areas],
+                  doreturn=False)
+    return areas
 
 
 class GLOverlay(_PygameInput, GLOverlayBase):
@@ -382,7 +434,8 @@ class GLOverlay(_PygameInput, GLOverlayBase):
         super().release()
 
     def draw(self, size: tuple[int, int] | None = None) -> None:
-        """Draw the GUI over what the game drew this frame.
+        """Draw the GUI over what the game drew this frame; a framebuffer with no area
+        (a minimised window) is skipped.
 
         Args:
             size: the framebuffer size in pixels; the display surface's size if None.

@@ -39,34 +39,72 @@ Rect = tuple[float, float, float, float]
 """(x, y, width, height) in pixels, y down from the top."""
 
 
+# How many in-place changes a list remembers (a renderer that skipped frames asks for
+# the changes of several versions at once).
+_PATCH_HISTORY = 8
+
+RowRange = tuple[int, int]
+"""Entries [start, stop) of a draw list."""
+
+
 class DrawList:
     """A recorded sequence of drawing commands, replayable at any offset.
 
     Renderers subclass it with their own storage; widgets only keep it and hand
     it back to the renderer that made it. `version` changes whenever the
-    contents change in place.
+    contents change in place, and the list remembers which entries its last
+    changes rewrote, so a renderer compares only those.
 
     Attributes:
         version: bumped on every in-place change.
     """
 
-    __slots__ = ("version",)
+    __slots__ = ("patches", "version")
 
     def __init__(self) -> None:
         self.version = 0
+        # (version, entry ranges rewritten to make it) for the last in-place changes.
+        self.patches: list[tuple[int, list[RowRange]]] | None = None
 
     def __len__(self) -> int:
         return 0
 
+    def note_patch(self, rows: list[RowRange]) -> None:
+        """Bump the version for an in-place change of the entries `rows` (the length
+        stays the same)."""
+        self.version += 1
+        if self.patches is None:
+            self.patches = []
+        self.patches.append((self.version, rows))
+        if len(self.patches) > _PATCH_HISTORY:
+            del self.patches[0]
+
+    def rows_changed_since(self, version: int) -> list[RowRange] | None:
+        """The entry ranges rewritten in place since `version`; None when the list does not
+        remember all of those changes (then anything may have changed)."""
+        if version == self.version:
+            return []
+        patches = self.patches
+        if not patches or patches[0][0] > version + 1 or version > self.version:
+            return None
+        return [rows for changed, ranges in patches if changed > version for rows in ranges]
+
 
 class CommandList(DrawList):
-    """The generic draw list: the primitive calls, in order, with their arguments."""
+    """The generic draw list: the primitive calls, in order, with their arguments.
 
-    __slots__ = ("commands",)
+    Attributes:
+        commands: the calls, as tuples.
+        part_offsets: for a composed list, where each part starts (n_parts + 1 entries).
+    """
 
-    def __init__(self, commands: list[tuple[Any, ...]] | None = None) -> None:
+    __slots__ = ("commands", "part_offsets")
+
+    def __init__(self, commands: list[tuple[Any, ...]] | None = None,
+                 part_offsets: list[int] | None = None) -> None:
         super().__init__()
         self.commands: list[tuple[Any, ...]] = commands or []
+        self.part_offsets = part_offsets
 
     def __len__(self) -> int:
         return len(self.commands)
@@ -271,15 +309,31 @@ class Renderer(ABC):
 
         Args:
             parts: the lists (None entries are skipped).
-            previous: what an earlier compose of the same parts returned; a backend
-                may update it in place instead of building a new list.
+            previous: what an earlier compose of the same parts returned; it is updated
+                in place (a new version that remembers which entries changed) when the
+                changed parts kept their lengths, else a new list is built.
             changed: indices of the parts that changed since `previous` (None: all).
         """
+        offsets = previous.part_offsets if isinstance(previous, CommandList) else None
+        if (isinstance(previous, CommandList) and offsets is not None and changed is not None
+                and len(offsets) == len(parts) + 1
+                and all(len(parts[i] or ()) == offsets[i + 1] - offsets[i] for i in changed)):
+            rows = []
+            for i in changed:
+                part = parts[i]
+                if part is not None and len(part):
+                    previous.commands[offsets[i]:offsets[i + 1]] = part.commands  # type: ignore
+                    rows.append((offsets[i], offsets[i + 1]))
+            if rows:
+                previous.note_patch(rows)
+            return previous
         commands: list[tuple[Any, ...]] = []
+        offsets = [0]
         for part in parts:
             if part is not None:
                 commands.extend(part.commands)  # type: ignore[attr-defined]
-        return CommandList(commands)
+            offsets.append(len(commands))
+        return CommandList(commands, offsets)
 
     # -- frame and lifetime ---------------------------------------------------------------
 

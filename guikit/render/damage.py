@@ -25,6 +25,8 @@ MAX_RECTS = 8
 BOX_LIMIT = 512
 # Boxes closer than this (pixels) merge: the glyphs of one word become one rectangle.
 SLACK = 4.0
+# Up to this many boxes are merged by the plain loop (numpy costs more than it saves).
+_FEW_BOXES = 8
 # Tiles of the coverage grid `cover_rects` builds.
 TILE = 32
 
@@ -115,18 +117,13 @@ def merge_boxes(boxes: list[Box] | np.ndarray, max_rects: int, *, slack: float =
         return []
     if len(array) > BOX_LIMIT:
         return [_bounding(array)]
-    order = np.argsort(-(array[:, 2] - array[:, 0]) * (array[:, 3] - array[:, 1]), kind="stable")
-    array = array[order]
-    # Boxes inside one of the largest few (a button's glyphs inside its skin) cannot
-    # change the result: drop them in one numpy step before the loop.
-    big = array[:max_rects]
-    inside = ((big[None, :, 0] <= array[:, None, 0]) & (big[None, :, 1] <= array[:, None, 1])
-              & (array[:, None, 2] <= big[None, :, 2]) & (array[:, None, 3] <= big[None, :, 3]))
-    # Only an earlier (larger, or equal and first) box may swallow a later one.
-    inside &= np.arange(len(big))[None, :] < np.arange(len(array))[:, None]
-    keep = ~inside.any(axis=1)
+    if len(array) <= _FEW_BOXES:
+        # A widget or two changed: the loop below alone, without numpy's set-up.
+        candidates = sorted(array.tolist(), key=lambda b: (b[0] - b[2]) * (b[3] - b[1]))
+    else:
+        candidates = _without_contained(array, max_rects)
     result: list[Box] = []
-    for x0, y0, x1, y1 in array[keep].tolist():
+    for x0, y0, x1, y1 in candidates:
         if any(o[0] <= x0 and o[1] <= y0 and x1 <= o[2] and y1 <= o[3] for o in result):
             continue
         box = (x0, y0, x1, y1)
@@ -144,6 +141,21 @@ def merge_boxes(boxes: list[Box] | np.ndarray, max_rects: int, *, slack: float =
         if len(result) > max_rects:
             return [_bounding(array)]
     return result
+
+
+def _without_contained(array: np.ndarray, max_rects: int) -> list[list[float]]:
+    """The boxes largest first, without those inside one of the largest few."""
+    order = np.argsort(-(array[:, 2] - array[:, 0]) * (array[:, 3] - array[:, 1]), kind="stable")
+    array = array[order]
+    # Boxes inside one of the largest few (a button's glyphs inside its skin) cannot
+    # change the result: drop them in one numpy step before the loop.
+    big = array[:max_rects]
+    inside = ((big[None, :, 0] <= array[:, None, 0]) & (big[None, :, 1] <= array[:, None, 1])
+              & (array[:, None, 2] <= big[None, :, 2]) & (array[:, None, 3] <= big[None, :, 3]))
+    # Only an earlier (larger, or equal and first) box may swallow a later one.
+    inside &= np.arange(len(big))[None, :] < np.arange(len(array))[:, None]
+    keep = ~inside.any(axis=1)
+    return array[keep].tolist()
 
 
 def _near(a: Box, b: Box, slack: float) -> bool:

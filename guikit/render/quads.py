@@ -30,14 +30,6 @@ EMPTY = np.zeros((0, QUAD_FLOATS), np.float32)
 EMPTY.setflags(write=False)
 
 
-# How many in-place changes a list remembers (a renderer that skipped frames asks for
-# the changes of several versions at once).
-_PATCH_HISTORY = 8
-
-RowRange = tuple[int, int]
-"""Rows [start, stop) of a quad array."""
-
-
 class QuadList(DrawList):
     """A recorded, composable array of quads.
 
@@ -46,31 +38,12 @@ class QuadList(DrawList):
         part_offsets: for a composed list, where each part starts (n_parts + 1 entries).
     """
 
-    __slots__ = ("part_offsets", "patches", "quads")
+    __slots__ = ("part_offsets", "quads")
 
     def __init__(self, quads: np.ndarray, part_offsets: list[int] | None = None) -> None:
         super().__init__()
         self.quads = quads
         self.part_offsets = part_offsets
-        # (version, row ranges rewritten to make it) for the last in-place changes.
-        self.patches: list[tuple[int, list[RowRange]]] = []
-
-    def note_patch(self, rows: list[RowRange]) -> None:
-        """Bump the version for an in-place change of `rows` (same length as before)."""
-        self.version += 1
-        self.patches.append((self.version, rows))
-        if len(self.patches) > _PATCH_HISTORY:
-            del self.patches[0]
-
-    def rows_changed_since(self, version: int) -> list[RowRange] | None:
-        """The row ranges rewritten in place since `version`; None when the list does not
-        remember all of those changes (then anything may have changed)."""
-        if version == self.version:
-            return []
-        patches = self.patches
-        if not patches or patches[0][0] > version + 1 or version > self.version:
-            return None
-        return [rows for changed, ranges in patches if changed > version for rows in ranges]
 
     def __len__(self) -> int:
         return int(self.quads.shape[0])

@@ -1,33 +1,30 @@
 """A software renderer: the same widgets, drawn with numpy instead of OpenGL.
 
 For pygame games that do not use OpenGL (see `guikit.backends.pygame`) and for
-tests that have no GL context. It implements the `Renderer` primitives the way
-`GLRenderer`'s shader and blending do, so the same menu comes out the same to
-within rounding:
+tests that have no GL context. It rasterises the `Renderer` primitives the way
+`GLRenderer`'s shader and blending do (`guikit.render.software.raster`), so the
+same menu comes out the same to within rounding.
 
-* a quad covers the pixels whose centres lie inside it (GL's rasterisation rule);
-* images are sampled bilinearly at the pixel centre, clamped to their edge (the
-  GL atlas repeats each image's edge pixels around it); glyph coverage is
-  sampled the same way with empty pixels around it (the glyph atlas's padding);
-* colours are premultiplied and blended ONE, ONE_MINUS_SRC_ALPHA into an 8-bit
-  RGBA canvas, quantised after every quad as an 8-bit framebuffer is;
-* glyphs come from the same FreeType rasterisation and layout (guikit.text).
-
-Retained: a frame whose commands equal the last frame's is not drawn again;
-the canvas already holds it, and `version` stays the same, so a pygame overlay
-can skip its conversion too.
+Retained, like the GL renderer: the canvas keeps what it shows, and a frame
+repaints only where it changed (`guikit.render.software.display` finds where).
+Draw lists replayed at the top of the frame are kept by reference, so a frame in
+which nothing changed costs an identity check per list; a frame in which a slider
+moved clears the rectangles its old and new thumb cover and redraws, clipped to
+them, only the commands that touch them. `version` changes with every frame that
+drew something, and `damage` says where, so a pygame overlay blits only that.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from guikit.render.base import Rect, Renderer, nine_slice_parts
-from guikit.render.quads import intersect
+from guikit.render.base import CommandList, DrawList, Rect, Renderer
+from guikit.render.damage import TILE, cover_rects, merge_boxes
+from guikit.render.software.display import Display, Replay, shift_command
+from guikit.render.software.raster import ORDERS, Rasteriser, Span, clip_span
 from guikit.theme import WHITE
 
 if TYPE_CHECKING:
@@ -35,9 +32,16 @@ if TYPE_CHECKING:
     from guikit.text.font import Font
     from guikit.theme import Color, Theme
 
-_CLAMP, _ZERO = "clamp", "zero"
-_TILE_CACHE_LIMIT = 256
-_TILE_CACHE_BYTES = 64 * 1024 * 1024
+# Damage rectangles a frame repaints at most (more are merged into their bounding box).
+MAX_DAMAGE_RECTS = 8
+# Boxes closer than this (pixels) are repainted as one rectangle.
+DAMAGE_SLACK = 4.0
+# Damage over more than this share of the canvas repaints all of it.
+REPAINT_ALL_SHARE = 0.5
+# The cover an overlay blits: commands' boxes merged into at most this many rectangles
+# (boxes closer than COVER_SLACK pixels join); more fall back to 32-pixel tiles.
+COVER_RECTS = 32
+COVER_SLACK = 8.0
 
 
 @dataclass
@@ -45,43 +49,53 @@ class SoftwareStats:
     """What the last frame cost (reset by `begin_frame`).
 
     Attributes:
-        quads: quads rasterised (0 on a frame that was the same as the last).
-        skipped: 1 when the frame equalled the last one and was not redrawn.
-        commands: drawing commands the frame queued.
+        quads: commands rasterised (0 on a frame that was the same as the last).
+        skipped: 1 when the frame equalled the last one and nothing was drawn.
+        commands: drawing commands the frame shows.
+        repainted_pixels: canvas pixels cleared and drawn again.
+        damage_rects: rectangles repainted (0 for none, or for a whole repaint).
     """
 
     quads: int = 0
     skipped: int = 0
     commands: int = 0
+    repainted_pixels: int = 0
+    damage_rects: int = 0
 
 
 class SoftwareRenderer(Renderer):
-    """Draws widgets into an RGBA uint8 numpy array, premultiplied like a GL framebuffer.
+    """Draws widgets into a uint8 numpy canvas, premultiplied like a GL framebuffer.
 
     Each frame: `begin_frame(width, height)`, draw, `end_frame()`; then
-    `read_pixels()` (or `canvas`) holds the frame over a transparent background.
-    Given a `target` array, `begin_frame` draws over that array instead (a game
-    frame you rendered yourself), with no caching.
+    `read_pixels()` holds the frame over a transparent background, and `damage` the
+    rectangles that changed since the last frame. Given a `target` array,
+    `begin_frame` draws over that array instead (a game frame you rendered
+    yourself), with no caching.
 
     Args:
         theme: the widgets' theme (guikit's default theme if None).
+        channel_order: the byte order of the canvas: "RGBA", or "BGRA" (what a
+            little-endian pygame display surface holds). `read_pixels()` and targets
+            are RGBA either way.
+
+    Raises:
+        ValueError: for another channel order.
     """
 
-    def __init__(self, theme: Theme | None = None) -> None:
+    def __init__(self, theme: Theme | None = None, *, channel_order: str = "RGBA") -> None:
         super().__init__(theme)
+        self._raster = Rasteriser(channel_order)
+        self._display = Display(self._raster)
         self._size = (1, 1)
         self._canvas = np.zeros((1, 1, 4), np.uint8)
         self._target: np.ndarray | None = None
-        self._queue: list[tuple[Any, ...]] = []
-        self._drawn: list[tuple[Any, ...]] | None = None  # what the canvas holds
-        self._clips: list[Rect] = []
+        self._queue: list[Any] = []
         self._in_frame = False
         self._stats = SoftwareStats()
         self.version = 0
-        self._premultiplied: dict[int, np.ndarray] = {}
-        self._tiles: dict[tuple[Any, ...], np.ndarray] = {}
-        self._tile_bytes = 0
-        self._box: tuple[int, int, int, int] | None = None  # what the canvas has drawn on
+        self._damage: list[tuple[int, int, int, int]] = []
+        self._cover: list[tuple[int, int, int, int]] | None = None
+        self._box: tuple[int, int, int, int] | None = None
 
     # -- frame ----------------------------------------------------------------------------
 
@@ -91,19 +105,53 @@ class SoftwareRenderer(Renderer):
         return self._size
 
     @property
+    def channel_order(self) -> str:
+        """The canvas's byte order, "RGBA" or "BGRA"; setting another one redraws all."""
+        return self._raster.order
+
+    @channel_order.setter
+    def channel_order(self, order: str) -> None:
+        if order != self._raster.order:
+            self._raster = Rasteriser(order)
+            self._display = Display(self._raster)
+            self._canvas = np.zeros((1, 1, 4), np.uint8)
+            self._box = None
+            self._cover = None
+
+    @property
     def stats(self) -> SoftwareStats:
         """Counts for the frame in progress, or the last one after `end_frame`."""
         return self._stats
 
     @property
-    def drawn_box(self) -> tuple[int, int, int, int] | None:
-        """(left, top, right, bottom) of the canvas pixels drawn on, or None for none."""
-        return self._box
+    def canvas(self) -> np.ndarray:
+        """The renderer's own canvas (height, width, 4) uint8, premultiplied, in
+        `channel_order`; do not write it."""
+        return self._canvas
 
     @property
-    def canvas(self) -> np.ndarray:
-        """The renderer's own canvas (height, width, 4) uint8, premultiplied; do not write it."""
-        return self._canvas
+    def damage(self) -> list[tuple[int, int, int, int]]:
+        """(x, y, width, height) of the canvas rectangles the last frame repainted (the
+        whole canvas after a resize); empty when nothing changed."""
+        return self._damage
+
+    @property
+    def cover(self) -> list[tuple[int, int, int, int]]:
+        """(x, y, width, height) rectangles, none overlapping, holding every pixel the
+        canvas has drawn on: what an overlay must put on screen (a little more)."""
+        if self._cover is None:
+            self._cover = cover_of(self._display.all_boxes(), self._size)
+        return self._cover
+
+    @property
+    def drawn_box(self) -> tuple[int, int, int, int] | None:
+        """(left, top, right, bottom) of the canvas pixels drawn on, or None for none."""
+        if self._box is None:
+            boxes = self._display.all_boxes()
+            if len(boxes):
+                self._box = (int(boxes[:, 0].min()), int(boxes[:, 1].min()),
+                             int(boxes[:, 2].max()), int(boxes[:, 3].max()))
+        return self._box
 
     def begin_frame(self, width: int, height: int, *, target: np.ndarray | None = None) -> None:
         """Start a frame of `width` x `height` pixels.
@@ -113,7 +161,7 @@ class SoftwareRenderer(Renderer):
             height: frame height in pixels.
             target: an RGBA uint8 array (height, width, 4) to draw over, in place,
                 treated as premultiplied as a GL framebuffer is; None draws into
-                the renderer's own canvas, cleared to transparent.
+                the renderer's own canvas.
 
         Raises:
             ValueError: for a size that is not positive or a target of another shape.
@@ -126,12 +174,12 @@ class SoftwareRenderer(Renderer):
         self._size = (int(width), int(height))
         self._target = target
         self._queue = []
-        self._clips = []
         self._in_frame = True
         self._stats = SoftwareStats()
+        self._damage = []
         if target is None and self._canvas.shape[:2] != (height, width):
             self._canvas = np.zeros((height, width, 4), np.uint8)
-            self._drawn = None
+            self._display.forget()
             self._box = None
 
     def end_frame(self) -> None:
@@ -148,41 +196,122 @@ class SoftwareRenderer(Renderer):
     def flush(self) -> None:
         """Rasterise what is queued.
 
-        Drawing into a target happens at once. The own canvas is redrawn from
-        scratch, and only when the frame's commands differ from those it holds.
+        Drawing into a target happens at once. The own canvas is repainted where the
+        frame differs from what it shows: nowhere when nothing changed.
         """
         if self._target is not None:
             queue, self._queue = self._queue, []
-            self._stats.commands += len(queue)
-            self._rasterise(queue, self._target)
+            self._draw_all(self._target, _expand(queue), Rasteriser("RGBA")
+                           if self._raster.order != "RGBA" else self._raster)
             return
-        self._stats.commands = len(self._queue)
-        if self._drawn == self._queue:
+        drawn = self._raster.commands_drawn
+        damage = self._display.update(self._queue, self._size)
+        self._stats.commands = sum(len(run.raw) for run in self._display.runs)
+        if damage is not None and not len(damage):
             self._stats.skipped = 1
             return
-        if self._box is not None:
-            left, top, right, bottom = self._box
-            self._canvas[top:bottom, left:right] = 0
-            self._box = None
-        self._rasterise(self._queue, self._canvas)
-        self._drawn = list(self._queue)
         self._stats.skipped = 0
+        self._repaint(damage)
+        self._stats.quads += self._raster.commands_drawn - drawn
+        self._box = None
+        if self._cover is not None and not _inside(self._damage, self._cover):
+            self._cover = None  # else what changed lies inside the cover: it stays
         self.version += 1
+
+    def _repaint(self, damage: np.ndarray | None) -> None:
+        width, height = self._size
+        rects = None
+        if damage is not None:
+            boxes = merge_boxes(damage, MAX_DAMAGE_RECTS, slack=DAMAGE_SLACK)
+            rects = [tuple(int(v) for v in box) for box in boxes]
+            area = sum((x1 - x0) * (y1 - y0) for x0, y0, x1, y1 in rects)
+            if area > REPAINT_ALL_SHARE * width * height:
+                rects = None
+        if rects is None:
+            self._repaint_all()
+            return
+        canvas = self._canvas
+        for x0, y0, x1, y1 in rects:
+            canvas[y0:y1, x0:x1] = 0
+            self._draw_touching((x0, x1, y0, y1))
+        self._damage = [(x0, y0, x1 - x0, y1 - y0) for x0, y0, x1, y1 in rects]
+        self._stats.damage_rects = len(rects)
+        self._stats.repainted_pixels = sum(w * h for _, _, w, h in self._damage)
+
+    def _repaint_all(self) -> None:
+        canvas = self._canvas
+        canvas[...] = 0
+        self._cover = None
+        draw = self._raster.draw
+        for run in self._display.runs:
+            live = np.flatnonzero((run.boxes[:, 2] > run.boxes[:, 0])
+                                  & (run.boxes[:, 3] > run.boxes[:, 1]))
+            commands, clips = run.commands, run.clips
+            for index in live.tolist():
+                draw(canvas, commands[index], clips[index])
+        width, height = self._size
+        self._damage = [(0, 0, width, height)]
+        self._stats.repainted_pixels = width * height
+
+    def _draw_touching(self, span: Span) -> None:
+        """Redraw, clipped to `span`, every command whose box overlaps it."""
+        c0, c1, r0, r1 = span
+        draw = self._raster.draw
+        canvas = self._canvas
+        for run in self._display.runs:
+            boxes = run.boxes
+            hits = np.flatnonzero((boxes[:, 0] < c1) & (boxes[:, 2] > c0)
+                                  & (boxes[:, 1] < r1) & (boxes[:, 3] > r0))
+            commands, clips = run.commands, run.clips
+            for index in hits.tolist():
+                clip = clips[index]
+                if clip is not None:
+                    clip = (max(clip[0], c0), min(clip[1], c1), max(clip[2], r0),
+                            min(clip[3], r1))
+                else:
+                    clip = span
+                draw(canvas, commands[index], clip)
+
+    def _draw_all(self, canvas: np.ndarray, commands: list[tuple[Any, ...]],
+                  raster: Rasteriser) -> None:
+        """Draw commands over a canvas in order, following their clips (no caching)."""
+        clips: list[Span] = []
+        drawn = raster.commands_drawn
+        for command in commands:
+            kind = command[0]
+            if kind == "clip":
+                span = clip_span(command[1])
+                if clips:
+                    top = clips[-1]
+                    span = (max(span[0], top[0]), min(span[1], top[1]),
+                            max(span[2], top[2]), min(span[3], top[3]))
+                clips.append(span)
+            elif kind == "unclip":
+                if not clips:
+                    raise RuntimeError("pop_clip() without push_clip()")
+                clips.pop()
+            else:
+                raster.draw(canvas, command, clips[-1] if clips else None)
+        self._stats.commands += len(commands)
+        self._stats.quads += raster.commands_drawn - drawn
 
     def read_pixels(self) -> np.ndarray:
         """A copy of the frame: (height, width, 4) uint8, premultiplied RGBA, row 0 on top."""
         if self._target is None and self._in_frame:
             self.flush()
-        return (self._target if self._target is not None else self._canvas).copy()
+        if self._target is not None:
+            return self._target.copy()
+        if self._raster.order == "RGBA":
+            return self._canvas.copy()
+        return np.ascontiguousarray(self._canvas[..., list(ORDERS[self._raster.order])])
 
     def release(self) -> None:
         """Drop the canvas and caches (there is nothing else to free)."""
         self._canvas = np.zeros((1, 1, 4), np.uint8)
-        self._drawn = None
+        self._display.forget()
         self._box = None
-        self._premultiplied.clear()
-        self._tiles.clear()
-        self._tile_bytes = 0
+        self._cover = None
+        self._raster.clear_caches()
 
     # -- the primitives queue commands; flush rasterises them --------------------------------
 
@@ -220,266 +349,57 @@ class SoftwareRenderer(Renderer):
         else:
             self._queue.append(command)
 
-    def _replay_command(self, command: tuple[Any, ...], dx: float, dy: float) -> None:
-        if command[0] != "nine":
-            super()._replay_command(command, dx, dy)
+    # -- retained drawing: top-level replays are kept by reference --------------------------
+
+    def replay(self, drawing: DrawList | None, offset: tuple[float, float] = (0.0, 0.0)) -> None:
+        """Draw a recorded list, moved by `offset`: into the open recording, or into the
+        frame by reference (a list that did not change is not looked at again)."""
+        if drawing is None:
             return
-        _, image, (x, y, w, h), margins, tint = command
-        self.nine_slice(image, (x + dx, y + dy, w, h), margins, tint=tint)
-
-    # -- rasterising ----------------------------------------------------------------------
-
-    def _rasterise(self, commands: list[tuple[Any, ...]], canvas: np.ndarray) -> None:
-        clips: list[Rect] = []
-        for command in commands:
-            kind = command[0]
-            clip = clips[-1] if clips else None
-            if kind == "fill":
-                self._fill(canvas, command[1], _premultiply(command[2]), clip)
-            elif kind == "image":
-                _, image, rect, source, tint = command
-                texels = self._premultiplied_pixels(image)
-                src = source if source is not None else (0, 0, image.width, image.height)
-                self._quad(canvas, texels, _CLAMP, rect, src, _premultiply(tint), clip)
-            elif kind == "nine":
-                _, image, rect, margins, tint = command
-                tile = self._nine_tile(image, rect, margins)
-                self._blend_tile(canvas, tile, rect, _premultiply(tint), clip)
-            elif kind == "text":
-                _, text, (x, y), font, size, color = command
-                tile = self._text_tile(text, x, y, font, size)
-                self._blend_tile(canvas, tile, (x, y, 0.0, 0.0), _premultiply(color), clip)
-            elif kind == "clip":
-                clips.append(intersect(clips[-1], command[1]) if clips else command[1])
-            elif kind == "unclip":
-                if not clips:
-                    raise RuntimeError("pop_clip() without push_clip()")
-                clips.pop()
-
-    def _premultiplied_pixels(self, image: Image) -> np.ndarray:
-        texels = self._premultiplied.get(image.key)
-        if texels is None:
-            texels = image.premultiplied().astype(np.float32) / 255.0
-            self._premultiplied[image.key] = texels
-        return texels
-
-    # -- tiles: a whole 9-slice or text rasterised once, then blended as one ---------------------
-
-    def _cached_tile(self, key: tuple[Any, ...], build: Any) -> np.ndarray:
-        tile = self._tiles.pop(key, None)
-        if tile is None:
-            tile = build()
-            self._tile_bytes += tile.nbytes
-            # Least recently used first out, by count and by memory (animated sizes and
-            # positions would otherwise fill the cache with tiles that never come back).
-            while self._tiles and (len(self._tiles) >= _TILE_CACHE_LIMIT
-                                   or self._tile_bytes > _TILE_CACHE_BYTES):
-                self._tile_bytes -= self._tiles.pop(next(iter(self._tiles))).nbytes
-        self._tiles[key] = tile  # most recently used last
-        return tile
-
-    def _nine_tile(self, image: Image, rect: Rect, margins: tuple[int, int, int, int]
-                   ) -> np.ndarray:
-        """The 9-slice drawn at its fractional offset into a tile whose (0, 0) is the
-        pixel (floor(x), floor(y)); untinted, premultiplied, float."""
-        x, y, w, h = rect
-        fx, fy = x - math.floor(x), y - math.floor(y)
-
-        def build() -> np.ndarray:
-            texels = self._premultiplied_pixels(image)
-            tile = np.zeros((max(_first_row(fy + h), 0), max(_first_column(fx + w), 0), 4),
-                            np.float32)
-            for source, part in nine_slice_parts(image.size, (fx, fy, w, h), margins):
-                _paint(tile, texels, _CLAMP, part, source)
-            return tile
-
-        return self._cached_tile(("nine", image.key, w, h, margins, fx, fy), build)
-
-    def _text_tile(self, text: str, x: float, y: float, font: Font, size: int) -> np.ndarray:
-        """The text's coverage at its fractional offset, in a tile whose (0, 0) is the
-        pixel (floor(x), floor(y)); overlapping glyphs combine as blending them would."""
-        fx, fy = x - math.floor(x), y - math.floor(y)
-
-        def build() -> np.ndarray:
-            glyphs = font.layout(text, size).glyphs
-            if not glyphs:
-                return np.zeros((0, 0, 1), np.float32)
-            width = max(_first_column(fx + g.x + g.width) for g in glyphs)
-            height = max(_first_row(fy + g.y + g.height) for g in glyphs)
-            tile = np.zeros((max(height, 0), max(width, 0), 1), np.float32)
-            for glyph in glyphs:
-                coverage = glyph.bitmap().pixels.astype(np.float32)[..., None] / 255.0
-                _paint(tile, coverage, _ZERO, (fx + glyph.x, fy + glyph.y, glyph.width,
-                                               glyph.height), (0, 0, glyph.width, glyph.height))
-            return tile
-
-        return self._cached_tile(("text", font.uid, size, text, fx, fy), build)
-
-    def _blend_tile(self, canvas: np.ndarray, tile: np.ndarray, rect: Rect,
-                    rgba: tuple[float, ...], clip: Rect | None) -> None:
-        """Blend a tile, times `rgba`, with its (0, 0) at (floor(x), floor(y))."""
-        left, top = math.floor(rect[0]), math.floor(rect[1])
-        height, width = tile.shape[:2]
-        c0, c1, r0, r1 = left, left + width, top, top + height
-        if clip is not None:
-            cx, cy, cw, ch = clip
-            c0, c1 = max(c0, _first_column(cx)), min(c1, _first_column(cx + cw))
-            r0, r1 = max(r0, _first_row(cy)), min(r1, _first_row(cy + ch))
-        canvas_height, canvas_width = canvas.shape[:2]
-        c0, r0, c1, r1 = max(c0, 0), max(r0, 0), min(c1, canvas_width), min(r1, canvas_height)
-        if c0 >= c1 or r0 >= r1:
-            return
-        part = tile[r0 - top:r1 - top, c0 - left:c1 - left]
-        self._blend_into(canvas, (c0, c1, r0, r1), part * np.array(rgba, np.float32))
-
-    # -- single quads -----------------------------------------------------------------------
-
-    def _pixel_span(self, rect: Rect, clip: Rect | None) -> tuple[int, int, int, int] | None:
-        """Columns [c0, c1) and rows [r0, r1) whose centres are inside rect (and clip)."""
-        return _span(rect, clip, self._size)
-
-    def _fill(self, canvas: np.ndarray, rect: Rect, rgba: tuple[float, ...],
-              clip: Rect | None) -> None:
-        span = self._pixel_span(rect, clip)
-        if span is None:
-            return
-        c0, c1, r0, r1 = span
-        source = np.broadcast_to(np.array(rgba, np.float32), (r1 - r0, c1 - c0, 4))
-        self._blend_into(canvas, span, source)
-
-    def _quad(self, canvas: np.ndarray, texels: np.ndarray, border: str, rect: Rect,
-              source: Rect, rgba: tuple[float, ...], clip: Rect | None) -> None:
-        """Draw `source` (in texel units) of `texels` stretched over `rect`, times `rgba`."""
-        span = self._pixel_span(rect, clip)
-        if span is None:
-            return
-        sampled = _sample(texels, border, rect, source, span)
-        self._blend_into(canvas, span, sampled * np.array(rgba, np.float32))
-
-    def _blend_into(self, canvas: np.ndarray, span: tuple[int, int, int, int],
-                    source: np.ndarray) -> None:
-        c0, c1, r0, r1 = span
-        _blend(canvas[r0:r1, c0:c1], source)
-        self._stats.quads += 1
-        if canvas is self._canvas:
-            box = self._box
-            self._box = (c0, r0, c1, r1) if box is None else (
-                min(box[0], c0), min(box[1], r0), max(box[2], c1), max(box[3], r1))
+        if not isinstance(drawing, CommandList):
+            raise TypeError(f"{type(self).__name__} cannot replay a {type(drawing).__name__}")
+        if self._recordings:
+            dx, dy = offset
+            self._recordings[-1].commands.extend(
+                shift_command(command, dx, dy) for command in drawing.commands)
+        elif len(drawing):
+            self._queue.append(Replay(drawing, float(offset[0]), float(offset[1])))
 
 
-# GL's rasterisation rule, seen from guikit's y-down pixels: GL's origin is the
-# bottom-left corner, so a pixel centre exactly on a left or a (y-down) bottom edge is
-# inside, and one exactly on a right or a top edge is not.
+def cover_of(boxes: np.ndarray, size: tuple[int, int]) -> list[tuple[int, int, int, int]]:
+    """Non-overlapping (x, y, w, h) rectangles holding every (x0, y0, x1, y1) box: the boxes
+    merged, tight around a screen of widgets; for boxes too many or too scattered for
+    that, the 32-pixel tiles they touch."""
+    if not len(boxes):
+        return []
+    merged = merge_boxes(boxes, COVER_RECTS, slack=COVER_SLACK)
+    rects = [(int(x0), int(y0), int(x1 - x0), int(y1 - y0)) for x0, y0, x1, y1 in merged]
+    if len(rects) == 1 and len(boxes) > 1:
+        xywh = np.stack([boxes[:, 0], boxes[:, 1], boxes[:, 2] - boxes[:, 0],
+                         boxes[:, 3] - boxes[:, 1]], axis=1)
+        tiles = [(int(x), int(y), int(w), int(h)) for x, y, w, h in
+                 cover_rects(xywh, size, tile=TILE)]
+        if sum(w * h for *_, w, h in tiles) < rects[0][2] * rects[0][3]:
+            return tiles
+    return rects
 
 
-def _first_column(x: float) -> int:
-    """The first column whose centre is at or right of x."""
-    return math.ceil(x - 0.5)
+def _inside(rects: list[tuple[int, int, int, int]], cover: list[tuple[int, int, int, int]]
+            ) -> bool:
+    """Whether every (x, y, w, h) rectangle lies inside one of the cover rectangles."""
+    return all(any(c[0] <= r[0] and c[1] <= r[1] and r[0] + r[2] <= c[0] + c[2]
+                   and r[1] + r[3] <= c[1] + c[3] for c in cover) for r in rects)
 
 
-def _first_row(y: float) -> int:
-    """The first row whose centre is strictly below y (y down)."""
-    return math.floor(y - 0.5) + 1
-
-
-def _premultiply(color: Color) -> tuple[float, float, float, float]:
-    r, g, b, a = color
-    return (r * a, g * a, b * a, a)
-
-
-def _taps(coords: np.ndarray, size: int, border: str) -> tuple[np.ndarray, np.ndarray,
-                                                                 np.ndarray, np.ndarray]:
-    """The two texel indices on each side of each sample, their weights, and a validity mask.
-
-    GL quantises the filter weight to 8 bits; so does this, to land on the same values.
-    """
-    base = np.floor(coords)
-    frac = (np.round((coords - base) * 256.0) / 256.0).astype(np.float32)
-    first = base.astype(np.int64)
-    second = first + 1
-    if border == _CLAMP:
-        ones = np.ones_like(frac)
-        return (np.clip(first, 0, size - 1), np.clip(second, 0, size - 1), frac,
-                np.stack([ones, ones]))
-    valid = np.stack([(first >= 0) & (first < size), (second >= 0) & (second < size)])
-    return (np.clip(first, 0, size - 1), np.clip(second, 0, size - 1), frac,
-            valid.astype(np.float32))
-
-
-def _bilinear(texels: np.ndarray, u: np.ndarray, v: np.ndarray, border: str) -> np.ndarray:
-    """Sample a (h, w, c) float texture at texel coordinates u (columns) and v (rows).
-
-    Where the sample positions are whole texels (a 1:1, pixel-aligned quad: text and
-    unscaled images) this is an exact copy.
-    """
-    height, width = texels.shape[:2]
-    if np.all(u == np.round(u)) and np.all(v == np.round(v)):
-        cols, rows = u.astype(np.int64), v.astype(np.int64)
-        inside_c = (cols >= 0) & (cols < width)
-        inside_r = (rows >= 0) & (rows < height)
-        out = texels[np.clip(rows, 0, height - 1)][:, np.clip(cols, 0, width - 1)]
-        if border == _ZERO and not (inside_c.all() and inside_r.all()):
-            out = out * (inside_r[:, None, None] & inside_c[None, :, None])
-        return out
-    c0, c1, fu, cvalid = _taps(u, width, border)
-    r0, r1, fv, rvalid = _taps(v, height, border)
-    top = texels[r0] * rvalid[0][:, None, None]
-    bottom = texels[r1] * rvalid[1][:, None, None]
-    rows = top * (1.0 - fv)[:, None, None] + bottom * fv[:, None, None]
-    left = rows[:, c0] * cvalid[0][None, :, None]
-    right = rows[:, c1] * cvalid[1][None, :, None]
-    return left * (1.0 - fu)[None, :, None] + right * fu[None, :, None]
-
-
-def _span(rect: Rect, clip: Rect | None, bounds: tuple[int, int]
-          ) -> tuple[int, int, int, int] | None:
-    """Columns [c0, c1) and rows [r0, r1) whose centres are inside rect, the clip and
-    (0, 0, *bounds); None when there are none."""
-    x, y, w, h = rect
-    if w <= 0 or h <= 0:
-        return None
-    c0, c1 = _first_column(x), _first_column(x + w)
-    r0, r1 = _first_row(y), _first_row(y + h)
-    if clip is not None:
-        cx, cy, cw, ch = clip
-        c0, c1 = max(c0, _first_column(cx)), min(c1, _first_column(cx + cw))
-        r0, r1 = max(r0, _first_row(cy)), min(r1, _first_row(cy + ch))
-    c0, r0 = max(c0, 0), max(r0, 0)
-    c1, r1 = min(c1, bounds[0]), min(r1, bounds[1])
-    if c0 >= c1 or r0 >= r1:
-        return None
-    return c0, c1, r0, r1
-
-
-def _sample(texels: np.ndarray, border: str, rect: Rect, source: Rect,
-            span: tuple[int, int, int, int]) -> np.ndarray:
-    """`source` (texel units) of `texels` stretched over `rect`, sampled at the span's
-    pixel centres, as GL's interpolated texture coordinates and bilinear filter do."""
-    c0, c1, r0, r1 = span
-    x, y, w, h = rect
-    sx, sy, sw, sh = source
-    # Texel coordinates at the pixel centres, minus a half: bilinear sample positions.
-    u = sx + (np.arange(c0, c1, dtype=np.float64) + 0.5 - x) * (sw / w) - 0.5
-    v = sy + (np.arange(r0, r1, dtype=np.float64) + 0.5 - y) * (sh / h) - 0.5
-    return _bilinear(texels, u, v, border)
-
-
-def _paint(tile: np.ndarray, texels: np.ndarray, border: str, rect: Rect, source: Rect) -> None:
-    """Blend one quad into a float tile (no clip, no 8-bit rounding)."""
-    span = _span(rect, None, (tile.shape[1], tile.shape[0]))
-    if span is None:
-        return
-    c0, c1, r0, r1 = span
-    sampled = _sample(texels, border, rect, source, span)
-    region = tile[r0:r1, c0:c1]
-    region[...] = sampled + region * (1.0 - sampled[..., -1:])
-
-
-def _blend(region: np.ndarray, source: np.ndarray) -> None:
-    """region = source + region * (1 - source alpha), premultiplied, in 8 bits, in place."""
-    below = region.astype(np.float32) / 255.0
-    out = source + below * (1.0 - source[..., 3:4])
-    region[...] = np.clip(np.rint(out * 255.0), 0, 255).astype(np.uint8)
+def _expand(queue: list[Any]) -> list[tuple[Any, ...]]:
+    """The frame's commands with top-level replays expanded, in canvas coordinates."""
+    commands: list[tuple[Any, ...]] = []
+    for item in queue:
+        if isinstance(item, Replay):
+            commands.extend(shift_command(c, item.dx, item.dy) for c in item.drawing.commands)
+        else:
+            commands.append(item)
+    return commands
 
 
 __all__ = ["SoftwareRenderer", "SoftwareStats"]
