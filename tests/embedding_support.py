@@ -179,3 +179,199 @@ def read_bound_framebuffer(width: int, height: int) -> object:
     GL.glReadPixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, out)
     GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
     return np.flipud(out)
+
+
+# -- host GL state that changes what guikit draws (issue 19, items 4 and 13) ---------------
+
+HOSTILE_STATES = ("sampler", "unpack_row_length", "unpack_skip_rows", "pixel_unpack_buffer",
+                  "polygon_line", "rasterizer_discard", "logic_op_xor")
+"""Each one a host may leave set, and each one changed guikit's drawing (or raised)."""
+MULTISAMPLED_HOSTILE_STATES = ("sample_coverage", "sample_alpha_to_coverage", "sample_mask")
+"""These change only what is drawn into a multisampled framebuffer."""
+
+
+def set_hostile_state(name: str) -> dict[str, int]:
+    """Set one of `HOSTILE_STATES` as a host would leave it; returns the objects it made."""
+    from OpenGL import GL
+
+    made: dict[str, int] = {}
+    if name == "sampler":
+        # Mipmapped filtering on textures that have no mipmaps: every sample is black.
+        made["sampler"] = int(GL.glGenSamplers(1))
+        GL.glSamplerParameteri(made["sampler"], GL.GL_TEXTURE_MIN_FILTER,
+                               GL.GL_LINEAR_MIPMAP_LINEAR)
+        GL.glSamplerParameteri(made["sampler"], GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+        GL.glBindSampler(0, made["sampler"])
+    elif name == "unpack_row_length":
+        GL.glPixelStorei(GL.GL_UNPACK_ROW_LENGTH, 7)
+    elif name == "unpack_skip_rows":
+        GL.glPixelStorei(GL.GL_UNPACK_SKIP_ROWS, 3)
+    elif name == "pixel_unpack_buffer":
+        made["buffer"] = int(GL.glGenBuffers(1))
+        GL.glBindBuffer(GL.GL_PIXEL_UNPACK_BUFFER, made["buffer"])
+        GL.glBufferData(GL.GL_PIXEL_UNPACK_BUFFER, 64, None, GL.GL_STREAM_DRAW)
+    elif name == "polygon_line":
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+    elif name == "rasterizer_discard":
+        GL.glEnable(GL.GL_RASTERIZER_DISCARD)
+    elif name == "logic_op_xor":
+        GL.glEnable(GL.GL_COLOR_LOGIC_OP)
+        GL.glLogicOp(GL.GL_XOR)
+    elif name == "sample_coverage":
+        GL.glEnable(GL.GL_SAMPLE_COVERAGE)
+        GL.glSampleCoverage(0.25, GL.GL_FALSE)
+    elif name == "sample_alpha_to_coverage":
+        GL.glEnable(GL.GL_SAMPLE_ALPHA_TO_COVERAGE)
+    elif name == "sample_mask":
+        GL.glEnable(GL.GL_SAMPLE_MASK)
+        GL.glSampleMaski(0, 0x1)
+    else:
+        raise ValueError(name)
+    return made
+
+
+def hostile_state_value(name: str) -> object:
+    """The state `set_hostile_state(name)` set, read back from GL."""
+    import numpy as np
+    from OpenGL import GL
+
+    get = GL.glGetIntegerv
+    if name == "sampler":
+        active = int(get(GL.GL_ACTIVE_TEXTURE))
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        value = int(get(GL.GL_SAMPLER_BINDING))
+        GL.glActiveTexture(active)
+        return value
+    if name == "unpack_row_length":
+        return int(get(GL.GL_UNPACK_ROW_LENGTH))
+    if name == "unpack_skip_rows":
+        return int(get(GL.GL_UNPACK_SKIP_ROWS))
+    if name == "pixel_unpack_buffer":
+        return int(get(GL.GL_PIXEL_UNPACK_BUFFER_BINDING))
+    if name == "polygon_line":
+        return tuple(int(v) for v in get(GL.GL_POLYGON_MODE))[:1]
+    if name == "rasterizer_discard":
+        return bool(GL.glIsEnabled(GL.GL_RASTERIZER_DISCARD))
+    if name == "logic_op_xor":
+        return bool(GL.glIsEnabled(GL.GL_COLOR_LOGIC_OP)), int(get(GL.GL_LOGIC_OP_MODE))
+    if name == "sample_coverage":
+        return bool(GL.glIsEnabled(GL.GL_SAMPLE_COVERAGE))
+    if name == "sample_alpha_to_coverage":
+        return bool(GL.glIsEnabled(GL.GL_SAMPLE_ALPHA_TO_COVERAGE))
+    if name == "sample_mask":
+        return bool(GL.glIsEnabled(GL.GL_SAMPLE_MASK)), int(
+            np.asarray(GL.glGetIntegeri_v(GL.GL_SAMPLE_MASK_VALUE, 0)).ravel()[0])
+    raise ValueError(name)
+
+
+def clear_hostile_state(name: str, made: dict[str, int]) -> None:
+    """Undo `set_hostile_state(name)` and free what it made."""
+    from OpenGL import GL
+
+    GL.glBindSampler(0, 0)
+    GL.glPixelStorei(GL.GL_UNPACK_ROW_LENGTH, 0)
+    GL.glPixelStorei(GL.GL_UNPACK_SKIP_ROWS, 0)
+    GL.glBindBuffer(GL.GL_PIXEL_UNPACK_BUFFER, 0)
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+    for cap in (GL.GL_RASTERIZER_DISCARD, GL.GL_COLOR_LOGIC_OP, GL.GL_SAMPLE_COVERAGE,
+                GL.GL_SAMPLE_ALPHA_TO_COVERAGE, GL.GL_SAMPLE_MASK):
+        GL.glDisable(cap)
+    GL.glLogicOp(GL.GL_COPY)
+    GL.glSampleCoverage(1.0, GL.GL_FALSE)
+    GL.glSampleMaski(0, 0xFFFFFFFF)
+    if "sampler" in made:
+        GL.glDeleteSamplers(1, [made["sampler"]])
+    if "buffer" in made:
+        GL.glDeleteBuffers(1, [made["buffer"]])
+
+
+def draw_menu_under_each_hostile_state(make_overlay, width: int, height: int, *,
+                                       samples: int = 0) -> dict:
+    """Draw a menu with a fresh overlay under no hostile state, then under each one.
+
+    Args:
+        make_overlay: a function of a root that returns a GL overlay (pygame's or
+            pysdl2's) for the current context.
+        width: the framebuffer width.
+        height: the framebuffer height.
+        samples: draw into a framebuffer of this many samples (0: not multisampled),
+            under `MULTISAMPLED_HOSTILE_STATES` instead, and read it resolved.
+
+    Returns:
+        "reference" (the pixels with no hostile state), and per state: the pixels
+        ("<name>.pixels"), the state read back after drawing ("<name>.after") and before
+        ("<name>.before"), or "<name>.error" when drawing raised.
+    """
+    from OpenGL import GL
+
+    from guikit import Button, Container, Label
+
+    def menu():
+        root = Container(position=(20, 20))
+        root.pack(Label("Options", size=22))
+        for row, name in enumerate(("Video", "Audio", "Back")):
+            root.pack(Button(name, position=(0, 40 + 44 * row), size=(150, 36)))
+        return root
+
+    texture = int(GL.glGenTextures(1))
+    GL.glBindTexture(GL.GL_TEXTURE_2D, texture)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, width, height, 0, GL.GL_RGBA,
+                    GL.GL_UNSIGNED_BYTE, None)
+    resolved = int(GL.glGenFramebuffers(1))
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, resolved)
+    GL.glFramebufferTexture2D(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_TEXTURE_2D,
+                              texture, 0)
+    framebuffer, renderbuffer = resolved, 0
+    if samples:
+        renderbuffer = int(GL.glGenRenderbuffers(1))
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, renderbuffer)
+        GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, samples, GL.GL_RGBA8, width,
+                                            height)
+        framebuffer = int(GL.glGenFramebuffers(1))
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0,
+                                     GL.GL_RENDERBUFFER, renderbuffer)
+
+    def read() -> object:
+        if samples:
+            GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, framebuffer)
+            GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, resolved)
+            GL.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                                 GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, resolved)
+        pixels = read_bound_framebuffer(width, height).copy()
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
+        return pixels
+
+    def frame(state: str | None) -> tuple[object, object, object]:
+        GL.glClearColor(0.05, 0.1, 0.2, 1.0)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+        root = menu()
+        made = set_hostile_state(state) if state else {}
+        before = hostile_state_value(state) if state else None
+        overlay = make_overlay(root)
+        for _ in range(2):  # the first frame uploads the atlas, the second reuses it
+            overlay.draw((width, height))
+        root.select_next()
+        overlay.draw((width, height))
+        after = hostile_state_value(state) if state else None
+        overlay.release()
+        if state:
+            clear_hostile_state(state, made)
+        return read(), before, after
+
+    out: dict = {"reference": frame(None)[0]}
+    for state in MULTISAMPLED_HOSTILE_STATES if samples else HOSTILE_STATES:
+        try:
+            out[f"{state}.pixels"], out[f"{state}.before"], out[f"{state}.after"] = frame(state)
+        except Exception as error:  # reported by the test of that state
+            out[f"{state}.error"] = repr(error)[:300]
+            clear_hostile_state(state, {})
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+    GL.glDeleteFramebuffers(1, [resolved])
+    if samples:
+        GL.glDeleteFramebuffers(1, [framebuffer])
+        GL.glDeleteRenderbuffers(1, [renderbuffer])
+    GL.glDeleteTextures([texture])
+    return out

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from embedding_support import run_python
+from embedding_support import HOSTILE_STATES, MULTISAMPLED_HOSTILE_STATES, run_python
 
 _MENU = r"""
 import sys
@@ -186,9 +186,18 @@ window = read_bound_framebuffer(W, H).copy()
 surface = pygame.Surface((W, H))
 surface.fill((20, 90, 40))
 SurfaceOverlay(build_menu()).draw(surface)
+# A minimised window: a framebuffer with no area is skipped, the state untouched.
+before_empty = gl_state()
+overlay.draw((640, 0))
+empty_changes = {k: (v, gl_state()[k]) for k, v in before_empty.items() if v != gl_state()[k]}
 overlay.release()
+from embedding_support import draw_menu_under_each_hostile_state
+hostile = draw_menu_under_each_hostile_state(GLOverlay, W, H)
+hostile_samples = draw_menu_under_each_hostile_state(GLOverlay, W, H, samples=4)
 result = {"changes": changes, "game_framebuffer": game_framebuffer, "window": window,
-          "surface": surface_pixels(surface).copy(), "sdl2": "sdl2" in sys.modules}
+          "surface": surface_pixels(surface).copy(), "sdl2": "sdl2" in sys.modules,
+          "empty_changes": empty_changes, "hostile": hostile,
+          "hostile_samples": hostile_samples}
 """
 
 
@@ -281,6 +290,22 @@ def test_gl_overlay_and_surface_overlay_look_the_same(opengl_child: dict) -> Non
     assert amber(window[100:120, 110:130]).all()
     difference = np.abs(window[..., :3].astype(int) - surface[..., :3].astype(int))
     assert difference.max() <= 3
+
+
+def test_gl_overlay_skips_a_framebuffer_without_area(opengl_child: dict) -> None:
+    assert opengl_child["empty_changes"] == {}
+
+
+@pytest.mark.parametrize("state", HOSTILE_STATES + MULTISAMPLED_HOSTILE_STATES)
+def test_gl_overlay_draws_the_same_under_host_state_that_would_change_it(
+        opengl_child: dict, state: str) -> None:
+    hostile = opengl_child["hostile_samples" if state in MULTISAMPLED_HOSTILE_STATES
+                           else "hostile"]
+    assert f"{state}.error" not in hostile, hostile.get(f"{state}.error")
+    assert hostile[f"{state}.after"] == hostile[f"{state}.before"]
+    difference = np.abs(hostile[f"{state}.pixels"].astype(int)
+                        - hostile["reference"].astype(int))
+    assert difference.max() == 0, f"{int((difference.max(axis=2) > 0).sum())} pixels differ"
 
 
 def test_pygame_backed_menus_never_load_pysdl2(surface_child, opengl_child) -> None:

@@ -86,7 +86,7 @@ def test_software_and_gl_draw_the_same_menu(gl_context, tmp_path) -> None:
     assert amber(software).sum() > 3000
     assert (software[..., :3].max(axis=2) > 200).sum() > 2000
     # Same layout, same glyphs, same blending: rounding is all that differs.
-    assert difference.max() <= 3, np.argwhere(difference.max(axis=2) > 3)[:10]
+    assert difference.max() <= 2, np.argwhere(difference.max(axis=2) > 2)[:10]
     assert difference.mean() < 0.05
 
 

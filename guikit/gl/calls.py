@@ -41,7 +41,8 @@ from OpenGL.raw.GL.VERSION import (
 _ENTRY_POINTS = (
     (GL_1_0, ("glClear", "glClearColor", "glEnable", "glDisable", "glIsEnabled", "glScissor",
               "glViewport", "glColorMask", "glBlendFunc", "glDepthFunc", "glDepthMask",
-              "glPixelStorei", "glGetIntegerv", "glGetBooleanv", "glGetFloatv")),
+              "glPixelStorei", "glGetIntegerv", "glGetBooleanv", "glGetFloatv",
+              "glPolygonMode")),
     (GL_1_1, ("glDrawArrays", "glBindTexture")),
     (GL_1_3, ("glActiveTexture",)),
     (GL_1_4, ("glBlendEquation", "glBlendFuncSeparate")),
@@ -50,7 +51,7 @@ _ENTRY_POINTS = (
               "glVertexAttribPointer", "glBlendEquationSeparate")),
     (GL_3_0, ("glBindFramebuffer", "glBlitFramebuffer", "glBindVertexArray")),
     (GL_3_1, ("glDrawArraysInstanced",)),
-    (GL_3_3, ("glVertexAttribDivisor",)),
+    (GL_3_3, ("glVertexAttribDivisor", "glBindSampler")),
     (GL_4_2, ("glDrawArraysInstancedBaseInstance",)),
 )
 

@@ -22,7 +22,9 @@ from OpenGL import GL
 from guikit.gl.calls import default_calls
 
 CAPABILITIES = (GL.GL_BLEND, GL.GL_DEPTH_TEST, GL.GL_SCISSOR_TEST, GL.GL_CULL_FACE,
-                GL.GL_STENCIL_TEST, GL.GL_FRAMEBUFFER_SRGB)
+                GL.GL_STENCIL_TEST, GL.GL_FRAMEBUFFER_SRGB, GL.GL_RASTERIZER_DISCARD,
+                GL.GL_COLOR_LOGIC_OP, GL.GL_SAMPLE_ALPHA_TO_COVERAGE, GL.GL_SAMPLE_COVERAGE,
+                GL.GL_SAMPLE_MASK)
 """The switches a snapshot saves, in the order `restore(left_enabled=...)` takes them."""
 _CAPABILITIES = CAPABILITIES
 _INTEGERS = (GL.GL_CURRENT_PROGRAM, GL.GL_VERTEX_ARRAY_BINDING, GL.GL_ARRAY_BUFFER_BINDING,
@@ -30,7 +32,7 @@ _INTEGERS = (GL.GL_CURRENT_PROGRAM, GL.GL_VERTEX_ARRAY_BINDING, GL.GL_ARRAY_BUFF
              GL.GL_ACTIVE_TEXTURE, GL.GL_BLEND_SRC_RGB, GL.GL_BLEND_DST_RGB,
              GL.GL_BLEND_SRC_ALPHA, GL.GL_BLEND_DST_ALPHA, GL.GL_BLEND_EQUATION_RGB,
              GL.GL_BLEND_EQUATION_ALPHA, GL.GL_DEPTH_FUNC, GL.GL_PACK_ALIGNMENT,
-             GL.GL_UNPACK_ALIGNMENT)
+             GL.GL_UNPACK_ALIGNMENT, GL.GL_POLYGON_MODE)
 # Left out by GLStateSnapshot(full=False): state a caller never changes, or restores itself.
 _OPTIONAL = frozenset({GL.GL_READ_FRAMEBUFFER_BINDING, GL.GL_DEPTH_FUNC, GL.GL_PACK_ALIGNMENT,
                        GL.GL_UNPACK_ALIGNMENT})
@@ -53,12 +55,57 @@ def sample_buffers() -> int:
     return get_integer(GL.GL_SAMPLE_BUFFERS)
 
 
+# What a texture upload reads its pixels through, and the values guikit's uploads need.
+_UNPACK_DEFAULTS = ((GL.GL_UNPACK_ROW_LENGTH, 0), (GL.GL_UNPACK_SKIP_ROWS, 0),
+                    (GL.GL_UNPACK_SKIP_PIXELS, 0), (GL.GL_UNPACK_IMAGE_HEIGHT, 0),
+                    (GL.GL_UNPACK_SKIP_IMAGES, 0), (GL.GL_UNPACK_SWAP_BYTES, 0))
+
+
+class DefaultUnpacking:
+    """Around a texture upload: no pixel-unpack buffer bound, no row length, skips or
+    byte swapping, and pack and unpack alignment as they were afterwards.
+
+    A host's GL_PIXEL_UNPACK_BUFFER would make the upload read from that buffer (or
+    raise a GLError), and its GL_UNPACK_ROW_LENGTH or SKIP_ROWS would garble the
+    atlas. Only uploads pay for the queries, so an unchanged frame costs nothing.
+    """
+
+    __slots__ = ("_alignments", "_buffer", "_changed")
+
+    def __enter__(self) -> DefaultUnpacking:
+        gl = default_calls()
+        self._buffer = get_integer(GL.GL_PIXEL_UNPACK_BUFFER_BINDING)
+        if self._buffer:
+            gl.glBindBuffer(GL.GL_PIXEL_UNPACK_BUFFER, 0)
+        self._changed = []
+        for name, default in _UNPACK_DEFAULTS:
+            value = get_integer(name)
+            if value != default:
+                self._changed.append((name, value))
+                gl.glPixelStorei(name, default)
+        self._alignments = (get_integer(GL.GL_UNPACK_ALIGNMENT),
+                            get_integer(GL.GL_PACK_ALIGNMENT))
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        gl = default_calls()
+        for name, value in self._changed:
+            gl.glPixelStorei(name, value)
+        # PyOpenGL's image calls set both alignments themselves.
+        gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, self._alignments[0])
+        gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, self._alignments[1])
+        if self._buffer:
+            gl.glBindBuffer(GL.GL_PIXEL_UNPACK_BUFFER, self._buffer)
+
+
 class GLStateSnapshot:
     """Saves and restores program, vertex array (and so the element buffer), array
     buffer, draw and read framebuffers, blending, depth function and mask, the
-    blend / depth / scissor / cull / stencil / sRGB switches, colour mask,
-    viewport, scissor box, clear colour, pixel pack and unpack alignment, and the
-    2D textures bound to the first `texture_units` units.
+    blend / depth / scissor / cull / stencil / sRGB / rasterizer-discard / logic-op
+    switches and the three sample-coverage switches, polygon mode, colour mask,
+    viewport, scissor box, clear colour, pixel pack and unpack alignment, the 2D
+    textures bound to the first `texture_units` units, and the sampler object bound
+    to unit 0.
 
     Use it as a context manager, or call `capture` and `restore` (a snapshot can
     be captured again and again without allocating).
@@ -82,6 +129,7 @@ class GLStateSnapshot:
         self._depth_mask = (ctypes.c_ubyte * 4)()
         self._clear = (ctypes.c_float * 4)()
         self._textures = [(ctypes.c_int * 4)() for _ in range(texture_units)]
+        self._sampler = (ctypes.c_int * 4)()
 
     def __enter__(self) -> GLStateSnapshot:
         self.capture()
@@ -113,10 +161,13 @@ class GLStateSnapshot:
         active = self._ints[5][0]
         if len(self._textures) == 1 and active == GL.GL_TEXTURE0:
             get(GL.GL_TEXTURE_BINDING_2D, self._textures[0])
+            get(GL.GL_SAMPLER_BINDING, self._sampler)
             return
         for unit, buffer in enumerate(self._textures):
             gl.glActiveTexture(GL.GL_TEXTURE0 + unit)
             get(GL.GL_TEXTURE_BINDING_2D, buffer)
+            if unit == 0:
+                get(GL.GL_SAMPLER_BINDING, self._sampler)
         gl.glActiveTexture(active)
 
     def restore(self, left_enabled: tuple[bool, ...] | None = None,
@@ -129,12 +180,16 @@ class GLStateSnapshot:
                 back where it was captured is not set again.
             unchanged: state the caller promises it left as captured, not set again:
                 any of "color_mask", "blend" (functions and equations), "viewport",
-                "draw_framebuffer", "active_texture".
+                "draw_framebuffer", "active_texture", "polygon_mode", "sampler".
         """
         (program, vertex_array, array_buffer, draw_fb, read_fb, active, src_rgb, dst_rgb,
-         src_alpha, dst_alpha, eq_rgb, eq_alpha, depth_func, pack, unpack) = (
+         src_alpha, dst_alpha, eq_rgb, eq_alpha, depth_func, pack, unpack, polygon) = (
             buffer[0] for buffer in self._ints)
         gl = self._gl
+        if "sampler" not in unchanged:
+            gl.glBindSampler(0, self._sampler[0])
+        if "polygon_mode" not in unchanged:
+            gl.glPolygonMode(GL.GL_FRONT_AND_BACK, polygon)
         units = self._textures
         if len(units) == 1 and active == GL.GL_TEXTURE0:
             if "active_texture" not in unchanged:
@@ -188,6 +243,16 @@ class GLStateSnapshot:
     def enabled(self, capability: int) -> bool:
         """Whether a switch (GL_BLEND, GL_DEPTH_TEST, ...) was on at `capture`."""
         return self._enabled[_CAPABILITIES.index(capability)]
+
+    @property
+    def polygon_mode(self) -> int:
+        """The polygon mode at `capture` (GL_FILL, GL_LINE or GL_POINT)."""
+        return self._ints[15][0]
+
+    @property
+    def sampler(self) -> int:
+        """The sampler object bound to texture unit 0 at `capture` (0 for none)."""
+        return self._sampler[0]
 
     @property
     def draw_framebuffer(self) -> int:

@@ -9,6 +9,7 @@ from OpenGL import GL
 
 from guikit.gl.context import require_context
 from guikit.gl.resource import GLObject
+from guikit.gl.state import DefaultUnpacking
 
 
 @dataclass(frozen=True)
@@ -140,12 +141,14 @@ class Texture2D(GLObject):
             return
         fmt = self._format
         self.use()
-        GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, fmt.internal, width, height, 0,
-                        fmt.pixel_format, fmt.pixel_type, None)
+        with DefaultUnpacking():  # a host's pixel-unpack buffer would be read from
+            GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, fmt.internal, width, height, 0,
+                            fmt.pixel_format, fmt.pixel_type, None)
         self.width, self.height = width, height
 
     def write(self, data: np.ndarray, x: int = 0, y: int = 0) -> None:
-        """Upload `data` (shape (h, w[, c])) with its first row at texel row `y`.
+        """Upload `data` (shape (h, w[, c])) with its first row at texel row `y`, whatever
+        pixel-unpack state the context had (it is put back afterwards).
 
         Raises:
             ValueError: when the data's channel count or extent does not fit.
@@ -164,8 +167,10 @@ class Texture2D(GLObject):
                 f"{w}x{h} data at ({x}, {y}) does not fit a {self.width}x{self.height} texture"
             )
         self.use()
-        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
-        GL.glTexSubImage2D(GL.GL_TEXTURE_2D, 0, x, y, w, h, fmt.pixel_format, fmt.pixel_type, array)
+        with DefaultUnpacking():
+            GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+            GL.glTexSubImage2D(GL.GL_TEXTURE_2D, 0, x, y, w, h, fmt.pixel_format,
+                               fmt.pixel_type, array)
 
     def read(self) -> np.ndarray:
         """The whole texture as an array of shape (height, width, components), GL row order."""

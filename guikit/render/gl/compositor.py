@@ -20,23 +20,20 @@ from guikit.gl.state import get_integer
 from guikit.render.base import Rect
 
 Band = tuple[int, int, tuple[float, float, float, float]]
+_CLEAR_SWITCHES = (GL.GL_SCISSOR_TEST, GL.GL_FRAMEBUFFER_SRGB, GL.GL_RASTERIZER_DISCARD)
 """A backdrop band: first pixel row, row past the last, premultiplied colour."""
 
 
 class _KeptBindings:
     """Puts back what making or resizing a layer changes beyond the flush's snapshot
-    (`GLStateSnapshot(full=False)`): a framebuffer is bound for reading too, and
-    PyOpenGL's texture calls set the pixel pack and unpack alignment."""
+    (`GLStateSnapshot(full=False)`): a framebuffer is bound for reading too (the
+    texture upload puts its own pixel state back: `guikit.gl.state.DefaultUnpacking`)."""
 
     def __enter__(self) -> None:
-        self.saved = (get_integer(GL.GL_READ_FRAMEBUFFER_BINDING),
-                      get_integer(GL.GL_PACK_ALIGNMENT), get_integer(GL.GL_UNPACK_ALIGNMENT))
+        self.saved = get_integer(GL.GL_READ_FRAMEBUFFER_BINDING)
 
     def __exit__(self, *exc: object) -> None:
-        read, pack, unpack = self.saved
-        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read)
-        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, pack)
-        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, unpack)
+        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self.saved)
 
 
 class Layer:
@@ -103,26 +100,22 @@ class Compositor:
         calls = self.calls
         if not preserve:
             calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
-            calls.glDisable(GL.GL_SCISSOR_TEST)
-            calls.glDisable(GL.GL_FRAMEBUFFER_SRGB)
+            for cap in _CLEAR_SWITCHES:
+                calls.glDisable(cap)
             return self.clear_bands(bands, size)
         mask, colour = self._mask, self._colour
         calls.glGetBooleanv(GL.GL_COLOR_WRITEMASK, mask)
         calls.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE, colour)
-        scissor = calls.glIsEnabled(GL.GL_SCISSOR_TEST)
-        srgb = calls.glIsEnabled(GL.GL_FRAMEBUFFER_SRGB)
+        # What a clear obeys: the scissor test, sRGB conversion, rasterizer discard.
+        switches = [cap for cap in _CLEAR_SWITCHES if calls.glIsEnabled(cap)]
         full_mask = all(mask[i] for i in range(4))
         if not full_mask:
             calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
-        if scissor:
-            calls.glDisable(GL.GL_SCISSOR_TEST)
-        if srgb:
-            calls.glDisable(GL.GL_FRAMEBUFFER_SRGB)
+        for cap in switches:
+            calls.glDisable(cap)
         cleared = self.clear_bands(bands, size)
-        if srgb:
-            calls.glEnable(GL.GL_FRAMEBUFFER_SRGB)
-        if scissor:
-            calls.glEnable(GL.GL_SCISSOR_TEST)
+        for cap in switches:
+            calls.glEnable(cap)
         if not full_mask:
             calls.glColorMask(mask[0], mask[1], mask[2], mask[3])
         calls.glClearColor(colour[0], colour[1], colour[2], colour[3])

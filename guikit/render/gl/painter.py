@@ -24,9 +24,11 @@ from guikit.render.stats import RenderStats
 STRIDE = QUAD_FLOATS * 4
 # (components, byte offset) of the instanced attributes: rect, uv, margins, colour, page.
 _ATTRIBUTES = ((4, 0), (4, 16), (4, 32), (4, 48), (1, 64))
-# Switched off for UI drawing; blending is on, premultiplied.
+# Switched off for UI drawing (each would change what it draws, or draw nothing);
+# blending is on, premultiplied.
 _OFF = (GL.GL_DEPTH_TEST, GL.GL_CULL_FACE, GL.GL_SCISSOR_TEST, GL.GL_STENCIL_TEST,
-        GL.GL_FRAMEBUFFER_SRGB)
+        GL.GL_FRAMEBUFFER_SRGB, GL.GL_RASTERIZER_DISCARD, GL.GL_COLOR_LOGIC_OP,
+        GL.GL_SAMPLE_ALPHA_TO_COVERAGE, GL.GL_SAMPLE_COVERAGE, GL.GL_SAMPLE_MASK)
 _BLEND = (GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA, GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA,
           GL.GL_FUNC_ADD, GL.GL_FUNC_ADD)
 LEFT_ENABLED = tuple(capability == GL.GL_BLEND for capability in CAPABILITIES)
@@ -135,7 +137,8 @@ class QuadPainter:
 
         Returns:
             What was already right and stays as the host had it (for
-            `GLStateSnapshot.restore(unchanged=...)`): "color_mask", "blend", "viewport".
+            `GLStateSnapshot.restore(unchanged=...)`): "color_mask", "blend", "viewport",
+            "polygon_mode", "sampler".
         """
         calls = self.calls
         width, height = size
@@ -143,6 +146,15 @@ class QuadPainter:
         for capability in _OFF:
             if host is None or host.enabled(capability):
                 calls.glDisable(capability)
+        if host is None or host.polygon_mode != GL.GL_FILL:
+            calls.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+        else:
+            kept.add("polygon_mode")
+        if host is None or host.sampler:
+            # A sampler object on unit 0 would override the atlas's own filtering.
+            calls.glBindSampler(0, 0)
+        else:
+            kept.add("sampler")
         if host is None or host.color_mask != (True, True, True, True):
             calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
         else:

@@ -309,7 +309,7 @@ class GLRenderer(Renderer):
                 state.restore(LEFT_ENABLED, unchanged)
 
     def _atlas_dirty(self) -> bool:
-        return any(page.dirty is not None for page in self._atlas.pages)
+        return self.atlas_textures.dirty()
 
     # -- recording ------------------------------------------------------------------------
 
@@ -366,13 +366,16 @@ class GLRenderer(Renderer):
     def image(
         self, image: Image, rect: Rect, *, source: Rect | None = None, tint: Color = WHITE
     ) -> None:
-        """Draw (part of) an image stretched over a rectangle."""
-        region = self.atlas_textures.image_region(image)
+        """Draw (part of) an image stretched over a rectangle (a picture with no pixels
+        draws nothing)."""
+        if not (image.width and image.height):
+            return
+        region, scale = self.atlas_textures.placement(image)
         sx, sy, sw, sh = source if source is not None else (0, 0, image.width, image.height)
-        u0, v0 = region.x + sx, region.y + sy
+        u0, v0 = region.x + sx * scale, region.y + sy * scale
         self._target().add(np.array(
-            [[*rect, u0, v0, u0 + sw, v0 + sh, 0.0, 0.0, 0.0, 0.0, *_premultiply(tint),
-              region.page]], np.float32))
+            [[*rect, u0, v0, u0 + sw * scale, v0 + sh * scale, 0.0, 0.0, 0.0, 0.0,
+              *_premultiply(tint), region.page]], np.float32))
 
     def nine_slice(
         self,
@@ -382,9 +385,12 @@ class GLRenderer(Renderer):
         *,
         tint: Color = WHITE,
     ) -> None:
-        """A 9-slice as one quad: the shader keeps the margins and stretches the middle."""
-        region = self.atlas_textures.image_region(image)
-        left, top, right, bottom = margins
+        """A 9-slice as one quad: the shader keeps the margins and stretches the middle
+        (a picture with no pixels draws nothing)."""
+        if not (image.width and image.height):
+            return
+        region, scale = self.atlas_textures.placement(image)
+        left, top, right, bottom = (m * scale for m in margins)
         self._target().add(np.array(
             [[*rect, region.x, region.y, region.x + region.width, region.y + region.height,
               left, top, right, bottom, *_premultiply(tint), region.page]], np.float32))
