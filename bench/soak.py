@@ -3,7 +3,8 @@
     python bench/soak.py [--minutes 10] [--interval 60] [--size 640x360]
 
 It builds the demo offscreen (`demo.build_app`) and repeats one round through
-every state with posted events, as a player would: title, menu, settings (a key
+every state with posted events, as a player would: title, menu (with pictures that
+come and go through the UI renderer), settings (a key
 rebound and put back), game (flying with held keys, mouse look, every AO mode
 in turn, debug views, lights, the tuning panel), pause and back, window resizes
 (real SDL window resizes and posted Resized events) and the menu again. After
@@ -14,6 +15,8 @@ each interval it prints, taken at the menu between two rounds:
 - live GL objects by kind (glIs* over the names in use)
 - open file descriptors and threads (Python's and the OS's)
 - frame-time percentiles (p50, p95, p99, max) of the interval, all frames and game frames
+- the UI atlas: its pages' memory and count, and the pictures it holds (each round
+  shows 40 new pictures one frame each and drops them, so it must plateau)
 
 It exits 1 when any of those counts or sizes grows without bound: higher at the
 end than at the baseline by more than its tolerance, and still rising (every
@@ -49,7 +52,7 @@ GL_KINDS = ("Texture", "Buffer", "Framebuffer", "Renderbuffer", "VertexArray", "
 """The GL object kinds counted, by the name of their glIs* function."""
 
 TOLERANCE = {"python_mb": 4.0, "python_total_mb": 16.0, "rss_mb": 64.0, "files": 2,
-             "threads": 2, "os_threads": 2, "gl_total": 0}
+             "threads": 2, "os_threads": 2, "gl_total": 0, "atlas_mb": 4.0, "pictures": 4}
 """How much each figure may end above its baseline without counting as growth."""
 
 WARMUP_ROUNDS = 5
@@ -58,6 +61,11 @@ loaded and the "baked" mode's bake is done (or read from its cache) before anyth
 is compared."""
 
 RESIZES = ((640, 360), (320, 180), (1280, 720), (200, 600), (960, 540))
+
+PICTURES_PER_ROUND = 40
+"""Pictures made, shown for one frame and dropped each round (a shop's icons, a level's
+portraits): the atlas must reuse their space, not grow. Every fifth round one of them is
+wider than an atlas page, so it gets a texture of its own."""
 
 
 # ----------------------------------------------------------------- measurements
@@ -115,6 +123,9 @@ class Sample:
     frame_ms: dict[str, float]
     game_frame_ms: dict[str, float]
     caches: dict[str, int] = field(default_factory=dict)
+    atlas_mb: float = 0.0
+    atlas_pages: int = 0
+    pictures: int = 0
 
     @property
     def gl_total(self) -> int:
@@ -139,7 +150,8 @@ def format_sample(sample: Sample) -> str:
             f"files {sample.files}, threads {sample.threads}/{sample.os_threads} os, "
             f"GL {sample.gl_total} ({gl}); {sample.frames} frames, ms p50 {ms['p50']:.2f} "
             f"p95 {ms['p95']:.2f} p99 {ms['p99']:.2f} max {ms['max']:.1f}; game p50 "
-            f"{game['p50']:.2f} p95 {game['p95']:.2f}; bounded caches "
+            f"{game['p50']:.2f} p95 {game['p95']:.2f}; atlas {sample.atlas_mb:.1f} MB in "
+            f"{sample.atlas_pages} pages, {sample.pictures} pictures; bounded caches "
             + " ".join(f"{name}={size}" for name, size in sample.caches.items()))
 
 
@@ -247,9 +259,33 @@ class Player:
         if not self.expect("menu", "title to menu"):
             return
         self.resize(RESIZES[self.rounds % len(RESIZES)])
+        self.pictures()
         self.settings()
         self.game()
         self.resize(RESIZES[0])
+
+    def pictures(self, count: int = PICTURES_PER_ROUND) -> None:
+        """Show `count` new pictures of assorted sizes through the app's renderer, one a
+        frame, dropping each; then a frame that lets the renderer free their space."""
+        import numpy as np
+
+        from guikit.resources import Image
+
+        renderer = self.app.renderer
+        size = self.app.window.drawable_size
+        rng = np.random.default_rng(self.rounds)
+        for index in range(count):
+            wide = index == 0 and self.rounds % 5 == 0
+            width, height = (2100, 40) if wide else tuple(int(v) for v in rng.integers(8, 200, 2))
+            pixels = rng.integers(0, 256, (height, width, 4), dtype=np.uint8)
+            picture = Image(pixels, name=f"soak picture {self.rounds}.{index}")
+            renderer.begin_frame(*size)
+            renderer.image(picture, (8, 8, min(width, 200), min(height, 200)))
+            renderer.end_frame()
+            del picture
+        renderer.begin_frame(*size)
+        renderer.fill_rect((0, 0, 4, 4), (0.0, 0.0, 0.0, 1.0))
+        renderer.end_frame()
 
     def settings(self) -> None:
         from guikit.events import Key
@@ -337,7 +373,7 @@ def cache_sizes(app) -> dict[str, int]:
 
 
 CACHE_MODULES = ("*/guikit/text/font.py", "*/guikit/text/lru.py",
-                 "*/guikit/render/textquads.py", "*/guikit/render/gl.py")
+                 "*/guikit/render/textquads.py", "*/guikit/render/gl/renderer.py")
 """Where the bounded text caches allocate: the font's layouts, the renderer's templates."""
 
 
@@ -380,7 +416,19 @@ def measure(player: Player, counter: GLCounter, started: float) -> Sample:
                   files=open_files(),
                   threads=threading.active_count(), os_threads=os_threads(),
                   gl=counter.count(), frames=len(frames), frame_ms=percentiles(frames),
-                  game_frame_ms=percentiles(game), caches=cache_sizes(player.app))
+                  game_frame_ms=percentiles(game), caches=cache_sizes(player.app),
+                  **atlas_figures(player.app))
+
+
+def atlas_figures(app) -> dict[str, float | int]:
+    """The UI atlas's numpy pages (MB and count) and the pictures packed in it or held as
+    textures of their own."""
+    textures = getattr(app.renderer, "atlas_textures", None)
+    if textures is None:
+        return {}
+    pages = textures.atlas.pages
+    return {"atlas_mb": sum(page.pixels.nbytes for page in pages) / 2**20,
+            "atlas_pages": len(pages), "pictures": getattr(textures, "pictures", 0)}
 
 
 def print_top_growth(before: tracemalloc.Snapshot, after: tracemalloc.Snapshot,

@@ -81,6 +81,17 @@ def test_one_round_visits_every_screen_and_measures(soak, tmp_path, monkeypatch)
     assert sample.gl["Texture"] >= 1 and sample.gl["Program"] >= 1
     assert sample.files > 0 and sample.threads >= 1 and sample.rss_mb > 10
     assert math.isfinite(sample.python_mb) and sample.python_mb > 0
+    # 40 pictures came and went: only the game's own (skins, icons) are held, and the
+    # atlas stayed at its first page.
+    assert 0 < sample.pictures < soak.PICTURES_PER_ROUND // 2
+    assert sample.atlas_pages == 1 and sample.atlas_mb <= 16.0
+
+
+def test_an_atlas_that_keeps_growing_is_growth(soak):
+    samples = [_sample(soak, atlas_mb=1.0 + 4.0 * i, pictures=40 * i) for i in range(8)]
+    found = soak.growth(samples)
+    assert any(line.startswith("atlas_mb grew") for line in found)
+    assert any(line.startswith("pictures grew") for line in found)
 
 
 def test_a_cache_over_its_limit_is_reported(soak):
