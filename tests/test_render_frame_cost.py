@@ -467,3 +467,28 @@ def test_a_damage_repaint_clears_a_one_colour_backdrop_instead_of_drawing_it(
         assert buttons[1].is_selected
     assert not (shown[..., :3] == (255, 0, 255)).all(axis=-1).any(), "no host colour shows"
     assert np.abs(shown - reference(target, screen)).max() <= 1
+
+
+def test_the_path_follows_the_frame_times_measured_with_each() -> None:
+    from guikit.render.cost import PROBE_EVERY, PROBE_FRAMES, WARMUP_FRAMES, PathChooser
+
+    chooser = PathChooser()
+    cost = {True: 0.004, False: 0.001}  # seconds a frame takes with the layer / directly
+
+    def run(frames: int) -> list[bool]:
+        paths = []
+        for _ in range(frames):
+            layered = chooser.choose(direct=1e6, composite=1.0)  # the estimate: the layer
+            chooser.measured(layered, cost[layered])
+            paths.append(layered)
+        return paths
+
+    assert all(run(WARMUP_FRAMES))  # the estimate decides while nothing is measured
+    paths = run(PROBE_EVERY)
+    assert paths[:PROBE_FRAMES] == [False] * PROBE_FRAMES  # the other path measured...
+    assert not any(paths[PROBE_FRAMES:])  # ...and kept: it is four times faster
+    cost[True], cost[False] = 0.0005, 0.003  # the host's frame changed: now the layer wins
+    paths = run(2 * PROBE_EVERY)
+    assert paths[-PROBE_EVERY // 2:] == [True] * (PROBE_EVERY // 2)
+    chooser.forget_times()
+    assert chooser.times == {} and chooser.choose(direct=1e6, composite=1.0)

@@ -14,6 +14,10 @@ samples a texture as slowly as it runs the UI shader), a layer copied
 (glBlitFramebuffer) about 0.04 per pixel; and what llvmpipe does not overlap --
 a blit, or drawing with a layer as a texture -- waits for the rasteriser,
 about 20,000.
+
+The estimate only starts the choice: after a few dozen frames each flush's choice
+follows the frame times measured with each path (`PathChooser`), which hold what
+an estimate cannot know (the rasteriser's threads, a GPU, the host's own frame).
 """
 
 from __future__ import annotations
@@ -62,20 +66,45 @@ def repaint_cost(rects: list[Rect] | None, quads_drawn: int, everything: float) 
     return sum(r[2] * r[3] for r in rects) + QUAD * quads_drawn + CALL * len(rects) + SYNC
 
 
-class PathChooser:
-    """Chooses, flush by flush, between drawing directly and the cached layer.
+# Measured choice: frames a flush draws before its measured frame times may decide, how
+# many frames of the other path a probe takes, and how often one is taken.
+WARMUP_FRAMES = 30
+PROBE_FRAMES = 4
+PROBE_EVERY = 120
+# How fast the measured frame times follow what happens: the weight of the latest frame.
+TIME_WEIGHT = 0.2
 
-    It follows how often the flush's quads change (an exponential average) and what a
-    change cost to repaint the last time one was measured; the layer wins when its
-    composite plus the expected repaint is cheaper than drawing everything.
+
+class PathChooser:
+    """Chooses, flush by flush and frame by frame, between drawing directly and the
+    cached layer.
+
+    At first, and whenever measurements are missing, an estimate decides: it follows
+    how often the flush's quads change (an exponential average) and what a change cost
+    to repaint the last time one was measured; the layer wins when its composite plus
+    the expected repaint is cheaper than drawing everything.
+
+    Then measurements decide: the renderer reports the wall time from one frame's
+    flush to the next frame's (`measured`), which holds everything the path costs,
+    the rasteriser's work it queued included, wherever it runs (a GPU, or llvmpipe's
+    threads, which the calling thread waits for at the host's swap or finish). Each
+    path's time is averaged on its own; now and then (`PROBE_EVERY` frames) the path
+    not in use is drawn for `PROBE_FRAMES` frames so that its time stays current, and
+    the faster one is kept.
     """
 
-    __slots__ = ("change_rate", "layered", "repaint")
+    __slots__ = ("change_rate", "frames", "layered", "probe_left", "repaint", "since_probe",
+                 "times")
 
     def __init__(self) -> None:
         self.change_rate = 0.0
         self.repaint: float | None = None
         self.layered = True
+        self.frames = 0
+        # Averaged seconds per frame with the layer (True) and drawn directly (False).
+        self.times: dict[bool, float] = {}
+        self.since_probe = 0
+        self.probe_left = 0
 
     def observe(self, changed: bool) -> None:
         """Note whether this frame's quads changed."""
@@ -85,12 +114,45 @@ class PathChooser:
         """Note what repainting this frame's damage cost (layer path only)."""
         self.repaint = cost if self.repaint is None else 0.5 * (self.repaint + cost)
 
+    def measured(self, layered: bool, seconds: float) -> None:
+        """Note the wall time of a whole frame drawn by the given path."""
+        known = self.times.get(layered)
+        self.times[layered] = seconds if known is None else \
+            known + TIME_WEIGHT * (seconds - known)
+
+    def forget_times(self) -> None:
+        """What the flush shows changed beyond comparison (a new size): measure again."""
+        self.times.clear()
+        self.frames = 0
+        self.probe_left = 0
+        self.since_probe = 0
+
     def choose(self, direct: float, composite: float) -> bool:
         """True for the layer path, False to draw directly, for this frame."""
+        self.frames += 1
+        estimated = self._estimate(direct, composite)
+        if self.frames <= WARMUP_FRAMES:
+            self.layered = estimated
+            return estimated
+        if self.probe_left:
+            self.probe_left -= 1
+            return not self.layered
+        if len(self.times) < 2 or self.since_probe >= PROBE_EVERY:
+            # Draw the other path a few frames to measure it (again).
+            self.since_probe = 0
+            self.probe_left = PROBE_FRAMES - 1
+            return not self.layered
+        self.since_probe += 1
+        layer, plain = self.times[True], self.times[False]
+        if self.layered:
+            self.layered = layer <= plain * (1.0 + HYSTERESIS)
+        else:
+            self.layered = layer * (1.0 + HYSTERESIS) < plain
+        return self.layered
+
+    def _estimate(self, direct: float, composite: float) -> bool:
         repaint = direct if self.repaint is None else self.repaint
         layered = composite + self.change_rate * repaint
         if self.layered:
-            self.layered = layered <= direct * (1.0 + HYSTERESIS)
-        else:
-            self.layered = layered * (1.0 + HYSTERESIS) < direct
-        return self.layered
+            return layered <= direct * (1.0 + HYSTERESIS)
+        return layered * (1.0 + HYSTERESIS) < direct

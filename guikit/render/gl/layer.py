@@ -159,6 +159,9 @@ class FlushSlot:
         self.content = 0
         self.direct = 0.0
         self.chooser = PathChooser()
+        # (frame number, perf_counter, layered, same path as the frame before) of the last
+        # timed draw.
+        self.timed: tuple[int, float, bool, bool] | None = None
         self.layer: Layer | None = None
         self.layer_valid = False
         self.buffer_holds_data = False
@@ -214,6 +217,8 @@ class FlushSlot:
         place by `build`, keeps what the buffer holds but the patched rows)."""
         if data is not self.data:
             self.buffer_holds_data = False
+        if size != self.size:
+            self.chooser.forget_times()
         self.data = data
         self.size = size
         content_before = self.content
@@ -348,11 +353,25 @@ class FlushDrawer:
                 layered = mode
             else:
                 layered = slot.chooser.choose(slot.direct, slot.composite_estimate(copy))
+                self._time(slot, layered)
             if layered:
                 self._draw_layered(slot, old if changed else None, host, copy)
             else:
                 self._draw_direct(slot, host)
         slot.shown_on = host
+
+    def _time(self, slot: FlushSlot, layered: bool) -> None:
+        """Give the chooser the wall time since this slot's flush in the frame before (all
+        that frame cost, whatever ran it), and start timing this one."""
+        now = time.perf_counter()
+        frame = self.renderer.frame_number
+        timed = slot.timed
+        if timed is not None and timed[0] == frame - 1 and timed[3]:
+            slot.chooser.measured(timed[2], now - timed[1])
+        # The first frame after a switch is not measured: the layer had to be repainted
+        # whole, which a steady frame on that path never does.
+        steady = timed is not None and timed[0] == frame - 1 and timed[2] == layered
+        slot.timed = (frame, now, layered, steady)
 
     def _draw_kept(self, slot: FlushSlot, old: np.ndarray | None, host: int) -> None:
         stats = self.renderer.stats

@@ -147,6 +147,8 @@ class GLRenderer(Renderer):
         self._last_frame: tuple[tuple[int, int], int] = ((0, 0), 0)
         self._in_frame = False
         self._stats = RenderStats()
+        self.frame_number = 0
+        """Frames begun so far (the path chooser times consecutive frames)."""
 
     @property
     def _atlas(self) -> Atlas:
@@ -208,6 +210,7 @@ class GLRenderer(Renderer):
         self._size = (int(width), int(height))
         self._cleared = bool(cleared)
         self._stats = RenderStats()
+        self.frame_number += 1
         self._flush_index = 0
         self._frame = _FrameTarget()
         self._in_frame = True
