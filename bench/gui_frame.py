@@ -29,8 +29,21 @@ The screens:
   of the window: unchanged, the selection moved (Down key), one caption changed.
   Built with `guikit.VBox`/`guikit.HBox` when this guikit has them, else with
   hand-placed rows at the same positions (the report says which).
+* screen: the settings screen of bench/frame_settings.py (Tabs, Slider, Checkbox,
+  Dropdown, Selector, TextInput, a 1,000-row list, a Dialog) at 1024x640 over a
+  frame the host cleared: unchanged, the slider dragged, a Label changed, the hover
+  moving down the list, the dialog open. pygame_gui runs the same screen built with
+  its own widgets.
+* surface: the same screen through guikit's `SurfaceOverlay` onto pygame's display
+  surface, in a pygame process: each frame the host fills the screen, hands the
+  overlay its events and lets it draw (pygame_gui's loop, with `manager.update` and
+  `draw_ui`).
 * empty: begin_frame + end_frame with only a full-screen backdrop, and with
   nothing at all; floor: a bare glClear + glFinish (pygame: `screen.fill`).
+
+Every case reports wall time and the main thread's CPU time over the whole frame
+(`time.thread_time`: it leaves out llvmpipe's rasteriser threads, so it stands in
+for what a machine with a GPU would spend on the calling thread), for both libraries.
 
 guikit's Python-side time is the CPU time of the calling thread from the start
 of the frame to the return of end_frame (`time.thread_time`): guikit's own work
@@ -737,13 +750,36 @@ def report(ours: dict, peer: dict, rounds: int, frames: int) -> None:
         print(f"one label's text change + redraw, Python-side: "
               f"{ours['text1.changing']['python_ms']:.3f} ms"
               + (f", {own['python_ms']:.3f} ms with preserve_state=False" if own else "")
-              + " (target <= 0.1 ms)")
+              + " (target <= 0.15 ms)")
+    _print_targets(ours, peer)
     if "buttons1000.unchanged" in ours:
         print(f"1,000 buttons, Python-side unchanged frame: "
               f"{ours['buttons1000.unchanged']['python_ms']:.3f} ms CPU, "
               f"{ours['buttons1000.unchanged.legacy-python']['python_ms']:.3f} ms as the earlier "
               f"bench measured it (target <= 0.3 ms); "
               f"vertex rebuilds unchanged: {ours['buttons1000.unchanged']['rebuilds']}")
+
+
+_SURFACE_TARGETS = {"surface.unchanged": 0.5, "surface.slider": 1.0, "surface.label": 1.0,
+                    "surface.hover": 1.0, "surface.dialog": 0.5}
+_GAME_SIZED = ("settings30.unchanged", "settings30.hover", "hud12.changing")
+
+
+def _print_targets(ours: dict, peer: dict) -> None:
+    """Issue 21's targets, as ratios to pygame_gui's frame in this invocation."""
+    for key, target in _SURFACE_TARGETS.items():
+        other = peer.get(_peer_key(key), {}).get("ms")
+        if key in ours and other:
+            ratio = ours[key]["ms"] / other
+            print(f"{key}: {ratio:.2f}x pygame_gui, cpu {ours[key]['cpu_ms'] / other:.2f}x "
+                  f"(target <= {target}x) {'met' if ratio <= target else 'MISSED'}")
+    for key in _GAME_SIZED:
+        other = peer.get(key, {}).get("ms")
+        if key in ours and other:
+            wall, cpu = ours[key]["ms"] / other, ours[key]["cpu_ms"] / other
+            print(f"{key} (GL, host clears): wall {wall:.2f}x (target <= 1.0x) "
+                  f"{'met' if wall <= 1.0 else 'MISSED'}, main-thread cpu {cpu:.2f}x "
+                  f"(target <= 0.5x) {'met' if cpu <= 0.5 else 'MISSED'}")
 
 
 def main() -> None:

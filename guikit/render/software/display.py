@@ -167,31 +167,6 @@ class Display:
                 run.source, run.version = group.drawing, group.version
             stack = run.stack_out
         return _non_empty(damage)
-        for index, (run, group) in enumerate(zip(self.runs, groups, strict=True)):
-            replay = isinstance(group, Replay)
-            if not run.same_place(group):
-                damage.append(run.boxes)
-                self.runs[index] = self._build(group)
-                damage.append(self.runs[index].boxes)
-                continue
-            if replay:
-                same_list = group.drawing is run.source
-                if same_list and group.version == run.version:
-                    continue
-                # Another list (a container recomposed) is compared command by command.
-                hint = group.drawing.rows_changed_since(run.version) if same_list else None
-                new_raw = list(group.drawing.commands)
-            else:
-                hint = None
-                new_raw = group
-                if new_raw == run.raw:
-                    continue
-            replacement = self._update_run(run, new_raw, hint, damage)
-            if replacement is not None:
-                self.runs[index] = run = replacement
-            if replay:
-                run.source, run.version = group.drawing, group.version
-        return _non_empty(damage)
 
     # -- building and patching runs ---------------------------------------------------------
 
