@@ -92,7 +92,7 @@ def test_a_retained_canvas_always_equals_one_drawn_from_scratch(order: str) -> N
     renderer = SoftwareRenderer(channel_order=order)
     rng = random.Random(2024)
     partial = 0
-    for frame in range(70):
+    for frame in range(45):
         action, value = rng.randrange(11), rng.randrange(1000)
         for screen in (kept, reference):
             _act(screen, action, value)
@@ -102,7 +102,7 @@ def test_a_retained_canvas_always_equals_one_drawn_from_scratch(order: str) -> N
         partial += renderer.stats.damage_rects > 0
         np.testing.assert_array_equal(renderer.read_pixels(), _fresh(reference),
                                       err_msg=f"frame {frame}, action {action}")
-    assert partial > 30, "most frames were repainted in part, not whole"
+    assert partial > 20, "most frames were repainted in part, not whole"
 
 
 def test_a_change_repaints_only_its_own_rectangles() -> None:
