@@ -492,3 +492,4 @@ def test_the_path_follows_the_frame_times_measured_with_each() -> None:
     assert paths[-PROBE_EVERY // 2:] == [True] * (PROBE_EVERY // 2)
     chooser.forget_times()
     assert chooser.times == {} and chooser.choose(direct=1e6, composite=1.0)
+    assert not chooser.samples

@@ -22,6 +22,9 @@ an estimate cannot know (the rasteriser's threads, a GPU, the host's own frame).
 
 from __future__ import annotations
 
+import statistics
+from collections import deque
+
 import numpy as np
 
 from guikit.render.base import Rect
@@ -71,8 +74,9 @@ def repaint_cost(rects: list[Rect] | None, quads_drawn: int, everything: float) 
 WARMUP_FRAMES = 30
 PROBE_FRAMES = 4
 PROBE_EVERY = 120
-# How fast the measured frame times follow what happens: the weight of the latest frame.
-TIME_WEIGHT = 0.2
+# Each path's time is the median of its latest frames (a shared machine's load makes
+# single frames jump by several times).
+TIME_SAMPLES = 9
 
 
 class PathChooser:
@@ -88,23 +92,29 @@ class PathChooser:
     flush to the next frame's (`measured`), which holds everything the path costs,
     the rasteriser's work it queued included, wherever it runs (a GPU, or llvmpipe's
     threads, which the calling thread waits for at the host's swap or finish). Each
-    path's time is averaged on its own; now and then (`PROBE_EVERY` frames) the path
+    path's time is the median of its latest frames; now and then (`PROBE_EVERY` frames) the path
     not in use is drawn for `PROBE_FRAMES` frames so that its time stays current, and
     the faster one is kept.
     """
 
-    __slots__ = ("change_rate", "frames", "layered", "probe_left", "repaint", "since_probe",
-                 "times")
+    __slots__ = ("change_rate", "frames", "layered", "probe_left", "repaint", "samples",
+                 "since_probe")
 
     def __init__(self) -> None:
         self.change_rate = 0.0
         self.repaint: float | None = None
         self.layered = True
         self.frames = 0
-        # Averaged seconds per frame with the layer (True) and drawn directly (False).
-        self.times: dict[bool, float] = {}
+        # The latest seconds per frame with the layer (True) and drawn directly (False).
+        self.samples: dict[bool, deque[float]] = {}
         self.since_probe = 0
         self.probe_left = 0
+
+    @property
+    def times(self) -> dict[bool, float]:
+        """The measured seconds per frame of each path (the median of its latest frames)."""
+        return {path: statistics.median(values) for path, values in self.samples.items()
+                if values}
 
     def observe(self, changed: bool) -> None:
         """Note whether this frame's quads changed."""
@@ -116,13 +126,14 @@ class PathChooser:
 
     def measured(self, layered: bool, seconds: float) -> None:
         """Note the wall time of a whole frame drawn by the given path."""
-        known = self.times.get(layered)
-        self.times[layered] = seconds if known is None else \
-            known + TIME_WEIGHT * (seconds - known)
+        values = self.samples.get(layered)
+        if values is None:
+            values = self.samples[layered] = deque(maxlen=TIME_SAMPLES)
+        values.append(seconds)
 
     def forget_times(self) -> None:
         """What the flush shows changed beyond comparison (a new size): measure again."""
-        self.times.clear()
+        self.samples.clear()
         self.frames = 0
         self.probe_left = 0
         self.since_probe = 0
@@ -137,13 +148,14 @@ class PathChooser:
         if self.probe_left:
             self.probe_left -= 1
             return not self.layered
-        if len(self.times) < 2 or self.since_probe >= PROBE_EVERY:
+        times = self.times
+        if len(times) < 2 or self.since_probe >= PROBE_EVERY:
             # Draw the other path a few frames to measure it (again).
             self.since_probe = 0
             self.probe_left = PROBE_FRAMES - 1
             return not self.layered
         self.since_probe += 1
-        layer, plain = self.times[True], self.times[False]
+        layer, plain = times[True], times[False]
         if self.layered:
             self.layered = layer <= plain * (1.0 + HYSTERESIS)
         else:

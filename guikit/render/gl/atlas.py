@@ -210,17 +210,17 @@ class AtlasTextures:
                 x0, y0, x1, y1 = 0, 0, page.width, page.height
             self._textures[index][0].write(page.pixels[y0:y1, x0:x1], x0, y0)
             uploads += 1
-        for picture in self._pictures.values():
-            if picture.texture is None and picture.region.page >= OWN_PAGE_BASE:
-                picture.texture = self._upload_own(picture)
-                uploads += 1
+        if self._pending:
+            for picture in self._pictures.values():
+                if picture.region.page in self._pending:
+                    picture.texture = self._upload_own(picture)
+                    uploads += 1
         return uploads
 
     def dirty(self) -> bool:
         """Whether `sync` has anything to do."""
-        return bool(self._gone) or any(page.dirty is not None for page in self.atlas.pages) \
-            or any(p.texture is None and p.region.page >= OWN_PAGE_BASE
-                   for p in self._pictures.values())
+        return bool(self._gone or self._pending) or any(page.dirty is not None
+                                                          for page in self.atlas.pages)
 
     # -- pictures -----------------------------------------------------------------------------
 
