@@ -21,7 +21,7 @@ Both take pygame events straight from ``pygame.event.get()``::
 from __future__ import annotations
 
 from collections.abc import Iterable
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 import pygame
@@ -364,7 +364,8 @@ class SurfaceOverlay(_PygameInput, Overlay):
         if self._image is None or self._canvas is not canvas:
             self._canvas = canvas
             height, width = canvas.shape[:2]
-            self._image = pygame.image.frombuffer(canvas, (width, height), order)
+            layout: Literal["BGRA", "RGBA"] = "BGRA" if order == "BGRA" else "RGBA"
+            self._image = pygame.image.frombuffer(canvas.data, (width, height), layout)
         return self._image
 
 

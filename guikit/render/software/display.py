@@ -139,14 +139,14 @@ class Display:
             return _non_empty(damage)
         stack: tuple[Span, ...] = ()
         for index, (run, group) in enumerate(zip(self.runs, groups, strict=True)):
-            replay = isinstance(group, Replay)
             if not run.same_place(group) or run.stack_in != stack:
                 damage.append(run.boxes)
                 self.runs[index] = run = self._build(group, stack)
                 damage.append(run.boxes)
                 stack = run.stack_out
                 continue
-            if replay:
+            hint: list[tuple[int, int]] | None = None
+            if isinstance(group, Replay):
                 same_list = group.drawing is run.source
                 if same_list and group.version == run.version:
                     stack = run.stack_out
@@ -155,7 +155,6 @@ class Display:
                 hint = group.drawing.rows_changed_since(run.version) if same_list else None
                 new_raw = list(group.drawing.commands)
             else:
-                hint = None
                 new_raw = group
                 if new_raw == run.raw:
                     stack = run.stack_out
@@ -163,7 +162,7 @@ class Display:
             replacement = self._update_run(run, new_raw, hint, damage)
             if replacement is not None:
                 self.runs[index] = run = replacement
-            if replay:
+            if isinstance(group, Replay):
                 run.source, run.version = group.drawing, group.version
             stack = run.stack_out
         return _non_empty(damage)

@@ -166,7 +166,8 @@ def paint(tile: np.ndarray, texels: np.ndarray, border: str, rect: Rect, source:
     region[...] = sampled + region * (1.0 - sampled[..., -1:])
 
 
-def blend(region: np.ndarray, source: np.ndarray, keep: np.ndarray | float) -> None:
+def blend(region: np.ndarray, source: np.ndarray, keep: np.ndarray | np.floating | float
+          ) -> None:
     """region = source + region * keep, in place, rounded to 8 bits.
 
     Args:
