@@ -270,7 +270,13 @@ class Rasteriser:
             return self._tile_extent(self.nine_tile(image, rect, margins)[1], rect[0], rect[1])
         if kind == "text":
             _, text, (x, y), font, size, _ = command
-            return self._tile_extent(self.text_tile(text, x, y, font, size)[1], x, y)
+            coverage = self._tile_extent(self.text_tile(text, x, y, font, size)[1], x, y)
+            colours = self._tile_extent(self.text_tile(text, x, y, font, size, colour=True)[1],
+                                        x, y)
+            if coverage is None or colours is None:
+                return coverage or colours
+            return (min(coverage[0], colours[0]), max(coverage[1], colours[1]),
+                    min(coverage[2], colours[2]), max(coverage[3], colours[3]))
         return None
 
     @staticmethod
@@ -303,6 +309,9 @@ class Rasteriser:
             _, text, (x, y), font, size, color = command
             key, tile = self.text_tile(text, x, y, font, size)
             self._tile(canvas, key, tile, x, y, color, clip, bounds)
+            key, tile = self.text_tile(text, x, y, font, size, colour=True)
+            if tile.size:  # emoji: their own colours, faded by the text's alpha
+                self._tile(canvas, key, tile, x, y, (1.0, 1.0, 1.0, color[3]), clip, bounds)
 
     def _fill(self, canvas: np.ndarray, span: Span, color: Color) -> None:
         c0, c1, r0, r1 = span
@@ -385,16 +394,17 @@ class Rasteriser:
             self._tiles.put(key, tile)
         return key, tile
 
-    def text_tile(self, text: str, x: float, y: float, font: Font, size: int
-                  ) -> tuple[tuple[Any, ...], np.ndarray]:
+    def text_tile(self, text: str, x: float, y: float, font: Font, size: int, *,
+                  colour: bool = False) -> tuple[tuple[Any, ...], np.ndarray]:
         """The text's coverage at its fractional offset, in a tile whose (0, 0) is the
         pixel (floor(x), floor(y)); overlapping glyphs combine as blending them would.
-        Returns the tile's cache key and the tile."""
+        With `colour`, its colour glyphs (emoji) instead, as premultiplied RGBA in a tile
+        of their own (empty when it has none). Returns the tile's cache key and the tile."""
         fx, fy = x - math.floor(x), y - math.floor(y)
-        key = ("text", font.uid, size, text, fx, fy)
+        key = ("colour-text" if colour else "text", font.uid, size, text, fx, fy)
         tile = self._tiles.get(key)
         if tile is None:
-            tile = _text_coverage(text, fx, fy, font, size)
+            tile = (_text_colours if colour else _text_coverage)(text, fx, fy, font, size)
             self._tiles.put(key, tile)
         return key, tile
 
@@ -402,23 +412,23 @@ class Rasteriser:
 def _text_coverage(text: str, fx: float, fy: float, font: Font, size: int) -> np.ndarray:
     """A text's coverage as an (h, w, 1) uint8 tile, glyphs combined as blending them one
     over another would (1 - (1 - a)(1 - b)); a glyph that lands on empty pixels at a
-    whole-pixel offset, the common case, is one copy."""
-    glyphs = _placed_glyphs(text, font, size)
+    whole-pixel offset, the common case, is one copy. Colour glyphs are left out."""
+    glyphs = [glyph for glyph in font.layout(text, size).glyphs
+              if glyph.width and glyph.height and not glyph.color]
     if not glyphs:
         return np.zeros((0, 0, 1), np.uint8)
-    width = max(first_column(fx + x + w) for x, y, w, h, _ in glyphs)
-    height = max(first_row(fy + y + h) for x, y, w, h, _ in glyphs)
-    shape = (max(height, 0), max(width, 0))
-    if not (fx == 0.0 and fy == 0.0 and min(min(x, y) for x, y, *_ in glyphs) >= 0):
+    shape = _tile_shape(glyphs, fx, fy)
+    if not (fx == 0.0 and fy == 0.0 and min(min(g.x, g.y) for g in glyphs) >= 0):
         # A sub-pixel offset: every glyph resampled, as the GL renderer's sampler does.
         smooth = np.zeros((*shape, 1), np.float32)
-        for x, y, w, h, glyph in glyphs:
-            paint(smooth, glyph.bitmap().pixels[..., None], ZERO, (fx + x, fy + y, w, h),
-                  (0, 0, w, h))
+        for glyph in glyphs:
+            paint(smooth, glyph.bitmap().pixels[..., None], ZERO,
+                  (fx + glyph.x, fy + glyph.y, glyph.width, glyph.height),
+                  (0, 0, glyph.width, glyph.height))
         return np.rint(smooth * 255.0).astype(np.uint8)
     tile = np.zeros(shape, np.uint8)
-    for x, y, w, h, glyph in glyphs:
-        region = tile[y:y + h, x:x + w]
+    for glyph in glyphs:
+        region = tile[glyph.y:glyph.y + glyph.height, glyph.x:glyph.x + glyph.width]
         ink = glyph.bitmap().pixels[:region.shape[0], :region.shape[1]]
         if region.any():
             below = region.astype(np.float32)
@@ -428,17 +438,22 @@ def _text_coverage(text: str, fx: float, fy: float, font: Font, size: int) -> np
     return tile[..., None]
 
 
-def _placed_glyphs(text: str, font: Font, size: int) -> list[tuple[int, int, int, int, Any]]:
-    """(x, y, width, height, placement) of each visible glyph: one line through the font's
-    bulk layout (`Font.glyph_run`), several through `Font.layout`."""
-    if "\n" in text or "\r" in text:
-        return [(g.x, g.y, g.width, g.height, g) for g in font.layout(text, size).glyphs
-                if g.width and g.height]
-    run = font.glyph_run(text, size)
-    placements = font.glyph_table(size).placements
-    glyphs = []
-    for row, pen in zip(run.rows.tolist(), run.pen.tolist(), strict=True):
-        glyph = placements[row]
-        if glyph.width and glyph.height:
-            glyphs.append((pen + glyph.x, glyph.y, glyph.width, glyph.height, glyph))
-    return glyphs
+def _text_colours(text: str, fx: float, fy: float, font: Font, size: int) -> np.ndarray:
+    """A text's colour glyphs (emoji) as an (h, w, 4) float tile of premultiplied RGBA in
+    [0, 1]; (0, 0, 4) when it has none."""
+    glyphs = [glyph for glyph in font.layout(text, size).glyphs
+              if glyph.width and glyph.height and glyph.color]
+    if not glyphs:
+        return np.zeros((0, 0, 4), np.float32)
+    tile = np.zeros((*_tile_shape(glyphs, fx, fy), 4), np.float32)
+    for glyph in glyphs:
+        paint(tile, glyph.bitmap().pixels, ZERO,
+              (fx + glyph.x, fy + glyph.y, glyph.width, glyph.height),
+              (0, 0, glyph.width, glyph.height))
+    return tile
+
+
+def _tile_shape(glyphs: list[Any], fx: float, fy: float) -> tuple[int, int]:
+    width = max(first_column(fx + g.x + g.width) for g in glyphs)
+    height = max(first_row(fy + g.y + g.height) for g in glyphs)
+    return max(height, 0), max(width, 0)
