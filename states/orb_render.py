@@ -51,7 +51,7 @@ in float v_hard;
 in float v_view_z;
 in float v_pulse;
 uniform sampler2D u_scene_depth;
-uniform vec2 u_depth_scale;   // scene depth texels per window pixel
+uniform vec2 u_depth_scale;   // scene depth texels per window pixel (the render scale)
 uniform vec2 u_near_far;
 out vec4 colour;
 float view_z_of(float depth) {
@@ -61,7 +61,7 @@ float view_z_of(float depth) {
 }
 void main() {
     float d = length(v_corner);   // 1 at the core's edge
-    ivec2 texel = ivec2(gl_FragCoord.xy * u_depth_scale);
+    ivec2 texel = min(ivec2(gl_FragCoord.xy * u_depth_scale), textureSize(u_scene_depth, 0) - 1);
     float scene_z = view_z_of(texelFetch(u_scene_depth, texel, 0).r);
     // Hidden behind scene geometry (view z grows more negative with distance).
     if (v_view_z < scene_z - 0.02) discard;
@@ -128,7 +128,10 @@ class OrbRenderer:
         data = np.array([(*centre, 1.0 if hard else 0.0) for centre, hard in orbs], np.float32)
         self._instances.write(data)
         width, height = window_size
-        depth_width, depth_height = scene_renderer.size
+        # The 3D passes draw at the render scale: the depth lies in a texture smaller
+        # than the window (its own size, not the renderer's output size), so each
+        # window pixel reads the depth texel it was drawn from.
+        depth_width, depth_height = scene_renderer.depth_texture.size
         program = self._program
         program["u_view"] = camera.view_matrix()
         program["u_proj"] = camera.projection_matrix(width / height)
