@@ -56,6 +56,7 @@ def build_app(
     config_dir: str | os.PathLike[str] | None = None,
     *,
     vsync: bool | None = None,
+    fps_cap: float | None = None,
 ) -> Application:
     """The demo's Application, ready to run but not running, showing the title.
 
@@ -66,6 +67,9 @@ def build_app(
         config_dir: where key bindings and settings are kept (see `build_context`).
         vsync: wait for the display's refresh; by default only with a window on
             screen, and only when the saved setting says so.
+        fps_cap: the most frames a second when the swap does not wait (0: no cap);
+            None: the saved Frame cap setting (by default the display's refresh rate,
+            and no cap offscreen).
 
     Returns:
         The Application; its `.stack` holds the "title" state and its `.context`
@@ -95,7 +99,7 @@ def build_app(
     wanted_vsync = on_screen if vsync is None else vsync
     app = Application(WINDOW_TITLE, size, headless=headless,
                       vsync=wanted_vsync and prefs.vsync, context=context)
-    states_module("settings_apply").apply_at_start(app)
+    states_module("settings_apply").apply_at_start(app, fps_cap=fps_cap)
     # Offscreen nobody watches the clock: one update per frame makes runs repeatable.
     app.fixed_step_per_frame = app.window.headless
     states.register_states(app.stack)

@@ -1,11 +1,12 @@
-"""`python -m demo`: play the guikit demo, or render it offscreen.
+"""The guikit demo game: play it, or render it offscreen.
 
 With no display (or with --headless) the demo runs on SDL's offscreen driver
 and plays a tour from Title to Exit with posted events, saving a screenshot of
 every screen and printing where each went. With --frames or --screenshot it
 runs that many frames of the title screen instead and saves the last one.
---theme draws the widgets with a theme file, reloaded whenever it is saved,
-or with a bundled theme by name ("light").
+--theme draws the game with a theme file, reloaded whenever it is saved, or
+with a bundled theme by name ("light"). --shots DIR saves and checks every
+screen at every size in both themes (see demo/screens.py).
 """
 
 from __future__ import annotations
@@ -25,7 +26,8 @@ if TYPE_CHECKING:
 
 OFFSCREEN_FRAMES = 180  # three seconds at 60 frames per second
 MAX_SIDE = 16384  # guikit.event_guard.MAX_WINDOW_SIDE: most GL drivers' framebuffer limit
-_VALUE_OPTIONS = ("--frames", "--screenshot", "--size", "--config-dir", "--tour-dir", "--theme")
+_VALUE_OPTIONS = ("--frames", "--screenshot", "--size", "--config-dir", "--tour-dir", "--theme",
+                  "--fps-cap", "--shots")
 
 
 class UsageError(Exception):
@@ -55,6 +57,18 @@ def parse_frames(text: str) -> int:
     return frames
 
 
+def parse_fps_cap(text: str) -> float:
+    """Parse a frame cap for argparse: frames per second, 0 for none."""
+    try:
+        cap = float(text)
+    except ValueError:
+        cap = -1.0
+    if not 0 <= cap <= 1000 or cap != cap:
+        raise argparse.ArgumentTypeError(
+            f"fps cap must be 0 (no cap) to 1000 frames per second, got {text!r}")
+    return cap
+
+
 def program_name() -> str:
     """How the user started the demo: "guikit-demo", or "python -m" and the package."""
     if Path(sys.argv[0]).name.startswith("guikit-demo"):
@@ -78,12 +92,19 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--screenshot", type=Path, metavar="PATH",
                         help="save the last frame as a PNG (the folder must exist)")
     parser.add_argument("--size", type=parse_size, default=None, metavar="WxH",
-                        help="window size (default: the resolution saved in Settings, "
-                             "1280x720 offscreen)")
+                        help="window size (default 1280x720, or the resolution chosen "
+                             "in Settings)")
     parser.add_argument("--config-dir", type=Path, metavar="DIR",
                         help="where key bindings and settings are saved "
                              "(default: the user config folder)")
     parser.add_argument("--no-vsync", action="store_true", help="do not wait for vsync")
+    parser.add_argument("--fps-cap", type=parse_fps_cap, default=None, metavar="N",
+                        help="the most frames a second when vsync is off or refused "
+                             "(default: the display's refresh rate, or 60; 0 for none)")
+    parser.add_argument("--shots", type=Path, metavar="DIR",
+                        help="save a checked screenshot of every screen at six window "
+                             "sizes in both themes into DIR, list any problem, then exit "
+                             "(status 1 when there is one)")
     parser.add_argument("--tour-dir", type=Path, metavar="DIR",
                         help="where the offscreen tour saves its screenshots "
                              "(default: guikit-demo-tour in the temporary folder)")
@@ -153,6 +174,8 @@ def check_arguments(args: argparse.Namespace) -> None:
         check_screenshot_path(args.screenshot)
     if args.tour_dir is not None:
         check_output_folder(args.tour_dir, "--tour-dir")
+    if args.shots is not None:
+        check_output_folder(args.shots, "--shots")
     if args.config_dir is not None and args.config_dir.exists() and not args.config_dir.is_dir():
         raise UsageError(f"--config-dir: {str(args.config_dir)!r} is not a folder")
     if args.theme is not None:
@@ -173,6 +196,10 @@ def check_theme(value: str) -> None:
     if bundled_theme_name(value) is not None:
         return
     from guikit.theme import Theme
+
+    from ._layout import states_module
+
+    states_module("look")  # the demo's own [demo] section is known before the file is read
 
     try:
         Theme.load(value)
@@ -206,6 +233,14 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     logging.getLogger("OpenGL").setLevel(logging.WARNING)  # its INFO lines are for its developers
+    if args.shots is not None:
+        from .screens import shoot
+
+        try:
+            return shoot(args.shots)
+        except GLUnavailableError as error:
+            print(f"guikit demo: {error}", file=sys.stderr)
+            return 1
     from guikit.backends.sdl import choose_video_driver
 
     headless = choose_video_driver(True if args.headless else None) == "offscreen"
@@ -220,7 +255,8 @@ def main(argv: list[str] | None = None) -> int:
         from . import build_app
 
         app = build_app(headless=True if headless else None, size=args.size,
-                        config_dir=config_dir, vsync=not args.no_vsync and not headless)
+                        config_dir=config_dir, vsync=not args.no_vsync and not headless,
+                        fps_cap=args.fps_cap)
     except GLUnavailableError as error:
         print(f"guikit demo: {error}", file=sys.stderr)
         return 1

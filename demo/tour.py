@@ -24,9 +24,11 @@ if TYPE_CHECKING:
 
 SETTLE_FRAMES = 4
 """Frames run after each input, so the screen shows its result."""
-TOUR_ROUND_SECONDS = 4.0
-"""The tour's round: long enough to reach the nearest orb (about 2.2 s), short
-enough that the clock then runs out within two seconds."""
+TOUR_ROUND_SECONDS = 5.0
+"""The tour's round: long enough for Auto to settle (about a second) and to reach the
+nearest orb (about 2.2 s), short enough that the clock then runs out within two seconds."""
+AUTO_SETTLE_MAX_FRAMES = 150
+"""The most frames the tour waits for the Auto render scale to settle."""
 TOUR_NAME = "Tour"
 """The name the tour types for its high score."""
 MAX_WAIT_FRAMES = 60 * 30
@@ -57,6 +59,8 @@ class Tour:
         self.report = report
         self.shots: list[Path] = []
         self.collected = 0
+        self.auto_scale: float | None = None
+        """The render scale the game's screenshots were taken at (once the round is played)."""
 
     # -- input ----------------------------------------------------------------------------------
 
@@ -151,6 +155,7 @@ class Tour:
         """Fly to the nearest orb and take it, pause and resume, then let the clock run out."""
         autopilot = states_module("autopilot")
         game = self.app.stack.top
+        self.settle_auto(game)
         target = autopilot.nearest_orb(game)
         holds = autopilot.key_holds(game, target)
         first_key, first_frames = holds[0]
@@ -176,6 +181,29 @@ class Tour:
         self.tap(Key.ESCAPE)
         self.expect(ids.GAME, "Escape in Pause")
         self.wait_for(ids.RESULTS, "the clock running out")
+
+    def settle_auto(self, game: object) -> None:
+        """Let the Auto render scale settle before the game's screenshots.
+
+        With a fresh configuration the render scale is Auto: on a slow machine it drops
+        within a second or two, and what the player sees then (the orbs at a lower
+        scale) is what the screenshots must show, not the first frames at scale 1.
+        Runs frames, with no input, until the scale has held for two of Auto's
+        windows (at most AUTO_SETTLE_MAX_FRAMES).
+        """
+        view = getattr(game, "scene_view", None)
+        if view is None or view.render_scale_setting != "auto":
+            return
+        hold = 2 * view.auto_scale.window
+        steady, last = 0, view.render_scale
+        for _ in range(AUTO_SETTLE_MAX_FRAMES):
+            self.app.run(frames=1)
+            scale = view.render_scale
+            steady = steady + 1 if scale == last else 0
+            last = scale
+            if (steady >= hold and view.auto_scale.changes) or steady >= 3 * hold:
+                break
+        self.auto_scale = last
 
     def wait_for(self, state_id: str, what: str) -> None:
         """Run frames until `state_id` is on top (TourError after MAX_WAIT_FRAMES)."""
@@ -218,5 +246,5 @@ def _slug(title: str) -> str:
     return "-".join(title.lower().split()) or "tab"
 
 
-__all__ = ["MAX_WAIT_FRAMES", "SETTLE_FRAMES", "TOUR_NAME", "TOUR_ROUND_SECONDS", "Tour",
-           "TourError"]
+__all__ = ["AUTO_SETTLE_MAX_FRAMES", "MAX_WAIT_FRAMES", "SETTLE_FRAMES", "TOUR_NAME",
+           "TOUR_ROUND_SECONDS", "Tour", "TourError"]

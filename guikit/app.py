@@ -94,6 +94,10 @@ class Application:
             following the clock, so a run of N frames is N updates on any
             machine. Tests and offscreen tours use it.
         max_updates_per_frame: the catch-up cap described above.
+        fps_cap: the most frames per second when the swap does not wait for the
+            display (vsync off, or refused by the driver): the loop sleeps out the
+            rest of each frame. None: the display's refresh rate (60 when unknown)
+            for a window on screen, no cap offscreen; 0: no cap.
 
     Attributes:
         clear_color: the RGBA every frame starts from, before the stack draws.
@@ -104,6 +108,7 @@ class Application:
             D-pad presses before the stack sees them (set its `delay`,
             `interval`, `dead_zone`); it runs on frame time, one fixed step
             per frame with `fixed_step_per_frame`.
+        frame_cap: the `guikit.frame_cap.FrameCap` the loop sleeps with.
 
     Raises:
         guikit.gl.GLUnavailableError: when no window or GL context can be made.
@@ -121,8 +126,13 @@ class Application:
         context: Any = None,
         fixed_step_per_frame: bool = False,
         max_updates_per_frame: int = 5,
+        fps_cap: float | None = None,
     ):
         from guikit.backends.sdl import SDLWindow
+        from guikit.frame_cap import FrameCap, checked_fps
+
+        self._fps_cap = checked_fps(fps_cap)
+        self.frame_cap = FrameCap(0.0)
 
         self.context = context if context is not None else SimpleNamespace()
         self.fixed_step_per_frame = fixed_step_per_frame
@@ -143,6 +153,7 @@ class Application:
         # which PyOpenGL fixes on its first import.
         self.window = SDLWindow(title, size, headless=headless, vsync=vsync, resizable=resizable)
         self.text_service = _install_text_service(self.window)
+        self.fps_cap = self._fps_cap
         try:
             from guikit.gl import gl_info
 
@@ -176,6 +187,45 @@ class Application:
     def size(self) -> tuple[int, int]:
         """The framebuffer size in pixels."""
         return self.window.drawable_size
+
+    @property
+    def fps_cap(self) -> float | None:
+        """The frame-rate cap as given (None: automatic, 0: none); see `effective_fps_cap`.
+
+        Raises:
+            ValueError: when set to a negative or non-finite number.
+        """
+        return self._fps_cap
+
+    @fps_cap.setter
+    def fps_cap(self, value: float | None) -> None:
+        from guikit.frame_cap import DEFAULT_FPS, checked_fps
+
+        self._fps_cap = checked_fps(value)
+        if self._fps_cap is not None:
+            cap = self._fps_cap
+        elif getattr(self.window, "headless", False):
+            cap = 0.0  # offscreen nobody watches: tests and tours run as fast as they can
+        else:
+            cap = float(getattr(self.window, "refresh_rate", 0) or DEFAULT_FPS)
+        self.frame_cap.fps = cap
+
+    @property
+    def effective_fps_cap(self) -> float:
+        """The frames per second the loop holds to when the swap does not wait (0: none)."""
+        return self.frame_cap.fps
+
+    @property
+    def update_fraction(self) -> float:
+        """How far (0..1) real time has gone into the next fixed update.
+
+        A state draws moving things interpolated between their last two updates by
+        this much, so motion is smooth whatever the frame rate. With
+        `fixed_step_per_frame` every frame is one whole update: 1.
+        """
+        if self.fixed_step_per_frame:
+            return 1.0
+        return min(1.0, max(0.0, self._remaining_lag / TIME_PER_UPDATE))
 
     def post(self, event: ev.Event) -> None:
         """Queue a guikit event; the next frame handles it exactly like one from SDL."""
@@ -248,7 +298,17 @@ class Application:
             self.window.swap()
         self.frames += 1
         self.last_frame_seconds = time.perf_counter() - start
+        self._cap_frame_rate()
         return True
+
+    def _cap_frame_rate(self) -> None:
+        """Sleep out the frame's period when the swap did not wait for the display."""
+        cap = self.frame_cap
+        if cap.fps <= 0:
+            return
+        if getattr(self.window, "vsync", False) and cap.swap_waits(self.last_frame_seconds):
+            return
+        cap.wait()
 
     def _updates_due(self, lag_seconds: float) -> int:
         if self.fixed_step_per_frame:

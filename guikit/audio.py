@@ -56,6 +56,50 @@ class Volumes:
         return 0.0 if self.muted else self.master * self.music
 
 
+_alsa_handler: Any = None
+
+
+def quiet_alsa() -> bool:
+    """Keep ALSA's own error lines ("ALSA lib confmisc.c:855 ... cannot find card '0'") out
+    of the terminal; True when ALSA is there and was told so.
+
+    SDL opens the audio device through libasound on Linux, and on a machine without a
+    sound card libasound prints nine lines on stderr before SDL reports the failure,
+    which the player then sees as one line in the log. libasound lets a program give it
+    an error handler; this one drops the lines (SDL's own error says what went wrong).
+    The handler stays for the process: ALSA may complain again when the device closes.
+    """
+    global _alsa_handler
+    if _alsa_handler is not None:
+        return True
+    import ctypes
+    import ctypes.util
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        library = ctypes.CDLL(ctypes.util.find_library("asound") or "libasound.so.2")
+    except OSError:
+        return False  # no ALSA: nothing will print
+    # void handler(const char *file, int line, const char *function, int err,
+    #              const char *fmt, ...): the variadic rest is never read.
+    handler_type = ctypes.CFUNCTYPE(None, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p,
+                                    ctypes.c_int, ctypes.c_char_p)
+
+    def drop(file: bytes, line: int, function: bytes, err: int, fmt: bytes) -> None:
+        logger.debug("ALSA: %s (%s:%d)", (fmt or b"").decode(errors="replace").strip(),
+                     (file or b"").decode(errors="replace"), line)
+
+    handler = handler_type(drop)
+    set_handler = library.snd_lib_error_set_handler
+    set_handler.argtypes = [handler_type]
+    if set_handler(handler) != 0:
+        return False
+    _alsa_handler = (library, handler)  # both must outlive every call ALSA makes
+    return True
+
+
 class AudioPlayer:
     """Named sound effects and one music track, played through SDL2_mixer.
 
@@ -110,6 +154,8 @@ class AudioPlayer:
     def _open_device(self) -> None:
         import sdl2
         from sdl2 import sdlmixer
+
+        quiet_alsa()
 
         if sdl2.SDL_InitSubSystem(sdl2.SDL_INIT_AUDIO) != 0:
             raise RuntimeError(f"SDL audio: {sdl2.SDL_GetError().decode(errors='replace')}")

@@ -425,19 +425,24 @@ class ControllerButtonPressed:
         button: which button (a ControllerButton value).
         controller: SDL's joystick instance id of the controller.
         repeat: True for the repeats guikit's timer makes while the button is held.
+        from_stick: True when guikit's repeat timer made it from the left stick leaning
+            (a D-pad direction for menu navigation), not from the button itself; a game
+            reads the stick as an axis and skips these.
     """
 
     button: ControllerButton
     controller: int = 0
     repeat: bool = False
+    from_stick: bool = False
 
 
 @dataclass(frozen=True, slots=True)
 class ControllerButtonReleased:
-    """A controller button came up."""
+    """A controller button came up (`from_stick`: the left stick stopped leaning that way)."""
 
     button: ControllerButton
     controller: int = 0
+    from_stick: bool = False
 
 
 @dataclass(frozen=True, slots=True)

@@ -7,7 +7,9 @@ on and turns the left stick's direction into D-pad presses and releases (with a
 dead zone, and hysteresis so a stick resting on the edge does not chatter);
 once a frame `update(dt)` gives the repeats that are due, as
 ``ControllerButtonPressed(repeat=True)``. Widgets only ever see presses and
-releases, whichever the source. The Application and both overlays drive one.
+releases, whichever the source; those the stick made carry ``from_stick=True``,
+so a game that reads the stick as an axis can leave them to the menus. The
+Application and both overlays drive one.
 
 The defaults follow pygame-menu and Godot: the first repeat after 0.35 s, then
 one every 0.08 s.
@@ -182,7 +184,8 @@ class RepeatTimer:
         for held, left in list(self._due.items()):
             left -= dt
             if left <= _EPSILON:
-                out.append(ev.ControllerButtonPressed(held[1], held[0], repeat=True))
+                out.append(ev.ControllerButtonPressed(held[1], held[0], repeat=True,
+                                                      from_stick=held not in self._pressed))
                 left = max(left + self._interval, 0.0) or self._interval
             self._due[held] = left
         return out
@@ -232,13 +235,13 @@ class RepeatTimer:
             return []
         out: list[ev.Event] = []
         if old is not None and self._stop((event.controller, old)):
-            out.append(ev.ControllerButtonReleased(old, event.controller))
+            out.append(ev.ControllerButtonReleased(old, event.controller, from_stick=True))
         if new is not None:
             stick.direction = None  # so _start does not see the stick holding it already
             started = self._start((event.controller, new))
             stick.direction = new
             if started:
-                out.append(ev.ControllerButtonPressed(new, event.controller))
+                out.append(ev.ControllerButtonPressed(new, event.controller, from_stick=True))
         return out
 
     def _let_go(self, controller: int) -> list[ev.Event]:

@@ -73,7 +73,7 @@ class ControlsPage:
         self.grid = self.widget.pack(VBox(align="start"))
         bold = look.font(context, bold=True)
         header = self.grid.pack(HBox(align="center"))
-        self.headings = [header.pack(Label(text, font=look.font(context), color=look.SUBTLE_COLOR))
+        self.headings = [header.pack(look.role(Label(text, font=look.font(context)), "subtle"))
                          for text in ("Action", "Key", "Gamepad")]
         self.rows = [header]
         self.binding_buttons: dict[Action, Button] = {}
@@ -84,8 +84,8 @@ class ControlsPage:
             self.rows.append(row)
             self.binding_buttons[action] = row.pack(Button(
                 action.label, toggle=True, on_click=weak_callback(self._begin_rebind, action)))
-            self.key_labels[action] = row.pack(Label("", color=look.ACCENT_COLOR, font=bold))
-            self.button_labels[action] = row.pack(Label("", color=look.SUBTLE_COLOR, font=bold))
+            self.key_labels[action] = row.pack(look.role(Label("", font=bold), "key"))
+            self.button_labels[action] = row.pack(look.role(Label("", font=bold), "gamepad"))
         # Packed by the screen, in its footer beside Back (shown with this page).
         self.reset_button = Button("Reset to defaults", on_click=weak_callback(self._reset))
         # What went down while waiting: only their releases bind (or cancel).

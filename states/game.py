@@ -44,9 +44,11 @@ from guikit.scene.camera import FlyCamera
 from . import look, sound
 from .actions import Action
 from .collision import Arena, arena_for_scene
+from .frozen_frame import FrozenFrame
 from .game_scene import GameScene, shared_demo_scene
 from .game_settings import apply_to_game, remember, setting
 from .hud import GAMEPAD, KEYBOARD, GameHud, hint_texts
+from .hud_marks import screen_direction
 from .objective import DEFAULT_SEED, ORB_RADIUS, ROUND_SECONDS, Round, RoundResult, place_orbs
 
 log = logging.getLogger(__name__)
@@ -54,8 +56,9 @@ log = logging.getLogger(__name__)
 MOVE_SPEED = 6.0
 """Camera speed in scene units per second."""
 
-MOUSE_TURN = 0.005
-"""Radians the camera turns per pixel of mouse drag."""
+MOUSE_TURN = math.radians(0.12)
+"""Radians the camera turns per pixel of mouse drag at sensitivity 1: 0.12 degrees, so a
+600-pixel drag turns about 72 degrees (the Settings slider scales it 0.2x to 3x)."""
 
 STICK_TURN = 2.4
 """Radians per second the camera turns with the right stick pushed all the way."""
@@ -132,6 +135,11 @@ class GameState(State):
         self._relative_mouse = False
         self._finished = False
         self._flash_until = 0.0
+        # The camera as it was before the last fixed update, and what that update turned
+        # it: the view is drawn between the two, by how far time has gone into the next.
+        self._previous_position = self.camera.position.copy()
+        self._step_turn = (0.0, 0.0)
+        self._frozen = FrozenFrame()
         apply_to_game(self)
         sound.start_music(context)
 
@@ -152,7 +160,9 @@ class GameState(State):
             self.keys_down.discard(event.key)
         elif isinstance(event, ControllerButtonPressed):
             self.last_device = GAMEPAD
-            if event.button == ControllerButton.START and not event.repeat:
+            if event.from_stick:
+                pass  # the stick leaning, as D-pad presses for the menus: it moves as an axis
+            elif event.button == ControllerButton.START and not event.repeat:
                 self._pause()
             elif not event.repeat:
                 action = self.bindings.action_for(event.button)
@@ -238,6 +248,8 @@ class GameState(State):
         if self._finished:
             return True
         self.clock += dt
+        self._previous_position = self.camera.position.copy()
+        self._frozen.forget()
         self._view.update(dt)
         if self.captured_mouse and not self._relative_mouse:
             self._set_relative_mouse(True)
@@ -274,8 +286,11 @@ class GameState(State):
                         - stick(axes.get(ControllerAxis.TRIGGER_LEFT, 0.0)))
         look_x = stick(axes.get(ControllerAxis.RIGHT_X, 0.0))
         look_y = stick(axes.get(ControllerAxis.RIGHT_Y, 0.0))
+        yaw, pitch = self.camera.yaw, self.camera.pitch
         if look_x or look_y:
             self.camera.turn(-STICK_TURN * dt * look_x, -STICK_TURN * dt * look_y)
+        self._step_turn = (math.remainder(self.camera.yaw - yaw, 2 * math.pi),
+                           self.camera.pitch - pitch)
         if forward or right or up:
             camera = self.camera
             step = MOVE_SPEED * dt
@@ -299,6 +314,7 @@ class GameState(State):
     def on_activate(self) -> None:
         """Back from pause: apply what Settings changed, and forget the keys held before
         (their releases went to the pause screen)."""
+        self._frozen.forget()
         apply_to_game(self)
         sound.apply_volumes(self.context)
         sound.hold_music(self.context, False)
@@ -313,6 +329,7 @@ class GameState(State):
         self._set_relative_mouse(False)
         sound.hold_music(self.context, False)
         self._view.release()
+        self._frozen.release()
         if self._orbs is not None:
             self._orbs.release()
             self._orbs = None
@@ -329,35 +346,132 @@ class GameState(State):
         The scene draws with GL directly, so the 2D renderer's queue is flushed
         first, and the GL state is put back afterwards: the renderer must find the
         bindings it left (a scene leaving its vertex array bound once made the
-        pause overlay vanish).
+        pause overlay vanish). A renderer that draws no 3D (`draws_3d` False, as
+        guikit.screencheck's probe) gets the HUD alone.
         """
         from guikit.gl import GLStateSnapshot
 
         renderer.flush()
         size = frame_size(renderer, self.context)
-        if size[0] > 0 and size[1] > 0:
-            with GLStateSnapshot():
-                self.draw_scene(renderer)
+        camera = self.view_camera()
         self.hud.update(self.round, size, self.hints())
+        if size[0] > 0 and size[1] > 0 and getattr(renderer, "draws_3d", True):
+            with GLStateSnapshot():
+                self.draw_scene(renderer, camera)
+        # Under the pause the marks would only clutter its menu: they show while playing.
+        playing = self._stack_top() is self
+        self.hud.crosshair.visible = playing
+        self.hud.aim(self._nearest_orb_direction(camera, size) if playing else None)
         self.hud.draw(renderer)
-        self._view.draw_hud(renderer, origin=self.hud.readout_origin)
+        if playing:  # frozen under the pause, the frame time means nothing
+            self._view.draw_hud(renderer, origin=self.hud.readout_origin)
+        else:
+            self._view.readout_rect = None
 
-    def draw_scene(self, renderer: Any) -> None:
+    @property
+    def previous_position(self) -> Any:
+        """Where the camera was before the last fixed update (the view is drawn from there
+        to `camera.position`, see `view_camera`)."""
+        return self._previous_position.copy()
+
+    def view_camera(self) -> FlyCamera:
+        """The camera the frame is drawn with: between the last two fixed updates.
+
+        Updates come 60 times a second; at a lower frame rate several run per frame,
+        and at a higher one some frames have none. Drawing the camera where it was
+        `update_fraction` of the way from its previous position to its current one
+        keeps motion smooth at any frame rate (the view is at most one update
+        behind). Mouse look turns at once; the stick's turn is interpolated too.
+        While another state is on top (the pause) the game is frozen: as it is.
+        """
+        camera = self.camera
+        app = getattr(self.context, "app", None)
+        alpha = float(getattr(app, "update_fraction", 1.0))
+        on_top = self._stack_top() is self
+        if not on_top or alpha >= 1.0:
+            return camera
+        back = 1.0 - alpha
+        position = self._previous_position + alpha * (camera.position - self._previous_position)
+        drawn = FlyCamera(position=tuple(position), yaw=camera.yaw - back * self._step_turn[0],
+                          pitch=camera.pitch - back * self._step_turn[1], fov_y=camera.fov_y,
+                          near=camera.near, far=camera.far)
+        return drawn
+
+    def _stack_top(self) -> Any:
+        try:
+            return self.stack.top
+        except RuntimeError:  # the stack is gone
+            return None
+
+    def _nearest_orb_direction(self, camera: FlyCamera,
+                               size: tuple[int, int]) -> tuple[float, float] | None:
+        """Where the nearest orb still to take is from the view's centre, when out of view."""
+        remaining = [self.round.orbs[i].position for i in self.round.remaining]
+        if not remaining:
+            return None
+        nearest = min(remaining, key=lambda p: float(((camera.position - p) ** 2).sum()))
+        aspect = size[0] / max(1, size[1])
+        # In view a little inside the edges: an orb half out of the frame gets its arrow.
+        return screen_direction(camera.view_matrix(), camera.projection_matrix(aspect), nearest,
+                                margin=0.04)
+
+    def draw_scene(self, renderer: Any, camera: FlyCamera | None = None) -> None:
         """Draw the 3D scene and the orbs into the default framebuffer, at its size.
 
         The frame's size, not the last Resized's: a posted or stale Resized must not
-        make the scene allocate targets for a window that does not exist.
+        make the scene allocate targets for a window that does not exist. Under the
+        pause (another state on top, no update since) the last frame is shown again
+        instead: nothing in it has moved.
         """
         from .orb_render import OrbRenderer
 
         width, height = frame_size(renderer, self.context)
-        self._view.draw(width, height, self.camera)
+        frozen = self._stack_top() is not self
+        if frozen and self._frozen.show((width, height)):
+            return
+        camera = camera or self.view_camera()
+        self._view.debug_inset = self.debug_inset_rect((width, height))
+        self._view.draw(width, height, camera, frame=getattr(
+            getattr(self.context, "app", None), "frames", None))
         if self._orbs is None:
             self._orbs = OrbRenderer()
         orbs = [(self.round.orbs[i].position, self.round.orbs[i].hard)
                 for i in self.round.remaining]
-        self._orbs.draw(orbs, self.camera, self._view.scene_renderer, (width, height),
+        self._orbs.draw(orbs, camera, self._view.scene_renderer, (width, height),
                         ORB_RADIUS, self.clock)
+        if frozen:
+            self._frozen.keep((width, height))
+
+    def debug_inset_rect(self, size: tuple[int, int]) -> tuple[int, int, int, int]:
+        """Where the Debug View's corner inset goes (x, y, width, height, y down).
+
+        On the right, under the time panel and above the hint line (the HUD's free
+        middle), a third of the window wide at most, in the window's shape.
+        """
+        width, height = size
+        fx, fy, fw, fh = self.hud.free_area
+        if fw <= 0 or fh <= 0:
+            return (0, 0, 0, 0)
+        inset_h = min(height / 3, fh)
+        inset_w = min(width / 3, fw, inset_h * width / max(1, height))
+        inset_h = inset_w * height / max(1, width)
+        x = fx + fw - inset_w
+        return (round(x), round(fy), max(1, round(inset_w)), max(1, round(inset_h)))
+
+    def widget_roots(self) -> list[Any]:
+        """The roots of what the screen shows (for the player's-eye checks)."""
+        return [self.hud.root]
+
+    def drawn_extras(self) -> dict[str, tuple[float, float, float, float]]:
+        """What the game's HUD draws that is no widget: the readout's panel."""
+        readout = self._view.readout_rect
+        return {} if readout is None else {"frame-time readout": readout}
+
+    def scene_extras(self) -> dict[str, tuple[float, float, float, float]]:
+        """What the 3D view draws in a rectangle of its own: the debug view's inset."""
+        if self._view.debug_view[0] is not None and self._view.debug_view[1]:
+            return {"debug view inset": self.debug_inset_rect(look.screen_size(self.context))}
+        return {}
 
 
 __all__ = ["FLASH_SECONDS", "MOUSE_TURN", "MOVE_SPEED", "NEAR_PLANE", "READOUT_KEY", "START_PITCH",

@@ -41,9 +41,6 @@ HUD_REFRESH = 0.25
 """Seconds between HUD text updates (re-laying text every frame would cost more than it shows)."""
 
 HUD_TEXT_SIZE = 13
-HUD_COLOR = (1.0, 1.0, 1.0, 1.0)
-HUD_ACCENT = (0.98, 0.76, 0.35, 1.0)
-HUD_BACKGROUND = (0.02, 0.03, 0.06, 0.55)
 
 
 class SharedBaker:
@@ -197,8 +194,15 @@ class GameScene:
         self._last_draw: float | None = None
         self._hud_age = math.inf
         self._labels: list[Label] = []
-        self.readout_visible = True
-        """Show the frame-time readout (the AO mode and timings; the tuning panel always shows)."""
+        self._drawn_frame: int | None = None
+        self.readout_visible = False
+        """Show the frame-time readout (the AO mode and timings; the tuning panel always
+        shows). Off until the player asks for it (F3, or Settings)."""
+        self.readout_rect: tuple[float, float, float, float] | None = None
+        """Where the readout's panel was last drawn (x, y, width, height), None when hidden."""
+        self.debug_inset: tuple[int, int, int, int] | None = None
+        """Where Debug View's corner inset goes (x, y, width, height, y down); None: the
+        scene renderer's own corner."""
 
     # -------------------------------------------------------------- controls
     def handle_action(self, action: Action) -> bool:
@@ -277,15 +281,26 @@ class GameScene:
             self.light_angle = math.remainder(self.light_angle + LIGHT_SPEED * dt, 2 * math.pi)
 
     # ------------------------------------------------------------------ draw
-    def draw(self, width: int, height: int, camera: FlyCamera) -> None:
-        """Render the scene into the bound (default) framebuffer at width x height."""
+    def draw(self, width: int, height: int, camera: FlyCamera, frame: int | None = None) -> None:
+        """Render the scene into the bound (default) framebuffer at width x height.
+
+        Args:
+            width, height: the frame's size in pixels.
+            camera: the camera to draw with.
+            frame: the application's frame number. The frame time is the time between
+                two frames drawn one after the other; after a frame the scene was not
+                drawn in (Settings was open, a frozen pause showed its copy), the next
+                one starts the measure again instead of counting the gap as a frame.
+        """
         now = time.perf_counter()
         elapsed = math.nan
-        if self._last_draw is not None:
+        consecutive = frame is None or self._drawn_frame is None or frame == self._drawn_frame + 1
+        if self._last_draw is not None and consecutive:
             elapsed = now - self._last_draw
             ms = 1000.0 * elapsed
             self.frame_ms = ms if self.frame_ms == 0.0 else 0.9 * self.frame_ms + 0.1 * ms
         self._last_draw = now
+        self._drawn_frame = frame
         renderer = self._renderer(width, height)
         mode = self.mode
         if mode in ("baked", "aomap") and not self._baked_access_ready(renderer, mode):
@@ -296,6 +311,7 @@ class GameScene:
         renderer.render_scale = self.auto_scale.update(elapsed, mode) if setting == "auto" \
             else setting
         renderer.debug_view, renderer.debug_corner = self.debug_view
+        renderer.debug_corner_rect = self.debug_inset
         renderer.profile = self.profile
         renderer.render(camera, self.light_angle, None, (width, height))
 
@@ -375,11 +391,12 @@ class GameScene:
             self._layout_hud(size[1] if size else None, origin)
             self._hud_age = now
         if not self._labels:
+            self.readout_rect = None
             return
         right = max(label.position[0] + label.size[0] for label in self._labels)
         bottom = max(label.position[1] + label.size[1] for label in self._labels)
-        renderer.fill_rect((origin[0], origin[1], right + 6 - origin[0], bottom + 4 - origin[1]),
-                           HUD_BACKGROUND)
+        self.readout_rect = (origin[0], origin[1], right + 6 - origin[0], bottom + 4 - origin[1])
+        renderer.fill_rect(self.readout_rect, _colors(self.context).hud_panel)
         for label in self._labels:
             label.draw(renderer)
 
@@ -420,6 +437,7 @@ class GameScene:
                     origin: tuple[float, float] = (0, 0)) -> None:
         lines = self.hud_lines()
         font = _font(self.context)
+        colors = _colors(self.context)
         # Shrink the text (down to 9 px) when the panel would run off the screen.
         # The text follows the window's height (13 px at 720 and up, 8 px at the least).
         base = HUD_TEXT_SIZE if not screen_height else \
@@ -435,7 +453,7 @@ class GameScene:
         for index, ((text, accent), label) in enumerate(zip(lines, self._labels, strict=True)):
             label.text = text
             label.text_size = text_size
-            label.color = HUD_ACCENT if accent else HUD_COLOR
+            label.color = colors.hud_accent if accent else colors.hud_text
             label.position = (origin[0] + 6, origin[1] + 3 + index * line_height)
 
     @property
@@ -458,6 +476,12 @@ def _font(context: Any) -> Any:
     from . import look
 
     return look.font(context)
+
+
+def _colors(context: Any) -> Any:
+    from . import look
+
+    return look.colors(context)
 
 
 __all__ = ["DEBUG_CYCLE", "HUD_REFRESH", "GameScene"]

@@ -42,7 +42,7 @@ def apply_to_game(game: Any) -> None:
     context = game.context
     preferences = getattr(context, "preferences", None)
     view = game.scene_view
-    view.readout_visible = bool(setting(context, "show_frame_time", True))
+    view.readout_visible = bool(setting(context, "show_frame_time", False))
     if preferences is None:
         return
     if view.mode != preferences.ao_mode:

@@ -29,9 +29,12 @@ LIST_SIZE = (620, 0)
 """The list's width at 720 pixels high (its height follows the rows that fit)."""
 ROW_HEIGHT = 38
 TEXT_SIZE = 22
-COLUMNS = (0.03, 0.12, 0.66, 0.97)
-"""Where each column sits across a row: rank and name from the left edge there,
-score and details ending there (numbers line up on the right)."""
+COLUMN_GAP = 18
+"""Design pixels between two columns of a row (the columns are as wide as their
+widest text: a sixteen-letter name never runs into its score)."""
+BAR_ROOM = 16
+"""Design pixels kept at the right of the rows for the list's scroll bar (at least the
+bar's own width in the theme)."""
 MAX_VISIBLE_ROWS = TABLE_SIZE
 
 
@@ -53,12 +56,19 @@ class ScoreRow(Component):
         highlight: True for the score just added.
         fonts: (regular, bold).
         text_size: the texts' size in pixels.
+        columns: where each column sits from the row's left edge, in pixels: rank and
+            name start there, score and details end there (numbers line up on the right).
+        colors: the demo's colours in the theme drawn.
     """
 
     def __init__(self, owner: Callable[[], ListView | None], index: int,
                  texts: tuple[str, str, str, str], *, highlight: bool,
-                 fonts: tuple[Any, Any], text_size: int) -> None:
+                 fonts: tuple[Any, Any], text_size: int,
+                 columns: tuple[float, float, float, float],
+                 colors: look.DemoStyle | None = None) -> None:
         super().__init__()
+        self.columns = columns
+        self.colors = colors or look.builtin_colors()
         self._owner = owner
         self.index = index
         self.texts = texts
@@ -77,20 +87,20 @@ class ScoreRow(Component):
         if owner is not None and owner.selected_index == self.index and owner.is_selected:
             dark = renderer.theme.style_for(owner, ListViewStyle).selected_color
             return dark, dark
-        main = look.ACCENT_COLOR if self.highlight else look.TITLE_COLOR
-        return main, look.SUBTLE_COLOR
+        main = self.colors.accent if self.highlight else self.colors.heading
+        return main, self.colors.subtle
 
     def draw(self, renderer: Any) -> None:
         """The four columns, vertically centred in the row."""
         x, y = self._position
-        width, height = self._size
+        _width, height = self._size
         regular, bold = self.fonts
         main, subtle = self._colors(renderer)
         for column, text in enumerate(self.texts):
             font = bold if column in (1, 2) else regular
             color = main if column in (1, 2) else subtle
             text_width, text_height = renderer.measure(text, font, self.text_size)
-            left = x + width * COLUMNS[column]
+            left = x + self.columns[column]
             if column >= 2:
                 left -= text_width
             renderer.text(text, (round(left), round(y + (height - text_height) / 2)),
@@ -121,7 +131,7 @@ class HighScoresState(State):
         self._list_box = self.screen.pack(VBox(align="center"))
         self.list_view: ListView | None = None
         self.empty_label = self.screen.pack(
-            look.heading(context, EMPTY_TEXT, color=look.SUBTLE_COLOR, bold=False))
+            look.heading(context, EMPTY_TEXT, color="subtle", bold=False))
         self.empty_label.visible = not self.texts
         self._list_box.visible = bool(self.texts)
         self._gaps.append(self.screen.pack(Spacer()))
@@ -129,7 +139,7 @@ class HighScoresState(State):
             look.menu_buttons(context, [("Back", weak_callback(self._back))]))
         self.back_button = self.container.children[0]
         self._list_focused = False
-        self._laid_out_for: tuple[int, int] | None = None
+        self._laid_out_for: Any = None
         self._layout()
 
     @property
@@ -169,21 +179,32 @@ class HighScoresState(State):
         focused = self.list_view is not None and self.list_view.is_selected
         if self.list_view is not None:
             self._list_box.remove(self.list_view)
+        window_width = look.screen_size(self.context)[0]
+        room_width = window_width - 2 * look.edge_margin(height)
         text_size = look.scaled_text(TEXT_SIZE, height)
+        # The widest row (a sixteen-letter name) must fit the window: smaller text first.
+        while True:
+            columns, needed = self._columns(text_size, height)
+            if needed <= room_width or text_size <= look.MIN_TEXT_SIZE:
+                break
+            text_size -= 1
         # Sizes follow the text, which stops shrinking at look.MIN_TEXT_SIZE: a tiny
         # window keeps readable rows that do not overlap, and scrolls more of them.
         grow = text_size / TEXT_SIZE
         row_height = max(look.scaled(ROW_HEIGHT, height), round(ROW_HEIGHT * grow))
         room = max(1, (height - look.scaled(300, height)) // row_height)
         rows = max(1, min(len(self.texts), MAX_VISIBLE_ROWS, room))
-        width = min(look.screen_size(self.context)[0] - 8,
-                    max(look.scaled(LIST_SIZE[0], height), round(LIST_SIZE[0] * grow)))
+        design = max(look.scaled(LIST_SIZE[0], height), round(LIST_SIZE[0] * grow))
+        width = min(room_width, max(design, needed))
+        spare = max(0.0, width - needed)
+        columns = (columns[0], columns[1], columns[2] + spare, columns[3] + spare)
         view_ref: list[weakref.ref[ListView]] = []
+        colors = look.colors(self.context)
 
         def make_row(index: int) -> Component:
             return ScoreRow(lambda: view_ref[0]() if view_ref else None, index,
                             self.texts[index], highlight=index == self.highlight, fonts=self._fonts,
-                            text_size=text_size)
+                            text_size=text_size, columns=columns, colors=colors)
 
         view = ListView(range(len(self.texts)), row_height=row_height,
                         size=(width, rows * row_height + 2), make_row=make_row,
@@ -199,21 +220,46 @@ class HighScoresState(State):
             self.back_button.grab_focus()
         self._list_focused = view.is_selected
 
+    def _columns(self, text_size: int, height: int) -> tuple[tuple[float, float, float, float],
+                                                             float]:
+        """Where the columns go for `text_size` px text, and the list's width they need."""
+        regular, bold = self._fonts
+        widths = [max(((bold if column in (1, 2) else regular).measure(row[column], text_size)[0]
+                       for row in self.texts), default=0.0)
+                  for column in range(4)]
+        gap = max(look.scaled(COLUMN_GAP, height), text_size * 0.8)
+        pad = text_size * 0.6
+        rank, name, score, details = widths
+        name_left = pad + rank + gap
+        score_right = name_left + name + gap + score
+        details_right = score_right + gap + details
+        needed = details_right + pad + max(look.scaled(BAR_ROOM, height), self._bar_room())
+        return (pad, name_left, score_right, details_right), needed
+
+    def _bar_room(self) -> float:
+        """The width a list's scroll bar takes in the theme (with its margins and frame)."""
+        from guikit.gui.scrollbar import bar_style, reserved_width
+
+        theme = self.screen.layout_theme
+        border = theme.style(ListViewStyle).border_width
+        return reserved_width(bar_style(theme)) + 2 * border
+
     def _layout(self) -> None:
-        size = look.screen_size(self.context)
-        if size == self._laid_out_for:
+        key = look.layout_key(self.context)
+        if key == self._laid_out_for:
             return
+        size = key[0]
         height = size[1]
-        if self.texts:  # a new size: rows, text and widths all follow it
+        if self.texts:  # a new size or theme: rows, text, widths and colours all follow it
             self._build_list(height)
-        self._laid_out_for = size
+        self._laid_out_for = key
+        look.paint(self.context, self.screen)
         self.heading.text_size = look.scaled_text(48, height)
         self.empty_label.text_size = look.scaled_text(26, height)
         for gap in self._gaps:
             gap.size = (0, look.scaled(24, height))
         look.fit_menu_buttons(self.container, height)
-        self.screen.window_size = size
-        self.screen.layout()
+        look.fit_column(self.screen, size, gaps=self._gaps, boxes=[self.container])
 
     def draw(self, renderer: Any) -> None:
         """Background and the column."""
@@ -221,6 +267,10 @@ class HighScoresState(State):
         width, height = look.screen_size(self.context)
         look.draw_background(renderer, width, height)
         self.screen.draw(renderer)
+
+    def widget_roots(self) -> list[Any]:
+        """The roots of what the screen shows (for the player's-eye checks)."""
+        return [self.screen]
 
 
 __all__ = ["EMPTY_TEXT", "HighScoresState", "ScoreRow", "row_texts"]

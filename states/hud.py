@@ -26,18 +26,22 @@ from guikit.theme import Theme
 
 from . import look
 from .actions import Action
+from .hud_marks import Crosshair, OrbPointer
 from .objective import Round, format_time
 
 
-def _hud_panel_style() -> PanelStyle:
+def _hud_panel_style(background: Any = None) -> PanelStyle:
     """The theme's panel look, made translucent and borderless so the view shows through."""
-    return dataclasses.replace(Theme.default().style(PanelStyle), background=PANEL_COLOR,
-                               border=None)
+    return dataclasses.replace(Theme.default().style(PanelStyle),
+                               background=background or PANEL_COLOR, border=None)
+
 
 PANEL_COLOR = (0.02, 0.03, 0.06, 0.55)
+"""The built-in HUD panel colour (a theme's [demo] hud_panel replaces it)."""
 ORB_ICON_PIXELS = 64
 """The orb icon is drawn at this size and scaled down to the counter's text height."""
 LOW_TIME_COLOR = (1.0, 0.42, 0.30, 1.0)
+"""The built-in colour of the last ten seconds (a theme's [demo] low_time replaces it)."""
 LOW_TIME = 10.0
 """Seconds left below which the time turns red."""
 
@@ -118,19 +122,23 @@ class GameHud:
         score_label, orbs_label, time_label, hint_label, flash_label: its labels.
         time_bar: the ProgressBar under the time.
         readout_origin: where the scene's frame-time readout goes (under the score).
+        crosshair: the plus sign at the centre of the view.
+        pointer: the arrow toward the nearest orb while it is out of view.
     """
 
     def __init__(self, context: Any) -> None:
         self.context = context
         bold, regular = look.font(context, bold=True), look.font(context)
-        self.score_label = Label("", font=bold, color=look.TITLE_COLOR)
-        self.orbs_label = Label("", font=regular, color=look.ACCENT_COLOR)
-        self.time_label = Label("", font=bold, color=look.TITLE_COLOR)
-        self.hint_label = Label("", font=regular, color=look.SUBTLE_COLOR)
-        self.flash_label = Label("", font=bold, color=look.ACCENT_COLOR)
+        self.score_label = Label("", font=bold)
+        self.orbs_label = Label("", font=regular)
+        self.time_label = Label("", font=bold)
+        self.hint_label = Label("", font=regular)
+        self.flash_label = Label("", font=bold)
         """"+100" beside the score for a moment after a pickup ("" when nothing to show)."""
         self.time_bar = ProgressBar(1.0)
         self.root = Container()
+        self.crosshair = self.root.pack(Crosshair())
+        self.pointer = self.root.pack(OrbPointer())
         self._top_left = self.root.pack(HBox(anchor="top_left", align="start"))
         self.score_panel = self._top_left.pack(self._panel())
         self.score_panel.pack(self.score_label)
@@ -147,6 +155,10 @@ class GameHud:
         self.readout_origin = (8.0, 8.0)
         self._hints: list[str] = [""]
         self._laid_out_for: tuple[Any, ...] | None = None
+        self._colors: look.DemoStyle = look.builtin_colors()
+        self._arrow_side = 40
+        self.free_area: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+        """The middle of the view the HUD's panels leave free (the arrow stays in it)."""
 
     @staticmethod
     def _panel(**options: Any) -> Panel:
@@ -178,17 +190,36 @@ class GameHud:
         hints = [hint] if isinstance(hint, str) else list(hint)
         low = game_round.time_left <= LOW_TIME
         self.time_bar.value = game_round.time_left / game_round.duration
+        colors = look.colors(self.context)
         key = (tuple(screen), tuple(hints), game_round.score, len(game_round.collected),
-               format_time(game_round.time_left), low, self.flash_label.text)
+               format_time(game_round.time_left), low, self.flash_label.text, id(colors))
         if key == self._laid_out_for:
             return  # nothing to measure again: the widgets keep their drawings
         self._laid_out_for = key
         self._hints = hints
+        if colors is not self._colors:
+            self._paint(colors)
         self.score_label.text = f"Score {game_round.score}"
         self.orbs_label.text = f"Orbs {len(game_round.collected)} / {len(game_round.orbs)}"
         self.time_label.text = format_time(game_round.time_left)
-        self.time_label.color = LOW_TIME_COLOR if low else look.TITLE_COLOR
+        self.time_label.color = colors.low_time if low else colors.hud_text
         self._layout(screen)
+
+    def _paint(self, colors: look.DemoStyle) -> None:
+        """The theme's HUD colours on every label and panel."""
+        self._colors = colors
+        self.score_label.color = colors.hud_text
+        self.orbs_label.color = self.flash_label.color = colors.hud_accent
+        self.hint_label.color = colors.hud_subtle
+        style = _hud_panel_style(colors.hud_panel)
+        for panel in (self.score_panel, self.time_panel, self.hint_panel):
+            panel.panel_style = style
+        self.pointer.tint = colors.pointer
+
+    def aim(self, direction: tuple[float, float] | None) -> None:
+        """Point the arrow toward an orb out of view (dx, dy from the centre, y down), or
+        hide it (None), within the middle of the view the panels leave free."""
+        self.pointer.aim(direction, self.free_area, self._arrow_side)
 
     def _layout(self, screen: tuple[int, int]) -> None:
         width, height = screen
@@ -211,10 +242,18 @@ class GameHud:
                               max(3, look.scaled(8, height)))
         self.hint_panel.anchor_offset = (0, -max(2, margin // 2))
         self._fit_hint(width - 2 * (margin + pad), max(8, look.scaled(15, height)))
+        colors = self._colors
+        self.crosshair.fit(max(9, look.scaled(22, height)), max(1, look.scaled(2, height)),
+                           colors.crosshair, colors.crosshair_outline)
+        self._arrow_side = max(12, look.scaled(40, height))
         self.root.window_size = screen
         self.root.layout()
         x, y = self.score_panel.absolute_position
         self.readout_origin = (x, y + self.score_panel.size[1] + pad)
+        top = max(py + ph for _, py, _, ph in self.rects[:2]) + margin
+        bottom = self.hint_panel.absolute_position[1] - margin
+        self.free_area = (float(margin), float(top), float(width - 2 * margin),
+                          float(max(0, bottom - top)))
 
     def _fit_hint(self, room: float, size: int) -> None:
         """The longest hint that fits `room` at `size` px, shrinking (to 8 px) only the last."""

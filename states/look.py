@@ -6,11 +6,18 @@ so the menus keep their proportions at any size.
 
 from __future__ import annotations
 
+import dataclasses
+import logging
+import math
+import weakref
 from collections.abc import Iterable
 from typing import Any
 
 from guikit import Button, Label, VBox
-from guikit.theme import Color
+from guikit.theme import Color, fields
+from guikit.theme.style import Style
+
+logger = logging.getLogger(__name__)
 
 DESIGN_HEIGHT = 720
 MAX_SCALE = 8.0
@@ -28,6 +35,149 @@ PANEL_COLOR: Color = (0.02, 0.03, 0.06, 0.45)
 BACKGROUND_TOP: Color = (0.05, 0.07, 0.12, 1.0)
 BACKGROUND_BOTTOM: Color = (0.16, 0.13, 0.24, 1.0)
 GRADIENT_BANDS = 90
+"""The colours above are the built-in ones: a theme's [demo] section replaces them
+(`DemoStyle`); a theme without one is drawn with these, said once in the log."""
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class DemoStyle(Style):
+    """Every colour the demo draws itself, read from a theme's [demo] section.
+
+    Both bundled themes carry one (and list it in [theme] app_sections, so a program
+    without the demo still loads them). What a theme leaves out is the built-in
+    dark look. Colours are straight-alpha, as everywhere in a theme.
+    """
+
+    section = "demo"
+
+    background_top: Color = fields.color(BACKGROUND_TOP)
+    """The screens' gradient, at the top."""
+    background_bottom: Color = fields.color(BACKGROUND_BOTTOM)
+    """... and at the bottom."""
+    heading: Color = fields.color(TITLE_COLOR)
+    """Headings, scores, the names in the table."""
+    accent: Color = fields.color(ACCENT_COLOR)
+    """The title's prompt, scores, readouts, notices, the row just added."""
+    subtle: Color = fields.color(SUBTLE_COLOR)
+    """Subtitles, setting names, hint lines, details."""
+    page: Color = fields.color(PANEL_COLOR)
+    """Behind a Settings page."""
+    overlay: Color = fields.color((0.0, 0.0, 0.0, 150 / 255))
+    """The veil of the pause screen over the frozen game (the book's black at alpha 150)."""
+    key: Color = fields.color(ACCENT_COLOR)
+    """A key in the Controls list."""
+    gamepad: Color = fields.color(SUBTLE_COLOR)
+    """A gamepad button in the Controls list."""
+    hud_panel: Color = fields.color((0.02, 0.03, 0.06, 0.55))
+    """The HUD's panels over the 3D view (translucent: the view shows through)."""
+    hud_text: Color = fields.color(TITLE_COLOR)
+    """The score and the time."""
+    hud_accent: Color = fields.color(ACCENT_COLOR)
+    """The orb count, the "+100" flash, the readout's first line."""
+    hud_subtle: Color = fields.color(SUBTLE_COLOR)
+    """The hint line."""
+    low_time: Color = fields.color((1.0, 0.42, 0.30, 1.0))
+    """The time in its last ten seconds."""
+    crosshair: Color = fields.color((1.0, 1.0, 1.0, 0.9))
+    """The crosshair's bars."""
+    crosshair_outline: Color = fields.color((0.0, 0.0, 0.0, 0.55))
+    """The dark edge that keeps the crosshair visible against the bright sky."""
+    pointer: Color = fields.color((0.35, 0.95, 1.0, 0.95))
+    """The arrow at the window's edge toward the nearest orb."""
+
+
+_told_missing: set[str] = set()
+_bad: dict[int, DemoStyle] = {}
+_builtin: list[DemoStyle] = []
+
+
+def builtin_colors() -> DemoStyle:
+    """The demo's built-in colours (what a theme without a [demo] section gets)."""
+    if not _builtin:
+        from guikit.theme import Theme
+
+        _builtin.append(Theme.from_tables({}, file="<built-in>").style(DemoStyle))
+    return _builtin[0]
+
+
+def style_of(theme: Any) -> DemoStyle:
+    """The demo's colours in `theme`: its [demo] section, else the built-in ones.
+
+    A theme with no [demo] section (or a bad one) is said once in the log, by file.
+    """
+    from guikit.theme import ThemeError
+
+    if id(theme) in _bad:
+        return _bad[id(theme)]
+    source = str(getattr(theme, "source", "?"))
+    if "demo" not in getattr(theme, "tables", {}) and source not in _told_missing:
+        _told_missing.add(source)
+        logger.warning("theme %s has no [demo] section; the demo draws its built-in colours "
+                       "(see docs/themes.md)", source)
+    try:
+        return theme.style(DemoStyle)
+    except (ThemeError, ValueError, KeyError) as error:
+        if source not in _told_missing:
+            _told_missing.add(source)
+            logger.warning("theme %s: bad [demo] section (%s); the demo draws its built-in "
+                           "colours", source, " ".join(str(error).split()))
+        _bad[id(theme)] = builtin_colors()
+        return _bad[id(theme)]
+
+
+def theme(context: Any) -> Any:
+    """The theme the game is drawn with: the application's (unscaled), else guikit's default.
+
+    `--theme` and a watched theme file set the application renderer's theme; a
+    context without an application may carry its own ``context.theme``.
+    """
+    from . import ui_scale
+
+    app = getattr(context, "app", None)
+    current = getattr(getattr(app, "renderer", None), "theme", None) or \
+        getattr(context, "theme", None)
+    if current is None:
+        from guikit.theme import Theme
+
+        return Theme.default()
+    return ui_scale.unscaled(current)
+
+
+def colors(context: Any) -> DemoStyle:
+    """The demo's colours in the theme drawn now (`style_of` of `theme`)."""
+    return style_of(theme(context))
+
+
+def layout_key(context: Any) -> tuple[tuple[int, int], int]:
+    """What a screen's layout depends on: the window's size and the theme drawn."""
+    return screen_size(context), id(theme(context))
+
+
+_roles: weakref.WeakKeyDictionary[Any, str] = weakref.WeakKeyDictionary()
+
+
+def paint(context: Any, *roots: Any) -> DemoStyle:
+    """Give every label made by `heading` (or `role`) under `roots` its colour in the theme."""
+    style = colors(context)
+    stack = list(roots)
+    while stack:
+        node = stack.pop()
+        role = _roles.get(node)
+        if role is not None:
+            node.color = getattr(style, role)
+        stack.extend(getattr(node, "children", ()) or ())
+    return style
+
+
+def role(label: Any, name: str) -> Any:
+    """Mark `label` to be drawn in the theme's `name` colour (see `DemoStyle`); returns it."""
+    if name not in _COLOR_NAMES:
+        raise ValueError(f"no demo colour {name!r} (known: {', '.join(sorted(_COLOR_NAMES))})")
+    _roles[label] = name
+    return label
+
+
+_COLOR_NAMES = frozenset(f.name for f in dataclasses.fields(DemoStyle))
 
 
 def screen_size(context: Any) -> tuple[int, int]:
@@ -61,9 +211,12 @@ def fill(renderer: Any, rect: tuple[float, float, float, float], color: Color) -
     renderer.fill_rect(rect, color)
 
 
-def draw_background(renderer: Any, width: int, height: int) -> None:
-    """A dark vertical gradient, navy at the top to plum at the bottom."""
-    top, bottom = BACKGROUND_TOP, BACKGROUND_BOTTOM
+def draw_background(renderer: Any, width: int, height: int, style: DemoStyle | None = None) -> None:
+    """The theme's vertical gradient (the built-in one: navy at the top to plum at the bottom)."""
+    if style is None:
+        style = style_of(renderer.theme) if getattr(renderer, "theme", None) is not None \
+            else builtin_colors()
+    top, bottom = style.background_top, style.background_bottom
     for band in range(GRADIENT_BANDS):
         t = band / (GRADIENT_BANDS - 1)
         color = tuple(a + (b - a) * t for a, b in zip(top, bottom, strict=True))
@@ -112,9 +265,99 @@ def screen_column(context: Any, *, offset: float = 0.0) -> VBox:
     return box
 
 
-def heading(context: Any, text: str, *, color: Color = TITLE_COLOR, bold: bool = True) -> Label:
-    """A heading label in the demo's font (its size is set by `fit_screen`)."""
-    return Label(text, font=font(context, bold=bold), color=color)
+def heading(context: Any, text: str, *, color: str = "heading", bold: bool = True) -> Label:
+    """A heading label in the demo's font, in the theme's `color` (a `DemoStyle` colour name).
+
+    Its colour follows the theme: `paint` sets it again when the theme changes."""
+    label = Label(text, font=font(context, bold=bold), color=getattr(colors(context), color))
+    return role(label, color)
+
+
+def set_screen_theme(root: Any, theme: Any) -> None:
+    """Give a screen's root `theme`, and the popups open over it too (a question, a list).
+
+    A popup takes its root's theme when it opens; a window resized while it is open
+    scales the root's theme, and a popup left on the old one would be measured at
+    one size and drawn at another (its captions cut).
+    """
+    root.theme = theme
+    layer = getattr(root, "_popup_layer", None)
+    for popup in getattr(layer, "popups", ()) or ():
+        if popup.content.theme is not theme:
+            popup.content.theme = theme
+
+
+def edge_margin(height: int) -> int:
+    """The room a screen keeps from the window's edges: 12 design pixels, at least 3."""
+    return max(3, scaled(12, height))
+
+
+def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
+               boxes: Iterable[VBox] = ()) -> None:
+    """Lay out a centred screen column so that it fits the window with `edge_margin`.
+
+    A column designed at 720 pixels keeps its proportions down to the height where
+    its text stops shrinking (`MIN_TEXT_SIZE`); below that it would run off the
+    window, so it gives up, in order: its offset from the centre, the empty gaps
+    between its parts (`gaps`: Spacers), the spacing of its button columns
+    (`boxes`), and the buttons' extra height over what their captions need.
+    """
+    _width, height = size
+    margin = edge_margin(height)
+    room = height - 2 * margin
+    screen.window_size = size
+    screen.layout()
+    if screen.size[1] <= room - 2 * abs(screen.anchor_offset[1]):
+        return
+    screen.anchor_offset = (screen.anchor_offset[0], 0)
+    gaps, boxes = list(gaps), list(boxes)
+    for shrink in (_shrink_gaps, _shrink_spacing, _shrink_buttons):
+        screen.layout()
+        excess = screen.size[1] - room
+        if excess <= 0:
+            return
+        shrink(gaps, boxes, excess)
+    screen.layout()
+
+
+def _shrink_gaps(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
+    total = sum(gap.size[1] for gap in gaps)
+    if total <= 0:
+        return
+    keep = max(0.0, 1.0 - excess / total)
+    for gap in gaps:
+        gap.size = (gap.size[0], math.floor(gap.size[1] * keep))
+
+
+def _shrink_spacing(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
+    for box in boxes:
+        count = max(1, len(box.children) - 1)
+        box.spacing = max(1, box.spacing - math.ceil(excess / count / max(1, len(boxes))))
+
+
+def _shrink_buttons(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
+    for box in boxes:
+        buttons = [b for b in box.children if isinstance(b, Button)]
+        if not buttons:
+            continue
+        cut = math.ceil(excess / len(buttons) / len(boxes))
+        for button in buttons:
+            need_height = button.measure(button.layout_theme)[1]
+            button.size = (button.size[0], max(need_height, button.size[1] - cut))
+
+
+def ask(dialog: Any, *, over: Any) -> Any:
+    """Open a question with the focus on its harmless answer (its cancel button).
+
+    A guikit Dialog focuses its first button; the demo's questions put the
+    destructive answer first (Quit, Back to menu), so a second Return must not be
+    the one that loses the game: the focus goes to the cancel answer instead.
+    """
+    dialog.open(over=over)
+    for button in dialog.buttons:
+        if button.text == dialog.cancel_label:
+            button.grab_focus()
+    return dialog
 
 
 def menu_buttons(context: Any, entries: Iterable[tuple[str, Any]]) -> VBox:
@@ -137,9 +380,39 @@ def fit_menu_buttons(box: VBox, height: int) -> None:
 
 
 __all__ = [
-    "ACCENT_COLOR", "DEFAULT_SIZE", "DESIGN_HEIGHT", "MAX_SCALE", "MAX_TEXT_SIZE", "MENU_BUTTON",
-    "MIN_TEXT_SIZE", "PANEL_COLOR",
-    "SUBTLE_COLOR", "TITLE_COLOR", "draw_background", "fill", "fit_menu_buttons",
-    "font", "heading", "menu_buttons", "scaled", "scaled_size", "scaled_text",
-    "screen_column", "screen_size", "text_centred", "text_size",
+    "ACCENT_COLOR",
+    "DEFAULT_SIZE",
+    "DESIGN_HEIGHT",
+    "MAX_SCALE",
+    "MAX_TEXT_SIZE",
+    "MENU_BUTTON",
+    "MIN_TEXT_SIZE",
+    "PANEL_COLOR",
+    "SUBTLE_COLOR",
+    "TITLE_COLOR",
+    "DemoStyle",
+    "ask",
+    "builtin_colors",
+    "colors",
+    "draw_background",
+    "edge_margin",
+    "fill",
+    "fit_column",
+    "fit_menu_buttons",
+    "font",
+    "heading",
+    "layout_key",
+    "menu_buttons",
+    "paint",
+    "role",
+    "scaled",
+    "scaled_size",
+    "scaled_text",
+    "screen_column",
+    "screen_size",
+    "set_screen_theme",
+    "style_of",
+    "text_centred",
+    "text_size",
+    "theme",
 ]

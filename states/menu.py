@@ -47,7 +47,7 @@ class MenuState(State):
         self.buttons = {button.text: button for button in self.container.children}
         self.dialog: Dialog | None = None
         self._theme = ui_scale.ThemeSwap()
-        self._laid_out_for: tuple[int, int] | None = None
+        self._laid_out_for: Any = None
         self._layout()
 
     def _on_play(self) -> None:
@@ -63,8 +63,8 @@ class MenuState(State):
 
     def _on_exit(self) -> None:
         sound.play(self.context, "accept")
-        self.dialog = Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
-                             on_choice=self._answered).open(over=self.screen)
+        self.dialog = look.ask(Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
+                                      on_choice=self._answered), over=self.screen)
 
     def _answered(self, choice: str) -> None:
         self.dialog = None
@@ -80,19 +80,21 @@ class MenuState(State):
         return self.dialog is not None and self.dialog.is_open
 
     def _layout(self) -> None:
-        size = look.screen_size(self.context)
-        if size == self._laid_out_for:
+        key = look.layout_key(self.context)
+        if key == self._laid_out_for:
             return
-        self._laid_out_for = size
+        self._laid_out_for = key
+        size = key[0]
         height = size[1]
+        look.paint(self.context, self.screen)
         self.heading.text_size = look.scaled_text(56, height)
         self._gap.size = (0, look.scaled(60, height))
         look.fit_menu_buttons(self.container, height)
         # The dialog reads its sizes from the theme: scaled to the window, as Pause's is.
-        self.screen.theme = ui_scale.scaled_theme(ui_scale.base_theme(), height)
+        look.set_screen_theme(self.screen,
+                              ui_scale.scaled_theme(ui_scale.base_theme(self.context), height))
         self.screen.anchor_offset = (0, look.scaled(20, height))
-        self.screen.window_size = size
-        self.screen.layout()
+        look.fit_column(self.screen, size, gaps=[self._gap], boxes=[self.container])
 
     def handle_event(self, event: Event) -> bool:
         """The buttons (or the open dialog) take the event; the states below never see it."""
@@ -117,6 +119,10 @@ class MenuState(State):
     def on_destroy(self) -> None:
         """Give the renderer its own theme back."""
         self._theme.restore()
+
+    def widget_roots(self) -> list[Any]:
+        """The roots of what the screen shows (for the player's-eye checks)."""
+        return [self.screen]
 
 
 __all__ = ["MENU_ITEMS", "QUIT_NO", "QUIT_TEXT", "QUIT_TITLE", "QUIT_YES", "MenuState"]

@@ -19,6 +19,8 @@ from .highscores import DEFAULT_NAME, NAME_LENGTH, clean_name
 
 FIELD_HEIGHT = 1.8
 """The field's height for its text size: one line with room above and below."""
+WIDEST = "W"
+"""The widest letter a name may hold: the field has room for NAME_LENGTH of them."""
 
 
 def printable(text: str) -> bool:
@@ -51,10 +53,27 @@ class NameField(TextInput):
         """The name to save: cleaned, or the default name when nothing was typed."""
         return clean_name(self.text)
 
-    def fit(self, width: float, text_size: int) -> None:
-        """Size the field for `text_size` px text, `width` pixels wide."""
-        self.text_size = text_size
-        self.size = (round(width), round(text_size * FIELD_HEIGHT))
+    def fit(self, width: float, text_size: int, min_text_size: int = 9) -> None:
+        """Size the field for the longest name at `text_size` px, at most `width` wide.
+
+        The field is as wide as NAME_LENGTH of the widest letter needs (so no name the
+        player can type is cut), and its text shrinks (not below `min_text_size`) when
+        that is wider than `width`.
+        """
+        style = self._style(self.layout_theme)
+        font = self._font or style.font
+        pad_x = style.padding[0]
+        size = max(1, int(text_size))
+        while size > min_text_size and self._need(font, size, pad_x) > width:
+            size -= 1
+        self.text_size = size
+        self.size = (round(min(max(1.0, width), self._need(font, size, pad_x))),
+                     round(size * FIELD_HEIGHT))
+
+    @staticmethod
+    def _need(font: Any, size: int, pad_x: float) -> float:
+        widest = font.measure(WIDEST * NAME_LENGTH, size)[0]
+        return widest + 2 * pad_x + 4  # the caret past the last letter
 
 
 __all__ = ["FIELD_HEIGHT", "NameField", "printable"]

@@ -14,7 +14,8 @@ from guikit.events import Event, Key, KeyPressed
 from . import look, ui_scale
 
 OVERLAY_ALPHA = 150
-"""The book's overlay: black at alpha 150 of 255 over the whole view."""
+"""The book's overlay: black at alpha 150 of 255 over the whole view (the default theme's
+[demo] overlay; a theme may give another)."""
 
 QUIT_TITLE = "Leave this game?"
 QUIT_TEXT = "The round in progress will be lost."
@@ -46,7 +47,7 @@ class PauseState(State):
         self.buttons = {button.text: button for button in self.container.children}
         self.dialog: Dialog | None = None
         self._theme = ui_scale.ThemeSwap()
-        self._laid_out_for: tuple[int, int] | None = None
+        self._laid_out_for: Any = None
         self._layout()
 
     def _resume(self) -> None:
@@ -56,8 +57,8 @@ class PauseState(State):
         self.request_stack_push("settings")
 
     def _confirm_back_to_menu(self) -> None:
-        self.dialog = Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
-                             on_choice=self._answered).open(over=self.screen)
+        self.dialog = look.ask(Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
+                                      on_choice=self._answered), over=self.screen)
 
     def _answered(self, choice: str) -> None:
         self.dialog = None
@@ -76,18 +77,20 @@ class PauseState(State):
         return self.dialog is not None and self.dialog.is_open
 
     def _layout(self) -> None:
-        size = look.screen_size(self.context)
-        if size == self._laid_out_for:
+        key = look.layout_key(self.context)
+        if key == self._laid_out_for:
             return
-        self._laid_out_for = size
+        self._laid_out_for = key
+        size = key[0]
         height = size[1]
+        look.paint(self.context, self.screen)
         self.heading.text_size = look.scaled_text(70, height)
         self._gap.size = (0, look.scaled(56, height))
         look.fit_menu_buttons(self.container, height)
         # The dialog reads its sizes from the theme: scaled to the window, as Settings is.
-        self.screen.theme = ui_scale.scaled_theme(ui_scale.base_theme(), height)
-        self.screen.window_size = size
-        self.screen.layout()
+        look.set_screen_theme(self.screen,
+                              ui_scale.scaled_theme(ui_scale.base_theme(self.context), height))
+        look.fit_column(self.screen, size, gaps=[self._gap], boxes=[self.container])
 
     def handle_event(self, event: Event) -> bool:
         """Escape resumes (unless the dialog asks); the widgets take the rest; the game
@@ -108,7 +111,7 @@ class PauseState(State):
         """The translucent overlay, "Game Paused" (size 70, as in the book) and the buttons."""
         self._layout()
         width, height = look.screen_size(self.context)
-        look.fill(renderer, (0, 0, width, height), (0.0, 0.0, 0.0, OVERLAY_ALPHA / 255.0))
+        look.fill(renderer, (0, 0, width, height), look.colors(self.context).overlay)
         if self.dialog_open:
             self._theme.use(renderer, height)
         else:
@@ -118,6 +121,10 @@ class PauseState(State):
     def on_destroy(self) -> None:
         """Give the renderer its own theme back."""
         self._theme.restore()
+
+    def widget_roots(self) -> list[Any]:
+        """The roots of what the screen shows (for the player's-eye checks)."""
+        return [self.screen]
 
 
 __all__ = ["OVERLAY_ALPHA", "QUIT_NO", "QUIT_TEXT", "QUIT_TITLE", "QUIT_YES", "PauseState"]

@@ -47,6 +47,9 @@ RESOLUTIONS = ("640x360", "960x540", "1280x720", "1600x900", "1920x1080", "2560x
 RENDER_SCALES = ("auto", 0.25, 0.5, 0.75, 1.0)
 """What the render-scale setting may be: "auto", or any number in 0.25..1."""
 
+FPS_CAPS = ("auto", 30.0, 60.0, 120.0, 144.0, 0.0)
+"""The frame caps the Graphics tab offers ("auto": the display's rate; 0: none)."""
+
 
 def _choice(options: tuple[Any, ...]) -> Callable[[Any], Any]:
     def check(value: Any) -> Any:
@@ -97,7 +100,10 @@ class Preferences:
         fov: vertical field of view in degrees, 30..100 (45, the scene camera's, by default).
         mouse_sensitivity: mouse-look speed, 0.2..3 (1 is the default speed).
         mouse_capture: captured-mouse look (relative mouse mode) instead of dragging.
-        show_frame_time: the HUD's frame-time readout.
+        show_frame_time: the HUD's frame-time readout (off by default).
+        fps_cap: the most frames a second when the swap does not wait for the display
+            (vsync off or refused): "auto" (the display's refresh rate, 60 when
+            unknown), or a number of frames, 0 for no cap.
         master_volume: 0..1, scales everything.
         effects_volume: 0..1, sound effects.
         music_volume: 0..1, the background music.
@@ -113,11 +119,12 @@ class Preferences:
     fov: float = 45.0
     mouse_sensitivity: float = 1.0
     mouse_capture: bool = False
-    show_frame_time: bool = True
+    show_frame_time: bool = False
     master_volume: float = 0.8
     effects_volume: float = 0.8
     music_volume: float = 0.5
     mute: bool = False
+    fps_cap: float | str = "auto"
 
     def to_dict(self) -> dict[str, Any]:
         """The file content `save` writes."""
@@ -209,6 +216,7 @@ _CHECKS: dict[str, Callable[[Any], Any]] = {
     "effects_volume": _number(0.0, 1.0),
     "music_volume": _number(0.0, 1.0),
     "mute": _flag,
+    "fps_cap": lambda value: "auto" if value == "auto" else _number(0.0, 1000.0)(value),
 }
 
 
@@ -217,5 +225,5 @@ def preferences_path(directory: str | Path | None = None) -> Path:
     return config_dir(APP_NAME, directory) / SETTINGS_FILE
 
 
-__all__ = ["AO_QUALITIES", "AO_QUALITY_PARAMS", "FORMAT_VERSION", "RENDER_SCALES", "RESOLUTIONS",
-           "SETTINGS_FILE", "Preferences", "preferences_path"]
+__all__ = ["AO_QUALITIES", "AO_QUALITY_PARAMS", "FORMAT_VERSION", "FPS_CAPS", "RENDER_SCALES",
+           "RESOLUTIONS", "SETTINGS_FILE", "Preferences", "preferences_path"]

@@ -61,9 +61,9 @@ class ResultsState(State):
         self.heading_label = self.screen.pack(look.heading(context, self.heading))
         self._gaps = [self.screen.pack(Spacer())]
         self.score_label = self.screen.pack(
-            look.heading(context, f"Score {self.result.score}", color=look.ACCENT_COLOR))
+            look.heading(context, f"Score {self.result.score}", color="accent"))
         self.detail_labels = [
-            self.screen.pack(look.heading(context, "", color=look.SUBTLE_COLOR, bold=False))
+            self.screen.pack(look.heading(context, "", color="subtle", bold=False))
             for _ in range(DETAIL_LINES)]
         self._gaps.append(self.screen.pack(Spacer()))
         self.name_box = self.screen.pack(VBox(align="center"))
@@ -73,7 +73,7 @@ class ResultsState(State):
                                                   font=look.font(context, bold=True),
                                                   on_submit=self._submitted))  # held weakly
         self.keys_label = self.name_box.pack(
-            look.heading(context, "Return saves   Escape skips", color=look.SUBTLE_COLOR,
+            look.heading(context, "Return saves   Escape skips", color="subtle",
                          bold=False))
         callbacks = (self._play_again, self._show_scores, self._back_to_menu)
         self.container = self.screen.pack(look.menu_buttons(
@@ -81,7 +81,7 @@ class ResultsState(State):
                       for text, callback in zip(BUTTONS, callbacks, strict=True))))
         self.buttons = {button.text: button for button in self.container.children}
         self._held: set[tuple[str, int]] = set()
-        self._laid_out_for: tuple[int, int] | None = None
+        self._laid_out_for: Any = None
         self._show_phase()
         sound.play(context, "results")
 
@@ -198,26 +198,26 @@ class ResultsState(State):
         return lines[:DETAIL_LINES]
 
     def _layout(self) -> None:
-        size = look.screen_size(self.context)
-        if size == self._laid_out_for:
+        key = look.layout_key(self.context)
+        if key == self._laid_out_for:
             return
-        self._laid_out_for = size
-        width, height = size
+        self._laid_out_for = key
+        width, height = size = key[0]
+        look.paint(self.context, self.screen)
         self.heading_label.text_size = look.scaled_text(48, height)
         self.score_label.text_size = look.scaled_text(64, height)
         for label in self.detail_labels:
             label.text_size = look.scaled_text(24, height)
         self.prompt_label.text_size = look.scaled_text(26, height)
         self.keys_label.text_size = look.scaled_text(20, height)
-        self.field.fit(max(1, min(width - 16, look.scaled(360, height))),
-                       look.scaled_text(26, height))
+        self.field.fit(max(1, width - 2 * look.edge_margin(height)),
+                       look.scaled_text(26, height), look.MIN_TEXT_SIZE)
         self.name_box.spacing = look.scaled(10, height)
         for gap in self._gaps:
             gap.size = (0, look.scaled(28, height))
         look.fit_menu_buttons(self.container, height)
         self.container.spacing = look.scaled(12, height)
-        self.screen.window_size = size
-        self.screen.layout()
+        look.fit_column(self.screen, size, gaps=self._gaps, boxes=[self.container])
 
     def draw(self, renderer: Any) -> None:
         """Background and the column."""
@@ -225,6 +225,10 @@ class ResultsState(State):
         width, height = look.screen_size(self.context)
         look.draw_background(renderer, width, height)
         self.screen.draw(renderer)
+
+    def widget_roots(self) -> list[Any]:
+        """The roots of what the screen shows (for the player's-eye checks)."""
+        return [self.screen]
 
 
 def _release_of(event: Event) -> tuple[str, int] | None:

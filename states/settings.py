@@ -11,6 +11,7 @@ too small for it.
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from guikit import Button, HBox, Label, ScrollView, State, StateStack, Tabs, TooltipLayer, VBox
@@ -91,7 +92,7 @@ class SettingsState(State):
         self._theme = ui_scale.ThemeSwap()
         # Hovering a setting for half a second explains it (the pages' rows say what).
         self.tooltips = TooltipLayer(self.root)
-        self._laid_out_for: tuple[int, int] | None = None
+        self._laid_out_for: Any = None
         self._layout()
         self.binding_buttons[next(iter(self.binding_buttons))].grab_focus()
         self._show_hint()
@@ -119,7 +120,7 @@ class SettingsState(State):
         self.notice = text
         self._notice_left = NOTICE_SECONDS
         self.notice_label.text = text
-        self.notice_label.color = look.ACCENT_COLOR
+        self.notice_label.color = look.colors(self.context).accent
         self._fit_line()
 
     def _fit_line(self) -> None:
@@ -139,7 +140,7 @@ class SettingsState(State):
         hint = HINTS[TAB_TITLES[self.tabs.selected_index]]
         label = self.notice_label
         label.text = hint
-        label.color = look.SUBTLE_COLOR
+        label.color = look.colors(self.context).subtle
         if label.preferred_size[0] > width * 0.96:
             label.text = SHORT_HINT
         self._fit_line()
@@ -213,13 +214,16 @@ class SettingsState(State):
     # -- layout and drawing -------------------------------------------------------------------
 
     def _layout(self) -> None:
-        size = look.screen_size(self.context)
-        if size == self._laid_out_for:
+        key = look.layout_key(self.context)
+        if key == self._laid_out_for:
             return
-        self._laid_out_for = size
-        width, height = size
-        theme = ui_scale.scaled_theme(ui_scale.base_theme(), height)
-        self.root.theme = theme
+        self._laid_out_for = key
+        width, height = size = key[0]
+        look.paint(self.context, self.root, *self._views)
+        self.graphics.refresh()
+        self.graphics.show_window_size(_window_units(self.context))
+        theme = ui_scale.scaled_theme(ui_scale.base_theme(self.context), height)
+        look.set_screen_theme(self.root, theme)
         for view in self._views:  # the pages not shown are roots of their own
             view.theme = theme
         self.root.window_size = size
@@ -247,24 +251,54 @@ class SettingsState(State):
                 + self.notice_label.preferred_size[1] + self.back_button.size[1]
                 + 2 * gap + ui_scale.scaled(14, height))
         page_height = max(1, height - round(used))
-        for view in self._views:
-            view.size = (page_width, page_height)
+        self._size_pages(page_width, page_height)
         self.root.layout()
         if not self.notice:
             self._show_hint()
+        # The estimate above is only that (the hint line's size, the Tabs' own gaps):
+        # measure where the footer ended up and give the pages less, so the buttons keep
+        # their margin from the bottom edge (flush against it, they read as cut off).
+        self.root.layout()
+        bottom = self.footer.absolute_position[1] + self.footer.size[1]
+        excess = bottom - (height - look.edge_margin(height))
+        if excess > 0 and page_height > 1:
+            self._size_pages(page_width, max(1, page_height - math.ceil(excess)))
+            self.root.layout()
+
+    def _size_pages(self, width: int, height: int) -> None:
+        """Every page's view the same size (the Tabs are as tall as their tallest page)."""
+        for view in self._views:
+            view.size = (width, height)
+        # Only the page shown is packed in the Tabs, so a size given to the others does
+        # not reach them; their measure covers every page: ask it again.
+        self.tabs.invalidate_layout()
 
     def draw(self, renderer: Any) -> None:
         """Background, then the screen, in the theme scaled to the window."""
         self._layout()
         width, height = look.screen_size(self.context)
         self._theme.use(renderer, height)
-        look.draw_background(renderer, width, height)
+        colors = look.colors(self.context)
+        look.draw_background(renderer, width, height, colors)
         view = self.tabs.page
         (left, top), (view_width, view_height) = view.absolute_position, view.size
         margin = ui_scale.scaled(8, height)
         look.fill(renderer, (left - margin, top - margin, view_width + 2 * margin,
-                             view_height + 2 * margin), look.PANEL_COLOR)
+                             view_height + 2 * margin), colors.page)
         self.tooltips.draw(renderer)
+
+    def widget_roots(self) -> list[Any]:
+        """The roots of what the screen shows (for the player's-eye checks)."""
+        return [self.root]
+
+def _window_units(context: Any) -> tuple[int, int]:
+    """The window's size in screen units (what Resolution means), else the frame's size."""
+    window = getattr(getattr(context, "app", None), "window", None)
+    size = getattr(window, "window_size", None)
+    if size and min(size) >= 1:
+        return int(size[0]), int(size[1])
+    return look.screen_size(context)
+
 
 def _is_back(event: Event, *, pressed: bool) -> bool:
     """Escape or B, pressed (`pressed`) or let go."""

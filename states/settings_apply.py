@@ -23,6 +23,7 @@ from .preferences import Preferences, preferences_path
 logger = logging.getLogger(__name__)
 
 WINDOW_SETTINGS = ("vsync", "fullscreen", "resolution")
+LOOP_SETTINGS = ("fps_cap",)
 AUDIO_SETTINGS = ("master_volume", "effects_volume", "music_volume", "mute")
 
 
@@ -69,6 +70,8 @@ def apply(context: Any, name: str) -> None:
         apply_window(context, prefs, (name,))
     if name in AUDIO_SETTINGS:
         apply_audio(context)
+    if name in LOOP_SETTINGS:
+        apply_fps_cap(context, prefs)
 
 
 # -- the window ------------------------------------------------------------------------------
@@ -91,15 +94,30 @@ def apply_window(context: Any, prefs: Preferences,
         window.resize(*prefs.window_size())
 
 
-def apply_at_start(app: Any) -> None:
-    """A window on screen goes fullscreen when the setting says so.
+def apply_at_start(app: Any, *, fps_cap: float | None = None) -> None:
+    """A window on screen goes fullscreen when the setting says so; the frame cap is set.
 
     The rest comes in through `demo.build_app`: the window opens at the saved
     resolution and with the saved vsync (offscreen, the size it is given wins).
+
+    Args:
+        app: the demo's Application.
+        fps_cap: a cap given on the command line, which wins over the saved one.
     """
     prefs = preferences(app.context)
     if prefs.fullscreen and not getattr(app.window, "headless", False):
         apply_window(app.context, prefs, ("fullscreen",))
+    if fps_cap is not None:
+        app.fps_cap = fps_cap
+    else:
+        apply_fps_cap(app.context, prefs)
+
+
+def apply_fps_cap(context: Any, prefs: Preferences) -> None:
+    """The frame cap onto ``context.app`` ("auto": the display's refresh rate)."""
+    app = getattr(context, "app", None)
+    if app is not None and hasattr(app, "fps_cap"):
+        app.fps_cap = None if prefs.fps_cap == "auto" else float(prefs.fps_cap)
 
 
 # -- sound -----------------------------------------------------------------------------------
@@ -112,5 +130,5 @@ def apply_audio(context: Any) -> None:
     sound.apply_volumes(context)
 
 
-__all__ = ["AUDIO_SETTINGS", "WINDOW_SETTINGS", "apply", "apply_at_start", "apply_audio",
-           "apply_window", "change", "load_into", "preferences"]
+__all__ = ["AUDIO_SETTINGS", "LOOP_SETTINGS", "WINDOW_SETTINGS", "apply", "apply_at_start",
+           "apply_audio", "apply_fps_cap", "apply_window", "change", "load_into", "preferences"]

@@ -14,7 +14,7 @@ from typing import Any
 from guikit import Checkbox, Component, Dropdown, HBox, Label, Selector, Slider, VBox
 
 from . import look, settings_apply, ui_scale
-from .preferences import AO_QUALITIES, RESOLUTIONS
+from .preferences import AO_QUALITIES, FPS_CAPS, RESOLUTIONS
 
 MODE_NAMES = {"ssao": "SSAO", "crytek": "Crytek", "gtao": "GTAO", "baked": "Baked (vertex)",
               "aomap": "Baked (texture)", "off": "Off"}
@@ -46,6 +46,8 @@ TOOLTIPS = {
     "resolution": "The window's size when not fullscreen",
     "fullscreen": "Fill the screen",
     "vsync": "Wait for the display's refresh: no tearing",
+    "fps_cap": "The most frames a second when the display does not set the pace (vsync "
+               "off or refused): an idle menu then leaves the CPU alone",
     "fov": "How wide the camera sees, in degrees",
     "mouse_sensitivity": "How fast the mouse turns the view",
     "mouse_capture": "Turn with the mouse without holding a button",
@@ -56,6 +58,13 @@ TOOLTIPS = {
     "mute": "Silence without losing the volumes",
 }
 """What hovering each setting's control explains."""
+
+
+def fps_cap_name(cap: float | str) -> str:
+    """ "auto" as "Display", 0 as "Off", 60.0 as "60"."""
+    if cap == "auto":
+        return "Display"
+    return "Off" if not cap else f"{cap:g}"
 
 
 def resolution_name(resolution: str) -> str:
@@ -103,7 +112,7 @@ class SettingsPage:
         control.tooltip = TOOLTIPS.get(name, "")
         row = self.widget.pack(HBox(align="center"))
         self.rows.append(row)
-        label = Label(title, font=look.font(self.context), color=look.SUBTLE_COLOR)
+        label = look.role(Label(title, font=look.font(self.context)), "subtle")
         self.names[name] = row.pack(label)
         row.pack(control)
         for widget in extra:
@@ -115,7 +124,7 @@ class SettingsPage:
                 readout: Callable[[Any], str]) -> Slider:
         slider = Slider(low, high, getattr(self.prefs, name), step=step,
                         on_change=weak_handler(self._change, name))
-        label = Label("", font=look.font(self.context, bold=True), color=look.ACCENT_COLOR)
+        label = look.role(Label("", font=look.font(self.context, bold=True)), "accent")
         self._readouts[name] = (label, readout)
         self._row(name, title, slider, (label,))
         return slider
@@ -183,6 +192,9 @@ class GraphicsPage(SettingsPage):
     """AO mode and quality, render scale, resolution, fullscreen, vsync, field of view,
     mouse sensitivity, captured-mouse look and the frame-time readout."""
 
+    _window_size: tuple[int, int] | None = None
+    _showing = False
+
     def _build(self) -> None:
         from guikit.scene.baked import available_modes
 
@@ -200,8 +212,7 @@ class GraphicsPage(SettingsPage):
         scale = 1.0 if prefs.render_scale == "auto" else prefs.render_scale
         self.render_scale = Slider(0.25, 1.0, scale, step=0.05,
                                    on_change=weak_handler(self._change, "render_scale"))
-        self._scale_label = Label("", font=look.font(self.context, bold=True),
-                                  color=look.ACCENT_COLOR)
+        self._scale_label = Label("", font=look.font(self.context, bold=True))
         self._row("render_scale", "Render scale", self.render_scale,
                   (self._scale_label, self.auto_scale))
         self._row("resolution", "Resolution", Dropdown(
@@ -209,6 +220,13 @@ class GraphicsPage(SettingsPage):
             on_change=weak_handler(self._choice_changed, "resolution")))
         self._checkbox("fullscreen", "Fullscreen")
         self._checkbox("vsync", "Vsync")
+        caps = list(FPS_CAPS)
+        if self.prefs.fps_cap not in caps:
+            caps.append(self.prefs.fps_cap)  # a cap from the file that the list lacks
+        self.fps_caps = tuple(caps)
+        self._row("fps_cap", "Frame cap", Selector(
+            [fps_cap_name(cap) for cap in self.fps_caps], self.fps_caps.index(self.prefs.fps_cap),
+            wrap=False, on_change=weak_handler(self._choice_changed, "fps_cap")))
         self._slider("fov", "Field of view", 30.0, 100.0, 1.0, lambda v: f"{v:.0f}\N{DEGREE SIGN}")
         self._slider("mouse_sensitivity", "Mouse sensitivity", 0.2, 3.0, 0.1,
                      lambda v: f"{v:.1f}x")
@@ -230,9 +248,40 @@ class GraphicsPage(SettingsPage):
         """The window-size Dropdown (disabled while fullscreen)."""
         return self.controls["resolution"]  # type: ignore[return-value]
 
+    def show_window_size(self, size: tuple[int, int]) -> None:
+        """Show the window's real size in the Resolution list (the player may have dragged it).
+
+        A size the list offers is chosen there; another one is shown as an extra, last
+        entry. The setting stays as it is (`--size` or a dragged window are not saved):
+        choosing an entry is what changes it.
+        """
+        self._window_size = (int(size[0]), int(size[1]))
+        if self.prefs.fullscreen:
+            return
+        width, height = self._window_size
+        name = f"{width}x{height}"
+        shown = [resolution_name(r) for r in RESOLUTIONS]
+        dropdown = self.resolution
+        self._showing = True
+        try:
+            if name in RESOLUTIONS:
+                if tuple(dropdown.options) != tuple(shown):
+                    dropdown.options = shown
+                dropdown.index = RESOLUTIONS.index(name)
+            else:
+                dropdown.options = [*shown, resolution_name(name)]
+                dropdown.index = len(shown)
+        finally:
+            self._showing = False
+
     def _choice_changed(self, name: str, _shown: Any) -> None:
+        if self._showing:
+            return  # the page showing a value (the window's size) is no choice of the player's
+        if name == "resolution" and self.resolution.index >= len(RESOLUTIONS):
+            return  # the window's own size, shown as it is: nothing to change
         choices = {"ao_mode": (self.modes, self.mode), "ao_quality": (AO_QUALITIES, self.quality),
-                   "resolution": (RESOLUTIONS, self.resolution)}
+                   "resolution": (RESOLUTIONS, self.resolution),
+                   "fps_cap": (self.fps_caps, self.controls["fps_cap"])}
         values, widget = choices[name]
         self._change(name, values[widget.index])
 
@@ -246,7 +295,17 @@ class GraphicsPage(SettingsPage):
         if prefs.ao_mode in self.modes:
             self.mode.index = self.modes.index(prefs.ao_mode)
         self.quality.index = AO_QUALITIES.index(prefs.ao_quality)
-        self.resolution.index = RESOLUTIONS.index(prefs.resolution)
+        if prefs.fps_cap in self.fps_caps:
+            self.controls["fps_cap"].index = self.fps_caps.index(prefs.fps_cap)
+        if self._window_size is None or prefs.fullscreen:
+            self._showing = True
+            try:
+                self.resolution.options = [resolution_name(r) for r in RESOLUTIONS]
+                self.resolution.index = RESOLUTIONS.index(prefs.resolution)
+            finally:
+                self._showing = False
+        else:
+            self.show_window_size(self._window_size)
         self.resolution.enabled = not prefs.fullscreen
         auto = prefs.render_scale == "auto"
         self.auto_scale.checked = auto
@@ -254,7 +313,8 @@ class GraphicsPage(SettingsPage):
         if not auto:
             self.render_scale.value = prefs.render_scale
         self._scale_label.text = f"{round(self.render_scale.value * 100)}%"
-        self._scale_label.color = look.SUBTLE_COLOR if auto else look.ACCENT_COLOR
+        colors = look.colors(self.context)
+        self._scale_label.color = colors.subtle if auto else colors.accent
 
     def fit(self, height: int) -> None:
         """As for every page, with the render-scale readout sized like the others."""

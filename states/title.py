@@ -31,27 +31,28 @@ class TitleState(State):
         self.title = self.screen.pack(look.heading(context, TITLE))
         self._under_title = self.screen.pack(Spacer())
         self.subtitle = self.screen.pack(
-            look.heading(context, SUBTITLE, color=look.SUBTLE_COLOR, bold=False))
+            look.heading(context, SUBTITLE, color="subtle", bold=False))
         self._above_prompt = self.screen.pack(Spacer())
         # The prompt blinks by colour, not visibility, so the column never reflows.
         self.prompt = self.screen.pack(
-            look.heading(context, PROMPT, color=look.ACCENT_COLOR, bold=False))
-        self._laid_out_for: tuple[int, int] | None = None
+            look.heading(context, PROMPT, color="accent", bold=False))
+        self._laid_out_for: Any = None
         self._layout()
 
     def _layout(self) -> None:
-        size = look.screen_size(self.context)
-        if size == self._laid_out_for:
+        key = look.layout_key(self.context)
+        if key == self._laid_out_for:
             return
-        self._laid_out_for = size
+        self._laid_out_for = key
+        size = key[0]
         height = size[1]
+        look.paint(self.context, self.screen)
         self.title.text_size = look.scaled_text(72, height)
         self.subtitle.text_size = look.scaled_text(26, height)
         self.prompt.text_size = look.scaled_text(28, height)
         self._under_title.size = (0, look.scaled(10, height))
         self._above_prompt.size = (0, look.scaled(200, height))
-        self.screen.window_size = size
-        self.screen.layout()
+        look.fit_column(self.screen, size, gaps=[self._under_title, self._above_prompt])
 
     def handle_event(self, event: Event) -> bool:
         """Leave for the menu on any key release, mouse click or controller button."""
@@ -66,7 +67,7 @@ class TitleState(State):
         while self._blink_time >= BLINK_SECONDS:
             self._blink_time -= BLINK_SECONDS
             self.show_prompt = not self.show_prompt
-        self.prompt.color = look.ACCENT_COLOR if self.show_prompt else HIDDEN
+        self.prompt.color = look.colors(self.context).accent if self.show_prompt else HIDDEN
         return True
 
     def draw(self, renderer: Any) -> None:
@@ -75,6 +76,10 @@ class TitleState(State):
         width, height = look.screen_size(self.context)
         look.draw_background(renderer, width, height)
         self.screen.draw(renderer)
+
+    def widget_roots(self) -> list[Any]:
+        """The roots of what the screen shows (for the player's-eye checks)."""
+        return [self.screen]
 
 
 __all__ = ["BLINK_SECONDS", "PROMPT", "TITLE", "TitleState"]

@@ -50,11 +50,18 @@ def scaled_text(value: float, height: int) -> int:
     return min(max(look.MIN_TEXT_SIZE, scaled(value, height)), look.MAX_TEXT_SIZE)
 
 
-def base_theme() -> Any:
-    """The theme the demo's screens scale: guikit's default one."""
-    from guikit.theme import Theme
+def base_theme(context: Any = None) -> Any:
+    """The theme the demo's screens scale: the one the game is drawn with (`look.theme`).
 
-    return Theme.default()
+    `--theme light` or a watched theme file set it on the application's renderer;
+    without an application, guikit's default one.
+    """
+    return look.theme(context)
+
+
+def unscaled(theme: Any) -> Any:
+    """The theme a scaled copy was made from (`theme` itself when it is no copy)."""
+    return _bases.get(id(theme), theme)
 
 
 def scaled_theme(base: Any, height: int) -> Any:
@@ -148,5 +155,13 @@ class ThemeSwap:
             renderer.theme = original
 
 
-__all__ = ["MIN_SCALE", "ThemeSwap", "base_theme", "scale_for", "scaled", "scaled_text",
-           "scaled_theme"]
+__all__ = [
+    "MIN_SCALE",
+    "ThemeSwap",
+    "base_theme",
+    "scale_for",
+    "scaled",
+    "scaled_text",
+    "scaled_theme",
+    "unscaled",
+]

@@ -32,6 +32,7 @@ from guikit.scene.scene import TILE, Scene, SceneObject
 from guikit.testing import Driver
 from states import GAME, HIGHSCORES, PAUSE, RESULTS, register_states
 from states.actions import DEFAULT_KEYS, Action
+from states.game import MOUSE_TURN
 from states.game_scene import GameScene, SharedBaker
 from states.highscores import HighScoreTable
 from states.hud import GameHud, covered_fraction, overlaps
@@ -261,7 +262,7 @@ def test_captured_mouse_look_turns_without_a_button(context):
     context.mouse_capture = True
     stack.update(1 / 60)
     stack.handle_event(MouseMoved(180, 100))
-    assert game.camera.yaw == pytest.approx(yaw - 0.005 * 40)
+    assert game.camera.yaw == pytest.approx(yaw - MOUSE_TURN * 40)
     assert "mouse look" in game.hints()[0]
     stack.handle_event(MouseMoved(float("nan"), 100))
     stack.handle_event(MouseMoved(200, float("inf")))
@@ -270,7 +271,10 @@ def test_captured_mouse_look_turns_without_a_button(context):
 
 def test_f3_hides_and_shows_the_frame_time_readout(context):
     stack, game = game_stack(context)
+    assert game._view.hud_lines() == [], "the readout starts hidden"
+    stack.handle_event(KeyPressed(Key.F3))
     assert game._view.hud_lines()[0][0] == "AO mode: ssao"
+    assert context.show_frame_time is True
     stack.handle_event(KeyPressed(Key.F3))
     assert game._view.hud_lines() == [] and context.show_frame_time is False
     stack.handle_event(KeyPressed(Key.TAB))  # the tuning panel shows whatever F3 says
@@ -401,7 +405,7 @@ def test_a_drag_to_a_non_finite_pointer_position_leaves_the_view_intact(context)
         stack.handle_event(MouseMoved(x, y))
     stack.handle_event(MouseMoved(30, 10))
     assert math.isfinite(game.camera.yaw) and math.isfinite(game.camera.pitch)
-    assert game.camera.yaw == pytest.approx(-0.005 * 20)  # the drag goes on from (10, 10)
+    assert game.camera.yaw == pytest.approx(-MOUSE_TURN * 20)  # the drag goes on from (10, 10)
 
 
 _EVENTS = st.one_of(
@@ -525,7 +529,7 @@ def test_the_players_settings_reach_the_game_and_changes_apply_on_resume(context
     stack.handle_event(MouseMoved(100, 100))
     yaw = game.camera.yaw
     stack.handle_event(MouseMoved(110, 100))
-    assert game.camera.yaw == pytest.approx(yaw - 0.005 * 2.0 * 10)
+    assert game.camera.yaw == pytest.approx(yaw - MOUSE_TURN * 2.0 * 10)
     # Paused, the player changes the settings; back in the game they hold.
     stack.handle_event(KeyPressed(Key.ESCAPE))
     context.preferences.set("ao_mode", "off")

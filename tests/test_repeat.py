@@ -72,18 +72,19 @@ def test_the_stick_presses_and_releases_dpad_directions_past_the_dead_zone():
     moved = ControllerAxisMoved(ControllerAxis.LEFT_Y, 0.3, 1)
     assert timer.feed(moved) == [moved]  # inside the dead zone: only the axis itself
     deep = ControllerAxisMoved(ControllerAxis.LEFT_Y, 0.9, 1)
-    assert timer.feed(deep) == [deep, ControllerButtonPressed(DOWN, 1)]
+    assert timer.feed(deep) == [deep, ControllerButtonPressed(DOWN, 1, from_stick=True)]
     assert run_frames(timer, 21)[-1] == 21  # and it repeats like a held button
     # Hysteresis: 0.45 is below the dead zone but above the release zone.
     assert timer.feed(ControllerAxisMoved(ControllerAxis.LEFT_Y, 0.45, 1))[1:] == []
     back = ControllerAxisMoved(ControllerAxis.LEFT_Y, 0.1, 1)
-    assert timer.feed(back) == [back, ControllerButtonReleased(DOWN, 1)]
+    assert timer.feed(back) == [back, ControllerButtonReleased(DOWN, 1, from_stick=True)]
     up = ControllerAxisMoved(ControllerAxis.LEFT_Y, -1.0, 1)
-    assert timer.feed(up)[1:] == [ControllerButtonPressed(UP, 1)]
+    assert timer.feed(up)[1:] == [ControllerButtonPressed(UP, 1, from_stick=True)]
     # Round the rim to the right: up holds through the diagonal, then hands over.
     assert timer.feed(ControllerAxisMoved(ControllerAxis.LEFT_X, 1.0, 1))[1:] == []
     assert timer.feed(ControllerAxisMoved(ControllerAxis.LEFT_Y, 0.0, 1))[1:] == [
-        ControllerButtonReleased(UP, 1), ControllerButtonPressed(RIGHT, 1)]
+        ControllerButtonReleased(UP, 1, from_stick=True),
+        ControllerButtonPressed(RIGHT, 1, from_stick=True)]
     assert timer.held == {(1, RIGHT)}
 
 
@@ -108,7 +109,7 @@ def test_stick_and_dpad_holding_one_direction_press_and_release_it_once():
     assert timer.feed(ControllerAxisMoved(ControllerAxis.LEFT_Y, 1.0))[1:] == []
     assert timer.feed(ControllerButtonReleased(DOWN)) == []  # the stick still holds it
     assert timer.feed(ControllerAxisMoved(ControllerAxis.LEFT_Y, 0.0))[1:] == [
-        ControllerButtonReleased(DOWN)]
+        ControllerButtonReleased(DOWN, from_stick=True)]
 
 
 def test_unplugging_releases_what_the_controller_held():

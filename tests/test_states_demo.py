@@ -142,7 +142,12 @@ def test_menu_settings_then_exit_asks_then_empties_the_stack(context):
     menu = stack.top
     assert ids(stack) == [MENU] and menu.dialog_open
     assert menu.dialog.title == QUIT_TITLE and menu.dialog.labels == (QUIT_YES, QUIT_NO)
-    tap(stack, Key.RETURN)  # Quit has the focus
+    assert menu.dialog.buttons[1].is_selected, "the focus starts on the harmless Cancel"
+    tap(stack, Key.RETURN)
+    assert ids(stack) == [MENU] and not menu.dialog_open, "a double Return must not quit"
+    tap(stack, Key.RETURN)  # Exit again
+    tap(stack, Key.LEFT)  # to Quit
+    tap(stack, Key.RETURN)
     assert stack.is_empty
 
 
@@ -163,8 +168,7 @@ def test_the_quit_question_cancels_by_escape_b_or_its_button(context, cancel):
         stack.handle_event(ControllerButtonPressed(ControllerButton.B))
         stack.handle_event(ControllerButtonReleased(ControllerButton.B))
     else:
-        tap(stack, Key.RIGHT)
-        tap(stack, Key.RETURN)
+        tap(stack, Key.RETURN)  # Cancel, which has the focus
     stack.update(DT)
     assert ids(stack) == [MENU] and not menu.dialog_open
     assert menu.container.selected is menu.buttons["Exit"]
@@ -422,5 +426,7 @@ def test_pause_back_to_menu_clears_the_stack(context):
     tap(stack, Key.ESCAPE)  # Escape answers the dialog (keep playing), not the pause
     assert ids(stack) == [GAME, PAUSE] and not pause.dialog_open
     tap(stack, Key.RETURN)
+    assert pause.dialog.buttons[1].is_selected, "the focus starts on Keep playing"
+    tap(stack, Key.LEFT)
     tap(stack, Key.RETURN)
     assert ids(stack) == [MENU]

@@ -202,6 +202,17 @@ class SDLWindow:
         """Make this window's GL context current on the calling thread."""
         sdl2.SDL_GL_MakeCurrent(self._window, self._context)
 
+    @property
+    def refresh_rate(self) -> int:
+        """The refresh rate of the display the window is on, in Hz (0 when unknown)."""
+        if not self._window or self.headless:
+            return 0
+        mode = sdl2.SDL_DisplayMode()
+        index = sdl2.SDL_GetWindowDisplayIndex(self._window)
+        if index < 0 or sdl2.SDL_GetCurrentDisplayMode(index, ctypes.byref(mode)) != 0:
+            return 0
+        return max(0, int(mode.refresh_rate))
+
     def set_vsync(self, enabled: bool) -> bool:
         """Turn vsync on or off; returns whether the driver accepted the change."""
         accepted = sdl2.SDL_GL_SetSwapInterval(1 if enabled else 0) == 0

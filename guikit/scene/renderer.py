@@ -112,6 +112,9 @@ class SceneRenderer:
         self.mode = "ssao"
         self.debug_view: str | None = None
         self.debug_corner = True
+        # Where the corner inset goes (x, y, width, height; y down, target pixels); None:
+        # the top-right third. A host with a HUD there moves it out of the way.
+        self.debug_corner_rect: tuple[int, int, int, int] | None = None
         self.profile = profile
         self.overdraw_probe = False
         self.pass_ms = dict.fromkeys(PASSES, 0.0)
@@ -666,7 +669,10 @@ class SceneRenderer:
             self._draw_debug(tw, th)
 
     def _draw_debug(self, tw: int, th: int) -> None:
-        if self.debug_corner:
+        if self.debug_corner and self.debug_corner_rect is not None:
+            x, y, cw, ch = self.debug_corner_rect
+            GL.glViewport(x, th - y - ch, cw, ch)
+        elif self.debug_corner:
             cw, ch = tw // 3, th // 3
             GL.glViewport(tw - cw - 8, th - ch - 8, cw, ch)
         else:

@@ -98,13 +98,15 @@ class Theme:
         """
         _import_widget_modules()
         sections = registered_sections()
-        for name, value in tables.items():
-            if name not in sections and name not in _THEME_SECTIONS:
-                known = ", ".join(sorted([*_THEME_SECTIONS, *sections]))
-                raise ThemeError(file, name, value, f"unknown section (known: {known}; a "
-                                 "widget's style adds its section when its module is imported)")
         context = ThemeContext(file, folder, default_font(), 18)
         head = _section(context, tables, "theme")
+        app_sections = _app_sections(head)
+        for name, value in tables.items():
+            if name not in sections and name not in _THEME_SECTIONS and name not in app_sections:
+                known = ", ".join(sorted([*_THEME_SECTIONS, *sections]))
+                raise ThemeError(file, name, value, f"unknown section (known: {known}; a "
+                                 "widget's style adds its section when its module is imported; "
+                                 "an application's own go in [theme] app_sections)")
         name = head.string("name", Path(file).stem)
         background = head.color("background", _DEFAULT_BACKGROUND)
         head.check_unknown()
@@ -236,6 +238,22 @@ def _import_widget_modules() -> None:
         for module in pkgutil.iter_modules(getattr(package, "__path__", [])):
             if not module.name.startswith("_"):
                 importlib.import_module(f"{package_name}.{module.name}")
+
+
+def _app_sections(head: Section) -> frozenset[str]:
+    """[theme] app_sections: sections an application reads with a style of its own.
+
+    A program that never registers that style (guikit alone, another game) loads the
+    theme all the same; the application's style checks its section when it reads it.
+    """
+    found = head.lookup("app_sections")
+    if found is None:
+        return frozenset()
+    where, value = found
+    if not isinstance(value, list) or not all(isinstance(v, str) and v.isidentifier()
+                                              for v in value):
+        raise ThemeError(head.context.file, where, value, "must be a list of section names")
+    return frozenset(value)
 
 
 def _section(context: ThemeContext, tables: Mapping[str, Any], name: str) -> Section:
