@@ -109,6 +109,9 @@ class Application:
             `interval`, `dead_zone`); it runs on frame time, one fixed step
             per frame with `fixed_step_per_frame`.
         frame_cap: the `guikit.frame_cap.FrameCap` the loop sleeps with.
+        redraw_when_idle: draw every frame, even one where no event came and the stack
+            says nothing changed (False: such frames are skipped, see `_needs_draw`).
+        frames_drawn: the frames actually drawn (`frames` counts every loop).
 
     Raises:
         guikit.gl.GLUnavailableError: when no window or GL context can be made.
@@ -146,6 +149,10 @@ class Application:
         self.last_frame_seconds = 0.0
         self._remaining_lag = 0.0
         self.repeat = RepeatTimer()
+        self.redraw_when_idle = False
+        self.frames_drawn = 0
+        self._events_this_frame = True
+        self._drawn_key: tuple[object, tuple[int, int]] | None = None
         self._last_frame_start: float | None = None
         self.clear_color = (0.0, 0.0, 0.0, 1.0)
         self._theme_watcher: ThemeWatcher | None = None
@@ -293,9 +300,11 @@ class Application:
                 return False
         if self._theme_watcher is not None:
             self._theme_watcher.poll()
-        if self._drawable():
+        if self._drawable() and self._needs_draw():
             self._draw()
             self.window.swap()
+            self._drawn_key = self._draw_key()
+            self.frames_drawn += 1
         self.frames += 1
         self.last_frame_seconds = time.perf_counter() - start
         self._cap_frame_rate()
@@ -309,6 +318,24 @@ class Application:
         if getattr(self.window, "vsync", False) and cap.swap_waits(self.last_frame_seconds):
             return
         cap.wait()
+
+    def _draw_key(self) -> tuple[object, tuple[int, int]]:
+        return self.renderer.cache_key, self.window.drawable_size
+
+    def _needs_draw(self) -> bool:
+        """Whether this frame must be drawn: something came in, or the picture changed.
+
+        A frame with no event whose stack says nothing changed (`StateStack.needs_redraw`;
+        a stack without one always redraws), for the same window size and theme, is not
+        drawn: the window keeps showing the last frame, and an idle menu costs almost
+        nothing between the frame cap's sleeps.
+        """
+        if self._events_this_frame or self.redraw_when_idle:
+            return True
+        if self._drawn_key != self._draw_key():
+            return True
+        asks = getattr(self.stack, "needs_redraw", None)
+        return True if asks is None else bool(asks())
 
     def _updates_due(self, lag_seconds: float) -> int:
         if self.fixed_step_per_frame:
@@ -332,7 +359,9 @@ class Application:
         # Clamped or dropped here, once for every state (see guikit.event_guard), before
         # the repeat timer sees them.
         checked = [event for event in map(self._guard.check, incoming) if event is not None]
-        for event in [*(repeats or ()), *self.repeat.feed_all(checked)]:
+        delivered = [*(repeats or ()), *self.repeat.feed_all(checked)]
+        self._events_this_frame = bool(delivered)
+        for event in delivered:
             if isinstance(event, ev.Resized):
                 self.context.window_size = (event.width, event.height)
             self.stack.handle_event(event)

@@ -87,7 +87,9 @@ class FrameCap:
         if period <= 0:
             return True
         share = min(4.0, max(0.0, frame_seconds / period))
-        self._short = share if self._short == 0.0 else 0.9 * self._short + 0.1 * share
+        # From "it does not wait" (the cap on): a waiting swap shows within a few frames,
+        # and until then the cap costs it nothing (its frames already last a period).
+        self._short = 0.8 * self._short + 0.2 * share
         return self._short >= _SWAP_WAITS
 
     def wait(self) -> float:

@@ -110,6 +110,18 @@ class State:
     def draw(self, renderer: Any) -> None:
         """Draw the state; the stack calls it from the bottom state up."""
 
+    def needs_redraw(self) -> bool:
+        """Whether the state's picture changed by itself since it was last drawn.
+
+        An Application redraws every frame an event came, the stack changed, the window
+        or the theme changed; in other frames it asks the drawn states, and when none
+        needs a redraw the frame is not drawn (the window keeps showing the last one), so
+        an idle menu leaves the CPU alone. True, the default, redraws every frame: a state
+        that animates (a clock, a blinking caret) needs nothing more. A still screen
+        returns False, or True only when its own clock moved something.
+        """
+        return True
+
     def on_activate(self) -> None:
         """Called when a pop makes this state the top one again."""
 
@@ -148,6 +160,7 @@ class StateStack:
         self._pending: list[_PendingChange] = []
         self._factories: dict[StateId, _Registration] = {}
         self._building_id: StateId | None = None
+        self._drawn: tuple[weakref.ref[State], ...] = ()
 
     # -- registration and requests ------------------------------------------------------------
 
@@ -225,6 +238,19 @@ class StateStack:
                 break
         for state in states[first:]:
             state.draw(renderer)
+        self._drawn = tuple(weakref.ref(state) for state in states)
+
+    def needs_redraw(self) -> bool:
+        """Whether a frame drawn now would differ from the last one drawn (events aside).
+
+        True when the states changed since that draw, else when a drawn state says so
+        (`State.needs_redraw`).
+        """
+        states = tuple(self._states)
+        if tuple(ref() for ref in self._drawn) != states:
+            return True
+        first = max((i for i, state in enumerate(states) if state.opaque), default=0)
+        return any(state.needs_redraw() for state in states[first:])
 
     # -- inspection ---------------------------------------------------------------------------
 

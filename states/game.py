@@ -458,6 +458,10 @@ class GameState(State):
         x = fx + fw - inset_w
         return (round(x), round(fy), max(1, round(inset_w)), max(1, round(inset_h)))
 
+    def needs_redraw(self) -> bool:
+        """Every frame while played; frozen under the pause, never by itself."""
+        return self._stack_top() is self
+
     def widget_roots(self) -> list[Any]:
         """The roots of what the screen shows (for the player's-eye checks)."""
         return [self.hud.root]

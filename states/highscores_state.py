@@ -268,6 +268,10 @@ class HighScoresState(State):
         look.draw_background(renderer, width, height)
         self.screen.draw(renderer)
 
+    def needs_redraw(self) -> bool:
+        """False: nothing on this screen moves by itself (an event redraws it)."""
+        return False
+
     def widget_roots(self) -> list[Any]:
         """The roots of what the screen shows (for the player's-eye checks)."""
         return [self.screen]

@@ -211,11 +211,32 @@ def fill(renderer: Any, rect: tuple[float, float, float, float], color: Color) -
     renderer.fill_rect(rect, color)
 
 
-def draw_background(renderer: Any, width: int, height: int, style: DemoStyle | None = None) -> None:
-    """The theme's vertical gradient (the built-in one: navy at the top to plum at the bottom)."""
+def draw_background(renderer: Any, width: int, height: int,
+                    style: DemoStyle | None = None) -> None:
+    """The theme's vertical gradient (the built-in one: navy at the top to plum at the bottom).
+
+    Its bands are recorded once per renderer, size and colours and replayed each frame:
+    ninety fills a frame were most of an idle menu's Python time.
+    """
     if style is None:
         style = style_of(renderer.theme) if getattr(renderer, "theme", None) is not None \
             else builtin_colors()
+    key = (renderer.cache_key, width, height, style.background_top, style.background_bottom)
+    cached = _gradients.get(renderer)
+    if cached is None or cached[0] != key:
+        renderer.begin_recording()
+        try:
+            _gradient(renderer, width, height, style)
+        finally:
+            cached = (key, renderer.end_recording())
+        _gradients[renderer] = cached
+    renderer.replay(cached[1])
+
+
+_gradients: weakref.WeakKeyDictionary[Any, tuple[Any, Any]] = weakref.WeakKeyDictionary()
+
+
+def _gradient(renderer: Any, width: int, height: int, style: DemoStyle) -> None:
     top, bottom = style.background_top, style.background_bottom
     for band in range(GRADIENT_BANDS):
         t = band / (GRADIENT_BANDS - 1)

@@ -120,6 +120,10 @@ class MenuState(State):
         """Give the renderer its own theme back."""
         self._theme.restore()
 
+    def needs_redraw(self) -> bool:
+        """False: nothing on this screen moves by itself (an event redraws it)."""
+        return False
+
     def widget_roots(self) -> list[Any]:
         """The roots of what the screen shows (for the player's-eye checks)."""
         return [self.screen]

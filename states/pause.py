@@ -122,6 +122,10 @@ class PauseState(State):
         """Give the renderer its own theme back."""
         self._theme.restore()
 
+    def needs_redraw(self) -> bool:
+        """False: the game beneath is frozen and nothing here moves by itself."""
+        return False
+
     def widget_roots(self) -> list[Any]:
         """The roots of what the screen shows (for the player's-eye checks)."""
         return [self.screen]

@@ -226,6 +226,10 @@ class ResultsState(State):
         look.draw_background(renderer, width, height)
         self.screen.draw(renderer)
 
+    def needs_redraw(self) -> bool:
+        """While the name is typed its caret blinks; the buttons screen is still."""
+        return self.entering_name
+
     def widget_roots(self) -> list[Any]:
         """The roots of what the screen shows (for the player's-eye checks)."""
         return [self.screen]

@@ -27,6 +27,7 @@ class TitleState(State):
         super().__init__(stack, context)
         self._blink_time = 0.0
         self.show_prompt = True
+        self._drawn_prompt: bool | None = None
         self.screen = look.screen_column(context)
         self.title = self.screen.pack(look.heading(context, TITLE))
         self._under_title = self.screen.pack(Spacer())
@@ -76,6 +77,11 @@ class TitleState(State):
         width, height = look.screen_size(self.context)
         look.draw_background(renderer, width, height)
         self.screen.draw(renderer)
+        self._drawn_prompt = self.show_prompt
+
+    def needs_redraw(self) -> bool:
+        """Only when the prompt blinked since the last frame drawn (twice a second)."""
+        return self.show_prompt != self._drawn_prompt
 
     def widget_roots(self) -> list[Any]:
         """The roots of what the screen shows (for the player's-eye checks)."""
