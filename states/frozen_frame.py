@@ -32,11 +32,11 @@ class FrozenFrame:
         from guikit.gl import Framebuffer, Texture2D
 
         width, height = size
+        target = GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING)  # before a new one binds
         if self._framebuffer is None or self._framebuffer.size != (width, height):
             self.release()
             self._texture = Texture2D(width, height, "rgba8", filter="nearest")
             self._framebuffer = Framebuffer(self._texture)
-        target = GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING)
         GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, target)
         # The window's own framebuffer is read from the buffer being drawn (the back one;
         # a pbuffer's default read buffer may be another).

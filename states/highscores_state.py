@@ -180,7 +180,7 @@ class HighScoresState(State):
         if self.list_view is not None:
             self._list_box.remove(self.list_view)
         window_width = look.screen_size(self.context)[0]
-        room_width = window_width - 2 * look.edge_margin(height)
+        room_width = max(1, window_width - 2 * look.edge_margin(height))
         text_size = look.scaled_text(TEXT_SIZE, height)
         # The widest row (a sixteen-letter name) must fit the window: smaller text first.
         while True:
