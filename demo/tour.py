@@ -60,7 +60,9 @@ class Tour:
         self.shots: list[Path] = []
         self.collected = 0
         self.auto_scale: float | None = None
-        """The render scale the game's screenshots were taken at (once the round is played)."""
+        """The render scale Auto settled at before the round's screenshots (None: not Auto)."""
+        self.game_shot_scale: float | None = None
+        """The render scale the game's first screenshot was drawn at."""
 
     # -- input ----------------------------------------------------------------------------------
 
@@ -161,6 +163,7 @@ class Tour:
         first_key, first_frames = holds[0]
         self.hold(first_key, first_frames // 2)
         self.shot("game")
+        self.game_shot_scale = game.scene_view.render_scale
         self.hold(first_key, first_frames - first_frames // 2)
         for key, frames in holds[1:]:
             self.hold(key, frames)

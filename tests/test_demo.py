@@ -302,6 +302,8 @@ def test_the_tour_plays_a_real_round_and_saves_its_high_score(app, tmp_path):
     shots = tour.play()
     assert not app.is_running, "the tour ends by quitting through the Exit dialog"
     assert tour.collected >= 1
+    assert tour.auto_scale is not None, "a fresh configuration plays at the Auto scale"
+    assert tour.game_shot_scale == tour.auto_scale, "the game shot waits for Auto to settle"
     assert _tour_stems([p.stem for p in shots]) == TOUR_STEMS
     table = HighScoreTable.load(tmp_path / "config" / "highscores.json")
     assert [(e.name, e.orbs) for e in table.entries] == [(TOUR_NAME, tour.collected)]

@@ -64,14 +64,14 @@ def test_the_readout_measures_the_frames_drawn_not_the_time_spent_in_settings(ap
     tap(app, Key.RETURN)
     assert app.stack.top.state_id == SETTINGS
     app.run(frames=5)
-    time.sleep(2.0)  # the player reads the settings for two seconds
+    time.sleep(3.0)  # the player reads the settings for three seconds
     tap(app, Key.ESCAPE)
     tap(app, Key.ESCAPE)  # back to the game
     assert app.stack.top is game
     app.run(frames=3)
     after = game.scene_view.frame_ms
-    # Counted as one frame, the two seconds would add 0.1 x 2000 ms to the average.
-    assert after < before * 1.5 + 60.0, f"frame time {before:.0f} ms -> {after:.0f} ms"
+    # Counted as one frame, the three seconds would add 0.1 x 3000 ms to the average.
+    assert after - before < 100.0, f"frame time {before:.0f} ms -> {after:.0f} ms"
     assert game.scene_view.hud_lines()[1][0].startswith("frame ")
 
 
@@ -142,3 +142,27 @@ def test_the_baker_s_help_works_without_numba():
     baking = subprocess.run([sys.executable, "-c", blocker.replace("'--help'", "'mesh.obj'")],
                             capture_output=True, text=True, timeout=60, check=False)
     assert baking.returncode == 1 and 'guikit[bake]' in baking.stderr
+
+
+def test_the_debug_inset_is_drawn_under_the_time_panel_not_over_it(tmp_path):
+    app = build_app(headless=True, size=(640, 360), config_dir=tmp_path / "config")
+    with app:
+        _inset_where_the_game_puts_it(app)
+
+
+def _inset_where_the_game_puts_it(app):
+    game = start_game(app)
+    game.scene_view.lights_paused = True
+    game.scene_view.set_render_scale(0.5)  # not Auto: both frames at one scale
+    app.read_frame()
+    off = app.read_frame()
+    game.scene_view.debug_step = 1  # the ambient view, in its corner
+    on = app.read_frame()
+    changed = np.abs(on[..., :3].astype(int) - off[..., :3].astype(int)).max(axis=2) > 24
+    x, y, w, h = game.debug_inset_rect(app.size)
+    inside = np.zeros_like(changed)
+    inside[y - 1: y + h + 1, x - 1: x + w + 1] = True
+    assert changed[inside].mean() > 0.3, "the inset is drawn in its rectangle"
+    assert not changed[~inside].any(), "and nowhere else"
+    _, ty, _, th = (round(v) for v in game.hud.rects[1])
+    assert y >= ty + th, "below the time panel"

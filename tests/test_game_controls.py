@@ -137,11 +137,12 @@ def test_the_view_is_drawn_between_the_last_two_updates(app):
     app.fixed_step_per_frame = False  # follow the clock, as on screen
     app.post(ControllerAxisMoved(ControllerAxis.LEFT_Y, -1.0))
     fractions = []
-    for _ in range(20):
-        app.run(frames=1)
+    for _ in range(12):
+        app.run(frames=3)  # a run's first frame starts its clock: the later ones update
         alpha = app.update_fraction
         drawn = game.view_camera()
         before, now = game.previous_position, game.camera.position
         assert drawn.position == pytest.approx(before + alpha * (now - before), abs=1e-9)
         fractions.append(alpha)
     assert any(0.0 < alpha < 1.0 for alpha in fractions), "frames fall between updates"
+    assert float((game.camera.position - game.previous_position) @ game.camera.forward) > 0
