@@ -361,7 +361,9 @@ class GameState(State):
         # Under the pause the marks would only clutter its menu: they show while playing.
         playing = self._stack_top() is self
         self.hud.crosshair.visible = playing
-        self.hud.aim(self._nearest_orb_direction(camera, size) if playing else None)
+        readout = self._view.readout_rect
+        self.hud.aim(self._nearest_orb_direction(camera, size) if playing else None,
+                     (readout,) if readout is not None else ())
         self.hud.draw(renderer)
         if playing:  # frozen under the pause, the frame time means nothing
             self._view.draw_hud(renderer, origin=self.hud.readout_origin)

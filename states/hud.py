@@ -158,7 +158,10 @@ class GameHud:
         self._colors: look.DemoStyle = look.builtin_colors()
         self._arrow_side = 40
         self.free_area: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
-        """The middle of the view the HUD's panels leave free (the arrow stays in it)."""
+        """The middle of the view the HUD's panels leave free (Debug View's inset goes in it)."""
+        self.arrow_bounds: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+        """Where the arrow may go: the window less its margin (clear of the panels)."""
+        self._panel_gap = 2
 
     @staticmethod
     def _panel(**options: Any) -> Panel:
@@ -216,10 +219,12 @@ class GameHud:
             panel.panel_style = style
         self.pointer.tint = colors.pointer
 
-    def aim(self, direction: tuple[float, float] | None) -> None:
+    def aim(self, direction: tuple[float, float] | None,
+            avoid: tuple[tuple[float, float, float, float], ...] = ()) -> None:
         """Point the arrow toward an orb out of view (dx, dy from the centre, y down), or
-        hide it (None), within the middle of the view the panels leave free."""
-        self.pointer.aim(direction, self.free_area, self._arrow_side)
+        hide it (None): at the window's edge, clear of the panels (and of `avoid`)."""
+        self.pointer.aim(direction, self.arrow_bounds, self._arrow_side,
+                         tuple(self._grown(rect) for rect in (*self.rects, *avoid)))
 
     def _layout(self, screen: tuple[int, int]) -> None:
         width, height = screen
@@ -254,6 +259,10 @@ class GameHud:
         bottom = self.hint_panel.absolute_position[1] - margin
         self.free_area = (float(margin), float(top), float(width - 2 * margin),
                           float(max(0, bottom - top)))
+        gap = max(2, margin // 2)  # the arrow keeps clear of the panels by this much
+        self.arrow_bounds = (float(margin), float(margin), float(width - 2 * margin),
+                             float(height - 2 * margin))
+        self._panel_gap = gap
 
     def _fit_hint(self, room: float, size: int) -> None:
         """The longest hint that fits `room` at `size` px, shrinking (to 8 px) only the last."""
@@ -271,6 +280,11 @@ class GameHud:
         """The HUD's panels (x, y, width, height), for tests and layout checks."""
         return [(*panel.absolute_position, *panel.size)
                 for panel in (self.score_panel, self.time_panel, self.hint_panel)]
+
+    def _grown(self, rect: tuple[float, float, float, float]) -> tuple[float, float, float,
+                                                                         float]:
+        gap = self._panel_gap
+        return rect[0] - gap, rect[1] - gap, rect[2] + 2 * gap, rect[3] + 2 * gap
 
     def draw(self, renderer: Any) -> None:
         """Queue the panels, the time bar and the labels."""

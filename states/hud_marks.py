@@ -5,9 +5,9 @@ image), so they go through the same retained drawing as the rest of the HUD.
 
 The arrow points from the centre of the view toward the nearest orb still to
 collect while that orb is outside the view (behind the camera, or past an edge),
-and sits at the edge of the free middle of the window (between the HUD's top
-panels and its hint line); while the orb is in view the arrow hides, the orb's
-glow shows where it is.
+and sits at the window's edge on that line (drawn further in where a HUD panel
+is there); while the orb is in view the arrow hides, the orb's glow shows where
+it is.
 """
 
 from __future__ import annotations
@@ -125,17 +125,19 @@ class OrbPointer(Component):
         """False: it only shows."""
         return False
 
-    def aim(self, screen_direction: tuple[float, float] | None, free: tuple[float, float,
-                                                                           float, float],
-            side: float) -> None:
-        """Point toward `screen_direction` (dx, dy from the centre, y down) at the edge of `free`.
+    def aim(self, screen_direction: tuple[float, float] | None,
+            bounds: tuple[float, float, float, float], side: float,
+            avoid: tuple[tuple[float, float, float, float], ...] = ()) -> None:
+        """Point toward `screen_direction` (dx, dy from the centre, y down) from the edge.
 
         Args:
             screen_direction: where the orb is from the view's centre, or None to hide.
-            free: the (x, y, width, height) the arrow stays in (the view less the HUD).
+            bounds: the (x, y, width, height) the arrow stays in (the window less a margin).
             side: the arrow's size in pixels.
+            avoid: rectangles the arrow must not cover (the HUD's panels): it is drawn
+                further in along its line until it clears them.
         """
-        fx, fy, fw, fh = free
+        fx, fy, fw, fh = bounds
         if screen_direction is None or fw < side or fh < side:
             self.visible = False
             self.direction = None
@@ -145,12 +147,17 @@ class OrbPointer(Component):
         if length < 1e-9:
             dx, dy, length = 0.0, -1.0, 1.0
         dx, dy = dx / length, dy / length
-        # From the centre of `free` along the direction to its edge (less the arrow's half).
+        # From the centre of `bounds` along the direction to its edge (less half the arrow),
+        # then back toward the centre while it would cover a panel.
         cx, cy = fx + fw / 2, fy + fh / 2
         reach_x = (fw - side) / 2 / abs(dx) if abs(dx) > 1e-9 else math.inf
         reach_y = (fh - side) / 2 / abs(dy) if abs(dy) > 1e-9 else math.inf
         reach = min(reach_x, reach_y)
-        x, y = cx + dx * reach - side / 2, cy + dy * reach - side / 2
+        step = max(1.0, side / 4)
+        while reach > 0 and any(_overlap((cx + dx * reach - side / 2, cy + dy * reach - side / 2,
+                                          side, side), rect) for rect in avoid):
+            reach -= step
+        x, y = cx + dx * max(0.0, reach) - side / 2, cy + dy * max(0.0, reach) - side / 2
         self.direction = math.atan2(dy, dx)
         self.position = (round(x), round(y))
         self.size = (side, side)
@@ -164,6 +171,10 @@ class OrbPointer(Component):
         step = round(self.direction / (2 * math.pi) * ARROW_DIRECTIONS) % ARROW_DIRECTIONS
         x, y = self._position
         renderer.image(arrow_picture(step), (x, y, *self._size), tint=self.tint)
+
+
+def _overlap(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> bool:
+    return a[0] < b[0] + b[2] and b[0] < a[0] + a[2] and a[1] < b[1] + b[3] and b[1] < a[1] + a[3]
 
 
 def screen_direction(view: np.ndarray, proj: np.ndarray, point: Any,

@@ -126,10 +126,14 @@ def test_an_arrow_points_toward_the_nearest_orb_while_it_is_out_of_view(app):
     pointer = game.hud.pointer
     assert pointer.visible
     assert math.cos(pointer.direction) < -0.5, "the arrow points left, toward the orb"
-    fx, fy, fw, fh = game.hud.free_area
+    fx, fy, fw, fh = game.hud.arrow_bounds
     x, y = pointer.absolute_position
-    assert fx - 0.5 <= x and x + pointer.size[0] <= fx + fw + 0.5
-    assert fy - 0.5 <= y and y + pointer.size[1] <= fy + fh + 0.5
+    w, h = pointer.size
+    assert fx - 0.5 <= x and x + w <= fx + fw + 0.5
+    assert fy - 0.5 <= y and y + h <= fy + fh + 0.5
+    assert x < fx + w, "at the window's left edge, where the orb is"
+    for px, py, pw, ph in game.hud.rects:
+        assert not (x < px + pw and px < x + w and y < py + ph and py < y + h), "clear of panels"
 
 
 def test_the_view_is_drawn_between_the_last_two_updates(app):
