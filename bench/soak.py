@@ -305,6 +305,7 @@ class Player:
         self.tap(Key.DOWN)
         self.tap(Key.DOWN)
         self.tap(Key.RETURN)  # Back to menu: the pause asks first
+        self.tap(Key.LEFT)  # from Keep playing, where the question puts the focus
         self.tap(Key.RETURN)  # its first button, Back to menu
         self.expect("menu", "pause to menu")
 

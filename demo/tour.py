@@ -242,6 +242,7 @@ class Tour:
         self.tap(Key.RETURN)
         self.expect(ids.MENU, "Exit in the menu")
         self.shot("menu-quit")
+        self.tap(Key.LEFT)  # the question's focus is on Cancel: over to Quit
         self.tap(Key.RETURN)  # Quit
 
 

@@ -129,7 +129,8 @@ def test_its_buttons_and_axes_reach_the_gui_scaled(child):
     assert ev.ControllerAxisMoved(ev.ControllerAxis.LEFT_X, 1.0, pad) in pressed
     assert ev.ControllerAxisMoved(ev.ControllerAxis.TRIGGER_LEFT, 1.0, pad) in pressed
     # the stick to the right is a D-pad right press, through the overlay's repeat timer
-    assert ev.ControllerButtonPressed(ev.ControllerButton.DPAD_RIGHT, pad) in pressed
+    assert ev.ControllerButtonPressed(ev.ControllerButton.DPAD_RIGHT, pad,
+                                      from_stick=True) in pressed
     assert child["taken_any"]
 
 
@@ -137,13 +138,15 @@ def test_held_buttons_repeat_from_the_overlays_update(child):
     pad = child["added"][0].controller
     assert sorted(child["repeats"], key=lambda e: e.button) == [
         ev.ControllerButtonPressed(ev.ControllerButton.A, pad, repeat=True),
-        ev.ControllerButtonPressed(ev.ControllerButton.DPAD_RIGHT, pad, repeat=True)]
+        ev.ControllerButtonPressed(ev.ControllerButton.DPAD_RIGHT, pad, repeat=True,
+                                   from_stick=True)]
 
 
 def test_releases_and_unplugging(child):
     pad = child["added"][0].controller
     assert ev.ControllerButtonReleased(ev.ControllerButton.A, pad) in child["released"]
-    assert ev.ControllerButtonReleased(ev.ControllerButton.DPAD_RIGHT, pad) in child["released"]
+    assert ev.ControllerButtonReleased(ev.ControllerButton.DPAD_RIGHT, pad,
+                                       from_stick=True) in child["released"]
     assert child["removed"][-1] == ev.ControllerRemoved(pad)
     assert child["closed"] == ()
 

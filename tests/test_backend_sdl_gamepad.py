@@ -178,7 +178,7 @@ def test_an_application_turns_the_virtual_stick_into_dpad_presses(app):
         pad.move("left_y", 0.0)
         application.run(frames=1)
     assert presses(context.events) == [(UP, False), (UP, True)]
-    assert ev.ControllerButtonReleased(UP, pad.instance_id) in context.events
+    assert ev.ControllerButtonReleased(UP, pad.instance_id, from_stick=True) in context.events
 
 
 @pytest.mark.parametrize("through_sdl", [False, True])
@@ -260,7 +260,7 @@ def test_the_pysdl2_overlay_opens_controllers_and_repeats_their_buttons(gl_conte
             overlay_takes(overlay)
             assert root.events[-2:] == [
                 ev.ControllerAxisMoved(ev.ControllerAxis.LEFT_Y, 1.0, pad.instance_id),
-                ev.ControllerButtonPressed(DOWN, pad.instance_id)]
+                ev.ControllerButtonPressed(DOWN, pad.instance_id, from_stick=True)]
         overlay_takes(overlay)
         assert root.events[-1] == ev.ControllerRemoved(pad.instance_id)
         assert overlay.controllers.ids == ()

@@ -199,14 +199,16 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.DOWN)
     tap(app, Key.RETURN)
     assert ids(app) == [GAME, PAUSE] and pause_state.dialog_open
-    tap(app, Key.RETURN)  # the dialog's first button: Back to menu
+    tap(app, Key.LEFT)  # from Keep playing, where the focus starts, to Back to menu
+    tap(app, Key.RETURN)
     assert ids(app) == [MENU]
     assert game_state._view._gl is None  # on_destroy released the scene's GL objects
     for _ in range(3):
         tap(app, Key.DOWN)
     tap(app, Key.RETURN)
     assert ids(app) == [MENU] and app.stack.top.dialog_open, "Exit asks first"
-    tap(app, Key.RETURN, frames=5)  # Quit
+    tap(app, Key.LEFT)  # from Cancel, where the focus starts, to Quit
+    tap(app, Key.RETURN, frames=5)
     assert app.stack.is_empty
     assert not app.is_running
     assert sorted(p.name for p in tmp_path.glob("*.png")) == [

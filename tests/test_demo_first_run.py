@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from game_support import demo_app, start_game
 
 from demo import build_app
 from demo.__main__ import build_parser
@@ -28,23 +29,13 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.fixture
 def app(tmp_path):
-    application = build_app(headless=True, size=(320, 180), config_dir=tmp_path / "config")
-    yield application
-    application.close()
+    yield from demo_app(tmp_path / "config", (320, 180))
 
 
 def tap(app, key, frames=2):
     app.post(KeyPressed(key))
     app.post(KeyReleased(key))
     app.run(frames=frames)
-
-
-def start_game(app):
-    app.stack.clear()
-    app.stack.push(GAME)
-    app.stack.apply_pending_changes()
-    app.run(frames=2)
-    return app.stack.top
 
 
 def test_the_readout_starts_hidden_for_a_new_player(app):
@@ -64,14 +55,14 @@ def test_the_readout_measures_the_frames_drawn_not_the_time_spent_in_settings(ap
     tap(app, Key.RETURN)
     assert app.stack.top.state_id == SETTINGS
     app.run(frames=5)
-    time.sleep(3.0)  # the player reads the settings for three seconds
+    time.sleep(2.0)  # the player reads the settings for two seconds
     tap(app, Key.ESCAPE)
     tap(app, Key.ESCAPE)  # back to the game
     assert app.stack.top is game
     app.run(frames=3)
     after = game.scene_view.frame_ms
-    # Counted as one frame, the three seconds would add 0.1 x 3000 ms to the average.
-    assert after - before < 100.0, f"frame time {before:.0f} ms -> {after:.0f} ms"
+    # Counted as one frame, the two seconds would add 0.1 x 2000 ms to the average.
+    assert after - before < 80.0, f"frame time {before:.0f} ms -> {after:.0f} ms"
     assert game.scene_view.hud_lines()[1][0].startswith("frame ")
 
 

@@ -11,8 +11,9 @@ from __future__ import annotations
 import random
 
 import pytest
+from game_support import demo_app
 
-from demo import build_app, screens
+from demo import screens
 from guikit.events import Key, KeyPressed, KeyReleased, Resized
 
 SIZES = [(1, 1), (3, 2), (2, 900), (1600, 1), (17, 9), (320, 180), (5000, 40), (640, 360)]
@@ -20,10 +21,7 @@ SIZES = [(1, 1), (3, 2), (2, 900), (1600, 1), (17, 9), (320, 180), (5000, 40), (
 
 @pytest.fixture(scope="module")
 def app(tmp_path_factory):
-    application = build_app(headless=True, size=(640, 360),
-                            config_dir=tmp_path_factory.mktemp("config"))
-    yield application
-    application.close()
+    yield from demo_app(tmp_path_factory.mktemp("config"))
 
 
 def tap(app, key):

@@ -14,8 +14,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from game_support import demo_app
 
-from demo import build_app, screens
+from demo import screens
 from demo.__main__ import main
 from guikit.imageio import load_image
 from guikit.screencheck import ProbeRenderer
@@ -28,10 +29,7 @@ THEMES = ROOT / "guikit" / "data" / "themes"
 
 @pytest.fixture(scope="module")
 def app(tmp_path_factory):
-    application = build_app(headless=True, size=(640, 360),
-                            config_dir=tmp_path_factory.mktemp("config"))
-    yield application
-    application.close()
+    yield from demo_app(tmp_path_factory.mktemp("config"))
 
 
 def test_both_bundled_themes_carry_every_demo_colour():

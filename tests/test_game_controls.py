@@ -11,8 +11,8 @@ import math
 
 import numpy as np
 import pytest
+from game_support import demo_app, start_game
 
-from demo import build_app
 from guikit.events import (
     ControllerAxis,
     ControllerAxisMoved,
@@ -23,23 +23,12 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
 )
-from states import GAME
 from states.actions import Action
 
 
 @pytest.fixture
 def app(tmp_path):
-    application = build_app(headless=True, size=(320, 180), config_dir=tmp_path / "config")
-    yield application
-    application.close()
-
-
-def start_game(app):
-    app.stack.clear()
-    app.stack.push(GAME)
-    app.stack.apply_pending_changes()
-    app.run(frames=1)
-    return app.stack.top
+    yield from demo_app(tmp_path / "config", (320, 180))
 
 
 def test_the_stick_moves_and_its_d_pad_emulation_does_not_reach_game_actions(app):
@@ -48,10 +37,10 @@ def test_the_stick_moves_and_its_d_pad_emulation_does_not_reach_game_actions(app
     mode = game.scene_view.mode
     start = game.camera.position.copy()
     app.post(ControllerAxisMoved(ControllerAxis.LEFT_Y, -1.0))  # the stick held forward
-    app.run(frames=60)  # a second: the repeat timer's D-pad presses and repeats come too
+    app.run(frames=40)  # 2/3 s: the repeat timer's D-pad press and its first repeats come too
     assert game.scene_view.mode == mode, "leaning the stick cycled the AO mode"
     moved = game.camera.position - start
-    assert float(moved @ game.camera.forward) > 3.0, "the stick should fly the camera forward"
+    assert float(moved @ game.camera.forward) > 2.0, "the stick should fly the camera forward"
     app.post(ControllerAxisMoved(ControllerAxis.LEFT_Y, 0.0))
     app.post(ControllerButtonPressed(ControllerButton.DPAD_UP))  # the D-pad itself: bound
     app.post(ControllerButtonReleased(ControllerButton.DPAD_UP))

@@ -85,7 +85,9 @@ def test_guikit_never_imports_the_demo():
 # --------------------------------------------------------------------- extras
 def test_python_m_guikit_bake_without_numba_names_the_extra_in_one_line():
     code = BLOCK_NUMBA + "import runpy\nrunpy.run_module('guikit.bake', run_name='__main__')\n"
-    result = _python(code, "--help")
+    helped = _python(code, "--help")
+    assert helped.returncode == 0 and 'pip install "guikit[bake]"' in helped.stdout
+    result = _python(code, "mesh.obj")
     assert result.returncode == 1
     assert result.stderr.strip().splitlines() == [
         'guikit.bake (the AO baker) needs numba, which is not installed: '

@@ -226,6 +226,7 @@ def test_game_scene_bakes_in_the_background_and_then_shows_the_bake(gl_context, 
 
     monkeypatch.setenv("GUIKIT_BAKE_CACHE", str(tmp_path / "bake"))
     game = GameScene(scene=floor_scene(wall()), profile=False)
+    game.readout_visible = True  # the readout says "baking..." (it starts hidden)
     game.set_mode("baked")
     game.draw(*SIZE, corner_camera())
     if game.baking:  # a frame drawn while the bake runs uses no AO and says so
