@@ -1,7 +1,9 @@
-"""Screenshots of the Settings screen (every tab) and the Pause screen's question.
+"""Screenshots of the Settings screen (every tab) and the Pause screen's question, for the docs.
 
-At 1280x720 and 320x180, offscreen, with the focus on each page's first widget:
+At 1280x720 and 320x180, offscreen, with the focus where each screen puts it:
     PYTHONPATH=. python -m demo.settings_shots docs/images
+
+(`python -m demo --shots DIR` saves and checks every screen at every size instead.)
 """
 
 from __future__ import annotations
@@ -11,42 +13,44 @@ import tempfile
 from pathlib import Path
 
 SIZES = ((1280, 720), (320, 180))
+SHOTS = (("settings-controls", "demo-settings-controls"),
+         ("settings-graphics", "demo-settings-graphics"),
+         ("settings-audio", "demo-settings-audio"),
+         ("pause-question", "demo-pause-confirm"))
+"""(screen of demo.screens, file name stem) pairs."""
 
 
 def take(out_dir: Path) -> list[Path]:
     """Save demo-settings-<tab>-<W>x<H>.png and demo-pause-confirm-<W>x<H>.png."""
-    from guikit.events import Key
-    from guikit.testing import Driver
+    from guikit.imageio import save_png
 
-    from . import build_app
+    from . import build_app, screens
 
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
-    for width, height in SIZES:
-        with tempfile.TemporaryDirectory() as config:
-            app = build_app(headless=True, size=(width, height), config_dir=config)
-            with Driver(app) as driver:
-                driver.tap(Key.RETURN)  # title -> menu
-                driver.tap(Key.DOWN)
-                driver.tap(Key.RETURN)  # Settings
-                settings = app.stack.top
-                for index, title in enumerate(settings.tabs.titles):
-                    settings.tabs.selected_index = index
-                    if index:
-                        next(iter(settings.page.controls.values())).grab_focus()
-                    driver.step(2)
-                    paths.append(driver.screenshot(
-                        out_dir / f"demo-settings-{title.lower()}-{width}x{height}.png"))
-                driver.tap(Key.ESCAPE)
-                driver.tap(Key.UP)
-                driver.tap(Key.RETURN)  # Play
-                driver.tap(Key.ESCAPE)  # pause
-                driver.tap(Key.END)  # Back to menu
-                driver.tap(Key.RETURN)  # the question
-                driver.step(2)
-                paths.append(driver.screenshot(
-                    out_dir / f"demo-pause-confirm-{width}x{height}.png"))
+    with tempfile.TemporaryDirectory() as config:
+        app = build_app(headless=True, size=screens.largest(SIZES), config_dir=config)
+        with app:
+            for width, height in SIZES:
+                screens.resize(app, (width, height))
+                for screen, stem in SHOTS:
+                    screens.show(app, screen)
+                    _as_played(app)
+                    image = screens.frame(app)
+                    image[:, :, 3] = 255
+                    paths.append(save_png(out_dir / f"{stem}-{width}x{height}.png", image))
     return paths
+
+
+def _as_played(app) -> None:
+    """The game under the pause as a player has it (the checks' screen shows it at its
+    fullest: readout, debug inset and a "+250")."""
+    game = app.stack.states[0]
+    view = getattr(game, "scene_view", None)
+    if view is not None:
+        view.debug_step = 0
+        view.readout_visible = False
+        game.hud.flash("")
 
 
 if __name__ == "__main__":
