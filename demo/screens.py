@@ -59,7 +59,7 @@ def _tap(app: Application, key: Key) -> None:
 
 
 def _start(app: Application, *ids: str) -> Any:
-    stack = app.stack
+    stack: Any = app.stack
     stack.clear()
     stack.apply_pending_changes()
     for state_id in ids:
@@ -131,9 +131,10 @@ def _screens() -> dict[str, Callable[[Application], Any]]:
     def pause(app: Application) -> Any:
         game = _game(app, debug=True)  # the HUD at its fullest: readout on, a "+250" flash
         game.hud.flash("+250")
-        app.stack.push(ids.PAUSE)
-        app.stack.apply_pending_changes()
-        return app.stack.top
+        stack: Any = app.stack
+        stack.push(ids.PAUSE)
+        stack.apply_pending_changes()
+        return stack.top
 
     return {
         "title": title,
@@ -204,8 +205,9 @@ def probe(app: Application, size: tuple[int, int]) -> tuple[list[str], Any]:
     """
     from guikit.screencheck import ProbeRenderer, find_problems
 
-    before = tuple(app.context.window_size)
-    _resized(app, tuple(size))
+    width, height = app.context.window_size
+    before = (int(width), int(height))
+    _resized(app, (int(size[0]), int(size[1])))
     try:
         renderer = ProbeRenderer(size, theme=app.renderer.theme)
         renderer.begin_frame(*size)
@@ -351,7 +353,7 @@ def look_at(app: Application, name: str, size: tuple[int, int], theme: str = "de
     from guikit.screencheck import default_margin, edge_problems, legibility_problems, veils
 
     set_theme(app, theme)
-    result = Look(name, tuple(size), theme)
+    result = Look(name, (int(size[0]), int(size[1])), theme)
     if pixels or shots is not None:
         resize(app, size)
         show(app, name)

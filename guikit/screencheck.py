@@ -91,7 +91,13 @@ def inside(inner: Rect, outer: Rect, tolerance: float = TOLERANCE) -> bool:
             and inner[1] + inner[3] <= outer[1] + outer[3] + tolerance)
 
 
-def _fmt(rect: Rect) -> str:
+def _rect(rect: Sequence[float]) -> Rect:
+    return float(rect[0]), float(rect[1]), float(rect[2]), float(rect[3])
+
+
+def _fmt(rect: Rect | None) -> str:
+    if rect is None:
+        return "(none)"
     return "(" + ", ".join(f"{v:.0f}" for v in rect) + ")"
 
 
@@ -175,10 +181,10 @@ class ProbeRenderer(Renderer):
         return self._clips[-1] if self._clips else None
 
     def _draw_fill(self, rect: Rect, color: Color) -> None:
-        self.drawn.append(Drawn("fill", tuple(rect), self._clip, self.layer, color=color))
+        self.drawn.append(Drawn("fill", _rect(rect), self._clip, self.layer, color=color))
 
     def _draw_image(self, image: Image, rect: Rect, source: Rect | None, tint: Color) -> None:
-        self.drawn.append(Drawn("image", tuple(rect), self._clip, self.layer))
+        self.drawn.append(Drawn("image", _rect(rect), self._clip, self.layer))
 
     def _draw_text(self, text: str, position: tuple[float, float], font: Font, size: int,
                    color: Color) -> None:
@@ -188,10 +194,10 @@ class ProbeRenderer(Renderer):
 
     def _push_clip(self, rect: Rect) -> None:
         current = self._clip
-        rect = tuple(rect)
+        clip = _rect(rect)
         if current is not None:
-            rect = intersect(current, rect) or (rect[0], rect[1], 0.0, 0.0)
-        self._clips.append(rect)
+            clip = intersect(current, clip) or (clip[0], clip[1], 0.0, 0.0)
+        self._clips.append(clip)
 
     def _pop_clip(self) -> None:
         if self._clips:
@@ -497,11 +503,15 @@ def _text_overlaps(drawn: Sequence[Drawn], window: Rect) -> list[str]:
     size = (int(window[2]), int(window[3]))
     covered = veils(drawn, size)
     start = covered[-1] + 1 if covered else 0
-    texts = [item for item in drawn[start:] if item.kind == "text" and item.text.strip()
-             and item.color is not None and item.color[3] >= 0.5]
-    texts = [(item, intersect(item.rect, item.clip) if item.clip else item.rect)
-             for item in texts]
-    texts = [(item, rect) for item, rect in texts if rect is not None]
+    seen: list[tuple[Drawn, Rect]] = []
+    for item in drawn[start:]:
+        if item.kind != "text" or not item.text.strip() or item.color is None \
+                or item.color[3] < 0.5:
+            continue
+        rect = intersect(item.rect, item.clip) if item.clip else item.rect
+        if rect is not None:
+            seen.append((item, rect))
+    texts = seen
     problems = []
     for index, (a, ra) in enumerate(texts):
         for b, rb in texts[index + 1:]:
@@ -629,7 +639,7 @@ def legibility_problems(frame: np.ndarray, drawn: Sequence[Drawn], *,
             problems.append(f"{item.layer}: text {item.text!r} {_fmt(item.rect)} is not seen in "
                             f"its colour {shown} (covered, or drawn in another)")
             continue
-        ratio = contrast_ratio(colour, background)
+        ratio = contrast_ratio(colour.tolist(), background.tolist())
         if ratio < min_contrast:
             problems.append(f"{item.layer}: text {item.text!r} {_fmt(item.rect)} in {shown} has "
                             f"a contrast of {ratio:.1f} against "
