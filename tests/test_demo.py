@@ -199,14 +199,16 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.DOWN)
     tap(app, Key.RETURN)
     assert ids(app) == [GAME, PAUSE] and pause_state.dialog_open
-    tap(app, Key.RETURN)  # the dialog's first button: Back to menu
+    tap(app, Key.LEFT)  # from Keep playing, where the focus starts, to Back to menu
+    tap(app, Key.RETURN)
     assert ids(app) == [MENU]
     assert game_state._view._gl is None  # on_destroy released the scene's GL objects
     for _ in range(3):
         tap(app, Key.DOWN)
     tap(app, Key.RETURN)
     assert ids(app) == [MENU] and app.stack.top.dialog_open, "Exit asks first"
-    tap(app, Key.RETURN, frames=5)  # Quit
+    tap(app, Key.LEFT)  # from Cancel, where the focus starts, to Quit
+    tap(app, Key.RETURN, frames=5)
     assert app.stack.is_empty
     assert not app.is_running
     assert sorted(p.name for p in tmp_path.glob("*.png")) == [
@@ -302,6 +304,8 @@ def test_the_tour_plays_a_real_round_and_saves_its_high_score(app, tmp_path):
     shots = tour.play()
     assert not app.is_running, "the tour ends by quitting through the Exit dialog"
     assert tour.collected >= 1
+    assert tour.auto_scale is not None, "a fresh configuration plays at the Auto scale"
+    assert tour.game_shot_scale == tour.auto_scale, "the game shot waits for Auto to settle"
     assert _tour_stems([p.stem for p in shots]) == TOUR_STEMS
     table = HighScoreTable.load(tmp_path / "config" / "highscores.json")
     assert [(e.name, e.orbs) for e in table.entries] == [(TOUR_NAME, tour.collected)]
