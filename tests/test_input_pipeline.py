@@ -34,9 +34,10 @@ def test_the_pipeline_guards_first_then_repeats():
     # A stick pushed past 1 is clamped to 1, and then presses the D-pad.
     out = pipeline.feed(ev.ControllerAxisMoved(ev.ControllerAxis.LEFT_Y, 7.0))
     assert out[0] == ev.ControllerAxisMoved(ev.ControllerAxis.LEFT_Y, 1.0)
-    assert ev.ControllerButtonPressed(ev.ControllerButton.DPAD_DOWN) in out
+    presses = [e for e in out if isinstance(e, ev.ControllerButtonPressed)]
+    assert [e.button for e in presses] == [ev.ControllerButton.DPAD_DOWN]
     repeats = pipeline.update(pipeline.repeat.delay + 0.01)
-    assert repeats == [ev.ControllerButtonPressed(ev.ControllerButton.DPAD_DOWN, repeat=True)]
+    assert [(e.button, e.repeat) for e in repeats] == [(ev.ControllerButton.DPAD_DOWN, True)]
     assert pipeline.feed_all([ev.Quit(), ev.MouseMoved(float("inf"), 0)]) == [ev.Quit()]
 
 

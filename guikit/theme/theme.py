@@ -138,6 +138,7 @@ class Theme:
                text_limits: tuple[int, int], unscaled: Theme | None) -> Theme:
         context = ThemeContext(file, folder, default_font(), 18)
         head = _section(context, tables, "theme")
+        _app_sections(head)  # checked here; `check()` reads it again
         name = head.string("name", Path(file).stem)
         background = head.color("background", _DEFAULT_BACKGROUND)
         palette = {role: head.color(role, ROLES[role]) for role in ROLES if role != "background"}
@@ -165,7 +166,8 @@ class Theme:
 
         guikit's own widget modules are imported first (so their sections are known);
         import your own widgets before calling it. Every section must be read by a
-        registered style, and read without error.
+        registered style, and read without error, or be one of `[theme] app_sections`
+        (an application's own, which its style checks when it reads them).
 
         Raises:
             ThemeError: for a section no style reads (naming the known ones), or a bad
@@ -173,12 +175,14 @@ class Theme:
         """
         _import_guikit_widgets()
         sections = registered_sections()
+        context = ThemeContext(self.source, self.folder, self.font, self.text_size)
+        app_sections = _app_sections(_section(context, self.tables, "theme"))
         for name, value in self.tables.items():
-            if name not in sections and name not in _THEME_SECTIONS:
+            if name not in sections and name not in _THEME_SECTIONS and name not in app_sections:
                 known = ", ".join(sorted([*_THEME_SECTIONS, *sections]))
                 raise ThemeError(self.source, name, value, f"unknown section (known: {known}; "
                                  "a widget's style adds its section when its module is "
-                                 "imported)")
+                                 "imported; an application's own go in [theme] app_sections)")
         for section, kind in sections.items():
             self.style(kind, section)
         return self
@@ -351,6 +355,22 @@ def _import_guikit_widgets() -> None:
     widgets = importlib.import_module("guikit.gui")
     for module in sorted(set(widgets.EXPORTS.values())):
         importlib.import_module(module)
+
+
+def _app_sections(head: Section) -> frozenset[str]:
+    """[theme] app_sections: sections an application reads with a style of its own.
+
+    A program that never registers that style (guikit alone, another game) loads the
+    theme all the same; the application's style checks its section when it reads it.
+    """
+    found = head.lookup("app_sections")
+    if found is None:
+        return frozenset()
+    where, value = found
+    if not isinstance(value, list) or not all(isinstance(v, str) and v.isidentifier()
+                                              for v in value):
+        raise ThemeError(head.context.file, where, value, "must be a list of section names")
+    return frozenset(value)
 
 
 def _section(context: ThemeContext, tables: Mapping[str, Any], name: str) -> Section:
