@@ -439,11 +439,12 @@ def _related(a: Box, b: Box) -> bool:
 def _overlaps_within(layer: Layer) -> list[str]:
     problems = []
     boxes = [box for box in layer.boxes if box.shown is not None]
+    rect_of = {id(box): box.shown for box in layer.boxes if box.shown is not None}
     for index, a in enumerate(boxes):
         for b in boxes[index + 1:]:
             if _related(a, b):
                 continue
-            area = overlap_area(a.shown, b.shown)  # type: ignore[arg-type]
+            area = overlap_area(rect_of[id(a)], rect_of[id(b)])
             if area > 1.0:
                 what = "interactive widgets" if a.interactive and b.interactive else "widgets"
                 problems.append(f"{layer.name}: {what} {a.name} {_fmt(a.shown)} and {b.name} "

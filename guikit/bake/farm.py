@@ -196,7 +196,10 @@ def _run_on(client: Any, tree: Octree, jobs: list[_Job], progress: Progress | No
         results[index[future.key]] = future.result()
         if progress is not None:
             progress(done, len(jobs))
-    return results  # type: ignore[return-value]
+    finished = [result for result in results if result is not None]
+    if len(finished) != len(jobs):  # as_completed yields every future, or raises
+        raise RuntimeError(f"{len(jobs) - len(finished)} bake tasks gave no result")
+    return finished
 
 
 def bake_scene(

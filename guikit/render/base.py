@@ -327,8 +327,8 @@ class Renderer(ABC):
             rows = []
             for i in changed:
                 part = parts[i]
-                if part is not None and len(part):
-                    previous.commands[offsets[i]:offsets[i + 1]] = part.commands  # type: ignore
+                if isinstance(part, CommandList) and len(part):
+                    previous.commands[offsets[i]:offsets[i + 1]] = part.commands
                     rows.append((offsets[i], offsets[i + 1]))
             if rows:
                 previous.note_patch(rows)
@@ -336,8 +336,8 @@ class Renderer(ABC):
         commands: list[tuple[Any, ...]] = []
         offsets = [0]
         for part in parts:
-            if part is not None:
-                commands.extend(part.commands)  # type: ignore[attr-defined]
+            if isinstance(part, CommandList):  # what this renderer records
+                commands.extend(part.commands)
             offsets.append(len(commands))
         return CommandList(commands, offsets)
 

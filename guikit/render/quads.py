@@ -19,6 +19,7 @@ container of 1,000 buttons composes in well under a millisecond.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -148,7 +149,8 @@ class QuadTarget:
     __slots__ = ("chunks", "clips")
 
     def __init__(self) -> None:
-        self.chunks: list[np.ndarray] = []
+        # Arrays; the GL renderer's frame target also keeps (list, version, dx, dy) replays.
+        self.chunks: list[Any] = []
         self.clips: list[Rect] = []
 
     def add(self, quads: np.ndarray) -> None:

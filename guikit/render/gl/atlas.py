@@ -25,7 +25,7 @@ import logging
 import weakref
 from collections.abc import Hashable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 from OpenGL import GL
@@ -46,6 +46,13 @@ PAGE_SIZE = 2048
 OWN_PAGE_BASE = 1 << 16
 
 
+
+class _ShelfSpace(Protocol):
+    """A shelf of an atlas page, as giving space back needs it: its row and open end."""
+
+    x: int
+    y: int
+
 class ReclaimingAtlas(Atlas):
     """A shelf-packed atlas whose regions can be released and their space reused.
 
@@ -54,11 +61,11 @@ class ReclaimingAtlas(Atlas):
     its rows back, and empty pages at the end are dropped (`drop_empty_pages`).
     """
 
-    def __init__(self, **options: object) -> None:
+    def __init__(self, **options: Any) -> None:
         self._free: dict[tuple[int, int], list[list[int]]] = {}
         self._live: dict[int, int] = {}  # page -> regions packed on it
         self._where: dict[Hashable, AtlasRegion] = {}
-        super().__init__(**options)  # type: ignore[arg-type]
+        super().__init__(**options)
 
     def add(self, key: Hashable, pixels: np.ndarray) -> AtlasRegion:
         """Pack an image (once per key) and return its region (see `Atlas.add`)."""
@@ -100,9 +107,9 @@ class ReclaimingAtlas(Atlas):
             dropped.append(index)
         return dropped
 
-    def _give_back(self, index: int, page: AtlasPage, shelf: object, start: int, stop: int
+    def _give_back(self, index: int, page: AtlasPage, shelf: _ShelfSpace, start: int, stop: int
                    ) -> None:
-        spans = self._free.setdefault((index, shelf.y), [])  # type: ignore[attr-defined]
+        spans = self._free.setdefault((index, shelf.y), [])
         spans.append([start, stop])
         spans.sort()
         merged: list[list[int]] = []
@@ -112,9 +119,9 @@ class ReclaimingAtlas(Atlas):
             else:
                 merged.append(span)
         # Free space at the shelf's open end is the open end again.
-        if merged and merged[-1][1] >= shelf.x:  # type: ignore[attr-defined]
-            shelf.x = merged.pop()[0]  # type: ignore[attr-defined]
-        self._free[(index, shelf.y)] = merged  # type: ignore[attr-defined]
+        if merged and merged[-1][1] >= shelf.x:
+            shelf.x = merged.pop()[0]
+        self._free[(index, shelf.y)] = merged
         # Empty shelves at the top of the page give their rows back.
         while page.shelves and page.shelves[-1].x == 0:
             top = page.shelves.pop()
@@ -196,10 +203,11 @@ class AtlasTextures:
         self._reclaim()
         uploads = 0
         for index, page in enumerate(self.atlas.pages):
-            if page.dirty is None:
+            dirty = page.take_dirty()
+            if dirty is None:
                 continue
             entry = self._textures.get(index)
-            x0, y0, x1, y1 = page.take_dirty()  # type: ignore[misc]
+            x0, y0, x1, y1 = dirty
             if entry is None or entry[1] != page.generation:
                 if entry is None:
                     texture = Texture2D(page.width, page.height, "rgba8", filter="linear")
@@ -283,12 +291,12 @@ class AtlasTextures:
         for key in gone:
             digest = self._digests.pop(key, None)
             picture = self._pictures.get(digest) if digest is not None else None
-            if picture is None:
+            if picture is None or digest is None:
                 continue
             picture.users -= 1
             if picture.users > 0:
                 continue
-            del self._pictures[digest]  # type: ignore[arg-type]
+            del self._pictures[digest]
             page = picture.region.page
             if page >= OWN_PAGE_BASE:
                 self._pending.pop(page, None)

@@ -172,6 +172,22 @@ class FlushSlot:
         self._area = 0.0
 
     @property
+    def quads(self) -> np.ndarray:
+        """`data` once the slot is built (every draw runs after `show` built it)."""
+        data = self.data
+        if data is None:
+            raise RuntimeError("this flush slot has no quads yet: show() builds them")
+        return data
+
+    @property
+    def own_layer(self) -> Layer:
+        """`layer` once `ensure_layer` made it (the layered path runs after it)."""
+        layer = self.layer
+        if layer is None:
+            raise RuntimeError("this flush slot has no layer yet: ensure_layer() makes it")
+        return layer
+
+    @property
     def opaque(self) -> bool:
         """Whether the quads start with a backdrop that covers the viewport."""
         return bool(self.bands)
@@ -281,14 +297,14 @@ class FlushSlot:
         span of rows when they are many: each upload is a call)."""
         stale = self.stale_rows
         if not self.buffer_holds_data:
-            self.buffer.upload(self.data)  # type: ignore[arg-type]
+            self.buffer.upload(self.quads)
             self.buffer_holds_data = True
         elif len(stale) > 2:
-            self.buffer.upload_rows(self.data, min(a for a, _ in stale),  # type: ignore
+            self.buffer.upload_rows(self.quads, min(a for a, _ in stale),
                                     max(b for _, b in stale))
         else:
             for start, stop in stale:
-                self.buffer.upload_rows(self.data, start, stop)  # type: ignore[arg-type]
+                self.buffer.upload_rows(self.quads, start, stop)
         self.stale_rows = []
 
     def keep_cover(self, damage: list[Rect]) -> None:
@@ -301,7 +317,7 @@ class FlushSlot:
     def cover(self) -> list[Rect]:
         """The tiles the non-backdrop quads cover: what a composite has to touch."""
         if self._cover is None:
-            self._cover = cover_rects(self.data[self.content:], self.size)  # type: ignore
+            self._cover = cover_rects(self.quads[self.content:], self.size)
         return self._cover
 
     def composite_estimate(self, copy: bool) -> float:
@@ -344,8 +360,8 @@ class FlushDrawer:
         """Draw `slot.data` (which replaced `old` when `changed`) onto framebuffer `host`."""
         renderer = self.renderer
         stats = renderer.stats
-        data = slot.data
-        stats.quads += len(data)  # type: ignore[arg-type]
+        data = slot.quads
+        stats.quads += len(data)
         if keep_host and slot.opaque and slot.shown_on == host and old is not None:
             self._draw_kept(slot, old if changed else None, host)
         else:
@@ -399,7 +415,7 @@ class FlushDrawer:
         slot.upload()
         if slot.bands:
             stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, renderer.size)
-        content = slot.data[slot.content:]  # type: ignore[index]
+        content = slot.quads[slot.content:]
         if len(content):
             renderer.painter.paint(slot.buffer, content, slot.content, stats)
 
@@ -418,8 +434,8 @@ class FlushDrawer:
                 self._repaint_all(slot)
             elif rects:
                 slot.keep_cover(rects)
-                drawn = self._paint_rects(slot, slot.layer.framebuffer.id,  # type: ignore
-                                          rects, clear=True)
+                drawn = self._paint_rects(slot, slot.own_layer.framebuffer.id, rects,
+                                          clear=True)
                 slot.chooser.measured_repaint(repaint_cost(rects, drawn, slot.direct))
         self._composite(slot, host, copy)
 
@@ -441,7 +457,7 @@ class FlushDrawer:
     def _repaint_all(self, slot: FlushSlot) -> None:
         renderer = self.renderer
         calls = renderer.calls
-        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, slot.layer.framebuffer.id)  # type: ignore
+        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, slot.own_layer.framebuffer.id)
         if slot.bands:
             # The backdrop as clears, not a window-sized quad through the UI shader (on
             # llvmpipe that quad alone costs tens of milliseconds).
@@ -449,7 +465,7 @@ class FlushDrawer:
         else:
             calls.glClearColor(0.0, 0.0, 0.0, 0.0)
             calls.glClear(GL.GL_COLOR_BUFFER_BIT)
-        content = slot.data[slot.content:]  # type: ignore[index]
+        content = slot.quads[slot.content:]
         if len(content):
             slot.upload()
             renderer.painter.paint(slot.buffer, content, slot.content, renderer.stats)
@@ -466,15 +482,15 @@ class FlushDrawer:
         rectangle's worth of shading (a third of a small repaint on llvmpipe)."""
         renderer = self.renderer
         calls = renderer.calls
-        data = slot.data
+        data = slot.quads
         height = renderer.size[1]
-        colour = (0.0, 0.0, 0.0, 0.0)
+        colour: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
         bands = slot.bands
         if len(bands) == 1 and bands[0][0] == 0 and bands[0][1] == height:
-            data = data[slot.content:]  # type: ignore[index]
+            data = data[slot.content:]
             colour = bands[0][2]
             clear = True
-        patches = [quads_touching(data, rect) for rect in rects]  # type: ignore[arg-type]
+        patches = [quads_touching(data, rect) for rect in rects]
         joined = np.concatenate(patches) if patches else np.zeros((0, QUAD_FLOATS), np.float32)
         slot.patch_buffer.upload(joined)
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
@@ -509,10 +525,10 @@ class FlushDrawer:
             stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
         if rects:
             if copy:
-                renderer.compositor.copy(slot.layer, host, rects, size,  # type: ignore
+                renderer.compositor.copy(slot.own_layer, host, rects, size,
                                          renderer.preserve_state)
             else:
-                renderer.compositor.blend(slot.layer, host, rects, size,  # type: ignore
+                renderer.compositor.blend(slot.own_layer, host, rects, size,
                                           renderer.painter.program.id)
                 renderer.painter.forget_texture()
             stats.draw_calls += len(rects)

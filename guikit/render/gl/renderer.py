@@ -32,7 +32,7 @@ all (the snapshot is about 40 GL calls, several times a small flush's own work).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, Literal
+from typing import TYPE_CHECKING, Literal, cast
 
 import numpy as np
 from OpenGL import GL
@@ -75,7 +75,7 @@ class _FrameTarget(QuadTarget):
         if self.clips:
             self.add(offset_quads(drawing.quads, dx, dy))
         elif len(drawing):
-            self.chunks.append((drawing, drawing.version, dx, dy))  # type: ignore[arg-type]
+            self.chunks.append((drawing, drawing.version, dx, dy))
 
 
 class GLRenderer(Renderer):
@@ -264,21 +264,21 @@ class GLRenderer(Renderer):
         old = slot.data if slot.size == self._size else None
         data = slot.build(items, self._size)
         changed = data is not None
-        if changed:
+        if data is not None:
             self._stats.vertex_rebuilds += 1
-            slot.show(data, self._size, self.atlas_textures.white_uv)  # type: ignore[arg-type]
+            slot.show(data, self._size, self.atlas_textures.white_uv)
         slot.chooser.observe(changed)
         self._stats.flushes += 1
-        if not len(slot.data):  # type: ignore[arg-type]
+        if not len(slot.quads):
             slot.shown_on = -1
             return
         if (keep_host and not changed and slot.opaque and not self._atlas_dirty()
                 and slot.shown_on == self._host_framebuffer()):
             # Nothing to draw: not even the GL state needs saving.
-            self._stats.quads += len(slot.data)  # type: ignore[arg-type]
+            self._stats.quads += len(slot.quads)
             self._stats.kept_flushes += 1
             return
-        if slot.content == len(slot.data) and not self._atlas_dirty():  # type: ignore
+        if slot.content == len(slot.quads) and not self._atlas_dirty():
             self._clear_backdrop(slot)
             return
         self._draw(slot, old, changed, keep_host)
@@ -286,7 +286,7 @@ class GLRenderer(Renderer):
     def _clear_backdrop(self, slot: FlushSlot) -> None:
         """A flush that is a backdrop and nothing else: clears straight onto the host."""
         stats = self._stats
-        stats.quads += len(slot.data)  # type: ignore[arg-type]
+        stats.quads += len(slot.quads)
         stats.direct_flushes += 1
         stats.cleared_pixels += self.compositor.clear_only(slot.bands, self._size,
                                                            self.preserve_state)
@@ -355,7 +355,9 @@ class GLRenderer(Renderer):
         changed: Sequence[int] | None = None,
     ) -> QuadList:
         """Join QuadLists, updating `previous` in place when the changed parts kept their size."""
-        return compose_quads(parts, previous, changed)  # type: ignore[arg-type]
+        # This renderer records QuadLists only (begin_recording / end_recording).
+        return compose_quads(cast("Sequence[QuadList | None]", parts),
+                             cast("QuadList | None", previous), changed)
 
     # -- primitives -----------------------------------------------------------------------
 
