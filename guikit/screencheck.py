@@ -242,6 +242,7 @@ class Box:
 
     @property
     def name(self) -> str:
+        """The widget's class and its text, as a problem report names it."""
         text = getattr(self.widget, "text", None)
         kind = type(self.widget).__name__
         return f"{kind} {text!r}" if isinstance(text, str) and text else kind

@@ -32,6 +32,7 @@ from guikit.extras import MissingExtraError, missing_extra
 # `python -m guikit.bake` can say what to install), and each name below raises
 # MissingExtraError with that one line when it is used.
 NUMBA_MISSING = missing_extra("numba", "guikit.bake (the AO baker)")
+"""None when numba is installed; else the one line that says which extra to install."""
 if NUMBA_MISSING is None:
     from guikit.bake.ao import ORIGIN_OFFSET, BakeWarning, bake_vertex_ao
     from guikit.bake.cache import (

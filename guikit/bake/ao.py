@@ -16,6 +16,7 @@ from guikit.bake.sampling import WEIGHTINGS, Weighting, hemisphere_directions
 # Rays start this far above the triangle (along its unit normal), so the
 # triangle cannot occlude itself; the design's value.
 ORIGIN_OFFSET = 0.001
+"""How far above its triangle, along the unit normal, a ray starts (scene units)."""
 # Triangles per batch of rays: bounds the memory of a bake (32 rays x 16384
 # triangles = 512k rays, about 12 MB) and sets how often progress is told.
 BATCH_TRIANGLES = 16384

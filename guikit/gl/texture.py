@@ -40,6 +40,7 @@ FORMATS: dict[str, TextureFormat] = {
         GL.GL_DEPTH_COMPONENT32F, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT, 1, np.float32
     ),
 }
+"""The texture formats by name: GL internal format, pixel format and type, components, dtype."""
 
 _FILTERS = {"linear": GL.GL_LINEAR, "nearest": GL.GL_NEAREST}
 _WRAPS = {"clamp": GL.GL_CLAMP_TO_EDGE, "repeat": GL.GL_REPEAT, "border": GL.GL_CLAMP_TO_BORDER}

@@ -6,7 +6,9 @@ Color = tuple[float, float, float, float]
 """Straight-alpha RGBA, each channel in [0, 1]."""
 
 WHITE: Color = (1.0, 1.0, 1.0, 1.0)
+"""Opaque white, as RGBA floats in 0..1."""
 BLACK: Color = (0.0, 0.0, 0.0, 1.0)
+"""Opaque black, as RGBA floats in 0..1."""
 
 _FORMS = "a colour is '#rrggbb', '#rrggbbaa', '#rgb' or [r, g, b, a]"
 
