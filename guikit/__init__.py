@@ -16,7 +16,8 @@ from typing import Any
 
 from guikit.gui import EXPORTS as _WIDGET_EXPORTS
 
-__version__ = "0.1.0"
+__version__ = "0.2.0.dev0"
+"""guikit's version: the one place it is written (the build reads it from here)."""
 
 _LAZY_EXPORTS = {
     **_WIDGET_EXPORTS,

@@ -12,17 +12,22 @@ carried over, so guikit is imported from the wheel.
 from __future__ import annotations
 
 import ast
+import email
+import email.message
 import os
+import re
 import shutil
 import subprocess
 import sys
 import sysconfig
 import tarfile
 import textwrap
+import tomllib
 import zipfile
 from pathlib import Path
 
 import pytest
+from packaging.specifiers import SpecifierSet
 
 ROOT = Path(__file__).resolve().parents[1]
 DEMO_FOLDERS = ("demo", "states")
@@ -160,27 +165,18 @@ def _copy_checkout(target: Path) -> Path:
     return target
 
 
-def _build_python(tmp: Path) -> Path:
-    """An interpreter with setuptools >= 77 (the build backend): this one, or a new venv's."""
-    import setuptools
+def _build(source: Path, out: Path) -> tuple[Path, Path]:
+    """`python -m build` of a checkout: its sdist, then the wheel built from that sdist.
 
-    if int(setuptools.__version__.split(".")[0]) >= 77:
-        return Path(sys.executable)
-    venv = tmp / "build-venv"
-    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True,
-                   timeout=120)
-    python = venv / "bin" / "python"
-    subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install", "--quiet",
-                    "setuptools>=77"], check=True, timeout=300)
-    return python
-
-
-def _hook(python: Path, source: Path, hook: str, out: Path) -> Path:
-    code = f"from setuptools import build_meta; print(build_meta.{hook}({str(out)!r}))"
-    result = subprocess.run([str(python), "-c", code], capture_output=True, text=True,
-                            timeout=300, cwd=source)
-    assert result.returncode == 0, result.stderr[-3000:]
-    return out / result.stdout.strip().splitlines()[-1]
+    Without build isolation: the test extra installs the build backend, so nothing is
+    downloaded and the build takes seconds.
+    """
+    result = subprocess.run([sys.executable, "-m", "build", "--no-isolation", "--outdir",
+                             str(out), str(source)], capture_output=True, text=True,
+                            timeout=600, env=_env())
+    assert result.returncode == 0, (result.stdout + result.stderr)[-3000:]
+    (sdist,), (wheel,) = sorted(out.glob("*.tar.gz")), sorted(out.glob("*.whl"))
+    return sdist, wheel
 
 
 def _assets() -> set[str]:
@@ -193,25 +189,86 @@ def _assets() -> set[str]:
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
+    """One build for the whole session: the folder, the sdist, the wheel."""
     tmp = tmp_path_factory.mktemp("packaging")
-    python = _build_python(tmp)
-    source = _copy_checkout(tmp / "checkout")
-    sdist = _hook(python, source, "build_sdist", tmp / "dist")
-    with tarfile.open(sdist) as archive:
-        archive.extractall(tmp / "unpacked", filter="data")
-    unpacked = next((tmp / "unpacked").iterdir())
-    wheel = _hook(python, unpacked, "build_wheel", tmp / "dist")
+    sdist, wheel = _build(_copy_checkout(tmp / "checkout"), tmp / "dist")
     return tmp, sdist, wheel
 
 
-def test_the_sdist_ships_the_package_and_no_tests(built):
+def test_the_sdist_ships_the_package_and_what_its_tests_need(built):
     _, sdist, _ = built
     with tarfile.open(sdist) as archive:
         names = {name.split("/", 1)[1] for name in archive.getnames() if "/" in name}
-    assert not any(name.startswith(("tests/", "bench/", ".ci/")) for name in names)
-    assert {"setup.py", "pyproject.toml", "README.md", "demo/__main__.py",
-            "states/__init__.py"} <= names
+    assert not any(name.startswith((".ci/", "build/")) or "__pycache__" in name for name in names)
+    assert {"setup.py", "pyproject.toml", "README.md", "CHANGELOG.md", "mkdocs.yml",
+            "demo/__main__.py", "states/__init__.py", "tests/conftest.py",
+            "docs/themes.md", "docs/hooks/reference.py"} <= names
     assert {f"guikit/{asset}" for asset in _assets()} <= names
+    examples = {f"examples/{path.name}" for path in (ROOT / "examples").glob("*.py")}
+    assert examples and examples <= names
+
+
+def test_twine_check_passes_on_the_sdist_and_the_wheel(built):
+    _, sdist, wheel = built
+    result = subprocess.run([sys.executable, "-m", "twine", "check", "--strict", str(sdist),
+                             str(wheel)], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert result.stdout.count("PASSED") == 2
+
+
+def _wheel_metadata(wheel: Path) -> email.message.Message:
+    with zipfile.ZipFile(wheel) as archive:
+        name = next(n for n in archive.namelist() if n.endswith(".dist-info/METADATA"))
+        return email.message_from_bytes(archive.read(name))
+
+
+def test_the_version_is_written_once_and_the_build_reads_it(built):
+    import guikit
+
+    _, sdist, wheel = built
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text("utf-8"))["project"]
+    assert "version" not in project and "version" in project["dynamic"]
+    assert _wheel_metadata(wheel)["Version"] == guikit.__version__
+    assert sdist.name == f"guikit-{guikit.__version__}.tar.gz"
+    written = [path for path in ("README.md", "setup.py", "docs/index.md")
+               if guikit.__version__ in (ROOT / path).read_text("utf-8")]
+    assert written == []
+
+
+def test_the_python_classifiers_are_the_pythons_requires_python_allows(built):
+    _, _, wheel = built
+    metadata = _wheel_metadata(wheel)
+    allowed = SpecifierSet(metadata["Requires-Python"])
+    listed = sorted(int(c.rsplit(".", 1)[1]) for c in metadata.get_all("Classifier")
+                    if re.fullmatch(r"Programming Language :: Python :: 3\.\d+", c))
+    assert listed and all(f"3.{minor}" in allowed for minor in listed)
+    assert f"3.{listed[0] - 1}" not in allowed  # the oldest allowed Python is listed
+    assert listed == list(range(listed[0], listed[-1] + 1))  # and none between is skipped
+    assert "Programming Language :: Python :: 3 :: Only" in metadata.get_all("Classifier")
+    urls = dict(url.split(", ", 1) for url in metadata.get_all("Project-URL"))
+    assert {"Homepage", "Documentation", "Source", "Issues", "Changelog"} <= set(urls)
+    assert all(url.startswith("https://") for url in urls.values())
+    assert {"gui", "game", "sdl2", "opengl"} <= set(metadata["Keywords"].split(","))
+
+
+def test_the_sdist_runs_its_own_tests(built):
+    # Unpacked, the sdist is a checkout of its own: some of its tests, run there, import
+    # guikit from there and find the docs and examples they read.
+    tmp, sdist, _ = built
+    unpacked = tmp / "unpacked"
+    with tarfile.open(sdist) as archive:
+        archive.extractall(unpacked, filter="data")
+    (source,) = unpacked.iterdir()
+    env = {key: value for key, value in _env().items() if key != "PYTHONPATH"}
+    result = subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
+         "tests/test_theme_docs.py", "tests/test_docs_site.py", "tests/test_python_m_guikit.py"],
+        capture_output=True, text=True, timeout=300, cwd=source, env=env)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-2000:]
+    assert re.search(r"\b\d+ passed\b", result.stdout) and "failed" not in result.stdout
+    where = subprocess.run([sys.executable, "-c", "import guikit; print(guikit.__file__)"],
+                           capture_output=True, text=True, cwd=source, env=env, check=True)
+    assert Path(where.stdout.strip()).is_relative_to(source)
 
 
 def test_the_wheel_has_only_guikit_names_and_every_asset(built):
@@ -299,3 +356,27 @@ def test_the_installed_scene_loads_its_knot_mesh(installed):
     assert check.returncode == 0, check.stderr
     assert "cannot load the centre mesh" not in check.stderr
     assert int(check.stdout) == 20480  # the knot's triangles, not the stand-in sphere's
+
+
+def test_an_example_runs_from_the_installed_wheel_outside_the_checkout(installed):
+    _, play = installed
+    example = play / "custom_widget.py"
+    shutil.copy(ROOT / "examples" / "custom_widget.py", example)
+    shot = play / "custom_widget.png"
+    result = _run_installed(installed, "python", str(example), "--headless", "--frames", "3",
+                            "--screenshot", str(shot))
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert shot.stat().st_size > 0
+
+
+def test_python_m_guikit_in_the_installed_wheel_reports_version_backends_and_gl(installed):
+    import guikit
+
+    result = _run_installed(installed, "python", "-m", "guikit")
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert lines[0] == f"guikit {guikit.__version__}"
+    for name in ("pysdl2", "pygame-ce", "PyOpenGL", "numba"):
+        assert any(line.split()[:1] == [name] for line in lines), name
+    renderer = next(line for line in lines if line.strip().startswith("renderer"))
+    assert len(renderer.split()) > 1  # llvmpipe here; the GPU's name on a desktop
