@@ -480,6 +480,8 @@ class ListView(Component):
                     raise TypeError(f"make_row returned {row!r}, not a Component")
                 if row.parent is not None:
                     raise ValueError(f"make_row returned {row!r}, which is already packed")
+                if isinstance(row, ListRow):  # a custom row that draws by tone learns it now
+                    row.tone = self._tone(index)
                 return row
             except Exception:
                 if not self._row_error_logged:
