@@ -94,12 +94,17 @@ class Application:
             following the clock, so a run of N frames is N updates on any
             machine. Tests and offscreen tours use it.
         max_updates_per_frame: the catch-up cap described above.
+        accessibility: expose the states' widgets to screen readers through AccessKit
+            (see `guikit.accessibility`). None: when the `accesskit` package can be
+            imported; True: try, and log why when it cannot; False: never.
 
     Attributes:
         clear_color: the RGBA every frame starts from, before the stack draws.
         stack: the state stack being run.
         renderer: the GL renderer the states draw through.
         window: the `guikit.backends.sdl.SDLWindow`.
+        accessibility: the `guikit.accessibility.Accessibility` exposing the window,
+            or None when accessibility is off.
         repeat: repeats held controller buttons and turns the left stick into
             D-pad presses before the stack sees them (set its `delay`,
             `interval`, `dead_zone`); it runs on frame time, one fixed step
@@ -121,6 +126,7 @@ class Application:
         context: Any = None,
         fixed_step_per_frame: bool = False,
         max_updates_per_frame: int = 5,
+        accessibility: bool | None = None,
     ):
         from guikit.backends.sdl import SDLWindow
 
@@ -139,6 +145,7 @@ class Application:
         self._last_frame_start: float | None = None
         self.clear_color = (0.0, 0.0, 0.0, 1.0)
         self._theme_watcher: ThemeWatcher | None = None
+        self.accessibility: Any = None
         # The window comes first: it picks PyOpenGL's platform (EGL when offscreen),
         # which PyOpenGL fixes on its first import.
         self.window = SDLWindow(title, size, headless=headless, vsync=vsync, resizable=resizable)
@@ -153,6 +160,7 @@ class Application:
             self.context.app = self
             self.context.window_size = self.window.drawable_size
             self.stack = stack if stack is not None else self._make_stack()
+            self.accessibility = self._start_accessibility(accessibility)
         except BaseException:
             self.close()
             raise
@@ -161,6 +169,23 @@ class Application:
         from guikit.render.gl import GLRenderer
 
         return GLRenderer()
+
+    def _start_accessibility(self, wanted: bool | None) -> Any:
+        if wanted is False:
+            return None
+        from guikit import accessibility
+
+        if wanted is None and not accessibility.is_available():
+            return None  # the extra is not installed: off, as documented, without a word
+        return accessibility.enable(self._accessible_trees, title=lambda: self.window.title,
+                                    focused=lambda: self.window.has_input_focus,
+                                    window_handle=self.window.native_handle())
+
+    def _accessible_trees(self) -> list[Any]:
+        """The widget trees of the states the stack draws, bottom first."""
+        from guikit.accessibility.source import trees_of_state, visible_states
+
+        return [tree for state in visible_states(self.stack) for tree in trees_of_state(state)]
 
     def _make_stack(self) -> Stack:
         from guikit.states import StateStack
@@ -243,6 +268,9 @@ class Application:
                 return False
         if self._theme_watcher is not None:
             self._theme_watcher.poll()
+        if self.accessibility is not None:
+            # After the events and updates, before the draw clears what changed.
+            self.accessibility.update(self.renderer)
         if self._drawable():
             self._draw()
             self.window.swap()
@@ -266,6 +294,9 @@ class Application:
         return 0.0 if previous is None else start - previous
 
     def _process_events(self, repeats: list[ev.Event] | None = None) -> bool:
+        if self.accessibility is not None:
+            # A screen reader's requests since the last frame, done as the user's would be.
+            self.accessibility.process_requests()
         incoming = self.window.poll_events()
         while self._posted:
             incoming.append(self._posted.popleft())
@@ -332,6 +363,9 @@ class Application:
                 cleanup()
             except Exception:
                 log.exception("error while closing the application")
+        accessibility = getattr(self, "accessibility", None)
+        if accessibility is not None:
+            accessibility.close()
         renderer = getattr(self, "renderer", None)
         if renderer is not None:
             renderer.release()

@@ -246,6 +246,34 @@ class SDLWindow:
         """Change the window title."""
         sdl2.SDL_SetWindowTitle(self._window, title.encode("utf-8"))
 
+    @property
+    def title(self) -> str:
+        """The window title (also the window's name for screen readers)."""
+        raw = sdl2.SDL_GetWindowTitle(self._window) if self._window else b""
+        return raw.decode("utf-8", "replace") if raw else ""
+
+    @property
+    def has_input_focus(self) -> bool:
+        """Whether the window has the keyboard focus (an offscreen window always has)."""
+        if self.headless:
+            return True  # nothing else can have it; screen readers need a focused window
+        flags = sdl2.SDL_GetWindowFlags(self._window) if self._window else 0
+        return bool(flags & sdl2.SDL_WINDOW_INPUT_FOCUS)
+
+    def native_handle(self) -> int | None:
+        """The platform's window (HWND on Windows, NSWindow on macOS), or None elsewhere."""
+        if not self._window:
+            return None
+        info = sdl2.SDL_SysWMinfo()
+        sdl2.SDL_VERSION(info.version)
+        if not sdl2.SDL_GetWindowWMInfo(self._window, ctypes.byref(info)):
+            return None
+        if info.subsystem == sdl2.SDL_SYSWM_WINDOWS:
+            return int(info.info.win.window or 0) or None
+        if info.subsystem == sdl2.SDL_SYSWM_COCOA:
+            return int(info.info.cocoa.window or 0) or None
+        return None
+
     def swap(self) -> None:
         """Show the frame just drawn."""
         sdl2.SDL_GL_SwapWindow(self._window)

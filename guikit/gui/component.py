@@ -27,6 +27,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any, ClassVar
 
+from guikit.accessibility import overrides as _a11y
 from guikit.actions import DEFAULT_ACTIONS, UIActions
 from guikit.gui.properties import Observable, as_size, non_negative_size
 from guikit.gui.weak import weak_ref_callable
@@ -103,6 +104,10 @@ class Component(ABC):
                             "component: one of ANCHORS, or None for its own position.")
     anchor_offset = Observable((0.0, 0.0), convert=as_size, placement=True, redraw=False,
                                doc="(dx, dy) added to the anchored position.")
+    # What screen readers are told instead of what the widget says itself (None: its own).
+    accessible_name = _a11y.accessible_name()
+    accessible_description = _a11y.accessible_description()
+    accessible_role = _a11y.accessible_role()
 
     def __init__(
         self,

@@ -1,0 +1,145 @@
+"""The accessible tree as last sent, and what changed since: incremental updates.
+
+`Mirror` gives every widget (and `Part`) a node id that stays the same while it
+is in the tree, remembers the `Info` and child ids last sent for it, and on each
+pass re-describes only what the renderer's change notification marks changed
+(`source.is_dirty`): a clean subtree is skipped whole, so a pass over an
+unchanged tree looks at its top and nothing else. A container that moved takes
+its whole subtree with it (every child's window position changed).
+
+Node ids: 1 is the window; widgets get 2, 3, ... in the order they are first met,
+and an id is never reused, so a screen reader never mistakes a new widget for a
+gone one.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from guikit.accessibility import source
+from guikit.accessibility.describe import describe
+from guikit.accessibility.info import Info, Part
+
+WINDOW_ID = 1
+
+Change = tuple[int, Info, tuple[int, ...]]
+"""(node id, Info, child node ids): one node to send."""
+
+
+class Mirror:
+    """The last-sent tree of one window (see the module docstring)."""
+
+    def __init__(self) -> None:
+        self._ids: dict[Any, int] = {}
+        self._keys: dict[int, Any] = {}
+        self._sent: dict[Any, tuple[Info, tuple[int, ...]]] = {}
+        self._parent: dict[Any, Any] = {}
+        self._next_id = WINDOW_ID + 1
+        self._window: tuple[Info, tuple[int, ...]] | None = None
+
+    def __len__(self) -> int:
+        """The number of widget and part nodes known (the window not counted)."""
+        return len(self._sent)
+
+    def id_of(self, key: Any) -> int | None:
+        """The node id of a widget or Part in the tree, or None."""
+        return self._ids.get(key)
+
+    def key_of(self, node_id: int) -> Any:
+        """The widget or Part behind a node id, or None (gone, or never known)."""
+        return self._keys.get(node_id)
+
+    def reset(self) -> None:
+        """Forget what was sent (a new screen reader session starts from a full tree).
+        Ids already given stay reserved."""
+        self._ids.clear()
+        self._keys.clear()
+        self._sent.clear()
+        self._parent.clear()
+        self._window = None
+
+    def changes(self, window: Info, tops: list[Any], *, full: bool = False) -> list[Change]:
+        """The nodes to send: those that changed since the last call (all with `full`).
+
+        Args:
+            window: the window's own Info (its children are given by `tops`).
+            tops: the top containers of the trees shown, and the popups over them,
+                bottom first.
+            full: re-describe and send everything (the first tree of a session).
+        """
+        out: list[Change] = []
+        if full:
+            self.reset()
+        child_ids = []
+        for top in tops:
+            node_id = self._visit(top, None, full, out)
+            if node_id is not None:
+                child_ids.append(node_id)
+        entry = (window, tuple(child_ids))
+        if entry != self._window:
+            self._window = entry
+            out.append((WINDOW_ID, window, entry[1]))
+        old_tops = {key for key, parent in self._parent.items() if parent is None}
+        for key in old_tops.difference(tops):
+            self._forget(key)
+        return out
+
+    def _visit(self, key: Any, parent: Any, force: bool, out: list[Change]) -> int | None:
+        sent = self._sent.get(key)
+        if sent is not None and not force and not isinstance(key, Part) \
+                and not source.is_dirty(key):
+            self._parent[key] = parent
+            return self._ids[key]
+        info = describe(key)
+        if info is None:
+            self._forget(key)
+            return None
+        self._parent[key] = parent
+        # Children's window bounds follow a container that moved, and their disabled
+        # state follows one that was disabled or enabled: both change a whole subtree.
+        moved = (force or sent is None or _origin(sent[0]) != _origin(info)
+                 or sent[0].disabled != info.disabled)
+        child_ids = []
+        for child in info.children:
+            child_id = self._visit(child, key, moved, out)
+            if child_id is not None:
+                child_ids.append(child_id)
+        if sent is not None:
+            for old_child in set(self._children_keys(sent[1])).difference(info.children):
+                if self._parent.get(old_child) is key:
+                    self._forget(old_child)
+        node_id = self._ids.get(key)
+        if node_id is None:
+            node_id = self._next_id
+            self._next_id += 1
+            self._ids[key] = node_id
+            self._keys[node_id] = key
+        entry = (info, tuple(child_ids))
+        if entry != sent:
+            self._sent[key] = entry
+            out.append((node_id, info, entry[1]))
+        return node_id
+
+    def _children_keys(self, child_ids: tuple[int, ...]) -> list[Any]:
+        keys = self._keys
+        return [keys[node_id] for node_id in child_ids if node_id in keys]
+
+    def _forget(self, key: Any) -> None:
+        stack = [key]
+        while stack:
+            current = stack.pop()
+            sent = self._sent.pop(current, None)
+            self._parent.pop(current, None)
+            node_id = self._ids.pop(current, None)
+            if node_id is not None:
+                self._keys.pop(node_id, None)
+            if sent is not None:
+                stack.extend(self._children_keys(sent[1]))
+
+
+def _origin(info: Info) -> tuple[float, float] | None:
+    bounds = info.bounds
+    return None if bounds is None else (bounds[0], bounds[1])
+
+
+__all__ = ["WINDOW_ID", "Change", "Mirror"]

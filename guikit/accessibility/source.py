@@ -1,0 +1,109 @@
+"""Where the accessible trees come from: the one seam between accessibility and the core.
+
+Everything this package needs to know about how a widget tree is put together
+(its top, its focus, its popups, whether it changed since it was last drawn, how
+to lay it out for a renderer) is asked here, so a change in the core (a `Root`
+object owning focus and popups, a new change notification) is a change in this
+file alone.
+
+The change notification is the retained renderer's: a widget whose look or
+place changed is `is_dirty` until the next draw, and so is every container
+above it. An accessibility pass runs after the events and updates of a frame
+and before its draw, so it sees exactly what the draw is about to redraw.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from typing import Any
+
+
+def top_of(tree: Any) -> Any:
+    """The top container of a tree given as its Root or as its top container."""
+    content = getattr(tree, "content", None)
+    if content is not None and not getattr(tree, "_is_container", False):
+        return content  # a Root
+    return tree
+
+
+def focused_in(top: Any) -> Any:
+    """The focused widget of a tree (None when nothing is focused)."""
+    return getattr(top, "focused", None)
+
+
+def open_popups(top: Any) -> list[tuple[Any, bool]]:
+    """(content, modal) of each popup open over a tree that takes events, bottom first.
+
+    Reads the layer without making one (a tree asked for its popups would get an
+    empty layer made for it).
+    """
+    root = getattr(top, "root", top)
+    has = getattr(root, "has_popups", None)
+    if has is not None and not callable(has):
+        layer = root.popups if has else None
+    else:
+        layer = getattr(top, "_popup_layer", None)
+    if layer is None:
+        return []
+    return [(popup.content, popup.modal) for popup in layer.popups if not popup.passive]
+
+
+def is_dirty(widget: Any) -> bool:
+    """Whether the widget changed since it was last drawn (the renderer's notification)."""
+    return widget._dirty
+
+
+def prepare(top: Any, renderer: Any | None) -> None:
+    """Lay a tree out as its next draw will (with the renderer's theme and viewport), so
+    the bounds read now are the ones drawn."""
+    root = getattr(top, "root", None)
+    prepare_root = getattr(root, "prepare", None) if root is not top else None
+    if prepare_root is not None and renderer is not None:
+        prepare_root(renderer)
+    elif renderer is not None and hasattr(top, "_prepare_root"):
+        top._prepare_root(renderer)
+    elif hasattr(top, "layout"):
+        top.layout()
+
+
+def trees_of_state(state: Any) -> list[Any]:
+    """The widget trees a state shows: `state.accessible_trees()` when it has one, else
+    the top containers among its attributes that are laid out in a window (a page of
+    Tabs not shown, a Dialog not open, a tooltip layer are not)."""
+    explicit = getattr(state, "accessible_trees", None)
+    if explicit is not None:
+        return [top_of(tree) for tree in explicit()]
+    return list(_laid_out_tops(vars(state).values()))
+
+
+def _laid_out_tops(values: Iterable[Any]) -> Iterator[Any]:
+    seen: set[int] = set()
+    for value in values:
+        if getattr(value, "_is_container", False):
+            top = value
+        elif getattr(value, "content", None) is not None and hasattr(value, "focused"):
+            top = value.content  # a Root
+        else:
+            continue
+        if (top.parent is None and top.visible and id(top) not in seen
+                and top.window_size is not None and not _is_popup_content(top)):
+            seen.add(id(top))
+            yield top
+
+
+def _is_popup_content(top: Any) -> bool:
+    # A Dialog (or any popup content) is shown through its tree's popup layer.
+    return hasattr(top, "is_open") and hasattr(top, "choose")
+
+
+def visible_states(stack: Any) -> list[Any]:
+    """The states a stack draws: from the topmost opaque one up (all when none is)."""
+    states = list(getattr(stack, "states", ()))
+    for index in range(len(states) - 1, -1, -1):
+        if getattr(states[index], "opaque", False):
+            return states[index:]
+    return states
+
+
+__all__ = ["focused_in", "is_dirty", "open_popups", "prepare", "top_of", "trees_of_state",
+           "visible_states"]

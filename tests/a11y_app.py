@@ -1,0 +1,133 @@
+"""A guikit app for the AT-SPI tests, run in its own process (see atspi_support).
+
+``python tests/a11y_app.py widgets`` shows a menu (Play, Options, Quit), a
+"Volume" Slider, a "Subtitles" Checkbox and a Tabs bar in an offscreen
+Application; ``python tests/a11y_app.py demo CONFIG_DIR`` runs the demo game from
+its main menu. Either prints ``ready`` once its first frame is drawn and then one
+line per thing a test wants to know ("clicked Play", "state game"), and reads
+commands from stdin, one a line: ``dialog`` opens a modal Dialog, ``quit`` ends.
+"""
+
+from __future__ import annotations
+
+import os
+import queue
+import sys
+import threading
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+
+TITLE = "a11y test app"
+
+
+def say(text: str) -> None:
+    print(text, flush=True)
+
+
+def read_commands() -> queue.Queue[str]:
+    commands: queue.Queue[str] = queue.Queue()
+
+    def pump() -> None:
+        for line in sys.stdin:
+            commands.put(line.strip())
+        commands.put("quit")
+
+    threading.Thread(target=pump, daemon=True).start()
+    return commands
+
+
+def widgets_app():
+    from guikit import Application, Button, Checkbox, Dialog, HBox, Label, Slider, State, Tabs, VBox
+
+    class Screen(State):
+        opaque = True
+
+        def __init__(self, stack, context) -> None:
+            super().__init__(stack, context)
+            self.root = VBox(anchor="center", spacing=8)
+            self.menu = self.root.pack(VBox(spacing=4))
+            for caption in ("Play", "Options", "Quit"):
+                button = self.menu.pack(Button(caption, on_click=self._clicked(caption)))
+                button.tooltip = f"{caption} the game" if caption == "Play" else ""
+            row = self.root.pack(HBox(spacing=8))
+            row.pack(Label("Volume"))
+            self.slider = row.pack(Slider(0, 10, 4, step=1,
+                                          on_change=lambda v: say(f"volume {v:g}")))
+            self.checkbox = self.root.pack(Checkbox("Subtitles", checked=True,
+                                                    on_change=lambda c: say(f"subtitles {c}")))
+            self.tabs = self.root.pack(Tabs([("Video", Label("Video settings")),
+                                             ("Audio", Label("Audio settings"))],
+                                            on_change=lambda i: say(f"tab {i}")))
+            self.dialog = None
+
+        def _clicked(self, caption: str):
+            return lambda: say(f"clicked {caption}")
+
+        def open_dialog(self) -> None:
+            self.dialog = Dialog("Quit the game?", "Your progress is saved.",
+                                 ("Quit", "Cancel"), on_choice=lambda c: say(f"chose {c}"))
+            self.dialog.open(over=self.root)
+
+        def handle_event(self, event) -> bool:
+            self.root.handle_event(event)
+            return False
+
+        def draw(self, renderer) -> None:
+            self.root.draw(renderer)
+
+    app = Application(TITLE, (800, 600), headless=True, fixed_step_per_frame=True)
+    app.stack.register("screen", Screen)
+    app.stack.push("screen")
+    app.stack.apply_pending_changes()
+    return app
+
+
+def demo_app(config_dir: str):
+    import demo
+
+    app = demo.build_app(headless=True, size=(1280, 720), config_dir=config_dir)
+    app.stack.clear()
+    app.stack.push("menu")
+    app.stack.apply_pending_changes()
+    return app
+
+
+def main() -> int:
+    mode = sys.argv[1]
+    app = widgets_app() if mode == "widgets" else demo_app(sys.argv[2])
+    if app.accessibility is None:
+        say("no accessibility")
+        return 3
+    commands = read_commands()
+    app.run(frames=1)
+    say("ready")
+    last_state = None
+    while app.is_running:
+        try:
+            command = commands.get(timeout=1 / 120)
+        except queue.Empty:
+            command = None
+        if command == "quit":
+            break
+        if command == "dialog":
+            app.stack.top.open_dialog()
+        if command == "stats":
+            a11y = app.accessibility
+            say(f"stats updates={a11y.updates_sent} done={a11y.requests_done} "
+                f"dropped={a11y.requests_dropped + a11y._adapter.dropped}")
+        app.run(frames=1)
+        top = app.stack.top
+        state_id = getattr(top, "state_id", None)
+        if state_id != last_state:
+            last_state = state_id
+            say(f"state {state_id}")
+    app.close()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
