@@ -141,9 +141,19 @@ class PlatformAdapter:
         with self._gate:
             if not self.active:
                 return False
-            events = self._adapter.update_if_active(lambda: update)
-        if events is not None:  # Windows and macOS queue events to raise after the lock
-            events.raise_events()
+            try:
+                events = self._adapter.update_if_active(lambda: update)
+                if events is not None:  # Windows and macOS: events raised after the lock
+                    events.raise_events()
+            except (KeyboardInterrupt, SystemExit):
+                raise
+            except BaseException as error:
+                # AccessKit refused the update (a panic, which may have poisoned its
+                # locks): stop exposing this window rather than the game.
+                self._closed = True
+                self._adapter = None
+                log.error("accessibility is off: AccessKit rejected an update (%s)", error)
+                return False
         return True
 
     def set_window_focused(self, focused: bool) -> None:

@@ -36,6 +36,8 @@ class Mirror:
         self._parent: dict[Any, Any] = {}
         self._next_id = WINDOW_ID + 1
         self._window: tuple[Info, tuple[int, ...]] | None = None
+        # The ids of the last session, given back to the widgets that are still there.
+        self._previous: dict[Any, int] = {}
 
     def __len__(self) -> int:
         """The number of widget and part nodes known (the window not counted)."""
@@ -51,8 +53,10 @@ class Mirror:
 
     def reset(self) -> None:
         """Forget what was sent (a new screen reader session starts from a full tree).
-        Ids already given stay reserved."""
-        self._ids.clear()
+        A widget still there on the next pass keeps its id; the ids of gone ones are
+        never given again."""
+        self._previous = self._ids
+        self._ids = {}
         self._keys.clear()
         self._sent.clear()
         self._parent.clear()
@@ -82,6 +86,7 @@ class Mirror:
         old_tops = {key for key, parent in self._parent.items() if parent is None}
         for key in old_tops.difference(tops):
             self._forget(key)
+        self._previous = {}
         return out
 
     def _visit(self, key: Any, parent: Any, force: bool, out: list[Change]) -> int | None:
@@ -110,8 +115,10 @@ class Mirror:
                     self._forget(old_child)
         node_id = self._ids.get(key)
         if node_id is None:
-            node_id = self._next_id
-            self._next_id += 1
+            node_id = self._previous.pop(key, None)
+            if node_id is None:
+                node_id = self._next_id
+                self._next_id += 1
             self._ids[key] = node_id
             self._keys[node_id] = key
         entry = (info, tuple(child_ids))
