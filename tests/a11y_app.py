@@ -3,7 +3,7 @@
 ``python tests/a11y_app.py widgets`` shows a menu (Play, Options, Quit), a
 "Volume" Slider, a "Subtitles" Checkbox and a Tabs bar in an offscreen
 Application; ``python tests/a11y_app.py demo CONFIG_DIR`` runs the demo game from
-its main menu. Either prints ``ready`` once its first frame is drawn and then one
+its main menu; ``pygame`` runs a pygame game with a guikit SurfaceOverlay. Each prints ``ready`` once its first frame is drawn and then one
 line per thing a test wants to know ("clicked Play", "state game"), and reads
 commands from stdin, one a line: ``dialog`` opens a modal Dialog, ``quit`` ends.
 """
@@ -96,8 +96,49 @@ def demo_app(config_dir: str):
     return app
 
 
+def pygame_overlay(commands: queue.Queue[str]) -> int:
+    """A pygame game with a guikit SurfaceOverlay, exposed through enable_accessibility."""
+    os.environ["SDL_VIDEODRIVER"] = "dummy"
+    import pygame
+
+    from guikit import Button, VBox
+    from guikit.backends.pygame import SurfaceOverlay
+
+    pygame.init()
+    screen = pygame.display.set_mode((640, 480))
+    pygame.display.set_caption("a11y pygame host")
+    menu = VBox(anchor="center")
+    for caption in ("Resume", "Quit to desktop"):
+        menu.pack(Button(caption, on_click=lambda c=caption: say(f"clicked {c}")))
+    overlay = SurfaceOverlay(menu, gamepads=False)
+    if overlay.enable_accessibility() is None:
+        say("no accessibility")
+        return 3
+    clock = pygame.time.Clock()
+    overlay.draw(screen)
+    say("ready")
+    while True:
+        try:
+            command = commands.get_nowait()
+        except queue.Empty:
+            command = None
+        if command == "quit":
+            break
+        for event in pygame.event.get():
+            overlay.handle_event(event)
+        screen.fill((10, 20, 30))
+        overlay.draw(screen)
+        pygame.display.flip()
+        clock.tick(120)
+    overlay.release()
+    pygame.quit()
+    return 0
+
+
 def main() -> int:
     mode = sys.argv[1]
+    if mode == "pygame":
+        return pygame_overlay(read_commands())
     app = widgets_app() if mode == "widgets" else demo_app(sys.argv[2])
     if app.accessibility is None:
         say("no accessibility")

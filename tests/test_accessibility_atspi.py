@@ -256,3 +256,15 @@ def test_the_demo_main_menu_reads_as_a_menu_and_its_buttons_work(demo, reader):
     # (bench/a11y_transcript.py plays Play); the path from click to state is the same.
     assert reader.do_action(tree.find("push button", "High Scores"))
     demo.expect("state highscores", timeout=30)
+
+
+def test_a_pygame_overlay_is_exposed_under_the_host_windows_title(bus, reader):
+    host = AppProcess(bus, "pygame")
+    try:
+        tree = reader.application_named("a11y pygame host")
+        assert [b.name for b in tree.find_all("push button")] == ["Resume", "Quit to desktop"]
+        assert "focused" in tree.find("push button", "Resume").states
+        assert reader.do_action(tree.find("push button", "Quit to desktop"))
+        host.expect("clicked Quit to desktop")
+    finally:
+        host.close()

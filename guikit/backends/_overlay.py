@@ -40,6 +40,8 @@ class Overlay:
     Attributes:
         repeat: repeats held controller buttons and turns the left stick into
             D-pad presses (set its `delay`, `interval` and `dead_zone` to taste).
+        accessibility: the `guikit.accessibility.Accessibility` exposing the GUI to
+            screen readers after `enable_accessibility()`, else None.
 
     Raises:
         TypeError: when `root` lacks those methods.
@@ -53,6 +55,7 @@ class Overlay:
         self.root = root
         self.scale = scale
         self.repeat = RepeatTimer()
+        self.accessibility: Any = None
         # Text fields shown by this overlay use the host library's text input and clipboard.
         self.text_service = text_service.install(self._make_text_service())
 
@@ -62,6 +65,55 @@ class Overlay:
     def release(self) -> None:
         """Stop giving text fields this overlay's text input and clipboard."""
         text_service.uninstall(self.text_service)
+        if self.accessibility is not None:
+            self.accessibility.close()
+            self.accessibility = None
+
+    def enable_accessibility(self, title: str | None = None) -> Any:
+        """Expose the GUI to screen readers through AccessKit (`guikit.accessibility`).
+
+        Call it once, with the host's window open. From then on each `draw` first
+        performs what assistive technology asked for since the last frame, then sends
+        what changed.
+
+        Args:
+            title: the window's accessible name; None: the host window's title.
+
+        Returns:
+            The Accessibility, or None (after one log line) when the `accesskit`
+            package or a D-Bus session (Linux) is missing.
+        """
+        from guikit import accessibility
+
+        if self.accessibility is None:
+            self.accessibility = accessibility.enable(
+                self._accessible_trees,
+                title=(lambda: title) if title is not None else self._window_title,
+                focused=self._window_focused, window_handle=self._window_handle())
+        return self.accessibility
+
+    def _accessible_trees(self) -> list[Any]:
+        from guikit.accessibility.source import trees_of_state, visible_states
+
+        root = self.root
+        if hasattr(root, "states"):  # a StateStack
+            return [tree for state in visible_states(root) for tree in trees_of_state(state)]
+        return [root]
+
+    def _window_title(self) -> str:
+        return "guikit"
+
+    def _window_focused(self) -> bool:
+        return True
+
+    def _window_handle(self) -> Any:
+        return None
+
+    def _accessibility_pass(self, renderer: Renderer) -> None:
+        accessibility = self.accessibility
+        if accessibility is not None:
+            accessibility.process_requests()
+            accessibility.update(renderer)
 
     def _take(self, event: ev.Event | None) -> bool:
         """Give a translated event to the root; True when the GUI took it.
@@ -121,6 +173,7 @@ class GLOverlayBase(Overlay):
 
     def _draw_at(self, size: tuple[int, int]) -> None:
         renderer = self.renderer
+        self._accessibility_pass(renderer)
         with host_gl_state():
             renderer.begin_frame(*size)
             self.root.draw(renderer)

@@ -20,6 +20,7 @@ Both take pygame events straight from ``pygame.event.get()``::
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
@@ -256,6 +257,19 @@ class _PygameInput:
         self._keys_down = set()
         self.controllers = PygameControllers() if gamepads else None
 
+    def _window_title(self) -> str:
+        return pygame.display.get_caption()[0] if pygame.display.get_init() else "guikit"
+
+    def _window_focused(self) -> bool:
+        if not pygame.display.get_init():
+            return False
+        # An offscreen window never gets the focus, and nothing else can have it.
+        return pygame.display.get_driver() in ("dummy", "offscreen") or pygame.key.get_focused()
+
+    def _window_handle(self) -> object:
+        info = pygame.display.get_wm_info() if pygame.display.get_init() else {}
+        return info.get("window") if sys.platform in ("win32", "darwin") else None
+
     def _translate(self, event: pygame.event.Event) -> ev.Event | None:
         return translate(event, scale=self.scale, keys_down=self._keys_down,
                          controllers=self.controllers)
@@ -316,6 +330,7 @@ class SurfaceOverlay(_PygameInput, Overlay):
         """Draw the GUI over `surface` (the display surface, usually), at its size."""
         width, height = surface.get_size()
         renderer = self.renderer
+        self._accessibility_pass(renderer)
         renderer.begin_frame(width, height)
         self.root.draw(renderer)
         renderer.end_frame()

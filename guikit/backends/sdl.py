@@ -473,6 +473,17 @@ class GLOverlay(_overlay.GLOverlayBase):
     def _make_text_service(self) -> SDLTextService:
         return SDLTextService(scale=self.scale)
 
+    def _window_title(self) -> str:
+        window = sdl2.SDL_GL_GetCurrentWindow()
+        raw = sdl2.SDL_GetWindowTitle(window) if window else b""
+        return raw.decode("utf-8", "replace") if raw else "guikit"
+
+    def _window_focused(self) -> bool:
+        window = sdl2.SDL_GL_GetCurrentWindow()
+        if sdl2.SDL_GetCurrentVideoDriver() in (b"offscreen", b"dummy"):
+            return True
+        return bool(window and sdl2.SDL_GetWindowFlags(window) & sdl2.SDL_WINDOW_INPUT_FOCUS)
+
     def handle_event(self, event: sdl2.SDL_Event) -> bool:
         """Hand an SDL event to the GUI; True when the GUI took it (the app may skip it).
 
