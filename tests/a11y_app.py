@@ -1,11 +1,16 @@
 """A guikit app for the AT-SPI tests, run in its own process (see atspi_support).
 
-``python tests/a11y_app.py widgets`` shows a menu (Play, Options, Quit), a
-"Volume" Slider, a "Subtitles" Checkbox and a Tabs bar in an offscreen
-Application; ``python tests/a11y_app.py demo CONFIG_DIR`` runs the demo game from
-its main menu; ``pygame`` runs a pygame game with a guikit SurfaceOverlay. Each prints ``ready`` once its first frame is drawn and then one
-line per thing a test wants to know ("clicked Play", "state game"), and reads
-commands from stdin, one a line: ``dialog`` opens a modal Dialog, ``quit`` ends.
+Modes (the first argument):
+
+- ``widgets``: a menu (Play, Options, Quit), a "Volume" Slider, a "Subtitles"
+  Checkbox and a Tabs bar in an offscreen Application;
+- ``tour CONFIG_DIR``: the demo's own offscreen tour, stopping at each screen;
+- ``pygame``: a pygame game with a guikit SurfaceOverlay.
+
+Each prints ``ready`` once its first frame is drawn, then one line per thing a test
+wants to know ("clicked Play", "screen menu"), and reads commands from stdin, one a
+line: ``dialog`` opens a modal Dialog, ``stats`` prints the request counts, ``next``
+moves the tour on, ``quit`` ends.
 """
 
 from __future__ import annotations
@@ -135,10 +140,43 @@ def pygame_overlay(commands: queue.Queue[str]) -> int:
     return 0
 
 
+def tour(config_dir: str, commands: queue.Queue[str]) -> int:
+    """The demo's own offscreen tour, stopping at each of its screenshots: it says
+    ``screen NAME`` and keeps running frames until the reader says ``next``."""
+    import demo
+    from demo.tour import Tour
+
+    class ReadTour(Tour):
+        def shot(self, name: str) -> Path:
+            self.app.run(frames=2)
+            say(f"screen {name}")
+            while True:
+                try:
+                    command = commands.get(timeout=1 / 120)
+                except queue.Empty:
+                    command = None
+                if command in ("next", "quit"):
+                    break
+                self.app.run(frames=1)
+            self.shots.append(Path(name))
+            return Path(name)
+
+    app = demo.build_app(headless=True, size=(480, 270), config_dir=config_dir)
+    if app.accessibility is None:
+        say("no accessibility")
+        return 3
+    say("ready")
+    ReadTour(app, Path(config_dir) / "shots").play()
+    say("tour done")
+    return 0
+
+
 def main() -> int:
     mode = sys.argv[1]
     if mode == "pygame":
         return pygame_overlay(read_commands())
+    if mode == "tour":
+        return tour(sys.argv[2], read_commands())
     app = widgets_app() if mode == "widgets" else demo_app(sys.argv[2])
     if app.accessibility is None:
         say("no accessibility")

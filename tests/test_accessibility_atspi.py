@@ -238,26 +238,6 @@ def test_a_flood_of_requests_and_a_reader_that_hangs_up_do_not_block_the_game(ap
     assert elapsed < 30
 
 
-@pytest.fixture(scope="module")
-def demo(bus, tmp_path_factory):
-    process = AppProcess(bus, "demo", str(tmp_path_factory.mktemp("demo-config")))
-    yield process
-    process.close()
-
-
-def test_the_demo_main_menu_reads_as_a_menu_and_its_buttons_work(demo, reader):
-    tree = reader.application_named("guikit demo", timeout=30)
-    transcript = tree.transcript()
-    assert [b.name for b in tree.find_all("push button")] == [
-        "Play", "High Scores", "Settings", "Exit"], transcript
-    assert "focused" in tree.find("push button", "Play").states, transcript
-    assert tree.find("label", "Main Menu"), transcript
-    # High Scores, not Play: building the SSAO scene takes seconds on llvmpipe
-    # (bench/a11y_transcript.py plays Play); the path from click to state is the same.
-    assert reader.do_action(tree.find("push button", "High Scores"))
-    demo.expect("state highscores", timeout=30)
-
-
 def test_a_pygame_overlay_is_exposed_under_the_host_windows_title(bus, reader):
     host = AppProcess(bus, "pygame")
     try:
@@ -268,3 +248,59 @@ def test_a_pygame_overlay_is_exposed_under_the_host_windows_title(bus, reader):
         host.expect("clicked Quit to desktop")
     finally:
         host.close()
+
+
+def _focused(tree):
+    return [node for node in tree.walk() if "focused" in node.states
+            and node.role_name not in ("frame", "application")]
+
+
+# What a screen reader must find on each screen of the demo's tour (by the tour's name for
+# the screen): (role, name) pairs that must be there, and whether a widget has the focus.
+DEMO_SCREENS = {
+    "title": ([("label", "Press any key or button to start")], False),
+    "menu": ([("label", "Main Menu"), ("push button", "Play"), ("push button", "Exit")], True),
+    "highscores-empty": ([("label", "High Scores"), ("push button", "Back")], True),
+    "settings-controls": ([("page tab", "Controls"), ("push button", "Reset to defaults")],
+                          True),
+    "settings-graphics": ([("page tab", "Graphics"), ("slider", "Field of view")], True),
+    "settings-audio": ([("page tab", "Audio"), ("slider", "Master volume")], True),
+    "game": ([("progress bar", None)], False),
+    "game-orb-collected": ([("progress bar", None)], False),
+    "pause": ([("label", "Game Paused"), ("push button", "Resume")], True),
+    "pause-confirm": ([("dialog", "Leave this game?")], True),
+    "results-name": ([("entry", None)], True),
+    "results": ([("push button", "Play again")], True),
+    "highscores": ([("list item", None), ("push button", "Back")], True),
+    "menu-quit": ([("dialog", "Quit the game?")], True),
+}
+
+
+def test_every_screen_of_the_demo_reads_right_through_at_spi(bus, reader, tmp_path):
+    """The demo's own offscreen tour, read over AT-SPI at each of its screens."""
+    tour = AppProcess(bus, "tour", str(tmp_path))
+    seen = []
+    try:
+        while True:
+            name = tour.expect("screen ", timeout=120).split(" ", 1)[1]
+            seen.append(name)
+            tree = reader.application_named("guikit demo", timeout=20)
+            transcript = tree.transcript()
+            wanted, focused = DEMO_SCREENS.get(name, ([], True))
+            for role, label in wanted:
+                assert tree.find(role, label), f"{name}:\n{transcript}"
+            if focused:
+                assert len(_focused(tree)) == 1, f"{name}: one focused widget\n{transcript}"
+            if name == "settings-audio":
+                volume = tree.find("slider", "Master volume")
+                assert volume.value[1:] == (0.0, 1.0), transcript
+            if name.endswith("confirm") or name == "menu-quit":
+                dialog = tree.find_all("dialog")[0]
+                assert _focused(tree)[0] in dialog.children, transcript
+            tour.send("next")
+            if name == "menu-quit":
+                break
+        tour.expect("tour done", timeout=30)
+    finally:
+        tour.close()
+    assert set(DEMO_SCREENS) <= set(seen), f"the tour showed {seen}"

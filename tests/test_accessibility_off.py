@@ -52,15 +52,15 @@ def test_without_a_session_bus_accessibility_stays_off_with_one_line(monkeypatch
     reason = a11y.unavailable_reason()
     if sys.platform.startswith("linux"):
         assert reason is not None and "no D-Bus session bus" in reason
-    with caplog.at_level(logging.INFO, logger="guikit.accessibility"):
-        with Application("no bus", (64, 48), headless=True, fixed_step_per_frame=True) as app:
-            assert app.accessibility is None
-            app.run(frames=2)
+    with (caplog.at_level(logging.INFO, logger="guikit.accessibility"),
+          Application("no bus", (64, 48), headless=True, fixed_step_per_frame=True) as app):
+        assert app.accessibility is None
+        app.run(frames=2)
     assert _records(caplog) == [f"accessibility is off: {reason}"]
 
 
 def test_accessibility_false_never_starts_it(caplog):
-    with caplog.at_level(logging.INFO, logger="guikit.accessibility"):
-        with Application("never", (64, 48), headless=True, accessibility=False) as app:
-            assert app.accessibility is None
+    with (caplog.at_level(logging.INFO, logger="guikit.accessibility"),
+          Application("never", (64, 48), headless=True, accessibility=False) as app):
+        assert app.accessibility is None
     assert _records(caplog) == []

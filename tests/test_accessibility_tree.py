@@ -333,3 +333,99 @@ def test_a_flood_of_requests_is_bounded_and_the_drops_are_logged_once(caplog):
     finally:
         adapter.close()
         adapter.close()
+
+
+def test_a_settings_row_names_its_control_by_its_label():
+    root = VBox()
+    row = root.pack(HBox())
+    row.pack(Label("Fullscreen"))
+    box = row.pack(Checkbox("Off", tooltip="Fill the screen"))
+    name_row = root.pack(HBox())
+    name_row.pack(Label("Your name"))
+    field = name_row.pack(TextInput())
+    field.text = "Ada"
+    alone = root.pack(Checkbox("Subtitles"))
+    # A caption names its box (the Label before it names only a control without one).
+    assert (describe(box).name, describe(box).description) == ("Off", "Fill the screen")
+    assert describe(alone).name == "Subtitles"
+    chooser = name_row.pack(Selector(["Low", "High"], tooltip="Shadow detail"))
+    assert describe(chooser).description == "Low. Shadow detail"
+    text = describe(field)
+    assert (text.name, text.value) == ("Your name", "Ada")  # the text is never the name
+
+
+def test_a_custom_list_row_is_named_by_what_it_shows():
+    from guikit import Component
+
+    class Row(Component):
+        def __init__(self, texts):
+            super().__init__(size=(100, 20))
+            self.texts = texts
+
+        @property
+        def is_selectable(self):
+            return False
+
+        def draw(self, renderer):
+            pass
+
+    root = VBox()
+    view = root.pack(ListView(range(3), row_height=20, size=(100, 60),
+                              make_row=lambda i: Row(("#1", "Ada", "", "900"))))
+    root.window_size = (800, 600)
+    root.layout()
+    assert describe(describe(view).children[0]).name == "#1, Ada, 900"
+
+
+def test_a_state_exposes_its_roots_and_those_its_helpers_hold():
+    from types import SimpleNamespace
+
+    from guikit.accessibility.source import trees_of_state
+
+    screen = VBox()
+    screen.window_size = (800, 600)
+    hud = SimpleNamespace(root=VBox())
+    hud.root.window_size = (800, 600)
+    page = VBox()  # a page not shown: never laid out in the window
+    closed = Dialog("Quit?", "Sure?")
+    closed.window_size = (800, 600)
+    state = SimpleNamespace(screen=screen, hud=hud, page=page, dialog=closed, context=None)
+    assert trees_of_state(state) == [screen, hud.root]
+    state.accessible_trees = lambda: [page]
+    assert trees_of_state(state) == [page]
+
+
+def test_a_text_changed_while_drawing_and_a_tooltip_change_still_reach_the_reader():
+    root = VBox()
+    score = root.pack(Label("Score 0"))
+    slider = root.pack(Slider(0, 1, 0.5, tooltip="Loud"))
+    root.window_size = (800, 600)
+    root.layout()
+    mirror = Mirror()
+    mirror.changes(WINDOW, [root], full=True)
+    _clean(root)
+    score.text = "Score 100"  # a HUD's draw sets the text, then the same draw cleans it
+    _clean(root)
+    slider.tooltip = "Quiet"  # a tooltip never redraws
+    changed = [info for _id, info, _children in mirror.changes(WINDOW, [root])]
+    assert any(info.role == "LABEL" and info.value == "Score 100" for info in changed)
+    assert any(info.role == "SLIDER" and info.description == "Quiet" for info in changed)
+    _clean(root)
+    assert mirror.changes(WINDOW, [root]) == []
+
+
+def test_a_gone_screen_sends_no_orphan_node_even_when_it_changed_last():
+    hud = VBox()
+    score = hud.pack(Label("Score 0"))
+    hud.window_size = (800, 600)
+    menu, _buttons = _menu()
+    mirror = Mirror()
+    mirror.changes(WINDOW, [hud], full=True)
+    _clean(hud)
+    score.text = "Score 100"  # the HUD's last frame, then its screen is replaced
+    changed = mirror.changes(WINDOW, [menu])
+    held = {child for _id, _info, children in changed for child in children}
+    # Every node sent hangs from a node sent with it (AccessKit panics on an orphan).
+    assert {node_id for node_id, _info, _children in changed} - {WINDOW_ID} <= held
+    assert all(info.value != "Score 100" for _id, info, _children in changed)
+    assert mirror.id_of(score) is None

@@ -121,7 +121,7 @@ class Accessibility:
         focus = self._focus_widget(tops)
         title = self._title()
         if not full and tops == self._last_tops and title == self._last_title \
-                and not any(source.is_dirty(top) for top in tops) \
+                and not self.mirror.touched and not any(source.is_dirty(top) for top in tops) \
                 and self._focus_id(focus) == self._last_focus:
             return False
         window = Info(role="WINDOW", name=title)

@@ -122,6 +122,24 @@ def label_before(widget: Any) -> str:
     return ""
 
 
+def text_of(widget: Any) -> str:
+    """What a widget shows as text, for a row or cell that has no name of its own: its
+    accessible name, its `text`, its `texts` (columns, joined), or its children's."""
+    name = widget.__dict__.get("_accessible_name")
+    if name:
+        return name
+    text = getattr(widget, "text", None)
+    if isinstance(text, str) and text:
+        return text
+    texts = getattr(widget, "texts", None)
+    if isinstance(texts, tuple | list) and all(isinstance(part, str) for part in texts):
+        return ", ".join(part for part in texts if part)
+    if widget._is_container:
+        return ", ".join(part for part in (text_of(child) for child in widget.children
+                                           if child.visible) if part)
+    return ""
+
+
 def _control(widget: Any, role: str, *, name: str | None = None,
              actions: tuple[str, ...] = ("FOCUS", "CLICK")) -> Info:
     """The Info every focusable widget starts from."""
@@ -182,9 +200,9 @@ def _choice(widget: Any, role: str, actions: tuple[str, ...]) -> Info:
     info = _control(widget, role, actions=actions)
     info.value = str(widget.value)
     # AT-SPI shows no text value without the Text interface (see docs/accessibility.md):
-    # the choice reaches Linux screen readers as the description unless a tooltip is one.
-    if not info.description:
-        info.description = info.value
+    # the choice reaches Linux screen readers at the head of the description.
+    info.description = f"{info.value}. {info.description}" if info.description \
+        else info.value
     info.position_in_set = widget.index + 1
     info.size_of_set = len(widget.options)
     return info
@@ -209,7 +227,9 @@ def _describe_progress(widget: Any) -> Info:
 
 
 def _describe_text_input(widget: Any) -> Info:
-    info = _control(widget, "TEXT_INPUT", actions=("FOCUS", "SET_VALUE"))
+    # Its text is its value, never its name.
+    info = _control(widget, "TEXT_INPUT", name=label_before(widget),
+                    actions=("FOCUS", "SET_VALUE"))
     info.value = widget.text
     info.placeholder = widget.placeholder
     if not info.name:
@@ -319,13 +339,13 @@ def _describe_row(view: Any, index: int) -> Info | None:
         return None
     x, y = view.absolute_position
     top = y + index * view.row_height - view.scroll_offset
-    name = str(items[index])
+    name = ""
     rows = view.children  # the visible rows, top to bottom, from the first visible index
     slot = index - view.first_visible_index
     if 0 <= slot < len(rows):
-        text = getattr(rows[slot], "text", None)
-        if isinstance(text, str) and text:
-            name = text
+        name = text_of(rows[slot])
+    if not name:
+        name = str(items[index])
     disabled = _disabled(view)
     return Info(role="LIST_ITEM", name=name,
                 bounds=(x, top, x + view.size[0], top + view.row_height),

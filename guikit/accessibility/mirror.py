@@ -7,6 +7,13 @@ pass re-describes only what the renderer's change notification marks changed
 unchanged tree looks at its top and nothing else. A container that moved takes
 its whole subtree with it (every child's window position changed).
 
+The dirty flags miss a change made while the tree is drawn (a HUD that sets its
+labels' texts in its `draw`, before drawing them: the same draw cleans the
+flags), and a property that does not redraw (a tooltip). So the widgets' own
+change notifications, their observable properties (`Component.bind`), are
+watched as well: a widget whose text, value or tooltip changed is `touch`-ed and
+described again on the next pass, wherever it is.
+
 Node ids: 1 is the window; widgets get 2, 3, ... in the order they are first met,
 and an id is never reused, so a screen reader never mistakes a new widget for a
 gone one.
@@ -14,6 +21,7 @@ gone one.
 
 from __future__ import annotations
 
+import weakref
 from typing import Any
 
 from guikit.accessibility import source
@@ -38,6 +46,9 @@ class Mirror:
         self._window: tuple[Info, tuple[int, ...]] | None = None
         # The ids of the last session, given back to the widgets that are still there.
         self._previous: dict[Any, int] = {}
+        self.touched: set[Any] = set()
+        self._seen_this_pass: set[Any] = set()
+        self._watched: weakref.WeakSet[Any] = weakref.WeakSet()
 
     def __len__(self) -> int:
         """The number of widget and part nodes known (the window not counted)."""
@@ -50,6 +61,10 @@ class Mirror:
     def key_of(self, node_id: int) -> Any:
         """The widget or Part behind a node id, or None (gone, or never known)."""
         return self._keys.get(node_id)
+
+    def touch(self, key: Any) -> None:
+        """Describe `key` again on the next pass (its text, value or tooltip changed)."""
+        self.touched.add(key)
 
     def reset(self) -> None:
         """Forget what was sent (a new screen reader session starts from a full tree).
@@ -74,27 +89,53 @@ class Mirror:
         out: list[Change] = []
         if full:
             self.reset()
+        touched, self.touched = self.touched, set()
         child_ids = []
         for top in tops:
             node_id = self._visit(top, None, full, out)
             if node_id is not None:
                 child_ids.append(node_id)
+        old_tops = {key for key, parent in self._parent.items() if parent is None}
+        for key in old_tops.difference(tops):
+            self._forget(key)
+        for key in touched:
+            # Changed without a dirty flag reaching the pass: described again in place,
+            # if it is still in the tree (a gone screen's label is not).
+            if key not in self._seen_this_pass and self._in_tree(key):
+                self._visit(key, self._parent.get(key), False, out, touched=True)
+        self._seen_this_pass.clear()
+        self._previous = {}
         entry = (window, tuple(child_ids))
         if entry != self._window:
             self._window = entry
             out.append((WINDOW_ID, window, entry[1]))
-        old_tops = {key for key, parent in self._parent.items() if parent is None}
-        for key in old_tops.difference(tops):
-            self._forget(key)
-        self._previous = {}
-        return out
+        # AccessKit rejects (panics on) a node that no parent holds: send only live ones.
+        keys = self._keys
+        return [change for change in out if change[0] == WINDOW_ID or change[0] in keys]
 
-    def _visit(self, key: Any, parent: Any, force: bool, out: list[Change]) -> int | None:
+    def _in_tree(self, key: Any) -> bool:
+        sent, parents = self._sent, self._parent
+        node = key
+        for _ in range(10_000):
+            if node not in sent:
+                return False
+            parent = parents.get(node)
+            if parent is None:
+                return True
+            node = parent
+        return False
+
+    def _visit(self, key: Any, parent: Any, force: bool, out: list[Change], *,
+               touched: bool = False) -> int | None:
         sent = self._sent.get(key)
-        if sent is not None and not force and not isinstance(key, Part) \
+        if sent is not None and not force and not touched and not isinstance(key, Part) \
                 and not source.is_dirty(key):
             self._parent[key] = parent
             return self._ids[key]
+        self._seen_this_pass.add(key)
+        if sent is None and not isinstance(key, Part) and key not in self._watched:
+            self._watched.add(key)
+            source.watch(key, self.touch)
         info = describe(key)
         if info is None:
             self._forget(key)

@@ -14,6 +14,7 @@ and before its draw, so it sees exactly what the draw is about to redraw.
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Iterable, Iterator
 from typing import Any
 
@@ -53,6 +54,43 @@ def is_dirty(widget: Any) -> bool:
     return widget._dirty
 
 
+WATCHED = ("text", "value", "checked", "index", "options", "tooltip", "title", "placeholder",
+           "minimum", "maximum", "step")
+"""The observable properties whose changes a screen reader hears of even when the flags
+do not say so (see `watch`)."""
+
+_WATCHED_BY_CLASS: dict[type, tuple[str, ...]] = {}
+
+
+def watch(widget: Any, touched: Any) -> None:
+    """Call `touched(widget)` whenever one of the widget's `WATCHED` observable properties
+    changes (through `Component.bind`; the widget holds the callback, which holds the
+    widget only weakly)."""
+    names = _WATCHED_BY_CLASS.get(type(widget))
+    if names is None:
+        from guikit.gui.properties import Observable
+
+        names = tuple(name for name in WATCHED
+                      if isinstance(getattr(type(widget), name, None), Observable))
+        _WATCHED_BY_CLASS[type(widget)] = names
+    if not names:
+        return
+    from guikit.gui.weak import weak_ref_callable
+
+    ref = weakref.ref(widget)
+    touched_ref = weak_ref_callable(touched)  # a bound method (the mirror's): held weakly
+
+    def changed(_value: Any) -> None:
+        target, callback = ref(), touched_ref()
+        if target is not None and callback is not None:
+            callback(target)
+
+    # bind() holds a plain function strongly: the widget keeps `changed` alive, and
+    # `changed` keeps neither the widget nor the mirror alive.
+    for name in names:
+        widget.bind(name, changed)
+
+
 def prepare(top: Any, renderer: Any | None) -> None:
     """Lay a tree out as its next draw will (with the renderer's theme and viewport), so
     the bounds read now are the ones drawn."""
@@ -69,11 +107,20 @@ def prepare(top: Any, renderer: Any | None) -> None:
 def trees_of_state(state: Any) -> list[Any]:
     """The widget trees a state shows: `state.accessible_trees()` when it has one, else
     the top containers among its attributes that are laid out in a window (a page of
-    Tabs not shown, a Dialog not open, a tooltip layer are not)."""
+    Tabs not shown, a Dialog not open are not), and the `root` of an attribute that
+    holds one (a HUD object, a tooltip layer)."""
     explicit = getattr(state, "accessible_trees", None)
     if explicit is not None:
         return [top_of(tree) for tree in explicit()]
-    return list(_laid_out_tops(vars(state).values()))
+    values = []
+    for value in vars(state).values():
+        values.append(value)
+        held = getattr(value, "__dict__", None)
+        if held is not None and not getattr(value, "_is_container", False):
+            root = held.get("root")
+            if root is not None:
+                values.append(root)
+    return list(_laid_out_tops(values))
 
 
 def _laid_out_tops(values: Iterable[Any]) -> Iterator[Any]:
@@ -105,5 +152,5 @@ def visible_states(stack: Any) -> list[Any]:
     return states
 
 
-__all__ = ["focused_in", "is_dirty", "open_popups", "prepare", "top_of", "trees_of_state",
-           "visible_states"]
+__all__ = ["WATCHED", "focused_in", "is_dirty", "open_popups", "prepare", "top_of",
+           "trees_of_state", "visible_states", "watch"]
