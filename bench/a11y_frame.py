@@ -66,7 +66,7 @@ def wait_active(app, seconds: float = 15.0) -> None:
 
 def naive_full_update(a11y, renderer) -> None:
     """The peer: the whole tree rebuilt and sent every frame."""
-    tops = a11y._tops(renderer)
+    tops = a11y._tops(a11y._size())
     window = __import__("guikit.accessibility.info", fromlist=["Info"]).Info(
         role="WINDOW", name=a11y._title())
     changes = a11y.mirror.changes(window, tops, full=True)

@@ -179,6 +179,7 @@ class Application:
             return None  # the extra is not installed: off, as documented, without a word
         return accessibility.enable(self._accessible_trees, title=lambda: self.window.title,
                                     focused=lambda: self.window.has_input_focus,
+                                    size=lambda: self.window.drawable_size,
                                     window_handle=self.window.native_handle())
 
     def _accessible_trees(self) -> list[Any]:

@@ -4,6 +4,7 @@ Modes (the first argument):
 
 - ``widgets``: a menu (Play, Options, Quit), a "Volume" Slider, a "Subtitles"
   Checkbox and a Tabs bar in an offscreen Application;
+- ``demo CONFIG_DIR``: the demo game from its main menu;
 - ``tour CONFIG_DIR``: the demo's own offscreen tour, stopping at each screen;
 - ``pygame``: a pygame game with a guikit SurfaceOverlay.
 

@@ -246,8 +246,9 @@ class AccessibleNode:
         """Every node below with `role_name`."""
         return [node for node in self.walk() if node.role_name == role_name]
 
-    def transcript(self, depth: int = 0) -> str:
-        """An indented listing: role, name, states and value, as a screen reader sees them."""
+    def transcript(self, depth: int = 0, *, extents: bool = False) -> str:
+        """An indented listing: role, name, states and value, as a screen reader sees them
+        (with each object's window-relative extents x, y, width, height: `extents`)."""
         parts = [f"{'  ' * depth}[{self.role_name}] {self.name!r}"]
         if self.description:
             parts.append(f"description={self.description!r}")
@@ -259,8 +260,10 @@ class AccessibleNode:
             shown.append("disabled")
         if shown:
             parts.append("{" + ", ".join(shown) + "}")
+        if extents and self.extents is not None and self.role_name != "application":
+            parts.append("at ({}, {}) {}x{}".format(*self.extents))
         lines = [" ".join(parts)]
-        lines.extend(child.transcript(depth + 1) for child in self.children)
+        lines.extend(child.transcript(depth + 1, extents=extents) for child in self.children)
         return "\n".join(lines)
 
 

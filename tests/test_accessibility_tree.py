@@ -429,3 +429,8 @@ def test_a_gone_screen_sends_no_orphan_node_even_when_it_changed_last():
     assert {node_id for node_id, _info, _children in changed} - {WINDOW_ID} <= held
     assert all(info.value != "Score 100" for _id, info, _children in changed)
     assert mirror.id_of(score) is None
+
+
+def test_an_empty_label_has_no_node():
+    assert describe(Label("")) is None
+    assert describe(Label("Score 0")).value == "Score 0"

@@ -82,7 +82,8 @@ def _session_bus_reachable() -> bool:
 
 
 def enable(trees: TreesSource, *, title: str | Callable[[], str],
-           focused: Callable[[], bool] | None = None, window_handle: Any = None,
+           focused: Callable[[], bool] | None = None,
+           size: Callable[[], tuple[int, int]] | None = None, window_handle: Any = None,
            queue_limit: int | None = None) -> Accessibility | None:
     """Expose the widget trees of one window to assistive technology.
 
@@ -91,6 +92,7 @@ def enable(trees: TreesSource, *, title: str | Callable[[], str],
             now, bottom first. Called once a frame.
         title: the window's accessible name, or a function returning it.
         focused: whether the window has the keyboard focus (None: always).
+        size: the window's drawable size in pixels (None: unknown).
         window_handle: the native window, needed on Windows (HWND) and macOS (NSWindow).
         queue_limit: the most action requests waiting for a frame (None: 256).
 
@@ -115,7 +117,7 @@ def enable(trees: TreesSource, *, title: str | Callable[[], str],
         return None
     name = title if callable(title) else (lambda: str(title))
     return Accessibility(adapter, NodeBuilder(accesskit), trees, title=name,
-                         focused=focused or (lambda: True))
+                         focused=focused or (lambda: True), size=size)
 
 
 __all__ = ["ACTIONS", "ROLES", "Info", "Part", "describe", "enable", "is_available",

@@ -40,15 +40,19 @@ class Accessibility:
         trees: what the window shows (see `TreesSource`).
         title: `title() -> str`, the window's accessible name (its title).
         focused: `focused() -> bool`, whether the window has the keyboard focus.
+        size: `size() -> (width, height)`, the window's drawable size in pixels (None:
+            unknown; the window then has no bounds and trees are laid out as they are).
     """
 
     def __init__(self, adapter: Any, nodes: Any, trees: TreesSource, *,
-                 title: Callable[[], str], focused: Callable[[], bool]) -> None:
+                 title: Callable[[], str], focused: Callable[[], bool],
+                 size: Callable[[], tuple[int, int]] | None = None) -> None:
         self._adapter = adapter
         self._nodes = nodes
         self._trees = trees
         self._title = title
         self._focused = focused
+        self._size = size
         self.mirror = Mirror()
         self._last_tops: list[Any] = []
         self._last_focus: int | None = None
@@ -105,10 +109,13 @@ class Accessibility:
     def update(self, renderer: Any = None) -> bool:
         """Send what changed since the last update; returns whether anything was sent.
 
+        Call it after the frame's events and updates, before its draw. The trees'
+        layout is brought up to date first (anchored in the window), so the bounds
+        sent are the ones drawn.
+
         Args:
-            renderer: the renderer the trees are about to be drawn with (their layout
-                is brought up to date with it first, so the bounds sent are the drawn
-                ones); None lays them out as they are.
+            renderer: the renderer the trees are about to be drawn with (unused today;
+                kept so a future theme-aware layout can use it).
         """
         adapter = self._adapter
         if adapter is None or not adapter.active:
@@ -117,14 +124,16 @@ class Accessibility:
         if full:
             adapter.forget_window_state()
         adapter.set_window_focused(bool(self._focused()))
-        tops = self._tops(renderer)
+        size = self._size() if self._size is not None else None
+        tops = self._tops(size)
         focus = self._focus_widget(tops)
         title = self._title()
         if not full and tops == self._last_tops and title == self._last_title \
                 and not self.mirror.touched and not any(source.is_dirty(top) for top in tops) \
                 and self._focus_id(focus) == self._last_focus:
             return False
-        window = Info(role="WINDOW", name=title)
+        window = Info(role="WINDOW", name=title,
+                      bounds=(0.0, 0.0, float(size[0]), float(size[1])) if size else None)
         changes = self.mirror.changes(window, tops, full=full)
         focus_id = self._focus_id(focus)
         self._last_tops = tops
@@ -138,13 +147,13 @@ class Accessibility:
             self.updates_sent += 1
         return sent
 
-    def _tops(self, renderer: Any) -> list[Any]:
+    def _tops(self, size: tuple[int, int] | None) -> list[Any]:
         tops: list[Any] = []
         for tree in self._trees():
             top = source.top_of(tree)
             if top is None or not top.visible:
                 continue
-            source.prepare(top, renderer)
+            source.prepare(top, size)
             tops.append(top)
             for content, _modal in source.open_popups(top):
                 tops.append(content)

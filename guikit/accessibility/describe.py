@@ -170,7 +170,9 @@ def _describe_container(widget: Any) -> Info:
                 description=_tooltip(widget), children=visible_children(widget))
 
 
-def _describe_label(widget: Any) -> Info:
+def _describe_label(widget: Any) -> Info | None:
+    if not widget.text:
+        return None  # an empty label (a flash not showing) says nothing
     return Info(role="LABEL", value=widget.text, description=_tooltip(widget),
                 bounds=bounds_of(widget))
 

@@ -91,17 +91,15 @@ def watch(widget: Any, touched: Any) -> None:
         widget.bind(name, changed)
 
 
-def prepare(top: Any, renderer: Any | None) -> None:
-    """Lay a tree out as its next draw will (with the renderer's theme and viewport), so
-    the bounds read now are the ones drawn."""
-    root = getattr(top, "root", None)
-    prepare_root = getattr(root, "prepare", None) if root is not top else None
-    if prepare_root is not None and renderer is not None:
-        prepare_root(renderer)
-    elif renderer is not None and hasattr(top, "_prepare_root"):
-        top._prepare_root(renderer)
-    elif hasattr(top, "layout"):
-        top.layout()
+def prepare(top: Any, window_size: tuple[float, float] | None) -> None:
+    """Lay a tree out as its next draw will, so the bounds read now are the ones drawn:
+    anchored in the window (when the tree was given no size of its own) and arranged."""
+    root = getattr(top, "root", top)
+    if window_size is not None and root.window_size is None:
+        root.window_size = window_size
+    layout = getattr(root, "layout", None)
+    if layout is not None:
+        layout()
 
 
 def trees_of_state(state: Any) -> list[Any]:

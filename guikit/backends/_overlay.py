@@ -89,7 +89,8 @@ class Overlay:
             self.accessibility = accessibility.enable(
                 self._accessible_trees,
                 title=(lambda: title) if title is not None else self._window_title,
-                focused=self._window_focused, window_handle=self._window_handle())
+                focused=self._window_focused, size=self._window_size,
+                window_handle=self._window_handle())
         return self.accessibility
 
     def _accessible_trees(self) -> list[Any]:
@@ -105,6 +106,9 @@ class Overlay:
 
     def _window_focused(self) -> bool:
         return True
+
+    def _window_size(self) -> tuple[int, int] | None:
+        return None
 
     def _window_handle(self) -> Any:
         return None

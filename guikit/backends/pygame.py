@@ -266,6 +266,10 @@ class _PygameInput:
         # An offscreen window never gets the focus, and nothing else can have it.
         return pygame.display.get_driver() in ("dummy", "offscreen") or pygame.key.get_focused()
 
+    def _window_size(self) -> tuple[int, int] | None:
+        surface = pygame.display.get_surface() if pygame.display.get_init() else None
+        return None if surface is None else surface.get_size()
+
     def _window_handle(self) -> object:
         info = pygame.display.get_wm_info() if pygame.display.get_init() else {}
         return info.get("window") if sys.platform in ("win32", "darwin") else None

@@ -478,6 +478,14 @@ class GLOverlay(_overlay.GLOverlayBase):
         raw = sdl2.SDL_GetWindowTitle(window) if window else b""
         return raw.decode("utf-8", "replace") if raw else "guikit"
 
+    def _window_size(self) -> tuple[int, int] | None:
+        window = sdl2.SDL_GL_GetCurrentWindow()
+        if not window:
+            return None
+        w, h = ctypes.c_int(), ctypes.c_int()
+        sdl2.SDL_GL_GetDrawableSize(window, ctypes.byref(w), ctypes.byref(h))
+        return w.value, h.value
+
     def _window_focused(self) -> bool:
         window = sdl2.SDL_GL_GetCurrentWindow()
         if sdl2.SDL_GetCurrentVideoDriver() in (b"offscreen", b"dummy"):
