@@ -17,8 +17,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from atspi_support import AccessibilityBus  # noqa: E402
-from test_accessibility_atspi import AppProcess  # noqa: E402
+from atspi_support import AccessibilityBus
+from test_accessibility_atspi import AppProcess
 
 
 def main() -> int:

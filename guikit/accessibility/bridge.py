@@ -120,6 +120,16 @@ class Accessibility:
         adapter = self._adapter
         if adapter is None or not adapter.active:
             return False
+        try:
+            return self._update(adapter)
+        except Exception:
+            # A describer that fails (a custom widget's, say) must not stop the game, nor
+            # fail again every frame: one report, and this window goes quiet.
+            log.exception("accessibility is off: describing the widgets failed")
+            self.close()
+            return False
+
+    def _update(self, adapter: Any) -> bool:
         full = adapter.take_activation()
         if full:
             adapter.forget_window_state()
