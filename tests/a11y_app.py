@@ -195,10 +195,20 @@ def main() -> int:
             break
         if command == "dialog":
             app.stack.top.open_dialog()
+        if command == "break":
+            # A custom describer that fails: the game must go on without accessibility.
+            from guikit.accessibility import register
+            from guikit.gui import Checkbox
+
+            def broken(_widget):  # noqa: ANN001, ANN202
+                raise RuntimeError("a describer that fails")
+
+            register(Checkbox, broken)
+            app.stack.top.checkbox.toggle()
         if command == "stats":
             a11y = app.accessibility
             say(f"stats updates={a11y.updates_sent} done={a11y.requests_done} "
-                f"dropped={a11y.requests_dropped + a11y._adapter.dropped}")
+                f"dropped={a11y.requests_dropped + getattr(a11y._adapter, 'dropped', 0)}")
         app.run(frames=1)
         top = app.stack.top
         state_id = getattr(top, "state_id", None)

@@ -304,3 +304,17 @@ def test_every_screen_of_the_demo_reads_right_through_at_spi(bus, reader, tmp_pa
     finally:
         tour.close()
     assert set(DEMO_SCREENS) <= set(seen), f"the tour showed {seen}"
+
+
+def test_a_describer_that_fails_turns_accessibility_off_and_the_game_goes_on(bus):
+    app = AppProcess(bus, "widgets")
+    try:
+        app.send("break")
+        app.expect("subtitles False")
+        line = app.expect("accessibility is off: describing the widgets failed")
+        assert "accessibility is off" in line
+        app.send("stats")
+        app.expect("stats")  # still running frames
+    finally:
+        app.close()
+    assert app.process.returncode == 0
