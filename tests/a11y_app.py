@@ -200,11 +200,13 @@ def main() -> int:
             from guikit.accessibility import register
             from guikit.gui import Checkbox
 
-            def broken(_widget):  # noqa: ANN001, ANN202
+            def broken(_widget):
                 raise RuntimeError("a describer that fails")
 
             register(Checkbox, broken)
             app.stack.top.checkbox.toggle()
+        if command and command.startswith("announce "):
+            app.accessibility.announce(command.split(" ", 1)[1])
         if command == "stats":
             a11y = app.accessibility
             say(f"stats updates={a11y.updates_sent} done={a11y.requests_done} "

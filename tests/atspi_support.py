@@ -21,6 +21,7 @@ with that message, they never skip (`apt-get install -y dbus at-spi2-core`).
 
 from __future__ import annotations
 
+import collections
 import contextlib
 import os
 import shutil
@@ -32,7 +33,14 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from jeepney import DBusAddress, DBusErrorResponse, Properties, new_method_call
+from jeepney import (
+    DBusAddress,
+    DBusErrorResponse,
+    MatchRule,
+    Properties,
+    message_bus,
+    new_method_call,
+)
 from jeepney.io.blocking import DBusConnection, open_dbus_connection
 
 LAUNCHER = Path("/usr/libexec/at-spi-bus-launcher")
@@ -356,6 +364,21 @@ class AtspiReader:
                 parent.children.append(child)
                 stack.append(child)
         return root
+
+    def listen(self, interface: str, member: str) -> None:
+        """Receive the AT-SPI event signals `interface`.`member` (see `next_event`)."""
+        rule = MatchRule(type="signal", interface=interface, member=member)
+        bus = message_bus
+        reply = self.connection.send_and_get_reply(bus.AddMatch(rule), timeout=5.0)
+        if reply.header.message_type.name == "error":
+            raise DBusErrorResponse(reply)
+        self._events: collections.deque = getattr(self, "_events", collections.deque())
+        self._handles = getattr(self, "_handles", [])
+        self._handles.append(self.connection.filter(rule, queue=self._events))
+
+    def next_event(self, *, timeout: float = 10.0) -> tuple:
+        """The body of the next event signal asked for with `listen`."""
+        return self.connection.recv_until_filtered(self._events, timeout=timeout).body
 
     def do_action(self, node: AccessibleNode, index: int = 0) -> bool:
         """Invoke an object's action (0: its default action, "click")."""

@@ -318,3 +318,14 @@ def test_a_describer_that_fails_turns_accessibility_off_and_the_game_goes_on(bus
     finally:
         app.close()
     assert app.process.returncode == 0
+
+
+def test_an_announcement_is_spoken(app, bus):
+    listener = bus.reader()
+    try:
+        listener.listen("org.a11y.atspi.Event.Object", "Announcement")
+        app.send("announce Ten seconds left")
+        body = listener.next_event(timeout=10)
+        assert "Ten seconds left" in repr(body)
+    finally:
+        listener.close()

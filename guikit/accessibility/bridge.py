@@ -57,6 +57,8 @@ class Accessibility:
         self._last_tops: list[Any] = []
         self._last_focus: int | None = None
         self._last_title: str | None = None
+        self._announcement: tuple[int, Info] | None = None
+        self._announcement_sent = True
         self.updates_sent = 0
         self.requests_done = 0
         self.requests_dropped = 0
@@ -104,6 +106,23 @@ class Accessibility:
                  action, key)
         return False
 
+    # -- announcements --------------------------------------------------------------------
+
+    def announce(self, text: str, *, assertive: bool = False) -> None:
+        """Have screen readers say `text` (a score read on request, "[10 seconds left]").
+
+        Sent with the next `update`; a polite announcement waits for the screen reader
+        to finish what it is saying, an assertive one interrupts it. The text stays in
+        the tree (as a label under the window) until the next announcement.
+        """
+        text = str(text)
+        if not text:
+            return
+        node_id = self.mirror.new_id()
+        self._announcement = (node_id, Info(role="LABEL", value=text,
+                                            live="ASSERTIVE" if assertive else "POLITE"))
+        self._announcement_sent = False
+
     # -- updates --------------------------------------------------------------------------
 
     def update(self, renderer: Any = None) -> bool:
@@ -133,18 +152,22 @@ class Accessibility:
         full = adapter.take_activation()
         if full:
             adapter.forget_window_state()
+            if self._announcement_sent:
+                self._announcement = None  # a reader that just came must not hear old news
         adapter.set_window_focused(bool(self._focused()))
         size = self._size() if self._size is not None else None
         tops = self._tops(size)
         focus = self._focus_widget(tops)
         title = self._title()
         if not full and tops == self._last_tops and title == self._last_title \
-                and not self.mirror.touched and not any(source.is_dirty(top) for top in tops) \
+                and not self.mirror.touched and self._announcement_sent \
+                and not any(source.is_dirty(top) for top in tops) \
                 and self._focus_id(focus) == self._last_focus:
             return False
         window = Info(role="WINDOW", name=title,
                       bounds=(0.0, 0.0, float(size[0]), float(size[1])) if size else None)
-        changes = self.mirror.changes(window, tops, full=full)
+        changes = self.mirror.changes(window, tops, full=full, extra=self._announcement)
+        self._announcement_sent = True
         focus_id = self._focus_id(focus)
         self._last_tops = tops
         self._last_title = title

@@ -62,6 +62,12 @@ class Mirror:
         """The widget or Part behind a node id, or None (gone, or never known)."""
         return self._keys.get(node_id)
 
+    def new_id(self) -> int:
+        """A node id never given before (for a node that is no widget: an announcement)."""
+        node_id = self._next_id
+        self._next_id += 1
+        return node_id
+
     def touch(self, key: Any) -> None:
         """Describe `key` again on the next pass (its text, value or tooltip changed)."""
         self.touched.add(key)
@@ -77,7 +83,8 @@ class Mirror:
         self._parent.clear()
         self._window = None
 
-    def changes(self, window: Info, tops: list[Any], *, full: bool = False) -> list[Change]:
+    def changes(self, window: Info, tops: list[Any], *, full: bool = False,
+                extra: tuple[int, Info] | None = None) -> list[Change]:
         """The nodes to send: those that changed since the last call (all with `full`).
 
         Args:
@@ -85,6 +92,8 @@ class Mirror:
             tops: the top containers of the trees shown, and the popups over them,
                 bottom first.
             full: re-describe and send everything (the first tree of a session).
+            extra: (id, Info) of one more child of the window, that is no widget (the
+                current announcement); sent whenever its id is new or `full`.
         """
         out: list[Change] = []
         if full:
@@ -105,13 +114,20 @@ class Mirror:
                 self._visit(key, self._parent.get(key), False, out, touched=True)
         self._seen_this_pass.clear()
         self._previous = {}
+        if extra is not None:
+            extra_id, extra_info = extra
+            if full or self._window is None or extra_id not in self._window[1]:
+                out.append((extra_id, extra_info, ()))
+            child_ids.append(extra_id)
         entry = (window, tuple(child_ids))
         if entry != self._window:
             self._window = entry
             out.append((WINDOW_ID, window, entry[1]))
         # AccessKit rejects (panics on) a node that no parent holds: send only live ones.
         keys = self._keys
-        return [change for change in out if change[0] == WINDOW_ID or change[0] in keys]
+        extra_id = None if extra is None else extra[0]
+        return [change for change in out
+                if change[0] == WINDOW_ID or change[0] in keys or change[0] == extra_id]
 
     def _in_tree(self, key: Any) -> bool:
         sent, parents = self._sent, self._parent

@@ -21,6 +21,7 @@ class NodeBuilder:
                                       "EXPAND", "COLLAPSE", "SCROLL_INTO_VIEW")}
         toggled = accesskit.Toggled
         self._toggled = {True: toggled.TRUE, False: toggled.FALSE}
+        self._live = {"POLITE": accesskit.Live.POLITE, "ASSERTIVE": accesskit.Live.ASSERTIVE}
 
     def role(self, name: str) -> Any:
         """The accesskit.Role of a role name."""
@@ -71,6 +72,8 @@ class NodeBuilder:
             node.set_read_only()
         if info.clips_children:
             node.set_clips_children()
+        if info.live is not None:
+            node.set_live(self._live[info.live])
         if info.position_in_set is not None:
             node.set_position_in_set(info.position_in_set)
         if info.size_of_set is not None:
