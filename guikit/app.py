@@ -180,6 +180,7 @@ class Application:
         return accessibility.enable(self._accessible_trees, title=lambda: self.window.title,
                                     focused=lambda: self.window.has_input_focus,
                                     size=lambda: self.window.drawable_size,
+                                    pixel_scale=self.window.pixel_scale,
                                     window_handle=self.window.native_handle())
 
     def _accessible_trees(self) -> list[Any]:

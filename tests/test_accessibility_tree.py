@@ -434,3 +434,11 @@ def test_a_gone_screen_sends_no_orphan_node_even_when_it_changed_last():
 def test_an_empty_label_has_no_node():
     assert describe(Label("")) is None
     assert describe(Label("Score 0")).value == "Score 0"
+
+
+def test_a_high_dpi_window_scales_its_bounds_down_to_screen_units():
+    builder = NodeBuilder(accesskit)
+    window = builder.node(Info(role="WINDOW", bounds=(0, 0, 2560, 1440),
+                               pixel_scale=(2.0, 2.0)), ())
+    assert window.transform.coeffs == [0.5, 0.0, 0.0, 0.5, 0.0, 0.0]
+    assert builder.node(Info(role="WINDOW"), ()).transform is None

@@ -83,7 +83,9 @@ def _session_bus_reachable() -> bool:
 
 def enable(trees: TreesSource, *, title: str | Callable[[], str],
            focused: Callable[[], bool] | None = None,
-           size: Callable[[], tuple[int, int]] | None = None, window_handle: Any = None,
+           size: Callable[[], tuple[int, int]] | None = None,
+           pixel_scale: Callable[[], tuple[float, float]] | None = None,
+           window_handle: Any = None,
            queue_limit: int | None = None) -> Accessibility | None:
     """Expose the widget trees of one window to assistive technology.
 
@@ -93,6 +95,8 @@ def enable(trees: TreesSource, *, title: str | Callable[[], str],
         title: the window's accessible name, or a function returning it.
         focused: whether the window has the keyboard focus (None: always).
         size: the window's drawable size in pixels (None: unknown).
+        pixel_scale: drawing pixels per screen unit, (x, y) (None: 1; a high-DPI
+            window's bounds are scaled down to screen units with it).
         window_handle: the native window, needed on Windows (HWND) and macOS (NSWindow).
         queue_limit: the most action requests waiting for a frame (None: 256).
 
@@ -117,7 +121,8 @@ def enable(trees: TreesSource, *, title: str | Callable[[], str],
         return None
     name = title if callable(title) else (lambda: str(title))
     return Accessibility(adapter, NodeBuilder(accesskit), trees, title=name,
-                         focused=focused or (lambda: True), size=size)
+                         focused=focused or (lambda: True), size=size,
+                         pixel_scale=pixel_scale)
 
 
 __all__ = ["ACTIONS", "ROLES", "Info", "Part", "describe", "enable", "is_available",

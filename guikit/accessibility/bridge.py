@@ -42,17 +42,20 @@ class Accessibility:
         focused: `focused() -> bool`, whether the window has the keyboard focus.
         size: `size() -> (width, height)`, the window's drawable size in pixels (None:
             unknown; the window then has no bounds and trees are laid out as they are).
+        pixel_scale: `pixel_scale() -> (x, y)`, drawing pixels per screen unit (None: 1).
     """
 
     def __init__(self, adapter: Any, nodes: Any, trees: TreesSource, *,
                  title: Callable[[], str], focused: Callable[[], bool],
-                 size: Callable[[], tuple[int, int]] | None = None) -> None:
+                 size: Callable[[], tuple[int, int]] | None = None,
+                 pixel_scale: Callable[[], tuple[float, float]] | None = None) -> None:
         self._adapter = adapter
         self._nodes = nodes
         self._trees = trees
         self._title = title
         self._focused = focused
         self._size = size
+        self._pixel_scale = pixel_scale
         self.mirror = Mirror()
         self._last_tops: list[Any] = []
         self._last_focus: int | None = None
@@ -164,8 +167,11 @@ class Accessibility:
                 and not any(source.is_dirty(top) for top in tops) \
                 and self._focus_id(focus) == self._last_focus:
             return False
+        scale = self._pixel_scale() if self._pixel_scale is not None else None
         window = Info(role="WINDOW", name=title,
-                      bounds=(0.0, 0.0, float(size[0]), float(size[1])) if size else None)
+                      bounds=(0.0, 0.0, float(size[0]), float(size[1])) if size else None,
+                      pixel_scale=None if scale is None or tuple(scale) == (1.0, 1.0)
+                      else (float(scale[0]), float(scale[1])))
         changes = self.mirror.changes(window, tops, full=full, extra=self._announcement)
         self._announcement_sent = True
         focus_id = self._focus_id(focus)

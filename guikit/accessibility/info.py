@@ -89,6 +89,7 @@ class Info:
     hidden: bool = False
     read_only: bool = False
     clips_children: bool = False
+    pixel_scale: tuple[float, float] | None = None  # a window's drawing pixels per screen unit
     live: str | None = None  # "POLITE" or "ASSERTIVE": a screen reader speaks it when added
     position_in_set: int | None = None
     size_of_set: int | None = None

@@ -56,6 +56,10 @@ class NodeBuilder:
             node.set_placeholder(info.placeholder)
         if info.bounds is not None:
             node.set_bounds(ak.Rect(*info.bounds))
+        if info.pixel_scale is not None:
+            # Bounds are in drawing pixels; screen readers want screen units (high DPI).
+            sx, sy = info.pixel_scale
+            node.set_transform(ak.Affine((1.0 / sx, 0.0, 0.0, 1.0 / sy, 0.0, 0.0)))
         if info.disabled:
             node.set_disabled()
         if info.toggled is not None:

@@ -38,7 +38,7 @@ def open_popups(top: Any) -> list[tuple[Any, bool]]:
     Reads the layer without making one (a tree asked for its popups would get an
     empty layer made for it).
     """
-    root = getattr(top, "root", top)
+    root = _root_of(top)
     has = getattr(root, "has_popups", None)
     if has is not None and not callable(has):
         layer = root.popups if has else None
@@ -51,7 +51,7 @@ def open_popups(top: Any) -> list[tuple[Any, bool]]:
 
 def is_dirty(widget: Any) -> bool:
     """Whether the widget changed since it was last drawn (the renderer's notification)."""
-    return widget._dirty
+    return widget.is_dirty
 
 
 WATCHED = ("text", "value", "checked", "index", "options", "tooltip", "title", "placeholder",
@@ -94,8 +94,8 @@ def watch(widget: Any, touched: Any) -> None:
 def prepare(top: Any, window_size: tuple[float, float] | None) -> None:
     """Lay a tree out as its next draw will, so the bounds read now are the ones drawn:
     anchored in the window (when the tree was given no size of its own) and arranged."""
-    root = getattr(top, "root", top)
-    if window_size is not None and root.window_size is None:
+    root = _root_of(top)
+    if window_size is not None and getattr(root, "window_size", None) is None:
         root.window_size = window_size
     layout = getattr(root, "layout", None)
     if layout is not None:
@@ -131,9 +131,20 @@ def _laid_out_tops(values: Iterable[Any]) -> Iterator[Any]:
         else:
             continue
         if (top.parent is None and top.visible and id(top) not in seen
-                and top.window_size is not None and not _is_popup_content(top)):
+                and window_size_of(top) is not None and not _is_popup_content(top)):
             seen.add(id(top))
             yield top
+
+
+def _root_of(top: Any) -> Any:
+    """The object that keeps a tree's window size and layout: its Root, or the top."""
+    root = getattr(top, "root", top)
+    return top if root is None else root
+
+
+def window_size_of(top: Any) -> tuple[float, float] | None:
+    """The window size a tree is anchored in (None: never laid out in a window)."""
+    return getattr(_root_of(top), "window_size", None)
 
 
 def _is_popup_content(top: Any) -> bool:

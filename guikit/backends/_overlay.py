@@ -90,6 +90,7 @@ class Overlay:
                 self._accessible_trees,
                 title=(lambda: title) if title is not None else self._window_title,
                 focused=self._window_focused, size=self._window_size,
+                pixel_scale=lambda: self.scale,
                 window_handle=self._window_handle())
         return self.accessibility
 
