@@ -116,7 +116,9 @@ def enable(trees: TreesSource, *, title: str | Callable[[], str],
     try:
         adapter = PlatformAdapter(accesskit, window_handle,
                                   limit=QUEUE_LIMIT if queue_limit is None else queue_limit)
-    except Exception as error:
+    except (KeyboardInterrupt, SystemExit):
+        raise
+    except BaseException as error:  # a Rust panic is a BaseException: the game goes on
         log.info("accessibility is off: AccessKit's adapter could not start (%s)", error)
         return None
     name = title if callable(title) else (lambda: str(title))

@@ -112,6 +112,9 @@ class PlatformAdapter:
                 raise RuntimeError("this accesskit wheel has no macOS adapter, or the "
                                    "window has no NSWindow")
             self._marker.clear()
+            # SDL's window class must forward focus to AccessKit's view (as AccessKit's
+            # pygame example does); harmless for other hosts.
+            macos.add_focus_forwarder_to_window_class("SDLWindow")
             return macos.SubclassingAdapter.for_window(window_handle, self._marker.clear,
                                                        self._on_action)
         unix = getattr(ak, "unix", None)
