@@ -13,6 +13,8 @@ Figures (medians; Python-side time is `time.thread_time` of the main thread):
   example suggests, rebuilding and sending the whole tree every frame; the ratio
   is printed.
 * focus move: a Down key tap on the menu (two buttons redrawn, the focus sent).
+* unchanged Settings: the same on the Settings screen (its Controls tab: about 60
+  nodes), the biggest screen of the demo.
 * buttons1000: the first tree of a menu of 1,000 buttons: describing every
   widget, the mirror, and building the AccessKit TreeUpdate (Python side; the
   budget is 50 ms), then AccessKit's own work sending it (`update_if_active`).
@@ -157,6 +159,15 @@ def main() -> int:
                     samples.append(time.thread_time() - started)
                     app.run(frames=1)
                 moves.append(statistics.median(samples))
+            app.stack.push("settings")
+            app.stack.apply_pending_changes()
+            for _ in range(5):
+                app.run(frames=1)
+            settings_nodes = len(a11y.mirror)
+            settings = [per_call(lambda: a11y.update(renderer), args.frames)[0]
+                        for _ in range(args.rounds)]
+            app.stack.pop()
+            app.stack.apply_pending_changes()
             build, send, count = thousand_buttons(app, args.rounds)
             load = os.getloadavg()
             reader.close()
@@ -170,6 +181,8 @@ def main() -> int:
     print(f"  unchanged frame   guikit {base * 1e3:8.4f} ms   naive full update "
           f"{naive * 1e3:8.4f} ms   ratio {naive / base:7.1f}x   (budget 0.05 ms)")
     print(f"  focus move        guikit {statistics.median(moves) * 1e3:8.4f} ms")
+    print(f"  unchanged Settings guikit {statistics.median(settings) * 1e3:7.4f} ms "
+          f"({settings_nodes} nodes)")
     print(f"  1,000 buttons     first tree {build * 1e3:7.2f} ms Python-side ({count} "
           f"nodes; budget 50 ms); with AccessKit's send {send * 1e3:7.2f} ms wall")
     print(f"  rounds: unchanged {[round(x * 1e6, 2) for x in unchanged]} us")

@@ -20,6 +20,12 @@ def no_accesskit(monkeypatch):
     monkeypatch.setattr(a11y, "_IMPORT_FAILED", None)
 
 
+@pytest.fixture(autouse=True)
+def _shared_context_first(gl_context):
+    """The session's shared GL window exists before these tests open Applications, as
+    it does for every other test that opens one (the GL tests rely on that order)."""
+
+
 def _records(caplog):
     return [r.getMessage() for r in caplog.records if r.name == "guikit.accessibility"]
 
