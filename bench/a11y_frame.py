@@ -48,16 +48,6 @@ def per_call(function, count: int) -> tuple[float, float]:
     return (time.thread_time() - cpu) / count, (time.perf_counter() - wall) / count
 
 
-def start_app(config_dir: str):
-    import demo
-
-    app = demo.build_app(headless=True, size=(1280, 720), config_dir=config_dir)
-    app.stack.clear()
-    app.stack.push("menu")
-    app.stack.apply_pending_changes()
-    return app
-
-
 def wait_active(app, seconds: float = 15.0) -> None:
     deadline = time.monotonic() + seconds
     while not (app.accessibility.active and app.accessibility.updates_sent):
@@ -130,7 +120,9 @@ def main() -> int:
         bus.set_enabled(True)
         os.environ.update({key: value for key, value in bus.environment().items()
                            if key not in os.environ or os.environ[key] != value})
-        app = start_app(config)
+        from a11y_app import demo_app
+
+        app = demo_app(config)
         try:
             a11y = app.accessibility
             if a11y is None:
