@@ -126,6 +126,19 @@ def test_the_window_and_its_buttons_appear_with_names_roles_and_the_focus(app, r
     assert width > 20 and height > 10 and 0 <= x < 800 and 0 <= y < 600
 
 
+def _stats(app):
+    app.send("stats")
+    line = app.expect("stats")
+    return dict(part.split("=") for part in line.split()[1:])
+
+
+def test_an_unchanged_frame_sends_nothing(app, reader):
+    _tree(reader)
+    before = _stats(app)["updates"]
+    time.sleep(0.5)  # about 60 frames of the app's loop
+    assert _stats(app)["updates"] == before
+
+
 def test_a_slider_shows_its_value_and_range_and_takes_a_value(app, reader):
     slider = _tree(reader).find("slider", "Volume")  # named by the Label before it
     assert slider.value == (4.0, 0.0, 10.0)
