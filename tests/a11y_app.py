@@ -10,7 +10,8 @@ Modes (the first argument):
 
 Each prints ``ready`` once its first frame is drawn, then one line per thing a test
 wants to know ("clicked Play", "screen menu"), and reads commands from stdin, one a
-line: ``dialog`` opens a modal Dialog, ``stats`` prints the request counts, ``next``
+line: ``dialog`` opens a modal Dialog, ``key DOWN`` taps a key, ``announce TEXT``
+has screen readers say TEXT, ``stats`` prints the request counts, ``next``
 moves the tour on, ``quit`` ends.
 """
 
@@ -205,6 +206,12 @@ def main() -> int:
 
             register(Checkbox, broken)
             app.stack.top.checkbox.toggle()
+        if command and command.startswith("key "):
+            from guikit.events import Key, KeyPressed, KeyReleased
+
+            key = Key[command.split(" ", 1)[1].upper()]
+            app.post(KeyPressed(key))
+            app.post(KeyReleased(key))
         if command and command.startswith("announce "):
             app.accessibility.announce(command.split(" ", 1)[1])
         if command == "stats":
