@@ -78,7 +78,7 @@ def _session_bus_reachable() -> bool:
     if os.environ.get("DBUS_SESSION_BUS_ADDRESS"):
         return True
     runtime = os.environ.get("XDG_RUNTIME_DIR")
-    return bool(runtime) and (Path(runtime) / "bus").exists()
+    return runtime is not None and runtime != "" and (Path(runtime) / "bus").exists()
 
 
 def enable(trees: TreesSource, *, title: str | Callable[[], str],

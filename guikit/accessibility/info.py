@@ -63,11 +63,12 @@ def role_name(value: object) -> str:
 
 
 class Part(NamedTuple):
-    """An accessible node that is part of a widget: `index` within `kind` of `owner`."""
+    """An accessible node that is part of a widget: number `item` of `kind` in `owner`
+    (tab 2 of a tab bar, row 40 of a ListView)."""
 
     owner: Any
     kind: str
-    index: int
+    item: int
 
 
 @dataclass(slots=True)

@@ -125,9 +125,9 @@ class Mirror:
             out.append((WINDOW_ID, window, entry[1]))
         # AccessKit rejects (panics on) a node that no parent holds: send only live ones.
         keys = self._keys
-        extra_id = None if extra is None else extra[0]
+        announced = None if extra is None else extra[0]
         return [change for change in out
-                if change[0] == WINDOW_ID or change[0] in keys or change[0] == extra_id]
+                if change[0] == WINDOW_ID or change[0] in keys or change[0] == announced]
 
     def _in_tree(self, key: Any) -> bool:
         sent, parents = self._sent, self._parent
