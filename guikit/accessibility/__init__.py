@@ -83,7 +83,7 @@ def _session_bus_reachable() -> bool:
 
 def enable(trees: TreesSource, *, title: str | Callable[[], str],
            focused: Callable[[], bool] | None = None,
-           size: Callable[[], tuple[int, int]] | None = None,
+           size: Callable[[], tuple[int, int] | None] | None = None,
            pixel_scale: Callable[[], tuple[float, float]] | None = None,
            window_handle: Any = None,
            queue_limit: int | None = None) -> Accessibility | None:

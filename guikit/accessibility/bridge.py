@@ -47,7 +47,7 @@ class Accessibility:
 
     def __init__(self, adapter: Any, nodes: Any, trees: TreesSource, *,
                  title: Callable[[], str], focused: Callable[[], bool],
-                 size: Callable[[], tuple[int, int]] | None = None,
+                 size: Callable[[], tuple[int, int] | None] | None = None,
                  pixel_scale: Callable[[], tuple[float, float]] | None = None) -> None:
         self._adapter = adapter
         self._nodes = nodes
