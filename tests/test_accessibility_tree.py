@@ -442,3 +442,29 @@ def test_a_high_dpi_window_scales_its_bounds_down_to_screen_units():
                                pixel_scale=(2.0, 2.0)), ())
     assert window.transform.coeffs == [0.5, 0.0, 0.0, 0.5, 0.0, 0.0]
     assert builder.node(Info(role="WINDOW"), ()).transform is None
+
+
+def test_a_row_names_a_control_by_the_label_before_it_and_describes_it_by_those_after():
+    from guikit import Grid
+
+    page = VBox()
+    row = page.pack(HBox())
+    row.pack(Label("Master volume"))
+    volume = row.pack(Slider(0, 1, 0.8, tooltip="Every sound"))
+    row.pack(Label("80%"))
+    binding = page.pack(HBox())
+    forward = binding.pack(Button("Move Forward"))
+    binding.pack(Label("W"))
+    binding.pack(Label("D-pad Up"))
+    grid = page.pack(Grid(3))
+    grid.pack(Label("Effects"))
+    effects = grid.pack(Slider())
+    grid.pack(Label("50%"))
+    grid.pack(Label("Music"))  # the next row: neither a readout nor a name of Effects
+    music = grid.pack(Slider())
+    info = describe(volume)
+    assert (info.name, info.description) == ("Master volume", "80%. Every sound")
+    assert describe(forward).description == "W, D-pad Up"
+    assert (describe(effects).name, describe(effects).description) == ("Effects", "50%")
+    assert (describe(music).name, describe(music).description) == ("Music", "")
+    assert describe(page.pack(Button("Back"))).description == ""  # a column: nothing after

@@ -105,21 +105,53 @@ def _tooltip(widget: Any) -> str:
     return text if isinstance(text, str) else ""
 
 
-def label_before(widget: Any) -> str:
-    """The text of the Label packed just before `widget` in its container ("" if none)."""
-    from guikit.gui.label import Label
+def _row_of(widget: Any) -> tuple[list[Any], int] | None:
+    """The shown widgets of `widget`'s row and its place in it: its container's children,
+    or, in a Grid, those of its row (None when it is not packed or not shown)."""
+    from guikit.gui.layout import Grid
 
     parent = widget.parent
     if parent is None:
+        return None
+    shown = [child for child in parent.children if child.visible]
+    if widget not in shown:
+        return None
+    index = shown.index(widget)
+    if isinstance(parent, Grid):
+        start = index - index % parent.columns
+        return shown[start:start + parent.columns], index - start
+    return shown, index
+
+
+def label_before(widget: Any) -> str:
+    """The text of the Label packed just before `widget` in its row ("" if none)."""
+    from guikit.gui.label import Label
+
+    row = _row_of(widget)
+    if row is None or row[1] == 0:
         return ""
-    previous = None
-    for child in parent.children:
-        if child is widget:
+    previous = row[0][row[1] - 1]
+    return previous.text if isinstance(previous, Label) else ""
+
+
+def labels_after(widget: Any) -> str:
+    """The texts of the Labels that follow `widget` in a row (an HBox, or a Grid's row)
+    up to the next widget that is not a Label: what the row says of it ("80%", "W")."""
+    from guikit.gui.label import Label
+    from guikit.gui.layout import Grid, HBox
+
+    if not isinstance(widget.parent, HBox | Grid):
+        return ""
+    row = _row_of(widget)
+    if row is None:
+        return ""
+    texts = []
+    for follower in row[0][row[1] + 1:]:
+        if not isinstance(follower, Label):
             break
-        previous = child
-    if isinstance(previous, Label) and previous.visible:
-        return previous.text
-    return ""
+        if follower.text:
+            texts.append(follower.text)
+    return ", ".join(texts)
 
 
 def text_of(widget: Any) -> str:
@@ -144,10 +176,11 @@ def _control(widget: Any, role: str, *, name: str | None = None,
              actions: tuple[str, ...] = ("FOCUS", "CLICK")) -> Info:
     """The Info every focusable widget starts from."""
     disabled = _disabled(widget)
+    description = ". ".join(part for part in (labels_after(widget), _tooltip(widget)) if part)
     return Info(role=role,
                 name=name if name is not None else (getattr(widget, "text", "") or
                                                     label_before(widget)),
-                description=_tooltip(widget), bounds=bounds_of(widget), disabled=disabled,
+                description=description, bounds=bounds_of(widget), disabled=disabled,
                 actions=() if disabled else actions)
 
 
@@ -435,4 +468,4 @@ def _register_builtins() -> None:
 
 
 __all__ = ["Describer", "bounds_of", "describe", "describer_for", "focus_key", "label_before",
-           "register", "visible_children"]
+           "labels_after", "register", "text_of", "visible_children"]
