@@ -54,3 +54,28 @@ def test_bad_colours_are_named():
         rgba("#12345")
     with pytest.raises(ValueError, match="unknown colour vision deficiency 'tetrachromacy'"):
         simulate("#ffffff", "tetrachromacy")
+
+
+def test_the_theme_check_finds_every_text_colour_and_its_failing_pairs(tmp_path):
+    from pathlib import Path
+
+    from guikit.accessibility.theme_contrast import (
+        contrast_report,
+        failures,
+        unlisted_text_keys,
+    )
+
+    default = Path(__file__).resolve().parent.parent / "guikit/data/themes/default.toml"
+    assert unlisted_text_keys(default) == []  # every text colour of the theme is checked
+    pairs = contrast_report(default, strict=False)
+    assert len(pairs) > 30
+    good = tmp_path / "good.toml"
+    good.write_text('[theme]\nbackground = "#000000"\ntext = "#ffffff"\n'
+                    '[label]\ncolor = "@text"\ncaption_color = "#777777"\n'
+                    '[tooltip]\ntext = "#777777"\nfill = "#707070"\n')
+    report = contrast_report(good, strict=False)
+    assert [str(pair) for pair in failures(report)] == [
+        "tooltip.text on tooltip.fill: 1.11:1 (needs 4.5:1)"]
+    assert unlisted_text_keys(good) == ["label.caption_color"]
+    with pytest.raises(ValueError, match=r"the theme lacks theme\.text_bright"):
+        contrast_report(good)
