@@ -48,7 +48,19 @@ def read_commands() -> queue.Queue[str]:
 
 
 def widgets_app():
-    from guikit import Application, Button, Checkbox, Dialog, HBox, Label, Slider, State, Tabs, VBox
+    from guikit import (
+        Application,
+        Button,
+        Checkbox,
+        Dialog,
+        Dropdown,
+        HBox,
+        Label,
+        Slider,
+        State,
+        Tabs,
+        VBox,
+    )
 
     class Screen(State):
         opaque = True
@@ -66,6 +78,10 @@ def widgets_app():
                                           on_change=lambda v: say(f"volume {v:g}")))
             self.checkbox = self.root.pack(Checkbox("Subtitles", checked=True,
                                                     on_change=lambda c: say(f"subtitles {c}")))
+            choice = self.root.pack(HBox(spacing=8))
+            choice.pack(Label("Difficulty"))
+            self.dropdown = choice.pack(Dropdown(["Easy", "Hard"], on_change=lambda v: say(
+                f"difficulty {v}")))
             self.tabs = self.root.pack(Tabs([("Video", Label("Video settings")),
                                              ("Audio", Label("Audio settings"))],
                                             on_change=lambda i: say(f"tab {i}")))

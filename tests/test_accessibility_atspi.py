@@ -166,6 +166,22 @@ def test_the_default_action_on_a_button_activates_it(app, reader):
     app.expect("clicked Play")
 
 
+def test_a_dropdown_opens_from_its_default_action_and_an_option_is_chosen(app, reader):
+    combo = _tree(reader).find("combo box", "Difficulty")
+    assert combo.description.startswith("Easy")
+    assert reader.do_action(combo)
+    tree = reader.wait_for(combo.bus_name, lambda t: t.find("list item", "Hard"),
+                           what="the open list")
+    options = [item.name for item in tree.find("list", "Difficulty").children]
+    assert options == ["Easy", "Hard"]
+    assert "focused" in tree.find("list item", "Easy").states  # the chosen one, highlighted
+    assert reader.do_action(tree.find("list item", "Hard"))
+    app.expect("difficulty Hard")
+    tree = reader.wait_for(combo.bus_name, lambda t: not t.find_all("list item"),
+                           what="the list to close")
+    assert tree.find("combo box", "Difficulty").description.startswith("Hard")
+
+
 def test_focusing_a_tab_chooses_it(app, reader):
     tree = _tree(reader)
     tabs = tree.find_all("page tab")
