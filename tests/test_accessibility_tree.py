@@ -37,7 +37,7 @@ from guikit.accessibility.info import Info, Part
 from guikit.accessibility.mirror import WINDOW_ID, Mirror
 from guikit.accessibility.nodes import NodeBuilder
 from guikit.accessibility.requests import perform
-from guikit.accessibility.source import open_popups
+from guikit.accessibility.source import is_container, open_popups
 from guikit.resources import Image as Picture
 
 WINDOW = Info(role="WINDOW", name="test")
@@ -57,7 +57,7 @@ def _clean(top):
     while stack:
         node = stack.pop()
         node._dirty = False
-        if node._is_container:
+        if is_container(node):
             node._stale = set()
             stack.extend(node.children)
     for content, _modal in open_popups(top):

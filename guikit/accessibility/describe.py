@@ -24,6 +24,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+from guikit.accessibility import source
 from guikit.accessibility.info import Info, Part
 
 Describer = Callable[[Any], "Info | None"]
@@ -166,7 +167,7 @@ def text_of(widget: Any) -> str:
     texts = getattr(widget, "texts", None)
     if isinstance(texts, tuple | list) and all(isinstance(part, str) for part in texts):
         return ", ".join(part for part in texts if part)
-    if widget._is_container:
+    if source.is_container(widget):
         return ", ".join(part for part in (text_of(child) for child in widget.children
                                            if child.visible) if part)
     return ""
@@ -188,7 +189,7 @@ def _control(widget: Any, role: str, *, name: str | None = None,
 
 
 def _describe_unknown(widget: Any) -> Info:
-    if widget._is_container:
+    if source.is_container(widget):
         return _describe_container(widget)
     if widget.is_selectable:
         return _control(widget, "UNKNOWN")

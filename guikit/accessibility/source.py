@@ -19,10 +19,16 @@ from collections.abc import Iterable, Iterator
 from typing import Any
 
 
+def is_container(value: Any) -> bool:
+    """Whether `value` is a Container (the class flag the core keeps for its hot loops)."""
+    kind = type(value)
+    return bool(getattr(kind, "is_container", getattr(kind, "_is_container", False)))
+
+
 def top_of(tree: Any) -> Any:
     """The top container of a tree given as its Root or as its top container."""
     content = getattr(tree, "content", None)
-    if content is not None and not getattr(tree, "_is_container", False):
+    if content is not None and not is_container(tree):
         return content  # a Root
     return tree
 
@@ -114,7 +120,7 @@ def trees_of_state(state: Any) -> list[Any]:
     for value in vars(state).values():
         values.append(value)
         held = getattr(value, "__dict__", None)
-        if held is not None and not getattr(value, "_is_container", False):
+        if held is not None and not is_container(value):
             root = held.get("root")
             if root is not None:
                 values.append(root)
@@ -124,7 +130,7 @@ def trees_of_state(state: Any) -> list[Any]:
 def _laid_out_tops(values: Iterable[Any]) -> Iterator[Any]:
     seen: set[int] = set()
     for value in values:
-        if getattr(value, "_is_container", False):
+        if is_container(value):
             top = value
         elif getattr(value, "content", None) is not None and hasattr(value, "focused"):
             top = value.content  # a Root
@@ -161,5 +167,5 @@ def visible_states(stack: Any) -> list[Any]:
     return states
 
 
-__all__ = ["WATCHED", "focused_in", "is_dirty", "open_popups", "prepare", "top_of",
+__all__ = ["WATCHED", "focused_in", "is_container", "is_dirty", "open_popups", "prepare", "top_of",
            "trees_of_state", "visible_states", "watch"]
