@@ -38,7 +38,11 @@ from guikit.accessibility.mirror import WINDOW_ID, Mirror
 from guikit.accessibility.nodes import NodeBuilder
 from guikit.accessibility.requests import perform
 from guikit.accessibility.source import is_container, open_popups
-from guikit.resources import Image as Picture
+
+try:
+    from guikit.resources import Picture
+except ImportError:  # before the rename (guikit.resources.Image)
+    from guikit.resources import Image as Picture
 
 WINDOW = Info(role="WINDOW", name="test")
 

@@ -111,7 +111,7 @@ def _windows() -> SystemPreferences:  # pragma: no cover - Windows only
     import ctypes
     import winreg
 
-    user32 = ctypes.windll.user32  # type: ignore[attr-defined]
+    user32 = ctypes.windll.user32
     flag = ctypes.c_int(0)
     animations = None
     if user32.SystemParametersInfoW(0x1042, 0, ctypes.byref(flag), 0):
