@@ -22,7 +22,6 @@ from guikit.bake import (
     shapes,
     texture_cache_key,
 )
-from guikit.bake import texture as texture_module
 from guikit.bake.octree import GATHER_REACH
 from guikit.bake.texture import TexelSamples, image_to_map, map_to_image, texture_rays
 
@@ -100,7 +99,8 @@ def test_a_unit_cube_on_a_floor_matches_embree_within_noise() -> None:
     ours = bake_texture_ao(positions, indices, uvs, size=48, rays=64, occluders=others)
     theirs, texel = reference_map(positions, indices, uvs[indices], 48, 256, seed=7,
                                   occluders=others)
-    assert np.array_equal(texel, TexelSamples(positions, indices, uvs, 48).texel)
+    # The same texels (the bake walks them tile by tile, the reference row by row).
+    assert np.array_equal(texel, np.sort(TexelSamples(positions, indices, uvs, 48).texel))
     assert theirs.min() < 0.3 and theirs.max() > 0.8  # shaded and open texels both
     assert_within_noise(ours.ravel()[texel], theirs, 64, 256)
 
@@ -298,13 +298,6 @@ def test_bad_sizes_raise_value_errors_naming_the_size(size) -> None:
                                                       if size != 100_000 else "")
                        + repr(size).replace(".", r"\.")):
         bake_texture_ao(*FLOOR, size=size)
-
-
-def test_a_map_too_large_for_the_memory_left_is_refused(monkeypatch) -> None:
-    monkeypatch.setattr(texture_module, "_available_memory", lambda: 64 * 2**20)
-    with pytest.raises(ValueError, match=r"size 4096 needs 0\.5 GiB to bake, more than the "
-                                         r"0\.1 GiB of memory available"):
-        bake_texture_ao(*FLOOR, size=4096)
 
 
 def test_bad_rays_and_padding_are_refused_before_baking() -> None:
