@@ -15,7 +15,6 @@ and before its draw, so it sees exactly what the draw is about to redraw.
 from __future__ import annotations
 
 import weakref
-from collections.abc import Iterable, Iterator
 from typing import Any
 
 
@@ -116,30 +115,47 @@ def trees_of_state(state: Any) -> list[Any]:
     explicit = getattr(state, "accessible_trees", None)
     if explicit is not None:
         return [top_of(tree) for tree in explicit()]
-    values = []
+    tops: list[Any] = []
     for value in vars(state).values():
-        values.append(value)
-        held = getattr(value, "__dict__", None)
-        if held is not None and not is_container(value):
-            root = held.get("root")
-            if root is not None:
-                values.append(root)
-    return list(_laid_out_tops(values))
-
-
-def _laid_out_tops(values: Iterable[Any]) -> Iterator[Any]:
-    seen: set[int] = set()
-    for value in values:
-        if is_container(value):
-            top = value
-        elif getattr(value, "content", None) is not None and hasattr(value, "focused"):
-            top = value.content  # a Root
-        else:
+        kind = _kind(type(value))
+        if kind is _SKIP:
             continue
-        if (top.parent is None and top.visible and id(top) not in seen
-                and window_size_of(top) is not None and not _is_popup_content(top)):
-            seen.add(id(top))
-            yield top
+        if kind is _HOLDER:
+            value = value.__dict__.get("root")
+            if value is None:
+                continue
+            kind = _kind(type(value))
+        if kind is _ROOT:
+            value = value.content
+        elif kind is not _CONTAINER:
+            continue
+        if (value is not None and value.parent is None and value.visible
+                and value not in tops and window_size_of(value) is not None
+                and not _is_popup_content(value)):
+            tops.append(value)
+    return tops
+
+
+# What a state's attribute can be, by its class (asked once per class: the scan runs
+# every frame, over every attribute of every state shown).
+_SKIP, _CONTAINER, _ROOT, _HOLDER = "skip", "container", "root", "holder"
+_KINDS: dict[type, str] = {}
+
+
+def _kind(cls: type) -> str:
+    kind = _KINDS.get(cls)
+    if kind is None:
+        if getattr(cls, "is_container", getattr(cls, "_is_container", False)):
+            kind = _CONTAINER
+        elif hasattr(cls, "content") and hasattr(cls, "focused") and hasattr(cls, "popups"):
+            kind = _ROOT
+        elif cls.__module__ == "builtins" or not hasattr(cls, "__dict__") \
+                or "__dict__" not in dir(cls):
+            kind = _SKIP
+        else:
+            kind = _HOLDER
+        _KINDS[cls] = kind
+    return kind
 
 
 def _root_of(top: Any) -> Any:
