@@ -25,6 +25,10 @@ from guikit.accessibility.colour import AA_LARGE_TEXT, AA_TEXT, contrast_ratio, 
 
 PAGE = "theme.background"
 CARD = ("panel.background", PAGE)
+SCENE = "*scene*"
+"""A background that is a 3D view: anything; a pair over it is checked over black and
+over white, and the worse counts."""
+_MENU = ("demo.background_top", "demo.background_bottom")
 _STATES = ("normal", "selected", "pressed")
 
 
@@ -78,6 +82,14 @@ TEXT_ON: tuple[tuple[str, tuple[str, ...], float], ...] = (
     ("text_input.focused.text", ("text_input.focused.fill_bottom",), AA_TEXT),
     ("text_input.placeholder", ("text_input.normal.fill",), AA_TEXT),
     ("tooltip.text", ("tooltip.fill",), AA_TEXT),
+    # The demo's own colours ([demo]): text on the menus' gradient, on a Settings page,
+    # and the HUD's over its panels over the 3D view.
+    *[(text, (ground,), AA_TEXT) for text in ("demo.heading", "demo.accent", "demo.subtle")
+      for ground in _MENU],
+    *[(text, ("demo.page", "demo.background_bottom"), AA_TEXT)
+      for text in ("demo.accent", "demo.subtle", "demo.key", "demo.gamepad")],
+    *[(text, ("demo.hud_panel", SCENE), AA_TEXT)
+      for text in ("demo.hud_text", "demo.hud_accent", "demo.hud_subtle", "demo.low_time")],
 )
 """(text key, background keys bottom last, minimum ratio) for every pair guikit draws."""
 
@@ -148,17 +160,22 @@ def contrast_report(theme: str | Path | Mapping[str, Any], *,
     flat = load(theme) if isinstance(theme, str | Path) else dict(theme)
     pairs = []
     for text_key, background_keys, minimum in TEXT_ON:
-        keys = (text_key, *background_keys)
+        keys = (text_key, *(key for key in background_keys if key != SCENE))
         missing = [key for key in keys if key not in flat]
         if missing:
             if strict:
                 raise ValueError(f"the theme lacks {', '.join(missing)} (for {text_key})")
             continue
-        ground = _colour(flat[background_keys[-1]], flat, background_keys[-1])
-        for key in reversed(background_keys[:-1]):
-            ground = (*over(_colour(flat[key], flat, key), ground), 1.0)
         text = _colour(flat[text_key], flat, text_key)
-        pairs.append(Pair(text_key, background_keys, contrast_ratio(text, ground), minimum))
+        bottoms = ([(0.0, 0.0, 0.0, 1.0), (1.0, 1.0, 1.0, 1.0)]
+                   if background_keys[-1] == SCENE
+                   else [_colour(flat[background_keys[-1]], flat, background_keys[-1])])
+        ratios = []
+        for ground in bottoms:
+            for key in reversed(background_keys[:-1]):
+                ground = (*over(_colour(flat[key], flat, key), ground), 1.0)
+            ratios.append(contrast_ratio(text, ground))
+        pairs.append(Pair(text_key, background_keys, min(ratios), minimum))
     return pairs
 
 
