@@ -89,6 +89,7 @@ nav:
       - The SSAO scene: ssao.md
       - The baker: bake.md
       - Robustness: robustness.md
+      - Accessibility: accessibility.md
   - Writing a widget: writing-a-widget.md
   - Gallery: gallery.md
   - API reference: reference/index.md

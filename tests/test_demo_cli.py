@@ -122,10 +122,10 @@ def test_a_screenshot_folder_removed_while_running_is_one_line_not_a_traceback(t
     assert str(folder) in result.stderr
 
 
-def test_the_readme_documents_every_demo_option():
+def test_the_getting_started_page_documents_every_demo_option():
     from demo.__main__ import build_parser
 
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    readme = (ROOT / "docs" / "getting-started.md").read_text(encoding="utf-8")
     options = [option for action in build_parser()._actions for option in action.option_strings
                if option.startswith("--")]
     assert len(options) >= 7

@@ -104,10 +104,10 @@ def test_the_help_names_the_command_it_was_started_as(monkeypatch):
     assert "python -m demo" not in text
 
 
-def test_the_size_default_reads_the_same_in_help_and_readme():
+def test_the_size_default_reads_the_same_in_help_and_the_docs():
     help_text = " ".join(build_parser().format_help().split())
     assert "default 1280x720, or the resolution chosen in Settings" in help_text
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    readme = (ROOT / "docs" / "getting-started.md").read_text(encoding="utf-8")
     row = next(line for line in readme.splitlines() if line.startswith("| `--size WxH`"))
     assert "default 1280x720, or the resolution chosen in Settings" in row
 
