@@ -28,7 +28,8 @@ if TYPE_CHECKING:
     from guikit.input import KeyBindings
     from guikit.states import State, StateStack
 
-__version__ = "0.1.0"
+__version__ = "0.2.0.dev0"
+"""guikit's version: the one place it is written (the build reads it from here)."""
 
 _OWN_EXPORTS = {
     "State": "guikit.states",
