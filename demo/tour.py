@@ -61,6 +61,8 @@ class Tour:
         self.collected = 0
         self.auto_scale: float | None = None
         """The render scale Auto settled at before the round's screenshots (None: not Auto)."""
+        self.settle_frames = 0
+        """Frames run for the Auto render scale to settle before the game's screenshots."""
         self.game_shot_scale: float | None = None
         """The render scale the game's first screenshot was drawn at."""
 
@@ -201,6 +203,7 @@ class Tour:
         steady, last = 0, view.render_scale
         for _ in range(AUTO_SETTLE_MAX_FRAMES):
             self.app.run(frames=1)
+            self.settle_frames += 1
             scale = view.render_scale
             steady = steady + 1 if scale == last else 0
             last = scale

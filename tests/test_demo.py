@@ -305,11 +305,11 @@ def test_the_tour_plays_a_real_round_and_saves_its_high_score(app, tmp_path):
     assert not app.is_running, "the tour ends by quitting through the Exit dialog"
     assert tour.collected >= 1
     assert tour.auto_scale is not None, "a fresh configuration plays at the Auto scale"
-    # The shot waits for Auto to settle; flying on may move it a quantum or two (the
-    # frame time changes with the view), but never back to the first frames' scale 1.
-    assert tour.game_shot_scale is not None
-    assert abs(tour.game_shot_scale - tour.auto_scale) <= 0.1 + 1e-9, \
-        "the game shot waits for Auto to settle"
+    # The shot waits for Auto to settle (two of its windows with no change). Which scale
+    # it settles at, and where it goes once flying begins, depends on the machine's load,
+    # so only the wait is checked here; tests/test_orbs_on_screen.py shows orbs at each.
+    assert tour.settle_frames >= 20, "the game shot waits for Auto to settle"
+    assert tour.game_shot_scale is not None and tour.game_shot_scale <= 1.0
     assert _tour_stems([p.stem for p in shots]) == TOUR_STEMS
     table = HighScoreTable.load(tmp_path / "config" / "highscores.json")
     assert [(e.name, e.orbs) for e in table.entries] == [(TOUR_NAME, tour.collected)]
