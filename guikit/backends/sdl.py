@@ -202,6 +202,17 @@ class SDLWindow:
         """Make this window's GL context current on the calling thread."""
         sdl2.SDL_GL_MakeCurrent(self._window, self._context)
 
+    @property
+    def refresh_rate(self) -> int:
+        """The refresh rate of the display the window is on, in Hz (0 when unknown)."""
+        if not self._window or self.headless:
+            return 0
+        mode = sdl2.SDL_DisplayMode()
+        index = sdl2.SDL_GetWindowDisplayIndex(self._window)
+        if index < 0 or sdl2.SDL_GetCurrentDisplayMode(index, ctypes.byref(mode)) != 0:
+            return 0
+        return max(0, int(mode.refresh_rate))
+
     def set_vsync(self, enabled: bool) -> bool:
         """Turn vsync on or off; returns whether the driver accepted the change."""
         accepted = sdl2.SDL_GL_SetSwapInterval(1 if enabled else 0) == 0
@@ -245,6 +256,34 @@ class SDLWindow:
     def set_title(self, title: str) -> None:
         """Change the window title."""
         sdl2.SDL_SetWindowTitle(self._window, title.encode("utf-8"))
+
+    @property
+    def title(self) -> str:
+        """The window title (also the window's name for screen readers)."""
+        raw = sdl2.SDL_GetWindowTitle(self._window) if self._window else b""
+        return raw.decode("utf-8", "replace") if raw else ""
+
+    @property
+    def has_input_focus(self) -> bool:
+        """Whether the window has the keyboard focus (an offscreen window always has)."""
+        if self.headless:
+            return True  # nothing else can have it; screen readers need a focused window
+        flags = sdl2.SDL_GetWindowFlags(self._window) if self._window else 0
+        return bool(flags & sdl2.SDL_WINDOW_INPUT_FOCUS)
+
+    def native_handle(self) -> int | None:
+        """The platform's window (HWND on Windows, NSWindow on macOS), or None elsewhere."""
+        if not self._window:
+            return None
+        info = sdl2.SDL_SysWMinfo()
+        sdl2.SDL_VERSION(info.version)
+        if not sdl2.SDL_GetWindowWMInfo(self._window, ctypes.byref(info)):
+            return None
+        if info.subsystem == sdl2.SDL_SYSWM_WINDOWS:
+            return int(info.info.win.window or 0) or None
+        if info.subsystem == sdl2.SDL_SYSWM_COCOA:
+            return int(info.info.cocoa.window or 0) or None
+        return None
 
     def swap(self) -> None:
         """Show the frame just drawn."""
@@ -444,6 +483,25 @@ class GLOverlay(_overlay.GLOverlayBase):
 
     def _make_text_service(self) -> SDLTextService:
         return SDLTextService(scale=self.scale)
+
+    def _window_title(self) -> str:
+        window = sdl2.SDL_GL_GetCurrentWindow()
+        raw = sdl2.SDL_GetWindowTitle(window) if window else b""
+        return raw.decode("utf-8", "replace") if raw else "guikit"
+
+    def _window_size(self) -> tuple[int, int] | None:
+        window = sdl2.SDL_GL_GetCurrentWindow()
+        if not window:
+            return None
+        w, h = ctypes.c_int(), ctypes.c_int()
+        sdl2.SDL_GL_GetDrawableSize(window, ctypes.byref(w), ctypes.byref(h))
+        return w.value, h.value
+
+    def _window_focused(self) -> bool:
+        window = sdl2.SDL_GL_GetCurrentWindow()
+        if sdl2.SDL_GetCurrentVideoDriver() in (b"offscreen", b"dummy"):
+            return True
+        return bool(window and sdl2.SDL_GetWindowFlags(window) & sdl2.SDL_WINDOW_INPUT_FOCUS)
 
     def handle_event(self, event: sdl2.SDL_Event) -> bool:
         """Hand an SDL event to the GUI; True when the GUI took it (the app may skip it).

@@ -16,6 +16,9 @@ Public API:
         float32 map of access over the mesh's UV layout (xNormal style).
     cached_texture_bake(vertices, faces, uvs, *, cache_dir=None,
         progress=None, **options): the same, cached on disk.
+    bake_scene(meshes, *, texture=None, rays=None, seed=0, client=None, ...):
+        every mesh of a scene against the whole scene, in this process or as
+        tasks on a Dask cluster (`guikit.bake.farm`), the same bit for bit.
 
 See docs/bake.md for the command line (`python -m guikit.bake`) and figures.
 """
@@ -29,6 +32,7 @@ from guikit.extras import MissingExtraError, missing_extra
 # `python -m guikit.bake` can say what to install), and each name below raises
 # MissingExtraError with that one line when it is used.
 NUMBA_MISSING = missing_extra("numba", "guikit.bake (the AO baker)")
+"""None when numba is installed; else the one line that says which extra to install."""
 if NUMBA_MISSING is None:
     from guikit.bake.ao import ORIGIN_OFFSET, BakeWarning, bake_vertex_ao
     from guikit.bake.cache import (
@@ -38,6 +42,7 @@ if NUMBA_MISSING is None:
         default_cache_dir,
         texture_cache_key,
     )
+    from guikit.bake.farm import bake_scene
     from guikit.bake.octree import Octree, OctreeStats
     from guikit.bake.sampling import hemisphere_directions
     from guikit.bake.texture import bake_texture_ao
@@ -53,6 +58,7 @@ __all__ = [
     "BakeWarning",
     "Octree",
     "OctreeStats",
+    "bake_scene",
     "bake_texture_ao",
     "bake_vertex_ao",
     "cache_key",

@@ -27,6 +27,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any, ClassVar, Generic, Self, TypeVar
 
+from guikit.accessibility import overrides as _a11y
 from guikit.gui.properties import Observable, as_point, as_size, finite_size, non_negative_size
 from guikit.gui.weak import weak_ref_callable
 from guikit.input.actions import DEFAULT_ACTIONS, UIActions
@@ -128,6 +129,10 @@ class Component(ABC, Generic[StyleT]):
     _align_self: str | tuple[str, str] | None
     _anchor: str | None
     _anchor_offset: tuple[float, float]
+    # What screen readers are told instead of what the widget says itself (None: its own).
+    accessible_name = _a11y.accessible_name()
+    accessible_description = _a11y.accessible_description()
+    accessible_role = _a11y.accessible_role()
 
     def __init__(
         self,

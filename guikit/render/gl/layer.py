@@ -15,7 +15,7 @@ the slot takes the cheapest way to put the new ones on screen
   unchanged frame draws nothing, a changed one repaints only the damage there.
 
 A backdrop -- leading opaque solid fills that cover the viewport, one
-rectangle or full-width bands -- is never blended: `guikit.render.glcompositor`
+rectangle or full-width bands -- is never blended: `guikit.render.gl.compositor`
 puts it on screen as clears.
 """
 
@@ -45,8 +45,8 @@ from guikit.render.damage import (
     quads_touching,
     rects_of,
 )
-from guikit.render.glcompositor import Band, Layer
-from guikit.render.glpainter import QuadBuffer
+from guikit.render.gl.compositor import Band, Layer
+from guikit.render.gl.painter import QuadBuffer
 from guikit.render.quads import (
     QUAD_FLOATS,
     U0,
@@ -65,7 +65,7 @@ from guikit.render.quads import (
 )
 
 if TYPE_CHECKING:
-    from guikit.render.gl import GLRenderer
+    from guikit.render.gl.renderer import GLRenderer
 
 # Damage over more than this share of the viewport repaints the whole layer.
 REPAINT_ALL_SHARE = 0.5
@@ -159,6 +159,9 @@ class FlushSlot:
         self.content = 0
         self.direct = 0.0
         self.chooser = PathChooser()
+        # (frame number, perf_counter, layered, same path as the frame before) of the last
+        # timed draw.
+        self.timed: tuple[int, float, bool, bool] | None = None
         self.layer: Layer | None = None
         self.layer_valid = False
         self.buffer_holds_data = False
@@ -167,6 +170,22 @@ class FlushSlot:
         self._cover: list[Rect] | None = None
         self._previous_cover: list[Rect] | None = None
         self._area = 0.0
+
+    @property
+    def quads(self) -> np.ndarray:
+        """`data` once the slot is built (every draw runs after `show` built it)."""
+        data = self.data
+        if data is None:
+            raise RuntimeError("this flush slot has no quads yet: show() builds them")
+        return data
+
+    @property
+    def own_layer(self) -> Layer:
+        """`layer` once `ensure_layer` made it (the layered path runs after it)."""
+        layer = self.layer
+        if layer is None:
+            raise RuntimeError("this flush slot has no layer yet: ensure_layer() makes it")
+        return layer
 
     @property
     def opaque(self) -> bool:
@@ -214,6 +233,8 @@ class FlushSlot:
         place by `build`, keeps what the buffer holds but the patched rows)."""
         if data is not self.data:
             self.buffer_holds_data = False
+        if size != self.size:
+            self.chooser.forget_times()
         self.data = data
         self.size = size
         content_before = self.content
@@ -276,14 +297,14 @@ class FlushSlot:
         span of rows when they are many: each upload is a call)."""
         stale = self.stale_rows
         if not self.buffer_holds_data:
-            self.buffer.upload(self.data)  # type: ignore[arg-type]
+            self.buffer.upload(self.quads)
             self.buffer_holds_data = True
         elif len(stale) > 2:
-            self.buffer.upload_rows(self.data, min(a for a, _ in stale),  # type: ignore
+            self.buffer.upload_rows(self.quads, min(a for a, _ in stale),
                                     max(b for _, b in stale))
         else:
             for start, stop in stale:
-                self.buffer.upload_rows(self.data, start, stop)  # type: ignore[arg-type]
+                self.buffer.upload_rows(self.quads, start, stop)
         self.stale_rows = []
 
     def keep_cover(self, damage: list[Rect]) -> None:
@@ -296,7 +317,7 @@ class FlushSlot:
     def cover(self) -> list[Rect]:
         """The tiles the non-backdrop quads cover: what a composite has to touch."""
         if self._cover is None:
-            self._cover = cover_rects(self.data[self.content:], self.size)  # type: ignore
+            self._cover = cover_rects(self.quads[self.content:], self.size)
         return self._cover
 
     def composite_estimate(self, copy: bool) -> float:
@@ -339,8 +360,8 @@ class FlushDrawer:
         """Draw `slot.data` (which replaced `old` when `changed`) onto framebuffer `host`."""
         renderer = self.renderer
         stats = renderer.stats
-        data = slot.data
-        stats.quads += len(data)  # type: ignore[arg-type]
+        data = slot.quads
+        stats.quads += len(data)
         if keep_host and slot.opaque and slot.shown_on == host and old is not None:
             self._draw_kept(slot, old if changed else None, host)
         else:
@@ -350,11 +371,25 @@ class FlushDrawer:
                 layered = mode
             else:
                 layered = slot.chooser.choose(slot.direct, slot.composite_estimate(copy))
+                self._time(slot, layered)
             if layered:
                 self._draw_layered(slot, old if changed else None, host, copy)
             else:
                 self._draw_direct(slot, host)
         slot.shown_on = host
+
+    def _time(self, slot: FlushSlot, layered: bool) -> None:
+        """Give the chooser the wall time since this slot's flush in the frame before (all
+        that frame cost, whatever ran it), and start timing this one."""
+        now = time.perf_counter()
+        frame = self.renderer.frame_number
+        timed = slot.timed
+        if timed is not None and timed[0] == frame - 1 and timed[3]:
+            slot.chooser.measured(timed[2], now - timed[1])
+        # The first frame after a switch is not measured: the layer had to be repainted
+        # whole, which a steady frame on that path never does.
+        steady = timed is not None and timed[0] == frame - 1 and timed[2] == layered
+        slot.timed = (frame, now, layered, steady)
 
     def _draw_kept(self, slot: FlushSlot, old: np.ndarray | None, host: int) -> None:
         stats = self.renderer.stats
@@ -380,7 +415,7 @@ class FlushDrawer:
         slot.upload()
         if slot.bands:
             stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, renderer.size)
-        content = slot.data[slot.content:]  # type: ignore[index]
+        content = slot.quads[slot.content:]
         if len(content):
             renderer.painter.paint(slot.buffer, content, slot.content, stats)
 
@@ -399,8 +434,8 @@ class FlushDrawer:
                 self._repaint_all(slot)
             elif rects:
                 slot.keep_cover(rects)
-                drawn = self._paint_rects(slot, slot.layer.framebuffer.id,  # type: ignore
-                                          rects, clear=True)
+                drawn = self._paint_rects(slot, slot.own_layer.framebuffer.id, rects,
+                                          clear=True)
                 slot.chooser.measured_repaint(repaint_cost(rects, drawn, slot.direct))
         self._composite(slot, host, copy)
 
@@ -422,7 +457,7 @@ class FlushDrawer:
     def _repaint_all(self, slot: FlushSlot) -> None:
         renderer = self.renderer
         calls = renderer.calls
-        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, slot.layer.framebuffer.id)  # type: ignore
+        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, slot.own_layer.framebuffer.id)
         if slot.bands:
             # The backdrop as clears, not a window-sized quad through the UI shader (on
             # llvmpipe that quad alone costs tens of milliseconds).
@@ -430,7 +465,7 @@ class FlushDrawer:
         else:
             calls.glClearColor(0.0, 0.0, 0.0, 0.0)
             calls.glClear(GL.GL_COLOR_BUFFER_BIT)
-        content = slot.data[slot.content:]  # type: ignore[index]
+        content = slot.quads[slot.content:]
         if len(content):
             slot.upload()
             renderer.painter.paint(slot.buffer, content, slot.content, renderer.stats)
@@ -447,15 +482,15 @@ class FlushDrawer:
         rectangle's worth of shading (a third of a small repaint on llvmpipe)."""
         renderer = self.renderer
         calls = renderer.calls
-        data = slot.data
+        data = slot.quads
         height = renderer.size[1]
-        colour = (0.0, 0.0, 0.0, 0.0)
+        colour: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
         bands = slot.bands
         if len(bands) == 1 and bands[0][0] == 0 and bands[0][1] == height:
-            data = data[slot.content:]  # type: ignore[index]
+            data = data[slot.content:]
             colour = bands[0][2]
             clear = True
-        patches = [quads_touching(data, rect) for rect in rects]  # type: ignore[arg-type]
+        patches = [quads_touching(data, rect) for rect in rects]
         joined = np.concatenate(patches) if patches else np.zeros((0, QUAD_FLOATS), np.float32)
         slot.patch_buffer.upload(joined)
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
@@ -490,10 +525,10 @@ class FlushDrawer:
             stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
         if rects:
             if copy:
-                renderer.compositor.copy(slot.layer, host, rects, size,  # type: ignore
+                renderer.compositor.copy(slot.own_layer, host, rects, size,
                                          renderer.preserve_state)
             else:
-                renderer.compositor.blend(slot.layer, host, rects, size,  # type: ignore
+                renderer.compositor.blend(slot.own_layer, host, rects, size,
                                           renderer.painter.program.id)
                 renderer.painter.forget_texture()
             stats.draw_calls += len(rects)
