@@ -65,7 +65,10 @@ def test_every_name_guikit_exports_has_an_entry_on_the_guikit_page(site):
     top = pages[0]
     assert top.path == "guikit"
     shown = {path.rsplit(".", 1)[1] for paths in top.groups.values() for path in paths}
-    assert shown == {name for name in guikit.__all__ if not name.startswith("__")}
+    # Tables (CATALOG, EXPORTS) are documented with their module, not as entries.
+    assert shown == {name for name in guikit.__all__ if not name.startswith("__")
+                     and hasattr(getattr(guikit, name), "__qualname__")}
+    assert {"CATALOG", "EXPORTS"} <= set(guikit.__all__)
     assert "::: guikit.gui.button.Button" in hook.page_text(top)
 
 

@@ -45,6 +45,10 @@ INTERNAL = {
     "gui": "its public names are guikit's own, documented on the guikit page",
     "shaders": "GLSL files, not Python",
     "data": "fonts, themes, meshes and sounds",
+    "events": "moved to guikit.input.events (the old path stays for one release)",
+    "actions": "moved to guikit.input.actions (the old path stays for one release)",
+    "repeat": "moved to guikit.input.repeat (the old path stays for one release)",
+    "event_guard": "moved to guikit.input.event_guard (the old path stays for one release)",
 }
 """Children of guikit that get no reference page, and why."""
 
