@@ -12,9 +12,9 @@ import time
 import pytest
 
 from demo import build_app
+from demo.game import settings_apply
 from guikit.app import Application
 from guikit.frame_cap import FrameCap, checked_fps
-from states import settings_apply
 
 FRAMES = 12
 
