@@ -190,15 +190,23 @@ def scaled(value: float, height: int) -> int:
     """`value` designed at 720 pixels high, for a screen `height` pixels high.
 
     Every screen's sizes come through here, so this is where they are bounded:
-    the scale stops growing at `MAX_SCALE`, and the result is at least 1.
+    the scale stops growing at `MAX_SCALE`, and the result is at least 1. The player's UI scale (the Accessibility tab's) multiplies it.
     """
-    scale = min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE)
+    scale = min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE) * user_scales()[0]
     return max(1, round(value * scale))
 
 
 def text_size(value: float, height: int) -> int:
-    """A text size designed at 720 pixels high, scaled like `scaled`, within 1..1024."""
-    return min(scaled(value, height), MAX_TEXT_SIZE)
+    """A text size designed at 720 pixels high, scaled like `scaled` and by the player's
+    text size, within 1..1024."""
+    return min(max(1, round(scaled(value, height) * user_scales()[1])), MAX_TEXT_SIZE)
+
+
+def user_scales() -> tuple[float, float]:
+    """(UI scale, text scale) the player chose in the Accessibility tab (1, 1 by default)."""
+    from .logic import assist
+
+    return assist.scales()
 
 
 def scaled_size(size: tuple[float, float], height: int) -> tuple[int, int]:

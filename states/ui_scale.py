@@ -34,8 +34,9 @@ and boxes, paddings and tracks keep their proportions to that text."""
 
 
 def scale_for(height: int) -> float:
-    """The factor a screen `height` pixels high draws at (1 at 720), in steps of 1/40."""
-    factor = min(max(height, 1) / look.DESIGN_HEIGHT, look.MAX_SCALE)
+    """The factor a screen `height` pixels high draws at (1 at 720, times the player's UI
+    scale), in steps of 1/40."""
+    factor = min(max(height, 1) / look.DESIGN_HEIGHT, look.MAX_SCALE) * look.user_scales()[0]
     return round(max(MIN_SCALE, factor) * 40) / 40
 
 
@@ -45,9 +46,10 @@ def scaled(value: float, height: int) -> int:
 
 
 def scaled_text(value: float, height: int) -> int:
-    """A text size designed at 720 pixels high, scaled as the theme's, within
-    `look.MIN_TEXT_SIZE`..`look.MAX_TEXT_SIZE`."""
-    return min(max(look.MIN_TEXT_SIZE, scaled(value, height)), look.MAX_TEXT_SIZE)
+    """A text size designed at 720 pixels high, scaled as the theme's (the player's text
+    size too), within `look.MIN_TEXT_SIZE`..`look.MAX_TEXT_SIZE`."""
+    size = round(value * scale_for(height) * look.user_scales()[1])
+    return min(max(look.MIN_TEXT_SIZE, size), look.MAX_TEXT_SIZE)
 
 
 def base_theme(context: Any = None) -> Any:
@@ -65,23 +67,33 @@ def unscaled(theme: Any) -> Any:
 
 
 def scaled_theme(base: Any, height: int) -> Any:
-    """`base` with its sizes scaled for a window `height` pixels high (`base` itself at 720).
+    """`base` with its sizes scaled for a window `height` pixels high (`base` itself at 720),
+    and its text sizes by the player's text size too.
 
-    Built once per theme and scale (a window being resized makes a few).
+    A guikit Theme is scaled exactly, as its style fields say (`Theme.scaled`); anything
+    else theme-like by its tables' key names. Built once per theme and scale (a window
+    being resized makes a few).
     """
     base = _bases.get(id(base), base)
+    base = getattr(base, "base", base)
     factor = scale_for(height)
-    if factor == 1.0:
+    text_factor = look.user_scales()[1]
+    if factor == 1.0 and text_factor == 1.0:
         return base
-    key = (id(base), factor)
+    key = (id(base), factor, text_factor)
     theme = _cache.get(key)
     if theme is None:
         from guikit.theme import Theme
 
-        tables = {name: _scale_table(table, factor) if isinstance(table, Mapping) else table
-                  for name, table in base.tables.items()}
         try:
-            theme = Theme.from_tables(tables, file=base.source, folder=base.folder)
+            if isinstance(base, Theme):
+                theme = base.scaled(factor, text_factor=text_factor,
+                                    min_text_size=look.MIN_TEXT_SIZE,
+                                    max_text_size=look.MAX_TEXT_SIZE)
+            else:
+                tables = {name: _scale_table(table, factor) if isinstance(table, Mapping)
+                          else table for name, table in base.tables.items()}
+                theme = Theme.from_tables(tables, file=base.source, folder=base.folder)
         except ValueError as error:  # a theme whose sizes cannot shrink this far: as it is
             logger.warning("theme %s cannot be scaled by %s (%s); drawn at its own size",
                            base.name, factor, error)

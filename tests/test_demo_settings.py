@@ -283,7 +283,11 @@ def test_the_scaled_theme_keeps_text_legible_and_is_the_theme_itself_at_720():
     for section in ("checkbox", "selector", "tabs", "dropdown", "dialog"):
         style = small.style_for(type("W", (), {"style_section": section})())
         assert getattr(style, "text_size", MIN_TEXT_SIZE) >= MIN_TEXT_SIZE
-    assert small.tables["slider"]["width"] < base.tables["slider"]["width"]
+    from guikit.gui.slider import SliderStyle
+
+    # Scaled exactly as the style's fields say (Theme.scaled): 240 px at half size.
+    assert small.style(SliderStyle).width == 120 < base.style(SliderStyle).width
+    assert small.base is base and small.scale == 0.5
     assert scaled_theme(small, 720) is base  # a scaled copy scales from its base
 
 

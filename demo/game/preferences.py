@@ -1,4 +1,4 @@
-"""The demo's settings (graphics, audio, mouse), saved as versioned JSON beside the bindings.
+"""The demo's settings (graphics, audio, mouse, accessibility), saved as versioned JSON beside the bindings.
 
 The same guarantees as the key bindings (see guikit.savefile): `save` writes
 atomically, and `load` never raises. A missing file gives the defaults. A
@@ -113,6 +113,8 @@ class Preferences:
         mouse_sensitivity: mouse-look speed, 0.2..3 (1 is the default speed).
         mouse_capture: captured-mouse look (relative mouse mode) instead of dragging.
         show_frame_time: the HUD's frame-time readout (off by default).
+        reduce_motion: screens change and widgets ease at once instead of moving
+            (`guikit.anim.reduce_motion`), and the orbs hold still (off by default).
         fps_cap: the most frames a second when the swap does not wait for the display
             (vsync off or refused): "auto" (the display's refresh rate, 60 when
             unknown), or a number of frames, 0 for no cap.
@@ -120,6 +122,8 @@ class Preferences:
         effects_volume: 0..1, sound effects.
         music_volume: 0..1, the background music.
         mute: silence without losing the volumes.
+        ui_scale, text_scale, high_contrast, hold_to_toggle, captions, safe_orb_colours,
+        screen_reader: the Accessibility tab's (see `demo.game.assist`).
     """
 
     ao_mode: str = "ssao"
@@ -132,11 +136,19 @@ class Preferences:
     mouse_sensitivity: float = 1.0
     mouse_capture: bool = False
     show_frame_time: bool = False
+    reduce_motion: bool = False
     master_volume: float = 0.8
     effects_volume: float = 0.8
     music_volume: float = 0.5
     mute: bool = False
     fps_cap: float | str = "auto"
+    ui_scale: float = 1.0
+    text_scale: float = 1.0
+    high_contrast: bool = False
+    hold_to_toggle: bool = False
+    captions: bool = False
+    safe_orb_colours: bool = False
+    screen_reader: bool = False
 
     def __post_init__(self) -> None:
         # The values as last loaded or saved: a setting that differs is one this
@@ -304,11 +316,19 @@ _CHECKS: dict[str, Callable[[Any], Any]] = {
     "mouse_sensitivity": _number(0.2, 3.0),
     "mouse_capture": _flag,
     "show_frame_time": _flag,
+    "reduce_motion": _flag,
     "master_volume": _number(0.0, 1.0),
     "effects_volume": _number(0.0, 1.0),
     "music_volume": _number(0.0, 1.0),
     "mute": _flag,
     "fps_cap": lambda value: "auto" if value == "auto" else _number(0.0, 1000.0)(value),
+    "ui_scale": _number(0.75, 2.0),
+    "text_scale": _number(0.75, 2.0),
+    "high_contrast": _flag,
+    "hold_to_toggle": _flag,
+    "captions": _flag,
+    "safe_orb_colours": _flag,
+    "screen_reader": _flag,
 }
 
 

@@ -6,6 +6,9 @@ at once (atomically, beside the key bindings) and applies it:
 
 - vsync, fullscreen and resolution to the Application's window (``context.app``);
 - the volumes and mute to the context's audio player (`demo.game.sound.apply_volumes`);
+- reduce motion to `guikit.anim.reduce_motion` (`apply_motion`), the high-contrast
+  theme to the renderer, and the UI and text scales to the screens
+  (`demo.game.assist`, the Accessibility tab's settings);
 - AO mode and quality, render scale, field of view, mouse sensitivity,
   captured-mouse look and the frame-time readout are read by the Game state
   from ``context.preferences`` (`demo.game.game_settings`): when a game starts, and
@@ -24,7 +27,10 @@ logger = logging.getLogger(__name__)
 
 WINDOW_SETTINGS = ("vsync", "fullscreen", "resolution")
 LOOP_SETTINGS = ("fps_cap",)
+MOTION_SETTINGS = ("reduce_motion",)
 AUDIO_SETTINGS = ("master_volume", "effects_volume", "music_volume", "mute")
+THEME_SETTINGS = ("high_contrast",)
+SCALE_SETTINGS = ("ui_scale", "text_scale")
 
 
 def load_into(context: Any, config_dir: str | Path | None = None) -> Preferences:
@@ -36,6 +42,9 @@ def load_into(context: Any, config_dir: str | Path | None = None) -> Preferences
     path = preferences_path(config_dir)
     context.preferences = Preferences.load(path)
     context.preferences_path = path
+    from . import assist
+
+    assist.remember_scales(context)
     return context.preferences
 
 
@@ -72,6 +81,14 @@ def apply(context: Any, name: str) -> None:
         apply_audio(context)
     if name in LOOP_SETTINGS:
         apply_fps_cap(context, prefs)
+    if name in MOTION_SETTINGS:
+        apply_motion(prefs)
+    if name in THEME_SETTINGS or name in SCALE_SETTINGS:
+        from . import assist
+
+        assist.remember_scales(context)
+        if name in THEME_SETTINGS:
+            assist.apply_theme(context)
 
 
 # -- the window ------------------------------------------------------------------------------
@@ -105,6 +122,11 @@ def apply_at_start(app: Any, *, fps_cap: float | None = None) -> None:
         fps_cap: a cap given on the command line, which wins over the saved one.
     """
     prefs = preferences(app.context)
+    apply_motion(prefs)
+    from . import assist
+
+    assist.remember_scales(app.context)
+    assist.apply_theme(app.context)
     if prefs.fullscreen and not getattr(app.window, "headless", False):
         apply_window(app.context, prefs, ("fullscreen",))
     if fps_cap is not None:
@@ -120,6 +142,14 @@ def apply_fps_cap(context: Any, prefs: Preferences) -> None:
         app.fps_cap = None if prefs.fps_cap == "auto" else float(prefs.fps_cap)
 
 
+def apply_motion(prefs: Preferences) -> None:
+    """The reduce-motion setting onto `guikit.anim.reduce_motion` (the whole process's),
+    where guikit has that package."""
+    from . import assist
+
+    assist.apply_motion(prefs)
+
+
 # -- sound -----------------------------------------------------------------------------------
 
 
@@ -130,5 +160,7 @@ def apply_audio(context: Any) -> None:
     sound.apply_volumes(context)
 
 
-__all__ = ["AUDIO_SETTINGS", "LOOP_SETTINGS", "WINDOW_SETTINGS", "apply", "apply_at_start",
-           "apply_audio", "apply_fps_cap", "apply_window", "change", "load_into", "preferences"]
+__all__ = ["AUDIO_SETTINGS", "LOOP_SETTINGS", "MOTION_SETTINGS", "SCALE_SETTINGS",
+           "THEME_SETTINGS", "WINDOW_SETTINGS", "apply", "apply_at_start", "apply_audio",
+           "apply_fps_cap", "apply_motion", "apply_window", "change",
+           "load_into", "preferences"]

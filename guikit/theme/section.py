@@ -57,6 +57,8 @@ class ThemeContext:
         palette: role -> colour (`guikit.theme.palette`).
         scale: what pixel and text sizes are multiplied by (1: as written).
         text_limits: the (smallest, largest) a scaled text size may become.
+        text_scale: what text sizes are multiplied by on top of `scale` (a player's
+            text-size setting; 1: as the pixel sizes).
     """
 
     file: str
@@ -67,6 +69,7 @@ class ThemeContext:
     palette: Mapping[str, Color] | None = None
     scale: float = 1.0
     text_limits: tuple[int, int] = (1, 1024)
+    text_scale: float = 1.0
 
     def pixels(self, value: float) -> int:
         """A pixel size scaled; one that was not 0 stays at least 1 (hairlines stay)."""
@@ -77,10 +80,11 @@ class ThemeContext:
 
     def text(self, value: int) -> int:
         """A text size scaled, within `text_limits`."""
-        if self.scale == 1.0:
+        factor = self.scale * self.text_scale
+        if factor == 1.0:
             return value
         low, high = self.text_limits
-        return min(max(low, round(value * self.scale)), high)
+        return min(max(low, round(value * factor)), high)
 
     def role(self, name: str) -> Color | None:
         """The palette colour of a role, or None when there is no such role."""

@@ -67,6 +67,8 @@ class Theme:
         scale: what pixel and text sizes were multiplied by (`scaled`); 1 as written.
         text_limits: (smallest, largest) text size a scaled theme keeps to.
         base: the unscaled theme this one was scaled from (itself when unscaled).
+        text_scale: what text sizes were multiplied by on top of `scale` (`scaled`'s
+            `text_factor`, a player's text-size setting); 1 as written.
     """
 
     name: str
@@ -80,9 +82,10 @@ class Theme:
     scale: float = 1.0
     text_limits: tuple[int, int] = (1, 1024)
     unscaled: Theme | None = field(default=None, repr=False)
+    text_scale: float = 1.0
     _styles: dict[tuple[type[Style], str], Style] = field(
         default_factory=dict, init=False, repr=False)
-    _scaled: weakref.WeakValueDictionary[tuple[float, int, int], Theme] = field(
+    _scaled: weakref.WeakValueDictionary[tuple[float, float, int, int], Theme] = field(
         default_factory=weakref.WeakValueDictionary, init=False, repr=False)
 
     # -- loading ----------------------------------------------------------------------------
@@ -135,7 +138,8 @@ class Theme:
 
     @classmethod
     def _build(cls, tables: Mapping[str, Any], file: str, folder: Path | None, scale: float,
-               text_limits: tuple[int, int], unscaled: Theme | None) -> Theme:
+               text_limits: tuple[int, int], unscaled: Theme | None,
+               text_scale: float = 1.0) -> Theme:
         context = ThemeContext(file, folder, default_font(), 18)
         head = _section(context, tables, "theme")
         _app_sections(head)  # checked here; `check()` reads it again
@@ -152,11 +156,11 @@ class Theme:
         font = base.font("font", "default")
         text_size = base.integer("size", 18, 1, 1024)
         base.check_unknown()
-        if scale != 1.0:
+        if scale * text_scale != 1.0:
             low, high = text_limits
-            text_size = min(max(low, round(text_size * scale)), high)
+            text_size = min(max(low, round(text_size * scale * text_scale)), high)
         theme = cls(name, file, background, font, text_size, dict(tables), folder, palette,
-                    scale, text_limits, unscaled)
+                    scale, text_limits, unscaled, text_scale)
         for section, kind in registered_sections().items():
             theme.style(kind, section)
         return theme
@@ -187,7 +191,7 @@ class Theme:
             self.style(kind, section)
         return self
 
-    def scaled(self, factor: float, *, min_text_size: int = 1,
+    def scaled(self, factor: float, *, text_factor: float = 1.0, min_text_size: int = 1,
                max_text_size: int = 1024) -> Theme:
         """This theme with every size multiplied by `factor`, exactly as each field says.
 
@@ -198,12 +202,21 @@ class Theme:
         product. A copy is kept (weakly) per factor and limits, so asking again is cheap
         while the copy is in use.
 
+        `text_factor` multiplies the text sizes alone, on top of `factor` (a player's
+        text-size setting, apart from the UI scale); a scaled theme's own text factor is
+        replaced, not multiplied.
+
         Raises:
-            ValueError: when factor is not a finite number > 0 or the limits are wrong.
+            ValueError: when factor or text_factor is not a finite number > 0 or the
+                limits are wrong.
         """
         number = float(factor)
         if not (math.isfinite(number) and number > 0):
             raise ValueError(f"a theme scale must be a finite number > 0, got {factor!r}")
+        text_number = float(text_factor)
+        if not (math.isfinite(text_number) and text_number > 0):
+            raise ValueError(f"a theme's text factor must be a finite number > 0, got "
+                             f"{text_factor!r}")
         if not (isinstance(min_text_size, int) and isinstance(max_text_size, int)
                 and 1 <= min_text_size <= max_text_size <= 1024):
             raise ValueError("text size limits must be whole numbers with 1 <= min_text_size "
@@ -212,12 +225,13 @@ class Theme:
         base = self.base
         number *= self.scale
         limits = (min_text_size, max_text_size)
-        if number == 1.0 and limits == (1, 1024):
+        if number == 1.0 and text_number == 1.0 and limits == (1, 1024):
             return base
-        key = (number, *limits)
+        key = (number, text_number, *limits)
         theme = base._scaled.get(key)
         if theme is None:
-            theme = Theme._build(base.tables, base.source, base.folder, number, limits, base)
+            theme = Theme._build(base.tables, base.source, base.folder, number, limits, base,
+                                 text_number)
             base._scaled[key] = theme
         return theme
 
@@ -320,7 +334,8 @@ class Theme:
             raise ValueError(f"theme section {section!r} is read by {registered.__name__}, "
                              f"not {kind.__name__}")
         context = ThemeContext(self.source, self.folder, self.font, self.text_size,
-                               self._fallbacks(), self.palette, self.scale, self.text_limits)
+                               self._fallbacks(), self.palette, self.scale, self.text_limits,
+                               self.text_scale)
         own = _section(context, self.tables, section)
         chain = [own._tables[0]]
         chain += [(name, table) for name in kind.chain(section)[1:]
