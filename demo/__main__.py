@@ -6,7 +6,7 @@ every screen and printing where each went. With --frames or --screenshot it
 runs that many frames of the title screen instead and saves the last one.
 --theme draws the game with a theme file, reloaded whenever it is saved, or
 with a bundled theme by name ("light"). --shots DIR saves and checks every
-screen at every size in both themes (see demo/screens.py).
+screen at every size in every bundled theme (see demo/screens.py).
 """
 
 from __future__ import annotations
@@ -103,7 +103,7 @@ def build_parser() -> argparse.ArgumentParser:
                              "(default: the display's refresh rate, or 60; 0 for none)")
     parser.add_argument("--shots", type=Path, metavar="DIR",
                         help="save a checked screenshot of every screen at six window "
-                             "sizes in both themes into DIR, list any problem, then exit "
+                             "sizes in every bundled theme into DIR, list any problem, then exit "
                              "(status 1 when there is one)")
     parser.add_argument("--tour-dir", type=Path, metavar="DIR",
                         help="where the offscreen tour saves its screenshots "

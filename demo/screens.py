@@ -1,4 +1,4 @@
-"""Every screen of the demo, at every window size and in both themes, looked at as a player.
+"""Every screen of the demo, at every window size and in every bundled theme, looked at as a player.
 
 `show(app, name)` puts an application into one of `SCREENS` (Title, Menu, High
 Scores, each Settings tab, the game, the game with its debug view and readout,
@@ -38,8 +38,8 @@ if TYPE_CHECKING:
 SIZES: tuple[tuple[int, int], ...] = ((320, 180), (640, 360), (900, 500), (1280, 720),
                                       (1920, 1080), (3840, 2160))
 """The window sizes every screen is looked at: the smallest the demo supports to 4K."""
-THEMES = ("default", "light")
-"""The bundled themes."""
+THEMES = ("default", "light", "high_contrast")
+"""The bundled themes (high_contrast: the Accessibility tab's)."""
 LONG_NAME = "WWWWWWWWWWWWWWWW"
 """A name as wide as a name gets: sixteen of the widest letter."""
 SETTLE_FRAMES = 3
@@ -143,6 +143,7 @@ def _screens() -> dict[str, Callable[[Application], Any]]:
         "settings-controls": _settings(0),
         "settings-graphics": _settings(1),
         "settings-audio": _settings(2),
+        "settings-accessibility": _settings(3),
         "game": _game,
         "game-debug": lambda app: _game(app, debug=True),
         "pause": pause,

@@ -22,19 +22,22 @@ def register_states(stack: StateStack) -> None:
     """Register the demo's states on `stack` under the ids above."""
     from .game import GameState
     from .highscores_state import HighScoresState
+    from .logic import assist
     from .menu import MenuState
     from .pause import PauseState
     from .results import ResultsState
     from .settings import SettingsState
     from .title import TitleState
 
-    stack.register(TITLE, TitleState)
-    stack.register(MENU, MenuState)
-    stack.register(SETTINGS, SettingsState)
-    stack.register(GAME, GameState)
-    stack.register(PAUSE, PauseState)
-    stack.register(RESULTS, ResultsState)
-    stack.register(HIGHSCORES, HighScoresState)
+    # In screen-reader mode each new screen starts with the focus on its first control.
+    first = assist.first_focus
+    stack.register(TITLE, first(TitleState))
+    stack.register(MENU, first(MenuState))
+    stack.register(SETTINGS, first(SettingsState))
+    stack.register(GAME, first(GameState))
+    stack.register(PAUSE, first(PauseState))
+    stack.register(RESULTS, first(ResultsState))
+    stack.register(HIGHSCORES, first(HighScoresState))
 
 
 __all__ = ["GAME", "HIGHSCORES", "MENU", "PAUSE", "RESULTS", "SETTINGS", "STATE_IDS", "TITLE",

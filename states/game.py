@@ -44,8 +44,9 @@ from guikit.scene.camera import FlyCamera
 from . import look
 from .frozen_frame import FrozenFrame
 from .hud import GAMEPAD, KEYBOARD, GameHud, hint_texts
+from .hud_captions import READ_BUTTON, READ_KEY
 from .hud_marks import screen_direction
-from .logic import actions, collision, game_scene, game_settings, objective, sound
+from .logic import actions, assist, collision, game_scene, game_settings, objective, sound
 
 Action = actions.Action
 Arena, arena_for_scene = collision.Arena, collision.arena_for_scene
@@ -134,6 +135,10 @@ class GameState(State):
         self.round = Round(place_orbs(self.arena, seed), duration=duration)
         self._view = GameScene(context, scene=scene)
         self.hud = GameHud(context)
+        # Hold-to-toggle (the Accessibility tab): a press latches a movement, the next
+        # stops it; off, these are the plain held sets.
+        self._held_keys = assist.movement_toggle(self.keys_down, context, self.bindings)
+        self._held_buttons = assist.movement_toggle(self.buttons_down, context, self.bindings)
         self._orbs: Any = None  # the OrbRenderer, made on the first draw
         self._drag_from: tuple[float, float] | None = None
         self._mouse_from: tuple[float, float] | None = None
@@ -159,22 +164,26 @@ class GameState(State):
             elif event.key == READOUT_KEY and not event.repeat:
                 self._view.readout_visible = not self._view.readout_visible
                 remember(self.context, "show_frame_time", self._view.readout_visible)
+            elif event.key == READ_KEY and not event.repeat and self._reads_aloud():
+                self.hud.captions.read(self.round)
             elif not self._scene_key(event):
-                self.keys_down.add(event.key)
+                self._held_keys.press(event.key, repeat=event.repeat)
         elif isinstance(event, KeyReleased):
-            self.keys_down.discard(event.key)
+            self._held_keys.release(event.key)
         elif isinstance(event, ControllerButtonPressed):
             self.last_device = GAMEPAD
             if event.from_stick:
                 pass  # the stick leaning, as D-pad presses for the menus: it moves as an axis
             elif event.button == ControllerButton.START and not event.repeat:
                 self._pause()
+            elif event.button == READ_BUTTON and not event.repeat and self._reads_aloud():
+                self.hud.captions.read(self.round)
             elif not event.repeat:
                 action = self.bindings.action_for(event.button)
                 if action is None or not self._view.handle_action(action):
-                    self.buttons_down.add(event.button)
+                    self._held_buttons.press(event.button)
         elif isinstance(event, ControllerButtonReleased):
-            self.buttons_down.discard(event.button)
+            self._held_buttons.release(event.button)
         elif isinstance(event, ControllerAxisMoved):
             self.axes[event.axis] = event.value
             if abs(event.value) > STICK_DEADZONE:
@@ -188,6 +197,10 @@ class GameState(State):
         else:
             self._mouse_look(event)
         return True
+
+    def _reads_aloud(self) -> bool:
+        """Screen-reader mode: the read key is not bound to an action of the player's."""
+        return assist.enabled(self.context, "screen_reader")
 
     def _pause(self) -> None:
         self._set_relative_mouse(False)
@@ -264,15 +277,18 @@ class GameState(State):
             self._turn(*mouse_capture.relative_motion())
         self._move(dt)
         taken = self.round.collect_near(self.camera.position, self.arena.radius)
+        self.hud.captions.update(dt)
         if taken:
             sound.play(self.context, "pickup")
+            self.hud.captions.cue("pickup")
             points = sum(self.round.orbs[i].points for i in taken)
             self.hud.flash(f"+{points}")
             self._flash_until = self.clock + FLASH_SECONDS
         elif self.clock >= self._flash_until:
             self.hud.flash("")
-        for _ in self.round.tick(dt):
+        for seconds in self.round.tick(dt):
             sound.play(self.context, "warning")
+            self.hud.captions.cue("warning", seconds=seconds)
         if self.round.finished:
             self._finish()
         return True
@@ -445,7 +461,9 @@ class GameState(State):
         orbs = [(self.round.orbs[i].position, self.round.orbs[i].hard)
                 for i in self.round.remaining]
         self._orbs.draw(orbs, camera, self._view.scene_renderer, (width, height),
-                        ORB_RADIUS, self.clock)
+                        ORB_RADIUS, assist.orb_clock(self.context, self.clock),
+                        colours=assist.orb_colours(self.context),
+                        bob=assist.orb_bob(self.context))
         if frozen:
             self._frozen.keep((width, height))
 

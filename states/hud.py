@@ -25,6 +25,7 @@ from guikit.resources import Picture
 from guikit.theme import Theme
 
 from . import look
+from .hud_captions import HudCaptions
 from .hud_marks import Crosshair, OrbPointer
 from .logic import actions, objective
 
@@ -154,6 +155,8 @@ class GameHud:
         self.time_panel.pack(self.time_bar)
         self.hint_panel = self.root.pack(self._panel(anchor="bottom"))
         self.hint_panel.pack(self.hint_label)
+        self.captions = HudCaptions(self)
+        """Sound cues as text, and the score and time read on request (`states.hud_captions`)."""
         self.readout_origin = (8.0, 8.0)
         self._hints: list[str] = [""]
         self._laid_out_for: tuple[Any, ...] | None = None
@@ -178,6 +181,10 @@ class GameHud:
     def time_fraction(self) -> float:
         """How full the time bar is (0..1)."""
         return self.time_bar.value
+
+    def relayout(self) -> None:
+        """Lay the HUD out again at the next `update` (a caption came or went)."""
+        self._laid_out_for = None
 
     def flash(self, text: str) -> None:
         """Show `text` (e.g. "+250") beside the score until `flash("")`."""
@@ -232,12 +239,12 @@ class GameHud:
         width, height = screen
         margin = max(4, look.scaled(12, height))
         pad = max(3, look.scaled(8, height))
-        big = max(10, look.scaled(26, height))
+        big = max(10, look.text_size(26, height))
         self.score_panel.padding = self.time_panel.padding = pad
         self.hint_panel.padding = (pad, max(1, pad // 2))  # one thin line along the bottom
         self.score_label.text_size = self.time_label.text_size = big
         self.flash_label.text_size = big
-        self.orbs_label.text_size = max(9, look.scaled(17, height))
+        self.orbs_label.text_size = max(9, look.text_size(17, height))
         icon = self.orbs_label.text_size * 1.1
         self.orb_icon.size = (icon, icon)
         self._orbs_row.spacing = max(2, pad // 2)
@@ -248,7 +255,8 @@ class GameHud:
         self.time_bar.size = (max(self.time_label.size[0], look.scaled(160, height)),
                               max(3, look.scaled(8, height)))
         self.hint_panel.anchor_offset = (0, -max(2, margin // 2))
-        self._fit_hint(width - 2 * (margin + pad), max(8, look.scaled(15, height)))
+        self._fit_hint(width - 2 * (margin + pad), max(8, look.text_size(15, height)))
+        self.captions.fit(height, margin, pad, self._colors)
         colors = self._colors
         self.crosshair.fit(max(9, look.scaled(22, height)), max(1, look.scaled(2, height)),
                            colors.crosshair, colors.crosshair_outline)

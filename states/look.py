@@ -148,9 +148,10 @@ def colors(context: Any) -> DemoStyle:
     return style_of(theme(context))
 
 
-def layout_key(context: Any) -> tuple[tuple[int, int], int]:
-    """What a screen's layout depends on: the window's size and the theme drawn."""
-    return screen_size(context), id(theme(context))
+def layout_key(context: Any) -> tuple[tuple[int, int], int, tuple[float, float]]:
+    """What a screen's layout depends on: the window's size, the theme drawn, and the
+    player's UI and text scales."""
+    return screen_size(context), id(theme(context)), user_scales()
 
 
 _roles: weakref.WeakKeyDictionary[Any, str] = weakref.WeakKeyDictionary()
@@ -190,7 +191,8 @@ def scaled(value: float, height: int) -> int:
     """`value` designed at 720 pixels high, for a screen `height` pixels high.
 
     Every screen's sizes come through here, so this is where they are bounded:
-    the scale stops growing at `MAX_SCALE`, and the result is at least 1. The player's UI scale (the Accessibility tab's) multiplies it.
+    the scale stops growing at `MAX_SCALE`, and the result is at least 1. The player's
+    UI scale (the Accessibility tab's) multiplies it.
     """
     scale = min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE) * user_scales()[0]
     return max(1, round(value * scale))

@@ -1,7 +1,8 @@
-"""The "settings" state: Controls, Graphics and Audio tabs.
+"""The "settings" state: Controls, Graphics, Audio and Accessibility tabs.
 
 Controls is the rebinding list (`states.controls_page`); Graphics and Audio are
-rows of sliders, check boxes, selectors and a drop-down (`states.settings_pages`)
+rows of sliders, check boxes, selectors and a drop-down (`states.settings_pages`;
+Accessibility is `states.accessibility_page`)
 whose every change applies at once and is saved (`demo.game.settings_apply`).
 Q/E (the shoulder buttons on a gamepad) switch tabs, the arrows (D-pad) move
 and change, Return (A) chooses, Escape (B) goes back to where Settings was
@@ -25,6 +26,7 @@ from guikit.events import (
 )
 
 from . import look, ui_scale
+from .accessibility_page import AccessibilityPage
 from .common import weak_callback
 from .controls_page import (
     CANCEL_BUTTON,
@@ -41,11 +43,12 @@ Action = actions.Action
 NOTICE_SECONDS = 4.0
 """How long a notice ("Move Left is now on D") stays up."""
 
-TAB_TITLES = ("Controls", "Graphics", "Audio")
+TAB_TITLES = ("Controls", "Graphics", "Audio", "Accessibility")
 HINTS = {
     "Controls": "Return or A: rebind   Q/E or LB/RB: tabs   Escape or B: back",
     "Graphics": "Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back",
     "Audio": "Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back",
+    "Accessibility": "Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back",
 }
 SHORT_HINT = "Q/E: tabs   Esc/B: back"
 """The hint when the window is too narrow for the long one."""
@@ -58,9 +61,11 @@ class SettingsState(State):
     """Tabs of settings; the states below see no events.
 
     Attributes:
-        tabs: the Tabs (`tabs.selected_index`: 0 Controls, 1 Graphics, 2 Audio).
+        tabs: the Tabs (`tabs.selected_index`: 0 Controls, 1 Graphics, 2 Audio,
+            3 Accessibility).
         controls: the Controls page (`states.controls_page.ControlsPage`).
-        graphics: the Graphics page; audio: the Audio page.
+        graphics: the Graphics page; audio: the Audio page; accessibility: the
+            Accessibility page (`states.accessibility_page.AccessibilityPage`).
         binding_buttons, key_labels, button_labels, reset_button: the Controls page's.
         back_button: leaves the screen.
         notice: the text of the notice shown now ("" when none).
@@ -76,6 +81,7 @@ class SettingsState(State):
         self.controls = ControlsPage(context, weak_handler(self._show_notice))
         self.graphics = GraphicsPage(context, weak_handler(self._saved))
         self.audio = AudioPage(context, weak_handler(self._saved))
+        self.accessibility = AccessibilityPage(context, weak_handler(self._saved))
         self.binding_buttons = self.controls.binding_buttons
         self.key_labels = self.controls.key_labels
         self.button_labels = self.controls.button_labels
@@ -84,7 +90,7 @@ class SettingsState(State):
         self.root = VBox(anchor="top", align="center")
         self.heading = self.root.pack(look.heading(context, "Settings"))
         self._views = [ScrollView(page.widget, size=(1, 1))
-                       for page in (self.controls, self.graphics, self.audio)]
+                       for page in self._pages]
         self.tabs = self.root.pack(Tabs(list(zip(TAB_TITLES, self._views, strict=True)),
                                         on_change=self._tab_changed))
         self.notice_label = self.root.pack(Label("", font=look.font(context)))
@@ -112,9 +118,14 @@ class SettingsState(State):
         return self.controls.waiting_action
 
     @property
+    def _pages(self) -> tuple[Any, ...]:
+        return self.controls, self.graphics, self.audio, self.accessibility
+
+    @property
     def page(self) -> Any:
-        """The page object shown now (ControlsPage, GraphicsPage or AudioPage)."""
-        return (self.controls, self.graphics, self.audio)[self.tabs.selected_index]
+        """The page object shown now (ControlsPage, GraphicsPage, AudioPage or
+        AccessibilityPage)."""
+        return self._pages[self.tabs.selected_index]
 
     # -- notices ----------------------------------------------------------------------------
 
@@ -149,6 +160,11 @@ class SettingsState(State):
 
     def _tab_changed(self, index: int) -> None:
         self.reset_button.visible = index == 0
+        # A setting shown on two tabs (Reduce motion: Graphics and Accessibility) reads
+        # the same on both: the page coming up shows the settings as they are now.
+        refresh = getattr(self.page, "refresh", None)
+        if callable(refresh):
+            refresh()
         if not self.notice:
             self._show_hint()
 
@@ -246,6 +262,7 @@ class SettingsState(State):
         self.controls.fit(height, page_width)
         self.graphics.fit(height)
         self.audio.fit(height)
+        self.accessibility.fit(height)
         heading = self.heading.preferred_size[1] + gap if self.heading.visible else 0
         used = (self.root.padding[1] + heading
                 + self.tabs.bar.preferred_size[1] + self.tabs.spacing

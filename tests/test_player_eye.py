@@ -1,11 +1,11 @@
-"""The player's-eye checks: every screen of the demo, at six window sizes, in both themes.
+"""The player's-eye checks: every screen of the demo, at six window sizes, in every bundled theme.
 
 `demo.screens` reaches each screen with its longest content; `guikit.screencheck`
 looks at it: every widget inside the window with a margin and inside its panel,
 no two interactive widgets (or leaf widgets, or texts) over each other, nothing
 of a layer covering the HUD below it, no text cut by its clip.
 
-Every combination (13 screens x 6 sizes x 2 themes) gets the box and drawing
+Every combination (14 screens x 6 sizes x 3 themes) gets the box and drawing
 check: it needs no GL frame at its size, so it costs milliseconds. A real GL
 frame, checked pixel by pixel (the edge band against the background alone, each
 text found in its colour with a contrast that reads) and saved as a PNG, is
@@ -28,7 +28,8 @@ import pytest
 from demo import build_app, screens
 from guikit.imageio import load_image
 
-GL_LOOKS = (("default", (320, 180)), ("default", (1280, 720)), ("light", (640, 360)))
+GL_LOOKS = (("default", (320, 180)), ("default", (1280, 720)), ("light", (640, 360)),
+            ("high_contrast", (320, 180)), ("high_contrast", (1280, 720)))
 """The (theme, size) pairs drawn with GL and checked pixel by pixel in the suite."""
 
 
@@ -73,8 +74,8 @@ def test_every_screen_drawn_with_gl_reads_well_and_is_saved(app, theme, size, sh
 def test_the_screens_are_every_screen_of_the_game():
     assert set(screens.SCREENS) >= {
         "title", "menu", "highscores", "settings-controls", "settings-graphics",
-        "settings-audio", "game", "pause", "pause-question", "results-name", "results",
-        "exit-question"}
+        "settings-audio", "settings-accessibility", "game", "pause", "pause-question",
+        "results-name", "results", "exit-question"}
     assert screens.SIZES == ((320, 180), (640, 360), (900, 500), (1280, 720), (1920, 1080),
                              (3840, 2160))
 
@@ -86,7 +87,7 @@ def test_each_screen_is_reached_as_named(app):
         assert screens.show(app, name).state_id == state_id
     assert screens.show(app, "results-name").entering_name
     assert not screens.show(app, "results").entering_name
-    for index, tab in enumerate(("controls", "graphics", "audio")):
+    for index, tab in enumerate(("controls", "graphics", "audio", "accessibility")):
         assert screens.show(app, f"settings-{tab}").tabs.selected_index == index
     assert screens.show(app, "exit-question").dialog_open
     assert screens.show(app, "pause-question").dialog_open

@@ -9,7 +9,8 @@ setting of ``context.preferences`` (demo.game.preferences) has its piece here:
   (`apply_theme`), the one the game started with back when it is turned off;
 - `reduce_motion`: one key for the whole game, `guikit.anim.reduce_motion` where
   that package is (its tweens and transitions jump), and the orbs hold still
-  (`orb_bob`; the camera has no bob or shake to stop);
+  and their glow stops pulsing (`orb_bob`, `orb_clock`; the camera has no bob or shake
+  to stop);
 - `hold_to_toggle`: a press of a movement key (or button) starts that movement and
   the next press stops it (`HoldToggle`), for players who cannot hold a key;
 - `captions`: a caption in the HUD for each sound cue (`CAPTIONS`, `caption_for`);
@@ -124,6 +125,12 @@ def orb_bob(context: Any) -> float:
     return 0.0 if enabled(context, "reduce_motion") else ORB_BOB
 
 
+def orb_clock(context: Any, clock: float) -> float:
+    """The time the orbs' bob and glow pulse follow: the game's clock, or a standstill
+    (0) under reduce motion, so nothing on screen moves or throbs by itself."""
+    return 0.0 if enabled(context, "reduce_motion") else clock
+
+
 # -- colours -------------------------------------------------------------------------------
 
 
@@ -180,10 +187,12 @@ class HoldToggle:
         self._latches = latches
         self._opposite = opposite
 
-    def press(self, item: Hashable) -> None:
-        """An input pressed (not a repeat)."""
+    def press(self, item: Hashable, *, repeat: bool = False) -> None:
+        """An input pressed; a key's auto-repeat (`repeat`) toggles nothing."""
         if not (self._active() and self._latches(item)):
             self.held.add(item)
+            return
+        if repeat:
             return
         if item in self.held:
             self.held.discard(item)
@@ -266,5 +275,6 @@ def announce(context: Any, text: str) -> bool:
 __all__ = ["ACCESSIBILITY_SETTINGS", "CAPTIONS", "CAPTION_SECONDS", "HIGH_CONTRAST_THEME",
            "ORB_BOB", "SAFE_MIN_DISTANCE", "SAFE_ORB_COLOURS", "STANDARD_ORB_COLOURS",
            "HoldToggle", "announce", "apply_motion", "apply_theme", "caption_for", "enabled",
-           "first_focus", "focus_first_control", "movement_toggle", "orb_bob", "orb_colours",
+           "first_focus", "focus_first_control", "movement_toggle", "orb_bob", "orb_clock",
+           "orb_colours",
            "preferences", "remember_scales", "scales"]

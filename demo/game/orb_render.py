@@ -24,6 +24,7 @@ uniform mat4 u_proj;
 uniform float u_radius;
 uniform float u_halo;
 uniform float u_time;
+uniform float u_bob;        // how far an orb bobs, in core radii (0: reduce motion)
 out vec2 v_corner;
 out float v_hard;
 out float v_view_z;
@@ -32,7 +33,7 @@ void main() {
     float phase = a_orb.x * 1.7 + a_orb.z;
     v_pulse = 0.85 + 0.15 * sin(u_time * 3.0 + phase);
     // A slow bob, a fraction of the core's radius: alive, yet always where it is picked up.
-    vec3 bobbed = a_orb.xyz + vec3(0.0, 0.25 * u_radius * sin(u_time * 1.6 + phase), 0.0);
+    vec3 bobbed = a_orb.xyz + vec3(0.0, u_bob * u_radius * sin(u_time * 1.6 + phase), 0.0);
     vec4 centre = u_view * vec4(bobbed, 1.0);
     float size = u_radius * u_halo;
     // The quad sits a radius in front of the centre, so the core's front is not clipped.
@@ -53,6 +54,8 @@ in float v_pulse;
 uniform sampler2D u_scene_depth;
 uniform vec2 u_depth_scale;   // scene depth texels per window pixel (the render scale)
 uniform vec2 u_near_far;
+uniform vec3 u_easy;          // the easy orbs' colour, the hard ones' (the safe pair or not)
+uniform vec3 u_hard;
 out vec4 colour;
 float view_z_of(float depth) {
     float n = u_near_far.x, f = u_near_far.y;
@@ -65,9 +68,7 @@ void main() {
     float scene_z = view_z_of(texelFetch(u_scene_depth, texel, 0).r);
     // Hidden behind scene geometry (view z grows more negative with distance).
     if (v_view_z < scene_z - 0.02) discard;
-    vec3 easy = vec3(0.35, 0.95, 1.0);
-    vec3 hard = vec3(1.0, 0.55, 0.95);
-    vec3 tint = mix(easy, hard, v_hard);
+    vec3 tint = mix(u_easy, u_hard, v_hard);
     float core = 1.0 - smoothstep(0.82, 1.0, d);
     float shade = sqrt(max(0.0, 1.0 - d * d));
     float halo = exp(-2.2 * max(d - 0.7, 0.0)) * (1.0 - smoothstep(2.0, 3.0, d));
@@ -78,6 +79,12 @@ void main() {
 
 HALO = 3.0
 """The halo's extent in core radii."""
+EASY_COLOUR = (0.35, 0.95, 1.0)
+"""The easy orbs' cyan (#59f2ff)."""
+HARD_COLOUR = (1.0, 0.55, 0.95)
+"""The hard orbs' magenta (#ff8cf2)."""
+BOB = 0.25
+"""How far an orb bobs, in core radii."""
 
 
 class OrbRenderer:
@@ -109,7 +116,8 @@ class OrbRenderer:
 
     def draw(self, orbs: Sequence[tuple[tuple[float, float, float], bool]], camera: Any,
              scene_renderer: Any, window_size: tuple[int, int], radius: float,
-             time: float) -> None:
+             time: float, *, colours: tuple[Sequence[float], Sequence[float]] = (
+                 EASY_COLOUR, HARD_COLOUR), bob: float = BOB) -> None:
         """Draw `orbs` ((centre, hard) pairs) into the bound framebuffer.
 
         Args:
@@ -119,6 +127,8 @@ class OrbRenderer:
             window_size: the framebuffer's size in pixels.
             radius: the orbs' core radius.
             time: seconds, for the pulse.
+            colours: the easy and the hard orbs' RGB (0..1; `demo.game.assist.orb_colours`).
+            bob: how far the orbs bob, in core radii (0 holds them still).
         """
         if not orbs:
             return
@@ -138,6 +148,9 @@ class OrbRenderer:
         program["u_radius"] = float(radius)
         program["u_halo"] = HALO
         program["u_time"] = float(time)
+        program["u_bob"] = float(bob)
+        program["u_easy"] = np.array(colours[0][:3], np.float32)
+        program["u_hard"] = np.array(colours[1][:3], np.float32)
         program["u_depth_scale"] = np.array([depth_width / width, depth_height / height],
                                             np.float32)
         program["u_near_far"] = np.array([camera.near, camera.far], np.float32)

@@ -1,4 +1,5 @@
-"""The demo's settings (graphics, audio, mouse, accessibility), saved as versioned JSON beside the bindings.
+"""The demo's settings (graphics, audio, mouse, accessibility), saved as versioned JSON
+beside the bindings.
 
 The same guarantees as the key bindings (see guikit.savefile): `save` writes
 atomically, and `load` never raises. A missing file gives the defaults. A

@@ -1,0 +1,76 @@
+"""The Accessibility tab of Settings: scale, text size, contrast, motion, input and captions.
+
+Every row writes through `settings_apply.change` as the other tabs do, so a
+setting applies the moment it changes and is saved with the others. What each
+setting does in the game is `demo.game.assist`'s; docs/accessibility.md says it
+for players.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from guikit import Checkbox, Slider
+
+from .settings_pages import TOOLTIPS, SettingsPage
+
+ACCESSIBILITY_TOOLTIPS = {
+    "ui_scale": "How big every screen's widgets and text are, 75% to 200%",
+    "text_size": "How big the text is, apart from the widgets",
+    "high_contrast": "White and yellow on black: every text at 7:1 contrast or more",
+    "reduce_motion": "Screens change at once, and nothing slides, fades, bobs or shakes",
+    "hold_to_toggle": "Press a movement key once to keep moving; press it again to stop",
+    "captions": "Show a caption for each sound: [orb collected], [10 seconds left]",
+    "safe_orb_colours": "Blue and amber orbs, told apart with any colour vision",
+    "screen_reader": "Focus starts on each screen's first control; R (or Y) in the game "
+                     "reads the score and the time",
+}
+"""What hovering each of the tab's controls explains."""
+TOOLTIPS.update(ACCESSIBILITY_TOOLTIPS)
+
+
+def percent(value: float) -> str:
+    """0.75 as "75%"."""
+    return f"{round(value * 100)}%"
+
+
+class AccessibilityPage(SettingsPage):
+    """UI scale, text size, high contrast, reduce motion, hold-to-toggle, captions,
+    colour-blind-safe orbs and the screen-reader mode.
+
+    The two sliders move in steps of 5%; each step lays the screen out again at once
+    (`look.layout_key` holds the scales), so the player sees the size chosen.
+    """
+
+    def _build(self) -> None:
+        self._slider("ui_scale", "UI scale", 0.75, 2.0, 0.05, percent)
+        self._slider("text_scale", "Text size", 0.75, 2.0, 0.05, percent)
+        self._checkbox("high_contrast", "High contrast")
+        self._checkbox("reduce_motion", "Reduce motion")
+        self._checkbox("hold_to_toggle", "Hold to toggle")
+        self._checkbox("captions", "Sound captions")
+        self._checkbox("safe_orb_colours", "Colour-blind-safe orbs")
+        self._checkbox("screen_reader", "Screen reader mode")
+        self.controls["text_scale"].tooltip = ACCESSIBILITY_TOOLTIPS["text_size"]
+
+    @property
+    def scale(self) -> Slider:
+        """The UI scale slider."""
+        return self.controls["ui_scale"]  # type: ignore[return-value]
+
+    @property
+    def text_size(self) -> Slider:
+        """The text size slider."""
+        return self.controls["text_scale"]  # type: ignore[return-value]
+
+    def checkbox(self, name: str) -> Checkbox:
+        """The check box of setting `name`."""
+        return self.controls[name]  # type: ignore[return-value]
+
+    def _change(self, name: str, value: Any) -> None:
+        if name in ("ui_scale", "text_scale"):
+            value = round(float(value), 2)  # 1.1500000000000001 is no setting to save
+        super()._change(name, value)
+
+
+__all__ = ["ACCESSIBILITY_TOOLTIPS", "AccessibilityPage", "percent"]
