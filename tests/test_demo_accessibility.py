@@ -17,7 +17,7 @@ from demo.game import assist
 from demo.game.preferences import Preferences, preferences_path
 from guikit.accessibility.colour import simulate
 from guikit.accessibility.theme_contrast import contrast_report, failures, unlisted_text_keys
-from guikit.events import Key
+from guikit.events import Key, KeyPressed, KeyReleased
 from guikit.gui.focus import tab_target
 from guikit.testing import Driver
 from guikit.theme import Theme
@@ -31,6 +31,24 @@ def app(tmp_path):
     application = build_app(headless=True, size=(1280, 720), config_dir=tmp_path)
     yield application
     application.close()
+
+
+@pytest.fixture
+def small_app(tmp_path):
+    """A small window for the game's tests: a 3D frame costs little at this size."""
+    application = build_app(headless=True, size=(480, 270), config_dir=tmp_path)
+    yield application
+    application.close()
+
+
+STEP = 1 / 60
+
+
+def play(game, steps):
+    """Fixed updates of the round, as the Application runs them (no frames drawn)."""
+    for _ in range(steps):
+        game.update(STEP)
+    game.hud.update(game.round, (480, 270), game.hints())
 
 
 def open_settings(app, tab=3):
@@ -186,7 +204,8 @@ def _orb_frame(app, game, clock):
     return app.read_frame()[..., :3].astype(int)
 
 
-def test_the_orbs_are_drawn_in_the_safe_pair_and_hold_still_under_reduce_motion(app):
+def test_the_orbs_are_drawn_in_the_safe_pair_and_hold_still_under_reduce_motion(small_app):
+    app = small_app
     game = start_game(app)
     plain = _orb_frame(app, game, 0.0)
     prefs = app.context.preferences
@@ -194,8 +213,8 @@ def test_the_orbs_are_drawn_in_the_safe_pair_and_hold_still_under_reduce_motion(
     safe = _orb_frame(app, game, 0.0)
     changed = np.abs(plain - safe).sum(axis=-1) > 30
     # Only the orbs change (a few small glows), and the magenta ones lose their blue: amber.
-    assert 200 < changed.sum() < 0.02 * changed.size
-    assert ((plain[..., 2] - safe[..., 2]) > 30).sum() > 200
+    assert 40 < changed.sum() < 0.02 * changed.size
+    assert ((plain[..., 2] - safe[..., 2]) > 30).sum() > 40
     moving = np.abs(_orb_frame(app, game, 1.0) - _orb_frame(app, game, 1.9)).max()
     prefs.reduce_motion = True
     still = np.abs(_orb_frame(app, game, 1.0) - _orb_frame(app, game, 1.9)).max()
@@ -205,26 +224,34 @@ def test_the_orbs_are_drawn_in_the_safe_pair_and_hold_still_under_reduce_motion(
 # -- held inputs --------------------------------------------------------------------------------
 
 
-def test_hold_to_toggle_keeps_moving_until_pressed_again(app):
-    driver = Driver(app)
-    game = start_game(app)
+def tap(game, key):
+    game.handle_event(KeyPressed(key))
+    game.handle_event(KeyReleased(key))
+
+
+def test_hold_to_toggle_keeps_moving_until_pressed_again(small_app):
+    game = start_game(small_app)
     start = game.camera.position.copy()
-    driver.tap(Key.W)  # pressed and let go at once
-    driver.step(10)
-    assert np.linalg.norm(game.camera.position - start) < 0.2  # held keys: a tap is a nudge
-    app.context.preferences.hold_to_toggle = True
-    driver.tap(Key.W)
-    driver.step(10)
+    tap(game, Key.W)  # pressed and let go at once
+    play(game, 10)
+    assert np.linalg.norm(game.camera.position - start) < 1e-6  # held keys: a tap is nothing
+    small_app.context.preferences.hold_to_toggle = True
+    tap(game, Key.W)
+    play(game, 10)
     moved = game.camera.position.copy()
     assert np.linalg.norm(moved - start) > 0.5  # latched: it goes on after the release
-    driver.tap(Key.S)  # the other way stops it (no second press of W needed)
-    driver.step(10)
-    assert np.linalg.norm(game.camera.position - moved) < 0.2
-    driver.tap(Key.A)
-    driver.tap(Key.A)  # a second press lets go
+    tap(game, Key.S)  # the other way stops it (no second press of W needed)
+    play(game, 10)
+    assert np.linalg.norm(game.camera.position - moved) < 1e-6
+    tap(game, Key.A)
+    play(game, 5)
+    tap(game, Key.A)  # a second press lets go
     stopped = game.camera.position.copy()
-    driver.step(10)
+    assert np.linalg.norm(stopped - moved) > 0.2
+    play(game, 10)
     assert np.linalg.norm(game.camera.position - stopped) < 1e-6
+    game.handle_event(KeyPressed(Key.M))  # other keys are as they were (M: next AO mode)
+    assert not game.keys_down
 
 
 def test_the_hold_toggle_ignores_key_repeats_and_leaves_other_inputs_held():
@@ -245,30 +272,30 @@ def test_the_hold_toggle_ignores_key_repeats_and_leaves_other_inputs_held():
 # -- captions and the screen reader ----------------------------------------------------------
 
 
-def test_sound_cues_are_captioned_in_the_hud_when_asked(app):
-    game = start_game(app)
+def test_sound_cues_are_captioned_in_the_hud_when_asked(small_app):
+    game = start_game(small_app)
     captions = game.hud.captions
-    game.hud.captions.cue("pickup")
+    captions.cue("pickup")
     assert captions.text == ""  # off by default
-    app.context.preferences.captions = True
+    small_app.context.preferences.captions = True
     game.round.time_left = 10.05
-    app.run(frames=10)
+    play(game, 10)
     assert captions.text == "[10 seconds left]"
     captions.cue("pickup")
-    app.run(frames=1)
+    play(game, 1)
     assert captions.text == "[orb collected]"
     panel = captions.panel
     (x, y), (w, h) = panel.absolute_position, panel.size
     hint_top = game.hud.hint_panel.absolute_position[1]
-    assert w > 0 and y + h <= hint_top and abs(x + w / 2 - 640) < 2  # above the hint line
-    app.run(frames=int(assist.CAPTION_SECONDS * 60) + 5)
+    assert w > 0 and y + h <= hint_top and abs(x + w / 2 - 240) < 2  # above the hint line
+    play(game, int(assist.CAPTION_SECONDS / STEP) + 5)
     assert captions.text == "" and not panel.visible
     with pytest.raises(ValueError, match="the caption of cue 'warning' needs 'seconds'"):
         assist.caption_for("warning")
 
 
-def test_screen_reader_mode_focuses_each_new_screen_and_reads_the_hud(app):
-    driver = Driver(app)
+def test_screen_reader_mode_focuses_each_new_screen_and_reads_the_hud(small_app):
+    app = small_app
     settings = open_settings(app, tab=0)
     first = tab_target(settings.root, None, 1)
     assert settings.root.focused is not first  # a binding button, normally
@@ -276,6 +303,6 @@ def test_screen_reader_mode_focuses_each_new_screen_and_reads_the_hud(app):
     settings = open_settings(app, tab=0)
     assert settings.root.focused is tab_target(settings.root, None, 1)
     game = start_game(app)
-    driver.tap(Key.R)
+    tap(game, Key.R)
     assert game.hud.captions.spoken == "Score 0, orbs 0 of 11, 1:30 left"
     assert game.hud.captions.text == game.hud.captions.spoken
