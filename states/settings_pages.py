@@ -135,6 +135,8 @@ class SettingsPage:
     def _checkbox(self, name: str, title: str) -> Checkbox:
         box = Checkbox(OFF, getattr(self.prefs, name),
                        on_change=weak_handler(self._change, name))
+        # Its caption is "On"/"Off": a screen reader names it by its row instead.
+        box.accessible_name = title
         self._row(name, title, box)
         return box
 

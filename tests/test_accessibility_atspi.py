@@ -294,6 +294,9 @@ DEMO_SCREENS = {
                           True),
     "settings-graphics": ([("page tab", "Graphics"), ("slider", "Field of view")], True),
     "settings-audio": ([("page tab", "Audio"), ("slider", "Master volume")], True),
+    "settings-accessibility": ([("page tab", "Accessibility"), ("slider", "UI scale"),
+                                ("slider", "Text size"), ("check box", "High contrast"),
+                                ("check box", "Screen reader mode")], True),
     "game": ([("progress bar", None)], False),
     "game-orb-collected": ([("progress bar", None)], False),
     "pause": ([("label", "Game Paused"), ("push button", "Resume")], True),
@@ -323,6 +326,10 @@ def test_every_screen_of_the_demo_reads_right_through_at_spi(bus, reader, tmp_pa
             if name == "settings-audio":
                 volume = tree.find("slider", "Master volume")
                 assert volume.value[1:] == (0.0, 1.0), transcript
+            if name == "settings-accessibility":
+                scale = tree.find("slider", "UI scale")
+                assert scale.value == (1.0, 0.75, 2.0), transcript
+                assert "checked" not in tree.find("check box", "High contrast").states
             if name.endswith("confirm") or name == "menu-quit":
                 dialog = tree.find_all("dialog")[0]
                 assert _focused(tree)[0] in dialog.children, transcript

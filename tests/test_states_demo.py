@@ -231,7 +231,7 @@ def settings_stack(context):
 
 def test_settings_lists_every_action_then_reset_and_back(context):
     _, settings = settings_stack(context)
-    assert settings.tabs.titles == ("Controls", "Graphics", "Audio")
+    assert settings.tabs.titles == ("Controls", "Graphics", "Audio", "Accessibility")
     assert settings.tabs.selected_index == 0
     rows = settings.container.children[1:]  # under the heading row
     assert [row.children[0].text for row in rows] == [a.label for a in context.bindings.actions]
