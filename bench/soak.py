@@ -269,7 +269,7 @@ class Player:
         frame, dropping each; then a frame that lets the renderer free their space."""
         import numpy as np
 
-        from guikit.resources import Image
+        from guikit.resources import Picture
 
         renderer = self.app.renderer
         size = self.app.window.drawable_size
@@ -278,7 +278,7 @@ class Player:
             wide = index == 0 and self.rounds % 5 == 0
             width, height = (2100, 40) if wide else tuple(int(v) for v in rng.integers(8, 200, 2))
             pixels = rng.integers(0, 256, (height, width, 4), dtype=np.uint8)
-            picture = Image(pixels, name=f"soak picture {self.rounds}.{index}")
+            picture = Picture(pixels, name=f"soak picture {self.rounds}.{index}")
             renderer.begin_frame(*size)
             renderer.image(picture, (8, 8, min(width, 200), min(height, 200)))
             renderer.end_frame()

@@ -15,7 +15,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from guikit.events import Key, KeyPressed, KeyReleased, TextInput
+from guikit.events import Key, KeyPressed, KeyReleased, TextTyped
 
 from ._layout import states_module
 
@@ -84,7 +84,7 @@ class Tour:
     def type_text(self, text: str) -> None:
         """Type `text` as the platform's text input would deliver it."""
         for character in text:
-            self.app.post(TextInput(character))
+            self.app.post(TextTyped(character))
         self.app.run(frames=SETTLE_FRAMES)
 
     # -- where the game is -----------------------------------------------------------------------

@@ -7,7 +7,7 @@ guikit safe to embed in a pygame app, which brings its own SDL2.
 
 The widget names come from `guikit.gui.EXPORTS` (the table a new widget is added
 to); the rest are listed here. Type checkers read the imports under
-TYPE_CHECKING (tests/test_foundation_package.py keeps them equal to the tables).
+TYPE_CHECKING (tests/project/test_foundation_package.py keeps them equal to the tables).
 """
 
 from __future__ import annotations

@@ -595,11 +595,12 @@ class Screen(State):
         states below."""
         from guikit.events import Resized
 
-        resized = isinstance(event, Resized)
-        if resized:
-            self._resized(event.width, event.height)  # type: ignore[union-attr]
+        if isinstance(event, Resized):
+            self._resized(event.width, event.height)
+            self.route(event)
+            return True
         self.route(event)
-        return resized
+        return False
 
     def route(self, event: Event) -> bool:
         """Give `event` to the tree (through `tooltips` when there are); True when consumed."""

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from guikit.gui.component import Component
-from guikit.resources import Image as Picture
+from guikit.resources import Picture
 
 ARROW_DIRECTIONS = 32
 """The arrow is drawn from one of this many pictures, each turned by 360/32 degrees."""

@@ -24,6 +24,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parent / "accessibility"))
 
 from atspi_support import AccessibilityBus
 from test_accessibility_atspi import AppProcess

@@ -13,7 +13,7 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    # What type checkers see: the same names as EXPORTS (tests/test_foundation_package.py
+    # What type checkers see: the same names as EXPORTS (tests/project/test_foundation_package.py
     # keeps the two equal); at run time each is imported on first use.
     from guikit.gui.button import Button, ButtonState
     from guikit.gui.catalog import CATALOG

@@ -8,9 +8,9 @@ a 4x4 white block that solid fills sample. Pages grow and multiply in numpy;
 texture when the page grew.
 
 Pictures come and go (a level's portraits, a shop's icons), so their space is
-given back: a picture is packed once per content (two `Image` objects with the
+given back: a picture is packed once per content (two `Picture` objects with the
 same pixels share one region, so a screen made again packs nothing), and when
-the last `Image` showing that content is garbage collected, its region is freed
+the last `Picture` showing that content is garbage collected, its region is freed
 at the next `sync()` for later pictures, and trailing pages left empty are
 dropped with their textures. Glyphs stay (the text caches bound them).
 
@@ -35,7 +35,7 @@ from guikit.gl.state import get_integer
 from guikit.text.atlas import Atlas, AtlasPage, AtlasRegion
 
 if TYPE_CHECKING:
-    from guikit.resources import Image
+    from guikit.resources import Picture
     from guikit.text.font import GlyphPlacement
 
 log = logging.getLogger(__name__)
@@ -171,7 +171,7 @@ class AtlasTextures:
         self.white_page = float(white.page)
         self._textures: dict[int, tuple[Texture2D, int]] = {}
         self._pictures: dict[bytes, _Picture] = {}
-        # Image.key -> the content digest its pixels were packed under.
+        # Picture.key -> the content digest its pixels were packed under.
         self._digests: dict[int, bytes] = {}
         # Keys of Images garbage-collected since the last sync (filled by finalizers).
         self._gone: list[int] = []
@@ -232,11 +232,11 @@ class AtlasTextures:
 
     # -- pictures -----------------------------------------------------------------------------
 
-    def image_region(self, image: Image) -> AtlasRegion:
+    def image_region(self, image: Picture) -> AtlasRegion:
         """Where a picture's pixels are (packed once per content, edge pixels repeated)."""
         return self.placement(image)[0]
 
-    def placement(self, image: Image) -> tuple[AtlasRegion, float]:
+    def placement(self, image: Picture) -> tuple[AtlasRegion, float]:
         """The picture's region and the scale from image pixels to its texels (1 unless a
         picture too large for the driver was scaled down)."""
         digest = self._digests.get(image.key)
@@ -252,7 +252,7 @@ class AtlasTextures:
             picture = self._pictures[digest]
         return picture.region, picture.scale
 
-    def _pack(self, digest: bytes, image: Image) -> _Picture:
+    def _pack(self, digest: bytes, image: Picture) -> _Picture:
         padded = np.pad(image.premultiplied(), ((1, 1), (1, 1), (0, 0)), mode="edge")
         side = self.atlas.max_size - 2 * self.atlas.padding
         if padded.shape[0] <= side and padded.shape[1] <= side:
@@ -284,7 +284,7 @@ class AtlasTextures:
         return self._max_texture
 
     def _reclaim(self) -> None:
-        """Free the regions and textures of pictures no live Image shows any more."""
+        """Free the regions and textures of pictures no live Picture shows any more."""
         # The list itself stays: every finalizer appends to this very list.
         gone = self._gone[:]
         del self._gone[:len(gone)]
@@ -332,7 +332,7 @@ class AtlasTextures:
         self._own.clear()
 
 
-def _digest(image: Image) -> bytes:
+def _digest(image: Picture) -> bytes:
     """What identifies a picture's content: its size and a hash of its pixels."""
     pixels = image.pixels
     hasher = hashlib.blake2b(digest_size=16)
@@ -341,7 +341,7 @@ def _digest(image: Image) -> bytes:
     return hasher.digest()
 
 
-def _scaled(padded: np.ndarray, image: Image, width: int, height: int) -> np.ndarray:
+def _scaled(padded: np.ndarray, image: Picture, width: int, height: int) -> np.ndarray:
     """The padded picture resampled (nearest texel) to `width` x `height` plus its border."""
     if (width, height) == (image.width, image.height):
         return padded

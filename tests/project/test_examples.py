@@ -1,0 +1,185 @@
+"""The examples gallery: every example runs headless as its users run it, and shows what it says.
+
+All the examples start at once (one process each, as `python examples/NAME.py --headless
+--frames N --screenshot PATH` plus the options that put it in the state its gallery
+picture shows), so the module costs about one example's time. Each test then reads its
+example's screenshot. The pictures in docs/images/gallery/ are these screenshots: run
+
+    GUIKIT_UPDATE_GALLERY=1 python -m pytest tests/project/test_examples.py
+
+to write them there (and look at them) after changing an example.
+"""
+
+from __future__ import annotations
+
+import ast
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from embedding_support import REPO, child_env
+
+from guikit.imageio import load_image
+
+EXAMPLES = REPO / "examples"
+GALLERY = REPO / "docs" / "images" / "gallery"
+RUNS = {
+    "custom_widget": ["--frames", "4"],
+    "main_menu_settings": ["--frames", "4", "--screen", "settings"],
+    "theme_live_reload": ["--frames", "6", "--recolour-at", "3"],
+    "big_list": ["--frames", "4", "--jump", "50000"],
+    "hud_pygame": ["--frames", "20"],
+    "hud_pysdl2_gl": ["--frames", "20"],
+    "dialog_flow": ["--frames", "4", "--answer", "save"],
+    "gamepad_menu": ["--frames", "3", "--virtual-pad"],
+    "text_entry": ["--frames", "4", "--fill", "Ada Lovelace,9,ada@example"],
+    "pygame_surface_menu": ["--frames", "8"],
+    "pygame_opengl_menu": ["--frames", "8"],
+    "pysdl2_menu": ["--frames", "8"],
+}
+"""Each example and the options of its gallery run (besides --headless and --screenshot)."""
+
+AMBER = (246, 189, 74)
+
+
+def near(pixels: np.ndarray, colour: tuple[int, int, int], tolerance: int = 24) -> np.ndarray:
+    """Where pixels are within tolerance of colour on every channel."""
+    return (np.abs(pixels[..., :3].astype(int) - colour) <= tolerance).all(axis=-1)
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    """Run every example at once; name -> (the finished process, its screenshot)."""
+    out = tmp_path_factory.mktemp("examples")
+    started = {}
+    for name, options in RUNS.items():
+        shot = out / f"{name}.png"
+        video = "dummy" if name.startswith("pygame_surface") else "offscreen"
+        process = subprocess.Popen(
+            [sys.executable, str(EXAMPLES / f"{name}.py"), "--headless", "--screenshot",
+             str(shot), *options], cwd=out, env=child_env(video), stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE, text=True)
+        started[name] = (process, shot)
+    done = {}
+    for name, (process, shot) in started.items():
+        stdout, stderr = process.communicate(timeout=180)
+        done[name] = (subprocess.CompletedProcess(process.args, process.returncode, stdout,
+                                                  stderr), shot)
+    if os.environ.get("GUIKIT_UPDATE_GALLERY"):
+        GALLERY.mkdir(parents=True, exist_ok=True)
+        for name, (result, shot) in done.items():
+            if result.returncode == 0:
+                shutil.copy(shot, GALLERY / f"{name}.png")
+    return done
+
+
+def shot_of(runs, name: str) -> tuple[np.ndarray, str]:
+    result, shot = runs[name]
+    assert result.returncode == 0, result.stderr[-3000:]
+    return load_image(shot), result.stdout
+
+
+# ------------------------------------------------------------------------ the gallery
+def test_every_example_is_run_here_and_pictured_in_the_gallery():
+    found = {path.stem for path in EXAMPLES.glob("*.py") if not path.name.startswith("_")}
+    assert found == set(RUNS)
+    page = (REPO / "docs" / "gallery.md").read_text("utf-8")
+    for name in RUNS:
+        assert (GALLERY / f"{name}.png").is_file(), name
+        assert f"images/gallery/{name}.png" in page and f"examples/{name}.py" in page, name
+
+
+@pytest.mark.parametrize("name", sorted(RUNS))
+def test_each_example_says_at_its_top_what_it_is_and_how_to_run_it(name):
+    source = (EXAMPLES / f"{name}.py").read_text("utf-8")
+    doc = ast.get_docstring(ast.parse(source))
+    assert doc and len(doc.splitlines()[0]) < 100
+    assert f"python examples/{name}.py" in doc and "--headless --frames" in " ".join(doc.split())
+
+
+@pytest.mark.parametrize("name", sorted(RUNS))
+def test_each_example_runs_headless_and_saves_its_screenshot(runs, name):
+    pixels, _ = shot_of(runs, name)
+    assert pixels.ndim == 3 and pixels.shape[2] == 4
+    assert len(np.unique(pixels[..., :3].reshape(-1, 3), axis=0)) > 20  # not a blank frame
+
+
+# ----------------------------------------------------------------- what each one shows
+def test_custom_widget_draws_its_stars_from_the_ratings(runs):
+    pixels, _ = shot_of(runs, "custom_widget")
+    # Three rows of five 28-pixel stars: 4 + 3 + 5 filled, the rest in the empty colour.
+    filled = near(pixels, AMBER, 10).sum() / 28**2
+    empty = near(pixels, (0x3A, 0x41, 0x50), 6).sum() / 28**2
+    assert round(filled) == 12 and round(empty) == 3
+
+
+def test_settings_screen_lays_out_every_control_inside_its_panel(runs):
+    pixels, _ = shot_of(runs, "main_menu_settings")
+    amber = np.argwhere(near(pixels, AMBER, 30))  # the slider's fill and thumb
+    assert len(amber) > 200
+    top, left = amber.min(axis=0)
+    bottom, right = amber.max(axis=0)
+    assert 0 < left < right < pixels.shape[1] and 0 < top < bottom < pixels.shape[0] / 2
+
+
+def test_theme_live_reload_draws_the_edited_colour(runs):
+    pixels, stdout = shot_of(runs, "theme_live_reload")
+    assert stdout.startswith("watching ")
+    assert near(pixels, (0x3F, 0xC1, 0xB0), 12).sum() > 2000  # the selected button, recoloured
+    assert near(pixels, AMBER, 12).sum() < 50  # no amber fill left
+
+
+def test_big_list_shows_the_jumped_to_row_selected_with_dark_text(runs):
+    pixels, _ = shot_of(runs, "big_list")
+    rows = np.where(near(pixels, AMBER, 12).sum(axis=1) > 300)[0]
+    assert len(rows) >= 20  # one selected row's fill, 30 pixels high
+    band = pixels[rows.min():rows.max() + 1, 70:560, :3].astype(int)
+    dark = (band.max(axis=2) < 90).sum()
+    assert dark > 150  # its custom columns drawn in the selected tone, not light on amber
+
+
+def test_the_hud_is_the_same_over_pygame_surfaces_and_pysdl2_gl(runs):
+    surface, _ = shot_of(runs, "hud_pygame")
+    gl, _ = shot_of(runs, "hud_pysdl2_gl")
+    assert surface.shape == gl.shape
+    for box in ((slice(0, 80), slice(0, 260)), (slice(0, 60), slice(680, 800)),
+                (slice(440, 480), slice(250, 550))):
+        a, b = surface[box][..., :3].astype(int), gl[box][..., :3].astype(int)
+        assert (a.max(axis=2) > 150).sum() > 100  # text and the bar are there
+        assert np.abs(a - b).max(axis=2).mean() < 3  # and look the same in both renderers
+
+
+def test_dialog_flow_asks_its_second_question_after_save(runs):
+    pixels, stdout = shot_of(runs, "dialog_flow")
+    assert stdout == ""  # no answer yet: the flow waits on the overwrite question
+    buttons = np.argwhere(near(pixels, (240, 170, 60), 40))
+    assert len(buttons) > 1000  # the focused Overwrite button
+    assert buttons[:, 1].max() < pixels.shape[1] / 2 + 40  # left of Cancel
+
+
+def test_gamepad_menu_is_played_with_sdls_virtual_controller(runs):
+    pixels, stdout = shot_of(runs, "gamepad_menu")
+    assert stdout.strip().splitlines() == ["chose Co-op"]
+    amber = np.argwhere(near(pixels, (240, 170, 60), 40))
+    assert len(amber) > 1000 and 190 < amber[:, 0].mean() < 250  # the third button lit
+
+
+def test_text_entry_marks_the_wrong_fields_and_disables_create(runs):
+    pixels, stdout = shot_of(runs, "text_entry")
+    red = np.argwhere(near(pixels, (240, 115, 115), 40))
+    assert len(red) > 100
+    rows = set(red[:, 0] // 52)  # two messages, on the Age and E-mail rows
+    assert len(rows) == 2
+    assert "created" not in stdout
+
+
+def test_python_blocks_name_only_examples_that_exist():
+    # The gallery page and the tutorial point at examples by path: each exists.
+    for page in ("gallery.md", "writing-a-widget.md"):
+        text = (REPO / "docs" / page).read_text("utf-8")
+        for name in re.findall(r"examples/(\w+)\.py", text):
+            assert (EXAMPLES / f"{name}.py").is_file(), (page, name)

@@ -1,0 +1,191 @@
+"""What a host or a game can throw at the GL renderer (issue 19, items 3, 4, 7, 9, 13, 15).
+
+The host-state cases run here in a pysdl2 context and, in tests/backends/test_embed_pygame.py,
+in a pygame OPENGL window.
+"""
+
+from __future__ import annotations
+
+import gc
+
+import numpy as np
+import pytest
+from embedding_support import (
+    HOSTILE_STATES,
+    MULTISAMPLED_HOSTILE_STATES,
+    draw_menu_under_each_hostile_state,
+    gl_state,
+)
+from OpenGL import GL
+
+from guikit import Container
+from guikit.gl import Framebuffer, Texture2D
+from guikit.render.gl import GLRenderer
+from guikit.render.gl.atlas import PAGE_SIZE
+from guikit.render.software import SoftwareRenderer
+from guikit.resources import Image
+
+W, H = 320, 240
+
+
+@pytest.fixture
+def target(gl_context):
+    with Texture2D(W, H, "rgba8") as texture, Framebuffer(texture) as framebuffer:
+        yield framebuffer
+
+
+def _gradient(width: int, height: int) -> Image:
+    ys, xs = np.mgrid[0:height, 0:width]
+    pixels = np.stack([xs * 255 // max(1, width - 1), ys * 255 // max(1, height - 1),
+                       np.full_like(xs, 90), np.full_like(xs, 255)], axis=2)
+    return Image(pixels.astype(np.uint8), name=f"gradient {width}x{height}")
+
+
+def _picture(seed: int, size: int = 40) -> Image:
+    rng = np.random.default_rng(seed)
+    pixels = rng.integers(0, 256, (size, size, 4), dtype=np.uint8)
+    pixels[..., 3] = 255
+    return Image(pixels, name=f"picture {seed}")
+
+
+def _frame(renderer: GLRenderer, target: Framebuffer, draw) -> np.ndarray:
+    target.clear((0.0, 0.0, 0.0, 1.0))
+    renderer.begin_frame(W, H)
+    draw(renderer)
+    renderer.end_frame()
+    return target.read()
+
+
+def test_a_picture_larger_than_an_atlas_page_is_drawn_from_its_own_texture(target) -> None:
+    shown = [_gradient(PAGE_SIZE + 52, 1200)]
+    with GLRenderer() as renderer:
+        pixels = _frame(renderer, target, lambda r: r.image(shown[0], (0, 0, W, H)))
+        assert renderer.atlas_textures.own_textures == 1
+        # Left is dark red, right bright red: the whole picture, scaled into the frame.
+        row = pixels[H // 2]
+        assert row[5, 0] < 20 and row[W - 5, 0] > 235 and abs(int(row[W // 2, 0]) - 128) < 6
+        # A part of it by its source rectangle, and a 9-slice of it.
+        part = _frame(renderer, target, lambda r: r.image(shown[0], (0, 0, W, H),
+                                                          source=(2000, 0, 100, 1200)))
+        assert part[H // 2, 5, 0] > 230
+        sliced = _frame(renderer, target,
+                        lambda r: r.nine_slice(shown[0], (0, 0, W, H), (8, 8, 8, 8)))
+        assert sliced[H // 2, W - 3, 0] > 235 and sliced[H // 2, 3, 0] < 20
+        shown.clear()
+        gc.collect()
+        _frame(renderer, target, lambda r: r.fill_rect((0, 0, 4, 4), (1, 1, 1, 1)))
+        assert renderer.atlas_textures.own_textures == 0  # freed with the picture
+
+
+def test_a_picture_with_no_pixels_draws_nothing(target) -> None:
+    empty = Image(np.zeros((0, 0, 4), np.uint8), name="empty")
+    tall = Image(np.zeros((5, 0, 4), np.uint8), name="no width")
+    with GLRenderer() as renderer:
+        pixels = _frame(renderer, target, lambda r: (r.image(empty, (10, 10, 50, 50)),
+                                                     r.nine_slice(tall, (10, 10, 50, 50),
+                                                                  (2, 2, 2, 2))))
+    assert (pixels[..., :3] == 0).all()
+    software = SoftwareRenderer()
+    software.begin_frame(W, H)
+    software.image(empty, (10, 10, 50, 50))
+    software.nine_slice(tall, (10, 10, 50, 50), (2, 2, 2, 2))
+    software.end_frame()
+    assert not software.read_pixels().any()
+
+
+def test_the_atlas_space_of_pictures_that_come_and_go_is_reused(target) -> None:
+    with GLRenderer() as renderer:
+        textures = renderer.atlas_textures
+        sides = []
+        for seed in range(80):  # 80 pictures of 120x120, each shown for one frame
+            _frame(renderer, target, lambda r, s=seed: r.image(_picture(s, 120), (0, 0, 40, 40)))
+            sides.append(sum(page.width for page in textures.atlas.pages))
+        _frame(renderer, target, lambda r: r.fill_rect((0, 0, 4, 4), (1, 1, 1, 1)))
+        # Kept, they would grow the first page to 2048 pixels; reused, it stays as it began.
+        assert max(sides) == 512
+        assert textures.pictures == 0
+
+
+def test_pictures_with_the_same_pixels_share_one_region(target) -> None:
+    from states.hud import orb_icon
+
+    with GLRenderer() as renderer:
+        icons = [orb_icon(), orb_icon()]  # two Game starts make two HUDs
+        _frame(renderer, target, lambda r: (r.image(icons[0], (0, 0, 16, 16)),
+                                            r.image(icons[1], (20, 0, 16, 16))))
+        assert renderer.atlas_textures.image_region(icons[0]) == \
+            renderer.atlas_textures.image_region(icons[1])
+        assert renderer.atlas_textures.pictures == 1
+        del icons[0]
+        gc.collect()
+        _frame(renderer, target, lambda r: r.image(icons[0], (20, 0, 16, 16)))
+        assert renderer.atlas_textures.pictures == 1  # still shown by the second HUD
+        icons.clear()
+        gc.collect()
+        _frame(renderer, target, lambda r: r.fill_rect((0, 0, 4, 4), (1, 1, 1, 1)))
+        assert renderer.atlas_textures.pictures == 0
+
+
+def test_a_frame_with_no_area_is_skipped(gl_context) -> None:
+    from guikit.backends.sdl import GLOverlay
+
+    overlay = GLOverlay(Container())
+    before = gl_state()
+    overlay.draw((640, 0))
+    overlay.draw((0, 480))
+    assert gl_state() == before
+    overlay.release()
+
+
+@pytest.fixture(scope="module")
+def hostile(_gl_window) -> dict:
+    """The menu drawn by pysdl2's GLOverlay under each hostile host state (once)."""
+    from conftest import _reset_gl_state
+
+    from guikit.backends.sdl import GLOverlay
+
+    _gl_window.make_current()
+    _reset_gl_state()
+    return draw_menu_under_each_hostile_state(GLOverlay, W, H)
+
+
+@pytest.fixture(scope="module")
+def hostile_multisampled(_gl_window) -> dict:
+    """The same into a host framebuffer of 4 samples, under the states only it obeys."""
+    from conftest import _reset_gl_state
+
+    from guikit.backends.sdl import GLOverlay
+
+    _gl_window.make_current()
+    _reset_gl_state()
+    return draw_menu_under_each_hostile_state(GLOverlay, W, H, samples=4)
+
+
+@pytest.mark.parametrize("state", HOSTILE_STATES + MULTISAMPLED_HOSTILE_STATES)
+def test_host_state_that_would_change_the_drawing_is_set_and_put_back(
+        request, state: str) -> None:
+    fixture = "hostile_multisampled" if state in MULTISAMPLED_HOSTILE_STATES else "hostile"
+    hostile = request.getfixturevalue(fixture)
+    reference = hostile["reference"]
+    assert (reference[..., :3].max(axis=2) > 200).sum() > 500  # the menu is there
+    assert f"{state}.error" not in hostile, hostile.get(f"{state}.error")
+    assert hostile[f"{state}.after"] == hostile[f"{state}.before"]
+    difference = np.abs(hostile[f"{state}.pixels"].astype(int) - reference.astype(int))
+    assert difference.max() == 0, f"{int((difference.max(axis=2) > 0).sum())} pixels differ"
+
+
+def test_an_upload_reads_no_host_pixel_buffer_and_puts_it_back(gl_context) -> None:
+    buffer = int(GL.glGenBuffers(1))
+    GL.glBindBuffer(GL.GL_PIXEL_UNPACK_BUFFER, buffer)
+    GL.glBufferData(GL.GL_PIXEL_UNPACK_BUFFER, 16, None, GL.GL_STREAM_DRAW)
+    GL.glPixelStorei(GL.GL_UNPACK_ROW_LENGTH, 7)
+    try:
+        with Texture2D(8, 8, "rgba8", np.full((8, 8, 4), 200, np.uint8)) as texture:
+            read = texture.read()
+        assert (read == 200).all()
+        assert int(GL.glGetIntegerv(GL.GL_PIXEL_UNPACK_BUFFER_BINDING)) == buffer
+        assert int(GL.glGetIntegerv(GL.GL_UNPACK_ROW_LENGTH)) == 7
+    finally:
+        GL.glBindBuffer(GL.GL_PIXEL_UNPACK_BUFFER, 0)
+        GL.glPixelStorei(GL.GL_UNPACK_ROW_LENGTH, 0)
+        GL.glDeleteBuffers(1, [buffer])
