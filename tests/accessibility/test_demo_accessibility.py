@@ -23,7 +23,7 @@ from guikit.testing import Driver
 from guikit.theme import Theme
 from states import GAME, MENU, SETTINGS
 
-HIGH_CONTRAST = Path(__file__).resolve().parent.parent / "guikit/data/themes/high_contrast.toml"
+HIGH_CONTRAST = Path(__file__).resolve().parents[2] / "guikit/data/themes/high_contrast.toml"
 
 
 @pytest.fixture
