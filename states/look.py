@@ -194,14 +194,20 @@ def scaled(value: float, height: int) -> int:
     the scale stops growing at `MAX_SCALE`, and the result is at least 1. The player's
     UI scale (the Accessibility tab's) multiplies it.
     """
-    scale = min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE) * user_scales()[0]
+    from . import ui_scale
+
+    scale = min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE) * ui_scale.size_growth(height)
     return max(1, round(value * scale))
 
 
 def text_size(value: float, height: int) -> int:
     """A text size designed at 720 pixels high, scaled like `scaled` and by the player's
-    text size, within 1..1024."""
-    return min(max(1, round(scaled(value, height) * user_scales()[1])), MAX_TEXT_SIZE)
+    text size (large text only up to `ui_scale.LARGE_TEXT`), within 1..1024."""
+    from . import ui_scale
+
+    scale = min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE)
+    return min(max(1, round(value * scale * ui_scale.text_growth(value, height))),
+               MAX_TEXT_SIZE)
 
 
 def user_scales() -> tuple[float, float]:
@@ -283,9 +289,9 @@ MIN_TEXT_SIZE = 9
 
 
 def scaled_text(value: float, height: int) -> int:
-    """A text size designed at 720 pixels high, scaled like `scaled`, within
+    """A text size designed at 720 pixels high, scaled like `text_size`, within
     MIN_TEXT_SIZE..MAX_TEXT_SIZE."""
-    return min(max(MIN_TEXT_SIZE, scaled(value, height)), MAX_TEXT_SIZE)
+    return min(max(MIN_TEXT_SIZE, text_size(value, height)), MAX_TEXT_SIZE)
 
 
 def screen_column(context: Any, *, offset: float = 0.0) -> VBox:

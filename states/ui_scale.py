@@ -33,11 +33,47 @@ MIN_SCALE = 0.5
 and boxes, paddings and tracks keep their proportions to that text."""
 
 
+LARGE_TEXT = 40
+"""Text designed at this size or more (headings, the title) grows with the player's UI
+scale and text size only up to this size: it is large already, and grown further a
+heading would leave the window."""
+
+
+def _natural(height: int) -> float:
+    return min(max(height, 1) / look.DESIGN_HEIGHT, look.MAX_SCALE)
+
+
+def _floored(factor: float) -> float:
+    return round(max(MIN_SCALE, factor) * 40) / 40
+
+
 def scale_for(height: int) -> float:
     """The factor a screen `height` pixels high draws at (1 at 720, times the player's UI
-    scale), in steps of 1/40."""
-    factor = min(max(height, 1) / look.DESIGN_HEIGHT, look.MAX_SCALE) * look.user_scales()[0]
-    return round(max(MIN_SCALE, factor) * 40) / 40
+    scale), in steps of 1/40.
+
+    The UI scale multiplies the window's own factor before the legibility floor
+    (`MIN_SCALE`): a tiny window, already drawn larger than its height asks, grows only
+    by what the floor leaves.
+    """
+    return _floored(_natural(height) * look.user_scales()[0])
+
+
+def size_growth(height: int) -> float:
+    """How much the player's UI scale grows the sizes at a window `height` high (1: none)."""
+    return scale_for(height) / _floored(_natural(height))
+
+
+def text_factor(height: int) -> float:
+    """What the player's text size multiplies the text by at a window `height` high, on top
+    of `scale_for` (the floor absorbs it in a tiny window, as it does the UI scale)."""
+    ui, text = look.user_scales()
+    return round(max(_natural(height) * ui * text, MIN_SCALE) / scale_for(height), 2)
+
+
+def text_growth(value: float, height: int) -> float:
+    """How much the player's scales grow text designed at `value` px (see `LARGE_TEXT`)."""
+    total = size_growth(height) * text_factor(height)
+    return min(total, max(1.0, LARGE_TEXT / max(value, 1e-9)))
 
 
 def scaled(value: float, height: int) -> int:
@@ -48,7 +84,8 @@ def scaled(value: float, height: int) -> int:
 def scaled_text(value: float, height: int) -> int:
     """A text size designed at 720 pixels high, scaled as the theme's (the player's text
     size too), within `look.MIN_TEXT_SIZE`..`look.MAX_TEXT_SIZE`."""
-    size = round(value * scale_for(height) * look.user_scales()[1])
+    plain = _floored(_natural(height))
+    size = round(value * plain * text_growth(value, height))
     return min(max(look.MIN_TEXT_SIZE, size), look.MAX_TEXT_SIZE)
 
 
@@ -77,17 +114,17 @@ def scaled_theme(base: Any, height: int) -> Any:
     base = _bases.get(id(base), base)
     base = getattr(base, "base", base)
     factor = scale_for(height)
-    text_factor = look.user_scales()[1]
-    if factor == 1.0 and text_factor == 1.0:
+    text = text_factor(height)
+    if factor == 1.0 and text == 1.0:
         return base
-    key = (id(base), factor, text_factor)
+    key = (id(base), factor, text)
     theme = _cache.get(key)
     if theme is None:
         from guikit.theme import Theme
 
         try:
             if isinstance(base, Theme):
-                theme = base.scaled(factor, text_factor=text_factor,
+                theme = base.scaled(factor, text_factor=text,
                                     min_text_size=look.MIN_TEXT_SIZE,
                                     max_text_size=look.MAX_TEXT_SIZE)
             else:
@@ -168,6 +205,7 @@ class ThemeSwap:
 
 
 __all__ = [
+    "LARGE_TEXT",
     "MIN_SCALE",
     "ThemeSwap",
     "base_theme",
@@ -175,5 +213,8 @@ __all__ = [
     "scaled",
     "scaled_text",
     "scaled_theme",
+    "size_growth",
+    "text_factor",
+    "text_growth",
     "unscaled",
 ]

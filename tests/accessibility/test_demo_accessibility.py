@@ -306,3 +306,19 @@ def test_screen_reader_mode_focuses_each_new_screen_and_reads_the_hud(small_app)
     tap(game, Key.R)
     assert game.hud.captions.spoken == "Score 0, orbs 0 of 11, 1:30 left"
     assert game.hud.captions.text == game.hud.captions.spoken
+
+
+@pytest.mark.parametrize(("ui", "text"), [(2.0, 1.0), (1.0, 2.0), (1.5, 1.5), (1.0, 0.75)])
+def test_the_menus_still_fit_their_window_at_the_scale_extremes(app, ui, text):
+    """The player's-eye box checks (no GL frame: milliseconds) at the big scales and the
+    small text."""
+    from demo import screens
+
+    prefs = app.context.preferences
+    prefs.ui_scale, prefs.text_scale = ui, text
+    problems = []
+    for size in ((1280, 720), (640, 360), (320, 180)):
+        for name in ("title", "menu", "highscores", "settings-accessibility", "results",
+                     "exit-question"):
+            problems += screens.look_at(app, name, size, "high_contrast").problems
+    assert problems == []

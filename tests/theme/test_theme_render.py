@@ -114,7 +114,8 @@ def test_the_light_theme_is_light_and_the_default_dark(gl_context) -> None:
 def test_bundled_theme_names() -> None:
     assert Theme.builtin_names()[0] == "default" and "light" in Theme.builtin_names()
     assert Theme.builtin("default") is Theme.default()
-    with pytest.raises(ValueError, match=r"no bundled theme 'neon' \(bundled: default, light"):
+    with pytest.raises(ValueError,
+                       match=r"no bundled theme 'neon' \(bundled: default, high_contrast, light"):
         Theme.builtin("neon")
 
 
