@@ -32,7 +32,7 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     """Run one command; 0 when it succeeded (check: when no problem was found)."""
-    options = _parser().parse_args(argv)
+    options = _parser().parse_intermixed_args(argv)
     layout = tools.Layout(options.folder, options.domain)
     command = options.command
     if command in ("extract", "check") and not options.args:
