@@ -140,13 +140,24 @@ def write_template(layout: Layout, sources: Sequence[str | os.PathLike[str]],
                    base: Path | None = None) -> bool:
     """Extract the messages into the .pot; returns whether the file changed (a template
     whose messages are the same is left as it is)."""
-    text = _po_text(extract(sources, base))
+    catalog = extract(sources, base)
     path = layout.template
+    if path.is_file():
+        _keep_header(_read(path), catalog)
+    text = _po_text(catalog)
     if path.is_file() and _without_dates(path.read_bytes()) == _without_dates(text):
         return False
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_bytes(text)
     return True
+
+
+def _keep_header(old: Any, new: Any) -> None:
+    """The project's name, version, copyright and header comment carry over to a new
+    extraction (Babel would write its placeholders)."""
+    new.project, new.version = old.project, old.version
+    new.copyright_holder, new.msgid_bugs_address = old.copyright_holder, old.msgid_bugs_address
+    new.header_comment = old.header_comment
 
 
 def init_language(layout: Layout, language: str) -> Path:
@@ -162,7 +173,9 @@ def init_language(layout: Layout, language: str) -> Path:
     if path.exists():
         raise FileExistsError(f"{path} exists; run update to bring it up to date")
     template = _read(layout.template)
-    catalog = Catalog(locale=language, project=_PROJECT, fuzzy=False)
+    catalog = Catalog(locale=language, project=template.project, version=template.version,
+                      copyright_holder=template.copyright_holder,
+                      msgid_bugs_address=template.msgid_bugs_address, fuzzy=False)
     catalog.update(template, no_fuzzy_matching=True)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_bytes(_po_text(catalog))
