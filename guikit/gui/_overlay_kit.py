@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.actions import UIAction
 from guikit.gui.properties import Observable
+from guikit.i18n.message import Msg
 from guikit.theme.raster import cached_box
 
 if TYPE_CHECKING:
@@ -74,19 +75,19 @@ def checked_options(values: Any, name: str = "options") -> tuple[Any, ...]:
     return options
 
 
-def checked_labels(values: Any, name: str) -> tuple[str, ...]:
-    """A non-empty sequence of strings (not one string).
+def checked_labels(values: Any, name: str) -> tuple[str | Msg, ...]:
+    """A non-empty sequence of strings or `guikit.i18n.Msg`s (not one string).
 
     Raises:
-        TypeError: when it is not a sequence, is a string, or holds non-strings.
+        TypeError: when it is not a sequence, is a string, or holds something else.
         ValueError: when it is empty.
     """
     if isinstance(values, str | bytes) or not isinstance(values, Sequence):
         raise TypeError(f"{name} must be a sequence of strings, got {values!r}")
     labels = tuple(values)
     for label in labels:
-        if not isinstance(label, str):
-            raise TypeError(f"{name} must hold strings, got {label!r}")
+        if not isinstance(label, str | Msg):
+            raise TypeError(f"{name} must hold strings (or Msg), got {label!r}")
     if not labels:
         raise ValueError(f"{name} must not be empty")
     return labels

@@ -64,7 +64,8 @@ class Button(Component):
 
     style_section = "button"
     on_click = CallbackSlot()
-    text = Observable("", convert=str, layout=True, doc="The caption.")
+    text = Observable("", convert=str, layout=True, localized=True,
+                      doc="The caption (a str, or a guikit.i18n.Msg).")
     skins = Observable(None, identity=True,
                        doc="Per-button skins replacing the theme's, or None to use the theme.")
     font = Observable(None, identity=True, layout=True,

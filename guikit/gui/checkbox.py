@@ -81,8 +81,10 @@ class Checkbox(Component):
     on_change = CallbackSlot()
     checked = Observable(False, convert=_checked, notify="_checked_changed",
                          doc="Whether the box is ticked.")
-    text = Observable("", convert=_text, layout=True, doc="The caption.")
-    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    text = Observable("", convert=_text, layout=True, localized=True,
+                      doc="The caption (a str, or a guikit.i18n.Msg).")
+    tooltip = Observable("", convert=str, redraw=False, localized=True,
+                         doc="The tooltip text ('' for none; a guikit.i18n.Msg too).")
 
     def __init__(
         self,

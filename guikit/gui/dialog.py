@@ -41,6 +41,7 @@ from guikit.gui.layout import HBox, Insets, VBox
 from guikit.gui.popup import Popup, popups_of
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot, weak_callback
+from guikit.i18n.message import Msg
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
@@ -83,9 +84,9 @@ class DialogStyle(Style):
 class _TextBlock(Component):
     """The title or the message: text wrapped to the style's width."""
 
-    text = Observable("", convert=str, layout=True)
+    text = Observable("", convert=str, layout=True, localized=True)
 
-    def __init__(self, text: str, role: str) -> None:
+    def __init__(self, text: str | Msg, role: str) -> None:
         super().__init__()
         self.text = text
         self._role = role
@@ -151,9 +152,10 @@ class Dialog(VBox):
     style_section = "dialog"
     on_choice = CallbackSlot()
 
-    def __init__(self, title: str, text: str, buttons: Sequence[str] = ("OK",), *,
-                 on_choice: Callable[[str], object] | None = None,
-                 cancel: str | None = None) -> None:
+    def __init__(self, title: str | Msg, text: str | Msg,
+                 buttons: Sequence[str | Msg] = ("OK",), *,
+                 on_choice: Callable[[Any], object] | None = None,
+                 cancel: str | Msg | None = None) -> None:
         labels = checked_labels(buttons, "buttons")
         if len(set(labels)) != len(labels):
             raise ValueError(f"buttons must have different labels, got {list(labels)!r}")
@@ -162,13 +164,15 @@ class Dialog(VBox):
         elif cancel not in labels:
             raise ValueError(f"cancel {cancel!r} is not one of the buttons {list(labels)!r}")
         super().__init__(anchor="center", align="start")
-        self._title_block = self.pack(_TextBlock(str(title), "title"))
-        self._text_block = self.pack(_TextBlock(str(text), "text"))
+        self._title_block = self.pack(_TextBlock(title, "title"))
+        self._text_block = self.pack(_TextBlock(text, "text"))
         self._title_block.visible = bool(self._title_block.text)
         self._text_block.visible = bool(self._text_block.text)
         self._row = HBox(justify="center")
         self.pack(self._row, align="stretch")
         self._buttons: list[Button] = []
+        # The answers as given (a Msg stays a Msg: on_choice gets what the caller gave).
+        self._answers = labels
         for label in labels:
             button = Button(label, on_click=weak_callback(self.choose, label))
             self._buttons.append(self._row.pack(button))
@@ -246,8 +250,7 @@ class Dialog(VBox):
         Raises:
             ValueError: when `label` is not one of the buttons.
         """
-        if label not in self.labels:
-            raise ValueError(f"{label!r} is not one of the buttons {list(self.labels)!r}")
+        label = self._answer_for(label)
         if not self.is_open or self.choice is not None:
             return
         self.choice = label
@@ -255,6 +258,15 @@ class Dialog(VBox):
         callback = self.on_choice
         if callback is not None:
             callback(label)
+
+    def _answer_for(self, label: Any) -> Any:
+        """The answer `label` names: one as given, or a button's text as shown."""
+        if label in self._answers:
+            return label
+        for answer, shown in zip(self._answers, self.labels, strict=True):
+            if label == shown:
+                return answer
+        raise ValueError(f"{label!r} is not one of the buttons {list(self.labels)!r}")
 
     def close(self) -> None:
         """Close without answering (on_choice is not called)."""

@@ -51,6 +51,7 @@ from guikit.gui._overlay_kit import (
 from guikit.gui.component import Component
 from guikit.gui.container import Container
 from guikit.gui.popup import Popup, popups_of
+from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font
 from guikit.theme import Color, Skins, Style, fields
@@ -154,10 +155,13 @@ class Dropdown(Component):
 
     style_section = "dropdown"
     on_change = CallbackSlot()
-    options = FittedObservable((), fit="_fit_options", layout=True,
-                               notify="_options_changed", doc="The choices (a tuple).")
+    options = FittedObservable((), fit="_fit_options", layout=True, localized=True,
+                               notify="_options_changed",
+                               doc="The choices (a tuple; guikit.i18n.Msg ones show translated).")
     index = FittedObservable(0, fit="_fit_index", notify="_index_changed",
                              doc="The chosen option's index (ValueError out of range).")
+    tooltip = Observable("", convert=str, redraw=False, localized=True,
+                         doc="The tooltip text ('' for none; a guikit.i18n.Msg too).")
 
     def __init__(self, options: Sequence[Any], index: int = 0, *,
                  on_change: Callable[[Any], object] | None = None,
@@ -168,7 +172,7 @@ class Dropdown(Component):
         self.options = options
         self.index = index
         self.on_change = on_change
-        self.tooltip = str(tooltip)
+        self.tooltip = tooltip
         self._armed = False
         self._popup: Popup | None = None
         self._texts: tuple[str, ...] | None = None

@@ -30,7 +30,8 @@ class Label(Component):
     """
 
     style_section = "label"
-    text = Observable("", convert=str, layout=True, doc="The text; setting it redraws the label.")
+    text = Observable("", convert=str, layout=True, localized=True,
+                      doc="The text (a str, or a guikit.i18n.Msg shown in the current language).")
     font = Observable(None, identity=True, layout=True, doc="The font, or None for the theme's.")
     text_size = Observable(16, convert=checked_text_size, layout=True,
                            doc="Text size in pixels, 1 to 1024 (ValueError otherwise).")

@@ -17,6 +17,7 @@ from collections.abc import Callable
 from typing import Any, Generic, TypeVar, overload
 
 from guikit.errors import shown
+from guikit.i18n.live import localize
 
 T = TypeVar("T")
 _MISSING: Any = object()
@@ -36,6 +37,9 @@ class Observable(Generic[T]):
         identity: compare with `is` instead of `==` (fonts, images, skins).
         notify: the name of a callback attribute (e.g. "on_change") called with the new
             value after every change.
+        localized: the value is text that may be a `guikit.i18n.Msg` (or a list or tuple
+            holding some): the text of the current language is stored, and the widget is
+            given the message again on every `set_language` (`guikit.i18n.live`).
         doc: the docstring.
     """
 
@@ -50,6 +54,7 @@ class Observable(Generic[T]):
         redraw: bool = True,
         identity: bool = False,
         notify: str | None = None,
+        localized: bool = False,
         doc: str | None = None,
     ) -> None:
         self.default = default
@@ -60,6 +65,7 @@ class Observable(Generic[T]):
         self.redraw = redraw
         self.identity = identity
         self.notify = notify
+        self.localized = localized
         self.__doc__ = doc
         self.name = ""
         self.attr = ""
@@ -80,6 +86,8 @@ class Observable(Generic[T]):
         return obj.__dict__.get(self.attr, self.default)
 
     def __set__(self, obj: Any, value: Any) -> None:
+        if self.localized:
+            value = localize(obj, self.name, value)
         if self.convert is not None:
             value = self.convert(value)
         if self.validate is not None:

@@ -19,6 +19,7 @@ from guikit.gui._widget_kit import FittedObservable, skin_state, whole
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
+from guikit.i18n import live
 from guikit.text.font import Font
 from guikit.theme import Skins, Style, fields
 from guikit.theme.color import fade
@@ -71,14 +72,16 @@ class Selector(Component):
 
     style_section = "selector"
     on_change = CallbackSlot()
-    options = FittedObservable((), fit="_fit_options", layout=True, notify="_options_changed",
+    options = FittedObservable((), fit="_fit_options", layout=True, localized=True,
+                               notify="_options_changed",
                                doc="The choices, a tuple; setting it keeps the selected "
                                    "value when the new list has it, else selects the first.")
     index = FittedObservable(0, fit="_fit_index", notify="_index_changed",
                              doc="The selected option's index.")
     wrap = Observable(True, convert=bool, redraw=True,
                       doc="Whether stepping past an end goes round.")
-    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    tooltip = Observable("", convert=str, redraw=False, localized=True,
+                         doc="The tooltip text ('' for none; a guikit.i18n.Msg too).")
 
     def __init__(
         self,
@@ -127,9 +130,13 @@ class Selector(Component):
             raise ValueError("a Selector needs at least one option, got an empty list")
         # Remember the selected option: the new list keeps it selected when it has it.
         self._kept = self.value if "_index" in self.__dict__ else None
+        # The same messages again (the language changed): the selection stays as it is.
+        self._relocalized = "_index" in self.__dict__ and live.message_of(self, "options") == values
         return values
 
     def _options_changed(self, options: tuple[Any, ...]) -> None:
+        if self._relocalized:
+            return
         kept = self._kept
         index = options.index(kept) if kept in options else 0
         if index != self._index:

@@ -126,7 +126,8 @@ class Slider(Component):
                             doc="The grid spacing (0: continuous).")
     value = FittedObservable(0.0, fit="_fit_value", notify="_value_changed",
                              doc="The value, always in [minimum, maximum] and on the grid.")
-    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    tooltip = Observable("", convert=str, redraw=False, localized=True,
+                         doc="The tooltip text ('' for none; a guikit.i18n.Msg too).")
     # Where the observables keep their values (see guikit.gui.properties).
     _minimum: float
     _maximum: float

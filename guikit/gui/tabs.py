@@ -31,6 +31,8 @@ from guikit.gui.component import Component
 from guikit.gui.container import Container
 from guikit.gui.layout import Insets, VBox
 from guikit.gui.weak import CallbackSlot
+from guikit.i18n import live
+from guikit.i18n.message import Msg
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
@@ -79,8 +81,8 @@ def _pages(value: Any) -> list[tuple[str, Component]]:
         if not (isinstance(entry, tuple | list) and len(entry) == 2):
             raise TypeError(f"each page must be a (title, Component) pair, got {entry!r}")
         title, page = entry
-        if not isinstance(title, str):
-            raise TypeError(f"a tab title must be a string, got {title!r}")
+        if not isinstance(title, str | Msg):
+            raise TypeError(f"a tab title must be a string (or a Msg), got {title!r}")
         if not isinstance(page, Component):
             raise TypeError(f"page {title!r} must be a Component, got {page!r}")
         if page.parent is not None:
@@ -229,13 +231,27 @@ class Tabs(VBox):
         super().__init__(**options)
         self._selected = index
         self._bar = self.pack(_TabBar(self), align="stretch")  # its line spans the Tabs
+        self.titles = tuple(title for title, _ in self._page_list)
         self.pack(self._page_list[index][1], expand=1)
         self.on_change = on_change
 
     @property
     def titles(self) -> tuple[str, ...]:
-        """The tab titles, left to right."""
-        return tuple(title for title, _ in self._page_list)
+        """The tab titles as shown, left to right; set one per tab (a str or a Msg)."""
+        return self._titles
+
+    @titles.setter
+    def titles(self, value: Sequence[str | Msg]) -> None:
+        given = tuple(value)
+        if len(given) != len(self._page_list) or not all(
+                isinstance(title, str | Msg) for title in given):
+            raise TypeError(f"titles must be {len(self._page_list)} strings (or Msg), one "
+                            f"per tab, got {given!r}")
+        shown = tuple(str(title) for title in live.localize(self, "titles", given))
+        if shown != self.__dict__.get("_titles"):
+            self._titles = shown
+            self._bar.invalidate_layout()
+            self._bar.invalidate()
 
     @property
     def pages(self) -> tuple[Component, ...]:

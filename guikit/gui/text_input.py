@@ -159,13 +159,14 @@ class TextInput(Component):
 
     on_change = CallbackSlot()
     on_submit = CallbackSlot()
-    placeholder = Observable("", convert=lambda value: _text(value, "placeholder"),
+    placeholder = Observable("", convert=lambda value: _text(value, "placeholder"), localized=True,
                              doc="The dimmed hint shown while the field is empty.")
     font = Observable(None, identity=True, layout=True,
                       doc="A font replacing the theme's, or None.")
     text_size = Observable(None, convert=_text_size, layout=True,
                            doc="A text size in pixels replacing the theme's, or None.")
-    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    tooltip = Observable("", convert=str, redraw=False, localized=True,
+                         doc="The tooltip text ('' for none; a guikit.i18n.Msg too).")
 
     def __init__(
         self,

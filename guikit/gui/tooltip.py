@@ -71,7 +71,8 @@ class Tooltip(Component):
     """
 
     style_section = "tooltip"
-    text = Observable("", convert=str, layout=True, doc="What the bubble says.")
+    text = Observable("", convert=str, layout=True, localized=True,
+                      doc="What the bubble says (a str, or a guikit.i18n.Msg).")
     max_width = Observable(math.inf, convert=float, layout=True,
                            doc="The widest the bubble may be: longer text wraps at words.")
 
