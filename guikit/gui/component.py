@@ -28,6 +28,7 @@ from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any, ClassVar
 
 from guikit.actions import DEFAULT_ACTIONS, UIActions
+from guikit.gui.direction import direction_of
 from guikit.gui.properties import Observable, as_point, as_size, finite_size, non_negative_size
 from guikit.gui.weak import weak_ref_callable
 
@@ -398,6 +399,12 @@ class Component(ABC):
             self._on_resized()
         if changed:
             self.invalidate()
+
+    @property
+    def direction(self) -> str:
+        """"ltr" or "rtl": which way this widget runs and fills: its nearest container's
+        `layout_direction`, else the current language's (see guikit.gui.direction)."""
+        return direction_of(self)
 
     @property
     def absolute_position(self) -> tuple[float, float]:

@@ -24,9 +24,12 @@ from typing import TYPE_CHECKING, Any
 from guikit.actions import UIActions
 from guikit.gui import focus
 from guikit.gui.component import Component
+from guikit.gui.direction import checked_direction, direction_of, mirror_placed, relayout_tree
 from guikit.gui.navigation import DEFAULT_KEYS, Navigation, NavigationKeys
 from guikit.gui.popup import PopupLayer
+from guikit.gui.properties import Observable
 from guikit.gui.routing import Router, dispatch
+from guikit.i18n import localizer
 
 if TYPE_CHECKING:
     from guikit.events import Event
@@ -46,9 +49,14 @@ class Container(Navigation, Component):
             None: the theme it is drawn with, else `Theme.default()`).
         visible: a hidden container draws nothing and takes no events.
         enabled: a disabled container ignores every event.
+        layout_direction: "inherit" (the parent's; at the top, the language's), "ltr" or
+            "rtl" (see guikit.gui.direction).
     """
 
     _is_container = True
+    layout_direction = Observable("inherit", convert=checked_direction, redraw=False,
+                                  notify="_direction_changed",
+                                  doc="'inherit', 'ltr' or 'rtl': which way the children run.")
     sequential_navigation = True
     """Plain containers step through children in pack order; layout boxes by geometry."""
 
@@ -62,8 +70,11 @@ class Container(Navigation, Component):
         theme: Theme | None = None,
         visible: bool = True,
         enabled: bool = True,
+        layout_direction: str = "inherit",
     ) -> None:
         super().__init__(position=position, size=size, visible=visible, enabled=enabled)
+        self.layout_direction = layout_direction
+        self._language_direction: str | None = None
         self._children: list[Component] = []
         self._selected_index: int | None = None
         self.keys = keys
@@ -511,6 +522,10 @@ class Container(Navigation, Component):
 
     def _run_layout(self) -> None:
         """Lay out the tree this container is the root of, only what changed."""
+        language = localizer.default.direction()
+        if language != self._language_direction:  # a language written the other way
+            self._language_direction = language
+            relayout_tree(self)
         if not (self._layout_dirty or self._subtree_dirty):
             return
         if self.parent is None:
@@ -523,6 +538,8 @@ class Container(Navigation, Component):
         if self._anchor is not None and self._window_size is not None:
             x, y = anchored_position(self._anchor, self._anchor_offset, (width, height),
                                      (0.0, 0.0, *self._window_size))
+            if direction_of(self) == "rtl":  # anchored in the window: mirrored in it too
+                x = self._window_size[0] - x - width
         self._apply_rect(x, y, width, height)
 
     def _layout_pass(self) -> None:
@@ -530,6 +547,8 @@ class Container(Navigation, Component):
             self._layout_dirty = False
             self._arranged_for = self._size
             self.arrange()
+            if direction_of(self) == "rtl":
+                mirror_placed(self, self._mirrored_children())
         if self._container_count:
             for child in self._children:
                 if child._is_container and (
@@ -558,6 +577,16 @@ class Container(Navigation, Component):
                 x, y = anchored_position(child._anchor, child._anchor_offset, (width, height),
                                          area)
             child._apply_rect(x, y, width, height)
+
+    def _mirrored_children(self) -> list[Component]:
+        """What `arrange` placed by rule, which a right-to-left direction mirrors: here the
+        anchored children (hand-placed ones keep their positions)."""
+        return [child for child in self._children if child._visible and child._anchor is not None]
+
+    def _direction_changed(self, _direction: str) -> None:
+        relayout_tree(self)
+        self._mark_ancestors()
+        self.invalidate()
 
     def _anchor_area(self) -> tuple[float, float, float, float] | None:
         width, height = self._size

@@ -130,9 +130,11 @@ class LayoutBox(Container):
         theme: Theme | None = None,
         visible: bool = True,
         enabled: bool = True,
+        layout_direction: str = "inherit",
     ) -> None:
         super().__init__(position=position, size=size, keys=keys, actions=actions,  # type: ignore[arg-type]
-                         theme=theme, visible=visible, enabled=enabled)
+                         theme=theme, visible=visible, enabled=enabled,
+                         layout_direction=layout_direction)
         self.spacing = spacing
         self.padding = padding
         self.align = align
@@ -163,6 +165,9 @@ class LayoutBox(Container):
 
     def _laid_out(self) -> list[Component]:
         return [child for child in self._children if child._visible]
+
+    def _mirrored_children(self) -> list[Component]:
+        return self._laid_out()
 
     def content_insets(self, theme: Theme) -> Insets:
         """(left, top, right, bottom) between the box's edge and its children."""

@@ -102,20 +102,24 @@ class ProgressBar(Component):
         inset = style.border_width
         inner_w, inner_h = width - 2 * inset, height - 2 * inset
         filled = inner_w * self._value
+        rtl = self.direction == "rtl"  # filled from the right end
+        left = x + inset + (inner_w - filled if rtl else 0.0)
         if filled > 0:
             fill = style.fill if enabled else style.fill_disabled
             bottom = style.fill_bottom if enabled else None
             # Below the rounded ends' width the bar clips a full-round fill instead of
             # squashing it.
             least = min(inner_w, 2.0 * max(0, radius - inset))
-            renderer.push_clip((x + inset, y + inset, filled, inner_h))
-            draw_box(renderer, (x + inset, y + inset, max(filled, least), inner_h), fill,
-                     fill_bottom=bottom, radius=max(0, radius - inset))
+            renderer.push_clip((left, y + inset, filled, inner_h))
+            shown = max(filled, least)
+            draw_box(renderer, (left + filled - shown if rtl else left, y + inset, shown,
+                                inner_h), fill, fill_bottom=bottom, radius=max(0, radius - inset))
             renderer.pop_clip()
         if self._show_text:
-            self._draw_text(renderer, style, x + inset + filled)
+            self._draw_text(renderer, style, left if rtl else left + filled, rtl)
 
-    def _draw_text(self, renderer: Renderer, style: ProgressBarStyle, split: float) -> None:
+    def _draw_text(self, renderer: Renderer, style: ProgressBarStyle, split: float,
+                   rtl: bool = False) -> None:
         x, y = self._position
         width, height = self._size
         text = self.percent_text
@@ -123,7 +127,8 @@ class ProgressBar(Component):
         metrics = style.font.metrics(style.text_size)
         baseline = y + (height + metrics.cap_height) / 2.0
         where = (round(x + (width - text_width) / 2.0), round(baseline - metrics.ascender))
-        for left, right, color in ((x, split, style.text), (split, x + width, style.text_track)):
+        filled, track = (style.text_track, style.text) if rtl else (style.text, style.text_track)
+        for left, right, color in ((x, split, filled), (split, x + width, track)):
             if right <= left:
                 continue
             renderer.push_clip((left, y, right - left, height))

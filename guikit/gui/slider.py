@@ -287,7 +287,8 @@ class Slider(Component):
         action = self.actions.action_for(event)
         shift = isinstance(event, KeyPressed) and bool(event.mods & KeyMod.SHIFT)
         if action in (UIAction.LEFT, UIAction.RIGHT):
-            sign = 1 if action is UIAction.RIGHT else -1
+            # Left and Right follow the screen: right to left, the value grows leftwards.
+            sign = 1 if (action is UIAction.RIGHT) != (self.direction == "rtl") else -1
             self._nudge(sign * (self.big_step if shift else self.small_step))
         elif action in (UIAction.PAGE_UP, UIAction.PAGE_DOWN):
             self._nudge((1 if action is UIAction.PAGE_UP else -1) * self.big_step)
@@ -337,6 +338,12 @@ class Slider(Component):
         span = self._maximum - self._minimum
         return 0.0 if span <= 0 else (self._value - self._minimum) / span
 
+    def _screen_fraction(self) -> float:
+        """How far along the track from its left end the thumb sits (from the right end in
+        a right-to-left layout, where the minimum is on the right)."""
+        fraction = self._fraction()
+        return 1.0 - fraction if self.direction == "rtl" else fraction
+
     def _travel(self, style: SliderStyle) -> tuple[float, float]:
         """The window x of the thumb's centre at the two ends."""
         left = self.absolute_position[0] + style.thumb_size / 2.0
@@ -344,11 +351,13 @@ class Slider(Component):
 
     def _thumb_centre(self, style: SliderStyle) -> float:
         start, end = self._travel(style)
-        return start + (end - start) * self._fraction()
+        return start + (end - start) * self._screen_fraction()
 
     def _value_at(self, x: float) -> float:
         start, end = self._travel(self.style(self.layout_theme))
         fraction = 0.0 if end <= start else min(1.0, max(0.0, (x - start) / (end - start)))
+        if self.direction == "rtl":
+            fraction = 1.0 - fraction
         return self._fit_value(self._minimum + fraction * (self._maximum - self._minimum))
 
     def measure(self, theme: Theme) -> tuple[float, float]:
@@ -371,9 +380,15 @@ class Slider(Component):
         radius = track_h // 2
         draw_box(renderer, (x, track_y, width, track_h), track, border=style.track_border,
                  border_width=1, radius=radius)
-        centre = x + thumb / 2.0 + max(0.0, width - thumb) * self._fraction()
+        centre = x + thumb / 2.0 + max(0.0, width - thumb) * self._screen_fraction()
         fill = style.value_fill if enabled else style.value_fill_disabled
-        draw_box(renderer, (x, track_y, max(track_h, centre - x), track_h), fill, radius=radius)
+        if self.direction == "rtl":  # filled from the right end to the thumb
+            filled = max(track_h, x + width - centre)
+            draw_box(renderer, (x + width - filled, track_y, filled, track_h), fill,
+                     radius=radius)
+        else:
+            draw_box(renderer, (x, track_y, max(track_h, centre - x), track_h), fill,
+                     radius=radius)
         skin = style.skins.for_state(skin_state(self, pressed=self._dragging), enabled=enabled)
         size = min(thumb, height)
         skin.draw(renderer, (round(centre - size / 2.0), round(y + (height - size) / 2.0),

@@ -118,8 +118,8 @@ class _TabBar(Component):
     def _style(self, theme: Theme) -> TabsStyle:
         return theme.style(TabsStyle, self._tabs.style_section)
 
-    def tab_rects(self, theme: Theme) -> list[tuple[float, float, float, float]]:
-        """Each tab's rectangle, relative to the bar."""
+    def _run_of_tabs(self, theme: Theme) -> list[tuple[float, float, float, float]]:
+        """Each tab's rectangle from the bar's left end."""
         style = self._style(theme)
         pad_x, pad_y = style.tab_padding
         height = style.font.metrics(style.text_size).box_height + 2 * pad_y
@@ -130,9 +130,18 @@ class _TabBar(Component):
             x += width + style.tab_spacing
         return rects
 
+    def tab_rects(self, theme: Theme) -> list[tuple[float, float, float, float]]:
+        """Each tab's rectangle, relative to the bar: from the left, or from the right in a
+        right-to-left layout."""
+        rects = self._run_of_tabs(theme)
+        if self.direction == "rtl":
+            width = max(self._size[0], rects[-1][0] + rects[-1][2])
+            rects = [(width - x - w, y, w, h) for x, y, w, h in rects]
+        return rects
+
     def measure(self, theme: Theme) -> tuple[float, float]:
         style = self._style(theme)
-        rects = self.tab_rects(theme)
+        rects = self._run_of_tabs(theme)
         last = rects[-1]
         return last[0] + last[2], last[3] + style.line_width
 
@@ -149,6 +158,8 @@ class _TabBar(Component):
             return False
         if isinstance(event, _KEYS):
             step = {UIAction.LEFT: -1, UIAction.RIGHT: 1}.get(action_of(self, event))
+            if step is not None and self.direction == "rtl":
+                step = -step  # the tabs run from the right: Left goes to the next one
             if step is None:
                 return False
             if is_press(event):

@@ -1,0 +1,177 @@
+"""Right-to-left layouts: HBox, VBox, Grid, anchors, Slider, ProgressBar, Tabs and navigation
+mirror under an RTL language or layout_direction="rtl" (issue 23 item 5)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from gallery_support import draw_with_gl
+from i18n_support import game_catalogs
+
+from guikit import (
+    Button,
+    Container,
+    Grid,
+    HBox,
+    Label,
+    ProgressBar,
+    Slider,
+    Spacer,
+    Tabs,
+    VBox,
+    i18n,
+)
+from guikit.events import Key, KeyPressed, MouseButton, MouseButtonPressed
+from guikit.gui.progress_bar import ProgressBarStyle
+from guikit.gui.slider import SliderStyle
+from guikit.theme import Theme
+
+
+@pytest.fixture(autouse=True)
+def _catalogs(tmp_path):
+    i18n.reset()
+    i18n.load_catalogs(game_catalogs(tmp_path), "game")
+    yield
+    i18n.reset()
+
+
+def _boxes(count=3, width=40.0):
+    return [Spacer(width + 10 * index, 20) for index in range(count)]
+
+
+def _xs(children):
+    return [child.position[0] for child in children]
+
+
+def test_an_rtl_hbox_runs_from_the_right_and_start_means_right():
+    row = HBox(size=(400, 40), spacing=5, layout_direction="rtl")
+    children = [row.pack(box) for box in _boxes()]
+    row.layout()
+    # 40, 50 and 60 wide, 5 apart, from the right edge leftwards.
+    assert [(c.position[0], c.size[0]) for c in children] == [(360, 40), (305, 50), (240, 60)]
+    row.layout_direction = "ltr"
+    row.layout()
+    assert _xs(children) == [0, 45, 100]
+
+
+def test_an_rtl_vbox_aligns_start_to_the_right_and_keeps_its_padding_on_the_start_side():
+    column = VBox(size=(300, 200), padding=(10, 0, 0, 0), layout_direction="rtl")
+    children = [column.pack(box) for box in _boxes(2)]
+    column.layout()
+    assert [(c.position[0] + c.size[0]) for c in children] == [290, 290]
+
+
+def test_an_rtl_grid_puts_the_first_column_on_the_right():
+    grid = Grid(2, spacing=(10, 0), layout_direction="rtl")
+    name, control = grid.pack(Spacer(100, 20)), grid.pack(Spacer(50, 20))
+    grid.layout()
+    assert grid.size[0] == 160
+    assert (name.position[0], control.position[0]) == (60, 0)
+
+
+def test_the_language_mirrors_every_tree_that_inherits_and_ltr_keeps_a_container_as_it_is():
+    screen = VBox(anchor="top_left", size=(400, 300))
+    row = screen.pack(HBox(spacing=5))
+    cells = [row.pack(box) for box in _boxes()]
+    numbers = screen.pack(HBox(spacing=5, layout_direction="ltr"))
+    digits = [numbers.pack(box) for box in _boxes(2)]
+    screen.window_size = (400, 300)
+    screen.layout()
+    english = _xs(cells)
+    assert english == [0, 45, 100] and _xs(digits) == [0, 45]
+    i18n.set_language("ar")
+    assert screen.direction == row.direction == cells[0].direction == "rtl"
+    assert numbers.direction == "ltr"
+    screen.layout()
+    assert cells[0].absolute_position[0] > cells[1].absolute_position[0] > \
+        cells[2].absolute_position[0]
+    assert numbers.position[0] + numbers.size[0] == 400  # the row sits on the right...
+    assert _xs(digits) == [0, 45]  # ...but runs left to right inside
+    i18n.set_language("de")
+    screen.layout()
+    assert _xs(cells) == english
+
+
+def test_anchored_children_swap_sides_and_hand_placed_ones_stay():
+    hud = Container(size=(640, 360), layout_direction="rtl")
+    score = hud.pack(Label("1234"))
+    score.anchor, score.anchor_offset = "top_left", (12, 12)
+    pointer = hud.pack(Spacer(10, 10))
+    pointer.position = (100, 100)
+    hud.layout()
+    assert score.position[0] + score.size[0] == 640 - 12 and score.position[1] == 12
+    assert pointer.position == (100, 100)
+
+
+def test_left_and_right_move_the_focus_as_the_screen_shows():
+    row = HBox(spacing=5, layout_direction="rtl")
+    first, second, third = (row.pack(Button(text)) for text in ("One", "Two", "Three"))
+    row.layout()
+    first.grab_focus()
+    assert first.absolute_position[0] > second.absolute_position[0]
+    row.handle_event(KeyPressed(Key.LEFT))
+    assert second.is_selected  # the one on the left of "One" is "Two"
+    row.handle_event(KeyPressed(Key.LEFT))
+    assert third.is_selected
+    row.handle_event(KeyPressed(Key.RIGHT))
+    assert second.is_selected
+
+
+def test_an_rtl_slider_grows_leftwards_by_key_and_pointer():
+    box = HBox(layout_direction="rtl")
+    slider = box.pack(Slider(0, 10, 5, step=1))
+    box.layout()
+    slider.handle_event(KeyPressed(Key.LEFT))
+    assert slider.value == 6
+    slider.handle_event(KeyPressed(Key.RIGHT))
+    slider.handle_event(KeyPressed(Key.RIGHT))
+    assert slider.value == 4
+    x, y = slider.absolute_position
+    width, height = slider.size
+    slider.handle_event(MouseButtonPressed(x + width - 1, y + height / 2, MouseButton.LEFT))
+    assert slider.value == 0  # the minimum is at the right end
+
+
+def _color_share(image, color, columns):
+    wanted = np.array(color[:3]) * 255
+    region = image[:, columns, :3].astype(float)
+    return float(np.mean(np.all(np.abs(region - wanted) < 40, axis=-1)))
+
+
+@pytest.mark.parametrize("direction", ["ltr", "rtl"])
+def test_slider_and_progress_bar_fill_from_their_start_side(gl_context, direction):
+    theme = Theme.default()
+    screen = VBox(size=(200, 80), spacing=10, align="stretch", layout_direction=direction)
+    slider = screen.pack(Slider(0, 1, 0.2))
+    slider.min_size = (200, 0)
+    bar = screen.pack(ProgressBar(0.25))
+    bar.min_size = (200, 0)
+    screen.layout()
+    image = draw_with_gl(theme, screen, (200, 80))
+    slider_fill = theme.style(SliderStyle).value_fill
+    bar_fill = theme.style(ProgressBarStyle).fill
+    # The fills are the only pixels in these colours: compare the two ends' columns.
+    left, right = slice(0, 60), slice(140, 200)
+    near, far = (left, right) if direction == "ltr" else (right, left)
+    assert _color_share(image, slider_fill, near) > 0.0
+    assert _color_share(image, slider_fill, far) == 0.0
+    assert _color_share(image, bar_fill, near) > 0.0
+    assert _color_share(image, bar_fill, far) == 0.0
+
+
+def test_rtl_tabs_run_from_the_right_and_left_goes_to_the_next():
+    tabs = Tabs([("One", VBox()), ("Two", VBox()), ("Three", VBox())], size=(500, 200),
+                layout_direction="rtl")
+    tabs.layout()
+    rects = tabs.bar.tab_rects(tabs.layout_theme)
+    assert rects[0][0] > rects[1][0] > rects[2][0]
+    assert rects[0][0] + rects[0][2] == pytest.approx(tabs.bar.size[0])
+    tabs.bar.grab_focus()
+    tabs.bar.handle_event(KeyPressed(Key.LEFT))
+    assert tabs.selected_index == 1
+
+
+def test_a_bad_direction_is_named():
+    with pytest.raises(ValueError, match="layout_direction must be one of inherit, ltr, rtl, "
+                                         "got 'right'"):
+        HBox(layout_direction="right")
