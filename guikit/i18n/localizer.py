@@ -95,6 +95,7 @@ class Localizer:
         self._reported: set[tuple[str, ...]] = set()
         self._listeners: list[_Listener] = []
         self._relocalizers: list[Callable[[], None]] = []
+        self._direction = "ltr"
 
     # -- catalogs -------------------------------------------------------------------------
 
@@ -207,9 +208,9 @@ class Localizer:
     def direction(self, code: str | None = None) -> str:
         """"rtl" when `code` (None: the current language) is written right to left, else
         "ltr"."""
-        language = self._language if code is None else (normal_code(code) or "")
-        return "rtl" if language.split("_", 1)[0].split("@", 1)[0] in RTL_LANGUAGES \
-            else "ltr"
+        if code is None:
+            return self._direction  # asked on every layout run: kept, not worked out
+        return _direction_of(normal_code(code) or "")
 
     def on_language_change(self, callback: Callable[[str], object]) -> Subscription:
         """Call `callback(language)` after every change of language (and after catalogs of
@@ -237,6 +238,7 @@ class Localizer:
 
     def _changed(self) -> None:
         self._templates.clear()
+        self._direction = _direction_of(self._language)
         for relocalize in self._relocalizers:
             relocalize()
         for listener in list(self._listeners):
@@ -351,6 +353,10 @@ def _pseudo(message: str) -> str:
         return pseudolocalize(message)
     except FieldError:
         return message  # _fill reports the malformed message itself
+
+
+def _direction_of(language: str) -> str:
+    return "rtl" if language.split("_", 1)[0].split("@", 1)[0] in RTL_LANGUAGES else "ltr"
 
 
 def _same_language(a: str, b: str) -> bool:
