@@ -227,7 +227,7 @@ def _ids(catalog: Any) -> dict[str, Any]:
             for message in catalog if message.id}
 
 
-def check(layout: Layout, sources: Sequence[str | os.PathLike[str]],
+def check(layout: Layout, sources: Sequence[str | os.PathLike[str]] | None,
           base: Path | None = None) -> list[str]:
     """Every problem a player would meet, one line each (empty: all is well):
 
@@ -236,15 +236,17 @@ def check(layout: Layout, sources: Sequence[str | os.PathLike[str]],
       has the wrong number of plural forms, or a translation whose `{fields}` differ from
       its message's;
     - a .mo file is missing or older than its .po (run compile).
+
+    `sources` None checks the catalogs alone, not against the code.
     """
     _babel()
     from guikit.i18n.fields import mismatch
 
     problems: list[str] = []
-    code_ids = _ids(extract(sources, base))
     if not layout.template.is_file():
         return [f"{layout.template}: missing (run extract)"]
     template_ids = _ids(_read(layout.template))
+    code_ids = template_ids if sources is None else _ids(extract(sources, base))
     for key in sorted(code_ids.keys() - template_ids.keys()):
         problems.append(f"{layout.template}: lacks {key!r}, which the code has (run extract)")
     for key in sorted(template_ids.keys() - code_ids.keys()):

@@ -1,0 +1,43 @@
+"""The demo's catalogs: German, Arabic and Japanese complete, their fields right, compiled."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from guikit import i18n
+from guikit.i18n import tools
+
+ROOT = Path(__file__).resolve().parents[1]
+LAYOUT = tools.Layout(ROOT / "demo" / "data" / "locale", "demo")
+
+
+@pytest.fixture(autouse=True)
+def _english():
+    i18n.reset()
+    yield
+    i18n.reset()
+
+
+def test_the_demo_ships_german_arabic_and_japanese():
+    assert LAYOUT.languages() == ["ar", "de", "ja"]
+    assert i18n.load_catalogs(LAYOUT.folder, "demo") == ["ar", "de", "ja"]
+    assert i18n.check_catalogs() == []
+
+
+def test_every_message_is_translated_and_compiled():
+    assert tools.check(LAYOUT, None) == []
+
+
+def test_the_plural_rules_are_the_languages_own():
+    i18n.load_catalogs(LAYOUT.folder, "demo")
+    forms = {}
+    for language in ("de", "ar", "ja"):
+        i18n.set_language(language)
+        forms[language] = [i18n.ntr("{n} orb  {time}", "{n} orbs  {time}", n, time="1:05")
+                           for n in (0, 1, 2, 3, 11, 100)]
+    assert forms["de"][:3] == ["0 Kugeln  1:05", "1 Kugel  1:05", "2 Kugeln  1:05"]
+    assert forms["ar"] == ["0 كرة  1:05", "كرة واحدة  1:05", "كرتان  1:05", "3 كرات  1:05",
+                           "11 كرة  1:05", "100 كرة  1:05"]
+    assert forms["ja"][1:3] == ["オーブ1個  1:05", "オーブ2個  1:05"]
