@@ -5,8 +5,19 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
+import pytest
 from babel.messages.mofile import write_mo
 from babel.messages.pofile import read_po
+
+from guikit import i18n
+
+
+@pytest.fixture
+def fresh_i18n():
+    """English with no catalogs, before and after the test (the localizer is the process's)."""
+    i18n.reset()
+    yield
+    i18n.reset()
 
 PLURAL_FORMS = {
     "de": "nplurals=2; plural=(n != 1);",

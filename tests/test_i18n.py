@@ -7,17 +7,12 @@ import gc
 import warnings
 
 import pytest
-from i18n_support import game_catalogs, write_catalog
+from i18n_support import fresh_i18n, game_catalogs, write_catalog  # noqa: F401 (a fixture)
 
 from guikit import i18n
 from guikit.i18n import Msg, PluralMsg, TranslationWarning, live, ntr, tr
 
-
-@pytest.fixture(autouse=True)
-def _english():
-    i18n.reset()
-    yield
-    i18n.reset()
+pytestmark = pytest.mark.usefixtures("fresh_i18n")
 
 
 @pytest.fixture

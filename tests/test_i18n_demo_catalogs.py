@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from i18n_support import fresh_i18n  # noqa: F401 (the fixture)
 
 from guikit import i18n
 from guikit.i18n import tools
@@ -13,11 +14,7 @@ ROOT = Path(__file__).resolve().parents[1]
 LAYOUT = tools.Layout(ROOT / "demo" / "data" / "locale", "demo")
 
 
-@pytest.fixture(autouse=True)
-def _english():
-    i18n.reset()
-    yield
-    i18n.reset()
+pytestmark = pytest.mark.usefixtures("fresh_i18n")
 
 
 def test_the_demo_ships_german_arabic_and_japanese():

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 from babel.messages.pofile import read_po, write_po
+from i18n_support import fresh_i18n  # noqa: F401 (the fixture)
 
 from guikit import i18n
 from guikit.i18n import tools
@@ -22,11 +23,7 @@ print(tr("Saved"))
 '''
 
 
-@pytest.fixture(autouse=True)
-def _english():
-    i18n.reset()
-    yield
-    i18n.reset()
+pytestmark = pytest.mark.usefixtures("fresh_i18n")
 
 
 @pytest.fixture

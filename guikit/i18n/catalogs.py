@@ -17,8 +17,10 @@ from __future__ import annotations
 import gettext
 import re
 import struct
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 _CODE = re.compile(r"^([A-Za-z]{2,3})(?:[-_]([A-Za-z0-9]{2,8}))?(?:@([A-Za-z0-9]+))?$")
 
@@ -57,6 +59,11 @@ class Catalog(gettext.GNUTranslations):
     tell a missing message apart from one translated as itself, and the list of
     every plural form, which the field checks need.
     """
+
+    # What GNUTranslations fills in (its documented extension point, `_parse`).
+    _catalog: dict[Any, str]
+    _info: dict[str, str]
+    plural: Callable[[int], int]
 
     def __init__(self, path: Path) -> None:
         self.path = path

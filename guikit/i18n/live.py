@@ -16,6 +16,7 @@ Widgets are held weakly: a widget that is gone leaves the registry with it.
 from __future__ import annotations
 
 import weakref
+from collections.abc import Callable
 from typing import Any
 
 from guikit.errors import shown
@@ -61,7 +62,7 @@ def localize(owner: object, name: str, value: Any) -> Any:
     entry = _held.get(key)
     if entry is None or entry[0]() is not owner:
         try:
-            ref = weakref.ref(owner, lambda _gone, key=key: _drop(key))
+            ref = weakref.ref(owner, _dropper(key))
         except TypeError:
             raise TypeError(f"{shown(owner)} cannot hold a Msg: guikit.i18n keeps message "
                             "holders by weak reference") from None
@@ -101,8 +102,11 @@ def _named(owner: object) -> str:
     return f"a {type(owner).__qualname__} ({shown(owner)})"
 
 
-def _drop(key: int) -> None:
-    _held.pop(key, None)
+def _dropper(key: int) -> Callable[[weakref.ref[Any]], None]:
+    def drop(_gone: weakref.ref[Any]) -> None:
+        _held.pop(key, None)
+
+    return drop
 
 
 def relocalize() -> None:

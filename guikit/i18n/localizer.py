@@ -254,7 +254,7 @@ class Localizer:
             template = self._templates[message] = self._template(message)
         return self._format(template, message, fields)
 
-    def ntr(self, singular: str, plural: str, n: int, fields: Mapping[str, Any]) -> str:
+    def ntr(self, singular: str, plural: str, n: Any, fields: Mapping[str, Any]) -> str:
         """The form of a plural message the current language's rule picks for `n`."""
         if not isinstance(n, Integral):
             if isinstance(n, float) and math.isfinite(n) and n.is_integer():

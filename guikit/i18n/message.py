@@ -106,8 +106,10 @@ class Msg:
         return hash((type(self), self._key(), tuple(sorted(self.fields))))
 
     def __repr__(self) -> str:
-        fields = "".join(f", {name}={value!r}" for name, value in self.fields.items())
-        return f"{type(self).__name__}({self.message!r}{fields})"
+        return f"{type(self).__name__}({self._key_repr()}{_fields_repr(self.fields)})"
+
+    def _key_repr(self) -> str:
+        return repr(self.message)
 
 
 class PluralMsg(Msg):
@@ -143,9 +145,12 @@ class PluralMsg(Msg):
     def _key(self) -> tuple[Any, ...]:
         return (self.message, self.plural, self.n)
 
-    def __repr__(self) -> str:
-        fields = "".join(f", {name}={value!r}" for name, value in self.fields.items())
-        return f"PluralMsg({self.message!r}, {self.plural!r}, {self.n!r}{fields})"
+    def _key_repr(self) -> str:
+        return f"{self.message!r}, {self.plural!r}, {self.n!r}"
+
+
+def _fields_repr(fields: dict[str, Any]) -> str:
+    return "".join(f", {name}={value!r}" for name, value in fields.items())
 
 
 __all__ = ["N_", "Msg", "PluralMsg", "ntr", "tr"]
