@@ -180,6 +180,8 @@ class Localizer:
         """
         language = self._checked_language(code)
         for domain in self._domains.values():
+            if not domain.catalogs:
+                continue  # reported once when it was loaded
             if language != PSEUDO and domain.catalog_for(language) is None \
                     and not _same_language(language, SOURCE_LANGUAGE):
                 self._report(("missing", domain.name, language),
