@@ -162,9 +162,12 @@ def test_a_folder_with_no_catalogs_is_one_warning_and_messages_show_untranslated
         assert i18n.load_catalogs(tmp_path / "nowhere", "game") == []
     assert len(caught) == 1
     assert tr("Play") == "Play"
+    write_catalog(tmp_path / "other", "other", "de", 'msgid "Play"\nmsgstr "Spielen"\n')
+    i18n.load_catalogs(tmp_path / "other", "other")
     with warnings.catch_warnings():
-        warnings.simplefilter("error")  # the same missing folder is not reported again
-        i18n.set_language("pseudo")
+        warnings.simplefilter("error")  # the missing folder is not reported again
+        i18n.set_language("de")
+    assert tr("Play") == "Spielen"
 
 
 def test_an_unreadable_catalog_is_named_and_the_others_load(tmp_path):
