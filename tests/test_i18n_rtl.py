@@ -80,8 +80,8 @@ def test_the_language_mirrors_every_tree_that_inherits_and_ltr_keeps_a_container
     english = _xs(cells)
     assert english == [0, 45, 100] and _xs(digits) == [0, 45]
     i18n.set_language("ar")
-    assert screen.direction == row.direction == cells[0].direction == "rtl"
-    assert numbers.direction == "ltr"
+    assert screen.is_layout_rtl and row.is_layout_rtl and cells[0].is_layout_rtl
+    assert not numbers.is_layout_rtl and not digits[0].is_layout_rtl
     screen.layout()
     assert cells[0].absolute_position[0] > cells[1].absolute_position[0] > \
         cells[2].absolute_position[0]
@@ -175,3 +175,30 @@ def test_a_bad_direction_is_named():
     with pytest.raises(ValueError, match="layout_direction must be one of inherit, ltr, rtl, "
                                          "got 'right'"):
         HBox(layout_direction="right")
+
+
+def test_a_text_field_in_an_rtl_layout_starts_on_the_right(gl_context):
+    from guikit import TextInput
+    from guikit.gui.text_input import TextInputStyle
+
+    theme = Theme.default()
+    row = HBox(layout_direction="rtl")
+    field = row.pack(TextInput(placeholder="...."))
+    plain = TextInput()
+    row.layout()
+    assert field.paragraph_direction == "rtl" and plain.paragraph_direction == "auto"
+    field.text = "hello"  # a Latin word is still a left-to-right paragraph
+    assert field.paragraph_direction == "ltr"
+    field.text = "مرحبا"
+    assert field.paragraph_direction == "rtl"
+    field.text = "2024"  # digits alone: the layout decides
+    assert field.paragraph_direction == "rtl"
+    field.direction = "ltr"
+    assert field.paragraph_direction == "ltr"
+    field.direction = "auto"
+    field.text = ""
+    image = draw_with_gl(theme, row, (int(field.size[0]), int(field.size[1])))
+    hint = theme.style(TextInputStyle).placeholder
+    half = int(field.size[0]) // 2
+    assert _color_share(image, hint, slice(half, None)) > 0.0  # the placeholder is on the right
+    assert _color_share(image, hint, slice(0, half)) == 0.0

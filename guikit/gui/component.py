@@ -401,10 +401,11 @@ class Component(ABC):
             self.invalidate()
 
     @property
-    def direction(self) -> str:
-        """"ltr" or "rtl": which way this widget runs and fills: its nearest container's
-        `layout_direction`, else the current language's (see guikit.gui.direction)."""
-        return direction_of(self)
+    def is_layout_rtl(self) -> bool:
+        """Whether this widget lays out and fills right to left: its nearest container's
+        `layout_direction`, else the current language's (see guikit.gui.direction). The
+        text's own base direction is another thing (`direction` on text widgets)."""
+        return direction_of(self) == "rtl"
 
     @property
     def absolute_position(self) -> tuple[float, float]:

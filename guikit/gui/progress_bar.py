@@ -102,7 +102,7 @@ class ProgressBar(Component):
         inset = style.border_width
         inner_w, inner_h = width - 2 * inset, height - 2 * inset
         filled = inner_w * self._value
-        rtl = self.direction == "rtl"  # filled from the right end
+        rtl = self.is_layout_rtl  # filled from the right end
         left = x + inset + (inner_w - filled if rtl else 0.0)
         if filled > 0:
             fill = style.fill if enabled else style.fill_disabled

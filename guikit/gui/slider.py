@@ -288,7 +288,7 @@ class Slider(Component):
         shift = isinstance(event, KeyPressed) and bool(event.mods & KeyMod.SHIFT)
         if action in (UIAction.LEFT, UIAction.RIGHT):
             # Left and Right follow the screen: right to left, the value grows leftwards.
-            sign = 1 if (action is UIAction.RIGHT) != (self.direction == "rtl") else -1
+            sign = 1 if (action is UIAction.RIGHT) != self.is_layout_rtl else -1
             self._nudge(sign * (self.big_step if shift else self.small_step))
         elif action in (UIAction.PAGE_UP, UIAction.PAGE_DOWN):
             self._nudge((1 if action is UIAction.PAGE_UP else -1) * self.big_step)
@@ -342,7 +342,7 @@ class Slider(Component):
         """How far along the track from its left end the thumb sits (from the right end in
         a right-to-left layout, where the minimum is on the right)."""
         fraction = self._fraction()
-        return 1.0 - fraction if self.direction == "rtl" else fraction
+        return 1.0 - fraction if self.is_layout_rtl else fraction
 
     def _travel(self, style: SliderStyle) -> tuple[float, float]:
         """The window x of the thumb's centre at the two ends."""
@@ -356,7 +356,7 @@ class Slider(Component):
     def _value_at(self, x: float) -> float:
         start, end = self._travel(self.style(self.layout_theme))
         fraction = 0.0 if end <= start else min(1.0, max(0.0, (x - start) / (end - start)))
-        if self.direction == "rtl":
+        if self.is_layout_rtl:
             fraction = 1.0 - fraction
         return self._fit_value(self._minimum + fraction * (self._maximum - self._minimum))
 
@@ -382,7 +382,7 @@ class Slider(Component):
                  border_width=1, radius=radius)
         centre = x + thumb / 2.0 + max(0.0, width - thumb) * self._screen_fraction()
         fill = style.value_fill if enabled else style.value_fill_disabled
-        if self.direction == "rtl":  # filled from the right end to the thumb
+        if self.is_layout_rtl:  # filled from the right end to the thumb
             filled = max(track_h, x + width - centre)
             draw_box(renderer, (x + width - filled, track_y, filled, track_h), fill,
                      radius=radius)

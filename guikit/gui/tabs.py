@@ -134,7 +134,7 @@ class _TabBar(Component):
         """Each tab's rectangle, relative to the bar: from the left, or from the right in a
         right-to-left layout."""
         rects = self._run_of_tabs(theme)
-        if self.direction == "rtl":
+        if self.is_layout_rtl:
             width = max(self._size[0], rects[-1][0] + rects[-1][2])
             rects = [(width - x - w, y, w, h) for x, y, w, h in rects]
         return rects
@@ -158,7 +158,7 @@ class _TabBar(Component):
             return False
         if isinstance(event, _KEYS):
             step = {UIAction.LEFT: -1, UIAction.RIGHT: 1}.get(action_of(self, event))
-            if step is not None and self.direction == "rtl":
+            if step is not None and self.is_layout_rtl:
                 step = -step  # the tabs run from the right: Left goes to the next one
             if step is None:
                 return False

@@ -45,7 +45,7 @@ from guikit.gui.properties import Observable
 from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
 from guikit.gui.text_input_draw import FieldGeometry, draw_field, shown_block
 from guikit.gui.weak import CallbackSlot, weak_ref_callable
-from guikit.text.bidi import check_direction
+from guikit.text.bidi import check_direction, strong_direction
 from guikit.theme import Color, Skins, Style, fields
 
 if TYPE_CHECKING:
@@ -227,6 +227,15 @@ class TextInput(Component):
         return True
 
     # -- properties -----------------------------------------------------------------------
+
+    @property
+    def paragraph_direction(self) -> str:
+        """The base direction the text lays out with: `direction`; for "auto", the first
+        strong letter's, and with none (an empty field, digits) the layout's, so a field
+        in a right-to-left screen starts on the right."""
+        if self._direction != "auto":
+            return self._direction
+        return strong_direction(self._model.text) or ("rtl" if self.is_layout_rtl else "auto")
 
     @property
     def text(self) -> str:

@@ -41,7 +41,7 @@ def shown_block(field: TextInput, font: Font, size: int, shown: str, caret: int
                 ) -> tuple[TextBlock, int]:
     """The laid-out window of the field's shown text, and where the window starts."""
     start, end = text_window(len(shown), caret)
-    return font.block(shown[start:end], size, direction=field.direction), start
+    return font.block(shown[start:end], size, direction=field.paragraph_direction), start
 
 
 class FieldGeometry:
@@ -129,17 +129,20 @@ def draw_field(field: TextInput, renderer: Renderer, style: TextInputStyle) -> F
     renderer.push_clip((x + pad_x, y, max(0.0, width - 2 * pad_x), height))
     left, top = round(geometry.text_left), round(geometry.top)
     shown = geometry.shown
+    direction = field.paragraph_direction
     if not shown and field.placeholder:
-        renderer.text(field.placeholder, (round(x + pad_x), top), font=font, size=size,
+        hint_x = x + pad_x
+        if direction == "rtl":  # the hint starts where typing will: on the right
+            hint_x = x + width - pad_x - font.measure(field.placeholder, size, "rtl")[0]
+        renderer.text(field.placeholder, (round(hint_x), top), font=font, size=size,
                       color=style.placeholder if enabled else skin.text_color,
-                      direction=field.direction)
+                      direction=direction)
     start, end = field.selection
     selecting = focused and start != end and geometry.comp_length == 0
     spans = geometry.selection_rects(start, end) if selecting else []
     for sx, ex in spans:
         renderer.fill_rect((left + sx, top, ex - sx, geometry.line_height), style.selection)
     window = geometry.block.text
-    direction = field.direction
     if window:
         renderer.text(window, (left, top), font=font, size=size, color=skin.text_color,
                       direction=direction)

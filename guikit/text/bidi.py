@@ -52,6 +52,15 @@ def needs_bidi(text: str) -> bool:
     return _NEEDS_BIDI.search(text) is not None
 
 
+def strong_direction(text: str) -> str | None:
+    """"ltr" or "rtl" from `text`'s first strong letter, or None when it has none (empty,
+    digits, punctuation): a field then takes its layout's direction."""
+    match = _FIRST_STRONG.search(text)
+    if match is None:
+        return None
+    return "rtl" if _RTL.match(match.group()) is not None else "ltr"
+
+
 def base_is_rtl(text: str, direction: str = "auto") -> bool:
     """Whether a paragraph runs right to left: given, or from its first strong letter."""
     if direction != "auto":
@@ -178,4 +187,4 @@ def visual_order(levels: Sequence[int]) -> list[int]:
 
 
 __all__ = ["DIRECTIONS", "base_is_rtl", "check_direction", "directed", "needs_bidi",
-           "paragraph_levels", "visual_order"]
+           "paragraph_levels", "strong_direction", "visual_order"]
