@@ -202,3 +202,22 @@ def test_a_text_field_in_an_rtl_layout_starts_on_the_right(gl_context):
     half = int(field.size[0]) // 2
     assert _color_share(image, hint, slice(half, None)) > 0.0  # the placeholder is on the right
     assert _color_share(image, hint, slice(0, half)) == 0.0
+
+
+@pytest.mark.parametrize("direction", ["ltr", "rtl"])
+def test_a_checkbox_puts_its_box_on_its_start_side(gl_context, direction):
+    from guikit import Checkbox
+    from guikit.gui.checkbox import CheckboxStyle
+
+    theme = Theme.default()
+    row = HBox(layout_direction=direction)
+    box = row.pack(Checkbox("Fullscreen", True))
+    row.layout()
+    width, height = (int(side) for side in box.size)
+    image = draw_with_gl(theme, row, (width, height))
+    fill = np.abs(image[..., :3].astype(int) - [255, 0, 255]).sum(axis=-1) > 60
+    box_side = theme.style(CheckboxStyle).box_size
+    start, end = slice(0, box_side), slice(width - box_side, width)
+    near, far = (start, end) if direction == "ltr" else (end, start)
+    # The box is a filled square the full box height; the caption's letters are not.
+    assert fill[:, near].mean() > fill[:, far].mean()

@@ -162,9 +162,10 @@ class Checkbox(Component):
         """The box in its state's skin, the tick when checked, the caption beside it."""
         style = renderer.theme.style_for(self, CheckboxStyle)
         x, y = self._position
-        _, height = self._size
+        width, height = self._size
         box = style.box_size
-        left = x + style.padding[0]
+        rtl = self.is_layout_rtl  # the box on the right, the caption on its left
+        left = x + width - style.padding[0] - box if rtl else x + style.padding[0]
         top = round(y + (height - box) / 2.0)
         skin = style.skins.for_state(skin_state(self, pressed=self._armed),
                                      enabled=self._enabled)
@@ -185,8 +186,10 @@ class Checkbox(Component):
         metrics = style.font.metrics(style.text_size)
         # Centre the capitals on the box, as Button centres its caption.
         baseline = top + (box + metrics.cap_height) / 2.0
-        renderer.text(self._text, (round(left + box + style.spacing),
-                                   round(baseline - metrics.ascender)),
+        text_x = left + box + style.spacing
+        if rtl:
+            text_x = left - style.spacing - style.font.measure(self._text, style.text_size)[0]
+        renderer.text(self._text, (round(text_x), round(baseline - metrics.ascender)),
                       font=style.font, size=style.text_size, color=color)
 
     def __repr__(self) -> str:
