@@ -38,3 +38,22 @@ def test_the_plural_rules_are_the_languages_own():
     assert forms["ar"] == ["0 كرة  1:05", "كرة واحدة  1:05", "كرتان  1:05", "3 كرات  1:05",
                            "11 كرة  1:05", "100 كرة  1:05"]
     assert forms["ja"][1:3] == ["オーブ1個  1:05", "オーブ2個  1:05"]
+
+
+@pytest.mark.parametrize("bold", [False, True])
+def test_every_translated_character_has_a_glyph_in_the_shipped_fonts(bold):
+    from babel.messages.pofile import read_po
+
+    from guikit.text.font import default_font
+
+    font = default_font(bold=bold)
+    missing = {}
+    for language in LAYOUT.languages():
+        with LAYOUT.po(language).open("rb") as file:
+            catalog = read_po(file)
+        for message in catalog:
+            texts = [message.string] if isinstance(message.string, str) else message.string
+            for char in "".join(texts or []):
+                if not char.isspace() and font.resolve(char) is None:
+                    missing.setdefault(language, set()).add(char)
+    assert missing == {}
