@@ -16,6 +16,19 @@ os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 # The UI renderer checks every GL call under test (it calls raw entry points otherwise).
 os.environ.setdefault("GUIKIT_GL_DEBUG", "1")
+# The demo starts in the system's language when it has it: the suite reads English
+# captions, whatever the language of the machine it runs on.
+os.environ["LANGUAGE"] = "en"
+
+
+@pytest.fixture(autouse=True)
+def _english_after_each_test() -> Iterator[None]:
+    """The language is the process's: a test that switched it hands English on."""
+    yield
+    from guikit import i18n
+
+    if i18n.current_language() != i18n.SOURCE_LANGUAGE:
+        i18n.set_language(i18n.SOURCE_LANGUAGE)
 
 
 @pytest.fixture(scope="session")
