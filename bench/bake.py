@@ -16,8 +16,14 @@ the rest of the scene as occluders) and reports the whole bake's time and its
 rate in texel rays per second, against Embree casting the same texel rays
 (`guikit.bake.texture.texture_rays`) in the same run, alternating.
 
+With --farm (or --farm-only) it bakes a scene of 8 icospheres (20,480
+triangles each, 64 unbounded rays per triangle) with `guikit.bake.bake_scene`
+on a Dask LocalCluster of one worker process and on one of two, alternating,
+and prints the speed-up (the target is 1.8x) and whether the results are
+bit-identical.
+
 Usage: python bench/bake.py [--repeats N] [--threads N] [--texture | --texture-only]
-                            [--size SIZE] [--max-distance D]
+                            [--size SIZE] [--max-distance D] [--farm | --farm-only]
 """
 
 from __future__ import annotations
@@ -55,6 +61,35 @@ def timed(fn, repeats: int) -> tuple[list[float], object]:
         result = fn()
         times.append(time.perf_counter() - started)
     return times, result
+
+
+def per_core(ours, theirs, n: int, repeats: int) -> tuple[float, float, float]:
+    """Rays per second of CPU time, guikit on one numba thread against Embree's one, alternating.
+
+    On a shared machine a second thread or process may get no more of the CPU
+    (measured here: two spinning processes did 1.1x the work of one at load
+    9 on 2 cores), so wall-clock ratios of 2 threads against 1 say more about
+    the load than the code; CPU time per ray does not.
+
+    Returns:
+        (guikit rays/s, Embree rays/s, median of per-round ratios).
+    """
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        ours_cpu, theirs_cpu = [], []
+        for _ in range(repeats):
+            started = time.process_time()
+            ours()
+            ours_cpu.append(time.process_time() - started)
+            started = time.process_time()
+            theirs()
+            theirs_cpu.append(time.process_time() - started)
+    finally:
+        numba.set_num_threads(threads)
+    ratios = [e / o for o, e in zip(ours_cpu, theirs_cpu, strict=True)]
+    return (n / statistics.median(ours_cpu), n / statistics.median(theirs_cpu),
+            statistics.median(ratios))
 
 
 def floor_and_occluders():
@@ -95,7 +130,7 @@ def texture_bench(args) -> None:
     from embreex.mesh_construction import TriangleMesh
 
     from guikit.bake import bake_texture_ao
-    from guikit.bake.texture import TexelSamples, sample_access
+    from guikit.bake.texture import TexelSamples, sample_access, texture_rays
 
     floor, occluders = floor_and_occluders()
     size, rays, limit = args.size, 64, args.max_distance
@@ -141,6 +176,73 @@ def texture_bench(args) -> None:
           f"{statistics.median(ratios):.2f}x); whole bake / embree's cast: "
           f"{(n / bake) / embree_rate:.2f}x")
 
+    def cast_all() -> None:
+        for first in range(0, len(samples), 32768):
+            origins, directions = texture_rays(samples.subset(slice(first, first + 32768)), rays)
+            tfar = np.full(len(origins), limit, np.float32)
+            scene.run(origins, directions, dists=tfar, query="OCCLUDED")
+
+    ours_core, theirs_core, core_ratio = per_core(
+        lambda: sample_access(samples, tree, rays=rays, limit=limit, seed=0,
+                              weighting="uniform"), cast_all, n, args.repeats)
+    print(f"per core (CPU time, one thread each; Embree's includes making its rays): guikit "
+          f"{ours_core / 1e6:.2f} M/s, embree {theirs_core / 1e6:.2f} M/s: "
+          f"{ours_core / theirs_core:.2f}x (median of per-round ratios {core_ratio:.2f}x)")
+    print(f"load average after: {', '.join(f'{x:.2f}' for x in os.getloadavg())}")
+
+
+def farm_bench(args) -> None:
+    """A scene of 8 meshes baked on a LocalCluster of 1 worker process and of 2, alternating."""
+    from distributed import Client, LocalCluster
+
+    from guikit.bake import bake_scene
+    from guikit.bake.shapes import icosphere
+
+    rng = np.random.default_rng(1)
+    meshes = []
+    for _ in range(8):
+        positions, indices = icosphere(args.farm_subdivisions, radius=rng.uniform(0.4, 1.0),
+                                       center=rng.uniform(-3.0, 3.0, 3))
+        meshes.append((positions, indices))
+    triangles = sum(len(m[1]) for m in meshes)
+    rays = 64
+    load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
+    print(f"\nscene bake on Dask: 8 meshes, {triangles:,} triangles, {rays} rays each "
+          f"({triangles * rays:,} rays), unbounded; workers: 1 process vs 2, one thread each; "
+          f"load average before: {load}")
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                           dashboard_address=":0", env={"NUMBA_NUM_THREADS": "1"})
+    client = Client(cluster)
+    try:
+        bake_scene(meshes, rays=1, client=client)  # numba loads in both workers
+        times: dict[int, list[float]] = {1: [], 2: []}
+        results = {}
+        for _ in range(args.repeats):
+            for n in (1, 2):
+                cluster.scale(n)
+                client.wait_for_workers(n, timeout=120)
+                while len(client.scheduler_info()["workers"]) != n:
+                    time.sleep(0.1)  # scaling down: until the second worker has gone
+                if n == 2:
+                    bake_scene(meshes, rays=1, client=client)  # the new worker loads numba
+                started = time.perf_counter()
+                results[n] = bake_scene(meshes, rays=rays, client=client)
+                times[n].append(time.perf_counter() - started)
+        same = all(np.array_equal(a, b) for a, b in zip(results[1], results[2], strict=True))
+        one, two = statistics.median(times[1]), statistics.median(times[2])
+        ratios = [a / b for a, b in zip(times[1], times[2], strict=True)]
+        print(f"1 worker:  median {one:.2f} s ({', '.join(f'{t:.2f}' for t in times[1])}), "
+              f"{triangles * rays / one / 1e6:.2f} Mrays/s")
+        print(f"2 workers: median {two:.2f} s ({', '.join(f'{t:.2f}' for t in times[2])}), "
+              f"{triangles * rays / two / 1e6:.2f} Mrays/s")
+        print(f"speed-up 2 workers / 1: {one / two:.2f}x (median of per-round ratios "
+              f"{statistics.median(ratios):.2f}x; target >= 1.8x); results bit-identical: {same}")
+        load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
+        print(f"load average after: {load}")
+    finally:
+        client.close()
+        cluster.close()
+
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -151,7 +253,16 @@ def main() -> None:
     parser.add_argument("--size", type=int, default=1024, help="texture size (default 1024)")
     parser.add_argument("--max-distance", type=float, default=0.5,
                         help="texture rays' length (default 0.5, the scene's AO radius)")
+    parser.add_argument("--farm", action="store_true",
+                        help="also bench a scene bake on 1 and 2 Dask worker processes")
+    parser.add_argument("--farm-only", action="store_true", help="only the Dask scene bake")
+    parser.add_argument("--farm-subdivisions", type=int, default=5,
+                        help="icosphere subdivisions of the 8 meshes (default 5: 20,480 "
+                             "triangles each)")
     args = parser.parse_args()
+    if args.farm_only:
+        farm_bench(args)
+        return
     if args.threads:
         numba.set_num_threads(args.threads)
     if args.texture_only:
@@ -212,8 +323,17 @@ def main() -> None:
     pair_ratios = [e / o for o, e in zip(ours_times, embree_times, strict=True)]
     print(f"ratio guikit / embree: {ours_rate / embree_rate:.2f}x (median of per-run ratios "
           f"{statistics.median(pair_ratios):.2f}x)")
+    ours_core, theirs_core, core_ratio = per_core(
+        lambda: tree.intersects(origins, directions),
+        lambda: scene.run(origins, directions, dists=tfar, query="OCCLUDED"), n, args.repeats)
+    print(f"per core (CPU time, one thread each): guikit {ours_core / 1e6:.2f} Mrays/s, embree "
+          f"{theirs_core / 1e6:.2f} Mrays/s: {ours_core / theirs_core:.2f}x (median of "
+          f"per-round ratios {core_ratio:.2f}x; the moonshot is 1.0x)")
+    print(f"load average after: {', '.join(f'{x:.2f}' for x in os.getloadavg())}")
     if args.texture:
         texture_bench(args)
+    if args.farm:
+        farm_bench(args)
 
 
 if __name__ == "__main__":
