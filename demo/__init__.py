@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import os
 import sys
+from pathlib import Path
 from types import SimpleNamespace
 from typing import TYPE_CHECKING
 
@@ -15,6 +16,8 @@ if TYPE_CHECKING:
     from guikit.app import Application
 
 WINDOW_TITLE = "guikit demo"
+CATALOGS = Path(__file__).resolve().parent / "data" / "locale"
+"""The demo's compiled translations (domain "demo"; made with python -m guikit.i18n)."""
 
 
 def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNamespace:
@@ -47,6 +50,9 @@ def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNam
         textures=TextureHolder(),
     )
     states_module("settings_apply").load_into(context, config_dir)
+    language = states_module("language")
+    language.load_catalogs(CATALOGS)
+    language.apply(context)
     return context
 
 

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from guikit import i18n
 from guikit.events import Key, KeyPressed, KeyReleased
 
 from ._layout import states_module
@@ -40,6 +41,9 @@ SIZES: tuple[tuple[int, int], ...] = ((320, 180), (640, 360), (900, 500), (1280,
 """The window sizes every screen is looked at: the smallest the demo supports to 4K."""
 THEMES = ("default", "light")
 """The bundled themes."""
+LANGUAGES = ("en", "de", "ar", "ja", "pseudo")
+"""The languages every screen is looked at in: the demo's four, and pseudolocalized English
+(about 40% longer and accented, to find text a longer language would cut off)."""
 LONG_NAME = "WWWWWWWWWWWWWWWW"
 """A name as wide as a name gets: sixteen of the widest letter."""
 SETTLE_FRAMES = 3
@@ -318,7 +322,8 @@ class Look:
     """What looking at one screen found.
 
     Attributes:
-        name, size, theme: which screen, at which size, in which theme.
+        name, size, theme, language: which screen, at which size, in which theme and
+            language.
         problems: every problem, one line each ([] when it looks right).
         shot: the screenshot's path, when one was saved.
     """
@@ -328,14 +333,16 @@ class Look:
     theme: str
     problems: list[str] = field(default_factory=list)
     shot: Path | None = None
+    language: str = "en"
 
     @property
     def label(self) -> str:
-        return f"{self.name} at {self.size[0]}x{self.size[1]}, {self.theme} theme"
+        where = f"{self.name} at {self.size[0]}x{self.size[1]}, {self.theme} theme"
+        return where if self.language == "en" else f"{where}, in {self.language}"
 
 
 def look_at(app: Application, name: str, size: tuple[int, int], theme: str = "default", *,
-            pixels: bool = False, shots: Path | None = None) -> Look:
+            pixels: bool = False, shots: Path | None = None, language: str = "en") -> Look:
     """Show screen `name` at `size` in `theme` and check it.
 
     Args:
@@ -345,15 +352,19 @@ def look_at(app: Application, name: str, size: tuple[int, int], theme: str = "de
         theme: a bundled theme.
         pixels: also draw it with GL at that size and check the frame's pixels (the
             edge band against the background, and each text's contrast).
-        shots: save the GL frame there as ``<name>-<W>x<H>-<theme>.png`` (implies pixels).
+        shots: save the GL frame there as ``<name>-<W>x<H>-<theme>.png`` (implies pixels;
+            ``<name>-<W>x<H>-<theme>-<language>.png`` in a language other than English).
+        language: the language the screen is shown in (one of LANGUAGES); the app is
+            left in it.
 
     Returns:
-        The Look, its problems prefixed with the screen, size and theme.
+        The Look, its problems prefixed with the screen, size, theme and language.
     """
     from guikit.screencheck import default_margin, edge_problems, legibility_problems, veils
 
     set_theme(app, theme)
-    result = Look(name, (int(size[0]), int(size[1])), theme)
+    i18n.set_language(language)
+    result = Look(name, (int(size[0]), int(size[1])), theme, language=language)
     if pixels or shots is not None:
         resize(app, size)
         show(app, name)
@@ -371,8 +382,9 @@ def look_at(app: Application, name: str, size: tuple[int, int], theme: str = "de
 
             Path(shots).mkdir(parents=True, exist_ok=True)
             image[:, :, 3] = 255
-            result.shot = save_png(Path(shots) / f"{name}-{size[0]}x{size[1]}-{theme}.png",
-                                   image)
+            suffix = "" if language == "en" else f"-{language}"
+            result.shot = save_png(
+                Path(shots) / f"{name}-{size[0]}x{size[1]}-{theme}{suffix}.png", image)
     else:
         show(app, name)
         problems, _ = probe(app, size)
@@ -383,16 +395,20 @@ def look_at(app: Application, name: str, size: tuple[int, int], theme: str = "de
 def look_at_all(app: Application, *, screens: Iterable[str] = SCREENS,
                 sizes: Iterable[tuple[int, int]] = SIZES, themes: Iterable[str] = THEMES,
                 pixels: bool = False, shots: Path | None = None,
-                report: Callable[[Look], None] | None = None) -> list[Look]:
-    """`look_at` every screen x size x theme; each Look is reported as it comes."""
+                report: Callable[[Look], None] | None = None,
+                languages: Iterable[str] = ("en",)) -> list[Look]:
+    """`look_at` every screen x size x theme x language; each Look is reported as it comes."""
     looks = []
-    for theme in themes:
-        for size in sizes:
-            for name in screens:
-                result = look_at(app, name, size, theme, pixels=pixels, shots=shots)
-                looks.append(result)
-                if report is not None:
-                    report(result)
+    for language in languages:
+        for theme in themes:
+            for size in sizes:
+                for name in screens:
+                    result = look_at(app, name, size, theme, pixels=pixels, shots=shots,
+                                     language=language)
+                    looks.append(result)
+                    if report is not None:
+                        report(result)
+    i18n.set_language("en")
     return looks
 
 
@@ -413,13 +429,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--sizes", type=parse_sizes, default=SIZES)
     parser.add_argument("--themes", type=lambda t: tuple(t.split(",")), default=THEMES)
     parser.add_argument("--screens", type=lambda t: tuple(t.split(",")), default=SCREENS)
+    parser.add_argument("--languages", type=lambda t: tuple(t.split(",")), default=("en",),
+                        help=f"comma-separated, of {','.join(LANGUAGES)} (default: en)")
     args = parser.parse_args(argv)
-    return shoot(args.shots, screens=args.screens, sizes=args.sizes, themes=args.themes)
+    return shoot(args.shots, screens=args.screens, sizes=args.sizes, themes=args.themes,
+                 languages=args.languages)
 
 
 def shoot(shots: Path, *, screens: Iterable[str] = SCREENS,
-          sizes: Iterable[tuple[int, int]] = SIZES, themes: Iterable[str] = THEMES) -> int:
-    """Save every screen x size x theme into `shots`, checked; prints each problem."""
+          sizes: Iterable[tuple[int, int]] = SIZES, themes: Iterable[str] = THEMES,
+          languages: Iterable[str] = ("en",)) -> int:
+    """Save every screen x size x theme x language into `shots`, checked; prints each
+    problem."""
     import os
     import tempfile
 
@@ -440,12 +461,12 @@ def shoot(shots: Path, *, screens: Iterable[str] = SCREENS,
         app = build_app(headless=True, size=largest(sizes), config_dir=config, vsync=False)
         with app:
             look_at_all(app, screens=screens, sizes=sizes, themes=themes, shots=shots,
-                        report=report)
+                        report=report, languages=languages)
     print(f"{problems} problem(s)")
     return 1 if problems else 0
 
 
-__all__ = ["GAME_RENDER_SCALE", "LONG_NAME", "SCREENS", "SIZES", "THEMES", "Look",
+__all__ = ["GAME_RENDER_SCALE", "LANGUAGES", "LONG_NAME", "SCREENS", "SIZES", "THEMES", "Look",
            "background_frame", "frame", "is_game", "largest", "look_at", "look_at_all", "main",
            "probe", "resize", "screen_layers", "set_theme", "shoot", "show", "view_problems",
            "visible_states"]

@@ -12,6 +12,7 @@ import enum
 from pathlib import Path
 
 from guikit.events import ControllerButton, Key
+from guikit.i18n import N_, Msg
 from guikit.input import KeyBindings, config_dir
 
 APP_NAME = "guikit-demo"
@@ -24,21 +25,26 @@ BINDINGS_FILE = "keys.json"
 class Action(enum.Enum):
     """What the player can do in the demo; the value is the label people see."""
 
-    MOVE_FORWARD = "Move Forward"
-    MOVE_BACK = "Move Back"
-    MOVE_LEFT = "Move Left"
-    MOVE_RIGHT = "Move Right"
-    MOVE_UP = "Move Up"
-    MOVE_DOWN = "Move Down"
-    NEXT_AO_MODE = "Next AO Mode"
-    DEBUG_VIEW = "Debug View"
-    PAUSE_LIGHTS = "Pause Lights"
-    TOGGLE_PANEL = "Toggle Panel"
+    MOVE_FORWARD = N_("Move Forward")
+    MOVE_BACK = N_("Move Back")
+    MOVE_LEFT = N_("Move Left")
+    MOVE_RIGHT = N_("Move Right")
+    MOVE_UP = N_("Move Up")
+    MOVE_DOWN = N_("Move Down")
+    NEXT_AO_MODE = N_("Next AO Mode")
+    DEBUG_VIEW = N_("Debug View")
+    PAUSE_LIGHTS = N_("Pause Lights")
+    TOGGLE_PANEL = N_("Toggle Panel")
 
     @property
     def label(self) -> str:
-        """The name shown to the player."""
+        """The name shown to the player, in English (the msgid of `message`)."""
         return self.value
+
+    @property
+    def message(self) -> Msg:
+        """The name shown to the player, in the language of the moment."""
+        return Msg(self.value)
 
 
 DEFAULT_KEYS: dict[Action, Key] = {

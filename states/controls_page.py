@@ -33,16 +33,18 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
 )
+from guikit.i18n import N_, Msg, tr
 from guikit.input import KeyBindings
 
 from . import look, ui_scale
 from .actions import Action
 from .common import weak_callback
+from .key_names import key_name
 
 logger = logging.getLogger(__name__)
 
-WAITING_TEXT = "press a key..."
-WAITING_BUTTON_TEXT = "or a button..."
+WAITING_TEXT = N_("press a key...")
+WAITING_BUTTON_TEXT = N_("or a button...")
 NO_BUTTON_TEXT = "-"
 CANCEL_KEY = Key.ESCAPE
 CANCEL_BUTTON = ControllerButton.B
@@ -74,7 +76,7 @@ class ControlsPage:
         bold = look.font(context, bold=True)
         header = self.grid.pack(HBox(align="center"))
         self.headings = [header.pack(look.role(Label(text, font=look.font(context)), "subtle"))
-                         for text in ("Action", "Key", "Gamepad")]
+                         for text in (Msg("Action"), Msg("Key"), Msg("Gamepad"))]
         self.rows = [header]
         self.binding_buttons: dict[Action, Button] = {}
         self.key_labels: dict[Action, Label] = {}
@@ -83,11 +85,11 @@ class ControlsPage:
             row = self.grid.pack(HBox(align="center"))
             self.rows.append(row)
             self.binding_buttons[action] = row.pack(Button(
-                action.label, toggle=True, on_click=weak_callback(self._begin_rebind, action)))
+                action.message, toggle=True, on_click=weak_callback(self._begin_rebind, action)))
             self.key_labels[action] = row.pack(look.role(Label("", font=bold), "key"))
             self.button_labels[action] = row.pack(look.role(Label("", font=bold), "gamepad"))
         # Packed by the screen, in its footer beside Back (shown with this page).
-        self.reset_button = Button("Reset to defaults", on_click=weak_callback(self._reset))
+        self.reset_button = Button(Msg("Reset to defaults"), on_click=weak_callback(self._reset))
         # What went down while waiting: only their releases bind (or cancel).
         self._keys_down: set[Key] = set()
         self._buttons_down: set[ControllerButton] = set()
@@ -115,11 +117,11 @@ class ControlsPage:
             label.text_size = ui_scale.scaled_text(14, height)
         # Columns: every row's cells as wide as the widest of their column (the key column
         # fits "press a key...", so the rows do not move while waiting).
-        key_width = max(label.font.measure(WAITING_TEXT, label.text_size)[0]
+        key_width = max(label.font.measure(tr(WAITING_TEXT), label.text_size)[0]
                         for label in self.key_labels.values())
         pad_width = max(label.font.measure(name, label.text_size)[0]
                         for label in self.button_labels.values()
-                        for name in (WAITING_BUTTON_TEXT, "Right Shoulder"))
+                        for name in (tr(WAITING_BUTTON_TEXT), tr("Right Shoulder")))
         widths = (button_width, key_width, pad_width)
         for row in self.rows:
             row.spacing = gap
@@ -139,10 +141,11 @@ class ControlsPage:
     def _begin_rebind(self, action: Action) -> None:
         self._keys_down.clear()
         self._buttons_down.clear()
-        self.key_labels[action].text = WAITING_TEXT
-        self.button_labels[action].text = WAITING_BUTTON_TEXT
+        self.key_labels[action].text = Msg(WAITING_TEXT)
+        self.button_labels[action].text = Msg(WAITING_BUTTON_TEXT)
         # Short enough for one line at 320 pixels wide.
-        self._show_notice(f"{action.label}: press a key or button (Esc/B cancels)")
+        self._show_notice(Msg("{action}: press a key or button (Esc/B cancels)",
+                              action=action.message))
 
     def _stop_waiting(self, action: Action) -> None:
         self.binding_buttons[action].deactivate()
@@ -152,44 +155,51 @@ class ControlsPage:
     def _finish_rebind(self, action: Action, key: Key) -> None:
         self._stop_waiting(action)
         if key == CANCEL_KEY:
-            self._show_notice(f"{action.label} stays on {self._key_name(action)}")
+            self._show_notice(Msg("{action} stays on {key}", action=action.message,
+                                  key=self._key_name(action)))
         else:
             old_key = self.bindings.key_for(action)
             other = self.bindings.assign(action, key)
             if other is not None:
-                self._show_notice(f"{other.label} is now on {_name(old_key)}")
+                self._show_notice(Msg("{action} is now on {key}", action=other.message,
+                                      key=_name(old_key)))
             else:
-                self._show_notice(f"{action.label} is now on {key.display_name}")
+                self._show_notice(Msg("{action} is now on {key}", action=action.message,
+                                      key=key_name(key)))
             self._save()
         self.update_labels()
 
     def _finish_button_rebind(self, action: Action, button: ControllerButton) -> None:
         self._stop_waiting(action)
         if button == CANCEL_BUTTON:
-            self._show_notice(f"{action.label} stays on {self._button_name(action)}")
+            self._show_notice(Msg("{action} stays on {key}", action=action.message,
+                                  key=self._button_name(action)))
         else:
             old_button = self.bindings.button_for(action)
             other = self.bindings.assign(action, button)
             if other is None:
-                self._show_notice(f"{action.label} is now on {button.display_name}")
+                self._show_notice(Msg("{action} is now on {key}", action=action.message,
+                                      key=key_name(button)))
             elif old_button is None:
-                self._show_notice(f"{other.label} has no gamepad button now")
+                self._show_notice(Msg("{action} has no gamepad button now", action=other.message))
             else:
-                self._show_notice(f"{other.label} is now on {old_button.display_name}")
+                self._show_notice(Msg("{action} is now on {key}", action=other.message,
+                                      key=key_name(old_button)))
             self._save()
         self.update_labels()
 
     def _cancel_by_mouse(self, action: Action) -> None:
         self._keys_down.clear()
         self._buttons_down.clear()
-        self._show_notice(f"{action.label} stays on {self._key_name(action)}")
+        self._show_notice(Msg("{action} stays on {key}", action=action.message,
+                              key=self._key_name(action)))
         self.update_labels()
 
     def _reset(self) -> None:
         self.bindings.reset()
         self._save()
         self.update_labels()
-        self._show_notice("All keys and buttons are back to their defaults")
+        self._show_notice(Msg("All keys and buttons are back to their defaults"))
 
     def _save(self) -> None:
         if self.bindings_path is None:
@@ -198,24 +208,25 @@ class ControlsPage:
             self.bindings.save(self.bindings_path)
         except OSError as error:
             logger.warning("could not save key bindings to %s: %s", self.bindings_path, error)
-            self._show_notice(f"Could not save the keys: {error.strerror or error}")
+            self._show_notice(Msg("Could not save the keys: {reason}",
+                                  reason=error.strerror or str(error)))
 
-    def _key_name(self, action: Action) -> str:
+    def _key_name(self, action: Action) -> str | Msg:
         return _name(self.bindings.key_for(action))
 
-    def _button_name(self, action: Action) -> str:
+    def _button_name(self, action: Action) -> str | Msg:
         button = self.bindings.button_for(action)
-        return button.display_name if button is not None else "no button"
+        return key_name(button) if button is not None else Msg("no button")
 
     def update_labels(self) -> None:
         """Show each action's key and button (or the waiting text)."""
         waiting = self.waiting_action
         for action, label in self.key_labels.items():
-            label.text = WAITING_TEXT if action is waiting else self._key_name(action)
+            label.text = Msg(WAITING_TEXT) if action is waiting else self._key_name(action)
         for action, label in self.button_labels.items():
             button = self.bindings.button_for(action)
-            label.text = (WAITING_BUTTON_TEXT if action is waiting else
-                          button.display_name if button is not None else NO_BUTTON_TEXT)
+            label.text = (Msg(WAITING_BUTTON_TEXT) if action is waiting else
+                          key_name(button) if button is not None else NO_BUTTON_TEXT)
 
     # -- input while waiting ------------------------------------------------------------------
 
@@ -250,7 +261,8 @@ class ControlsPage:
         else:
             code, cancel = ControllerButton(event.button), CANCEL_BUTTON
         if code != cancel and self.bindings.is_reserved(code):
-            self._show_notice(f"{_name(code)} cannot be bound; press another (Esc/B cancels)")
+            self._show_notice(Msg("{key} cannot be bound; press another (Esc/B cancels)",
+                                  key=_name(code)))
             return
         if isinstance(code, ControllerButton):
             self._buttons_down.add(code)
@@ -258,8 +270,8 @@ class ControlsPage:
             self._keys_down.add(code)
 
 
-def _name(code: Key | ControllerButton | None) -> str:
-    return code.display_name if code is not None else "Unknown"
+def _name(code: Key | ControllerButton | None) -> str | Msg:
+    return key_name(code) if code is not None else Msg("Unknown")
 
 
 __all__ = ["CANCEL_BUTTON", "CANCEL_KEY", "NO_BUTTON_TEXT", "WAITING_BUTTON_TEXT",

@@ -22,6 +22,7 @@ from typing import Any
 
 from guikit.events import Key, KeyMod
 from guikit.gui.label import Label
+from guikit.i18n import tr
 from guikit.scene.autoscale import AutoScale
 from guikit.scene.baked import available_modes
 from guikit.scene.camera import FlyCamera
@@ -406,11 +407,13 @@ class GameScene:
         timing = [f"{name} {ms:.1f}" for name, ms in passes]
         fps = 1000.0 / self.frame_ms if self.frame_ms > 0 else 0.0
         view, corner = self.debug_view
-        mode_line = (f"AO mode: {self.mode}" + (" (baking...)" if self.baking else ""), True)
+        mode_line = (tr("AO mode: {mode} (baking...)", mode=self.mode) if self.baking
+                     else tr("AO mode: {mode}", mode=self.mode), True)
         if not self.panel_visible:
             if not self.readout_visible:
                 return []
-            return [mode_line, (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps)", False)]
+            ms, rate = f"{self.frame_ms:.1f}", f"{fps:.0f}"
+            return [mode_line, (tr("frame {ms} ms ({fps} fps)", ms=ms, fps=rate), False)]
         lines = [
             mode_line,
             (f"frame {self.frame_ms:.1f} ms ({fps:.0f} fps), 3D at {self.render_scale:.2f}"

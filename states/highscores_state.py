@@ -18,13 +18,14 @@ from guikit.actions import UIAction, is_press
 from guikit.events import Event
 from guikit.gui.component import Component
 from guikit.gui.list_view import ListViewStyle
+from guikit.i18n import N_, Msg, ntr
 
 from . import look, sound
 from .common import weak_callback
 from .highscores import TABLE_SIZE, table_for
 from .objective import format_time
 
-EMPTY_TEXT = "No scores yet: play a round!"
+EMPTY_TEXT = N_("No scores yet: play a round!")
 LIST_SIZE = (620, 0)
 """The list's width at 720 pixels high (its height follows the rows that fit)."""
 ROW_HEIGHT = 38
@@ -41,7 +42,8 @@ MAX_VISIBLE_ROWS = TABLE_SIZE
 def row_texts(table: Any) -> list[tuple[str, str, str, str]]:
     """(rank, name, score, orbs and time) for every row of the table."""
     return [(f"{index + 1}.", entry.name, str(entry.score),
-             f"{entry.orbs} orb{'' if entry.orbs == 1 else 's'}  {format_time(entry.seconds)}")
+             ntr("{n} orb  {time}", "{n} orbs  {time}", entry.orbs,
+                 time=format_time(entry.seconds)))
             for index, entry in enumerate(table.entries)]
 
 
@@ -126,12 +128,12 @@ class HighScoresState(State):
         self.texts = row_texts(self.table)[:TABLE_SIZE]
         self._fonts = (look.font(context), look.font(context, bold=True))
         self.screen = look.screen_column(context)
-        self.heading = self.screen.pack(look.heading(context, "High Scores"))
+        self.heading = self.screen.pack(look.heading(context, Msg("High Scores")))
         self._gaps = [self.screen.pack(Spacer())]
         self._list_box = self.screen.pack(VBox(align="center"))
         self.list_view: ListView | None = None
         self.empty_label = self.screen.pack(
-            look.heading(context, EMPTY_TEXT, color="subtle", bold=False))
+            look.heading(context, Msg(EMPTY_TEXT), color="subtle", bold=False))
         self.empty_label.visible = not self.texts
         self._list_box.visible = bool(self.texts)
         self._gaps.append(self.screen.pack(Spacer()))

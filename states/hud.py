@@ -19,14 +19,16 @@ from typing import Any
 
 import numpy as np
 
-from guikit import Container, HBox, Image, Label, Panel, ProgressBar
+from guikit import Container, HBox, Image, Label, Panel, ProgressBar, i18n
 from guikit.gui.panel import PanelStyle
+from guikit.i18n import Msg
 from guikit.resources import Image as Picture
 from guikit.theme import Theme
 
 from . import look
 from .actions import Action
 from .hud_marks import Crosshair, OrbPointer
+from .key_names import key_name
 from .objective import Round, format_time
 
 
@@ -53,6 +55,7 @@ GAMEPAD = "gamepad"
 
 _SHORT_BUTTONS = {"Left Shoulder": "LB", "Right Shoulder": "RB", "Left Stick": "L3",
                   "Right Stick": "R3"}
+"""Button names that are too long for the hint line, by their (English) display name."""
 
 
 def _button(bindings: Any, action: Action) -> str:
@@ -63,38 +66,46 @@ def _button(bindings: Any, action: Action) -> str:
     return _SHORT_BUTTONS.get(button.display_name, button.display_name)
 
 
-def _key(bindings: Any, action: Action) -> str:
+def _key(bindings: Any, action: Action) -> str | Msg:
     key = bindings.key_for(action)
-    return key.display_name if key is not None else "?"
+    return key_name(key) if key is not None else "?"
 
 
 def hint_texts(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = False) -> list[str]:
-    """The hint line, longest first, then shorter ones for narrow windows.
+    """The hint line, longest first, then shorter ones for narrow windows, in the current
+    language (the game asks again every frame, so a language change shows at once).
 
     The keys are the ones bound now (or the controller's, when it was used last).
     """
+    return [str(hint) for hint in _hint_messages(bindings, device, captured_mouse)]
+
+
+def _hint_messages(bindings: Any, device: str, captured_mouse: bool) -> list[Msg]:
     if device == GAMEPAD:
         mode = _button(bindings, Action.NEXT_AO_MODE)
         updown = f"{_button(bindings, Action.MOVE_DOWN)}/{_button(bindings, Action.MOVE_UP)}"
-        return [f"Left stick move   Right stick look   LT/RT or {updown} down/up   "
-                f"{mode} AO mode   Start pause",
-                "L stick move   R stick look   LT/RT down/up   Start pause",
-                "L stick move  R stick look  Start pause"]
+        return [Msg("Left stick move   Right stick look   LT/RT or {updown} down/up   "
+                    "{mode} AO mode   Start pause", updown=updown, mode=mode),
+                Msg("L stick move   R stick look   LT/RT down/up   Start pause"),
+                Msg("L stick move  R stick look  Start pause")]
     keys = [_key(bindings, a) for a in (Action.MOVE_FORWARD, Action.MOVE_LEFT,
                                         Action.MOVE_BACK, Action.MOVE_RIGHT)]
     # Single letters read as one word (WASD); a rebound key with a long name needs slashes.
-    move = "".join(keys) if all(len(k) == 1 for k in keys) else "/".join(keys)
+    shown = [str(key) for key in keys]
+    move = "".join(shown) if all(len(k) == 1 for k in shown) else "/".join(shown)
     updown = f"{_key(bindings, Action.MOVE_UP)}/{_key(bindings, Action.MOVE_DOWN)}"
-    look_hint = "mouse look" if captured_mouse else "drag to look"
+    look_hint = Msg("mouse look") if captured_mouse else Msg("drag to look")
     mode, panel = _key(bindings, Action.NEXT_AO_MODE), _key(bindings, Action.TOGGLE_PANEL)
-    return [f"{move} move   {updown} up/down   {look_hint}   Esc pause   {mode} AO mode   "
-            f"{panel} tuning   {READOUT_KEY_NAME} stats",
-            f"{move} move   {updown} up/down   {look_hint}   Esc pause   {mode} AO mode",
-            f"{move} move  {updown} up/down  Esc pause"]
+    return [Msg("{move} move   {updown} up/down   {look}   Esc pause   {mode} AO mode   "
+                "{panel} tuning   {stats} stats", move=move, updown=updown, look=look_hint,
+                mode=mode, panel=panel, stats=READOUT_KEY_NAME),
+            Msg("{move} move   {updown} up/down   {look}   Esc pause   {mode} AO mode",
+                move=move, updown=updown, look=look_hint, mode=mode),
+            Msg("{move} move  {updown} up/down  Esc pause", move=move, updown=updown)]
 
 
 def hint_text(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = False) -> str:
-    """The full hint line (see `hint_texts`)."""
+    """The full hint line in the current language (see `hint_texts`)."""
     return hint_texts(bindings, device, captured_mouse)[0]
 
 
@@ -153,7 +164,7 @@ class GameHud:
         self.hint_panel = self.root.pack(self._panel(anchor="bottom"))
         self.hint_panel.pack(self.hint_label)
         self.readout_origin = (8.0, 8.0)
-        self._hints: list[str] = [""]
+        self._hints: list[str | Msg] = [""]
         self._laid_out_for: tuple[Any, ...] | None = None
         self._colors: look.DemoStyle = look.builtin_colors()
         self._arrow_side = 40
@@ -182,7 +193,7 @@ class GameHud:
         self.flash_label.text = text
 
     def update(self, game_round: Round, screen: tuple[int, int],
-               hint: str | list[str]) -> None:
+               hint: str | Msg | list[str] | list[Msg]) -> None:
         """Set the texts for `game_round` and lay everything out for `screen`.
 
         Args:
@@ -190,20 +201,22 @@ class GameHud:
             screen: the window's (width, height).
             hint: the hint line, or several, longest first: the longest that fits is shown.
         """
-        hints = [hint] if isinstance(hint, str) else list(hint)
+        hints = [hint] if isinstance(hint, str | Msg) else list(hint)
         low = game_round.time_left <= LOW_TIME
         self.time_bar.value = game_round.time_left / game_round.duration
         colors = look.colors(self.context)
         key = (tuple(screen), tuple(hints), game_round.score, len(game_round.collected),
-               format_time(game_round.time_left), low, self.flash_label.text, id(colors))
+               format_time(game_round.time_left), low, self.flash_label.text, id(colors),
+               i18n.current_language())
         if key == self._laid_out_for:
             return  # nothing to measure again: the widgets keep their drawings
         self._laid_out_for = key
         self._hints = hints
         if colors is not self._colors:
             self._paint(colors)
-        self.score_label.text = f"Score {game_round.score}"
-        self.orbs_label.text = f"Orbs {len(game_round.collected)} / {len(game_round.orbs)}"
+        self.score_label.text = Msg("Score {score}", score=game_round.score)
+        self.orbs_label.text = Msg("Orbs {taken} / {total}", taken=len(game_round.collected),
+                                   total=len(game_round.orbs))
         self.time_label.text = format_time(game_round.time_left)
         self.time_label.color = colors.low_time if low else colors.hud_text
         self._layout(screen)

@@ -10,10 +10,12 @@ import dataclasses
 import logging
 import math
 import weakref
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Sequence
 from typing import Any
 
-from guikit import Button, Label, VBox
+from guikit import Button, Dialog, Label, VBox, i18n
+from guikit.gui.weak import weak_ref_callable
+from guikit.i18n import Msg
 from guikit.theme import Color, fields
 from guikit.theme.style import Style
 
@@ -148,9 +150,10 @@ def colors(context: Any) -> DemoStyle:
     return style_of(theme(context))
 
 
-def layout_key(context: Any) -> tuple[tuple[int, int], int]:
-    """What a screen's layout depends on: the window's size and the theme drawn."""
-    return screen_size(context), id(theme(context))
+def layout_key(context: Any) -> tuple[tuple[int, int], int, str]:
+    """What a screen's layout depends on: the window's size, the theme drawn and the
+    language (its captions are as wide as their words)."""
+    return screen_size(context), id(theme(context)), i18n.current_language()
 
 
 _roles: weakref.WeakKeyDictionary[Any, str] = weakref.WeakKeyDictionary()
@@ -286,7 +289,7 @@ def screen_column(context: Any, *, offset: float = 0.0) -> VBox:
     return box
 
 
-def heading(context: Any, text: str, *, color: str = "heading", bold: bool = True) -> Label:
+def heading(context: Any, text: str | Msg, *, color: str = "heading", bold: bool = True) -> Label:
     """A heading label in the demo's font, in the theme's `color` (a `DemoStyle` colour name).
 
     Its colour follows the theme: `paint` sets it again when the theme changes."""
@@ -376,16 +379,38 @@ def ask(dialog: Any, *, over: Any) -> Any:
     """
     dialog.open(over=over)
     for button in dialog.buttons:
-        if button.text == dialog.cancel_label:
+        if button.text == str(dialog.cancel_label):
             button.grab_focus()
     return dialog
 
 
-def menu_buttons(context: Any, entries: Iterable[tuple[str, Any]]) -> VBox:
-    """A column of equally wide menu buttons, one per (caption, callback)."""
+def question(title: str, text: str, answers: Sequence[str], *,
+             on_choice: Callable[[str], object]) -> Dialog:
+    """A Dialog asking `title` with `text`, every part a translated message.
+
+    Args:
+        title, text, answers: msgids (marked with N_ where they are defined).
+        on_choice: called with the chosen answer's msgid (its English caption), whatever
+            the language shown, so callers compare with their constants.
+    """
+    messages = tuple(Msg(answer) for answer in answers)
+    english = dict(zip(messages, answers, strict=True))
+    chosen = weak_ref_callable(on_choice)
+
+    def answered(choice: Any) -> None:
+        callback = chosen()
+        if callback is not None:
+            callback(english.get(choice, str(choice)))
+
+    return Dialog(Msg(title), Msg(text), messages, on_choice=answered)
+
+
+def menu_buttons(context: Any, entries: Iterable[tuple[str | Msg, Any]]) -> VBox:
+    """A column of equally wide menu buttons, one per (caption, callback): a str caption is
+    a msgid, shown translated."""
     box = VBox(align="stretch")
     for text, callback in entries:
-        box.pack(Button(text, on_click=callback))
+        box.pack(Button(Msg(text) if isinstance(text, str) else text, on_click=callback))
     return box
 
 

@@ -10,13 +10,14 @@ from typing import Any
 
 from guikit import Dialog, Spacer, State, StateStack
 from guikit.events import Event
+from guikit.i18n import N_, Msg
 
 from . import look, sound, ui_scale
 
-MENU_ITEMS = ("Play", "High Scores", "Settings", "Exit")
-QUIT_TITLE = "Quit the game?"
-QUIT_TEXT = "Your settings and high scores are saved."
-QUIT_YES, QUIT_NO = "Quit", "Cancel"
+MENU_ITEMS = (N_("Play"), N_("High Scores"), N_("Settings"), N_("Exit"))
+QUIT_TITLE = N_("Quit the game?")
+QUIT_TEXT = N_("Your settings and high scores are saved.")
+QUIT_YES, QUIT_NO = N_("Quit"), N_("Cancel")
 
 
 class MenuState(State):
@@ -40,11 +41,12 @@ class MenuState(State):
         super().__init__(stack, context)
         callbacks = (self._on_play, self._on_highscores, self._on_settings, self._on_exit)
         self.screen = look.screen_column(context, offset=20)
-        self.heading = self.screen.pack(look.heading(context, "Main Menu"))
+        self.heading = self.screen.pack(look.heading(context, Msg("Main Menu")))
         self._gap = self.screen.pack(Spacer())
         self.container = self.screen.pack(
             look.menu_buttons(context, zip(MENU_ITEMS, callbacks, strict=True)))
-        self.buttons = {button.text: button for button in self.container.children}
+        # Keyed by the English caption (the msgid), which no language change alters.
+        self.buttons = dict(zip(MENU_ITEMS, self.container.children, strict=True))
         self.dialog: Dialog | None = None
         self._theme = ui_scale.ThemeSwap()
         self._laid_out_for: Any = None
@@ -63,7 +65,7 @@ class MenuState(State):
 
     def _on_exit(self) -> None:
         sound.play(self.context, "accept")
-        self.dialog = look.ask(Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
+        self.dialog = look.ask(look.question(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
                                       on_choice=self._answered), over=self.screen)
 
     def _answered(self, choice: str) -> None:

@@ -10,6 +10,7 @@ from typing import Any
 
 from guikit import Dialog, Spacer, State, StateStack
 from guikit.events import Event, Key, KeyPressed
+from guikit.i18n import N_, Msg
 
 from . import look, ui_scale
 
@@ -17,9 +18,9 @@ OVERLAY_ALPHA = 150
 """The book's overlay: black at alpha 150 of 255 over the whole view (the default theme's
 [demo] overlay; a theme may give another)."""
 
-QUIT_TITLE = "Leave this game?"
-QUIT_TEXT = "The round in progress will be lost."
-QUIT_YES, QUIT_NO = "Back to menu", "Keep playing"
+QUIT_TITLE = N_("Leave this game?")
+QUIT_TEXT = N_("The round in progress will be lost.")
+QUIT_YES, QUIT_NO = N_("Back to menu"), N_("Keep playing")
 
 
 class PauseState(State):
@@ -39,12 +40,14 @@ class PauseState(State):
     def __init__(self, stack: StateStack, context: Any) -> None:
         super().__init__(stack, context)
         self.screen = look.screen_column(context)
-        self.heading = self.screen.pack(look.heading(context, "Game Paused"))
+        self.heading = self.screen.pack(look.heading(context, Msg("Game Paused")))
         self._gap = self.screen.pack(Spacer())
         self.container = self.screen.pack(look.menu_buttons(
-            context, (("Resume", self._resume), ("Settings", self._settings),
-                      ("Back to menu", self._confirm_back_to_menu))))
-        self.buttons = {button.text: button for button in self.container.children}
+            context, ((N_("Resume"), self._resume), (N_("Settings"), self._settings),
+                      (N_("Back to menu"), self._confirm_back_to_menu))))
+        # Keyed by the English caption (the msgid), which no language change alters.
+        self.buttons = dict(zip(("Resume", "Settings", "Back to menu"),
+                                self.container.children, strict=True))
         self.dialog: Dialog | None = None
         self._theme = ui_scale.ThemeSwap()
         self._laid_out_for: Any = None
@@ -57,7 +60,7 @@ class PauseState(State):
         self.request_stack_push("settings")
 
     def _confirm_back_to_menu(self) -> None:
-        self.dialog = look.ask(Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
+        self.dialog = look.ask(look.question(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
                                       on_choice=self._answered), over=self.screen)
 
     def _answered(self, choice: str) -> None:

@@ -30,6 +30,7 @@ from typing import Any
 
 from guikit import savefile
 from guikit.errors import shown
+from guikit.i18n.catalogs import normal_code
 from guikit.input import config_dir
 
 from .actions import APP_NAME
@@ -116,6 +117,8 @@ class Preferences:
         fps_cap: the most frames a second when the swap does not wait for the display
             (vsync off or refused): "auto" (the display's refresh rate, 60 when
             unknown), or a number of frames, 0 for no cap.
+        language: the language of every screen ("de"), or "" for the system's (English
+            when the game does not have it).
         master_volume: 0..1, scales everything.
         effects_volume: 0..1, sound effects.
         music_volume: 0..1, the background music.
@@ -137,6 +140,7 @@ class Preferences:
     music_volume: float = 0.5
     mute: bool = False
     fps_cap: float | str = "auto"
+    language: str = ""
 
     def __post_init__(self) -> None:
         # The values as last loaded or saved: a setting that differs is one this
@@ -293,7 +297,18 @@ def _valid_values(data: dict[str, Any]) -> tuple[dict[str, Any], list[str]]:
 
 _UNSET = object()
 
+
+def _language(value: Any) -> str:
+    if value == "":
+        return ""
+    code = normal_code(value) if isinstance(value, str) else None
+    if code is None:
+        raise ValueError('expected a language code such as "de", or "" for the system\'s')
+    return code
+
+
 _CHECKS: dict[str, Callable[[Any], Any]] = {
+    "language": _language,
     "ao_mode": _ao_mode,
     "ao_quality": _choice(AO_QUALITIES),
     "render_scale": _render_scale,

@@ -22,6 +22,7 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
 )
+from guikit.i18n import N_, Msg
 
 from . import look, sound
 from .common import weak_callback
@@ -31,7 +32,7 @@ from .objective import RoundResult, format_time
 
 log = logging.getLogger(__name__)
 
-BUTTONS = ("Play again", "High Scores", "Back to menu")
+BUTTONS = (N_("Play again"), N_("High Scores"), N_("Back to menu"))
 DETAIL_LINES = 3
 
 
@@ -58,28 +59,30 @@ class ResultsState(State):
         self.entering_name = self.table.qualifies(self.result.score)
         self.rank: int | None = None
         self.screen = look.screen_column(context)
-        self.heading_label = self.screen.pack(look.heading(context, self.heading))
+        self.heading_label = self.screen.pack(look.heading(context, self.heading_message))
         self._gaps = [self.screen.pack(Spacer())]
         self.score_label = self.screen.pack(
-            look.heading(context, f"Score {self.result.score}", color="accent"))
+            look.heading(context, Msg("Score {score}", score=self.result.score),
+                         color="accent"))
         self.detail_labels = [
             self.screen.pack(look.heading(context, "", color="subtle", bold=False))
             for _ in range(DETAIL_LINES)]
         self._gaps.append(self.screen.pack(Spacer()))
         self.name_box = self.screen.pack(VBox(align="center"))
         self.prompt_label = self.name_box.pack(
-            look.heading(context, "New high score! Type your name:"))
+            look.heading(context, Msg("New high score! Type your name:")))
         self.field = self.name_box.pack(NameField(getattr(context, "player_name", DEFAULT_NAME),
                                                   font=look.font(context, bold=True),
                                                   on_submit=self._submitted))  # held weakly
         self.keys_label = self.name_box.pack(
-            look.heading(context, "Return saves   Escape skips", color="subtle",
+            look.heading(context, Msg("Return saves   Escape skips"), color="subtle",
                          bold=False))
         callbacks = (self._play_again, self._show_scores, self._back_to_menu)
         self.container = self.screen.pack(look.menu_buttons(
             context, ((text, weak_callback(callback))
                       for text, callback in zip(BUTTONS, callbacks, strict=True))))
-        self.buttons = {button.text: button for button in self.container.children}
+        # Keyed by the English caption (the msgid), which no language change alters.
+        self.buttons = dict(zip(BUTTONS, self.container.children, strict=True))
         self._held: set[tuple[str, int]] = set()
         self._laid_out_for: Any = None
         self._show_phase()
@@ -131,7 +134,7 @@ class ResultsState(State):
             self.field.grab_focus()  # typing goes to it (and starts the platform's text input)
         else:
             self.buttons["Play again"].grab_focus()
-        lines = self.detail_lines()
+        lines = self.detail_messages()
         for index, label in enumerate(self.detail_labels):
             label.text = lines[index] if index < len(lines) else ""
             label.visible = index < len(lines)
@@ -181,20 +184,31 @@ class ResultsState(State):
 
     @property
     def heading(self) -> str:
-        """"All orbs collected!" or "Time's up!"."""
-        return "All orbs collected!" if self.result.cleared else "Time's up!"
+        """"All orbs collected!" or "Time's up!", in the current language."""
+        return str(self.heading_message)
+
+    @property
+    def heading_message(self) -> Msg:
+        """The heading as a message (its label follows a language change)."""
+        return Msg("All orbs collected!") if self.result.cleared else Msg("Time's up!")
 
     def detail_lines(self) -> list[str]:
-        """The lines under the score."""
+        """The lines under the score, in the current language."""
+        return [str(line) for line in self.detail_messages()]
+
+    def detail_messages(self) -> list[Msg]:
+        """The lines under the score, as messages (their labels follow a language change)."""
         result = self.result
-        lines = [f"Orbs {result.collected} / {result.total}    Time {format_time(result.seconds)}"]
+        lines = [Msg("Orbs {taken} / {total}    Time {time}", taken=result.collected,
+                     total=result.total, time=format_time(result.seconds))]
         if result.bonus:
-            lines.append(f"Time bonus +{result.bonus}")
+            lines.append(Msg("Time bonus +{bonus}", bonus=result.bonus))
         if self.rank is not None:
-            lines.append(f"Saved as {self.context.player_name}: #{self.rank + 1} in the table")
+            lines.append(Msg("Saved as {name}: #{rank} in the table",
+                             name=self.context.player_name, rank=self.rank + 1))
         elif self.table.entries and not self.entering_name:
             best = self.table.entries[0]
-            lines.append(f"Best: {best.score} by {best.name}")
+            lines.append(Msg("Best: {score} by {name}", score=best.score, name=best.name))
         return lines[:DETAIL_LINES]
 
     def _layout(self) -> None:

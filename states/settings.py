@@ -23,6 +23,7 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
 )
+from guikit.i18n import N_, Msg
 
 from . import look, ui_scale
 from .actions import Action
@@ -39,13 +40,13 @@ from .settings_pages import AudioPage, GraphicsPage, weak_handler
 NOTICE_SECONDS = 4.0
 """How long a notice ("Move Left is now on D") stays up."""
 
-TAB_TITLES = ("Controls", "Graphics", "Audio")
+TAB_TITLES = (N_("Controls"), N_("Graphics"), N_("Audio"))
 HINTS = {
-    "Controls": "Return or A: rebind   Q/E or LB/RB: tabs   Escape or B: back",
-    "Graphics": "Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back",
-    "Audio": "Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back",
+    "Controls": N_("Return or A: rebind   Q/E or LB/RB: tabs   Escape or B: back"),
+    "Graphics": N_("Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back"),
+    "Audio": N_("Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back"),
 }
-SHORT_HINT = "Q/E: tabs   Esc/B: back"
+SHORT_HINT = N_("Q/E: tabs   Esc/B: back")
 """The hint when the window is too narrow for the long one."""
 
 COMPACT_HEIGHT = 400
@@ -80,15 +81,15 @@ class SettingsState(State):
         self.reset_button = self.controls.reset_button
 
         self.root = VBox(anchor="top", align="center")
-        self.heading = self.root.pack(look.heading(context, "Settings"))
+        self.heading = self.root.pack(look.heading(context, Msg("Settings")))
         self._views = [ScrollView(page.widget, size=(1, 1))
                        for page in (self.controls, self.graphics, self.audio)]
-        self.tabs = self.root.pack(Tabs(list(zip(TAB_TITLES, self._views, strict=True)),
+        self.tabs = self.root.pack(Tabs(list(zip(map(Msg, TAB_TITLES), self._views, strict=True)),
                                         on_change=self._tab_changed))
         self.notice_label = self.root.pack(Label("", font=look.font(context)))
         self.footer = self.root.pack(HBox(justify="center"))
         self.footer.pack(self.reset_button)
-        self.back_button = self.footer.pack(Button("Back", on_click=weak_callback(self._back)))
+        self.back_button = self.footer.pack(Button(Msg("Back"), on_click=weak_callback(self._back)))
         self._theme = ui_scale.ThemeSwap()
         # Hovering a setting for half a second explains it (the pages' rows say what).
         self.tooltips = TooltipLayer(self.root)
@@ -116,8 +117,8 @@ class SettingsState(State):
 
     # -- notices ----------------------------------------------------------------------------
 
-    def _show_notice(self, text: str) -> None:
-        self.notice = text
+    def _show_notice(self, text: str | Msg) -> None:
+        self.notice = str(text)
         self._notice_left = NOTICE_SECONDS
         self.notice_label.text = text
         self.notice_label.color = look.colors(self.context).accent
@@ -133,16 +134,16 @@ class SettingsState(State):
 
     def _saved(self, saved: bool) -> None:
         if not saved:
-            self._show_notice("Could not save the settings (they apply until you quit)")
+            self._show_notice(Msg("Could not save the settings (they apply until you quit)"))
 
     def _show_hint(self) -> None:
         width = look.screen_size(self.context)[0]
         hint = HINTS[TAB_TITLES[self.tabs.selected_index]]
         label = self.notice_label
-        label.text = hint
+        label.text = Msg(hint)
         label.color = look.colors(self.context).subtle
         if label.preferred_size[0] > width * 0.96:
-            label.text = SHORT_HINT
+            label.text = Msg(SHORT_HINT)
         self._fit_line()
 
     def _tab_changed(self, index: int) -> None:

@@ -18,6 +18,7 @@ import logging
 from pathlib import Path
 from typing import Any
 
+from . import language
 from .preferences import Preferences, preferences_path
 
 logger = logging.getLogger(__name__)
@@ -25,6 +26,7 @@ logger = logging.getLogger(__name__)
 WINDOW_SETTINGS = ("vsync", "fullscreen", "resolution")
 LOOP_SETTINGS = ("fps_cap",)
 AUDIO_SETTINGS = ("master_volume", "effects_volume", "music_volume", "mute")
+LANGUAGE_SETTINGS = ("language",)
 
 
 def load_into(context: Any, config_dir: str | Path | None = None) -> Preferences:
@@ -72,6 +74,8 @@ def apply(context: Any, name: str) -> None:
         apply_audio(context)
     if name in LOOP_SETTINGS:
         apply_fps_cap(context, prefs)
+    if name in LANGUAGE_SETTINGS:
+        language.apply(context)  # every screen shows the new language at once
 
 
 # -- the window ------------------------------------------------------------------------------

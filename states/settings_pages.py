@@ -11,15 +11,16 @@ import weakref
 from collections.abc import Callable
 from typing import Any
 
-from guikit import Checkbox, Component, Dropdown, HBox, Label, Selector, Slider, VBox
+from guikit import Checkbox, Component, Dropdown, HBox, Label, Selector, Slider, VBox, i18n
+from guikit.i18n import N_, Msg
 
-from . import look, settings_apply, ui_scale
+from . import language, look, settings_apply, ui_scale
 from .preferences import AO_QUALITIES, FPS_CAPS, RESOLUTIONS
 
-MODE_NAMES = {"ssao": "SSAO", "crytek": "Crytek", "gtao": "GTAO", "baked": "Baked (vertex)",
-              "aomap": "Baked (texture)", "off": "Off"}
-QUALITY_NAMES = {"low": "Low", "medium": "Medium", "high": "High"}
-ON, OFF = "On", "Off"
+MODE_NAMES = {"ssao": "SSAO", "crytek": "Crytek", "gtao": "GTAO", "baked": N_("Baked (vertex)"),
+              "aomap": N_("Baked (texture)"), "off": N_("Off")}
+QUALITY_NAMES = {"low": N_("Low"), "medium": N_("Medium"), "high": N_("High")}
+ON, OFF = N_("On"), N_("Off")
 
 
 def weak_handler(method: Callable[..., Any], *args: Any) -> Callable[..., None]:
@@ -39,32 +40,33 @@ def weak_handler(method: Callable[..., Any], *args: Any) -> Callable[..., None]:
 
 
 TOOLTIPS = {
-    "ao_mode": "How ambient occlusion darkens creases: screen-space (ssao, crytek, gtao), "
-               "baked per vertex or into texture maps, or off",
-    "ao_quality": "More AO samples: smoother shading, slower frames",
-    "render_scale": "The 3D view's resolution; Auto lowers it to hold 30 frames a second",
-    "resolution": "The window's size when not fullscreen",
-    "fullscreen": "Fill the screen",
-    "vsync": "Wait for the display's refresh: no tearing",
-    "fps_cap": "The most frames a second when the display does not set the pace (vsync "
-               "off or refused): an idle menu then leaves the CPU alone",
-    "fov": "How wide the camera sees, in degrees",
-    "mouse_sensitivity": "How fast the mouse turns the view",
-    "mouse_capture": "Turn with the mouse without holding a button",
-    "show_frame_time": "The frame time in the corner of the game (F3)",
-    "master_volume": "Every sound",
-    "effects_volume": "Pickups, menu clicks and the clock",
-    "music_volume": "The background music",
-    "mute": "Silence without losing the volumes",
+    "language": N_("The language of every screen"),
+    "ao_mode": N_("How ambient occlusion darkens creases: screen-space (ssao, crytek, gtao), "
+                  "baked per vertex or into texture maps, or off"),
+    "ao_quality": N_("More AO samples: smoother shading, slower frames"),
+    "render_scale": N_("The 3D view's resolution; Auto lowers it to hold 30 frames a second"),
+    "resolution": N_("The window's size when not fullscreen"),
+    "fullscreen": N_("Fill the screen"),
+    "vsync": N_("Wait for the display's refresh: no tearing"),
+    "fps_cap": N_("The most frames a second when the display does not set the pace (vsync "
+                  "off or refused): an idle menu then leaves the CPU alone"),
+    "fov": N_("How wide the camera sees, in degrees"),
+    "mouse_sensitivity": N_("How fast the mouse turns the view"),
+    "mouse_capture": N_("Turn with the mouse without holding a button"),
+    "show_frame_time": N_("The frame time in the corner of the game (F3)"),
+    "master_volume": N_("Every sound"),
+    "effects_volume": N_("Pickups, menu clicks and the clock"),
+    "music_volume": N_("The background music"),
+    "mute": N_("Silence without losing the volumes"),
 }
 """What hovering each setting's control explains."""
 
 
-def fps_cap_name(cap: float | str) -> str:
-    """ "auto" as "Display", 0 as "Off", 60.0 as "60"."""
+def fps_cap_name(cap: float | str) -> str | Msg:
+    """ "auto" as "Display", 0 as "Off" (both translated), 60.0 as "60"."""
     if cap == "auto":
-        return "Display"
-    return "Off" if not cap else f"{cap:g}"
+        return Msg("Display")
+    return Msg("Off") if not cap else f"{cap:g}"
 
 
 def resolution_name(resolution: str) -> str:
@@ -109,10 +111,10 @@ class SettingsPage:
 
     def _row(self, name: str, title: str, control: Component,
              extra: tuple[Component, ...] = ()) -> Component:
-        control.tooltip = TOOLTIPS.get(name, "")
+        control.tooltip = Msg(TOOLTIPS[name]) if name in TOOLTIPS else ""
         row = self.widget.pack(HBox(align="center"))
         self.rows.append(row)
-        label = look.role(Label(title, font=look.font(self.context)), "subtle")
+        label = look.role(Label(Msg(title), font=look.font(self.context)), "subtle")
         self.names[name] = row.pack(label)
         row.pack(control)
         for widget in extra:
@@ -130,7 +132,7 @@ class SettingsPage:
         return slider
 
     def _checkbox(self, name: str, title: str) -> Checkbox:
-        box = Checkbox(OFF, getattr(self.prefs, name),
+        box = Checkbox(Msg(OFF), getattr(self.prefs, name),
                        on_change=weak_handler(self._change, name))
         self._row(name, title, box)
         return box
@@ -148,7 +150,7 @@ class SettingsPage:
         for name, control in self.controls.items():
             if isinstance(control, Checkbox):
                 control.checked = bool(getattr(prefs, name))
-                control.text = ON if control.checked else OFF
+                control.text = Msg(ON if control.checked else OFF)
             elif isinstance(control, Slider) and isinstance(getattr(prefs, name), float):
                 control.value = getattr(prefs, name)
         for name, (label, readout) in self._readouts.items():
@@ -199,39 +201,46 @@ class GraphicsPage(SettingsPage):
         from guikit.scene.baked import available_modes
 
         prefs = self.prefs
+        # Each language by its own name (the same in every language): a player who cannot
+        # read the current one still finds theirs.
+        self.languages = tuple(code for code, _name in language.options())
+        self._row("language", N_("Language"), Selector(
+            [name for _code, name in language.options()], self._language_index(),
+            on_change=weak_handler(self._choice_changed, "language")))
         self.modes = tuple(mode for mode in MODE_NAMES if mode in available_modes())
         current = prefs.ao_mode if prefs.ao_mode in self.modes else self.modes[0]
-        self._row("ao_mode", "AO mode", Selector(
-            [MODE_NAMES[mode] for mode in self.modes], self.modes.index(current),
+        self._row("ao_mode", N_("AO mode"), Selector(
+            [Msg(MODE_NAMES[mode]) for mode in self.modes], self.modes.index(current),
             on_change=weak_handler(self._choice_changed, "ao_mode")))
-        self._row("ao_quality", "AO quality", Selector(
-            [QUALITY_NAMES[q] for q in AO_QUALITIES], AO_QUALITIES.index(prefs.ao_quality),
+        self._row("ao_quality", N_("AO quality"), Selector(
+            [Msg(QUALITY_NAMES[q]) for q in AO_QUALITIES], AO_QUALITIES.index(prefs.ao_quality),
             wrap=False, on_change=weak_handler(self._choice_changed, "ao_quality")))
-        self.auto_scale = Checkbox("Auto", prefs.render_scale == "auto",
+        self.auto_scale = Checkbox(Msg("Auto"), prefs.render_scale == "auto",
                                    on_change=weak_handler(self._auto_scale_changed))
         scale = 1.0 if prefs.render_scale == "auto" else prefs.render_scale
         self.render_scale = Slider(0.25, 1.0, scale, step=0.05,
                                    on_change=weak_handler(self._change, "render_scale"))
         self._scale_label = Label("", font=look.font(self.context, bold=True))
-        self._row("render_scale", "Render scale", self.render_scale,
+        self._row("render_scale", N_("Render scale"), self.render_scale,
                   (self._scale_label, self.auto_scale))
-        self._row("resolution", "Resolution", Dropdown(
+        self._row("resolution", N_("Resolution"), Dropdown(
             [resolution_name(r) for r in RESOLUTIONS], RESOLUTIONS.index(prefs.resolution),
             on_change=weak_handler(self._choice_changed, "resolution")))
-        self._checkbox("fullscreen", "Fullscreen")
-        self._checkbox("vsync", "Vsync")
+        self._checkbox("fullscreen", N_("Fullscreen"))
+        self._checkbox("vsync", N_("Vsync"))
         caps = list(FPS_CAPS)
         if self.prefs.fps_cap not in caps:
             caps.append(self.prefs.fps_cap)  # a cap from the file that the list lacks
         self.fps_caps = tuple(caps)
-        self._row("fps_cap", "Frame cap", Selector(
+        self._row("fps_cap", N_("Frame cap"), Selector(
             [fps_cap_name(cap) for cap in self.fps_caps], self.fps_caps.index(self.prefs.fps_cap),
             wrap=False, on_change=weak_handler(self._choice_changed, "fps_cap")))
-        self._slider("fov", "Field of view", 30.0, 100.0, 1.0, lambda v: f"{v:.0f}\N{DEGREE SIGN}")
-        self._slider("mouse_sensitivity", "Mouse sensitivity", 0.2, 3.0, 0.1,
+        self._slider("fov", N_("Field of view"), 30.0, 100.0, 1.0,
+                     lambda v: f"{v:.0f}\N{DEGREE SIGN}")
+        self._slider("mouse_sensitivity", N_("Mouse sensitivity"), 0.2, 3.0, 0.1,
                      lambda v: f"{v:.1f}x")
-        self._checkbox("mouse_capture", "Captured mouse look")
-        self._checkbox("show_frame_time", "Frame time readout")
+        self._checkbox("mouse_capture", N_("Captured mouse look"))
+        self._checkbox("show_frame_time", N_("Frame time readout"))
 
     @property
     def mode(self) -> Selector:
@@ -274,12 +283,18 @@ class GraphicsPage(SettingsPage):
         finally:
             self._showing = False
 
+    def _language_index(self) -> int:
+        """The row of the language shown now (its base language: de_AT is Deutsch)."""
+        shown = i18n.current_language().split("_", 1)[0]
+        return self.languages.index(shown) if shown in self.languages else 0
+
     def _choice_changed(self, name: str, _shown: Any) -> None:
         if self._showing:
             return  # the page showing a value (the window's size) is no choice of the player's
         if name == "resolution" and self.resolution.index >= len(RESOLUTIONS):
             return  # the window's own size, shown as it is: nothing to change
-        choices = {"ao_mode": (self.modes, self.mode), "ao_quality": (AO_QUALITIES, self.quality),
+        choices = {"language": (self.languages, self.controls["language"]),
+                   "ao_mode": (self.modes, self.mode), "ao_quality": (AO_QUALITIES, self.quality),
                    "resolution": (RESOLUTIONS, self.resolution),
                    "fps_cap": (self.fps_caps, self.controls["fps_cap"])}
         values, widget = choices[name]
@@ -292,6 +307,7 @@ class GraphicsPage(SettingsPage):
         """Show the current settings; the size and scale controls follow their switches."""
         super().refresh()
         prefs = self.prefs
+        self.controls["language"].index = self._language_index()
         if prefs.ao_mode in self.modes:
             self.mode.index = self.modes.index(prefs.ao_mode)
         self.quality.index = AO_QUALITIES.index(prefs.ao_quality)
@@ -332,10 +348,10 @@ class AudioPage(SettingsPage):
         def percent(value: float) -> str:
             return f"{round(value * 100)}%"
 
-        self._slider("master_volume", "Master volume", 0.0, 1.0, 0.05, percent)
-        self._slider("effects_volume", "Effects", 0.0, 1.0, 0.05, percent)
-        self._slider("music_volume", "Music", 0.0, 1.0, 0.05, percent)
-        self._checkbox("mute", "Mute")
+        self._slider("master_volume", N_("Master volume"), 0.0, 1.0, 0.05, percent)
+        self._slider("effects_volume", N_("Effects"), 0.0, 1.0, 0.05, percent)
+        self._slider("music_volume", N_("Music"), 0.0, 1.0, 0.05, percent)
+        self._checkbox("mute", N_("Mute"))
 
 
 __all__ = ["MODE_NAMES", "QUALITY_NAMES", "AudioPage", "GraphicsPage", "SettingsPage",

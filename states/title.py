@@ -6,15 +6,16 @@ from typing import Any
 
 from guikit import Spacer, State, StateStack
 from guikit.events import ControllerButtonReleased, Event, KeyReleased, MouseButtonReleased
+from guikit.i18n import N_, Msg
 
 from . import look
 
 BLINK_SECONDS = 0.5
 """The prompt is shown, then hidden, for this long each (as in the book)."""
 
-TITLE = "Ambient Occlusion"
-SUBTITLE = "a guikit demo"
-PROMPT = "Press any key or button to start"
+TITLE = N_("Ambient Occlusion")
+SUBTITLE = N_("a guikit demo")
+PROMPT = N_("Press any key or button to start")
 HIDDEN = (0.0, 0.0, 0.0, 0.0)
 
 
@@ -29,14 +30,14 @@ class TitleState(State):
         self.show_prompt = True
         self._drawn_prompt: bool | None = None
         self.screen = look.screen_column(context)
-        self.title = self.screen.pack(look.heading(context, TITLE))
+        self.title = self.screen.pack(look.heading(context, Msg(TITLE)))
         self._under_title = self.screen.pack(Spacer())
         self.subtitle = self.screen.pack(
-            look.heading(context, SUBTITLE, color="subtle", bold=False))
+            look.heading(context, Msg(SUBTITLE), color="subtle", bold=False))
         self._above_prompt = self.screen.pack(Spacer())
         # The prompt blinks by colour, not visibility, so the column never reflows.
         self.prompt = self.screen.pack(
-            look.heading(context, PROMPT, color="accent", bold=False))
+            look.heading(context, Msg(PROMPT), color="accent", bold=False))
         self._laid_out_for: Any = None
         self._layout()
 

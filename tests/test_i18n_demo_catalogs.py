@@ -23,8 +23,10 @@ def test_the_demo_ships_german_arabic_and_japanese():
     assert i18n.check_catalogs() == []
 
 
-def test_every_message_is_translated_and_compiled():
-    assert tools.check(LAYOUT, None) == []
+def test_every_message_of_the_code_is_extracted_translated_and_compiled():
+    # A message added to the demo without its three translations fails here: run
+    # python -m guikit.i18n extract/update, translate, compile (docs/i18n.md).
+    assert tools.check(LAYOUT, [ROOT / "demo", ROOT / "states"], base=ROOT) == []
 
 
 def test_the_plural_rules_are_the_languages_own():
