@@ -482,6 +482,8 @@ def _text_problems(drawn: Sequence[Drawn], window: Rect, layers: Sequence[Layer]
         seen = rect if clip is None else intersect(rect, clip)
         if seen is None and scrolled:
             continue  # a row scrolled out of its view
+        if clip is not None and (clip[2] <= 0 or clip[3] <= 0):
+            continue  # clipped to nothing (a widget scrolled wholly out of view): none shows
         if not inside(seen or rect, window, 1.0):
             problems.append(f"{item.layer}: text {item.text!r} {_fmt(rect)} leaves the window")
             continue

@@ -260,7 +260,7 @@ class HighScoresState(State):
         self.empty_label.text_size = look.scaled_text(26, height)
         for gap in self._gaps:
             gap.size = (0, look.scaled(24, height))
-        look.fit_menu_buttons(self.container, height)
+        look.fit_menu_buttons(self.container, height, look.theme(self.context))
         look.fit_column(self.screen, size, gaps=self._gaps, boxes=[self.container])
 
     def draw(self, renderer: Any) -> None:

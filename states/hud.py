@@ -147,7 +147,9 @@ class GameHud:
         self.flash_label = Label("", font=bold)
         """"+100" beside the score for a moment after a pickup ("" when nothing to show)."""
         self.time_bar = ProgressBar(1.0)
-        self.root = Container()
+        # The HUD keeps its corners in every language: the numbers a player glances at
+        # stay where the 3D view's players expect them (its texts are still translated).
+        self.root = Container(layout_direction="ltr")
         self.crosshair = self.root.pack(Crosshair())
         self.pointer = self.root.pack(OrbPointer())
         self._top_left = self.root.pack(HBox(anchor="top_left", align="start"))

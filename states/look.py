@@ -316,6 +316,15 @@ def edge_margin(height: int) -> int:
     return max(3, scaled(12, height))
 
 
+def fit_width(labels: Iterable[Any], room: float) -> None:
+    """Shrink each label's text (down to MIN_TEXT_SIZE) until it is at most `room` pixels
+    wide: a longer language (German, pseudo) keeps its words on screen where English had
+    room to spare."""
+    for label in labels:
+        while label.preferred_size[0] > room and label.text_size > MIN_TEXT_SIZE:
+            label.text_size -= 1
+
+
 def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
                boxes: Iterable[VBox] = ()) -> None:
     """Lay out a centred screen column so that it fits the window with `edge_margin`.
@@ -414,14 +423,19 @@ def menu_buttons(context: Any, entries: Iterable[tuple[str | Msg, Any]]) -> VBox
     return box
 
 
-def fit_menu_buttons(box: VBox, height: int) -> None:
-    """Size a `menu_buttons` column for a screen `height` pixels high."""
+def fit_menu_buttons(box: VBox, height: int, drawn_with: Any = None) -> None:
+    """Size a `menu_buttons` column for a screen `height` pixels high.
+
+    `drawn_with` is the theme the buttons are drawn with (`theme(context)`), when it is
+    not the one their tree measures with: a caption must fit the padding it is drawn
+    with (German and Japanese captions need all of the button, English rarely does).
+    """
     box.spacing = scaled(16, height)
     width, button_height = scaled_size(MENU_BUTTON, height)
     for button in box.children:
         button.text_size = scaled_text(21, height)
         # The design size, or what the caption needs when the window is tiny.
-        need_width, need_height = button.measure(button.layout_theme)
+        need_width, need_height = button.measure(drawn_with or button.layout_theme)
         button.size = (max(width, need_width), max(button_height, need_height))
 
 
@@ -445,11 +459,13 @@ __all__ = [
     "fill",
     "fit_column",
     "fit_menu_buttons",
+    "fit_width",
     "font",
     "heading",
     "layout_key",
     "menu_buttons",
     "paint",
+    "question",
     "role",
     "scaled",
     "scaled_size",

@@ -91,7 +91,7 @@ class MenuState(State):
         look.paint(self.context, self.screen)
         self.heading.text_size = look.scaled_text(56, height)
         self._gap.size = (0, look.scaled(60, height))
-        look.fit_menu_buttons(self.container, height)
+        look.fit_menu_buttons(self.container, height, look.theme(self.context))
         # The dialog reads its sizes from the theme: scaled to the window, as Pause's is.
         look.set_screen_theme(self.screen,
                               ui_scale.scaled_theme(ui_scale.base_theme(self.context), height))

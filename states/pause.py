@@ -80,20 +80,46 @@ class PauseState(State):
         return self.dialog is not None and self.dialog.is_open
 
     def _layout(self) -> None:
-        key = look.layout_key(self.context)
+        key = (look.layout_key(self.context), tuple(self._hud_corners()))
         if key == self._laid_out_for:
             return
         self._laid_out_for = key
-        size = key[0]
+        size = key[0][0]
         height = size[1]
         look.paint(self.context, self.screen)
         self.heading.text_size = look.scaled_text(70, height)
+        look.fit_width([self.heading], self._heading_room(size))
         self._gap.size = (0, look.scaled(56, height))
-        look.fit_menu_buttons(self.container, height)
+        look.fit_menu_buttons(self.container, height, look.theme(self.context))
         # The dialog reads its sizes from the theme: scaled to the window, as Settings is.
         look.set_screen_theme(self.screen,
                               ui_scale.scaled_theme(ui_scale.base_theme(self.context), height))
         look.fit_column(self.screen, size, gaps=[self._gap], boxes=[self.container])
+
+    def _heading_room(self, size: tuple[int, int]) -> float:
+        """How wide the heading may be: the window less its margins, and less the game's
+        HUD panels in the top corners it must not cover (the game shows through)."""
+        width, height = size
+        margin = look.edge_margin(height)
+        room = width - 2 * margin
+        middle = width / 2
+        for x, y, w, _h in self._hud_corners():
+            if y > height / 3:
+                continue
+            if x + w <= middle:  # left of the centred heading: it may reach so far
+                room = min(room, 2 * (middle - (x + w) - margin))
+            elif x >= middle:
+                room = min(room, 2 * (x - middle - margin))
+        return max(1.0, room)
+
+    def _hud_corners(self) -> list[tuple[float, float, float, float]]:
+        """The game's score and time panels (laid out for the window now), if a game is
+        below."""
+        for state in self.stack.states:
+            rects = getattr(getattr(state, "hud", None), "rects", None)
+            if rects:
+                return list(rects[:2])
+        return []
 
     def handle_event(self, event: Event) -> bool:
         """Escape resumes (unless the dialog asks); the widgets take the rest; the game

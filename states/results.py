@@ -224,12 +224,15 @@ class ResultsState(State):
             label.text_size = look.scaled_text(24, height)
         self.prompt_label.text_size = look.scaled_text(26, height)
         self.keys_label.text_size = look.scaled_text(20, height)
+        look.fit_width([self.heading_label, self.score_label, *self.detail_labels,
+                        self.prompt_label, self.keys_label],
+                       width - 2 * look.edge_margin(height))
         self.field.fit(max(1, width - 2 * look.edge_margin(height)),
                        look.scaled_text(26, height), look.MIN_TEXT_SIZE)
         self.name_box.spacing = look.scaled(10, height)
         for gap in self._gaps:
             gap.size = (0, look.scaled(28, height))
-        look.fit_menu_buttons(self.container, height)
+        look.fit_menu_buttons(self.container, height, look.theme(self.context))
         self.container.spacing = look.scaled(12, height)
         look.fit_column(self.screen, size, gaps=self._gaps, boxes=[self.container])
 

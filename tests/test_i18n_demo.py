@@ -1,0 +1,163 @@
+"""The game in English, German, Arabic and Japanese (issue 23 item 6): the Language setting
+switches every screen at once and is saved; every screen passes the player's-eye checks in
+every language and pseudolocalized; the menu, Settings and HUD are drawn in each."""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from demo import build_app, screens
+from guikit import Selector, i18n
+from guikit.events import Key
+from guikit.imageio import load_image
+from guikit.testing import Driver
+from states import MENU, SETTINGS
+from states.preferences import preferences_path
+
+LOOKED_AT = ("de", "ar", "ja", "pseudo")
+BOX_SIZES = ((320, 180), (640, 360), (1280, 720), (1920, 1080))
+"""The sizes the box checks run at in each language (English runs all six in
+test_player_eye); the smallest is where a longer language runs out of room."""
+SHOT_SCREENS = ("menu", "settings-graphics", "game")
+SHOT_SIZES = ((1280, 720), (320, 180))
+
+
+@pytest.fixture(scope="module")
+def app(tmp_path_factory):
+    config = tmp_path_factory.mktemp("config")
+    application = build_app(headless=True, size=(1280, 720), config_dir=config, vsync=False)
+    yield application
+    application.close()
+    i18n.set_language("en")
+
+
+@pytest.fixture(scope="module")
+def shots_dir(tmp_path_factory) -> Path:
+    wanted = os.environ.get("GUIKIT_SHOTS_DIR")
+    return Path(wanted) if wanted else tmp_path_factory.mktemp("shots")
+
+
+@pytest.mark.parametrize("language", LOOKED_AT)
+def test_every_screen_fits_its_window_in_every_language(app, language):
+    problems = []
+    for size in BOX_SIZES:
+        for name in screens.SCREENS:
+            problems += screens.look_at(app, name, size, language=language).problems
+    assert problems == []
+
+
+@pytest.mark.parametrize("language", ("en", "de", "ar", "ja"))
+def test_menu_settings_and_hud_drawn_in_each_language(app, language, shots_dir):
+    problems = []
+    for size in SHOT_SIZES:
+        for name in SHOT_SCREENS:
+            look = screens.look_at(app, name, size, language=language, shots=shots_dir)
+            problems += look.problems
+            image = load_image(look.shot)
+            assert image.shape[:2] == (size[1], size[0])
+    assert problems == []
+
+
+def test_the_screens_speak_the_language_they_are_shown_in(app):
+    menu = screens.show(app, "menu")
+    i18n.set_language("ja")
+    assert menu.heading.text == "メインメニュー"
+    assert [button.text for button in menu.container.children] == [
+        "プレイ", "ハイスコア", "設定", "終了"]
+    i18n.set_language("ar")
+    assert menu.heading.text == "القائمة الرئيسية"
+    assert menu.screen.is_layout_rtl
+    settings = screens.show(app, "settings-graphics")
+    names = settings.graphics.names
+    assert names["language"].text == "اللغة" and names["fov"].text == "مجال الرؤية"
+    assert settings.tabs.titles == ("التحكم", "الرسومات", "الصوت")
+    # Right to left: each row's name is right of its control.
+    row_name, control = names["fov"], settings.graphics.controls["fov"]
+    assert row_name.absolute_position[0] > control.absolute_position[0]
+    game = screens.show(app, "game")
+    assert game.hud.score_label.text.startswith("النقاط")
+    i18n.set_language("en")
+
+
+def _ids(app):
+    return [state.state_id for state in app.stack.states]
+
+
+def test_the_language_setting_switches_at_once_and_is_saved(tmp_path):
+    app = build_app(headless=True, size=(1280, 720), config_dir=tmp_path, vsync=False)
+    driver = Driver(app)
+    try:
+        assert i18n.current_language() == "en"
+        driver.tap(Key.RETURN)  # title -> menu
+        for _ in range(2):
+            driver.tap(Key.DOWN)
+        driver.tap(Key.RETURN)  # Settings
+        driver.step(2)
+        assert _ids(app) == [MENU, SETTINGS]
+        settings = app.stack.top
+        driver.tap(Key.E)  # Graphics
+        chooser = settings.graphics.controls["language"]
+        assert isinstance(chooser, Selector)
+        assert chooser.options == ("English", "Deutsch", "العربية", "日本語")
+        chooser.grab_focus()
+        driver.tap(Key.RIGHT)  # Deutsch
+        assert i18n.current_language() == "de"
+        assert settings.heading.text == "Einstellungen"
+        assert settings.back_button.text == "Zurück"
+        assert chooser.value == "Deutsch"  # the chooser keeps its place
+        saved = json.loads(preferences_path(tmp_path).read_text(encoding="utf-8"))
+        assert saved["settings"]["language"] == "de"
+        driver.tap(Key.ESCAPE)
+        driver.step(2)
+        assert app.stack.top.heading.text == "Hauptmenü"
+    finally:
+        app.close()
+    i18n.set_language("en")
+    again = build_app(headless=True, size=(640, 360), config_dir=tmp_path, vsync=False)
+    try:
+        assert i18n.current_language() == "de"  # the next start is German too
+    finally:
+        again.close()
+
+
+def test_a_language_the_game_lacks_plays_in_english_with_one_warning(tmp_path, caplog):
+    path = preferences_path(tmp_path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"version": 1, "settings": {"language": "fr"}}),
+                    encoding="utf-8")
+    with caplog.at_level(logging.WARNING):
+        app = build_app(headless=True, size=(320, 180), config_dir=tmp_path, vsync=False)
+    try:
+        assert i18n.current_language() == "en"
+        lines = [r.getMessage() for r in caplog.records if "Language setting" in r.getMessage()]
+        assert len(lines) == 1 and "'fr'" in lines[0] and "ar, de, en, ja" in lines[0]
+    finally:
+        app.close()
+
+
+def test_a_bad_language_value_is_refused_and_the_rest_kept(tmp_path, caplog):
+    path = preferences_path(tmp_path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"version": 1, "settings": {"language": 12, "fov": 60}}),
+                    encoding="utf-8")
+    with caplog.at_level(logging.WARNING):
+        app = build_app(headless=True, size=(320, 180), config_dir=tmp_path, vsync=False)
+    try:
+        assert app.context.preferences.language == "" and app.context.preferences.fov == 60
+        assert any("language" in r.getMessage() for r in caplog.records)
+    finally:
+        app.close()
+
+
+def test_arabic_draws_the_menu_mirrored_and_joined(app, shots_dir):
+    look = screens.look_at(app, "menu", (640, 360), language="ar", shots=shots_dir)
+    assert look.problems == []
+    image = load_image(look.shot)
+    assert np.ptp(image[..., :3]) > 40
+    i18n.set_language("en")
