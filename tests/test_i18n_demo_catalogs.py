@@ -37,9 +37,10 @@ def test_the_plural_rules_are_the_languages_own():
         forms[language] = [i18n.ntr("{n} orb  {time}", "{n} orbs  {time}", n, time="1:05")
                            for n in (0, 1, 2, 3, 11, 100)]
     assert forms["de"][:3] == ["0 Kugeln  1:05", "1 Kugel  1:05", "2 Kugeln  1:05"]
-    assert forms["ar"] == ["0 كرة  1:05", "كرة واحدة  1:05", "كرتان  1:05", "3 كرات  1:05",
-                           "11 كرة  1:05", "100 كرة  1:05"]
-    assert forms["ja"][1:3] == ["オーブ1個  1:05", "オーブ2個  1:05"]
+    rlm = "\u200f"  # the right-to-left mark before a form that starts with its number
+    assert forms["ar"] == [f"{rlm}0 كرة  1:05", "كرة واحدة  1:05", "كرتان  1:05",
+                           f"{rlm}3 كرات  1:05", f"{rlm}11 كرة  1:05", f"{rlm}100 كرة  1:05"]
+    assert forms["ja"][1:3] == ["オーブ1  1:05", "オーブ2  1:05"]
 
 
 @pytest.mark.parametrize("bold", [False, True])

@@ -118,6 +118,19 @@ def test_check_finds_fields_that_differ(game):
         "{punkte}"]
 
 
+def test_an_arabic_translation_must_start_right_to_left(game):
+    tools.write_template(game, ["game"])
+    _translate(tools.init_language(game, "ar"), {
+        "Play": "العب", "Quit": "خروج", "Saved": "Esc للحفظ",  # starts with a Latin word
+        "Score {score}": "{score} نقطة",  # starts with a field (a number: neutral)
+        "{n} orb left": ("\u200f{n} كرة", "كرة", "كرتان", "{n} كرات", "{n} كرة", "{n} كرة")})
+    tools.compile_all(game)
+    problems = [line.split(": ", 1)[1] for line in tools.check(game, ["game"])]
+    starts = [line for line in problems if "starts left to right" in line]
+    assert sorted(line.split("'")[1] for line in starts) == [
+        "Saved", "Score {score}", "{n} orb left"]
+
+
 def test_the_command_line(game, capsys):
     assert main(["extract", "--domain", "game", "--folder", "locale", "game"]) == 0
     assert main(["init", "--domain", "game", "--folder", "locale", "de"]) == 0

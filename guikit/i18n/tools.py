@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import io
 import os
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -241,6 +242,9 @@ def check(layout: Layout, sources: Sequence[str | os.PathLike[str]] | None,
     """
     _babel()
     from guikit.i18n.fields import mismatch
+    from guikit.i18n.localizer import default
+
+    direction = default.direction
 
     problems: list[str] = []
     if not layout.template.is_file():
@@ -265,12 +269,31 @@ def check(layout: Layout, sources: Sequence[str | os.PathLike[str]] | None,
                 problems.append(f"{where} is fuzzy (review it, then drop the fuzzy flag)")
             problems.extend(_translation_problems(where, message, catalog.num_plurals,
                                                   mismatch))
+            if direction(language) == "rtl":
+                problems.extend(_rtl_start_problems(where, message))
         mo = layout.mo(language)
         if not mo.is_file():
             problems.append(f"{mo}: missing (run compile)")
         elif mo.read_bytes() != compiled(po, language):
             problems.append(f"{mo}: differs from {po.name} (run compile)")
     return problems
+
+
+def _rtl_start_problems(where: str, message: Any) -> list[str]:
+    """A right-to-left translation must start right to left: one that starts with a field
+    or a Latin word ("{key} ...", "Esc ...") would lay out left to right, its words in the
+    wrong order, unless it starts with U+200F (RIGHT-TO-LEFT MARK)."""
+    from guikit.text.bidi import strong_direction
+
+    texts = [message.string] if isinstance(message.string, str) else list(message.string or ())
+    for text in texts:
+        if not text or text.startswith("\u200f"):
+            continue
+        bare = re.sub(r"\{[^}]*\}", "", text)
+        if text.lstrip().startswith("{") or strong_direction(bare) != "rtl":
+            return [f"{where}: the translation starts left to right; begin it with U+200F "
+                    "(the right-to-left mark)"]
+    return []
 
 
 def _translation_problems(where: str, message: Any, plurals: int, mismatch: Any) -> list[str]:
