@@ -254,6 +254,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         from . import build_app
 
+        if tour:
+            play_language_tour(args.tour_dir, config_dir)
         app = build_app(headless=True if headless else None, size=args.size,
                         config_dir=config_dir, vsync=not args.no_vsync and not headless,
                         fps_cap=args.fps_cap)
@@ -285,6 +287,27 @@ def play_tour(app: Application, tour_dir: Path | None) -> None:
     except OSError as error:
         raise UsageError(f"--tour-dir: cannot write in {str(out_dir)!r} "
                          f"({error.strerror or error})") from None
+
+
+def play_language_tour(tour_dir: Path | None, config_dir: Path) -> None:
+    """The menu, Settings and the HUD in English, German, Arabic and Japanese at 1280x720
+    and 320x180, checked and saved in ``<tour dir>/languages``, printing each path.
+
+    It runs in an application of its own, opened at the largest size (an offscreen
+    window draws no larger than it was opened), and closed before the tour's.
+    """
+    from . import build_app
+    from .tour import LANGUAGE_SHOTS, Tour
+
+    out_dir = tour_dir or Path(tempfile.gettempdir()) / "guikit-demo-tour"
+    largest = max(LANGUAGE_SHOTS[1], key=lambda size: size[0] * size[1])
+    with build_app(headless=True, size=largest, config_dir=config_dir, vsync=False) as app:
+        try:
+            Tour(app, out_dir,
+                 report=lambda path: print(f"language screenshot: {path}")).languages()
+        except OSError as error:
+            raise UsageError(f"--tour-dir: cannot write in {str(out_dir)!r} "
+                             f"({error.strerror or error})") from None
 
 
 def run(app: Application, args: argparse.Namespace, headless: bool) -> None:

@@ -35,6 +35,12 @@ MAX_WAIT_FRAMES = 60 * 30
 """The most frames the tour waits for a screen (half a minute of game time)."""
 
 
+LANGUAGE_SCREENS = ("menu", "settings-graphics", "game")
+"""The screens the tour saves in every language: the menu, Settings and the HUD."""
+LANGUAGE_SHOTS = (("en", "de", "ar", "ja"), ((1280, 720), (320, 180)))
+"""The languages and the window sizes of those screenshots."""
+
+
 class TourError(RuntimeError):
     """The game did not reach the screen the tour expected; the message names both."""
 
@@ -137,6 +143,46 @@ class Tour:
         self.results(ids)
         self.exit(ids)
         return self.shots
+
+    def languages(self, languages: tuple[str, ...] = LANGUAGE_SHOTS[0],
+                  sizes: tuple[tuple[int, int], ...] = LANGUAGE_SHOTS[1]) -> list[Path]:
+        """The menu, the Graphics tab (with the Language row) and the HUD in each language
+        at each size, checked as a player sees them and saved in ``<out_dir>/languages``
+        (``menu-1280x720-default-ar.png``...); the app is back on the title, in its own
+        size and language, afterwards.
+
+        Raises:
+            TourError: naming every problem the player's-eye checks found.
+        """
+        from guikit import i18n
+
+        from . import screens
+
+        before, size, theme = i18n.current_language(), tuple(self.app.size), \
+            self.app.renderer.theme
+        folder = self.out_dir / "languages"
+        problems: list[str] = []
+        saved: list[Path] = []
+        try:
+            for language in languages:
+                for shot_size in sizes:
+                    for name in LANGUAGE_SCREENS:
+                        look = screens.look_at(self.app, name, shot_size, language=language,
+                                               shots=folder)
+                        problems += look.problems
+                        if look.shot is not None:
+                            saved.append(look.shot)
+                            if self.report is not None:
+                                self.report(look.shot)
+        finally:
+            i18n.set_language(before)
+            self.app.renderer.theme = theme  # --theme's, if one was given
+            screens.resize(self.app, size)
+            screens.show(self.app, "title")
+        if problems:
+            raise TourError("; ".join(problems))
+        self.shots.extend(saved)
+        return saved
 
     def settings(self) -> None:
         """A screenshot of each Settings tab, stepping through them with E as a player

@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import re
 from pathlib import Path
 
 import pytest
@@ -23,8 +24,6 @@ LOOKED_AT = ("de", "ar", "ja", "pseudo")
 BOX_SIZES = ((320, 180), (640, 360), (1280, 720), (1920, 1080))
 """The sizes the box checks run at in each language (English runs all six in
 test_player_eye); the smallest is where a longer language runs out of room."""
-SHOT_SCREENS = ("menu", "settings-graphics", "game")
-SHOT_SIZES = ((1280, 720), (320, 180))
 
 
 @pytest.fixture(scope="module")
@@ -55,16 +54,19 @@ def test_every_screen_fits_its_window_in_every_language(app, language):
     assert problems == []
 
 
-@pytest.mark.parametrize("language", ("en", "de", "ar", "ja"))
-def test_menu_settings_and_hud_drawn_in_each_language(app, language, shots_dir):
-    problems = []
-    for size in SHOT_SIZES:
-        for name in SHOT_SCREENS:
-            look = screens.look_at(app, name, size, language=language, shots=shots_dir)
-            problems += look.problems
-            image = load_image(look.shot)
-            assert image.shape[:2] == (size[1], size[0])
-    assert problems == []
+def test_the_tour_draws_the_menu_settings_and_the_hud_in_each_language(app, shots_dir):
+    from demo.tour import LANGUAGE_SCREENS, LANGUAGE_SHOTS, Tour
+
+    # Each one checked pixel by pixel as a player sees it (a problem raises TourError).
+    shots = Tour(app, shots_dir).languages()
+    languages, sizes = LANGUAGE_SHOTS
+    assert languages == ("en", "de", "ar", "ja") and sizes == ((1280, 720), (320, 180))
+    assert len(shots) == len(languages) * len(sizes) * len(LANGUAGE_SCREENS) == 24
+    for path in shots:
+        width, height = map(int, re.search(r"-(\d+)x(\d+)-", path.stem).groups())
+        assert load_image(path).shape[:2] == (height, width)
+    assert i18n.current_language() == "en"  # handed back as it was
+    assert app.stack.top.state_id == "title"
 
 
 def test_the_screens_speak_the_language_they_are_shown_in(app):
