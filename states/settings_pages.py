@@ -201,12 +201,6 @@ class GraphicsPage(SettingsPage):
         from guikit.scene.baked import available_modes
 
         prefs = self.prefs
-        # Each language by its own name (the same in every language): a player who cannot
-        # read the current one still finds theirs.
-        self.languages = tuple(code for code, _name in language.options())
-        self._row("language", N_("Language"), Selector(
-            [name for _code, name in language.options()], self._language_index(),
-            on_change=weak_handler(self._choice_changed, "language")))
         self.modes = tuple(mode for mode in MODE_NAMES if mode in available_modes())
         current = prefs.ao_mode if prefs.ao_mode in self.modes else self.modes[0]
         self._row("ao_mode", N_("AO mode"), Selector(
@@ -237,6 +231,13 @@ class GraphicsPage(SettingsPage):
             wrap=False, on_change=weak_handler(self._choice_changed, "fps_cap")))
         self._slider("fov", N_("Field of view"), 30.0, 100.0, 1.0,
                      lambda v: f"{v:.0f}\N{DEGREE SIGN}")
+        # Each language by its own name (the same in every language): a player who cannot
+        # read the current one still finds theirs. Below the rows tuned most, within the
+        # first screenful of the page.
+        self.languages = tuple(code for code, _name in language.options())
+        self._row("language", N_("Language"), Selector(
+            [name for _code, name in language.options()], self._language_index(),
+            on_change=weak_handler(self._choice_changed, "language")))
         self._slider("mouse_sensitivity", N_("Mouse sensitivity"), 0.2, 3.0, 0.1,
                      lambda v: f"{v:.1f}x")
         self._checkbox("mouse_capture", N_("Captured mouse look"))
