@@ -83,6 +83,7 @@ nav:
       - Widgets, layout, focus and input: gui.md
       - Themes: themes.md
       - Text: text.md
+      - Translations and right to left: i18n.md
       - The state stack: states.md
       - Embedding: embedding.md
       - Testing: testing.md
