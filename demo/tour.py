@@ -4,7 +4,7 @@ With no display nobody can press keys, so `python -m demo` plays this instead:
 every screen is visited the way a player would (keyboard for the menus, held
 movement keys to fly the camera) and a screenshot of each is saved. The round
 is real: the camera flies to the nearest orb through the game's own movement,
-collision and pickup (`states.autopilot`), the clock runs out, a name goes
+collision and pickup (`demo.game.autopilot`), the clock runs out, a name goes
 into the high-score table and the table is shown. Only the round is shorter
 (`TOUR_ROUND_SECONDS`), so the tour takes seconds.
 """
@@ -67,6 +67,8 @@ class Tour:
         self.collected = 0
         self.auto_scale: float | None = None
         """The render scale Auto settled at before the round's screenshots (None: not Auto)."""
+        self.settle_frames = 0
+        """Frames run for the Auto render scale to settle before the game's screenshots."""
         self.game_shot_scale: float | None = None
         """The render scale the game's first screenshot was drawn at."""
 
@@ -201,7 +203,8 @@ class Tour:
 
     def play_round(self, ids: object) -> None:
         """Fly to the nearest orb and take it, pause and resume, then let the clock run out."""
-        autopilot = states_module("autopilot")
+        from .game import autopilot
+
         game = self.app.stack.top
         self.settle_auto(game)
         target = autopilot.nearest_orb(game)
@@ -247,6 +250,7 @@ class Tour:
         steady, last = 0, view.render_scale
         for _ in range(AUTO_SETTLE_MAX_FRAMES):
             self.app.run(frames=1)
+            self.settle_frames += 1
             scale = view.render_scale
             steady = steady + 1 if scale == last else 0
             last = scale

@@ -4,9 +4,11 @@ A holder maps identifiers (an enum member, a string: anything hashable) to
 loaded resources. `get` of an unknown id raises KeyError naming it and the
 ids that are loaded, instead of the book's assert.
 
-`Image` is the backend-neutral picture a renderer draws: RGBA pixels in numpy,
+`Picture` is the backend-neutral picture a renderer draws: RGBA pixels in numpy,
 row 0 at the top. The GL renderer packs it into its skin atlas; a software
-renderer blits it. Neither this module nor `Image` touches GL.
+renderer blits it. Neither this module nor `Picture` touches GL. (`Picture` was called
+`Image`, a name it shared with the widget `guikit.Image`; the old name works for one
+release, with a DeprecationWarning.)
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from typing import TYPE_CHECKING, Any, Generic, TypeVar
 
 import numpy as np
 
+from guikit._deprecated import renamed
 from guikit.text.font import Font
 
 if TYPE_CHECKING:
@@ -30,8 +33,9 @@ R = TypeVar("R")
 _IMAGE_KEYS = itertools.count(1)
 
 
-class Image:
-    """An RGBA picture held in numpy, usable by any renderer.
+class Picture:
+    """An RGBA picture held in numpy, usable by any renderer (the widget showing one is
+    `guikit.Image`).
 
     Args:
         pixels: uint8 array (height, width, 4), straight (not premultiplied) alpha,
@@ -87,7 +91,7 @@ class Image:
         return self._premultiplied
 
     @classmethod
-    def load(cls, path: str | os.PathLike[str], *, limits: ImageLimits | None = None) -> Image:
+    def load(cls, path: str | os.PathLike[str], *, limits: ImageLimits | None = None) -> Picture:
         """Read a PNG (or another format SDL2_image reads).
 
         Args:
@@ -109,7 +113,7 @@ class Image:
         return cls(load_image(source, limits=limits), name=str(source))
 
     def __repr__(self) -> str:
-        return f"<Image {self.name} {self.width}x{self.height}>"
+        return f"<Picture {self.name} {self.width}x{self.height}>"
 
 
 class ResourceHolder(Generic[Id, R]):
@@ -202,8 +206,15 @@ class FontHolder(ResourceHolder[Hashable, Font]):
         super().__init__(Font, kind="font")
 
 
-class TextureHolder(ResourceHolder[Hashable, Image]):
-    """Images by identifier; `load(id, path)` reads a PNG into an `Image`."""
+class TextureHolder(ResourceHolder[Hashable, Picture]):
+    """Pictures by identifier; `load(id, path)` reads a PNG into a `Picture`."""
 
     def __init__(self) -> None:
-        super().__init__(Image.load, kind="texture")
+        super().__init__(Picture.load, kind="texture")
+
+if TYPE_CHECKING:
+    Image = Picture
+    """Deprecated: `Picture` (the widget of that name is `guikit.Image`)."""
+else:
+    __getattr__ = renamed("guikit.resources", "Image", "Picture", Picture,
+                          "the widget keeps the name guikit.Image")

@@ -364,8 +364,9 @@ def layers_of(name: str, roots: Iterable[Component], *,
     popups: list[Layer] = []
     for root in roots:
         main.boxes.extend(widget_boxes(root, name))
-        layer = getattr(root, "_popup_layer", None)
-        for index, popup in enumerate(getattr(layer, "popups", ()) or (), start=1):
+        tree = root.root  # the tree's Root (None for a widget in no container)
+        open_popups = tree.popups.popups if tree is not None and tree.has_popups else []
+        for index, popup in enumerate(open_popups, start=1):
             popup_name = f"{name}/popup {index}"
             modal_popup = bool(popup.modal and not popup.passive)
             popups.append(Layer(popup_name, widget_boxes(popup.content, popup_name),
@@ -439,21 +440,22 @@ def _related(a: Box, b: Box) -> bool:
 def _overlaps_within(layer: Layer) -> list[str]:
     problems = []
     boxes = [box for box in layer.boxes if box.shown is not None]
+    rect_of = {id(box): box.shown for box in layer.boxes if box.shown is not None}
     for index, a in enumerate(boxes):
         for b in boxes[index + 1:]:
             if _related(a, b):
                 continue
-            area = overlap_area(a.shown, b.shown)  # type: ignore[arg-type]
+            area = overlap_area(rect_of[id(a)], rect_of[id(b)])
             if area > 1.0:
                 what = "interactive widgets" if a.interactive and b.interactive else "widgets"
                 problems.append(f"{layer.name}: {what} {a.name} {_fmt(a.shown)} and {b.name} "
                                 f"{_fmt(b.shown)} overlap")
-    rects = [(box.name, box.shown) for box in boxes]
+    rects = [(box.name, box.shown) for box in boxes if box.shown is not None]
     for name, rect in {**layer.extra, **layer.scene}.items():
         for other, shown in rects:
-            if overlap_area(rect, shown) > 1.0:  # type: ignore[arg-type]
+            if overlap_area(rect, shown) > 1.0:
                 problems.append(f"{layer.name}: {name} {_fmt(rect)} covers {other} "
-                                f"{_fmt(shown)}")  # type: ignore[arg-type]
+                                f"{_fmt(shown)}")
     return problems
 
 
@@ -465,9 +467,9 @@ def _covers(upper: Layer, lower: Layer) -> list[str]:
     below += list(lower.extra.items())
     for name, rect in above:
         for other, shown in below:
-            if overlap_area(rect, shown) > 1.0:  # type: ignore[arg-type]
+            if overlap_area(rect, shown) > 1.0:
                 problems.append(f"{upper.name}: {name} {_fmt(rect)} covers {lower.name}'s "
-                                f"{other} {_fmt(shown)}")  # type: ignore[arg-type]
+                                f"{other} {_fmt(shown)}")
     return problems
 
 

@@ -37,9 +37,11 @@ from guikit.i18n import N_, Msg, tr
 from guikit.input import KeyBindings
 
 from . import look, ui_scale
-from .actions import Action
 from .common import weak_callback
 from .key_names import key_name
+from .logic import actions
+
+Action = actions.Action
 
 logger = logging.getLogger(__name__)
 

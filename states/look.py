@@ -305,8 +305,8 @@ def set_screen_theme(root: Any, theme: Any) -> None:
     one size and drawn at another (its captions cut).
     """
     root.theme = theme
-    layer = getattr(root, "_popup_layer", None)
-    for popup in getattr(layer, "popups", ()) or ():
+    tree = root.root  # the screen's Root: it keeps the popups
+    for popup in tree.popups.popups if tree.has_popups else ():
         if popup.content.theme is not theme:
             popup.content.theme = theme
 

@@ -12,7 +12,8 @@ from guikit import Dialog, Spacer, State, StateStack
 from guikit.events import Event
 from guikit.i18n import N_, Msg
 
-from . import look, sound, ui_scale
+from . import look, ui_scale
+from .logic import sound
 
 MENU_ITEMS = (N_("Play"), N_("High Scores"), N_("Settings"), N_("Exit"))
 QUIT_TITLE = N_("Quit the game?")

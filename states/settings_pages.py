@@ -14,8 +14,11 @@ from typing import Any
 from guikit import Checkbox, Component, Dropdown, HBox, Label, Selector, Slider, VBox, i18n
 from guikit.i18n import N_, Msg
 
-from . import language, look, settings_apply, ui_scale
-from .preferences import AO_QUALITIES, FPS_CAPS, RESOLUTIONS
+from . import look, ui_scale
+from .logic import language, preferences, settings_apply
+
+AO_QUALITIES, FPS_CAPS, RESOLUTIONS = (preferences.AO_QUALITIES, preferences.FPS_CAPS,
+                                       preferences.RESOLUTIONS)
 
 MODE_NAMES = {"ssao": "SSAO", "crytek": "Crytek", "gtao": "GTAO", "baked": N_("Baked (vertex)"),
               "aomap": N_("Baked (texture)"), "off": N_("Off")}

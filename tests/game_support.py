@@ -7,8 +7,8 @@ from pathlib import Path
 from typing import Any
 
 from demo import build_app
+from demo.game.autopilot import key_holds
 from states import GAME
-from states.autopilot import key_holds
 
 
 def demo_app(config: Path, size: tuple[int, int] = (640, 360)) -> Iterator[Any]:

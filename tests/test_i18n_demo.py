@@ -13,12 +13,12 @@ from pathlib import Path
 import pytest
 
 from demo import build_app, screens
+from demo.game.preferences import preferences_path
 from guikit import Selector, i18n
 from guikit.events import Key
 from guikit.imageio import load_image
 from guikit.testing import Driver
 from states import MENU, SETTINGS
-from states.preferences import preferences_path
 
 LOOKED_AT = ("de", "ar", "ja", "pseudo")
 BOX_SIZES = ((320, 180), (640, 360), (1280, 720), (1920, 1080))

@@ -5,16 +5,16 @@ from __future__ import annotations
 import enum
 from typing import TYPE_CHECKING
 
-from guikit.events import MouseButton, MouseButtonPressed, MouseButtonReleased
-from guikit.gui._widget_kit import checked_text_size
-from guikit.gui.component import Component
+from guikit.gui.kit import checked_text_size
+from guikit.gui.kit.press import Pressable
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
+from guikit.theme import ButtonStyle
 
 if TYPE_CHECKING:
     from collections.abc import Callable
 
-    from guikit.events import Event
+    from guikit.i18n.message import Msg
     from guikit.render.base import Renderer
     from guikit.text.font import Font
     from guikit.theme import ButtonSkins, Theme
@@ -34,7 +34,7 @@ def _text_size(value: int | None) -> int | None:
     return None if value is None else checked_text_size(value, "text_size")
 
 
-class Button(Component):
+class Button(Pressable[ButtonStyle]):
     """A selectable button with centred text and a skin per state.
 
     Behaviour follows the book: `select()` shows SELECTED and `deselect()`
@@ -62,20 +62,26 @@ class Button(Component):
         text_size: a text size in pixels that replaces the theme's.
     """
 
+    family = "value"
     style_section = "button"
     on_click = CallbackSlot()
     text = Observable("", convert=str, layout=True, localized=True,
                       doc="The caption (a str, or a guikit.i18n.Msg).")
-    skins = Observable(None, identity=True,
-                       doc="Per-button skins replacing the theme's, or None to use the theme.")
-    font = Observable(None, identity=True, layout=True,
-                      doc="A font replacing the theme's button font, or None.")
+    skins: Observable[ButtonSkins | None] = Observable(
+        None, identity=True, doc="Per-button skins replacing the theme's, or None (the theme's).")
+    font: Observable[Font | None] = Observable(
+        None, identity=True, layout=True, doc="A font replacing the theme's button font, or None.")
     text_size = Observable(None, convert=_text_size, layout=True,
                            doc="A text size replacing the theme's, or None.")
+    # The values behind the Observables, which the widget reads directly.
+    _text: str
+    _skins: ButtonSkins | None
+    _font: Font | None
+    _text_size: int | None
 
     def __init__(
         self,
-        text: str = "",
+        text: str | Msg = "",
         *,
         on_click: Callable[[], object] | None = None,
         toggle: bool = False,
@@ -84,18 +90,23 @@ class Button(Component):
         skins: ButtonSkins | None = None,
         font: Font | None = None,
         text_size: int | None = None,
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(position=position, size=size)
+        super().__init__(position=position, size=size, min_size=min_size, max_size=max_size)
         if size is None:
             self._size = DEFAULT_BUTTON_SIZE
         self.text = text
         self.on_click = on_click
         self._toggle = bool(toggle)
-        self._armed = False
         self.skins = skins
         self.font = font
         self.text_size = text_size
 
+    @classmethod
+    def example(cls) -> Button:
+        """A typical button."""
+        return cls("Apply")
     @property
     def is_selectable(self) -> bool:
         """Always True."""
@@ -138,42 +149,25 @@ class Button(Component):
 
     # -- book behaviour -------------------------------------------------------------------
 
-    def activate(self) -> None:
-        """Press: toggle buttons show PRESSED, the callback runs, others deactivate at once."""
-        super().activate()
-        if not self._is_active:
-            return  # refused: a packed button that cannot take focus
+    @property
+    def stays_active(self) -> bool:
+        """A toggle button latches (PRESSED) until deactivated."""
+        return self._toggle
+
+    def on_tap(self) -> None:
+        """Press: toggle buttons show PRESSED while `on_click` runs; others deactivate after
+        it (`guikit.gui.kit.Pressable`), also when it raises."""
         callback = self.on_click
         if callback is not None:
             callback()
-        if not self._toggle:
-            self.deactivate()
 
-    # -- events ---------------------------------------------------------------------------
-
-    def handle_event(self, event: Event) -> bool:
-        """A left press on the button arms it; the release over it clicks.
-
-        The root container captures the pointer for the pressed button, so the
-        release arrives here wherever it happens; only a release over the button
-        clicks. A click on a latched toggle button releases it instead.
-        """
-        if not isinstance(event, MouseButtonPressed | MouseButtonReleased):
-            return False
-        if event.button != MouseButton.LEFT:
-            return False
-        inside = self.contains_point(event.x, event.y)
-        if isinstance(event, MouseButtonPressed):
-            self._armed = inside
-            return inside
-        armed, self._armed = self._armed, False
-        if not (armed and inside):
-            return armed
+    def click(self) -> None:
+        """A mouse click (press and release over it) activates; on a latched toggle button
+        it releases the button instead."""
         if self._is_active and self._toggle:
             self.deactivate()
-        elif self.can_be_selected:
-            self.activate()
-        return True
+        else:
+            super().click()
 
     # -- layout ---------------------------------------------------------------------------
 

@@ -27,26 +27,26 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction, is_press
-from guikit.events import (
-    ControllerButtonPressed,
-    ControllerButtonReleased,
-    KeyPressed,
-    KeyReleased,
-)
-from guikit.gui._overlay_kit import action_of, checked_labels, draw_box, split_lines
 from guikit.gui.button import Button
 from guikit.gui.component import Component
+from guikit.gui.kit import action_of, checked_labels, draw_box, split_lines
 from guikit.gui.layout import HBox, Insets, VBox
 from guikit.gui.popup import Popup, popups_of
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot, weak_callback
 from guikit.i18n.message import Msg
+from guikit.input.actions import UIAction, is_press
+from guikit.input.events import (
+    ControllerButtonPressed,
+    ControllerButtonReleased,
+    KeyPressed,
+    KeyReleased,
+)
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -62,29 +62,30 @@ class DialogStyle(Style):
 
     section = "dialog"
 
-    fill: Color = fields.color("#161b26")
-    border: Color | None = fields.color("#46526d")
-    border_width: int = fields.integer(1, 0, 16)
-    corner_radius: int = fields.integer(10, 0, 64)
+    fill: Color = fields.color("@surface")
+    border: Color | None = fields.color("@field_border")
+    border_width: int = fields.pixels(1, 0, 16)
+    corner_radius: int = fields.pixels(10, 0, 64)
     padding: tuple[int, int] = fields.padding((28, 22))
-    spacing: int = fields.integer(16, 0, 256)
-    button_spacing: int = fields.integer(12, 0, 256)
+    spacing: int = fields.pixels(16, 0, 256)
+    button_spacing: int = fields.pixels(12, 0, 256)
     backdrop: Color = fields.color("#00000099")
     title_font: Font = fields.font("default-bold")
     title_size: int = fields.text_size(24)
-    title_color: Color = fields.color("#ffffff")
+    title_color: Color = fields.color("@text_bright")
     text_font: Font = fields.font()
     text_size: int = fields.text_size(18)
-    text_color: Color = fields.color("#c9d1e1")
-    line_gap: int = fields.integer(4, 0, 64)
-    text_width: int = fields.integer(440, 40, 4096)
-    min_width: int = fields.integer(300, 0, 4096)
+    text_color: Color = fields.color("@surface_text")
+    line_gap: int = fields.pixels(4, 0, 64)
+    text_width: int = fields.pixels(440, 40, 4096)
+    min_width: int = fields.pixels(300, 0, 4096)
 
 
 class _TextBlock(Component):
     """The title or the message: text wrapped to the style's width."""
 
     text = Observable("", convert=str, layout=True, localized=True)
+    _text: str  # the value behind `text`
 
     def __init__(self, text: str | Msg, role: str) -> None:
         super().__init__()
@@ -149,13 +150,20 @@ class Dialog(VBox):
         ValueError: when buttons is empty, holds a label twice, or cancel is not a button.
     """
 
+    family = "overlay"
     style_section = "dialog"
     on_choice = CallbackSlot()
+
+
+    def style(self, theme: Theme) -> DialogStyle:
+        """This dialog's style in `theme` (its `style_section`)."""
+        return theme.style_for(self, DialogStyle)
 
     def __init__(self, title: str | Msg, text: str | Msg,
                  buttons: Sequence[str | Msg] = ("OK",), *,
                  on_choice: Callable[[Any], object] | None = None,
-                 cancel: str | Msg | None = None) -> None:
+                 cancel: str | Msg | None = None, min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
         labels = checked_labels(buttons, "buttons")
         if len(set(labels)) != len(labels):
             raise ValueError(f"buttons must have different labels, got {list(labels)!r}")
@@ -163,7 +171,7 @@ class Dialog(VBox):
             cancel = labels[-1]
         elif cancel not in labels:
             raise ValueError(f"cancel {cancel!r} is not one of the buttons {list(labels)!r}")
-        super().__init__(anchor="center", align="start")
+        super().__init__(anchor="center", align="start", min_size=min_size, max_size=max_size)
         self._title_block = self.pack(_TextBlock(title, "title"))
         self._text_block = self.pack(_TextBlock(text, "text"))
         self._title_block.visible = bool(self._title_block.text)
@@ -178,13 +186,17 @@ class Dialog(VBox):
             self._buttons.append(self._row.pack(button))
         self.on_choice = on_choice
         self.cancel_label = cancel
-        self.choice: str | None = None
+        self.choice: str | Msg | None = None
         # Weak: the layer holds the open popup, and the popup holds this dialog.
         self._popup_ref: weakref.ref[Popup] | None = None
         self._styled_for: Theme | None = None
 
     # -- what it holds --------------------------------------------------------------------
 
+    @classmethod
+    def example(cls) -> Dialog:
+        """A typical dialog (closed)."""
+        return cls("Quit?", "Unsaved progress will be lost.", ("Quit", "Stay"))
     @property
     def title(self) -> str:
         """The heading."""
@@ -236,13 +248,13 @@ class Dialog(VBox):
             raise ValueError(f"{self!r} is open already")
         layer = popups_of(over)
         self.choice = None
-        self._apply_style(self.layout_theme if self._theme else over.layout_theme)
+        self._apply_style(self.layout_theme if self.theme else over.layout_theme)
         popup = layer.open(self, modal=True, on_close=self._closed)
         self._popup_ref = weakref.ref(popup)
         self._buttons[0].grab_focus()
         return self
 
-    def choose(self, label: str) -> None:
+    def choose(self, label: str | Msg) -> None:
         """Answer with `label` (as its button does): close, then call `on_choice(label)`.
 
         Only the first answer of an opening counts; a closed dialog ignores this.
@@ -311,9 +323,9 @@ class Dialog(VBox):
 
     def draw(self, renderer: Renderer) -> None:
         """The veil over the window, then the panel and its content (in the drawn theme)."""
-        if self._theme is None and renderer.theme is not self._styled_for:
+        if self.theme is None and renderer.theme is not self._styled_for:
             self._apply_style(renderer.theme)
-            self._remeasure_all()
+            self.remeasure()
         if self.is_open:
             backdrop = renderer.theme.style(DialogStyle, self.style_section).backdrop
             renderer.fill_rect((0.0, 0.0, *renderer.size), backdrop)

@@ -20,7 +20,7 @@ right.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 from guikit.errors import shown
 from guikit.i18n import localizer
@@ -75,10 +75,11 @@ def relayout_tree(top: Container) -> None:
     stack: list[Component] = [top]
     while stack:
         node = stack.pop()
-        if node._is_container:
-            node._layout_dirty = True  # type: ignore[attr-defined]
-            node._subtree_dirty = True  # type: ignore[attr-defined]
-            stack.extend(node._children)  # type: ignore[attr-defined]
+        if node.is_container:
+            box = cast("Container", node)
+            box._layout_dirty = True
+            box._subtree_dirty = True
+            stack.extend(box._children)
 
 
 __all__ = ["DIRECTIONS", "checked_direction", "direction_of", "mirror_placed", "relayout_tree"]

@@ -13,10 +13,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 if TYPE_CHECKING:
     from guikit.gui.component import Component
+    from guikit.gui.container import Container
 
 Rect = tuple[float, float, float, float]
 
@@ -28,41 +29,17 @@ def focusable_leaves(root: Component) -> Iterator[tuple[Component, Rect]]:
     """Every widget under `root` that can take focus, depth-first in pack order, with its
     window rectangle; hidden or disabled containers are skipped with all they hold."""
 
-    if not root._is_container:
+    if not root.is_container:
         if root.can_be_selected:
             x, y = root.absolute_position
-            yield root, (x, y, *root._size)
+            yield root, (x, y, *root.size)
         return
-    yield from _depth_first(root, root.absolute_position)
-
-
-def _depth_first(node: Component, origin: tuple[float, float]) -> list[tuple[Component, Rect]]:
-    """Focusable widgets under `node` in pack order, depth first, with window rectangles."""
-
-    found: list[tuple[Component, Rect]] = []
-    # An explicit stack of (children, next index, x, y): no generator recursion, since
-    # directional moves walk the tree on every key press.
-    stack = [(node._children, 0, origin[0], origin[1])]  # type: ignore[attr-defined]
-    while stack:
-        children, index, ox, oy = stack.pop()
-        while index < len(children):
-            child = children[index]
-            index += 1
-            if not (child._visible and child._enabled):
-                continue
-            cx, cy = child._position
-            if child._is_container:
-                stack.append((children, index, ox, oy))
-                stack.append((child._children, 0, ox + cx, oy + cy))
-                break
-            if child.is_selectable:
-                found.append((child, (ox + cx, oy + cy, *child._size)))
-    return found
+    yield from cast("Container", root).focus_candidates()
 
 
 def tab_target(root: Component, current: Component | None, step: int) -> Component | None:
     """The widget after (step=+1) or before (-1) `current` in tab order, wrapping."""
-    order = [leaf for leaf, _ in _depth_first(root, root.absolute_position)]
+    order = [leaf for leaf, _ in focusable_leaves(root)]
     if not order:
         return None
     if current is None or current not in order:
@@ -142,15 +119,14 @@ def explicit_neighbor(widget: Component, direction: str) -> Component | None:
     same direction; a cycle of such neighbours ends at the first repeat.
     """
     seen = {id(widget)}
-    ref = widget._neighbors.get(direction)
-    while ref is not None:
-        target = ref()
-        if target is None or id(target) in seen:
+    target = widget.focus_neighbor(direction)
+    while target is not None:
+        if id(target) in seen:
             return None
         seen.add(id(target))
-        if target._focusable_in_tree():
+        if target.focusable:
             return target
-        ref = target._neighbors.get(direction)
+        target = target.focus_neighbor(direction)
     return None
 
 

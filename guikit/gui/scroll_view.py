@@ -19,19 +19,11 @@ import math
 import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction, is_press
-from guikit.events import (
-    MouseButton,
-    MouseButtonPressed,
-    MouseButtonReleased,
-    MouseMoved,
-    MouseWheel,
-)
-from guikit.gui import focus
+from guikit.gui import focus, navigation
 from guikit.gui.component import Component
-from guikit.gui.container import Container, _can_take_focus
+from guikit.gui.container import ComponentT, Container, _can_take_focus
 from guikit.gui.scrollbar import (
     ThumbDrag,
     bar_style,
@@ -41,11 +33,20 @@ from guikit.gui.scrollbar import (
     track_rect,
 )
 from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction, is_press
+from guikit.input.events import (
+    MouseButton,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+    MouseWheel,
+)
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Rect, Renderer
+    from guikit.theme import Theme
 
 
 @dataclass(frozen=True, eq=False)
@@ -65,12 +66,12 @@ class ScrollViewStyle(Style):
     section = "scroll_view"
 
     background: Color | None = fields.color(None)
-    border: Color | None = fields.color("#2a303d")
-    focus_border: Color = fields.color("#f6bd4a")
-    border_width: int = fields.integer(1, 0, 16)
-    disabled_overlay: Color | None = fields.color("#0d101799")
-    line_step: int = fields.integer(40, 1, 1000)
-    wheel_step: int = fields.integer(48, 1, 1000)
+    border: Color | None = fields.color("@line")
+    focus_border: Color = fields.color("@accent")
+    border_width: int = fields.pixels(1, 0, 16)
+    disabled_overlay: Color | None = fields.color("@background/0.6")
+    line_step: int = fields.pixels(40, 1, 1000)
+    wheel_step: int = fields.pixels(48, 1, 1000)
 
 
 class _ViewFocus(Component):
@@ -111,19 +112,25 @@ class ScrollView(Container):
         ValueError: when content is already packed elsewhere or size is negative.
     """
 
+    family = "scroll"
     style_section = "scroll_view"
     sequential_navigation = False
     on_scroll = CallbackSlot()
 
+
+    def style(self, theme: Theme) -> ScrollViewStyle:
+        """This view's style in `theme` (its `style_section`)."""
+        return theme.style_for(self, ScrollViewStyle)
+
     def __init__(self, content: Component, *, size: tuple[float, float],
                  position: tuple[float, float] = (0.0, 0.0),
                  on_scroll: Callable[[float], object] | None = None,
-                 **options: object) -> None:
+                 **options: Any) -> None:
         if not isinstance(content, Component):
             raise TypeError(f"ScrollView content must be a Component, got {content!r}")
         if size is None:
             raise TypeError("ScrollView needs a size=(width, height)")
-        super().__init__(position=position, size=size, **options)  # type: ignore[arg-type]
+        super().__init__(position=position, size=size, **options)
         self._offset = 0.0
         self.on_scroll = on_scroll
         self._drag = ThumbDrag()
@@ -136,6 +143,16 @@ class ScrollView(Container):
 
     # -- the content ----------------------------------------------------------------------
 
+    @classmethod
+    def example(cls) -> ScrollView:
+        """A typical scroll view: a column of 20 labels through a 240 x 160 window."""
+        from guikit.gui.label import Label
+        from guikit.gui.layout import VBox
+
+        column = VBox(spacing=6)
+        for index in range(20):
+            column.pack(Label(f"Line {index}"))
+        return cls(column, size=(240, 160))
     @property
     def content(self) -> Component:
         """The scrolled component; setting another replaces it (scrolled to the top).
@@ -157,7 +174,7 @@ class ScrollView(Container):
         self._offset = 0.0
         super().pack(value)
 
-    def pack(self, component: Component) -> Component:
+    def pack(self, component: ComponentT) -> ComponentT:
         """A ScrollView holds exactly its content: pack into the content instead.
 
         Raises:
@@ -269,8 +286,8 @@ class ScrollView(Container):
     def _descendant_focused(self, widget: Component) -> None:
         if widget is self._view_focus:
             return
-        root = self.root
-        if isinstance(root, Container) and not (root._layout_dirty or root._subtree_dirty):
+        top = self.top
+        if isinstance(top, Container) and not top.layout_pending:
             self._show(widget)
             return
         # Positions are stale until the pending layout runs: reveal it then.
@@ -364,6 +381,12 @@ class ScrollView(Container):
         # A press on content that takes no focus: the view takes it, when it can.
         return self._view_focus.grab_focus()
 
+    def on_removed(self) -> None:
+        """A thumb drag ends when the view leaves its tree."""
+        if self._drag.stop():
+            self.invalidate()
+        self._thumb_hovered = False
+
     def _page(self, direction: int) -> None:
         self.scroll_by(direction * max(1.0, self._size[1] - self._style().line_step))
 
@@ -380,7 +403,7 @@ class ScrollView(Container):
         leaves = [widget for widget, _ in focus.focusable_leaves(self._content)]
         if action in (UIAction.HOME, UIAction.END):
             self._set_offset(0.0 if action is UIAction.HOME else self._max_offset())
-            self._focus_to(leaves[0] if action is UIAction.HOME else leaves[-1])
+            navigation.focus_on(leaves[0] if action is UIAction.HOME else leaves[-1])
             return
         self._page_focus(leaf, leaves, 1 if action is UIAction.PAGE_DOWN else -1)
 
@@ -398,7 +421,7 @@ class ScrollView(Container):
             self._show(leaf)  # nothing further: keep the focused widget in view
             return
         target = min(ahead, key=lambda w: abs(w.absolute_position[1] - origin - wanted))
-        self._focus_to(target)
+        navigation.focus_on(target)
 
     # -- drawing --------------------------------------------------------------------------
 
@@ -406,8 +429,7 @@ class ScrollView(Container):
         """The content's recorded drawing at the current offset, clipped; bar and frame."""
         if not self._visible:
             return
-        if self.parent is None:
-            self._prepare_root(renderer)
+        root = self._prepare_top(renderer)
         if self._dirty or self._cache_key is not renderer.cache_key:
             self._rebuild(renderer)
         style = renderer.theme.style_for(self, ScrollViewStyle)
@@ -428,6 +450,8 @@ class ScrollView(Container):
         border = style.focus_border if own_focus and self._enabled else style.border
         if border is not None and style.border_width > 0:
             renderer.border_rect(rect, border, style.border_width)
+        if root is not None:
+            root.draw_popups(renderer)
 
     def __repr__(self) -> str:
         return f"<ScrollView {self._size[0]:g}x{self._size[1]:g} offset {self._offset:g}>"

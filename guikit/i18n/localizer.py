@@ -46,7 +46,7 @@ class _Listener:
 
     def __init__(self, callback: Callable[[str], object]) -> None:
         if hasattr(callback, "__self__") and hasattr(callback, "__func__"):
-            method = weakref.WeakMethod(callback)  # type: ignore[arg-type]
+            method = weakref.WeakMethod(callback)
             self._call: Callable[[], Callable[[str], object] | None] = method
         else:
             self._call = lambda: callback

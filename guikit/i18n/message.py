@@ -100,7 +100,7 @@ class Msg:
     def __eq__(self, other: object) -> bool:
         if type(other) is not type(self):
             return NotImplemented
-        return self._key() == other._key() and self.fields == other.fields  # type: ignore[attr-defined]
+        return self._key() == other._key() and self.fields == other.fields
 
     def __hash__(self) -> int:
         return hash((type(self), self._key(), tuple(sorted(self.fields))))

@@ -24,6 +24,7 @@ in [0, 1] (see guikit.theme.Color); images are guikit.resources.Image.
 
 from __future__ import annotations
 
+import weakref
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from types import TracebackType
@@ -125,22 +126,27 @@ class Renderer(ABC):
     def __init__(self, theme: Theme | None = None) -> None:
         self._theme = theme if theme is not None else Theme.default()
         # Containers compare this object by identity: a new one means every cached
-        # drawing is stale (the theme changed), one check per container per frame.
-        self._cache_key = object()
+        # drawing is stale, one check per container per frame. There is one per theme:
+        # a drawing recorded in a theme stays good while that theme is drawn with again,
+        # so a screen drawn in its own theme (guikit.states.Screen) between frames in
+        # another re-records nothing.
+        self._theme_keys: weakref.WeakKeyDictionary[Theme, object] = \
+            weakref.WeakKeyDictionary()
+        self._cache_key = self._theme_keys.setdefault(self._theme, object())
         self._recordings: list[CommandList] = []
 
     # -- theme and cache ------------------------------------------------------------------
 
     @property
     def theme(self) -> Theme:
-        """The theme widgets use; setting another one redraws every container."""
+        """The theme widgets use; setting one not drawn with before redraws every container."""
         return self._theme
 
     @theme.setter
     def theme(self, theme: Theme) -> None:
         if theme is not self._theme:
             self._theme = theme
-            self.invalidate_caches()
+            self._cache_key = self._theme_keys.setdefault(theme, object())
 
     @property
     def cache_key(self) -> object:
@@ -148,8 +154,9 @@ class Renderer(ABC):
         return self._cache_key
 
     def invalidate_caches(self) -> None:
-        """Make every container re-record its children on its next draw."""
-        self._cache_key = object()
+        """Make every container re-record its children on its next draw (in any theme)."""
+        self._theme_keys.clear()
+        self._cache_key = self._theme_keys.setdefault(self._theme, object())
 
     @property
     @abstractmethod
@@ -327,8 +334,8 @@ class Renderer(ABC):
             rows = []
             for i in changed:
                 part = parts[i]
-                if part is not None and len(part):
-                    previous.commands[offsets[i]:offsets[i + 1]] = part.commands  # type: ignore
+                if isinstance(part, CommandList) and len(part):
+                    previous.commands[offsets[i]:offsets[i + 1]] = part.commands
                     rows.append((offsets[i], offsets[i + 1]))
             if rows:
                 previous.note_patch(rows)
@@ -336,8 +343,8 @@ class Renderer(ABC):
         commands: list[tuple[Any, ...]] = []
         offsets = [0]
         for part in parts:
-            if part is not None:
-                commands.extend(part.commands)  # type: ignore[attr-defined]
+            if isinstance(part, CommandList):  # what this renderer records
+                commands.extend(part.commands)
             offsets.append(len(commands))
         return CommandList(commands, offsets)
 
@@ -404,7 +411,7 @@ class Renderer(ABC):
 
 
 def nine_slice_parts(
-    image_size: tuple[int, int], rect: Rect, margins: tuple[int, int, int, int]
+    image_size: tuple[float, float], rect: Rect, margins: tuple[int, int, int, int]
 ) -> list[tuple[Rect, Rect]]:
     """The (source, destination) rectangles of a 9-slice, empty parts left out.
 
@@ -420,7 +427,7 @@ def nine_slice_parts(
     dst_rows = (y, y + top * scale_y, y + h - bottom * scale_y, y + h)
     src_cols = (0, left, width - right, width)
     src_rows = (0, top, height - bottom, height)
-    parts = []
+    parts: list[tuple[Rect, Rect]] = []
     for row in range(3):
         for col in range(3):
             sw = src_cols[col + 1] - src_cols[col]

@@ -29,11 +29,11 @@ import logging
 import os
 from collections.abc import Collection, Iterable, Iterator, Mapping
 from pathlib import Path
-from typing import Any, Generic, TypeVar
+from typing import Any, Generic, TypeVar, cast
 
-from guikit import _bindings_io as files
 from guikit import savefile
-from guikit.events import (
+from guikit.input import _bindings_io as files
+from guikit.input.events import (
     ControllerButton,
     ControllerButtonPressed,
     ControllerButtonReleased,
@@ -42,7 +42,8 @@ from guikit.events import (
     KeyReleased,
 )
 
-logger = logging.getLogger(__name__)
+# The name it logged under before the move into guikit/input/ (hosts may filter on it).
+logger = logging.getLogger("guikit.input")
 
 Action = TypeVar("Action")
 
@@ -206,6 +207,12 @@ class KeyBindings(Generic[Action]):
         """Rebuild the input -> action lookups (an event lookup is one dict access)."""
         self._key_owner = {key: a for a, keys in self._keys.items() for key in keys}
         self._button_owner = {b: a for a, buttons in self._buttons.items() for b in buttons}
+        self._version = getattr(self, "_version", 0) + 1
+
+    @property
+    def version(self) -> int:
+        """A number that grows with every change of the bindings (for caches of lookups)."""
+        return self._version
 
     def _refuse_reserved(self, code: Input, what: str) -> None:
         if self.is_reserved(code):
@@ -261,7 +268,8 @@ class KeyBindings(Generic[Action]):
         """
         if isinstance(code, ControllerButton):
             return self._button_owner.get(code)
-        return self._key_owner.get(code)  # type: ignore[call-overload]
+        # A plain int finds its Key: an IntEnum member hashes and compares as its value.
+        return cast("dict[int, Action]", self._key_owner).get(code)
 
     def action_for_event(self, event: object) -> Action | None:
         """The action a key or controller button event (press or release) is bound to."""
@@ -381,10 +389,14 @@ class KeyBindings(Generic[Action]):
         """
         self._check_action(action)
         code = as_input(code, f"input for action {action_name(action)!r}")
-        table = self._buttons if isinstance(code, ControllerButton) else self._keys
-        if code not in table[action]:
-            return False
-        table[action].remove(code)  # type: ignore[arg-type]
+        if isinstance(code, ControllerButton):
+            if code not in self._buttons[action]:
+                return False
+            self._buttons[action].remove(code)
+        else:
+            if code not in self._keys[action]:
+                return False
+            self._keys[action].remove(code)
         self._reindex()
         return True
 
