@@ -77,6 +77,7 @@ class Container(Component[Style]):
     layout_direction: Observable[str] = Observable(
         "inherit", convert=checked_direction, redraw=False, notify="_direction_changed",
         doc="'inherit', 'ltr' or 'rtl': which way the children run.")
+    _layout_direction: str  # the value behind `layout_direction`
     sequential_navigation = True
     """Plain containers step through children in pack order; layout boxes by geometry."""
 

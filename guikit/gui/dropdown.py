@@ -169,6 +169,7 @@ class Dropdown(Pressable[DropdownStyle]):
     # The values behind the Observables, which the widget reads directly.
     _options: tuple[Any, ...]
     _index: int
+    _tooltip: str
 
     def __init__(self, options: Sequence[Any], index: int = 0, *,
                  on_change: Callable[[Any], object] | None = None,
