@@ -10,7 +10,7 @@ list scrolls (arrows, D-pad, wheel) when the window is too small for all ten.
 from __future__ import annotations
 
 import weakref
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from guikit import ListView, Spacer, State, StateStack, VBox
@@ -101,6 +101,8 @@ class ScoreRow(Component):
         regular, bold = self.fonts
         main, subtle = self._colors(renderer)
         for column, text in enumerate(self.texts):
+            if not text:  # a details column left out where the window has no room
+                continue
             font = bold if column in (1, 2) else regular
             color = main if column in (1, 2) else subtle
             text_width, text_height = renderer.measure(text, font, self.text_size)
@@ -186,12 +188,17 @@ class HighScoresState(State):
         window_width = look.screen_size(self.context)[0]
         room_width = max(1, window_width - 2 * look.edge_margin(height))
         text_size = look.scaled_text(TEXT_SIZE, height)
-        # The widest row (a sixteen-letter name) must fit the window: smaller text first.
+        # The widest row (a sixteen-letter name) must fit the window: smaller text first,
+        # then (a long language in a tiny window) without the orbs-and-time column.
+        texts = self.texts
         while True:
-            columns, needed = self._columns(text_size, height)
+            columns, needed = self._columns(texts, text_size, height)
             if needed <= room_width or text_size <= look.MIN_TEXT_SIZE:
                 break
             text_size -= 1
+        if needed > room_width:
+            texts = [(rank, name, score, "") for rank, name, score, _details in self.texts]
+            columns, needed = self._columns(texts, text_size, height)
         # Sizes follow the text, which stops shrinking at look.MIN_TEXT_SIZE: a tiny
         # window keeps readable rows that do not overlap, and scrolls more of them.
         grow = text_size / TEXT_SIZE
@@ -207,7 +214,7 @@ class HighScoresState(State):
 
         def make_row(index: int) -> Component:
             return ScoreRow(lambda: view_ref[0]() if view_ref else None, index,
-                            self.texts[index], highlight=index == self.highlight, fonts=self._fonts,
+                            texts[index], highlight=index == self.highlight, fonts=self._fonts,
                             text_size=text_size, columns=columns, colors=colors)
 
         view = ListView(range(len(self.texts)), row_height=row_height,
@@ -224,19 +231,20 @@ class HighScoresState(State):
             self.back_button.grab_focus()
         self._list_focused = view.is_selected
 
-    def _columns(self, text_size: int, height: int) -> tuple[tuple[float, float, float, float],
-                                                             float]:
-        """Where the columns go for `text_size` px text, and the list's width they need."""
+    def _columns(self, texts: Sequence[tuple[str, str, str, str]], text_size: int,
+                 height: int) -> tuple[tuple[float, float, float, float], float]:
+        """Where the columns go for `texts` in `text_size` px, and the list's width they
+        need (a details column of "" takes no room)."""
         regular, bold = self._fonts
         widths = [max(((bold if column in (1, 2) else regular).measure(row[column], text_size)[0]
-                       for row in self.texts), default=0.0)
+                       for row in texts), default=0.0)
                   for column in range(4)]
         gap = max(look.scaled(COLUMN_GAP, height), text_size * 0.8)
         pad = text_size * 0.6
         rank, name, score, details = widths
         name_left = pad + rank + gap
         score_right = name_left + name + gap + score
-        details_right = score_right + gap + details
+        details_right = score_right + (gap + details if details else 0.0)
         needed = details_right + pad + max(look.scaled(BAR_ROOM, height), self._bar_room())
         return (pad, name_left, score_right, details_right), needed
 

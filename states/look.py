@@ -316,13 +316,58 @@ def edge_margin(height: int) -> int:
     return max(3, scaled(12, height))
 
 
+_wrapped: weakref.WeakKeyDictionary[Any, tuple[Any, str]] = weakref.WeakKeyDictionary()
+"""Label -> (the text it was given, the lines `fit_width` broke it into)."""
+
+
 def fit_width(labels: Iterable[Any], room: float) -> None:
     """Shrink each label's text (down to MIN_TEXT_SIZE) until it is at most `room` pixels
     wide: a longer language (German, pseudo) keeps its words on screen where English had
-    room to spare."""
+    room to spare. A line still too wide at the smallest size is broken into lines at its
+    spaces; the label keeps its message: the next fit (after a language switch, which
+    changes `layout_key`) starts from the message again."""
     for label in labels:
+        _unwrap(label)
         while label.preferred_size[0] > room and label.text_size > MIN_TEXT_SIZE:
             label.text_size -= 1
+        if label.preferred_size[0] > room and " " in label.text:
+            _wrap(label, room)
+
+
+def _unwrap(label: Any) -> None:
+    given, lines = _wrapped.pop(label, (None, ""))
+    if given is not None and label.text == lines:  # not given other text since
+        label.text = given
+
+
+def _wrap(label: Any, room: float) -> None:
+    given = i18n.live.message_of(label, "text") or label.text
+    text, width = label.text, label.preferred_size[0]
+    # Lines of about even width (not a full line and a stray word): aim at the share of
+    # the width each of the lines needed would take, else at the room.
+    count = math.ceil(width / room)
+    aim = width / count + 1
+    lines = _greedy_lines(label, text, aim)
+    while len(lines) > count and aim < room:
+        aim = min(room, aim + 8)
+        lines = _greedy_lines(label, text, aim)
+    label.text = "\n".join(lines)
+    _wrapped[label] = (given, label.text)
+
+
+def _greedy_lines(label: Any, text: str, width: float) -> list[str]:
+    """`text` broken at spaces into lines as full as `width` allows (measured in `label`)."""
+    words, lines = text.split(" "), []
+    line = words.pop(0)
+    for word in words:
+        label.text = f"{line} {word}"
+        if label.preferred_size[0] > width:
+            lines.append(line)
+            line = word
+        else:
+            line = label.text
+    lines.append(line)
+    return lines
 
 
 def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
@@ -333,7 +378,8 @@ def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
     its text stops shrinking (`MIN_TEXT_SIZE`); below that it would run off the
     window, so it gives up, in order: its offset from the centre, the empty gaps
     between its parts (`gaps`: Spacers), the spacing of its button columns
-    (`boxes`), and the buttons' extra height over what their captions need.
+    (`boxes`), the buttons' extra height over what their captions need, and last the
+    size of its larger texts (headings, a score) down to MIN_TEXT_SIZE.
     """
     _width, height = size
     margin = edge_margin(height)
@@ -350,7 +396,20 @@ def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
         if excess <= 0:
             return
         shrink(gaps, boxes, excess)
-    screen.layout()
+    _shrink_texts(screen, room)
+
+
+def _shrink_texts(screen: VBox, room: float) -> None:
+    """The column's largest text a pixel smaller at a time, until the column fits."""
+    labels = [child for child in screen.children if isinstance(child, Label)]
+    while True:
+        screen.layout()
+        if screen.size[1] <= room:
+            return
+        shown = [label for label in labels if label.visible and label.text_size > MIN_TEXT_SIZE]
+        if not shown:
+            return
+        max(shown, key=lambda label: label.text_size).text_size -= 1
 
 
 def _shrink_gaps(gaps: list[Any], boxes: list[VBox], excess: float) -> None:

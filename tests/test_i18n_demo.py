@@ -41,17 +41,38 @@ def shots_dir(tmp_path_factory) -> Path:
     return Path(wanted) if wanted else tmp_path_factory.mktemp("shots")
 
 
+PSEUDO_NO_ROOM = ("settings-controls", "settings-graphics")
+"""The screens pseudo does not fit at 320x180 yet: with the text at its 9-pixel floor,
+the Controls table (action, key, gamepad: 377 px) and the Graphics rows (name column and
+chooser: 363 px) need more than the 304 px page; German, Arabic and Japanese fit."""
+
+
 @pytest.mark.parametrize("language", LOOKED_AT)
 def test_every_screen_fits_its_window_in_every_language(app, language):
-    # Pseudo (English 40% longer) from 640x360 up: at 320x180 the text is at its
-    # 9-pixel floor and the Controls table, the Graphics choosers and the score table
-    # have no room for 40% more (German, Arabic and Japanese fit there).
-    sizes = BOX_SIZES[1:] if language == "pseudo" else BOX_SIZES
     problems = []
-    for size in sizes:
+    for size in BOX_SIZES:
         for name in screens.SCREENS:
+            if language == "pseudo" and size == (320, 180) and name in PSEUDO_NO_ROOM:
+                continue
             problems += screens.look_at(app, name, size, language=language).problems
     assert problems == []
+
+
+def test_pseudo_at_320x180_wraps_the_results_line_and_drops_the_score_tables_details(app):
+    results = screens.look_at(app, "results", (320, 180), language="pseudo", pixels=True)
+    assert results.problems == []
+    saved = app.stack.top.detail_labels[2]
+    assert saved.text.count("\n") == 1 and "WWWW" in saved.text  # two lines, both shown
+    i18n.set_language("de")  # the wrapped line keeps its message: German, one line
+    screens.frame(app)
+    assert saved.text.startswith("Gespeichert als") and "\n" not in saved.text
+    table = screens.look_at(app, "highscores", (320, 180), language="pseudo", pixels=True)
+    assert table.problems == []
+    rows = _score_rows(app)
+    assert rows and all(row.texts[3] == "" for row in rows)  # no room for orbs and time
+    screens.look_at(app, "highscores", (640, 360), language="pseudo", pixels=True)
+    assert all(row.texts[3] != "" for row in _score_rows(app))
+    i18n.set_language("en")
 
 
 def test_the_tour_draws_the_menu_settings_and_the_hud_in_each_language(app, shots_dir):
@@ -90,6 +111,12 @@ def test_the_screens_speak_the_language_they_are_shown_in(app):
     app.run(frames=2)
     assert game.hud.score_label.text.startswith("النقاط")
     i18n.set_language("en")
+
+
+def _score_rows(app):
+    from states.highscores_state import ScoreRow
+
+    return [row for row in app.stack.top.list_view.children if isinstance(row, ScoreRow)]
 
 
 def _ids(app):
