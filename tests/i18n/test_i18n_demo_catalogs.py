@@ -10,7 +10,7 @@ from i18n_support import fresh_i18n  # noqa: F401 (the fixture)
 from guikit import i18n
 from guikit.i18n import tools
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 LAYOUT = tools.Layout(ROOT / "demo" / "data" / "locale", "demo")
 
 
