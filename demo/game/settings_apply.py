@@ -21,6 +21,7 @@ import logging
 from pathlib import Path
 from typing import Any
 
+from . import language
 from .preferences import Preferences, preferences_path
 
 logger = logging.getLogger(__name__)
@@ -31,6 +32,7 @@ MOTION_SETTINGS = ("reduce_motion",)
 AUDIO_SETTINGS = ("master_volume", "effects_volume", "music_volume", "mute")
 THEME_SETTINGS = ("high_contrast",)
 SCALE_SETTINGS = ("ui_scale", "text_scale")
+LANGUAGE_SETTINGS = ("language",)
 
 
 def load_into(context: Any, config_dir: str | Path | None = None) -> Preferences:
@@ -89,6 +91,8 @@ def apply(context: Any, name: str) -> None:
         assist.remember_scales(context)
         if name in THEME_SETTINGS:
             assist.apply_theme(context)
+    if name in LANGUAGE_SETTINGS:
+        language.apply(context)  # every screen shows the new language at once
 
 
 # -- the window ------------------------------------------------------------------------------

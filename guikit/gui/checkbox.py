@@ -22,6 +22,7 @@ from guikit.theme import Color, Skins, Style, fields
 if TYPE_CHECKING:
     from collections.abc import Callable
 
+    from guikit.i18n.message import Msg
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -83,8 +84,10 @@ class Checkbox(Pressable[CheckboxStyle]):
     on_change = CallbackSlot()
     checked = Observable(False, convert=_checked, notify="_checked_changed",
                          doc="Whether the box is ticked.")
-    text = Observable("", convert=_text, layout=True, doc="The caption.")
-    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    text = Observable("", convert=_text, layout=True, localized=True,
+                      doc="The caption (a str, or a guikit.i18n.Msg).")
+    tooltip = Observable("", convert=str, redraw=False, localized=True,
+                         doc="The tooltip text ('' for none; a guikit.i18n.Msg too).")
     # The values behind the Observables, which the widget reads directly.
     _checked: bool
     _text: str
@@ -92,13 +95,13 @@ class Checkbox(Pressable[CheckboxStyle]):
 
     def __init__(
         self,
-        text: str = "",
+        text: str | Msg = "",
         checked: bool = False,
         *,
         on_change: Callable[[bool], object] | None = None,
         size: tuple[float, float] | None = None,
         enabled: bool = True,
-        tooltip: str = "",
+        tooltip: str | Msg = "",
         min_size: tuple[float, float] | None = None,
         max_size: tuple[float, float] | None = None,
     ) -> None:
@@ -146,9 +149,10 @@ class Checkbox(Pressable[CheckboxStyle]):
         """The box in its state's skin, the tick when checked, the caption beside it."""
         style = renderer.theme.style_for(self, CheckboxStyle)
         x, y = self._position
-        _, height = self._size
+        width, height = self._size
         box = style.box_size
-        left = x + style.padding[0]
+        rtl = self.is_layout_rtl  # the box on the right, the caption on its left
+        left = x + width - style.padding[0] - box if rtl else x + style.padding[0]
         top = round(y + (height - box) / 2.0)
         skin = style.skins.for_state(skin_state(self, pressed=self._armed),
                                      enabled=self._enabled)
@@ -161,8 +165,10 @@ class Checkbox(Pressable[CheckboxStyle]):
         if not self._text:
             return
         color = caption_color(self, style.text, style.text_selected, style.text_disabled)
-        draw_caption(renderer, self._text, left + box + style.spacing, (top, box), style.font,
-                     style.text_size, color)
+        text_x = left + box + style.spacing
+        if rtl:
+            text_x = left - style.spacing - style.font.measure(self._text, style.text_size)[0]
+        draw_caption(renderer, self._text, text_x, (top, box), style.font, style.text_size, color)
 
     def __repr__(self) -> str:
         return f"<Checkbox {self._text!r} {'checked' if self._checked else 'unchecked'}>"

@@ -34,6 +34,7 @@ from guikit.gui.layout import HBox, Insets, VBox
 from guikit.gui.popup import Popup, popups_of
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot, weak_callback
+from guikit.i18n.message import Msg
 from guikit.input.actions import UIAction, is_press
 from guikit.input.events import (
     ControllerButtonPressed,
@@ -83,10 +84,10 @@ class DialogStyle(Style):
 class _TextBlock(Component):
     """The title or the message: text wrapped to the style's width."""
 
-    text = Observable("", convert=str, layout=True)
+    text = Observable("", convert=str, layout=True, localized=True)
     _text: str  # the value behind `text`
 
-    def __init__(self, text: str, role: str) -> None:
+    def __init__(self, text: str | Msg, role: str) -> None:
         super().__init__()
         self.text = text
         self._role = role
@@ -158,9 +159,10 @@ class Dialog(VBox):
         """This dialog's style in `theme` (its `style_section`)."""
         return theme.style_for(self, DialogStyle)
 
-    def __init__(self, title: str, text: str, buttons: Sequence[str] = ("OK",), *,
-                 on_choice: Callable[[str], object] | None = None,
-                 cancel: str | None = None, min_size: tuple[float, float] | None = None,
+    def __init__(self, title: str | Msg, text: str | Msg,
+                 buttons: Sequence[str | Msg] = ("OK",), *,
+                 on_choice: Callable[[Any], object] | None = None,
+                 cancel: str | Msg | None = None, min_size: tuple[float, float] | None = None,
                  max_size: tuple[float, float] | None = None) -> None:
         labels = checked_labels(buttons, "buttons")
         if len(set(labels)) != len(labels):
@@ -170,19 +172,21 @@ class Dialog(VBox):
         elif cancel not in labels:
             raise ValueError(f"cancel {cancel!r} is not one of the buttons {list(labels)!r}")
         super().__init__(anchor="center", align="start", min_size=min_size, max_size=max_size)
-        self._title_block = self.pack(_TextBlock(str(title), "title"))
-        self._text_block = self.pack(_TextBlock(str(text), "text"))
+        self._title_block = self.pack(_TextBlock(title, "title"))
+        self._text_block = self.pack(_TextBlock(text, "text"))
         self._title_block.visible = bool(self._title_block.text)
         self._text_block.visible = bool(self._text_block.text)
         self._row = HBox(justify="center")
         self.pack(self._row, align="stretch")
         self._buttons: list[Button] = []
+        # The answers as given (a Msg stays a Msg: on_choice gets what the caller gave).
+        self._answers = labels
         for label in labels:
             button = Button(label, on_click=weak_callback(self.choose, label))
             self._buttons.append(self._row.pack(button))
         self.on_choice = on_choice
         self.cancel_label = cancel
-        self.choice: str | None = None
+        self.choice: str | Msg | None = None
         # Weak: the layer holds the open popup, and the popup holds this dialog.
         self._popup_ref: weakref.ref[Popup] | None = None
         self._styled_for: Theme | None = None
@@ -250,7 +254,7 @@ class Dialog(VBox):
         self._buttons[0].grab_focus()
         return self
 
-    def choose(self, label: str) -> None:
+    def choose(self, label: str | Msg) -> None:
         """Answer with `label` (as its button does): close, then call `on_choice(label)`.
 
         Only the first answer of an opening counts; a closed dialog ignores this.
@@ -258,8 +262,7 @@ class Dialog(VBox):
         Raises:
             ValueError: when `label` is not one of the buttons.
         """
-        if label not in self.labels:
-            raise ValueError(f"{label!r} is not one of the buttons {list(self.labels)!r}")
+        label = self._answer_for(label)
         if not self.is_open or self.choice is not None:
             return
         self.choice = label
@@ -267,6 +270,15 @@ class Dialog(VBox):
         callback = self.on_choice
         if callback is not None:
             callback(label)
+
+    def _answer_for(self, label: Any) -> Any:
+        """The answer `label` names: one as given, or a button's text as shown."""
+        if label in self._answers:
+            return label
+        for answer, shown in zip(self._answers, self.labels, strict=True):
+            if label == shown:
+                return answer
+        raise ValueError(f"{label!r} is not one of the buttons {list(self.labels)!r}")
 
     def close(self) -> None:
         """Close without answering (on_choice is not called)."""
