@@ -91,9 +91,8 @@ class SettingsState(State):
         self.root = VBox(anchor="top", align="center")
         self.heading = self.root.pack(look.heading(context, Msg("Settings")))
         self._views = [ScrollView(page.widget, size=(1, 1))
-                       for page in (self.controls, self.graphics, self.audio)]
+                       for page in self._pages]
         self.tabs = self.root.pack(Tabs(list(zip(map(Msg, TAB_TITLES), self._views, strict=True)),
-    "Accessibility": N_("Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back"),
                                         on_change=self._tab_changed))
         self.notice_label = self.root.pack(Label("", font=look.font(context)))
         self.footer = self.root.pack(HBox(justify="center"))

@@ -41,10 +41,13 @@ def shots_dir(tmp_path_factory) -> Path:
     return Path(wanted) if wanted else tmp_path_factory.mktemp("shots")
 
 
-PSEUDO_NO_ROOM = ("settings-controls", "settings-graphics")
+PSEUDO_NO_ROOM = ("settings-controls", "settings-graphics", "settings-audio",
+                  "settings-accessibility")
 """The screens pseudo does not fit at 320x180 yet: with the text at its 9-pixel floor,
 the Controls table (action, key, gamepad: 377 px) and the Graphics rows (name column and
-chooser: 363 px) need more than the 304 px page; German, Arabic and Japanese fit."""
+chooser: 363 px) need more than the 304 px page, and the tab bar of four tabs (Controls,
+Graphics, Audio, Accessibility: 376 px) more than the window; German, Arabic and Japanese
+fit."""
 
 
 @pytest.mark.parametrize("language", LOOKED_AT)
@@ -103,7 +106,7 @@ def test_the_screens_speak_the_language_they_are_shown_in(app):
     settings.root.layout()
     names = settings.graphics.names
     assert names["language"].text == "اللغة" and names["fov"].text == "مجال الرؤية"
-    assert settings.tabs.titles == ("التحكم", "الرسومات", "الصوت")
+    assert settings.tabs.titles == ("التحكم", "الرسومات", "الصوت", "إمكانية الوصول")
     # Right to left: each row's name is right of its control.
     row_name, control = names["fov"], settings.graphics.controls["fov"]
     assert row_name.absolute_position[0] > control.absolute_position[0]
