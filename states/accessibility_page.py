@@ -11,19 +11,19 @@ from __future__ import annotations
 from typing import Any
 
 from guikit import Checkbox, Slider
+from guikit.i18n import N_
 
 from .settings_pages import TOOLTIPS, SettingsPage
 
 ACCESSIBILITY_TOOLTIPS = {
-    "ui_scale": "How big every screen's widgets and text are, 75% to 200%",
-    "text_size": "How big the text is, apart from the widgets",
-    "high_contrast": "White and yellow on black: every text at 7:1 contrast or more",
-    "reduce_motion": "Screens change at once, and nothing slides, fades, bobs or shakes",
-    "hold_to_toggle": "Press a movement key once to keep moving; press it again to stop",
-    "captions": "Show a caption for each sound: [orb collected], [10 seconds left]",
-    "safe_orb_colours": "Blue and amber orbs, told apart with any colour vision",
-    "screen_reader": "Focus starts on each screen's first control; R (or Y) in the game "
-                     "reads the score and the time",
+    "ui_scale": N_("How big every screen's widgets and text are, 75% to 200%"),
+    "text_scale": N_("How big the text is, apart from the widgets"),
+    "high_contrast": N_("White and yellow on black: every text at 7:1 contrast or more"),
+    "reduce_motion": N_("Screens change at once, and nothing slides, fades, bobs or shakes"),
+    "hold_to_toggle": N_("Press a movement key once to keep moving; press it again to stop"),
+    "captions": N_("Show a caption for each sound: [orb collected], [10 seconds left]"),
+    "safe_orb_colours": N_("Blue and amber orbs, told apart with any colour vision"),
+    "screen_reader": N_("Focus on each screen's first control; in the game R reads the score"),
 }
 """What hovering each of the tab's controls explains."""
 TOOLTIPS.update(ACCESSIBILITY_TOOLTIPS)
@@ -43,15 +43,14 @@ class AccessibilityPage(SettingsPage):
     """
 
     def _build(self) -> None:
-        self._slider("ui_scale", "UI scale", 0.75, 2.0, 0.05, percent)
-        self._slider("text_scale", "Text size", 0.75, 2.0, 0.05, percent)
-        self._checkbox("high_contrast", "High contrast")
-        self._checkbox("reduce_motion", "Reduce motion")
-        self._checkbox("hold_to_toggle", "Hold to toggle")
-        self._checkbox("captions", "Sound captions")
-        self._checkbox("safe_orb_colours", "Colour-blind-safe orbs")
-        self._checkbox("screen_reader", "Screen reader mode")
-        self.controls["text_scale"].tooltip = ACCESSIBILITY_TOOLTIPS["text_size"]
+        self._slider("ui_scale", N_("UI scale"), 0.75, 2.0, 0.05, percent)
+        self._slider("text_scale", N_("Text size"), 0.75, 2.0, 0.05, percent)
+        self._checkbox("high_contrast", N_("High contrast"))
+        self._checkbox("reduce_motion", N_("Reduce motion"))
+        self._checkbox("hold_to_toggle", N_("Hold to toggle"))
+        self._checkbox("captions", N_("Sound captions"))
+        self._checkbox("safe_orb_colours", N_("Colour-blind-safe orbs"))
+        self._checkbox("screen_reader", N_("Screen reader mode"))
 
     @property
     def scale(self) -> Slider:

@@ -288,7 +288,7 @@ class GameState(State):
             self.hud.flash("")
         for seconds in self.round.tick(dt):
             sound.play(self.context, "warning")
-            self.hud.captions.cue("warning", seconds=seconds)
+            self.hud.captions.cue("warning", n=seconds)
         if self.round.finished:
             self._finish()
         return True

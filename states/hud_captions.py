@@ -15,6 +15,7 @@ from typing import Any
 
 from guikit import Label, Panel
 from guikit.events import ControllerButton, Key
+from guikit.i18n import ntr
 
 from . import look
 from .logic import assist, objective
@@ -27,8 +28,10 @@ READ_BUTTON = ControllerButton.RIGHT_STICK
 
 def status_line(game_round: Any) -> str:
     """What the HUD says of `game_round`: "Score 300, orbs 3 of 11, 1:12 left"."""
-    return (f"Score {game_round.score}, orbs {len(game_round.collected)} of "
-            f"{len(game_round.orbs)}, {objective.format_time(game_round.time_left)} left")
+    return ntr("Score {score}, orb {got} of {n}, {time} left",
+               "Score {score}, orbs {got} of {n}, {time} left", len(game_round.orbs),
+               score=game_round.score, got=len(game_round.collected),
+               time=objective.format_time(game_round.time_left))
 
 
 class HudCaptions:

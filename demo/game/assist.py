@@ -27,6 +27,8 @@ import logging
 from collections.abc import Callable, Hashable
 from typing import Any
 
+from guikit.i18n import ntr, tr
+
 logger = logging.getLogger(__name__)
 
 ACCESSIBILITY_SETTINGS = ("ui_scale", "text_scale", "high_contrast", "reduce_motion",
@@ -36,11 +38,12 @@ ACCESSIBILITY_SETTINGS = ("ui_scale", "text_scale", "high_contrast", "reduce_mot
 HIGH_CONTRAST_THEME = "high_contrast"
 """The bundled theme the high-contrast setting draws with (guikit/data/themes/)."""
 
-CAPTIONS: dict[str, str] = {
-    "pickup": "[orb collected]",
-    "warning": "[{seconds} seconds left]",
+CAPTIONS: dict[str, Callable[..., str]] = {
+    "pickup": lambda: tr("[orb collected]"),
+    "warning": lambda n: ntr("[{n} second left]", "[{n} seconds left]", n),
 }
-"""The caption of each sound cue (demo.game.sound's effect names)."""
+"""The caption of each sound cue (demo.game.sound's effect names), in the current
+language: "[orb collected]", "[10 seconds left]" (the warning takes the seconds, `n`)."""
 
 CAPTION_SECONDS = 2.5
 """How long a caption stays in the HUD (a new one replaces it at once)."""
@@ -147,16 +150,19 @@ def orb_colours(context: Any) -> tuple[tuple[float, float, float], tuple[float, 
 
 
 def caption_for(cue: str, **detail: Any) -> str:
-    """The caption of sound cue `cue` ("" for a cue without one).
+    """The caption of sound cue `cue` in the current language ("" for a cue without one).
 
     Raises:
         ValueError: when the caption needs a detail that is not given (naming it).
     """
-    text = CAPTIONS.get(cue, "")
+    caption = CAPTIONS.get(cue)
+    if caption is None:
+        return ""
     try:
-        return text.format(**detail)
-    except KeyError as error:
-        raise ValueError(f"the caption of cue {cue!r} needs {error.args[0]!r}") from None
+        return caption(**detail)
+    except TypeError as error:
+        raise ValueError(f"the caption of cue {cue!r} does not take {sorted(detail)} "
+                         f"({error})") from None
 
 
 # -- hold to toggle ------------------------------------------------------------------------

@@ -290,7 +290,8 @@ def test_sound_cues_are_captioned_in_the_hud_when_asked(small_app):
     assert w > 0 and y + h <= hint_top and abs(x + w / 2 - 240) < 2  # above the hint line
     play(game, int(assist.CAPTION_SECONDS / STEP) + 5)
     assert captions.text == "" and not panel.visible
-    with pytest.raises(ValueError, match="the caption of cue 'warning' needs 'seconds'"):
+    assert assist.caption_for("warning", n=1) == "[1 second left]"
+    with pytest.raises(ValueError, match=r"the caption of cue 'warning' does not take \[\]"):
         assist.caption_for("warning")
 
 
