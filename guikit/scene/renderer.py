@@ -298,24 +298,25 @@ class SceneRenderer:
         return program
 
     def _deferred_program(self, output: int, has_access: bool) -> ShaderProgram:
-        """The deferred lighting program for an output, with or without the AO map."""
+        """The deferred lighting program for an output, with or without the AO map.
+
+        The scene's materials, ambient light and light strengths are compiled in
+        (see scene_deferred.frag.glsl: llvmpipe reloads fragment-shader uniforms
+        lane by lane); only the directions change per frame.
+        """
         key = (output, has_access)
         program = self._deferred_programs.get(key)
         if program is None:
-            materials = self.scene.materials
-            albedo = ", ".join("vec3({:.8f}, {:.8f}, {:.8f})".format(*m.albedo)
-                               for m in materials)
-            surface = ", ".join(f"vec2({m.fresnel:.8f}, {m.roughness:.8f})" for m in materials)
+            count = self._light_count
+            strengths = ", ".join(_vec3(lt.strength) for lt in self.scene.lights[:count])
             program = self._keep(ShaderProgram.from_package("scene_deferred", defines={
-                "LIGHT_COUNT": self._light_count, "OUTPUT": output,
-                "HAS_ACCESS": int(has_access), "MATERIAL_COUNT": len(materials),
-                "MATERIAL_ALBEDO": f"vec3[{len(materials)}]({albedo})",
-                "MATERIAL_SURFACE": f"vec2[{len(materials)}]({surface})"}))
+                "LIGHT_COUNT": count, "OUTPUT": output, "HAS_ACCESS": int(has_access),
+                "LIGHT_STRENGTH": f"vec3[{count}]({strengths})",
+                "MATERIAL_PICK": _material_pick(self.scene)}))
             program["u_normal_map"] = _UNIT_NORMAL
             program["u_depth_map"] = _UNIT_DEPTH
             program["u_ao_map"] = _UNIT_AO
             program["u_shadow_map"] = _UNIT_SHADOW
-            program["u_ambient"] = np.asarray(self.scene.ambient, np.float32)
             self._deferred_programs[key] = program
         return program
 
@@ -705,16 +706,13 @@ class SceneRenderer:
         self.normal_texture.use(_UNIT_NORMAL)
         self.depth_texture.use(_UNIT_DEPTH)
         prog = self._deferred_program(output, has_access)
-        w, h = self.render_size
         view = self.view.astype(np.float64)
-        prog["u_inv_size"] = (1.0 / w, 1.0 / h)
         prog["u_unproject"] = (1.0 / float(self.proj[0, 0]), 1.0 / float(self.proj[1, 1]))
         prog["u_depth_to_z"] = (float(self.proj[2, 2]), float(self.proj[2, 3]))
         prog["u_view_to_shadow"] = (ssao.texture_matrix() @ self.light_view_proj
                                     @ np.linalg.inv(view)).astype(np.float32)
         directions = np.array([lt.direction for lt in self.lights], np.float64)
         prog["u_light_dir"] = (directions @ view[:3, :3].T).astype(np.float32)
-        prog["u_light_strength"] = self._light_strength
         prog.use()
         self._fullscreen.draw()
         GL.glEnable(GL.GL_CULL_FACE)
@@ -869,6 +867,30 @@ def _checked_scale(value: float) -> float:
     if not math.isfinite(scale):
         raise ValueError(f"render_scale must be finite, got {value!r}")
     return min(1.0, max(MIN_RENDER_SCALE, scale))
+
+
+def _vec3(values) -> str:
+    return "vec3({:.8f}, {:.8f}, {:.8f})".format(*values)
+
+
+def _material_pick(scene: Scene) -> str:
+    """GLSL statements setting albedo, ambient and surface from the float `material`.
+
+    A chain of compare-and-selects over the scene's materials (index i is
+    written as the float i, so `material > i - 0.5` picks it and every later
+    one); surface is (Fresnel F0, shininess m, (m + 8) / 8), as scene_lit works
+    them out per pixel.
+    """
+    ambient = np.asarray(scene.ambient, np.float64)
+    statements = []
+    for index, m in enumerate(scene.materials):
+        shininess = max((1.0 - m.roughness) * 256.0, 1.0)
+        values = (_vec3(m.albedo), _vec3(ambient * np.asarray(m.albedo, np.float64)),
+                  _vec3((m.fresnel, shininess, (shininess + 8.0) / 8.0)))
+        for name, value in zip(("albedo", "ambient", "surface"), values, strict=True):
+            statements.append(f"{name} = {value};" if index == 0 else
+                              f"{name} = material > {index - 0.5} ? {value} : {name};")
+    return " ".join(statements)
 
 
 def _caster_box_corners(scene: Scene) -> np.ndarray:

@@ -7,45 +7,54 @@
 // scene_lit.frag.glsl, in view space: the eye sits at the origin and the
 // lights' directions come rotated into view space.
 //
-// OUTPUT (0: lit colour, 1: access as grey, 2: constant 1/8), HAS_ACCESS (0:
-// mode "off", no AO tap), LIGHT_COUNT and the material tables (MATERIAL_COUNT, MATERIAL_ALBEDO, MATERIAL_SURFACE: F0
-// and roughness per material) are #defines.
+// No uniforms but the samplers: what changes per frame arrives as flat or
+// noperspective inputs from scene_deferred.vert.glsl (llvmpipe reloads a
+// fragment-shader uniform lane by lane for every 8 pixels), and what is fixed
+// for a scene is compiled in. #defines: OUTPUT (0: lit colour, 1: access as
+// grey, 2: constant 1/8), HAS_ACCESS (0: mode "off", no AO tap), LIGHT_COUNT,
+// LIGHT_STRENGTH (vec3[LIGHT_COUNT]), and MATERIAL_PICK, statements that set
+// `albedo`, `ambient` (the scene's ambient light times the albedo) and
+// `surface` (Fresnel F0, shininess m, (m + 8) / 8) from the material index
+// `material` by comparisons and selects: a constant array indexed per pixel
+// is a lane-by-lane load on llvmpipe, a select is one instruction.
 
 uniform sampler2D u_normal_map;      // view normal xyz, material index in w
 uniform sampler2D u_depth_map;       // the normal pass's depth
 uniform sampler2D u_ao_map;          // .r is the access (AO map size, linear)
 uniform sampler2DShadow u_shadow_map;
-uniform vec2 u_inv_size;             // 1 / render size
-uniform vec2 u_unproject;            // 1 / P[0][0], 1 / P[1][1]
-uniform vec2 u_depth_to_z;           // A = P[2][2], B = P[2][3]: view z = -B / (z_ndc + A)
-uniform mat4 u_view_to_shadow;       // view space -> shadow-map texture coordinates and depth
-uniform vec3 u_ambient;
-uniform vec3 u_light_dir[3];         // in view space
-uniform vec3 u_light_strength[3];
+
+noperspective in vec3 v_ray;         // view-space position / view distance
+noperspective in vec3 v_shadow_ray;  // its shadow-map coordinates (linear part)
+noperspective in vec2 v_uv;          // the AO map's coordinate
+flat in vec3 v_shadow_origin;
+flat in vec2 v_depth_to_distance;    // distance = x / (depth + y)
+flat in vec3 v_to_light[LIGHT_COUNT];
 
 out vec4 o_colour;
 
-const vec3 ALBEDO[MATERIAL_COUNT] = MATERIAL_ALBEDO;
-const vec2 SURFACE[MATERIAL_COUNT] = MATERIAL_SURFACE;
+const vec3 STRENGTH[LIGHT_COUNT] = LIGHT_STRENGTH;
 
-vec3 blinn_phong(vec3 strength, vec3 to_light, vec3 n, vec3 to_eye, vec3 albedo, vec2 surface) {
+// Blinn-Phong with Schlick's Fresnel, as scene_lit.frag.glsl: the specular
+// lobe is Schlick's rational stand-in for pow(x, m), x / (m - m x + x), scaled
+// by F (m + 8) / 8 and kept below 1 by s / (s + 1); the two divisions are
+// folded into one, s / (s + 1) = F k x / (F k x + m - m x + x).
+vec3 blinn_phong(vec3 strength, vec3 to_light, vec3 n, vec3 to_eye, vec3 albedo, vec3 surface) {
     float n_dot_l = max(dot(n, to_light), 0.0);
     vec3 h = to_light + to_eye;
     h *= inversesqrt(dot(h, h));
-    float shininess = max((1.0 - surface.y) * 256.0, 1.0);
     float f = 1.0 - max(dot(h, to_light), 0.0);
-    float fresnel = surface.x + (1.0 - surface.x) * (f * f) * (f * f) * f;  // Schlick
+    float f2 = f * f;
+    float fresnel = surface.x + (1.0 - surface.x) * (f2 * f2 * f);
     float x = max(dot(n, h), 0.0);
-    float lobe = x / (shininess - shininess * x + x);  // Schlick's stand-in for pow(x, m)
-    float specular = fresnel * (shininess + 8.0) / 8.0 * lobe;
-    specular = specular / (specular + 1.0);
+    float m = surface.y;
+    float lobe = fresnel * surface.z * x;
+    float specular = lobe / (lobe + m - m * x + x);
     return strength * n_dot_l * (albedo + vec3(specular));
 }
 
 void main() {
-    vec2 uv = gl_FragCoord.xy * u_inv_size;
 #if HAS_ACCESS
-    float access = clamp(texture(u_ao_map, uv).r, 0.0, 1.0);
+    float access = texture(u_ao_map, v_uv).r;  // RGBA8: already in [0, 1]
 #else
     float access = 1.0;  // mode "off": no tap
 #endif
@@ -57,18 +66,16 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 g = texelFetch(u_normal_map, pixel, 0);
     float depth = texelFetch(u_depth_map, pixel, 0).r;
-    float z = -u_depth_to_z.y / (2.0 * depth - 1.0 + u_depth_to_z.x);
-    vec3 p = vec3((2.0 * uv - 1.0) * u_unproject * -z, z);
+    float distance = v_depth_to_distance.x / (depth + v_depth_to_distance.y);
     vec3 n = g.xyz * inversesqrt(dot(g.xyz, g.xyz));
-    vec3 to_eye = -p * inversesqrt(dot(p, p));
-    int material = int(g.w + 0.5);
-    vec3 albedo = ALBEDO[material];
-    vec2 surface = SURFACE[material];
-    vec3 colour = access * u_ambient * albedo;
-    float shadow = texture(u_shadow_map, (u_view_to_shadow * vec4(p, 1.0)).xyz);
+    vec3 to_eye = -v_ray * inversesqrt(dot(v_ray, v_ray));  // p = distance v_ray
+    float material = g.w;
+    vec3 albedo, ambient, surface;
+    MATERIAL_PICK
+    vec3 colour = access * ambient;
+    float shadow = texture(u_shadow_map, distance * v_shadow_ray + v_shadow_origin);
     for (int i = 0; i < LIGHT_COUNT; ++i) {
-        vec3 contribution = blinn_phong(u_light_strength[i], -u_light_dir[i], n, to_eye,
-                                        albedo, surface);
+        vec3 contribution = blinn_phong(STRENGTH[i], v_to_light[i], n, to_eye, albedo, surface);
         colour += (i == 0 ? shadow : 1.0) * contribution;
     }
     o_colour = vec4(colour, 1.0);
