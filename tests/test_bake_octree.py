@@ -14,6 +14,7 @@ from embreex.mesh_construction import TriangleMesh
 
 from guikit.bake import Octree, shapes
 from guikit.bake._build import triangle_box_overlap
+from guikit.bake.octree import DEFAULT_LEAF_SIZE
 
 AGREEMENT = 0.999
 
@@ -215,7 +216,7 @@ def test_octree_structure_and_stats() -> None:
     tree = Octree(positions, indices)
     stats = tree.stats
     assert stats.triangles == len(indices)
-    assert stats.max_triangles_per_leaf < 60 or stats.depth == 12
+    assert stats.max_triangles_per_leaf < DEFAULT_LEAF_SIZE or stats.depth == 12
     assert stats.node_count > stats.leaf_count > 1
     assert stats.depth >= 2
     assert stats.triangle_refs >= len(indices)
@@ -223,6 +224,37 @@ def test_octree_structure_and_stats() -> None:
     small = Octree(positions, indices, leaf_size=8)
     assert small.stats.max_triangles_per_leaf < 8 or small.stats.depth == 12
     assert small.stats.node_count > stats.node_count
+
+
+def test_a_big_leaf_is_packed_into_compact_blocks_that_rays_skip_by_their_boxes() -> None:
+    # One leaf of 2 x 24 x 24 triangles in random order (144 blocks of eight,
+    # 18 rows of block boxes): each block is a compact patch, its box holds its
+    # triangles, and rays that test only the blocks they enter still agree
+    # with Embree.
+    positions, indices = grid(24)
+    indices = indices[np.random.default_rng(11).permutation(len(indices))]
+    tree = Octree(positions, indices, leaf_size=2000)
+    assert tree.stats.leaf_count == 1
+    blocks = tree._tri.shape[0]
+    assert blocks == len(indices) // 8 and tree._lbox.shape[0] == blocks // 8
+    lo = tree._lbox[:, :3, :].transpose(0, 2, 1).reshape(-1, 3)
+    hi = tree._lbox[:, 3:, :].transpose(0, 2, 1).reshape(-1, 3)
+    slot_tri = tree._slot_ids.reshape(-1, 8)
+    corners = positions[indices[slot_tri]]  # blocks x 8 x 3 corners x 3
+    assert np.all(corners >= lo[:, None, None, :]) and np.all(corners <= hi[:, None, None, :])
+    area = np.prod((hi - lo)[:, :2], axis=1)
+    assert area.mean() < 10  # eight triangles cover four unit squares (random: about 300)
+    rng = np.random.default_rng(12)
+    origins = np.column_stack([rng.uniform(-1, 25, 20000), rng.uniform(-1, 25, 20000),
+                               rng.uniform(-2, 2, 20000)])
+    directions = random_directions(rng, 20000)
+    ours = tree.intersects(origins, directions)
+    embree = Embree(positions, indices)
+    assert np.mean(ours == embree.occluded(origins, directions, np.inf)) >= AGREEMENT
+    t, tri = tree.first_hit(origins, directions)
+    theirs = embree.distance(origins, directions)
+    assert np.mean(np.isfinite(t) == np.isfinite(theirs)) >= AGREEMENT
+    check_triangle_distance(positions, indices, origins, directions, t, tri)
 
 
 def test_a_triangle_goes_into_every_child_it_overlaps() -> None:
@@ -326,7 +358,7 @@ def test_identical_stacked_triangles_build_fast_into_a_small_tree() -> None:
     # into every octant down to max_depth (98,089 nodes, 2.9 M references).
     positions, indices = stacked_quads(100)
     started = time.perf_counter()
-    tree = Octree(positions, indices)
+    tree = Octree(positions, indices, leaf_size=60)
     assert time.perf_counter() - started < 0.5
     stats = tree.stats
     assert stats.triangles == 200
@@ -352,7 +384,7 @@ def test_stacked_geometry_beside_other_triangles_stays_bounded(copies: int) -> N
     stack = stacked_quads(copies)
     ball = shapes.icosphere(2, radius=0.5, center=(3.0, 0.5, 0.5))
     positions, indices = shapes.merge(stack, ball)
-    tree = Octree(positions, indices)
+    tree = Octree(positions, indices, leaf_size=60)
     assert tree.stats.triangle_refs <= 8 * len(indices)
     assert tree.stats.build_seconds < 0.5
     rng = np.random.default_rng(4)

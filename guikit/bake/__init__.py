@@ -3,7 +3,7 @@
 Importing this package loads numpy and numba only: no GL, no SDL.
 
 Public API:
-    Octree(positions, indices, *, leaf_size=60, max_depth=12): the spatial
+    Octree(positions, indices, *, leaf_size=240, max_depth=12): the spatial
         index, with `.intersects(origins, directions, max_distance=inf)`,
         `.first_hit(origins, directions)` and `.stats`.
     bake_vertex_ao(positions, indices, rays=32, max_distance=None, seed=0,

@@ -289,3 +289,56 @@ def build_octree(v0, v1, v2, root_lo, root_hi, leaf_size, max_depth, pad):
         node_depth[:n_nodes].copy(),
         slot_tri[:n_slots].copy(),
     )
+
+
+@njit(cache=True, nogil=True)
+def order_leaf_slots(centroid, slot_tri, start, count, block):
+    """Reorder each leaf's slice of slot_tri so that consecutive runs of `block`
+    triangles are spatially compact (then a block's bounding box is small and a
+    ray can skip the block by it).
+
+    Each leaf's triangles are split recursively at the `block` boundary nearest
+    the median of their centroids along the widest axis, so every run but the
+    last holds exactly `block` triangles and the number of blocks is unchanged.
+
+    Args:
+        centroid: T x 3 float64 triangle centroids.
+        slot_tri: S int32 triangle ids, leaves one after another (modified).
+        start, count: Each leaf's range in slot_tri.
+        block: Triangles per block.
+    """
+    seg_lo = np.empty(64, np.int64)
+    seg_hi = np.empty(64, np.int64)
+    for leaf in range(start.shape[0]):
+        n = count[leaf]
+        if n <= block:
+            continue
+        seg_lo[0] = start[leaf]
+        seg_hi[0] = start[leaf] + n
+        sp = 1
+        while sp > 0:
+            sp -= 1
+            lo = seg_lo[sp]
+            hi = seg_hi[sp]
+            if hi - lo <= block:
+                continue
+            ids = slot_tri[lo:hi]
+            widest, extent = 0, -1.0
+            for k in range(3):
+                values = centroid[ids, k]
+                e = values.max() - values.min()
+                if e > extent:
+                    widest, extent = k, e
+            order = np.argsort(centroid[ids, widest], kind="mergesort")
+            slot_tri[lo:hi] = ids[order]
+            # The split: a multiple of `block` from lo, about half way.
+            half = (hi - lo + 1) // 2
+            mid = lo + max(block, ((half + block // 2) // block) * block)
+            if mid >= hi:
+                mid = lo + ((hi - lo - 1) // block) * block
+            if sp + 2 > seg_lo.shape[0]:
+                seg_lo = _grow(seg_lo, 2 * seg_lo.shape[0])
+                seg_hi = _grow(seg_hi, 2 * seg_hi.shape[0])
+            seg_lo[sp], seg_hi[sp] = lo, mid
+            seg_lo[sp + 1], seg_hi[sp + 1] = mid, hi
+            sp += 2

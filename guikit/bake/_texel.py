@@ -162,8 +162,8 @@ def _near_leaves(root, cbox, cref, stack, ox, oy, oz, nx, ny, nz, tmax, leaves, 
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _near_blocked(leaf_start, leaf_count, tri, leaves, boxes, n_leaves, ox, oy, oz,
-                  dx, dy, dz, tmax):
+def _near_blocked(leaf_start, leaf_count, leaf_chunk, lbox, tri, leaves, boxes, n_leaves,
+                  ox, oy, oz, dx, dy, dz, tmax):
     """Whether the ray hits a triangle of the gathered leaves within tmax."""
     ix = _inverse(dx)
     iy = _inverse(dy)
@@ -179,15 +179,15 @@ def _near_blocked(leaf_start, leaf_count, tri, leaves, boxes, n_leaves, ox, oy, 
         t1 = min(min(max(ax, bx), max(ay, by)), min(max(az, bz), tmax))
         if t0 < t1:
             leaf = leaves[m]
-            if _leaf_hits(tri, leaf_start[leaf], leaf_count[leaf], ox, oy, oz, dx, dy, dz,
-                          tmax):
+            if _leaf_hits(tri, lbox, leaf_chunk[leaf], leaf_start[leaf], leaf_count[leaf],
+                          ox, oy, oz, dx, dy, dz, ix, iy, iz, tmax):
                 return True
     return False
 
 
 @njit(parallel=True, cache=True, nogil=True, error_model="numpy")
-def texel_access(root, cbox, cref, leaf_start, leaf_count, tri, origins, normals, texel_ids,
-                 rays, seed, tmax, cosine, gather, out, n_stack):
+def texel_access(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, origins,
+                 normals, texel_ids, rays, seed, tmax, cosine, gather, out, n_stack):
     """Write into out[i] the fraction of texel i's rays that hit nothing within tmax.
 
     Args:
@@ -233,13 +233,15 @@ def texel_access(root, cbox, cref, leaf_start, leaf_count, tri, origins, normals
                                         bx, by, bz, cosine)
                 cos_phi, sin_phi = _next_azimuth(cos_phi, sin_phi)
                 if near > 0:
-                    blocked = _near_blocked(leaf_start, leaf_count, tri, leaves, boxes, near,
+                    blocked = _near_blocked(leaf_start, leaf_count, leaf_chunk, lbox, tri,
+                                            leaves, boxes, near,
                                             ox, oy, oz, np.float32(dx), np.float32(dy),
                                             np.float32(dz), tmax)
                 else:
-                    blocked = _occluded_one(root, cbox, cref, leaf_start, leaf_count, tri,
-                                            stack, ox, oy, oz, np.float32(dx), np.float32(dy),
-                                            np.float32(dz), tmax)
+                    blocked = _occluded_one(root, cbox, cref, leaf_start, leaf_count,
+                                            leaf_chunk, lbox, tri, stack, ox, oy, oz,
+                                            np.float32(dx), np.float32(dy), np.float32(dz),
+                                            tmax)
                 if not blocked:
                     escaped += 1
             out[i] = escaped / rays

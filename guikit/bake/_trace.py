@@ -4,34 +4,40 @@ Layout (built by `guikit.bake.octree.Octree`): a node reference is an int32,
 ``r >= 0`` for inner node r and ``r < 0`` for leaf ``~r``. Inner node r keeps
 its eight children's tight boxes side by side (``cbox[r, plane, octant]``,
 planes lo x, lo y, lo z, hi x, hi y, hi z) and their references
-(``cref[r, octant]``), so one visit tests all eight boxes in a loop the
-compiler turns into SIMD code. An empty octant's box has every plane at
+(``cref[r, octant]``), so one visit tests all eight boxes as 8-lane vectors
+(`_boxes_hit`, written in LLVM IR). An empty octant's box has every plane at
 +inf: its entry distance is +inf, which no ray reaches (the test is
 entry < exit, strictly; boxes are padded, so no real box is lost by that).
 Leaf l's triangles are blocks ``leaf_start[l] .. + leaf_count[l]`` of ``tri``,
 each block eight triangles as 12 float32 rows of 8 (corners v0, v1, v2 and
 the normal Ng = (v1 - v0) x (v2 - v0), by component), so a leaf is tested
 with SIMD too; a leaf's last block is padded with zero triangles (Ng = 0),
-which no ray hits.
-Slot 8 * b + j is triangle j of block b.
+which no ray hits. Slot 8 * b + j is triangle j of block b. A leaf's
+triangles are ordered so that each block is compact, and the blocks' boxes
+sit eight to a row of ``lbox`` (leaf l's first row ``leaf_chunk[l]``, laid
+out as ``cbox``): a ray tests a leaf's block boxes with the same vector test
+and only the blocks it enters.
 
 Traversal is one ray at a time per thread (prange over blocks of rays) with
 a small explicit stack. Children are pushed so that they pop in the order
 the ray meets them: a ray going down an axis meets the upper octant first
 along that axis, so octants in the order ``k ^ mask`` (k = 0..7, mask = the
-direction's sign bits) are front to back for any ray. The box test yields a
-byte of hit children already in that order, and only those are pushed.
+direction's sign bits) are front to back for any ray. A table indexed by the
+mask and the byte of children hit gives them in that order, and only those
+are pushed.
 
 The triangle test is the one Embree 4 runs by default: Pluecker edge
 functions on the corners relative to the ray origin, in float32 with the
-same FMA grouping and the same one-ulp edge tolerance, and 0 < t <= tfar. So
-results agree with Embree's on shared edges, corners and grazing rays, not
-only in the open (the tests hold it to 99.9 %).
+same FMA grouping and the same one-ulp edge tolerance, and 0 < t <= tfar
+(for any-hit queries as Embree's division-free form, 0 < T sign(den) <=
+|den| tfar). So results agree with Embree's on shared edges, corners and
+grazing rays, not only in the open (the tests hold it to 99.9 %).
 """
 
 from __future__ import annotations
 
 import numpy as np
+from llvmlite import ir
 from numba import njit, prange, types
 from numba.extending import intrinsic
 
@@ -52,13 +58,16 @@ _TINY = np.float32(1e-30)
 _HUGE = np.float32(1e30)
 # Embree's edge tolerance: one float32 ulp (FLT_EPSILON) of U + V + W.
 _ULP = np.float32(2.0**-23)
-# Bit tricks for walking the children a ray enters: set bits of a byte, and
-# the indices of its set bits, highest first, packed four bits each (the
-# order they go on the stack: farthest first, so the nearest pops next).
+# The order children go on the stack: for each direction mask and each byte of
+# children hit (bit j: octant j), the octants hit packed four bits each,
+# farthest first, so the nearest pops next. A ray going down an axis meets the
+# upper octant first along it, so octants in the order k ^ mask (k = 0..7) are
+# front to back. One lookup, indexed mask * 256 + byte.
 _POPCOUNT = np.array([bin(i).count("1") for i in range(256)], np.int32)
-_SET_BITS_DOWN = np.array(
-    [sum(j << (4 * k) for k, j in enumerate(j for j in range(7, -1, -1) if i >> j & 1))
-     for i in range(256)], np.int64)
+_PUSH_ORDER = np.array(
+    [sum(j << (4 * n) for n, j in enumerate(
+        k ^ mask for k in range(7, -1, -1) if (bits >> (k ^ mask)) & 1))
+     for mask in range(8) for bits in range(256)], np.uint32)
 
 
 def stack_size(depth: int) -> int:
@@ -68,18 +77,20 @@ def stack_size(depth: int) -> int:
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _push_children(stack, sp, cref, r, bits, mask):
-    """Push the children whose bits are set, farthest first; returns the new top.
+def _push_children(stack, sp, cref, r, hit, mask):
+    """Push the children of node r whose bits are set in `hit` (bit j: octant j),
+    farthest first; returns the new top.
 
-    Without a branch per child: all eight slots are written in the order of
-    the set bits (the unused ones past the top are overwritten later), and
-    the top moves by the count. A loop over the set bits mispredicted its
-    exit at every node and cost about a tenth of a ray.
+    Without a branch per child: all eight slots are written in push order (the
+    unused ones past the top are overwritten later), and the top moves by the
+    count. A loop over the set bits mispredicted its exit at every node and
+    cost about a tenth of a ray. (An AVX2 permute and one vector store instead
+    of the eight copies measured the same.)
     """
-    order = _SET_BITS_DOWN[bits]
+    order = _PUSH_ORDER[np.uint32(mask << 8) | np.uint32(hit)]
     for k in range(8):
-        stack[sp + k] = cref[r, ((order >> (4 * k)) & 7) ^ mask]
-    return sp + _POPCOUNT[bits]
+        stack[sp + k] = cref[r, (order >> np.uint32(4 * k)) & np.uint32(7)]
+    return sp + _POPCOUNT[hit]
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -94,39 +105,81 @@ def _octant_mask(dx, dy, dz):
     return (1 if dx < 0 else 0) | (2 if dy < 0 else 0) | (4 if dz < 0 else 0)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
-def _slab(cbox, r, j, ox, oy, oz, ix, iy, iz, tmax):
-    """Entry and exit distance of the ray through child j of node r, clipped to [0, tmax]."""
-    ax = (cbox[r, 0, j] - ox) * ix
-    bx = (cbox[r, 3, j] - ox) * ix
-    ay = (cbox[r, 1, j] - oy) * iy
-    by = (cbox[r, 4, j] - oy) * iy
-    az = (cbox[r, 2, j] - oz) * iz
-    bz = (cbox[r, 5, j] - oz) * iz
-    t0 = max(max(min(ax, bx), min(ay, by)), max(min(az, bz), np.float32(0.0)))
-    t1 = min(min(max(ax, bx), max(ay, by)), min(max(az, bz), tmax))
-    return t0, t1
+_F32 = ir.FloatType()
+_I32 = ir.IntType(32)
+_I64 = ir.IntType(64)
+_V8F = ir.VectorType(_F32, 8)
+_V8I = ir.VectorType(_I32, 8)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
-def _children_hit(cbox, r, mask, ox, oy, oz, ix, iy, iz, tmax):
-    """Bit k set when the ray enters child k ^ mask of node r: bits in front-to-back order."""
-    bits = np.int32(0)
-    for j in range(8):
-        t0, t1 = _slab(cbox, r, j, ox, oy, oz, ix, iy, iz, tmax)
-        bits |= np.int32(t0 < t1) << np.int32(j ^ mask)
-    return bits
+def _splat(builder, value):
+    undef = ir.Constant(_V8F, ir.Undefined)
+    lane = builder.insert_element(undef, value, ir.Constant(_I32, 0))
+    return builder.shuffle_vector(lane, undef, ir.Constant(_V8I, [0] * 8))
 
 
-@njit(cache=True, inline="always", error_model="numpy")
-def _children_entry(cbox, r, mask, ox, oy, oz, ix, iy, iz, tmax, tn):
-    """As `_children_hit`, also writing each child's entry distance to tn[j]."""
-    bits = np.int32(0)
-    for j in range(8):
-        t0, t1 = _slab(cbox, r, j, ox, oy, oz, ix, iy, iz, tmax)
-        tn[j] = t0
-        bits |= np.int32(t0 < t1) << np.int32(j ^ mask)
-    return bits
+def _vmin(builder, a, b):
+    return builder.select(builder.fcmp_ordered("<", b, a), b, a)
+
+
+def _vmax(builder, a, b):
+    return builder.select(builder.fcmp_ordered("<", a, b), b, a)
+
+
+def _slab_vectors(context, builder, signature, args):
+    """IR of the slab test of row r's eight boxes: (entry distances t0, lanes hit)."""
+    array = context.make_array(signature.args[0])(context, builder, args[0])
+    row = args[1]
+    row = builder.sext(row, _I64) if row.type.width < 64 else row
+    start = builder.gep(array.data, [builder.mul(row, ir.Constant(_I64, 48))])
+    planes_ptr = builder.bitcast(start, _V8F.as_pointer())
+    planes = [builder.load(builder.gep(planes_ptr, [ir.Constant(_I64, k)]), align=4)
+              for k in range(6)]
+    origin = [_splat(builder, value) for value in args[2:5]]
+    inverse = [_splat(builder, value) for value in args[5:8]]
+    near, far = [], []
+    for k in range(3):
+        a = builder.fmul(builder.fsub(planes[k], origin[k]), inverse[k])
+        b = builder.fmul(builder.fsub(planes[3 + k], origin[k]), inverse[k])
+        near.append(_vmin(builder, a, b))
+        far.append(_vmax(builder, a, b))
+    zero = ir.Constant(_V8F, [0.0] * 8)
+    t0 = _vmax(builder, _vmax(builder, near[0], near[1]), _vmax(builder, near[2], zero))
+    t1 = _vmin(builder, _vmin(builder, far[0], far[1]),
+               _vmin(builder, far[2], _splat(builder, args[8])))
+    return t0, builder.fcmp_ordered("<", t0, t1)
+
+
+@intrinsic
+def _boxes_hit(typingctx, boxes, r, ox, oy, oz, ix, iy, iz, tmax):
+    """Bit j set when the ray enters box j of row r of `boxes` (R x 6 x 8 float32).
+
+    The slab test (entry max(min(lo, hi) per axis, 0), exit min(max(lo, hi) per
+    axis, tmax), hit when entry < exit) on all eight boxes as 8-lane vectors,
+    written in LLVM IR: numba compiled the loop with a bit per box to 4-lane
+    halves and 64-bit shifts.
+    """
+    sig = types.int32(boxes, r, ox, oy, oz, ix, iy, iz, tmax)
+
+    def codegen(context, builder, signature, args):
+        _, hit = _slab_vectors(context, builder, signature, args)
+        return builder.zext(builder.bitcast(hit, ir.IntType(8)), _I32)
+
+    return sig, codegen
+
+
+@intrinsic
+def _boxes_entry(typingctx, boxes, r, ox, oy, oz, ix, iy, iz, tmax, entry):
+    """As `_boxes_hit`, also writing each box's entry distance to entry[j] (8 float32)."""
+    sig = types.int32(boxes, r, ox, oy, oz, ix, iy, iz, tmax, entry)
+
+    def codegen(context, builder, signature, args):
+        t0, hit = _slab_vectors(context, builder, signature, args)
+        out = context.make_array(signature.args[9])(context, builder, args[9])
+        builder.store(t0, builder.bitcast(out.data, _V8F.as_pointer()), align=4)
+        return builder.zext(builder.bitcast(hit, ir.IntType(8)), _I32)
+
+    return sig, codegen
 
 
 @intrinsic
@@ -150,12 +203,12 @@ def _cross_dot(ax, ay, az, bx, by, bz, dx, dy, dz):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _triangle_t(tri, b, j, ox, oy, oz, dx, dy, dz, tmax):
-    """Distance along the ray to triangle j of block b, or inf when it misses in (0, tmax].
+def _pluecker(tri, b, j, ox, oy, oz, dx, dy, dz):
+    """Embree's Pluecker test of triangle j of block b: (inside, numerator T, den).
 
-    Embree's Pluecker test: corners relative to the origin, the three edge
-    functions U, V, W, inclusive of the edges to one ulp of U + V + W so
-    that a ray through a shared edge hits at least one of its triangles.
+    Corners relative to the origin, the three edge functions U, V, W,
+    inclusive of the edges to one ulp of U + V + W so that a ray through a
+    shared edge hits at least one of its triangles; the hit distance is T / den.
     """
     ax = tri[b, 0, j] - ox
     ay = tri[b, 1, j] - oy
@@ -176,9 +229,25 @@ def _triangle_t(tri, b, j, ox, oy, oz, dx, dy, dz, tmax):
     ny = tri[b, 10, j]
     nz = tri[b, 11, j]
     den = _fma(nx, dx, _fma(ny, dy, nz * dz))
-    t = _fma(ax, nx, _fma(ay, ny, az * nz)) / den
+    return inside, _fma(ax, nx, _fma(ay, ny, az * nz)), den
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _triangle_t(tri, b, j, ox, oy, oz, dx, dy, dz, tmax):
+    """Distance along the ray to triangle j of block b, or inf when it misses in (0, tmax]."""
+    inside, num, den = _pluecker(tri, b, j, ox, oy, oz, dx, dy, dz)
+    t = num / den
     ok = inside & (den != 0) & (t > 0) & (t <= tmax)
     return t if ok else np.float32(np.inf)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _triangle_blocks(tri, b, j, ox, oy, oz, dx, dy, dz, tmax):
+    """Whether triangle j of block b blocks the ray in (0, tmax]: Embree's depth test
+    without a division, 0 < T sign(den) <= |den| tmax."""
+    inside, num, den = _pluecker(tri, b, j, ox, oy, oz, dx, dy, dz)
+    signed = num if den > 0 else -num
+    return inside & (den != 0) & (signed > 0) & (signed <= abs(den) * tmax)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -189,35 +258,63 @@ def _block_hits(tri, b, ox, oy, oz, dx, dy, dz, tmax, out_t):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _leaf_hits(tri, first, count, ox, oy, oz, dx, dy, dz, tmax):
-    """Whether the ray hits a triangle of blocks first .. first + count - 1 within tmax."""
-    for b in range(first, first + count):
-        hit = False
+def _block_hit(tri, b, ox, oy, oz, dx, dy, dz, tmax):
+    """Whether the ray hits one of the 8 triangles of block b within tmax."""
+    hit = False
+    for j in range(8):
+        hit |= _triangle_blocks(tri, b, j, ox, oy, oz, dx, dy, dz, tmax)
+    return hit
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _leaf_hits(tri, lbox, chunk, first, count, ox, oy, oz, dx, dy, dz, ix, iy, iz, tmax):
+    """Whether the ray hits a triangle of blocks first .. first + count - 1 within tmax.
+
+    A leaf of one block is tested straight away (the ray has just entered the
+    leaf's box, which is about the block's); otherwise the ray first tests the
+    leaf's block boxes eight at a time (`lbox`, chunks from `chunk` on) and
+    only the blocks it enters.
+    """
+    if count == 1:
+        return _block_hit(tri, first, ox, oy, oz, dx, dy, dz, tmax)
+    for c in range((count + 7) >> 3):
+        bits = _boxes_hit(lbox, chunk + c, ox, oy, oz, ix, iy, iz, tmax)
+        base = first + 8 * c
         for j in range(8):
-            hit |= _triangle_t(tri, b, j, ox, oy, oz, dx, dy, dz, tmax) != np.inf
-        if hit:
-            return True
+            if (bits >> j) & 1 and _block_hit(tri, base + j, ox, oy, oz, dx, dy, dz, tmax):
+                return True
     return False
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _leaf_nearest(tri, first, count, ox, oy, oz, dx, dy, dz, tmax, scratch):
-    """Nearest hit distance in (0, tmax] among the leaf's blocks and its slot (inf, -1)."""
+def _leaf_nearest(tri, lbox, chunk, first, count, ox, oy, oz, dx, dy, dz, ix, iy, iz, tmax,
+                  scratch):
+    """Nearest hit distance in (0, tmax] among the leaf's blocks and its slot (inf, -1).
+
+    Blocks whose boxes the ray does not enter before the nearest hit so far are
+    skipped, as in `_leaf_hits`.
+    """
     best = tmax
     slot = -1
-    for b in range(first, first + count):
-        _block_hits(tri, b, ox, oy, oz, dx, dy, dz, best, scratch)
-        for j in range(8):
-            if scratch[j] < best:
-                best = scratch[j]
-                slot = 8 * b + j
+    for c in range((count + 7) >> 3):
+        base = first + 8 * c
+        # One block: the ray has just entered the leaf's box, which is about the block's.
+        bits = 1 if count == 1 else _boxes_hit(lbox, chunk + c, ox, oy, oz, ix, iy, iz, best)
+        for j in range(min(8, count - 8 * c)):
+            if (bits >> j) & 1:
+                b = base + j
+                _block_hits(tri, b, ox, oy, oz, dx, dy, dz, best, scratch)
+                for k in range(8):
+                    if scratch[k] < best:
+                        best = scratch[k]
+                        slot = 8 * b + k
     if slot < 0:
         return np.float32(np.inf), -1
     return best, slot
 
 
 @njit(cache=True, error_model="numpy")
-def _occluded_one(root, cbox, cref, leaf_start, leaf_count, tri, stack,
+def _occluded_one(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, stack,
                   ox, oy, oz, dx, dy, dz, tmax):
     ix = _inverse(dx)
     iy = _inverse(dy)
@@ -230,18 +327,18 @@ def _occluded_one(root, cbox, cref, leaf_start, leaf_count, tri, stack,
         r = stack[sp]
         if r < 0:
             leaf = ~r
-            if _leaf_hits(tri, leaf_start[leaf], leaf_count[leaf], ox, oy, oz, dx, dy, dz,
-                          tmax):
+            if _leaf_hits(tri, lbox, leaf_chunk[leaf], leaf_start[leaf], leaf_count[leaf],
+                          ox, oy, oz, dx, dy, dz, ix, iy, iz, tmax):
                 return True
             continue
-        bits = _children_hit(cbox, r, mask, ox, oy, oz, ix, iy, iz, tmax)
-        sp = _push_children(stack, sp, cref, r, bits, mask)
+        hit = _boxes_hit(cbox, r, ox, oy, oz, ix, iy, iz, tmax)
+        sp = _push_children(stack, sp, cref, r, hit, mask)
     return False
 
 
 @njit(parallel=True, cache=True, nogil=True, error_model="numpy")
-def occluded(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions, tmax,
-             out, n_stack):
+def occluded(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, origins,
+             directions, tmax, out, n_stack):
     """Write into `out[i]` whether ray i hits any triangle at 0 < t <= tmax[i]."""
     n_rays = origins.shape[0]
     n_blocks = (n_rays + BLOCK - 1) // BLOCK
@@ -249,7 +346,7 @@ def occluded(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions,
         stack = np.empty(n_stack, np.int32)
         for i in range(b * BLOCK, min(n_rays, (b + 1) * BLOCK)):
             out[i] = _occluded_one(
-                root, cbox, cref, leaf_start, leaf_count, tri, stack,
+                root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, stack,
                 origins[i, 0], origins[i, 1], origins[i, 2],
                 directions[i, 0], directions[i, 1], directions[i, 2],
                 tmax[i],
@@ -257,8 +354,8 @@ def occluded(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions,
 
 
 @njit(cache=True, error_model="numpy")
-def _nearest_one(root, cbox, cref, leaf_start, leaf_count, tri, stack, stack_t, tn,
-                 scratch, ox, oy, oz, dx, dy, dz):
+def _nearest_one(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, stack,
+                 stack_t, tn, scratch, ox, oy, oz, dx, dy, dz):
     ix = _inverse(dx)
     iy = _inverse(dy)
     iz = _inverse(dz)
@@ -276,25 +373,26 @@ def _nearest_one(root, cbox, cref, leaf_start, leaf_count, tri, stack, stack_t, 
         r = stack[sp]
         if r < 0:
             leaf = ~r
-            t, s = _leaf_nearest(tri, leaf_start[leaf], leaf_count[leaf], ox, oy, oz,
-                                 dx, dy, dz, best_t, scratch)
+            t, s = _leaf_nearest(tri, lbox, leaf_chunk[leaf], leaf_start[leaf],
+                                 leaf_count[leaf], ox, oy, oz, dx, dy, dz, ix, iy, iz, best_t,
+                                 scratch)
             if s >= 0 and t < best_t:
                 best_t = t
                 best_slot = s
             continue
-        bits = _children_entry(cbox, r, mask, ox, oy, oz, ix, iy, iz, best_t, tn)
-        order = _SET_BITS_DOWN[bits]
+        hit = _boxes_entry(cbox, r, ox, oy, oz, ix, iy, iz, best_t, tn)
+        order = _PUSH_ORDER[np.uint32(mask << 8) | np.uint32(hit)]
         for k in range(8):
-            j = ((order >> (4 * k)) & 7) ^ mask
+            j = (order >> np.uint32(4 * k)) & np.uint32(7)
             stack[sp + k] = cref[r, j]
             stack_t[sp + k] = tn[j]
-        sp += _POPCOUNT[bits]
+        sp += _POPCOUNT[hit]
     return best_t, best_slot
 
 
 @njit(parallel=True, cache=True, nogil=True, error_model="numpy")
-def nearest(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions, out_t,
-            out_slot, n_stack):
+def nearest(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, origins,
+            directions, out_t, out_slot, n_stack):
     """Write the nearest hit's distance (inf on a miss) and slot (-1) per ray."""
     n_rays = origins.shape[0]
     n_blocks = (n_rays + BLOCK - 1) // BLOCK
@@ -305,7 +403,7 @@ def nearest(root, cbox, cref, leaf_start, leaf_count, tri, origins, directions, 
         scratch = np.empty(8, np.float32)
         for i in range(b * BLOCK, min(n_rays, (b + 1) * BLOCK)):
             t, s = _nearest_one(
-                root, cbox, cref, leaf_start, leaf_count, tri, stack, stack_t, tn,
+                root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, stack, stack_t, tn,
                 scratch,
                 origins[i, 0], origins[i, 1], origins[i, 2],
                 directions[i, 0], directions[i, 1], directions[i, 2],

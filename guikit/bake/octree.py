@@ -14,7 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 from guikit.bake import _build, _texel, _trace
 from guikit.bake._validate import check_max_distance, check_mesh, check_rays
 
-DEFAULT_LEAF_SIZE = 60
+DEFAULT_LEAF_SIZE = 240
 DEFAULT_MAX_DEPTH = 12
 # hemisphere_access gathers the leaves within reach first when rays are
 # shorter than this fraction of the octree's root cube.
@@ -106,20 +106,34 @@ def _flatten(
 
 
 def _leaf_blocks(
-    v0: NDArray, v1: NDArray, v2: NDArray, slot_tri: NDArray, start: NDArray, count: NDArray
-) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    v0: NDArray, v1: NDArray, v2: NDArray, slot_tri: NDArray, start: NDArray, count: NDArray,
+    pad: float,
+) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray, NDArray]:
     """Pack each leaf's triangles into blocks of eight for the SIMD triangle test.
+
+    A leaf's triangles are first ordered so that each block is spatially
+    compact (`guikit.bake._build.order_leaf_slots`), and each block gets its
+    bounding box: a ray tests a leaf's block boxes eight at a time and only the
+    blocks it enters.
 
     Args:
         v0, v1, v2: Triangle corners, float64.
         slot_tri: Triangle of each leaf slot, leaves one after another.
         start, count: Each leaf's range in slot_tri (leaves in build order).
+        pad: Block boxes are grown by this much on every side (as node boxes).
 
     Returns:
-        (tri, block_start, block_count, block_tri): tri is B x 12 x 8 float32
-        (v0, v1, v2, Ng = (v1 - v0) x (v2 - v0)); block_tri maps slot 8 * b + j
-        to a triangle, -1 for padding.
+        (tri, block_start, block_count, block_tri, leaf_chunk, lbox): tri is
+        B x 12 x 8 float32 (v0, v1, v2, Ng = (v1 - v0) x (v2 - v0)); block_tri
+        maps slot 8 * b + j to a triangle, -1 for padding; lbox is C x 6 x 8
+        float32, the boxes of eight consecutive blocks of a leaf side by side
+        (planes as the nodes' `cbox`, +inf past the leaf's last block), and
+        leaf l's blocks 8 k .. 8 k + 7 have chunk leaf_chunk[l] + k.
     """
+    slot_tri = slot_tri.copy()
+    centroid = (v0 + v1 + v2) / 3.0
+    _build.order_leaf_slots(centroid, slot_tri, start.astype(np.int64),
+                            count.astype(np.int64), 8)
     blocks = (count + 7) // 8
     block_start = np.zeros(len(count), np.int32)
     np.cumsum(blocks[:-1], out=block_start[1:])
@@ -140,7 +154,38 @@ def _leaf_blocks(
     # The normal from float64 corners, so it is as good as float32 can hold.
     rows[used, 9:12] = np.cross(b - a, c - a)
     tri = np.ascontiguousarray(rows.reshape(n_blocks, 8, 12).transpose(0, 2, 1))
-    return tri, block_start, blocks.astype(np.int32), block_tri
+    leaf_chunk, lbox = _block_boxes(v0, v1, v2, block_tri, block_start, blocks, pad)
+    return tri, block_start, blocks.astype(np.int32), block_tri, leaf_chunk, lbox
+
+
+def _block_boxes(
+    v0: NDArray, v1: NDArray, v2: NDArray, block_tri: NDArray, block_start: NDArray,
+    blocks: NDArray, pad: float,
+) -> tuple[NDArray, NDArray]:
+    """Each block's padded bounding box, eight blocks of a leaf to a chunk (see _leaf_blocks)."""
+    n_blocks = len(block_tri) // 8
+    ids = block_tri.reshape(n_blocks, 8)
+    safe = np.maximum(ids, 0)
+    corners = np.stack([v0[safe], v1[safe], v2[safe]], axis=2)  # B x 8 x 3 corners x 3
+    used = (ids >= 0)[:, :, None, None]
+    lo = np.where(used, corners, np.inf).min(axis=(1, 2)) - pad
+    hi = np.where(used, corners, -np.inf).max(axis=(1, 2)) + pad
+    lo32, hi32 = lo.astype(np.float32), hi.astype(np.float32)
+    # float32 rounding must never shrink a box.
+    lo32 = np.where(lo32 > lo, np.nextafter(lo32, np.float32(-np.inf)), lo32)
+    hi32 = np.where(hi32 < hi, np.nextafter(hi32, np.float32(np.inf)), hi32)
+    chunks = (blocks + 7) // 8
+    leaf_chunk = np.zeros(len(blocks), np.int32)
+    np.cumsum(chunks[:-1], out=leaf_chunk[1:])
+    lbox = np.full((max(1, int(chunks.sum())), 6, 8), np.inf, np.float32)
+    leaf = np.repeat(np.arange(len(blocks)), blocks)
+    rank = np.arange(n_blocks) - np.repeat(block_start, blocks)
+    chunk = leaf_chunk[leaf] + rank // 8
+    lane = rank % 8
+    for k in range(3):
+        lbox[chunk, k, lane] = lo32[:, k]
+        lbox[chunk, 3 + k, lane] = hi32[:, k]
+    return leaf_chunk, lbox
 
 
 class Octree:
@@ -216,9 +261,8 @@ class Octree:
         self._stack = _trace.stack_size(int(depth.max()))
         self._root, self._cbox, self._cref = _flatten(box, child, count)
         leaves = count >= 0
-        self._tri, self._leaf_start, self._leaf_count, block_tri = _leaf_blocks(
-            v0, v1, v2, slot_tri, start[leaves], count[leaves]
-        )
+        (self._tri, self._leaf_start, self._leaf_count, block_tri, self._leaf_chunk,
+         self._lbox) = _leaf_blocks(v0, v1, v2, slot_tri, start[leaves], count[leaves], pad)
         self._slot_ids = np.where(block_tri >= 0, self._tri_ids[np.maximum(block_tri, 0)], -1)
 
     def _measure(self, seconds: float) -> OctreeStats:
@@ -237,7 +281,7 @@ class Octree:
 
     def _layout(self) -> tuple:
         return (self._root, self._cbox, self._cref, self._leaf_start, self._leaf_count,
-                self._tri)
+                self._leaf_chunk, self._lbox, self._tri)
 
     @property
     def stats(self) -> OctreeStats:
