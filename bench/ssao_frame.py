@@ -49,6 +49,8 @@ class ModeTiming:
     pass_ms: dict[str, float]
     old_lighting_ms: float = math.nan
     lighting_ratio: float = math.nan
+    frame_cpu_ms: float = math.nan
+    lighting_cpu_ratio: float = math.nan
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -118,9 +120,11 @@ def measure(renderer, camera, modes: list[str], rounds: int, loops: FetchLoops):
     from OpenGL import GL
 
     frames = {m: [] for m in modes}
+    frame_cpu = {m: [] for m in modes}
     passes = {m: {} for m in modes}
     old_lighting: dict[str, list[float]] = {m: [] for m in modes}
     lighting_ratio: dict[str, list[float]] = {m: [] for m in modes}
+    lighting_cpu_ratio: dict[str, list[float]] = {m: [] for m in modes}
     ratios: dict[str, list[float]] = {"ao": [], "blur": []}
     all_rates: dict[str, list[float]] = {}
     covered = 0
@@ -131,20 +135,23 @@ def measure(renderer, camera, modes: list[str], rounds: int, loops: FetchLoops):
             renderer.render(camera, 0.0)
             GL.glFinish()
             for i in range(3):
-                started = time.perf_counter()
+                started, cpu_started = time.perf_counter(), time.process_time()
                 renderer.render(camera, 0.01 * (index + i))
                 GL.glFinish()
                 frames[mode].append(time.perf_counter() - started)
+                frame_cpu[mode].append(time.process_time() - cpu_started)
             renderer.profile = True
             renderer.render(camera, 0.0)
             for name, ms in renderer.pass_ms.items():
                 passes[mode].setdefault(name, []).append(ms)
+            new_cpu = renderer.pass_cpu_ms["lighting"]
             # The old lighting shader (forward, depth test EQUAL) on the same frame.
             renderer.lighting = "forward"
             renderer.render(camera, 0.0)
             renderer.lighting = "deferred"
             old_lighting[mode].append(renderer.pass_ms["lighting"])
             lighting_ratio[mode].append(passes[mode]["lighting"][-1] / old_lighting[mode][-1])
+            lighting_cpu_ratio[mode].append(new_cpu / renderer.pass_cpu_ms["lighting"])
             if mode == "ssao":
                 rates = loops.rates()
                 covered = covered_texels(renderer)
@@ -159,7 +166,9 @@ def measure(renderer, camera, modes: list[str], rounds: int, loops: FetchLoops):
         timings.append(ModeTiming(mode, 1.0 / median, 1000.0 * median,
                                   {k: statistics.median(v) for k, v in passes[mode].items()},
                                   statistics.median(old_lighting[mode]),
-                                  statistics.median(lighting_ratio[mode])))
+                                  statistics.median(lighting_ratio[mode]),
+                                  1000.0 * statistics.median(frame_cpu[mode]),
+                                  statistics.median(lighting_cpu_ratio[mode])))
     rates = {fmt: statistics.median(v) for fmt, v in all_rates.items()}
     medians = {k: statistics.median(v) for k, v in ratios.items() if v}
     return timings, rates, medians, covered
@@ -342,16 +351,19 @@ def main(argv: list[str] | None = None) -> int:
 def _report(timings: list[ModeTiming], rates: dict[str, float], bounds: dict[str, float],
             ratios: dict[str, float], ao_size: tuple[int, int]) -> None:
     names = list(timings[0].pass_ms)
-    print(f"\n{'mode':8s} {'fps':>6s} {'frame ms':>9s}  " + " ".join(f"{n:>9s}" for n in names)
-          + f" {'old light':>9s} {'new/old':>8s}")
+    print(f"\n{'mode':8s} {'fps':>6s} {'frame ms':>9s} {'cpu ms':>7s}  "
+          + " ".join(f"{n:>9s}" for n in names)
+          + f" {'old light':>9s} {'new/old':>8s} {'cpu n/o':>8s}")
     for t in timings:
-        print(f"{t.mode:8s} {t.fps:6.1f} {t.frame_ms:9.1f}  "
+        print(f"{t.mode:8s} {t.fps:6.1f} {t.frame_ms:9.1f} {t.frame_cpu_ms:7.1f}  "
               + " ".join(f"{t.pass_ms[n]:9.2f}" for n in names)
-              + f" {t.old_lighting_ms:9.2f} {t.lighting_ratio:7.2f}x")
+              + f" {t.old_lighting_ms:9.2f} {t.lighting_ratio:7.2f}x {t.lighting_cpu_ratio:7.2f}x")
     print("(lighting: the deferred pass; old light: the old forward shader, depth test EQUAL, "
-          "on the same frame of each round; new/old: median of the per-round ratios, target "
-          "<= 0.5x; baked, and aomap once its atlas is set, shade forward in both; without "
-          "an atlas aomap shades as off)")
+          "on the same frame of each round; new/old: median of the per-round ratios of wall "
+          "time, target <= 0.5x; cpu n/o: the same of the CPU time the process spent on the "
+          "pass, all threads, which other load moves less; cpu ms: CPU time of a whole frame; "
+          "baked, and aomap once its atlas is set, shade forward in both; without an atlas "
+          "aomap shades as off)")
     print("\nfetch loop (" + f"{ao_size[0]}x{ao_size[1]}, {LOOP_FETCHES} fetches/pixel): "
           + ", ".join(f"{fmt} {rate / 1e9:.2f} G/s" for fmt, rate in rates.items()))
     ssao = next((t for t in timings if t.mode == "ssao"), None)

@@ -155,6 +155,8 @@ def test_resizing_keeps_every_pass_working(gl_context):
                 else:
                     assert np.allclose(access, 1.0, atol=1e-5)
             assert all(ms >= 0.0 for ms in renderer.pass_ms.values())
+            assert renderer.pass_cpu_ms["normals"] > 0.0  # CPU time beside the wall time
+            assert all(ms >= 0.0 for ms in renderer.pass_cpu_ms.values())
 
 
 def test_baked_mode_applies_per_vertex_access_to_the_ambient_term_only(gl_context, target):
@@ -213,6 +215,7 @@ def test_shadows_follow_the_lights_and_the_map_is_redrawn_only_when_they_turn(gl
         assert renderer.pass_ms["shadow"] > 0.0
         renderer.render(camera, 0.0, target)
         assert renderer.pass_ms["shadow"] == 0.0  # lights did not move: map kept
+        assert renderer.pass_cpu_ms["shadow"] == 0.0
         assert np.array_equal(target.read().astype(int), first)
         renderer.render(camera, math.pi, target)  # the main light from the other side
         turned = target.read().astype(int)
@@ -284,3 +287,39 @@ def test_deferred_lighting_draws_the_old_forward_image(gl_context, mode):
     assert np.count_nonzero(diff > 2) <= 0.001 * diff.size
     assert np.mean(diff) < 0.05
     assert images["deferred"].std() > 20  # a scene, not a blank frame
+
+
+def _fragment_uniforms(program) -> dict[str, int]:
+    """Name -> GL type of the uniforms a program's fragment shader reads."""
+    names = {}
+    count = GL.glGetProgramInterfaceiv(program.id, GL.GL_UNIFORM, GL.GL_ACTIVE_RESOURCES)
+    props = (GL.GL_TYPE, GL.GL_REFERENCED_BY_FRAGMENT_SHADER, GL.GL_BLOCK_INDEX)
+    for index in range(int(count)):
+        values = (GL.GLint * 3)()
+        GL.glGetProgramResourceiv(program.id, GL.GL_UNIFORM, index, 3,
+                                  (GL.GLenum * 3)(*props), 3, None, values)
+        gl_type, in_fragment, block = values
+        if in_fragment and block == -1:
+            buffer = (GL.GLchar * 64)()
+            GL.glGetProgramResourceName(program.id, GL.GL_UNIFORM, index, 64, None, buffer)
+            names[bytes(buffer).split(b"\0")[0].decode()] = gl_type
+    return names
+
+
+def test_the_per_pixel_lighting_and_blur_shaders_read_no_uniforms_but_samplers(gl_context):
+    # llvmpipe reloads a fragment-shader uniform lane by lane for every 8
+    # pixels (about a third of a millisecond per float per 1280x720 pass):
+    # the deferred lighting gets its per-frame values as flat and
+    # noperspective inputs, and the blur and edge test their constants as
+    # #defines. A uniform creeping back in would cost that again.
+    samplers = {GL.GL_SAMPLER_2D, GL.GL_SAMPLER_2D_SHADOW}
+    from guikit.scene.scene import demo_scene
+
+    with SceneRenderer(demo_scene(), 64, 36) as renderer:
+        programs = [*renderer._deferred_programs.values(), renderer._mask_program,
+                    *(p for s in renderer._blur_programs.values() for p in s.values())]
+        assert len(programs) >= 2 + 1 + 4
+        for program in programs:
+            uniforms = _fragment_uniforms(program)
+            assert uniforms, program.name  # the query works: every one samples something
+            assert set(uniforms.values()) <= samplers, (program.name, uniforms)

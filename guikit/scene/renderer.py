@@ -103,7 +103,10 @@ class SceneRenderer:
         baked_access: per-vertex access for mode "baked" (one value per vertex of
             `scene.merged`), or None (baked mode then shows access 1).
         profile: call glFinish around each pass and record `pass_ms` (costs a
-            little pipelining; llvmpipe's timer queries are not trustworthy).
+            little pipelining; llvmpipe's timer queries are not trustworthy)
+            and `pass_cpu_ms`, the CPU time the process spent on it (all
+            threads: llvmpipe's rasterizer threads and the caller's vertex
+            work), which other load on a shared machine moves far less.
         render_scale: fraction of the output size the 3D passes draw at, 0.25 to 1.
 
     Raises:
@@ -126,6 +129,7 @@ class SceneRenderer:
         self.overdraw_probe = False
         self.lighting = "deferred"
         self.pass_ms = dict.fromkeys(PASSES, 0.0)
+        self.pass_cpu_ms = dict.fromkeys(PASSES, 0.0)
         self._shadow_angle: float | None = None
         self._shadow_rect: tuple[int, int, int, int] | None = None  # x0, y0, x1, y1
         self._objects: list = []
@@ -186,12 +190,16 @@ class SceneRenderer:
         self._blur_programs: dict[float, dict[str, ShaderProgram]] = {}
         for mode in AO_MODES:
             self._blur_program_set(self.params.blur_sigma(mode))
-        self._mask_program = program("fullscreen", "blur_mask")
+        self._mask_program = self._keep(ShaderProgram.from_package(
+            "fullscreen", "blur_mask", defines={
+                "NORMAL_THRESHOLD": float(ssao.BLUR_NORMAL_THRESHOLD),
+                "DEPTH_THRESHOLD": float(ssao.BLUR_DEPTH_THRESHOLD)}))
         self._sky_mask_program = program("fullscreen", "ssao_sky_mask")
         self._debug_program = program("fullscreen", "scene_debug")
 
     def _blur_program_set(self, sigma: float) -> dict[str, ShaderProgram]:
-        """One blur program per direction (and one to copy) for a kernel width.
+        """One blur program per direction (and one for the last pass, one to copy) for a
+        kernel width.
 
         Constant offsets and weights let llvmpipe fold each tap's address
         arithmetic, so each width is its own set, compiled on first use.
@@ -203,10 +211,10 @@ class SceneRenderer:
             programs = {name: self._keep(ShaderProgram.from_package("fullscreen", "blur", defines={
                             "BLUR_WEIGHTS": f"float[{2 * radius + 1}]({weights})",
                             "BLUR_RADIUS": radius, "DIRECTION": direction,
-                            "AXIS": axis, "COPY": int(name == "copy")}))
-                        for name, direction, axis in (("horizontal", "ivec2(1, 0)", 0),
-                                                      ("vertical", "ivec2(0, 1)", 1),
-                                                      ("copy", "ivec2(0)", 0))}
+                            "AXIS": axis, "COPY": int(name == "copy"), "PACK_OUTPUT": pack}))
+                        for name, direction, axis, pack in (
+                            ("horizontal", "ivec2(1, 0)", 0, 1), ("vertical", "ivec2(0, 1)", 1, 1),
+                            ("vertical_last", "ivec2(0, 1)", 1, 0), ("copy", "ivec2(0)", 0, 0))}
             for blur in programs.values():
                 blur["u_input"] = _UNIT_AO
             self._blur_programs[sigma] = programs
@@ -324,8 +332,6 @@ class SceneRenderer:
         self._sky_mask_program["u_depth_map"] = _UNIT_DEPTH
         self._mask_program["u_access"] = _UNIT_AO
         self._mask_program["u_guide"] = _UNIT_GUIDE
-        self._mask_program["u_normal_threshold"] = ssao.BLUR_NORMAL_THRESHOLD
-        self._mask_program["u_depth_threshold"] = ssao.BLUR_DEPTH_THRESHOLD
         self._debug_program["u_ao_map"] = _UNIT_AO
         self._debug_program["u_normal_map"] = _UNIT_NORMAL
         self._debug_program["u_depth_map"] = _UNIT_DEPTH
@@ -465,13 +471,14 @@ class SceneRenderer:
                 self._timed("shadow", self._shadow_pass)
                 self._shadow_angle = light_angle
             else:
-                self.pass_ms["shadow"] = 0.0
+                self.pass_ms["shadow"] = self.pass_cpu_ms["shadow"] = 0.0
             self._timed("normals", self._normal_pass)
             if self.mode in AO_MODES:
                 self._timed("ao", self._ao_pass)
                 self._timed("blur", self._blur_passes)
             else:
-                self.pass_ms["ao"] = self.pass_ms["blur"] = 0.0
+                for name in ("ao", "blur"):
+                    self.pass_ms[name] = self.pass_cpu_ms[name] = 0.0
             self._timed("lighting", self._lighting_pass)
             self._timed("present", lambda: self._present(target, target_size))
 
@@ -499,10 +506,11 @@ class SceneRenderer:
             run()
             return
         GL.glFinish()
-        started = time.perf_counter()
+        started, cpu_started = time.perf_counter(), time.process_time()
         run()
         GL.glFinish()
         self.pass_ms[name] = 1000.0 * (time.perf_counter() - started)
+        self.pass_cpu_ms[name] = 1000.0 * (time.process_time() - cpu_started)
 
     def _frame_setup(self, camera: FlyCamera, light_angle: float) -> None:
         w, h = self.size  # the output's aspect: the render size is rounded up
@@ -630,12 +638,12 @@ class SceneRenderer:
             source = 1
         programs = self._blur_program_set(self.params.blur_sigma(self.mode))
         steps = [programs[d] for _ in range(count) for d in ("horizontal", "vertical")]
-        steps = steps or [programs["copy"]]
+        # The last pass writes the plain access (its own program: see blur.frag.glsl).
+        steps = [*steps[:-1], programs["vertical_last"]] if steps else [programs["copy"]]
         for index, prog in enumerate(steps):
             last = index == len(steps) - 1
             (self._access_fbo if last else self._ao_fbos[1 - source]).use()
             self.ao_textures[source].use(_UNIT_AO)
-            prog["u_pack_output"] = not last
             prog.use()
             self._fullscreen.draw()
             source = 1 - source

@@ -11,7 +11,9 @@ uniform sampler2D u_input;
 // DIRECTION (ivec2(1, 0), ivec2(0, 1) or ivec2(0)), AXIS (0 or 1) and COPY
 // (0 or 1) are #defines, one program per direction: with constant offsets
 // llvmpipe folds each tap's address arithmetic (a fifth of the blur's time).
-uniform bool u_pack_output;       // false for the last pass: plain access for the lighting
+// PACK_OUTPUT (1: the packed access and edge bits for the next pass; 0 for the
+// last pass: plain access for the lighting) is a #define too: llvmpipe reloads
+// a fragment-shader uniform lane by lane for every 8 pixels.
 // BLUR_RADIUS taps each side (5: Luna's 11 taps; gtao's narrow kernel needs 3).
 const float weights[2 * BLUR_RADIUS + 1] = BLUR_WEIGHTS;  // constant indices after unrolling
 
@@ -48,6 +50,10 @@ void main() {
         total += wb;
     }
     float access = sum / total;
-    o_access = u_pack_output ? vec4(pack16(access / ACCESS_RANGE), c.zw) : vec4(access);
+#if PACK_OUTPUT
+    o_access = vec4(pack16(access / ACCESS_RANGE), c.zw);
+#else
+    o_access = vec4(access);
+#endif
 #endif
 }

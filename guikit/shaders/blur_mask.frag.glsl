@@ -17,8 +17,9 @@
 
 uniform sampler2D u_guide;
 uniform sampler2D u_access;        // the AO pass's packed access
-uniform float u_normal_threshold;  // 0.8
-uniform float u_depth_threshold;   // 0.2
+// NORMAL_THRESHOLD (0.8) and DEPTH_THRESHOLD (0.2) are #defines: llvmpipe
+// reloads a fragment-shader uniform lane by lane, and these ten tests are
+// most of the pass.
 
 out vec4 o_access;
 
@@ -33,8 +34,8 @@ uint forward_bits(ivec2 centre, int axis, vec4 c, ivec2 last) {
         at[axis] = min(moved, last[axis]);
         vec4 s = unpack_guide(texelFetch(u_guide, at, 0));
         // A neighbour off the map gets no bit.
-        bool same = moved <= last[axis] && dot(s.xyz, c.xyz) >= u_normal_threshold
-                    && abs(s.w - c.w) <= u_depth_threshold;
+        bool same = moved <= last[axis] && dot(s.xyz, c.xyz) >= NORMAL_THRESHOLD
+                    && abs(s.w - c.w) <= DEPTH_THRESHOLD;
         bits |= same ? (1u << uint(k - 1)) : 0u;
     }
     return bits;
