@@ -61,7 +61,7 @@ class _Part:
 
     positions: NDArray[np.float64]
     indices: NDArray[np.int64]
-    uvs: object
+    uvs: NDArray[np.float64] | None
     name: str
 
 
@@ -74,6 +74,8 @@ def _parts(meshes: Sequence[MeshLike], texture: bool) -> list[_Part]:
                 raise ValueError(f"{name}: a mesh must be (positions, indices) or (positions, "
                                  f"indices, uvs), got a {type(mesh).__name__} of {len(mesh)}")
             positions, indices, uvs = (*mesh, None)[:3]
+            if positions is None or indices is None:
+                raise ValueError(f"{name}: a mesh's positions and indices must be arrays")
         else:
             positions, indices = mesh.positions, mesh.indices
             uvs = getattr(mesh, "uvs", None)
@@ -105,8 +107,10 @@ def vertex_task(tree: Octree, origins: NDArray, normals: NDArray, first: int, ra
     advanced past the draws of the triangles before `first`: the same numbers
     `bake_vertex_ao` draws for them.
     """
-    rng = np.random.default_rng(seed)
-    rng.bit_generator.advance(first * rays * _DRAWS_PER_RAY)
+    # PCG64 (default_rng's generator) can jump ahead; numpy types bit_generator as any one.
+    bit_generator = np.random.PCG64(seed)
+    bit_generator.advance(first * rays * _DRAWS_PER_RAY)
+    rng = np.random.Generator(bit_generator)
     directions = hemisphere_directions(normals, rays, rng, weighting)
     starts = np.repeat(origins, rays, axis=0)
     blocked = tree.intersects(starts, directions.reshape(-1, 3), limit)
@@ -192,7 +196,10 @@ def _run_on(client: Any, tree: Octree, jobs: list[_Job], progress: Progress | No
         results[index[future.key]] = future.result()
         if progress is not None:
             progress(done, len(jobs))
-    return results  # type: ignore[return-value]
+    finished = [result for result in results if result is not None]
+    if len(finished) != len(jobs):  # as_completed yields every future, or raises
+        raise RuntimeError(f"{len(jobs) - len(finished)} bake tasks gave no result")
+    return finished
 
 
 def bake_scene(

@@ -5,10 +5,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from guikit.events import MouseButton, MouseButtonPressed, MouseButtonReleased
 from guikit.gui._glyphs import check_mark
-from guikit.gui._widget_kit import skin_state
-from guikit.gui.component import Component
+from guikit.gui.kit import (
+    Pressable,
+    caption_color,
+    checked_bool,
+    checked_str,
+    draw_caption,
+    skin_state,
+)
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font
@@ -17,21 +22,16 @@ from guikit.theme import Color, Skins, Style, fields
 if TYPE_CHECKING:
     from collections.abc import Callable
 
-    from guikit.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
 
 def _text(value: object) -> str:
-    if not isinstance(value, str):
-        raise TypeError(f"a check box's text must be a str, got {value!r}")
-    return value
+    return checked_str(value, "a check box's text")
 
 
 def _checked(value: object) -> bool:
-    if not isinstance(value, bool):
-        raise TypeError(f"checked must be True or False, got {value!r}")
-    return value
+    return checked_bool(value, "checked")
 
 
 @dataclass(frozen=True, eq=False)
@@ -48,16 +48,16 @@ class CheckboxStyle(Style):
 
     font: Font = fields.font()
     text_size: int = fields.text_size()
-    text: Color = fields.color("#d5dae4")
-    text_selected: Color = fields.color("#ffffff")
-    text_disabled: Color = fields.color("#5d6475")
-    box_size: int = fields.integer(24, 8, 128)
-    spacing: int = fields.integer(12, 0, 128)
+    text: Color = fields.color("@text")
+    text_selected: Color = fields.color("@text_bright")
+    text_disabled: Color = fields.color("@text_disabled")
+    box_size: int = fields.pixels(24, 8, 128)
+    spacing: int = fields.pixels(12, 0, 128)
     padding: tuple[int, int] = fields.padding((0, 4))
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
 
 
-class Checkbox(Component):
+class Checkbox(Pressable[CheckboxStyle]):
     """A box that is checked or not, with a caption to its right.
 
     Return, Space, the gamepad's A or a click (press and release over it) toggles
@@ -77,12 +77,18 @@ class Checkbox(Component):
         TypeError: when `checked` is not a bool or `text` not a str.
     """
 
+    family = "value"
     style_section = "checkbox"
+    redraw_on_arm = True  # the box shows its pressed skin while the mouse holds it
     on_change = CallbackSlot()
     checked = Observable(False, convert=_checked, notify="_checked_changed",
                          doc="Whether the box is ticked.")
     text = Observable("", convert=_text, layout=True, doc="The caption.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # The values behind the Observables, which the widget reads directly.
+    _checked: bool
+    _text: str
+    _tooltip: str
 
     def __init__(
         self,
@@ -93,14 +99,19 @@ class Checkbox(Component):
         size: tuple[float, float] | None = None,
         enabled: bool = True,
         tooltip: str = "",
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(size=size, enabled=enabled)
+        super().__init__(size=size, enabled=enabled, min_size=min_size, max_size=max_size)
         self.text = text
         self.checked = checked
         self.tooltip = tooltip
         self.on_change = on_change
-        self._armed = False
 
+    @classmethod
+    def example(cls) -> Checkbox:
+        """A typical check box."""
+        return cls("Vertical sync", True)
     @property
     def is_selectable(self) -> bool:
         """Always True."""
@@ -115,34 +126,9 @@ class Checkbox(Component):
         if callback is not None:
             callback(value)
 
-    def activate(self) -> None:
-        """Accept (Return, Space, A) toggles; the box never stays active."""
-        super().activate()
-        if not self._is_active:
-            return  # refused: it cannot take focus
+    def on_tap(self) -> None:
+        """A tap (a click on the box or caption, Return, Space, A) toggles it."""
         self.toggle()
-        self.deactivate()
-
-    def handle_event(self, event: Event) -> bool:
-        """A left press over the box or caption arms it; the release over it toggles."""
-        if not self._enabled or not isinstance(event, MouseButtonPressed | MouseButtonReleased):
-            return False
-        if event.button != MouseButton.LEFT:
-            return False
-        inside = self.contains_point(event.x, event.y)
-        if isinstance(event, MouseButtonPressed):
-            self._set_armed(inside)
-            return inside
-        armed = self._armed
-        self._set_armed(False)
-        if armed and inside:
-            self.toggle()
-        return armed
-
-    def _set_armed(self, value: bool) -> None:
-        if value != self._armed:
-            self._armed = value
-            self.invalidate()
 
     def measure(self, theme: Theme) -> tuple[float, float]:
         """The box, the spacing and the caption side by side, plus the padding."""
@@ -174,18 +160,9 @@ class Checkbox(Component):
                                                                mark, mark))
         if not self._text:
             return
-        if not self._enabled:
-            color = style.text_disabled
-        elif self._is_selected or self._hovered:
-            color = style.text_selected
-        else:
-            color = style.text
-        metrics = style.font.metrics(style.text_size)
-        # Centre the capitals on the box, as Button centres its caption.
-        baseline = top + (box + metrics.cap_height) / 2.0
-        renderer.text(self._text, (round(left + box + style.spacing),
-                                   round(baseline - metrics.ascender)),
-                      font=style.font, size=style.text_size, color=color)
+        color = caption_color(self, style.text, style.text_selected, style.text_disabled)
+        draw_caption(renderer, self._text, left + box + style.spacing, (top, box), style.font,
+                     style.text_size, color)
 
     def __repr__(self) -> str:
         return f"<Checkbox {self._text!r} {'checked' if self._checked else 'unchecked'}>"

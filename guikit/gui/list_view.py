@@ -10,6 +10,12 @@ recorded drawing is replayed at the new offset and clipped to the list.
 The list is one focusable widget (rows are for show): Up / Down / PageUp /
 PageDown / Home / End move the selection and keep it in view, held keys repeat,
 the wheel scrolls, a click selects, Return / A / a double click activate.
+
+Columns: with ``columns=(60, 220, (120, "end"))`` the default rows draw an item
+that is a tuple (or a string with tabs) one cell per column, each cut to its
+width and aligned in it; a width of 0 is the rest of the row. Custom rows
+(`make_row`) that declare `selected` and / or `tone` are told whenever those
+change, so a row drawn on the selection's fill can change its text colour.
 """
 
 from __future__ import annotations
@@ -21,17 +27,9 @@ import time
 import weakref
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
-from guikit.actions import DEFAULT_ACTIONS, UIAction, UIActions, is_press
 from guikit.errors import shown
-from guikit.events import (
-    MouseButton,
-    MouseButtonPressed,
-    MouseButtonReleased,
-    MouseMoved,
-    MouseWheel,
-)
 from guikit.gui.component import Component
 from guikit.gui.container import Container
 from guikit.gui.properties import Observable
@@ -44,11 +42,19 @@ from guikit.gui.scrollbar import (
     track_rect,
 )
 from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import DEFAULT_ACTIONS, UIAction, UIActions, is_press
+from guikit.input.events import (
+    MouseButton,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+    MouseWheel,
+)
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Rect, Renderer
     from guikit.theme import Theme
 
@@ -94,18 +100,18 @@ class ListViewStyle(Style):
 
     font: Font = fields.font()
     text_size: int = fields.text_size()
-    color: Color = fields.color("#d5dae4")
-    selected_color: Color = fields.color("#22170a")
-    disabled_color: Color = fields.color("#5d6475")
-    background: Color | None = fields.color("#141922")
+    color: Color = fields.color("@text")
+    selected_color: Color = fields.color("@accent_text")
+    disabled_color: Color = fields.color("@text_disabled")
+    background: Color | None = fields.color("@base")
     stripe: Color | None = fields.color(None)
-    selected_fill: Color = fields.color("#f6bd4a")
-    selected_fill_unfocused: Color = fields.color("#f6bd4a59")
-    hover_fill: Color | None = fields.color("#ffffff10")
-    border: Color | None = fields.color("#2a303d")
-    focus_border: Color = fields.color("#f6bd4a")
-    border_width: int = fields.integer(1, 0, 16)
-    padding: int = fields.integer(10, 0, 256)
+    selected_fill: Color = fields.color("@accent")
+    selected_fill_unfocused: Color = fields.color("@accent/0.35")
+    hover_fill: Color | None = fields.color("@text_bright/0.06")
+    border: Color | None = fields.color("@line")
+    focus_border: Color = fields.color("@accent")
+    border_width: int = fields.pixels(1, 0, 16)
+    padding: int = fields.pixels(10, 0, 256)
     wheel_rows: int = fields.integer(3, 1, 100)
 
 
@@ -135,12 +141,68 @@ def _text_of(item: object) -> str:
         return "?"
 
 
+ALIGNS = ("start", "center", "end")
+"""How a column places its cell's text."""
+
+Column = tuple[float, str]
+"""(width in pixels, alignment): 0 wide is the rest of the row."""
+
+
+def _columns(value: object) -> tuple[Column, ...] | None:
+    if value is None:
+        return None
+    if isinstance(value, str | bytes) or not isinstance(value, Iterable):
+        raise TypeError(f"columns must be a sequence of widths or (width, align), got {value!r}")
+    found = []
+    for spec in value:
+        width, align = (spec, "start") if not isinstance(spec, tuple | list) else (
+            (spec[0], spec[1]) if len(spec) == 2 else (None, None))
+        if isinstance(width, bool) or not isinstance(width, numbers.Real):
+            raise TypeError(f"a column is a width in pixels or (width, align), got {spec!r}")
+        pixels = float(width)
+        if not (math.isfinite(pixels) and pixels >= 0):
+            raise ValueError(f"a column's width must be a finite number >= 0, got {spec!r}")
+        if align not in ALIGNS:
+            raise ValueError(f"a column's align is one of {', '.join(ALIGNS)}, got {align!r}")
+        found.append((pixels, str(align)))
+    if not found:
+        raise ValueError("columns must not be empty (None: one column)")
+    return tuple(found)
+
+
+@runtime_checkable
+class KnowsSelected(Protocol):
+    """A custom row that wants to know whether its item is the list's selection."""
+
+    selected: bool
+
+
+@runtime_checkable
+class KnowsTone(Protocol):
+    """A custom row that wants its tone: "normal", "selected" (on the focused list's
+    selection fill: draw text in `ListViewStyle.selected_color`) or "disabled"."""
+
+    tone: str
+
+
+def _cells_of(item: object) -> tuple[str, ...]:
+    if isinstance(item, tuple | list):
+        return tuple(_text_of(part) for part in item)
+    return tuple(_text_of(item).split("\t"))
+
+
 class ListRow(Component):
-    """The default row: one line of text, `str(item)`, drawn in the list's style."""
+    """The default row: `str(item)` on one line, or one cell per column, in the list's style."""
 
     text = Observable("", convert=str, doc="The row's text.")
+    cells = Observable[tuple[str, ...]]((), convert=tuple,
+                                       doc="The row's text per column (with columns).")
     tone = Observable("normal", convert=str,
                       doc='"normal", "selected" (the focused list\'s selection) or "disabled".')
+    # The values behind the Observables, which the row reads directly.
+    _text: str
+    _cells: tuple[str, ...]
+    _tone: str
 
     def __init__(self, owner: ListView, text: str = "") -> None:
         super().__init__()
@@ -163,8 +225,26 @@ class ListRow(Component):
         line = style.font.metrics(style.text_size).box_height
         color = {"selected": style.selected_color,
                  "disabled": style.disabled_color}.get(self._tone, style.color)
-        renderer.text(self._text, (x + style.padding, y + round((self._size[1] - line) / 2)),
-                      font=style.font, size=style.text_size, color=color)
+        top = y + round((self._size[1] - line) / 2)
+        columns = owner.columns
+        if columns is None:
+            renderer.text(self._text, (x + style.padding, top), font=style.font,
+                          size=style.text_size, color=color)
+            return
+        left = x
+        right_edge = x + self._size[0]
+        for (width, align), cell in zip(columns, self._cells, strict=False):
+            room = (right_edge - left) if width == 0 else width
+            inner = max(0.0, room - 2 * style.padding)
+            if cell and inner > 0:
+                text_width, _ = renderer.measure(cell, style.font, style.text_size)
+                spare = max(0.0, inner - text_width)
+                offset = {"start": 0.0, "center": spare / 2.0, "end": spare}[align]
+                renderer.push_clip((left + style.padding, y, inner, self._size[1]))
+                renderer.text(cell, (round(left + style.padding + offset), top),
+                              font=style.font, size=style.text_size, color=color)
+                renderer.pop_clip()
+            left += room
 
 
 class _Rows(Container):
@@ -181,7 +261,7 @@ class _Rows(Container):
             owner.invalidate()
 
 
-class ListView(Component):
+class ListView(Component[ListViewStyle]):
     """A scrolling list showing `items`, only the visible ones as row widgets.
 
     Args:
@@ -192,6 +272,13 @@ class ListView(Component):
         make_row: `make_row(item) -> Component` builds a custom row (placed at the
             row's rectangle); None draws `str(item)`. A make_row that raises or
             returns something else shows a placeholder row and logs the error once.
+            A custom row with a `selected` attribute is told whether its item is the
+            selection, and one with `tone` its tone ("normal", "selected" while on
+            the focused list's selection fill, or "disabled"), whenever they change.
+        columns: the default rows' columns, each a width in pixels or (width, align)
+            with align "start", "center" or "end"; 0 wide is the rest of the row.
+            An item that is a tuple or list (or a string with tabs) fills one cell per
+            column. None: one line of `str(item)`.
         on_select: called with the item whenever the selection changes to an item.
         on_activate: called with the selected item on Return, A or a double click.
         position: (x, y) relative to the parent.
@@ -200,9 +287,11 @@ class ListView(Component):
         TypeError: items is a string or not iterable, row_height is not a number,
             make_row is not callable.
         ValueError: row_height is outside 1..16384 pixels (`MIN_ROW_HEIGHT`,
-            `MAX_ROW_HEIGHT`), or the size is negative or infinite.
+            `MAX_ROW_HEIGHT`), the size is negative or infinite, or a column is not a
+            width >= 0 with a known align.
     """
 
+    family = "scroll"
     style_section = "list_view"
     on_select = CallbackSlot()
     on_activate = CallbackSlot()
@@ -217,15 +306,19 @@ class ListView(Component):
         on_select: Callable[[Any], object] | None = None,
         on_activate: Callable[[Any], object] | None = None,
         position: tuple[float, float] = (0.0, 0.0),
+        columns: Iterable[float | tuple[float, str]] | None = None,
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
         if make_row is not None and not callable(make_row):
             raise TypeError(f"make_row must be callable or None, got {make_row!r}")
         items_list = _items(items)
         height = _row_height(row_height)
-        super().__init__(position=position, size=size)
+        super().__init__(position=position, size=size, min_size=min_size, max_size=max_size)
         self._items = items_list
         self._row_height = height
         self._make_row = make_row
+        self._columns = _columns(columns)
         self.on_select = on_select
         self.on_activate = on_activate
         self._offset = 0.0
@@ -243,6 +336,10 @@ class ListView(Component):
 
     # -- items ----------------------------------------------------------------------------
 
+    @classmethod
+    def example(cls) -> ListView:
+        """A typical list: 1,000 numbered rows."""
+        return cls([f"Row {index}" for index in range(1000)], row_height=28)
     @property
     def items(self) -> Sequence[Any]:
         """The items (a read-only view). Setting a new iterable replaces them: the
@@ -277,6 +374,23 @@ class ListView(Component):
 
     def __len__(self) -> int:
         return len(self._items)
+
+    @property
+    def columns(self) -> tuple[Column, ...] | None:
+        """The default rows' columns as (width, align), or None for one line of text.
+
+        Setting them redraws the rows (ValueError for a bad column)."""
+        return self._columns
+
+    @columns.setter
+    def columns(self, value: Iterable[float | tuple[float, str]] | None) -> None:
+        columns = _columns(value)
+        if columns != self._columns:
+            self._columns = columns
+            self._retire_all()
+            self._set_offset(self._offset, force=True)
+            for row in self._slots:
+                row.invalidate()
 
     @property
     def row_height(self) -> float:
@@ -435,12 +549,10 @@ class ListView(Component):
                 self._spare.append(row)
         width = self._row_width()
         for index in wanted:
-            row = self._rows.get(index)
-            if row is None:
-                row = self._new_row(index)
-                self._rows[index] = row
-                holder.pack(row)
-            row._apply_rect(0.0, index * self._row_height, width, self._row_height)
+            shown = self._rows.get(index)
+            if shown is None:
+                shown = self._rows[index] = holder.pack(self._new_row(index))
+            shown._apply_rect(0.0, index * self._row_height, width, self._row_height)
 
     def _sync_slots(self, wanted: range) -> None:
         """Default rows keep their place on screen and take the items that scroll to them.
@@ -450,13 +562,13 @@ class ListView(Component):
         """
         pool, holder = self._slots, self._holder
         while len(pool) < len(wanted):
-            pool.append(holder.pack(ListRow(self)))  # type: ignore[arg-type]
+            pool.append(holder.pack(ListRow(self)))
         while len(pool) > len(wanted):
             holder.remove(pool.pop())
         width, height, items = self._row_width(), self._row_height, self._items
-        rows = {}
+        rows: dict[int, Component] = {}
         for row, index in zip(pool, wanted, strict=True):
-            row.text = _text_of(items[index])
+            self._fill_default_row(row, items[index])
             row.tone = self._tone(index)
             row._apply_rect(0.0, index * height, width, height)
             rows[index] = row
@@ -480,6 +592,7 @@ class ListView(Component):
                     raise TypeError(f"make_row returned {row!r}, not a Component")
                 if row.parent is not None:
                     raise ValueError(f"make_row returned {row!r}, which is already packed")
+                self._tell_row(row, index)
                 return row
             except Exception:
                 if not self._row_error_logged:
@@ -487,9 +600,17 @@ class ListView(Component):
                     log.exception("ListView make_row failed for item %d; showing a "
                                   "placeholder row (logged once per list)", index)
         row = self._spare.pop() if self._spare else ListRow(self)
-        row.text = _text_of(item)
+        self._fill_default_row(row, item)
         row.tone = self._tone(index)
         return row
+
+    def _fill_default_row(self, row: ListRow, item: object) -> None:
+        if self._columns is None:
+            row.text = _text_of(item)
+        else:
+            cells = _cells_of(item)
+            row.cells = cells
+            row.text = "\t".join(cells)
 
     def _tone(self, index: int) -> str:
         if not self._enabled:
@@ -500,6 +621,19 @@ class ListView(Component):
         for index, row in self._rows.items():
             if isinstance(row, ListRow):
                 row.tone = self._tone(index)
+            else:
+                self._tell_row(row, index)
+
+    def _tell_row(self, row: Component, index: int) -> None:
+        """A custom row that asks (has `selected` / `tone`) learns its state."""
+        if isinstance(row, KnowsSelected):
+            selected = index == self._selected
+            if row.selected != selected:
+                row.selected = selected
+        if isinstance(row, KnowsTone):
+            tone = self._tone(index)
+            if row.tone != tone:
+                row.tone = tone
 
     def _mark_selected(self, value: bool) -> None:
         super()._mark_selected(value)
@@ -632,6 +766,13 @@ class ListView(Component):
             self.activate()
         return True
 
+    def on_removed(self) -> None:
+        """A thumb drag (and the hover and a pending double click) end with the tree."""
+        if self._drag.stop():
+            self.invalidate()
+        self._set_hover(None)
+        self._last_press = None
+
     def _set_hover(self, index: int | None) -> None:
         if index != self._hover_index:
             self._hover_index = index
@@ -697,5 +838,6 @@ class ListView(Component):
                 f"selected {self._selected}>")
 
 
-__all__ = ["DOUBLE_CLICK_SECONDS", "MAX_ROW_HEIGHT", "MAX_ROW_WIDGETS", "MIN_ROW_HEIGHT",
-           "ListRow", "ListView", "ListViewStyle"]
+__all__ = ["ALIGNS", "DOUBLE_CLICK_SECONDS", "MAX_ROW_HEIGHT", "MAX_ROW_WIDGETS",
+           "MIN_ROW_HEIGHT", "Column", "KnowsSelected", "KnowsTone", "ListRow", "ListView",
+           "ListViewStyle"]

@@ -5,8 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.gui._widget_kit import draw_box, real
 from guikit.gui.component import Component
+from guikit.gui.kit import draw_box, real
 from guikit.gui.properties import Observable
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
@@ -31,22 +31,22 @@ class ProgressBarStyle(Style):
 
     section = "progress_bar"
 
-    track: Color = fields.color("#1e2433")
-    border: Color | None = fields.color("#46526d")
-    fill: Color = fields.color("#f6bd4a")
+    track: Color = fields.color("@field")
+    border: Color | None = fields.color("@field_border")
+    fill: Color = fields.color("@accent")
     fill_bottom: Color | None = fields.color(None)
-    fill_disabled: Color = fields.color("#3a4152")
-    corner_radius: int = fields.integer(7, 0, 64)
-    border_width: int = fields.integer(1, 0, 16)
-    width: int = fields.integer(240, 1, 4096)
-    height: int = fields.integer(16, 1, 512)
+    fill_disabled: Color = fields.color("@disabled")
+    corner_radius: int = fields.pixels(7, 0, 64)
+    border_width: int = fields.pixels(1, 0, 16)
+    width: int = fields.pixels(240, 1, 4096)
+    height: int = fields.pixels(16, 1, 512)
     font: Font = fields.font("default-bold")
     text_size: int = fields.text_size(13)
-    text: Color = fields.color("#22170a")
-    text_track: Color = fields.color("#d5dae4")
+    text: Color = fields.color("@accent_text")
+    text_track: Color = fields.color("@text")
 
 
-class ProgressBar(Component):
+class ProgressBar(Component[ProgressBarStyle]):
     """Shows `value` (0 to 1, clamped) as the filled part of a track.
 
     Args:
@@ -61,19 +61,29 @@ class ProgressBar(Component):
         ValueError: when value is NaN.
     """
 
+    family = "value"
     style_section = "progress_bar"
     value = Observable(0.0, convert=_fraction, doc="The fraction done, clamped to 0..1.")
     show_text = Observable(False, convert=bool, doc="Whether the percentage is drawn on it.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # The values behind the Observables, which the widget reads directly.
+    _value: float
+    _show_text: bool
+    _tooltip: str
 
     def __init__(self, value: float = 0.0, *, show_text: bool = False,
                  size: tuple[float, float] | None = None, enabled: bool = True,
-                 tooltip: str = "") -> None:
-        super().__init__(size=size, enabled=enabled)
+                 tooltip: str = "", min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(size=size, enabled=enabled, min_size=min_size, max_size=max_size)
         self.value = value
         self.show_text = show_text
         self.tooltip = tooltip
 
+    @classmethod
+    def example(cls) -> ProgressBar:
+        """A typical progress bar."""
+        return cls(0.42, show_text=True)
     @property
     def is_selectable(self) -> bool:
         """Always False: a progress bar only shows."""

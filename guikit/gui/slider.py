@@ -14,9 +14,13 @@ import sys
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction
 from guikit.errors import shown
-from guikit.events import (
+from guikit.gui.component import Component
+from guikit.gui.kit import FittedObservable, draw_box, real, skin_state
+from guikit.gui.properties import Observable
+from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction
+from guikit.input.events import (
     ControllerButtonPressed,
     KeyMod,
     KeyPressed,
@@ -26,17 +30,13 @@ from guikit.events import (
     MouseMoved,
     MouseWheel,
 )
-from guikit.gui._widget_kit import FittedObservable, draw_box, real, skin_state
-from guikit.gui.component import Component
-from guikit.gui.properties import Observable
-from guikit.gui.weak import CallbackSlot
 from guikit.theme import Color, Skins, Style, fields
 from guikit.theme.color import fade
 
 if TYPE_CHECKING:
     from collections.abc import Callable
 
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -81,17 +81,17 @@ class SliderStyle(Style):
     section = "slider"
     fallback = ("button",)
 
-    track: Color = fields.color("#1e2433")
-    track_border: Color | None = fields.color("#46526d")
-    value_fill: Color = fields.color("#f6bd4a")
-    value_fill_disabled: Color = fields.color("#3a4152")
-    track_height: int = fields.integer(8, 1, 64)
-    thumb_size: int = fields.integer(22, 4, 128)
-    width: int = fields.integer(240, 16, 4096)
+    track: Color = fields.color("@field")
+    track_border: Color | None = fields.color("@field_border")
+    value_fill: Color = fields.color("@accent")
+    value_fill_disabled: Color = fields.color("@disabled")
+    track_height: int = fields.pixels(8, 1, 64)
+    thumb_size: int = fields.pixels(22, 4, 128)
+    width: int = fields.pixels(240, 16, 4096)
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
 
 
-class Slider(Component):
+class Slider(Component[SliderStyle]):
     """A value from `minimum` to `maximum`, on a grid of `step` when step > 0.
 
     Setting `value` clamps it into the range and snaps it to the grid; `on_change`
@@ -116,22 +116,27 @@ class Slider(Component):
             for a float (10**400), naming the argument.
     """
 
+    family = "value"
     style_section = "slider"
     on_change = CallbackSlot()
-    minimum = FittedObservable(0.0, fit="_fit_minimum", notify="_refit",
-                               doc="The left end; setting it above `maximum` is a ValueError.")
-    maximum = FittedObservable(1.0, fit="_fit_maximum", notify="_refit",
-                               doc="The right end; setting it below `minimum` is a ValueError.")
-    step = FittedObservable(0.0, fit="_fit_step", notify="_refit",
-                            doc="The grid spacing (0: continuous).")
-    value = FittedObservable(0.0, fit="_fit_value", notify="_value_changed",
-                             doc="The value, always in [minimum, maximum] and on the grid.")
+    minimum: FittedObservable[float] = FittedObservable(
+        0.0, fit="_fit_minimum", notify="_refit",
+        doc="The left end; setting it above `maximum` is a ValueError.")
+    maximum: FittedObservable[float] = FittedObservable(
+        1.0, fit="_fit_maximum", notify="_refit",
+        doc="The right end; setting it below `minimum` is a ValueError.")
+    step: FittedObservable[float] = FittedObservable(
+        0.0, fit="_fit_step", notify="_refit", doc="The grid spacing (0: continuous).")
+    value: FittedObservable[float] = FittedObservable(
+        0.0, fit="_fit_value", notify="_value_changed",
+        doc="The value, always in [minimum, maximum] and on the grid.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
-    # Where the observables keep their values (see guikit.gui.properties).
+    # The values behind the Observables, which the widget reads directly.
     _minimum: float
     _maximum: float
     _step: float
     _value: float
+    _tooltip: str
 
     def __init__(
         self,
@@ -144,8 +149,10 @@ class Slider(Component):
         size: tuple[float, float] | None = None,
         enabled: bool = True,
         tooltip: str = "",
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(size=size, enabled=enabled)
+        super().__init__(size=size, enabled=enabled, min_size=min_size, max_size=max_size)
         self._spanning = False
         low, high = _checked_range(minimum, maximum)
         self.minimum = low
@@ -157,6 +164,10 @@ class Slider(Component):
         self._dragging = False
         self._grab = 0.0  # pointer x minus the thumb's centre when the drag began
 
+    @classmethod
+    def example(cls) -> Slider:
+        """A typical slider."""
+        return cls(0, 100, 65, step=5)
     @property
     def is_selectable(self) -> bool:
         """Always True (a disabled slider is still not focusable: `can_be_selected`)."""
@@ -325,6 +336,11 @@ class Slider(Component):
         self._set_dragging(True)
         return True
 
+    def on_removed(self) -> None:
+        """A drag ends when the slider leaves its tree (packed again, it does not follow
+        the pointer until the next press)."""
+        self._set_dragging(False)
+
     def _set_dragging(self, value: bool) -> None:
         if value != self._dragging:
             self._dragging = value
@@ -367,7 +383,7 @@ class Slider(Component):
         track_y = y + (height - track_h) / 2.0
         enabled = self._enabled
         track = style.track if enabled else fade(style.track, 0.6)
-        radius = track_h // 2
+        radius = int(track_h // 2)
         draw_box(renderer, (x, track_y, width, track_h), track, border=style.track_border,
                  border_width=1, radius=radius)
         centre = x + thumb / 2.0 + max(0.0, width - thumb) * self._fraction()

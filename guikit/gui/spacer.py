@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from guikit.gui._widget_kit import real
 from guikit.gui.component import Component
+from guikit.gui.kit import real
 
 if TYPE_CHECKING:
     from guikit.render.base import Renderer
@@ -26,12 +26,16 @@ class Spacer(Component):
             for a spacer that takes whatever room there is).
     """
 
-    def __init__(self, width: float = 0.0, height: float = 0.0, *, expand: float = 0.0) -> None:
+    family = "layout"
+
+    def __init__(self, width: float = 0.0, height: float = 0.0, *, expand: float = 0.0,
+                 min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
         sides = (real(width, "Spacer width"), real(height, "Spacer height"))
         for name, side in zip(("width", "height"), sides, strict=True):
             if side < 0:
                 raise ValueError(f"Spacer {name} must not be negative, got {side:g}")
-        super().__init__(size=sides)
+        super().__init__(size=sides, min_size=min_size, max_size=max_size)
         self.expand = expand
 
     @property

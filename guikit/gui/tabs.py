@@ -15,8 +15,12 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction, is_press
-from guikit.events import (
+from guikit.gui.component import Component
+from guikit.gui.kit import action_of, checked_index, draw_box, enabled_in_tree
+from guikit.gui.layout import Insets, VBox
+from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction, is_press
+from guikit.input.events import (
     ControllerButtonPressed,
     ControllerButtonReleased,
     KeyPressed,
@@ -26,16 +30,11 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
 )
-from guikit.gui._overlay_kit import action_of, checked_index, draw_box, enabled_in_tree
-from guikit.gui.component import Component
-from guikit.gui.container import Container
-from guikit.gui.layout import Insets, VBox
-from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -56,19 +55,19 @@ class TabsStyle(Style):
     font: Font = fields.font("default-bold")
     text_size: int = fields.text_size(18)
     tab_padding: tuple[int, int] = fields.padding((18, 9))
-    tab_spacing: int = fields.integer(4, 0, 256)
-    corner_radius: int = fields.integer(6, 0, 64)
-    page_gap: int = fields.integer(14, 0, 256)
-    line: Color = fields.color("#46526d")
-    line_width: int = fields.integer(2, 0, 16)
-    fill: Color = fields.color("#1e2433")
-    text: Color = fields.color("#8e97aa")
-    hover_fill: Color = fields.color("#2c3447")
-    selected_fill: Color = fields.color("#3a445c")
-    selected_text: Color = fields.color("#ffffff")
-    focus_fill: Color = fields.color("#f6bd4a")
-    focus_text: Color = fields.color("#22170a")
-    disabled_text: Color = fields.color("#5d6475")
+    tab_spacing: int = fields.pixels(4, 0, 256)
+    corner_radius: int = fields.pixels(6, 0, 64)
+    page_gap: int = fields.pixels(14, 0, 256)
+    line: Color = fields.color("@field_border")
+    line_width: int = fields.pixels(2, 0, 16)
+    fill: Color = fields.color("@field")
+    text: Color = fields.color("@text/0.7")
+    hover_fill: Color = fields.color("@line")
+    selected_fill: Color = fields.color("@field_border")
+    selected_text: Color = fields.color("@text_bright")
+    focus_fill: Color = fields.color("@accent")
+    focus_text: Color = fields.color("@accent_text")
+    disabled_text: Color = fields.color("@text_disabled")
 
 
 def _pages(value: Any) -> list[tuple[str, Component]]:
@@ -146,11 +145,12 @@ class _TabBar(Component):
         if not enabled_in_tree(self):
             return False
         if isinstance(event, _KEYS):
-            step = {UIAction.LEFT: -1, UIAction.RIGHT: 1}.get(action_of(self, event))
+            action = action_of(self, event)
+            step = None if action is None else {UIAction.LEFT: -1, UIAction.RIGHT: 1}.get(action)
             if step is None:
                 return False
             if is_press(event):
-                self._tabs._step(step, wrap=False)
+                self._tabs._switch(step, wrap=False)
             return True
         if isinstance(event, MouseMoved):
             hover = self.tab_at(event.x, event.y)
@@ -218,8 +218,14 @@ class Tabs(VBox):
             range.
     """
 
+    family = "overlay"
     style_section = "tabs"
     on_change = CallbackSlot()
+
+
+    def style(self, theme: Theme) -> TabsStyle:
+        """This tabs's style in `theme` (its `style_section`)."""
+        return theme.style_for(self, TabsStyle)
 
     def __init__(self, pages: Sequence[tuple[str, Component]], *, selected_index: int = 0,
                  on_change: Callable[[int], object] | None = None, **options: Any) -> None:
@@ -232,6 +238,12 @@ class Tabs(VBox):
         self.pack(self._page_list[index][1], expand=1)
         self.on_change = on_change
 
+    @classmethod
+    def example(cls) -> Tabs:
+        """Typical tabs: two pages of a label each."""
+        from guikit.gui.label import Label
+
+        return cls([("Video", Label("Resolution")), ("Audio", Label("Volume"))])
     @property
     def titles(self) -> tuple[str, ...]:
         """The tab titles, left to right."""
@@ -293,15 +305,14 @@ class Tabs(VBox):
 
     def _holds_focus(self) -> bool:
         root = self.root
-        focused = root.focused if isinstance(root, Container) else None
-        node = focused
+        node = root.focused
         while node is not None:
             if node is self:
                 return True
             node = node.parent
         return False
 
-    def _step(self, step: int, *, wrap: bool) -> None:
+    def _switch(self, step: int, *, wrap: bool) -> None:
         count = len(self._page_list)
         index = self._selected + step
         if wrap:
@@ -311,10 +322,11 @@ class Tabs(VBox):
     def on_event(self, event: Event) -> bool:
         """Q/E and the shoulder buttons switch tabs (on the press, wrapping round)."""
         if isinstance(event, _KEYS) and self._enabled and self._visible:
-            step = _SWITCH.get(action_of(self, event))  # type: ignore[arg-type]
+            action = action_of(self, event)
+            step = None if action is None else _SWITCH.get(action)
             if step is not None:
                 if is_press(event):
-                    self._step(step, wrap=True)
+                    self._switch(step, wrap=True)
                 return True
         return super().on_event(event)
 

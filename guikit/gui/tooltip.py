@@ -22,22 +22,23 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.events import (
+from guikit.gui.component import Component
+from guikit.gui.kit import draw_box, real
+from guikit.gui.properties import Observable
+from guikit.input.events import (
     ControllerButtonPressed,
     KeyPressed,
     MouseButtonPressed,
     MouseMoved,
     MouseWheel,
 )
-from guikit.gui._widget_kit import draw_box, real
-from guikit.gui.component import Component
-from guikit.gui.properties import Observable
 from guikit.text.bidi import check_direction
 from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.gui.root import Ticker
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -54,35 +55,45 @@ class TooltipStyle(Style):
     font: Font = fields.font()
     text_size: int = fields.text_size(15)
     padding: tuple[int, int] = fields.padding((10, 6))
-    fill: Color = fields.color("#f3f5fa")
-    border: Color | None = fields.color("#0d1017")
-    text: Color = fields.color("#161b26")
-    corner_radius: int = fields.integer(6, 0, 64)
-    border_width: int = fields.integer(1, 0, 16)
-    offset: int = fields.integer(22, 0, 256)
-    margin: int = fields.integer(4, 0, 256)
+    fill: Color = fields.color("@inverse")
+    border: Color | None = fields.color("@inverse_border")
+    text: Color = fields.color("@inverse_text")
+    corner_radius: int = fields.pixels(6, 0, 64)
+    border_width: int = fields.pixels(1, 0, 16)
+    offset: int = fields.pixels(22, 0, 256)
+    margin: int = fields.pixels(4, 0, 256)
 
 
-class Tooltip(Component):
+class Tooltip(Component[TooltipStyle]):
     """The bubble: text on a rounded box (a `TooltipLayer` places and draws one).
 
     Args:
         text: what it says (newlines start new lines).
     """
 
+    family = "text"
     style_section = "tooltip"
     text = Observable("", convert=str, layout=True, doc="What the bubble says.")
     max_width = Observable(math.inf, convert=float, layout=True,
                            doc="The widest the bubble may be: longer text wraps at words.")
     direction = Observable("auto", convert=check_direction, layout=True,
                            doc='The base direction: "auto", "ltr" or "rtl".')
+    # The values behind the Observables, which the widget reads directly.
+    _text: str
+    _max_width: float
+    _direction: str
 
-    def __init__(self, text: str = "") -> None:
-        super().__init__()
+    def __init__(self, text: str = "", *, min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(min_size=min_size, max_size=max_size)
         self.text = text
         self.max_width = math.inf
         self.direction = "auto"
 
+    @classmethod
+    def example(cls) -> Tooltip:
+        """A typical bubble."""
+        return cls("Starts a new game")
     def shown_text(self, style: TooltipStyle) -> str:
         """The text as drawn: wrapped at words (guikit.text.layout's line breaking) to fit
         `max_width` less the padding."""
@@ -211,6 +222,10 @@ class TooltipLayer:
         self._pointer: tuple[float, float] | None = None
         self._dismissed: Component | None = None
         self._focused: Component | None = getattr(root, "focused", None)
+        # The hover clock runs on the tree's time (`Root.update`), so whoever advances
+        # the GUI root's time (an overlay, a Driver, a State) runs it too.
+        tree = root.root if isinstance(root, Component) else None
+        self._ticker: Ticker | None = None if tree is None else tree.add_ticker(self._tick)
 
     # -- what is shown --------------------------------------------------------------------
 
@@ -225,8 +240,8 @@ class TooltipLayer:
         target = self._target
         if not self._shown or target is None or not target.visible:
             return None
-        if isinstance(self.root, Component) and target.root is not self.root.root \
-                and target.root is not self._input_root():
+        if isinstance(self.root, Component) and target.top is not self.root.top \
+                and target.top is not self._input_root():
             return None  # removed from the GUI since it was hovered
         found = tooltip_of(target)
         return None if found is None else found[1]
@@ -280,8 +295,8 @@ class TooltipLayer:
     def _input_root(self) -> Any:
         # Under a modal popup (a Dialog, an open Dropdown list) only it is hovered and
         # focused: the widgets it covers show no tooltips (guikit.gui.popup).
-        layer = getattr(self.root, "_popup_layer", None)
-        top = None if layer is None else layer.top
+        tree = self.root.root if isinstance(self.root, Component) else None
+        top = tree.popups.top if tree is not None and tree.has_popups else None
         return top.content if top is not None and top.modal else self.root
 
     def _after_input(self) -> None:
@@ -298,10 +313,18 @@ class TooltipLayer:
             self.hide()
 
     def update(self, dt: float) -> None:
-        """Advance the hover clock by `dt` seconds (and the root's, if it has one)."""
+        """Advance the root's time by `dt` seconds, and so the hover clock.
+
+        For a GUI root with a `guikit.gui.Root` the clock is one of its tickers (so
+        `root.update(dt)` alone runs it too); for any other root it runs here.
+        """
         update = getattr(self.root, "update", None)
         if callable(update):
             update(dt)
+        if self._ticker is None or not self._ticker.active:
+            self._tick(dt)
+
+    def _tick(self, dt: float) -> None:
         if self._target is not None and not self._shown:
             self._waited += dt
             if self._waited >= self.delay:

@@ -327,8 +327,8 @@ class Renderer(ABC):
             rows = []
             for i in changed:
                 part = parts[i]
-                if part is not None and len(part):
-                    previous.commands[offsets[i]:offsets[i + 1]] = part.commands  # type: ignore
+                if isinstance(part, CommandList) and len(part):
+                    previous.commands[offsets[i]:offsets[i + 1]] = part.commands
                     rows.append((offsets[i], offsets[i + 1]))
             if rows:
                 previous.note_patch(rows)
@@ -336,8 +336,8 @@ class Renderer(ABC):
         commands: list[tuple[Any, ...]] = []
         offsets = [0]
         for part in parts:
-            if part is not None:
-                commands.extend(part.commands)  # type: ignore[attr-defined]
+            if isinstance(part, CommandList):  # what this renderer records
+                commands.extend(part.commands)
             offsets.append(len(commands))
         return CommandList(commands, offsets)
 
@@ -404,7 +404,7 @@ class Renderer(ABC):
 
 
 def nine_slice_parts(
-    image_size: tuple[int, int], rect: Rect, margins: tuple[int, int, int, int]
+    image_size: tuple[float, float], rect: Rect, margins: tuple[int, int, int, int]
 ) -> list[tuple[Rect, Rect]]:
     """The (source, destination) rectangles of a 9-slice, empty parts left out.
 
@@ -420,7 +420,7 @@ def nine_slice_parts(
     dst_rows = (y, y + top * scale_y, y + h - bottom * scale_y, y + h)
     src_cols = (0, left, width - right, width)
     src_rows = (0, top, height - bottom, height)
-    parts = []
+    parts: list[tuple[Rect, Rect]] = []
     for row in range(3):
         for col in range(3):
             sw = src_cols[col + 1] - src_cols[col]
