@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from guikit.bake._trace import _inverse, _leaf_hits, _occluded_one
+from guikit.bake._trace import _inverse, _leaf_hits, _occluded_one, _occluded_pair
 
 # Texels per parallel work item.
 TEXEL_BLOCK = 64
@@ -208,6 +208,7 @@ def texel_access(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri
     n_blocks = (n + TEXEL_BLOCK - 1) // TEXEL_BLOCK
     for block in prange(n_blocks):
         stack = np.empty(n_stack, np.int32)
+        stack_b = np.empty(n_stack, np.int32)
         leaves = np.empty(MAX_NEAR_LEAVES, np.int32)
         boxes = np.empty((MAX_NEAR_LEAVES, 6), np.float32)
         distance = np.empty(MAX_NEAR_LEAVES, np.float32)
@@ -226,25 +227,55 @@ def texel_access(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri
                 continue
             tx, ty, tz, bx, by, bz = _basis(nx, ny, nz)
             s1, s2 = texel_shift(seed, texel_ids[i])
-            escaped = 0
             cos_phi, sin_phi = _first_azimuth(s2)
-            for k in range(rays):
-                dx, dy, dz = _direction(k, rays, s1, cos_phi, sin_phi, nx, ny, nz, tx, ty, tz,
-                                        bx, by, bz, cosine)
-                cos_phi, sin_phi = _next_azimuth(cos_phi, sin_phi)
-                if near > 0:
-                    blocked = _near_blocked(leaf_start, leaf_count, leaf_chunk, lbox, tri,
-                                            leaves, boxes, near,
-                                            ox, oy, oz, np.float32(dx), np.float32(dy),
-                                            np.float32(dz), tmax)
-                else:
-                    blocked = _occluded_one(root, cbox, cref, leaf_start, leaf_count,
-                                            leaf_chunk, lbox, tri, stack, ox, oy, oz,
-                                            np.float32(dx), np.float32(dy), np.float32(dz),
-                                            tmax)
-                if not blocked:
-                    escaped += 1
+            if near > 0:
+                escaped = 0
+                for k in range(rays):
+                    dx, dy, dz = _direction(k, rays, s1, cos_phi, sin_phi, nx, ny, nz,
+                                            tx, ty, tz, bx, by, bz, cosine)
+                    cos_phi, sin_phi = _next_azimuth(cos_phi, sin_phi)
+                    if not _near_blocked(leaf_start, leaf_count, leaf_chunk, lbox, tri,
+                                         leaves, boxes, near, ox, oy, oz, np.float32(dx),
+                                         np.float32(dy), np.float32(dz), tmax):
+                        escaped += 1
+            else:
+                escaped = _walked_escapes(root, cbox, cref, leaf_start, leaf_count,
+                                          leaf_chunk, lbox, tri, stack, stack_b, ox, oy, oz,
+                                          rays, s1, cos_phi, sin_phi, nx, ny, nz,
+                                          tx, ty, tz, bx, by, bz, cosine, tmax)
             out[i] = escaped / rays
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _walked_escapes(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, stack,
+                    stack_b, ox, oy, oz, rays, s1, cos_phi, sin_phi, nx, ny, nz,
+                    tx, ty, tz, bx, by, bz, cosine, tmax):
+    """How many of a texel's rays hit nothing within tmax, each walking the whole tree.
+
+    The rays go two at a time (`guikit.bake._trace._occluded_pair`: two
+    interleaved walks keep the core busy where one waits on its loads).
+    """
+    escaped = 0
+    for k in range(0, rays - 1, 2):
+        ax, ay, az = _direction(k, rays, s1, cos_phi, sin_phi, nx, ny, nz, tx, ty, tz,
+                                bx, by, bz, cosine)
+        cos_phi, sin_phi = _next_azimuth(cos_phi, sin_phi)
+        cx, cy, cz = _direction(k + 1, rays, s1, cos_phi, sin_phi, nx, ny, nz, tx, ty, tz,
+                                bx, by, bz, cosine)
+        cos_phi, sin_phi = _next_azimuth(cos_phi, sin_phi)
+        hit_a, hit_b = _occluded_pair(
+            root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, stack, stack_b,
+            ox, oy, oz, np.float32(ax), np.float32(ay), np.float32(az), tmax,
+            ox, oy, oz, np.float32(cx), np.float32(cy), np.float32(cz), tmax)
+        escaped += (0 if hit_a else 1) + (0 if hit_b else 1)
+    if rays % 2:
+        dx, dy, dz = _direction(rays - 1, rays, s1, cos_phi, sin_phi, nx, ny, nz, tx, ty, tz,
+                                bx, by, bz, cosine)
+        if not _occluded_one(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri,
+                             stack, ox, oy, oz, np.float32(dx), np.float32(dy), np.float32(dz),
+                             tmax):
+            escaped += 1
+    return escaped
 
 
 @njit(parallel=True, cache=True, nogil=True)

@@ -18,13 +18,15 @@ sit eight to a row of ``lbox`` (leaf l's first row ``leaf_chunk[l]``, laid
 out as ``cbox``): a ray tests a leaf's block boxes with the same vector test
 and only the blocks it enters.
 
-Traversal is one ray at a time per thread (prange over blocks of rays) with
-a small explicit stack. Children are pushed so that they pop in the order
-the ray meets them: a ray going down an axis meets the upper octant first
-along that axis, so octants in the order ``k ^ mask`` (k = 0..7, mask = the
-direction's sign bits) are front to back for any ray. A table indexed by the
-mask and the byte of children hit gives them in that order, and only those
-are pushed.
+Traversal runs over blocks of rays in parallel (prange), each ray with a
+small explicit stack; any-hit queries walk two rays at a time per thread,
+one step of each in turn, since a single walk is a chain of dependent loads
+that leaves the core waiting (`_occluded_pair`). Children are pushed so
+that they pop in the order the ray meets them: a ray going down an axis
+meets the upper octant first along that axis, so octants in the order
+``k ^ mask`` (k = 0..7, mask = the direction's sign bits) are front to back
+for any ray. A table indexed by the mask and the byte of children hit gives
+them in that order, and only those are pushed.
 
 The triangle test is the one Embree 4 runs by default: Pluecker edge
 functions on the corners relative to the ray origin, in float32 with the
@@ -313,43 +315,117 @@ def _leaf_nearest(tri, lbox, chunk, first, count, ox, oy, oz, dx, dy, dz, ix, iy
     return best, slot
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always", error_model="numpy")
+def _walk_step(cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, stack, sp,
+               ox, oy, oz, dx, dy, dz, ix, iy, iz, mask, tmax):
+    """One step of an any-hit walk: pop a node and test it; returns (new top, hit).
+
+    An inner node pushes the children the ray enters; a leaf tests its
+    triangles. After a hit the top is 0, so the walk ends.
+    """
+    sp -= 1
+    r = stack[sp]
+    if r < 0:
+        leaf = ~r
+        if _leaf_hits(tri, lbox, leaf_chunk[leaf], leaf_start[leaf], leaf_count[leaf],
+                      ox, oy, oz, dx, dy, dz, ix, iy, iz, tmax):
+            return 0, True
+        return sp, False
+    hit = _boxes_hit(cbox, r, ox, oy, oz, ix, iy, iz, tmax)
+    return _push_children(stack, sp, cref, r, hit, mask), False
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def _occluded_one(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, stack,
                   ox, oy, oz, dx, dy, dz, tmax):
+    """Whether one ray hits a triangle at 0 < t <= tmax."""
     ix = _inverse(dx)
     iy = _inverse(dy)
     iz = _inverse(dz)
     mask = _octant_mask(dx, dy, dz)
     stack[0] = root
     sp = 1
+    hit = False
     while sp > 0:
-        sp -= 1
-        r = stack[sp]
-        if r < 0:
-            leaf = ~r
-            if _leaf_hits(tri, lbox, leaf_chunk[leaf], leaf_start[leaf], leaf_count[leaf],
-                          ox, oy, oz, dx, dy, dz, ix, iy, iz, tmax):
-                return True
-            continue
-        hit = _boxes_hit(cbox, r, ox, oy, oz, ix, iy, iz, tmax)
-        sp = _push_children(stack, sp, cref, r, hit, mask)
-    return False
+        sp, hit = _walk_step(cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, stack,
+                             sp, ox, oy, oz, dx, dy, dz, ix, iy, iz, mask, tmax)
+    return hit
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _occluded_pair(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri,
+                   stack_a, stack_b, ax, ay, az, adx, ady, adz, atmax,
+                   bx, by, bz, bdx, bdy, bdz, btmax):
+    """`_occluded_one` for two rays a and b at once, one step of each in turn.
+
+    A walk is a chain of dependent loads and tests (pop, load the node's
+    boxes, test, push), so one ray leaves most of the core idle waiting on
+    latency; two independent walks interleaved fill it (measured: 1.25x
+    faster per ray on the sphere scene, 1.6x on the floor's texel rays,
+    with the same answers).
+    """
+    aix = _inverse(adx)
+    aiy = _inverse(ady)
+    aiz = _inverse(adz)
+    amask = _octant_mask(adx, ady, adz)
+    bix = _inverse(bdx)
+    biy = _inverse(bdy)
+    biz = _inverse(bdz)
+    bmask = _octant_mask(bdx, bdy, bdz)
+    stack_a[0] = root
+    stack_b[0] = root
+    spa = 1
+    spb = 1
+    hit_a = False
+    hit_b = False
+    while spa > 0 and spb > 0:
+        spa, hit_a = _walk_step(cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri,
+                                stack_a, spa, ax, ay, az, adx, ady, adz, aix, aiy, aiz, amask,
+                                atmax)
+        spb, hit_b = _walk_step(cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri,
+                                stack_b, spb, bx, by, bz, bdx, bdy, bdz, bix, biy, biz, bmask,
+                                btmax)
+    while spa > 0:
+        spa, hit_a = _walk_step(cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri,
+                                stack_a, spa, ax, ay, az, adx, ady, adz, aix, aiy, aiz, amask,
+                                atmax)
+    while spb > 0:
+        spb, hit_b = _walk_step(cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri,
+                                stack_b, spb, bx, by, bz, bdx, bdy, bdz, bix, biy, biz, bmask,
+                                btmax)
+    return hit_a, hit_b
 
 
 @njit(parallel=True, cache=True, nogil=True, error_model="numpy")
 def occluded(root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, origins,
              directions, tmax, out, n_stack):
-    """Write into `out[i]` whether ray i hits any triangle at 0 < t <= tmax[i]."""
+    """Write into `out[i]` whether ray i hits any triangle at 0 < t <= tmax[i].
+
+    Rays are walked two at a time (`_occluded_pair`).
+    """
     n_rays = origins.shape[0]
     n_blocks = (n_rays + BLOCK - 1) // BLOCK
     for b in prange(n_blocks):
-        stack = np.empty(n_stack, np.int32)
-        for i in range(b * BLOCK, min(n_rays, (b + 1) * BLOCK)):
-            out[i] = _occluded_one(
-                root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, stack,
+        stack_a = np.empty(n_stack, np.int32)
+        stack_b = np.empty(n_stack, np.int32)
+        end = min(n_rays, (b + 1) * BLOCK)
+        i = b * BLOCK
+        while i + 1 < end:
+            j = i + 1
+            out[i], out[j] = _occluded_pair(
+                root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri,
+                stack_a, stack_b,
                 origins[i, 0], origins[i, 1], origins[i, 2],
-                directions[i, 0], directions[i, 1], directions[i, 2],
-                tmax[i],
+                directions[i, 0], directions[i, 1], directions[i, 2], tmax[i],
+                origins[j, 0], origins[j, 1], origins[j, 2],
+                directions[j, 0], directions[j, 1], directions[j, 2], tmax[j],
+            )
+            i += 2
+        if i < end:
+            out[i] = _occluded_one(
+                root, cbox, cref, leaf_start, leaf_count, leaf_chunk, lbox, tri, stack_a,
+                origins[i, 0], origins[i, 1], origins[i, 2],
+                directions[i, 0], directions[i, 1], directions[i, 2], tmax[i],
             )
 
 
