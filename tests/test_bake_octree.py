@@ -257,6 +257,32 @@ def test_a_big_leaf_is_packed_into_compact_blocks_that_rays_skip_by_their_boxes(
     check_triangle_distance(positions, indices, origins, directions, t, tri)
 
 
+def test_each_ray_gets_its_own_answer_whatever_ray_walks_beside_it() -> None:
+    # Any-hit rays walk two at a time: a ray that hits at once beside one that
+    # walks the whole tree, in both orders, and an odd ray at the end of a
+    # block and of the batch, must each get the answer they get alone.
+    positions, indices = shapes.sphere_scene(count=6, subdivisions=2, seed=5)
+    tree = Octree(positions, indices)
+    rng = np.random.default_rng(6)
+    n = 1025  # two blocks of 512 rays and one ray left over
+    origins = rng.uniform(-4, 4, (n, 3))
+    directions = random_directions(rng, n)
+    # Every other ray aimed at a vertex: hits and misses side by side.
+    aimed = positions[rng.integers(0, len(positions), n)] - origins
+    directions[::2] = aimed[::2] / np.linalg.norm(aimed[::2], axis=1, keepdims=True)
+    together = tree.intersects(origins, directions)
+    assert 0.2 < together.mean() < 0.8
+    alone = np.array([tree.intersects(origins[i:i + 1], directions[i:i + 1])[0]
+                      for i in range(0, n, 7)])
+    assert np.array_equal(together[::7], alone)
+    reversed_order = tree.intersects(origins[::-1], directions[::-1])[::-1]
+    assert np.array_equal(together, reversed_order)
+    shifted = tree.intersects(origins[1:], directions[1:])  # every pair split differently
+    assert np.array_equal(together[1:], shifted)
+    embree = Embree(positions, indices)
+    assert np.mean(together == embree.occluded(origins, directions, np.inf)) >= AGREEMENT
+
+
 def test_a_triangle_goes_into_every_child_it_overlaps() -> None:
     # One big triangle over four octants: every leaf that holds it shares its area.
     positions = np.array([[-1, -1, 0.0], [1, -1, 0.0], [0, 1, 0.0]])

@@ -109,23 +109,27 @@ SPHERES = shapes.sphere_scene(count=6, subdivisions=2, seed=2)
 
 
 @pytest.mark.parametrize(
-    ("max_distance", "occluders"),
-    [(None, BLOCK), (0.3, BLOCK), (None, SPHERES), (0.5, SPHERES)],
-    ids=["block, unlimited", "block, 0.3", "spheres, unlimited", "spheres, 0.5"],
+    ("max_distance", "occluders", "rays"),
+    [(None, BLOCK, 32), (0.3, BLOCK, 32), (None, SPHERES, 32), (0.5, SPHERES, 32),
+     (None, SPHERES, 33)],
+    ids=["block, unlimited", "block, 0.3", "spheres, unlimited", "spheres, 0.5",
+         "spheres, unlimited, odd ray count"],
 )
-def test_the_same_rays_give_embrees_answer_texel_for_texel(max_distance, occluders) -> None:
+def test_the_same_rays_give_embrees_answer_texel_for_texel(max_distance, occluders,
+                                                           rays) -> None:
     # The kernel makes its rays itself and, for rays short against the scene
     # (0.3, 0.5), gathers the leaves they can reach first; Embree, given the
     # same rays (texture_rays), must agree. Near the spheres some texels have
-    # too many leaves in reach and walk the tree instead; long rays always do.
+    # too many leaves in reach and walk the tree instead; long rays always do,
+    # two at a time (an odd count leaves one ray to walk alone).
     samples = TexelSamples(*FLOOR, 40)
-    origins, directions = texture_rays(samples, 32, seed=3)
+    origins, directions = texture_rays(samples, rays, seed=3)
     scene = shapes.merge(FLOOR[:2], occluders)
-    tree_map = bake_texture_ao(*FLOOR, size=40, rays=32, seed=3, occluders=occluders,
+    tree_map = bake_texture_ao(*FLOOR, size=40, rays=rays, seed=3, occluders=occluders,
                                padding=0, max_distance=max_distance)
     tfar = np.inf if max_distance is None else max_distance
     blocked = embree_occluded(*scene, origins, directions, tfar)
-    embree_access = 1.0 - blocked.reshape(-1, 32).mean(axis=1)
+    embree_access = 1.0 - blocked.reshape(-1, rays).mean(axis=1)
     ours = tree_map.ravel()[samples.texel]
     assert np.ptp(embree_access) > 0.3  # dark and light texels both
     tree = Octree(*scene)
