@@ -4,7 +4,7 @@ With no display nobody can press keys, so `python -m demo` plays this instead:
 every screen is visited the way a player would (keyboard for the menus, held
 movement keys to fly the camera) and a screenshot of each is saved. The round
 is real: the camera flies to the nearest orb through the game's own movement,
-collision and pickup (`states.autopilot`), the clock runs out, a name goes
+collision and pickup (`demo.game.autopilot`), the clock runs out, a name goes
 into the high-score table and the table is shown. Only the round is shorter
 (`TOUR_ROUND_SECONDS`), so the tour takes seconds.
 """
@@ -15,7 +15,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from guikit.events import Key, KeyPressed, KeyReleased, TextInput
+from guikit.events import Key, KeyPressed, KeyReleased, TextTyped
 
 from ._layout import states_module
 
@@ -84,7 +84,7 @@ class Tour:
     def type_text(self, text: str) -> None:
         """Type `text` as the platform's text input would deliver it."""
         for character in text:
-            self.app.post(TextInput(character))
+            self.app.post(TextTyped(character))
         self.app.run(frames=SETTLE_FRAMES)
 
     # -- where the game is -----------------------------------------------------------------------
@@ -157,7 +157,8 @@ class Tour:
 
     def play_round(self, ids: object) -> None:
         """Fly to the nearest orb and take it, pause and resume, then let the clock run out."""
-        autopilot = states_module("autopilot")
+        from .game import autopilot
+
         game = self.app.stack.top
         self.settle_auto(game)
         target = autopilot.nearest_orb(game)

@@ -7,7 +7,7 @@ guikit safe to embed in a pygame app, which brings its own SDL2.
 
 The widget names come from `guikit.gui.EXPORTS` (the table a new widget is added
 to); the rest are listed here. Type checkers read the imports under
-TYPE_CHECKING (tests/test_foundation_package.py keeps them equal to the tables).
+TYPE_CHECKING (tests/project/test_foundation_package.py keeps them equal to the tables).
 """
 
 from __future__ import annotations
@@ -26,12 +26,13 @@ if TYPE_CHECKING:
     from guikit.app import Application
     from guikit.gui import *  # noqa: F403 - every name of guikit.gui.__all__
     from guikit.input import KeyBindings
-    from guikit.states import State, StateStack
+    from guikit.states import Screen, State, StateStack
 
 __version__ = "0.2.0.dev0"
 """guikit's version: the one place it is written (the build reads it from here)."""
 
 _OWN_EXPORTS = {
+    "Screen": "guikit.states",
     "State": "guikit.states",
     "StateStack": "guikit.states",
     "KeyBindings": "guikit.input",
@@ -55,5 +56,5 @@ def __dir__() -> list[str]:
     return sorted({*globals(), *_LAZY_EXPORTS, *gui.__all__})
 
 
-__all__ = ["Application", "KeyBindings", "State", "StateStack", "__version__"]
+__all__ = ["Application", "KeyBindings", "Screen", "State", "StateStack", "__version__"]
 __all__ += gui.__all__
