@@ -11,6 +11,7 @@ from guikit.text.bidi import check_direction
 from guikit.theme import LabelStyle
 
 if TYPE_CHECKING:
+    from guikit.i18n.message import Msg
     from guikit.render.base import Renderer
     from guikit.text.font import Font
     from guikit.theme import Color, Theme
@@ -35,7 +36,8 @@ class Label(Component[LabelStyle]):
 
     family = "text"
     style_section = "label"
-    text = Observable("", convert=str, layout=True, doc="The text; setting it redraws the label.")
+    text = Observable("", convert=str, layout=True, localized=True,
+                      doc="The text (a str, or a guikit.i18n.Msg shown in the current language).")
     font: Observable[Font | None] = Observable(
         None, identity=True, layout=True, doc="The font, or None for the theme's.")
     text_size = Observable(16, convert=checked_text_size, layout=True,
@@ -53,7 +55,7 @@ class Label(Component[LabelStyle]):
 
     def __init__(
         self,
-        text: str = "",
+        text: str | Msg = "",
         *,
         font: Font | None = None,
         size: int = 16,

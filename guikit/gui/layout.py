@@ -152,10 +152,11 @@ class LayoutBox(Container):
         enabled: bool = True,
         min_size: tuple[float, float] | None = None,
         max_size: tuple[float, float] | None = None,
+        layout_direction: str = "inherit",
     ) -> None:
         super().__init__(position=position, size=size, keys=keys, actions=actions,
                          theme=theme, visible=visible, enabled=enabled, min_size=min_size,
-                         max_size=max_size)
+                         max_size=max_size, layout_direction=layout_direction)
         self.spacing = spacing
         self.padding = padding
         self.align = align
@@ -187,6 +188,9 @@ class LayoutBox(Container):
 
     def _laid_out(self) -> list[Component]:
         return [child for child in self._children if child._visible]
+
+    def _mirrored_children(self) -> list[Component]:
+        return self._laid_out()
 
     def content_insets(self, theme: Theme) -> Insets:
         """(left, top, right, bottom) between the box's edge and its children."""
