@@ -114,6 +114,8 @@ class ScrollView(Container):
     style_section = "scroll_view"
     sequential_navigation = False
     on_scroll = CallbackSlot()
+    _clips_content = True
+    """What lies outside the view is not seen: a long text inside draws only near the view."""
 
     def __init__(self, content: Component, *, size: tuple[float, float],
                  position: tuple[float, float] = (0.0, 0.0),
@@ -130,6 +132,7 @@ class ScrollView(Container):
         self._thumb_hovered = False
         self._reveal: weakref.ref[Component] | None = None
         self._content = content
+        self._scroll_watchers: weakref.WeakSet[Component] = weakref.WeakSet()
         self._view_focus = _ViewFocus()
         super().pack(self._view_focus)
         super().pack(content)
@@ -207,6 +210,11 @@ class ScrollView(Container):
         self.layout()
         self._show(widget)
 
+    def _add_scroll_watcher(self, widget: Component) -> None:
+        """Call `widget._view_scrolled()` whenever the view scrolls (held weakly): a long
+        text inside draws only what is near the view, and redraws when that runs out."""
+        self._scroll_watchers.add(widget)
+
     def _max_offset(self) -> float:
         return max(0.0, self._content._size[1] - self._size[1])
 
@@ -217,6 +225,8 @@ class ScrollView(Container):
         self._offset = clamped
         self._place_content()
         self.invalidate()
+        for watcher in list(self._scroll_watchers):
+            watcher._view_scrolled()  # type: ignore[attr-defined]
         callback = self.on_scroll
         if callback is not None:
             callback(clamped)

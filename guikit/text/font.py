@@ -76,6 +76,8 @@ SYSTEM_FALLBACK_PATHS: tuple[str, ...] = (
 PACKAGED_FONTS: dict[str, str] = {
     "default": "DejaVuSans.ttf",
     "default-bold": "DejaVuSans-Bold.ttf",
+    "default-italic": "DejaVuSans-Oblique.ttf",
+    "default-bold-italic": "DejaVuSans-BoldOblique.ttf",
     "noto-devanagari": "NotoSansDevanagari-Regular.ttf",
     "noto-cjk-jp": "NotoSansCJKjp-Subset.otf",
     "openmoji": "OpenMoji-Color-Subset.ttf",
@@ -592,12 +594,14 @@ def packaged_fallbacks() -> tuple[Font, ...]:
 
 
 @cache
-def default_font(bold: bool = False) -> Font:
+def default_font(bold: bool = False, italic: bool = False) -> Font:
     """The DejaVu Sans that ships inside guikit, falling back on the packaged Devanagari,
     Japanese and emoji fonts (loaded once; works after pip install).
 
     Args:
         bold: DejaVu Sans Bold instead of the regular weight.
+        italic: DejaVu Sans Oblique (with `bold`: Bold Oblique), the real slanted files.
     """
-    file_name = PACKAGED_FONTS["default-bold" if bold else "default"]
+    name = "default" + ("-bold" if bold else "") + ("-italic" if italic else "")
+    file_name = PACKAGED_FONTS[name]
     return Font(_packaged_bytes(file_name), name=file_name, fallbacks=packaged_fallbacks())

@@ -24,7 +24,8 @@ a string or an `InlineBox` (an image, an icon: a box the line makes room for)::
   punctuation or after opening brackets); a word wider than a line breaks
   between clusters. Spaces at a wrap hang past the width and are not counted.
 * ``align``: "start" (left in a left-to-right paragraph, right in a right-to-left
-  one), "end", "left", "center" or "right", within ``width`` (or the widest line).
+  one), "end", "left", "center" or "right", within ``width`` (or the widest line);
+  or a sequence of these, one per paragraph (the last one goes on for the rest).
 * ``direction``: "auto" (each paragraph from its first strong character), "ltr"
   or "rtl": the paragraph's base direction for the bidirectional algorithm.
 
@@ -108,11 +109,14 @@ class TextStyle:
         font: the font (its fallbacks draw what it lacks).
         size: text size in pixels.
         color: the colour (RGBA floats, 0..1), or None for the widget's own.
+        extra: what the widget attaches to the span (RichText: the markup's format of
+            the run), hashable; the engine only carries it to the span's pieces.
     """
 
     font: Font
     size: int
     color: tuple[float, float, float, float] | None = None
+    extra: Any = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -529,16 +533,18 @@ def layout_line(text: str, style: TextStyle, direction: str = "auto") -> TextBlo
                      "rtl" if base & 1 else "ltr")
 
 
-def layout(spans: Iterable[Span], *, width: float | None = None, align: str = "start",
-           direction: str = "auto") -> TextBlock:
+def layout(spans: Iterable[Span], *, width: float | None = None,
+           align: str | Sequence[str] = "start", direction: str = "auto") -> TextBlock:
     """Lay styled spans out in lines (see the module's docstring).
 
     Raises:
         ValueError: for an unknown align or direction, or a width that is not positive.
     """
     check_direction(direction)
-    if align not in ALIGNMENTS:
-        raise ValueError(f"align must be one of {', '.join(ALIGNMENTS)}, got {align!r}")
+    aligns = (align,) if isinstance(align, str) else tuple(align) or ("start",)
+    for one in aligns:
+        if one not in ALIGNMENTS:
+            raise ValueError(f"align must be one of {', '.join(ALIGNMENTS)}, got {one!r}")
     if width is not None and not (width > 0 and math.isfinite(width)):
         raise ValueError(f"width must be a positive number of pixels or None, got {width!r}")
     spans = list(spans)
@@ -558,9 +564,10 @@ def layout(spans: Iterable[Span], *, width: float | None = None, align: str = "s
     lines: list[Line] = []
     top = 0.0
     height = 0.0
-    for paragraph_offset, paragraph in laid:
+    for number, (paragraph_offset, paragraph) in enumerate(laid):
+        paragraph_align = aligns[min(number, len(aligns) - 1)]
         for line in paragraph.lines:
-            shift = _align_shift(align, paragraph.level, box_width, line.width)
+            shift = _align_shift(paragraph_align, paragraph.level, box_width, line.width)
             lines.append(Line(line.start + paragraph_offset, line.end + paragraph_offset,
                               paragraph_offset, shift, top + line.y, line.width, line.ascent,
                               line.descent, line.pitch, line.level, line.pieces))

@@ -225,6 +225,10 @@ class Section:
             return default_font()
         if value == "default-bold":
             return default_font(bold=True)
+        if value == "default-italic":
+            return default_font(italic=True)
+        if value == "default-bold-italic":
+            return default_font(bold=True, italic=True)
         if not isinstance(value, str):
             raise self._error(where, value, "must be 'default', 'default-bold', a packaged "
                               f"font ({', '.join(PACKAGED_FONTS)}) or a path")

@@ -1,0 +1,197 @@
+"""How a RichText is drawn: its laid-out lines, piece by piece, through the renderer.
+
+Every piece of a line (one font, one style, one direction) is drawn as the text
+it is, at the place the layout gave it, so both renderers draw it alike. What
+markup adds on top:
+
+* colours per run, links in the link colour of their state;
+* underline and strikethrough as filled rectangles, inline images as images;
+* the reveal: characters from `visible_characters` on are not drawn (a piece cut
+  by it is drawn clipped at the last shown cluster);
+* effects: a [wave] or [shake] moves each cluster on its own, and a [fade] fades
+  each cluster's alpha, so those pieces are drawn cluster by cluster.
+
+Only the lines that overlap the band asked for are drawn.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+from guikit.gui.text_pieces import draw_piece
+from guikit.text.markup import PLAIN, Format
+
+if TYPE_CHECKING:
+    from guikit.gui.rich_text_layout import RichLayout
+    from guikit.render.base import Renderer
+    from guikit.text.layout import Line, Piece
+    from guikit.theme import Color
+
+BODY = -1
+"""`draw_lines(link=BODY)`: everything but the links (each link draws itself)."""
+
+
+class Decor:
+    """Where underlines and strikethrough go for a text size (pixels from the baseline)."""
+
+    __slots__ = ("strike", "thickness", "under")
+
+    def __init__(self, size: int) -> None:
+        self.thickness = max(1, round(size / 14))
+        self.under = max(1, round(size * 0.12))
+        self.strike = -max(2, round(size * 0.3))
+
+
+def wave_offset(amp: float, freq: float, time: float, x: float) -> float:
+    """Godot's [wave]: pixels down (negative: up) for a cluster at x at `time` seconds."""
+    return math.sin(freq * time + x / 50.0) * amp / 10.0
+
+
+def shake_offset(rate: float, level: float, time: float, index: int) -> tuple[float, float]:
+    """[shake]: a cluster's jitter, a new random place `rate` times a second, up to level/10
+    pixels each way (the same for the same cluster and moment: frames can be redrawn)."""
+    step = int(time * max(rate, 0.0))
+    seed = (index * 73856093) ^ (step * 19349663)
+    seed = (seed * 1103515245 + 12345) & 0x7FFFFFFF
+    first = (seed % 2001) / 1000.0 - 1.0
+    seed = (seed * 1103515245 + 12345) & 0x7FFFFFFF
+    second = (seed % 2001) / 1000.0 - 1.0
+    reach = level / 10.0
+    return first * reach, second * reach
+
+
+def fade_alpha(fade: tuple[int, int], index: int) -> float:
+    """Godot's [fade]: 1 before its first character, down to 0 over its length."""
+    first, length = fade
+    return max(0.0, min(1.0, 1.0 - (index - first) / float(length)))
+
+
+def draw_lines(renderer: Renderer, laid: RichLayout, origin: tuple[float, float],
+               band: tuple[float, float], *, reveal: int, time: float, link: int = BODY,
+               link_color: Color | None = None, underline_links: bool = True) -> None:
+    """Draw the lines of `laid` that overlap `band` (top, bottom in the block's pixels).
+
+    Args:
+        renderer: where to draw.
+        laid: the layout.
+        origin: window pixels of the block's top-left corner.
+        band: the part of the block to draw.
+        reveal: how many characters are shown (those from this index on are not).
+        time: seconds, for the effects.
+        link: BODY for every piece but the links', else the index of the one link drawn.
+        link_color: the colour of link text (the link's state), None for the style's.
+        underline_links: whether link text is underlined.
+    """
+    block = laid.block
+    for number in block.lines_between(*band):
+        line = block.lines[number]
+        if line.start >= reveal:
+            break
+        for piece in line.pieces:
+            form: Format = piece.style.extra or PLAIN
+            if (form.link is None) != (link == BODY) or (link != BODY and form.link != link):
+                continue
+            start = line.offset + piece.start
+            if start >= reveal:
+                continue
+            color = link_color if form.link is not None and link_color is not None \
+                else piece.style.color
+            _draw_piece(renderer, laid, line, piece, form, origin, reveal, time,
+                        color or (1.0, 1.0, 1.0, 1.0),
+                        underline_links and form.link is not None)
+
+
+def _draw_piece(renderer: Renderer, laid: RichLayout, line: Line, piece: Piece, form: Format,
+                origin: tuple[float, float], reveal: int, time: float, color: Color,
+                link_underline: bool) -> None:
+    ox, oy = origin
+    start = line.offset + piece.start
+    end = line.offset + piece.end
+    left = ox + line.x + piece.x
+    baseline = oy + line.baseline
+    if piece.box is not None:
+        picture = laid.picture(piece.box)
+        top = baseline - piece.box.above
+        rect = (round(left), round(top), piece.box.width, piece.box.height)
+        if picture is not None:
+            renderer.image(picture, rect)
+        else:
+            renderer.border_rect(rect, color, 1.0)
+        return
+    cut = end > reveal
+    clusters = None
+    if cut or form.animated or form.fade is not None:
+        clusters = [cluster for cluster in line.clusters()
+                    if start <= cluster[2] < end and cluster[2] < reveal]
+        if not clusters:
+            return
+    if form.animated or form.fade is not None:
+        _draw_clusters(renderer, laid, line, piece, form, (ox, baseline), clusters or [],
+                       time, color)
+    else:
+        if cut and clusters:
+            low = ox + min(cluster[0] for cluster in clusters)
+            high = ox + max(cluster[1] for cluster in clusters)
+            renderer.push_clip((low, oy + line.y - line.height, max(0.0, high - low),
+                                3 * line.height))
+        draw_piece(renderer, laid.block, line, piece, origin, color)
+        if cut and clusters:
+            renderer.pop_clip()
+    if form.underline or form.strike or link_underline:
+        _decorate(renderer, piece, form, left, baseline, ox, clusters, color, link_underline)
+
+
+def _draw_clusters(renderer: Renderer, laid: RichLayout, line: Line, piece: Piece,
+                   form: Format, origin: tuple[float, float],
+                   clusters: list[tuple[float, float, int, int, bool]], time: float,
+                   color: Color) -> None:
+    """Each cluster on its own: moved by a wave or shake, faded by a fade."""
+    ox, baseline = origin
+    font = piece.font or piece.style.font
+    size = piece.style.size
+    ascender = font.metrics(size).ascender
+    text = laid.block.text
+    direction = "rtl" if piece.rtl else "ltr"
+    for left, _right, start, end, _rtl in clusters:
+        shown = text[start:end]
+        if shown.isspace():
+            continue
+        dx = dy = 0.0
+        if form.wave is not None:
+            dy += wave_offset(form.wave[0], form.wave[1], time, left)
+        if form.shake is not None:
+            sx, sy = shake_offset(form.shake[0], form.shake[1], time, start)
+            dx += sx
+            dy += sy
+        tint = color
+        if form.fade is not None:
+            alpha = fade_alpha(form.fade, start)
+            if alpha <= 0.0:
+                continue
+            tint = (color[0], color[1], color[2], color[3] * alpha)
+        renderer.text(shown, (round(ox + left + dx), round(baseline - ascender + dy)),
+                      font=font, size=size, color=tint, direction=direction)
+
+
+def _decorate(renderer: Renderer, piece: Piece, form: Format, left: float, baseline: float,
+              ox: float, clusters: list[tuple[float, float, int, int, bool]] | None,
+              color: Color, link_underline: bool) -> None:
+    if clusters:
+        low = ox + min(cluster[0] for cluster in clusters)
+        high = ox + max(cluster[1] for cluster in clusters)
+    else:
+        low, high = left, left + piece.width
+    decor = Decor(piece.style.size)
+    width = high - low
+    if width <= 0:
+        return
+    if form.underline or link_underline:
+        renderer.fill_rect((round(low), round(baseline) + decor.under, round(width),
+                            decor.thickness), color)
+    if form.strike:
+        renderer.fill_rect((round(low), round(baseline) + decor.strike, round(width),
+                            decor.thickness), color)
+
+
+__all__ = ["BODY", "Decor", "draw_lines", "fade_alpha", "shake_offset", "wave_offset"]

@@ -1,0 +1,131 @@
+"""How a TextArea is drawn: the box, the lines in view, selection, composition, caret, bar.
+
+Kept apart from `guikit.gui.text_area` (the widget and its keys) so that module
+stays about behaviour. Only the lines overlapping the view are visited, each
+drawn piece by piece (`guikit.gui.text_pieces`), so both renderers draw an area
+alike and a 100,000-line text costs what a screenful does.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from guikit.gui.scrollbar import draw_bar
+from guikit.gui.text_pieces import draw_line
+
+if TYPE_CHECKING:
+    from guikit.gui.text_area import TextArea, TextAreaStyle
+    from guikit.gui.text_area_view import Visible
+    from guikit.render.base import Renderer
+    from guikit.text.layout import TextBlock
+    from guikit.theme import Color
+
+
+def draw_area(area: TextArea, renderer: Renderer, style: TextAreaStyle) -> None:
+    """Draw `area` at its position (its view laid out already)."""
+    x, y = area.position
+    width, height = area.size
+    focused = area.has_focus
+    skin = style.skins.for_state("focused" if focused else "normal", enabled=area.enabled)
+    skin.draw(renderer, (x, y, width, height))
+    ax, ay = area.absolute_position
+    left, top, inner_w, inner_h = area._inner()
+    # Drawn relative to the parent, like every widget: the inner rectangle moves with it.
+    left, top = left - ax + x, top - ay + y
+    view = area.view
+    shown = view.visible(inner_h)
+    renderer.push_clip((left, top, inner_w + style.caret_width, inner_h))
+    model = area.model
+    text_color = skin.text_color
+    if model.store.length == 0 and model.composition is None and area.placeholder:
+        font, size = area._font_and_size(renderer.theme)
+        renderer.text(area.placeholder, (round(left), round(top)), font=font, size=size,
+                      color=style.placeholder if area.enabled else text_color,
+                      direction=area.direction)
+    origin_x = left - view.scroll_x
+    if focused and model.has_selection and model.composition is None:
+        _draw_selection(renderer, area, shown, (origin_x, top), style.selection)
+    for _line, line_top, block in shown:
+        for row in block.lines:
+            if line_top + row.y + row.height < 0 or line_top + row.y > inner_h:
+                continue
+            draw_line(renderer, block, row, (origin_x, top + line_top), text_color)
+    if model.composition is not None:
+        _draw_composition(renderer, area, shown, (origin_x, top), style, text_color)
+    if area.caret_visible:
+        _draw_caret(renderer, area, shown, (origin_x, top), style)
+    renderer.pop_clip()
+    if area._needs_bar():
+        _track, thumb = area.bar_geometry()
+        if thumb is not None:
+            start, _ = view.scroll_fraction()
+            lines = max(1.0, len(shown) - 1.0)
+            draw_bar(renderer, (x, y), (width, height), lines,
+                     max(float(model.line_count), lines), start,
+                     active=area._thumb.active, enabled=area.enabled)
+
+
+def _draw_selection(renderer: Renderer, area: TextArea, shown: list[Visible],
+                    origin: tuple[float, float], color: Color) -> None:
+    (first_line, first_col), (last_line, last_col) = area.model.ordered()
+    ox, oy = origin
+    for line, line_top, block in shown:
+        if line < first_line or line > last_line:
+            continue
+        start = first_col if line == first_line else 0
+        end = last_col if line == last_line else len(block.text)
+        for rx, ry, rw, rh in block.selection_rects(start, end):
+            renderer.fill_rect((ox + rx, oy + line_top + ry, rw, rh), color)
+        if line < last_line:
+            # The line break is selected too: a space's width at the line's end shows it.
+            x, y, h = block.caret_rect(len(block.text))
+            mark = max(4.0, block.styles[0].size * 0.3)
+            renderer.fill_rect((ox + x, oy + line_top + y, mark, h), color)
+
+
+def _caret_line(area: TextArea, shown: list[Visible]) -> tuple[float, TextBlock] | None:
+    line = area.model.caret_position[0]
+    for number, line_top, block in shown:
+        if number == line:
+            return line_top, block
+    return None
+
+
+def _draw_caret(renderer: Renderer, area: TextArea, shown: list[Visible],
+                origin: tuple[float, float], style: TextAreaStyle) -> None:
+    found = _caret_line(area, shown)
+    if found is None:
+        return
+    line_top, block = found
+    column = area.model.caret_position[1]
+    composition = area.model.composition
+    if composition is not None:
+        column += composition.start
+    x, y, height = block.caret_rect(column)
+    ox, oy = origin
+    renderer.fill_rect((ox + x, oy + line_top + y, style.caret_width, height), style.caret)
+
+
+def _draw_composition(renderer: Renderer, area: TextArea, shown: list[Visible],
+                      origin: tuple[float, float], style: TextAreaStyle,
+                      color: Color) -> None:
+    """Underline the composition; the clause the input method marks gets a thicker line."""
+    composition = area.model.composition
+    found = _caret_line(area, shown)
+    if composition is None or found is None:
+        return
+    line_top, block = found
+    start = area.model.caret_position[1]
+    ox, oy = origin
+    thin = style.composition_underline
+    for marked, (low, high) in ((False, (start, start + len(composition.text))),
+                                (True, (start + composition.start,
+                                        start + composition.start + composition.length))):
+        if high <= low:
+            continue
+        for rx, ry, rw, rh in block.selection_rects(low, high):
+            under = oy + line_top + ry + rh - thin - 2
+            renderer.fill_rect((ox + rx, under, rw, thin + (1 if marked else 0)), color)
+
+
+__all__ = ["draw_area"]
