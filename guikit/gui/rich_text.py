@@ -490,12 +490,16 @@ class RichText(Container):
         return (theme or self.layout_theme).style_for(self, RichTextStyle)
 
     def _wrap_at(self) -> float | None:
+        """Where lines wrap: `width`, else the narrower of the width a layout gave it and
+        its max_size, when the text is wider than that; else nowhere."""
         if self._width is not None:
             return self._width
-        given = self._size[0]
         natural = self._natural_width()
-        if given > 0 and natural is not None and given + 0.5 < natural:
-            return given
+        limit = self._max_size[0]
+        if self._size[0] > 0:
+            limit = min(limit, self._size[0])
+        if natural is not None and limit + 0.5 < natural:
+            return max(1.0, limit)
         return None
 
     def _natural_width(self) -> float | None:
@@ -559,13 +563,24 @@ class RichText(Container):
 
     def _on_resized(self) -> None:
         super()._on_resized()
-        if self._width is None and self._laid_key is not None:
-            before = self._laid.height if self._laid is not None else None
-            if self._laid_key[2] != self._wrap_at():
-                laid = self._layout()
-                self.invalidate_background()
-                if before is not None and math.ceil(laid.height) != math.ceil(before):
-                    self.invalidate_layout()
+        if self._width is None and self._laid_key is not None \
+                and self._laid_key[2] != self._wrap_at():
+            before = self._laid.height if self._laid is not None else 0.0
+            laid = self._layout()
+            self.invalidate_background()
+            if math.ceil(laid.height) != math.ceil(before):
+                # Height for width: the layout that gave this width is running now, so
+                # the new height is asked for when it is done (at the next draw).
+                self._height_stale = True
+
+    _height_stale = False
+
+    def draw(self, renderer: Renderer) -> None:
+        """The text and its links (see `draw_background`)."""
+        if self._height_stale:
+            self._height_stale = False
+            self.invalidate_layout()
+        super().draw(renderer)
 
     def arrange(self) -> None:
         """The links over their text, the reveal's focus over everything."""

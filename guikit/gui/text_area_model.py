@@ -351,6 +351,8 @@ class TextAreaModel:
         if self.read_only:
             return False
         piece = normalise(str(text))
+        if not piece:
+            return False
         start, end = self.ordered()
         if self.max_length is not None:
             removed = self.store.index_of(end) - self.store.index_of(start)

@@ -256,7 +256,7 @@ def _read_tag(body: str, offset: int, source: str) -> _Tag:
         if rest.strip():
             tag.error = "a closing tag takes no value"
         elif name in _SINGLE:
-            tag.error = f"[{name}] is never closed"
+            tag.error = f"[{name}] has no closing tag"
         return tag
     value = _VALUE.match(rest)
     if value is not None:
