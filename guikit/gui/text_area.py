@@ -25,7 +25,7 @@ The editing model is `guikit.gui.text_area_model.TextAreaModel`.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
@@ -156,7 +156,8 @@ class TextArea(Component):
         super().__init__(position=position, size=size, enabled=enabled)
         self._model = TextAreaModel(_text(text, "text"), max_length=check_max_length(max_length),
                                     read_only=bool(read_only))
-        self._view = TextAreaView(self._shown_line, lambda: self._model.line_count)
+        self._view = TextAreaView(self._shown_line, lambda: self._model.line_count,
+                                  self._shown_lines)
         self.placeholder = placeholder
         self.wrap = wrap
         self.tab_inserts = tab_inserts
@@ -175,6 +176,9 @@ class TextArea(Component):
         self._follow = True  # bring the caret into view at the next layout
         self._keep_goal = False  # a vertical move keeps the x that Up/Down aim for
         self.double_click_seconds = DOUBLE_CLICK_SECONDS
+        # What the lines above and below the caret's drew last (text_area_draw): replayed
+        # while they stay the same, so a typed character redraws one line.
+        self._row_drawings: list[tuple[Any, Any] | None] = [None, None]
 
     @property
     def is_selectable(self) -> bool:
@@ -313,6 +317,7 @@ class TextArea(Component):
             callback(self)
 
     def _moved(self) -> None:
+        self._view.revision += 1  # the caret's line shows a composition, or no longer
         if not self._keep_goal:
             self._view.goal_x = None
         self._keep_goal = False
@@ -705,6 +710,15 @@ class TextArea(Component):
             return text
         column = model.caret_position[1]
         return text[:column] + composition.text + text[column:]
+
+    def _shown_lines(self, first: int, stop: int) -> Iterable[str]:
+        """Lines first..stop-1 as shown."""
+        model = self._model
+        caret_line = model.caret_position[0]
+        if model.composition is None or not first <= caret_line < stop:
+            return model.store.lines(first, stop)
+        return [self._shown_line(number) if number == caret_line else text
+                for number, text in enumerate(model.store.lines(first, stop), first)]
 
     def _view_block(self, line: int) -> Any:
         self._update_view()

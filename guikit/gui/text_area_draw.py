@@ -16,7 +16,7 @@ from guikit.gui.text_pieces import draw_line
 if TYPE_CHECKING:
     from guikit.gui.text_area import TextArea, TextAreaStyle
     from guikit.gui.text_area_view import Visible
-    from guikit.render.base import Renderer
+    from guikit.render.base import Rect, Renderer
     from guikit.text.layout import TextBlock
     from guikit.theme import Color
 
@@ -34,9 +34,10 @@ def draw_area(area: TextArea, renderer: Renderer, style: TextAreaStyle) -> None:
     left, top = left - ax + x, top - ay + y
     view = area.view
     shown = view.visible(inner_h)
-    renderer.push_clip((left, top, inner_w + style.caret_width, inner_h))
     model = area.model
     text_color = skin.text_color
+    clip = (left, top, inner_w + style.caret_width, inner_h)
+    renderer.push_clip(clip)
     if model.store.length == 0 and model.composition is None and area.placeholder:
         font, size = area._font_and_size(renderer.theme)
         renderer.text(area.placeholder, (round(left), round(top)), font=font, size=size,
@@ -45,24 +46,61 @@ def draw_area(area: TextArea, renderer: Renderer, style: TextAreaStyle) -> None:
     origin_x = left - view.scroll_x
     if focused and model.has_selection and model.composition is None:
         _draw_selection(renderer, area, shown, (origin_x, top), style.selection)
-    for _line, line_top, block in shown:
-        for row in block.lines:
-            if line_top + row.y + row.height < 0 or line_top + row.y > inner_h:
-                continue
-            draw_line(renderer, block, row, (origin_x, top + line_top), text_color)
+    renderer.pop_clip()
+    _draw_text(renderer, area, shown, (origin_x, top), clip, text_color)
+    renderer.push_clip(clip)
     if model.composition is not None:
         _draw_composition(renderer, area, shown, (origin_x, top), style, text_color)
     if area.caret_visible:
         _draw_caret(renderer, area, shown, (origin_x, top), style)
     renderer.pop_clip()
     if area._needs_bar():
-        _track, thumb = area.bar_geometry()
-        if thumb is not None:
-            start, _ = view.scroll_fraction()
-            lines = max(1.0, len(shown) - 1.0)
-            draw_bar(renderer, (x, y), (width, height), lines,
-                     max(float(model.line_count), lines), start,
-                     active=area._thumb.active, enabled=area.enabled)
+        start, _ = view.scroll_fraction()
+        lines = max(1.0, len(shown) - 1.0)
+        draw_bar(renderer, (x, y), (width, height), lines, max(float(model.line_count), lines),
+                 start, active=area._thumb.active, enabled=area.enabled)
+
+
+def _draw_text(renderer: Renderer, area: TextArea, shown: list[Visible],
+               origin: tuple[float, float], clip: Rect, color: Color) -> None:
+    """The lines' text: the caret's line drawn, the lines above and below it replayed from
+    what was recorded for them when nothing about them changed (typing redraws one line)."""
+    caret_line = area.model.caret_position[0]
+    groups = ([v for v in shown if v[0] < caret_line], [v for v in shown if v[0] > caret_line])
+    for number, group in enumerate(groups):
+        key = (renderer.cache_key, origin, clip, color,
+               tuple((id(block), line_top) for _line, line_top, block in group))
+        cached = area._row_drawings[number]
+        if cached is None or cached[0] != key:
+            renderer.begin_recording()
+            try:
+                _draw_rows(renderer, group, origin, clip, color, area.view.scroll_x)
+            finally:
+                cached = (key, renderer.end_recording())
+            area._row_drawings[number] = cached
+        renderer.replay(cached[1])
+    _draw_rows(renderer, [v for v in shown if v[0] == caret_line], origin, clip, color,
+               area.view.scroll_x)
+
+
+def _draw_rows(renderer: Renderer, shown: list[Visible], origin: tuple[float, float],
+               clip: Rect, color: Color, scroll_x: float) -> None:
+    """Rows wholly inside the view unclipped (clipping cuts each glyph's quad on the CPU);
+    only those at the view's edges, or a long unwrapped one, are clipped."""
+    ox, oy = origin
+    width, height = clip[2], clip[3]
+    for _line, line_top, block in shown:
+        for row in block.lines:
+            row_top = line_top + row.y
+            if row_top + row.height <= 0 or row_top >= height:
+                continue
+            inside = row_top >= 0 and row_top + row.height <= height and \
+                scroll_x <= row.x and row.x + row.width - scroll_x <= width
+            if not inside:
+                renderer.push_clip(clip)
+            draw_line(renderer, block, row, (ox, oy + line_top), color)
+            if not inside:
+                renderer.pop_clip()
 
 
 def _draw_selection(renderer: Renderer, area: TextArea, shown: list[Visible],

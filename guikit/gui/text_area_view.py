@@ -19,7 +19,7 @@ horizontal scroll of an unwrapped text is taken off.
 from __future__ import annotations
 
 from collections import OrderedDict
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING
 
 from guikit.text.layout import InlineBox, TextBlock, TextStyle, layout
@@ -50,10 +50,17 @@ class TextAreaView:
         line_count: returns how many lines there are.
     """
 
-    def __init__(self, line_text: Callable[[int], str], line_count: Callable[[], int]) -> None:
+    def __init__(self, line_text: Callable[[int], str], line_count: Callable[[], int],
+                 line_texts: Callable[[int, int], Iterable[str]] | None = None) -> None:
         self._line_text = line_text
         self._line_count = line_count
-        self._blocks: OrderedDict[tuple[str, object], TextBlock] = OrderedDict()
+        self._line_texts = line_texts or (lambda first, stop: map(line_text,
+                                                                  range(first, stop)))
+        # (text, settings) -> (layout, height): a line's height is looked up far more often
+        # than its layout is made.
+        self._blocks: OrderedDict[tuple[str, object], tuple[TextBlock, float]] = OrderedDict()
+        self._shown: tuple[tuple[object, ...], list[Visible]] | None = None
+        self.revision = 0  # bumped by the widget when what the lines show changed
         self._settings: tuple[object, ...] = ()
         self._style: TextStyle | None = None
         self._wrap: float | None = None
@@ -95,6 +102,9 @@ class TextAreaView:
 
     def block(self, line: int, text: str | None = None) -> TextBlock:
         """Line `line` laid out (its shown text unless `text` is given), cached."""
+        return self._entry(line, text)[0]
+
+    def _entry(self, line: int, text: str | None = None) -> tuple[TextBlock, float]:
         if text is None:
             text = self._line_text(line)
         key = (text, self._settings)
@@ -103,11 +113,13 @@ class TextAreaView:
             self._blocks.move_to_end(key)
             return cached
         block = self._layout(text)
+        last = block.lines[-1]
+        entry = (block, max(last.y + last.pitch, self.pitch))
         self.laid_out += 1
-        self._blocks[key] = block
+        self._blocks[key] = entry
         if len(self._blocks) > BLOCK_CACHE_LINES:
             self._blocks.popitem(last=False)
-        return block
+        return entry
 
     def _layout(self, text: str) -> TextBlock:
         style = self._style
@@ -124,21 +136,30 @@ class TextAreaView:
 
     def height(self, line: int) -> float:
         """Pixels line `line` takes (its visual lines' pitches)."""
-        block = self.block(line)
-        last = block.lines[-1]
-        return max(last.y + last.pitch, self.pitch)
+        return self._entry(line)[1]
 
     def visible(self, view_height: float) -> list[Visible]:
-        """The lines that overlap the view, top down, from the anchor."""
+        """The lines that overlap the view, top down, from the anchor (kept until the
+        scroll, the view's height, the settings or `revision` change)."""
+        key = (self.anchor_line, self.anchor_offset, view_height, self.revision,
+               self._settings)
+        if self._shown is not None and self._shown[0] == key:
+            return self._shown[1]
         shown: list[Visible] = []
         line = self.anchor_line
         top = -self.anchor_offset
         count = self._line_count()
+        # Lines are read in batches (a store walks its chunk once, not once per line).
+        batch = max(8, int(view_height // max(1.0, self.pitch)) + 2)
         while line < count and top < view_height:
-            block = self.block(line)
-            shown.append((line, top, block))
-            top += self.height(line)
-            line += 1
+            for text in self._line_texts(line, min(count, line + batch)):
+                block, height = self._entry(line, text)
+                shown.append((line, top, block))
+                top += height
+                line += 1
+                if top >= view_height:
+                    break
+        self._shown = (key, shown)
         return shown
 
     # -- scrolling --------------------------------------------------------------------------
@@ -164,13 +185,12 @@ class TextAreaView:
         """Keep the view filled: the last line's bottom never rises above the view's."""
         count = self._line_count()
         self.anchor_line = max(0, min(self.anchor_line, count - 1))
-        below = -self.anchor_offset
-        line = self.anchor_line
-        while line < count and below < view_height:
-            below += self.height(line)
-            line += 1
-        if below >= view_height:
+        shown = self.visible(view_height)
+        line, top, _block = shown[-1]
+        if line < count - 1 or top + self.height(line) >= view_height:
             return
+        if self.anchor_line == 0 and self.anchor_offset == 0:
+            return  # it all fits
         self.anchor_to_bottom(count - 1, self.height(count - 1), view_height)
 
     def anchor_to_bottom(self, line: int, bottom: float, view_height: float) -> None:

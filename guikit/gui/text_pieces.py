@@ -29,8 +29,11 @@ def draw_piece(renderer: Renderer, block: TextBlock, line: Line, piece: Piece,
     size = piece.style.size
     ox, oy = origin
     top = round(oy + line.baseline - font.metrics(size).ascender)
+    # A left-to-right piece at level 0 holds no right-to-left letter: "auto" finds its
+    # direction without the marks a forced direction adds (a regex per call).
+    direction = "rtl" if piece.rtl else ("auto" if piece.level == 0 else "ltr")
     renderer.text(text, (round(ox + line.x + piece.x), top), font=font, size=size,
-                  color=color, direction="rtl" if piece.rtl else "ltr")
+                  color=color, direction=direction)
 
 
 def draw_line(renderer: Renderer, block: TextBlock, line: Line, origin: tuple[float, float],

@@ -696,25 +696,29 @@ def _break_lines(text: str, advance: list[int], width: float | None) -> list[tup
     if width is None:
         return [(0, len(text))]
     limit = width * 64
+    length = len(text)
+    if sum(advance) <= limit:
+        return [(0, length)]  # the common case, a paragraph that fits: no per-character work
     ranges: list[tuple[int, int]] = []
     start = 0
-    length = len(text)
     while start < length:
+        # The first character past the width (spaces hang past it and never overflow)...
         pen = 0
-        best: int | None = None  # the last break opportunity that fits
         index = start
         while index < length:
-            char = text[index]
-            if index > start and _can_break(text, index) and not char.isspace():
-                best = index
-            if not char.isspace() and pen + advance[index] > limit and index > start:
+            step = advance[index]
+            if pen + step > limit and index > start and not text[index].isspace():
                 break
-            pen += advance[index]
+            pen += step
             index += 1
         else:
             ranges.append((start, length))
             break
-        if best is None or best <= start:
+        # ...then the last break opportunity at or before it.
+        best = index
+        while best > start and (text[best].isspace() or not _can_break(text, best)):
+            best -= 1
+        if best <= start:
             best = _emergency_break(text, advance, start, index)
         ranges.append((start, best))
         start = best
