@@ -26,6 +26,7 @@ How it behaves:
 
 from __future__ import annotations
 
+import bisect
 import logging
 import math
 import weakref
@@ -47,7 +48,7 @@ from guikit.gui._widget_kit import checked_text_size, draw_box
 from guikit.gui.component import Component
 from guikit.gui.container import Container
 from guikit.gui.properties import Observable
-from guikit.gui.rich_text_draw import BODY, draw_lines
+from guikit.gui.rich_text_draw import draw_lines, shown_lines
 from guikit.gui.rich_text_layout import Faces, Palette, RichLayout
 from guikit.gui.weak import CallbackSlot
 from guikit.text.bidi import check_direction
@@ -405,7 +406,11 @@ class RichText(Container):
             return
         self.invalidate_background()
         low, high = sorted((min(before, length), min(value, length)))
-        for link in self._links:
+        # Only the links around the newly shown (or hidden) characters: links come in
+        # the order they start, so two bisections find them among hundreds.
+        starts = self._link_starts
+        first = bisect.bisect_left(starts, low - self._longest_link)
+        for link in self._links[first:bisect.bisect_left(starts, high)]:
             span = self._parsed.links[link.index]
             if span.start < high and span.end > low:
                 link.invalidate()
@@ -588,10 +593,16 @@ class RichText(Container):
         self._reveal_focus._apply_rect(0.0, 0.0, *self._size)
         self._place_links()
 
+    _link_starts: list[int] = []  # replaced whole, never changed in place
+    _longest_link = 0
+
     def _rebuild_links(self) -> None:
         for link in self._links:
             super().remove(link)
         self._links = []
+        spans = self._parsed.links
+        self._link_starts = [span.start for span in spans]
+        self._longest_link = max((span.end - span.start for span in spans), default=0)
         for index in range(len(self._parsed.links)):
             link = _Link(index)
             self._links.append(link)
@@ -683,10 +694,36 @@ class RichText(Container):
         return len(self._parsed.plain_text) if shown == math.inf else int(shown)
 
     def draw_background(self, renderer: Renderer) -> None:
-        """The text (all but the links), only the lines near what is in view."""
+        """The text (all but the links), only the lines near what is in view.
+
+        While it reveals or moves, the lines already shown whole and the pieces that do
+        not move are recorded once and replayed: a frame draws the line being typed and
+        the moving pieces.
+        """
         laid = self._layout(renderer.theme)
-        draw_lines(renderer, laid, (0.0, 0.0), self._drawn_band(),
-                   reveal=self._reveal_index(), time=self._time, link=BODY)
+        band = self._drawn_band()
+        reveal = self._reveal_index()
+        if not (self.revealing or self._parsed.animated):
+            self._still = None
+            draw_lines(renderer, laid, (0.0, 0.0), band, reveal=reveal, time=self._time)
+            return
+        whole, rest = shown_lines(laid, band, reveal)
+        key = (renderer.cache_key, id(laid), whole)
+        if self._still is None or self._still[0] != key:
+            renderer.begin_recording()
+            try:
+                draw_lines(renderer, laid, (0.0, 0.0), whole, reveal=reveal, time=self._time,
+                           animated=False)
+            finally:
+                self._still = (key, renderer.end_recording())
+        renderer.replay(self._still[1])
+        draw_lines(renderer, laid, (0.0, 0.0), rest, reveal=reveal, time=self._time,
+                   animated=False)
+        if self._parsed.animated:
+            draw_lines(renderer, laid, (0.0, 0.0), band, reveal=reveal, time=self._time,
+                       animated=True)
+
+    _still: tuple[Any, Any] | None = None
 
     def _draw_link(self, renderer: Renderer, link: _Link) -> None:
         laid = self._layout(renderer.theme)

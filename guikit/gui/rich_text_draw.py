@@ -7,7 +7,7 @@ markup adds on top:
 * colours per run, links in the link colour of their state;
 * underline and strikethrough as filled rectangles, inline images as images;
 * the reveal: characters from `visible_characters` on are not drawn (a piece cut
-  by it is drawn clipped at the last shown cluster);
+  by it is drawn up to its last shown cluster);
 * effects: a [wave] or [shake] moves each cluster on its own, and a [fade] fades
   each cluster's alpha, so those pieces are drawn cluster by cluster.
 
@@ -68,29 +68,35 @@ def fade_alpha(fade: tuple[int, int], index: int) -> float:
 
 
 def draw_lines(renderer: Renderer, laid: RichLayout, origin: tuple[float, float],
-               band: tuple[float, float], *, reveal: int, time: float, link: int = BODY,
-               link_color: Color | None = None, underline_links: bool = True) -> None:
-    """Draw the lines of `laid` that overlap `band` (top, bottom in the block's pixels).
+               band: tuple[float, float] | range, *, reveal: int, time: float,
+               link: int = BODY, link_color: Color | None = None,
+               underline_links: bool = True, animated: bool | None = None) -> None:
+    """Draw the lines of `laid` that overlap `band`.
 
     Args:
         renderer: where to draw.
         laid: the layout.
         origin: window pixels of the block's top-left corner.
-        band: the part of the block to draw.
+        band: (top, bottom) in the block's pixels, or a range of line numbers.
         reveal: how many characters are shown (those from this index on are not).
         time: seconds, for the effects.
         link: BODY for every piece but the links', else the index of the one link drawn.
         link_color: the colour of link text (the link's state), None for the style's.
         underline_links: whether link text is underlined.
+        animated: True: only the pieces that move ([wave], [shake]); False: only those
+            that do not; None: both.
     """
     block = laid.block
-    for number in block.lines_between(*band):
+    numbers = band if isinstance(band, range) else block.lines_between(*band)
+    for number in numbers:
         line = block.lines[number]
         if line.start >= reveal:
             break
         for piece in line.pieces:
             form: Format = piece.style.extra or PLAIN
             if (form.link is None) != (link == BODY) or (link != BODY and form.link != link):
+                continue
+            if animated is not None and form.animated != animated:
                 continue
             start = line.offset + piece.start
             if start >= reveal:
@@ -100,6 +106,18 @@ def draw_lines(renderer: Renderer, laid: RichLayout, origin: tuple[float, float]
             _draw_piece(renderer, laid, line, piece, form, origin, reveal, time,
                         color or (1.0, 1.0, 1.0, 1.0),
                         underline_links and form.link is not None)
+
+
+def shown_lines(laid: RichLayout, band: tuple[float, float], reveal: int) -> tuple[range, range]:
+    """The lines of `band` split in two: those wholly shown by the reveal, then the rest
+    (the one it is typing, and those after it)."""
+    block = laid.block
+    numbers = block.lines_between(*band)
+    split = numbers.start
+    while split < numbers.stop and block.lines[split].end <= reveal and \
+            (split + 1 >= len(block.lines) or block.lines[split + 1].start <= reveal):
+        split += 1
+    return range(numbers.start, split), range(split, numbers.stop)
 
 
 def _draw_piece(renderer: Renderer, laid: RichLayout, line: Line, piece: Piece, form: Format,
@@ -129,17 +147,30 @@ def _draw_piece(renderer: Renderer, laid: RichLayout, line: Line, piece: Piece, 
     if form.animated or form.fade is not None:
         _draw_clusters(renderer, laid, line, piece, form, (ox, baseline), clusters or [],
                        time, color)
+    elif cut and clusters:
+        _draw_typed(renderer, laid, line, piece, origin, clusters, color)
     else:
-        if cut and clusters:
-            low = ox + min(cluster[0] for cluster in clusters)
-            high = ox + max(cluster[1] for cluster in clusters)
-            renderer.push_clip((low, oy + line.y - line.height, max(0.0, high - low),
-                                3 * line.height))
         draw_piece(renderer, laid.block, line, piece, origin, color)
-        if cut and clusters:
-            renderer.pop_clip()
     if form.underline or form.strike or link_underline:
         _decorate(renderer, piece, form, left, baseline, ox, clusters, color, link_underline)
+
+
+def _draw_typed(renderer: Renderer, laid: RichLayout, line: Line, piece: Piece,
+                origin: tuple[float, float], clusters: list[tuple[float, float, int, int, bool]],
+                color: Color) -> None:
+    """A piece the reveal is typing: its shown clusters as texts of their own, the whole
+    words in one (the same text frame after frame, drawn from caches) and the word being
+    typed in another. No clip: one that moved every frame would have the software
+    renderer repaint everything drawn after it."""
+    text = laid.block.text
+    stop = max(cluster[3] for cluster in clusters)
+    start = line.offset + piece.start
+    word = max(start, text.rfind(" ", start, stop) + 1)
+    for low, high in ((start, word), (word, stop)):
+        shown = [cluster for cluster in clusters if low <= cluster[2] < high]
+        if shown:
+            draw_piece(renderer, laid.block, line, piece, origin, color, stop=high,
+                       left=min(cluster[0] for cluster in shown), first=low)
 
 
 def _draw_clusters(renderer: Renderer, laid: RichLayout, line: Line, piece: Piece,
@@ -194,4 +225,5 @@ def _decorate(renderer: Renderer, piece: Piece, form: Format, left: float, basel
                             decor.thickness), color)
 
 
-__all__ = ["BODY", "Decor", "draw_lines", "fade_alpha", "shake_offset", "wave_offset"]
+__all__ = ["BODY", "Decor", "draw_lines", "fade_alpha", "shake_offset", "shown_lines",
+           "wave_offset"]

@@ -19,10 +19,17 @@ if TYPE_CHECKING:
 
 
 def draw_piece(renderer: Renderer, block: TextBlock, line: Line, piece: Piece,
-               origin: tuple[float, float], color: Color) -> None:
-    """Draw one text piece of `line` with the block's top-left corner at `origin`."""
-    start = line.offset + piece.start
-    text = block.text[start:line.offset + piece.end]
+               origin: tuple[float, float], color: Color, *, first: int | None = None,
+               stop: int | None = None, left: float | None = None) -> None:
+    """Draw one text piece of `line` with the block's top-left corner at `origin`.
+
+    Args:
+        first, stop: draw only the piece's characters first..stop-1 (indices in the
+            block's text: a reveal typing it out), at `left` (pixels from the block's
+            left edge where the leftmost of those clusters is on screen).
+    """
+    start = line.offset + piece.start if first is None else first
+    text = block.text[start:line.offset + piece.end if stop is None else stop]
     if not text or text.isspace():
         return
     font = piece.font or piece.style.font
@@ -32,8 +39,9 @@ def draw_piece(renderer: Renderer, block: TextBlock, line: Line, piece: Piece,
     # A left-to-right piece at level 0 holds no right-to-left letter: "auto" finds its
     # direction without the marks a forced direction adds (a regex per call).
     direction = "rtl" if piece.rtl else ("auto" if piece.level == 0 else "ltr")
-    renderer.text(text, (round(ox + line.x + piece.x), top), font=font, size=size,
-                  color=color, direction=direction)
+    x = line.x + piece.x if left is None else left
+    renderer.text(text, (round(ox + x), top), font=font, size=size, color=color,
+                  direction=direction)
 
 
 def draw_line(renderer: Renderer, block: TextBlock, line: Line, origin: tuple[float, float],
