@@ -140,6 +140,7 @@ def _screens() -> dict[str, Callable[[Application], Any]]:
         "title": title,
         "menu": menu,
         "highscores": highscores,
+        "howtoplay": lambda app: _start(app, ids.MENU, ids.HOWTOPLAY),
         "settings-controls": _settings(0),
         "settings-graphics": _settings(1),
         "settings-audio": _settings(2),

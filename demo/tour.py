@@ -237,7 +237,7 @@ class Tour:
 
     def exit(self, ids: object) -> None:
         """Exit asks first; its Quit empties the stack and the application closes."""
-        for _ in range(3):
+        for _ in range(states_module("menu").MENU_ITEMS.index("Exit")):
             self.tap(Key.DOWN)
         self.tap(Key.RETURN)
         self.expect(ids.MENU, "Exit in the menu")

@@ -1,4 +1,5 @@
-"""The "menu" state: Play, High Scores, Settings and Exit, by keyboard, gamepad and mouse.
+"""The "menu" state: Play, High Scores, Settings, How to Play and Exit, by keyboard, gamepad
+and mouse.
 
 Exit asks first, in a Dialog ("Quit the game?", Quit / Cancel): a stray Return
 on the last button must not close the game.
@@ -13,7 +14,7 @@ from guikit.events import Event
 
 from . import look, sound, ui_scale
 
-MENU_ITEMS = ("Play", "High Scores", "Settings", "Exit")
+MENU_ITEMS = ("Play", "High Scores", "Settings", "How to Play", "Exit")
 QUIT_TITLE = "Quit the game?"
 QUIT_TEXT = "Your settings and high scores are saved."
 QUIT_YES, QUIT_NO = "Quit", "Cancel"
@@ -23,9 +24,10 @@ class MenuState(State):
     """The main menu: a heading over a column of buttons, centred in the window.
 
     Play pops the menu and pushes "game"; High Scores pushes "highscores";
-    Settings pushes "settings"; Exit opens the quit Dialog, whose Quit pops the
-    menu (the stack empties, so the application closes) and whose Cancel (or
-    Escape, or a controller's B) returns to the menu with Exit still selected.
+    Settings pushes "settings"; How to Play pushes "howtoplay"; Exit opens the quit
+    Dialog, whose Quit pops the menu (the stack empties, so the application closes)
+    and whose Cancel (or Escape, or a controller's B) returns to the menu with Exit
+    still selected.
 
     Attributes:
         screen: the root of the screen's widgets (events go to it).
@@ -38,7 +40,8 @@ class MenuState(State):
 
     def __init__(self, stack: StateStack, context: Any) -> None:
         super().__init__(stack, context)
-        callbacks = (self._on_play, self._on_highscores, self._on_settings, self._on_exit)
+        callbacks = (self._on_play, self._on_highscores, self._on_settings, self._on_howto,
+                     self._on_exit)
         self.screen = look.screen_column(context, offset=20)
         self.heading = self.screen.pack(look.heading(context, "Main Menu"))
         self._gap = self.screen.pack(Spacer())
@@ -60,6 +63,10 @@ class MenuState(State):
 
     def _on_settings(self) -> None:
         self.request_stack_push("settings")
+
+    def _on_howto(self) -> None:
+        sound.play(self.context, "accept")
+        self.request_stack_push("howtoplay")
 
     def _on_exit(self) -> None:
         sound.play(self.context, "accept")

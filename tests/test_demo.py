@@ -28,6 +28,7 @@ from guikit.imageio import load_image
 from states import GAME, MENU, PAUSE, SETTINGS, TITLE
 from states.actions import Action
 from states.look import BACKGROUND_TOP
+from states.menu import MENU_ITEMS
 from states.pause import OVERLAY_ALPHA
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -203,7 +204,7 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.RETURN)
     assert ids(app) == [MENU]
     assert game_state._view._gl is None  # on_destroy released the scene's GL objects
-    for _ in range(3):
+    for _ in range(MENU_ITEMS.index("Exit")):
         tap(app, Key.DOWN)
     tap(app, Key.RETURN)
     assert ids(app) == [MENU] and app.stack.top.dialog_open, "Exit asks first"
@@ -344,7 +345,7 @@ def test_the_quit_question_fits_the_window_and_gives_the_theme_back(tmp_path, si
         theme = application.renderer.theme
         tap(application, Key.RETURN)
         menu_state = application.stack.top
-        for _ in range(3):
+        for _ in range(MENU_ITEMS.index("Exit")):
             tap(application, Key.DOWN)
         tap(application, Key.RETURN)
         assert menu_state.dialog_open

@@ -113,7 +113,7 @@ def test_menu_buttons_in_order_and_play(context):
     stack = make_stack(context, MENU)
     menu = stack.top
     assert [b.text for b in menu.container.children] == list(MENU_ITEMS)
-    assert MENU_ITEMS == ("Play", "High Scores", "Settings", "Exit")
+    assert MENU_ITEMS == ("Play", "High Scores", "Settings", "How to Play", "Exit")
     assert menu.container.selected is menu.buttons["Play"]
     tap(stack, Key.RETURN)
     assert ids(stack) == [GAME]
@@ -137,6 +137,7 @@ def test_menu_settings_then_exit_asks_then_empties_the_stack(context):
     assert ids(stack) == [MENU, SETTINGS]
     stack.pop()
     stack.update(DT)
+    tap(stack, Key.S)  # past How to Play
     tap(stack, Key.S)
     tap(stack, Key.RETURN)
     menu = stack.top
@@ -155,7 +156,7 @@ def test_menu_settings_then_exit_asks_then_empties_the_stack(context):
 def test_the_quit_question_cancels_by_escape_b_or_its_button(context, cancel):
     stack = make_stack(context, MENU)
     menu = stack.top
-    for _ in range(3):
+    for _ in range(MENU_ITEMS.index("Exit")):
         tap(stack, Key.DOWN)
     assert menu.container.selected is menu.buttons["Exit"]
     tap(stack, Key.RETURN)
@@ -173,7 +174,7 @@ def test_the_quit_question_cancels_by_escape_b_or_its_button(context, cancel):
     assert ids(stack) == [MENU] and not menu.dialog_open
     assert menu.container.selected is menu.buttons["Exit"]
     tap(stack, Key.UP)
-    assert menu.container.selected is menu.buttons["Settings"], "the menu has its keys back"
+    assert menu.container.selected is menu.buttons["How to Play"], "the menu has its keys back"
 
 
 def test_menu_works_with_the_mouse(context):

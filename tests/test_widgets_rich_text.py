@@ -255,7 +255,7 @@ def test_a_link_wrapped_over_two_lines_is_hit_on_both_and_nowhere_between() -> N
     link = rich.children[1]
     assert len(link.rects) >= 2
     ox, oy = rich.absolute_position
-    for rx, ry, rw, rh in link.rects:
+    for rx, ry, _rw, rh in link.rects:
         click(root, ox + rx + 3, oy + ry + rh / 2)
     assert followed == ["long"] * len(link.rects)
     first = link.rects[0]

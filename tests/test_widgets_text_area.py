@@ -156,7 +156,7 @@ def test_tab_moves_the_focus_unless_tab_inserts() -> None:
 
 
 def test_keys_that_type_never_navigate_and_escape_is_left_to_others() -> None:
-    root, area, button = form()
+    root, area, _button = form()
     assert press(root, Key.S) and root.focused is area  # S would move a menu's focus
     assert not root.handle_event(KeyPressed(Key.ESCAPE))
 

@@ -417,6 +417,7 @@ class RichText(Container):
             if (span.start < before) != (span.start < value):
                 link._notify_availability()
         if was_revealing != (value < length):
+            self._place_reveal_focus()
             self._reveal_focus._notify_availability()
 
     def _link_shown(self, index: int) -> bool:
@@ -563,6 +564,18 @@ class RichText(Container):
         width = self._width if self._width is not None else (self._natural_width() or 0.0)
         return math.ceil(width), math.ceil(laid.height)
 
+    def whole_lines_height(self, limit: float) -> float:
+        """The height of the lines from the top that fit in `limit` pixels whole (at least
+        the first line's): a view of this height shows no line cut at its bottom."""
+        block = self._layout().block
+        height = 0.0
+        for line in block.lines:
+            bottom = line.y + line.height
+            if bottom > limit and height > 0:
+                break
+            height = bottom
+        return height
+
     def _sized_by_children(self) -> bool:
         return False
 
@@ -588,10 +601,15 @@ class RichText(Container):
         super().draw(renderer)
 
     def arrange(self) -> None:
-        """The links over their text, the reveal's focus over everything."""
+        """The links over their text, the reveal's focus over everything while it reveals."""
         self._layout()
-        self._reveal_focus._apply_rect(0.0, 0.0, *self._size)
+        self._place_reveal_focus()
         self._place_links()
+
+    def _place_reveal_focus(self) -> None:
+        # Only while revealing is there something to focus: otherwise it takes no room
+        # (and covers no link).
+        self._reveal_focus._apply_rect(0.0, 0.0, *(self._size if self.revealing else (0, 0)))
 
     _link_starts: list[int] = []  # replaced whole, never changed in place
     _longest_link = 0

@@ -1,0 +1,196 @@
+"""The "howtoplay" state: how a round goes and the controls, as rich text with the keys bound now.
+
+The page is markup (`guikit.RichText`): headings in bold, the orbs in their
+colours, and every key and button name filled in from the player's current
+bindings, in the theme's accent colour, so a rebound key shows as it is. It
+scrolls when the window is short (the wheel, the arrows, Page Up / Down), its
+links open Settings and the High Scores, and Back (or Escape, or B) returns to
+the menu.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from guikit import RichText, ScrollView, Spacer, State, StateStack, VBox
+from guikit.actions import UIAction, is_press
+from guikit.events import Event
+from guikit.text.markup import escape
+
+from . import look, sound
+from .actions import Action
+from .common import weak_callback
+from .objective import ROUND_SECONDS
+
+TEXT_SIZE = 21
+PAGE_SIZE = (760, 420)
+"""The page's view at 720 pixels high (the text wraps to its width and scrolls in it)."""
+
+
+def _hex(color: tuple[float, float, float, float]) -> str:
+    return "#" + "".join(f"{round(max(0.0, min(1.0, c)) * 255):02x}" for c in color[:3])
+
+
+ORB_COLOURS = {"dark": ("#4fd8ff", "#ff5bd6"), "light": ("#00709a", "#b01f8c")}
+"""The orbs' cyan and magenta as text on a dark page and on a light one (each reads at a
+contrast of 3 or more against its theme's background)."""
+
+
+def page_markup(bindings: Any, accent: tuple[float, float, float, float],
+                page: str = "dark", heading_size: int = TEXT_SIZE + 5) -> str:
+    """The page's markup, the keys and buttons of `bindings` in the `accent` colour.
+
+    Args:
+        bindings: the player's KeyBindings.
+        accent: the colour of key and button names.
+        page: "dark" or "light": which orb colours read on the page.
+        heading_size: the headings' text size in pixels.
+    """
+    colour = _hex(accent)
+    cyan, magenta = ORB_COLOURS[page]
+
+    def key(action: Action) -> str:
+        bound = bindings.key_for(action)
+        return f"[color={colour}][b]{escape(bound.display_name if bound else '?')}[/b][/color]"
+
+    def button(action: Action) -> str:
+        bound = bindings.button_for(action)
+        name = bound.display_name if bound is not None else "no button"
+        return f"[color={colour}][b]{escape(name)}[/b][/color]"
+
+    def accent_text(text: str) -> str:
+        return f"[color={colour}][b]{text}[/b][/color]"
+
+    moves = ", ".join(key(action) for action in (Action.MOVE_FORWARD, Action.MOVE_LEFT,
+                                                 Action.MOVE_BACK, Action.MOVE_RIGHT))
+    return "\n".join([
+        "Glowing orbs float among the columns of the arena: fly into them before the clock "
+        f"runs out ([b]{round(ROUND_SECONDS)} seconds[/b]). [color={cyan}][b]Cyan orbs[/b]"
+        f"[/color] are worth 100 points; the three [color={magenta}][b]magenta[/b][/color] "
+        "ones are harder to reach and worth 250. Taking every orb ends the round early, "
+        "with 10 points for each second left.",
+        "",
+        f"[b][size={heading_size}]Flying[/size][/b]",
+        f"{moves} fly forward, left, back and right; {key(Action.MOVE_UP)} and "
+        f"{key(Action.MOVE_DOWN)} go up and down. Drag with a mouse button held to look "
+        "around (or turn on captured-mouse look in [url=settings]Settings[/url]). You slide "
+        "along the columns, the spheres and the knot instead of passing through.",
+        "",
+        f"[b][size={heading_size}]During a round[/size][/b]",
+        f"{accent_text('Escape')} pauses. {key(Action.NEXT_AO_MODE)} changes the ambient "
+        f"occlusion, {key(Action.DEBUG_VIEW)} the debug view, {key(Action.PAUSE_LIGHTS)} "
+        f"stops the lights and {key(Action.TOGGLE_PANEL)} opens the tuning panel; "
+        f"{accent_text('F3')} shows the frame time.",
+        "",
+        f"[b][size={heading_size}]With a controller[/size][/b]",
+        f"The left stick (or {button(Action.MOVE_FORWARD)} {button(Action.MOVE_LEFT)} "
+        f"{button(Action.MOVE_BACK)} {button(Action.MOVE_RIGHT)}) flies, the right stick "
+        f"looks, {button(Action.MOVE_UP)} and {button(Action.MOVE_DOWN)} go up and down, "
+        f"{accent_text('Start')} pauses; {accent_text('A')} and {accent_text('B')} choose and "
+        "go back in the menus.",
+        "",
+        "Every key and button can be rebound in [url=settings]Settings[/url]. The best ten "
+        "rounds go into the [url=highscores]High Scores[/url], with your notes.",
+    ])
+
+
+class HowToPlayState(State):
+    """The rules and controls page.
+
+    Attributes:
+        screen: the root of the screen's widgets.
+        page: the RichText.
+        view: the ScrollView around it.
+        back_button: pops the state.
+    """
+
+    opaque = True
+
+    def __init__(self, stack: StateStack, context: Any) -> None:
+        super().__init__(stack, context)
+        self.screen = look.screen_column(context)
+        self.heading = self.screen.pack(look.heading(context, "How to Play"))
+        self._gaps = [self.screen.pack(Spacer())]
+        self.page = RichText("", on_link=self._follow)  # held weakly
+        self._sheet = VBox()  # the page with room around it inside the view
+        self._sheet.pack(self.page)
+        self.view = self.screen.pack(ScrollView(self._sheet, size=PAGE_SIZE))
+        self._gaps.append(self.screen.pack(Spacer()))
+        self.container = self.screen.pack(
+            look.menu_buttons(context, [("Back", weak_callback(self._back))]))
+        self.back_button = self.container.children[0]
+        self._laid_out_for: Any = None
+        self._layout()
+        self.back_button.grab_focus()
+
+    def _markup(self, height: int) -> str:
+        colors = look.colors(self.context)
+        top = colors.background_top
+        page = "light" if 0.2126 * top[0] + 0.7152 * top[1] + 0.0722 * top[2] > 0.5 else "dark"
+        return page_markup(self.context.bindings, colors.accent, page,
+                           look.scaled_text(TEXT_SIZE + 5, height))
+
+    def _follow(self, target: str) -> None:
+        sound.play(self.context, "accept")
+        self.request_stack_push(target)
+
+    def _back(self) -> None:
+        sound.play(self.context, "back")
+        self.request_stack_pop()
+
+    def on_activate(self) -> None:
+        """Back on top (after Settings): the keys may have been rebound."""
+        self._laid_out_for = None
+
+    def handle_event(self, event: Event) -> bool:
+        """Escape or B goes back; the page's links, its scrolling and Back take the rest."""
+        self._layout()
+        if self.screen.actions.action_for(event) is UIAction.CANCEL and is_press(event):
+            self._back()
+            return False
+        self.screen.handle_event(event)
+        return False
+
+    def _layout(self) -> None:
+        key = look.layout_key(self.context)
+        if key == self._laid_out_for:
+            return
+        self._laid_out_for = key
+        size = key[0]
+        width, height = size
+        look.paint(self.context, self.screen)
+        self.heading.text_size = look.scaled_text(48, height)
+        self.page.text_size = look.scaled_text(TEXT_SIZE, height)
+        self.page.markup = self._markup(height)
+        view_width = min(look.scaled(PAGE_SIZE[0], height), width - 2 * look.edge_margin(height))
+        view_height = max(look.scaled(120, height),
+                          min(look.scaled(PAGE_SIZE[1], height), height - look.scaled(240, height)))
+        bar = look.scaled(24, height)
+        pad = look.scaled(14, height)
+        self._sheet.padding = (pad, pad // 2, 0, pad // 2)
+        self.page.width = max(40, view_width - bar - pad)
+        # No line cut in half at the bottom of the page as it opens.
+        view_height = self.page.whole_lines_height(view_height - pad // 2) + pad // 2
+        self.view.size = (view_width, view_height)
+        for gap in self._gaps:
+            gap.size = (0, look.scaled(20, height))
+        look.fit_menu_buttons(self.container, height)
+        look.fit_column(self.screen, size, gaps=self._gaps, boxes=[self.container])
+
+    def draw(self, renderer: Any) -> None:
+        """Background and the column."""
+        self._layout()
+        width, height = look.screen_size(self.context)
+        look.draw_background(renderer, width, height)
+        self.screen.draw(renderer)
+
+    def needs_redraw(self) -> bool:
+        """False: nothing on this screen moves by itself (an event redraws it)."""
+        return False
+
+    def widget_roots(self) -> list[Any]:
+        """The roots of what the screen shows (for the player's-eye checks)."""
+        return [self.screen]
+
+
+__all__ = ["ORB_COLOURS", "HowToPlayState", "page_markup"]
