@@ -42,6 +42,9 @@ THEMES = ("default", "light")
 """The bundled themes."""
 LONG_NAME = "WWWWWWWWWWWWWWWW"
 """A name as wide as a name gets: sixteen of the widest letter."""
+LONG_NOTES = ("Took the knot orb first, then both corners; next time try the pedestal "
+              "route, it looks shorter\nand remember the one above the sphere")
+"""Notes longer than the High Scores screen shows of them."""
 SETTLE_FRAMES = 3
 """GL frames run before a screenshot (the layout, the fonts' atlas and Auto's first step)."""
 GAME_RENDER_SCALE = 0.5
@@ -125,7 +128,7 @@ def _screens() -> dict[str, Callable[[Application], Any]]:
 
     def highscores(app: Application) -> Any:
         table = _full_table(app, 10)
-        app.context.last_entry = table.entries[3]
+        app.context.last_entry = table.set_notes(table.entries[3], LONG_NOTES)
         return _start(app, ids.MENU, ids.HIGHSCORES)
 
     def pause(app: Application) -> Any:

@@ -28,7 +28,7 @@ import math
 import numbers
 import os
 import unicodedata
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -43,6 +43,8 @@ FORMAT_VERSION = 1
 TABLE_SIZE = 10
 NAME_LENGTH = 16
 """Longest name kept, in characters."""
+NOTES_LENGTH = 2000
+"""Longest notes kept with a score, in characters (line breaks count)."""
 
 DEFAULT_NAME = "Player"
 
@@ -57,18 +59,35 @@ def clean_name(name: str) -> str:
     return kept or DEFAULT_NAME
 
 
+def clean_notes(notes: str) -> str:
+    """`notes` as the table keeps them: line breaks as "\n", no other control or format
+    characters but tabs, trailing space trimmed, at most NOTES_LENGTH long."""
+    text = str(notes).replace("\r\n", "\n").replace("\r", "\n")
+    kept = "".join(ch for ch in text
+                   if ch in "\n\t" or unicodedata.category(ch)[0] != "C")
+    return kept[:NOTES_LENGTH].rstrip()
+
+
 @dataclass(frozen=True)
 class Score:
-    """One row of the table."""
+    """One row of the table.
+
+    `notes` (the player's, from the Results screen) are not part of what makes two rows
+    the same round: a save merging another instance's file matches rows without them.
+    """
 
     name: str
     score: int
     seconds: float = 0.0
     orbs: int = 0
+    notes: str = field(default="", compare=False)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"name": self.name, "score": self.score, "seconds": round(self.seconds, 2),
-                "orbs": self.orbs}
+        row: dict[str, Any] = {"name": self.name, "score": self.score,
+                               "seconds": round(self.seconds, 2), "orbs": self.orbs}
+        if self.notes:
+            row["notes"] = self.notes
+        return row
 
 
 def highscores_path(directory: str | os.PathLike[str] | None = None) -> Path:
@@ -121,6 +140,24 @@ class HighScoreTable:
         if row is not None:
             self._unsaved.append(entry)
         return row
+
+    def set_notes(self, entry: Score, notes: str) -> Score:
+        """Give the row `entry` (this table's object) these notes; returns the row as it is
+        now (a new object, in the table in `entry`'s place). Saved by the next `save`.
+
+        Raises:
+            ValueError: when `entry` is not a row of this table.
+        """
+        new = replace(entry, notes=clean_notes(notes))
+        found = False
+        for rows in (self.entries, self._unsaved):
+            for index, row in enumerate(rows):
+                if row is entry:
+                    rows[index] = new
+                    found = True
+        if not found:
+            raise ValueError(f"{entry!r} is not a row of this table")
+        return new
 
     def _insert(self, entry: Score) -> int | None:
         if not self.qualifies(entry.score):
@@ -301,7 +338,10 @@ def _parse_row(row: Any) -> Score:
     seconds = row.get("seconds", 0.0)
     if isinstance(seconds, bool) or not _is_time(seconds):
         raise ValueError(f".seconds {shown(seconds)} is not a time")
-    return Score(name, score, float(seconds), orbs)
+    notes = row.get("notes", "")
+    if not isinstance(notes, str):
+        raise ValueError(".notes is not text")
+    return Score(name, score, float(seconds), orbs, clean_notes(notes))
 
 
 def _whole(value: Any, field: str) -> int:
@@ -324,6 +364,6 @@ def _is_time(value: Any) -> bool:
     return math.isfinite(number) and number >= 0
 
 
-__all__ = ["DEFAULT_NAME", "FORMAT_VERSION", "HIGHSCORES_FILE", "NAME_LENGTH", "TABLE_SIZE",
-           "HighScoreTable", "Score", "clean_name", "context_path", "highscores_path",
-           "save_for", "table_for"]
+__all__ = ["DEFAULT_NAME", "FORMAT_VERSION", "HIGHSCORES_FILE", "NAME_LENGTH", "NOTES_LENGTH",
+           "TABLE_SIZE", "HighScoreTable", "Score", "clean_name", "clean_notes", "context_path",
+           "highscores_path", "save_for", "table_for"]

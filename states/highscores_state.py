@@ -36,6 +36,8 @@ BAR_ROOM = 16
 """Design pixels kept at the right of the rows for the list's scroll bar (at least the
 bar's own width in the theme)."""
 MAX_VISIBLE_ROWS = TABLE_SIZE
+NOTES_SHOWN = 60
+"""Characters of the selected row's notes shown under the list (the rest as "...")."""
 
 
 def row_texts(table: Any) -> list[tuple[str, str, str, str]]:
@@ -134,6 +136,9 @@ class HighScoresState(State):
             look.heading(context, EMPTY_TEXT, color="subtle", bold=False))
         self.empty_label.visible = not self.texts
         self._list_box.visible = bool(self.texts)
+        # The selected row's notes (typed on its Results screen), one line of them.
+        self.notes_label = self.screen.pack(look.heading(context, "", color="subtle",
+                                                         bold=False))
         self._gaps.append(self.screen.pack(Spacer()))
         self.container = self.screen.pack(
             look.menu_buttons(context, [("Back", weak_callback(self._back))]))
@@ -172,6 +177,22 @@ class HighScoresState(State):
         if self.list_view is not None:
             for row in self.list_view.children:
                 row.invalidate()
+        self._show_notes()
+
+    def _show_notes(self) -> None:
+        index = self.list_view.selected_index if self.list_view is not None else None
+        entries = self.table.entries
+        notes = entries[index].notes if index is not None and index < len(entries) else ""
+        line = " ".join(notes.split())
+        if len(line) > NOTES_SHOWN:
+            line = line[:NOTES_SHOWN - 1].rstrip() + "\u2026"
+        width, height = look.screen_size(self.context)
+        room = max(1, width - 2 * look.edge_margin(height))
+        label = self.notes_label
+        font = label.font or self.screen.layout_theme.label.font
+        while len(line) > 1 and font.measure(line, label.text_size)[0] > room:
+            line = line[:-2].rstrip() + "\u2026"  # as much as the window holds
+        label.text = line
 
     def _build_list(self, height: int) -> None:
         """A ListView sized for a window `height` pixels high, keeping the selection."""
@@ -256,6 +277,8 @@ class HighScoresState(State):
         look.paint(self.context, self.screen)
         self.heading.text_size = look.scaled_text(48, height)
         self.empty_label.text_size = look.scaled_text(26, height)
+        self.notes_label.text_size = look.scaled_text(20, height)
+        self._show_notes()
         for gap in self._gaps:
             gap.size = (0, look.scaled(24, height))
         look.fit_menu_buttons(self.container, height)

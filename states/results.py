@@ -3,8 +3,10 @@
 It shows ``context.last_result`` (a `states.objective.RoundResult`, left there by
 the Game state). A score that enters the top-10 table first asks for a name
 (typed into a `NameField`, a guikit TextInput: Return, a controller's A or
-Start saves it, Escape or B skips); then "Play again" starts a new round,
-"High Scores" shows the table and "Back to menu" returns to the menu.
+Start saves it, Escape or B skips); then a notes field (a guikit TextArea) takes
+the player's notes on the round, kept with its row of the table, and "Play again"
+starts a new round, "High Scores" shows the table and "Back to menu" returns to
+the menu (each saves the notes first).
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from __future__ import annotations
 import logging
 from typing import Any
 
-from guikit import Spacer, State, StateStack, VBox
+from guikit import Spacer, State, StateStack, TextArea, VBox
 from guikit.actions import UIAction, is_press
 from guikit.events import (
     ControllerButton,
@@ -25,7 +27,7 @@ from guikit.events import (
 
 from . import look, sound
 from .common import weak_callback
-from .highscores import DEFAULT_NAME, save_for, table_for
+from .highscores import DEFAULT_NAME, NOTES_LENGTH, save_for, table_for
 from .name_field import NameField
 from .objective import RoundResult, format_time
 
@@ -33,6 +35,9 @@ log = logging.getLogger(__name__)
 
 BUTTONS = ("Play again", "High Scores", "Back to menu")
 DETAIL_LINES = 3
+NOTES_PLACEHOLDER = "Notes on this round (kept with the score)"
+NOTES_SIZE = (560, 84)
+"""The notes field's size at 720 pixels high (three lines of text)."""
 
 
 class ResultsState(State):
@@ -65,6 +70,12 @@ class ResultsState(State):
         self.detail_labels = [
             self.screen.pack(look.heading(context, "", color="subtle", bold=False))
             for _ in range(DETAIL_LINES)]
+        self._notes_gap = self.screen.pack(Spacer())
+        self._gaps.append(self._notes_gap)
+        self.notes = self.screen.pack(TextArea(placeholder=NOTES_PLACEHOLDER,
+                                               max_length=NOTES_LENGTH,
+                                               on_change=self._notes_changed))  # held weakly
+        self._notes_unsaved = False
         self._gaps.append(self.screen.pack(Spacer()))
         self.name_box = self.screen.pack(VBox(align="center"))
         self.prompt_label = self.name_box.pack(
@@ -87,16 +98,35 @@ class ResultsState(State):
 
     # -- what the buttons do --------------------------------------------------------------------
 
+    def _notes_changed(self, notes: TextArea) -> None:
+        entry = getattr(self.context, "last_entry", None)
+        if entry is None or self.rank is None:
+            return
+        try:
+            self.context.last_entry = self.table.set_notes(entry, notes.text)
+        except ValueError:
+            return  # the row left the table (another instance's better scores)
+        self._notes_unsaved = True
+
+    def save_notes(self) -> None:
+        """Keep the notes typed for this round's row in the saved table."""
+        if self._notes_unsaved:
+            self._notes_unsaved = False
+            save_for(self.context)
+
     def _play_again(self) -> None:
+        self.save_notes()
         sound.play(self.context, "accept")
         self.request_stack_pop()
         self.request_stack_push("game")
 
     def _show_scores(self) -> None:
+        self.save_notes()
         sound.play(self.context, "accept")
         self.request_stack_push("highscores")
 
     def _back_to_menu(self) -> None:
+        self.save_notes()
         sound.play(self.context, "back")
         self.request_stack_pop()
         self.request_stack_push("menu")
@@ -127,6 +157,9 @@ class ResultsState(State):
         """The name entry while it is asked for, else the buttons; the details as they are."""
         self.name_box.visible = self.entering_name
         self.container.visible = not self.entering_name
+        # Notes go with a row of the table: once the score is saved under a name.
+        self.notes.visible = not self.entering_name and self.rank is not None
+        self._notes_gap.visible = self.notes.visible
         if self.entering_name:
             self.field.grab_focus()  # typing goes to it (and starts the platform's text input)
         else:
@@ -208,16 +241,24 @@ class ResultsState(State):
         self.score_label.text_size = look.scaled_text(64, height)
         for label in self.detail_labels:
             label.text_size = look.scaled_text(24, height)
+        self.notes.text_size = look.scaled_text(20, height)
+        self.notes.size = (min(look.scaled(NOTES_SIZE[0], height),
+                               max(1, width - 2 * look.edge_margin(height))),
+                           look.scaled(NOTES_SIZE[1], height))
         self.prompt_label.text_size = look.scaled_text(26, height)
         self.keys_label.text_size = look.scaled_text(20, height)
         self.field.fit(max(1, width - 2 * look.edge_margin(height)),
                        look.scaled_text(26, height), look.MIN_TEXT_SIZE)
         self.name_box.spacing = look.scaled(10, height)
         for gap in self._gaps:
-            gap.size = (0, look.scaled(28, height))
+            gap.size = (0, look.scaled(28 if gap is not self._notes_gap else 14, height))
         look.fit_menu_buttons(self.container, height)
         self.container.spacing = look.scaled(12, height)
         look.fit_column(self.screen, size, gaps=self._gaps, boxes=[self.container])
+        if self.notes.visible and self.screen.preferred_size[1] > height:
+            # A window too short for them: the buttons come first.
+            self.notes.visible = self._notes_gap.visible = False
+            look.fit_column(self.screen, size, gaps=self._gaps, boxes=[self.container])
 
     def draw(self, renderer: Any) -> None:
         """Background and the column."""
@@ -227,8 +268,12 @@ class ResultsState(State):
         self.screen.draw(renderer)
 
     def needs_redraw(self) -> bool:
-        """While the name is typed its caret blinks; the buttons screen is still."""
-        return self.entering_name
+        """While the name or the notes are typed the caret blinks; else the screen is still."""
+        return self.entering_name or self.notes.has_focus
+
+    def on_destroy(self) -> None:
+        """Notes typed and the screen left another way (the window closed): kept too."""
+        self.save_notes()
 
     def widget_roots(self) -> list[Any]:
         """The roots of what the screen shows (for the player's-eye checks)."""

@@ -430,3 +430,15 @@ def test_gl_and_software_draw_the_gallery_within_two_levels(gl_context, name: st
     background = np.round(np.array(theme.background[:3]) * 255)
     ink = np.abs(gl_pixels[60:250, 30:570, :3] - background).max(axis=2) > 60
     assert ink.mean() > 0.05
+
+
+def test_screen_readers_get_the_text_and_each_link() -> None:
+    from guikit.accessibility.describe import describe
+
+    followed: list[str] = []
+    _root, _above, rich, _below = link_screen(followed)
+    info = describe(rich)
+    assert info.role == "LABEL" and info.value == rich.plain_text
+    links = [describe(child) for child in info.children]
+    assert [(link.role, link.name, link.description) for link in links] == \
+        [("LINK", "the rules", "rules"), ("LINK", "play", "play")]

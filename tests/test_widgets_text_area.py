@@ -332,3 +332,15 @@ def test_editing_selection_undo_and_clipboard_through_real_sdl_events(app) -> No
         assert sdl2.SDL_IsTextInputActive()
         drive.tap("Tab")
         assert screen.root.focused is screen.button and not sdl2.SDL_IsTextInputActive()
+
+
+def test_screen_readers_get_the_lines_in_view() -> None:
+    from guikit.accessibility.describe import describe
+
+    root, area, _ = form("\n".join(f"line {i}" for i in range(500)), placeholder="Notes")
+    area.handle_event(KeyPressed(Key.END, CTRL))
+    draw(root)
+    info = describe(area)
+    assert info.role == "MULTILINE_TEXT_INPUT" and info.name == "Notes"
+    assert "line 499" in info.value and "line 0\n" not in info.value
+    assert info.value.count("\n") < 20 and "SET_VALUE" not in info.actions

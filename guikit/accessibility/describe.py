@@ -273,6 +273,46 @@ def _describe_text_input(widget: Any) -> Info:
     return info
 
 
+def _describe_text_area(widget: Any) -> Info:
+    # No SET_VALUE: the value is the lines in view, not the whole text (a 100,000-line
+    # text is megabytes, sent again at every keystroke; the caret's line is among them, as
+    # the view follows it), so setting it would replace the text with a part of it.
+    info = _control(widget, "MULTILINE_TEXT_INPUT", name=label_before(widget),
+                    actions=("FOCUS",))
+    first = widget.first_visible_line
+    shown = len(widget.view.visible(widget._inner()[3]))
+    info.value = "\n".join(widget.line(number) for number in range(first, first + shown))
+    info.placeholder = widget.placeholder
+    info.read_only = widget.read_only
+    if not info.name:
+        info.name = widget.placeholder
+    return info
+
+
+def _describe_rich_text(widget: Any) -> Info:
+    # Its text as a label's, its links as children (each a link of its own).
+    # Links not revealed yet are not there, nor, once revealed, what took the focus then.
+    children = tuple(child for child in visible_children(widget) if child.is_selectable)
+    return Info(role="LABEL", value=widget.plain_text.replace("\ufffc", ""),
+                description=_tooltip(widget), bounds=bounds_of(widget), children=children)
+
+
+def _describe_reveal_focus(widget: Any) -> Info:
+    # What has the focus while a text types itself out: the text, read whole.
+    rich = widget.parent
+    text = rich.plain_text.replace("\ufffc", "") if rich is not None else ""
+    return Info(role="LABEL", value=text, bounds=bounds_of(widget), actions=("FOCUS", "CLICK"))
+
+
+def _describe_link(widget: Any) -> Info:
+    rich = widget.rich
+    span = rich._parsed.links[widget.index] if rich is not None else None
+    name = rich.plain_text[span.start:span.end] if span is not None else ""
+    info = _control(widget, "LINK", name=name)
+    info.description = widget.target
+    return info
+
+
 def _describe_image(widget: Any) -> Info:
     # Decorative unless named: an unnamed picture tells a screen reader nothing.
     named = widget.__dict__.get("_accessible_name") is not None
@@ -440,17 +480,20 @@ def _register_builtins() -> None:
         ListView,
         Panel,
         ProgressBar,
+        RichText,
         ScrollView,
         Selector,
         Slider,
         Spacer,
         Tabs,
+        TextArea,
         TextInput,
     )
     from guikit.gui.component import Component
     from guikit.gui.container import Container
     from guikit.gui.dialog import _TextBlock
     from guikit.gui.dropdown import _OptionList
+    from guikit.gui.rich_text import _Link, _RevealFocus
     from guikit.gui.scroll_view import _ViewFocus
     from guikit.gui.tabs import _TabBar
 
@@ -463,6 +506,8 @@ def _register_builtins() -> None:
         _TabBar: _describe_tab_bar, Dialog: _describe_dialog, Panel: _describe_panel,
         ScrollView: _describe_scroll_view, _OptionList: _describe_option_list,
         Spacer: _nothing, _ViewFocus: _nothing, _TextBlock: _nothing,
+        TextArea: _describe_text_area, RichText: _describe_rich_text, _Link: _describe_link,
+        _RevealFocus: _describe_reveal_focus,
     }
     for cls, describer in builtins.items():
         _DESCRIBERS.setdefault(cls, describer)
