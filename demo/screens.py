@@ -111,6 +111,12 @@ def _game(app: Application, *, debug: bool = False) -> Any:
     return game
 
 
+def _intro(app: Application) -> Any:
+    intro = _start(app, states_module().INTRO)
+    intro.text.visible_characters = 60  # typing its first paragraph
+    return intro
+
+
 def _question(app: Application, owner: Any, button: str) -> Any:
     owner.buttons[button].grab_focus()
     _tap(app, Key.RETURN)
@@ -144,6 +150,7 @@ def _screens() -> dict[str, Callable[[Application], Any]]:
         "menu": menu,
         "highscores": highscores,
         "howtoplay": lambda app: _start(app, ids.MENU, ids.HOWTOPLAY),
+        "intro": _intro,
         "settings-controls": _settings(0),
         "settings-graphics": _settings(1),
         "settings-audio": _settings(2),

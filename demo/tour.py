@@ -132,7 +132,12 @@ class Tour:
         self.tap(Key.UP)
         self.tap(Key.UP)
         self.tap(Key.RETURN)
-        self.expect(ids.GAME, "Play in the menu")
+        self.expect(ids.INTRO, "Play in the menu, the first round")
+        self.app.run(frames=SETTLE_FRAMES * 20)  # a few words typed
+        self.shot("intro")
+        self.tap(Key.RETURN)  # the whole text at once
+        self.tap(Key.RETURN)  # and the round
+        self.expect(ids.GAME, "Return twice in the intro")
         self.play_round(ids)
         self.results(ids)
         self.exit(ids)

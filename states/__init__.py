@@ -1,5 +1,5 @@
 """The demo game's states: title, menu, settings, game, pause, results, high scores and the
-how-to-play page.
+how-to-play page and the intro before the first round.
 
 `register_states(stack)` registers them all under their ids, so
 ``stack.push(TITLE)`` starts the game.
@@ -17,7 +17,8 @@ PAUSE = "pause"
 RESULTS = "results"
 HIGHSCORES = "highscores"
 HOWTOPLAY = "howtoplay"
-STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES, HOWTOPLAY)
+INTRO = "intro"
+STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES, HOWTOPLAY, INTRO)
 
 
 def register_states(stack: StateStack) -> None:
@@ -25,6 +26,7 @@ def register_states(stack: StateStack) -> None:
     from .game import GameState
     from .highscores_state import HighScoresState
     from .howtoplay import HowToPlayState
+    from .intro import IntroState
     from .menu import MenuState
     from .pause import PauseState
     from .results import ResultsState
@@ -39,7 +41,8 @@ def register_states(stack: StateStack) -> None:
     stack.register(RESULTS, ResultsState)
     stack.register(HIGHSCORES, HighScoresState)
     stack.register(HOWTOPLAY, HowToPlayState)
+    stack.register(INTRO, IntroState)
 
 
-__all__ = ["GAME", "HIGHSCORES", "HOWTOPLAY", "MENU", "PAUSE", "RESULTS", "SETTINGS", "STATE_IDS",
-           "TITLE", "register_states"]
+__all__ = ["GAME", "HIGHSCORES", "HOWTOPLAY", "INTRO", "MENU", "PAUSE", "RESULTS", "SETTINGS",
+           "STATE_IDS", "TITLE", "register_states"]

@@ -23,7 +23,8 @@ QUIT_YES, QUIT_NO = "Quit", "Cancel"
 class MenuState(State):
     """The main menu: a heading over a column of buttons, centred in the window.
 
-    Play pops the menu and pushes "game"; High Scores pushes "highscores";
+    Play pops the menu and pushes "game" ("intro" before the first round of a session);
+    High Scores pushes "highscores";
     Settings pushes "settings"; How to Play pushes "howtoplay"; Exit opens the quit
     Dialog, whose Quit pops the menu (the stack empties, so the application closes)
     and whose Cancel (or Escape, or a controller's B) returns to the menu with Exit
@@ -55,7 +56,9 @@ class MenuState(State):
 
     def _on_play(self) -> None:
         self.request_stack_pop()
-        self.request_stack_push("game")
+        # The first round of a session starts with the intro (which then starts it).
+        first = not getattr(self.context, "intro_seen", False)
+        self.request_stack_push("intro" if first else "game")
 
     def _on_highscores(self) -> None:
         sound.play(self.context, "accept")

@@ -25,7 +25,7 @@ from guikit.events import (
     MouseMoved,
 )
 from guikit.imageio import load_image
-from states import GAME, MENU, PAUSE, SETTINGS, TITLE
+from states import GAME, INTRO, MENU, PAUSE, SETTINGS, TITLE
 from states.actions import Action
 from states.look import BACKGROUND_TOP
 from states.menu import MENU_ITEMS
@@ -150,6 +150,8 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.UP)
     tap(app, Key.UP)
     tap(app, Key.RETURN)
+    assert ids(app) == [INTRO]  # the first round of the session: the intro first
+    tap(app, Key.ESCAPE)  # straight to the round
     assert ids(app) == [GAME]
     game_state = app.stack.top
 
@@ -241,6 +243,11 @@ def test_the_demo_by_mouse(app, tmp_path):
     click(app, settings_state.back_button)
     assert ids(app) == [MENU]
     click(app, app.stack.top.buttons["Play"])
+    assert ids(app) == [INTRO]
+    for _ in range(2):  # a click shows the whole intro, the next starts the round
+        app.post(MouseButtonPressed(10, 10))
+        app.post(MouseButtonReleased(10, 10))
+        app.run(frames=1)
     assert ids(app) == [GAME]
     app.post(KeyPressed(Key.ESCAPE))
     app.run(frames=1)
@@ -279,9 +286,9 @@ def test_a_resize_lays_the_menu_out_again(app, tmp_path):
     assert play.size[1] == pytest.approx(52)
 
 
-TOUR_STEMS = ["01-title", "02-menu", "03-highscores-empty", "04-settings", "05-game",
-              "06-game-orb-collected", "07-pause", "08-pause-confirm", "09-results-name",
-              "10-results", "11-highscores", "12-menu-quit"]
+TOUR_STEMS = ["01-title", "02-menu", "03-highscores-empty", "04-settings", "05-intro",
+              "06-game", "07-game-orb-collected", "08-pause", "09-pause-confirm",
+              "10-results-name", "11-results", "12-highscores", "13-menu-quit"]
 
 
 def _tour_stems(names):

@@ -71,13 +71,14 @@ ROUTES = {
     "menu": [Key.RETURN],
     "highscores": [Key.RETURN, Key.DOWN, Key.RETURN],
     "settings": [Key.RETURN, Key.DOWN, Key.DOWN, Key.RETURN],
-    "game": [Key.RETURN, Key.RETURN],
-    "pause": [Key.RETURN, Key.RETURN, Key.ESCAPE],
+    "game": [Key.RETURN, Key.RETURN, Key.ESCAPE],  # Escape: past the intro
+    "pause": [Key.RETURN, Key.RETURN, Key.ESCAPE, Key.ESCAPE],
 }
 """Keys from a fresh title screen to each state."""
 
 
 def _go_to(app, target):
+    app.context.intro_seen = False  # every route meets the intro, as a new session does
     app.stack.clear()
     app.stack.push("title")
     app.stack.apply_pending_changes()

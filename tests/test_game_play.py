@@ -79,6 +79,7 @@ def test_a_whole_game_collect_an_orb_run_out_the_clock_enter_a_name(tmp_path, mo
         drive = Driver(app)
         drive.tap("Return")  # title
         drive.tap("Return")  # Play
+        drive.tap("Escape")  # past the intro
         assert ids(app) == [GAME]
         game = app.stack.top
         assert app.context.audio.available
@@ -325,6 +326,7 @@ def test_orbs_glow_in_the_view_and_hide_behind_columns(tmp_path):
         drive = Driver(app)
         drive.tap("Return")
         drive.tap("Return")
+        drive.tap("Escape")  # past the intro
         game = app.stack.top
         game.camera.position = np.array([0.0, 1.6, -14.0])
         orb = game.round.orbs[3]
@@ -488,6 +490,7 @@ def test_a_virtual_controller_flies_the_camera_and_pauses_the_game(tmp_path):
         drive = Driver(app)
         drive.tap("Return")
         drive.tap("Return")
+        drive.tap("Escape")  # past the intro
         game = app.stack.top
         with VirtualController("pysdl2") as pad:
             app.run(frames=2)

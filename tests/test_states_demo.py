@@ -22,7 +22,17 @@ from guikit.events import (
     MouseMoved,
 )
 from guikit.input import KeyBindings
-from states import GAME, HIGHSCORES, MENU, PAUSE, SETTINGS, STATE_IDS, TITLE, register_states
+from states import (
+    GAME,
+    HIGHSCORES,
+    INTRO,
+    MENU,
+    PAUSE,
+    SETTINGS,
+    STATE_IDS,
+    TITLE,
+    register_states,
+)
 from states.actions import DEFAULT_KEYS, Action, bindings_path, load_bindings
 from states.menu import MENU_ITEMS, QUIT_NO, QUIT_TITLE, QUIT_YES
 from states.settings import WAITING_TEXT
@@ -116,7 +126,13 @@ def test_menu_buttons_in_order_and_play(context):
     assert MENU_ITEMS == ("Play", "High Scores", "Settings", "How to Play", "Exit")
     assert menu.container.selected is menu.buttons["Play"]
     tap(stack, Key.RETURN)
+    assert ids(stack) == [INTRO]  # before the first round of the session
+    tap(stack, Key.ESCAPE)
+    stack.update(DT)
     assert ids(stack) == [GAME]
+    stack = make_stack(context, MENU)
+    tap(stack, Key.RETURN)
+    assert ids(stack) == [GAME]  # and only then
 
 
 def test_menu_high_scores_pushes_the_table_and_back_returns(context):
