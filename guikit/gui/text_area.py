@@ -166,8 +166,7 @@ class TextArea(Component):
         self.direction = direction
         self.on_change = _callable(on_change, "on_change")
         self._service = TextServiceLink(self)
-        self._blink = CaretBlink()
-        self._ticker: Any = None
+        self._blink = CaretBlink(self)
         self._dragging = False
         self._thumb = ThumbDrag()
         self._clicks = 0
@@ -358,19 +357,7 @@ class TextArea(Component):
 
     def _focus_changed(self) -> None:
         self._service.sync(self.has_focus)
-        self._blink.reset()
-        root = self.root
-        add = getattr(root, "add_ticker", None)
-        if self.has_focus and self._ticker is None and add is not None:
-            self._ticker = add(self._tick, owner=self)
-        elif not self.has_focus and self._ticker is not None:
-            self._ticker.cancel()
-            self._ticker = None
-
-    def _tick(self, dt: float) -> None:
-        """The tree's time: the caret blinks."""
-        if self.has_focus and self._blink.tick(dt):
-            self.invalidate()
+        self._blink.focus(self.has_focus)
 
     @property
     def caret_visible(self) -> bool:

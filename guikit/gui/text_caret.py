@@ -108,13 +108,31 @@ class TextServiceLink:
 
 
 class CaretBlink:
-    """A caret's blink: `visible` flips on the tree's time, `reset()` shows it at once."""
+    """A caret's blink: `visible` flips on the tree's time, `reset()` shows it at once.
 
-    __slots__ = ("_clock", "visible")
+    Args:
+        widget: the text widget (held weakly); redrawn whenever the caret shows or hides.
+    """
 
-    def __init__(self) -> None:
+    __slots__ = ("__weakref__", "_clock", "_ticker", "_widget", "visible")
+
+    def __init__(self, widget: Component) -> None:
+        self._widget = weakref.ref(widget)
         self.visible = True
         self._clock = 0.0
+        self._ticker: Any = None
+
+    def focus(self, focused: bool) -> None:
+        """The widget gained or lost the focus: blink on its tree's time only while focused."""
+        self.reset()
+        widget = self._widget()
+        if focused and self._ticker is None and widget is not None:
+            add = getattr(widget.root, "add_ticker", None)
+            if add is not None:
+                self._ticker = add(self._advance, owner=widget)
+        elif not focused and self._ticker is not None:
+            self._ticker.cancel()
+            self._ticker = None
 
     def reset(self) -> bool:
         """Show the caret and start the cycle again; whether it was hidden."""
@@ -133,6 +151,11 @@ class CaretBlink:
         changed = visible != self.visible
         self.visible = visible
         return changed
+
+    def _advance(self, dt: float) -> None:
+        widget = self._widget()
+        if self.tick(dt) and widget is not None:
+            widget.invalidate()
 
 
 __all__ = ["BLINK_OFF", "BLINK_ON", "CaretBlink", "TextServiceLink", "call_safely"]

@@ -7,7 +7,8 @@ at the caret until it is committed. The field starts the platform's text input
 when it gains focus, tells it where the caret is (so the candidate window sits
 beside it) and stops it when it loses focus, through the text service of
 `guikit.backends.text_service` (SDL's or pygame's, or an in-memory one with no
-window).
+window). The caret blinks on the tree's time and shows at once when it moves
+(`guikit.gui.text_caret`, shared with TextArea).
 
 While focused the field takes the keys it edits with: Left/Right (Ctrl: by word,
 Shift: selecting), Home/End, Backspace/Delete (Ctrl: a word), Ctrl+A, Ctrl+C,
@@ -20,14 +21,12 @@ The editing itself is `guikit.gui.text_edit.TextEditModel`.
 
 from __future__ import annotations
 
-import logging
 import time
 import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
-from guikit.backends import text_service
 from guikit.events import (
     Key,
     KeyMod,
@@ -42,6 +41,7 @@ from guikit.events import (
 from guikit.events import TextInput as TextInputEvent
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
+from guikit.gui.text_caret import CaretBlink, TextServiceLink
 from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
 from guikit.gui.text_input_draw import FieldGeometry, draw_field, shown_block
 from guikit.gui.weak import CallbackSlot, weak_ref_callable
@@ -53,8 +53,6 @@ if TYPE_CHECKING:
     from guikit.render.base import Renderer
     from guikit.text.font import Font
     from guikit.theme import Theme
-
-log = logging.getLogger(__name__)
 
 DEFAULT_WIDTH = 240.0
 """A field's width unless it is given one (its text never sizes it: it scrolls)."""
@@ -213,11 +211,10 @@ class TextInput(Component):
         self._dragging = False
         self._last_press: tuple[float, float, float] | None = None
         self._clicks = 0
-        self._text_input_on = False
+        self._service = TextServiceLink(self)
+        self._blink = CaretBlink(self)
         # Mouse events carry no modifiers: Shift+click needs the Shift keys' own events.
         self._shift_down = False
-        self._caret_rect: tuple[float, float, float, float] | None = None
-        self._started_on: weakref.ref[text_service.TextService] | None = None
         self.double_click_seconds = DOUBLE_CLICK_SECONDS
 
     @property
@@ -346,49 +343,14 @@ class TextInput(Component):
         self._sync_text_input()
 
     def _sync_text_input(self) -> None:
-        wanted = self.has_focus
-        if wanted == self._text_input_on:
-            return
-        self._text_input_on = wanted
-        service = text_service.service_for(self)
-        if wanted:
-            self._start_on(service)
-        else:
-            self._started_on = None
-            self._call(service.stop_text_input)
+        self._service.sync(self.has_focus)
+        self._blink.focus(self.has_focus)
 
-    def _start_on(self, service: text_service.TextService) -> None:
-        self._call(service.start_text_input)
-        self._started_on = weakref.ref(service)
-        # The caret's place is told when the field is next drawn (laid out by then).
-        self._caret_rect = None
-
-    def _tell_caret(self, rect: tuple[float, float, float, float]) -> None:
-        """Give the input method the caret's rectangle (window pixels), when it moved.
-
-        A field focused before its window's service was installed (a menu built
-        before its overlay) starts text input on that service here, at its first draw.
-        """
-        if not self._text_input_on:
-            return
-        service = text_service.service_for(self)
-        started = self._started_on
-        if started is None or started() is not service:
-            self._start_on(service)
-        if rect == self._caret_rect:
-            return
-        self._caret_rect = rect
-        self._call(service.set_text_input_rect, rect)
-
-    @staticmethod
-    def _call(function: Callable[..., Any], *args: Any) -> Any:
-        # The platform's text input and clipboard are helpers: a failing one must not
-        # break the field (or the frame), so it is logged and the edit goes on.
-        try:
-            return function(*args)
-        except Exception:
-            log.exception("the text service failed in %s", getattr(function, "__name__", "?"))
-            return None
+    @property
+    def caret_visible(self) -> bool:
+        """Whether the caret is drawn now: focused, and in the blink's on phase (it blinks
+        on the tree's time, and shows at once when it moves or the text changes)."""
+        return self.has_focus and self._blink.visible
 
     # -- events ---------------------------------------------------------------------------
 
@@ -405,8 +367,10 @@ class TextInput(Component):
         state_before = (model.caret, model.anchor, model.composition)
         consumed = self._handle(event)
         if model.text != text_before:
+            self._blink.reset()
             self._changed()
         elif (model.caret, model.anchor, model.composition) != state_before:
+            self._blink.reset()
             self.invalidate()
         return consumed
 
@@ -533,20 +497,16 @@ class TextInput(Component):
             self._paste()
 
     def _copy(self) -> None:
-        selected = self._model.selected_text
-        if selected:
-            self._call(text_service.service_for(self).set_clipboard, selected)
+        self._service.copy(self._model.selected_text)
 
     def _cut(self) -> None:
         selected = self._model.selected_text
-        if not selected:
-            return
-        if self._model.cut():
-            self._call(text_service.service_for(self).set_clipboard, selected)
+        if selected and self._model.cut():
+            self._service.copy(selected)
 
     def _paste(self) -> None:
-        pasted = self._call(text_service.service_for(self).get_clipboard)
-        if isinstance(pasted, str) and pasted:
+        pasted = self._service.paste()
+        if pasted:
             self._model.insert(pasted)
 
     # -- the mouse ------------------------------------------------------------------------
@@ -628,10 +588,10 @@ class TextInput(Component):
         """Draw the box, the text (scrolled to keep the caret in view), selection and caret."""
         style = self._style(renderer.theme)
         geometry = draw_field(self, renderer, style)
-        if self._text_input_on:
+        if self._service.on:
             # Drawn relative to the parent; the input method wants window pixels.
             (ax, ay), (px, py) = self.absolute_position, self._position
-            self._tell_caret(_caret_rect(geometry, style, ax - px, ay - py))
+            self._service.tell_caret(_caret_rect(geometry, style, ax - px, ay - py))
 
     def __repr__(self) -> str:
         return f"<TextInput {self._model.text!r} caret {self._model.caret}>"

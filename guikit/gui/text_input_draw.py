@@ -152,7 +152,7 @@ def draw_field(field: TextInput, renderer: Renderer, style: TextInputStyle) -> F
                 renderer.pop_clip()
     if geometry.comp_length:
         _draw_composition(field, renderer, style, geometry, (left, top), skin.text_color)
-    if focused:
+    if field.caret_visible:
         renderer.fill_rect((left + geometry.caret_offset, top, style.caret_width,
                             geometry.line_height), style.caret)
     renderer.pop_clip()
