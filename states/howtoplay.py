@@ -36,6 +36,12 @@ ORB_COLOURS = {"dark": ("#4fd8ff", "#ff5bd6"), "light": ("#00709a", "#b01f8c")}
 contrast of 3 or more against its theme's background)."""
 
 
+def page_kind(colors: Any) -> str:
+    """"light" or "dark": the screens' background in the theme (which orb colours read)."""
+    top = colors.background_top
+    return "light" if 0.2126 * top[0] + 0.7152 * top[1] + 0.0722 * top[2] > 0.5 else "dark"
+
+
 def page_markup(bindings: Any, accent: tuple[float, float, float, float],
                 page: str = "dark", heading_size: int = TEXT_SIZE + 5) -> str:
     """The page's markup, the keys and buttons of `bindings` in the `accent` colour.
@@ -125,9 +131,7 @@ class HowToPlayState(State):
 
     def _markup(self, height: int) -> str:
         colors = look.colors(self.context)
-        top = colors.background_top
-        page = "light" if 0.2126 * top[0] + 0.7152 * top[1] + 0.0722 * top[2] > 0.5 else "dark"
-        return page_markup(self.context.bindings, colors.accent, page,
+        return page_markup(self.context.bindings, colors.accent, page_kind(colors),
                            look.scaled_text(TEXT_SIZE + 5, height))
 
     def _follow(self, target: str) -> None:
@@ -193,4 +197,4 @@ class HowToPlayState(State):
         return [self.screen]
 
 
-__all__ = ["ORB_COLOURS", "HowToPlayState", "page_markup"]
+__all__ = ["ORB_COLOURS", "HowToPlayState", "page_kind", "page_markup"]

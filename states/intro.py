@@ -23,6 +23,7 @@ from guikit.events import (
 )
 
 from . import look
+from .howtoplay import ORB_COLOURS, page_kind
 
 REVEAL_SPEED = 45.0
 """Characters a second."""
@@ -37,8 +38,6 @@ START_HINT = "Return or A starts the round"
 
 def intro_markup(heading_size: int, page: str = "dark") -> str:
     """The intro's text ("dark" or "light": which orb colours read on the page)."""
-    from .howtoplay import ORB_COLOURS
-
     cyan, magenta = ORB_COLOURS[page]
     return (f"[center][b][size={heading_size}]The arena wakes.[/size][/b]\n"
             "Orbs drift between the columns, glowing in the half light. Fly into them "
@@ -127,9 +126,7 @@ class IntroState(State):
         self._laid_out_for = key
         size = key[0]
         width, height = size
-        colors = look.paint(self.context, self.screen)
-        top = colors.background_top
-        page = "light" if 0.2126 * top[0] + 0.7152 * top[1] + 0.0722 * top[2] > 0.5 else "dark"
+        page = page_kind(look.paint(self.context, self.screen))
         shown = self.text.visible_characters
         self.text.text_size = look.scaled_text(TEXT_SIZE, height)
         self.text.width = max(40, min(look.scaled(WIDTH, height),

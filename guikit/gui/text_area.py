@@ -24,7 +24,6 @@ The editing model is `guikit.gui.text_area_model.TextAreaModel`.
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
@@ -48,8 +47,8 @@ from guikit.gui.scrollbar import ThumbDrag, bar_style, reserved_width, thumb_rec
 from guikit.gui.text_area_draw import draw_area
 from guikit.gui.text_area_model import Position, TextAreaModel
 from guikit.gui.text_area_view import TextAreaView
-from guikit.gui.text_caret import CaretBlink, TextServiceLink
 from guikit.gui.text_edit import Composition, check_max_length
+from guikit.gui.text_widget import TYPING_KEYPAD, EditsText
 from guikit.gui.weak import CallbackSlot
 from guikit.text.bidi import check_direction
 from guikit.theme import Color, Skins, Style, fields
@@ -63,10 +62,6 @@ if TYPE_CHECKING:
 DEFAULT_SIZE = (360.0, 160.0)
 """A text area's size unless it is given one."""
 
-DOUBLE_CLICK_SECONDS = 0.4
-"""Presses closer than this (and a few pixels apart) make a double or triple click."""
-
-_CLICK_PIXELS = 4.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -101,7 +96,7 @@ def _callable(value: Any, name: str) -> Any:
     return value
 
 
-class TextArea(Component):
+class TextArea(EditsText, Component):
     """A multi-line text editor.
 
     Args:
@@ -165,16 +160,10 @@ class TextArea(Component):
         self.text_size = text_size
         self.direction = direction
         self.on_change = _callable(on_change, "on_change")
-        self._service = TextServiceLink(self)
-        self._blink = CaretBlink(self)
-        self._dragging = False
+        self._init_editing()
         self._thumb = ThumbDrag()
-        self._clicks = 0
-        self._last_press: tuple[float, float, float] | None = None
-        self._shift_down = False
         self._follow = True  # bring the caret into view at the next layout
         self._keep_goal = False  # a vertical move keeps the x that Up/Down aim for
-        self.double_click_seconds = DOUBLE_CLICK_SECONDS
         # What the lines above and below the caret's drew last (text_area_draw): replayed
         # while they stay the same, so a typed character redraws one line.
         self._row_drawings: list[tuple[Any, Any] | None] = [None, None]
@@ -330,11 +319,6 @@ class TextArea(Component):
 
     # -- focus and time ---------------------------------------------------------------------
 
-    @property
-    def has_focus(self) -> bool:
-        """Whether the area is focused and enabled: the caret shows and it takes keys."""
-        return self._is_selected and self._enabled and self._visible
-
     def activate(self) -> None:
         """Accept on a focused area (a controller's A): nothing to do but keep the focus.
 
@@ -342,27 +326,6 @@ class TextArea(Component):
         """
         if not self._is_selected:
             self.grab_focus()
-
-    def _mark_selected(self, value: bool) -> None:
-        super()._mark_selected(value)
-        if not value:
-            if self._model.clear_composition():
-                self.invalidate()
-            self._dragging = False
-        self._focus_changed()
-
-    def _notify_availability(self) -> None:
-        super()._notify_availability()
-        self._focus_changed()
-
-    def _focus_changed(self) -> None:
-        self._service.sync(self.has_focus)
-        self._blink.focus(self.has_focus)
-
-    @property
-    def caret_visible(self) -> bool:
-        """Whether the caret is drawn now (focused, and in the blink's on phase)."""
-        return self.has_focus and self._blink.visible
 
     # -- events -----------------------------------------------------------------------------
 
@@ -392,10 +355,10 @@ class TextArea(Component):
             self._model.set_composition(event.text, event.start, event.length)
             return True
         if isinstance(event, KeyPressed):
-            self._shift_down = event.key in _SHIFTS or bool(event.mods & KeyMod.SHIFT)
+            self._note_shift(event)
             return self._on_key(event)
         if isinstance(event, KeyReleased):
-            self._shift_down = event.key not in _SHIFTS and bool(event.mods & KeyMod.SHIFT)
+            self._note_shift(event)
             return self.has_focus and self._takes_key(event.key, event.mods)
         if isinstance(event, MouseWheel):
             return self._on_wheel(event)
@@ -417,7 +380,7 @@ class TextArea(Component):
             return self._tab_inserts and not mods & (KeyMod.SHIFT | KeyMod.CTRL)
         if mods & (KeyMod.ALT | KeyMod.GUI):
             return False
-        if key in _EDIT_KEYS or key in _TYPING_KEYPAD:
+        if key in _EDIT_KEYS or key in TYPING_KEYPAD:
             return True
         if mods & KeyMod.CTRL:
             return key in _CTRL_KEYS
@@ -579,15 +542,10 @@ class TextArea(Component):
         if self._on_bar(event):
             return True
         position = self._position_at(event.x, event.y)
-        now = time.monotonic()
-        last = self._last_press
-        near = last is not None and now - last[2] <= self.double_click_seconds and \
-            abs(event.x - last[0]) <= _CLICK_PIXELS and abs(event.y - last[1]) <= _CLICK_PIXELS
-        self._clicks = self._clicks + 1 if near else 1
-        self._last_press = (event.x, event.y, now)
-        if self._clicks == 2:
+        clicks = self._count_click(event)
+        if clicks == 2:
             self._model.select_word_at(position)
-        elif self._clicks >= 3:
+        elif clicks >= 3:
             self._model.select_line(position[0])
         else:
             self._model.move_to(position, extend=self._shift_down)
@@ -777,15 +735,11 @@ class TextArea(Component):
         return f"<TextArea {self._model.line_count} lines caret {line}:{column}>"
 
 
-_SHIFTS = frozenset({Key.LSHIFT, Key.RSHIFT})
 _LEAVES = frozenset({Key.ESCAPE})
 _MOVES = frozenset({Key.LEFT, Key.RIGHT, Key.UP, Key.DOWN, Key.HOME, Key.END, Key.PAGEUP,
                     Key.PAGEDOWN})
 _EDIT_KEYS = frozenset({*_MOVES, Key.BACKSPACE, Key.DELETE, Key.INSERT, Key.RETURN,
                         Key.KP_ENTER, Key.SPACE})
 _CTRL_KEYS = frozenset({Key.A, Key.C, Key.X, Key.V, Key.Z, Key.Y})
-_TYPING_KEYPAD = frozenset({Key.KP_0, Key.KP_1, Key.KP_2, Key.KP_3, Key.KP_4, Key.KP_5,
-                            Key.KP_6, Key.KP_7, Key.KP_8, Key.KP_9, Key.KP_PERIOD,
-                            Key.KP_DIVIDE, Key.KP_MULTIPLY, Key.KP_MINUS, Key.KP_PLUS})
 
 __all__ = ["DEFAULT_SIZE", "TextArea", "TextAreaStyle"]

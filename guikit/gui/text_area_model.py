@@ -30,7 +30,13 @@ import unicodedata
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
-from guikit.gui.text_edit import Composition, next_word_end, previous_word_start, word_at
+from guikit.gui.text_edit import (
+    Composition,
+    composition_of,
+    next_word_end,
+    previous_word_start,
+    word_at,
+)
 
 CHUNK_LINES = 256
 """Lines per chunk of a LineStore (a chunk splits at twice this)."""
@@ -599,12 +605,7 @@ class TextAreaModel:
 
     def set_composition(self, text: str, start: int = 0, length: int = 0) -> bool:
         """Show an input method's text in progress ("" ends it); whether it changed."""
-        text = normalise(str(text)).replace("\n", " ")
-        if not text:
-            return self.clear_composition()
-        start = max(0, min(int(start), len(text)))
-        length = max(0, min(int(length), len(text) - start))
-        new = Composition(text, start, length)
+        new = composition_of(normalise(str(text)).replace("\n", " "), start, length)
         changed = new != self._composition
         self._composition = new
         return changed

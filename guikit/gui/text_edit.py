@@ -112,6 +112,15 @@ def word_at(text: str, index: int) -> tuple[int, int]:
     return start, end
 
 
+def composition_of(text: str, start: int, length: int) -> Composition | None:
+    """A composition of `text` (None for ""), `start` and `length` clamped into it."""
+    if not text:
+        return None
+    start = max(0, min(int(start), len(text)))
+    length = max(0, min(int(length), len(text) - start))
+    return Composition(text, start, length)
+
+
 @dataclass(frozen=True, slots=True)
 class Composition:
     """An input method's text in progress, shown at the caret until committed.
@@ -386,12 +395,7 @@ class TextEditModel:
 
         `start` and `length` are clamped into the composed text.
         """
-        text = single_line(str(text))
-        if not text:
-            return self.clear_composition()
-        start = max(0, min(int(start), len(text)))
-        length = max(0, min(int(length), len(text) - start))
-        new = Composition(text, start, length)
+        new = composition_of(single_line(str(text)), start, length)
         changed = new != self._composition
         self._composition = new
         return changed

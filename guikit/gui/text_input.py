@@ -8,7 +8,7 @@ when it gains focus, tells it where the caret is (so the candidate window sits
 beside it) and stops it when it loses focus, through the text service of
 `guikit.backends.text_service` (SDL's or pygame's, or an in-memory one with no
 window). The caret blinks on the tree's time and shows at once when it moves
-(`guikit.gui.text_caret`, shared with TextArea).
+(`guikit.gui.text_widget`, shared with TextArea).
 
 While focused the field takes the keys it edits with: Left/Right (Ctrl: by word,
 Shift: selecting), Home/End, Backspace/Delete (Ctrl: a word), Ctrl+A, Ctrl+C,
@@ -21,7 +21,6 @@ The editing itself is `guikit.gui.text_edit.TextEditModel`.
 
 from __future__ import annotations
 
-import time
 import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -41,9 +40,9 @@ from guikit.events import (
 from guikit.events import TextInput as TextInputEvent
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
-from guikit.gui.text_caret import CaretBlink, TextServiceLink
 from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
 from guikit.gui.text_input_draw import FieldGeometry, draw_field, shown_block
+from guikit.gui.text_widget import TYPING_KEYPAD, EditsText
 from guikit.gui.weak import CallbackSlot, weak_ref_callable
 from guikit.text.bidi import check_direction
 from guikit.theme import Color, Skins, Style, fields
@@ -61,10 +60,6 @@ DEFAULT_MAX_LENGTH = 10_000
 """A field's max_length unless it is given one (None: no limit): far more than a name,
 a search or a chat line needs, and a paste of a whole file is cut instead of kept."""
 
-DOUBLE_CLICK_SECONDS = 0.4
-"""Two presses closer than this (and a few pixels apart) are a double-click."""
-
-_DOUBLE_CLICK_PIXELS = 4.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -129,7 +124,7 @@ def _text(value: Any, name: str) -> str:
     return value
 
 
-class TextInput(Component):
+class TextInput(EditsText, Component):
     """A one-line text field: caret, selection, clipboard, IME, horizontal scrolling.
 
     Args:
@@ -208,14 +203,7 @@ class TextInput(Component):
         self._window_start = 0
         self._caret_in_field = 0.0
         self._caret_stop: tuple[int, int, float] | None = None
-        self._dragging = False
-        self._last_press: tuple[float, float, float] | None = None
-        self._clicks = 0
-        self._service = TextServiceLink(self)
-        self._blink = CaretBlink(self)
-        # Mouse events carry no modifiers: Shift+click needs the Shift keys' own events.
-        self._shift_down = False
-        self.double_click_seconds = DOUBLE_CLICK_SECONDS
+        self._init_editing()
 
     @property
     def is_selectable(self) -> bool:
@@ -312,11 +300,6 @@ class TextInput(Component):
 
     # -- focus ----------------------------------------------------------------------------
 
-    @property
-    def has_focus(self) -> bool:
-        """Whether the field is focused (selected) and enabled: the caret is shown."""
-        return self._is_selected and self._enabled and self._visible
-
     def activate(self) -> None:
         """Accept on a focused field (a controller's A): submit, as Return does.
 
@@ -327,30 +310,6 @@ class TextInput(Component):
             return
         if self._enabled and self.on_submit is not None:
             self.on_submit(self._model.text)
-
-    def _mark_selected(self, value: bool) -> None:
-        # Containers set the focus path through this: it is where focus comes and goes.
-        super()._mark_selected(value)
-        if not value:
-            if self._model.clear_composition():
-                self.invalidate()
-            self._dragging = False
-        self._sync_text_input()
-
-    def _notify_availability(self) -> None:
-        # Disabled or hidden while focused: the platform's text input stops too.
-        super()._notify_availability()
-        self._sync_text_input()
-
-    def _sync_text_input(self) -> None:
-        self._service.sync(self.has_focus)
-        self._blink.focus(self.has_focus)
-
-    @property
-    def caret_visible(self) -> bool:
-        """Whether the caret is drawn now: focused, and in the blink's on phase (it blinks
-        on the tree's time, and shows at once when it moves or the text changes)."""
-        return self.has_focus and self._blink.visible
 
     # -- events ---------------------------------------------------------------------------
 
@@ -383,10 +342,10 @@ class TextInput(Component):
             self._model.set_composition(event.text, event.start, event.length)
             return True
         if isinstance(event, KeyPressed):
-            self._shift_down = event.key in _SHIFTS or bool(event.mods & KeyMod.SHIFT)
+            self._note_shift(event)
             return self._on_key(event)
         if isinstance(event, KeyReleased):
-            self._shift_down = event.key not in _SHIFTS and bool(event.mods & KeyMod.SHIFT)
+            self._note_shift(event)
             return self.has_focus and self._takes_key(event.key, event.mods)
         if isinstance(event, MouseButtonPressed):
             return self._on_press(event)
@@ -410,7 +369,7 @@ class TextInput(Component):
             return False
         if mods & (KeyMod.ALT | KeyMod.GUI):
             return False
-        if key in _EDIT_KEYS or key in _TYPING_KEYPAD:
+        if key in _EDIT_KEYS or key in TYPING_KEYPAD:
             return True
         if mods & KeyMod.CTRL:
             return key in _CTRL_KEYS
@@ -517,16 +476,10 @@ class TextInput(Component):
         if not self._is_selected:
             self.grab_focus()
         index = self.index_at(event.x)
-        now = time.monotonic()
-        last = self._last_press
-        near = last is not None and now - last[2] <= self.double_click_seconds and \
-            abs(event.x - last[0]) <= _DOUBLE_CLICK_PIXELS and \
-            abs(event.y - last[1]) <= _DOUBLE_CLICK_PIXELS
-        self._clicks = self._clicks + 1 if near else 1
-        self._last_press = (event.x, event.y, now)
-        if self._clicks == 2:
+        clicks = self._count_click(event)
+        if clicks == 2:
             self._model.select_word_at(index)
-        elif self._clicks >= 3:
+        elif clicks >= 3:
             self._model.select_all()
         else:
             # Shift+click extends the selection; a plain click puts the caret and starts a drag.
@@ -597,11 +550,7 @@ class TextInput(Component):
         return f"<TextInput {self._model.text!r} caret {self._model.caret}>"
 
 
-_SHIFTS = frozenset({Key.LSHIFT, Key.RSHIFT})
 _LEAVES_FIELD = frozenset({Key.UP, Key.DOWN, Key.TAB, Key.ESCAPE, Key.PAGEUP, Key.PAGEDOWN})
 _EDIT_KEYS = frozenset({Key.LEFT, Key.RIGHT, Key.HOME, Key.END, Key.BACKSPACE, Key.DELETE,
                         Key.INSERT, Key.RETURN, Key.KP_ENTER, Key.SPACE})
 _CTRL_KEYS = frozenset({Key.A, Key.C, Key.X, Key.V})
-_TYPING_KEYPAD = frozenset({Key.KP_0, Key.KP_1, Key.KP_2, Key.KP_3, Key.KP_4, Key.KP_5,
-                            Key.KP_6, Key.KP_7, Key.KP_8, Key.KP_9, Key.KP_PERIOD,
-                            Key.KP_DIVIDE, Key.KP_MULTIPLY, Key.KP_MINUS, Key.KP_PLUS})

@@ -1,4 +1,10 @@
-"""What TextInput and TextArea share: the platform's text input and clipboard, and a blink.
+"""What TextInput and TextArea share: focus and the platform's text input, the clipboard,
+the caret's blink, click counting and the keys that type.
+
+`EditsText` is the mixin both widgets list before Component: as the focus comes and
+goes it starts and stops the platform's text input, drops a composition, ends a
+drag and starts or stops the blink; it counts double and triple clicks and keeps
+track of Shift for Shift+click.
 
 `TextServiceLink` is a text widget's link to `guikit.backends.text_service`: it
 starts the platform's text input (IME) when the widget gains focus, tells the
@@ -15,13 +21,16 @@ caret moves or the text changes (so a typing user always sees it).
 from __future__ import annotations
 
 import logging
+import time
 import weakref
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from guikit.backends import text_service
+from guikit.events import Key, KeyMod, KeyPressed, KeyReleased
 
 if TYPE_CHECKING:
+    from guikit.events import MouseButtonPressed
     from guikit.gui.component import Component
 
 log = logging.getLogger(__name__)
@@ -158,4 +167,84 @@ class CaretBlink:
             widget.invalidate()
 
 
-__all__ = ["BLINK_OFF", "BLINK_ON", "CaretBlink", "TextServiceLink", "call_safely"]
+DOUBLE_CLICK_SECONDS = 0.4
+"""Two presses closer than this (and a few pixels apart) are a double click."""
+
+CLICK_PIXELS = 4.0
+"""How far apart (each way) two presses of one double or triple click may be."""
+
+SHIFT_KEYS = frozenset({Key.LSHIFT, Key.RSHIFT})
+TYPING_KEYPAD = frozenset({Key.KP_0, Key.KP_1, Key.KP_2, Key.KP_3, Key.KP_4, Key.KP_5,
+                           Key.KP_6, Key.KP_7, Key.KP_8, Key.KP_9, Key.KP_PERIOD,
+                           Key.KP_DIVIDE, Key.KP_MULTIPLY, Key.KP_MINUS, Key.KP_PLUS})
+"""The keypad's keys that type (their text comes as TextInput events)."""
+
+
+class EditsText:
+    """Focus, text input, blink, clicks and Shift for a text widget (a mixin before
+    Component; the widget calls `_init_editing()` and has a `_model` with
+    `clear_composition()`)."""
+
+    _model: Any
+    _is_selected: bool
+    _enabled: bool
+    _visible: bool
+
+    def _init_editing(self) -> None:
+        self._service = TextServiceLink(self)  # type: ignore[arg-type]
+        self._blink = CaretBlink(self)  # type: ignore[arg-type]
+        self._dragging = False
+        self._clicks = 0
+        self._last_press: tuple[float, float, float] | None = None
+        # Mouse events carry no modifiers: Shift+click needs the Shift keys' own events.
+        self._shift_down = False
+        self.double_click_seconds = DOUBLE_CLICK_SECONDS
+
+    @property
+    def has_focus(self) -> bool:
+        """Whether it is focused (selected) and enabled: the caret shows, keys go to it."""
+        return self._is_selected and self._enabled and self._visible
+
+    @property
+    def caret_visible(self) -> bool:
+        """Whether the caret is drawn now: focused, and in the blink's on phase (it blinks
+        on the tree's time, and shows at once when it moves or the text changes)."""
+        return self.has_focus and self._blink.visible
+
+    def _mark_selected(self, value: bool) -> None:
+        # Containers set the focus path through this: it is where focus comes and goes.
+        super()._mark_selected(value)  # type: ignore[misc]
+        if not value:
+            if self._model.clear_composition():
+                self.invalidate()  # type: ignore[attr-defined]
+            self._dragging = False
+        self._sync_text_input()
+
+    def _notify_availability(self) -> None:
+        # Disabled or hidden while focused: the platform's text input stops too.
+        super()._notify_availability()  # type: ignore[misc]
+        self._sync_text_input()
+
+    def _sync_text_input(self) -> None:
+        self._service.sync(self.has_focus)
+        self._blink.focus(self.has_focus)
+
+    def _note_shift(self, event: KeyPressed | KeyReleased) -> None:
+        if isinstance(event, KeyPressed):
+            self._shift_down = event.key in SHIFT_KEYS or bool(event.mods & KeyMod.SHIFT)
+        else:
+            self._shift_down = event.key not in SHIFT_KEYS and bool(event.mods & KeyMod.SHIFT)
+
+    def _count_click(self, event: MouseButtonPressed) -> int:
+        """1, 2 or 3 (or more) for a press that starts, doubles or triples a click."""
+        now = time.monotonic()
+        last = self._last_press
+        near = last is not None and now - last[2] <= self.double_click_seconds and \
+            abs(event.x - last[0]) <= CLICK_PIXELS and abs(event.y - last[1]) <= CLICK_PIXELS
+        self._clicks = self._clicks + 1 if near else 1
+        self._last_press = (event.x, event.y, now)
+        return self._clicks
+
+
+__all__ = ["BLINK_OFF", "BLINK_ON", "CLICK_PIXELS", "DOUBLE_CLICK_SECONDS", "SHIFT_KEYS",
+           "TYPING_KEYPAD", "CaretBlink", "EditsText", "TextServiceLink", "call_safely"]
