@@ -294,6 +294,14 @@ class RichText(Container):
         self._parsed: Markup = parse_markup("")
         self._laid: RichLayout | None = None
         self._laid_key: tuple[Any, ...] | None = None
+        # Without a width: the text's own width, laid out once (what a wrap compares with).
+        self._unwrapped: RichLayout | None = None
+        self._unwrapped_key: tuple[Any, ...] | None = None
+        self._height_stale = False  # a new wrap width changed the height mid-layout
+        self._link_starts: list[int] = []
+        self._longest_link = 0
+        # While it reveals or moves: the whole lines, recorded once (draw_background).
+        self._still: tuple[Any, Any] | None = None
         self._links: list[_Link] = []
         self._shown = math.inf
         self._time = 0.0
@@ -512,8 +520,6 @@ class RichText(Container):
         laid = self._unwrapped
         return None if laid is None else laid.width
 
-    _unwrapped: RichLayout | None = None
-
     def _layout(self, theme: Theme | None = None) -> RichLayout:
         """The text laid out with the theme's style at the wrap width (cached)."""
         theme = theme or self.layout_theme
@@ -534,8 +540,6 @@ class RichText(Container):
             self._laid_key = key
             self._place_links()
         return self._laid
-
-    _unwrapped_key: tuple[Any, ...] | None = None
 
     def _make_layout(self, style: RichTextStyle, size: int, wrap: float | None) -> RichLayout:
         faces = Faces(style.font, style.bold_font, style.italic_font, style.bold_italic_font,
@@ -591,8 +595,6 @@ class RichText(Container):
                 # the new height is asked for when it is done (at the next draw).
                 self._height_stale = True
 
-    _height_stale = False
-
     def draw(self, renderer: Renderer) -> None:
         """The text and its links (see `draw_background`)."""
         if self._height_stale:
@@ -610,9 +612,6 @@ class RichText(Container):
         # Only while revealing is there something to focus: otherwise it takes no room
         # (and covers no link).
         self._reveal_focus._apply_rect(0.0, 0.0, *(self._size if self.revealing else (0, 0)))
-
-    _link_starts: list[int] = []  # replaced whole, never changed in place
-    _longest_link = 0
 
     def _rebuild_links(self) -> None:
         for link in self._links:
@@ -741,7 +740,6 @@ class RichText(Container):
             draw_lines(renderer, laid, (0.0, 0.0), band, reveal=reveal, time=self._time,
                        animated=True)
 
-    _still: tuple[Any, Any] | None = None
 
     def _draw_link(self, renderer: Renderer, link: _Link) -> None:
         laid = self._layout(renderer.theme)
