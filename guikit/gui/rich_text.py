@@ -437,14 +437,17 @@ class RichText(Container):
         return (self.revealing and self._reveal_speed > 0) or self._parsed.animated
 
     def _sync_time(self, *_: Any) -> None:
-        root = self.root
-        add = getattr(root, "add_ticker", None)
+        """Ask the tree for time while the reveal or an effect needs it (again after moving
+        to another tree: a ticker ends when its owner leaves its tree)."""
         wanted = self._wants_time()
-        if wanted and self._ticker is None and add is not None:
-            self._ticker = add(self._tick, owner=self)
-        elif not wanted and self._ticker is not None:
-            self._ticker.cancel()
-            self._ticker = None
+        ticker = self._ticker
+        if ticker is not None and (not wanted or not getattr(ticker, "active", True)):
+            ticker.cancel()
+            self._ticker = ticker = None
+        if wanted and ticker is None:
+            add = getattr(self.root, "add_ticker", None)
+            if add is not None:
+                self._ticker = add(self._tick, owner=self)
 
     def _tick(self, dt: float) -> None:
         """The tree's time: the reveal moves on, effects move."""
@@ -600,6 +603,7 @@ class RichText(Container):
         if self._height_stale:
             self._height_stale = False
             self.invalidate_layout()
+        self._sync_time()  # a text is drawn in a tree: the tree whose time it takes
         super().draw(renderer)
 
     def arrange(self) -> None:
