@@ -39,9 +39,12 @@ WIDTH, HEIGHT = 800, 600
 BOX = (40, 40, 640, 480)
 WORDS = 2000
 COLOURS = ("#ff7a59", "#4fd8ff", "#9be37a", "#f6bd4a")
-VOCABULARY = ("orb column arena clock glow knot pedestal camera floor sphere round score "
-              "magenta cyan points corner light shadow bounce drift hover chase quick "
-              "silent bright under over across between").split()
+VOCABULARY = [
+    "orb", "column", "arena", "clock", "glow", "knot", "pedestal", "camera", "floor",
+    "sphere", "round", "score", "magenta", "cyan", "points", "corner", "light", "shadow",
+    "bounce", "drift", "hover", "chase", "quick", "silent", "bright", "under", "over",
+    "across", "between"
+]
 
 
 def page(kind: str) -> str:

@@ -211,7 +211,7 @@ def _fan(corners: list[int]) -> list[int]:
     """A polygon's corners as the triangles of a fan around the first."""
     if len(corners) == 3:
         return corners
-    out = []
+    out: list[int] = []
     for k in range(1, len(corners) - 1):
         out += (corners[0], corners[k], corners[k + 1])
     return out

@@ -17,10 +17,12 @@ from guikit.actions import UIAction, is_press
 from guikit.events import Event
 from guikit.text.markup import escape
 
-from . import look, sound
-from .actions import Action
+from . import look
 from .common import weak_callback
-from .objective import ROUND_SECONDS
+from .logic import actions, objective, sound
+
+Action = actions.Action
+ROUND_SECONDS = objective.ROUND_SECONDS
 
 TEXT_SIZE = 21
 PAGE_SIZE = (760, 420)

@@ -7,12 +7,12 @@ from types import SimpleNamespace
 
 import pytest
 
+from demo.game.actions import DEFAULT_BINDINGS, Action
 from guikit.events import Key, KeyPressed, KeyReleased, MouseMoved, MouseWheel
 from guikit.input import KeyBindings
 from guikit.states import StateStack
 from guikit.text.markup import parse_markup
 from states import HOWTOPLAY, MENU, SETTINGS, register_states
-from states.actions import DEFAULT_BINDINGS, Action
 from states.howtoplay import page_markup
 from states.look import colors
 from states.menu import MENU_ITEMS

@@ -8,6 +8,7 @@ from types import SimpleNamespace
 
 import pytest
 
+from demo.game.actions import DEFAULT_BINDINGS
 from guikit.events import (
     ControllerButton,
     ControllerButtonPressed,
@@ -21,7 +22,6 @@ from guikit.events import (
 from guikit.input import KeyBindings
 from guikit.states import StateStack
 from states import GAME, INTRO, MENU, register_states
-from states.actions import DEFAULT_BINDINGS
 from states.intro import HOLD_SECONDS, REVEAL_SPEED
 
 DT = 1 / 60

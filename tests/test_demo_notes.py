@@ -8,14 +8,14 @@ from types import SimpleNamespace
 
 import pytest
 
+from demo.game.actions import DEFAULT_KEYS
+from demo.game.highscores import NOTES_LENGTH, HighScoreTable, clean_notes, context_path
+from demo.game.objective import RoundResult
 from guikit import StateStack, TextArea
 from guikit.events import Key, KeyPressed, KeyReleased
 from guikit.events import TextInput as Typed
 from guikit.input import KeyBindings
 from states import HIGHSCORES, RESULTS, register_states
-from states.actions import DEFAULT_KEYS
-from states.highscores import NOTES_LENGTH, HighScoreTable, clean_notes, context_path
-from states.objective import RoundResult
 
 
 @pytest.fixture

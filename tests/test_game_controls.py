@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from game_support import demo_app, start_game
 
+from demo.game.actions import Action
 from guikit.events import (
     ControllerAxis,
     ControllerAxisMoved,
@@ -23,7 +24,6 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
 )
-from states.actions import Action
 
 
 @pytest.fixture

@@ -10,7 +10,7 @@ import pytest
 from guikit import Button, TextArea, VBox
 from guikit import events as ev
 from guikit.backends import text_service
-from guikit.events import Key, KeyMod, KeyPressed, KeyReleased, TextEditing, TextInput
+from guikit.input.events import Key, KeyMod, KeyPressed, KeyReleased, TextEditing, TextTyped
 from guikit.render.software import SoftwareRenderer
 from guikit.testing import Driver
 
@@ -34,7 +34,7 @@ def press(root, key: Key, mods: int = 0) -> bool:
 
 def type_text(root, text: str) -> None:
     for char in text:
-        root.handle_event(TextInput(char))
+        root.handle_event(TextTyped(char))
 
 
 def draw(root, renderer: SoftwareRenderer | None = None) -> SoftwareRenderer:
@@ -243,7 +243,7 @@ def test_an_ime_composition_shows_at_the_caret_and_the_caret_is_told() -> None:
         composing = draw(root).read_pixels()
         assert service.rect is not None
         root.handle_event(TextEditing(""))
-        root.handle_event(TextInput("\u65e5\u672c"))
+        root.handle_event(TextTyped("\u65e5\u672c"))
         assert area.text == "id: \u65e5\u672c" and area.composition is None
         assert np.abs(draw(root).read_pixels().astype(int) - composing).max() > 50
         button.grab_focus()
@@ -327,7 +327,7 @@ def test_editing_selection_undo_and_clipboard_through_real_sdl_events(app) -> No
         assert area.text == "Ren\u00e9e wrote\ntwo linesfrom SDL\nand more"
         drive.send(ev.TextEditing("\u306b", 1, 0))
         assert area.composition.text == "\u306b"
-        drive.send(ev.TextEditing(""), ev.TextInput("\u65e5"))
+        drive.send(ev.TextEditing(""), ev.TextTyped("\u65e5"))
         assert area.text.endswith("and more\u65e5")
         assert sdl2.SDL_IsTextInputActive()
         drive.tap("Tab")

@@ -14,7 +14,7 @@ import numpy as np
 
 from guikit import Panel, RichText, TextArea, VBox
 from guikit.events import Key, KeyMod, KeyPressed
-from guikit.resources import Image
+from guikit.resources import Picture
 
 SAMPLE = (
     "[size=24][b]The Orb Hunt[/b][/size]\n"
@@ -31,7 +31,7 @@ NOTES = ("Best run so far: took the knot orb first,\nthen the two corner ones.\n
          "Next time: try the pedestal route, which looks shorter on the map")
 
 
-def orb_image() -> Image:
+def orb_image() -> Picture:
     """A small round magenta orb (the picture [img=orb] shows)."""
     size = 32
     y, x = np.mgrid[0:size, 0:size]
@@ -39,7 +39,7 @@ def orb_image() -> Image:
     pixels = np.zeros((size, size, 4), np.uint8)
     pixels[..., 0], pixels[..., 1], pixels[..., 2] = 255, 91, 214
     pixels[..., 3] = np.clip((1.0 - distance) * 4.0, 0.0, 1.0) * 255
-    return Image(pixels, name="orb")
+    return Picture(pixels, name="orb")
 
 
 class Gallery:

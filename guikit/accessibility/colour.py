@@ -106,8 +106,8 @@ def simulate(colour: Colour, deficiency: str) -> tuple[float, float, float]:
                          f"{', '.join(DEFICIENCIES)}")
     r, g, b, _ = rgba(colour)
     linear = (_linear(r), _linear(g), _linear(b))
-    return tuple(_encoded(sum(row[i] * linear[i] for i in range(3)))  # type: ignore[return-value]
-                 for row in matrix)
+    red, green, blue = (_encoded(sum(row[i] * linear[i] for i in range(3))) for row in matrix)
+    return (red, green, blue)
 
 
 def _lab(colour: Colour) -> tuple[float, float, float]:

@@ -26,8 +26,22 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction, is_press
-from guikit.events import (
+from guikit.gui.component import Component
+from guikit.gui.container import Container
+from guikit.gui.kit import (
+    FittedObservable,
+    Pressable,
+    action_of,
+    checked_index,
+    checked_options,
+    draw_box,
+    draw_chevron,
+    enabled_in_tree,
+)
+from guikit.gui.popup import Popup, popups_of
+from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction, is_press
+from guikit.input.events import (
     ControllerButtonPressed,
     ControllerButtonReleased,
     KeyPressed,
@@ -37,26 +51,13 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
     MouseWheel,
-    TextInput,
+    TextTyped,
 )
-from guikit.gui._overlay_kit import (
-    FittedObservable,
-    action_of,
-    checked_index,
-    checked_options,
-    draw_box,
-    draw_chevron,
-    enabled_in_tree,
-)
-from guikit.gui.component import Component
-from guikit.gui.container import Container
-from guikit.gui.popup import Popup, popups_of
-from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font
 from guikit.theme import Color, Skins, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -86,20 +87,20 @@ class DropdownStyle(Style):
     font: Font = fields.font()
     text_size: int = fields.text_size()
     padding: tuple[int, int] = fields.padding((14, 10))
-    arrow_size: int = fields.integer(12, 4, 128)
-    min_width: int = fields.integer(160, 0, 4096)
+    arrow_size: int = fields.pixels(12, 4, 128)
+    min_width: int = fields.pixels(160, 0, 4096)
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
-    list_fill: Color = fields.color("#1e2433")
-    list_border: Color | None = fields.color("#46526d")
-    list_border_width: int = fields.integer(1, 0, 16)
-    list_radius: int = fields.integer(6, 0, 64)
-    list_gap: int = fields.integer(4, 0, 64)
+    list_fill: Color = fields.color("@field")
+    list_border: Color | None = fields.color("@field_border")
+    list_border_width: int = fields.pixels(1, 0, 16)
+    list_radius: int = fields.pixels(6, 0, 64)
+    list_gap: int = fields.pixels(4, 0, 64)
     max_rows: int = fields.integer(8, 1, 200)
     row_padding: tuple[int, int] = fields.padding((14, 6))
-    row_text: Color = fields.color("#c9d1e1")
-    row_highlight: Color = fields.color("#f6bd4a")
-    row_highlight_text: Color = fields.color("#22170a")
-    window_margin: int = fields.integer(4, 0, 256)
+    row_text: Color = fields.color("@surface_text")
+    row_highlight: Color = fields.color("@accent")
+    row_highlight_text: Color = fields.color("@accent_text")
+    window_margin: int = fields.pixels(4, 0, 256)
 
 
 def place_list(anchor: tuple[float, float, float, float], width: float, row_height: float,
@@ -134,7 +135,7 @@ def place_list(anchor: tuple[float, float, float, float], width: float, row_heig
     return round(max(margin, x)), round(max(0.0, y)), width, height, rows
 
 
-class Dropdown(Component):
+class Dropdown(Pressable[DropdownStyle]):
     """One of `options`, chosen from a list that opens over everything.
 
     Args:
@@ -152,29 +153,40 @@ class Dropdown(Component):
         ValueError: when options is empty or index is out of range.
     """
 
+    family = "overlay"
     style_section = "dropdown"
     on_change = CallbackSlot()
-    options = FittedObservable((), fit="_fit_options", layout=True,
-                               notify="_options_changed", doc="The choices (a tuple).")
-    index = FittedObservable(0, fit="_fit_index", notify="_index_changed",
-                             doc="The chosen option's index (ValueError out of range).")
+    options: FittedObservable[tuple[Any, ...]] = FittedObservable(
+        (), fit="_fit_options", layout=True, notify="_options_changed",
+        doc="The choices (a tuple).")
+    index: FittedObservable[int] = FittedObservable(
+        0, fit="_fit_index", notify="_index_changed",
+        doc="The chosen option's index (ValueError out of range).")
+    # The values behind the Observables, which the widget reads directly.
+    _options: tuple[Any, ...]
+    _index: int
 
     def __init__(self, options: Sequence[Any], index: int = 0, *,
                  on_change: Callable[[Any], object] | None = None,
                  position: tuple[float, float] = (0.0, 0.0),
                  size: tuple[float, float] | None = None, enabled: bool = True,
-                 tooltip: str = "") -> None:
-        super().__init__(position=position, size=size, enabled=enabled)
+                 tooltip: str = "", min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(position=position, size=size, enabled=enabled, min_size=min_size,
+                         max_size=max_size)
         self.options = options
         self.index = index
         self.on_change = on_change
         self.tooltip = str(tooltip)
-        self._armed = False
         self._popup: Popup | None = None
         self._texts: tuple[str, ...] | None = None
         self._folded: dict[str, list[int]] | None = None
         self._widest: tuple[Font, int, float] | None = None
 
+    @classmethod
+    def example(cls) -> Dropdown:
+        """A typical dropdown."""
+        return cls(["640 x 360", "1280 x 720", "1920 x 1080"], 1)
     def _fit_options(self, value: Any) -> tuple[Any, ...]:
         return checked_options(value)
 
@@ -261,9 +273,10 @@ class Dropdown(Component):
     @property
     def list_rect(self) -> tuple[float, float, float, float] | None:
         """The open list's rectangle in window pixels, or None when closed."""
-        if not self.is_open:
+        popup = self._popup
+        if popup is None or not popup.is_open:
             return None
-        content = self._popup.content  # type: ignore[union-attr]
+        content = popup.content
         content.layout()
         return (*content.position, *content.size)
 
@@ -304,27 +317,10 @@ class Dropdown(Component):
 
     # -- events ---------------------------------------------------------------------------
 
-    def activate(self) -> None:
-        """Open the list (Return, A, or a click on it)."""
-        super().activate()
-        if self._is_active:
-            self.deactivate()
-            self.open()
-
-    def handle_event(self, event: Event) -> bool:
-        """A left press on it arms it; the release over it opens the list."""
-        if not isinstance(event, MouseButtonPressed | MouseButtonReleased):
-            return False
-        if event.button != MouseButton.LEFT or not enabled_in_tree(self):
-            return False
-        inside = self.contains_point(event.x, event.y)
-        if isinstance(event, MouseButtonPressed):
-            self._armed = inside
-            return inside
-        armed, self._armed = self._armed, False
-        if armed and inside and self.can_be_selected:
-            self.activate()
-        return armed
+    def on_tap(self) -> None:
+        """A tap (Return, A, or a click on it) opens the list."""
+        self.deactivate()
+        self.open()
 
     # -- layout and drawing ---------------------------------------------------------------
 
@@ -404,7 +400,7 @@ class _OptionList(Component):
         if owner is None or content is None:
             return
         root = owner.root
-        if isinstance(root, Container):
+        if root is not None:
             root.layout()
         style = self._style()
         row = self.row_height(style)
@@ -473,7 +469,7 @@ class _OptionList(Component):
                 self.highlight = row
                 self.activate()
             return True
-        if isinstance(event, TextInput):
+        if isinstance(event, TextTyped):
             self._jump_to_letter(event.text)
             return True
         if isinstance(event, MouseWheel):

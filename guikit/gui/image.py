@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
-from guikit.resources import Image as Picture
+from guikit.resources import Picture
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
@@ -28,8 +28,8 @@ Rect = tuple[float, float, float, float]
 
 def _picture(value: Any) -> Picture:
     if not isinstance(value, Picture):
-        raise TypeError(f"an Image widget shows a guikit.resources.Image (e.g. "
-                        f"TextureHolder.get(id)), got {value!r}")
+        raise TypeError(f"an Image widget shows a guikit.resources.Picture (the former "
+                        f"guikit.resources.Image; e.g. TextureHolder.get(id)), got {value!r}")
     return value
 
 
@@ -76,11 +76,26 @@ class ImageStyle(Style):
     disabled_tint: Color = fields.color("#8c8c8cb4")
 
 
-class Image(Component):
+
+def example_picture() -> Picture:
+    """A small landscape (sky, sun and hills, 160 x 90) made in numpy, for examples."""
+    import numpy as np
+
+    h, w = 90, 160
+    ys, xs = np.mgrid[0:h, 0:w].astype(np.float32)
+    sky = np.stack([70 + ys, 120 + ys, 220 - ys * 0.3], axis=2)
+    sun = np.hypot(xs - 118, ys - 28) < 14
+    sky[sun] = (255, 214, 120)
+    hill = ys > 62 + 10 * np.sin(xs / 17.0)
+    sky[hill] = np.stack([40 + 0 * xs, 130 - ys * 0.5, 70 + 0 * xs], axis=2)[hill]
+    return Picture(np.clip(sky, 0, 255).astype(np.uint8), name="landscape")
+
+
+class Image(Component[ImageStyle]):
     """Shows a guikit Image scaled into its box by `scale_mode` (not focusable).
 
     Args:
-        image: a `guikit.resources.Image` (what `TextureHolder.get(id)` returns).
+        image: a `guikit.resources.Picture` (what `TextureHolder.get(id)` returns).
         size: (width, height) of the box; None: the picture's own size.
         scale_mode: "fit", "fill" or "stretch" (see the module documentation).
         tint: multiplies the picture's colours and alpha.
@@ -92,22 +107,34 @@ class Image(Component):
         ValueError: for an unknown scale_mode.
     """
 
+    family = "value"
     style_section = "image"
-    image = Observable(None, convert=_picture, identity=True, layout=True,
-                       doc="The picture shown.")
+    image = Observable(convert=_picture, identity=True, layout=True, doc="The picture shown.")
     scale_mode = Observable("fit", convert=_scale_mode, doc="'fit', 'fill' or 'stretch'.")
-    tint = Observable((1.0, 1.0, 1.0, 1.0), convert=tuple, doc="Multiplies the colours.")
+    tint: Observable[Color] = Observable(
+        (1.0, 1.0, 1.0, 1.0), convert=tuple, doc="Multiplies the colours.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # The values behind the Observables, which the widget reads directly.
+    _image: Picture
+    _scale_mode: str
+    _tint: Color
+    _tooltip: str
 
     def __init__(self, image: Picture, *, size: tuple[float, float] | None = None,
                  scale_mode: str = "fit", tint: Color = (1.0, 1.0, 1.0, 1.0),
-                 enabled: bool = True, tooltip: str = "") -> None:
-        super().__init__(size=size, enabled=enabled)
+                 enabled: bool = True, tooltip: str = "",
+                 min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(size=size, enabled=enabled, min_size=min_size, max_size=max_size)
         self.image = image
         self.scale_mode = scale_mode
         self.tint = tint
         self.tooltip = tooltip
 
+    @classmethod
+    def example(cls) -> Image:
+        """A typical picture: a small landscape made in numpy (no file needed)."""
+        return cls(example_picture(), size=(96, 54), scale_mode="fill")
     @property
     def is_selectable(self) -> bool:
         """Always False: an image only shows."""
@@ -125,9 +152,12 @@ class Image(Component):
         if style.background is not None:
             renderer.fill_rect(box, style.background)
         target, source = placement(self._scale_mode, self._image.size, box)
-        tint = self._tint if self._enabled else tuple(
-            a * b for a, b in zip(self._tint, style.disabled_tint, strict=True))
-        renderer.image(self._image, target, source=source, tint=tint)  # type: ignore[arg-type]
+        if self._enabled:
+            tint = self._tint
+        else:
+            (r, g, b, a), (dr, dg, db, da) = self._tint, style.disabled_tint
+            tint = (r * dr, g * dg, b * db, a * da)
+        renderer.image(self._image, target, source=source, tint=tint)
 
     def __repr__(self) -> str:
         return f"<Image {self._image.name} {self._scale_mode}>"

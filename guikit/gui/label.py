@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from guikit.gui._widget_kit import checked_text_size
 from guikit.gui.component import Component
+from guikit.gui.kit import checked_text_size
 from guikit.gui.properties import Observable
 from guikit.text.bidi import check_direction
+from guikit.theme import LabelStyle
 
 if TYPE_CHECKING:
     from guikit.render.base import Renderer
@@ -15,7 +16,9 @@ if TYPE_CHECKING:
     from guikit.theme import Color, Theme
 
 
-class Label(Component):
+
+
+class Label(Component[LabelStyle]):
     """Text drawn at its position; not selectable.
 
     Args:
@@ -30,14 +33,23 @@ class Label(Component):
             (from its first strong character), "ltr" or "rtl".
     """
 
+    family = "text"
     style_section = "label"
     text = Observable("", convert=str, layout=True, doc="The text; setting it redraws the label.")
-    font = Observable(None, identity=True, layout=True, doc="The font, or None for the theme's.")
+    font: Observable[Font | None] = Observable(
+        None, identity=True, layout=True, doc="The font, or None for the theme's.")
     text_size = Observable(16, convert=checked_text_size, layout=True,
                            doc="Text size in pixels, 1 to 1024 (ValueError otherwise).")
-    color = Observable(None, doc="The text colour, or None for the theme's.")
+    color: Observable[Color | None] = Observable(
+        None, doc="The text colour, or None for the theme's.")
     direction = Observable("auto", convert=check_direction, layout=True,
                            doc='The base direction: "auto", "ltr" or "rtl".')
+    # The values behind the Observables, which the widget reads directly.
+    _text: str
+    _font: Font | None
+    _text_size: int
+    _color: Color | None
+    _direction: str
 
     def __init__(
         self,
@@ -48,14 +60,20 @@ class Label(Component):
         color: Color | None = None,
         position: tuple[float, float] = (0.0, 0.0),
         direction: str = "auto",
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(position=position)
+        super().__init__(position=position, min_size=min_size, max_size=max_size)
         self.direction = direction
         self.text_size = size
         self.text = text
         self.font = font
         self.color = color
 
+    @classmethod
+    def example(cls) -> Label:
+        """A typical label."""
+        return cls("Main Menu", size=24)
     @property
     def is_selectable(self) -> bool:
         """Always False."""

@@ -37,14 +37,14 @@ class PanelStyle(Style):
 
     section = "panel"
 
-    background: Color = fields.color("#12161fdb")
-    border: Color | None = fields.color("#ffffff1a")
-    border_width: int = fields.integer(1, 0, 64)
+    background: Color = fields.color("@panel")
+    border: Color | None = fields.color("@text_bright/0.1")
+    border_width: int = fields.pixels(1, 0, 64)
     padding: tuple[int, int] = fields.padding((20, 16))
     title_font: Font = fields.font("default-bold")
     title_size: int = fields.text_size(24)
-    title_color: Color = fields.color("#ffffff")
-    title_gap: int = fields.integer(12, 0, 256)
+    title_color: Color = fields.color("@text_bright")
+    title_gap: int = fields.pixels(12, 0, 256)
 
 
 def panel_style(theme: Theme) -> PanelStyle:
@@ -62,10 +62,19 @@ class Panel(VBox):
         **options: as for VBox (spacing, align, justify, size, anchor, ...).
     """
 
+    family = "layout"
     style_section = "panel"
     title = Observable("", convert=str, layout=True, doc="The title ('' for none).")
-    panel_style = Observable(None, identity=True, layout=True,
-                             doc="A PanelStyle replacing the theme's, or None.")
+    panel_style: Observable[PanelStyle | None] = Observable(
+        None, identity=True, layout=True, doc="A PanelStyle replacing the theme's, or None.")
+    # The values behind the Observables, which the widget reads directly.
+    _title: str
+    _panel_style: PanelStyle | None
+
+
+    def style(self, theme: Theme) -> PanelStyle:
+        """This panel's style in `theme` (its `style_section`)."""
+        return theme.style_for(self, PanelStyle)
 
     def __init__(self, title: str = "", *, padding: float | tuple[float, ...] | None = None,
                  style: PanelStyle | None = None, **options: Any) -> None:
@@ -74,6 +83,15 @@ class Panel(VBox):
         self.title = title
         self.panel_style = style
 
+    @classmethod
+    def example(cls) -> Panel:
+        """A typical panel: a title over two labels."""
+        from guikit.gui.label import Label
+
+        panel = cls("Options", spacing=8)
+        panel.pack(Label("Music"))
+        panel.pack(Label("Effects"))
+        return panel
     def _property_changed(self, name: str, value: Any) -> None:
         if name in ("title", "panel_style", "padding"):
             self.invalidate_background()

@@ -34,8 +34,15 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction, is_press
-from guikit.events import (
+from guikit.gui.component import Component
+from guikit.gui.container import ComponentT, Container
+from guikit.gui.kit import checked_text_size, draw_box
+from guikit.gui.properties import Observable
+from guikit.gui.rich_text_draw import draw_lines, shown_lines
+from guikit.gui.rich_text_layout import Faces, Palette, RichLayout
+from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction, is_press
+from guikit.input.events import (
     ControllerButtonPressed,
     ControllerButtonReleased,
     KeyPressed,
@@ -44,22 +51,15 @@ from guikit.events import (
     MouseButtonPressed,
     MouseButtonReleased,
 )
-from guikit.gui._widget_kit import checked_text_size, draw_box
-from guikit.gui.component import Component
-from guikit.gui.container import Container
-from guikit.gui.properties import Observable
-from guikit.gui.rich_text_draw import draw_lines, shown_lines
-from guikit.gui.rich_text_layout import Faces, Palette, RichLayout
-from guikit.gui.weak import CallbackSlot
 from guikit.text.bidi import check_direction
 from guikit.text.markup import Markup, MarkupError, parse_markup
 from guikit.theme import Color, Style, fields
 from guikit.theme.style import reader_field
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Rect, Renderer
-    from guikit.resources import Image
+    from guikit.resources import Picture
     from guikit.text.font import Font
     from guikit.theme import Theme
     from guikit.theme.section import Section
@@ -70,10 +70,10 @@ BAND_MARGIN = 1.0
 """How many view heights above and below the visible part of a long text are drawn, so
 that scrolling a little redraws nothing."""
 
-_REGISTERED_IMAGES: dict[str, Image] = {}
+_REGISTERED_IMAGES: dict[str, Picture] = {}
 
 
-def register_image(name: str, image: Image) -> None:
+def register_image(name: str, image: Picture) -> None:
     """Make `image` available to every RichText's ``[img=name]``.
 
     Raises:
@@ -112,17 +112,17 @@ class RichTextStyle(Style):
     italic_font: Font = fields.font("default-italic")
     bold_italic_font: Font = fields.font("default-bold-italic")
     text_size: int = fields.text_size()
-    color: Color = fields.color("#d5dae4")
-    text_bright: Color = fields.color("#ffffff")
-    text_disabled: Color = fields.color("#5d6475")
-    accent: Color = fields.color("#f6bd4a")
-    accent_text: Color = fields.color("#22170a")
-    link: Color = fields.color("#f6bd4a")
-    link_hover: Color = fields.color("#ffe2a3")
-    link_focus_fill: Color | None = fields.color("#f6bd4a")
-    link_focus_text: Color = fields.color("#22170a")
+    color: Color = fields.color("@text")
+    text_bright: Color = fields.color("@text_bright")
+    text_disabled: Color = fields.color("@text_disabled")
+    accent: Color = fields.color("@accent")
+    accent_text: Color = fields.color("@accent_text")
+    link: Color = fields.color("@accent")
+    link_hover: Color = fields.color("@text_bright")
+    link_focus_fill: Color | None = fields.color("@accent")
+    link_focus_text: Color = fields.color("@accent_text")
     link_underline: bool = fields.boolean(True)
-    link_radius: int = fields.integer(3, 0, 32)
+    link_radius: int = fields.pixels(3, 0, 32)
     fonts: dict[str, Font] = reader_field(_font_table)
 
 
@@ -266,6 +266,7 @@ class RichText(Container):
     """
 
     style_section = "rich_text"
+    family = "text"
     sequential_navigation = False
     on_link = CallbackSlot()
     on_revealed = CallbackSlot()
@@ -278,16 +279,23 @@ class RichText(Container):
                            doc="The body's text size in pixels, or None for the theme's.")
     direction = Observable("auto", convert=check_direction, layout=True, notify="_relayout",
                            doc='The base direction: "auto", "ltr" or "rtl".')
+    # The values behind the Observables, which the widget reads directly.
+    _width: float | None
+    _reveal_speed: float
+    _text_size: int | None
+    _direction: str
 
     def __init__(self, markup: str = "", *, width: float | None = None,
                  on_link: Callable[[str], object] | None = None,
                  visible_characters: int = -1, reveal_speed: float = 0.0,
                  on_revealed: Callable[[], object] | None = None, strict: bool = False,
-                 images: Mapping[str, Image] | None = None,
+                 images: Mapping[str, Picture] | None = None,
                  fonts: Mapping[str, Font] | None = None, text_size: int | None = None,
                  direction: str = "auto",
-                 position: tuple[float, float] = (0.0, 0.0)) -> None:
-        super().__init__(position=position)
+                 position: tuple[float, float] = (0.0, 0.0),
+                 min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(position=position, min_size=min_size, max_size=max_size)
         self._strict = bool(strict)
         self._images = dict(images or {})
         self._fonts = dict(fonts or {})
@@ -319,6 +327,12 @@ class RichText(Container):
         self.reveal_speed = reveal_speed
         self.markup = markup
         self.visible_characters = visible_characters
+
+    @classmethod
+    def example(cls) -> RichText:
+        """A typical rich text: styles, a colour and a link, wrapped."""
+        return cls("[b]Rich[/b] [i]text[/i] in [color=accent]colour[/color], "
+                   "with a [url=guide]link[/url].", width=220)
 
     # -- markup -----------------------------------------------------------------------------
 
@@ -528,6 +542,7 @@ class RichText(Container):
         theme = theme or self.layout_theme
         style = self._style(theme)
         size = self._text_size or style.text_size
+        key: tuple[Any, ...]
         if self._width is None:
             key = (theme, id(self._parsed), None, size, self._direction)
             if self._unwrapped is None or self._unwrapped_key != key:
@@ -554,7 +569,7 @@ class RichText(Container):
         return RichLayout(self._parsed, faces, palette, size, wrap, self._image_named,
                           self._direction)
 
-    def _image_named(self, name: str) -> Image | None:
+    def _image_named(self, name: str) -> Picture | None:
         return self._images.get(name) or _REGISTERED_IMAGES.get(name)
 
     def _relayout(self, *_: Any) -> None:
@@ -647,7 +662,7 @@ class RichText(Container):
                 link._apply_rect(0.0, 0.0, 0.0, 0.0)
             link.invalidate()
 
-    def pack(self, component: Component) -> Component:
+    def pack(self, component: ComponentT) -> ComponentT:
         """A RichText holds its links only.
 
         Raises:

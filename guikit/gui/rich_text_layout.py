@@ -26,7 +26,7 @@ from guikit.text.markup import BASIC_COLORS, Format, ImageRef, Markup, MarkupErr
 from guikit.theme.color import parse_color
 
 if TYPE_CHECKING:
-    from guikit.resources import Image
+    from guikit.resources import Picture
     from guikit.text.font import Font
     from guikit.theme import Color
 
@@ -93,7 +93,7 @@ class Palette:
         return None if hex_value is None else parse_color(hex_value)
 
 
-ImageSource = Callable[[str], "Image | None"]
+ImageSource = Callable[[str], "Picture | None"]
 """Looks an image up by name (a registered one), None when there is none by that name."""
 
 
@@ -121,7 +121,7 @@ class RichLayout:
                  direction: str = "auto") -> None:
         self.markup = markup
         self.problems: list[MarkupError] = []
-        self.pictures: dict[Any, Image] = {}
+        self.pictures: dict[Any, Picture] = {}
         spans: list[tuple[Any, TextStyle]] = []
         styles: dict[Format, TextStyle] = {}
         for content, form in markup.runs:
@@ -212,7 +212,7 @@ class RichLayout:
             self.pictures[box.key] = picture
         return box
 
-    def picture(self, box: InlineBox) -> Image | None:
+    def picture(self, box: InlineBox) -> Picture | None:
         """The picture drawn in an inline box (None for a missing image)."""
         return self.pictures.get(box.key)
 
@@ -229,13 +229,13 @@ def _image_size(ref: ImageRef, width: int, height: int, line: float) -> tuple[fl
 
 
 @cache
-def _picture_at(path: str) -> Image | None:
-    from guikit.resources import Image
+def _picture_at(path: str) -> Picture | None:
+    from guikit.resources import Picture
 
     if not path or not Path(path).is_file():
         return None
     try:
-        return Image.load(path)
+        return Picture.load(path)
     except (OSError, ValueError) as error:
         log.warning("rich text image %s cannot be read: %s", path, error)
         return None

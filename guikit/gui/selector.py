@@ -6,19 +6,19 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.actions import UIAction
-from guikit.events import (
+from guikit.gui._glyphs import arrow
+from guikit.gui.component import Component
+from guikit.gui.kit import FittedObservable, skin_state, whole
+from guikit.gui.properties import Observable
+from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction
+from guikit.input.events import (
     ControllerButtonPressed,
     KeyPressed,
     MouseButton,
     MouseButtonPressed,
     MouseButtonReleased,
 )
-from guikit.gui._glyphs import arrow
-from guikit.gui._widget_kit import FittedObservable, skin_state, whole
-from guikit.gui.component import Component
-from guikit.gui.properties import Observable
-from guikit.gui.weak import CallbackSlot
 from guikit.text.font import Font
 from guikit.theme import Skins, Style, fields
 from guikit.theme.color import fade
@@ -26,7 +26,7 @@ from guikit.theme.color import fade
 if TYPE_CHECKING:
     from collections.abc import Callable
 
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -46,12 +46,12 @@ class SelectorStyle(Style):
     font: Font = fields.font()
     text_size: int = fields.text_size()
     padding: tuple[int, int] = fields.padding((14, 10))
-    arrow_size: int = fields.integer(14, 4, 128)
-    min_width: int = fields.integer(200, 0, 4096)
+    arrow_size: int = fields.pixels(14, 4, 128)
+    min_width: int = fields.pixels(200, 0, 4096)
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
 
 
-class Selector(Component):
+class Selector(Component[SelectorStyle]):
     """One of `options`, stepped through with Left/Right, the D-pad or the arrows.
 
     Args:
@@ -69,16 +69,23 @@ class Selector(Component):
         TypeError: when options is not a sequence (a str is not one) or index not an int.
     """
 
+    family = "value"
     style_section = "selector"
     on_change = CallbackSlot()
-    options = FittedObservable((), fit="_fit_options", layout=True, notify="_options_changed",
-                               doc="The choices, a tuple; setting it keeps the selected "
-                                   "value when the new list has it, else selects the first.")
-    index = FittedObservable(0, fit="_fit_index", notify="_index_changed",
-                             doc="The selected option's index.")
+    options: FittedObservable[tuple[Any, ...]] = FittedObservable(
+        (), fit="_fit_options", layout=True, notify="_options_changed",
+        doc="The choices, a tuple; setting it keeps the selected value when the new list has "
+            "it, else selects the first.")
+    index: FittedObservable[int] = FittedObservable(
+        0, fit="_fit_index", notify="_index_changed", doc="The selected option's index.")
     wrap = Observable(True, convert=bool, redraw=True,
                       doc="Whether stepping past an end goes round.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    # The values behind the Observables, which the widget reads directly.
+    _options: tuple[Any, ...]
+    _index: int
+    _wrap: bool
+    _tooltip: str
 
     def __init__(
         self,
@@ -90,8 +97,10 @@ class Selector(Component):
         size: tuple[float, float] | None = None,
         enabled: bool = True,
         tooltip: str = "",
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(size=size, enabled=enabled)
+        super().__init__(size=size, enabled=enabled, min_size=min_size, max_size=max_size)
         self.options = options
         self.index = index
         self.wrap = wrap
@@ -99,6 +108,10 @@ class Selector(Component):
         self.on_change = on_change
         self._armed: int = 0  # -1, +1: the arrow a left press went down on
 
+    @classmethod
+    def example(cls) -> Selector:
+        """A typical selector."""
+        return cls(["Low", "Medium", "High", "Ultra"], 2)
     @property
     def is_selectable(self) -> bool:
         """Always True."""
@@ -178,8 +191,10 @@ class Selector(Component):
         super().activate()
         if not self._is_active:
             return
-        self.step(1)
-        self.deactivate()
+        try:
+            self.step(1)
+        finally:
+            self.deactivate()  # even when on_change raises
 
     def handle_event(self, event: Event) -> bool:
         """Left/Right step; a click on the left or right half steps back or on."""

@@ -28,7 +28,17 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
-from guikit.events import (
+from guikit.gui.component import Component
+from guikit.gui.kit import checked_text_size
+from guikit.gui.properties import Observable
+from guikit.gui.scrollbar import ThumbDrag, bar_style, reserved_width, thumb_rect, track_rect
+from guikit.gui.text_area_draw import draw_area
+from guikit.gui.text_area_model import Position, TextAreaModel
+from guikit.gui.text_area_view import TextAreaView
+from guikit.gui.text_edit import Composition, check_max_length
+from guikit.gui.text_widget import TYPING_KEYPAD, EditsText
+from guikit.gui.weak import CallbackSlot
+from guikit.input.events import (
     Key,
     KeyMod,
     KeyPressed,
@@ -39,22 +49,13 @@ from guikit.events import (
     MouseMoved,
     MouseWheel,
     TextEditing,
+    TextTyped,
 )
-from guikit.events import TextInput as TextInputEvent
-from guikit.gui.component import Component
-from guikit.gui.properties import Observable
-from guikit.gui.scrollbar import ThumbDrag, bar_style, reserved_width, thumb_rect, track_rect
-from guikit.gui.text_area_draw import draw_area
-from guikit.gui.text_area_model import Position, TextAreaModel
-from guikit.gui.text_area_view import TextAreaView
-from guikit.gui.text_edit import Composition, check_max_length
-from guikit.gui.text_widget import TYPING_KEYPAD, EditsText
-from guikit.gui.weak import CallbackSlot
 from guikit.text.bidi import check_direction
 from guikit.theme import Color, Skins, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.text.font import Font
     from guikit.theme import Theme
@@ -76,11 +77,11 @@ class TextAreaStyle(Style):
     text_size: int = fields.text_size()
     padding: tuple[int, int] = fields.padding((10, 8))
     skins: Skins = fields.skins(("normal", "focused"))
-    placeholder: Color = fields.color("#8a93a5")
-    caret: Color = fields.color("#ffffff")
-    caret_width: int = fields.integer(2, 1, 8)
-    selection: Color = fields.color("#3b7bf0a0")
-    composition_underline: int = fields.integer(1, 1, 4)
+    placeholder: Color = fields.color("@text/0.6")
+    caret: Color = fields.color("@text_bright")
+    caret_width: int = fields.pixels(2, 1, 8)
+    selection: Color = fields.color("@accent/0.6")
+    composition_underline: int = fields.pixels(1, 1, 4)
     wheel_lines: int = fields.integer(3, 1, 50)
 
 
@@ -96,7 +97,7 @@ def _callable(value: Any, name: str) -> Any:
     return value
 
 
-class TextArea(EditsText, Component):
+class TextArea(EditsText, Component[TextAreaStyle]):
     """A multi-line text editor.
 
     Args:
@@ -124,6 +125,7 @@ class TextArea(EditsText, Component):
         ValueError: for a negative max_length or an unknown direction.
     """
 
+    family = "text"
     accepts_text: ClassVar[bool] = True
     style_section: ClassVar[str] = "text_area"
 
@@ -136,10 +138,18 @@ class TextArea(EditsText, Component):
                              doc="Whether Tab types a tab (else it moves the focus).")
     font = Observable(None, identity=True, notify="_view_changed",
                       doc="A font replacing the theme's, or None.")
-    text_size = Observable(None, notify="_view_changed",
+    text_size = Observable(None, convert=lambda value: None if value is None
+                           else checked_text_size(value), notify="_view_changed",
                            doc="A text size in pixels replacing the theme's, or None.")
     direction = Observable("auto", convert=check_direction, notify="_view_changed",
                            doc='Each line\'s base direction: "auto", "ltr" or "rtl".')
+    # The values behind the Observables, which the widget reads directly.
+    _placeholder: str
+    _wrap: bool
+    _tab_inserts: bool
+    _font: Font | None
+    _text_size: int | None
+    _direction: str
 
     def __init__(self, text: str = "", *, placeholder: str = "",
                  max_length: int | None = None, read_only: bool = False, wrap: bool = True,
@@ -147,8 +157,11 @@ class TextArea(EditsText, Component):
                  on_change: Callable[[TextArea], object] | None = None,
                  tab_inserts: bool = False, font: Font | None = None,
                  text_size: int | None = None, direction: str = "auto",
-                 enabled: bool = True, position: tuple[float, float] = (0.0, 0.0)) -> None:
-        super().__init__(position=position, size=size, enabled=enabled)
+                 enabled: bool = True, position: tuple[float, float] = (0.0, 0.0),
+                 min_size: tuple[float, float] | None = None,
+                 max_size: tuple[float, float] | None = None) -> None:
+        super().__init__(position=position, size=size, enabled=enabled, min_size=min_size,
+                         max_size=max_size)
         self._model = TextAreaModel(_text(text, "text"), max_length=check_max_length(max_length),
                                     read_only=bool(read_only))
         self._view = TextAreaView(self._shown_line, lambda: self._model.line_count,
@@ -167,6 +180,11 @@ class TextArea(EditsText, Component):
         # What the lines above and below the caret's drew last (text_area_draw): replayed
         # while they stay the same, so a typed character redraws one line.
         self._row_drawings: list[tuple[Any, Any] | None] = [None, None]
+
+    @classmethod
+    def example(cls) -> TextArea:
+        """A typical text area: a few lines of notes."""
+        return cls("Notes\nA second line\nAnd a third", placeholder="Notes", size=(240, 90))
 
     @property
     def is_selectable(self) -> bool:
@@ -344,7 +362,7 @@ class TextArea(EditsText, Component):
         return consumed
 
     def _handle(self, event: Event) -> bool:
-        if isinstance(event, TextInputEvent):
+        if isinstance(event, TextTyped):
             if not self.has_focus:
                 return False
             self._model.insert(event.text)

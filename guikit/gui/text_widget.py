@@ -27,11 +27,11 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from guikit.backends import text_service
-from guikit.events import Key, KeyMod, KeyPressed, KeyReleased
+from guikit.input.events import Key, KeyMod, KeyPressed, KeyReleased
 
 if TYPE_CHECKING:
-    from guikit.events import MouseButtonPressed
     from guikit.gui.component import Component
+    from guikit.input.events import MouseButtonPressed
 
 log = logging.getLogger(__name__)
 

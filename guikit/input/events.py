@@ -10,6 +10,9 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from guikit._deprecated import renamed
 
 _SCANCODE_MASK = 1 << 30
 
@@ -354,8 +357,12 @@ class KeyReleased:
 
 
 @dataclass(frozen=True, slots=True)
-class TextInput:
-    """Text typed by the user, already composed by the platform (UTF-8 decoded)."""
+class TextTyped:
+    """Text typed by the user, already composed by the platform (UTF-8 decoded).
+
+    (Called TextInput before, a name it shared with the widget `guikit.TextInput`; the old
+    name still works for one release, with a DeprecationWarning.)
+    """
 
     text: str
 
@@ -476,7 +483,7 @@ class Quit:
 Event = (
     KeyPressed
     | KeyReleased
-    | TextInput
+    | TextTyped
     | TextEditing
     | MouseMoved
     | MouseButtonPressed
@@ -513,5 +520,12 @@ __all__ = [
     "Quit",
     "Resized",
     "TextEditing",
-    "TextInput",
+    "TextTyped",
 ]
+
+if TYPE_CHECKING:
+    TextInput = TextTyped
+    """Deprecated: `TextTyped` (the widget of that name is `guikit.TextInput`)."""
+else:
+    __getattr__ = renamed("guikit.events", "TextInput", "TextTyped", TextTyped,
+                          "the widget keeps the name guikit.TextInput")
