@@ -365,6 +365,41 @@ def test_a_click_or_return_skips_the_reveal_and_follows_no_link() -> None:
     assert not rich.revealing and done == [True, True, True]
 
 
+def test_the_reveal_advances_on_the_roots_time_and_only_while_it_reveals() -> None:
+    done: list[bool] = []
+    box = VBox()
+    rich = box.pack(RichText("Hello brave world", reveal_speed=10,
+                             on_revealed=lambda: done.append(True)))
+    assert rich.visible_characters == 0 and rich.revealing
+    box.root.update(0.5)
+    assert rich.visible_characters == 5
+    assert "Hello" in drawn_text(box) and "brave" not in drawn_text(box)
+    box.root.update(0.6)
+    assert rich.visible_characters == 11
+    box.root.update(10.0)
+    assert not rich.revealing and done == [True]
+    # Done: it asks for no more time, and new markup reveals from its start again.
+    assert not box.root._tickers
+    rich.markup = "Again"
+    assert rich.visible_characters == 0
+    box.root.update(0.2)
+    assert rich.visible_characters == 2
+
+
+def test_a_text_moved_to_another_tree_takes_that_trees_time() -> None:
+    first, second = VBox(), VBox()
+    rich = first.pack(RichText("Hello brave world", reveal_speed=10))
+    first.root.update(0.3)
+    assert rich.visible_characters == 3
+    first.remove(rich)
+    second.pack(rich)
+    drawn_text(second)  # drawn in its new tree: it asks that tree for time
+    first.root.update(1.0)
+    assert rich.visible_characters == 3
+    second.root.update(0.4)
+    assert rich.visible_characters == 7
+
+
 def test_unrevealed_links_cannot_take_the_focus() -> None:
     root = VBox()
     rich = root.pack(RichText("ab [url=x]cd[/url]", visible_characters=2))

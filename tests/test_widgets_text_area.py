@@ -344,3 +344,27 @@ def test_screen_readers_get_the_lines_in_view() -> None:
     assert info.role == "MULTILINE_TEXT_INPUT" and info.name == "Notes"
     assert "line 499" in info.value and "line 0\n" not in info.value
     assert info.value.count("\n") < 20 and "SET_VALUE" not in info.actions
+
+
+@pytest.mark.parametrize("kind", ["TextArea", "TextInput"])
+def test_the_caret_blinks_on_the_roots_time_and_shows_again_on_a_key(kind) -> None:
+    from guikit import TextInput
+    from guikit.gui.text_widget import BLINK_OFF, BLINK_ON
+
+    root = VBox()
+    button = root.pack(Button("Back"))
+    field = root.pack(TextArea("abc") if kind == "TextArea" else TextInput("abc"))
+    root.layout()
+    assert not field.caret_visible
+    field.grab_focus()
+    assert field.caret_visible
+    draw(root)
+    root.root.update(BLINK_ON + 0.01)
+    assert not field.caret_visible and field._dirty  # hidden, and redrawn to hide it
+    root.root.update(BLINK_OFF)
+    assert field.caret_visible
+    root.root.update(BLINK_ON + 0.01)
+    type_text(root, "d")  # typing shows the caret at once
+    assert field.caret_visible and "d" in field.text
+    button.grab_focus()  # unfocused, it asks for no more time
+    assert not field.caret_visible and not root.root._tickers

@@ -13,13 +13,13 @@ from typing import Any
 import numpy as np
 
 from guikit import Panel, RichText, TextArea, VBox
-from guikit.events import Key, KeyMod, KeyPressed
+from guikit.input.events import Key, KeyMod, KeyPressed
 from guikit.resources import Picture
 
 SAMPLE = (
     "[size=24][b]The Orb Hunt[/b][/size]\n"
-    "Collect the [color=#4fd8ff][b]cyan orbs[/b][/color] (100 points) and the rare "
-    "[color=#ff5bd6][b]magenta[/b][/color] ones [img=orb] (250). [i]Italics[/i], "
+    "Collect the [color=#1596c8][b]cyan orbs[/b][/color] (100 points) and the rare "
+    "[color=#d63aa8][b]magenta[/b][/color] ones [img=orb] (250). [i]Italics[/i], "
     "[b][i]bold italics[/i][/b], [u]underlined[/u] and [s]struck[/s] text come from "
     "real font files.\n"
     "[center][wave amp=30]Good luck![/wave][/center]"

@@ -82,6 +82,13 @@ TEXT_ON: tuple[tuple[str, tuple[str, ...], float], ...] = (
     ("text_input.focused.text", ("text_input.focused.fill_bottom",), AA_TEXT),
     ("text_input.placeholder", ("text_input.normal.fill",), AA_TEXT),
     ("tooltip.text", ("tooltip.fill",), AA_TEXT),
+    # Rich text on the page and on a card; its accent block and the focused link's fill.
+    *[(f"rich_text.{text}", ground, AA_TEXT)
+      for text in ("color", "text_bright", "accent", "link", "link_hover")
+      for ground in ((PAGE,), CARD)],
+    ("rich_text.accent_text", ("rich_text.accent",), AA_TEXT),
+    ("rich_text.link_focus_text", ("rich_text.link_focus_fill",), AA_TEXT),
+    ("text_area.placeholder", ("text_input.normal.fill",), AA_TEXT),
     # The demo's own colours ([demo]): text on the menus' gradient, on a Settings page,
     # and the HUD's over its panels over the 3D view.
     *[(text, (ground,), AA_TEXT) for text in ("demo.heading", "demo.accent", "demo.subtle")

@@ -57,6 +57,7 @@ from guikit.theme import Color, Style, fields
 from guikit.theme.style import reader_field
 
 if TYPE_CHECKING:
+    from guikit.gui.root import Ticker
     from guikit.input.events import Event
     from guikit.render.base import Rect, Renderer
     from guikit.resources import Picture
@@ -249,7 +250,8 @@ class RichText(Container):
             (and otherwise only at line breaks).
         on_link: called with a link's target when it is followed (a click, or Return /
             A on the focused link); a bound method is held weakly.
-        visible_characters: how many characters are shown (-1: all).
+        visible_characters: how many characters are shown (-1: all; with a
+            `reveal_speed`, -1 starts the reveal at the first character).
         reveal_speed: characters per second the reveal adds, on the tree's time (0:
             it stays where `visible_characters` puts it).
         on_revealed: called when a reveal reaches the end (or is skipped).
@@ -313,7 +315,7 @@ class RichText(Container):
         self._links: list[_Link] = []
         self._shown = math.inf
         self._time = 0.0
-        self._ticker: Any = None
+        self._ticker: Ticker | None = None
         self._band: tuple[float, float] | None = None
         self._watched: list[weakref.ref[Any]] = []
         self._skip_input: tuple[object, ...] | None = None
@@ -326,7 +328,10 @@ class RichText(Container):
         self.direction = direction
         self.reveal_speed = reveal_speed
         self.markup = markup
-        self.visible_characters = visible_characters
+        if visible_characters >= 0 or self._reveal_speed == 0:
+            # With a reveal_speed and no start of its own, the text types itself out
+            # from its first character (what a dialogue box made with a speed wants).
+            self.visible_characters = visible_characters
 
     @classmethod
     def example(cls) -> RichText:
@@ -365,6 +370,10 @@ class RichText(Container):
         self._rebuild_links()
         if self._reveal_speed > 0:
             self._set_shown(0.0)
+        # Whether the text can take the focus for the skip may change with the text alone
+        # (from empty to a text shown up to 0 characters).
+        self._place_reveal_focus()
+        self._reveal_focus._notify_availability()
         self._sync_time()
 
     @property
@@ -459,9 +468,14 @@ class RichText(Container):
             ticker.cancel()
             self._ticker = ticker = None
         if wanted and ticker is None:
-            add = getattr(self.root, "add_ticker", None)
-            if add is not None:
-                self._ticker = add(self._tick, owner=self)
+            root = self.root
+            if root is not None:
+                self._ticker = root.add_ticker(self._tick, owner=self)
+
+    def _set_parent(self, parent: Container | None) -> None:
+        super()._set_parent(parent)
+        if parent is not None:
+            self._sync_time()  # packed: the reveal runs on this tree's time from now
 
     def _tick(self, dt: float) -> None:
         """The tree's time: the reveal moves on, effects move."""

@@ -31,6 +31,7 @@ from guikit.input.events import Key, KeyMod, KeyPressed, KeyReleased
 
 if TYPE_CHECKING:
     from guikit.gui.component import Component
+    from guikit.gui.root import Ticker
     from guikit.input.events import MouseButtonPressed
 
 log = logging.getLogger(__name__)
@@ -129,16 +130,18 @@ class CaretBlink:
         self._widget = weakref.ref(widget)
         self.visible = True
         self._clock = 0.0
-        self._ticker: Any = None
+        self._ticker: Ticker | None = None
 
     def focus(self, focused: bool) -> None:
         """The widget gained or lost the focus: blink on its tree's time only while focused."""
         self.reset()
         widget = self._widget()
+        if self._ticker is not None and not self._ticker.active:
+            self._ticker = None  # it ended when the widget left its tree
         if focused and self._ticker is None and widget is not None:
-            add = getattr(widget.root, "add_ticker", None)
-            if add is not None:
-                self._ticker = add(self._advance, owner=widget)
+            root = widget.root
+            if root is not None:
+                self._ticker = root.add_ticker(self._advance, owner=widget)
         elif not focused and self._ticker is not None:
             self._ticker.cancel()
             self._ticker = None
