@@ -262,30 +262,29 @@ def _describe_progress(widget: Any) -> Info:
                 read_only=True)
 
 
-def _describe_text_input(widget: Any) -> Info:
-    # Its text is its value, never its name.
-    info = _control(widget, "TEXT_INPUT", name=label_before(widget),
-                    actions=("FOCUS", "SET_VALUE"))
-    info.value = widget.text
+def _text_field(widget: Any, role: str, actions: tuple[str, ...], value: str) -> Info:
+    # Its text is its value, never its name: the label before it, else its placeholder.
+    info = _control(widget, role, name=label_before(widget), actions=actions)
+    info.value = value
     info.placeholder = widget.placeholder
     if not info.name:
         info.name = widget.placeholder
     return info
 
 
+def _describe_text_input(widget: Any) -> Info:
+    return _text_field(widget, "TEXT_INPUT", ("FOCUS", "SET_VALUE"), widget.text)
+
+
 def _describe_text_area(widget: Any) -> Info:
     # No SET_VALUE: the value is the lines in view, not the whole text (a 100,000-line
     # text is megabytes, sent again at every keystroke; the caret's line is among them, as
     # the view follows it), so setting it would replace the text with a part of it.
-    info = _control(widget, "MULTILINE_TEXT_INPUT", name=label_before(widget),
-                    actions=("FOCUS",))
     first = widget.first_visible_line
     shown = len(widget.view.visible(widget._inner()[3]))
-    info.value = "\n".join(widget.line(number) for number in range(first, first + shown))
-    info.placeholder = widget.placeholder
+    lines = "\n".join(widget.line(number) for number in range(first, first + shown))
+    info = _text_field(widget, "MULTILINE_TEXT_INPUT", ("FOCUS",), lines)
     info.read_only = widget.read_only
-    if not info.name:
-        info.name = widget.placeholder
     return info
 
 
