@@ -88,7 +88,7 @@ def run_guikit(frames: int, lines: int, renderer_kind: str) -> dict:
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     sys.path.insert(0, str(HERE))
     from guikit import Container, RichText, ScrollView, TextArea
-    from guikit.events import KeyPressed, TextInput
+    from guikit.input.events import Key, KeyPressed, TextTyped
 
     x, y, width, height = BOX
     if renderer_kind == "gl":
@@ -151,8 +151,11 @@ def run_guikit(frames: int, lines: int, renderer_kind: str) -> dict:
     out["unchanged"] = _median_ms([frame(root) for _ in range(frames)])
     rich.reveal_speed = 120.0
     rich.visible_characters = 0
-    advance = getattr(root, "update", None)
-    tick = (lambda: advance(1 / 60)) if advance is not None else (lambda: rich._tick(1 / 60))
+    tree = root.root  # the tree's guikit.gui.Root: its time moves the reveal
+
+    def tick() -> None:
+        tree.update(1 / 60)
+
     for _ in range(5):
         frame(root, tick)
     out["reveal"] = _median_ms([frame(root, tick) for _ in range(frames)])
@@ -168,9 +171,9 @@ def run_guikit(frames: int, lines: int, renderer_kind: str) -> dict:
     for number in range(frames):
         char = "abcdefghij"[number % 10]
         if number % 30 == 29:
-            frame(area_root, lambda: area_root.handle_event(KeyPressed(40)))  # Return
+            frame(area_root, lambda: area_root.handle_event(KeyPressed(Key.RETURN)))
         typed.append(frame(area_root, lambda char=char: area_root.handle_event(
-            TextInput(char))))
+            TextTyped(char))))
     out["typing"] = _median_ms(typed)
     out["laid_out_lines"] = area.view.laid_out
     renderer.release()
