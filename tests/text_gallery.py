@@ -1,6 +1,6 @@
 """The rich text and text area gallery: both widgets in their states, for pictures and tests.
 
-``PYTHONPATH=. python tests/text_gallery.py docs/images`` saves the pictures
+``PYTHONPATH=tests:. python tests/text_gallery.py docs/images`` saves the pictures
 docs/text.md shows (GL renderer, both bundled themes, two window sizes).
 """
 
