@@ -168,11 +168,14 @@ class HowToPlayState(State):
         self.heading.text_size = look.scaled_text(48, height)
         self.page.text_size = look.scaled_text(TEXT_SIZE, height)
         self.page.markup = self._markup(height)
-        view_width = min(look.scaled(PAGE_SIZE[0], height), width - 2 * look.edge_margin(height))
-        view_height = max(look.scaled(120, height),
-                          min(look.scaled(PAGE_SIZE[1], height), height - look.scaled(240, height)))
         bar = look.scaled(24, height)
         pad = look.scaled(14, height)
+        # A window narrower than its margins still gets a page a few words wide (cut off
+        # at the window's edge) rather than a negative size.
+        view_width = max(bar + pad + 40, min(look.scaled(PAGE_SIZE[0], height),
+                                             width - 2 * look.edge_margin(height)))
+        view_height = max(look.scaled(120, height),
+                          min(look.scaled(PAGE_SIZE[1], height), height - look.scaled(240, height)))
         self._sheet.padding = (pad, pad // 2, 0, pad // 2)
         self.page.width = max(40, view_width - bar - pad)
         # No line cut in half at the bottom of the page as it opens.

@@ -99,3 +99,13 @@ def test_a_short_window_scrolls_the_page(context) -> None:
     stack.handle_event(MouseMoved(x + 40, y + 40))
     stack.handle_event(MouseWheel(0, -3))
     assert page.view.scroll_offset > 0
+
+
+@pytest.mark.parametrize("size", [(60, 720), (1, 1), (5116, 1)])
+def test_a_window_narrower_than_its_margins_still_lays_the_page_out(context, size) -> None:
+    context.window_size = size
+    stack = stack_with(context, MENU, HOWTOPLAY)
+    tap(stack, Key.DOWN)  # an event lays the screen out for the window
+    page = stack.top
+    assert page.view.size[0] > 0 and page.view.size[1] > 0
+    assert page.page.width >= 40
