@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import os
 import sys
+from pathlib import Path
 from types import SimpleNamespace
 from typing import TYPE_CHECKING
 
@@ -15,6 +16,8 @@ if TYPE_CHECKING:
     from guikit.app import Application
 
 WINDOW_TITLE = "guikit demo"
+CATALOGS = Path(__file__).resolve().parent / "data" / "locale"
+"""The demo's compiled translations (domain "demo"; made with python -m guikit.i18n)."""
 
 
 def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNamespace:
@@ -32,7 +35,7 @@ def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNam
     from guikit.resources import FontHolder, TextureHolder
     from guikit.text.font import default_font
 
-    from .game import actions, settings_apply
+    from .game import actions, language, settings_apply
 
     path = actions.bindings_path(config_dir)
     fonts = FontHolder()
@@ -45,6 +48,8 @@ def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNam
         textures=TextureHolder(),
     )
     settings_apply.load_into(context, config_dir)
+    language.load_catalogs(CATALOGS)
+    language.apply(context)
     return context
 
 

@@ -183,7 +183,7 @@ class HowToPlayState(State):
         self.view.size = (view_width, view_height)
         for gap in self._gaps:
             gap.size = (0, look.scaled(20, height))
-        look.fit_menu_buttons(self.container, height)
+        look.fit_menu_buttons(self.container, height, look.theme(self.context))
         look.fit_column(self.screen, size, gaps=self._gaps, boxes=[self.container])
 
     def draw(self, renderer: Any) -> None:

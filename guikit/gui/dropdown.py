@@ -39,6 +39,7 @@ from guikit.gui.kit import (
     enabled_in_tree,
 )
 from guikit.gui.popup import Popup, popups_of
+from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.input.actions import UIAction, is_press
 from guikit.input.events import (
@@ -57,6 +58,7 @@ from guikit.text.font import Font
 from guikit.theme import Color, Skins, Style, fields
 
 if TYPE_CHECKING:
+    from guikit.i18n.message import Msg
     from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
@@ -157,27 +159,30 @@ class Dropdown(Pressable[DropdownStyle]):
     style_section = "dropdown"
     on_change = CallbackSlot()
     options: FittedObservable[tuple[Any, ...]] = FittedObservable(
-        (), fit="_fit_options", layout=True, notify="_options_changed",
-        doc="The choices (a tuple).")
+        (), fit="_fit_options", layout=True, localized=True, notify="_options_changed",
+        doc="The choices (a tuple; guikit.i18n.Msg ones show translated).")
     index: FittedObservable[int] = FittedObservable(
         0, fit="_fit_index", notify="_index_changed",
         doc="The chosen option's index (ValueError out of range).")
+    tooltip = Observable("", convert=str, redraw=False, localized=True,
+                         doc="The tooltip text ('' for none; a guikit.i18n.Msg too).")
     # The values behind the Observables, which the widget reads directly.
     _options: tuple[Any, ...]
     _index: int
+    _tooltip: str
 
     def __init__(self, options: Sequence[Any], index: int = 0, *,
                  on_change: Callable[[Any], object] | None = None,
                  position: tuple[float, float] = (0.0, 0.0),
                  size: tuple[float, float] | None = None, enabled: bool = True,
-                 tooltip: str = "", min_size: tuple[float, float] | None = None,
+                 tooltip: str | Msg = "", min_size: tuple[float, float] | None = None,
                  max_size: tuple[float, float] | None = None) -> None:
         super().__init__(position=position, size=size, enabled=enabled, min_size=min_size,
                          max_size=max_size)
         self.options = options
         self.index = index
         self.on_change = on_change
-        self.tooltip = str(tooltip)
+        self.tooltip = tooltip
         self._popup: Popup | None = None
         self._texts: tuple[str, ...] | None = None
         self._folded: dict[str, list[int]] | None = None
