@@ -108,11 +108,9 @@ class IntroState(State):
 
     def update(self, dt: float) -> bool:
         """The text types on; once whole, the round starts after HOLD_SECONDS."""
-        advance = getattr(self.screen, "update", None)
-        if advance is not None:
-            advance(dt)
-        else:
-            self.text._tick(dt)  # a tree without time of its own
+        root = self.screen.root
+        if root is not None:
+            root.update(dt)  # the tree's time: the RichText reveals on it
         if not self.text.revealing:
             self._held += dt
             if self._held >= HOLD_SECONDS:
