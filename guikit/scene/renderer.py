@@ -103,7 +103,10 @@ class SceneRenderer:
         baked_access: per-vertex access for mode "baked" (one value per vertex of
             `scene.merged`), or None (baked mode then shows access 1).
         profile: call glFinish around each pass and record `pass_ms` (costs a
-            little pipelining; llvmpipe's timer queries are not trustworthy).
+            little pipelining; llvmpipe's timer queries are not trustworthy)
+            and `pass_cpu_ms`, the CPU time the process spent on it (all
+            threads: llvmpipe's rasterizer threads and the caller's vertex
+            work), which other load on a shared machine moves far less.
         render_scale: fraction of the output size the 3D passes draw at, 0.25 to 1.
 
     Raises:
@@ -126,6 +129,7 @@ class SceneRenderer:
         self.overdraw_probe = False
         self.lighting = "deferred"
         self.pass_ms = dict.fromkeys(PASSES, 0.0)
+        self.pass_cpu_ms = dict.fromkeys(PASSES, 0.0)
         self._shadow_angle: float | None = None
         self._shadow_rect: tuple[int, int, int, int] | None = None  # x0, y0, x1, y1
         self._objects: list = []
@@ -186,12 +190,16 @@ class SceneRenderer:
         self._blur_programs: dict[float, dict[str, ShaderProgram]] = {}
         for mode in AO_MODES:
             self._blur_program_set(self.params.blur_sigma(mode))
-        self._mask_program = program("fullscreen", "blur_mask")
+        self._mask_program = self._keep(ShaderProgram.from_package(
+            "fullscreen", "blur_mask", defines={
+                "NORMAL_THRESHOLD": float(ssao.BLUR_NORMAL_THRESHOLD),
+                "DEPTH_THRESHOLD": float(ssao.BLUR_DEPTH_THRESHOLD)}))
         self._sky_mask_program = program("fullscreen", "ssao_sky_mask")
         self._debug_program = program("fullscreen", "scene_debug")
 
     def _blur_program_set(self, sigma: float) -> dict[str, ShaderProgram]:
-        """One blur program per direction (and one to copy) for a kernel width.
+        """One blur program per direction (and one for the last pass, one to copy) for a
+        kernel width.
 
         Constant offsets and weights let llvmpipe fold each tap's address
         arithmetic, so each width is its own set, compiled on first use.
@@ -203,10 +211,10 @@ class SceneRenderer:
             programs = {name: self._keep(ShaderProgram.from_package("fullscreen", "blur", defines={
                             "BLUR_WEIGHTS": f"float[{2 * radius + 1}]({weights})",
                             "BLUR_RADIUS": radius, "DIRECTION": direction,
-                            "AXIS": axis, "COPY": int(name == "copy")}))
-                        for name, direction, axis in (("horizontal", "ivec2(1, 0)", 0),
-                                                      ("vertical", "ivec2(0, 1)", 1),
-                                                      ("copy", "ivec2(0)", 0))}
+                            "AXIS": axis, "COPY": int(name == "copy"), "PACK_OUTPUT": pack}))
+                        for name, direction, axis, pack in (
+                            ("horizontal", "ivec2(1, 0)", 0, 1), ("vertical", "ivec2(0, 1)", 1, 1),
+                            ("vertical_last", "ivec2(0, 1)", 1, 0), ("copy", "ivec2(0)", 0, 0))}
             for blur in programs.values():
                 blur["u_input"] = _UNIT_AO
             self._blur_programs[sigma] = programs
@@ -299,24 +307,25 @@ class SceneRenderer:
         return program
 
     def _deferred_program(self, output: int, has_access: bool) -> ShaderProgram:
-        """The deferred lighting program for an output, with or without the AO map."""
+        """The deferred lighting program for an output, with or without the AO map.
+
+        The scene's materials, ambient light and light strengths are compiled in
+        (see scene_deferred.frag.glsl: llvmpipe reloads fragment-shader uniforms
+        lane by lane); only the directions change per frame.
+        """
         key = (output, has_access)
         program = self._deferred_programs.get(key)
         if program is None:
-            materials = self.scene.materials
-            albedo = ", ".join("vec3({:.8f}, {:.8f}, {:.8f})".format(*m.albedo)
-                               for m in materials)
-            surface = ", ".join(f"vec2({m.fresnel:.8f}, {m.roughness:.8f})" for m in materials)
+            count = self._light_count
+            strengths = ", ".join(_vec3(lt.strength) for lt in self.scene.lights[:count])
             program = self._keep(ShaderProgram.from_package("scene_deferred", defines={
-                "LIGHT_COUNT": self._light_count, "OUTPUT": output,
-                "HAS_ACCESS": int(has_access), "MATERIAL_COUNT": len(materials),
-                "MATERIAL_ALBEDO": f"vec3[{len(materials)}]({albedo})",
-                "MATERIAL_SURFACE": f"vec2[{len(materials)}]({surface})"}))
+                "LIGHT_COUNT": count, "OUTPUT": output, "HAS_ACCESS": int(has_access),
+                "LIGHT_STRENGTH": f"vec3[{count}]({strengths})",
+                "MATERIAL_PICK": _material_pick(self.scene)}))
             program["u_normal_map"] = _UNIT_NORMAL
             program["u_depth_map"] = _UNIT_DEPTH
             program["u_ao_map"] = _UNIT_AO
             program["u_shadow_map"] = _UNIT_SHADOW
-            program["u_ambient"] = np.asarray(self.scene.ambient, np.float32)
             self._deferred_programs[key] = program
         return program
 
@@ -324,8 +333,6 @@ class SceneRenderer:
         self._sky_mask_program["u_depth_map"] = _UNIT_DEPTH
         self._mask_program["u_access"] = _UNIT_AO
         self._mask_program["u_guide"] = _UNIT_GUIDE
-        self._mask_program["u_normal_threshold"] = ssao.BLUR_NORMAL_THRESHOLD
-        self._mask_program["u_depth_threshold"] = ssao.BLUR_DEPTH_THRESHOLD
         self._debug_program["u_ao_map"] = _UNIT_AO
         self._debug_program["u_normal_map"] = _UNIT_NORMAL
         self._debug_program["u_depth_map"] = _UNIT_DEPTH
@@ -465,13 +472,14 @@ class SceneRenderer:
                 self._timed("shadow", self._shadow_pass)
                 self._shadow_angle = light_angle
             else:
-                self.pass_ms["shadow"] = 0.0
+                self.pass_ms["shadow"] = self.pass_cpu_ms["shadow"] = 0.0
             self._timed("normals", self._normal_pass)
             if self.mode in AO_MODES:
                 self._timed("ao", self._ao_pass)
                 self._timed("blur", self._blur_passes)
             else:
-                self.pass_ms["ao"] = self.pass_ms["blur"] = 0.0
+                for name in ("ao", "blur"):
+                    self.pass_ms[name] = self.pass_cpu_ms[name] = 0.0
             self._timed("lighting", self._lighting_pass)
             self._timed("present", lambda: self._present(target, target_size))
 
@@ -499,10 +507,11 @@ class SceneRenderer:
             run()
             return
         GL.glFinish()
-        started = time.perf_counter()
+        started, cpu_started = time.perf_counter(), time.process_time()
         run()
         GL.glFinish()
         self.pass_ms[name] = 1000.0 * (time.perf_counter() - started)
+        self.pass_cpu_ms[name] = 1000.0 * (time.process_time() - cpu_started)
 
     def _frame_setup(self, camera: FlyCamera, light_angle: float) -> None:
         w, h = self.size  # the output's aspect: the render size is rounded up
@@ -631,12 +640,12 @@ class SceneRenderer:
             source = 1
         programs = self._blur_program_set(self.params.blur_sigma(self.mode))
         steps = [programs[d] for _ in range(count) for d in ("horizontal", "vertical")]
-        steps = steps or [programs["copy"]]
+        # The last pass writes the plain access (its own program: see blur.frag.glsl).
+        steps = [*steps[:-1], programs["vertical_last"]] if steps else [programs["copy"]]
         for index, prog in enumerate(steps):
             last = index == len(steps) - 1
             (self._access_fbo if last else self._ao_fbos[1 - source]).use()
             self.ao_textures[source].use(_UNIT_AO)
-            prog["u_pack_output"] = not last
             prog.use()
             self._fullscreen.draw()
             source = 1 - source
@@ -707,16 +716,13 @@ class SceneRenderer:
         self.normal_texture.use(_UNIT_NORMAL)
         self.depth_texture.use(_UNIT_DEPTH)
         prog = self._deferred_program(output, has_access)
-        w, h = self.render_size
         view = self.view.astype(np.float64)
-        prog["u_inv_size"] = (1.0 / w, 1.0 / h)
         prog["u_unproject"] = (1.0 / float(self.proj[0, 0]), 1.0 / float(self.proj[1, 1]))
         prog["u_depth_to_z"] = (float(self.proj[2, 2]), float(self.proj[2, 3]))
         prog["u_view_to_shadow"] = (ssao.texture_matrix() @ self.light_view_proj
                                     @ np.linalg.inv(view)).astype(np.float32)
         directions = np.array([lt.direction for lt in self.lights], np.float64)
         prog["u_light_dir"] = (directions @ view[:3, :3].T).astype(np.float32)
-        prog["u_light_strength"] = self._light_strength
         prog.use()
         self._fullscreen.draw()
         GL.glEnable(GL.GL_CULL_FACE)
@@ -871,6 +877,30 @@ def _checked_scale(value: float) -> float:
     if not math.isfinite(scale):
         raise ValueError(f"render_scale must be finite, got {value!r}")
     return min(1.0, max(MIN_RENDER_SCALE, scale))
+
+
+def _vec3(values) -> str:
+    return "vec3({:.8f}, {:.8f}, {:.8f})".format(*values)
+
+
+def _material_pick(scene: Scene) -> str:
+    """GLSL statements setting albedo, ambient and surface from the float `material`.
+
+    A chain of compare-and-selects over the scene's materials (index i is
+    written as the float i, so `material > i - 0.5` picks it and every later
+    one); surface is (Fresnel F0, shininess m, (m + 8) / 8), as scene_lit works
+    them out per pixel.
+    """
+    ambient = np.asarray(scene.ambient, np.float64)
+    statements = []
+    for index, m in enumerate(scene.materials):
+        shininess = max((1.0 - m.roughness) * 256.0, 1.0)
+        values = (_vec3(m.albedo), _vec3(ambient * np.asarray(m.albedo, np.float64)),
+                  _vec3((m.fresnel, shininess, (shininess + 8.0) / 8.0)))
+        for name, value in zip(("albedo", "ambient", "surface"), values, strict=True):
+            statements.append(f"{name} = {value};" if index == 0 else
+                              f"{name} = material > {index - 0.5} ? {value} : {name};")
+    return " ".join(statements)
 
 
 def _caster_box_corners(scene: Scene) -> np.ndarray:
