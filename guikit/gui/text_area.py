@@ -24,6 +24,7 @@ The editing model is `guikit.gui.text_area_model.TextAreaModel`.
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
@@ -164,8 +165,7 @@ class TextArea(EditsText, Component[TextAreaStyle]):
                          max_size=max_size)
         self._model = TextAreaModel(_text(text, "text"), max_length=check_max_length(max_length),
                                     read_only=bool(read_only))
-        self._view = TextAreaView(self._shown_line, lambda: self._model.line_count,
-                                  self._shown_lines)
+        self._view = TextAreaView(*_weak_line_sources(self))
         self.placeholder = placeholder
         self.wrap = wrap
         self.tab_inserts = tab_inserts
@@ -759,5 +759,26 @@ _MOVES = frozenset({Key.LEFT, Key.RIGHT, Key.UP, Key.DOWN, Key.HOME, Key.END, Ke
 _EDIT_KEYS = frozenset({*_MOVES, Key.BACKSPACE, Key.DELETE, Key.INSERT, Key.RETURN,
                         Key.KP_ENTER, Key.SPACE})
 _CTRL_KEYS = frozenset({Key.A, Key.C, Key.X, Key.V, Key.Z, Key.Y})
+
+
+def _weak_line_sources(area: TextArea) -> tuple[Callable[[int], str], Callable[[], int],
+                                                 Callable[[int, int], Iterable[str]]]:
+    """The view's line sources, holding `area` weakly: a view that held its area's bound
+    methods would make a cycle, and the area would outlive its tree until a gc pass."""
+    owner = weakref.ref(area)
+
+    def line_text(number: int) -> str:
+        alive = owner()
+        return "" if alive is None else alive._shown_line(number)
+
+    def line_count() -> int:
+        alive = owner()
+        return 0 if alive is None else alive._model.line_count
+
+    def lines(first: int, stop: int) -> Iterable[str]:
+        alive = owner()
+        return () if alive is None else alive._shown_lines(first, stop)
+
+    return line_text, line_count, lines
 
 __all__ = ["DEFAULT_SIZE", "TextArea", "TextAreaStyle"]

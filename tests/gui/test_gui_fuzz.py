@@ -44,6 +44,7 @@ from guikit import (
     ListView,
     Panel,
     ProgressBar,
+    RichText,
     ScrollView,
     Selector,
     Slider,
@@ -125,8 +126,9 @@ WIDGETS = {name: RANDOM.get(name, lambda _data, entry=entry: entry.make())
 PICTURE = Picture(np.full((6, 10, 4), 200, np.uint8), name="fuzz")
 FOCUS_INDEX = Container.selected_index.fget
 """A container's focused child (Tabs' own `selected_index` is the selected tab)."""
-SEALED = (ScrollView, Tabs)
-"""Containers that keep their own children: nothing is packed into or removed from them."""
+SEALED = (ScrollView, Tabs, RichText)
+"""Containers that keep their own children (a RichText its links): nothing is packed into or
+removed from them."""
 
 
 def test_the_fuzz_packs_every_exported_widget():

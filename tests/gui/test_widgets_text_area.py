@@ -368,3 +368,24 @@ def test_the_caret_blinks_on_the_roots_time_and_shows_again_on_a_key(kind) -> No
     assert field.caret_visible and "d" in field.text
     button.grab_focus()  # unfocused, it asks for no more time
     assert not field.caret_visible and not root.root._tickers
+
+
+def test_a_text_area_dropped_from_its_tree_is_freed_without_a_gc_pass():
+    # Its view once held the area's bound methods: a cycle that kept every dropped
+    # TextArea (and its tree) alive until the cyclic collector ran (the widget fuzz).
+    import gc
+    import weakref
+
+    from guikit import Container
+
+    gc.collect()
+    gc.disable()
+    try:
+        root = Container()
+        area = root.pack(TextArea("one\ntwo\nthree", size=(200, 80)))
+        area.text = "four\nfive"
+        refs = [weakref.ref(root), weakref.ref(area)]
+        del root, area
+        assert [ref() for ref in refs if ref() is not None] == []
+    finally:
+        gc.enable()
