@@ -167,3 +167,30 @@ def test_tooltips_under_a_modal_popup_follow_the_popup():
     tips.handle_event(MouseMoved(x + 5, y + 5))
     tips.update(1.0)
     assert tips.text == "Back to the menu"
+
+
+def test_a_popup_opened_without_a_theme_follows_the_trees_theme():
+    """A question open while the window is resized: the screen scales its theme, and the
+    question (and a list opened from it) must be measured in the new one, not the one it
+    copied when it opened."""
+    from guikit.theme import Theme
+
+    base = Theme.default()
+    root = VBox(anchor="center")
+    root.pack(Button("Quit"))
+    root.root.theme = base
+    dialog = Dialog("Quit?", "Really?", ("Quit", "Cancel"))
+    dialog.open(over=root)
+    assert dialog.root.theme is base
+    small = base.scaled(0.5)
+    root.root.theme = small
+    assert dialog.root.theme is small, "the popup kept the theme it copied at open"
+    before = dialog.preferred_size
+    root.root.theme = base.scaled(2.0)
+    assert dialog.preferred_size[1] > before[1] * 1.5
+    own = Theme.builtin("light")
+    other = Dialog("Own", "theme", ("OK",))
+    other.root.theme = own
+    other.open(over=root)
+    root.root.theme = base
+    assert other.root.theme is own, "a popup given its own theme keeps it"

@@ -168,3 +168,27 @@ def test_bad_input():
         Tabs([("A", page)])
     with pytest.raises(ValueError, match="selected_index 5"):
         Tabs([("A", VBox())], selected_index=5)
+
+
+def test_a_page_not_shown_that_changes_size_resizes_the_tabs():
+    """The Tabs is as tall as its tallest page; a hidden page is not packed, yet a size
+    given to it reaches the Tabs (it used to keep the height it cached)."""
+    from guikit import ScrollView
+
+    views = [ScrollView(VBox(), size=(200, 300)) for _ in range(3)]
+    tabs = Tabs(list(zip(("A", "B", "C"), views, strict=True)))
+    root = VBox()
+    root.pack(tabs)
+    root.handle_event(Resized(800, 600))
+    root.layout()
+    tall = tabs.size[1]
+    for view in views:  # the shown page first: the others still hold their old size then
+        view.size = (200, 100)
+    root.layout()
+    assert tabs.size[1] == pytest.approx(tall - 200)
+    views[2].size = (200, 150)  # a hidden page alone
+    root.layout()
+    assert tabs.size[1] == pytest.approx(tall - 150)
+    tabs.selected_index = 2
+    root.layout()
+    assert tabs.size[1] == pytest.approx(tall - 150), "switching tabs never resizes them"

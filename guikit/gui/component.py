@@ -145,6 +145,7 @@ class Component(ABC, Generic[StyleT]):
         max_size: tuple[float, float] | None = None,
     ) -> None:
         self._parent_ref: weakref.ref[Container] | None = None
+        self._holder_ref: weakref.ref[Container] | None = None
         self._position = as_point(position)
         self._size_given = size is not None
         self._size = (0.0, 0.0) if size is None else self._checked_size(size)
@@ -361,6 +362,12 @@ class Component(ABC, Generic[StyleT]):
     def _set_parent(self, parent: Container | None) -> None:
         self._parent_ref = None if parent is None else weakref.ref(parent)
 
+    def _set_holder(self, holder: Container | None) -> None:
+        """`holder` keeps this component without packing it (a Tabs' hidden page) and
+        measures it: while it has no parent, a change of its preferred size tells the
+        holder (held weakly)."""
+        self._holder_ref = None if holder is None else weakref.ref(holder)
+
     def on_removed(self) -> None:
         """Hook: this component left its tree (it, or a container above it, was removed).
 
@@ -543,7 +550,12 @@ class Component(ABC, Generic[StyleT]):
         old = self._preferred
         self._preferred = None
         parent = self.parent
-        if parent is None or (old is not None and self.preferred_size == old):
+        if parent is None:
+            holder = None if self._holder_ref is None else self._holder_ref()
+            if holder is not None and (old is None or self.preferred_size != old):
+                holder.invalidate_layout()
+            return
+        if old is not None and self.preferred_size == old:
             return
         parent._on_child_layout_changed(self)
 

@@ -52,7 +52,7 @@ if TYPE_CHECKING:
     from guikit.gui.root import Root
     from guikit.input.events import Event
     from guikit.render.base import Renderer
-    from guikit.theme import Color
+    from guikit.theme import Color, Theme
 
 INPUT_EVENTS = (KeyPressed, KeyReleased, ControllerButtonPressed, ControllerButtonReleased,
                 ControllerAxisMoved, TextTyped, TextEditing, MouseMoved, MouseButtonPressed,
@@ -98,6 +98,8 @@ class Popup:
         self.on_close = on_close
         self.on_resize = on_resize
         self._layer: weakref.ref[PopupLayer] | None = None
+        # Opened without a theme of its own: it takes the tree's, now and when it changes.
+        self._follows_theme = False
 
     def __repr__(self) -> str:
         kind = "passive" if self.passive else "modal" if self.modal else "non-modal"
@@ -191,6 +193,7 @@ class PopupLayer:
                 own.actions = root.actions  # the tree's bindings hold in the popup too
             if own.theme is None:
                 own.theme = root.theme
+                popup._follows_theme = True
             if modal and not passive:
                 # The tree below loses the pointer: no widget stays hovered or captured.
                 root.clear_hover()
@@ -205,6 +208,14 @@ class PopupLayer:
         if root is not None:
             root.invalidate()
         return popup
+
+    def follow_theme(self, theme: Theme | None) -> None:
+        """The tree's theme changed to `theme`: the popups opened without one of their own
+        take it too (a window resized under an open question scales its theme, and the
+        question must be measured and drawn at that size)."""
+        for popup in self.popups:
+            if popup._follows_theme:
+                popup.content.root.theme = theme
 
     def close(self, popup: Popup | Container, *, dismissed: bool = False) -> None:
         """Close a popup (given as the Popup or its content); closed ones are ignored."""

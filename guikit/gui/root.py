@@ -193,6 +193,8 @@ class Root:
             content = self.content
             if content is not None:
                 content.remeasure()
+            if self._popups is not None:
+                self._popups.follow_theme(value)
 
     @property
     def layout_theme(self) -> Theme:

@@ -236,6 +236,10 @@ class Tabs(VBox):
         self._selected = index
         self._bar = self.pack(_TabBar(self), align="stretch")  # its line spans the Tabs
         self.pack(self._page_list[index][1], expand=1)
+        for _, page in self._page_list:
+            # The Tabs is as tall as its tallest page, shown or not: a page not packed
+            # still tells the Tabs when its size changes.
+            page._set_holder(self)
         self.on_change = on_change
 
     @classmethod
