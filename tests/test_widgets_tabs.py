@@ -192,3 +192,24 @@ def test_a_page_not_shown_that_changes_size_resizes_the_tabs():
     tabs.selected_index = 2
     root.layout()
     assert tabs.size[1] == pytest.approx(tall - 150), "switching tabs never resizes them"
+
+
+def test_a_page_not_shown_is_measured_in_the_tabs_theme():
+    """A hidden page is a tree of its own; it measures in its Tabs' theme (as it will
+    when it shows), and again when that theme changes."""
+    from guikit.theme import Theme
+
+    base = Theme.default()
+    shown, hidden = VBox(), VBox()
+    shown.pack(Label("Shown"))
+    caption = hidden.pack(Button("Hidden"))  # its text and padding come from the theme
+    root = VBox()
+    tabs = root.pack(Tabs([("A", shown), ("B", hidden)]))
+    root.root.theme = base
+    width = caption.preferred_size[0]
+    assert tabs.preferred_size[0] >= width
+    root.root.theme = base.scaled(2.0)
+    assert caption.preferred_size[0] == pytest.approx(2 * width, rel=0.05)
+    assert tabs.preferred_size[0] >= 2 * width * 0.95, "the Tabs measured its page anew"
+    tabs.selected_index = 1
+    assert caption.preferred_size[0] == pytest.approx(2 * width, rel=0.05)

@@ -362,6 +362,14 @@ class Component(ABC, Generic[StyleT]):
     def _set_parent(self, parent: Container | None) -> None:
         self._parent_ref = None if parent is None else weakref.ref(parent)
 
+    @property
+    def holder(self) -> Container | None:
+        """The container that keeps this component without packing it (the Tabs of a page
+        not shown), or None. While the component has no parent, it is measured in the
+        holder's theme and a change of its size reaches the holder."""
+        ref = self._holder_ref
+        return None if ref is None else ref()
+
     def _set_holder(self, holder: Container | None) -> None:
         """`holder` keeps this component without packing it (a Tabs' hidden page) and
         measures it: while it has no parent, a change of its preferred size tells the
@@ -551,7 +559,7 @@ class Component(ABC, Generic[StyleT]):
         self._preferred = None
         parent = self.parent
         if parent is None:
-            holder = None if self._holder_ref is None else self._holder_ref()
+            holder = self.holder
             if holder is not None and (old is None or self.preferred_size != old):
                 holder.invalidate_layout()
             return

@@ -198,10 +198,14 @@ class Root:
 
     @property
     def layout_theme(self) -> Theme:
-        """The theme measurements use: `theme`, else the one last drawn with, else
-        `Theme.default()` (measuring needs fonts only, no GL)."""
+        """The theme measurements use: `theme`, else the one last drawn with, else the
+        holder's (`Component.holder`), else `Theme.default()` (measuring needs fonts only,
+        no GL)."""
         theme = self._theme or self._drawn_theme
         if theme is None:
+            holder = None if self.content is None else self.content.holder
+            if holder is not None:  # a Tabs' page not shown: measured as when it shows
+                return holder.layout_theme
             from guikit.theme import Theme
 
             theme = Theme.default()

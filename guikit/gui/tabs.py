@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from guikit.gui.component import Component
+from guikit.gui.container import Container
 from guikit.gui.kit import action_of, checked_index, draw_box, enabled_in_tree
 from guikit.gui.layout import Insets, VBox
 from guikit.gui.weak import CallbackSlot
@@ -333,6 +334,16 @@ class Tabs(VBox):
                     self._switch(step, wrap=True)
                 return True
         return super().on_event(event)
+
+    def _forget_measurements(self) -> None:
+        """The theme changed: the pages not shown are measured in it too."""
+        super()._forget_measurements()
+        for page in self.pages:
+            if page.parent is None:
+                if isinstance(page, Container):
+                    page.remeasure()
+                else:
+                    page._forget_measurements()
 
     def content_insets(self, theme: Theme) -> Insets:
         """The box's padding (the gap under the bar is spacing)."""
