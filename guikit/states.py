@@ -36,6 +36,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 from guikit.events import Event
 
 if TYPE_CHECKING:
+    from guikit.gui.component import Component
     from guikit.gui.container import Container
     from guikit.gui.dialog import Dialog
     from guikit.gui.root import Root
@@ -618,6 +619,11 @@ class Screen(State):
         size = getattr(self.context, "window_size", None)
         if size:
             self._resized(*size)
+
+    def widget_roots(self) -> list[Component]:
+        """The tops of what the screen shows (`root`; a screen that draws another tree
+        adds it): `guikit.screencheck.layers_of` checks them and their popups."""
+        return [self.root]
 
     def draw(self, renderer: Any) -> None:
         """The background, the tree and its popups, and the overlay, in `theme`."""

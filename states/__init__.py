@@ -8,14 +8,7 @@ from __future__ import annotations
 
 from guikit.states import StateStack
 
-TITLE = "title"
-MENU = "menu"
-SETTINGS = "settings"
-GAME = "game"
-PAUSE = "pause"
-RESULTS = "results"
-HIGHSCORES = "highscores"
-STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES)
+from .ids import GAME, HIGHSCORES, MENU, PAUSE, RESULTS, SETTINGS, STATE_IDS, TITLE
 
 
 def register_states(stack: StateStack) -> None:

@@ -18,7 +18,7 @@ from __future__ import annotations
 import logging
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from guikit import Button, HBox, Label, VBox
 from guikit.events import (
@@ -35,9 +35,12 @@ from guikit.events import (
 )
 from guikit.input import KeyBindings
 
-from . import look, ui_scale
+from . import look
 from .common import weak_callback
 from .logic import actions
+
+if TYPE_CHECKING:
+    from .base import DemoScreen
 
 Action = actions.Action
 
@@ -97,24 +100,24 @@ class ControlsPage:
 
     # -- layout -------------------------------------------------------------------------------
 
-    def fit(self, height: int, width: int) -> None:
-        """Size the rows for a screen `height` pixels high, the page `width` pixels wide."""
-        row_height = ui_scale.scaled(31, height)
-        gap = ui_scale.scaled(18, height)
-        self.grid.spacing = ui_scale.scaled(4, height)
-        self.widget.spacing = ui_scale.scaled(12, height)
-        self.widget.padding = (0, ui_scale.scaled(4, height))
-        text_size = ui_scale.scaled_text(17, height)
-        button_width = max(ui_scale.scaled(240, height), round(width * 0.36))
+    def fit(self, screen: DemoScreen, width: int) -> None:
+        """Size the rows for `screen`'s window, the page `width` pixels wide."""
+        row_height = screen.px(31)
+        gap = screen.px(18)
+        self.grid.spacing = screen.px(4)
+        self.widget.spacing = screen.px(12)
+        self.widget.padding = (0, screen.px(4))
+        text_size = screen.text_px(17)
+        button_width = max(screen.px(240), round(width * 0.36))
         for button in self.binding_buttons.values():
             button.text_size = text_size
             need_width, need_height = button.measure(button.layout_theme)
             button.size = (max(button_width, need_width), max(row_height, need_height))
         labels = (*self.key_labels.values(), *self.button_labels.values())
         for label in labels:
-            label.text_size = ui_scale.scaled_text(18, height)
+            label.text_size = screen.text_px(18)
         for label in self.headings:
-            label.text_size = ui_scale.scaled_text(14, height)
+            label.text_size = screen.text_px(14)
         # Columns: every row's cells as wide as the widest of their column (the key column
         # fits "press a key...", so the rows do not move while waiting).
         key_width = max(label.font.measure(WAITING_TEXT, label.text_size)[0]

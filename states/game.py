@@ -41,7 +41,7 @@ from guikit.events import (
 )
 from guikit.scene.camera import FlyCamera
 
-from . import look
+from . import ids, look
 from .frozen_frame import FrozenFrame
 from .hud import GAMEPAD, KEYBOARD, GameHud, hint_texts
 from .hud_marks import screen_direction
@@ -192,7 +192,7 @@ class GameState(State):
     def _pause(self) -> None:
         self._set_relative_mouse(False)
         sound.hold_music(self.context, True)
-        self.request_stack_push("pause")
+        self.request_stack_push(ids.PAUSE)
 
     def _mouse_look(self, event: Event) -> None:
         """Dragging with a mouse button held turns the camera (right turns right).
@@ -314,7 +314,7 @@ class GameState(State):
         self._set_relative_mouse(False)
         self.context.last_result = RoundResult.of(self.round)
         self.request_stack_pop()
-        self.request_stack_push("results")
+        self.request_stack_push(ids.RESULTS)
 
     def on_activate(self) -> None:
         """Back from pause: apply what Settings changed, and forget the keys held before

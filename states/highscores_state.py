@@ -13,13 +13,14 @@ import weakref
 from collections.abc import Callable
 from typing import Any
 
-from guikit import ListView, Spacer, State, StateStack, VBox
+from guikit import ListView, VBox
 from guikit.actions import UIAction, is_press
 from guikit.events import Event
 from guikit.gui.component import Component
 from guikit.gui.list_view import ListViewStyle
 
 from . import look
+from .base import ColumnScreen
 from .common import weak_callback
 from .logic import highscores, objective, sound
 
@@ -109,40 +110,32 @@ class ScoreRow(Component):
                           font=font, size=self.text_size, color=color)
 
 
-class HighScoresState(State):
+class HighScoresState(ColumnScreen):
     """Shows the high-score table.
 
     Attributes:
-        list_view: the ListView of rows (rebuilt when the window's height changes).
-        screen: the root of the screen's widgets.
+        list_view: the ListView of rows (rebuilt when the window's size or theme changes).
         back_button: pops the state.
     """
 
-    opaque = True
-
-    def __init__(self, stack: StateStack, context: Any) -> None:
-        super().__init__(stack, context)
-        self.table = table_for(context)
-        last = getattr(context, "last_entry", None)
+    def build(self) -> None:
+        """The heading, the list (or a line saying it is empty) and Back."""
+        self.table = table_for(self.context)
+        last = getattr(self.context, "last_entry", None)
         self.highlight = next((i for i, e in enumerate(self.table.entries) if e is last), None)
         self.texts = row_texts(self.table)[:TABLE_SIZE]
-        self._fonts = (look.font(context), look.font(context, bold=True))
-        self.screen = look.screen_column(context)
-        self.heading = self.screen.pack(look.heading(context, "High Scores"))
-        self._gaps = [self.screen.pack(Spacer())]
-        self._list_box = self.screen.pack(VBox(align="center"))
+        self._fonts = (look.font(self.context), look.font(self.context, bold=True))
+        self.title = self.add_heading("High Scores", 48)
+        self.add_gap(24)
+        self._list_box = self.root.pack(VBox(align="center"))
         self.list_view: ListView | None = None
-        self.empty_label = self.screen.pack(
-            look.heading(context, EMPTY_TEXT, color="subtle", bold=False))
+        self.empty_label = self.add_heading(EMPTY_TEXT, 26, color="subtle", bold=False)
         self.empty_label.visible = not self.texts
         self._list_box.visible = bool(self.texts)
-        self._gaps.append(self.screen.pack(Spacer()))
-        self.container = self.screen.pack(
-            look.menu_buttons(context, [("Back", weak_callback(self._back))]))
-        self.back_button = self.container.children[0]
+        self.add_gap(24)
+        self.container = self.add_buttons([("Back", weak_callback(self._back))])
+        self.back_button = self.buttons["Back"]
         self._list_focused = False
-        self._laid_out_for: Any = None
-        self._layout()
 
     @property
     def rows(self) -> list[tuple[str, str, str, str]]:
@@ -155,13 +148,12 @@ class HighScoresState(State):
 
     def handle_event(self, event: Event) -> bool:
         """Escape or B goes back; the list and the Back button take the rest."""
-        self._layout()
-        if self.screen.actions.action_for(event) is UIAction.CANCEL and is_press(event):
+        if self.gui.actions.action_for(event) is UIAction.CANCEL and is_press(event):
             self._back()
             return False
-        self.screen.handle_event(event)
+        passed_on = super().handle_event(event)
         self._follow_focus()
-        return False
+        return passed_on
 
     def _follow_focus(self) -> None:
         """The selected row's text colour depends on the list's focus: redraw on a change."""
@@ -175,13 +167,13 @@ class HighScoresState(State):
             for row in self.list_view.children:
                 row.invalidate()
 
-    def _build_list(self, height: int) -> None:
-        """A ListView sized for a window `height` pixels high, keeping the selection."""
+    def _build_list(self, size: tuple[int, int]) -> None:
+        """A ListView sized for a window `size` pixels, keeping the selection."""
+        window_width, height = size
         selected = self.list_view.selected_index if self.list_view is not None else None
         focused = self.list_view is not None and self.list_view.is_selected
         if self.list_view is not None:
             self._list_box.remove(self.list_view)
-        window_width = look.screen_size(self.context)[0]
         room_width = max(1, window_width - 2 * look.edge_margin(height))
         text_size = look.scaled_text(TEXT_SIZE, height)
         # The widest row (a sixteen-letter name) must fit the window: smaller text first.
@@ -201,7 +193,7 @@ class HighScoresState(State):
         spare = max(0.0, width - needed)
         columns = (columns[0], columns[1], columns[2] + spare, columns[3] + spare)
         view_ref: list[weakref.ref[ListView]] = []
-        colors = look.colors(self.context)
+        colors = self.colors
 
         def make_row(index: int) -> Component:
             return ScoreRow(lambda: view_ref[0]() if view_ref else None, index,
@@ -242,41 +234,13 @@ class HighScoresState(State):
         """The width a list's scroll bar takes in the theme (with its margins and frame)."""
         from guikit.gui.scrollbar import bar_style, reserved_width
 
-        theme = self.screen.layout_theme
-        border = theme.style(ListViewStyle).border_width
-        return reserved_width(bar_style(theme)) + 2 * border
+        border = self.theme.style(ListViewStyle).border_width
+        return reserved_width(bar_style(self.theme)) + 2 * border
 
-    def _layout(self) -> None:
-        key = look.layout_key(self.context)
-        if key == self._laid_out_for:
-            return
-        size = key[0]
-        height = size[1]
-        if self.texts:  # a new size or theme: rows, text, widths and colours all follow it
-            self._build_list(height)
-        self._laid_out_for = key
-        look.paint(self.context, self.screen)
-        self.heading.text_size = look.scaled_text(48, height)
-        self.empty_label.text_size = look.scaled_text(26, height)
-        for gap in self._gaps:
-            gap.size = (0, look.scaled(24, height))
-        look.fit_menu_buttons(self.container, height)
-        look.fit_column(self.screen, size, gaps=self._gaps, boxes=[self.container])
-
-    def draw(self, renderer: Any) -> None:
-        """Background and the column."""
-        self._layout()
-        width, height = look.screen_size(self.context)
-        look.draw_background(renderer, width, height)
-        self.screen.draw(renderer)
-
-    def needs_redraw(self) -> bool:
-        """False: nothing on this screen moves by itself (an event redraws it)."""
-        return False
-
-    def widget_roots(self) -> list[Any]:
-        """The roots of what the screen shows (for the player's-eye checks)."""
-        return [self.screen]
+    def fit_parts(self, size: tuple[int, int]) -> None:
+        """A new size or theme: the rows, their text, widths and colours all follow it."""
+        if self.texts:
+            self._build_list(size)
 
 
 __all__ = ["EMPTY_TEXT", "HighScoresState", "ScoreRow", "row_texts"]

@@ -126,13 +126,11 @@ def style_of(theme: Any) -> DemoStyle:
 
 
 def theme(context: Any) -> Any:
-    """The theme the game is drawn with: the application's (unscaled), else guikit's default.
+    """The theme the game is drawn with: the application's, else guikit's default.
 
     `--theme` and a watched theme file set the application renderer's theme; a
     context without an application may carry its own ``context.theme``.
     """
-    from . import ui_scale
-
     app = getattr(context, "app", None)
     current = getattr(getattr(app, "renderer", None), "theme", None) or \
         getattr(context, "theme", None)
@@ -140,7 +138,7 @@ def theme(context: Any) -> Any:
         from guikit.theme import Theme
 
         return Theme.default()
-    return ui_scale.unscaled(current)
+    return current
 
 
 def colors(context: Any) -> DemoStyle:
@@ -148,17 +146,11 @@ def colors(context: Any) -> DemoStyle:
     return style_of(theme(context))
 
 
-def layout_key(context: Any) -> tuple[tuple[int, int], int]:
-    """What a screen's layout depends on: the window's size and the theme drawn."""
-    return screen_size(context), id(theme(context))
-
-
 _roles: weakref.WeakKeyDictionary[Any, str] = weakref.WeakKeyDictionary()
 
 
-def paint(context: Any, *roots: Any) -> DemoStyle:
-    """Give every label made by `heading` (or `role`) under `roots` its colour in the theme."""
-    style = colors(context)
+def paint(style: DemoStyle, *roots: Any) -> DemoStyle:
+    """Give every label made by `heading` (or `role`) under `roots` its colour in `style`."""
     stack = list(roots)
     while stack:
         node = stack.pop()
@@ -278,34 +270,12 @@ def scaled_text(value: float, height: int) -> int:
     return min(max(MIN_TEXT_SIZE, scaled(value, height)), MAX_TEXT_SIZE)
 
 
-def screen_column(context: Any, *, offset: float = 0.0) -> VBox:
-    """The root of a menu screen: a centred column, `offset` (design px) below the centre."""
-    box = VBox(anchor="center", align="center")
-    box.window_size = screen_size(context)
-    box.anchor_offset = (0, scaled(offset, screen_size(context)[1]))
-    return box
-
-
 def heading(context: Any, text: str, *, color: str = "heading", bold: bool = True) -> Label:
     """A heading label in the demo's font, in the theme's `color` (a `DemoStyle` colour name).
 
-    Its colour follows the theme: `paint` sets it again when the theme changes."""
-    label = Label(text, font=font(context, bold=bold), color=getattr(colors(context), color))
+    Its colour follows the theme: `paint` sets it (a DemoScreen paints at every layout)."""
+    label = Label(text, font=font(context, bold=bold), color=getattr(builtin_colors(), color))
     return role(label, color)
-
-
-def set_screen_theme(root: Any, theme: Any) -> None:
-    """Give a screen's root `theme`, and the popups open over it too (a question, a list).
-
-    A popup takes its root's theme when it opens; a window resized while it is open
-    scales the root's theme, and a popup left on the old one would be measured at
-    one size and drawn at another (its captions cut).
-    """
-    root.theme = theme
-    tree = root.root  # the screen's Root: it keeps the popups
-    for popup in tree.popups.popups if tree.has_popups else ():
-        if popup.content.theme is not theme:
-            popup.content.theme = theme
 
 
 def edge_margin(height: int) -> int:
@@ -367,20 +337,6 @@ def _shrink_buttons(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
             button.size = (button.size[0], max(need_height, button.size[1] - cut))
 
 
-def ask(dialog: Any, *, over: Any) -> Any:
-    """Open a question with the focus on its harmless answer (its cancel button).
-
-    A guikit Dialog focuses its first button; the demo's questions put the
-    destructive answer first (Quit, Back to menu), so a second Return must not be
-    the one that loses the game: the focus goes to the cancel answer instead.
-    """
-    dialog.open(over=over)
-    for button in dialog.buttons:
-        if button.text == dialog.cancel_label:
-            button.grab_focus()
-    return dialog
-
-
 def menu_buttons(context: Any, entries: Iterable[tuple[str, Any]]) -> VBox:
     """A column of equally wide menu buttons, one per (caption, callback)."""
     box = VBox(align="stretch")
@@ -412,7 +368,6 @@ __all__ = [
     "SUBTLE_COLOR",
     "TITLE_COLOR",
     "DemoStyle",
-    "ask",
     "builtin_colors",
     "colors",
     "draw_background",
@@ -422,16 +377,13 @@ __all__ = [
     "fit_menu_buttons",
     "font",
     "heading",
-    "layout_key",
     "menu_buttons",
     "paint",
     "role",
     "scaled",
     "scaled_size",
     "scaled_text",
-    "screen_column",
     "screen_size",
-    "set_screen_theme",
     "style_of",
     "text_centred",
     "text_size",

@@ -6,12 +6,11 @@ on the last button must not close the game.
 
 from __future__ import annotations
 
-from typing import Any
-
-from guikit import Dialog, Spacer, State, StateStack
+from guikit import Dialog
 from guikit.events import Event
 
-from . import look, ui_scale
+from . import ids
+from .base import ColumnScreen
 from .logic import sound
 
 MENU_ITEMS = ("Play", "High Scores", "Settings", "Exit")
@@ -20,7 +19,7 @@ QUIT_TEXT = "Your settings and high scores are saved."
 QUIT_YES, QUIT_NO = "Quit", "Cancel"
 
 
-class MenuState(State):
+class MenuState(ColumnScreen):
     """The main menu: a heading over a column of buttons, centred in the window.
 
     Play pops the menu and pushes "game"; High Scores pushes "highscores";
@@ -29,105 +28,50 @@ class MenuState(State):
     Escape, or a controller's B) returns to the menu with Exit still selected.
 
     Attributes:
-        screen: the root of the screen's widgets (events go to it).
         container: the column of buttons.
         buttons: caption -> button.
-        dialog: the open quit Dialog, or None.
+        dialog: the quit Dialog once asked (`dialog_open` while it asks).
     """
 
-    opaque = True
+    offset = 20
 
-    def __init__(self, stack: StateStack, context: Any) -> None:
-        super().__init__(stack, context)
+    def build(self) -> None:
+        """The heading, a gap and the four buttons."""
+        self.title = self.add_heading("Main Menu", 56)
+        self.add_gap(60)
         callbacks = (self._on_play, self._on_highscores, self._on_settings, self._on_exit)
-        self.screen = look.screen_column(context, offset=20)
-        self.heading = self.screen.pack(look.heading(context, "Main Menu"))
-        self._gap = self.screen.pack(Spacer())
-        self.container = self.screen.pack(
-            look.menu_buttons(context, zip(MENU_ITEMS, callbacks, strict=True)))
-        self.buttons = {button.text: button for button in self.container.children}
-        self.dialog: Dialog | None = None
-        self._theme = ui_scale.ThemeSwap()
-        self._laid_out_for: Any = None
-        self._layout()
+        self.container = self.add_buttons(zip(MENU_ITEMS, callbacks, strict=True))
 
     def _on_play(self) -> None:
         self.request_stack_pop()
-        self.request_stack_push("game")
+        self.request_stack_push(ids.GAME)
 
     def _on_highscores(self) -> None:
         sound.play(self.context, "accept")
-        self.request_stack_push("highscores")
+        self.request_stack_push(ids.HIGHSCORES)
 
     def _on_settings(self) -> None:
-        self.request_stack_push("settings")
+        self.request_stack_push(ids.SETTINGS)
 
     def _on_exit(self) -> None:
         sound.play(self.context, "accept")
-        self.dialog = look.ask(Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
-                                      on_choice=self._answered), over=self.screen)
+        self.open_dialog(Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
+                                on_choice=self._answered), focus=QUIT_NO)
 
     def _answered(self, choice: str) -> None:
-        self.dialog = None
         if choice == QUIT_YES:
             self.request_stack_pop()
         else:
             sound.play(self.context, "back")
             self.buttons["Exit"].grab_focus()
 
-    @property
-    def dialog_open(self) -> bool:
-        """True while the quit question is asked."""
-        return self.dialog is not None and self.dialog.is_open
-
-    def _layout(self) -> None:
-        key = look.layout_key(self.context)
-        if key == self._laid_out_for:
-            return
-        self._laid_out_for = key
-        size = key[0]
-        height = size[1]
-        look.paint(self.context, self.screen)
-        self.heading.text_size = look.scaled_text(56, height)
-        self._gap.size = (0, look.scaled(60, height))
-        look.fit_menu_buttons(self.container, height)
-        # The dialog reads its sizes from the theme: scaled to the window, as Pause's is.
-        look.set_screen_theme(self.screen,
-                              ui_scale.scaled_theme(ui_scale.base_theme(self.context), height))
-        self.screen.anchor_offset = (0, look.scaled(20, height))
-        look.fit_column(self.screen, size, gaps=[self._gap], boxes=[self.container])
-
     def handle_event(self, event: Event) -> bool:
-        """The buttons (or the open dialog) take the event; the states below never see it."""
-        self._layout()
+        """The buttons (or the open dialog) take the event; a move between them clicks."""
         before = self.container.selected
-        self.screen.handle_event(event)
+        passed_on = super().handle_event(event)
         if self.container.selected is not before and not self.dialog_open:
             sound.play(self.context, "move")
-        return False
-
-    def draw(self, renderer: Any) -> None:
-        """Background, heading and buttons, and the dialog over them while it asks."""
-        self._layout()
-        width, height = look.screen_size(self.context)
-        look.draw_background(renderer, width, height)
-        if self.dialog_open:
-            self._theme.use(renderer, height)
-        else:
-            self._theme.restore()
-        self.screen.draw(renderer)
-
-    def on_destroy(self) -> None:
-        """Give the renderer its own theme back."""
-        self._theme.restore()
-
-    def needs_redraw(self) -> bool:
-        """False: nothing on this screen moves by itself (an event redraws it)."""
-        return False
-
-    def widget_roots(self) -> list[Any]:
-        """The roots of what the screen shows (for the player's-eye checks)."""
-        return [self.screen]
+        return passed_on
 
 
 __all__ = ["MENU_ITEMS", "QUIT_NO", "QUIT_TEXT", "QUIT_TITLE", "QUIT_YES", "MenuState"]

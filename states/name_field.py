@@ -9,6 +9,7 @@ typed replaces it.
 
 from __future__ import annotations
 
+import math
 import unicodedata
 from collections.abc import Callable
 from typing import Any
@@ -65,18 +66,18 @@ class NameField(TextInput):
         """
         style = self._style(self.layout_theme)
         font = self._font or style.font
-        pad_x = style.padding[0]
+        # Both sides' padding, and the caret past the last letter (both scale with the theme).
+        room = 2 * style.padding[0] + style.caret_width
         size = max(1, int(text_size))
-        while size > min_text_size and self._need(font, size, pad_x) > width:
+        while size > min_text_size and self._need(font, size, room) > width:
             size -= 1
         self.text_size = size
-        self.size = (round(min(max(1.0, width), self._need(font, size, pad_x))),
+        self.size = (math.ceil(min(max(1.0, width), self._need(font, size, room))),
                      round(size * FIELD_HEIGHT))
 
     @staticmethod
-    def _need(font: Any, size: int, pad_x: float) -> float:
-        widest = font.measure(WIDEST * NAME_LENGTH, size)[0]
-        return widest + 2 * pad_x + 4  # the caret past the last letter
+    def _need(font: Any, size: int, room: float) -> float:
+        return font.measure(WIDEST * NAME_LENGTH, size)[0] + room
 
 
 __all__ = ["FIELD_HEIGHT", "NameField", "printable"]

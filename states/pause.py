@@ -8,10 +8,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from guikit import Dialog, Spacer, State, StateStack
+from guikit import Dialog
 from guikit.events import Event, Key, KeyPressed
 
-from . import look, ui_scale
+from . import ids
+from .base import ColumnScreen
 
 OVERLAY_ALPHA = 150
 """The book's overlay: black at alpha 150 of 255 over the whole view (the default theme's
@@ -22,7 +23,7 @@ QUIT_TEXT = "The round in progress will be lost."
 QUIT_YES, QUIT_NO = "Back to menu", "Keep playing"
 
 
-class PauseState(State):
+class PauseState(ColumnScreen):
     """Freezes the game beneath it (update returns False) while it stays drawn.
 
     Resume or Escape (pressed, as in the book) pops; Settings pushes "settings"
@@ -31,104 +32,54 @@ class PauseState(State):
     the menu acts on presses, and a release whose press it never saw is ignored.
 
     Attributes:
-        dialog: the open confirmation Dialog, or None.
+        dialog: the confirmation Dialog once asked (`dialog_open` while it asks).
     """
 
     opaque = False
 
-    def __init__(self, stack: StateStack, context: Any) -> None:
-        super().__init__(stack, context)
-        self.screen = look.screen_column(context)
-        self.heading = self.screen.pack(look.heading(context, "Game Paused"))
-        self._gap = self.screen.pack(Spacer())
-        self.container = self.screen.pack(look.menu_buttons(
-            context, (("Resume", self._resume), ("Settings", self._settings),
-                      ("Back to menu", self._confirm_back_to_menu))))
-        self.buttons = {button.text: button for button in self.container.children}
-        self.dialog: Dialog | None = None
-        self._theme = ui_scale.ThemeSwap()
-        self._laid_out_for: Any = None
-        self._layout()
+    def build(self) -> None:
+        """ "Game Paused" (size 70, as in the book) over the three buttons."""
+        self.title = self.add_heading("Game Paused", 70)
+        self.add_gap(56)
+        self.container = self.add_buttons((("Resume", self._resume),
+                                           ("Settings", self._settings),
+                                           ("Back to menu", self._confirm_back_to_menu)))
 
     def _resume(self) -> None:
         self.request_stack_pop()
 
     def _settings(self) -> None:
-        self.request_stack_push("settings")
+        self.request_stack_push(ids.SETTINGS)
 
     def _confirm_back_to_menu(self) -> None:
-        self.dialog = look.ask(Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
-                                      on_choice=self._answered), over=self.screen)
+        self.open_dialog(Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
+                                on_choice=self._answered), focus=QUIT_NO)
 
     def _answered(self, choice: str) -> None:
-        self.dialog = None
         if choice == QUIT_YES:
-            self._back_to_menu()
+            self.request_state_clear()
+            self.request_stack_push(ids.MENU)
         else:
             self.buttons["Back to menu"].grab_focus()
 
-    def _back_to_menu(self) -> None:
-        self.request_state_clear()
-        self.request_stack_push("menu")
-
-    @property
-    def dialog_open(self) -> bool:
-        """True while the confirmation is asked."""
-        return self.dialog is not None and self.dialog.is_open
-
-    def _layout(self) -> None:
-        key = look.layout_key(self.context)
-        if key == self._laid_out_for:
-            return
-        self._laid_out_for = key
-        size = key[0]
-        height = size[1]
-        look.paint(self.context, self.screen)
-        self.heading.text_size = look.scaled_text(70, height)
-        self._gap.size = (0, look.scaled(56, height))
-        look.fit_menu_buttons(self.container, height)
-        # The dialog reads its sizes from the theme: scaled to the window, as Settings is.
-        look.set_screen_theme(self.screen,
-                              ui_scale.scaled_theme(ui_scale.base_theme(self.context), height))
-        look.fit_column(self.screen, size, gaps=[self._gap], boxes=[self.container])
-
     def handle_event(self, event: Event) -> bool:
         """Escape resumes (unless the dialog asks); the widgets take the rest; the game
-        sees nothing."""
-        self._layout()
+        sees nothing but a Resized."""
         if isinstance(event, KeyPressed) and event.key == Key.ESCAPE and not event.repeat \
                 and not self.dialog_open:
             self._resume()
-        else:
-            self.screen.handle_event(event)
-        return False
+            return False
+        return super().handle_event(event)
 
     def update(self, dt: float) -> bool:
         """Nothing moves here, and False keeps the game beneath frozen."""
+        super().update(dt)
         return False
 
-    def draw(self, renderer: Any) -> None:
-        """The translucent overlay, "Game Paused" (size 70, as in the book) and the buttons."""
-        self._layout()
-        width, height = look.screen_size(self.context)
-        look.fill(renderer, (0, 0, width, height), look.colors(self.context).overlay)
-        if self.dialog_open:
-            self._theme.use(renderer, height)
-        else:
-            self._theme.restore()
-        self.screen.draw(renderer)
-
-    def on_destroy(self) -> None:
-        """Give the renderer its own theme back."""
-        self._theme.restore()
-
-    def needs_redraw(self) -> bool:
-        """False: the game beneath is frozen and nothing here moves by itself."""
-        return False
-
-    def widget_roots(self) -> list[Any]:
-        """The roots of what the screen shows (for the player's-eye checks)."""
-        return [self.screen]
+    def draw_background(self, renderer: Any) -> None:
+        """The translucent veil over the frozen game."""
+        width, height = renderer.size
+        renderer.fill_rect((0, 0, width, height), self.colors.overlay)
 
 
 __all__ = ["OVERLAY_ALPHA", "QUIT_NO", "QUIT_TEXT", "QUIT_TITLE", "QUIT_YES", "PauseState"]

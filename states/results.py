@@ -10,9 +10,8 @@ Start saves it, Escape or B skips); then "Play again" starts a new round,
 from __future__ import annotations
 
 import logging
-from typing import Any
 
-from guikit import Spacer, State, StateStack, VBox
+from guikit import VBox
 from guikit.actions import UIAction, is_press
 from guikit.events import (
     ControllerButton,
@@ -23,7 +22,8 @@ from guikit.events import (
     KeyReleased,
 )
 
-from . import look
+from . import ids, look
+from .base import ColumnScreen
 from .common import weak_callback
 from .logic import highscores, objective, sound
 from .name_field import NameField
@@ -38,7 +38,7 @@ BUTTONS = ("Play again", "High Scores", "Back to menu")
 DETAIL_LINES = 3
 
 
-class ResultsState(State):
+class ResultsState(ColumnScreen):
     """The end of a round: a centred column of labels, the name entry or the buttons.
 
     Attributes:
@@ -46,46 +46,39 @@ class ResultsState(State):
         entering_name: True while the new high score waits for its name.
         rank: the row the score went into (0 is the top), or None.
         field: the name entry.
-        screen: the root of the screen's widgets.
         container: the column of buttons.
         buttons: "Play again", "High Scores" and "Back to menu".
     """
 
-    opaque = True
-
-    def __init__(self, stack: StateStack, context: Any) -> None:
-        super().__init__(stack, context)
+    def build(self) -> None:
+        """The heading, the score and its details, then the name entry and the buttons."""
+        context = self.context
         self.result: RoundResult = getattr(context, "last_result", None) or \
             RoundResult(0, 0.0, 0, 0, False)
         self.table = table_for(context)
         self.entering_name = self.table.qualifies(self.result.score)
         self.rank: int | None = None
-        self.screen = look.screen_column(context)
-        self.heading_label = self.screen.pack(look.heading(context, self.heading))
-        self._gaps = [self.screen.pack(Spacer())]
-        self.score_label = self.screen.pack(
-            look.heading(context, f"Score {self.result.score}", color="accent"))
-        self.detail_labels = [
-            self.screen.pack(look.heading(context, "", color="subtle", bold=False))
-            for _ in range(DETAIL_LINES)]
-        self._gaps.append(self.screen.pack(Spacer()))
-        self.name_box = self.screen.pack(VBox(align="center"))
-        self.prompt_label = self.name_box.pack(
-            look.heading(context, "New high score! Type your name:"))
+        self.heading_label = self.add_heading(self.heading, 48)
+        self.add_gap(28)
+        self.score_label = self.add_heading(f"Score {self.result.score}", 64, color="accent")
+        self.detail_labels = [self.add_heading("", 24, color="subtle", bold=False)
+                              for _ in range(DETAIL_LINES)]
+        self.add_gap(28)
+        self.name_box = self.root.pack(VBox(align="center"))
+        self.prompt_label = self.add_heading("New high score! Type your name:", 26,
+                                             into=self.name_box)
         self.field = self.name_box.pack(NameField(getattr(context, "player_name", DEFAULT_NAME),
                                                   font=look.font(context, bold=True),
                                                   on_submit=self._submitted))  # held weakly
-        self.keys_label = self.name_box.pack(
-            look.heading(context, "Return saves   Escape skips", color="subtle",
-                         bold=False))
+        self.keys_label = self.add_heading("Return saves   Escape skips", 20, color="subtle",
+                                           bold=False, into=self.name_box)
         callbacks = (self._play_again, self._show_scores, self._back_to_menu)
-        self.container = self.screen.pack(look.menu_buttons(
-            context, ((text, weak_callback(callback))
-                      for text, callback in zip(BUTTONS, callbacks, strict=True))))
-        self.buttons = {button.text: button for button in self.container.children}
+        self.container = self.add_buttons(
+            ((text, weak_callback(callback)) for text, callback in zip(BUTTONS, callbacks,
+                                                                      strict=True)),
+            spacing=12)
         self._held: set[tuple[str, int]] = set()
-        self._laid_out_for: Any = None
-        self._show_phase()
+        self._show_phase(relayout=False)
         sound.play(context, "results")
 
     # -- what the buttons do --------------------------------------------------------------------
@@ -93,16 +86,16 @@ class ResultsState(State):
     def _play_again(self) -> None:
         sound.play(self.context, "accept")
         self.request_stack_pop()
-        self.request_stack_push("game")
+        self.request_stack_push(ids.GAME)
 
     def _show_scores(self) -> None:
         sound.play(self.context, "accept")
-        self.request_stack_push("highscores")
+        self.request_stack_push(ids.HIGHSCORES)
 
     def _back_to_menu(self) -> None:
         sound.play(self.context, "back")
         self.request_stack_pop()
-        self.request_stack_push("menu")
+        self.request_stack_push(ids.MENU)
 
     def _submitted(self, _text: str) -> None:
         if self.entering_name:
@@ -126,7 +119,7 @@ class ResultsState(State):
         self._show_phase()
         sound.play(self.context, "back")
 
-    def _show_phase(self) -> None:
+    def _show_phase(self, *, relayout: bool = True) -> None:
         """The name entry while it is asked for, else the buttons; the details as they are."""
         self.name_box.visible = self.entering_name
         self.container.visible = not self.entering_name
@@ -138,27 +131,26 @@ class ResultsState(State):
         for index, label in enumerate(self.detail_labels):
             label.text = lines[index] if index < len(lines) else ""
             label.visible = index < len(lines)
-        self._laid_out_for = None  # size what was hidden, now it shows
+        if relayout:
+            self.relayout()  # size what was hidden, now it shows
 
     # -- events ---------------------------------------------------------------------------------
 
     def handle_event(self, event: Event) -> bool:
         """The name entry while it is open, then the buttons; the states below see nothing."""
-        self._layout()
         if self.entering_name:
             self._note_held(event)
-            self._name_event(event)
-            return False
+            return self._name_event(event)
         if _release_of(event) in self._held:
             # The Return (or A) that saved the name: its release must not also press
             # the button that now has the focus.
             self._held.discard(_release_of(event))
             return False
         before = self.container.selected
-        self.screen.handle_event(event)
+        passed_on = super().handle_event(event)
         if self.container.selected is not before:
             sound.play(self.context, "move")
-        return False
+        return passed_on
 
     def _note_held(self, event: Event) -> None:
         if isinstance(event, KeyPressed):
@@ -168,17 +160,17 @@ class ResultsState(State):
         elif _release_of(event) is not None:
             self._held.discard(_release_of(event))
 
-    def _name_event(self, event: Event) -> None:
+    def _name_event(self, event: Event) -> bool:
         """The field types, edits and submits (Return, A); Escape or B skips; Start saves."""
-        if self.screen.actions.action_for(event) is UIAction.CANCEL:
+        if self.gui.actions.action_for(event) is UIAction.CANCEL:
             if is_press(event):
                 self.skip_name()
-            return
+            return False
         if isinstance(event, ControllerButtonPressed) and event.button == ControllerButton.START \
                 and not event.repeat:
             self.submit_name()
-            return
-        self.screen.handle_event(event)
+            return False
+        return super().handle_event(event)
 
     # -- drawing --------------------------------------------------------------------------------
 
@@ -200,42 +192,16 @@ class ResultsState(State):
             lines.append(f"Best: {best.score} by {best.name}")
         return lines[:DETAIL_LINES]
 
-    def _layout(self) -> None:
-        key = look.layout_key(self.context)
-        if key == self._laid_out_for:
-            return
-        self._laid_out_for = key
-        width, height = size = key[0]
-        look.paint(self.context, self.screen)
-        self.heading_label.text_size = look.scaled_text(48, height)
-        self.score_label.text_size = look.scaled_text(64, height)
-        for label in self.detail_labels:
-            label.text_size = look.scaled_text(24, height)
-        self.prompt_label.text_size = look.scaled_text(26, height)
-        self.keys_label.text_size = look.scaled_text(20, height)
+    def fit_parts(self, size: tuple[int, int]) -> None:
+        """The name field: room for the longest name, its text smaller in a narrow window."""
+        width, height = size
         self.field.fit(max(1, width - 2 * look.edge_margin(height)),
                        look.scaled_text(26, height), look.MIN_TEXT_SIZE)
         self.name_box.spacing = look.scaled(10, height)
-        for gap in self._gaps:
-            gap.size = (0, look.scaled(28, height))
-        look.fit_menu_buttons(self.container, height)
-        self.container.spacing = look.scaled(12, height)
-        look.fit_column(self.screen, size, gaps=self._gaps, boxes=[self.container])
-
-    def draw(self, renderer: Any) -> None:
-        """Background and the column."""
-        self._layout()
-        width, height = look.screen_size(self.context)
-        look.draw_background(renderer, width, height)
-        self.screen.draw(renderer)
 
     def needs_redraw(self) -> bool:
         """While the name is typed its caret blinks; the buttons screen is still."""
         return self.entering_name
-
-    def widget_roots(self) -> list[Any]:
-        """The roots of what the screen shows (for the player's-eye checks)."""
-        return [self.screen]
 
 
 def _release_of(event: Event) -> tuple[str, int] | None:

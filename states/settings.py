@@ -14,17 +14,19 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from guikit import Button, HBox, Label, ScrollView, State, StateStack, Tabs, TooltipLayer, VBox
-from guikit.actions import DEFAULT_ACTIONS, UIAction, is_press
+from guikit import Button, HBox, Label, ScrollView, Tabs, VBox
+from guikit.actions import UIAction, is_press
 from guikit.events import (
     ControllerButtonPressed,
     ControllerButtonReleased,
     Event,
     KeyPressed,
     KeyReleased,
+    Resized,
 )
 
-from . import look, ui_scale
+from . import look
+from .base import DemoScreen
 from .common import weak_callback
 from .controls_page import (
     CANCEL_BUTTON,
@@ -54,7 +56,7 @@ COMPACT_HEIGHT = 400
 """Below this window height the screen drops its heading."""
 
 
-class SettingsState(State):
+class SettingsState(DemoScreen):
     """Tabs of settings; the states below see no events.
 
     Attributes:
@@ -66,10 +68,16 @@ class SettingsState(State):
         notice: the text of the notice shown now ("" when none).
     """
 
-    opaque = True
+    # Hovering a setting for half a second explains it (the pages' rows say what).
+    tooltips_enabled = True
 
-    def __init__(self, stack: StateStack, context: Any) -> None:
-        super().__init__(stack, context)
+    def make_root(self) -> VBox:
+        """A column from the top of the window: the pages take what room is left."""
+        return VBox(anchor="top", align="center")
+
+    def build(self) -> None:
+        """The heading, the three pages in Tabs, the notice line and the footer."""
+        context = self.context
         self.notice = ""
         self._notice_left = 0.0
         self._back_armed = False
@@ -80,8 +88,6 @@ class SettingsState(State):
         self.key_labels = self.controls.key_labels
         self.button_labels = self.controls.button_labels
         self.reset_button = self.controls.reset_button
-
-        self.root = VBox(anchor="top", align="center")
         self.heading = self.root.pack(look.heading(context, "Settings"))
         self._views = [ScrollView(page.widget, size=(1, 1))
                        for page in (self.controls, self.graphics, self.audio)]
@@ -91,13 +97,7 @@ class SettingsState(State):
         self.footer = self.root.pack(HBox(justify="center"))
         self.footer.pack(self.reset_button)
         self.back_button = self.footer.pack(Button("Back", on_click=weak_callback(self._back)))
-        self._theme = ui_scale.ThemeSwap()
-        # Hovering a setting for half a second explains it (the pages' rows say what).
-        self.tooltips = TooltipLayer(self.root)
-        self._laid_out_for: Any = None
-        self._layout()
         self.binding_buttons[next(iter(self.binding_buttons))].grab_focus()
-        self._show_hint()
 
     # -- what the tests and the tour read -------------------------------------------------
 
@@ -122,14 +122,14 @@ class SettingsState(State):
         self.notice = text
         self._notice_left = NOTICE_SECONDS
         self.notice_label.text = text
-        self.notice_label.color = look.colors(self.context).accent
+        self.notice_label.color = self.colors.accent
         self._fit_line()
 
     def _fit_line(self) -> None:
         """The notice (or hint) line at its size, smaller (down to 9 px) where it is too wide."""
-        width, height = look.screen_size(self.context)
+        width = self.window_size[0]
         label = self.notice_label
-        label.text_size = ui_scale.scaled_text(16, height)
+        label.text_size = self.text_px(16)
         while label.preferred_size[0] > width * 0.98 and label.text_size > look.MIN_TEXT_SIZE:
             label.text_size -= 1
 
@@ -138,12 +138,12 @@ class SettingsState(State):
             self._show_notice("Could not save the settings (they apply until you quit)")
 
     def _show_hint(self) -> None:
-        width = look.screen_size(self.context)[0]
         hint = HINTS[TAB_TITLES[self.tabs.selected_index]]
         label = self.notice_label
         label.text = hint
-        label.color = look.colors(self.context).subtle
-        if label.preferred_size[0] > width * 0.96:
+        label.color = self.colors.subtle
+        label.text_size = self.text_px(16)
+        if label.preferred_size[0] > self.window_size[0] * 0.96:
             label.text = SHORT_HINT
         self._fit_line()
 
@@ -160,25 +160,25 @@ class SettingsState(State):
     def handle_event(self, event: Event) -> bool:
         """Rebind, go back on Escape or B let go, or let the widgets have the event.
 
-        Never passes it down. Escape or B that closes an open drop-down stays there:
-        only a press seen with nothing open arms the way back.
+        Never passes it down (but a Resized). Escape or B that closes an open drop-down
+        stays there: only a press seen with nothing open arms the way back.
         """
-        self._layout()
+        if isinstance(event, Resized):
+            return super().handle_event(event)
         if self.waiting_action is not None:
-            self.controls.handle_while_waiting(event, self.root)
+            self.controls.handle_while_waiting(event, self.gui)
             return False
-        if _is_back(event, pressed=True) and not event.repeat:
-            self._back_armed = not self._popup_open()
+        if _is_back(event, pressed=True) and not event.repeat:  # type: ignore[union-attr]
+            self._back_armed = not self.gui.has_popups
             if self._back_armed:
                 return False
         elif _is_back(event, pressed=False) and self._back_armed:
             self._back_armed = False
             self._back()
             return False
-        if not self._popup_open() and self._switch_tab(event):
+        if not self.gui.has_popups and self._switch_tab(event):
             return False
-        self.tooltips.handle_event(event)
-        return False
+        return super().handle_event(event)
 
     def _switch_tab(self, event: Event) -> bool:
         """Q/E and the shoulder buttons switch tabs from anywhere on the screen.
@@ -187,7 +187,7 @@ class SettingsState(State):
         button as a big step, and here the tabs come first.
         """
         step = {UIAction.NEXT_TAB: 1, UIAction.PREVIOUS_TAB: -1}.get(
-            DEFAULT_ACTIONS.action_for(event))  # type: ignore[arg-type]
+            self.gui.actions.action_for(event))  # type: ignore[arg-type]
         if step is None:
             return False
         if is_press(event):
@@ -195,12 +195,9 @@ class SettingsState(State):
             self.tabs.selected_index = (self.tabs.selected_index + step) % count
         return True
 
-    def _popup_open(self) -> bool:
-        return self.root.root.has_popups
-
     def update(self, dt: float) -> bool:
         """Let the notice time out, and the tooltips' hover clock run."""
-        self.tooltips.update(dt)
+        super().update(dt)
         if self._notice_left > 0.0:
             self._notice_left -= dt
             if self._notice_left <= 0.0 and self.waiting_action is None:
@@ -208,97 +205,74 @@ class SettingsState(State):
                 self._show_hint()
         return True
 
-    def on_destroy(self) -> None:
-        """Give the renderer its own theme back."""
-        self._theme.restore()
+    def needs_redraw(self) -> bool:
+        """True: a notice times out and a tooltip shows by the clock."""
+        return True
 
     # -- layout and drawing -------------------------------------------------------------------
 
-    def _layout(self) -> None:
-        key = look.layout_key(self.context)
-        if key == self._laid_out_for:
-            return
-        self._laid_out_for = key
-        width, height = size = key[0]
-        look.paint(self.context, self.root, *self._views)
+    def layout_for(self, size: tuple[int, int]) -> None:
+        """The pages as large as the window leaves them, the footer clear of its edge."""
+        look.paint(self.colors, self.root, *self._views)
+        width, height = size
         self.graphics.refresh()
-        self.graphics.show_window_size(_window_units(self.context))
-        theme = ui_scale.scaled_theme(ui_scale.base_theme(self.context), height)
-        look.set_screen_theme(self.root, theme)
-        for view in self._views:  # the pages not shown are roots of their own
-            view.theme = theme
-        self.root.window_size = size
-        gap = ui_scale.scaled(10, height)
+        self.graphics.show_window_size(_window_units(self.context, size))
+        gap = self.px(10)
         self.root.spacing = gap
-        self.root.padding = (0, ui_scale.scaled(12, height), 0, 0)
-        self.heading.text_size = ui_scale.scaled_text(40, height)
+        self.root.padding = (0, self.px(12), 0, 0)
+        self.heading.text_size = self.text_px(40)
         # A short window keeps its rows for the settings: the tabs say where we are.
         self.heading.visible = height >= COMPACT_HEIGHT
-        self.notice_label.text_size = ui_scale.scaled_text(16, height)
-        self.footer.spacing = ui_scale.scaled(20, height)
+        self.notice_label.text_size = self.text_px(16)
+        self.footer.spacing = self.px(20)
         for button in (self.reset_button, self.back_button):
-            button.text_size = ui_scale.scaled_text(19, height)
-            need_w, need_h = button.measure(self.root.theme)
-            button.size = (max(ui_scale.scaled(220, height), need_w),
-                           max(ui_scale.scaled(44, height), need_h))
-        page_width = max(1, min(width - 2 * ui_scale.scaled(16, height),
-                                ui_scale.scaled(820, height)))
-        self.controls.fit(height, page_width)
-        self.graphics.fit(height)
-        self.audio.fit(height)
+            button.text_size = self.text_px(19)
+            need_w, need_h = button.measure(self.theme)
+            button.size = (max(self.px(220), need_w), max(self.px(44), need_h))
+        page_width = max(1, min(width - 2 * self.px(16), self.px(820)))
+        self.controls.fit(self, page_width)
+        self.graphics.fit(self)
+        self.audio.fit(self)
+        if not self.notice:
+            self._show_hint()
         heading = self.heading.preferred_size[1] + gap if self.heading.visible else 0
         used = (self.root.padding[1] + heading
                 + self.tabs.bar.preferred_size[1] + self.tabs.spacing
                 + self.notice_label.preferred_size[1] + self.back_button.size[1]
-                + 2 * gap + ui_scale.scaled(14, height))
+                + 2 * gap + self.px(14))
         page_height = max(1, height - round(used))
         self._size_pages(page_width, page_height)
-        self.root.layout()
-        if not self.notice:
-            self._show_hint()
-        # The estimate above is only that (the hint line's size, the Tabs' own gaps):
-        # measure where the footer ended up and give the pages less, so the buttons keep
-        # their margin from the bottom edge (flush against it, they read as cut off).
+        # The estimate above is only that (the Tabs' own gaps): measure where the footer
+        # ended up and give the pages less, so the buttons keep their margin from the
+        # bottom edge (flush against it, they read as cut off).
         self.root.layout()
         bottom = self.footer.absolute_position[1] + self.footer.size[1]
         excess = bottom - (height - look.edge_margin(height))
         if excess > 0 and page_height > 1:
             self._size_pages(page_width, max(1, page_height - math.ceil(excess)))
-            self.root.layout()
 
     def _size_pages(self, width: int, height: int) -> None:
         """Every page's view the same size (the Tabs are as tall as their tallest page)."""
         for view in self._views:
             view.size = (width, height)
-        # Only the page shown is packed in the Tabs, so a size given to the others does
-        # not reach them; their measure covers every page: ask it again.
-        self.tabs.invalidate_layout()
 
-    def draw(self, renderer: Any) -> None:
-        """Background, then the screen, in the theme scaled to the window."""
-        self._layout()
-        width, height = look.screen_size(self.context)
-        self._theme.use(renderer, height)
-        colors = look.colors(self.context)
-        look.draw_background(renderer, width, height, colors)
+    def draw_background(self, renderer: Any) -> None:
+        """The gradient, and the panel behind the page shown."""
+        super().draw_background(renderer)
         view = self.tabs.page
         (left, top), (view_width, view_height) = view.absolute_position, view.size
-        margin = ui_scale.scaled(8, height)
-        look.fill(renderer, (left - margin, top - margin, view_width + 2 * margin,
-                             view_height + 2 * margin), colors.page)
-        self.tooltips.draw(renderer)
+        margin = self.px(8)
+        renderer.fill_rect((left - margin, top - margin, view_width + 2 * margin,
+                            view_height + 2 * margin), self.colors.page)
 
-    def widget_roots(self) -> list[Any]:
-        """The roots of what the screen shows (for the player's-eye checks)."""
-        return [self.root]
 
-def _window_units(context: Any) -> tuple[int, int]:
-    """The window's size in screen units (what Resolution means), else the frame's size."""
+def _window_units(context: Any, frame: tuple[int, int]) -> tuple[int, int]:
+    """The window's size in screen units (what Resolution means), else the `frame`'s."""
     window = getattr(getattr(context, "app", None), "window", None)
     size = getattr(window, "window_size", None)
     if size and min(size) >= 1:
         return int(size[0]), int(size[1])
-    return look.screen_size(context)
+    return frame
 
 
 def _is_back(event: Event, *, pressed: bool) -> bool:

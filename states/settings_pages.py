@@ -9,12 +9,15 @@ from __future__ import annotations
 
 import weakref
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from guikit import Checkbox, Component, Dropdown, HBox, Label, Selector, Slider, VBox
 
-from . import look, ui_scale
+from . import look
 from .logic import preferences, settings_apply
+
+if TYPE_CHECKING:
+    from .base import DemoScreen
 
 AO_QUALITIES, FPS_CAPS, RESOLUTIONS = (preferences.AO_QUALITIES, preferences.FPS_CAPS,
                                        preferences.RESOLUTIONS)
@@ -97,6 +100,7 @@ class SettingsPage:
         self.names: dict[str, Label] = {}
         self.controls: dict[str, Component] = {}
         self._readouts: dict[str, tuple[Label, Callable[[Any], str]]] = {}
+        self._colors = look.builtin_colors()  # the screen's, from the first fit on
         self._build()
         self.refresh()
 
@@ -157,24 +161,25 @@ class SettingsPage:
         for name, (label, readout) in self._readouts.items():
             label.text = readout(getattr(prefs, name))
 
-    def fit(self, height: int) -> None:
-        """Text sizes and gaps for a screen `height` pixels high (widgets follow the theme).
+    def fit(self, screen: DemoScreen) -> None:
+        """Text sizes and gaps for `screen`'s window (the widgets follow its theme).
 
         The names make a column as wide as the longest, and every row is as wide as the
         widest, so the widgets line up in a second column, the block centred on the page.
         """
-        self.widget.spacing = ui_scale.scaled(4, height)
-        self.widget.padding = (0, ui_scale.scaled(4, height))
+        self._colors = screen.colors
+        self.widget.spacing = screen.px(4)
+        self.widget.padding = (0, screen.px(4))
         for label in self.names.values():
-            label.text_size = ui_scale.scaled_text(19, height)
+            label.text_size = screen.text_px(19)
             label.min_size = (0, 0)
         for label, _ in self._readouts.values():
-            label.text_size = ui_scale.scaled_text(17, height)
+            label.text_size = screen.text_px(17)
             # Room for the longest readout, so a changing value never moves the row.
-            label.min_size = (ui_scale.scaled(56, height), 0)
+            label.min_size = (screen.px(56), 0)
         name_width = max(label.preferred_size[0] for label in self.names.values())
         for label in self.names.values():
-            label.min_size = (name_width + ui_scale.scaled(16, height), 0)
+            label.min_size = (name_width + screen.px(16), 0)
         choosers = [c for c in self.controls.values() if isinstance(c, Selector | Dropdown)]
         for chooser in choosers:
             chooser.min_size = (0, 0)
@@ -183,10 +188,10 @@ class SettingsPage:
             for chooser in choosers:
                 chooser.min_size = (chooser_width, 0)
         for row in self.rows:
-            row.spacing = ui_scale.scaled(12, height)
+            row.spacing = screen.px(12)
             row.min_size = (0, 0)
         row_width = max(row.preferred_size[0] for row in self.rows)
-        row_height = max(ui_scale.scaled(40, height), *(row.preferred_size[1] for row in self.rows))
+        row_height = max(screen.px(40), *(row.preferred_size[1] for row in self.rows))
         for row in self.rows:
             row.min_size = (row_width, row_height)
 
@@ -316,16 +321,21 @@ class GraphicsPage(SettingsPage):
         if not auto:
             self.render_scale.value = prefs.render_scale
         self._scale_label.text = f"{round(self.render_scale.value * 100)}%"
-        colors = look.colors(self.context)
-        self._scale_label.color = colors.subtle if auto else colors.accent
+        self._paint_scale()
 
-    def fit(self, height: int) -> None:
+    def _paint_scale(self) -> None:
+        """The render-scale readout: subtle while Auto chooses the scale."""
+        auto = self.prefs.render_scale == "auto"
+        self._scale_label.color = self._colors.subtle if auto else self._colors.accent
+
+    def fit(self, screen: DemoScreen) -> None:
         """As for every page, with the render-scale readout sized like the others."""
-        self._scale_label.text_size = ui_scale.scaled_text(17, height)
-        self._scale_label.min_size = (ui_scale.scaled(56, height), 0)
+        self._scale_label.text_size = screen.text_px(17)
+        self._scale_label.min_size = (screen.px(56), 0)
         # Narrower than the other sliders: its row also holds the Auto switch.
-        self.render_scale.max_size = (ui_scale.scaled(170, height), 10_000)
-        super().fit(height)
+        self.render_scale.max_size = (screen.px(170), 10_000)
+        super().fit(screen)
+        self._paint_scale()
 
 
 class AudioPage(SettingsPage):

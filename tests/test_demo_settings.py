@@ -271,20 +271,39 @@ def test_every_tab_draws_inside_the_window_and_the_focus_stays_visible(tmp_path,
         app.close()
 
 
-def test_the_scaled_theme_keeps_text_legible_and_is_the_theme_itself_at_720():
+def test_the_screen_theme_keeps_text_legible_and_follows_the_window(tmp_path):
+    """Settings draws in the theme scaled to the window (a Screen's own, exact by field)."""
+    from types import SimpleNamespace
+
+    from demo.game.actions import DEFAULT_KEYS
+    from guikit import StateStack
+    from guikit.events import Resized
+    from guikit.input import KeyBindings
     from guikit.theme import Theme
+    from states import register_states
     from states.look import MIN_TEXT_SIZE
-    from states.ui_scale import scaled_theme
 
     base = Theme.default()
-    assert scaled_theme(base, 720) is base
-    small = scaled_theme(base, 180)
-    assert small is scaled_theme(base, 180)  # made once
+    context = SimpleNamespace(bindings=KeyBindings(DEFAULT_KEYS), window_size=(1280, 720),
+                              bindings_path=tmp_path / "keys.json", config_dir=tmp_path)
+    stack = StateStack(context)
+    register_states(stack)
+    stack.push(SETTINGS)
+    stack.apply_pending_changes()
+    settings = stack.top
+    assert settings.scale == 1.0
+    assert settings.theme is base.scaled(1.0, min_text_size=MIN_TEXT_SIZE)
+    stack.handle_event(Resized(320, 180))
+    small = settings.theme
+    assert settings.scale == 0.5 and small is base.scaled(0.5, min_text_size=MIN_TEXT_SIZE)
     for section in ("checkbox", "selector", "tabs", "dropdown", "dialog"):
         style = small.style_for(type("W", (), {"style_section": section})())
         assert getattr(style, "text_size", MIN_TEXT_SIZE) >= MIN_TEXT_SIZE
-    assert small.tables["slider"]["width"] < base.tables["slider"]["width"]
-    assert scaled_theme(small, 720) is base  # a scaled copy scales from its base
+    assert small.style_for(settings.tabs).text_size < base.style_for(settings.tabs).text_size
+    for view in settings.tabs.pages:  # the pages not shown measure in it too
+        assert view.layout_theme is small
+    stack.handle_event(Resized(1280, 720))
+    assert settings.theme is base.scaled(1.0, min_text_size=MIN_TEXT_SIZE)
 
 
 def test_hovering_a_setting_explains_it_in_a_tooltip(tmp_path):

@@ -189,7 +189,7 @@ def test_the_high_scores_screen_lists_every_row_and_scrolls_when_small(tmp_path,
     view = screen.list_view
     assert isinstance(view, ListView) and len(view) == TABLE_SIZE
     assert [row[1] for row in screen.rows] == [f"P{i}" for i in range(TABLE_SIZE)]
-    assert screen.screen.focused is view and view.selected_index == 0
+    assert screen.gui.focused is view and view.selected_index == 0
     assert (view.visible_rows >= TABLE_SIZE) is all_visible
     for _ in range(TABLE_SIZE - 1):
         stack.handle_event(KeyPressed(Key.DOWN))
@@ -197,4 +197,4 @@ def test_the_high_scores_screen_lists_every_row_and_scrolls_when_small(tmp_path,
     assert view.selected_index == TABLE_SIZE - 1
     assert (view.scroll_offset > 0) is not all_visible, "the last row scrolled into view"
     stack.handle_event(KeyPressed(Key.DOWN))  # past the last row: to Back
-    assert screen.screen.focused is screen.back_button
+    assert screen.gui.focused is screen.back_button

@@ -28,6 +28,7 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
     MouseMoved,
+    Resized,
     TextInput,
 )
 from guikit.input import KeyBindings
@@ -559,11 +560,11 @@ def test_results_buttons_take_the_design_size_after_resizes_while_hidden(context
     assert results.entering_name
     for size in [(640, 360), (1920, 1080)]:
         context.window_size = size
-        stack.handle_event(MouseMoved(1, 1))
+        stack.handle_event(Resized(*size))
     results.skip_name()
     for size in [(1920, 1080), (640, 360)]:
         context.window_size = size
-        stack.handle_event(MouseMoved(1, 1))
+        stack.handle_event(Resized(*size))
         want = look.scaled_size(look.MENU_BUTTON, size[1])
         for button in results.container.children:
             assert button.size[0] >= want[0] - 0.5 and button.size[1] >= want[1] - 0.5, size

@@ -53,7 +53,7 @@ def tap(stack, key):
 def test_the_field_is_a_focused_text_input_with_the_last_name_selected(results):
     stack, state = results
     assert state.entering_name
-    assert isinstance(state.field, TextInput) and state.screen.focused is state.field
+    assert isinstance(state.field, TextInput) and state.gui.focused is state.field
     assert state.field.text == DEFAULT_NAME and state.field.selected_text == DEFAULT_NAME
     type_text(stack, "Z")
     assert state.field.text == "Z", "the first character typed replaces the selection"
@@ -82,12 +82,12 @@ def test_return_saves_and_its_release_does_not_press_play_again(results, tmp_pat
     type_text(stack, "Grace")
     stack.handle_event(KeyPressed(Key.RETURN))
     assert not state.entering_name and state.rank == 0
-    assert state.screen.focused is state.buttons["Play again"]
+    assert state.gui.focused is state.buttons["Play again"]
     stack.handle_event(KeyReleased(Key.RETURN))
     stack.update(DT)
     assert stack.top is state, "the release of the saving Return pressed nothing"
     tap(stack, Key.DOWN)
-    assert state.screen.focused is state.buttons["High Scores"]
+    assert state.gui.focused is state.buttons["High Scores"]
     tap(stack, Key.RETURN)
     stack.update(DT)
     assert [s.state_id for s in stack.states] == [RESULTS, HIGHSCORES]
@@ -108,7 +108,7 @@ def test_a_controller_saves_with_a_or_start_and_skips_with_b(results, tmp_path, 
     assert stack.top is state and not state.entering_name
     names = [e.name for e in HighScoreTable.load(tmp_path / "highscores.json").entries]
     assert names == (["Pad"] if saved else [])
-    assert state.screen.focused is state.buttons["Play again"]
+    assert state.gui.focused is state.buttons["Play again"]
 
 
 def test_escape_skips_and_keeps_the_table_empty(results, tmp_path):

@@ -8,7 +8,7 @@ import pytest
 
 from demo.game.actions import DEFAULT_KEYS
 from guikit import StateStack
-from guikit.events import Key, KeyPressed, MouseMoved
+from guikit.events import Key, KeyPressed, Resized
 from guikit.input import KeyBindings
 from states import MENU, PAUSE, TITLE, register_states
 from states.look import MAX_TEXT_SIZE, MIN_TEXT_SIZE
@@ -34,10 +34,10 @@ def screen_of(state_id: str, size: tuple[int, int], tmp_path):
 @pytest.mark.parametrize("state_id", [TITLE, MENU, PAUSE])
 def test_screens_are_centred_columns_with_legible_drawable_text(state_id, size, tmp_path):
     _, state = screen_of(state_id, size, tmp_path)
-    sizes = [w.text_size for w in walk(state.screen) if getattr(w, "text_size", None)]
+    sizes = [w.text_size for w in walk(state.root) if getattr(w, "text_size", None)]
     assert sizes and all(MIN_TEXT_SIZE <= s <= MAX_TEXT_SIZE for s in sizes)
-    x, _ = state.screen.position
-    width, height = state.screen.size
+    x, _ = state.root.position
+    width, height = state.root.size
     assert width > 0 and height > 0
     assert abs(x + width / 2 - size[0] / 2) <= 1
 
@@ -49,8 +49,8 @@ def test_the_menu_follows_a_resize_and_keeps_its_focus(tmp_path):
     settings = menu.buttons["Settings"]
     before = settings.absolute_position
     assert settings.size == (300, 52)  # the design size at 720 pixels high
-    stack.context.window_size = (640, 360)
-    stack.handle_event(MouseMoved(-1, -1))  # any event lays the screen out again first
+    stack.context.window_size = (640, 360)  # what the Application does on a Resized
+    stack.handle_event(Resized(640, 360))
     assert settings.absolute_position != before
     assert menu.container.focused is settings
     assert settings.size[0] == 150, "half as wide at half the height"
@@ -64,7 +64,7 @@ def test_a_popped_screen_is_freed_at_once(state_id, tmp_path):
 
     stack, state = screen_of(state_id, (1280, 720), tmp_path)
     ref = weakref.ref(state)
-    buttons = [w for w in walk(state.screen) if getattr(w, "on_click", None) is not None]
+    buttons = [w for w in walk(state.root) if getattr(w, "on_click", None) is not None]
     del state
     gc.collect()
     gc.disable()

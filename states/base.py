@@ -1,0 +1,140 @@
+"""What every screen of the demo shares, on `guikit.states.Screen`.
+
+`DemoScreen` is a Screen designed at 720 pixels high, scaled with the window and
+drawn over the demo's gradient, whose labels take their colours from the theme's
+[demo] section. `ColumnScreen` is the Title, Menu, Pause, Results and High Scores
+screen: a centred column of headings, gaps and button columns, declared once in
+`build()`, that `layout_for` sizes for the window and fits into it
+(`look.fit_column`). A screen says what it holds; no screen repeats how it is
+laid out or drawn.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from typing import Any, ClassVar
+
+from guikit import Button, Label, Spacer, VBox
+from guikit.states import Screen
+
+from . import look
+
+MIN_SCALE = 0.5
+"""The least the widgets shrink: the theme's 18-pixel text then meets `look.MIN_TEXT_SIZE`,
+and boxes, paddings and tracks keep their proportions to that text."""
+
+
+class DemoScreen(Screen):
+    """A Screen designed at `look.DESIGN_HEIGHT`, in the demo's colours and background.
+
+    `colors` are the theme's [demo] colours; every label marked with `look.role` (as
+    `look.heading` marks them) is painted in its colour whenever the screen is laid
+    out, so a new theme recolours the screen.
+    """
+
+    design_height: ClassVar[float | None] = look.DESIGN_HEIGHT
+    min_scale: ClassVar[float] = MIN_SCALE
+    max_scale: ClassVar[float] = look.MAX_SCALE
+    min_text_size: ClassVar[int] = look.MIN_TEXT_SIZE
+
+    @property
+    def colors(self) -> look.DemoStyle:
+        """The demo's colours in the screen's theme."""
+        return look.style_of(self.base_theme)
+
+    def text_px(self, design_size: float) -> int:
+        """A text size designed at 720 pixels high, scaled as the theme is, within
+        `look.MIN_TEXT_SIZE`..`look.MAX_TEXT_SIZE`."""
+        return min(max(look.MIN_TEXT_SIZE, self.px(design_size)), look.MAX_TEXT_SIZE)
+
+    def layout_for(self, size: tuple[int, int]) -> None:
+        """Paint the marked labels in the theme's colours (subclasses then size things)."""
+        look.paint(self.colors, self.root)
+
+    def draw_background(self, renderer: Any) -> None:
+        """The theme's gradient when opaque (nothing otherwise: the states below show)."""
+        if self.opaque:
+            width, height = renderer.size
+            look.draw_background(renderer, width, height, self.colors)
+
+    def needs_redraw(self) -> bool:
+        """False: nothing on a demo screen moves by itself unless it says so."""
+        return False
+
+
+class ColumnScreen(DemoScreen):
+    """A centred column: headings, gaps and button columns, each with its design size.
+
+    Build it with `add_heading`, `add_gap` and `add_buttons` (in the order they show); the layout
+    sizes each for the window (with `look.scaled`, which keeps shrinking below 360
+    pixels, where the theme stops at `MIN_SCALE`), then fits the column into the
+    window. `offset` moves the column below the centre (design pixels).
+    """
+
+    offset: ClassVar[float] = 0.0
+
+    def __init__(self, stack: Any, context: Any) -> None:
+        self._text_sizes: list[tuple[Any, float]] = []
+        self._gaps: list[tuple[Spacer, float]] = []
+        self._button_boxes: list[tuple[VBox, float]] = []
+        self.buttons: dict[str, Button] = {}
+        super().__init__(stack, context)
+
+    # -- what build() packs -------------------------------------------------------------------
+
+    def add_heading(self, text: str, size: float, *, color: str = "heading", bold: bool = True,
+                into: VBox | None = None) -> Label:
+        """Pack a heading label of `size` design pixels, in the theme's `color`."""
+        label = (into or self.root).pack(look.heading(self.context, text, color=color,
+                                                      bold=bold))
+        return self.sized(label, size)
+
+    def sized(self, widget: Any, text_size: float) -> Any:
+        """Give `widget` a text size of `text_size` design pixels at every layout."""
+        self._text_sizes.append((widget, text_size))
+        return widget
+
+    def add_gap(self, height: float) -> Spacer:
+        """Pack an empty gap `height` design pixels high (the first room given up when
+        the window is too short)."""
+        spacer = self.root.pack(Spacer())
+        self._gaps.append((spacer, height))
+        return spacer
+
+    def add_buttons(self, entries: Iterable[tuple[str, Callable[[], Any]]], *,
+                      spacing: float = 16) -> VBox:
+        """Pack a column of equally wide menu buttons, one per (caption, callback); each
+        is in `buttons` by caption."""
+        box = self.root.pack(look.menu_buttons(self.context, entries))
+        self._button_boxes.append((box, spacing))
+        self.buttons.update((button.text, button) for button in box.children)
+        return box
+
+    # -- the layout ---------------------------------------------------------------------------
+
+    def design_px(self, design_pixels: float) -> int:
+        """A length designed at 720 pixels high, for this window (`look.scaled`)."""
+        return look.scaled(design_pixels, self.window_size[1])
+
+    def layout_for(self, size: tuple[int, int]) -> None:
+        """Size every part for the window, then fit the column into it."""
+        super().layout_for(size)
+        height = size[1]
+        for widget, text_size in self._text_sizes:
+            widget.text_size = look.scaled_text(text_size, height)
+        for spacer, gap in self._gaps:
+            spacer.size = (0, look.scaled(gap, height))
+        for box, spacing in self._button_boxes:
+            look.fit_menu_buttons(box, height)
+            box.spacing = look.scaled(spacing, height)
+        self.fit_parts(size)
+        self.root.anchor_offset = (0, look.scaled(self.offset, height))
+        look.fit_column(self.root, size, gaps=[spacer for spacer, _ in self._gaps],
+                        boxes=[box for box, _ in self._button_boxes])
+
+    def fit_parts(self, size: tuple[int, int]) -> None:
+        """Hook: size what is neither a heading, a gap nor a button column (before the
+        column is fitted)."""
+
+
+__all__ = ["MIN_SCALE", "ColumnScreen", "DemoScreen"]

@@ -1,0 +1,18 @@
+"""The ids the demo's states are registered under (`states.register_states`).
+
+Screens push each other by these constants, never by string literals, so a
+misspelt id is a NameError where it is written, not a KeyError at the push.
+"""
+
+from __future__ import annotations
+
+TITLE = "title"
+MENU = "menu"
+SETTINGS = "settings"
+GAME = "game"
+PAUSE = "pause"
+RESULTS = "results"
+HIGHSCORES = "highscores"
+STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES)
+
+__all__ = ["GAME", "HIGHSCORES", "MENU", "PAUSE", "RESULTS", "SETTINGS", "STATE_IDS", "TITLE"]
