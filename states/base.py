@@ -85,8 +85,8 @@ class ColumnScreen(DemoScreen):
     def add_heading(self, text: str, size: float, *, color: str = "heading", bold: bool = True,
                 into: VBox | None = None) -> Label:
         """Pack a heading label of `size` design pixels, in the theme's `color`."""
-        label = (into or self.root).pack(look.heading(self.context, text, color=color,
-                                                      bold=bold))
+        box = self.root if into is None else into  # an empty box is falsy: no `or`
+        label = box.pack(look.heading(self.context, text, color=color, bold=bold))
         return self.sized(label, size)
 
     def sized(self, widget: Any, text_size: float) -> Any:

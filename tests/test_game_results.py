@@ -141,3 +141,12 @@ def test_the_field_draws_what_is_typed(tmp_path):
         assert field.text == "WWWWWWW"
         assert abs(after - before).max() > 100
         assert isinstance(field, NameField)
+
+
+def test_the_name_entry_reads_top_down_prompt_field_keys(results):
+    """The prompt asks above the field, the keys it takes are said below it."""
+    _stack, state = results
+    prompt, field, keys = state.prompt_label, state.field, state.keys_label
+    assert state.name_box.children == (prompt, field, keys)
+    assert prompt.absolute_position[1] + prompt.size[1] <= field.absolute_position[1]
+    assert field.absolute_position[1] + field.size[1] <= keys.absolute_position[1]
