@@ -188,19 +188,9 @@ def scaled(value: float, height: int) -> int:
     return max(1, round(value * scale))
 
 
-def text_size(value: float, height: int) -> int:
-    """A text size designed at 720 pixels high, scaled like `scaled`, within 1..1024."""
-    return min(scaled(value, height), MAX_TEXT_SIZE)
-
-
 def scaled_size(size: tuple[float, float], height: int) -> tuple[int, int]:
     """A (width, height) designed at 720 pixels high, scaled like `scaled`."""
     return scaled(size[0], height), scaled(size[1], height)
-
-
-def fill(renderer: Any, rect: tuple[float, float, float, float], color: Color) -> None:
-    """Fill a rectangle (x, y, width, height) with a straight-alpha colour."""
-    renderer.fill_rect(rect, color)
 
 
 def draw_background(renderer: Any, width: int, height: int,
@@ -247,17 +237,6 @@ def font(context: Any, bold: bool = False) -> Any:
     from guikit.text.font import default_font
 
     return default_font(bold=bold)
-
-
-def text_centred(renderer: Any, text: str, centre_x: float, top: float, *, size: int,
-                 color: Color, font: Any) -> None:
-    """Draw one line of text horizontally centred on `centre_x`, its line box at `top`.
-
-    `size` is kept within the 1..1024 pixels a font can rasterise."""
-    size = min(max(int(size), 1), MAX_TEXT_SIZE)
-    width, _ = renderer.measure(text, font, size)
-    renderer.text(text, (round(centre_x - width / 2), round(top)), font=font, size=size,
-                  color=color)
 
 
 MIN_TEXT_SIZE = 9
@@ -372,7 +351,6 @@ __all__ = [
     "colors",
     "draw_background",
     "edge_margin",
-    "fill",
     "fit_column",
     "fit_menu_buttons",
     "font",
@@ -385,7 +363,5 @@ __all__ = [
     "scaled_text",
     "screen_size",
     "style_of",
-    "text_centred",
-    "text_size",
     "theme",
 ]
