@@ -104,10 +104,11 @@ class ColumnScreen(DemoScreen):
     def add_buttons(self, entries: Iterable[tuple[str, Callable[[], Any]]], *,
                       spacing: float = 16) -> VBox:
         """Pack a column of equally wide menu buttons, one per (caption, callback); each
-        is in `buttons` by caption."""
+        is in `buttons` by the caption given (whatever it shows)."""
+        entries = list(entries)
         box = self.root.pack(look.menu_buttons(self.context, entries))
         self._button_boxes.append((box, spacing))
-        self.buttons.update((button.text, button) for button in box.children)
+        self.buttons.update(zip((str(text) for text, _ in entries), box.children, strict=True))
         return box
 
     # -- the layout ---------------------------------------------------------------------------
