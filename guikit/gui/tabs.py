@@ -5,7 +5,8 @@ tabs from anywhere inside, wrapping round; a click on a tab switches to it, and 
 Left/Right while the bar has the focus. Down moves the focus from the bar into the
 page, Up from the page's top widget back to the bar (the Tabs is a VBox: the core's
 geometric moves do it). Only the selected page is packed, so the others are neither
-drawn nor reachable.
+drawn nor reachable; they are still the Tabs' (`Component.holder`): measured in its
+theme, and a change of their size reaches it, so it stays as large as its largest page.
 """
 
 from __future__ import annotations
