@@ -125,7 +125,7 @@ class HighScoresState(ColumnScreen):
         self.highlight = next((i for i, e in enumerate(self.table.entries) if e is last), None)
         self.texts = row_texts(self.table)[:TABLE_SIZE]
         self._fonts = (look.font(self.context), look.font(self.context, bold=True))
-        self.title = self.add_heading("High Scores", 48)
+        self.heading = self.add_heading("High Scores", 48)
         self.add_gap(24)
         self._list_box = self.root.pack(VBox(align="center"))
         self.list_view: ListView | None = None

@@ -37,7 +37,7 @@ class MenuState(ColumnScreen):
 
     def build(self) -> None:
         """The heading, a gap and the four buttons."""
-        self.title = self.add_heading("Main Menu", 56)
+        self.heading = self.add_heading("Main Menu", 56)
         self.add_gap(60)
         callbacks = (self._on_play, self._on_highscores, self._on_settings, self._on_exit)
         self.container = self.add_buttons(zip(MENU_ITEMS, callbacks, strict=True))

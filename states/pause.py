@@ -39,7 +39,7 @@ class PauseState(ColumnScreen):
 
     def build(self) -> None:
         """ "Game Paused" (size 70, as in the book) over the three buttons."""
-        self.title = self.add_heading("Game Paused", 70)
+        self.heading = self.add_heading("Game Paused", 70)
         self.add_gap(56)
         self.container = self.add_buttons((("Resume", self._resume),
                                            ("Settings", self._settings),
