@@ -213,7 +213,8 @@ class SettingsState(DemoScreen):
 
     def layout_for(self, size: tuple[int, int]) -> None:
         """The pages as large as the window leaves them, the footer clear of its edge."""
-        look.paint(self.colors, self.root, *self._views)
+        super().layout_for(size)
+        look.paint(self.colors, *self._views)  # the pages not shown are not under root
         width, height = size
         self.graphics.refresh()
         self.graphics.show_window_size(_window_units(self.context, size))
