@@ -14,7 +14,8 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from typing import Any, ClassVar
 
-from guikit import Button, Label, Spacer, VBox
+from guikit import Button, Label, Spacer, VBox, i18n
+from guikit.i18n import Msg
 from guikit.states import Screen
 
 from . import look
@@ -37,6 +38,7 @@ class DemoScreen(Screen):
     max_scale: ClassVar[float] = look.MAX_SCALE
     min_text_size: ClassVar[int] = look.MIN_TEXT_SIZE
 
+
     @property
     def colors(self) -> look.DemoStyle:
         """The demo's colours in the screen's theme."""
@@ -49,7 +51,15 @@ class DemoScreen(Screen):
 
     def layout_for(self, size: tuple[int, int]) -> None:
         """Paint the marked labels in the theme's colours (subclasses then size things)."""
+        self._language = i18n.current_language()
         look.paint(self.colors, self.root)
+
+    def draw(self, renderer: Any) -> None:
+        """As every Screen; another language since the last layout (its captions are as wide
+        as its words) lays the screen out again first, as a new theme does."""
+        if i18n.current_language() != getattr(self, "_language", None):
+            self.relayout()
+        super().draw(renderer)
 
     def draw_background(self, renderer: Any) -> None:
         """The theme's gradient when opaque (nothing otherwise: the states below show)."""
@@ -82,8 +92,8 @@ class ColumnScreen(DemoScreen):
 
     # -- what build() packs -------------------------------------------------------------------
 
-    def add_heading(self, text: str, size: float, *, color: str = "heading", bold: bool = True,
-                into: VBox | None = None) -> Label:
+    def add_heading(self, text: str | Msg, size: float, *, color: str = "heading",
+                    bold: bool = True, into: VBox | None = None) -> Label:
         """Pack a heading label of `size` design pixels, in the theme's `color`."""
         box = self.root if into is None else into  # an empty box is falsy: no `or`
         label = box.pack(look.heading(self.context, text, color=color, bold=bold))

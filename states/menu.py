@@ -6,17 +6,17 @@ on the last button must not close the game.
 
 from __future__ import annotations
 
-from guikit import Dialog
 from guikit.events import Event
+from guikit.i18n import N_, Msg
 
-from . import ids
+from . import ids, look
 from .base import ColumnScreen
 from .logic import sound
 
-MENU_ITEMS = ("Play", "High Scores", "Settings", "Exit")
-QUIT_TITLE = "Quit the game?"
-QUIT_TEXT = "Your settings and high scores are saved."
-QUIT_YES, QUIT_NO = "Quit", "Cancel"
+MENU_ITEMS = (N_("Play"), N_("High Scores"), N_("Settings"), N_("Exit"))
+QUIT_TITLE = N_("Quit the game?")
+QUIT_TEXT = N_("Your settings and high scores are saved.")
+QUIT_YES, QUIT_NO = N_("Quit"), N_("Cancel")
 
 
 class MenuState(ColumnScreen):
@@ -37,7 +37,7 @@ class MenuState(ColumnScreen):
 
     def build(self) -> None:
         """The heading, a gap and the four buttons."""
-        self.heading = self.add_heading("Main Menu", 56)
+        self.heading = self.add_heading(Msg("Main Menu"), 56)
         self.add_gap(60)
         callbacks = (self._on_play, self._on_highscores, self._on_settings, self._on_exit)
         self.container = self.add_buttons(zip(MENU_ITEMS, callbacks, strict=True))
@@ -55,8 +55,8 @@ class MenuState(ColumnScreen):
 
     def _on_exit(self) -> None:
         sound.play(self.context, "accept")
-        self.open_dialog(Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
-                                on_choice=self._answered), focus=QUIT_NO)
+        self.open_dialog(look.question(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
+                                       on_choice=self._answered), focus=Msg(QUIT_NO))
 
     def _answered(self, choice: str) -> None:
         if choice == QUIT_YES:

@@ -8,19 +8,19 @@ from __future__ import annotations
 
 from typing import Any
 
-from guikit import Dialog
 from guikit.events import Event, Key, KeyPressed
+from guikit.i18n import N_, Msg
 
-from . import ids
+from . import ids, look
 from .base import ColumnScreen
 
 OVERLAY_ALPHA = 150
 """The book's overlay: black at alpha 150 of 255 over the whole view (the default theme's
 [demo] overlay; a theme may give another)."""
 
-QUIT_TITLE = "Leave this game?"
-QUIT_TEXT = "The round in progress will be lost."
-QUIT_YES, QUIT_NO = "Back to menu", "Keep playing"
+QUIT_TITLE = N_("Leave this game?")
+QUIT_TEXT = N_("The round in progress will be lost.")
+QUIT_YES, QUIT_NO = N_("Back to menu"), N_("Keep playing")
 
 
 class PauseState(ColumnScreen):
@@ -39,11 +39,12 @@ class PauseState(ColumnScreen):
 
     def build(self) -> None:
         """ "Game Paused" (size 70, as in the book) over the three buttons."""
-        self.heading = self.add_heading("Game Paused", 70)
+        self.heading = self.add_heading(Msg("Game Paused"), 70)
         self.add_gap(56)
-        self.container = self.add_buttons((("Resume", self._resume),
-                                           ("Settings", self._settings),
-                                           ("Back to menu", self._confirm_back_to_menu)))
+        self.container = self.add_buttons(((N_("Resume"), self._resume),
+                                           (N_("Settings"), self._settings),
+                                           (N_("Back to menu"), self._confirm_back_to_menu)))
+        self._corners: tuple[tuple[float, float, float, float], ...] = ()
 
     def _resume(self) -> None:
         self.request_stack_pop()
@@ -52,8 +53,8 @@ class PauseState(ColumnScreen):
         self.request_stack_push(ids.SETTINGS)
 
     def _confirm_back_to_menu(self) -> None:
-        self.open_dialog(Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
-                                on_choice=self._answered), focus=QUIT_NO)
+        self.open_dialog(look.question(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
+                                       on_choice=self._answered), focus=Msg(QUIT_NO))
 
     def _answered(self, choice: str) -> None:
         if choice == QUIT_YES:
@@ -75,6 +76,43 @@ class PauseState(ColumnScreen):
         """Nothing moves here, and False keeps the game beneath frozen."""
         super().update(dt)
         return False
+
+    def fit_parts(self, size: tuple[int, int]) -> None:
+        """The heading no wider than the room the game's HUD leaves it."""
+        self._corners = tuple(self._hud_corners())
+        look.fit_width([self.heading], self._heading_room(size))
+
+    def _heading_room(self, size: tuple[int, int]) -> float:
+        """How wide the heading may be: the window less its margins, and less the game's
+        HUD panels in the top corners it must not cover (the game shows through)."""
+        width, height = size
+        margin = look.edge_margin(height)
+        room = width - 2 * margin
+        middle = width / 2
+        for x, y, w, _h in self._corners:
+            if y > height / 3:
+                continue
+            if x + w <= middle:  # left of the centred heading: it may reach so far
+                room = min(room, 2 * (middle - (x + w) - margin))
+            elif x >= middle:
+                room = min(room, 2 * (x - middle - margin))
+        return max(1.0, room)
+
+    def _hud_corners(self) -> list[tuple[float, float, float, float]]:
+        """The game's score and time panels (laid out for the window now), if a game is
+        below."""
+        for state in self.stack.states:
+            rects = getattr(getattr(state, "hud", None), "rects", None)
+            if rects:
+                return list(rects[:2])
+        return []
+
+    def draw(self, renderer: Any) -> None:
+        """As every screen; first, the layout follows the HUD beneath when it moved (the
+        game lays it out for a new window as it draws, after this screen saw the Resized)."""
+        if tuple(self._hud_corners()) != self._corners:
+            self.relayout()
+        super().draw(renderer)
 
     def draw_background(self, renderer: Any) -> None:
         """The translucent veil over the frozen game."""

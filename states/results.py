@@ -21,6 +21,7 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
 )
+from guikit.i18n import N_, Msg
 
 from . import ids, look
 from .base import ColumnScreen
@@ -34,7 +35,7 @@ RoundResult, format_time = objective.RoundResult, objective.format_time
 
 log = logging.getLogger(__name__)
 
-BUTTONS = ("Play again", "High Scores", "Back to menu")
+BUTTONS = (N_("Play again"), N_("High Scores"), N_("Back to menu"))
 DETAIL_LINES = 3
 
 
@@ -58,20 +59,21 @@ class ResultsState(ColumnScreen):
         self.table = table_for(context)
         self.entering_name = self.table.qualifies(self.result.score)
         self.rank: int | None = None
-        self.heading_label = self.add_heading(self.heading, 48)
+        self.heading_label = self.add_heading(self.heading_message, 48)
         self.add_gap(28)
-        self.score_label = self.add_heading(f"Score {self.result.score}", 64, color="accent")
+        self.score_label = self.add_heading(Msg("Score {score}", score=self.result.score), 64,
+                                            color="accent")
         self.detail_labels = [self.add_heading("", 24, color="subtle", bold=False)
                               for _ in range(DETAIL_LINES)]
         self.add_gap(28)
         self.name_box = self.root.pack(VBox(align="center"))
-        self.prompt_label = self.add_heading("New high score! Type your name:", 26,
+        self.prompt_label = self.add_heading(Msg("New high score! Type your name:"), 26,
                                              into=self.name_box)
         self.field = self.name_box.pack(NameField(getattr(context, "player_name", DEFAULT_NAME),
                                                   font=look.font(context, bold=True),
                                                   on_submit=self._submitted))  # held weakly
-        self.keys_label = self.add_heading("Return saves   Escape skips", 20, color="subtle",
-                                           bold=False, into=self.name_box)
+        self.keys_label = self.add_heading(Msg("Return saves   Escape skips"), 20,
+                                           color="subtle", bold=False, into=self.name_box)
         callbacks = (self._play_again, self._show_scores, self._back_to_menu)
         self.container = self.add_buttons(
             ((text, weak_callback(callback)) for text, callback in zip(BUTTONS, callbacks,
@@ -127,7 +129,7 @@ class ResultsState(ColumnScreen):
             self.field.grab_focus()  # typing goes to it (and starts the platform's text input)
         else:
             self.buttons["Play again"].grab_focus()
-        lines = self.detail_lines()
+        lines = self.detail_messages()
         for index, label in enumerate(self.detail_labels):
             label.text = lines[index] if index < len(lines) else ""
             label.visible = index < len(lines)
@@ -176,25 +178,39 @@ class ResultsState(ColumnScreen):
 
     @property
     def heading(self) -> str:
-        """"All orbs collected!" or "Time's up!"."""
-        return "All orbs collected!" if self.result.cleared else "Time's up!"
+        """"All orbs collected!" or "Time's up!", in the current language."""
+        return str(self.heading_message)
+
+    @property
+    def heading_message(self) -> Msg:
+        """The heading as a message (its label follows a language change)."""
+        return Msg("All orbs collected!") if self.result.cleared else Msg("Time's up!")
 
     def detail_lines(self) -> list[str]:
-        """The lines under the score."""
+        """The lines under the score, in the current language."""
+        return [str(line) for line in self.detail_messages()]
+
+    def detail_messages(self) -> list[Msg]:
+        """The lines under the score, as messages (their labels follow a language change)."""
         result = self.result
-        lines = [f"Orbs {result.collected} / {result.total}    Time {format_time(result.seconds)}"]
+        lines = [Msg("Orbs {taken} / {total}    Time {time}", taken=result.collected,
+                     total=result.total, time=format_time(result.seconds))]
         if result.bonus:
-            lines.append(f"Time bonus +{result.bonus}")
+            lines.append(Msg("Time bonus +{bonus}", bonus=result.bonus))
         if self.rank is not None:
-            lines.append(f"Saved as {self.context.player_name}: #{self.rank + 1} in the table")
+            lines.append(Msg("Saved as {name}: #{rank} in the table",
+                             name=self.context.player_name, rank=self.rank + 1))
         elif self.table.entries and not self.entering_name:
             best = self.table.entries[0]
-            lines.append(f"Best: {best.score} by {best.name}")
+            lines.append(Msg("Best: {score} by {name}", score=best.score, name=best.name))
         return lines[:DETAIL_LINES]
 
     def fit_parts(self, size: tuple[int, int]) -> None:
         """The name field: room for the longest name, its text smaller in a narrow window."""
         width, height = size
+        look.fit_width([self.heading_label, self.score_label, *self.detail_labels,
+                        self.prompt_label, self.keys_label],
+                       width - 2 * look.edge_margin(height))
         self.field.fit(max(1, width - 2 * look.edge_margin(height)),
                        look.scaled_text(26, height), look.MIN_TEXT_SIZE)
         self.name_box.spacing = look.scaled(10, height)

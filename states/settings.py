@@ -24,6 +24,7 @@ from guikit.events import (
     KeyReleased,
     Resized,
 )
+from guikit.i18n import N_, Msg
 
 from . import look
 from .base import DemoScreen
@@ -43,13 +44,13 @@ Action = actions.Action
 NOTICE_SECONDS = 4.0
 """How long a notice ("Move Left is now on D") stays up."""
 
-TAB_TITLES = ("Controls", "Graphics", "Audio")
+TAB_TITLES = (N_("Controls"), N_("Graphics"), N_("Audio"))
 HINTS = {
-    "Controls": "Return or A: rebind   Q/E or LB/RB: tabs   Escape or B: back",
-    "Graphics": "Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back",
-    "Audio": "Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back",
+    "Controls": N_("Return or A: rebind   Q/E or LB/RB: tabs   Escape or B: back"),
+    "Graphics": N_("Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back"),
+    "Audio": N_("Left/Right: change   Q/E or LB/RB: tabs   Escape or B: back"),
 }
-SHORT_HINT = "Q/E: tabs   Esc/B: back"
+SHORT_HINT = N_("Q/E: tabs   Esc/B: back")
 """The hint when the window is too narrow for the long one."""
 
 COMPACT_HEIGHT = 400
@@ -88,15 +89,16 @@ class SettingsState(DemoScreen):
         self.key_labels = self.controls.key_labels
         self.button_labels = self.controls.button_labels
         self.reset_button = self.controls.reset_button
-        self.heading = self.root.pack(look.heading(context, "Settings"))
+        self.heading = self.root.pack(look.heading(context, Msg("Settings")))
         self._views = [ScrollView(page.widget, size=(1, 1))
                        for page in (self.controls, self.graphics, self.audio)]
-        self.tabs = self.root.pack(Tabs(list(zip(TAB_TITLES, self._views, strict=True)),
+        self.tabs = self.root.pack(Tabs(list(zip(map(Msg, TAB_TITLES), self._views, strict=True)),
                                         on_change=self._tab_changed))
         self.notice_label = self.root.pack(Label("", font=look.font(context)))
         self.footer = self.root.pack(HBox(justify="center"))
         self.footer.pack(self.reset_button)
-        self.back_button = self.footer.pack(Button("Back", on_click=weak_callback(self._back)))
+        self.back_button = self.footer.pack(Button(Msg("Back"),
+                                                   on_click=weak_callback(self._back)))
         self.binding_buttons[next(iter(self.binding_buttons))].grab_focus()
 
     # -- what the tests and the tour read -------------------------------------------------
@@ -118,8 +120,8 @@ class SettingsState(DemoScreen):
 
     # -- notices ----------------------------------------------------------------------------
 
-    def _show_notice(self, text: str) -> None:
-        self.notice = text
+    def _show_notice(self, text: str | Msg) -> None:
+        self.notice = str(text)
         self._notice_left = NOTICE_SECONDS
         self.notice_label.text = text
         self.notice_label.color = self.colors.accent
@@ -135,16 +137,16 @@ class SettingsState(DemoScreen):
 
     def _saved(self, saved: bool) -> None:
         if not saved:
-            self._show_notice("Could not save the settings (they apply until you quit)")
+            self._show_notice(Msg("Could not save the settings (they apply until you quit)"))
 
     def _show_hint(self) -> None:
         hint = HINTS[TAB_TITLES[self.tabs.selected_index]]
         label = self.notice_label
-        label.text = hint
+        label.text = Msg(hint)
         label.color = self.colors.subtle
         label.text_size = self.text_px(16)
         if label.preferred_size[0] > self.window_size[0] * 0.96:
-            label.text = SHORT_HINT
+            label.text = Msg(SHORT_HINT)
         self._fit_line()
 
     def _tab_changed(self, index: int) -> None:

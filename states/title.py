@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from guikit.events import ControllerButtonReleased, Event, KeyReleased, MouseButtonReleased
+from guikit.i18n import N_, Msg
 
 from . import ids
 from .base import ColumnScreen
@@ -12,9 +13,9 @@ from .base import ColumnScreen
 BLINK_SECONDS = 0.5
 """The prompt is shown, then hidden, for this long each (as in the book)."""
 
-TITLE = "Ambient Occlusion"
-SUBTITLE = "a guikit demo"
-PROMPT = "Press any key or button to start"
+TITLE = N_("Ambient Occlusion")
+SUBTITLE = N_("a guikit demo")
+PROMPT = N_("Press any key or button to start")
 HIDDEN = (0.0, 0.0, 0.0, 0.0)
 
 
@@ -26,12 +27,12 @@ class TitleState(ColumnScreen):
         self._blink_time = 0.0
         self.show_prompt = True
         self._drawn_prompt: bool | None = None
-        self.title = self.add_heading(TITLE, 72)
+        self.title = self.add_heading(Msg(TITLE), 72)
         self.add_gap(10)
-        self.subtitle = self.add_heading(SUBTITLE, 26, color="subtle", bold=False)
+        self.subtitle = self.add_heading(Msg(SUBTITLE), 26, color="subtle", bold=False)
         self.add_gap(200)
         # The prompt blinks by colour, not visibility, so the column never reflows.
-        self.prompt = self.add_heading(PROMPT, 28, color="accent", bold=False)
+        self.prompt = self.add_heading(Msg(PROMPT), 28, color="accent", bold=False)
 
     def handle_event(self, event: Event) -> bool:
         """Leave for the menu on any key release, mouse click or controller button."""

@@ -28,6 +28,7 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any, ClassVar, Generic, Self, TypeVar
 
 from guikit.accessibility import overrides as _a11y
+from guikit.gui.direction import direction_of
 from guikit.gui.properties import Observable, as_point, as_size, finite_size, non_negative_size
 from guikit.gui.weak import weak_ref_callable
 from guikit.input.actions import DEFAULT_ACTIONS, UIActions
@@ -489,6 +490,13 @@ class Component(ABC, Generic[StyleT]):
             self._on_resized()
         if changed:
             self.invalidate()
+
+    @property
+    def is_layout_rtl(self) -> bool:
+        """Whether this widget lays out and fills right to left: its nearest container's
+        `layout_direction`, else the current language's (see guikit.gui.direction). The
+        text's own base direction is another thing (`direction` on text widgets)."""
+        return direction_of(self) == "rtl"
 
     @property
     def absolute_position(self) -> tuple[float, float]:

@@ -11,6 +11,7 @@ from guikit.gui.component import Component
 from guikit.gui.kit import FittedObservable, skin_state, whole
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
+from guikit.i18n import live
 from guikit.input.actions import UIAction
 from guikit.input.events import (
     ControllerButtonPressed,
@@ -26,6 +27,7 @@ from guikit.theme.color import fade
 if TYPE_CHECKING:
     from collections.abc import Callable
 
+    from guikit.i18n.message import Msg
     from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
@@ -73,14 +75,15 @@ class Selector(Component[SelectorStyle]):
     style_section = "selector"
     on_change = CallbackSlot()
     options: FittedObservable[tuple[Any, ...]] = FittedObservable(
-        (), fit="_fit_options", layout=True, notify="_options_changed",
+        (), fit="_fit_options", layout=True, localized=True, notify="_options_changed",
         doc="The choices, a tuple; setting it keeps the selected value when the new list has "
             "it, else selects the first.")
     index: FittedObservable[int] = FittedObservable(
         0, fit="_fit_index", notify="_index_changed", doc="The selected option's index.")
     wrap = Observable(True, convert=bool, redraw=True,
                       doc="Whether stepping past an end goes round.")
-    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    tooltip = Observable("", convert=str, redraw=False, localized=True,
+                         doc="The tooltip text ('' for none; a guikit.i18n.Msg too).")
     # The values behind the Observables, which the widget reads directly.
     _options: tuple[Any, ...]
     _index: int
@@ -96,7 +99,7 @@ class Selector(Component[SelectorStyle]):
         on_change: Callable[[Any], object] | None = None,
         size: tuple[float, float] | None = None,
         enabled: bool = True,
-        tooltip: str = "",
+        tooltip: str | Msg = "",
         min_size: tuple[float, float] | None = None,
         max_size: tuple[float, float] | None = None,
     ) -> None:
@@ -140,9 +143,13 @@ class Selector(Component[SelectorStyle]):
             raise ValueError("a Selector needs at least one option, got an empty list")
         # Remember the selected option: the new list keeps it selected when it has it.
         self._kept = self.value if "_index" in self.__dict__ else None
+        # The same messages again (the language changed): the selection stays as it is.
+        self._relocalized = "_index" in self.__dict__ and live.message_of(self, "options") == values
         return values
 
     def _options_changed(self, options: tuple[Any, ...]) -> None:
+        if self._relocalized:
+            return
         kept = self._kept
         index = options.index(kept) if kept in options else 0
         if index != self._index:
