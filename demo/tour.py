@@ -140,7 +140,12 @@ class Tour:
         self.tap(Key.UP)
         self.tap(Key.UP)
         self.tap(Key.RETURN)
-        self.expect(ids.GAME, "Play in the menu")
+        self.expect(ids.INTRO, "Play in the menu, the first round")
+        self.app.run(frames=SETTLE_FRAMES * 20)  # a few words typed
+        self.shot("intro")
+        self.tap(Key.RETURN)  # the whole text at once
+        self.tap(Key.RETURN)  # and the round
+        self.expect(ids.GAME, "Return twice in the intro")
         self.play_round(ids)
         self.results(ids)
         self.exit(ids)
@@ -287,7 +292,7 @@ class Tour:
 
     def exit(self, ids: object) -> None:
         """Exit asks first; its Quit empties the stack and the application closes."""
-        for _ in range(3):
+        for _ in range(states_module("menu").MENU_ITEMS.index("Exit")):
             self.tap(Key.DOWN)
         self.tap(Key.RETURN)
         self.expect(ids.MENU, "Exit in the menu")

@@ -40,6 +40,8 @@ BAR_ROOM = 16
 """Design pixels kept at the right of the rows for the list's scroll bar (at least the
 bar's own width in the theme)."""
 MAX_VISIBLE_ROWS = TABLE_SIZE
+NOTES_SHOWN = 60
+"""Characters of the selected row's notes shown under the list (the rest as "...")."""
 
 
 def row_texts(table: Any) -> list[tuple[str, str, str, str]]:
@@ -136,6 +138,8 @@ class HighScoresState(ColumnScreen):
         self.empty_label = self.add_heading(Msg(EMPTY_TEXT), 26, color="subtle", bold=False)
         self.empty_label.visible = not self.texts
         self._list_box.visible = bool(self.texts)
+        # The selected row's notes (typed on its Results screen), one line of them.
+        self.notes_label = self.add_heading("", 20, color="subtle", bold=False)
         self.add_gap(24)
         self.container = self.add_buttons([("Back", weak_callback(self._back))])
         self.back_button = self.buttons["Back"]
@@ -170,6 +174,22 @@ class HighScoresState(ColumnScreen):
         if self.list_view is not None:
             for row in self.list_view.children:
                 row.invalidate()
+        self._show_notes()
+
+    def _show_notes(self) -> None:
+        index = self.list_view.selected_index if self.list_view is not None else None
+        entries = self.table.entries
+        notes = entries[index].notes if index is not None and index < len(entries) else ""
+        line = " ".join(notes.split())
+        if len(line) > NOTES_SHOWN:
+            line = line[:NOTES_SHOWN - 1].rstrip() + "\u2026"
+        width, height = self.window_size
+        room = max(1, width - 2 * look.edge_margin(height))
+        label = self.notes_label
+        font = label.font or self.theme.label.font
+        while len(line) > 1 and font.measure(line, label.text_size)[0] > room:
+            line = line[:-2].rstrip() + "\u2026"  # as much as the window holds
+        label.text = line
 
     def _build_list(self, size: tuple[int, int]) -> None:
         """A ListView sized for a window `size` pixels, keeping the selection."""
@@ -252,6 +272,7 @@ class HighScoresState(ColumnScreen):
         self.texts = row_texts(self.table)[:TABLE_SIZE]  # in the language of now
         if self.texts:
             self._build_list(size)
+        self._show_notes()
 
 
 __all__ = ["EMPTY_TEXT", "HighScoresState", "ScoreRow", "row_texts"]

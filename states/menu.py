@@ -1,4 +1,5 @@
-"""The "menu" state: Play, High Scores, Settings and Exit, by keyboard, gamepad and mouse.
+"""The "menu" state: Play, High Scores, Settings, How to Play and Exit, by keyboard, gamepad
+and mouse.
 
 Exit asks first, in a Dialog ("Quit the game?", Quit / Cancel): a stray Return
 on the last button must not close the game.
@@ -13,7 +14,7 @@ from . import ids, look
 from .base import ColumnScreen
 from .logic import sound
 
-MENU_ITEMS = (N_("Play"), N_("High Scores"), N_("Settings"), N_("Exit"))
+MENU_ITEMS = (N_("Play"), N_("High Scores"), N_("Settings"), N_("How to Play"), N_("Exit"))
 QUIT_TITLE = N_("Quit the game?")
 QUIT_TEXT = N_("Your settings and high scores are saved.")
 QUIT_YES, QUIT_NO = N_("Quit"), N_("Cancel")
@@ -22,10 +23,12 @@ QUIT_YES, QUIT_NO = N_("Quit"), N_("Cancel")
 class MenuState(ColumnScreen):
     """The main menu: a heading over a column of buttons, centred in the window.
 
-    Play pops the menu and pushes "game"; High Scores pushes "highscores";
-    Settings pushes "settings"; Exit opens the quit Dialog, whose Quit pops the
-    menu (the stack empties, so the application closes) and whose Cancel (or
-    Escape, or a controller's B) returns to the menu with Exit still selected.
+    Play pops the menu and pushes "game" ("intro" before the first round of a session);
+    High Scores pushes "highscores";
+    Settings pushes "settings"; How to Play pushes "howtoplay"; Exit opens the quit
+    Dialog, whose Quit pops the menu (the stack empties, so the application closes)
+    and whose Cancel (or Escape, or a controller's B) returns to the menu with Exit
+    still selected.
 
     Attributes:
         container: the column of buttons.
@@ -39,12 +42,15 @@ class MenuState(ColumnScreen):
         """The heading, a gap and the four buttons."""
         self.heading = self.add_heading(Msg("Main Menu"), 56)
         self.add_gap(60)
-        callbacks = (self._on_play, self._on_highscores, self._on_settings, self._on_exit)
+        callbacks = (self._on_play, self._on_highscores, self._on_settings, self._on_howto,
+                     self._on_exit)
         self.container = self.add_buttons(zip(MENU_ITEMS, callbacks, strict=True))
 
     def _on_play(self) -> None:
         self.request_stack_pop()
-        self.request_stack_push(ids.GAME)
+        # The first round of a session starts with the intro (which then starts it).
+        first = not getattr(self.context, "intro_seen", False)
+        self.request_stack_push(ids.INTRO if first else ids.GAME)
 
     def _on_highscores(self) -> None:
         sound.play(self.context, "accept")
@@ -52,6 +58,10 @@ class MenuState(ColumnScreen):
 
     def _on_settings(self) -> None:
         self.request_stack_push(ids.SETTINGS)
+
+    def _on_howto(self) -> None:
+        sound.play(self.context, "accept")
+        self.request_stack_push(ids.HOWTOPLAY)
 
     def _on_exit(self) -> None:
         sound.play(self.context, "accept")

@@ -3,15 +3,17 @@
 It shows ``context.last_result`` (a `demo.game.objective.RoundResult`, left there by
 the Game state). A score that enters the top-10 table first asks for a name
 (typed into a `NameField`, a guikit TextInput: Return, a controller's A or
-Start saves it, Escape or B skips); then "Play again" starts a new round,
-"High Scores" shows the table and "Back to menu" returns to the menu.
+Start saves it, Escape or B skips); then a notes field (a guikit TextArea) takes
+the player's notes on the round, kept with its row of the table, and "Play again"
+starts a new round, "High Scores" shows the table and "Back to menu" returns to
+the menu (each saves the notes first).
 """
 
 from __future__ import annotations
 
 import logging
 
-from guikit import VBox
+from guikit import TextArea, VBox
 from guikit.actions import UIAction, is_press
 from guikit.events import (
     ControllerButton,
@@ -29,7 +31,7 @@ from .common import weak_callback
 from .logic import highscores, objective, sound
 from .name_field import NameField
 
-DEFAULT_NAME = highscores.DEFAULT_NAME
+DEFAULT_NAME, NOTES_LENGTH = highscores.DEFAULT_NAME, highscores.NOTES_LENGTH
 save_for, table_for = highscores.save_for, highscores.table_for
 RoundResult, format_time = objective.RoundResult, objective.format_time
 
@@ -37,6 +39,9 @@ log = logging.getLogger(__name__)
 
 BUTTONS = (N_("Play again"), N_("High Scores"), N_("Back to menu"))
 DETAIL_LINES = 3
+NOTES_PLACEHOLDER = N_("Notes on this round")
+NOTES_SIZE = (560, 84)
+"""The notes field's size at 720 pixels high (three lines of text)."""
 
 
 class ResultsState(ColumnScreen):
@@ -65,6 +70,12 @@ class ResultsState(ColumnScreen):
                                             color="accent")
         self.detail_labels = [self.add_heading("", 24, color="subtle", bold=False)
                               for _ in range(DETAIL_LINES)]
+        self._notes_gap = self.add_gap(14)
+        self.notes = self.root.pack(TextArea(placeholder=NOTES_PLACEHOLDER,
+                                             max_length=NOTES_LENGTH,
+                                             on_change=self._notes_changed))  # held weakly
+        self._notes_unsaved = False
+        self._notes_fit = True
         self.add_gap(28)
         self.name_box = self.root.pack(VBox(align="center"))
         self.prompt_label = self.add_heading(Msg("New high score! Type your name:"), 26,
@@ -85,16 +96,35 @@ class ResultsState(ColumnScreen):
 
     # -- what the buttons do --------------------------------------------------------------------
 
+    def _notes_changed(self, notes: TextArea) -> None:
+        entry = getattr(self.context, "last_entry", None)
+        if entry is None or self.rank is None:
+            return
+        try:
+            self.context.last_entry = self.table.set_notes(entry, notes.text)
+        except ValueError:
+            return  # the row left the table (another instance's better scores)
+        self._notes_unsaved = True
+
+    def save_notes(self) -> None:
+        """Keep the notes typed for this round's row in the saved table."""
+        if self._notes_unsaved:
+            self._notes_unsaved = False
+            save_for(self.context)
+
     def _play_again(self) -> None:
+        self.save_notes()
         sound.play(self.context, "accept")
         self.request_stack_pop()
         self.request_stack_push(ids.GAME)
 
     def _show_scores(self) -> None:
+        self.save_notes()
         sound.play(self.context, "accept")
         self.request_stack_push(ids.HIGHSCORES)
 
     def _back_to_menu(self) -> None:
+        self.save_notes()
         sound.play(self.context, "back")
         self.request_stack_pop()
         self.request_stack_push(ids.MENU)
@@ -125,6 +155,7 @@ class ResultsState(ColumnScreen):
         """The name entry while it is asked for, else the buttons; the details as they are."""
         self.name_box.visible = self.entering_name
         self.container.visible = not self.entering_name
+        self._show_notes()
         if self.entering_name:
             self.field.grab_focus()  # typing goes to it (and starts the platform's text input)
         else:
@@ -205,9 +236,33 @@ class ResultsState(ColumnScreen):
             lines.append(Msg("Best: {score} by {name}", score=best.score, name=best.name))
         return lines[:DETAIL_LINES]
 
+    def _show_notes(self) -> None:
+        """Notes go with a row of the table: once the score is saved under a name (and
+        when the window has room for them)."""
+        self.notes.visible = (not self.entering_name and self.rank is not None
+                              and self._notes_fit)
+        self._notes_gap.visible = self.notes.visible
+
+    def layout_for(self, size: tuple[int, int]) -> None:
+        """The column; in a window too short for the notes too, the buttons come first."""
+        self._notes_fit = True
+        super().layout_for(size)
+        room = size[1] - 2 * look.edge_margin(size[1])
+        if self.notes.visible and self.root.size[1] > room:
+            self._notes_fit = False
+            super().layout_for(size)
+
     def fit_parts(self, size: tuple[int, int]) -> None:
-        """The name field: room for the longest name, its text smaller in a narrow window."""
+        """The name field: room for the longest name, its text smaller in a narrow window;
+        the notes field as wide as the design or the window allows."""
         width, height = size
+        self._show_notes()
+        self.notes.text_size = look.scaled_text(20, height)
+        # At least two lines of text and the field's padding, however short the window.
+        self.notes.size = (min(look.scaled(NOTES_SIZE[0], height),
+                               max(1, width - 2 * look.edge_margin(height))),
+                           max(look.scaled(NOTES_SIZE[1], height),
+                               2.6 * look.scaled_text(20, height) + 20))
         look.fit_width([self.heading_label, self.score_label, *self.detail_labels,
                         self.prompt_label, self.keys_label],
                        width - 2 * look.edge_margin(height))
@@ -216,8 +271,12 @@ class ResultsState(ColumnScreen):
         self.name_box.spacing = look.scaled(10, height)
 
     def needs_redraw(self) -> bool:
-        """While the name is typed its caret blinks; the buttons screen is still."""
-        return self.entering_name
+        """While the name or the notes are typed the caret blinks; else the screen is still."""
+        return self.entering_name or self.notes.has_focus
+
+    def on_destroy(self) -> None:
+        """Notes typed and the screen left another way (the window closed): kept too."""
+        self.save_notes()
 
 
 def _release_of(event: Event) -> tuple[str, int] | None:

@@ -26,8 +26,9 @@ from guikit.events import (
     MouseMoved,
 )
 from guikit.imageio import load_image
-from states import GAME, MENU, PAUSE, SETTINGS, TITLE
+from states import GAME, INTRO, MENU, PAUSE, SETTINGS, TITLE
 from states.look import BACKGROUND_TOP
+from states.menu import MENU_ITEMS
 from states.pause import OVERLAY_ALPHA
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -149,6 +150,8 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.UP)
     tap(app, Key.UP)
     tap(app, Key.RETURN)
+    assert ids(app) == [INTRO]  # the first round of the session: the intro first
+    tap(app, Key.ESCAPE)  # straight to the round
     assert ids(app) == [GAME]
     game_state = app.stack.top
 
@@ -203,7 +206,7 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.RETURN)
     assert ids(app) == [MENU]
     assert game_state._view._gl is None  # on_destroy released the scene's GL objects
-    for _ in range(3):
+    for _ in range(MENU_ITEMS.index("Exit")):
         tap(app, Key.DOWN)
     tap(app, Key.RETURN)
     assert ids(app) == [MENU] and app.stack.top.dialog_open, "Exit asks first"
@@ -240,6 +243,11 @@ def test_the_demo_by_mouse(app, tmp_path):
     click(app, settings_state.back_button)
     assert ids(app) == [MENU]
     click(app, app.stack.top.buttons["Play"])
+    assert ids(app) == [INTRO]
+    for _ in range(2):  # a click shows the whole intro, the next starts the round
+        app.post(MouseButtonPressed(10, 10))
+        app.post(MouseButtonReleased(10, 10))
+        app.run(frames=1)
     assert ids(app) == [GAME]
     app.post(KeyPressed(Key.ESCAPE))
     app.run(frames=1)
@@ -278,9 +286,9 @@ def test_a_resize_lays_the_menu_out_again(app, tmp_path):
     assert play.size[1] == pytest.approx(52)
 
 
-TOUR_STEMS = ["01-title", "02-menu", "03-highscores-empty", "04-settings", "05-game",
-              "06-game-orb-collected", "07-pause", "08-pause-confirm", "09-results-name",
-              "10-results", "11-highscores", "12-menu-quit"]
+TOUR_STEMS = ["01-title", "02-menu", "03-highscores-empty", "04-settings", "05-intro",
+              "06-game", "07-game-orb-collected", "08-pause", "09-pause-confirm",
+              "10-results-name", "11-results", "12-highscores", "13-menu-quit"]
 
 
 def _tour_stems(names):
@@ -348,7 +356,7 @@ def test_the_quit_question_fits_the_window_and_gives_the_theme_back(tmp_path, si
         theme = application.renderer.theme
         tap(application, Key.RETURN)
         menu_state = application.stack.top
-        for _ in range(3):
+        for _ in range(MENU_ITEMS.index("Exit")):
             tap(application, Key.DOWN)
         tap(application, Key.RETURN)
         assert menu_state.dialog_open
