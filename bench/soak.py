@@ -310,6 +310,8 @@ class Player:
         from guikit.events import Key
 
         self.tap(Key.RETURN, frames=3)
+        if self.top() == "intro":  # a session's first round opens with the intro: skip it
+            self.tap(Key.ESCAPE, frames=3)
         if not self.expect("game", "menu to game"):
             return
         self.hold(Key.W, self.fly_frames)
