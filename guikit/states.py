@@ -36,6 +36,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 from guikit.events import Event
 
 if TYPE_CHECKING:
+    from guikit.gui.component import Component
     from guikit.gui.container import Container
     from guikit.gui.dialog import Dialog
     from guikit.gui.root import Root
@@ -551,14 +552,15 @@ class Screen(State):
 
     # -- the dialog ------------------------------------------------------------------------
 
-    def open_dialog(self, dialog: Dialog, *, focus: str | None = None) -> Dialog:
+    def open_dialog(self, dialog: Dialog, *, focus: object | None = None) -> Dialog:
         """Open `dialog` over the screen's tree and keep it as `dialog`.
 
         Args:
             dialog: a closed Dialog (its `on_choice` says what the answer does).
             focus: the label of the button to focus first (for instance the harmless
-                answer of a question whose first button loses something); None: the
-                dialog's first button.
+                answer of a question whose first button loses something), as shown (a
+                str, or a `guikit.i18n.Msg`: its text now); None: the dialog's first
+                button.
 
         Returns:
             The dialog.
@@ -569,12 +571,13 @@ class Screen(State):
         """
         if self.dialog_open:
             raise ValueError(f"{self.dialog!r} is still open; close it (close_dialog) first")
-        if focus is not None and focus not in dialog.labels:
+        shown = None if focus is None else str(focus)
+        if shown is not None and shown not in dialog.labels:
             raise ValueError(f"focus {focus!r} is not one of the buttons {list(dialog.labels)!r}")
         dialog.open(over=self.root)
         self.dialog = dialog
-        if focus is not None:
-            dialog.buttons[dialog.labels.index(focus)].grab_focus()
+        if shown is not None:
+            dialog.buttons[dialog.labels.index(shown)].grab_focus()
         return dialog
 
     @property
@@ -619,6 +622,11 @@ class Screen(State):
         size = getattr(self.context, "window_size", None)
         if size:
             self._resized(*size)
+
+    def widget_roots(self) -> list[Component]:
+        """The tops of what the screen shows (`root`; a screen that draws another tree
+        adds it): `guikit.screencheck.layers_of` checks them and their popups."""
+        return [self.root]
 
     def draw(self, renderer: Any) -> None:
         """The background, the tree and its popups, and the overlay, in `theme`."""

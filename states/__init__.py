@@ -9,16 +9,18 @@ from __future__ import annotations
 
 from guikit.states import StateStack
 
-TITLE = "title"
-MENU = "menu"
-SETTINGS = "settings"
-GAME = "game"
-PAUSE = "pause"
-RESULTS = "results"
-HIGHSCORES = "highscores"
-HOWTOPLAY = "howtoplay"
-INTRO = "intro"
-STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES, HOWTOPLAY, INTRO)
+from .ids import (
+    GAME,
+    HIGHSCORES,
+    HOWTOPLAY,
+    INTRO,
+    MENU,
+    PAUSE,
+    RESULTS,
+    SETTINGS,
+    STATE_IDS,
+    TITLE,
+)
 
 
 def register_states(stack: StateStack) -> None:

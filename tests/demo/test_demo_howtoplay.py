@@ -68,7 +68,6 @@ def test_the_menu_opens_the_page_and_it_follows_rebinding(context) -> None:
     assert "W" in coloured(page.page.markup, hex_accent)
     context.bindings.assign(Action.MOVE_FORWARD, Key.K)
     page.on_activate()  # as when Settings pops back to it
-    page._layout()
     assert "K" in coloured(page.page.markup, hex_accent)
 
 
@@ -93,7 +92,6 @@ def test_a_short_window_scrolls_the_page(context) -> None:
     context.window_size = (640, 360)
     stack = stack_with(context, MENU, HOWTOPLAY)
     page = stack.top
-    page._layout()
     assert page.view.max_scroll > 0
     x, y = page.view.absolute_position
     stack.handle_event(MouseMoved(x + 40, y + 40))
