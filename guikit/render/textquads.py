@@ -84,12 +84,11 @@ class TextQuads:
     def _build(self, text: str, font: Font, size: int) -> _Template:
         block = font.layout(text, size).block
         rows: list[int] = []
-        xs: list[int] = []
-        ys: list[int] = []
+        pens: list[int] = []  # x, y of each row's pen, in pairs
         for line in block.lines:
             for piece in line.pieces:
                 if piece.box is None and piece.ids:
-                    self._gather(line, piece, size, rows, xs, ys)
+                    self._gather(line, piece, size, rows, pens)
         if not rows:
             return EMPTY, None
         if len(self._table) < len(self._rows):
@@ -97,15 +96,14 @@ class TextQuads:
         # Lists made arrays explicitly first: numpy's indexing with a list takes a slow path.
         count = len(rows)
         quads = self._table.take(np.fromiter(rows, np.intp, count), axis=0)
-        quads[:, X] += np.fromiter(xs, np.float32, count)
-        quads[:, Y] += np.fromiter(ys, np.float32, count)
+        quads[:, X:Y + 1] += np.fromiter(pens, np.float32, 2 * count).reshape(count, 2)
         colours = None
         if self._colour_rows and not self._colour_rows.isdisjoint(rows):
             colours = np.array([row in self._colour_rows for row in rows], bool)
         return quads, colours
 
-    def _gather(self, line: Line, piece: Piece, size: int, rows: list[int], xs: list[int],
-                ys: list[int]) -> None:
+    def _gather(self, line: Line, piece: Piece, size: int, rows: list[int],
+                pens: list[int]) -> None:
         """Append a piece's visible glyphs' rows and whole-pixel pen positions (plain
         Python: for a short text, fewer numpy calls cost less)."""
         source = piece.font
@@ -126,8 +124,8 @@ class TextQuads:
             if row < 0:
                 continue  # a glyph without pixels (a space)
             rows.append(row)
-            xs.append(floor(left + (pen + dx) / 64.0))
-            ys.append(floor(baseline - dy / 64.0) if dy else on_baseline)
+            pens.append(floor(left + (pen + dx) / 64.0))
+            pens.append(floor(baseline - dy / 64.0) if dy else on_baseline)
 
     def _box_row(self, size: int) -> int:
         row = self._row_of.get((0, 0, size))

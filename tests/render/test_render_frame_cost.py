@@ -493,3 +493,83 @@ def test_the_path_follows_the_frame_times_measured_with_each() -> None:
     chooser.forget_times()
     assert chooser.times == {} and chooser.choose(direct=1e6, composite=1.0)
     assert not chooser.samples
+
+
+def test_a_label_text_change_lays_out_and_builds_only_that_text_once(gl_context,
+                                                                     target) -> None:
+    """The Python side of a changing score: one new layout, one new set of quads, one
+    widget re-recorded, its rows patched in place; the quads placed and coloured from
+    the shared template (whose colour columns stay 0, so one addition does both)."""
+    from guikit.render.quads import A, R, X, Y
+
+    screen, _ = settings_screen(rows=6)
+    score = screen.pack(Label("Score 0000000", size=12, position=(0, 164)))
+    color = (1.0, 0.5, 0.25, 0.5)
+    score.color = color
+    with GLRenderer(layer_cache=False) as renderer:
+        frame(renderer, target, screen)
+        frame(renderer, target, screen)
+        font = renderer.theme.style_for(score).font
+        layouts = font.cache_sizes()["layouts"]
+        templates = renderer._text.cached_texts
+        for step in range(1, 4):
+            score.text = f"Score {step * 7919:07d}"
+            frame(renderer, target, screen)
+            stats = renderer.stats
+            assert stats.recorded == 1 and stats.vertex_rebuilds == 1
+            assert renderer._slots[0].patch_boxes is not None, "patched, not rebuilt"
+            assert font.cache_sizes()["layouts"] == layouts + step, "laid out once"
+            assert renderer._text.cached_texts == templates + step, "quads built once"
+        template = renderer._text.template(score.text, font, 12)
+        assert not template[:, R:A + 1].any()
+        rows = screen._drawing.quads[-len(template):]  # the score is the last child
+    np.testing.assert_allclose(rows[:, X], template[:, X] + score.position[0])
+    np.testing.assert_allclose(rows[:, Y], template[:, Y] + score.position[1])
+    premultiplied = (color[0] * color[3], color[1] * color[3], color[2] * color[3], color[3])
+    np.testing.assert_allclose(rows[:, R:A + 1], np.tile(premultiplied, (len(rows), 1)))
+
+
+def test_an_unchanged_copied_layer_saves_only_what_clears_and_blits_obey(
+        gl_context, target, monkeypatch) -> None:
+    """A still, opaque screen over a frame the host cleared is clears and copies of its
+    layer: only the clear/blit state is saved (not the full snapshot), and all of the
+    host's state is as it was afterwards, scissor box and clear colour included."""
+    other = Framebuffer(Texture2D(16, 16, "rgba8"))
+    screen, _ = settings_screen()
+
+    def state() -> tuple:
+        ints = tuple(int(GL.glGetIntegerv(name)) for name in (
+            GL.GL_DRAW_FRAMEBUFFER_BINDING, GL.GL_READ_FRAMEBUFFER_BINDING,
+            GL.GL_CURRENT_PROGRAM, GL.GL_BLEND_SRC_RGB))
+        return ints + tuple(int(v) for v in GL.glGetIntegerv(GL.GL_SCISSOR_BOX)) + tuple(
+            round(float(v), 3) for v in GL.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE)) + tuple(
+            bool(GL.glIsEnabled(cap)) for cap in (GL.GL_SCISSOR_TEST, GL.GL_BLEND))
+
+    try:
+        with GLRenderer(layer_cache=True) as renderer:
+            frame(renderer, target, screen)
+            frame(renderer, target, screen)
+            made = count_state_queries(monkeypatch)
+            target.clear(HOST)
+            GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, other.id)
+            GL.glClearColor(0.25, 0.5, 0.75, 1.0)
+            GL.glScissor(3, 5, 7, 9)
+            GL.glEnable(GL.GL_SCISSOR_TEST)
+            before = state()
+            renderer.begin_frame(W, H)
+            renderer.fill_rect((0, 0, W, H), BACKDROP)
+            screen.draw(renderer)
+            renderer.end_frame()
+            queries = len(made)
+            after = state()
+            GL.glDisable(GL.GL_SCISSOR_TEST)
+            stats = renderer.stats
+            assert stats.composited_pixels > 0 and stats.repainted_quads == 0
+            assert after == before
+            assert 0 < queries <= 8, f"the full snapshot makes more than 10: {made}"
+            shown = target.read().astype(int)
+    finally:
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+        other.release()
+    assert np.abs(shown - reference(target, screen)).max() <= 1

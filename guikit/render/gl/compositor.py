@@ -36,6 +36,73 @@ class _KeptBindings:
         GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self.saved)
 
 
+def scissored(bands: Sequence[Band], size: tuple[int, int]) -> bool:
+    """Whether clearing `bands` sets the scissor box (a band short of the whole viewport)."""
+    return any(not (top == 0 and bottom == size[1]) for top, bottom, _ in bands)
+
+
+class ClearAndBlitState:
+    """Saves and puts back only what clears and framebuffer blits obey or change: the
+    colour mask, the clear colour, the scissor, sRGB and rasterizer-discard switches,
+    the scissor box when `scissored`, and the read framebuffer. Blits bypass the
+    fragment pipeline (program, blending, viewport, textures do not apply to them), so
+    a frame that is only clears and copies needs no full snapshot, which costs several
+    times the copies' calls.
+
+    Args:
+        calls: the GL entry points.
+        preserve: False when the host sets its own state: only what the clears and
+            blits need is set, nothing is saved.
+        scissored: whether the clears set the scissor box.
+    """
+
+    def __init__(self, calls: Any, preserve: bool, *, scissored: bool = False) -> None:
+        self.calls = calls
+        self.preserve = preserve
+        self.scissored = scissored
+        self._mask = (ctypes.c_ubyte * 4)()
+        self._colour = (ctypes.c_float * 4)()
+        self._box = (ctypes.c_int * 4)()
+        self._switches: list[int] = []
+        self._full_mask = True
+        self._read = 0
+
+    def __enter__(self) -> ClearAndBlitState:
+        calls = self.calls
+        if not self.preserve:
+            calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
+            for cap in _CLEAR_SWITCHES:
+                calls.glDisable(cap)
+            return self
+        mask = self._mask
+        calls.glGetBooleanv(GL.GL_COLOR_WRITEMASK, mask)
+        calls.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE, self._colour)
+        if self.scissored:
+            calls.glGetIntegerv(GL.GL_SCISSOR_BOX, self._box)
+        self._read = get_integer(GL.GL_READ_FRAMEBUFFER_BINDING)
+        self._switches = [cap for cap in _CLEAR_SWITCHES if calls.glIsEnabled(cap)]
+        self._full_mask = all(mask[i] for i in range(4))
+        if not self._full_mask:
+            calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
+        for cap in self._switches:
+            calls.glDisable(cap)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if not self.preserve:
+            return
+        calls = self.calls
+        for cap in self._switches:
+            calls.glEnable(cap)
+        mask, colour, box = self._mask, self._colour, self._box
+        if not self._full_mask:
+            calls.glColorMask(mask[0], mask[1], mask[2], mask[3])
+        calls.glClearColor(colour[0], colour[1], colour[2], colour[3])
+        if self.scissored:
+            calls.glScissor(box[0], box[1], box[2], box[3])
+        calls.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self._read)
+
+
 class Layer:
     """A texture the size of the viewport that holds a flush's UI."""
 
@@ -72,8 +139,6 @@ class Compositor:
         self.blit = ShaderProgram.from_package("fullscreen", "ui_blit", strict=False)
         self.blit["u_layer"] = 0
         self.vao = VertexArray()
-        self._mask = (ctypes.c_ubyte * 4)()
-        self._colour = (ctypes.c_float * 4)()
 
     def clear_bands(self, bands: Sequence[Band], size: tuple[int, int]) -> int:
         """Fill backdrop bands with scissored clears; returns the pixels cleared."""
@@ -97,29 +162,8 @@ class Compositor:
     def clear_only(self, bands: Sequence[Band], size: tuple[int, int], preserve: bool) -> int:
         """A backdrop and nothing else: the clears, saving and restoring only the state
         a clear depends on (the full snapshot costs several times the clear itself)."""
-        calls = self.calls
-        if not preserve:
-            calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
-            for cap in _CLEAR_SWITCHES:
-                calls.glDisable(cap)
+        with ClearAndBlitState(self.calls, preserve, scissored=scissored(bands, size)):
             return self.clear_bands(bands, size)
-        mask, colour = self._mask, self._colour
-        calls.glGetBooleanv(GL.GL_COLOR_WRITEMASK, mask)
-        calls.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE, colour)
-        # What a clear obeys: the scissor test, sRGB conversion, rasterizer discard.
-        switches = [cap for cap in _CLEAR_SWITCHES if calls.glIsEnabled(cap)]
-        full_mask = all(mask[i] for i in range(4))
-        if not full_mask:
-            calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
-        for cap in switches:
-            calls.glDisable(cap)
-        cleared = self.clear_bands(bands, size)
-        for cap in switches:
-            calls.glEnable(cap)
-        if not full_mask:
-            calls.glColorMask(mask[0], mask[1], mask[2], mask[3])
-        calls.glClearColor(colour[0], colour[1], colour[2], colour[3])
-        return cleared
 
     def copy(self, layer: Layer, host_framebuffer: int, rects: Sequence[Rect],
              size: tuple[int, int], preserve: bool = True) -> None:

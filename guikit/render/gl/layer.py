@@ -29,6 +29,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from OpenGL import GL
 
+from guikit.gl.state import current_draw_framebuffer
 from guikit.render.base import Rect
 from guikit.render.cost import (
     PathChooser,
@@ -45,7 +46,7 @@ from guikit.render.damage import (
     quads_touching,
     rects_of,
 )
-from guikit.render.gl.compositor import Band, Layer
+from guikit.render.gl.compositor import Band, ClearAndBlitState, Layer, scissored
 from guikit.render.gl.painter import QuadBuffer
 from guikit.render.quads import (
     QUAD_FLOATS,
@@ -356,8 +357,9 @@ class FlushDrawer:
         self.renderer = renderer
 
     def draw(self, slot: FlushSlot, old: np.ndarray | None, changed: bool, host: int,
-             keep_host: bool) -> None:
-        """Draw `slot.data` (which replaced `old` when `changed`) onto framebuffer `host`."""
+             keep_host: bool, layered: bool | None = None) -> None:
+        """Draw `slot.data` (which replaced `old` when `changed`) onto framebuffer `host`,
+        layered or not as `layered` says (None: as `choose` decides now)."""
         renderer = self.renderer
         stats = renderer.stats
         data = slot.quads
@@ -365,18 +367,49 @@ class FlushDrawer:
         if keep_host and slot.opaque and slot.shown_on == host and old is not None:
             self._draw_kept(slot, old if changed else None, host)
         else:
-            mode = renderer.layer_cache
-            copy = slot.opaque and renderer.host_sample_buffers() == 0
-            if isinstance(mode, bool):
-                layered = mode
-            else:
-                layered = slot.chooser.choose(slot.direct, slot.composite_estimate(copy))
-                self._time(slot, layered)
-            if layered:
+            copy = self.copies(slot)
+            if self.choose(slot, copy) if layered is None else layered:
                 self._draw_layered(slot, old if changed else None, host, copy)
             else:
                 self._draw_direct(slot, host)
         slot.shown_on = host
+
+    def copies(self, slot: FlushSlot) -> bool:
+        """Whether the slot's layer goes on the host by copies (opaque, single-sampled)."""
+        return slot.opaque and self.renderer.host_sample_buffers() == 0
+
+    def choose(self, slot: FlushSlot, copy: bool) -> bool:
+        """Whether this frame draws the slot layered (once per frame: it is timed)."""
+        mode = self.renderer.layer_cache
+        if isinstance(mode, bool):
+            return mode
+        layered = slot.chooser.choose(slot.direct, slot.composite_estimate(copy))
+        self._time(slot, layered)
+        return layered
+
+    def copy_unchanged(self, slot: FlushSlot) -> bool | None:
+        """Put an unchanged opaque slot's valid layer on the host by clears and copies
+        alone, under `ClearAndBlitState` instead of the full snapshot (a still menu over
+        a frame the host cleared: the common case, and most of its cost was the
+        snapshot). Returns True when done, else whether the slot is to be drawn layered
+        (None: not decided yet), for `draw`."""
+        renderer = self.renderer
+        layer = slot.layer
+        if layer is None or not slot.layer_valid or layer.size != renderer.size:
+            return None
+        if not self.copies(slot):
+            return None
+        if not self.choose(slot, True):
+            return False
+        with ClearAndBlitState(renderer.calls, renderer.preserve_state,
+                               scissored=scissored(slot.bands, renderer.size)):
+            host = (current_draw_framebuffer() if renderer.preserve_state
+                    else renderer.frame_framebuffer())
+            renderer.stats.quads += len(slot.quads)
+            # The read framebuffer is put back by the ClearAndBlitState.
+            self._composite(slot, host, True, keep_read=False)
+        slot.shown_on = host
+        return True
 
     def _time(self, slot: FlushSlot, layered: bool) -> None:
         """Give the chooser the wall time since this slot's flush in the frame before (all
@@ -509,7 +542,8 @@ class FlushDrawer:
         calls.glDisable(GL.GL_SCISSOR_TEST)
         return first
 
-    def _composite(self, slot: FlushSlot, host: int, copy: bool) -> None:
+    def _composite(self, slot: FlushSlot, host: int, copy: bool, *,
+                   keep_read: bool = True) -> None:
         renderer = self.renderer
         stats = renderer.stats
         size = renderer.size
@@ -526,7 +560,7 @@ class FlushDrawer:
         if rects:
             if copy:
                 renderer.compositor.copy(slot.own_layer, host, rects, size,
-                                         renderer.preserve_state)
+                                         keep_read and renderer.preserve_state)
             else:
                 renderer.compositor.blend(slot.own_layer, host, rects, size,
                                           renderer.painter.program.id)

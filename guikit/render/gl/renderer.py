@@ -45,7 +45,17 @@ from guikit.render.gl.atlas import AtlasTextures
 from guikit.render.gl.compositor import Compositor
 from guikit.render.gl.layer import FlushDrawer, FlushSlot
 from guikit.render.gl.painter import LEFT_ENABLED, QuadPainter
-from guikit.render.quads import A, QuadList, QuadTarget, R, compose_quads, offset_quads
+from guikit.render.quads import (
+    QUAD_FLOATS,
+    A,
+    QuadList,
+    QuadTarget,
+    R,
+    X,
+    Y,
+    compose_quads,
+    offset_quads,
+)
 from guikit.render.stats import RenderStats
 from guikit.render.textquads import TextQuads
 from guikit.text.bidi import directed
@@ -135,6 +145,7 @@ class GLRenderer(Renderer):
         finally:
             construction.restore()
         self._text = TextQuads(self.atlas_textures.glyph_region)
+        self._text_delta = np.zeros(QUAD_FLOATS, np.float32)  # text(): position and colour
         self._drawer = FlushDrawer(self)
         self._quad_recordings: list[QuadTarget] = []
         self._frame = _FrameTarget()
@@ -293,8 +304,17 @@ class GLRenderer(Renderer):
         slot.layer_valid = False
         slot.shown_on = self._host_framebuffer()
 
+    def frame_framebuffer(self) -> int:
+        """The framebuffer bound at `begin_frame` (queried then with preserve_state=False)."""
+        return self._host_framebuffer()
+
     def _draw(self, slot: FlushSlot, old: np.ndarray | None, changed: bool,
               keep_host: bool) -> None:
+        layered: bool | None = None
+        if not changed and not keep_host:
+            layered = self._drawer.copy_unchanged(slot)
+            if layered is True:
+                return
         state = self._state
         if self.preserve_state:
             state.capture()
@@ -305,7 +325,7 @@ class GLRenderer(Renderer):
         try:
             self._stats.texture_uploads += self.atlas_textures.sync()
             unchanged = self.painter.prepare(self._size, state if self.preserve_state else None)
-            self._drawer.draw(slot, old, changed, host, keep_host)
+            self._drawer.draw(slot, old, changed, host, keep_host, layered)
             # Every path ends with the host's framebuffer bound for drawing, on unit 0.
             unchanged |= _LEFT_AS_FOUND
         finally:
@@ -420,11 +440,13 @@ class GLRenderer(Renderer):
         template, colour_rows = self._text.template_and_colours(text, font, size)
         if not len(template):
             return
-        quads = template.copy()
-        quads[:, 0] += position[0]
-        quads[:, 1] += position[1]
         rgba = _premultiply(color)
-        quads[:, R:A + 1] = rgba
+        # The template's colour columns are 0, so one addition places and colours it: a
+        # changing label makes one array here, not a copy and three writes into it.
+        delta = self._text_delta
+        delta[X], delta[Y] = position
+        delta[R:A + 1] = rgba
+        quads = template + delta
         if colour_rows is not None:
             quads[colour_rows, R:A + 1] = rgba[3]  # colour glyphs: their own colours, faded
         self._target().add(quads)
