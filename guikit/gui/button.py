@@ -14,6 +14,7 @@ from guikit.theme import ButtonStyle
 if TYPE_CHECKING:
     from collections.abc import Callable
 
+    from guikit.i18n.message import Msg
     from guikit.render.base import Renderer
     from guikit.text.font import Font
     from guikit.theme import ButtonSkins, Theme
@@ -64,7 +65,8 @@ class Button(Pressable[ButtonStyle]):
     family = "value"
     style_section = "button"
     on_click = CallbackSlot()
-    text = Observable("", convert=str, layout=True, doc="The caption.")
+    text = Observable("", convert=str, layout=True, localized=True,
+                      doc="The caption (a str, or a guikit.i18n.Msg).")
     skins: Observable[ButtonSkins | None] = Observable(
         None, identity=True, doc="Per-button skins replacing the theme's, or None (the theme's).")
     font: Observable[Font | None] = Observable(
@@ -79,7 +81,7 @@ class Button(Pressable[ButtonStyle]):
 
     def __init__(
         self,
-        text: str = "",
+        text: str | Msg = "",
         *,
         on_click: Callable[[], object] | None = None,
         toggle: bool = False,

@@ -31,8 +31,11 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from guikit.gui import navigation
 from guikit.gui.component import Component
+from guikit.gui.direction import checked_direction, direction_of, mirror_placed, relayout_tree
 from guikit.gui.navigation import DEFAULT_KEYS, NavigationKeys
+from guikit.gui.properties import Observable
 from guikit.gui.root import Root
+from guikit.i18n import localizer
 from guikit.input.actions import UIActions
 from guikit.theme.style import Style
 
@@ -65,10 +68,16 @@ class Container(Component[Style]):
         visible: a hidden container draws nothing and takes no events.
         enabled: a disabled container ignores every event.
         min_size, max_size: what layout may give it (see Component).
+        layout_direction: "inherit" (the parent's; at the top, the language's), "ltr" or
+            "rtl" (see guikit.gui.direction).
     """
 
     family = "layout"
     is_container = True
+    layout_direction: Observable[str] = Observable(
+        "inherit", convert=checked_direction, redraw=False, notify="_direction_changed",
+        doc="'inherit', 'ltr' or 'rtl': which way the children run.")
+    _layout_direction: str  # the value behind `layout_direction`
     sequential_navigation = True
     """Plain containers step through children in pack order; layout boxes by geometry."""
 
@@ -84,9 +93,12 @@ class Container(Component[Style]):
         enabled: bool = True,
         min_size: tuple[float, float] | None = None,
         max_size: tuple[float, float] | None = None,
+        layout_direction: str = "inherit",
     ) -> None:
         super().__init__(position=position, size=size, visible=visible, enabled=enabled,
                          min_size=min_size, max_size=max_size)
+        self.layout_direction = layout_direction
+        self._language_direction: str | None = None
         self._children: list[Component] = []
         self._selected_index: int | None = None
         self.keys = keys
@@ -682,6 +694,10 @@ class Container(Component[Style]):
 
     def _run_layout(self) -> None:
         """Lay out the tree this container is the root of, only what changed."""
+        language = localizer.default.direction()
+        if language != self._language_direction:  # a language written the other way
+            self._language_direction = language
+            relayout_tree(self)
         if not (self._layout_dirty or self._subtree_dirty):
             return
         if self.parent is None:
@@ -695,6 +711,8 @@ class Container(Component[Style]):
         if self._anchor is not None and window is not None:
             x, y = anchored_position(self._anchor, self._anchor_offset, (width, height),
                                      (0.0, 0.0, *window))
+            if direction_of(self) == "rtl":  # anchored in the window: mirrored in it too
+                x = window[0] - x - width
         self._apply_rect(x, y, width, height)
 
     def _layout_pass(self) -> None:
@@ -702,6 +720,8 @@ class Container(Component[Style]):
             self._layout_dirty = False
             self._arranged_for = self._size
             self.arrange()
+            if direction_of(self) == "rtl":
+                mirror_placed(self, self._mirrored_children())
         if self._container_count:
             for child in self._children:
                 if not child.is_container:  # a class flag: isinstance against ABCs is slow
@@ -731,6 +751,16 @@ class Container(Component[Style]):
                 x, y = anchored_position(child._anchor, child._anchor_offset, (width, height),
                                          area)
             child._apply_rect(x, y, width, height)
+
+    def _mirrored_children(self) -> list[Component]:
+        """What `arrange` placed by rule, which a right-to-left direction mirrors: here the
+        anchored children (hand-placed ones keep their positions)."""
+        return [child for child in self._children if child._visible and child._anchor is not None]
+
+    def _direction_changed(self, _direction: str) -> None:
+        relayout_tree(self)
+        self._mark_ancestors()
+        self.invalidate()
 
     def _anchor_area(self) -> tuple[float, float, float, float] | None:
         width, height = self._size

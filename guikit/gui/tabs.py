@@ -19,6 +19,8 @@ from guikit.gui.component import Component
 from guikit.gui.kit import action_of, checked_index, draw_box, enabled_in_tree
 from guikit.gui.layout import Insets, VBox
 from guikit.gui.weak import CallbackSlot
+from guikit.i18n import live
+from guikit.i18n.message import Msg
 from guikit.input.actions import UIAction, is_press
 from guikit.input.events import (
     ControllerButtonPressed,
@@ -70,7 +72,7 @@ class TabsStyle(Style):
     disabled_text: Color = fields.color("@text_disabled")
 
 
-def _pages(value: Any) -> list[tuple[str, Component]]:
+def _pages(value: Any) -> list[tuple[str | Msg, Component]]:
     if isinstance(value, str | bytes) or not isinstance(value, Sequence):
         raise TypeError(f"pages must be a sequence of (title, Component) pairs, got {value!r}")
     pages = []
@@ -78,8 +80,8 @@ def _pages(value: Any) -> list[tuple[str, Component]]:
         if not (isinstance(entry, tuple | list) and len(entry) == 2):
             raise TypeError(f"each page must be a (title, Component) pair, got {entry!r}")
         title, page = entry
-        if not isinstance(title, str):
-            raise TypeError(f"a tab title must be a string, got {title!r}")
+        if not isinstance(title, str | Msg):
+            raise TypeError(f"a tab title must be a string (or a Msg), got {title!r}")
         if not isinstance(page, Component):
             raise TypeError(f"page {title!r} must be a Component, got {page!r}")
         if page.parent is not None:
@@ -115,8 +117,8 @@ class _TabBar(Component):
     def _style(self, theme: Theme) -> TabsStyle:
         return theme.style(TabsStyle, self._tabs.style_section)
 
-    def tab_rects(self, theme: Theme) -> list[tuple[float, float, float, float]]:
-        """Each tab's rectangle, relative to the bar."""
+    def _run_of_tabs(self, theme: Theme) -> list[tuple[float, float, float, float]]:
+        """Each tab's rectangle from the bar's left end."""
         style = self._style(theme)
         pad_x, pad_y = style.tab_padding
         height = style.font.metrics(style.text_size).box_height + 2 * pad_y
@@ -127,9 +129,18 @@ class _TabBar(Component):
             x += width + style.tab_spacing
         return rects
 
+    def tab_rects(self, theme: Theme) -> list[tuple[float, float, float, float]]:
+        """Each tab's rectangle, relative to the bar: from the left, or from the right in a
+        right-to-left layout."""
+        rects = self._run_of_tabs(theme)
+        if self.is_layout_rtl:
+            width = max(self._size[0], rects[-1][0] + rects[-1][2])
+            rects = [(width - x - w, y, w, h) for x, y, w, h in rects]
+        return rects
+
     def measure(self, theme: Theme) -> tuple[float, float]:
         style = self._style(theme)
-        rects = self.tab_rects(theme)
+        rects = self._run_of_tabs(theme)
         last = rects[-1]
         return last[0] + last[2], last[3] + style.line_width
 
@@ -147,6 +158,8 @@ class _TabBar(Component):
         if isinstance(event, _KEYS):
             action = action_of(self, event)
             step = None if action is None else {UIAction.LEFT: -1, UIAction.RIGHT: 1}.get(action)
+            if step is not None and self.is_layout_rtl:
+                step = -step  # the tabs run from the right: Left goes to the next one
             if step is None:
                 return False
             if is_press(event):
@@ -235,6 +248,7 @@ class Tabs(VBox):
         super().__init__(**options)
         self._selected = index
         self._bar = self.pack(_TabBar(self), align="stretch")  # its line spans the Tabs
+        self.titles = tuple(title for title, _ in self._page_list)
         self.pack(self._page_list[index][1], expand=1)
         self.on_change = on_change
 
@@ -244,10 +258,24 @@ class Tabs(VBox):
         from guikit.gui.label import Label
 
         return cls([("Video", Label("Resolution")), ("Audio", Label("Volume"))])
+
     @property
     def titles(self) -> tuple[str, ...]:
-        """The tab titles, left to right."""
-        return tuple(title for title, _ in self._page_list)
+        """The tab titles as shown, left to right; set one per tab (a str or a Msg)."""
+        return self._titles
+
+    @titles.setter
+    def titles(self, value: Sequence[str | Msg]) -> None:
+        given = tuple(value)
+        if len(given) != len(self._page_list) or not all(
+                isinstance(title, str | Msg) for title in given):
+            raise TypeError(f"titles must be {len(self._page_list)} strings (or Msg), one "
+                            f"per tab, got {given!r}")
+        shown = tuple(str(title) for title in live.localize(self, "titles", given))
+        if shown != self.__dict__.get("_titles"):
+            self._titles = shown
+            self._bar.invalidate_layout()
+            self._bar.invalidate()
 
     @property
     def pages(self) -> tuple[Component, ...]:
