@@ -495,8 +495,8 @@ def test_the_path_follows_the_frame_times_measured_with_each() -> None:
     assert not chooser.samples
 
 
-def test_a_label_text_change_lays_out_and_builds_only_that_text_once(gl_context,
-                                                                     target) -> None:
+def test_a_label_text_change_lays_out_and_builds_only_that_text_once(gl_context, target,
+                                                                     monkeypatch) -> None:
     """The Python side of a changing score: one new layout, one new set of quads, one
     widget re-recorded, its rows patched in place; the quads placed and coloured from
     the shared template (whose colour columns stay 0, so one addition does both)."""
@@ -510,7 +510,16 @@ def test_a_label_text_change_lays_out_and_builds_only_that_text_once(gl_context,
         frame(renderer, target, screen)
         frame(renderer, target, screen)
         font = renderer.theme.style_for(score).font
-        layouts = font.cache_sizes()["layouts"]
+        # The font's caches are shared and bounded (full after a long test run): count
+        # the layouts made, not the entries kept.
+        laid_out: list[str] = []
+        block = type(font).block
+
+        def counted_block(self, text, *args, **kwargs):
+            laid_out.append(text)
+            return block(self, text, *args, **kwargs)
+
+        monkeypatch.setattr(type(font), "block", counted_block)
         templates = renderer._text.cached_texts
         for step in range(1, 4):
             score.text = f"Score {step * 7919:07d}"
@@ -518,7 +527,8 @@ def test_a_label_text_change_lays_out_and_builds_only_that_text_once(gl_context,
             stats = renderer.stats
             assert stats.recorded == 1 and stats.vertex_rebuilds == 1
             assert renderer._slots[0].patch_boxes is not None, "patched, not rebuilt"
-            assert font.cache_sizes()["layouts"] == layouts + step, "laid out once"
+            assert laid_out == [score.text], "laid out once"
+            laid_out.clear()
             assert renderer._text.cached_texts == templates + step, "quads built once"
         template = renderer._text.template(score.text, font, 12)
         assert not template[:, R:A + 1].any()
