@@ -7,7 +7,8 @@ at the caret until it is committed. The field starts the platform's text input
 when it gains focus, tells it where the caret is (so the candidate window sits
 beside it) and stops it when it loses focus, through the text service of
 `guikit.backends.text_service` (SDL's or pygame's, or an in-memory one with no
-window).
+window). The caret blinks on the tree's time and shows at once when it moves
+(`guikit.gui.text_widget`, shared with TextArea).
 
 While focused the field takes the keys it edits with: Left/Right (Ctrl: by word,
 Shift: selecting), Home/End, Backspace/Delete (Ctrl: a word), Ctrl+A, Ctrl+C,
@@ -20,18 +21,16 @@ The editing itself is `guikit.gui.text_edit.TextEditModel`.
 
 from __future__ import annotations
 
-import logging
-import time
 import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
-from guikit.backends import text_service
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
 from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
 from guikit.gui.text_input_draw import FieldGeometry, draw_field, shown_block
+from guikit.gui.text_widget import TYPING_KEYPAD, EditsText
 from guikit.gui.weak import CallbackSlot, weak_ref_callable
 from guikit.input.events import (
     Key,
@@ -55,8 +54,6 @@ if TYPE_CHECKING:
     from guikit.text.font import Font
     from guikit.theme import Theme
 
-log = logging.getLogger(__name__)
-
 DEFAULT_WIDTH = 240.0
 """A field's width unless it is given one (its text never sizes it: it scrolls)."""
 
@@ -64,10 +61,6 @@ DEFAULT_MAX_LENGTH = 10_000
 """A field's max_length unless it is given one (None: no limit): far more than a name,
 a search or a chat line needs, and a paste of a whole file is cut instead of kept."""
 
-DOUBLE_CLICK_SECONDS = 0.4
-"""Two presses closer than this (and a few pixels apart) are a double-click."""
-
-_DOUBLE_CLICK_PIXELS = 4.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -132,7 +125,7 @@ def _text(value: Any, name: str) -> str:
     return value
 
 
-class TextInput(Component[TextInputStyle]):
+class TextInput(EditsText, Component[TextInputStyle]):
     """A one-line text field: caret, selection, clipboard, IME, horizontal scrolling.
 
     Args:
@@ -223,15 +216,7 @@ class TextInput(Component[TextInputStyle]):
         self._window_start = 0
         self._caret_in_field = 0.0
         self._caret_stop: tuple[int, int, float] | None = None
-        self._dragging = False
-        self._last_press: tuple[float, float, float] | None = None
-        self._clicks = 0
-        self._text_input_on = False
-        # Mouse events carry no modifiers: Shift+click needs the Shift keys' own events.
-        self._shift_down = False
-        self._caret_rect: tuple[float, float, float, float] | None = None
-        self._started_on: weakref.ref[text_service.TextService] | None = None
-        self.double_click_seconds = DOUBLE_CLICK_SECONDS
+        self._init_editing()
 
     @classmethod
     def example(cls) -> TextInput:
@@ -341,11 +326,6 @@ class TextInput(Component[TextInputStyle]):
 
     # -- focus ----------------------------------------------------------------------------
 
-    @property
-    def has_focus(self) -> bool:
-        """Whether the field is focused (selected) and enabled: the caret is shown."""
-        return self._is_selected and self._enabled and self._visible
-
     def activate(self) -> None:
         """Accept on a focused field (a controller's A): submit, as Return does.
 
@@ -356,65 +336,6 @@ class TextInput(Component[TextInputStyle]):
             return
         if self._enabled and self.on_submit is not None:
             self.on_submit(self._model.text)
-
-    def _mark_selected(self, value: bool) -> None:
-        # Containers set the focus path through this: it is where focus comes and goes.
-        super()._mark_selected(value)
-        if not value:
-            if self._model.clear_composition():
-                self.invalidate()
-            self._dragging = False
-        self._sync_text_input()
-
-    def _notify_availability(self) -> None:
-        # Disabled or hidden while focused: the platform's text input stops too.
-        super()._notify_availability()
-        self._sync_text_input()
-
-    def _sync_text_input(self) -> None:
-        wanted = self.has_focus
-        if wanted == self._text_input_on:
-            return
-        self._text_input_on = wanted
-        service = text_service.service_for(self)
-        if wanted:
-            self._start_on(service)
-        else:
-            self._started_on = None
-            self._call(service.stop_text_input)
-
-    def _start_on(self, service: text_service.TextService) -> None:
-        self._call(service.start_text_input)
-        self._started_on = weakref.ref(service)
-        # The caret's place is told when the field is next drawn (laid out by then).
-        self._caret_rect = None
-
-    def _tell_caret(self, rect: tuple[float, float, float, float]) -> None:
-        """Give the input method the caret's rectangle (window pixels), when it moved.
-
-        A field focused before its window's service was installed (a menu built
-        before its overlay) starts text input on that service here, at its first draw.
-        """
-        if not self._text_input_on:
-            return
-        service = text_service.service_for(self)
-        started = self._started_on
-        if started is None or started() is not service:
-            self._start_on(service)
-        if rect == self._caret_rect:
-            return
-        self._caret_rect = rect
-        self._call(service.set_text_input_rect, rect)
-
-    @staticmethod
-    def _call(function: Callable[..., Any], *args: Any) -> Any:
-        # The platform's text input and clipboard are helpers: a failing one must not
-        # break the field (or the frame), so it is logged and the edit goes on.
-        try:
-            return function(*args)
-        except Exception:
-            log.exception("the text service failed in %s", getattr(function, "__name__", "?"))
-            return None
 
     # -- events ---------------------------------------------------------------------------
 
@@ -431,8 +352,10 @@ class TextInput(Component[TextInputStyle]):
         state_before = (model.caret, model.anchor, model.composition)
         consumed = self._handle(event)
         if model.text != text_before:
+            self._blink.reset()
             self._changed()
         elif (model.caret, model.anchor, model.composition) != state_before:
+            self._blink.reset()
             self.invalidate()
         return consumed
 
@@ -445,10 +368,10 @@ class TextInput(Component[TextInputStyle]):
             self._model.set_composition(event.text, event.start, event.length)
             return True
         if isinstance(event, KeyPressed):
-            self._shift_down = event.key in _SHIFTS or bool(event.mods & KeyMod.SHIFT)
+            self._note_shift(event)
             return self._on_key(event)
         if isinstance(event, KeyReleased):
-            self._shift_down = event.key not in _SHIFTS and bool(event.mods & KeyMod.SHIFT)
+            self._note_shift(event)
             return self.has_focus and self._takes_key(event.key, event.mods)
         if isinstance(event, MouseButtonPressed):
             return self._on_press(event)
@@ -472,7 +395,7 @@ class TextInput(Component[TextInputStyle]):
             return False
         if mods & (KeyMod.ALT | KeyMod.GUI):
             return False
-        if key in _EDIT_KEYS or key in _TYPING_KEYPAD:
+        if key in _EDIT_KEYS or key in TYPING_KEYPAD:
             return True
         if mods & KeyMod.CTRL:
             return key in _CTRL_KEYS
@@ -559,20 +482,16 @@ class TextInput(Component[TextInputStyle]):
             self._paste()
 
     def _copy(self) -> None:
-        selected = self._model.selected_text
-        if selected:
-            self._call(text_service.service_for(self).set_clipboard, selected)
+        self._service.copy(self._model.selected_text)
 
     def _cut(self) -> None:
         selected = self._model.selected_text
-        if not selected:
-            return
-        if self._model.cut():
-            self._call(text_service.service_for(self).set_clipboard, selected)
+        if selected and self._model.cut():
+            self._service.copy(selected)
 
     def _paste(self) -> None:
-        pasted = self._call(text_service.service_for(self).get_clipboard)
-        if isinstance(pasted, str) and pasted:
+        pasted = self._service.paste()
+        if pasted:
             self._model.insert(pasted)
 
     # -- the mouse ------------------------------------------------------------------------
@@ -583,16 +502,10 @@ class TextInput(Component[TextInputStyle]):
         if not self._is_selected:
             self.grab_focus()
         index = self.index_at(event.x)
-        now = time.monotonic()
-        last = self._last_press
-        near = last is not None and now - last[2] <= self.double_click_seconds and \
-            abs(event.x - last[0]) <= _DOUBLE_CLICK_PIXELS and \
-            abs(event.y - last[1]) <= _DOUBLE_CLICK_PIXELS
-        self._clicks = self._clicks + 1 if near else 1
-        self._last_press = (event.x, event.y, now)
-        if self._clicks == 2:
+        clicks = self._count_click(event)
+        if clicks == 2:
             self._model.select_word_at(index)
-        elif self._clicks >= 3:
+        elif clicks >= 3:
             self._model.select_all()
         else:
             # Shift+click extends the selection; a plain click puts the caret and starts a drag.
@@ -654,20 +567,16 @@ class TextInput(Component[TextInputStyle]):
         """Draw the box, the text (scrolled to keep the caret in view), selection and caret."""
         style = self._style(renderer.theme)
         geometry = draw_field(self, renderer, style)
-        if self._text_input_on:
+        if self._service.on:
             # Drawn relative to the parent; the input method wants window pixels.
             (ax, ay), (px, py) = self.absolute_position, self._position
-            self._tell_caret(_caret_rect(geometry, style, ax - px, ay - py))
+            self._service.tell_caret(_caret_rect(geometry, style, ax - px, ay - py))
 
     def __repr__(self) -> str:
         return f"<TextInput {self._model.text!r} caret {self._model.caret}>"
 
 
-_SHIFTS = frozenset({Key.LSHIFT, Key.RSHIFT})
 _LEAVES_FIELD = frozenset({Key.UP, Key.DOWN, Key.TAB, Key.ESCAPE, Key.PAGEUP, Key.PAGEDOWN})
 _EDIT_KEYS = frozenset({Key.LEFT, Key.RIGHT, Key.HOME, Key.END, Key.BACKSPACE, Key.DELETE,
                         Key.INSERT, Key.RETURN, Key.KP_ENTER, Key.SPACE})
 _CTRL_KEYS = frozenset({Key.A, Key.C, Key.X, Key.V})
-_TYPING_KEYPAD = frozenset({Key.KP_0, Key.KP_1, Key.KP_2, Key.KP_3, Key.KP_4, Key.KP_5,
-                            Key.KP_6, Key.KP_7, Key.KP_8, Key.KP_9, Key.KP_PERIOD,
-                            Key.KP_DIVIDE, Key.KP_MULTIPLY, Key.KP_MINUS, Key.KP_PLUS})

@@ -95,7 +95,7 @@ def test_the_screens_speak_the_language_they_are_shown_in(app):
     i18n.set_language("ja")
     assert menu.heading.text == "メインメニュー"
     assert [button.text for button in menu.container.children] == [
-        "プレイ", "ハイスコア", "設定", "終了"]
+        "プレイ", "ハイスコア", "設定", "遊び方", "終了"]
     i18n.set_language("ar")
     assert menu.heading.text == "القائمة الرئيسية"
     assert menu.screen.is_layout_rtl
