@@ -36,6 +36,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 from guikit.events import Event
 
 if TYPE_CHECKING:
+    from guikit.gui.component import Component
     from guikit.gui.container import Container
     from guikit.gui.dialog import Dialog
     from guikit.gui.root import Root
@@ -378,10 +379,11 @@ class Screen(State):
     - **its own theme.** `theme` is `base_theme` scaled to the window with
       `guikit.theme.Theme.scaled` (exact: each style field says whether it scales), by
       `scale`: the window's height over `design_height`, within `min_scale` ..
-      `max_scale`. The tree is measured and drawn in it, and so are its popups. The
-      base is the one given, else the theme the screen is drawn with (the
-      Application's: `--theme`, a watched theme file): a new one is noticed on the
-      next draw and lays the screen out again.
+      `max_scale` (override `scale_for`, and `text_factor_for` for the text alone, to
+      add a player's UI scale and text size). The tree is measured and drawn in it,
+      and so are its popups. The base is the one given, else the theme the screen is
+      drawn with (the Application's: `--theme`, a watched theme file): a new one is
+      noticed on the next draw and lays the screen out again.
     - **drawing.** `draw` paints `draw_background` (the theme's background colour when
       `opaque`; nothing otherwise, so the states below show), then the tree and its
       popups, then `draw_overlay`; in the screen's theme, putting the renderer's own
@@ -436,6 +438,8 @@ class Screen(State):
     builds a few scaled themes, not one per pixel."""
     min_text_size: ClassVar[int] = 1
     """No text of the scaled theme is smaller than this (pixels)."""
+    max_text_size: ClassVar[int] = 1024
+    """... and none larger than this."""
     tooltips_enabled: ClassVar[bool] = False
     """Make a TooltipLayer: hovering a widget with a `tooltip` explains it."""
 
@@ -527,6 +531,11 @@ class Screen(State):
         # Rounded again: a multiple of 1/40 in floating point is 1.0250000000000001.
         return round(round(factor / step) * step, 9) if step > 0 else factor
 
+    def text_factor_for(self, size: tuple[int, int]) -> float:
+        """What the theme's text sizes are multiplied by on top of `scale_for(size)` (1:
+        the text scales as everything else; a player's text-size setting is more)."""
+        return 1.0
+
     # -- layout ----------------------------------------------------------------------------
 
     def relayout(self) -> None:
@@ -536,7 +545,10 @@ class Screen(State):
         `layout_for` reads.
         """
         self._scale = self.scale_for(self.window_size)
-        self._theme = self._base.scaled(self._scale, min_text_size=self.min_text_size)
+        self._theme = self._base.scaled(self._scale,
+                                        text_factor=self.text_factor_for(self.window_size),
+                                        min_text_size=self.min_text_size,
+                                        max_text_size=self.max_text_size)
         self.gui.window_size = self.window_size
         self.gui.theme = self._theme
         self.layouts += 1
@@ -551,14 +563,15 @@ class Screen(State):
 
     # -- the dialog ------------------------------------------------------------------------
 
-    def open_dialog(self, dialog: Dialog, *, focus: str | None = None) -> Dialog:
+    def open_dialog(self, dialog: Dialog, *, focus: object | None = None) -> Dialog:
         """Open `dialog` over the screen's tree and keep it as `dialog`.
 
         Args:
             dialog: a closed Dialog (its `on_choice` says what the answer does).
             focus: the label of the button to focus first (for instance the harmless
-                answer of a question whose first button loses something); None: the
-                dialog's first button.
+                answer of a question whose first button loses something), as shown (a
+                str, or a `guikit.i18n.Msg`: its text now); None: the dialog's first
+                button.
 
         Returns:
             The dialog.
@@ -569,12 +582,13 @@ class Screen(State):
         """
         if self.dialog_open:
             raise ValueError(f"{self.dialog!r} is still open; close it (close_dialog) first")
-        if focus is not None and focus not in dialog.labels:
+        shown = None if focus is None else str(focus)
+        if shown is not None and shown not in dialog.labels:
             raise ValueError(f"focus {focus!r} is not one of the buttons {list(dialog.labels)!r}")
         dialog.open(over=self.root)
         self.dialog = dialog
-        if focus is not None:
-            dialog.buttons[dialog.labels.index(focus)].grab_focus()
+        if shown is not None:
+            dialog.buttons[dialog.labels.index(shown)].grab_focus()
         return dialog
 
     @property
@@ -619,6 +633,11 @@ class Screen(State):
         size = getattr(self.context, "window_size", None)
         if size:
             self._resized(*size)
+
+    def widget_roots(self) -> list[Component]:
+        """The tops of what the screen shows (`root`; a screen that draws another tree
+        adds it): `guikit.screencheck.layers_of` checks them and their popups."""
+        return [self.root]
 
     def draw(self, renderer: Any) -> None:
         """The background, the tree and its popups, and the overlay, in `theme`."""

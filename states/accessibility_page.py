@@ -39,7 +39,7 @@ class AccessibilityPage(SettingsPage):
     colour-blind-safe orbs and the screen-reader mode.
 
     The two sliders move in steps of 5%; each step lays the screen out again at once
-    (`look.layout_key` holds the scales), so the player sees the size chosen.
+    (a DemoScreen lays out again when the scales change), so the player sees the size chosen.
     """
 
     def _build(self) -> None:

@@ -218,7 +218,7 @@ class GameHud:
         colors = look.colors(self.context)
         key = (tuple(screen), tuple(hints), game_round.score, len(game_round.collected),
                format_time(game_round.time_left), low, self.flash_label.text, id(colors),
-               i18n.current_language())
+               i18n.current_language(), look.user_scales())
         if key == self._laid_out_for:
             return  # nothing to measure again: the widgets keep their drawings
         self._laid_out_for = key

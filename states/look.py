@@ -128,13 +128,11 @@ def style_of(theme: Any) -> DemoStyle:
 
 
 def theme(context: Any) -> Any:
-    """The theme the game is drawn with: the application's (unscaled), else guikit's default.
+    """The theme the game is drawn with: the application's, else guikit's default.
 
     `--theme` and a watched theme file set the application renderer's theme; a
     context without an application may carry its own ``context.theme``.
     """
-    from . import ui_scale
-
     app = getattr(context, "app", None)
     current = getattr(getattr(app, "renderer", None), "theme", None) or \
         getattr(context, "theme", None)
@@ -142,7 +140,7 @@ def theme(context: Any) -> Any:
         from guikit.theme import Theme
 
         return Theme.default()
-    return ui_scale.unscaled(current)
+    return current
 
 
 def colors(context: Any) -> DemoStyle:
@@ -150,19 +148,11 @@ def colors(context: Any) -> DemoStyle:
     return style_of(theme(context))
 
 
-def layout_key(context: Any) -> tuple[tuple[int, int], int, str, tuple[float, float]]:
-    """What a screen's layout depends on: the window's size, the theme drawn, the
-    language (its captions are as wide as their words) and the player's UI and text
-    scales."""
-    return screen_size(context), id(theme(context)), i18n.current_language(), user_scales()
-
-
 _roles: weakref.WeakKeyDictionary[Any, str] = weakref.WeakKeyDictionary()
 
 
-def paint(context: Any, *roots: Any) -> DemoStyle:
-    """Give every label made by `heading` (or `role`) under `roots` its colour in the theme."""
-    style = colors(context)
+def paint(style: DemoStyle, *roots: Any) -> DemoStyle:
+    """Give every label made by `heading` (or `role`) under `roots` its colour in `style`."""
     stack = list(roots)
     while stack:
         node = stack.pop()
@@ -197,20 +187,26 @@ def scaled(value: float, height: int) -> int:
     the scale stops growing at `MAX_SCALE`, and the result is at least 1. The player's
     UI scale (the Accessibility tab's) multiplies it.
     """
-    from . import ui_scale
-
-    scale = min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE) * ui_scale.size_growth(height)
+    scale = min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE) * size_growth(height)
     return max(1, round(value * scale))
 
 
 def text_size(value: float, height: int) -> int:
     """A text size designed at 720 pixels high, scaled like `scaled` and by the player's
-    text size (large text only up to `ui_scale.LARGE_TEXT`), within 1..1024."""
-    from . import ui_scale
-
+    text size (large text only up to `LARGE_TEXT`), within 1..1024."""
     scale = min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE)
-    return min(max(1, round(value * scale * ui_scale.text_growth(value, height))),
+    return min(max(1, round(value * scale * text_growth(value, height))),
                MAX_TEXT_SIZE)
+
+
+MIN_SCALE = 0.5
+"""The least the theme and a Screen's sizes shrink: the theme's 18-pixel text then meets
+`MIN_TEXT_SIZE`, and boxes, paddings and tracks keep their proportions to that text."""
+
+LARGE_TEXT = 40
+"""Text designed at this size or more (headings, the title) grows with the player's UI
+scale and text size only up to this size: it is large already, and grown further a
+heading would leave the window."""
 
 
 def user_scales() -> tuple[float, float]:
@@ -220,14 +216,53 @@ def user_scales() -> tuple[float, float]:
     return assist.scales()
 
 
+def _natural(height: int) -> float:
+    return min(max(height, 1) / DESIGN_HEIGHT, MAX_SCALE)
+
+
+def _floored(factor: float) -> float:
+    return round(max(MIN_SCALE, factor) * 40) / 40
+
+
+def theme_scale(height: int) -> float:
+    """The factor a screen `height` pixels high draws its theme at (1 at 720, times the
+    player's UI scale), in steps of 1/40, at least `MIN_SCALE`.
+
+    The UI scale multiplies the window's own factor before the legibility floor: a tiny
+    window, already drawn larger than its height asks, grows only by what the floor leaves.
+    """
+    return _floored(_natural(height) * user_scales()[0])
+
+
+def size_growth(height: int) -> float:
+    """How much the player's UI scale grows the sizes at a window `height` high (1: none)."""
+    return theme_scale(height) / _floored(_natural(height))
+
+
+def text_factor(height: int) -> float:
+    """What the player's text size multiplies the theme's text by at a window `height`
+    high, on top of `theme_scale` (the floor absorbs it in a tiny window, as it does the
+    UI scale)."""
+    ui, text = user_scales()
+    return round(max(_natural(height) * ui * text, MIN_SCALE) / theme_scale(height), 2)
+
+
+def text_growth(value: float, height: int) -> float:
+    """How much the player's scales grow text designed at `value` px (see `LARGE_TEXT`)."""
+    total = size_growth(height) * text_factor(height)
+    return min(total, max(1.0, LARGE_TEXT / max(value, 1e-9)))
+
+
+def theme_text(value: float, height: int) -> int:
+    """A text size designed at 720 pixels high, scaled as a screen's theme is (floored at
+    `MIN_SCALE`, the player's text size too), within `MIN_TEXT_SIZE`..`MAX_TEXT_SIZE`."""
+    size = round(value * _floored(_natural(height)) * text_growth(value, height))
+    return min(max(MIN_TEXT_SIZE, size), MAX_TEXT_SIZE)
+
+
 def scaled_size(size: tuple[float, float], height: int) -> tuple[int, int]:
     """A (width, height) designed at 720 pixels high, scaled like `scaled`."""
     return scaled(size[0], height), scaled(size[1], height)
-
-
-def fill(renderer: Any, rect: tuple[float, float, float, float], color: Color) -> None:
-    """Fill a rectangle (x, y, width, height) with a straight-alpha colour."""
-    renderer.fill_rect(rect, color)
 
 
 def draw_background(renderer: Any, width: int, height: int,
@@ -276,17 +311,6 @@ def font(context: Any, bold: bool = False) -> Any:
     return default_font(bold=bold)
 
 
-def text_centred(renderer: Any, text: str, centre_x: float, top: float, *, size: int,
-                 color: Color, font: Any) -> None:
-    """Draw one line of text horizontally centred on `centre_x`, its line box at `top`.
-
-    `size` is kept within the 1..1024 pixels a font can rasterise."""
-    size = min(max(int(size), 1), MAX_TEXT_SIZE)
-    width, _ = renderer.measure(text, font, size)
-    renderer.text(text, (round(centre_x - width / 2), round(top)), font=font, size=size,
-                  color=color)
-
-
 MIN_TEXT_SIZE = 9
 """Text never gets smaller than this, however small the window (320 x 180 stays legible)."""
 
@@ -297,34 +321,12 @@ def scaled_text(value: float, height: int) -> int:
     return min(max(MIN_TEXT_SIZE, text_size(value, height)), MAX_TEXT_SIZE)
 
 
-def screen_column(context: Any, *, offset: float = 0.0) -> VBox:
-    """The root of a menu screen: a centred column, `offset` (design px) below the centre."""
-    box = VBox(anchor="center", align="center")
-    box.window_size = screen_size(context)
-    box.anchor_offset = (0, scaled(offset, screen_size(context)[1]))
-    return box
-
-
 def heading(context: Any, text: str | Msg, *, color: str = "heading", bold: bool = True) -> Label:
     """A heading label in the demo's font, in the theme's `color` (a `DemoStyle` colour name).
 
-    Its colour follows the theme: `paint` sets it again when the theme changes."""
-    label = Label(text, font=font(context, bold=bold), color=getattr(colors(context), color))
+    Its colour follows the theme: `paint` sets it (a DemoScreen paints at every layout)."""
+    label = Label(text, font=font(context, bold=bold), color=getattr(builtin_colors(), color))
     return role(label, color)
-
-
-def set_screen_theme(root: Any, theme: Any) -> None:
-    """Give a screen's root `theme`, and the popups open over it too (a question, a list).
-
-    A popup takes its root's theme when it opens; a window resized while it is open
-    scales the root's theme, and a popup left on the old one would be measured at
-    one size and drawn at another (its captions cut).
-    """
-    root.theme = theme
-    tree = root.root  # the screen's Root: it keeps the popups
-    for popup in tree.popups.popups if tree.has_popups else ():
-        if popup.content.theme is not theme:
-            popup.content.theme = theme
 
 
 def edge_margin(height: int) -> int:
@@ -341,7 +343,7 @@ def fit_width(labels: Iterable[Any], room: float) -> None:
     wide: a longer language (German, pseudo) keeps its words on screen where English had
     room to spare. A line still too wide at the smallest size is broken into lines at its
     spaces; the label keeps its message: the next fit (after a language switch, which
-    changes `layout_key`) starts from the message again."""
+    lays the screen out again) starts from the message again."""
     for label in labels:
         _unwrap(label)
         while label.preferred_size[0] > room and label.text_size > MIN_TEXT_SIZE:
@@ -454,20 +456,6 @@ def _shrink_buttons(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
             button.size = (button.size[0], max(need_height, button.size[1] - cut))
 
 
-def ask(dialog: Any, *, over: Any) -> Any:
-    """Open a question with the focus on its harmless answer (its cancel button).
-
-    A guikit Dialog focuses its first button; the demo's questions put the
-    destructive answer first (Quit, Back to menu), so a second Return must not be
-    the one that loses the game: the focus goes to the cancel answer instead.
-    """
-    dialog.open(over=over)
-    for button in dialog.buttons:
-        if button.text == str(dialog.cancel_label):
-            button.grab_focus()
-    return dialog
-
-
 def question(title: str, text: str, answers: Sequence[str], *,
              on_choice: Callable[[str], object]) -> Dialog:
     """A Dialog asking `title` with `text`, every part a translated message.
@@ -518,26 +506,25 @@ __all__ = [
     "ACCENT_COLOR",
     "DEFAULT_SIZE",
     "DESIGN_HEIGHT",
+    "LARGE_TEXT",
     "MAX_SCALE",
     "MAX_TEXT_SIZE",
     "MENU_BUTTON",
+    "MIN_SCALE",
     "MIN_TEXT_SIZE",
     "PANEL_COLOR",
     "SUBTLE_COLOR",
     "TITLE_COLOR",
     "DemoStyle",
-    "ask",
     "builtin_colors",
     "colors",
     "draw_background",
     "edge_margin",
-    "fill",
     "fit_column",
     "fit_menu_buttons",
     "fit_width",
     "font",
     "heading",
-    "layout_key",
     "menu_buttons",
     "paint",
     "question",
@@ -545,11 +532,14 @@ __all__ = [
     "scaled",
     "scaled_size",
     "scaled_text",
-    "screen_column",
     "screen_size",
-    "set_screen_theme",
+    "size_growth",
     "style_of",
-    "text_centred",
+    "text_factor",
+    "text_growth",
     "text_size",
     "theme",
+    "theme_scale",
+    "theme_text",
+    "user_scales",
 ]

@@ -8,11 +8,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from guikit import Dialog, Spacer, State, StateStack
 from guikit.events import Event, Key, KeyPressed
 from guikit.i18n import N_, Msg
 
-from . import look, ui_scale
+from . import ids, look
+from .base import ColumnScreen
 
 OVERLAY_ALPHA = 150
 """The book's overlay: black at alpha 150 of 255 over the whole view (the default theme's
@@ -23,7 +23,7 @@ QUIT_TEXT = N_("The round in progress will be lost.")
 QUIT_YES, QUIT_NO = N_("Back to menu"), N_("Keep playing")
 
 
-class PauseState(State):
+class PauseState(ColumnScreen):
     """Freezes the game beneath it (update returns False) while it stays drawn.
 
     Resume or Escape (pressed, as in the book) pops; Settings pushes "settings"
@@ -32,69 +32,55 @@ class PauseState(State):
     the menu acts on presses, and a release whose press it never saw is ignored.
 
     Attributes:
-        dialog: the open confirmation Dialog, or None.
+        dialog: the confirmation Dialog once asked (`dialog_open` while it asks).
     """
 
     opaque = False
 
-    def __init__(self, stack: StateStack, context: Any) -> None:
-        super().__init__(stack, context)
-        self.screen = look.screen_column(context)
-        self.heading = self.screen.pack(look.heading(context, Msg("Game Paused")))
-        self._gap = self.screen.pack(Spacer())
-        self.container = self.screen.pack(look.menu_buttons(
-            context, ((N_("Resume"), self._resume), (N_("Settings"), self._settings),
-                      (N_("Back to menu"), self._confirm_back_to_menu))))
-        # Keyed by the English caption (the msgid), which no language change alters.
-        self.buttons = dict(zip(("Resume", "Settings", "Back to menu"),
-                                self.container.children, strict=True))
-        self.dialog: Dialog | None = None
-        self._theme = ui_scale.ThemeSwap()
-        self._laid_out_for: Any = None
-        self._layout()
+    def build(self) -> None:
+        """ "Game Paused" (size 70, as in the book) over the three buttons."""
+        self.heading = self.add_heading(Msg("Game Paused"), 70)
+        self.add_gap(56)
+        self.container = self.add_buttons(((N_("Resume"), self._resume),
+                                           (N_("Settings"), self._settings),
+                                           (N_("Back to menu"), self._confirm_back_to_menu)))
+        self._corners: tuple[tuple[float, float, float, float], ...] = ()
 
     def _resume(self) -> None:
         self.request_stack_pop()
 
     def _settings(self) -> None:
-        self.request_stack_push("settings")
+        self.request_stack_push(ids.SETTINGS)
 
     def _confirm_back_to_menu(self) -> None:
-        self.dialog = look.ask(look.question(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
-                                      on_choice=self._answered), over=self.screen)
+        self.open_dialog(look.question(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
+                                       on_choice=self._answered), focus=Msg(QUIT_NO))
 
     def _answered(self, choice: str) -> None:
-        self.dialog = None
         if choice == QUIT_YES:
-            self._back_to_menu()
+            self.request_state_clear()
+            self.request_stack_push(ids.MENU)
         else:
             self.buttons["Back to menu"].grab_focus()
 
-    def _back_to_menu(self) -> None:
-        self.request_state_clear()
-        self.request_stack_push("menu")
+    def handle_event(self, event: Event) -> bool:
+        """Escape resumes (unless the dialog asks); the widgets take the rest; the game
+        sees nothing but a Resized."""
+        if isinstance(event, KeyPressed) and event.key == Key.ESCAPE and not event.repeat \
+                and not self.dialog_open:
+            self._resume()
+            return False
+        return super().handle_event(event)
 
-    @property
-    def dialog_open(self) -> bool:
-        """True while the confirmation is asked."""
-        return self.dialog is not None and self.dialog.is_open
+    def update(self, dt: float) -> bool:
+        """Nothing moves here, and False keeps the game beneath frozen."""
+        super().update(dt)
+        return False
 
-    def _layout(self) -> None:
-        key = (look.layout_key(self.context), tuple(self._hud_corners()))
-        if key == self._laid_out_for:
-            return
-        self._laid_out_for = key
-        size = key[0][0]
-        height = size[1]
-        look.paint(self.context, self.screen)
-        self.heading.text_size = look.scaled_text(70, height)
+    def fit_parts(self, size: tuple[int, int]) -> None:
+        """The heading no wider than the room the game's HUD leaves it."""
+        self._corners = tuple(self._hud_corners())
         look.fit_width([self.heading], self._heading_room(size))
-        self._gap.size = (0, look.scaled(56, height))
-        look.fit_menu_buttons(self.container, height, look.theme(self.context))
-        # The dialog reads its sizes from the theme: scaled to the window, as Settings is.
-        look.set_screen_theme(self.screen,
-                              ui_scale.scaled_theme(ui_scale.base_theme(self.context), height))
-        look.fit_column(self.screen, size, gaps=[self._gap], boxes=[self.container])
 
     def _heading_room(self, size: tuple[int, int]) -> float:
         """How wide the heading may be: the window less its margins, and less the game's
@@ -103,7 +89,7 @@ class PauseState(State):
         margin = look.edge_margin(height)
         room = width - 2 * margin
         middle = width / 2
-        for x, y, w, _h in self._hud_corners():
+        for x, y, w, _h in self._corners:
             if y > height / 3:
                 continue
             if x + w <= middle:  # left of the centred heading: it may reach so far
@@ -121,43 +107,17 @@ class PauseState(State):
                 return list(rects[:2])
         return []
 
-    def handle_event(self, event: Event) -> bool:
-        """Escape resumes (unless the dialog asks); the widgets take the rest; the game
-        sees nothing."""
-        self._layout()
-        if isinstance(event, KeyPressed) and event.key == Key.ESCAPE and not event.repeat \
-                and not self.dialog_open:
-            self._resume()
-        else:
-            self.screen.handle_event(event)
-        return False
-
-    def update(self, dt: float) -> bool:
-        """Nothing moves here, and False keeps the game beneath frozen."""
-        return False
-
     def draw(self, renderer: Any) -> None:
-        """The translucent overlay, "Game Paused" (size 70, as in the book) and the buttons."""
-        self._layout()
-        width, height = look.screen_size(self.context)
-        look.fill(renderer, (0, 0, width, height), look.colors(self.context).overlay)
-        if self.dialog_open:
-            self._theme.use(renderer, height)
-        else:
-            self._theme.restore()
-        self.screen.draw(renderer)
+        """As every screen; first, the layout follows the HUD beneath when it moved (the
+        game lays it out for a new window as it draws, after this screen saw the Resized)."""
+        if tuple(self._hud_corners()) != self._corners:
+            self.relayout()
+        super().draw(renderer)
 
-    def on_destroy(self) -> None:
-        """Give the renderer its own theme back."""
-        self._theme.restore()
-
-    def needs_redraw(self) -> bool:
-        """False: the game beneath is frozen and nothing here moves by itself."""
-        return False
-
-    def widget_roots(self) -> list[Any]:
-        """The roots of what the screen shows (for the player's-eye checks)."""
-        return [self.screen]
+    def draw_background(self, renderer: Any) -> None:
+        """The translucent veil over the frozen game."""
+        width, height = renderer.size
+        renderer.fill_rect((0, 0, width, height), self.colors.overlay)
 
 
 __all__ = ["OVERLAY_ALPHA", "QUIT_NO", "QUIT_TEXT", "QUIT_TITLE", "QUIT_YES", "PauseState"]

@@ -4,7 +4,7 @@ After the Game Accessibility Guidelines and Xbox's accessibility guidelines, eac
 setting of ``context.preferences`` (demo.game.preferences) has its piece here:
 
 - `ui_scale` and `text_scale`: factors on every size and on every text size of the
-  screens (`states.ui_scale` reads `scales`), exact through `Theme.scaled`;
+  screens (`states.base.DemoScreen` and `states.look` read `scales`), exact through `Theme.scaled`;
 - `high_contrast`: the bundled "high_contrast" theme on the renderer
   (`apply_theme`), the one the game started with back when it is turned off;
 - `reduce_motion`: one key for the whole game, `guikit.anim.reduce_motion` where

@@ -193,13 +193,19 @@ class Root:
             content = self.content
             if content is not None:
                 content.remeasure()
+            if self._popups is not None:
+                self._popups.follow_theme(value)
 
     @property
     def layout_theme(self) -> Theme:
-        """The theme measurements use: `theme`, else the one last drawn with, else
-        `Theme.default()` (measuring needs fonts only, no GL)."""
+        """The theme measurements use: `theme`, else the one last drawn with, else the
+        holder's (`Component.holder`), else `Theme.default()` (measuring needs fonts only,
+        no GL)."""
         theme = self._theme or self._drawn_theme
         if theme is None:
+            holder = None if self.content is None else self.content.holder
+            if holder is not None:  # a Tabs' page not shown: measured as when it shows
+                return holder.layout_theme
             from guikit.theme import Theme
 
             theme = Theme.default()

@@ -5,7 +5,8 @@ tabs from anywhere inside, wrapping round; a click on a tab switches to it, and 
 Left/Right while the bar has the focus. Down moves the focus from the bar into the
 page, Up from the page's top widget back to the bar (the Tabs is a VBox: the core's
 geometric moves do it). Only the selected page is packed, so the others are neither
-drawn nor reachable.
+drawn nor reachable; they are still the Tabs' (`Component.holder`): measured in its
+theme, and a change of their size reaches it, so it stays as large as its largest page.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from guikit.gui.component import Component
+from guikit.gui.container import Container
 from guikit.gui.kit import action_of, checked_index, draw_box, enabled_in_tree
 from guikit.gui.layout import Insets, VBox
 from guikit.gui.weak import CallbackSlot
@@ -250,6 +252,10 @@ class Tabs(VBox):
         self._bar = self.pack(_TabBar(self), align="stretch")  # its line spans the Tabs
         self.titles = tuple(title for title, _ in self._page_list)
         self.pack(self._page_list[index][1], expand=1)
+        for _, page in self._page_list:
+            # The Tabs is as tall as its tallest page, shown or not: a page not packed
+            # still tells the Tabs when its size changes.
+            page._set_holder(self)
         self.on_change = on_change
 
     @classmethod
@@ -357,6 +363,16 @@ class Tabs(VBox):
                     self._switch(step, wrap=True)
                 return True
         return super().on_event(event)
+
+    def _forget_measurements(self) -> None:
+        """The theme changed: the pages not shown are measured in it too."""
+        super()._forget_measurements()
+        for page in self.pages:
+            if page.parent is None:
+                if isinstance(page, Container):
+                    page.remeasure()
+                else:
+                    page._forget_measurements()
 
     def content_insets(self, theme: Theme) -> Insets:
         """The box's padding (the gap under the bar is spacing)."""

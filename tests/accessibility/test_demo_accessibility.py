@@ -117,7 +117,7 @@ def test_ui_scale_grows_the_widgets_and_text_size_only_the_text(app):
 
     def measure():
         app.run(frames=1)
-        return (button.size[1], _slider_width(app),
+        return (button.size[1], _slider_width(settings),
                 settings.accessibility.names["ui_scale"].text_size)
 
     height, width, text = measure()
@@ -133,10 +133,25 @@ def test_ui_scale_grows_the_widgets_and_text_size_only_the_text(app):
     assert text_only == pytest.approx(2 * text, abs=1)
 
 
-def _slider_width(app):
+def _slider_width(screen):
     from guikit.gui.slider import SliderStyle
 
-    return app.renderer.theme.style(SliderStyle).width
+    return screen.theme.style(SliderStyle).width  # the theme the screen draws with
+
+
+def test_the_screen_below_settings_follows_the_new_scale_when_drawn_again(app):
+    settings = open_settings(app)
+    menu = app.stack.states[0]
+    assert menu.scale == 1.0
+    button = next(iter(menu.buttons.values()))
+    height = button.size[1]
+    settings.accessibility._change("ui_scale", 1.5)
+    settings.accessibility._change("text_scale", 1.2)
+    app.stack.pop()
+    app.run(frames=1)  # drawn again: laid out at the player's scale (no Resized came)
+    assert menu.scale == 1.5 and menu.theme.base is menu.base_theme
+    assert menu.theme is menu.base_theme.scaled(1.5, text_factor=1.2, min_text_size=9)
+    assert button.size[1] == pytest.approx(1.5 * height, abs=2)
 
 
 def test_theme_scaled_scales_text_apart_from_pixels():
@@ -171,15 +186,16 @@ def test_the_high_contrast_theme_passes_wcag_aa_for_every_text_pair():
 
 def test_high_contrast_switches_the_theme_and_back(app):
     settings = open_settings(app)
-    before = app.renderer.theme.base
+    before = settings.base_theme
     settings.accessibility._change("high_contrast", True)
     app.run(frames=1)
-    assert app.renderer.theme.base is Theme.builtin("high_contrast")
+    assert settings.base_theme is Theme.builtin("high_contrast")
+    assert settings.theme.base is Theme.builtin("high_contrast")
     frame = app.read_frame()
     assert frame[5, 5, :3].tolist() == [0, 0, 0]  # the black page
     settings.accessibility._change("high_contrast", False)
     app.run(frames=1)
-    assert app.renderer.theme.base is before
+    assert settings.base_theme is before
 
 
 # -- orbs ---------------------------------------------------------------------------------------
