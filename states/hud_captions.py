@@ -11,6 +11,7 @@ label a screen reader announces) and shown in the same panel.
 from __future__ import annotations
 
 import dataclasses
+import weakref
 from typing import Any
 
 from guikit import Label, Panel
@@ -44,7 +45,9 @@ class HudCaptions:
     """
 
     def __init__(self, hud: Any) -> None:
-        self._hud = hud
+        # Weakly: the HUD owns this panel, and a reference back would make a cycle that
+        # keeps a dropped HUD (and its live, relocalized labels) alive until a gc pass.
+        self._hud_ref = weakref.ref(hud)
         self.label = Label("", font=look.font(hud.context, bold=True))
         self.panel = hud.root.pack(Panel(style=hud.score_panel.panel_style, padding=4,
                                          anchor="bottom"))
@@ -52,6 +55,10 @@ class HudCaptions:
         self.panel.visible = False
         self._left = 0.0
         self.spoken = ""
+
+    @property
+    def _hud(self) -> Any:
+        return self._hud_ref()
 
     @property
     def text(self) -> str:

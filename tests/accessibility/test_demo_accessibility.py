@@ -154,6 +154,23 @@ def test_the_screen_below_settings_follows_the_new_scale_when_drawn_again(app):
     assert button.size[1] == pytest.approx(1.5 * height, abs=2)
 
 
+def test_a_dropped_hud_is_freed_at_once_with_its_captions():
+    import gc
+    import weakref
+    from types import SimpleNamespace
+
+    from states.hud import GameHud
+
+    gc.disable()  # freed by reference counting, not by a later gc pass: no cycle
+    try:
+        hud = GameHud(SimpleNamespace(window_size=(480, 270)))
+        freed = weakref.ref(hud)
+        del hud
+        assert freed() is None
+    finally:
+        gc.enable()
+
+
 def test_theme_scaled_scales_text_apart_from_pixels():
     from guikit.gui.dialog import DialogStyle
     from guikit.gui.slider import SliderStyle
