@@ -80,7 +80,11 @@ nav:
   - Home: index.md
   - Getting started: getting-started.md
   - Guides:
-      - Widgets, layout, focus and input: gui.md
+      - How the GUI fits together: architecture.md
+      - Widgets: widgets.md
+      - Layout: layout.md
+      - Focus and input: focus-and-input.md
+      - Rendering: rendering.md
       - Themes: themes.md
       - Text: text.md
       - Translations and right to left: i18n.md

@@ -8,7 +8,7 @@ the base, then this checkout, every case of bench/gui_frame.py (the GL cases in 
 pysdl2 process, the Surface cases in a pygame one), always with this checkout's bench
 scripts, so both versions are measured the same way under the same load. Prints, per
 case, both versions' wall and main-thread CPU medians, pygame_gui's, and the ratios;
-the load average is printed with them. This is how docs/gui.md's cost table is made.
+the load average is printed with them. This is how docs/rendering.md's cost table is made.
 """
 
 from __future__ import annotations

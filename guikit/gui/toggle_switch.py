@@ -1,6 +1,6 @@
 """A toggle switch: a rounded track with a knob that slides to "on", and a caption.
 
-Written from the public widget kit alone (docs/gui.md, "Writing a widget", builds it
+Written from the public widget kit alone (docs/widgets.md, "Writing a widget", builds it
 step by step): `Pressable` gives the taps, `draw_box` the track, `skin_state` the
 knob's skin, and palette roles the colours, so it matches both bundled themes with
 no section in either file.

@@ -1,4 +1,4 @@
-"""docs/gui.md stays true: "Writing a widget" quotes guikit/gui/toggle_switch.py as it is,
+"""docs/widgets.md stays true: "Writing a widget" quotes guikit/gui/toggle_switch.py as it is,
 and its usage example runs; the Root example's names exist."""
 
 from __future__ import annotations
@@ -7,7 +7,7 @@ import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-DOC = ROOT / "docs" / "gui.md"
+DOC = ROOT / "docs" / "widgets.md"
 MODULE = ROOT / "guikit" / "gui" / "toggle_switch.py"
 QUOTE = "# from guikit/gui/toggle_switch.py"
 
@@ -32,11 +32,11 @@ def test_the_worked_example_quotes_the_toggle_switch_module_line_for_line():
         position = 0
         for line in lines:
             matches = [i for i in range(position, len(module_lines)) if module_lines[i] == line]
-            assert matches, f"docs/gui.md quotes a line the module does not have: {line!r}"
+            assert matches, f"docs/widgets.md quotes a line the module does not have: {line!r}"
             position = matches[0] + 1
 
 
 def test_the_usage_example_runs():
     (usage,) = [block for block in python_blocks(writing_a_widget())
                 if not block.startswith(QUOTE)]
-    exec(compile(usage, str(DOC), "exec", dont_inherit=True), {"__name__": "gui_md"})
+    exec(compile(usage, str(DOC), "exec", dont_inherit=True), {"__name__": "widgets_md"})

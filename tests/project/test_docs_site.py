@@ -145,7 +145,9 @@ def test_every_page_is_in_the_nav_and_every_nav_entry_exists():
     assert set(nav) - generated <= {p.relative_to(DOCS).as_posix() for p in DOCS.glob("*.md")}
     assert {p.name for p in DOCS.glob("*.md")} <= set(nav)
     assert "hooks/reference.py" in config["hooks"][0] and config["strict"] is True
-    for guide in ("getting-started.md", "themes.md", "text.md", "states.md", "embedding.md",
+    for guide in ("getting-started.md", "architecture.md", "widgets.md", "layout.md",
+                  "focus-and-input.md", "rendering.md", "themes.md", "text.md", "states.md",
+                  "embedding.md",
                   "testing.md", "ssao.md", "bake.md", "robustness.md", "writing-a-widget.md",
                   "gallery.md"):
         assert guide in nav, guide

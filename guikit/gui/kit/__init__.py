@@ -3,7 +3,7 @@
 A widget is one module: a `Component` subclass (this kit's `Pressable` for one that
 acts once per tap), its style (a `guikit.theme.Style` dataclass whose fields read
 the theme, with palette roles as colour defaults so it matches every theme), and
-its drawing with the helpers here. docs/gui.md ("Writing a widget") builds a
+its drawing with the helpers here. docs/widgets.md ("Writing a widget") builds a
 ToggleSwitch from them.
 
 Behaviour:

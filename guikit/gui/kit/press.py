@@ -15,7 +15,7 @@ The behaviour Button, Checkbox, Dropdown and ToggleSwitch share, written once:
 - removed from its tree, the widget forgets a press that armed it.
 
 A widget lists it before Component: ``class ToggleSwitch(Pressable, Component)``,
-and writes `on_tap`. See docs/gui.md, "Writing a widget".
+and writes `on_tap`. See docs/widgets.md, "Writing a widget".
 """
 
 from __future__ import annotations
