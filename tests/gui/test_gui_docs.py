@@ -15,7 +15,8 @@ QUOTE = "# from guikit/gui/toggle_switch.py"
 def writing_a_widget() -> str:
     text = DOC.read_text("utf-8")
     start = text.index("## Writing a widget")
-    return text[start:text.index("\n## ", start + 1)]
+    end = text.find("\n## ", start + 1)   # the last section of its page runs to the end
+    return text[start:] if end < 0 else text[start:end]
 
 
 def python_blocks(text: str) -> list[str]:
