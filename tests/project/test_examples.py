@@ -40,6 +40,7 @@ RUNS = {
     "pygame_surface_menu": ["--frames", "8"],
     "pygame_opengl_menu": ["--frames", "8"],
     "pysdl2_menu": ["--frames", "8"],
+    "language_switch": ["--frames", "4", "--language", "ar"],
 }
 """Each example and the options of its gallery run (besides --headless and --screenshot)."""
 
@@ -175,6 +176,35 @@ def test_text_entry_marks_the_wrong_fields_and_disables_create(runs):
     rows = set(red[:, 0] // 52)  # two messages, on the Age and E-mail rows
     assert len(rows) == 2
     assert "created" not in stdout
+
+
+def test_language_switch_shows_the_menu_in_arabic_mirrored(runs):
+    pixels, stdout = shot_of(runs, "language_switch")
+    assert stdout.strip().splitlines() == ["ar (rtl): بقيت 3 كرات"]  # Arabic's form for 3
+    amber = near(pixels, AMBER, 30)
+    counts = amber.sum(axis=1)
+    chooser = np.where(counts > 190)[0]  # the focused Language selector's face
+    below = np.arange(len(counts)) > chooser.max() + 10
+    bar = np.where((counts > 100) & (counts < 160) & below)[0]  # the volume slider's fill
+    assert len(chooser) > 10 and len(bar) >= 3
+    chooser_x = np.where(amber[chooser].any(axis=0))[0]
+    bar_x = np.where(amber[bar].any(axis=0))[0]
+    # The volume slider's fill ends where its track does, at the right: it fills from the right.
+    assert abs(bar_x.max() - chooser_x.max()) <= 4 and bar_x.min() - chooser_x.min() > 40
+    # The Language caption is right of its selector (the selector's glowing rim aside).
+    band = pixels[chooser.min():chooser.max() + 1, :, :3]
+    text_x = np.where((band.min(axis=2) > 140).any(axis=0))[0]
+    text_x = text_x[(text_x < chooser_x.min() - 6) | (text_x > chooser_x.max() + 6)]
+    assert len(text_x) > 4 and text_x.min() > chooser_x.max()
+
+
+def test_language_switch_catalogs_pass_the_i18n_check(monkeypatch):
+    # A message added to the example without its three translations fails here.
+    from guikit.i18n.__main__ import main as i18n_tool
+
+    monkeypatch.chdir(REPO)  # the template names its sources from the checkout's root
+    assert i18n_tool(["check", "--domain", "language_switch", "--folder", "examples/locale",
+                      "examples/language_switch.py"]) == 0
 
 
 def test_python_blocks_name_only_examples_that_exist():
