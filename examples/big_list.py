@@ -23,8 +23,8 @@ from pathlib import Path
 from typing import Any
 
 from guikit import Application, Label, ListView, State, TextInput, VBox
-from guikit.events import Event, Key, KeyPressed
 from guikit.gui.list_view import ListRow, ListViewStyle
+from guikit.input.events import Event, Key, KeyPressed
 from guikit.render.base import Renderer
 
 SIZE = (720, 520)

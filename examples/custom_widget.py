@@ -21,11 +21,11 @@ from pathlib import Path
 from typing import Any
 
 from guikit import Application, Label, State, VBox
-from guikit.actions import UIAction, is_press
-from guikit.events import Event, Key, KeyPressed, MouseButtonPressed
 from guikit.gui.component import Component
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
+from guikit.input.actions import UIAction, is_press
+from guikit.input.events import Event, Key, KeyPressed, MouseButtonPressed
 from guikit.render.base import Renderer
 from guikit.theme import Color, Style, Theme, fields
 

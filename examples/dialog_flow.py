@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from guikit import Application, Button, Dialog, Label, Panel, State, VBox
-from guikit.events import Event
+from guikit.input.events import Event
 from guikit.render.base import Renderer
 
 SIZE = (720, 420)

@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from guikit import Application, Button, Label, State, VBox
-from guikit.events import ControllerAdded, ControllerButton, ControllerRemoved, Event
+from guikit.input.events import ControllerAdded, ControllerButton, ControllerRemoved, Event
 from guikit.render.base import Renderer
 
 SIZE = (720, 440)

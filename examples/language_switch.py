@@ -27,7 +27,6 @@ from pathlib import Path
 from typing import Any
 
 from guikit import Application, Button, Grid, HBox, Label, Panel, Selector, Slider, State, VBox
-from guikit.events import Event, Key, KeyPressed
 from guikit.i18n import (
     Msg,
     PluralMsg,
@@ -37,6 +36,7 @@ from guikit.i18n import (
     load_catalogs,
     set_language,
 )
+from guikit.input.events import Event, Key, KeyPressed
 from guikit.render.base import Renderer
 
 SIZE = (720, 480)

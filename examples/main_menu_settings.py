@@ -35,7 +35,7 @@ from guikit import (
     State,
     VBox,
 )
-from guikit.events import Event, Key, KeyPressed
+from guikit.input.events import Event, Key, KeyPressed
 from guikit.render.base import Renderer
 
 SIZE = (800, 500)

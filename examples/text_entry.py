@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from guikit import Application, Button, Grid, Label, Panel, State, TextInput, VBox
-from guikit.events import Event, Key, KeyPressed
+from guikit.input.events import Event, Key, KeyPressed
 from guikit.render.base import Renderer
 
 SIZE = (720, 460)

@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from guikit import Application, Button, Label, Panel, State, VBox
-from guikit.events import Event, Key, KeyPressed
+from guikit.input.events import Event, Key, KeyPressed
 from guikit.render.base import Renderer
 
 SIZE = (640, 400)

@@ -207,6 +207,18 @@ def test_language_switch_catalogs_pass_the_i18n_check(monkeypatch):
                       "examples/language_switch.py"]) == 0
 
 
+@pytest.mark.parametrize("name", sorted(RUNS))
+def test_each_example_imports_the_current_paths_not_the_deprecated_ones(name):
+    # An example is what users copy: it must not teach guikit.events, guikit.actions...
+    from guikit._moved import MOVED
+
+    tree = ast.parse((EXAMPLES / f"{name}.py").read_text("utf-8"))
+    imported = {node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)}
+    imported |= {alias.name for node in ast.walk(tree) if isinstance(node, ast.Import)
+                 for alias in node.names}
+    assert not imported & set(MOVED), imported & set(MOVED)
+
+
 def test_python_blocks_name_only_examples_that_exist():
     # The gallery page and the tutorial point at examples by path: each exists.
     for page in ("gallery.md", "writing-a-widget.md"):
