@@ -30,12 +30,14 @@ if TYPE_CHECKING:
     from guikit.gui.popup import Popup, PopupLayer
     from guikit.gui.progress_bar import ProgressBar
     from guikit.gui.properties import Observable
+    from guikit.gui.rich_text import RichText
     from guikit.gui.root import Root
     from guikit.gui.scroll_view import ScrollView
     from guikit.gui.selector import Selector
     from guikit.gui.slider import Slider
     from guikit.gui.spacer import Spacer
     from guikit.gui.tabs import Tabs
+    from guikit.gui.text_area import TextArea
     from guikit.gui.text_input import TextInput
     from guikit.gui.toggle_switch import ToggleSwitch
     from guikit.gui.tooltip import Tooltip, TooltipLayer
@@ -63,12 +65,14 @@ EXPORTS = {
     "Popup": "guikit.gui.popup",
     "PopupLayer": "guikit.gui.popup",
     "ProgressBar": "guikit.gui.progress_bar",
+    "RichText": "guikit.gui.rich_text",
     "Root": "guikit.gui.root",
     "ScrollView": "guikit.gui.scroll_view",
     "Selector": "guikit.gui.selector",
     "Slider": "guikit.gui.slider",
     "Spacer": "guikit.gui.spacer",
     "Tabs": "guikit.gui.tabs",
+    "TextArea": "guikit.gui.text_area",
     "TextInput": "guikit.gui.text_input",
     "ToggleSwitch": "guikit.gui.toggle_switch",
     "Tooltip": "guikit.gui.tooltip",
@@ -120,12 +124,14 @@ __all__ = [
     "Popup",
     "PopupLayer",
     "ProgressBar",
+    "RichText",
     "Root",
     "ScrollView",
     "Selector",
     "Slider",
     "Spacer",
     "Tabs",
+    "TextArea",
     "TextInput",
     "ToggleSwitch",
     "Tooltip",
