@@ -41,6 +41,7 @@ RUNS = {
     "pygame_opengl_menu": ["--frames", "8"],
     "pysdl2_menu": ["--frames", "8"],
     "language_switch": ["--frames", "4", "--language", "ar"],
+    "rich_dialogue": ["--frames", "150", "--follow-link"],
 }
 """Each example and the options of its gallery run (besides --headless and --screenshot)."""
 
@@ -196,6 +197,23 @@ def test_language_switch_shows_the_menu_in_arabic_mirrored(runs):
     text_x = np.where((band.min(axis=2) > 140).any(axis=0))[0]
     text_x = text_x[(text_x < chooser_x.min() - 6) | (text_x > chooser_x.max() + 6)]
     assert len(text_x) > 4 and text_x.min() > chooser_x.max()
+
+
+def test_rich_dialogue_types_its_line_out_then_follows_the_link(runs):
+    pixels, stdout = shot_of(runs, "rich_dialogue")
+    revealed, followed = stdout.strip().splitlines()
+    characters, frame = (int(word) for word in re.findall(r"\d+", revealed)[1:3])
+    # 50 characters a second at one 1/60 s step a frame: typed out, not shown at once.
+    assert revealed.startswith("line 1:") and abs(frame - characters / 50 * 60) <= 2
+    assert followed == "followed map"
+    cyan = np.argwhere(near(pixels, (0x4F, 0xD8, 0xFF), 30))  # [color=#4fd8ff]cyan orbs
+    assert len(cyan) > 80
+    focused = np.argwhere(near(pixels, AMBER, 20))  # the followed link, on its focus fill
+    assert len(focused) > 600
+    assert abs(focused[:, 0].mean() - cyan[:, 0].mean()) < 12  # on the same line
+    assert focused[:, 1].min() > cyan[:, 1].max()  # after the orbs
+    note = pixels[:cyan[:, 0].min() - 40, :, :3].min(axis=2) > 170  # the note, above the box
+    assert note.sum() > 300
 
 
 def test_language_switch_catalogs_pass_the_i18n_check(monkeypatch):
