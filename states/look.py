@@ -128,13 +128,11 @@ def style_of(theme: Any) -> DemoStyle:
 
 
 def theme(context: Any) -> Any:
-    """The theme the game is drawn with: the application's (unscaled), else guikit's default.
+    """The theme the game is drawn with: the application's, else guikit's default.
 
     `--theme` and a watched theme file set the application renderer's theme; a
     context without an application may carry its own ``context.theme``.
     """
-    from . import ui_scale
-
     app = getattr(context, "app", None)
     current = getattr(getattr(app, "renderer", None), "theme", None) or \
         getattr(context, "theme", None)
@@ -142,7 +140,7 @@ def theme(context: Any) -> Any:
         from guikit.theme import Theme
 
         return Theme.default()
-    return ui_scale.unscaled(current)
+    return current
 
 
 def colors(context: Any) -> DemoStyle:
@@ -150,18 +148,11 @@ def colors(context: Any) -> DemoStyle:
     return style_of(theme(context))
 
 
-def layout_key(context: Any) -> tuple[tuple[int, int], int, str]:
-    """What a screen's layout depends on: the window's size, the theme drawn and the
-    language (its captions are as wide as their words)."""
-    return screen_size(context), id(theme(context)), i18n.current_language()
-
-
 _roles: weakref.WeakKeyDictionary[Any, str] = weakref.WeakKeyDictionary()
 
 
-def paint(context: Any, *roots: Any) -> DemoStyle:
-    """Give every label made by `heading` (or `role`) under `roots` its colour in the theme."""
-    style = colors(context)
+def paint(style: DemoStyle, *roots: Any) -> DemoStyle:
+    """Give every label made by `heading` (or `role`) under `roots` its colour in `style`."""
     stack = list(roots)
     while stack:
         node = stack.pop()
@@ -199,19 +190,9 @@ def scaled(value: float, height: int) -> int:
     return max(1, round(value * scale))
 
 
-def text_size(value: float, height: int) -> int:
-    """A text size designed at 720 pixels high, scaled like `scaled`, within 1..1024."""
-    return min(scaled(value, height), MAX_TEXT_SIZE)
-
-
 def scaled_size(size: tuple[float, float], height: int) -> tuple[int, int]:
     """A (width, height) designed at 720 pixels high, scaled like `scaled`."""
     return scaled(size[0], height), scaled(size[1], height)
-
-
-def fill(renderer: Any, rect: tuple[float, float, float, float], color: Color) -> None:
-    """Fill a rectangle (x, y, width, height) with a straight-alpha colour."""
-    renderer.fill_rect(rect, color)
 
 
 def draw_background(renderer: Any, width: int, height: int,
@@ -260,17 +241,6 @@ def font(context: Any, bold: bool = False) -> Any:
     return default_font(bold=bold)
 
 
-def text_centred(renderer: Any, text: str, centre_x: float, top: float, *, size: int,
-                 color: Color, font: Any) -> None:
-    """Draw one line of text horizontally centred on `centre_x`, its line box at `top`.
-
-    `size` is kept within the 1..1024 pixels a font can rasterise."""
-    size = min(max(int(size), 1), MAX_TEXT_SIZE)
-    width, _ = renderer.measure(text, font, size)
-    renderer.text(text, (round(centre_x - width / 2), round(top)), font=font, size=size,
-                  color=color)
-
-
 MIN_TEXT_SIZE = 9
 """Text never gets smaller than this, however small the window (320 x 180 stays legible)."""
 
@@ -281,34 +251,12 @@ def scaled_text(value: float, height: int) -> int:
     return min(max(MIN_TEXT_SIZE, scaled(value, height)), MAX_TEXT_SIZE)
 
 
-def screen_column(context: Any, *, offset: float = 0.0) -> VBox:
-    """The root of a menu screen: a centred column, `offset` (design px) below the centre."""
-    box = VBox(anchor="center", align="center")
-    box.window_size = screen_size(context)
-    box.anchor_offset = (0, scaled(offset, screen_size(context)[1]))
-    return box
-
-
 def heading(context: Any, text: str | Msg, *, color: str = "heading", bold: bool = True) -> Label:
     """A heading label in the demo's font, in the theme's `color` (a `DemoStyle` colour name).
 
-    Its colour follows the theme: `paint` sets it again when the theme changes."""
-    label = Label(text, font=font(context, bold=bold), color=getattr(colors(context), color))
+    Its colour follows the theme: `paint` sets it (a DemoScreen paints at every layout)."""
+    label = Label(text, font=font(context, bold=bold), color=getattr(builtin_colors(), color))
     return role(label, color)
-
-
-def set_screen_theme(root: Any, theme: Any) -> None:
-    """Give a screen's root `theme`, and the popups open over it too (a question, a list).
-
-    A popup takes its root's theme when it opens; a window resized while it is open
-    scales the root's theme, and a popup left on the old one would be measured at
-    one size and drawn at another (its captions cut).
-    """
-    root.theme = theme
-    tree = root.root  # the screen's Root: it keeps the popups
-    for popup in tree.popups.popups if tree.has_popups else ():
-        if popup.content.theme is not theme:
-            popup.content.theme = theme
 
 
 def edge_margin(height: int) -> int:
@@ -325,7 +273,7 @@ def fit_width(labels: Iterable[Any], room: float) -> None:
     wide: a longer language (German, pseudo) keeps its words on screen where English had
     room to spare. A line still too wide at the smallest size is broken into lines at its
     spaces; the label keeps its message: the next fit (after a language switch, which
-    changes `layout_key`) starts from the message again."""
+    lays the screen out again) starts from the message again."""
     for label in labels:
         _unwrap(label)
         while label.preferred_size[0] > room and label.text_size > MIN_TEXT_SIZE:
@@ -438,20 +386,6 @@ def _shrink_buttons(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
             button.size = (button.size[0], max(need_height, button.size[1] - cut))
 
 
-def ask(dialog: Any, *, over: Any) -> Any:
-    """Open a question with the focus on its harmless answer (its cancel button).
-
-    A guikit Dialog focuses its first button; the demo's questions put the
-    destructive answer first (Quit, Back to menu), so a second Return must not be
-    the one that loses the game: the focus goes to the cancel answer instead.
-    """
-    dialog.open(over=over)
-    for button in dialog.buttons:
-        if button.text == str(dialog.cancel_label):
-            button.grab_focus()
-    return dialog
-
-
 def question(title: str, text: str, answers: Sequence[str], *,
              on_choice: Callable[[str], object]) -> Dialog:
     """A Dialog asking `title` with `text`, every part a translated message.
@@ -510,18 +444,15 @@ __all__ = [
     "SUBTLE_COLOR",
     "TITLE_COLOR",
     "DemoStyle",
-    "ask",
     "builtin_colors",
     "colors",
     "draw_background",
     "edge_margin",
-    "fill",
     "fit_column",
     "fit_menu_buttons",
     "fit_width",
     "font",
     "heading",
-    "layout_key",
     "menu_buttons",
     "paint",
     "question",
@@ -529,11 +460,7 @@ __all__ = [
     "scaled",
     "scaled_size",
     "scaled_text",
-    "screen_column",
     "screen_size",
-    "set_screen_theme",
     "style_of",
-    "text_centred",
-    "text_size",
     "theme",
 ]
