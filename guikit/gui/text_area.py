@@ -37,20 +37,16 @@ from guikit.gui.text_area_draw import draw_area
 from guikit.gui.text_area_model import Position, TextAreaModel
 from guikit.gui.text_area_view import TextAreaView
 from guikit.gui.text_edit import Composition, check_max_length
-from guikit.gui.text_widget import TYPING_KEYPAD, EditsText
+from guikit.gui.text_widget import TYPING_KEYPAD, EditsText, route_edit_event
 from guikit.gui.weak import CallbackSlot
 from guikit.input.events import (
     Key,
     KeyMod,
     KeyPressed,
-    KeyReleased,
     MouseButton,
     MouseButtonPressed,
-    MouseButtonReleased,
     MouseMoved,
     MouseWheel,
-    TextEditing,
-    TextTyped,
 )
 from guikit.text.bidi import check_direction
 from guikit.theme import Color, Skins, Style, fields
@@ -362,33 +358,15 @@ class TextArea(EditsText, Component[TextAreaStyle]):
         return consumed
 
     def _handle(self, event: Event) -> bool:
-        if isinstance(event, TextTyped):
-            if not self.has_focus:
-                return False
-            self._model.insert(event.text)
-            return True
-        if isinstance(event, TextEditing):
-            if not self.has_focus:
-                return False
-            self._model.set_composition(event.text, event.start, event.length)
-            return True
-        if isinstance(event, KeyPressed):
-            self._note_shift(event)
-            return self._on_key(event)
-        if isinstance(event, KeyReleased):
-            self._note_shift(event)
-            return self.has_focus and self._takes_key(event.key, event.mods)
-        if isinstance(event, MouseWheel):
-            return self._on_wheel(event)
-        if isinstance(event, MouseButtonPressed):
-            return self._on_press(event)
-        if isinstance(event, MouseMoved):
-            return self._on_drag(event)
-        if isinstance(event, MouseButtonReleased) and event.button == MouseButton.LEFT:
-            stopped = self._dragging or self._thumb.stop()
-            self._dragging = False
-            return stopped
-        return False
+        return route_edit_event(self, event)
+
+    def _on_left_release(self) -> bool:
+        stopped = self._dragging or self._thumb.stop()
+        self._dragging = False
+        return stopped
+
+    def _on_other_event(self, event: Event) -> bool:
+        return isinstance(event, MouseWheel) and self._on_wheel(event)
 
     def _takes_key(self, key: int, mods: int) -> bool:
         """Whether the area keeps this key (press and release alike)."""

@@ -30,19 +30,15 @@ from guikit.gui.component import Component
 from guikit.gui.properties import Observable
 from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
 from guikit.gui.text_input_draw import FieldGeometry, draw_field, shown_block
-from guikit.gui.text_widget import TYPING_KEYPAD, EditsText
+from guikit.gui.text_widget import TYPING_KEYPAD, EditsText, route_edit_event
 from guikit.gui.weak import CallbackSlot, weak_ref_callable
 from guikit.input.events import (
     Key,
     KeyMod,
     KeyPressed,
-    KeyReleased,
     MouseButton,
     MouseButtonPressed,
-    MouseButtonReleased,
     MouseMoved,
-    TextEditing,
-    TextTyped,
 )
 from guikit.text.bidi import check_direction, strong_direction
 from guikit.theme import Color, Skins, Style, fields
@@ -360,34 +356,14 @@ class TextInput(EditsText, Component[TextInputStyle]):
         return consumed
 
     def _handle(self, event: Event) -> bool:
-        if isinstance(event, TextTyped):
-            return self._on_text(event.text)
-        if isinstance(event, TextEditing):
-            if not self.has_focus:
-                return False
-            self._model.set_composition(event.text, event.start, event.length)
-            return True
-        if isinstance(event, KeyPressed):
-            self._note_shift(event)
-            return self._on_key(event)
-        if isinstance(event, KeyReleased):
-            self._note_shift(event)
-            return self.has_focus and self._takes_key(event.key, event.mods)
-        if isinstance(event, MouseButtonPressed):
-            return self._on_press(event)
-        if isinstance(event, MouseMoved):
-            return self._on_drag(event)
-        if isinstance(event, MouseButtonReleased) and event.button == MouseButton.LEFT \
-                and self._dragging:
-            self._dragging = False
-            return True
-        return False
+        return route_edit_event(self, event)
 
-    def _on_text(self, text: str) -> bool:
-        if not self.has_focus:
-            return False
-        self._model.insert(text)
-        return True
+    def _on_left_release(self) -> bool:
+        dragged, self._dragging = self._dragging, False
+        return dragged
+
+    def _on_other_event(self, event: Event) -> bool:
+        return False
 
     def _takes_key(self, key: int, mods: int) -> bool:
         """Whether the field keeps this key for itself (press and release alike)."""

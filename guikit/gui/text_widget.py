@@ -27,12 +27,23 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from guikit.backends import text_service
-from guikit.input.events import Key, KeyMod, KeyPressed, KeyReleased
+from guikit.input.events import (
+    Event,
+    Key,
+    KeyMod,
+    KeyPressed,
+    KeyReleased,
+    MouseButton,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+    TextEditing,
+    TextTyped,
+)
 
 if TYPE_CHECKING:
     from guikit.gui.component import Component
     from guikit.gui.root import Ticker
-    from guikit.input.events import MouseButtonPressed
 
 log = logging.getLogger(__name__)
 
@@ -251,3 +262,34 @@ class EditsText:
 
 __all__ = ["BLINK_OFF", "BLINK_ON", "CLICK_PIXELS", "DOUBLE_CLICK_SECONDS", "SHIFT_KEYS",
            "TYPING_KEYPAD", "CaretBlink", "EditsText", "TextServiceLink", "call_safely"]
+
+
+def route_edit_event(widget: Any, event: Event) -> bool:
+    """The events every text-editing widget takes alike (TextInput and TextArea).
+
+    Text and compositions go to the focused widget's model; keys to its `_on_key`
+    (press) and `_takes_key` (release), noting Shift; a press and a drag to `_on_press`
+    and `_on_drag`; a left release to `_on_left_release`. Any other event goes to the
+    widget's `_on_other_event` (a TextArea's wheel). Returns True when consumed.
+    """
+    if isinstance(event, TextTyped | TextEditing):
+        if not widget.has_focus:
+            return False
+        if isinstance(event, TextTyped):
+            widget._model.insert(event.text)
+        else:
+            widget._model.set_composition(event.text, event.start, event.length)
+        return True
+    if isinstance(event, KeyPressed):
+        widget._note_shift(event)
+        return bool(widget._on_key(event))
+    if isinstance(event, KeyReleased):
+        widget._note_shift(event)
+        return bool(widget.has_focus and widget._takes_key(event.key, event.mods))
+    if isinstance(event, MouseButtonPressed):
+        return bool(widget._on_press(event))
+    if isinstance(event, MouseMoved):
+        return bool(widget._on_drag(event))
+    if isinstance(event, MouseButtonReleased):
+        return event.button == MouseButton.LEFT and bool(widget._on_left_release())
+    return bool(widget._on_other_event(event))
