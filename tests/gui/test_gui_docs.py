@@ -1,4 +1,4 @@
-"""docs/gui.md stays true: "Writing a widget" quotes guikit/gui/toggle_switch.py as it is,
+"""docs/widgets.md stays true: "Writing a widget" quotes guikit/gui/toggle_switch.py as it is,
 and its usage example runs; the Root example's names exist."""
 
 from __future__ import annotations
@@ -7,7 +7,7 @@ import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-DOC = ROOT / "docs" / "gui.md"
+DOC = ROOT / "docs" / "widgets.md"
 MODULE = ROOT / "guikit" / "gui" / "toggle_switch.py"
 QUOTE = "# from guikit/gui/toggle_switch.py"
 
@@ -15,7 +15,8 @@ QUOTE = "# from guikit/gui/toggle_switch.py"
 def writing_a_widget() -> str:
     text = DOC.read_text("utf-8")
     start = text.index("## Writing a widget")
-    return text[start:text.index("\n## ", start + 1)]
+    end = text.find("\n## ", start + 1)   # the last section of its page runs to the end
+    return text[start:] if end < 0 else text[start:end]
 
 
 def python_blocks(text: str) -> list[str]:
@@ -32,11 +33,11 @@ def test_the_worked_example_quotes_the_toggle_switch_module_line_for_line():
         position = 0
         for line in lines:
             matches = [i for i in range(position, len(module_lines)) if module_lines[i] == line]
-            assert matches, f"docs/gui.md quotes a line the module does not have: {line!r}"
+            assert matches, f"docs/widgets.md quotes a line the module does not have: {line!r}"
             position = matches[0] + 1
 
 
 def test_the_usage_example_runs():
     (usage,) = [block for block in python_blocks(writing_a_widget())
                 if not block.startswith(QUOTE)]
-    exec(compile(usage, str(DOC), "exec", dont_inherit=True), {"__name__": "gui_md"})
+    exec(compile(usage, str(DOC), "exec", dont_inherit=True), {"__name__": "widgets_md"})
