@@ -20,7 +20,7 @@ from __future__ import annotations
 import weakref
 from typing import TYPE_CHECKING, Any
 
-from guikit.anim.tween import _RUN, Tween, checked_seconds, reduced_motion
+from guikit.anim.tween import _RUN, CANCELLED, Tween, checked_seconds, reduced_motion
 
 if TYPE_CHECKING:
     from collections.abc import Iterator
@@ -72,8 +72,8 @@ class Animator:
             if tween._state == _RUN:
                 if jump:
                     tween._jump()
-                else:
-                    tween._run_top(seconds)
+                elif tween._step(seconds) == CANCELLED:  # its target went away
+                    tween._cancel_tree()
             if tween._state != _RUN:
                 tweens.pop(tween, None)
 

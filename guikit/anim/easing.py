@@ -58,8 +58,16 @@ def _power(n: int) -> Easing:
     def ease_in(t: float) -> float:
         return t ** n
 
-    ease_in.__name__ = f"in_power{n}"
     return ease_in
+
+
+def _power_out(n: int) -> Easing:
+    # Written out rather than built by _out_of: out_cubic is the default easing, and one
+    # call less per tween per frame shows when hundreds of widgets move.
+    def ease_out(t: float) -> float:
+        return 1.0 - (1.0 - t) ** n
+
+    return ease_out
 
 
 def _in_sine(t: float) -> float:
@@ -164,6 +172,9 @@ _IN_CURVES: dict[str, Easing] = {
 """Each family's `in` curve; the other three kinds are built from it."""
 
 _OWN_IN_OUT: dict[str, Easing] = {"back": _in_out_back, "elastic": _in_out_elastic}
+_OWN_OUT: dict[str, Easing] = {"bounce": _out_bounce, "quad": _power_out(2),
+                               "cubic": _power_out(3), "quart": _power_out(4),
+                               "quint": _power_out(5)}
 
 FAMILIES = tuple(_IN_CURVES)
 """The curve families, after Godot's TransitionType (less LINEAR and SPRING)."""
@@ -175,7 +186,7 @@ KINDS = ("in", "out", "in_out", "out_in")
 def _build_table() -> dict[str, Easing]:
     table: dict[str, Easing] = {"linear": linear}
     for family, ease_in in _IN_CURVES.items():
-        ease_out = _out_bounce if family == "bounce" else _out_of(ease_in)
+        ease_out = _OWN_OUT.get(family) or _out_of(ease_in)
         curves = {
             "in": ease_in,
             "out": ease_out,

@@ -192,17 +192,12 @@ class Tween:
     def _begun(self) -> bool:
         return False
 
-    def _run_top(self, dt: float) -> None:
-        """What the Animator calls on an outermost step each update."""
-        if self._step(dt) == CANCELLED:
-            self._cancel_tree()
-
 
 class PropertyTween(Tween):
     """Moves `target.name` from its value when the step starts to `to` (see `tween`)."""
 
-    __slots__ = ("_delay", "_duration", "_ease", "_key", "_lerp", "_muted", "_name",
-                 "_start", "_target", "_to", "_tree")
+    __slots__ = ("_claimed", "_delay", "_duration", "_ease", "_key", "_lerp", "_muted",
+                 "_name", "_start", "_target", "_to", "_tree")
 
     def __init__(self, target: Any, name: str, to: Any, duration: float, *,
                  ease: str | Easing, delay: float,
@@ -224,6 +219,7 @@ class PropertyTween(Tween):
         self._target = _weak(target)
         self._key = (id(target), name)
         self._start: Any = None
+        self._claimed = False
         self._muted = False
         # The tree the target (a widget) was last seen in; leaving it ends the tween.
         self._tree: Callable[[], object] | None = _NO_TREE_CHECK
@@ -263,15 +259,18 @@ class PropertyTween(Tween):
     def _live_target(self) -> Any:
         """The target, or None when it was freed or left its tree."""
         target = self._target()
-        if target is None or self._tree is _NO_TREE_CHECK:
+        tree = self._tree
+        if target is None or tree is _NO_TREE_CHECK:
             return target
-        tree = _tree_of(target)
-        seen = None if self._tree is None else self._tree()
+        now = target.root
+        if now is target:  # the top of nothing but itself: in no tree
+            now = None
+        seen = None if tree is None else tree()
         if seen is None:
-            if tree is not None:  # packed since: from now on it must stay in that tree
-                self._tree = weakref.ref(tree)
+            if now is not None:  # packed since: from now on it must stay in that tree
+                self._tree = weakref.ref(now)
             return target
-        return target if tree is seen else None
+        return target if now is seen else None
 
     def _claim(self, target: Any) -> None:
         """Start writing: capture the start value (once), and mute an older writer."""
@@ -284,8 +283,10 @@ class PropertyTween(Tween):
             previous._muted = True
         _writers[self._key] = self
         self._muted = False
+        self._claimed = True
 
     def _release(self) -> None:
+        self._claimed = False
         if _writers.get(self._key) is self:
             del _writers[self._key]
 
@@ -298,7 +299,7 @@ class PropertyTween(Tween):
         if time < delay - _EPSILON:
             self._elapsed = time
             return RUNNING
-        if self._elapsed <= delay or self._start is None:
+        if not self._claimed:
             self._claim(target)
         moved = time - delay
         duration = self._duration
