@@ -489,3 +489,59 @@ def test_cancel_all_for_one_target(clock):
     assert clock.tweens == (keep,)
     clock.finish_all()
     assert b.x == 1.0 and len(clock) == 0
+
+
+# -- timing invariants, over random trees of steps ------------------------------------------
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_SECONDS = st.integers(0, 40).map(lambda n: n / 20)  # 0 to 2 s in 0.05 s steps
+
+
+def _steps(depth: int = 0):
+    leaf = st.one_of(_SECONDS.map(lambda s: ("wait", s)), st.just(("call", 0.0)),
+                     _SECONDS.map(lambda s: ("tween", s)))
+    if depth >= 2:
+        return leaf
+    inner = st.deferred(lambda: _steps(depth + 1))
+    return st.one_of(leaf,
+                     st.lists(inner, min_size=1, max_size=4).map(lambda xs: ("seq", xs)),
+                     st.lists(inner, min_size=1, max_size=4).map(lambda xs: ("par", xs)),
+                     st.tuples(inner, st.integers(1, 3)).map(lambda x: ("loop", x)))
+
+
+def _build(spec, thing, calls):
+    kind, arg = spec
+    if kind == "wait":
+        return anim.wait(arg), arg
+    if kind == "call":
+        return anim.call(lambda: calls.append(1)), 0.0
+    if kind == "tween":
+        return anim.tween(thing, "x", thing.x + 1.0, arg), arg
+    if kind == "loop":
+        (body, seconds), times = _build(arg[0], thing, calls), arg[1]
+        return anim.loop(body, times), seconds * times
+    built = [_build(item, thing, calls) for item in arg]
+    steps = [step for step, _ in built]
+    total = (sum if kind == "seq" else max)(seconds for _, seconds in built)
+    return (anim.sequence(*steps) if kind == "seq" else anim.parallel(*steps)), total
+
+
+@settings(max_examples=60, deadline=None)
+@given(spec=_steps(), dt=st.sampled_from([1 / 60, 1 / 30, 0.05, 0.07, 1 / 144]))
+def test_any_tree_of_steps_ends_in_the_update_its_duration_names(spec, dt):
+    thing = Thing()
+    calls: list[int] = []
+    clock = anim.Animator()
+    tween, seconds = _build(spec, thing, calls)
+    anim.default_animator._forget(tween)  # built on the default clock: run it on ours
+    clock._add(tween)
+    assert tween.duration == pytest.approx(seconds)
+    # It ends in update ceil(seconds / dt) (at least the first), never earlier or later.
+    due = max(1, math.ceil(seconds / dt - 1e-7))
+    for update in range(1, due + 1):
+        assert not tween.done, (update, due)
+        clock.update(dt)
+    assert tween.done and not tween.cancelled
+    assert tween.elapsed == pytest.approx(seconds)
