@@ -545,3 +545,30 @@ def test_any_tree_of_steps_ends_in_the_update_its_duration_names(spec, dt):
         clock.update(dt)
     assert tween.done and not tween.cancelled
     assert tween.elapsed == pytest.approx(seconds)
+
+
+def test_a_paused_tween_holds_and_resumes_where_it_was(clock):
+    thing = Thing()
+    seq = anim.sequence(anim.tween(thing, "x", 1.0, 1.0, ease="linear"), anim.wait(1.0),
+                        animator=clock)
+    clock.update(0.25)
+    seq.steps[0].pause()  # a step inside pauses the whole
+    assert seq.paused
+    clock.update(5.0)
+    assert thing.x == pytest.approx(0.25) and not seq.done
+    seq.resume()
+    clock.update(0.25)
+    assert thing.x == pytest.approx(0.5)
+
+
+def test_an_explicit_start_value(clock):
+    thing = Thing()
+    thing.x = 7.0
+    t = anim.tween(thing, "x", 1.0, 1.0, ease="linear", start=0.0, animator=clock)
+    anim.sequence(t)  # a step with a start value has not started either
+    clock.update(0.5)
+    assert thing.x == pytest.approx(0.5)
+    with pytest.raises(TypeError, match="start value"):
+        anim.tween(thing, "x", 1.0, 1.0, start="zero", animator=clock)
+    with pytest.raises(TypeError, match=r"Thing\.pair"):
+        anim.tween(thing, "pair", (1.0, 1.0), 1.0, start=(0.0, 0.0, 0.0), animator=clock)

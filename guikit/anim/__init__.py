@@ -40,7 +40,7 @@ Callback = Callable[[], object]
 
 
 def tween(target: Any, name: str, to: Any, duration: float, *, ease: str | Easing = "out_cubic",
-          delay: float = 0.0, on_done: Callback | None = None,
+          delay: float = 0.0, start: Any = None, on_done: Callback | None = None,
           animator: Animator | None = None) -> PropertyTween:
     """Move ``target.<name>`` to `to` over `duration` seconds.
 
@@ -55,6 +55,8 @@ def tween(target: Any, name: str, to: Any, duration: float, *, ease: str | Easin
         duration: seconds, finite and >= 0 (0 sets the end value on the next update).
         ease: an easing name (`guikit.anim.EASINGS`) or a function of t in [0, 1].
         delay: seconds to wait before moving.
+        start: the value to start from (None: the property's value when it starts); the
+            property jumps to it when the tween starts moving.
         on_done: called when the tween completes (not when cancelled).
         animator: the clock; None picks it from the target (`animator_for`).
 
@@ -65,7 +67,8 @@ def tween(target: Any, name: str, to: Any, duration: float, *, ease: str | Easin
             `to`, or an unknown easing name.
         AttributeError: when the target has no such property.
     """
-    step = PropertyTween(target, name, to, duration, ease=ease, delay=delay, on_done=on_done)
+    step = PropertyTween(target, name, to, duration, ease=ease, delay=delay, on_done=on_done,
+                         start=start)
     return (animator if animator is not None else animator_for(target))._add(step)  # type: ignore[return-value]
 
 

@@ -69,7 +69,7 @@ class Animator:
             return
         jump = reduced_motion()
         for tween in list(tweens):
-            if tween._state == _RUN:
+            if tween._state == _RUN and not tween._paused:
                 if jump:
                     tween._jump()
                 elif tween._step(seconds) == CANCELLED:  # its target went away

@@ -92,11 +92,13 @@ class Tween:
             `finish()`); not when it is cancelled.
     """
 
-    __slots__ = ("__weakref__", "_animator", "_elapsed", "_parent", "_state", "on_done")
+    __slots__ = ("__weakref__", "_animator", "_elapsed", "_parent", "_paused", "_state",
+                 "on_done")
 
     def __init__(self, on_done: Callable[[], object] | None) -> None:
         self._animator: weakref.ref[Animator] | None = None
         self._parent: Tween | None = None
+        self._paused = False
         self._state = _RUN
         self._elapsed = 0.0
         self.on_done = _checked_callback(on_done, "on_done")
@@ -128,6 +130,19 @@ class Tween:
         """The clock this step runs on (the outermost step's), or None once that is gone."""
         top = self._outermost()
         return None if top._animator is None else top._animator()
+
+    @property
+    def paused(self) -> bool:
+        """True while the (outermost) tween is paused: its updates pass it by."""
+        return self._outermost()._paused
+
+    def pause(self) -> None:
+        """Hold the tween where it is until `resume()` (a step inside pauses the whole)."""
+        self._outermost()._paused = True
+
+    def resume(self) -> None:
+        """Let a paused tween run on from where it was."""
+        self._outermost()._paused = False
 
     def cancel(self) -> None:
         """Stop now, leaving every property where it is; `on_done` is not called.
@@ -197,11 +212,11 @@ class PropertyTween(Tween):
     """Moves `target.name` from its value when the step starts to `to` (see `tween`)."""
 
     __slots__ = ("_claimed", "_delay", "_duration", "_ease", "_key", "_lerp", "_muted",
-                 "_name", "_start", "_target", "_to", "_tree")
+                 "_name", "_start", "_started", "_target", "_to", "_tree")
 
     def __init__(self, target: Any, name: str, to: Any, duration: float, *,
                  ease: str | Easing, delay: float,
-                 on_done: Callable[[], object] | None) -> None:
+                 on_done: Callable[[], object] | None, start: Any = None) -> None:
         super().__init__(on_done)
         if not isinstance(name, str) or not name:
             raise TypeError(f"the property to tween is named by a string, got {name!r}")
@@ -219,7 +234,12 @@ class PropertyTween(Tween):
         self._target = _weak(target)
         self._key = (id(target), name)
         self._start: Any = None
+        if start is not None:
+            lerper(start, self._to, f"the start value of the tween of {where}")
+            lerper(current, as_end_value(current, start), where)
+            self._start = as_end_value(current, start)
         self._claimed = False
+        self._started = False
         self._muted = False
         # The tree the target (a widget) was last seen in; leaving it ends the tween.
         self._tree: Callable[[], object] | None = _NO_TREE_CHECK
@@ -254,7 +274,7 @@ class PropertyTween(Tween):
         return self._to
 
     def _begun(self) -> bool:
-        return self._start is not None
+        return self._started
 
     def _live_target(self) -> Any:
         """The target, or None when it was freed or left its tree."""
@@ -284,6 +304,7 @@ class PropertyTween(Tween):
         _writers[self._key] = self
         self._muted = False
         self._claimed = True
+        self._started = True
 
     def _release(self) -> None:
         self._claimed = False
