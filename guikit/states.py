@@ -65,12 +65,16 @@ class State:
     Attributes:
         opaque: class attribute; True when the state covers the whole view, so the
             states below it are not drawn.
+        draws_directly: class attribute; True when the state draws with GL itself,
+            outside the renderer (a 3D view): transitions then draw it still, never
+            faded or moved (see guikit.transitions).
         state_id: the id the state was registered under (None when it was built
             outside a stack).
         context: the shared context given at construction.
     """
 
     opaque: ClassVar[bool] = False
+    draws_directly: ClassVar[bool] = False
 
     def __init__(self, stack: StateStack, context: Any) -> None:
         self._stack_ref = weakref.ref(stack)

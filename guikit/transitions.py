@@ -21,7 +21,13 @@ The kinds:
 
 So with "slide_left" everything on screen travels left, whether a screen is
 pushed or popped, and a translucent screen (a pause panel) slides over the
-game beneath it, which stays put. A state is drawn moved or faded through the
+game beneath it, which stays put.
+
+A state that draws with GL itself (a 3D view: `State.draws_directly`) cannot
+be faded or moved: it is always drawn still, and when it is the one coming in
+(or going out) on top, the layers swap: it is drawn underneath and the other
+screen goes out (or comes in) over it, which looks the same for two opaque
+screens. A state is drawn moved or faded through the
 renderer's `effect(opacity=, offset=)` (both guikit renderers have it); a
 renderer without one draws it in place.
 """
@@ -115,17 +121,33 @@ class Transition:
         """Draw both pictures at the current progress."""
         p = min(1.0, max(0.0, self.progress))
         if self.forward:
-            for state in self._gone:
-                self._draw(state, renderer, self._under_out(p, renderer))
+            arriving = [s for s in self._after if id(s) in self._new]
+            if any(s.draws_directly for s in arriving):
+                # The new top draws with GL itself and cannot be moved or faded: it is
+                # drawn still, underneath, and what it covers goes out over it.
+                self._draw_all(self._after, renderer, None)
+                self._draw_all(self._gone, renderer, self._top_out(p, renderer))
+                return
+            self._draw_all(self._gone, renderer, self._under_out(p, renderer))
             for state in self._after:
                 moving = id(state) in self._new
                 self._draw(state, renderer, self._top_in(p, renderer) if moving else None)
         else:
+            if any(s.draws_directly for s in self._gone):
+                self._draw_all(self._gone, renderer, None)
+                for state in self._after:
+                    moving = id(state) in self._new
+                    self._draw(state, renderer, self._top_in(p, renderer) if moving else None)
+                return
             for state in self._after:
                 moving = id(state) in self._new
                 self._draw(state, renderer, self._under_in(p, renderer) if moving else None)
-            for state in self._gone:
-                self._draw(state, renderer, self._top_out(p, renderer))
+            self._draw_all(self._gone, renderer, self._top_out(p, renderer))
+
+    def _draw_all(self, states: tuple[State, ...] | list[State], renderer: Any,
+                  look: tuple[float, tuple[float, float]] | None) -> None:
+        for state in states:
+            self._draw(state, renderer, None if state.draws_directly else look)
 
     # -- the four roles -------------------------------------------------------------------
 
@@ -153,7 +175,7 @@ class Transition:
     @staticmethod
     def _draw(state: State, renderer: Any,
               look: tuple[float, tuple[float, float]] | None) -> None:
-        if look is None:
+        if look is None or state.draws_directly:
             state.draw(renderer)
             return
         opacity, offset = look

@@ -268,3 +268,27 @@ def test_a_state_asks_for_a_transition(stack):
     stack.apply_pending_changes()
     assert stack.transition.kind == "slide_right"
     assert stack.transition.duration == 0.4
+
+
+class Scene3D(Screen):
+    """Draws with GL itself: a transition can neither fade nor move it."""
+
+    draws_directly = True
+
+
+def test_a_state_that_draws_directly_is_drawn_still_underneath(stack):
+    stack.register("scene", Scene3D, name="scene")
+    renderer = Recorder()
+    stack.push("scene", transition="fade", duration=1.0)
+    stack.apply_pending_changes()
+    stack.update(0.5)
+    # The scene comes in: it is drawn first and still, the menu fades out over it.
+    assert renderer.frame(stack) == [("scene", 1.0, (0, 0)), ("a", 0.5, (0, 0))]
+    stack.update(0.5)
+    stack.pop(transition="slide_left", duration=1.0)
+    stack.apply_pending_changes()
+    stack.update(0.5)
+    frame = renderer.frame(stack)
+    p = anim.ease("out_cubic")(0.5)
+    # The scene goes out: still, underneath; the uncovered menu slides in over it.
+    assert frame == [("scene", 1.0, (0, 0)), ("a", 1.0, (pytest.approx(200 * (1 - p)), 0))]
