@@ -3,15 +3,15 @@ at a cost that follows what is on the screen and what changed.
 
 How it stays fast:
 
-* Everything is a textured quad from one RGBA atlas (`guikit.render.glatlas`):
+* Everything is a textured quad from one RGBA atlas (`guikit.render.gl.atlas`):
   skins, images, glyphs and a white block for solid fills. So a whole menu --
   backgrounds and text, in painter's order -- is one draw call while the atlas
   fits one page. A 9-slice is a single quad that the shader slices.
 * Containers record their children into `QuadList`s (numpy arrays) once and
   replay them each frame; an unchanged frame is a dirty check at the root and a
   comparison of what each flush queued with what it showed.
-* Each flush then takes the cheapest way onto the screen (`guikit.render.gllayer`,
-  `guikit.render.glcompositor`):
+* Each flush then takes the cheapest way onto the screen (`guikit.render.gl.layer`,
+  `guikit.render.gl.compositor`):
   quads drawn directly, or a cached layer repainted where it changed and
   composited over the tiles the UI covers; a backdrop becomes a clear, and with
   `begin_frame(cleared=False)` an unchanged opaque UI costs no GL work at all.
@@ -41,10 +41,10 @@ from guikit.gl.calls import debug_default, gl_calls
 from guikit.gl.context import require_context
 from guikit.gl.state import GLStateSnapshot, current_draw_framebuffer, sample_buffers
 from guikit.render.base import DrawList, Rect, Renderer
-from guikit.render.glatlas import AtlasTextures
-from guikit.render.glcompositor import Compositor
-from guikit.render.gllayer import FlushDrawer, FlushSlot
-from guikit.render.glpainter import LEFT_ENABLED, QuadPainter
+from guikit.render.gl.atlas import AtlasTextures
+from guikit.render.gl.compositor import Compositor
+from guikit.render.gl.layer import FlushDrawer, FlushSlot
+from guikit.render.gl.painter import LEFT_ENABLED, QuadPainter
 from guikit.render.quads import A, QuadList, QuadTarget, R, compose_quads, offset_quads
 from guikit.render.stats import RenderStats
 from guikit.render.textquads import TextQuads
@@ -148,6 +148,8 @@ class GLRenderer(Renderer):
         self._last_frame: tuple[tuple[int, int], int] = ((0, 0), 0)
         self._in_frame = False
         self._stats = RenderStats()
+        self.frame_number = 0
+        """Frames begun so far (the path chooser times consecutive frames)."""
 
     @property
     def _atlas(self) -> Atlas:
@@ -209,6 +211,7 @@ class GLRenderer(Renderer):
         self._size = (int(width), int(height))
         self._cleared = bool(cleared)
         self._stats = RenderStats()
+        self.frame_number += 1
         self._flush_index = 0
         self._frame = _FrameTarget()
         self._in_frame = True
@@ -310,7 +313,7 @@ class GLRenderer(Renderer):
                 state.restore(LEFT_ENABLED, unchanged)
 
     def _atlas_dirty(self) -> bool:
-        return any(page.dirty is not None for page in self._atlas.pages)
+        return self.atlas_textures.dirty()
 
     # -- recording ------------------------------------------------------------------------
 
@@ -367,13 +370,16 @@ class GLRenderer(Renderer):
     def image(
         self, image: Image, rect: Rect, *, source: Rect | None = None, tint: Color = WHITE
     ) -> None:
-        """Draw (part of) an image stretched over a rectangle."""
-        region = self.atlas_textures.image_region(image)
+        """Draw (part of) an image stretched over a rectangle (a picture with no pixels
+        draws nothing)."""
+        if not (image.width and image.height):
+            return
+        region, scale = self.atlas_textures.placement(image)
         sx, sy, sw, sh = source if source is not None else (0, 0, image.width, image.height)
-        u0, v0 = region.x + sx, region.y + sy
+        u0, v0 = region.x + sx * scale, region.y + sy * scale
         self._target().add(np.array(
-            [[*rect, u0, v0, u0 + sw, v0 + sh, 0.0, 0.0, 0.0, 0.0, *_premultiply(tint),
-              region.page]], np.float32))
+            [[*rect, u0, v0, u0 + sw * scale, v0 + sh * scale, 0.0, 0.0, 0.0, 0.0,
+              *_premultiply(tint), region.page]], np.float32))
 
     def nine_slice(
         self,
@@ -383,9 +389,12 @@ class GLRenderer(Renderer):
         *,
         tint: Color = WHITE,
     ) -> None:
-        """A 9-slice as one quad: the shader keeps the margins and stretches the middle."""
-        region = self.atlas_textures.image_region(image)
-        left, top, right, bottom = margins
+        """A 9-slice as one quad: the shader keeps the margins and stretches the middle
+        (a picture with no pixels draws nothing)."""
+        if not (image.width and image.height):
+            return
+        region, scale = self.atlas_textures.placement(image)
+        left, top, right, bottom = (m * scale for m in margins)
         self._target().add(np.array(
             [[*rect, region.x, region.y, region.x + region.width, region.y + region.height,
               left, top, right, bottom, *_premultiply(tint), region.page]], np.float32))
