@@ -18,14 +18,25 @@ commands replayed through the primitives), so a new backend only has to
 implement the `_draw_*` primitives, `size`, the frame methods and `release`;
 the GL renderer overrides recording with vertex arrays.
 
+Effects: ``with renderer.effect(opacity=0.5, offset=(12, 0)):`` draws what
+follows (primitives, and replayed lists) moved by the offset and with every
+colour's alpha multiplied by the opacity; effects nest (opacities multiply,
+offsets add). An effect is applied to each primitive, as Godot's `modulate` is,
+not to the group as a whole: where two faded quads overlap, the lower one shows
+through. What is recorded under an effect keeps it, so a container that
+records a moved or faded child replays it moved and faded, and a renderer's
+damage tracking sees only that child's quads change.
+
 Rectangles are (x, y, width, height); colours are straight-alpha RGBA floats
 in [0, 1] (see guikit.theme.Color); images are guikit.resources.Image.
 """
 
 from __future__ import annotations
 
+import math
 from abc import ABC, abstractmethod
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from types import TracebackType
 from typing import TYPE_CHECKING, Any, Self
 
@@ -115,6 +126,54 @@ def _shift(rect: Rect, dx: float, dy: float) -> Rect:
     return (rect[0] + dx, rect[1] + dy, rect[2], rect[3])
 
 
+Effect = tuple[float, float, float]
+"""(opacity, dx, dy) in force: what `Renderer.effect` blocks add up to."""
+
+
+def _faded(color: Color, opacity: float) -> Color:
+    return (color[0], color[1], color[2], color[3] * opacity)
+
+
+def effected_command(command: tuple[Any, ...], effect: Effect) -> tuple[Any, ...]:
+    """A recorded command moved and faded by `effect` (see `Renderer.effect`)."""
+    opacity, dx, dy = effect
+    kind = command[0]
+    if kind == "fill":
+        return ("fill", _shift(command[1], dx, dy), _faded(command[2], opacity))
+    if kind == "image":
+        return ("image", command[1], _shift(command[2], dx, dy), command[3],
+                _faded(command[4], opacity))
+    if kind == "nine":
+        return ("nine", command[1], _shift(command[2], dx, dy), command[3],
+                _faded(command[4], opacity))
+    if kind == "text":
+        x, y = command[2]
+        return ("text", command[1], (x + dx, y + dy), *command[3:5],
+                _faded(command[5], opacity))
+    if kind == "clip":
+        return ("clip", _shift(command[1], dx, dy))
+    return command
+
+
+def checked_effect(opacity: float, offset: tuple[float, float]) -> tuple[float, float, float]:
+    """(opacity, dx, dy) from `effect()`'s arguments.
+
+    Raises:
+        ValueError: for an opacity outside [0, 1] or NaN, or an offset that is not two
+            finite numbers.
+    """
+    alpha = float(opacity)
+    if not 0.0 <= alpha <= 1.0:
+        raise ValueError(f"opacity must be a number from 0 to 1, got {opacity!r}")
+    try:
+        dx, dy = (float(offset[0]), float(offset[1]))
+    except (TypeError, ValueError, IndexError):
+        raise ValueError(f"offset must be two numbers (dx, dy), got {offset!r}") from None
+    if not (math.isfinite(dx) and math.isfinite(dy)):
+        raise ValueError(f"offset must be two finite numbers, got {offset!r}")
+    return alpha, dx, dy
+
+
 class Renderer(ABC):
     """What widgets draw through.
 
@@ -128,6 +187,10 @@ class Renderer(ABC):
         # drawing is stale (the theme changed), one check per container per frame.
         self._cache_key = object()
         self._recordings: list[CommandList] = []
+        self._effects: list[Effect | None] = []
+        # The effect in force (the top of `_effects`), None for none: one check per
+        # primitive.
+        self._effect: Effect | None = None
 
     # -- theme and cache ------------------------------------------------------------------
 
@@ -160,6 +223,9 @@ class Renderer(ABC):
 
     def fill_rect(self, rect: Rect, color: Color) -> None:
         """Fill a rectangle with a colour."""
+        effect = self._effect
+        if effect is not None:
+            rect, color = _shift(rect, effect[1], effect[2]), _faded(color, effect[0])
         if self._recordings:
             self._recordings[-1].commands.append(("fill", rect, color))
         else:
@@ -176,6 +242,9 @@ class Renderer(ABC):
             source: the part of the image to draw, in image pixels (all of it if None).
             tint: multiplies the image's colours and alpha.
         """
+        effect = self._effect
+        if effect is not None:
+            rect, tint = _shift(rect, effect[1], effect[2]), _faded(tint, effect[0])
         if self._recordings:
             self._recordings[-1].commands.append(("image", image, rect, source, tint))
         else:
@@ -207,6 +276,10 @@ class Renderer(ABC):
         font = font or self._theme.font
         size = size or self._theme.text_size
         color = color or WHITE
+        effect = self._effect
+        if effect is not None:
+            position = (position[0] + effect[1], position[1] + effect[2])
+            color = _faded(color, effect[0])
         if self._recordings:
             self._recordings[-1].commands.append(("text", text, position, font, size, color))
         else:
@@ -214,6 +287,9 @@ class Renderer(ABC):
 
     def push_clip(self, rect: Rect) -> None:
         """Clip what follows to `rect` (intersected with the clip already in force)."""
+        effect = self._effect
+        if effect is not None:
+            rect = _shift(rect, effect[1], effect[2])
         if self._recordings:
             self._recordings[-1].commands.append(("clip", rect))
         else:
@@ -257,6 +333,39 @@ class Renderer(ABC):
         """
         for src, dst in nine_slice_parts(image.size, rect, margins):
             self.image(image, dst, source=src, tint=tint)
+
+    # -- effects --------------------------------------------------------------------------
+
+    @contextmanager
+    def effect(self, *, opacity: float = 1.0,
+               offset: tuple[float, float] = (0.0, 0.0)) -> Iterator[None]:
+        """Draw the block moved by `offset` and faded by `opacity` (see the module doc).
+
+        Args:
+            opacity: 0 (invisible) to 1 (unchanged); multiplies every colour's alpha.
+            offset: (dx, dy) pixels added to every position.
+
+        Raises:
+            ValueError: for an opacity outside [0, 1] or an offset that is not finite.
+        """
+        alpha, dx, dy = checked_effect(opacity, offset)
+        outer = self._effect
+        if outer is not None:
+            alpha, dx, dy = outer[0] * alpha, outer[1] + dx, outer[2] + dy
+        inner = None if (alpha == 1.0 and dx == 0.0 and dy == 0.0) else (alpha, dx, dy)
+        self._effects.append(inner)
+        self._effect = inner
+        try:
+            yield
+        finally:
+            self._effects.pop()
+            self._effect = self._effects[-1] if self._effects else None
+
+    @property
+    def current_effect(self) -> tuple[float, tuple[float, float]]:
+        """(opacity, (dx, dy)) in force now ((1.0, (0.0, 0.0)) outside any effect)."""
+        effect = self._effect
+        return (1.0, (0.0, 0.0)) if effect is None else (effect[0], (effect[1], effect[2]))
 
     def measure(
         self, text: str, font: Font | None = None, size: int | None = None

@@ -62,6 +62,44 @@ def offset_quads(quads: np.ndarray, dx: float, dy: float) -> np.ndarray:
     return moved
 
 
+def effected_quads(quads: np.ndarray, opacity: float, dx: float, dy: float) -> np.ndarray:
+    """A copy moved by (dx, dy) with its (premultiplied) colours scaled by `opacity`
+    (`Renderer.effect`); the array itself when there is nothing to change."""
+    if opacity == 1.0:
+        return offset_quads(quads, dx, dy)
+    if not len(quads):
+        return quads
+    changed = quads.copy()
+    if dx or dy:
+        changed[:, X] += dx
+        changed[:, Y] += dy
+    changed[:, R:A + 1] *= opacity
+    return changed
+
+
+class EffectedTarget:
+    """A QuadTarget seen through an effect: what is added is moved and faded first."""
+
+    __slots__ = ("effect", "inner")
+
+    def __init__(self, inner: QuadTarget, effect: tuple[float, float, float]) -> None:
+        self.inner = inner
+        self.effect = effect
+
+    def add(self, quads: np.ndarray) -> None:
+        """Append quads, moved and faded."""
+        self.inner.add(effected_quads(quads, *self.effect))
+
+    def push_clip(self, rect: Rect) -> None:
+        """Clip to `rect`, moved."""
+        _, dx, dy = self.effect
+        self.inner.push_clip((rect[0] + dx, rect[1] + dy, rect[2], rect[3]))
+
+    def pop_clip(self) -> None:
+        """Undo the last push_clip."""
+        self.inner.pop_clip()
+
+
 def clip_quads(quads: np.ndarray, clip: Rect) -> np.ndarray:
     """Quads cut to a clip rectangle; texture coordinates shrink in proportion.
 

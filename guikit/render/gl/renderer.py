@@ -45,7 +45,16 @@ from guikit.render.gl.atlas import AtlasTextures
 from guikit.render.gl.compositor import Compositor
 from guikit.render.gl.layer import FlushDrawer, FlushSlot
 from guikit.render.gl.painter import LEFT_ENABLED, QuadPainter
-from guikit.render.quads import A, QuadList, QuadTarget, R, compose_quads, offset_quads
+from guikit.render.quads import (
+    A,
+    EffectedTarget,
+    QuadList,
+    QuadTarget,
+    R,
+    compose_quads,
+    effected_quads,
+    offset_quads,
+)
 from guikit.render.stats import RenderStats
 from guikit.render.textquads import TextQuads
 from guikit.text.bidi import directed
@@ -317,8 +326,10 @@ class GLRenderer(Renderer):
 
     # -- recording ------------------------------------------------------------------------
 
-    def _target(self) -> QuadTarget:
-        return self._quad_recordings[-1] if self._quad_recordings else self._frame
+    def _target(self) -> QuadTarget | EffectedTarget:
+        target = self._quad_recordings[-1] if self._quad_recordings else self._frame
+        effect = self._effect
+        return target if effect is None else EffectedTarget(target, effect)
 
     def begin_recording(self) -> None:
         """Send the commands that follow into a new QuadList instead of the frame."""
@@ -343,7 +354,15 @@ class GLRenderer(Renderer):
         if not isinstance(drawing, QuadList):
             raise TypeError(f"GLRenderer cannot replay a {type(drawing).__name__}")
         dx, dy = offset
-        if self._quad_recordings:
+        effect = self._effect
+        if effect is not None and effect[0] == 1.0:
+            # A move alone: the list can still be kept by reference, at the summed offset.
+            dx, dy, effect = dx + effect[1], dy + effect[2], None
+        if effect is not None:
+            opacity, ex, ey = effect
+            self._target().inner.add(  # type: ignore[union-attr]
+                effected_quads(drawing.quads, opacity, dx + ex, dy + ey))
+        elif self._quad_recordings:
             self._quad_recordings[-1].add(offset_quads(drawing.quads, dx, dy))
         else:
             self._frame.add_list(drawing, dx, dy)

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from guikit.render.base import CommandList, DrawList, Rect, Renderer
+from guikit.render.base import CommandList, DrawList, Rect, Renderer, effected_command
 from guikit.render.damage import TILE, cover_rects, merge_boxes
 from guikit.render.software.display import Display, Replay, shift_command
 from guikit.render.software.raster import ORDERS, Rasteriser, Span, clip_span
@@ -343,7 +343,9 @@ class SoftwareRenderer(Renderer):
         tint: Color = WHITE,
     ) -> None:
         """A 9-slice quad, kept whole so that it is rasterised once per size and position."""
-        command = ("nine", image, rect, margins, tint)
+        command: tuple[Any, ...] = ("nine", image, rect, margins, tint)
+        if self._effect is not None:
+            command = effected_command(command, self._effect)
         if self._recordings:
             self._recordings[-1].commands.append(command)
         else:
@@ -358,12 +360,20 @@ class SoftwareRenderer(Renderer):
             return
         if not isinstance(drawing, CommandList):
             raise TypeError(f"{type(self).__name__} cannot replay a {type(drawing).__name__}")
-        if self._recordings:
-            dx, dy = offset
+        dx, dy = offset
+        effect = self._effect
+        if effect is not None and effect[0] == 1.0:
+            # A move alone: the list is still kept by reference, at the sum of offsets.
+            dx, dy, effect = dx + effect[1], dy + effect[2], None
+        if effect is not None:
+            faded = [effected_command(shift_command(command, dx, dy), effect)
+                     for command in drawing.commands]
+            (self._recordings[-1].commands if self._recordings else self._queue).extend(faded)
+        elif self._recordings:
             self._recordings[-1].commands.extend(
                 shift_command(command, dx, dy) for command in drawing.commands)
         elif len(drawing):
-            self._queue.append(Replay(drawing, float(offset[0]), float(offset[1])))
+            self._queue.append(Replay(drawing, float(dx), float(dy)))
 
 
 def cover_of(boxes: np.ndarray, size: tuple[int, int]) -> list[tuple[int, int, int, int]]:
