@@ -42,7 +42,7 @@ from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 from guikit import events as ev
-from guikit.anim import Animator, tween
+from guikit.anim import Animator, is_animating, tween
 from guikit.events import Event
 from guikit.transitions import DEFAULT_DURATION, EASES, Transition, TransitionSpec
 
@@ -138,6 +138,18 @@ class State:
     def draw(self, renderer: Any) -> None:
         """Draw the state; the stack calls it from the bottom state up."""
 
+    def needs_redraw(self) -> bool:
+        """Whether the state's picture changed by itself since it was last drawn.
+
+        An Application redraws every frame an event came, the stack changed, the window
+        or the theme changed; in other frames it asks the drawn states, and when none
+        needs a redraw the frame is not drawn (the window keeps showing the last one), so
+        an idle menu leaves the CPU alone. True, the default, redraws every frame: a state
+        that animates (a clock, a blinking caret) needs nothing more. A still screen
+        returns False, or True only when its own clock moved something.
+        """
+        return True
+
     def on_activate(self) -> None:
         """Called when a pop makes this state the top one again."""
 
@@ -199,6 +211,9 @@ class StateStack:
         self._held: list[Event] = []
         self._input_policy = "new"
         self.input_during_transition = input_during_transition
+        self._drawn: tuple[weakref.ref[State], ...] = ()
+        # The last frame drawn showed a transition that has ended since.
+        self._drawn_mid_transition = False
 
     # -- registration and requests ------------------------------------------------------------
 
@@ -333,6 +348,8 @@ class StateStack:
 
         While a transition runs, the old picture and the new one both draw.
         """
+        self._drawn = tuple(weakref.ref(state) for state in self._states)
+        self._drawn_mid_transition = self._transition is not None
         if self._transition is not None:
             self._transition.draw(renderer)
             return
@@ -346,6 +363,23 @@ class StateStack:
             if states[index].opaque:
                 return states[index:]
         return states
+
+    def needs_redraw(self) -> bool:
+        """Whether a frame drawn now would differ from the last one drawn (events aside).
+
+        True when the states changed since that draw, while a transition runs (and once
+        after it ended), when a tween moved something since the last ask
+        (`guikit.anim.is_animating`), else when a drawn state says so
+        (`State.needs_redraw`).
+        """
+        states = tuple(self._states)
+        if tuple(ref() for ref in self._drawn) != states:
+            return True
+        if self._transition is not None or self._drawn_mid_transition:
+            return True
+        if is_animating():
+            return True
+        return any(state.needs_redraw() for state in self._visible())
 
     # -- inspection ---------------------------------------------------------------------------
 

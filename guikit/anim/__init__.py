@@ -29,7 +29,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from guikit.anim.animator import Animator, animator_for, default_animator
+from guikit.anim.animator import Animator, animator_for, default_animator, is_animating
 from guikit.anim.easing import EASINGS, FAMILIES, KINDS, Easing, ease
 from guikit.anim.tween import Call, Loop, Parallel, PropertyTween, Sequence, Tween, Wait
 
@@ -154,5 +154,5 @@ def _property_clock(step: object) -> Animator | None:
 
 __all__ = ["EASINGS", "FAMILIES", "KINDS", "Animator", "Call", "Easing", "Loop", "Parallel",
            "PropertyTween", "Sequence", "Tween", "Wait", "animator_for", "call",
-           "default_animator", "ease", "loop", "parallel", "reduce_motion", "sequence", "tween",
-           "wait"]
+           "default_animator", "ease", "is_animating", "loop", "parallel", "reduce_motion",
+           "sequence", "tween", "wait"]

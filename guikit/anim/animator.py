@@ -34,6 +34,9 @@ class Animator:
         self._tweens: dict[Tween, None] = {}
         self._time = 0.0
         self._ticker: Any = None
+        # Whether an update ran a tween since `is_animating` last looked.
+        self._advanced = False
+        _every_animator.add(self)
 
     def __repr__(self) -> str:
         return f"<Animator with {len(self)} running tween(s) at {self._time:g} s>"
@@ -68,6 +71,7 @@ class Animator:
         if not tweens:
             return
         jump = reduced_motion()
+        self._advanced = True
         for tween in list(tweens):
             if tween._state == _RUN and not tween._paused:
                 if jump:
@@ -114,8 +118,26 @@ def _moves(tween: Tween, target: object) -> bool:
     return False
 
 
+_every_animator: weakref.WeakSet[Animator] = weakref.WeakSet()
+
 default_animator = Animator()
 """The clock for tweens outside any Root's tree (see the module docstring)."""
+
+
+def is_animating() -> bool:
+    """Whether any animator ran a tween since the last call (which forgets it).
+
+    For a loop that skips drawing frames in which nothing changed (the Application's
+    idle frames): a tween that moved something since the last frame means the next
+    frame must be drawn. An animator that is not updated (a game frozen under a pause
+    screen) does not count, however many tweens wait on it.
+    """
+    moved = False
+    for animator in list(_every_animator):
+        if animator._advanced:
+            animator._advanced = False
+            moved = True
+    return moved
 
 _root_animators: weakref.WeakKeyDictionary[Any, Animator] = weakref.WeakKeyDictionary()
 
@@ -141,4 +163,4 @@ def animator_for(target: object) -> Animator:
     return default_animator
 
 
-__all__ = ["Animator", "animator_for", "default_animator"]
+__all__ = ["Animator", "animator_for", "default_animator", "is_animating"]
