@@ -292,3 +292,43 @@ def test_a_state_that_draws_directly_is_drawn_still_underneath(stack):
     p = anim.ease("out_cubic")(0.5)
     # The scene goes out: still, underneath; the uncovered menu slides in over it.
     assert frame == [("scene", 1.0, (0, 0)), ("a", 1.0, (pytest.approx(200 * (1 - p)), 0))]
+
+
+class Still(Screen):
+    def needs_redraw(self) -> bool:
+        return False
+
+
+def test_an_idle_stack_redraws_while_a_transition_runs_and_once_after():
+    anim.is_animating()  # forget what other tests moved
+    stack = StateStack()
+    stack.register("a", Still, name="a")
+    stack.register("b", Still, name="b")
+    stack.push("a")
+    stack.apply_pending_changes()
+    renderer = Recorder()
+    renderer.frame(stack)
+    assert not stack.needs_redraw()
+    stack.push("b", transition="fade", duration=0.1)
+    stack.apply_pending_changes()
+    renderer.frame(stack)
+    stack.update(0.05)
+    assert stack.needs_redraw()
+    renderer.frame(stack)
+    stack.update(0.05)  # ends it: the last frame drawn still showed it mid-way
+    assert stack.transition is None and stack.needs_redraw()
+    renderer.frame(stack)
+    assert not stack.needs_redraw()
+
+
+def test_a_running_tween_asks_for_frames_and_a_frozen_one_does_not():
+    class Thing:
+        x = 0.0
+
+    anim.is_animating()
+    clock = anim.Animator()
+    anim.tween(Thing(), "x", 1.0, 1.0, animator=clock)
+    assert not anim.is_animating()  # made, but not run yet
+    clock.update(0.1)
+    assert anim.is_animating()
+    assert not anim.is_animating()  # asked: forgotten until the next update moves it
