@@ -372,12 +372,11 @@ class StateStack:
         (`guikit.anim.is_animating`), else when a drawn state says so
         (`State.needs_redraw`).
         """
+        moved = is_animating()  # asked every time: it forgets what it answered
         states = tuple(self._states)
-        if tuple(ref() for ref in self._drawn) != states:
+        if moved or tuple(ref() for ref in self._drawn) != states:
             return True
         if self._transition is not None or self._drawn_mid_transition:
-            return True
-        if is_animating():
             return True
         return any(state.needs_redraw() for state in self._visible())
 
