@@ -24,6 +24,8 @@ if TYPE_CHECKING:
 
 SETTLE_FRAMES = 4
 """Frames run after each input, so the screen shows its result."""
+TRANSITION_FRAMES = 120
+"""The most frames a screenshot waits for a screen change's transition to end."""
 TOUR_ROUND_SECONDS = 5.0
 """The tour's round: long enough for Auto to settle (about a second) and to reach the
 nearest orb (about 2.2 s), short enough that the clock then runs out within two seconds."""
@@ -99,7 +101,11 @@ class Tour:
                             f"but the game shows {self.top_id()!r}")
 
     def shot(self, name: str) -> Path:
-        """Save what the window shows as ``NN-name.png``."""
+        """Save what the window shows as ``NN-name.png`` (once a screen change has settled)."""
+        for _ in range(TRANSITION_FRAMES):
+            if self.app.stack.transition is None:
+                break
+            self.app.run(frames=1)
         self.out_dir.mkdir(parents=True, exist_ok=True)
         path = self.app.screenshot(self.out_dir / f"{len(self.shots) + 1:02d}-{name}.png")
         self.shots.append(path)

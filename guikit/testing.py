@@ -332,6 +332,27 @@ class Driver:
                 update(FRAME_SECONDS)
             self.frames += 1
 
+    def settle(self, max_frames: int = 600) -> int:
+        """Let frames pass until no state transition runs (guikit.transitions).
+
+        After an action that changes screens with a transition, the next frames show
+        both screens on their way; a test that looks at the new screen settles first.
+
+        Returns:
+            The frames run (0 when no transition was running).
+
+        Raises:
+            RuntimeError: when a transition still runs after `max_frames` frames.
+        """
+        stack = self._app.stack if self._app is not None else self.target
+        ran = 0
+        while getattr(stack, "transition", None) is not None:
+            if ran >= max_frames:
+                raise RuntimeError(f"a state transition still runs after {max_frames} frames")
+            self.step(1)
+            ran += 1
+        return ran
+
     # -- looking ----------------------------------------------------------------------------
 
     def frame_pixels(self) -> np.ndarray:

@@ -112,6 +112,7 @@ class GameState(State):
     """
 
     opaque = True
+    draws_directly = True  # the 3D scene: transitions draw it still, the screens move over it
 
     def __init__(self, stack: StateStack, context: Any) -> None:
         super().__init__(stack, context)
@@ -187,7 +188,7 @@ class GameState(State):
     def _pause(self) -> None:
         self._set_relative_mouse(False)
         sound.hold_music(self.context, True)
-        self.request_stack_push("pause")
+        self.request_stack_push("pause", "fade", look.FADE_SECONDS)
 
     def _mouse_look(self, event: Event) -> None:
         """Dragging with a mouse button held turns the camera (right turns right).
@@ -309,7 +310,7 @@ class GameState(State):
         self._set_relative_mouse(False)
         self.context.last_result = RoundResult.of(self.round)
         self.request_stack_pop()
-        self.request_stack_push("results")
+        self.request_stack_push("results", "fade", 2 * look.FADE_SECONDS)
 
     def on_activate(self) -> None:
         """Back from pause: apply what Settings changed, and forget the keys held before

@@ -149,7 +149,7 @@ class HighScoresState(State):
 
     def _back(self) -> None:
         sound.play(self.context, "back")
-        self.request_stack_pop()
+        self.request_stack_pop(look.BACK, look.SLIDE_SECONDS)
 
     def handle_event(self, event: Event) -> bool:
         """Escape or B goes back; the list and the Back button take the rest."""

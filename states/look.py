@@ -28,6 +28,13 @@ MAX_TEXT_SIZE = 1024
 DEFAULT_SIZE = (1280, 720)
 MENU_BUTTON = (300, 52)
 
+FORWARD = "slide_left"
+BACK = "slide_right"
+SLIDE_SECONDS = 0.22
+FADE_SECONDS = 0.25
+"""The screens' transitions (guikit.transitions): a screen further in slides in from the
+right and slides back out to the right; the game and its pause fade."""
+
 TITLE_COLOR: Color = (1.0, 1.0, 1.0, 1.0)
 ACCENT_COLOR: Color = (0.98, 0.76, 0.35, 1.0)
 SUBTLE_COLOR: Color = (0.66, 0.71, 0.80, 1.0)

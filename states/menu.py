@@ -52,14 +52,14 @@ class MenuState(State):
 
     def _on_play(self) -> None:
         self.request_stack_pop()
-        self.request_stack_push("game")
+        self.request_stack_push("game", "fade", look.FADE_SECONDS)
 
     def _on_highscores(self) -> None:
         sound.play(self.context, "accept")
-        self.request_stack_push("highscores")
+        self.request_stack_push("highscores", look.FORWARD, look.SLIDE_SECONDS)
 
     def _on_settings(self) -> None:
-        self.request_stack_push("settings")
+        self.request_stack_push("settings", look.FORWARD, look.SLIDE_SECONDS)
 
     def _on_exit(self) -> None:
         sound.play(self.context, "accept")

@@ -51,10 +51,10 @@ class PauseState(State):
         self._layout()
 
     def _resume(self) -> None:
-        self.request_stack_pop()
+        self.request_stack_pop("fade", look.FADE_SECONDS)
 
     def _settings(self) -> None:
-        self.request_stack_push("settings")
+        self.request_stack_push("settings", look.FORWARD, look.SLIDE_SECONDS)
 
     def _confirm_back_to_menu(self) -> None:
         self.dialog = look.ask(Dialog(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
@@ -69,7 +69,7 @@ class PauseState(State):
 
     def _back_to_menu(self) -> None:
         self.request_state_clear()
-        self.request_stack_push("menu")
+        self.request_stack_push("menu", "fade", look.FADE_SECONDS)
 
     @property
     def dialog_open(self) -> bool:

@@ -90,16 +90,16 @@ class ResultsState(State):
     def _play_again(self) -> None:
         sound.play(self.context, "accept")
         self.request_stack_pop()
-        self.request_stack_push("game")
+        self.request_stack_push("game", "fade", look.FADE_SECONDS)
 
     def _show_scores(self) -> None:
         sound.play(self.context, "accept")
-        self.request_stack_push("highscores")
+        self.request_stack_push("highscores", look.FORWARD, look.SLIDE_SECONDS)
 
     def _back_to_menu(self) -> None:
         sound.play(self.context, "back")
         self.request_stack_pop()
-        self.request_stack_push("menu")
+        self.request_stack_push("menu", "fade", look.FADE_SECONDS)
 
     def _submitted(self, _text: str) -> None:
         if self.entering_name:

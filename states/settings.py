@@ -153,7 +153,7 @@ class SettingsState(State):
     # -- the state ----------------------------------------------------------------------------
 
     def _back(self) -> None:
-        self.request_stack_pop()
+        self.request_stack_pop(look.BACK, look.SLIDE_SECONDS)
 
     def handle_event(self, event: Event) -> bool:
         """Rebind, go back on Escape or B let go, or let the widgets have the event.

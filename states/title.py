@@ -59,7 +59,7 @@ class TitleState(State):
         """Leave for the menu on any key release, mouse click or controller button."""
         if isinstance(event, KeyReleased | MouseButtonReleased | ControllerButtonReleased):
             self.request_stack_pop()
-            self.request_stack_push("menu")
+            self.request_stack_push("menu", "fade", look.FADE_SECONDS)
         return True
 
     def update(self, dt: float) -> bool:

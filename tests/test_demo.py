@@ -25,6 +25,7 @@ from guikit.events import (
     MouseMoved,
 )
 from guikit.imageio import load_image
+from guikit.testing import Driver
 from states import GAME, MENU, PAUSE, SETTINGS, TITLE
 from states.actions import Action
 from states.look import BACKGROUND_TOP
@@ -62,6 +63,7 @@ def click(app, component, frames=2):
 
 
 def shot(app, tmp_path, name):
+    Driver(app).settle()  # a screen change fades or slides: look at where it ends
     path = app.screenshot(tmp_path / f"{name}.png")
     image = load_image(path)
     assert image.shape == (SIZE[1], SIZE[0], 4)
@@ -202,6 +204,7 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.LEFT)  # from Keep playing, where the focus starts, to Back to menu
     tap(app, Key.RETURN)
     assert ids(app) == [MENU]
+    Driver(app).settle()  # the menu fades in over the game, destroyed at the end
     assert game_state._view._gl is None  # on_destroy released the scene's GL objects
     for _ in range(3):
         tap(app, Key.DOWN)

@@ -171,12 +171,14 @@ def _selected_fill(app, tmp_path, name):
 def test_theme_light_and_a_theme_file_reloaded_when_saved(tmp_path):
     from demo.__main__ import apply_theme
     from guikit.events import Key, KeyPressed, KeyReleased
+    from guikit.testing import Driver
 
     app = build_app(headless=True, size=(640, 360), config_dir=tmp_path / "config")
     try:
         app.post(KeyPressed(Key.RETURN))
         app.post(KeyReleased(Key.RETURN))
         app.run(frames=2)
+        Driver(app).settle()  # the menu fades in from the title
         amber = _selected_fill(app, tmp_path, "default")
         assert amber[0] > 150 and amber[2] < 100, amber
 

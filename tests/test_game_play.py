@@ -108,6 +108,7 @@ def test_a_whole_game_collect_an_orb_run_out_the_clock_enter_a_name(tmp_path, mo
         drive.tap("Down")
         drive.tap("Return")  # High Scores
         assert ids(app) == [RESULTS, HIGHSCORES]
+        drive.settle()  # it slides in
         frame = drive.frame_pixels()
         scores = app.stack.top.list_view
         name = scores.children[0]  # the new row, selected; rows sit in the list's own tree
@@ -325,6 +326,7 @@ def test_orbs_glow_in_the_view_and_hide_behind_columns(tmp_path):
         drive = Driver(app)
         drive.tap("Return")
         drive.tap("Return")
+        drive.settle()  # the menu fades out over the game
         game = app.stack.top
         game.camera.position = np.array([0.0, 1.6, -14.0])
         orb = game.round.orbs[3]

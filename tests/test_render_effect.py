@@ -148,3 +148,30 @@ def test_bad_effects_are_refused(opacity, offset, message):
                                                                    offset=offset):
         pass
     assert renderer.current_effect == (1.0, (0.0, 0.0))
+
+
+def test_a_screen_faded_once_is_not_faded_when_drawn_again(gl_context):
+    from guikit import Container
+    from guikit.gl import Framebuffer, Texture2D
+    from guikit.render.gl import GLRenderer
+
+    box = Container()
+    box.pack(Button("Play", position=(10, 10), size=(100, 40)))
+    frames = []
+    for renderer in (GLRenderer(), SoftwareRenderer()):
+        with Texture2D(W, H, "rgba8") as texture, Framebuffer(texture) as target:
+            for opacity in (0.2, 1.0):
+                target.clear((0, 0, 0, 0))
+                renderer.begin_frame(W, H)
+                # A transition fades the screen; its container records its children
+                # within that frame, and replays them unchanged in the next.
+                with renderer.effect(opacity=opacity):
+                    box.draw(renderer)
+                renderer.end_frame()
+                frames.append(target.read() if isinstance(renderer, GLRenderer)
+                              else renderer.read_pixels())
+        renderer.release()
+    faded_gl, whole_gl, faded_sw, whole_sw = frames
+    assert whole_gl[30, 14, 3] == 255 and whole_sw[30, 14, 3] == 255
+    assert faded_gl[30, 14, 3] == pytest.approx(51, abs=2)
+    assert faded_sw[30, 14, 3] == pytest.approx(51, abs=2)

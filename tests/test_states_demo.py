@@ -201,7 +201,9 @@ def test_a_popped_menu_is_freed_without_the_cycle_collector(context):
     menu_ref = weakref.ref(stack.top)
     gc.disable()
     try:
-        tap(stack, Key.RETURN)  # Play: pop the menu
+        tap(stack, Key.RETURN)  # Play: pop the menu, which fades out over the game
+        assert menu_ref() is not None and stack.transition is not None
+        stack.update(1.0)  # the fade ends: the menu is destroyed and dropped
         assert menu_ref() is None
     finally:
         gc.enable()

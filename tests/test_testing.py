@@ -384,3 +384,25 @@ def test_an_application_that_quit_says_so(app) -> None:
     assert not drive.is_running
     with pytest.raises(RuntimeError, match="closed"):
         drive.tap("Down")
+
+
+def test_settle_runs_frames_until_a_state_transition_ends():
+    from guikit.states import State, StateStack
+
+    class Screen(State):
+        opaque = True
+
+    stack = StateStack()
+    stack.register("a", Screen)
+    stack.register("b", Screen)
+    stack.push("a")
+    stack.apply_pending_changes()
+    drive = Driver(stack)
+    assert drive.settle() == 0
+    stack.push("b", transition="fade", duration=0.25)
+    stack.apply_pending_changes()
+    assert drive.settle() == 15 and stack.transition is None
+    stack.push("a", transition="fade", duration=100.0)
+    stack.apply_pending_changes()
+    with pytest.raises(RuntimeError, match="still runs after 10 frames"):
+        drive.settle(max_frames=10)

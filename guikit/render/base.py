@@ -23,9 +23,11 @@ follows (primitives, and replayed lists) moved by the offset and with every
 colour's alpha multiplied by the opacity; effects nest (opacities multiply,
 offsets add). An effect is applied to each primitive, as Godot's `modulate` is,
 not to the group as a whole: where two faded quads overlap, the lower one shows
-through. What is recorded under an effect keeps it, so a container that
-records a moved or faded child replays it moved and faded, and a renderer's
-damage tracking sees only that child's quads change.
+through. Each recording starts with no effect: an effect opened inside it is
+part of the list (a container that records a moved or faded child replays it
+moved and faded, so damage tracking sees only that child's quads change),
+while one opened outside applies when the list is replayed there (a screen
+faded by a transition does not bake the fade into its widgets' cached lists).
 
 Rectangles are (x, y, width, height); colours are straight-alpha RGBA floats
 in [0, 1] (see guikit.theme.Color); images are guikit.resources.Image.
@@ -191,6 +193,8 @@ class Renderer(ABC):
         # The effect in force (the top of `_effects`), None for none: one check per
         # primitive.
         self._effect: Effect | None = None
+        # The effects open outside each recording in progress, put back at its end.
+        self._outer_effects: list[tuple[list[Effect | None], Effect | None]] = []
 
     # -- theme and cache ------------------------------------------------------------------
 
@@ -378,6 +382,7 @@ class Renderer(ABC):
     def begin_recording(self) -> None:
         """Send the commands that follow into a new draw list instead of the frame."""
         self._recordings.append(CommandList())
+        self._enter_recording_effects()
 
     def end_recording(self) -> DrawList:
         """Finish the innermost recording and return its draw list.
@@ -387,7 +392,17 @@ class Renderer(ABC):
         """
         if not self._recordings:
             raise RuntimeError("end_recording() without begin_recording()")
+        self._leave_recording_effects()
         return self._recordings.pop()
+
+    def _enter_recording_effects(self) -> None:
+        """A recording starts with no effect (see the module docstring)."""
+        self._outer_effects.append((self._effects, self._effect))
+        self._effects, self._effect = [], None
+
+    def _leave_recording_effects(self) -> None:
+        if self._outer_effects:
+            self._effects, self._effect = self._outer_effects.pop()
 
     def replay(self, drawing: DrawList | None, offset: tuple[float, float] = (0.0, 0.0)) -> None:
         """Draw a recorded list again, moved by `offset` (into a recording, if one is open)."""

@@ -334,6 +334,7 @@ class GLRenderer(Renderer):
     def begin_recording(self) -> None:
         """Send the commands that follow into a new QuadList instead of the frame."""
         self._quad_recordings.append(QuadTarget())
+        self._enter_recording_effects()
 
     def end_recording(self) -> QuadList:
         """Finish the innermost recording.
@@ -343,6 +344,7 @@ class GLRenderer(Renderer):
         """
         if not self._quad_recordings:
             raise RuntimeError("end_recording() without begin_recording()")
+        self._leave_recording_effects()
         target = self._quad_recordings.pop()
         self._stats.recorded += 1
         return QuadList(target.take())
