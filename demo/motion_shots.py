@@ -55,10 +55,38 @@ def _plot(renderer, curve, name: str, x0: float, y0: float) -> None:
     renderer.text(name, (x0 + 8, y0 + 6), size=13, color=INK)
 
 
+def transition_shots(out: Path, size: tuple[int, int] = (960, 540)) -> list[Path]:
+    """The demo caught mid-way through its screen transitions: a slide and a fade."""
+    import tempfile
+
+    from guikit.events import Key
+    from guikit.testing import Driver
+
+    from . import build_app
+
+    paths = []
+    with tempfile.TemporaryDirectory() as config:
+        app = build_app(headless=True, size=size, config_dir=config)
+        with Driver(app) as drive:
+            drive.tap(Key.RETURN)  # title -> menu (a fade)
+            drive.step(3)
+            paths.append(drive.screenshot(out / "motion-fade-title-menu.png"))
+            drive.settle()
+            drive.tap(Key.DOWN)
+            drive.tap(Key.DOWN)
+            drive.tap(Key.RETURN)  # Settings slides in from the right
+            drive.step(2)
+            paths.append(drive.screenshot(out / "motion-slide-settings.png"))
+            drive.settle()
+    return paths
+
+
 def main(argv: list[str]) -> int:
     out = Path(argv[0]) if argv else Path("docs/images")
     out.mkdir(parents=True, exist_ok=True)
     print(easing_chart(out / "motion-easings.png"))
+    for path in transition_shots(out):
+        print(path)
     return 0
 
 
