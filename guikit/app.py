@@ -98,12 +98,17 @@ class Application:
             display (vsync off, or refused by the driver): the loop sleeps out the
             rest of each frame. None: the display's refresh rate (60 when unknown)
             for a window on screen, no cap offscreen; 0: no cap.
+        accessibility: expose the states' widgets to screen readers through AccessKit
+            (see `guikit.accessibility`). None: when the `accesskit` package can be
+            imported; True: try, and log why when it cannot; False: never.
 
     Attributes:
         clear_color: the RGBA every frame starts from, before the stack draws.
         stack: the state stack being run.
         renderer: the GL renderer the states draw through.
         window: the `guikit.backends.sdl.SDLWindow`.
+        accessibility: the `guikit.accessibility.Accessibility` exposing the window,
+            or None when accessibility is off.
         repeat: repeats held controller buttons and turns the left stick into
             D-pad presses before the stack sees them (set its `delay`,
             `interval`, `dead_zone`); it runs on frame time, one fixed step
@@ -130,6 +135,7 @@ class Application:
         fixed_step_per_frame: bool = False,
         max_updates_per_frame: int = 5,
         fps_cap: float | None = None,
+        accessibility: bool | None = None,
     ):
         from guikit.backends.sdl import SDLWindow
         from guikit.frame_cap import FrameCap, checked_fps
@@ -156,6 +162,7 @@ class Application:
         self._last_frame_start: float | None = None
         self.clear_color = (0.0, 0.0, 0.0, 1.0)
         self._theme_watcher: ThemeWatcher | None = None
+        self.accessibility: Any = None
         # The window comes first: it picks PyOpenGL's platform (EGL when offscreen),
         # which PyOpenGL fixes on its first import.
         self.window = SDLWindow(title, size, headless=headless, vsync=vsync, resizable=resizable)
@@ -171,6 +178,7 @@ class Application:
             self.context.app = self
             self.context.window_size = self.window.drawable_size
             self.stack = stack if stack is not None else self._make_stack()
+            self.accessibility = self._start_accessibility(accessibility)
         except BaseException:
             self.close()
             raise
@@ -179,6 +187,25 @@ class Application:
         from guikit.render.gl import GLRenderer
 
         return GLRenderer()
+
+    def _start_accessibility(self, wanted: bool | None) -> Any:
+        if wanted is False:
+            return None
+        from guikit import accessibility
+
+        if wanted is None and not accessibility.is_available():
+            return None  # the extra is not installed: off, as documented, without a word
+        return accessibility.enable(self._accessible_trees, title=lambda: self.window.title,
+                                    focused=lambda: self.window.has_input_focus,
+                                    size=lambda: self.window.drawable_size,
+                                    pixel_scale=self.window.pixel_scale,
+                                    window_handle=self.window.native_handle())
+
+    def _accessible_trees(self) -> list[Any]:
+        """The widget trees of the states the stack draws, bottom first."""
+        from guikit.accessibility.source import trees_of_state, visible_states
+
+        return [tree for state in visible_states(self.stack) for tree in trees_of_state(state)]
 
     def _make_stack(self) -> Stack:
         from guikit.states import StateStack
@@ -300,6 +327,9 @@ class Application:
                 return False
         if self._theme_watcher is not None:
             self._theme_watcher.poll()
+        if self.accessibility is not None:
+            # After the events and updates, before the draw clears what changed.
+            self.accessibility.update(self.renderer)
         if self._drawable() and self._needs_draw():
             self._draw()
             self.window.swap()
@@ -353,6 +383,11 @@ class Application:
         return 0.0 if previous is None else start - previous
 
     def _process_events(self, repeats: list[ev.Event] | None = None) -> bool:
+        if self.accessibility is not None:
+            # A screen reader's requests since the last frame, done as the user's would be.
+            requests_done = self.accessibility.process_requests()
+        else:
+            requests_done = 0
         incoming = self.window.poll_events()
         while self._posted:
             incoming.append(self._posted.popleft())
@@ -360,7 +395,8 @@ class Application:
         # the repeat timer sees them.
         checked = [event for event in map(self._guard.check, incoming) if event is not None]
         delivered = [*(repeats or ()), *self.repeat.feed_all(checked)]
-        self._events_this_frame = bool(delivered)
+        # A screen reader's request is input too: the frame it changed is drawn.
+        self._events_this_frame = bool(delivered) or requests_done > 0
         for event in delivered:
             if isinstance(event, ev.Resized):
                 self.context.window_size = (event.width, event.height)
@@ -421,6 +457,9 @@ class Application:
                 cleanup()
             except Exception:
                 log.exception("error while closing the application")
+        accessibility = getattr(self, "accessibility", None)
+        if accessibility is not None:
+            accessibility.close()
         renderer = getattr(self, "renderer", None)
         if renderer is not None:
             renderer.release()
