@@ -17,6 +17,7 @@ from types import SimpleNamespace, TracebackType
 from typing import TYPE_CHECKING, Any, Protocol, Self
 
 from guikit import events as ev
+from guikit.anim import default_animator
 from guikit.event_guard import EventGuard
 from guikit.repeat import RepeatTimer
 
@@ -323,6 +324,8 @@ class Application:
         updates = self._updates_due(lag_seconds)
         for _ in range(updates):
             self.stack.update(TIME_PER_UPDATE)
+            # Tweens outside any Root's tree (guikit.anim) run on the same fixed step.
+            default_animator.update(TIME_PER_UPDATE)
             if self.stack.is_empty:
                 return False
         if self._theme_watcher is not None:

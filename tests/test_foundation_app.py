@@ -66,6 +66,20 @@ def test_run_for_frames_updates_once_per_frame_and_stays_open(app):
     assert app.is_running
 
 
+def test_tweens_outside_a_tree_run_on_the_applications_fixed_step(app):
+    from guikit import anim
+
+    class Thing:
+        x = 0.0
+
+    thing = Thing()
+    anim.tween(thing, "x", 1.0, 10 / 60, ease="linear")
+    app.run(frames=5)
+    assert thing.x == pytest.approx(0.5)
+    app.run(frames=5)
+    assert thing.x == 1.0
+
+
 def test_posted_events_arrive_next_frame_in_order(app):
     app.post(KeyPressed(Key.A))
     app.post(KeyPressed(Key.B))
