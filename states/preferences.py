@@ -113,6 +113,8 @@ class Preferences:
         mouse_sensitivity: mouse-look speed, 0.2..3 (1 is the default speed).
         mouse_capture: captured-mouse look (relative mouse mode) instead of dragging.
         show_frame_time: the HUD's frame-time readout (off by default).
+        reduce_motion: screens change and widgets ease at once instead of moving
+            (`guikit.anim.reduce_motion`; off by default).
         fps_cap: the most frames a second when the swap does not wait for the display
             (vsync off or refused): "auto" (the display's refresh rate, 60 when
             unknown), or a number of frames, 0 for no cap.
@@ -132,6 +134,7 @@ class Preferences:
     mouse_sensitivity: float = 1.0
     mouse_capture: bool = False
     show_frame_time: bool = False
+    reduce_motion: bool = False
     master_volume: float = 0.8
     effects_volume: float = 0.8
     music_volume: float = 0.5
@@ -304,6 +307,7 @@ _CHECKS: dict[str, Callable[[Any], Any]] = {
     "mouse_sensitivity": _number(0.2, 3.0),
     "mouse_capture": _flag,
     "show_frame_time": _flag,
+    "reduce_motion": _flag,
     "master_volume": _number(0.0, 1.0),
     "effects_volume": _number(0.0, 1.0),
     "music_volume": _number(0.0, 1.0),

@@ -6,6 +6,7 @@ at once (atomically, beside the key bindings) and applies it:
 
 - vsync, fullscreen and resolution to the Application's window (``context.app``);
 - the volumes and mute to the context's audio player (`states.sound.apply_volumes`);
+- reduce motion to `guikit.anim.reduce_motion` (`apply_motion`);
 - AO mode and quality, render scale, field of view, mouse sensitivity,
   captured-mouse look and the frame-time readout are read by the Game state
   from ``context.preferences`` (`states.game_settings`): when a game starts, and
@@ -24,6 +25,7 @@ logger = logging.getLogger(__name__)
 
 WINDOW_SETTINGS = ("vsync", "fullscreen", "resolution")
 LOOP_SETTINGS = ("fps_cap",)
+MOTION_SETTINGS = ("reduce_motion",)
 AUDIO_SETTINGS = ("master_volume", "effects_volume", "music_volume", "mute")
 
 
@@ -72,6 +74,8 @@ def apply(context: Any, name: str) -> None:
         apply_audio(context)
     if name in LOOP_SETTINGS:
         apply_fps_cap(context, prefs)
+    if name in MOTION_SETTINGS:
+        apply_motion(prefs)
 
 
 # -- the window ------------------------------------------------------------------------------
@@ -105,6 +109,7 @@ def apply_at_start(app: Any, *, fps_cap: float | None = None) -> None:
         fps_cap: a cap given on the command line, which wins over the saved one.
     """
     prefs = preferences(app.context)
+    apply_motion(prefs)
     if prefs.fullscreen and not getattr(app.window, "headless", False):
         apply_window(app.context, prefs, ("fullscreen",))
     if fps_cap is not None:
@@ -118,6 +123,13 @@ def apply_fps_cap(context: Any, prefs: Preferences) -> None:
     app = getattr(context, "app", None)
     if app is not None and hasattr(app, "fps_cap"):
         app.fps_cap = None if prefs.fps_cap == "auto" else float(prefs.fps_cap)
+
+
+def apply_motion(prefs: Preferences) -> None:
+    """The reduce-motion setting onto `guikit.anim.reduce_motion` (the whole process's)."""
+    from guikit import anim
+
+    anim.reduce_motion = bool(prefs.reduce_motion)
 
 
 # -- sound -----------------------------------------------------------------------------------

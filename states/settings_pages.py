@@ -52,6 +52,7 @@ TOOLTIPS = {
     "mouse_sensitivity": "How fast the mouse turns the view",
     "mouse_capture": "Turn with the mouse without holding a button",
     "show_frame_time": "The frame time in the corner of the game (F3)",
+    "reduce_motion": "Screens change at once and nothing slides, fades or shakes",
     "master_volume": "Every sound",
     "effects_volume": "Pickups, menu clicks and the clock",
     "music_volume": "The background music",
@@ -232,6 +233,7 @@ class GraphicsPage(SettingsPage):
                      lambda v: f"{v:.1f}x")
         self._checkbox("mouse_capture", "Captured mouse look")
         self._checkbox("show_frame_time", "Frame time readout")
+        self._checkbox("reduce_motion", "Reduce motion")
 
     @property
     def mode(self) -> Selector:

@@ -309,3 +309,31 @@ def test_hovering_a_setting_explains_it_in_a_tooltip(tmp_path):
         assert (driver.frame_pixels() != before).any()
     finally:
         app.close()
+
+
+def test_reduce_motion_turns_transitions_off_at_once_and_after_a_restart(tmp_path):
+    from guikit import anim
+
+    app, driver = open_app(tmp_path)
+    try:
+        settings = to_settings_by_keys(app, driver)
+        driver.tap(Key.E)  # Graphics
+        box = settings.graphics.controls["reduce_motion"]
+        assert isinstance(box, Checkbox) and not box.checked and not anim.reduce_motion
+        focus_by(driver, settings, box, lambda: driver.tap(Key.DOWN))
+        driver.tap(Key.RETURN)
+        assert box.checked and anim.reduce_motion
+        driver.tap(Key.ESCAPE)
+        assert ids(app) == [MENU] and app.stack.transition is None  # no slide back
+    finally:
+        app.close()
+        anim.reduce_motion = False
+
+    app, driver = open_app(tmp_path)
+    try:
+        assert anim.reduce_motion  # applied at start from the saved settings
+        driver.tap(Key.RETURN)  # title -> menu: at once
+        assert ids(app) == [MENU] and app.stack.transition is None
+    finally:
+        app.close()
+        anim.reduce_motion = False
