@@ -49,7 +49,16 @@ from .game_scene import GameScene, shared_demo_scene
 from .game_settings import apply_to_game, remember, setting
 from .hud import GAMEPAD, KEYBOARD, GameHud, hint_texts
 from .hud_marks import screen_direction
-from .objective import DEFAULT_SEED, ORB_RADIUS, ROUND_SECONDS, Round, RoundResult, place_orbs
+from .objective import (
+    DEFAULT_SEED,
+    ORB_RADIUS,
+    PICKUP_REACH,
+    ROUND_SECONDS,
+    Round,
+    RoundResult,
+    place_orbs,
+)
+from .perks import boosted_orbs, effects_of
 
 log = logging.getLogger(__name__)
 
@@ -127,7 +136,13 @@ class GameState(State):
         self.arena: Arena = arena_for_scene(scene)
         seed = getattr(context, "orb_seed", DEFAULT_SEED)
         duration = getattr(context, "round_seconds", ROUND_SECONDS)
-        self.round = Round(place_orbs(self.arena, seed), duration=duration)
+        loadout = getattr(context, "loadout", None)
+        self.perks = effects_of(loadout)
+        """What the loadout's perks change in this round (states.perks)."""
+        self.round = Round(boosted_orbs(place_orbs(self.arena, seed), self.perks),
+                           duration=duration + self.perks.extra_seconds,
+                           reach=PICKUP_REACH + self.perks.reach_bonus,
+                           perks=tuple(p.name for p in loadout.perks) if loadout else ())
         self._view = GameScene(context, scene=scene)
         self.hud = GameHud(context)
         self._orbs: Any = None  # the OrbRenderer, made on the first draw
@@ -264,10 +279,12 @@ class GameState(State):
             sound.play(self.context, "pickup")
             points = sum(self.round.orbs[i].points for i in taken)
             self.hud.flash(f"+{points}")
+            if self.perks.seconds_per_orb and not self.round.finished:
+                self.round.time_left += self.perks.seconds_per_orb * len(taken)
             self._flash_until = self.clock + FLASH_SECONDS
         elif self.clock >= self._flash_until:
             self.hud.flash("")
-        for _ in self.round.tick(dt):
+        for _ in self.round.tick(dt * self.perks.clock_rate(self.round.time_left)):
             sound.play(self.context, "warning")
         if self.round.finished:
             self._finish()
@@ -294,7 +311,7 @@ class GameState(State):
                            self.camera.pitch - pitch)
         if forward or right or up:
             camera = self.camera
-            step = MOVE_SPEED * dt
+            step = MOVE_SPEED * self.perks.speed_factor * dt
             delta = step * (forward * camera.forward + right * camera.right + up * camera.up)
             camera.position = self.arena.move(camera.position, delta)
 

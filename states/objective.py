@@ -108,6 +108,8 @@ class Round:
         score: points so far (orbs, plus the time bonus at a clear).
         time_left: seconds left on the clock.
         duration: the round's length in seconds.
+        reach: how far beyond the camera's and the orb's radii an orb is taken.
+        perks: the names of the perks the round was played with (states.perks).
     """
 
     orbs: list[Orb]
@@ -116,6 +118,8 @@ class Round:
     score: int = 0
     time_left: float = -1.0
     bonus: int = 0
+    reach: float = PICKUP_REACH
+    perks: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.duration) and self.duration > 0):
@@ -156,7 +160,7 @@ class Round:
         if self.finished:
             return []
         p = np.asarray(tuple(position), dtype=np.float64)
-        reach = camera_radius + ORB_RADIUS + PICKUP_REACH
+        reach = camera_radius + ORB_RADIUS + self.reach
         taken = []
         for index in self.remaining:
             if float(np.linalg.norm(p - np.asarray(self.orbs[index].position))) <= reach:
@@ -179,12 +183,14 @@ class RoundResult:
     total: int
     cleared: bool
     bonus: int = 0
+    perks: tuple[str, ...] = ()
 
     @classmethod
     def of(cls, game_round: Round) -> RoundResult:
         """The result of a finished (or abandoned) round."""
         return cls(game_round.score, game_round.elapsed, len(game_round.collected),
-                   len(game_round.orbs), game_round.cleared, game_round.bonus)
+                   len(game_round.orbs), game_round.cleared, game_round.bonus,
+                   game_round.perks)
 
 
 def format_time(seconds: float) -> str:

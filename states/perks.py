@@ -13,9 +13,11 @@ repeated perk id is dropped alone (one warning), the rest kept.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from guikit import savefile
 
@@ -42,7 +44,8 @@ PERKS: tuple[Perk, ...] = (
     Perk("overtime", "Overtime", "+15 s on the clock", (1.0, 0.78, 0.30, 1.0)),
     Perk("magnet", "Magnet", "Take orbs from further away", (0.55, 0.90, 0.45, 1.0)),
     Perk("last_stand", "Last Stand", "The clock slows in the last 20 s", (0.95, 0.45, 0.40, 1.0)),
-    Perk("compass", "Compass", "An arrow points to the nearest orb", (0.80, 0.80, 0.86, 1.0)),
+    Perk("second_wind", "Second Wind", "Each orb adds 3 s to the clock",
+         (0.80, 0.80, 0.86, 1.0)),
     Perk("bounty", "Bounty", "Magenta orbs are worth double", (0.95, 0.40, 0.95, 1.0)),
 )
 """The six perks, in the order the Loadout shows them."""
@@ -57,6 +60,7 @@ LAST_STAND_SECONDS = 20.0
 LAST_STAND_RATE = 0.6
 """How fast the clock runs during the last stand (0.6: a second of play takes 0.6 s off)."""
 BOUNTY_FACTOR = 2
+SECONDS_PER_ORB = 3.0
 
 
 @dataclass(frozen=True)
@@ -126,7 +130,7 @@ class PerkEffects:
     reach_bonus: float = 0.0
     last_stand_seconds: float = 0.0
     last_stand_rate: float = 1.0
-    compass: bool = False
+    seconds_per_orb: float = 0.0
     hard_points_factor: int = 1
 
     def clock_rate(self, seconds_left: float) -> float:
@@ -145,9 +149,18 @@ def effects_of(loadout: Loadout | None) -> PerkEffects:
         reach_bonus=REACH_BONUS if "magnet" in chosen else 0.0,
         last_stand_seconds=LAST_STAND_SECONDS if "last_stand" in chosen else 0.0,
         last_stand_rate=LAST_STAND_RATE if "last_stand" in chosen else 1.0,
-        compass="compass" in chosen,
+        seconds_per_orb=SECONDS_PER_ORB if "second_wind" in chosen else 0.0,
         hard_points_factor=BOUNTY_FACTOR if "bounty" in chosen else 1,
     )
+
+
+def boosted_orbs(orbs: list[Any], effects: PerkEffects) -> list[Any]:
+    """The round's orbs with the hard (magenta) ones worth what the perks make them."""
+    factor = effects.hard_points_factor
+    if factor == 1:
+        return orbs
+    return [dataclasses.replace(orb, points=orb.points * factor) if orb.hard else orb
+            for orb in orbs]
 
 
 # -- saving -------------------------------------------------------------------------------------
@@ -187,4 +200,4 @@ def load_loadout(directory: str | Path) -> Loadout:
 
 
 __all__ = ["DEFAULT_LOADOUT", "LOADOUT_FILE", "PERKS", "PERK_BY_ID", "SLOTS", "Loadout", "Perk",
-           "PerkEffects", "effects_of", "load_loadout", "save_loadout"]
+           "PerkEffects", "boosted_orbs", "effects_of", "load_loadout", "save_loadout"]

@@ -32,7 +32,7 @@ from .objective import RoundResult, format_time
 log = logging.getLogger(__name__)
 
 BUTTONS = ("Play again", "High Scores", "Back to menu")
-DETAIL_LINES = 3
+DETAIL_LINES = 4
 
 
 class ResultsState(State):
@@ -190,6 +190,9 @@ class ResultsState(State):
         lines = [f"Orbs {result.collected} / {result.total}    Time {format_time(result.seconds)}"]
         if result.bonus:
             lines.append(f"Time bonus +{result.bonus}")
+        perks = getattr(result, "perks", ())
+        if perks:
+            lines.append(f"Perks: {', '.join(perks)}")
         if self.rank is not None:
             lines.append(f"Saved as {self.context.player_name}: #{self.rank + 1} in the table")
         elif self.table.entries and not self.entering_name:

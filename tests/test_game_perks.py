@@ -41,11 +41,11 @@ def test_putting_a_perk_moves_it_and_swaps_with_what_was_there():
 
 def test_effects_follow_the_chosen_perks():
     none = effects_of(Loadout())
-    assert (none.speed_factor, none.extra_seconds, none.reach_bonus, none.compass,
-            none.hard_points_factor) == (1.0, 0.0, 0.0, False, 1)
+    assert (none.speed_factor, none.extra_seconds, none.reach_bonus, none.seconds_per_orb,
+            none.hard_points_factor) == (1.0, 0.0, 0.0, 0.0, 1)
     assert none.clock_rate(5.0) == 1.0
-    every = effects_of(Loadout(("last_stand", "compass", "bounty")))
-    assert every.compass and every.hard_points_factor == 2
+    every = effects_of(Loadout(("last_stand", "second_wind", "bounty")))
+    assert every.seconds_per_orb == 3.0 and every.hard_points_factor == 2
     assert every.clock_rate(30.0) == 1.0 and every.clock_rate(20.0) < 1.0
     assert effects_of(DEFAULT_LOADOUT).speed_factor > 1.0
     assert effects_of(DEFAULT_LOADOUT).extra_seconds == 15.0
@@ -53,9 +53,9 @@ def test_effects_follow_the_chosen_perks():
 
 
 def test_the_choice_is_saved_and_read_back(tmp_path):
-    chosen = Loadout(("bounty", None, "compass"))
+    chosen = Loadout(("bounty", None, "second_wind"))
     path = save_loadout(chosen, tmp_path)
-    assert json.loads(path.read_text())["slots"] == ["bounty", None, "compass"]
+    assert json.loads(path.read_text())["slots"] == ["bounty", None, "second_wind"]
     assert load_loadout(tmp_path) == chosen
     assert load_loadout(tmp_path / "nowhere") == DEFAULT_LOADOUT
 
@@ -76,3 +76,69 @@ def test_one_bad_slot_is_dropped_alone(tmp_path, caplog):
     assert "'wings'" in caplog.text
     (tmp_path / LOADOUT_FILE).write_text(json.dumps({"slots": "swift"}))
     assert load_loadout(tmp_path) == DEFAULT_LOADOUT
+
+
+# -- the perks in a round ---------------------------------------------------------------------
+
+from types import SimpleNamespace  # noqa: E402
+
+from guikit import StateStack  # noqa: E402
+from guikit.events import Key, KeyPressed  # noqa: E402
+from guikit.input import KeyBindings  # noqa: E402
+from states import GAME, register_states  # noqa: E402
+from states.actions import DEFAULT_KEYS  # noqa: E402
+from states.objective import HARD_POINTS, PICKUP_REACH, ROUND_SECONDS  # noqa: E402
+from states.perks import LAST_STAND_RATE, SPEED_FACTOR  # noqa: E402
+
+
+def game_with(tmp_path, loadout):
+    context = SimpleNamespace(bindings=KeyBindings(DEFAULT_KEYS), loadout=loadout,
+                              bindings_path=tmp_path / "keys.json", window_size=(1280, 720))
+    stack = StateStack(context)
+    register_states(stack)
+    stack.push(GAME)
+    stack.apply_pending_changes()
+    return stack.top
+
+
+def flown(game, seconds):
+    start = game.camera.position.copy()
+    game.handle_event(KeyPressed(Key.W))
+    for _ in range(round(seconds * 60)):
+        game.update(1 / 60)
+    return float(((game.camera.position - start) ** 2).sum() ** 0.5)
+
+
+def test_no_perks_plain_round(tmp_path):
+    game = game_with(tmp_path, None)
+    assert game.round.duration == ROUND_SECONDS and game.round.reach == PICKUP_REACH
+    assert game.round.perks == ()
+    assert max(o.points for o in game.round.orbs if o.hard) == HARD_POINTS
+
+
+def test_swift_overtime_and_magnet_change_the_round(tmp_path):
+    plain = game_with(tmp_path, Loadout(("bounty", None, None)))
+    boosted = game_with(tmp_path, Loadout(("swift", "overtime", "magnet")))
+    assert boosted.round.duration == ROUND_SECONDS + 15
+    assert boosted.round.reach > PICKUP_REACH
+    assert boosted.round.perks == ("Swift", "Overtime", "Magnet")
+    # The same keys, the same time: the swift camera flies 35 % further.
+    assert flown(boosted, 0.5) == pytest.approx(SPEED_FACTOR * flown(plain, 0.5), rel=0.02)
+    assert {o.points for o in plain.round.orbs if o.hard} == {2 * HARD_POINTS}
+
+
+def test_last_stand_slows_the_clock_and_second_wind_adds_time(tmp_path):
+    game = game_with(tmp_path, Loadout(("last_stand", "second_wind", None)))
+    game.round.time_left = 30.0
+    for _ in range(60):
+        game.update(1 / 60)
+    assert game.round.time_left == pytest.approx(29.0)
+    game.round.time_left = 10.0
+    for _ in range(60):
+        game.update(1 / 60)
+    assert game.round.time_left == pytest.approx(10.0 - LAST_STAND_RATE)
+    orb = game.round.orbs[game.round.remaining[0]]
+    game.camera.position[:] = orb.position  # fly into it
+    before = game.round.time_left
+    game.update(1 / 60)
+    assert game.round.time_left == pytest.approx(before + 3.0 - LAST_STAND_RATE / 60)
