@@ -84,6 +84,7 @@ nav:
       - Themes: themes.md
       - Text: text.md
       - The state stack: states.md
+      - Motion, transitions, windows and drag-and-drop: motion.md
       - Embedding: embedding.md
       - Testing: testing.md
       - The SSAO scene: ssao.md
