@@ -58,9 +58,9 @@ def expected_orbs(game: Any, size: tuple[int, int], camera: Any = None) -> list[
         size: the window's (width, height).
         camera: the camera the frame was drawn with (the game's own by default).
     """
-    from ._layout import states_module
+    from .game import objective
 
-    radius = states_module("objective").ORB_RADIUS
+    radius = objective.ORB_RADIUS
     camera = camera or game.camera
     renderer = game.scene_view.scene_renderer
     depth = renderer.depth_texture.read()[..., 0].astype(np.float64)  # GL rows: bottom first

@@ -69,9 +69,8 @@ def _start(app: Application, *ids: str) -> Any:
 
 
 def _full_table(app: Application, rows: int) -> Any:
-    from ._layout import states_module as module
+    from .game import highscores
 
-    highscores = module("highscores")
     table = highscores.HighScoreTable()
     for index in range(rows):
         table.add(LONG_NAME, 9990 - 10 * index, 88.0, 11)
@@ -80,7 +79,8 @@ def _full_table(app: Application, rows: int) -> Any:
 
 
 def _results(app: Application, *, name_entry: bool) -> Any:
-    objective = states_module("objective")
+    from .game import objective
+
     _full_table(app, 9)
     app.context.player_name = LONG_NAME
     app.context.last_result = objective.RoundResult(99999, 90.0, 11, 11, True, 900)

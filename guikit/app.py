@@ -18,12 +18,12 @@ from typing import TYPE_CHECKING, Any, Protocol, Self
 
 from guikit import events as ev
 from guikit.anim import default_animator
-from guikit.event_guard import EventGuard
-from guikit.repeat import RepeatTimer
+from guikit.input.pipeline import InputPipeline
 
 if TYPE_CHECKING:
     import numpy as np
 
+    from guikit.input.repeat import RepeatTimer
     from guikit.render.base import Renderer
     from guikit.theme import ThemeWatcher
 
@@ -118,10 +118,12 @@ class Application:
         window: the `guikit.backends.sdl.SDLWindow`.
         accessibility: the `guikit.accessibility.Accessibility` exposing the window,
             or None when accessibility is off.
-        repeat: repeats held controller buttons and turns the left stick into
-            D-pad presses before the stack sees them (set its `delay`,
-            `interval`, `dead_zone`); it runs on frame time, one fixed step
-            per frame with `fixed_step_per_frame`.
+        input: the `guikit.input.pipeline.InputPipeline` every event goes through
+            before the stack sees it (the overlays use the same): the event guard,
+            then the repeat timer.
+        repeat: `input.repeat`: repeats held controller buttons and turns the left
+            stick into D-pad presses (set its `delay`, `interval`, `dead_zone`); it
+            runs on frame time, one fixed step per frame with `fixed_step_per_frame`.
         frame_cap: the `guikit.frame_cap.FrameCap` the loop sleeps with.
         redraw_when_idle: draw every frame, even one where no event came and the stack
             says nothing changed (False: such frames are skipped, see `_needs_draw`).
@@ -156,14 +158,15 @@ class Application:
         self.fixed_step_per_frame = fixed_step_per_frame
         self.max_updates_per_frame = max_updates_per_frame
         self._posted: deque[ev.Event] = deque()
-        self._guard = EventGuard()
+        # Every event from SDL or `post` goes through the event guard, then the repeat
+        # timer: the same pipeline the overlays use (guikit.input.pipeline).
+        self.input = InputPipeline()
         self._cleanups: list[Callable[[], None]] = []
         self._running = False
         self._closed = False
         self.frames = 0
         self.last_frame_seconds = 0.0
         self._remaining_lag = 0.0
-        self.repeat = RepeatTimer()
         self.redraw_when_idle = False
         self.frames_drawn = 0
         self._events_this_frame = True
@@ -220,6 +223,11 @@ class Application:
         from guikit.states import StateStack
 
         return StateStack(self.context)
+
+    @property
+    def repeat(self) -> RepeatTimer:
+        """The repeat timer of `input` (held controller buttons, the stick as a D-pad)."""
+        return self.input.repeat
 
     @property
     def is_running(self) -> bool:
@@ -327,7 +335,7 @@ class Application:
 
     def _frame(self, lag_seconds: float) -> bool:
         start = time.perf_counter()
-        if not self._process_events(self.repeat.update(self._repeat_seconds(start))):
+        if not self._process_events(self.input.update(self._repeat_seconds(start))):
             return False
         updates = self._updates_due(lag_seconds)
         for _ in range(updates):
@@ -402,10 +410,7 @@ class Application:
         incoming = self.window.poll_events()
         while self._posted:
             incoming.append(self._posted.popleft())
-        # Clamped or dropped here, once for every state (see guikit.event_guard), before
-        # the repeat timer sees them.
-        checked = [event for event in map(self._guard.check, incoming) if event is not None]
-        delivered = [*(repeats or ()), *self.repeat.feed_all(checked)]
+        delivered = [*(repeats or ()), *self.input.feed_all(incoming)]
         # A screen reader's request is input too: the frame it changed is drawn.
         self._events_this_frame = bool(delivered) or requests_done > 0
         for event in delivered:

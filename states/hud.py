@@ -21,13 +21,15 @@ import numpy as np
 
 from guikit import Container, HBox, Image, Label, Panel, ProgressBar
 from guikit.gui.panel import PanelStyle
-from guikit.resources import Image as Picture
+from guikit.resources import Picture
 from guikit.theme import Theme
 
 from . import look
-from .actions import Action
 from .hud_marks import Crosshair, OrbPointer
-from .objective import Round, format_time
+from .logic import actions, objective
+
+Action = actions.Action
+Round, format_time = objective.Round, objective.format_time
 
 
 def _hud_panel_style(background: Any = None) -> PanelStyle:

@@ -2,7 +2,7 @@
 
 Controls is the rebinding list (`states.controls_page`); Graphics and Audio are
 rows of sliders, check boxes, selectors and a drop-down (`states.settings_pages`)
-whose every change applies at once and is saved (`states.settings_apply`).
+whose every change applies at once and is saved (`demo.game.settings_apply`).
 Q/E (the shoulder buttons on a gamepad) switch tabs, the arrows (D-pad) move
 and change, Return (A) chooses, Escape (B) goes back to where Settings was
 opened from: the Menu or the Pause screen. Each page scrolls when the window is
@@ -25,7 +25,6 @@ from guikit.events import (
 )
 
 from . import look, ui_scale
-from .actions import Action
 from .common import weak_callback
 from .controls_page import (
     CANCEL_BUTTON,
@@ -34,7 +33,10 @@ from .controls_page import (
     WAITING_TEXT,
     ControlsPage,
 )
+from .logic import actions
 from .settings_pages import AudioPage, GraphicsPage, weak_handler
+
+Action = actions.Action
 
 NOTICE_SECONDS = 4.0
 """How long a notice ("Move Left is now on D") stays up."""
@@ -194,8 +196,7 @@ class SettingsState(State):
         return True
 
     def _popup_open(self) -> bool:
-        layer = self.root._popup_layer
-        return bool(layer is not None and layer.popups)
+        return self.root.root.has_popups
 
     def update(self, dt: float) -> bool:
         """Let the notice time out, and the tooltips' hover clock run."""

@@ -7,7 +7,7 @@ import logging
 
 import pytest
 
-from states.perks import (
+from demo.game.perks import (
     DEFAULT_LOADOUT,
     LOADOUT_FILE,
     PERKS,
@@ -82,13 +82,13 @@ def test_one_bad_slot_is_dropped_alone(tmp_path, caplog):
 
 from types import SimpleNamespace  # noqa: E402
 
+from demo.game.actions import DEFAULT_KEYS  # noqa: E402
+from demo.game.objective import HARD_POINTS, PICKUP_REACH, ROUND_SECONDS  # noqa: E402
+from demo.game.perks import LAST_STAND_RATE, SPEED_FACTOR  # noqa: E402
 from guikit import StateStack  # noqa: E402
 from guikit.events import Key, KeyPressed  # noqa: E402
 from guikit.input import KeyBindings  # noqa: E402
 from states import GAME, register_states  # noqa: E402
-from states.actions import DEFAULT_KEYS  # noqa: E402
-from states.objective import HARD_POINTS, PICKUP_REACH, ROUND_SECONDS  # noqa: E402
-from states.perks import LAST_STAND_RATE, SPEED_FACTOR  # noqa: E402
 
 
 def game_with(tmp_path, loadout):

@@ -45,6 +45,10 @@ INTERNAL = {
     "gui": "its public names are guikit's own, documented on the guikit page",
     "shaders": "GLSL files, not Python",
     "data": "fonts, themes, meshes and sounds",
+    "events": "moved to guikit.input.events (the old path stays for one release)",
+    "actions": "moved to guikit.input.actions (the old path stays for one release)",
+    "repeat": "moved to guikit.input.repeat (the old path stays for one release)",
+    "event_guard": "moved to guikit.input.event_guard (the old path stays for one release)",
 }
 """Children of guikit that get no reference page, and why."""
 
@@ -100,7 +104,8 @@ def _top_level_page(package: griffe.Module, search_path: Path) -> ModulePage:
     for name in top.__all__:
         value = getattr(top, name)
         module = getattr(value, "__module__", None)
-        if name.startswith("__") or module is None:
+        # Tables such as CATALOG and EXPORTS are documented with their module.
+        if name.startswith("__") or module is None or not hasattr(value, "__qualname__"):
             continue
         target = package.modules_collection[f"{module}.{value.__qualname__}"]
         page.names.append(target)

@@ -78,7 +78,8 @@ class MemoryTextService:
 
     def set_text_input_rect(self, rect: Rect) -> None:
         """Remember the rectangle."""
-        self.rect = tuple(float(v) for v in rect)  # type: ignore[assignment]
+        x, y, width, height = (float(v) for v in rect)
+        self.rect = (x, y, width, height)
 
     def get_clipboard(self) -> str:
         """The text last put on this clipboard."""
@@ -125,11 +126,6 @@ def default_service() -> MemoryTextService:
 
 
 def service_for(widget: Component) -> TextService:
-    """The service a widget's tree uses: its root's `text_service`, else `active()`."""
-    node = widget
-    parent = node.parent
-    while parent is not None:
-        node = parent
-        parent = node.parent
-    own = getattr(node, "text_service", None)
-    return own if own is not None else active()
+    """The service a widget's tree uses: its Root's `text_service`, else `active()`."""
+    root = widget.root
+    return root.text_service if root is not None else active()

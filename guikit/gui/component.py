@@ -24,19 +24,23 @@ from __future__ import annotations
 import math
 import weakref
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Mapping
-from typing import TYPE_CHECKING, Any, ClassVar
+from collections.abc import Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, ClassVar, Generic, Self, TypeVar
 
 from guikit.accessibility import overrides as _a11y
-from guikit.actions import DEFAULT_ACTIONS, UIActions
 from guikit.gui.properties import Observable, as_point, as_size, finite_size, non_negative_size
 from guikit.gui.weak import weak_ref_callable
+from guikit.input.actions import DEFAULT_ACTIONS, UIActions
 
 if TYPE_CHECKING:
-    from guikit.events import Event
     from guikit.gui.container import Container
+    from guikit.gui.root import Root
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
-    from guikit.theme import Theme
+    from guikit.theme import Style, Theme
+
+StyleT = TypeVar("StyleT", bound="Style", covariant=True)
+"""The style type a widget class reads from the theme (`Component.style`)."""
 
 FOCUS_DIRECTIONS = ("up", "down", "left", "right", "next", "previous")
 """The keys of `Component.focus_neighbors`."""
@@ -68,7 +72,7 @@ def _expand(value: float) -> float:
     return number
 
 
-class Component(ABC):
+class Component(ABC, Generic[StyleT]):
     """A widget: selectable or not, positioned relative to its parent, drawn through a Renderer.
 
     Components cannot be copied (the book's NonCopyable): a copy would share
@@ -80,17 +84,25 @@ class Component(ABC):
             component's `preferred_size` in layout containers; None measures it.
         visible: hidden components are not drawn, hit, selected or laid out.
         enabled: disabled components are drawn but cannot be selected or activated.
+        min_size: the smallest (width, height) layout gives it (None: (0, 0)); every
+            widget takes this and `max_size` as keyword arguments.
+        max_size: the largest (width, height) layout gives it (None: no limit).
     """
 
     accepts_text: ClassVar[bool] = False
     """Whether the widget takes TextInput / TextEditing when focused (text fields)."""
 
-    _is_container: ClassVar[bool] = False
-    # Container sets it: a class flag, because isinstance against these ABCs is slow
-    # in the loops that walk the tree on every event.
+    is_container: ClassVar[bool] = False
+    """True for Container and its subclasses (a class flag: isinstance against these ABCs
+    is slow in the loops that walk the tree on every event)."""
 
     style_section: ClassVar[str] = ""
     """The theme section the widget's style is read from ("" when it has none)."""
+
+    family: ClassVar[str] = "widget"
+    """The widget's group in `guikit.gui.CATALOG` (galleries draw one family each):
+    "value" (buttons and value widgets), "overlay" (widgets that open popups or pages),
+    "scroll", "text", "layout", or "widget"."""
 
     min_size = Observable((0.0, 0.0), convert=as_size, validate=finite_size,
                           layout=True, placement=True, redraw=False,
@@ -100,14 +112,23 @@ class Component(ABC):
                           doc="The largest (width, height) layout may give this component.")
     expand = Observable(0.0, convert=_expand, placement=True, redraw=False,
                         doc="Share of a layout box's spare room along its axis (0: none).")
-    align_self = Observable(None, placement=True, redraw=False,
-                            doc="This child's own cross-axis alignment in a layout box "
-                                "(None: the box's `align`).")
-    anchor = Observable(None, convert=_anchor, placement=True, redraw=False,
-                        doc="Where the parent (or the window, for a root) places this "
-                            "component: one of ANCHORS, or None for its own position.")
+    align_self: Observable[str | tuple[str, str] | None] = Observable(
+        None, placement=True, redraw=False,
+        doc="This child's own alignment in a layout box: one name, or (x, y) names for a "
+            "Grid's two axes (a stack uses the one across it); None: the box's `align`.")
+    anchor: Observable[str | None] = Observable(
+        None, convert=_anchor, placement=True, redraw=False,
+        doc="Where the parent (or the window, for a root) places this component: one of "
+            "ANCHORS, or None for its own position.")
     anchor_offset = Observable((0.0, 0.0), convert=_offset, placement=True, redraw=False,
                                doc="(dx, dy) added to the anchored position.")
+    # The values behind the Observables, which layout reads directly.
+    _min_size: tuple[float, float]
+    _max_size: tuple[float, float]
+    _expand: float
+    _align_self: str | tuple[str, str] | None
+    _anchor: str | None
+    _anchor_offset: tuple[float, float]
     # What screen readers are told instead of what the widget says itself (None: its own).
     accessible_name = _a11y.accessible_name()
     accessible_description = _a11y.accessible_description()
@@ -120,6 +141,8 @@ class Component(ABC):
         size: tuple[float, float] | None = None,
         visible: bool = True,
         enabled: bool = True,
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
         self._parent_ref: weakref.ref[Container] | None = None
         self._position = as_point(position)
@@ -139,12 +162,20 @@ class Component(ABC):
         self._preferred: tuple[float, float] | None = None
         self._neighbors: dict[str, Callable[[], Component | None]] = {}
         self._observers: dict[str, list[Callable[[], Any]]] = {}
-        self.min_size = (0.0, 0.0)
-        self.max_size = (_INF, _INF)
+        self.min_size = (0.0, 0.0) if min_size is None else min_size
+        self.max_size = (_INF, _INF) if max_size is None else max_size
         self.expand = 0.0
         self.align_self = None
         self.anchor = None
         self.anchor_offset = (0.0, 0.0)
+
+    @classmethod
+    def example(cls) -> Self:
+        """A typical instance, for `guikit.gui.CATALOG` (galleries, the fuzz, render tests).
+
+        `cls()` by default; a widget whose constructor needs arguments overrides this.
+        """
+        return cls()
 
     # -- copying is forbidden -------------------------------------------------------------
 
@@ -181,8 +212,12 @@ class Component(ABC):
 
     @property
     def hovered(self) -> bool:
-        """Whether the pointer is over this component (set by the root container)."""
+        """Whether the pointer is over this component (set by its tree's Root)."""
         return self._hovered
+
+    @hovered.setter
+    def hovered(self, value: bool) -> None:
+        self._set_hovered(bool(value))
 
     def _set_hovered(self, value: bool) -> None:
         if value != self._hovered:
@@ -210,8 +245,9 @@ class Component(ABC):
         focus hands it to the next widget in tab order (with no other, nothing in its
         tree is focused until the next move, click or pack).
         """
-        if self._is_selected and self.parent is not None:
-            self.root._give_up_focus(self)  # type: ignore[attr-defined]
+        root = self.root if self.parent is not None else None
+        if self._is_selected and root is not None:
+            root.release_focus(self)
         else:
             self._mark_selected(False)
 
@@ -239,7 +275,7 @@ class Component(ABC):
             return
         if self.parent is not None and not self._is_selected and not self.grab_focus():
             return
-        if self.parent is not None and not self._focusable_in_tree():
+        if self.parent is not None and not self.focusable:
             return
         self._is_active = True
         self.invalidate()
@@ -257,17 +293,20 @@ class Component(ABC):
             False (and nothing changes) when it cannot be selected: not selectable,
             hidden or disabled, or inside a hidden or disabled container.
         """
-        if not self._focusable_in_tree():
+        if not self.focusable:
             return False
-        root = self.root
-        if root is self:
+        root = self.root if self.parent is not None else None
+        if root is None:
             self._mark_selected(True)
             return True
-        root._focus_descendant(self)  # type: ignore[attr-defined]
-        root._clear_hover()  # type: ignore[attr-defined]
+        root.focus(self)
+        root.clear_hover()
         return True
 
-    def _focusable_in_tree(self) -> bool:
+    @property
+    def focusable(self) -> bool:
+        """Whether this component can take its tree's focus now: `can_be_selected`, and
+        every container above it shown and enabled."""
         if not self.can_be_selected:
             return False
         parent = self.parent
@@ -305,6 +344,12 @@ class Component(ABC):
             neighbors[direction] = weakref.ref(target)
         self._neighbors = neighbors
 
+    def focus_neighbor(self, direction: str) -> Component | None:
+        """The explicit neighbour for `direction` ("up", ..., "previous"), or None (also
+        once it is gone)."""
+        ref = self._neighbors.get(direction)
+        return None if ref is None else ref()
+
     # -- tree -----------------------------------------------------------------------------
 
     @property
@@ -316,8 +361,15 @@ class Component(ABC):
     def _set_parent(self, parent: Container | None) -> None:
         self._parent_ref = None if parent is None else weakref.ref(parent)
 
+    def on_removed(self) -> None:
+        """Hook: this component left its tree (it, or a container above it, was removed).
+
+        End whatever waits for the pointer or a release here (a press that armed a
+        button, a drag): the tree's Root has already let go of the pointer capture.
+        """
+
     @property
-    def root(self) -> Component:
+    def top(self) -> Component:
         """The top of this component's tree (itself when it has no parent)."""
         node: Component = self
         parent = node.parent
@@ -327,22 +379,41 @@ class Component(ABC):
         return node
 
     @property
+    def root(self) -> Root | None:
+        """The Root of this component's tree (`guikit.gui.root`): the one its top
+        container has (made on first use), or None for a widget in no container."""
+        top = self.top
+        return top._tree_root() if top.is_container else None
+
+    def _tree_root(self) -> Root | None:
+        """Hook: Container returns its Root; a plain widget has none."""
+        return None
+
+    @property
+    def children(self) -> Sequence[Component]:
+        """The components inside this one, in drawing order (none for a plain widget)."""
+        return ()
+
+    @property
     def actions(self) -> UIActions:
         """The UI action map in force here: the nearest container's (or root's) given one,
         else `guikit.actions.DEFAULT_ACTIONS`. Widgets ask it what an event means."""
         node: Component | None = self
+        top: Component = self
         while node is not None:
-            own = node.__dict__.get("_actions")
+            own: UIActions | None = node.__dict__.get("_actions")
             if own is not None:
                 return own
+            top = node
             node = node.parent
-        return DEFAULT_ACTIONS
+        root = top._tree_root()
+        return DEFAULT_ACTIONS if root is None else root.actions
 
     def capture_pointer(self) -> None:
         """Send every pointer event to this component until the button is released."""
-        root = self.root
-        if root is not self:
-            root.capture_pointer_for(self)  # type: ignore[attr-defined]
+        root = self.root if self.parent is not None else None
+        if root is not None:
+            root.capture_pointer(self)
 
     # -- geometry -------------------------------------------------------------------------
 
@@ -386,7 +457,7 @@ class Component(ABC):
         if preference_changed:
             self.invalidate_layout()
 
-    def _on_resized(self) -> None:  # noqa: B027 - an optional hook, empty on purpose
+    def _on_resized(self) -> None:
         """Hook: the size changed (containers re-arrange their children)."""
 
     def _apply_rect(self, x: float, y: float, width: float, height: float) -> None:
@@ -454,19 +525,17 @@ class Component(ABC):
         """The theme measurements use: the root's `theme`, else the one it was last drawn
         with, else `Theme.default()` (measuring needs fonts only, no GL)."""
         root = self.root
-        theme = getattr(root, "_theme", None) or getattr(root, "_drawn_theme", None)
-        if theme is None:
-            from guikit.theme import Theme
+        if root is not None:
+            return root.layout_theme
+        from guikit.theme import Theme
 
-            theme = Theme.default()
-        return theme
+        return Theme.default()
 
-    def style(self, theme: Theme) -> Any:
-        """This widget's style in `theme` (its `style_section`)."""
-        lookup = getattr(theme, "style_for", None)
-        if lookup is not None:
-            return lookup(self)
-        return getattr(theme, self.style_section)
+    def style(self, theme: Theme) -> StyleT:
+        """This widget's style in `theme` (its `style_section`), typed as the style type the
+        class names: ``class Slider(Component[SliderStyle])``."""
+        style: StyleT = theme.style_for(self)
+        return style
 
     def invalidate_layout(self) -> None:
         """The preferred size may have changed: re-measure, and let the parent re-arrange

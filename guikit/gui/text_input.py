@@ -28,7 +28,12 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
 from guikit.backends import text_service
-from guikit.events import (
+from guikit.gui.component import Component
+from guikit.gui.properties import Observable
+from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
+from guikit.gui.text_input_draw import FieldGeometry, draw_field, shown_block
+from guikit.gui.weak import CallbackSlot, weak_ref_callable
+from guikit.input.events import (
     Key,
     KeyMod,
     KeyPressed,
@@ -38,18 +43,13 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
     TextEditing,
+    TextTyped,
 )
-from guikit.events import TextInput as TextInputEvent
-from guikit.gui.component import Component
-from guikit.gui.properties import Observable
-from guikit.gui.text_edit import Composition, TextEditModel, Validator, check_max_length
-from guikit.gui.text_input_draw import FieldGeometry, draw_field, shown_block
-from guikit.gui.weak import CallbackSlot, weak_ref_callable
 from guikit.text.bidi import check_direction
 from guikit.theme import Color, Skins, Style, fields
 
 if TYPE_CHECKING:
-    from guikit.events import Event
+    from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.text.font import Font
     from guikit.theme import Theme
@@ -84,12 +84,12 @@ class TextInputStyle(Style):
     text_size: int = fields.text_size()
     padding: tuple[int, int] = fields.padding((10, 8))
     skins: Skins = fields.skins(("normal", "focused"))
-    placeholder: Color = fields.color("#8a93a5")
-    caret: Color = fields.color("#ffffff")
-    caret_width: int = fields.integer(2, 1, 8)
-    selection: Color = fields.color("#3b7bf0a0")
+    placeholder: Color = fields.color("@text/0.6")
+    caret: Color = fields.color("@text_bright")
+    caret_width: int = fields.pixels(2, 1, 8)
+    selection: Color = fields.color("@accent/0.6")
     selection_text: Color | None = fields.color(None)
-    composition_underline: int = fields.integer(1, 1, 4)
+    composition_underline: int = fields.pixels(1, 1, 4)
 
 
 def _optional_callable(value: Any, name: str) -> Any:
@@ -131,7 +131,7 @@ def _text(value: Any, name: str) -> str:
     return value
 
 
-class TextInput(Component):
+class TextInput(Component[TextInputStyle]):
     """A one-line text field: caret, selection, clipboard, IME, horizontal scrolling.
 
     Args:
@@ -162,20 +162,28 @@ class TextInput(Component):
         ValueError: for a negative max_length or an unknown direction.
     """
 
+    family = "text"
     accepts_text: ClassVar[bool] = True
     style_section: ClassVar[str] = "text_input"
 
     on_change = CallbackSlot()
     on_submit = CallbackSlot()
-    placeholder = Observable("", convert=lambda value: _text(value, "placeholder"),
-                             doc="The dimmed hint shown while the field is empty.")
-    font = Observable(None, identity=True, layout=True,
-                      doc="A font replacing the theme's, or None.")
+    placeholder: Observable[str] = Observable(
+        "", convert=lambda value: _text(value, "placeholder"),
+        doc="The dimmed hint shown while the field is empty.")
+    font: Observable[Font | None] = Observable(
+        None, identity=True, layout=True, doc="A font replacing the theme's, or None.")
     text_size = Observable(None, convert=_text_size, layout=True,
                            doc="A text size in pixels replacing the theme's, or None.")
     tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
     direction = Observable("auto", convert=check_direction, layout=True,
                            doc='The base direction: "auto", "ltr" or "rtl".')
+    # The values behind the Observables, which the widget reads directly.
+    _placeholder: str
+    _font: Font | None
+    _text_size: int | None
+    _tooltip: str
+    _direction: str
 
     def __init__(
         self,
@@ -193,8 +201,11 @@ class TextInput(Component):
         enabled: bool = True,
         tooltip: str = "",
         direction: str = "auto",
+        min_size: tuple[float, float] | None = None,
+        max_size: tuple[float, float] | None = None,
     ) -> None:
-        super().__init__(position=position, size=size, enabled=enabled)
+        super().__init__(position=position, size=size, enabled=enabled, min_size=min_size,
+                         max_size=max_size)
         self.tooltip = tooltip
         self.direction = direction
         self._model = TextEditModel(_text(text, "text"), max_length=check_max_length(max_length),
@@ -220,6 +231,10 @@ class TextInput(Component):
         self._started_on: weakref.ref[text_service.TextService] | None = None
         self.double_click_seconds = DOUBLE_CLICK_SECONDS
 
+    @classmethod
+    def example(cls) -> TextInput:
+        """A typical text field."""
+        return cls("Player", placeholder="Your name")
     @property
     def is_selectable(self) -> bool:
         """Always True: fields take focus."""
@@ -411,7 +426,7 @@ class TextInput(Component):
         return consumed
 
     def _handle(self, event: Event) -> bool:
-        if isinstance(event, TextInputEvent):
+        if isinstance(event, TextTyped):
             return self._on_text(event.text)
         if isinstance(event, TextEditing):
             if not self.has_focus:

@@ -19,6 +19,7 @@ container of 1,000 buttons composes in well under a millisecond.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -158,8 +159,10 @@ def split_slices(quads: np.ndarray) -> np.ndarray:
     rows = []
     for quad in quads:
         u0, v0, u1, v1 = (float(v) for v in quad[U0:V1 + 1])
-        margins = tuple(round(float(m)) for m in quad[ML:MB + 1])
-        rect = tuple(float(v) for v in quad[X:H + 1])
+        ml, mt, mr, mb = (round(float(m)) for m in quad[ML:MB + 1])
+        margins = (ml, mt, mr, mb)
+        x, y, w, h = (float(v) for v in quad[X:H + 1])
+        rect = (x, y, w, h)
         for (sx, sy, sw, sh), dst in nine_slice_parts((u1 - u0, v1 - v0), rect, margins):
             row = quad.copy()
             row[X:H + 1] = dst
@@ -184,7 +187,8 @@ class QuadTarget:
     __slots__ = ("chunks", "clips")
 
     def __init__(self) -> None:
-        self.chunks: list[np.ndarray] = []
+        # Arrays; the GL renderer's frame target also keeps (list, version, dx, dy) replays.
+        self.chunks: list[Any] = []
         self.clips: list[Rect] = []
 
     def add(self, quads: np.ndarray) -> None:

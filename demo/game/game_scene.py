@@ -473,15 +473,15 @@ class GameScene:
 
 
 def _font(context: Any) -> Any:
-    from . import look
+    from .._layout import states_module
 
-    return look.font(context)
+    return states_module("look").font(context)
 
 
 def _colors(context: Any) -> Any:
-    from . import look
+    from .._layout import states_module
 
-    return look.colors(context)
+    return states_module("look").colors(context)
 
 
 __all__ = ["DEBUG_CYCLE", "HUD_REFRESH", "GameScene"]

@@ -14,10 +14,12 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
+from typing import Any, cast
 
-from guikit import events as ev
+from guikit.input import events as ev
 
-log = logging.getLogger(__name__)
+# The name it logged under before the move into guikit.input (hosts may filter on it).
+log = logging.getLogger("guikit.event_guard")
 
 MAX_WINDOW_SIDE = 16384
 """The largest window side a Resized may report (most GL drivers' framebuffer limit)."""
@@ -72,7 +74,10 @@ class EventGuard:
             return event
         described = ", ".join(f"{name}={getattr(event, name)!r}" for name in changes)
         self._log_once(event, "clamped", f"{described} out of range")
-        return dataclasses.replace(event, **changes)
+        # `event` is one dataclass of the union, the fields its own: mypy checks the keyword
+        # arguments against every member of the union at once, so it goes as Any.
+        fixed_event: ev.Event = dataclasses.replace(cast(Any, event), **changes)
+        return fixed_event
 
     def _log_once(self, event: ev.Event, action: str, reason: str) -> None:
         key = (type(event).__name__, action)

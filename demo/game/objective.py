@@ -109,7 +109,7 @@ class Round:
         time_left: seconds left on the clock.
         duration: the round's length in seconds.
         reach: how far beyond the camera's and the orb's radii an orb is taken.
-        perks: the names of the perks the round was played with (states.perks).
+        perks: the names of the perks the round was played with (demo.game.perks).
     """
 
     orbs: list[Orb]

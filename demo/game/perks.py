@@ -55,7 +55,7 @@ PERK_BY_ID = {perk.id: perk for perk in PERKS}
 SPEED_FACTOR = 1.35
 EXTRA_SECONDS = 15.0
 REACH_BONUS = 0.6
-"""Scene units added to the pickup reach (the base reach is states.objective.PICKUP_REACH)."""
+"""Scene units added to the pickup reach (the base reach is demo.game.objective.PICKUP_REACH)."""
 LAST_STAND_SECONDS = 20.0
 LAST_STAND_RATE = 0.6
 """How fast the clock runs during the last stand (0.6: a second of play takes 0.6 s off)."""
