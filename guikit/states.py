@@ -45,8 +45,8 @@ from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, ClassVar
 
-from guikit.input import events as ev
 from guikit.anim import Animator, is_animating, tween
+from guikit.input import events as ev
 from guikit.input.events import Event
 from guikit.transitions import DEFAULT_DURATION, EASES, Transition, TransitionSpec
 

@@ -1,6 +1,6 @@
-"""Scenes of the Dropdown, Dialog and Tabs widgets, for screenshots and render tests.
+"""Scenes of the Dropdown, Dialog, Tabs and Window widgets, for screenshots and render tests.
 
-Run as a script to refresh docs/images/widgets_{dropdown,dialog,tabs}_{theme}.png:
+Run as a script to refresh docs/images/widgets_{dropdown,dialog,tabs,window}_{theme}.png:
     PYTHONPATH=. python tests/overlay_gallery.py docs/images
 """
 
@@ -12,13 +12,13 @@ from pathlib import Path
 import numpy as np
 from gallery_support import draw_with_gl, draw_with_software
 
-from guikit import Button, Container, Dialog, Dropdown, Label, Tabs, VBox
+from guikit import Button, Container, Dialog, Dropdown, Label, Slider, Tabs, VBox, Window
 from guikit.events import Resized
 from guikit.render.base import Renderer
 from guikit.theme import Theme
 
 W, H = 640, 400
-SCENES = ("dropdown", "dialog", "tabs")
+SCENES = ("dropdown", "dialog", "tabs", "window")
 RESOLUTIONS = ["640 x 360", "1280 x 720", "1600 x 900", "1920 x 1080", "2560 x 1440"]
 
 
@@ -121,9 +121,26 @@ def tabs_scene() -> Scene:
     return Scene(roots, bar_focused=tabs[0], page_focused=tabs[1], disabled=disabled)
 
 
+def window_scene() -> Scene:
+    """Two overlapping windows over a menu: Sound in front with the keyboard, Stats behind."""
+    root = menu()
+    root.handle_event(Resized(W, H))
+    stats = VBox(spacing=8, align="stretch")
+    stats.pack(Label("Orbs: 12"))
+    stats.pack(Label("Left: 01:30"))
+    stats.pack(Button("Close"))
+    back = Window("Stats", stats, position=(30, 60), size=(230, 190)).open(over=root)
+    sound = VBox(spacing=8, align="stretch")
+    sound.pack(Label("Volume"))
+    sound.pack(Slider(value=0.6))
+    front = Window("Sound", sound, position=(190, 170), size=(260, 130)).open(over=root)
+    return Scene([root], root=root, back=back, front=front)
+
+
 def scene(name: str) -> Scene:
     """The scene called `name` (one of SCENES)."""
-    return {"dropdown": dropdown_scene, "dialog": dialog_scene, "tabs": tabs_scene}[name]()
+    return {"dropdown": dropdown_scene, "dialog": dialog_scene, "tabs": tabs_scene,
+            "window": window_scene}[name]()
 
 
 def render_gl(theme: Theme, drawn: Scene) -> np.ndarray:

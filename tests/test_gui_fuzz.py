@@ -50,6 +50,7 @@ from guikit import (
     Tabs,
     TextInput,
     VBox,
+    Window,
 )
 from guikit.events import (
     ControllerButton,
@@ -125,7 +126,7 @@ WIDGETS = {name: RANDOM.get(name, lambda _data, entry=entry: entry.make())
 PICTURE = Picture(np.full((6, 10, 4), 200, np.uint8), name="fuzz")
 FOCUS_INDEX = Container.selected_index.fget
 """A container's focused child (Tabs' own `selected_index` is the selected tab)."""
-SEALED = (ScrollView, Tabs)
+SEALED = (ScrollView, Tabs, Window)
 """Containers that keep their own children: nothing is packed into or removed from them."""
 
 

@@ -40,6 +40,7 @@ if TYPE_CHECKING:
     from guikit.gui.toggle_switch import ToggleSwitch
     from guikit.gui.tooltip import Tooltip, TooltipLayer
     from guikit.gui.weak import CallbackSlot, weak_callback
+    from guikit.gui.window import Window, WindowLayer, WindowStyle
 
 EXPORTS = {
     "Button": "guikit.gui.button",
@@ -74,6 +75,9 @@ EXPORTS = {
     "Tooltip": "guikit.gui.tooltip",
     "TooltipLayer": "guikit.gui.tooltip",
     "VBox": "guikit.gui.layout",
+    "Window": "guikit.gui.window",
+    "WindowLayer": "guikit.gui.window",
+    "WindowStyle": "guikit.gui.window",
     "weak_callback": "guikit.gui.weak",
 }
 """Public name -> the module that defines it."""
@@ -131,5 +135,8 @@ __all__ = [
     "Tooltip",
     "TooltipLayer",
     "VBox",
+    "Window",
+    "WindowLayer",
+    "WindowStyle",
     "weak_callback",
 ]

@@ -51,6 +51,7 @@ if TYPE_CHECKING:
     from guikit.gui.component import Component
     from guikit.gui.container import Container
     from guikit.gui.popup import PopupLayer
+    from guikit.gui.window import WindowLayer
     from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
@@ -125,6 +126,7 @@ class Root:
         self._content_ref: weakref.ref[Container] | None = None
         self._router = Router()
         self._popups: PopupLayer | None = None
+        self._windows: WindowLayer | None = None
         self._window_size: tuple[float, float] | None = None
         self._theme = theme
         self._drawn_theme: Theme | None = None
@@ -358,6 +360,21 @@ class Root:
         """Whether any popup is open (without making the layer)."""
         return self._popups is not None and bool(self._popups.popups)
 
+    @property
+    def windows(self) -> WindowLayer:
+        """The movable windows over the tree, under its popups (made on first use; see
+        `guikit.gui.window`)."""
+        if self._windows is None:
+            from guikit.gui.window import WindowLayer
+
+            self._windows = WindowLayer(self)
+        return self._windows
+
+    @property
+    def has_windows(self) -> bool:
+        """Whether any window is open (without making the layer)."""
+        return self._windows is not None and bool(self._windows.windows)
+
     # -- time -----------------------------------------------------------------------------
 
     def add_ticker(self, tick: Callable[[float], object], *,
@@ -392,6 +409,9 @@ class Root:
                 ticker.cancel()
             else:
                 ticker._tick(seconds)
+        if self._windows is not None:
+            for window in list(self._windows.windows):
+                window.root.update(seconds)  # each window is a tree of its own
 
     # -- events, layout, drawing ----------------------------------------------------------
 
@@ -436,7 +456,9 @@ class Root:
             content.draw(renderer)  # the top prepares and draws the popups itself
 
     def draw_popups(self, renderer: Renderer) -> None:
-        """Draw the open popups (the top container does, after the tree)."""
+        """Draw the open windows, then the popups (the top container does, after the tree)."""
+        if self.has_windows:
+            self.windows.draw(renderer)
         if self.has_popups:
             self.popups.draw(renderer)  # above everything, unclipped
 

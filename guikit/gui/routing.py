@@ -125,6 +125,10 @@ def dispatch(root: Root, router: Router, top: Container, event: Event) -> bool:
         decided = root.popups.dispatch(event)  # popups (guikit.gui.popup) decide first
         if decided is not None:
             return decided
+    if root.has_windows:
+        decided = root.windows.dispatch(event)  # then the windows (guikit.gui.window)
+        if decided is not None:
+            return decided
     if isinstance(event, Resized):
         root.window_size = (event.width, event.height)
         top.layout()
