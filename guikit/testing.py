@@ -293,6 +293,25 @@ class Driver:
         self.send(ev.MouseMoved(x, y), ev.MouseButtonPressed(x, y, int(button)),
                   ev.MouseButtonReleased(x, y, int(button)))
 
+    def drag(self, start: tuple[float, float], end: tuple[float, float], *, steps: int = 6,
+             button: int = ev.MouseButton.LEFT) -> None:
+        """Press at `start`, move to `end` in `steps` even moves, release there (window
+        drawing pixels): a drag and drop, or a window dragged by its title bar.
+
+        Raises:
+            ValueError: when steps is less than 1.
+        """
+        if steps < 1:
+            raise ValueError(f"a drag needs at least one move, got steps={steps}")
+        (x0, y0), (x1, y1) = (float(v) for v in start), (float(v) for v in end)
+        events: list[ev.Event] = [ev.MouseMoved(x0, y0), ev.MouseButtonPressed(x0, y0, int(button))]
+        for step in range(1, steps + 1):
+            t = step / steps
+            events.append(ev.MouseMoved(x0 + (x1 - x0) * t, y0 + (y1 - y0) * t))
+        events.append(ev.MouseButtonReleased(x1, y1, int(button)))
+        for event in events:
+            self.send(event)
+
     def scroll(self, dx: float = 0.0, dy: float = 1.0) -> None:
         """Turn the mouse wheel (positive dy: up, away from the user)."""
         self.send(ev.MouseWheel(float(dx), float(dy)))

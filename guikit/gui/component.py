@@ -654,6 +654,32 @@ class Component(ABC, Generic[StyleT]):
         """
         return False
 
+    # -- drag and drop (guikit.gui.drag) -----------------------------------------------------
+
+    def drag_data(self, position: tuple[float, float]) -> Any:
+        """What a drag starting at `position` (this widget's own pixels) carries, or None
+        for no drag. Override it to make the widget draggable."""
+        return None
+
+    def can_drop(self, data: Any, position: tuple[float, float]) -> bool:
+        """Whether the widget takes `data` dropped at `position` (its own pixels). Override
+        it to make the widget a drop target."""
+        return False
+
+    def drop(self, data: Any, position: tuple[float, float]) -> None:
+        """Take `data` dropped at `position` (called only after `can_drop` said yes)."""
+
+    def drag_preview(self, data: Any) -> Component | None:
+        """The component drawn under the pointer while `data` is dragged from this widget
+        (None: a label naming the data)."""
+        return None
+
+    def drag_finished(self, data: Any, dropped: bool) -> None:
+        """Told on the source once a drag of `data` ended, dropped on a target or not."""
+
+    def drop_refused(self, data: Any) -> None:
+        """Told on a drop target that refused `data` it was offered (show why)."""
+
     @abstractmethod
     def draw(self, renderer: Renderer) -> None:
         """Draw at `position`, relative to the origin the renderer is drawing at."""

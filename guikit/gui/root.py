@@ -50,6 +50,7 @@ if TYPE_CHECKING:
     from guikit.backends.text_service import TextService
     from guikit.gui.component import Component
     from guikit.gui.container import Container
+    from guikit.gui.drag import DragAndDrop
     from guikit.gui.popup import PopupLayer
     from guikit.gui.window import WindowLayer
     from guikit.input.events import Event
@@ -127,6 +128,7 @@ class Root:
         self._router = Router()
         self._popups: PopupLayer | None = None
         self._windows: WindowLayer | None = None
+        self._drag: DragAndDrop | None = None
         self._window_size: tuple[float, float] | None = None
         self._theme = theme
         self._drawn_theme: Theme | None = None
@@ -375,6 +377,20 @@ class Root:
         """Whether any window is open (without making the layer)."""
         return self._windows is not None and bool(self._windows.windows)
 
+    @property
+    def drag(self) -> DragAndDrop:
+        """The tree's drag and drop (made on first use; see `guikit.gui.drag`)."""
+        if self._drag is None:
+            from guikit.gui.drag import DragAndDrop
+
+            self._drag = DragAndDrop(self)
+        return self._drag
+
+    @property
+    def dragging(self) -> bool:
+        """Whether a drag is in progress in the tree."""
+        return self._drag is not None and self._drag.active
+
     # -- time -----------------------------------------------------------------------------
 
     def add_ticker(self, tick: Callable[[float], object], *,
@@ -461,6 +477,8 @@ class Root:
             self.windows.draw(renderer)
         if self.has_popups:
             self.popups.draw(renderer)  # above everything, unclipped
+        if self.dragging:
+            self.drag.draw(renderer)  # the dragged item's preview, over it all
 
     def invalidate(self) -> None:
         """Redraw the tree on the next frame (the popups changed)."""

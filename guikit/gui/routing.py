@@ -42,6 +42,9 @@ if TYPE_CHECKING:
     from guikit.input.events import Event
 
 PRESSES = (KeyPressed, ControllerButtonPressed)
+DRAG_WATCHED = (MouseButtonPressed, MouseMoved, MouseButtonReleased, KeyPressed, KeyReleased,
+                ControllerButtonPressed, ControllerButtonReleased)
+"""What a tree's drag and drop looks at before the tree (a press on a draggable)."""
 RELEASES = (KeyReleased, ControllerButtonReleased)
 
 
@@ -121,12 +124,20 @@ def dispatch(root: Root, router: Router, top: Container, event: Event) -> bool:
     """Route one event through `root`'s tree (`top` and below); True when consumed."""
     if not (top.enabled and top.visible):
         return False
+    if root.dragging:  # a drag in progress (guikit.gui.drag) takes its events first
+        decided = root.drag.dispatch(event, top)
+        if decided is not None:
+            return decided
     if root.has_popups:
         decided = root.popups.dispatch(event)  # popups (guikit.gui.popup) decide first
         if decided is not None:
             return decided
     if root.has_windows:
         decided = root.windows.dispatch(event)  # then the windows (guikit.gui.window)
+        if decided is not None:
+            return decided
+    if isinstance(event, DRAG_WATCHED) and not root.dragging:
+        decided = root.drag.dispatch(event, top)  # a press that may become a drag
         if decided is not None:
             return decided
     if isinstance(event, Resized):
