@@ -475,6 +475,62 @@ class Component(ABC, Generic[StyleT]):
         if changed:
             self.invalidate()
 
+    # -- drawn effects (they never change layout) ------------------------------------------
+
+    _opacity_value: float = 1.0
+    _draw_offset: tuple[float, float] = (0.0, 0.0)
+
+    @property
+    def opacity(self) -> float:
+        """How opaque the widget and everything it holds are drawn: 0 (invisible) to 1.
+
+        A tween can move it (`guikit.anim.tween(widget, "opacity", 0.0, 0.3)`). Layout,
+        hit tests and focus are unchanged; only the drawing fades.
+
+        Raises:
+            ValueError: when set outside [0, 1] or to NaN.
+        """
+        return self._opacity_value
+
+    @opacity.setter
+    def opacity(self, value: float) -> None:
+        alpha = float(value)
+        if not 0.0 <= alpha <= 1.0:
+            raise ValueError(f"opacity must be a number from 0 to 1, got {value!r}")
+        if alpha != self._opacity_value:
+            self._opacity_value = alpha
+            self.invalidate()
+
+    @property
+    def offset(self) -> tuple[float, float]:
+        """(dx, dy) pixels the widget and its subtree are drawn moved by, without
+        changing layout (a slide, a shake, an item easing into place).
+
+        Hit tests use the laid-out place. Only this widget's drawing is redone, and a
+        container moved this way replays its recorded drawing where it now is.
+
+        Raises:
+            ValueError: when set to anything but two finite numbers.
+        """
+        return self._draw_offset
+
+    @offset.setter
+    def offset(self, value: tuple[float, float]) -> None:
+        try:
+            dx, dy = float(value[0]), float(value[1])
+        except (TypeError, ValueError, IndexError):
+            raise ValueError(f"offset must be two numbers (dx, dy), got {value!r}") from None
+        if not (math.isfinite(dx) and math.isfinite(dy)) or len(value) != 2:
+            raise ValueError(f"offset must be two finite numbers (dx, dy), got {value!r}")
+        if (dx, dy) != self._draw_offset:
+            self._draw_offset = (dx, dy)
+            self.invalidate()
+
+    @property
+    def has_effect(self) -> bool:
+        """Whether `opacity` or `offset` changes how the widget is drawn."""
+        return self._opacity_value != 1.0 or self._draw_offset != (0.0, 0.0)
+
     @property
     def absolute_position(self) -> tuple[float, float]:
         """(x, y) in window pixels: this position plus every ancestor's."""

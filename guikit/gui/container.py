@@ -825,12 +825,19 @@ class Container(Component[Style]):
         root = self._prepare_top(renderer)
         if self._dirty or self._cache_key is not renderer.cache_key:
             self._rebuild(renderer)
+        if root is not None and self.has_effect:  # a child's effect is its parent's to apply
+            with renderer.effect(opacity=self.opacity, offset=self.offset):
+                self._replay(renderer)
+        else:
+            self._replay(renderer)
+        if root is not None:
+            root.draw_popups(renderer)
+
+    def _replay(self, renderer: Renderer) -> None:
         if self._background is not None:
             renderer.replay(self._background, self._position)
         if self._drawing is not None:
             renderer.replay(self._drawing, self._position)
-        if root is not None:
-            root.draw_popups(renderer)
 
     def _prepare_top(self, renderer: Renderer) -> Root | None:
         """For the top of a tree: its Root, prepared for drawing (theme, window, layout)."""
@@ -876,7 +883,11 @@ class Container(Component[Style]):
         renderer.begin_recording()
         try:
             if child._visible:
-                child.draw(renderer)
+                if child.has_effect:  # a fade or a drawn move (Component.opacity, offset)
+                    with renderer.effect(opacity=child.opacity, offset=child.offset):
+                        child.draw(renderer)
+                else:
+                    child.draw(renderer)
         finally:
             drawing = renderer.end_recording()
         child._mark_clean()
