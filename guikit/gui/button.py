@@ -5,7 +5,7 @@ from __future__ import annotations
 import enum
 from typing import TYPE_CHECKING
 
-from guikit.gui.kit import checked_text_size
+from guikit.gui.kit import SkinFade, blend, checked_text_size
 from guikit.gui.kit.press import Pressable
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
@@ -76,6 +76,7 @@ class Button(Pressable[ButtonStyle]):
     _skins: ButtonSkins | None
     _font: Font | None
     _text_size: int | None
+    _fade: SkinFade | None = None  # made on first draw (guikit.gui.kit.fade)
 
     def __init__(
         self,
@@ -184,10 +185,22 @@ class Button(Pressable[ButtonStyle]):
         """Draw the state's skin stretched to the button, and the caption centred on it."""
         style = renderer.theme.style_for(self)
         skins = self._skins or style.skins
-        skin = skins.for_state(self._state.value, enabled=self._enabled)
+        key = (self._state.value, self._enabled)
+        skin = skins.for_state(key[0], enabled=key[1])
         x, y = self._position
         width, height = self._size
-        skin.draw(renderer, (x, y, width, height))
+        if self._fade is None:
+            self._fade = SkinFade()
+        previous, progress = self._fade.step(self, key, style.transition)
+        text_color = skin.text_color
+        if previous is None:
+            skin.draw(renderer, (x, y, width, height))
+        else:  # a style transition: the new skin fades in over the old one
+            old = skins.for_state(previous[0], enabled=previous[1])  # type: ignore[index]
+            old.draw(renderer, (x, y, width, height))
+            with renderer.effect(opacity=progress):
+                skin.draw(renderer, (x, y, width, height))
+            text_color = blend(old.text_color, skin.text_color, progress)
         if not self._text:
             return
         font = self._font or style.font
@@ -208,7 +221,7 @@ class Button(Pressable[ButtonStyle]):
             (round(left), round(baseline - metrics.ascender)),
             font=font,
             size=size,
-            color=skin.text_color,
+            color=text_color,
         )
         if clipped:
             renderer.pop_clip()

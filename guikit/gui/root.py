@@ -135,6 +135,7 @@ class Root:
         self._actions = actions
         self._text_service = text_service
         self._tickers: list[Ticker] = []
+        self._time = 0.0
         self.window_size = window_size
         if content is not None:
             self.content = content
@@ -411,6 +412,12 @@ class Root:
         self._tickers.append(ticker)
         return ticker
 
+    @property
+    def time(self) -> float:
+        """The seconds `update` has advanced the tree by, in all (0: its time never ran, so
+        nothing in it can animate: a style transition snaps)."""
+        return self._time
+
     def update(self, dt: float) -> None:
         """Advance time by `dt` seconds: every live ticker runs once, in order added.
 
@@ -420,6 +427,7 @@ class Root:
         seconds = float(dt)
         if not (math.isfinite(seconds) and seconds >= 0):
             raise ValueError(f"dt must be a finite number of seconds >= 0, got {dt!r}")
+        self._time += seconds
         for ticker in list(self._tickers):
             if not ticker._live(self):
                 ticker.cancel()

@@ -43,4 +43,7 @@ class ButtonStyle(Style):
     font: Font = fields.font()
     text_size: int = fields.text_size()
     padding: tuple[int, int] = fields.padding((16, 8))
+    transition: float = fields.number(0.0, 0.0, 5.0)
+    """Seconds a change of state (normal, selected, pressed, disabled) takes to fade in;
+    0 snaps (guikit.gui.kit.SkinFade)."""
     skins: ButtonSkins = fields.skins(kind=ButtonSkins)

@@ -48,6 +48,7 @@ from guikit.gui.kit.choices import (
     enabled_in_tree,
     split_lines,
 )
+from guikit.gui.kit.fade import SkinFade, blend
 from guikit.gui.kit.press import Pressable
 from guikit.gui.kit.values import (
     MAX_TEXT_SIZE,
@@ -67,7 +68,9 @@ __all__ = [
     "MAX_TEXT_SIZE",
     "FittedObservable",
     "Pressable",
+    "SkinFade",
     "action_of",
+    "blend",
     "caption_color",
     "checked_bool",
     "checked_index",
