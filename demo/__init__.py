@@ -27,12 +27,13 @@ def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNam
     Returns:
         A namespace with `bindings` (loaded, or the defaults), `bindings_path`,
         `preferences` (the Settings screen's values, loaded or the defaults) and
-        `preferences_path`, `fonts` ("regular" and "bold") and `textures`.
+        `preferences_path`, `loadout` (the Loadout screen's perks, saved beside the
+        settings), `fonts` ("regular" and "bold") and `textures`.
     """
     from guikit.resources import FontHolder, TextureHolder
     from guikit.text.font import default_font
 
-    from .game import actions, settings_apply
+    from .game import actions, perks, settings_apply
 
     path = actions.bindings_path(config_dir)
     fonts = FontHolder()
@@ -45,6 +46,7 @@ def build_context(config_dir: str | os.PathLike[str] | None = None) -> SimpleNam
         textures=TextureHolder(),
     )
     settings_apply.load_into(context, config_dir)
+    context.loadout = perks.load_loadout(context.preferences_path.parent)
     return context
 
 

@@ -118,7 +118,8 @@ class Tour:
     # -- the tour --------------------------------------------------------------------------------
 
     def play(self) -> list[Path]:
-        """Title, menu, high scores, settings, a round, pause, results, the table, exit."""
+        """Title, menu, high scores, settings, the loadout, a round, pause, results, the table,
+        exit."""
         ids = states_module()
         self.app.context.round_seconds = TOUR_ROUND_SECONDS
         self.app.run(frames=SETTLE_FRAMES)
@@ -140,7 +141,10 @@ class Tour:
         self.tap(Key.UP)
         self.tap(Key.UP)
         self.tap(Key.RETURN)
-        self.expect(ids.GAME, "Play in the menu")
+        self.expect(getattr(ids, "LOADOUT", "loadout"), "Play in the menu")
+        self.shot("loadout")
+        self.tap(Key.RETURN)  # Start, focused first: the saved perks
+        self.expect(ids.GAME, "Start in the Loadout")
         self.play_round(ids)
         self.results(ids)
         self.exit(ids)

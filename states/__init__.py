@@ -1,4 +1,4 @@
-"""The demo game's states: title, menu, settings, game, pause, results and high scores.
+"""The demo game's states: title, menu, settings, loadout, game, pause, results and high scores.
 
 `register_states(stack)` registers them all under their ids, so
 ``stack.push(TITLE)`` starts the game.
@@ -15,13 +15,15 @@ GAME = "game"
 PAUSE = "pause"
 RESULTS = "results"
 HIGHSCORES = "highscores"
-STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES)
+LOADOUT = "loadout"
+STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES, LOADOUT)
 
 
 def register_states(stack: StateStack) -> None:
     """Register the demo's states on `stack` under the ids above."""
     from .game import GameState
     from .highscores_state import HighScoresState
+    from .loadout import LoadoutScreen
     from .menu import MenuState
     from .pause import PauseState
     from .results import ResultsState
@@ -35,7 +37,8 @@ def register_states(stack: StateStack) -> None:
     stack.register(PAUSE, PauseState)
     stack.register(RESULTS, ResultsState)
     stack.register(HIGHSCORES, HighScoresState)
+    stack.register(LOADOUT, LoadoutScreen)
 
 
-__all__ = ["GAME", "HIGHSCORES", "MENU", "PAUSE", "RESULTS", "SETTINGS", "STATE_IDS", "TITLE",
-           "register_states"]
+__all__ = ["GAME", "HIGHSCORES", "LOADOUT", "MENU", "PAUSE", "RESULTS", "SETTINGS", "STATE_IDS",
+           "TITLE", "register_states"]

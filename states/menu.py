@@ -23,8 +23,8 @@ QUIT_YES, QUIT_NO = "Quit", "Cancel"
 class MenuState(State):
     """The main menu: a heading over a column of buttons, centred in the window.
 
-    Play pops the menu and pushes "game"; High Scores pushes "highscores";
-    Settings pushes "settings"; Exit opens the quit Dialog, whose Quit pops the
+    Play pops the menu and pushes "loadout" (which starts the round); High Scores
+    pushes "highscores"; Settings pushes "settings"; Exit opens the quit Dialog, whose Quit pops the
     menu (the stack empties, so the application closes) and whose Cancel (or
     Escape, or a controller's B) returns to the menu with Exit still selected.
 
@@ -53,7 +53,7 @@ class MenuState(State):
 
     def _on_play(self) -> None:
         self.request_stack_pop()
-        self.request_stack_push("game", "fade", look.FADE_SECONDS)
+        self.request_stack_push("loadout", look.FORWARD, look.SLIDE_SECONDS)
 
     def _on_highscores(self) -> None:
         sound.play(self.context, "accept")

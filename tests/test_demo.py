@@ -27,7 +27,7 @@ from guikit.events import (
 )
 from guikit.imageio import load_image
 from guikit.testing import Driver
-from states import GAME, MENU, PAUSE, SETTINGS, TITLE
+from states import GAME, LOADOUT, MENU, PAUSE, SETTINGS, TITLE
 from states.look import BACKGROUND_TOP
 from states.pause import OVERLAY_ALPHA
 
@@ -243,6 +243,8 @@ def test_the_demo_by_mouse(app, tmp_path):
     click(app, settings_state.back_button)
     assert ids(app) == [MENU]
     click(app, app.stack.top.buttons["Play"])
+    assert ids(app) == [LOADOUT]
+    click(app, app.stack.top.start_button)
     assert ids(app) == [GAME]
     app.post(KeyPressed(Key.ESCAPE))
     app.run(frames=1)
@@ -281,9 +283,9 @@ def test_a_resize_lays_the_menu_out_again(app, tmp_path):
     assert play.size[1] == pytest.approx(52)
 
 
-TOUR_STEMS = ["01-title", "02-menu", "03-highscores-empty", "04-settings", "05-game",
-              "06-game-orb-collected", "07-pause", "08-pause-confirm", "09-results-name",
-              "10-results", "11-highscores", "12-menu-quit"]
+TOUR_STEMS = ["01-title", "02-menu", "03-highscores-empty", "04-settings", "05-loadout",
+              "06-game", "07-game-orb-collected", "08-pause", "09-pause-confirm",
+              "10-results-name", "11-results", "12-highscores", "13-menu-quit"]
 
 
 def _tour_stems(names):

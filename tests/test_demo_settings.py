@@ -128,6 +128,7 @@ def test_settings_from_pause_returns_to_pause_and_the_game_has_the_new_ao_mode(t
     try:
         driver.tap(Key.RETURN)  # title -> menu
         driver.tap(Key.RETURN)  # Play
+        driver.tap(Key.RETURN)  # Start, on the Loadout
         driver.step(2)
         assert ids(app) == [GAME]
         game = app.stack.top

@@ -71,8 +71,9 @@ ROUTES = {
     "menu": [Key.RETURN],
     "highscores": [Key.RETURN, Key.DOWN, Key.RETURN],
     "settings": [Key.RETURN, Key.DOWN, Key.DOWN, Key.RETURN],
-    "game": [Key.RETURN, Key.RETURN],
-    "pause": [Key.RETURN, Key.RETURN, Key.ESCAPE],
+    "loadout": [Key.RETURN, Key.RETURN],
+    "game": [Key.RETURN, Key.RETURN, Key.RETURN],
+    "pause": [Key.RETURN, Key.RETURN, Key.RETURN, Key.ESCAPE],
 }
 """Keys from a fresh title screen to each state."""
 

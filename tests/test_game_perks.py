@@ -21,7 +21,7 @@ from demo.game.perks import (
 def test_six_perks_three_slots():
     assert len(PERKS) == 6 and len({p.id for p in PERKS}) == 6
     assert len(Loadout().slots) == 3 and not Loadout().full
-    assert DEFAULT_LOADOUT.full
+    assert DEFAULT_LOADOUT.perks == ()  # a new player starts with none
 
 
 def test_putting_a_perk_moves_it_and_swaps_with_what_was_there():
@@ -47,8 +47,9 @@ def test_effects_follow_the_chosen_perks():
     every = effects_of(Loadout(("last_stand", "second_wind", "bounty")))
     assert every.seconds_per_orb == 3.0 and every.hard_points_factor == 2
     assert every.clock_rate(30.0) == 1.0 and every.clock_rate(20.0) < 1.0
-    assert effects_of(DEFAULT_LOADOUT).speed_factor > 1.0
-    assert effects_of(DEFAULT_LOADOUT).extra_seconds == 15.0
+    assert effects_of(Loadout(("swift", "overtime", None))).speed_factor > 1.0
+    assert effects_of(Loadout(("swift", "overtime", None))).extra_seconds == 15.0
+    assert effects_of(DEFAULT_LOADOUT) == none
     assert effects_of(None) == none
 
 

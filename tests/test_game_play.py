@@ -79,6 +79,7 @@ def test_a_whole_game_collect_an_orb_run_out_the_clock_enter_a_name(tmp_path, mo
         drive = Driver(app)
         drive.tap("Return")  # title
         drive.tap("Return")  # Play
+        drive.tap("Return")  # Start, on the Loadout
         assert ids(app) == [GAME]
         game = app.stack.top
         assert app.context.audio.available

@@ -23,7 +23,17 @@ from guikit.events import (
     MouseMoved,
 )
 from guikit.input import KeyBindings
-from states import GAME, HIGHSCORES, MENU, PAUSE, SETTINGS, STATE_IDS, TITLE, register_states
+from states import (
+    GAME,
+    HIGHSCORES,
+    LOADOUT,
+    MENU,
+    PAUSE,
+    SETTINGS,
+    STATE_IDS,
+    TITLE,
+    register_states,
+)
 from states.menu import MENU_ITEMS, QUIT_NO, QUIT_TITLE, QUIT_YES
 from states.settings import WAITING_TEXT
 from states.title import BLINK_SECONDS
@@ -116,6 +126,8 @@ def test_menu_buttons_in_order_and_play(context):
     assert MENU_ITEMS == ("Play", "High Scores", "Settings", "Exit")
     assert menu.container.selected is menu.buttons["Play"]
     tap(stack, Key.RETURN)
+    assert ids(stack) == [LOADOUT]
+    tap(stack, Key.RETURN)  # Start, focused first
     assert ids(stack) == [GAME]
 
 

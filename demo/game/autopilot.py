@@ -33,7 +33,8 @@ def key_holds(game: object, target: Iterable[float]) -> list[tuple[Key, int]]:
     """
     camera = game.camera
     delta = np.asarray(tuple(target), dtype=np.float64) - camera.position
-    step = MOVE_SPEED * STEP_SECONDS
+    # The round's perks may speed the flight up (Swift): the holds follow the game as played.
+    step = MOVE_SPEED * getattr(getattr(game, "perks", None), "speed_factor", 1.0) * STEP_SECONDS
     holds = []
     for axis, plus, minus in ((camera.right, Action.MOVE_RIGHT, Action.MOVE_LEFT),
                               (camera.up, Action.MOVE_UP, Action.MOVE_DOWN),

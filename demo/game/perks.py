@@ -118,7 +118,9 @@ class Loadout:
         return Loadout(tuple(slots))
 
 
-DEFAULT_LOADOUT = Loadout(("swift", "overtime", "magnet"))
+DEFAULT_LOADOUT = Loadout()
+"""A new player's loadout: no perks until they choose some (a round without any plays as
+the plain game)."""
 
 
 @dataclass(frozen=True)

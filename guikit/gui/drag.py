@@ -24,7 +24,9 @@ ends with nothing dropped. Escape (`ui_cancel`) cancels.
 **Keyboard and gamepad.** `ui_accept` (Return, Space, A) on a focused draggable
 picks it up; `ui_up` / `ui_down` / `ui_left` / `ui_right` (arrows, D-pad) move
 the held item to the nearest drop target that way, and `ui_focus_next` /
-`ui_focus_previous` (Tab) through them in tree order, each showing its hint;
+`ui_focus_previous` (Tab) through them in tree order, each showing its hint
+(a target whose class sets ``skipped_when_refusing = True`` is passed over while it
+refuses the held data: the Loadout's perk cards, which only take a slot's perk back);
 `ui_accept` drops (a refusing target refuses and the item stays held);
 `ui_cancel` (Escape, B) puts it back. Every action takes effect on its release,
 as a button's does.
@@ -287,7 +289,9 @@ class DragAndDrop:
             node = stack.pop()
             if not node.visible:
                 continue
-            if is_drop_target(node) and _live(node, root):
+            if is_drop_target(node) and _live(node, root) and not (
+                    getattr(node, "skipped_when_refusing", False)
+                    and not node.can_drop(self.data, _local(node, _centre(node)))):
                 found.append(node)
             if node.is_container:
                 stack.extend(reversed(node.children))
