@@ -20,6 +20,12 @@ Each library runs in its own process (pygame and pysdl2 must not share one),
 over several alternating rounds; every figure is a median over frames, then
 over rounds. The target (issue 24): guikit's update at most 1 ms a frame.
 
+Two more guikit cases count what a frame repaints (the GL renderer's quads, compared
+frame to frame, and its `stats.repainted_quads`): a hover's style transition on one
+of 40 buttons must change that button's quads only, and a Window dragged over them
+only quads inside its old and new boxes. pygame_gui has no retained quads to count
+(it blits each element's surface every frame), so these have no peer figure.
+
 Run:  python bench/motion.py [--frames 240] [--rounds 3]
 """
 
@@ -34,6 +40,8 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+import numpy as np
 
 # Measure the guikit of this checkout, not whichever one the environment installed.
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
@@ -101,10 +109,114 @@ def run_guikit(frames: int) -> dict:
     stats = renderer.stats
     out = {"tween200.update": {"ms": _median_ms(updates)},
            "tween200.frame": {"ms": _median_ms(frames_py), "quads": stats.quads}}
+    out["hover"] = _hover_case(renderer, target)
+    out["window_drag"] = _window_case(renderer, target)
     renderer.release()
     target.release()
     window.close()
     return out
+
+
+MENU_BUTTONS = 40
+
+
+def _menu():
+    """A Root of MENU_BUTTONS buttons in a grid, in the bundled default theme."""
+    from guikit import Button, Grid, NavigationKeys, Root
+    from guikit.theme import Theme
+
+    # The pointer only hovers (no focus follows it), so one button changes state.
+    grid = Grid(8, spacing=(10, 10), anchor="center",
+                keys=NavigationKeys.of(hover_focus=False))
+    buttons = [grid.pack(Button(f"Item {i}", size=(140, 44))) for i in range(MENU_BUTTONS)]
+    return Root(grid, theme=Theme.builtin("default"), window_size=(WIDTH, HEIGHT)), buttons
+
+
+def _frame(renderer, target, root) -> np.ndarray:
+    """Draw one frame; the quads the renderer put on screen (its first flush's)."""
+    from OpenGL import GL
+
+    target.use()
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    renderer.begin_frame(WIDTH, HEIGHT)
+    root.draw(renderer)
+    renderer.end_frame()
+    # The frame's quads, read for the damage they make (the renderer keeps them per flush).
+    slot = renderer._slots[0]
+    return np.array(slot.quads, copy=True)
+
+
+def _changed_area(old: np.ndarray, new: np.ndarray) -> tuple[float, tuple[float, ...] | None]:
+    from guikit.render.damage import changed_boxes
+
+    boxes = changed_boxes(old, new)
+    if boxes is None or not len(boxes):
+        return 0.0, None
+    bound = (boxes[:, 0].min(), boxes[:, 1].min(), boxes[:, 2].max(), boxes[:, 3].max())
+    return float(((boxes[:, 2] - boxes[:, 0]) * (boxes[:, 3] - boxes[:, 1])).sum()), bound
+
+
+def _hover_case(renderer, target) -> dict:
+    """A hover's style transition (0.1 s) on one of 40 buttons: what each frame repaints."""
+    from guikit.input.events import MouseMoved
+
+    root, buttons = _menu()
+    renderer.layer_cache = True  # the damage-repaint path, whose repaints are counted
+    for _ in range(3):
+        root.update(1 / 60)
+        previous = _frame(renderer, target, root)
+    button = buttons[17]
+    x, y = button.absolute_position
+    root.handle_event(MouseMoved(x + 20, y + 20))
+    repainted, recorded, changed, inside = [], [], [], []
+    glow = 12  # the skin's glow reaches past the button
+    box = (x - glow, y - glow, x + button.size[0] + glow, y + button.size[1] + glow)
+    for _ in range(9):  # 0.1 s at 60 frames a second, and one more
+        root.update(1 / 60)
+        quads = _frame(renderer, target, root)
+        repainted.append(renderer.stats.repainted_quads)
+        recorded.append(renderer.stats.recorded)
+        _area, bound = _changed_area(previous, quads)
+        changed.append(int((previous != quads).any(axis=1).sum())
+                       if previous.shape == quads.shape else len(quads))
+        inside.append(bound is None or (bound[0] >= box[0] and bound[1] >= box[1]
+                                        and bound[2] <= box[2] and bound[3] <= box[3]))
+        previous = quads
+    return {"frame_quads": float(len(previous)), "repainted_quads": statistics.median(repainted),
+            "changed_quads": statistics.median(changed), "recorded": statistics.median(recorded),
+            "inside_button": float(all(inside))}
+
+
+def _window_case(renderer, target) -> dict:
+    """A Window dragged 6 px right and 3 down a frame over the 40 buttons."""
+    from guikit import Label, VBox, Window
+
+    root, _buttons = _menu()
+    renderer.layer_cache = True
+    body = VBox(spacing=8)
+    for line in ("Orbs: 12", "Time: 01:30", "Best: 4200"):
+        body.pack(Label(line))
+    window = Window("Stats", body, position=(80, 80), size=(260, 180)).open(over=root)
+    previous = _frame(renderer, target, root)
+    outside, changed, repainted = [], [], []
+    for _ in range(30):
+        old = window.rect
+        window.move_to(old[0] + 6, old[1] + 3)
+        new = window.rect
+        quads = _frame(renderer, target, root)
+        repainted.append(renderer.stats.repainted_quads)
+        _area, bound = _changed_area(previous, quads)
+        union = (min(old[0], new[0]), min(old[1], new[1]), max(old[0] + old[2], new[0] + new[2]),
+                 max(old[1] + old[3], new[1] + new[3]))
+        outside.append(bound is not None and not (
+            bound[0] >= union[0] - 1 and bound[1] >= union[1] - 1
+            and bound[2] <= union[2] + 1 and bound[3] <= union[3] + 1))
+        changed.append(int((previous != quads).any(axis=1).sum())
+                       if previous.shape == quads.shape else -1)
+        previous = quads
+    return {"frame_quads": float(len(previous)), "changed_quads": statistics.median(changed),
+            "repainted_quads": statistics.median(repainted),
+            "outside_boxes": float(sum(outside))}
 
 
 # -- pygame_gui ---------------------------------------------------------------------------
@@ -184,6 +296,16 @@ def report(ours: dict, peer: dict, rounds: int, frames: int) -> None:
     print(f"  pygame_gui: update + draw_ui with 200 button transitions {other:.3f} ms")
     print(f"  ratio guikit update + draw / pygame_gui: {frame / other:.2f}; "
           f"update alone / pygame_gui: {update / other:.2f}")
+    hover = ours["hover"]
+    print(f"  hover transition on 1 of {MENU_BUTTONS} buttons (GL renderer, per frame): "
+          f"{hover['changed_quads']:.0f} of {hover['frame_quads']:.0f} quads change, "
+          f"{hover['repainted_quads']:.0f} repainted, {hover['recorded']:.0f} draw list(s) "
+          f"recorded; changes inside the button's box in every frame: "
+          f"{bool(hover['inside_button'])}")
+    drag = ours["window_drag"]
+    print(f"  window drag over {MENU_BUTTONS} buttons (per frame): {drag['changed_quads']:.0f} "
+          f"of {drag['frame_quads']:.0f} quads change, {drag['repainted_quads']:.0f} repainted; "
+          f"frames with a change outside the old and new boxes: {drag['outside_boxes']:.0f}")
 
 
 def main() -> None:

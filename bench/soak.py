@@ -310,7 +310,10 @@ class Player:
         from guikit.events import Key
 
         self.tap(Key.RETURN, frames=3)
-        if not self.expect("game", "menu to game"):
+        if not self.expect("loadout", "menu to loadout"):
+            return
+        self.tap(Key.RETURN, frames=3)  # Start, focused first
+        if not self.expect("game", "loadout to game"):
             return
         self.hold(Key.W, self.fly_frames)
         self.hold(Key.A, max(1, self.fly_frames // 2))

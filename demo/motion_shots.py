@@ -1,4 +1,4 @@
-"""Pictures for docs/motion.md: the easings, and (with a renderer) motion caught mid-way.
+"""Pictures for docs/motion.md: the easings, motion caught mid-way, windows, a drag.
 
     PYTHONPATH=. python -m demo.motion_shots docs/images
 """
@@ -81,11 +81,97 @@ def transition_shots(out: Path, size: tuple[int, int] = (960, 540)) -> list[Path
     return paths
 
 
+def loadout_shots(out: Path, size: tuple[int, int] = (960, 540)) -> list[Path]:
+    """The Loadout: a perk dragged halfway to a slot, a refused drop mid-shake, and the
+    menu's buttons mid-way through their hover fade."""
+    import tempfile
+
+    from guikit.events import Key, MouseButtonPressed, MouseButtonReleased, MouseMoved
+    from guikit.testing import Driver
+
+    from . import build_app
+
+    paths = []
+    with tempfile.TemporaryDirectory() as config:
+        app = build_app(headless=True, size=size, config_dir=config)
+        with Driver(app) as drive:
+            drive.tap(Key.RETURN)
+            drive.settle()
+            drive.tap(Key.RETURN)  # Play: the Loadout
+            drive.settle()
+            screen = app.stack.top
+            drive.tap(Key.LEFT)  # Start to Back: both buttons fade (0.1 s, 6 frames)
+            drive.step(2)
+            paths.append(drive.screenshot(out / "motion-hover-fade.png"))
+            drive.step(10)
+            card = next(c for c in screen.cards if c.perk.id == "bounty")
+            slot = screen.slots[1]
+            (cx, cy), (sx, sy) = _centre(card), _centre(slot)
+            drive.send(MouseMoved(cx, cy), MouseButtonPressed(cx, cy, 1))
+            for step in range(1, 9):
+                t = step / 10
+                drive.send(MouseMoved(cx + (sx - cx) * t, cy + (sy - cy) * t))
+            paths.append(drive.screenshot(out / "motion-drag-loadout.png"))
+            for step in range(9, 11):
+                t = step / 10
+                drive.send(MouseMoved(cx + (sx - cx) * t, cy + (sy - cy) * t))
+            drive.send(MouseButtonReleased(sx, sy, 1))
+            drive.step(2)
+            paths.append(drive.screenshot(out / "motion-drop-ease.png"))
+        app.close()
+    return paths
+
+
+def _centre(widget) -> tuple[float, float]:
+    x, y = widget.absolute_position
+    return x + widget.size[0] / 2, y + widget.size[1] / 2
+
+
+def window_shot(out: Path, size: tuple[int, int] = (800, 450)) -> Path:
+    """Two Windows over a menu, drawn by the GL renderer: Sound in front with the keys."""
+    from guikit import Button, Label, Root, Slider, VBox, Window
+    from guikit.backends.sdl import SDLWindow
+    from guikit.gl import Framebuffer, Texture2D
+    from guikit.imageio import save_png
+    from guikit.render.gl import GLRenderer
+    from guikit.theme import Theme
+
+    theme = Theme.builtin("default")
+    menu = VBox(anchor="center", spacing=12, align="stretch")
+    menu.pack(Label("Main Menu", size=44))
+    for name in ("Continue", "Settings", "Quit"):
+        menu.pack(Button(name))
+    root = Root(menu, theme=theme, window_size=size)
+    stats = VBox(spacing=8, align="stretch")
+    for line in ("Orbs: 12 / 30", "Time left: 01:30", "Best: 4200"):
+        stats.pack(Label(line))
+    stats.pack(Button("Close"))
+    Window("Stats", stats, position=(40, 60), size=(250, 230)).open(over=root)
+    sound = VBox(spacing=8, align="stretch")
+    sound.pack(Label("Music"))
+    sound.pack(Slider(value=0.7))
+    sound.pack(Label("Effects"))
+    sound.pack(Slider(value=0.4))
+    Window("Sound", sound, position=(470, 150), size=(290, 210)).open(over=root)
+    window = SDLWindow("shots", (64, 64), headless=True, vsync=False)
+    window.make_current()
+    try:
+        with Texture2D(*size, "rgba8") as texture, Framebuffer(texture) as target, \
+                GLRenderer(theme) as renderer:
+            target.clear(theme.background)
+            renderer.begin_frame(*size)
+            root.draw(renderer)
+            renderer.end_frame()
+            return save_png(out / "motion-windows.png", target.read())
+    finally:
+        window.close()
+
+
 def main(argv: list[str]) -> int:
     out = Path(argv[0]) if argv else Path("docs/images")
     out.mkdir(parents=True, exist_ok=True)
     print(easing_chart(out / "motion-easings.png"))
-    for path in transition_shots(out):
+    for path in (*transition_shots(out), *loadout_shots(out), window_shot(out)):
         print(path)
     return 0
 

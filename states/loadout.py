@@ -362,7 +362,6 @@ class LoadoutScreen(Screen):
 
     def start(self) -> None:
         """Play a round with the perks chosen (fewer than three, or none, is allowed)."""
-        sound.play(self.context, "accept")
         self.request_stack_pop()
         self.request_stack_push("game", "fade", look.FADE_SECONDS)
 

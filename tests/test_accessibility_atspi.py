@@ -294,6 +294,7 @@ DEMO_SCREENS = {
                           True),
     "settings-graphics": ([("page tab", "Graphics"), ("slider", "Field of view")], True),
     "settings-audio": ([("page tab", "Audio"), ("slider", "Master volume")], True),
+    "loadout": ([("label", "Loadout"), ("push button", "Start")], True),
     "game": ([("progress bar", None)], False),
     "game-orb-collected": ([("progress bar", None)], False),
     "pause": ([("label", "Game Paused"), ("push button", "Resume")], True),

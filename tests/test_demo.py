@@ -151,6 +151,8 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.UP)
     tap(app, Key.UP)
     tap(app, Key.RETURN)
+    assert ids(app) == [LOADOUT]
+    tap(app, Key.RETURN)  # Start
     assert ids(app) == [GAME]
     game_state = app.stack.top
 

@@ -171,6 +171,7 @@ def test_settings_from_pause_returns_to_pause_and_the_game_has_the_new_ao_mode(t
     try:
         driver.tap(Key.RETURN)
         driver.tap(Key.RETURN)
+        driver.tap(Key.RETURN)  # Start, on the Loadout
         driver.step(2)
         game = app.stack.top
         assert game._view.mode == "crytek"

@@ -327,7 +327,8 @@ def test_orbs_glow_in_the_view_and_hide_behind_columns(tmp_path):
         drive = Driver(app)
         drive.tap("Return")
         drive.tap("Return")
-        drive.settle()  # the menu fades out over the game
+        drive.tap("Return")  # Start, on the Loadout
+        drive.settle()  # the loadout fades out over the game
         game = app.stack.top
         game.camera.position = np.array([0.0, 1.6, -14.0])
         orb = game.round.orbs[3]
@@ -491,6 +492,7 @@ def test_a_virtual_controller_flies_the_camera_and_pauses_the_game(tmp_path):
         drive = Driver(app)
         drive.tap("Return")
         drive.tap("Return")
+        drive.tap("Return")  # Start, on the Loadout
         game = app.stack.top
         with VirtualController("pysdl2") as pad:
             app.run(frames=2)
