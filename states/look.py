@@ -10,10 +10,12 @@ import dataclasses
 import logging
 import math
 import weakref
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Sequence
 from typing import Any
 
-from guikit import Button, Label, VBox
+from guikit import Button, Dialog, Label, VBox, i18n
+from guikit.gui.weak import weak_ref_callable
+from guikit.i18n import Msg
 from guikit.theme import Color, fields
 from guikit.theme.style import Style
 
@@ -155,9 +157,10 @@ def colors(context: Any) -> DemoStyle:
     return style_of(theme(context))
 
 
-def layout_key(context: Any) -> tuple[tuple[int, int], int]:
-    """What a screen's layout depends on: the window's size and the theme drawn."""
-    return screen_size(context), id(theme(context))
+def layout_key(context: Any) -> tuple[tuple[int, int], int, str]:
+    """What a screen's layout depends on: the window's size, the theme drawn and the
+    language (its captions are as wide as their words)."""
+    return screen_size(context), id(theme(context)), i18n.current_language()
 
 
 _roles: weakref.WeakKeyDictionary[Any, str] = weakref.WeakKeyDictionary()
@@ -293,7 +296,7 @@ def screen_column(context: Any, *, offset: float = 0.0) -> VBox:
     return box
 
 
-def heading(context: Any, text: str, *, color: str = "heading", bold: bool = True) -> Label:
+def heading(context: Any, text: str | Msg, *, color: str = "heading", bold: bool = True) -> Label:
     """A heading label in the demo's font, in the theme's `color` (a `DemoStyle` colour name).
 
     Its colour follows the theme: `paint` sets it again when the theme changes."""
@@ -320,6 +323,60 @@ def edge_margin(height: int) -> int:
     return max(3, scaled(12, height))
 
 
+_wrapped: weakref.WeakKeyDictionary[Any, tuple[Any, str]] = weakref.WeakKeyDictionary()
+"""Label -> (the text it was given, the lines `fit_width` broke it into)."""
+
+
+def fit_width(labels: Iterable[Any], room: float) -> None:
+    """Shrink each label's text (down to MIN_TEXT_SIZE) until it is at most `room` pixels
+    wide: a longer language (German, pseudo) keeps its words on screen where English had
+    room to spare. A line still too wide at the smallest size is broken into lines at its
+    spaces; the label keeps its message: the next fit (after a language switch, which
+    changes `layout_key`) starts from the message again."""
+    for label in labels:
+        _unwrap(label)
+        while label.preferred_size[0] > room and label.text_size > MIN_TEXT_SIZE:
+            label.text_size -= 1
+        if label.preferred_size[0] > room and " " in label.text:
+            _wrap(label, room)
+
+
+def _unwrap(label: Any) -> None:
+    given, lines = _wrapped.pop(label, (None, ""))
+    if given is not None and label.text == lines:  # not given other text since
+        label.text = given
+
+
+def _wrap(label: Any, room: float) -> None:
+    given = i18n.live.message_of(label, "text") or label.text
+    text, width = label.text, label.preferred_size[0]
+    # Lines of about even width (not a full line and a stray word): aim at the share of
+    # the width each of the lines needed would take, else at the room.
+    count = math.ceil(width / room)
+    aim = width / count + 1
+    lines = _greedy_lines(label, text, aim)
+    while len(lines) > count and aim < room:
+        aim = min(room, aim + 8)
+        lines = _greedy_lines(label, text, aim)
+    label.text = "\n".join(lines)
+    _wrapped[label] = (given, label.text)
+
+
+def _greedy_lines(label: Any, text: str, width: float) -> list[str]:
+    """`text` broken at spaces into lines as full as `width` allows (measured in `label`)."""
+    words, lines = text.split(" "), []
+    line = words.pop(0)
+    for word in words:
+        label.text = f"{line} {word}"
+        if label.preferred_size[0] > width:
+            lines.append(line)
+            line = word
+        else:
+            line = label.text
+    lines.append(line)
+    return lines
+
+
 def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
                boxes: Iterable[VBox] = ()) -> None:
     """Lay out a centred screen column so that it fits the window with `edge_margin`.
@@ -328,7 +385,8 @@ def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
     its text stops shrinking (`MIN_TEXT_SIZE`); below that it would run off the
     window, so it gives up, in order: its offset from the centre, the empty gaps
     between its parts (`gaps`: Spacers), the spacing of its button columns
-    (`boxes`), and the buttons' extra height over what their captions need.
+    (`boxes`), the buttons' extra height over what their captions need, and last the
+    size of its larger texts (headings, a score) down to MIN_TEXT_SIZE.
     """
     _width, height = size
     margin = edge_margin(height)
@@ -345,7 +403,20 @@ def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
         if excess <= 0:
             return
         shrink(gaps, boxes, excess)
-    screen.layout()
+    _shrink_texts(screen, room)
+
+
+def _shrink_texts(screen: VBox, room: float) -> None:
+    """The column's largest text a pixel smaller at a time, until the column fits."""
+    labels = [child for child in screen.children if isinstance(child, Label)]
+    while True:
+        screen.layout()
+        if screen.size[1] <= room:
+            return
+        shown = [label for label in labels if label.visible and label.text_size > MIN_TEXT_SIZE]
+        if not shown:
+            return
+        max(shown, key=lambda label: label.text_size).text_size -= 1
 
 
 def _shrink_gaps(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
@@ -383,27 +454,54 @@ def ask(dialog: Any, *, over: Any) -> Any:
     """
     dialog.open(over=over)
     for button in dialog.buttons:
-        if button.text == dialog.cancel_label:
+        if button.text == str(dialog.cancel_label):
             button.grab_focus()
     return dialog
 
 
-def menu_buttons(context: Any, entries: Iterable[tuple[str, Any]]) -> VBox:
-    """A column of equally wide menu buttons, one per (caption, callback)."""
+def question(title: str, text: str, answers: Sequence[str], *,
+             on_choice: Callable[[str], object]) -> Dialog:
+    """A Dialog asking `title` with `text`, every part a translated message.
+
+    Args:
+        title, text, answers: msgids (marked with N_ where they are defined).
+        on_choice: called with the chosen answer's msgid (its English caption), whatever
+            the language shown, so callers compare with their constants.
+    """
+    messages = tuple(Msg(answer) for answer in answers)
+    english = dict(zip(messages, answers, strict=True))
+    chosen = weak_ref_callable(on_choice)
+
+    def answered(choice: Any) -> None:
+        callback = chosen()
+        if callback is not None:
+            callback(english.get(choice, str(choice)))
+
+    return Dialog(Msg(title), Msg(text), messages, on_choice=answered)
+
+
+def menu_buttons(context: Any, entries: Iterable[tuple[str | Msg, Any]]) -> VBox:
+    """A column of equally wide menu buttons, one per (caption, callback): a str caption is
+    a msgid, shown translated."""
     box = VBox(align="stretch")
     for text, callback in entries:
-        box.pack(Button(text, on_click=callback))
+        box.pack(Button(Msg(text) if isinstance(text, str) else text, on_click=callback))
     return box
 
 
-def fit_menu_buttons(box: VBox, height: int) -> None:
-    """Size a `menu_buttons` column for a screen `height` pixels high."""
+def fit_menu_buttons(box: VBox, height: int, drawn_with: Any = None) -> None:
+    """Size a `menu_buttons` column for a screen `height` pixels high.
+
+    `drawn_with` is the theme the buttons are drawn with (`theme(context)`), when it is
+    not the one their tree measures with: a caption must fit the padding it is drawn
+    with (German and Japanese captions need all of the button, English rarely does).
+    """
     box.spacing = scaled(16, height)
     width, button_height = scaled_size(MENU_BUTTON, height)
     for button in box.children:
         button.text_size = scaled_text(21, height)
         # The design size, or what the caption needs when the window is tiny.
-        need_width, need_height = button.measure(button.layout_theme)
+        need_width, need_height = button.measure(drawn_with or button.layout_theme)
         button.size = (max(width, need_width), max(button_height, need_height))
 
 
@@ -427,11 +525,13 @@ __all__ = [
     "fill",
     "fit_column",
     "fit_menu_buttons",
+    "fit_width",
     "font",
     "heading",
     "layout_key",
     "menu_buttons",
     "paint",
+    "question",
     "role",
     "scaled",
     "scaled_size",

@@ -19,6 +19,7 @@ import logging
 from pathlib import Path
 from typing import Any
 
+from . import language
 from .preferences import Preferences, preferences_path
 
 logger = logging.getLogger(__name__)
@@ -27,6 +28,7 @@ WINDOW_SETTINGS = ("vsync", "fullscreen", "resolution")
 LOOP_SETTINGS = ("fps_cap",)
 MOTION_SETTINGS = ("reduce_motion",)
 AUDIO_SETTINGS = ("master_volume", "effects_volume", "music_volume", "mute")
+LANGUAGE_SETTINGS = ("language",)
 
 
 def load_into(context: Any, config_dir: str | Path | None = None) -> Preferences:
@@ -76,6 +78,8 @@ def apply(context: Any, name: str) -> None:
         apply_fps_cap(context, prefs)
     if name in MOTION_SETTINGS:
         apply_motion(prefs)
+    if name in LANGUAGE_SETTINGS:
+        language.apply(context)  # every screen shows the new language at once
 
 
 # -- the window ------------------------------------------------------------------------------

@@ -36,6 +36,7 @@ from guikit.theme.color import fade
 if TYPE_CHECKING:
     from collections.abc import Callable
 
+    from guikit.i18n.message import Msg
     from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
@@ -130,7 +131,8 @@ class Slider(Component[SliderStyle]):
     value: FittedObservable[float] = FittedObservable(
         0.0, fit="_fit_value", notify="_value_changed",
         doc="The value, always in [minimum, maximum] and on the grid.")
-    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    tooltip = Observable("", convert=str, redraw=False, localized=True,
+                         doc="The tooltip text ('' for none; a guikit.i18n.Msg too).")
     # The values behind the Observables, which the widget reads directly.
     _minimum: float
     _maximum: float
@@ -148,7 +150,7 @@ class Slider(Component[SliderStyle]):
         on_change: Callable[[float], object] | None = None,
         size: tuple[float, float] | None = None,
         enabled: bool = True,
-        tooltip: str = "",
+        tooltip: str | Msg = "",
         min_size: tuple[float, float] | None = None,
         max_size: tuple[float, float] | None = None,
     ) -> None:
@@ -297,7 +299,8 @@ class Slider(Component[SliderStyle]):
         action = self.actions.action_for(event)
         shift = isinstance(event, KeyPressed) and bool(event.mods & KeyMod.SHIFT)
         if action in (UIAction.LEFT, UIAction.RIGHT):
-            sign = 1 if action is UIAction.RIGHT else -1
+            # Left and Right follow the screen: right to left, the value grows leftwards.
+            sign = 1 if (action is UIAction.RIGHT) != self.is_layout_rtl else -1
             self._nudge(sign * (self.big_step if shift else self.small_step))
         elif action in (UIAction.PAGE_UP, UIAction.PAGE_DOWN):
             self._nudge((1 if action is UIAction.PAGE_UP else -1) * self.big_step)
@@ -352,6 +355,12 @@ class Slider(Component[SliderStyle]):
         span = self._maximum - self._minimum
         return 0.0 if span <= 0 else (self._value - self._minimum) / span
 
+    def _screen_fraction(self) -> float:
+        """How far along the track from its left end the thumb sits (from the right end in
+        a right-to-left layout, where the minimum is on the right)."""
+        fraction = self._fraction()
+        return 1.0 - fraction if self.is_layout_rtl else fraction
+
     def _travel(self, style: SliderStyle) -> tuple[float, float]:
         """The window x of the thumb's centre at the two ends."""
         left = self.absolute_position[0] + style.thumb_size / 2.0
@@ -359,11 +368,13 @@ class Slider(Component[SliderStyle]):
 
     def _thumb_centre(self, style: SliderStyle) -> float:
         start, end = self._travel(style)
-        return start + (end - start) * self._fraction()
+        return start + (end - start) * self._screen_fraction()
 
     def _value_at(self, x: float) -> float:
         start, end = self._travel(self.style(self.layout_theme))
         fraction = 0.0 if end <= start else min(1.0, max(0.0, (x - start) / (end - start)))
+        if self.is_layout_rtl:
+            fraction = 1.0 - fraction
         return self._fit_value(self._minimum + fraction * (self._maximum - self._minimum))
 
     def measure(self, theme: Theme) -> tuple[float, float]:
@@ -386,9 +397,15 @@ class Slider(Component[SliderStyle]):
         radius = int(track_h // 2)
         draw_box(renderer, (x, track_y, width, track_h), track, border=style.track_border,
                  border_width=1, radius=radius)
-        centre = x + thumb / 2.0 + max(0.0, width - thumb) * self._fraction()
+        centre = x + thumb / 2.0 + max(0.0, width - thumb) * self._screen_fraction()
         fill = style.value_fill if enabled else style.value_fill_disabled
-        draw_box(renderer, (x, track_y, max(track_h, centre - x), track_h), fill, radius=radius)
+        if self.is_layout_rtl:  # filled from the right end to the thumb
+            filled = max(track_h, x + width - centre)
+            draw_box(renderer, (x + width - filled, track_y, filled, track_h), fill,
+                     radius=radius)
+        else:
+            draw_box(renderer, (x, track_y, max(track_h, centre - x), track_h), fill,
+                     radius=radius)
         skin = style.skins.for_state(skin_state(self, pressed=self._dragging), enabled=enabled)
         size = min(thumb, height)
         skin.draw(renderer, (round(centre - size / 2.0), round(y + (height - size) / 2.0),

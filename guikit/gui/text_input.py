@@ -45,10 +45,11 @@ from guikit.input.events import (
     TextEditing,
     TextTyped,
 )
-from guikit.text.bidi import check_direction
+from guikit.text.bidi import check_direction, strong_direction
 from guikit.theme import Color, Skins, Style, fields
 
 if TYPE_CHECKING:
+    from guikit.i18n.message import Msg
     from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.text.font import Font
@@ -169,13 +170,14 @@ class TextInput(Component[TextInputStyle]):
     on_change = CallbackSlot()
     on_submit = CallbackSlot()
     placeholder: Observable[str] = Observable(
-        "", convert=lambda value: _text(value, "placeholder"),
+        "", convert=lambda value: _text(value, "placeholder"), localized=True,
         doc="The dimmed hint shown while the field is empty.")
     font: Observable[Font | None] = Observable(
         None, identity=True, layout=True, doc="A font replacing the theme's, or None.")
     text_size = Observable(None, convert=_text_size, layout=True,
                            doc="A text size in pixels replacing the theme's, or None.")
-    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    tooltip = Observable("", convert=str, redraw=False, localized=True,
+                         doc="The tooltip text ('' for none; a guikit.i18n.Msg too).")
     direction = Observable("auto", convert=check_direction, layout=True,
                            doc='The base direction: "auto", "ltr" or "rtl".')
     # The values behind the Observables, which the widget reads directly.
@@ -187,7 +189,7 @@ class TextInput(Component[TextInputStyle]):
 
     def __init__(
         self,
-        text: str = "",
+        text: str | Msg = "",
         *,
         placeholder: str = "",
         max_length: int | None = DEFAULT_MAX_LENGTH,
@@ -199,7 +201,7 @@ class TextInput(Component[TextInputStyle]):
         font: Font | None = None,
         text_size: int | None = None,
         enabled: bool = True,
-        tooltip: str = "",
+        tooltip: str | Msg = "",
         direction: str = "auto",
         min_size: tuple[float, float] | None = None,
         max_size: tuple[float, float] | None = None,
@@ -241,6 +243,15 @@ class TextInput(Component[TextInputStyle]):
         return True
 
     # -- properties -----------------------------------------------------------------------
+
+    @property
+    def paragraph_direction(self) -> str:
+        """The base direction the text lays out with: `direction`; for "auto", the first
+        strong letter's, and with none (an empty field, digits) the layout's, so a field
+        in a right-to-left screen starts on the right."""
+        if self._direction != "auto":
+            return self._direction
+        return strong_direction(self._model.text) or ("rtl" if self.is_layout_rtl else "auto")
 
     @property
     def text(self) -> str:

@@ -27,6 +27,7 @@ from guikit.text.font import Font
 from guikit.theme import Color, Skins, Style, fields
 
 if TYPE_CHECKING:
+    from guikit.i18n.message import Msg
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -93,17 +94,19 @@ class ToggleSwitch(Pressable[ToggleSwitchStyle]):
     redraw_on_arm = True  # the knob shows its pressed skin while the mouse holds it
     on_change = CallbackSlot()
     on = Observable(False, convert=_on, notify="_on_changed", doc="Whether it is on.")
-    text = Observable("", convert=_caption, layout=True, doc="The caption.")
-    tooltip = Observable("", convert=str, redraw=False, doc="The tooltip text ('' for none).")
+    text = Observable("", convert=_caption, layout=True, localized=True,
+                      doc="The caption (a str, or a guikit.i18n.Msg).")
+    tooltip = Observable("", convert=str, redraw=False, localized=True,
+                         doc="The tooltip text ('' for none; a guikit.i18n.Msg too).")
     # The values behind the Observables, which the widget reads directly.
     _on: bool
     _text: str
     _tooltip: str
 
-    def __init__(self, text: str = "", on: bool = False, *,
+    def __init__(self, text: str | Msg = "", on: bool = False, *,
                  on_change: Callable[[bool], object] | None = None,
                  size: tuple[float, float] | None = None, enabled: bool = True,
-                 tooltip: str = "", min_size: tuple[float, float] | None = None,
+                 tooltip: str | Msg = "", min_size: tuple[float, float] | None = None,
                  max_size: tuple[float, float] | None = None) -> None:
         super().__init__(size=size, enabled=enabled, min_size=min_size, max_size=max_size)
         self.text = text
