@@ -25,10 +25,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from guikit import Button, Grid, HBox, Label, Screen, Spacer, anim
+from guikit import Button, Grid, HBox, Label, Screen, Spacer, anim, i18n
 from guikit.gui.component import Component
 from guikit.gui.drag import drop_hint, is_dragged
 from guikit.gui.kit import draw_box
+from guikit.i18n import Msg, tr
 from guikit.input.actions import UIAction, is_press
 from guikit.input.events import ControllerButtonPressed, Event, KeyPressed, Resized
 
@@ -57,7 +58,7 @@ class PerkDrag:
     from_slot: int | None = None
 
     def __str__(self) -> str:
-        return perks.PERK_BY_ID[self.perk_id].name
+        return tr(perks.PERK_BY_ID[self.perk_id].name)
 
 
 def _text(renderer: Any, text: str, at: tuple[float, float], size: int, color: Any,
@@ -83,8 +84,9 @@ class PerkChip(Component):
         x, y = self.position
         width, height = self.size
         draw_box(renderer, (x, y, width, height), self.perk.color, radius=8)
-        text_width, text_height = renderer.measure(self.perk.name, self.font, self.text_size)
-        _text(renderer, self.perk.name, (x + (width - text_width) / 2,
+        name = tr(self.perk.name)
+        text_width, text_height = renderer.measure(name, self.font, self.text_size)
+        _text(renderer, name, (x + (width - text_width) / 2,
                                          y + (height - text_height) / 2),
               self.text_size, (0.05, 0.05, 0.08, 1.0), self.font)
 
@@ -150,21 +152,32 @@ class PerkCard(_PerkWidget):
         fill = CARD_FOCUS if focused else CARD_FILL
         border = screen.colors.accent if (focused or hint == "accept") else None
         alpha = 0.35 if is_dragged(self) else 1.0
+        rtl = self.is_layout_rtl  # the stripe and the text start at the right
+
+        def start(text_width: float) -> float:
+            return x + width - pad - text_width if rtl else x + pad
+
+        def end(text_width: float) -> float:
+            return x + pad if rtl else x + width - pad - text_width
+
         with renderer.effect(opacity=alpha):
             draw_box(renderer, (x, y, width, height), fill, border=border,
                      border_width=max(1, screen.px(2)), radius=screen.px(10))
             stripe = screen.px(8)
-            draw_box(renderer, (x, y, stripe, height), self.perk.color, radius=screen.px(4))
+            draw_box(renderer, (x + width - stripe if rtl else x, y, stripe, height),
+                     self.perk.color, radius=screen.px(4))
             pad = screen.px(16)
             bold, regular = look.font(screen.context, True), look.font(screen.context)
-            _text(renderer, self.perk.name, (x + pad, y + screen.px(12)), screen.px(21),
-                  screen.colors.heading, bold)
-            _text(renderer, self.perk.summary, (x + pad, y + screen.px(44)), screen.px(15),
-                  screen.colors.subtle, regular)
+            for text, top, size, color, font in (
+                    (tr(self.perk.name), 12, 21, screen.colors.heading, bold),
+                    (tr(self.perk.summary), 44, 15, screen.colors.subtle, regular)):
+                text_width, _ = renderer.measure(text, font, screen.px(size))
+                _text(renderer, text, (start(text_width), y + screen.px(top)), screen.px(size),
+                      color, font)
             if slot is not None:
-                tag = f"In slot {slot + 1}"
+                tag = tr("In slot {n}", n=slot + 1)
                 tag_width, _ = renderer.measure(tag, regular, screen.px(14))
-                _text(renderer, tag, (x + width - pad - tag_width, y + screen.px(14)),
+                _text(renderer, tag, (end(tag_width), y + screen.px(14)),
                       screen.px(14), screen.colors.accent, regular)
 
 
@@ -208,11 +221,14 @@ class PerkSlot(_PerkWidget):
         draw_box(renderer, (x, y, width, height), SLOT_FILL, border=border,
                  border_width=max(1, screen.px(3 if hint or focused else 1)),
                  radius=screen.px(12))
-        label = f"Slot {self.index + 1}"
-        _text(renderer, label, (x + screen.px(14), y + screen.px(10)), screen.px(14),
-              screen.colors.subtle, regular)
+        label = tr("Slot {n}", n=self.index + 1)
+        label_width, _ = renderer.measure(label, regular, screen.px(14))
+        left = x + width - screen.px(14) - label_width if self.is_layout_rtl \
+            else x + screen.px(14)
+        _text(renderer, label, (left, y + screen.px(10)), screen.px(14), screen.colors.subtle,
+              regular)
         if perk is None:
-            empty = "Empty"
+            empty = tr("Empty")
             text_width, _ = renderer.measure(empty, regular, screen.px(18))
             _text(renderer, empty, (x + (width - text_width) / 2, y + height / 2 - screen.px(6)),
                   screen.px(18), screen.colors.subtle, regular)
@@ -223,8 +239,9 @@ class PerkSlot(_PerkWidget):
             chip = (x + (width - chip_w) / 2, y + height - chip_h - screen.px(12), chip_w, chip_h)
             draw_box(renderer, chip, perk.color, radius=screen.px(8))
             bold = look.font(screen.context, True)
-            text_width, text_height = renderer.measure(perk.name, bold, screen.px(18))
-            _text(renderer, perk.name, (chip[0] + (chip_w - text_width) / 2,
+            name = tr(perk.name)
+            text_width, text_height = renderer.measure(name, bold, screen.px(18))
+            _text(renderer, name, (chip[0] + (chip_w - text_width) / 2,
                                         chip[1] + (chip_h - text_height) / 2),
                   screen.px(18), (0.05, 0.05, 0.08, 1.0), bold)
 
@@ -245,8 +262,8 @@ class LoadoutScreen(Screen):
         self.loadout: perks.Loadout = getattr(context, "loadout", None) or perks.DEFAULT_LOADOUT
         context.loadout = self.loadout
         self.colors = look.colors(context)
-        self.heading = self.root.pack(look.heading(context, "Loadout"))
-        self.hint = self.root.pack(look.heading(context, "Drag three perks into the slots",
+        self.heading = self.root.pack(look.heading(context, Msg("Loadout")))
+        self.hint = self.root.pack(look.heading(context, Msg("Drag three perks into the slots"),
                                                 color="subtle", bold=False))
         self._gap1 = self.root.pack(Spacer())
         self.card_grid = self.root.pack(Grid(3))
@@ -256,11 +273,17 @@ class LoadoutScreen(Screen):
         self.slots = [self.slot_row.pack(PerkSlot(self, index)) for index in range(perks.SLOTS)]
         self._gap3 = self.root.pack(Spacer())
         self.button_row = self.root.pack(HBox())
-        self.back_button = self.button_row.pack(Button("Back", on_click=self.back))
-        self.start_button = self.button_row.pack(Button("Start", on_click=self.start))
+        self.back_button = self.button_row.pack(Button(Msg("Back"), on_click=self.back))
+        self.start_button = self.button_row.pack(Button(Msg("Start"), on_click=self.start))
         self.notice = self.root.pack(Label("", color=self.colors.accent))
         self._refresh()
         self.start_button.grab_focus()
+        # The cards and slots draw their text themselves: a new language redraws them.
+        self._language = i18n.on_language_change(self._language_changed)
+
+    def _language_changed(self, _language: str) -> None:
+        for widget in (*self.cards, *self.slots):
+            widget.invalidate()
 
     @property
     def card_size(self) -> tuple[float, float]:
@@ -329,7 +352,8 @@ class LoadoutScreen(Screen):
         perk = getattr(self.gui.drag.data, "perk_id", None)
         slot = self.loadout.slot_of(perk) if perk else None
         if slot is not None:
-            self.notice.text = f"{perks.PERK_BY_ID[perk].name} is in slot {slot + 1} already"
+            self.notice.text = Msg("{perk} is in slot {n} already",
+                                   perk=Msg(perks.PERK_BY_ID[perk].name), n=slot + 1)
         anim.animator_for(widget).cancel_all(widget)
         steps = [anim.tween(widget, "offset", (SHAKE_PIXELS * share, 0.0), SHAKE_STEP_SECONDS,
                             ease="out_sine") for share in SHAKE_STEPS]
@@ -348,13 +372,13 @@ class LoadoutScreen(Screen):
                 perks.save_loadout(self.loadout, folder)
             except OSError as error:
                 logger.warning("could not save the loadout in %s: %s", folder, error)
-                self.notice.text = "The loadout could not be saved"
+                self.notice.text = Msg("The loadout could not be saved")
         self._refresh()
 
     def _refresh(self) -> None:
         chosen = len(self.loadout.perks)
-        self.hint.text = ("Drag three perks into the slots" if chosen < perks.SLOTS
-                          else "Ready: Start, or drag to change")
+        self.hint.text = (Msg("Drag three perks into the slots") if chosen < perks.SLOTS
+                          else Msg("Ready: Start, or drag to change"))
         for widget in (*self.cards, *self.slots):
             widget.invalidate()
 

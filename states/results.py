@@ -22,7 +22,7 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
 )
-from guikit.i18n import N_, Msg
+from guikit.i18n import N_, Msg, tr
 
 from . import look
 from .common import weak_callback
@@ -208,7 +208,7 @@ class ResultsState(State):
             lines.append(Msg("Time bonus +{bonus}", bonus=result.bonus))
         perks = getattr(result, "perks", ())
         if perks:
-            lines.append(Msg("Perks: {perks}", perks=", ".join(perks)))
+            lines.append(Msg("Perks: {perks}", perks=", ".join(tr(name) for name in perks)))
         if self.rank is not None:
             lines.append(Msg("Saved as {name}: #{rank} in the table",
                              name=self.context.player_name, rank=self.rank + 1))

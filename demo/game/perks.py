@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from guikit import savefile
+from guikit.i18n import N_
 
 logger = logging.getLogger(__name__)
 
@@ -31,7 +32,8 @@ SLOTS = 3
 
 @dataclass(frozen=True)
 class Perk:
-    """One perk: its id (saved), its name and line of text (shown), and its colour."""
+    """One perk: its id (saved), its name and line of text (English messages, shown through
+    `guikit.i18n.tr`), and its colour."""
 
     id: str
     name: str
@@ -40,13 +42,14 @@ class Perk:
 
 
 PERKS: tuple[Perk, ...] = (
-    Perk("swift", "Swift", "Fly 35% faster", (0.36, 0.78, 1.0, 1.0)),
-    Perk("overtime", "Overtime", "+15 s on the clock", (1.0, 0.78, 0.30, 1.0)),
-    Perk("magnet", "Magnet", "Take orbs from further away", (0.55, 0.90, 0.45, 1.0)),
-    Perk("last_stand", "Last Stand", "The clock slows in the last 20 s", (0.95, 0.45, 0.40, 1.0)),
-    Perk("second_wind", "Second Wind", "Each orb adds 3 s to the clock",
+    Perk("swift", N_("Swift"), N_("Fly 35% faster"), (0.36, 0.78, 1.0, 1.0)),
+    Perk("overtime", N_("Overtime"), N_("+15 s on the clock"), (1.0, 0.78, 0.30, 1.0)),
+    Perk("magnet", N_("Magnet"), N_("Take orbs from further away"), (0.55, 0.90, 0.45, 1.0)),
+    Perk("last_stand", N_("Last Stand"), N_("The clock slows in the last 20 s"),
+         (0.95, 0.45, 0.40, 1.0)),
+    Perk("second_wind", N_("Second Wind"), N_("Each orb adds 3 s to the clock"),
          (0.80, 0.80, 0.86, 1.0)),
-    Perk("bounty", "Bounty", "Magenta orbs are worth double", (0.95, 0.40, 0.95, 1.0)),
+    Perk("bounty", N_("Bounty"), N_("Magenta orbs are worth double"), (0.95, 0.40, 0.95, 1.0)),
 )
 """The six perks, in the order the Loadout shows them."""
 

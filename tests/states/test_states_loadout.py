@@ -173,3 +173,23 @@ def test_a_controller_plays_it(app):
         drive.settle()
         assert ids(app) == [GAME]
         assert app.stack.top.round.perks == ("Overtime", "Swift", "Magnet")
+
+
+def test_a_language_change_redraws_the_cards_and_slots_in_it(app):
+    from guikit import i18n
+    from guikit.render.software import SoftwareRenderer
+
+    with Driver(app) as drive:
+        screen = to_loadout(drive, app)
+        renderer = SoftwareRenderer()
+        renderer.begin_frame(*SIZE)
+        screen.draw(renderer)
+        renderer.end_frame()
+        assert not any(w.is_dirty for w in (*screen.cards, *screen.slots))
+        try:
+            i18n.set_language("de")
+            assert all(w.is_dirty for w in (*screen.cards, *screen.slots))
+            assert screen.heading.text == "Ausrüstung"
+            assert i18n.tr(screen.cards[0].perk.name) == "Flink"
+        finally:
+            i18n.set_language("en")
