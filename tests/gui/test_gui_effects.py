@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from gallery_support import draw_with_gl, draw_with_software
 
 from guikit import Container, Root, VBox, anim
 from guikit.gui.component import Component
@@ -37,24 +38,26 @@ def scene():
     return Root(top, window_size=(W, H)), moved, still
 
 
-def frame_gl(root) -> np.ndarray:
-    from guikit.gl import Framebuffer, Texture2D
-    from guikit.render.gl import GLRenderer
+class OnBlack:
+    """Draws a tree over a black window (what the probes compare against)."""
 
-    with Texture2D(W, H, "rgba8") as texture, Framebuffer(texture) as target, \
-            GLRenderer() as renderer:
-        target.clear((0, 0, 0, 1))
-        renderer.begin_frame(W, H)
-        root.draw(renderer)
-        renderer.end_frame()
-        return target.read()
+    def __init__(self, root) -> None:
+        self.root = root
+
+    def draw(self, renderer) -> None:
+        renderer.fill_rect((0, 0, W, H), (0, 0, 0, 1))
+        self.root.draw(renderer)
+
+
+def frame_gl(root) -> np.ndarray:
+    return draw_with_gl(None, OnBlack(root), (W, H))
 
 
 def frame_software(root, renderer=None) -> np.ndarray:
-    renderer = renderer or SoftwareRenderer()
+    if renderer is None:
+        return draw_with_software(None, OnBlack(root), (W, H))
     renderer.begin_frame(W, H)
-    renderer.fill_rect((0, 0, W, H), (0, 0, 0, 1))
-    root.draw(renderer)
+    OnBlack(root).draw(renderer)
     renderer.end_frame()
     return renderer.read_pixels()
 
