@@ -457,8 +457,13 @@ class StateStack:
                           stacked: set[int], leaving: list[State]) -> None:
         transition = Transition(spec, before, self._visible(), leaving, stacked, self.top)
         self._transition = transition
+        # Weak: the stack holds its clock, the clock the tween; a strong callback would make
+        # a cycle that keeps a dropped stack's states (and their live messages) until a
+        # collection.
+        from guikit.gui.weak import weak_callback
+
         tween(transition, "progress", 1.0, spec.duration, ease=EASES[spec.kind],
-              animator=self._clock, on_done=self.finish_transition)
+              animator=self._clock, on_done=weak_callback(self.finish_transition))
 
     def close(self) -> None:
         """Destroy every state now, top to bottom, and drop pending changes.

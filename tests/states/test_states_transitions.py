@@ -332,3 +332,26 @@ def test_a_running_tween_asks_for_frames_and_a_frozen_one_does_not():
     clock.update(0.1)
     assert anim.is_animating()
     assert not anim.is_animating()  # asked: forgotten until the next update moves it
+
+
+def test_a_stack_dropped_mid_transition_is_freed_without_the_cycle_collector():
+    import gc
+    import weakref
+
+    anim.reduce_motion = False
+    made = StateStack()
+    made.register("a", Screen, name="a")
+    made.register("b", Screen, name="b")
+    made.push("a")
+    made.apply_pending_changes()
+    made.push("b", transition="fade", duration=0.5)
+    made.update(0.1)
+    assert made.transition is not None
+    refs = [weakref.ref(made), weakref.ref(made.top)]
+    gc.collect()
+    gc.disable()
+    try:
+        del made
+        assert [ref() for ref in refs] == [None, None]
+    finally:
+        gc.enable()
