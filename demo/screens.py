@@ -46,6 +46,9 @@ LANGUAGES = ("en", "de", "ar", "ja", "pseudo")
 (about 40% longer and accented, to find text a longer language would cut off)."""
 LONG_NAME = "WWWWWWWWWWWWWWWW"
 """A name as wide as a name gets: sixteen of the widest letter."""
+LONG_NOTES = ("Took the knot orb first, then both corners; next time try the pedestal "
+              "route, it looks shorter\nand remember the one above the sphere")
+"""Notes longer than the High Scores screen shows of them."""
 SETTLE_FRAMES = 3
 """GL frames run before a screenshot (the layout, the fonts' atlas and Auto's first step)."""
 GAME_RENDER_SCALE = 0.5
@@ -112,6 +115,12 @@ def _game(app: Application, *, debug: bool = False) -> Any:
     return game
 
 
+def _intro(app: Application) -> Any:
+    intro = _start(app, states_module().INTRO)
+    intro.text.visible_characters = 60  # typing its first paragraph
+    return intro
+
+
 def _question(app: Application, owner: Any, button: str) -> Any:
     owner.buttons[button].grab_focus()
     _tap(app, Key.RETURN)
@@ -129,7 +138,7 @@ def _screens() -> dict[str, Callable[[Application], Any]]:
 
     def highscores(app: Application) -> Any:
         table = _full_table(app, 10)
-        app.context.last_entry = table.entries[3]
+        app.context.last_entry = table.set_notes(table.entries[3], LONG_NOTES)
         return _start(app, ids.MENU, ids.HIGHSCORES)
 
     def pause(app: Application) -> Any:
@@ -144,6 +153,8 @@ def _screens() -> dict[str, Callable[[Application], Any]]:
         "title": title,
         "menu": menu,
         "highscores": highscores,
+        "howtoplay": lambda app: _start(app, ids.MENU, ids.HOWTOPLAY),
+        "intro": _intro,
         "settings-controls": _settings(0),
         "settings-graphics": _settings(1),
         "settings-audio": _settings(2),

@@ -150,7 +150,12 @@ class Tour:
         self.expect(getattr(ids, "LOADOUT", "loadout"), "Play in the menu")
         self.shot("loadout")
         self.tap(Key.RETURN)  # Start, focused first: the saved perks
-        self.expect(ids.GAME, "Start in the Loadout")
+        self.expect(ids.INTRO, "Start in the Loadout, the first round")
+        self.app.run(frames=SETTLE_FRAMES * 20)  # a few words typed
+        self.shot("intro")
+        self.tap(Key.RETURN)  # the whole text at once
+        self.tap(Key.RETURN)  # and the round
+        self.expect(ids.GAME, "Return twice in the intro")
         self.play_round(ids)
         self.results(ids)
         self.exit(ids)
@@ -297,7 +302,7 @@ class Tour:
 
     def exit(self, ids: object) -> None:
         """Exit asks first; its Quit empties the stack and the application closes."""
-        for _ in range(3):
+        for _ in range(states_module("menu").MENU_ITEMS.index("Exit")):
             self.tap(Key.DOWN)
         self.tap(Key.RETURN)
         self.expect(ids.MENU, "Exit in the menu")

@@ -1,4 +1,5 @@
-"""The demo game's states: title, menu, settings, loadout, game, pause, results and high scores.
+"""The demo game's states: title, menu, settings, loadout, game, pause, results, high scores
+and the how-to-play page and the intro before the first round.
 
 `register_states(stack)` registers them all under their ids, so
 ``stack.push(TITLE)`` starts the game.
@@ -15,14 +16,18 @@ GAME = "game"
 PAUSE = "pause"
 RESULTS = "results"
 HIGHSCORES = "highscores"
+HOWTOPLAY = "howtoplay"
+INTRO = "intro"
 LOADOUT = "loadout"
-STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES, LOADOUT)
+STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES, HOWTOPLAY, INTRO, LOADOUT)
 
 
 def register_states(stack: StateStack) -> None:
     """Register the demo's states on `stack` under the ids above."""
     from .game import GameState
     from .highscores_state import HighScoresState
+    from .howtoplay import HowToPlayState
+    from .intro import IntroState
     from .loadout import LoadoutScreen
     from .menu import MenuState
     from .pause import PauseState
@@ -37,8 +42,10 @@ def register_states(stack: StateStack) -> None:
     stack.register(PAUSE, PauseState)
     stack.register(RESULTS, ResultsState)
     stack.register(HIGHSCORES, HighScoresState)
+    stack.register(HOWTOPLAY, HowToPlayState)
+    stack.register(INTRO, IntroState)
     stack.register(LOADOUT, LoadoutScreen)
 
 
-__all__ = ["GAME", "HIGHSCORES", "LOADOUT", "MENU", "PAUSE", "RESULTS", "SETTINGS", "STATE_IDS",
-           "TITLE", "register_states"]
+__all__ = ["GAME", "HIGHSCORES", "HOWTOPLAY", "INTRO", "LOADOUT", "MENU", "PAUSE", "RESULTS",
+           "SETTINGS", "STATE_IDS", "TITLE", "register_states"]

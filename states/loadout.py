@@ -387,7 +387,9 @@ class LoadoutScreen(Screen):
     def start(self) -> None:
         """Play a round with the perks chosen (fewer than three, or none, is allowed)."""
         self.request_stack_pop()
-        self.request_stack_push("game", "fade", look.FADE_SECONDS)
+        # The first round of a session starts with the intro (which then starts it).
+        first = not getattr(self.context, "intro_seen", False)
+        self.request_stack_push("intro" if first else "game", "fade", look.FADE_SECONDS)
 
     def back(self) -> None:
         """Back to the menu."""

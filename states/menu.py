@@ -1,4 +1,5 @@
-"""The "menu" state: Play, High Scores, Settings and Exit, by keyboard, gamepad and mouse.
+"""The "menu" state: Play, High Scores, Settings, How to Play and Exit, by keyboard, gamepad
+and mouse.
 
 Exit asks first, in a Dialog ("Quit the game?", Quit / Cancel): a stray Return
 on the last button must not close the game.
@@ -15,7 +16,8 @@ from guikit.i18n import N_, Msg
 from . import look, ui_scale
 from .logic import sound
 
-MENU_ITEMS = (N_("Play"), N_("High Scores"), N_("Settings"), N_("Exit"))
+MENU_ITEMS = (N_("Play"), N_("High Scores"), N_("Settings"), N_("How to Play"),
+              N_("Exit"))
 QUIT_TITLE = N_("Quit the game?")
 QUIT_TEXT = N_("Your settings and high scores are saved.")
 QUIT_YES, QUIT_NO = N_("Quit"), N_("Cancel")
@@ -24,10 +26,12 @@ QUIT_YES, QUIT_NO = N_("Quit"), N_("Cancel")
 class MenuState(State):
     """The main menu: a heading over a column of buttons, centred in the window.
 
-    Play pops the menu and pushes "loadout" (which starts the round); High Scores
-    pushes "highscores"; Settings pushes "settings"; Exit opens the quit Dialog, whose Quit pops the
-    menu (the stack empties, so the application closes) and whose Cancel (or
-    Escape, or a controller's B) returns to the menu with Exit still selected.
+    Play pops the menu and pushes "loadout" (whose Start begins the round, with "intro"
+    before the first round of a session); High Scores pushes "highscores";
+    Settings pushes "settings"; How to Play pushes "howtoplay"; Exit opens the quit
+    Dialog, whose Quit pops the menu (the stack empties, so the application closes)
+    and whose Cancel (or Escape, or a controller's B) returns to the menu with Exit
+    still selected.
 
     Attributes:
         screen: the root of the screen's widgets (events go to it).
@@ -40,7 +44,8 @@ class MenuState(State):
 
     def __init__(self, stack: StateStack, context: Any) -> None:
         super().__init__(stack, context)
-        callbacks = (self._on_play, self._on_highscores, self._on_settings, self._on_exit)
+        callbacks = (self._on_play, self._on_highscores, self._on_settings, self._on_howto,
+                     self._on_exit)
         self.screen = look.screen_column(context, offset=20)
         self.heading = self.screen.pack(look.heading(context, Msg("Main Menu")))
         self._gap = self.screen.pack(Spacer())
@@ -63,6 +68,10 @@ class MenuState(State):
 
     def _on_settings(self) -> None:
         self.request_stack_push("settings", look.FORWARD, look.SLIDE_SECONDS)
+
+    def _on_howto(self) -> None:
+        sound.play(self.context, "accept")
+        self.request_stack_push("howtoplay")
 
     def _on_exit(self) -> None:
         sound.play(self.context, "accept")
