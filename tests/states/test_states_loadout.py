@@ -23,7 +23,8 @@ SAVED = perks.Loadout(("swift", "overtime", "magnet"))
 def app(tmp_path):
     perks.save_loadout(SAVED, preferences_path(tmp_path).parent)  # a player who chose before
     application = build_app(headless=True, size=SIZE, config_dir=tmp_path)
-    anim.reduce_motion = False
+    application.context.intro_seen = True  # Start goes straight to the round (the intro's
+    anim.reduce_motion = False             # own tests show it before a session's first)
     yield application
     application.close()
 
@@ -140,6 +141,7 @@ def test_the_keyboard_picks_up_moves_and_drops(app):
 
 def test_a_new_player_has_no_perks_and_return_plays_the_plain_round(tmp_path):
     application = build_app(headless=True, size=SIZE, config_dir=tmp_path / "new")
+    application.context.intro_seen = True
     try:
         with Driver(application) as drive:
             screen = to_loadout(drive, application)
