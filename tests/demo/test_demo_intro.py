@@ -36,6 +36,7 @@ def stack(tmp_path):
     stack.push(MENU)
     stack.apply_pending_changes()
     tap(stack, Key.RETURN)  # Play
+    tap(stack, Key.RETURN)  # Start, on the Loadout
     stack.update(DT)
     return stack
 
@@ -72,6 +73,7 @@ def test_return_shows_it_all_then_starts_the_round_and_only_once(stack) -> None:
     stack.push(MENU)
     stack.apply_pending_changes()
     tap(stack, Key.RETURN)
+    tap(stack, Key.RETURN)  # Start, on the Loadout
     stack.update(DT)
     assert ids(stack) == [GAME]  # the intro was seen this session
 
