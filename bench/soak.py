@@ -313,6 +313,8 @@ class Player:
         if not self.expect("loadout", "menu to loadout"):
             return
         self.tap(Key.RETURN, frames=3)  # Start, focused first
+        if self.top() == "intro":  # a session's first round opens with the intro: skip it
+            self.tap(Key.ESCAPE, frames=3)
         if not self.expect("game", "loadout to game"):
             return
         self.hold(Key.W, self.fly_frames)

@@ -9,17 +9,19 @@ from __future__ import annotations
 
 from guikit.states import StateStack
 
-TITLE = "title"
-MENU = "menu"
-SETTINGS = "settings"
-GAME = "game"
-PAUSE = "pause"
-RESULTS = "results"
-HIGHSCORES = "highscores"
-HOWTOPLAY = "howtoplay"
-INTRO = "intro"
-LOADOUT = "loadout"
-STATE_IDS = (TITLE, MENU, SETTINGS, GAME, PAUSE, RESULTS, HIGHSCORES, HOWTOPLAY, INTRO, LOADOUT)
+from .ids import (
+    GAME,
+    HIGHSCORES,
+    HOWTOPLAY,
+    INTRO,
+    LOADOUT,
+    MENU,
+    PAUSE,
+    RESULTS,
+    SETTINGS,
+    STATE_IDS,
+    TITLE,
+)
 
 
 def register_states(stack: StateStack) -> None:

@@ -12,12 +12,13 @@ from __future__ import annotations
 
 from typing import Any
 
-from guikit import RichText, ScrollView, Spacer, State, StateStack, VBox
+from guikit import RichText, ScrollView, VBox
 from guikit.actions import UIAction, is_press
 from guikit.events import Event
 from guikit.text.markup import escape
 
 from . import look
+from .base import ColumnScreen
 from .common import weak_callback
 from .logic import actions, objective, sound
 
@@ -102,37 +103,30 @@ def page_markup(bindings: Any, accent: tuple[float, float, float, float],
     ])
 
 
-class HowToPlayState(State):
+class HowToPlayState(ColumnScreen):
     """The rules and controls page.
 
     Attributes:
-        screen: the root of the screen's widgets.
         page: the RichText.
         view: the ScrollView around it.
         back_button: pops the state.
     """
 
-    opaque = True
-
-    def __init__(self, stack: StateStack, context: Any) -> None:
-        super().__init__(stack, context)
-        self.screen = look.screen_column(context)
-        self.heading = self.screen.pack(look.heading(context, "How to Play"))
-        self._gaps = [self.screen.pack(Spacer())]
+    def build(self) -> None:
+        """The heading, the page in its scrolling view, and Back."""
+        self.heading = self.add_heading("How to Play", 48)
+        self.add_gap(20)
         self.page = RichText("", on_link=self._follow)  # held weakly
         self._sheet = VBox()  # the page with room around it inside the view
         self._sheet.pack(self.page)
-        self.view = self.screen.pack(ScrollView(self._sheet, size=PAGE_SIZE))
-        self._gaps.append(self.screen.pack(Spacer()))
-        self.container = self.screen.pack(
-            look.menu_buttons(context, [("Back", weak_callback(self._back))]))
-        self.back_button = self.container.children[0]
-        self._laid_out_for: Any = None
-        self._layout()
+        self.view = self.root.pack(ScrollView(self._sheet, size=PAGE_SIZE))
+        self.add_gap(20)
+        self.container = self.add_buttons([("Back", weak_callback(self._back))])
+        self.back_button = self.buttons["Back"]
         self.back_button.grab_focus()
 
     def _markup(self, height: int) -> str:
-        colors = look.colors(self.context)
+        colors = self.colors
         return page_markup(self.context.bindings, colors.accent, page_kind(colors),
                            look.scaled_text(TEXT_SIZE + 5, height))
 
@@ -146,26 +140,19 @@ class HowToPlayState(State):
 
     def on_activate(self) -> None:
         """Back on top (after Settings): the keys may have been rebound."""
-        self._laid_out_for = None
+        super().on_activate()
+        self.relayout()
 
     def handle_event(self, event: Event) -> bool:
         """Escape or B goes back; the page's links, its scrolling and Back take the rest."""
-        self._layout()
-        if self.screen.actions.action_for(event) is UIAction.CANCEL and is_press(event):
+        if self.gui.actions.action_for(event) is UIAction.CANCEL and is_press(event):
             self._back()
             return False
-        self.screen.handle_event(event)
-        return False
+        return super().handle_event(event)
 
-    def _layout(self) -> None:
-        key = look.layout_key(self.context)
-        if key == self._laid_out_for:
-            return
-        self._laid_out_for = key
-        size = key[0]
+    def fit_parts(self, size: tuple[int, int]) -> None:
+        """The page: its text, and a view as large as the window leaves it."""
         width, height = size
-        look.paint(self.context, self.screen)
-        self.heading.text_size = look.scaled_text(48, height)
         self.page.text_size = look.scaled_text(TEXT_SIZE, height)
         self.page.markup = self._markup(height)
         bar = look.scaled(24, height)
@@ -181,25 +168,6 @@ class HowToPlayState(State):
         # No line cut in half at the bottom of the page as it opens.
         view_height = self.page.whole_lines_height(view_height - pad // 2) + pad // 2
         self.view.size = (view_width, view_height)
-        for gap in self._gaps:
-            gap.size = (0, look.scaled(20, height))
-        look.fit_menu_buttons(self.container, height, look.theme(self.context))
-        look.fit_column(self.screen, size, gaps=self._gaps, boxes=[self.container])
-
-    def draw(self, renderer: Any) -> None:
-        """Background and the column."""
-        self._layout()
-        width, height = look.screen_size(self.context)
-        look.draw_background(renderer, width, height)
-        self.screen.draw(renderer)
-
-    def needs_redraw(self) -> bool:
-        """False: nothing on this screen moves by itself (an event redraws it)."""
-        return False
-
-    def widget_roots(self) -> list[Any]:
-        """The roots of what the screen shows (for the player's-eye checks)."""
-        return [self.screen]
 
 
 __all__ = ["ORB_COLOURS", "HowToPlayState", "page_kind", "page_markup"]

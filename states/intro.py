@@ -10,9 +10,7 @@ and a few seconds after the text is whole the round starts by itself.
 
 from __future__ import annotations
 
-from typing import Any
-
-from guikit import RichText, Spacer, State, StateStack
+from guikit import RichText
 from guikit.actions import UIAction, is_press
 from guikit.events import (
     ControllerButton,
@@ -22,7 +20,8 @@ from guikit.events import (
     MouseButtonPressed,
 )
 
-from . import look
+from . import ids, look
+from .base import ColumnScreen
 from .howtoplay import ORB_COLOURS, page_kind
 
 REVEAL_SPEED = 45.0
@@ -47,30 +46,23 @@ def intro_markup(heading_size: int, page: str = "dark") -> str:
             "[wave amp=40 freq=4]Good luck.[/wave][/center]")
 
 
-class IntroState(State):
+class IntroState(ColumnScreen):
     """The typewriter intro.
 
     Attributes:
-        screen: the root of the screen's widgets.
         text: the RichText typing itself out.
         hint: the line under it (how to skip, then how to start).
     """
 
-    opaque = True
-
-    def __init__(self, stack: StateStack, context: Any) -> None:
-        super().__init__(stack, context)
-        self.screen = look.screen_column(context)
-        self.text = self.screen.pack(RichText("", reveal_speed=REVEAL_SPEED,
-                                              on_revealed=self._revealed))  # held weakly
-        self._gap = self.screen.pack(Spacer())
-        self.hint = self.screen.pack(look.heading(context, SKIP_HINT, color="subtle",
-                                                  bold=False))
+    def build(self) -> None:
+        """The text, a gap and the hint."""
+        self.text = self.root.pack(RichText("", reveal_speed=REVEAL_SPEED,
+                                            on_revealed=self._revealed))  # held weakly
+        self.add_gap(36)
+        self.hint = self.add_heading(SKIP_HINT, 20, color="subtle", bold=False)
         self._held = 0.0
         self._started = False
-        self._laid_out_for: Any = None
-        self._layout()
-        self.text.visible_characters = 0
+        self._revealing_from_start = True
 
     def _revealed(self) -> None:
         self.hint.text = START_HINT
@@ -83,12 +75,11 @@ class IntroState(State):
         self._started = True
         self.context.intro_seen = True
         self.request_stack_pop()
-        self.request_stack_push("game")
+        self.request_stack_push(ids.GAME)
 
     def handle_event(self, event: Event) -> bool:
         """Escape, B or Start start the round; Return, A or a click show it all, then start."""
-        self._layout()
-        action = self.screen.actions.action_for(event)
+        action = self.gui.actions.action_for(event)
         press = isinstance(event, KeyPressed | ControllerButtonPressed) and \
             is_press(event) and not event.repeat
         start = isinstance(event, ControllerButtonPressed) and \
@@ -103,55 +94,35 @@ class IntroState(State):
         if ((press and action is UIAction.ACCEPT) or click) and not self.text.revealing:
             self.start_round()
             return False
-        self.screen.handle_event(event)  # Return or A while it types: the text's own skip
-        return False
+        return super().handle_event(event)  # Return or A while it types: the text's skip
 
     def update(self, dt: float) -> bool:
-        """The text types on; once whole, the round starts after HOLD_SECONDS."""
-        root = self.screen.root
-        if root is not None:
-            root.update(dt)  # the tree's time: the RichText reveals on it
+        """The text types on (on the tree's time); once whole, the round starts after
+        HOLD_SECONDS."""
+        super().update(dt)
         if not self.text.revealing:
             self._held += dt
             if self._held >= HOLD_SECONDS:
                 self.start_round()
         return False
 
-    def _layout(self) -> None:
-        key = look.layout_key(self.context)
-        if key == self._laid_out_for:
-            return
-        self._laid_out_for = key
-        size = key[0]
+    def fit_parts(self, size: tuple[int, int]) -> None:
+        """The text as wide as the design or the window allows, in the theme's orb colours."""
         width, height = size
-        page = page_kind(look.paint(self.context, self.screen))
         shown = self.text.visible_characters
         self.text.text_size = look.scaled_text(TEXT_SIZE, height)
         self.text.width = max(40, min(look.scaled(WIDTH, height),
                                       width - 2 * look.edge_margin(height)))
-        markup = intro_markup(look.scaled_text(TEXT_SIZE + 16, height), page)
+        markup = intro_markup(look.scaled_text(TEXT_SIZE + 16, height), page_kind(self.colors))
         if markup != self.text.markup:
             self.text.markup = markup
-            if shown >= 0:
-                self.text.visible_characters = shown  # a new size keeps what is shown
-        self.hint.text_size = look.scaled_text(20, height)
-        self._gap.size = (0, look.scaled(36, height))
-        look.fit_column(self.screen, size, gaps=[self._gap])
-
-    def draw(self, renderer: Any) -> None:
-        """Background, the text and the hint."""
-        self._layout()
-        width, height = look.screen_size(self.context)
-        look.draw_background(renderer, width, height)
-        self.screen.draw(renderer)
+            # The first layout starts the typing; a later one keeps what is shown.
+            self.text.visible_characters = 0 if self._revealing_from_start else shown
+        self._revealing_from_start = False
 
     def needs_redraw(self) -> bool:
         """True: the text types itself out and waves."""
         return True
-
-    def widget_roots(self) -> list[Any]:
-        """The roots of what the screen shows (for the player's-eye checks)."""
-        return [self.screen]
 
 
 __all__ = ["HOLD_SECONDS", "REVEAL_SPEED", "IntroState", "intro_markup"]

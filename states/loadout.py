@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from guikit import Button, Grid, HBox, Label, Screen, Spacer, anim, i18n
+from guikit import Button, Grid, HBox, Label, Spacer, anim, i18n
 from guikit.gui.component import Component
 from guikit.gui.drag import drop_hint, is_dragged
 from guikit.gui.kit import draw_box
@@ -33,7 +33,8 @@ from guikit.i18n import Msg, tr
 from guikit.input.actions import UIAction, is_press
 from guikit.input.events import ControllerButtonPressed, Event, KeyPressed, Resized
 
-from . import look
+from . import ids, look
+from .base import DemoScreen
 from .logic import perks, sound
 
 logger = logging.getLogger(__name__)
@@ -246,7 +247,7 @@ class PerkSlot(_PerkWidget):
                   screen.px(18), (0.05, 0.05, 0.08, 1.0), bold)
 
 
-class LoadoutScreen(Screen):
+class LoadoutScreen(DemoScreen):
     """Choose the round's three perks (see the module docstring).
 
     Attributes:
@@ -255,13 +256,10 @@ class LoadoutScreen(Screen):
         start_button, back_button: the screen's buttons.
     """
 
-    design_height = 720
-
     def build(self) -> None:
         context = self.context
         self.loadout: perks.Loadout = getattr(context, "loadout", None) or perks.DEFAULT_LOADOUT
         context.loadout = self.loadout
-        self.colors = look.colors(context)
         self.heading = self.root.pack(look.heading(context, Msg("Loadout")))
         self.hint = self.root.pack(look.heading(context, Msg("Drag three perks into the slots"),
                                                 color="subtle", bold=False))
@@ -279,7 +277,7 @@ class LoadoutScreen(Screen):
         self._refresh()
         self.start_button.grab_focus()
         # The cards and slots draw their text themselves: a new language redraws them.
-        self._language = i18n.on_language_change(self._language_changed)
+        self._language_hook = i18n.on_language_change(self._language_changed)
 
     def _language_changed(self, _language: str) -> None:
         for widget in (*self.cards, *self.slots):
@@ -296,6 +294,7 @@ class LoadoutScreen(Screen):
         return float(self.px(200)), float(self.px(36))
 
     def layout_for(self, size: tuple[int, int]) -> None:
+        super().layout_for(size)
         self.heading.text_size = self.px(52)
         self.hint.text_size = self.px(18)
         self.notice.text_size = self.px(17)
@@ -309,9 +308,6 @@ class LoadoutScreen(Screen):
         for button in (self.back_button, self.start_button):
             button.text_size = self.px(21)
             button.size = (self.px(180), self.px(52))
-
-    def draw_background(self, renderer: Any) -> None:
-        look.draw_background(renderer, *renderer.size, look.style_of(renderer.theme))
 
     # -- the choice ------------------------------------------------------------------------
 
@@ -389,13 +385,13 @@ class LoadoutScreen(Screen):
         self.request_stack_pop()
         # The first round of a session starts with the intro (which then starts it).
         first = not getattr(self.context, "intro_seen", False)
-        self.request_stack_push("intro" if first else "game", "fade", look.FADE_SECONDS)
+        self.request_stack_push(ids.INTRO if first else ids.GAME, "fade", look.FADE_SECONDS)
 
     def back(self) -> None:
         """Back to the menu."""
         sound.play(self.context, "back")
         self.request_stack_pop()
-        self.request_stack_push("menu", look.BACK, look.SLIDE_SECONDS)
+        self.request_stack_push(ids.MENU, look.BACK, look.SLIDE_SECONDS)
 
     def handle_event(self, event: Event) -> bool:
         """The tree first (a drag takes Escape to cancel itself); an Escape or B left over

@@ -48,9 +48,9 @@ def test_notes_are_asked_for_once_the_score_has_a_name_and_saved_on_leaving(resu
     stack, state, context = results
     assert isinstance(state.notes, TextArea) and not state.notes.visible
     tap(stack, Key.RETURN)  # the name as it is
-    assert state.notes.visible and state.screen.focused is state.buttons["Play again"]
+    assert state.notes.visible and state.gui.focused is state.buttons["Play again"]
     tap(stack, Key.UP)
-    assert state.screen.focused is state.notes
+    assert state.gui.focused is state.notes
     type_text(stack, "Knot orb first")
     tap(stack, Key.RETURN)  # a new line in the notes, not a button
     type_text(stack, "then the corners")
@@ -60,7 +60,7 @@ def test_notes_are_asked_for_once_the_score_has_a_name_and_saved_on_leaving(resu
     tap(stack, Key.TAB)  # out of the notes, onto the buttons
     tap(stack, Key.DOWN)
     tap(stack, Key.DOWN)
-    assert state.screen.focused is state.buttons["Back to menu"]
+    assert state.gui.focused is state.buttons["Back to menu"]
     tap(stack, Key.RETURN)
     assert saved_rows(context)[0]["notes"] == "Knot orb first\nthen the corners"
     again = HighScoreTable.load(context_path(context))

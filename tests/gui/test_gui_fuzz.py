@@ -44,6 +44,7 @@ from guikit import (
     ListView,
     Panel,
     ProgressBar,
+    RichText,
     ScrollView,
     Selector,
     Slider,
@@ -126,8 +127,9 @@ WIDGETS = {name: RANDOM.get(name, lambda _data, entry=entry: entry.make())
 PICTURE = Picture(np.full((6, 10, 4), 200, np.uint8), name="fuzz")
 FOCUS_INDEX = Container.selected_index.fget
 """A container's focused child (Tabs' own `selected_index` is the selected tab)."""
-SEALED = (ScrollView, Tabs, Window)
-"""Containers that keep their own children: nothing is packed into or removed from them."""
+SEALED = (ScrollView, Tabs, RichText, Window)
+"""Containers that keep their own children (a RichText its links): nothing is packed into or
+removed from them."""
 
 
 def test_the_fuzz_packs_every_exported_widget():

@@ -98,7 +98,7 @@ def test_the_screens_speak_the_language_they_are_shown_in(app):
         "プレイ", "ハイスコア", "設定", "遊び方", "終了"]
     i18n.set_language("ar")
     assert menu.heading.text == "القائمة الرئيسية"
-    assert menu.screen.is_layout_rtl
+    assert menu.root.is_layout_rtl
     settings = screens.show(app, "settings-graphics")
     settings.root.layout()
     names = settings.graphics.names
