@@ -20,6 +20,7 @@ saved at once (`demo.game.perks.save_loadout`, beside the settings) and kept in
 from __future__ import annotations
 
 import logging
+import math
 import weakref
 from dataclasses import dataclass
 from pathlib import Path
@@ -45,6 +46,9 @@ SHAKE_PIXELS = 9.0
 SHAKE_STEPS = (1.0, -0.8, 0.55, -0.3, 0.0)
 """A refused drop's shake: the slot's offset, as fractions of SHAKE_PIXELS, in turn."""
 SHAKE_STEP_SECONDS = 0.045
+DESIGN_WIDTH = 1000
+"""The width the screen is designed in: three 300-pixel cards, their two 16-pixel gaps and a
+margin either side; a narrower window scales the screen down to it."""
 REFUSE_COLOR = (1.0, 0.36, 0.30, 1.0)
 CARD_FILL = (0.10, 0.12, 0.18, 0.92)
 CARD_FOCUS = (0.18, 0.21, 0.30, 0.96)
@@ -283,6 +287,16 @@ class LoadoutScreen(DemoScreen):
         for widget in (*self.cards, *self.slots):
             widget.invalidate()
 
+    def scale_for(self, size: tuple[int, int]) -> float:
+        """By the height as every demo screen, but no more than the width holds: the
+        three cards side by side need `DESIGN_WIDTH` design pixels (a tall, narrow window
+        scaled by its height alone pushed the outer cards off its sides)."""
+        by_width = size[0] / DESIGN_WIDTH
+        step = self.scale_step
+        if step > 0:
+            by_width = round(math.floor(by_width / step) * step, 9)
+        return max(self.min_scale, min(super().scale_for(size), by_width))
+
     @property
     def card_size(self) -> tuple[float, float]:
         """A card's (and a slot's) size at this window's scale."""
@@ -411,4 +425,4 @@ def _save_folder(context: Any) -> Path | None:
     return None if path is None else Path(path).parent
 
 
-__all__ = ["LoadoutScreen", "PerkCard", "PerkChip", "PerkDrag", "PerkSlot"]
+__all__ = ["DESIGN_WIDTH", "LoadoutScreen", "PerkCard", "PerkChip", "PerkDrag", "PerkSlot"]

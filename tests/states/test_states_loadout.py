@@ -195,3 +195,17 @@ def test_a_language_change_redraws_the_cards_and_slots_in_it(app):
             assert i18n.tr(screen.cards[0].perk.name) == "Flink"
         finally:
             i18n.set_language("en")
+
+
+def test_a_tall_narrow_window_keeps_every_card_and_slot_inside_it(tmp_path):
+    size = (800, 800)  # scaled by its height alone, the three cards were wider than this
+    application = build_app(headless=True, size=size, config_dir=tmp_path)
+    try:
+        drive = Driver(application)
+        screen = to_loadout(drive, application)
+        for widget in (*screen.cards, *screen.slots, screen.start_button, screen.back_button):
+            x, y = widget.absolute_position
+            assert x >= 0 and y >= 0, widget
+            assert x + widget.size[0] <= size[0] and y + widget.size[1] <= size[1], widget
+    finally:
+        application.close()
