@@ -89,6 +89,7 @@ nav:
       - Text: text.md
       - Translations and right to left: i18n.md
       - The state stack: states.md
+      - Motion, transitions, windows and drag-and-drop: motion.md
       - Embedding: embedding.md
       - Testing: testing.md
       - The SSAO scene: ssao.md

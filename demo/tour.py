@@ -24,6 +24,8 @@ if TYPE_CHECKING:
 
 SETTLE_FRAMES = 4
 """Frames run after each input, so the screen shows its result."""
+TRANSITION_FRAMES = 120
+"""The most frames a screenshot waits for a screen change's transition to end."""
 TOUR_ROUND_SECONDS = 5.0
 """The tour's round: long enough for Auto to settle (about a second) and to reach the
 nearest orb (about 2.2 s), short enough that the clock then runs out within two seconds."""
@@ -107,7 +109,11 @@ class Tour:
                             f"but the game shows {self.top_id()!r}")
 
     def shot(self, name: str) -> Path:
-        """Save what the window shows as ``NN-name.png``."""
+        """Save what the window shows as ``NN-name.png`` (once a screen change has settled)."""
+        for _ in range(TRANSITION_FRAMES):
+            if self.app.stack.transition is None:
+                break
+            self.app.run(frames=1)
         self.out_dir.mkdir(parents=True, exist_ok=True)
         path = self.app.screenshot(self.out_dir / f"{len(self.shots) + 1:02d}-{name}.png")
         self.shots.append(path)
@@ -118,7 +124,8 @@ class Tour:
     # -- the tour --------------------------------------------------------------------------------
 
     def play(self) -> list[Path]:
-        """Title, menu, high scores, settings, a round, pause, results, the table, exit."""
+        """Title, menu, high scores, settings, the loadout, a round, pause, results, the table,
+        exit."""
         ids = states_module()
         self.app.context.round_seconds = TOUR_ROUND_SECONDS
         self.app.run(frames=SETTLE_FRAMES)
@@ -140,7 +147,10 @@ class Tour:
         self.tap(Key.UP)
         self.tap(Key.UP)
         self.tap(Key.RETURN)
-        self.expect(ids.INTRO, "Play in the menu, the first round")
+        self.expect(getattr(ids, "LOADOUT", "loadout"), "Play in the menu")
+        self.shot("loadout")
+        self.tap(Key.RETURN)  # Start, focused first: the saved perks
+        self.expect(ids.INTRO, "Start in the Loadout, the first round")
         self.app.run(frames=SETTLE_FRAMES * 20)  # a few words typed
         self.shot("intro")
         self.tap(Key.RETURN)  # the whole text at once

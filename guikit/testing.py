@@ -293,6 +293,25 @@ class Driver:
         self.send(ev.MouseMoved(x, y), ev.MouseButtonPressed(x, y, int(button)),
                   ev.MouseButtonReleased(x, y, int(button)))
 
+    def drag(self, start: tuple[float, float], end: tuple[float, float], *, steps: int = 6,
+             button: int = ev.MouseButton.LEFT) -> None:
+        """Press at `start`, move to `end` in `steps` even moves, release there (window
+        drawing pixels): a drag and drop, or a window dragged by its title bar.
+
+        Raises:
+            ValueError: when steps is less than 1.
+        """
+        if steps < 1:
+            raise ValueError(f"a drag needs at least one move, got steps={steps}")
+        (x0, y0), (x1, y1) = (float(v) for v in start), (float(v) for v in end)
+        events: list[ev.Event] = [ev.MouseMoved(x0, y0), ev.MouseButtonPressed(x0, y0, int(button))]
+        for step in range(1, steps + 1):
+            t = step / steps
+            events.append(ev.MouseMoved(x0 + (x1 - x0) * t, y0 + (y1 - y0) * t))
+        events.append(ev.MouseButtonReleased(x1, y1, int(button)))
+        for event in events:
+            self.send(event)
+
     def scroll(self, dx: float = 0.0, dy: float = 1.0) -> None:
         """Turn the mouse wheel (positive dy: up, away from the user)."""
         self.send(ev.MouseWheel(float(dx), float(dy)))
@@ -331,6 +350,27 @@ class Driver:
             if callable(update):
                 update(FRAME_SECONDS)
             self.frames += 1
+
+    def settle(self, max_frames: int = 600) -> int:
+        """Let frames pass until no state transition runs (guikit.transitions).
+
+        After an action that changes screens with a transition, the next frames show
+        both screens on their way; a test that looks at the new screen settles first.
+
+        Returns:
+            The frames run (0 when no transition was running).
+
+        Raises:
+            RuntimeError: when a transition still runs after `max_frames` frames.
+        """
+        stack = self._app.stack if self._app is not None else self.target
+        ran = 0
+        while getattr(stack, "transition", None) is not None:
+            if ran >= max_frames:
+                raise RuntimeError(f"a state transition still runs after {max_frames} frames")
+            self.step(1)
+            ran += 1
+        return ran
 
     # -- looking ----------------------------------------------------------------------------
 

@@ -1,5 +1,5 @@
-"""The demo game's states: title, menu, settings, game, pause, results, high scores and the
-how-to-play page and the intro before the first round.
+"""The demo game's states: title, menu, settings, loadout, game, pause, results, high scores
+and the how-to-play page and the intro before the first round.
 
 `register_states(stack)` registers them all under their ids, so
 ``stack.push(TITLE)`` starts the game.
@@ -14,6 +14,7 @@ from .ids import (
     HIGHSCORES,
     HOWTOPLAY,
     INTRO,
+    LOADOUT,
     MENU,
     PAUSE,
     RESULTS,
@@ -29,6 +30,7 @@ def register_states(stack: StateStack) -> None:
     from .highscores_state import HighScoresState
     from .howtoplay import HowToPlayState
     from .intro import IntroState
+    from .loadout import LoadoutScreen
     from .logic import assist
     from .menu import MenuState
     from .pause import PauseState
@@ -47,7 +49,8 @@ def register_states(stack: StateStack) -> None:
     stack.register(HIGHSCORES, first(HighScoresState))
     stack.register(HOWTOPLAY, first(HowToPlayState))
     stack.register(INTRO, first(IntroState))
+    stack.register(LOADOUT, first(LoadoutScreen))
 
 
-__all__ = ["GAME", "HIGHSCORES", "HOWTOPLAY", "INTRO", "MENU", "PAUSE", "RESULTS", "SETTINGS",
-           "STATE_IDS", "TITLE", "register_states"]
+__all__ = ["GAME", "HIGHSCORES", "HOWTOPLAY", "INTRO", "LOADOUT", "MENU", "PAUSE", "RESULTS",
+           "SETTINGS", "STATE_IDS", "TITLE", "register_states"]

@@ -46,7 +46,7 @@ from .frozen_frame import FrozenFrame
 from .hud import GAMEPAD, KEYBOARD, GameHud, hint_texts
 from .hud_captions import READ_BUTTON, READ_KEY
 from .hud_marks import screen_direction
-from .logic import actions, assist, collision, game_scene, game_settings, objective, sound
+from .logic import actions, assist, collision, game_scene, game_settings, objective, perks, sound
 
 Action = actions.Action
 Arena, arena_for_scene = collision.Arena, collision.arena_for_scene
@@ -55,7 +55,8 @@ apply_to_game, remember = game_settings.apply_to_game, game_settings.remember
 setting = game_settings.setting
 DEFAULT_SEED, ORB_RADIUS = objective.DEFAULT_SEED, objective.ORB_RADIUS
 ROUND_SECONDS, Round, RoundResult = objective.ROUND_SECONDS, objective.Round, objective.RoundResult
-place_orbs = objective.place_orbs
+place_orbs, PICKUP_REACH = objective.place_orbs, objective.PICKUP_REACH
+boosted_orbs, effects_of = perks.boosted_orbs, perks.effects_of
 
 log = logging.getLogger(__name__)
 
@@ -118,6 +119,7 @@ class GameState(State):
     """
 
     opaque = True
+    draws_directly = True  # the 3D scene: transitions draw it still, the screens move over it
 
     def __init__(self, stack: StateStack, context: Any) -> None:
         super().__init__(stack, context)
@@ -132,7 +134,13 @@ class GameState(State):
         self.arena: Arena = arena_for_scene(scene)
         seed = getattr(context, "orb_seed", DEFAULT_SEED)
         duration = getattr(context, "round_seconds", ROUND_SECONDS)
-        self.round = Round(place_orbs(self.arena, seed), duration=duration)
+        loadout = getattr(context, "loadout", None)
+        self.perks = effects_of(loadout)
+        """What the loadout's perks change in this round (demo.game.perks)."""
+        self.round = Round(boosted_orbs(place_orbs(self.arena, seed), self.perks),
+                           duration=duration + self.perks.extra_seconds,
+                           reach=PICKUP_REACH + self.perks.reach_bonus,
+                           perks=tuple(p.name for p in loadout.perks) if loadout else ())
         self._view = GameScene(context, scene=scene)
         self.hud = GameHud(context)
         # Hold-to-toggle (the Accessibility tab): a press latches a movement, the next
@@ -205,7 +213,7 @@ class GameState(State):
     def _pause(self) -> None:
         self._set_relative_mouse(False)
         sound.hold_music(self.context, True)
-        self.request_stack_push(ids.PAUSE)
+        self.request_stack_push(ids.PAUSE, "fade", look.FADE_SECONDS)
 
     def _mouse_look(self, event: Event) -> None:
         """Dragging with a mouse button held turns the camera (right turns right).
@@ -283,10 +291,12 @@ class GameState(State):
             self.hud.captions.cue("pickup")
             points = sum(self.round.orbs[i].points for i in taken)
             self.hud.flash(f"+{points}")
+            if self.perks.seconds_per_orb and not self.round.finished:
+                self.round.time_left += self.perks.seconds_per_orb * len(taken)
             self._flash_until = self.clock + FLASH_SECONDS
         elif self.clock >= self._flash_until:
             self.hud.flash("")
-        for seconds in self.round.tick(dt):
+        for seconds in self.round.tick(dt * self.perks.clock_rate(self.round.time_left)):
             sound.play(self.context, "warning")
             self.hud.captions.cue("warning", n=seconds)
         if self.round.finished:
@@ -314,7 +324,7 @@ class GameState(State):
                            self.camera.pitch - pitch)
         if forward or right or up:
             camera = self.camera
-            step = MOVE_SPEED * dt
+            step = MOVE_SPEED * self.perks.speed_factor * dt
             delta = step * (forward * camera.forward + right * camera.right + up * camera.up)
             camera.position = self.arena.move(camera.position, delta)
 
@@ -330,7 +340,7 @@ class GameState(State):
         self._set_relative_mouse(False)
         self.context.last_result = RoundResult.of(self.round)
         self.request_stack_pop()
-        self.request_stack_push(ids.RESULTS)
+        self.request_stack_push(ids.RESULTS, "fade", 2 * look.FADE_SECONDS)
 
     def on_activate(self) -> None:
         """Back from pause: apply what Settings changed, and forget the keys held before

@@ -23,8 +23,8 @@ QUIT_YES, QUIT_NO = N_("Quit"), N_("Cancel")
 class MenuState(ColumnScreen):
     """The main menu: a heading over a column of buttons, centred in the window.
 
-    Play pops the menu and pushes "game" ("intro" before the first round of a session);
-    High Scores pushes "highscores";
+    Play pops the menu and pushes "loadout" (whose Start begins the round, with "intro"
+    before the first round of a session); High Scores pushes "highscores";
     Settings pushes "settings"; How to Play pushes "howtoplay"; Exit opens the quit
     Dialog, whose Quit pops the menu (the stack empties, so the application closes)
     and whose Cancel (or Escape, or a controller's B) returns to the menu with Exit
@@ -48,16 +48,14 @@ class MenuState(ColumnScreen):
 
     def _on_play(self) -> None:
         self.request_stack_pop()
-        # The first round of a session starts with the intro (which then starts it).
-        first = not getattr(self.context, "intro_seen", False)
-        self.request_stack_push(ids.INTRO if first else ids.GAME)
+        self.request_stack_push(ids.LOADOUT, look.FORWARD, look.SLIDE_SECONDS)
 
     def _on_highscores(self) -> None:
         sound.play(self.context, "accept")
-        self.request_stack_push(ids.HIGHSCORES)
+        self.request_stack_push(ids.HIGHSCORES, look.FORWARD, look.SLIDE_SECONDS)
 
     def _on_settings(self) -> None:
-        self.request_stack_push(ids.SETTINGS)
+        self.request_stack_push(ids.SETTINGS, look.FORWARD, look.SLIDE_SECONDS)
 
     def _on_howto(self) -> None:
         sound.play(self.context, "accept")

@@ -47,10 +47,10 @@ class PauseState(ColumnScreen):
         self._corners: tuple[tuple[float, float, float, float], ...] = ()
 
     def _resume(self) -> None:
-        self.request_stack_pop()
+        self.request_stack_pop("fade", look.FADE_SECONDS)
 
     def _settings(self) -> None:
-        self.request_stack_push(ids.SETTINGS)
+        self.request_stack_push(ids.SETTINGS, look.FORWARD, look.SLIDE_SECONDS)
 
     def _confirm_back_to_menu(self) -> None:
         self.open_dialog(look.question(QUIT_TITLE, QUIT_TEXT, (QUIT_YES, QUIT_NO),
@@ -59,7 +59,7 @@ class PauseState(ColumnScreen):
     def _answered(self, choice: str) -> None:
         if choice == QUIT_YES:
             self.request_state_clear()
-            self.request_stack_push(ids.MENU)
+            self.request_stack_push(ids.MENU, "fade", look.FADE_SECONDS)
         else:
             self.buttons["Back to menu"].grab_focus()
 

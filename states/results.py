@@ -23,7 +23,7 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
 )
-from guikit.i18n import N_, Msg
+from guikit.i18n import N_, Msg, tr
 
 from . import ids, look
 from .base import ColumnScreen
@@ -38,7 +38,7 @@ RoundResult, format_time = objective.RoundResult, objective.format_time
 log = logging.getLogger(__name__)
 
 BUTTONS = (N_("Play again"), N_("High Scores"), N_("Back to menu"))
-DETAIL_LINES = 3
+DETAIL_LINES = 4  # the perks' line too
 NOTES_PLACEHOLDER = N_("Notes on this round")
 NOTES_SIZE = (560, 84)
 """The notes field's size at 720 pixels high (three lines of text)."""
@@ -116,18 +116,18 @@ class ResultsState(ColumnScreen):
         self.save_notes()
         sound.play(self.context, "accept")
         self.request_stack_pop()
-        self.request_stack_push(ids.GAME)
+        self.request_stack_push(ids.GAME, "fade", look.FADE_SECONDS)
 
     def _show_scores(self) -> None:
         self.save_notes()
         sound.play(self.context, "accept")
-        self.request_stack_push(ids.HIGHSCORES)
+        self.request_stack_push(ids.HIGHSCORES, look.FORWARD, look.SLIDE_SECONDS)
 
     def _back_to_menu(self) -> None:
         self.save_notes()
         sound.play(self.context, "back")
         self.request_stack_pop()
-        self.request_stack_push(ids.MENU)
+        self.request_stack_push(ids.MENU, "fade", look.FADE_SECONDS)
 
     def _submitted(self, _text: str) -> None:
         if self.entering_name:
@@ -228,6 +228,9 @@ class ResultsState(ColumnScreen):
                      total=result.total, time=format_time(result.seconds))]
         if result.bonus:
             lines.append(Msg("Time bonus +{bonus}", bonus=result.bonus))
+        perks = getattr(result, "perks", ())
+        if perks:
+            lines.append(Msg("Perks: {perks}", perks=", ".join(tr(name) for name in perks)))
         if self.rank is not None:
             lines.append(Msg("Saved as {name}: #{rank} in the table",
                              name=self.context.player_name, rank=self.rank + 1))

@@ -60,6 +60,7 @@ TOOLTIPS = {
     "mouse_sensitivity": N_("How fast the mouse turns the view"),
     "mouse_capture": N_("Turn with the mouse without holding a button"),
     "show_frame_time": N_("The frame time in the corner of the game (F3)"),
+    "reduce_motion": N_("Screens change at once and nothing slides, fades or shakes"),
     "master_volume": N_("Every sound"),
     "effects_volume": N_("Pickups, menu clicks and the clock"),
     "music_volume": N_("The background music"),
@@ -252,6 +253,7 @@ class GraphicsPage(SettingsPage):
                      lambda v: f"{v:.1f}x")
         self._checkbox("mouse_capture", N_("Captured mouse look"))
         self._checkbox("show_frame_time", N_("Frame time readout"))
+        self._checkbox("reduce_motion", N_("Reduce motion"))
 
     @property
     def mode(self) -> Selector:

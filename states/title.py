@@ -7,7 +7,7 @@ from typing import Any
 from guikit.events import ControllerButtonReleased, Event, KeyReleased, MouseButtonReleased
 from guikit.i18n import N_, Msg
 
-from . import ids
+from . import ids, look
 from .base import ColumnScreen
 
 BLINK_SECONDS = 0.5
@@ -39,7 +39,7 @@ class TitleState(ColumnScreen):
         super().handle_event(event)
         if isinstance(event, KeyReleased | MouseButtonReleased | ControllerButtonReleased):
             self.request_stack_pop()
-            self.request_stack_push(ids.MENU)
+            self.request_stack_push(ids.MENU, "fade", look.FADE_SECONDS)
         return True
 
     def update(self, dt: float) -> bool:

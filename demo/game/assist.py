@@ -22,7 +22,6 @@ setting of ``context.preferences`` (demo.game.preferences) has its piece here:
 
 from __future__ import annotations
 
-import importlib
 import logging
 from collections.abc import Callable, Hashable
 from typing import Any
@@ -111,16 +110,6 @@ def apply_theme(context: Any) -> None:
 
 
 # -- motion --------------------------------------------------------------------------------
-
-
-def apply_motion(prefs: Any) -> None:
-    """The reduce-motion setting of `prefs` onto `guikit.anim.reduce_motion` (the whole
-    process's), where guikit has its animation package."""
-    try:
-        anim = importlib.import_module("guikit.anim")
-    except ImportError:
-        return
-    anim.reduce_motion = bool(getattr(prefs, "reduce_motion", False))
 
 
 def orb_bob(context: Any) -> float:
@@ -280,7 +269,7 @@ def announce(context: Any, text: str) -> bool:
 
 __all__ = ["ACCESSIBILITY_SETTINGS", "CAPTIONS", "CAPTION_SECONDS", "HIGH_CONTRAST_THEME",
            "ORB_BOB", "SAFE_MIN_DISTANCE", "SAFE_ORB_COLOURS", "STANDARD_ORB_COLOURS",
-           "HoldToggle", "announce", "apply_motion", "apply_theme", "caption_for", "enabled",
+           "HoldToggle", "announce", "apply_theme", "caption_for", "enabled",
            "first_focus", "focus_first_control", "movement_toggle", "orb_bob", "orb_clock",
            "orb_colours",
            "preferences", "remember_scales", "scales"]

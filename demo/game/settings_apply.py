@@ -147,11 +147,10 @@ def apply_fps_cap(context: Any, prefs: Preferences) -> None:
 
 
 def apply_motion(prefs: Preferences) -> None:
-    """The reduce-motion setting onto `guikit.anim.reduce_motion` (the whole process's),
-    where guikit has that package."""
-    from . import assist
+    """The reduce-motion setting onto `guikit.anim.reduce_motion` (the whole process's)."""
+    from guikit import anim
 
-    assist.apply_motion(prefs)
+    anim.reduce_motion = bool(prefs.reduce_motion)
 
 
 # -- sound -----------------------------------------------------------------------------------

@@ -50,7 +50,9 @@ if TYPE_CHECKING:
     from guikit.backends.text_service import TextService
     from guikit.gui.component import Component
     from guikit.gui.container import Container
+    from guikit.gui.drag import DragAndDrop
     from guikit.gui.popup import PopupLayer
+    from guikit.gui.window import WindowLayer
     from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
@@ -125,12 +127,15 @@ class Root:
         self._content_ref: weakref.ref[Container] | None = None
         self._router = Router()
         self._popups: PopupLayer | None = None
+        self._windows: WindowLayer | None = None
+        self._drag: DragAndDrop | None = None
         self._window_size: tuple[float, float] | None = None
         self._theme = theme
         self._drawn_theme: Theme | None = None
         self._actions = actions
         self._text_service = text_service
         self._tickers: list[Ticker] = []
+        self._time = 0.0
         self.window_size = window_size
         if content is not None:
             self.content = content
@@ -364,6 +369,35 @@ class Root:
         """Whether any popup is open (without making the layer)."""
         return self._popups is not None and bool(self._popups.popups)
 
+    @property
+    def windows(self) -> WindowLayer:
+        """The movable windows over the tree, under its popups (made on first use; see
+        `guikit.gui.window`)."""
+        if self._windows is None:
+            from guikit.gui.window import WindowLayer
+
+            self._windows = WindowLayer(self)
+        return self._windows
+
+    @property
+    def has_windows(self) -> bool:
+        """Whether any window is open (without making the layer)."""
+        return self._windows is not None and bool(self._windows.windows)
+
+    @property
+    def drag(self) -> DragAndDrop:
+        """The tree's drag and drop (made on first use; see `guikit.gui.drag`)."""
+        if self._drag is None:
+            from guikit.gui.drag import DragAndDrop
+
+            self._drag = DragAndDrop(self)
+        return self._drag
+
+    @property
+    def dragging(self) -> bool:
+        """Whether a drag is in progress in the tree."""
+        return self._drag is not None and self._drag.active
+
     # -- time -----------------------------------------------------------------------------
 
     def add_ticker(self, tick: Callable[[float], object], *,
@@ -384,6 +418,12 @@ class Root:
         self._tickers.append(ticker)
         return ticker
 
+    @property
+    def time(self) -> float:
+        """The seconds `update` has advanced the tree by, in all (0: its time never ran, so
+        nothing in it can animate: a style transition snaps)."""
+        return self._time
+
     def update(self, dt: float) -> None:
         """Advance time by `dt` seconds: every live ticker runs once, in order added.
 
@@ -393,11 +433,15 @@ class Root:
         seconds = float(dt)
         if not (math.isfinite(seconds) and seconds >= 0):
             raise ValueError(f"dt must be a finite number of seconds >= 0, got {dt!r}")
+        self._time += seconds
         for ticker in list(self._tickers):
             if not ticker._live(self):
                 ticker.cancel()
             else:
                 ticker._tick(seconds)
+        if self._windows is not None:
+            for window in list(self._windows.windows):
+                window.root.update(seconds)  # each window is a tree of its own
 
     # -- events, layout, drawing ----------------------------------------------------------
 
@@ -442,9 +486,13 @@ class Root:
             content.draw(renderer)  # the top prepares and draws the popups itself
 
     def draw_popups(self, renderer: Renderer) -> None:
-        """Draw the open popups (the top container does, after the tree)."""
+        """Draw the open windows, then the popups (the top container does, after the tree)."""
+        if self.has_windows:
+            self.windows.draw(renderer)
         if self.has_popups:
             self.popups.draw(renderer)  # above everything, unclipped
+        if self.dragging:
+            self.drag.draw(renderer)  # the dragged item's preview, over it all
 
     def invalidate(self) -> None:
         """Redraw the tree on the next frame (the popups changed)."""

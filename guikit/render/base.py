@@ -18,15 +18,28 @@ commands replayed through the primitives), so a new backend only has to
 implement the `_draw_*` primitives, `size`, the frame methods and `release`;
 the GL renderer overrides recording with vertex arrays.
 
+Effects: ``with renderer.effect(opacity=0.5, offset=(12, 0)):`` draws what
+follows (primitives, and replayed lists) moved by the offset and with every
+colour's alpha multiplied by the opacity; effects nest (opacities multiply,
+offsets add). An effect is applied to each primitive, as Godot's `modulate` is,
+not to the group as a whole: where two faded quads overlap, the lower one shows
+through. Each recording starts with no effect: an effect opened inside it is
+part of the list (a container that records a moved or faded child replays it
+moved and faded, so damage tracking sees only that child's quads change),
+while one opened outside applies when the list is replayed there (a screen
+faded by a transition does not bake the fade into its widgets' cached lists).
+
 Rectangles are (x, y, width, height); colours are straight-alpha RGBA floats
 in [0, 1] (see guikit.theme.Color); images are guikit.resources.Image.
 """
 
 from __future__ import annotations
 
+import math
 import weakref
 from abc import ABC, abstractmethod
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from types import TracebackType
 from typing import TYPE_CHECKING, Any, Self
 
@@ -116,6 +129,54 @@ def _shift(rect: Rect, dx: float, dy: float) -> Rect:
     return (rect[0] + dx, rect[1] + dy, rect[2], rect[3])
 
 
+Effect = tuple[float, float, float]
+"""(opacity, dx, dy) in force: what `Renderer.effect` blocks add up to."""
+
+
+def _faded(color: Color, opacity: float) -> Color:
+    return (color[0], color[1], color[2], color[3] * opacity)
+
+
+def effected_command(command: tuple[Any, ...], effect: Effect) -> tuple[Any, ...]:
+    """A recorded command moved and faded by `effect` (see `Renderer.effect`)."""
+    opacity, dx, dy = effect
+    kind = command[0]
+    if kind == "fill":
+        return ("fill", _shift(command[1], dx, dy), _faded(command[2], opacity))
+    if kind == "image":
+        return ("image", command[1], _shift(command[2], dx, dy), command[3],
+                _faded(command[4], opacity))
+    if kind == "nine":
+        return ("nine", command[1], _shift(command[2], dx, dy), command[3],
+                _faded(command[4], opacity))
+    if kind == "text":
+        x, y = command[2]
+        return ("text", command[1], (x + dx, y + dy), *command[3:5],
+                _faded(command[5], opacity))
+    if kind == "clip":
+        return ("clip", _shift(command[1], dx, dy))
+    return command
+
+
+def checked_effect(opacity: float, offset: tuple[float, float]) -> tuple[float, float, float]:
+    """(opacity, dx, dy) from `effect()`'s arguments.
+
+    Raises:
+        ValueError: for an opacity outside [0, 1] or NaN, or an offset that is not two
+            finite numbers.
+    """
+    alpha = float(opacity)
+    if not 0.0 <= alpha <= 1.0:
+        raise ValueError(f"opacity must be a number from 0 to 1, got {opacity!r}")
+    try:
+        dx, dy = (float(offset[0]), float(offset[1]))
+    except (TypeError, ValueError, IndexError):
+        raise ValueError(f"offset must be two numbers (dx, dy), got {offset!r}") from None
+    if not (math.isfinite(dx) and math.isfinite(dy)):
+        raise ValueError(f"offset must be two finite numbers, got {offset!r}")
+    return alpha, dx, dy
+
+
 class Renderer(ABC):
     """What widgets draw through.
 
@@ -134,6 +195,12 @@ class Renderer(ABC):
             weakref.WeakKeyDictionary()
         self._cache_key = self._theme_keys.setdefault(self._theme, object())
         self._recordings: list[CommandList] = []
+        self._effects: list[Effect | None] = []
+        # The effect in force (the top of `_effects`), None for none: one check per
+        # primitive.
+        self._effect: Effect | None = None
+        # The effects open outside each recording in progress, put back at its end.
+        self._outer_effects: list[tuple[list[Effect | None], Effect | None]] = []
 
     # -- theme and cache ------------------------------------------------------------------
 
@@ -167,6 +234,9 @@ class Renderer(ABC):
 
     def fill_rect(self, rect: Rect, color: Color) -> None:
         """Fill a rectangle with a colour."""
+        effect = self._effect
+        if effect is not None:
+            rect, color = _shift(rect, effect[1], effect[2]), _faded(color, effect[0])
         if self._recordings:
             self._recordings[-1].commands.append(("fill", rect, color))
         else:
@@ -183,6 +253,9 @@ class Renderer(ABC):
             source: the part of the image to draw, in image pixels (all of it if None).
             tint: multiplies the image's colours and alpha.
         """
+        effect = self._effect
+        if effect is not None:
+            rect, tint = _shift(rect, effect[1], effect[2]), _faded(tint, effect[0])
         if self._recordings:
             self._recordings[-1].commands.append(("image", image, rect, source, tint))
         else:
@@ -214,6 +287,10 @@ class Renderer(ABC):
         font = font or self._theme.font
         size = size or self._theme.text_size
         color = color or WHITE
+        effect = self._effect
+        if effect is not None:
+            position = (position[0] + effect[1], position[1] + effect[2])
+            color = _faded(color, effect[0])
         if self._recordings:
             self._recordings[-1].commands.append(("text", text, position, font, size, color))
         else:
@@ -221,6 +298,9 @@ class Renderer(ABC):
 
     def push_clip(self, rect: Rect) -> None:
         """Clip what follows to `rect` (intersected with the clip already in force)."""
+        effect = self._effect
+        if effect is not None:
+            rect = _shift(rect, effect[1], effect[2])
         if self._recordings:
             self._recordings[-1].commands.append(("clip", rect))
         else:
@@ -265,6 +345,39 @@ class Renderer(ABC):
         for src, dst in nine_slice_parts(image.size, rect, margins):
             self.image(image, dst, source=src, tint=tint)
 
+    # -- effects --------------------------------------------------------------------------
+
+    @contextmanager
+    def effect(self, *, opacity: float = 1.0,
+               offset: tuple[float, float] = (0.0, 0.0)) -> Iterator[None]:
+        """Draw the block moved by `offset` and faded by `opacity` (see the module doc).
+
+        Args:
+            opacity: 0 (invisible) to 1 (unchanged); multiplies every colour's alpha.
+            offset: (dx, dy) pixels added to every position.
+
+        Raises:
+            ValueError: for an opacity outside [0, 1] or an offset that is not finite.
+        """
+        alpha, dx, dy = checked_effect(opacity, offset)
+        outer = self._effect
+        if outer is not None:
+            alpha, dx, dy = outer[0] * alpha, outer[1] + dx, outer[2] + dy
+        inner = None if (alpha == 1.0 and dx == 0.0 and dy == 0.0) else (alpha, dx, dy)
+        self._effects.append(inner)
+        self._effect = inner
+        try:
+            yield
+        finally:
+            self._effects.pop()
+            self._effect = self._effects[-1] if self._effects else None
+
+    @property
+    def current_effect(self) -> tuple[float, tuple[float, float]]:
+        """(opacity, (dx, dy)) in force now ((1.0, (0.0, 0.0)) outside any effect)."""
+        effect = self._effect
+        return (1.0, (0.0, 0.0)) if effect is None else (effect[0], (effect[1], effect[2]))
+
     def measure(
         self, text: str, font: Font | None = None, size: int | None = None
     ) -> tuple[float, float]:
@@ -276,6 +389,7 @@ class Renderer(ABC):
     def begin_recording(self) -> None:
         """Send the commands that follow into a new draw list instead of the frame."""
         self._recordings.append(CommandList())
+        self._enter_recording_effects()
 
     def end_recording(self) -> DrawList:
         """Finish the innermost recording and return its draw list.
@@ -285,7 +399,17 @@ class Renderer(ABC):
         """
         if not self._recordings:
             raise RuntimeError("end_recording() without begin_recording()")
+        self._leave_recording_effects()
         return self._recordings.pop()
+
+    def _enter_recording_effects(self) -> None:
+        """A recording starts with no effect (see the module docstring)."""
+        self._outer_effects.append((self._effects, self._effect))
+        self._effects, self._effect = [], None
+
+    def _leave_recording_effects(self) -> None:
+        if self._outer_effects:
+            self._effects, self._effect = self._outer_effects.pop()
 
     def replay(self, drawing: DrawList | None, offset: tuple[float, float] = (0.0, 0.0)) -> None:
         """Draw a recorded list again, moved by `offset` (into a recording, if one is open)."""

@@ -297,6 +297,7 @@ DEMO_SCREENS = {
     "settings-accessibility": ([("page tab", "Accessibility"), ("slider", "UI scale"),
                                 ("slider", "Text size"), ("check box", "High contrast"),
                                 ("check box", "Screen reader mode")], True),
+    "loadout": ([("label", "Loadout"), ("push button", "Start")], True),
     "game": ([("progress bar", None)], False),
     "game-orb-collected": ([("progress bar", None)], False),
     "pause": ([("label", "Game Paused"), ("push button", "Resume")], True),

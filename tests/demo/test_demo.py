@@ -26,7 +26,8 @@ from guikit.events import (
     MouseMoved,
 )
 from guikit.imageio import load_image
-from states import GAME, INTRO, MENU, PAUSE, SETTINGS, TITLE
+from guikit.testing import Driver
+from states import GAME, INTRO, LOADOUT, MENU, PAUSE, SETTINGS, TITLE
 from states.look import BACKGROUND_TOP
 from states.menu import MENU_ITEMS
 from states.pause import OVERLAY_ALPHA
@@ -63,6 +64,7 @@ def click(app, component, frames=2):
 
 
 def shot(app, tmp_path, name):
+    Driver(app).settle()  # a screen change fades or slides: look at where it ends
     path = app.screenshot(tmp_path / f"{name}.png")
     image = load_image(path)
     assert image.shape == (SIZE[1], SIZE[0], 4)
@@ -150,6 +152,8 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.UP)
     tap(app, Key.UP)
     tap(app, Key.RETURN)
+    assert ids(app) == [LOADOUT]
+    tap(app, Key.RETURN)  # Start
     assert ids(app) == [INTRO]  # the first round of the session: the intro first
     tap(app, Key.ESCAPE)  # straight to the round
     assert ids(app) == [GAME]
@@ -205,6 +209,7 @@ def test_the_tour_from_title_to_exit(app, tmp_path):
     tap(app, Key.LEFT)  # from Keep playing, where the focus starts, to Back to menu
     tap(app, Key.RETURN)
     assert ids(app) == [MENU]
+    Driver(app).settle()  # the menu fades in over the game, destroyed at the end
     assert game_state._view._gl is None  # on_destroy released the scene's GL objects
     for _ in range(MENU_ITEMS.index("Exit")):
         tap(app, Key.DOWN)
@@ -243,6 +248,8 @@ def test_the_demo_by_mouse(app, tmp_path):
     click(app, settings_state.back_button)
     assert ids(app) == [MENU]
     click(app, app.stack.top.buttons["Play"])
+    assert ids(app) == [LOADOUT]
+    click(app, app.stack.top.start_button)
     assert ids(app) == [INTRO]
     for _ in range(2):  # a click shows the whole intro, the next starts the round
         app.post(MouseButtonPressed(10, 10))
@@ -286,9 +293,9 @@ def test_a_resize_lays_the_menu_out_again(app, tmp_path):
     assert play.size[1] == pytest.approx(52)
 
 
-TOUR_STEMS = ["01-title", "02-menu", "03-highscores-empty", "04-settings", "05-intro",
-              "06-game", "07-game-orb-collected", "08-pause", "09-pause-confirm",
-              "10-results-name", "11-results", "12-highscores", "13-menu-quit"]
+TOUR_STEMS = ["01-title", "02-menu", "03-highscores-empty", "04-settings", "05-loadout",
+              "06-intro", "07-game", "08-game-orb-collected", "09-pause", "10-pause-confirm",
+              "11-results-name", "12-results", "13-highscores", "14-menu-quit"]
 
 
 def _tour_stems(names):

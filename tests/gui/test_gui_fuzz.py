@@ -51,6 +51,7 @@ from guikit import (
     Tabs,
     TextInput,
     VBox,
+    Window,
 )
 from guikit.events import (
     ControllerButton,
@@ -126,7 +127,7 @@ WIDGETS = {name: RANDOM.get(name, lambda _data, entry=entry: entry.make())
 PICTURE = Picture(np.full((6, 10, 4), 200, np.uint8), name="fuzz")
 FOCUS_INDEX = Container.selected_index.fget
 """A container's focused child (Tabs' own `selected_index` is the selected tab)."""
-SEALED = (ScrollView, Tabs, RichText)
+SEALED = (ScrollView, Tabs, RichText, Window)
 """Containers that keep their own children (a RichText its links): nothing is packed into or
 removed from them."""
 

@@ -27,6 +27,7 @@ from states import (
     GAME,
     HIGHSCORES,
     INTRO,
+    LOADOUT,
     MENU,
     PAUSE,
     SETTINGS,
@@ -126,12 +127,15 @@ def test_menu_buttons_in_order_and_play(context):
     assert MENU_ITEMS == ("Play", "High Scores", "Settings", "How to Play", "Exit")
     assert menu.container.selected is menu.buttons["Play"]
     tap(stack, Key.RETURN)
+    assert ids(stack) == [LOADOUT]
+    tap(stack, Key.RETURN)  # Start, focused first
     assert ids(stack) == [INTRO]  # before the first round of the session
     tap(stack, Key.ESCAPE)
     stack.update(DT)
     assert ids(stack) == [GAME]
     stack = make_stack(context, MENU)
     tap(stack, Key.RETURN)
+    tap(stack, Key.RETURN)  # Start
     assert ids(stack) == [GAME]  # and only then
 
 
@@ -218,7 +222,9 @@ def test_a_popped_menu_is_freed_without_the_cycle_collector(context):
     menu_ref = weakref.ref(stack.top)
     gc.disable()
     try:
-        tap(stack, Key.RETURN)  # Play: pop the menu
+        tap(stack, Key.RETURN)  # Play: pop the menu, which fades out over the game
+        assert menu_ref() is not None and stack.transition is not None
+        stack.update(1.0)  # the fade ends: the menu is destroyed and dropped
         assert menu_ref() is None
     finally:
         gc.enable()

@@ -48,12 +48,14 @@ from guikit.render.gl.painter import LEFT_ENABLED, QuadPainter
 from guikit.render.quads import (
     QUAD_FLOATS,
     A,
+    EffectedTarget,
     QuadList,
     QuadTarget,
     R,
     X,
     Y,
     compose_quads,
+    effected_quads,
     offset_quads,
 )
 from guikit.render.stats import RenderStats
@@ -337,12 +339,15 @@ class GLRenderer(Renderer):
 
     # -- recording ------------------------------------------------------------------------
 
-    def _target(self) -> QuadTarget:
-        return self._quad_recordings[-1] if self._quad_recordings else self._frame
+    def _target(self) -> QuadTarget | EffectedTarget:
+        target = self._quad_recordings[-1] if self._quad_recordings else self._frame
+        effect = self._effect
+        return target if effect is None else EffectedTarget(target, effect)
 
     def begin_recording(self) -> None:
         """Send the commands that follow into a new QuadList instead of the frame."""
         self._quad_recordings.append(QuadTarget())
+        self._enter_recording_effects()
 
     def end_recording(self) -> QuadList:
         """Finish the innermost recording.
@@ -352,6 +357,7 @@ class GLRenderer(Renderer):
         """
         if not self._quad_recordings:
             raise RuntimeError("end_recording() without begin_recording()")
+        self._leave_recording_effects()
         target = self._quad_recordings.pop()
         self._stats.recorded += 1
         return QuadList(target.take())
@@ -363,7 +369,15 @@ class GLRenderer(Renderer):
         if not isinstance(drawing, QuadList):
             raise TypeError(f"GLRenderer cannot replay a {type(drawing).__name__}")
         dx, dy = offset
-        if self._quad_recordings:
+        effect = self._effect
+        if effect is not None and effect[0] == 1.0:
+            # A move alone: the list can still be kept by reference, at the summed offset.
+            dx, dy, effect = dx + effect[1], dy + effect[2], None
+        if effect is not None:
+            opacity, ex, ey = effect
+            self._target().inner.add(  # type: ignore[union-attr]
+                effected_quads(drawing.quads, opacity, dx + ex, dy + ey))
+        elif self._quad_recordings:
             self._quad_recordings[-1].add(offset_quads(drawing.quads, dx, dy))
         else:
             self._frame.add_list(drawing, dx, dy)

@@ -1,0 +1,180 @@
+"""Pictures for docs/motion.md: the easings, motion caught mid-way, windows, a drag.
+
+    PYTHONPATH=. python -m demo.motion_shots docs/images
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+CELL_W, CELL_H = 168, 120
+COLUMNS = 8
+INK = (0.86, 0.89, 0.95, 1.0)
+CURVE = (1.0, 0.74, 0.25, 1.0)
+GUIDE = (0.30, 0.34, 0.44, 1.0)
+PANEL = (0.09, 0.11, 0.16, 1.0)
+BACK = (0.05, 0.06, 0.09, 1.0)
+
+
+def easing_chart(path: Path) -> Path:
+    """Every named easing as a small plot of value (up) against time (right)."""
+    from guikit.anim import EASINGS
+    from guikit.imageio import save_png
+    from guikit.render.software import SoftwareRenderer
+
+    # Two families a row (in, out, in_out, out_in each), linear last.
+    names = [*(n for n in EASINGS if n != "linear"), "linear"]
+    rows = -(-len(names) // COLUMNS)
+    width, height = COLUMNS * CELL_W + 8, rows * CELL_H + 8
+    renderer = SoftwareRenderer()
+    renderer.begin_frame(width, height)
+    renderer.fill_rect((0, 0, width, height), BACK)
+    for index, name in enumerate(names):
+        x0 = 8 + (index % COLUMNS) * CELL_W
+        y0 = 8 + (index // COLUMNS) * CELL_H
+        _plot(renderer, EASINGS[name], name, x0, y0)
+    renderer.end_frame()
+    return save_png(path, renderer.read_pixels())
+
+
+def _plot(renderer, curve, name: str, x0: float, y0: float) -> None:
+    renderer.fill_rect((x0, y0, CELL_W - 8, CELL_H - 8), PANEL)
+    left, right = x0 + 10, x0 + CELL_W - 18
+    # Value 0 and 1 lines, with room above and below for back's and elastic's overshoot.
+    low, high = y0 + CELL_H - 24, y0 + 46
+    renderer.fill_rect((left, low, right - left, 1), GUIDE)
+    renderer.fill_rect((left, high, right - left, 1), GUIDE)
+    steps = 600  # dense enough that the steep parts (circ, elastic) stay a line
+    for step in range(steps + 1):
+        t = step / steps
+        value = curve(t)
+        x = left + t * (right - left)
+        y = low - value * (low - high)
+        renderer.fill_rect((x - 1, y - 1, 2.5, 2.5), CURVE)
+    renderer.text(name, (x0 + 8, y0 + 6), size=13, color=INK)
+
+
+def transition_shots(out: Path, size: tuple[int, int] = (960, 540)) -> list[Path]:
+    """The demo caught mid-way through its screen transitions: a slide and a fade."""
+    import tempfile
+
+    from guikit.events import Key
+    from guikit.testing import Driver
+
+    from . import build_app
+
+    paths = []
+    with tempfile.TemporaryDirectory() as config:
+        app = build_app(headless=True, size=size, config_dir=config)
+        with Driver(app) as drive:
+            drive.tap(Key.RETURN)  # title -> menu (a fade)
+            drive.step(3)
+            paths.append(drive.screenshot(out / "motion-fade-title-menu.png"))
+            drive.settle()
+            drive.tap(Key.DOWN)
+            drive.tap(Key.DOWN)
+            drive.tap(Key.RETURN)  # Settings slides in from the right
+            drive.step(2)
+            paths.append(drive.screenshot(out / "motion-slide-settings.png"))
+            drive.settle()
+    return paths
+
+
+def loadout_shots(out: Path, size: tuple[int, int] = (960, 540)) -> list[Path]:
+    """The Loadout: a perk dragged halfway to a slot, a refused drop mid-shake, and the
+    menu's buttons mid-way through their hover fade."""
+    import tempfile
+
+    from guikit.events import Key, MouseButtonPressed, MouseButtonReleased, MouseMoved
+    from guikit.testing import Driver
+
+    from . import build_app
+
+    paths = []
+    with tempfile.TemporaryDirectory() as config:
+        app = build_app(headless=True, size=size, config_dir=config)
+        with Driver(app) as drive:
+            drive.tap(Key.RETURN)
+            drive.settle()
+            drive.tap(Key.RETURN)  # Play: the Loadout
+            drive.settle()
+            screen = app.stack.top
+            drive.tap(Key.LEFT)  # Start to Back: both buttons fade (0.1 s, 6 frames)
+            drive.step(2)
+            paths.append(drive.screenshot(out / "motion-hover-fade.png"))
+            drive.step(10)
+            card = next(c for c in screen.cards if c.perk.id == "bounty")
+            slot = screen.slots[1]
+            (cx, cy), (sx, sy) = _centre(card), _centre(slot)
+            drive.send(MouseMoved(cx, cy), MouseButtonPressed(cx, cy, 1))
+            for step in range(1, 9):
+                t = step / 10
+                drive.send(MouseMoved(cx + (sx - cx) * t, cy + (sy - cy) * t))
+            paths.append(drive.screenshot(out / "motion-drag-loadout.png"))
+            for step in range(9, 11):
+                t = step / 10
+                drive.send(MouseMoved(cx + (sx - cx) * t, cy + (sy - cy) * t))
+            drive.send(MouseButtonReleased(sx, sy, 1))
+            drive.step(2)
+            paths.append(drive.screenshot(out / "motion-drop-ease.png"))
+        app.close()
+    return paths
+
+
+def _centre(widget) -> tuple[float, float]:
+    x, y = widget.absolute_position
+    return x + widget.size[0] / 2, y + widget.size[1] / 2
+
+
+def window_shot(out: Path, size: tuple[int, int] = (800, 450)) -> Path:
+    """Two Windows over a menu, drawn by the GL renderer: Sound in front with the keys."""
+    from guikit import Button, Label, Root, Slider, VBox, Window
+    from guikit.backends.sdl import SDLWindow
+    from guikit.gl import Framebuffer, Texture2D
+    from guikit.imageio import save_png
+    from guikit.render.gl import GLRenderer
+    from guikit.theme import Theme
+
+    theme = Theme.builtin("default")
+    menu = VBox(anchor="center", spacing=12, align="stretch")
+    menu.pack(Label("Main Menu", size=44))
+    for name in ("Continue", "Settings", "Quit"):
+        menu.pack(Button(name))
+    root = Root(menu, theme=theme, window_size=size)
+    stats = VBox(spacing=8, align="stretch")
+    for line in ("Orbs: 12 / 30", "Time left: 01:30", "Best: 4200"):
+        stats.pack(Label(line))
+    stats.pack(Button("Close"))
+    Window("Stats", stats, position=(40, 60), size=(250, 230)).open(over=root)
+    sound = VBox(spacing=8, align="stretch")
+    sound.pack(Label("Music"))
+    sound.pack(Slider(value=0.7))
+    sound.pack(Label("Effects"))
+    sound.pack(Slider(value=0.4))
+    Window("Sound", sound, position=(470, 150), size=(290, 210)).open(over=root)
+    window = SDLWindow("shots", (64, 64), headless=True, vsync=False)
+    window.make_current()
+    try:
+        with Texture2D(*size, "rgba8") as texture, Framebuffer(texture) as target, \
+                GLRenderer(theme) as renderer:
+            target.clear(theme.background)
+            renderer.begin_frame(*size)
+            root.draw(renderer)
+            renderer.end_frame()
+            return save_png(out / "motion-windows.png", target.read())
+    finally:
+        window.close()
+
+
+def main(argv: list[str]) -> int:
+    out = Path(argv[0]) if argv else Path("docs/images")
+    out.mkdir(parents=True, exist_ok=True)
+    print(easing_chart(out / "motion-easings.png"))
+    for path in (*transition_shots(out), *loadout_shots(out), window_shot(out)):
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
