@@ -42,6 +42,9 @@ RUNS = {
     "pysdl2_menu": ["--frames", "8"],
     "language_switch": ["--frames", "4", "--language", "ar"],
     "rich_dialogue": ["--frames", "150", "--follow-link"],
+    "windows": ["--frames", "6", "--drag-title", "Stats:200,40"],
+    "inventory": ["--frames", "8", "--drag", "bag1:hand", "--drag", "bag4:body",
+                  "--drag", "bag2:head", "--hold"],
 }
 """Each example and the options of its gallery run (besides --headless and --screenshot)."""
 
@@ -214,6 +217,33 @@ def test_rich_dialogue_types_its_line_out_then_follows_the_link(runs):
     assert focused[:, 1].min() > cyan[:, 1].max()  # after the orbs
     note = pixels[:cyan[:, 0].min() - 40, :, :3].min(axis=2) > 170  # the note, above the box
     assert note.sum() > 300
+
+
+def test_windows_a_dragged_title_bar_moves_its_window_to_the_front(runs):
+    pixels, stdout = shot_of(runs, "windows")
+    sound, stats = stdout.strip().splitlines()  # back to front
+    assert sound.startswith("Sound at (330, 150)")
+    assert stats.startswith("Stats at (240, 130)") and stats.endswith("the keyboard")
+    x, y, width, height = (int(n) for n in re.findall(r"\d+", stats)[:4])
+    # Its border is the accent colour (it has the keyboard), drawn over the Sound window.
+    top = near(pixels[y:y + 2, x + 10:x + width - 10], AMBER, 60).any(axis=0)
+    right = near(pixels[y + 10:y + height - 10, x + width - 2:x + width], AMBER, 60).any(axis=1)
+    assert top.mean() > 0.9 and right.mean() > 0.9
+
+
+def test_inventory_drops_where_an_item_fits_and_refuses_elsewhere(runs):
+    pixels, stdout = shot_of(runs, "inventory")
+    assert stdout.strip().splitlines() == ["Sword: bag1 -> hand",
+                                           "refused: Potion does not go in body"]
+    middle = pixels.shape[1] * 0.64  # the Bag panel is left of it, Equipped right
+    sword = np.argwhere(near(pixels, (120, 161, 219), 12))
+    assert len(sword) > 2000 and sword[:, 1].min() > middle  # in the hand slot only
+    potion = np.argwhere(near(pixels, (92, 194, 115), 12))
+    assert len(potion) > 2000 and potion[:, 1].max() < middle  # still in the bag
+    helmet = np.argwhere(near(pixels, (178, 124, 78), 12))  # held: its preview, 85% opaque
+    assert len(helmet) > 2000 and helmet[:, 1].min() > middle  # over the head slot
+    accept = np.argwhere(near(pixels, AMBER, 30))
+    assert (accept[:, 1] > middle).sum() > 200  # the head slot's accept border
 
 
 def test_language_switch_catalogs_pass_the_i18n_check(monkeypatch):
