@@ -136,6 +136,17 @@ class PerkCard(_PerkWidget):
     def __init__(self, screen: LoadoutScreen, perk: perks.Perk) -> None:
         super().__init__(screen)
         self.perk = perk
+        # A screen reader hears the card as a button: its perk, what it does, its slot.
+        self.accessible_role = "button"
+        self.name_for_readers()
+
+    def name_for_readers(self) -> None:
+        """The card's accessible name and description, in the current language."""
+        slot = self.screen.loadout.slot_of(self.perk.id)
+        name = tr(self.perk.name)
+        where = "" if slot is None else ", " + tr("In slot {n}", n=slot + 1)
+        self.accessible_name = name + where
+        self.accessible_description = tr(self.perk.summary)
 
     def drag_data(self, position: tuple[float, float]) -> Any:
         return PerkDrag(self.perk.id)
@@ -148,6 +159,7 @@ class PerkCard(_PerkWidget):
         self.screen.clear_slot(data.from_slot)
 
     def draw(self, renderer: Any) -> None:
+        self.name_for_readers()  # the slot it is in, or the language, may have changed
         screen = self.screen
         x, y = self.position
         width, height = self.size
@@ -192,6 +204,14 @@ class PerkSlot(_PerkWidget):
     def __init__(self, screen: LoadoutScreen, index: int) -> None:
         super().__init__(screen)
         self.index = index
+        self.accessible_role = "button"
+        self.name_for_readers()
+
+    def name_for_readers(self) -> None:
+        """The slot's accessible name: its number and the perk in it (or empty)."""
+        perk = self.perk
+        held = tr("Empty") if perk is None else tr(perk.name)
+        self.accessible_name = tr("Slot {n}", n=self.index + 1) + ": " + held
 
     @property
     def perk(self) -> perks.Perk | None:
@@ -214,6 +234,7 @@ class PerkSlot(_PerkWidget):
         self.screen.put(self.index, data, position)
 
     def draw(self, renderer: Any) -> None:
+        self.name_for_readers()  # the slot it is in, or the language, may have changed
         screen = self.screen
         x, y = self.position
         width, height = self.size

@@ -35,6 +35,15 @@ def main() -> int:
             print(f"\nPlay: actions {reader.action_names(play)}, extents {play.extents}")
             print("DoAction(0) on Play from the AT-SPI side ...")
             reader.do_action(play)
+            demo.expect("state loadout", timeout=60)
+            loadout = reader.wait_for(
+                tree.bus_name, lambda t: any(n.name == "Start" for n in t.find_all("push button")),
+                timeout=30, what="the Loadout's Start button")
+            print("\nPlay opens the Loadout:\n")
+            print(loadout.transcript(extents=True))
+            start = loadout.find("push button", "Start")
+            print("\nDoAction(0) on Start from the AT-SPI side ...")
+            reader.do_action(start)
             demo.expect("state game", timeout=60)
             game = reader.wait_for(tree.bus_name, lambda t: t.find_all("progress bar"),
                                    timeout=30, what="the game's HUD")

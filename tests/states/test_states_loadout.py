@@ -209,3 +209,21 @@ def test_a_tall_narrow_window_keeps_every_card_and_slot_inside_it(tmp_path):
             assert x + widget.size[0] <= size[0] and y + widget.size[1] <= size[1], widget
     finally:
         application.close()
+
+
+def test_a_screen_reader_hears_each_card_and_slot_by_name(app):
+    # The AT-SPI transcript once listed the six cards and three slots as nameless
+    # "unknown" nodes: custom Components need their own names.
+    from guikit.accessibility.describe import describe
+
+    with Driver(app) as drive:
+        screen = to_loadout(drive, app)
+        cards = {card.perk.id: describe(card) for card in screen.cards}
+        assert cards["swift"].role == "BUTTON" and cards["swift"].name.startswith("Swift, ")
+        assert cards["bounty"].name == "Bounty" and cards["bounty"].description
+        slot = describe(screen.slots[0])
+        assert slot.role == "BUTTON" and slot.name == "Slot 1: Swift"
+        drive.drag(centre(card(screen, "bounty")), centre(screen.slots[0]), steps=5)
+        drive.settle()
+        assert describe(screen.slots[0]).name == "Slot 1: Bounty"
+        assert describe(card(screen, "bounty")).name.startswith("Bounty, ")
