@@ -159,7 +159,6 @@ class PerkCard(_PerkWidget):
         self.screen.clear_slot(data.from_slot)
 
     def draw(self, renderer: Any) -> None:
-        self.name_for_readers()  # the slot it is in, or the language, may have changed
         screen = self.screen
         x, y = self.position
         width, height = self.size
@@ -234,7 +233,6 @@ class PerkSlot(_PerkWidget):
         self.screen.put(self.index, data, position)
 
     def draw(self, renderer: Any) -> None:
-        self.name_for_readers()  # the slot it is in, or the language, may have changed
         screen = self.screen
         x, y = self.position
         width, height = self.size
@@ -305,8 +303,7 @@ class LoadoutScreen(DemoScreen):
         self._language_hook = i18n.on_language_change(self._language_changed)
 
     def _language_changed(self, _language: str) -> None:
-        for widget in (*self.cards, *self.slots):
-            widget.invalidate()
+        self._redraw_perks()
 
     def scale_for(self, size: tuple[int, int]) -> float:
         """By the height as every demo screen, but no more than the width holds: the
@@ -410,7 +407,13 @@ class LoadoutScreen(DemoScreen):
         chosen = len(self.loadout.perks)
         self.hint.text = (Msg("Drag three perks into the slots") if chosen < perks.SLOTS
                           else Msg("Ready: Start, or drag to change"))
+        self._redraw_perks()
+
+    def _redraw_perks(self) -> None:
+        """After a change of the loadout or the language: each card and slot is drawn
+        again, and tells screen readers its new name."""
         for widget in (*self.cards, *self.slots):
+            widget.name_for_readers()
             widget.invalidate()
 
     # -- leaving ---------------------------------------------------------------------------
