@@ -41,6 +41,17 @@ The screens:
 * empty: begin_frame + end_frame with only a full-screen backdrop, and with
   nothing at all; floor: a bare glClear + glFinish (pygame: `screen.fill`).
 
+Neither library presents (no buffer swap, no `display.flip`): both frames end when
+the frame is drawn (guikit's with glFinish, pygame's software blits are done when
+they return), into a 1280x720 target of the same window size.
+
+"UI x" divides what each library adds over its own host's floor, measured in the
+same worker: guikit's wall minus a bare glClear + glFinish (only where the host
+clears), pygame_gui's minus a bare `screen.fill`. On llvmpipe that floor alone
+(0.7-3 ms with the machine's load) can exceed pygame_gui's whole frame, so the
+whole-frame ratio measures the software rasteriser's clear as much as the UI; the
+targets stay on the whole frame.
+
 Every case reports wall time and the main thread's CPU time over the whole frame
 (`time.thread_time`: it leaves out llvmpipe's rasteriser threads, so it stands in
 for what a machine with a GPU would spend on the calling thread), for both libraries.
@@ -726,8 +737,9 @@ def report(ours: dict, peer: dict, rounds: int, frames: int) -> None:
           "without llvmpipe's rasteriser threads); python: guikit's CPU time until end_frame "
           "returns; ratios against pygame_gui's wall time")
     print(f"{'case':<50}{'wall':>8}{'cpu':>8}{'python':>8}{'calls':>6}{'peer':>8}"
-          f"{'p.cpu':>8}{'wall x':>7}{'cpu x':>7}")
+          f"{'p.cpu':>8}{'wall x':>7}{'cpu x':>7}{'UI x':>7}")
     floor = ours.get("floor.clear+finish", {}).get("ms")
+    peer_floor = peer.get("floor.clear+finish", {}).get("ms")
     for key, title in _ROWS:
         if key not in ours:
             continue
@@ -739,7 +751,8 @@ def report(ours: dict, peer: dict, rounds: int, frames: int) -> None:
             _cell(None, 7)
         print(f"{title:<50}{row['ms']:>8.3f}{_cell(row.get('cpu_ms'), 8)}"
               f"{_cell(row.get('python_ms'), 8)}{row.get('draw_calls', '-'):>6}"
-              f"{_cell(wall, 8)}{_cell(other.get('cpu_ms'), 8)}{ratio}{cpu_ratio}")
+              f"{_cell(wall, 8)}{_cell(other.get('cpu_ms'), 8)}{ratio}{cpu_ratio}"
+              f"{_over_floor(key, row['ms'], wall, floor, peer_floor)}")
     if floor:
         for key in ("empty.backdrop", "empty.nothing"):
             if key in ours:
@@ -758,6 +771,17 @@ def report(ours: dict, peer: dict, rounds: int, frames: int) -> None:
               f"{ours['buttons1000.unchanged.legacy-python']['python_ms']:.3f} ms as the earlier "
               f"bench measured it (target <= 0.3 ms); "
               f"vertex rebuilds unchanged: {ours['buttons1000.unchanged']['rebuilds']}")
+
+
+def _over_floor(key: str, ours: float, peer: float | None, floor: float | None,
+                peer_floor: float | None) -> str:
+    """What guikit adds over its host's floor against what pygame_gui adds over its own:
+    only for the 1280x720 GL cases (the floors are measured at that size)."""
+    if (not (peer and floor and peer_floor) or key.startswith(("screen.", "surface."))
+            or key.startswith(("empty.", "floor.")) or peer <= peer_floor):
+        return _cell(None, 7)
+    added = ours - (0.0 if ".kept" in key else floor)
+    return _cell(max(added, 0.0) / (peer - peer_floor), 7, 2)
 
 
 _SURFACE_TARGETS = {"surface.unchanged": 0.5, "surface.slider": 1.0, "surface.label": 1.0,
@@ -809,6 +833,7 @@ def main() -> None:
     # Alternate the two libraries: the machine is shared and its load drifts.
     peers, oursl = [], []
     gl_cases = [case for case in cases if case != "surface"]
+    loads = [os.getloadavg()[0]]
     for _ in range(args.rounds):
         peers.append(_spawn("pygame_gui", args.frames, cases))
         ours_round: dict = {}
@@ -817,8 +842,11 @@ def main() -> None:
         if "surface" in cases:
             ours_round.update(_spawn("surface", args.frames, cases))
         oursl.append(ours_round)
+        loads.append(os.getloadavg()[0])
     ours, peer = _median_runs(oursl), _median_runs(peers)
     report(ours, peer, args.rounds, args.frames)
+    print(f"load average (1 min) before and after each round: "
+          f"{', '.join(f'{load:.2f}' for load in loads)}")
     if args.json:
         with open(args.json, "w", encoding="utf-8") as handle:
             json.dump({"guikit": ours, "pygame_gui": peer, "rounds": oursl}, handle, indent=1)

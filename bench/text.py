@@ -8,7 +8,10 @@ renderer's end_frame; pygame_gui's process_events, update and draw_ui):
   paragraphs) made and shown once: guikit's RichText inside a ScrollView,
   pygame_gui's UITextBox (the same text in its HTML subset) of the same size,
   from the widget's creation to the end of its first frame.
-* ``unchanged``: a frame of that page where nothing changed.
+* ``unchanged``: a frame of that page where nothing changed, the host clearing first
+  (a GL clear; pygame's ``screen.fill``).
+* ``unchanged_kept``: the same where the host did not clear (guikit's
+  ``begin_frame(cleared=False)``; pygame_gui's loop without ``screen.fill``).
 * ``reveal``: a frame of that page while a typewriter reveal advances (guikit's
   `reveal_speed` on the tree's time; pygame_gui's TEXT_EFFECT_TYPING_APPEAR).
 * ``typing``: one typed character, with its frame, in the middle of a
@@ -83,7 +86,7 @@ def _median_ms(samples: list[float]) -> float:
 # -- guikit ---------------------------------------------------------------------------------
 
 
-def run_guikit(frames: int, lines: int, renderer_kind: str) -> dict:
+def run_guikit(frames: int, lines: int, renderer_kind: str, typing: bool = True) -> dict:
     os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     sys.path.insert(0, str(HERE))
@@ -117,12 +120,16 @@ def run_guikit(frames: int, lines: int, renderer_kind: str) -> dict:
         def clear() -> None:
             pass
 
-    def frame(root: Container, before=None) -> float:
-        clear()
+    def frame(root: Container, before=None, *, kept: bool = False) -> float:
+        if not kept:
+            clear()
         cpu = time.thread_time()
         if before is not None:
             before()
-        renderer.begin_frame(WIDTH, HEIGHT)
+        if kept and renderer_kind == "gl":
+            renderer.begin_frame(WIDTH, HEIGHT, cleared=False)
+        else:
+            renderer.begin_frame(WIDTH, HEIGHT)
         root.draw(renderer)
         renderer.end_frame()
         return time.thread_time() - cpu
@@ -149,6 +156,7 @@ def run_guikit(frames: int, lines: int, renderer_kind: str) -> dict:
     for _ in range(5):
         frame(root)
     out["unchanged"] = _median_ms([frame(root) for _ in range(frames)])
+    out["unchanged_kept"] = _median_ms([frame(root, kept=True) for _ in range(frames)])
     rich.reveal_speed = 120.0
     rich.visible_characters = 0
     tree = root.root  # the tree's guikit.gui.Root: its time moves the reveal
@@ -161,6 +169,12 @@ def run_guikit(frames: int, lines: int, renderer_kind: str) -> dict:
     out["reveal"] = _median_ms([frame(root, tick) for _ in range(frames)])
     out["reveal_shown"] = rich.visible_characters
 
+    if not typing:
+        renderer.release()
+        if renderer_kind == "gl":
+            target.release()
+            window.close()
+        return out
     area_root = Container()
     area = area_root.pack(TextArea(long_text(lines), size=(width, height), position=(x, y)))
     area.grab_focus()
@@ -186,7 +200,7 @@ def run_guikit(frames: int, lines: int, renderer_kind: str) -> dict:
 # -- pygame_gui -----------------------------------------------------------------------------
 
 
-def run_pygame_gui(frames: int, lines: int, typing_frames: int) -> dict:
+def run_pygame_gui(frames: int, lines: int, typing_frames: int, typing: bool = True) -> dict:
     os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
     os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
     import pygame
@@ -197,14 +211,15 @@ def run_pygame_gui(frames: int, lines: int, typing_frames: int) -> dict:
     rect = pygame.Rect(*BOX)
     out: dict = {}
 
-    def frame(manager, before=None) -> float:
+    def frame(manager, before=None, *, kept: bool = False) -> float:
         cpu = time.thread_time()
         if before is not None:
             before()
         for event in pygame.event.get():
             manager.process_events(event)
         manager.update(1 / 60)
-        screen.fill((13, 16, 23))
+        if not kept:
+            screen.fill((13, 16, 23))
         manager.draw_ui(screen)
         return time.thread_time() - cpu
 
@@ -220,12 +235,16 @@ def run_pygame_gui(frames: int, lines: int, typing_frames: int) -> dict:
     for _ in range(5):
         frame(manager)
     out["unchanged"] = _median_ms([frame(manager) for _ in range(frames)])
+    out["unchanged_kept"] = _median_ms([frame(manager, kept=True) for _ in range(frames)])
     box.set_active_effect(pygame_gui.TEXT_EFFECT_TYPING_APPEAR,
                           params={"time_per_letter": 1 / 120})
     for _ in range(5):
         frame(manager)
     out["reveal"] = _median_ms([frame(manager) for _ in range(frames)])
 
+    if not typing:
+        pygame.quit()
+        return out
     manager = pygame_gui.UIManager((WIDTH, HEIGHT))
     entry = pygame_gui.elements.UITextEntryBox(rect, long_text(lines), manager=manager)
     frame(manager)
@@ -250,13 +269,15 @@ def run_pygame_gui(frames: int, lines: int, typing_frames: int) -> dict:
 # -- the runs -------------------------------------------------------------------------------
 
 
-CASES = ("layout", "unchanged", "reveal", "typing")
+CASES = ("layout", "unchanged", "unchanged_kept", "reveal", "typing")
 
 
 def _spawn(kind: str, args: argparse.Namespace) -> dict:
     command = [sys.executable, __file__, "--worker", kind, "--frames", str(args.frames),
                "--lines", str(args.lines), "--renderer", args.renderer,
                "--peer-typing-frames", str(args.peer_typing_frames)]
+    if args.no_typing:
+        command.append("--no-typing")
     done = subprocess.run(command, capture_output=True, text=True, check=False)
     if done.returncode != 0:
         raise SystemExit(f"{kind} worker failed:\n{done.stderr}")
@@ -273,13 +294,18 @@ def main() -> None:
     parser.add_argument("--peer-typing-frames", type=int, default=3,
                         help="typed characters measured in pygame_gui (each takes seconds "
                              "in a 10,000-line UITextEntryBox)")
+    parser.add_argument("--no-typing", action="store_true",
+                        help="leave out the typing case (a typed character takes pygame_gui "
+                             "seconds in a 10,000-line text: most of a round)")
     parser.add_argument("--worker", choices=["guikit", "pygame_gui"], help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.worker == "guikit":
-        print(json.dumps(run_guikit(args.frames, args.lines, args.renderer)))
+        print(json.dumps(run_guikit(args.frames, args.lines, args.renderer,
+                                    not args.no_typing)))
         return
     if args.worker == "pygame_gui":
-        print(json.dumps(run_pygame_gui(args.frames, args.lines, args.peer_typing_frames)))
+        print(json.dumps(run_pygame_gui(args.frames, args.lines, args.peer_typing_frames,
+                                        not args.no_typing)))
         return
     ours, peers = [], []
     loads = [os.getloadavg()[0]]
@@ -292,14 +318,17 @@ def main() -> None:
           f"{args.frames} frames, {args.peer_typing_frames} typed in pygame_gui; "
           f"{WORDS}-word page, {args.lines}-line text; load average "
           f"{min(loads):.2f}..{max(loads):.2f})")
-    print(f"{'case':<12}{'guikit':>10}{'pygame_gui':>12}{'ratio':>8}{'target':>8}")
+    print(f"{'case':<16}{'guikit':>10}{'pygame_gui':>12}{'ratio':>8}{'target':>8}")
     for case in CASES:
+        if case not in ours[0]:
+            continue
         mine = statistics.median(run[case] for run in ours)
         peer = statistics.median(run[case] for run in peers)
         ratio = statistics.median(o[case] / p[case] for o, p in zip(ours, peers, strict=True))
-        print(f"{case:<12}{mine:>10.3f}{peer:>12.3f}{ratio:>8.2f}{'<=0.5':>8}")
-    print(f"(guikit laid out {ours[-1]['laid_out_lines']} of {args.lines} lines while typing; "
-          f"the reveal had shown {ours[-1]['reveal_shown']} characters)")
+        print(f"{case:<16}{mine:>10.3f}{peer:>12.3f}{ratio:>8.2f}{'<=0.5':>8}")
+    typed = (f"guikit laid out {ours[-1]['laid_out_lines']} of {args.lines} lines while "
+             f"typing; " if "laid_out_lines" in ours[-1] else "")
+    print(f"({typed}the reveal had shown {ours[-1]['reveal_shown']} characters)")
 
 
 if __name__ == "__main__":

@@ -157,11 +157,18 @@ def test_a_kept_framebuffer_is_not_trusted_after_a_frame_of_two_flushes(gl_conte
         assert tuple(pixels[5, 5, :3]) != (255, 0, 0), "the second layer's square is gone"
 
 
-def test_a_kept_framebuffer_does_not_apply_to_a_ui_without_a_backdrop(gl_context,
+def test_a_kept_framebuffer_keeps_an_unchanged_ui_without_a_backdrop(gl_context,
                                                                      target) -> None:
     label = Label("HUD", size=16, color=(1, 1, 1, 1), position=(10, 10))
     with GLRenderer() as renderer:
-        frame(renderer, target, label, backdrop=False)
+        first = frame(renderer, target, label, backdrop=False)
+        kept = frame(renderer, target, label, backdrop=False, clear=False)
+        stats = renderer.stats
+        assert stats.kept_flushes == 1 and stats.draw_calls == 0
+        assert stats.repainted_quads == 0 and stats.composited_pixels == 0
+        # Drawn again, the glyphs' soft edges would have been blended a second time.
+        assert np.array_equal(first, kept)
+        label.text = "HUE"
         frame(renderer, target, label, backdrop=False, clear=False)
         assert renderer.stats.kept_flushes == 0 and renderer.stats.repainted_quads > 0
 

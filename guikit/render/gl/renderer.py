@@ -14,7 +14,7 @@ How it stays fast:
   `guikit.render.gl.compositor`):
   quads drawn directly, or a cached layer repainted where it changed and
   composited over the tiles the UI covers; a backdrop becomes a clear, and with
-  `begin_frame(cleared=False)` an unchanged opaque UI costs no GL work at all.
+  `begin_frame(cleared=False)` an unchanged UI costs no GL work at all.
 * Text is built from per-glyph rows cached per font and size
   (`guikit.render.textquads`), so a score that changes every frame costs
   microseconds and never rasterises a glyph twice.
@@ -211,9 +211,11 @@ class GLRenderer(Renderer):
             width: framebuffer width in pixels.
             height: framebuffer height in pixels.
             cleared: False promises that the framebuffer still holds exactly what the
-                last frame left on it (the host neither cleared nor drew since). A UI
-                whose backdrop covers the window then costs nothing when unchanged and
-                repaints only what changed; any other UI is drawn as usual.
+                last frame left on it (the host neither cleared nor drew since). An
+                unchanged UI then costs nothing (no GL call), a see-through one too; a
+                changed UI whose backdrop covers the window repaints only what changed;
+                any other changed UI is drawn as usual (over what the framebuffer holds:
+                a host under a see-through UI clears when it redraws its own pixels).
 
         Raises:
             ValueError: for a size that is not positive.
@@ -285,9 +287,11 @@ class GLRenderer(Renderer):
         if not len(slot.quads):
             slot.shown_on = -1
             return
-        if (keep_host and not changed and slot.opaque and not self._atlas_dirty()
+        if (keep_host and not changed and not self._atlas_dirty()
                 and slot.shown_on == self._host_framebuffer()):
-            # Nothing to draw: not even the GL state needs saving.
+            # Nothing to draw: not even the GL state needs saving. A see-through UI too:
+            # the framebuffer holds it over what the host drew, and drawing it again
+            # would blend its soft edges twice.
             self._stats.quads += len(slot.quads)
             self._stats.kept_flushes += 1
             return
