@@ -49,6 +49,7 @@ from guikit.render.damage import (
 from guikit.render.gl.compositor import Band, ClearAndBlitState, Layer, scissored
 from guikit.render.gl.painter import QuadBuffer
 from guikit.render.quads import (
+    PAGE,
     QUAD_FLOATS,
     U0,
     U1,
@@ -510,25 +511,30 @@ class FlushDrawer:
         """Repaint `rects` of `framebuffer` from the quads touching each, scissored to it
         (cleared to transparent first when `clear`); returns the quads drawn.
 
-        Under a one-colour backdrop each rectangle is cleared to it instead of drawing
-        the backdrop's quad there: a clear costs nearly nothing, the quad a blended
-        rectangle's worth of shading (a third of a small repaint on llvmpipe)."""
+        Under a one-colour backdrop each rectangle starts with a quad of that colour
+        the rectangle's size, drawn in the same call as the rest: not the backdrop's
+        window-sized quad (a window's worth of set-up for a button's worth of pixels),
+        nor a scissored clear (which Mesa makes a draw of its own, with its own
+        shaders and state to validate on the calling thread, and the UI's again after
+        it)."""
         renderer = self.renderer
         calls = renderer.calls
         data = slot.quads
         height = renderer.size[1]
-        colour: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
         bands = slot.bands
         if len(bands) == 1 and bands[0][0] == 0 and bands[0][1] == height:
+            under = self._backdrop_quads(rects, bands[0][2])
             data = data[slot.content:]
-            colour = bands[0][2]
-            clear = True
-        patches = [quads_touching(data, rect) for rect in rects]
+            patches = [np.concatenate([under[i:i + 1], quads_touching(data, rect)])
+                       for i, rect in enumerate(rects)]
+            clear = False
+        else:
+            patches = [quads_touching(data, rect) for rect in rects]
         joined = np.concatenate(patches) if patches else np.zeros((0, QUAD_FLOATS), np.float32)
         slot.patch_buffer.upload(joined)
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
         if clear:
-            calls.glClearColor(*colour)
+            calls.glClearColor(0.0, 0.0, 0.0, 0.0)
         calls.glEnable(GL.GL_SCISSOR_TEST)
         first = 0
         for rect, patch in zip(rects, patches, strict=True):
@@ -541,6 +547,18 @@ class FlushDrawer:
             first += len(patch)
         calls.glDisable(GL.GL_SCISSOR_TEST)
         return first
+
+    def _backdrop_quads(self, rects: list[Rect], colour: tuple[float, float, float, float]
+                        ) -> np.ndarray:
+        """Solid quads of the backdrop's (opaque, premultiplied) colour over `rects`."""
+        textures = self.renderer.atlas_textures
+        u, v = textures.white_uv
+        quads = np.zeros((len(rects), QUAD_FLOATS), np.float32)
+        quads[:, X:H + 1] = rects
+        quads[:, U0], quads[:, V0], quads[:, U1], quads[:, V1] = u, v, u, v
+        quads[:, R:A + 1] = colour
+        quads[:, PAGE] = textures.white_page
+        return quads
 
     def _composite(self, slot: FlushSlot, host: int, copy: bool, *,
                    keep_read: bool = True) -> None:
