@@ -58,6 +58,7 @@ def main() -> None:
     parser.add_argument("--base", required=True, help="the git revision measured as 'before'")
     parser.add_argument("--frames", type=int, default=150)
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--json", help="also write every round's figures to this file")
     args = parser.parse_args()
     mine = HERE / "gui_frame.py"
     runs: dict[str, list[dict]] = {"before": [], "after": [], "peer": []}
@@ -74,8 +75,13 @@ def main() -> None:
         loads.append(os.getloadavg()[0])
     before, after, peer = (gui_frame._median_runs(runs[name])
                            for name in ("before", "after", "peer"))
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as handle:
+            json.dump({"runs": runs, "loads": loads, "before": before, "after": after,
+                       "peer": peer}, handle, indent=1)
     print(f"before: {args.base}; after: this checkout; {args.rounds} alternating rounds of "
-          f"{args.frames} frames; load average (1 min) {min(loads):.1f} to {max(loads):.1f}")
+          f"{args.frames} frames; load average (1 min) {min(loads):.1f} to {max(loads):.1f} "
+          f"({', '.join(f'{load:.1f}' for load in loads)})")
     print(f"{'case':<50}{'before':>8}{'b.cpu':>7}{'after':>8}{'a.cpu':>7}{'peer':>8}"
           f"{'p.cpu':>7}{'b x':>6}{'a x':>6}{'a cpu x':>8}")
     for key, title in gui_frame._ROWS:

@@ -8,14 +8,14 @@ less drawn directly than repainted and composited.
 
 Costs are in "pixels blended by the UI shader", measured on llvmpipe (the
 software rasteriser this project runs on, where the choice matters most; a GPU
-is fast either way): a quad costs about 200 blended pixels of set-up, a draw
+is fast either way): a quad costs about 400 blended pixels of set-up, a draw
 call about 2,000, a layer blended over the window about 1 per pixel (llvmpipe
 samples a texture as slowly as it runs the UI shader), a layer copied
 (glBlitFramebuffer) about 0.04 per pixel; and what llvmpipe does not overlap --
 a blit, or drawing with a layer as a texture -- waits for the rasteriser,
 about 20,000.
 
-The estimate only starts the choice: after a few dozen frames each flush's choice
+The estimate only starts the choice: after ten frames each flush's choice
 follows the frame times measured with each path (`PathChooser`), which hold what
 an estimate cannot know (the rasteriser's threads, a GPU, the host's own frame).
 """
@@ -30,7 +30,10 @@ import numpy as np
 from guikit.render.base import Rect
 from guikit.render.quads import H, W
 
-QUAD = 200.0
+# A 2,000-word page of glyph quads (1,090 small quads) measured 1.6x slower drawn
+# directly than blended from its layer (wall; 2.7x in main-thread CPU: llvmpipe shades
+# and bins each instance on the calling thread); 200 had the estimate draw it directly.
+QUAD = 400.0
 CALL = 2000.0
 # A blit, or a draw that samples a layer texture: llvmpipe finishes the pending rendering
 # first, on the calling thread (measured 0.1-0.7 ms).
@@ -71,7 +74,9 @@ def repaint_cost(rects: list[Rect] | None, quads_drawn: int, everything: float) 
 
 # Measured choice: frames a flush draws before its measured frame times may decide, how
 # many frames of the other path a probe takes, and how often one is taken.
-WARMUP_FRAMES = 30
+# (Ten: the measured choice is made a third of a second after a screen appears at 60
+# fps; the estimate's choice was held for half a second before.)
+WARMUP_FRAMES = 10
 PROBE_FRAMES = 4
 PROBE_EVERY = 120
 # Each path's time is the median of its latest frames (a shared machine's load makes
