@@ -79,6 +79,10 @@ def repaint_cost(rects: list[Rect] | None, quads_drawn: int, everything: float) 
 WARMUP_FRAMES = 10
 PROBE_FRAMES = 4
 PROBE_EVERY = 120
+# A change rate past CHANGING makes a flush one that changes every frame, one below STILL
+# one that sits still (between the two, it stays what it was: no flapping).
+CHANGING = 0.8
+STILL = 0.2
 # Each path's time is the median of its latest frames (a shared machine's load makes
 # single frames jump by several times).
 TIME_SAMPLES = 9
@@ -102,8 +106,8 @@ class PathChooser:
     the faster one is kept.
     """
 
-    __slots__ = ("change_rate", "frames", "layered", "probe_left", "repaint", "samples",
-                 "since_probe")
+    __slots__ = ("change_rate", "changing", "estimating", "frames", "layered", "probe_left",
+                 "repaint", "samples", "since_probe")
 
     def __init__(self) -> None:
         self.change_rate = 0.0
@@ -114,6 +118,10 @@ class PathChooser:
         self.samples: dict[bool, deque[float]] = {}
         self.since_probe = 0
         self.probe_left = 0
+        # Whether the flush changes every frame (the change rate past CHANGING) or sits
+        # still (below STILL); and whether the estimate decides again since that flipped.
+        self.changing = False
+        self.estimating = False
 
     @property
     def times(self) -> dict[bool, float]:
@@ -122,8 +130,21 @@ class PathChooser:
                 if values}
 
     def observe(self, changed: bool) -> None:
-        """Note whether this frame's quads changed."""
+        """Note whether this frame's quads changed.
+
+        A flush that starts changing every frame, or stops (a reveal begins, a drag
+        ends), forgets the frame times measured before: they timed other frames. The
+        estimate decides again until the next probe measures the path it did not take
+        (no probe at once: it would draw the slower path for a few frames at each start
+        and stop)."""
         self.change_rate += RATE_WEIGHT * ((1.0 if changed else 0.0) - self.change_rate)
+        if self.changing != (self.change_rate > (STILL if self.changing else CHANGING)):
+            self.changing = not self.changing
+            if self.frames > WARMUP_FRAMES:
+                self.samples.clear()
+                self.probe_left = 0
+                self.since_probe = 0
+                self.estimating = True
 
     def measured_repaint(self, cost: float) -> None:
         """Note what repainting this frame's damage cost (layer path only)."""
@@ -142,6 +163,7 @@ class PathChooser:
         self.frames = 0
         self.probe_left = 0
         self.since_probe = 0
+        self.estimating = False
 
     def choose(self, direct: float, composite: float) -> bool:
         """True for the layer path, False to draw directly, for this frame."""
@@ -154,6 +176,11 @@ class PathChooser:
             self.probe_left -= 1
             return not self.layered
         times = self.times
+        if self.estimating and len(times) < 2 and self.since_probe < PROBE_EVERY:
+            self.since_probe += 1
+            self.layered = estimated
+            return estimated
+        self.estimating = False
         if len(times) < 2 or self.since_probe >= PROBE_EVERY:
             # Draw the other path a few frames to measure it (again).
             self.since_probe = 0

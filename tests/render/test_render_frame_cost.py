@@ -502,6 +502,39 @@ def test_the_path_follows_the_frame_times_measured_with_each() -> None:
     assert not chooser.samples
 
 
+def test_a_flush_that_starts_changing_every_frame_is_estimated_again() -> None:
+    """Times measured while a page sat still say nothing about its frames once a reveal
+    changes it every frame: the estimate decides again, with no probe of the slower
+    path at once, and the next regular probe measures both paths anew."""
+    from guikit.render.cost import PROBE_EVERY, WARMUP_FRAMES, PathChooser
+
+    chooser = PathChooser()
+    cost = {True: 0.001, False: 0.004}  # still: the layer is four times faster
+
+    def run(frames: int, changed: bool, direct: float) -> list[bool]:
+        paths = []
+        for _ in range(frames):
+            chooser.observe(changed)
+            layered = chooser.choose(direct=direct, composite=1e5)
+            chooser.measured(layered, cost[layered])
+            paths.append(layered)
+        return paths
+
+    run(WARMUP_FRAMES + PROBE_EVERY // 2, False, direct=1e6)
+    assert chooser.layered and set(chooser.times) == {True, False}
+    # A reveal: each frame's repaint costs as much as drawing everything, so the estimate
+    # prefers drawing directly, which the old times (the layer four times faster) did not.
+    cost[True], cost[False] = 0.004, 0.001
+    chooser.measured_repaint(2e5)
+    paths = run(PROBE_EVERY - 10, True, direct=5e4)
+    # The rate passes CHANGING on the fifth changed frame.
+    assert chooser.changing and not any(paths[5:]), "the estimate, not the old times"
+    assert set(chooser.times) == {False}, "the old times were forgotten, nothing probed"
+    paths = run(20, True, direct=5e4)
+    assert True in paths and set(chooser.times) == {True, False}, "the regular probe"
+    assert not chooser.layered
+
+
 def test_a_label_text_change_lays_out_and_builds_only_that_text_once(gl_context, target,
                                                                      monkeypatch) -> None:
     """The Python side of a changing score: one new layout, one new set of quads, one
