@@ -1,10 +1,12 @@
 """Dialog: a modal message box with a title, wrapped text and a row of buttons.
 
-Opened over a GUI tree (``dialog.open(over=root)``), it is a modal popup
-(`guikit.gui.popup`): drawn above everything on a dimmed window, centred and kept
-centred when the window is resized, and it takes all input until a button is
-chosen. Focus starts on the first button and cannot leave the dialog (Tab, the
-arrows and the D-pad move only between its buttons). Escape or controller B
+A Dialog is a `guikit.gui.window.Window` opened modally: over a GUI tree
+(``dialog.open(over=root)``) it is a modal popup (`guikit.gui.popup`), drawn above
+everything on a dimmed window, centred and kept centred when the window is resized
+(until its heading drags it elsewhere), and it takes all input until a button is
+chosen; a click outside it does nothing. Focus starts on the first button and
+cannot leave the dialog (Tab, the arrows and the D-pad move only between its
+buttons). Escape or controller B
 chooses the cancel button (the last one unless given). `on_choice(label)` is
 called exactly once per opening, after the dialog has closed.
 
@@ -22,7 +24,6 @@ state keeps routing its events to that root and drawing it as usual::
 
 from __future__ import annotations
 
-import weakref
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -31,9 +32,10 @@ from guikit.gui.button import Button
 from guikit.gui.component import Component
 from guikit.gui.kit import action_of, checked_labels, draw_box, split_lines
 from guikit.gui.layout import HBox, Insets, VBox
-from guikit.gui.popup import Popup, popups_of
+from guikit.gui.popup import popups_of
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot, weak_callback
+from guikit.gui.window import Window, WindowStyle
 from guikit.i18n.message import Msg
 from guikit.input.actions import UIAction, is_press
 from guikit.input.events import (
@@ -41,11 +43,13 @@ from guikit.input.events import (
     ControllerButtonReleased,
     KeyPressed,
     KeyReleased,
+    MouseButtonPressed,
 )
 from guikit.text.font import Font
-from guikit.theme import Color, Style, fields
+from guikit.theme import Color, fields
 
 if TYPE_CHECKING:
+    from guikit.gui.root import Root
     from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
@@ -54,10 +58,13 @@ _KEYS = (KeyPressed, KeyReleased, ControllerButtonPressed, ControllerButtonRelea
 
 
 @dataclass(frozen=True, eq=False)
-class DialogStyle(Style):
+class DialogStyle(WindowStyle):
     """How dialogs look: a rounded panel over a dimmed window.
 
-    The buttons are ordinary Buttons (the [button] section).
+    A window style (a Dialog is a Window: `grip` serves a resizable one; the title
+    bar's own fills and the close button's colours go unused, the heading being its
+    title bar) with the text's fonts and sizes. The buttons are ordinary Buttons (the
+    [button] section).
     """
 
     section = "dialog"
@@ -134,8 +141,16 @@ def _section_of(component: Component) -> str:
     return "dialog"
 
 
-class Dialog(VBox):
+class Dialog(Window):
     """A modal message box: title, text and buttons; answered once per opening.
+
+    A Dialog is a `Window` shown modally (``Window.open(modal=True)``): its title bar
+    is the heading's row (the top padding strip when there is no title), which drags
+    it. Its defaults differ from a Window's: not resizable (its text and buttons size
+    it), movable, and closable meaning that Escape / B chooses the cancel button (it
+    draws no close button: the cancel button is that button). Until it is dragged it
+    stays centred in the window, also when the window is resized; once dragged it
+    stays where it was put (and on screen).
 
     Args:
         title: the heading ("" for none).
@@ -144,6 +159,9 @@ class Dialog(VBox):
         on_choice: called with the chosen label once the dialog has closed (held weakly
             when a bound method).
         cancel: the label Escape and B choose (one of `buttons`); None: the last one.
+        closable: Escape / B choose `cancel`; False: only a button answers.
+        movable: the heading's row drags the dialog.
+        resizable: the edges resize it (never below the size its content needs).
 
     Raises:
         TypeError: when buttons is not a sequence of strings or a callback is not callable.
@@ -154,7 +172,6 @@ class Dialog(VBox):
     style_section = "dialog"
     on_choice = CallbackSlot()
 
-
     def style(self, theme: Theme) -> DialogStyle:
         """This dialog's style in `theme` (its `style_section`)."""
         return theme.style_for(self, DialogStyle)
@@ -162,7 +179,9 @@ class Dialog(VBox):
     def __init__(self, title: str | Msg, text: str | Msg,
                  buttons: Sequence[str | Msg] = ("OK",), *,
                  on_choice: Callable[[Any], object] | None = None,
-                 cancel: str | Msg | None = None, min_size: tuple[float, float] | None = None,
+                 cancel: str | Msg | None = None, closable: bool = True,
+                 movable: bool = True, resizable: bool = False,
+                 min_size: tuple[float, float] | None = None,
                  max_size: tuple[float, float] | None = None) -> None:
         labels = checked_labels(buttons, "buttons")
         if len(set(labels)) != len(labels):
@@ -171,13 +190,18 @@ class Dialog(VBox):
             cancel = labels[-1]
         elif cancel not in labels:
             raise ValueError(f"cancel {cancel!r} is not one of the buttons {list(labels)!r}")
-        super().__init__(anchor="center", align="start", min_size=min_size, max_size=max_size)
-        self._title_block = self.pack(_TextBlock(title, "title"))
-        self._text_block = self.pack(_TextBlock(text, "text"))
+        self._title_block = _TextBlock("", "title")  # Window's init sets its text
+        self._column = VBox(align="start")
+        super().__init__(title, self._column, closable=closable, movable=movable,
+                         resizable=resizable, min_size=min_size, max_size=max_size)
+        self._close_button.visible = False  # Escape / B and the cancel button close it
+        self.anchor = "center"  # centred in the window until it is dragged
+        self._column.pack(self._title_block)
+        self._text_block = self._column.pack(_TextBlock(text, "text"))
         self._title_block.visible = bool(self._title_block.text)
         self._text_block.visible = bool(self._text_block.text)
         self._row = HBox(justify="center")
-        self.pack(self._row, align="stretch")
+        self._column.pack(self._row, align="stretch")
         self._buttons: list[Button] = []
         # The answers as given (a Msg stays a Msg: on_choice gets what the caller gave).
         self._answers = labels
@@ -187,8 +211,6 @@ class Dialog(VBox):
         self.on_choice = on_choice
         self.cancel_label = cancel
         self.choice: str | Msg | None = None
-        # Weak: the layer holds the open popup, and the popup holds this dialog.
-        self._popup_ref: weakref.ref[Popup] | None = None
         self._styled_for: Theme | None = None
 
     # -- what it holds --------------------------------------------------------------------
@@ -197,10 +219,16 @@ class Dialog(VBox):
     def example(cls) -> Dialog:
         """A typical dialog (closed)."""
         return cls("Quit?", "Unsaved progress will be lost.", ("Quit", "Stay"))
+
     @property
     def title(self) -> str:
-        """The heading."""
+        """The heading (a str, or a guikit.i18n.Msg to set it)."""
         return self._title_block.text
+
+    @title.setter
+    def title(self, value: str | Msg) -> None:
+        self._title_block.text = value
+        self._title_block.visible = bool(self._title_block.text)
 
     @property
     def text(self) -> str:
@@ -221,36 +249,39 @@ class Dialog(VBox):
         """The message as it is wrapped on screen."""
         return self._text_block.lines(theme or self.layout_theme)
 
+    def pack(self, component: Any, **options: Any) -> Any:
+        """Add a component under the buttons (a Dialog's column takes more widgets)."""
+        return self._column.pack(component, **options)
+
     # -- opening and answering --------------------------------------------------------------
 
-    @property
-    def is_open(self) -> bool:
-        """Whether the dialog is shown (and taking all input)."""
-        popup = None if self._popup_ref is None else self._popup_ref()
-        return popup is not None and popup.is_open
-
-    def open(self, *, over: Component) -> Dialog:
+    def open(self, *, over: Component | Root, modal: bool = True) -> Dialog:
         """Show the dialog modally above `over`'s whole GUI tree, focus on the first button.
 
         Args:
-            over: the GUI root the dialog covers (or any component in that tree).
+            over: the GUI root the dialog covers (a Root, or any component of its tree).
+            modal: must stay True (a Dialog is always modal).
 
         Returns:
             The dialog.
 
         Raises:
             TypeError: when `over` is not a Component inside a Container tree.
-            ValueError: when the dialog is open already.
+            ValueError: when the dialog is open already, or `modal` is False.
         """
-        if not isinstance(over, Component):
+        from guikit.gui.root import Root
+
+        host = over.content if isinstance(over, Root) else over
+        if not isinstance(host, Component):
             raise TypeError(f"open(over=...) needs a GUI root (a Container), got {over!r}")
+        if not modal:
+            raise ValueError("a Dialog is always modal; use a Window for a modeless panel")
         if self.is_open:
             raise ValueError(f"{self!r} is open already")
-        layer = popups_of(over)
+        popups_of(host)  # a TypeError when `over` is in no tree
         self.choice = None
-        self._apply_style(self.layout_theme if self.theme else over.layout_theme)
-        popup = layer.open(self, modal=True, on_close=self._closed)
-        self._popup_ref = weakref.ref(popup)
+        self._apply_style(self.layout_theme if self.theme else host.layout_theme)
+        super().open(over=host, modal=True)
         self._buttons[0].grab_focus()
         return self
 
@@ -280,24 +311,34 @@ class Dialog(VBox):
                 return answer
         raise ValueError(f"{label!r} is not one of the buttons {list(self.labels)!r}")
 
-    def close(self) -> None:
-        """Close without answering (on_choice is not called)."""
-        popup = None if self._popup_ref is None else self._popup_ref()
-        if popup is not None:
-            popup.close()
+    def _modal_backdrop(self) -> None:
+        return None  # drawn by `draw`, in the theme it is drawn with
 
-    def _closed(self, _dismissed: bool) -> None:
-        self._popup_ref = None
+    def _centre(self, window: tuple[float, float]) -> None:
+        # Centred by its anchor until dragged; a dragged dialog is kept on the screen.
+        if self.anchor is None:
+            self.move_to(*self.rect[:2])
+
+    def start_gesture(self, event: MouseButtonPressed) -> bool:
+        """Begin a drag (or resize); the dialog stops following the window's centre."""
+        if not super().start_gesture(event):
+            return False
+        if self.anchor is not None:
+            x, y, _width, _height = self.rect
+            self.anchor = None
+            self.position = (x, y)
+        return True
 
     # -- events ---------------------------------------------------------------------------
 
     def on_event(self, event: Event) -> bool:
-        """Escape or B chooses the cancel button (on the release; the press is kept)."""
+        """Escape or B chooses the cancel button when closable (on the release; the press
+        is kept); a dialog that is not closable keeps both."""
         if isinstance(event, _KEYS) and action_of(self, event) is UIAction.CANCEL:
-            if not is_press(event):
+            if self.closable and not is_press(event):
                 self.choose(self.cancel_label)
             return True
-        return super().on_event(event)
+        return super(Window, self).on_event(event)
 
     # -- layout and drawing ---------------------------------------------------------------
 
@@ -307,8 +348,23 @@ class Dialog(VBox):
         self._styled_for = theme
         style = theme.style(DialogStyle, self.style_section)
         # Read while measuring: stored without a re-layout notice (layout is running).
-        self.__dict__["_spacing"] = float(style.spacing)
+        self._column.__dict__["_spacing"] = float(style.spacing)
         self._row.__dict__["_spacing"] = float(style.button_spacing)
+
+    @property
+    def smallest(self) -> tuple[float, float]:
+        """The least size a resize leaves: `min_size`, else what its content needs."""
+        if self._own_min is not None:
+            return (float(self._own_min[0]), float(self._own_min[1]))
+        return self.measure(self.layout_theme)
+
+    def title_bar_rect(self) -> tuple[float, float, float, float]:
+        """The heading's row (the top padding and the title), in window pixels."""
+        x, y, width, _height = self.rect
+        top = self.content_insets(self.layout_theme)[1]
+        if self._title_block.visible:
+            top += self._title_block.size[1]
+        return x, y, width, top
 
     def content_insets(self, theme: Theme) -> Insets:
         """The style's padding."""
@@ -316,10 +372,20 @@ class Dialog(VBox):
         return float(pad_x), float(pad_y), float(pad_x), float(pad_y)
 
     def measure(self, theme: Theme) -> tuple[float, float]:
-        """The column's size, at least the style's min_width wide."""
+        """The column's size plus the padding, at least the style's min_width wide."""
         self._apply_style(theme)
-        width, height = super().measure(theme)
-        return max(width, float(theme.style(DialogStyle, self.style_section).min_width)), height
+        left, top, right, bottom = self.content_insets(theme)
+        width, height = self._column.preferred_size
+        return (max(width + left + right, float(self.style(theme).min_width)),
+                height + top + bottom)
+
+    def arrange(self) -> None:
+        """The column fills the dialog inside the padding (no close button)."""
+        left, top, right, bottom = self.content_insets(self.layout_theme)
+        width, height = self._size
+        self._close_button._apply_rect(0.0, 0.0, 0.0, 0.0)
+        self._column._apply_rect(left, top, max(0.0, width - left - right),
+                                 max(0.0, height - top - bottom))
 
     def draw(self, renderer: Renderer) -> None:
         """The veil over the window, then the panel and its content (in the drawn theme)."""

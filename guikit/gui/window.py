@@ -23,7 +23,8 @@ none reaches the tree below. Pointer events over a window never reach the tree.
 
 The arithmetic of moves and resizes is `guikit.gui.window_geometry`.
 `modal=True` in `open` shows the window as a modal popup instead (centred, over a
-dimmed screen, taking all input until it closes): what a `Dialog` is.
+dimmed screen, taking all input until it closes; its title bar still drags it): what
+a `guikit.gui.dialog.Dialog` is.
 """
 
 from __future__ import annotations
@@ -64,6 +65,7 @@ from guikit.theme import Color, Style, fields
 if TYPE_CHECKING:
     from guikit.gui.popup import Popup
     from guikit.gui.root import Root
+    from guikit.i18n.message import Msg
     from guikit.input.events import Event
     from guikit.render.base import Renderer
     from guikit.theme import Theme
@@ -71,6 +73,7 @@ if TYPE_CHECKING:
 _KEYS = (KeyPressed, KeyReleased, ControllerButtonPressed, ControllerButtonReleased)
 _KEYBOARD = (*_KEYS, ControllerAxisMoved, TextTyped, TextEditing)
 """What a window with the keyboard takes from the tree."""
+_POINTER = (MouseMoved, MouseButtonPressed, MouseButtonReleased, MouseWheel)
 CYCLE_BUTTONS = (ControllerButton.BACK,)
 """The controller buttons that cycle the keyboard between windows (Ctrl+Tab's twin)."""
 
@@ -108,6 +111,9 @@ class _CloseButton(Pressable[WindowStyle], Component[WindowStyle]):
     style_section = "window"
 
     def style(self, theme: Theme) -> WindowStyle:
+        window = self.parent  # its window's style (a Dialog's is a DialogStyle)
+        if isinstance(window, Window):
+            return window.style(theme)
         return theme.style(WindowStyle, _section_of(self))
 
     @property
@@ -187,14 +193,15 @@ class Window(LayoutBox):
     family = "overlay"
     style_section = "window"
     on_close = CallbackSlot()
-    title = Observable("", convert=str, layout=True, doc="The title bar's text.")
+    title = Observable("", convert=str, layout=True, localized=True,
+                       doc="The title bar's text (a str, or a guikit.i18n.Msg).")
     _title: str
 
     def style(self, theme: Theme) -> WindowStyle:
         """This window's style in `theme` (its `style_section`)."""
         return theme.style_for(self, WindowStyle)
 
-    def __init__(self, title: str, content: Component, *, closable: bool = True,
+    def __init__(self, title: str | Msg, content: Component, *, closable: bool = True,
                  movable: bool = True, resizable: bool = True,
                  size: tuple[float, float] | None = None,
                  min_size: tuple[float, float] | None = None,
@@ -273,12 +280,16 @@ class Window(LayoutBox):
 
     def _set_rect(self, rect: geometry.Rect) -> None:
         x, y, width, height = (float(round(value)) for value in rect)
-        if (width, height) != self._size:
+        # A move keeps a size that is not whole pixels (and the window sized by its
+        # content): only a real change of size fixes it.
+        if abs(width - self._size[0]) >= 1 or abs(height - self._size[1]) >= 1:
             self.size = (width, height)
         self.position = (x, y)
         layer = self.layer
         if layer is not None:
             layer.invalidate()
+        elif self._popup is not None:
+            self.invalidate_background()  # a modal one: its popup layer repaints it
 
     def _screen(self) -> geometry.Size:
         layer = self.layer
@@ -333,7 +344,7 @@ class Window(LayoutBox):
         if modal:
             popup = root.popups.open(self, modal=True, on_resize=self._centre,
                                      on_close=self._modal_closed,
-                                     backdrop=self.style(self.layout_theme).backdrop)
+                                     backdrop=self._modal_backdrop())
             self._popup = weakref.ref(popup)
             self._keyboard = True
         else:
@@ -357,6 +368,10 @@ class Window(LayoutBox):
     def _centre(self, window: tuple[float, float]) -> None:
         width, height = self.preferred_size
         self.move_to((window[0] - width) / 2, (window[1] - height) / 2)
+
+    def _modal_backdrop(self) -> Color | None:
+        """The veil a modal window's popup draws under it."""
+        return self.style(self.layout_theme).backdrop
 
     def _modal_closed(self, _dismissed: bool) -> None:
         self._popup = None
@@ -419,6 +434,17 @@ class Window(LayoutBox):
         super().on_removed()
 
     # -- events ---------------------------------------------------------------------------
+
+    def handle_event(self, event: Event) -> bool:
+        """A modal window runs its own moves and resizes (its popup hands it every pointer
+        event; in a WindowLayer the layer runs them); the rest is routed in its tree."""
+        if self._popup is not None and isinstance(event, _POINTER):
+            if self._gesture is not None:
+                return self.continue_gesture(event)
+            if isinstance(event, MouseButtonPressed) and self.start_gesture(event):
+                self.root.clear_hover()
+                return True
+        return super().handle_event(event)
 
     def on_event(self, event: Event) -> bool:
         """Escape or B closes a closable window (on the release; the press is kept)."""
