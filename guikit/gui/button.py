@@ -5,7 +5,7 @@ from __future__ import annotations
 import enum
 from typing import TYPE_CHECKING
 
-from guikit.gui.kit import SkinFade, blend, checked_text_size
+from guikit.gui.kit import checked_text_size, state_look
 from guikit.gui.kit.press import Pressable
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
@@ -78,7 +78,6 @@ class Button(Pressable[ButtonStyle]):
     _skins: ButtonSkins | None
     _font: Font | None
     _text_size: int | None
-    _fade: SkinFade | None = None  # made on first draw (guikit.gui.kit.fade)
 
     def __init__(
         self,
@@ -187,22 +186,12 @@ class Button(Pressable[ButtonStyle]):
         """Draw the state's skin stretched to the button, and the caption centred on it."""
         style = renderer.theme.style_for(self)
         skins = self._skins or style.skins
-        key = (self._state.value, self._enabled)
-        skin = skins.for_state(key[0], enabled=key[1])
         x, y = self._position
         width, height = self._size
-        if self._fade is None:
-            self._fade = SkinFade()
-        previous, progress = self._fade.step(self, key, style.transition)
+        # A style transition cross-fades the skins and blends the caption's colour.
+        skin = state_look(self, style, self._state.value, self._enabled).skin(skins)
+        skin.draw(renderer, (x, y, width, height))
         text_color = skin.text_color
-        if previous is None:
-            skin.draw(renderer, (x, y, width, height))
-        else:  # a style transition: the new skin fades in over the old one
-            old = skins.for_state(previous[0], enabled=previous[1])  # type: ignore[index]
-            old.draw(renderer, (x, y, width, height))
-            with renderer.effect(opacity=progress):
-                skin.draw(renderer, (x, y, width, height))
-            text_color = blend(old.text_color, skin.text_color, progress)
         if not self._text:
             return
         font = self._font or style.font

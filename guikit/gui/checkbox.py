@@ -8,11 +8,11 @@ from typing import TYPE_CHECKING
 from guikit.gui._glyphs import check_mark
 from guikit.gui.kit import (
     Pressable,
-    caption_color,
     checked_bool,
     checked_str,
     draw_caption,
     skin_state,
+    state_look,
 )
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
@@ -56,6 +56,8 @@ class CheckboxStyle(Style):
     spacing: int = fields.pixels(12, 0, 128)
     padding: tuple[int, int] = fields.padding((0, 4))
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
+    transition: float = fields.number(0.0, 0.0, 5.0)
+    """Seconds a change of state takes to fade in; 0 snaps (guikit.gui.kit.fade)."""
 
 
 class Checkbox(Pressable[CheckboxStyle]):
@@ -154,17 +156,17 @@ class Checkbox(Pressable[CheckboxStyle]):
         rtl = self.is_layout_rtl  # the box on the right, the caption on its left
         left = x + width - style.padding[0] - box if rtl else x + style.padding[0]
         top = round(y + (height - box) / 2.0)
-        skin = style.skins.for_state(skin_state(self, pressed=self._armed),
-                                     enabled=self._enabled)
-        skin.draw(renderer, (left, top, box, box))
+        look = state_look(self, style, skin_state(self, pressed=self._armed), self._enabled)
+        look.skin(style.skins).draw(renderer, (left, top, box, box))
         if self._checked:
             inset = max(2, box // 8)
             mark = box - 2 * inset
-            renderer.image(check_mark(mark, skin.text_color), (left + inset, top + inset,
-                                                               mark, mark))
+            for state, enabled in look.passes(renderer):  # a tick image per colour, faded
+                tick = style.skins.for_state(state, enabled=enabled).text_color
+                renderer.image(check_mark(mark, tick), (left + inset, top + inset, mark, mark))
         if not self._text:
             return
-        color = caption_color(self, style.text, style.text_selected, style.text_disabled)
+        color = look.color(style.text, style.text_selected, style.text_disabled)
         text_x = left + box + style.spacing
         if rtl:
             text_x = left - style.spacing - style.font.measure(self._text, style.text_size)[0]

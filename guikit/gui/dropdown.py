@@ -37,6 +37,7 @@ from guikit.gui.kit import (
     draw_box,
     draw_chevron,
     enabled_in_tree,
+    state_look,
 )
 from guikit.gui.popup import Popup, popups_of
 from guikit.gui.properties import Observable
@@ -92,6 +93,8 @@ class DropdownStyle(Style):
     arrow_size: int = fields.pixels(12, 4, 128)
     min_width: int = fields.pixels(160, 0, 4096)
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
+    transition: float = fields.number(0.0, 0.0, 5.0)
+    """Seconds a change of state takes to fade in; 0 snaps (guikit.gui.kit.fade)."""
     list_fill: Color = fields.color("@field")
     list_border: Color | None = fields.color("@field_border")
     list_border_width: int = fields.pixels(1, 0, 16)
@@ -346,7 +349,8 @@ class Dropdown(Pressable[DropdownStyle]):
             state = "selected"
         else:
             state = "normal"
-        skin = style.skins.for_state(state, enabled=enabled_in_tree(self))
+        look = state_look(self, style, state, enabled_in_tree(self))  # style.transition
+        skin = look.skin(style.skins)
         x, y = self._position
         width, height = self._size
         skin.draw(renderer, (x, y, width, height))

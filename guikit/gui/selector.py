@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.gui._glyphs import arrow
 from guikit.gui.component import Component
-from guikit.gui.kit import FittedObservable, skin_state, whole
+from guikit.gui.kit import FittedObservable, skin_state, state_look, whole
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.i18n import live
@@ -51,6 +51,8 @@ class SelectorStyle(Style):
     arrow_size: int = fields.pixels(14, 4, 128)
     min_width: int = fields.pixels(200, 0, 4096)
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
+    transition: float = fields.number(0.0, 0.0, 5.0)
+    """Seconds a change of state takes to fade in; 0 snaps (guikit.gui.kit.fade)."""
 
 
 class Selector(Component[SelectorStyle]):
@@ -254,16 +256,19 @@ class Selector(Component[SelectorStyle]):
         style = renderer.theme.style_for(self, SelectorStyle)
         x, y = self._position
         width, height = self._size
-        skin = style.skins.for_state(skin_state(self, pressed=bool(self._armed)),
-                                     enabled=self._enabled)
+        look = state_look(self, style, skin_state(self, pressed=bool(self._armed)),
+                          self._enabled)  # eased by style.transition
+        skin = look.skin(style.skins)
         skin.draw(renderer, (x, y, width, height))
         size = style.arrow_size
         pad_x = style.padding[0]
         top = round(y + (height - size) / 2.0)
-        for direction, left in ((-1, x + pad_x), (1, x + width - pad_x - size)):
-            color = skin.text_color if self.can_step(direction) else fade(skin.text_color, 0.3)
-            renderer.image(arrow(size, color, "left" if direction < 0 else "right"),
-                           (round(left), top, size, size))
+        for state, enabled in look.passes(renderer):  # an arrow image per colour, faded
+            shade = style.skins.for_state(state, enabled=enabled).text_color
+            for direction, left in ((-1, x + pad_x), (1, x + width - pad_x - size)):
+                color = shade if self.can_step(direction) else fade(shade, 0.3)
+                renderer.image(arrow(size, color, "left" if direction < 0 else "right"),
+                               (round(left), top, size, size))
         text = str(self.value)
         font, text_size = style.font, style.text_size
         text_width, _ = renderer.measure(text, font, text_size)

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.errors import shown
 from guikit.gui.component import Component
-from guikit.gui.kit import FittedObservable, draw_box, real, skin_state
+from guikit.gui.kit import FittedObservable, draw_box, real, skin_state, state_look
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.input.actions import UIAction
@@ -90,6 +90,8 @@ class SliderStyle(Style):
     thumb_size: int = fields.pixels(22, 4, 128)
     width: int = fields.pixels(240, 16, 4096)
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
+    transition: float = fields.number(0.0, 0.0, 5.0)
+    """Seconds a change of state takes to fade in; 0 snaps (guikit.gui.kit.fade)."""
 
 
 class Slider(Component[SliderStyle]):
@@ -392,21 +394,23 @@ class Slider(Component[SliderStyle]):
         thumb = style.thumb_size
         track_h = min(style.track_height, height)
         track_y = y + (height - track_h) / 2.0
-        enabled = self._enabled
-        track = style.track if enabled else fade(style.track, 0.6)
+        look = state_look(self, style, skin_state(self, pressed=self._dragging),
+                          self._enabled)  # eased by style.transition
         radius = int(track_h // 2)
-        draw_box(renderer, (x, track_y, width, track_h), track, border=style.track_border,
-                 border_width=1, radius=radius)
         centre = x + thumb / 2.0 + max(0.0, width - thumb) * self._screen_fraction()
-        fill = style.value_fill if enabled else style.value_fill_disabled
-        if self.is_layout_rtl:  # filled from the right end to the thumb
-            filled = max(track_h, x + width - centre)
-            draw_box(renderer, (x + width - filled, track_y, filled, track_h), fill,
-                     radius=radius)
-        else:
-            draw_box(renderer, (x, track_y, max(track_h, centre - x), track_h), fill,
-                     radius=radius)
-        skin = style.skins.for_state(skin_state(self, pressed=self._dragging), enabled=enabled)
+        for _state, enabled in look.passes(renderer):  # the track dims when disabled
+            track = style.track if enabled else fade(style.track, 0.6)
+            draw_box(renderer, (x, track_y, width, track_h), track, border=style.track_border,
+                     border_width=1, radius=radius)
+            fill = style.value_fill if enabled else style.value_fill_disabled
+            if self.is_layout_rtl:  # filled from the right end to the thumb
+                filled = max(track_h, x + width - centre)
+                draw_box(renderer, (x + width - filled, track_y, filled, track_h), fill,
+                         radius=radius)
+            else:
+                draw_box(renderer, (x, track_y, max(track_h, centre - x), track_h), fill,
+                         radius=radius)
+        skin = look.skin(style.skins)
         size = min(thumb, height)
         skin.draw(renderer, (round(centre - size / 2.0), round(y + (height - size) / 2.0),
                              size, size))

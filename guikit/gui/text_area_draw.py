@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from guikit.gui.kit.fade import state_look
 from guikit.gui.scrollbar import draw_bar
 from guikit.gui.text_pieces import draw_line
 
@@ -26,7 +27,9 @@ def draw_area(area: TextArea, renderer: Renderer, style: TextAreaStyle) -> None:
     x, y = area.position
     width, height = area.size
     focused = area.has_focus
-    skin = style.skins.for_state("focused" if focused else "normal", enabled=area.enabled)
+    # A style transition cross-fades the box and blends the text's colour.
+    skin = state_look(area, style, "focused" if focused else "normal", area.enabled).skin(
+        style.skins)
     skin.draw(renderer, (x, y, width, height))
     ax, ay = area.absolute_position
     left, top, inner_w, inner_h = area._inner()

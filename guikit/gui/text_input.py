@@ -74,6 +74,8 @@ class TextInputStyle(Style):
     text_size: int = fields.text_size()
     padding: tuple[int, int] = fields.padding((10, 8))
     skins: Skins = fields.skins(("normal", "focused"))
+    transition: float = fields.number(0.0, 0.0, 5.0)
+    """Seconds a change of state takes to fade in; 0 snaps (guikit.gui.kit.fade)."""
     placeholder: Color = fields.color("@text/0.6")
     caret: Color = fields.color("@text_bright")
     caret_width: int = fields.pixels(2, 1, 8)

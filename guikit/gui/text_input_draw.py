@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from guikit.gui.kit.fade import state_look
+
 if TYPE_CHECKING:
     from guikit.gui.text_input import TextInput, TextInputStyle
     from guikit.render.base import Renderer
@@ -121,7 +123,9 @@ def draw_field(field: TextInput, renderer: Renderer, style: TextInputStyle) -> F
     width, height = field.size
     focused = field.has_focus
     enabled = field.enabled
-    skin = style.skins.for_state("focused" if focused else "normal", enabled=enabled)
+    # A style transition cross-fades the box and blends the text's colour.
+    skin = state_look(field, style, "focused" if focused else "normal", enabled).skin(
+        style.skins)
     skin.draw(renderer, (x, y, width, height))
     font, size = field.font or style.font, field.text_size or style.text_size
     geometry = FieldGeometry(field, style, font, size, x, y)

@@ -14,12 +14,12 @@ from typing import TYPE_CHECKING
 
 from guikit.gui.kit import (
     Pressable,
-    caption_color,
     checked_bool,
     checked_str,
     draw_box,
     draw_caption,
     skin_state,
+    state_look,
 )
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
@@ -71,6 +71,8 @@ class ToggleSwitchStyle(Style):
     gap: int = fields.pixels(12, 0, 256)
     inset: tuple[int, int] = fields.padding((0, 4))
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
+    transition: float = fields.number(0.0, 0.0, 5.0)
+    """Seconds a change of state takes to fade in; 0 snaps (guikit.gui.kit.fade)."""
 
 
 class ToggleSwitch(Pressable[ToggleSwitchStyle]):
@@ -159,30 +161,35 @@ class ToggleSwitch(Pressable[ToggleSwitchStyle]):
         track_w, track_h = style.track_width, style.track_height
         left = x + style.inset[0] + style.focus_gap + style.focus_ring_width
         top = round(y + (height - track_h) / 2.0)
-        if not self._enabled:
-            track = style.track_disabled
-        else:
-            track = style.track_on if self._on else style.track_off
-        draw_box(renderer, (left, top, track_w, track_h), track,
-                 border=None if self._on else style.track_border, border_width=1,
-                 radius=track_h // 2)
         state = skin_state(self, pressed=self.armed)
-        if state == "selected" and style.focus_ring is not None:
+        look = state_look(self, style, state, self._enabled)  # eased by style.transition
+        for _state, enabled in look.passes(renderer):
+            if not enabled:
+                track = style.track_disabled
+            else:
+                track = style.track_on if self._on else style.track_off
+            draw_box(renderer, (left, top, track_w, track_h), track,
+                     border=None if self._on else style.track_border, border_width=1,
+                     radius=track_h // 2)
+        ring = look.share("selected")
+        if ring and style.focus_ring is not None:
             # Focus (or hover) rings the track: a knob in the selected skin would melt into
             # a track in the same accent.
-            gap, ring = style.focus_gap, style.focus_ring_width
-            grow = gap + ring
-            draw_box(renderer, (left - grow, top - grow, track_w + 2 * grow, track_h + 2 * grow),
-                     (0.0, 0.0, 0.0, 0.0), border=style.focus_ring, border_width=ring,
-                     radius=track_h // 2 + grow)
-            state = "normal"
+            gap, width = style.focus_gap, style.focus_ring_width
+            grow = gap + width
+            with renderer.effect(opacity=ring):
+                draw_box(renderer, (left - grow, top - grow, track_w + 2 * grow,
+                                    track_h + 2 * grow), (0.0, 0.0, 0.0, 0.0),
+                         border=style.focus_ring, border_width=width, radius=track_h // 2 + grow)
         knob = max(1, track_h - 2 * style.knob_inset)
         knob_x = left + (track_w - knob - style.knob_inset if self._on else style.knob_inset)
-        skin = style.skins.for_state(state, enabled=self._enabled)
-        skin.draw(renderer, (round(knob_x), top + style.knob_inset, knob, knob))
+        for state, enabled in look.passes(renderer):
+            skin = style.skins.for_state("normal" if state == "selected" else state,
+                                         enabled=enabled)
+            skin.draw(renderer, (round(knob_x), top + style.knob_inset, knob, knob))
         if not self._text:
             return
-        color = caption_color(self, style.text, style.text_selected, style.text_disabled)
+        color = look.color(style.text, style.text_selected, style.text_disabled)
         draw_caption(renderer, self._text, left + track_w + style.gap, (top, track_h),
                      style.caption_font, style.caption_size, color)
 

@@ -48,7 +48,7 @@ from guikit.gui.kit.choices import (
     enabled_in_tree,
     split_lines,
 )
-from guikit.gui.kit.fade import SkinFade, blend
+from guikit.gui.kit.fade import FadedSkin, Look, SkinFade, blend, state_look
 from guikit.gui.kit.press import Pressable
 from guikit.gui.kit.values import (
     MAX_TEXT_SIZE,
@@ -66,7 +66,9 @@ from guikit.gui.kit.values import (
 
 __all__ = [
     "MAX_TEXT_SIZE",
+    "FadedSkin",
     "FittedObservable",
+    "Look",
     "Pressable",
     "SkinFade",
     "action_of",
@@ -85,5 +87,6 @@ __all__ = [
     "real",
     "skin_state",
     "split_lines",
+    "state_look",
     "whole",
 ]
