@@ -20,11 +20,12 @@ Each library runs in its own process (pygame and pysdl2 must not share one),
 over several alternating rounds; every figure is a median over frames, then
 over rounds. The target (issue 24): guikit's update at most 1 ms a frame.
 
-Two more guikit cases count what a frame repaints (the GL renderer's quads, compared
+Three more guikit cases count what a frame repaints (the GL renderer's quads, compared
 frame to frame, and its `stats.repainted_quads`): a hover's style transition on one
-of 40 buttons must change that button's quads only, and a Window dragged over them
-only quads inside its old and new boxes. pygame_gui has no retained quads to count
-(it blits each element's surface every frame), so these have no peer figure.
+of 40 buttons, and on one of 40 check boxes, must change that widget's quads only,
+and a Window dragged over them only quads inside its old and new boxes. pygame_gui
+has no retained quads to count (it blits each element's surface every frame), so
+these have no peer figure.
 
 Run:  python bench/motion.py [--frames 240] [--rounds 3]
 """
@@ -110,6 +111,7 @@ def run_guikit(frames: int) -> dict:
     out = {"tween200.update": {"ms": _median_ms(updates)},
            "tween200.frame": {"ms": _median_ms(frames_py), "quads": stats.quads}}
     out["hover"] = _hover_case(renderer, target)
+    out["hover_checkbox"] = _hover_case(renderer, target, "checkbox")
     out["window_drag"] = _window_case(renderer, target)
     renderer.release()
     target.release()
@@ -120,16 +122,20 @@ def run_guikit(frames: int) -> dict:
 MENU_BUTTONS = 40
 
 
-def _menu():
-    """A Root of MENU_BUTTONS buttons in a grid, in the bundled default theme."""
-    from guikit import Button, Grid, NavigationKeys, Root
+def _menu(kind: str = "button"):
+    """A Root of MENU_BUTTONS buttons (or check boxes) in a grid, in the default theme."""
+    from guikit import Button, Checkbox, Grid, NavigationKeys, Root
     from guikit.theme import Theme
 
-    # The pointer only hovers (no focus follows it), so one button changes state.
+    # The pointer only hovers (no focus follows it), so one widget changes state.
     grid = Grid(8, spacing=(10, 10), anchor="center",
                 keys=NavigationKeys.of(hover_focus=False))
-    buttons = [grid.pack(Button(f"Item {i}", size=(140, 44))) for i in range(MENU_BUTTONS)]
-    return Root(grid, theme=Theme.builtin("default"), window_size=(WIDTH, HEIGHT)), buttons
+    if kind == "checkbox":
+        widgets = [grid.pack(Checkbox(f"Item {i}", size=(140, 44)))
+                   for i in range(MENU_BUTTONS)]
+    else:
+        widgets = [grid.pack(Button(f"Item {i}", size=(140, 44))) for i in range(MENU_BUTTONS)]
+    return Root(grid, theme=Theme.builtin("default"), window_size=(WIDTH, HEIGHT)), widgets
 
 
 def _frame(renderer, target, root) -> np.ndarray:
@@ -156,11 +162,12 @@ def _changed_area(old: np.ndarray, new: np.ndarray) -> tuple[float, tuple[float,
     return float(((boxes[:, 2] - boxes[:, 0]) * (boxes[:, 3] - boxes[:, 1])).sum()), bound
 
 
-def _hover_case(renderer, target) -> dict:
-    """A hover's style transition (0.1 s) on one of 40 buttons: what each frame repaints."""
+def _hover_case(renderer, target, kind: str = "button") -> dict:
+    """A hover's style transition (0.1 s) on one of 40 buttons (or check boxes): what
+    each frame repaints."""
     from guikit.input.events import MouseMoved
 
-    root, buttons = _menu()
+    root, buttons = _menu(kind)
     renderer.layer_cache = True  # the damage-repaint path, whose repaints are counted
     for _ in range(3):
         root.update(1 / 60)
@@ -302,6 +309,10 @@ def report(ours: dict, peer: dict, rounds: int, frames: int) -> None:
           f"{hover['repainted_quads']:.0f} repainted, {hover['recorded']:.0f} draw list(s) "
           f"recorded; changes inside the button's box in every frame: "
           f"{bool(hover['inside_button'])}")
+    hover = ours["hover_checkbox"]
+    print(f"  the same over {MENU_BUTTONS} check boxes: {hover['changed_quads']:.0f} of "
+          f"{hover['frame_quads']:.0f} quads change, {hover['repainted_quads']:.0f} repainted; "
+          f"inside the check box's box in every frame: {bool(hover['inside_button'])}")
     drag = ours["window_drag"]
     print(f"  window drag over {MENU_BUTTONS} buttons (per frame): {drag['changed_quads']:.0f} "
           f"of {drag['frame_quads']:.0f} quads change, {drag['repainted_quads']:.0f} repainted; "
