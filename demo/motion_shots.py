@@ -167,11 +167,81 @@ def window_shot(out: Path, size: tuple[int, int] = (800, 450)) -> Path:
         window.close()
 
 
+def widget_fade_shot(out: Path) -> Path:
+    """A check box, a switch and a list box each taking the focus from a button: the frame
+    before, mid-way through the 0.1 s style transition, and after (left to right)."""
+    import numpy as np
+
+    from guikit import Button, Checkbox, Dropdown, Root, ToggleSwitch, VBox, anim
+    from guikit.imageio import save_png
+    from guikit.render.software import SoftwareRenderer
+    from guikit.theme import Theme
+
+    anim.reduce_motion = False
+    theme = Theme.builtin("default")
+    size = (240, 116)
+    renderer = SoftwareRenderer(theme)
+    rows = []
+    for make in (lambda: Checkbox("Vertical sync", True), lambda: ToggleSwitch("Music", True),
+                 lambda: Dropdown(["High", "Low"])):
+        column = VBox(anchor="center", spacing=12, align="stretch")
+        column.pack(Button("Start"))
+        widget = column.pack(make())
+        root = Root(column, theme=theme, window_size=size)
+        root.update(1 / 60)  # the tree's time runs, so its styles ease
+        cells = [_cell(renderer, root, size)]
+        widget.grab_focus()
+        _cell(renderer, root, size)  # the change is seen: the fade starts
+        seconds = theme.style_for(widget).transition
+        root.update(seconds / 2)
+        cells.append(_cell(renderer, root, size))
+        root.update(seconds)
+        cells.append(_cell(renderer, root, size))
+        rows.append(np.concatenate(cells, axis=1))
+    return save_png(out / "motion-widget-fades.png", np.concatenate(rows, axis=0))
+
+
+def _cell(renderer, root, size):
+    renderer.begin_frame(*size)
+    renderer.fill_rect((0, 0, *size), root.layout_theme.background)
+    root.draw(renderer)
+    renderer.end_frame()
+    return renderer.read_pixels()
+
+
+def dialog_shot(out: Path, size: tuple[int, int] = (720, 420)) -> Path:
+    """A Dialog (a modal Window) dragged by its heading off the centre of a dimmed menu."""
+    from guikit import Button, Dialog, Label, Root, VBox
+    from guikit.input.events import MouseButtonPressed, MouseButtonReleased, MouseMoved
+    from guikit.imageio import save_png
+    from guikit.render.software import SoftwareRenderer
+    from guikit.theme import Theme
+
+    theme = Theme.builtin("default")
+    menu = VBox(anchor="center", spacing=12, align="stretch")
+    menu.pack(Label("Main Menu", size=40))
+    for name in ("Play", "Settings", "Quit"):
+        menu.pack(Button(name))
+    root = Root(menu, theme=theme, window_size=size)
+    dialog = Dialog("Quit the game?", "Progress since the last checkpoint will be lost.",
+                    ("Quit", "Cancel")).open(over=root)
+    root.layout()
+    x, y, _w, bar = dialog.title_bar_rect()
+    start = (x + 60, y + bar / 2)
+    root.handle_event(MouseMoved(*start))
+    root.handle_event(MouseButtonPressed(*start, 1))
+    root.handle_event(MouseMoved(start[0] - 130, start[1] + 90))
+    root.handle_event(MouseButtonReleased(start[0] - 130, start[1] + 90, 1))
+    renderer = SoftwareRenderer(theme)
+    return save_png(out / "motion-dialog-drag.png", _cell(renderer, root, size))
+
+
 def main(argv: list[str]) -> int:
     out = Path(argv[0]) if argv else Path("docs/images")
     out.mkdir(parents=True, exist_ok=True)
     print(easing_chart(out / "motion-easings.png"))
-    for path in (*transition_shots(out), *loadout_shots(out), window_shot(out)):
+    for path in (*transition_shots(out), *loadout_shots(out), window_shot(out),
+                 widget_fade_shot(out), dialog_shot(out)):
         print(path)
     return 0
 

@@ -100,3 +100,29 @@ def test_escape_cancels_and_an_unclosable_dialog_keeps_it(opened):
     assert kept.is_open and answers == ["Stay"]
     drive.tap("Return")
     assert answers == ["Stay", "Save"] and not kept.is_open
+
+
+def test_the_dragged_dialog_is_drawn_where_it_went():
+    from guikit.gui.dialog import DialogStyle
+    from guikit.render.software import SoftwareRenderer
+
+    root = Root(VBox(anchor="center"), window_size=(400, 300))
+    dialog = Dialog("Move me", "", ("OK",)).open(over=root)
+    root.layout()
+    x, y, width, height = dialog.rect
+    bar = dialog.title_bar_rect()
+    for event in (MouseMoved(x + 10, y + bar[3] / 2), MouseButtonPressed(x + 10, y + bar[3] / 2),
+                  MouseMoved(x + 10 - 200, y + bar[3] / 2 + 200),
+                  MouseButtonReleased(x + 10 - 200, y + bar[3] / 2 + 200)):
+        root.handle_event(event)
+    left, top, _w, _h = dialog.rect
+    assert (left, top) == (0, 300 - height)  # stopped at the screen's edges
+    renderer = SoftwareRenderer()
+    renderer.begin_frame(400, 300)
+    root.draw(renderer)
+    renderer.end_frame()
+    pixels = renderer.read_pixels()[..., :3].astype(float)
+    fill = [channel * 255 for channel in
+            root.layout_theme.style(DialogStyle).fill[:3]]
+    assert abs(pixels[int(top + height / 2), 8] - fill).max() <= 2  # its left padding
+    assert abs(pixels[8, 396] - fill).max() > 5  # the old place is only the veil now
