@@ -212,8 +212,8 @@ def _cell(renderer, root, size):
 def dialog_shot(out: Path, size: tuple[int, int] = (720, 420)) -> Path:
     """A Dialog (a modal Window) dragged by its heading off the centre of a dimmed menu."""
     from guikit import Button, Dialog, Label, Root, VBox
-    from guikit.input.events import MouseButtonPressed, MouseButtonReleased, MouseMoved
     from guikit.imageio import save_png
+    from guikit.input.events import MouseButtonPressed, MouseButtonReleased, MouseMoved
     from guikit.render.software import SoftwareRenderer
     from guikit.theme import Theme
 

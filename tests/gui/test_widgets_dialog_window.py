@@ -109,7 +109,7 @@ def test_the_dragged_dialog_is_drawn_where_it_went():
     root = Root(VBox(anchor="center"), window_size=(400, 300))
     dialog = Dialog("Move me", "", ("OK",)).open(over=root)
     root.layout()
-    x, y, width, height = dialog.rect
+    x, y, _width, height = dialog.rect
     bar = dialog.title_bar_rect()
     for event in (MouseMoved(x + 10, y + bar[3] / 2), MouseButtonPressed(x + 10, y + bar[3] / 2),
                   MouseMoved(x + 10 - 200, y + bar[3] / 2 + 200),
