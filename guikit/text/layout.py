@@ -86,7 +86,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.text.bidi import check_direction, paragraph_levels, visual_order
 from guikit.text.lru import LRUCache
-from guikit.text.shaping import ShapedRun, clean, shape_items
+from guikit.text.shaping import ShapedRun, clean, itemise, shape_items, shape_run
 
 if TYPE_CHECKING:
     from guikit.text.font import Font, GlyphPlacement, LineMetrics
@@ -523,10 +523,15 @@ def layout_line(text: str, style: TextStyle, direction: str = "auto") -> TextBlo
         line = paragraph.lines[0]
         return TextBlock(text, [line], [style], paragraph.width, paragraph.height,
                          "rtl" if base & 1 else "ltr")
-    items = shape_items(style.font, cleaned, style.size, levels, base)
-    for item in items:
-        item.style = style
-    line = _build_line(cleaned, items, 0, len(cleaned), base, None, True, style)
+    runs = itemise(style.font, cleaned, levels, base)
+    if cleaned[-1].isspace() and runs[-1][2] != base:
+        # Rule L1 moves the trailing spaces to the base level: the general path splits them.
+        items = shape_items(style.font, cleaned, style.size, levels, base)
+        for item in items:
+            item.style = style
+        line = _build_line(cleaned, items, 0, len(cleaned), base, None, True, style)
+    else:
+        line = _run_line(cleaned, runs, base, style)
     if base & 1:
         line.x = 0.0  # right-aligned in its own width: the same place
     return TextBlock(text, [line], [style], line.width, line.height,
@@ -801,6 +806,46 @@ def _build_line(text: str, items: list[ShapedRun], start: int, end: int, base: i
     pitch = max(pitch, ascent + descent)
     return Line(start, end, 0, 0.0, 0.0, max(0.0, width), ascent, descent, pitch, base,
                 tuple(pieces))
+
+
+# One-line layouts (a Label, a HUD readout) take their pieces from here: a piece is
+# keyed by its run's text, font, level, place in the line and pen, so the runs of a
+# readout that did not change (its words, the digits before the one that moved) are
+# the same pieces as last frame, and only the changed run is shaped and assembled.
+# Whole texts seen again are the font's layout cache's: this one only has to outlast
+# a few frames of the readouts on screen.
+_PIECES: LRUCache[tuple[Any, ...], Piece] = LRUCache(512)
+_ORDERS: LRUCache[tuple[int, ...], list[int]] = LRUCache(256)
+
+
+def _run_line(text: str, runs: list[tuple[int, int, int, Font | None]], base: int,
+              style: TextStyle) -> Line:
+    """The one line of `text` (no break, no wrap) from its runs, in visual order."""
+    levels = tuple([level for _start, _end, level, _font in runs])
+    order = _ORDERS.get(levels)
+    if order is None:
+        order = visual_order(levels)
+        _ORDERS.put(levels, order)
+    pieces: list[Piece] = []
+    pen = 0.0
+    size = style.size
+    for index in order:
+        start, end, level, font = runs[index]
+        chunk = text[start:end]
+        # ids, not the objects' hashes (a frozen dataclass hashes its fields each time):
+        # a cached piece holds its style and font, so their ids stay theirs.
+        key = (chunk, start, level, pen, id(style), id(font))
+        piece = _PIECES.get(key)
+        if piece is None:
+            run = shape_run(font, chunk, size, level, start)
+            run.style = style
+            piece = _make_piece(run, start, end, level, pen)
+            _PIECES.put(key, piece)
+        pieces.append(piece)
+        pen += piece.width
+    ascent, descent, pitch = _line_metrics(style)
+    return Line(0, len(text), 0, 0.0, 0.0, max(0.0, pen), ascent, descent,
+                max(pitch, ascent + descent), base, tuple(pieces))
 
 
 def _line_metrics(style: TextStyle) -> tuple[float, float, float]:

@@ -80,12 +80,26 @@ class LRUCache(Generic[K, V]):
     def put(self, key: K, value: V) -> None:
         """Keep `value` under `key` as the most recently used, forgetting the least recently
         used entries until both bounds hold again."""
-        if key in self._entries:
+        entries = self._entries
+        if self._weigh is None and self._max_weight is None:
+            # Counted by entries only (most caches): one dict write and at most one eviction.
+            if key in entries:
+                entries.move_to_end(key)
+                entries[key] = value
+                return
+            entries[key] = value
+            self._weights[key] = 1
+            self._weight += 1
+            if len(entries) > self._max_entries:
+                oldest, _ = entries.popitem(last=False)
+                self._weight -= self._weights.pop(oldest)
+            return
+        if key in entries:
             self._forget(key)
         weight = 1 if self._weigh is None else int(self._weigh(value))
         if self._max_weight is not None and weight > self._max_weight:
             return  # one entry bigger than the whole budget would empty the cache for nothing
-        entries, weights = self._entries, self._weights
+        weights = self._weights
         entries[key] = value
         weights[key] = weight
         self._weight += weight

@@ -22,7 +22,6 @@ public `ShapedGlyph`.
 
 from __future__ import annotations
 
-import itertools
 import re
 import unicodedata
 from collections.abc import Sequence
@@ -207,13 +206,9 @@ def itemise(font: Font, text: str, levels: Sequence[int] | None, base: int = 0
     if font.draws_alone(text):
         if levels is None:
             return [(0, len(text), base, font)]
-        runs: list[tuple[int, int, int, Font | None]] = []
-        start = 0
-        for level, group in itertools.groupby(levels):
-            end = start + sum(1 for _ in group)
-            runs.append((start, end, level, font))
-            start = end
-        return runs
+        cuts = [index for index in range(1, len(levels)) if levels[index] != levels[index - 1]]
+        return [(start, end, levels[start], font)
+                for start, end in zip([0, *cuts], [*cuts, len(levels)], strict=True)]
     owners = font.char_owners(text, cached=True)
     resolved = [owners[char] for char in text]
     if _VS16 in owners:

@@ -303,3 +303,28 @@ def test_shipped_fonts_are_package_data_with_their_licences_and_modest_sizes() -
     missing = {char for char in wanted - {" "} if not cjk.has_glyph(char)
                and not default_font().has_glyph(char)}
     assert not missing
+
+
+@pytest.mark.parametrize("text", ["Score: 01234  Time: 01:23.4", "النقاط: 01234  الوقت: 01:23",
+                                  "スコア: 01234  時間: 01:23.4", "abc אבג 12 def", "ok 😀 ok"])
+def test_the_one_line_path_places_what_the_general_layout_places(text: str) -> None:
+    style = TextStyle(packaged_font("default"), 18)
+    for number in (1, 2, 1):  # the second 1: the pieces from the one-line cache
+        changed = text.replace("01234", f"0123{number}")
+        quick = style.font.block(changed, 18)
+        general = layout([(changed, style)])
+        assert [(g.key, g.x, g.y) for g in quick.glyphs] == \
+            [(g.key, g.x, g.y) for g in general.glyphs]
+        assert quick.width == pytest.approx(general.width)
+        assert quick.lines[0].clusters() == general.lines[0].clusters()
+
+
+def test_a_changing_arabic_readout_shapes_only_its_changed_run() -> None:
+    font = packaged_font("default")
+    font.block("النقاط: 00000  الوقت: 01:23", 18)
+    calls = shaping.stats.shape_calls
+    for number in range(1, 11):
+        font.block(f"النقاط: {number:05d}  الوقت: 01:23", 18)
+    # One HarfBuzz call a frame, for the digits that moved: the words and the clock's
+    # run are the pieces already laid out.
+    assert shaping.stats.shape_calls - calls == 10
