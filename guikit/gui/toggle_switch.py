@@ -158,6 +158,9 @@ class ToggleSwitch(Pressable[ToggleSwitchStyle]):
         height = self._size[1]
         track_w, track_h = style.track_width, style.track_height
         left = x + style.inset[0] + style.focus_gap + style.focus_ring_width
+        rtl = self.is_layout_rtl  # the track on the right, the caption on its left
+        if rtl:
+            left = x + self._size[0] - (left - x) - track_w
         top = round(y + (height - track_h) / 2.0)
         if not self._enabled:
             track = style.track_disabled
@@ -183,8 +186,12 @@ class ToggleSwitch(Pressable[ToggleSwitchStyle]):
         if not self._text:
             return
         color = caption_color(self, style.text, style.text_selected, style.text_disabled)
-        draw_caption(renderer, self._text, left + track_w + style.gap, (top, track_h),
-                     style.caption_font, style.caption_size, color)
+        text_x = left + track_w + style.gap
+        if rtl:
+            caption_width = style.caption_font.measure(self._text, style.caption_size)[0]
+            text_x = left - style.gap - caption_width
+        draw_caption(renderer, self._text, text_x, (top, track_h), style.caption_font,
+                     style.caption_size, color)
 
     def __repr__(self) -> str:
         return f"<ToggleSwitch {self._text!r} {'on' if self._on else 'off'}>"

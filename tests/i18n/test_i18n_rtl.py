@@ -221,3 +221,26 @@ def test_a_checkbox_puts_its_box_on_its_start_side(gl_context, direction):
     near, far = (start, end) if direction == "ltr" else (end, start)
     # The box is a filled square the full box height; the caption's letters are not.
     assert fill[:, near].mean() > fill[:, far].mean()
+
+
+@pytest.mark.parametrize("direction", ["ltr", "rtl"])
+def test_a_toggle_switch_puts_its_track_on_its_start_side_and_its_caption_after(
+        gl_context, direction):
+    from guikit import ToggleSwitch
+    from guikit.gui.toggle_switch import ToggleSwitchStyle
+
+    theme = Theme.default()
+    style = theme.style(ToggleSwitchStyle)
+    row = HBox(layout_direction=direction)
+    switch = row.pack(ToggleSwitch("Vertical sync", True))
+    row.layout()
+    width, height = (int(side) for side in switch.size)
+    image = draw_with_gl(theme, row, (width, height))
+    track = style.track_width + style.focus_gap + style.focus_ring_width
+    start, end = slice(0, track), slice(width - track, width)
+    near, far = (start, end) if direction == "ltr" else (end, start)
+    # The track is on (the accent) on the start side; the caption's text is on the other.
+    assert _color_share(image, style.track_on, near) > 0.2
+    assert _color_share(image, style.track_on, far) == 0.0
+    ink = np.abs(image[..., :3].astype(int) - [255, 0, 255]).sum(axis=-1) > 60
+    assert ink[:, far].mean() > 0.05
