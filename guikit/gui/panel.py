@@ -16,6 +16,7 @@ from guikit.text.font import Font
 from guikit.theme import Color, Style, fields
 
 if TYPE_CHECKING:
+    from guikit.i18n import Msg
     from guikit.render.base import Renderer
     from guikit.theme import Theme
 
@@ -64,7 +65,8 @@ class Panel(VBox):
 
     family = "layout"
     style_section = "panel"
-    title = Observable("", convert=str, layout=True, doc="The title ('' for none).")
+    title = Observable("", convert=str, layout=True, localized=True,
+                       doc="The title ('' for none; a str, or a guikit.i18n.Msg).")
     panel_style: Observable[PanelStyle | None] = Observable(
         None, identity=True, layout=True, doc="A PanelStyle replacing the theme's, or None.")
     # The values behind the Observables, which the widget reads directly.
@@ -76,7 +78,7 @@ class Panel(VBox):
         """This panel's style in `theme` (its `style_section`)."""
         return theme.style_for(self, PanelStyle)
 
-    def __init__(self, title: str = "", *, padding: float | tuple[float, ...] | None = None,
+    def __init__(self, title: str | Msg = "", *, padding: float | tuple[float, ...] | None = None,
                  style: PanelStyle | None = None, **options: Any) -> None:
         self._own_padding = padding is not None
         super().__init__(padding=0.0 if padding is None else padding, **options)

@@ -201,3 +201,22 @@ def test_bad_titles_and_labels_are_refused():
     tabs = Tabs([(Msg("Controls"), VBox())])
     with pytest.raises(TypeError, match="titles must be 1 strings"):
         tabs.titles = ("a", "b")
+
+
+def test_a_panel_title_takes_a_message_and_grows_with_the_translation():
+    from guikit import Panel
+
+    root = VBox(anchor="top_left", align="start")
+    panel = root.pack(Panel(Msg("Settings")))
+    panel.pack(Label("x"))
+    root.window_size = (1280, 720)
+    root.layout()
+    width = panel.size[0]
+    assert panel.title == "Settings"
+    i18n.set_language("de")
+    root.layout()
+    assert panel.title == "Einstellungen"
+    assert panel.size[0] > width  # the wider title widened the panel
+    panel.title = "Plain"
+    i18n.set_language("en")
+    assert panel.title == "Plain"  # a plain string ends the panel's message
