@@ -20,7 +20,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from guikit import Button, HBox, Label, VBox
+from guikit import Button, Label, VBox
 from guikit.events import (
     ControllerButton,
     ControllerButtonPressed,
@@ -33,6 +33,7 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
 )
+from guikit.gui.layout import FormRow
 from guikit.i18n import N_, Msg, tr
 from guikit.input import KeyBindings
 
@@ -65,7 +66,7 @@ class ControlsPage:
     Attributes:
         widget: the page's root (a VBox of the rows).
         grid: the column of rows (a header row, then one row per action).
-        rows: the rows (HBoxes of three cells), the header first.
+        rows: the rows (FormRows of three cells), the header first.
         binding_buttons: the toggle button of each action, in the bindings' order.
         key_labels: the label showing each action's key.
         button_labels: the label showing each action's gamepad button.
@@ -79,7 +80,7 @@ class ControlsPage:
         self.widget = VBox(align="center")
         self.grid = self.widget.pack(VBox(align="start"))
         bold = look.font(context, bold=True)
-        header = self.grid.pack(HBox(align="center"))
+        header = self.grid.pack(FormRow(align="center"))
         self.headings = [header.pack(look.role(Label(text, font=look.font(context)), "subtle"))
                          for text in (Msg("Action"), Msg("Key"), Msg("Gamepad"))]
         self.rows = [header]
@@ -87,7 +88,7 @@ class ControlsPage:
         self.key_labels: dict[Action, Label] = {}
         self.button_labels: dict[Action, Label] = {}
         for action in self.bindings.actions:
-            row = self.grid.pack(HBox(align="center"))
+            row = self.grid.pack(FormRow(align="center"))
             self.rows.append(row)
             self.binding_buttons[action] = row.pack(Button(
                 action.message, toggle=True, on_click=weak_callback(self._begin_rebind, action)))
@@ -127,9 +128,17 @@ class ControlsPage:
         pad_width = max(label.font.measure(name, label.text_size)[0]
                         for label in self.button_labels.values()
                         for name in (tr(WAITING_BUTTON_TEXT), tr("Right Shoulder")))
-        widths = (button_width, key_width, pad_width)
+        # Too narrow for the three columns (a small window, a long language): each action
+        # above its key and button, which keep their two columns.
+        widest = max(button.size[0] for button in self.binding_buttons.values())
+        stacked = widest + key_width + pad_width + 2 * gap > width - screen.px(20)
+        widths = (0 if stacked else button_width, key_width, pad_width)
+        if stacked:  # more room between the actions than inside one: the pairs read as such
+            self.grid.spacing = screen.px(12)
         for row in self.rows:
             row.spacing = gap
+            row.line_gap = screen.px(2)
+            row.stacked = stacked
             for cell, cell_width in zip(row.children, widths, strict=True):
                 cell.min_size = (cell_width, 0)
 

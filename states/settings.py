@@ -249,10 +249,13 @@ class SettingsState(DemoScreen):
             need_w, need_h = button.measure(self.theme)
             button.size = (max(self.px(220), need_w), max(self.px(44), need_h))
         page_width = max(1, min(width - 2 * self.px(16), self.px(820)))
+        # Four tabs in a long language are wider than a small window: they squeeze their
+        # padding to the page's width rather than run off the window.
+        self.tabs.bar.max_size = (page_width, 10_000)
         self.controls.fit(self, page_width)
-        self.graphics.fit(self)
-        self.audio.fit(self)
-        self.accessibility.fit(self)
+        self.graphics.fit(self, page_width)
+        self.audio.fit(self, page_width)
+        self.accessibility.fit(self, page_width)
         if not self.notice:
             self._show_hint()
         heading = self.heading.preferred_size[1] + gap if self.heading.visible else 0

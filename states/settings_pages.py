@@ -11,7 +11,8 @@ import weakref
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
-from guikit import Checkbox, Component, Dropdown, HBox, Label, Selector, Slider, VBox, i18n
+from guikit import Checkbox, Component, Dropdown, Label, Selector, Slider, VBox, i18n
+from guikit.gui.layout import FormRow
 from guikit.i18n import N_, Msg
 
 from . import look
@@ -89,7 +90,7 @@ class SettingsPage:
         on_saved: called with False when a change could not be saved (True when it was).
 
     Attributes:
-        widget: the page's root (a VBox of rows, each an HBox: name, widget, readout).
+        widget: the page's root (a VBox of rows, each a FormRow: name, widget, readout).
         rows: the rows.
         names: the label of each row, by setting.
         controls: the focusable widget of each row, by setting.
@@ -99,7 +100,7 @@ class SettingsPage:
         self.context = context
         self._on_saved = on_saved
         self.widget = VBox(align="center")
-        self.rows: list[HBox] = []
+        self.rows: list[FormRow] = []
         self.names: dict[str, Label] = {}
         self.controls: dict[str, Component] = {}
         self._readouts: dict[str, tuple[Label, Callable[[Any], str]]] = {}
@@ -120,7 +121,7 @@ class SettingsPage:
     def _row(self, name: str, title: str, control: Component,
              extra: tuple[Component, ...] = ()) -> Component:
         control.tooltip = Msg(TOOLTIPS[name]) if name in TOOLTIPS else ""
-        row = self.widget.pack(HBox(align="center"))
+        row = self.widget.pack(FormRow(align="center"))
         self.rows.append(row)
         label = look.role(Label(Msg(title), font=look.font(self.context)), "subtle")
         self.names[name] = row.pack(label)
@@ -166,11 +167,14 @@ class SettingsPage:
         for name, (label, readout) in self._readouts.items():
             label.text = readout(getattr(prefs, name))
 
-    def fit(self, screen: DemoScreen) -> None:
+    def fit(self, screen: DemoScreen, width: int | None = None) -> None:
         """Text sizes and gaps for `screen`'s window (the widgets follow its theme).
 
         The names make a column as wide as the longest, and every row is as wide as the
         widest, so the widgets line up in a second column, the block centred on the page.
+        When a row needs more than the page's `width` side by side (a small window, a
+        long language), every row stacks: its name above its controls, all from the
+        start side, so the names and the controls still line up.
         """
         self._colors = screen.colors
         self.widget.spacing = screen.px(4)
@@ -194,7 +198,16 @@ class SettingsPage:
                 chooser.min_size = (chooser_width, 0)
         for row in self.rows:
             row.spacing = screen.px(12)
+            row.line_gap = screen.px(2)
             row.min_size = (0, 0)
+            row.stacked = False
+        # A vertical scroll bar may take its width off the page.
+        room = None if width is None else width - screen.px(20)
+        if room is not None and any(row.side_by_side_width() > room for row in self.rows):
+            for label in self.names.values():
+                label.min_size = (0, 0)  # no name column: each name has its own line
+            for row in self.rows:
+                row.stacked = True
         row_width = max(row.preferred_size[0] for row in self.rows)
         row_height = max(screen.px(40), *(row.preferred_size[1] for row in self.rows))
         for row in self.rows:
@@ -349,13 +362,13 @@ class GraphicsPage(SettingsPage):
         auto = self.prefs.render_scale == "auto"
         self._scale_label.color = self._colors.subtle if auto else self._colors.accent
 
-    def fit(self, screen: DemoScreen) -> None:
+    def fit(self, screen: DemoScreen, width: int | None = None) -> None:
         """As for every page, with the render-scale readout sized like the others."""
         self._scale_label.text_size = screen.text_px(17)
         self._scale_label.min_size = (screen.px(56), 0)
         # Narrower than the other sliders: its row also holds the Auto switch.
         self.render_scale.max_size = (screen.px(170), 10_000)
-        super().fit(screen)
+        super().fit(screen, width)
         self._paint_scale()
 
 

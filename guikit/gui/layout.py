@@ -423,4 +423,84 @@ def _starts(first: float, tracks: list[float], gap: float) -> list[float]:
     return starts
 
 
-__all__ = ["ALIGNS", "JUSTIFIES", "Grid", "HBox", "LayoutBox", "VBox"]
+
+
+class FormRow(HBox):
+    """A form's row: a name (the first child), then its controls side by side.
+
+    Stacked (`stacked`, or `fit_width` finding the row wider than the room), the name
+    sits on its own line and the controls in a line under it, both from the start
+    side: how a settings page fits a narrow window (or a longer language) without
+    cutting a name off or letting a control run out of the page. A right-to-left
+    layout mirrors both lines, as it mirrors an HBox.
+
+    Args:
+        stacked: the name above the controls (False: side by side, as an HBox).
+        line_gap: pixels between the name's line and the controls' when stacked.
+        **options: as for HBox (spacing between the controls, padding, align, ...).
+    """
+
+    stacked = Observable(False, convert=bool, layout=True, redraw=False,
+                         doc="Whether the name sits above the controls (a narrow room).")
+    line_gap = Observable(0.0, convert=_spacing, layout=True, redraw=False,
+                          doc="Pixels between the name's line and the controls' line.")
+    _stacked: bool
+    _line_gap: float
+
+    def __init__(self, *, stacked: bool = False, line_gap: float = 0.0, **options: Any) -> None:
+        super().__init__(**options)
+        self.stacked = stacked
+        self.line_gap = line_gap
+
+    def side_by_side_width(self) -> float:
+        """The width the row needs with its name beside its controls (padding included)."""
+        sizes = [child.preferred_size[0] for child in self._laid_out()]
+        left, _top, right, _bottom = self._padding
+        return sum(sizes) + self._spacing * max(0, len(sizes) - 1) + left + right
+
+    def fit_width(self, width: float) -> bool:
+        """Stack the row when `width` pixels cannot hold it side by side; whether it did."""
+        self.stacked = self.side_by_side_width() > width
+        return self._stacked
+
+    def _lines(self) -> tuple[list[Component], list[Component]]:
+        children = self._laid_out()
+        return children[:1], children[1:]
+
+    def measure(self, theme: Theme) -> tuple[float, float]:
+        """As an HBox; stacked, the name's line over the controls' line."""
+        if not self._stacked:
+            return super().measure(theme)
+        name, controls = self._lines()
+        name_w, name_h = name[0].preferred_size if name else (0.0, 0.0)
+        sizes = [child.preferred_size for child in controls]
+        controls_w = sum(w for w, _h in sizes) + self._spacing * max(0, len(sizes) - 1)
+        controls_h = max((h for _w, h in sizes), default=0.0)
+        gap = self._line_gap if name and controls else 0.0
+        left, top, right, bottom = self.content_insets(theme)
+        return (max(name_w, controls_w) + left + right,
+                name_h + gap + controls_h + top + bottom)
+
+    def arrange(self) -> None:
+        """As an HBox; stacked, the name from the start, the controls in a line under it
+        (each centred across that line, as `align` says)."""
+        if not self._stacked:
+            super().arrange()
+            return
+        left, top, _right, _bottom = self.content_insets(self.layout_theme)
+        name, controls = self._lines()
+        y = top
+        if name:
+            width, height = name[0].preferred_size
+            name[0]._apply_rect(round(left), round(y), round(width), round(height))
+            y += height + (self._line_gap if controls else 0.0)
+        sizes = [child.preferred_size for child in controls]
+        line_h = max((h for _w, h in sizes), default=0.0)
+        x = left
+        for child, (width, height) in zip(controls, sizes, strict=True):
+            offset = _place(self._child_align_of(child, 1), line_h, height)
+            child._apply_rect(round(x), round(y + offset), round(width), round(height))
+            x += width + self._spacing
+
+
+__all__ = ["ALIGNS", "JUSTIFIES", "FormRow", "Grid", "HBox", "LayoutBox", "VBox"]

@@ -11,6 +11,7 @@ theme, and a change of their size reaches it, so it stays as large as its larges
 
 from __future__ import annotations
 
+import math
 import weakref
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -104,6 +105,7 @@ class _TabBar(Component):
         super().__init__()
         self._tabs_ref = weakref.ref(tabs)  # weak: the Tabs holds the bar
         self._hover: int | None = None
+        self._pad_x = 0.0  # the side padding the last run of tabs took (see _squeeze)
 
     @property
     def is_selectable(self) -> bool:
@@ -119,16 +121,38 @@ class _TabBar(Component):
     def _style(self, theme: Theme) -> TabsStyle:
         return theme.style(TabsStyle, self._tabs.style_section)
 
+    def _squeeze(self, style: TabsStyle, text_widths: list[float]) -> tuple[float, float]:
+        """The tabs' side padding and spacing: the style's, or less when the bar's
+        `max_size` width cannot hold them (a narrow window, a long language); the padding
+        keeps 2 pixels, so the titles never touch. Where even that is too wide, the
+        style's, and the tabs run on in a second row (`_run_of_tabs`)."""
+        pad_x, spacing = float(style.tab_padding[0]), float(style.tab_spacing)
+        count = len(text_widths)
+        room = self._max_size[0] - sum(text_widths)
+        slack = 2 * pad_x * count + spacing * max(0, count - 1)
+        if room >= slack or slack <= 0 or room < 4 * min(pad_x, 2.0) * count:
+            return pad_x, spacing  # room enough, or too little even squeezed: rows then
+        share = max(0.0, room) / slack
+        return max(min(pad_x, 2.0), math.floor(pad_x * share)), math.floor(spacing * share)
+
     def _run_of_tabs(self, theme: Theme) -> list[tuple[float, float, float, float]]:
         """Each tab's rectangle from the bar's left end."""
         style = self._style(theme)
-        pad_x, pad_y = style.tab_padding
+        pad_y = style.tab_padding[1]
         height = style.font.metrics(style.text_size).box_height + 2 * pad_y
-        rects, x = [], 0.0
-        for title in self._tabs.titles:
-            width = style.font.measure(title, style.text_size)[0] + 2 * pad_x
-            rects.append((x, 0.0, float(width), float(height)))
-            x += width + style.tab_spacing
+        text_widths = [float(style.font.measure(title, style.text_size)[0])
+                       for title in self._tabs.titles]
+        pad_x, spacing = self._squeeze(style, text_widths)
+        self._pad_x = pad_x
+        rects, x, y = [], 0.0, 0.0
+        for text_width in text_widths:
+            width = text_width + 2 * pad_x
+            if x > 0 and x + width > self._max_size[0]:
+                # Squeezed and still too wide: the tabs go on in another row above the
+                # line, rather than past the bar's end.
+                x, y = 0.0, y + height + spacing
+            rects.append((x, y, float(width), float(height)))
+            x += width + spacing
         return rects
 
     def tab_rects(self, theme: Theme) -> list[tuple[float, float, float, float]]:
@@ -136,7 +160,7 @@ class _TabBar(Component):
         right-to-left layout."""
         rects = self._run_of_tabs(theme)
         if self.is_layout_rtl:
-            width = max(self._size[0], rects[-1][0] + rects[-1][2])
+            width = max(self._size[0], *(x + w for x, _y, w, _h in rects))
             rects = [(width - x - w, y, w, h) for x, y, w, h in rects]
         return rects
 
@@ -144,7 +168,7 @@ class _TabBar(Component):
         style = self._style(theme)
         rects = self._run_of_tabs(theme)
         last = rects[-1]
-        return last[0] + last[2], last[3] + style.line_width
+        return max(x + w for x, _y, w, _h in rects), last[1] + last[3] + style.line_width
 
     def tab_at(self, x: float, y: float) -> int | None:
         """The tab under window pixel (x, y), or None."""
@@ -203,15 +227,17 @@ class _TabBar(Component):
                 color = style.disabled_text
             draw_box(renderer, (x + tx, y + ty, tw, th + style.corner_radius), fill,
                      radius=style.corner_radius)
-            pad_x, pad_y = style.tab_padding
-            renderer.text(self._tabs.titles[index], (round(x + tx + pad_x), round(y + pad_y)),
+            pad_x, pad_y = self._pad_x, style.tab_padding[1]
+            renderer.text(self._tabs.titles[index], (round(x + tx + pad_x), round(y + ty + pad_y)),
                           font=style.font, size=style.text_size, color=color)
         if style.line_width:
             # The line the tabs stand on also hides the boxes' lower rounded corners.
             line_y = y + height - style.line_width
             renderer.fill_rect((x, line_y, width, style.line_width), style.line)
-            if selected is not None:
-                tx, _ty, tw, _th = self.tab_rects(renderer.theme)[selected]
+            rects = self.tab_rects(renderer.theme)
+            if selected is not None and rects[selected][1] == rects[-1][1]:
+                # (A tab of an upper row does not stand on the line: it is not lit there.)
+                tx, _ty, tw, _th = rects[selected]
                 focus = self._is_selected and enabled
                 renderer.fill_rect((x + tx, line_y, tw, style.line_width),
                                    style.focus_fill if focus else style.selected_fill)

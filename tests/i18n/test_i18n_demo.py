@@ -41,24 +41,28 @@ def shots_dir(tmp_path_factory) -> Path:
     return Path(wanted) if wanted else tmp_path_factory.mktemp("shots")
 
 
-PSEUDO_NO_ROOM = ("settings-controls", "settings-graphics", "settings-audio",
-                  "settings-accessibility")
-"""The screens pseudo does not fit at 320x180 yet: with the text at its 9-pixel floor,
-the Controls table (action, key, gamepad: 377 px) and the Graphics rows (name column and
-chooser: 363 px) need more than the 304 px page, and the tab bar of four tabs (Controls,
-Graphics, Audio, Accessibility: 376 px) more than the window; German, Arabic and Japanese
-fit."""
-
-
 @pytest.mark.parametrize("language", LOOKED_AT)
 def test_every_screen_fits_its_window_in_every_language(app, language):
     problems = []
     for size in BOX_SIZES:
         for name in screens.SCREENS:
-            if language == "pseudo" and size == (320, 180) and name in PSEUDO_NO_ROOM:
-                continue
             problems += screens.look_at(app, name, size, language=language).problems
     assert problems == []
+
+
+@pytest.mark.parametrize("tab", ["settings-controls", "settings-graphics"])
+def test_pseudo_at_320x180_stacks_each_settings_name_above_its_control(app, tab):
+    look = screens.look_at(app, tab, (320, 180), language="pseudo", pixels=True)
+    assert look.problems == []
+    settings = app.stack.top
+    page = settings.controls if tab == "settings-controls" else settings.graphics
+    rows = page.rows
+    assert all(row.stacked for row in rows)
+    for row in rows:
+        name, control = row.children[0], row.children[1]
+        assert control.position[1] >= name.position[1] + name.size[1]  # under its name
+    look = screens.look_at(app, tab, (1280, 720), language="pseudo", pixels=True)
+    assert look.problems == [] and not any(row.stacked for row in page.rows)
 
 
 def test_pseudo_at_320x180_wraps_the_results_line_and_drops_the_score_tables_details(app):
@@ -190,3 +194,4 @@ def test_a_bad_language_value_is_refused_and_the_rest_kept(tmp_path, caplog):
         assert any("language" in r.getMessage() for r in caplog.records)
     finally:
         app.close()
+

@@ -244,3 +244,40 @@ def test_a_toggle_switch_puts_its_track_on_its_start_side_and_its_caption_after(
     assert _color_share(image, style.track_on, far) == 0.0
     ink = np.abs(image[..., :3].astype(int) - [255, 0, 255]).sum(axis=-1) > 60
     assert ink[:, far].mean() > 0.05
+
+
+@pytest.mark.parametrize("direction", ["ltr", "rtl"])
+def test_a_form_row_stacks_its_name_above_its_controls_when_narrow(direction):
+    from guikit.gui.layout import FormRow
+
+    column = VBox(layout_direction=direction, size=(200, 200))
+    row = column.pack(FormRow(spacing=10, line_gap=3))
+    name = row.pack(Label("Render scale", size=16))
+    controls = [row.pack(Spacer(60, 20)) for _ in range(2)]
+    side_by_side = row.side_by_side_width()
+    assert side_by_side == name.size[0] + 2 * 60 + 2 * 10
+    assert not row.fit_width(side_by_side) and row.fit_width(side_by_side - 1)
+    column.layout()
+    assert row.size == (max(name.size[0], 130), name.size[1] + 3 + 20)
+    assert controls[0].position[1] == name.position[1] + name.size[1] + 3
+    start = (lambda w: w.position[0]) if direction == "ltr" else \
+        (lambda w: -(w.position[0] + w.size[0]))
+    assert start(name) == start(controls[0])  # both lines from the start side
+    assert abs(controls[1].position[0] - controls[0].position[0]) == 70
+
+
+def test_a_tab_bar_squeezes_its_padding_then_wraps_to_its_max_width():
+    theme = Theme.default()
+    tabs = Tabs([(title, VBox()) for title in ("Controls", "Graphics", "Audio",
+                                               "Accessibility")])
+    bar = tabs.bar
+    natural = bar.measure(theme)[0]
+    bar.max_size = (natural - 20, 10_000)
+    squeezed = bar.tab_rects(theme)
+    assert max(x + w for x, _y, w, _h in squeezed) <= natural - 20
+    assert {y for _x, y, _w, _h in squeezed} == {0.0}  # still one row
+    bar.max_size = (natural / 2, 10_000)
+    wrapped = bar.tab_rects(theme)
+    assert max(x + w for x, _y, w, _h in wrapped) <= natural / 2
+    assert len({y for _x, y, _w, _h in wrapped}) >= 2
+    assert bar.measure(theme)[1] > wrapped[0][3] * 2
