@@ -15,6 +15,7 @@ from typing import Any
 from guikit import RichText, ScrollView, VBox
 from guikit.actions import UIAction, is_press
 from guikit.events import Event
+from guikit.i18n import Msg, tr
 from guikit.text.markup import escape
 
 from . import look
@@ -47,7 +48,14 @@ def page_kind(colors: Any) -> str:
 
 def page_markup(bindings: Any, accent: tuple[float, float, float, float],
                 page: str = "dark", heading_size: int = TEXT_SIZE + 5) -> str:
-    """The page's markup, the keys and buttons of `bindings` in the `accent` colour.
+    """The page's markup in the current language (`page_messages`, joined)."""
+    return "".join(str(piece) for piece in page_messages(bindings, accent, page, heading_size))
+
+
+def page_messages(bindings: Any, accent: tuple[float, float, float, float],
+                  page: str = "dark", heading_size: int = TEXT_SIZE + 5) -> list[str | Msg]:
+    """The page as markup messages (a RichText shows them in every language), the keys
+    and buttons of `bindings` in the `accent` colour.
 
     Args:
         bindings: the player's KeyBindings.
@@ -64,7 +72,7 @@ def page_markup(bindings: Any, accent: tuple[float, float, float, float],
 
     def button(action: Action) -> str:
         bound = bindings.button_for(action)
-        name = bound.display_name if bound is not None else "no button"
+        name = bound.display_name if bound is not None else tr("no button")
         return f"[color={colour}][b]{escape(name)}[/b][/color]"
 
     def accent_text(text: str) -> str:
@@ -72,35 +80,47 @@ def page_markup(bindings: Any, accent: tuple[float, float, float, float],
 
     moves = ", ".join(key(action) for action in (Action.MOVE_FORWARD, Action.MOVE_LEFT,
                                                  Action.MOVE_BACK, Action.MOVE_RIGHT))
-    return "\n".join([
-        "Glowing orbs float among the columns of the arena: fly into them before the clock "
-        f"runs out ([b]{round(ROUND_SECONDS)} seconds[/b]). [color={cyan}][b]Cyan orbs[/b]"
-        f"[/color] are worth 100 points; the three [color={magenta}][b]magenta[/b][/color] "
-        "ones are harder to reach and worth 250. Taking every orb ends the round early, "
-        "with 10 points for each second left.",
+    parts: list[str | Msg] = [
+        Msg("Glowing orbs float among the columns of the arena: fly into them before the "
+            "clock runs out ([b]{seconds} seconds[/b]). [color={cyan}][b]Cyan orbs[/b][/color]"
+            " are worth 100 points; the three [color={magenta}][b]magenta[/b][/color] ones "
+            "are harder to reach and worth 250. Taking every orb ends the round early, with "
+            "10 points for each second left.",
+            seconds=round(ROUND_SECONDS), cyan=cyan, magenta=magenta),
         "",
-        f"[b][size={heading_size}]Flying[/size][/b]",
-        f"{moves} fly forward, left, back and right; {key(Action.MOVE_UP)} and "
-        f"{key(Action.MOVE_DOWN)} go up and down. Drag with a mouse button held to look "
-        "around (or turn on captured-mouse look in [url=settings]Settings[/url]). You slide "
-        "along the columns, the spheres and the knot instead of passing through.",
+        Msg("[b][size={size}]Flying[/size][/b]", size=heading_size),
+        Msg("{moves} fly forward, left, back and right; {up} and {down} go up and down. "
+            "Drag with a mouse button held to look around (or turn on captured-mouse look "
+            "in [url=settings]Settings[/url]). You slide along the columns, the spheres and "
+            "the knot instead of passing through.",
+            moves=moves, up=key(Action.MOVE_UP), down=key(Action.MOVE_DOWN)),
         "",
-        f"[b][size={heading_size}]During a round[/size][/b]",
-        f"{accent_text('Escape')} pauses. {key(Action.NEXT_AO_MODE)} changes the ambient "
-        f"occlusion, {key(Action.DEBUG_VIEW)} the debug view, {key(Action.PAUSE_LIGHTS)} "
-        f"stops the lights and {key(Action.TOGGLE_PANEL)} opens the tuning panel; "
-        f"{accent_text('F3')} shows the frame time.",
+        Msg("[b][size={size}]During a round[/size][/b]", size=heading_size),
+        Msg("{escape} pauses. {ao} changes the ambient occlusion, {debug} the debug view, "
+            "{lights} stops the lights and {panel} opens the tuning panel; {f3} shows the "
+            "frame time.",
+            escape=accent_text("Escape"), ao=key(Action.NEXT_AO_MODE),
+            debug=key(Action.DEBUG_VIEW), lights=key(Action.PAUSE_LIGHTS),
+            panel=key(Action.TOGGLE_PANEL), f3=accent_text("F3")),
         "",
-        f"[b][size={heading_size}]With a controller[/size][/b]",
-        f"The left stick (or {button(Action.MOVE_FORWARD)} {button(Action.MOVE_LEFT)} "
-        f"{button(Action.MOVE_BACK)} {button(Action.MOVE_RIGHT)}) flies, the right stick "
-        f"looks, {button(Action.MOVE_UP)} and {button(Action.MOVE_DOWN)} go up and down, "
-        f"{accent_text('Start')} pauses; {accent_text('A')} and {accent_text('B')} choose and "
-        "go back in the menus.",
+        Msg("[b][size={size}]With a controller[/size][/b]", size=heading_size),
+        Msg("The left stick (or {forward} {left} {back} {right}) flies, the right stick "
+            "looks, {up} and {down} go up and down, {start} pauses; {a} and {b} choose and "
+            "go back in the menus.",
+            forward=button(Action.MOVE_FORWARD), left=button(Action.MOVE_LEFT),
+            back=button(Action.MOVE_BACK), right=button(Action.MOVE_RIGHT),
+            up=button(Action.MOVE_UP), down=button(Action.MOVE_DOWN),
+            start=accent_text("Start"), a=accent_text("A"), b=accent_text("B")),
         "",
-        "Every key and button can be rebound in [url=settings]Settings[/url]. The best ten "
-        "rounds go into the [url=highscores]High Scores[/url], with your notes.",
-    ])
+        Msg("Every key and button can be rebound in [url=settings]Settings[/url]. The best "
+            "ten rounds go into the [url=highscores]High Scores[/url], with your notes."),
+    ]
+    joined: list[str | Msg] = []
+    for index, part in enumerate(parts):
+        if index:
+            joined.append("\n")
+        joined.append(part)
+    return joined
 
 
 class HowToPlayState(ColumnScreen):
@@ -125,9 +145,9 @@ class HowToPlayState(ColumnScreen):
         self.back_button = self.buttons["Back"]
         self.back_button.grab_focus()
 
-    def _markup(self, height: int) -> str:
+    def _markup(self, height: int) -> list[str | Msg]:
         colors = self.colors
-        return page_markup(self.context.bindings, colors.accent, page_kind(colors),
+        return page_messages(self.context.bindings, colors.accent, page_kind(colors),
                            look.scaled_text(TEXT_SIZE + 5, height))
 
     def _follow(self, target: str) -> None:
@@ -170,4 +190,4 @@ class HowToPlayState(ColumnScreen):
         self.view.size = (view_width, view_height)
 
 
-__all__ = ["ORB_COLOURS", "HowToPlayState", "page_kind", "page_markup"]
+__all__ = ["ORB_COLOURS", "HowToPlayState", "page_kind", "page_markup", "page_messages"]

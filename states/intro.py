@@ -19,6 +19,7 @@ from guikit.events import (
     KeyPressed,
     MouseButtonPressed,
 )
+from guikit.i18n import Msg
 
 from . import ids, look
 from .base import ColumnScreen
@@ -36,14 +37,21 @@ START_HINT = "Return or A starts the round"
 
 
 def intro_markup(heading_size: int, page: str = "dark") -> str:
-    """The intro's text ("dark" or "light": which orb colours read on the page)."""
+    """The intro's text in the current language (`intro_message`'s)."""
+    return intro_message(heading_size, page).text()
+
+
+def intro_message(heading_size: int, page: str = "dark") -> Msg:
+    """The intro's text as a markup message ("dark" or "light": which orb colours read on
+    the page)."""
     cyan, magenta = ORB_COLOURS[page]
-    return (f"[center][b][size={heading_size}]The arena wakes.[/size][/b]\n"
-            "Orbs drift between the columns, glowing in the half light. Fly into them "
-            f"before the clock runs out: the [color={cyan}][b]cyan[/b][/color] ones are "
-            f"worth 100, the three [color={magenta}][b]magenta[/b][/color] ones, harder to "
-            "reach, 250.\n"
-            "[wave amp=40 freq=4]Good luck.[/wave][/center]")
+    return Msg("[center][b][size={heading}]The arena wakes.[/size][/b]\n"
+               "Orbs drift between the columns, glowing in the half light. Fly into them "
+               "before the clock runs out: the [color={cyan}][b]cyan[/b][/color] ones are "
+               "worth 100, the three [color={magenta}][b]magenta[/b][/color] ones, harder to "
+               "reach, 250.\n"
+               "[wave amp=40 freq=4]Good luck.[/wave][/center]",
+               heading=heading_size, cyan=cyan, magenta=magenta)
 
 
 class IntroState(ColumnScreen):
@@ -113,9 +121,9 @@ class IntroState(ColumnScreen):
         self.text.text_size = look.scaled_text(TEXT_SIZE, height)
         self.text.width = max(40, min(look.scaled(WIDTH, height),
                                       width - 2 * look.edge_margin(height)))
-        markup = intro_markup(look.scaled_text(TEXT_SIZE + 16, height), page_kind(self.colors))
-        if markup != self.text.markup:
-            self.text.markup = markup
+        message = intro_message(look.scaled_text(TEXT_SIZE + 16, height), page_kind(self.colors))
+        if message.text() != self.text.markup:
+            self.text.markup = message
             # The first layout starts the typing; a later one keeps what is shown.
             self.text.visible_characters = 0 if self._revealing_from_start else shown
         self._revealing_from_start = False
@@ -125,4 +133,4 @@ class IntroState(ColumnScreen):
         return True
 
 
-__all__ = ["HOLD_SECONDS", "REVEAL_SPEED", "IntroState", "intro_markup"]
+__all__ = ["HOLD_SECONDS", "REVEAL_SPEED", "IntroState", "intro_markup", "intro_message"]

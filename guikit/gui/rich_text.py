@@ -41,6 +41,7 @@ from guikit.gui.properties import Observable
 from guikit.gui.rich_text_draw import draw_lines, shown_lines
 from guikit.gui.rich_text_layout import Faces, Palette, RichLayout
 from guikit.gui.weak import CallbackSlot
+from guikit.i18n.live import localize
 from guikit.input.actions import UIAction, is_press
 from guikit.input.events import (
     ControllerButtonPressed,
@@ -58,6 +59,7 @@ from guikit.theme.style import reader_field
 
 if TYPE_CHECKING:
     from guikit.gui.root import Ticker
+    from guikit.i18n.message import Msg
     from guikit.input.events import Event
     from guikit.render.base import Rect, Renderer
     from guikit.resources import Picture
@@ -128,8 +130,11 @@ class RichTextStyle(Style):
 
 
 def _markup_text(value: Any) -> str:
+    if isinstance(value, list | tuple) and all(isinstance(piece, str) for piece in value):
+        return "".join(value)  # pieces, some of them messages now in the current language
     if not isinstance(value, str):
-        raise TypeError(f"markup must be a str, got {type(value).__name__} {value!r}")
+        raise TypeError(f"markup must be a str, a Msg or a list of them, got "
+                        f"{type(value).__name__} {value!r}")
     return value
 
 
@@ -287,7 +292,8 @@ class RichText(Container):
     _text_size: int | None
     _direction: str
 
-    def __init__(self, markup: str = "", *, width: float | None = None,
+    def __init__(self, markup: str | Msg | list[str | Msg] = "", *,
+                 width: float | None = None,
                  on_link: Callable[[str], object] | None = None,
                  visible_characters: int = -1, reveal_speed: float = 0.0,
                  on_revealed: Callable[[], object] | None = None, strict: bool = False,
@@ -345,7 +351,10 @@ class RichText(Container):
     def markup(self) -> str:
         """The markup; setting it parses it (once) and lays it out again.
 
-        With a `reveal_speed`, new markup is revealed from its start.
+        A `guikit.i18n.Msg` (its message written in markup, its fields markup too), or a
+        list of strings and messages joined, is shown in the current language and again
+        after every `set_language`. With a `reveal_speed`, new markup is revealed from its
+        start.
 
         Raises:
             TypeError: when it is not a str.
@@ -354,8 +363,8 @@ class RichText(Container):
         return self._parsed.source
 
     @markup.setter
-    def markup(self, value: str) -> None:
-        text = _markup_text(value)
+    def markup(self, value: str | Msg | list[str | Msg] | tuple[str | Msg, ...]) -> None:
+        text = _markup_text(localize(self, "markup", value))
         if text == self._parsed.source and self._laid_key is not None:
             return
         parsed = parse_markup(text, strict=self._strict)

@@ -10,7 +10,9 @@
   and Finnish run 30-40% longer than English), so a label that fits only in
   English shows cut off;
 - brackets mark both ends, so a cut end is seen at once;
-- format fields (`{score}`) and line breaks are kept as they are.
+- format fields (`{score}`) and line breaks are kept as they are, and so are
+  RichText's markup tags in a message written in markup (`[b]`, `[url=settings]`;
+  its brackets are then `[lb]` and `[rb]`).
 
 The accented letters are taller than plain ones (Ĉ, Ŕ, Ý), which finds line boxes
 that clip the top of a row.
@@ -19,6 +21,7 @@ that clip the top of a row.
 from __future__ import annotations
 
 import math
+import re
 
 from guikit.i18n.fields import FieldError
 
@@ -32,14 +35,29 @@ _ACCENTED = str.maketrans(
 _VOWELS = frozenset("aeiouyAEIOUY")
 
 
-def _pieces(text: str) -> list[tuple[bool, str]]:
-    """`text` cut into (is_field, piece): literal text and `{...}` fields in order."""
+# RichText's BBCode tags ([b], [/b], [color=#fff], [wave amp=40], [url=settings]): a
+# message written in markup keeps them as they are, like its format fields.
+MARKUP_TAG = re.compile(r"\[/?(?:b|i|u|s|color|size|font_size|font|url|wave|shake|fade|img|lb"
+                        r"|rb|br|start|end|left|center|right)(?:[= ][^\[\]]*)?\]")
+"""A RichText markup tag (guikit.text.markup's tag names, with or without a value)."""
+
+
+def _pieces(text: str, markup: bool = False) -> list[tuple[bool, str]]:
+    """`text` cut into (is_field, piece): literal text and `{...}` fields in order (and,
+    in `markup`, its tags as fields)."""
     pieces: list[tuple[bool, str]] = []
     literal: list[str] = []
     index = 0
     while index < len(text):
         char = text[index]
-        if char in "{}" and text[index:index + 2] in ("{{", "}}"):
+        tag = MARKUP_TAG.match(text, index) if markup and char == "[" else None
+        if tag is not None:
+            if literal:
+                pieces.append((False, "".join(literal)))
+                literal = []
+            pieces.append((True, tag.group()))
+            index = tag.end()
+        elif char in "{}" and text[index:index + 2] in ("{{", "}}"):
             literal.append(text[index:index + 2])
             index += 2
         elif char == "{":
@@ -78,7 +96,8 @@ def pseudolocalize(text: str) -> str:
     Raises:
         FieldError: when `text` has an unclosed `{` field.
     """
-    pieces = _pieces(text)
+    markup = MARKUP_TAG.search(text) is not None
+    pieces = _pieces(text, markup)
     letters = sum(len(piece) for is_field, piece in pieces if not is_field)
     extra = math.ceil(letters * EXPANSION)
     out: list[str] = []
@@ -94,9 +113,18 @@ def pseudolocalize(text: str) -> str:
                 chars.append(mark)
                 extra -= 1
         out.append("".join(chars))
-    if extra:
-        out.append("~" if extra == 1 else " " + "~" * (extra - 1))
-    return "[" + "".join(out) + "]"
+    tail = "~" if extra == 1 else " " + "~" * (extra - 1) if extra else ""
+    if not markup:
+        return "[" + "".join(out) + tail + "]"
+    # In markup a bare bracket would start a tag: [lb] and [rb], inside the opening and
+    # closing tags (outside a [center], the brackets would be paragraphs of their own).
+    texts = [index for index, (is_field, piece) in enumerate(pieces)
+             if not is_field or not MARKUP_TAG.fullmatch(piece)]
+    if not texts:
+        return "[lb]" + "".join(out) + tail + "[rb]"
+    first, last = texts[0], texts[-1]
+    return ("".join(out[:first]) + "[lb]" + "".join(out[first:last + 1]) + tail + "[rb]"
+            + "".join(out[last + 1:]))
 
 
-__all__ = ["EXPANSION", "pseudolocalize"]
+__all__ = ["EXPANSION", "MARKUP_TAG", "pseudolocalize"]

@@ -29,6 +29,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from guikit.i18n.pseudo import MARKUP_TAG
+
 KEYWORDS: dict[str, Any] = {"tr": None, "Msg": None, "N_": None, "ntr": (1, 2),
                             "PluralMsg": (1, 2)}
 """The calls whose string arguments are messages (Babel's keyword table: None means the
@@ -289,6 +291,8 @@ def _rtl_start_problems(where: str, message: Any) -> list[str]:
     for text in texts:
         if not text or text.startswith("\u200f"):
             continue
+        # A message written in markup shows none of its tags: "[b]..." starts with its text.
+        text = MARKUP_TAG.sub("", text)
         bare = re.sub(r"\{[^}]*\}", "", text)
         if text.lstrip().startswith("{") or strong_direction(bare) != "rtl":
             return [f"{where}: the translation starts left to right; begin it with U+200F "
