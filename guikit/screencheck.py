@@ -115,6 +115,8 @@ class Drawn:
         layer: the layer the probe was drawing when it came (see `ProbeRenderer.layer`).
         text: the text, for "text".
         color: the fill's or the text's colour (None for an image).
+        ink: for "text", the box its glyphs' bitmaps cover (None: no glyph): less than
+            `rect` above and below (a font's ascender leaves room over its letters).
     """
 
     kind: str
@@ -123,6 +125,7 @@ class Drawn:
     layer: str
     text: str = ""
     color: Color | None = None
+    ink: Rect | None = None
 
 
 class ProbeRenderer(Renderer):
@@ -189,8 +192,10 @@ class ProbeRenderer(Renderer):
     def _draw_text(self, text: str, position: tuple[float, float], font: Font, size: int,
                    color: Color) -> None:
         width, height = font.measure(text, size)
-        rect = (float(position[0]), float(position[1]), float(width), float(height))
-        self.drawn.append(Drawn("text", rect, self._clip, self.layer, text=text, color=color))
+        x, y = float(position[0]), float(position[1])
+        rect = (x, y, float(width), float(height))
+        self.drawn.append(Drawn("text", rect, self._clip, self.layer, text=text, color=color,
+                                ink=_ink(text, x, y, font, size)))
 
     def _push_clip(self, rect: Rect) -> None:
         current = self._clip
@@ -206,6 +211,18 @@ class ProbeRenderer(Renderer):
     def texts(self) -> list[Drawn]:
         """The texts drawn, in order."""
         return [item for item in self.drawn if item.kind == "text"]
+
+
+def _ink(text: str, x: float, y: float, font: Font, size: int) -> Rect | None:
+    """The box the glyphs of `text` drawn at (x, y) cover, in window pixels."""
+    glyphs = font.layout(text, size).glyphs
+    if not glyphs:
+        return None
+    left = min(glyph.x for glyph in glyphs)
+    top = min(glyph.y for glyph in glyphs)
+    right = max(glyph.x + glyph.width for glyph in glyphs)
+    bottom = max(glyph.y + glyph.height for glyph in glyphs)
+    return (x + left, y + top, float(right - left), float(bottom - top))
 
 
 # -- the widget trees -----------------------------------------------------------------------------
@@ -592,6 +609,17 @@ def veils(drawn: Sequence[Drawn], size: tuple[int, int]) -> list[int]:
             and item.color[3] > 0.0]
 
 
+MIN_INK_SEEN = 3
+"""Pixels of a text's glyphs (across and down) `legibility_problems` must see to judge
+it: a sliver of glyph edges is anti-aliasing, not strokes in the text's colour."""
+
+
+def _seen(rect: Rect, clip: Rect | None, width: int, height: int) -> Rect | None:
+    """The part of `rect` inside `clip` and a width x height frame."""
+    shown = intersect(rect, clip) if clip is not None else rect
+    return intersect(shown, (0.0, 0.0, float(width), float(height))) if shown else None
+
+
 def legibility_problems(frame: np.ndarray, drawn: Sequence[Drawn], *,
                         min_contrast: float = 3.0, min_ink: float = 0.01) -> list[str]:
     """Texts the frame does not show legibly: not in their colour, or too faint against
@@ -603,7 +631,8 @@ def legibility_problems(frame: np.ndarray, drawn: Sequence[Drawn], *,
     the pixels at least 60 % of the way from the background to it: the glyphs'
     strokes, anti-aliased), and the WCAG contrast ratio between it and the background
     behind it (the rectangle's median colour) must reach `min_contrast` (3 is WCAG's
-    threshold for large text).
+    threshold for large text). A text clipped so that less than `MIN_INK_SEEN` pixels
+    of its glyphs' box show (a line a scroll view shows the top of) is not judged.
 
     Args:
         frame: the screen as drawn (H, W, 3 or 4), row 0 at the top.
@@ -622,9 +651,13 @@ def legibility_problems(frame: np.ndarray, drawn: Sequence[Drawn], *,
             continue
         if item.color[3] < 0.5:
             continue
-        rect = intersect(item.rect, item.clip) if item.clip is not None else item.rect
-        rect = intersect(rect, (0.0, 0.0, float(width), float(height))) if rect else None
+        rect = _seen(item.rect, item.clip, width, height)
         if rect is None or rect[2] < 2 or rect[3] < 2:
+            continue
+        # Judge only what shows some of its glyphs: a line scrolled nearly out of a view
+        # can show a strip of its box above the letters (the ascender's room), blank.
+        glyphs = _seen(item.ink, item.clip, width, height) if item.ink is not None else rect
+        if glyphs is None or glyphs[2] < MIN_INK_SEEN or glyphs[3] < MIN_INK_SEEN:
             continue
         x0, y0 = int(rect[0]), int(rect[1])
         x1, y1 = math.ceil(rect[0] + rect[2]), math.ceil(rect[1] + rect[3])
@@ -654,6 +687,7 @@ def legibility_problems(frame: np.ndarray, drawn: Sequence[Drawn], *,
 
 
 __all__ = [
+    "MIN_INK_SEEN",
     "TOLERANCE",
     "Box",
     "Drawn",

@@ -38,7 +38,10 @@ Output: a `TextBlock`
   range in the block's text (``start``, ``end``), its box (``x``, ``y``,
   ``width``, ``height``, ``ascent``: the baseline is at ``y + ascent``) and its
   `Piece` s in visual order (left to right). A piece is one font, one style and
-  one bidi level: glyph ids with pen positions, or an inline box.
+  one bidi level: glyph ids with pen positions, or an inline box. A line's
+  ascent, descent and pitch are the largest of its first style's font and of
+  every font drawn on it (a fallback's: Noto Sans CJK stands taller than DejaVu),
+  as browsers and Godot space lines, so lines of fallback text never overlap.
 * ``block.width`` / ``block.height``: the extent of all lines (the width given,
   when wrapping).
 * ``block.glyphs`` and ``block.glyph_styles``: every visible glyph as a
@@ -796,8 +799,10 @@ def _build_line(text: str, items: list[ShapedRun], start: int, end: int, base: i
         if item.box is not None:
             ascent = max(ascent, item.box.above)
             descent = max(descent, item.box.height - item.box.above)
-        elif item.style is not first_style:
-            a, d, p = _line_metrics(item.style)
+        elif item.style is not first_style or item.font is not first_style.font:
+            # The font that draws the piece (a fallback's taller CJK metrics included),
+            # as browsers and Godot space a line by the tallest font on it.
+            a, d, p = _line_metrics(item.style, item.font)
             ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
     width = pen
     if not last and advance is not None:
@@ -844,12 +849,17 @@ def _run_line(text: str, runs: list[tuple[int, int, int, Font | None]], base: in
         pieces.append(piece)
         pen += piece.width
     ascent, descent, pitch = _line_metrics(style)
+    for font in {font for _start, _end, _level, font in runs if font is not style.font}:
+        a, d, p = _line_metrics(style, font)  # a fallback's taller metrics, as above
+        ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
     return Line(0, len(text), 0, 0.0, 0.0, max(0.0, pen), ascent, descent,
                 max(pitch, ascent + descent), base, tuple(pieces))
 
 
-def _line_metrics(style: TextStyle) -> tuple[float, float, float]:
-    metrics: LineMetrics = style.font.metrics(style.size)
+def _line_metrics(style: TextStyle, font: Font | None = None) -> tuple[float, float, float]:
+    """(ascent, descent, line height) of `font` (None: the style's, as a missing-glyph box
+    is drawn in it) at the style's size."""
+    metrics: LineMetrics = (font or style.font).metrics(style.size)
     return float(metrics.ascender), float(metrics.descender), float(metrics.line_height)
 
 

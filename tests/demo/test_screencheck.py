@@ -190,6 +190,30 @@ def test_text_hidden_under_a_panel_drawn_later_is_not_seen(gl_context):
     assert any("not seen in its colour" in p for p in legibility_problems(frame, drawn))
 
 
+def test_a_line_a_view_shows_only_the_room_above_its_letters_of_is_not_judged(gl_context):
+    # A scroll view's bottom edge can leave a strip of a line's box showing, above its
+    # glyphs (Noto Sans CJK's ascender has room over the kanji): no ink to look for there.
+    content = VBox()
+    for _ in range(8):
+        content.pack(Label("飛行する", size=16, color=(1.0, 1.0, 1.0, 1.0)))
+    view = placed(ScrollView(content, size=(200, 80)), (40, 40))
+    root = Container()
+    root.pack(view)
+    _, _, drawn = _draw(gl_context, root)
+    cut = next(item for item in drawn if item.kind == "text" and item.rect[1] > 120)
+    assert cut.ink is not None and cut.ink[1] - cut.rect[1] >= 2  # room above the ink
+    view.scroll_offset = cut.rect[1] - 118  # two rows of its box show at the bottom
+    frame, _, drawn = _draw(gl_context, root)
+    shown = [item for item in drawn if item.kind == "text" and item.clip is not None
+             and 118 <= item.rect[1] < 120]
+    assert len(shown) == 1 and shown[0].rect[1] + 2 == shown[0].clip[1] + shown[0].clip[3]
+    assert legibility_problems(frame, drawn) == []
+    view.scroll_offset = 0.0  # a line whose glyphs show is still judged: covered, it is found
+    root.pack(placed(Panel(size=(200, 30)), (40, 40)))
+    frame, _, drawn = _draw(gl_context, root)
+    assert any("not seen in its colour" in p for p in legibility_problems(frame, drawn))
+
+
 @pytest.mark.parametrize(("a", "b", "ratio"), [((0, 0, 0), (255, 255, 255), 21.0),
                                                ((255, 255, 255), (255, 255, 255), 1.0)])
 def test_contrast_ratio_is_wcag_s(a, b, ratio):

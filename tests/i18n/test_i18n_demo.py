@@ -71,11 +71,9 @@ HOW_TO_PLAY_WORDS = {"en": ("Flying", "Glowing orbs"), "de": ("Fliegen", "Leucht
 
 @pytest.mark.parametrize("language", sorted(HOW_TO_PLAY_WORDS))
 def test_how_to_play_and_the_intro_show_their_markup_translated_and_within_bounds(app, language):
-    # Japanese: box checks only for now; the pixel check finds a heading near the view's
-    # lower edge "not seen in its colour" (left for a follow-up, see the report).
-    look = screens.look_at(app, "howtoplay", (320, 180), language=language,
-                           pixels=language != "ja")
-    assert look.problems == []
+    for size in ((320, 180), (640, 360)):
+        look = screens.look_at(app, "howtoplay", size, language=language, pixels=True)
+        assert look.problems == []
     page = app.stack.top.page
     heading, paragraph = HOW_TO_PLAY_WORDS[language]
     assert heading in page.plain_text and paragraph in page.plain_text
@@ -84,8 +82,7 @@ def test_how_to_play_and_the_intro_show_their_markup_translated_and_within_bound
     i18n.set_language("en" if language != "en" else "de")  # a live switch re-translates
     assert heading not in page.plain_text
     look = screens.look_at(app, "intro", (1280, 720), language=language)
-    if language != "ja":  # ja: wrapped CJK lines' boxes overlap (left open, see the report)
-        assert look.problems == []
+    assert look.problems == []  # Japanese too: its lines are spaced by Noto Sans CJK
     intro = app.stack.top.text
     assert intro.parse_errors == () and "[" not in intro.plain_text
     assert (language == "en") == ("The arena wakes." in intro.plain_text)
