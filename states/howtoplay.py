@@ -15,7 +15,7 @@ from typing import Any
 from guikit import RichText, ScrollView, VBox
 from guikit.actions import UIAction, is_press
 from guikit.events import Event
-from guikit.i18n import Msg, tr
+from guikit.i18n import Msg, markup_messages, tr
 from guikit.text.markup import escape
 
 from . import look
@@ -48,8 +48,10 @@ def page_kind(colors: Any) -> str:
 
 def page_markup(bindings: Any, accent: tuple[float, float, float, float],
                 page: str = "dark", heading_size: int = TEXT_SIZE + 5) -> str:
-    """The page's markup in the current language (`page_messages`, joined)."""
-    return "".join(str(piece) for piece in page_messages(bindings, accent, page, heading_size))
+    """The page's markup in the current language (`page_messages`, joined, as markup)."""
+    with markup_messages():
+        return "".join(str(piece)
+                       for piece in page_messages(bindings, accent, page, heading_size))
 
 
 def page_messages(bindings: Any, accent: tuple[float, float, float, float],

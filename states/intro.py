@@ -19,7 +19,7 @@ from guikit.events import (
     KeyPressed,
     MouseButtonPressed,
 )
-from guikit.i18n import Msg
+from guikit.i18n import Msg, markup_messages
 
 from . import ids, look
 from .base import ColumnScreen
@@ -37,8 +37,9 @@ START_HINT = "Return or A starts the round"
 
 
 def intro_markup(heading_size: int, page: str = "dark") -> str:
-    """The intro's text in the current language (`intro_message`'s)."""
-    return intro_message(heading_size, page).text()
+    """The intro's text in the current language (`intro_message`'s, as markup)."""
+    with markup_messages():
+        return intro_message(heading_size, page).text()
 
 
 def intro_message(heading_size: int, page: str = "dark") -> Msg:
@@ -121,9 +122,9 @@ class IntroState(ColumnScreen):
         self.text.text_size = look.scaled_text(TEXT_SIZE, height)
         self.text.width = max(40, min(look.scaled(WIDTH, height),
                                       width - 2 * look.edge_margin(height)))
-        message = intro_message(look.scaled_text(TEXT_SIZE + 16, height), page_kind(self.colors))
-        if message.text() != self.text.markup:
-            self.text.markup = message
+        heading, page = look.scaled_text(TEXT_SIZE + 16, height), page_kind(self.colors)
+        if intro_markup(heading, page) != self.text.markup:
+            self.text.markup = intro_message(heading, page)
             # The first layout starts the typing; a later one keeps what is shown.
             self.text.visible_characters = 0 if self._revealing_from_start else shown
         self._revealing_from_start = False

@@ -41,6 +41,7 @@ from guikit.gui.properties import Observable
 from guikit.gui.rich_text_draw import draw_lines, shown_lines
 from guikit.gui.rich_text_layout import Faces, Palette, RichLayout
 from guikit.gui.weak import CallbackSlot
+from guikit.i18n import localizer
 from guikit.i18n.live import localize
 from guikit.input.actions import UIAction, is_press
 from guikit.input.events import (
@@ -353,8 +354,8 @@ class RichText(Container):
 
         A `guikit.i18n.Msg` (its message written in markup, its fields markup too), or a
         list of strings and messages joined, is shown in the current language and again
-        after every `set_language`. With a `reveal_speed`, new markup is revealed from its
-        start.
+        after every `set_language` (resolved as markup: `guikit.i18n.markup_messages`).
+        With a `reveal_speed`, new markup is revealed from its start.
 
         Raises:
             TypeError: when it is not a str.
@@ -364,7 +365,8 @@ class RichText(Container):
 
     @markup.setter
     def markup(self, value: str | Msg | list[str | Msg] | tuple[str | Msg, ...]) -> None:
-        text = _markup_text(localize(self, "markup", value))
+        with localizer.default.markup():  # pseudo's brackets as [lb] and [rb]
+            text = _markup_text(localize(self, "markup", value))
         if text == self._parsed.source and self._laid_key is not None:
             return
         parsed = parse_markup(text, strict=self._strict)

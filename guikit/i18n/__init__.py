@@ -15,7 +15,8 @@ language whenever the player picks one::
 - Plural forms follow each catalog's `Plural-Forms` rule (German two, Japanese
   one, Arabic six).
 - `set_language("pseudo")` shows every message accented, about 40% longer and in
-  brackets, to find text that a longer language would cut off.
+  brackets, to find text that a longer language would cut off (`[lb]`/`[rb]` in
+  messages resolved as RichText markup: `markup_messages()`).
 - `direction()` is "rtl" for Arabic, Hebrew, Persian, Urdu...: layouts mirror.
 - Bad catalogs never stop a game: a missing or unreadable catalog, or a
   translation whose `{fields}` differ from its message's, is reported once (a
@@ -30,6 +31,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable
+from contextlib import AbstractContextManager
 
 from guikit.i18n import live
 from guikit.i18n.fields import FieldError, field_names
@@ -98,6 +100,13 @@ def check_catalogs() -> list[str]:
     return default.check_catalogs()
 
 
+def markup_messages() -> AbstractContextManager[None]:
+    """A `with` block whose messages are resolved as RichText markup: pseudolocalization
+    brackets them with ``[lb]``/``[rb]`` (RichText's markup setter resolves its messages
+    in one). See `Localizer.markup`."""
+    return default.markup()
+
+
 def reset() -> None:
     """Back to English with no catalogs loaded (for tests and tools)."""
     default.reset()
@@ -123,6 +132,7 @@ __all__ = [
     "language_name",
     "live",
     "load_catalogs",
+    "markup_messages",
     "ntr",
     "on_language_change",
     "pseudolocalize",

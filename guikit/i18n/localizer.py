@@ -11,7 +11,8 @@ import math
 import os
 import warnings
 import weakref
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from contextlib import contextmanager
 from numbers import Integral
 from pathlib import Path
 from typing import Any
@@ -92,6 +93,8 @@ class Localizer:
         self._domains: dict[str, Domain] = {}
         self._language = SOURCE_LANGUAGE
         self._templates: dict[str, str] = {}
+        self._markup_templates: dict[str, str] = {}  # pseudo's, for messages shown as markup
+        self._markup_depth = 0
         self._reported: set[tuple[str, ...]] = set()
         self._listeners: list[_Listener] = []
         self._relocalizers: list[Callable[[], None]] = []
@@ -240,6 +243,7 @@ class Localizer:
 
     def _changed(self) -> None:
         self._templates.clear()
+        self._markup_templates.clear()
         self._direction = _direction_of(self._language)
         for relocalize in self._relocalizers:
             relocalize()
@@ -249,8 +253,25 @@ class Localizer:
 
     # -- messages -------------------------------------------------------------------------
 
+    @contextmanager
+    def markup(self) -> Iterator[None]:
+        """Resolve the messages asked for inside it as RichText markup (a RichText's
+        markup setter does): pseudolocalization then brackets each one with ``[lb]`` and
+        ``[rb]``, never a bare bracket, also a message whose markup comes only from its
+        fields. Other languages are the same inside and out."""
+        self._markup_depth += 1
+        try:
+            yield
+        finally:
+            self._markup_depth -= 1
+
     def tr(self, message: str, fields: Mapping[str, Any]) -> str:
         """`message` in the current language, its `{fields}` filled in."""
+        if self._markup_depth and self._language == PSEUDO:
+            template = self._markup_templates.get(message)
+            if template is None:
+                template = self._markup_templates[message] = _pseudo(message, markup=True)
+            return self._format(template, message, fields)
         template = self._templates.get(message)
         if template is None:
             template = self._templates[message] = self._template(message)
@@ -266,7 +287,8 @@ class Localizer:
         fields = {"n": n, **fields}
         source = singular if n == 1 else plural
         if self._language == PSEUDO:
-            return self._format(_pseudo(source), source, fields, singular, plural)
+            pseudo = _pseudo(source, markup=self._markup_depth > 0)
+            return self._format(pseudo, source, fields, singular, plural)
         for catalog in self._catalogs():
             form = catalog.lookup_plural(singular, int(n))
             if form is None:
@@ -350,9 +372,9 @@ def _fill(text: str, fields: Mapping[str, Any]) -> str:
         raise FieldError(f"{text!r} cannot be filled in: {exc}") from None
 
 
-def _pseudo(message: str) -> str:
+def _pseudo(message: str, *, markup: bool = False) -> str:
     try:
-        return pseudolocalize(message)
+        return pseudolocalize(message, markup=markup or None)
     except FieldError:
         return message  # _fill reports the malformed message itself
 

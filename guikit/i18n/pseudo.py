@@ -87,16 +87,22 @@ def _field_end(text: str, start: int) -> int:
     raise FieldError(f"malformed format string: unclosed field at {start} in {text!r}")
 
 
-def pseudolocalize(text: str) -> str:
+def pseudolocalize(text: str, *, markup: bool | None = None) -> str:
     """`text` accented, about 40% longer and in brackets, its format fields kept.
 
     Args:
         text: a message (a format string: `{score}` stays, `{{` is a literal brace).
+        markup: whether `text` is RichText markup, its tags kept whole and its brackets
+            ``[lb]`` and ``[rb]`` (a bare "[" would start a tag); None: when it holds a
+            tag. A message with no tag of its own can still be markup (its fields bring
+            the tags, "{key} pauses"): whoever shows it as markup says so (see
+            `guikit.i18n.markup_messages`).
 
     Raises:
         FieldError: when `text` has an unclosed `{` field.
     """
-    markup = MARKUP_TAG.search(text) is not None
+    if markup is None:
+        markup = MARKUP_TAG.search(text) is not None
     pieces = _pieces(text, markup)
     letters = sum(len(piece) for is_field, piece in pieces if not is_field)
     extra = math.ceil(letters * EXPANSION)

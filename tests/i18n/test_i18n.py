@@ -276,6 +276,27 @@ def test_pseudo_keeps_fields_braces_and_plurals():
     assert i18n.pseudolocalize("Tab\nnext") == "[Ţààƀ\nñééẋţ ~]"
 
 
+def test_pseudo_in_markup_brackets_with_lb_and_rb_even_when_only_the_fields_bring_tags():
+    from guikit import RichText
+
+    i18n.set_language("pseudo")
+    key = "[color=#ffcc00][b]Escape[/b][/color]"
+    plain = tr("{key} pauses", key=key)
+    assert plain.startswith("[[color=")  # as plain text: bare brackets (a Label's)
+    with i18n.markup_messages():
+        assert tr("{key} pauses", key=key) == f"[lb]{key} ṕààüüšééš[rb]"
+        assert tr("[b]Play[/b]") == "[b][lb]Ṕļààýý[rb][/b]"  # tags of its own: as before
+        assert ntr("{n} orb", "{n} orbs", 3).startswith("[lb]3 ööŕƀš")
+        # a message among the fields is resolved as markup too
+        assert tr("{what} now", what=Msg("{key} pauses", key=key)).startswith("[lb][lb][color=")
+    assert tr("{key} pauses", key=key) == plain  # outside the block: plain again
+    text = RichText([Msg("{key} pauses", key=key), "\n", Msg("Play")])
+    assert text.parse_errors == ()
+    assert text.plain_text == "[Escape ṕààüüšééš]\n[Ṕļààýý]"
+    i18n.set_language("en")
+    assert text.plain_text == "Escape pauses\nPlay"
+
+
 # ------------------------------------------------------------------ the live registry
 class Holder:
     """Anything with an attribute set through `live.localize`, as widget texts are."""

@@ -91,8 +91,10 @@ def test_how_to_play_and_the_intro_show_their_markup_translated_and_within_bound
 def test_pseudo_keeps_the_markup_of_a_message_written_in_markup(app):
     screens.look_at(app, "howtoplay", (640, 360), language="pseudo")
     page = app.stack.top.page
-    # (Two tag-less paragraphs still get pseudo's bare "[": shown as text, an error each.)
-    assert len(page.parse_errors) <= 2 and "Ƒļýý" in page.plain_text
+    # Every message, those whose tags come only from their fields ("{escape} pauses")
+    # too, is bracketed with [lb] and [rb]: no bare "[" starts a tag that is none.
+    assert page.parse_errors == () and "Ƒļýý" in page.plain_text
+    assert page.plain_text.count("[") == page.plain_text.count("]") == 8  # 8 messages
     assert "[url=" not in page.plain_text and len(page.links) >= 2
 
 
