@@ -849,9 +849,11 @@ def _run_line(text: str, runs: list[tuple[int, int, int, Font | None]], base: in
         pieces.append(piece)
         pen += piece.width
     ascent, descent, pitch = _line_metrics(style)
-    for font in {font for _start, _end, _level, font in runs if font is not style.font}:
-        a, d, p = _line_metrics(style, font)  # a fallback's taller metrics, as above
-        ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
+    own = style.font
+    for _start, _end, _level, font in runs:
+        if font is not own and font is not None:  # a fallback's taller metrics, as above
+            a, d, p = _line_metrics(style, font)
+            ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
     return Line(0, len(text), 0, 0.0, 0.0, max(0.0, pen), ascent, descent,
                 max(pitch, ascent + descent), base, tuple(pieces))
 
