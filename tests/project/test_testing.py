@@ -223,6 +223,10 @@ def test_typing_a_name() -> None:
 def test_through_sdl_the_events_are_sdls_translation() -> None:
     recorder = Recorder()
     with Driver(recorder, through_sdl=True) as drive:
+        # SDL's queue is the process's: an earlier test's virtual controller may have
+        # left its removal there.
+        sdl2.SDL_PumpEvents()
+        sdl2.SDL_FlushEvents(sdl2.SDL_FIRSTEVENT, sdl2.SDL_LASTEVENT)
         drive.tap("Down")
         drive.type_text("h\u00e9")
         drive.click(10, 20, button=ev.MouseButton.RIGHT)
