@@ -80,3 +80,20 @@ def pytest_configure(config: pytest.Config) -> None:
     if config.getoption("--fuzz-long"):
         # The fuzz tests read it when they run (tests/fuzz_support.py).
         os.environ["GUIKIT_FUZZ_LONG"] = "1"
+
+
+# The suite runs in a process per core (pytest-xdist, `-n auto --dist loadgroup` in
+# pyproject). Each test file stays in one process, so its module fixtures are made once.
+# The tests that run the baker's numba kernels form one group: on a fresh clone the
+# kernels take minutes to compile, and two processes compiling them at once would spend
+# both cores on it (and time out each other's bakes).
+_BAKE_KERNEL_TESTS = ("bake/", "scene/test_ssao_render.py", "demo/test_game_play.py")
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    root = config.rootpath / "tests"
+    for item in items:
+        path = item.path.relative_to(root).as_posix() if item.path.is_relative_to(root) \
+            else str(item.path)
+        group = "bake kernels" if path.startswith(_BAKE_KERNEL_TESTS) else path
+        item.add_marker(pytest.mark.xdist_group(group))
