@@ -41,24 +41,61 @@ def shots_dir(tmp_path_factory) -> Path:
     return Path(wanted) if wanted else tmp_path_factory.mktemp("shots")
 
 
-PSEUDO_NO_ROOM = ("settings-controls", "settings-graphics", "settings-audio",
-                  "settings-accessibility")
-"""The screens pseudo does not fit at 320x180 yet: with the text at its 9-pixel floor,
-the Controls table (action, key, gamepad: 377 px) and the Graphics rows (name column and
-chooser: 363 px) need more than the 304 px page, and the tab bar of four tabs (Controls,
-Graphics, Audio, Accessibility: 376 px) more than the window; German, Arabic and Japanese
-fit."""
-
-
 @pytest.mark.parametrize("language", LOOKED_AT)
 def test_every_screen_fits_its_window_in_every_language(app, language):
     problems = []
     for size in BOX_SIZES:
         for name in screens.SCREENS:
-            if language == "pseudo" and size == (320, 180) and name in PSEUDO_NO_ROOM:
-                continue
             problems += screens.look_at(app, name, size, language=language).problems
     assert problems == []
+
+
+@pytest.mark.parametrize("tab", ["settings-controls", "settings-graphics"])
+def test_pseudo_at_320x180_stacks_each_settings_name_above_its_control(app, tab):
+    look = screens.look_at(app, tab, (320, 180), language="pseudo", pixels=True)
+    assert look.problems == []
+    settings = app.stack.top
+    page = settings.controls if tab == "settings-controls" else settings.graphics
+    rows = page.rows
+    assert all(row.stacked for row in rows)
+    for row in rows:
+        name, control = row.children[0], row.children[1]
+        assert control.position[1] >= name.position[1] + name.size[1]  # under its name
+    look = screens.look_at(app, tab, (1280, 720), language="pseudo", pixels=True)
+    assert look.problems == [] and not any(row.stacked for row in page.rows)
+
+
+HOW_TO_PLAY_WORDS = {"en": ("Flying", "Glowing orbs"), "de": ("Fliegen", "Leuchtende Kugeln"),
+                     "ar": ("الطيران", "كرات متوهجة"), "ja": ("飛行", "光るオーブ")}
+
+
+@pytest.mark.parametrize("language", sorted(HOW_TO_PLAY_WORDS))
+def test_how_to_play_and_the_intro_show_their_markup_translated_and_within_bounds(app, language):
+    for size in ((320, 180), (640, 360)):
+        look = screens.look_at(app, "howtoplay", size, language=language, pixels=True)
+        assert look.problems == []
+    page = app.stack.top.page
+    heading, paragraph = HOW_TO_PLAY_WORDS[language]
+    assert heading in page.plain_text and paragraph in page.plain_text
+    assert page.parse_errors == ()  # the translations kept their tags whole
+    assert "[" not in page.plain_text  # no tag shown as text
+    i18n.set_language("en" if language != "en" else "de")  # a live switch re-translates
+    assert heading not in page.plain_text
+    look = screens.look_at(app, "intro", (1280, 720), language=language)
+    assert look.problems == []  # Japanese too: its lines are spaced by Noto Sans CJK
+    intro = app.stack.top.text
+    assert intro.parse_errors == () and "[" not in intro.plain_text
+    assert (language == "en") == ("The arena wakes." in intro.plain_text)
+
+
+def test_pseudo_keeps_the_markup_of_a_message_written_in_markup(app):
+    screens.look_at(app, "howtoplay", (640, 360), language="pseudo")
+    page = app.stack.top.page
+    # Every message, those whose tags come only from their fields ("{escape} pauses")
+    # too, is bracketed with [lb] and [rb]: no bare "[" starts a tag that is none.
+    assert page.parse_errors == () and "Ƒļýý" in page.plain_text
+    assert page.plain_text.count("[") == page.plain_text.count("]") == 8  # 8 messages
+    assert "[url=" not in page.plain_text and len(page.links) >= 2
 
 
 def test_pseudo_at_320x180_wraps_the_results_line_and_drops_the_score_tables_details(app):
@@ -190,3 +227,4 @@ def test_a_bad_language_value_is_refused_and_the_rest_kept(tmp_path, caplog):
         assert any("language" in r.getMessage() for r in caplog.records)
     finally:
         app.close()
+
