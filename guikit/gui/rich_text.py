@@ -38,7 +38,7 @@ from guikit.gui.component import Component
 from guikit.gui.container import ComponentT, Container
 from guikit.gui.kit import checked_text_size, draw_box
 from guikit.gui.properties import Observable
-from guikit.gui.rich_text_draw import draw_lines, shown_lines
+from guikit.gui.rich_text_draw import TypedLine, draw_lines, shown_lines, typed_line
 from guikit.gui.rich_text_layout import Faces, Palette, RichLayout
 from guikit.gui.weak import CallbackSlot
 from guikit.i18n import localizer
@@ -319,6 +319,8 @@ class RichText(Container):
         self._longest_link = 0
         # While it reveals or moves: the whole lines, recorded once (draw_background).
         self._still: tuple[Any, Any] | None = None
+        # While it reveals: the line being typed, recorded whole (None: drawn each frame).
+        self._typed: tuple[Any, TypedLine | None] | None = None
         self._links: list[_Link] = []
         self._shown = math.inf
         self._time = 0.0
@@ -765,7 +767,7 @@ class RichText(Container):
         band = self._drawn_band()
         reveal = self._reveal_index()
         if not (self.revealing or self._parsed.animated):
-            self._still = None
+            self._still = self._typed = None
             draw_lines(renderer, laid, (0.0, 0.0), band, reveal=reveal, time=self._time)
             return
         whole, rest = shown_lines(laid, band, reveal)
@@ -778,12 +780,24 @@ class RichText(Container):
             finally:
                 self._still = (key, renderer.end_recording())
         renderer.replay(self._still[1])
+        if rest and not self._parsed.animated:
+            typed = self._typed_line(renderer, laid, rest.start)
+            if typed is not None:
+                renderer.replay(typed.shown(reveal))
+                # The lines after it start past the reveal: nothing of them is drawn.
+                rest = range(rest.start + 1, rest.stop)
         draw_lines(renderer, laid, (0.0, 0.0), rest, reveal=reveal, time=self._time,
                    animated=False)
         if self._parsed.animated:
             draw_lines(renderer, laid, (0.0, 0.0), band, reveal=reveal, time=self._time,
                        animated=True)
 
+
+    def _typed_line(self, renderer: Renderer, laid: RichLayout, number: int) -> TypedLine | None:
+        key = (renderer.cache_key, id(laid), number)
+        if self._typed is None or self._typed[0] != key:
+            self._typed = (key, typed_line(renderer, laid, number))
+        return self._typed[1]
 
     def _draw_link(self, renderer: Renderer, link: _Link) -> None:
         laid = self._layout(renderer.theme)

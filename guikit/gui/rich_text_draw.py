@@ -19,7 +19,10 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from guikit.gui.text_pieces import draw_piece
+from guikit.render.quads import QUAD_FLOATS, QuadList, W, X
 from guikit.text.markup import PLAIN, Format
 
 if TYPE_CHECKING:
@@ -118,6 +121,80 @@ def shown_lines(laid: RichLayout, band: tuple[float, float], reveal: int) -> tup
             (split + 1 >= len(block.lines) or block.lines[split + 1].start <= reveal):
         split += 1
     return range(numbers.start, split), range(split, numbers.stop)
+
+
+class TypedLine:
+    """The line a reveal is typing, recorded once whole, shown up to the reveal per frame.
+
+    Its quads are recorded as the line is drawn when wholly shown, each tagged with the
+    text index of its glyph's cluster; a frame keeps those before the reveal. Typing on
+    costs a mask, not a layout, a shaping and a template per partial word; the glyphs
+    stand where they stand once the line is whole (no shift as a word completes).
+
+    Attributes:
+        quads: the line's body quads, wholly shown.
+        keys: per quad, the first text index of its glyph's cluster.
+    """
+
+    __slots__ = ("keys", "quads")
+
+    def __init__(self, quads: np.ndarray, keys: np.ndarray) -> None:
+        self.quads = quads
+        self.keys = keys
+
+    def shown(self, reveal: int) -> QuadList:
+        """The quads of the clusters before `reveal` (those the reveal has typed)."""
+        shown = self.keys < reveal
+        return QuadList(self.quads if shown.all() else self.quads[shown])
+
+
+def typed_line(renderer: Renderer, laid: RichLayout, number: int) -> TypedLine | None:
+    """Line `number`'s body recorded whole, for `TypedLine.shown`; None when the renderer
+    does not record quads or the line has what a cut changes besides glyphs (underline,
+    strikethrough, images, fades, effects): those are drawn by `draw_lines` each frame."""
+    renderer.begin_recording()  # what this renderer records (nothing drawn yet)
+    if not isinstance(renderer.end_recording(), QuadList):
+        return None
+    line = laid.block.lines[number]
+    pieces = []
+    for piece in line.pieces:
+        form: Format = piece.style.extra or PLAIN
+        if form.link is not None:
+            continue  # each link draws itself
+        if piece.box is not None or form.underline or form.strike or form.animated \
+                or form.fade is not None:
+            return None
+        if piece.ids:
+            pieces.append(piece)
+    arrays: list[np.ndarray] = []
+    keys: list[np.ndarray] = []
+    for piece in pieces:
+        renderer.begin_recording()
+        try:
+            draw_piece(renderer, laid.block, line, piece, (0.0, 0.0),
+                       piece.style.color or (1.0, 1.0, 1.0, 1.0))
+        finally:
+            drawing = renderer.end_recording()
+        if isinstance(drawing, QuadList) and len(drawing):
+            arrays.append(drawing.quads)
+            keys.append(_cluster_keys(line, piece, drawing.quads))
+    if not arrays:
+        return TypedLine(np.zeros((0, QUAD_FLOATS), np.float32), np.zeros(0, np.intp))
+    quads = np.concatenate(arrays)
+    quads.setflags(write=False)  # replayed by reference: nothing may change it
+    return TypedLine(quads, np.concatenate(keys))
+
+
+def _cluster_keys(line: Line, piece: Piece, quads: np.ndarray) -> np.ndarray:
+    """Per quad of `piece`, its cluster's first text index: the glyph whose advance holds
+    the quad's middle (glyph bitmaps overhang their advance, never by half of it)."""
+    left = line.x + piece.x
+    lefts = left + np.asarray(piece.pens, np.float64) / 64.0
+    order = np.argsort(lefts, kind="stable")
+    middles = quads[:, X].astype(np.float64) + quads[:, W] / 2.0
+    glyph = np.searchsorted(lefts[order], middles, side="right") - 1
+    glyph = order[np.clip(glyph, 0, len(order) - 1)]
+    return line.offset + np.asarray(piece.clusters, np.intp)[glyph]
 
 
 def _draw_piece(renderer: Renderer, laid: RichLayout, line: Line, piece: Piece, form: Format,
@@ -225,5 +302,5 @@ def _decorate(renderer: Renderer, piece: Piece, form: Format, left: float, basel
                             decor.thickness), color)
 
 
-__all__ = ["BODY", "Decor", "draw_lines", "fade_alpha", "shake_offset", "shown_lines",
-           "wave_offset"]
+__all__ = ["BODY", "Decor", "TypedLine", "draw_lines", "fade_alpha", "shake_offset", "shown_lines",
+           "typed_line", "wave_offset"]

@@ -477,3 +477,26 @@ def test_screen_readers_get_the_text_and_each_link() -> None:
     links = [describe(child) for child in info.children]
     assert [(link.role, link.name, link.description) for link in links] == \
         [("LINK", "the rules", "rules"), ("LINK", "play", "play")]
+
+
+@pytest.mark.parametrize("shown", [0, 3, 8, 11, 17, 24, 30])
+def test_the_gl_reveal_draws_the_shown_clusters_where_the_whole_text_has_them(
+        gl_context, shown: int) -> None:
+    # The line being typed is recorded whole once and cut per frame: what it shows must
+    # be exactly the whole text's pixels left of the reveal, and nothing right of it.
+    theme = Theme.default()
+    markup = "Hello [b]brave[/b] [color=#ff4040]new[/color] world of typed text"
+    whole = draw_with_gl(theme, RichText(markup, width=180), (200, 80))
+    rich = RichText(markup, width=180, visible_characters=shown)
+    part = draw_with_gl(theme, rich, (200, 80))
+    block = laid(rich)
+    for line in block.lines:
+        top, bottom = int(line.y), int(line.y + line.height)
+        if line.end <= shown:
+            assert np.array_equal(part[top:bottom], whole[top:bottom])
+            continue
+        edge = min((c[0] for c in line.clusters() if c[2] >= shown), default=line.x)
+        left = max(0, int(edge) - 1)
+        assert np.array_equal(part[top:bottom, :left], whole[top:bottom, :left])
+        right = part[top:bottom, int(edge) + 2:]
+        assert (right == part[0, -1]).all(), "nothing past the reveal is drawn"
