@@ -35,6 +35,7 @@ if TYPE_CHECKING:
 # string of a screen at a few sizes, but not one entry per one-off string for ever.
 TEMPLATE_CACHE_ENTRIES = 1024
 TEMPLATE_CACHE_BYTES = 4 * 1024 * 1024
+PIECE_CACHE_ENTRIES = 512
 _ARRAY_OVERHEAD = 112  # bytes of a small numpy array besides its data
 
 _Template = tuple[np.ndarray, "np.ndarray | None"]
@@ -57,6 +58,11 @@ class TextQuads:
         self._templates: LRUCache[tuple[int, int, str], _Template] = LRUCache(
             TEMPLATE_CACHE_ENTRIES, max_weight=TEMPLATE_CACHE_BYTES,
             weigh=lambda entry: entry[0].nbytes + _ARRAY_OVERHEAD)
+        # The rows and pens of the pieces of recent many-piece lines, by piece: a changing
+        # readout's layout reuses its unchanged runs' pieces (guikit.text.layout), so
+        # their glyphs are gathered once, not on every change. (piece, rows, pens).
+        self._pieces: LRUCache[tuple[int, int, float, float],
+                               tuple[Piece, list[int], list[int]]] = LRUCache(PIECE_CACHE_ENTRIES)
         self.rows_built = 0
 
     def template(self, text: str, font: Font, size: int) -> np.ndarray:
@@ -86,9 +92,13 @@ class TextQuads:
         rows: list[int] = []
         pens: list[int] = []  # x, y of each row's pen, in pairs
         for line in block.lines:
+            several = len(line.pieces) > 1
             for piece in line.pieces:
                 if piece.box is None and piece.ids:
-                    self._gather(line, piece, size, rows, pens)
+                    if several:
+                        self._gather_kept(line, piece, size, rows, pens)
+                    else:
+                        self._gather(line, piece, size, rows, pens)
         if not rows:
             return EMPTY, None
         if len(self._table) < len(self._rows):
@@ -101,6 +111,18 @@ class TextQuads:
         if self._colour_rows and not self._colour_rows.isdisjoint(rows):
             colours = np.array([row in self._colour_rows for row in rows], bool)
         return quads, colours
+
+    def _gather_kept(self, line: Line, piece: Piece, size: int, rows: list[int],
+                     pens: list[int]) -> None:
+        """`_gather`, from the piece cache when this piece was gathered at this place."""
+        key = (id(piece), size, line.x, line.baseline)
+        kept = self._pieces.get(key)
+        if kept is None or kept[0] is not piece:  # (an id is only unique while it lives)
+            kept = (piece, [], [])
+            self._gather(line, piece, size, kept[1], kept[2])
+            self._pieces.put(key, kept)
+        rows += kept[1]
+        pens += kept[2]
 
     def _gather(self, line: Line, piece: Piece, size: int, rows: list[int],
                 pens: list[int]) -> None:

@@ -1,0 +1,171 @@
+"""What one Label text change costs in Python: from `label.text = ...` to its quads ready.
+
+No GL frame: guikit's figure is setting the text of a Label (a HUD readout of
+about 30 characters, its number changing) and recording its Container into a
+draw list with the GLRenderer (layout, shaping, text quads, the container's
+re-recording), `begin_recording` ... `end_recording`, no flush. pygame_gui's is
+`UILabel.set_text`, which renders the label's new image at once. The text is a
+new string every time (a counter), in Latin and in Arabic.
+
+Each library runs in its own process, in alternating rounds (with ``--baseline
+DIR``, the guikit of another checkout too, just before this one in each round);
+the figures are medians over rounds of each round's median of the calling
+thread's CPU time (`time.thread_time`) and of the wall time
+(`time.perf_counter`); ratios are the median of each round's ratio. The load
+average is printed.
+
+Run:  python bench/label_change.py [--changes 2000] [--rounds 5] [--baseline DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent.parent
+WIDTH, HEIGHT = 640, 360
+FONTS = HERE / "guikit" / "data" / "fonts"
+SCRIPTS = {
+    "latin": "Score: {n:05d}  Time: 01:{s:02d}.4",
+    "arabic": "النقاط: {n:05d}  الوقت: 01:{s:02d}",
+}
+WARM = 300
+
+
+def _text(script: str, number: int) -> str:
+    return SCRIPTS[script].format(n=number % 100000, s=number % 60)
+
+
+def _medians(cpu: list[float], wall: list[float]) -> dict:
+    return {"cpu": statistics.median(cpu) * 1000.0, "wall": statistics.median(wall) * 1000.0}
+
+
+def run_guikit(root: Path, changes: int) -> dict:
+    """Measure the guikit found at `root` in this process."""
+    sys.path.insert(0, str(root))
+    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+    from guikit.backends.sdl import SDLWindow
+
+    window = SDLWindow("bench", (WIDTH, HEIGHT), headless=True, vsync=False)
+    window.make_current()
+    from guikit import Container, Label
+    from guikit.render.gl import GLRenderer
+    from guikit.text import Font
+
+    cjk = Font(FONTS / "NotoSansCJKjp-Subset.otf")
+    font = Font(FONTS / "DejaVuSans.ttf", fallbacks=[cjk])
+    renderer = GLRenderer()
+    out: dict = {}
+    for script in SCRIPTS:
+        box = Container()
+        label = box.pack(Label(_text(script, 0), font=font, size=18, position=(40, 40)))
+        cpu, wall = [], []
+        for number in range(1, WARM + changes):
+            text = _text(script, number)
+            start, started = time.thread_time(), time.perf_counter()
+            label.text = text
+            renderer.begin_recording()
+            box.draw(renderer)
+            renderer.end_recording()
+            if number >= WARM:
+                cpu.append(time.thread_time() - start)
+                wall.append(time.perf_counter() - started)
+        out[script] = _medians(cpu, wall)
+    renderer.release()
+    window.close()
+    return out
+
+
+def run_pygame_gui(changes: int) -> dict:
+    """Measure pygame_gui's UILabel.set_text in this process."""
+    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
+    os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+    import pygame
+    import pygame_gui
+
+    pygame.init()
+    pygame.display.set_mode((WIDTH, HEIGHT))
+    out: dict = {}
+    for script in SCRIPTS:
+        manager = pygame_gui.UIManager((WIDTH, HEIGHT))
+        label = pygame_gui.elements.UILabel(pygame.Rect(40, 40, 400, 28), _text(script, 0),
+                                            manager=manager)
+        cpu, wall = [], []
+        for number in range(1, WARM + changes):
+            text = _text(script, number)
+            start, started = time.thread_time(), time.perf_counter()
+            label.set_text(text)
+            if number >= WARM:
+                cpu.append(time.thread_time() - start)
+                wall.append(time.perf_counter() - started)
+        out[script] = _medians(cpu, wall)
+    pygame.quit()
+    return out
+
+
+def _spawn(kind: str, changes: int, root: Path | None = None) -> dict:
+    command = [sys.executable, __file__, "--worker", kind, "--changes", str(changes)]
+    if root is not None:
+        command += ["--root", str(root)]
+    done = subprocess.run(command, capture_output=True, text=True, check=False)
+    if done.returncode != 0:
+        raise SystemExit(f"{kind} worker failed:\n{done.stderr}")
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def _ratio(ours: list[dict], others: list[dict], script: str, clock: str) -> float:
+    return statistics.median(o[script][clock] / t[script][clock]
+                             for o, t in zip(ours, others, strict=True))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--changes", type=int, default=2000)
+    parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--baseline", type=Path, help="another guikit checkout, measured too")
+    parser.add_argument("--worker", choices=["guikit", "pygame_gui"], help=argparse.SUPPRESS)
+    parser.add_argument("--root", type=Path, default=HERE, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.worker == "guikit":
+        print(json.dumps(run_guikit(args.root, args.changes)))
+        return
+    if args.worker == "pygame_gui":
+        print(json.dumps(run_pygame_gui(args.changes)))
+        return
+    ours: list[dict] = []
+    peers: list[dict] = []
+    bases: list[dict] = []
+    loads = []
+    for _ in range(args.rounds):
+        loads.append(os.getloadavg()[0])
+        peers.append(_spawn("pygame_gui", args.changes))
+        if args.baseline is not None:
+            bases.append(_spawn("guikit", args.changes, args.baseline.resolve()))
+        ours.append(_spawn("guikit", args.changes))
+    print(f"one Label text change to its quads ready (no GL frame), ms: medians of "
+          f"{args.changes} changes over {args.rounds} alternating rounds; load average "
+          f"{min(loads):.2f}..{max(loads):.2f}")
+    header = f"{'script':<8}{'clock':<6}{'guikit':>8}{'pygame_gui':>12}{'/peer':>7}"
+    if bases:
+        header += f"{'before':>8}{'/before':>9}"
+    print(header)
+    for script in SCRIPTS:
+        for clock in ("cpu", "wall"):
+            mine = statistics.median(run[script][clock] for run in ours)
+            peer = statistics.median(run[script][clock] for run in peers)
+            row = (f"{script:<8}{clock:<6}{mine:>8.3f}{peer:>12.3f}"
+                   f"{_ratio(ours, peers, script, clock):>7.2f}")
+            if bases:
+                base = statistics.median(run[script][clock] for run in bases)
+                row += f"{base:>8.3f}{_ratio(ours, bases, script, clock):>9.2f}"
+            print(row)
+
+
+if __name__ == "__main__":
+    main()
