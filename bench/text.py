@@ -20,7 +20,8 @@ renderer's end_frame; pygame_gui's process_events, update and draw_ui):
 guikit and pygame_gui each run in their own process (pygame and pysdl2 each bring
 an SDL), in alternating rounds; the figures are the medians over rounds of each
 round's median, and the ratio column is the median of each round's ratio (the
-load drifts between rounds, much less within one). The load average is printed.
+load drifts between rounds, much less within one). The load average is printed. The
+frame cases are given in the calling thread's wall time too (`time.perf_counter`).
 
 Run:  python bench/text.py [--rounds 3] [--frames 60] [--lines 10000]
 """
@@ -83,6 +84,14 @@ def _median_ms(samples: list[float]) -> float:
     return statistics.median(samples) * 1000.0
 
 
+def _with_wall(out: dict, case: str, walls: list[float], measure) -> None:
+    """out[case]: the median CPU ms of `measure()`'s frames; out[case + "_wall"]: their
+    median wall ms (what the frame function appended to `walls` meanwhile)."""
+    walls.clear()
+    out[case] = _median_ms(measure())
+    out[case + "_wall"] = _median_ms(walls)
+
+
 # -- guikit ---------------------------------------------------------------------------------
 
 
@@ -123,6 +132,7 @@ def run_guikit(frames: int, lines: int, renderer_kind: str, typing: bool = True)
     def frame(root: Container, before=None, *, kept: bool = False) -> float:
         if not kept:
             clear()
+        started = time.perf_counter()
         cpu = time.thread_time()
         if before is not None:
             before()
@@ -132,10 +142,12 @@ def run_guikit(frames: int, lines: int, renderer_kind: str, typing: bool = True)
             renderer.begin_frame(WIDTH, HEIGHT)
         root.draw(renderer)
         renderer.end_frame()
+        walls.append(time.perf_counter() - started)
         return time.thread_time() - cpu
 
     markup = page("bbcode")
     out: dict = {}
+    walls: list[float] = []  # each frame's wall time, for _with_wall
     made = []
     for _ in range(3):
         holder: dict = {}
@@ -155,8 +167,9 @@ def run_guikit(frames: int, lines: int, renderer_kind: str, typing: bool = True)
     root, rich = holder["root"], holder["rich"]
     for _ in range(5):
         frame(root)
-    out["unchanged"] = _median_ms([frame(root) for _ in range(frames)])
-    out["unchanged_kept"] = _median_ms([frame(root, kept=True) for _ in range(frames)])
+    _with_wall(out, "unchanged", walls, lambda: [frame(root) for _ in range(frames)])
+    _with_wall(out, "unchanged_kept", walls,
+               lambda: [frame(root, kept=True) for _ in range(frames)])
     rich.reveal_speed = 120.0
     rich.visible_characters = 0
     tree = root.root  # the tree's guikit.gui.Root: its time moves the reveal
@@ -166,7 +179,7 @@ def run_guikit(frames: int, lines: int, renderer_kind: str, typing: bool = True)
 
     for _ in range(5):
         frame(root, tick)
-    out["reveal"] = _median_ms([frame(root, tick) for _ in range(frames)])
+    _with_wall(out, "reveal", walls, lambda: [frame(root, tick) for _ in range(frames)])
     out["reveal_shown"] = rich.visible_characters
 
     if not typing:
@@ -211,7 +224,10 @@ def run_pygame_gui(frames: int, lines: int, typing_frames: int, typing: bool = T
     rect = pygame.Rect(*BOX)
     out: dict = {}
 
+    walls: list[float] = []
+
     def frame(manager, before=None, *, kept: bool = False) -> float:
+        started = time.perf_counter()
         cpu = time.thread_time()
         if before is not None:
             before()
@@ -221,6 +237,7 @@ def run_pygame_gui(frames: int, lines: int, typing_frames: int, typing: bool = T
         if not kept:
             screen.fill((13, 16, 23))
         manager.draw_ui(screen)
+        walls.append(time.perf_counter() - started)
         return time.thread_time() - cpu
 
     html = page("html")
@@ -234,13 +251,14 @@ def run_pygame_gui(frames: int, lines: int, typing_frames: int, typing: bool = T
     out["layout"] = _median_ms(made)
     for _ in range(5):
         frame(manager)
-    out["unchanged"] = _median_ms([frame(manager) for _ in range(frames)])
-    out["unchanged_kept"] = _median_ms([frame(manager, kept=True) for _ in range(frames)])
+    _with_wall(out, "unchanged", walls, lambda: [frame(manager) for _ in range(frames)])
+    _with_wall(out, "unchanged_kept", walls,
+               lambda: [frame(manager, kept=True) for _ in range(frames)])
     box.set_active_effect(pygame_gui.TEXT_EFFECT_TYPING_APPEAR,
                           params={"time_per_letter": 1 / 120})
     for _ in range(5):
         frame(manager)
-    out["reveal"] = _median_ms([frame(manager) for _ in range(frames)])
+    _with_wall(out, "reveal", walls, lambda: [frame(manager) for _ in range(frames)])
 
     if not typing:
         pygame.quit()
@@ -325,6 +343,16 @@ def main() -> None:
         mine = statistics.median(run[case] for run in ours)
         peer = statistics.median(run[case] for run in peers)
         ratio = statistics.median(o[case] / p[case] for o, p in zip(ours, peers, strict=True))
+        print(f"{case:<16}{mine:>10.3f}{peer:>12.3f}{ratio:>8.2f}{'<=0.5':>8}")
+    print("the calling thread's wall time (guikit's GL work left to llvmpipe's threads "
+          "is not in it; nor pygame's display flip):")
+    for case in CASES:
+        wall = case + "_wall"
+        if wall not in ours[0]:
+            continue
+        mine = statistics.median(run[wall] for run in ours)
+        peer = statistics.median(run[wall] for run in peers)
+        ratio = statistics.median(o[wall] / p[wall] for o, p in zip(ours, peers, strict=True))
         print(f"{case:<16}{mine:>10.3f}{peer:>12.3f}{ratio:>8.2f}{'<=0.5':>8}")
     typed = (f"guikit laid out {ours[-1]['laid_out_lines']} of {args.lines} lines while "
              f"typing; " if "laid_out_lines" in ours[-1] else "")
