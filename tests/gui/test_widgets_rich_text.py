@@ -500,3 +500,20 @@ def test_the_gl_reveal_draws_the_shown_clusters_where_the_whole_text_has_them(
         assert np.array_equal(part[top:bottom, :left], whole[top:bottom, :left])
         right = part[top:bottom, int(edge) + 2:]
         assert (right == part[0, -1]).all(), "nothing past the reveal is drawn"
+
+
+@pytest.mark.parametrize("markup", ["مرحبا [b]بالعالم[/b] الجميل hello 123",
+                                    "日本語のテキスト [i]と[/i] English mixed"])
+def test_a_partly_revealed_arabic_or_japanese_line_shows_the_whole_lines_glyphs(
+        gl_context, markup: str) -> None:
+    # The typed line is cut from the whole line's quads: a half-typed Arabic word keeps
+    # its joined forms and places (re-shaping the typed part, before, changed 50-340 of
+    # its pixels); only the few pixels a hidden neighbour's glyph overlaps may differ.
+    theme = Theme.default()
+    whole = draw_with_gl(theme, RichText(markup, width=280), (300, 100))
+    for shown in (2, 5, 9, 12, 19):
+        part = draw_with_gl(theme, RichText(markup, width=280, visible_characters=shown),
+                            (300, 100))
+        drawn = (part != part[0, -1]).any(axis=2)
+        assert drawn.sum() > 30
+        assert ((part != whole).any(axis=2) & drawn).sum() <= 8
