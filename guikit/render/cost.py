@@ -8,14 +8,14 @@ less drawn directly than repainted and composited.
 
 Costs are in "pixels blended by the UI shader", measured on llvmpipe (the
 software rasteriser this project runs on, where the choice matters most; a GPU
-is fast either way): a quad costs about 200 blended pixels of set-up, a draw
+is fast either way): a quad costs about 400 blended pixels of set-up, a draw
 call about 2,000, a layer blended over the window about 1 per pixel (llvmpipe
 samples a texture as slowly as it runs the UI shader), a layer copied
 (glBlitFramebuffer) about 0.04 per pixel; and what llvmpipe does not overlap --
 a blit, or drawing with a layer as a texture -- waits for the rasteriser,
 about 20,000.
 
-The estimate only starts the choice: after a few dozen frames each flush's choice
+The estimate only starts the choice: after ten frames each flush's choice
 follows the frame times measured with each path (`PathChooser`), which hold what
 an estimate cannot know (the rasteriser's threads, a GPU, the host's own frame).
 """
@@ -30,7 +30,10 @@ import numpy as np
 from guikit.render.base import Rect
 from guikit.render.quads import H, W
 
-QUAD = 200.0
+# A 2,000-word page of glyph quads (1,090 small quads) measured 1.6x slower drawn
+# directly than blended from its layer (wall; 2.7x in main-thread CPU: llvmpipe shades
+# and bins each instance on the calling thread); 200 had the estimate draw it directly.
+QUAD = 400.0
 CALL = 2000.0
 # A blit, or a draw that samples a layer texture: llvmpipe finishes the pending rendering
 # first, on the calling thread (measured 0.1-0.7 ms).
@@ -71,9 +74,15 @@ def repaint_cost(rects: list[Rect] | None, quads_drawn: int, everything: float) 
 
 # Measured choice: frames a flush draws before its measured frame times may decide, how
 # many frames of the other path a probe takes, and how often one is taken.
-WARMUP_FRAMES = 30
+# (Ten: the measured choice is made a third of a second after a screen appears at 60
+# fps; the estimate's choice was held for half a second before.)
+WARMUP_FRAMES = 10
 PROBE_FRAMES = 4
 PROBE_EVERY = 120
+# A change rate past CHANGING makes a flush one that changes every frame, one below STILL
+# one that sits still (between the two, it stays what it was: no flapping).
+CHANGING = 0.8
+STILL = 0.2
 # Each path's time is the median of its latest frames (a shared machine's load makes
 # single frames jump by several times).
 TIME_SAMPLES = 9
@@ -97,8 +106,8 @@ class PathChooser:
     the faster one is kept.
     """
 
-    __slots__ = ("change_rate", "frames", "layered", "probe_left", "repaint", "samples",
-                 "since_probe")
+    __slots__ = ("change_rate", "changing", "estimating", "frames", "layered", "probe_left",
+                 "repaint", "samples", "since_probe")
 
     def __init__(self) -> None:
         self.change_rate = 0.0
@@ -109,6 +118,10 @@ class PathChooser:
         self.samples: dict[bool, deque[float]] = {}
         self.since_probe = 0
         self.probe_left = 0
+        # Whether the flush changes every frame (the change rate past CHANGING) or sits
+        # still (below STILL); and whether the estimate decides again since that flipped.
+        self.changing = False
+        self.estimating = False
 
     @property
     def times(self) -> dict[bool, float]:
@@ -117,8 +130,21 @@ class PathChooser:
                 if values}
 
     def observe(self, changed: bool) -> None:
-        """Note whether this frame's quads changed."""
+        """Note whether this frame's quads changed.
+
+        A flush that starts changing every frame, or stops (a reveal begins, a drag
+        ends), forgets the frame times measured before: they timed other frames. The
+        estimate decides again until the next probe measures the path it did not take
+        (no probe at once: it would draw the slower path for a few frames at each start
+        and stop)."""
         self.change_rate += RATE_WEIGHT * ((1.0 if changed else 0.0) - self.change_rate)
+        if self.changing != (self.change_rate > (STILL if self.changing else CHANGING)):
+            self.changing = not self.changing
+            if self.frames > WARMUP_FRAMES:
+                self.samples.clear()
+                self.probe_left = 0
+                self.since_probe = 0
+                self.estimating = True
 
     def measured_repaint(self, cost: float) -> None:
         """Note what repainting this frame's damage cost (layer path only)."""
@@ -137,6 +163,7 @@ class PathChooser:
         self.frames = 0
         self.probe_left = 0
         self.since_probe = 0
+        self.estimating = False
 
     def choose(self, direct: float, composite: float) -> bool:
         """True for the layer path, False to draw directly, for this frame."""
@@ -149,6 +176,11 @@ class PathChooser:
             self.probe_left -= 1
             return not self.layered
         times = self.times
+        if self.estimating and len(times) < 2 and self.since_probe < PROBE_EVERY:
+            self.since_probe += 1
+            self.layered = estimated
+            return estimated
+        self.estimating = False
         if len(times) < 2 or self.since_probe >= PROBE_EVERY:
             # Draw the other path a few frames to measure it (again).
             self.since_probe = 0
