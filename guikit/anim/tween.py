@@ -282,9 +282,7 @@ class PropertyTween(Tween):
         tree = self._tree
         if target is None or tree is _NO_TREE_CHECK:
             return target
-        now = target.root
-        if now is target:  # the top of nothing but itself: in no tree
-            now = None
+        now = _tree_of(target)
         seen = None if tree is None else tree()
         if seen is None:
             if now is not None:  # packed since: from now on it must stay in that tree
@@ -655,13 +653,23 @@ def _is_component(target: Any) -> bool:
 
 
 def _tree_of(widget: Any) -> object | None:
-    """The tree a widget is in, or None when it is in none.
+    """The tree a widget is in (the container at its top), or None when it is in none.
 
-    A widget's `root` is the top of its tree; a widget that is the top of nothing but
-    itself is in no tree (it can still be packed later).
+    A widget alone, or under no container, is in no tree (it can still be packed later).
+    Every step of every tween asks this, so it walks the parent references itself rather
+    than through `Component.root`, which would also make the tree's Root.
     """
-    root = widget.root
-    return None if root is widget else root
+    node = widget
+    ref = node._parent_ref
+    while ref is not None:
+        parent = ref()
+        if parent is None:
+            break
+        node = parent
+        ref = node._parent_ref
+    if node is widget and not widget.is_container:
+        return None
+    return node if node.is_container else None
 
 
 __all__ = ["CANCELLED", "RUNNING", "Call", "Loop", "Parallel", "PropertyTween", "Sequence",
