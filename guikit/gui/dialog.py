@@ -35,7 +35,7 @@ from guikit.gui.layout import HBox, Insets, VBox
 from guikit.gui.popup import popups_of
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot, weak_callback
-from guikit.gui.window import Window, WindowStyle
+from guikit.gui.window import Window, WindowStyle, section_of
 from guikit.i18n.message import Msg
 from guikit.input.actions import UIAction, is_press
 from guikit.input.events import (
@@ -104,7 +104,7 @@ class _TextBlock(Component):
         return False
 
     def _look(self, theme: Theme) -> tuple[Font, int, Color, DialogStyle]:
-        style = theme.style(DialogStyle, _section_of(self))
+        style = theme.style(DialogStyle, section_of(self, "dialog"))
         if self._role == "title":
             return style.title_font, style.title_size, style.title_color, style
         return style.text_font, style.text_size, style.text_color, style
@@ -130,15 +130,6 @@ class _TextBlock(Component):
             if line:
                 renderer.text(line, (round(x), round(y + row * line_height)), font=font,
                               size=size, color=color)
-
-
-def _section_of(component: Component) -> str:
-    node: Any = component
-    while node is not None:
-        if isinstance(node, Dialog):
-            return node.style_section
-        node = node.parent
-    return "dialog"
 
 
 class Dialog(Window):

@@ -114,7 +114,7 @@ class _CloseButton(Pressable[WindowStyle], Component[WindowStyle]):
         window = self.parent  # its window's style (a Dialog's is a DialogStyle)
         if isinstance(window, Window):
             return window.style(theme)
-        return theme.style(WindowStyle, _section_of(self))
+        return theme.style(WindowStyle, section_of(self))
 
     @property
     def is_selectable(self) -> bool:
@@ -153,13 +153,15 @@ class _CloseButton(Pressable[WindowStyle], Component[WindowStyle]):
                       font=style.title_font, size=size, color=color)
 
 
-def _section_of(component: Component) -> str:
+def section_of(component: Component, default: str = "window") -> str:
+    """The style section of the nearest Window at or above `component` (a Dialog's is
+    "dialog"), or `default` when it is in none."""
     node: Any = component
     while node is not None:
         if isinstance(node, Window):
             return node.style_section
         node = node.parent
-    return "window"
+    return default
 
 
 def _bar_height(style: WindowStyle) -> int:
