@@ -11,8 +11,10 @@ from typing import Any
 import numpy as np
 
 
-def draw_with_gl(theme: Any, drawn: Any, size: tuple[int, int]) -> np.ndarray:
-    """`drawn.draw(renderer)` by the GL renderer into a magenta-cleared target of `size`.
+def draw_with_gl(theme: Any, drawn: Any, size: tuple[int, int],
+                 clear: tuple[float, float, float, float] = (1, 0, 1, 1)) -> np.ndarray:
+    """`drawn.draw(renderer)` by the GL renderer into a target of `size` cleared to `clear`
+    (magenta: what no widget draws).
 
     A GL context must be current.
     """
@@ -22,7 +24,7 @@ def draw_with_gl(theme: Any, drawn: Any, size: tuple[int, int]) -> np.ndarray:
     width, height = size
     with Texture2D(width, height, "rgba8") as texture, Framebuffer(texture) as target, \
             GLRenderer(theme) as renderer:
-        target.clear((1, 0, 1, 1))
+        target.clear(clear)
         renderer.begin_frame(width, height)
         drawn.draw(renderer)
         renderer.end_frame()

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from gallery_support import draw_with_gl, draw_with_software
 
 from guikit import anim
-from guikit.render.software import SoftwareRenderer
 from guikit.states import State, StateStack
 
 W, H = 200, 100
@@ -26,24 +26,11 @@ class Colour(State):
 
 
 def frame_gl(stack) -> np.ndarray:
-    from guikit.gl import Framebuffer, Texture2D
-    from guikit.render.gl import GLRenderer
-
-    with Texture2D(W, H, "rgba8") as texture, Framebuffer(texture) as target, \
-            GLRenderer() as renderer:
-        target.clear((0, 0, 0, 1))
-        renderer.begin_frame(W, H)
-        stack.draw(renderer)
-        renderer.end_frame()
-        return target.read()
+    return draw_with_gl(None, stack, (W, H), clear=(0, 0, 0, 1))
 
 
 def frame_software(stack) -> np.ndarray:
-    renderer = SoftwareRenderer()
-    renderer.begin_frame(W, H)
-    stack.draw(renderer)
-    renderer.end_frame()
-    return renderer.read_pixels()
+    return draw_with_software(None, stack, (W, H))
 
 
 @pytest.fixture(params=["gl", "software"])

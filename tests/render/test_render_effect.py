@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from gallery_support import draw_with_gl, draw_with_software
 
 from guikit import Button
 from guikit.render.software import SoftwareRenderer
@@ -23,24 +24,11 @@ class Scene:
 
 
 def draw_gl(scene: Scene, size=(W, H)) -> np.ndarray:
-    from guikit.gl import Framebuffer, Texture2D
-    from guikit.render.gl import GLRenderer
-
-    with Texture2D(*size, "rgba8") as texture, Framebuffer(texture) as target, \
-            GLRenderer() as renderer:
-        target.clear((0, 0, 0, 0))
-        renderer.begin_frame(*size)
-        scene.draw(renderer)
-        renderer.end_frame()
-        return target.read()
+    return draw_with_gl(None, scene, size, clear=(0, 0, 0, 0))
 
 
 def draw_software(scene: Scene, size=(W, H)) -> np.ndarray:
-    renderer = SoftwareRenderer()
-    renderer.begin_frame(*size)
-    scene.draw(renderer)
-    renderer.end_frame()
-    return renderer.read_pixels()
+    return draw_with_software(None, scene, size)
 
 
 @pytest.fixture(params=["gl", "software"])
