@@ -127,9 +127,20 @@ def _centre(widget) -> tuple[float, float]:
     return x + widget.size[0] / 2, y + widget.size[1] / 2
 
 
+def _menu(theme, size: tuple[int, int], names: tuple[str, ...], heading_size: int):
+    """A Root of a centred "Main Menu" column: the heading, then a button per name."""
+    from guikit import Button, Label, Root, VBox
+
+    menu = VBox(anchor="center", spacing=12, align="stretch")
+    menu.pack(Label("Main Menu", size=heading_size))
+    for name in names:
+        menu.pack(Button(name))
+    return Root(menu, theme=theme, window_size=size)
+
+
 def window_shot(out: Path, size: tuple[int, int] = (800, 450)) -> Path:
     """Two Windows over a menu, drawn by the GL renderer: Sound in front with the keys."""
-    from guikit import Button, Label, Root, Slider, VBox, Window
+    from guikit import Button, Label, Slider, VBox, Window
     from guikit.backends.sdl import SDLWindow
     from guikit.gl import Framebuffer, Texture2D
     from guikit.imageio import save_png
@@ -137,11 +148,7 @@ def window_shot(out: Path, size: tuple[int, int] = (800, 450)) -> Path:
     from guikit.theme import Theme
 
     theme = Theme.builtin("default")
-    menu = VBox(anchor="center", spacing=12, align="stretch")
-    menu.pack(Label("Main Menu", size=44))
-    for name in ("Continue", "Settings", "Quit"):
-        menu.pack(Button(name))
-    root = Root(menu, theme=theme, window_size=size)
+    root = _menu(theme, size, ("Continue", "Settings", "Quit"), heading_size=44)
     stats = VBox(spacing=8, align="stretch")
     for line in ("Orbs: 12 / 30", "Time left: 01:30", "Best: 4200"):
         stats.pack(Label(line))
@@ -211,18 +218,14 @@ def _cell(renderer, root, size):
 
 def dialog_shot(out: Path, size: tuple[int, int] = (720, 420)) -> Path:
     """A Dialog (a modal Window) dragged by its heading off the centre of a dimmed menu."""
-    from guikit import Button, Dialog, Label, Root, VBox
+    from guikit import Dialog
     from guikit.imageio import save_png
     from guikit.input.events import MouseButtonPressed, MouseButtonReleased, MouseMoved
     from guikit.render.software import SoftwareRenderer
     from guikit.theme import Theme
 
     theme = Theme.builtin("default")
-    menu = VBox(anchor="center", spacing=12, align="stretch")
-    menu.pack(Label("Main Menu", size=40))
-    for name in ("Play", "Settings", "Quit"):
-        menu.pack(Button(name))
-    root = Root(menu, theme=theme, window_size=size)
+    root = _menu(theme, size, ("Play", "Settings", "Quit"), heading_size=40)
     dialog = Dialog("Quit the game?", "Progress since the last checkpoint will be lost.",
                     ("Quit", "Cancel")).open(over=root)
     root.layout()
