@@ -656,20 +656,11 @@ def _tree_of(widget: Any) -> object | None:
     """The tree a widget is in (the container at its top), or None when it is in none.
 
     A widget alone, or under no container, is in no tree (it can still be packed later).
-    Every step of every tween asks this, so it walks the parent references itself rather
-    than through `Component.root`, which would also make the tree's Root.
+    The top container names the tree: `Component.root` would also look up, or make, its
+    Root, and every step of every tween asks this.
     """
-    node = widget
-    ref = node._parent_ref
-    while ref is not None:
-        parent = ref()
-        if parent is None:
-            break
-        node = parent
-        ref = node._parent_ref
-    if node is widget and not widget.is_container:
-        return None
-    return node if node.is_container else None
+    top = widget.top
+    return top if top.is_container else None
 
 
 __all__ = ["CANCELLED", "RUNNING", "Call", "Loop", "Parallel", "PropertyTween", "Sequence",

@@ -387,11 +387,15 @@ class Component(ABC, Generic[StyleT]):
     @property
     def top(self) -> Component:
         """The top of this component's tree (itself when it has no parent)."""
+        # Through the references, not the `parent` property: every tween step asks this.
         node: Component = self
-        parent = node.parent
-        while parent is not None:
+        ref = node._parent_ref
+        while ref is not None:
+            parent = ref()
+            if parent is None:
+                break
             node = parent
-            parent = node.parent
+            ref = node._parent_ref
         return node
 
     @property
