@@ -76,38 +76,50 @@ def paragraph_levels(text: str, direction: str = "auto") -> tuple[int, Sequence[
         (base level, levels): levels is None when every character is at the base level
         0 (the common left-to-right case, decided without running the algorithm).
     """
-    if direction != "rtl" and not needs_bidi(text):
+    if direction != "rtl" and _NEEDS_BIDI.search(text) is None:
         return 0, None
     # Levels depend on the characters' bidi classes (and on which brackets pair), not on
     # which letters or digits they are: a readout whose digits change is one cache entry.
-    unseen = set(text).difference(_STAND_IN_CACHE)
-    if unseen and len(_STAND_IN_CACHE) < 65536:
-        for char in unseen:
-            _STAND_IN_TABLE[ord(char)] = _stand_in(char)
-    # Characters never seen stand in as themselves: the same class, just no shared entry.
-    return _levels(text.translate(_STAND_IN_TABLE), direction)
+    # (The table finds a character's stand-in the first time it is seen.)
+    stand_ins = text.translate(_STAND_IN_TABLE)
+    if direction != "ltr" and _PURE_RTL.fullmatch(stand_ins) is not None:
+        # Right-to-left letters, their marks and spaces only, in a right-to-left paragraph:
+        # every level is 1 (rules W1, N1, L1), without running the algorithm.
+        return 1, (1,) * len(text)
+    return _levels(stand_ins, direction)
 
 
 _STAND_INS = {"L": "a", "R": "\u05d0", "AL": "\u0627", "EN": "1", "AN": "\u0660", "ES": "+",
               "ET": "$", "CS": ",", "NSM": "\u0300", "BN": "\u200b", "B": "\u2029", "S": "\t",
               "WS": " "}
-_STAND_IN_CACHE: dict[str, str] = {}
-_STAND_IN_TABLE: dict[int, str] = {}
+# A paragraph of right-to-left letters (stood in as Hebrew or Arabic), non-spacing marks
+# and spaces, with at least one letter: all at level 1 when its base is not forced to ltr.
+_PURE_RTL = re.compile("[\u05d0\u0627\u0300 ]*[\u05d0\u0627][\u05d0\u0627\u0300 ]*")
+_STAND_IN_LIMIT = 65536
+"""The most characters whose stand-ins are kept; past it a character stands in as itself
+(the same class, just no shared entry)."""
+
+
+class _StandInTable(dict[int, str]):
+    """`str.translate`'s table of stand-ins, filled as characters are first seen."""
+
+    def __missing__(self, code: int) -> str:
+        found = _stand_in(chr(code))
+        if len(self) < _STAND_IN_LIMIT:
+            self[code] = found
+        return found
+
+
+_STAND_IN_TABLE = _StandInTable()
 
 
 def _stand_in(char: str) -> str:
     """A character of the same bidi class as `char` (itself for neutrals such as brackets,
     and for the explicit controls), so that texts differing only in their letters and
     digits share one set of levels. Lone surrogates stand in as U+FFFD (a neutral)."""
-    found = _STAND_IN_CACHE.get(char)
-    if found is None:
-        if 0xD800 <= ord(char) <= 0xDFFF:
-            found = "\ufffd"
-        else:
-            found = _STAND_INS.get(unicodedata.bidirectional(char), char)
-        if len(_STAND_IN_CACHE) < 65536:
-            _STAND_IN_CACHE[char] = found
-    return found
+    if 0xD800 <= ord(char) <= 0xDFFF:
+        return "\ufffd"
+    return _STAND_INS.get(unicodedata.bidirectional(char), char)
 
 
 @lru_cache(maxsize=512)
