@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from functools import cache
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import freetype
 import numpy as np
@@ -38,9 +38,12 @@ from guikit.text.lru import LRUCache
 from guikit.text.shaping import (
     _INHERIT,
     _VS16,
+    ITEMISE_CACHE_ENTRIES,
     RUN_CACHE_ENTRIES,
+    OwnerCodes,
     char_owner,
     harfbuzz_shape,
+    level_runs,
     shape_text,
 )
 
@@ -243,6 +246,13 @@ class Font:
 
     def _reset_caches(self) -> None:
         self._owners: dict[str, object] = {}
+        self.owner_codes = OwnerCodes(self)
+        """`str.translate` table: who draws each character (see shaping.itemise)."""
+        self.itemised: LRUCache[tuple[Any, ...], list[tuple[int, int, int, Font | None]]] = \
+            LRUCache(ITEMISE_CACHE_ENTRIES)
+        """shaping.itemise's runs of this font's texts (cleared with the fallbacks)."""
+        self._level_runs: LRUCache[tuple[int, ...], list[tuple[int, int, int, Font | None]]] = \
+            LRUCache(ITEMISE_CACHE_ENTRIES)
         self._alone: set[str] = set()
         self._not_alone: set[str] = set()
         self._layouts: LRUCache[tuple[str, int, str], TextLayout] = LRUCache(
@@ -336,6 +346,15 @@ class Font:
             alone.update(set(owners) - others)
             self._not_alone.update(others)
         return not others
+
+    def level_runs(self, levels: tuple[int, ...]) -> list[tuple[int, int, int, Font | None]]:
+        """The (start, end, level, font) runs of a text this font draws alone, at `levels`
+        (cached: a readout's levels are one tuple, whatever its digits)."""
+        runs = self._level_runs.get(levels)
+        if runs is None:
+            runs = level_runs(self, levels)
+            self._level_runs.put(levels, runs)
+        return runs
 
     def char_owners(self, text: str, *, cached: bool = False) -> dict[str, object]:
         """For each character of `text`, which font draws it (see shaping.itemise).
@@ -434,14 +453,18 @@ class Font:
             self._hb_fonts[size] = hb_font
         return hb_font
 
-    def shaped_run(self, text: str, size: int, rtl: bool) -> tuple[tuple[int, ...], ...]:
+    def shaped_run(self, text: str, size: int, rtl: bool, *, keep: bool = True
+                   ) -> tuple[tuple[int, ...], ...]:
         """HarfBuzz's (glyph ids, clusters, advances, x offsets, y offsets) for a run of
-        text this font draws, in 1/64 pixels, cached."""
+        text this font draws, in 1/64 pixels, cached (with `keep` False a run not held yet
+        is shaped and not kept: the caller's own cache keeps what it makes of it)."""
         key = (text, size, rtl)
         run = self._runs.get(key)
         if run is None:
-            run = harfbuzz_shape(self._hb_font(_check_size(size)), text, rtl)
-            self._runs.put(key, run)
+            hb_font = self._hb_fonts.get(size) or self._hb_font(_check_size(size))
+            run = harfbuzz_shape(hb_font, text, rtl)
+            if keep:
+                self._runs.put(key, run)
         return run
 
     def shape(self, text: str, size: int, direction: str = "auto") -> ShapedText:
@@ -492,7 +515,11 @@ class Font:
         cached = self._layouts.get(key)
         if cached is not None:
             return cached
-        block = self.block(text, size, direction=direction)
+        style = self._styles.get(size)
+        if style is None or _has_line_break(text):
+            block = self.block(text, size, direction=direction)
+        else:
+            block = layout_line(text, style, direction)  # what block() does, one call less
         layout = TextLayout(block, self.metrics(size))
         self._layouts.put(key, layout)
         return layout

@@ -89,7 +89,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.text.bidi import check_direction, paragraph_levels, visual_order
 from guikit.text.lru import LRUCache
-from guikit.text.shaping import ShapedRun, clean, itemise, shape_items, shape_run
+from guikit.text.shaping import ShapedRun, _boxes, clean, itemise, shape_items
 
 if TYPE_CHECKING:
     from guikit.text.font import Font, GlyphPlacement, LineMetrics
@@ -518,7 +518,8 @@ def layout_text(text: str, style: TextStyle, *, width: float | None = None,
 def layout_line(text: str, style: TextStyle, direction: str = "auto") -> TextBlock:
     """`layout_text` of one line (no line break in `text`, no wrapping), the short way:
     what a Label or a HUD readout takes, so a changing score costs little."""
-    check_direction(direction)
+    if direction != "auto":
+        check_direction(direction)
     cleaned = clean(text)
     base, levels = paragraph_levels(cleaned, direction)
     if not cleaned:
@@ -826,6 +827,18 @@ _ORDERS: LRUCache[tuple[int, ...], list[int]] = LRUCache(256)
 def _run_line(text: str, runs: list[tuple[int, int, int, Font | None]], base: int,
               style: TextStyle) -> Line:
     """The one line of `text` (no break, no wrap) from its runs, in visual order."""
+    ascent, descent, pitch = _line_metrics(style)
+    own = style.font
+    if len(runs) == 1:
+        # One run: its piece is the whole layout, which the font's layout cache keeps (a
+        # piece cache entry would only repeat it).
+        _start, _end, level, font = runs[0]
+        alone = _run_piece(font, text, style.size, level, 0, 0.0, style, keep=False)
+        if font is not own and font is not None:
+            a, d, p = _line_metrics(style, font)
+            ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
+        return Line(0, len(text), 0, 0.0, 0.0, max(0.0, alone.width), ascent, descent,
+                    max(pitch, ascent + descent), base, (alone,))
     levels = tuple([level for _start, _end, level, _font in runs])
     order = _ORDERS.get(levels)
     if order is None:
@@ -834,28 +847,43 @@ def _run_line(text: str, runs: list[tuple[int, int, int, Font | None]], base: in
     pieces: list[Piece] = []
     pen = 0.0
     size = style.size
+    style_id = id(style)
+    get_piece, put_piece = _PIECES.get, _PIECES.put
     for index in order:
         start, end, level, font = runs[index]
         chunk = text[start:end]
         # ids, not the objects' hashes (a frozen dataclass hashes its fields each time):
         # a cached piece holds its style and font, so their ids stay theirs.
-        key = (chunk, start, level, pen, id(style), id(font))
-        piece = _PIECES.get(key)
-        if piece is None:
-            run = shape_run(font, chunk, size, level, start)
-            run.style = style
-            piece = _make_piece(run, start, end, level, pen)
-            _PIECES.put(key, piece)
-        pieces.append(piece)
-        pen += piece.width
-    ascent, descent, pitch = _line_metrics(style)
-    own = style.font
-    for _start, _end, _level, font in runs:
+        key = (chunk, start, level, pen, style_id, id(font))
+        found = get_piece(key)
+        if found is None:
+            found = _run_piece(font, chunk, size, level, start, pen, style)
+            put_piece(key, found)
+        pieces.append(found)
+        pen += found.width
         if font is not own and font is not None:  # a fallback's taller metrics, as above
             a, d, p = _line_metrics(style, font)
             ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
     return Line(0, len(text), 0, 0.0, 0.0, max(0.0, pen), ascent, descent,
                 max(pitch, ascent + descent), base, tuple(pieces))
+
+
+def _run_piece(font: Font | None, chunk: str, size: int, level: int, start: int, x: float,
+               style: TextStyle, *, keep: bool = True) -> Piece:
+    """The piece of one whole run (`chunk`, at `start` in its line) shaped in `font`:
+    what `shape_run` and `_make_piece` give, without the ShapedRun in between. `keep`:
+    whether the font's run cache keeps the shaped run."""
+    rtl = bool(level & 1)
+    if font is None:
+        ids, clusters, advances, x_offsets, y_offsets = _boxes(chunk, size, rtl)
+    else:
+        ids, clusters, advances, x_offsets, y_offsets = font.shaped_run(chunk, size, rtl,
+                                                                        keep=keep)
+    if start:
+        clusters = tuple([cluster + start for cluster in clusters])
+    pens = tuple(itertools.accumulate(advances, initial=0))
+    return Piece(start, start + len(chunk), level, style, font, x, pens[-1] / 64.0, ids,
+                 clusters, pens[:-1], advances, x_offsets, y_offsets)
 
 
 def _line_metrics(style: TextStyle, font: Font | None = None) -> tuple[float, float, float]:

@@ -29,13 +29,15 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from guikit.text.bidi import paragraph_levels, visual_order
-from guikit.text.lru import LRUCache
 
 if TYPE_CHECKING:
     from guikit.text.font import Font
 
 RUN_CACHE_ENTRIES = 2048
 """Shaped runs a font keeps (least recently used out): every run of a real screen."""
+
+ITEMISE_CACHE_ENTRIES = 512
+"""Run splits a font keeps (by which font owns each character, and the levels)."""
 
 
 class ShapeStats:
@@ -200,34 +202,83 @@ def shape_items(font: Font, text: str, size: int, levels: Sequence[int] | None, 
 
 def itemise(font: Font, text: str, levels: Sequence[int] | None, base: int = 0
             ) -> list[tuple[int, int, int, Font | None]]:
-    """Split `text` into (start, end, level, font) runs: one bidi level and one font each."""
+    """Split `text` into (start, end, level, font) runs: one bidi level and one font each.
+
+    The list is cached (shared): do not change it.
+    """
     if not text:
         return []
+    if levels is not None and not isinstance(levels, tuple):
+        levels = tuple(levels)
     if font.draws_alone(text):
         if levels is None:
             return [(0, len(text), base, font)]
-        cuts = [index for index in range(1, len(levels)) if levels[index] != levels[index - 1]]
-        return [(start, end, levels[start], font)
-                for start, end in zip([0, *cuts], [*cuts, len(levels)], strict=True)]
+        return font.level_runs(levels)
+    # The runs depend only on which font owns each character (and on the characters that
+    # inherit one) and on the levels: a readout whose digits change is one cache entry.
+    # The font's owner table says that in one str.translate (its owners as private-use
+    # code points, inheriting characters as themselves).
+    resolved: list[Any] | None = None
+    if _VS16 in text:
+        resolved = _resolved_owners(font, text)
+        key: tuple[Any, ...] = (tuple([owner if owner is not _INHERIT else char
+                                       for owner, char in zip(resolved, text, strict=True)]),
+                                levels, base)
+    else:
+        key = (text.translate(font.owner_codes), levels, base)
+    cache = font.itemised
+    found = cache.get(key)
+    if found is None:
+        if resolved is None:
+            resolved = _resolved_owners(font, text)
+        found = _itemise_owners(font, text, resolved, levels, base)
+        cache.put(key, found)
+    return found
+
+
+def _resolved_owners(font: Font, text: str) -> list[Any]:
+    """Per character of `text`, the font that draws it (or _INHERIT), with an emoji before
+    VS16 given to a colour font."""
     owners = font.char_owners(text, cached=True)
     resolved = [owners[char] for char in text]
     if _VS16 in owners:
         for index in range(len(text) - 1):
             if text[index + 1] == _VS16 and resolved[index] is not _INHERIT:
                 resolved[index] = font.colour_owner(text[index]) or resolved[index]
-    # The runs depend only on which font owns each character (and on the characters that
-    # inherit one) and on the levels: a readout whose digits change is one cache entry.
-    key = (tuple([owner if owner is not _INHERIT else char
-                  for owner, char in zip(resolved, text, strict=True)]),
-           None if levels is None else tuple(levels), base, id(font))
-    found = _ITEMS.get(key)
-    if found is None:
-        found = _itemise_owners(font, text, resolved, levels, base)
-        _ITEMS.put(key, found)
-    return found
+    return resolved
 
 
-_ITEMS: LRUCache[tuple[Any, ...], list[tuple[int, int, int, Font | None]]] = LRUCache(512)
+def level_runs(font: Font, levels: tuple[int, ...]) -> list[tuple[int, int, int, Font | None]]:
+    """The runs of a text that `font` draws alone: one per stretch of equal levels."""
+    cuts = [index for index in range(1, len(levels)) if levels[index] != levels[index - 1]]
+    return [(start, end, levels[start], font)
+            for start, end in zip([0, *cuts], [*cuts, len(levels)], strict=True)]
+
+
+class OwnerCodes(dict[int, str]):
+    """A font's `str.translate` table from a character to who draws it: a private-use
+    code point per owner (a font of its chain, or None for the missing box), or the
+    character itself for one that inherits its run's font (see `char_owner`). Filled as
+    characters are first seen."""
+
+    def __init__(self, font: Font) -> None:
+        super().__init__()
+        self._font = font
+        self._codes: dict[int, str] = {}
+
+    def __missing__(self, code: int) -> str:
+        char = chr(code)
+        owner = self._font.char_owners(char)[char]
+        if owner is _INHERIT:
+            found = char
+        else:
+            # Inheriting characters (marks, joiners, spaces) are never private-use ones.
+            key = id(owner)  # the font's chain (held by it) keeps every owner alive
+            found = self._codes.get(key) or self._codes.setdefault(
+                key, chr(0xF0000 + len(self._codes)))
+        if len(self) < 65536:
+            self[code] = found
+        return found
 
 
 def _itemise_owners(font: Font, text: str, resolved: list[Any], levels: Sequence[int] | None,
@@ -335,5 +386,6 @@ def harfbuzz_shape(hb_font: object, text: str, rtl: bool) -> tuple[tuple[int, ..
             tuple([position.y_offset for position in positions]))
 
 
-__all__ = ["RUN_CACHE_ENTRIES", "ShapeStats", "ShapedGlyph", "ShapedRun", "ShapedText", "clean",
-           "itemise", "shape_items", "shape_run", "shape_text", "stats"]
+__all__ = ["ITEMISE_CACHE_ENTRIES", "RUN_CACHE_ENTRIES", "OwnerCodes", "ShapeStats", "ShapedGlyph",
+           "ShapedRun", "ShapedText", "clean", "itemise", "level_runs", "shape_items", "shape_run",
+           "shape_text", "stats"]

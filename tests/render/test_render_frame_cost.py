@@ -553,13 +553,15 @@ def test_a_label_text_change_lays_out_and_builds_only_that_text_once(gl_context,
         # The font's caches are shared and bounded (full after a long test run): count
         # the layouts made, not the entries kept.
         laid_out: list[str] = []
-        block = type(font).block
+        import guikit.text.font as font_module
 
-        def counted_block(self, text, *args, **kwargs):
+        line = font_module.layout_line  # what Font.layout (and block) lay one line out with
+
+        def counted_line(text, *args, **kwargs):
             laid_out.append(text)
-            return block(self, text, *args, **kwargs)
+            return line(text, *args, **kwargs)
 
-        monkeypatch.setattr(type(font), "block", counted_block)
+        monkeypatch.setattr(font_module, "layout_line", counted_line)
         templates = renderer._text.cached_texts
         for step in range(1, 4):
             score.text = f"Score {step * 7919:07d}"
