@@ -58,11 +58,12 @@ class TextQuads:
         self._templates: LRUCache[tuple[int, int, str], _Template] = LRUCache(
             TEMPLATE_CACHE_ENTRIES, max_weight=TEMPLATE_CACHE_BYTES,
             weigh=lambda entry: entry[0].nbytes + _ARRAY_OVERHEAD)
-        # The rows and pens of the pieces of recent many-piece lines, by piece: a changing
+        # The quads of the pieces of recent many-piece lines, by piece and place: a changing
         # readout's layout reuses its unchanged runs' pieces (guikit.text.layout), so
-        # their glyphs are gathered once, not on every change. (piece, rows, pens).
+        # their glyphs are gathered once, not on every change. (piece, quads, colours).
         self._pieces: LRUCache[tuple[int, int, float, float],
-                               tuple[Piece, list[int], list[int]]] = LRUCache(PIECE_CACHE_ENTRIES)
+                               tuple[Piece, np.ndarray, np.ndarray | None]] = LRUCache(
+                                   PIECE_CACHE_ENTRIES)
         self.rows_built = 0
 
     def template(self, text: str, font: Font, size: int) -> np.ndarray:
@@ -88,17 +89,79 @@ class TextQuads:
         return len(self._templates)
 
     def _build(self, text: str, font: Font, size: int) -> _Template:
-        block = font.layout(text, size).block
-        rows: list[int] = []
-        pens: list[int] = []  # x, y of each row's pen, in pairs
-        for line in block.lines:
-            several = len(line.pieces) > 1
+        lines = font.layout(text, size).block.lines
+        if len(lines) == 1 and len(lines[0].pieces) == 1:
+            # One piece (a Label, a Latin readout): its quads are the text's.
+            line = lines[0]
+            piece = line.pieces[0]
+            if piece.box is not None or not piece.ids:
+                return EMPTY, None
+            return self._piece_quads(line, piece, size)
+        parts: list[_Template] = []
+        for line in lines:
             for piece in line.pieces:
                 if piece.box is None and piece.ids:
-                    if several:
-                        self._gather_kept(line, piece, size, rows, pens)
-                    else:
-                        self._gather(line, piece, size, rows, pens)
+                    parts.append(self._kept_quads(line, piece, size))
+        parts = [part for part in parts if len(part[0])]
+        if not parts:
+            return EMPTY, None
+        if len(parts) == 1:
+            return parts[0]
+        quads = np.concatenate([part[0] for part in parts])
+        colours = None
+        if any(part[1] is not None for part in parts):
+            colours = np.concatenate([np.zeros(len(part[0]), bool) if part[1] is None
+                                      else part[1] for part in parts])
+        return quads, colours
+
+    def _kept_quads(self, line: Line, piece: Piece, size: int) -> _Template:
+        """`_piece_quads`, from the piece cache when this piece was placed here before: a
+        changing readout's layout reuses its unchanged runs' pieces (guikit.text.layout)."""
+        key = (id(piece), size, line.x, line.baseline)
+        kept = self._pieces.get(key)
+        if kept is None or kept[0] is not piece:  # (an id is only unique while it lives)
+            quads, colours = self._piece_quads(line, piece, size)
+            quads.setflags(write=False)  # shared by every text the piece is in
+            kept = (piece, quads, colours)
+            self._pieces.put(key, kept)
+        return kept[1], kept[2]
+
+    def _piece_quads(self, line: Line, piece: Piece, size: int) -> _Template:
+        """A piece's visible glyphs as quads at their whole-pixel places in the text, and
+        the mask of its colour-glyph rows (None when it has none). The glyphs are found
+        in plain Python (for a short text, fewer numpy calls cost less), then one take
+        from the glyph rows and one addition per column."""
+        source = piece.font
+        uid = 0 if source is None else source.uid
+        table = self._gid_rows.get((uid, size))
+        if table is None:
+            table = self._gid_rows[(uid, size)] = {}
+        get = table.get
+        left = line.x + piece.x + 0.5  # + 0.5: rounding to whole pixels by floor
+        baseline = line.baseline + 0.5
+        floor = math.floor
+        rows: list[int] = []
+        xs: list[int] = []
+        ys: list[int] | None = None
+        if any(piece.y_offsets):
+            ys = []
+            for gid, pen, dx, dy in zip(piece.ids, piece.pens, piece.x_offsets,
+                                        piece.y_offsets, strict=True):
+                row = get(gid)
+                if row is None:
+                    row = self._new_row(table, source, gid, size)
+                if row >= 0:  # (a glyph without pixels, a space, has none)
+                    rows.append(row)
+                    xs.append(floor(left + (pen + dx) / 64.0))
+                    ys.append(floor(baseline - dy / 64.0))
+        else:
+            for gid, pen, dx in zip(piece.ids, piece.pens, piece.x_offsets, strict=True):
+                row = get(gid)
+                if row is None:
+                    row = self._new_row(table, source, gid, size)
+                if row >= 0:
+                    rows.append(row)
+                    xs.append(floor(left + (pen + dx) / 64.0))
         if not rows:
             return EMPTY, None
         if len(self._table) < len(self._rows):
@@ -106,48 +169,17 @@ class TextQuads:
         # Lists made arrays explicitly first: numpy's indexing with a list takes a slow path.
         count = len(rows)
         quads = self._table.take(np.fromiter(rows, np.intp, count), axis=0)
-        quads[:, X:Y + 1] += np.fromiter(pens, np.float32, 2 * count).reshape(count, 2)
+        quads[:, X] += np.fromiter(xs, np.float32, count)
+        quads[:, Y] += floor(baseline) if ys is None else np.fromiter(ys, np.float32, count)
         colours = None
         if self._colour_rows and not self._colour_rows.isdisjoint(rows):
             colours = np.array([row in self._colour_rows for row in rows], bool)
         return quads, colours
 
-    def _gather_kept(self, line: Line, piece: Piece, size: int, rows: list[int],
-                     pens: list[int]) -> None:
-        """`_gather`, from the piece cache when this piece was gathered at this place."""
-        key = (id(piece), size, line.x, line.baseline)
-        kept = self._pieces.get(key)
-        if kept is None or kept[0] is not piece:  # (an id is only unique while it lives)
-            kept = (piece, [], [])
-            self._gather(line, piece, size, kept[1], kept[2])
-            self._pieces.put(key, kept)
-        rows += kept[1]
-        pens += kept[2]
-
-    def _gather(self, line: Line, piece: Piece, size: int, rows: list[int],
-                pens: list[int]) -> None:
-        """Append a piece's visible glyphs' rows and whole-pixel pen positions (plain
-        Python: for a short text, fewer numpy calls cost less)."""
-        source = piece.font
-        uid = 0 if source is None else source.uid
-        table = self._gid_rows.get((uid, size))
-        if table is None:
-            table = self._gid_rows[(uid, size)] = {}
-        left = line.x + piece.x + 0.5  # + 0.5: rounding to whole pixels by floor
-        baseline = line.baseline + 0.5
-        floor = math.floor
-        on_baseline = floor(baseline)
-        for gid, pen, dx, dy in zip(piece.ids, piece.pens, piece.x_offsets, piece.y_offsets,
-                                    strict=True):
-            row = table.get(gid)
-            if row is None:
-                row = table[gid] = self._box_row(size) if source is None or gid == 0 else \
-                    self._add_glyph(source, gid, size)
-            if row < 0:
-                continue  # a glyph without pixels (a space)
-            rows.append(row)
-            pens.append(floor(left + (pen + dx) / 64.0))
-            pens.append(floor(baseline - dy / 64.0) if dy else on_baseline)
+    def _new_row(self, table: dict[int, int], source: Font | None, gid: int, size: int) -> int:
+        row = table[gid] = self._box_row(size) if source is None or gid == 0 else \
+            self._add_glyph(source, gid, size)
+        return row
 
     def _box_row(self, size: int) -> int:
         row = self._row_of.get((0, 0, size))

@@ -125,3 +125,23 @@ def test_a_changing_many_piece_readout_gathers_its_unchanged_pieces_once() -> No
     assert all(quads._pieces.get((id(piece), 18, line.x, line.baseline)) is not None
                for piece in line.pieces)
     assert len(quads._pieces) <= PIECE_CACHE_ENTRIES
+
+
+@pytest.mark.parametrize("text", [
+    "Score: 01234  Time: 01:23.4", "النقاط: 01234  الوقت: 01:23", "مَرْحَبًا بِكُمْ",
+    "שָׁלוֹם עולם", "नमस्ते क्षत्रिय", "スコア: 01234  時間", "ok 😀 ok ✨", "abc אבג 12 def",
+    "two\nlines \u05d0", "e\u0301 \ue000 x"])
+def test_text_quads_are_the_layouts_glyph_placements(text: str) -> None:
+    # The quads are gathered from per-glyph rows (one piece at once, many-piece lines piece
+    # by piece from the piece cache): they must be where the layout places each glyph.
+    from guikit.text.font import default_font
+
+    font = default_font()
+    quads = TextQuads(AtlasTextures().glyph_region)
+    for _ in range(2):  # the second time: the many-piece lines' pieces from the cache
+        template, colours = quads._build(text, font, 18)
+        glyphs = font.layout(text, 18).glyphs
+        assert template[:, :4].tolist() == [[g.x, g.y, g.width, g.height] for g in glyphs]
+        wanted = [g.color for g in glyphs]
+        assert (colours.tolist() if colours is not None else [False] * len(glyphs)) == wanted
+    assert any(g.color for g in glyphs) == ("😀" in text)
