@@ -148,6 +148,7 @@ class GLRenderer(Renderer):
             construction.restore()
         self._text = TextQuads(self.atlas_textures.glyph_region)
         self._text_delta = np.zeros(QUAD_FLOATS, np.float32)  # text(): position and colour
+        self._text_delta_for: tuple[float, float, Color] | None = None
         self._drawer = FlushDrawer(self)
         self._quad_recordings: list[QuadTarget] = []
         self._frame = _FrameTarget()
@@ -458,15 +459,20 @@ class GLRenderer(Renderer):
         template, colour_rows = self._text.template_and_colours(text, font, size)
         if not len(template):
             return
-        rgba = _premultiply(color)
         # The template's colour columns are 0, so one addition places and colours it: a
-        # changing label makes one array here, not a copy and three writes into it.
+        # changing label makes one array here, not a copy and three writes into it (and
+        # the addend is rewritten only when the place or the colour differs from the
+        # last text's, as for a label drawn again where it was).
         delta = self._text_delta
-        delta[X], delta[Y] = position
-        delta[R:A + 1] = rgba
+        x, y = position
+        wanted = (x, y, color if type(color) is tuple else cast("Color", tuple(color)))
+        if self._text_delta_for != wanted:
+            self._text_delta_for = wanted
+            delta[X], delta[Y] = x, y
+            delta[R:A + 1] = _premultiply(color)
         quads = template + delta
         if colour_rows is not None:
-            quads[colour_rows, R:A + 1] = rgba[3]  # colour glyphs: their own colours, faded
+            quads[colour_rows, R:A + 1] = delta[A]  # colour glyphs: their own colours, faded
         self._target().add(quads)
 
     def push_clip(self, rect: Rect) -> None:
