@@ -39,6 +39,8 @@ PIECE_CACHE_ENTRIES = 512
 _ARRAY_OVERHEAD = 112  # bytes of a small numpy array besides its data
 
 _Template = tuple[np.ndarray, "np.ndarray | None"]
+# A piece's glyphs: rows, x, y (None: all at the baseline that follows), baseline.
+_Gathered = tuple[list[int], list[int], "list[int] | None", int]
 
 
 class TextQuads:
@@ -58,12 +60,11 @@ class TextQuads:
         self._templates: LRUCache[tuple[int, int, str], _Template] = LRUCache(
             TEMPLATE_CACHE_ENTRIES, max_weight=TEMPLATE_CACHE_BYTES,
             weigh=lambda entry: entry[0].nbytes + _ARRAY_OVERHEAD)
-        # The quads of the pieces of recent many-piece lines, by piece and place: a changing
-        # readout's layout reuses its unchanged runs' pieces (guikit.text.layout), so
-        # their glyphs are gathered once, not on every change. (piece, quads, colours).
+        # The glyphs of the pieces of recent many-piece lines, by piece and place: a
+        # changing readout's layout reuses its unchanged runs' pieces (guikit.text.layout),
+        # so their glyphs are gathered once, not on every change. (piece, glyphs).
         self._pieces: LRUCache[tuple[int, int, float, float],
-                               tuple[Piece, np.ndarray, np.ndarray | None]] = LRUCache(
-                                   PIECE_CACHE_ENTRIES)
+                               tuple[Piece, _Gathered]] = LRUCache(PIECE_CACHE_ENTRIES)
         self.rows_built = 0
 
     def template(self, text: str, font: Font, size: int) -> np.ndarray:
@@ -91,46 +92,66 @@ class TextQuads:
     def _build(self, text: str, font: Font, size: int) -> _Template:
         lines = font.layout(text, size).block.lines
         if len(lines) == 1 and len(lines[0].pieces) == 1:
-            # One piece (a Label, a Latin readout): its quads are the text's.
+            # One piece (a Label, a Latin readout): its glyphs are the text's.
             line = lines[0]
             piece = line.pieces[0]
             if piece.box is not None or not piece.ids:
                 return EMPTY, None
-            return self._piece_quads(line, piece, size)
-        parts: list[_Template] = []
+            return self._quads(*self._gather(line, piece, size))
+        rows: list[int] = []
+        xs: list[int] = []
+        ys: list[int] | None = None
+        y: int | None = None
         for line in lines:
             for piece in line.pieces:
-                if piece.box is None and piece.ids:
-                    parts.append(self._kept_quads(line, piece, size))
-        parts = [part for part in parts if len(part[0])]
-        if not parts:
+                if piece.box is not None or not piece.ids:
+                    continue
+                piece_rows, piece_xs, piece_ys, piece_y = self._gather_kept(line, piece, size)
+                if not piece_rows:
+                    continue
+                if ys is None and piece_ys is None and y in (None, piece_y):
+                    y = piece_y  # every glyph so far on one baseline, none offset
+                elif ys is None:
+                    ys = [piece_y if y is None else y] * len(rows)  # (none yet while y is None)
+                if ys is not None:
+                    ys += piece_ys if piece_ys is not None else [piece_y] * len(piece_rows)
+                rows += piece_rows
+                xs += piece_xs
+        return self._quads(rows, xs, ys, 0 if y is None else y)
+
+    def _quads(self, rows: list[int], xs: list[int], ys: list[int] | None, y: int) -> _Template:
+        """The glyphs `rows` at `xs` and `ys` (or all at `y`), as quads: one take from the
+        glyph rows and one addition per column (the quads) and the mask of their colour
+        glyphs (None when there is none)."""
+        if not rows:
             return EMPTY, None
-        if len(parts) == 1:
-            return parts[0]
-        quads = np.concatenate([part[0] for part in parts])
+        if len(self._table) < len(self._rows):
+            self._table = np.array(self._rows, np.float32).reshape(-1, QUAD_FLOATS)
+        # Lists made arrays explicitly first: numpy's indexing with a list takes a slow path.
+        count = len(rows)
+        quads = self._table.take(np.fromiter(rows, np.intp, count), axis=0)
+        quads[:, X] += np.fromiter(xs, np.float32, count)
+        quads[:, Y] += y if ys is None else np.fromiter(ys, np.float32, count)
         colours = None
-        if any(part[1] is not None for part in parts):
-            colours = np.concatenate([np.zeros(len(part[0]), bool) if part[1] is None
-                                      else part[1] for part in parts])
+        if self._colour_rows and not self._colour_rows.isdisjoint(rows):
+            colours = np.array([row in self._colour_rows for row in rows], bool)
         return quads, colours
 
-    def _kept_quads(self, line: Line, piece: Piece, size: int) -> _Template:
-        """`_piece_quads`, from the piece cache when this piece was placed here before: a
-        changing readout's layout reuses its unchanged runs' pieces (guikit.text.layout)."""
+    def _gather_kept(self, line: Line, piece: Piece, size: int) -> _Gathered:
+        """`_gather`, from the piece cache when this piece was gathered at this place: a
+        changing readout's layout reuses its unchanged runs' pieces (guikit.text.layout),
+        so their glyphs are found once, not on every change."""
         key = (id(piece), size, line.x, line.baseline)
         kept = self._pieces.get(key)
         if kept is None or kept[0] is not piece:  # (an id is only unique while it lives)
-            quads, colours = self._piece_quads(line, piece, size)
-            quads.setflags(write=False)  # shared by every text the piece is in
-            kept = (piece, quads, colours)
+            kept = (piece, self._gather(line, piece, size))
             self._pieces.put(key, kept)
-        return kept[1], kept[2]
+        return kept[1]
 
-    def _piece_quads(self, line: Line, piece: Piece, size: int) -> _Template:
-        """A piece's visible glyphs as quads at their whole-pixel places in the text, and
-        the mask of its colour-glyph rows (None when it has none). The glyphs are found
-        in plain Python (for a short text, fewer numpy calls cost less), then one take
-        from the glyph rows and one addition per column."""
+    def _gather(self, line: Line, piece: Piece, size: int) -> _Gathered:
+        """A piece's visible glyphs: their rows, whole-pixel x, and whole-pixel y (None
+        when none is offset up or down: then all are at the returned baseline). Plain
+        Python: for a short text, fewer numpy calls cost less."""
         source = piece.font
         uid = 0 if source is None else source.uid
         table = self._gid_rows.get((uid, size))
@@ -162,19 +183,7 @@ class TextQuads:
                 if row >= 0:
                     rows.append(row)
                     xs.append(floor(left + (pen + dx) / 64.0))
-        if not rows:
-            return EMPTY, None
-        if len(self._table) < len(self._rows):
-            self._table = np.array(self._rows, np.float32).reshape(-1, QUAD_FLOATS)
-        # Lists made arrays explicitly first: numpy's indexing with a list takes a slow path.
-        count = len(rows)
-        quads = self._table.take(np.fromiter(rows, np.intp, count), axis=0)
-        quads[:, X] += np.fromiter(xs, np.float32, count)
-        quads[:, Y] += floor(baseline) if ys is None else np.fromiter(ys, np.float32, count)
-        colours = None
-        if self._colour_rows and not self._colour_rows.isdisjoint(rows):
-            colours = np.array([row in self._colour_rows for row in rows], bool)
-        return quads, colours
+        return rows, xs, ys, floor(baseline)
 
     def _new_row(self, table: dict[int, int], source: Font | None, gid: int, size: int) -> int:
         row = table[gid] = self._box_row(size) if source is None or gid == 0 else \
