@@ -885,7 +885,12 @@ class Container(Component[Style]):
             changed = list(range(len(self._children)))
         else:
             where = self._indices
-            changed = sorted(where[child] for child in self._stale if child in where)
+            stale = self._stale
+            if len(stale) == 1:  # the common case: one child changed (a label's text)
+                index = where.get(next(iter(stale)))
+                changed = [] if index is None else [index]
+            else:
+                changed = sorted(where[child] for child in stale if child in where)
         self._stale = set()
         for index in changed:
             segments[index] = self._record_child(renderer, self._children[index])

@@ -47,7 +47,7 @@ class QuadList(DrawList):
         self.part_offsets = part_offsets
 
     def __len__(self) -> int:
-        return int(self.quads.shape[0])
+        return len(self.quads)
 
     def __repr__(self) -> str:
         return f"<QuadList {len(self)} quads v{self.version}>"
@@ -232,9 +232,12 @@ def compose_quads(
     if previous is not None and changed is not None and previous.part_offsets is not None \
             and len(previous.part_offsets) == len(parts) + 1:
         offsets = previous.part_offsets
-        if all(
-            len(parts[i] or ()) == offsets[i + 1] - offsets[i] for i in changed
-        ):
+        # (A plain loop: this runs for every re-recorded widget, a label changing each frame.)
+        for i in changed:
+            part = parts[i]
+            if (0 if part is None else len(part.quads)) != offsets[i + 1] - offsets[i]:
+                break
+        else:
             if changed:
                 quads = previous.quads
                 if not quads.flags.writeable:
@@ -242,9 +245,10 @@ def compose_quads(
                 rows = []
                 for i in changed:
                     part = parts[i]
-                    if part is not None and len(part):
-                        quads[offsets[i]:offsets[i + 1]] = part.quads
-                        rows.append((offsets[i], offsets[i + 1]))
+                    start, stop = offsets[i], offsets[i + 1]
+                    if part is not None and stop > start:
+                        quads[start:stop] = part.quads
+                        rows.append((start, stop))
                 previous.quads = quads
                 previous.note_patch(rows)
             return previous
