@@ -35,7 +35,6 @@ if TYPE_CHECKING:
 # string of a screen at a few sizes, but not one entry per one-off string for ever.
 TEMPLATE_CACHE_ENTRIES = 1024
 TEMPLATE_CACHE_BYTES = 4 * 1024 * 1024
-PIECE_CACHE_ENTRIES = 512
 _ARRAY_OVERHEAD = 112  # bytes of a small numpy array besides its data
 
 _Template = tuple[np.ndarray, "np.ndarray | None"]
@@ -60,11 +59,9 @@ class TextQuads:
         self._templates: LRUCache[tuple[int, int, str], _Template] = LRUCache(
             TEMPLATE_CACHE_ENTRIES, max_weight=TEMPLATE_CACHE_BYTES,
             weigh=lambda entry: entry[0].nbytes + _ARRAY_OVERHEAD)
-        # The glyphs of the pieces of recent many-piece lines, by piece and place: a
-        # changing readout's layout reuses its unchanged runs' pieces (guikit.text.layout),
-        # so their glyphs are gathered once, not on every change. (piece, glyphs).
-        self._pieces: LRUCache[tuple[int, int, float, float],
-                               tuple[Piece, _Gathered]] = LRUCache(PIECE_CACHE_ENTRIES)
+        # Marks the glyphs this builder keeps on the pieces of many-piece lines (see
+        # `_gather_kept`): its rows are its own.
+        self._token = object()
         self.rows_built = 0
 
     def template(self, text: str, font: Font, size: int) -> np.ndarray:
@@ -138,15 +135,16 @@ class TextQuads:
         return quads, colours
 
     def _gather_kept(self, line: Line, piece: Piece, size: int) -> _Gathered:
-        """`_gather`, from the piece cache when this piece was gathered at this place: a
-        changing readout's layout reuses its unchanged runs' pieces (guikit.text.layout),
-        so their glyphs are found once, not on every change."""
-        key = (id(piece), size, line.x, line.baseline)
-        kept = self._pieces.get(key)
-        if kept is None or kept[0] is not piece:  # (an id is only unique while it lives)
-            kept = (piece, self._gather(line, piece, size))
-            self._pieces.put(key, kept)
-        return kept[1]
+        """`_gather`, kept on the piece (its `drawn`) for this builder and place: a changing
+        readout's layout reuses its unchanged runs' pieces (guikit.text.layout), so their
+        glyphs are found once, not on every change."""
+        kept = piece.drawn
+        if kept is not None and kept[0] is self._token and kept[1] == line.x \
+                and kept[2] == line.baseline:
+            return kept[3]
+        gathered = self._gather(line, piece, size)
+        piece.drawn = (self._token, line.x, line.baseline, gathered)
+        return gathered
 
     def _gather(self, line: Line, piece: Piece, size: int) -> _Gathered:
         """A piece's visible glyphs: their rows, whole-pixel x, and whole-pixel y (None

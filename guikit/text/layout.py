@@ -169,6 +169,8 @@ class Piece:
         x_offsets: per glyph, 1/64 pixels.
         y_offsets: per glyph, 1/64 pixels up.
         box: the inline box, for a box piece.
+        drawn: what a renderer keeps of the piece to draw it again (its glyphs' rows in
+            `guikit.render.textquads`): not part of the layout, and gone with the piece.
     """
 
     start: int
@@ -185,6 +187,7 @@ class Piece:
     x_offsets: tuple[int, ...] = ()
     y_offsets: tuple[int, ...] = ()
     box: InlineBox | None = None
+    drawn: Any = field(default=None, repr=False)
 
     @property
     def rtl(self) -> bool:

@@ -14,12 +14,7 @@ from importlib import resources
 import pytest
 
 from guikit.render.gl.atlas import AtlasTextures
-from guikit.render.textquads import (
-    PIECE_CACHE_ENTRIES,
-    TEMPLATE_CACHE_BYTES,
-    TEMPLATE_CACHE_ENTRIES,
-    TextQuads,
-)
+from guikit.render.textquads import TEMPLATE_CACHE_BYTES, TEMPLATE_CACHE_ENTRIES, TextQuads
 from guikit.text import Font
 from guikit.text.font import LAYOUT_CACHE_ENTRIES, LAYOUT_CACHE_GLYPHS, MEASURE_CACHE_ENTRIES
 from guikit.text.lru import LRUCache
@@ -110,21 +105,25 @@ def test_one_off_texts_keep_the_template_cache_bounded_and_a_screen_keeps_its_en
 
 
 def test_a_changing_many_piece_readout_gathers_its_unchanged_pieces_once() -> None:
-    # An Arabic readout is several pieces (words, digits): the unchanged ones come from
-    # the piece cache, and the quads are those a cache-less build makes.
+    # An Arabic readout is several pieces (words, digits): the unchanged ones keep their
+    # glyphs on the piece, and the quads are where the layout places the glyphs.
     font = fresh_font()
-    atlas = AtlasTextures()
-    quads, fresh = TextQuads(atlas.glyph_region), TextQuads(atlas.glyph_region)
+    quads = TextQuads(AtlasTextures().glyph_region)
+    gathered = []
+    quads_gather = quads._gather
+    quads._gather = lambda *args: gathered.append(args[1]) or quads_gather(*args)
     for number in range(700):
         text = f"النقاط: {number:05d}  الوقت: 01:{number % 60:02d}"
         built = quads.template(text, font, 18)
-        assert built.tobytes() == fresh._build(text, font, 18)[0].tobytes()
-        fresh._pieces.clear()
+        assert built[:, :4].tolist() == [[g.x, g.y, g.width, g.height]
+                                         for g in font.layout(text, 18).glyphs]
     line = font.layout(text, 18).block.lines[0]
     assert len(line.pieces) > 2
-    assert all(quads._pieces.get((id(piece), 18, line.x, line.baseline)) is not None
+    assert all(piece.drawn is not None and piece.drawn[0] is quads._token
                for piece in line.pieces)
-    assert len(quads._pieces) <= PIECE_CACHE_ENTRIES
+    # One new piece a change (the score's digits) and the clock's 60 values, once each.
+    assert len(gathered) <= 700 + 60 + len(line.pieces)
+    assert len({id(piece) for piece in gathered}) == len(gathered)
 
 
 @pytest.mark.parametrize("text", [
