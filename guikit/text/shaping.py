@@ -367,23 +367,45 @@ def _boxes(text: str, size: int, rtl: bool) -> tuple[tuple[int, ...], ...]:
     return zeros, tuple(clusters), (advance,) * count, zeros, zeros
 
 
+_FEATURES: dict[str, bool] = {}
+"""The features every text is shaped with: HarfBuzz's defaults (one dict, not one a call)."""
+_ZEROS: dict[int, tuple[int, ...]] = {}
+_hb: Any = None  # uharfbuzz, imported on the first shaping (not with guikit.text)
+
+
 def harfbuzz_shape(hb_font: object, text: str, rtl: bool) -> tuple[tuple[int, ...], ...]:
     """Call HarfBuzz: (glyph ids, clusters, advances, x offsets, y offsets), 26.6 units."""
-    import uharfbuzz as hb
+    global _hb
+    if _hb is None:
+        import uharfbuzz
 
+        _hb = uharfbuzz
+    hb = _hb
     stats.shape_calls += 1
     stats.shaped_chars += len(text)
     buffer = hb.Buffer()
     buffer.add_str(text)
     buffer.guess_segment_properties()
     buffer.direction = "rtl" if rtl else "ltr"
-    hb.shape(hb_font, buffer, {})
+    hb.shape(hb_font, buffer, _FEATURES)
     infos = buffer.glyph_infos
     positions = buffer.glyph_positions
+    x_offsets = [position.x_offset for position in positions]
+    y_offsets = [position.y_offset for position in positions]
     return (tuple([info.codepoint for info in infos]), tuple([info.cluster for info in infos]),
             tuple([position.x_advance for position in positions]),
-            tuple([position.x_offset for position in positions]),
-            tuple([position.y_offset for position in positions]))
+            tuple(x_offsets) if any(x_offsets) else _zeros(len(x_offsets)),
+            tuple(y_offsets) if any(y_offsets) else _zeros(len(y_offsets)))
+
+
+def _zeros(count: int) -> tuple[int, ...]:
+    """`count` zeros, one shared tuple per length (most runs have no glyph offsets)."""
+    zeros = _ZEROS.get(count)
+    if zeros is None:
+        zeros = (0,) * count
+        if len(_ZEROS) < 4096:
+            _ZEROS[count] = zeros
+    return zeros
 
 
 __all__ = ["ITEMISE_CACHE_ENTRIES", "RUN_CACHE_ENTRIES", "OwnerCodes", "ShapeStats", "ShapedGlyph",
