@@ -34,7 +34,8 @@ class LRUCache(Generic[K, V]):
         ValueError: for a `max_entries` below 1 or a negative `max_weight`.
     """
 
-    __slots__ = ("_entries", "_max_entries", "_max_weight", "_weigh", "_weight", "_weights")
+    __slots__ = ("_entries", "_max_entries", "_max_weight", "_plain", "_weigh", "_weight",
+                 "_weights")
 
     def __init__(self, max_entries: int, *, max_weight: int | None = None,
                  weigh: Callable[[V], int] | None = None) -> None:
@@ -46,8 +47,9 @@ class LRUCache(Generic[K, V]):
         self._max_weight = max_weight
         self._weigh = weigh
         self._entries: OrderedDict[K, V] = OrderedDict()
-        self._weights: dict[K, int] = {}
+        self._weights: dict[K, int] = {}  # (kept only when entries have weights)
         self._weight = 0
+        self._plain = weigh is None and max_weight is None
 
     @property
     def max_entries(self) -> int:
@@ -62,7 +64,7 @@ class LRUCache(Generic[K, V]):
     @property
     def weight(self) -> int:
         """The total weight of the entries held now."""
-        return self._weight
+        return len(self._entries) if self._plain else self._weight
 
     def __len__(self) -> int:
         return len(self._entries)
@@ -72,41 +74,41 @@ class LRUCache(Generic[K, V]):
 
     def get(self, key: K) -> V | None:
         """The value for `key` (now the most recently used), or None when not held."""
-        value = self._entries.get(key)
+        entries = self._entries
+        value = entries.get(key)
         if value is not None:
-            self._entries.move_to_end(key)
+            entries.move_to_end(key)
         return value
 
     def put(self, key: K, value: V) -> None:
         """Keep `value` under `key` as the most recently used, forgetting the least recently
         used entries until both bounds hold again."""
         entries = self._entries
-        if self._weigh is None and self._max_weight is None:
-            # Counted by entries only (most caches): one dict write and at most one eviction.
+        if self._plain:
+            # Counted by entries only (most caches): one dict write and at most one eviction
+            # (every entry weighs 1, so no weights are kept).
             if key in entries:
                 entries.move_to_end(key)
-                entries[key] = value
-                return
             entries[key] = value
-            self._weights[key] = 1
-            self._weight += 1
             if len(entries) > self._max_entries:
-                oldest, _ = entries.popitem(last=False)
-                self._weight -= self._weights.pop(oldest)
+                entries.popitem(last=False)
             return
         if key in entries:
             self._forget(key)
-        weight = 1 if self._weigh is None else int(self._weigh(value))
-        if self._max_weight is not None and weight > self._max_weight:
+        weigh = self._weigh
+        weight = 1 if weigh is None else int(weigh(value))
+        heaviest = self._max_weight
+        if heaviest is not None and weight > heaviest:
             return  # one entry bigger than the whole budget would empty the cache for nothing
         weights = self._weights
         entries[key] = value
         weights[key] = weight
-        self._weight += weight
-        limit, heaviest = self._max_entries, self._max_weight
-        while len(entries) > limit or (heaviest is not None and self._weight > heaviest):
+        total = self._weight + weight
+        limit = self._max_entries
+        while len(entries) > limit or (heaviest is not None and total > heaviest):
             oldest, _ = entries.popitem(last=False)
-            self._weight -= weights.pop(oldest)
+            total -= weights.pop(oldest)
+        self._weight = total
 
     def clear(self) -> None:
         """Forget every entry."""
