@@ -38,8 +38,11 @@ TEMPLATE_CACHE_BYTES = 4 * 1024 * 1024
 _ARRAY_OVERHEAD = 112  # bytes of a small numpy array besides its data
 
 _Template = tuple[np.ndarray, "np.ndarray | None"]
-# A piece's glyphs: rows, x, y (None: all at the baseline that follows), baseline.
-_Gathered = tuple[list[int], list[int], "list[int] | None", int]
+# A piece's glyphs: rows (on their line's baseline), x, and what to add to y (None: 0).
+_Gathered = tuple[list[int], list[int], "list[int] | None"]
+MAX_BASELINES = 8
+"""Baselines a font's glyph rows are made on, per size: the lines of a taller text past
+that many take the rows on 0 and add their y."""
 
 
 class TextQuads:
@@ -51,11 +54,14 @@ class TextQuads:
 
     def __init__(self, glyph_region: Callable[[GlyphPlacement], AtlasRegion]) -> None:
         self._glyph_region = glyph_region
-        self._row_of: dict[tuple[int, int, int], int] = {}
+        self._row_of: dict[tuple[tuple[int, int, int], int], int] = {}
         self._rows: list[tuple[float, ...]] = []
         self._table = np.zeros((0, QUAD_FLOATS), np.float32)
         self._colour_rows: set[int] = set()
-        self._gid_rows: dict[tuple[int, int], dict[int, int]] = {}
+        # Glyph id -> row, per font, size and the baseline the rows are made on (so a line's
+        # glyphs need no y added when none is offset up or down).
+        self._gid_rows: dict[tuple[int, int, int], dict[int, int]] = {}
+        self._baselines: dict[tuple[int, int], int] = {}
         self._templates: LRUCache[tuple[int, int, str], _Template] = LRUCache(
             TEMPLATE_CACHE_ENTRIES, max_weight=TEMPLATE_CACHE_BYTES,
             weigh=lambda entry: entry[0].nbytes + _ARRAY_OVERHEAD)
@@ -67,7 +73,9 @@ class TextQuads:
     def template(self, text: str, font: Font, size: int) -> np.ndarray:
         """The quads of `text` with its top-left corner at (0, 0); colour left at 0.
 
-        The array is shared: copy it before changing it.
+        The array is shared (kept for the next draw of the text): copy it before changing
+        it. (It is not made read-only: numpy's flag costs a label change 2 us, and nothing
+        here writes into it: the renderer adds its place and colour into a new array.)
         """
         return self.template_and_colours(text, font, size)[0]
 
@@ -77,7 +85,6 @@ class TextQuads:
         entry = self._templates.get(key)
         if entry is None:
             entry = self._build(text, font, size)
-            entry[0].setflags(write=False)
             self._templates.put(key, entry)
         return entry
 
@@ -98,27 +105,22 @@ class TextQuads:
         rows: list[int] = []
         xs: list[int] = []
         ys: list[int] | None = None
-        y: int | None = None
         for line in lines:
             for piece in line.pieces:
                 if piece.box is not None or not piece.ids:
                     continue
-                piece_rows, piece_xs, piece_ys, piece_y = self._gather_kept(line, piece, size)
-                if not piece_rows:
-                    continue
-                if ys is None and piece_ys is None and y in (None, piece_y):
-                    y = piece_y  # every glyph so far on one baseline, none offset
-                elif ys is None:
-                    ys = [piece_y if y is None else y] * len(rows)  # (none yet while y is None)
+                piece_rows, piece_xs, piece_ys = self._gather_kept(line, piece, size)
+                if piece_ys is not None and ys is None:
+                    ys = [0] * len(rows)
                 if ys is not None:
-                    ys += piece_ys if piece_ys is not None else [piece_y] * len(piece_rows)
+                    ys += piece_ys if piece_ys is not None else [0] * len(piece_rows)
                 rows += piece_rows
                 xs += piece_xs
-        return self._quads(rows, xs, ys, 0 if y is None else y)
+        return self._quads(rows, xs, ys)
 
-    def _quads(self, rows: list[int], xs: list[int], ys: list[int] | None, y: int) -> _Template:
-        """The glyphs `rows` at `xs` and `ys` (or all at `y`), as quads: one take from the
-        glyph rows and one addition per column (the quads) and the mask of their colour
+    def _quads(self, rows: list[int], xs: list[int], ys: list[int] | None) -> _Template:
+        """The glyphs `rows` at `xs` (and moved down by `ys`), as quads: one take from the
+        glyph rows and one addition for x (and one for y), and the mask of their colour
         glyphs (None when there is none)."""
         if not rows:
             return EMPTY, None
@@ -128,7 +130,8 @@ class TextQuads:
         count = len(rows)
         quads = self._table.take(np.fromiter(rows, np.intp, count), axis=0)
         quads[:, X] += np.fromiter(xs, np.float32, count)
-        quads[:, Y] += y if ys is None else np.fromiter(ys, np.float32, count)
+        if ys is not None:
+            quads[:, Y] += np.fromiter(ys, np.float32, count)
         colours = None
         if self._colour_rows and not self._colour_rows.isdisjoint(rows):
             colours = np.array([row in self._colour_rows for row in rows], bool)
@@ -147,18 +150,16 @@ class TextQuads:
         return gathered
 
     def _gather(self, line: Line, piece: Piece, size: int) -> _Gathered:
-        """A piece's visible glyphs: their rows, whole-pixel x, and whole-pixel y (None
-        when none is offset up or down: then all are at the returned baseline). Plain
-        Python: for a short text, fewer numpy calls cost less."""
+        """A piece's visible glyphs: their rows (made on the line's baseline), whole-pixel
+        x, and what to add to their y (None when nothing: no glyph offset up or down).
+        Plain Python: for a short text, fewer numpy calls cost less."""
         source = piece.font
-        uid = 0 if source is None else source.uid
-        table = self._gid_rows.get((uid, size))
-        if table is None:
-            table = self._gid_rows[(uid, size)] = {}
-        get = table.get
         left = line.x + piece.x + 0.5  # + 0.5: rounding to whole pixels by floor
         baseline = line.baseline + 0.5
         floor = math.floor
+        base = floor(baseline)
+        table, on = self._rows_on(0 if source is None else source.uid, size, base)
+        get = table.get
         rows: list[int] = []
         xs: list[int] = []
         ys: list[int] | None = None
@@ -168,53 +169,73 @@ class TextQuads:
                                         piece.y_offsets, strict=True):
                 row = get(gid)
                 if row is None:
-                    row = self._new_row(table, source, gid, size)
+                    row = self._new_row(table, source, gid, size, on)
                 if row >= 0:  # (a glyph without pixels, a space, has none)
                     rows.append(row)
                     xs.append(floor(left + (pen + dx) / 64.0))
-                    ys.append(floor(baseline - dy / 64.0))
-        else:
-            for gid, pen, dx in zip(piece.ids, piece.pens, piece.x_offsets, strict=True):
-                row = get(gid)
-                if row is None:
-                    row = self._new_row(table, source, gid, size)
-                if row >= 0:
-                    rows.append(row)
-                    xs.append(floor(left + (pen + dx) / 64.0))
-        return rows, xs, ys, floor(baseline)
+                    ys.append(floor(baseline - dy / 64.0) - on)
+            return rows, xs, ys
+        for gid, pen, dx in zip(piece.ids, piece.pens, piece.x_offsets, strict=True):
+            row = get(gid)
+            if row is None:
+                row = self._new_row(table, source, gid, size, on)
+            if row >= 0:
+                rows.append(row)
+                xs.append(floor(left + (pen + dx) / 64.0))
+        return rows, xs, None if on == base else [base - on] * len(rows)
 
-    def _new_row(self, table: dict[int, int], source: Font | None, gid: int, size: int) -> int:
-        row = table[gid] = self._box_row(size) if source is None or gid == 0 else \
-            self._add_glyph(source, gid, size)
+    def _rows_on(self, uid: int, size: int, base: int) -> tuple[dict[int, int], int]:
+        """The glyph id -> row table of a font and size on the baseline `base`, and the
+        baseline its rows are on: `base`, or 0 once the font and size have MAX_BASELINES
+        tables (a long multi-line text: its later lines add their y)."""
+        table = self._gid_rows.get((uid, size, base))
+        if table is not None:
+            return table, base
+        made = self._baselines.get((uid, size), 0)
+        if made >= MAX_BASELINES:
+            base = 0
+            table = self._gid_rows.get((uid, size, 0))
+            if table is not None:
+                return table, 0
+        else:
+            self._baselines[(uid, size)] = made + 1
+        table = self._gid_rows[(uid, size, base)] = {}
+        return table, base
+
+    def _new_row(self, table: dict[int, int], source: Font | None, gid: int, size: int,
+                 base: int) -> int:
+        row = table[gid] = self._box_row(size, base) if source is None or gid == 0 else \
+            self._add_glyph(source, gid, size, base)
         return row
 
-    def _box_row(self, size: int) -> int:
-        row = self._row_of.get((0, 0, size))
-        return self._add_glyph(None, 0, size) if row is None else row
+    def _box_row(self, size: int, base: int) -> int:
+        row = self._row_of.get(((0, 0, size), base))
+        return self._add_glyph(None, 0, size, base) if row is None else row
 
-    def _add_glyph(self, source: Font | None, gid: int, size: int) -> int:
-        """The row of a glyph (-1 for one without pixels), made once: its bitmap packed
-        into the atlas, its rectangle relative to the pen on the baseline."""
+    def _add_glyph(self, source: Font | None, gid: int, size: int, base: int) -> int:
+        """The row of a glyph on the baseline `base` (-1 for one without pixels), made once:
+        its bitmap packed into the atlas (once for every baseline), its rectangle relative
+        to the pen."""
         from guikit.text.font import GlyphPlacement, glyph_bitmap
 
         bitmap = glyph_bitmap(source, gid if source is not None else 0, size)
         height, width = bitmap.pixels.shape[:2]
         key = (source.uid, gid, size) if source is not None else (0, 0, size)
         if not (height and width):
-            self._row_of[key] = -1
+            self._row_of[(key, base)] = -1
             return -1
         glyph = GlyphPlacement(key, source, gid if source is not None else 0, size,
-                               bitmap.left, -bitmap.top, width, height, bitmap.color)
-        row = self._add_row(glyph)
+                               bitmap.left, base - bitmap.top, width, height, bitmap.color)
+        row = self._add_row(glyph, base)
         if bitmap.color:
             self._colour_rows.add(row)
         return row
 
-    def _add_row(self, glyph: GlyphPlacement) -> int:
+    def _add_row(self, glyph: GlyphPlacement, base: int) -> int:
         region = self._glyph_region(glyph)
         self.rows_built += 1
         self._rows.append((glyph.x, glyph.y, glyph.width, glyph.height,
                            region.x, region.y, region.x + glyph.width, region.y + glyph.height,
                            0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, region.page))
-        row = self._row_of[glyph.key] = len(self._rows) - 1
+        row = self._row_of[(glyph.key, base)] = len(self._rows) - 1
         return row

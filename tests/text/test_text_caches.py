@@ -129,10 +129,11 @@ def test_a_changing_many_piece_readout_gathers_its_unchanged_pieces_once() -> No
 @pytest.mark.parametrize("text", [
     "Score: 01234  Time: 01:23.4", "النقاط: 01234  الوقت: 01:23", "مَرْحَبًا بِكُمْ",
     "שָׁלוֹם עולם", "नमस्ते क्षत्रिय", "スコア: 01234  時間", "ok 😀 ok ✨", "abc אבג 12 def",
-    "two\nlines \u05d0", "e\u0301 \ue000 x"])
+    "two\nlines \u05d0", "e\u0301 \ue000 x", "\n".join(f"line {n} مَرْ" for n in range(12))])
 def test_text_quads_are_the_layouts_glyph_placements(text: str) -> None:
-    # The quads are gathered from per-glyph rows (one piece at once, many-piece lines piece
-    # by piece from the piece cache): they must be where the layout places each glyph.
+    # The quads are gathered from per-glyph rows made on each line's baseline (one piece at
+    # once, many-piece lines piece by piece, kept on the pieces; a text of more lines than
+    # MAX_BASELINES adds their y): they must be where the layout places each glyph.
     from guikit.text.font import default_font
 
     font = default_font()
