@@ -94,7 +94,9 @@ class TextQuads:
         return len(self._templates)
 
     def _build(self, text: str, font: Font, size: int) -> _Template:
-        lines = font.layout(text, size).block.lines
+        # The quads are kept (the template cache): the layout is kept only if measuring
+        # made it (a label in a layout pass); a hand-placed label's text is laid out once.
+        lines = font.layout(text, size, keep=False).block.lines
         if len(lines) == 1 and len(lines[0].pieces) == 1:
             # One piece (a Label, a Latin readout): its glyphs are the text's.
             line = lines[0]

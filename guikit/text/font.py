@@ -500,13 +500,18 @@ class Font:
             return layout_line(text, style, direction)
         return layout_text(text, style, width=width, align=align, direction=direction)
 
-    def layout(self, text: str, size: int, direction: str = "auto") -> TextLayout:
+    def layout(self, text: str, size: int, direction: str = "auto", *,
+               keep: bool = True) -> TextLayout:
         """Place every glyph of `text` at a pixel size: shaped, bidi-ordered, with fallbacks.
 
         Args:
             text: any Unicode text; newlines start new lines.
             size: text size in pixels (the em size).
             direction: the paragraphs' base direction: "auto", "ltr" or "rtl".
+            keep: whether a layout made now is kept in the font's cache (False for a
+                caller that keeps what it makes of it, as the GL renderer keeps a text's
+                quads: a hand-placed HUD label, never measured, then costs one cache
+                entry a change, not two). A layout already held is returned either way.
 
         Returns:
             A TextLayout whose coordinates are relative to the text's top-left corner.
@@ -521,7 +526,8 @@ class Font:
         else:
             block = layout_line(text, style, direction)  # what block() does, one call less
         layout = TextLayout(block, self.metrics(size))
-        self._layouts.put(key, layout)
+        if keep:
+            self._layouts.put(key, layout)
         return layout
 
     def caret_offsets(self, text: str, size: int, direction: str = "auto") -> list[float]:
