@@ -89,7 +89,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.text.bidi import check_direction, paragraph_levels, visual_order
 from guikit.text.lru import LRUCache
-from guikit.text.shaping import ShapedRun, _boxes, clean, itemise, shape_items
+from guikit.text.shaping import Runs, ShapedRun, _boxes, clean, itemise, shape_items
 
 if TYPE_CHECKING:
     from guikit.text.font import Font, GlyphPlacement, LineMetrics
@@ -824,29 +824,31 @@ def _build_line(text: str, items: list[ShapedRun], start: int, end: int, base: i
 # Whole texts seen again are the font's layout cache's: this one only has to outlast
 # a few frames of the readouts on screen.
 _PIECES: LRUCache[tuple[Any, ...], Piece] = LRUCache(512)
-_ORDERS: LRUCache[tuple[int, ...], list[int]] = LRUCache(256)
 
 
 def _run_line(text: str, runs: list[tuple[int, int, int, Font | None]], base: int,
               style: TextStyle) -> Line:
     """The one line of `text` (no break, no wrap) from its runs, in visual order."""
-    ascent, descent, pitch = _line_metrics(style)
-    own = style.font
     if len(runs) == 1:
         # One run: its piece is the whole layout, which the font's layout cache keeps (a
         # piece cache entry would only repeat it).
         _start, _end, level, font = runs[0]
         alone = _run_piece(font, text, style.size, level, 0, 0.0, style, keep=False)
-        if font is not own and font is not None:
+        ascent, descent, pitch = _line_metrics(style)
+        if font is not style.font and font is not None:
             a, d, p = _line_metrics(style, font)
             ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
         return Line(0, len(text), 0, 0.0, 0.0, max(0.0, alone.width), ascent, descent,
                     max(pitch, ascent + descent), base, (alone,))
-    levels = tuple([level for _start, _end, level, _font in runs])
-    order = _ORDERS.get(levels)
-    if order is None:
-        order = visual_order(levels)
-        _ORDERS.put(levels, order)
+    # The runs' visual order and the line's metrics (a fallback's taller ones, as above)
+    # depend on the runs and the style only: kept on itemise's cached runs.
+    plan = getattr(runs, "line_plan", None)
+    if plan is None or plan[0] is not style:
+        plan = (style, visual_order([level for _start, _end, level, _font in runs]),
+                *_runs_metrics(runs, style))
+        if isinstance(runs, Runs):
+            runs.line_plan = plan
+    _style, order, ascent, descent, pitch = plan
     pieces: list[Piece] = []
     pen = 0.0
     size = style.size
@@ -864,11 +866,21 @@ def _run_line(text: str, runs: list[tuple[int, int, int, Font | None]], base: in
             put_piece(key, found)
         pieces.append(found)
         pen += found.width
-        if font is not own and font is not None:  # a fallback's taller metrics, as above
-            a, d, p = _line_metrics(style, font)
-            ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
     return Line(0, len(text), 0, 0.0, 0.0, max(0.0, pen), ascent, descent,
                 max(pitch, ascent + descent), base, tuple(pieces))
+
+
+def _runs_metrics(runs: Sequence[tuple[int, int, int, Font | None]],
+                  style: TextStyle) -> tuple[float, float, float]:
+    """(ascent, descent, line height) of a line of `runs` in `style`: the largest of the
+    style's font and of every font drawing a run."""
+    ascent, descent, pitch = _line_metrics(style)
+    own = style.font
+    for _start, _end, _level, font in runs:
+        if font is not own and font is not None:
+            a, d, p = _line_metrics(style, font)
+            ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
+    return ascent, descent, pitch
 
 
 def _run_piece(font: Font | None, chunk: str, size: int, level: int, start: int, x: float,

@@ -231,7 +231,7 @@ def itemise(font: Font, text: str, levels: Sequence[int] | None, base: int = 0
     if found is None:
         if resolved is None:
             resolved = _resolved_owners(font, text)
-        found = _itemise_owners(font, text, resolved, levels, base)
+        found = Runs(_itemise_owners(font, text, resolved, levels, base))
         cache.put(key, found)
     return found
 
@@ -248,11 +248,22 @@ def _resolved_owners(font: Font, text: str) -> list[Any]:
     return resolved
 
 
-def level_runs(font: Font, levels: tuple[int, ...]) -> list[tuple[int, int, int, Font | None]]:
+class Runs(list[tuple[int, int, int, "Font | None"]]):
+    """`itemise`'s cached runs, with a slot for what a one-line layout works out from them
+    once (their visual order and line metrics: guikit.text.layout)."""
+
+    __slots__ = ("line_plan",)
+
+    def __init__(self, runs: Sequence[tuple[int, int, int, Font | None]] = ()) -> None:
+        super().__init__(runs)
+        self.line_plan: Any = None
+
+
+def level_runs(font: Font, levels: tuple[int, ...]) -> Runs:
     """The runs of a text that `font` draws alone: one per stretch of equal levels."""
     cuts = [index for index in range(1, len(levels)) if levels[index] != levels[index - 1]]
-    return [(start, end, levels[start], font)
-            for start, end in zip([0, *cuts], [*cuts, len(levels)], strict=True)]
+    return Runs([(start, end, levels[start], font)
+                 for start, end in zip([0, *cuts], [*cuts, len(levels)], strict=True)])
 
 
 class OwnerCodes(dict[int, str]):
@@ -408,6 +419,6 @@ def _zeros(count: int) -> tuple[int, ...]:
     return zeros
 
 
-__all__ = ["ITEMISE_CACHE_ENTRIES", "RUN_CACHE_ENTRIES", "OwnerCodes", "ShapeStats", "ShapedGlyph",
-           "ShapedRun", "ShapedText", "clean", "itemise", "level_runs", "shape_items", "shape_run",
-           "shape_text", "stats"]
+__all__ = ["ITEMISE_CACHE_ENTRIES", "RUN_CACHE_ENTRIES", "OwnerCodes", "Runs", "ShapeStats",
+           "ShapedGlyph", "ShapedRun", "ShapedText", "clean", "itemise", "level_runs",
+           "shape_items", "shape_run", "shape_text", "stats"]

@@ -50,6 +50,17 @@ def test_a_latin_line_keeps_its_own_height_and_a_japanese_one_takes_the_fallback
     assert mixed.lines[1].height == _cjk().metrics(16).box_height
 
 
+def test_one_text_at_two_sizes_takes_each_sizes_fallback_height():
+    # A one-line layout keeps its runs' visual order and line metrics on the cached runs
+    # (the same for every size of a text): a second size must not get the first's.
+    font = default_font()
+    styles = [TextStyle(font, 16), TextStyle(font, 30)]
+    for style in styles + styles:
+        line = layout_line("スコア: 01 時間", style).lines[0]
+        assert line.height == _cjk().metrics(style.size).box_height
+        assert [piece.font for piece in line.pieces] == [_cjk(), font, _cjk()]
+
+
 def _texts_drawn(root: Container) -> list[tuple[str, tuple[float, float, float, float]]]:
     probe = ProbeRenderer(SIZE)
     probe.begin_frame(*SIZE)
