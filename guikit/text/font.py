@@ -456,15 +456,18 @@ class Font:
     def shaped_run(self, text: str, size: int, rtl: bool, *, keep: bool = True
                    ) -> tuple[tuple[int, ...], ...]:
         """HarfBuzz's (glyph ids, clusters, advances, x offsets, y offsets) for a run of
-        text this font draws, in 1/64 pixels, cached (with `keep` False a run not held yet
-        is shaped and not kept: the caller's own cache keeps what it makes of it)."""
+        text this font draws, in 1/64 pixels, cached (with `keep` False it is shaped now,
+        neither looked up nor kept: the caller's own cache keeps what it makes of it, as a
+        one-run line's layout is the font's layout cache's)."""
+        if not keep:
+            return harfbuzz_shape(self._hb_fonts.get(size) or self._hb_font(_check_size(size)),
+                                  text, rtl)
         key = (text, size, rtl)
         run = self._runs.get(key)
         if run is None:
             hb_font = self._hb_fonts.get(size) or self._hb_font(_check_size(size))
             run = harfbuzz_shape(hb_font, text, rtl)
-            if keep:
-                self._runs.put(key, run)
+            self._runs.put(key, run)
         return run
 
     def shape(self, text: str, size: int, direction: str = "auto") -> ShapedText:

@@ -333,7 +333,7 @@ class TextBlock:
         self.height = height
         self.direction = direction
         self._glyphs: tuple[tuple[GlyphPlacement, ...], tuple[int, ...]] | None = None
-        self._starts = [line.start for line in self.lines]
+        self._starts: list[int] | None = None  # the lines' starts, for line_index
 
     def __repr__(self) -> str:
         return f"<TextBlock {len(self.lines)} lines {self.width:.0f}x{self.height:.0f}>"
@@ -383,7 +383,10 @@ class TextBlock:
         """The line a caret at `index` is on (a wrap's end goes to the next line)."""
         if not self.lines:
             return 0
-        return max(0, bisect.bisect_right(self._starts, index) - 1)
+        starts = self._starts
+        if starts is None:
+            starts = self._starts = [line.start for line in self.lines]
+        return max(0, bisect.bisect_right(starts, index) - 1)
 
     def lines_between(self, top: float, bottom: float) -> range:
         """The indices of the lines that overlap the band top..bottom (pixels)."""
