@@ -177,13 +177,29 @@ class TextQuads:
                     xs.append(floor(left + (pen + dx) / 64.0))
                     ys.append(floor(baseline - dy / 64.0) - on)
             return rows, xs, ys
-        for gid, pen, dx in zip(piece.ids, piece.pens, piece.x_offsets, strict=True):
-            row = get(gid)
-            if row is None:
-                row = self._new_row(table, source, gid, size, on)
-            if row >= 0:
-                rows.append(row)
-                xs.append(floor(left + (pen + dx) / 64.0))
+        add_row, add_x = rows.append, xs.append
+        left64 = left * 64.0
+        if left64 != int(left64):  # (a line placed at a fraction of 1/64 pixel)
+            for gid, pen, dx in zip(piece.ids, piece.pens, piece.x_offsets, strict=True):
+                row = get(gid)
+                if row is None:
+                    row = self._new_row(table, source, gid, size, on)
+                if row >= 0:
+                    add_row(row)
+                    add_x(floor(left + (pen + dx) / 64.0))
+        else:
+            # The pen in whole 1/64 pixels: floor((left64 + pen) / 64) is a shift, exactly
+            # what the float sum gives (every term is a whole number of 1/64 pixels).
+            start = int(left64)
+            pens = piece.pens if not any(piece.x_offsets) else \
+                [pen + dx for pen, dx in zip(piece.pens, piece.x_offsets, strict=True)]
+            for gid, pen in zip(piece.ids, pens, strict=True):
+                row = get(gid)
+                if row is None:
+                    row = self._new_row(table, source, gid, size, on)
+                if row >= 0:
+                    add_row(row)
+                    add_x((start + pen) >> 6)
         return rows, xs, None if on == base else [base - on] * len(rows)
 
     def _rows_on(self, uid: int, size: int, base: int) -> tuple[dict[int, int], int]:

@@ -145,3 +145,25 @@ def test_text_quads_are_the_layouts_glyph_placements(text: str) -> None:
         wanted = [g.color for g in glyphs]
         assert (colours.tolist() if colours is not None else [False] * len(glyphs)) == wanted
     assert any(g.color for g in glyphs) == ("😀" in text)
+
+
+def test_glyph_places_at_a_fraction_of_a_pixel_round_as_the_layout_does() -> None:
+    # A line at whole 1/64 pixels has its glyphs' x found by a shift; anywhere else by the
+    # float sum: both must be the floor of where the layout puts the pen.
+    import dataclasses
+    import math
+
+    from guikit.text.font import default_font
+
+    font = default_font()
+    quads = TextQuads(AtlasTextures().glyph_region)
+    line = font.layout("Score: 01234 AVATAR", 18).block.lines[0]
+    piece = line.pieces[0]
+    for shift in (0.0, 1 / 64, 0.3, -0.7, 2.5):
+        moved = dataclasses.replace(line, x=line.x + shift, pieces=line.pieces)
+        rows, xs, _ys = quads._gather(moved, piece, 18)
+        left = moved.x + piece.x + 0.5
+        wanted = [math.floor(left + (pen + dx) / 64.0)
+                  for gid, pen, dx in zip(piece.ids, piece.pens, piece.x_offsets, strict=True)
+                  if font.glyph_info(gid, 18)[2]]  # glyphs with pixels (not the spaces)
+        assert xs == wanted and len(rows) == len(wanted)
