@@ -844,29 +844,37 @@ def _run_line(text: str, runs: list[tuple[int, int, int, Font | None]], base: in
         return Line(0, len(text), 0, 0.0, 0.0, max(0.0, alone.width), ascent, descent,
                     max(pitch, ascent + descent), base, (alone,))
     # The runs' visual order and the line's metrics (a fallback's taller ones, as above)
-    # depend on the runs and the style only: kept on itemise's cached runs.
+    # depend on the runs and the style only: kept on itemise's cached runs, with the
+    # pieces the last line of these runs was made of (a readout's unchanged runs are the
+    # same text at the same pen: their pieces again, without a cache lookup).
     plan = getattr(runs, "line_plan", None)
     if plan is None or plan[0] is not style:
+        made: list[tuple[str, float, Piece] | None] = [None] * len(runs)
         plan = (style, visual_order([level for _start, _end, level, _font in runs]),
-                *_runs_metrics(runs, style))
+                *_runs_metrics(runs, style), made)
         if isinstance(runs, Runs):
             runs.line_plan = plan
-    _style, order, ascent, descent, pitch = plan
+    _style, order, ascent, descent, pitch, last = plan
     pieces: list[Piece] = []
     pen = 0.0
     size = style.size
     style_id = id(style)
     get_piece, put_piece = _PIECES.get, _PIECES.put
-    for index in order:
+    for place, index in enumerate(order):
         start, end, level, font = runs[index]
         chunk = text[start:end]
-        # ids, not the objects' hashes (a frozen dataclass hashes its fields each time):
-        # a cached piece holds its style and font, so their ids stay theirs.
-        key = (chunk, start, level, pen, style_id, id(font))
-        found = get_piece(key)
-        if found is None:
-            found = _run_piece(font, chunk, size, level, start, pen, style)
-            put_piece(key, found)
+        before = last[place]
+        if before is not None and before[1] == pen and before[0] == chunk:
+            found = before[2]
+        else:
+            # ids, not the objects' hashes (a frozen dataclass hashes its fields each time):
+            # a cached piece holds its style and font, so their ids stay theirs.
+            key = (chunk, start, level, pen, style_id, id(font))
+            found = get_piece(key)
+            if found is None:
+                found = _run_piece(font, chunk, size, level, start, pen, style)
+                put_piece(key, found)
+            last[place] = (chunk, pen, found)
         pieces.append(found)
         pen += found.width
     return Line(0, len(text), 0, 0.0, 0.0, max(0.0, pen), ascent, descent,
