@@ -15,7 +15,8 @@ from __future__ import annotations
 import re
 import unicodedata
 from collections.abc import Sequence
-from functools import lru_cache
+
+from guikit.text.lru import LRUCache
 
 DIRECTIONS = ("auto", "ltr", "rtl")
 """The paragraph directions text widgets take: from the first strong character, or given."""
@@ -80,13 +81,37 @@ def paragraph_levels(text: str, direction: str = "auto") -> tuple[int, Sequence[
         return 0, None
     # Levels depend on the characters' bidi classes (and on which brackets pair), not on
     # which letters or digits they are: a readout whose digits change is one cache entry.
-    # (The table finds a character's stand-in the first time it is seen.)
+    # The table is a plain dict (str.translate reads it in C): a character not in it yet
+    # stands in as itself (the same class, so the same levels), and is learnt when the
+    # text's stand-ins are not in the cache.
     stand_ins = text.translate(_STAND_IN_TABLE)
+    found = _known_levels(stand_ins, direction)
+    if found is None and _learn_stand_ins(text):
+        stand_ins = text.translate(_STAND_IN_TABLE)
+        found = _known_levels(stand_ins, direction)
+    if found is None:
+        found = _levels(stand_ins, direction)
+        _LEVELS.put((stand_ins, direction), found)
+    return found
+
+
+def _known_levels(stand_ins: str, direction: str) -> tuple[int, tuple[int, ...]] | None:
+    """The levels of a text from its stand-ins without the algorithm, or None: a right-to-
+    left paragraph of right-to-left letters, marks and spaces is all level 1 (rules W1, N1,
+    L1), and the cache holds the rest that were seen."""
     if direction != "ltr" and _PURE_RTL.fullmatch(stand_ins) is not None:
-        # Right-to-left letters, their marks and spaces only, in a right-to-left paragraph:
-        # every level is 1 (rules W1, N1, L1), without running the algorithm.
-        return 1, (1,) * len(text)
-    return _levels(stand_ins, direction)
+        return 1, (1,) * len(stand_ins)
+    return _LEVELS.get((stand_ins, direction))
+
+
+def _learn_stand_ins(text: str) -> bool:
+    """Put the stand-ins of `text`'s characters not in the table yet into it; whether any."""
+    table = _STAND_IN_TABLE
+    unseen = [char for char in set(text) if ord(char) not in table]
+    learnt = unseen[:max(0, _STAND_IN_LIMIT - len(table))]
+    for char in learnt:
+        table[ord(char)] = _stand_in(char)
+    return bool(learnt)
 
 
 _STAND_INS = {"L": "a", "R": "\u05d0", "AL": "\u0627", "EN": "1", "AN": "\u0660", "ES": "+",
@@ -94,23 +119,13 @@ _STAND_INS = {"L": "a", "R": "\u05d0", "AL": "\u0627", "EN": "1", "AN": "\u0660"
               "WS": " "}
 # A paragraph of right-to-left letters (stood in as Hebrew or Arabic), non-spacing marks
 # and spaces, with at least one letter: all at level 1 when its base is not forced to ltr.
-_PURE_RTL = re.compile("[\u05d0\u0627\u0300 ]*[\u05d0\u0627][\u05d0\u0627\u0300 ]*")
+# (Marks and spaces, one letter, then any of them: no backtracking on a mixed text.)
+_PURE_RTL = re.compile("[\u0300 ]*[\u05d0\u0627][\u05d0\u0627\u0300 ]*")
 _STAND_IN_LIMIT = 65536
 """The most characters whose stand-ins are kept; past it a character stands in as itself
 (the same class, just no shared entry)."""
-
-
-class _StandInTable(dict[int, str]):
-    """`str.translate`'s table of stand-ins, filled as characters are first seen."""
-
-    def __missing__(self, code: int) -> str:
-        found = _stand_in(chr(code))
-        if len(self) < _STAND_IN_LIMIT:
-            self[code] = found
-        return found
-
-
-_STAND_IN_TABLE = _StandInTable()
+_STAND_IN_TABLE: dict[int, str] = {}
+_LEVELS: LRUCache[tuple[str, str], tuple[int, tuple[int, ...]]] = LRUCache(512)
 
 
 def _stand_in(char: str) -> str:
@@ -122,7 +137,6 @@ def _stand_in(char: str) -> str:
     return _STAND_INS.get(unicodedata.bidirectional(char), char)
 
 
-@lru_cache(maxsize=512)
 def _levels(text: str, direction: str) -> tuple[int, tuple[int, ...]]:
     from bidi.bidi import get_display_inner
 

@@ -84,6 +84,26 @@ def test_bidi_order_of_a_mixed_paragraph() -> None:
     assert order == [6, 7, 8]
 
 
+def test_cached_and_shortcut_bidi_levels_are_the_algorithms() -> None:
+    # paragraph_levels reads levels from a cache by the text's stand-ins (one character of
+    # the same bidi class each), and gives a right-to-left paragraph of letters, marks and
+    # spaces level 1 without the algorithm: both must be what python-bidi says of the text.
+    import random
+
+    from guikit.text import bidi
+
+    pieces = ["مرحبا", "שלום", "abc", "12", "١٢٣", " ", "  ", ":", ".", "(", ")", "\u064e",
+              "\u05b8", "-", "\u200f", "\u202b", "\u202c", "\u2067", "\u2069", "!"]
+    chooser = random.Random(23)
+    for _ in range(300):
+        text = "".join(chooser.choice(pieces) for _ in range(chooser.randint(1, 9)))
+        for direction in ("auto", "ltr", "rtl"):
+            base, levels = bidi.paragraph_levels(text, direction)
+            wanted_base, wanted = bidi._levels(text, direction)  # the algorithm on the text
+            assert (base, tuple(levels or (0,) * len(text))) == (wanted_base, wanted), \
+                (text, direction)
+
+
 def test_caret_moves_over_a_ligature_in_one_step_and_never_lands_inside() -> None:
     block = default_font().block("office", 24)
     assert block.move(1, 1) == 4 and block.move(4, -1) == 1
