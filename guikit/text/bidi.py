@@ -79,8 +79,21 @@ def paragraph_levels(text: str, direction: str = "auto") -> tuple[int, Sequence[
     """
     if direction != "rtl" and _NEEDS_BIDI.search(text) is None:
         return 0, None
+    # A readout whose digits change has the levels it had: its digits all read "1" here
+    # (ASCII digits are one byte each in UTF-8 and all of bidi class EN; bytes.translate
+    # costs nothing per character, where standing every character in costs a lookup).
+    digits_as_one = (text.encode("utf-8", "surrogatepass").translate(_DIGITS_AS_ONE), direction)
+    found = _TEXT_LEVELS.get(digits_as_one)
+    if found is None:
+        found = _stood_in_levels(text, direction)
+        _TEXT_LEVELS.put(digits_as_one, found)
+    return found
+
+
+def _stood_in_levels(text: str, direction: str) -> tuple[int, tuple[int, ...]]:
+    """The levels of one paragraph, cached by its stand-ins."""
     # Levels depend on the characters' bidi classes (and on which brackets pair), not on
-    # which letters or digits they are: a readout whose digits change is one cache entry.
+    # which letters or digits they are: texts of the same classes are one cache entry.
     # The table is a plain dict (str.translate reads it in C): a character not in it yet
     # stands in as itself (the same class, so the same levels), and is learnt when the
     # text's stand-ins are not in the cache.
@@ -126,6 +139,8 @@ _STAND_IN_LIMIT = 65536
 (the same class, just no shared entry)."""
 _STAND_IN_TABLE: dict[int, str] = {}
 _LEVELS: LRUCache[tuple[str, str], tuple[int, tuple[int, ...]]] = LRUCache(512)
+_DIGITS_AS_ONE = bytes.maketrans(b"0123456789", b"1111111111")
+_TEXT_LEVELS: LRUCache[tuple[bytes, str], tuple[int, tuple[int, ...]]] = LRUCache(512)
 
 
 def _stand_in(char: str) -> str:
