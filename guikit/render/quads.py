@@ -42,7 +42,9 @@ class QuadList(DrawList):
     __slots__ = ("part_offsets", "quads")
 
     def __init__(self, quads: np.ndarray, part_offsets: list[int] | None = None) -> None:
-        super().__init__()
+        # DrawList's fields, set here (one call less for every widget recorded).
+        self.version = 0
+        self.patches = None
         self.quads = quads
         self.part_offsets = part_offsets
 

@@ -394,9 +394,9 @@ class GLRenderer(Renderer):
         changed: Sequence[int] | None = None,
     ) -> QuadList:
         """Join QuadLists, updating `previous` in place when the changed parts kept their size."""
-        # This renderer records QuadLists only (begin_recording / end_recording).
-        return compose_quads(cast("Sequence[QuadList | None]", parts),
-                             cast("QuadList | None", previous), changed)
+        # This renderer records QuadLists only (begin_recording / end_recording). (No cast
+        # calls: this runs for every re-recorded widget.)
+        return compose_quads(parts, previous, changed)  # type: ignore[arg-type]
 
     # -- primitives -----------------------------------------------------------------------
 
@@ -473,7 +473,11 @@ class GLRenderer(Renderer):
         quads = template + delta
         if colour_rows is not None:
             quads[colour_rows, R:A + 1] = delta[A]  # colour glyphs: their own colours, faded
-        self._target().add(quads)
+        if self._effect is None:  # (what _target() gives, without the call)
+            recordings = self._quad_recordings
+            (recordings[-1] if recordings else self._frame).add(quads)
+        else:
+            self._target().add(quads)
 
     def push_clip(self, rect: Rect) -> None:
         """Clip what follows to `rect` (quads are cut on the CPU, so batches stay whole)."""
