@@ -79,15 +79,20 @@ def paragraph_levels(text: str, direction: str = "auto") -> tuple[int, Sequence[
     """
     if direction != "rtl" and _NEEDS_BIDI.search(text) is None:
         return 0, None
-    # A readout whose digits change has the levels it had: its digits all read "1" here
-    # (ASCII digits are one byte each in UTF-8 and all of bidi class EN; bytes.translate
-    # costs nothing per character, where standing every character in costs a lookup).
-    digits_as_one = (text.encode("utf-8", "surrogatepass").translate(_DIGITS_AS_ONE), direction)
-    found = _TEXT_LEVELS.get(digits_as_one)
+    # A readout whose digits change has the levels it had: its digits all read "1" here.
+    key = (digits_as_one(text), direction)
+    found = _TEXT_LEVELS.get(key)
     if found is None:
         found = _stood_in_levels(text, direction)
-        _TEXT_LEVELS.put(digits_as_one, found)
+        _TEXT_LEVELS.put(key, found)
     return found
+
+
+def digits_as_one(text: str) -> bytes:
+    """`text` in UTF-8 with every ASCII digit read as "1": a key for what does not depend
+    on which digits a text has (its bidi levels: the digits are all of class EN). One
+    bytes.translate: nothing per character, where standing each in costs a lookup."""
+    return text.encode("utf-8", "surrogatepass").translate(_DIGITS_AS_ONE)
 
 
 def _stood_in_levels(text: str, direction: str) -> tuple[int, tuple[int, ...]]:
@@ -227,5 +232,5 @@ def visual_order(levels: Sequence[int]) -> list[int]:
     return order
 
 
-__all__ = ["DIRECTIONS", "base_is_rtl", "check_direction", "directed", "needs_bidi",
-           "paragraph_levels", "strong_direction", "visual_order"]
+__all__ = ["DIRECTIONS", "base_is_rtl", "check_direction", "digits_as_one", "directed",
+           "needs_bidi", "paragraph_levels", "strong_direction", "visual_order"]

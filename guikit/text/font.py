@@ -253,6 +253,9 @@ class Font:
         """shaping.itemise's runs of this font's texts (cleared with the fallbacks)."""
         self._level_runs: LRUCache[tuple[int, ...], list[tuple[int, int, int, Font | None]]] = \
             LRUCache(ITEMISE_CACHE_ENTRIES)
+        self.line_runs_cache: LRUCache[tuple[bytes, str], Any] = LRUCache(ITEMISE_CACHE_ENTRIES)
+        """shaping.line_runs's levels and runs of one-line texts (cleared with the fallbacks)."""
+        self._digits_alike: bool | None = None
         self._alone: set[str] = set()
         self._not_alone: set[str] = set()
         self._layouts: LRUCache[tuple[str, int, str], TextLayout] = LRUCache(
@@ -346,6 +349,15 @@ class Font:
             alone.update(set(owners) - others)
             self._not_alone.update(others)
         return not others
+
+    @property
+    def digits_alike(self) -> bool:
+        """Whether one font of the chain draws all ten ASCII digits (then which digits a
+        text has changes none of its runs)."""
+        if self._digits_alike is None:
+            owners = self.char_owners("0123456789")
+            self._digits_alike = len({id(owner) for owner in owners.values()}) == 1
+        return self._digits_alike
 
     def level_runs(self, levels: tuple[int, ...]) -> list[tuple[int, int, int, Font | None]]:
         """The (start, end, level, font) runs of a text this font draws alone, at `levels`

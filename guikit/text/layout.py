@@ -89,7 +89,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.text.bidi import check_direction, paragraph_levels, visual_order
 from guikit.text.lru import LRUCache
-from guikit.text.shaping import Runs, ShapedRun, _boxes, clean, itemise, shape_items
+from guikit.text.shaping import Runs, ShapedRun, _boxes, clean, line_runs, shape_items
 
 if TYPE_CHECKING:
     from guikit.text.font import Font, GlyphPlacement, LineMetrics
@@ -527,13 +527,12 @@ def layout_line(text: str, style: TextStyle, direction: str = "auto") -> TextBlo
     if direction != "auto":
         check_direction(direction)
     cleaned = clean(text)
-    base, levels = paragraph_levels(cleaned, direction)
+    base, levels, runs = line_runs(style.font, cleaned, direction)
     if not cleaned:
         paragraph = _layout_paragraph([(text, style)], None, direction)
         line = paragraph.lines[0]
         return TextBlock(text, [line], [style], paragraph.width, paragraph.height,
                          "rtl" if base & 1 else "ltr")
-    runs = itemise(style.font, cleaned, levels, base)
     if cleaned[-1].isspace() and runs[-1][2] != base:
         # Rule L1 moves the trailing spaces to the base level: the general path splits them.
         items = shape_items(style.font, cleaned, style.size, levels, base)

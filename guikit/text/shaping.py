@@ -28,7 +28,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from guikit.text.bidi import paragraph_levels, visual_order
+from guikit.text.bidi import digits_as_one, paragraph_levels, visual_order
 
 if TYPE_CHECKING:
     from guikit.text.font import Font
@@ -236,6 +236,27 @@ def itemise(font: Font, text: str, levels: Sequence[int] | None, base: int = 0
     return found
 
 
+def line_runs(font: Font, text: str, direction: str
+              ) -> tuple[int, Sequence[int] | None, list[tuple[int, int, int, Font | None]]]:
+    """A one-line paragraph's base level, levels and runs (`paragraph_levels`, then
+    `itemise`): cached per font by the text with its digits read as 1 when the font's ten
+    digits are one font's (they then own the same runs and have the same levels), so a
+    changing non-Latin readout looks up one key instead of standing in and owning each of
+    its characters again. (ASCII text is cheap to do again; a VS16 may make a digit an
+    emoji's.)"""
+    key = None
+    if not text.isascii() and font.digits_alike and _VS16 not in text:
+        key = (digits_as_one(text), direction)
+        found = font.line_runs_cache.get(key)
+        if found is not None:
+            return found
+    base, levels = paragraph_levels(text, direction)
+    made = (base, levels, itemise(font, text, levels, base))
+    if key is not None:
+        font.line_runs_cache.put(key, made)
+    return made
+
+
 def _resolved_owners(font: Font, text: str) -> list[Any]:
     """Per character of `text`, the font that draws it (or _INHERIT), with an emoji before
     VS16 given to a colour font."""
@@ -420,5 +441,5 @@ def _zeros(count: int) -> tuple[int, ...]:
 
 
 __all__ = ["ITEMISE_CACHE_ENTRIES", "RUN_CACHE_ENTRIES", "OwnerCodes", "Runs", "ShapeStats",
-           "ShapedGlyph", "ShapedRun", "ShapedText", "clean", "itemise", "level_runs",
+           "ShapedGlyph", "ShapedRun", "ShapedText", "clean", "itemise", "level_runs", "line_runs",
            "shape_items", "shape_run", "shape_text", "stats"]

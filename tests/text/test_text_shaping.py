@@ -104,6 +104,26 @@ def test_cached_and_shortcut_bidi_levels_are_the_algorithms() -> None:
                 (text, direction)
 
 
+@pytest.mark.parametrize("template", ["النقاط: {n}  الوقت: 01:{n}", "スコア: {n} 時間 {n}",
+                                      "שלום {n} abc", "ok 😀 {n}", "\u202b{n} ناقص\u202c"])
+def test_a_readouts_runs_from_the_line_cache_are_what_itemise_makes(template: str) -> None:
+    # One-line non-Latin texts are itemised once per pattern of non-digits (the digits read
+    # as 1): every value must get the levels and runs the text itself has.
+    font = default_font()
+    for n in (0, 7, 1234, 99999, 5, 7):
+        text = template.format(n=n)
+        base, levels, runs = shaping.line_runs(font, text, "auto")
+        fresh = default_font().with_fallbacks(font.fallbacks)  # no caches of its own yet
+        wanted_base, wanted_levels = shaping.paragraph_levels(text, "auto")
+        wanted = [(start, end, level, None if owner is None else owner.name)
+                  for start, end, level, owner in shaping.itemise(fresh, text, wanted_levels,
+                                                                  wanted_base)]
+        assert (base, levels) == (wanted_base, wanted_levels)
+        assert [(start, end, level, None if owner is None else owner.name)
+                for start, end, level, owner in runs] == wanted
+    assert font.digits_alike
+
+
 def test_caret_moves_over_a_ligature_in_one_step_and_never_lands_inside() -> None:
     block = default_font().block("office", 24)
     assert block.move(1, 1) == 4 and block.move(4, -1) == 1
