@@ -918,7 +918,9 @@ class Container(Component[Style]):
         renderer.begin_recording()
         try:
             if child._visible:
-                if child.has_effect:  # a fade or a drawn move (Component.opacity, offset)
+                # A fade or a drawn move (Component.opacity, offset): has_effect, read
+                # without the property (this runs for every re-recorded child).
+                if child._opacity_value != 1.0 or child._draw_offset != (0.0, 0.0):
                     with renderer.effect(opacity=child.opacity, offset=child.offset):
                         child.draw(renderer)
                 else:

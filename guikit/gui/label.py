@@ -46,6 +46,7 @@ class Label(Component[LabelStyle]):
         None, doc="The text colour, or None for the theme's.")
     direction = Observable("auto", convert=check_direction, layout=True,
                            doc='The base direction: "auto", "ltr" or "rtl".')
+    _drawn_style: tuple[Theme, str, LabelStyle] | None = None
     # The values behind the Observables, which the widget reads directly.
     _text: str
     _font: Font | None
@@ -104,7 +105,13 @@ class Label(Component[LabelStyle]):
         """Draw the text with its top-left corner at `position`."""
         if not self._text:
             return
-        style = renderer.theme.style_for(self)
+        # The style of the theme drawn with, kept for the next draw (a theme's styles
+        # never change once read): a changing label is drawn every frame.
+        theme = renderer.theme
+        drawn = self._drawn_style
+        if drawn is None or drawn[0] is not theme or drawn[1] != self.style_section:
+            drawn = self._drawn_style = (theme, self.style_section, theme.style_for(self))
+        style = drawn[2]
         renderer.text(
             self._text,
             self._position,
