@@ -256,6 +256,7 @@ class Font:
         self.line_runs_cache: LRUCache[tuple[bytes, str], Any] = LRUCache(ITEMISE_CACHE_ENTRIES)
         """shaping.line_runs's levels and runs of one-line texts (cleared with the fallbacks)."""
         self._digits_alike: bool | None = None
+        self._printable_ascii: bool | None = None
         self._alone: set[str] = set()
         self._not_alone: set[str] = set()
         self._layouts: LRUCache[tuple[str, int, str], TextLayout] = LRUCache(
@@ -349,6 +350,14 @@ class Font:
             alone.update(set(owners) - others)
             self._not_alone.update(others)
         return not others
+
+    @property
+    def draws_printable_ascii(self) -> bool:
+        """Whether this font draws every printable ASCII character itself (then a printable
+        ASCII text is one run of it, known without looking at its characters)."""
+        if self._printable_ascii is None:
+            self._printable_ascii = self.draws_alone("".join(map(chr, range(0x20, 0x7F))))
+        return self._printable_ascii
 
     @property
     def digits_alike(self) -> bool:

@@ -69,7 +69,7 @@ _VS16 = "\ufe0f"
 
 def clean(text: str) -> str:
     """`text` with every lone surrogate replaced by U+FFFD (same length, so indices hold)."""
-    if _LONE_SURROGATE.search(text) is None:
+    if text.isascii() or _LONE_SURROGATE.search(text) is None:  # (isascii reads a flag)
         return text
     return _LONE_SURROGATE.sub("\ufffd", text)
 
@@ -245,7 +245,11 @@ def line_runs(font: Font, text: str, direction: str
     its characters again. (ASCII text is cheap to do again; a VS16 may make a digit an
     emoji's.)"""
     key = None
-    if not text.isascii() and font.digits_alike and _VS16 not in text:
+    if text.isascii():
+        if direction != "rtl" and font.draws_printable_ascii and text.isprintable():
+            # Printable ASCII the font has every glyph of: one left-to-right run of it.
+            return 0, None, [(0, len(text), 0, font)] if text else []
+    elif font.digits_alike and _VS16 not in text:
         key = (digits_as_one(text), direction)
         found = font.line_runs_cache.get(key)
         if found is not None:
