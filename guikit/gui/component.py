@@ -625,7 +625,8 @@ class Component(ABC, Generic[StyleT]):
         when it really did (a caption change inside a fixed-size button moves nothing)."""
         old = self._preferred
         self._preferred = None
-        parent = self.parent
+        ref = self._parent_ref  # (not the property: every text change comes through here)
+        parent = None if ref is None else ref()
         if parent is None:
             holder = self.holder
             if holder is not None and (old is None or self.preferred_size != old):
@@ -718,7 +719,8 @@ class Component(ABC, Generic[StyleT]):
         Subclasses call this from setters, only when a value really changed.
         """
         self._dirty = True
-        parent = self.parent
+        ref = self._parent_ref  # (not the property: every change of every widget asks)
+        parent = None if ref is None else ref()
         if parent is not None:
             parent._on_child_invalidated(self)
 
