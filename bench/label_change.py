@@ -23,23 +23,23 @@ import argparse
 import json
 import os
 import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent.parent
-WIDTH, HEIGHT = 640, 360
-FONTS = HERE / "guikit" / "data" / "fonts"
-SCRIPTS = {
-    "latin": "Score: {n:05d}  Time: 01:{s:02d}.4",
-    "arabic": "النقاط: {n:05d}  الوقت: 01:{s:02d}",
-}
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from _label_bench import (  # (the helper next to this script)
+    open_guikit,
+    open_pygame_gui,
+    pygame_gui_label,
+    spawn,
+    text,
+    worker_arguments,
+)
+
+SCRIPTS = ("latin", "arabic")
 WARM = 300
-
-
-def _text(script: str, number: int) -> str:
-    return SCRIPTS[script].format(n=number % 100000, s=number % 60)
 
 
 def _medians(cpu: list[float], wall: list[float]) -> dict:
@@ -48,28 +48,20 @@ def _medians(cpu: list[float], wall: list[float]) -> dict:
 
 def run_guikit(root: Path, changes: int) -> dict:
     """Measure the guikit found at `root` in this process."""
-    sys.path.insert(0, str(root))
-    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
-    from guikit.backends.sdl import SDLWindow
-
-    window = SDLWindow("bench", (WIDTH, HEIGHT), headless=True, vsync=False)
-    window.make_current()
+    window, font = open_guikit(root)
     from guikit import Container, Label
     from guikit.render.gl import GLRenderer
-    from guikit.text import Font
 
-    cjk = Font(FONTS / "NotoSansCJKjp-Subset.otf")
-    font = Font(FONTS / "DejaVuSans.ttf", fallbacks=[cjk])
     renderer = GLRenderer()
     out: dict = {}
     for script in SCRIPTS:
         box = Container()
-        label = box.pack(Label(_text(script, 0), font=font, size=18, position=(40, 40)))
+        label = box.pack(Label(text(script, 0), font=font, size=18, position=(40, 40)))
         cpu, wall = [], []
         for number in range(1, WARM + changes):
-            text = _text(script, number)
+            new = text(script, number)
             start, started = time.thread_time(), time.perf_counter()
-            label.text = text
+            label.text = new
             renderer.begin_recording()
             box.draw(renderer)
             renderer.end_recording()
@@ -84,23 +76,15 @@ def run_guikit(root: Path, changes: int) -> dict:
 
 def run_pygame_gui(changes: int) -> dict:
     """Measure pygame_gui's UILabel.set_text in this process."""
-    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
-    os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
-    import pygame
-    import pygame_gui
-
-    pygame.init()
-    pygame.display.set_mode((WIDTH, HEIGHT))
+    pygame, pygame_gui, _screen = open_pygame_gui()
     out: dict = {}
     for script in SCRIPTS:
-        manager = pygame_gui.UIManager((WIDTH, HEIGHT))
-        label = pygame_gui.elements.UILabel(pygame.Rect(40, 40, 400, 28), _text(script, 0),
-                                            manager=manager)
+        _manager, label = pygame_gui_label(pygame, pygame_gui, script)
         cpu, wall = [], []
         for number in range(1, WARM + changes):
-            text = _text(script, number)
+            new = text(script, number)
             start, started = time.thread_time(), time.perf_counter()
-            label.set_text(text)
+            label.set_text(new)
             if number >= WARM:
                 cpu.append(time.thread_time() - start)
                 wall.append(time.perf_counter() - started)
@@ -110,13 +94,7 @@ def run_pygame_gui(changes: int) -> dict:
 
 
 def _spawn(kind: str, changes: int, root: Path | None = None) -> dict:
-    command = [sys.executable, __file__, "--worker", kind, "--changes", str(changes)]
-    if root is not None:
-        command += ["--root", str(root)]
-    done = subprocess.run(command, capture_output=True, text=True, check=False)
-    if done.returncode != 0:
-        raise SystemExit(f"{kind} worker failed:\n{done.stderr}")
-    return json.loads(done.stdout.strip().splitlines()[-1])
+    return spawn(__file__, kind, ["--changes", str(changes)], root)
 
 
 def _ratio(ours: list[dict], others: list[dict], script: str, clock: str) -> float:
@@ -129,8 +107,7 @@ def main() -> None:
     parser.add_argument("--changes", type=int, default=2000)
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--baseline", type=Path, help="another guikit checkout, measured too")
-    parser.add_argument("--worker", choices=["guikit", "pygame_gui"], help=argparse.SUPPRESS)
-    parser.add_argument("--root", type=Path, default=HERE, help=argparse.SUPPRESS)
+    worker_arguments(parser)
     args = parser.parse_args()
     if args.worker == "guikit":
         print(json.dumps(run_guikit(args.root, args.changes)))

@@ -11,8 +11,8 @@ all in alternating rounds of the same invocation; the "/before" column is the
 median over rounds of each round's ratio to the baseline run just before it.
 
 The label's font is the shipped DejaVu Sans with the shipped Noto Sans CJK JP
-subset as its fallback (passed explicitly, so a guikit whose default font has no
-fallbacks draws the same glyphs). A second figure per script counts the calls
+subset as its fallback (see bench/_label_bench.py, which bench/label_change.py
+shares). A second figure per script counts the calls
 into HarfBuzz over 100 frames in which nothing changed (it must be 0; a guikit
 without shaping prints "-").
 
@@ -25,63 +25,52 @@ import argparse
 import json
 import os
 import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent.parent
-WIDTH, HEIGHT = 640, 360
-FONTS = HERE / "guikit" / "data" / "fonts"
-SCRIPTS = {
-    "latin": "Score: {n:05d}  Time: 01:{s:02d}.4",
-    "arabic": "النقاط: {n:05d}  الوقت: 01:{s:02d}",
-    "japanese": "スコア: {n:05d}  時間: 01:{s:02d}.4",
-}
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-
-def _text(script: str, number: int) -> str:
-    return SCRIPTS[script].format(n=number % 100000, s=number % 60)
-
-
-def _median_ms(samples: list[float]) -> float:
-    return statistics.median(samples) * 1000.0
+from _label_bench import (  # (the helper next to this script)
+    HEIGHT,
+    SCRIPTS,
+    WIDTH,
+    median_ms,
+    open_guikit,
+    open_pygame_gui,
+    pygame_gui_label,
+    spawn,
+    text,
+    worker_arguments,
+)
 
 
 def run_guikit(root: Path, frames: int) -> dict:
     """Measure the guikit found at `root` in this process."""
-    sys.path.insert(0, str(root))
-    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
-    from guikit.backends.sdl import SDLWindow
-
-    window = SDLWindow("bench", (WIDTH, HEIGHT), headless=True, vsync=False)
-    window.make_current()
+    window, font = open_guikit(root)
     from OpenGL import GL
 
     from guikit import Container, Label
     from guikit.gl import Framebuffer, Texture2D
     from guikit.render.gl import GLRenderer
-    from guikit.text import Font
 
     try:
         from guikit.text import shaping
     except ImportError:
         shaping = None
-    cjk = Font(FONTS / "NotoSansCJKjp-Subset.otf")
-    font = Font(FONTS / "DejaVuSans.ttf", fallbacks=[cjk])
     target = Framebuffer(Texture2D(WIDTH, HEIGHT, "rgba8"))
     out: dict = {}
     for script in SCRIPTS:
         renderer = GLRenderer()
         box = Container()
-        label = box.pack(Label(_text(script, 0), font=font, size=18, position=(40, 40)))
+        label = box.pack(Label(text(script, 0), font=font, size=18, position=(40, 40)))
 
         def frame(number: int, change: bool, label=label, box=box, renderer=renderer,
                   script=script) -> float:
             GL.glFinish()
             cpu = time.thread_time()
             if change:
-                label.text = _text(script, number)
+                label.text = text(script, number)
             target.use()
             GL.glClearColor(0.05, 0.06, 0.09, 1.0)
             GL.glClear(GL.GL_COLOR_BUFFER_BIT)
@@ -99,7 +88,7 @@ def run_guikit(root: Path, frames: int) -> dict:
             for _ in range(100):
                 frame(0, False)
             calls = shaping.stats.shape_calls - before
-        out[script] = {"python_ms": _median_ms(samples), "unchanged_shape_calls": calls}
+        out[script] = {"python_ms": median_ms(samples), "unchanged_shape_calls": calls}
         renderer.release()
     target.release()
     window.close()
@@ -108,22 +97,14 @@ def run_guikit(root: Path, frames: int) -> dict:
 
 def run_pygame_gui(frames: int) -> dict:
     """Measure pygame_gui's UILabel.set_text + update + draw_ui in this process."""
-    os.environ.setdefault("SDL_VIDEODRIVER", "offscreen")
-    os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
-    import pygame
-    import pygame_gui
-
-    pygame.init()
-    screen = pygame.display.set_mode((WIDTH, HEIGHT))
+    pygame, pygame_gui, screen = open_pygame_gui()
     out: dict = {}
     for script in SCRIPTS:
-        manager = pygame_gui.UIManager((WIDTH, HEIGHT))
-        label = pygame_gui.elements.UILabel(pygame.Rect(40, 40, 400, 28), _text(script, 0),
-                                            manager=manager)
+        manager, label = pygame_gui_label(pygame, pygame_gui, script)
         samples = []
         for number in range(30 + frames):
             start = time.thread_time()
-            label.set_text(_text(script, number))
+            label.set_text(text(script, number))
             for event in pygame.event.get():
                 manager.process_events(event)
             manager.update(1 / 60)
@@ -131,19 +112,13 @@ def run_pygame_gui(frames: int) -> dict:
             manager.draw_ui(screen)
             if number >= 30:
                 samples.append(time.thread_time() - start)
-        out[script] = {"python_ms": _median_ms(samples)}
+        out[script] = {"python_ms": median_ms(samples)}
     pygame.quit()
     return out
 
 
 def _spawn(kind: str, frames: int, root: Path | None = None) -> dict:
-    command = [sys.executable, __file__, "--worker", kind, "--frames", str(frames)]
-    if root is not None:
-        command += ["--root", str(root)]
-    done = subprocess.run(command, capture_output=True, text=True, check=False)
-    if done.returncode != 0:
-        raise SystemExit(f"{kind} worker failed:\n{done.stderr}")
-    return json.loads(done.stdout.strip().splitlines()[-1])
+    return spawn(__file__, kind, ["--frames", str(frames)], root)
 
 
 def _median_of(runs: list[dict], script: str) -> float:
@@ -156,8 +131,7 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--baseline", type=Path,
                         help="a checkout of guikit before shaping, measured alternately")
-    parser.add_argument("--worker", choices=["guikit", "pygame_gui"], help=argparse.SUPPRESS)
-    parser.add_argument("--root", type=Path, default=HERE, help=argparse.SUPPRESS)
+    worker_arguments(parser)
     args = parser.parse_args()
     if args.worker == "guikit":
         print(json.dumps(run_guikit(args.root, args.frames)))
