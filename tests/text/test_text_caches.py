@@ -14,7 +14,12 @@ from importlib import resources
 import pytest
 
 from guikit.render.gl.atlas import AtlasTextures
-from guikit.render.textquads import TEMPLATE_CACHE_BYTES, TEMPLATE_CACHE_ENTRIES, TextQuads
+from guikit.render.textquads import (
+    MAX_BASELINES,
+    TEMPLATE_CACHE_BYTES,
+    TEMPLATE_CACHE_ENTRIES,
+    TextQuads,
+)
 from guikit.text import Font
 from guikit.text.font import LAYOUT_CACHE_ENTRIES, LAYOUT_CACHE_GLYPHS, MEASURE_CACHE_ENTRIES
 from guikit.text.lru import LRUCache
@@ -145,6 +150,7 @@ def test_text_quads_are_the_layouts_glyph_placements(text: str) -> None:
         wanted = [g.color for g in glyphs]
         assert (colours.tolist() if colours is not None else [False] * len(glyphs)) == wanted
     assert any(g.color for g in glyphs) == ("😀" in text)
+    assert all(made <= MAX_BASELINES for made in quads._baselines.values())
 
 
 def test_glyph_places_at_a_fraction_of_a_pixel_round_as_the_layout_does() -> None:
@@ -167,3 +173,51 @@ def test_glyph_places_at_a_fraction_of_a_pixel_round_as_the_layout_does() -> Non
                   for gid, pen, dx in zip(piece.ids, piece.pens, piece.x_offsets, strict=True)
                   if font.glyph_info(gid, 18)[2]]  # glyphs with pixels (not the spaces)
         assert xs == wanted and len(rows) == len(wanted)
+
+
+def test_the_line_and_bidi_caches_stay_bounded_under_one_off_texts() -> None:
+    # A one-line non-Latin text's levels and runs are cached by its pattern (digits read as
+    # 1): texts of ever new patterns push each other out of every cache on the way.
+    import random
+
+    from guikit.text import bidi
+    from guikit.text.shaping import ITEMISE_CACHE_ENTRIES
+
+    font = fresh_font()
+    font.fallbacks = [packaged_cjk()]
+    chooser = random.Random(5)
+    words = ["مرحبا", "بك", "שלום", "عالم", "スコア", "abc"]
+    for n in range(2 * ITEMISE_CACHE_ENTRIES + 100):
+        words_now = " ".join(chooser.choice(words) for _ in range(1 + n % 7))
+        text = f"{words_now} {n}{'.' * (n % 9)}"
+        font.layout(text, 18)
+    assert len(font.line_runs_cache) == ITEMISE_CACHE_ENTRIES
+    assert len(font.itemised) <= ITEMISE_CACHE_ENTRIES
+    assert len(font._level_runs) <= ITEMISE_CACHE_ENTRIES
+    for cache in (bidi._TEXT_LEVELS, bidi._LEVELS):
+        assert len(cache) <= cache.max_entries
+    assert len(bidi._STAND_IN_TABLE) <= bidi._STAND_IN_LIMIT
+
+
+def test_a_changed_fallback_list_or_direction_is_not_served_a_stale_line() -> None:
+    from guikit.text import bidi, shaping
+
+    font = fresh_font()
+    cjk = packaged_cjk()
+    font.fallbacks = [cjk]
+    assert shaping.line_runs(font, "スコア: 12", "auto")[2][0][3] is cjk
+    font.fallbacks = []  # the font's caches go with its chain: no run is the CJK font's now
+    runs = shaping.line_runs(font, "スコア: 12", "auto")[2]
+    assert all(owner is not cjk for *_span, owner in runs)
+    font.fallbacks = [cjk]
+    for number in (12, 345, 12):
+        text = f"النقاط: {number}  ok"
+        for direction in ("auto", "ltr", "rtl", "auto"):
+            base, levels, runs = shaping.line_runs(font, text, direction)
+            assert (base, tuple(levels)) == bidi._levels(text, direction)  # the algorithm's
+            assert runs == shaping.level_runs(font, tuple(levels))
+
+
+def packaged_cjk() -> Font:
+    """The shipped Japanese subset, a font of its own."""
+    return Font(str(resources.files("guikit") / "data" / "fonts" / "NotoSansCJKjp-Subset.otf"))
