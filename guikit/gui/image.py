@@ -28,8 +28,8 @@ Rect = tuple[float, float, float, float]
 
 def _picture(value: Any) -> Picture:
     if not isinstance(value, Picture):
-        raise TypeError(f"an Image widget shows a guikit.resources.Picture (the former "
-                        f"guikit.resources.Image; e.g. TextureHolder.get(id)), got {value!r}")
+        raise TypeError(f"an Image widget shows a guikit.resources.Picture (e.g. "
+                        f"TextureHolder.get(id)), got {value!r}")
     return value
 
 

@@ -38,11 +38,7 @@ from guikit.accessibility.mirror import WINDOW_ID, Mirror
 from guikit.accessibility.nodes import NodeBuilder
 from guikit.accessibility.requests import perform
 from guikit.accessibility.source import is_container, open_popups
-
-try:
-    from guikit.resources import Picture
-except ImportError:  # before the rename (guikit.resources.Image)
-    from guikit.resources import Image as Picture
+from guikit.resources import Picture
 
 WINDOW = Info(role="WINDOW", name="test")
 

@@ -80,7 +80,7 @@ raw = {
 }
 
 every = [ev.KeyPressed(ev.Key.RETURN, ev.KeyMod.LSHIFT, False, 40),
-         ev.KeyReleased(ev.Key.F5, 0, 62), ev.TextInput("ok"), ev.MouseMoved(3.0, 4.0),
+         ev.KeyReleased(ev.Key.F5, 0, 62), ev.TextTyped("ok"), ev.MouseMoved(3.0, 4.0),
          ev.MouseButtonPressed(5.0, 6.0, 1), ev.MouseButtonReleased(7.0, 8.0, 5),
          ev.MouseWheel(0.0, 2.0), ev.Resized(500, 400), ev.Quit()]
 round_trip = [gp.translate(e) for e in through_queue(*(gp.to_pygame_event(g) for g in every))]
@@ -98,7 +98,7 @@ def child() -> dict:
 EXPECTED_FROM_API = {
     "KEYDOWN": ev.KeyPressed(ev.Key.A, ev.KeyMod.LSHIFT, False, 4),
     "KEYUP": ev.KeyReleased(ev.Key.DOWN, 0, 81),
-    "TEXTINPUT": ev.TextInput("h\u00e9"),
+    "TEXTINPUT": ev.TextTyped("h\u00e9"),
     "MOUSEMOTION": ev.MouseMoved(30, 40),
     "MOUSEBUTTONDOWN": ev.MouseButtonPressed(5, 6, 1),
     "MOUSEBUTTONUP": ev.MouseButtonReleased(7, 8, 3),
@@ -131,7 +131,7 @@ def test_raw_sdl_input_as_pygame_converts_it(child: dict) -> None:
         ev.MouseWheel(0.0, -1.5),  # flipped, and the precise value kept
         ev.Resized(300, 200),  # VIDEORESIZE and WINDOWSIZECHANGED: one resize, once
         ev.KeyPressed(ev.Key.UP, ev.KeyMod.LCTRL, False, 82),
-        ev.TextInput("\u00fc!"),
+        ev.TextTyped("\u00fc!"),
     ]
     assert raw["one_by_one"].count(ev.Resized(300, 200)) == 2
     assert raw["one_by_one"].count(None) >= 3  # wheel echo down/up, WINDOWRESIZED

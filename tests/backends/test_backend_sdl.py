@@ -66,7 +66,7 @@ def test_textinput(sdl_queue) -> None:
     made = sdl2.SDL_Event()
     made.type = sdl2.SDL_TEXTINPUT
     made.text.text = "h\u00e9!".encode()
-    assert translate(through_queue(made)) == ev.TextInput("h\u00e9!")
+    assert translate(through_queue(made)) == ev.TextTyped("h\u00e9!")
 
 
 def test_mousemotion_scaled_to_framebuffer_pixels(sdl_queue) -> None:
@@ -131,7 +131,7 @@ EVERY_KIND = [
     ev.KeyPressed(ev.Key.UP, ev.KeyMod.LCTRL, True, 82),
     ev.KeyPressed(ev.Key.S),  # no scancode given: SDL's own for the key is filled in
     ev.KeyReleased(ev.Key.ESCAPE, 0, 41),
-    ev.TextInput("\u00fcber"),
+    ev.TextTyped("\u00fcber"),
     ev.MouseMoved(12.0, 34.0),
     ev.MouseButtonPressed(1.0, 2.0, 1),
     ev.MouseButtonReleased(3.0, 4.0, 4),
@@ -161,6 +161,6 @@ def test_to_sdl_event_divides_mouse_positions_by_the_scale() -> None:
 
 def test_to_sdl_event_refuses_what_sdl_cannot_carry() -> None:
     with pytest.raises(ValueError, match="31 bytes"):
-        to_sdl_event(ev.TextInput("x" * 40))
+        to_sdl_event(ev.TextTyped("x" * 40))
     with pytest.raises(TypeError, match="not a guikit event"):
         to_sdl_event("KeyPressed")  # type: ignore[arg-type]

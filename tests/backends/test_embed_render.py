@@ -16,7 +16,7 @@ from embedding_support import gl_state, read_bound_framebuffer, set_distinctive_
 from guikit import Button, Container, Label
 from guikit.render.base import Renderer
 from guikit.render.software import SoftwareRenderer
-from guikit.resources import Image
+from guikit.resources import Picture
 
 W, H = 480, 360
 
@@ -44,7 +44,7 @@ class Scene:
         checker = np.zeros((4, 4, 4), np.uint8)
         checker[::2, ::2] = checker[1::2, 1::2] = (255, 40, 40, 255)
         checker[::2, 1::2] = checker[1::2, ::2] = (40, 40, 255, 160)
-        self.image = Image(checker, name="checker")
+        self.image = Picture(checker, name="checker")
 
     def draw(self, renderer: Renderer) -> None:
         renderer.fill_rect((0, 0, W, H), renderer.theme.background)

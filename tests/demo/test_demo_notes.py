@@ -13,7 +13,7 @@ from demo.game.highscores import NOTES_LENGTH, HighScoreTable, clean_notes, cont
 from demo.game.objective import RoundResult
 from guikit import StateStack, TextArea
 from guikit.events import Key, KeyPressed, KeyReleased
-from guikit.events import TextInput as Typed
+from guikit.events import TextTyped as Typed
 from guikit.input import KeyBindings
 from states import HIGHSCORES, RESULTS, register_states
 

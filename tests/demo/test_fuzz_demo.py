@@ -160,7 +160,7 @@ EVENTS = st.one_of(
     st.builds(ev.MouseButtonPressed, _coordinate, _coordinate, st.integers(1, 5)),
     st.builds(ev.MouseButtonReleased, _coordinate, _coordinate, st.integers(1, 5)),
     st.builds(ev.MouseWheel, _coordinate, _coordinate),
-    st.builds(ev.TextInput, st.text(max_size=8)),
+    st.builds(ev.TextTyped, st.text(max_size=8)),
     st.builds(ev.TextEditing, st.text(max_size=8), st.integers(-2, 10), st.integers(-2, 10)),
     st.builds(ev.Resized, _side, _side),
     st.builds(ev.ControllerButtonPressed, st.sampled_from(list(ev.ControllerButton)),

@@ -19,7 +19,7 @@ from guikit.events import (
     KeyPressed,
     KeyReleased,
 )
-from guikit.events import TextInput as Typed
+from guikit.events import TextTyped as Typed
 from guikit.input import KeyBindings
 from guikit.testing import Driver
 from states import HIGHSCORES, RESULTS, register_states

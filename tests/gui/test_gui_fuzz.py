@@ -67,11 +67,11 @@ from guikit.events import (
     MouseWheel,
     Resized,
     TextEditing,
+    TextTyped,
 )
-from guikit.events import TextInput as TextTyped
 from guikit.gui import CATALOG
 from guikit.gui.container import _can_take_focus
-from guikit.resources import Image as Picture
+from guikit.resources import Picture
 
 LONG = fuzz_scale() > 1
 KEYS = [Key.UP, Key.DOWN, Key.LEFT, Key.RIGHT, Key.W, Key.S, Key.RETURN, Key.SPACE, Key.TAB,

@@ -234,7 +234,7 @@ def test_text_is_only_taken_while_focused() -> None:
     form.drive.tap("Down")
     form.drive.type_text("lost")
     assert form.field.text == ""
-    assert form.field.handle_event(ev.TextInput("x")) is False
+    assert form.field.handle_event(ev.TextTyped("x")) is False
 
 
 # -- IME composition --------------------------------------------------------------------------
@@ -249,7 +249,7 @@ def test_a_composition_is_shown_but_not_text_until_committed() -> None:
     assert field.model.display() == ("A\u306b\u307b", 1, 2)
     drive.tap("Backspace")  # the input method's own key while composing
     assert field.text == "A" and form.changes == []
-    drive.send(ev.TextEditing(""), ev.TextInput("\u65e5\u672c"))
+    drive.send(ev.TextEditing(""), ev.TextTyped("\u65e5\u672c"))
     assert field.text == "A\u65e5\u672c" and field.composition is None
     assert form.changes == ["A\u65e5\u672c"]
 
@@ -319,7 +319,7 @@ def test_a_disabled_field_takes_no_focus_and_no_input() -> None:
     form.box.layout()
     assert form.box.focused is not form.field
     assert not form.service.active
-    assert form.field.handle_event(ev.TextInput("x")) is False
+    assert form.field.handle_event(ev.TextTyped("x")) is False
     x, y = form.field.absolute_position
     form.drive.click(x + 20, y + 10)
     assert form.field.text == "fixed" and form.box.focused is not form.field
@@ -546,7 +546,7 @@ _MODS = st.sampled_from([0, int(SHIFT), int(CTRL), int(CTRL | SHIFT), int(KeyMod
 _EVENTS = st.one_of(
     st.builds(ev.KeyPressed, _KEYS, _MODS, st.booleans()),
     st.builds(ev.KeyReleased, _KEYS, _MODS),
-    st.builds(ev.TextInput, st.text(max_size=4)),
+    st.builds(ev.TextTyped, st.text(max_size=4)),
     st.builds(ev.TextEditing, st.text(max_size=4), st.integers(-2, 6), st.integers(-2, 6)),
     st.builds(ev.MouseButtonPressed, st.floats(-50, 500), st.floats(0, 60)),
     st.builds(ev.MouseMoved, st.floats(-50, 500), st.floats(0, 60)),

@@ -78,7 +78,7 @@ def test_an_ime_composition_through_sdl_textediting_events(app) -> None:
         drive.send(ev.TextEditing("\u65e5\u672c", 0, 2))  # converted, the clause marked
         assert (field.composition.start, field.composition.length) == (0, 2)
         frame_before = drive.frame_pixels()
-        drive.send(ev.TextEditing(""), ev.TextInput("\u65e5\u672c"))
+        drive.send(ev.TextEditing(""), ev.TextTyped("\u65e5\u672c"))
         assert field.text == "id: \u65e5\u672c" and field.composition is None
         assert (drive.frame_pixels() != frame_before).any()  # the underline went
 
@@ -130,7 +130,7 @@ def test_a_field_in_a_pygame_game() -> None:
         field = box.pack(TextInput(placeholder="Name"))
         overlay = SurfaceOverlay(box)
         pygame.event.clear()  # the window's own events
-        typed = [ev.TextInput(c) for c in "pyg\\u00e9"]
+        typed = [ev.TextTyped(c) for c in "pyg\\u00e9"]
         keys = [ev.KeyPressed(Key.A, KeyMod.LCTRL), ev.KeyReleased(Key.A, KeyMod.LCTRL),
                 ev.KeyPressed(Key.C, KeyMod.LCTRL), ev.KeyReleased(Key.C, KeyMod.LCTRL)]
         for event in [*typed, *keys, ev.TextEditing("\\u00e0", 1, 0)]:

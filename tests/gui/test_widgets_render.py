@@ -119,7 +119,7 @@ def test_widgets_work_with_no_gl_context_and_load_no_gl() -> None:
         from guikit import (Checkbox, Image, ProgressBar, Selector, Slider, TooltipLayer,
                             VBox)
         from guikit.events import Key, KeyPressed
-        from guikit.resources import Image as Picture
+        from guikit.resources import Picture
         root = VBox()
         slider = root.pack(Slider(0, 10, 5, step=1))
         root.pack(Checkbox("Vsync"))

@@ -14,8 +14,7 @@ from guikit import Button, Checkbox, Image, ProgressBar, Selector, VBox
 from guikit.events import ControllerButton, Key
 from guikit.gui.image import placement
 from guikit.imageio import save_png
-from guikit.resources import Image as Picture
-from guikit.resources import TextureHolder
+from guikit.resources import Picture, TextureHolder
 from guikit.testing import Driver
 
 
@@ -200,7 +199,7 @@ def test_an_image_widget_shows_a_texture_holder_image(tmp_path) -> None:
     assert widget.preferred_size == (60.0, 30.0) and not widget.is_selectable
     sized = Image(textures.get("red"), size=(20, 20), scale_mode="stretch")
     assert sized.preferred_size == (20.0, 20.0)
-    with pytest.raises(TypeError, match=r"guikit.resources.Image"):
+    with pytest.raises(TypeError, match=r"shows a guikit.resources.Picture"):
         Image(pixels)  # type: ignore[arg-type]
     with pytest.raises(ValueError, match=r"unknown scale_mode 'zoom'; known: fit, fill, stretch"):
         Image(textures.get("red"), scale_mode="zoom")

@@ -86,7 +86,7 @@ class NameEntryState(State):
         context.entry = self
 
     def handle_event(self, event: ev.Event) -> bool:
-        if isinstance(event, ev.TextInput):
+        if isinstance(event, ev.TextTyped):
             self.name += event.text
         elif isinstance(event, ev.KeyReleased) and event.key == ev.Key.BACKSPACE:
             self.name = self.name[:-1]
@@ -237,7 +237,7 @@ def test_through_sdl_the_events_are_sdls_translation() -> None:
     assert recorder.events == [
         ev.KeyPressed(ev.Key.DOWN, 0, False, sdl2.SDL_SCANCODE_DOWN),
         ev.KeyReleased(ev.Key.DOWN, 0, sdl2.SDL_SCANCODE_DOWN),
-        ev.TextInput("h"), ev.TextInput("\u00e9"),
+        ev.TextTyped("h"), ev.TextTyped("\u00e9"),
         ev.MouseMoved(10.0, 20.0),
         ev.MouseButtonPressed(10.0, 20.0, 3), ev.MouseButtonReleased(10.0, 20.0, 3),
         ev.MouseWheel(0.0, -1.0),

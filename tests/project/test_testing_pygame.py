@@ -52,7 +52,7 @@ def test_driver_uses_pygames_queue_and_pygames_translation() -> None:
     assert child["events"] == [
         ev.KeyPressed(ev.Key.DOWN, 0, False, 81),  # SDL's scancode for Down, filled in
         ev.KeyReleased(ev.Key.DOWN, 0, 81),
-        ev.TextInput("o"), ev.TextInput("k"),
+        ev.TextTyped("o"), ev.TextTyped("k"),
         ev.MouseMoved(10.0, 20.0),
         ev.MouseButtonPressed(10.0, 20.0, 3), ev.MouseButtonReleased(10.0, 20.0, 3),
         ev.MouseWheel(0.0, 2.0),

@@ -18,7 +18,7 @@ from guikit import imageio
 from guikit._image_header import declared_size
 from guikit.errors import ImageTooLargeError
 from guikit.imageio import ImageLimits, encode_png, load_image
-from guikit.resources import Image, TextureHolder
+from guikit.resources import Picture, TextureHolder
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -40,7 +40,7 @@ def test_a_png_declaring_20000_pixels_a_side_is_refused_before_decoding(tmp_path
     path = tmp_path / "bomb.png"
     path.write_bytes(png_declaring(20000, 20000))
     assert path.stat().st_size < 2000
-    for load in (load_image, Image.load, lambda p: TextureHolder().load("bomb", p)):
+    for load in (load_image, Picture.load, lambda p: TextureHolder().load("bomb", p)):
         started = time.perf_counter()
         with pytest.raises(ImageTooLargeError, match=r"bomb\.png: the image is 20000x20000 "
                                                       r"pixels, over the limit of 16384"):
@@ -96,8 +96,8 @@ def test_the_limits_are_configurable_per_call_and_for_the_process(tmp_path, monk
         load_image(write_png(tmp_path / "square.png", 40, 40), limits=small)
     monkeypatch.setattr(imageio, "limits", small)
     with pytest.raises(ImageTooLargeError):
-        Image.load(tmp_path / "square.png")
-    assert Image.load(tmp_path / "square.png", limits=ImageLimits()).size == (40, 40)
+        Picture.load(tmp_path / "square.png")
+    assert Picture.load(tmp_path / "square.png", limits=ImageLimits()).size == (40, 40)
     with pytest.raises(ValueError, match="max_pixels must be a positive int, got 0"):
         ImageLimits(max_pixels=0)
 

@@ -10,7 +10,7 @@ from guikit import Button, Container, Label
 from guikit.events import Key, KeyPressed
 from guikit.gl import Framebuffer, Texture2D
 from guikit.render.gl import GLRenderer
-from guikit.resources import Image
+from guikit.resources import Picture
 from guikit.text import default_font
 from guikit.theme import Theme
 
@@ -195,8 +195,8 @@ def test_theme_change_redraws_every_container(renderer, target) -> None:
 
 def test_images_and_atlas_pages(renderer, target) -> None:
     rng = np.random.default_rng(1)
-    big = [Image(rng.integers(0, 255, (1500, 1500, 4), dtype=np.uint8)) for _ in range(2)]
-    small = Image(np.full((4, 4, 4), (255, 128, 0, 255), np.uint8))
+    big = [Picture(rng.integers(0, 255, (1500, 1500, 4), dtype=np.uint8)) for _ in range(2)]
+    small = Picture(np.full((4, 4, 4), (255, 128, 0, 255), np.uint8))
     target.clear((0, 0, 0, 1))
     renderer.begin_frame(W, H)
     renderer.image(small, (0, 0, 40, 40))
@@ -322,8 +322,8 @@ def test_hiding_showing_and_retexting_redraw(renderer, target) -> None:
 def test_textured_button_skins_draw_their_images(renderer, target) -> None:
     from guikit.theme import ButtonSkins
 
-    def solid(rgb) -> Image:
-        return Image(np.full((12, 12, 4), (*rgb, 255), np.uint8))
+    def solid(rgb) -> Picture:
+        return Picture(np.full((12, 12, 4), (*rgb, 255), np.uint8))
 
     skins = ButtonSkins.from_images(solid((200, 0, 0)), solid((0, 200, 0)), solid((0, 0, 200)),
                                     4, text_color=(1, 1, 1, 1))

@@ -23,7 +23,7 @@ from guikit.gl import Framebuffer, Texture2D
 from guikit.render.gl import GLRenderer
 from guikit.render.gl.atlas import PAGE_SIZE
 from guikit.render.software import SoftwareRenderer
-from guikit.resources import Image
+from guikit.resources import Picture
 
 W, H = 320, 240
 
@@ -34,18 +34,18 @@ def target(gl_context):
         yield framebuffer
 
 
-def _gradient(width: int, height: int) -> Image:
+def _gradient(width: int, height: int) -> Picture:
     ys, xs = np.mgrid[0:height, 0:width]
     pixels = np.stack([xs * 255 // max(1, width - 1), ys * 255 // max(1, height - 1),
                        np.full_like(xs, 90), np.full_like(xs, 255)], axis=2)
-    return Image(pixels.astype(np.uint8), name=f"gradient {width}x{height}")
+    return Picture(pixels.astype(np.uint8), name=f"gradient {width}x{height}")
 
 
-def _picture(seed: int, size: int = 40) -> Image:
+def _picture(seed: int, size: int = 40) -> Picture:
     rng = np.random.default_rng(seed)
     pixels = rng.integers(0, 256, (size, size, 4), dtype=np.uint8)
     pixels[..., 3] = 255
-    return Image(pixels, name=f"picture {seed}")
+    return Picture(pixels, name=f"picture {seed}")
 
 
 def _frame(renderer: GLRenderer, target: Framebuffer, draw) -> np.ndarray:
@@ -78,8 +78,8 @@ def test_a_picture_larger_than_an_atlas_page_is_drawn_from_its_own_texture(targe
 
 
 def test_a_picture_with_no_pixels_draws_nothing(target) -> None:
-    empty = Image(np.zeros((0, 0, 4), np.uint8), name="empty")
-    tall = Image(np.zeros((5, 0, 4), np.uint8), name="no width")
+    empty = Picture(np.zeros((0, 0, 4), np.uint8), name="empty")
+    tall = Picture(np.zeros((5, 0, 4), np.uint8), name="no width")
     with GLRenderer() as renderer:
         pixels = _frame(renderer, target, lambda r: (r.image(empty, (10, 10, 50, 50)),
                                                      r.nine_slice(tall, (10, 10, 50, 50),

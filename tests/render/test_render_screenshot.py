@@ -14,13 +14,13 @@ import numpy as np
 from guikit import Button, Container, Label
 from guikit.events import Key, KeyPressed
 from guikit.imageio import load_image, save_png
-from guikit.resources import Image
+from guikit.resources import Picture
 from guikit.theme import Theme, rounded_box
 
 W, H = 960, 600
 
 
-def backdrop() -> Image:
+def backdrop() -> Picture:
     """A dark blue radial vignette, drawn in numpy."""
     ys, xs = np.mgrid[0:H, 0:W].astype(np.float32)
     d = np.hypot((xs - W * 0.5) / W, (ys - H * 0.42) / H)
@@ -28,7 +28,7 @@ def backdrop() -> Image:
     base = np.array([13, 16, 23], np.float32)
     lit = np.array([40, 52, 82], np.float32)
     rgb = base + (lit - base) * glow[..., None]
-    return Image(np.dstack([rgb, np.full((H, W), 255.0)]).astype(np.uint8), name="backdrop")
+    return Picture(np.dstack([rgb, np.full((H, W), 255.0)]).astype(np.uint8), name="backdrop")
 
 
 def centred(label: Label, width: float, y: float) -> Label:

@@ -21,7 +21,7 @@ def test_a_composition_pushed_into_sdl_comes_back_as_text_editing(gl_context) ->
 
     _poll(gl_context)
     sent = [ev.TextEditing("\u306b\u307b\u3093", 2, 1), ev.TextEditing(""),
-            ev.TextInput("\u65e5\u672c")]
+            ev.TextTyped("\u65e5\u672c")]
     for event in sent:
         push_event(event)
     assert _poll(gl_context) == sent
@@ -117,7 +117,7 @@ def test_pygame_compositions_clipboard_and_overlay_service() -> None:
         overlay = SurfaceOverlay(Container())
         installed = type(text_service.active()).__name__
         pygame.event.clear()
-        sent = [ev.TextEditing("\\u306b\\u307b", 1, 1), ev.TextInput("\\u65e5")]
+        sent = [ev.TextEditing("\\u306b\\u307b", 1, 1), ev.TextTyped("\\u65e5")]
         for event in sent:
             pygame.event.post(to_pygame_event(event))
         got = [translate(e) for e in pygame.event.get((pygame.TEXTEDITING, pygame.TEXTINPUT))]

@@ -64,7 +64,7 @@ from guikit.text.bidi import directed
 from guikit.theme import WHITE, Color, Theme
 
 if TYPE_CHECKING:
-    from guikit.resources import Image
+    from guikit.resources import Picture
     from guikit.text.atlas import Atlas
     from guikit.text.font import Font
 
@@ -408,7 +408,7 @@ class GLRenderer(Renderer):
               self.atlas_textures.white_page]], np.float32))
 
     def image(
-        self, image: Image, rect: Rect, *, source: Rect | None = None, tint: Color = WHITE
+        self, image: Picture, rect: Rect, *, source: Rect | None = None, tint: Color = WHITE
     ) -> None:
         """Draw (part of) an image stretched over a rectangle (a picture with no pixels
         draws nothing)."""
@@ -423,7 +423,7 @@ class GLRenderer(Renderer):
 
     def nine_slice(
         self,
-        image: Image,
+        image: Picture,
         rect: Rect,
         margins: tuple[int, int, int, int],
         *,
@@ -481,7 +481,7 @@ class GLRenderer(Renderer):
     def _draw_fill(self, rect: Rect, color: Color) -> None:
         self.fill_rect(rect, color)
 
-    def _draw_image(self, image: Image, rect: Rect, source: Rect | None, tint: Color) -> None:
+    def _draw_image(self, image: Picture, rect: Rect, source: Rect | None, tint: Color) -> None:
         self.image(image, rect, source=source, tint=tint)
 
     def _draw_text(
