@@ -24,6 +24,7 @@ state keeps routing its events to that root and drawing it as usual::
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -86,10 +87,27 @@ class DialogStyle(WindowStyle):
     line_gap: int = fields.pixels(4, 0, 64)
     text_width: int = fields.pixels(440, 40, 4096)
     min_width: int = fields.pixels(300, 0, 4096)
+    window_margin: int = fields.pixels(12, 0, 256)
+    """The least room the dialog leaves to the window's edges: in a window (or at a text
+    size) that has less, its text wraps narrower and its buttons stack."""
+
+
+SHRINK_STEPS = (1.0, 0.9, 0.8, 0.7, 0.6, 0.5)
+"""What a Dialog multiplies its text sizes by, in turn, until it fits the window's height
+(the theme's sizes first; never less than half of them)."""
+
+
+def shrunk(size: int, factor: float, theme: Theme) -> int:
+    """Text `size` times `factor`, not below the theme's smallest text size (nor above
+    `size`)."""
+    if factor >= 1.0:
+        return size
+    return max(min(size, theme.text_limits[0]), round(size * factor))
 
 
 class _TextBlock(Component):
-    """The title or the message: text wrapped to the style's width."""
+    """The title or the message: text wrapped to the style's width (or the narrower room
+    its Dialog gives it, `wrap`)."""
 
     text = Observable("", convert=str, layout=True, localized=True)
     _text: str  # the value behind `text`
@@ -98,6 +116,8 @@ class _TextBlock(Component):
         super().__init__()
         self.text = text
         self._role = role
+        self.wrap: float | None = None  # set by the Dialog while it measures
+        self.shrink = 1.0  # likewise: what the text size is multiplied by
 
     @property
     def is_selectable(self) -> bool:
@@ -106,13 +126,16 @@ class _TextBlock(Component):
     def _look(self, theme: Theme) -> tuple[Font, int, Color, DialogStyle]:
         style = theme.style(DialogStyle, section_of(self, "dialog"))
         if self._role == "title":
-            return style.title_font, style.title_size, style.title_color, style
-        return style.text_font, style.text_size, style.text_color, style
+            font, size, color = style.title_font, style.title_size, style.title_color
+        else:
+            font, size, color = style.text_font, style.text_size, style.text_color
+        return font, shrunk(size, self.shrink, theme), color, style
 
     def lines(self, theme: Theme) -> list[str]:
-        """The text's lines, wrapped at the style's text width."""
+        """The text's lines, wrapped at the style's text width (or `wrap`, when narrower)."""
         font, size, _color, style = self._look(theme)
-        return split_lines(self._text, style.text_width,
+        width = style.text_width if self.wrap is None else min(style.text_width, self.wrap)
+        return split_lines(self._text, width,
                            lambda line: font.measure(line, size)[0])
 
     def measure(self, theme: Theme) -> tuple[float, float]:
@@ -130,6 +153,33 @@ class _TextBlock(Component):
             if line:
                 renderer.text(line, (round(x), round(y + row * line_height)), font=font,
                               size=size, color=color)
+
+
+class _ButtonRow(HBox):
+    """The dialog's buttons side by side, or one above the other (`stacked`: a window too
+    narrow for the row), each then as wide as the dialog."""
+
+    def __init__(self) -> None:
+        super().__init__(justify="center")
+        self.stacked = False
+
+    def side_by_side_width(self) -> float:
+        """The width the buttons need side by side."""
+        widths = [child.preferred_size[0] for child in self._laid_out()]
+        return sum(widths) + self._spacing * max(0, len(widths) - 1)
+
+    def stack(self, stacked: bool) -> bool:
+        """Lay the buttons out in a column (True) or a row; whether that changed."""
+        if stacked == self.stacked:
+            return False
+        self.stacked = stacked
+        # A VBox's arrangement, buttons stretched across; read while measuring, so
+        # stored without a re-layout notice (the dialog is measuring).
+        self._axis = 1 if stacked else 0
+        self.__dict__["_align"] = "stretch" if stacked else "start"
+        self._preferred = None
+        self._layout_dirty = True
+        return True
 
 
 class Dialog(Window):
@@ -191,7 +241,7 @@ class Dialog(Window):
         self._text_block = self._column.pack(_TextBlock(text, "text"))
         self._title_block.visible = bool(self._title_block.text)
         self._text_block.visible = bool(self._text_block.text)
-        self._row = HBox(justify="center")
+        self._row = _ButtonRow()
         self._column.pack(self._row, align="stretch")
         self._buttons: list[Button] = []
         # The answers as given (a Msg stays a Msg: on_choice gets what the caller gave).
@@ -203,6 +253,7 @@ class Dialog(Window):
         self.cancel_label = cancel
         self.choice: str | Msg | None = None
         self._styled_for: Theme | None = None
+        self._given_sizes: dict[int, int | None] = {}  # button -> its own text size
 
     # -- what it holds --------------------------------------------------------------------
 
@@ -363,12 +414,75 @@ class Dialog(Window):
         return float(pad_x), float(pad_y), float(pad_x), float(pad_y)
 
     def measure(self, theme: Theme) -> tuple[float, float]:
-        """The column's size plus the padding, at least the style's min_width wide."""
+        """The column's size plus the padding, at least the style's min_width wide; fitted
+        to the window first (`_fit_room`)."""
         self._apply_style(theme)
+        room = self._fit_room(theme)
         left, top, right, bottom = self.content_insets(theme)
         width, height = self._column.preferred_size
-        return (max(width + left + right, float(self.style(theme).min_width)),
-                height + top + bottom)
+        least = min(float(self.style(theme).min_width), room + left + right)
+        return max(width + left + right, least), height + top + bottom
+
+    def _room(self, theme: Theme) -> tuple[float, float]:
+        """How big the column may be: the window less the style's margins and the padding
+        (unbounded while the window's size is not known)."""
+        window = self.window_size
+        if window is None:
+            return math.inf, math.inf
+        margin = self.style(theme).window_margin
+        left, top, right, bottom = self.content_insets(theme)
+        return (max(1.0, window[0] - 2 * margin - left - right),
+                max(1.0, window[1] - 2 * margin - top - bottom))
+
+    def _fit_room(self, theme: Theme) -> float:
+        """Keep the dialog within the window (a small window, a large text size): the text
+        wraps narrower and the buttons stack to fit its width, and then, while it is
+        taller than the window, every text shrinks a step (`SHRINK_STEPS`); returns the
+        width of the room."""
+        width, height = self._room(theme)
+        for factor in SHRINK_STEPS:
+            self._fit_width(theme, width, factor)
+            if self._column.preferred_size[1] <= height:
+                break
+        return width
+
+    def _fit_width(self, theme: Theme, room: float, factor: float) -> None:
+        """The texts at `factor` of their sizes, wrapped within `room`, and the buttons
+        side by side when they fit in it, else stacked."""
+        wrap = None if math.isinf(room) else room
+        changed = False
+        for block in (self._title_block, self._text_block):
+            if block.wrap != wrap or block.shrink != factor:
+                block.wrap, block.shrink = wrap, factor
+                block._preferred = None
+                changed = True
+        for button in self._buttons:
+            changed |= self._shrink_button(button, theme, factor)
+        if changed:
+            self._row._preferred = None
+            self._row._layout_dirty = True
+        changed |= self._row.stack(self._row.side_by_side_width() > room)
+        if changed:  # measured during the dialog's own measure: no notices, just stale
+            self._column._preferred = None
+            self._column._layout_dirty = True
+
+    def _shrink_button(self, button: Button, theme: Theme, factor: float) -> bool:
+        """A button's caption at `factor` of its size (the one it was given, else the
+        theme's); whether that changed it."""
+        given = self._given_sizes.setdefault(id(button), button.text_size)
+        size = given if factor >= 1.0 else shrunk(given or button.style(theme).text_size,
+                                                   factor, theme)
+        if size == button.text_size:
+            return False
+        button.__dict__["_text_size"] = size  # quietly: the dialog is measuring
+        button._preferred = None
+        button.invalidate()
+        return True
+
+    def invalidate_placement(self) -> None:
+        """Placed in a window of another size: measured again too (its room changed)."""
+        self._preferred = None
+        super().invalidate_placement()
 
     def arrange(self) -> None:
         """The column fills the dialog inside the padding (no close button)."""
