@@ -244,10 +244,7 @@ class SettingsState(DemoScreen):
         self.heading.visible = height >= COMPACT_HEIGHT
         self.notice_label.text_size = self.text_px(16)
         self.footer.spacing = self.px(20)
-        for button in (self.reset_button, self.back_button):
-            button.text_size = self.text_px(19)
-            need_w, need_h = button.measure(self.theme)
-            button.size = (max(self.px(220), need_w), max(self.px(44), need_h))
+        self._fit_footer(width - 2 * look.edge_margin(height))
         page_width = max(1, min(width - 2 * self.px(16), self.px(820)))
         # Four tabs in a long language are wider than a small window: they squeeze their
         # padding to the page's width rather than run off the window.
@@ -273,6 +270,27 @@ class SettingsState(DemoScreen):
         excess = bottom - (height - look.edge_margin(height))
         if excess > 0 and page_height > 1:
             self._size_pages(page_width, max(1, page_height - math.ceil(excess)))
+
+    def _fit_footer(self, room: float) -> None:
+        """Reset and Back at their design size, or in a window (or at a text size) where
+        the two are wider than `room`, only as wide as their captions, their text smaller
+        (down to `look.MIN_TEXT_SIZE`) if they still are."""
+        buttons = [self.reset_button, self.back_button]  # both: the worst case, every tab
+        size = self.text_px(19)
+        while True:
+            needs = []
+            for button in buttons:
+                button.text_size = size
+                needs.append(button.measure(self.theme))
+            widths = [max(self.px(220), need_w) for need_w, _h in needs]
+            gaps = self.footer.spacing * max(0, len(buttons) - 1)
+            if sum(widths) + gaps > room:
+                widths = [need_w for need_w, _h in needs]
+            if sum(widths) + gaps <= room or size <= look.MIN_TEXT_SIZE:
+                break
+            size -= 1
+        for button, width, (_w, need_h) in zip(buttons, widths, needs, strict=True):
+            button.size = (width, max(self.px(44), need_h))
 
     def _size_pages(self, width: int, height: int) -> None:
         """Every page's view the same size (the Tabs are as tall as their tallest page)."""
