@@ -269,7 +269,9 @@ class GameHud:
         self.time_panel.spacing = max(2, pad // 2)
         self.time_bar.size = (max(self.time_label.size[0], look.scaled(160, height)),
                               max(3, look.scaled(8, height)))
-        self.hint_panel.anchor_offset = (0, -max(2, margin // 2))
+        # Half the margin along the bottom, but never nearer than a small UI scale
+        # would put it: the window's edge cuts a panel hugging it at any scale.
+        self.hint_panel.anchor_offset = (0, -max(margin // 2, look.edge_gap(height)))
         self._fit_hint(width - 2 * (margin + pad), max(8, look.text_size(15, height)))
         self.captions.fit(height, margin, pad, self._colors)
         colors = self._colors

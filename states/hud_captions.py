@@ -101,8 +101,9 @@ class HudCaptions:
         self.label.color = colors.hud_text
         self.panel.panel_style = dataclasses.replace(self._hud.score_panel.panel_style)
         self.panel.padding = (pad, max(1, pad // 2))
-        hint_height = self._hud.hint_panel.preferred_size[1]
-        self.panel.anchor_offset = (0, -(max(2, margin // 2) + hint_height + margin // 2))
+        hint = self._hud.hint_panel
+        hint_gap = -hint.anchor_offset[1]  # the hint line's own gap from the bottom edge
+        self.panel.anchor_offset = (0, -(hint_gap + hint.preferred_size[1] + margin // 2))
 
 
 __all__ = ["READ_BUTTON", "READ_KEY", "HudCaptions", "status_line"]

@@ -341,6 +341,14 @@ def edge_margin(height: int) -> int:
     return max(3, scaled(12, height))
 
 
+def edge_gap(height: int) -> int:
+    """The least room anything keeps from the window's edges, whatever the player's UI
+    scale: half of `edge_margin` at a UI scale of 100% (what the HUD's hint line keeps),
+    at least 2. A small UI does not make the window's edge cut less: a panel hugging it
+    reads as cut off at any scale (`guikit.screencheck.default_margin`)."""
+    return max(2, round(12 * _natural(height)) // 2)
+
+
 _wrapped: weakref.WeakKeyDictionary[Any, tuple[Any, str]] = weakref.WeakKeyDictionary()
 """Label -> (the text it was given, the lines `fit_width` broke it into)."""
 
@@ -526,6 +534,7 @@ __all__ = [
     "builtin_colors",
     "colors",
     "draw_background",
+    "edge_gap",
     "edge_margin",
     "fit_column",
     "fit_menu_buttons",
