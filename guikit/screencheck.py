@@ -251,11 +251,23 @@ class Box:
     view: Rect | None = None
     ancestors: tuple[int, ...] = ()
     """The ids of the widgets it sits in (for telling a widget's own children apart)."""
+    parts: tuple[Rect, ...] = ()
+    """The pieces of `rect` it covers, in window pixels, when not all of it (its
+    `fragments`: a link wrapped onto two lines); () for the whole rectangle."""
 
     @property
     def shown(self) -> Rect | None:
         """The part the player can see: the rectangle within its scroll view (None: none)."""
         return self.rect if self.view is None else intersect(self.rect, self.view)
+
+    @property
+    def shown_parts(self) -> tuple[Rect, ...]:
+        """The pieces the player can see (`parts`, or the rectangle), within its view."""
+        pieces = self.parts or (self.rect,)
+        if self.view is None:
+            return pieces
+        return tuple(piece for piece in (intersect(p, self.view) for p in pieces)
+                     if piece is not None)
 
     @property
     def name(self) -> str:
@@ -369,8 +381,24 @@ def widget_boxes(root: Component, layer: str) -> list[Box]:
         interactive = bool(widget.is_selectable)
         leaf = not _children(widget) or _own_tree(widget)
         boxes.append(Box(widget, seen.rect, layer, interactive, leaf, seen.panel, seen.view,
-                         seen.ancestors))
+                         seen.ancestors, _parts(widget, seen.rect)))
     return boxes
+
+
+def _parts(widget: Any, rect: Rect) -> tuple[Rect, ...]:
+    """The widget's `fragments` in window pixels; () when it covers its whole rectangle."""
+    fragments = getattr(widget, "fragments", None)
+    whole = (0.0, 0.0, rect[2], rect[3])
+    if not fragments or (len(fragments) == 1 and _rect(fragments[0]) == whole):
+        return ()
+    return tuple((rect[0] + x, rect[1] + y, w, h) for x, y, w, h in fragments)
+
+
+def parts_overlap(a: Sequence[Rect], b: Sequence[Rect]) -> float:
+    """The area two widgets' pieces share (each a union of rectangles that do not overlap)."""
+    if len(a) == 1 and len(b) == 1:  # nearly every widget: one rectangle each
+        return overlap_area(a[0], b[0])
+    return sum(overlap_area(piece, other) for piece in a for other in b)
 
 
 def layers_of(name: str, roots: Iterable[Component], *,
@@ -457,34 +485,35 @@ def _related(a: Box, b: Box) -> bool:
 def _overlaps_within(layer: Layer) -> list[str]:
     problems = []
     boxes = [box for box in layer.boxes if box.shown is not None]
-    rect_of = {id(box): box.shown for box in layer.boxes if box.shown is not None}
+    parts_of = {id(box): box.shown_parts for box in boxes}
     for index, a in enumerate(boxes):
         for b in boxes[index + 1:]:
             if _related(a, b):
                 continue
-            area = overlap_area(rect_of[id(a)], rect_of[id(b)])
+            area = parts_overlap(parts_of[id(a)], parts_of[id(b)])
             if area > 1.0:
                 what = "interactive widgets" if a.interactive and b.interactive else "widgets"
                 problems.append(f"{layer.name}: {what} {a.name} {_fmt(a.shown)} and {b.name} "
                                 f"{_fmt(b.shown)} overlap")
-    rects = [(box.name, box.shown) for box in boxes if box.shown is not None]
     for name, rect in {**layer.extra, **layer.scene}.items():
-        for other, shown in rects:
-            if overlap_area(rect, shown) > 1.0:
-                problems.append(f"{layer.name}: {name} {_fmt(rect)} covers {other} "
-                                f"{_fmt(shown)}")
+        for box in boxes:
+            if parts_overlap((rect,), parts_of[id(box)]) > 1.0:
+                problems.append(f"{layer.name}: {name} {_fmt(rect)} covers {box.name} "
+                                f"{_fmt(box.shown)}")
     return problems
 
 
 def _covers(upper: Layer, lower: Layer) -> list[str]:
     problems = []
-    above = [(box.name, box.shown) for box in upper.boxes if box.leaf and box.shown is not None]
-    above += list(upper.extra.items())
-    below = [(box.name, box.shown) for box in lower.boxes if box.shown is not None]
-    below += list(lower.extra.items())
-    for name, rect in above:
-        for other, shown in below:
-            if overlap_area(rect, shown) > 1.0:
+    above = [(box.name, box.shown, box.shown_parts) for box in upper.boxes
+             if box.leaf and box.shown is not None]
+    above += [(name, rect, (rect,)) for name, rect in upper.extra.items()]
+    below = [(box.name, box.shown, box.shown_parts) for box in lower.boxes
+             if box.shown is not None]
+    below += [(name, rect, (rect,)) for name, rect in lower.extra.items()]
+    for name, rect, pieces in above:
+        for other, shown, other_pieces in below:
+            if parts_overlap(pieces, other_pieces) > 1.0:
                 problems.append(f"{upper.name}: {name} {_fmt(rect)} covers {lower.name}'s "
                                 f"{other} {_fmt(shown)}")
     return problems

@@ -570,6 +570,15 @@ class Component(ABC, Generic[StyleT]):
             parent = parent.parent
         return x, y
 
+    @property
+    def fragments(self) -> tuple[tuple[float, float, float, float], ...]:
+        """The parts of its rectangle the component covers, (x, y, width, height) in its own
+        coordinates (0, 0 at its top-left corner): the whole rectangle, for most. A widget
+        that covers less says so (a link wrapped onto two lines covers the end of one line
+        and the start of the next, not the words its rectangle spans between them), and
+        what looks at a screen (`guikit.screencheck`) takes these pieces for it."""
+        return ((0.0, 0.0, *self._size),)
+
     def contains_point(self, x: float, y: float) -> bool:
         """Whether window pixel (x, y) lies inside this component's rectangle."""
         left, top = self.absolute_position

@@ -185,6 +185,13 @@ class _Link(Component):
         rich = self.rich
         return "" if rich is None else rich._parsed.links[self.index].target
 
+    @property
+    def fragments(self) -> tuple[Rect, ...]:
+        """The link's text on each line it covers, in the link's own coordinates (its
+        rectangle is their union: a wrapped link's spans the words between them)."""
+        x, y = self._position
+        return tuple((rx - x, ry - y, rw, rh) for rx, ry, rw, rh in self.rects)
+
     def contains_point(self, x: float, y: float) -> bool:
         """Whether window pixel (x, y) is on the link's text (any of its lines)."""
         rich = self.rich
