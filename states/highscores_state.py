@@ -229,8 +229,9 @@ class HighScoresState(ColumnScreen):
                             texts[index], highlight=index == self.highlight, fonts=self._fonts,
                             text_size=text_size, columns=columns, colors=colors)
 
+        frame = 2 * self.theme.style(ListViewStyle).border_width  # all rows in, no bar
         view = ListView(range(len(self.texts)), row_height=row_height,
-                        size=(width, rows * row_height + 2), make_row=make_row,
+                        size=(width, rows * row_height + frame), make_row=make_row,
                         on_select=self._repaint_rows)
         view_ref.append(weakref.ref(view))
         self.list_view = self._list_box.pack(view)

@@ -522,6 +522,19 @@ class ListView(Component[ListViewStyle]):
         self._retire_all()
         self._set_offset(self._offset, force=True)
 
+    def _forget_measurements(self) -> None:
+        """A new theme: the rows are laid out again too (its frame's width and whether
+        the scroll bar takes room may have changed with it)."""
+        super()._forget_measurements()
+        self._on_resized()
+
+    def _set_parent(self, parent: Container | None) -> None:
+        """Packed into a tree: its rows are laid out in that tree's theme (built before,
+        they were laid out in the default one)."""
+        super()._set_parent(parent)
+        if parent is not None:
+            self._on_resized()
+
     def _style(self, theme: Theme) -> ListViewStyle:
         return theme.style_for(self, ListViewStyle)
 
