@@ -46,7 +46,7 @@ if TYPE_CHECKING:
     import numpy as np
 
     from guikit.gui.component import Component
-    from guikit.resources import Image
+    from guikit.resources import Picture
     from guikit.text.font import Font
     from guikit.theme import Color, Theme
 
@@ -186,7 +186,7 @@ class ProbeRenderer(Renderer):
     def _draw_fill(self, rect: Rect, color: Color) -> None:
         self.drawn.append(Drawn("fill", _rect(rect), self._clip, self.layer, color=color))
 
-    def _draw_image(self, image: Image, rect: Rect, source: Rect | None, tint: Color) -> None:
+    def _draw_image(self, image: Picture, rect: Rect, source: Rect | None, tint: Color) -> None:
         self.drawn.append(Drawn("image", _rect(rect), self._clip, self.layer))
 
     def _draw_text(self, text: str, position: tuple[float, float], font: Font, size: int,

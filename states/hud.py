@@ -29,7 +29,7 @@ from . import look
 from .hud_captions import HudCaptions
 from .hud_marks import Crosshair, OrbPointer
 from .key_names import key_name
-from .logic import actions, objective
+from .logic import actions, assist, objective
 
 Action = actions.Action
 Round, format_time = objective.Round, objective.format_time
@@ -112,14 +112,21 @@ def hint_text(bindings: Any, device: str = KEYBOARD, captured_mouse: bool = Fals
     return hint_texts(bindings, device, captured_mouse)[0]
 
 
-def orb_icon(size: int = ORB_ICON_PIXELS) -> Picture:
-    """A glowing orb like the ones in the scene: a bright core fading into a cyan halo."""
+ORB_ICON_HALO = (0.35, 0.85, 1.0)
+"""The icon's halo without a colour setting: the scene's easy orb, a little deeper."""
+
+
+def orb_icon(size: int = ORB_ICON_PIXELS,
+             halo_colour: tuple[float, float, float] = ORB_ICON_HALO) -> Picture:
+    """A glowing orb like the ones in the scene: a bright core fading into a halo of
+    `halo_colour` (RGB 0..1: the easy orb's colour, so the counter matches the orbs a
+    player collects, in the colour-safe pair too)."""
     centre = (size - 1) / 2.0
     y, x = np.mgrid[0:size, 0:size]
     radius = np.hypot(x - centre, y - centre) / (size / 2.0)
     core = np.clip(1.0 - radius / 0.8, 0.0, 1.0) ** 0.5
     halo = np.clip(1.0 - radius, 0.0, 1.0) ** 2
-    rgb = np.stack([0.35 + 0.65 * core, 0.85 + 0.15 * core, np.ones_like(core)], axis=-1)
+    rgb = np.stack([c + (1.0 - c) * core for c in halo_colour], axis=-1)
     alpha = np.clip(core * 1.6 + halo * 0.7, 0.0, 1.0)
     pixels = np.concatenate([rgb, alpha[..., None]], axis=-1)
     return Picture(np.round(pixels * 255).astype(np.uint8), name="orb icon")
@@ -158,7 +165,8 @@ class GameHud:
         self._top_left = self.root.pack(HBox(anchor="top_left", align="start"))
         self.score_panel = self._top_left.pack(self._panel())
         self.score_panel.pack(self.score_label)
-        self.orb_icon = Image(orb_icon(), size=(16, 16))
+        self._icon_halo_drawn = self._icon_halo()
+        self.orb_icon = Image(orb_icon(halo_colour=self._icon_halo_drawn), size=(16, 16))
         self._orbs_row = self.score_panel.pack(HBox(align="center"))
         self._orbs_row.pack(self.orb_icon)
         self._orbs_row.pack(self.orbs_label)
@@ -195,6 +203,13 @@ class GameHud:
         """How full the time bar is (0..1)."""
         return self.time_bar.value
 
+    def _icon_halo(self) -> tuple[float, float, float]:
+        """The orb icon's halo: the easy orbs' colour as the settings choose it (the
+        standard pair keeps the icon's own deeper cyan)."""
+        if not assist.enabled(self.context, "safe_orb_colours"):
+            return ORB_ICON_HALO
+        return assist.orb_colours(self.context)[0]
+
     def relayout(self) -> None:
         """Lay the HUD out again at the next `update` (a caption came or went)."""
         self._laid_out_for = None
@@ -216,12 +231,16 @@ class GameHud:
         low = game_round.time_left <= LOW_TIME
         self.time_bar.value = game_round.time_left / game_round.duration
         colors = look.colors(self.context)
+        halo = self._icon_halo()
         key = (tuple(screen), tuple(hints), game_round.score, len(game_round.collected),
                format_time(game_round.time_left), low, self.flash_label.text, id(colors),
-               i18n.current_language(), look.user_scales())
+               i18n.current_language(), look.user_scales(), halo)
         if key == self._laid_out_for:
             return  # nothing to measure again: the widgets keep their drawings
         self._laid_out_for = key
+        if halo != self._icon_halo_drawn:
+            self._icon_halo_drawn = halo
+            self.orb_icon.image = orb_icon(halo_colour=halo)
         self._hints = hints
         if colors is not self._colors:
             self._paint(colors)

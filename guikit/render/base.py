@@ -30,7 +30,7 @@ while one opened outside applies when the list is replayed there (a screen
 faded by a transition does not bake the fade into its widgets' cached lists).
 
 Rectangles are (x, y, width, height); colours are straight-alpha RGBA floats
-in [0, 1] (see guikit.theme.Color); images are guikit.resources.Image.
+in [0, 1] (see guikit.theme.Color); images are guikit.resources.Picture.
 """
 
 from __future__ import annotations
@@ -47,7 +47,7 @@ from guikit.text.bidi import directed
 from guikit.theme import WHITE, Color, Theme
 
 if TYPE_CHECKING:
-    from guikit.resources import Image
+    from guikit.resources import Picture
     from guikit.text.font import Font
 
 Rect = tuple[float, float, float, float]
@@ -243,7 +243,7 @@ class Renderer(ABC):
             self._draw_fill(rect, color)
 
     def image(
-        self, image: Image, rect: Rect, *, source: Rect | None = None, tint: Color = WHITE
+        self, image: Picture, rect: Rect, *, source: Rect | None = None, tint: Color = WHITE
     ) -> None:
         """Draw (part of) an image stretched over a rectangle.
 
@@ -328,7 +328,7 @@ class Renderer(ABC):
 
     def nine_slice(
         self,
-        image: Image,
+        image: Picture,
         rect: Rect,
         margins: tuple[int, int, int, int],
         *,
@@ -516,7 +516,7 @@ class Renderer(ABC):
         """Fill a rectangle (not recording)."""
 
     @abstractmethod
-    def _draw_image(self, image: Image, rect: Rect, source: Rect | None, tint: Color) -> None:
+    def _draw_image(self, image: Picture, rect: Rect, source: Rect | None, tint: Color) -> None:
         """Draw an image over a rectangle (not recording)."""
 
     @abstractmethod

@@ -251,7 +251,33 @@ def test_the_orbs_are_drawn_in_the_safe_pair_and_hold_still_under_reduce_motion(
     moving = np.abs(_orb_frame(app, game, 1.0) - _orb_frame(app, game, 1.9)).max()
     prefs.reduce_motion = True
     still = np.abs(_orb_frame(app, game, 1.0) - _orb_frame(app, game, 1.9)).max()
-    assert moving > 60 and still == 0  # no bob, no pulse
+    # No bob, no pulse. (The HUD over the scene may be drawn straight onto one frame and
+    # through the renderer's layer onto the next, as it measures which costs less: the two
+    # paths agree within 2 levels on translucent panels.)
+    assert moving > 60 and still <= 2
+
+
+def _icon_hue(picture):
+    """The icon's mean colour where its halo is (half transparent, away from the white core)."""
+    pixels = picture.pixels.astype(float)
+    halo = (pixels[..., 3] > 40) & (pixels[..., 3] < 200)
+    return pixels[..., :3][halo].mean(axis=0)
+
+
+def test_the_hud_orb_icon_takes_the_easy_orbs_colour_of_the_safe_pair(small_app):
+    game = start_game(small_app)
+    standard = _icon_hue(game.hud.orb_icon.image)
+    assert standard[2] > standard[1] > standard[0] + 80  # the standard cyan
+    small_app.context.preferences.safe_orb_colours = True
+    play(game, 1)
+    safe = _icon_hue(game.hud.orb_icon.image)
+    easy = np.array([int(assist.SAFE_ORB_COLOURS[0][i:i + 2], 16) for i in (1, 3, 5)])
+    # The halo is the easy orb's blue, lightened toward the core: greener cyan no more.
+    assert standard[1] - safe[1] > 15
+    assert np.abs(safe - (easy + (255 - easy) * (safe[0] - easy[0]) / (255 - easy[0]))).max() < 12
+    small_app.context.preferences.safe_orb_colours = False
+    play(game, 1)
+    assert np.abs(_icon_hue(game.hud.orb_icon.image) - standard).max() < 1
 
 
 # -- held inputs --------------------------------------------------------------------------------

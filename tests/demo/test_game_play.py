@@ -29,7 +29,7 @@ from guikit.events import (
     KeyReleased,
     MouseMoved,
     Resized,
-    TextInput,
+    TextTyped,
 )
 from guikit.input import KeyBindings
 from guikit.scene.geometry import box, grid, scaling, translation
@@ -418,7 +418,7 @@ def test_a_drag_to_a_non_finite_pointer_position_leaves_the_view_intact(context)
 _EVENTS = st.one_of(
     st.builds(KeyPressed, st.sampled_from(list(Key))),
     st.builds(KeyReleased, st.sampled_from(list(Key))),
-    st.builds(TextInput, st.text(max_size=4)),
+    st.builds(TextTyped, st.text(max_size=4)),
     st.builds(ControllerButtonPressed, st.sampled_from(list(ControllerButton))),
     st.builds(ControllerAxisMoved, st.sampled_from(list(ControllerAxis)),
               st.floats(allow_nan=True, allow_infinity=True)),

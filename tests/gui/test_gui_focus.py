@@ -19,7 +19,7 @@ from guikit.events import (
     MouseButtonReleased,
     MouseMoved,
     MouseWheel,
-    TextInput,
+    TextTyped,
 )
 
 
@@ -286,13 +286,13 @@ class Scroller(VBox):
 def test_events_go_to_the_focused_widget_first_and_bubble_up() -> None:
     root = VBox()
     scroller = root.pack(Scroller())
-    slider = scroller.pack(Recorder("slider", takes=(KeyPressed, TextInput)))
+    slider = scroller.pack(Recorder("slider", takes=(KeyPressed, TextTyped)))
     plain = scroller.pack(Recorder("plain"))
     root.layout()
     # The focused widget takes Left itself: no navigation happens.
     assert press(root, Key.LEFT) is True
     assert slider.seen[-1] == KeyPressed(Key.LEFT)
-    assert root.handle_event(TextInput("é")) is True and slider.seen[-1] == TextInput("é")
+    assert root.handle_event(TextTyped("é")) is True and slider.seen[-1] == TextTyped("é")
     plain.grab_focus()
     # Down is offered to the focused widget, which leaves it, so its box moves the focus.
     assert press(root, Key.UP) is True
@@ -301,7 +301,7 @@ def test_events_go_to_the_focused_widget_first_and_bubble_up() -> None:
     root.handle_event(MouseMoved(*centre(plain)))
     assert root.handle_event(MouseWheel(0, -2)) is True
     assert plain.seen[-1] == MouseWheel(0, -2) and scroller.scrolled == -2
-    assert root.handle_event(TextInput("x")) is False, "nobody takes text: not consumed"
+    assert root.handle_event(TextTyped("x")) is False, "nobody takes text: not consumed"
 
 
 def test_the_pressed_widget_captures_the_pointer_until_release() -> None:

@@ -20,7 +20,7 @@ from guikit.events import (
     MouseWheel,
     Quit,
     Resized,
-    TextInput,
+    TextTyped,
 )
 from guikit.states import State
 
@@ -120,7 +120,7 @@ def test_events_never_reach_the_widgets_below():
     assert not settings.hovered and root.focused is play
     for x, y in (centre(play), centre(exit_), (790, 590)):
         assert click(root, x, y) == (True, True)
-    assert root.handle_event(TextInput("q")) is True
+    assert root.handle_event(TextTyped("q")) is True
     assert root.handle_event(MouseWheel(0, 1)) is True
     assert tap(root, Key.J) == (True, True)
     assert below == [] and chosen == [] and dialog.is_open

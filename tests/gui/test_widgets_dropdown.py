@@ -18,7 +18,7 @@ from guikit.events import (
     MouseMoved,
     MouseWheel,
     Resized,
-    TextInput,
+    TextTyped,
 )
 from guikit.gui.dropdown import place_list
 
@@ -98,7 +98,7 @@ def test_while_open_it_takes_all_input():
     # Tab, an unrelated key, text and the wheel never reach the tree below.
     assert tap(root, Key.TAB) == (True, True)
     assert tap(root, Key.J) == (True, True)
-    assert root.handle_event(TextInput("j")) is True
+    assert root.handle_event(TextTyped("j")) is True
     assert root.handle_event(MouseWheel(0, -1)) is True
     assert root.focused is dropdown and dropdown.is_open
     assert root.handle_event(MouseMoved(*centre((500, 500, 200, 40)))) is True
@@ -329,7 +329,7 @@ def test_typing_a_letter_jumps_to_the_next_option_starting_with_it():
     tap(root, Key.RETURN)
     rows = dropdown._popup.content.children[0]
     for text, expected in (("h", 2), ("H", 3), ("h", 2), ("u", 4), ("l", 0), ("x", 0)):
-        assert root.handle_event(TextInput(text)) is True
+        assert root.handle_event(TextTyped(text)) is True
         assert rows.highlight == expected, text
     tap(root, Key.RETURN)
     assert dropdown.value == "Low"

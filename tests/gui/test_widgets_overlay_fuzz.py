@@ -31,7 +31,7 @@ from guikit.events import (
     MouseMoved,
     MouseWheel,
     Resized,
-    TextInput,
+    TextTyped,
 )
 
 KEYS = [Key.UP, Key.DOWN, Key.LEFT, Key.RIGHT, Key.RETURN, Key.SPACE, Key.TAB, Key.ESCAPE,
@@ -51,7 +51,7 @@ EVENTS = st.one_of(
     st.builds(MouseButtonPressed, COORD, COORD, st.sampled_from([1, 3])),
     st.builds(MouseButtonReleased, COORD, COORD, st.sampled_from([1, 3])),
     st.builds(MouseWheel, st.floats(-3, 3), st.floats(-3, 3)),
-    st.builds(TextInput, st.text(max_size=2)),
+    st.builds(TextTyped, st.text(max_size=2)),
     st.builds(Resized, st.integers(0, 3000), st.integers(0, 3000)),
 )
 

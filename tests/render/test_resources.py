@@ -1,4 +1,4 @@
-"""ResourceHolder, FontHolder, TextureHolder and Image."""
+"""ResourceHolder, FontHolder, TextureHolder and Picture."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from guikit.imageio import save_png
-from guikit.resources import FontHolder, Image, ResourceHolder, TextureHolder
+from guikit.resources import FontHolder, Picture, ResourceHolder, TextureHolder
 from guikit.text import Font
 
 FONT = Path(__file__).resolve().parents[2] / "guikit" / "data" / "fonts" / "DejaVuSans.ttf"
@@ -74,7 +74,7 @@ def test_generic_holder_with_extra_loader_arguments(tmp_path: Path) -> None:
 
 def test_image_checks_its_pixels() -> None:
     with pytest.raises(ValueError, match="uint8"):
-        Image(np.zeros((2, 2), np.float32))
-    rgb = Image(np.zeros((2, 2, 3), np.uint8))
+        Picture(np.zeros((2, 2), np.float32))
+    rgb = Picture(np.zeros((2, 2, 3), np.uint8))
     assert rgb.pixels.shape == (2, 2, 4) and rgb.pixels[0, 0, 3] == 255
-    assert Image(np.zeros((1, 1, 4), np.uint8)).key != rgb.key
+    assert Picture(np.zeros((1, 1, 4), np.uint8)).key != rgb.key

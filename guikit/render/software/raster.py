@@ -32,7 +32,7 @@ from guikit.render.base import Rect, nine_slice_parts
 from guikit.text.lru import LRUCache
 
 if TYPE_CHECKING:
-    from guikit.resources import Image
+    from guikit.resources import Picture
     from guikit.text.font import Font
     from guikit.theme import Color
 
@@ -214,7 +214,7 @@ class Rasteriser:
         self._sources: LRUCache[tuple[Any, ...], Source] = LRUCache(
             _SOURCE_ENTRIES, max_weight=_SOURCE_BYTES, weigh=lambda source: source.nbytes)
         # Texels in the canvas's order, per image, dropped with the image.
-        self._texels: weakref.WeakKeyDictionary[Image, np.ndarray] = weakref.WeakKeyDictionary()
+        self._texels: weakref.WeakKeyDictionary[Picture, np.ndarray] = weakref.WeakKeyDictionary()
         self._colours: dict[tuple[float, ...], tuple[np.ndarray, np.ndarray]] = {}
         self.commands_drawn = 0
 
@@ -244,7 +244,7 @@ class Rasteriser:
             self._colours[key] = known
         return known
 
-    def texels(self, image: Image) -> np.ndarray:
+    def texels(self, image: Picture) -> np.ndarray:
         """The image's premultiplied uint8 pixels in the canvas's order."""
         texels = self._texels.get(image)
         if texels is None:
@@ -324,7 +324,7 @@ class Rasteriser:
             blend(region, rgba, np.float32(1.0 - alpha))
         self.commands_drawn += 1
 
-    def _image(self, canvas: np.ndarray, image: Image, rect: Rect, source: Rect | None,
+    def _image(self, canvas: np.ndarray, image: Picture, rect: Rect, source: Rect | None,
                tint: Color, clip: Span | None, bounds: tuple[int, int]) -> None:
         span = span_of(rect, clip, bounds)
         if span is None:
@@ -375,7 +375,7 @@ class Rasteriser:
 
     # -- tiles: a whole 9-slice or text rasterised once -------------------------------------
 
-    def nine_tile(self, image: Image, rect: Rect, margins: tuple[int, int, int, int]
+    def nine_tile(self, image: Picture, rect: Rect, margins: tuple[int, int, int, int]
                   ) -> tuple[tuple[Any, ...], np.ndarray]:
         """The 9-slice drawn at its fractional offset into a tile whose (0, 0) is the
         pixel (floor(x), floor(y)); untinted, premultiplied RGBA, float in [0, 1]. Returns

@@ -28,7 +28,7 @@ from guikit.render.software.raster import ORDERS, Rasteriser, Span, clip_span
 from guikit.theme import WHITE
 
 if TYPE_CHECKING:
-    from guikit.resources import Image
+    from guikit.resources import Picture
     from guikit.text.font import Font
     from guikit.theme import Color, Theme
 
@@ -318,7 +318,7 @@ class SoftwareRenderer(Renderer):
     def _draw_fill(self, rect: Rect, color: Color) -> None:
         self._queue.append(("fill", rect, color))
 
-    def _draw_image(self, image: Image, rect: Rect, source: Rect | None, tint: Color) -> None:
+    def _draw_image(self, image: Picture, rect: Rect, source: Rect | None, tint: Color) -> None:
         self._queue.append(("image", image, rect, source, tint))
 
     def _draw_text(
@@ -336,7 +336,7 @@ class SoftwareRenderer(Renderer):
 
     def nine_slice(
         self,
-        image: Image,
+        image: Picture,
         rect: Rect,
         margins: tuple[int, int, int, int],
         *,
