@@ -577,7 +577,7 @@ class Component(ABC, Generic[StyleT]):
         that covers less says so (a link wrapped onto two lines covers the end of one line
         and the start of the next, not the words its rectangle spans between them), and
         what looks at a screen (`guikit.screencheck`) takes these pieces for it."""
-        return ((0.0, 0.0, *self._size),)
+        return ((0.0, 0.0, *self.size),)
 
     def contains_point(self, x: float, y: float) -> bool:
         """Whether window pixel (x, y) lies inside this component's rectangle."""

@@ -79,6 +79,31 @@ def test_two_buttons_over_each_other_overlap():
     assert any("interactive widgets Button 'A'" in p and "Button 'B'" in p for p in problems)
 
 
+def test_a_wrapped_link_overlaps_only_through_its_text_on_each_line():
+    from guikit import RichText
+    from guikit.screencheck import overlap_area
+
+    root = VBox(anchor="top_left", padding=10)
+    rich = root.pack(RichText("Read [url=a]this[/url], then [url=b]the long link that "
+                              "wraps[/url] below", width=200))
+    root.window_size = SIZE
+    root.layout()
+    first, wrapped = rich.children[1:3]
+    assert len(first.rects) == 1 and len(wrapped.rects) == 2
+
+    def box(link):
+        return (*link.absolute_position, *link.size)
+
+    assert overlap_area(box(first), box(wrapped)) > 1.0  # the union box covers "this"
+    assert look(root) == []
+    x, y = rich.absolute_position
+    lx, ly, lw, lh = wrapped.rects[1]  # over its second line, a button does overlap it
+    covered = Container()
+    covered.pack(root)
+    covered.pack(placed(Button("X", size=(lw, lh)), (x + lx, y + ly)))
+    assert any("interactive widgets" in p and "Button 'X'" in p for p in look(covered))
+
+
 def test_a_caption_wider_than_its_button_is_cut():
     root = Container()
     root.pack(placed(Button("Reset everything to defaults", size=(80, 32)), (20, 20)))

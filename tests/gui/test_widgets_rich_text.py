@@ -265,6 +265,23 @@ def test_a_link_wrapped_over_two_lines_is_hit_on_both_and_nowhere_between() -> N
     assert followed == ["long"] * len(link.rects)
 
 
+def test_a_wrapped_link_s_fragments_are_its_text_on_each_line() -> None:
+    root = VBox(padding=10)
+    rich = root.pack(RichText("Some words first and then [url=long]a long link that wraps "
+                              "onto the next line[/url] after it", width=260))
+    root.layout()
+    link = rich.children[1]
+    x, y = link.position
+    width, height = link.size
+    assert len(link.fragments) == len(link.rects) >= 2
+    for (fx, fy, fw, fh), (rx, ry, rw, rh) in zip(link.fragments, link.rects, strict=True):
+        assert (fx + x, fy + y, fw, fh) == (rx, ry, rw, rh)
+        assert 0 <= fx and fx + fw <= width + 0.5 and 0 <= fy and fy + fh <= height + 0.5
+    covered = sum(fw * fh for _fx, _fy, fw, fh in link.fragments)
+    assert covered < 0.8 * width * height  # not the union box: the words between are not it
+    assert rich.fragments == ((0.0, 0.0, *rich.size),)  # a widget covers all of its box
+
+
 def test_a_virtual_controller_reaches_and_follows_links() -> None:
     from guikit.backends.sdl import SDLWindow
     from guikit.testing import VirtualController
