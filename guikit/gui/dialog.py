@@ -92,9 +92,10 @@ class DialogStyle(WindowStyle):
     size) that has less, its text wraps narrower and its buttons stack."""
 
 
-SHRINK_STEPS = (1.0, 0.9, 0.8, 0.7, 0.6, 0.5)
+SHRINK_STEPS = (1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.25)
 """What a Dialog multiplies its text sizes by, in turn, until it fits the window's height
-(the theme's sizes first; never less than half of them)."""
+(the theme's sizes first; a quarter of them at the least: a theme scaled up four times,
+its text as the unscaled theme's)."""
 
 
 def shrunk(size: int, factor: float, theme: Theme) -> int:

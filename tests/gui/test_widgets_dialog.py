@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from guikit import Button, Container, Dialog, StateStack, VBox
+from guikit import Button, Container, Dialog, Root, StateStack, VBox
 from guikit.events import (
     ControllerButton,
     ControllerButtonPressed,
@@ -188,6 +188,62 @@ def test_text_is_wrapped_to_a_sensible_width():
     assert " ".join(lines) == text
     assert dialog.preferred_size[0] <= style.text_width + 2 * style.padding[0] + 1
     assert Dialog("T", "one\ntwo").message_lines() == ["one", "two"]
+
+
+def _inside(rect, window, margin) -> bool:
+    x, y, width, height = rect
+    return (x >= margin - 0.5 and y >= margin - 0.5
+            and x + width <= window[0] - margin + 0.5 and y + height <= window[1] - margin + 0.5)
+
+
+def test_a_dialog_fits_a_window_too_small_for_it_and_grows_back():
+    from guikit.gui.dialog import DialogStyle
+
+    root = VBox(anchor="center")
+    root.handle_event(Resized(800, 600))
+    dialog = Dialog("Leave this game for the menu?", "The round in progress will be lost, "
+                    "and every orb collected in it.", ("Back to the menu", "Keep playing"))
+    dialog.open(over=root)
+    dialog.layout()
+    margin = dialog.layout_theme.style(DialogStyle).window_margin
+    roomy = dialog.rect
+    lines = len(dialog.message_lines())
+    first, second = dialog.buttons
+    assert first.absolute_position[1] == second.absolute_position[1]  # side by side
+
+    root.handle_event(Resized(340, 600))  # narrower than the buttons' row and the text
+    dialog.layout()
+    assert _inside(dialog.rect, (340, 600), margin)
+    assert len(dialog.message_lines()) > lines
+    (x1, y1), (x2, y2) = first.absolute_position, second.absolute_position
+    assert x1 == x2 and y2 >= y1 + first.size[1]  # stacked, the first on top
+    assert first.size[0] == second.size[0]  # each as wide as the dialog
+    assert tap(root, Key.DOWN) == (True, True) and dialog.focused is second
+
+    root.handle_event(Resized(340, 200))  # too short even so: the text shrinks
+    dialog.layout()
+    assert _inside(dialog.rect, (340, 200), margin)
+    assert first.text_size is not None and first.text_size < first.style(
+        dialog.layout_theme).text_size
+
+    root.handle_event(Resized(800, 600))  # room again: as it was
+    dialog.layout()
+    assert dialog.rect == roomy and len(dialog.message_lines()) == lines
+    assert first.text_size is None
+    assert first.absolute_position[1] == second.absolute_position[1]
+
+
+def test_a_dialog_fits_a_large_theme_in_a_small_window():
+    from guikit.theme import Theme
+
+    root = Root(VBox(anchor="center"), theme=Theme.default().scaled(2.0, text_factor=2.0),
+                window_size=(640, 360))
+    dialog = Dialog("Leave this game?", "The round in progress will be lost.",
+                    ("Back to menu", "Keep playing")).open(over=root)
+    dialog.layout()
+    assert _inside(dialog.rect, (640, 360), 1)
+    for widget in (*dialog.buttons, dialog._title_block, dialog._text_block):
+        assert _inside((*widget.absolute_position, *widget.size), (640, 360), 1)
 
 
 def test_a_dialog_is_usable_from_a_state():
