@@ -328,3 +328,23 @@ def test_both_widgets_work_with_no_gl_loaded() -> None:
                   sorted(m for m in ("OpenGL", "sdl2", "pygame") if m in sys.modules))
     """)
     assert loaded == (True, True, [])
+
+
+@pytest.mark.parametrize("own_rows", [False, True], ids=["default rows", "make_row"])
+def test_rows_follow_the_frame_of_the_tree_s_theme(own_rows) -> None:
+    # Built before it is packed, a list lays its rows out in the default theme (a 1 px
+    # frame); in a tree whose theme draws a 4 px frame they must sit inside that one,
+    # and follow the theme when it changes again.
+    from guikit import Root
+    from guikit.theme import Theme
+
+    options = {"make_row": lambda item: Button(str(item))} if own_rows else {}
+    listing = ListView(range(3), row_height=ROW, size=SIZE, **options)
+    assert [row.size[0] for row in listing.children] == [SIZE[0] - 2] * 3
+    root = Root(VBox(), theme=Theme.default().scaled(4.0))
+    root.content.pack(listing)
+    root.content.layout()
+    assert [row.size[0] for row in listing.children] == [SIZE[0] - 8] * 3
+    root.theme = Theme.default().scaled(2.0)
+    root.content.layout()
+    assert [row.size[0] for row in listing.children] == [SIZE[0] - 4] * 3
