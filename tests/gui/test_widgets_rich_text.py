@@ -276,7 +276,8 @@ def test_a_wrapped_link_s_fragments_are_its_text_on_each_line() -> None:
     assert len(link.fragments) == len(link.rects) >= 2
     for (fx, fy, fw, fh), (rx, ry, rw, rh) in zip(link.fragments, link.rects, strict=True):
         assert (fx + x, fy + y, fw, fh) == (rx, ry, rw, rh)
-        assert 0 <= fx and fx + fw <= width + 0.5 and 0 <= fy and fy + fh <= height + 0.5
+        assert fx >= 0 and fx + fw <= width + 0.5
+        assert fy >= 0 and fy + fh <= height + 0.5
     covered = sum(fw * fh for _fx, _fy, fw, fh in link.fragments)
     assert covered < 0.8 * width * height  # not the union box: the words between are not it
     assert rich.fragments == ((0.0, 0.0, *rich.size),)  # a widget covers all of its box
