@@ -56,8 +56,9 @@ class DemoScreen(Screen):
         return look.theme_scale(size[1])
 
     def text_factor_for(self, size: tuple[int, int]) -> float:
-        """The player's text size, on top of `scale_for` (`look.text_factor`)."""
-        return look.text_factor(size[1])
+        """The player's text size, on top of `scale_for`, the theme's body text growing
+        only up to `look.LARGE_TEXT` (`look.theme_text_factor`)."""
+        return look.theme_text_factor(size[1], self.base_theme.text_size)
 
     def text_px(self, design_size: float) -> int:
         """A text size designed at 720 pixels high, scaled as the theme's text is (the

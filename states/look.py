@@ -254,6 +254,17 @@ def text_factor(height: int) -> float:
     return round(max(_natural(height) * ui * text, MIN_SCALE) / theme_scale(height), 2)
 
 
+def theme_text_factor(height: int, body: float) -> float:
+    """`text_factor` for the theme's text, whose body text (`body` px, the theme's [font]
+    size) grows with the player's scales only up to `LARGE_TEXT`, as the demo's own text
+    does (`text_growth`): at UI and text 200% the tabs, buttons and dialogs were drawn at
+    four times their size (72 px at 720), nearly twice the screens' headings, and a
+    Settings page then had room for one row. Never less than 1 for a text size above
+    100%: the cap stops the growth, it does not undo the UI scale's."""
+    factor = text_factor(height)
+    return min(factor, round(max(1.0, text_growth(body, height) / size_growth(height)), 2))
+
+
 def text_growth(value: float, height: int) -> float:
     """How much the player's scales grow text designed at `value` px (see `LARGE_TEXT`)."""
     total = size_growth(height) * text_factor(height)
@@ -557,5 +568,6 @@ __all__ = [
     "theme",
     "theme_scale",
     "theme_text",
+    "theme_text_factor",
     "user_scales",
 ]
