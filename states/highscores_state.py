@@ -215,7 +215,7 @@ class HighScoresState(ColumnScreen):
         # window keeps readable rows that do not overlap, and scrolls more of them.
         grow = text_size / TEXT_SIZE
         row_height = max(look.scaled(ROW_HEIGHT, height), round(ROW_HEIGHT * grow))
-        room = max(1, (height - look.scaled(300, height)) // row_height)
+        room = max(1, int(self._list_room(height) // row_height))
         rows = max(1, min(len(self.texts), MAX_VISIBLE_ROWS, room))
         design = max(look.scaled(LIST_SIZE[0], height), round(LIST_SIZE[0] * grow))
         width = min(room_width, max(design, needed))
@@ -243,6 +243,22 @@ class HighScoresState(ColumnScreen):
         else:
             self.back_button.grab_focus()
         self._list_focused = view.is_selected
+
+    def _list_room(self, height: int) -> float:
+        """How tall the list may be: the window less its margins and the column's other
+        parts, sized for it already (the notes a line of their text). Estimated in design
+        pixels, the room left at a UI scale of 200% was half the real one (the heading
+        grows less than the rest), and the table showed one row of ten."""
+        root = self.root
+        others = [child for child in root.children
+                  if child is not self._list_box and child is not self.notes_label
+                  and child.visible]
+        label = self.notes_label
+        font = label.font or self.theme.label.font
+        used = sum(child.preferred_size[1] for child in others)
+        used += font.metrics(label.text_size).box_height
+        used += root.spacing * (len(others) + 1) + root.padding[1] + root.padding[3]
+        return height - 2 * look.edge_margin(height) - used
 
     def _columns(self, texts: Sequence[tuple[str, str, str, str]], text_size: int,
                  height: int) -> tuple[tuple[float, float, float, float], float]:
