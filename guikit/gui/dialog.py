@@ -107,8 +107,8 @@ def shrunk(size: int, factor: float, theme: Theme) -> int:
 
 
 class _TextBlock(Component):
-    """The title or the message: text wrapped to the style's width (or the narrower room
-    its Dialog gives it, `wrap`)."""
+    """The title or the message: text wrapped to the width its Dialog gives it (`wrap`):
+    the style's, the buttons' row's, or the narrower room the window leaves."""
 
     text = Observable("", convert=str, layout=True, localized=True)
     _text: str  # the value behind `text`
@@ -117,7 +117,7 @@ class _TextBlock(Component):
         super().__init__()
         self.text = text
         self._role = role
-        self.wrap: float | None = None  # set by the Dialog while it measures
+        self.wrap: float | None = None  # the width its Dialog wraps it at, once measured
         self.shrink = 1.0  # likewise: what the text size is multiplied by
 
     @property
@@ -133,9 +133,10 @@ class _TextBlock(Component):
         return font, shrunk(size, self.shrink, theme), color, style
 
     def lines(self, theme: Theme) -> list[str]:
-        """The text's lines, wrapped at the style's text width (or `wrap`, when narrower)."""
+        """The text's lines, wrapped at `wrap` (the style's text width until its Dialog
+        measures it)."""
         font, size, _color, style = self._look(theme)
-        width = style.text_width if self.wrap is None else min(style.text_width, self.wrap)
+        width = style.text_width if self.wrap is None else self.wrap
         return split_lines(self._text, width,
                            lambda line: font.measure(line, size)[0])
 
@@ -448,21 +449,25 @@ class Dialog(Window):
         return width
 
     def _fit_width(self, theme: Theme, room: float, factor: float) -> None:
-        """The texts at `factor` of their sizes, wrapped within `room`, and the buttons
-        side by side when they fit in it, else stacked."""
-        wrap = None if math.isinf(room) else room
+        """The texts at `factor` of their sizes, the buttons side by side when they fit in
+        `room`, else stacked, and the texts wrapped at the style's `text_width`, or at the
+        buttons' row when it is wider (the dialog is that wide anyway: "lost." on a line
+        of its own under a wide row reads as a mistake), within `room`."""
         changed = False
-        for block in (self._title_block, self._text_block):
-            if block.wrap != wrap or block.shrink != factor:
-                block.wrap, block.shrink = wrap, factor
-                block._preferred = None
-                changed = True
         for button in self._buttons:
             changed |= self._shrink_button(button, theme, factor)
         if changed:
             self._row._preferred = None
             self._row._layout_dirty = True
-        changed |= self._row.stack(self._row.side_by_side_width() > room)
+        row = self._row.side_by_side_width()
+        changed |= self._row.stack(row > room)
+        widest = max(float(self.style(theme).text_width), 0.0 if self._row.stacked else row)
+        wrap = min(room, widest)
+        for block in (self._title_block, self._text_block):
+            if block.wrap != wrap or block.shrink != factor:
+                block.wrap, block.shrink = wrap, factor
+                block._preferred = None
+                changed = True
         if changed:  # measured during the dialog's own measure: no notices, just stale
             self._column._preferred = None
             self._column._layout_dirty = True
