@@ -98,7 +98,7 @@ SHRINK_STEPS = (1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.25)
 its text as the unscaled theme's)."""
 
 
-def shrunk(size: int, factor: float, theme: Theme) -> int:
+def _shrunk(size: int, factor: float, theme: Theme) -> int:
     """Text `size` times `factor`, not below the theme's smallest text size (nor above
     `size`)."""
     if factor >= 1.0:
@@ -130,7 +130,7 @@ class _TextBlock(Component):
             font, size, color = style.title_font, style.title_size, style.title_color
         else:
             font, size, color = style.text_font, style.text_size, style.text_color
-        return font, shrunk(size, self.shrink, theme), color, style
+        return font, _shrunk(size, self.shrink, theme), color, style
 
     def lines(self, theme: Theme) -> list[str]:
         """The text's lines, wrapped at `wrap` (the style's text width until its Dialog
@@ -193,11 +193,14 @@ class Dialog(Window):
     it), movable, and closable meaning that Escape / B chooses the cancel button (it
     draws no close button: the cancel button is that button). Until it is dragged it
     stays centred in the window, also when the window is resized; once dragged it
-    stays where it was put (and on screen).
+    stays where it was put (and on screen). It never gets bigger than the window less
+    the style's `window_margin`: its text wraps narrower and its buttons stack, then
+    its texts shrink (`SHRINK_STEPS`) while it is still too tall.
 
     Args:
         title: the heading ("" for none).
-        text: the message, wrapped to the style's `text_width` (newlines kept).
+        text: the message, wrapped to the style's `text_width` or the buttons' row,
+            whichever is wider (newlines kept).
         buttons: the button labels, left to right; at least one.
         on_choice: called with the chosen label once the dialog has closed (held weakly
             when a bound method).
@@ -476,7 +479,7 @@ class Dialog(Window):
         """A button's caption at `factor` of its size (the one it was given, else the
         theme's); whether that changed it."""
         given = self._given_sizes.setdefault(id(button), button.text_size)
-        size = given if factor >= 1.0 else shrunk(given or button.style(theme).text_size,
+        size = given if factor >= 1.0 else _shrunk(given or button.style(theme).text_size,
                                                    factor, theme)
         if size == button.text_size:
             return False
