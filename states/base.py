@@ -162,7 +162,13 @@ class ColumnScreen(DemoScreen):
         self.fit_parts(size)
         self.root.anchor_offset = (0, look.scaled(self.offset, height))
         look.fit_column(self.root, size, gaps=[spacer for spacer, _ in self._gaps],
-                        boxes=[box for box, _ in self._button_boxes])
+                        boxes=[box for box, _ in self._button_boxes],
+                        area=self.column_area(size))
+
+    def column_area(self, size: tuple[int, int]) -> tuple[float, float, float, float] | None:
+        """Hook: the room (x, y, width, height) the column fits in; None: the window less
+        `look.edge_margin`."""
+        return None
 
     def fit_parts(self, size: tuple[int, int]) -> None:
         """Hook: size what is neither a heading, a gap nor a button column (before the

@@ -415,7 +415,8 @@ def _greedy_lines(label: Any, text: str, width: float) -> list[str]:
 
 
 def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
-               boxes: Iterable[VBox] = ()) -> None:
+               boxes: Iterable[VBox] = (),
+               area: tuple[float, float, float, float] | None = None) -> None:
     """Lay out a centred screen column so that it fits the window with `edge_margin`.
 
     A column designed at 720 pixels keeps its proportions down to the height where
@@ -424,15 +425,24 @@ def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
     between its parts (`gaps`: Spacers), the spacing of its button columns
     (`boxes`), the buttons' extra height over what their captions need, and last the
     size of its larger texts (headings, a score) down to MIN_TEXT_SIZE.
+
+    `area` (x, y, width, height), when given, is the room instead of the window less its
+    margins: the column is centred in it (vertically; it stays centred across the window)
+    and shrinks to its height, as the pause menu fits between the game's HUD panels.
     """
     _width, height = size
-    margin = edge_margin(height)
-    room = height - 2 * margin
+    if area is None:
+        margin = edge_margin(height)
+        room, shift = float(height - 2 * margin), 0.0
+    else:
+        room, shift = float(area[3]), area[1] + area[3] / 2 - height / 2
+    offset = screen.anchor_offset
+    screen.anchor_offset = (offset[0], offset[1] + shift)
     screen.window_size = size
     screen.layout()
-    if screen.size[1] <= room - 2 * abs(screen.anchor_offset[1]):
+    if screen.size[1] <= room - 2 * abs(offset[1]):
         return
-    screen.anchor_offset = (screen.anchor_offset[0], 0)
+    screen.anchor_offset = (offset[0], shift)
     gaps, boxes = list(gaps), list(boxes)
     for shrink in (_shrink_gaps, _shrink_spacing, _shrink_buttons):
         screen.layout()

@@ -44,7 +44,7 @@ class PauseState(ColumnScreen):
         self.container = self.add_buttons(((N_("Resume"), self._resume),
                                            (N_("Settings"), self._settings),
                                            (N_("Back to menu"), self._confirm_back_to_menu)))
-        self._corners: tuple[tuple[float, float, float, float], ...] = ()
+        self._hud: tuple[Any, ...] = ()
 
     def _resume(self) -> None:
         self.request_stack_pop("fade", look.FADE_SECONDS)
@@ -79,38 +79,36 @@ class PauseState(ColumnScreen):
 
     def fit_parts(self, size: tuple[int, int]) -> None:
         """The heading no wider than the room the game's HUD leaves it."""
-        self._corners = tuple(self._hud_corners())
+        self._hud = self._hud_layout()
         look.fit_width([self.heading], self._heading_room(size))
 
-    def _heading_room(self, size: tuple[int, int]) -> float:
-        """How wide the heading may be: the window less its margins, and less the game's
-        HUD panels in the top corners it must not cover (the game shows through)."""
-        width, height = size
-        margin = look.edge_margin(height)
-        room = width - 2 * margin
-        middle = width / 2
-        for x, y, w, _h in self._corners:
-            if y > height / 3:
-                continue
-            if x + w <= middle:  # left of the centred heading: it may reach so far
-                room = min(room, 2 * (middle - (x + w) - margin))
-            elif x >= middle:
-                room = min(room, 2 * (x - middle - margin))
-        return max(1.0, room)
+    def column_area(self, size: tuple[int, int]) -> tuple[float, float, float, float] | None:
+        """The middle of the view the game's HUD leaves free (below its score and time,
+        above its hint line: the game shows through the veil, and its hints stay readable),
+        or the window (no game below)."""
+        return self._hud[1] if self._hud else None
 
-    def _hud_corners(self) -> list[tuple[float, float, float, float]]:
-        """The game's score and time panels (laid out for the window now), if a game is
-        below."""
+    def _heading_room(self, size: tuple[int, int]) -> float:
+        """How wide the heading may be: the HUD's free area (or the window less its
+        margins)."""
+        width, height = size
+        if self._hud:
+            return max(1.0, self._hud[1][2])
+        return max(1.0, width - 2 * look.edge_margin(height))
+
+    def _hud_layout(self) -> tuple[Any, ...]:
+        """The game's HUD panels and the area they leave free (laid out for the window
+        now), if a game is below; () if not."""
         for state in self.stack.states:
-            rects = getattr(getattr(state, "hud", None), "rects", None)
-            if rects:
-                return list(rects[:2])
-        return []
+            hud = getattr(state, "hud", None)
+            if hud is not None and getattr(hud, "rects", None) and hud.free_area[3] > 0:
+                return tuple(hud.rects), tuple(hud.free_area)
+        return ()
 
     def draw(self, renderer: Any) -> None:
         """As every screen; first, the layout follows the HUD beneath when it moved (the
         game lays it out for a new window as it draws, after this screen saw the Resized)."""
-        if tuple(self._hud_corners()) != self._corners:
+        if self._hud_layout() != self._hud:
             self.relayout()
         super().draw(renderer)
 
