@@ -724,7 +724,7 @@ def _break_lines(text: str, advance: list[int], width: float | None) -> list[tup
             break
         # ...then the last break opportunity at or before it.
         best = index
-        while best > start and (text[best].isspace() or not _can_break(text, best)):
+        while best > start and (text[best].isspace() or not can_break(text, best)):
             best -= 1
         if best <= start:
             best = _emergency_break(text, advance, start, index)
@@ -758,8 +758,10 @@ def _is_cjk(char: str) -> bool:
             or 0xFF00 <= code <= 0xFFEF or 0x20000 <= code <= 0x3FFFF or 0x3000 <= code <= 0x303F)
 
 
-def _can_break(text: str, index: int) -> bool:
-    """Whether a line may break before text[index] (index > 0)."""
+def can_break(text: str, index: int) -> bool:
+    """Whether a line may break before ``text[index]`` (index > 0): after a space, and
+    between CJK characters except before closing punctuation or small kana and after an
+    opening bracket (kinsoku)."""
     before, after = text[index - 1], text[index]
     if before.isspace() and not after.isspace():
         return True
@@ -942,5 +944,5 @@ def _place_piece(piece: Piece, line: Line) -> list[GlyphPlacement]:
 
 
 __all__ = ["ALIGNMENTS", "OBJECT_REPLACEMENT", "InlineBox", "Line", "Paragraph", "Piece",
-           "PlacedBox", "Span", "TextBlock", "TextStyle", "layout", "layout_line",
+           "PlacedBox", "Span", "TextBlock", "TextStyle", "can_break", "layout", "layout_line",
            "layout_paragraph", "layout_text"]

@@ -190,6 +190,20 @@ def test_text_is_wrapped_to_a_sensible_width():
     assert Dialog("T", "one\ntwo").message_lines() == ["one", "two"]
 
 
+def test_japanese_text_wraps_between_its_characters():
+    """Japanese has no spaces: it breaks between characters (never before 。), so a
+    sentence wider than the window wraps instead of running off it."""
+    root = VBox(anchor="center")
+    root.handle_event(Resized(260, 400))
+    text = "設定とハイスコアは保存されています。"
+    dialog = Dialog("終了しますか", text, ("はい", "いいえ")).open(over=root)
+    dialog.layout()
+    lines = dialog.message_lines()
+    assert len(lines) > 1 and "".join(lines) == text
+    assert not any(line.startswith("。") for line in lines)
+    assert _inside(dialog.rect, (260, 400), 0)
+
+
 def _inside(rect, window, margin) -> bool:
     x, y, width, height = rect
     return (x >= margin - 0.5 and y >= margin - 0.5

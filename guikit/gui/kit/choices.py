@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.i18n.message import Msg
 from guikit.input.actions import UIAction
+from guikit.text.layout import can_break
 
 if TYPE_CHECKING:
     from guikit.gui.component import Component
@@ -91,20 +92,31 @@ def draw_chevron(renderer: Renderer, center: tuple[float, float], size: int, col
 def split_lines(text: str, width: float, measure: Any) -> list[str]:
     """`text` wrapped into lines no wider than `width` (measure(s) -> pixels); newlines kept.
 
-    A single word wider than `width` gets a line of its own.
+    Lines break at spaces and, in Japanese and Chinese, between characters (as
+    `guikit.text.layout.can_break` allows: a sentence without spaces wraps too). A
+    single word wider than `width` gets a line of its own.
     """
     lines: list[str] = []
     for paragraph in text.split("\n"):
         line = ""
         for word in paragraph.split(" "):
-            candidate = word if not line else f"{line} {word}"
-            if line and measure(candidate) > width:
-                lines.append(line)
-                line = word
-            else:
-                line = candidate
+            for index, piece in enumerate(_breakable_pieces(word)):
+                joint = " " if index == 0 and line else ""
+                candidate = f"{line}{joint}{piece}"
+                if line and measure(candidate) > width:
+                    lines.append(line)
+                    line = piece
+                else:
+                    line = candidate
         lines.append(line)
     return lines
+
+
+def _breakable_pieces(word: str) -> list[str]:
+    """`word` (no spaces) cut where a line may break inside it (between CJK characters);
+    [word] for a Latin word, [""] for an empty one."""
+    cuts = [index for index in range(1, len(word)) if can_break(word, index)]
+    return [word[start:end] for start, end in zip([0, *cuts], [*cuts, len(word)], strict=True)]
 
 
 __all__ = ["action_of", "checked_index", "checked_labels", "checked_options", "draw_chevron",
