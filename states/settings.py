@@ -55,6 +55,13 @@ HINTS = {
 }
 SHORT_HINT = N_("Q/E: tabs   Esc/B: back")
 """The hint when the window is too narrow for the long one."""
+TEXT_CUTS = (1.0, 0.85, 0.7, 0.6, 0.5)
+"""What the screen multiplies the player's text size by, in turn, while its page gets less
+than `MIN_PAGE_SHARE` of the window (never below the text at 100%)."""
+MIN_PAGE_SHARE = 0.4
+"""The share of the window's height the page keeps at the least: at 320x180 and a text
+size of 200% the tabs, the hint line and the footer left the page 15 to 40 px, one row
+or a strip of one."""
 
 COMPACT_HEIGHT = 400
 """Below this window height the screen drops its heading."""
@@ -76,6 +83,40 @@ class SettingsState(DemoScreen):
 
     # Hovering a setting for half a second explains it (the pages' rows say what).
     tooltips_enabled = True
+    _text_cut = 1.0
+    _page_height = 0
+
+    def relayout(self) -> None:
+        """Lay out as every screen; where the page is left less than `MIN_PAGE_SHARE` of the
+        window (a small window, a large text size), again with less of the player's text
+        size (`TEXT_CUTS`, down to 100%): the settings are what the screen is for."""
+        least = 1 / max(1.0, look.text_factor(self.window_size[1]))
+        for cut in TEXT_CUTS:
+            self._text_cut = max(cut, least)
+            super().relayout()
+            if self._page_height >= MIN_PAGE_SHARE * self.window_size[1] or cut <= least:
+                break
+        self._rest_views()
+
+    def _rest_views(self) -> None:
+        """Every page at its top, then the shown one scrolled just enough to show the
+        focus: an offset kept from a smaller layout (the first, or a cut one) left the
+        Controls page's header row cut in half at the view's top edge."""
+        for view in self._views:
+            view.scroll_offset = 0
+        focused = self.gui.focused
+        if focused is not None:
+            self.tabs.page.scroll_into_view(focused)
+
+    def text_factor_for(self, size: tuple[int, int]) -> float:
+        """The theme's text factor (`DemoScreen`), times the cut `relayout` chose."""
+        factor = super().text_factor_for(size)
+        return max(min(factor, 1.0), round(factor * self._text_cut, 2))
+
+    def text_px(self, design_size: float) -> int:
+        """The screen's own text (`DemoScreen`), times the cut `relayout` chose."""
+        size = super().text_px(design_size)
+        return max(min(size, look.MIN_TEXT_SIZE), round(size * self._text_cut))
 
     def make_root(self) -> VBox:
         """A column from the top of the window: the pages take what room is left."""
@@ -269,7 +310,9 @@ class SettingsState(DemoScreen):
         bottom = self.footer.absolute_position[1] + self.footer.size[1]
         excess = bottom - (height - look.edge_margin(height))
         if excess > 0 and page_height > 1:
-            self._size_pages(page_width, max(1, page_height - math.ceil(excess)))
+            page_height = max(1, page_height - math.ceil(excess))
+            self._size_pages(page_width, page_height)
+        self._page_height = page_height
 
     def _fit_footer(self, room: float) -> None:
         """Reset and Back at their design size, or in a window (or at a text size) where
