@@ -208,6 +208,9 @@ class SettingsPage:
                 label.min_size = (0, 0)  # no name column: each name has its own line
             for row in self.rows:
                 row.stacked = True
+            for chooser in choosers:  # the widest chooser's width, but within the page
+                need = chooser.measure(chooser.layout_theme)[0]
+                chooser.min_size = (max(need, min(chooser.min_size[0], room)), 0)
         row_width = max(row.preferred_size[0] for row in self.rows)
         row_height = max(screen.px(40), *(row.preferred_size[1] for row in self.rows))
         for row in self.rows:
