@@ -297,8 +297,12 @@ def view_problems(image: np.ndarray, drawn: Sequence[Any]) -> list[str]:
     """The 3D view must show: flat where no widget is drawn (black under a pause, say) is
     a problem.
 
-    The scene's columns, floor and sky differ by far more than the limit, even under
-    the pause's veil; the pixels looked at are those no widget, text or panel covers.
+    The scene's columns, floor and sky differ by far more than the limit; the pixels
+    looked at are those no widget, text or panel covers. The window-wide veils over the
+    view (the pause's, a dialog's backdrop) each shrink its contrast by their opacity, so
+    the spread is judged as the view's own, with the veils taken off: under two veils at
+    320x180 and 200% only strips of sky and floor show, 11 levels apart on screen, 50
+    in the view.
     """
     import numpy as np
 
@@ -306,7 +310,7 @@ def view_problems(image: np.ndarray, drawn: Sequence[Any]) -> list[str]:
 
     height, width = image.shape[:2]
     free = np.ones((height, width), bool)
-    window_wide = set(veils(drawn, (width, height)))
+    window_wide = veils(drawn, (width, height))
     for index, item in enumerate(drawn):
         if index in window_wide:
             continue
@@ -315,10 +319,15 @@ def view_problems(image: np.ndarray, drawn: Sequence[Any]) -> list[str]:
     luminance = image[..., :3][free].astype(np.float64) @ np.array([0.2126, 0.7152, 0.0722])
     if luminance.size < 100:
         return []
+    shown = 1.0  # how much of the view's contrast comes through the veils
+    for index in window_wide:
+        color = drawn[index].color
+        shown *= 1.0 - (color[3] if color is not None else 0.0)
     spread = float(np.percentile(luminance, 95) - np.percentile(luminance, 5))
+    spread /= max(shown, 0.05)  # a veil nearly opaque hides the view on purpose: no more
     if spread < 12.0:
-        return [f"pixels: the 3D view does not show (where no widget is, the window spans "
-                f"only {spread:.0f} levels of brightness)"]
+        return [f"pixels: the 3D view does not show (where no widget is, the view spans "
+                f"only {spread:.0f} levels of brightness under its veils)"]
     return []
 
 

@@ -7,14 +7,21 @@ Settings footer ran off it, at 75% the HUD's hint line hugged the bottom edge an
 wrapped onto two lines overlapped the link before it. The box and drawing checks need no
 GL frame, so each (scales, size) costs well under a second; the pixels at these scales
 were looked at by eye (see the CHANGELOG).
+
+The other languages at 200% are looked at where their layouts change most (320x180,
+640x360, 1280x720, and 4K in Japanese): German and Arabic put the pause menu over the
+HUD's hint line, Japanese wrapped no question, pseudo left a Settings page one row.
 """
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from demo import build_app, screens
 from demo.game import assist, settings_apply
+from guikit import i18n
+from guikit.screencheck import Drawn
 
 EXTREMES = ((0.75, 0.75), (2.0, 2.0))
 """(UI scale, text size): the least and the most the Accessibility tab's sliders give."""
@@ -28,6 +35,7 @@ def app(tmp_path_factory):
     yield application
     for name in ("ui_scale", "text_scale"):
         settings_apply.change(application.context, name, 1.0)
+    i18n.set_language("en")
     application.close()
 
 
@@ -61,3 +69,49 @@ def test_the_scales_reach_the_screens(app):
         assert x > 0 and y > 0 and x + width < 1280 and y + height < 720
         heights[factor] = dialog.buttons[0].size[1]
     assert heights[2.0] > 2 * heights[1.0]
+
+
+LANGUAGE_SIZES = [(language, size) for language in ("de", "ar", "ja", "pseudo")
+                  for size in ((320, 180), (640, 360), (1280, 720))] + [("ja", (3840, 2160))]
+
+
+@pytest.mark.parametrize(("language", "size"), LANGUAGE_SIZES,
+                         ids=lambda v: v if isinstance(v, str) else f"{v[0]}x{v[1]}")
+def test_every_screen_fits_at_200_percent_in_every_language(app, language, size):
+    scaled(app, 2.0, 2.0)
+    problems = []
+    for name in screens.SCREENS:
+        problems += screens.look_at(app, name, size, language=language).problems
+    assert problems == []
+
+
+def test_the_pause_menu_keeps_to_the_room_the_hud_leaves(app):
+    """Between the score and time panels and the hint line, at 200% in German (where the
+    column, fitted to the window, covered the hint line)."""
+    scaled(app, 2.0, 2.0)
+    screens.look_at(app, "pause", (1280, 720), language="de")  # the app's own size
+    game, pause = app.stack.states[0], app.stack.top
+    x, y, width, height = game.hud.free_area
+    (left, top), (column_width, column_height) = pause.root.absolute_position, pause.root.size
+    assert height > 0 and y <= top and top + column_height <= y + height
+    assert x <= left and left + column_width <= x + width
+
+
+def _veiled(luminance: np.ndarray) -> tuple[np.ndarray, list[Drawn]]:
+    """A 320x180 frame of grey `luminance` rows, under the pause's veil and a dialog's
+    backdrop, with a dialog over its middle."""
+    image = np.repeat(np.repeat(luminance[:, None, None], 320, axis=1), 4, axis=2)
+    window = (0.0, 0.0, 320.0, 180.0)
+    drawn = [Drawn("fill", window, None, "pause", color=(0, 0, 0, 150 / 255)),
+             Drawn("fill", window, None, "pause", color=(0, 0, 0, 0.5)),
+             Drawn("fill", (10.0, 30.0, 300.0, 120.0), None, "pause", color=(0.2, 0.2, 0.2, 1))]
+    return image.astype(np.uint8), drawn
+
+
+def test_the_view_check_judges_the_view_under_its_veils():
+    """Under two veils, strips of sky and floor 11 levels apart on screen are a view (50
+    levels apart without the veils); a flat one is still no view."""
+    rows = np.linspace(40, 51, 180)
+    assert screens.view_problems(*_veiled(rows)) == []
+    flat = screens.view_problems(*_veiled(np.full(180, 40.0)))
+    assert len(flat) == 1 and "does not show" in flat[0]
