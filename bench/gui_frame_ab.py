@@ -1,6 +1,6 @@
 """bench/gui_frame.py for two versions of guikit and pygame_gui, alternating in one run.
 
-    python bench/gui_frame_ab.py --base main [--frames 150] [--rounds 3]
+    python bench/gui_frame_ab.py --base main [--frames 150] [--rounds 3] [--cases a,b]
 
 The "before" guikit is `--base` (any git revision), exported with `git archive` into a
 temporary folder; the "after" one is this checkout. Each round runs pygame_gui, then
@@ -59,7 +59,14 @@ def main() -> None:
     parser.add_argument("--frames", type=int, default=150)
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--json", help="also write every round's figures to this file")
+    parser.add_argument("--cases", default=GL_CASES + ",surface",
+                        help="comma-separated cases of bench/gui_frame.py (all by default)")
     args = parser.parse_args()
+    chosen = [case for case in args.cases.split(",") if case]
+    unknown = sorted(set(chosen) - set(gui_frame.CASES))
+    if unknown:
+        raise SystemExit(f"unknown case(s) {unknown}; known: {list(gui_frame.CASES)}")
+    gl_cases = ",".join(case for case in chosen if case != "surface")
     mine = HERE / "gui_frame.py"
     runs: dict[str, list[dict]] = {"before": [], "after": [], "peer": []}
     loads = []
@@ -67,10 +74,11 @@ def main() -> None:
         base = _export(args.base, Path(folder))
         for _ in range(args.rounds):
             loads.append(os.getloadavg()[0])
-            runs["peer"].append(_worker(mine, "pygame_gui", GL_CASES + ",surface", args.frames))
+            runs["peer"].append(_worker(mine, "pygame_gui", ",".join(chosen), args.frames))
             for name, script in (("before", base), ("after", mine)):
-                figures = _worker(script, "guikit", GL_CASES, args.frames)
-                figures.update(_worker(script, "surface", "surface", args.frames))
+                figures = _worker(script, "guikit", gl_cases, args.frames) if gl_cases else {}
+                if "surface" in chosen:
+                    figures.update(_worker(script, "surface", "surface", args.frames))
                 runs[name].append(figures)
         loads.append(os.getloadavg()[0])
     before, after, peer = (gui_frame._median_runs(runs[name])
