@@ -457,21 +457,29 @@ class FlushDrawer:
                       copy: bool) -> None:
         renderer = self.renderer
         size = renderer.size
-        if slot.ensure_layer(size):
+        repaint_all = slot.ensure_layer(size)
+        if repaint_all:
             renderer.painter.forget_texture()  # making the layer's texture bound it
-            self._repaint_all(slot)
-        elif not slot.layer_valid:
-            self._repaint_all(slot)
-        elif old is not None:
+        repaint_all = repaint_all or not slot.layer_valid
+        rects: list[Rect] | None = []
+        if not repaint_all and old is not None:
             rects = self._damage(slot, old)
             if rects is None:
-                self._repaint_all(slot)
+                repaint_all = True
             elif rects:
                 slot.keep_cover(rects)
-                drawn = self._paint_rects(slot, slot.own_layer.framebuffer.id, rects,
-                                          clear=True)
-                slot.chooser.measured_repaint(repaint_cost(rects, drawn, slot.direct))
-        self._composite(slot, host, copy)
+        # The backdrop's clears go on the host before the layer is drawn: right after the
+        # host's own clear they are folded into it (llvmpipe only changes the clear
+        # colour of the frame it has not started yet); after the layer's framebuffer was
+        # bound, that frame is gone to the rasteriser and each clear is a fill of its own
+        # (the 30-row hover frame cleared 921,600 pixels twice).
+        cover = self._cover_plan(slot, host, copy)
+        if repaint_all:
+            self._repaint_all(slot)
+        elif rects:
+            drawn = self._paint_rects(slot, slot.own_layer.framebuffer.id, rects, clear=True)
+            slot.chooser.measured_repaint(repaint_cost(rects, drawn, slot.direct))
+        self._put_layer(slot, host, copy, cover)
 
     def _damage(self, slot: FlushSlot, old: np.ndarray) -> list[Rect] | None:
         """Rectangles to repaint, or None to repaint everything: from the rows the build
@@ -562,11 +570,15 @@ class FlushDrawer:
 
     def _composite(self, slot: FlushSlot, host: int, copy: bool, *,
                    keep_read: bool = True) -> None:
+        self._put_layer(slot, host, copy, self._cover_plan(slot, host, copy),
+                        keep_read=keep_read)
+
+    def _cover_plan(self, slot: FlushSlot, host: int, copy: bool) -> list[Rect]:
+        """The rectangles of the layer to put on the host; the backdrop's bands are
+        cleared onto the host here when the layer goes on only where the UI is."""
         renderer = self.renderer
-        stats = renderer.stats
         size = renderer.size
         started = time.perf_counter()
-        renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
         rects = slot.cover()
         width, height = size
         if copy and sum(r[2] * r[3] for r in rects) >= WHOLE_COPY_SHARE * width * height:
@@ -574,7 +586,19 @@ class FlushDrawer:
             # clear first would only make the copy wait for it.
             rects = [(0, 0, width, height)]
         elif slot.bands:
-            stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
+            renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
+            renderer.stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
+        renderer.stats.composite_ms += (time.perf_counter() - started) * 1000.0
+        return rects
+
+    def _put_layer(self, slot: FlushSlot, host: int, copy: bool, rects: list[Rect], *,
+                   keep_read: bool = True) -> None:
+        """Copy or blend `rects` of the slot's layer onto the host."""
+        renderer = self.renderer
+        stats = renderer.stats
+        size = renderer.size
+        started = time.perf_counter()
+        renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
         if rects:
             if copy:
                 renderer.compositor.copy(slot.own_layer, host, rects, size,
