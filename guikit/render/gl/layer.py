@@ -40,8 +40,9 @@ from guikit.render.cost import (
 )
 from guikit.render.damage import (
     area,
-    cover_rects,
+    covering,
     damaged_rects,
+    grown_cover,
     pixel_boxes,
     quads_touching,
     rects_of,
@@ -169,8 +170,9 @@ class FlushSlot:
         self.buffer_holds_data = False
         # The framebuffer this slot's image was last put on (-1: none or unknown).
         self.shown_on = -1
-        self._cover: list[Rect] | None = None
-        self._previous_cover: list[Rect] | None = None
+        # (tiles, tight) of `covering`: what a composite touches is `tight`.
+        self._cover: tuple[list[Rect], list[Rect]] | None = None
+        self._previous_cover: tuple[list[Rect], list[Rect]] | None = None
         self._area = 0.0
 
     @property
@@ -310,22 +312,24 @@ class FlushSlot:
         self.stale_rows = []
 
     def keep_cover(self, damage: list[Rect]) -> None:
-        """Keep the last cover when everything that changed lies inside it (a selection
-        moved): the cover is not worked out again."""
+        """Keep the last cover, grown where needed, when everything that changed lies
+        inside its tiles (a selection moved): the cover is not worked out again."""
         previous = self._previous_cover
-        if previous is not None and _inside(damage, previous):
-            self._cover = previous
+        if previous is not None:
+            tight = grown_cover(previous[0], previous[1], damage)
+            if tight is not None:
+                self._cover = (previous[0], tight)
 
     def cover(self) -> list[Rect]:
-        """The tiles the non-backdrop quads cover: what a composite has to touch."""
+        """Rectangles holding every non-backdrop quad: what a composite has to touch."""
         if self._cover is None:
-            self._cover = cover_rects(self.quads[self.content:], self.size)
-        return self._cover
+            self._cover = covering(self.quads[self.content:], self.size)
+        return self._cover[1]
 
     def composite_estimate(self, copy: bool) -> float:
         """What a composite costs: exact once the cover is known, else from the quads' area."""
         if self._cover is not None:
-            return composite_cost(self._cover, copy=copy)
+            return composite_cost(self._cover[1], copy=copy)
         # Until the cover is worked out: the quads' own area, at most the viewport.
         return composite_cost([(0, 0, min(self._area, self.size[0] * self.size[1]), 1)],
                               copy=copy)
@@ -610,10 +614,3 @@ class FlushDrawer:
             stats.draw_calls += len(rects)
             stats.composited_pixels += int(sum(r[2] * r[3] for r in rects))
         stats.composite_ms += (time.perf_counter() - started) * 1000.0
-
-
-def _inside(rects: list[Rect], cover: list[Rect]) -> bool:
-    """Whether every rectangle lies inside one of the cover rectangles."""
-    return all(any(c[0] <= r[0] and c[1] <= r[1] and r[0] + r[2] <= c[0] + c[2]
-                   and r[1] + r[3] <= c[1] + c[3] for c in cover) for r in rects)
-
