@@ -245,3 +245,58 @@ def test_the_backdrop_is_cleared_on_the_host_before_the_layer_is_repainted(
     with GLRenderer(layer_cache=False) as direct:
         expected = frame(direct, target, root, backdrop=True)
     assert np.abs(shown - expected).max() <= 2
+
+
+# -- the copy a blend samples -----------------------------------------------------------------
+
+
+def test_a_see_through_layer_is_blended_from_a_copy_that_is_never_drawn_into(
+        gl_context, target) -> None:
+    """On llvmpipe a draw sampling a texture it once rendered into waits for the host's
+    clear; the copy is only ever the target of copies, and shows the same pixels."""
+    root, buttons = screen()
+    shown: dict[bool, list[np.ndarray]] = {}
+    for sample_copy in (True, False):
+        with GLRenderer(layer_cache=True) as renderer:
+            renderer.sample_copy = sample_copy
+            frames = [frame(renderer, target, root, backdrop=False)]
+            slot = renderer._slots[0]
+            recorder = Recorder(renderer)
+            for change in range(4):
+                if change == 1:
+                    buttons[2].text = "Other 2"  # the same length: patched in place
+                elif change == 2:
+                    step_down(root)
+                frames.append(frame(renderer, target, root, backdrop=False))
+                assert renderer.stats.direct_flushes == 0
+            assert slot.layer_valid
+            if sample_copy:
+                check_never_drawn_into(recorder.log, slot)
+            shown[sample_copy] = frames
+            root._cache_key = None
+            for button in buttons:
+                button._cache_key = None
+        buttons[2].text = "Value 2"
+        root.handle_event(KeyPressed(Key.UP))
+        root.handle_event(KeyReleased(Key.UP))
+    for copied, sampled in zip(shown[True], shown[False], strict=True):
+        assert np.array_equal(copied, sampled)
+    first, unchanged, renamed, moved, still = shown[True]
+    assert np.array_equal(first, unchanged) and np.array_equal(moved, still)
+    assert not np.array_equal(unchanged, renamed) and not np.array_equal(renamed, moved)
+
+
+def check_never_drawn_into(log: list[tuple[str, tuple[Any, ...]]], slot: Any) -> None:
+    copy, layer = slot.sampled, slot.own_layer
+    assert copy is not None, "the blends sampled a copy"
+    bound, copies = None, 0
+    for name, args in log:
+        if name == "glBindFramebuffer" and args[0] in (GL.GL_DRAW_FRAMEBUFFER,
+                                                       GL.GL_FRAMEBUFFER):
+            bound = args[1]
+        elif name == "glBindTexture":
+            assert args[1] != layer.texture.id, "the layer itself is never sampled"
+        elif bound == copy.framebuffer.id:
+            assert name in ("glBlitFramebuffer", "glBindFramebuffer"), name
+            copies += name == "glBlitFramebuffer"
+    assert copies >= 2, "the repainted rectangles were copied over"

@@ -5,6 +5,14 @@ opaque layer is copied (glBlitFramebuffer: on llvmpipe a memcpy, no shading);
 any other is blended with the blit shader, scissored to the rectangles the UI
 covers. A backdrop is never drawn as a quad: it is a clear (scissored for the
 bands of a gradient), which costs nothing on top of the host's own clear.
+
+On llvmpipe the blend samples a copy of the layer that is never drawn into, kept
+up to date by copies of the rectangles repainted (`copy_rects`): llvmpipe makes a
+draw that samples a texture it ever rendered into wait until everything queued
+before it is rasterised -- the host's clear included -- for as long as a finished
+frame that drew into that texture lingers in its pool, which can be for good. An
+unchanged see-through layer then waited for the host's clear in every frame
+(0.6-3 ms on two busy cores); sampling the copy, it does not wait at all.
 """
 
 from __future__ import annotations
@@ -169,27 +177,34 @@ class Compositor:
              size: tuple[int, int], preserve: bool = True) -> None:
         """Copy `rects` of an opaque layer onto the host's framebuffer (the read
         framebuffer is put back when `preserve`)."""
+        self.copy_rects(layer.framebuffer.id, host_framebuffer, rects, size, preserve)
+
+    def copy_rects(self, source: int, target: int, rects: Sequence[Rect],
+                   size: tuple[int, int], preserve: bool = True) -> None:
+        """Copy `rects` (top-left origin) from framebuffer `source` to `target` (the
+        read framebuffer is put back when `preserve`; `target` stays bound for drawing)."""
         calls = self.calls
         height = size[1]
         read = get_integer(GL.GL_READ_FRAMEBUFFER_BINDING) if preserve else 0
-        calls.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, layer.framebuffer.id)
-        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
+        calls.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, source)
+        calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, target)
         for x, y, w, h in rects:
             x0, y0 = int(x), height - int(y + h)
             calls.glBlitFramebuffer(x0, y0, x0 + int(w), y0 + int(h), x0, y0, x0 + int(w),
                                     y0 + int(h), GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
         calls.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, read)
 
-    def blend(self, layer: Layer, host_framebuffer: int, rects: Sequence[Rect],
+    def blend(self, texture: int, host_framebuffer: int, rects: Sequence[Rect],
               size: tuple[int, int], program: int) -> None:
-        """Blend `rects` of a layer over the host's framebuffer, then rebind `program`."""
+        """Blend `rects` of a layer's `texture` over the host's framebuffer, then rebind
+        `program`."""
         calls = self.calls
         height = size[1]
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
         calls.glEnable(GL.GL_SCISSOR_TEST)
         calls.glUseProgram(self.blit.id)
         calls.glActiveTexture(GL.GL_TEXTURE0)
-        calls.glBindTexture(GL.GL_TEXTURE_2D, layer.texture.id)
+        calls.glBindTexture(GL.GL_TEXTURE_2D, texture)
         calls.glBindVertexArray(self.vao.id)
         for x, y, w, h in rects:
             calls.glScissor(int(x), height - int(y + h), int(w), int(h))

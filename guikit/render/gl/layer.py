@@ -167,6 +167,11 @@ class FlushSlot:
         self.timed: tuple[int, float, bool, bool] | None = None
         self.layer: Layer | None = None
         self.layer_valid = False
+        # The layer's read-only copy a blend samples (`GLRenderer.sample_copy`), and the
+        # rectangles of the layer repainted since it was last brought up to date (None:
+        # all of it).
+        self.sampled: Layer | None = None
+        self.unsynced: list[Rect] | None = None
         self.buffer_holds_data = False
         # The framebuffer this slot's image was last put on (-1: none or unknown).
         self.shown_on = -1
@@ -345,7 +350,21 @@ class FlushSlot:
         else:
             self.layer.resize(size)
         self.layer_valid = False
+        self.unsynced = None
         return True
+
+    def sampled_copy(self, size: tuple[int, int]) -> tuple[Layer, bool]:
+        """The layer's read-only copy at `size`, and whether it was just made (which
+        binds its texture)."""
+        sampled = self.sampled
+        if sampled is not None and sampled.size == size:
+            return sampled, False
+        if sampled is None:
+            self.sampled = sampled = Layer(size)
+        else:
+            sampled.resize(size)
+        self.unsynced = None
+        return sampled, True
 
     def release(self) -> None:
         """Delete the slot's buffers and layer."""
@@ -353,6 +372,8 @@ class FlushSlot:
         self.patch_buffer.release()
         if self.layer is not None:
             self.layer.release()
+        if self.sampled is not None:
+            self.sampled.release()
 
 
 class FlushDrawer:
@@ -483,6 +504,8 @@ class FlushDrawer:
         elif rects:
             drawn = self._paint_rects(slot, slot.own_layer.framebuffer.id, rects, clear=True)
             slot.chooser.measured_repaint(repaint_cost(rects, drawn, slot.direct))
+            if slot.unsynced is not None:
+                slot.unsynced += rects
         self._put_layer(slot, host, copy, cover)
 
     def _damage(self, slot: FlushSlot, old: np.ndarray) -> list[Rect] | None:
@@ -516,6 +539,7 @@ class FlushDrawer:
             slot.upload()
             renderer.painter.paint(slot.buffer, content, slot.content, renderer.stats)
         slot.layer_valid = True
+        slot.unsynced = None
         slot.chooser.measured_repaint(repaint_cost(None, 0, slot.direct))
 
     def _paint_rects(self, slot: FlushSlot, framebuffer: int, rects: list[Rect], *,
@@ -608,9 +632,44 @@ class FlushDrawer:
                 renderer.compositor.copy(slot.own_layer, host, rects, size,
                                          keep_read and renderer.preserve_state)
             else:
-                renderer.compositor.blend(slot.own_layer, host, rects, size,
-                                          renderer.painter.program.id)
+                renderer.compositor.blend(self._sampled_texture(slot, host), host, rects,
+                                          size, renderer.painter.program.id)
                 renderer.painter.forget_texture()
             stats.draw_calls += len(rects)
             stats.composited_pixels += int(sum(r[2] * r[3] for r in rects))
         stats.composite_ms += (time.perf_counter() - started) * 1000.0
+
+    def _sampled_texture(self, slot: FlushSlot, host: int) -> int:
+        """The texture a blend of the slot's layer samples: the layer itself, or, with
+        `GLRenderer.sample_copy`, its read-only copy brought up to date by copies of what
+        was repainted since (leaves `host` bound for drawing)."""
+        renderer = self.renderer
+        layer = slot.own_layer
+        if not renderer.sample_copy:
+            return layer.texture.id
+        sampled, made = slot.sampled_copy(layer.size)
+        if made:
+            renderer.painter.forget_texture()  # making its texture bound it
+        stale = slot.unsynced
+        if stale != []:
+            # Inside the viewport: a copy reaching past it would be drawn, not copied, and
+            # so make the copy a texture llvmpipe rendered into.
+            rects = ([(0, 0, *layer.size)] if stale is None
+                     else _clipped(stale, layer.size))
+            renderer.compositor.copy_rects(layer.framebuffer.id, sampled.framebuffer.id,
+                                           rects, layer.size, renderer.preserve_state)
+            renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
+            slot.unsynced = []
+        return sampled.texture.id
+
+
+def _clipped(rects: list[Rect], size: tuple[int, int]) -> list[Rect]:
+    """The whole-pixel parts of `rects` inside a viewport of `size`, empty ones dropped."""
+    width, height = size
+    clipped: list[Rect] = []
+    for x, y, w, h in rects:
+        x0, y0 = max(0, math.floor(x)), max(0, math.floor(y))
+        x1, y1 = min(width, math.ceil(x + w)), min(height, math.ceil(y + h))
+        if x1 > x0 and y1 > y0:
+            clipped.append((x0, y0, x1 - x0, y1 - y0))
+    return clipped

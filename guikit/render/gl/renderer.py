@@ -144,8 +144,13 @@ class GLRenderer(Renderer):
             version = (int(GL.glGetIntegerv(GL.GL_MAJOR_VERSION)),
                        int(GL.glGetIntegerv(GL.GL_MINOR_VERSION)))
             self._base_instance = version >= (4, 2)
+            renderer_name = GL.glGetString(GL.GL_RENDERER) or b""
         finally:
             construction.restore()
+        self.sample_copy = b"llvmpipe" in renderer_name
+        """Whether a blended layer is sampled from a copy that is never drawn into
+        (`guikit.render.gl.compositor`): on llvmpipe, where sampling the layer itself
+        made the composite wait for the host's clear; a GPU samples the layer."""
         self._text = TextQuads(self.atlas_textures.glyph_region)
         self._text_delta = np.zeros(QUAD_FLOATS, np.float32)  # text(): position and colour
         self._drawer = FlushDrawer(self)
