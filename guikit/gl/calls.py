@@ -47,7 +47,7 @@ _ENTRY_POINTS = (
     (GL_1_3, ("glActiveTexture",)),
     (GL_1_4, ("glBlendEquation", "glBlendFuncSeparate")),
     (GL_1_5, ("glBindBuffer", "glBufferData", "glBufferSubData")),
-    (GL_2_0, ("glUseProgram", "glUniform2f", "glEnableVertexAttribArray",
+    (GL_2_0, ("glUseProgram", "glUniform2f", "glUniform4fv", "glEnableVertexAttribArray",
               "glVertexAttribPointer", "glBlendEquationSeparate")),
     (GL_3_0, ("glBindFramebuffer", "glBlitFramebuffer", "glBindVertexArray")),
     (GL_3_1, ("glDrawArraysInstanced",)),

@@ -1,6 +1,6 @@
 #version 330 core
 // The cached UI layer has the viewport's size: one texel per pixel (nearest filtering).
-// Drawn over fullscreen.vert.glsl's triangle. The layer is looked up by the
+// Drawn over ui_blit.vert.glsl's quads. The layer is looked up by the
 // interpolated position, not gl_FragCoord: a window system framebuffer may be
 // stored flipped, and only the position transform is guaranteed to flip with it
 // (the layer was drawn through the same transform).

@@ -300,3 +300,34 @@ def check_never_drawn_into(log: list[tuple[str, tuple[Any, ...]]], slot: Any) ->
             assert name in ("glBlitFramebuffer", "glBindFramebuffer"), name
             copies += name == "glBlitFramebuffer"
     assert copies >= 2, "the repainted rectangles were copied over"
+
+
+def test_one_blended_draw_of_many_rectangles_draws_each_pixel_once(gl_context, target) -> None:
+    """More rectangles than one draw takes (`BLEND_RECTS`), edge to edge: each pixel inside
+    is blended exactly once, as by one rectangle around them all, and none outside."""
+    from guikit.render.gl.compositor import BLEND_RECTS
+
+    with GLRenderer() as renderer:
+        layer = Texture2D(W, H, "rgba8", filter="nearest")
+        rng = np.random.default_rng(3)
+        alpha = rng.integers(0, 256, (H, W, 1))
+        colour = (rng.integers(0, 256, (H, W, 3)) * alpha // 255)  # premultiplied
+        layer.write(np.concatenate([colour, alpha], axis=-1).astype(np.uint8))
+        strips = [(20 + 13 * i, 30, 13, 150) for i in range(BLEND_RECTS + 4)]
+        around = [(20, 30, 13 * len(strips), 150)]
+        shown = []
+        for rects in (strips, around):
+            target.use()
+            target.texture.write(host_picture())
+            GL.glEnable(GL.GL_BLEND)
+            GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA)
+            renderer.compositor.blend(layer.id, target.framebuffer.id, rects, (W, H), 0)
+            GL.glDisable(GL.GL_BLEND)
+            shown.append(target.read().astype(int))
+        layer.release()
+    assert np.array_equal(shown[0], shown[1])
+    untouched = np.flipud(host_picture()).astype(int)  # read() is top row first
+    inside = np.zeros((H, W), bool)
+    inside[30:180, 20:20 + 13 * len(strips)] = True
+    assert np.array_equal(shown[0][~inside], untouched[~inside])
+    assert (shown[0][inside] != untouched[inside]).any(axis=-1).mean() > 0.9

@@ -2,8 +2,8 @@
 
 A layer is a texture the size of the viewport holding one flush's UI. An
 opaque layer is copied (glBlitFramebuffer: on llvmpipe a memcpy, no shading);
-any other is blended with the blit shader, scissored to the rectangles the UI
-covers. A backdrop is never drawn as a quad: it is a clear (scissored for the
+any other is blended with the blit shader, one quad for each rectangle the UI
+covers, in one draw. A backdrop is never drawn as a quad: it is a clear (scissored for the
 bands of a gradient), which costs nothing on top of the host's own clear.
 
 On llvmpipe the blend samples a copy of the layer that is never drawn into, kept
@@ -28,8 +28,11 @@ from guikit.gl.state import get_integer
 from guikit.render.base import Rect
 
 Band = tuple[int, int, tuple[float, float, float, float]]
-_CLEAR_SWITCHES = (GL.GL_SCISSOR_TEST, GL.GL_FRAMEBUFFER_SRGB, GL.GL_RASTERIZER_DISCARD)
 """A backdrop band: first pixel row, row past the last, premultiplied colour."""
+_CLEAR_SWITCHES = (GL.GL_SCISSOR_TEST, GL.GL_FRAMEBUFFER_SRGB, GL.GL_RASTERIZER_DISCARD)
+BLEND_RECTS = 16
+"""The most rectangles one blended composite draws (the length of ui_blit.vert.glsl's
+u_rects)."""
 
 
 class _KeptBindings:
@@ -144,8 +147,11 @@ class Compositor:
 
     def __init__(self, calls: Any) -> None:
         self.calls = calls
-        self.blit = ShaderProgram.from_package("fullscreen", "ui_blit", strict=False)
+        self.blit = ShaderProgram.from_package("ui_blit", strict=False)
         self.blit["u_layer"] = 0
+        self._rects_location = GL.glGetUniformLocation(self.blit.id, "u_rects")
+        self._viewport_location = GL.glGetUniformLocation(self.blit.id, "u_viewport")
+        self._rects = (ctypes.c_float * (4 * BLEND_RECTS))()
         self.vao = VertexArray()
 
     def clear_bands(self, bands: Sequence[Band], size: tuple[int, int]) -> int:
@@ -197,19 +203,24 @@ class Compositor:
     def blend(self, texture: int, host_framebuffer: int, rects: Sequence[Rect],
               size: tuple[int, int], program: int) -> None:
         """Blend `rects` of a layer's `texture` over the host's framebuffer, then rebind
-        `program`."""
+        `program`: one draw of a quad per rectangle (`BLEND_RECTS` at most a draw), not a
+        scissored draw each (each costs llvmpipe a state validation on the calling thread)."""
         calls = self.calls
-        height = size[1]
+        width, height = size
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
-        calls.glEnable(GL.GL_SCISSOR_TEST)
         calls.glUseProgram(self.blit.id)
+        calls.glUniform2f(self._viewport_location, float(width), float(height))
         calls.glActiveTexture(GL.GL_TEXTURE0)
         calls.glBindTexture(GL.GL_TEXTURE_2D, texture)
         calls.glBindVertexArray(self.vao.id)
-        for x, y, w, h in rects:
-            calls.glScissor(int(x), height - int(y + h), int(w), int(h))
-            calls.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
-        calls.glDisable(GL.GL_SCISSOR_TEST)
+        corners = self._rects
+        for first in range(0, len(rects), BLEND_RECTS):
+            batch = rects[first:first + BLEND_RECTS]
+            for index, (x, y, w, h) in enumerate(batch):
+                x0, y1 = int(x), height - int(y)
+                corners[4 * index:4 * index + 4] = [x0, y1 - int(h), x0 + int(w), y1]
+            calls.glUniform4fv(self._rects_location, len(batch), corners)
+            calls.glDrawArrays(GL.GL_TRIANGLES, 0, 6 * len(batch))
         calls.glUseProgram(program)
 
     def release(self) -> None:
