@@ -13,6 +13,9 @@ cleared (or kept, ``--kept``), every frame is split into:
   binning, a blit's memcpy), which a GPU machine does not spend on the CPU;
 * wall minus CPU: the main thread waiting, mostly for llvmpipe's rasteriser threads
   (the host's clear, the layer's repaint, the blended quads) at a blit or glFinish;
+* the process's CPU time over the frame (`time.process_time`, every thread): the
+  frame's whole work, llvmpipe's rasteriser threads included; on two shared cores the
+  wall follows it more than the main thread's;
 * the floor: a bare glClear + glFinish of the same framebuffer, in the same process.
 
 Timing wrappers cost a few microseconds a call, so the breakdown's total runs a
@@ -54,9 +57,11 @@ STEPS = (
     ("drawer", "_paint_rects", "repaint damage (scissored)"),
     ("drawer", "_repaint_all", "repaint the whole layer"),
     ("drawer", "_draw_direct", "draw every quad directly"),
-    ("drawer", "_composite", "composite the layer"),
+    ("drawer", "_cover_plan", "composite: cover, backdrop clears"),
+    ("drawer", "_put_layer", "composite: put the layer on the host"),
     ("compositor", "copy", "  of which: blits (copy)"),
     ("compositor", "blend", "  of which: blend"),
+    ("drawer", "_sampled_texture", "    of which: the sampled copy brought up to date"),
 )
 
 
@@ -143,7 +148,7 @@ def _frames(bench: Any, renderer: Any, root: Any, update: Callable[[int], None] 
         if number == 30:
             on_start()
         gl.glFinish()
-        wall, cpu = time.perf_counter(), time.thread_time()
+        wall, cpu, work = time.perf_counter(), time.thread_time(), time.process_time()
         if update is not None:
             update(number)
         updated = time.thread_time()
@@ -163,10 +168,26 @@ def _frames(bench: Any, renderer: Any, root: Any, update: Callable[[int], None] 
         gl.glFinish()
         if number >= 30:
             rows.append((updated - cpu, cleared - updated, drawn - cleared, ended - drawn,
-                         time.thread_time() - cpu, time.perf_counter() - wall))
-    names = ("update", "host clear", "draw traversal", "end_frame", "cpu", "wall")
+                         time.thread_time() - cpu, time.perf_counter() - wall,
+                         time.process_time() - work))
+    names = ("update", "host clear", "draw traversal", "end_frame", "cpu", "wall", "process")
     return {name: statistics.median(column) * 1000.0
             for name, column in zip(names, zip(*rows, strict=True), strict=True)}
+
+
+def _floor_work(bench: Any, frames: int) -> float:
+    """Median CPU time of every thread over a bare glClear + glFinish, ms."""
+    gl, samples = bench.gl, []
+    for number in range(30 + frames):
+        gl.glFinish()
+        work = time.process_time()
+        bench.target.use()
+        gl.glClearColor(*bench_frame.BACKDROP)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glFinish()
+        if number >= 30:
+            samples.append(time.process_time() - work)
+    return statistics.median(samples) * 1000.0
 
 
 def profile(case: str, frames: int, kept: bool) -> None:
@@ -190,6 +211,7 @@ def profile(case: str, frames: int, kept: bool) -> None:
     stats = renderer.stats
     renderer.release()
     floor = bench.floor()
+    floor_work = _floor_work(bench, frames)
     bench.close()
     host = "host keeps" if kept else "host clears"
     print(f"\n{case} ({host}), medians of {frames} frames, ms; load average "
@@ -197,6 +219,8 @@ def profile(case: str, frames: int, kept: bool) -> None:
     print(f"  wall {figures['wall']:.3f}, main-thread CPU {figures['cpu']:.3f}, waiting "
           f"{figures['wall'] - figures['cpu']:.3f}; floor (glClear + glFinish) wall "
           f"{floor['ms']:.3f}, CPU {floor['cpu_ms']:.3f}")
+    print(f"  every thread's CPU {figures['process']:.3f} (llvmpipe's threads "
+          f"{figures['process'] - figures['cpu']:.3f}); the floor's {floor_work:.3f}")
     print("  phases (CPU): " + ", ".join(
         f"{name} {figures[name]:.3f}"
         for name in ("update", "host clear", "draw traversal", "end_frame")))
