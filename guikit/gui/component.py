@@ -361,7 +361,13 @@ class Component(ABC, Generic[StyleT]):
         return None if ref is None else ref()
 
     def _set_parent(self, parent: Container | None) -> None:
+        # Both trees change: the one left (or this subtree's own, when it had no parent)
+        # and the one joined. A tween's tree check (guikit.anim) skips its walk up while
+        # the tree its target was seen in has the generation it had then.
+        self.top._tree_generation += 1
         self._parent_ref = None if parent is None else weakref.ref(parent)
+        if parent is not None:
+            self.top._tree_generation += 1
 
     @property
     def holder(self) -> Container | None:
@@ -383,6 +389,11 @@ class Component(ABC, Generic[StyleT]):
         End whatever waits for the pointer or a release here (a press that armed a
         button, a drag): the tree's Root has already let go of the pointer capture.
         """
+
+    _tree_generation: int = 0
+    """Bumped on the top of a tree whenever a component joins or leaves it (anywhere in
+    it), so a widget whose tree top and that top's generation are unchanged is still in
+    the same tree: the top holds its descendants, and only packing and removing relink."""
 
     @property
     def top(self) -> Component:
@@ -545,6 +556,46 @@ class Component(ABC, Generic[StyleT]):
         if (dx, dy) != self._draw_offset:
             self._draw_offset = (dx, dy)
             self.invalidate()
+
+    # -- trusted writes: a tween's mixed values (guikit.anim) --------------------------------
+
+    def _set_mixed_position(self, point: tuple[float, float]) -> None:
+        """`position = point` for a pair of floats mixed from two checked positions: the
+        conversion is skipped, the finite check (an overflow, a NaN) and the invalidation
+        are not."""
+        if point != self._position:
+            x, y = point
+            if x - x or y - y:  # not 0.0: NaN or infinite; the setter says so
+                self.position = point
+            self._position = point
+            self.invalidate()
+
+    def _set_mixed_offset(self, delta: tuple[float, float]) -> None:
+        """`offset = delta` for a pair of floats, as `_set_mixed_position`."""
+        if delta != self._draw_offset:
+            dx, dy = delta
+            if dx - dx or dy - dy:
+                self.offset = delta
+            self._draw_offset = delta
+            self.invalidate()
+
+    def _set_mixed_opacity(self, alpha: float) -> None:
+        """`opacity = alpha` for a float: the range check (an overshooting easing can
+        leave [0, 1]) and the invalidation are kept."""
+        if alpha != self._opacity_value:
+            if not 0.0 <= alpha <= 1.0:
+                self.opacity = alpha
+            self._opacity_value = alpha
+            self.invalidate()
+
+    @classmethod
+    def _mixed_setter(cls, name: str) -> Callable[[Any, Any], None] | None:
+        """The trusted write of property `name` (position, offset, opacity) for values a
+        tween mixed (floats), or None: another property, or one this class redefines."""
+        found = _MIXED_SETTERS.get(name)
+        if found is None or getattr(cls, name, None) is not found[0]:
+            return None
+        return found[1]
 
     @property
     def has_effect(self) -> bool:
@@ -718,9 +769,13 @@ class Component(ABC, Generic[StyleT]):
         Subclasses call this from setters, only when a value really changed.
         """
         self._dirty = True
-        parent = self.parent
-        if parent is not None:
-            parent._on_child_invalidated(self)
+        # Through the reference, not the `parent` property: every tweened widget asks
+        # this every frame.
+        ref = self._parent_ref
+        if ref is not None:
+            parent = ref()
+            if parent is not None:
+                parent._on_child_invalidated(self)
 
     def _mark_clean(self) -> None:
         self._dirty = False
@@ -776,3 +831,11 @@ class Component(ABC, Generic[StyleT]):
         x, y = self._position
         w, h = self._size
         return f"<{type(self).__name__} at ({x:g}, {y:g}) size ({w:g}, {h:g})>"
+
+
+_MIXED_SETTERS: dict[str, tuple[object, Callable[[Any, Any], None]]] = {
+    "position": (Component.position, Component._set_mixed_position),
+    "offset": (Component.offset, Component._set_mixed_offset),
+    "opacity": (Component.opacity, Component._set_mixed_opacity),
+}
+"""Property name -> (Component's property, its trusted write), for `_mixed_setter`."""
