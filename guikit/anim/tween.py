@@ -32,12 +32,13 @@ import weakref
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
-from guikit.anim.easing import Easing
+from guikit.anim.easing import EASINGS, Easing
 from guikit.anim.easing import ease as easing_for
-from guikit.anim.values import Lerp, as_end_value, lerper
+from guikit.anim.values import Lerp, Write, as_end_value, lerper, writer
 
 if TYPE_CHECKING:
     from guikit.anim.animator import Animator
+    from guikit.gui.component import Component
 
 _EPSILON = 1e-9
 """Seconds of a step left that still count as none (see the module docstring)."""
@@ -211,8 +212,8 @@ class Tween:
 class PropertyTween(Tween):
     """Moves `target.name` from its value when the step starts to `to` (see `tween`)."""
 
-    __slots__ = ("_claimed", "_delay", "_duration", "_ease", "_key", "_lerp", "_muted",
-                 "_name", "_start", "_started", "_target", "_to", "_tree")
+    __slots__ = ("_claimed", "_delay", "_duration", "_ease", "_generation", "_key", "_lerp",
+                 "_muted", "_name", "_start", "_started", "_target", "_to", "_tree", "_write")
 
     def __init__(self, target: Any, name: str, to: Any, duration: float, *,
                  ease: str | Easing, delay: float,
@@ -241,11 +242,20 @@ class PropertyTween(Tween):
         self._claimed = False
         self._started = False
         self._muted = False
+        # Made when the tween starts writing (its start value known); see `_claim`.
+        self._write: Write = _unstarted
         # The tree the target (a widget) was last seen in; leaving it ends the tween.
-        self._tree: Callable[[], object] | None = _NO_TREE_CHECK
+        # While that tree's top keeps the generation it had then, nothing joined or left
+        # it, and the check needs no walk up (see Component._tree_generation).
+        self._tree: Callable[[], Any] | None = _NO_TREE_CHECK
+        self._generation = 0
         if _is_component(target):
             tree = _tree_of(target)
-            self._tree = None if tree is None else weakref.ref(tree)
+            if tree is not None:
+                self._tree = weakref.ref(tree)
+                self._generation = tree._tree_generation
+            else:
+                self._tree = None
 
     def __repr__(self) -> str:
         target = self._target()
@@ -279,16 +289,26 @@ class PropertyTween(Tween):
     def _live_target(self) -> Any:
         """The target, or None when it was freed or left its tree."""
         target = self._target()
-        tree = self._tree
-        if target is None or tree is _NO_TREE_CHECK:
+        if target is None or self._tree is _NO_TREE_CHECK or self._in_tree(target):
             return target
-        now = _tree_of(target)
+        return None
+
+    def _in_tree(self, target: Any) -> bool:
+        """Whether the target (a widget) is still in the tree it was last seen in."""
+        tree = self._tree
         seen = None if tree is None else tree()
+        if seen is not None and seen._tree_generation == self._generation:
+            return True  # nothing joined or left that tree since it was last looked at
+        now = _tree_of(target)
         if seen is None:
             if now is not None:  # packed since: from now on it must stay in that tree
                 self._tree = weakref.ref(now)
-            return target
-        return target if now is seen else None
+                self._generation = now._tree_generation
+            return True
+        if now is not seen:
+            return False
+        self._generation = now._tree_generation
+        return True
 
     def _claim(self, target: Any) -> None:
         """Start writing: capture the start value (once), and mute an older writer."""
@@ -296,6 +316,9 @@ class PropertyTween(Tween):
             current = getattr(target, self._name)
             self._lerp = lerper(current, self._to, f"{type(target).__name__}.{self._name}")
             self._start = current
+        if self._write is _unstarted:
+            self._write = writer(self._name, self._start, self._to, self._lerp,
+                                 self._trusted_store(target))
         previous = _writers.get(self._key)
         if previous is not None and previous is not self:
             previous._muted = True
@@ -304,15 +327,30 @@ class PropertyTween(Tween):
         self._claimed = True
         self._started = True
 
+    def _trusted_store(self, target: Any) -> Callable[[Any, Any], None] | None:
+        """The widget's trusted setter for this property, when the values mixed are sure
+        to be plain floats (a named easing's amounts); else None (setattr)."""
+        if self._ease not in _NAMED_EASINGS or not _is_component(target):
+            return None
+        store: Callable[[Any, Any], None] | None = type(target)._mixed_setter(self._name)
+        return store
+
     def _release(self) -> None:
         self._claimed = False
         if _writers.get(self._key) is self:
             del _writers[self._key]
 
     def _step(self, dt: float) -> float:
-        target = self._live_target()
+        target = self._target()
         if target is None:
             return CANCELLED
+        tree = self._tree
+        if tree is not _NO_TREE_CHECK:
+            # `_in_tree`'s first test, inline: it answers every step of an unchanged tree.
+            seen = None if tree is None else tree()
+            if (seen is None or seen._tree_generation != self._generation) \
+                    and not self._in_tree(target):
+                return CANCELLED
         time = self._elapsed + dt
         delay = self._delay
         if time < delay - _EPSILON:
@@ -328,8 +366,7 @@ class PropertyTween(Tween):
             return max(0.0, moved - duration)
         self._elapsed = time
         if not self._muted:
-            setattr(target, self._name, self._lerp(self._start, self._to,
-                                                    self._ease(moved / duration)))
+            self._write(target, self._ease(moved / duration))
         return RUNNING
 
     def _end(self, target: Any) -> None:
@@ -633,6 +670,14 @@ class Loop(_Group):
         self._count = 0
 
 
+def _unstarted(target: Any, amount: float) -> None:
+    """`PropertyTween._write` until the tween starts: nothing writes before `_claim`."""
+    raise RuntimeError("a tween wrote before it started")
+
+
+_NAMED_EASINGS = frozenset(EASINGS.values())
+"""The named curves: their amounts are plain floats, which a widget's trusted setters take."""
+
 _NO_TREE_CHECK: Any = object()
 """`PropertyTween._tree` for a target that is not a widget (it has no tree to leave)."""
 
@@ -652,7 +697,7 @@ def _is_component(target: Any) -> bool:
     return isinstance(target, Component)
 
 
-def _tree_of(widget: Any) -> object | None:
+def _tree_of(widget: Any) -> Component | None:
     """The tree a widget is in (the container at its top), or None when it is in none.
 
     A widget alone, or under no container, is in no tree (it can still be packed later).

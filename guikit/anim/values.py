@@ -79,6 +79,64 @@ def lerper(current: Any, to: Any, where: str) -> Lerp:
                     "numbers or a Color")
 
 
+Write = Callable[[Any, float], None]
+"""`write(target, amount)`: set the tweened property to the value mixed at `amount`."""
+
+
+def writer(name: str, start: Any, end: Any, lerp: Lerp,
+           store: Callable[[Any, Any], None] | None = None) -> Write:
+    """The write a tween makes each frame, made once when it starts: it sets
+    `target.<name>` to exactly `lerp(start, end, amount)`, with the mixing written out
+    (the differences taken once) for the kinds `lerper` returns.
+
+    Args:
+        name: the property.
+        start: its value at the tween's start; end: the value at its end (both checked
+            by `lerper`).
+        lerp: what `lerper` returned for them.
+        store: a trusted setter `store(target, value)` taking the mixed value as it is
+            (a widget's position, offset or opacity); None: `setattr`, through the
+            property's own conversion and checks.
+    """
+    if lerp is _lerp_pair:
+        sx, sy = start
+        dx, dy = end[0] - sx, end[1] - sy
+        if store is not None:
+            def write_pair(target: Any, amount: float) -> None:
+                store(target, (sx + dx * amount, sy + dy * amount))
+            return write_pair
+
+        def set_pair(target: Any, amount: float) -> None:
+            setattr(target, name, (sx + dx * amount, sy + dy * amount))
+        return set_pair
+    if lerp is _lerp_float:
+        delta = end - start
+        if store is not None:
+            def write_float(target: Any, amount: float) -> None:
+                store(target, start + delta * amount)
+            return write_float
+
+        def set_float(target: Any, amount: float) -> None:
+            setattr(target, name, start + delta * amount)
+        return set_float
+    if lerp is _lerp_int:
+        steps = end - start
+
+        def set_int(target: Any, amount: float) -> None:
+            setattr(target, name, round(start + steps * amount))
+        return set_int
+    if lerp is _lerp_tuple:
+        pairs = tuple((a, b - a) for a, b in zip(start, end, strict=True))
+
+        def set_tuple(target: Any, amount: float) -> None:
+            setattr(target, name, tuple(a + d * amount for a, d in pairs))
+        return set_tuple
+
+    def set_mixed(target: Any, amount: float) -> None:  # a lerp from elsewhere
+        setattr(target, name, lerp(start, end, amount))
+    return set_mixed
+
+
 def as_end_value(current: Any, to: Any) -> Any:
     """`to` in the shape the property keeps (a list given for a tuple becomes a tuple)."""
     if isinstance(current, tuple) and isinstance(to, list):
@@ -86,4 +144,4 @@ def as_end_value(current: Any, to: Any) -> Any:
     return to
 
 
-__all__ = ["Lerp", "as_end_value", "lerper"]
+__all__ = ["Lerp", "Write", "as_end_value", "lerper", "writer"]
