@@ -30,8 +30,10 @@ class Animator:
     """A clock that runs tweens: call `update(dt)` once per frame or fixed step."""
 
     def __init__(self) -> None:
-        # Insertion-ordered, with O(1) removal when a step joins a sequence.
-        self._tweens: dict[Tween, None] = {}
+        # Insertion-ordered, with O(1) removal when a step joins a sequence. The value is
+        # the tween's running leaf (Tween._running_leaf), stepped directly while it runs
+        # on; None: step the whole tween (a new one, or one running a parallel).
+        self._tweens: dict[Tween, Tween | None] = {}
         self._time = 0.0
         self._ticker: Any = None
         # Whether an update ran a tween since `is_animating` last looked.
@@ -72,12 +74,27 @@ class Animator:
             return
         jump = reduced_motion()
         self._advanced = True
-        for tween in list(tweens):
-            if tween._state == _RUN and not tween._paused:
-                if jump:
-                    tween._jump()
-                elif tween._step(seconds) == CANCELLED:  # its target went away
+        for tween, leaf in list(tweens.items()):
+            if tween._state != _RUN or tween._paused:
+                pass
+            elif jump:
+                tween._jump()
+            else:
+                if leaf is None:
+                    left = tween._step(seconds)
+                    moved_on = True
+                else:
+                    # Through its running leaf: a sequence or loop only hands its time
+                    # to the step it runs, so while that step runs on, the layers above
+                    # have nothing to do. When it ends, each goes on from there.
+                    left = leaf._step(seconds)
+                    moved_on = left >= 0.0
+                    if moved_on:
+                        left = _climb(leaf, tween, left)
+                if left == CANCELLED:  # its target went away
                     tween._cancel_tree()
+                elif moved_on and tween._state == _RUN:
+                    tweens[tween] = tween._running_leaf()  # the step it runs now
             if tween._state != _RUN:
                 tweens.pop(tween, None)
 
@@ -106,6 +123,19 @@ class Animator:
 
     def _forget(self, tween: Tween) -> None:
         self._tweens.pop(tween, None)
+
+
+def _climb(leaf: Tween, top: Tween, left: float) -> float:
+    """`leaf` (run by `top`) ended `left` seconds over: each layer above it goes on from
+    there, innermost first (`Tween._after_step`); what `top._step` would have returned."""
+    node = leaf
+    while left >= 0.0 and node is not top:
+        parent = node._parent
+        if parent is None:  # not reached: a leaf comes from its outermost tween
+            break
+        node = parent
+        left = node._after_step(left)
+    return left
 
 
 def _moves(tween: Tween, target: object) -> bool:

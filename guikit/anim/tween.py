@@ -179,6 +179,20 @@ class Tween:
         """Go to the end at once (`finish`, reduced motion)."""
         raise NotImplementedError
 
+    def _running_leaf(self) -> Tween | None:
+        """The innermost step running now, when stepping it alone does what stepping
+        this one would while that step runs on: true through sequences and loops, which
+        only hand their time to their running step. None where a step must be stepped
+        as a whole (a parallel steps several)."""
+        return None
+
+    def _after_step(self, left: float) -> float:
+        """For a step holding others: its running step just ended, `left` seconds over
+        (>= 0); go on exactly as `_step` goes on after that, and return what `_step`
+        would return. The Animator steps a running leaf directly and calls this up its
+        parents when the leaf ends."""
+        raise NotImplementedError
+
     def _rewind(self) -> None:
         """Make the step ready to run again (a loop's next iteration)."""
         self._state = _RUN
@@ -285,6 +299,9 @@ class PropertyTween(Tween):
 
     def _begun(self) -> bool:
         return self._started
+
+    def _running_leaf(self) -> Tween | None:
+        return self
 
     def _live_target(self) -> Any:
         """The target, or None when it was freed or left its tree."""
@@ -413,6 +430,9 @@ class Wait(Tween):
         """The seconds waited."""
         return self._seconds
 
+    def _running_leaf(self) -> Tween | None:
+        return self
+
     def _step(self, dt: float) -> float:
         time = self._elapsed + dt
         if time >= self._seconds - _EPSILON:
@@ -525,6 +545,14 @@ class Sequence(_Group):
         self._complete()
         return dt
 
+    def _after_step(self, left: float) -> float:
+        self._index += 1
+        return self._step(left)
+
+    def _running_leaf(self) -> Tween | None:
+        steps = self._steps
+        return steps[self._index]._running_leaf() if self._index < len(steps) else None
+
     def _jump(self) -> None:
         while self._index < len(self._steps):
             step = self._steps[self._index]
@@ -635,17 +663,21 @@ class Loop(_Group):
         return body.duration * self._count + (0.0 if body.done else body.elapsed)
 
     def _step(self, dt: float) -> float:
+        return self._after_step(self._steps[0]._step(dt))
+
+    def _after_step(self, left: float) -> float:
         body = self._steps[0]
-        while True:
-            left = body._step(dt)
-            if left < 0.0:
-                return left
+        while left >= 0.0:  # the body ended, `left` seconds over: count it, run it again
             self._count += 1
             if self._times is not None and self._count >= self._times:
                 self._complete()
                 return left
             body._rewind()
-            dt = left
+            left = body._step(left)
+        return left
+
+    def _running_leaf(self) -> Tween | None:
+        return self._steps[0]._running_leaf()
 
     def _jump(self) -> None:
         body = self._steps[0]

@@ -511,18 +511,21 @@ def _steps(depth: int = 0):
                      st.tuples(inner, st.integers(1, 3)).map(lambda x: ("loop", x)))
 
 
-def _build(spec, thing, calls):
+def _build(spec, thing, calls, ends=None):
+    """The steps of `spec`, and their duration; `ends` (an iterator) gives each tween its
+    own end value (else each moves thing.x by 1)."""
     kind, arg = spec
     if kind == "wait":
         return anim.wait(arg), arg
     if kind == "call":
         return anim.call(lambda: calls.append(1)), 0.0
     if kind == "tween":
-        return anim.tween(thing, "x", thing.x + 1.0, arg), arg
+        end = thing.x + 1.0 if ends is None else next(ends)
+        return anim.tween(thing, "x", end, arg), arg
     if kind == "loop":
-        (body, seconds), times = _build(arg[0], thing, calls), arg[1]
+        (body, seconds), times = _build(arg[0], thing, calls, ends), arg[1]
         return anim.loop(body, times), seconds * times
-    built = [_build(item, thing, calls) for item in arg]
+    built = [_build(item, thing, calls, ends) for item in arg]
     steps = [step for step, _ in built]
     total = (sum if kind == "seq" else max)(seconds for _, seconds in built)
     return (anim.sequence(*steps) if kind == "seq" else anim.parallel(*steps)), total
@@ -545,6 +548,33 @@ def test_any_tree_of_steps_ends_in_the_update_its_duration_names(spec, dt):
         clock.update(dt)
     assert tween.done and not tween.cancelled
     assert tween.elapsed == pytest.approx(seconds)
+
+
+_LOOPED = ("loop", (("seq", [("tween", 0.1), ("wait", 0.05), ("call", 0.0), ("tween", 0.2)]),
+                    3))
+
+
+@settings(max_examples=60, deadline=None)
+@given(spec=st.one_of(st.just(_LOOPED), _steps()),
+       dt=st.sampled_from([1 / 60, 0.05, 0.07, 0.3]))
+def test_stepping_through_the_running_leaf_is_stepping_the_whole(spec, dt):
+    # The Animator steps a sequence's or loop's running step directly (Tween._running_leaf)
+    # and climbs its parents only when it ends: every value, call and end must be the
+    # ones that stepping the whole tree every update gives.
+    def trace(whole: bool) -> list[tuple[float, int, bool, float]]:
+        thing, calls, clock = Thing(), [], anim.Animator()
+        tween, seconds = _build(spec, thing, calls, ends=iter(range(2, 1000, 3)))
+        anim.default_animator._forget(tween)
+        clock._add(tween)
+        seen = []
+        for _ in range(max(2, math.ceil(seconds / dt) + 2)):
+            if whole:
+                clock._tweens = dict.fromkeys(clock._tweens)  # no leaf: the whole tree
+            clock.update(dt)
+            seen.append((thing.x, len(calls), tween.done, tween.elapsed))
+        return seen
+
+    assert trace(whole=False) == trace(whole=True)
 
 
 def test_a_paused_tween_holds_and_resumes_where_it_was(clock):
