@@ -15,7 +15,7 @@ and fractions. A colour default is best a palette role ("@accent"; see
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 from guikit.theme.color import Color
@@ -73,10 +73,12 @@ def text_size(default: int | None = None, *, key: str | None = None) -> Any:
 
 
 def skins(states: Sequence[str] = BUTTON_STATES, *, optional: Sequence[str] = ("disabled",),
-          kind: type[Skins] = Skins) -> Any:
-    """Per-state skins from the sub-tables [section.state] (the field's name is no key)."""
+          kind: type[Skins] = Skins,
+          defaults: Mapping[str, tuple[str, str]] | None = None) -> Any:
+    """Per-state skins from the sub-tables [section.state] (the field's name is no key);
+    `defaults` gives a state's (fill, text) where its table does not (Section.skins)."""
     return reader_field(lambda section, _name: section.skins(states, optional=optional,
-                                                             kind=kind))
+                                                             kind=kind, defaults=defaults))
 
 
 def table(style: type[Style], *, key: str | None = None) -> Any:

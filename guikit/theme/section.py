@@ -356,12 +356,14 @@ class Section:
         self._children.append(child)
         return child
 
-    def skin(self, key: str, *, shape: Section | None = None) -> Skin:
+    def skin(self, key: str, *, shape: Section | None = None, fill: str = "@field",
+             text: str = "@text_bright") -> Skin:
         """One state's skin from the sub-table `key`: a rounded box or a 9-slice image.
 
         A box skin reads fill, fill_bottom, border, glow, highlight, text and tint; its
         corner_radius, border_width and glow_size come from `shape` (this section by
-        default). An image skin reads image, slice, text and tint.
+        default). An image skin reads image, slice, text and tint. `fill` and `text` are
+        the colours a table that does not give them gets (palette roles by default).
         """
         shape = shape or self
         radius = shape.pixels("corner_radius", 8, 0, 64)
@@ -369,18 +371,18 @@ class Section:
         glow_size = shape.pixels("glow_size", 0, 0, 64)
         table = self.table(key)
         table.allow(*_BOX_KEYS, *_IMAGE_KEYS)
-        text = table.color("text", "@text_bright")
+        text_color = table.color("text", text)
         tint = table.color("tint", (1.0, 1.0, 1.0, 1.0))
         image = table.image()
         if image is not None:
-            return Skin(image, table._slice(image), text, 0, tint)
+            return Skin(image, table._slice(image), text_color, 0, tint)
         glow = table.color("glow", None)
         image, margins = cached_box(
-            table.color("fill", "@field"), table.color("fill_bottom", None),
+            table.color("fill", fill), table.color("fill_bottom", None),
             table.color("border", None), border_width, radius, glow, glow_size,
             table.number("highlight", 0.0),
         )
-        return Skin(image, margins, text, glow_size if glow is not None else 0, tint)
+        return Skin(image, margins, text_color, glow_size if glow is not None else 0, tint)
 
     def _slice(self, image: Picture) -> tuple[int, int, int, int]:
         found = self.lookup("slice")
@@ -400,6 +402,7 @@ class Section:
         *,
         optional: Sequence[str] = ("disabled",),
         kind: type[Skins] = Skins,
+        defaults: Mapping[str, tuple[str, str]] | None = None,
     ) -> Any:
         """Skins for `states` from the sub-tables [name.state], plus `optional` ones given.
 
@@ -407,12 +410,17 @@ class Section:
             states: state names always read (a missing table gives the default look).
             optional: state names read only when some table gives them.
             kind: the Skins class to build (its `from_states` takes name -> Skin).
+            defaults: state name -> (fill, text) a table that lacks them gets (colours
+                or palette roles), so that a theme without the tables still tells the
+                states apart; other states get "@field" and "@text_bright".
         """
-        found = {state: self.skin(state) for state in states}
-        for state in optional:
+        looks = defaults or {}
+        found = {}
+        for state in (*states, *optional):
             self._known.add(state)
-            if self.has(state):
-                found[state] = self.skin(state)
+            if state in states or self.has(state):
+                fill, text = looks.get(state, ("@field", "@text_bright"))
+                found[state] = self.skin(state, fill=fill, text=text)
         return kind.from_states(found)
 
     # -- after reading ----------------------------------------------------------------------

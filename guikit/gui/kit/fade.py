@@ -12,7 +12,8 @@ tree whose `root.update` was never called (a picture drawn once: it would stay
 mid-fade). Only the widget fading is redrawn while it runs; a widget whose state
 does not change pays one comparison a draw.
 
-A widget opts in with one call while drawing, giving the state it shows now::
+A widget opts in with one call while drawing, giving the state it shows now (a widget
+drawing several parts in states of their own, a tab bar's tabs, names each: `part=`)::
 
     look = state_look(self, style, skin_state(self, pressed=self.armed), self.enabled)
     look.skin(style.skins).draw(renderer, rect)         # the skin, cross-faded
@@ -185,7 +186,8 @@ def _pick(state: str, enabled: bool, normal: Color, selected: Color, disabled: C
     return normal if state == "normal" else selected
 
 
-def state_look(widget: Component, style: object, state: str, enabled: bool) -> Look:
+def state_look(widget: Component, style: object, state: str, enabled: bool, *,
+               part: Hashable = None) -> Look:
     """What `widget` draws for `state` now, fading from the state drawn before over its
     style's `transition` seconds (none: a style without the field snaps).
 
@@ -194,10 +196,21 @@ def state_look(widget: Component, style: object, state: str, enabled: bool) -> L
         style: its style; its `transition` (seconds) when it has one.
         state: the skin state it shows now.
         enabled: whether it shows enabled.
+        part: for a widget that draws several parts in states of their own (a tab bar's
+            tabs), which one: each part fades on its own. None: the widget as a whole.
     """
-    fade = widget.__dict__.get("_look_fade")
-    if fade is None:
-        fade = widget.__dict__["_look_fade"] = SkinFade()
+    store = widget.__dict__
+    if part is None:
+        fade = store.get("_look_fade")
+        if fade is None:
+            fade = store["_look_fade"] = SkinFade()
+    else:
+        fades = store.get("_part_fades")
+        if fades is None:
+            fades = store["_part_fades"] = {}
+        fade = fades.get(part)
+        if fade is None:
+            fade = fades[part] = SkinFade()
     previous, progress = fade.step(widget, (state, enabled), getattr(style, "transition", 0.0))
     return Look(state, enabled, previous, progress)  # type: ignore[arg-type]
 
