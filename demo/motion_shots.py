@@ -208,6 +208,47 @@ def widget_fade_shot(out: Path) -> Path:
     return save_png(out / "motion-widget-fades.png", np.concatenate(rows, axis=0))
 
 
+def tab_fade_shot(out: Path) -> Path:
+    """A tab bar with the focus: the pointer comes onto a tab (top), and Right switches to
+    the next tab (bottom): the frame before, mid-way through the 0.1 s transition, and
+    after (left to right). Each tab fades on its own."""
+    import numpy as np
+
+    from guikit import Label, Root, Tabs, anim
+    from guikit.events import Key, KeyPressed, KeyReleased, MouseMoved
+    from guikit.imageio import save_png
+    from guikit.render.software import SoftwareRenderer
+    from guikit.theme import Theme
+
+    anim.reduce_motion = False
+    theme = Theme.builtin("default")
+    size = (320, 96)
+    renderer = SoftwareRenderer(theme)
+    rows = []
+    for change in ("hover", "switch"):
+        tabs = Tabs([("Video", Label("Resolution")), ("Audio", Label("Volume")),
+                     ("Keys", Label("Bindings"))], anchor="center")
+        root = Root(tabs, theme=theme, window_size=size)
+        root.update(1 / 60)  # the tree's time runs, so its styles ease
+        root.layout()
+        cells = [_cell(renderer, root, size)]
+        if change == "hover":
+            bx, by = tabs.bar.absolute_position
+            tx, ty, tw, th = tabs.bar.tab_rects(theme)[2]
+            root.handle_event(MouseMoved(bx + tx + tw / 2, by + ty + th / 2))
+        else:
+            tabs.bar.handle_event(KeyPressed(Key.RIGHT))
+            tabs.bar.handle_event(KeyReleased(Key.RIGHT))
+        _cell(renderer, root, size)  # the change is seen: the fades start
+        seconds = tabs.style(theme).transition
+        root.update(seconds / 2)
+        cells.append(_cell(renderer, root, size))
+        root.update(seconds)
+        cells.append(_cell(renderer, root, size))
+        rows.append(np.concatenate(cells, axis=1))
+    return save_png(out / "motion-tab-fades.png", np.concatenate(rows, axis=0))
+
+
 def _cell(renderer, root, size):
     renderer.begin_frame(*size)
     renderer.fill_rect((0, 0, *size), root.layout_theme.background)
@@ -244,7 +285,7 @@ def main(argv: list[str]) -> int:
     out.mkdir(parents=True, exist_ok=True)
     print(easing_chart(out / "motion-easings.png"))
     for path in (*transition_shots(out), *loadout_shots(out), window_shot(out),
-                 widget_fade_shot(out), dialog_shot(out)):
+                 widget_fade_shot(out), tab_fade_shot(out), dialog_shot(out)):
         print(path)
     return 0
 

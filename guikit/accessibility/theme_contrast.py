@@ -68,10 +68,8 @@ TEXT_ON: tuple[tuple[str, tuple[str, ...], float], ...] = (
     ("dropdown.row_highlight_text", ("dropdown.row_highlight",), AA_TEXT),
     ("dialog.title_color", ("dialog.fill",), AA_TEXT),
     ("dialog.text_color", ("dialog.fill",), AA_TEXT),
-    ("tabs.text", ("tabs.fill",), AA_TEXT),
-    ("tabs.text", ("tabs.hover_fill",), AA_TEXT),
-    ("tabs.selected_text", ("tabs.selected_fill",), AA_TEXT),
-    ("tabs.focus_text", ("tabs.focus_fill",), AA_TEXT),
+    *[(f"tabs.{state}.text", (f"tabs.{state}.fill",), AA_TEXT)
+      for state in ("normal", "selected", "pressed", "active", "focused")],
     ("progress_bar.text", ("progress_bar.fill",), AA_TEXT),
     ("progress_bar.text_track", ("progress_bar.track",), AA_TEXT),
     ("list_view.selected_color", ("list_view.selected_fill",), AA_TEXT),

@@ -1,5 +1,10 @@
 """Tabs: a bar of titled tabs over the page of the selected one.
 
+Each tab wears its state's skin ([tabs.normal], .selected under the pointer, .pressed
+while the mouse holds it, .active for the tab shown, .focused for the tab shown while
+the bar has the focus), and eases from one to the next over the style's `transition`
+seconds as the other widgets do (guikit.gui.kit.fade, one fade per tab).
+
 Q/E (the UI actions PREVIOUS_TAB / NEXT_TAB, the controller's shoulder buttons) switch
 tabs from anywhere inside, wrapping round; a click on a tab switches to it, and so do
 Left/Right while the bar has the focus. Down moves the focus from the bar into the
@@ -19,7 +24,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.gui.component import Component
 from guikit.gui.container import Container
-from guikit.gui.kit import action_of, checked_index, draw_box, enabled_in_tree
+from guikit.gui.kit import action_of, checked_index, enabled_in_tree, state_look
 from guikit.gui.layout import Insets, VBox
 from guikit.gui.weak import CallbackSlot
 from guikit.i18n import live
@@ -36,7 +41,7 @@ from guikit.input.events import (
     MouseMoved,
 )
 from guikit.text.font import Font
-from guikit.theme import Color, Style, fields
+from guikit.theme import Color, Skin, Skins, Style, fields
 
 if TYPE_CHECKING:
     from guikit.input.events import Event
@@ -47,12 +52,53 @@ _KEYS = (KeyPressed, KeyReleased, ControllerButtonPressed, ControllerButtonRelea
 _SWITCH = {UIAction.NEXT_TAB: 1, UIAction.PREVIOUS_TAB: -1}
 
 
+TAB_STATES = ("normal", "selected", "pressed", "active", "focused")
+"""A tab's skin states: not shown, under the pointer, held by the mouse, shown, shown
+while the bar has the focus (an optional "disabled" skin is read too)."""
+
+_SHOWN = frozenset(("pressed", "active", "focused"))
+"""The states of the tab whose page is shown (it stands lit on the line)."""
+
+_TAB_LOOKS = {"normal": ("@field", "@text/0.7"), "selected": ("@line", "@text/0.7"),
+              "pressed": ("@accent/0.6", "@accent_text"),
+              "active": ("@field_border", "@text_bright"),
+              "focused": ("@accent", "@accent_text"), "disabled": ("@field", "@text_disabled")}
+# A state's (fill, text) where the theme gives no [tabs.<state>] table: from the palette,
+# so that any theme tells the tab shown from the others.
+
+
+class TabSkins(Skins):
+    """A tab bar's skins by state (TAB_STATES). Disabled, every tab wears the "disabled"
+    skin (or the normal one dimmed) except the one shown: its active face with the
+    disabled text colour, so that a disabled bar still says which page is up."""
+
+    __slots__ = ("_shown_disabled",)
+
+    def __init__(self, skins: Any) -> None:
+        super().__init__(skins)
+        self._shown_disabled: Skin | None = None
+
+    def for_state(self, state: str, *, enabled: bool = True) -> Skin:
+        """The skin of a tab in `state` (see the class docstring for a disabled one)."""
+        if enabled or state not in _SHOWN:
+            return super().for_state(state, enabled=enabled)
+        if self._shown_disabled is None:
+            active, disabled = super().for_state("active"), super().for_state(state, enabled=False)
+            self._shown_disabled = Skin(active.image, active.margins, disabled.text_color,
+                                        active.outset, active.tint)
+        return self._shown_disabled
+
+
 @dataclass(frozen=True, eq=False)
 class TabsStyle(Style):
-    """How tabs look: a row of rounded tabs on a line, the selected one lit.
+    """How tabs look: a row of rounded tabs on a line, each in its state's skin.
 
-    The selected tab is drawn with `selected_fill`; with `focus_fill` (the selection
-    colour) while the bar has the focus. A hovered tab uses `hover_fill`.
+    The skins ([tabs.normal], [tabs.selected] under the pointer, [tabs.pressed] while the
+    mouse holds it, [tabs.active] the tab shown, [tabs.focused] the tab shown while the
+    bar has the focus, optional [tabs.disabled]) are boxes of `corner_radius` (with the
+    section's `border_width` and `glow_size`) whose lower corners the line hides; the
+    tab shown stands lit on the line. A state the theme does not give takes its colours
+    from the palette. A change of state eases over `transition` seconds.
     """
 
     section = "tabs"
@@ -65,14 +111,9 @@ class TabsStyle(Style):
     page_gap: int = fields.pixels(14, 0, 256)
     line: Color = fields.color("@field_border")
     line_width: int = fields.pixels(2, 0, 16)
-    fill: Color = fields.color("@field")
-    text: Color = fields.color("@text/0.7")
-    hover_fill: Color = fields.color("@line")
-    selected_fill: Color = fields.color("@field_border")
-    selected_text: Color = fields.color("@text_bright")
-    focus_fill: Color = fields.color("@accent")
-    focus_text: Color = fields.color("@accent_text")
-    disabled_text: Color = fields.color("@text_disabled")
+    skins: TabSkins = fields.skins(TAB_STATES, kind=TabSkins, defaults=_TAB_LOOKS)
+    transition: float = fields.number(0.0, 0.0, 5.0)
+    """Seconds a change of a tab's state takes to fade in; 0 snaps (guikit.gui.kit.fade)."""
 
 
 def _pages(value: Any) -> list[tuple[str | Msg, Component]]:
@@ -105,6 +146,7 @@ class _TabBar(Component):
         super().__init__()
         self._tabs_ref = weakref.ref(tabs)  # weak: the Tabs holds the bar
         self._hover: int | None = None
+        self._pressed: int | None = None  # the tab a left press went down on, till release
         self._pad_x = 0.0  # the side padding the last run of tabs took (see _squeeze)
 
     @property
@@ -200,47 +242,80 @@ class _TabBar(Component):
         if isinstance(event, MouseButtonPressed) and event.button == MouseButton.LEFT:
             index = self.tab_at(event.x, event.y)
             if index is not None:
+                self._set_pressed(index)
                 self._tabs.selected_index = index
             return index is not None
-        return isinstance(event, MouseButtonReleased)
+        if isinstance(event, MouseButtonReleased):
+            if event.button == MouseButton.LEFT:
+                self._set_pressed(None)
+            return True
+        return False
+
+    def _set_pressed(self, index: int | None) -> None:
+        if index != self._pressed:
+            self._pressed = index
+            self.invalidate()
 
     def _set_hovered(self, value: bool) -> None:
         if not value:
             self._hover = None
         super()._set_hovered(value)
 
+    def on_removed(self) -> None:
+        """A press on a tab ends with the tree (its release will not come here)."""
+        self._pressed = None
+        super().on_removed()
+
+    def _tab_state(self, index: int, shown: int, enabled: bool) -> str:
+        """The skin state tab `index` shows (see TAB_STATES)."""
+        if index == shown:
+            if index == self._pressed and enabled:
+                return "pressed"
+            return "focused" if self._is_selected and enabled else "active"
+        return "selected" if index == self._hover and enabled else "normal"
+
     def draw(self, renderer: Renderer) -> None:
         style = self._style(renderer.theme)
         x, y = self._position
         width, height = self._size
         enabled = enabled_in_tree(self)
-        selected = self._tabs.selected_index
-        for index, (tx, ty, tw, th) in enumerate(self.tab_rects(renderer.theme)):
-            fill, color = style.fill, style.text
-            if index == selected:
-                focus = self._is_selected and enabled
-                fill = style.focus_fill if focus else style.selected_fill
-                color = style.focus_text if focus else style.selected_text
-            elif index == self._hover and enabled:
-                fill = style.hover_fill
-            if not enabled:
-                color = style.disabled_text
-            draw_box(renderer, (x + tx, y + ty, tw, th + style.corner_radius), fill,
-                     radius=style.corner_radius)
-            pad_x, pad_y = self._pad_x, style.tab_padding[1]
-            renderer.text(self._tabs.titles[index], (round(x + tx + pad_x), round(y + ty + pad_y)),
-                          font=style.font, size=style.text_size, color=color)
-        if style.line_width:
-            # The line the tabs stand on also hides the boxes' lower rounded corners.
-            line_y = y + height - style.line_width
-            renderer.fill_rect((x, line_y, width, style.line_width), style.line)
-            rects = self.tab_rects(renderer.theme)
-            if selected is not None and rects[selected][1] == rects[-1][1]:
-                # (A tab of an upper row does not stand on the line: it is not lit there.)
-                tx, _ty, tw, _th = rects[selected]
-                focus = self._is_selected and enabled
-                renderer.fill_rect((x + tx, line_y, tw, style.line_width),
-                                   style.focus_fill if focus else style.selected_fill)
+        shown = self._tabs.selected_index
+        rects = self.tab_rects(renderer.theme)
+        radius, pad_y = style.corner_radius, style.tab_padding[1]
+        looks = []
+        for index, (tx, ty, tw, th) in enumerate(rects):
+            # Each tab fades on its own (part=index): a hover repaints that tab only.
+            look = state_look(self, style, self._tab_state(index, shown, enabled), enabled,
+                              part=index)
+            looks.append(look)
+            skin = look.skin(style.skins)
+            # Taller by the radius: the line below hides the box's lower rounded corners.
+            skin.draw(renderer, (x + tx, y + ty, tw, th + radius))
+            renderer.text(self._tabs.titles[index],
+                          (round(x + tx + self._pad_x), round(y + ty + pad_y)),
+                          font=style.font, size=style.text_size, color=skin.text_color)
+        if not style.line_width:
+            return
+        line_y = y + height - style.line_width
+        renderer.fill_rect((x, line_y, width, style.line_width), style.line)
+        bottom_row = rects[-1][1]
+        for look, (tx, ty, tw, th) in zip(looks, rects, strict=True):
+            # The tab shown stands lit on the line (a tab of an upper row does not stand
+            # on it): its skin shows through there, fading in and out with its look.
+            previous = look.previous[0] if look.previous is not None else None
+            if ty != bottom_row or (look.state not in _SHOWN and previous not in _SHOWN):
+                continue
+            segment = (x + tx, line_y, tw, style.line_width)
+            for state, state_enabled in look.passes(renderer):
+                if state in _SHOWN:
+                    # The box again, clipped to the segment; taller, so that its lower
+                    # corners round off below the line, not in it.
+                    renderer.push_clip(segment)
+                    style.skins.for_state(state, enabled=state_enabled).draw(
+                        renderer, (x + tx, y + ty, tw, th + 2 * radius + style.line_width))
+                    renderer.pop_clip()
+                else:
+                    renderer.fill_rect(segment, style.line)
 
 
 class Tabs(VBox):
@@ -419,4 +494,4 @@ class Tabs(VBox):
         return f"<Tabs {list(self.titles)!r} showing {self.titles[self._selected]!r}>"
 
 
-__all__ = ["Tabs", "TabsStyle"]
+__all__ = ["TAB_STATES", "TabSkins", "Tabs", "TabsStyle"]

@@ -7,11 +7,14 @@ docs/images/widgets_{dropdown,dialog,tabs}_*.png come from tests/overlay_gallery
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from embedding_support import run_python
 from overlay_gallery import SCENES, W, render_gl, render_software, scene
 
+import guikit
 from guikit.gui.dialog import DialogStyle
 from guikit.gui.dropdown import DropdownStyle
 from guikit.imageio import save_png
@@ -93,20 +96,33 @@ def test_focus_disabled_and_open_looks_differ(gl_context):
 
 
 def test_tabs_show_the_focused_bar_in_the_selection_colour(gl_context):
-    from guikit.gui.tabs import TabsStyle
+    from guikit.accessibility.theme_contrast import load
+    from guikit.theme import parse_color
 
     theme = Theme.default()
-    style = theme.style(TabsStyle)
+    colours = load(Path(guikit.__file__).parent / "data" / "themes" / "default.toml")
     drawn = scene("tabs")
     pixels = render_gl(theme, drawn)
 
-    def first_tab_fill(tabs) -> np.ndarray:
+    def shown_tab_fill(tabs) -> np.ndarray:
         bx, by = tabs.bar.absolute_position
         tx, ty, _tw, th = tabs.bar.tab_rects(theme)[tabs.selected_index]
         return pixel(pixels, bx + tx + 4, by + ty + th / 2)
 
-    assert np.abs(first_tab_fill(drawn["bar_focused"]) - rgb(style.focus_fill)).max() <= 3
-    assert np.abs(first_tab_fill(drawn["page_focused"]) - rgb(style.selected_fill)).max() <= 3
+    def fill(state: str) -> np.ndarray:
+        return rgb(parse_color(colours[f"tabs.{state}.fill"]))
+
+    # The shown tab in the [tabs.focused] skin while the bar has the focus, else
+    # [tabs.active]; and each stands lit on the line.
+    for tabs, state in ((drawn["bar_focused"], "focused"), (drawn["page_focused"], "active")):
+        assert np.abs(shown_tab_fill(tabs) - fill(state)).max() <= 3
+        bx, by = tabs.bar.absolute_position
+        tx, _ty, tw, _th = tabs.bar.tab_rects(theme)[tabs.selected_index]
+        line_y = by + tabs.bar.size[1] - 1
+        assert np.abs(pixel(pixels, bx + tx + tw / 2, line_y) - fill(state)).max() <= 3
+        other = tabs.bar.tab_rects(theme)[1 - tabs.selected_index]
+        assert np.abs(pixel(pixels, bx + other[0] + other[2] / 2, line_y)
+                      - rgb(parse_color(colours["tabs.line"]))).max() <= 3
 
 
 def test_a_dialog_dims_the_menu_and_sits_in_the_middle(gl_context):
