@@ -8,7 +8,14 @@ import numpy as np
 import pytest
 
 from guikit import Label, Root, Tabs, anim
-from guikit.events import Key, KeyPressed, KeyReleased, MouseMoved
+from guikit.events import (
+    Key,
+    KeyPressed,
+    KeyReleased,
+    MouseButtonPressed,
+    MouseButtonReleased,
+    MouseMoved,
+)
 from guikit.gui.tabs import TabsStyle
 from guikit.render.damage import changed_boxes
 from guikit.render.software import SoftwareRenderer
@@ -152,6 +159,30 @@ def test_switching_tabs_fades_one_out_and_the_next_in_with_its_place_on_the_line
         assert np.abs(after[point] - before[point]).max() > 40, point
         expected = before[point] + (after[point] - before[point]) * SHARE
         assert np.abs(midway[point] - expected).max() <= 2, (point, midway[point], expected)
+
+
+def test_a_pressed_tab_shows_its_pressed_skin_and_eases_to_focused_on_release(tabs):
+    draw = Software()
+    at = probe(tabs, 2)
+    x, y, w, h = tab_box(tabs, 2)
+    centre = (x + w / 2, y + h / 2)
+    normal = draw(tabs)[at]
+    tabs.root.handle_event(MouseMoved(*centre))
+    tabs.root.handle_event(MouseButtonPressed(*centre))
+    assert tabs.selected_index == 2, "a press switches at once"
+    draw(tabs)
+    tabs.root.update(1.0)
+    pressed = draw(tabs)[at]
+    tabs.root.handle_event(MouseButtonReleased(*centre))
+    draw(tabs)
+    tabs.root.update(seconds(tabs) / 2)
+    midway = draw(tabs)[at]
+    tabs.root.update(1.0)
+    focused = draw(tabs)[at]
+    # Three looks: normal, the dark amber while held, the amber of the focused bar's tab.
+    assert min(np.abs(pressed - normal).max(), np.abs(focused - pressed).max()) > 40
+    expected = pressed + (focused - pressed) * SHARE
+    assert np.abs(midway - expected).max() <= 2, (midway, expected)
 
 
 def test_reduce_motion_snaps_a_tab(tabs):
