@@ -18,9 +18,9 @@ from __future__ import annotations
 
 import math
 import weakref
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from guikit.gui.component import Component
 from guikit.gui.container import Container
@@ -102,6 +102,19 @@ class TabsStyle(Style):
     """
 
     section = "tabs"
+    moved: ClassVar[Mapping[str, str]] = {
+        "fill": "give it as [tabs.normal] fill",
+        "text": "give it as [tabs.normal] text",
+        "hover_fill": "the tab under the pointer is [tabs.selected]: give its fill there",
+        "selected_fill": "the tab shown is [tabs.active]: give its fill there",
+        "selected_text": "the tab shown is [tabs.active]: give its text there",
+        "focus_fill": "the tab shown while the bar has the focus is [tabs.focused]: give its "
+                      "fill there",
+        "focus_text": "the tab shown while the bar has the focus is [tabs.focused]: give its "
+                      "text there",
+        "disabled_text": "give it as [tabs.disabled] text",
+    }
+    """The flat keys of guikit 0.1's tabs, which now wear a skin per state."""
 
     font: Font = fields.font("default-bold")
     text_size: int = fields.text_size(18)

@@ -425,12 +425,20 @@ class Section:
 
     # -- after reading ----------------------------------------------------------------------
 
-    def check_unknown(self) -> None:
-        """Raise ThemeError for the first key of the own table that no reader asked for."""
+    def check_unknown(self, moved: Mapping[str, str] | None = None) -> None:
+        """Raise ThemeError for the first key of the own table that no reader asked for.
+
+        Args:
+            moved: keys a former version read -> where their value goes now; such a key
+                is reported with that advice instead of the list of known keys.
+        """
         for key, value in self._own.items():
-            if key not in self._known:
-                known = ", ".join(sorted(self._known)) or "none"
-                raise self.fail(key, value, f"unknown key (known: {known})")
+            if key in self._known:
+                continue
+            if moved and key in moved:
+                raise self.fail(key, value, f"no longer read: {moved[key]}")
+            known = ", ".join(sorted(self._known)) or "none"
+            raise self.fail(key, value, f"unknown key (known: {known})")
         for child in self._children:
             child.check_unknown()
 

@@ -20,7 +20,7 @@ A style that needs more than one reader per field overrides `read(section)`.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any, ClassVar, TypeVar
 
 from guikit.theme.section import Section
@@ -39,11 +39,14 @@ class Style:
         fallback: sections whose values fill keys missing from `section`, in order.
         variants: more sections read by this style type (a variant falls back to
             `section` first, e.g. "title" to "label").
+        moved: keys a former release read -> where they went (a theme that still gives
+            one fails with that advice, not a bare "unknown key").
     """
 
     section: ClassVar[str]
     fallback: ClassVar[tuple[str, ...]] = ()
     variants: ClassVar[tuple[str, ...]] = ()
+    moved: ClassVar[Mapping[str, str]] = {}
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)

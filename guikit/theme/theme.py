@@ -342,7 +342,7 @@ class Theme:
                   if isinstance(table := self.tables.get(name), dict)]
         reading = Section(context, chain)
         style = kind.read(reading)
-        reading.check_unknown()
+        reading.check_unknown(kind.moved)
         return style
 
     # -- the book's widgets -----------------------------------------------------------------

@@ -66,6 +66,19 @@ def test_unknown_key_names_file_key_and_value(tmp_path: Path) -> None:
     assert caught.value.key == "button.selected.fil"
 
 
+def test_a_key_a_former_release_read_says_where_it_went(tmp_path: Path) -> None:
+    from guikit.gui.tabs import TabsStyle
+
+    path = write(tmp_path, '[tabs]\nhover_fill = "#334455"\n')
+    with pytest.raises(ThemeError, match=r"mine\.toml: tabs\.hover_fill = '#334455'.*no longer "
+                                         r"read: the tab under the pointer is \[tabs\.selected\]"):
+        Theme.load(path).style(TabsStyle)
+    moved = write(tmp_path, '[tabs.selected]\nfill = "#334455"\n')
+    skin = Theme.load(moved).style(TabsStyle).skins.for_state("selected")
+    assert tuple(skin.image.pixels[skin.image.height // 2, skin.image.width // 2]) == \
+        (0x33, 0x44, 0x55, 255)
+
+
 def test_bad_colour_names_file_key_and_value(tmp_path: Path) -> None:
     path = write(tmp_path, '[label]\ncolor = "#12345"\n')
     with pytest.raises(ThemeError, match=r"mine\.toml: label\.color = '#12345'"):
