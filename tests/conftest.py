@@ -20,6 +20,12 @@ os.environ.setdefault("GUIKIT_GL_DEBUG", "1")
 # captions, whatever the language of the machine it runs on.
 os.environ["LANGUAGE"] = "en"
 
+# PyOpenGL logs, with the exception as an argument, that OpenGL_accelerate is not
+# installed, when guikit's GL modules first import it. pytest keeps each test's log
+# records for the session, and that exception's frames would keep the first GL test's
+# locals (a whole Application) alive: so the import happens here, outside any test.
+import OpenGL.acceleratesupport  # noqa: F401
+
 
 @pytest.fixture(autouse=True)
 def _english_after_each_test() -> Iterator[None]:

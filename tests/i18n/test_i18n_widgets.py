@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import gc
+import weakref
 
 import pytest
 from i18n_support import write_catalog
@@ -186,11 +187,16 @@ def test_a_plain_string_ends_a_widgets_message():
 
 
 def test_widgets_that_are_gone_leave_the_registry():
+    alive = list(live.holders())  # held while the screen is made: no id is reused
+    before = {id(holder) for holder in alive}
     screen, _ = _screen()
-    assert live.holders()
+    made = [weakref.ref(holder) for holder in live.holders() if id(holder) not in before]
+    del alive
+    assert any(isinstance(ref(), Label | Button) for ref in made)
     del screen, _
     gc.collect()
-    assert not [holder for holder in live.holders() if isinstance(holder, Label | Button)]
+    # Its own widgets only: another test's screen may still be held (by pytest, say).
+    assert not [ref() for ref in made if ref() is not None]
 
 
 def test_bad_titles_and_labels_are_refused():
