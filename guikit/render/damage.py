@@ -25,8 +25,9 @@ MAX_RECTS = 8
 BOX_LIMIT = 512
 # Boxes closer than this (pixels) merge: the glyphs of one word become one rectangle.
 SLACK = 4.0
-# Up to this many boxes are merged by the plain loop (numpy costs more than it saves).
-_FEW_BOXES = 8
+# Up to this many boxes are merged by the plain loop (numpy's set-up costs more than it
+# saves: 28 boxes of a hover 80 -> 35 us).
+_FEW_BOXES = 64
 # Tiles of the coverage grid `cover_rects` builds.
 TILE = 32
 
@@ -118,28 +119,43 @@ def merge_boxes(boxes: list[Box] | np.ndarray, max_rects: int, *, slack: float =
     if len(array) > BOX_LIMIT:
         return [_bounding(array)]
     if len(array) <= _FEW_BOXES:
-        # A widget or two changed: the loop below alone, without numpy's set-up.
-        candidates = sorted(array.tolist(), key=lambda b: (b[0] - b[2]) * (b[3] - b[1]))
+        # A widget or two changed (a hovered button's skin and glyphs, old and new: about
+        # 30 boxes): the loop below alone, without numpy's set-up.
+        candidates = sorted(array.tolist(), key=_negative_area)
     else:
         candidates = _without_contained(array, max_rects)
     result: list[Box] = []
     for x0, y0, x1, y1 in candidates:
-        if any(o[0] <= x0 and o[1] <= y0 and x1 <= o[2] and y1 <= o[3] for o in result):
-            continue
-        box = (x0, y0, x1, y1)
-        grown = True
-        while grown:
-            grown = False
-            for index, other in enumerate(result):
-                if _near(box, other, slack):
-                    box = (min(box[0], other[0]), min(box[1], other[1]),
-                           max(box[2], other[2]), max(box[3], other[3]))
-                    del result[index]
-                    grown = True
-                    break
-        result.append(box)
-        if len(result) > max_rects:
-            return [_bounding(array)]
+        for o in result:
+            if o[0] <= x0 and o[1] <= y0 and x1 <= o[2] and y1 <= o[3]:
+                break  # inside a kept rectangle (a glyph inside its button's skin)
+        else:
+            result = _grown_into(result, x0, y0, x1, y1, slack)
+            if len(result) > max_rects:
+                return [_bounding(array)]
+    return result
+
+
+def _negative_area(box: list[float]) -> float:
+    return (box[0] - box[2]) * (box[3] - box[1])
+
+
+def _grown_into(result: list[Box], x0: float, y0: float, x1: float, y1: float,
+                slack: float) -> list[Box]:
+    """`result` with the box added, merged with every kept rectangle it comes near (and
+    those the merged box then comes near), in plain comparisons: no call per pair."""
+    grown = True
+    while grown:
+        grown = False
+        for index, o in enumerate(result):
+            if x0 < o[2] + slack and o[0] < x1 + slack and y0 < o[3] + slack \
+                    and o[1] < y1 + slack:
+                x0, y0 = min(x0, o[0]), min(y0, o[1])
+                x1, y1 = max(x1, o[2]), max(y1, o[3])
+                del result[index]
+                grown = True
+                break
+    result.append((x0, y0, x1, y1))
     return result
 
 
@@ -156,11 +172,6 @@ def _without_contained(array: np.ndarray, max_rects: int) -> list[list[float]]:
     inside &= np.arange(len(big))[None, :] < np.arange(len(array))[:, None]
     keep = ~inside.any(axis=1)
     return array[keep].tolist()
-
-
-def _near(a: Box, b: Box, slack: float) -> bool:
-    return (a[0] < b[2] + slack and b[0] < a[2] + slack
-            and a[1] < b[3] + slack and b[1] < a[3] + slack)
 
 
 def _bounding(array: np.ndarray) -> Box:

@@ -243,22 +243,43 @@ def test_unchecked_frames_leave_no_gl_error(gl_context, target) -> None:
 def test_merging_ten_thousand_boxes_is_bounded(monkeypatch) -> None:
     from guikit.render import damage
 
-    tests = []
-    near = damage._near
-    monkeypatch.setattr(damage, "_near", lambda a, b, slack: tests.append(1) or near(a, b, slack))
+    kept_sizes: list[int] = []  # how many kept rectangles each box was merged against
+    grown_into = damage._grown_into
+
+    def counted(result, *box):
+        kept_sizes.append(len(result))
+        return grown_into(result, *box)
+
+    monkeypatch.setattr(damage, "_grown_into", counted)
     rng = np.random.default_rng(3)
     corners = rng.uniform(0, 1200, (10_000, 2))
     boxes = np.concatenate([corners, corners + rng.uniform(1, 20, (10_000, 2))], axis=1)
     merged = merge_boxes(boxes, 8)
     assert merged == [(*boxes[:, :2].min(axis=0), *boxes[:, 2:].max(axis=0))]
-    assert not tests, "past the box limit: one bounding box, no pairwise tests"
+    assert not kept_sizes, "past the box limit: one bounding box, no pairwise tests"
     some = boxes[:400]
     merged = merge_boxes(some, 8)
     assert 1 <= len(merged) <= 8
-    # Each box meets at most the kept rectangles (<= 9), once per merge it causes.
-    assert len(tests) <= 400 * 9 * 2, len(tests)
+    # Each box is merged at most once, against at most the kept rectangles (<= 9).
+    assert len(kept_sizes) <= 400 and max(kept_sizes) <= 9, (len(kept_sizes), max(kept_sizes))
     for x0, y0, x1, y1 in some.tolist():
         assert any(m[0] <= x0 and m[1] <= y0 and x1 <= m[2] and y1 <= m[3] for m in merged)
+
+
+def test_merging_a_few_boxes_by_the_plain_loop_matches_the_numpy_path(monkeypatch) -> None:
+    """Up to 64 boxes (a hover's old and new skins and glyphs) skip numpy's containment
+    step; the rectangles must be the same either way."""
+    from guikit.render import damage
+
+    rng = np.random.default_rng(5)
+    cases = []
+    for count in (2, 9, 28, 64) * 25:
+        corners = rng.integers(0, 600, (count, 2)).astype(np.float64)
+        cases.append(np.concatenate([corners, corners + rng.integers(1, 80, (count, 2))],
+                                    axis=1))
+    plain = [merge_boxes(boxes, 8, slack=4.0) for boxes in cases]
+    monkeypatch.setattr(damage, "_FEW_BOXES", 0)
+    assert plain == [merge_boxes(boxes, 8, slack=4.0) for boxes in cases]
 
 
 def test_damage_of_many_changed_quads_is_one_bounded_rectangle() -> None:
