@@ -51,12 +51,12 @@ def quad_area(quads: np.ndarray) -> float:
     return float(np.dot(quads[:, W], quads[:, H])) if len(quads) else 0.0
 
 
-def direct_cost(quads: np.ndarray) -> float:
+def direct_cost(quads: np.ndarray, area: float | None = None) -> float:
     """Drawing `quads` (already culled to the viewport) onto the framebuffer: their areas
-    plus per-quad set-up."""
+    (`area`, when the caller summed them already) plus per-quad set-up."""
     if not len(quads):
         return 0.0
-    return quad_area(quads) + QUAD * len(quads) + CALL
+    return (quad_area(quads) if area is None else area) + QUAD * len(quads) + CALL
 
 
 def composite_cost(rects: list[Rect], *, copy: bool) -> float:

@@ -121,9 +121,16 @@ def same_items(old: Sequence[Any], new: Sequence[Any]) -> bool:
         if isinstance(b, tuple):
             if not isinstance(a, tuple) or a[0] is not b[0] or a[1:] != b[1:]:
                 return False
-        elif isinstance(a, tuple) or not (a is b or np.array_equal(a, b)):
+        elif isinstance(a, tuple) or not (a is b or same_array(a, b)):
             return False
     return True
+
+
+def same_array(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether two quad arrays hold the same values: their bytes compared, not
+    `np.array_equal` (a backdrop's fill is a new one-row array every frame, and numpy's
+    comparison set-up cost 5 us of each changed frame, twice)."""
+    return a.shape == b.shape and a.dtype == b.dtype and a.tobytes() == b.tobytes()
 
 
 def cull(data: np.ndarray, dx: float, dy: float, size: tuple[int, int]) -> np.ndarray:
@@ -249,10 +256,10 @@ class FlushSlot:
         content_before = self.content
         self.bands, self.content = backdrop_bands(data, size, white_uv)
         content = data[self.content:]
-        self.direct = direct_cost(content)
+        self._area = quad_area(content)
+        self.direct = direct_cost(content, self._area)
         self._previous_cover = self._cover if content_before == self.content else None
         self._cover = None
-        self._area = quad_area(content)
 
     def _patch(self, items: list[Any]) -> bool | None:
         """Rewrite in place the rows of `data` that changed, when the only changes are
@@ -269,7 +276,7 @@ class FlushSlot:
         updates: list[tuple[int, int, int, Any, float, float]] = []
         for old, new, span in zip(old_items, items, self.spans, strict=True):
             if not isinstance(new, tuple):
-                if isinstance(old, tuple) or not (old is new or np.array_equal(old, new)):
+                if isinstance(old, tuple) or not (old is new or same_array(old, new)):
                     return None
                 continue
             if not isinstance(old, tuple) or old[0] is not new[0] or old[2:] != new[2:]:
