@@ -419,3 +419,38 @@ def test_a_gradient_of_opaque_bands_counts_as_an_opaque_backdrop(gl_context, tar
                 assert np.abs(pixels[5, 5, :3] - [77, 77, 89]).max() <= 1, "grey over the band"
             else:
                 assert tuple(pixels[5, W - 5, :3]) == (255, 0, 255)
+
+
+def test_uniforms_kept_between_flushes_draw_as_a_fresh_renderer_at_each_size(
+        gl_context) -> None:
+    """The UI and blend programs' uniforms are set only when their values change: a
+    renderer going 320x240 -> 200x120 -> 320x240 (layered and direct, opaque and
+    see-through) must draw what a new renderer draws at each size."""
+    menu, _ = menu_of(3, columns=3)
+    textures = {size: Texture2D(*size, "rgba8") for size in ((W, H), (200, 120))}
+    targets = {size: Framebuffer(texture) for size, texture in textures.items()}
+
+    def frame(renderer: GLRenderer, size: tuple[int, int], backdrop: bool) -> np.ndarray:
+        targets[size].clear((0.1, 0.2, 0.3, 1))
+        renderer.begin_frame(*size)
+        if backdrop:
+            renderer.fill_rect((0, 0, *size), (0.05, 0.06, 0.09, 1.0))
+        menu.draw(renderer)
+        renderer.end_frame()
+        return targets[size].read()
+
+    try:
+        for layer_cache in (True, False):
+            for backdrop in (True, False):
+                with GLRenderer(layer_cache=layer_cache) as kept:
+                    for size in ((W, H), (200, 120), (W, H), (200, 120)):
+                        shown = frame(kept, size, backdrop)
+                        with GLRenderer(layer_cache=layer_cache) as fresh:
+                            expected = frame(fresh, size, backdrop)
+                        assert np.array_equal(shown, expected), (layer_cache, backdrop, size)
+                        assert shown.std() > 0  # the menu is there, not a blank frame
+    finally:
+        for framebuffer in targets.values():
+            framebuffer.release()
+        for texture in textures.values():
+            texture.release()

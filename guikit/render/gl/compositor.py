@@ -151,6 +151,7 @@ class Compositor:
         self.blit["u_layer"] = 0
         self._rects_location = GL.glGetUniformLocation(self.blit.id, "u_rects")
         self._viewport_location = GL.glGetUniformLocation(self.blit.id, "u_viewport")
+        self._viewport_value: tuple[int, int] | None = None
         self._rects = (ctypes.c_float * (4 * BLEND_RECTS))()
         self.vao = VertexArray()
 
@@ -209,7 +210,9 @@ class Compositor:
         width, height = size
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
         calls.glUseProgram(self.blit.id)
-        calls.glUniform2f(self._viewport_location, float(width), float(height))
+        if size != self._viewport_value:  # the program keeps it: set when it changes
+            calls.glUniform2f(self._viewport_location, float(width), float(height))
+            self._viewport_value = size
         calls.glActiveTexture(GL.GL_TEXTURE0)
         calls.glBindTexture(GL.GL_TEXTURE_2D, texture)
         calls.glBindVertexArray(self.vao.id)

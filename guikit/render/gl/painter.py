@@ -125,6 +125,10 @@ class QuadPainter:
         self._viewport_location = GL.glGetUniformLocation(self.program.id, "u_viewport")
         self._atlas_scale_location = GL.glGetUniformLocation(self.program.id, "u_atlas_scale")
         self._bound: object | None = None  # the atlas page bound to unit 0 by `paint`
+        # The values the program's uniforms hold: a program keeps its uniforms, and only
+        # guikit uses it, so each is set only when it changes (a call is 4-5 us here).
+        self._viewport_value: tuple[float, float] | None = None
+        self._atlas_scale_value: tuple[float, float] | None = None
 
     def prepare(self, size: tuple[int, int], host: GLStateSnapshot | None = None
                 ) -> frozenset[str]:
@@ -167,7 +171,10 @@ class QuadPainter:
         else:
             kept.add("blend")
         calls.glUseProgram(self.program.id)
-        calls.glUniform2f(self._viewport_location, float(width), float(height))
+        viewport = (float(width), float(height))
+        if viewport != self._viewport_value:
+            calls.glUniform2f(self._viewport_location, *viewport)
+            self._viewport_value = viewport
         self.forget_texture()
         if host is None or host.viewport != (0, 0, width, height):
             calls.glViewport(0, 0, width, height)
@@ -184,8 +191,10 @@ class QuadPainter:
                 # Damage repaints draw rectangle after rectangle from one page: bind it once.
                 calls.glActiveTexture(GL.GL_TEXTURE0)
                 calls.glBindTexture(GL.GL_TEXTURE_2D, texture.id)
-                calls.glUniform2f(self._atlas_scale_location, 1.0 / texture.width,
-                                  1.0 / texture.height)
+                scale = (1.0 / texture.width, 1.0 / texture.height)
+                if scale != self._atlas_scale_value:
+                    calls.glUniform2f(self._atlas_scale_location, *scale)
+                    self._atlas_scale_value = scale
                 self._bound = texture
             buffer.draw(base + first, count)
             stats.draw_calls += 1
