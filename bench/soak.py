@@ -346,8 +346,12 @@ class Player:
         self.tap(Key.DOWN)
         self.tap(Key.DOWN)
         self.tap(Key.RETURN)  # Back to menu: the pause asks first
-        self.tap(Key.LEFT)  # from Keep playing, where the question puts the focus
-        self.tap(Key.RETURN)  # its first button, Back to menu
+        # From Keep playing, where the question puts the focus, to its first button, Back
+        # to menu: on its left, or above it where a small window stacks the buttons (the
+        # move that finds nothing that way does nothing).
+        self.tap(Key.UP)
+        self.tap(Key.LEFT)
+        self.tap(Key.RETURN)
         self.expect("menu", "pause to menu")
 
     def take_frames(self) -> tuple[list[float], list[float]]:
