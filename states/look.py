@@ -422,9 +422,9 @@ def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
     A column designed at 720 pixels keeps its proportions down to the height where
     its text stops shrinking (`MIN_TEXT_SIZE`); below that it would run off the
     window, so it gives up, in order: its offset from the centre, the empty gaps
-    between its parts (`gaps`: Spacers), the spacing of its button columns
-    (`boxes`), the buttons' extra height over what their captions need, and last the
-    size of its larger texts (headings, a score) down to MIN_TEXT_SIZE.
+    between its parts (`gaps`: Spacers) and the spacing of its button columns
+    (`boxes`) by one factor, the buttons' extra height over what their captions need,
+    and last the size of its larger texts (headings, a score) down to MIN_TEXT_SIZE.
 
     `area` (x, y, width, height), when given, is the room instead of the window less its
     margins: the column is centred in it (vertically; it stays centred across the window)
@@ -444,7 +444,7 @@ def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
         return
     screen.anchor_offset = (offset[0], shift)
     gaps, boxes = list(gaps), list(boxes)
-    for shrink in (_shrink_gaps, _shrink_spacing, _shrink_buttons):
+    for shrink in (_shrink_gaps_and_spacing, _shrink_spacing, _shrink_buttons):
         screen.layout()
         excess = screen.size[1] - room
         if excess <= 0:
@@ -466,13 +466,19 @@ def _shrink_texts(screen: VBox, room: float) -> None:
         max(shown, key=lambda label: label.text_size).text_size -= 1
 
 
-def _shrink_gaps(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
-    total = sum(gap.size[1] for gap in gaps)
+def _shrink_gaps_and_spacing(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
+    """The gaps and the button columns' spacing by one factor, so that the column keeps
+    its rhythm: given up one after the other, a heading would sit on its first button
+    while the buttons still stood far apart."""
+    spaced = [(box, max(0, len(box.children) - 1)) for box in boxes]
+    total = sum(gap.size[1] for gap in gaps) + sum(box.spacing * n for box, n in spaced)
     if total <= 0:
         return
     keep = max(0.0, 1.0 - excess / total)
     for gap in gaps:
         gap.size = (gap.size[0], math.floor(gap.size[1] * keep))
+    for box, _count in spaced:
+        box.spacing = max(1, math.floor(box.spacing * keep))
 
 
 def _shrink_spacing(gaps: list[Any], boxes: list[VBox], excess: float) -> None:

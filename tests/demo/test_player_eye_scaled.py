@@ -97,6 +97,20 @@ def test_the_pause_menu_keeps_to_the_room_the_hud_leaves(app):
     assert x <= left and left + column_width <= x + width
 
 
+def test_a_squeezed_column_keeps_its_rhythm(app):
+    """Squeezed into that room, the pause heading keeps a gap over its first button at
+    least as tall as the gaps between the buttons (it sat on the button, the buttons
+    still far apart, when the gaps gave up their room before the spacing)."""
+    scaled(app, 2.0, 2.0)
+    screens.look_at(app, "pause", (1280, 720), language="de")
+    pause = app.stack.top
+    heading_bottom = pause.heading.absolute_position[1] + pause.heading.size[1]
+    buttons = [pause.buttons[name] for name in ("Resume", "Settings", "Back to menu")]
+    tops = [button.absolute_position[1] for button in buttons]
+    spacing = tops[1] - (tops[0] + buttons[0].size[1])
+    assert spacing >= 1 and tops[0] - heading_bottom >= spacing
+
+
 def _veiled(luminance: np.ndarray) -> tuple[np.ndarray, list[Drawn]]:
     """A 320x180 frame of grey `luminance` rows, under the pause's veil and a dialog's
     backdrop, with a dialog over its middle."""
