@@ -6,7 +6,9 @@
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 CELL_W, CELL_H = 168, 120
 COLUMNS = 8
@@ -174,6 +176,19 @@ def window_shot(out: Path, size: tuple[int, int] = (800, 450)) -> Path:
         window.close()
 
 
+def _fade_cells(renderer: Any, root: Any, size: tuple[int, int], change: Callable[[], object],
+                seconds: float) -> list[Any]:
+    """The frames before `change`, mid-way through its `seconds` of transition, and after."""
+    cells = [_cell(renderer, root, size)]
+    change()
+    _cell(renderer, root, size)  # the change is seen: the fades start
+    root.update(seconds / 2)
+    cells.append(_cell(renderer, root, size))
+    root.update(seconds)
+    cells.append(_cell(renderer, root, size))
+    return cells
+
+
 def widget_fade_shot(out: Path) -> Path:
     """A check box, a switch and a list box each taking the focus from a button: the frame
     before, mid-way through the 0.1 s style transition, and after (left to right)."""
@@ -196,14 +211,8 @@ def widget_fade_shot(out: Path) -> Path:
         widget = column.pack(make())
         root = Root(column, theme=theme, window_size=size)
         root.update(1 / 60)  # the tree's time runs, so its styles ease
-        cells = [_cell(renderer, root, size)]
-        widget.grab_focus()
-        _cell(renderer, root, size)  # the change is seen: the fade starts
-        seconds = theme.style_for(widget).transition
-        root.update(seconds / 2)
-        cells.append(_cell(renderer, root, size))
-        root.update(seconds)
-        cells.append(_cell(renderer, root, size))
+        cells = _fade_cells(renderer, root, size, widget.grab_focus,
+                            theme.style_for(widget).transition)
         rows.append(np.concatenate(cells, axis=1))
     return save_png(out / "motion-widget-fades.png", np.concatenate(rows, axis=0))
 
@@ -231,20 +240,17 @@ def tab_fade_shot(out: Path) -> Path:
         root = Root(tabs, theme=theme, window_size=size)
         root.update(1 / 60)  # the tree's time runs, so its styles ease
         root.layout()
-        cells = [_cell(renderer, root, size)]
-        if change == "hover":
-            bx, by = tabs.bar.absolute_position
-            tx, ty, tw, th = tabs.bar.tab_rects(theme)[2]
-            root.handle_event(MouseMoved(bx + tx + tw / 2, by + ty + th / 2))
-        else:
-            tabs.bar.handle_event(KeyPressed(Key.RIGHT))
-            tabs.bar.handle_event(KeyReleased(Key.RIGHT))
-        _cell(renderer, root, size)  # the change is seen: the fades start
-        seconds = tabs.style(theme).transition
-        root.update(seconds / 2)
-        cells.append(_cell(renderer, root, size))
-        root.update(seconds)
-        cells.append(_cell(renderer, root, size))
+
+        def act(change: str = change, tabs: Tabs = tabs, root: Root = root) -> None:
+            if change == "hover":
+                bx, by = tabs.bar.absolute_position
+                tx, ty, tw, th = tabs.bar.tab_rects(theme)[2]
+                root.handle_event(MouseMoved(bx + tx + tw / 2, by + ty + th / 2))
+            else:
+                tabs.bar.handle_event(KeyPressed(Key.RIGHT))
+                tabs.bar.handle_event(KeyReleased(Key.RIGHT))
+
+        cells = _fade_cells(renderer, root, size, act, tabs.style(theme).transition)
         rows.append(np.concatenate(cells, axis=1))
     return save_png(out / "motion-tab-fades.png", np.concatenate(rows, axis=0))
 
