@@ -89,7 +89,7 @@ from typing import TYPE_CHECKING, Any
 
 from guikit.text.bidi import check_direction, paragraph_levels, visual_order
 from guikit.text.lru import LRUCache
-from guikit.text.shaping import ShapedRun, clean, itemise, shape_items, shape_run
+from guikit.text.shaping import Runs, ShapedRun, _boxes, clean, itemise, shape_items
 
 if TYPE_CHECKING:
     from guikit.text.font import Font, GlyphPlacement, LineMetrics
@@ -169,6 +169,8 @@ class Piece:
         x_offsets: per glyph, 1/64 pixels.
         y_offsets: per glyph, 1/64 pixels up.
         box: the inline box, for a box piece.
+        drawn: what a renderer keeps of the piece to draw it again (its glyphs' rows in
+            `guikit.render.textquads`): not part of the layout, and gone with the piece.
     """
 
     start: int
@@ -185,6 +187,7 @@ class Piece:
     x_offsets: tuple[int, ...] = ()
     y_offsets: tuple[int, ...] = ()
     box: InlineBox | None = None
+    drawn: Any = field(default=None, repr=False)
 
     @property
     def rtl(self) -> bool:
@@ -330,7 +333,7 @@ class TextBlock:
         self.height = height
         self.direction = direction
         self._glyphs: tuple[tuple[GlyphPlacement, ...], tuple[int, ...]] | None = None
-        self._starts = [line.start for line in self.lines]
+        self._starts: list[int] | None = None  # the lines' starts, for line_index
 
     def __repr__(self) -> str:
         return f"<TextBlock {len(self.lines)} lines {self.width:.0f}x{self.height:.0f}>"
@@ -380,7 +383,10 @@ class TextBlock:
         """The line a caret at `index` is on (a wrap's end goes to the next line)."""
         if not self.lines:
             return 0
-        return max(0, bisect.bisect_right(self._starts, index) - 1)
+        starts = self._starts
+        if starts is None:
+            starts = self._starts = [line.start for line in self.lines]
+        return max(0, bisect.bisect_right(starts, index) - 1)
 
     def lines_between(self, top: float, bottom: float) -> range:
         """The indices of the lines that overlap the band top..bottom (pixels)."""
@@ -518,7 +524,8 @@ def layout_text(text: str, style: TextStyle, *, width: float | None = None,
 def layout_line(text: str, style: TextStyle, direction: str = "auto") -> TextBlock:
     """`layout_text` of one line (no line break in `text`, no wrapping), the short way:
     what a Label or a HUD readout takes, so a changing score costs little."""
-    check_direction(direction)
+    if direction != "auto":
+        check_direction(direction)
     cleaned = clean(text)
     base, levels = paragraph_levels(cleaned, direction)
     if not cleaned:
@@ -822,42 +829,81 @@ def _build_line(text: str, items: list[ShapedRun], start: int, end: int, base: i
 # Whole texts seen again are the font's layout cache's: this one only has to outlast
 # a few frames of the readouts on screen.
 _PIECES: LRUCache[tuple[Any, ...], Piece] = LRUCache(512)
-_ORDERS: LRUCache[tuple[int, ...], list[int]] = LRUCache(256)
 
 
 def _run_line(text: str, runs: list[tuple[int, int, int, Font | None]], base: int,
               style: TextStyle) -> Line:
     """The one line of `text` (no break, no wrap) from its runs, in visual order."""
-    levels = tuple([level for _start, _end, level, _font in runs])
-    order = _ORDERS.get(levels)
-    if order is None:
-        order = visual_order(levels)
-        _ORDERS.put(levels, order)
+    if len(runs) == 1:
+        # One run: its piece is the whole layout, which the font's layout cache keeps (a
+        # piece cache entry would only repeat it).
+        _start, _end, level, font = runs[0]
+        alone = _run_piece(font, text, style.size, level, 0, 0.0, style, keep=False)
+        ascent, descent, pitch = _line_metrics(style)
+        if font is not style.font and font is not None:
+            a, d, p = _line_metrics(style, font)
+            ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
+        return Line(0, len(text), 0, 0.0, 0.0, max(0.0, alone.width), ascent, descent,
+                    max(pitch, ascent + descent), base, (alone,))
+    # The runs' visual order and the line's metrics (a fallback's taller ones, as above)
+    # depend on the runs and the style only: kept on itemise's cached runs.
+    plan = getattr(runs, "line_plan", None)
+    if plan is None or plan[0] is not style:
+        plan = (style, visual_order([level for _start, _end, level, _font in runs]),
+                *_runs_metrics(runs, style))
+        if isinstance(runs, Runs):
+            runs.line_plan = plan
+    _style, order, ascent, descent, pitch = plan
     pieces: list[Piece] = []
     pen = 0.0
     size = style.size
+    style_id = id(style)
+    get_piece, put_piece = _PIECES.get, _PIECES.put
     for index in order:
         start, end, level, font = runs[index]
         chunk = text[start:end]
         # ids, not the objects' hashes (a frozen dataclass hashes its fields each time):
         # a cached piece holds its style and font, so their ids stay theirs.
-        key = (chunk, start, level, pen, id(style), id(font))
-        piece = _PIECES.get(key)
-        if piece is None:
-            run = shape_run(font, chunk, size, level, start)
-            run.style = style
-            piece = _make_piece(run, start, end, level, pen)
-            _PIECES.put(key, piece)
-        pieces.append(piece)
-        pen += piece.width
+        key = (chunk, start, level, pen, style_id, id(font))
+        found = get_piece(key)
+        if found is None:
+            found = _run_piece(font, chunk, size, level, start, pen, style)
+            put_piece(key, found)
+        pieces.append(found)
+        pen += found.width
+    return Line(0, len(text), 0, 0.0, 0.0, max(0.0, pen), ascent, descent,
+                max(pitch, ascent + descent), base, tuple(pieces))
+
+
+def _runs_metrics(runs: Sequence[tuple[int, int, int, Font | None]],
+                  style: TextStyle) -> tuple[float, float, float]:
+    """(ascent, descent, line height) of a line of `runs` in `style`: the largest of the
+    style's font and of every font drawing a run."""
     ascent, descent, pitch = _line_metrics(style)
     own = style.font
     for _start, _end, _level, font in runs:
-        if font is not own and font is not None:  # a fallback's taller metrics, as above
+        if font is not own and font is not None:
             a, d, p = _line_metrics(style, font)
             ascent, descent, pitch = max(ascent, a), max(descent, d), max(pitch, p)
-    return Line(0, len(text), 0, 0.0, 0.0, max(0.0, pen), ascent, descent,
-                max(pitch, ascent + descent), base, tuple(pieces))
+    return ascent, descent, pitch
+
+
+def _run_piece(font: Font | None, chunk: str, size: int, level: int, start: int, x: float,
+               style: TextStyle, *, keep: bool = True) -> Piece:
+    """The piece of one whole run (`chunk`, at `start` in its line) shaped in `font`:
+    what `shape_run` and `_make_piece` give, without the ShapedRun in between. `keep`:
+    whether the font's run cache keeps the shaped run."""
+    rtl = bool(level & 1)
+    if font is None:
+        ids, clusters, advances, x_offsets, y_offsets = _boxes(chunk, size, rtl)
+    else:
+        ids, clusters, advances, x_offsets, y_offsets = font.shaped_run(chunk, size, rtl,
+                                                                        keep=keep)
+    if start:
+        clusters = tuple([cluster + start for cluster in clusters])
+    pens = tuple(itertools.accumulate(advances, initial=0))
+    return Piece(start, start + len(chunk), level, style, font, x, pens[-1] / 64.0, ids,
+                 clusters, pens[:-1], advances, x_offsets, y_offsets)
 
 
 def _line_metrics(style: TextStyle, font: Font | None = None) -> tuple[float, float, float]:
