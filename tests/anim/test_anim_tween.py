@@ -22,6 +22,18 @@ class Thing:
         self.pair = (0.0, 0.0)
 
 
+@pytest.fixture
+def clock():
+    return anim.Animator()
+
+
+@pytest.fixture(autouse=True)
+def _motion_on():
+    anim.reduce_motion = False
+    yield
+    anim.reduce_motion = False
+
+
 def run(clock, seconds, dt):
     for _ in range(round(seconds / dt)):
         clock.update(dt)

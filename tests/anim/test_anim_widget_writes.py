@@ -13,6 +13,18 @@ from guikit.gui.button import Button
 from guikit.gui.container import Container
 
 
+@pytest.fixture
+def clock():
+    return anim.Animator()
+
+
+@pytest.fixture(autouse=True)
+def _motion_on():
+    anim.reduce_motion = False
+    yield
+    anim.reduce_motion = False
+
+
 def _clean(box: Container) -> None:
     """What a draw leaves: nothing dirty, nothing stale."""
     box._stale.clear()
