@@ -56,8 +56,9 @@ class DemoScreen(Screen):
         return look.theme_scale(size[1])
 
     def text_factor_for(self, size: tuple[int, int]) -> float:
-        """The player's text size, on top of `scale_for` (`look.text_factor`)."""
-        return look.text_factor(size[1])
+        """The player's text size, on top of `scale_for`, the theme's body text growing
+        only up to `look.LARGE_TEXT` (`look.theme_text_factor`)."""
+        return look.theme_text_factor(size[1], self.base_theme.text_size)
 
     def text_px(self, design_size: float) -> int:
         """A text size designed at 720 pixels high, scaled as the theme's text is (the
@@ -161,7 +162,13 @@ class ColumnScreen(DemoScreen):
         self.fit_parts(size)
         self.root.anchor_offset = (0, look.scaled(self.offset, height))
         look.fit_column(self.root, size, gaps=[spacer for spacer, _ in self._gaps],
-                        boxes=[box for box, _ in self._button_boxes])
+                        boxes=[box for box, _ in self._button_boxes],
+                        area=self.column_area(size))
+
+    def column_area(self, size: tuple[int, int]) -> tuple[float, float, float, float] | None:
+        """Hook: the room (x, y, width, height) the column fits in; None: the window less
+        `look.edge_margin`."""
+        return None
 
     def fit_parts(self, size: tuple[int, int]) -> None:
         """Hook: size what is neither a heading, a gap nor a button column (before the

@@ -254,6 +254,17 @@ def text_factor(height: int) -> float:
     return round(max(_natural(height) * ui * text, MIN_SCALE) / theme_scale(height), 2)
 
 
+def theme_text_factor(height: int, body: float) -> float:
+    """`text_factor` for the theme's text, whose body text (`body` px, the theme's [font]
+    size) grows with the player's scales only up to `LARGE_TEXT`, as the demo's own text
+    does (`text_growth`): at UI and text 200% the tabs, buttons and dialogs were drawn at
+    four times their size (72 px at 720), nearly twice the screens' headings, and a
+    Settings page then had room for one row. Never less than 1 for a text size above
+    100%: the cap stops the growth, it does not undo the UI scale's."""
+    factor = text_factor(height)
+    return min(factor, round(max(1.0, text_growth(body, height) / size_growth(height)), 2))
+
+
 def text_growth(value: float, height: int) -> float:
     """How much the player's scales grow text designed at `value` px (see `LARGE_TEXT`)."""
     total = size_growth(height) * text_factor(height)
@@ -341,6 +352,14 @@ def edge_margin(height: int) -> int:
     return max(3, scaled(12, height))
 
 
+def edge_gap(height: int) -> int:
+    """The least room anything keeps from the window's edges, whatever the player's UI
+    scale: half of `edge_margin` at a UI scale of 100% (what the HUD's hint line keeps),
+    at least 2. A small UI does not make the window's edge cut less: a panel hugging it
+    reads as cut off at any scale (`guikit.screencheck.default_margin`)."""
+    return max(2, round(12 * _natural(height)) // 2)
+
+
 _wrapped: weakref.WeakKeyDictionary[Any, tuple[Any, str]] = weakref.WeakKeyDictionary()
 """Label -> (the text it was given, the lines `fit_width` broke it into)."""
 
@@ -396,26 +415,36 @@ def _greedy_lines(label: Any, text: str, width: float) -> list[str]:
 
 
 def fit_column(screen: VBox, size: tuple[int, int], *, gaps: Iterable[Any] = (),
-               boxes: Iterable[VBox] = ()) -> None:
+               boxes: Iterable[VBox] = (),
+               area: tuple[float, float, float, float] | None = None) -> None:
     """Lay out a centred screen column so that it fits the window with `edge_margin`.
 
     A column designed at 720 pixels keeps its proportions down to the height where
     its text stops shrinking (`MIN_TEXT_SIZE`); below that it would run off the
     window, so it gives up, in order: its offset from the centre, the empty gaps
-    between its parts (`gaps`: Spacers), the spacing of its button columns
-    (`boxes`), the buttons' extra height over what their captions need, and last the
-    size of its larger texts (headings, a score) down to MIN_TEXT_SIZE.
+    between its parts (`gaps`: Spacers) and the spacing of its button columns
+    (`boxes`) by one factor, the buttons' extra height over what their captions need,
+    and last the size of its larger texts (headings, a score) down to MIN_TEXT_SIZE.
+
+    `area` (x, y, width, height), when given, is the room instead of the window less its
+    margins: the column is centred in it (vertically; it stays centred across the window)
+    and shrinks to its height, as the pause menu fits between the game's HUD panels.
     """
     _width, height = size
-    margin = edge_margin(height)
-    room = height - 2 * margin
+    if area is None:
+        margin = edge_margin(height)
+        room, shift = float(height - 2 * margin), 0.0
+    else:
+        room, shift = float(area[3]), area[1] + area[3] / 2 - height / 2
+    offset = screen.anchor_offset
+    screen.anchor_offset = (offset[0], offset[1] + shift)
     screen.window_size = size
     screen.layout()
-    if screen.size[1] <= room - 2 * abs(screen.anchor_offset[1]):
+    if screen.size[1] <= room - 2 * abs(offset[1]):
         return
-    screen.anchor_offset = (screen.anchor_offset[0], 0)
+    screen.anchor_offset = (offset[0], shift)
     gaps, boxes = list(gaps), list(boxes)
-    for shrink in (_shrink_gaps, _shrink_spacing, _shrink_buttons):
+    for shrink in (_shrink_gaps_and_spacing, _shrink_spacing, _shrink_buttons):
         screen.layout()
         excess = screen.size[1] - room
         if excess <= 0:
@@ -437,13 +466,19 @@ def _shrink_texts(screen: VBox, room: float) -> None:
         max(shown, key=lambda label: label.text_size).text_size -= 1
 
 
-def _shrink_gaps(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
-    total = sum(gap.size[1] for gap in gaps)
+def _shrink_gaps_and_spacing(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
+    """The gaps and the button columns' spacing by one factor, so that the column keeps
+    its rhythm: given up one after the other, a heading would sit on its first button
+    while the buttons still stood far apart."""
+    spaced = [(box, max(0, len(box.children) - 1)) for box in boxes]
+    total = sum(gap.size[1] for gap in gaps) + sum(box.spacing * n for box, n in spaced)
     if total <= 0:
         return
     keep = max(0.0, 1.0 - excess / total)
     for gap in gaps:
         gap.size = (gap.size[0], math.floor(gap.size[1] * keep))
+    for box, _count in spaced:
+        box.spacing = max(1, math.floor(box.spacing * keep))
 
 
 def _shrink_spacing(gaps: list[Any], boxes: list[VBox], excess: float) -> None:
@@ -526,6 +561,7 @@ __all__ = [
     "builtin_colors",
     "colors",
     "draw_background",
+    "edge_gap",
     "edge_margin",
     "fit_column",
     "fit_menu_buttons",
@@ -548,5 +584,6 @@ __all__ = [
     "theme",
     "theme_scale",
     "theme_text",
+    "theme_text_factor",
     "user_scales",
 ]

@@ -40,8 +40,9 @@ from guikit.render.cost import (
 )
 from guikit.render.damage import (
     area,
-    cover_rects,
+    covering,
     damaged_rects,
+    grown_cover,
     pixel_boxes,
     quads_touching,
     rects_of,
@@ -120,9 +121,16 @@ def same_items(old: Sequence[Any], new: Sequence[Any]) -> bool:
         if isinstance(b, tuple):
             if not isinstance(a, tuple) or a[0] is not b[0] or a[1:] != b[1:]:
                 return False
-        elif isinstance(a, tuple) or not (a is b or np.array_equal(a, b)):
+        elif isinstance(a, tuple) or not (a is b or same_array(a, b)):
             return False
     return True
+
+
+def same_array(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether two quad arrays hold the same values: their bytes compared, not
+    `np.array_equal` (a backdrop's fill is a new one-row array every frame, and numpy's
+    comparison set-up cost 5 us of each changed frame, twice)."""
+    return a.shape == b.shape and a.dtype == b.dtype and a.tobytes() == b.tobytes()
 
 
 def cull(data: np.ndarray, dx: float, dy: float, size: tuple[int, int]) -> np.ndarray:
@@ -166,11 +174,17 @@ class FlushSlot:
         self.timed: tuple[int, float, bool, bool] | None = None
         self.layer: Layer | None = None
         self.layer_valid = False
+        # The layer's read-only copy a blend samples (`GLRenderer.sample_copy`), and the
+        # rectangles of the layer repainted since it was last brought up to date (None:
+        # all of it).
+        self.sampled: Layer | None = None
+        self.unsynced: list[Rect] | None = None
         self.buffer_holds_data = False
         # The framebuffer this slot's image was last put on (-1: none or unknown).
         self.shown_on = -1
-        self._cover: list[Rect] | None = None
-        self._previous_cover: list[Rect] | None = None
+        # (tiles, tight) of `covering`: what a composite touches is `tight`.
+        self._cover: tuple[list[Rect], list[Rect]] | None = None
+        self._previous_cover: tuple[list[Rect], list[Rect]] | None = None
         self._area = 0.0
 
     @property
@@ -242,10 +256,10 @@ class FlushSlot:
         content_before = self.content
         self.bands, self.content = backdrop_bands(data, size, white_uv)
         content = data[self.content:]
-        self.direct = direct_cost(content)
+        self._area = quad_area(content)
+        self.direct = direct_cost(content, self._area)
         self._previous_cover = self._cover if content_before == self.content else None
         self._cover = None
-        self._area = quad_area(content)
 
     def _patch(self, items: list[Any]) -> bool | None:
         """Rewrite in place the rows of `data` that changed, when the only changes are
@@ -262,7 +276,7 @@ class FlushSlot:
         updates: list[tuple[int, int, int, Any, float, float]] = []
         for old, new, span in zip(old_items, items, self.spans, strict=True):
             if not isinstance(new, tuple):
-                if isinstance(old, tuple) or not (old is new or np.array_equal(old, new)):
+                if isinstance(old, tuple) or not (old is new or same_array(old, new)):
                     return None
                 continue
             if not isinstance(old, tuple) or old[0] is not new[0] or old[2:] != new[2:]:
@@ -310,22 +324,24 @@ class FlushSlot:
         self.stale_rows = []
 
     def keep_cover(self, damage: list[Rect]) -> None:
-        """Keep the last cover when everything that changed lies inside it (a selection
-        moved): the cover is not worked out again."""
+        """Keep the last cover, grown where needed, when everything that changed lies
+        inside its tiles (a selection moved): the cover is not worked out again."""
         previous = self._previous_cover
-        if previous is not None and _inside(damage, previous):
-            self._cover = previous
+        if previous is not None:
+            tight = grown_cover(previous[0], previous[1], damage)
+            if tight is not None:
+                self._cover = (previous[0], tight)
 
     def cover(self) -> list[Rect]:
-        """The tiles the non-backdrop quads cover: what a composite has to touch."""
+        """Rectangles holding every non-backdrop quad: what a composite has to touch."""
         if self._cover is None:
-            self._cover = cover_rects(self.quads[self.content:], self.size)
-        return self._cover
+            self._cover = covering(self.quads[self.content:], self.size)
+        return self._cover[1]
 
     def composite_estimate(self, copy: bool) -> float:
         """What a composite costs: exact once the cover is known, else from the quads' area."""
         if self._cover is not None:
-            return composite_cost(self._cover, copy=copy)
+            return composite_cost(self._cover[1], copy=copy)
         # Until the cover is worked out: the quads' own area, at most the viewport.
         return composite_cost([(0, 0, min(self._area, self.size[0] * self.size[1]), 1)],
                               copy=copy)
@@ -341,7 +357,21 @@ class FlushSlot:
         else:
             self.layer.resize(size)
         self.layer_valid = False
+        self.unsynced = None
         return True
+
+    def sampled_copy(self, size: tuple[int, int]) -> tuple[Layer, bool]:
+        """The layer's read-only copy at `size`, and whether it was just made (which
+        binds its texture)."""
+        sampled = self.sampled
+        if sampled is not None and sampled.size == size:
+            return sampled, False
+        if sampled is None:
+            self.sampled = sampled = Layer(size)
+        else:
+            sampled.resize(size)
+        self.unsynced = None
+        return sampled, True
 
     def release(self) -> None:
         """Delete the slot's buffers and layer."""
@@ -349,6 +379,8 @@ class FlushSlot:
         self.patch_buffer.release()
         if self.layer is not None:
             self.layer.release()
+        if self.sampled is not None:
+            self.sampled.release()
 
 
 class FlushDrawer:
@@ -457,21 +489,31 @@ class FlushDrawer:
                       copy: bool) -> None:
         renderer = self.renderer
         size = renderer.size
-        if slot.ensure_layer(size):
+        repaint_all = slot.ensure_layer(size)
+        if repaint_all:
             renderer.painter.forget_texture()  # making the layer's texture bound it
-            self._repaint_all(slot)
-        elif not slot.layer_valid:
-            self._repaint_all(slot)
-        elif old is not None:
+        repaint_all = repaint_all or not slot.layer_valid
+        rects: list[Rect] | None = []
+        if not repaint_all and old is not None:
             rects = self._damage(slot, old)
             if rects is None:
-                self._repaint_all(slot)
+                repaint_all = True
             elif rects:
                 slot.keep_cover(rects)
-                drawn = self._paint_rects(slot, slot.own_layer.framebuffer.id, rects,
-                                          clear=True)
-                slot.chooser.measured_repaint(repaint_cost(rects, drawn, slot.direct))
-        self._composite(slot, host, copy)
+        # The backdrop's clears go on the host before the layer is drawn: right after the
+        # host's own clear they are folded into it (llvmpipe only changes the clear
+        # colour of the frame it has not started yet); after the layer's framebuffer was
+        # bound, that frame is gone to the rasteriser and each clear is a fill of its own
+        # (the 30-row hover frame cleared 921,600 pixels twice).
+        cover = self._cover_plan(slot, host, copy)
+        if repaint_all:
+            self._repaint_all(slot)
+        elif rects:
+            drawn = self._paint_rects(slot, slot.own_layer.framebuffer.id, rects, clear=True)
+            slot.chooser.measured_repaint(repaint_cost(rects, drawn, slot.direct))
+            if slot.unsynced is not None:
+                slot.unsynced += rects
+        self._put_layer(slot, host, copy, cover)
 
     def _damage(self, slot: FlushSlot, old: np.ndarray) -> list[Rect] | None:
         """Rectangles to repaint, or None to repaint everything: from the rows the build
@@ -504,6 +546,7 @@ class FlushDrawer:
             slot.upload()
             renderer.painter.paint(slot.buffer, content, slot.content, renderer.stats)
         slot.layer_valid = True
+        slot.unsynced = None
         slot.chooser.measured_repaint(repaint_cost(None, 0, slot.direct))
 
     def _paint_rects(self, slot: FlushSlot, framebuffer: int, rects: list[Rect], *,
@@ -562,11 +605,15 @@ class FlushDrawer:
 
     def _composite(self, slot: FlushSlot, host: int, copy: bool, *,
                    keep_read: bool = True) -> None:
+        self._put_layer(slot, host, copy, self._cover_plan(slot, host, copy),
+                        keep_read=keep_read)
+
+    def _cover_plan(self, slot: FlushSlot, host: int, copy: bool) -> list[Rect]:
+        """The rectangles of the layer to put on the host; the backdrop's bands are
+        cleared onto the host here when the layer goes on only where the UI is."""
         renderer = self.renderer
-        stats = renderer.stats
         size = renderer.size
         started = time.perf_counter()
-        renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
         rects = slot.cover()
         width, height = size
         if copy and sum(r[2] * r[3] for r in rects) >= WHOLE_COPY_SHARE * width * height:
@@ -574,22 +621,62 @@ class FlushDrawer:
             # clear first would only make the copy wait for it.
             rects = [(0, 0, width, height)]
         elif slot.bands:
-            stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
+            renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
+            renderer.stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
+        renderer.stats.composite_ms += (time.perf_counter() - started) * 1000.0
+        return rects
+
+    def _put_layer(self, slot: FlushSlot, host: int, copy: bool, rects: list[Rect], *,
+                   keep_read: bool = True) -> None:
+        """Copy or blend `rects` of the slot's layer onto the host."""
+        renderer = self.renderer
+        stats = renderer.stats
+        size = renderer.size
+        started = time.perf_counter()
+        renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
         if rects:
             if copy:
                 renderer.compositor.copy(slot.own_layer, host, rects, size,
                                          keep_read and renderer.preserve_state)
             else:
-                renderer.compositor.blend(slot.own_layer, host, rects, size,
-                                          renderer.painter.program.id)
+                renderer.compositor.blend(self._sampled_texture(slot, host), host, rects,
+                                          size, renderer.painter.program.id)
                 renderer.painter.forget_texture()
             stats.draw_calls += len(rects)
             stats.composited_pixels += int(sum(r[2] * r[3] for r in rects))
         stats.composite_ms += (time.perf_counter() - started) * 1000.0
 
+    def _sampled_texture(self, slot: FlushSlot, host: int) -> int:
+        """The texture a blend of the slot's layer samples: the layer itself, or, with
+        `GLRenderer.sample_copy`, its read-only copy brought up to date by copies of what
+        was repainted since (leaves `host` bound for drawing)."""
+        renderer = self.renderer
+        layer = slot.own_layer
+        if not renderer.sample_copy:
+            return layer.texture.id
+        sampled, made = slot.sampled_copy(layer.size)
+        if made:
+            renderer.painter.forget_texture()  # making its texture bound it
+        stale = slot.unsynced
+        if stale != []:
+            # Inside the viewport: a copy reaching past it would be drawn, not copied, and
+            # so make the copy a texture llvmpipe rendered into.
+            rects = ([(0, 0, *layer.size)] if stale is None
+                     else _clipped(stale, layer.size))
+            renderer.compositor.copy_rects(layer.framebuffer.id, sampled.framebuffer.id,
+                                           rects, layer.size, renderer.preserve_state)
+            renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
+            slot.unsynced = []
+        return sampled.texture.id
 
-def _inside(rects: list[Rect], cover: list[Rect]) -> bool:
-    """Whether every rectangle lies inside one of the cover rectangles."""
-    return all(any(c[0] <= r[0] and c[1] <= r[1] and r[0] + r[2] <= c[0] + c[2]
-                   and r[1] + r[3] <= c[1] + c[3] for c in cover) for r in rects)
 
+def _clipped(rects: list[Rect], size: tuple[int, int]) -> list[Rect]:
+    """The whole-pixel parts of `rects` inside a viewport of `size`, empty ones dropped."""
+    width, height = size
+    clipped: list[Rect] = []
+    for x, y, w, h in rects:
+        x0, y0 = max(0, math.floor(x)), max(0, math.floor(y))
+        x1, y1 = min(width, math.ceil(x + w)), min(height, math.ceil(y + h))
+        if x1 > x0 and y1 > y0:
+            clipped.append((x0, y0, x1 - x0, y1 - y0))
+    return clipped

@@ -64,7 +64,7 @@ from guikit.text.bidi import directed
 from guikit.theme import WHITE, Color, Theme
 
 if TYPE_CHECKING:
-    from guikit.resources import Image
+    from guikit.resources import Picture
     from guikit.text.atlas import Atlas
     from guikit.text.font import Font
 
@@ -144,8 +144,13 @@ class GLRenderer(Renderer):
             version = (int(GL.glGetIntegerv(GL.GL_MAJOR_VERSION)),
                        int(GL.glGetIntegerv(GL.GL_MINOR_VERSION)))
             self._base_instance = version >= (4, 2)
+            renderer_name = GL.glGetString(GL.GL_RENDERER) or b""
         finally:
             construction.restore()
+        self.sample_copy = b"llvmpipe" in renderer_name
+        """Whether a blended layer is sampled from a copy that is never drawn into
+        (`guikit.render.gl.compositor`): on llvmpipe, where sampling the layer itself
+        made the composite wait for the host's clear; a GPU samples the layer."""
         self._text = TextQuads(self.atlas_textures.glyph_region)
         self._text_delta = np.zeros(QUAD_FLOATS, np.float32)  # text(): position and colour
         self._text_delta_for: tuple[float, float, Color] | None = None
@@ -409,7 +414,7 @@ class GLRenderer(Renderer):
               self.atlas_textures.white_page]], np.float32))
 
     def image(
-        self, image: Image, rect: Rect, *, source: Rect | None = None, tint: Color = WHITE
+        self, image: Picture, rect: Rect, *, source: Rect | None = None, tint: Color = WHITE
     ) -> None:
         """Draw (part of) an image stretched over a rectangle (a picture with no pixels
         draws nothing)."""
@@ -424,7 +429,7 @@ class GLRenderer(Renderer):
 
     def nine_slice(
         self,
-        image: Image,
+        image: Picture,
         rect: Rect,
         margins: tuple[int, int, int, int],
         *,
@@ -491,7 +496,7 @@ class GLRenderer(Renderer):
     def _draw_fill(self, rect: Rect, color: Color) -> None:
         self.fill_rect(rect, color)
 
-    def _draw_image(self, image: Image, rect: Rect, source: Rect | None, tint: Color) -> None:
+    def _draw_image(self, image: Picture, rect: Rect, source: Rect | None, tint: Color) -> None:
         self.image(image, rect, source=source, tint=tint)
 
     def _draw_text(
