@@ -10,6 +10,11 @@ PATH``, with the guikit of another checkout (the code before HarfBuzz shaping),
 all in alternating rounds of the same invocation; the "/before" column is the
 median over rounds of each round's ratio to the baseline run just before it.
 
+Before the measured scripts each worker draws a Latin label for as many frames,
+unmeasured, with a renderer of its own: the first renderer of a process meets
+llvmpipe's first draws, and choosing its path by their times it could keep the
+slower one for hundreds of frames (the first script measured 1.5x in some runs).
+
 The label's font is the shipped DejaVu Sans with the shipped Noto Sans CJK JP
 subset as its fallback (see bench/_label_bench.py, which bench/label_change.py
 shares). A second figure per script counts the calls
@@ -44,6 +49,9 @@ from _label_bench import (  # (the helper next to this script)
     worker_arguments,
 )
 
+WARM_UP = "latin"
+"""The script drawn first, unmeasured, by a renderer of its own (see run_guikit)."""
+
 
 def run_guikit(root: Path, frames: int) -> dict:
     """Measure the guikit found at `root` in this process."""
@@ -60,17 +68,19 @@ def run_guikit(root: Path, frames: int) -> dict:
         shaping = None
     target = Framebuffer(Texture2D(WIDTH, HEIGHT, "rgba8"))
     out: dict = {}
-    for script in SCRIPTS:
+    for index, script in enumerate((WARM_UP, *SCRIPTS)):
         renderer = GLRenderer()
         box = Container()
         label = box.pack(Label(text(script, 0), font=font, size=18, position=(40, 40)))
+        # (The warm-up's numbers are others: no text measured after it was laid out by it.)
+        shift = 50000 if index == 0 else 0
 
         def frame(number: int, change: bool, label=label, box=box, renderer=renderer,
-                  script=script) -> float:
+                  script=script, shift=shift) -> float:
             GL.glFinish()
             cpu = time.thread_time()
             if change:
-                label.text = text(script, number)
+                label.text = text(script, number + shift)
             target.use()
             GL.glClearColor(0.05, 0.06, 0.09, 1.0)
             GL.glClear(GL.GL_COLOR_BUFFER_BIT)
@@ -81,6 +91,14 @@ def run_guikit(root: Path, frames: int) -> dict:
 
         for number in range(30):
             frame(number, True)
+        if index == 0:
+            # The process's first renderer: llvmpipe's first draws are slow, and a renderer
+            # that measures its paths then may keep a slower one for hundreds of frames
+            # (whichever script came first measured 1.5x): draw it, measure nothing.
+            for number in range(30, 30 + frames):
+                frame(number, True)
+            renderer.release()
+            continue
         samples = [frame(number, True) for number in range(30, 30 + frames)]
         calls = "-"
         if shaping is not None:
