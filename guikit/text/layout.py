@@ -873,7 +873,12 @@ def _run_line(text: str, runs: list[tuple[int, int, int, Font | None]], base: in
             key = (chunk, start, level, pen, style_id, id(font))
             found = get_piece(key)
             if found is None:
-                found = _run_piece(font, chunk, size, level, start, pen, style)
+                # The font's run cache keeps what may be drawn again elsewhere: a run new to
+                # this line, or one that was here and moved; a run whose text changed where
+                # the last line of these runs had another (a score) is shaped and not kept:
+                # a one-off there, or a value this piece cache holds.
+                keep = before is None or before[0] == chunk
+                found = _run_piece(font, chunk, size, level, start, pen, style, keep=keep)
                 put_piece(key, found)
             last[place] = (chunk, pen, found)
         pieces.append(found)

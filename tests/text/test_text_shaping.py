@@ -359,6 +359,22 @@ def test_the_one_line_path_places_what_the_general_layout_places(text: str) -> N
         assert quick.lines[0].clusters() == general.lines[0].clusters()
 
 
+def test_a_run_moved_by_a_growing_number_is_shaped_once() -> None:
+    # The number's run is new text each time; the Hebrew after it only moves, further each
+    # time: shaped where it first stood, then taken from the font's run cache, however far
+    # the number pushes it. A changing value in place is a one-off, not kept.
+    font = default_font()
+    font.block("ab 7 שלום", 18)
+    calls = shaping.stats.shape_calls
+    for number in (17, 170, 1700, 17000, 170000):
+        font.block(f"ab {number} שלום", 18)
+    assert shaping.stats.shape_calls - calls == 5  # the numbers only
+    held = len(font._runs)
+    for number in range(100, 200):
+        font.block(f"ab {number} שלום", 18)
+    assert len(font._runs) == held  # the same runs, 100 values: none kept
+
+
 def test_a_changing_arabic_readout_shapes_only_its_changed_run() -> None:
     font = packaged_font("default")
     font.block("النقاط: 00000  الوقت: 01:23", 18)
