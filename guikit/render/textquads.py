@@ -2,11 +2,12 @@
 
 A label whose text changes every frame (a score, a timer) must cost little:
 
-* every glyph (font, glyph id, size) gets one quad row at the origin, with its
-  atlas coordinates, when it is first seen: a digit is rasterised and packed into
-  the atlas once, ever;
-* a new text is `Font.layout` (HarfBuzz shaping, cached per run) plus one gather
-  from the rows and two column additions: no per-glyph work past a dict lookup;
+* every glyph (font, glyph id, size) gets one quad row on a line's baseline, with
+  its atlas coordinates, when it is first seen: a digit is rasterised and packed
+  into the atlas once, ever;
+* a new text is `Font.layout` (HarfBuzz shaping, cached per run) plus one pass
+  over its glyphs (a dict lookup and a shift each), one gather from the rows and
+  one column addition (two when glyphs sit above or below the baseline);
 * the finished quads of recent texts are kept too, so a text seen again is a
   dict lookup.
 

@@ -7,7 +7,11 @@ UAX #9 with isolates). `visual_order(levels)` applies rule L2 to a line's runs.
 
 Text with no right-to-left character and no bidi control in a left-to-right (or
 "auto") paragraph is all level 0: it skips the algorithm, so Latin, CJK and
-Devanagari pay nothing for it.
+Devanagari pay nothing for it. A right-to-left paragraph of right-to-left letters,
+their marks and spaces is all level 1, also without it. Other levels are cached:
+by the text's UTF-8 with its digits read as 1 (a changing readout is one entry),
+then by its stand-ins (a character of the same bidi class each: texts of the same
+classes share one entry).
 """
 
 from __future__ import annotations

@@ -10,6 +10,8 @@ mark positioning, Arabic joining and Indic reordering all come from the font.
   variation selectors and spaces stay with the run they are in, so a cluster
   is never split between fonts; an emoji followed by VS16 (U+FE0F) prefers a
   colour font. A character no font has gets `None` (the renderer's visible box).
+* `line_runs` gives a one-line text's levels and runs, cached per font by the
+  text with its digits read as 1 (a changing readout is one entry).
 * `shape_run` shapes one such run (cached per font, size and direction; each
   real HarfBuzz call is counted in `stats`, so a test can check that an
   unchanged frame shapes nothing).
