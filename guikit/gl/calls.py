@@ -104,17 +104,19 @@ def _unchecked(function: Any) -> Any:
     address = ctypes.cast(loaded, ctypes.c_void_p).value
     if not address:
         return function
-    prototype = _QUERY_PROTOTYPES.get(getattr(function, "__name__", ""))
-    if prototype is not None:
-        return prototype(address)
+    name = getattr(function, "__name__", "")
+    if name not in _TYPED:
+        restype = ctypes.c_ubyte if name == "glIsEnabled" else None
+        return ctypes.CFUNCTYPE(restype)(address)
     # A new pointer of the same prototype (argument and result types) has no errcheck.
     return type(loaded)(address)
 
 
-# The state queries take a ctypes buffer: plain pointer types convert it in C, where
-# PyOpenGL's array types run Python for every call.
-_QUERY_PROTOTYPES = {
-    "glGetIntegerv": ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.POINTER(ctypes.c_int)),
-    "glGetBooleanv": ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.POINTER(ctypes.c_ubyte)),
-    "glGetFloatv": ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.POINTER(ctypes.c_float)),
-}
+# Functions with a float, or a pointer-sized integer, among their arguments keep their
+# argument types. Every other one is called with no argument types: ctypes passes a
+# Python int as a C int and a ctypes array as its address, at half the cost of
+# converting through argtypes (0.6 against 1.2-1.6 us a call here; a flush makes 30 to
+# 60). Their arguments must be Python ints (a numpy integer raises ArgumentError).
+_TYPED = frozenset({"glClearColor", "glUniform2f", "glBufferData", "glBufferSubData",
+                    "glVertexAttribPointer"})
+
