@@ -13,8 +13,13 @@ import pytest
 from embedding_support import (
     HOSTILE_STATES,
     MULTISAMPLED_HOSTILE_STATES,
+    clear_hostile_state,
     draw_menu_under_each_hostile_state,
     gl_state,
+    hostile_state_value,
+    read_bound_framebuffer,
+    set_distinctive_gl_state,
+    set_hostile_state,
 )
 from OpenGL import GL
 
@@ -189,3 +194,107 @@ def test_an_upload_reads_no_host_pixel_buffer_and_puts_it_back(gl_context) -> No
         GL.glBindBuffer(GL.GL_PIXEL_UNPACK_BUFFER, 0)
         GL.glPixelStorei(GL.GL_UNPACK_ROW_LENGTH, 0)
         GL.glDeleteBuffers(1, [buffer])
+
+
+# -- the blend of an unchanged see-through layer, under its own narrow snapshot --------------
+
+_ODD_STATES = ("sampler", "polygon_line", "rasterizer_discard", "logic_op_xor",
+               "sample_coverage", "sample_alpha_to_coverage", "sample_mask")
+
+
+def _page() -> Container:
+    """A see-through UI (no backdrop): text and a button over whatever the host drew."""
+    from guikit import Button, Label
+
+    root = Container(position=(12, 10))
+    for row in range(4):
+        root.pack(Label(f"Line {row}: the orbs, the route", size=16, position=(0, 26 * row)))
+    root.pack(Button("Back", position=(0, 120), size=(120, 34)))
+    return root
+
+
+def _odd_extras() -> dict[str, object]:
+    """The hostile states' values and the sRGB switch, read back from GL."""
+    values: dict[str, object] = {name: hostile_state_value(name) for name in _ODD_STATES}
+    values["framebuffer_srgb"] = bool(GL.glIsEnabled(GL.GL_FRAMEBUFFER_SRGB))
+    return values
+
+
+def test_an_unchanged_see_through_layer_blended_alone_puts_back_the_hosts_state(
+        gl_context, target, monkeypatch) -> None:
+    """The blend's narrow snapshot (`BlendState`): under a host's odd state everywhere
+    (its own program, vertex array, textures on eight units, framebuffer, tiny viewport,
+    colour mask, blending, depth, cull, scissor, stencil, sRGB, a sampler, line polygons,
+    rasterizer discard, a logic op, sample coverage), the unchanged frame draws what it
+    drew on a clean state, and every piece of that state reads back as it was."""
+    from guikit.gl.state import GLStateSnapshot
+
+    full_captures: list[int] = []
+    capture = GLStateSnapshot.capture
+
+    def counted(self: GLStateSnapshot) -> None:
+        full_captures.append(1)
+        capture(self)
+
+    monkeypatch.setattr(GLStateSnapshot, "capture", counted)
+    root = _page()
+    with GLRenderer(layer_cache=True) as renderer:
+
+        def frame() -> None:
+            renderer.begin_frame(W, H)
+            root.draw(renderer)
+            renderer.end_frame()
+
+        target.clear((0.0, 0.0, 0.0, 0.0))
+        frame()  # paints the layer and blends it under the full snapshot
+        painted = target.read()
+        assert full_captures, "a painting frame takes the full snapshot"
+        target.clear((0.0, 0.0, 0.0, 0.0))
+        full_captures.clear()
+        frame()  # unchanged: the blend alone
+        assert not full_captures and renderer.stats.composited_pixels > 0
+        assert np.array_equal(target.read(), painted)
+        assert (painted[..., 3] > 200).sum() > 500  # the page is there
+
+        objects = set_distinctive_gl_state(W, H)  # a framebuffer of its own, cleared
+        made = {name: set_hostile_state(name) for name in _ODD_STATES}
+        GL.glEnable(GL.GL_FRAMEBUFFER_SRGB)
+        try:
+            before = {**gl_state(), **_odd_extras()}
+            frame()
+            after = {**gl_state(), **_odd_extras()}
+            assert not full_captures and renderer.stats.composited_pixels > 0
+        finally:
+            GL.glDisable(GL.GL_FRAMEBUFFER_SRGB)
+            for name, objects_made in made.items():
+                clear_hostile_state(name, objects_made)
+            GL.glColorMask(True, True, True, True)
+            shown = read_bound_framebuffer(W, H)
+            _free_distinctive_state(objects)
+    changed = {key: (value, after[key]) for key, value in before.items() if value != after[key]}
+    assert not changed, changed
+    assert np.array_equal(shown, painted), "the host's odd state changed what was blended"
+
+
+def _free_distinctive_state(objects: dict[str, int]) -> None:
+    """Undo `set_distinctive_gl_state` (what the suite's own reset does not put back)."""
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+    GL.glDeleteFramebuffers(1, [objects["framebuffer"]])
+    GL.glUseProgram(0)
+    GL.glDeleteProgram(objects["program"])
+    GL.glBindVertexArray(0)
+    GL.glDeleteVertexArrays(1, [objects["vao"]])
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
+    GL.glDeleteBuffers(2, [objects["array"], objects["elements"]])
+    textures = [value for key, value in objects.items() if key.startswith("texture")]
+    for unit in range(8):
+        GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glDeleteTextures(textures)
+    GL.glCullFace(GL.GL_BACK)
+    GL.glFrontFace(GL.GL_CCW)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
+    GL.glBlendEquation(GL.GL_FUNC_ADD)
+    GL.glClearColor(0.0, 0.0, 0.0, 0.0)

@@ -30,6 +30,15 @@ from guikit.render.base import Rect
 Band = tuple[int, int, tuple[float, float, float, float]]
 """A backdrop band: first pixel row, row past the last, premultiplied colour."""
 _CLEAR_SWITCHES = (GL.GL_SCISSOR_TEST, GL.GL_FRAMEBUFFER_SRGB, GL.GL_RASTERIZER_DISCARD)
+# Off for a blended composite: each would change what it draws, or draw nothing.
+_BLEND_OFF = (GL.GL_DEPTH_TEST, GL.GL_CULL_FACE, GL.GL_SCISSOR_TEST, GL.GL_STENCIL_TEST,
+              GL.GL_FRAMEBUFFER_SRGB, GL.GL_RASTERIZER_DISCARD, GL.GL_COLOR_LOGIC_OP,
+              GL.GL_SAMPLE_ALPHA_TO_COVERAGE, GL.GL_SAMPLE_COVERAGE, GL.GL_SAMPLE_MASK)
+# Premultiplied blending: (src RGB, dst RGB, src alpha, dst alpha, equation RGB, alpha).
+_PREMULTIPLIED = (GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA, GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA,
+                  GL.GL_FUNC_ADD, GL.GL_FUNC_ADD)
+_BLEND_QUERIES = (GL.GL_BLEND_SRC_RGB, GL.GL_BLEND_DST_RGB, GL.GL_BLEND_SRC_ALPHA,
+                  GL.GL_BLEND_DST_ALPHA, GL.GL_BLEND_EQUATION_RGB, GL.GL_BLEND_EQUATION_ALPHA)
 BLEND_RECTS = 16
 """The most rectangles one blended composite draws (the length of ui_blit.vert.glsl's
 u_rects)."""
@@ -114,6 +123,109 @@ class ClearAndBlitState:
         calls.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self._read)
 
 
+class BlendState:
+    """Saves, sets and puts back only what one blended draw of a layer's rectangles with
+    the blit program obeys or changes: the program, the vertex array, unit 0's 2D texture
+    and sampler and the active unit, the blending switch, functions and equations, the
+    depth / cull / scissor / stencil / sRGB / rasterizer-discard / logic-op /
+    sample-coverage switches, the polygon mode, the colour mask and the viewport. The
+    draw framebuffer is the host's, bound as found; the array buffer, the scissor box,
+    the clear colour, the depth mask, the read framebuffer and the other texture units
+    are not touched. What is already as the draw needs it is neither set nor put back.
+
+    An unchanged see-through layer over a frame the host cleared (a still page of text
+    under which a game draws) is this draw and nothing else: the full snapshot, the UI
+    program's state and restoring both cost more than the draw's own calls.
+    """
+
+    __slots__ = ("_active", "_blend", "_blend_on", "_draw", "_mask", "_on", "_polygon",
+                 "_program", "_sampler", "_texture", "_vao", "_viewport", "_viewport_set")
+
+    def __init__(self) -> None:
+        buffer = ctypes.c_int * 4
+        self._draw, self._program, self._vao, self._active = buffer(), buffer(), buffer(), buffer()
+        self._texture, self._sampler, self._polygon, self._viewport = (
+            buffer(), buffer(), buffer(), buffer())
+        self._blend = [buffer() for _ in _BLEND_QUERIES]
+        self._mask = (ctypes.c_ubyte * 4)()
+        self._on: list[int] = []
+        self._blend_on = True
+        self._viewport_set = False
+
+    def enter(self, calls: Any, size: tuple[int, int]) -> int:
+        """Save the state above and set it as the blend needs; returns the draw framebuffer
+        (the host's)."""
+        get = calls.glGetIntegerv
+        get(GL.GL_DRAW_FRAMEBUFFER_BINDING, self._draw)
+        get(GL.GL_CURRENT_PROGRAM, self._program)
+        get(GL.GL_VERTEX_ARRAY_BINDING, self._vao)
+        get(GL.GL_ACTIVE_TEXTURE, self._active)
+        if self._active[0] != GL.GL_TEXTURE0:
+            calls.glActiveTexture(GL.GL_TEXTURE0)
+        get(GL.GL_TEXTURE_BINDING_2D, self._texture)
+        get(GL.GL_SAMPLER_BINDING, self._sampler)
+        if self._sampler[0]:
+            # A sampler object on unit 0 would override the layer's nearest filtering.
+            calls.glBindSampler(0, 0)
+        get(GL.GL_POLYGON_MODE, self._polygon)
+        if self._polygon[0] != GL.GL_FILL:
+            calls.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+        mask = self._mask
+        calls.glGetBooleanv(GL.GL_COLOR_WRITEMASK, mask)
+        if not (mask[0] and mask[1] and mask[2] and mask[3]):
+            calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
+        viewport = self._viewport
+        get(GL.GL_VIEWPORT, viewport)
+        width, height = size
+        self._viewport_set = not (viewport[0] == 0 and viewport[1] == 0
+                                  and viewport[2] == width and viewport[3] == height)
+        if self._viewport_set:
+            calls.glViewport(0, 0, width, height)
+        is_enabled, disable = calls.glIsEnabled, calls.glDisable
+        self._on = on = [cap for cap in _BLEND_OFF if is_enabled(cap)]
+        for cap in on:
+            disable(cap)
+        self._blend_on = bool(is_enabled(GL.GL_BLEND))
+        if not self._blend_on:
+            calls.glEnable(GL.GL_BLEND)
+        blend = self._blend
+        for name, value in zip(_BLEND_QUERIES, blend, strict=True):
+            get(name, value)
+        if (blend[0][0], blend[1][0], blend[2][0], blend[3][0]) != _PREMULTIPLIED[:4]:
+            calls.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA)
+        if blend[4][0] != GL.GL_FUNC_ADD or blend[5][0] != GL.GL_FUNC_ADD:
+            calls.glBlendEquation(GL.GL_FUNC_ADD)
+        return self._draw[0]
+
+    def leave(self, calls: Any) -> None:
+        """Put back what `enter` saved (the program, vertex array and unit 0's texture,
+        which the blend binds, and whatever `enter` had to set)."""
+        calls.glUseProgram(self._program[0])
+        calls.glBindVertexArray(self._vao[0])
+        calls.glBindTexture(GL.GL_TEXTURE_2D, self._texture[0])
+        if self._sampler[0]:
+            calls.glBindSampler(0, self._sampler[0])
+        if self._active[0] != GL.GL_TEXTURE0:
+            calls.glActiveTexture(self._active[0])
+        if self._polygon[0] != GL.GL_FILL:
+            calls.glPolygonMode(GL.GL_FRONT_AND_BACK, self._polygon[0])
+        mask = self._mask
+        if not (mask[0] and mask[1] and mask[2] and mask[3]):
+            calls.glColorMask(mask[0], mask[1], mask[2], mask[3])
+        if self._viewport_set:
+            viewport = self._viewport
+            calls.glViewport(viewport[0], viewport[1], viewport[2], viewport[3])
+        for cap in self._on:
+            calls.glEnable(cap)
+        if not self._blend_on:
+            calls.glDisable(GL.GL_BLEND)
+        blend = self._blend
+        if (blend[0][0], blend[1][0], blend[2][0], blend[3][0]) != _PREMULTIPLIED[:4]:
+            calls.glBlendFuncSeparate(blend[0][0], blend[1][0], blend[2][0], blend[3][0])
+        if blend[4][0] != GL.GL_FUNC_ADD or blend[5][0] != GL.GL_FUNC_ADD:
+            calls.glBlendEquationSeparate(blend[4][0], blend[5][0])
+
+
 class Layer:
     """A texture the size of the viewport that holds a flush's UI."""
 
@@ -153,7 +265,11 @@ class Compositor:
         self._viewport_location = GL.glGetUniformLocation(self.blit.id, "u_viewport")
         self._viewport_value: tuple[int, int] | None = None
         self._rects = (ctypes.c_float * (4 * BLEND_RECTS))()
+        # The rectangles and viewport height u_rects holds (None: unknown), so a still
+        # layer's composite sets it once.
+        self._rects_value: tuple[list[Rect], int] | None = None
         self.vao = VertexArray()
+        self.blend_state = BlendState()
 
     def clear_bands(self, bands: Sequence[Band], size: tuple[int, int]) -> int:
         """Fill backdrop bands with scissored clears; returns the pixels cleared."""
@@ -207,24 +323,55 @@ class Compositor:
         `program`: one draw of a quad per rectangle (`BLEND_RECTS` at most a draw), not a
         scissored draw each (each costs llvmpipe a state validation on the calling thread)."""
         calls = self.calls
-        width, height = size
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host_framebuffer)
+        calls.glActiveTexture(GL.GL_TEXTURE0)
+        self._draw_rects(texture, rects, size)
+        calls.glUseProgram(program)
+
+    def blend_alone(self, texture: int, rects: Sequence[Rect], size: tuple[int, int]) -> int:
+        """Blend `rects` of a layer's `texture` over the bound draw framebuffer, saving and
+        putting back only the state that draw obeys or changes (`BlendState`): for a
+        flush that is this composite and nothing else. Returns the framebuffer drawn on."""
+        calls = self.calls
+        state = self.blend_state
+        host = state.enter(calls, size)
+        try:
+            self._draw_rects(texture, rects, size)
+        finally:
+            state.leave(calls)
+        return host
+
+    def _draw_rects(self, texture: int, rects: Sequence[Rect], size: tuple[int, int]) -> None:
+        """The blend's draw, with unit 0 active and the pipeline state set."""
+        calls = self.calls
+        width, height = size
         calls.glUseProgram(self.blit.id)
         if size != self._viewport_value:  # the program keeps it: set when it changes
             calls.glUniform2f(self._viewport_location, float(width), float(height))
             self._viewport_value = size
-        calls.glActiveTexture(GL.GL_TEXTURE0)
         calls.glBindTexture(GL.GL_TEXTURE_2D, texture)
         calls.glBindVertexArray(self.vao.id)
-        corners = self._rects
+        if len(rects) <= BLEND_RECTS:
+            # One draw; u_rects is set only when the rectangles changed (a still layer
+            # composites the same ones every frame, and only guikit uses this program).
+            wanted = (list(rects), height)
+            if wanted != self._rects_value:
+                self._set_rects(rects, height)
+                self._rects_value = wanted
+            calls.glDrawArrays(GL.GL_TRIANGLES, 0, 6 * len(rects))
+            return
+        self._rects_value = None
         for first in range(0, len(rects), BLEND_RECTS):
             batch = rects[first:first + BLEND_RECTS]
-            for index, (x, y, w, h) in enumerate(batch):
-                x0, y1 = int(x), height - int(y)
-                corners[4 * index:4 * index + 4] = [x0, y1 - int(h), x0 + int(w), y1]
-            calls.glUniform4fv(self._rects_location, len(batch), corners)
+            self._set_rects(batch, height)
             calls.glDrawArrays(GL.GL_TRIANGLES, 0, 6 * len(batch))
-        calls.glUseProgram(program)
+
+    def _set_rects(self, rects: Sequence[Rect], height: int) -> None:
+        corners = self._rects
+        for index, (x, y, w, h) in enumerate(rects):
+            x0, y1 = int(x), height - int(y)
+            corners[4 * index:4 * index + 4] = [x0, y1 - int(h), x0 + int(w), y1]
+        self.calls.glUniform4fv(self._rects_location, len(rects), corners)
 
     def release(self) -> None:
         """Delete the blit program and its vertex array."""

@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 from OpenGL import GL
@@ -420,29 +420,65 @@ class FlushDrawer:
         self._time(slot, layered)
         return layered
 
-    def copy_unchanged(self, slot: FlushSlot) -> bool | None:
-        """Put an unchanged opaque slot's valid layer on the host by clears and copies
-        alone, under `ClearAndBlitState` instead of the full snapshot (a still menu over
-        a frame the host cleared: the common case, and most of its cost was the
-        snapshot). Returns True when done, else whether the slot is to be drawn layered
-        (None: not decided yet), for `draw`."""
+    def put_unchanged(self, slot: FlushSlot) -> bool | None:
+        """Put an unchanged slot's valid layer on the host by the composite alone, under a
+        snapshot of just what it touches instead of the full one: an opaque layer by its
+        clears and copies (`ClearAndBlitState`), a see-through one by its blended draw
+        (`BlendState`). A still menu or page over a frame the host cleared is the common
+        case, and most of its cost was the full snapshot. Returns True when done, else
+        whether the slot is to be drawn layered (None: not decided yet), for `draw`."""
         renderer = self.renderer
         layer = slot.layer
         if layer is None or not slot.layer_valid or layer.size != renderer.size:
             return None
-        if not self.copies(slot):
+        copy = self.copies(slot)
+        texture = None if copy else self._blend_source(slot)
+        if not copy and texture is None:
             return None
-        if not self.choose(slot, True):
+        if not self.choose(slot, copy):
             return False
-        with ClearAndBlitState(renderer.calls, renderer.preserve_state,
-                               scissored=scissored(slot.bands, renderer.size)):
-            host = (current_draw_framebuffer() if renderer.preserve_state
-                    else renderer.frame_framebuffer())
-            renderer.stats.quads += len(slot.quads)
-            # The read framebuffer is put back by the ClearAndBlitState.
-            self._composite(slot, host, True, keep_read=False)
+        renderer.stats.quads += len(slot.quads)
+        if copy:
+            with ClearAndBlitState(renderer.calls, renderer.preserve_state,
+                                   scissored=scissored(slot.bands, renderer.size)):
+                host = (current_draw_framebuffer() if renderer.preserve_state
+                        else renderer.frame_framebuffer())
+                # The read framebuffer is put back by the ClearAndBlitState.
+                self._composite(slot, host, True, keep_read=False)
+        else:
+            host = self._blend_alone(slot, cast(int, texture))
         slot.shown_on = host
         return True
+
+    def _blend_source(self, slot: FlushSlot) -> int | None:
+        """The texture an unchanged see-through layer is blended from when that blend can
+        be made alone (`BlendState`): the host's state is kept, there is no backdrop to
+        clear (an opaque layer over a multisampled host), the layer's sampled copy
+        (`GLRenderer.sample_copy`) is up to date and the atlas has nothing to upload;
+        else None (the full path does what is missing)."""
+        renderer = self.renderer
+        if not renderer.preserve_state or slot.bands or renderer.atlas_textures.dirty():
+            return None
+        if not renderer.sample_copy:
+            return slot.own_layer.texture.id
+        sampled = slot.sampled
+        if sampled is None or sampled.size != renderer.size or slot.unsynced != []:
+            return None
+        return sampled.texture.id
+
+    def _blend_alone(self, slot: FlushSlot, texture: int) -> int:
+        """Blend the slot's unchanged layer from `texture` (`_blend_source`) over the bound
+        framebuffer; returns that framebuffer."""
+        renderer = self.renderer
+        stats = renderer.stats
+        started = time.perf_counter()
+        rects = slot.cover()
+        host = renderer.compositor.blend_alone(texture, rects, renderer.size)
+        renderer.painter.forget_texture()  # unit 0 holds the host's texture again
+        stats.draw_calls += len(rects)
+        stats.composited_pixels += int(sum(r[2] * r[3] for r in rects))
+        stats.composite_ms += (time.perf_counter() - started) * 1000.0
+        return host
 
     def _time(self, slot: FlushSlot, layered: bool) -> None:
         """Give the chooser the wall time since this slot's flush in the frame before (all

@@ -324,7 +324,7 @@ class GLRenderer(Renderer):
               keep_host: bool) -> None:
         layered: bool | None = None
         if not changed and not keep_host:
-            layered = self._drawer.copy_unchanged(slot)
+            layered = self._drawer.put_unchanged(slot)
             if layered is True:
                 return
         state = self._state
