@@ -105,9 +105,12 @@ def _unchecked(function: Any) -> Any:
     if not address:
         return function
     name = getattr(function, "__name__", "")
+    if name in _QUERIES:
+        # A state query returns at once: it keeps the GIL (releasing and taking it back
+        # is a fifth of such a call's cost), as a CFUNCTYPE call would not.
+        return ctypes.PYFUNCTYPE(ctypes.c_ubyte if name == "glIsEnabled" else None)(address)
     if name not in _TYPED:
-        restype = ctypes.c_ubyte if name == "glIsEnabled" else None
-        return ctypes.CFUNCTYPE(restype)(address)
+        return ctypes.CFUNCTYPE(None)(address)
     # A new pointer of the same prototype (argument and result types) has no errcheck.
     return type(loaded)(address)
 
@@ -119,4 +122,5 @@ def _unchecked(function: Any) -> Any:
 # 60). Their arguments must be Python ints (a numpy integer raises ArgumentError).
 _TYPED = frozenset({"glClearColor", "glUniform2f", "glBufferData", "glBufferSubData",
                     "glVertexAttribPointer"})
+_QUERIES = frozenset({"glGetIntegerv", "glGetBooleanv", "glGetFloatv", "glIsEnabled"})
 
