@@ -115,13 +115,23 @@ class GLStateSnapshot:
         full: False leaves out the read framebuffer, the depth function and mask and
             the pixel pack and unpack alignment, for a caller that never changes them
             or puts them back itself (each query and restore costs a GL call).
+        scissor_and_clear: False leaves the scissor box and the clear colour out of
+            `capture`, for a caller that calls `save_scissor_and_clear` before it first
+            changes either (a flush that neither clears nor scissors saves two queries
+            and two calls back).
     """
 
-    def __init__(self, texture_units: int = 4, *, full: bool = True) -> None:
+    def __init__(self, texture_units: int = 4, *, full: bool = True,
+                 scissor_and_clear: bool = True) -> None:
         self._gl = default_calls()
         self.full = full
+        self.scissor_and_clear = scissor_and_clear
         self._names = tuple(name for name in _INTEGERS if full or name not in _OPTIONAL)
         self._ints = [(ctypes.c_int * 4)() for _ in _INTEGERS]
+        self._queries = [(name, buffer) for name, buffer in zip(_INTEGERS, self._ints,
+                                                                  strict=True)
+                         if name in self._names]
+        self._clear_saved = False
         self._enabled = [False] * len(_CAPABILITIES)
         self._viewport = (ctypes.c_int * 4)()
         self._scissor = (ctypes.c_int * 4)()
@@ -147,17 +157,18 @@ class GLStateSnapshot:
         """Record the current state."""
         gl = self._gl
         get = gl.glGetIntegerv
-        for name, buffer in zip(_INTEGERS, self._ints, strict=True):
-            if name in self._names:
-                get(name, buffer)
+        for name, buffer in self._queries:
+            get(name, buffer)
         is_enabled = gl.glIsEnabled
-        self._enabled = [bool(is_enabled(cap)) for cap in _CAPABILITIES]
+        # (0 or 1, or a bool through PyOpenGL's checked calls: compared, never shown.)
+        self._enabled = [is_enabled(cap) for cap in _CAPABILITIES]
         get(GL.GL_VIEWPORT, self._viewport)
-        get(GL.GL_SCISSOR_BOX, self._scissor)
         gl.glGetBooleanv(GL.GL_COLOR_WRITEMASK, self._color_mask)
         if self.full:
             gl.glGetBooleanv(GL.GL_DEPTH_WRITEMASK, self._depth_mask)
-        gl.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE, self._clear)
+        self._clear_saved = False
+        if self.scissor_and_clear:
+            self.save_scissor_and_clear()
         active = self._ints[5][0]
         if len(self._textures) == 1 and active == GL.GL_TEXTURE0:
             get(GL.GL_TEXTURE_BINDING_2D, self._textures[0])
@@ -169,6 +180,14 @@ class GLStateSnapshot:
             if unit == 0:
                 get(GL.GL_SAMPLER_BINDING, self._sampler)
         gl.glActiveTexture(active)
+
+    def save_scissor_and_clear(self) -> None:
+        """Record the scissor box and the clear colour, once per `capture` (a snapshot
+        made with ``scissor_and_clear=False`` puts them back only when this ran)."""
+        if not self._clear_saved:
+            self._gl.glGetIntegerv(GL.GL_SCISSOR_BOX, self._scissor)
+            self._gl.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE, self._clear)
+            self._clear_saved = True
 
     def restore(self, left_enabled: tuple[bool, ...] | None = None,
                 unchanged: frozenset[str] = frozenset()) -> None:
@@ -225,8 +244,9 @@ class GLStateSnapshot:
             gl.glColorMask(mask[0], mask[1], mask[2], mask[3])
         if "viewport" not in unchanged:
             gl.glViewport(viewport[0], viewport[1], viewport[2], viewport[3])
-        gl.glScissor(scissor[0], scissor[1], scissor[2], scissor[3])
-        gl.glClearColor(clear[0], clear[1], clear[2], clear[3])
+        if self._clear_saved:
+            gl.glScissor(scissor[0], scissor[1], scissor[2], scissor[3])
+            gl.glClearColor(clear[0], clear[1], clear[2], clear[3])
 
     @property
     def color_mask(self) -> tuple[bool, bool, bool, bool]:
@@ -242,7 +262,13 @@ class GLStateSnapshot:
 
     def enabled(self, capability: int) -> bool:
         """Whether a switch (GL_BLEND, GL_DEPTH_TEST, ...) was on at `capture`."""
-        return self._enabled[_CAPABILITIES.index(capability)]
+        return bool(self._enabled[_CAPABILITIES.index(capability)])
+
+    @property
+    def switches(self) -> list[bool]:
+        """Whether each of `CAPABILITIES` was on at `capture`, in that order (truthy
+        values: 0 and 1 through the unchecked calls)."""
+        return self._enabled
 
     @property
     def polygon_mode(self) -> int:

@@ -209,7 +209,8 @@ def _page() -> Container:
     root = Container(position=(12, 10))
     for row in range(4):
         root.pack(Label(f"Line {row}: the orbs, the route", size=16, position=(0, 26 * row)))
-    root.pack(Button("Back", position=(0, 120), size=(120, 34)))
+    for column, caption in enumerate(("Back", "Next")):
+        root.pack(Button(caption, position=(130 * column, 120), size=(120, 34)))
     return root
 
 
@@ -298,3 +299,41 @@ def _free_distinctive_state(objects: dict[str, int]) -> None:
     GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
     GL.glBlendEquation(GL.GL_FUNC_ADD)
     GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+
+
+def _scissor_and_clear() -> tuple[object, ...]:
+    return (tuple(int(v) for v in GL.glGetIntegerv(GL.GL_SCISSOR_BOX)),
+            tuple(round(float(v), 4) for v in GL.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE)))
+
+
+@pytest.mark.parametrize("layer_cache", [True, False], ids=["layered", "direct"])
+@pytest.mark.parametrize("backdrop", [True, False], ids=["bands", "see-through"])
+def test_every_path_puts_back_the_hosts_scissor_box_and_clear_colour(
+        target, layer_cache, backdrop) -> None:
+    """The flush's snapshot saves the scissor box and the clear colour only on the paths
+    that set them (`FlushDrawer.save_scissor_and_clear`): each path, under a host that
+    left both odd, puts them back (a backdrop of two bands is two scissored clears; the
+    layer's first paint clears it; a changed frame repaints scissored rectangles, in the
+    layer or, when the host kept its frame, on the host)."""
+    root = _page()
+    host = ((5, 6, 7, 8), (0.25, 0.5, 0.75, 1.0))
+    steps = (("cleared", None), ("cleared", None), ("cleared", "select"), ("kept", "select"),
+             ("kept", None), ("cleared", None))
+    with GLRenderer(layer_cache=layer_cache) as renderer:
+        for kept, change in steps:
+            if change:
+                root.select_next()
+            target.use()
+            if kept == "cleared":
+                GL.glClearColor(0.0, 0.0, 0.0, 1.0)
+                GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+            GL.glScissor(*host[0])
+            GL.glClearColor(*host[1])
+            renderer.begin_frame(W, H, cleared=kept == "cleared")
+            if backdrop:
+                renderer.fill_rect((0, 0, W, H / 2), (0.1, 0.1, 0.2, 1.0))
+                renderer.fill_rect((0, H / 2, W, H / 2), (0.2, 0.1, 0.1, 1.0))
+            root.draw(renderer)
+            renderer.end_frame()
+            assert _scissor_and_clear() == host, (kept, change, renderer.stats)
+    assert renderer.stats.flushes == 1

@@ -159,8 +159,11 @@ class FlushSlot:
         self.items: list[Any] = []
         # Per item: (first row in data, rows) when all its quads are in data, else None.
         self.spans: list[tuple[int, int] | None] = []
-        # The boxes of the rows a build patched in place (None: diff old and new data).
-        self.patch_boxes: np.ndarray | None = None
+        # The rows a build patched in place, as (their old values, first row, row past the
+        # last) (None: it did not patch: diff old and new data), and `patch_boxes` once
+        # worked out from them (only a damage repaint needs them: a direct draw does not).
+        self._patched: list[tuple[np.ndarray, int, int]] | None = None
+        self._patch_boxes: np.ndarray | None = None
         # Rows of data the buffer does not hold yet (the buffer holds the rest).
         self.stale_rows: list[tuple[int, int]] = []
         self.data: np.ndarray | None = None
@@ -204,6 +207,23 @@ class FlushSlot:
         return layer
 
     @property
+    def patch_boxes(self) -> np.ndarray | None:
+        """Whole-pixel (x0, y0, x1, y1) boxes of the quads the last build patched in place,
+        old and new; None when it did not patch (it rebuilt, or nothing changed)."""
+        patched = self._patched
+        if patched is None:
+            return None
+        if self._patch_boxes is None:
+            data = self.quads
+            boxes = []
+            for held, start, stop in patched:
+                fresh = data[start:stop]
+                differ = (held != fresh).any(axis=1)
+                boxes += [held[differ, :4], fresh[differ, :4]]
+            self._patch_boxes = pixel_boxes(np.concatenate(boxes))
+        return self._patch_boxes
+
+    @property
     def opaque(self) -> bool:
         """Whether the quads start with a backdrop that covers the viewport."""
         return bool(self.bands)
@@ -212,7 +232,7 @@ class FlushSlot:
 
     def build(self, items: list[Any], size: tuple[int, int]) -> np.ndarray | None:
         """The flush's quads, or None when they are what the slot already shows."""
-        self.patch_boxes = None
+        self._patched = self._patch_boxes = None
         if self.data is not None and self.size == size:
             if same_items(self.items, items):
                 return None
@@ -266,7 +286,7 @@ class FlushSlot:
         lists that were rewritten in place (a selection moved, a caption kept its length).
 
         Returns:
-            True when rows changed (`patch_boxes` holds their old and new boxes), False
+            True when rows changed (`patch_boxes` gives their old and new boxes), False
             when the items show exactly what the slot does, None when the items changed
             in another way (the caller builds `data` again).
         """
@@ -293,19 +313,20 @@ class FlushSlot:
         data = self.data
         if data is None:
             return None  # nothing built yet to patch
-        boxes = []
+        patched = []
         for first, a, b, drawing, dx, dy in updates:
             fresh = offset_quads(drawing.quads[a:b], dx, dy)
             held = data[first + a:first + b]
-            differ = (held != fresh).any(axis=1)
-            if differ.any():
-                boxes += [held[differ, :4], fresh[differ, :4]]
+            # Bytes compared (a few numpy calls fewer than the values); the old rows are
+            # kept for `patch_boxes`.
+            if held.tobytes() != fresh.tobytes():
+                patched.append((held.copy(), first + a, first + b))
                 held[:] = fresh
                 self.stale_rows.append((first + a, first + b))
         self.items = items
-        if not boxes:
+        if not patched:
             return False
-        self.patch_boxes = pixel_boxes(np.concatenate(boxes))
+        self._patched = patched
         return True
 
     def upload(self) -> None:
@@ -406,6 +427,14 @@ class FlushDrawer:
             else:
                 self._draw_direct(slot, host)
         slot.shown_on = host
+
+    def save_scissor_and_clear(self) -> None:
+        """Before a path first sets the scissor box or the clear colour: have the flush's
+        snapshot save them (it leaves them out until then: a direct draw or a blend sets
+        neither). A no-op outside the full snapshot (`ClearAndBlitState` saves them)."""
+        state = self.renderer.snapshot
+        if state is not None:
+            state.save_scissor_and_clear()
 
     def copies(self, slot: FlushSlot) -> bool:
         """Whether the slot's layer goes on the host by copies (opaque, single-sampled)."""
@@ -516,6 +545,7 @@ class FlushDrawer:
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
         slot.upload()
         if slot.bands:
+            self.save_scissor_and_clear()
             stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, renderer.size)
         content = slot.quads[slot.content:]
         if len(content):
@@ -570,6 +600,7 @@ class FlushDrawer:
         renderer = self.renderer
         calls = renderer.calls
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, slot.own_layer.framebuffer.id)
+        self.save_scissor_and_clear()
         if slot.bands:
             # The backdrop as clears, not a window-sized quad through the UI shader (on
             # llvmpipe that quad alone costs tens of milliseconds).
@@ -611,6 +642,7 @@ class FlushDrawer:
             patches = [quads_touching(data, rect) for rect in rects]
         joined = np.concatenate(patches) if patches else np.zeros((0, QUAD_FLOATS), np.float32)
         slot.patch_buffer.upload(joined)
+        self.save_scissor_and_clear()
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
         if clear:
             calls.glClearColor(0.0, 0.0, 0.0, 0.0)
@@ -657,6 +689,7 @@ class FlushDrawer:
             # clear first would only make the copy wait for it.
             rects = [(0, 0, width, height)]
         elif slot.bands:
+            self.save_scissor_and_clear()
             renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
             renderer.stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
         renderer.stats.composite_ms += (time.perf_counter() - started) * 1000.0

@@ -31,6 +31,9 @@ _OFF = (GL.GL_DEPTH_TEST, GL.GL_CULL_FACE, GL.GL_SCISSOR_TEST, GL.GL_STENCIL_TES
         GL.GL_SAMPLE_ALPHA_TO_COVERAGE, GL.GL_SAMPLE_COVERAGE, GL.GL_SAMPLE_MASK)
 _BLEND = (GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA, GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA,
           GL.GL_FUNC_ADD, GL.GL_FUNC_ADD)
+# Where each of _OFF, and GL_BLEND, is in a snapshot's `switches`.
+_OFF_AT = tuple(CAPABILITIES.index(capability) for capability in _OFF)
+_BLEND_AT = CAPABILITIES.index(GL.GL_BLEND)
 LEFT_ENABLED = tuple(capability == GL.GL_BLEND for capability in CAPABILITIES)
 """The switches as UI drawing leaves them (`GLStateSnapshot.restore(left_enabled=...)`)."""
 
@@ -147,9 +150,14 @@ class QuadPainter:
         calls = self.calls
         width, height = size
         kept = set()
-        for capability in _OFF:
-            if host is None or host.enabled(capability):
+        if host is None:
+            for capability in _OFF:
                 calls.glDisable(capability)
+        else:
+            switches = host.switches
+            for capability, at in zip(_OFF, _OFF_AT, strict=True):
+                if switches[at]:
+                    calls.glDisable(capability)
         if host is None or host.polygon_mode != GL.GL_FILL:
             calls.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
         else:
@@ -163,7 +171,7 @@ class QuadPainter:
             calls.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
         else:
             kept.add("color_mask")
-        if host is None or not host.enabled(GL.GL_BLEND):
+        if host is None or not host.switches[_BLEND_AT]:
             calls.glEnable(GL.GL_BLEND)
         if host is None or host.blend != _BLEND:
             calls.glBlendEquation(GL.GL_FUNC_ADD)

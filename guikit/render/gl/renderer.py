@@ -132,7 +132,11 @@ class GLRenderer(Renderer):
         self.layer_cache = layer_cache
         self.debug = debug_default() if debug is None else bool(debug)
         self.calls = gl_calls(self.debug)
-        self._state = GLStateSnapshot(texture_units=1, full=False)
+        # The scissor box and clear colour are saved by the paths that change them
+        # (`FlushDrawer.save_scissor_and_clear`): a direct draw or a blend does not.
+        self._state = GLStateSnapshot(texture_units=1, full=False, scissor_and_clear=False)
+        self.snapshot: GLStateSnapshot | None = None
+        """The host's state being saved while a flush draws under the full snapshot."""
         self._released = False
         # Making programs, buffers and vertex arrays binds them: leave the host's state be.
         construction = GLStateSnapshot(texture_units=1)
@@ -330,6 +334,7 @@ class GLRenderer(Renderer):
         state = self._state
         if self.preserve_state:
             state.capture()
+            self.snapshot = state
             host = state.draw_framebuffer
         else:
             host = self._host_framebuffer()
@@ -342,6 +347,7 @@ class GLRenderer(Renderer):
             unchanged |= _LEFT_AS_FOUND
         finally:
             if self.preserve_state:
+                self.snapshot = None
                 state.restore(LEFT_ENABLED, unchanged)
 
     def _atlas_dirty(self) -> bool:
