@@ -60,7 +60,7 @@ def damaged_rects(old: np.ndarray, new: np.ndarray, *, max_rects: int = MAX_RECT
     return rects_of(boxes, max_rects=max_rects)
 
 
-def rects_of(boxes: np.ndarray, *, max_rects: int = MAX_RECTS) -> list[Rect]:
+def rects_of(boxes: np.ndarray | list[Box], *, max_rects: int = MAX_RECTS) -> list[Rect]:
     """Changed (x0, y0, x1, y1) boxes as the non-overlapping rectangles to repaint."""
     merged = merge_boxes(boxes, max_rects, slack=SLACK)
     return [(a, b, c - a, d - b) for a, b, c, d in merged]
@@ -92,10 +92,22 @@ def pixel_boxes(rects: np.ndarray) -> np.ndarray:
     rects = np.asarray(rects, dtype=np.float64)
     if not len(rects):
         return np.zeros((0, 4), np.float64)
-    edges = np.stack([np.floor(rects[:, 0]), np.floor(rects[:, 1]),
-                      np.ceil(rects[:, 0] + rects[:, 2]), np.ceil(rects[:, 1] + rects[:, 3])],
-                     axis=1)
-    return edges[(edges[:, 2] > edges[:, 0]) & (edges[:, 3] > edges[:, 1])]
+    # Both corners at once: half the numpy calls of a column at a time.
+    low = np.floor(rects[:, :2])
+    high = np.ceil(rects[:, :2] + rects[:, 2:4])
+    return np.concatenate([low, high], axis=1)[(high > low).all(axis=1)]
+
+
+def pixel_box_list(rects: list[list[float]]) -> list[Box]:
+    """`pixel_boxes` of a few (x, y, w, h) rows given as lists, in plain Python: for a
+    widget's or two's quads (a hover's 30 boxes) numpy's calls cost more than the work."""
+    floor, ceil = math.floor, math.ceil
+    boxes = []
+    for x, y, w, h in rects:
+        box = (float(floor(x)), float(floor(y)), float(ceil(x + w)), float(ceil(y + h)))
+        if box[2] > box[0] and box[3] > box[1]:
+            boxes.append(box)
+    return boxes
 
 
 def merge_boxes(boxes: list[Box] | np.ndarray, max_rects: int, *, slack: float = 0.0
@@ -113,17 +125,19 @@ def merge_boxes(boxes: list[Box] | np.ndarray, max_rects: int, *, slack: float =
         max_rects: the most rectangles to return.
         slack: boxes less than this many pixels apart merge too.
     """
-    array = np.asarray(boxes, dtype=np.float64).reshape(-1, 4)
-    if not len(array):
-        return []
-    if len(array) > BOX_LIMIT:
-        return [_bounding(array)]
-    if len(array) <= _FEW_BOXES:
+    candidates: list[Box] | list[list[float]]
+    if isinstance(boxes, list) and len(boxes) <= _FEW_BOXES:
         # A widget or two changed (a hovered button's skin and glyphs, old and new: about
-        # 30 boxes): the loop below alone, without numpy's set-up.
-        candidates = sorted(array.tolist(), key=_negative_area)
+        # 30 boxes): the loop below alone, without numpy.
+        candidates = sorted(boxes, key=_negative_area)
     else:
-        candidates = _without_contained(array, max_rects)
+        array = np.asarray(boxes, dtype=np.float64).reshape(-1, 4)
+        if len(array) > BOX_LIMIT:
+            return [_bounding(array)]
+        if len(array) <= _FEW_BOXES:
+            candidates = sorted(array.tolist(), key=_negative_area)
+        else:
+            candidates = _without_contained(array, max_rects)
     result: list[Box] = []
     for x0, y0, x1, y1 in candidates:
         for o in result:
@@ -132,11 +146,11 @@ def merge_boxes(boxes: list[Box] | np.ndarray, max_rects: int, *, slack: float =
         else:
             result = _grown_into(result, x0, y0, x1, y1, slack)
             if len(result) > max_rects:
-                return [_bounding(array)]
+                return [_bounding(np.asarray(boxes, dtype=np.float64).reshape(-1, 4))]
     return result
 
 
-def _negative_area(box: list[float]) -> float:
+def _negative_area(box: list[float] | Box) -> float:
     return (box[0] - box[2]) * (box[3] - box[1])
 
 

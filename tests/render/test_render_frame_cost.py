@@ -282,6 +282,37 @@ def test_merging_a_few_boxes_by_the_plain_loop_matches_the_numpy_path(monkeypatc
     assert plain == [merge_boxes(boxes, 8, slack=4.0) for boxes in cases]
 
 
+def test_the_plain_pixel_boxes_and_the_patch_boxes_match_numpys(
+        gl_context, target, monkeypatch) -> None:
+    """A few changed rows' boxes are worked out in plain Python (`pixel_box_list`, and a
+    patched flush's `patch_boxes` up to 64 rows): the same boxes as the numpy path."""
+    from guikit.render import damage
+    from guikit.render.gl import layer
+
+    rng = np.random.default_rng(11)
+    rects = np.concatenate([rng.uniform(-20, 600, (200, 2)), rng.uniform(0, 40, (200, 2))],
+                           axis=1).astype(np.float32)
+    rects[::7, 2] = 0.0  # empty ones are dropped
+    rects[::5, :2] = np.round(rects[::5, :2])  # whole pixels stay where they are
+    expected = [tuple(box) for box in damage.pixel_boxes(rects).tolist()]
+    assert damage.pixel_box_list(rects.tolist()) == expected
+    screen, _ = settings_screen()
+    with GLRenderer(layer_cache=True) as renderer:
+        frame(renderer, target, screen)
+        step_down(screen)
+        frame(renderer, target, screen)
+        slot = renderer._slots[0]
+        boxes = {}
+        for few_rows in (64, 0):
+            monkeypatch.setattr(layer, "_FEW_ROWS", few_rows)
+            slot._patch_boxes = None  # worked out again, the other way
+            patched = slot.patch_boxes
+            assert patched is not None and len(patched) > 4
+            assert isinstance(patched, list) == (few_rows == 64)
+            boxes[few_rows] = sorted(tuple(box) for box in np.asarray(patched).tolist())
+    assert boxes[64] == boxes[0]
+
+
 def test_damage_of_many_changed_quads_is_one_bounded_rectangle() -> None:
     old = np.zeros((20_000, QUAD_FLOATS), np.float32)
     old[:, 0] = np.arange(20_000) % 1000

@@ -39,10 +39,12 @@ from guikit.render.cost import (
     repaint_cost,
 )
 from guikit.render.damage import (
+    Box,
     area,
     covering,
     damaged_rects,
     grown_cover,
+    pixel_box_list,
     pixel_boxes,
     quads_touching,
     rects_of,
@@ -76,6 +78,9 @@ REPAINT_ALL_SHARE = 0.5
 WHOLE_COPY_SHARE = 0.5
 # More rewritten row ranges than this in one flush are rebuilt, not patched.
 _PATCH_RANGES = 4
+# Up to this many patched rows' damage boxes are worked out in plain Python (numpy's calls
+# cost more than the work for a widget or two).
+_FEW_ROWS = 64
 # Only the first quads can make a backdrop: a long list of quads is not scanned.
 _BACKDROP_SCAN = 64
 
@@ -163,7 +168,7 @@ class FlushSlot:
         # last) (None: it did not patch: diff old and new data), and `patch_boxes` once
         # worked out from them (only a damage repaint needs them: a direct draw does not).
         self._patched: list[tuple[np.ndarray, int, int]] | None = None
-        self._patch_boxes: np.ndarray | None = None
+        self._patch_boxes: np.ndarray | list[Box] | None = None
         # Rows of data the buffer does not hold yet (the buffer holds the rest).
         self.stale_rows: list[tuple[int, int]] = []
         self.data: np.ndarray | None = None
@@ -207,20 +212,30 @@ class FlushSlot:
         return layer
 
     @property
-    def patch_boxes(self) -> np.ndarray | None:
+    def patch_boxes(self) -> np.ndarray | list[Box] | None:
         """Whole-pixel (x0, y0, x1, y1) boxes of the quads the last build patched in place,
-        old and new; None when it did not patch (it rebuilt, or nothing changed)."""
+        old and new (a list when they are few); None when it did not patch (it rebuilt,
+        or nothing changed)."""
         patched = self._patched
         if patched is None:
             return None
         if self._patch_boxes is None:
             data = self.quads
-            boxes = []
-            for held, start, stop in patched:
-                fresh = data[start:stop]
+            if sum(len(held) for held, _, _ in patched) <= _FEW_ROWS:
+                # A widget or two (a hover: 15 rows) in plain Python: numpy's calls cost
+                # more than the work.
+                rects = []
+                for held, start, stop in patched:
+                    for was, now in zip(held.tolist(), data[start:stop].tolist(), strict=True):
+                        if was != now:
+                            rects += [was[:4], now[:4]]
+                self._patch_boxes = pixel_box_list(rects)
+            else:
+                held = np.concatenate([rows for rows, _, _ in patched])
+                fresh = np.concatenate([data[start:stop] for _, start, stop in patched])
                 differ = (held != fresh).any(axis=1)
-                boxes += [held[differ, :4], fresh[differ, :4]]
-            self._patch_boxes = pixel_boxes(np.concatenate(boxes))
+                self._patch_boxes = pixel_boxes(np.concatenate([held[differ, :4],
+                                                                fresh[differ, :4]]))
         return self._patch_boxes
 
     @property
