@@ -106,8 +106,8 @@ class PathChooser:
     the faster one is kept.
     """
 
-    __slots__ = ("change_rate", "changing", "estimating", "frames", "layered", "probe_left",
-                 "repaint", "samples", "since_probe")
+    __slots__ = ("_medians", "change_rate", "changing", "estimating", "frames", "layered",
+                 "probe_left", "repaint", "samples", "since_probe")
 
     def __init__(self) -> None:
         self.change_rate = 0.0
@@ -122,12 +122,17 @@ class PathChooser:
         # still (below STILL); and whether the estimate decides again since that flipped.
         self.changing = False
         self.estimating = False
+        # Each path's median as last worked out: a frame adds a sample to one path only.
+        self._medians: dict[bool, float] = {}
 
     @property
     def times(self) -> dict[bool, float]:
         """The measured seconds per frame of each path (the median of its latest frames)."""
-        return {path: statistics.median(values) for path, values in self.samples.items()
-                if values}
+        medians = self._medians
+        for path, values in self.samples.items():
+            if values and path not in medians:
+                medians[path] = statistics.median(values)
+        return dict(medians)
 
     def observe(self, changed: bool) -> None:
         """Note whether this frame's quads changed.
@@ -142,6 +147,7 @@ class PathChooser:
             self.changing = not self.changing
             if self.frames > WARMUP_FRAMES:
                 self.samples.clear()
+                self._medians.clear()
                 self.probe_left = 0
                 self.since_probe = 0
                 self.estimating = True
@@ -156,10 +162,12 @@ class PathChooser:
         if values is None:
             values = self.samples[layered] = deque(maxlen=TIME_SAMPLES)
         values.append(seconds)
+        self._medians.pop(layered, None)
 
     def forget_times(self) -> None:
         """What the flush shows changed beyond comparison (a new size): measure again."""
         self.samples.clear()
+        self._medians.clear()
         self.frames = 0
         self.probe_left = 0
         self.since_probe = 0

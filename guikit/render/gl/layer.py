@@ -193,6 +193,9 @@ class FlushSlot:
         # (tiles, tight) of `covering`: what a composite touches is `tight`.
         self._cover: tuple[list[Rect], list[Rect]] | None = None
         self._previous_cover: tuple[list[Rect], list[Rect]] | None = None
+        # (cover rectangles, copy, cost) and (cover rectangles, pixels) last worked out.
+        self._estimate: tuple[list[Rect], bool, float] | None = None
+        self._cover_pixels: tuple[list[Rect], int] | None = None
         self._area = 0.0
 
     @property
@@ -374,10 +377,23 @@ class FlushSlot:
             self._cover = covering(self.quads[self.content:], self.size)
         return self._cover[1]
 
+    def cover_pixels(self) -> int:
+        """The pixels of `cover()` (worked out once per cover: a still layer composites
+        the same one every frame)."""
+        rects = self.cover()
+        known = self._cover_pixels
+        if known is None or known[0] is not rects:
+            known = self._cover_pixels = (rects, int(sum(r[2] * r[3] for r in rects)))
+        return known[1]
+
     def composite_estimate(self, copy: bool) -> float:
         """What a composite costs: exact once the cover is known, else from the quads' area."""
         if self._cover is not None:
-            return composite_cost(self._cover[1], copy=copy)
+            rects = self._cover[1]
+            known = self._estimate
+            if known is None or known[0] is not rects or known[1] != copy:
+                known = self._estimate = (rects, copy, composite_cost(rects, copy=copy))
+            return known[2]
         # Until the cover is worked out: the quads' own area, at most the viewport.
         return composite_cost([(0, 0, min(self._area, self.size[0] * self.size[1]), 1)],
                               copy=copy)
@@ -520,7 +536,7 @@ class FlushDrawer:
         host = renderer.compositor.blend_alone(texture, rects, renderer.size)
         renderer.painter.forget_texture()  # unit 0 holds the host's texture again
         stats.draw_calls += len(rects)
-        stats.composited_pixels += int(sum(r[2] * r[3] for r in rects))
+        stats.composited_pixels += slot.cover_pixels()
         stats.composite_ms += (time.perf_counter() - started) * 1000.0
         return host
 
