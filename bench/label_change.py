@@ -5,7 +5,8 @@ about 30 characters, its number changing) and recording its Container into a
 draw list with the GLRenderer (layout, shaping, text quads, the container's
 re-recording), `begin_recording` ... `end_recording`, no flush. pygame_gui's is
 `UILabel.set_text`, which renders the label's new image at once. The text is a
-new string every time (a counter), in Latin and in Arabic.
+new string every time (a counter), in Latin, Arabic and Japanese (issue 23
+asks for all three).
 
 Each library runs in its own process, in alternating rounds (with ``--baseline
 DIR``, the guikit of another checkout too, just before this one in each round);
@@ -38,7 +39,7 @@ from _label_bench import (  # (the helper next to this script)
     worker_arguments,
 )
 
-SCRIPTS = ("latin", "arabic")
+SCRIPTS = ("latin", "arabic", "japanese")
 WARM = 300
 
 
@@ -128,7 +129,7 @@ def main() -> None:
     print(f"one Label text change to its quads ready (no GL frame), ms: medians of "
           f"{args.changes} changes over {args.rounds} alternating rounds; load average "
           f"{min(loads):.2f}..{max(loads):.2f}")
-    header = f"{'script':<8}{'clock':<6}{'guikit':>8}{'pygame_gui':>12}{'/peer':>7}"
+    header = f"{'script':<10}{'clock':<6}{'guikit':>8}{'pygame_gui':>12}{'/peer':>7}"
     if bases:
         header += f"{'before':>8}{'/before':>9}"
     print(header)
@@ -136,7 +137,7 @@ def main() -> None:
         for clock in ("cpu", "wall"):
             mine = statistics.median(run[script][clock] for run in ours)
             peer = statistics.median(run[script][clock] for run in peers)
-            row = (f"{script:<8}{clock:<6}{mine:>8.3f}{peer:>12.3f}"
+            row = (f"{script:<10}{clock:<6}{mine:>8.3f}{peer:>12.3f}"
                    f"{_ratio(ours, peers, script, clock):>7.2f}")
             if bases:
                 base = statistics.median(run[script][clock] for run in bases)
