@@ -22,6 +22,7 @@ into HarfBuzz over 100 frames in which nothing changed (it must be 0; a guikit
 without shaping prints "-").
 
 Run:  python bench/text_shaping.py [--frames 200] [--rounds 3] [--baseline DIR]
+      [--layer-cache direct|auto]
 """
 
 from __future__ import annotations
@@ -53,8 +54,9 @@ WARM_UP = "latin"
 """The script drawn first, unmeasured, by a renderer of its own (see run_guikit)."""
 
 
-def run_guikit(root: Path, frames: int) -> dict:
-    """Measure the guikit found at `root` in this process."""
+def run_guikit(root: Path, frames: int, layer_cache: str = "direct") -> dict:
+    """Measure the guikit found at `root` in this process (`layer_cache`: "direct" draws
+    every frame's quads, "auto" lets the renderer choose its path by measured times)."""
     window, font = open_guikit(root)
     from OpenGL import GL
 
@@ -69,7 +71,7 @@ def run_guikit(root: Path, frames: int) -> dict:
     target = Framebuffer(Texture2D(WIDTH, HEIGHT, "rgba8"))
     out: dict = {}
     for index, script in enumerate((WARM_UP, *SCRIPTS)):
-        renderer = GLRenderer()
+        renderer = GLRenderer(layer_cache=False if layer_cache == "direct" else "auto")
         box = Container()
         label = box.pack(Label(text(script, 0), font=font, size=18, position=(40, 40)))
         # (The warm-up's numbers are others: no text measured after it was laid out by it.)
@@ -135,8 +137,8 @@ def run_pygame_gui(frames: int) -> dict:
     return out
 
 
-def _spawn(kind: str, frames: int, root: Path | None = None) -> dict:
-    return spawn(__file__, kind, ["--frames", str(frames)], root)
+def _spawn(kind: str, frames: int, layer_cache: str, root: Path | None = None) -> dict:
+    return spawn(__file__, kind, ["--frames", str(frames), "--layer-cache", layer_cache], root)
 
 
 def _median_of(runs: list[dict], script: str) -> float:
@@ -149,23 +151,29 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--baseline", type=Path,
                         help="a checkout of guikit before shaping, measured alternately")
+    parser.add_argument("--layer-cache", choices=["direct", "auto"], default="direct",
+                        help="guikit's path: direct (the default) draws every frame's quads, "
+                             "so the figure is the text's; auto lets the renderer choose by "
+                             "measured times, which moves it by up to 1.5x between runs")
     worker_arguments(parser)
     args = parser.parse_args()
     if args.worker == "guikit":
-        print(json.dumps(run_guikit(args.root, args.frames)))
+        print(json.dumps(run_guikit(args.root, args.frames, args.layer_cache)))
         return
     if args.worker == "pygame_gui":
         print(json.dumps(run_pygame_gui(args.frames)))
         return
     ours, peers, bases = [], [], []
     for _ in range(args.rounds):
-        peers.append(_spawn("pygame_gui", args.frames))
+        peers.append(_spawn("pygame_gui", args.frames, args.layer_cache))
         if args.baseline is not None:
-            bases.append(_spawn("guikit", args.frames, args.baseline.resolve()))
-        ours.append(_spawn("guikit", args.frames))
+            bases.append(_spawn("guikit", args.frames, args.layer_cache,
+                                args.baseline.resolve()))
+        ours.append(_spawn("guikit", args.frames, args.layer_cache))
     load = os.getloadavg()
     print(f"one Label changing each frame, Python-side ms (medians of {args.frames} frames "
-          f"over {args.rounds} alternating rounds; load {load[0]:.2f} {load[1]:.2f})")
+          f"over {args.rounds} alternating rounds; load {load[0]:.2f} {load[1]:.2f}; "
+          f"guikit's path: {args.layer_cache})")
     header = f"{'script':<10}{'guikit':>9}"
     if bases:
         header += f"{'before':>9}{'/before':>9}"
