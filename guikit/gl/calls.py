@@ -9,7 +9,9 @@ calls. `gl_calls(debug)` hands out the same names either way:
   (``GLError`` is raised at the call that failed);
 * ``debug=False``: the same driver functions as plain ctypes function
   pointers, with no check after them. Arguments are the raw ones either way
-  (plain ints and floats, ``ctypes`` pointers and buffers).
+  (plain ints and floats, ``ctypes`` pointers and buffers); unchecked, a function
+  whose arguments are all 32-bit integers or buffers is called without ctypes
+  argument types (half the cost of a call), so it takes Python ints, not numpy's.
 
 `debug_default()` reads ``GUIKIT_GL_DEBUG`` (the test suite sets it), so the
 tests run every frame with the checks while a game runs without them. Making
