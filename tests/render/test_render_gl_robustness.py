@@ -277,6 +277,63 @@ def test_an_unchanged_see_through_layer_blended_alone_puts_back_the_hosts_state(
     assert np.array_equal(shown, painted), "the host's odd state changed what was blended"
 
 
+def test_the_blend_alone_into_a_multisampled_host_ignores_its_sample_coverage(
+        gl_context, monkeypatch) -> None:
+    """On a host framebuffer of 4 samples, where sample coverage, alpha to coverage and a
+    sample mask would thin the UI out, the unchanged layer's blend draws what it drew on
+    a clean state and leaves the three as the host set them."""
+    from guikit.gl.state import GLStateSnapshot
+
+    full_captures: list[int] = []
+    capture = GLStateSnapshot.capture
+    monkeypatch.setattr(GLStateSnapshot, "capture",
+                        lambda self: (full_captures.append(1), capture(self))[1])
+    names = MULTISAMPLED_HOSTILE_STATES
+    with Texture2D(W, H, "rgba8") as texture, Framebuffer(texture) as resolved:
+        samples = int(GL.glGenRenderbuffers(1))
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, samples)
+        GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, 4, GL.GL_RGBA8, W, H)
+        host = int(GL.glGenFramebuffers(1))
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, host)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0,
+                                     GL.GL_RENDERBUFFER, samples)
+
+        def frame(renderer: GLRenderer) -> np.ndarray:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, host)
+            GL.glViewport(0, 0, W, H)
+            GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+            made = {name: set_hostile_state(name) for name in names} if odd else {}
+            before = [hostile_state_value(name) for name in names]
+            renderer.begin_frame(W, H)
+            root.draw(renderer)
+            renderer.end_frame()
+            assert [hostile_state_value(name) for name in names] == before
+            for name, objects_made in made.items():
+                clear_hostile_state(name, objects_made)
+            GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, host)
+            GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, resolved.id)
+            GL.glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+            return resolved.read()
+
+        root = _page()
+        try:
+            with GLRenderer(layer_cache=True) as renderer:
+                odd = False
+                frame(renderer)  # paints the layer
+                full_captures.clear()
+                reference = frame(renderer)
+                odd = True
+                shown = frame(renderer)
+                assert not full_captures, "both unchanged frames were the blend alone"
+        finally:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+            GL.glDeleteFramebuffers(1, [host])
+            GL.glDeleteRenderbuffers(1, [samples])
+    assert (reference[..., 3] > 200).sum() > 500  # the page is there
+    assert np.array_equal(shown, reference), "the host's sample coverage thinned the UI out"
+
+
 def _free_distinctive_state(objects: dict[str, int]) -> None:
     """Undo `set_distinctive_gl_state` (what the suite's own reset does not put back)."""
     GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
