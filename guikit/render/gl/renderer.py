@@ -71,6 +71,8 @@ if TYPE_CHECKING:
 __all__ = ["GLRenderer", "RenderStats"]
 
 _LEFT_AS_FOUND = frozenset({"draw_framebuffer", "active_texture"})
+# The most fill quads `fill_rect` keeps (all are dropped when it is full).
+_FILLS_KEPT = 512
 
 
 def _premultiply(color: Color) -> tuple[float, float, float, float]:
@@ -158,6 +160,9 @@ class GLRenderer(Renderer):
         self._text = TextQuads(self.atlas_textures.glyph_region)
         self._text_delta = np.zeros(QUAD_FLOATS, np.float32)  # text(): position and colour
         self._text_delta_for: tuple[float, float, Color] | None = None
+        # fill_rect's quads by rectangle and colour, for the white block they were made for.
+        self._fills: dict[tuple[float, ...], np.ndarray] = {}
+        self._fills_white: object = None
         self._drawer = FlushDrawer(self)
         self._quad_recordings: list[QuadTarget] = []
         self._frame = _FrameTarget()
@@ -413,11 +418,25 @@ class GLRenderer(Renderer):
 
     def fill_rect(self, rect: Rect, color: Color) -> None:
         """Fill a rectangle (sampling the skin atlas's white block, so it batches)."""
-        u, v = self.atlas_textures.white_uv
-        r, g, b, a = _premultiply(color)
-        self._target().add(np.array(
-            [[*rect, u, v, u, v, 0.0, 0.0, 0.0, 0.0, r, g, b, a,
-              self.atlas_textures.white_page]], np.float32))
+        textures = self.atlas_textures
+        white = (textures.white_uv, textures.white_page)
+        fills = self._fills
+        if white != self._fills_white or len(fills) >= _FILLS_KEPT:
+            fills.clear()
+            self._fills_white = white
+        key = (*rect, *color)
+        quad = fills.get(key)
+        if quad is None:
+            # The same fills come back every frame a widget is recorded again (a scroll
+            # view's track and thumb, a link's underline): kept read-only, they cost a
+            # dict lookup instead of an array made from a list (3-5 us).
+            (u, v), page = white
+            r, g, b, a = _premultiply(color)
+            quad = np.array([[*rect, u, v, u, v, 0.0, 0.0, 0.0, 0.0, r, g, b, a, page]],
+                            np.float32)
+            quad.setflags(write=False)
+            fills[key] = quad
+        self._target().add(quad)
 
     def image(
         self, image: Picture, rect: Rect, *, source: Rect | None = None, tint: Color = WHITE
