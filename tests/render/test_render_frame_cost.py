@@ -677,3 +677,24 @@ def test_an_unchanged_copied_layer_saves_only_what_clears_and_blits_obey(
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
         other.release()
     assert np.abs(shown - reference(target, screen)).max() <= 1
+
+
+def test_a_kept_fill_is_drawn_in_the_colour_and_place_asked_for(gl_context, target) -> None:
+    """fill_rect keeps its quads by rectangle and colour: the same rectangle in another
+    colour, or the same colour elsewhere, is its own fill, and a kept one drawn again
+    inside a recording that is patched in place draws as before."""
+    red, blue = (1.0, 0.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0)
+    with GLRenderer() as renderer:
+        for step, (x, colour) in enumerate(((10, red), (10, blue), (50, red))):
+            target.clear((0.0, 0.0, 0.0, 1.0))
+            renderer.begin_frame(W, H)
+            renderer.begin_recording()
+            renderer.fill_rect((x, 10, 20, 20), colour)
+            recorded = renderer.end_recording()
+            renderer.replay(renderer.compose([recorded]))
+            renderer.end_frame()
+            pixels = target.read()
+            inside = pixels[20, x + 10, :3].astype(int)
+            assert np.abs(inside - np.array(colour[:3]) * 255).max() <= 1, (step, inside)
+            other = 60 - x
+            assert pixels[20, other + 10, :3].max() == 0, "nothing drawn elsewhere"
