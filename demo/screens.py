@@ -101,8 +101,49 @@ def _settings(index: int) -> Callable[[Application], Any]:
     def reach(app: Application) -> Any:
         settings = _start(app, states_module().MENU, states_module().SETTINGS)
         settings.tabs.selected_index = index
+        _show_widest_options(settings)
         return settings
     return reach
+
+
+def _show_widest_options(settings: Any) -> None:
+    """Each Selector of Settings shows its widest option (pseudo's "Baked (texture)"),
+    quietly (the setting stays as it was), again after every layout: a layout shows the
+    settings again (GraphicsPage.refresh), and every check lays the screen out. Each goes
+    back to its setting's option first, so that showing the setting changes nothing."""
+    from guikit import Selector
+
+    selectors = [control for page in (settings.graphics, settings.audio,
+                                      settings.accessibility)
+                 for control in page.controls.values() if isinstance(control, Selector)]
+    settings_indices = {selector: selector.index for selector in selectors}
+    layout_for = settings.layout_for
+
+    def widest() -> None:
+        for selector in selectors:
+            settings_indices[selector] = selector.index
+            style = selector.layout_theme.style_for(selector)
+            widths = [style.font.measure(str(option), style.text_size)[0]
+                      for option in selector.options]
+            _quietly(selector, widths.index(max(widths)))
+
+    def laid_out_widest(size: tuple[int, int]) -> None:
+        for selector in selectors:
+            _quietly(selector, settings_indices[selector])
+        layout_for(size)
+        widest()
+
+    settings.layout_for = laid_out_widest
+    widest()
+
+
+def _quietly(selector: Any, index: int) -> None:
+    """Select `index` without calling the selector's on_change."""
+    callback, selector.on_change = selector.on_change, None
+    try:
+        selector.index = index
+    finally:
+        selector.on_change = callback
 
 
 def _game(app: Application, *, debug: bool = False) -> Any:

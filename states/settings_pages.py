@@ -7,6 +7,7 @@ widgets show is always read back from ``context.preferences``.
 
 from __future__ import annotations
 
+import math
 import weakref
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
@@ -192,6 +193,7 @@ class SettingsPage:
         choosers = [c for c in self.controls.values() if isinstance(c, Selector | Dropdown)]
         for chooser in choosers:
             chooser.min_size = (0, 0)
+            chooser.max_size = (math.inf, math.inf)
         if choosers:  # the selectors and the drop-down one width: a tidy column
             chooser_width = max(c.preferred_size[0] for c in choosers)
             for chooser in choosers:
@@ -209,8 +211,12 @@ class SettingsPage:
             for row in self.rows:
                 row.stacked = True
             for chooser in choosers:  # the widest chooser's width, but within the page
-                need = chooser.measure(chooser.layout_theme)[0]
-                chooser.min_size = (max(need, min(chooser.min_size[0], room)), 0)
+                if isinstance(chooser, Selector):  # a longer option is drawn smaller
+                    chooser.min_size = (min(chooser.min_size[0], room), 0)
+                    chooser.max_size = (room, math.inf)
+                else:
+                    need = chooser.measure(chooser.layout_theme)[0]
+                    chooser.min_size = (max(need, min(chooser.min_size[0], room)), 0)
         row_width = max(row.preferred_size[0] for row in self.rows)
         row_height = max(screen.px(40), *(row.preferred_size[1] for row in self.rows))
         for row in self.rows:

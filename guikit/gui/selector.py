@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -39,7 +40,9 @@ class SelectorStyle(Style):
 
     Skins ([selector.normal], [selector.selected], [selector.pressed], optional
     [selector.disabled]) fall back to the button's; arrows use the skin's text colour,
-    faded at an end that does not wrap.
+    faded at an end that does not wrap. An option wider than the room between the arrows
+    (a box given less than it measured: a narrow page, a long language) is drawn smaller,
+    down to `min_text_size`.
     """
 
     section = "selector"
@@ -50,6 +53,9 @@ class SelectorStyle(Style):
     padding: tuple[int, int] = fields.padding((14, 10))
     arrow_size: int = fields.pixels(14, 4, 128)
     min_width: int = fields.pixels(200, 0, 4096)
+    min_text_size: int = fields.text_size(10)
+    """The smallest an option too wide for the box is drawn (scaled with the theme, and
+    never below its smallest text): an option still too wide at it is cut at the arrows."""
     skins: Skins = fields.skins(("normal", "selected", "pressed"))
     transition: float = fields.number(0.0, 0.0, 5.0)
     """Seconds a change of state takes to fade in; 0 snaps (guikit.gui.kit.fade)."""
@@ -270,10 +276,10 @@ class Selector(Component[SelectorStyle]):
                 renderer.image(arrow(size, color, "left" if direction < 0 else "right"),
                                (round(left), top, size, size))
         text = str(self.value)
-        font, text_size = style.font, style.text_size
-        text_width, _ = renderer.measure(text, font, text_size)
-        metrics = font.metrics(text_size)
+        font = style.font
         room = width - 2 * (2 * pad_x + size)
+        text_size, text_width = _fitted(renderer, text, style, room)
+        metrics = font.metrics(text_size)
         baseline = y + (height + metrics.cap_height) / 2.0
         left = x + (width - text_width) / 2.0
         clipped = text_width > room
@@ -287,6 +293,25 @@ class Selector(Component[SelectorStyle]):
 
     def __repr__(self) -> str:
         return f"<Selector {self.value!r} ({self._index + 1}/{len(self._options)})>"
+
+
+def _fitted(renderer: Renderer, text: str, style: SelectorStyle,
+            room: float) -> tuple[int, float]:
+    """The text size `text` is drawn at within `room` pixels, and its width there: the
+    style's, else the largest from there down to `min_text_size` that fits (the floor
+    when none does; the caller cuts it)."""
+    font, size = style.font, style.text_size
+    width = renderer.measure(text, font, size)[0]
+    floor = min(size, style.min_text_size)
+    if width <= room or size <= floor:
+        return size, width
+    # A first guess in proportion (widths grow about linearly with the size), then down.
+    size = max(floor, min(size - 1, math.floor(size * max(0.0, room) / width)))
+    width = renderer.measure(text, font, size)[0]
+    while width > room and size > floor:
+        size -= 1
+        width = renderer.measure(text, font, size)[0]
+    return size, width
 
 
 __all__ = ["Selector", "SelectorStyle"]

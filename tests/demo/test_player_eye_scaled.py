@@ -85,6 +85,35 @@ def test_every_screen_fits_at_200_percent_in_every_language(app, language, size)
     assert problems == []
 
 
+@pytest.mark.parametrize(("ui", "text"), [(1.0, 2.0), (2.0, 2.0)], ids=["100-200", "200"])
+def test_a_settings_selector_draws_its_longest_option_inside_a_narrow_page(app, ui, text):
+    """At 320x360 in pseudo with the text at 200%, the AO mode's "Baked (texture)" needs
+    311 pixels (353 at a UI of 200%) on a page of 304 (288): the Selector keeps to the
+    page and draws that option smaller, whole and inside its box."""
+    scaled(app, ui, text)
+    size = (320, 360)
+    assert screens.look_at(app, "settings-graphics", size, language="pseudo").problems == []
+    try:
+        screens.resize(app, size)
+        settings = app.stack.top
+        selector = settings.graphics.mode
+        assert "ţééẋţüüŕéé" in str(selector.value)  # the screen shows its longest option
+        assert selector.measure(selector.layout_theme)[0] > settings.tabs.page.size[0]
+        _problems, drawing = screens.probe(app, size)
+        (x, y), (width, height) = selector.absolute_position, selector.size
+        (page_x, _), (page_width, _) = settings.tabs.page.absolute_position, \
+            settings.tabs.page.size
+        assert page_x <= x and x + width <= page_x + page_width
+        [option] = [d for d in drawing.drawn if d.kind == "text" and d.text == selector.value]
+        left, top, text_width, text_height = option.rect
+        assert x < left and left + text_width < x + width
+        assert y <= top and top + text_height <= y + height
+        if option.clip is not None:  # the page's: the option is whole inside it
+            assert option.clip[0] <= left and left + text_width <= option.clip[0] + option.clip[2]
+    finally:
+        screens.resize(app, (1280, 720))
+
+
 def test_the_pause_menu_keeps_to_the_room_the_hud_leaves(app):
     """Between the score and time panels and the hint line, at 200% in German (where the
     column, fitted to the window, covered the hint line)."""

@@ -112,6 +112,44 @@ def test_a_tick_is_drawn_only_when_checked_and_changes_redraw_one_widget(gl_cont
         assert renderer.stats.recorded == 1
 
 
+def text_columns(pixels: np.ndarray, colour, rect) -> np.ndarray:
+    """The x of every column of `rect` holding a pixel within 40 levels of `colour`."""
+    x, y, w, h = rect
+    band = pixels[y:y + h, x:x + w, :3].astype(int)
+    near = np.abs(band - np.round(np.asarray(colour[:3]) * 255)).max(axis=2) <= 40
+    return x + np.flatnonzero(near.any(axis=0))
+
+
+def test_a_selector_too_narrow_for_its_option_draws_it_smaller_between_its_arrows(
+        gl_context) -> None:
+    from gallery_support import draw_with_gl, draw_with_software
+
+    from guikit import Selector, VBox
+    from guikit.gui.selector import SelectorStyle
+
+    theme = Theme.default()
+    style = theme.style(SelectorStyle)
+    root = VBox(position=(10, 10))
+    selector = root.pack(Selector(["SSAO", "Baked (texture)"], 1))
+    root.layout()
+    selector.max_size = (selector.size[0] - 40, 10_000)  # a page narrower than it needs
+    root.layout()
+    x, y = (round(v) for v in selector.absolute_position)
+    width, height = (round(v) for v in selector.size)
+    side = 2 * style.padding[0] + style.arrow_size
+    room = (x + side, y + 4, width - 2 * side, height - 8)  # between the arrows
+    from guikit.gui.kit import skin_state
+
+    colour = style.skins.for_state(skin_state(selector)).text_color  # focused: selected
+    for pixels in (draw_with_gl(theme, root, (400, 80)),
+                   draw_with_software(theme, root, (400, 80))):
+        ink = text_columns(pixels, colour, room)
+        assert len(ink) > 60, "the option is drawn"
+        # Whole and centred between the arrows: not run up to the right one and cut there.
+        before, after = ink.min() - room[0], room[0] + room[2] - 1 - ink.max()
+        assert before >= 2 and after >= 2 and abs(before - after) <= 2, (before, after)
+
+
 def test_widgets_work_with_no_gl_context_and_load_no_gl() -> None:
     result = run_python("""
         import sys

@@ -160,6 +160,55 @@ def test_a_disabled_selector_ignores_input() -> None:
     assert selector.index == 0
 
 
+
+def drawn_option(box: VBox, selector: Selector) -> tuple[object, tuple[float, float, float, float]]:
+    """The option's text as a ProbeRenderer records it, and the room between the arrows."""
+    from guikit.gui.selector import SelectorStyle
+    from guikit.screencheck import ProbeRenderer
+
+    probe = ProbeRenderer((800, 200))
+    probe.begin_frame(800, 200)
+    box.draw(probe)
+    probe.end_frame()
+    [text] = [d for d in probe.drawn if d.kind == "text"]
+    style = probe.theme.style(SelectorStyle)
+    x, y = selector.absolute_position
+    width, height = selector.size
+    side = 2 * style.padding[0] + style.arrow_size
+    return text, (x + side, y, width - 2 * side, height)
+
+
+def test_an_option_too_wide_for_its_box_is_drawn_smaller_inside_it() -> None:
+    from guikit.gui.selector import SelectorStyle
+    from guikit.theme import Theme
+
+    style = Theme.default().style(SelectorStyle)
+    selector = Selector(["SSAO", "Baked (texture)"], 1)
+    box, _ = column(selector)
+    natural_width = selector.size[0]
+    text, _ = drawn_option(box, selector)
+    full_height = text.rect[3]
+    # A page 7 pixels narrower than the option needs (pseudo's 311 on a 304 page).
+    selector.max_size = (natural_width - 7, 10_000)
+    box.layout()
+    assert selector.size[0] == natural_width - 7
+    text, (left, top, room, height) = drawn_option(box, selector)
+    x, y, width, text_height = text.rect
+    assert left <= x and x + width <= left + room, (text.rect, left, room)
+    assert top <= y and y + text_height <= top + height
+    assert text.clip is None, "it fits: nothing is cut"
+    assert text_height < full_height and style.min_text_size < style.text_size
+    selector.index = 0  # an option that fits is drawn at the style's size
+    assert drawn_option(box, selector)[0].rect[3] == full_height
+    # Far too narrow: the floor, and cut at the arrows rather than smaller still.
+    selector.index = 1
+    selector.max_size = (natural_width / 3, 10_000)
+    box.layout()
+    text, room_rect = drawn_option(box, selector)
+    assert text.clip == room_rect
+    floor = Theme.default().font.metrics(style.min_text_size).box_height
+    assert text.rect[3] == pytest.approx(floor, abs=1)
+
 # -- ProgressBar ---------------------------------------------------------------------------
 
 
