@@ -22,7 +22,10 @@ naming the layer, the widget or text and the rectangles:
 - a layer that is not modal (a pause menu over the game's HUD) covers none of the
   widgets of the layers below it; a modal one (a dialog and its veil) may;
 - no text is cut by its clip (a button's padding, a list's frame), except
-  vertically by a scroll view that shows part of a row; no text leaves the window.
+  vertically by a scroll view that shows part of a row; no text leaves the window;
+- no text of any layer is drawn over a layer's scene rectangle (a debug inset in the
+  3D view) or within `margin` pixels of it: a layer above may cover the view, but a
+  heading beside an inset reads as crowded into it.
 
 `edge_problems` is the pixel rule: the band along the window's edges holds what a
 reference frame (the screen's background alone) holds there.
@@ -447,6 +450,27 @@ def find_problems(layers: Sequence[Layer], size: tuple[int, int], *,
             problems += _covers(upper, lower)
     problems += _text_problems(drawn, window, layers)
     problems += _text_overlaps(drawn, window)
+    problems += _crowded_scene(drawn, layers, edge)
+    return problems
+
+
+def _crowded_scene(drawn: Sequence[Drawn], layers: Sequence[Layer], gap: float) -> list[str]:
+    """Texts over a scene rectangle, or within `gap` pixels of it."""
+    problems = []
+    for layer in layers:
+        for name, rect in layer.scene.items():
+            x, y, width, height = rect
+            around = (x - gap, y - gap, width + 2 * gap, height + 2 * gap)
+            for item in drawn:
+                if item.kind != "text" or not item.text.strip():
+                    continue
+                seen = item.rect if item.clip is None else intersect(item.rect, item.clip)
+                ink = item.ink if item.ink is not None else seen
+                if seen is None or ink is None:
+                    continue
+                if intersect(ink, around) is not None:
+                    problems.append(f"{item.layer}: text {item.text!r} {_fmt(item.rect)} is "
+                                    f"within {gap:g} px of {layer.name}'s {name} {_fmt(rect)}")
     return problems
 
 

@@ -73,6 +73,9 @@ STICK_TURN = 2.4
 STICK_DEADZONE = 0.18
 """Stick travel ignored around the centre (worn sticks never rest at exactly 0)."""
 
+DEBUG_INSET_MIN_WIDTH = 160
+"""Debug View's corner inset is drawn only where it gets this many pixels across (a
+window of 480x270 or more): smaller, it is too small to read and crowds the HUD's text."""
 START_POSITION = (0.0, 2.0, -15.0)
 START_PITCH = -0.12
 NEAR_PLANE = 0.15
@@ -463,7 +466,11 @@ class GameState(State):
         if frozen and self._frozen.show((width, height)):
             return
         camera = camera or self.view_camera()
-        self._view.debug_inset = self.debug_inset_rect((width, height))
+        inset = self.debug_inset_rect((width, height))
+        self._view.debug_inset = inset
+        # Under the pause (or its question) the inset would sit beside the menu's text:
+        # it shows while playing, as the crosshair and the readout do.
+        self._view.debug_inset_hidden = frozen or inset is None
         self._view.draw(width, height, camera, frame=getattr(
             getattr(self.context, "app", None), "frames", None))
         if self._orbs is None:
@@ -477,18 +484,22 @@ class GameState(State):
         if frozen:
             self._frozen.keep((width, height))
 
-    def debug_inset_rect(self, size: tuple[int, int]) -> tuple[int, int, int, int]:
-        """Where the Debug View's corner inset goes (x, y, width, height, y down).
+    def debug_inset_rect(self, size: tuple[int, int]) -> tuple[int, int, int, int] | None:
+        """Where the Debug View's corner inset goes (x, y, width, height, y down), or None
+        where it is not drawn.
 
         On the right, under the time panel and above the hint line (the HUD's free
-        middle), a third of the window wide at most, in the window's shape.
+        middle), a third of the window wide at most, in the window's shape; None where
+        that leaves it under `DEBUG_INSET_MIN_WIDTH` pixels across (a small window).
         """
         width, height = size
         fx, fy, fw, fh = self.hud.free_area
         if fw <= 0 or fh <= 0:
-            return (0, 0, 0, 0)
+            return None
         inset_h = min(height / 3, fh)
         inset_w = min(width / 3, fw, inset_h * width / max(1, height))
+        if inset_w < DEBUG_INSET_MIN_WIDTH:
+            return None
         inset_h = inset_w * height / max(1, width)
         x = fx + fw - inset_w
         return (round(x), round(fy), max(1, round(inset_w)), max(1, round(inset_h)))
@@ -507,11 +518,15 @@ class GameState(State):
         return {} if readout is None else {"frame-time readout": readout}
 
     def scene_extras(self) -> dict[str, tuple[float, float, float, float]]:
-        """What the 3D view draws in a rectangle of its own: the debug view's inset."""
-        if self._view.debug_view[0] is not None and self._view.debug_view[1]:
-            return {"debug view inset": self.debug_inset_rect(look.screen_size(self.context))}
-        return {}
+        """What the 3D view draws in a rectangle of its own: the debug view's inset (while
+        playing, in a window large enough for it)."""
+        view, corner = self._view.debug_view
+        if view is None or not corner or self._stack_top() is not self:
+            return {}
+        inset = self.debug_inset_rect(look.screen_size(self.context))
+        return {} if inset is None else {"debug view inset": inset}
 
 
-__all__ = ["FLASH_SECONDS", "MOUSE_TURN", "MOVE_SPEED", "NEAR_PLANE", "READOUT_KEY", "START_PITCH",
+__all__ = ["DEBUG_INSET_MIN_WIDTH", "FLASH_SECONDS", "MOUSE_TURN", "MOVE_SPEED", "NEAR_PLANE",
+           "READOUT_KEY", "START_PITCH",
            "START_POSITION", "GameState", "make_camera", "stick"]

@@ -204,6 +204,9 @@ class GameScene:
         self.debug_inset: tuple[int, int, int, int] | None = None
         """Where Debug View's corner inset goes (x, y, width, height, y down); None: the
         scene renderer's own corner."""
+        self.debug_inset_hidden = False
+        """Draw no corner inset (the scene alone) while a corner step of Debug View is on:
+        the game hides it in a small window and under the pause."""
 
     # -------------------------------------------------------------- controls
     def handle_action(self, action: Action) -> bool:
@@ -311,7 +314,10 @@ class GameScene:
         setting = self.render_scale_setting
         renderer.render_scale = self.auto_scale.update(elapsed, mode) if setting == "auto" \
             else setting
-        renderer.debug_view, renderer.debug_corner = self.debug_view
+        view, corner = self.debug_view
+        if corner and self.debug_inset_hidden:
+            view = None
+        renderer.debug_view, renderer.debug_corner = view, corner
         renderer.debug_corner_rect = self.debug_inset
         renderer.profile = self.profile
         renderer.render(camera, self.light_angle, None, (width, height))

@@ -141,6 +141,47 @@ def test_the_debug_inset_is_drawn_under_the_time_panel_not_over_it(tmp_path):
         _inset_where_the_game_puts_it(app)
 
 
+def test_the_debug_inset_hides_under_the_pause_and_in_a_small_window(tmp_path):
+    """Under the pause the inset sat beside the menu's heading (at every size; at 320x180
+    in Arabic the heading ran into it), and at 320x180 it is too small to read: the
+    inset's rectangle shows the scene there, as with Debug View off."""
+    from demo import screens
+
+    app = build_app(headless=True, size=(640, 360), config_dir=tmp_path / "config")
+    with app:
+        game = start_game(app)
+        view = game.scene_view
+        view.lights_paused = True
+        view.set_render_scale(0.5)
+
+        def inset_pixels(debug_step: int, *, paused: bool) -> np.ndarray:
+            if app.stack.top is not game:
+                tap(app, Key.ESCAPE)  # resume: the next pause keeps a new frame
+            view.debug_step = debug_step
+            if paused:
+                tap(app, Key.ESCAPE)
+            x, y, w, h = rect
+            return app.read_frame()[y:y + h, x:x + w, :3].astype(int)
+
+        rect = game.debug_inset_rect(app.size)
+        assert rect is not None and game.scene_extras() == {}  # Debug View off
+        view.debug_step = 1
+        assert game.scene_extras() == {"debug view inset": rect}  # playing at 640x360
+        drawn = np.abs(inset_pixels(1, paused=False) - inset_pixels(0, paused=False))
+        assert (drawn.max(axis=2) > 24).mean() > 0.3, "playing, the inset is drawn"
+        paused = np.abs(inset_pixels(1, paused=True) - inset_pixels(0, paused=True))
+        assert game.scene_extras() == {}
+        # (the orbs bob between the two rounds: a few pixels change)
+        assert (paused.max(axis=2) > 24).mean() < 0.1, "paused, it is not"
+        tap(app, Key.ESCAPE)
+        screens.resize(app, (320, 180))
+        view.debug_step = 1
+        assert game.debug_inset_rect(app.size) is None and game.scene_extras() == {}
+        rect = (200, 40, 110, 62)  # where it was drawn, 107x60 under the time panel
+        small = np.abs(inset_pixels(1, paused=False) - inset_pixels(0, paused=False))
+        assert (small.max(axis=2) > 24).mean() < 0.1, "at 320x180 it is not drawn"
+
+
 def _inset_where_the_game_puts_it(app):
     game = start_game(app)
     game.scene_view.lights_paused = True

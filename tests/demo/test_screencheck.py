@@ -138,6 +138,39 @@ def test_a_menu_over_the_hud_covers_it_unless_it_is_modal():
     assert not any("covers" in p for p in look(menu, below=(hud,), modal=True))
 
 
+def test_a_heading_beside_a_debug_inset_in_the_view_is_crowded_into_it():
+    """A layer may cover the 3D view, but not put its text over or right beside a scene
+    rectangle (the pause heading ran into the debug view's inset)."""
+
+    def check(inset):
+        game, menu = Container(), Container()
+        game.pack(placed(Panel(size=(60, 24)), (8, 8)))
+        menu.pack(placed(Label("Game Paused", size=18), (90, 60)))
+        probe = ProbeRenderer(SIZE)
+        probe.begin_frame(*SIZE)
+        for name, root in (("game", game), ("pause", menu)):
+            root.window_size = SIZE
+            probe.layer = name
+            root.draw(probe)
+        probe.end_frame()
+        layers = [*layers_of("game", [game], scene={"debug view inset": inset}),
+                  *layers_of("pause", [menu])]
+        return find_problems(layers, SIZE, drawn=probe.drawn)
+
+    probe = ProbeRenderer(SIZE)
+    probe.begin_frame(*SIZE)
+    placed(Label("Game Paused", size=18), (90, 60)).draw(probe)
+    ink_x, _, ink_width, _ = probe.drawn[0].ink
+    right = ink_x + ink_width  # where its last letter ends
+    over = check((right - 12, 40, 100, 56))
+    assert len(over) == 1 and "pause: text 'Game Paused'" in over[0]
+    assert "of game's debug view inset" in over[0]
+    gap = default_margin(SIZE)
+    assert len(check((right + gap - 1, 40, 60, 34))) == 1, "beside it: crowding it"
+    assert check((right + gap + 1, 40, 60, 34)) == []
+    assert check((10, 120, 60, 34)) == []  # below the heading, clear of it
+
+
 def test_a_dialog_over_the_screen_is_a_modal_layer_checked_on_its_own():
     screen = VBox(anchor="center")
     screen.pack(Button("Exit", size=(120, 32)))
