@@ -445,20 +445,12 @@ class Font:
             return replacement_box(size)  # a glyph FreeType cannot load: the visible box
         slot = self._face.glyph
         source = slot.bitmap
-        rows, width, pitch = source.rows, source.width, source.pitch
+        rows, width = source.rows, source.width
         advance = round(slot.advance.x / 64)
         if not (rows and width):
             return GlyphBitmap(np.zeros((0, 0), dtype=np.uint8), slot.bitmap_left,
                                slot.bitmap_top, advance)
-        flat = np.frombuffer(bytes(source.buffer), dtype=np.uint8)
-        if source.pixel_mode == freetype.FT_PIXEL_MODE_BGRA:
-            # FreeType's colour glyphs are premultiplied BGRA; the atlases hold RGBA.
-            pixels = flat.reshape(rows, abs(pitch) // 4, 4)[:, :width, [2, 1, 0, 3]].copy()
-        else:
-            pixels = flat.reshape(rows, abs(pitch))[:, :width].copy()
-        if pitch < 0:
-            pixels = pixels[::-1].copy()
-        return GlyphBitmap(pixels, slot.bitmap_left, slot.bitmap_top, advance)
+        return GlyphBitmap(_bitmap_pixels(source), slot.bitmap_left, slot.bitmap_top, advance)
 
     # -- shaping --------------------------------------------------------------------------
 
@@ -585,6 +577,26 @@ def _check_size(size: int) -> int:
     if not isinstance(size, int | np.integer) or size <= 0 or size > 1024:
         raise ValueError(f"text size must be a whole number of pixels in 1..1024, got {size!r}")
     return int(size)
+
+
+def _bitmap_pixels(source: Any) -> np.ndarray:
+    """A copy of the glyph FreeType rendered into `source` (its slot's FT_Bitmap, rows and
+    width not 0), top row first: rows x width coverage, or rows x width x 4 RGBA.
+
+    Read through a numpy view of FreeType's own buffer (freetype-py's `buffer` builds a
+    Python list of every byte: a third of the time of drawing big text the first time),
+    `abs(pitch)` bytes a row (its padding cut off); a negative pitch stores the bottom
+    row first. The copy is needed: the next glyph the face loads reuses the buffer.
+    """
+    rows, width, pitch = source.rows, source.width, source.pitch
+    stride = abs(pitch)
+    buffer = np.ctypeslib.as_array(source._FT_Bitmap.buffer, shape=(rows * stride,))
+    if source.pixel_mode == freetype.FT_PIXEL_MODE_BGRA:
+        # FreeType's colour glyphs are premultiplied BGRA; the atlases hold RGBA.
+        view = buffer.reshape(rows, stride // 4, 4)[:, :width, [2, 1, 0, 3]]
+    else:
+        view = buffer.reshape(rows, stride)[:, :width]
+    return np.array(view[::-1] if pitch < 0 else view, dtype=np.uint8, order="C")
 
 
 def glyph_bitmap(source: Font | None, glyph_index: int, size: int) -> GlyphBitmap:

@@ -102,6 +102,40 @@ def test_glyph_bitmaps_are_coverage_arrays() -> None:
     assert 0 < (pixels > 128).mean() < 0.8
 
 
+def _ft_bitmap(data: bytes, rows: int, width: int, pitch: int, mode: int):
+    """A FreeType FT_Bitmap over `data`, as freetype-py hands a glyph slot's (the data is
+    returned too: it must outlive the bitmap)."""
+    import ctypes
+
+    import freetype
+    from freetype.ft_structs import FT_Bitmap
+
+    store = (ctypes.c_ubyte * len(data)).from_buffer_copy(data)
+    raw = FT_Bitmap(rows=rows, width=width, pitch=pitch,
+                    buffer=ctypes.cast(store, ctypes.POINTER(ctypes.c_ubyte)), num_grays=256,
+                    pixel_mode=mode)
+    return freetype.Bitmap(raw), store
+
+
+def test_a_glyph_bitmap_is_read_by_its_pitch_without_its_row_padding() -> None:
+    import freetype
+
+    rows = bytes([1, 2, 3, 0, 4, 5, 6, 0])  # two rows of three, each padded to four bytes
+    bitmap, store = _ft_bitmap(rows, 2, 3, 4, freetype.FT_PIXEL_MODE_GRAY)
+    pixels = font_module._bitmap_pixels(bitmap)
+    assert pixels.tolist() == [[1, 2, 3], [4, 5, 6]] and pixels.flags["C_CONTIGUOUS"]
+    store[0] = 99  # FreeType renders the next glyph into the same buffer: a copy is kept
+    assert pixels[0, 0] == 1
+    # A negative pitch stores the bottom row first (freetype-py's list came out empty).
+    flipped, _store = _ft_bitmap(rows, 2, 3, -4, freetype.FT_PIXEL_MODE_GRAY)
+    assert font_module._bitmap_pixels(flipped).tolist() == [[4, 5, 6], [1, 2, 3]]
+    # Colour glyphs are BGRA: the atlases take RGBA.
+    bgra = bytes([10, 20, 30, 255, 40, 50, 60, 128, 0, 0, 0, 0])  # two pixels, padding
+    colour, _store = _ft_bitmap(bgra, 1, 2, 12, freetype.FT_PIXEL_MODE_BGRA)
+    assert font_module._bitmap_pixels(colour).tolist() == [[[30, 20, 10, 255],
+                                                            [60, 50, 40, 128]]]
+
+
 def test_kerning_uses_the_pairs_the_font_defines() -> None:
     # DejaVu Sans's kern table (read with fontTools) has A-V -131 and T-o -348
     # font units of 2048, and no pair for i-t or k-i: HarfBuzz applies exactly those.
