@@ -217,7 +217,9 @@ def test_a_hover_transition_repaints_only_that_tab(gl_context, tabs):
                 changed_frames += 1
                 assert boxes[:, 0].min() >= x - 1 and boxes[:, 1].min() >= y - 1
                 assert boxes[:, 2].max() <= x + w + 1 and boxes[:, 3].max() <= y + h + 1
-                assert len(boxes) <= 8, len(boxes)  # the tab's faces and title, then and now
+                # The tab's faces and its title's glyphs (a hovered title brightens: 5.7:1
+                # on its face), then and now.
+                assert len(boxes) <= 2 * (2 + len(tabs.titles[2])), len(boxes)
                 assert 0 < stats.repainted_quads < len(quads) / 3, stats.repainted_quads
             previous = quads
         assert changed_frames >= 4, "it eased over several frames"
