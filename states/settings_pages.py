@@ -212,8 +212,9 @@ class SettingsPage:
                 row.stacked = True
             for chooser in choosers:  # the widest chooser's width, but within the page
                 if isinstance(chooser, Selector):  # a longer option is drawn smaller
-                    chooser.min_size = (min(chooser.min_size[0], room), 0)
-                    chooser.max_size = (room, math.inf)
+                    fits = max(0.0, room)  # (a window dragged tiny leaves none)
+                    chooser.min_size = (min(chooser.min_size[0], fits), 0)
+                    chooser.max_size = (fits, math.inf)
                 else:
                     need = chooser.measure(chooser.layout_theme)[0]
                     chooser.min_size = (max(need, min(chooser.min_size[0], room)), 0)
