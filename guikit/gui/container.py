@@ -29,7 +29,7 @@ import weakref
 from collections.abc import Iterator, Sequence
 from typing import TYPE_CHECKING, Any, TypeVar, cast
 
-from guikit.gui import navigation
+from guikit.gui import focus_walk, navigation
 from guikit.gui.component import Component
 from guikit.gui.direction import checked_direction, direction_of, mirror_placed, relayout_tree
 from guikit.gui.navigation import DEFAULT_KEYS, NavigationKeys
@@ -655,6 +655,18 @@ class Container(Component[Style]):
                     width, height = child._size
                     found.append((child, (ox + cx, oy + cy, width, height)))
         return found
+
+    def directional_target(self, current: Component | None, direction: str, *,
+                           wrap: bool) -> tuple[Component | None, bool, Component | None]:
+        """Where a directional move from `current` goes among this container's focusable
+        widgets, in one walk of the tree (`guikit.gui.focus.spatial_target`'s choice over
+        `focus_candidates()`, then with `wrap` `wrap_target`'s).
+
+        Returns:
+            (the first candidate in tab order, or None when there is none; whether
+            `current` is a candidate; the target, or None).
+        """
+        return focus_walk.directional_target(self, current, direction, wrap=wrap)
 
     def hit(self, x: float, y: float) -> Component | None:
         """The deepest visible component under window pixel (x, y), or None."""

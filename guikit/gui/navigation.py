@@ -187,17 +187,13 @@ def navigate(container: Container, kind: str, direction: str | None, *, wrap: bo
 
 def move(container: Container, leaf: Component | None, direction: str, *, wrap: bool) -> bool:
     """Move the focus by geometry among the focusable widgets under `container`."""
-    candidates = list(focus.focusable_leaves(container))
-    if not candidates:
+    # One walk that scores as it goes (focus.spatial_target's choice, then wrap_target's).
+    first, found, target = container.directional_target(leaf, direction, wrap=wrap)
+    if first is None:
         return False
-    if leaf is None or all(widget is not leaf for widget, _ in candidates):
-        focus_on(candidates[0][0])
+    if not found:
+        focus_on(first)
         return True
-    x, y = leaf.absolute_position
-    rect = (x, y, *leaf.size)
-    target = focus.spatial_target(candidates, leaf, rect, direction)
-    if target is None and wrap:
-        target = focus.wrap_target(candidates, leaf, rect, direction)
     if target is None:
         return False
     focus_on(target)

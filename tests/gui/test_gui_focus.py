@@ -432,3 +432,78 @@ def test_an_active_widget_that_lets_go_passes_the_event_on() -> None:
     assert tap(box, Key.DOWN) == (True, True) and box.focused is field, "typing, not moving"
     assert box.handle_event(MouseButtonPressed(*centre(options))) is True
     assert not field.is_active and box.focused is options, "the click went on to Options"
+
+
+# -- the one-walk directional choice -------------------------------------------------------
+
+
+def _reference_move(container: Container, current, direction: str, wrap: bool):
+    """The choice as focus.py made it before the one walk: the candidate list, then
+    spatial_target and wrap_target over it (both kept public and unchanged)."""
+    from guikit.gui import focus
+
+    candidates = container.focus_candidates()
+    if not candidates:
+        return None, False, None
+    found = any(widget is current for widget, _ in candidates)
+    if current is None or not found:
+        return candidates[0][0], found, None
+    x, y = current.absolute_position
+    rect = (x, y, *current.size)
+    target = focus.spatial_target(candidates, current, rect, direction)
+    if target is None and wrap:
+        target = focus.wrap_target(candidates, current, rect, direction)
+    return candidates[0][0], found, target
+
+
+def _random_tree(rng, depth: int = 0) -> Container:
+    """Hand-placed and laid-out containers, overlapping buttons on a coarse lattice (ties),
+    labels, hidden and disabled widgets and containers."""
+    kind = rng.choice(("plain", "vbox", "hbox", "grid")) if depth else "plain"
+    box = {"plain": Container, "vbox": lambda: VBox(spacing=rng.choice((0, 4))),
+           "hbox": lambda: HBox(spacing=rng.choice((0, 4))),
+           "grid": lambda: Grid(rng.choice((2, 3)), spacing=2)}[kind]()
+    if kind == "plain":
+        box.position = (rng.choice((0, 10, 15.5)), rng.choice((0, 20)))
+    for _ in range(rng.randint(2, 7)):
+        roll = rng.random()
+        if roll < 0.2 and depth < 3:
+            child = _random_tree(rng, depth + 1)
+        elif roll < 0.3:
+            child = Label("l")
+        else:
+            child = Button("b", size=(rng.choice((10, 20, 30, 12.5)), rng.choice((10, 20))))
+            if kind == "plain":
+                child.position = (rng.randrange(0, 100, 10), rng.randrange(0, 100, 10))
+        if rng.random() < 0.1:
+            child.visible = False
+        elif rng.random() < 0.1:
+            child.enabled = False
+        box.pack(child)
+    return box
+
+
+def test_the_one_walk_makes_the_candidate_lists_choice_on_nested_and_grid_layouts() -> None:
+    import random
+
+    rng = random.Random(21)
+    checked = 0
+    for _ in range(20):
+        top = _random_tree(rng)
+        top.layout()
+        containers, stack = [], [top]
+        while stack:
+            node = stack.pop()
+            if node.is_container:
+                containers.append(node)
+                stack.extend(node.children)
+        leaves = [widget for widget, _ in top.focus_candidates()]
+        outsider = Button("elsewhere", size=(10, 10))
+        for box in containers:
+            for current in (*leaves, None, outsider):
+                for direction in ("up", "down", "left", "right"):
+                    for wrap in (False, True):
+                        assert box.directional_target(current, direction, wrap=wrap) \
+                            == _reference_move(box, current, direction, wrap)
+                        checked += 1
+    assert checked > 2000, checked
