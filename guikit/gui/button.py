@@ -5,7 +5,7 @@ from __future__ import annotations
 import enum
 from typing import TYPE_CHECKING
 
-from guikit.gui.kit import checked_text_size, state_look
+from guikit.gui.kit import checked_text_size, settle_look, state_look
 from guikit.gui.kit.press import Pressable
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
@@ -182,6 +182,14 @@ class Button(Pressable[ButtonStyle]):
 
     # -- drawing --------------------------------------------------------------------------
 
+    records_by_look = True  # its drawing: the invalidating properties, the theme, the flags
+
+    _look_transition = 0.0  # the style's transition when the kept drawings were made
+
+    def look_reused(self) -> bool:
+        """A kept drawing may stand for this look unless a style fade would start."""
+        return settle_look(self, self._state.value, self._enabled, self._look_transition)
+
     def draw(self, renderer: Renderer) -> None:
         """Draw the state's skin stretched to the button, and the caption centred on it."""
         style = renderer.theme.style_for(self)
@@ -189,7 +197,12 @@ class Button(Pressable[ButtonStyle]):
         x, y = self._position
         width, height = self._size
         # A style transition cross-fades the skins and blends the caption's colour.
-        skin = state_look(self, style, self._state.value, self._enabled).skin(skins)
+        look = state_look(self, style, self._state.value, self._enabled)
+        # Kept by look (Component.records_by_look) when no fade runs in it; shown again only
+        # where no fade would start (`look_reused`).
+        self._look_keepable = look.previous is None
+        self._look_transition = style.transition
+        skin = look.skin(skins)
         skin.draw(renderer, (x, y, width, height))
         text_color = skin.text_color
         if not self._text:

@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 import weakref
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Hashable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any, ClassVar, Generic, Self, TypeVar
 
 from guikit.accessibility import overrides as _a11y
@@ -37,7 +37,7 @@ if TYPE_CHECKING:
     from guikit.gui.container import Container
     from guikit.gui.root import Root
     from guikit.input.events import Event
-    from guikit.render.base import Renderer
+    from guikit.render.base import DrawList, Renderer
     from guikit.theme import Style, Theme
 
 StyleT = TypeVar("StyleT", bound="Style", covariant=True)
@@ -224,7 +224,7 @@ class Component(ABC, Generic[StyleT]):
     def _set_hovered(self, value: bool) -> None:
         if value != self._hovered:
             self._hovered = value
-            self.invalidate()
+            self._look_changed()
 
     def select(self) -> None:
         """Select this component.
@@ -259,7 +259,7 @@ class Component(ABC, Generic[StyleT]):
             self.deactivate()
         if value != self._is_selected:
             self._is_selected = value
-            self.invalidate()
+            self._look_changed()
             if value:
                 # Each ancestor may react to focus arriving below it (a scroll box reveals it).
                 node = self.parent
@@ -280,13 +280,13 @@ class Component(ABC, Generic[StyleT]):
         if self.parent is not None and not self.focusable:
             return
         self._is_active = True
-        self.invalidate()
+        self._look_changed()
 
     def deactivate(self) -> None:
         """Mark this component inactive."""
         if self._is_active:
             self._is_active = False
-            self.invalidate()
+            self._look_changed()
 
     def grab_focus(self) -> bool:
         """Make this component the focused one of its tree (selecting the path to it).
@@ -776,9 +776,12 @@ class Component(ABC, Generic[StyleT]):
     def invalidate(self) -> None:
         """Mark the drawing stale and tell the parent chain, so the next frame redraws it.
 
-        Subclasses call this from setters, only when a value really changed.
+        Subclasses call this from setters, only when a value really changed. It also drops
+        the drawings kept by look (`records_by_look`): whatever changed may show in them.
         """
         self._dirty = True
+        if self._looks is not None:
+            self._looks = None
         # Through the reference, not the `parent` property: every tweened widget asks
         # this every frame.
         ref = self._parent_ref
@@ -789,6 +792,42 @@ class Component(ABC, Generic[StyleT]):
 
     def _mark_clean(self) -> None:
         self._dirty = False
+
+    # -- drawings kept by look (Container._record_child) -----------------------------------
+
+    records_by_look: ClassVar[bool] = False
+    """Whether a container may keep this widget's recordings by `look_key()` and show a
+    kept one again instead of drawing (a button going back to a look it had: hover and
+    selection moving down a list). Only a widget whose drawing depends on nothing but its
+    invalidating properties and the `look_key` flags opts in; its `draw` says each time
+    whether what it drew may be kept (`_look_keepable`: not mid-fade), and `look_reused`
+    whether a kept one may be shown now (not where a style fade would start)."""
+
+    # Drawings by look key, recorded under the renderer cache key `_looks_for`; None until
+    # kept. `invalidate()` drops them; the state flags' own changes (`_look_changed`) keep
+    # them, since those flags are in the key.
+    _looks: dict[Hashable, DrawList] | None = None
+    _looks_for: object = None
+    _look_keepable: bool = False
+
+    def look_key(self) -> Hashable:
+        """What, beside the properties whose setters invalidate, this widget's drawing
+        depends on: its state flags (selected, active, hovered, enabled)."""
+        return (self._is_selected, self._is_active, self._hovered, self._enabled)
+
+    def look_reused(self) -> bool:
+        """Hook: whether a kept drawing of the current `look_key` may be shown instead of
+        drawing (False: draw, a style fade would start). A widget that says True keeps
+        what drawing would have updated (its fade's state) in step."""
+        return True
+
+    def _look_changed(self) -> None:
+        """`invalidate()` for a change of the flags `look_key` covers: kept drawings of
+        other looks stay good (an override of `invalidate` still runs)."""
+        looks = self._looks
+        self.invalidate()
+        if looks is not None:
+            self._looks = looks
 
     # -- events ---------------------------------------------------------------------------
 

@@ -927,6 +927,16 @@ class Container(Component[Style]):
 
     @staticmethod
     def _record_child(renderer: Renderer, child: Component) -> DrawList:
+        look = None
+        if child.records_by_look and child._visible and child._opacity_value == 1.0 \
+                and child._draw_offset == (0.0, 0.0):
+            look = child.look_key()
+            looks = child._looks
+            if looks is not None and child._looks_for is renderer.cache_key:
+                kept = looks.get(look)
+                if kept is not None and child.look_reused():  # a look it had, and no more
+                    child._mark_clean()
+                    return kept
         renderer.begin_recording()
         try:
             if child._visible:
@@ -939,11 +949,29 @@ class Container(Component[Style]):
                     child.draw(renderer)
         finally:
             drawing = renderer.end_recording()
+        if look is not None and child._look_keepable:
+            _keep_look(renderer, child, look, drawing)
         child._mark_clean()
         return drawing
 
     def __repr__(self) -> str:
         return f"<{type(self).__name__} with {len(self._children)} children>"
+
+
+LOOKS_KEPT = 8
+"""At most this many drawings are kept by look for one widget (a state combination
+seen more is recorded again)."""
+
+
+def _keep_look(renderer: Renderer, child: Component, look: object, drawing: DrawList) -> None:
+    """Keep `drawing` as `child`'s drawing of `look` under the renderer's cache key."""
+    looks = child._looks
+    if looks is None or child._looks_for is not renderer.cache_key:
+        looks = child._looks = {}
+        child._looks_for = renderer.cache_key
+    if len(looks) >= LOOKS_KEPT:
+        looks.clear()
+    looks[look] = drawing
 
 
 def _can_take_focus(component: Component) -> bool:

@@ -16,6 +16,9 @@ Drawing:
     draw_chevron(renderer, center, size, color, pointing=): a small solid triangle.
     draw_caption(renderer, text, x, (top, height), font, size, color): a caption
         with its capitals centred on a band.
+    state_look(widget, style, state, enabled): the skin and colours by state, cross-faded
+        over the style's `transition`; settle_look(widget, state, enabled): the state
+        shown without drawing (a kept drawing).
     skin_state(widget, pressed=): the skin name a focusable widget shows:
         "pressed", "selected" (focused or hovered) or "normal".
     caption_color(widget, normal, selected, disabled): the caption colour by state.
@@ -48,7 +51,7 @@ from guikit.gui.kit.choices import (
     enabled_in_tree,
     split_lines,
 )
-from guikit.gui.kit.fade import FadedSkin, Look, SkinFade, blend, state_look
+from guikit.gui.kit.fade import FadedSkin, Look, SkinFade, blend, settle_look, state_look
 from guikit.gui.kit.press import Pressable
 from guikit.gui.kit.values import (
     MAX_TEXT_SIZE,
@@ -85,6 +88,7 @@ __all__ = [
     "draw_chevron",
     "enabled_in_tree",
     "real",
+    "settle_look",
     "skin_state",
     "split_lines",
     "state_look",

@@ -78,11 +78,10 @@ class SkinFade:
         A new `key` starts a fade of `seconds` from the key drawn before (none when
         `seconds` is 0, motion is reduced, or the widget is in no tree).
         """
-        from guikit import anim
-
         if self._key is None or key == self._key:
             self._key = key
             return self._from, self._progress
+        from guikit import anim  # here, not above: most draws return before it
         previous, self._key = self._key, key
         if self._tween is not None:
             self._tween.cancel()
@@ -97,6 +96,16 @@ class SkinFade:
         self._tween = anim.tween(self, "progress", 1.0, seconds, ease=EASE,
                                  animator=anim.animator_for(widget))
         return self._from, 0.0
+
+    def snap(self, key: Hashable) -> None:
+        """`key` is shown with no fade: what `step` does for a new key with no transition
+        (a kept drawing shown instead of drawing, `settle_look`)."""
+        if self._key is not None and key != self._key:
+            if self._tween is not None:
+                self._tween.cancel()
+                self._tween = None
+            self._from, self._progress = None, 1.0
+        self._key = key
 
 
 def blend(start: Color, end: Color, amount: float) -> Any:
@@ -215,4 +224,22 @@ def state_look(widget: Component, style: object, state: str, enabled: bool, *,
     return Look(state, enabled, previous, progress)  # type: ignore[arg-type]
 
 
-__all__ = ["EASE", "FadedSkin", "Look", "SkinFade", "StateKey", "blend", "state_look"]
+def settle_look(widget: Component, state: str, enabled: bool, transition: float) -> bool:
+    """Whether `widget` may show `state` without drawing (a kept drawing of it): only when
+    `state_look` would show it with no fade (no `transition`, motion reduced, or a tree
+    whose time never ran). Then its fade learns the state, as `state_look` would tell it.
+    """
+    if transition > 0:
+        from guikit import anim
+
+        root = widget.root
+        if not (anim.reduce_motion or root is None or not root.time):
+            return False  # a fade would start: draw it
+    fade = widget.__dict__.get("_look_fade")
+    if fade is not None:
+        fade.snap((state, enabled))
+    return True
+
+
+__all__ = ["EASE", "FadedSkin", "Look", "SkinFade", "StateKey", "blend", "settle_look",
+           "state_look"]
