@@ -59,13 +59,14 @@ def directional_target(container: Container, current: Component | None, directio
         for child in children:
             if not (child._visible and child._enabled):
                 continue
-            left, top = child._position
             if child.is_container:
+                left, top = child._position
                 stack.append((children, ox, oy))
                 children, ox, oy = iter(child._children), ox + left, oy + top
                 break
             if not child.is_selectable:
                 continue
+            left, top = child._position
             if first is None:
                 if current is None:
                     return child, False, None

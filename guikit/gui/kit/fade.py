@@ -30,6 +30,8 @@ import weakref
 from collections.abc import Hashable, Iterator
 from typing import TYPE_CHECKING, Any
 
+from guikit import anim
+
 if TYPE_CHECKING:
     from guikit.anim import Tween
     from guikit.gui.component import Component
@@ -81,7 +83,6 @@ class SkinFade:
         if self._key is None or key == self._key:
             self._key = key
             return self._from, self._progress
-        from guikit import anim  # here, not above: most draws return before it
         previous, self._key = self._key, key
         if self._tween is not None:
             self._tween.cancel()
@@ -230,8 +231,6 @@ def settle_look(widget: Component, state: str, enabled: bool, transition: float)
     whose time never ran). Then its fade learns the state, as `state_look` would tell it.
     """
     if transition > 0:
-        from guikit import anim
-
         root = widget.root
         if not (anim.reduce_motion or root is None or not root.time):
             return False  # a fade would start: draw it
