@@ -681,15 +681,17 @@ class Container(Component[Style]):
             if not child._visible:
                 continue
             left, top = child._position
-            width, height = child._size
             if child.is_container:
                 if not child._enabled:
                     continue
                 found = child._hit_local(x - left, y - top)
                 if found is not None:
                     return found
-            if left <= x < left + width and top <= y < top + height:
-                return child
+            # The size only for a child whose corner lies above and left of the point.
+            if left <= x and top <= y:
+                width, height = child._size
+                if x < left + width and y < top + height:
+                    return child
         return None
 
     # -- layout ---------------------------------------------------------------------------
