@@ -199,8 +199,9 @@ class Button(Pressable[ButtonStyle]):
         # A style transition cross-fades the skins and blends the caption's colour.
         look = state_look(self, style, self._state.value, self._enabled)
         # Kept by look (Component.records_by_look) when no fade runs in it; shown again only
-        # where no fade would start (`look_reused`).
-        self._look_keepable = look.previous is None
+        # where no fade would start (`look_reused`). A subclass drawing more may draw what
+        # no setter invalidates: it is recorded afresh, as before.
+        self._look_keepable = look.previous is None and type(self).draw is Button.draw
         self._look_transition = style.transition
         skin = look.skin(skins)
         skin.draw(renderer, (x, y, width, height))

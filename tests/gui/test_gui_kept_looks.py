@@ -116,3 +116,21 @@ def test_a_hover_back_to_a_kept_look_records_nothing(gl_context) -> None:
         again = draw()
         assert renderer.stats.recorded == 0, "both looks were kept"
         assert np.array_equal(again, first_time)
+
+
+def test_a_button_subclass_that_draws_more_is_recorded_afresh() -> None:
+    class Counter(Button):
+        frames = 0
+
+        def draw(self, renderer) -> None:
+            super().draw(renderer)
+            Counter.frames += 1  # stands for anything drawn that no setter invalidates
+
+    top = VBox(anchor="center", spacing=8)
+    counters = [top.pack(Counter(name, size=(160, 36))) for name in ("A", "B")]
+    root = Root(top, theme=Theme.builtin("default"), window_size=(W, H))
+    renderer = SoftwareRenderer()
+    for target in (*counters, *counters):
+        hover(root, target)
+        frame(root, renderer)
+    assert counters[0]._looks is None and Counter.frames >= 6
