@@ -388,14 +388,16 @@ def test_leaving_the_game_while_it_bakes_reuses_the_bake(monkeypatch, tmp_path):
         game.release()  # the player leaves at once
     assert all(future is futures[0] for future in futures)
     assert baker.submitted == 1
-    access = futures[0].result(timeout=120)
+    # (A cold checkout compiles the bake's numba kernels first: over two minutes on a
+    # loaded 2-core machine, so the wait is long; a hang still ends.)
+    access = futures[0].result(timeout=600)
     assert access.shape == (len(scene.merged.positions),)
     assert len(baker._executor._threads) == 1
     # A new radius is a new bake; asking again for the first one still reuses it.
     other = GameScene(scene=scene, profile=False)
     other.baker = baker
     other.params.radius = 1.5
-    other.request_bake().result(timeout=120)
+    other.request_bake().result(timeout=600)
     other.params.radius = radius
     assert other.request_bake() is futures[0]
     assert baker.submitted == 2 and len(baker._executor._threads) == 1
