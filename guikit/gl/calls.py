@@ -5,8 +5,9 @@ PyOpenGL checks for errors after every call, its raw entry points
 Python, which costs several microseconds, and a UI frame makes dozens of
 calls. `gl_calls(debug)` hands out the same names either way:
 
-* ``debug=True``: PyOpenGL's raw entry points as they are, each call checked
-  (``GLError`` is raised at the call that failed);
+* ``debug=True``: PyOpenGL's raw entry points, each call checked (``GLError`` is
+  raised at the call that failed), and an argument the unchecked call could not
+  pass (a numpy integer, a float for an integer) raises TypeError;
 * ``debug=False``: the same driver functions as plain ctypes function
   pointers, with no check after them. Arguments are the raw ones either way
   (plain ints and floats, ``ctypes`` pointers and buffers); unchecked, a function
@@ -89,8 +90,43 @@ def gl_calls(debug: bool) -> SimpleNamespace:
     for module, names in _ENTRY_POINTS:
         for name in names:
             function = getattr(module, name)
-            setattr(calls, name, function if debug else _unchecked(function))
+            if not debug:
+                function = _unchecked(function)
+            elif name not in _TYPED:
+                function = _strict(function, name)
+            setattr(calls, name, function)
     return calls
+
+
+def _strict(function: Any, name: str) -> Any:
+    """`function`, first refusing an argument that its unchecked twin could not pass.
+
+    Unchecked, a function outside `_TYPED` has no argument types, and ctypes then
+    raises ArgumentError at a numpy integer and passes a float as a C double (a
+    wrong value, silently). PyOpenGL's checked entry point converts both, so a
+    suite run with the checks on would never see such a call site: this check
+    makes it fail there, naming the call and the argument.
+    """
+
+    def checked(*arguments: Any) -> Any:
+        for index, argument in enumerate(arguments):
+            if not _passes_untyped(argument):
+                raise TypeError(
+                    f"{name} argument {index}: {type(argument).__name__} {argument!r} "
+                    "cannot be passed without argument types (give a Python int or a "
+                    "ctypes object): the unchecked call would fail or misread it")
+        return function(*arguments)
+
+    checked.__name__ = name
+    return checked
+
+
+def _passes_untyped(argument: Any) -> bool:
+    """Whether ctypes passes `argument` right to a C int or pointer with no argtypes."""
+    return (isinstance(argument, int) or argument is None
+            or isinstance(argument, (bytes, ctypes._SimpleCData, ctypes.Array,
+                                     ctypes._Pointer))
+            or hasattr(argument, "_as_parameter_"))
 
 
 def _unchecked(function: Any) -> Any:

@@ -228,6 +228,28 @@ def test_gl_calls_are_checked_in_debug_mode_only(gl_context) -> None:
     assert GL.glGetError() == GL.GL_NO_ERROR
 
 
+def test_checked_calls_refuse_what_the_unchecked_ones_cannot_pass(gl_context) -> None:
+    # The suite runs with the checks on; unchecked, an untyped call raises ArgumentError
+    # at a numpy integer (and would pass a float as a double). The checked call must
+    # fail at such a call site too, naming the call, or the suite could never see it.
+    import ctypes
+
+    from OpenGL.raw.GL.VERSION import GL_1_0
+
+    checked, unchecked = gl_calls(True), gl_calls(False)
+    with pytest.raises(TypeError, match=r"glBindFramebuffer argument 1: int64"):
+        checked.glBindFramebuffer(GL.GL_FRAMEBUFFER, np.int64(0))
+    with pytest.raises(ctypes.ArgumentError):
+        unchecked.glBindFramebuffer(GL.GL_FRAMEBUFFER, np.int64(0))
+    with pytest.raises(TypeError, match=r"glViewport argument 2: float"):
+        checked.glViewport(0, 0, 64.0, 64)
+    checked.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)  # PyOpenGL's constants and ints pass
+    value = (ctypes.c_int * 4)()
+    checked.glGetIntegerv(GL.GL_VIEWPORT, value)
+    assert value[2] > 0
+    assert checked.glClearColor is GL_1_0.glClearColor  # typed: PyOpenGL's own
+
+
 def test_unchecked_frames_leave_no_gl_error(gl_context, target) -> None:
     screen, _ = settings_screen()
     with GLRenderer(debug=False) as renderer:
