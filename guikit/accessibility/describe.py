@@ -62,13 +62,13 @@ def describe(key: Any) -> Info | None:
     info = describer_for(type(key))(key)
     if info is None:
         return None
-    name = key.__dict__.get("_accessible_name")
+    name = getattr(key, "_accessible_name", None)
     if name is not None:
         info.name = name
-    description = key.__dict__.get("_accessible_description")
+    description = getattr(key, "_accessible_description", None)
     if description is not None:
         info.description = description
-    role = key.__dict__.get("_accessible_role")
+    role = getattr(key, "_accessible_role", None)
     if role is not None:
         info.role = role
     if not info.disabled and _disabled(key):
@@ -158,7 +158,7 @@ def labels_after(widget: Any) -> str:
 def text_of(widget: Any) -> str:
     """What a widget shows as text, for a row or cell that has no name of its own: its
     accessible name, its `text`, its `texts` (columns, joined), or its children's."""
-    name = widget.__dict__.get("_accessible_name")
+    name = getattr(widget, "_accessible_name", None)
     if name:
         return name
     text = getattr(widget, "text", None)
@@ -314,7 +314,7 @@ def _describe_link(widget: Any) -> Info:
 
 def _describe_image(widget: Any) -> Info:
     # Decorative unless named: an unnamed picture tells a screen reader nothing.
-    named = widget.__dict__.get("_accessible_name") is not None
+    named = getattr(widget, "_accessible_name", None) is not None
     return Info(role="IMAGE", description=_tooltip(widget), bounds=bounds_of(widget),
                 hidden=not named)
 

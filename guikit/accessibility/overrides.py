@@ -48,12 +48,12 @@ class AccessibleOverride:
     def __get__(self, obj: Any, owner: type | None = None) -> Any:
         if obj is None:
             return self
-        return obj.__dict__.get(self.attr)
+        return getattr(obj, self.attr, None)
 
     def __set__(self, obj: Any, value: Any) -> None:
         new = self.convert(value)
-        if obj.__dict__.get(self.attr) != new:
-            obj.__dict__[self.attr] = new
+        if getattr(obj, self.attr, None) != new:
+            setattr(obj, self.attr, new)
             obj.invalidate()
 
 

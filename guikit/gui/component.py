@@ -432,7 +432,7 @@ class Component(ABC, Generic[StyleT]):
         node: Component | None = self
         top: Component = self
         while node is not None:
-            own: UIActions | None = node.__dict__.get("_actions")
+            own: UIActions | None = getattr(node, "_actions", None)
             if own is not None:
                 return own
             top = node

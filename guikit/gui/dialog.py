@@ -178,7 +178,7 @@ class _ButtonRow(HBox):
         # A VBox's arrangement, buttons stretched across; read while measuring, so
         # stored without a re-layout notice (the dialog is measuring).
         self._axis = 1 if stacked else 0
-        self.__dict__["_align"] = "stretch" if stacked else "start"
+        self._align = "stretch" if stacked else "start"
         self._preferred = None
         self._layout_dirty = True
         return True
@@ -395,8 +395,8 @@ class Dialog(Window):
         self._styled_for = theme
         style = theme.style(DialogStyle, self.style_section)
         # Read while measuring: stored without a re-layout notice (layout is running).
-        self._column.__dict__["_spacing"] = float(style.spacing)
-        self._row.__dict__["_spacing"] = float(style.button_spacing)
+        self._column._spacing = float(style.spacing)
+        self._row._spacing = float(style.button_spacing)
 
     @property
     def smallest(self) -> tuple[float, float]:
@@ -483,7 +483,7 @@ class Dialog(Window):
                                                    factor, theme)
         if size == button.text_size:
             return False
-        button.__dict__["_text_size"] = size  # quietly: the dialog is measuring
+        button._text_size = size  # quietly: the dialog is measuring
         button._preferred = None
         button.invalidate()
         return True

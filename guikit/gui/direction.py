@@ -50,7 +50,7 @@ def direction_of(component: Component) -> str:
     when it is a container), else the current language's."""
     node: Component | None = component
     while node is not None:
-        own = node.__dict__.get("_layout_direction", "inherit")
+        own = getattr(node, "_layout_direction", "inherit")
         if own != "inherit":
             return own
         node = node.parent

@@ -335,7 +335,7 @@ class Grid(LayoutBox):
 
     @property
     def _gap(self) -> tuple[float, float]:
-        gap: tuple[float, float] = self.__dict__["_spacing"]
+        gap: tuple[float, float] = self._spacing  # type: ignore[assignment]
         return gap
 
     def _child_align_of(self, child: Component, axis: int) -> str:

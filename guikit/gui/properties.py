@@ -7,7 +7,11 @@ widget (`invalidate`), re-lays it out when the value affects its size
 equal value does nothing at all, so retained drawing stays cheap.
 
 The value lives in the instance attribute ``_<name>`` (``_text`` for ``text``),
-so the widget's own code may read it directly.
+so the widget's own code may read it directly. It is read and written as an attribute
+(`getattr`/`setattr`), never through the instance's ``__dict__``: on CPython 3.11
+reading ``__dict__`` makes the instance give up its inline attribute values for a real
+dict for good, after which every attribute read and write on that widget, plain ones
+included, costs several times as much (bench/attr_access.py).
 """
 
 from __future__ import annotations
@@ -83,7 +87,7 @@ class Observable(Generic[T]):
     def __get__(self, obj: Any, owner: type | None = None) -> Any:
         if obj is None:
             return self
-        return obj.__dict__.get(self.attr, self.default)
+        return getattr(obj, self.attr, self.default)
 
     def __set__(self, obj: Any, value: Any) -> None:
         if self.localized:
@@ -92,11 +96,10 @@ class Observable(Generic[T]):
             value = self.convert(value)
         if self.validate is not None:
             self.validate(value)
-        store = obj.__dict__
-        old = store.get(self.attr, _MISSING)
+        old = getattr(obj, self.attr, _MISSING)
         if old is not _MISSING and (old is value if self.identity else old == value):
             return
-        store[self.attr] = value
+        setattr(obj, self.attr, value)
         if old is _MISSING:
             return  # the first assignment (in __init__) is not a change
         if self.redraw:

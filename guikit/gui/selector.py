@@ -150,9 +150,9 @@ class Selector(Component[SelectorStyle]):
         if not values:
             raise ValueError("a Selector needs at least one option, got an empty list")
         # Remember the selected option: the new list keeps it selected when it has it.
-        self._kept = self.value if "_index" in self.__dict__ else None
+        self._kept = self.value if hasattr(self, "_index") else None
         # The same messages again (the language changed): the selection stays as it is.
-        self._relocalized = "_index" in self.__dict__ and live.message_of(self, "options") == values
+        self._relocalized = hasattr(self, "_index") and live.message_of(self, "options") == values
         return values
 
     def _options_changed(self, options: tuple[Any, ...]) -> None:

@@ -206,7 +206,7 @@ class Slider(Component[SliderStyle]):
 
     def _fit_minimum(self, value: Any) -> float:
         low = real(value, "minimum")
-        high = self.__dict__.get("_maximum", math.inf)
+        high = getattr(self, "_maximum", math.inf)
         if low > high:
             raise ValueError(f"minimum {shown(value)} is greater than maximum {high!r}")
         if not self._spanning:
@@ -215,7 +215,7 @@ class Slider(Component[SliderStyle]):
 
     def _fit_maximum(self, value: Any) -> float:
         high = real(value, "maximum")
-        low = self.__dict__.get("_minimum", -math.inf)
+        low = getattr(self, "_minimum", -math.inf)
         if high < low:
             raise ValueError(f"maximum {shown(value)} is less than minimum {low!r}")
         if not self._spanning:
@@ -240,7 +240,7 @@ class Slider(Component[SliderStyle]):
         return number
 
     def _refit(self, _value: float) -> None:
-        if "_value" in self.__dict__:
+        if hasattr(self, "_value"):
             self.value = self._value
 
     def _value_changed(self, value: float) -> None:

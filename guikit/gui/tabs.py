@@ -392,7 +392,7 @@ class Tabs(VBox):
             raise TypeError(f"titles must be {len(self._page_list)} strings (or Msg), one "
                             f"per tab, got {given!r}")
         shown = tuple(str(title) for title in live.localize(self, "titles", given))
-        if shown != self.__dict__.get("_titles"):
+        if shown != getattr(self, "_titles", None):
             self._titles = shown
             self._bar.invalidate_layout()
             self._bar.invalidate()
@@ -491,7 +491,7 @@ class Tabs(VBox):
     def content_insets(self, theme: Theme) -> Insets:
         """The box's padding (the gap under the bar is spacing)."""
         # Read while measuring: the theme's gap, stored without a re-layout notice.
-        self.__dict__["_spacing"] = float(theme.style(TabsStyle, self.style_section).page_gap)
+        self._spacing = float(theme.style(TabsStyle, self.style_section).page_gap)
         return super().content_insets(theme)
 
     def measure(self, theme: Theme) -> tuple[float, float]:

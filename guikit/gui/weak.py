@@ -76,13 +76,13 @@ class CallbackSlot:
     def __get__(self, obj: Any, owner: type | None = None) -> Any:
         if obj is None:
             return self
-        ref = obj.__dict__.get(self._attr)
+        ref = getattr(obj, self._attr, None)
         return None if ref is None else ref()
 
     def __set__(self, obj: Any, value: Callback | None) -> None:
         if value is not None and not callable(value):
             raise TypeError(f"a callback must be callable or None, got {value!r}")
-        obj.__dict__[self._attr] = None if value is None else weak_ref_callable(value)
+        setattr(obj, self._attr, None if value is None else weak_ref_callable(value))
 
 
 __all__ = ["CallbackSlot", "weak_callback", "weak_ref_callable"]

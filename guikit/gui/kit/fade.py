@@ -196,6 +196,13 @@ def _pick(state: str, enabled: bool, normal: Color, selected: Color, disabled: C
     return normal if state == "normal" else selected
 
 
+# The widget attributes a fade is kept in, made on first use. Read and written as
+# attributes, not through the widget's __dict__: reading that on CPython 3.11 takes the
+# widget's inline attribute values away (slower attribute access on it for good).
+_LOOK_FADE = "_look_fade"
+_PART_FADES = "_part_fades"
+
+
 def state_look(widget: Component, style: object, state: str, enabled: bool, *,
                part: Hashable = None) -> Look:
     """What `widget` draws for `state` now, fading from the state drawn before over its
@@ -209,15 +216,16 @@ def state_look(widget: Component, style: object, state: str, enabled: bool, *,
         part: for a widget that draws several parts in states of their own (a tab bar's
             tabs), which one: each part fades on its own. None: the widget as a whole.
     """
-    store = widget.__dict__
     if part is None:
-        fade = store.get("_look_fade")
+        fade = getattr(widget, _LOOK_FADE, None)
         if fade is None:
-            fade = store["_look_fade"] = SkinFade()
+            fade = SkinFade()
+            setattr(widget, _LOOK_FADE, fade)
     else:
-        fades = store.get("_part_fades")
+        fades = getattr(widget, _PART_FADES, None)
         if fades is None:
-            fades = store["_part_fades"] = {}
+            fades = {}
+            setattr(widget, _PART_FADES, fades)
         fade = fades.get(part)
         if fade is None:
             fade = fades[part] = SkinFade()
@@ -234,7 +242,7 @@ def settle_look(widget: Component, state: str, enabled: bool, transition: float)
         root = widget.root
         if not (anim.reduce_motion or root is None or not root.time):
             return False  # a fade would start: draw it
-    fade = widget.__dict__.get("_look_fade")
+    fade = getattr(widget, _LOOK_FADE, None)
     if fade is not None:
         fade.snap((state, enabled))
     return True
