@@ -90,6 +90,17 @@ class Component(ABC, Generic[StyleT]):
         max_size: the largest (width, height) layout gives it (None: no limit).
     """
 
+    # The attributes every component sets in __init__ live in slots: a widget class adds
+    # its own (and the Observables' values) to the inline attributes of its instances,
+    # which CPython 3.11 keeps (fast to read and write) only up to 29 names a class; with
+    # these 21 in slots most widgets stay under it (bench/attr_access.py). "__dict__"
+    # keeps the (inline) instance attributes for the rest: any attribute may be added.
+    __slots__ = ("__dict__", "__weakref__", "_align_self", "_anchor", "_anchor_offset", "_dirty",
+                 "_enabled", "_expand", "_given_size", "_holder_ref", "_hovered",
+                 "_is_active", "_is_selected", "_max_size", "_min_size", "_neighbors",
+                 "_observers", "_parent_ref", "_position", "_preferred", "_size",
+                 "_size_given", "_visible")
+
     accepts_text: ClassVar[bool] = False
     """Whether the widget takes TextInput / TextEditing when focused (text fields)."""
 

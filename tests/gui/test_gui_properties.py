@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import gc
+import sys
 import weakref
 
 import pytest
@@ -153,3 +154,72 @@ def test_every_observable_of_every_exported_widget_types_the_value_behind_it():
             if isinstance(value, Observable) and f"_{attr}" not in annotated:
                 missing.append(f"{name}._{attr}")
     assert missing == [], f"add class annotations for {sorted(set(missing))}"
+
+
+class Gauge(Component):
+    """An Observable its __init__ never assigns, and one a subclass gives a new default."""
+
+    level = Observable(1.0, convert=float)
+    tint = Observable("grey")
+
+    @property
+    def is_selectable(self) -> bool:
+        return False
+
+    def measure(self, theme):
+        return (1.0, 1.0)
+
+    def draw(self, renderer) -> None:
+        pass
+
+
+class RedGauge(Gauge):
+    tint = Observable("red")
+
+
+def test_an_unassigned_observable_reads_its_default_and_its_first_assignment_is_no_change():
+    gauge = RedGauge()
+    seen: list[float] = []
+    gauge.bind("level", seen.append)
+    assert (gauge.level, gauge.tint, Gauge().tint) == (1.0, "red", "grey")
+    assert not hasattr(gauge, "_level"), "nothing stored before the first assignment"
+    gauge._dirty = False
+    gauge.level = 3  # the first assignment stores, but is not a change
+    assert gauge._level == 3.0 and seen == [] and not gauge.is_dirty
+    gauge.level = 3.0  # equal: nothing
+    assert seen == [] and not gauge.is_dirty
+    gauge.level = 4
+    assert seen == [4.0] and gauge.is_dirty
+
+
+@pytest.mark.skipif(sys.implementation.name != "cpython" or sys.version_info[:2] != (3, 11),
+                    reason="reads CPython 3.11's object pre-header")
+def test_drawn_widgets_keep_their_attributes_inline(gl_context) -> None:
+    """CPython 3.11 keeps an instance's attributes inline (several times faster to read
+    and write) until its __dict__ is read or its class passes 29 attribute names: the
+    framework's own paths (Observables, layout, drawing, looks, actions, direction, the
+    accessibility description) must do neither to the common widgets."""
+    import ctypes
+
+    from guikit import Checkbox, Slider
+    from guikit.accessibility.describe import describe
+    from guikit.gui.direction import direction_of
+    from guikit.render.gl import GLRenderer
+
+    def inline(widget: object) -> bool:  # the values pointer, four words before the object
+        word = ctypes.sizeof(ctypes.c_void_p)
+        return bool(ctypes.c_void_p.from_address(id(widget) - 4 * word).value)
+
+    box = VBox()
+    widgets = [box, box.pack(Button("Play")), box.pack(Label("Score")),
+               box.pack(Slider()), box.pack(Checkbox("Sound"))]
+    with GLRenderer() as renderer:
+        for text in ("Play", "Stop"):
+            widgets[1].text = text
+            renderer.begin_recording()
+            box.draw(renderer)
+            renderer.end_recording()
+    for widget in widgets:
+        assert widget.actions is not None and direction_of(widget) == "ltr"
+        describe(widget)
+    assert [type(w).__name__ for w in widgets if not inline(w)] == []
