@@ -151,13 +151,18 @@ class ColumnScreen(DemoScreen):
     def layout_for(self, size: tuple[int, int]) -> None:
         """Size every part for the window, then fit the column into it."""
         super().layout_for(size)
-        height = size[1]
+        width, height = size
+        # As wide as the window less its margins: a portrait window (360 x 640) is far
+        # narrower than the 16:9 design, and its title would run off both edges.
+        room = max(1, width - 2 * look.edge_margin(height))
         for widget, text_size in self._text_sizes:
             widget.text_size = look.scaled_text(text_size, height)
+        look.fit_width([widget for widget, _ in self._text_sizes
+                        if isinstance(widget, Label)], room)
         for spacer, gap in self._gaps:
             spacer.size = (0, look.scaled(gap, height))
         for box, spacing in self._button_boxes:
-            look.fit_menu_buttons(box, height)
+            look.fit_menu_buttons(box, height, room=room)
             box.spacing = look.scaled(spacing, height)
         self.fit_parts(size)
         self.root.anchor_offset = (0, look.scaled(self.offset, height))

@@ -528,19 +528,29 @@ def menu_buttons(context: Any, entries: Iterable[tuple[str | Msg, Any]]) -> VBox
     return box
 
 
-def fit_menu_buttons(box: VBox, height: int, drawn_with: Any = None) -> None:
+def fit_menu_buttons(box: VBox, height: int, drawn_with: Any = None, *,
+                     room: float | None = None) -> None:
     """Size a `menu_buttons` column for a screen `height` pixels high.
 
     `drawn_with` is the theme the buttons are drawn with (`theme(context)`), when it is
     not the one their tree measures with: a caption must fit the padding it is drawn
     with (German and Japanese captions need all of the button, English rarely does).
+    `room`, when given, is the width the column has (a portrait window is narrower than
+    the design's button): the buttons keep within it, a caption wider than it drawn a
+    pixel smaller at a time (down to MIN_TEXT_SIZE), as `fit_width` shrinks a label.
     """
     box.spacing = scaled(16, height)
     width, button_height = scaled_size(MENU_BUTTON, height)
+    if room is not None:
+        width = min(width, max(1, math.floor(room)))
     for button in box.children:
         button.text_size = scaled_text(21, height)
+        theme = drawn_with or button.layout_theme
         # The design size, or what the caption needs when the window is tiny.
-        need_width, need_height = button.measure(drawn_with or button.layout_theme)
+        need_width, need_height = button.measure(theme)
+        while room is not None and need_width > room and button.text_size > MIN_TEXT_SIZE:
+            button.text_size -= 1
+            need_width, need_height = button.measure(theme)
         button.size = (max(width, need_width), max(button_height, need_height))
 
 
