@@ -116,31 +116,56 @@ class ControlsPage:
             button.text_size = text_size
             need_width, need_height = button.measure(button.layout_theme)
             button.size = (max(button_width, need_width), max(row_height, need_height))
-        labels = (*self.key_labels.values(), *self.button_labels.values())
-        for label in labels:
-            label.text_size = screen.text_px(18)
         for label in self.headings:
             label.text_size = screen.text_px(14)
-        # Columns: every row's cells as wide as the widest of their column (the key column
-        # fits "press a key...", so the rows do not move while waiting).
-        key_width = max(label.font.measure(tr(WAITING_TEXT), label.text_size)[0]
-                        for label in self.key_labels.values())
-        pad_width = max(label.font.measure(name, label.text_size)[0]
-                        for label in self.button_labels.values()
-                        for name in (tr(WAITING_BUTTON_TEXT), tr("Right Shoulder")))
+        key_width, pad_width = self._size_columns(screen.text_px(18))
         # Too narrow for the three columns (a small window, a long language): each action
         # above its key and button, which keep their two columns.
+        room = width - screen.px(20)  # a vertical scroll bar may take its width
         widest = max(button.size[0] for button in self.binding_buttons.values())
-        stacked = widest + key_width + pad_width + 2 * gap > width - screen.px(20)
-        widths = (0 if stacked else button_width, key_width, pad_width)
+        stacked = widest + key_width + pad_width + 2 * gap > room
         if stacked:  # more room between the actions than inside one: the pairs read as such
             self.grid.spacing = screen.px(12)
+            key_width, pad_width = self._fit_stacked(screen, room, gap, row_height)
+        widths = (0 if stacked else button_width, key_width, pad_width)
         for row in self.rows:
             row.spacing = gap
             row.line_gap = screen.px(2)
             row.stacked = stacked
             for cell, cell_width in zip(row.children, widths, strict=True):
                 cell.min_size = (cell_width, 0)
+
+    def _size_columns(self, text_size: int) -> tuple[float, float]:
+        """The key and gamepad labels at `text_size`; the widths of their columns (the
+        key column fits "press a key...", so the rows do not move while waiting)."""
+        for label in (*self.key_labels.values(), *self.button_labels.values()):
+            label.text_size = text_size
+        key_width = max(label.font.measure(tr(WAITING_TEXT), label.text_size)[0]
+                        for label in self.key_labels.values())
+        pad_width = max(label.font.measure(name, label.text_size)[0]
+                        for label in self.button_labels.values()
+                        for name in (tr(WAITING_BUTTON_TEXT), tr("Right Shoulder")))
+        return key_width, pad_width
+
+    def _fit_stacked(self, screen: DemoScreen, room: float, gap: float,
+                     row_height: float) -> tuple[float, float]:
+        """Stacked rows within `room`: the action buttons no wider than it, and the key
+        and gamepad line too, their text a pixel smaller at a time (down to
+        `look.MIN_TEXT_SIZE`) while either is wider, as `look.fit_width` shrinks a label
+        (a portrait window, or pseudo at a text size of 200%, ran them off the page)."""
+        for button in self.binding_buttons.values():
+            need_width, need_height = button.measure(button.layout_theme)
+            while need_width > room and button.text_size > look.MIN_TEXT_SIZE:
+                button.text_size -= 1
+                need_width, need_height = button.measure(button.layout_theme)
+            button.size = (max(need_width, min(button.size[0], room)),
+                           max(row_height, need_height))
+        size = screen.text_px(18)
+        key_width, pad_width = self._size_columns(size)
+        while key_width + gap + pad_width > room and size > look.MIN_TEXT_SIZE:
+            size -= 1
+            key_width, pad_width = self._size_columns(size)
+        return key_width, pad_width
 
     # -- rebinding ----------------------------------------------------------------------------
 

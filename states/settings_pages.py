@@ -198,6 +198,8 @@ class SettingsPage:
             chooser_width = max(c.preferred_size[0] for c in choosers)
             for chooser in choosers:
                 chooser.min_size = (chooser_width, 0)
+        for slider in (c for c in self.controls.values() if isinstance(c, Slider)):
+            slider.max_size = (self.slider_width(screen, slider), math.inf)
         for row in self.rows:
             row.spacing = screen.px(12)
             row.line_gap = screen.px(2)
@@ -218,10 +220,37 @@ class SettingsPage:
                 else:
                     need = chooser.measure(chooser.layout_theme)[0]
                     chooser.min_size = (max(need, min(chooser.min_size[0], room)), 0)
+            self._narrow_sliders(room)
         row_width = max(row.preferred_size[0] for row in self.rows)
         row_height = max(screen.px(40), *(row.preferred_size[1] for row in self.rows))
         for row in self.rows:
             row.min_size = (row_width, row_height)
+
+
+    def _narrow_sliders(self, room: float) -> None:
+        """Stacked rows whose controls' line is wider than `room` (a slider beside its
+        readout, and Auto in the render-scale row, in a portrait window) give up the
+        sliders' width: the readout and the switch are text and stay whole."""
+        for row in self.rows:
+            controls = row.children[1:]
+            sliders = [c for c in controls if isinstance(c, Slider)]
+            if not sliders:
+                continue
+            line = sum(c.preferred_size[0] for c in controls) \
+                + row.spacing * max(0, len(controls) - 1)
+            excess = line - room
+            for slider in sliders:
+                if excess <= 0:
+                    break
+                width = slider.preferred_size[0]
+                narrower = max(0.0, width - excess)
+                slider.max_size = (narrower, slider.max_size[1])
+                excess -= width - slider.preferred_size[0]
+
+    def slider_width(self, screen: DemoScreen, slider: Slider) -> float:
+        """The most a slider is wide on this page before a narrow page takes some
+        (any width: the theme's)."""
+        return math.inf
 
 
 class GraphicsPage(SettingsPage):
@@ -376,10 +405,13 @@ class GraphicsPage(SettingsPage):
         """As for every page, with the render-scale readout sized like the others."""
         self._scale_label.text_size = screen.text_px(17)
         self._scale_label.min_size = (screen.px(56), 0)
-        # Narrower than the other sliders: its row also holds the Auto switch.
-        self.render_scale.max_size = (screen.px(170), 10_000)
         super().fit(screen, width)
         self._paint_scale()
+
+    def slider_width(self, screen: DemoScreen, slider: Slider) -> float:
+        """The render scale's narrower than the other sliders: its row also holds the
+        Auto switch."""
+        return screen.px(170) if slider is self.render_scale else math.inf
 
 
 class AudioPage(SettingsPage):

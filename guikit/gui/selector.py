@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from guikit.gui._glyphs import arrow
 from guikit.gui.component import Component
-from guikit.gui.kit import FittedObservable, skin_state, state_look, whole
+from guikit.gui.kit import FittedObservable, fit_text_size, skin_state, state_look, whole
 from guikit.gui.properties import Observable
 from guikit.gui.weak import CallbackSlot
 from guikit.i18n import live
@@ -300,18 +299,8 @@ def _fitted(renderer: Renderer, text: str, style: SelectorStyle,
     """The text size `text` is drawn at within `room` pixels, and its width there: the
     style's, else the largest from there down to `min_text_size` that fits (the floor
     when none does; the caller cuts it)."""
-    font, size = style.font, style.text_size
-    width = renderer.measure(text, font, size)[0]
-    floor = min(size, style.min_text_size)
-    if width <= room or size <= floor:
-        return size, width
-    # A first guess in proportion (widths grow about linearly with the size), then down.
-    size = max(floor, min(size - 1, math.floor(size * max(0.0, room) / width)))
-    width = renderer.measure(text, font, size)[0]
-    while width > room and size > floor:
-        size -= 1
-        width = renderer.measure(text, font, size)[0]
-    return size, width
+    return fit_text_size(lambda shown, size: renderer.measure(shown, style.font, size)[0],
+                         text, style.text_size, style.min_text_size, room)
 
 
 __all__ = ["Selector", "SelectorStyle"]

@@ -24,7 +24,13 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 from guikit.gui.component import Component
 from guikit.gui.container import Container
-from guikit.gui.kit import action_of, checked_index, enabled_in_tree, state_look
+from guikit.gui.kit import (
+    action_of,
+    checked_index,
+    enabled_in_tree,
+    fit_text_size,
+    state_look,
+)
 from guikit.gui.layout import Insets, VBox
 from guikit.gui.weak import CallbackSlot
 from guikit.i18n import live
@@ -118,6 +124,10 @@ class TabsStyle(Style):
 
     font: Font = fields.font("default-bold")
     text_size: int = fields.text_size(18)
+    min_text_size: int = fields.text_size(10)
+    """The smallest the titles are drawn when the widest is wider than the bar's
+    `max_size` (a portrait window, a long language at a large text size): all of them
+    alike, a step smaller at a time (`guikit.gui.kit.fit_text_size`)."""
     tab_padding: tuple[int, int] = fields.padding((18, 9))
     tab_spacing: int = fields.pixels(4, 0, 256)
     corner_radius: int = fields.pixels(6, 0, 64)
@@ -161,6 +171,7 @@ class _TabBar(Component):
         self._hover: int | None = None
         self._pressed: int | None = None  # the tab a left press went down on, till release
         self._pad_x = 0.0  # the side padding the last run of tabs took (see _squeeze)
+        self._text_size = 0  # the titles' size in the last run of tabs (see _fitted_size)
 
     @property
     def is_selectable(self) -> bool:
@@ -190,12 +201,28 @@ class _TabBar(Component):
         share = max(0.0, room) / slack
         return max(min(pad_x, 2.0), math.floor(pad_x * share)), math.floor(spacing * share)
 
+    def _fitted_size(self, style: TabsStyle) -> int:
+        """The titles' text size: the style's, or smaller (down to `min_text_size`) when
+        the widest title with the least padding is wider than the bar's `max_size`: rows
+        of tabs hold the others, but a tab wider than the bar alone ran off it."""
+        titles = self._tabs.titles
+        if not titles:
+            return style.text_size
+
+        def measure(text: str, size: int) -> float:
+            return float(style.font.measure(text, size)[0])
+
+        widest = max(titles, key=lambda title: measure(title, style.text_size))
+        room = self._max_size[0] - 2 * min(float(style.tab_padding[0]), 2.0)
+        return fit_text_size(measure, widest, style.text_size, style.min_text_size, room)[0]
+
     def _run_of_tabs(self, theme: Theme) -> list[tuple[float, float, float, float]]:
         """Each tab's rectangle from the bar's left end."""
         style = self._style(theme)
         pad_y = style.tab_padding[1]
-        height = style.font.metrics(style.text_size).box_height + 2 * pad_y
-        text_widths = [float(style.font.measure(title, style.text_size)[0])
+        text_size = self._text_size = self._fitted_size(style)
+        height = style.font.metrics(text_size).box_height + 2 * pad_y
+        text_widths = [float(style.font.measure(title, text_size)[0])
                        for title in self._tabs.titles]
         pad_x, spacing = self._squeeze(style, text_widths)
         self._pad_x = pad_x
@@ -306,7 +333,7 @@ class _TabBar(Component):
             skin.draw(renderer, (x + tx, y + ty, tw, th + radius))
             renderer.text(self._tabs.titles[index],
                           (round(x + tx + self._pad_x), round(y + ty + pad_y)),
-                          font=style.font, size=style.text_size, color=skin.text_color)
+                          font=style.font, size=self._text_size, color=skin.text_color)
         if not style.line_width:
             return
         line_y = y + height - style.line_width

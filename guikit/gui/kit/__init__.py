@@ -20,6 +20,8 @@ Drawing:
         "pressed", "selected" (focused or hovered) or "normal".
     caption_color(widget, normal, selected, disabled): the caption colour by state.
     split_lines(text, width, measure): text wrapped at words.
+    fit_text_size(measure, text, size, floor, room): the largest text size, from
+        `size` down to `floor`, at which `text` fits `room` pixels (and its width).
 
 Values:
     FittedObservable: an `Observable` whose value goes through a method of the widget
@@ -46,6 +48,7 @@ from guikit.gui.kit.choices import (
     checked_options,
     draw_chevron,
     enabled_in_tree,
+    fit_text_size,
     split_lines,
 )
 from guikit.gui.kit.fade import FadedSkin, Look, SkinFade, blend, state_look
@@ -84,6 +87,7 @@ __all__ = [
     "draw_caption",
     "draw_chevron",
     "enabled_in_tree",
+    "fit_text_size",
     "real",
     "skin_state",
     "split_lines",

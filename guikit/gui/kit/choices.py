@@ -3,6 +3,7 @@ indices and labels, arrows, and text wrapped at words."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
@@ -110,6 +111,35 @@ def split_lines(text: str, width: float, measure: Any) -> list[str]:
                     line = candidate
         lines.append(line)
     return lines
+
+
+def fit_text_size(measure: Any, text: str, size: int, floor: int,
+                  room: float) -> tuple[int, float]:
+    """The text size `text` is drawn at within `room` pixels, and its width there.
+
+    Args:
+        measure: measure(text, size) -> its width in pixels.
+        text: what is drawn.
+        size: the size wanted (the style's).
+        floor: the least size (a style's `min_text_size`); never above `size`.
+        room: the pixels it has.
+
+    Returns:
+        `size` when the text fits at it, else the largest size from there down to
+        `floor` that fits (the floor when none does: the caller cuts the text), with
+        the text's width at that size.
+    """
+    width = measure(text, size)
+    floor = min(size, floor)
+    if width <= room or size <= floor:
+        return size, width
+    # A first guess in proportion (widths grow about linearly with the size), then down.
+    size = max(floor, min(size - 1, math.floor(size * max(0.0, room) / width)))
+    width = measure(text, size)
+    while width > room and size > floor:
+        size -= 1
+        width = measure(text, size)
+    return size, width
 
 
 def _breakable_pieces(word: str) -> list[str]:
