@@ -299,6 +299,7 @@ class GameHud:
         self._arrow_side = max(12, look.scaled(40, height))
         self.root.window_size = screen
         self.root.layout()
+        self._fit_top_row(width, margin, pad, look.scaled(160, height))
         x, y = self.score_panel.absolute_position
         self.readout_origin = (x, y + self.score_panel.size[1] + pad)
         top = max(py + ph for _, py, _, ph in self.rects[:2]) + margin
@@ -309,6 +310,29 @@ class GameHud:
         self.arrow_bounds = (float(margin), float(margin), float(width - 2 * margin),
                              float(height - 2 * margin))
         self._panel_gap = gap
+
+    def _fit_top_row(self, width: int, margin: int, pad: int, bar_width: int) -> None:
+        """The score (with its "+250") and the time side by side within a narrow window
+        (a portrait one): the time bar gives up its length first, down to its label's
+        width, then their texts a pixel at a time (down to `look.MIN_TEXT_SIZE`), as
+        `look.fit_width` shrinks a label."""
+        big = [self.score_label, self.time_label, self.flash_label]
+        while True:
+            left = self._top_left.size[0]
+            time_room = width - 2 * margin - left - pad - 2 * self.time_panel.padding[0]
+            bar = max(self.time_label.size[0], min(bar_width, time_room))
+            self.time_bar.size = (bar, self.time_bar.size[1])
+            self.root.layout()
+            if left + pad + self.time_panel.size[0] <= width - 2 * margin:
+                return
+            shrinkable = [label for label in (*big, self.orbs_label)
+                          if label.text_size > look.MIN_TEXT_SIZE]
+            if not shrinkable:
+                return
+            for label in shrinkable:
+                label.text_size -= 1
+            icon = self.orbs_label.text_size * 1.1
+            self.orb_icon.size = (icon, icon)
 
     def _fit_hint(self, room: float, size: int) -> None:
         """The longest hint that fits `room` at `size` px, shrinking (to 8 px) only the last."""
