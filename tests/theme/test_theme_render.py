@@ -13,11 +13,13 @@ import numpy as np
 import pytest
 
 from guikit import Button, Container, Label
-from guikit.events import Key, KeyReleased
+from guikit.events import Key, KeyPressed, KeyReleased
 from guikit.imageio import save_png
 from guikit.theme import Theme
 
 W, H = 480, 420
+DOCS_THEMES = ("default", "light")
+"""The themes docs/themes.md shows (docs/images/theme_<name>.png)."""
 BUTTON_W, BUTTON_H = 240, 46
 
 
@@ -37,7 +39,10 @@ def build_screen() -> Container:
         screen.pack(Button(name, position=((W - BUTTON_W) / 2, y + row * (BUTTON_H + 14)),
                            size=(BUTTON_W, BUTTON_H)))
     screen.children[4].enabled = False
-    screen.handle_event(KeyReleased(Key.DOWN))  # Settings selected
+    # Settings selected: focus moves on the press (a release alone, as this once sent,
+    # left Play selected, and the docs images then showed the first button lit).
+    screen.handle_event(KeyPressed(Key.DOWN))
+    screen.handle_event(KeyReleased(Key.DOWN))
     return screen
 
 
@@ -87,6 +92,7 @@ def test_each_bundled_theme_draws_a_readable_screen(gl_context, name: str) -> No
     pixels = render_screen(theme)
     assert not ((pixels[..., 0] == 255) & (pixels[..., 1] == 0) & (pixels[..., 2] == 255)).any()
     screen = build_screen()
+    assert [button.is_selected for button in screen.children[2:]] == [False, True, False, False]
     captions = {}
     for index in (2, 3, 4, 5):  # normal, selected, disabled, normal buttons
         lum = luminance(region(pixels, button_rect(screen, index)))
@@ -129,7 +135,7 @@ if __name__ == "__main__":
     window = SDLWindow("screenshot", (64, 64), headless=True, vsync=False)
     window.make_current()
     folder = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
-    for theme_name in Theme.builtin_names():
+    for theme_name in DOCS_THEMES:
         out = folder / f"theme_{theme_name}.png"
         render_screen(Theme.builtin(theme_name), out)
         print(out)
