@@ -39,6 +39,10 @@ if TYPE_CHECKING:
 SIZES: tuple[tuple[int, int], ...] = ((320, 180), (640, 360), (900, 500), (1280, 720),
                                       (1920, 1080), (3840, 2160))
 """The window sizes every screen is looked at: the smallest the demo supports to 4K."""
+PORTRAIT_SIZES: tuple[tuple[int, int], ...] = ((360, 640), (320, 480))
+"""Portrait windows (a phone's shape, a window dragged narrow) every screen is looked at
+too, at 100%: far narrower than the 16:9 design, its headings, buttons and Settings rows
+must keep within the width."""
 THEMES = ("default", "light", "high_contrast")
 """The bundled themes (high_contrast: the Accessibility tab's)."""
 LANGUAGES = ("en", "de", "ar", "ja", "pseudo")
@@ -528,7 +532,7 @@ def shoot(shots: Path, *, screens: Iterable[str] = SCREENS,
     return 1 if problems else 0
 
 
-__all__ = ["GAME_RENDER_SCALE", "LANGUAGES", "LONG_NAME", "SCREENS", "SIZES", "THEMES", "Look",
+__all__ = ["GAME_RENDER_SCALE", "LANGUAGES", "LONG_NAME", "PORTRAIT_SIZES", "SCREENS", "SIZES", "THEMES", "Look",
            "background_frame", "frame", "is_game", "largest", "look_at", "look_at_all", "main",
            "probe", "resize", "screen_layers", "set_theme", "shoot", "show", "view_problems",
            "visible_states"]

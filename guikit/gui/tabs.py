@@ -203,7 +203,7 @@ class _TabBar(Component):
 
     def _fitted_size(self, style: TabsStyle) -> int:
         """The titles' text size: the style's, or smaller (down to `min_text_size`) when
-        the widest title with the least padding is wider than the bar's `max_size`: rows
+        the widest title with its padding is wider than the bar's `max_size`: rows
         of tabs hold the others, but a tab wider than the bar alone ran off it."""
         titles = self._tabs.titles
         if not titles:
@@ -213,7 +213,8 @@ class _TabBar(Component):
             return float(style.font.measure(text, size)[0])
 
         widest = max(titles, key=lambda title: measure(title, style.text_size))
-        room = self._max_size[0] - 2 * min(float(style.tab_padding[0]), 2.0)
+        # A tab alone on its row keeps the style's padding (`_squeeze` gives rows that).
+        room = self._max_size[0] - 2 * float(style.tab_padding[0])
         return fit_text_size(measure, widest, style.text_size, style.min_text_size, room)[0]
 
     def _run_of_tabs(self, theme: Theme) -> list[tuple[float, float, float, float]]:

@@ -58,6 +58,17 @@ def test_every_screen_fits_its_window(app, size, theme):
     assert problems == []
 
 
+@pytest.mark.parametrize("size", screens.PORTRAIT_SIZES, ids=lambda s: f"{s[0]}x{s[1]}")
+def test_every_screen_fits_a_portrait_window(app, size):
+    """At 360x640 the title ran 200 px off both edges, the render-scale row's Auto and the
+    audio readouts stuck out of the Settings page, the score's "+250" sat on the time
+    panel. The box check (the default theme: the others lay out alike)."""
+    problems = []
+    for name in screens.SCREENS:
+        problems += screens.look_at(app, name, size).problems
+    assert problems == []
+
+
 @pytest.mark.parametrize(("theme", "size"), GL_LOOKS, ids=lambda v: v if isinstance(v, str)
                          else f"{v[0]}x{v[1]}")
 def test_every_screen_drawn_with_gl_reads_well_and_is_saved(app, theme, size, shots_dir):

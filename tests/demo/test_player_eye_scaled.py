@@ -85,6 +85,42 @@ def test_every_screen_fits_at_200_percent_in_every_language(app, language, size)
     assert problems == []
 
 
+def test_every_screen_fits_at_ui_100_and_text_200_in_pseudo(app):
+    """The text at 200% on a UI at 100% (a player who wants larger letters only), in the
+    longest language at 640x360: the Controls page's key and gamepad labels ran out of
+    their panel (the action buttons then shrink their text, and the labels theirs)."""
+    scaled(app, 1.0, 2.0)
+    problems = []
+    for name in screens.SCREENS:
+        problems += screens.look_at(app, name, (640, 360), language="pseudo").problems
+    assert problems == []
+
+
+def test_settings_tabs_keep_to_a_portrait_window_at_200_percent(app):
+    """At 360x640 in pseudo with UI and text at 200%, "Accessibility" alone was wider than
+    the tab bar and ran off the window: its title is drawn smaller (every tab's alike),
+    each tab within the bar and the bar within the window."""
+    scaled(app, 2.0, 2.0)
+    size = (360, 640)
+    look = screens.look_at(app, "settings-accessibility", size, language="pseudo")
+    assert look.problems == []
+    try:
+        screens.resize(app, size)
+        bar = app.stack.top.tabs.bar
+        (left, _top), (width, _height) = bar.absolute_position, bar.size
+        rects = bar.tab_rects(bar.layout_theme)
+        assert len({y for _x, y, _w, _h in rects}) > 1  # rows of tabs: a narrow bar
+        assert all(x >= 0 and x + w <= width for x, _y, w, _h in rects)
+        assert 0 <= left and left + width <= size[0]
+        _problems, drawing = screens.probe(app, size)
+        titles = [d for d in drawing.drawn if d.kind == "text" and d.layer == "settings"
+                  and d.text in bar._tabs.titles]
+        assert len(titles) == 4 and all(d.rect[0] + d.rect[2] <= size[0] for d in titles)
+        assert len({round(d.rect[3]) for d in titles}) == 1  # one size for every title
+    finally:
+        screens.resize(app, (1280, 720))
+
+
 @pytest.mark.parametrize(("ui", "text"), [(1.0, 2.0), (2.0, 2.0)], ids=["100-200", "200"])
 def test_a_settings_selector_draws_its_longest_option_inside_a_narrow_page(app, ui, text):
     """At 320x360 in pseudo with the text at 200%, the AO mode's "Baked (texture)" needs
