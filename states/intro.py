@@ -119,15 +119,28 @@ class IntroState(ColumnScreen):
         """The text as wide as the design or the window allows, in the theme's orb colours."""
         width, height = size
         shown = self.text.visible_characters
-        self.text.text_size = look.scaled_text(TEXT_SIZE, height)
         self.text.width = max(40, min(look.scaled(WIDTH, height),
                                       width - 2 * look.edge_margin(height)))
-        heading, page = look.scaled_text(TEXT_SIZE + 16, height), page_kind(self.colors)
+        body, heading = look.scaled_text(TEXT_SIZE, height), look.scaled_text(TEXT_SIZE + 16,
+                                                                              height)
+        self._size_text(body, heading, shown)
+        # Taller than the window leaves it under the hint (a portrait window at 200%): the
+        # text a pixel smaller at a time, as `look.fit_width` shrinks a label; the column's
+        # fit then gives up the gap.
+        room = height - 2 * look.edge_margin(height) - self.hint.preferred_size[1]
+        while self.text.preferred_size[1] > room and body > look.MIN_TEXT_SIZE:
+            body, heading = body - 1, max(body - 1, heading - 1)
+            self._size_text(body, heading, shown)
+        self._revealing_from_start = False
+
+    def _size_text(self, body: int, heading: int, shown: int) -> None:
+        """The text at `body` px, its heading at `heading`, in the theme's orb colours."""
+        page = page_kind(self.colors)
+        self.text.text_size = body
         if intro_markup(heading, page) != self.text.markup:
             self.text.markup = intro_message(heading, page)
             # The first layout starts the typing; a later one keeps what is shown.
             self.text.visible_characters = 0 if self._revealing_from_start else shown
-        self._revealing_from_start = False
 
     def needs_redraw(self) -> bool:
         """True: the text types itself out and waves."""

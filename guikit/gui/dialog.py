@@ -195,7 +195,7 @@ class Dialog(Window):
     stays centred in the window, also when the window is resized; once dragged it
     stays where it was put (and on screen). It never gets bigger than the window less
     the style's `window_margin`: its text wraps narrower and its buttons stack, then
-    its texts shrink (`SHRINK_STEPS`) while it is still too tall.
+    its texts shrink (`SHRINK_STEPS`) while it is still too tall or too wide.
 
     Args:
         title: the heading ("" for none).
@@ -442,12 +442,15 @@ class Dialog(Window):
     def _fit_room(self, theme: Theme) -> float:
         """Keep the dialog within the window (a small window, a large text size): the text
         wraps narrower and the buttons stack to fit its width, and then, while it is
-        taller than the window, every text shrinks a step (`SHRINK_STEPS`); returns the
-        width of the room."""
+        taller than the window or still wider (a caption or a word longer than the room),
+        every text shrinks a step (`SHRINK_STEPS`); returns the width of the room."""
         width, height = self._room(theme)
         for factor in SHRINK_STEPS:
             self._fit_width(theme, width, factor)
-            if self._column.preferred_size[1] <= height:
+            # Wider too: a stacked button's caption (or a word) wider than a portrait
+            # window's room at the theme's size.
+            column_width, column_height = self._column.preferred_size
+            if column_height <= height and column_width <= width:
                 break
         return width
 

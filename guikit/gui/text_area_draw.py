@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from guikit.gui.kit.choices import split_lines
 from guikit.gui.kit.fade import state_look
 from guikit.gui.scrollbar import draw_bar
 from guikit.gui.text_pieces import draw_line
@@ -20,6 +21,22 @@ if TYPE_CHECKING:
     from guikit.render.base import Rect, Renderer
     from guikit.text.layout import TextBlock
     from guikit.theme import Color
+
+
+def _draw_placeholder(area: TextArea, renderer: Renderer, style: TextAreaStyle,
+                      where: tuple[float, float, float], text_color: Color) -> None:
+    """The placeholder, wrapped at words to the inner width (a narrow window, a large
+    text size: on one line it ran past the box's clip), one line a row."""
+    left, top, inner_w = where
+    font, size = area._font_and_size(renderer.theme)
+    metrics = font.metrics(size)
+    row = float(max(metrics.line_height, metrics.box_height))
+    lines = split_lines(area.placeholder, inner_w,
+                        lambda text: renderer.measure(text, font, size)[0])
+    for index, line in enumerate(lines):
+        renderer.text(line, (round(left), round(top + index * row)), font=font, size=size,
+                      color=style.placeholder if area.enabled else text_color,
+                      direction=area.direction)
 
 
 def draw_area(area: TextArea, renderer: Renderer, style: TextAreaStyle) -> None:
@@ -42,10 +59,7 @@ def draw_area(area: TextArea, renderer: Renderer, style: TextAreaStyle) -> None:
     clip = (left, top, inner_w + style.caret_width, inner_h)
     renderer.push_clip(clip)
     if model.store.length == 0 and model.composition is None and area.placeholder:
-        font, size = area._font_and_size(renderer.theme)
-        renderer.text(area.placeholder, (round(left), round(top)), font=font, size=size,
-                      color=style.placeholder if area.enabled else text_color,
-                      direction=area.direction)
+        _draw_placeholder(area, renderer, style, (left, top, inner_w), text_color)
     origin_x = left - view.scroll_x
     if focused and model.has_selection and model.composition is None:
         _draw_selection(renderer, area, shown, (origin_x, top), style.selection)

@@ -327,3 +327,21 @@ def test_bad_input():
         dialog.open(over=root)
     with pytest.raises(ValueError, match="'Nope' is not one of the buttons"):
         dialog.choose("Nope")
+
+
+def test_a_dialog_shrinks_a_caption_wider_than_a_portrait_window():
+    """At 320x480 with the text at twice its size, a stacked "Back to menu" alone was wider
+    than the room, and the dialog (tall enough) left the window: width shrinks it too."""
+    from guikit.theme import Theme
+
+    root = Root(VBox(anchor="center"), theme=Theme.default().scaled(1.0, text_factor=2.0),
+                window_size=(320, 480))
+    dialog = Dialog("Leave this game?", "The round in progress will be lost.",
+                    ("Back to menu", "Keep playing")).open(over=root)
+    dialog.layout()
+    assert _inside(dialog.rect, (320, 480), 1)
+    for widget in dialog.buttons:
+        assert _inside((*widget.absolute_position, *widget.size), (320, 480), 1)
+    first = dialog.buttons[0]
+    assert first.text_size is not None and first.text_size < first.style(
+        dialog.layout_theme).text_size

@@ -389,3 +389,26 @@ def test_a_text_area_dropped_from_its_tree_is_freed_without_a_gc_pass():
         assert [ref() for ref in refs if ref() is not None] == []
     finally:
         gc.enable()
+
+
+def test_a_placeholder_wider_than_the_box_wraps_inside_it() -> None:
+    """On one line, "Notes on this round" ran past the box's clip in a narrow window at a
+    text size of 200%; it wraps at words, each line inside the clip, one under another."""
+    from guikit.screencheck import ProbeRenderer
+
+    root = VBox(padding=10)
+    root.pack(TextArea(size=(120, 90), placeholder="Notes on this round, a few words"))
+    root.layout()
+    renderer = ProbeRenderer((340, 200))
+    renderer.begin_frame(340, 200)
+    root.draw(renderer)
+    renderer.end_frame()
+    lines = [item for item in renderer.drawn if item.kind == "text"]
+    assert len(lines) > 1
+    assert " ".join(item.text for item in lines) == "Notes on this round, a few words"
+    for item in lines:
+        x, _y, width, _h = item.rect
+        assert item.clip is not None and item.clip[0] <= x
+        assert x + width <= item.clip[0] + item.clip[2] + 0.5
+    tops = [item.rect[1] for item in lines]
+    assert tops == sorted(tops) and len(set(tops)) == len(tops)
