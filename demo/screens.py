@@ -532,10 +532,10 @@ def shoot(shots: Path, *, screens: Iterable[str] = SCREENS,
     return 1 if problems else 0
 
 
-__all__ = ["GAME_RENDER_SCALE", "LANGUAGES", "LONG_NAME", "PORTRAIT_SIZES", "SCREENS", "SIZES", "THEMES", "Look",
-           "background_frame", "frame", "is_game", "largest", "look_at", "look_at_all", "main",
-           "probe", "resize", "screen_layers", "set_theme", "shoot", "show", "view_problems",
-           "visible_states"]
+__all__ = ["GAME_RENDER_SCALE", "LANGUAGES", "LONG_NAME", "PORTRAIT_SIZES", "SCREENS", "SIZES",
+           "THEMES", "Look", "background_frame", "frame", "is_game", "largest", "look_at",
+           "look_at_all", "main", "probe", "resize", "screen_layers", "set_theme", "shoot",
+           "show", "view_problems", "visible_states"]
 
 
 if __name__ == "__main__":

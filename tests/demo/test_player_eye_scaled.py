@@ -111,7 +111,7 @@ def test_settings_tabs_keep_to_a_portrait_window_at_200_percent(app):
         rects = bar.tab_rects(bar.layout_theme)
         assert len({y for _x, y, _w, _h in rects}) > 1  # rows of tabs: a narrow bar
         assert all(x >= 0 and x + w <= width for x, _y, w, _h in rects)
-        assert 0 <= left and left + width <= size[0]
+        assert left >= 0 and left + width <= size[0]
         _problems, drawing = screens.probe(app, size)
         titles = [d for d in drawing.drawn if d.kind == "text" and d.layer == "settings"
                   and d.text in bar._tabs.titles]
