@@ -165,6 +165,10 @@ class ControlsPage:
         while key_width + gap + pad_width > room and size > look.MIN_TEXT_SIZE:
             size -= 1
             key_width, pad_width = self._size_columns(size)
+        action, key, pad = self.headings  # each within its column, as the labels under it
+        look.fit_width([action], room)
+        look.fit_width([key], key_width)
+        look.fit_width([pad], pad_width)
         return key_width, pad_width
 
     # -- rebinding ----------------------------------------------------------------------------

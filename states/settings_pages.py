@@ -210,6 +210,9 @@ class SettingsPage:
         if room is not None and any(row.side_by_side_width() > room for row in self.rows):
             for label in self.names.values():
                 label.min_size = (0, 0)  # no name column: each name has its own line
+            # A name longer than the page on its own line (pseudo at a text size of 200%
+            # in a portrait window): smaller, then wrapped.
+            look.fit_width(self.names.values(), room)
             for row in self.rows:
                 row.stacked = True
             for chooser in choosers:  # the widest chooser's width, but within the page
