@@ -29,7 +29,7 @@ import weakref
 from collections.abc import Iterator, Sequence
 from typing import TYPE_CHECKING, Any, TypeVar, cast
 
-from guikit.gui import navigation
+from guikit.gui import focus_walk, navigation
 from guikit.gui.component import Component
 from guikit.gui.direction import checked_direction, direction_of, mirror_placed, relayout_tree
 from guikit.gui.navigation import DEFAULT_KEYS, NavigationKeys
@@ -656,6 +656,18 @@ class Container(Component[Style]):
                     found.append((child, (ox + cx, oy + cy, width, height)))
         return found
 
+    def directional_target(self, current: Component | None, direction: str, *,
+                           wrap: bool) -> tuple[Component | None, bool, Component | None]:
+        """Where a directional move from `current` goes among this container's focusable
+        widgets, in one walk of the tree (`guikit.gui.focus.spatial_target`'s choice over
+        `focus_candidates()`, then with `wrap` `wrap_target`'s).
+
+        Returns:
+            (the first candidate in tab order, or None when there is none; whether
+            `current` is a candidate; the target, or None).
+        """
+        return focus_walk.directional_target(self, current, direction, wrap=wrap)
+
     def hit(self, x: float, y: float) -> Component | None:
         """The deepest visible component under window pixel (x, y), or None."""
         ox, oy = self.absolute_position
@@ -669,15 +681,17 @@ class Container(Component[Style]):
             if not child._visible:
                 continue
             left, top = child._position
-            width, height = child._size
             if child.is_container:
                 if not child._enabled:
                     continue
                 found = child._hit_local(x - left, y - top)
                 if found is not None:
                     return found
-            if left <= x < left + width and top <= y < top + height:
-                return child
+            # The size only for a child whose corner lies above and left of the point.
+            if left <= x and top <= y:
+                width, height = child._size
+                if x < left + width and y < top + height:
+                    return child
         return None
 
     # -- layout ---------------------------------------------------------------------------
@@ -915,6 +929,16 @@ class Container(Component[Style]):
 
     @staticmethod
     def _record_child(renderer: Renderer, child: Component) -> DrawList:
+        look = None
+        if child.records_by_look and child._visible and child._opacity_value == 1.0 \
+                and child._draw_offset == (0.0, 0.0):
+            look = child.look_key()
+            looks = child._looks
+            if looks is not None and child._looks_for is renderer.cache_key:
+                kept = looks.get(look)
+                if kept is not None and child.look_reused():  # a look it had, and no more
+                    child._mark_clean()
+                    return kept
         renderer.begin_recording()
         try:
             if child._visible:
@@ -927,11 +951,29 @@ class Container(Component[Style]):
                     child.draw(renderer)
         finally:
             drawing = renderer.end_recording()
+        if look is not None and child._look_keepable:
+            _keep_look(renderer, child, look, drawing)
         child._mark_clean()
         return drawing
 
     def __repr__(self) -> str:
         return f"<{type(self).__name__} with {len(self._children)} children>"
+
+
+LOOKS_KEPT = 8
+"""At most this many drawings are kept by look for one widget (a state combination
+seen more is recorded again)."""
+
+
+def _keep_look(renderer: Renderer, child: Component, look: object, drawing: DrawList) -> None:
+    """Keep `drawing` as `child`'s drawing of `look` under the renderer's cache key."""
+    looks = child._looks
+    if looks is None or child._looks_for is not renderer.cache_key:
+        looks = child._looks = {}
+        child._looks_for = renderer.cache_key
+    if len(looks) >= LOOKS_KEPT:
+        looks.clear()
+    looks[look] = drawing
 
 
 def _can_take_focus(component: Component) -> bool:
