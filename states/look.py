@@ -369,7 +369,9 @@ def fit_width(labels: Iterable[Any], room: float) -> None:
     wide: a longer language (German, pseudo) keeps its words on screen where English had
     room to spare. A line still too wide at the smallest size is broken into lines at its
     spaces; the label keeps its message: the next fit (after a language switch, which
-    lays the screen out again) starts from the message again."""
+    lays the screen out again) starts from the message again. A window dragged smaller
+    than its margins leaves no room: a pixel, not a negative one."""
+    room = max(1.0, room)
     for label in labels:
         _unwrap(label)
         while label.preferred_size[0] > room and label.text_size > MIN_TEXT_SIZE:
