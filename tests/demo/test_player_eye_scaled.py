@@ -105,7 +105,7 @@ def test_settings_tabs_keep_to_a_portrait_window_at_200_percent(app):
     look = screens.look_at(app, "settings-accessibility", size, language="pseudo")
     assert look.problems == []
     try:
-        screens.resize(app, size)
+        screens._resized(app, size)  # laid out at that size (no GL frame needed)
         bar = app.stack.top.tabs.bar
         (left, _top), (width, _height) = bar.absolute_position, bar.size
         rects = bar.tab_rects(bar.layout_theme)
@@ -118,7 +118,7 @@ def test_settings_tabs_keep_to_a_portrait_window_at_200_percent(app):
         assert len(titles) == 4 and all(d.rect[0] + d.rect[2] <= size[0] for d in titles)
         assert len({round(d.rect[3]) for d in titles}) == 1  # one size for every title
     finally:
-        screens.resize(app, (1280, 720))
+        screens._resized(app, (1280, 720))
 
 
 @pytest.mark.parametrize(("ui", "text"), [(1.0, 2.0), (2.0, 2.0)], ids=["100-200", "200"])
