@@ -128,6 +128,9 @@ def test_an_arrow_points_toward_the_nearest_orb_while_it_is_out_of_view(app):
 def test_the_view_is_drawn_between_the_last_two_updates(app):
     game = start_game(app)
     app.fixed_step_per_frame = False  # follow the clock, as on screen
+    # A frame slower than the catch-up cap (5 updates, 83 ms: a loaded CI machine drawing
+    # the 3D view) drops its lag and leaves the fraction at 0; carry it all instead.
+    app.max_updates_per_frame = 10_000
     app.post(ControllerAxisMoved(ControllerAxis.LEFT_Y, -1.0))
     fractions = []
     for _ in range(12):
