@@ -5,11 +5,14 @@ PyOpenGL checks for errors after every call, its raw entry points
 Python, which costs several microseconds, and a UI frame makes dozens of
 calls. `gl_calls(debug)` hands out the same names either way:
 
-* ``debug=True``: PyOpenGL's raw entry points as they are, each call checked
-  (``GLError`` is raised at the call that failed);
+* ``debug=True``: PyOpenGL's raw entry points, each call checked (``GLError`` is
+  raised at the call that failed), and an argument the unchecked call could not
+  pass (a numpy integer, a float for an integer) raises TypeError;
 * ``debug=False``: the same driver functions as plain ctypes function
   pointers, with no check after them. Arguments are the raw ones either way
-  (plain ints and floats, ``ctypes`` pointers and buffers).
+  (plain ints and floats, ``ctypes`` pointers and buffers); unchecked, a function
+  whose arguments are all 32-bit integers or buffers is called without ctypes
+  argument types (half the cost of a call), so it takes Python ints, not numpy's.
 
 `debug_default()` reads ``GUIKIT_GL_DEBUG`` (the test suite sets it), so the
 tests run every frame with the checks while a game runs without them. Making
@@ -87,8 +90,43 @@ def gl_calls(debug: bool) -> SimpleNamespace:
     for module, names in _ENTRY_POINTS:
         for name in names:
             function = getattr(module, name)
-            setattr(calls, name, function if debug else _unchecked(function))
+            if not debug:
+                function = _unchecked(function)
+            elif name not in _TYPED:
+                function = _strict(function, name)
+            setattr(calls, name, function)
     return calls
+
+
+def _strict(function: Any, name: str) -> Any:
+    """`function`, first refusing an argument that its unchecked twin could not pass.
+
+    Unchecked, a function outside `_TYPED` has no argument types, and ctypes then
+    raises ArgumentError at a numpy integer and passes a float as a C double (a
+    wrong value, silently). PyOpenGL's checked entry point converts both, so a
+    suite run with the checks on would never see such a call site: this check
+    makes it fail there, naming the call and the argument.
+    """
+
+    def checked(*arguments: Any) -> Any:
+        for index, argument in enumerate(arguments):
+            if not _passes_untyped(argument):
+                raise TypeError(
+                    f"{name} argument {index}: {type(argument).__name__} {argument!r} "
+                    "cannot be passed without argument types (give a Python int or a "
+                    "ctypes object): the unchecked call would fail or misread it")
+        return function(*arguments)
+
+    checked.__name__ = name
+    return checked
+
+
+def _passes_untyped(argument: Any) -> bool:
+    """Whether ctypes passes `argument` right to a C int or pointer with no argtypes."""
+    return (isinstance(argument, int) or argument is None
+            or isinstance(argument, (bytes, ctypes._SimpleCData, ctypes.Array,
+                                     ctypes._Pointer))
+            or hasattr(argument, "_as_parameter_"))
 
 
 def _unchecked(function: Any) -> Any:
@@ -104,17 +142,23 @@ def _unchecked(function: Any) -> Any:
     address = ctypes.cast(loaded, ctypes.c_void_p).value
     if not address:
         return function
-    prototype = _QUERY_PROTOTYPES.get(getattr(function, "__name__", ""))
-    if prototype is not None:
-        return prototype(address)
+    name = getattr(function, "__name__", "")
+    if name in _QUERIES:
+        # A state query returns at once: it keeps the GIL (releasing and taking it back
+        # is a fifth of such a call's cost), as a CFUNCTYPE call would not.
+        return ctypes.PYFUNCTYPE(ctypes.c_ubyte if name == "glIsEnabled" else None)(address)
+    if name not in _TYPED:
+        return ctypes.CFUNCTYPE(None)(address)
     # A new pointer of the same prototype (argument and result types) has no errcheck.
     return type(loaded)(address)
 
 
-# The state queries take a ctypes buffer: plain pointer types convert it in C, where
-# PyOpenGL's array types run Python for every call.
-_QUERY_PROTOTYPES = {
-    "glGetIntegerv": ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.POINTER(ctypes.c_int)),
-    "glGetBooleanv": ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.POINTER(ctypes.c_ubyte)),
-    "glGetFloatv": ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.POINTER(ctypes.c_float)),
-}
+# Functions with a float, or a pointer-sized integer, among their arguments keep their
+# argument types. Every other one is called with no argument types: ctypes passes a
+# Python int as a C int and a ctypes array as its address, at half the cost of
+# converting through argtypes (0.6 against 1.2-1.6 us a call here; a flush makes 30 to
+# 60). Their arguments must be Python ints (a numpy integer raises ArgumentError).
+_TYPED = frozenset({"glClearColor", "glUniform2f", "glBufferData", "glBufferSubData",
+                    "glVertexAttribPointer"})
+_QUERIES = frozenset({"glGetIntegerv", "glGetBooleanv", "glGetFloatv", "glIsEnabled"})
+

@@ -228,6 +228,28 @@ def test_gl_calls_are_checked_in_debug_mode_only(gl_context) -> None:
     assert GL.glGetError() == GL.GL_NO_ERROR
 
 
+def test_checked_calls_refuse_what_the_unchecked_ones_cannot_pass(gl_context) -> None:
+    # The suite runs with the checks on; unchecked, an untyped call raises ArgumentError
+    # at a numpy integer (and would pass a float as a double). The checked call must
+    # fail at such a call site too, naming the call, or the suite could never see it.
+    import ctypes
+
+    from OpenGL.raw.GL.VERSION import GL_1_0
+
+    checked, unchecked = gl_calls(True), gl_calls(False)
+    with pytest.raises(TypeError, match=r"glBindFramebuffer argument 1: int64"):
+        checked.glBindFramebuffer(GL.GL_FRAMEBUFFER, np.int64(0))
+    with pytest.raises(ctypes.ArgumentError):
+        unchecked.glBindFramebuffer(GL.GL_FRAMEBUFFER, np.int64(0))
+    with pytest.raises(TypeError, match=r"glViewport argument 2: float"):
+        checked.glViewport(0, 0, 64.0, 64)
+    checked.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)  # PyOpenGL's constants and ints pass
+    value = (ctypes.c_int * 4)()
+    checked.glGetIntegerv(GL.GL_VIEWPORT, value)
+    assert value[2] > 0
+    assert checked.glClearColor is GL_1_0.glClearColor  # typed: PyOpenGL's own
+
+
 def test_unchecked_frames_leave_no_gl_error(gl_context, target) -> None:
     screen, _ = settings_screen()
     with GLRenderer(debug=False) as renderer:
@@ -280,6 +302,37 @@ def test_merging_a_few_boxes_by_the_plain_loop_matches_the_numpy_path(monkeypatc
     plain = [merge_boxes(boxes, 8, slack=4.0) for boxes in cases]
     monkeypatch.setattr(damage, "_FEW_BOXES", 0)
     assert plain == [merge_boxes(boxes, 8, slack=4.0) for boxes in cases]
+
+
+def test_the_plain_pixel_boxes_and_the_patch_boxes_match_numpys(
+        gl_context, target, monkeypatch) -> None:
+    """A few changed rows' boxes are worked out in plain Python (`pixel_box_list`, and a
+    patched flush's `patch_boxes` up to 64 rows): the same boxes as the numpy path."""
+    from guikit.render import damage
+    from guikit.render.gl import layer
+
+    rng = np.random.default_rng(11)
+    rects = np.concatenate([rng.uniform(-20, 600, (200, 2)), rng.uniform(0, 40, (200, 2))],
+                           axis=1).astype(np.float32)
+    rects[::7, 2] = 0.0  # empty ones are dropped
+    rects[::5, :2] = np.round(rects[::5, :2])  # whole pixels stay where they are
+    expected = [tuple(box) for box in damage.pixel_boxes(rects).tolist()]
+    assert damage.pixel_box_list(rects.tolist()) == expected
+    screen, _ = settings_screen()
+    with GLRenderer(layer_cache=True) as renderer:
+        frame(renderer, target, screen)
+        step_down(screen)
+        frame(renderer, target, screen)
+        slot = renderer._slots[0]
+        boxes = {}
+        for few_rows in (64, 0):
+            monkeypatch.setattr(layer, "_FEW_ROWS", few_rows)
+            slot._patch_boxes = None  # worked out again, the other way
+            patched = slot.patch_boxes
+            assert patched is not None and len(patched) > 4
+            assert isinstance(patched, list) == (few_rows == 64)
+            boxes[few_rows] = sorted(tuple(box) for box in np.asarray(patched).tolist())
+    assert boxes[64] == boxes[0]
 
 
 def test_damage_of_many_changed_quads_is_one_bounded_rectangle() -> None:
@@ -646,3 +699,24 @@ def test_an_unchanged_copied_layer_saves_only_what_clears_and_blits_obey(
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
         other.release()
     assert np.abs(shown - reference(target, screen)).max() <= 1
+
+
+def test_a_kept_fill_is_drawn_in_the_colour_and_place_asked_for(gl_context, target) -> None:
+    """fill_rect keeps its quads by rectangle and colour: the same rectangle in another
+    colour, or the same colour elsewhere, is its own fill, and a kept one drawn again
+    inside a recording that is patched in place draws as before."""
+    red, blue = (1.0, 0.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0)
+    with GLRenderer() as renderer:
+        for step, (x, colour) in enumerate(((10, red), (10, blue), (50, red))):
+            target.clear((0.0, 0.0, 0.0, 1.0))
+            renderer.begin_frame(W, H)
+            renderer.begin_recording()
+            renderer.fill_rect((x, 10, 20, 20), colour)
+            recorded = renderer.end_recording()
+            renderer.replay(renderer.compose([recorded]))
+            renderer.end_frame()
+            pixels = target.read()
+            inside = pixels[20, x + 10, :3].astype(int)
+            assert np.abs(inside - np.array(colour[:3]) * 255).max() <= 1, (step, inside)
+            other = 60 - x
+            assert pixels[20, other + 10, :3].max() == 0, "nothing drawn elsewhere"

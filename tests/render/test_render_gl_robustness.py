@@ -13,8 +13,13 @@ import pytest
 from embedding_support import (
     HOSTILE_STATES,
     MULTISAMPLED_HOSTILE_STATES,
+    clear_hostile_state,
     draw_menu_under_each_hostile_state,
     gl_state,
+    hostile_state_value,
+    read_bound_framebuffer,
+    set_distinctive_gl_state,
+    set_hostile_state,
 )
 from OpenGL import GL
 
@@ -189,3 +194,203 @@ def test_an_upload_reads_no_host_pixel_buffer_and_puts_it_back(gl_context) -> No
         GL.glBindBuffer(GL.GL_PIXEL_UNPACK_BUFFER, 0)
         GL.glPixelStorei(GL.GL_UNPACK_ROW_LENGTH, 0)
         GL.glDeleteBuffers(1, [buffer])
+
+
+# -- the blend of an unchanged see-through layer, under its own narrow snapshot --------------
+
+_ODD_STATES = ("sampler", "polygon_line", "rasterizer_discard", "logic_op_xor",
+               "sample_coverage", "sample_alpha_to_coverage", "sample_mask")
+
+
+def _page() -> Container:
+    """A see-through UI (no backdrop): text and a button over whatever the host drew."""
+    from guikit import Button, Label
+
+    root = Container(position=(12, 10))
+    for row in range(4):
+        root.pack(Label(f"Line {row}: the orbs, the route", size=16, position=(0, 26 * row)))
+    for column, caption in enumerate(("Back", "Next")):
+        root.pack(Button(caption, position=(130 * column, 120), size=(120, 34)))
+    return root
+
+
+def _odd_extras() -> dict[str, object]:
+    """The hostile states' values and the sRGB switch, read back from GL."""
+    values: dict[str, object] = {name: hostile_state_value(name) for name in _ODD_STATES}
+    values["framebuffer_srgb"] = bool(GL.glIsEnabled(GL.GL_FRAMEBUFFER_SRGB))
+    return values
+
+
+def test_an_unchanged_see_through_layer_blended_alone_puts_back_the_hosts_state(
+        gl_context, target, monkeypatch) -> None:
+    """The blend's narrow snapshot (`BlendState`): under a host's odd state everywhere
+    (its own program, vertex array, textures on eight units, framebuffer, tiny viewport,
+    colour mask, blending, depth, cull, scissor, stencil, sRGB, a sampler, line polygons,
+    rasterizer discard, a logic op, sample coverage), the unchanged frame draws what it
+    drew on a clean state, and every piece of that state reads back as it was."""
+    from guikit.gl.state import GLStateSnapshot
+
+    full_captures: list[int] = []
+    capture = GLStateSnapshot.capture
+
+    def counted(self: GLStateSnapshot) -> None:
+        full_captures.append(1)
+        capture(self)
+
+    monkeypatch.setattr(GLStateSnapshot, "capture", counted)
+    root = _page()
+    with GLRenderer(layer_cache=True) as renderer:
+
+        def frame() -> None:
+            renderer.begin_frame(W, H)
+            root.draw(renderer)
+            renderer.end_frame()
+
+        target.clear((0.0, 0.0, 0.0, 0.0))
+        frame()  # paints the layer and blends it under the full snapshot
+        painted = target.read()
+        assert full_captures, "a painting frame takes the full snapshot"
+        target.clear((0.0, 0.0, 0.0, 0.0))
+        full_captures.clear()
+        frame()  # unchanged: the blend alone
+        assert not full_captures and renderer.stats.composited_pixels > 0
+        assert np.array_equal(target.read(), painted)
+        assert (painted[..., 3] > 200).sum() > 500  # the page is there
+
+        objects = set_distinctive_gl_state(W, H)  # a framebuffer of its own, cleared
+        made = {name: set_hostile_state(name) for name in _ODD_STATES}
+        GL.glEnable(GL.GL_FRAMEBUFFER_SRGB)
+        try:
+            before = {**gl_state(), **_odd_extras()}
+            frame()
+            after = {**gl_state(), **_odd_extras()}
+            assert not full_captures and renderer.stats.composited_pixels > 0
+        finally:
+            GL.glDisable(GL.GL_FRAMEBUFFER_SRGB)
+            for name, objects_made in made.items():
+                clear_hostile_state(name, objects_made)
+            GL.glColorMask(True, True, True, True)
+            shown = read_bound_framebuffer(W, H)
+            _free_distinctive_state(objects)
+    changed = {key: (value, after[key]) for key, value in before.items() if value != after[key]}
+    assert not changed, changed
+    assert np.array_equal(shown, painted), "the host's odd state changed what was blended"
+
+
+def test_the_blend_alone_into_a_multisampled_host_ignores_its_sample_coverage(
+        gl_context, monkeypatch) -> None:
+    """On a host framebuffer of 4 samples, where sample coverage, alpha to coverage and a
+    sample mask would thin the UI out, the unchanged layer's blend draws what it drew on
+    a clean state and leaves the three as the host set them."""
+    from guikit.gl.state import GLStateSnapshot
+
+    full_captures: list[int] = []
+    capture = GLStateSnapshot.capture
+    monkeypatch.setattr(GLStateSnapshot, "capture",
+                        lambda self: (full_captures.append(1), capture(self))[1])
+    names = MULTISAMPLED_HOSTILE_STATES
+    with Texture2D(W, H, "rgba8") as texture, Framebuffer(texture) as resolved:
+        samples = int(GL.glGenRenderbuffers(1))
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, samples)
+        GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, 4, GL.GL_RGBA8, W, H)
+        host = int(GL.glGenFramebuffers(1))
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, host)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0,
+                                     GL.GL_RENDERBUFFER, samples)
+
+        def frame(renderer: GLRenderer) -> np.ndarray:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, host)
+            GL.glViewport(0, 0, W, H)
+            GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+            made = {name: set_hostile_state(name) for name in names} if odd else {}
+            before = [hostile_state_value(name) for name in names]
+            renderer.begin_frame(W, H)
+            root.draw(renderer)
+            renderer.end_frame()
+            assert [hostile_state_value(name) for name in names] == before
+            for name, objects_made in made.items():
+                clear_hostile_state(name, objects_made)
+            GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, host)
+            GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, resolved.id)
+            GL.glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+            return resolved.read()
+
+        root = _page()
+        try:
+            with GLRenderer(layer_cache=True) as renderer:
+                odd = False
+                frame(renderer)  # paints the layer
+                full_captures.clear()
+                reference = frame(renderer)
+                odd = True
+                shown = frame(renderer)
+                assert not full_captures, "both unchanged frames were the blend alone"
+        finally:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+            GL.glDeleteFramebuffers(1, [host])
+            GL.glDeleteRenderbuffers(1, [samples])
+    assert (reference[..., 3] > 200).sum() > 500  # the page is there
+    assert np.array_equal(shown, reference), "the host's sample coverage thinned the UI out"
+
+
+def _free_distinctive_state(objects: dict[str, int]) -> None:
+    """Undo `set_distinctive_gl_state` (what the suite's own reset does not put back)."""
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+    GL.glDeleteFramebuffers(1, [objects["framebuffer"]])
+    GL.glUseProgram(0)
+    GL.glDeleteProgram(objects["program"])
+    GL.glBindVertexArray(0)
+    GL.glDeleteVertexArrays(1, [objects["vao"]])
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
+    GL.glDeleteBuffers(2, [objects["array"], objects["elements"]])
+    textures = [value for key, value in objects.items() if key.startswith("texture")]
+    for unit in range(8):
+        GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glDeleteTextures(textures)
+    GL.glCullFace(GL.GL_BACK)
+    GL.glFrontFace(GL.GL_CCW)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
+    GL.glBlendEquation(GL.GL_FUNC_ADD)
+    GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+
+
+def _scissor_and_clear() -> tuple[object, ...]:
+    return (tuple(int(v) for v in GL.glGetIntegerv(GL.GL_SCISSOR_BOX)),
+            tuple(round(float(v), 4) for v in GL.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE)))
+
+
+@pytest.mark.parametrize("layer_cache", [True, False], ids=["layered", "direct"])
+@pytest.mark.parametrize("backdrop", [True, False], ids=["bands", "see-through"])
+def test_every_path_puts_back_the_hosts_scissor_box_and_clear_colour(
+        target, layer_cache, backdrop) -> None:
+    """The flush's snapshot saves the scissor box and the clear colour only on the paths
+    that set them (`FlushDrawer.save_scissor_and_clear`): each path, under a host that
+    left both odd, puts them back (a backdrop of two bands is two scissored clears; the
+    layer's first paint clears it; a changed frame repaints scissored rectangles, in the
+    layer or, when the host kept its frame, on the host)."""
+    root = _page()
+    host = ((5, 6, 7, 8), (0.25, 0.5, 0.75, 1.0))
+    steps = (("cleared", None), ("cleared", None), ("cleared", "select"), ("kept", "select"),
+             ("kept", None), ("cleared", None))
+    with GLRenderer(layer_cache=layer_cache) as renderer:
+        for kept, change in steps:
+            if change:
+                root.select_next()
+            target.use()
+            if kept == "cleared":
+                GL.glClearColor(0.0, 0.0, 0.0, 1.0)
+                GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+            GL.glScissor(*host[0])
+            GL.glClearColor(*host[1])
+            renderer.begin_frame(W, H, cleared=kept == "cleared")
+            if backdrop:
+                renderer.fill_rect((0, 0, W, H / 2), (0.1, 0.1, 0.2, 1.0))
+                renderer.fill_rect((0, H / 2, W, H / 2), (0.2, 0.1, 0.1, 1.0))
+            root.draw(renderer)
+            renderer.end_frame()
+            assert _scissor_and_clear() == host, (kept, change, renderer.stats)
+    assert renderer.stats.flushes == 1
