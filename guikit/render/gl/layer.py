@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 from OpenGL import GL
@@ -39,10 +39,12 @@ from guikit.render.cost import (
     repaint_cost,
 )
 from guikit.render.damage import (
+    Box,
     area,
     covering,
     damaged_rects,
     grown_cover,
+    pixel_box_list,
     pixel_boxes,
     quads_touching,
     rects_of,
@@ -76,6 +78,9 @@ REPAINT_ALL_SHARE = 0.5
 WHOLE_COPY_SHARE = 0.5
 # More rewritten row ranges than this in one flush are rebuilt, not patched.
 _PATCH_RANGES = 4
+# Up to this many patched rows' damage boxes are worked out in plain Python (numpy's calls
+# cost more than the work for a widget or two).
+_FEW_ROWS = 64
 # Only the first quads can make a backdrop: a long list of quads is not scanned.
 _BACKDROP_SCAN = 64
 
@@ -159,8 +164,11 @@ class FlushSlot:
         self.items: list[Any] = []
         # Per item: (first row in data, rows) when all its quads are in data, else None.
         self.spans: list[tuple[int, int] | None] = []
-        # The boxes of the rows a build patched in place (None: diff old and new data).
-        self.patch_boxes: np.ndarray | None = None
+        # The rows a build patched in place, as (their old values, first row, row past the
+        # last) (None: it did not patch: diff old and new data), and `patch_boxes` once
+        # worked out from them (only a damage repaint needs them: a direct draw does not).
+        self._patched: list[tuple[np.ndarray, int, int]] | None = None
+        self._patch_boxes: np.ndarray | list[Box] | None = None
         # Rows of data the buffer does not hold yet (the buffer holds the rest).
         self.stale_rows: list[tuple[int, int]] = []
         self.data: np.ndarray | None = None
@@ -185,6 +193,9 @@ class FlushSlot:
         # (tiles, tight) of `covering`: what a composite touches is `tight`.
         self._cover: tuple[list[Rect], list[Rect]] | None = None
         self._previous_cover: tuple[list[Rect], list[Rect]] | None = None
+        # (cover rectangles, copy, cost) and (cover rectangles, pixels) last worked out.
+        self._estimate: tuple[list[Rect], bool, float] | None = None
+        self._cover_pixels: tuple[list[Rect], int] | None = None
         self._area = 0.0
 
     @property
@@ -204,6 +215,33 @@ class FlushSlot:
         return layer
 
     @property
+    def patch_boxes(self) -> np.ndarray | list[Box] | None:
+        """Whole-pixel (x0, y0, x1, y1) boxes of the quads the last build patched in place,
+        old and new (a list when they are few); None when it did not patch (it rebuilt,
+        or nothing changed)."""
+        patched = self._patched
+        if patched is None:
+            return None
+        if self._patch_boxes is None:
+            data = self.quads
+            if sum(len(held) for held, _, _ in patched) <= _FEW_ROWS:
+                # A widget or two (a hover: 15 rows) in plain Python: numpy's calls cost
+                # more than the work.
+                rects = []
+                for held, start, stop in patched:
+                    for was, now in zip(held.tolist(), data[start:stop].tolist(), strict=True):
+                        if was != now:
+                            rects += [was[:4], now[:4]]
+                self._patch_boxes = pixel_box_list(rects)
+            else:
+                held = np.concatenate([rows for rows, _, _ in patched])
+                fresh = np.concatenate([data[start:stop] for _, start, stop in patched])
+                differ = (held != fresh).any(axis=1)
+                self._patch_boxes = pixel_boxes(np.concatenate([held[differ, :4],
+                                                                fresh[differ, :4]]))
+        return self._patch_boxes
+
+    @property
     def opaque(self) -> bool:
         """Whether the quads start with a backdrop that covers the viewport."""
         return bool(self.bands)
@@ -212,7 +250,7 @@ class FlushSlot:
 
     def build(self, items: list[Any], size: tuple[int, int]) -> np.ndarray | None:
         """The flush's quads, or None when they are what the slot already shows."""
-        self.patch_boxes = None
+        self._patched = self._patch_boxes = None
         if self.data is not None and self.size == size:
             if same_items(self.items, items):
                 return None
@@ -266,7 +304,7 @@ class FlushSlot:
         lists that were rewritten in place (a selection moved, a caption kept its length).
 
         Returns:
-            True when rows changed (`patch_boxes` holds their old and new boxes), False
+            True when rows changed (`patch_boxes` gives their old and new boxes), False
             when the items show exactly what the slot does, None when the items changed
             in another way (the caller builds `data` again).
         """
@@ -293,19 +331,20 @@ class FlushSlot:
         data = self.data
         if data is None:
             return None  # nothing built yet to patch
-        boxes = []
+        patched = []
         for first, a, b, drawing, dx, dy in updates:
             fresh = offset_quads(drawing.quads[a:b], dx, dy)
             held = data[first + a:first + b]
-            differ = (held != fresh).any(axis=1)
-            if differ.any():
-                boxes += [held[differ, :4], fresh[differ, :4]]
+            # Bytes compared (a few numpy calls fewer than the values); the old rows are
+            # kept for `patch_boxes`.
+            if held.tobytes() != fresh.tobytes():
+                patched.append((held.copy(), first + a, first + b))
                 held[:] = fresh
                 self.stale_rows.append((first + a, first + b))
         self.items = items
-        if not boxes:
+        if not patched:
             return False
-        self.patch_boxes = pixel_boxes(np.concatenate(boxes))
+        self._patched = patched
         return True
 
     def upload(self) -> None:
@@ -338,10 +377,23 @@ class FlushSlot:
             self._cover = covering(self.quads[self.content:], self.size)
         return self._cover[1]
 
+    def cover_pixels(self) -> int:
+        """The pixels of `cover()` (worked out once per cover: a still layer composites
+        the same one every frame)."""
+        rects = self.cover()
+        known = self._cover_pixels
+        if known is None or known[0] is not rects:
+            known = self._cover_pixels = (rects, int(sum(r[2] * r[3] for r in rects)))
+        return known[1]
+
     def composite_estimate(self, copy: bool) -> float:
         """What a composite costs: exact once the cover is known, else from the quads' area."""
         if self._cover is not None:
-            return composite_cost(self._cover[1], copy=copy)
+            rects = self._cover[1]
+            known = self._estimate
+            if known is None or known[0] is not rects or known[1] != copy:
+                known = self._estimate = (rects, copy, composite_cost(rects, copy=copy))
+            return known[2]
         # Until the cover is worked out: the quads' own area, at most the viewport.
         return composite_cost([(0, 0, min(self._area, self.size[0] * self.size[1]), 1)],
                               copy=copy)
@@ -407,6 +459,14 @@ class FlushDrawer:
                 self._draw_direct(slot, host)
         slot.shown_on = host
 
+    def save_scissor_and_clear(self) -> None:
+        """Before a path first sets the scissor box or the clear colour: have the flush's
+        snapshot save them (it leaves them out until then: a direct draw or a blend sets
+        neither). A no-op outside the full snapshot (`ClearAndBlitState` saves them)."""
+        state = self.renderer.snapshot
+        if state is not None:
+            state.save_scissor_and_clear()
+
     def copies(self, slot: FlushSlot) -> bool:
         """Whether the slot's layer goes on the host by copies (opaque, single-sampled)."""
         return slot.opaque and self.renderer.host_sample_buffers() == 0
@@ -420,29 +480,65 @@ class FlushDrawer:
         self._time(slot, layered)
         return layered
 
-    def copy_unchanged(self, slot: FlushSlot) -> bool | None:
-        """Put an unchanged opaque slot's valid layer on the host by clears and copies
-        alone, under `ClearAndBlitState` instead of the full snapshot (a still menu over
-        a frame the host cleared: the common case, and most of its cost was the
-        snapshot). Returns True when done, else whether the slot is to be drawn layered
-        (None: not decided yet), for `draw`."""
+    def put_unchanged(self, slot: FlushSlot) -> bool | None:
+        """Put an unchanged slot's valid layer on the host by the composite alone, under a
+        snapshot of just what it touches instead of the full one: an opaque layer by its
+        clears and copies (`ClearAndBlitState`), a see-through one by its blended draw
+        (`BlendState`). A still menu or page over a frame the host cleared is the common
+        case, and most of its cost was the full snapshot. Returns True when done, else
+        whether the slot is to be drawn layered (None: not decided yet), for `draw`."""
         renderer = self.renderer
         layer = slot.layer
         if layer is None or not slot.layer_valid or layer.size != renderer.size:
             return None
-        if not self.copies(slot):
+        copy = self.copies(slot)
+        texture = None if copy else self._blend_source(slot)
+        if not copy and texture is None:
             return None
-        if not self.choose(slot, True):
+        if not self.choose(slot, copy):
             return False
-        with ClearAndBlitState(renderer.calls, renderer.preserve_state,
-                               scissored=scissored(slot.bands, renderer.size)):
-            host = (current_draw_framebuffer() if renderer.preserve_state
-                    else renderer.frame_framebuffer())
-            renderer.stats.quads += len(slot.quads)
-            # The read framebuffer is put back by the ClearAndBlitState.
-            self._composite(slot, host, True, keep_read=False)
+        renderer.stats.quads += len(slot.quads)
+        if copy:
+            with ClearAndBlitState(renderer.calls, renderer.preserve_state,
+                                   scissored=scissored(slot.bands, renderer.size)):
+                host = (current_draw_framebuffer() if renderer.preserve_state
+                        else renderer.frame_framebuffer())
+                # The read framebuffer is put back by the ClearAndBlitState.
+                self._composite(slot, host, True, keep_read=False)
+        else:
+            host = self._blend_alone(slot, cast(int, texture))
         slot.shown_on = host
         return True
+
+    def _blend_source(self, slot: FlushSlot) -> int | None:
+        """The texture an unchanged see-through layer is blended from when that blend can
+        be made alone (`BlendState`): the host's state is kept, there is no backdrop to
+        clear (an opaque layer over a multisampled host), the layer's sampled copy
+        (`GLRenderer.sample_copy`) is up to date and the atlas has nothing to upload;
+        else None (the full path does what is missing)."""
+        renderer = self.renderer
+        if not renderer.preserve_state or slot.bands or renderer.atlas_textures.dirty():
+            return None
+        if not renderer.sample_copy:
+            return slot.own_layer.texture.id
+        sampled = slot.sampled
+        if sampled is None or sampled.size != renderer.size or slot.unsynced != []:
+            return None
+        return sampled.texture.id
+
+    def _blend_alone(self, slot: FlushSlot, texture: int) -> int:
+        """Blend the slot's unchanged layer from `texture` (`_blend_source`) over the bound
+        framebuffer; returns that framebuffer."""
+        renderer = self.renderer
+        stats = renderer.stats
+        started = time.perf_counter()
+        rects = slot.cover()
+        host = renderer.compositor.blend_alone(texture, rects, renderer.size)
+        renderer.painter.forget_texture()  # unit 0 holds the host's texture again
+        stats.draw_calls += len(rects)
+        stats.composited_pixels += slot.cover_pixels()
+        stats.composite_ms += (time.perf_counter() - started) * 1000.0
+        return host
 
     def _time(self, slot: FlushSlot, layered: bool) -> None:
         """Give the chooser the wall time since this slot's flush in the frame before (all
@@ -480,6 +576,7 @@ class FlushDrawer:
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
         slot.upload()
         if slot.bands:
+            self.save_scissor_and_clear()
             stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, renderer.size)
         content = slot.quads[slot.content:]
         if len(content):
@@ -534,6 +631,7 @@ class FlushDrawer:
         renderer = self.renderer
         calls = renderer.calls
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, slot.own_layer.framebuffer.id)
+        self.save_scissor_and_clear()
         if slot.bands:
             # The backdrop as clears, not a window-sized quad through the UI shader (on
             # llvmpipe that quad alone costs tens of milliseconds).
@@ -575,6 +673,7 @@ class FlushDrawer:
             patches = [quads_touching(data, rect) for rect in rects]
         joined = np.concatenate(patches) if patches else np.zeros((0, QUAD_FLOATS), np.float32)
         slot.patch_buffer.upload(joined)
+        self.save_scissor_and_clear()
         calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
         if clear:
             calls.glClearColor(0.0, 0.0, 0.0, 0.0)
@@ -621,6 +720,7 @@ class FlushDrawer:
             # clear first would only make the copy wait for it.
             rects = [(0, 0, width, height)]
         elif slot.bands:
+            self.save_scissor_and_clear()
             renderer.calls.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, host)
             renderer.stats.cleared_pixels += renderer.compositor.clear_bands(slot.bands, size)
         renderer.stats.composite_ms += (time.perf_counter() - started) * 1000.0
