@@ -189,11 +189,14 @@ class _SplitBench(gui_frame._GuikitBench):
                    "renderer": renderer, "target": target}
         result = super().measure(roots, legacy_python=legacy_python, **options)
         if not legacy_python:
-            split, paths = self._timed(roots, skip_pixels=False, replay=None, **options)
+            # Each run's frames are numbered afresh (from 1000, 2000): a text shaped in an
+            # earlier run would come from the shaping cache (`Font.line_runs_cache`).
+            split, paths = self._timed(roots, skip_pixels=False, replay=None, start=1000,
+                                       **options)
             result["split"] = split
             result["path"] = _path(paths[30:])
             raster_off, off_paths = self._timed(roots, skip_pixels=True, replay=paths,
-                                                **options)
+                                                start=2000, **options)
             result["noraster"] = raster_off
             result["noraster_path"] = _path(off_paths[30:])
         if own:
@@ -201,10 +204,11 @@ class _SplitBench(gui_frame._GuikitBench):
         return result
 
     def _timed(self, roots: list, *, update, backdrop: bool, clear: bool, renderer,
-               target, skip_pixels: bool, replay: list[tuple[int, int, int]] | None
-               ) -> tuple[dict, list[tuple[int, int, int]]]:
+               target, skip_pixels: bool, replay: list[tuple[int, int, int]] | None,
+               start: int) -> tuple[dict, list[tuple[int, int, int]]]:
         """Median parts (ms) of `frames` frames with the GL calls timed, and every frame's
-        (flushes, direct flushes, repainted quads), warm-up included. With `replay` (an
+        (flushes, direct flushes, repainted quads), warm-up included; `update` is given
+        frame numbers from `start`. With `replay` (an
         earlier run's), each frame is held to the path that run's frame took: the
         renderer's chooser times the frames, and frames without pixels would time else."""
         wrapping, clock = self.wrapping, self.clock
@@ -223,7 +227,7 @@ class _SplitBench(gui_frame._GuikitBench):
                 wrapping.finish()
                 c0, a0 = time.thread_time(), clock.read()
                 if update is not None:
-                    update(number)
+                    update(start + number)
                 c1, a1 = time.thread_time(), clock.read()
                 target.use()
                 if host_clears:
@@ -358,28 +362,33 @@ def report(ours: dict, peer: dict, rounds: int, frames: int, loads: list[float])
           "total = host (bind, clear, glFinish) + gl (inside guikit's GL calls) + python "
           "(guikit's own); no-raster python: the same frames with no pixels made")
     print(f"{'case':<46}{'plain':>7}{'total':>7}{'host':>7}{'gl':>7}{'python':>7}"
-          f"{'nr.py':>7}{'calls':>6}{'peer':>7}{'cpu x':>7}{'gl+h x':>7}{'py x':>6}"
-          f"{'nr.py x':>8}  path")
+          f"{'nr.py':>7}{'calls':>6}{'peer':>7}{'p.cpu':>7}{'cpu xw':>7}{'cpu x':>7}"
+          f"{'gl+h x':>7}{'py x':>6}{'nr.py x':>8}  path")
     for key, title in gui_frame._ROWS:
         row = ours.get(key)
         if row is None or "split" not in row:
             continue
         split, off = row["split"], row["noraster"]
-        wall = peer.get(gui_frame._peer_key(key), {}).get("ms")
+        other = peer.get(gui_frame._peer_key(key), {})
+        wall, cpu = other.get("ms"), other.get("cpu_ms")
 
-        def ratio(value: float, width: int = 7, wall: float | None = wall) -> str:
-            return _cell(value / wall if wall else None, width, 2)
+        def ratio(value: float, width: int = 7, to: float | None = cpu) -> str:
+            return _cell(value / to if to else None, width, 2)
 
         off_path = row["noraster_path"]
         same = "" if off_path == row["path"] else f" (no-raster: {off_path})"
         print(f"{title:<46}{row['cpu_ms']:>7.3f}{split['total']:>7.3f}{split['host']:>7.3f}"
               f"{split['gl']:>7.3f}{split['python']:>7.3f}{off['python']:>7.3f}"
-              f"{split['calls']:>6.0f}{_cell(wall, 7)}{ratio(row['cpu_ms'])}"
+              f"{split['calls']:>6.0f}{_cell(wall, 7)}{_cell(cpu, 7)}"
+              f"{ratio(row['cpu_ms'], to=wall)}{ratio(row['cpu_ms'])}"
               f"{ratio(split['gl'] + split['host'])}{ratio(split['python'], 6)}"
               f"{ratio(off['python'], 8)}  {row['path']}{same}")
-    print("cpu x: the plain run's main-thread CPU / pygame_gui's frame (issue 21's target: "
-          "<= 0.5); gl+h x: what llvmpipe and the host's calls took of it; py x: guikit's "
-          "Python; nr.py x: guikit's Python without the rasteriser's cache pollution")
+    print("cpu xw: the plain run's main-thread CPU / pygame_gui's wall (bench/gui_frame.py's "
+          "ratio; issue 21's target <= 0.5); cpu x: the same / pygame_gui's own main-thread "
+          "CPU (its frame is all on that thread: under load its wall counts the waits for a "
+          "core); gl+h x, py x, nr.py x: the split's host and GL calls (llvmpipe's), guikit's "
+          "Python, and guikit's Python with no pixels made (no cache pollution), to pygame_gui's "
+          "CPU; path: the share of frames the renderer drew from its cached layer")
 
 
 def main() -> None:
