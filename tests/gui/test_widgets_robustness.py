@@ -159,11 +159,21 @@ def test_list_rows_below_a_pixel_or_beyond_a_window_are_refused(height):
         ListView(range(100_000), row_height=height)
 
 
+def _built(items: int) -> tuple[ListView, float]:
+    """A list of `items` rows 1 px tall in a 50,000 px view, and its CPU time to build."""
+    started = time.thread_time()
+    view = ListView(range(items), row_height=1, size=(320, 50_000))
+    return view, time.thread_time() - started
+
+
 def test_a_list_taller_than_any_window_keeps_a_window_of_row_widgets():
-    started = time.perf_counter()
-    view = ListView(range(100_000), row_height=1, size=(320, 50_000))
+    view, cost = _built(100_000)
     assert len(view.children) == MAX_ROW_WIDGETS
-    assert time.perf_counter() - started < 5.0
+    # Its cost is its row widgets', not its items': against a list of just as many items
+    # as row widgets (CPU time, so a loaded machine slows both alike; a wall-clock bound
+    # failed CI at load 16).
+    _, rows_only = _built(MAX_ROW_WIDGETS)
+    assert cost < 2.0 * rows_only + 0.25
     view.scroll_by(50_000)
     assert len(view.children) == MAX_ROW_WIDGETS and view.children[0].text == "50000"
     assert len(ListView(range(100_000), row_height=1, size=(320, 500)).children) == 498
