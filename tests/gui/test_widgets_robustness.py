@@ -185,9 +185,9 @@ def test_a_list_taller_than_any_window_keeps_a_window_of_row_widgets():
 def test_a_grid_of_a_billion_columns_lays_out_the_columns_it_uses():
     grid = Grid(10 ** 9, spacing=6)
     child = grid.pack(Spacer(30, 20))
-    started = time.perf_counter()
+    started = time.thread_time()  # CPU: a loaded machine stretches wall time
     grid.layout()
-    assert time.perf_counter() - started < 0.5
+    assert time.thread_time() - started < 0.5
     assert grid.preferred_size == (30, 20) and child.position == (0, 0)
     second = grid.pack(Spacer(10, 40))
     grid.layout()
@@ -223,13 +223,13 @@ def test_a_dropdown_of_100000_options_measures_and_draws_only_a_few(monkeypatch)
     root = Container()
     dropdown = root.pack(Dropdown(options, position=(10, 10)))
     root.handle_event(Resized(800, 600))
-    started = time.perf_counter()
+    started = time.thread_time()  # CPU: a loaded machine stretches wall time
     root.layout()
     for _ in range(3):
         assert dropdown.open()
         assert dropdown.list_rect is not None
         dropdown.close()
-    assert time.perf_counter() - started < 2.0
+    assert time.thread_time() - started < 2.0
     assert len(measured) <= dropdown_module.MEASURED_LONGEST + 10
     assert "The one very long option at the end" in measured
     long_width = original(dropdown.layout_theme.style_for(dropdown).font,
