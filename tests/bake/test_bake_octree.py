@@ -383,6 +383,7 @@ def test_identical_stacked_triangles_build_fast_into_a_small_tree() -> None:
     # No plane separates identical triangles: the old build copied 60 of them
     # into every octant down to max_depth (98,089 nodes, 2.9 M references).
     positions, indices = stacked_quads(100)
+    Octree(*stacked_quads(2), leaf_size=60)  # (the kernels compiled or loaded, untimed)
     started = time.perf_counter()
     tree = Octree(positions, indices, leaf_size=60)
     assert time.perf_counter() - started < 0.5
