@@ -98,3 +98,26 @@ def spawn(script: str, kind: str, arguments: list[str], root: Path | None = None
         raise SystemExit(f"{kind} worker failed:\n{done.stderr}")
     result: dict = json.loads(done.stdout.strip().splitlines()[-1])
     return result
+
+
+def alternate(script: str, arguments: list[str], rounds: int,
+              baseline: Path | None) -> tuple[list[dict], list[dict], list[dict], list[float]]:
+    """`rounds` alternating rounds of `script`'s workers: pygame_gui, then the guikit at
+    `baseline` (when given), then this guikit.
+
+    Returns:
+        (this guikit's runs, pygame_gui's, the baseline's (empty without one), the
+        1-minute load average at the start of each round).
+    """
+    ours: list[dict] = []
+    peers: list[dict] = []
+    bases: list[dict] = []
+    loads: list[float] = []
+    for _ in range(rounds):
+        loads.append(os.getloadavg()[0])
+        peers.append(spawn(script, "pygame_gui", arguments))
+        if baseline is not None:
+            bases.append(spawn(script, "guikit", arguments, baseline.resolve()))
+        ours.append(spawn(script, "guikit", arguments))
+    return ours, peers, bases, loads
+

@@ -28,7 +28,6 @@ from __future__ import annotations
 import argparse
 import ctypes
 import json
-import os
 import statistics
 import sys
 import time
@@ -38,7 +37,7 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from _label_bench import open_guikit, open_pygame_gui, spawn, worker_arguments
+from _label_bench import alternate, open_guikit, open_pygame_gui, worker_arguments
 
 CASES = ("plain read", "plain write", "property read", "equal write")
 REPEATS = 15
@@ -233,17 +232,8 @@ def main() -> None:
     if args.worker == "pygame_gui":
         print(json.dumps(run_pygame_gui(args.loops)))
         return
-    ours: list[dict] = []
-    peers: list[dict] = []
-    bases: list[dict] = []
-    loads = []
-    arguments = ["--loops", str(args.loops)]
-    for _ in range(args.rounds):
-        loads.append(os.getloadavg()[0])
-        peers.append(spawn(__file__, "pygame_gui", arguments))
-        if args.baseline is not None:
-            bases.append(spawn(__file__, "guikit", arguments, args.baseline.resolve()))
-        ours.append(spawn(__file__, "guikit", arguments))
+    ours, peers, bases, loads = alternate(__file__, ["--loops", str(args.loops)],
+                                          args.rounds, args.baseline)
     print(f"one widget attribute access, ns of thread CPU: medians of {REPEATS}x"
           f"{args.loops * OPS} operations over {args.rounds} alternating rounds; load "
           f"average {min(loads):.2f}..{max(loads):.2f}; inline: {ours[-1]['inline']}"

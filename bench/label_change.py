@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import statistics
 import sys
 import time
@@ -31,10 +30,10 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from _label_bench import (  # (the helper next to this script)
+    alternate,
     open_guikit,
     open_pygame_gui,
     pygame_gui_label,
-    spawn,
     text,
     worker_arguments,
 )
@@ -94,10 +93,6 @@ def run_pygame_gui(changes: int) -> dict:
     return out
 
 
-def _spawn(kind: str, changes: int, root: Path | None = None) -> dict:
-    return spawn(__file__, kind, ["--changes", str(changes)], root)
-
-
 def _ratio(ours: list[dict], others: list[dict], script: str, clock: str) -> float:
     return statistics.median(o[script][clock] / t[script][clock]
                              for o, t in zip(ours, others, strict=True))
@@ -116,16 +111,8 @@ def main() -> None:
     if args.worker == "pygame_gui":
         print(json.dumps(run_pygame_gui(args.changes)))
         return
-    ours: list[dict] = []
-    peers: list[dict] = []
-    bases: list[dict] = []
-    loads = []
-    for _ in range(args.rounds):
-        loads.append(os.getloadavg()[0])
-        peers.append(_spawn("pygame_gui", args.changes))
-        if args.baseline is not None:
-            bases.append(_spawn("guikit", args.changes, args.baseline.resolve()))
-        ours.append(_spawn("guikit", args.changes))
+    ours, peers, bases, loads = alternate(__file__, ["--changes", str(args.changes)],
+                                          args.rounds, args.baseline)
     print(f"one Label text change to its quads ready (no GL frame), ms: medians of "
           f"{args.changes} changes over {args.rounds} alternating rounds; load average "
           f"{min(loads):.2f}..{max(loads):.2f}")

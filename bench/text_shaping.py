@@ -41,11 +41,11 @@ from _label_bench import (  # (the helper next to this script)
     HEIGHT,
     SCRIPTS,
     WIDTH,
+    alternate,
     median_ms,
     open_guikit,
     open_pygame_gui,
     pygame_gui_label,
-    spawn,
     text,
     worker_arguments,
 )
@@ -137,10 +137,6 @@ def run_pygame_gui(frames: int) -> dict:
     return out
 
 
-def _spawn(kind: str, frames: int, layer_cache: str, root: Path | None = None) -> dict:
-    return spawn(__file__, kind, ["--frames", str(frames), "--layer-cache", layer_cache], root)
-
-
 def _median_of(runs: list[dict], script: str) -> float:
     return statistics.median(run[script]["python_ms"] for run in runs)
 
@@ -163,13 +159,9 @@ def main() -> None:
     if args.worker == "pygame_gui":
         print(json.dumps(run_pygame_gui(args.frames)))
         return
-    ours, peers, bases = [], [], []
-    for _ in range(args.rounds):
-        peers.append(_spawn("pygame_gui", args.frames, args.layer_cache))
-        if args.baseline is not None:
-            bases.append(_spawn("guikit", args.frames, args.layer_cache,
-                                args.baseline.resolve()))
-        ours.append(_spawn("guikit", args.frames, args.layer_cache))
+    ours, peers, bases, _ = alternate(
+        __file__, ["--frames", str(args.frames), "--layer-cache", args.layer_cache],
+        args.rounds, args.baseline)
     load = os.getloadavg()
     print(f"one Label changing each frame, Python-side ms (medians of {args.frames} frames "
           f"over {args.rounds} alternating rounds; load {load[0]:.2f} {load[1]:.2f}; "
