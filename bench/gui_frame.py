@@ -668,8 +668,10 @@ def _median_runs(runs: list[dict]) -> dict:
     return merged
 
 
-def _spawn(kind: str, frames: int, cases: list[str]) -> dict:
-    command = [sys.executable, __file__, "--worker", kind, "--frames", str(frames),
+def _spawn(kind: str, frames: int, cases: list[str], script: str = __file__) -> dict:
+    """Run `script` (this bench, or one that shares its worker arguments) as a `kind`
+    worker for `cases` and return the JSON it printed last."""
+    command = [sys.executable, script, "--worker", kind, "--frames", str(frames),
                "--cases", ",".join(cases)]
     done = subprocess.run(command, capture_output=True, text=True, check=False)
     if done.returncode != 0:

@@ -48,7 +48,6 @@ import argparse
 import json
 import os
 import statistics
-import subprocess
 import sys
 import time
 from collections.abc import Callable
@@ -316,15 +315,6 @@ def run_guikit(frames: int, cases: list[str]) -> dict:
     return out
 
 
-def _spawn(script: str, kind: str, frames: int, cases: list[str]) -> dict:
-    command = [sys.executable, script, "--worker", kind, "--frames", str(frames),
-               "--cases", ",".join(cases)]
-    done = subprocess.run(command, capture_output=True, text=True, check=False)
-    if done.returncode != 0:
-        raise SystemExit(f"{kind} worker failed:\n{done.stderr}")
-    return json.loads(done.stdout.strip().splitlines()[-1])
-
-
 def _merge(runs: list[dict]) -> dict:
     """Each case's figures, the median over the rounds (nested split figures too)."""
     merged: dict = {}
@@ -407,11 +397,10 @@ def main() -> None:
     if args.worker == "guikit":
         print(json.dumps(run_guikit(args.frames, cases)))
         return
-    here = Path(__file__).resolve().parent
     ours_runs, peer_runs, loads = [], [], [os.getloadavg()[0]]
     for _ in range(args.rounds):
-        peer_runs.append(_spawn(str(here / "gui_frame.py"), "pygame_gui", args.frames, cases))
-        ours_runs.append(_spawn(__file__, "guikit", args.frames, cases))
+        peer_runs.append(gui_frame._spawn("pygame_gui", args.frames, cases))
+        ours_runs.append(gui_frame._spawn("guikit", args.frames, cases, __file__))
         loads.append(os.getloadavg()[0])
     ours, peer = _merge(ours_runs), gui_frame._median_runs(peer_runs)
     report(ours, peer, args.rounds, args.frames, loads)
